@@ -1,0 +1,310 @@
+//! winit glue: window, surface, input → camera, egui, and drawing with the [`Renderer`].
+//! Only wiring lives here; state changes go through the camera, the model and the panels.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+use glam::Vec2;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::keyboard::{Key, NamedKey};
+use winit::window::{Window, WindowId};
+
+use crate::camera::{Camera, DragKind};
+use crate::model::Model;
+use crate::render::{FrameInput, Gpu, Renderer, gpu};
+use crate::ui::{self, PanelState};
+
+/// Everything that exists only while a window does.
+struct Gfx {
+    window: Arc<Window>,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    gpu: Gpu,
+    renderer: Renderer,
+    egui_state: egui_winit::State,
+    egui_renderer: egui_wgpu::Renderer,
+}
+
+struct App {
+    model: Model,
+    camera: Camera,
+    panel: PanelState,
+    egui_ctx: egui::Context,
+    gfx: Option<Gfx>,
+    mouse: Vec2,
+    last_frame: Instant,
+    frames: u64,
+    error: Option<String>,
+}
+
+/// Opens the viewer on `model` and runs until the window closes.
+pub fn run(model: Model) -> Result<(), String> {
+    let event_loop = EventLoop::new().map_err(|e| format!("cannot open a window: {e}"))?;
+    let panel = PanelState {
+        summary: model.scene.summary(),
+        adapter: String::new(),
+        stats: Default::default(),
+        banner: None,
+        show_grid: true,
+        frame_requested: false,
+        reset_requested: false,
+    };
+    let mut app = App {
+        camera: Camera::framing(&model.bounds, 1280.0 / 800.0, crate::camera::DEFAULT_YAW_DEG, crate::camera::DEFAULT_PITCH_DEG),
+        model,
+        panel,
+        egui_ctx: egui::Context::default(),
+        gfx: None,
+        mouse: Vec2::ZERO,
+        last_frame: Instant::now(),
+        frames: 0,
+        error: None,
+    };
+    event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
+    match app.error {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
+
+impl App {
+    fn create_gfx(&mut self, event_loop: &ActiveEventLoop) -> Result<Gfx, String> {
+        let title = format!("sinew — {}", self.model.scene.name);
+        let window = event_loop
+            .create_window(Window::default_attributes().with_title(title).with_inner_size(winit::dpi::LogicalSize::new(1280.0, 800.0)))
+            .map_err(|e| format!("cannot create window: {e}"))?;
+        let window = Arc::new(window);
+        let instance = gpu::instance();
+        let surface = instance.create_surface(window.clone()).map_err(|e| format!("cannot create surface: {e}"))?;
+        let gpu = Gpu::new(instance, Some(&surface)).map_err(|e| e.to_string())?;
+        let caps = surface.get_capabilities(&gpu.adapter);
+        let format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
+        let size = window.inner_size();
+        let config = wgpu::SurfaceConfiguration {
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            format,
+            width: size.width.max(1),
+            height: size.height.max(1),
+            present_mode: wgpu::PresentMode::AutoVsync,
+            desired_maximum_frame_latency: 2,
+            alpha_mode: caps.alpha_modes[0],
+            view_formats: vec![],
+            color_space: Default::default(),
+        };
+        surface.configure(&gpu.device, &config);
+        let mut renderer = Renderer::new(&gpu, format);
+        renderer.set_scene(&gpu, &self.model.scene, &self.model.bounds);
+        let egui_state = egui_winit::State::new(
+            self.egui_ctx.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(gpu.device.limits().max_texture_dimension_2d as usize),
+        );
+        let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, format, egui_wgpu::RendererOptions::default());
+        self.panel.adapter = gpu.adapter_name();
+        self.camera.set_home(&self.model.bounds, aspect(&config));
+        eprintln!("sinew: window open on {} ({}x{}, {}x MSAA)", gpu.adapter_name(), config.width, config.height, renderer.sample_count());
+        Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer })
+    }
+
+    /// Loads `path`; on failure the current model stays and the banner explains why.
+    fn open(&mut self, path: PathBuf) {
+        match Model::load(&path) {
+            Ok(model) => {
+                self.model = model;
+                self.panel.summary = self.model.scene.summary();
+                self.panel.banner = None;
+                if let Some(g) = &mut self.gfx {
+                    g.renderer.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
+                    g.window.set_title(&format!("sinew — {}", self.model.scene.name));
+                    self.camera.set_home(&self.model.bounds, aspect(&g.config));
+                }
+                eprintln!("sinew: opened {}", path.display());
+            }
+            Err(e) => {
+                eprintln!("sinew: refused {}: {e}", path.display());
+                self.panel.banner = Some(format!("{}: {e}", path.display()));
+            }
+        }
+    }
+
+    fn draw(&mut self) {
+        let Some(g) = &mut self.gfx else { return };
+        if g.config.width == 0 || g.config.height == 0 {
+            return;
+        }
+        let now = Instant::now();
+        self.panel.stats.add((now - self.last_frame).as_secs_f32());
+        self.last_frame = now;
+
+        let frame = match g.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Validation => {
+                g.surface.configure(&g.gpu.device, &g.config);
+                return;
+            }
+            wgpu::CurrentSurfaceTexture::Lost => {
+                // Recreate the surface for the same window.
+                match g.gpu.instance.create_surface(g.window.clone()) {
+                    Ok(s) => {
+                        g.surface = s;
+                        g.surface.configure(&g.gpu.device, &g.config);
+                    }
+                    Err(e) => log::error!("surface lost and cannot be recreated: {e}"),
+                }
+                return;
+            }
+        };
+        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
+
+        // egui first, so its buttons act on this frame.
+        let raw = g.egui_state.take_egui_input(&g.window);
+        let panel = &mut self.panel;
+        let out = self.egui_ctx.run_ui(raw, |ui| ui::info_panel(ui, panel));
+        g.egui_state.handle_platform_output(&g.window, out.platform_output);
+        let a = aspect(&g.config);
+        if std::mem::take(&mut self.panel.frame_requested) {
+            self.camera.frame_home(a);
+        }
+        if std::mem::take(&mut self.panel.reset_requested) {
+            self.camera.reset(a);
+        }
+
+        let size = (g.config.width, g.config.height);
+        let input = FrameInput { scene: &self.model.scene, globals: &self.model.globals, camera: &self.camera, show_grid: self.panel.show_grid };
+        g.renderer.prepare(&g.gpu, &input, size);
+        let mut encoder = g.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("window frame") });
+        g.renderer.render(&mut encoder, &view);
+
+        let prims = self.egui_ctx.tessellate(out.shapes, out.pixels_per_point);
+        let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [size.0, size.1], pixels_per_point: out.pixels_per_point };
+        for (id, deltas) in &out.textures_delta.set {
+            for delta in deltas {
+                g.egui_renderer.update_texture(&g.gpu.device, &g.gpu.queue, *id, delta);
+            }
+        }
+        let extra = g.egui_renderer.update_buffers(&g.gpu.device, &g.gpu.queue, &mut encoder, &prims, &screen);
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("egui pass"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                })
+                .forget_lifetime();
+            g.egui_renderer.render(&mut pass, &prims, &screen);
+        }
+        for id in &out.textures_delta.free {
+            g.egui_renderer.free_texture(id);
+        }
+        g.gpu.queue.submit(extra.into_iter().chain([encoder.finish()]));
+        g.window.pre_present_notify();
+        g.gpu.queue.present(frame);
+        self.frames += 1;
+        if self.frames == 1 {
+            eprintln!("sinew: first frame presented");
+        }
+    }
+}
+
+fn aspect(config: &wgpu::SurfaceConfiguration) -> f32 {
+    config.width.max(1) as f32 / config.height.max(1) as f32
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.gfx.is_some() {
+            return;
+        }
+        match self.create_gfx(event_loop) {
+            Ok(g) => {
+                g.window.request_redraw();
+                self.gfx = Some(g);
+            }
+            Err(e) => {
+                self.error = Some(e);
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let Some(g) = &mut self.gfx else { return };
+        let response = g.egui_state.on_window_event(&g.window, &event);
+        let egui_pointer = self.egui_ctx.egui_wants_pointer_input() || self.egui_ctx.is_pointer_over_egui();
+        let egui_keys = self.egui_ctx.egui_wants_keyboard_input();
+        let viewport = Vec2::new(g.config.width as f32, g.config.height as f32);
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => {
+                // Size 0 means minimized: keep the old configuration and skip drawing.
+                if size.width > 0 && size.height > 0 {
+                    g.config.width = size.width;
+                    g.config.height = size.height;
+                    g.surface.configure(&g.gpu.device, &g.config);
+                }
+                g.window.request_redraw();
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                self.mouse = Vec2::new(position.x as f32, position.y as f32);
+                if self.camera.is_dragging() {
+                    self.camera.drag_to(self.mouse, viewport);
+                }
+            }
+            WindowEvent::MouseInput { state, button, .. } => match state {
+                ElementState::Pressed if !egui_pointer && !response.consumed => {
+                    let kind = match button {
+                        MouseButton::Left => Some(DragKind::Rotate),
+                        MouseButton::Right | MouseButton::Middle => Some(DragKind::Pan),
+                        _ => None,
+                    };
+                    if let Some(k) = kind {
+                        self.camera.begin_drag(k, self.mouse);
+                    }
+                }
+                ElementState::Released => self.camera.end_drag(),
+                _ => {}
+            },
+            WindowEvent::MouseWheel { delta, .. } if !egui_pointer => {
+                let steps = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => y,
+                    MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
+                };
+                self.camera.zoom(steps);
+            }
+            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed && !egui_keys => {
+                let a = aspect(&g.config);
+                match event.logical_key.as_ref() {
+                    Key::Character(c) if c.eq_ignore_ascii_case("f") => self.camera.frame_home(a),
+                    Key::Character(c) if c.eq_ignore_ascii_case("r") => self.camera.reset(a),
+                    Key::Named(NamedKey::Escape) => event_loop.exit(),
+                    _ => {}
+                }
+            }
+            WindowEvent::DroppedFile(path) => self.open(path),
+            WindowEvent::RedrawRequested => self.draw(),
+            _ => {}
+        }
+    }
+
+    fn about_to_wait(&mut self, _event_loop: &ActiveEventLoop) {
+        // Continuous redraw: the model animates and the frame time is live.
+        if let Some(g) = &self.gfx {
+            g.window.request_redraw();
+        }
+    }
+}

@@ -1,0 +1,16 @@
+//! sinew: a glTF animation viewer. The library holds everything; `main.rs` is the CLI.
+//!
+//! Data flow: [`scene::import_file`] → [`scene::Scene`] (plain data) → [`anim::pose`] global
+//! matrices → joint palettes → [`render::Renderer`] (GPU skinning in the vertex shader), drawn
+//! into a window by [`app`] or offscreen by [`headless`].
+
+pub mod anim;
+pub mod app;
+pub mod assets;
+pub mod camera;
+pub mod headless;
+pub mod model;
+pub mod render;
+pub mod scene;
+pub mod skin;
+pub mod ui;

@@ -1,0 +1,196 @@
+//! The `sinew` command line: the viewer, and headless `render` / `info`.
+//!
+//! Exit codes: 0 success, 1 the file was refused, 2 a usage error, 3 another failure
+//! (no GPU adapter, output not writable).
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use sinew::headless::{self, RenderOptions};
+use sinew::model::Model;
+use sinew::{assets, scene};
+
+#[derive(Parser)]
+#[command(name = "sinew", version, about = "A glTF animation viewer", args_conflicts_with_subcommands = true)]
+struct Cli {
+    /// A .gltf or .glb file to open (default: the project's own model in assets/).
+    file: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render one frame offscreen and write a PNG.
+    Render {
+        file: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        /// Image size as WIDTHxHEIGHT.
+        #[arg(long, default_value = "800x600", value_parser = parse_size)]
+        size: (u32, u32),
+        /// Camera yaw around +Y in degrees.
+        #[arg(long, default_value_t = sinew::camera::DEFAULT_YAW_DEG, allow_negative_numbers = true)]
+        yaw: f32,
+        /// Camera pitch above the horizon in degrees.
+        #[arg(long, default_value_t = sinew::camera::DEFAULT_PITCH_DEG, allow_negative_numbers = true)]
+        pitch: f32,
+        /// Camera distance from the model's centre (default: frame the model).
+        #[arg(long, value_parser = parse_distance)]
+        distance: Option<f32>,
+        /// Leave out the ground grid.
+        #[arg(long)]
+        no_grid: bool,
+    },
+    /// Print the model summary (counts, clips, warnings).
+    Info {
+        file: PathBuf,
+        /// Print one JSON object (format documented in README.md).
+        #[arg(long)]
+        json: bool,
+    },
+    /// Regenerate the project's own models into DIR.
+    #[command(hide = true)]
+    GenAssets { dir: PathBuf },
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or("expected WIDTHxHEIGHT, for example 800x600")?;
+    let w: u32 = w.trim().parse().map_err(|_| format!("bad width {w:?}"))?;
+    let h: u32 = h.trim().parse().map_err(|_| format!("bad height {h:?}"))?;
+    if !(1..=16384).contains(&w) || !(1..=16384).contains(&h) {
+        return Err("width and height must be between 1 and 16384".into());
+    }
+    Ok((w, h))
+}
+
+fn parse_distance(s: &str) -> Result<f32, String> {
+    let d: f32 = s.parse().map_err(|_| format!("bad distance {s:?}"))?;
+    if !(d.is_finite() && d > 0.0) {
+        return Err("distance must be a positive number".into());
+    }
+    Ok(d)
+}
+
+fn load(path: &Path) -> Result<Model, ExitCode> {
+    Model::load(path).map_err(|e| {
+        eprintln!("sinew: {}: {e}", path.display());
+        ExitCode::from(1)
+    })
+}
+
+/// The default model: `assets/` of the source tree, or the same model generated in memory.
+fn default_model() -> Result<Model, ExitCode> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL);
+    if path.exists() {
+        return load(&path);
+    }
+    let bytes = assets::tentacle();
+    let scene = scene::import_slice(&bytes, assets::DEFAULT_MODEL, None).map_err(|e| {
+        eprintln!("sinew: built-in model: {e}");
+        ExitCode::from(1)
+    })?;
+    Ok(Model::from_scene(scene))
+}
+
+fn run(cli: Cli) -> Result<(), ExitCode> {
+    match cli.command {
+        None => {
+            let model = match &cli.file {
+                Some(f) => load(f)?,
+                None => default_model()?,
+            };
+            sinew::app::run(model).map_err(|e| {
+                eprintln!("sinew: {e}");
+                ExitCode::from(3)
+            })
+        }
+        Some(Command::Render { file, out, size, yaw, pitch, distance, no_grid }) => {
+            let model = load(&file)?;
+            for w in &model.scene.warnings {
+                eprintln!("sinew: warning: {w}");
+            }
+            let opts = RenderOptions { width: size.0, height: size.1, yaw_deg: yaw, pitch_deg: pitch, distance, show_grid: !no_grid };
+            headless::render_to_png(&model, &opts, &out).map_err(|e| {
+                eprintln!("sinew: {e}");
+                ExitCode::from(3)
+            })
+        }
+        Some(Command::Info { file, json }) => {
+            let model = load(&file)?;
+            let s = model.scene.summary();
+            if json {
+                println!("{}", serde_json::to_string_pretty(&s).expect("summary serializes"));
+            } else {
+                println!("file        {}", s.file);
+                println!("nodes       {}", s.nodes);
+                println!("meshes      {}", s.meshes);
+                println!("primitives  {}", s.primitives);
+                println!("vertices    {}", s.vertices);
+                println!("triangles   {}", s.triangles);
+                println!("skins       {}", s.skins);
+                println!("joints      {}", s.joints);
+                println!("clips       {}", s.clips.len());
+                for c in &s.clips {
+                    println!("  {:<20} {:>8.3} s  {} tracks", c.name, c.duration, c.tracks);
+                }
+                for w in &s.warnings {
+                    println!("warning     {w}");
+                }
+            }
+            Ok(())
+        }
+        Some(Command::GenAssets { dir }) => {
+            std::fs::create_dir_all(&dir).map_err(|e| {
+                eprintln!("sinew: {}: {e}", dir.display());
+                ExitCode::from(3)
+            })?;
+            for (name, bytes) in assets::all() {
+                let p = dir.join(name);
+                std::fs::write(&p, bytes).map_err(|e| {
+                    eprintln!("sinew: {}: {e}", p.display());
+                    ExitCode::from(3)
+                })?;
+                println!("wrote {}", p.display());
+            }
+            Ok(())
+        }
+    }
+}
+
+/// Mesa's Vulkan loader complains on stderr when XDG_RUNTIME_DIR is unset (common on CI and
+/// over ssh); give it a private one so headless output stays clean.
+fn ensure_runtime_dir() {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_some() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("sinew-runtime-{}", std::process::id()));
+    if std::fs::create_dir_all(&dir).is_ok() {
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let _ = std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700));
+        }
+        // SAFETY: called first thing in main, before any other thread exists.
+        unsafe { std::env::set_var("XDG_RUNTIME_DIR", &dir) };
+    }
+}
+
+fn main() -> ExitCode {
+    ensure_runtime_dir();
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(code) => code,
+    }
+}

@@ -1,0 +1,116 @@
+//! Ground grid under the model: lines on the plane y = bounds.min.y, spaced by a power of ten
+//! that suits the model's size, every fifth line brighter.
+
+use glam::{Vec3, Vec4};
+
+use super::{DEPTH_FORMAT, buffer_init};
+use crate::scene::Aabb;
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct GridVertex {
+    position: [f32; 3],
+    color: [f32; 4],
+}
+
+pub struct GridPipeline {
+    pipeline: wgpu::RenderPipeline,
+    vertices: Option<(wgpu::Buffer, u32)>,
+    pub visible: bool,
+}
+
+/// Line endpoints and colours of the grid for `bounds`.
+fn grid_lines(bounds: &Aabb) -> Vec<GridVertex> {
+    let (center, size) = if bounds.is_empty() {
+        (Vec3::ZERO, 2.0)
+    } else {
+        (bounds.center(), bounds.diagonal().max(1e-3))
+    };
+    let spacing = 10f32.powf((size / 4.0).log10().floor());
+    let half_lines = ((size * 1.5 / spacing).ceil() as i32).clamp(5, 200);
+    let y = if bounds.is_empty() { 0.0 } else { bounds.min.y };
+    let cx = (center.x / spacing).round() * spacing;
+    let cz = (center.z / spacing).round() * spacing;
+    let half = half_lines as f32 * spacing;
+    let mut out = Vec::new();
+    for i in -half_lines..=half_lines {
+        let major = i.rem_euclid(5) == 0;
+        let o = i as f32 * spacing;
+        let color = if major { Vec4::new(0.26, 0.27, 0.30, 0.9) } else { Vec4::new(0.12, 0.125, 0.14, 0.6) };
+        // Fade toward the rim so the grid has no hard edge.
+        let fade = 1.0 - (i.abs() as f32 / half_lines as f32).powi(2);
+        let c = (color * Vec4::new(1.0, 1.0, 1.0, fade)).to_array();
+        let mut line = |a: Vec3, b: Vec3| {
+            out.push(GridVertex { position: a.to_array(), color: c });
+            out.push(GridVertex { position: b.to_array(), color: c });
+        };
+        line(Vec3::new(cx + o, y, cz - half), Vec3::new(cx + o, y, cz + half));
+        line(Vec3::new(cx - half, y, cz + o), Vec3::new(cx + half, y, cz + o));
+    }
+    out
+}
+
+impl GridPipeline {
+    pub fn new(device: &wgpu::Device, frame_layout: &wgpu::BindGroupLayout, color_format: wgpu::TextureFormat, samples: u32) -> Self {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("grid.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/grid.wgsl").into()),
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("grid pipeline layout"),
+            bind_group_layouts: &[Some(frame_layout)],
+            immediate_size: 0,
+        });
+        const ATTRS: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("grid pipeline"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<GridVertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &ATTRS,
+                })],
+            },
+            primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::LineList, ..Default::default() },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(false),
+                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: color_format,
+                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self { pipeline, vertices: None, visible: true }
+    }
+
+    pub fn set_bounds(&mut self, device: &wgpu::Device, bounds: &Aabb) {
+        let lines = grid_lines(bounds);
+        let buf = buffer_init(device, "grid vertices", bytemuck::cast_slice(&lines), wgpu::BufferUsages::VERTEX);
+        self.vertices = Some((buf, lines.len() as u32));
+    }
+
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, frame_group: &wgpu::BindGroup) {
+        let (true, Some((buf, count))) = (self.visible, &self.vertices) else { return };
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, frame_group, &[]);
+        pass.set_vertex_buffer(0, buf.slice(..));
+        pass.draw(0..*count, 0..1);
+    }
+}

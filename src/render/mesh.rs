@@ -1,0 +1,308 @@
+//! The skinned mesh pipeline and the scene's geometry on the GPU.
+
+use super::{DEPTH_FORMAT, Gpu, buffer_init};
+use crate::scene::{Primitive, Scene, Texture};
+
+/// One interleaved vertex: attributes plus up to 8 joint influences.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct GpuVertex {
+    pub position: [f32; 3],
+    pub normal: [f32; 3],
+    pub uv: [f32; 2],
+    pub joints0: [u16; 4],
+    pub joints1: [u16; 4],
+    pub weights0: [f32; 4],
+    pub weights1: [f32; 4],
+}
+
+impl GpuVertex {
+    const ATTRIBUTES: [wgpu::VertexAttribute; 7] = wgpu::vertex_attr_array![
+        0 => Float32x3, 1 => Float32x3, 2 => Float32x2, 3 => Uint16x4, 4 => Uint16x4,
+        5 => Float32x4, 6 => Float32x4
+    ];
+
+    pub fn layout() -> wgpu::VertexBufferLayout<'static> {
+        wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<Self>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &Self::ATTRIBUTES,
+        }
+    }
+
+    /// The vertices of a primitive as the shader reads them.
+    pub fn from_primitive(p: &Primitive) -> Vec<Self> {
+        (0..p.positions.len())
+            .map(|v| {
+                let (j, w) = if p.is_skinned() { (p.joints[v], p.weights[v]) } else { ([0; 8], [0.0; 8]) };
+                Self {
+                    position: p.positions[v].to_array(),
+                    normal: p.normals[v].to_array(),
+                    uv: p.uvs[v],
+                    joints0: [j[0], j[1], j[2], j[3]],
+                    joints1: [j[4], j[5], j[6], j[7]],
+                    weights0: [w[0], w[1], w[2], w[3]],
+                    weights1: [w[4], w[5], w[6], w[7]],
+                }
+            })
+            .collect()
+    }
+}
+
+/// The WGSL source of the mesh shader: the shared skinning functions plus the mesh stages.
+pub fn shader_source() -> String {
+    format!("{}\n{}", include_str!("../../shaders/skinning.wgsl"), include_str!("../../shaders/mesh.wgsl"))
+}
+
+pub struct MeshPipeline {
+    pub frame_layout: wgpu::BindGroupLayout,
+    draw_layout: wgpu::BindGroupLayout,
+    material_layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    pub pipeline: wgpu::RenderPipeline,
+}
+
+fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: dynamic,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+impl MeshPipeline {
+    pub fn new(device: &wgpu::Device, color_format: wgpu::TextureFormat, samples: u32) -> Self {
+        let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
+        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame: camera + joint palette"),
+            entries: &[
+                uniform_entry(0, vf, false),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::VERTEX,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Storage { read_only: true },
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("draw: model + material factors"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: true,
+                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<super::DrawUniform>() as u64),
+                },
+                ..uniform_entry(0, vf, true)
+            }],
+        });
+        let material_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("material: base colour texture"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("mesh pipeline layout"),
+            bind_group_layouts: &[Some(&frame_layout), Some(&draw_layout), Some(&material_layout)],
+            immediate_size: 0,
+        });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("mesh.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(shader_source().into()),
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("mesh pipeline"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[Some(GpuVertex::layout())],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                // Drawn from both sides: many real files have open or inconsistently wound meshes.
+                cull_mode: None,
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: color_format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("base colour sampler"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        Self { frame_layout, draw_layout, material_layout, sampler, pipeline }
+    }
+
+    pub fn frame_group(&self, device: &wgpu::Device, camera: &wgpu::Buffer, palette: &wgpu::Buffer) -> wgpu::BindGroup {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame group"),
+            layout: &self.frame_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: palette.as_entire_binding() },
+            ],
+        })
+    }
+
+    pub fn draw_group(&self, device: &wgpu::Device, draws: &wgpu::Buffer) -> wgpu::BindGroup {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("draw group"),
+            layout: &self.draw_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: draws,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(std::mem::size_of::<super::DrawUniform>() as u64),
+                }),
+            }],
+        })
+    }
+
+    fn material_group(&self, device: &wgpu::Device, view: &wgpu::TextureView) -> wgpu::BindGroup {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("material group"),
+            layout: &self.material_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(view) },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+            ],
+        })
+    }
+}
+
+pub struct GpuPrimitive {
+    pub vertices: wgpu::Buffer,
+    pub indices: wgpu::Buffer,
+    pub index_count: u32,
+    pub material: Option<usize>,
+}
+
+/// Geometry and material bind groups of one scene.
+pub struct GpuScene {
+    meshes: Vec<Vec<Option<GpuPrimitive>>>,
+    /// One per material (textured or white), then a default one.
+    material_groups: Vec<wgpu::BindGroup>,
+    textured: Vec<bool>,
+}
+
+fn upload_texture(gpu: &Gpu, t: &Texture) -> wgpu::TextureView {
+    let size = wgpu::Extent3d { width: t.width.max(1), height: t.height.max(1), depth_or_array_layers: 1 };
+    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("base colour texture"),
+        size,
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8UnormSrgb,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    gpu.queue.write_texture(
+        wgpu::TexelCopyTextureInfo { texture: &texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+        &t.rgba8,
+        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * size.width), rows_per_image: Some(size.height) },
+        size,
+    );
+    texture.create_view(&wgpu::TextureViewDescriptor::default())
+}
+
+impl GpuScene {
+    pub fn upload(gpu: &Gpu, pipeline: &MeshPipeline, scene: &Scene) -> Self {
+        let device = &gpu.device;
+        let meshes = scene
+            .meshes
+            .iter()
+            .map(|m| {
+                m.primitives
+                    .iter()
+                    .map(|p| {
+                        if p.indices.is_empty() {
+                            return None;
+                        }
+                        let verts = GpuVertex::from_primitive(p);
+                        Some(GpuPrimitive {
+                            vertices: buffer_init(device, "vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::VERTEX),
+                            indices: buffer_init(device, "indices", bytemuck::cast_slice(&p.indices), wgpu::BufferUsages::INDEX),
+                            index_count: p.indices.len() as u32,
+                            material: p.material,
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
+        let white = upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] });
+        let views: Vec<wgpu::TextureView> = scene.textures.iter().map(|t| upload_texture(gpu, t)).collect();
+        let mut material_groups = Vec::new();
+        let mut textured = Vec::new();
+        for m in &scene.materials {
+            let view = m.base_color_texture.and_then(|t| views.get(t));
+            textured.push(view.is_some());
+            material_groups.push(pipeline.material_group(device, view.unwrap_or(&white)));
+        }
+        material_groups.push(pipeline.material_group(device, &white));
+        Self { meshes, material_groups, textured }
+    }
+
+    pub fn primitive(&self, mesh: usize, prim: usize) -> Option<&GpuPrimitive> {
+        self.meshes.get(mesh)?.get(prim)?.as_ref()
+    }
+
+    pub fn has_texture(&self, material: Option<usize>) -> bool {
+        material.is_some_and(|m| self.textured.get(m).copied().unwrap_or(false))
+    }
+
+    pub fn material_group(&self, material: Option<usize>) -> &wgpu::BindGroup {
+        let default = self.material_groups.len() - 1;
+        &self.material_groups[material.filter(|&m| m < default).unwrap_or(default)]
+    }
+}

@@ -1,0 +1,79 @@
+//! CPU reference skinning. Used for bounds, export and tests; the GPU path mirrors the math.
+
+use glam::{Mat3, Mat4, Vec3};
+
+use crate::anim::pose;
+use crate::scene::{Aabb, Primitive, Scene};
+
+/// Linear Blend Skinning of one primitive: `p' = Σ wᵢ Mᵢ p`, normals through the
+/// inverse-transpose of the blended matrix. Vertices whose weights are all zero stay put.
+pub fn lbs(prim: &Primitive, palette: &[Mat4], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
+    positions.clear();
+    normals.clear();
+    if !prim.is_skinned() {
+        positions.extend_from_slice(&prim.positions);
+        normals.extend_from_slice(&prim.normals);
+        return;
+    }
+    for v in 0..prim.positions.len() {
+        let mut m = Mat4::ZERO;
+        let mut total = 0.0;
+        for k in 0..8 {
+            let w = prim.weights[v][k];
+            if w > 0.0 {
+                let j = prim.joints[v][k] as usize;
+                m += palette.get(j).copied().unwrap_or(Mat4::IDENTITY) * w;
+                total += w;
+            }
+        }
+        if total == 0.0 {
+            m = Mat4::IDENTITY;
+        }
+        positions.push(m.transform_point3(prim.positions[v]));
+        let nm = Mat3::from_mat4(m).inverse().transpose();
+        let n = nm * prim.normals[v];
+        normals.push(n.try_normalize().unwrap_or(prim.normals[v]));
+    }
+}
+
+/// World-space vertices of one drawn primitive.
+#[derive(Clone, Debug, Default)]
+pub struct PosedPrimitive {
+    pub node: usize,
+    pub mesh: usize,
+    pub primitive: usize,
+    pub positions: Vec<Vec3>,
+    pub normals: Vec<Vec3>,
+}
+
+/// Every primitive of every mesh node in the displayed scene, skinned with LBS and placed in
+/// world space, in glTF order (node order, then primitive order).
+pub fn posed_world(scene: &Scene, globals: &[Mat4]) -> Vec<PosedPrimitive> {
+    let mut out = Vec::new();
+    let mut palette = Vec::new();
+    for node in scene.mesh_nodes() {
+        let n = &scene.nodes[node];
+        let mesh = n.mesh.unwrap();
+        let world = globals[node];
+        let nworld = Mat3::from_mat4(world).inverse().transpose();
+        match n.skin {
+            Some(s) => pose::joint_palette(scene, s, node, globals, &mut palette),
+            None => palette.clear(),
+        }
+        for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
+            let (mut p, mut nr) = (Vec::new(), Vec::new());
+            lbs(prim, &palette, &mut p, &mut nr);
+            p.iter_mut().for_each(|v| *v = world.transform_point3(*v));
+            nr.iter_mut().for_each(|v| *v = (nworld * *v).try_normalize().unwrap_or(*v));
+            out.push(PosedPrimitive { node, mesh, primitive: pi, positions: p, normals: nr });
+        }
+    }
+    out
+}
+
+/// World bounds of the posed scene.
+pub fn world_bounds(posed: &[PosedPrimitive]) -> Aabb {
+    let mut b = Aabb::EMPTY;
+    posed.iter().flat_map(|p| p.positions.iter()).for_each(|&v| b.extend(v));
+    b
+}
