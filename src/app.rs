@@ -38,6 +38,8 @@ struct App {
     last_frame: Instant,
     frames: u64,
     error: Option<String>,
+    /// The 3D view: the window minus the panels, in physical pixels (x, y, w, h).
+    view_rect: [f32; 4],
 }
 
 /// Opens the viewer on `model` and runs until the window closes.
@@ -62,6 +64,7 @@ pub fn run(model: Model) -> Result<(), String> {
         last_frame: Instant::now(),
         frames: 0,
         error: None,
+        view_rect: [0.0, 0.0, 1280.0, 800.0],
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -122,7 +125,7 @@ impl App {
                 if let Some(g) = &mut self.gfx {
                     g.renderer.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
                     g.window.set_title(&format!("sinew — {}", self.model.scene.name));
-                    self.camera.set_home(&self.model.bounds, aspect(&g.config));
+                    self.camera.set_home(&self.model.bounds, self.view_aspect());
                 }
                 eprintln!("sinew: opened {}", path.display());
             }
@@ -166,9 +169,22 @@ impl App {
         // egui first, so its buttons act on this frame.
         let raw = g.egui_state.take_egui_input(&g.window);
         let panel = &mut self.panel;
-        let out = self.egui_ctx.run_ui(raw, |ui| ui::info_panel(ui, panel));
+        let mut ui_free = egui::Rect::NOTHING;
+        let out = self.egui_ctx.run_ui(raw, |ui| {
+            ui::info_panel(ui, panel);
+            ui_free = ui.available_rect_before_wrap();
+        });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
-        let a = aspect(&g.config);
+        let ppp = out.pixels_per_point;
+        let (w, h) = (g.config.width as f32, g.config.height as f32);
+        let x0 = (ui_free.min.x * ppp).clamp(0.0, w - 1.0);
+        let y0 = (ui_free.min.y * ppp).clamp(0.0, h - 1.0);
+        self.view_rect = [x0, y0, (ui_free.max.x * ppp).clamp(x0 + 1.0, w) - x0, (ui_free.max.y * ppp).clamp(y0 + 1.0, h) - y0];
+        let a = self.view_rect[2].max(1.0) / self.view_rect[3].max(1.0);
+        if self.frames == 0 {
+            // Only now is the 3D view's size known: frame the model in it.
+            self.camera.set_home(&self.model.bounds, a);
+        }
         if std::mem::take(&mut self.panel.frame_requested) {
             self.camera.frame_home(a);
         }
@@ -177,7 +193,7 @@ impl App {
         }
 
         let size = (g.config.width, g.config.height);
-        let input = FrameInput { scene: &self.model.scene, globals: &self.model.globals, camera: &self.camera, show_grid: self.panel.show_grid };
+        let input = FrameInput { scene: &self.model.scene, globals: &self.model.globals, camera: &self.camera, show_grid: self.panel.show_grid, viewport: Some(self.view_rect) };
         g.renderer.prepare(&g.gpu, &input, size);
         let mut encoder = g.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("window frame") });
         g.renderer.render(&mut encoder, &view);
@@ -221,6 +237,18 @@ impl App {
     }
 }
 
+impl App {
+    fn view_aspect(&self) -> f32 {
+        self.view_rect[2].max(1.0) / self.view_rect[3].max(1.0)
+    }
+
+    /// Mouse position relative to the 3D view, and the view's size.
+    fn view_mouse(&self) -> (Vec2, Vec2) {
+        let [x, y, w, h] = self.view_rect;
+        (self.mouse - Vec2::new(x, y), Vec2::new(w, h))
+    }
+}
+
 fn aspect(config: &wgpu::SurfaceConfiguration) -> f32 {
     config.width.max(1) as f32 / config.height.max(1) as f32
 }
@@ -247,7 +275,6 @@ impl ApplicationHandler for App {
         let response = g.egui_state.on_window_event(&g.window, &event);
         let egui_pointer = self.egui_ctx.egui_wants_pointer_input() || self.egui_ctx.is_pointer_over_egui();
         let egui_keys = self.egui_ctx.egui_wants_keyboard_input();
-        let viewport = Vec2::new(g.config.width as f32, g.config.height as f32);
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => {
@@ -262,7 +289,8 @@ impl ApplicationHandler for App {
             WindowEvent::CursorMoved { position, .. } => {
                 self.mouse = Vec2::new(position.x as f32, position.y as f32);
                 if self.camera.is_dragging() {
-                    self.camera.drag_to(self.mouse, viewport);
+                    let (m, vp) = self.view_mouse();
+                    self.camera.drag_to(m, vp);
                 }
             }
             WindowEvent::MouseInput { state, button, .. } => match state {
@@ -273,7 +301,8 @@ impl ApplicationHandler for App {
                         _ => None,
                     };
                     if let Some(k) = kind {
-                        self.camera.begin_drag(k, self.mouse);
+                        let (m, _) = self.view_mouse();
+                        self.camera.begin_drag(k, m);
                     }
                 }
                 ElementState::Released => self.camera.end_drag(),
@@ -287,7 +316,7 @@ impl ApplicationHandler for App {
                 self.camera.zoom(steps);
             }
             WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed && !egui_keys => {
-                let a = aspect(&g.config);
+                let a = self.view_aspect();
                 match event.logical_key.as_ref() {
                     Key::Character(c) if c.eq_ignore_ascii_case("f") => self.camera.frame_home(a),
                     Key::Character(c) if c.eq_ignore_ascii_case("r") => self.camera.reset(a),

@@ -52,7 +52,7 @@ pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &Re
         view_formats: &[],
     });
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    renderer.prepare(gpu, &FrameInput { scene: &model.scene, globals: &model.globals, camera: &camera, show_grid: opts.show_grid }, (w, h));
+    renderer.prepare(gpu, &FrameInput { scene: &model.scene, globals: &model.globals, camera: &camera, show_grid: opts.show_grid, viewport: None }, (w, h));
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen frame") });
     renderer.render(&mut encoder, &view);
     read_texture(gpu, encoder, &texture, w, h)

@@ -47,6 +47,8 @@ pub struct FrameInput<'a> {
     pub globals: &'a [Mat4],
     pub camera: &'a Camera,
     pub show_grid: bool,
+    /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
+    pub viewport: Option<[f32; 4]>,
 }
 
 /// Colour and depth attachments of one size.
@@ -76,6 +78,7 @@ pub struct Renderer {
     joint_scratch: Vec<Mat4>,
     draws: Vec<(usize, usize, u32)>,
     draw_bytes: Vec<u8>,
+    viewport: Option<[f32; 4]>,
 }
 
 impl Renderer {
@@ -117,6 +120,7 @@ impl Renderer {
             joint_scratch: Vec::new(),
             draws: Vec::new(),
             draw_bytes: Vec::new(),
+            viewport: None,
         }
     }
 
@@ -156,7 +160,11 @@ impl Renderer {
     pub fn prepare(&mut self, gpu: &Gpu, frame: &FrameInput, size: (u32, u32)) {
         let (device, queue) = (&gpu.device, &gpu.queue);
         self.ensure_targets(device, size);
-        let aspect = size.0 as f32 / size.1.max(1) as f32;
+        self.viewport = frame.viewport.filter(|v| v[2] >= 1.0 && v[3] >= 1.0);
+        let aspect = match self.viewport {
+            Some(v) => v[2] / v[3],
+            None => size.0 as f32 / size.1.max(1) as f32,
+        };
         let eye = frame.camera.eye();
         // Key light from above, to the upper left of the viewer.
         let light = (frame.camera.rotation * Vec3::new(-0.45, 0.55, 0.7)).normalize() + Vec3::new(0.0, 0.35, 0.0);
@@ -273,6 +281,9 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        if let Some([x, y, w, h]) = self.viewport {
+            pass.set_viewport(x, y, w, h, 0.0, 1.0);
+        }
         if let Some(scene) = &self.scene {
             pass.set_pipeline(&self.mesh.pipeline);
             pass.set_bind_group(0, &self.frame_group, &[]);

@@ -54,7 +54,21 @@ pub fn import_file(path: &Path) -> Result<Scene> {
 
 /// Imports from memory; `base_dir` resolves relative URIs (None: external files are refused).
 pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result<Scene> {
-    let gltf = gltf::Gltf::from_slice(bytes).map_err(describe_gltf_error)?;
+    // The gltf crate unwraps in places its validation does not cover; a panic there must
+    // still end as a refusal, never as a crash of the viewer.
+    std::panic::catch_unwind(|| import_unguarded(bytes, name, base_dir)).unwrap_or_else(|p| {
+        let what = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        Err(ImportError::Invalid(format!("internal error while reading the file (a bug in sinew, please report it): {what}")))
+    })
+}
+
+fn import_unguarded(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result<Scene> {
+    let gltf = gltf::Gltf::from_slice_without_validation(bytes).map_err(describe_gltf_error)?;
+    validate(&gltf.document)?;
     let mut importer = Importer {
         doc: &gltf.document,
         base_dir: base_dir.map(Path::to_path_buf),
@@ -65,6 +79,24 @@ pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
     Ok(scene)
+}
+
+/// The `gltf` crate's validation (index ranges, required fields), minus two checks that are
+/// stricter than the glTF 2.0 spec: an accessor may omit `bufferView` (its data are zeros), and
+/// a texture may omit `source` (an extension supplies the image). The reader below handles both.
+fn validate(doc: &gltf::Document) -> Result<()> {
+    use gltf::json::validation::Validate;
+    let root = doc.as_json();
+    let mut errors = Vec::new();
+    root.validate(root, gltf::json::Path::new, &mut |path, error| {
+        let p = path().to_string();
+        let spec_allows = matches!(error, gltf::json::validation::Error::Missing)
+            && ((p.starts_with("accessors[") && p.ends_with("].bufferView")) || (p.starts_with("textures[") && p.ends_with("].source")));
+        if !spec_allows {
+            errors.push((path(), error));
+        }
+    });
+    if errors.is_empty() { Ok(()) } else { Err(describe_gltf_error(gltf::Error::Validation(errors))) }
 }
 
 fn describe_gltf_error(err: gltf::Error) -> ImportError {
@@ -113,14 +145,16 @@ impl<'a> Importer<'a> {
         for buffer in self.doc.buffers() {
             let i = buffer.index();
             let data = match buffer.source() {
-                gltf::buffer::Source::Bin => match blob {
-                    Some(b) => b.to_vec(),
-                    None => return invalid(format!("buffer {i}: refers to the GLB binary chunk, but the file has none")),
+                // Only the first buffer may live in the GLB chunk; a buffer without data is
+                // legal as long as nothing reads from it (reads are range-checked).
+                gltf::buffer::Source::Bin => match (i, blob) {
+                    (0, Some(b)) => b.to_vec(),
+                    _ => Vec::new(),
                 },
                 gltf::buffer::Source::Uri(uri) => self.read_uri(uri, &format!("buffer {i}"))?,
             };
-            if data.len() < buffer.length() {
-                return invalid(format!(
+            if data.len() < buffer.length() && !data.is_empty() {
+                self.warnings.push(format!(
                     "buffer {i}: byteLength is {} but only {} bytes are present",
                     buffer.length(),
                     data.len()
@@ -283,7 +317,13 @@ impl<'a> Importer<'a> {
                         info.tex_coord()
                     ));
                 } else {
-                    image = Some(info.texture().source().index());
+                    // `source` may be absent (an extension supplies the image).
+                    image = doc
+                        .as_json()
+                        .textures
+                        .get(info.texture().index())
+                        .map(|t| t.source.value())
+                        .filter(|&s| s < doc.as_json().images.len());
                 }
             }
             let mut base_color = pbr.base_color_factor();
@@ -566,6 +606,24 @@ impl<'a> Importer<'a> {
             let name = a.name().map(str::to_string).unwrap_or_else(|| format!("clip {ai}"));
             let mut tracks = Vec::new();
             for ch in a.channels() {
+                // The gltf crate leaves channel targets unvalidated (and unwraps them), so
+                // check them on the JSON first.
+                let target = &doc.as_json().animations[ai].channels[ch.index()].target;
+                if target.node.value() >= node_count {
+                    self.warnings.push(format!(
+                        "animation {ai} ({name}) channel {}: target node {} does not exist; channel skipped",
+                        ch.index(),
+                        target.node.value()
+                    ));
+                    continue;
+                }
+                if !matches!(target.path, gltf::json::validation::Checked::Valid(_)) {
+                    self.warnings.push(format!(
+                        "animation {ai} ({name}) channel {}: unknown target path; channel skipped",
+                        ch.index()
+                    ));
+                    continue;
+                }
                 let si = ch.sampler().index();
                 let here = format!("animation {ai} ({name}) sampler {si}");
                 match self.track(&ch, &here, node_count) {

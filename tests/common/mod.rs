@@ -1,0 +1,55 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+/// True on CI, where nothing that the tests need may be missing.
+pub fn on_ci() -> bool {
+    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
+}
+
+/// `../shared/samples` next to the checkout, when present. On CI its absence is a failure;
+/// elsewhere the caller skips with a note.
+pub fn samples() -> Option<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples");
+    if dir.join("gltf").is_dir() {
+        return Some(dir);
+    }
+    assert!(!on_ci(), "CI is set but {} is missing", dir.display());
+    eprintln!("note: {} not found; test skipped", dir.display());
+    None
+}
+
+pub fn sample(name: &str) -> Option<PathBuf> {
+    samples().map(|d| d.join("gltf").join(name))
+}
+
+/// A headless GPU, or None (with a note) off CI. On CI a missing adapter fails the test.
+pub fn gpu() -> Option<sinew::render::Gpu> {
+    match sinew::render::Gpu::headless() {
+        Ok(g) => {
+            eprintln!("adapter: {}", g.adapter_name());
+            Some(g)
+        }
+        Err(e) => {
+            assert!(!on_ci(), "CI is set but no GPU adapter is available: {e}");
+            eprintln!("note: no GPU adapter ({e}); test skipped");
+            None
+        }
+    }
+}
+
+pub fn sinew_bin() -> &'static str {
+    env!("CARGO_BIN_EXE_sinew")
+}
+
+/// The project's own generated assets.
+pub fn asset(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(name)
+}
+
+pub fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("sinew-test-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}

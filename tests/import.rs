@@ -1,0 +1,174 @@
+//! Import of the third-party sample models (counts from shared/samples/gltf/LICENSES.md), the
+//! project's own assets, and the Khronos validator's corpus of bad files.
+
+mod common;
+
+use sinew::anim::{Interpolation, Property};
+use sinew::scene::{Scene, import_file};
+
+fn load(name: &str) -> Option<Scene> {
+    let path = common::sample(name)?;
+    Some(import_file(&path).unwrap_or_else(|e| panic!("{name}: {e}")))
+}
+
+fn interpolations(scene: &Scene) -> Vec<Interpolation> {
+    let mut v: Vec<_> = scene.clips.iter().flat_map(|c| c.tracks.iter().map(|t| t.interpolation)).collect();
+    v.sort_by_key(|i| *i as u8);
+    v.dedup();
+    v
+}
+
+#[test]
+fn cesium_man_has_one_skin_of_19_joints_and_one_clip() {
+    let Some(s) = load("CesiumMan.glb") else { return };
+    let sum = s.summary();
+    assert_eq!((sum.skins, sum.joints, sum.clips.len()), (1, 19, 1));
+    assert_eq!((sum.meshes, sum.primitives, sum.vertices, sum.triangles), (1, 1, 3273, 4672));
+    assert_eq!(interpolations(&s), vec![Interpolation::Step, Interpolation::Linear]);
+    assert_eq!(s.textures.len(), 1, "CesiumMan has one base colour texture");
+    assert!(s.meshes[0].primitives[0].is_skinned());
+    assert!(sum.clips[0].duration > 1.0);
+}
+
+#[test]
+fn rigged_simple_has_one_skin_of_4_joints() {
+    let Some(s) = load("RiggedSimple.glb") else { return };
+    let sum = s.summary();
+    assert_eq!((sum.skins, sum.joints, sum.clips.len()), (1, 4, 1));
+    assert_eq!(interpolations(&s), vec![Interpolation::Step, Interpolation::Linear]);
+}
+
+#[test]
+fn fox_has_24_joints_and_three_linear_clips() {
+    let Some(s) = load("Fox.glb") else { return };
+    let sum = s.summary();
+    assert_eq!((sum.skins, sum.joints), (1, 24));
+    let names: Vec<&str> = sum.clips.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["Survey", "Walk", "Run"]);
+    assert_eq!(interpolations(&s), vec![Interpolation::Linear]);
+}
+
+#[test]
+fn simple_skin_reads_data_uri_buffers() {
+    let Some(s) = load("SimpleSkin.gltf") else { return };
+    let sum = s.summary();
+    assert_eq!((sum.skins, sum.joints, sum.clips.len()), (1, 2, 1));
+    assert_eq!((sum.vertices, sum.triangles), (10, 8));
+    let p = &s.meshes[0].primitives[0];
+    // The first vertex of the tutorial's mesh is at the origin, the last at (1, 2, 0).
+    assert_eq!(p.positions[0], glam::Vec3::ZERO);
+    assert_eq!(p.positions[9], glam::Vec3::new(1.0, 2.0, 0.0));
+    // No NORMAL in the file: smooth normals were computed (unit length).
+    assert!(p.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-5));
+}
+
+#[test]
+fn morph_stress_test_has_clips_and_no_skin() {
+    let Some(s) = load("MorphStressTest.gltf") else { return };
+    let sum = s.summary();
+    assert_eq!(sum.skins, 0);
+    let names: Vec<&str> = sum.clips.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["Individuals", "Pulse", "TheWave"]);
+    assert!(s.clips.iter().all(|c| c.tracks.iter().all(|t| t.property == Property::Weights)));
+}
+
+#[test]
+fn own_default_asset_matches_its_generator() {
+    let path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let on_disk = std::fs::read(&path).expect("assets/ has the default model");
+    assert!(on_disk == sinew::assets::tentacle(), "assets/{} is stale: run `sinew gen-assets assets`", sinew::assets::DEFAULT_MODEL);
+    let s = import_file(&path).unwrap();
+    assert_eq!(s.summary().joints, 4);
+}
+
+#[test]
+fn refusals_name_the_object_and_the_problem() {
+    // A JOINTS_0 value past the end of the skin, in a file built in memory.
+    let bytes = sinew::assets::tentacle();
+    let mut g = gltf_json_of(&bytes);
+    g["skins"][0]["joints"] = serde_json::json!([1, 2]);
+    let err = sinew::scene::import_slice(&rebuild(&bytes, &g), "bad.glb", None).unwrap_err().to_string();
+    assert!(err.contains("JOINTS_0 of mesh 0 primitive 0") && err.contains("out of range for skin 0 with 2 joints"), "{err}");
+
+    let err = sinew::scene::import_slice(b"not a gltf", "x.gltf", None).unwrap_err().to_string();
+    assert!(err.contains("not a valid glTF"), "{err}");
+}
+
+/// The JSON chunk of a GLB.
+fn gltf_json_of(glb: &[u8]) -> serde_json::Value {
+    let len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
+    serde_json::from_slice(&glb[20..20 + len]).unwrap()
+}
+
+/// The same GLB with its JSON chunk replaced.
+fn rebuild(glb: &[u8], json: &serde_json::Value) -> Vec<u8> {
+    let len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
+    let bin = &glb[20 + len..];
+    let mut text = serde_json::to_vec(json).unwrap();
+    while text.len() % 4 != 0 {
+        text.push(b' ');
+    }
+    let total = 12 + 8 + text.len() + bin.len();
+    let mut out = Vec::new();
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&text);
+    out.extend_from_slice(bin);
+    out
+}
+
+/// Every file of the validator corpus: never a panic; a refusal has a message that names a
+/// place (JSON pointer or object index); files the validator finds error-free load, except
+/// the few that the `gltf` crate's JSON parser cannot read (listed, so the list cannot grow
+/// unnoticed).
+#[test]
+fn validator_corpus_never_panics_and_valid_files_load() {
+    let Some(dir) = common::samples() else { return };
+    let known_parser_limits = [
+        "accessor/unknown_type.gltf",
+        "glb/extra_data.glb",
+        "json/integer_written_as_float.gltf",
+        "root/extras_non_object.gltf",
+        "root/named_objects.gltf",
+        "root/unused_objects.gltf",
+        "scene/custom_property.gltf",
+    ];
+    let invalid = dir.join("invalid");
+    let mut files = Vec::new();
+    let mut stack = vec![invalid.clone()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if matches!(p.extension().and_then(|x| x.to_str()), Some("gltf" | "glb")) {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    assert!(files.len() > 100, "corpus has {} files", files.len());
+    let (mut loaded, mut refused, mut unexpected) = (0, 0, Vec::new());
+    for f in &files {
+        let rel = f.strip_prefix(&invalid).unwrap().to_string_lossy().replace('\\', "/");
+        let report: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(format!("{}.report.json", f.display())).unwrap()).unwrap();
+        let errors = report["issues"]["numErrors"].as_u64().unwrap();
+        match import_file(f) {
+            Ok(_) => loaded += 1,
+            Err(e) => {
+                refused += 1;
+                let msg = e.to_string();
+                assert!(!msg.contains("internal error"), "{rel}: import panicked inside: {msg}");
+                assert!(msg.len() > 10, "{rel}: message too short: {msg:?}");
+                if errors == 0 && !known_parser_limits.contains(&rel.as_str()) {
+                    unexpected.push(format!("{rel}: {msg}"));
+                }
+            }
+        }
+    }
+    eprintln!("validator corpus: {} files, {loaded} loaded, {refused} refused", files.len());
+    assert!(unexpected.is_empty(), "error-free files refused:\n{}", unexpected.join("\n"));
+}

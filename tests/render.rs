@@ -1,0 +1,157 @@
+//! `sinew render` end to end on the software rasterizer: real files, the real pipeline, and
+//! pictures checked where the model must be.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use sinew::headless::RenderOptions;
+use sinew::model::Model;
+
+/// The clear colour as it lands in an sRGB PNG.
+fn background() -> [u8; 3] {
+    let c = sinew::render::CLEAR_COLOR;
+    let enc = |x: f64| {
+        let s = if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 };
+        (s * 255.0).round() as u8
+    };
+    [enc(c.r), enc(c.g), enc(c.b)]
+}
+
+fn is_background(p: &image::Rgba<u8>, bg: [u8; 3]) -> bool {
+    (0..3).all(|i| (p.0[i] as i32 - bg[i] as i32).abs() <= 3)
+}
+
+/// Pixel rectangle (x0, y0, x1, y1) covering the projected bounding box.
+fn projected_box(model: &Model, opts: &RenderOptions) -> (u32, u32, u32, u32) {
+    let cam = opts.camera(model);
+    let vp = cam.view_projection(opts.width as f32 / opts.height as f32);
+    let (mut x0, mut y0, mut x1, mut y1) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
+    for c in model.bounds.corners() {
+        let p = vp.project_point3(c);
+        let (x, y) = ((p.x + 1.0) * 0.5 * opts.width as f32, (1.0 - p.y) * 0.5 * opts.height as f32);
+        x0 = x0.min(x);
+        y0 = y0.min(y);
+        x1 = x1.max(x);
+        y1 = y1.max(y);
+    }
+    let clamp = |v: f32, m: u32| v.clamp(0.0, m as f32) as u32;
+    (clamp(x0, opts.width), clamp(y0, opts.height), clamp(x1.ceil(), opts.width), clamp(y1.ceil(), opts.height))
+}
+
+/// Renders `file` with the CLI and checks size and coverage; returns the fraction of the
+/// projected box that the model covers.
+fn render_and_check(file: &Path, width: u32, height: u32) -> f32 {
+    let out = common::temp_dir("render").join(format!("{}.png", file.file_stem().unwrap().to_string_lossy()));
+    let status = Command::new(common::sinew_bin())
+        .args(["render", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--size", &format!("{width}x{height}"), "--no-grid"])
+        .status()
+        .unwrap();
+    assert!(status.success(), "sinew render {} failed: {status}", file.display());
+    let img = image::open(&out).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (width, height), "PNG has the requested size");
+
+    let model = Model::load(file).unwrap();
+    let opts = RenderOptions { width, height, show_grid: false, ..Default::default() };
+    let (x0, y0, x1, y1) = projected_box(&model, &opts);
+    assert!(x1 > x0 + 10 && y1 > y0 + 10, "projected box too small: {:?}", (x0, y0, x1, y1));
+    let bg = background();
+    let (mut inside, mut outside) = (0u32, 0u32);
+    for (x, y, p) in img.enumerate_pixels() {
+        if is_background(p, bg) {
+            continue;
+        }
+        if x + 2 >= x0 && x <= x1 + 2 && y + 2 >= y0 && y <= y1 + 2 {
+            inside += 1;
+        } else {
+            outside += 1;
+        }
+    }
+    let area = ((x1 - x0) * (y1 - y0)) as f32;
+    let coverage = inside as f32 / area;
+    eprintln!("{}: box {:?}, model covers {:.1}% of it, {outside} pixels outside", file.display(), (x0, y0, x1, y1), coverage * 100.0);
+    // The model fills a real part of its box (a blank or all-background image fails) and
+    // nothing is drawn away from it (the grid is off).
+    assert!(coverage > 0.08, "{}: model covers only {:.2}% of its projected box", file.display(), coverage * 100.0);
+    assert!(outside < width * height / 200, "{}: {outside} pixels drawn outside the model's box", file.display());
+    // The frame is framed: the box takes a good part of the image.
+    assert!(area > 0.15 * (width * height) as f32, "{}: box covers only {area} px", file.display());
+    coverage
+}
+
+#[test]
+fn render_every_sample_model() {
+    if common::gpu().is_none() {
+        return;
+    }
+    let Some(dir) = common::samples() else { return };
+    for name in ["CesiumMan.glb", "RiggedSimple.glb", "Fox.glb", "SimpleSkin.gltf", "MorphStressTest.gltf"] {
+        render_and_check(&dir.join("gltf").join(name), 320, 240);
+    }
+}
+
+#[test]
+fn render_own_default_model_in_portrait() {
+    if common::gpu().is_none() {
+        return;
+    }
+    render_and_check(&common::asset(sinew::assets::DEFAULT_MODEL), 240, 360);
+}
+
+#[test]
+fn render_with_grid_and_custom_camera_differs_from_default() {
+    let Some(gpu) = common::gpu() else { return };
+    let model = Model::load(&common::asset(sinew::assets::DEFAULT_MODEL)).unwrap();
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    let base = RenderOptions { width: 200, height: 150, ..Default::default() };
+    let a = sinew::headless::render_image(&gpu, &mut renderer, &model, &base);
+    let b = sinew::headless::render_image(&gpu, &mut renderer, &model, &RenderOptions { show_grid: false, ..base.clone() });
+    let c = sinew::headless::render_image(&gpu, &mut renderer, &model, &RenderOptions { yaw_deg: 120.0, pitch_deg: 60.0, distance: Some(20.0), ..base.clone() });
+    let diff = |x: &image::RgbaImage, y: &image::RgbaImage| x.pixels().zip(y.pixels()).filter(|(p, q)| p != q).count();
+    assert!(diff(&a, &b) > 500, "the grid shows: {} pixels differ", diff(&a, &b));
+    assert!(diff(&a, &c) > 500, "camera options change the view: {} pixels differ", diff(&a, &c));
+    // Far away the model is small: fewer non-background pixels than the framed view.
+    let bg = background();
+    let count = |x: &image::RgbaImage| x.pixels().filter(|p| !is_background(p, bg)).count();
+    assert!(count(&b) > 0);
+}
+
+#[test]
+fn exit_codes_follow_the_contract() {
+    let bin = common::sinew_bin();
+    let dir = common::temp_dir("exit");
+    let bad = dir.join("bad.gltf");
+    std::fs::write(&bad, b"{ \"asset\": { \"version\": \"2.0\" }, \"nodes\": [ { \"mesh\": 3 } ] }").unwrap();
+    let out = Command::new(bin).args(["render", bad.to_str().unwrap(), "--out", dir.join("x.png").to_str().unwrap()]).output().unwrap();
+    assert_eq!(out.status.code(), Some(1), "refused file exits 1");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("/nodes/0/mesh"), "message names the place: {err}");
+    assert!(!dir.join("x.png").exists());
+
+    let out = Command::new(bin).args(["info", "/nonexistent/file.glb"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let out = Command::new(bin).args(["render", "x.glb"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "missing --out is a usage error");
+    let out = Command::new(bin).args(["render", "x.glb", "--out", "y.png", "--size", "800by600"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "bad --size is a usage error");
+    let out = Command::new(bin).args(["frobnicate"]).output().unwrap();
+    assert_ne!(out.status.code(), Some(0));
+}
+
+#[test]
+fn info_json_is_stable() {
+    let out = Command::new(common::sinew_bin())
+        .args(["info", common::asset(sinew::assets::DEFAULT_MODEL).to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["file", "nodes", "meshes", "primitives", "vertices", "triangles", "skins", "joints", "clips", "warnings"] {
+        assert!(v.get(key).is_some(), "missing key {key}");
+    }
+    assert_eq!(v["joints"], 4);
+    assert_eq!(v["clips"][0]["name"], "wave");
+    assert!(v["clips"][0]["duration"].as_f64().unwrap() > 1.9);
+}

@@ -1,0 +1,52 @@
+//! A real window under Xvfb: the viewer starts, presents frames, and a mouse drag turns the
+//! model. Runs scripts/window_test.sh (xvfb-run, ImageMagick's import, xdotool).
+
+mod common;
+
+use std::process::Command;
+
+fn tools_present() -> bool {
+    ["xvfb-run", "import", "xdotool"]
+        .iter()
+        .all(|t| Command::new("sh").args(["-c", &format!("command -v {t}")]).output().is_ok_and(|o| o.status.success()))
+}
+
+#[test]
+fn window_shows_the_model_and_a_drag_turns_it() {
+    if !tools_present() {
+        assert!(!common::on_ci(), "CI is set but xvfb-run/import/xdotool are missing");
+        eprintln!("note: xvfb-run, import or xdotool missing; window test skipped");
+        return;
+    }
+    if common::gpu().is_none() {
+        return;
+    }
+    let out = common::temp_dir("window");
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/window_test.sh");
+    let run = Command::new("bash").args([script, common::sinew_bin(), out.to_str().unwrap()]).output().unwrap();
+    let log = std::fs::read_to_string(out.join("viewer.log")).unwrap_or_default();
+    assert!(
+        run.status.success(),
+        "window script failed\nstdout: {}\nstderr: {}\nviewer log: {log}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let before = image::open(out.join("shot-before.png")).unwrap().to_rgb8();
+    let after = image::open(out.join("shot-after.png")).unwrap().to_rgb8();
+    assert_eq!(before.dimensions(), (1280, 800));
+
+    // Neither is blank: the 3D view (right of the panel) has many colours, and the model's
+    // coral colour (red well above blue) is on screen.
+    for (name, img) in [("before", &before), ("after", &after)] {
+        let coral = img.pixels().filter(|p| p.0[0] as i32 > p.0[2] as i32 + 60).count();
+        assert!(coral > 2000, "{name}: only {coral} model-coloured pixels");
+        let mut colours: Vec<[u8; 3]> = img.pixels().map(|p| p.0).collect();
+        colours.sort();
+        colours.dedup();
+        assert!(colours.len() > 200, "{name}: only {} distinct colours", colours.len());
+    }
+    // The drag changed the view of the model (pixels right of the 300 px panel).
+    let changed_model = before.enumerate_pixels().filter(|(x, y, p)| *x > 300 && **p != *after.get_pixel(*x, *y)).count();
+    eprintln!("window test: {changed_model} pixels of the 3D view changed after the drag");
+    assert!(changed_model > 5000, "drag changed only {changed_model} pixels");
+}
