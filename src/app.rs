@@ -55,7 +55,12 @@ pub fn run(model: Model) -> Result<(), String> {
         reset_requested: false,
     };
     let mut app = App {
-        camera: Camera::framing(&model.bounds, 1280.0 / 800.0, crate::camera::DEFAULT_YAW_DEG, crate::camera::DEFAULT_PITCH_DEG),
+        camera: Camera::framing(
+            &model.bounds,
+            1280.0 / 800.0,
+            crate::camera::DEFAULT_YAW_DEG,
+            crate::camera::DEFAULT_PITCH_DEG,
+        ),
         model,
         panel,
         egui_ctx: egui::Context::default(),
@@ -77,7 +82,11 @@ impl App {
     fn create_gfx(&mut self, event_loop: &ActiveEventLoop) -> Result<Gfx, String> {
         let title = format!("sinew — {}", self.model.scene.name);
         let window = event_loop
-            .create_window(Window::default_attributes().with_title(title).with_inner_size(winit::dpi::LogicalSize::new(1280.0, 800.0)))
+            .create_window(
+                Window::default_attributes()
+                    .with_title(title)
+                    .with_inner_size(winit::dpi::LogicalSize::new(1280.0, 800.0)),
+            )
             .map_err(|e| format!("cannot create window: {e}"))?;
         let window = Arc::new(window);
         let instance = gpu::instance();
@@ -111,7 +120,13 @@ impl App {
         let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, format, egui_wgpu::RendererOptions::default());
         self.panel.adapter = gpu.adapter_name();
         self.camera.set_home(&self.model.bounds, aspect(&config));
-        eprintln!("sinew: window open on {} ({}x{}, {}x MSAA)", gpu.adapter_name(), config.width, config.height, renderer.sample_count());
+        eprintln!(
+            "sinew: window open on {} ({}x{}, {}x MSAA)",
+            gpu.adapter_name(),
+            config.width,
+            config.height,
+            renderer.sample_count()
+        );
         Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer })
     }
 
@@ -179,7 +194,8 @@ impl App {
         let (w, h) = (g.config.width as f32, g.config.height as f32);
         let x0 = (ui_free.min.x * ppp).clamp(0.0, w - 1.0);
         let y0 = (ui_free.min.y * ppp).clamp(0.0, h - 1.0);
-        self.view_rect = [x0, y0, (ui_free.max.x * ppp).clamp(x0 + 1.0, w) - x0, (ui_free.max.y * ppp).clamp(y0 + 1.0, h) - y0];
+        self.view_rect =
+            [x0, y0, (ui_free.max.x * ppp).clamp(x0 + 1.0, w) - x0, (ui_free.max.y * ppp).clamp(y0 + 1.0, h) - y0];
         let a = self.view_rect[2].max(1.0) / self.view_rect[3].max(1.0);
         if self.frames == 0 {
             // Only now is the 3D view's size known: frame the model in it.
@@ -193,13 +209,21 @@ impl App {
         }
 
         let size = (g.config.width, g.config.height);
-        let input = FrameInput { scene: &self.model.scene, globals: &self.model.globals, camera: &self.camera, show_grid: self.panel.show_grid, viewport: Some(self.view_rect) };
+        let input = FrameInput {
+            scene: &self.model.scene,
+            globals: &self.model.globals,
+            camera: &self.camera,
+            show_grid: self.panel.show_grid,
+            viewport: Some(self.view_rect),
+        };
         g.renderer.prepare(&g.gpu, &input, size);
-        let mut encoder = g.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("window frame") });
+        let mut encoder =
+            g.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("window frame") });
         g.renderer.render(&mut encoder, &view);
 
         let prims = self.egui_ctx.tessellate(out.shapes, out.pixels_per_point);
-        let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [size.0, size.1], pixels_per_point: out.pixels_per_point };
+        let screen =
+            egui_wgpu::ScreenDescriptor { size_in_pixels: [size.0, size.1], pixels_per_point: out.pixels_per_point };
         for (id, deltas) in &out.textures_delta.set {
             for delta in deltas {
                 g.egui_renderer.update_texture(&g.gpu.device, &g.gpu.queue, *id, delta);

@@ -33,7 +33,15 @@ impl GlbWriter {
         self.views.len() - 1
     }
 
-    fn push_accessor(&mut self, bytes: &[u8], component: u32, ty: &str, count: usize, target: Option<u32>, extra: Value) -> usize {
+    fn push_accessor(
+        &mut self,
+        bytes: &[u8],
+        component: u32,
+        ty: &str,
+        count: usize,
+        target: Option<u32>,
+        extra: Value,
+    ) -> usize {
         let view = self.push_view(bytes, target);
         let mut a = json!({ "bufferView": view, "componentType": component, "type": ty, "count": count });
         if let (Value::Object(a), Value::Object(e)) = (&mut a, extra) {

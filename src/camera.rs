@@ -132,7 +132,10 @@ impl Camera {
     }
 
     pub fn view(&self) -> Mat4 {
-        (Mat4::from_translation(self.target) * Mat4::from_quat(self.rotation) * Mat4::from_translation(Vec3::new(0.0, 0.0, self.distance))).inverse()
+        (Mat4::from_translation(self.target)
+            * Mat4::from_quat(self.rotation)
+            * Mat4::from_translation(Vec3::new(0.0, 0.0, self.distance)))
+        .inverse()
     }
 
     /// Near and far planes that keep the whole scene (and the grid around it) in range.
@@ -321,7 +324,10 @@ mod tests {
                         let p = vp * c.extend(1.0);
                         assert!(p.w > 0.0);
                         let ndc = p.truncate() / p.w;
-                        assert!(ndc.x.abs() <= 1.0 && ndc.y.abs() <= 1.0, "{ndc:?} box {b:?} aspect {aspect} yaw {yaw}");
+                        assert!(
+                            ndc.x.abs() <= 1.0 && ndc.y.abs() <= 1.0,
+                            "{ndc:?} box {b:?} aspect {aspect} yaw {yaw}"
+                        );
                         assert!((0.0..=1.0).contains(&ndc.z), "depth {}", ndc.z);
                     }
                 }

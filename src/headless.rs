@@ -20,7 +20,14 @@ pub struct RenderOptions {
 
 impl Default for RenderOptions {
     fn default() -> Self {
-        Self { width: 800, height: 600, yaw_deg: DEFAULT_YAW_DEG, pitch_deg: DEFAULT_PITCH_DEG, distance: None, show_grid: true }
+        Self {
+            width: 800,
+            height: 600,
+            yaw_deg: DEFAULT_YAW_DEG,
+            pitch_deg: DEFAULT_PITCH_DEG,
+            distance: None,
+            show_grid: true,
+        }
     }
 }
 
@@ -52,14 +59,30 @@ pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &Re
         view_formats: &[],
     });
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    renderer.prepare(gpu, &FrameInput { scene: &model.scene, globals: &model.globals, camera: &camera, show_grid: opts.show_grid, viewport: None }, (w, h));
+    renderer.prepare(
+        gpu,
+        &FrameInput {
+            scene: &model.scene,
+            globals: &model.globals,
+            camera: &camera,
+            show_grid: opts.show_grid,
+            viewport: None,
+        },
+        (w, h),
+    );
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen frame") });
     renderer.render(&mut encoder, &view);
     read_texture(gpu, encoder, &texture, w, h)
 }
 
 /// Copies `texture` (RGBA8, `w`×`h`) back to the CPU after submitting `encoder`.
-pub fn read_texture(gpu: &Gpu, mut encoder: wgpu::CommandEncoder, texture: &wgpu::Texture, w: u32, h: u32) -> image::RgbaImage {
+pub fn read_texture(
+    gpu: &Gpu,
+    mut encoder: wgpu::CommandEncoder,
+    texture: &wgpu::Texture,
+    w: u32,
+    h: u32,
+) -> image::RgbaImage {
     let padded = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("readback"),
@@ -68,7 +91,12 @@ pub fn read_texture(gpu: &Gpu, mut encoder: wgpu::CommandEncoder, texture: &wgpu
         mapped_at_creation: false,
     });
     encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,
             layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded), rows_per_image: Some(h) },

@@ -112,7 +112,14 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             for w in &model.scene.warnings {
                 eprintln!("sinew: warning: {w}");
             }
-            let opts = RenderOptions { width: size.0, height: size.1, yaw_deg: yaw, pitch_deg: pitch, distance, show_grid: !no_grid };
+            let opts = RenderOptions {
+                width: size.0,
+                height: size.1,
+                yaw_deg: yaw,
+                pitch_deg: pitch,
+                distance,
+                show_grid: !no_grid,
+            };
             headless::render_to_png(&model, &opts, &out).map_err(|e| {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)

@@ -76,7 +76,11 @@ fn morph_stress_test_has_clips_and_no_skin() {
 fn own_default_asset_matches_its_generator() {
     let path = common::asset(sinew::assets::DEFAULT_MODEL);
     let on_disk = std::fs::read(&path).expect("assets/ has the default model");
-    assert!(on_disk == sinew::assets::tentacle(), "assets/{} is stale: run `sinew gen-assets assets`", sinew::assets::DEFAULT_MODEL);
+    assert!(
+        on_disk == sinew::assets::tentacle(),
+        "assets/{} is stale: run `sinew gen-assets assets`",
+        sinew::assets::DEFAULT_MODEL
+    );
     let s = import_file(&path).unwrap();
     assert_eq!(s.summary().joints, 4);
 }
@@ -88,7 +92,10 @@ fn refusals_name_the_object_and_the_problem() {
     let mut g = gltf_json_of(&bytes);
     g["skins"][0]["joints"] = serde_json::json!([1, 2]);
     let err = sinew::scene::import_slice(&rebuild(&bytes, &g), "bad.glb", None).unwrap_err().to_string();
-    assert!(err.contains("JOINTS_0 of mesh 0 primitive 0") && err.contains("out of range for skin 0 with 2 joints"), "{err}");
+    assert!(
+        err.contains("JOINTS_0 of mesh 0 primitive 0") && err.contains("out of range for skin 0 with 2 joints"),
+        "{err}"
+    );
 
     let err = sinew::scene::import_slice(b"not a gltf", "x.gltf", None).unwrap_err().to_string();
     assert!(err.contains("not a valid glTF"), "{err}");
@@ -154,7 +161,8 @@ fn validator_corpus_never_panics_and_valid_files_load() {
     let (mut loaded, mut refused, mut unexpected) = (0, 0, Vec::new());
     for f in &files {
         let rel = f.strip_prefix(&invalid).unwrap().to_string_lossy().replace('\\', "/");
-        let report: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(format!("{}.report.json", f.display())).unwrap()).unwrap();
+        let report: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(format!("{}.report.json", f.display())).unwrap()).unwrap();
         let errors = report["issues"]["numErrors"].as_u64().unwrap();
         match import_file(f) {
             Ok(_) => loaded += 1,

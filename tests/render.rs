@@ -45,7 +45,15 @@ fn projected_box(model: &Model, opts: &RenderOptions) -> (u32, u32, u32, u32) {
 fn render_and_check(file: &Path, width: u32, height: u32) -> f32 {
     let out = common::temp_dir("render").join(format!("{}.png", file.file_stem().unwrap().to_string_lossy()));
     let status = Command::new(common::sinew_bin())
-        .args(["render", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--size", &format!("{width}x{height}"), "--no-grid"])
+        .args([
+            "render",
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--size",
+            &format!("{width}x{height}"),
+            "--no-grid",
+        ])
         .status()
         .unwrap();
     assert!(status.success(), "sinew render {} failed: {status}", file.display());
@@ -70,7 +78,12 @@ fn render_and_check(file: &Path, width: u32, height: u32) -> f32 {
     }
     let area = ((x1 - x0) * (y1 - y0)) as f32;
     let coverage = inside as f32 / area;
-    eprintln!("{}: box {:?}, model covers {:.1}% of it, {outside} pixels outside", file.display(), (x0, y0, x1, y1), coverage * 100.0);
+    eprintln!(
+        "{}: box {:?}, model covers {:.1}% of it, {outside} pixels outside",
+        file.display(),
+        (x0, y0, x1, y1),
+        coverage * 100.0
+    );
     // The model fills a real part of its box (a blank or all-background image fails) and
     // nothing is drawn away from it (the grid is off).
     assert!(coverage > 0.08, "{}: model covers only {:.2}% of its projected box", file.display(), coverage * 100.0);
@@ -107,8 +120,14 @@ fn render_with_grid_and_custom_camera_differs_from_default() {
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let base = RenderOptions { width: 200, height: 150, ..Default::default() };
     let a = sinew::headless::render_image(&gpu, &mut renderer, &model, &base);
-    let b = sinew::headless::render_image(&gpu, &mut renderer, &model, &RenderOptions { show_grid: false, ..base.clone() });
-    let c = sinew::headless::render_image(&gpu, &mut renderer, &model, &RenderOptions { yaw_deg: 120.0, pitch_deg: 60.0, distance: Some(20.0), ..base.clone() });
+    let b =
+        sinew::headless::render_image(&gpu, &mut renderer, &model, &RenderOptions { show_grid: false, ..base.clone() });
+    let c = sinew::headless::render_image(
+        &gpu,
+        &mut renderer,
+        &model,
+        &RenderOptions { yaw_deg: 120.0, pitch_deg: 60.0, distance: Some(20.0), ..base.clone() },
+    );
     let diff = |x: &image::RgbaImage, y: &image::RgbaImage| x.pixels().zip(y.pixels()).filter(|(p, q)| p != q).count();
     assert!(diff(&a, &b) > 500, "the grid shows: {} pixels differ", diff(&a, &b));
     assert!(diff(&a, &c) > 500, "camera options change the view: {} pixels differ", diff(&a, &c));
@@ -124,7 +143,10 @@ fn exit_codes_follow_the_contract() {
     let dir = common::temp_dir("exit");
     let bad = dir.join("bad.gltf");
     std::fs::write(&bad, b"{ \"asset\": { \"version\": \"2.0\" }, \"nodes\": [ { \"mesh\": 3 } ] }").unwrap();
-    let out = Command::new(bin).args(["render", bad.to_str().unwrap(), "--out", dir.join("x.png").to_str().unwrap()]).output().unwrap();
+    let out = Command::new(bin)
+        .args(["render", bad.to_str().unwrap(), "--out", dir.join("x.png").to_str().unwrap()])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(1), "refused file exits 1");
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("/nodes/0/mesh"), "message names the place: {err}");
@@ -148,7 +170,9 @@ fn info_json_is_stable() {
         .unwrap();
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    for key in ["file", "nodes", "meshes", "primitives", "vertices", "triangles", "skins", "joints", "clips", "warnings"] {
+    for key in
+        ["file", "nodes", "meshes", "primitives", "vertices", "triangles", "skins", "joints", "clips", "warnings"]
+    {
         assert!(v.get(key).is_some(), "missing key {key}");
     }
     assert_eq!(v["joints"], 4);

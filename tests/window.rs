@@ -46,7 +46,8 @@ fn window_shows_the_model_and_a_drag_turns_it() {
         assert!(colours.len() > 200, "{name}: only {} distinct colours", colours.len());
     }
     // The drag changed the view of the model (pixels right of the 300 px panel).
-    let changed_model = before.enumerate_pixels().filter(|(x, y, p)| *x > 300 && **p != *after.get_pixel(*x, *y)).count();
+    let changed_model =
+        before.enumerate_pixels().filter(|(x, y, p)| *x > 300 && **p != *after.get_pixel(*x, *y)).count();
     eprintln!("window test: {changed_model} pixels of the 3D view changed after the drag");
     assert!(changed_model > 5000, "drag changed only {changed_model} pixels");
 }

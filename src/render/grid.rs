@@ -21,11 +21,8 @@ pub struct GridPipeline {
 
 /// Line endpoints and colours of the grid for `bounds`.
 fn grid_lines(bounds: &Aabb) -> Vec<GridVertex> {
-    let (center, size) = if bounds.is_empty() {
-        (Vec3::ZERO, 2.0)
-    } else {
-        (bounds.center(), bounds.diagonal().max(1e-3))
-    };
+    let (center, size) =
+        if bounds.is_empty() { (Vec3::ZERO, 2.0) } else { (bounds.center(), bounds.diagonal().max(1e-3)) };
     let spacing = 10f32.powf((size / 4.0).log10().floor());
     let half_lines = ((size * 1.5 / spacing).ceil() as i32).clamp(5, 200);
     let y = if bounds.is_empty() { 0.0 } else { bounds.min.y };
@@ -51,7 +48,12 @@ fn grid_lines(bounds: &Aabb) -> Vec<GridVertex> {
 }
 
 impl GridPipeline {
-    pub fn new(device: &wgpu::Device, frame_layout: &wgpu::BindGroupLayout, color_format: wgpu::TextureFormat, samples: u32) -> Self {
+    pub fn new(
+        device: &wgpu::Device,
+        frame_layout: &wgpu::BindGroupLayout,
+        color_format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("grid.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/grid.wgsl").into()),

@@ -248,9 +248,18 @@ fn upload_texture(gpu: &Gpu, t: &Texture) -> wgpu::TextureView {
         view_formats: &[],
     });
     gpu.queue.write_texture(
-        wgpu::TexelCopyTextureInfo { texture: &texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+        wgpu::TexelCopyTextureInfo {
+            texture: &texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
         &t.rgba8,
-        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * size.width), rows_per_image: Some(size.height) },
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(4 * size.width),
+            rows_per_image: Some(size.height),
+        },
         size,
     );
     texture.create_view(&wgpu::TextureViewDescriptor::default())
@@ -271,8 +280,18 @@ impl GpuScene {
                         }
                         let verts = GpuVertex::from_primitive(p);
                         Some(GpuPrimitive {
-                            vertices: buffer_init(device, "vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::VERTEX),
-                            indices: buffer_init(device, "indices", bytemuck::cast_slice(&p.indices), wgpu::BufferUsages::INDEX),
+                            vertices: buffer_init(
+                                device,
+                                "vertices",
+                                bytemuck::cast_slice(&verts),
+                                wgpu::BufferUsages::VERTEX,
+                            ),
+                            indices: buffer_init(
+                                device,
+                                "indices",
+                                bytemuck::cast_slice(&p.indices),
+                                wgpu::BufferUsages::INDEX,
+                            ),
                             index_count: p.indices.len() as u32,
                             material: p.material,
                         })

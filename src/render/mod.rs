@@ -193,7 +193,8 @@ impl Renderer {
             };
             for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
                 let material = prim.material.and_then(|m| scene.materials.get(m)).cloned().unwrap_or_default();
-                let textured = material.base_color_texture.is_some() && self.scene.as_ref().is_some_and(|s| s.has_texture(prim.material));
+                let textured = material.base_color_texture.is_some()
+                    && self.scene.as_ref().is_some_and(|s| s.has_texture(prim.material));
                 let draw = DrawUniform {
                     model: frame.globals[node].to_cols_array(),
                     base_color: material.base_color,

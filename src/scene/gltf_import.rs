@@ -17,10 +17,7 @@ use crate::anim::{Clip, Interpolation, Keys, Property, Track};
 #[derive(Debug, thiserror::Error)]
 pub enum ImportError {
     #[error("cannot read {path}: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
+    Io { path: String, source: std::io::Error },
     #[error("not a valid glTF file: {0}")]
     Parse(String),
     #[error("{0}")]
@@ -41,14 +38,8 @@ const MAX_TEXTURE_SIDE: u32 = 8192;
 
 /// Imports a `.gltf` (external or data-URI buffers) or `.glb` file.
 pub fn import_file(path: &Path) -> Result<Scene> {
-    let bytes = std::fs::read(path).map_err(|source| ImportError::Io {
-        path: path.display().to_string(),
-        source,
-    })?;
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| path.display().to_string());
+    let bytes = std::fs::read(path).map_err(|source| ImportError::Io { path: path.display().to_string(), source })?;
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| path.display().to_string());
     import_slice(&bytes, &name, path.parent())
 }
 
@@ -62,7 +53,9 @@ pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
             .map(|s| s.to_string())
             .or_else(|| p.downcast_ref::<String>().cloned())
             .unwrap_or_default();
-        Err(ImportError::Invalid(format!("internal error while reading the file (a bug in sinew, please report it): {what}")))
+        Err(ImportError::Invalid(format!(
+            "internal error while reading the file (a bug in sinew, please report it): {what}"
+        )))
     })
 }
 
@@ -91,7 +84,8 @@ fn validate(doc: &gltf::Document) -> Result<()> {
     root.validate(root, gltf::json::Path::new, &mut |path, error| {
         let p = path().to_string();
         let spec_allows = matches!(error, gltf::json::validation::Error::Missing)
-            && ((p.starts_with("accessors[") && p.ends_with("].bufferView")) || (p.starts_with("textures[") && p.ends_with("].source")));
+            && ((p.starts_with("accessors[") && p.ends_with("].bufferView"))
+                || (p.starts_with("textures[") && p.ends_with("].source")));
         if !spec_allows {
             errors.push((path(), error));
         }
@@ -102,16 +96,9 @@ fn validate(doc: &gltf::Document) -> Result<()> {
 fn describe_gltf_error(err: gltf::Error) -> ImportError {
     match err {
         gltf::Error::Validation(list) => {
-            let parts: Vec<String> = list
-                .iter()
-                .take(8)
-                .map(|(path, e)| format!("{}: {}", json_pointer(&path.to_string()), e))
-                .collect();
-            let more = if list.len() > 8 {
-                format!(" (and {} more)", list.len() - 8)
-            } else {
-                String::new()
-            };
+            let parts: Vec<String> =
+                list.iter().take(8).map(|(path, e)| format!("{}: {}", json_pointer(&path.to_string()), e)).collect();
+            let more = if list.len() > 8 { format!(" (and {} more)", list.len() - 8) } else { String::new() };
             ImportError::Parse(format!("{}{}", parts.join("; "), more))
         }
         other => ImportError::Parse(other.to_string()),
@@ -122,13 +109,7 @@ fn describe_gltf_error(err: gltf::Error) -> ImportError {
 fn json_pointer(path: &str) -> String {
     let mut out = String::from("/");
     out.push_str(
-        &path
-            .replace("[", ".")
-            .replace("]", "")
-            .split('.')
-            .filter(|s| !s.is_empty())
-            .collect::<Vec<_>>()
-            .join("/"),
+        &path.replace("[", ".").replace("]", "").split('.').filter(|s| !s.is_empty()).collect::<Vec<_>>().join("/"),
     );
     out
 }
@@ -180,9 +161,7 @@ impl<'a> Importer<'a> {
             return invalid(format!("{what}: refers to external file {uri:?} but no folder was given"));
         };
         let path = dir.join(percent_decode(uri));
-        std::fs::read(&path).map_err(|e| {
-            ImportError::Invalid(format!("{what}: cannot read {}: {e}", path.display()))
-        })
+        std::fs::read(&path).map_err(|e| ImportError::Invalid(format!("{what}: cannot read {}: {e}", path.display())))
     }
 
     fn build(&mut self, name: &str) -> Result<Scene> {
@@ -215,18 +194,10 @@ impl<'a> Importer<'a> {
         for n in self.doc.nodes() {
             let i = n.index();
             let (rest, rest_matrix) = match n.transform() {
-                gltf::scene::Transform::Decomposed {
-                    translation,
-                    rotation,
-                    scale,
-                } => {
+                gltf::scene::Transform::Decomposed { translation, rotation, scale } => {
                     let r = Quat::from_array(rotation);
                     let rotation = if r.length_squared() > 0.0 { r.normalize() } else { Quat::IDENTITY };
-                    let t = Transform {
-                        translation: Vec3::from(translation),
-                        rotation,
-                        scale: Vec3::from(scale),
-                    };
+                    let t = Transform { translation: Vec3::from(translation), rotation, scale: Vec3::from(scale) };
                     if !(t.translation.is_finite() && t.rotation.is_finite() && t.scale.is_finite()) {
                         return invalid(format!("node {i}: transform has a non-finite value"));
                     }
@@ -240,7 +211,9 @@ impl<'a> Importer<'a> {
                     let (s, r, t) = m.to_scale_rotation_translation();
                     let trs = Transform { translation: t, rotation: r.normalize(), scale: s };
                     // Keep the matrix itself when TRS cannot reproduce it (shear, projection).
-                    let exact = trs.to_mat4().abs_diff_eq(m, 1e-4 * (1.0 + m.abs().to_cols_array().iter().fold(0.0f32, |a, &b| a.max(b))));
+                    let exact = trs
+                        .to_mat4()
+                        .abs_diff_eq(m, 1e-4 * (1.0 + m.abs().to_cols_array().iter().fold(0.0f32, |a, &b| a.max(b))));
                     (trs, if exact { None } else { Some(m) })
                 }
             };
@@ -359,7 +332,8 @@ impl<'a> Importer<'a> {
                     Some(textures.len() - 1)
                 }
                 Err(msg) => {
-                    self.warnings.push(format!("image {img} (base color of material {mi}): {msg}; drawn without texture"));
+                    self.warnings
+                        .push(format!("image {img} (base color of material {mi}): {msg}; drawn without texture"));
                     None
                 }
             });
@@ -378,19 +352,14 @@ impl<'a> Importer<'a> {
         } else {
             return Err("has neither uri nor bufferView".into());
         };
-        let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
-            .with_guessed_format()
-            .map_err(|e| e.to_string())?;
+        let mut reader =
+            image::ImageReader::new(std::io::Cursor::new(bytes)).with_guessed_format().map_err(|e| e.to_string())?;
         let mut limits = image::Limits::default();
         limits.max_image_width = Some(MAX_TEXTURE_SIDE);
         limits.max_image_height = Some(MAX_TEXTURE_SIDE);
         reader.limits(limits);
         let img = reader.decode().map_err(|e| e.to_string())?.to_rgba8();
-        Ok(Texture {
-            width: img.width(),
-            height: img.height(),
-            rgba8: img.into_raw(),
-        })
+        Ok(Texture { width: img.width(), height: img.height(), rgba8: img.into_raw() })
     }
 
     fn skins(&mut self) -> Result<Vec<Skin>> {
@@ -466,7 +435,8 @@ impl<'a> Importer<'a> {
         let pi = p.index();
         let here = format!("mesh {mi} primitive {pi}");
         if p.mode() != gltf::mesh::Mode::Triangles {
-            self.warnings.push(format!("{here}: mode {:?} is not supported (only TRIANGLES); primitive skipped", p.mode()));
+            self.warnings
+                .push(format!("{here}: mode {:?} is not supported (only TRIANGLES); primitive skipped", p.mode()));
             return Ok(None);
         }
         let Some(pos_acc) = p.get(&Semantic::Positions) else {
@@ -493,17 +463,27 @@ impl<'a> Importer<'a> {
                 let idx: Vec<[u32; 1]> = self.read_uints(&acc, &what)?;
                 let mut idx: Vec<u32> = idx.into_iter().map(|[i]| i).collect();
                 if let Some(k) = idx.iter().position(|&i| i as usize >= n) {
-                    return invalid(format!("{what}: index {} at position {k} is out of range for {n} vertices", idx[k]));
+                    return invalid(format!(
+                        "{what}: index {} at position {k} is out of range for {n} vertices",
+                        idx[k]
+                    ));
                 }
                 if idx.len() % 3 != 0 {
-                    self.warnings.push(format!("{what}: {} indices is not a multiple of 3; the last {} ignored", idx.len(), idx.len() % 3));
+                    self.warnings.push(format!(
+                        "{what}: {} indices is not a multiple of 3; the last {} ignored",
+                        idx.len(),
+                        idx.len() % 3
+                    ));
                     idx.truncate(idx.len() / 3 * 3);
                 }
                 idx
             }
             None => {
                 if n % 3 != 0 {
-                    self.warnings.push(format!("{here}: {n} vertices without indices is not a multiple of 3; the last {} ignored", n % 3));
+                    self.warnings.push(format!(
+                        "{here}: {n} vertices without indices is not a multiple of 3; the last {} ignored",
+                        n % 3
+                    ));
                 }
                 (0..(n / 3 * 3) as u32).collect()
             }
@@ -536,7 +516,8 @@ impl<'a> Importer<'a> {
         for set in 0..2u32 {
             let (Some(ja), Some(wa)) = (p.get(&Semantic::Joints(set)), p.get(&Semantic::Weights(set))) else {
                 if p.get(&Semantic::Joints(set)).is_some() != p.get(&Semantic::Weights(set)).is_some() {
-                    self.warnings.push(format!("{here}: JOINTS_{set} and WEIGHTS_{set} must come together; set ignored"));
+                    self.warnings
+                        .push(format!("{here}: JOINTS_{set} and WEIGHTS_{set} must come together; set ignored"));
                 }
                 continue;
             };
@@ -545,7 +526,10 @@ impl<'a> Importer<'a> {
             same_count(&ja, &jwhat)?;
             same_count(&wa, &wwhat)?;
             if !matches!(ja.data_type(), DataType::U8 | DataType::U16) {
-                return invalid(format!("{jwhat}: joints must be UNSIGNED_BYTE or UNSIGNED_SHORT, not {:?}", ja.data_type()));
+                return invalid(format!(
+                    "{jwhat}: joints must be UNSIGNED_BYTE or UNSIGNED_SHORT, not {:?}",
+                    ja.data_type()
+                ));
             }
             let j: Vec<[u32; 4]> = self.read_uints(&ja, &jwhat)?;
             let w: Vec<[f32; 4]> = self.read_floats(&wa, &wwhat)?;
@@ -587,15 +571,7 @@ impl<'a> Importer<'a> {
         }
 
         let material = p.material().index();
-        Ok(Some(Primitive {
-            positions,
-            normals,
-            uvs,
-            joints,
-            weights,
-            indices,
-            material,
-        }))
+        Ok(Some(Primitive { positions, normals, uvs, joints, weights, indices, material }))
     }
 
     fn animations(&mut self, node_count: usize) -> Result<Vec<Clip>> {
@@ -631,10 +607,7 @@ impl<'a> Importer<'a> {
                     Err(e) => self.warnings.push(format!("{e}; channel {} skipped", ch.index())),
                 }
             }
-            let duration = tracks
-                .iter()
-                .filter_map(|t: &Track| t.times.last().copied())
-                .fold(0.0f32, f32::max);
+            let duration = tracks.iter().filter_map(|t: &Track| t.times.last().copied()).fold(0.0f32, f32::max);
             clips.push(Clip { name, duration, tracks });
         }
         Ok(clips)
@@ -738,13 +711,7 @@ impl<'a> Importer<'a> {
                 Keys::Scalars { width: values.len() / expected, values }
             }
         };
-        Ok(Track {
-            node,
-            property,
-            interpolation,
-            times,
-            keys,
-        })
+        Ok(Track { node, property, interpolation, times, keys })
     }
 
     // ---- accessors -------------------------------------------------------------------
@@ -788,7 +755,10 @@ impl<'a> Importer<'a> {
                 let bytes = self.view_bytes(&view)?;
                 let stride = view.stride().unwrap_or(elem);
                 if stride < elem {
-                    return invalid(format!("{what}: byteStride {stride} of buffer view {} is smaller than the element ({elem} bytes)", view.index()));
+                    return invalid(format!(
+                        "{what}: byteStride {stride} of buffer view {} is smaller than the element ({elem} bytes)",
+                        view.index()
+                    ));
                 }
                 let need = if count == 0 { 0 } else { acc.offset() + stride * (count - 1) + elem };
                 if need > bytes.len() {
@@ -809,7 +779,9 @@ impl<'a> Importer<'a> {
             }
             None => {
                 if count > MAX_VIEWLESS_ELEMENTS {
-                    return invalid(format!("{what}: {count} elements without a buffer view is more than {MAX_VIEWLESS_ELEMENTS}"));
+                    return invalid(format!(
+                        "{what}: {count} elements without a buffer view is more than {MAX_VIEWLESS_ELEMENTS}"
+                    ));
                 }
                 vec![0.0; total]
             }
@@ -850,10 +822,7 @@ impl<'a> Importer<'a> {
             return invalid(format!("{what}: component type {:?} must be FLOAT or normalized", acc.data_type()));
         }
         let flat = self.read_components(acc, what, N)?;
-        Ok(flat
-            .chunks_exact(N)
-            .map(|c| std::array::from_fn(|i| c[i] as f32))
-            .collect())
+        Ok(flat.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i] as f32)).collect())
     }
 
     fn read_uints<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[u32; N]>> {
@@ -861,10 +830,7 @@ impl<'a> Importer<'a> {
             return invalid(format!("{what}: component type {:?} must be an unsigned integer", acc.data_type()));
         }
         let flat = self.read_components(acc, what, N)?;
-        Ok(flat
-            .chunks_exact(N)
-            .map(|c| std::array::from_fn(|i| c[i] as u32))
-            .collect())
+        Ok(flat.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i] as u32)).collect())
     }
 
     /// Scalars of any float/normalized accessor (morph weights), flattened.

@@ -27,11 +27,7 @@ impl Default for Transform {
 }
 
 impl Transform {
-    pub const IDENTITY: Self = Self {
-        translation: Vec3::ZERO,
-        rotation: Quat::IDENTITY,
-        scale: Vec3::ONE,
-    };
+    pub const IDENTITY: Self = Self { translation: Vec3::ZERO, rotation: Quat::IDENTITY, scale: Vec3::ONE };
 
     /// `T * R * S`, the matrix glTF defines for a TRS node.
     pub fn to_mat4(&self) -> Mat4 {
@@ -112,12 +108,7 @@ pub struct Material {
 
 impl Default for Material {
     fn default() -> Self {
-        Self {
-            name: "default".into(),
-            base_color: [0.8, 0.8, 0.8, 1.0],
-            base_color_texture: None,
-            double_sided: false,
-        }
+        Self { name: "default".into(), base_color: [0.8, 0.8, 0.8, 1.0], base_color_texture: None, double_sided: false }
     }
 }
 
@@ -137,10 +128,7 @@ pub struct Aabb {
 }
 
 impl Aabb {
-    pub const EMPTY: Self = Self {
-        min: Vec3::splat(f32::INFINITY),
-        max: Vec3::splat(f32::NEG_INFINITY),
-    };
+    pub const EMPTY: Self = Self { min: Vec3::splat(f32::INFINITY), max: Vec3::splat(f32::NEG_INFINITY) };
 
     pub fn is_empty(&self) -> bool {
         self.min.x > self.max.x
@@ -226,11 +214,7 @@ impl Scene {
             clips: self
                 .clips
                 .iter()
-                .map(|c| ClipSummary {
-                    name: c.name.clone(),
-                    duration: c.duration,
-                    tracks: c.tracks.len(),
-                })
+                .map(|c| ClipSummary { name: c.name.clone(), duration: c.duration, tracks: c.tracks.len() })
                 .collect(),
             warnings: self.warnings.clone(),
         }
@@ -238,9 +222,6 @@ impl Scene {
 
     /// Nodes in `order` that carry a mesh.
     pub fn mesh_nodes(&self) -> impl Iterator<Item = usize> + '_ {
-        self.order
-            .iter()
-            .copied()
-            .filter(|&n| self.nodes[n].mesh.is_some())
+        self.order.iter().copied().filter(|&n| self.nodes[n].mesh.is_some())
     }
 }

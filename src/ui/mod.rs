@@ -38,11 +38,16 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.heading("sinew");
         if let Some(msg) = &state.banner {
             let mut close = false;
-            egui::Frame::new().fill(egui::Color32::from_rgb(110, 30, 30)).inner_margin(6.0).corner_radius(4.0).show(ui, |ui| {
-                ui.colored_label(egui::Color32::WHITE, format!("File refused: {msg}"));
-                ui.label(egui::RichText::new("The previous model is still shown.").color(egui::Color32::LIGHT_GRAY));
-                close = ui.button("Dismiss").clicked();
-            });
+            egui::Frame::new().fill(egui::Color32::from_rgb(110, 30, 30)).inner_margin(6.0).corner_radius(4.0).show(
+                ui,
+                |ui| {
+                    ui.colored_label(egui::Color32::WHITE, format!("File refused: {msg}"));
+                    ui.label(
+                        egui::RichText::new("The previous model is still shown.").color(egui::Color32::LIGHT_GRAY),
+                    );
+                    close = ui.button("Dismiss").clicked();
+                },
+            );
             if close {
                 state.banner = None;
             }
