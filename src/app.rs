@@ -14,8 +14,9 @@ use winit::window::{Window, WindowId};
 
 use crate::camera::{Camera, DragKind};
 use crate::model::Model;
+use crate::playback::Playback;
 use crate::render::{FrameInput, Gpu, Renderer, gpu};
-use crate::ui::{self, PanelState};
+use crate::ui::{self, ClipInfo, PanelState};
 
 /// Everything that exists only while a window does.
 struct Gfx {
@@ -30,6 +31,8 @@ struct Gfx {
 
 struct App {
     model: Model,
+    playback: Playback,
+    clip_infos: Vec<ClipInfo>,
     camera: Camera,
     panel: PanelState,
     egui_ctx: egui::Context,
@@ -61,6 +64,8 @@ pub fn run(model: Model) -> Result<(), String> {
             crate::camera::DEFAULT_YAW_DEG,
             crate::camera::DEFAULT_PITCH_DEG,
         ),
+        playback: Playback::for_clip_count(model.scene.clips.len()),
+        clip_infos: model.scene.clips.iter().map(ClipInfo::new).collect(),
         model,
         panel,
         egui_ctx: egui::Context::default(),
@@ -135,6 +140,8 @@ impl App {
         match Model::load(&path) {
             Ok(model) => {
                 self.model = model;
+                self.playback = Playback { blend: self.playback.blend, ..Playback::for_clip_count(self.model.scene.clips.len()) };
+                self.clip_infos = self.model.scene.clips.iter().map(ClipInfo::new).collect();
                 self.panel.summary = self.model.scene.summary();
                 self.panel.banner = None;
                 if let Some(g) = &mut self.gfx {
@@ -152,13 +159,17 @@ impl App {
     }
 
     fn draw(&mut self) {
+        let now = Instant::now();
+        let dt = (now - self.last_frame).as_secs_f32();
+        self.last_frame = now;
+        // A long stall (window dragged, debugger) must not jump the animation far ahead.
+        let duration = self.clip_duration();
+        self.playback.advance(dt.min(0.1), duration);
         let Some(g) = &mut self.gfx else { return };
         if g.config.width == 0 || g.config.height == 0 {
             return;
         }
-        let now = Instant::now();
-        self.panel.stats.add((now - self.last_frame).as_secs_f32());
-        self.last_frame = now;
+        self.panel.stats.add(dt);
 
         let frame = match g.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
@@ -184,9 +195,11 @@ impl App {
         // egui first, so its buttons act on this frame.
         let raw = g.egui_state.take_egui_input(&g.window);
         let panel = &mut self.panel;
+        let (clips, playback) = (&self.clip_infos, &mut self.playback);
         let mut ui_free = egui::Rect::NOTHING;
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
+            ui::timeline_panel(ui, clips, playback);
             ui_free = ui.available_rect_before_wrap();
         });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
@@ -208,6 +221,7 @@ impl App {
             self.camera.reset(a);
         }
 
+        self.model.pose_at(self.playback.clip, self.playback.time, self.playback.blend);
         let size = (g.config.width, g.config.height);
         let input = FrameInput {
             scene: &self.model.scene,
@@ -262,6 +276,10 @@ impl App {
 }
 
 impl App {
+    fn clip_duration(&self) -> f32 {
+        self.playback.clip.and_then(|c| self.model.scene.clips.get(c)).map_or(0.0, |c| c.duration)
+    }
+
     fn view_aspect(&self) -> f32 {
         self.view_rect[2].max(1.0) / self.view_rect[3].max(1.0)
     }
@@ -345,6 +363,18 @@ impl ApplicationHandler for App {
                     Key::Character(c) if c.eq_ignore_ascii_case("f") => self.camera.frame_home(a),
                     Key::Character(c) if c.eq_ignore_ascii_case("r") => self.camera.reset(a),
                     Key::Named(NamedKey::Escape) => event_loop.exit(),
+                    Key::Named(NamedKey::Space) => {
+                        let d = self.clip_duration();
+                        self.playback.toggle(d);
+                    }
+                    Key::Named(NamedKey::ArrowLeft) => {
+                        let d = self.clip_duration();
+                        self.playback.step(-1, d);
+                    }
+                    Key::Named(NamedKey::ArrowRight) => {
+                        let d = self.clip_duration();
+                        self.playback.step(1, d);
+                    }
                     _ => {}
                 }
             }

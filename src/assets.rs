@@ -21,7 +21,7 @@ pub struct GlbWriter {
 
 impl GlbWriter {
     fn push_view(&mut self, bytes: &[u8], target: Option<u32>) -> usize {
-        while self.bin.len() % 4 != 0 {
+        while !self.bin.len().is_multiple_of(4) {
             self.bin.push(0);
         }
         let mut v = json!({ "buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len() });
@@ -93,7 +93,7 @@ impl GlbWriter {
 
     /// Finishes the file: `doc` supplies everything but buffers, bufferViews and accessors.
     pub fn finish(mut self, mut doc: Value) -> Vec<u8> {
-        while self.bin.len() % 4 != 0 {
+        while !self.bin.len().is_multiple_of(4) {
             self.bin.push(0);
         }
         doc["asset"] = json!({ "version": "2.0", "generator": "sinew asset generator" });
@@ -101,7 +101,7 @@ impl GlbWriter {
         doc["bufferViews"] = Value::Array(self.views);
         doc["accessors"] = Value::Array(self.accessors);
         let mut text = serde_json::to_vec(&doc).expect("json");
-        while text.len() % 4 != 0 {
+        while !text.len().is_multiple_of(4) {
             text.push(b' ');
         }
         let total = 12 + 8 + text.len() + 8 + self.bin.len();

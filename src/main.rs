@@ -10,7 +10,7 @@ use clap::{Parser, Subcommand};
 
 use sinew::headless::{self, RenderOptions};
 use sinew::model::Model;
-use sinew::{assets, scene};
+use sinew::{assets, export, scene};
 
 #[derive(Parser)]
 #[command(name = "sinew", version, about = "A glTF animation viewer", args_conflicts_with_subcommands = true)]
@@ -43,7 +43,24 @@ enum Command {
         /// Leave out the ground grid.
         #[arg(long)]
         no_grid: bool,
+        #[command(flatten)]
+        pose: PoseArgs,
     },
+    /// Write the posed model in world space as PLY or OBJ (by the --out extension).
+    Export {
+        file: PathBuf,
+        /// posed.ply or posed.obj
+        #[arg(long)]
+        out: PathBuf,
+        #[command(flatten)]
+        pose: PoseArgs,
+        /// CPU reference skinning to use.
+        #[arg(long, default_value = "lbs", value_parser = ["lbs", "dqs"])]
+        skinning: String,
+    },
+    /// Benchmarks that print the figures the issues ask for.
+    #[command(subcommand)]
+    Bench(BenchCommand),
     /// Print the model summary (counts, clips, warnings).
     Info {
         file: PathBuf,
@@ -54,6 +71,67 @@ enum Command {
     /// Regenerate the project's own models into DIR.
     #[command(hide = true)]
     GenAssets { dir: PathBuf },
+}
+
+/// Which pose to show: a clip and a time. Without them: the first clip at 0 s (the frame the
+/// viewer opens on), or the rest pose for a model without clips.
+#[derive(clap::Args, Clone, Debug)]
+struct PoseArgs {
+    /// Clip name or index.
+    #[arg(long)]
+    clip: Option<String>,
+    /// Clip time in seconds (clamped to the clip).
+    #[arg(long, value_parser = parse_time, allow_negative_numbers = true)]
+    time: Option<f32>,
+}
+
+#[derive(Subcommand)]
+enum BenchCommand {
+    /// Per frame: advance every instance by 1/60 s, sample, globals, joint palette.
+    Anim {
+        /// Model to animate (default: Fox.glb from ../shared/samples, else the project's model).
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Clip name (default: the first clip).
+        #[arg(long)]
+        clip: Option<String>,
+        #[arg(long, default_value_t = 1000)]
+        instances: usize,
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// Timed frames.
+        #[arg(long, default_value_t = 300)]
+        frames: usize,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn parse_time(s: &str) -> Result<f32, String> {
+    let t: f32 = s.parse().map_err(|_| format!("bad time {s:?}"))?;
+    if !t.is_finite() {
+        return Err("time must be a finite number of seconds".into());
+    }
+    Ok(t)
+}
+
+/// Poses `model` as `pose` asks (always with slerp: renders and exports are references).
+fn apply_pose(model: &mut Model, pose: &PoseArgs) -> Result<(), ExitCode> {
+    let clip = match &pose.clip {
+        Some(c) => Some(model.find_clip(c).ok_or_else(|| {
+            let names: Vec<String> = model.scene.clips.iter().enumerate().map(|(i, c)| format!("{i}: {}", c.name)).collect();
+            eprintln!("sinew: no clip {c:?} in {} (clips: {})", model.scene.name, if names.is_empty() { "none".into() } else { names.join(", ") });
+            ExitCode::from(2)
+        })?),
+        None => (!model.scene.clips.is_empty()).then_some(0),
+    };
+    let time = match clip {
+        Some(c) => pose.time.unwrap_or(0.0).clamp(0.0, model.scene.clips[c].duration),
+        None => 0.0,
+    };
+    model.pose_at(clip, time, sinew::anim::sample::RotationBlend::Slerp);
+    Ok(())
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -107,8 +185,9 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 ExitCode::from(3)
             })
         }
-        Some(Command::Render { file, out, size, yaw, pitch, distance, no_grid }) => {
-            let model = load(&file)?;
+        Some(Command::Render { file, out, size, yaw, pitch, distance, no_grid, pose }) => {
+            let mut model = load(&file)?;
+            apply_pose(&mut model, &pose)?;
             for w in &model.scene.warnings {
                 eprintln!("sinew: warning: {w}");
             }
@@ -146,6 +225,44 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 for w in &s.warnings {
                     println!("warning     {w}");
                 }
+            }
+            Ok(())
+        }
+        Some(Command::Export { file, out, pose, skinning }) => {
+            let Some(format) = export::Format::from_path(&out) else {
+                eprintln!("sinew: --out must end in .ply or .obj: {}", out.display());
+                return Err(ExitCode::from(2));
+            };
+            if skinning == "dqs" {
+                eprintln!("sinew: --skinning dqs is not available yet: dual quaternion skinning arrives with GPU skinning; use --skinning lbs");
+                return Err(ExitCode::from(2));
+            }
+            let mut model = load(&file)?;
+            apply_pose(&mut model, &pose)?;
+            let posed = export::export_order(sinew::skin::posed_world(&model.scene, &model.globals));
+            let comment = format!("sinew export of {} (skinning {skinning}, world space)", model.scene.name);
+            std::fs::write(&out, export::to_text(&model.scene, &posed, format, &comment)).map_err(|e| {
+                eprintln!("sinew: cannot write {}: {e}", out.display());
+                ExitCode::from(3)
+            })?;
+            let verts: usize = posed.iter().map(|p| p.positions.len()).sum();
+            eprintln!("sinew: wrote {verts} vertices in {} primitives to {}", posed.len(), out.display());
+            Ok(())
+        }
+        Some(Command::Bench(BenchCommand::Anim { model, clip, instances, threads, frames, json })) => {
+            let model = model.unwrap_or_else(|| {
+                let fox = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/Fox.glb");
+                if fox.exists() { fox } else { Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL) }
+            });
+            let opts = sinew::anim::bench::AnimBenchOptions { model, clip, instances, threads, frames };
+            let report = sinew::anim::bench::run_anim_bench(&opts).map_err(|e| {
+                eprintln!("sinew: {e}");
+                ExitCode::from(1)
+            })?;
+            if json {
+                println!("{}", report.to_json());
+            } else {
+                println!("{}", report.summary());
             }
             Ok(())
         }

@@ -1,20 +1,26 @@
-//! A loaded model: the imported scene plus what every view of it needs (pose globals, bounds).
+//! A loaded model: the imported scene plus what every view of it needs (the current pose,
+//! its node globals, and bounds for framing).
 
 use std::path::{Path, PathBuf};
 
 use glam::Mat4;
 
 use crate::anim::pose;
-use crate::scene::{self, Aabb, ImportError, Scene};
+use crate::anim::sample::{self, RotationBlend, SampleContext};
+use crate::scene::{self, Aabb, ImportError, Scene, Transform};
 use crate::skin;
 
 pub struct Model {
     pub scene: Scene,
     pub path: Option<PathBuf>,
+    /// Local transform of every node in the current pose.
+    pub local: Vec<Transform>,
     /// Global matrix of every node in the current pose.
     pub globals: Vec<Mat4>,
-    /// World bounds of the rest pose (what framing uses).
+    /// World bounds of the rest pose and of the first clip over its length (what framing uses).
     pub bounds: Aabb,
+    /// One sampling context per clip, so playback keeps its key cursors.
+    contexts: Vec<SampleContext>,
 }
 
 impl Model {
@@ -26,9 +32,43 @@ impl Model {
     }
 
     pub fn from_scene(scene: Scene) -> Self {
-        let mut globals = Vec::new();
-        pose::global_matrices(&scene, &pose::rest_pose(&scene), &mut globals);
-        let bounds = skin::world_bounds(&skin::posed_world(&scene, &globals));
-        Self { scene, path: None, globals, bounds }
+        let contexts = scene.clips.iter().map(SampleContext::new).collect();
+        let mut m = Self { local: pose::rest_pose(&scene), scene, path: None, globals: Vec::new(), bounds: Aabb::EMPTY, contexts };
+        m.pose_at(None, 0.0, RotationBlend::Slerp);
+        let mut bounds = skin::world_bounds(&skin::posed_world(&m.scene, &m.globals));
+        if let Some(clip) = m.scene.clips.first() {
+            let duration = clip.duration;
+            for k in 0..=8 {
+                m.pose_at(Some(0), duration * k as f32 / 8.0, RotationBlend::Slerp);
+                let b = skin::world_bounds(&skin::posed_world(&m.scene, &m.globals));
+                if !b.is_empty() {
+                    bounds.extend(b.min);
+                    bounds.extend(b.max);
+                }
+            }
+        }
+        m.bounds = bounds;
+        m.pose_at(m.scene.clips.first().map(|_| 0), 0.0, RotationBlend::Slerp);
+        m
+    }
+
+    /// Poses the model: rest transforms, then `clip` sampled at `time` (clip seconds), then
+    /// globals. Allocates nothing once the buffers exist.
+    pub fn pose_at(&mut self, clip: Option<usize>, time: f32, blend: RotationBlend) {
+        self.local.clear();
+        self.local.extend(self.scene.nodes.iter().map(|n| n.rest));
+        if let Some(c) = clip.filter(|&c| c < self.scene.clips.len()) {
+            sample::sample_clip(&self.scene.clips[c], time, &mut self.contexts[c], blend, &mut self.local);
+        }
+        pose::global_matrices(&self.scene, &self.local, &mut self.globals);
+    }
+
+    /// Finds a clip by exact name, else by index.
+    pub fn find_clip(&self, name_or_index: &str) -> Option<usize> {
+        self.scene
+            .clips
+            .iter()
+            .position(|c| c.name == name_or_index)
+            .or_else(|| name_or_index.parse::<usize>().ok().filter(|&i| i < self.scene.clips.len()))
     }
 }

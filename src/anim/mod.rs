@@ -3,6 +3,7 @@
 //! A [`Clip`] holds [`Track`]s exactly as the file stores them (after validation); sampling
 //! lives in [`sample`], local-to-global in [`pose`].
 
+pub mod bench;
 pub mod pose;
 pub mod sample;
 

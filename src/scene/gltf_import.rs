@@ -468,7 +468,7 @@ impl<'a> Importer<'a> {
                         idx[k]
                     ));
                 }
-                if idx.len() % 3 != 0 {
+                if !idx.len().is_multiple_of(3) {
                     self.warnings.push(format!(
                         "{what}: {} indices is not a multiple of 3; the last {} ignored",
                         idx.len(),
@@ -479,7 +479,7 @@ impl<'a> Importer<'a> {
                 idx
             }
             None => {
-                if n % 3 != 0 {
+                if !n.is_multiple_of(3) {
                     self.warnings.push(format!(
                         "{here}: {n} vertices without indices is not a multiple of 3; the last {} ignored",
                         n % 3
@@ -545,12 +545,11 @@ impl<'a> Importer<'a> {
                         return invalid(format!("{wwhat}: weight {k} of vertex {v} is {wt} (must be finite and >= 0)"));
                     }
                     let jt = j[v][k];
-                    if let Some((s, count)) = skin {
-                        if jt as usize >= count && wt > 0.0 {
-                            return invalid(format!(
-                                "{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"
-                            ));
-                        }
+                    if let Some((s, count)) = skin
+                        && jt as usize >= count
+                        && wt > 0.0
+                    {
+                        return invalid(format!("{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"));
                     }
                     // A zero-weight influence may name any joint; point it at 0 so it stays harmless.
                     joints[v][base + k] = if wt > 0.0 { jt as u16 } else { 0 };
@@ -632,7 +631,7 @@ impl<'a> Importer<'a> {
             return invalid(format!("{in_what}: has no keys"));
         }
         for (k, w) in times.windows(2).enumerate() {
-            if !(w[1] > w[0]) {
+            if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
                 return invalid(format!("{in_what}: key {} time {} is not after key {k} time {}", k + 1, w[1], w[0]));
             }
         }
@@ -911,12 +910,13 @@ fn percent_decode(s: &str) -> String {
     let mut i = 0;
     while i < b.len() {
         let hex = |c: u8| (c as char).to_digit(16);
-        if b[i] == b'%' && i + 2 < b.len() {
-            if let (Some(h), Some(l)) = (hex(b[i + 1]), hex(b[i + 2])) {
-                out.push((h * 16 + l) as u8);
-                i += 3;
-                continue;
-            }
+        if b[i] == b'%'
+            && i + 2 < b.len()
+            && let (Some(h), Some(l)) = (hex(b[i + 1]), hex(b[i + 2]))
+        {
+            out.push((h * 16 + l) as u8);
+            i += 3;
+            continue;
         }
         out.push(b[i]);
         i += 1;

@@ -1,5 +1,9 @@
 //! egui panels. Each panel is a function of the state it edits; nothing else reaches into it.
 
+pub mod timeline;
+
+pub use timeline::{ClipInfo, timeline_panel};
+
 use crate::scene::Summary;
 
 /// Frame-time statistics, smoothed so the numbers are readable.

@@ -1,0 +1,80 @@
+//! `sinew export`: the posed model in world space as PLY or OBJ, for vertex-by-vertex
+//! comparison with other tools. Primitives come mesh by mesh (and, for a mesh drawn by several
+//! nodes, node by node), primitive by primitive; vertices in accessor order. Floats are written
+//! in Rust's shortest round-trip form, so reading them back gives the same f32 bits.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use crate::scene::Scene;
+use crate::skin::PosedPrimitive;
+
+/// Output format, from the file extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Ply,
+    Obj,
+}
+
+impl Format {
+    pub fn from_path(path: &Path) -> Option<Self> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "ply" => Some(Self::Ply),
+            "obj" => Some(Self::Obj),
+            _ => None,
+        }
+    }
+}
+
+/// `posed` reordered mesh by mesh (stable within a mesh: node order, then primitive order).
+pub fn export_order(mut posed: Vec<PosedPrimitive>) -> Vec<PosedPrimitive> {
+    posed.sort_by_key(|p| (p.mesh, p.node, p.primitive));
+    posed
+}
+
+/// The file text for `posed` (already in export order).
+pub fn to_text(scene: &Scene, posed: &[PosedPrimitive], format: Format, comment: &str) -> String {
+    let verts: usize = posed.iter().map(|p| p.positions.len()).sum();
+    let tris: usize = posed.iter().map(|p| scene.meshes[p.mesh].primitives[p.primitive].indices.len() / 3).sum();
+    let mut s = String::with_capacity(verts * 64 + tris * 24);
+    match format {
+        Format::Ply => {
+            let _ = write!(
+                s,
+                "ply\nformat ascii 1.0\ncomment {comment}\nelement vertex {verts}\nproperty float x\nproperty float y\nproperty float z\n\
+                 property float nx\nproperty float ny\nproperty float nz\nelement face {tris}\nproperty list uchar uint vertex_indices\nend_header\n"
+            );
+            for p in posed {
+                for (v, n) in p.positions.iter().zip(&p.normals) {
+                    let _ = writeln!(s, "{} {} {} {} {} {}", v.x, v.y, v.z, n.x, n.y, n.z);
+                }
+            }
+            let mut base = 0u32;
+            for p in posed {
+                for t in scene.meshes[p.mesh].primitives[p.primitive].indices.chunks_exact(3) {
+                    let _ = writeln!(s, "3 {} {} {}", base + t[0], base + t[1], base + t[2]);
+                }
+                base += p.positions.len() as u32;
+            }
+        }
+        Format::Obj => {
+            let _ = writeln!(s, "# {comment}");
+            let mut base = 1u32;
+            for p in posed {
+                let _ = writeln!(s, "o mesh{}_node{}_primitive{}", p.mesh, p.node, p.primitive);
+                for v in &p.positions {
+                    let _ = writeln!(s, "v {} {} {}", v.x, v.y, v.z);
+                }
+                for n in &p.normals {
+                    let _ = writeln!(s, "vn {} {} {}", n.x, n.y, n.z);
+                }
+                for t in scene.meshes[p.mesh].primitives[p.primitive].indices.chunks_exact(3) {
+                    let (a, b, c) = (base + t[0], base + t[1], base + t[2]);
+                    let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}");
+                }
+                base += p.positions.len() as u32;
+            }
+        }
+    }
+    s
+}

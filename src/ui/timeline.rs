@@ -1,0 +1,106 @@
+//! The timeline panel: clip, play/pause, loop, speed, a scrubber with the clip's key times as
+//! ticks, frame stepping, and the rotation-blend teaching switch. Edits only [`Playback`].
+
+use crate::anim::Clip;
+use crate::anim::sample::RotationBlend;
+use crate::playback::{MAX_SPEED, MIN_SPEED, Playback};
+
+/// What the timeline shows about one clip (computed once per model).
+#[derive(Clone, Debug)]
+pub struct ClipInfo {
+    pub name: String,
+    pub duration: f32,
+    /// Distinct key times of all tracks, sorted.
+    pub key_times: Vec<f32>,
+}
+
+impl ClipInfo {
+    pub fn new(clip: &Clip) -> Self {
+        let mut key_times: Vec<f32> = clip.tracks.iter().flat_map(|t| t.times.iter().copied()).collect();
+        key_times.sort_by(f32::total_cmp);
+        key_times.dedup_by(|a, b| (*a - *b).abs() < 1e-5);
+        Self { name: clip.name.clone(), duration: clip.duration, key_times }
+    }
+}
+
+/// The bottom panel. Does nothing visible for a model without clips beyond saying so.
+pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Playback) {
+    egui::Panel::bottom("timeline").show(ui, |ui| {
+        ui.add_space(4.0);
+        if clips.is_empty() {
+            ui.label("This model has no animation.");
+            ui.add_space(4.0);
+            return;
+        }
+        let current = playback.clip.unwrap_or(0).min(clips.len() - 1);
+        ui.horizontal(|ui| {
+            egui::ComboBox::from_id_salt("clip").selected_text(&clips[current].name).show_ui(ui, |ui| {
+                for (i, c) in clips.iter().enumerate() {
+                    if ui.selectable_label(i == current, format!("{}  ({:.2} s)", c.name, c.duration)).clicked() {
+                        playback.clip = Some(i);
+                        playback.time = 0.0;
+                    }
+                }
+            });
+            let duration = clips[playback.clip.unwrap_or(0).min(clips.len() - 1)].duration;
+            if ui.button("⏮").on_hover_text("one frame back").clicked() {
+                playback.step(-1, duration);
+            }
+            let label = if playback.playing { "⏸ pause" } else { "▶ play" };
+            if ui.button(label).on_hover_text("space").clicked() {
+                playback.toggle(duration);
+            }
+            if ui.button("⏭").on_hover_text("one frame forward").clicked() {
+                playback.step(1, duration);
+            }
+            ui.checkbox(&mut playback.looping, "loop");
+            ui.add(egui::Slider::new(&mut playback.speed, MIN_SPEED..=MAX_SPEED).text("speed").fixed_decimals(2));
+            if ui.small_button("1×").clicked() {
+                playback.speed = 1.0;
+            }
+            ui.separator();
+            ui.label("rotation blend:");
+            ui.radio_value(&mut playback.blend, RotationBlend::Slerp, "slerp").on_hover_text("correct: constant speed, unit length");
+            ui.radio_value(&mut playback.blend, RotationBlend::Nlerp, "nlerp").on_hover_text("normalized lerp: uneven speed");
+            ui.radio_value(&mut playback.blend, RotationBlend::Lerp, "lerp").on_hover_text("raw lerp: the mesh shrinks between distant keys");
+        });
+        let info = &clips[playback.clip.unwrap_or(0).min(clips.len() - 1)];
+        scrubber(ui, info, playback);
+        ui.add_space(4.0);
+    });
+}
+
+/// A bar the width of the panel: key ticks, the playhead, and click/drag to seek.
+fn scrubber(ui: &mut egui::Ui, info: &ClipInfo, playback: &mut Playback) {
+    ui.horizontal(|ui| {
+        ui.monospace(format!("{:6.3} / {:.3} s", playback.time, info.duration));
+        let width = ui.available_width().max(50.0);
+        let (rect, response) = ui.allocate_exact_size(egui::vec2(width, 26.0), egui::Sense::click_and_drag());
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 3.0, egui::Color32::from_gray(32));
+        let d = info.duration.max(1e-6);
+        let x_of = |t: f32| rect.left() + (t / d).clamp(0.0, 1.0) * rect.width();
+        // Ticks: thinned to one per pixel column so long clips stay cheap to draw.
+        let mut last_x = f32::NEG_INFINITY;
+        for &t in &info.key_times {
+            let x = x_of(t);
+            if x - last_x < 1.0 {
+                continue;
+            }
+            last_x = x;
+            painter.line_segment(
+                [egui::pos2(x, rect.bottom() - 8.0), egui::pos2(x, rect.bottom() - 2.0)],
+                egui::Stroke::new(1.0, egui::Color32::from_gray(140)),
+            );
+        }
+        let px = x_of(playback.time);
+        painter.line_segment([egui::pos2(px, rect.top()), egui::pos2(px, rect.bottom())], egui::Stroke::new(2.0, egui::Color32::from_rgb(240, 110, 70)));
+        if let Some(pos) = response.interact_pointer_pos()
+            && (response.dragged() || response.clicked())
+        {
+            playback.time = ((pos.x - rect.left()) / rect.width()).clamp(0.0, 1.0) * info.duration;
+            playback.playing = false;
+        }
+        response.on_hover_text(format!("{} keys; click or drag to seek", info.key_times.len()));
+    });
+}
