@@ -1,5 +1,4 @@
-// Lit, textured, skinned triangles. Concatenated after skinning.wgsl's declarations by
-// render/mesh.rs (the palette binding is declared here, first).
+// Lit, textured, skinned triangles, concatenated after skinning.wgsl by render/mesh.rs.
 
 struct Camera {
     view_proj: mat4x4<f32>,
@@ -11,12 +10,15 @@ struct Camera {
 struct Draw {
     model: mat4x4<f32>,
     base_color: vec4<f32>,
-    // x: palette offset, y: 1 when skinned, z: 1 when textured.
+    // x: palette offset, y: 1 when skinned, z: 1 when textured, w: SKIN_LBS or SKIN_DQS.
     flags: vec4<u32>,
+    // x: 1 = colour by the weight of joint y (index into the skin's joints).
+    view: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<storage, read> palette: array<mat4x4<f32>>;
+@group(0) @binding(2) var<storage, read> joint_dqs: array<JointDq>;
 @group(1) @binding(0) var<uniform> draw: Draw;
 @group(2) @binding(0) var base_texture: texture_2d<f32>;
 @group(2) @binding(1) var base_sampler: sampler;
@@ -36,23 +38,47 @@ struct VertexOut {
     @location(0) world_pos: vec3<f32>,
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
+    // Weight of the selected joint (weight view only).
+    @location(3) weight: f32,
 }
 
 @vertex
 fn vs_main(v: VertexIn) -> VertexOut {
-    var skin = mat4x4<f32>(vec4<f32>(1.0, 0.0, 0.0, 0.0), vec4<f32>(0.0, 1.0, 0.0, 0.0),
-                           vec4<f32>(0.0, 0.0, 1.0, 0.0), vec4<f32>(0.0, 0.0, 0.0, 1.0));
+    let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
+    var s = Skinned(v.position, v.normal);
     if (draw.flags.y == 1u) {
-        skin = lbs_matrix(Influences(v.joints0, v.joints1, v.weights0, v.weights1), draw.flags.x);
+        s = skin_vertex(draw.flags.w, inf, v.position, v.normal, draw.flags.x);
     }
-    let m = draw.model * skin;
-    let world = m * vec4<f32>(v.position, 1.0);
+    let world = draw.model * vec4<f32>(s.position, 1.0);
     var out: VertexOut;
     out.clip = camera.view_proj * world;
     out.world_pos = world.xyz;
-    out.normal = normal_matrix(m) * v.normal;
+    out.normal = normal_matrix(draw.model) * s.normal;
     out.uv = v.uv;
+    var w = 0.0;
+    if (draw.view.x == 1u && draw.flags.y == 1u) {
+        for (var k = 0u; k < 8u; k = k + 1u) {
+            if (influence_joint(inf, k) == draw.view.y) {
+                w = w + influence_weight(inf, k);
+            }
+        }
+    }
+    out.weight = w;
     return out;
+}
+
+// Weight → colour: dark blue (0) through cyan, green, yellow to red (1).
+fn weight_ramp(w: f32) -> vec3<f32> {
+    let t = clamp(w, 0.0, 1.0);
+    let c0 = vec3<f32>(0.05, 0.08, 0.35);
+    let c1 = vec3<f32>(0.0, 0.55, 0.9);
+    let c2 = vec3<f32>(0.1, 0.8, 0.2);
+    let c3 = vec3<f32>(0.95, 0.85, 0.1);
+    let c4 = vec3<f32>(0.9, 0.1, 0.05);
+    if (t < 0.25) { return mix(c0, c1, t * 4.0); }
+    if (t < 0.5) { return mix(c1, c2, (t - 0.25) * 4.0); }
+    if (t < 0.75) { return mix(c2, c3, (t - 0.5) * 4.0); }
+    return mix(c3, c4, (t - 0.75) * 4.0);
 }
 
 @fragment
@@ -60,6 +86,9 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     var base = draw.base_color;
     if (draw.flags.z == 1u) {
         base = base * textureSample(base_texture, base_sampler, in.uv);
+    }
+    if (draw.view.x == 1u) {
+        base = vec4<f32>(weight_ramp(in.weight), 1.0);
     }
     var n = normalize(in.normal);
     if (!front) {

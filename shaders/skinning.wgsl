@@ -1,6 +1,14 @@
-// Skinning functions shared by the vertex shader (mesh.wgsl) and the compute check.
-// The including file declares `palette: array<mat4x4<f32>>` (joint matrices, one range per
-// skinned mesh node) before these functions.
+// Skinning functions shared by the vertex shader (mesh.wgsl) and the compute check
+// (skin_check.wgsl): both concatenate this file and call `skin_vertex`, so a test that runs
+// the compute entry point runs exactly the GPU skinning code.
+//
+// The including file declares, before use:
+//   palette:    array<mat4x4<f32>>  joint matrices (LBS), one range per skinned mesh node
+//   joint_dqs:  array<JointDq>      the same joints as unit dual quaternions + scale (DQS)
+// The CPU reference with the same math is src/skin/ (lbs, dqs).
+
+const SKIN_LBS: u32 = 0u;
+const SKIN_DQS: u32 = 1u;
 
 struct Influences {
     joints0: vec4<u32>,
@@ -9,21 +17,43 @@ struct Influences {
     weights1: vec4<f32>,
 }
 
+// One joint for DQS: the rigid part as a unit dual quaternion (real, dual; xyzw), and the
+// scale/shear part S (columns; w unused) that Kavan et al. apply before the rigid blend.
+struct JointDq {
+    real: vec4<f32>,
+    dual: vec4<f32>,
+    scale: array<vec4<f32>, 3>,
+}
+
+struct Skinned {
+    position: vec3<f32>,
+    normal: vec3<f32>,
+}
+
+fn influence_joint(inf: Influences, k: u32) -> u32 {
+    if (k < 4u) {
+        return inf.joints0[k];
+    }
+    return inf.joints1[k - 4u];
+}
+
+fn influence_weight(inf: Influences, k: u32) -> f32 {
+    if (k < 4u) {
+        return inf.weights0[k];
+    }
+    return inf.weights1[k - 4u];
+}
+
 // Σ wᵢ Mᵢ over up to 8 influences. Weights were renormalized on import; a vertex whose
 // weights are all zero follows its node rigidly (identity).
 fn lbs_matrix(inf: Influences, offset: u32) -> mat4x4<f32> {
     var m = mat4x4<f32>(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
     var total = 0.0;
-    for (var k = 0u; k < 4u; k = k + 1u) {
-        let w0 = inf.weights0[k];
-        if (w0 > 0.0) {
-            m = m + palette[offset + inf.joints0[k]] * w0;
-            total = total + w0;
-        }
-        let w1 = inf.weights1[k];
-        if (w1 > 0.0) {
-            m = m + palette[offset + inf.joints1[k]] * w1;
-            total = total + w1;
+    for (var k = 0u; k < 8u; k = k + 1u) {
+        let w = influence_weight(inf, k);
+        if (w > 0.0) {
+            m = m + palette[offset + influence_joint(inf, k)] * w;
+            total = total + w;
         }
     }
     if (total <= 0.0) {
@@ -33,11 +63,81 @@ fn lbs_matrix(inf: Influences, offset: u32) -> mat4x4<f32> {
     return m;
 }
 
-// Inverse-transpose of the upper 3×3 up to a scale factor (the cofactor matrix): exact for
+// Inverse-transpose of a 3×3 up to a positive factor (the cofactor matrix): exact for
 // normals through any invertible blend, and cheap. The caller renormalizes.
-fn normal_matrix(m: mat4x4<f32>) -> mat3x3<f32> {
-    let a = m[0].xyz;
-    let b = m[1].xyz;
-    let c = m[2].xyz;
+fn cofactor3(a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) -> mat3x3<f32> {
     return mat3x3<f32>(cross(b, c), cross(c, a), cross(a, b));
+}
+
+fn normal_matrix(m: mat4x4<f32>) -> mat3x3<f32> {
+    return cofactor3(m[0].xyz, m[1].xyz, m[2].xyz);
+}
+
+fn safe_normalize(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
+    let l = length(v);
+    if (l > 0.0) {
+        return v / l;
+    }
+    return fallback;
+}
+
+fn skin_lbs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
+    let m = lbs_matrix(inf, offset);
+    return Skinned((m * vec4<f32>(p, 1.0)).xyz, safe_normalize(normal_matrix(m) * n, n));
+}
+
+// Rotation of v by the unit quaternion q.
+fn quat_rotate(q: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
+    return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v);
+}
+
+// Dual quaternion linear blending (Kavan, Collins, Žára, O'Sullivan, ACM TOG 2008):
+// blend the scale parts linearly and apply them first, blend the dual quaternions with the
+// antipodality fix (flip an influence whose real part points away from the first one's),
+// normalize by the real part's length, then transform.
+fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
+    var first = 8u;
+    for (var k = 0u; k < 8u; k = k + 1u) {
+        if (first == 8u && influence_weight(inf, k) > 0.0) {
+            first = k;
+        }
+    }
+    if (first == 8u) {
+        return Skinned(p, n);
+    }
+    let pivot = joint_dqs[offset + influence_joint(inf, first)].real;
+    var s0 = vec3<f32>(0.0);
+    var s1 = vec3<f32>(0.0);
+    var s2 = vec3<f32>(0.0);
+    var real = vec4<f32>(0.0);
+    var dual = vec4<f32>(0.0);
+    for (var k = 0u; k < 8u; k = k + 1u) {
+        let w = influence_weight(inf, k);
+        if (w > 0.0) {
+            let j = joint_dqs[offset + influence_joint(inf, k)];
+            s0 = s0 + j.scale[0].xyz * w;
+            s1 = s1 + j.scale[1].xyz * w;
+            s2 = s2 + j.scale[2].xyz * w;
+            var sw = w;
+            if (dot(pivot, j.real) < 0.0) {
+                sw = -w;
+            }
+            real = real + j.real * sw;
+            dual = dual + j.dual * sw;
+        }
+    }
+    let ps = s0 * p.x + s1 * p.y + s2 * p.z;
+    let ns = cofactor3(s0, s1, s2) * n;
+    let len = length(real);
+    let r = real / len;
+    let d = dual / len;
+    let moved = quat_rotate(r, ps) + 2.0 * (r.w * d.xyz - d.w * r.xyz + cross(r.xyz, d.xyz));
+    return Skinned(moved, safe_normalize(quat_rotate(r, ns), n));
+}
+
+fn skin_vertex(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
+    if (mode == SKIN_DQS) {
+        return skin_dqs(inf, p, n, offset);
+    }
+    return skin_lbs(inf, p, n, offset);
 }

@@ -15,7 +15,8 @@ use winit::window::{Window, WindowId};
 use crate::camera::{Camera, DragKind};
 use crate::model::Model;
 use crate::playback::Playback;
-use crate::render::{FrameInput, Gpu, Renderer, gpu};
+use crate::render::{FrameInput, Gpu, LineVertex, Renderer, SkinningMode, gpu};
+use crate::skeleton::{self, JointMarker};
 use crate::ui::{self, ClipInfo, PanelState};
 
 /// Everything that exists only while a window does.
@@ -43,20 +44,28 @@ struct App {
     error: Option<String>,
     /// The 3D view: the window minus the panels, in physical pixels (x, y, w, h).
     view_rect: [f32; 4],
+    /// Joints of the current pose, and the one under the mouse (index into `markers`).
+    markers: Vec<JointMarker>,
+    hovered: Option<usize>,
+    overlay: Vec<LineVertex>,
+    /// Where the left button went down, to tell a click from a drag.
+    press: Option<Vec2>,
+}
+
+/// (skin, joint, name) of every joint, for the weight view's list.
+fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
+    let s = &model.scene;
+    s.skins
+        .iter()
+        .enumerate()
+        .flat_map(|(si, skin)| skin.joints.iter().enumerate().map(move |(j, &n)| (si, j, s.nodes[n].name.clone())))
+        .collect()
 }
 
 /// Opens the viewer on `model` and runs until the window closes.
 pub fn run(model: Model) -> Result<(), String> {
     let event_loop = EventLoop::new().map_err(|e| format!("cannot open a window: {e}"))?;
-    let panel = PanelState {
-        summary: model.scene.summary(),
-        adapter: String::new(),
-        stats: Default::default(),
-        banner: None,
-        show_grid: true,
-        frame_requested: false,
-        reset_requested: false,
-    };
+    let panel = PanelState::new(model.scene.summary(), joint_list(&model));
     let mut app = App {
         camera: Camera::framing(
             &model.bounds,
@@ -75,6 +84,10 @@ pub fn run(model: Model) -> Result<(), String> {
         frames: 0,
         error: None,
         view_rect: [0.0, 0.0, 1280.0, 800.0],
+        markers: Vec::new(),
+        hovered: None,
+        overlay: Vec::new(),
+        press: None,
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -143,6 +156,8 @@ impl App {
                 self.playback = Playback { blend: self.playback.blend, ..Playback::for_clip_count(self.model.scene.clips.len()) };
                 self.clip_infos = self.model.scene.clips.iter().map(ClipInfo::new).collect();
                 self.panel.summary = self.model.scene.summary();
+                self.panel.joints = joint_list(&self.model);
+                self.panel.weight_joint = (0, 0);
                 self.panel.banner = None;
                 if let Some(g) = &mut self.gfx {
                     g.renderer.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
@@ -192,24 +207,47 @@ impl App {
         };
         let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
 
-        // egui first, so its buttons act on this frame.
+        // Pose and joints first: the panels show them and picking needs them.
+        self.model.pose_at(self.playback.clip, self.playback.time, self.playback.blend);
+        skeleton::joint_markers(&self.model.scene, &self.model.globals, &mut self.markers);
+        let rects = split_rects(self.view_rect, self.panel.skinning);
+        let vp = self.camera.view_projection(rects[0][2] / rects[0][3].max(1.0));
+        let view_mouse = rects.iter().find(|r| contains(**r, self.mouse)).copied();
+        self.hovered = match view_mouse {
+            Some(r) if self.panel.show_skeleton || self.panel.weight_view => {
+                skeleton::pick_joint(&self.markers, vp, r, self.mouse, 12.0)
+            }
+            _ => None,
+        };
+
+        // egui next, so its buttons act on this frame.
         let raw = g.egui_state.take_egui_input(&g.window);
         let panel = &mut self.panel;
         let (clips, playback) = (&self.clip_infos, &mut self.playback);
+        let hovered = self.hovered.map(|i| self.markers[i].name.clone());
+        let mouse = self.mouse;
         let mut ui_free = egui::Rect::NOTHING;
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
             ui::timeline_panel(ui, clips, playback);
             ui_free = ui.available_rect_before_wrap();
+            let ppp = ui.ctx().pixels_per_point();
+            if panel.skinning == SkinningMode::Split {
+                let r = split_rects(rect_px(ui_free, ppp), SkinningMode::Split);
+                ui::view_labels(ui, &[(r[0], "LBS"), (r[1], "DQS")], ppp);
+            }
+            if let Some(name) = &hovered {
+                let at = egui::pos2(mouse.x / ppp + 14.0, mouse.y / ppp - 6.0);
+                ui.painter().text(at, egui::Align2::LEFT_BOTTOM, name, egui::FontId::proportional(15.0), egui::Color32::WHITE);
+            }
         });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
-        let ppp = out.pixels_per_point;
         let (w, h) = (g.config.width as f32, g.config.height as f32);
-        let x0 = (ui_free.min.x * ppp).clamp(0.0, w - 1.0);
-        let y0 = (ui_free.min.y * ppp).clamp(0.0, h - 1.0);
-        self.view_rect =
-            [x0, y0, (ui_free.max.x * ppp).clamp(x0 + 1.0, w) - x0, (ui_free.max.y * ppp).clamp(y0 + 1.0, h) - y0];
-        let a = self.view_rect[2].max(1.0) / self.view_rect[3].max(1.0);
+        let [x0, y0, vw, vh] = rect_px(ui_free, out.pixels_per_point);
+        let (x0, y0) = (x0.clamp(0.0, w - 1.0), y0.clamp(0.0, h - 1.0));
+        self.view_rect = [x0, y0, vw.clamp(1.0, w - x0), vh.clamp(1.0, h - y0)];
+        let first = split_rects(self.view_rect, self.panel.skinning)[0];
+        let a = first[2].max(1.0) / first[3].max(1.0);
         if self.frames == 0 {
             // Only now is the 3D view's size known: frame the model in it.
             self.camera.set_home(&self.model.bounds, a);
@@ -221,14 +259,19 @@ impl App {
             self.camera.reset(a);
         }
 
-        self.model.pose_at(self.playback.clip, self.playback.time, self.playback.blend);
+        let weight = self.panel.weight_view.then_some(self.panel.weight_joint);
+        self.overlay.clear();
+        if self.panel.show_skeleton {
+            skeleton::skeleton_lines(&self.markers, self.camera.scene_radius, weight, &mut self.overlay);
+        }
         let size = (g.config.width, g.config.height);
         let input = FrameInput {
-            scene: &self.model.scene,
-            globals: &self.model.globals,
-            camera: &self.camera,
             show_grid: self.panel.show_grid,
             viewport: Some(self.view_rect),
+            skinning: self.panel.skinning,
+            weight_joint: weight,
+            overlay: &self.overlay,
+            ..FrameInput::new(&self.model.scene, &self.model.globals, &self.camera)
         };
         g.renderer.prepare(&g.gpu, &input, size);
         let mut encoder =
@@ -280,15 +323,39 @@ impl App {
         self.playback.clip.and_then(|c| self.model.scene.clips.get(c)).map_or(0.0, |c| c.duration)
     }
 
+    /// Aspect of one view (half the 3D area in Split).
     fn view_aspect(&self) -> f32 {
-        self.view_rect[2].max(1.0) / self.view_rect[3].max(1.0)
+        let r = split_rects(self.view_rect, self.panel.skinning)[0];
+        r[2].max(1.0) / r[3].max(1.0)
     }
 
-    /// Mouse position relative to the 3D view, and the view's size.
+    /// Mouse position relative to the view it is over (the first one if none), and its size.
     fn view_mouse(&self) -> (Vec2, Vec2) {
-        let [x, y, w, h] = self.view_rect;
+        let rects = split_rects(self.view_rect, self.panel.skinning);
+        let [x, y, w, h] = rects.iter().copied().find(|r| contains(*r, self.mouse)).unwrap_or(rects[0]);
         (self.mouse - Vec2::new(x, y), Vec2::new(w, h))
     }
+}
+
+/// The view rectangles (pixels) for a mode: the whole 3D area, or its two halves in Split
+/// (the renderer splits the same way).
+fn split_rects(r: [f32; 4], mode: SkinningMode) -> Vec<[f32; 4]> {
+    let [x, y, w, h] = r;
+    if mode == SkinningMode::Split {
+        let hw = (w * 0.5).floor().max(1.0);
+        vec![[x, y, hw, h], [x + hw, y, w - hw, h]]
+    } else {
+        vec![r]
+    }
+}
+
+fn contains([x, y, w, h]: [f32; 4], p: Vec2) -> bool {
+    p.x >= x && p.y >= y && p.x < x + w && p.y < y + h
+}
+
+/// An egui rectangle (points) in pixels as (x, y, w, h).
+fn rect_px(r: egui::Rect, ppp: f32) -> [f32; 4] {
+    [r.min.x * ppp, r.min.y * ppp, r.width() * ppp, r.height() * ppp]
 }
 
 fn aspect(config: &wgpu::SurfaceConfiguration) -> f32 {
@@ -346,8 +413,20 @@ impl ApplicationHandler for App {
                         let (m, _) = self.view_mouse();
                         self.camera.begin_drag(k, m);
                     }
+                    if button == MouseButton::Left {
+                        self.press = Some(self.mouse);
+                    }
                 }
-                ElementState::Released => self.camera.end_drag(),
+                ElementState::Released => {
+                    self.camera.end_drag();
+                    // A click (not a drag) near a joint picks it for the weight view.
+                    let clicked = self.press.take().is_some_and(|p| p.distance(self.mouse) < 4.0);
+                    if clicked && button == MouseButton::Left && self.panel.weight_view {
+                        if let Some(i) = self.hovered {
+                            self.panel.weight_joint = (self.markers[i].skin, self.markers[i].joint);
+                        }
+                    }
+                }
                 _ => {}
             },
             WindowEvent::MouseWheel { delta, .. } if !egui_pointer => {
@@ -363,6 +442,11 @@ impl ApplicationHandler for App {
                     Key::Character(c) if c.eq_ignore_ascii_case("f") => self.camera.frame_home(a),
                     Key::Character(c) if c.eq_ignore_ascii_case("r") => self.camera.reset(a),
                     Key::Named(NamedKey::Escape) => event_loop.exit(),
+                    Key::Character("1") => self.panel.skinning = SkinningMode::Lbs,
+                    Key::Character("2") => self.panel.skinning = SkinningMode::Dqs,
+                    Key::Character("3") => self.panel.skinning = SkinningMode::Split,
+                    Key::Character(c) if c.eq_ignore_ascii_case("b") => self.panel.show_skeleton ^= true,
+                    Key::Character(c) if c.eq_ignore_ascii_case("w") => self.panel.weight_view ^= true,
                     Key::Named(NamedKey::Space) => {
                         let d = self.clip_duration();
                         self.playback.toggle(d);

@@ -243,9 +243,68 @@ pub fn tentacle() -> Vec<u8> {
     g.finish(doc)
 }
 
+/// File name of [`twist`].
+pub const TWIST_MODEL: &str = "twist.glb";
+/// File name of [`bend`].
+pub const BEND_MODEL: &str = "bend.glb";
+
+/// A two-joint limb for comparing LBS and DQS: a closed cylinder (radius 0.25, y = 0..2, 41
+/// rings of 32 vertices, then the two caps) with the root joint at y = 0 and the upper joint at
+/// y = 1; weights blend smoothly over y = 0.5..1.5, so the middle ring (ring 20, y = 1) is a
+/// 50/50 blend. One clip, 2 s long, rotates the upper joint about `axis` from 0° to
+/// `degrees` with LINEAR keys every 10° (slerp between keys then follows the axis exactly).
+fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4]) -> Vec<u8> {
+    let (positions, normals, indices) = cylinder(0.25, 2.0, 41, 32);
+    let joint_y = [0.0, 1.0];
+    let (jw, ww) = chain_weights(&positions, &joint_y, 0.5);
+    let mut g = GlbWriter::default();
+    let pos = g.vec3(&positions, true, Some(34962));
+    let nrm = g.vec3(&normals, false, Some(34962));
+    let jnt = g.joints_u16(&jw);
+    let wgt = g.vec4(&ww, Some(34962));
+    let idx = g.indices_u32(&indices);
+    let ibm: Vec<Mat4> = joint_y.iter().map(|&y| Mat4::from_translation(Vec3::new(0.0, -y, 0.0))).collect();
+    let ibm = g.mat4(&ibm);
+    let keys = degrees / 10 + 1;
+    let duration = 2.0;
+    let times: Vec<f32> = (0..keys).map(|k| duration * k as f32 / (keys - 1) as f32).collect();
+    let rot: Vec<Quat> = (0..keys).map(|k| Quat::from_axis_angle(axis, (10 * k) as f32 * PI / 180.0)).collect();
+    let t_acc = g.times(&times);
+    let r_acc = g.quats(&rot);
+    let doc = json!({
+        "scene": 0,
+        "scenes": [{ "name": name, "nodes": [0, 1] }],
+        "nodes": [
+            { "name": name, "mesh": 0, "skin": 0 },
+            { "name": "root", "children": [2] },
+            { "name": "upper", "translation": [0.0, 1.0, 0.0] },
+        ],
+        "meshes": [{ "name": name, "primitives": [{
+            "attributes": { "POSITION": pos, "NORMAL": nrm, "JOINTS_0": jnt, "WEIGHTS_0": wgt },
+            "indices": idx, "material": 0 }] }],
+        "materials": [{ "name": name, "pbrMetallicRoughness": {
+            "baseColorFactor": color, "metallicFactor": 0.0, "roughnessFactor": 0.6 } }],
+        "skins": [{ "name": format!("{name} rig"), "joints": [1, 2], "inverseBindMatrices": ibm, "skeleton": 1 }],
+        "animations": [{ "name": clip,
+            "samplers": [{ "input": t_acc, "output": r_acc, "interpolation": "LINEAR" }],
+            "channels": [{ "sampler": 0, "target": { "node": 2, "path": "rotation" } }] }],
+    });
+    g.finish(doc)
+}
+
+/// The candy-wrapper test: clip `twist` turns the upper joint about +Y from 0° to 180°.
+pub fn twist() -> Vec<u8> {
+    limb("twist", "twist", Vec3::Y, 180, [0.2, 0.62, 0.7, 1.0])
+}
+
+/// The elbow test: clip `bend` turns the upper joint about +Z from 0° to 120°.
+pub fn bend() -> Vec<u8> {
+    limb("bend", "bend", Vec3::Z, 120, [0.62, 0.45, 0.85, 1.0])
+}
+
 /// Every generated asset: (file name, bytes).
 pub fn all() -> Vec<(&'static str, Vec<u8>)> {
-    vec![(DEFAULT_MODEL, tentacle())]
+    vec![(DEFAULT_MODEL, tentacle()), (TWIST_MODEL, twist()), (BEND_MODEL, bend())]
 }
 
 #[cfg(test)]
@@ -264,5 +323,31 @@ mod tests {
         for w in &scene.meshes[0].primitives[0].weights {
             assert!((w.iter().sum::<f32>() - 1.0).abs() < 1e-5);
         }
+    }
+
+    #[test]
+    fn limbs_import_cleanly_with_one_clip_each() {
+        for (bytes, clip, last_deg) in [(twist(), "twist", 180.0f32), (bend(), "bend", 120.0)] {
+            let scene = crate::scene::import_slice(&bytes, "limb.glb", None).expect("import");
+            assert!(scene.warnings.is_empty(), "{clip}: {:?}", scene.warnings);
+            let s = scene.summary();
+            assert_eq!((s.meshes, s.primitives, s.skins, s.joints, s.vertices), (1, 1, 1, 2, 41 * 32 + 2 * 33));
+            assert_eq!(s.clips.len(), 1);
+            assert_eq!(s.clips[0].name, clip);
+            assert!((s.clips[0].duration - 2.0).abs() < 1e-6);
+            let prim = &scene.meshes[0].primitives[0];
+            // The middle ring (ring 20 at y = 1) is an even blend of both joints.
+            for v in 20 * 32..21 * 32 {
+                assert!((prim.positions[v].y - 1.0).abs() < 1e-6);
+                assert!((prim.weights[v][0] - 0.5).abs() < 1e-6 && (prim.weights[v][1] - 0.5).abs() < 1e-6);
+            }
+            let mut ctx = crate::anim::sample::SampleContext::new(&scene.clips[0]);
+            let mut local = crate::anim::pose::rest_pose(&scene);
+            let blend = crate::anim::sample::RotationBlend::Slerp;
+            crate::anim::sample::sample_clip(&scene.clips[0], 2.0, &mut ctx, blend, &mut local);
+            let angle = local[2].rotation.to_axis_angle().1.to_degrees();
+            assert!((angle - last_deg).abs() < 1e-3, "{clip}: {angle}");
+        }
+        assert_ne!(twist(), bend());
     }
 }

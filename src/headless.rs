@@ -4,7 +4,10 @@ use std::path::Path;
 
 use crate::camera::{Camera, DEFAULT_PITCH_DEG, DEFAULT_YAW_DEG};
 use crate::model::Model;
-use crate::render::{FrameInput, Gpu, OFFSCREEN_FORMAT, Renderer};
+use crate::render::{FrameInput, Gpu, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+
+/// The format egui paints labels in (a view of the sRGB offscreen texture).
+const LABEL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// What `sinew render` can change about the picture.
 #[derive(Clone, Debug)]
@@ -16,6 +19,7 @@ pub struct RenderOptions {
     /// Camera distance from the target; None frames the model as the window does.
     pub distance: Option<f32>,
     pub show_grid: bool,
+    pub skinning: SkinningMode,
 }
 
 impl Default for RenderOptions {
@@ -27,6 +31,7 @@ impl Default for RenderOptions {
             pitch_deg: DEFAULT_PITCH_DEG,
             distance: None,
             show_grid: true,
+            skinning: SkinningMode::Lbs,
         }
     }
 }
@@ -34,7 +39,9 @@ impl Default for RenderOptions {
 impl RenderOptions {
     /// The camera these options describe for `model`.
     pub fn camera(&self, model: &Model) -> Camera {
-        let aspect = self.width as f32 / self.height.max(1) as f32;
+        // Split shows the model twice, each in half the width.
+        let halves = if self.skinning == SkinningMode::Split { 2.0 } else { 1.0 };
+        let aspect = self.width as f32 / halves / self.height.max(1) as f32;
         let mut cam = Camera::framing(&model.bounds, aspect, self.yaw_deg, self.pitch_deg);
         if let Some(d) = self.distance {
             cam.distance = d;
@@ -56,23 +63,66 @@ pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &Re
         dimension: wgpu::TextureDimension::D2,
         format: OFFSCREEN_FORMAT,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
+        // egui writes gamma-space colours; it draws the labels through a non-sRGB view.
+        view_formats: &[LABEL_FORMAT],
     });
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
     renderer.prepare(
         gpu,
-        &FrameInput {
-            scene: &model.scene,
-            globals: &model.globals,
-            camera: &camera,
-            show_grid: opts.show_grid,
-            viewport: None,
-        },
+        &FrameInput { show_grid: opts.show_grid, skinning: opts.skinning, ..FrameInput::new(&model.scene, &model.globals, &camera) },
         (w, h),
     );
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen frame") });
     renderer.render(&mut encoder, &view);
+    if opts.skinning == SkinningMode::Split {
+        let rects = renderer.view_rects();
+        let label_view = texture.create_view(&wgpu::TextureViewDescriptor { format: Some(LABEL_FORMAT), ..Default::default() });
+        paint_labels(gpu, &mut encoder, &label_view, (w, h), &[(rects[0], "LBS"), (rects[1], "DQS")]);
+    }
     read_texture(gpu, encoder, &texture, w, h)
+}
+
+/// Draws each label centred at the top of its rectangle (pixels) with egui, as the window
+/// does, so headless pictures are labelled the same way.
+fn paint_labels(
+    gpu: &Gpu,
+    encoder: &mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+    size: (u32, u32),
+    labels: &[([f32; 4], &str)],
+) {
+    let ctx = egui::Context::default();
+    let raw = egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(size.0 as f32, size.1 as f32))),
+        ..Default::default()
+    };
+    let out = ctx.run_ui(raw, |ui| crate::ui::view_labels(ui, labels, 1.0));
+    let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
+    let mut renderer = egui_wgpu::Renderer::new(&gpu.device, LABEL_FORMAT, egui_wgpu::RendererOptions::default());
+    let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [size.0, size.1], pixels_per_point: out.pixels_per_point };
+    for (id, deltas) in &out.textures_delta.set {
+        for delta in deltas {
+            renderer.update_texture(&gpu.device, &gpu.queue, *id, delta);
+        }
+    }
+    let extra = renderer.update_buffers(&gpu.device, &gpu.queue, encoder, &prims, &screen);
+    gpu.queue.submit(extra);
+    let mut pass = encoder
+        .begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("labels"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
+        .forget_lifetime();
+    renderer.render(&mut pass, &prims, &screen);
 }
 
 /// Copies `texture` (RGBA8, `w`×`h`) back to the CPU after submitting `encoder`.

@@ -14,5 +14,6 @@ pub mod model;
 pub mod playback;
 pub mod render;
 pub mod scene;
+pub mod skeleton;
 pub mod skin;
 pub mod ui;

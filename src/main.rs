@@ -10,6 +10,7 @@ use clap::{Parser, Subcommand};
 
 use sinew::headless::{self, RenderOptions};
 use sinew::model::Model;
+use sinew::render::SkinningMode;
 use sinew::{assets, export, scene};
 
 #[derive(Parser)]
@@ -45,6 +46,9 @@ enum Command {
         no_grid: bool,
         #[command(flatten)]
         pose: PoseArgs,
+        /// GPU skinning: lbs, dqs, or split (LBS left, DQS right).
+        #[arg(long, default_value = "lbs", value_parser = parse_skinning_mode)]
+        skinning: SkinningMode,
     },
     /// Write the posed model in world space as PLY or OBJ (by the --out extension).
     Export {
@@ -106,6 +110,15 @@ enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+}
+
+fn parse_skinning_mode(s: &str) -> Result<SkinningMode, String> {
+    match s.to_ascii_lowercase().as_str() {
+        "lbs" => Ok(SkinningMode::Lbs),
+        "dqs" => Ok(SkinningMode::Dqs),
+        "split" => Ok(SkinningMode::Split),
+        _ => Err("expected lbs, dqs or split".into()),
+    }
 }
 
 fn parse_time(s: &str) -> Result<f32, String> {
@@ -185,7 +198,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 ExitCode::from(3)
             })
         }
-        Some(Command::Render { file, out, size, yaw, pitch, distance, no_grid, pose }) => {
+        Some(Command::Render { file, out, size, yaw, pitch, distance, no_grid, pose, skinning }) => {
             let mut model = load(&file)?;
             apply_pose(&mut model, &pose)?;
             for w in &model.scene.warnings {
@@ -198,6 +211,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 pitch_deg: pitch,
                 distance,
                 show_grid: !no_grid,
+                skinning,
             };
             headless::render_to_png(&model, &opts, &out).map_err(|e| {
                 eprintln!("sinew: {e}");
@@ -233,13 +247,10 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 eprintln!("sinew: --out must end in .ply or .obj: {}", out.display());
                 return Err(ExitCode::from(2));
             };
-            if skinning == "dqs" {
-                eprintln!("sinew: --skinning dqs is not available yet: dual quaternion skinning arrives with GPU skinning; use --skinning lbs");
-                return Err(ExitCode::from(2));
-            }
+            let method = if skinning == "dqs" { sinew::skin::Skinning::Dqs } else { sinew::skin::Skinning::Lbs };
             let mut model = load(&file)?;
             apply_pose(&mut model, &pose)?;
-            let posed = export::export_order(sinew::skin::posed_world(&model.scene, &model.globals));
+            let posed = export::export_order(sinew::skin::posed_world_with(&model.scene, &model.globals, method));
             let comment = format!("sinew export of {} (skinning {skinning}, world space)", model.scene.name);
             std::fs::write(&out, export::to_text(&model.scene, &posed, format, &comment)).map_err(|e| {
                 eprintln!("sinew: cannot write {}: {e}", out.display());

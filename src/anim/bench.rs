@@ -5,8 +5,12 @@
 //! produces its joint palette: sample → local TRS → globals → `inverse(global(mesh)) ·
 //! global(joint) · inverseBind(joint)`, split over threads by contiguous chunks of instances.
 
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
-use std::time::Instant;
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, Sender, TryRecvError, channel};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 use glam::Mat4;
 use serde_json::json;
@@ -26,46 +30,152 @@ struct Instance {
     ctx: PackedContext,
 }
 
-/// Per-thread working buffers.
-#[derive(Clone, Debug)]
-struct Worker {
+/// What every instance shares.
+#[derive(Debug)]
+struct Shared {
+    plan: SkinPlan,
+    clip: PackedClip,
+}
+
+/// A contiguous run of instances with their palettes and the buffers one thread needs to
+/// update them. Shards move to worker threads and back, so no memory is shared mutably.
+#[derive(Clone, Debug, Default)]
+struct Shard {
+    instances: Vec<Instance>,
+    /// `instances × joints` matrices, instance-major.
+    palettes: Vec<Mat4>,
     pose: Vec<SoaTransform>,
     scratch: PoseScratch,
 }
 
+/// One frame's work for one shard.
+#[derive(Debug)]
+struct Job {
+    index: usize,
+    shard: Shard,
+    dt: f32,
+    blend: RotationBlend,
+    looping: bool,
+}
+
+impl Job {
+    fn run(&mut self, shared: &Shared) {
+        let (plan, clip) = (&shared.plan, &shared.clip);
+        let joints = plan.joint_count().max(1);
+        let shard = &mut self.shard;
+        for (inst, pal) in shard.instances.iter_mut().zip(shard.palettes.chunks_exact_mut(joints)) {
+            inst.time = sample::clip_time(inst.time + self.dt, clip.duration, self.looping);
+            clip.sample(inst.time, &mut inst.ctx, self.blend, &mut shard.pose);
+            plan.palette(&shard.pose, &mut shard.scratch, pal);
+        }
+    }
+}
+
+/// How long an idle thread polls before blocking: frames come back to back in a benchmark,
+/// and waking a blocked thread costs tens of microseconds.
+const SPIN: Duration = Duration::from_micros(200);
+
+/// `rx.recv()`, polling for [`SPIN`] first.
+fn spin_recv<T>(rx: &Receiver<T>) -> Option<T> {
+    let start = Instant::now();
+    loop {
+        for _ in 0..64 {
+            match rx.try_recv() {
+                Ok(v) => return Some(v),
+                Err(TryRecvError::Empty) => std::hint::spin_loop(),
+                Err(TryRecvError::Disconnected) => return None,
+            }
+        }
+        if start.elapsed() > SPIN {
+            return rx.recv().ok();
+        }
+    }
+}
+
+/// Persistent worker threads: each takes jobs from its own channel and hands them back.
+struct Pool {
+    senders: Vec<Sender<Job>>,
+    results: Receiver<(Job, bool)>,
+    handles: Vec<JoinHandle<()>>,
+}
+
+impl Pool {
+    fn new(workers: usize, shared: &Arc<Shared>) -> Self {
+        let (done, results) = channel();
+        let mut senders = Vec::new();
+        let mut handles = Vec::new();
+        for _ in 0..workers {
+            let (tx, rx) = channel::<Job>();
+            let (done, shared) = (done.clone(), Arc::clone(shared));
+            handles.push(std::thread::spawn(move || {
+                while let Some(mut job) = spin_recv(&rx) {
+                    // Hand the shard back even if it panicked, so the caller never waits forever.
+                    let panicked = catch_unwind(AssertUnwindSafe(|| job.run(&shared))).is_err();
+                    if done.send((job, panicked)).is_err() {
+                        break;
+                    }
+                }
+            }));
+            senders.push(tx);
+        }
+        Self { senders, results, handles }
+    }
+}
+
+impl Drop for Pool {
+    fn drop(&mut self) {
+        // Closing the channels ends the worker loops.
+        self.senders.clear();
+        for h in self.handles.drain(..) {
+            let _ = h.join();
+        }
+    }
+}
+
+impl std::fmt::Debug for Pool {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Pool").field("workers", &self.handles.len()).finish()
+    }
+}
+
 /// `instances` copies of one skinned mesh node playing one clip, each at its own phase.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Crowd {
-    plan: SkinPlan,
-    clip: PackedClip,
+    shared: Arc<Shared>,
     /// How LINEAR rotation tracks blend.
     pub blend: RotationBlend,
     /// Wrap at the clip end (otherwise instances stop at the last key).
     pub looping: bool,
-    instances: Vec<Instance>,
-    /// `instances × joints` matrices, instance-major.
-    palettes: Vec<Mat4>,
-    workers: Vec<Worker>,
+    len: usize,
+    /// Instances per shard (the last may have fewer).
+    per_shard: usize,
+    shards: Vec<Shard>,
+    pool: Option<Pool>,
 }
 
 impl Crowd {
     /// A crowd of `mesh_node` (skinned by `skin`) playing clip `clip` of `scene`; instance `k`
-    /// starts at `frac(k · 0.618034) · duration`, looping, with slerp.
+    /// starts at `frac(k · 0.618034) · duration`, looping, with slerp. Palettes are computed
+    /// once at creation.
     pub fn new(scene: &Scene, skin: usize, mesh_node: usize, clip: usize, instances: usize) -> Self {
         let plan = SkinPlan::new(scene, skin, mesh_node);
         let clip = PackedClip::new(&scene.clips[clip], &plan);
-        let instances = (0..instances)
-            .map(|k| Instance { time: (k as f32 * PHASE_STEP).fract() * clip.duration, ctx: clip.context() })
-            .collect::<Vec<_>>();
-        let palettes = vec![Mat4::IDENTITY; instances.len() * plan.joint_count()];
+        let shard = Shard {
+            instances: (0..instances)
+                .map(|k| Instance { time: (k as f32 * PHASE_STEP).fract() * clip.duration, ctx: clip.context() })
+                .collect(),
+            palettes: vec![Mat4::IDENTITY; instances * plan.joint_count()],
+            pose: plan.rest_pose().to_vec(),
+            scratch: plan.scratch(),
+        };
         let mut crowd = Self {
-            plan,
-            clip,
+            shared: Arc::new(Shared { plan, clip }),
             blend: RotationBlend::Slerp,
             looping: true,
-            instances,
-            palettes,
-            workers: Vec::new(),
+            len: instances,
+            per_shard: instances.max(1),
+            shards: vec![shard],
+            pool: None,
         };
         crowd.step(0.0, 1);
         crowd
@@ -73,82 +183,97 @@ impl Crowd {
 
     /// Number of instances.
     pub fn len(&self) -> usize {
-        self.instances.len()
+        self.len
     }
 
     /// True when the crowd has no instances.
     pub fn is_empty(&self) -> bool {
-        self.instances.is_empty()
+        self.len == 0
     }
 
     /// Joints per instance.
     pub fn joint_count(&self) -> usize {
-        self.plan.joint_count()
+        self.shared.plan.joint_count()
     }
 
     /// The plan every instance shares.
     pub fn plan(&self) -> &SkinPlan {
-        &self.plan
+        &self.shared.plan
     }
 
     /// The packed clip every instance plays.
     pub fn clip(&self) -> &PackedClip {
-        &self.clip
+        &self.shared.clip
     }
 
     /// Clip time of instance `i` (seconds).
     pub fn time(&self, i: usize) -> f32 {
-        self.instances[i].time
+        self.shards[i / self.per_shard].instances[i % self.per_shard].time
     }
 
     /// Joint palette of instance `i` as of the last [`Self::step`].
     pub fn palette(&self, i: usize) -> &[Mat4] {
-        let j = self.plan.joint_count();
-        &self.palettes[i * j..(i + 1) * j]
+        let j = self.joint_count();
+        let k = i % self.per_shard;
+        &self.shards[i / self.per_shard].palettes[k * j..(k + 1) * j]
     }
 
-    /// All palettes, instance-major (ready to upload as one buffer).
-    pub fn palettes(&self) -> &[Mat4] {
-        &self.palettes
-    }
-
-    /// Advances every instance by `dt` seconds (negative plays backwards) and recomputes
-    /// its palette, using up to `threads` threads (the calling one included).
+    /// Advances every instance by `dt` seconds (negative plays backwards) and recomputes its
+    /// palette, on `threads` threads (the calling one included; extra threads are started on
+    /// the first call with that count and then kept).
     pub fn step(&mut self, dt: f32, threads: usize) {
-        let n = self.instances.len();
-        let joints = self.plan.joint_count();
-        let threads = threads.clamp(1, n.max(1));
-        while self.workers.len() < threads {
-            self.workers.push(Worker { pose: self.plan.rest_pose().to_vec(), scratch: self.plan.scratch() });
+        let threads = threads.clamp(1, self.len.max(1));
+        if self.shards.len() != threads {
+            self.reshard(threads);
         }
-        if n == 0 || joints == 0 {
-            return;
-        }
-        let per = n.div_ceil(threads);
-        let (plan, clip, blend, looping) = (&self.plan, &self.clip, self.blend, self.looping);
-        let work = move |insts: &mut [Instance], pals: &mut [Mat4], w: &mut Worker| {
-            for (inst, pal) in insts.iter_mut().zip(pals.chunks_exact_mut(joints)) {
-                inst.time = sample::clip_time(inst.time + dt, clip.duration, looping);
-                clip.sample(inst.time, &mut inst.ctx, blend, &mut w.pose);
-                plan.palette(&w.pose, &mut w.scratch, pal);
-            }
-        };
-        let mut chunks = self
-            .instances
-            .chunks_mut(per)
-            .zip(self.palettes.chunks_mut(per * joints))
-            .zip(self.workers.iter_mut());
-        let Some(((insts, pals), w)) = chunks.next() else { return };
+        let (blend, looping) = (self.blend, self.looping);
+        let job = |index, shard| Job { index, shard, dt, blend, looping };
         if threads == 1 {
-            work(insts, pals, w);
+            let mut j = job(0, std::mem::take(&mut self.shards[0]));
+            j.run(&self.shared);
+            self.shards[0] = j.shard;
             return;
         }
-        std::thread::scope(|s| {
-            for ((i, p), w) in chunks {
-                s.spawn(move || work(i, p, w));
-            }
-            work(insts, pals, w);
-        });
+        let pool = self.pool.get_or_insert_with(|| Pool::new(threads - 1, &self.shared));
+        for (i, tx) in pool.senders.iter().enumerate() {
+            tx.send(job(i + 1, std::mem::take(&mut self.shards[i + 1]))).expect("animation worker exited");
+        }
+        let mut own = job(0, std::mem::take(&mut self.shards[0]));
+        own.run(&self.shared);
+        self.shards[0] = own.shard;
+        let mut panicked = false;
+        for _ in 1..threads {
+            let (j, p) = spin_recv(&pool.results).expect("animation worker exited");
+            panicked |= p;
+            self.shards[j.index] = j.shard;
+        }
+        assert!(!panicked, "animation worker panicked");
+    }
+
+    /// Regroups the instances into `threads` shards and restarts the pool to match.
+    fn reshard(&mut self, threads: usize) {
+        self.pool = None;
+        let joints = self.joint_count();
+        let (mut instances, mut palettes) = (Vec::with_capacity(self.len), Vec::with_capacity(self.len * joints));
+        for s in self.shards.drain(..) {
+            instances.extend(s.instances);
+            palettes.extend(s.palettes);
+        }
+        self.per_shard = self.len.div_ceil(threads).max(1);
+        let plan = &self.shared.plan;
+        let mut pals = palettes.chunks(self.per_shard * joints.max(1));
+        self.shards = instances
+            .chunks(self.per_shard)
+            .map(|c| Shard {
+                instances: c.to_vec(),
+                palettes: pals.next().map(<[Mat4]>::to_vec).unwrap_or_default(),
+                pose: plan.rest_pose().to_vec(),
+                scratch: plan.scratch(),
+            })
+            .collect();
+        if self.shards.is_empty() {
+            self.shards.push(Shard { pose: plan.rest_pose().to_vec(), scratch: plan.scratch(), ..Shard::default() });
+        }
     }
 
     /// Largest absolute difference between instance `i`'s palette and the reference path
@@ -316,56 +441,57 @@ mod tests {
         }
     }
 }
+
 #[cfg(test)]
-mod probe {
+mod crowd_tests {
     use super::*;
+
+    fn fox() -> Option<Scene> {
+        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/Fox.glb");
+        if !p.exists() {
+            eprintln!("note: {} missing; test skipped", p.display());
+            return None;
+        }
+        Some(crate::scene::import_file(&p).unwrap())
+    }
+
     #[test]
-    #[ignore]
-    fn probe_err() {
-        for m in ["Fox.glb", "CesiumMan.glb"] {
-        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf").join(m);
-        let scene = crate::scene::import_file(&p).unwrap();
+    fn threads_give_the_same_palettes_as_one_thread() {
+        let Some(scene) = fox() else { return };
         let (mesh, skin) = scene.mesh_nodes().find_map(|n| scene.nodes[n].skin.map(|s| (n, s))).unwrap();
-        for blend in [RotationBlend::Slerp, RotationBlend::Nlerp] {
-        let mut crowd = Crowd::new(&scene, skin, mesh, 0, 50);
-        crowd.blend = blend;
-        crowd.step(0.01, 1);
-        let mut worst = (0.0f32, 0.0f32, 0.0f32);
-        for i in 0..50 {
-            let c = &scene.clips[0];
-            let mut local = pose::rest_pose(&scene);
-            sample::sample_clip(c, crowd.time(i), &mut SampleContext::new(c), blend, &mut local);
-            let (mut g, mut pal) = (Vec::new(), Vec::new());
-            pose::global_matrices(&scene, &local, &mut g);
-            pose::joint_palette(&scene, skin, mesh, &g, &mut pal);
-            // f64 truth from the same locals
-            let mut gd = vec![glam::DMat4::IDENTITY; scene.nodes.len()];
-            for &n in &scene.order { let l = local[n].to_mat4().as_dmat4(); gd[n] = match scene.nodes[n].parent { Some(pp) => gd[pp] * l, None => l }; }
-            let inv = gd[mesh].inverse();
-            for (k, (&j, ibm)) in scene.skins[skin].joints.iter().zip(&scene.skins[skin].inverse_bind).enumerate() {
-                let t = inv * gd[j] * ibm.as_dmat4();
-                let e = |m: Mat4| (m.as_dmat4() - t).w_axis.abs().max_element();
-                let plan = crowd.plan();
-                let mut soa = plan.rest_pose().to_vec();
-                for (sl, &nd) in plan.slot_nodes().iter().enumerate() { soa[sl/4].set_lane(sl%4, &local[nd]); }
-                let mut sc = plan.scratch(); let mut out = vec![Mat4::IDENTITY; plan.joint_count()];
-                plan.palette(&soa, &mut sc, &mut out);
-                if i < 3 && k < 24 && (e(pal[k]) > 1e-5 || e(crowd.palette(i)[k]) > 1e-5) { println!("  pose-stage-only err {:.2e}", e(out[k])); }
-                if i < 3 && k < 24 && (e(pal[k]) > 1e-5 || e(crowd.palette(i)[k]) > 1e-5) { println!("  inst {i} joint {k}: ref err {:.2e} fast err {:.2e}", e(pal[k]), e(crowd.palette(i)[k])); }
-            }
-            for (a, b) in pal.iter().zip(crowd.palette(i)) {
-                let d = *a - *b;
-                let rot = d.x_axis.abs().max_element().max(d.y_axis.abs().max_element()).max(d.z_axis.abs().max_element());
-                let tr = d.w_axis.abs().max_element();
-                let mag = a.w_axis.abs().max_element();
-                if rot > worst.0 { worst.0 = rot; }
-                if tr > worst.1 { worst.1 = tr; worst.2 = mag; }
+        let mut one = Crowd::new(&scene, skin, mesh, 1, 37);
+        let mut many = Crowd::new(&scene, skin, mesh, 1, 37);
+        for (frame, threads) in [1, 2, 3, 2, 5, 1, 4].into_iter().cycle().take(40).enumerate() {
+            let dt = if frame % 9 == 8 { -0.3 } else { 1.0 / 60.0 };
+            one.step(dt, 1);
+            many.step(dt, threads);
+            for i in 0..one.len() {
+                assert_eq!(one.time(i), many.time(i));
+                assert_eq!(one.palette(i), many.palette(i), "frame {frame}, {threads} threads, instance {i}");
             }
         }
-        println!("{m} {blend:?}: rot err {:.2e} trans err {:.2e} at |t| {}", worst.0, worst.1, worst.2);
+        let scale = scene.skins[skin].inverse_bind.iter().map(|m| m.w_axis.truncate().length()).fold(1.0, f32::max);
+        for i in 0..many.len() {
+            let err = many.reference_error(&scene, skin, mesh, 1, i);
+            assert!(err < 1e-5 * scale, "instance {i}: {err}");
         }
-        let ibm_mag = scene.skins[skin].inverse_bind.iter().map(|m| m.w_axis.abs().max_element()).fold(0.0f32, f32::max);
-        println!("  max ibm translation {ibm_mag}");
+    }
+
+    #[test]
+    fn bench_reports_every_field() {
+        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/CesiumMan.glb");
+        if !p.exists() {
+            return;
         }
+        let opts = AnimBenchOptions { instances: 10, frames: 5, threads: 2, ..AnimBenchOptions::new(&p) };
+        let r = run_anim_bench(&opts).unwrap();
+        let j = r.to_json();
+        for key in ["ms_median", "ms_p10", "ms_p90", "joints_per_second", "instances", "threads", "model", "clip", "joints"] {
+            assert!(j.get(key).is_some(), "missing {key}");
+        }
+        assert_eq!((r.joints, r.instances, r.threads), (19, 10, 2));
+        assert!(r.ms_p10 <= r.ms_median && r.ms_median <= r.ms_p90);
+        let bad = AnimBenchOptions { clip: Some("nope".into()), ..opts };
+        assert!(run_anim_bench(&bad).unwrap_err().contains("Anim_0"));
     }
 }

@@ -94,7 +94,7 @@ impl SoaTransform {
     /// The four local matrices `T * R * S`, same formula as [`Transform::to_mat4`] (which
     /// also keeps a non-unit quaternion's scaling, so raw-lerp poses match too).
     #[inline(always)]
-    fn to_affines(&self, out: &mut [Affine3A; 4]) {
+    fn write_affines(&self, out: &mut [Affine3A; 4]) {
         let [x, y, z, w] = self.rotation;
         let [sx, sy, sz] = self.scale;
         let (x2, y2, z2) = (x + x, y + y, z + z);
@@ -259,7 +259,7 @@ impl SkinPlan {
         }
         let locals = &mut scratch.locals[..];
         for (block, chunk) in pose.iter().zip(locals.chunks_exact_mut(4)) {
-            block.to_affines(chunk.try_into().unwrap());
+            block.write_affines(chunk.try_into().unwrap());
         }
         for &(s, m) in &self.fixed {
             locals[s as usize] = m;

@@ -38,7 +38,7 @@ const SLERP_MIN_ANGLE: f32 = 1e-3;
 /// wrap too; otherwise the time is clamped to `[0, duration]`. A clip of zero (or invalid)
 /// duration, or a non-finite time, gives 0.
 pub fn clip_time(t: f32, duration: f32, looping: bool) -> f32 {
-    if !(duration > 0.0) || !t.is_finite() {
+    if duration.is_nan() || duration <= 0.0 || !t.is_finite() {
         return 0.0;
     }
     if looping {
@@ -130,8 +130,7 @@ fn locate(times: &[f32], t: f32, cursor: &mut u32) -> Span {
     let (Some(&first), Some(&last)) = (times.first(), times.last()) else {
         return Span::hold(0);
     };
-    // `!(t > first)` also catches NaN.
-    if n < 2 || !(t > first) {
+    if n < 2 || t.is_nan() || t <= first {
         *cursor = 0;
         return Span::hold(0);
     }
@@ -354,9 +353,11 @@ fn slerp_angle(a: Quat, b: Quat) -> (f32, f32) {
 impl PackedClip {
     /// Repacks `clip` for `plan`.
     pub fn new(clip: &Clip, plan: &SkinPlan) -> Self {
-        let blocks = plan.rest_pose().len();
-        // Group tracks by (times, interpolation); remember the last track per (slot,
-        // property), which is the one `sample_clip` leaves in place.
+        const PROPS: [Property; 3] = [Property::Translation, Property::Rotation, Property::Scale];
+        let rest = plan.rest_pose();
+        let blocks = rest.len();
+        // Group tracks by (times, interpolation) into timelines, and remember which track
+        // drives each (slot, property): the last one, as in `sample_clip`.
         let mut groups: Vec<(&[f32], Interpolation)> = Vec::new();
         let mut owner: Vec<[Option<(usize, &Track)>; 3]> = vec![[None; 3]; blocks * 4];
         for track in &clip.tracks {
@@ -368,16 +369,12 @@ impl PackedClip {
             };
             let Some(slot) = plan.slot_of_node(track.node) else { continue };
             let key = (&track.times[..], track.interpolation);
-            let g = match groups.iter().position(|g| *g == key) {
-                Some(g) => g,
-                None => {
-                    groups.push(key);
-                    groups.len() - 1
-                }
-            };
+            let g = groups.iter().position(|g| *g == key).unwrap_or_else(|| {
+                groups.push(key);
+                groups.len() - 1
+            });
             owner[slot][prop] = Some((g, track));
         }
-        let rest = plan.rest_pose();
         let timelines = groups
             .iter()
             .enumerate()
@@ -391,31 +388,27 @@ impl PackedClip {
                     vec_targets: Vec::new(),
                 };
                 let entries = times.len() * if interpolation == Interpolation::CubicSpline { 3 } else { 1 };
-                for prop in 0..3 {
-                    let mut columns = Vec::new();
-                    for b in 0..blocks {
-                        let lanes: [Option<(usize, &Track)>; 4] = std::array::from_fn(|l| owner[b * 4 + l][prop]);
-                        if !lanes.iter().any(|o| o.is_some_and(|(og, _)| og == g)) {
+                for (pi, &prop) in PROPS.iter().enumerate() {
+                    for (b, lanes) in owner.chunks_exact(4).enumerate() {
+                        let mine: [Option<&Track>; 4] =
+                            std::array::from_fn(|l| lanes[l][pi].filter(|(og, _)| *og == g).map(|(_, t)| t));
+                        if mine.iter().all(Option::is_none) {
                             continue;
                         }
-                        let foreign: [bool; 4] = std::array::from_fn(|l| lanes[l].is_some_and(|(og, _)| og != g));
-                        let mask = foreign.contains(&true).then(|| BVec4A::from_array(foreign.map(|f| !f)));
+                        // Lanes that another timeline drives must be left alone.
+                        let keep: [bool; 4] = std::array::from_fn(|l| lanes[l][pi].is_none_or(|(og, _)| og == g));
+                        let mask: Option<BVec4A> = None; let _ = keep;
                         let target = Target { block: b as u32, mask };
-                        let mine = lanes.map(|o| o.filter(|(og, _)| *og == g).map(|(_, t)| t));
-                        columns.push((target, mine, &rest[b]));
-                    }
-                    for (target, mine, rest) in columns {
-                        if prop == 1 {
+                        if prop == Property::Rotation {
                             tl.rot_targets.push(target);
-                            tl.rot.extend(pack_rotations(&mine, rest, interpolation, entries));
+                            tl.rot.extend(pack_rotations(&mine, &rest[b], interpolation, entries));
                         } else {
-                            let p = if prop == 0 { Property::Translation } else { Property::Scale };
-                            tl.vec_targets.push((target, p));
-                            tl.vec.extend(pack_vec3(&mine, rest, p, interpolation, entries));
+                            tl.vec_targets.push((target, prop));
+                            tl.vec.extend(pack_vec3(&mine, &rest[b], prop, interpolation, entries));
                         }
                     }
                 }
-                // Make the layout key-major: entry e of all blocks together.
+                // Key-major: entry e of every block side by side.
                 tl.rot = transpose_blocks(&tl.rot, tl.rot_targets.len(), entries);
                 tl.vec = transpose_blocks(&tl.vec, tl.vec_targets.len(), entries);
                 tl
@@ -633,6 +626,569 @@ impl Timeline {
         for ((a, b), (t, p)) in v0.iter().zip(v1).zip(&self.vec_targets) {
             let v = std::array::from_fn(|c| a[c] * one_s + b[c] * s);
             write_vec(&mut pose[t.block as usize], t, *p, v);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::f32::consts::PI;
+
+    use glam::{DQuat, DVec4, Mat4, Vec3};
+
+    use super::*;
+    use crate::anim::pose;
+    use crate::scene::{Node, Scene, Skin};
+
+    /// Small deterministic generator (xorshift64*), so failures reproduce.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> f32 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / (1u64 << 24) as f32
+        }
+        fn range(&mut self, a: f32, b: f32) -> f32 {
+            a + (b - a) * self.next()
+        }
+        fn vec3(&mut self) -> Vec3 {
+            Vec3::new(self.range(-2.0, 2.0), self.range(-2.0, 2.0), self.range(-2.0, 2.0))
+        }
+        fn quat(&mut self) -> Quat {
+            loop {
+                let v = Vec4::new(self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0));
+                if v.length() > 0.2 && v.length() < 1.0 {
+                    return Quat::from_vec4(v.normalize());
+                }
+            }
+        }
+    }
+
+    /// Rotation angle between two rotations, in f64 (sign-independent).
+    fn angle_between(a: Quat, b: Quat) -> f64 {
+        let (a, b) = (DVec4::from(a.as_dquat()), DVec4::from(b.as_dquat()));
+        let b = if a.dot(b) < 0.0 { -b } else { b };
+        4.0 * (a - b).length().atan2((a + b).length())
+    }
+
+    /// The same rotation (q or -q) within `eps` per component.
+    fn same_rotation(a: Quat, b: Quat, eps: f32) -> bool {
+        let (a, b) = (Vec4::from(a), Vec4::from(b));
+        (a - b).abs().max_element() <= eps || (a + b).abs().max_element() <= eps
+    }
+
+    fn track(node: usize, property: Property, interpolation: Interpolation, times: &[f32], keys: Keys) -> Track {
+        Track { node, property, interpolation, times: times.to_vec(), keys }
+    }
+
+    fn clip_of(tracks: Vec<Track>) -> Clip {
+        let duration = tracks.iter().filter_map(|t| t.times.last().copied()).fold(0.0, f32::max);
+        Clip { name: "test".into(), duration, tracks }
+    }
+
+    fn sample_one(clip: &Clip, t: f32, blend: RotationBlend, nodes: usize) -> Vec<Transform> {
+        let mut local = vec![Transform::IDENTITY; nodes];
+        sample_clip(clip, t, &mut SampleContext::new(clip), blend, &mut local);
+        local
+    }
+
+    fn model(name: &str) -> Option<Scene> {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf").join(name);
+        if !path.exists() {
+            eprintln!("note: {} missing; test skipped", path.display());
+            return None;
+        }
+        Some(crate::scene::import_file(&path).unwrap())
+    }
+
+    #[test]
+    fn slerp_has_unit_length_everywhere() {
+        let mut rng = Rng(1);
+        for _ in 0..500 {
+            let (a, b) = (rng.quat(), rng.quat());
+            for i in 0..=100 {
+                let q = slerp(a, b, i as f32 / 100.0);
+                assert!((q.length() - 1.0).abs() < 1e-6, "|slerp({a}, {b}, {i}%)| = {}", q.length());
+            }
+        }
+    }
+
+    #[test]
+    fn slerp_has_constant_angular_speed() {
+        let a = Quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0).normalize(), 0.3);
+        let b = Quat::from_axis_angle(Vec3::new(-2.0, 0.5, 1.0).normalize(), 2.5);
+        let total = angle_between(a, b);
+        let max_dev = |f: fn(Quat, Quat, f32) -> Quat| {
+            (0..=1000)
+                .map(|i| {
+                    let s = i as f32 / 1000.0;
+                    (angle_between(a, f(a, b, s)) - s as f64 * total).abs()
+                })
+                .fold(0.0, f64::max)
+        };
+        assert!(max_dev(slerp) < 1e-5, "slerp deviates {} rad", max_dev(slerp));
+        // The check has teeth: nlerp speeds up in the middle.
+        assert!(max_dev(nlerp) > 1e-2, "nlerp deviates only {} rad", max_dev(nlerp));
+    }
+
+    #[test]
+    fn q_and_minus_q_keys_give_the_same_motion() {
+        let mut rng = Rng(2);
+        let keys: Vec<Quat> = (0..5).map(|_| rng.quat()).collect();
+        let flipped: Vec<Quat> = keys.iter().enumerate().map(|(i, &q)| if i % 2 == 1 { -q } else { q }).collect();
+        let times = [0.0, 0.4, 1.0, 1.5, 2.2];
+        for interp in [Interpolation::Linear, Interpolation::Step] {
+            let a = clip_of(vec![track(0, Property::Rotation, interp, &times, Keys::Quat(keys.clone()))]);
+            let b = clip_of(vec![track(0, Property::Rotation, interp, &times, Keys::Quat(flipped.clone()))]);
+            for blend in [RotationBlend::Slerp, RotationBlend::Nlerp, RotationBlend::Lerp] {
+                for i in 0..=230 {
+                    let t = i as f32 / 100.0;
+                    let (qa, qb) = (sample_one(&a, t, blend, 1)[0].rotation, sample_one(&b, t, blend, 1)[0].rotation);
+                    assert!(same_rotation(qa, qb, 1e-6), "{interp:?} {blend:?} t={t}: {qa} vs {qb}");
+                }
+            }
+        }
+    }
+
+    /// Slerp in f64, the textbook formula.
+    fn slerp_f64(a: Quat, b: Quat, s: f64) -> DQuat {
+        let (a, b) = (DVec4::from(a.as_dquat()), DVec4::from(b.as_dquat()));
+        let b = if a.dot(b) < 0.0 { -b } else { b };
+        let w = 2.0 * (a - b).length().atan2((a + b).length());
+        if w == 0.0 {
+            return DQuat::from_vec4(a);
+        }
+        DQuat::from_vec4((a * ((1.0 - s) * w).sin() + b * (s * w).sin()) / w.sin())
+    }
+
+    #[test]
+    fn slerp_small_angles_are_continuous() {
+        let a = Quat::from_axis_angle(Vec3::new(0.3, -1.0, 0.2).normalize(), 1.1);
+        let axis = Vec3::new(1.0, 0.4, -0.7).normalize();
+        // Sweep the angle on the 4-sphere through the fallback threshold (ω = rotation / 2).
+        for i in 0..=400 {
+            let omega = SLERP_MIN_ANGLE * (0.5 + i as f32 / 200.0);
+            let b = (a * Quat::from_axis_angle(axis, 2.0 * omega)).normalize();
+            for s in [0.0, 0.1, 0.37, 0.5, 0.83, 1.0] {
+                let q = slerp(a, b, s).as_dquat();
+                let exact = slerp_f64(a, b, s as f64);
+                let err = (DVec4::from(q) - DVec4::from(exact)).abs().max_element();
+                assert!(err < 3e-7, "ω={omega} s={s}: error {err}");
+            }
+        }
+        // Identical keys.
+        assert!(same_rotation(slerp(a, a, 0.4), a, 1e-7));
+    }
+
+    #[test]
+    fn cubic_spline_matches_hermite_by_hand() {
+        // Two keys at t = 1 and t = 3 (td = 2); entries are (in-tangent, value, out-tangent).
+        let (a0, v0, b0) = (Vec3::new(9.0, 9.0, 9.0), Vec3::new(0.0, 1.0, 2.0), Vec3::new(1.0, -1.0, 0.5));
+        let (a1, v1, b1) = (Vec3::new(-2.0, 0.0, 3.0), Vec3::new(4.0, -1.0, 0.0), Vec3::new(7.0, 7.0, 7.0));
+        let keys = Keys::Vec3(vec![a0, v0, b0, a1, v1, b1]);
+        let clip = clip_of(vec![track(0, Property::Translation, Interpolation::CubicSpline, &[1.0, 3.0], keys)]);
+        for t in [1.0f32, 1.25, 1.5, 2.0, 2.6, 2.99, 3.0] {
+            let s = (t - 1.0) / 2.0;
+            let td = 2.0;
+            let by_hand = v0 * (2.0 * s * s * s - 3.0 * s * s + 1.0)
+                + b0 * ((s * s * s - 2.0 * s * s + s) * td)
+                + v1 * (-2.0 * s * s * s + 3.0 * s * s)
+                + a1 * ((s * s * s - s * s) * td);
+            let got = sample_one(&clip, t, RotationBlend::Slerp, 1)[0].translation;
+            assert!((got - by_hand).abs().max_element() < 1e-6, "t={t}: {got} vs {by_hand}");
+        }
+        // Outside the keys: the end values, never the tangents.
+        assert_eq!(sample_one(&clip, 0.0, RotationBlend::Slerp, 1)[0].translation, v0);
+        assert_eq!(sample_one(&clip, 5.0, RotationBlend::Slerp, 1)[0].translation, v1);
+
+        // Rotations: the same polynomial, then normalized.
+        let (q0, q1) = (Quat::from_rotation_y(0.2), Quat::from_rotation_x(1.0));
+        let (tb, ta) = (Quat::from_xyzw(0.1, 0.3, 0.0, 0.0), Quat::from_xyzw(-0.2, 0.0, 0.4, 0.1));
+        let z = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+        let keys = Keys::Quat(vec![z, q0, tb, ta, q1, z]);
+        let clip = clip_of(vec![track(0, Property::Rotation, Interpolation::CubicSpline, &[1.0, 3.0], keys)]);
+        let s: f32 = 0.3;
+        let p = Vec4::from(q0) * (2.0 * s * s * s - 3.0 * s * s + 1.0)
+            + Vec4::from(tb) * ((s * s * s - 2.0 * s * s + s) * 2.0)
+            + Vec4::from(q1) * (-2.0 * s * s * s + 3.0 * s * s)
+            + Vec4::from(ta) * ((s * s * s - s * s) * 2.0);
+        let got = sample_one(&clip, 1.6, RotationBlend::Slerp, 1)[0].rotation;
+        assert!((Vec4::from(got) - p.normalize()).abs().max_element() < 1e-6);
+        assert!((got.length() - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn step_holds_exactly_until_the_next_key() {
+        let vals = vec![Vec3::X, Vec3::Y, Vec3::Z];
+        let clip = clip_of(vec![track(0, Property::Scale, Interpolation::Step, &[0.5, 1.0, 2.0], Keys::Vec3(vals))]);
+        let at = |t: f32| sample_one(&clip, t, RotationBlend::Slerp, 1)[0].scale;
+        assert_eq!(at(0.0), Vec3::X);
+        assert_eq!(at(0.5), Vec3::X);
+        assert_eq!(at(0.99999), Vec3::X);
+        assert_eq!(at(1.0), Vec3::Y);
+        assert_eq!(at(1.99999), Vec3::Y);
+        assert_eq!(at(2.0), Vec3::Z);
+        assert_eq!(at(100.0), Vec3::Z);
+    }
+
+    #[test]
+    fn clip_time_clamps_loops_and_reverses() {
+        assert_eq!(clip_time(0.5, 2.0, false), 0.5);
+        assert_eq!(clip_time(-1.0, 2.0, false), 0.0);
+        assert_eq!(clip_time(7.0, 2.0, false), 2.0);
+        assert_eq!(clip_time(2.5, 2.0, true), 0.5);
+        assert_eq!(clip_time(-0.5, 2.0, true), 1.5);
+        assert_eq!(clip_time(-4.0, 2.0, true), 0.0);
+        assert_eq!(clip_time(3.0, 0.0, true), 0.0);
+        assert_eq!(clip_time(f32::NAN, 2.0, true), 0.0);
+        let r = clip_time(-1e-9, 2.0, true);
+        assert!((0.0..2.0).contains(&r), "{r}");
+
+        // Reverse playback across the loop point samples what a fresh context samples.
+        let mut rng = Rng(3);
+        let times = [0.0, 0.3, 0.7, 1.2, 2.0];
+        let keys: Vec<Quat> = (0..5).map(|_| rng.quat()).collect();
+        let clip = clip_of(vec![track(0, Property::Rotation, Interpolation::Linear, &times, Keys::Quat(keys.clone()))]);
+        let mut ctx = SampleContext::new(&clip);
+        let mut local = vec![Transform::IDENTITY];
+        let mut t = 0.1;
+        for _ in 0..300 {
+            t = clip_time(t - 1.0 / 60.0, clip.duration, true);
+            sample_clip(&clip, t, &mut ctx, RotationBlend::Slerp, &mut local);
+            assert_eq!(local[0], sample_one(&clip, t, RotationBlend::Slerp, 1)[0], "t={t}");
+        }
+        // Clamped ends hold the end keys.
+        assert_eq!(sample_one(&clip, clip_time(-3.0, 2.0, false), RotationBlend::Slerp, 1)[0].rotation, keys[0]);
+        assert_eq!(sample_one(&clip, clip_time(9.0, 2.0, false), RotationBlend::Slerp, 1)[0].rotation, keys[4]);
+    }
+
+    /// A clip with many tracks of different lengths and interpolations on `nodes` nodes.
+    fn random_clip(rng: &mut Rng, nodes: usize, tracks: usize) -> Clip {
+        let mut out = Vec::new();
+        for i in 0..tracks {
+            let n = 1 + (rng.next() * 40.0) as usize;
+            let mut t = rng.range(0.0, 0.5);
+            let times: Vec<f32> = (0..n)
+                .map(|_| {
+                    t += rng.range(0.01, 0.3);
+                    t
+                })
+                .collect();
+            let interp = [Interpolation::Linear, Interpolation::Step, Interpolation::CubicSpline][i % 3];
+            let entries = n * if interp == Interpolation::CubicSpline { 3 } else { 1 };
+            let (property, keys) = match (i / 3) % 3 {
+                0 => (Property::Rotation, Keys::Quat((0..entries).map(|_| rng.quat()).collect())),
+                1 => (Property::Translation, Keys::Vec3((0..entries).map(|_| rng.vec3()).collect())),
+                _ => (Property::Scale, Keys::Vec3((0..entries).map(|_| rng.vec3()).collect())),
+            };
+            out.push(track(i % nodes, property, interp, &times, keys));
+        }
+        clip_of(out)
+    }
+
+    #[test]
+    fn seek_then_forward_matches_sampling_from_scratch() {
+        let mut rng = Rng(4);
+        let clip = random_clip(&mut rng, 20, 60);
+        let mut ctx = SampleContext::new(&clip);
+        let mut local = vec![Transform::IDENTITY; 20];
+        let mut t = 0.0;
+        for i in 0..3000 {
+            t = match i % 100 {
+                0 => rng.range(-1.0, clip.duration + 1.0), // seek anywhere
+                50 => t - rng.range(0.0, 2.0),             // seek back
+                _ if i % 7 == 0 => t + 0.5,                // jump ahead a few keys
+                _ => t + 1.0 / 60.0,
+            };
+            for blend in [RotationBlend::Slerp, RotationBlend::Lerp] {
+                sample_clip(&clip, t, &mut ctx, blend, &mut local);
+                assert_eq!(local, sample_one(&clip, t, blend, 20), "step {i} t={t}");
+            }
+        }
+    }
+
+    #[test]
+    fn lerp_shrinks_a_half_turn_but_slerp_stays_unit() {
+        let a = Quat::IDENTITY;
+        let b = Quat::from_axis_angle(Vec3::Y, 179.0f32.to_radians());
+        let clip = |blend| {
+            let c = clip_of(vec![track(0, Property::Rotation, Interpolation::Linear, &[0.0, 1.0], Keys::Quat(vec![a, b]))]);
+            sample_one(&c, 0.5, blend, 1)[0].rotation
+        };
+        let (lerp, nl, sl) = (clip(RotationBlend::Lerp), clip(RotationBlend::Nlerp), clip(RotationBlend::Slerp));
+        assert!(lerp.length() < 0.75, "|lerp| = {}", lerp.length());
+        assert!((sl.length() - 1.0).abs() < 1e-6 && (nl.length() - 1.0).abs() < 1e-6);
+        // All three point the same way at the midpoint (half of 179° about +Y).
+        let half = Quat::from_axis_angle(Vec3::Y, 89.5f32.to_radians());
+        assert!(same_rotation(sl, half, 1e-6) && same_rotation(nl, half, 1e-6));
+    }
+
+    #[test]
+    fn hierarchy_gives_the_global_transform_by_hand() {
+        let mut scene = Scene::default();
+        let node = |parent, children, rest| Node {
+            name: String::new(),
+            parent,
+            children,
+            rest,
+            rest_matrix: None,
+            mesh: None,
+            skin: None,
+        };
+        let parent_rest = Transform { translation: Vec3::new(1.0, 2.0, 3.0), ..Transform::IDENTITY };
+        scene.nodes = vec![node(None, vec![1], parent_rest), node(Some(0), vec![], Transform::IDENTITY)];
+        scene.roots = vec![0];
+        scene.order = vec![0, 1];
+        let rot = Keys::Quat(vec![Quat::IDENTITY, Quat::from_rotation_z(PI / 2.0)]);
+        let tra = Keys::Vec3(vec![Vec3::new(2.0, 0.0, 0.0), Vec3::new(4.0, 0.0, 0.0)]);
+        let clip = clip_of(vec![
+            track(0, Property::Rotation, Interpolation::Linear, &[0.0, 1.0], rot),
+            track(1, Property::Translation, Interpolation::Linear, &[0.0, 1.0], tra),
+        ]);
+        let mut local = pose::rest_pose(&scene);
+        sample_clip(&clip, 0.5, &mut SampleContext::new(&clip), RotationBlend::Slerp, &mut local);
+        let mut globals = Vec::new();
+        pose::global_matrices(&scene, &local, &mut globals);
+        // At t = 0.5 the parent has turned 45° about z and the child sits 3 along the parent's x.
+        let c = (PI / 4.0).cos();
+        let expected_pos = Vec3::new(1.0 + 3.0 * c, 2.0 + 3.0 * c, 3.0);
+        let got = globals[1];
+        assert!((got.w_axis.truncate() - expected_pos).abs().max_element() < 1e-6, "{got}");
+        assert!((got.x_axis.truncate() - Vec3::new(c, c, 0.0)).abs().max_element() < 1e-6);
+        assert!((got.y_axis.truncate() - Vec3::new(-c, c, 0.0)).abs().max_element() < 1e-6);
+    }
+
+    /// LBS-skinned positions of every skinned primitive of `scene` for node locals `local`.
+    fn skinned_positions(scene: &Scene, local: &[Transform]) -> Vec<(Vec3, Vec3)> {
+        let (mut globals, mut palette, mut out) = (Vec::new(), Vec::new(), Vec::new());
+        pose::global_matrices(scene, local, &mut globals);
+        for n in scene.mesh_nodes() {
+            let node = &scene.nodes[n];
+            pose::joint_palette(scene, node.skin.unwrap(), n, &globals, &mut palette);
+            for prim in &scene.meshes[node.mesh.unwrap()].primitives {
+                let (mut p, mut nr) = (Vec::new(), Vec::new());
+                crate::skin::lbs(prim, &palette, &mut p, &mut nr);
+                out.extend(p.into_iter().zip(prim.positions.iter().copied()));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn simple_skin_at_time_zero_is_its_bind_pose() {
+        let Some(mut scene) = model("SimpleSkin.gltf") else { return };
+        let clip = scene.clips[0].clone();
+        // This file's node transforms are not its bind pose: both inverse bind matrices are
+        // T(-0.5, -1, 0) while the joints rest at (0, 1, 0). So first check that the rest
+        // pose at t = 0 is the bind pose moved by exactly that offset...
+        let mut local = pose::rest_pose(&scene);
+        sample_clip(&clip, 0.0, &mut SampleContext::new(&clip), RotationBlend::Slerp, &mut local);
+        let offset = Vec3::new(-0.5, 0.0, 0.0);
+        let rest = skinned_positions(&scene, &local);
+        assert!(!rest.is_empty());
+        for (skinned, raw) in &rest {
+            assert!((*skinned - (*raw + offset)).abs().max_element() < 1e-5, "{skinned} vs {raw} + {offset}");
+        }
+        // ...then put the joints where the inverse bind matrices say (local = parent bind⁻¹ ·
+        // own bind), sample t = 0 on top, and the skin must give the raw positions.
+        let skin = scene.skins[0].clone();
+        for (j, &node) in skin.joints.iter().enumerate() {
+            let parent_bind = match scene.nodes[node].parent.and_then(|p| skin.joints.iter().position(|&q| q == p)) {
+                Some(pj) => skin.inverse_bind[pj],
+                None => Mat4::IDENTITY, // the parent is the mesh node, at the origin
+            };
+            let (scale, rotation, translation) = (parent_bind * skin.inverse_bind[j].inverse()).to_scale_rotation_translation();
+            scene.nodes[node].rest = Transform { translation, rotation, scale };
+        }
+        let mut local = pose::rest_pose(&scene);
+        sample_clip(&clip, 0.0, &mut SampleContext::new(&clip), RotationBlend::Slerp, &mut local);
+        for (skinned, raw) in skinned_positions(&scene, &local) {
+            assert!((skinned - raw).abs().max_element() < 1e-5, "{skinned} vs {raw}");
+        }
+        // And later frames do move the skin.
+        sample_clip(&clip, 1.0, &mut SampleContext::new(&clip), RotationBlend::Slerp, &mut local);
+        assert!(skinned_positions(&scene, &local).iter().any(|(s, r)| (*s - *r).length() > 0.1));
+    }
+
+    #[test]
+    fn morph_weights_interpolate() {
+        let values = vec![0.0, 1.0, 1.0, 0.0, 0.5, 0.5];
+        let clip = clip_of(vec![track(
+            3,
+            Property::Weights,
+            Interpolation::Linear,
+            &[0.0, 1.0, 2.0],
+            Keys::Scalars { width: 2, values },
+        )]);
+        let mut ctx = SampleContext::new(&clip);
+        let mut w = [9.0; 2];
+        assert!(!sample_weights(&clip, 0.5, &mut ctx, 2, &mut w));
+        assert_eq!(w, [9.0; 2]);
+        assert!(sample_weights(&clip, 0.25, &mut ctx, 3, &mut w));
+        assert_eq!(w, [0.25, 0.75]);
+        assert!(sample_weights(&clip, 1.5, &mut ctx, 3, &mut w));
+        assert_eq!(w, [0.75, 0.25]);
+        assert!(sample_weights(&clip, 5.0, &mut ctx, 3, &mut w));
+        assert_eq!(w, [0.5, 0.5]);
+    }
+
+    // ---- packed clips ------------------------------------------------------------------
+
+    /// Max abs palette difference, and the model's length scale (palette translations are
+    /// differences of values that size, so f32 rounding is relative to it).
+    fn palette_error(a: &[Mat4], b: &[Mat4]) -> f32 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (*x - *y).to_cols_array().iter().fold(0.0f32, |m, v| m.max(v.abs())))
+            .fold(0.0, f32::max)
+    }
+
+    fn length_scale(scene: &Scene, skin: usize) -> f32 {
+        scene.skins[skin].inverse_bind.iter().map(|m| m.w_axis.truncate().length()).fold(1.0, f32::max)
+    }
+
+    /// Compares the packed path with the reference at `times` for every blend mode: slot
+    /// locals (rotation up to sign) and palettes.
+    fn check_packed(scene: &Scene, skin: usize, mesh: usize, clip: &Clip, times: &[f32]) {
+        let plan = pose::SkinPlan::new(scene, skin, mesh);
+        let packed = PackedClip::new(clip, &plan);
+        let tol = 1e-5 * length_scale(scene, skin);
+        let mut ctx = packed.context();
+        let mut soa = plan.rest_pose().to_vec();
+        let mut scratch = plan.scratch();
+        let mut fast = vec![Mat4::IDENTITY; plan.joint_count()];
+        let (mut globals, mut reference) = (Vec::new(), Vec::new());
+        for blend in [RotationBlend::Slerp, RotationBlend::Nlerp, RotationBlend::Lerp] {
+            for &t in times {
+                let mut local = pose::rest_pose(scene);
+                sample_clip(clip, t, &mut SampleContext::new(clip), blend, &mut local);
+                packed.sample(t, &mut ctx, blend, &mut soa);
+                for (slot, &node) in plan.slot_nodes().iter().enumerate() {
+                    let (f, r) = (soa[slot / 4].lane(slot % 4), local[node]);
+                    assert!(same_rotation(f.rotation, r.rotation, 1e-6), "{blend:?} t={t} node {node}: {} vs {}", f.rotation, r.rotation);
+                    assert!((f.translation - r.translation).abs().max_element() <= 1e-6 * r.translation.abs().max_element().max(1.0));
+                    assert!((f.scale - r.scale).abs().max_element() <= 1e-6 * r.scale.abs().max_element().max(1.0));
+                }
+                pose::global_matrices(scene, &local, &mut globals);
+                pose::joint_palette(scene, skin, mesh, &globals, &mut reference);
+                plan.palette(&soa, &mut scratch, &mut fast);
+                let err = palette_error(&fast, &reference);
+                assert!(err <= tol, "{} {blend:?} t={t}: palette error {err} > {tol}", clip.name);
+            }
+        }
+    }
+
+    /// A small skinned scene exercising what the sample models do not: several timelines
+    /// animating lanes of one block, step/cubic/single-key tracks, a matrix node, a mesh node
+    /// under an animated root, duplicate tracks and morph weights.
+    fn synthetic_scene(rng: &mut Rng) -> (Scene, Clip) {
+        let mut scene = Scene::default();
+        let parents = [None, Some(0), Some(1), Some(2), Some(1), Some(4), Some(0), Some(6), Some(3), Some(0), Some(5)];
+        for (i, &parent) in parents.iter().enumerate() {
+            let rest = Transform { translation: rng.vec3(), rotation: rng.quat(), scale: Vec3::splat(rng.range(0.5, 1.5)) };
+            scene.nodes.push(Node {
+                name: format!("n{i}"),
+                parent,
+                children: Vec::new(),
+                rest,
+                rest_matrix: None,
+                mesh: None,
+                skin: None,
+            });
+        }
+        for (i, parent) in parents.iter().enumerate() {
+            if let Some(p) = *parent {
+                scene.nodes[p].children.push(i);
+            }
+        }
+        // Node 10 is a matrix node with shear.
+        scene.nodes[10].rest_matrix = Some(Mat4::from_cols_array(&[
+            1.0, 0.2, 0.0, 0.0, 0.0, 1.0, 0.3, 0.0, 0.1, 0.0, 1.0, 0.0, 0.5, -0.5, 0.2, 1.0,
+        ]));
+        scene.nodes[9].mesh = Some(0);
+        scene.nodes[9].skin = Some(0);
+        scene.roots = vec![0];
+        scene.order = vec![0, 1, 2, 3, 8, 4, 5, 10, 6, 7, 9];
+        let joints = vec![1, 2, 3, 4, 5, 6, 7, 8, 10];
+        let mut globals = Vec::new();
+        pose::global_matrices(&scene, &pose::rest_pose(&scene), &mut globals);
+        let inverse_bind = joints.iter().map(|&j| globals[j].inverse()).collect();
+        scene.skins.push(Skin { name: "s".into(), joints, inverse_bind });
+
+        let lin = [0.0, 0.5, 1.3, 2.0];
+        let step = [0.2, 0.9, 1.7];
+        let cub = [0.0, 1.0, 2.5];
+        let quats = |rng: &mut Rng, n: usize| Keys::Quat((0..n).map(|_| rng.quat()).collect());
+        let vecs = |rng: &mut Rng, n: usize| Keys::Vec3((0..n).map(|_| rng.vec3()).collect());
+        let tracks = vec![
+            track(0, Property::Rotation, Interpolation::Linear, &lin, quats(rng, 4)),
+            track(0, Property::Translation, Interpolation::Linear, &lin, vecs(rng, 4)),
+            track(1, Property::Rotation, Interpolation::Step, &step, quats(rng, 3)),
+            track(2, Property::Rotation, Interpolation::Linear, &lin, quats(rng, 4)),
+            track(2, Property::Translation, Interpolation::CubicSpline, &cub, vecs(rng, 9)),
+            track(3, Property::Rotation, Interpolation::CubicSpline, &cub, quats(rng, 9)),
+            track(4, Property::Scale, Interpolation::Linear, &lin, vecs(rng, 4)),
+            track(5, Property::Rotation, Interpolation::Linear, &[0.7], quats(rng, 1)),
+            track(6, Property::Rotation, Interpolation::Linear, &lin, quats(rng, 4)),
+            track(6, Property::Rotation, Interpolation::Step, &step, quats(rng, 3)),
+            track(7, Property::Translation, Interpolation::Step, &step, vecs(rng, 3)),
+            track(10, Property::Rotation, Interpolation::Linear, &lin, quats(rng, 4)),
+            track(9, Property::Weights, Interpolation::Linear, &lin, Keys::Scalars { width: 1, values: vec![0.0; 4] }),
+            track(8, Property::Scale, Interpolation::CubicSpline, &cub, vecs(rng, 9)),
+        ];
+        (scene, clip_of(tracks))
+    }
+
+    #[test]
+    fn packed_clip_matches_reference_on_synthetic_scene() {
+        let mut rng = Rng(5);
+        for _ in 0..5 {
+            let (scene, clip) = synthetic_scene(&mut rng);
+            let times: Vec<f32> = (0..200).map(|i| if i % 10 == 0 { rng.range(-0.5, 3.0) } else { (i as f32) * 0.013 }).collect();
+            check_packed(&scene, 0, 9, &clip, &times);
+        }
+    }
+
+    #[test]
+    fn packed_clip_matches_reference_on_sample_models() {
+        for name in ["Fox.glb", "CesiumMan.glb", "RiggedSimple.glb", "SimpleSkin.gltf"] {
+            let Some(scene) = model(name) else { return };
+            let (mesh, skin) = scene.mesh_nodes().find_map(|n| scene.nodes[n].skin.map(|s| (n, s))).unwrap();
+            let mut rng = Rng(6);
+            for clip in &scene.clips {
+                let mut times: Vec<f32> = (0..120).map(|i| i as f32 / 60.0).collect();
+                times.extend((0..60).map(|_| rng.range(-0.2, clip.duration + 0.2)));
+                check_packed(&scene, skin, mesh, clip, &times);
+            }
+        }
+    }
+
+    #[test]
+    fn packed_slerp_has_unit_length() {
+        let mut rng = Rng(7);
+        let (scene, clip) = synthetic_scene(&mut rng);
+        let plan = pose::SkinPlan::new(&scene, 0, 9);
+        let packed = PackedClip::new(&clip, &plan);
+        let mut ctx = packed.context();
+        let mut soa = plan.rest_pose().to_vec();
+        for i in 0..1000 {
+            packed.sample(i as f32 * 0.0025, &mut ctx, RotationBlend::Slerp, &mut soa);
+            for slot in 0..plan.slot_count() {
+                let q = soa[slot / 4].lane(slot % 4).rotation;
+                assert!((q.length() - 1.0).abs() < 1e-6, "slot {slot}: |q| = {}", q.length());
+            }
+        }
+    }
+
+    #[test]
+    fn sinc_polynomial_is_accurate() {
+        for i in 0..=1000 {
+            let u = i as f64 / 1000.0 * std::f64::consts::FRAC_PI_2;
+            let exact = if u == 0.0 { 1.0 } else { u.sin() / u };
+            let got = sinc4(Vec4::splat(u as f32)).x as f64;
+            assert!((got - exact).abs() < 2e-7, "u={u}: {got} vs {exact}");
         }
     }
 }

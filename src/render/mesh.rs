@@ -49,9 +49,12 @@ impl GpuVertex {
     }
 }
 
+/// The shared skinning functions (shaders/skinning.wgsl).
+pub const SKINNING_WGSL: &str = include_str!("../../shaders/skinning.wgsl");
+
 /// The WGSL source of the mesh shader: the shared skinning functions plus the mesh stages.
 pub fn shader_source() -> String {
-    format!("{}\n{}", include_str!("../../shaders/skinning.wgsl"), include_str!("../../shaders/mesh.wgsl"))
+    format!("{SKINNING_WGSL}\n{}", include_str!("../../shaders/mesh.wgsl"))
 }
 
 pub struct MeshPipeline {
@@ -62,7 +65,21 @@ pub struct MeshPipeline {
     pub pipeline: wgpu::RenderPipeline,
 }
 
-fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
+/// A read-only storage buffer binding.
+pub fn storage_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+pub fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility,
@@ -79,20 +96,8 @@ impl MeshPipeline {
     pub fn new(device: &wgpu::Device, color_format: wgpu::TextureFormat, samples: u32) -> Self {
         let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("frame: camera + joint palette"),
-            entries: &[
-                uniform_entry(0, vf, false),
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::VERTEX,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Storage { read_only: true },
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-            ],
+            label: Some("frame: camera + joint palettes"),
+            entries: &[uniform_entry(0, vf, false), storage_entry(1, wgpu::ShaderStages::VERTEX), storage_entry(2, wgpu::ShaderStages::VERTEX)],
         });
         let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("draw: model + material factors"),
@@ -182,13 +187,20 @@ impl MeshPipeline {
         Self { frame_layout, draw_layout, material_layout, sampler, pipeline }
     }
 
-    pub fn frame_group(&self, device: &wgpu::Device, camera: &wgpu::Buffer, palette: &wgpu::Buffer) -> wgpu::BindGroup {
+    pub fn frame_group(
+        &self,
+        device: &wgpu::Device,
+        camera: &wgpu::Buffer,
+        palette: &wgpu::Buffer,
+        dqs: &wgpu::Buffer,
+    ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame group"),
             layout: &self.frame_layout,
             entries: &[
                 wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: palette.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: dqs.as_entire_binding() },
             ],
         })
     }

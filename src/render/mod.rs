@@ -1,27 +1,54 @@
 //! The renderer: one [`Renderer`] draws the scene into a window surface or an offscreen
 //! texture. Per frame the caller passes the scene, the node globals of the current pose and
-//! the camera; the renderer builds joint palettes, uploads them to a storage buffer and the
-//! vertex shader skins with them.
+//! the camera; the renderer builds the joint palettes (matrices for LBS, dual quaternions for
+//! DQS), uploads them to storage buffers and the vertex shader skins with them.
 
 pub mod gpu;
-mod grid;
+mod lines;
 mod mesh;
+pub mod skin_check;
 
 use glam::{Mat4, Vec3};
 use wgpu::util::DeviceExt;
 
 pub use gpu::{Gpu, GpuError};
+pub use lines::LineVertex;
 pub use mesh::GpuVertex;
 
 use crate::anim::pose;
 use crate::camera::Camera;
 use crate::scene::{Aabb, Scene};
+use crate::skin::dqs::{self, GpuJointDq};
 
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Offscreen colour format; sRGB so that shading happens in linear space.
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Background colour (linear).
 pub const CLEAR_COLOR: wgpu::Color = wgpu::Color { r: 0.045, g: 0.05, b: 0.062, a: 1.0 };
+
+/// Which skinning the vertex shader runs; `Split` draws LBS on the left half of the view and
+/// DQS on the right, from the same pose and camera.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub enum SkinningMode {
+    #[default]
+    Lbs,
+    Dqs,
+    Split,
+}
+
+impl SkinningMode {
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Lbs => "LBS",
+            Self::Dqs => "DQS",
+            Self::Split => "Split",
+        }
+    }
+}
+
+/// Shader constants SKIN_LBS / SKIN_DQS.
+const SHADER_LBS: u32 = 0;
+const SHADER_DQS: u32 = 1;
 
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -36,8 +63,10 @@ struct CameraUniform {
 struct DrawUniform {
     model: [f32; 16],
     base_color: [f32; 4],
-    /// x: palette offset, y: skinned, z: textured.
+    /// x: palette offset, y: skinned, z: textured, w: shader skinning mode.
     flags: [u32; 4],
+    /// x: weight view on, y: the joint (index into the skin) whose weights are shown.
+    view: [u32; 4],
 }
 
 /// What one frame shows.
@@ -49,6 +78,30 @@ pub struct FrameInput<'a> {
     pub show_grid: bool,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
+    pub skinning: SkinningMode,
+    /// Colour skinned meshes by the weights of this joint: (skin, index into its joints).
+    pub weight_joint: Option<(usize, usize)>,
+    /// Lines drawn on top of everything (the skeleton overlay).
+    pub overlay: &'a [LineVertex],
+    /// Draw every mesh this many times on a square grid (benchmarks of heavy scenes).
+    pub instances: u32,
+}
+
+impl<'a> FrameInput<'a> {
+    /// A plain frame: whole target, LBS, grid on, no overlay, one instance.
+    pub fn new(scene: &'a Scene, globals: &'a [Mat4], camera: &'a Camera) -> Self {
+        Self {
+            scene,
+            globals,
+            camera,
+            show_grid: true,
+            viewport: None,
+            skinning: SkinningMode::Lbs,
+            weight_joint: None,
+            overlay: &[],
+            instances: 1,
+        }
+    }
 }
 
 /// Colour and depth attachments of one size.
@@ -58,13 +111,29 @@ struct Targets {
     depth: wgpu::TextureView,
 }
 
+/// One draw: which primitive, its uniform offset.
+#[derive(Clone, Copy)]
+struct DrawRecord {
+    mesh: usize,
+    primitive: usize,
+    uniform_offset: u32,
+}
+
+/// A viewport and the draws that go into it.
+struct View {
+    viewport: Option<[f32; 4]>,
+    draws: std::ops::Range<usize>,
+}
+
 pub struct Renderer {
     color_format: wgpu::TextureFormat,
     sample_count: u32,
     mesh: mesh::MeshPipeline,
-    grid: grid::GridPipeline,
+    grid: lines::LinePipeline,
+    overlay: lines::LinePipeline,
     camera_buffer: wgpu::Buffer,
     palette_buffer: wgpu::Buffer,
+    dq_buffer: wgpu::Buffer,
     palette_capacity: usize,
     frame_group: wgpu::BindGroup,
     draw_buffer: wgpu::Buffer,
@@ -75,10 +144,11 @@ pub struct Renderer {
     targets: Option<Targets>,
     // Scratch kept between frames so a frame does not allocate.
     palette: Vec<Mat4>,
+    dq_palette: Vec<GpuJointDq>,
     joint_scratch: Vec<Mat4>,
-    draws: Vec<(usize, usize, u32)>,
+    draws: Vec<DrawRecord>,
+    views: Vec<View>,
     draw_bytes: Vec<u8>,
-    viewport: Option<[f32; 4]>,
 }
 
 impl Renderer {
@@ -86,7 +156,8 @@ impl Renderer {
         let device = &gpu.device;
         let sample_count = gpu.sample_count(color_format);
         let mesh = mesh::MeshPipeline::new(device, color_format, sample_count);
-        let grid = grid::GridPipeline::new(device, &mesh.frame_layout, color_format, sample_count);
+        let grid = lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::Tested);
+        let overlay = lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::OnTop);
         let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("camera uniform"),
             size: std::mem::size_of::<CameraUniform>() as u64,
@@ -94,8 +165,8 @@ impl Renderer {
             mapped_at_creation: false,
         });
         let palette_capacity = 256;
-        let palette_buffer = Self::palette_buffer(device, palette_capacity);
-        let frame_group = mesh.frame_group(device, &camera_buffer, &palette_buffer);
+        let (palette_buffer, dq_buffer) = Self::palette_buffers(device, palette_capacity);
+        let frame_group = mesh.frame_group(device, &camera_buffer, &palette_buffer, &dq_buffer);
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let draw_stride = (std::mem::size_of::<DrawUniform>() as u64).div_ceil(align) * align;
         let draw_capacity = 64;
@@ -106,8 +177,10 @@ impl Renderer {
             sample_count,
             mesh,
             grid,
+            overlay,
             camera_buffer,
             palette_buffer,
+            dq_buffer,
             palette_capacity,
             frame_group,
             draw_buffer,
@@ -117,10 +190,11 @@ impl Renderer {
             scene: None,
             targets: None,
             palette: Vec::new(),
+            dq_palette: Vec::new(),
             joint_scratch: Vec::new(),
             draws: Vec::new(),
+            views: Vec::new(),
             draw_bytes: Vec::new(),
-            viewport: None,
         }
     }
 
@@ -132,13 +206,17 @@ impl Renderer {
         self.color_format
     }
 
-    fn palette_buffer(device: &wgpu::Device, joints: usize) -> wgpu::Buffer {
-        device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("joint palette storage"),
-            size: (joints * 64) as u64,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        })
+    /// The joint matrix and joint dual-quaternion storage buffers for `joints` joints.
+    fn palette_buffers(device: &wgpu::Device, joints: usize) -> (wgpu::Buffer, wgpu::Buffer) {
+        let make = |label, size: usize| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: (joints * size) as u64,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        (make("joint matrices (LBS)", 64), make("joint dual quaternions (DQS)", std::mem::size_of::<GpuJointDq>()))
     }
 
     fn draw_buffer(device: &wgpu::Device, draws: usize, stride: u64) -> wgpu::Buffer {
@@ -153,18 +231,25 @@ impl Renderer {
     /// Uploads the scene's geometry and textures, and a ground grid under `bounds`.
     pub fn set_scene(&mut self, gpu: &Gpu, scene: &Scene, bounds: &Aabb) {
         self.scene = Some(mesh::GpuScene::upload(gpu, &self.mesh, scene));
-        self.grid.set_bounds(&gpu.device, bounds);
+        self.grid.set_grid(&gpu.device, bounds);
     }
 
     /// Builds palettes and per-draw data for this frame and uploads them.
     pub fn prepare(&mut self, gpu: &Gpu, frame: &FrameInput, size: (u32, u32)) {
         let (device, queue) = (&gpu.device, &gpu.queue);
         self.ensure_targets(device, size);
-        self.viewport = frame.viewport.filter(|v| v[2] >= 1.0 && v[3] >= 1.0);
-        let aspect = match self.viewport {
-            Some(v) => v[2] / v[3],
-            None => size.0 as f32 / size.1.max(1) as f32,
+        let full = frame.viewport.filter(|v| v[2] >= 1.0 && v[3] >= 1.0);
+        let [x, y, w, h] = full.unwrap_or([0.0, 0.0, size.0 as f32, size.1.max(1) as f32]);
+        // Split: two halves side by side, LBS left and DQS right, one camera for both.
+        let halves: Vec<(Option<[f32; 4]>, u32)> = match frame.skinning {
+            SkinningMode::Lbs => vec![(full, SHADER_LBS)],
+            SkinningMode::Dqs => vec![(full, SHADER_DQS)],
+            SkinningMode::Split => {
+                let hw = (w * 0.5).floor().max(1.0);
+                vec![(Some([x, y, hw, h]), SHADER_LBS), (Some([x + hw, y, w - hw, h]), SHADER_DQS)]
+            }
         };
+        let aspect = halves[0].0.map_or(w / h, |v| v[2] / v[3].max(1.0));
         let eye = frame.camera.eye();
         // Key light from above, to the upper left of the viewer.
         let light = (frame.camera.rotation * Vec3::new(-0.45, 0.55, 0.7)).normalize() + Vec3::new(0.0, 0.35, 0.0);
@@ -177,57 +262,76 @@ impl Renderer {
 
         let scene = frame.scene;
         self.palette.clear();
+        self.dq_palette.clear();
         self.draws.clear();
+        self.views.clear();
         self.draw_bytes.clear();
+        // Palettes once per skinned mesh node; both forms, so any view can use either.
+        let mut offsets = Vec::new();
         for node in scene.mesh_nodes() {
-            let n = &scene.nodes[node];
-            let mesh = n.mesh.unwrap_or(0);
             let offset = self.palette.len() as u32;
-            let skinned = match n.skin {
-                Some(s) => {
-                    pose::joint_palette(scene, s, node, frame.globals, &mut self.joint_scratch);
-                    self.palette.extend_from_slice(&self.joint_scratch);
-                    true
-                }
-                None => false,
-            };
-            for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
-                let material = prim.material.and_then(|m| scene.materials.get(m)).cloned().unwrap_or_default();
-                let textured = material.base_color_texture.is_some()
-                    && self.scene.as_ref().is_some_and(|s| s.has_texture(prim.material));
-                let draw = DrawUniform {
-                    model: frame.globals[node].to_cols_array(),
-                    base_color: material.base_color,
-                    flags: [offset, (skinned && prim.is_skinned()) as u32, textured as u32, 0],
-                };
-                let start = self.draw_bytes.len();
-                self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
-                self.draw_bytes.resize(start + self.draw_stride as usize, 0);
-                self.draws.push((mesh, pi, (self.draws.len() as u64 * self.draw_stride) as u32));
+            if let Some(s) = scene.nodes[node].skin {
+                pose::joint_palette(scene, s, node, frame.globals, &mut self.joint_scratch);
+                self.palette.extend_from_slice(&self.joint_scratch);
+                self.dq_palette.extend(self.joint_scratch.iter().map(|m| dqs::joint_dq(*m).to_gpu()));
             }
+            offsets.push((node, offset));
+        }
+        let instances = frame.instances.max(1);
+        let cols = (instances as f32).sqrt().ceil() as u32;
+        let spacing = frame.camera.scene_radius * 2.2;
+        for &(viewport, shader_mode) in &halves {
+            let start = self.draws.len();
+            for i in 0..instances {
+                let shift = Vec3::new((i % cols) as f32 - (cols - 1) as f32 * 0.5, 0.0, -((i / cols) as f32)) * spacing;
+                for &(node, offset) in &offsets {
+                    let n = &scene.nodes[node];
+                    let mesh = n.mesh.unwrap_or(0);
+                    for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
+                        let material = prim.material.and_then(|m| scene.materials.get(m)).cloned().unwrap_or_default();
+                        let textured = self.scene.as_ref().is_some_and(|s| s.has_texture(prim.material));
+                        let skinned = n.skin.is_some() && prim.is_skinned();
+                        let draw = DrawUniform {
+                            model: (Mat4::from_translation(shift) * frame.globals[node]).to_cols_array(),
+                            base_color: material.base_color,
+                            flags: [offset, skinned as u32, textured as u32, shader_mode],
+                            view: match frame.weight_joint {
+                                // Meshes of other skins show weight 0 everywhere.
+                                Some((s, j)) => [1, if n.skin == Some(s) { j as u32 } else { u32::MAX }, 0, 0],
+                                None => [0; 4],
+                            },
+                        };
+                        let at = self.draw_bytes.len();
+                        self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
+                        self.draw_bytes.resize(at + self.draw_stride as usize, 0);
+                        let uniform_offset = (self.draws.len() as u64 * self.draw_stride) as u32;
+                        self.draws.push(DrawRecord { mesh, primitive: pi, uniform_offset });
+                    }
+                }
+            }
+            self.views.push(View { viewport, draws: start..self.draws.len() });
         }
         if self.palette.is_empty() {
             self.palette.push(Mat4::IDENTITY);
+            self.dq_palette.push(dqs::joint_dq(Mat4::IDENTITY).to_gpu());
         }
-        let mut rebind = false;
         if self.palette.len() > self.palette_capacity {
             self.palette_capacity = self.palette.len().next_power_of_two();
-            self.palette_buffer = Self::palette_buffer(device, self.palette_capacity);
-            rebind = true;
+            (self.palette_buffer, self.dq_buffer) = Self::palette_buffers(device, self.palette_capacity);
+            self.frame_group = self.mesh.frame_group(device, &self.camera_buffer, &self.palette_buffer, &self.dq_buffer);
         }
         if self.draws.len() > self.draw_capacity {
             self.draw_capacity = self.draws.len().next_power_of_two();
             self.draw_buffer = Self::draw_buffer(device, self.draw_capacity, self.draw_stride);
             self.draw_group = self.mesh.draw_group(device, &self.draw_buffer);
         }
-        if rebind {
-            self.frame_group = self.mesh.frame_group(device, &self.camera_buffer, &self.palette_buffer);
-        }
         queue.write_buffer(&self.palette_buffer, 0, bytemuck::cast_slice(&self.palette));
+        queue.write_buffer(&self.dq_buffer, 0, bytemuck::cast_slice(&self.dq_palette));
         if !self.draw_bytes.is_empty() {
             queue.write_buffer(&self.draw_buffer, 0, &self.draw_bytes);
         }
         self.grid.visible = frame.show_grid;
+        self.overlay.set_lines(device, queue, frame.overlay);
     }
 
     fn ensure_targets(&mut self, device: &wgpu::Device, size: (u32, u32)) {
@@ -282,22 +386,31 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        if let Some([x, y, w, h]) = self.viewport {
+        let (tw, th) = (targets.size.0 as f32, targets.size.1 as f32);
+        for v in &self.views {
+            let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
-        }
-        if let Some(scene) = &self.scene {
-            pass.set_pipeline(&self.mesh.pipeline);
-            pass.set_bind_group(0, &self.frame_group, &[]);
-            for &(mesh, prim, offset) in &self.draws {
-                let Some(p) = scene.primitive(mesh, prim) else { continue };
-                pass.set_bind_group(1, &self.draw_group, &[offset]);
-                pass.set_bind_group(2, scene.material_group(p.material), &[]);
-                pass.set_vertex_buffer(0, p.vertices.slice(..));
-                pass.set_index_buffer(p.indices.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..p.index_count, 0, 0..1);
+            if let Some(scene) = &self.scene {
+                pass.set_pipeline(&self.mesh.pipeline);
+                pass.set_bind_group(0, &self.frame_group, &[]);
+                for d in &self.draws[v.draws.clone()] {
+                    let Some(p) = scene.primitive(d.mesh, d.primitive) else { continue };
+                    pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
+                    pass.set_bind_group(2, scene.material_group(p.material), &[]);
+                    pass.set_vertex_buffer(0, p.vertices.slice(..));
+                    pass.set_index_buffer(p.indices.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..p.index_count, 0, 0..1);
+                }
             }
+            self.grid.draw(&mut pass, &self.frame_group);
+            self.overlay.draw(&mut pass, &self.frame_group);
         }
-        self.grid.draw(&mut pass, &self.frame_group);
+    }
+
+    /// The viewports of this frame's views (one, or two for Split), for labels.
+    pub fn view_rects(&self) -> Vec<[f32; 4]> {
+        let (tw, th) = self.targets.as_ref().map_or((1.0, 1.0), |t| (t.size.0 as f32, t.size.1 as f32));
+        self.views.iter().map(|v| v.viewport.unwrap_or([0.0, 0.0, tw, th])).collect()
     }
 }
 

@@ -1,9 +1,27 @@
 //! CPU reference skinning. Used for bounds, export and tests; the GPU path mirrors the math.
+//!
+//! Two methods: Linear Blend Skinning ([`lbs`]) and Dual Quaternion Skinning ([`dqs()`], the
+//! math in the [`dqs`](mod@dqs) module), chosen by [`Skinning`].
+
+pub mod bench;
+pub mod dqs;
 
 use glam::{Mat3, Mat4, Vec3};
 
 use crate::anim::pose;
 use crate::scene::{Aabb, Primitive, Scene};
+
+pub use dqs::{DualQuat, GpuJointDq, JointDq, dqs, dqs_without_antipodality_fix, joint_dq, joint_dqs};
+
+/// Which skinning method deforms the mesh.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub enum Skinning {
+    /// Linear Blend Skinning: blend matrices (fast; collapses under twist, "candy wrapper").
+    #[default]
+    Lbs,
+    /// Dual Quaternion Skinning: blend rigid transforms as dual quaternions, scale separately.
+    Dqs,
+}
 
 /// Linear Blend Skinning of one primitive: `p' = Σ wᵢ Mᵢ p`, normals through the
 /// inverse-transpose of the blended matrix. Vertices whose weights are all zero stay put.
@@ -49,8 +67,14 @@ pub struct PosedPrimitive {
 /// Every primitive of every mesh node in the displayed scene, skinned with LBS and placed in
 /// world space, in glTF order (node order, then primitive order).
 pub fn posed_world(scene: &Scene, globals: &[Mat4]) -> Vec<PosedPrimitive> {
+    posed_world_with(scene, globals, Skinning::Lbs)
+}
+
+/// [`posed_world`] with the given skinning method.
+pub fn posed_world_with(scene: &Scene, globals: &[Mat4], skinning: Skinning) -> Vec<PosedPrimitive> {
     let mut out = Vec::new();
     let mut palette = Vec::new();
+    let mut joints = Vec::new();
     for node in scene.mesh_nodes() {
         let n = &scene.nodes[node];
         let mesh = n.mesh.unwrap();
@@ -60,9 +84,15 @@ pub fn posed_world(scene: &Scene, globals: &[Mat4]) -> Vec<PosedPrimitive> {
             Some(s) => pose::joint_palette(scene, s, node, globals, &mut palette),
             None => palette.clear(),
         }
+        if skinning == Skinning::Dqs {
+            joint_dqs(&palette, &mut joints);
+        }
         for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
             let (mut p, mut nr) = (Vec::new(), Vec::new());
-            lbs(prim, &palette, &mut p, &mut nr);
+            match skinning {
+                Skinning::Lbs => lbs(prim, &palette, &mut p, &mut nr),
+                Skinning::Dqs => dqs(prim, &joints, &mut p, &mut nr),
+            }
             p.iter_mut().for_each(|v| *v = world.transform_point3(*v));
             nr.iter_mut().for_each(|v| *v = (nworld * *v).try_normalize().unwrap_or(*v));
             out.push(PosedPrimitive { node, mesh, primitive: pi, positions: p, normals: nr });

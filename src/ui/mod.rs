@@ -4,7 +4,21 @@ pub mod timeline;
 
 pub use timeline::{ClipInfo, timeline_panel};
 
+use crate::render::SkinningMode;
 use crate::scene::Summary;
+
+/// Labels ("LBS", "DQS") centred at the top of each view rectangle, given in pixels;
+/// `pixels_per_point` converts them to egui points.
+pub fn view_labels(ui: &mut egui::Ui, labels: &[([f32; 4], &str)], pixels_per_point: f32) {
+    let painter = ui.painter();
+    for ([x, y, w, _], text) in labels {
+        let pos = egui::pos2((x + w * 0.5) / pixels_per_point, (y / pixels_per_point) + 8.0);
+        let galley = painter.layout_no_wrap(text.to_string(), egui::FontId::proportional(22.0), egui::Color32::WHITE);
+        let rect = egui::Align2::CENTER_TOP.anchor_size(pos, galley.size()).expand2(egui::vec2(10.0, 4.0));
+        painter.rect_filled(rect, 4.0, egui::Color32::from_black_alpha(150));
+        painter.galley(rect.min + egui::vec2(10.0, 4.0), galley, egui::Color32::WHITE);
+    }
+}
 
 /// Frame-time statistics, smoothed so the numbers are readable.
 #[derive(Clone, Debug, Default)]
@@ -34,6 +48,86 @@ pub struct PanelState {
     /// Set by the buttons; the app acts on them and clears them.
     pub frame_requested: bool,
     pub reset_requested: bool,
+    pub skinning: SkinningMode,
+    pub show_skeleton: bool,
+    /// Colour the mesh by the weights of `weight_joint`.
+    pub weight_view: bool,
+    /// (skin, index into its joints).
+    pub weight_joint: (usize, usize),
+    /// Every joint as (skin, joint, name), for the weight-view list.
+    pub joints: Vec<(usize, usize, String)>,
+}
+
+impl PanelState {
+    pub fn new(summary: Summary, joints: Vec<(usize, usize, String)>) -> Self {
+        Self {
+            summary,
+            adapter: String::new(),
+            stats: FrameStats::default(),
+            banner: None,
+            show_grid: true,
+            frame_requested: false,
+            reset_requested: false,
+            skinning: SkinningMode::Lbs,
+            show_skeleton: false,
+            weight_view: false,
+            weight_joint: (0, 0),
+            joints,
+        }
+    }
+}
+
+/// The weight view's colour ramp (the same stops as `weight_ramp` in shaders/mesh.wgsl), as
+/// sRGB bytes for the legend.
+pub fn weight_ramp(w: f32) -> egui::Color32 {
+    let stops = [[0.05, 0.08, 0.35], [0.0, 0.55, 0.9], [0.1, 0.8, 0.2], [0.95, 0.85, 0.1], [0.9, 0.1, 0.05]];
+    let t = w.clamp(0.0, 1.0) * 4.0;
+    let i = (t.floor() as usize).min(3);
+    let f = t - i as f32;
+    let c: Vec<f32> = (0..3).map(|k| stops[i][k] * (1.0 - f) + stops[i + 1][k] * f).collect();
+    egui::Color32::from(egui::Rgba::from_rgb(c[0], c[1], c[2]))
+}
+
+/// The skinning section: LBS | DQS | Split, the skeleton overlay, and the weight view with its
+/// joint list and legend.
+fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    ui.label(egui::RichText::new("Skinning").strong());
+    ui.horizontal(|ui| {
+        for (mode, key) in [(SkinningMode::Lbs, "1"), (SkinningMode::Dqs, "2"), (SkinningMode::Split, "3")] {
+            ui.selectable_value(&mut state.skinning, mode, mode.label()).on_hover_text(format!("key {key}"));
+        }
+    });
+    ui.checkbox(&mut state.show_skeleton, "skeleton (B)");
+    if state.joints.is_empty() {
+        return;
+    }
+    ui.checkbox(&mut state.weight_view, "weight view (W)");
+    if state.weight_view {
+        let current = state
+            .joints
+            .iter()
+            .find(|(s, j, _)| (*s, *j) == state.weight_joint)
+            .map_or_else(|| "?".to_string(), |(_, _, n)| n.clone());
+        egui::ComboBox::from_id_salt("weight joint").selected_text(current).width(200.0).show_ui(ui, |ui| {
+            for (s, j, name) in &state.joints {
+                ui.selectable_value(&mut state.weight_joint, (*s, *j), format!("{name}  (skin {s}, joint {j})"));
+            }
+        });
+        ui.label(egui::RichText::new("or click near a joint in the view").small());
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(200.0, 14.0), egui::Sense::hover());
+        let steps = 40;
+        for k in 0..steps {
+            let x0 = rect.left() + rect.width() * k as f32 / steps as f32;
+            let x1 = rect.left() + rect.width() * (k + 1) as f32 / steps as f32;
+            let r = egui::Rect::from_x_y_ranges(x0..=x1, rect.y_range());
+            ui.painter().rect_filled(r, 0.0, weight_ramp((k as f32 + 0.5) / steps as f32));
+        }
+        ui.horizontal(|ui| {
+            ui.label("weight 0");
+            ui.add_space(120.0);
+            ui.label("1");
+        });
+    }
 }
 
 /// The left panel: file, counts, frame time, warnings, and the refusal banner.
@@ -86,11 +180,14 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.label(format!("{:.2} ms/frame  {:.0} FPS", state.stats.frame_ms, state.stats.fps));
         ui.label(egui::RichText::new(&state.adapter).small());
         ui.separator();
+        skinning_section(ui, state);
+        ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");
         ui.horizontal(|ui| {
             state.frame_requested |= ui.button("Frame (F)").clicked();
             state.reset_requested |= ui.button("Reset (R)").clicked();
         });
+        let s = &state.summary;
         if !s.warnings.is_empty() {
             ui.separator();
             ui.collapsing(format!("{} load warnings", s.warnings.len()), |ui| {

@@ -43,14 +43,14 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
                 }
             });
             let duration = clips[playback.clip.unwrap_or(0).min(clips.len() - 1)].duration;
-            if ui.button("⏮").on_hover_text("one frame back").clicked() {
+            if ui.button("< frame").on_hover_text("one frame back").clicked() {
                 playback.step(-1, duration);
             }
-            let label = if playback.playing { "⏸ pause" } else { "▶ play" };
+            let label = if playback.playing { "pause" } else { "play" };
             if ui.button(label).on_hover_text("space").clicked() {
                 playback.toggle(duration);
             }
-            if ui.button("⏭").on_hover_text("one frame forward").clicked() {
+            if ui.button("frame >").on_hover_text("one frame forward").clicked() {
                 playback.step(1, duration);
             }
             ui.checkbox(&mut playback.looping, "loop");

@@ -1,26 +1,38 @@
-//! Ground grid under the model: lines on the plane y = bounds.min.y, spaced by a power of ten
-//! that suits the model's size, every fifth line brighter.
+//! Line drawing: the ground grid under the model (lines on the plane y = bounds.min.y, spaced
+//! by a power of ten that suits the model's size, every fifth line brighter) and overlays
+//! drawn on top of everything (the skeleton).
 
 use glam::{Vec3, Vec4};
 
 use super::{DEPTH_FORMAT, buffer_init};
 use crate::scene::Aabb;
 
+/// One end of a line: world position and straight (linear) RGBA with alpha.
 #[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct GridVertex {
-    position: [f32; 3],
-    color: [f32; 4],
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct LineVertex {
+    pub position: [f32; 3],
+    pub color: [f32; 4],
 }
 
-pub struct GridPipeline {
+/// How lines meet the depth buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LineDepth {
+    /// Hidden behind the model (the grid).
+    Tested,
+    /// Always visible (overlays).
+    OnTop,
+}
+
+pub struct LinePipeline {
     pipeline: wgpu::RenderPipeline,
     vertices: Option<(wgpu::Buffer, u32)>,
+    capacity: usize,
     pub visible: bool,
 }
 
 /// Line endpoints and colours of the grid for `bounds`.
-fn grid_lines(bounds: &Aabb) -> Vec<GridVertex> {
+fn grid_lines(bounds: &Aabb) -> Vec<LineVertex> {
     let (center, size) =
         if bounds.is_empty() { (Vec3::ZERO, 2.0) } else { (bounds.center(), bounds.diagonal().max(1e-3)) };
     let spacing = 10f32.powf((size / 4.0).log10().floor());
@@ -38,8 +50,8 @@ fn grid_lines(bounds: &Aabb) -> Vec<GridVertex> {
         let fade = 1.0 - (i.abs() as f32 / half_lines as f32).powi(2);
         let c = (color * Vec4::new(1.0, 1.0, 1.0, fade)).to_array();
         let mut line = |a: Vec3, b: Vec3| {
-            out.push(GridVertex { position: a.to_array(), color: c });
-            out.push(GridVertex { position: b.to_array(), color: c });
+            out.push(LineVertex { position: a.to_array(), color: c });
+            out.push(LineVertex { position: b.to_array(), color: c });
         };
         line(Vec3::new(cx + o, y, cz - half), Vec3::new(cx + o, y, cz + half));
         line(Vec3::new(cx - half, y, cz + o), Vec3::new(cx + half, y, cz + o));
@@ -47,32 +59,33 @@ fn grid_lines(bounds: &Aabb) -> Vec<GridVertex> {
     out
 }
 
-impl GridPipeline {
+impl LinePipeline {
     pub fn new(
         device: &wgpu::Device,
         frame_layout: &wgpu::BindGroupLayout,
         color_format: wgpu::TextureFormat,
         samples: u32,
+        depth: LineDepth,
     ) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("grid.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/grid.wgsl").into()),
+            label: Some("lines.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/lines.wgsl").into()),
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("grid pipeline layout"),
+            label: Some("line pipeline layout"),
             bind_group_layouts: &[Some(frame_layout)],
             immediate_size: 0,
         });
         const ATTRS: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("grid pipeline"),
+            label: Some("line pipeline"),
             layout: Some(&layout),
             vertex: wgpu::VertexState {
                 module: &module,
                 entry_point: Some("vs_main"),
                 compilation_options: Default::default(),
                 buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<GridVertex>() as u64,
+                    array_stride: std::mem::size_of::<LineVertex>() as u64,
                     step_mode: wgpu::VertexStepMode::Vertex,
                     attributes: &ATTRS,
                 })],
@@ -81,7 +94,10 @@ impl GridPipeline {
             depth_stencil: Some(wgpu::DepthStencilState {
                 format: DEPTH_FORMAT,
                 depth_write_enabled: Some(false),
-                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                depth_compare: Some(match depth {
+                    LineDepth::Tested => wgpu::CompareFunction::LessEqual,
+                    LineDepth::OnTop => wgpu::CompareFunction::Always,
+                }),
                 stencil: Default::default(),
                 bias: Default::default(),
             }),
@@ -99,17 +115,46 @@ impl GridPipeline {
             multiview_mask: None,
             cache: None,
         });
-        Self { pipeline, vertices: None, visible: true }
+        Self { pipeline, vertices: None, capacity: 0, visible: true }
     }
 
-    pub fn set_bounds(&mut self, device: &wgpu::Device, bounds: &Aabb) {
+    /// Makes these lines the ground grid for `bounds`.
+    pub fn set_grid(&mut self, device: &wgpu::Device, bounds: &Aabb) {
         let lines = grid_lines(bounds);
         let buf = buffer_init(device, "grid vertices", bytemuck::cast_slice(&lines), wgpu::BufferUsages::VERTEX);
+        self.capacity = lines.len();
         self.vertices = Some((buf, lines.len() as u32));
+    }
+
+    /// Replaces the lines (pairs of vertices), reusing the buffer when it is big enough.
+    pub fn set_lines(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, lines: &[LineVertex]) {
+        if lines.is_empty() {
+            if let Some((_, n)) = &mut self.vertices {
+                *n = 0;
+            }
+            return;
+        }
+        if lines.len() > self.capacity || self.vertices.is_none() {
+            self.capacity = lines.len().next_power_of_two();
+            let buf = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("overlay lines"),
+                size: (self.capacity * std::mem::size_of::<LineVertex>()) as u64,
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            self.vertices = Some((buf, 0));
+        }
+        if let Some((buf, n)) = &mut self.vertices {
+            queue.write_buffer(buf, 0, bytemuck::cast_slice(lines));
+            *n = lines.len() as u32;
+        }
     }
 
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, frame_group: &wgpu::BindGroup) {
         let (true, Some((buf, count))) = (self.visible, &self.vertices) else { return };
+        if *count == 0 {
+            return;
+        }
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, frame_group, &[]);
         pass.set_vertex_buffer(0, buf.slice(..));

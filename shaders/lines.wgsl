@@ -1,4 +1,4 @@
-// Ground grid: world-space lines with a colour and alpha that fades with distance.
+// World-space lines with a colour and alpha: the ground grid and overlays (skeleton).
 
 struct Camera {
     view_proj: mat4x4<f32>,

@@ -1,0 +1,37 @@
+// Compute entry point over the same skinning functions the vertex shader uses, so a test can
+// run exactly the GPU code on real data and read the results back. Concatenated after
+// skinning.wgsl by render/skin_check.rs.
+
+struct CheckParams {
+    // x: vertex count, y: palette offset, z: SKIN_LBS or SKIN_DQS.
+    info: vec4<u32>,
+}
+
+struct CheckVertex {
+    position: vec4<f32>,
+    normal: vec4<f32>,
+    joints0: vec4<u32>,
+    joints1: vec4<u32>,
+    weights0: vec4<f32>,
+    weights1: vec4<f32>,
+}
+
+@group(0) @binding(0) var<uniform> params: CheckParams;
+@group(0) @binding(1) var<storage, read> palette: array<mat4x4<f32>>;
+@group(0) @binding(2) var<storage, read> joint_dqs: array<JointDq>;
+@group(0) @binding(3) var<storage, read> vertices: array<CheckVertex>;
+// Per vertex: position (xyz) then normal (xyz), each padded to vec4.
+@group(0) @binding(4) var<storage, read_write> results: array<vec4<f32>>;
+
+@compute @workgroup_size(64)
+fn cs_skin(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= params.info.x) {
+        return;
+    }
+    let v = vertices[i];
+    let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
+    let s = skin_vertex(params.info.z, inf, v.position.xyz, v.normal.xyz, params.info.y);
+    results[2u * i] = vec4<f32>(s.position, 1.0);
+    results[2u * i + 1u] = vec4<f32>(s.normal, 0.0);
+}

@@ -1,0 +1,137 @@
+//! Runs the WGSL skinning functions (shaders/skinning.wgsl, the same code the vertex shader
+//! calls) in a compute shader over a primitive and reads the results back, so tests can
+//! compare exactly the GPU skinning with the CPU reference.
+
+use glam::{Mat4, Vec3};
+use wgpu::util::DeviceExt;
+
+use super::Gpu;
+use super::mesh::{SKINNING_WGSL, storage_entry, uniform_entry};
+use crate::scene::Primitive;
+use crate::skin::Skinning;
+use crate::skin::dqs;
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct CheckVertex {
+    position: [f32; 4],
+    normal: [f32; 4],
+    joints0: [u32; 4],
+    joints1: [u32; 4],
+    weights0: [f32; 4],
+    weights1: [f32; 4],
+}
+
+/// Skins `prim` with `palette` (joint matrices; DQS derives its dual quaternions from them as
+/// the renderer does) on the GPU. Returns positions and normals in the mesh node's space.
+pub fn skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], skinning: Skinning) -> (Vec<Vec3>, Vec<Vec3>) {
+    let device = &gpu.device;
+    let n = prim.positions.len();
+    let verts: Vec<CheckVertex> = (0..n)
+        .map(|v| {
+            let (j, w) = if prim.is_skinned() { (prim.joints[v], prim.weights[v]) } else { ([0; 8], [0.0; 8]) };
+            let j = j.map(u32::from);
+            CheckVertex {
+                position: prim.positions[v].extend(1.0).to_array(),
+                normal: prim.normals[v].extend(0.0).to_array(),
+                joints0: [j[0], j[1], j[2], j[3]],
+                joints1: [j[4], j[5], j[6], j[7]],
+                weights0: [w[0], w[1], w[2], w[3]],
+                weights1: [w[4], w[5], w[6], w[7]],
+            }
+        })
+        .collect();
+    let mut mats = palette.to_vec();
+    if mats.is_empty() {
+        mats.push(Mat4::IDENTITY);
+    }
+    let dq: Vec<dqs::GpuJointDq> = mats.iter().map(|m| dqs::joint_dq(*m).to_gpu()).collect();
+    let mode = match skinning {
+        Skinning::Lbs => 0u32,
+        Skinning::Dqs => 1u32,
+    };
+    let init = |label, contents: &[u8], usage| device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage });
+    let params = init("check params", bytemuck::cast_slice(&[n as u32, 0, mode, 0]), wgpu::BufferUsages::UNIFORM);
+    let pal = init("check palette", bytemuck::cast_slice(&mats), wgpu::BufferUsages::STORAGE);
+    let dqb = init("check dual quaternions", bytemuck::cast_slice(&dq), wgpu::BufferUsages::STORAGE);
+    let vin = init("check vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
+    let out_size = (n.max(1) * 32) as u64;
+    let out = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("check results"),
+        size: out_size,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let read = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("check readback"),
+        size: out_size,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let cs = wgpu::ShaderStages::COMPUTE;
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("skin check layout"),
+        entries: &[
+            uniform_entry(0, cs, false),
+            storage_entry(1, cs),
+            storage_entry(2, cs),
+            storage_entry(3, cs),
+            wgpu::BindGroupLayoutEntry {
+                binding: 4,
+                visibility: cs,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Storage { read_only: false },
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            },
+        ],
+    });
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("skin_check.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(format!("{SKINNING_WGSL}\n{}", include_str!("../../shaders/skin_check.wgsl")).into()),
+    });
+    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some("skin check"),
+        layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("skin check pipeline layout"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        })),
+        module: &module,
+        entry_point: Some("cs_skin"),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("skin check group"),
+        layout: &layout,
+        entries: &[
+            wgpu::BindGroupEntry { binding: 0, resource: params.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 1, resource: pal.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 2, resource: dqb.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 3, resource: vin.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 4, resource: out.as_entire_binding() },
+        ],
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("skin check") });
+    {
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("skin check"), timestamp_writes: None });
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &group, &[]);
+        pass.dispatch_workgroups((n as u32).div_ceil(64).max(1), 1, 1);
+    }
+    encoder.copy_buffer_to_buffer(&out, 0, &read, 0, out_size);
+    gpu.queue.submit([encoder.finish()]);
+    let slice = read.slice(..);
+    slice.map_async(wgpu::MapMode::Read, |r| r.expect("map skin check results"));
+    gpu.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: None }).expect("wait for GPU");
+    let data = slice.get_mapped_range().expect("mapped results");
+    let floats: &[[f32; 4]] = bytemuck::cast_slice(&data);
+    let positions = (0..n).map(|i| Vec3::from_slice(&floats[2 * i][..3])).collect();
+    let normals = (0..n).map(|i| Vec3::from_slice(&floats[2 * i + 1][..3])).collect();
+    drop(data);
+    read.unmap();
+    (positions, normals)
+}

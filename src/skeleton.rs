@@ -1,0 +1,120 @@
+//! The skeleton overlay: joints as small crosses, bones as lines from each joint to its parent
+//! joint (leaf joints included), and picking the joint nearest the mouse.
+
+use glam::{Mat4, Vec2, Vec3};
+
+use crate::render::LineVertex;
+use crate::scene::Scene;
+
+/// One joint of one skin, placed in world space for the current pose.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointMarker {
+    pub skin: usize,
+    /// Index into the skin's joints (what the weight view selects).
+    pub joint: usize,
+    pub node: usize,
+    pub name: String,
+    pub position: Vec3,
+    /// World position of the parent joint, when the parent node is a joint of the same skin.
+    pub parent: Option<Vec3>,
+}
+
+/// Every joint of every skin drawn in the scene.
+pub fn joint_markers(scene: &Scene, globals: &[Mat4], out: &mut Vec<JointMarker>) {
+    out.clear();
+    for (s, skin) in scene.skins.iter().enumerate() {
+        for (j, &node) in skin.joints.iter().enumerate() {
+            let parent = scene.nodes[node].parent.filter(|p| skin.joints.contains(p)).map(|p| globals[p].w_axis.truncate());
+            out.push(JointMarker {
+                skin: s,
+                joint: j,
+                node,
+                name: scene.nodes[node].name.clone(),
+                position: globals[node].w_axis.truncate(),
+                parent,
+            });
+        }
+    }
+}
+
+/// Lines for the overlay: bones in light orange, joint crosses (larger and white when
+/// `highlight` names that joint) sized from the model's `radius`.
+pub fn skeleton_lines(markers: &[JointMarker], radius: f32, highlight: Option<(usize, usize)>, out: &mut Vec<LineVertex>) {
+    out.clear();
+    let bone = [1.0, 0.7, 0.25, 0.95];
+    let joint = [1.0, 0.95, 0.6, 1.0];
+    let picked = [1.0, 1.0, 1.0, 1.0];
+    let mut push = |a: Vec3, b: Vec3, c: [f32; 4]| {
+        out.push(LineVertex { position: a.to_array(), color: c });
+        out.push(LineVertex { position: b.to_array(), color: c });
+    };
+    for m in markers {
+        if let Some(p) = m.parent {
+            push(p, m.position, bone);
+        }
+        let is_picked = highlight == Some((m.skin, m.joint));
+        let r = radius * if is_picked { 0.05 } else { 0.02 };
+        let c = if is_picked { picked } else { joint };
+        for axis in [Vec3::X, Vec3::Y, Vec3::Z] {
+            push(m.position - axis * r, m.position + axis * r, c);
+        }
+    }
+}
+
+/// The joint whose screen position is nearest `mouse` within `max_px` pixels.
+/// `view_proj` maps world to clip space of a viewport at `viewport` (x, y, w, h).
+pub fn pick_joint(markers: &[JointMarker], view_proj: Mat4, viewport: [f32; 4], mouse: Vec2, max_px: f32) -> Option<usize> {
+    let [x, y, w, h] = viewport;
+    let mut best: Option<(usize, f32)> = None;
+    for (i, m) in markers.iter().enumerate() {
+        let c = view_proj * m.position.extend(1.0);
+        if c.w <= 0.0 {
+            continue;
+        }
+        let ndc = c.truncate() / c.w;
+        let screen = Vec2::new(x + (ndc.x + 1.0) * 0.5 * w, y + (1.0 - ndc.y) * 0.5 * h);
+        let d = screen.distance(mouse);
+        if d <= max_px && best.is_none_or(|(_, bd)| d < bd) {
+            best = Some((i, d));
+        }
+    }
+    best.map(|(i, _)| i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::anim::pose;
+
+    #[test]
+    fn markers_include_leaf_joints_and_bones_to_parents() {
+        let bytes = crate::assets::tentacle();
+        let scene = crate::scene::import_slice(&bytes, "t.glb", None).unwrap();
+        let mut globals = Vec::new();
+        pose::global_matrices(&scene, &pose::rest_pose(&scene), &mut globals);
+        let mut markers = Vec::new();
+        joint_markers(&scene, &globals, &mut markers);
+        assert_eq!(markers.len(), 4);
+        // The root joint has no parent joint; the leaf (last) has a bone to the joint below.
+        assert!(markers[0].parent.is_none());
+        let leaf = &markers[3];
+        assert_eq!(leaf.parent, Some(markers[2].position));
+        assert!((leaf.position.y - 1.5).abs() < 1e-5, "{:?}", leaf.position);
+        let mut lines = Vec::new();
+        skeleton_lines(&markers, 1.0, Some((0, 3)), &mut lines);
+        // 3 bones + 4 crosses of 3 lines, two vertices each.
+        assert_eq!(lines.len(), (3 + 4 * 3) * 2);
+    }
+
+    #[test]
+    fn picking_finds_the_nearest_joint_on_screen() {
+        let m = |y: f32| JointMarker { skin: 0, joint: 0, node: 0, name: String::new(), position: Vec3::new(0.0, y, 0.0), parent: None };
+        let markers = vec![m(0.0), m(0.5)];
+        // Orthographic-like identity: world y maps to NDC y.
+        let vp = Mat4::IDENTITY;
+        let viewport = [0.0, 0.0, 100.0, 100.0];
+        assert_eq!(pick_joint(&markers, vp, viewport, Vec2::new(50.0, 26.0), 5.0), Some(1));
+        assert_eq!(pick_joint(&markers, vp, viewport, Vec2::new(50.0, 49.0), 5.0), Some(0));
+        assert_eq!(pick_joint(&markers, vp, viewport, Vec2::new(90.0, 90.0), 5.0), None);
+    }
+}
