@@ -397,7 +397,7 @@ impl PackedClip {
                         }
                         // Lanes that another timeline drives must be left alone.
                         let keep: [bool; 4] = std::array::from_fn(|l| lanes[l][pi].is_none_or(|(og, _)| og == g));
-                        let mask: Option<BVec4A> = None; let _ = keep;
+                        let mask = keep.contains(&false).then(|| BVec4A::from_array(keep));
                         let target = Target { block: b as u32, mask };
                         if prop == Property::Rotation {
                             tl.rot_targets.push(target);
@@ -1151,16 +1151,33 @@ mod tests {
         }
     }
 
+    fn check_packed_all_clips(scene: &Scene) {
+        let mut rng = Rng(6);
+        for (mesh, skin) in scene.mesh_nodes().filter_map(|n| scene.nodes[n].skin.map(|s| (n, s))) {
+            for clip in &scene.clips {
+                let mut times: Vec<f32> = (0..120).map(|i| i as f32 / 60.0).collect();
+                times.extend((0..60).map(|_| rng.range(-0.2, clip.duration + 0.2)));
+                check_packed(scene, skin, mesh, clip, &times);
+            }
+        }
+    }
+
     #[test]
     fn packed_clip_matches_reference_on_sample_models() {
         for name in ["Fox.glb", "CesiumMan.glb", "RiggedSimple.glb", "SimpleSkin.gltf"] {
             let Some(scene) = model(name) else { return };
-            let (mesh, skin) = scene.mesh_nodes().find_map(|n| scene.nodes[n].skin.map(|s| (n, s))).unwrap();
-            let mut rng = Rng(6);
-            for clip in &scene.clips {
-                let mut times: Vec<f32> = (0..120).map(|i| i as f32 / 60.0).collect();
-                times.extend((0..60).map(|_| rng.range(-0.2, clip.duration + 0.2)));
-                check_packed(&scene, skin, mesh, clip, &times);
+            check_packed_all_clips(&scene);
+        }
+    }
+
+    #[test]
+    fn packed_clip_matches_reference_on_project_assets() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets");
+        let Ok(entries) = std::fs::read_dir(&dir) else { return };
+        for e in entries.flatten() {
+            if e.path().extension().is_some_and(|x| x == "glb") {
+                let scene = crate::scene::import_file(&e.path()).unwrap();
+                check_packed_all_clips(&scene);
             }
         }
     }

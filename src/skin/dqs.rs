@@ -321,6 +321,29 @@ mod tests {
     }
 
     #[test]
+    fn polar_factor_of_scaled_and_mirrored_joints_is_the_joint_rotation() {
+        let q = Quat::from_euler(glam::EulerRot::ZXY, -0.4, 2.2, 1.1);
+        for s in [
+            Vec3::new(2.0, 3.0, 4.0),
+            Vec3::new(100.0, 0.01, 1.0),
+            Vec3::new(-1.0, 1.0, 1.0),
+            Vec3::new(-3.0, 1.0, 2.0),
+            Vec3::splat(-0.5),
+        ] {
+            let j = joint_dq(Mat4::from_scale_rotation_translation(s, q, Vec3::ZERO));
+            if s.x > 0.0 {
+                assert!(j.dq.real.dot(q).abs() > 1.0 - 1e-6, "{s}: {:?} vs {q:?}", j.dq.real);
+                assert!(j.scale.abs_diff_eq(Mat3::from_diagonal(s), 1e-4 * s.max_element()), "{s}: {:?}", j.scale);
+            } else {
+                // Mirrored: R is the polar factor of A·diag(−1, 1, 1), S keeps the reflection.
+                let want_q = q * Quat::from_mat3(&Mat3::from_diagonal(s.signum() * Vec3::new(-1.0, 1.0, 1.0)));
+                assert!(j.dq.real.dot(want_q).abs() > 1.0 - 1e-6, "{s}: {:?} vs {want_q:?}", j.dq.real);
+                assert!(j.scale.determinant() < 0.0);
+            }
+        }
+    }
+
+    #[test]
     fn gpu_layout_is_80_bytes_of_columns() {
         assert_eq!(std::mem::size_of::<GpuJointDq>(), 80);
         let j = JointDq {
