@@ -9,6 +9,7 @@ pub mod app;
 pub mod assets;
 pub mod camera;
 pub mod export;
+pub mod frame_bench;
 pub mod headless;
 pub mod model;
 pub mod playback;

@@ -110,6 +110,22 @@ enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Frame time of LBS vs DQS rendered headless (same adapter, one run), and CPU skinning rates.
+    Skin {
+        /// Model (default: CesiumMan.glb from ../shared/samples, else the project's model).
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Draw the model this many times (e.g. 100 for the heavy case).
+        #[arg(long, default_value_t = 1)]
+        instances: u32,
+        #[arg(long, default_value = "800x600", value_parser = parse_size)]
+        size: (u32, u32),
+        /// Timed frames per mode.
+        #[arg(long, default_value_t = 60)]
+        frames: usize,
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 fn parse_skinning_mode(s: &str) -> Result<SkinningMode, String> {
@@ -272,6 +288,24 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             })?;
             if json {
                 println!("{}", report.to_json());
+            } else {
+                println!("{}", report.summary());
+            }
+            Ok(())
+        }
+        Some(Command::Bench(BenchCommand::Skin { model, instances, size, frames, json })) => {
+            let path = model.unwrap_or_else(|| {
+                let man = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/CesiumMan.glb");
+                if man.exists() { man } else { Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL) }
+            });
+            let mut model = load(&path)?;
+            let opts = sinew::frame_bench::SkinBenchOptions { instances, width: size.0, height: size.1, frames };
+            let report = sinew::frame_bench::run_skin_bench(&mut model, &opts).map_err(|e| {
+                eprintln!("sinew: {e}");
+                ExitCode::from(3)
+            })?;
+            if json {
+                println!("{}", serde_json::to_string(&report).expect("report serializes"));
             } else {
                 println!("{}", report.summary());
             }

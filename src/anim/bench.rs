@@ -486,7 +486,9 @@ mod crowd_tests {
         let opts = AnimBenchOptions { instances: 10, frames: 5, threads: 2, ..AnimBenchOptions::new(&p) };
         let r = run_anim_bench(&opts).unwrap();
         let j = r.to_json();
-        for key in ["ms_median", "ms_p10", "ms_p90", "joints_per_second", "instances", "threads", "model", "clip", "joints"] {
+        for key in
+            ["ms_median", "ms_p10", "ms_p90", "joints_per_second", "instances", "threads", "model", "clip", "joints"]
+        {
             assert!(j.get(key).is_some(), "missing {key}");
         }
         assert_eq!((r.joints, r.instances, r.threads), (19, 10, 2));

@@ -4,6 +4,9 @@
 //! [`Scene::order`] (parents first). Joint matrices follow the glTF definition
 //! `inverse(global(mesh node)) · global(joint) · inverseBindMatrix(joint)`, so skinned
 //! positions come out in the mesh node's space and the mesh node's global places them.
+//!
+//! [`SkinPlan`] is the fast path for many instances: only the nodes one palette depends on,
+//! poses in SIMD-friendly [`SoaTransform`] blocks, `Affine3A` products.
 
 use glam::{Affine3A, Mat3A, Mat4, Quat, Vec3, Vec3A, Vec4};
 
@@ -33,12 +36,7 @@ pub fn joint_palette(scene: &Scene, skin: usize, mesh_node: usize, globals: &[Ma
     let skin = &scene.skins[skin];
     let inv_mesh = globals[mesh_node].inverse();
     out.clear();
-    out.extend(
-        skin.joints
-            .iter()
-            .zip(&skin.inverse_bind)
-            .map(|(&j, ibm)| inv_mesh * globals[j] * *ibm),
-    );
+    out.extend(skin.joints.iter().zip(&skin.inverse_bind).map(|(&j, ibm)| inv_mesh * globals[j] * *ibm));
 }
 
 // ---- fast path: many instances of one skinned mesh -------------------------------------
@@ -188,10 +186,8 @@ impl SkinPlan {
         for (s, &n) in nodes.iter().enumerate() {
             slot_of_node[n] = Some(s as u32);
         }
-        let parents: Vec<u32> = nodes
-            .iter()
-            .map(|&n| scene.nodes[n].parent.and_then(|p| slot_of_node[p]).unwrap_or(NO_PARENT))
-            .collect();
+        let parents: Vec<u32> =
+            nodes.iter().map(|&n| scene.nodes[n].parent.and_then(|p| slot_of_node[p]).unwrap_or(NO_PARENT)).collect();
         let fixed = nodes
             .iter()
             .enumerate()
@@ -286,5 +282,61 @@ impl SkinPlan {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::Node;
+
+    #[test]
+    fn soa_matrices_match_transform_to_mat4() {
+        let t = |i: f32| Transform {
+            translation: Vec3::new(i, -2.0 * i, 0.5),
+            // Not normalized on purpose: raw-lerp poses must convert the same way.
+            rotation: Quat::from_xyzw(0.1 * i, -0.3, 0.2 + i, 0.9),
+            scale: Vec3::new(1.0 + i, 0.5, 2.0 - i),
+        };
+        let mut soa = SoaTransform::IDENTITY;
+        for lane in 0..4 {
+            soa.set_lane(lane, &t(lane as f32 * 0.3));
+            assert_eq!(soa.lane(lane), t(lane as f32 * 0.3));
+        }
+        let mut out = [Affine3A::IDENTITY; 4];
+        soa.write_affines(&mut out);
+        for (lane, a) in out.iter().enumerate() {
+            let expected = t(lane as f32 * 0.3).to_mat4();
+            assert!(Mat4::from(*a).abs_diff_eq(expected, 1e-6), "lane {lane}: {a} vs {expected}");
+        }
+    }
+
+    #[test]
+    fn plan_keeps_only_needed_nodes_parents_first() {
+        // 0 ─ 1 ─ 2 (joint)      3 (unrelated)      4 (mesh) under 0, 5 under 2 (not a joint)
+        let parents = [None, Some(0), Some(1), None, Some(0), Some(2)];
+        let mut scene = Scene::default();
+        for &parent in &parents {
+            scene.nodes.push(Node {
+                name: String::new(),
+                parent,
+                children: Vec::new(),
+                rest: Transform::IDENTITY,
+                rest_matrix: None,
+                mesh: None,
+                skin: None,
+            });
+        }
+        scene.order = vec![3, 0, 4, 1, 2, 5];
+        scene.skins.push(crate::scene::Skin {
+            name: String::new(),
+            joints: vec![2],
+            inverse_bind: vec![Mat4::IDENTITY],
+        });
+        let plan = SkinPlan::new(&scene, 0, 4);
+        assert_eq!(plan.slot_nodes(), &[0, 4, 1, 2]);
+        assert_eq!((plan.slot_of_node(3), plan.slot_of_node(5), plan.slot_of_node(2)), (None, None, Some(3)));
+        assert_eq!(plan.joint_count(), 1);
+        assert_eq!(plan.rest_pose().len(), 1);
     }
 }

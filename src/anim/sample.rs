@@ -92,12 +92,7 @@ fn lerp3(a: Vec3, b: Vec3, s: f32) -> Vec3 {
 /// `td`: `p = h[0]·v_k + h[1]·b_k + h[2]·v_k+1 + h[3]·a_k+1`.
 fn hermite(s: f32, td: f32) -> [f32; 4] {
     let (s2, s3) = (s * s, s * s * s);
-    [
-        2.0 * s3 - 3.0 * s2 + 1.0,
-        (s3 - 2.0 * s2 + s) * td,
-        -2.0 * s3 + 3.0 * s2,
-        (s3 - s2) * td,
-    ]
+    [2.0 * s3 - 3.0 * s2 + 1.0, (s3 - 2.0 * s2 + s) * td, -2.0 * s3 + 3.0 * s2, (s3 - s2) * td]
 }
 
 /// Where a time falls on a timeline.
@@ -188,7 +183,10 @@ fn sample_vec3(keys: &[Vec3], interp: Interpolation, sp: Span) -> Vec3 {
         Interpolation::CubicSpline if sp.k0 == sp.k1 => keys[3 * sp.k0 + 1],
         Interpolation::CubicSpline => {
             let h = hermite(sp.s, sp.td);
-            keys[3 * sp.k0 + 1] * h[0] + keys[3 * sp.k0 + 2] * h[1] + keys[3 * sp.k1 + 1] * h[2] + keys[3 * sp.k1] * h[3]
+            keys[3 * sp.k0 + 1] * h[0]
+                + keys[3 * sp.k0 + 2] * h[1]
+                + keys[3 * sp.k1 + 1] * h[2]
+                + keys[3 * sp.k1] * h[3]
         }
         _ if sp.k0 == sp.k1 => keys[sp.k0],
         Interpolation::Step => keys[sp.k0],
@@ -247,9 +245,12 @@ pub fn sample_clip(clip: &Clip, time: f32, ctx: &mut SampleContext, blend: Rotat
 /// have). Returns false, leaving `out` alone, when `clip` has no weight track for `node`.
 pub fn sample_weights(clip: &Clip, time: f32, ctx: &mut SampleContext, node: usize, out: &mut [f32]) -> bool {
     ctx.fit(clip.tracks.len());
-    let found = clip.tracks.iter().zip(ctx.cursors.iter_mut()).rev().find(|(t, _)| {
-        t.node == node && t.property == Property::Weights && matches!(t.keys, Keys::Scalars { .. })
-    });
+    let found = clip
+        .tracks
+        .iter()
+        .zip(ctx.cursors.iter_mut())
+        .rev()
+        .find(|(t, _)| t.node == node && t.property == Property::Weights && matches!(t.keys, Keys::Scalars { .. }));
     let Some((track, cursor)) = found else { return false };
     let Keys::Scalars { width, values } = &track.keys else { return false };
     let w = *width;
@@ -291,7 +292,7 @@ type Vec3Key = [Vec4; 3];
 #[derive(Clone, Copy, Debug)]
 struct Target {
     block: u32,
-    /// Lanes another timeline animates; `None` writes all four lanes.
+    /// Lanes to write (the others belong to another timeline); `None` writes all four.
     mask: Option<BVec4A>,
 }
 
@@ -444,7 +445,12 @@ impl PackedClip {
 
 /// Per-lane keys of one rotation block (`entries` entries each); lanes without a track
 /// repeat the rest value so the block can write all of them.
-fn pack_rotations(mine: &[Option<&Track>; 4], rest: &SoaTransform, interp: Interpolation, entries: usize) -> Vec<RotKey> {
+fn pack_rotations(
+    mine: &[Option<&Track>; 4],
+    rest: &SoaTransform,
+    interp: Interpolation,
+    entries: usize,
+) -> Vec<RotKey> {
     let mut out = vec![RotKey { q: [Vec4::ZERO; 4], omega: Vec4::ZERO, ratio: Vec4::ONE }; entries];
     for (lane, track) in mine.iter().enumerate() {
         let keys: Vec<Quat> = match track {
@@ -453,7 +459,13 @@ fn pack_rotations(mine: &[Option<&Track>; 4], rest: &SoaTransform, interp: Inter
                 let r = rest.lane(lane).rotation;
                 // Constant keys; cubic tangents are zero.
                 (0..entries)
-                    .map(|e| if interp == Interpolation::CubicSpline && e % 3 != 1 { Quat::from_xyzw(0.0, 0.0, 0.0, 0.0) } else { r })
+                    .map(|e| {
+                        if interp == Interpolation::CubicSpline && e % 3 != 1 {
+                            Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)
+                        } else {
+                            r
+                        }
+                    })
                     .collect()
             }
         };
@@ -482,7 +494,13 @@ fn pack_rotations(mine: &[Option<&Track>; 4], rest: &SoaTransform, interp: Inter
 }
 
 /// Per-lane keys of one translation or scale block, like [`pack_rotations`].
-fn pack_vec3(mine: &[Option<&Track>; 4], rest: &SoaTransform, prop: Property, interp: Interpolation, entries: usize) -> Vec<Vec3Key> {
+fn pack_vec3(
+    mine: &[Option<&Track>; 4],
+    rest: &SoaTransform,
+    prop: Property,
+    interp: Interpolation,
+    entries: usize,
+) -> Vec<Vec3Key> {
     let mut out = vec![[Vec4::ZERO; 3]; entries];
     for (lane, track) in mine.iter().enumerate() {
         let r = rest.lane(lane);
@@ -599,7 +617,9 @@ impl Timeline {
             let (r1, v1) = self.rows(3 * sp.k1 + 1);
             let (ra, va) = self.rows(3 * sp.k1);
             for (i, t) in self.rot_targets.iter().enumerate() {
-                let q = std::array::from_fn(|c| r0[i].q[c] * h[0] + rb[i].q[c] * h[1] + r1[i].q[c] * h[2] + ra[i].q[c] * h[3]);
+                let q = std::array::from_fn(|c| {
+                    r0[i].q[c] * h[0] + rb[i].q[c] * h[1] + r1[i].q[c] * h[2] + ra[i].q[c] * h[3]
+                });
                 write_rot(&mut pose[t.block as usize], t, normalize4(q));
             }
             for (i, (t, p)) in self.vec_targets.iter().enumerate() {
@@ -658,7 +678,12 @@ mod tests {
         }
         fn quat(&mut self) -> Quat {
             loop {
-                let v = Vec4::new(self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0));
+                let v = Vec4::new(
+                    self.range(-1.0, 1.0),
+                    self.range(-1.0, 1.0),
+                    self.range(-1.0, 1.0),
+                    self.range(-1.0, 1.0),
+                );
                 if v.length() > 0.2 && v.length() < 1.0 {
                     return Quat::from_vec4(v.normalize());
                 }
@@ -914,7 +939,8 @@ mod tests {
         let a = Quat::IDENTITY;
         let b = Quat::from_axis_angle(Vec3::Y, 179.0f32.to_radians());
         let clip = |blend| {
-            let c = clip_of(vec![track(0, Property::Rotation, Interpolation::Linear, &[0.0, 1.0], Keys::Quat(vec![a, b]))]);
+            let c =
+                clip_of(vec![track(0, Property::Rotation, Interpolation::Linear, &[0.0, 1.0], Keys::Quat(vec![a, b]))]);
             sample_one(&c, 0.5, blend, 1)[0].rotation
         };
         let (lerp, nl, sl) = (clip(RotationBlend::Lerp), clip(RotationBlend::Nlerp), clip(RotationBlend::Slerp));
@@ -999,7 +1025,8 @@ mod tests {
                 Some(pj) => skin.inverse_bind[pj],
                 None => Mat4::IDENTITY, // the parent is the mesh node, at the origin
             };
-            let (scale, rotation, translation) = (parent_bind * skin.inverse_bind[j].inverse()).to_scale_rotation_translation();
+            let (scale, rotation, translation) =
+                (parent_bind * skin.inverse_bind[j].inverse()).to_scale_rotation_translation();
             scene.nodes[node].rest = Transform { translation, rotation, scale };
         }
         let mut local = pose::rest_pose(&scene);
@@ -1067,8 +1094,16 @@ mod tests {
                 packed.sample(t, &mut ctx, blend, &mut soa);
                 for (slot, &node) in plan.slot_nodes().iter().enumerate() {
                     let (f, r) = (soa[slot / 4].lane(slot % 4), local[node]);
-                    assert!(same_rotation(f.rotation, r.rotation, 1e-6), "{blend:?} t={t} node {node}: {} vs {}", f.rotation, r.rotation);
-                    assert!((f.translation - r.translation).abs().max_element() <= 1e-6 * r.translation.abs().max_element().max(1.0));
+                    assert!(
+                        same_rotation(f.rotation, r.rotation, 1e-6),
+                        "{blend:?} t={t} node {node}: {} vs {}",
+                        f.rotation,
+                        r.rotation
+                    );
+                    assert!(
+                        (f.translation - r.translation).abs().max_element()
+                            <= 1e-6 * r.translation.abs().max_element().max(1.0)
+                    );
                     assert!((f.scale - r.scale).abs().max_element() <= 1e-6 * r.scale.abs().max_element().max(1.0));
                 }
                 pose::global_matrices(scene, &local, &mut globals);
@@ -1087,7 +1122,8 @@ mod tests {
         let mut scene = Scene::default();
         let parents = [None, Some(0), Some(1), Some(2), Some(1), Some(4), Some(0), Some(6), Some(3), Some(0), Some(5)];
         for (i, &parent) in parents.iter().enumerate() {
-            let rest = Transform { translation: rng.vec3(), rotation: rng.quat(), scale: Vec3::splat(rng.range(0.5, 1.5)) };
+            let rest =
+                Transform { translation: rng.vec3(), rotation: rng.quat(), scale: Vec3::splat(rng.range(0.5, 1.5)) };
             scene.nodes.push(Node {
                 name: format!("n{i}"),
                 parent,
@@ -1146,7 +1182,8 @@ mod tests {
         let mut rng = Rng(5);
         for _ in 0..5 {
             let (scene, clip) = synthetic_scene(&mut rng);
-            let times: Vec<f32> = (0..200).map(|i| if i % 10 == 0 { rng.range(-0.5, 3.0) } else { (i as f32) * 0.013 }).collect();
+            let times: Vec<f32> =
+                (0..200).map(|i| if i % 10 == 0 { rng.range(-0.5, 3.0) } else { (i as f32) * 0.013 }).collect();
             check_packed(&scene, 0, 9, &clip, &times);
         }
     }

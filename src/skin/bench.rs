@@ -11,9 +11,9 @@ use crate::scene::Primitive;
 /// Vertices each timed run covers at least, so a run is long against the timer's resolution.
 const MIN_VERTICES_PER_RUN: usize = 1 << 16;
 
-/// Vertices per second of [`lbs`] and [`dqs`] on `prim` with `palette`, single-threaded:
+/// Vertices per second of [`lbs`] and [`dqs()`] on `prim` with `palette`, single-threaded:
 /// the median over `repeats` runs (at least one), each run skinning the primitive as often as
-/// it takes to cover [`MIN_VERTICES_PER_RUN`] vertices. The palette → dual quaternion
+/// it takes to cover 65 536 vertices. The palette → dual quaternion
 /// conversion happens once per frame per joint, not per vertex, so it is not timed.
 /// Returns `(lbs, dqs)`.
 pub fn cpu_skinning_bench(prim: &Primitive, palette: &[Mat4], repeats: usize) -> (f64, f64) {

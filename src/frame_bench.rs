@@ -1,0 +1,146 @@
+//! `sinew bench skin`: frame time of LBS against DQS, rendered headless on one adapter in one
+//! run, plus the CPU reference skinning throughput for both.
+
+use std::time::Instant;
+
+use crate::anim::pose;
+use crate::anim::sample::RotationBlend;
+use crate::camera::Camera;
+use crate::model::Model;
+use crate::render::{FrameInput, Gpu, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+
+/// What to measure.
+#[derive(Clone, Debug)]
+pub struct SkinBenchOptions {
+    pub instances: u32,
+    pub width: u32,
+    pub height: u32,
+    /// Timed frames per mode.
+    pub frames: usize,
+}
+
+/// Figures of one run.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SkinBenchReport {
+    pub model: String,
+    pub adapter: String,
+    pub instances: u32,
+    pub vertices_per_frame: usize,
+    pub width: u32,
+    pub height: u32,
+    pub frames: usize,
+    pub lbs_ms_median: f64,
+    pub dqs_ms_median: f64,
+    /// DQS frame time over LBS frame time.
+    pub dqs_over_lbs: f64,
+    pub cpu_lbs_vertices_per_second: f64,
+    pub cpu_dqs_vertices_per_second: f64,
+}
+
+impl SkinBenchReport {
+    pub fn summary(&self) -> String {
+        format!(
+            "{} x{} ({} vertices/frame) at {}x{} on {}: LBS {:.3} ms/frame, DQS {:.3} ms/frame, DQS/LBS {:.3}; \
+             CPU reference (1 core): LBS {:.1} M vertices/s, DQS {:.1} M vertices/s",
+            self.model,
+            self.instances,
+            self.vertices_per_frame,
+            self.width,
+            self.height,
+            self.adapter,
+            self.lbs_ms_median,
+            self.dqs_ms_median,
+            self.dqs_over_lbs,
+            self.cpu_lbs_vertices_per_second / 1e6,
+            self.cpu_dqs_vertices_per_second / 1e6
+        )
+    }
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Renders `model` (first clip, advancing 1/60 s per frame) with LBS and with DQS, frames
+/// interleaved so both see the same machine state. Each frame: pose, palettes, upload, draw,
+/// and wait for the GPU to finish.
+pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<SkinBenchReport, String> {
+    let gpu = Gpu::headless().map_err(|e| e.to_string())?;
+    let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    let (w, h) = (opts.width.max(1), opts.height.max(1));
+    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("bench target"),
+        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: OFFSCREEN_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    // Frame the whole crowd: the grid of instances is `cols` wide and deep.
+    let cols = (opts.instances.max(1) as f32).sqrt().ceil();
+    let mut camera = Camera::framing(&model.bounds, w as f32 / h as f32, 30.0, 25.0);
+    let r = camera.scene_radius;
+    camera.distance *= cols.max(1.0);
+    camera.target.z -= (cols - 1.0) * r * 1.1;
+    let clip = (!model.scene.clips.is_empty()).then_some(0);
+    let duration = clip.map_or(0.0, |c| model.scene.clips[c].duration);
+    let mut time = 0.0f32;
+    let mut frame = |mode: SkinningMode, model: &mut Model| -> f64 {
+        let start = Instant::now();
+        time = if duration > 0.0 { (time + 1.0 / 60.0) % duration } else { 0.0 };
+        model.pose_at(clip, time, RotationBlend::Slerp);
+        let input = FrameInput {
+            skinning: mode,
+            instances: opts.instances.max(1),
+            show_grid: false,
+            ..FrameInput::new(&model.scene, &model.globals, &camera)
+        };
+        renderer.prepare(&gpu, &input, (w, h));
+        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("bench frame") });
+        renderer.render(&mut encoder, &view);
+        gpu.queue.submit([encoder.finish()]);
+        let _ = gpu.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: None });
+        start.elapsed().as_secs_f64() * 1000.0
+    };
+    for _ in 0..10 {
+        frame(SkinningMode::Lbs, model);
+        frame(SkinningMode::Dqs, model);
+    }
+    let (mut lbs, mut dqs) = (Vec::new(), Vec::new());
+    for _ in 0..opts.frames.max(1) {
+        lbs.push(frame(SkinningMode::Lbs, model));
+        dqs.push(frame(SkinningMode::Dqs, model));
+    }
+    let (lbs_ms, dqs_ms) = (median(&mut lbs), median(&mut dqs));
+
+    // CPU reference on the first skinned primitive, in the current pose.
+    let scene = &model.scene;
+    let (mut cpu_lbs, mut cpu_dqs) = (0.0, 0.0);
+    if let Some(node) = scene.mesh_nodes().find(|&n| scene.nodes[n].skin.is_some()) {
+        let mut palette = Vec::new();
+        pose::joint_palette(scene, scene.nodes[node].skin.unwrap_or(0), node, &model.globals, &mut palette);
+        if let Some(prim) = scene.meshes[scene.nodes[node].mesh.unwrap_or(0)].primitives.first() {
+            (cpu_lbs, cpu_dqs) = crate::skin::bench::cpu_skinning_bench(prim, &palette, 9);
+        }
+    }
+    let vertices: usize = scene.mesh_nodes().map(|n| scene.meshes[scene.nodes[n].mesh.unwrap_or(0)].primitives.iter().map(|p| p.positions.len()).sum::<usize>()).sum();
+    Ok(SkinBenchReport {
+        model: scene.name.clone(),
+        adapter: gpu.adapter_name(),
+        instances: opts.instances.max(1),
+        vertices_per_frame: vertices * opts.instances.max(1) as usize,
+        width: w,
+        height: h,
+        frames: opts.frames.max(1),
+        lbs_ms_median: lbs_ms,
+        dqs_ms_median: dqs_ms,
+        dqs_over_lbs: dqs_ms / lbs_ms.max(1e-9),
+        cpu_lbs_vertices_per_second: cpu_lbs,
+        cpu_dqs_vertices_per_second: cpu_dqs,
+    })
+}
