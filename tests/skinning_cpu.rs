@@ -339,7 +339,7 @@ fn twist_180_candy_wrapper_lbs_collapses_dqs_keeps_radius() {
     let (lbs_min, lbs_mean) = ring_radii(&ring, &lbs);
     let (dqs_min, dqs_mean) = ring_radii(&ring, &dqs);
     eprintln!(
-        "twist 180°: middle ring radius, % of rest {r0:.4}: LBS mean {:.2}% (min {:.2}%), DQS mean {:.2}% (min {:.2}%)",
+        "twist 180°: middle ring radius, % of rest {r0:.4}: LBS mean {:.3}% (min {:.3}%), DQS mean {:.3}% (min {:.3}%)",
         100.0 * lbs_mean / r0,
         100.0 * lbs_min / r0,
         100.0 * dqs_mean / r0,

@@ -331,8 +331,10 @@ pub struct AnimBenchReport {
     pub ms_mean: f64,
     /// `instances × joints` palettes matrices per second at the median frame time.
     pub joints_per_second: f64,
-    /// Largest palette difference to the reference path over a few instances at the end.
-    pub max_error: f32,
+    /// Largest palette difference to the reference path over a few instances at the end,
+    /// divided by the model's size (the longest inverse-bind translation, at least 1): both
+    /// paths round in f32, and palette translations are differences of values that large.
+    pub max_rel_error: f32,
 }
 
 impl AnimBenchReport {
@@ -344,7 +346,7 @@ impl AnimBenchReport {
     /// One human-readable line.
     pub fn summary(&self) -> String {
         format!(
-            "{} '{}': {} instances × {} joints, {} thread(s): median {:.3} ms/frame (p10 {:.3}, p90 {:.3}), {:.1} M joints/s, max error {:.1e}",
+            "{} '{}': {} instances × {} joints, {} thread(s): median {:.3} ms/frame (p10 {:.3}, p90 {:.3}), {:.1} M joints/s, max rel. error vs reference {:.1e}",
             self.model,
             self.clip,
             self.instances,
@@ -354,7 +356,7 @@ impl AnimBenchReport {
             self.ms_p10,
             self.ms_p90,
             self.joints_per_second / 1e6,
-            self.max_error
+            self.max_rel_error
         )
     }
 }
@@ -395,9 +397,11 @@ pub fn run_anim_bench(opts: &AnimBenchOptions) -> Result<AnimBenchReport, String
     let ms_median = pick(0.5);
     let joints = crowd.joint_count();
     let checked = opts.instances.min(8);
-    let max_error = (0..checked)
+    let size = scene.skins[skin].inverse_bind.iter().map(|m| m.w_axis.truncate().length()).fold(1.0, f32::max);
+    let max_rel_error = (0..checked)
         .map(|i| crowd.reference_error(&scene, skin, mesh_node, clip, i * opts.instances / checked))
-        .fold(0.0, f32::max);
+        .fold(0.0, f32::max)
+        / size;
     Ok(AnimBenchReport {
         model: opts.model.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default(),
         clip: scene.clips[clip].name.clone(),
@@ -410,7 +414,7 @@ pub fn run_anim_bench(opts: &AnimBenchOptions) -> Result<AnimBenchReport, String
         ms_p90: pick(0.9),
         ms_mean: ms.iter().sum::<f64>() / ms.len() as f64,
         joints_per_second: (opts.instances * joints) as f64 / (ms_median / 1e3),
-        max_error,
+        max_rel_error,
     })
 }
 
