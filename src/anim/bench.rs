@@ -419,34 +419,6 @@ pub fn run_anim_bench(opts: &AnimBenchOptions) -> Result<AnimBenchReport, String
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn sample_path(name: &str) -> Option<PathBuf> {
-        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf").join(name);
-        if p.exists() {
-            Some(p)
-        } else {
-            eprintln!("note: {} missing; skipped", p.display());
-            None
-        }
-    }
-
-    #[test]
-    #[ignore]
-    fn bench_anim_report() {
-        for model in ["Fox.glb", "CesiumMan.glb"] {
-            let Some(path) = sample_path(model) else { return };
-            for (instances, threads) in [(1000, 1), (1000, 2), (100, 1)] {
-                let opts = AnimBenchOptions { instances, threads, ..AnimBenchOptions::new(&path) };
-                let r = run_anim_bench(&opts).unwrap();
-                println!("{}", r.summary());
-            }
-        }
-    }
-}
-
-#[cfg(test)]
 mod crowd_tests {
     use super::*;
 
