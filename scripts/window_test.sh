@@ -34,5 +34,17 @@ xdotool mouseup 1
 sleep 1.5
 import -window root "$out/shot-after.png"
 kill -0 $pid || { echo "viewer died during the test:"; cat "$out/viewer.log"; exit 1; }
+# Keyboard: focus the window and press 3 (Split: LBS left, DQS right).
+wid=$(xdotool search --name "sinew" | head -1)
+xdotool windowfocus "$wid" || true
+xdotool key 3
+sleep 1.5
+import -window root "$out/shot-split.png"
+# Resizing must not crash the viewer.
+xdotool windowsize "$wid" 700 480
+sleep 1.5
+xdotool windowsize "$wid" 1280 800
+sleep 1.5
+kill -0 $pid || { echo "viewer died after a resize:"; cat "$out/viewer.log"; exit 1; }
 INNER
 echo "window_test: screenshots in $out"

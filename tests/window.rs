@@ -25,6 +25,7 @@ fn window_shows_the_model_and_a_drag_turns_it() {
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/window_test.sh");
     let run = Command::new("bash").args([script, common::sinew_bin(), out.to_str().unwrap()]).output().unwrap();
     let log = std::fs::read_to_string(out.join("viewer.log")).unwrap_or_default();
+    let log = log.as_str();
     assert!(
         run.status.success(),
         "window script failed\nstdout: {}\nstderr: {}\nviewer log: {log}",
@@ -50,4 +51,15 @@ fn window_shows_the_model_and_a_drag_turns_it() {
         before.enumerate_pixels().filter(|(x, y, p)| *x > 300 && **p != *after.get_pixel(*x, *y)).count();
     eprintln!("window test: {changed_model} pixels of the 3D view changed after the drag");
     assert!(changed_model > 5000, "drag changed only {changed_model} pixels");
+
+    // Key 3 switched to Split: the DQS label's bright text appears in the upper right half of
+    // the 3D view, where the single view had only background.
+    let split = image::open(out.join("shot-split.png")).unwrap().to_rgb8();
+    let label_pixels = |img: &image::RgbImage| {
+        (800..1200).flat_map(|x| (0..45).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c > 220)).count()
+    };
+    let (before_label, split_label) = (label_pixels(&after), label_pixels(&split));
+    eprintln!("window test: label pixels in the right half's top band: {before_label} before, {split_label} in Split");
+    assert!(split_label > before_label + 30, "Split view (key 3) shows no DQS label");
+    assert!(log.contains("first frame presented") && !log.contains("panicked"), "viewer log: {log}");
 }
