@@ -153,7 +153,8 @@ impl App {
         match Model::load(&path) {
             Ok(model) => {
                 self.model = model;
-                self.playback = Playback { blend: self.playback.blend, ..Playback::for_clip_count(self.model.scene.clips.len()) };
+                self.playback =
+                    Playback { blend: self.playback.blend, ..Playback::for_clip_count(self.model.scene.clips.len()) };
                 self.clip_infos = self.model.scene.clips.iter().map(ClipInfo::new).collect();
                 self.panel.summary = self.model.scene.summary();
                 self.panel.joints = joint_list(&self.model);
@@ -238,7 +239,13 @@ impl App {
             }
             if let Some(name) = &hovered {
                 let at = egui::pos2(mouse.x / ppp + 14.0, mouse.y / ppp - 6.0);
-                ui.painter().text(at, egui::Align2::LEFT_BOTTOM, name, egui::FontId::proportional(15.0), egui::Color32::WHITE);
+                ui.painter().text(
+                    at,
+                    egui::Align2::LEFT_BOTTOM,
+                    name,
+                    egui::FontId::proportional(15.0),
+                    egui::Color32::WHITE,
+                );
             }
         });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
@@ -421,10 +428,12 @@ impl ApplicationHandler for App {
                     self.camera.end_drag();
                     // A click (not a drag) near a joint picks it for the weight view.
                     let clicked = self.press.take().is_some_and(|p| p.distance(self.mouse) < 4.0);
-                    if clicked && button == MouseButton::Left && self.panel.weight_view {
-                        if let Some(i) = self.hovered {
-                            self.panel.weight_joint = (self.markers[i].skin, self.markers[i].joint);
-                        }
+                    if clicked
+                        && button == MouseButton::Left
+                        && self.panel.weight_view
+                        && let Some(i) = self.hovered
+                    {
+                        self.panel.weight_joint = (self.markers[i].skin, self.markers[i].joint);
                     }
                 }
                 _ => {}

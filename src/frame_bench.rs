@@ -101,7 +101,8 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
             ..FrameInput::new(&model.scene, &model.globals, &camera)
         };
         renderer.prepare(&gpu, &input, (w, h));
-        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("bench frame") });
+        let mut encoder =
+            gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("bench frame") });
         renderer.render(&mut encoder, &view);
         gpu.queue.submit([encoder.finish()]);
         let _ = gpu.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: None });
@@ -128,7 +129,12 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
             (cpu_lbs, cpu_dqs) = crate::skin::bench::cpu_skinning_bench(prim, &palette, 9);
         }
     }
-    let vertices: usize = scene.mesh_nodes().map(|n| scene.meshes[scene.nodes[n].mesh.unwrap_or(0)].primitives.iter().map(|p| p.positions.len()).sum::<usize>()).sum();
+    let vertices: usize = scene
+        .mesh_nodes()
+        .map(|n| {
+            scene.meshes[scene.nodes[n].mesh.unwrap_or(0)].primitives.iter().map(|p| p.positions.len()).sum::<usize>()
+        })
+        .sum();
     Ok(SkinBenchReport {
         model: scene.name.clone(),
         adapter: gpu.adapter_name(),

@@ -69,14 +69,19 @@ pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &Re
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
     renderer.prepare(
         gpu,
-        &FrameInput { show_grid: opts.show_grid, skinning: opts.skinning, ..FrameInput::new(&model.scene, &model.globals, &camera) },
+        &FrameInput {
+            show_grid: opts.show_grid,
+            skinning: opts.skinning,
+            ..FrameInput::new(&model.scene, &model.globals, &camera)
+        },
         (w, h),
     );
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen frame") });
     renderer.render(&mut encoder, &view);
     if opts.skinning == SkinningMode::Split {
         let rects = renderer.view_rects();
-        let label_view = texture.create_view(&wgpu::TextureViewDescriptor { format: Some(LABEL_FORMAT), ..Default::default() });
+        let label_view =
+            texture.create_view(&wgpu::TextureViewDescriptor { format: Some(LABEL_FORMAT), ..Default::default() });
         paint_labels(gpu, &mut encoder, &label_view, (w, h), &[(rects[0], "LBS"), (rects[1], "DQS")]);
     }
     read_texture(gpu, encoder, &texture, w, h)
@@ -99,7 +104,8 @@ fn paint_labels(
     let out = ctx.run_ui(raw, |ui| crate::ui::view_labels(ui, labels, 1.0));
     let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
     let mut renderer = egui_wgpu::Renderer::new(&gpu.device, LABEL_FORMAT, egui_wgpu::RendererOptions::default());
-    let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [size.0, size.1], pixels_per_point: out.pixels_per_point };
+    let screen =
+        egui_wgpu::ScreenDescriptor { size_in_pixels: [size.0, size.1], pixels_per_point: out.pixels_per_point };
     for (id, deltas) in &out.textures_delta.set {
         for delta in deltas {
             renderer.update_texture(&gpu.device, &gpu.queue, *id, delta);

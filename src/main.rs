@@ -149,8 +149,13 @@ fn parse_time(s: &str) -> Result<f32, String> {
 fn apply_pose(model: &mut Model, pose: &PoseArgs) -> Result<(), ExitCode> {
     let clip = match &pose.clip {
         Some(c) => Some(model.find_clip(c).ok_or_else(|| {
-            let names: Vec<String> = model.scene.clips.iter().enumerate().map(|(i, c)| format!("{i}: {}", c.name)).collect();
-            eprintln!("sinew: no clip {c:?} in {} (clips: {})", model.scene.name, if names.is_empty() { "none".into() } else { names.join(", ") });
+            let names: Vec<String> =
+                model.scene.clips.iter().enumerate().map(|(i, c)| format!("{i}: {}", c.name)).collect();
+            eprintln!(
+                "sinew: no clip {c:?} in {} (clips: {})",
+                model.scene.name,
+                if names.is_empty() { "none".into() } else { names.join(", ") }
+            );
             ExitCode::from(2)
         })?),
         None => (!model.scene.clips.is_empty()).then_some(0),
@@ -279,7 +284,11 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
         Some(Command::Bench(BenchCommand::Anim { model, clip, instances, threads, frames, json })) => {
             let model = model.unwrap_or_else(|| {
                 let fox = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/Fox.glb");
-                if fox.exists() { fox } else { Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL) }
+                if fox.exists() {
+                    fox
+                } else {
+                    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL)
+                }
             });
             let opts = sinew::anim::bench::AnimBenchOptions { model, clip, instances, threads, frames };
             let report = sinew::anim::bench::run_anim_bench(&opts).map_err(|e| {
@@ -296,7 +305,11 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
         Some(Command::Bench(BenchCommand::Skin { model, instances, size, frames, json })) => {
             let path = model.unwrap_or_else(|| {
                 let man = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/CesiumMan.glb");
-                if man.exists() { man } else { Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL) }
+                if man.exists() {
+                    man
+                } else {
+                    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL)
+                }
             });
             let mut model = load(&path)?;
             let opts = sinew::frame_bench::SkinBenchOptions { instances, width: size.0, height: size.1, frames };

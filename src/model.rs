@@ -33,7 +33,14 @@ impl Model {
 
     pub fn from_scene(scene: Scene) -> Self {
         let contexts = scene.clips.iter().map(SampleContext::new).collect();
-        let mut m = Self { local: pose::rest_pose(&scene), scene, path: None, globals: Vec::new(), bounds: Aabb::EMPTY, contexts };
+        let mut m = Self {
+            local: pose::rest_pose(&scene),
+            scene,
+            path: None,
+            globals: Vec::new(),
+            bounds: Aabb::EMPTY,
+            contexts,
+        };
         m.pose_at(None, 0.0, RotationBlend::Slerp);
         let mut bounds = skin::world_bounds(&skin::posed_world(&m.scene, &m.globals));
         if let Some(clip) = m.scene.clips.first() {

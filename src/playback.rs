@@ -50,7 +50,7 @@ impl Playback {
     }
 
     fn move_by(&mut self, delta: f32, duration: f32, stop_at_ends: bool) {
-        if !(duration > 0.0) {
+        if duration.is_nan() || duration <= 0.0 {
             self.time = 0.0;
             return;
         }

@@ -24,7 +24,8 @@ pub fn joint_markers(scene: &Scene, globals: &[Mat4], out: &mut Vec<JointMarker>
     out.clear();
     for (s, skin) in scene.skins.iter().enumerate() {
         for (j, &node) in skin.joints.iter().enumerate() {
-            let parent = scene.nodes[node].parent.filter(|p| skin.joints.contains(p)).map(|p| globals[p].w_axis.truncate());
+            let parent =
+                scene.nodes[node].parent.filter(|p| skin.joints.contains(p)).map(|p| globals[p].w_axis.truncate());
             out.push(JointMarker {
                 skin: s,
                 joint: j,
@@ -39,7 +40,12 @@ pub fn joint_markers(scene: &Scene, globals: &[Mat4], out: &mut Vec<JointMarker>
 
 /// Lines for the overlay: bones in light orange, joint crosses (larger and white when
 /// `highlight` names that joint) sized from the model's `radius`.
-pub fn skeleton_lines(markers: &[JointMarker], radius: f32, highlight: Option<(usize, usize)>, out: &mut Vec<LineVertex>) {
+pub fn skeleton_lines(
+    markers: &[JointMarker],
+    radius: f32,
+    highlight: Option<(usize, usize)>,
+    out: &mut Vec<LineVertex>,
+) {
     out.clear();
     let bone = [1.0, 0.7, 0.25, 0.95];
     let joint = [1.0, 0.95, 0.6, 1.0];
@@ -63,7 +69,13 @@ pub fn skeleton_lines(markers: &[JointMarker], radius: f32, highlight: Option<(u
 
 /// The joint whose screen position is nearest `mouse` within `max_px` pixels.
 /// `view_proj` maps world to clip space of a viewport at `viewport` (x, y, w, h).
-pub fn pick_joint(markers: &[JointMarker], view_proj: Mat4, viewport: [f32; 4], mouse: Vec2, max_px: f32) -> Option<usize> {
+pub fn pick_joint(
+    markers: &[JointMarker],
+    view_proj: Mat4,
+    viewport: [f32; 4],
+    mouse: Vec2,
+    max_px: f32,
+) -> Option<usize> {
     let [x, y, w, h] = viewport;
     let mut best: Option<(usize, f32)> = None;
     for (i, m) in markers.iter().enumerate() {
@@ -108,7 +120,14 @@ mod tests {
 
     #[test]
     fn picking_finds_the_nearest_joint_on_screen() {
-        let m = |y: f32| JointMarker { skin: 0, joint: 0, node: 0, name: String::new(), position: Vec3::new(0.0, y, 0.0), parent: None };
+        let m = |y: f32| JointMarker {
+            skin: 0,
+            joint: 0,
+            node: 0,
+            name: String::new(),
+            position: Vec3::new(0.0, y, 0.0),
+            parent: None,
+        };
         let markers = vec![m(0.0), m(0.5)];
         // Orthographic-like identity: world y maps to NDC y.
         let vp = Mat4::IDENTITY;

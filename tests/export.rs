@@ -51,11 +51,15 @@ fn cesium_man_export_moves_over_the_clip() {
         assert_eq!(pos.len(), 3273, "as many vertices as the file has");
         assert_eq!(faces, 4672);
         assert!(pos.iter().all(|p| p.is_finite()));
-        let (mn, mx) = pos.iter().fold((Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)), |(a, b), p| (a.min(*p), b.max(*p)));
+        let (mn, mx) =
+            pos.iter().fold((Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)), |(a, b), p| (a.min(*p), b.max(*p)));
         boxes.push((mn, mx));
     }
     // The walk moves the limbs: the bounding box changes over the clip.
-    let moved = boxes.windows(2).filter(|w| (w[0].0 - w[1].0).abs().max_element() > 0.01 || (w[0].1 - w[1].1).abs().max_element() > 0.01).count();
+    let moved = boxes
+        .windows(2)
+        .filter(|w| (w[0].0 - w[1].0).abs().max_element() > 0.01 || (w[0].1 - w[1].1).abs().max_element() > 0.01)
+        .count();
     assert!(moved >= 2, "bounding box barely changes: {boxes:?}");
 }
 

@@ -87,7 +87,15 @@ fn many_joint_scene(joints: usize) -> Scene {
             rotation: Quat::from_rotation_y(k as f32 * 0.37) * Quat::from_rotation_x((k as f32 * 0.11).sin()),
             scale: Vec3::ONE,
         };
-        nodes.push(Node { name: format!("j{k}"), parent: None, children: vec![], rest: pose, rest_matrix: None, mesh: None, skin: None });
+        nodes.push(Node {
+            name: format!("j{k}"),
+            parent: None,
+            children: vec![],
+            rest: pose,
+            rest_matrix: None,
+            mesh: None,
+            skin: None,
+        });
     }
     let mut prim = Primitive::default();
     for k in 0..joints {
@@ -168,7 +176,17 @@ fn split_render_of_cesium_man_shows_two_different_non_blank_halves() {
     let Some(file) = common::sample("CesiumMan.glb") else { return };
     let out = common::temp_dir("split").join("split.png");
     let status = std::process::Command::new(common::sinew_bin())
-        .args(["render", file.to_str().unwrap(), "--skinning", "split", "--time", "1.2", "--size", "640x360", "--no-grid"])
+        .args([
+            "render",
+            file.to_str().unwrap(),
+            "--skinning",
+            "split",
+            "--time",
+            "1.2",
+            "--size",
+            "640x360",
+            "--no-grid",
+        ])
         .args(["--out", out.to_str().unwrap()])
         .status()
         .unwrap();
@@ -189,7 +207,12 @@ fn split_render_of_cesium_man_shows_two_different_non_blank_halves() {
     assert!(left > 2000 && right > 2000, "a half is blank: {left} / {right}");
     assert!(differ > 40, "LBS and DQS halves are the same ({differ} px differ)");
     // The labels sit at the top of each half: bright text pixels there.
-    let bright = |x0: u32| (x0..x0 + 320).flat_map(|x| (0..50).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0[0] > 200).count();
+    let bright = |x0: u32| {
+        (x0..x0 + 320)
+            .flat_map(|x| (0..50).map(move |y| (x, y)))
+            .filter(|&(x, y)| img.get_pixel(x, y).0[0] > 200)
+            .count()
+    };
     assert!(bright(0) > 20 && bright(320) > 20, "labels missing");
 }
 

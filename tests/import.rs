@@ -112,7 +112,7 @@ fn rebuild(glb: &[u8], json: &serde_json::Value) -> Vec<u8> {
     let len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
     let bin = &glb[20 + len..];
     let mut text = serde_json::to_vec(json).unwrap();
-    while text.len() % 4 != 0 {
+    while !text.len().is_multiple_of(4) {
         text.push(b' ');
     }
     let total = 12 + 8 + text.len() + bin.len();

@@ -56,7 +56,10 @@ fn window_shows_the_model_and_a_drag_turns_it() {
     // the 3D view, where the single view had only background.
     let split = image::open(out.join("shot-split.png")).unwrap().to_rgb8();
     let label_pixels = |img: &image::RgbImage| {
-        (800..1200).flat_map(|x| (0..45).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c > 220)).count()
+        (800..1200)
+            .flat_map(|x| (0..45).map(move |y| (x, y)))
+            .filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c > 220))
+            .count()
     };
     let (before_label, split_label) = (label_pixels(&after), label_pixels(&split));
     eprintln!("window test: label pixels in the right half's top band: {before_label} before, {split_label} in Split");

@@ -33,7 +33,10 @@ pub enum Keys {
     Vec3(Vec<Vec3>),
     Quat(Vec<Quat>),
     /// Morph weights: `width` values per entry.
-    Scalars { width: usize, values: Vec<f32> },
+    Scalars {
+        width: usize,
+        values: Vec<f32>,
+    },
 }
 
 impl Keys {

@@ -97,7 +97,11 @@ impl MeshPipeline {
         let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("frame: camera + joint palettes"),
-            entries: &[uniform_entry(0, vf, false), storage_entry(1, wgpu::ShaderStages::VERTEX), storage_entry(2, wgpu::ShaderStages::VERTEX)],
+            entries: &[
+                uniform_entry(0, vf, false),
+                storage_entry(1, wgpu::ShaderStages::VERTEX),
+                storage_entry(2, wgpu::ShaderStages::VERTEX),
+            ],
         });
         let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("draw: model + material factors"),

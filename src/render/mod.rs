@@ -156,8 +156,10 @@ impl Renderer {
         let device = &gpu.device;
         let sample_count = gpu.sample_count(color_format);
         let mesh = mesh::MeshPipeline::new(device, color_format, sample_count);
-        let grid = lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::Tested);
-        let overlay = lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::OnTop);
+        let grid =
+            lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::Tested);
+        let overlay =
+            lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::OnTop);
         let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("camera uniform"),
             size: std::mem::size_of::<CameraUniform>() as u64,
@@ -318,7 +320,8 @@ impl Renderer {
         if self.palette.len() > self.palette_capacity {
             self.palette_capacity = self.palette.len().next_power_of_two();
             (self.palette_buffer, self.dq_buffer) = Self::palette_buffers(device, self.palette_capacity);
-            self.frame_group = self.mesh.frame_group(device, &self.camera_buffer, &self.palette_buffer, &self.dq_buffer);
+            self.frame_group =
+                self.mesh.frame_group(device, &self.camera_buffer, &self.palette_buffer, &self.dq_buffer);
         }
         if self.draws.len() > self.draw_capacity {
             self.draw_capacity = self.draws.len().next_power_of_two();

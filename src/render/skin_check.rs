@@ -50,7 +50,9 @@ pub fn skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], skinning: Skin
         Skinning::Lbs => 0u32,
         Skinning::Dqs => 1u32,
     };
-    let init = |label, contents: &[u8], usage| device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage });
+    let init = |label, contents: &[u8], usage| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
+    };
     let params = init("check params", bytemuck::cast_slice(&[n as u32, 0, mode, 0]), wgpu::BufferUsages::UNIFORM);
     let pal = init("check palette", bytemuck::cast_slice(&mats), wgpu::BufferUsages::STORAGE);
     let dqb = init("check dual quaternions", bytemuck::cast_slice(&dq), wgpu::BufferUsages::STORAGE);
@@ -90,7 +92,9 @@ pub fn skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], skinning: Skin
     });
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("skin_check.wgsl"),
-        source: wgpu::ShaderSource::Wgsl(format!("{SKINNING_WGSL}\n{}", include_str!("../../shaders/skin_check.wgsl")).into()),
+        source: wgpu::ShaderSource::Wgsl(
+            format!("{SKINNING_WGSL}\n{}", include_str!("../../shaders/skin_check.wgsl")).into(),
+        ),
     });
     let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some("skin check"),
@@ -117,7 +121,8 @@ pub fn skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], skinning: Skin
     });
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("skin check") });
     {
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("skin check"), timestamp_writes: None });
+        let mut pass = encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("skin check"), timestamp_writes: None });
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &group, &[]);
         pass.dispatch_workgroups((n as u32).div_ceil(64).max(1), 1, 1);

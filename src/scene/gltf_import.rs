@@ -549,7 +549,9 @@ impl<'a> Importer<'a> {
                         && jt as usize >= count
                         && wt > 0.0
                     {
-                        return invalid(format!("{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"));
+                        return invalid(format!(
+                            "{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"
+                        ));
                     }
                     // A zero-weight influence may name any joint; point it at 0 so it stays harmless.
                     joints[v][base + k] = if wt > 0.0 { jt as u16 } else { 0 };

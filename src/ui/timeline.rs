@@ -60,9 +60,12 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
             }
             ui.separator();
             ui.label("rotation blend:");
-            ui.radio_value(&mut playback.blend, RotationBlend::Slerp, "slerp").on_hover_text("correct: constant speed, unit length");
-            ui.radio_value(&mut playback.blend, RotationBlend::Nlerp, "nlerp").on_hover_text("normalized lerp: uneven speed");
-            ui.radio_value(&mut playback.blend, RotationBlend::Lerp, "lerp").on_hover_text("raw lerp: the mesh shrinks between distant keys");
+            ui.radio_value(&mut playback.blend, RotationBlend::Slerp, "slerp")
+                .on_hover_text("correct: constant speed, unit length");
+            ui.radio_value(&mut playback.blend, RotationBlend::Nlerp, "nlerp")
+                .on_hover_text("normalized lerp: uneven speed");
+            ui.radio_value(&mut playback.blend, RotationBlend::Lerp, "lerp")
+                .on_hover_text("raw lerp: the mesh shrinks between distant keys");
         });
         let info = &clips[playback.clip.unwrap_or(0).min(clips.len() - 1)];
         scrubber(ui, info, playback);
@@ -94,7 +97,10 @@ fn scrubber(ui: &mut egui::Ui, info: &ClipInfo, playback: &mut Playback) {
             );
         }
         let px = x_of(playback.time);
-        painter.line_segment([egui::pos2(px, rect.top()), egui::pos2(px, rect.bottom())], egui::Stroke::new(2.0, egui::Color32::from_rgb(240, 110, 70)));
+        painter.line_segment(
+            [egui::pos2(px, rect.top()), egui::pos2(px, rect.bottom())],
+            egui::Stroke::new(2.0, egui::Color32::from_rgb(240, 110, 70)),
+        );
         if let Some(pos) = response.interact_pointer_pos()
             && (response.dragged() || response.clicked())
         {
