@@ -20,6 +20,10 @@ pub struct RenderOptions {
     pub distance: Option<f32>,
     pub show_grid: bool,
     pub skinning: SkinningMode,
+    /// Weight view: colour by the weights of (skin, joint).
+    pub weight_joint: Option<(usize, usize)>,
+    /// Draw the skeleton overlay.
+    pub skeleton: bool,
 }
 
 impl Default for RenderOptions {
@@ -32,6 +36,8 @@ impl Default for RenderOptions {
             distance: None,
             show_grid: true,
             skinning: SkinningMode::Lbs,
+            weight_joint: None,
+            skeleton: false,
         }
     }
 }
@@ -67,15 +73,20 @@ pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &Re
         view_formats: &[LABEL_FORMAT],
     });
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    renderer.prepare(
-        gpu,
-        &FrameInput {
-            show_grid: opts.show_grid,
-            skinning: opts.skinning,
-            ..FrameInput::new(&model.scene, &model.globals, &camera)
-        },
-        (w, h),
-    );
+    let mut overlay = Vec::new();
+    if opts.skeleton {
+        let mut markers = Vec::new();
+        crate::skeleton::joint_markers(&model.scene, &model.globals, &mut markers);
+        crate::skeleton::skeleton_lines(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
+    }
+    let input = FrameInput {
+        show_grid: opts.show_grid,
+        skinning: opts.skinning,
+        weight_joint: opts.weight_joint,
+        overlay: &overlay,
+        ..FrameInput::new(&model.scene, &model.globals, &camera)
+    };
+    renderer.prepare(gpu, &input, (w, h));
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen frame") });
     renderer.render(&mut encoder, &view);
     if opts.skinning == SkinningMode::Split {

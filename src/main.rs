@@ -49,6 +49,12 @@ enum Command {
         /// GPU skinning: lbs, dqs, or split (LBS left, DQS right).
         #[arg(long, default_value = "lbs", value_parser = parse_skinning_mode)]
         skinning: SkinningMode,
+        /// Weight view: colour the mesh by the weights of this joint (name, or index in skin 0).
+        #[arg(long)]
+        weights: Option<String>,
+        /// Draw the skeleton overlay.
+        #[arg(long)]
+        skeleton: bool,
     },
     /// Write the posed model in world space as PLY or OBJ (by the --out extension).
     Export {
@@ -219,7 +225,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 ExitCode::from(3)
             })
         }
-        Some(Command::Render { file, out, size, yaw, pitch, distance, no_grid, pose, skinning }) => {
+        Some(Command::Render { file, out, size, yaw, pitch, distance, no_grid, pose, skinning, weights, skeleton }) => {
             let mut model = load(&file)?;
             apply_pose(&mut model, &pose)?;
             for w in &model.scene.warnings {
@@ -233,6 +239,18 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 distance,
                 show_grid: !no_grid,
                 skinning,
+                weight_joint: match &weights {
+                    Some(j) => Some(model.find_joint(j).ok_or_else(|| {
+                        eprintln!(
+                            "sinew: no joint {j:?} in {} ({} joints)",
+                            model.scene.name,
+                            model.scene.summary().joints
+                        );
+                        ExitCode::from(2)
+                    })?),
+                    None => None,
+                },
+                skeleton,
             };
             headless::render_to_png(&model, &opts, &out).map_err(|e| {
                 eprintln!("sinew: {e}");

@@ -70,6 +70,20 @@ impl Model {
         pose::global_matrices(&self.scene, &self.local, &mut self.globals);
     }
 
+    /// Finds a joint as (skin, index in its joints): by node name in any skin, else by index
+    /// into skin 0.
+    pub fn find_joint(&self, name_or_index: &str) -> Option<(usize, usize)> {
+        let s = &self.scene;
+        s.skins
+            .iter()
+            .enumerate()
+            .find_map(|(si, skin)| skin.joints.iter().position(|&n| s.nodes[n].name == name_or_index).map(|j| (si, j)))
+            .or_else(|| {
+                let j = name_or_index.parse::<usize>().ok()?;
+                (j < s.skins.first()?.joints.len()).then_some((0, j))
+            })
+    }
+
     /// Finds a clip by exact name, else by index.
     pub fn find_clip(&self, name_or_index: &str) -> Option<usize> {
         self.scene

@@ -92,3 +92,55 @@ fn export_obj_and_ply_agree_and_bad_arguments_are_refused() {
     assert_eq!(export(&file, &ply, &["--clip", "nope"]).status.code(), Some(2), "unknown clip");
     assert_eq!(export(&file, &ply, &["--time", "nan"]).status.code(), Some(2), "bad time");
 }
+
+/// A rigid (unskinned) mesh on a child of an animated node follows the animation.
+#[test]
+fn rigid_prop_follows_its_animated_parent() {
+    use sinew::anim::{Clip, Interpolation, Keys, Property, Track};
+    use sinew::scene::{Mesh, Node, Primitive, Scene, Transform};
+    let node = |name: &str, parent, children, mesh| Node {
+        name: name.into(),
+        parent,
+        children,
+        rest: Transform { translation: Vec3::new(0.0, 1.0, 0.0), ..Transform::IDENTITY },
+        rest_matrix: None,
+        mesh,
+        skin: None,
+    };
+    let prim = Primitive {
+        positions: vec![Vec3::ZERO, Vec3::X, Vec3::Z],
+        normals: vec![Vec3::Y; 3],
+        uvs: vec![[0.0; 2]; 3],
+        indices: vec![0, 1, 2],
+        ..Default::default()
+    };
+    let scene = Scene {
+        name: "prop".into(),
+        nodes: vec![node("arm", None, vec![1], None), node("prop", Some(0), vec![], Some(0))],
+        roots: vec![0],
+        order: vec![0, 1],
+        meshes: vec![Mesh { name: "prop".into(), primitives: vec![prim] }],
+        clips: vec![Clip {
+            name: "slide".into(),
+            duration: 1.0,
+            tracks: vec![Track {
+                node: 0,
+                property: Property::Translation,
+                interpolation: Interpolation::Linear,
+                times: vec![0.0, 1.0],
+                keys: Keys::Vec3(vec![Vec3::ZERO, Vec3::new(4.0, 0.0, 0.0)]),
+            }],
+        }],
+        ..Default::default()
+    };
+    let mut model = sinew::model::Model::from_scene(scene);
+    let blend = sinew::anim::sample::RotationBlend::Slerp;
+    model.pose_at(Some(0), 0.0, blend);
+    let at0 = sinew::skin::posed_world(&model.scene, &model.globals)[0].positions.clone();
+    model.pose_at(Some(0), 0.5, blend);
+    let at_half = sinew::skin::posed_world(&model.scene, &model.globals)[0].positions.clone();
+    // Parent slides to x = 2 at t = 0.5; the child adds its own rest offset of y = 1.
+    assert!((at0[0] - Vec3::new(0.0, 1.0, 0.0)).length() < 1e-6, "{:?}", at0[0]);
+    assert!((at_half[0] - Vec3::new(2.0, 1.0, 0.0)).length() < 1e-6, "{:?}", at_half[0]);
+    assert!((at_half[1] - Vec3::new(3.0, 1.0, 0.0)).length() < 1e-6);
+}

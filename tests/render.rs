@@ -179,3 +179,79 @@ fn info_json_is_stable() {
     assert_eq!(v["clips"][0]["name"], "wave");
     assert!(v["clips"][0]["duration"].as_f64().unwrap() > 1.9);
 }
+
+/// The weight view colours by the selected joint's weights: on the twist cylinder joint 1
+/// (the upper one) is red at the top and blue at the bottom; the skeleton draws on top.
+#[test]
+fn weight_view_and_skeleton_overlay_show_where_expected() {
+    let Some(gpu) = common::gpu() else { return };
+    let model = Model::load(&common::asset("twist.glb")).unwrap();
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    let opts = RenderOptions { width: 300, height: 300, show_grid: false, pitch_deg: 0.0, ..Default::default() };
+    let (x0, y0, x1, y1) = projected_box(&model, &opts);
+    let weights = sinew::headless::render_image(
+        &gpu,
+        &mut renderer,
+        &model,
+        &RenderOptions { weight_joint: Some((0, 1)), ..opts.clone() },
+    );
+    let (cx, h) = ((x0 + x1) / 2, y1 - y0);
+    let mean = |ya: u32, yb: u32| {
+        let px: Vec<_> = (ya..yb).map(|y| weights.get_pixel(cx, y).0).collect();
+        let avg = |i: usize| px.iter().map(|p| p[i] as f32).sum::<f32>() / px.len() as f32;
+        (avg(0), avg(2))
+    };
+    let (top_r, top_b) = mean(y0 + h / 8, y0 + h / 4);
+    let (bot_r, bot_b) = mean(y1 - h / 4, y1 - h / 8);
+    eprintln!("weight view: top r {top_r:.0} b {top_b:.0}, bottom r {bot_r:.0} b {bot_b:.0}");
+    assert!(top_r > top_b + 60.0, "top of the twist is not red for joint 1");
+    assert!(bot_b > bot_r + 40.0, "bottom of the twist is not blue for joint 1");
+
+    let plain = sinew::headless::render_image(&gpu, &mut renderer, &model, &opts);
+    let bones =
+        sinew::headless::render_image(&gpu, &mut renderer, &model, &RenderOptions { skeleton: true, ..opts.clone() });
+    let changed: Vec<(u32, u32)> =
+        plain.enumerate_pixels().filter(|(x, y, p)| *p != bones.get_pixel(*x, *y)).map(|(x, y, _)| (x, y)).collect();
+    assert!(changed.len() > 30, "the skeleton overlay drew {} pixels", changed.len());
+    // Drawn on top of the mesh, along the cylinder's axis: near the centre column.
+    let on_axis = changed.iter().filter(|(x, _)| x.abs_diff(cx) <= 8).count();
+    assert!(on_axis * 10 >= changed.len() * 8, "{on_axis} of {} overlay pixels near the axis", changed.len());
+}
+
+/// Every file of the validator corpus that imports also renders: no wgpu validation error
+/// (which panics), whatever odd geometry it holds.
+#[test]
+fn every_importable_corpus_file_renders() {
+    let Some(gpu) = common::gpu() else { return };
+    let Some(dir) = common::samples() else { return };
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    let mut stack = vec![dir.join("invalid")];
+    let mut rendered = 0;
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+                continue;
+            }
+            if !matches!(p.extension().and_then(|x| x.to_str()), Some("gltf" | "glb")) {
+                continue;
+            }
+            let Ok(model) = Model::load(&p) else { continue };
+            renderer.set_scene(&gpu, &model.scene, &model.bounds);
+            for skinning in [sinew::render::SkinningMode::Lbs, sinew::render::SkinningMode::Split] {
+                let img = sinew::headless::render_image(
+                    &gpu,
+                    &mut renderer,
+                    &model,
+                    &RenderOptions { width: 48, height: 32, skinning, ..Default::default() },
+                );
+                assert_eq!(img.dimensions(), (48, 32), "{}", p.display());
+            }
+            rendered += 1;
+        }
+    }
+    eprintln!("rendered {rendered} corpus files");
+    assert!(rendered > 50);
+}
