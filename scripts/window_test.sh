@@ -27,6 +27,9 @@ done
 grep -q "first frame presented" "$out/viewer.log" || { echo "no frame within 60 s:"; cat "$out/viewer.log"; exit 1; }
 sleep 2
 import -window root "$out/shot-before.png"
+# No input for a moment: the default model is animated, so the picture changes by itself.
+sleep 0.7
+import -window root "$out/shot-moving.png"
 # Left-drag across the 3D view (the panel is on the left): the arcball turns the model.
 xdotool mousemove 760 420 mousedown 1
 for x in 800 840 880 920 960 1000; do xdotool mousemove $x 440; sleep 0.05; done

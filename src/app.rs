@@ -15,7 +15,7 @@ use winit::window::{Window, WindowId};
 use crate::camera::{Camera, DragKind};
 use crate::model::Model;
 use crate::playback::Playback;
-use crate::render::{FrameInput, Gpu, LineVertex, Renderer, SkinningMode, gpu};
+use crate::render::{FrameInput, Gpu, LineVertex, Renderer, SkinningMode, egui_pass, gpu};
 use crate::skeleton::{self, JointMarker};
 use crate::ui::{self, ClipInfo, PanelState};
 
@@ -285,37 +285,19 @@ impl App {
             g.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("window frame") });
         g.renderer.render(&mut encoder, &view);
 
-        let prims = self.egui_ctx.tessellate(out.shapes, out.pixels_per_point);
-        let screen =
-            egui_wgpu::ScreenDescriptor { size_in_pixels: [size.0, size.1], pixels_per_point: out.pixels_per_point };
-        for (id, deltas) in &out.textures_delta.set {
-            for delta in deltas {
-                g.egui_renderer.update_texture(&g.gpu.device, &g.gpu.queue, *id, delta);
-            }
-        }
-        let extra = g.egui_renderer.update_buffers(&g.gpu.device, &g.gpu.queue, &mut encoder, &prims, &screen);
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("egui pass"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            g.egui_renderer.render(&mut pass, &prims, &screen);
-        }
+        let extra = egui_pass::paint(
+            &g.gpu,
+            &mut g.egui_renderer,
+            &mut encoder,
+            &view,
+            size,
+            &self.egui_ctx,
+            (out.shapes, &out.textures_delta, out.pixels_per_point),
+        );
+        g.gpu.queue.submit(extra.into_iter().chain([encoder.finish()]));
         for id in &out.textures_delta.free {
             g.egui_renderer.free_texture(id);
         }
-        g.gpu.queue.submit(extra.into_iter().chain([encoder.finish()]));
         g.window.pre_present_notify();
         g.gpu.queue.present(frame);
         self.frames += 1;

@@ -100,23 +100,63 @@ impl GlbWriter {
         doc["buffers"] = json!([{ "byteLength": self.bin.len() }]);
         doc["bufferViews"] = Value::Array(self.views);
         doc["accessors"] = Value::Array(self.accessors);
-        let mut text = serde_json::to_vec(&doc).expect("json");
-        while !text.len().is_multiple_of(4) {
-            text.push(b' ');
-        }
-        let total = 12 + 8 + text.len() + 8 + self.bin.len();
-        let mut out = Vec::with_capacity(total);
-        out.extend_from_slice(b"glTF");
-        out.extend_from_slice(&2u32.to_le_bytes());
-        out.extend_from_slice(&(total as u32).to_le_bytes());
-        out.extend_from_slice(&(text.len() as u32).to_le_bytes());
-        out.extend_from_slice(b"JSON");
-        out.extend_from_slice(&text);
-        out.extend_from_slice(&(self.bin.len() as u32).to_le_bytes());
-        out.extend_from_slice(b"BIN\0");
-        out.extend_from_slice(&self.bin);
-        out
+        glb_container(&serde_json::to_vec(&doc).expect("json"), &self.bin)
     }
+
+    /// Writes a skinned triangle mesh — positions (with bounds), normals, JOINTS_0/WEIGHTS_0
+    /// from [`chain_weights`], u32 indices — and the inverse bind matrices of joints standing
+    /// on the Y axis at heights `joint_y`. Returns the primitive's `attributes`, its indices
+    /// accessor and the inverse bind matrices accessor.
+    pub fn skinned_chain_mesh(
+        &mut self,
+        positions: &[Vec3],
+        normals: &[Vec3],
+        indices: &[u32],
+        joint_y: &[f32],
+        blend: f32,
+    ) -> (Value, usize, usize) {
+        let (jw, ww) = chain_weights(positions, joint_y, blend);
+        let attributes = json!({
+            "POSITION": self.vec3(positions, true, Some(34962)),
+            "NORMAL": self.vec3(normals, false, Some(34962)),
+            "JOINTS_0": self.joints_u16(&jw),
+            "WEIGHTS_0": self.vec4(&ww, Some(34962)),
+        });
+        let idx = self.indices_u32(indices);
+        let ibm: Vec<Mat4> = joint_y.iter().map(|&y| Mat4::from_translation(Vec3::new(0.0, -y, 0.0))).collect();
+        (attributes, idx, self.mat4(&ibm))
+    }
+}
+
+/// A GLB file from its JSON text and binary chunk (both padded here to 4 bytes).
+pub fn glb_container(json: &[u8], bin: &[u8]) -> Vec<u8> {
+    let mut text = json.to_vec();
+    while !text.len().is_multiple_of(4) {
+        text.push(b' ');
+    }
+    let mut bin = bin.to_vec();
+    while !bin.len().is_multiple_of(4) {
+        bin.push(0);
+    }
+    let total = 12 + 8 + text.len() + if bin.is_empty() { 0 } else { 8 + bin.len() };
+    let mut out = Vec::with_capacity(total);
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&text);
+    if !bin.is_empty() {
+        out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+        out.extend_from_slice(b"BIN\0");
+        out.extend_from_slice(&bin);
+    }
+    out
+}
+
+/// `keys` key times evenly spread over `[0, duration]`.
+fn key_times(keys: u32, duration: f32) -> Vec<f32> {
+    (0..keys).map(|k| duration * k as f32 / (keys - 1) as f32).collect()
 }
 
 /// A closed cylinder along +Y from y = 0 to `height`, with `rings` rings of `segments`
@@ -192,18 +232,10 @@ pub fn tentacle() -> Vec<u8> {
         .collect();
     let seg = height / joints as f32;
     let joint_y: Vec<f32> = (0..joints).map(|k| k as f32 * seg).collect();
-    let (jw, ww) = chain_weights(&positions, &joint_y, seg * 0.35);
     let mut g = GlbWriter::default();
-    let pos = g.vec3(&positions, true, Some(34962));
-    let nrm = g.vec3(&normals, false, Some(34962));
-    let jnt = g.joints_u16(&jw);
-    let wgt = g.vec4(&ww, Some(34962));
-    let idx = g.indices_u32(&indices);
-    let ibm: Vec<Mat4> = joint_y.iter().map(|&y| Mat4::from_translation(Vec3::new(0.0, -y, 0.0))).collect();
-    let ibm = g.mat4(&ibm);
-    let keys = 41;
+    let (attributes, idx, ibm) = g.skinned_chain_mesh(&positions, &normals, &indices, &joint_y, seg * 0.35);
     let duration = 2.0;
-    let times: Vec<f32> = (0..keys).map(|k| duration * k as f32 / (keys - 1) as f32).collect();
+    let times = key_times(41, duration);
     let t_acc = g.times(&times);
     let mut channels = Vec::new();
     let mut samplers = Vec::new();
@@ -232,9 +264,7 @@ pub fn tentacle() -> Vec<u8> {
         "scene": 0,
         "scenes": [{ "name": "sinew default", "nodes": [0, 1] }],
         "nodes": nodes,
-        "meshes": [{ "name": "tentacle", "primitives": [{
-            "attributes": { "POSITION": pos, "NORMAL": nrm, "JOINTS_0": jnt, "WEIGHTS_0": wgt },
-            "indices": idx, "material": 0 }] }],
+        "meshes": [{ "name": "tentacle", "primitives": [{ "attributes": attributes, "indices": idx, "material": 0 }] }],
         "materials": [{ "name": "coral", "pbrMetallicRoughness": {
             "baseColorFactor": [0.95, 0.38, 0.22, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.6 } }],
         "skins": [{ "name": "tentacle rig", "joints": (1..=joints).collect::<Vec<_>>(), "inverseBindMatrices": ibm, "skeleton": 1 }],
@@ -255,19 +285,10 @@ pub const BEND_MODEL: &str = "bend.glb";
 /// `degrees` with LINEAR keys every 10° (slerp between keys then follows the axis exactly).
 fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4]) -> Vec<u8> {
     let (positions, normals, indices) = cylinder(0.25, 2.0, 41, 32);
-    let joint_y = [0.0, 1.0];
-    let (jw, ww) = chain_weights(&positions, &joint_y, 0.5);
     let mut g = GlbWriter::default();
-    let pos = g.vec3(&positions, true, Some(34962));
-    let nrm = g.vec3(&normals, false, Some(34962));
-    let jnt = g.joints_u16(&jw);
-    let wgt = g.vec4(&ww, Some(34962));
-    let idx = g.indices_u32(&indices);
-    let ibm: Vec<Mat4> = joint_y.iter().map(|&y| Mat4::from_translation(Vec3::new(0.0, -y, 0.0))).collect();
-    let ibm = g.mat4(&ibm);
+    let (attributes, idx, ibm) = g.skinned_chain_mesh(&positions, &normals, &indices, &[0.0, 1.0], 0.5);
     let keys = degrees / 10 + 1;
-    let duration = 2.0;
-    let times: Vec<f32> = (0..keys).map(|k| duration * k as f32 / (keys - 1) as f32).collect();
+    let times = key_times(keys, 2.0);
     let rot: Vec<Quat> = (0..keys).map(|k| Quat::from_axis_angle(axis, (10 * k) as f32 * PI / 180.0)).collect();
     let t_acc = g.times(&times);
     let r_acc = g.quats(&rot);
@@ -279,9 +300,7 @@ fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4]) -> Ve
             { "name": "root", "children": [2] },
             { "name": "upper", "translation": [0.0, 1.0, 0.0] },
         ],
-        "meshes": [{ "name": name, "primitives": [{
-            "attributes": { "POSITION": pos, "NORMAL": nrm, "JOINTS_0": jnt, "WEIGHTS_0": wgt },
-            "indices": idx, "material": 0 }] }],
+        "meshes": [{ "name": name, "primitives": [{ "attributes": attributes, "indices": idx, "material": 0 }] }],
         "materials": [{ "name": name, "pbrMetallicRoughness": {
             "baseColorFactor": color, "metallicFactor": 0.0, "roughnessFactor": 0.6 } }],
         "skins": [{ "name": format!("{name} rig"), "joints": [1, 2], "inverseBindMatrices": ibm, "skeleton": 1 }],

@@ -113,33 +113,17 @@ fn paint_labels(
         ..Default::default()
     };
     let out = ctx.run_ui(raw, |ui| crate::ui::view_labels(ui, labels, 1.0));
-    let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
     let mut renderer = egui_wgpu::Renderer::new(&gpu.device, LABEL_FORMAT, egui_wgpu::RendererOptions::default());
-    let screen =
-        egui_wgpu::ScreenDescriptor { size_in_pixels: [size.0, size.1], pixels_per_point: out.pixels_per_point };
-    for (id, deltas) in &out.textures_delta.set {
-        for delta in deltas {
-            renderer.update_texture(&gpu.device, &gpu.queue, *id, delta);
-        }
-    }
-    let extra = renderer.update_buffers(&gpu.device, &gpu.queue, encoder, &prims, &screen);
+    let extra = crate::render::egui_pass::paint(
+        gpu,
+        &mut renderer,
+        encoder,
+        view,
+        size,
+        &ctx,
+        (out.shapes, &out.textures_delta, out.pixels_per_point),
+    );
     gpu.queue.submit(extra);
-    let mut pass = encoder
-        .begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("labels"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        })
-        .forget_lifetime();
-    renderer.render(&mut pass, &prims, &screen);
 }
 
 /// Copies `texture` (RGBA8, `w`×`h`) back to the CPU after submitting `encoder`.

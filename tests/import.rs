@@ -110,21 +110,9 @@ fn gltf_json_of(glb: &[u8]) -> serde_json::Value {
 /// The same GLB with its JSON chunk replaced.
 fn rebuild(glb: &[u8], json: &serde_json::Value) -> Vec<u8> {
     let len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
-    let bin = &glb[20 + len..];
-    let mut text = serde_json::to_vec(json).unwrap();
-    while !text.len().is_multiple_of(4) {
-        text.push(b' ');
-    }
-    let total = 12 + 8 + text.len() + bin.len();
-    let mut out = Vec::new();
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&text);
-    out.extend_from_slice(bin);
-    out
+    // The binary chunk after its 8-byte header.
+    let bin = &glb[20 + len + 8..];
+    sinew::assets::glb_container(&serde_json::to_vec(json).unwrap(), bin)
 }
 
 /// Every file of the validator corpus: never a panic; a refusal has a message that names a

@@ -46,6 +46,13 @@ fn window_shows_the_model_and_a_drag_turns_it() {
         colours.dedup();
         assert!(colours.len() > 200, "{name}: only {} distinct colours", colours.len());
     }
+    // Already moving: without any input the animation changed the 3D view.
+    let moving = image::open(out.join("shot-moving.png")).unwrap().to_rgb8();
+    let animated =
+        before.enumerate_pixels().filter(|(x, y, p)| *x > 300 && *y < 700 && **p != *moving.get_pixel(*x, *y)).count();
+    eprintln!("window test: {animated} pixels of the 3D view changed with no input (animation)");
+    assert!(animated > 500, "the model is not moving: {animated} pixels changed");
+
     // The drag changed the view of the model (pixels right of the 300 px panel).
     let changed_model =
         before.enumerate_pixels().filter(|(x, y, p)| *x > 300 && **p != *after.get_pixel(*x, *y)).count();

@@ -3,6 +3,7 @@
 //! the camera; the renderer builds the joint palettes (matrices for LBS, dual quaternions for
 //! DQS), uploads them to storage buffers and the vertex shader skins with them.
 
+pub mod egui_pass;
 pub mod gpu;
 mod lines;
 mod mesh;
