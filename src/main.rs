@@ -11,6 +11,7 @@ use clap::{Parser, Subcommand};
 use sinew::headless::{self, RenderOptions};
 use sinew::model::Model;
 use sinew::render::SkinningMode;
+use sinew::skin::Skinning;
 use sinew::{assets, export, scene};
 
 #[derive(Parser)]
@@ -64,9 +65,9 @@ enum Command {
         out: PathBuf,
         #[command(flatten)]
         pose: PoseArgs,
-        /// CPU reference skinning to use.
-        #[arg(long, default_value = "lbs", value_parser = ["lbs", "dqs"])]
-        skinning: String,
+        /// CPU reference skinning to use: lbs or dqs.
+        #[arg(long, default_value = "lbs", value_parser = parse_cpu_skinning)]
+        skinning: Skinning,
     },
     /// Benchmarks that print the figures the issues ask for.
     #[command(subcommand)]
@@ -132,6 +133,24 @@ enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+}
+
+fn parse_cpu_skinning(s: &str) -> Result<Skinning, String> {
+    match s.to_ascii_lowercase().as_str() {
+        "lbs" => Ok(Skinning::Lbs),
+        "dqs" => Ok(Skinning::Dqs),
+        _ => Err("expected lbs or dqs".into()),
+    }
+}
+
+/// A model for a benchmark: `name` from ../shared/samples when present, else the project's own.
+fn sample_or_default(name: &str) -> PathBuf {
+    let sample = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf").join(name);
+    if sample.exists() {
+        sample
+    } else {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL)
+    }
 }
 
 fn parse_skinning_mode(s: &str) -> Result<SkinningMode, String> {
@@ -286,11 +305,14 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 eprintln!("sinew: --out must end in .ply or .obj: {}", out.display());
                 return Err(ExitCode::from(2));
             };
-            let method = if skinning == "dqs" { sinew::skin::Skinning::Dqs } else { sinew::skin::Skinning::Lbs };
             let mut model = load(&file)?;
             apply_pose(&mut model, &pose)?;
-            let posed = export::export_order(sinew::skin::posed_world_with(&model.scene, &model.globals, method));
-            let comment = format!("sinew export of {} (skinning {skinning}, world space)", model.scene.name);
+            let posed = export::export_order(sinew::skin::posed_world_with(&model.scene, &model.globals, skinning));
+            let comment = format!(
+                "sinew export of {} (skinning {}, world space)",
+                if skinning == Skinning::Dqs { "dqs" } else { "lbs" },
+                model.scene.name
+            );
             std::fs::write(&out, export::to_text(&model.scene, &posed, format, &comment)).map_err(|e| {
                 eprintln!("sinew: cannot write {}: {e}", out.display());
                 ExitCode::from(3)
@@ -300,14 +322,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             Ok(())
         }
         Some(Command::Bench(BenchCommand::Anim { model, clip, instances, threads, frames, json })) => {
-            let model = model.unwrap_or_else(|| {
-                let fox = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/Fox.glb");
-                if fox.exists() {
-                    fox
-                } else {
-                    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL)
-                }
-            });
+            let model = model.unwrap_or_else(|| sample_or_default("Fox.glb"));
             let opts = sinew::anim::bench::AnimBenchOptions { model, clip, instances, threads, frames };
             let report = sinew::anim::bench::run_anim_bench(&opts).map_err(|e| {
                 eprintln!("sinew: {e}");
@@ -321,14 +336,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             Ok(())
         }
         Some(Command::Bench(BenchCommand::Skin { model, instances, size, frames, json })) => {
-            let path = model.unwrap_or_else(|| {
-                let man = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/CesiumMan.glb");
-                if man.exists() {
-                    man
-                } else {
-                    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL)
-                }
-            });
+            let path = model.unwrap_or_else(|| sample_or_default("CesiumMan.glb"));
             let mut model = load(&path)?;
             let opts = sinew::frame_bench::SkinBenchOptions { instances, width: size.0, height: size.1, frames };
             let report = sinew::frame_bench::run_skin_bench(&mut model, &opts).map_err(|e| {
