@@ -168,3 +168,51 @@ fn validator_corpus_never_panics_and_valid_files_load() {
     eprintln!("validator corpus: {} files, {loaded} loaded, {refused} refused", files.len());
     assert!(unexpected.is_empty(), "error-free files refused:\n{}", unexpected.join("\n"));
 }
+
+/// A one-node file whose only animation rotates node 0 with these keys.
+fn rotation_clip_file(times: &[f32], rotations: &[glam::Quat], interpolation: &str) -> Vec<u8> {
+    let mut g = sinew::assets::GlbWriter::default();
+    let input = g.times(times);
+    let output = g.quats(rotations);
+    g.finish(serde_json::json!({
+        "scene": 0,
+        "scenes": [{ "nodes": [0] }],
+        "nodes": [{ "name": "spinner" }],
+        "animations": [{ "name": "spin",
+            "samplers": [{ "input": input, "output": output, "interpolation": interpolation }],
+            "channels": [{ "sampler": 0, "target": { "node": 0, "path": "rotation" } }] }],
+    }))
+}
+
+fn import_warnings(bytes: &[u8]) -> (Scene, String) {
+    let s = sinew::scene::import_slice(bytes, "anim.glb", None).expect("a bad channel is skipped, not the file");
+    let w = s.warnings.join("\n");
+    (s, w)
+}
+
+#[test]
+fn animation_validation_names_animation_sampler_and_key() {
+    use glam::Quat;
+    let q = Quat::IDENTITY;
+    // Key times must increase strictly.
+    let (s, w) = import_warnings(&rotation_clip_file(&[0.0, 1.0, 1.0, 2.0], &[q; 4], "LINEAR"));
+    assert!(s.clips[0].tracks.is_empty(), "the bad channel is skipped");
+    assert!(w.contains("animation 0 (spin) sampler 0") && w.contains("key 2 time 1 is not after key 1"), "{w}");
+    // NaN times are caught the same way.
+    let (_, w) = import_warnings(&rotation_clip_file(&[0.0, f32::NAN, 2.0], &[q; 3], "LINEAR"));
+    assert!(w.contains("key 1 time NaN is not after key 0"), "{w}");
+    // Output count must match the sampler (3× for CUBICSPLINE).
+    let (_, w) = import_warnings(&rotation_clip_file(&[0.0, 1.0, 2.0], &[q; 2], "LINEAR"));
+    assert!(w.contains("has 2 values, 3 keys with Linear interpolation need 3"), "{w}");
+    let (_, w) = import_warnings(&rotation_clip_file(&[0.0, 1.0], &[q; 2], "CUBICSPLINE"));
+    assert!(w.contains("need 6"), "{w}");
+    let (s, w) = import_warnings(&rotation_clip_file(&[0.0, 1.0], &[q; 6], "CUBICSPLINE"));
+    assert!(w.is_empty() && s.clips[0].tracks.len() == 1, "a valid cubic track loads: {w}");
+    // Zero rotations are refused; non-unit ones are normalized with a warning.
+    let (s, w) = import_warnings(&rotation_clip_file(&[0.0, 1.0], &[q, Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)], "LINEAR"));
+    assert!(s.clips[0].tracks.is_empty() && w.contains("rotation 1 is zero"), "{w}");
+    let (s, w) = import_warnings(&rotation_clip_file(&[0.0, 1.0], &[q, Quat::from_xyzw(0.0, 0.0, 0.0, 2.0)], "LINEAR"));
+    assert!(w.contains("rotation 1 has length 2.0000; normalized"), "{w}");
+    let sinew::anim::Keys::Quat(keys) = &s.clips[0].tracks[0].keys else { panic!("rotation keys") };
+    assert!((keys[1].length() - 1.0).abs() < 1e-6);
+}
