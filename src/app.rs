@@ -110,6 +110,9 @@ impl App {
         let instance = gpu::instance();
         let surface = instance.create_surface(window.clone()).map_err(|e| format!("cannot create surface: {e}"))?;
         let gpu = Gpu::new(instance, Some(&surface)).map_err(|e| e.to_string())?;
+        // A GPU validation error must not take the viewer down with the user's session; it is
+        // logged (tests render headless, where the default handler still panics).
+        gpu.device.on_uncaptured_error(Arc::new(|e| log::error!("GPU error: {e}")));
         let caps = surface.get_capabilities(&gpu.adapter);
         let format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
         let size = window.inner_size();

@@ -186,6 +186,7 @@ impl MeshPipeline {
             address_mode_v: wgpu::AddressMode::Repeat,
             mag_filter: wgpu::FilterMode::Linear,
             min_filter: wgpu::FilterMode::Linear,
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
             ..Default::default()
         });
         Self { frame_layout, draw_layout, material_layout, sampler, pipeline }
@@ -251,33 +252,74 @@ pub struct GpuScene {
     textured: Vec<bool>,
 }
 
+/// The next mip level of an sRGB RGBA8 image: a 2×2 box filter in linear light (alpha
+/// averaged as is); odd sizes clamp at the edge.
+fn downsample_srgb(src: &[u8], w: u32, h: u32) -> (Vec<u8>, u32, u32) {
+    let to_linear = |c: u8| {
+        let c = c as f32 / 255.0;
+        if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+    };
+    let lut: Vec<f32> = (0..=255).map(to_linear).collect();
+    let to_srgb = |l: f32| {
+        let s = if l <= 0.0031308 { l * 12.92 } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
+        (s.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    };
+    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+    let mut out = Vec::with_capacity((nw * nh * 4) as usize);
+    for y in 0..nh {
+        for x in 0..nw {
+            let mut acc = [0.0f32; 4];
+            for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                let (sx, sy) = ((2 * x + dx).min(w - 1), (2 * y + dy).min(h - 1));
+                let p = ((sy * w + sx) * 4) as usize;
+                for c in 0..3 {
+                    acc[c] += lut[src[p + c] as usize];
+                }
+                acc[3] += src[p + 3] as f32;
+            }
+            out.extend_from_slice(&[
+                to_srgb(acc[0] / 4.0),
+                to_srgb(acc[1] / 4.0),
+                to_srgb(acc[2] / 4.0),
+                (acc[3] / 4.0 + 0.5) as u8,
+            ]);
+        }
+    }
+    (out, nw, nh)
+}
+
+/// Uploads a base colour texture with a full mip chain (made on the CPU), so that distant,
+/// minified textures do not shimmer.
 fn upload_texture(gpu: &Gpu, t: &Texture) -> wgpu::TextureView {
-    let size = wgpu::Extent3d { width: t.width.max(1), height: t.height.max(1), depth_or_array_layers: 1 };
+    let (w, h) = (t.width.max(1), t.height.max(1));
+    let levels = 32 - w.max(h).leading_zeros();
     let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
         label: Some("base colour texture"),
-        size,
-        mip_level_count: 1,
+        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+        mip_level_count: levels,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format: wgpu::TextureFormat::Rgba8UnormSrgb,
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         view_formats: &[],
     });
-    gpu.queue.write_texture(
-        wgpu::TexelCopyTextureInfo {
-            texture: &texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::All,
-        },
-        &t.rgba8,
-        wgpu::TexelCopyBufferLayout {
-            offset: 0,
-            bytes_per_row: Some(4 * size.width),
-            rows_per_image: Some(size.height),
-        },
-        size,
-    );
+    let (mut data, mut lw, mut lh) = (t.rgba8.clone(), w, h);
+    for level in 0..levels {
+        gpu.queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &texture,
+                mip_level: level,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            &data,
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * lw), rows_per_image: Some(lh) },
+            wgpu::Extent3d { width: lw, height: lh, depth_or_array_layers: 1 },
+        );
+        if level + 1 < levels {
+            (data, lw, lh) = downsample_srgb(&data, lw, lh);
+        }
+    }
     texture.create_view(&wgpu::TextureViewDescriptor::default())
 }
 
@@ -339,5 +381,23 @@ impl GpuScene {
     pub fn material_group(&self, material: Option<usize>) -> &wgpu::BindGroup {
         let default = self.material_groups.len() - 1;
         &self.material_groups[material.filter(|&m| m < default).unwrap_or(default)]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::downsample_srgb;
+
+    #[test]
+    fn mip_downsampling_averages_in_linear_light() {
+        // Black and white halves average to mid-grey in linear light: sRGB 188, not 128.
+        let src = [0, 0, 0, 255, 255, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255];
+        let (out, w, h) = downsample_srgb(&src, 2, 2);
+        assert_eq!((w, h), (1, 1));
+        assert!((186..=190).contains(&out[0]), "{out:?}");
+        assert_eq!(out[3], 255);
+        // Odd sizes clamp: a 3×1 image halves to 1×1.
+        let (out, w, h) = downsample_srgb(&[10, 10, 10, 255, 10, 10, 10, 255, 200, 200, 200, 255], 3, 1);
+        assert_eq!((w, h, out[0]), (1, 1, 10));
     }
 }
