@@ -99,6 +99,23 @@ fn refusals_name_the_object_and_the_problem() {
 
     let err = sinew::scene::import_slice(b"not a gltf", "x.gltf", None).unwrap_err().to_string();
     assert!(err.contains("not a valid glTF"), "{err}");
+
+    // A tiny file must not make a huge allocation: 100 M zero-filled positions are refused.
+    let huge = br#"{"asset":{"version":"2.0"},
+        "accessors":[{"componentType":5126,"count":100000000,"type":"VEC3","min":[0,0,0],"max":[0,0,0]}],
+        "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]}"#;
+    let err = sinew::scene::import_slice(huge, "huge.gltf", None).unwrap_err().to_string();
+    assert!(
+        err.contains("accessor 0 (POSITION of mesh 0 primitive 0)") && err.contains("without a buffer view"),
+        "{err}"
+    );
+
+    // Every truncation of a valid GLB is refused (or loads), never a panic.
+    for cut in (0..bytes.len()).step_by(97) {
+        if let Err(e) = sinew::scene::import_slice(&bytes[..cut], "cut.glb", None) {
+            assert!(!e.to_string().contains("internal error"), "cut at {cut}: {e}");
+        }
+    }
 }
 
 /// The JSON chunk of a GLB.
@@ -215,4 +232,46 @@ fn animation_validation_names_animation_sampler_and_key() {
     assert!(w.contains("rotation 1 has length 2.0000; normalized"), "{w}");
     let sinew::anim::Keys::Quat(keys) = &s.clips[0].tracks[0].keys else { panic!("rotation keys") };
     assert!((keys[1].length() - 1.0).abs() < 1e-6);
+}
+
+/// Random byte corruption of a valid file (fixed seed): import refuses or loads, and whatever
+/// loads can be posed and skinned over its clip without a panic or a non-finite vertex.
+#[test]
+fn corrupted_files_never_panic_or_produce_nan() {
+    let good = sinew::assets::tentacle();
+    let mut seed = 0x9E3779B97F4A7C15u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let (mut loaded, mut refused) = (0, 0);
+    for _ in 0..2000 {
+        let mut bytes = good.clone();
+        for _ in 0..(1 + next() % 8) {
+            let at = (next() as usize) % bytes.len();
+            bytes[at] = next() as u8;
+        }
+        match sinew::scene::import_slice(&bytes, "fuzz.glb", None) {
+            Ok(scene) => {
+                loaded += 1;
+                let mut model = sinew::model::Model::from_scene(scene);
+                for clip in 0..model.scene.clips.len() {
+                    let d = model.scene.clips[clip].duration;
+                    for t in [0.0, d * 0.5, d] {
+                        model.pose_at(Some(clip), t, sinew::anim::sample::RotationBlend::Slerp);
+                        for p in sinew::skin::posed_world(&model.scene, &model.globals) {
+                            assert!(p.positions.iter().all(|v| v.is_finite()), "non-finite vertex after corruption");
+                        }
+                    }
+                }
+            }
+            Err(e) => {
+                refused += 1;
+                assert!(!e.to_string().contains("internal error"), "{e}");
+            }
+        }
+    }
+    eprintln!("corruption: {loaded} loaded, {refused} refused");
 }

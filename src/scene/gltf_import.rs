@@ -30,9 +30,9 @@ fn invalid<T>(msg: impl Into<String>) -> Result<T> {
     Err(ImportError::Invalid(msg.into()))
 }
 
-/// Largest element count accepted for an accessor that has no buffer view (its data would be
-/// made from nothing, so the file cannot bound it).
-const MAX_VIEWLESS_ELEMENTS: usize = 1 << 24;
+/// Largest component count (elements × components) accepted for an accessor that has no
+/// buffer view: its zeros are made from nothing, so the file's size cannot bound them.
+const MAX_VIEWLESS_COMPONENTS: usize = 1 << 24;
 /// Largest decoded texture side; bigger images are skipped with a warning.
 const MAX_TEXTURE_SIDE: u32 = 8192;
 
@@ -80,6 +80,24 @@ fn import_unguarded(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
 fn validate(doc: &gltf::Document) -> Result<()> {
     use gltf::json::validation::Validate;
     let root = doc.as_json();
+    // gltf-json's own check of POSITION indexes the accessor list unchecked; check it first.
+    for (m, mesh) in root.meshes.iter().enumerate() {
+        for (p, prim) in mesh.primitives.iter().enumerate() {
+            for (semantic, acc) in &prim.attributes {
+                if acc.value() >= root.accessors.len() {
+                    let name = match semantic {
+                        gltf::json::validation::Checked::Valid(s) => s.to_string(),
+                        _ => "attribute".into(),
+                    };
+                    return Err(ImportError::Parse(format!(
+                        "/meshes/{m}/primitives/{p}/attributes/{name}: accessor {} does not exist ({} accessors)",
+                        acc.value(),
+                        root.accessors.len()
+                    )));
+                }
+            }
+        }
+    }
     let mut errors = Vec::new();
     root.validate(root, gltf::json::Path::new, &mut |path, error| {
         let p = path().to_string();
@@ -779,9 +797,10 @@ impl<'a> Importer<'a> {
                 out
             }
             None => {
-                if count > MAX_VIEWLESS_ELEMENTS {
+                if total > MAX_VIEWLESS_COMPONENTS {
                     return invalid(format!(
-                        "{what}: {count} elements without a buffer view is more than {MAX_VIEWLESS_ELEMENTS}"
+                        "{what}: {count} elements without a buffer view is more than {} components",
+                        MAX_VIEWLESS_COMPONENTS
                     ));
                 }
                 vec![0.0; total]
