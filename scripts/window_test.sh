@@ -43,6 +43,12 @@ xdotool windowfocus "$wid" || true
 xdotool key 3
 sleep 1.5
 import -window root "$out/shot-split.png"
+# Space pauses: two screenshots a moment apart show the same 3D view.
+xdotool key space
+sleep 0.8
+import -window root "$out/shot-paused-a.png"
+sleep 0.8
+import -window root "$out/shot-paused-b.png"
 # Resizing must not crash the viewer.
 xdotool windowsize "$wid" 700 480
 sleep 1.5

@@ -228,7 +228,7 @@ impl App {
         let raw = g.egui_state.take_egui_input(&g.window);
         let panel = &mut self.panel;
         let (clips, playback) = (&self.clip_infos, &mut self.playback);
-        let hovered = self.hovered.map(|i| self.markers[i].name.clone());
+        let hovered = self.hovered.map(|i| self.model.scene.nodes[self.markers[i].node].name.as_str());
         let mouse = self.mouse;
         let mut ui_free = egui::Rect::NOTHING;
         let out = self.egui_ctx.run_ui(raw, |ui| {

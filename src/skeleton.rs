@@ -12,8 +12,8 @@ pub struct JointMarker {
     pub skin: usize,
     /// Index into the skin's joints (what the weight view selects).
     pub joint: usize,
+    /// The joint's node (its name is `scene.nodes[node].name`).
     pub node: usize,
-    pub name: String,
     pub position: Vec3,
     /// World position of the parent joint, when the parent node is a joint of the same skin.
     pub parent: Option<Vec3>,
@@ -26,14 +26,7 @@ pub fn joint_markers(scene: &Scene, globals: &[Mat4], out: &mut Vec<JointMarker>
         for (j, &node) in skin.joints.iter().enumerate() {
             let parent =
                 scene.nodes[node].parent.filter(|p| skin.joints.contains(p)).map(|p| globals[p].w_axis.truncate());
-            out.push(JointMarker {
-                skin: s,
-                joint: j,
-                node,
-                name: scene.nodes[node].name.clone(),
-                position: globals[node].w_axis.truncate(),
-                parent,
-            });
+            out.push(JointMarker { skin: s, joint: j, node, position: globals[node].w_axis.truncate(), parent });
         }
     }
 }
@@ -120,14 +113,7 @@ mod tests {
 
     #[test]
     fn picking_finds_the_nearest_joint_on_screen() {
-        let m = |y: f32| JointMarker {
-            skin: 0,
-            joint: 0,
-            node: 0,
-            name: String::new(),
-            position: Vec3::new(0.0, y, 0.0),
-            parent: None,
-        };
+        let m = |y: f32| JointMarker { skin: 0, joint: 0, node: 0, position: Vec3::new(0.0, y, 0.0), parent: None };
         let markers = vec![m(0.0), m(0.5)];
         // Orthographic-like identity: world y maps to NDC y.
         let vp = Mat4::IDENTITY;

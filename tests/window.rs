@@ -71,5 +71,11 @@ fn window_shows_the_model_and_a_drag_turns_it() {
     let (before_label, split_label) = (label_pixels(&after), label_pixels(&split));
     eprintln!("window test: label pixels in the right half's top band: {before_label} before, {split_label} in Split");
     assert!(split_label > before_label + 30, "Split view (key 3) shows no DQS label");
+    // Space paused the animation: the 3D view holds still.
+    let pa = image::open(out.join("shot-paused-a.png")).unwrap().to_rgb8();
+    let pb = image::open(out.join("shot-paused-b.png")).unwrap().to_rgb8();
+    let still = pa.enumerate_pixels().filter(|(x, y, p)| *x > 300 && *y < 700 && **p != *pb.get_pixel(*x, *y)).count();
+    eprintln!("window test: {still} pixels changed while paused");
+    assert!(still < 50, "the animation kept running after space: {still} pixels changed");
     assert!(log.contains("first frame presented") && !log.contains("panicked"), "viewer log: {log}");
 }
