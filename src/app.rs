@@ -50,6 +50,8 @@ struct App {
     overlay: Vec<LineVertex>,
     /// Where the left button went down, to tell a click from a drag.
     press: Option<Vec2>,
+    /// Whether the last frame was split, to reframe when a view's width halves or doubles.
+    was_split: bool,
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.
@@ -88,6 +90,7 @@ pub fn run(model: Model) -> Result<(), String> {
         hovered: None,
         overlay: Vec::new(),
         press: None,
+        was_split: false,
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -261,6 +264,12 @@ impl App {
         if self.frames == 0 {
             // Only now is the 3D view's size known: frame the model in it.
             self.camera.set_home(&self.model.bounds, a);
+        }
+        let split = self.panel.skinning == SkinningMode::Split;
+        if split != self.was_split {
+            // Each view just became half (or twice) as wide: fit the model again.
+            self.was_split = split;
+            self.camera.frame_home(a);
         }
         if std::mem::take(&mut self.panel.frame_requested) {
             self.camera.frame_home(a);

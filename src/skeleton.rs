@@ -17,6 +17,9 @@ pub struct JointMarker {
     pub position: Vec3,
     /// World position of the parent joint, when the parent node is a joint of the same skin.
     pub parent: Option<Vec3>,
+    /// For a leaf joint (no child joints): the end of a stub bone that repeats its incoming
+    /// bone in the leaf's own frame, so the leaf's rotation shows. glTF stores no bone length.
+    pub leaf_tip: Option<Vec3>,
 }
 
 /// Every joint of every skin drawn in the scene.
@@ -26,7 +29,12 @@ pub fn joint_markers(scene: &Scene, globals: &[Mat4], out: &mut Vec<JointMarker>
         for (j, &node) in skin.joints.iter().enumerate() {
             let parent =
                 scene.nodes[node].parent.filter(|p| skin.joints.contains(p)).map(|p| globals[p].w_axis.truncate());
-            out.push(JointMarker { skin: s, joint: j, node, position: globals[node].w_axis.truncate(), parent });
+            let is_leaf = !scene.nodes[node].children.iter().any(|c| skin.joints.contains(c));
+            let offset = scene.nodes[node].rest.translation;
+            let leaf_tip = (is_leaf && parent.is_some() && offset.length_squared() > 0.0)
+                .then(|| globals[node].transform_point3(offset));
+            let position = globals[node].w_axis.truncate();
+            out.push(JointMarker { skin: s, joint: j, node, position, parent, leaf_tip });
         }
     }
 }
@@ -50,6 +58,9 @@ pub fn skeleton_lines(
     for m in markers {
         if let Some(p) = m.parent {
             push(p, m.position, bone);
+        }
+        if let Some(tip) = m.leaf_tip {
+            push(m.position, tip, [bone[0], bone[1], bone[2], 0.6]);
         }
         let is_picked = highlight == Some((m.skin, m.joint));
         let r = radius * if is_picked { 0.05 } else { 0.02 };
@@ -107,13 +118,24 @@ mod tests {
         assert!((leaf.position.y - 1.5).abs() < 1e-5, "{:?}", leaf.position);
         let mut lines = Vec::new();
         skeleton_lines(&markers, 1.0, Some((0, 3)), &mut lines);
-        // 3 bones + 4 crosses of 3 lines, two vertices each.
-        assert_eq!(lines.len(), (3 + 4 * 3) * 2);
+        // The leaf gets a stub continuing its bone: straight up at rest.
+        let tip = leaf.leaf_tip.expect("leaf stub");
+        assert!((tip - leaf.position - Vec3::new(0.0, 0.5, 0.0)).length() < 1e-5, "{tip:?}");
+        assert!(markers[..3].iter().all(|m| m.leaf_tip.is_none()));
+        // 3 bones + 1 stub + 4 crosses of 3 lines, two vertices each.
+        assert_eq!(lines.len(), (3 + 1 + 4 * 3) * 2);
     }
 
     #[test]
     fn picking_finds_the_nearest_joint_on_screen() {
-        let m = |y: f32| JointMarker { skin: 0, joint: 0, node: 0, position: Vec3::new(0.0, y, 0.0), parent: None };
+        let m = |y: f32| JointMarker {
+            skin: 0,
+            joint: 0,
+            node: 0,
+            position: Vec3::new(0.0, y, 0.0),
+            parent: None,
+            leaf_tip: None,
+        };
         let markers = vec![m(0.0), m(0.5)];
         // Orthographic-like identity: world y maps to NDC y.
         let vp = Mat4::IDENTITY;
