@@ -269,14 +269,18 @@ impl Renderer {
         self.draws.clear();
         self.views.clear();
         self.draw_bytes.clear();
-        // Palettes once per skinned mesh node; both forms, so any view can use either.
+        // Palettes once per skinned mesh node. The dual quaternions (a polar decomposition per
+        // joint) are only made when a view skins with DQS; LBS never reads their buffer.
+        let needs_dqs = frame.skinning != SkinningMode::Lbs;
         let mut offsets = Vec::new();
         for node in scene.mesh_nodes() {
             let offset = self.palette.len() as u32;
             if let Some(s) = scene.nodes[node].skin {
                 pose::joint_palette(scene, s, node, frame.globals, &mut self.joint_scratch);
                 self.palette.extend_from_slice(&self.joint_scratch);
-                self.dq_palette.extend(self.joint_scratch.iter().map(|m| dqs::joint_dq(*m).to_gpu()));
+                if needs_dqs {
+                    self.dq_palette.extend(self.joint_scratch.iter().map(|m| dqs::joint_dq(*m).to_gpu()));
+                }
             }
             offsets.push((node, offset));
         }
@@ -316,7 +320,6 @@ impl Renderer {
         }
         if self.palette.is_empty() {
             self.palette.push(Mat4::IDENTITY);
-            self.dq_palette.push(dqs::joint_dq(Mat4::IDENTITY).to_gpu());
         }
         if self.palette.len() > self.palette_capacity {
             self.palette_capacity = self.palette.len().next_power_of_two();
@@ -330,7 +333,9 @@ impl Renderer {
             self.draw_group = self.mesh.draw_group(device, &self.draw_buffer);
         }
         queue.write_buffer(&self.palette_buffer, 0, bytemuck::cast_slice(&self.palette));
-        queue.write_buffer(&self.dq_buffer, 0, bytemuck::cast_slice(&self.dq_palette));
+        if !self.dq_palette.is_empty() {
+            queue.write_buffer(&self.dq_buffer, 0, bytemuck::cast_slice(&self.dq_palette));
+        }
         if !self.draw_bytes.is_empty() {
             queue.write_buffer(&self.draw_buffer, 0, &self.draw_bytes);
         }
