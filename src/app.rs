@@ -216,7 +216,11 @@ impl App {
 
         // Pose and joints first: the panels show them and picking needs them.
         self.model.pose_at(self.playback.clip, self.playback.time, self.playback.blend);
-        skeleton::joint_markers(&self.model.scene, &self.model.globals, &mut self.markers);
+        if self.panel.show_skeleton || self.panel.weight_view {
+            skeleton::joint_markers(&self.model.scene, &self.model.globals, &mut self.markers);
+        } else {
+            self.markers.clear();
+        }
         let rects = split_rects(self.view_rect, self.panel.skinning);
         let vp = self.camera.view_projection(rects[0][2] / rects[0][3].max(1.0));
         let view_mouse = rects.iter().find(|r| contains(**r, self.mouse)).copied();

@@ -256,11 +256,7 @@ fn dqs_impl(
     normals: &mut Vec<Vec3>,
     antipodality_fix: bool,
 ) {
-    positions.clear();
-    normals.clear();
-    if !prim.is_skinned() {
-        positions.extend_from_slice(&prim.positions);
-        normals.extend_from_slice(&prim.normals);
+    if !super::begin_output(prim, positions, normals) {
         return;
     }
     positions.reserve(prim.positions.len());

@@ -23,14 +23,23 @@ pub enum Skinning {
     Dqs,
 }
 
-/// Linear Blend Skinning of one primitive: `p' = Σ wᵢ Mᵢ p`, normals through the
-/// inverse-transpose of the blended matrix. Vertices whose weights are all zero stay put.
-pub fn lbs(prim: &Primitive, palette: &[Mat4], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
+/// Starts an output: cleared, or for a primitive without skin data filled with its own
+/// vertices (it moves with its node only). Returns true when there is skinning left to do.
+pub(crate) fn begin_output(prim: &Primitive, positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) -> bool {
     positions.clear();
     normals.clear();
     if !prim.is_skinned() {
         positions.extend_from_slice(&prim.positions);
         normals.extend_from_slice(&prim.normals);
+        return false;
+    }
+    true
+}
+
+/// Linear Blend Skinning of one primitive: `p' = Σ wᵢ Mᵢ p`, normals through the
+/// inverse-transpose of the blended matrix. Vertices whose weights are all zero stay put.
+pub fn lbs(prim: &Primitive, palette: &[Mat4], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
+    if !begin_output(prim, positions, normals) {
         return;
     }
     for v in 0..prim.positions.len() {
