@@ -11,6 +11,7 @@ pub mod camera;
 pub mod export;
 pub mod frame_bench;
 pub mod headless;
+pub mod mc;
 pub mod model;
 pub mod playback;
 pub mod render;

@@ -117,6 +117,25 @@ enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+    /// The three.js metaball benchmark scene: ms per frame (field + polygonize) and triangles.
+    Metaballs {
+        /// Grid resolution (points per axis), as three.js's `resolution`.
+        #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(4..=512))]
+        res: u32,
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=1000))]
+        blobs: u32,
+        /// Timed frames (after frame 0 and 20 warm-up frames).
+        #[arg(long, default_value_t = 100)]
+        frames: usize,
+        /// CPU threads (1 = single-threaded, as the peers run).
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// Run the GPU compute path instead of the CPU one.
+        #[arg(long)]
+        gpu: bool,
+        #[arg(long)]
+        json: bool,
+    },
     /// Frame time of LBS vs DQS rendered headless (same adapter, one run), and CPU skinning rates.
     Skin {
         /// Model (default: CesiumMan.glb from ../shared/samples, else the project's model).
@@ -343,6 +362,20 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)
             })?;
+            if json {
+                println!("{}", serde_json::to_string(&report).expect("report serializes"));
+            } else {
+                println!("{}", report.summary());
+            }
+            Ok(())
+        }
+        Some(Command::Bench(BenchCommand::Metaballs { res, blobs, frames, threads, gpu, json })) => {
+            let opts = sinew::mc::bench::McBenchOptions { res: res as usize, blobs: blobs as usize, frames, threads };
+            let report = if gpu { sinew::render::mc_gpu::run_bench(&opts) } else { sinew::mc::bench::run_cpu(&opts) }
+                .map_err(|e| {
+                    eprintln!("sinew: {e}");
+                    ExitCode::from(3)
+                })?;
             if json {
                 println!("{}", serde_json::to_string(&report).expect("report serializes"));
             } else {

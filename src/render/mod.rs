@@ -5,6 +5,7 @@
 
 pub mod egui_pass;
 pub mod gpu;
+pub mod mc_gpu;
 mod lines;
 mod mesh;
 pub mod skin_check;

@@ -1,0 +1,469 @@
+//! Scalar fields for marching cubes: metaballs with three kernels, implicit primitives, and
+//! CSG on implicit functions, plus their sampling onto a regular grid.
+//!
+//! Convention: an implicit function `f` is negative inside and positive outside (like a
+//! signed distance), so CSG is union = min(a, b), intersection = max(a, b), subtraction
+//! a − b = max(a, −b). Metaballs are `f(p) = τ − Σ kernel(p)`: inside where the blobs' sum
+//! exceeds the threshold τ. A [`Grid`] stores the *density* `d = −f` and is polygonized at
+//! iso value 0 (three.js's field is stored as is, at iso 80), so "inside" is always "above
+//! the iso value".
+
+use glam::Vec3;
+use rayon::prelude::*;
+
+/// The falloff of one blob.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
+pub enum Kernel {
+    /// h·exp(−σ r²): smooth, infinite support (lecture-notes metaballs).
+    #[default]
+    Gauss,
+    /// Wyvill, McPheeters & Wyvill's soft object (1986), h·(1 − 4/9 a⁶ + 17/9 a⁴ − 22/9 a²)
+    /// with a = r/R, zero for r ≥ R: finite support, so empty space is skipped.
+    Wyvill,
+    /// three.js's MarchingCubes ball: max(0, s/(1e-6 + r²) − 12) with r in the unit cube
+    /// (half the distance in our [−1, 1] space), threshold 80.
+    Three,
+}
+
+impl Kernel {
+    pub const ALL: [Kernel; 3] = [Kernel::Gauss, Kernel::Wyvill, Kernel::Three];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Gauss => "gauss",
+            Self::Wyvill => "wyvill",
+            Self::Three => "three",
+        }
+    }
+}
+
+/// three.js's `subtract` in `addBall`, and its default isolation.
+pub const THREE_SUBTRACT: f32 = 12.0;
+pub const THREE_ISOLATION: f32 = 80.0;
+
+/// One blob: centre, strength `h` and size (σ for Gauss, the support radius R for Wyvill,
+/// three.js's `strength` for Three).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Blob {
+    pub center: Vec3,
+    pub strength: f32,
+    pub size: f32,
+}
+
+/// An implicit primitive; `value` is its signed distance (negative inside).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Primitive {
+    Sphere { center: Vec3, radius: f32 },
+    /// About the Y axis through `center`.
+    Torus { center: Vec3, major: f32, minor: f32 },
+    /// The half-space `n·p < offset` is inside.
+    Plane { normal: Vec3, offset: f32 },
+    Box { center: Vec3, half: Vec3 },
+}
+
+impl Primitive {
+    pub fn value(&self, p: Vec3) -> f32 {
+        match *self {
+            Self::Sphere { center, radius } => (p - center).length() - radius,
+            Self::Torus { center, major, minor } => {
+                let q = p - center;
+                let ring = (q.x * q.x + q.z * q.z).sqrt() - major;
+                (ring * ring + q.y * q.y).sqrt() - minor
+            }
+            Self::Plane { normal, offset } => normal.dot(p) - offset,
+            Self::Box { center, half } => {
+                let q = (p - center).abs() - half;
+                q.max(Vec3::ZERO).length() + q.x.max(q.y).max(q.z).min(0.0)
+            }
+        }
+    }
+
+    /// ∇value (unit length where the distance is exact).
+    pub fn gradient(&self, p: Vec3) -> Vec3 {
+        match *self {
+            Self::Sphere { center, .. } => (p - center).normalize_or(Vec3::Y),
+            Self::Torus { center, major, .. } => {
+                let q = p - center;
+                let radial = Vec3::new(q.x, 0.0, q.z).normalize_or(Vec3::X);
+                (q - radial * major).normalize_or(Vec3::Y)
+            }
+            Self::Plane { normal, .. } => normal.normalize_or(Vec3::Y),
+            Self::Box { center, half } => {
+                let d = p - center;
+                let q = d.abs() - half;
+                let s = d.signum();
+                if q.max_element() > 0.0 {
+                    (q.max(Vec3::ZERO) * s).normalize_or(Vec3::Y)
+                } else if q.x >= q.y && q.x >= q.z {
+                    Vec3::new(s.x, 0.0, 0.0)
+                } else if q.y >= q.z {
+                    Vec3::new(0.0, s.y, 0.0)
+                } else {
+                    Vec3::new(0.0, 0.0, s.z)
+                }
+            }
+        }
+    }
+}
+
+/// How a primitive is combined with the blobs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
+pub enum CsgOp {
+    #[default]
+    Union,
+    Intersect,
+    /// Blobs minus the primitive.
+    Subtract,
+}
+
+impl CsgOp {
+    pub const ALL: [CsgOp; 3] = [CsgOp::Union, CsgOp::Intersect, CsgOp::Subtract];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Union => "union",
+            Self::Intersect => "intersect",
+            Self::Subtract => "subtract",
+        }
+    }
+
+    /// The combined implicit value: min, max, max(a, −b).
+    pub fn apply(self, a: f32, b: f32) -> f32 {
+        match self {
+            Self::Union => a.min(b),
+            Self::Intersect => a.max(b),
+            Self::Subtract => a.max(-b),
+        }
+    }
+
+    /// Which operand decides the value, and with which sign its gradient enters.
+    fn active(self, a: f32, b: f32) -> (bool, f32) {
+        match self {
+            Self::Union => (a <= b, 1.0),
+            Self::Intersect => (a >= b, 1.0),
+            Self::Subtract if a >= -b => (true, 1.0),
+            Self::Subtract => (false, -1.0),
+        }
+    }
+}
+
+/// Metaballs, optionally combined with one primitive.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MetaballField {
+    pub kernel: Kernel,
+    pub blobs: Vec<Blob>,
+    /// τ: the blobs' sum at the surface.
+    pub threshold: f32,
+    pub csg: Option<(CsgOp, Primitive)>,
+}
+
+/// The Wyvill soft-object polynomial for a² = (r/R)² < 1.
+fn wyvill(a2: f32) -> f32 {
+    if a2 >= 1.0 {
+        return 0.0;
+    }
+    let a4 = a2 * a2;
+    1.0 - (4.0 / 9.0) * a4 * a2 + (17.0 / 9.0) * a4 - (22.0 / 9.0) * a2
+}
+
+/// d/d(a²) of [`wyvill`].
+fn wyvill_slope(a2: f32) -> f32 {
+    if a2 >= 1.0 {
+        return 0.0;
+    }
+    -(12.0 / 9.0) * a2 * a2 + (34.0 / 9.0) * a2 - 22.0 / 9.0
+}
+
+impl MetaballField {
+    /// Σ kernel(p) over the blobs.
+    pub fn blob_sum(&self, p: Vec3) -> f32 {
+        self.blobs.iter().map(|b| self.kernel_at(b, (p - b.center).length_squared())).sum()
+    }
+
+    fn kernel_at(&self, b: &Blob, r2: f32) -> f32 {
+        match self.kernel {
+            Kernel::Gauss => b.strength * (-b.size * r2).exp(),
+            Kernel::Wyvill => b.strength * wyvill(r2 / (b.size * b.size)),
+            Kernel::Three => (b.size / (1e-6 + 0.25 * r2) - THREE_SUBTRACT).max(0.0),
+        }
+    }
+
+    /// The implicit value f(p): negative inside.
+    pub fn value(&self, p: Vec3) -> f32 {
+        let f = self.threshold - self.blob_sum(p);
+        match self.csg {
+            Some((op, prim)) => op.apply(f, prim.value(p)),
+            None => f,
+        }
+    }
+
+    /// ∇f(p), analytic: the outward normal direction.
+    pub fn gradient(&self, p: Vec3) -> Vec3 {
+        let blobs = || {
+            let mut g = Vec3::ZERO;
+            for b in &self.blobs {
+                let d = p - b.center;
+                let r2 = d.length_squared();
+                // d(kernel)/d(r²) · d(r²)/dp, with d(r²)/dp = 2d; f = τ − Σ, so negate.
+                let slope = match self.kernel {
+                    Kernel::Gauss => -b.size * b.strength * (-b.size * r2).exp(),
+                    Kernel::Wyvill => b.strength * wyvill_slope(r2 / (b.size * b.size)) / (b.size * b.size),
+                    Kernel::Three => {
+                        let q = 1e-6 + 0.25 * r2;
+                        if b.size / q - THREE_SUBTRACT > 0.0 { -0.25 * b.size / (q * q) } else { 0.0 }
+                    }
+                };
+                g -= d * (2.0 * slope);
+            }
+            g
+        };
+        match self.csg {
+            Some((op, prim)) => {
+                let (a, b) = (self.threshold - self.blob_sum(p), prim.value(p));
+                match op.active(a, b) {
+                    (true, _) => blobs(),
+                    (false, sign) => prim.gradient(p) * sign,
+                }
+            }
+            None => blobs(),
+        }
+    }
+
+    /// How far from a blob's centre its kernel can still reach a sum of `tiny`; beyond that
+    /// the blob is skipped. Exact (finite support) for Wyvill and Three.
+    fn reach(&self, b: &Blob, tiny: f32) -> f32 {
+        match self.kernel {
+            Kernel::Gauss => ((b.strength.abs() / tiny).max(1.0).ln() / b.size.max(1e-6)).sqrt(),
+            Kernel::Wyvill => b.size,
+            Kernel::Three => 2.0 * (b.size / THREE_SUBTRACT).max(0.0).sqrt(),
+        }
+    }
+}
+
+/// Samples on a regular grid: `n` points per axis, value `[x + n·(y + n·z)]` at
+/// `origin + step·(x, y, z)`.
+#[derive(Clone, Debug, Default)]
+pub struct Grid {
+    pub n: usize,
+    pub origin: Vec3,
+    pub step: f32,
+    pub values: Vec<f32>,
+}
+
+impl Grid {
+    pub fn point(&self, x: usize, y: usize, z: usize) -> Vec3 {
+        self.origin + Vec3::new(x as f32, y as f32, z as f32) * self.step
+    }
+
+    /// Resizes for `n`³ samples, keeping the allocation when it is large enough.
+    pub fn resize(&mut self, n: usize) {
+        self.n = n;
+        self.values.resize(n * n * n, 0.0);
+    }
+}
+
+/// The density of the sum's skip threshold: contributions below it are dropped (Gauss tails).
+const GAUSS_TINY: f32 = 1e-7;
+
+/// Samples `field` as density `d = −f` on `res`³ points spanning [−1, 1]³, plus one layer
+/// of padding all round that is forced outside (d < 0), so the polygonized surface is closed
+/// where blobs reach the edge of the grid. The grid has `res + 2` points per axis.
+pub fn sample_closed(field: &MetaballField, res: usize, grid: &mut Grid) {
+    let res = res.max(2);
+    let n = res + 2;
+    let step = 2.0 / (res - 1) as f32;
+    grid.origin = Vec3::splat(-1.0 - step);
+    grid.step = step;
+    grid.resize(n);
+    let coords: Vec<f32> = (0..n).map(|i| -1.0 - step + step * i as f32).collect();
+    let layer = n * n;
+    let tiny = GAUSS_TINY * field.threshold.abs().max(1e-3);
+    // Per-blob separable factors (Gauss) or boxes (finite support).
+    let reach: Vec<f32> = field.blobs.iter().map(|b| field.reach(b, tiny)).collect();
+    let gauss: Vec<[Vec<f32>; 3]> = if field.kernel == Kernel::Gauss {
+        field
+            .blobs
+            .iter()
+            .map(|b| {
+                let axis = |c: f32| coords.iter().map(|&u| (-b.size * (u - c) * (u - c)).exp()).collect::<Vec<_>>();
+                [axis(b.center.x), axis(b.center.y), axis(b.center.z)]
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let range = |c: f32, r: f32| {
+        let lo = ((c - r - coords[0]) / step).floor().max(0.0) as usize;
+        let hi = (((c + r - coords[0]) / step).ceil() as isize + 1).clamp(0, n as isize) as usize;
+        lo.min(n)..hi
+    };
+    grid.values.par_chunks_mut(layer).enumerate().for_each(|(z, slab)| {
+        slab.fill(0.0);
+        let pz = coords[z];
+        for (bi, b) in field.blobs.iter().enumerate() {
+            let r = reach[bi];
+            if (pz - b.center.z).abs() > r {
+                continue;
+            }
+            let (ys, xs) = (range(b.center.y, r), range(b.center.x, r));
+            match field.kernel {
+                Kernel::Gauss => {
+                    let [ex, ey, ez] = &gauss[bi];
+                    let cz = b.strength * ez[z];
+                    for y in ys {
+                        let c = cz * ey[y];
+                        if c.abs() < tiny {
+                            continue;
+                        }
+                        let row = &mut slab[y * n..y * n + n];
+                        for x in xs.clone() {
+                            row[x] += c * ex[x];
+                        }
+                    }
+                }
+                _ => {
+                    let dz2 = (pz - b.center.z) * (pz - b.center.z);
+                    for y in ys {
+                        let dy = coords[y] - b.center.y;
+                        let dyz = dy * dy + dz2;
+                        let row = &mut slab[y * n..y * n + n];
+                        for x in xs.clone() {
+                            let dx = coords[x] - b.center.x;
+                            row[x] += field.kernel_at(b, dx * dx + dyz);
+                        }
+                    }
+                }
+            }
+        }
+        // Density −f = Σ − τ, then CSG with the primitive (density −prim).
+        for y in 0..n {
+            let row = &mut slab[y * n..y * n + n];
+            for (x, v) in row.iter_mut().enumerate() {
+                let mut f = field.threshold - *v;
+                if let Some((op, prim)) = field.csg {
+                    f = op.apply(f, prim.value(Vec3::new(coords[x], coords[y], pz)));
+                }
+                *v = -f;
+            }
+        }
+        // The padding layer is outside.
+        let border = |i: usize| i == 0 || i == n - 1;
+        for y in 0..n {
+            for x in 0..n {
+                if border(x) || border(y) || border(z) {
+                    let v = &mut slab[y * n + x];
+                    *v = v.min(-1e-6);
+                }
+            }
+        }
+    });
+}
+
+/// three.js's benchmark scene, exactly as `../shared/peers/README.md` defines it.
+pub mod three {
+    use rayon::prelude::*;
+
+    /// Ball `i`'s Lissajous position at simulation time `t`, in the unit cube.
+    pub fn ball_position(i: usize, t: f64) -> [f64; 3] {
+        let i = i as f64;
+        let (ax, ay, az) = (1.0 + 0.13 * i, 1.37 + 0.07 * i, 0.83 + 0.11 * i);
+        [
+            0.5 + 0.27 * (ax * t + 0.7 * i).sin(),
+            0.42 + 0.35 * (ay * t + 1.9 * i + 0.5).sin(),
+            0.5 + 0.27 * (az * t + 2.3 * i + 1.1).sin(),
+        ]
+    }
+
+    /// The example's ball strength for `n` balls.
+    pub fn strength(n: usize) -> f64 {
+        1.2 / (((n as f64).sqrt() - 1.0) / 4.0 + 1.0)
+    }
+
+    /// Simulation time of frame `f` (the example's 0.5·dt at 60 fps).
+    pub fn frame_time(f: usize) -> f64 {
+        f as f64 / 120.0
+    }
+
+    /// Per-ball box and the squares of its x offsets, made once per frame.
+    struct Ball {
+        pos: [f64; 3],
+        lo: [usize; 3],
+        hi: [usize; 3],
+        /// 1e-6 + fx² for x in lo..hi, in three's evaluation order.
+        ax: Vec<f64>,
+    }
+
+    /// Reusable scratch for [`field`].
+    #[derive(Default)]
+    pub struct ThreeField {
+        balls: Vec<Ball>,
+    }
+
+    impl ThreeField {
+        /// `reset()`, `addBall` for each ball, then `addPlaneY(2, 12)` when `floor`: the same
+        /// f64 arithmetic in the same order, stored into f32 as a Float32Array does, so the
+        /// field is bit-identical to three.js's. Slabs of z run in parallel; every voxel still
+        /// sees the balls in order.
+        pub fn field(&mut self, res: usize, balls: &[[f64; 3]], strength: f64, floor: bool, out: &mut Vec<f32>) {
+            let size = res as f64;
+            let subtract = super::THREE_SUBTRACT as f64;
+            out.resize(res * res * res, 0.0);
+            let radius = size * (strength / subtract).sqrt();
+            self.balls.resize_with(balls.len(), || Ball { pos: [0.0; 3], lo: [0; 3], hi: [0; 3], ax: Vec::new() });
+            for (b, &pos) in self.balls.iter_mut().zip(balls) {
+                b.pos = pos;
+                for k in 0..3 {
+                    let c = pos[k] * size;
+                    b.lo[k] = ((c - radius).floor().max(1.0)) as usize;
+                    b.hi[k] = ((c + radius).floor().min(size - 1.0)).max(0.0) as usize;
+                }
+                b.ax.clear();
+                b.ax.extend((b.lo[0]..b.hi[0].max(b.lo[0])).map(|x| {
+                    let fx = x as f64 / size - pos[0];
+                    0.000001 + fx * fx
+                }));
+            }
+            let plane: Vec<f64> = if floor {
+                let dist = (size * (2.0f64 / 12.0).sqrt()).min(size);
+                (0..res)
+                    .take_while(|&y| (y as f64) < dist)
+                    .map(|y| {
+                        let yd = y as f64 / size;
+                        2.0 / (0.0001 + yd * yd) - 12.0
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            let layer = res * res;
+            let balls = &self.balls;
+            out.par_chunks_mut(layer).enumerate().for_each(|(z, slab)| {
+                slab.fill(0.0);
+                for b in balls {
+                    if z < b.lo[2] || z >= b.hi[2] {
+                        continue;
+                    }
+                    let fz = z as f64 / size - b.pos[2];
+                    let fz2 = fz * fz;
+                    for y in b.lo[1]..b.hi[1] {
+                        let fy = y as f64 / size - b.pos[1];
+                        let fy2 = fy * fy;
+                        let row = &mut slab[y * res + b.lo[0]..y * res + b.lo[0] + b.ax.len()];
+                        for (v, &ax) in row.iter_mut().zip(&b.ax) {
+                            let val = strength / (ax + fy2 + fz2) - subtract;
+                            // `if (val > 0) field += val`: adding +0.0 leaves an f32 unchanged.
+                            *v = (*v as f64 + val.max(0.0)) as f32;
+                        }
+                    }
+                }
+                for (y, &val) in plane.iter().enumerate() {
+                    if val > 0.0 {
+                        for v in &mut slab[y * res..y * res + res] {
+                            *v = (*v as f64 + val) as f32;
+                        }
+                    }
+                }
+            });
+        }
+    }
+}

@@ -1,0 +1,219 @@
+//! Marching-cubes metaballs: fields and CSG ([`field`]), the polygonizer ([`polygonize`]) and
+//! its case table ([`tables`]), topology checks ([`topology`]), marching squares on a slice
+//! ([`slice`]), and the animated scene the panel, the CLI and the benchmark share
+//! ([`Metaballs`]). Plain data in, plain data out; no GPU here (see `render::mc_gpu`).
+
+pub mod bench;
+pub mod field;
+pub mod polygonize;
+pub mod slice;
+pub mod tables;
+pub mod topology;
+
+use std::time::Instant;
+
+use glam::Vec3;
+use rayon::prelude::*;
+
+pub use field::{Blob, CsgOp, Grid, Kernel, MetaballField, Primitive};
+pub use polygonize::{Mesh, MeshVertex, Normals, Polygonizer, Region};
+
+/// A primitive combined with the blobs, as the panel and `--csg` name them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
+pub enum CsgPreset {
+    #[default]
+    None,
+    SubtractTorus,
+    UnionTorus,
+    IntersectSphere,
+    SubtractBox,
+    SubtractPlane,
+}
+
+impl CsgPreset {
+    pub const ALL: [CsgPreset; 6] = [
+        Self::None,
+        Self::SubtractTorus,
+        Self::UnionTorus,
+        Self::IntersectSphere,
+        Self::SubtractBox,
+        Self::SubtractPlane,
+    ];
+
+    /// The name `--csg` takes.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::SubtractTorus => "subtract-torus",
+            Self::UnionTorus => "union-torus",
+            Self::IntersectSphere => "intersect-sphere",
+            Self::SubtractBox => "subtract-box",
+            Self::SubtractPlane => "subtract-plane",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.label() == s)
+    }
+
+    /// The operation and primitive (in the [−1, 1]³ metaball space).
+    pub fn csg(self) -> Option<(CsgOp, Primitive)> {
+        let torus = Primitive::Torus { center: Vec3::new(0.0, -0.1, 0.0), major: 0.45, minor: 0.16 };
+        Some(match self {
+            Self::None => return None,
+            Self::SubtractTorus => (CsgOp::Subtract, torus),
+            Self::UnionTorus => (CsgOp::Union, torus),
+            Self::IntersectSphere => (CsgOp::Intersect, Primitive::Sphere { center: Vec3::ZERO, radius: 0.62 }),
+            Self::SubtractBox => {
+                (CsgOp::Subtract, Primitive::Box { center: Vec3::new(0.35, 0.0, 0.35), half: Vec3::splat(0.3) })
+            }
+            Self::SubtractPlane => (CsgOp::Subtract, Primitive::Plane { normal: Vec3::Y, offset: 0.1 }),
+        })
+    }
+}
+
+/// Everything the Metaballs panel and `sinew metaballs` set.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct MetaballParams {
+    /// 1–64.
+    pub blobs: usize,
+    /// Grid points per axis over [−1, 1] (16–256).
+    pub resolution: usize,
+    pub kernel: Kernel,
+    /// τ, in the kernel's units.
+    pub threshold: f32,
+    /// σ (Gauss), support radius R (Wyvill) or three.js's ball strength (Three).
+    pub size: f32,
+    /// h, each blob's peak (Gauss, Wyvill; Three ignores it).
+    pub strength: f32,
+    /// Animation speed (1 = the benchmark's pace: 1/120 of a unit per frame at 60 fps).
+    pub speed: f32,
+    pub csg: CsgPreset,
+    /// Which family of Lissajous paths the blobs follow (0: the benchmark's).
+    pub seed: u64,
+}
+
+impl Default for MetaballParams {
+    fn default() -> Self {
+        Self::for_kernel(Kernel::Gauss, 12, 64)
+    }
+}
+
+impl MetaballParams {
+    /// Defaults that give blobs of about a quarter of the domain for `kernel`.
+    pub fn for_kernel(kernel: Kernel, blobs: usize, resolution: usize) -> Self {
+        let (threshold, size, strength) = match kernel {
+            Kernel::Gauss => (0.5, 14.0, 1.0),
+            Kernel::Wyvill => (0.3, 0.42, 1.0),
+            Kernel::Three => (field::THREE_ISOLATION, field::three::strength(blobs) as f32, 1.0),
+        };
+        Self {
+            blobs: blobs.clamp(1, 64),
+            resolution: resolution.clamp(16, 256),
+            kernel,
+            threshold,
+            size,
+            strength,
+            speed: 1.0,
+            csg: CsgPreset::None,
+            seed: 0,
+        }
+    }
+
+    /// The field at animation time `t` (seconds of the benchmark's simulation clock).
+    pub fn field(&self, t: f32) -> MetaballField {
+        let blobs = (0..self.blobs.clamp(1, 64))
+            .map(|i| {
+                let path = i + 64 * self.seed as usize % 1_000_000;
+                let u = field::three::ball_position(path, t as f64 * self.speed as f64);
+                Blob {
+                    center: Vec3::new(u[0] as f32, u[1] as f32, u[2] as f32) * 2.0 - Vec3::ONE,
+                    strength: self.strength,
+                    size: self.size,
+                }
+            })
+            .collect();
+        MetaballField { kernel: self.kernel, blobs, threshold: self.threshold, csg: self.csg.csg() }
+    }
+}
+
+/// Figures of the last update, for the panel and the CLI.
+#[derive(Clone, Copy, Debug, Default, serde::Serialize)]
+pub struct McStats {
+    pub triangles: usize,
+    pub vertices: usize,
+    pub field_ms: f32,
+    pub polygonize_ms: f32,
+}
+
+/// The CPU path: field → closed grid → marching cubes → analytic normals, with every buffer
+/// kept between frames.
+#[derive(Default)]
+pub struct Metaballs {
+    pub grid: Grid,
+    polygonizer: Polygonizer,
+    pub mesh: Mesh,
+    pub stats: McStats,
+}
+
+impl Metaballs {
+    /// Rebuilds the mesh for `params` at time `t`.
+    pub fn update(&mut self, params: &MetaballParams, t: f32) {
+        let field = params.field(t);
+        let start = Instant::now();
+        field::sample_closed(&field, params.resolution, &mut self.grid);
+        let sampled = Instant::now();
+        let region = Region::all(self.grid.n);
+        self.polygonizer.run(&self.grid, 0.0, region, Normals::None, &mut self.mesh);
+        analytic_normals(&field, &self.grid, &mut self.mesh);
+        self.stats = McStats {
+            triangles: self.mesh.triangle_count(),
+            vertices: self.mesh.vertices.len(),
+            field_ms: (sampled - start).as_secs_f32() * 1e3,
+            polygonize_ms: sampled.elapsed().as_secs_f32() * 1e3,
+        };
+    }
+}
+
+/// Normals from the field's analytic gradient (∇f points outwards). Vertices on the closing
+/// caps at the grid's outer layer take the cap's outward axis.
+pub fn analytic_normals(field: &MetaballField, grid: &Grid, mesh: &mut Mesh) {
+    let lo = grid.origin + Vec3::splat(grid.step * 0.5);
+    let hi = grid.origin + Vec3::splat(grid.step * (grid.n as f32 - 1.5));
+    mesh.vertices.par_iter_mut().for_each(|v| {
+        let p = Vec3::from(v.position);
+        let cap = Vec3::select(p.cmplt(lo), -Vec3::ONE, Vec3::ZERO) + Vec3::select(p.cmpgt(hi), Vec3::ONE, Vec3::ZERO);
+        let n = if cap != Vec3::ZERO { cap } else { field.gradient(p) };
+        v.normal = n.normalize_or(Vec3::Y).to_array();
+    });
+}
+
+/// One frame of the three.js benchmark scene (`../shared/peers/README.md`), for
+/// `sinew bench metaballs`: the exact field, then marching cubes over three's cells.
+#[derive(Default)]
+pub struct ThreeBench {
+    field: field::three::ThreeField,
+    balls: Vec<[f64; 3]>,
+    pub grid: Grid,
+    polygonizer: Polygonizer,
+    pub mesh: Mesh,
+}
+
+impl ThreeBench {
+    /// The field of frame `frame` (with the floor plane), in mesh space [−1, 1).
+    pub fn field(&mut self, res: usize, blobs: usize, frame: usize) {
+        let t = field::three::frame_time(frame);
+        self.balls.clear();
+        self.balls.extend((0..blobs).map(|i| field::three::ball_position(i, t)));
+        self.field.field(res, &self.balls, field::three::strength(blobs), true, &mut self.grid.values);
+        self.grid.n = res;
+        self.grid.origin = Vec3::splat(-1.0);
+        self.grid.step = 2.0 / res as f32;
+    }
+
+    /// Marching cubes over three's cells `[1, res−3]³`, normals by central differences.
+    pub fn polygonize(&mut self) {
+        let region = Region::three(self.grid.n);
+        self.polygonizer.run(&self.grid, field::THREE_ISOLATION, region, Normals::Grid, &mut self.mesh);
+    }
+}
