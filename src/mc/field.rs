@@ -9,7 +9,6 @@
 //! the iso value".
 
 use glam::Vec3;
-use rayon::prelude::*;
 
 /// The falloff of one blob.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
@@ -297,7 +296,7 @@ pub fn sample_closed(field: &MetaballField, res: usize, grid: &mut Grid) {
         let hi = (((c + r - coords[0]) / step).ceil() as isize + 1).clamp(0, n as isize) as usize;
         lo.min(n)..hi
     };
-    grid.values.par_chunks_mut(layer).enumerate().for_each(|(z, slab)| {
+    super::for_each_layer(&mut grid.values, layer, |z, slab| {
         slab.fill(0.0);
         let pz = coords[z];
         for (bi, b) in field.blobs.iter().enumerate() {
@@ -361,8 +360,7 @@ pub fn sample_closed(field: &MetaballField, res: usize, grid: &mut Grid) {
 
 /// three.js's benchmark scene, exactly as `../shared/peers/README.md` defines it.
 pub mod three {
-    use rayon::prelude::*;
-
+    
     /// Ball `i`'s Lissajous position at simulation time `t`, in the unit cube.
     pub fn ball_position(i: usize, t: f64) -> [f64; 3] {
         let i = i as f64;
@@ -437,7 +435,8 @@ pub mod three {
             };
             let layer = res * res;
             let balls = &self.balls;
-            out.par_chunks_mut(layer).enumerate().for_each(|(z, slab)| {
+            let threshold = strength / subtract;
+            super::super::for_each_layer(out, layer, |z, slab| {
                 slab.fill(0.0);
                 for b in balls {
                     if z < b.lo[2] || z >= b.hi[2] {
@@ -448,12 +447,20 @@ pub mod three {
                     for y in b.lo[1]..b.hi[1] {
                         let fy = y as f64 / size - b.pos[1];
                         let fy2 = fy * fy;
-                        let row = &mut slab[y * res + b.lo[0]..y * res + b.lo[0] + b.ax.len()];
-                        for (v, &ax) in row.iter_mut().zip(&b.ax) {
-                            let val = strength / (ax + fy2 + fz2) - subtract;
-                            // `if (val > 0) field += val`: adding +0.0 leaves an f32 unchanged.
-                            *v = (*v as f64 + val.max(0.0)) as f32;
+                        // Only the part of the row inside the ball's sphere can add anything:
+                        // outside [c − w, c + w] with w = √rem·size + 1, fx² exceeds rem by at
+                        // least 2√rem/size + 1/size², far beyond rounding, so val < 0 there.
+                        let rem = threshold - fy2 - fz2;
+                        if rem <= 0.0 {
+                            continue;
                         }
+                        let w = rem.sqrt() * size + 1.0;
+                        let cx = b.pos[0] * size;
+                        let x0 = ((cx - w).floor().max(b.lo[0] as f64) as usize).min(b.hi[0].max(b.lo[0]));
+                        let x1 = ((cx + w).ceil().max(0.0) as usize).clamp(x0, b.hi[0].max(b.lo[0]));
+                        let (a0, a1) = (x0 - b.lo[0], x1 - b.lo[0]);
+                        let row = &mut slab[y * res + x0..y * res + x1];
+                        super::super::simd::add_ball_row(row, &b.ax[a0..a1], fy2, fz2, strength, subtract);
                     }
                 }
                 for (y, &val) in plane.iter().enumerate() {

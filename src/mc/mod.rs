@@ -6,6 +6,7 @@
 pub mod bench;
 pub mod field;
 pub mod polygonize;
+mod simd;
 pub mod slice;
 pub mod tables;
 pub mod topology;
@@ -17,6 +18,23 @@ use rayon::prelude::*;
 
 pub use field::{Blob, CsgOp, Grid, Kernel, MetaballField, Primitive};
 pub use polygonize::{Mesh, MeshVertex, Normals, Polygonizer, Region};
+
+/// Runs `f(z, layer)` over the `layer`-sized chunks of `data`: in parallel when the pool has
+/// threads and the grid is big enough to pay for them, in order otherwise (a small grid's
+/// whole frame is tens of microseconds, less than waking a worker).
+pub(crate) fn for_each_layer<T: Send>(data: &mut [T], layer: usize, f: impl Fn(usize, &mut [T]) + Sync + Send) {
+    if layer == 0 {
+        return;
+    }
+    if rayon::current_num_threads() <= 1 || data.len() < PARALLEL_MIN {
+        data.chunks_mut(layer).enumerate().for_each(|(z, c)| f(z, c));
+    } else {
+        data.par_chunks_mut(layer).enumerate().with_min_len(4).for_each(|(z, c)| f(z, c));
+    }
+}
+
+/// Grids with fewer values than this run on one thread.
+pub(crate) const PARALLEL_MIN: usize = 48 * 48 * 48;
 
 /// A primitive combined with the blobs, as the panel and `--csg` name them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]

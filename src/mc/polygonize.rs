@@ -117,6 +117,8 @@ struct Ctx<'a> {
     normals: Normals,
     words: usize,
     bits: &'a [u64],
+    /// Every point of the region has all six neighbours in the grid.
+    inner: bool,
 }
 
 impl Ctx<'_> {
@@ -155,12 +157,21 @@ impl Ctx<'_> {
         [d(x, y, z, 0), d(x, y, z, 1), d(x, y, z, 2)]
     }
 
+    /// −∇d at flat index `i` by central differences, when all six neighbours exist.
+    #[inline(always)]
+    fn gradient_inner(&self, i: usize) -> [f32; 3] {
+        let (v, n) = (&self.grid.values, self.grid.n);
+        let nn = n * n;
+        [(v[i - 1] - v[i + 1]) * 0.5, (v[i - n] - v[i + n]) * 0.5, (v[i - nn] - v[i + nn]) * 0.5]
+    }
+
     /// The vertex on the edge from point (x, y, z) one step along `axis`.
+    #[inline(always)]
     fn vertex(&self, x: usize, y: usize, z: usize, axis: usize) -> MeshVertex {
-        let mut b = [x, y, z];
-        b[axis] += 1;
-        let v0 = self.value(x, y, z);
-        let v1 = self.value(b[0], b[1], b[2]);
+        let n = self.grid.n;
+        let i0 = x + n * (y + n * z);
+        let i1 = i0 + [1, n, n * n][axis];
+        let (v0, v1) = (self.grid.values[i0], self.grid.values[i1]);
         let t = ((self.iso - v0) / (v1 - v0)).clamp(T_EPS, 1.0 - T_EPS);
         let mut p = [x as f32, y as f32, z as f32];
         p[axis] += t;
@@ -168,10 +179,21 @@ impl Ctx<'_> {
         let position = [g.origin.x + p[0] * g.step, g.origin.y + p[1] * g.step, g.origin.z + p[2] * g.step];
         let normal = match self.normals {
             Normals::Grid => {
-                let (g0, g1) = (self.gradient(x, y, z), self.gradient(b[0], b[1], b[2]));
+                let (g0, g1) = if self.inner {
+                    (self.gradient_inner(i0), self.gradient_inner(i1))
+                } else {
+                    let mut b = [x, y, z];
+                    b[axis] += 1;
+                    (self.gradient(x, y, z), self.gradient(b[0], b[1], b[2]))
+                };
                 let n: [f32; 3] = std::array::from_fn(|k| g0[k] + (g1[k] - g0[k]) * t);
-                let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-                if len > 0.0 && len.is_finite() { n.map(|c| c / len) } else { [0.0, 1.0, 0.0] }
+                let len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+                if len2 > 0.0 && len2.is_finite() {
+                    let inv = 1.0 / len2.sqrt();
+                    n.map(|c| c * inv)
+                } else {
+                    [0.0, 1.0, 0.0]
+                }
             }
             Normals::None => [0.0; 3],
         };
@@ -219,9 +241,11 @@ impl Polygonizer {
         }
         self.classify(grid, iso, region);
         let cells = region.hi - region.lo;
-        let slabs = rayon::current_num_threads().clamp(1, cells);
+        // Slabs of at least 16 layers, one per thread; small grids in one go.
+        let slabs = if n * n * n < super::PARALLEL_MIN { 1 } else { rayon::current_num_threads().clamp(1, (cells / 16).max(1)) };
         self.slabs.resize_with(slabs.max(self.slabs.len()), Slab::default);
-        let ctx = Ctx { grid, iso, region, normals, words: self.words, bits: &self.bits };
+        let inner = region.lo >= 1 && region.hi + 2 <= n;
+        let ctx = Ctx { grid, iso, region, normals, words: self.words, bits: &self.bits, inner };
         let layers = |s: usize| (region.lo + cells * s / slabs, region.lo + cells * (s + 1) / slabs);
         if slabs == 1 {
             let slab = &mut self.slabs[0];
@@ -277,21 +301,14 @@ impl Polygonizer {
         self.words = words;
         self.bits.resize(n * n * words, 0);
         let (lo, hi) = (region.lo, region.hi);
-        self.bits.par_chunks_mut(n * words).enumerate().for_each(|(z, layer)| {
+        super::for_each_layer(&mut self.bits, n * words, |z, layer| {
             if z < lo || z > hi {
                 return;
             }
             for y in lo..=hi {
                 let row = &grid.values[n * (y + n * z)..n * (y + n * z) + n];
                 let out = &mut layer[y * words..y * words + words];
-                for (w, o) in out.iter_mut().enumerate() {
-                    let chunk = &row[w * 64..(w * 64 + 64).min(n)];
-                    let mut m = 0u64;
-                    for (b, &v) in chunk.iter().enumerate() {
-                        m |= ((v < iso) as u64) << b;
-                    }
-                    *o = m;
-                }
+                super::simd::classify_row(row, iso, out);
             }
         });
     }
