@@ -59,7 +59,10 @@ impl Gpu {
         }
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("sinew device"),
-            required_features: wgpu::Features::empty(),
+            // Optional extras where the adapter has them: wireframe (metaballs panel) and GPU
+            // timestamps (benchmarks).
+            required_features: adapter.features()
+                & (wgpu::Features::POLYGON_MODE_LINE | wgpu::Features::TIMESTAMP_QUERY),
             required_limits: adapter.limits(),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,
