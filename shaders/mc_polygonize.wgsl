@@ -1,21 +1,26 @@
 // Marching cubes over a density grid (render/mc_gpu.rs), the GPU form of src/mc/polygonize.rs.
 //
-// Every pass walks the region's points lo..=hi in linear order, 256 to a workgroup; a point
-// owns its +x, +y, +z edges and the cell it is the lowest corner of. cs_classify writes each
-// workgroup's (vertex, triangle) counts to `blocks`; cs_scan and cs_add turn those into
-// exclusive offsets, level by level; cs_vertices and cs_triangles recount their workgroup,
-// scan it in workgroup memory and write at block offset + local offset, so no per-point
-// count array is ever stored. `vbase` keeps each point's first vertex (<< 3) and its crossed
-// edge bits, which is how a cell finds the shared vertex of each of its edges.
+// A point of the region lo..=hi owns its +x, +y, +z edges and the cell it is the lowest
+// corner of. The per-point passes tile the region in bricks of 16 × 16 × 4 points, one brick
+// per workgroup, each invocation taking a column of 4 points along z (a workgroup scan per
+// 1024 points rather than per 256: the scan's barriers are most of a pass's cost where the
+// driver runs invocations as coroutines, as llvmpipe does; and no division is needed to find
+// a point). cs_classify writes each brick's (vertex, triangle) counts to `blocks`; cs_scan
+// and cs_add turn those into exclusive offsets, level by level; cs_edges and cs_triangles
+// recount their brick, scan it in workgroup memory and write at brick offset + local offset,
+// so no per-point count array is stored. `vbase` keeps each point's first vertex (<< 3) and
+// its crossed-edge bits, which is how a cell finds the shared vertex on each of its edges.
 
 const WG: u32 = 256u;
+const TILE: u32 = 16u;
+const COLUMN: u32 = 8u;
 
 struct Params {
     n: u32,
     lo: u32,
-    // Points per axis in the region (hi − lo + 1), and their count m³.
+    hi: u32,
+    // Points per axis in the region: hi − lo + 1.
     m: u32,
-    points: u32,
     origin: vec3<f32>,
     step: f32,
     iso: f32,
@@ -33,16 +38,16 @@ struct ScanLevel {
     next: u32,
 }
 
-// Layout of `tables`: triangle count per case, then TRI_TABLE (16 per case, −1 ends),
-// then each edge as its lower corner's offset bits (x | y << 1 | z << 2) | axis << 3, then
-// each corner's offset bits.
+// Layout of `tables`: triangle count per case, then TRI_TABLE (16 per case, −1 ends), then
+// each edge as its lower corner's offset bits (x | y << 1 | z << 2) | axis << 3.
 const T_COUNTS: u32 = 0u;
 const T_TRIS: u32 = 256u;
 const T_EDGES: u32 = 4352u;
-const T_CORNERS: u32 = 4364u;
 
 // polygonize::T_EPS: keeps vertices off the grid points.
 const T_EPS: f32 = 1e-4;
+// Normals whose squared length is not a positive finite f32 become +y, as on the CPU.
+const F32_MAX: f32 = 3.40282347e38;
 
 @group(0) @binding(0) var<uniform> params: Params;
 @group(0) @binding(1) var<storage, read> field: array<f32>;
@@ -55,56 +60,79 @@ const T_EPS: f32 = 1e-4;
 // DrawIndexedIndirectArgs.
 @group(0) @binding(7) var<storage, read_write> indirect: array<u32, 5>;
 @group(0) @binding(8) var<uniform> level: ScanLevel;
+// Per vertex, its packed grid edge (cs_edges → cs_vertex_attributes).
+@group(0) @binding(9) var<storage, read_write> vertex_edges: array<u32>;
 
 var<workgroup> scratch: array<vec2<u32>, WG>;
 
-// The grid point of region point `i`.
-fn point_of(i: u32) -> vec3<u32> {
-    let m = params.m;
-    return vec3<u32>(i % m, (i / m) % m, i / (m * m)) + vec3<u32>(params.lo);
+// Workgroup `wid`'s index in the dispatch, which is its brick's slot in `blocks`.
+fn brick_index(wid: vec3<u32>, groups: vec3<u32>) -> u32 {
+    return wid.x + groups.x * (wid.y + groups.y * wid.z);
 }
 
-fn grid_index(g: vec3<u32>) -> u32 {
-    return g.x + params.n * (g.y + params.n * g.z);
+// The region-relative first point of invocation `lid`'s column.
+fn column_start(wid: vec3<u32>, lid: vec3<u32>) -> vec3<u32> {
+    return vec3<u32>(wid.x * TILE + lid.x, wid.y * TILE + lid.y, wid.z * COLUMN);
+}
+
+fn in_region(l: vec3<u32>) -> bool {
+    return all(l < vec3<u32>(params.m));
+}
+
+fn region_index(l: vec3<u32>) -> u32 {
+    return l.x + params.m * (l.y + params.m * l.z);
 }
 
 fn value(g: vec3<u32>) -> f32 {
-    return field[grid_index(g)];
+    return field[g.x + params.n * (g.y + params.n * g.z)];
 }
 
 fn axis_step(axis: u32) -> vec3<u32> {
     return vec3<u32>(u32(axis == 0u), u32(axis == 1u), u32(axis == 2u));
 }
 
-// Bit `axis` set when the point's edge along `axis` exists in the region and is crossed.
-fn crossings(g: vec3<u32>) -> u32 {
-    let hi = params.lo + params.m - 1u;
-    let below = value(g) < params.iso;
-    var mask = 0u;
-    for (var axis = 0u; axis < 3u; axis++) {
-        if (g[axis] < hi && (value(g + axis_step(axis)) < params.iso) != below) {
-            mask |= 1u << axis;
-        }
-    }
-    return mask;
+// The values at region point `l` and its +x, +x+y, +y neighbours: corners 0–3 of the cell at
+// `l`, and 4–7 of the cell below (tables::CORNERS). Clamped to the grid; what the clamp
+// repeats lies outside the region's edges and cells and is never used.
+fn face(l: vec3<u32>) -> vec4<f32> {
+    let g = l + vec3<u32>(params.lo);
+    let last = params.n - 1u;
+    let x1 = min(g.x + 1u, last);
+    let y1 = min(g.y + 1u, last);
+    let z = min(g.z, last);
+    return vec4<f32>(
+        value(vec3<u32>(g.x, g.y, z)),
+        value(vec3<u32>(x1, g.y, z)),
+        value(vec3<u32>(x1, y1, z)),
+        value(vec3<u32>(g.x, y1, z)),
+    );
 }
 
-// The case of the cell whose lowest corner is `g` (bit c: corner c below the iso value), or
-// none (0) when `g` is on the region's upper faces.
-fn cell_case(g: vec3<u32>) -> u32 {
-    let hi = params.lo + params.m - 1u;
-    if (any(g >= vec3<u32>(hi))) {
-        return 0u;
-    }
-    var case_index = 0u;
-    for (var c = 0u; c < 8u; c++) {
-        let bits = u32(tables[T_CORNERS + c]);
-        let corner = g + vec3<u32>(bits & 1u, (bits >> 1u) & 1u, (bits >> 2u) & 1u);
-        if (value(corner) < params.iso) {
-            case_index |= 1u << c;
-        }
-    }
-    return case_index;
+// Bit c set when corner c of the cell between faces `bottom` and `top` is below the iso value.
+fn corner_bits(bottom: vec4<f32>, top: vec4<f32>) -> u32 {
+    let iso = vec4<f32>(params.iso);
+    let b = vec4<u32>(bottom < iso) | (vec4<u32>(top < iso) << vec4<u32>(4u));
+    return (b.x | (b.y << 1u) | (b.z << 2u) | (b.w << 3u));
+}
+
+// Bit `axis` set when region point `l`'s edge along `axis` (corner 0 to corner 1, 3 or 4)
+// is in the region and crossed.
+fn crossings(l: vec3<u32>, bits: u32) -> u32 {
+    let last = params.m - 1u;
+    let x = select(0u, (bits ^ (bits >> 1u)) & 1u, l.x < last);
+    let y = select(0u, (bits ^ (bits >> 3u)) & 1u, l.y < last);
+    let z = select(0u, (bits ^ (bits >> 4u)) & 1u, l.z < last);
+    return x | (y << 1u) | (z << 2u);
+}
+
+// The case of the cell at region point `l`, or 0 (no triangles) on the region's upper faces.
+fn cell_case(l: vec3<u32>, bits: u32) -> u32 {
+    return select(bits, 0u, any(l >= vec3<u32>(params.m - 1u)));
+}
+
+fn corner_offset(bits: i32) -> vec3<u32> {
+    let b = u32(bits);
+    return vec3<u32>(b & 1u, (b >> 1u) & 1u, (b >> 2u) & 1u);
 }
 
 fn triangle_count(case_index: u32) -> u32 {
@@ -128,27 +156,28 @@ fn workgroup_scan(li: u32, v: vec2<u32>) -> vec2<u32> {
     return scratch[li] - v;
 }
 
-// Dispatches wider than 65535 workgroups fold into y.
-fn group_index(wid: vec3<u32>, groups: vec3<u32>) -> u32 {
-    return wid.x + wid.y * groups.x;
-}
-
-@compute @workgroup_size(256)
+@compute @workgroup_size(16, 16, 1)
 fn cs_classify(
     @builtin(workgroup_id) wid: vec3<u32>,
     @builtin(num_workgroups) groups: vec3<u32>,
+    @builtin(local_invocation_id) lid: vec3<u32>,
     @builtin(local_invocation_index) li: u32,
 ) {
-    let wg = group_index(wid, groups);
-    let i = wg * WG + li;
+    let column = column_start(wid, lid);
+    var bottom = face(column);
     var counts = vec2<u32>(0u);
-    if (i < params.points) {
-        let g = point_of(i);
-        counts = vec2<u32>(countOneBits(crossings(g)), triangle_count(cell_case(g)));
+    for (var k = 0u; k < COLUMN; k++) {
+        let l = column + vec3<u32>(0u, 0u, k);
+        if (in_region(l)) {
+            let top = face(l + vec3<u32>(0u, 0u, 1u));
+            let bits = corner_bits(bottom, top);
+            bottom = top;
+            counts += vec2<u32>(countOneBits(crossings(l, bits)), triangle_count(cell_case(l, bits)));
+        }
     }
     workgroup_scan(li, counts);
-    if (li == 0u && wg * WG < params.points) {
-        blocks[wg] = scratch[WG - 1u];
+    if (li == 0u) {
+        blocks[brick_index(wid, groups)] = scratch[WG - 1u];
     }
 }
 
@@ -179,35 +208,29 @@ fn cs_add(@builtin(global_invocation_id) id: vec3<u32>) {
 
 // −∇d at a grid point by central differences, one-sided at the grid's faces.
 fn gradient(g: vec3<u32>) -> vec3<f32> {
-    var out = vec3<f32>(0.0);
-    for (var axis = 0u; axis < 3u; axis++) {
-        var lo = g;
-        var hi = g;
-        lo[axis] = select(g[axis] - 1u, 0u, g[axis] == 0u);
-        hi[axis] = min(g[axis] + 1u, params.n - 1u);
-        let span = f32(max(hi[axis] - lo[axis], 1u));
-        out[axis] = (value(lo) - value(hi)) / span;
-    }
-    return out;
+    let lo = select(g - vec3<u32>(1u), vec3<u32>(0u), g == vec3<u32>(0u));
+    let hi = min(g + vec3<u32>(1u), vec3<u32>(params.n - 1u));
+    let d = vec3<f32>(
+        value(vec3<u32>(lo.x, g.y, g.z)) - value(vec3<u32>(hi.x, g.y, g.z)),
+        value(vec3<u32>(g.x, lo.y, g.z)) - value(vec3<u32>(g.x, hi.y, g.z)),
+        value(vec3<u32>(g.x, g.y, lo.z)) - value(vec3<u32>(g.x, g.y, hi.z)),
+    );
+    return d / vec3<f32>(max(hi - lo, vec3<u32>(1u)));
 }
 
+// The vertex on grid point `g`'s edge along `axis`: clamped linear interpolation of the
+// position and of the two ends' gradients.
 fn write_vertex(at: u32, g: vec3<u32>, axis: u32) {
-    if (at >= params.vertex_capacity) {
-        return;
-    }
-    let g1 = g + axis_step(axis);
+    let along = axis_step(axis);
+    let g1 = g + along;
     let v0 = value(g);
-    let v1 = value(g1);
-    let t = clamp((params.iso - v0) / (v1 - v0), T_EPS, 1.0 - T_EPS);
-    var p = vec3<f32>(g);
-    p[axis] += t;
-    let position = params.origin + p * params.step;
+    let t = clamp((params.iso - v0) / (value(g1) - v0), T_EPS, 1.0 - T_EPS);
+    let position = params.origin + (vec3<f32>(g) + vec3<f32>(along) * t) * params.step;
     let n0 = gradient(g);
     let n = n0 + (gradient(g1) - n0) * t;
     let len2 = dot(n, n);
     var normal = vec3<f32>(0.0, 1.0, 0.0);
-    // len2 − len2 is 0 only when len2 is finite.
-    if (len2 > 0.0 && len2 - len2 == 0.0) {
+    if (len2 > 0.0 && len2 <= F32_MAX) {
         normal = n * (1.0 / sqrt(len2));
     }
     let o = at * 6u;
@@ -219,66 +242,103 @@ fn write_vertex(at: u32, g: vec3<u32>, axis: u32) {
     vertices[o + 5u] = normal.z;
 }
 
-@compute @workgroup_size(256)
-fn cs_vertices(
+// Numbers the crossed edges of each brick: every point with one gets its `vbase` word, and
+// each of its vertices the packed edge (x | y << 10 | z << 20 | axis << 30) that
+// cs_vertex_attributes then evaluates, one invocation per vertex rather than per point.
+@compute @workgroup_size(16, 16, 1)
+fn cs_edges(
     @builtin(workgroup_id) wid: vec3<u32>,
     @builtin(num_workgroups) groups: vec3<u32>,
+    @builtin(local_invocation_id) lid: vec3<u32>,
     @builtin(local_invocation_index) li: u32,
 ) {
-    let wg = group_index(wid, groups);
-    let i = wg * WG + li;
-    var mask = 0u;
-    if (i < params.points) {
-        mask = crossings(point_of(i));
+    let column = column_start(wid, lid);
+    var bottom = face(column);
+    var masks: array<u32, COLUMN>;
+    var count = 0u;
+    for (var k = 0u; k < COLUMN; k++) {
+        let l = column + vec3<u32>(0u, 0u, k);
+        if (in_region(l)) {
+            let top = face(l + vec3<u32>(0u, 0u, 1u));
+            masks[k] = crossings(l, corner_bits(bottom, top));
+            bottom = top;
+            count += countOneBits(masks[k]);
+        }
     }
-    let prefix = workgroup_scan(li, vec2<u32>(countOneBits(mask), 0u));
-    if (i >= params.points) {
-        return;
-    }
-    let first = blocks[wg].x + prefix.x;
-    vbase[i] = (first << 3u) | mask;
-    let g = point_of(i);
-    var at = first;
-    for (var axis = 0u; axis < 3u; axis++) {
-        if ((mask & (1u << axis)) != 0u) {
-            write_vertex(at, g, axis);
-            at++;
+    var at = blocks[brick_index(wid, groups)].x + workgroup_scan(li, vec2<u32>(count, 0u)).x;
+    for (var k = 0u; k < COLUMN; k++) {
+        let mask = masks[k];
+        if (mask == 0u) {
+            continue;
+        }
+        // Only points with a crossed edge are ever looked up.
+        let l = column + vec3<u32>(0u, 0u, k);
+        vbase[region_index(l)] = (at << 3u) | mask;
+        let g = l + vec3<u32>(params.lo);
+        for (var axis = 0u; axis < 3u; axis++) {
+            if ((mask & (1u << axis)) != 0u) {
+                if (at < params.vertex_capacity) {
+                    vertex_edges[at] = g.x | (g.y << 10u) | (g.z << 20u) | (axis << 30u);
+                }
+                at++;
+            }
         }
     }
 }
 
-// The shared vertex on table edge `e` of the cell at `g`: its owner point's first vertex
-// plus the number of that point's crossed edges on lower axes.
-fn edge_vertex(g: vec3<u32>, e: u32) -> u32 {
-    let bits = u32(tables[T_EDGES + e]);
-    let owner = g + vec3<u32>(bits & 1u, (bits >> 1u) & 1u, (bits >> 2u) & 1u) - vec3<u32>(params.lo);
-    let axis = bits >> 3u;
-    let word = vbase[owner.x + params.m * (owner.y + params.m * owner.z)];
-    return (word >> 3u) + countOneBits(word & ((1u << axis) - 1u));
-}
-
 @compute @workgroup_size(256)
-fn cs_triangles(
+fn cs_vertex_attributes(
     @builtin(workgroup_id) wid: vec3<u32>,
     @builtin(num_workgroups) groups: vec3<u32>,
     @builtin(local_invocation_index) li: u32,
 ) {
-    let wg = group_index(wid, groups);
-    let i = wg * WG + li;
-    var case_index = 0u;
-    if (i < params.points) {
-        case_index = cell_case(point_of(i));
-    }
-    let count = triangle_count(case_index);
-    let prefix = workgroup_scan(li, vec2<u32>(0u, count));
-    if (count == 0u) {
+    // Dispatches wider than 65535 workgroups fold into y.
+    let at = (wid.x + groups.x * wid.y) * WG + li;
+    if (at >= min(blocks[params.totals_at].x, params.vertex_capacity)) {
         return;
     }
-    let g = point_of(i);
-    let first = 3u * (blocks[wg].y + prefix.y);
-    for (var k = 0u; k < 3u * count; k++) {
-        if (first + k < params.index_capacity) {
-            indices[first + k] = edge_vertex(g, u32(tables[T_TRIS + 16u * case_index + k]));
+    let e = vertex_edges[at];
+    write_vertex(at, vec3<u32>(e & 1023u, (e >> 10u) & 1023u, (e >> 20u) & 1023u), e >> 30u);
+}
+
+// The shared vertex on table edge `e` of the cell at region point `l`: the first vertex of
+// the edge's owner point plus the number of that point's crossed edges on lower axes.
+fn edge_vertex(l: vec3<u32>, e: u32) -> u32 {
+    let bits = tables[T_EDGES + e];
+    let word = vbase[region_index(l + corner_offset(bits))];
+    let axis = u32(bits) >> 3u;
+    return (word >> 3u) + countOneBits(word & ((1u << axis) - 1u));
+}
+
+@compute @workgroup_size(16, 16, 1)
+fn cs_triangles(
+    @builtin(workgroup_id) wid: vec3<u32>,
+    @builtin(num_workgroups) groups: vec3<u32>,
+    @builtin(local_invocation_id) lid: vec3<u32>,
+    @builtin(local_invocation_index) li: u32,
+) {
+    let column = column_start(wid, lid);
+    var bottom = face(column);
+    var cases: array<u32, COLUMN>;
+    var count = 0u;
+    for (var k = 0u; k < COLUMN; k++) {
+        let l = column + vec3<u32>(0u, 0u, k);
+        if (in_region(l)) {
+            let top = face(l + vec3<u32>(0u, 0u, 1u));
+            cases[k] = cell_case(l, corner_bits(bottom, top));
+            bottom = top;
+            count += triangle_count(cases[k]);
+        }
+    }
+    var at = 3u * (blocks[brick_index(wid, groups)].y + workgroup_scan(li, vec2<u32>(0u, count)).y);
+    for (var k = 0u; k < COLUMN; k++) {
+        let l = column + vec3<u32>(0u, 0u, k);
+        let corners = 3u * triangle_count(cases[k]);
+        for (var e = 0u; e < corners; e++) {
+            if (at < params.index_capacity) {
+                indices[at] = edge_vertex(l, u32(tables[T_TRIS + 16u * cases[k] + e]));
+            }
+            at++;
         }
     }
 }

@@ -20,7 +20,7 @@ use super::mesh::{storage_entry, uniform_entry};
 use crate::mc::bench::{McBenchOptions, McBenchReport, position_sum, quantile};
 use crate::mc::field::{self, three};
 use crate::mc::tables::{CORNERS, EDGES, TRI_TABLE, triangle_count};
-use crate::mc::{CsgOp, Kernel, Mesh, MeshVertex, MetaballField, Primitive, Region};
+use crate::mc::{CsgOp, Kernel, Mesh, MetaballField, Primitive, Region};
 
 /// Where the densities come from.
 pub enum GpuFieldSource<'a> {
@@ -61,6 +61,9 @@ pub fn closed_input(field: &MetaballField, res: usize) -> GpuMcInput<'_> {
 
 /// Invocations per workgroup of the polygonize passes (`WG` in the shader).
 const WG: u32 = 256;
+/// Each per-point workgroup takes a brick of TILE × TILE × COLUMN region points.
+const TILE: u32 = 16;
+const COLUMN: u32 = 8;
 /// Block-scan levels the uniform buffer has room for: 256⁸ workgroups, far beyond any grid.
 const MAX_LEVELS: usize = 8;
 /// The first vertex of a point is stored shifted left by 3 next to its crossed-edge bits.
@@ -72,8 +75,8 @@ const MAX_VERTICES: u64 = 1 << 29;
 struct Params {
     n: u32,
     lo: u32,
+    hi: u32,
     m: u32,
-    points: u32,
     origin: [f32; 3],
     step: f32,
     iso: f32,
@@ -142,14 +145,13 @@ fn scan_levels(groups: u32) -> Vec<ScanLevel> {
     }
 }
 
-/// A dispatch of `groups` workgroups, folded into y past the per-dimension limit.
-fn dispatch_dims(groups: u32) -> (u32, u32) {
-    let x = groups.clamp(1, 65535);
-    (x, groups.div_ceil(x).max(1))
+/// The bricks covering a region of `m`³ points (the per-point passes' dispatch).
+fn bricks(m: u32) -> [u32; 3] {
+    [m.div_ceil(TILE), m.div_ceil(TILE), m.div_ceil(COLUMN)]
 }
 
-/// Per case its triangle count, then TRI_TABLE, then each edge's lower corner and axis, then
-/// each corner, packed as mc_polygonize.wgsl's `tables` reads them.
+/// Per case its triangle count, then TRI_TABLE, then each edge's lower corner and axis,
+/// packed as mc_polygonize.wgsl's `tables` reads them.
 fn table_words() -> Vec<i32> {
     let bits = |c: [u32; 3]| (c[0] | c[1] << 1 | c[2] << 2) as i32;
     let mut words: Vec<i32> = (0..256).map(|c| triangle_count(c) as i32).collect();
@@ -159,7 +161,6 @@ fn table_words() -> Vec<i32> {
         let axis = (0..3).find(|&k| ca[k] != cb[k]).expect("an edge joins two corners") as i32;
         bits(ca) | axis << 3
     }));
-    words.extend(CORNERS.iter().map(|&c| bits(c)));
     words
 }
 
@@ -283,6 +284,7 @@ pub struct GpuMarchingCubes {
     classify: wgpu::ComputePipeline,
     scan: wgpu::ComputePipeline,
     add: wgpu::ComputePipeline,
+    emit_edges: wgpu::ComputePipeline,
     emit_vertices: wgpu::ComputePipeline,
     emit_triangles: wgpu::ComputePipeline,
     emit_indirect: wgpu::ComputePipeline,
@@ -297,6 +299,8 @@ pub struct GpuMarchingCubes {
     blocks: wgpu::Buffer,
     vbase: wgpu::Buffer,
     vertices: wgpu::Buffer,
+    /// Each vertex's packed grid edge, between the edge and the vertex pass.
+    vertex_edges: wgpu::Buffer,
     indices: wgpu::Buffer,
     indirect: wgpu::Buffer,
     totals: wgpu::Buffer,
@@ -329,6 +333,7 @@ impl GpuMarchingCubes {
                 storage_rw(6),
                 storage_rw(7),
                 uniform_entry(8, cs, true),
+                storage_rw(9),
             ],
         });
         let field_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -364,7 +369,8 @@ impl GpuMarchingCubes {
             classify: pipeline(&layout, &module, "cs_classify"),
             scan: pipeline(&layout, &module, "cs_scan"),
             add: pipeline(&layout, &module, "cs_add"),
-            emit_vertices: pipeline(&layout, &module, "cs_vertices"),
+            emit_edges: pipeline(&layout, &module, "cs_edges"),
+            emit_vertices: pipeline(&layout, &module, "cs_vertex_attributes"),
             emit_triangles: pipeline(&layout, &module, "cs_triangles"),
             emit_indirect: pipeline(&layout, &module, "cs_indirect"),
             field_layout,
@@ -379,6 +385,7 @@ impl GpuMarchingCubes {
             blocks: buffer(device, "mc blocks", 16, U::STORAGE | U::COPY_SRC),
             vbase: buffer(device, "mc vertex bases", 16, U::STORAGE),
             vertices: buffer(device, "mc vertices", 24 * 1024, U::VERTEX | U::STORAGE | U::COPY_SRC),
+            vertex_edges: buffer(device, "mc vertex edges", 4 * 1024, U::STORAGE),
             indices: buffer(device, "mc indices", 4 * 4096, U::INDEX | U::STORAGE | U::COPY_SRC),
             indirect: buffer(device, "mc draw args", 20, U::INDIRECT | U::STORAGE | U::COPY_DST | U::COPY_SRC),
             totals: buffer(device, "mc totals", 8, U::COPY_DST | U::MAP_READ),
@@ -416,19 +423,19 @@ impl GpuMarchingCubes {
         let n = input.n;
         let limit = gpu.device.limits().max_storage_buffer_binding_size;
         assert!(n >= 2 && (n as u64).pow(3) * 4 <= limit, "a {n}³ grid does not fit a {limit}-byte storage binding");
+        assert!(n <= 1024, "grid coordinates are packed in 10 bits");
         let Region { lo, hi } = input.region;
-        let m = (hi + 1).saturating_sub(lo);
-        let points = if hi > lo && hi < n { m.pow(3) } else { 0 };
-        self.grow_grid(&gpu.device, n, points);
+        let m = if hi > lo && hi < n { hi + 1 - lo } else { 0 };
+        let bricks = bricks(m as u32);
+        let levels = scan_levels(bricks.iter().product());
+        self.grow_grid(&gpu.device, n, m, &levels);
         self.n = n;
         let field_pass = self.write_field_source(gpu, input);
-        let groups = (points as u32).div_ceil(WG);
-        let levels = scan_levels(groups);
         let mut params = Params {
             n: n as u32,
             lo: lo as u32,
+            hi: hi as u32,
             m: m as u32,
-            points: points as u32,
             origin: input.origin.to_array(),
             step: input.step,
             iso: input.iso,
@@ -450,7 +457,7 @@ impl GpuMarchingCubes {
                 encoder = new_encoder();
             }
         }
-        if points == 0 {
+        if m == 0 {
             gpu.queue.write_buffer(&self.indirect, 0, bytemuck::cast_slice(&[0u32, 1, 0, 0, 0]));
             submit_and_wait(gpu, encoder);
             self.counts = (0, 0);
@@ -458,7 +465,7 @@ impl GpuMarchingCubes {
             return self.counts;
         }
 
-        self.record_count(&mut encoder, &levels, groups, params.totals_at);
+        self.record_count(&mut encoder, &levels, bricks, params.totals_at);
         let start = Instant::now();
         gpu.queue.submit([encoder.finish()]);
         let [vertices, triangles]: [u32; 2] = bytemuck::pod_read_unaligned(&read_mapped(gpu, &self.totals, 8));
@@ -475,7 +482,7 @@ impl GpuMarchingCubes {
         }
 
         let mut encoder = new_encoder();
-        self.record_emit(&mut encoder, groups);
+        self.record_emit(&mut encoder, bricks, vertices.min(params.vertex_capacity));
         self.timings = match &self.timer {
             Some(timer) => {
                 timer.resolve(&mut encoder, field_pass);
@@ -489,13 +496,12 @@ impl GpuMarchingCubes {
 }
 
 impl GpuMarchingCubes {
-    /// Sizes the field (`n`³), the per-point vertex bases and the block sums for a grid.
-    fn grow_grid(&mut self, device: &wgpu::Device, n: usize, points: usize) {
-        let groups = (points as u32).div_ceil(WG);
-        let blocks = scan_levels(groups).last().map_or(1, |l| l.next + 1) as u64;
+    /// Sizes the field (`n`³), the vertex bases (`m`³ region points) and the block sums.
+    fn grow_grid(&mut self, device: &wgpu::Device, n: usize, m: usize, levels: &[ScanLevel]) {
+        let blocks = levels.last().map_or(1, |l| l.next + 1) as u64;
         let grown = [
             ensure(device, &mut self.field, (n as u64).pow(3) * 4, "mc field"),
-            ensure(device, &mut self.vbase, points as u64 * 4, "mc vertex bases"),
+            ensure(device, &mut self.vbase, (m as u64).pow(3) * 4, "mc vertex bases"),
             ensure(device, &mut self.blocks, blocks * 8, "mc blocks"),
         ];
         if grown[0] {
@@ -512,6 +518,8 @@ impl GpuMarchingCubes {
         let limit = device.limits().max_storage_buffer_binding_size.min(device.limits().max_buffer_size);
         let size = |count: u64, bytes: u64| (count.next_power_of_two() * bytes).min(limit / bytes * bytes);
         let v = ensure(device, &mut self.vertices, size(vertices.min(MAX_VERTICES), 24), "mc vertices");
+        let capacity = self.vertices.size() / 24;
+        let v = v | ensure(device, &mut self.vertex_edges, capacity * 4, "mc vertex edges");
         let i = ensure(device, &mut self.indices, size(3 * triangles, 4), "mc indices");
         if v || i {
             self.group = None;
@@ -596,6 +604,7 @@ impl GpuMarchingCubes {
                     entry(5, &self.vertices),
                     entry(6, &self.indices),
                     entry(7, &self.indirect),
+                    entry(9, &self.vertex_edges),
                     wgpu::BindGroupEntry { binding: 8, resource: wgpu::BindingResource::Buffer(level) },
                 ],
             }));
@@ -618,14 +627,13 @@ impl GpuMarchingCubes {
     }
 
     /// Per-workgroup counts, the block scan down to the totals, and their copy to `totals`.
-    fn record_count(&self, encoder: &mut wgpu::CommandEncoder, levels: &[ScanLevel], groups: u32, totals_at: u32) {
+    fn record_count(&self, encoder: &mut wgpu::CommandEncoder, levels: &[ScanLevel], bricks: [u32; 3], totals_at: u32) {
         {
             let mut pass = self.pass(encoder, "mc count", 2);
             let group = self.group.as_ref();
-            let (x, y) = dispatch_dims(groups);
             pass.set_pipeline(&self.classify);
             pass.set_bind_group(0, group, &[0]);
-            pass.dispatch_workgroups(x, y, 1);
+            pass.dispatch_workgroups(bricks[0], bricks[1], bricks[2]);
             let slot = |k: usize| [(k as u64 * self.level_stride) as u32];
             pass.set_pipeline(&self.scan);
             for (k, l) in levels.iter().enumerate() {
@@ -641,14 +649,18 @@ impl GpuMarchingCubes {
         encoder.copy_buffer_to_buffer(&self.blocks, totals_at as u64 * 8, &self.totals, 0, 8);
     }
 
-    fn record_emit(&self, encoder: &mut wgpu::CommandEncoder, groups: u32) {
+    /// Edges, vertices (one invocation each), triangles and the draw arguments.
+    fn record_emit(&self, encoder: &mut wgpu::CommandEncoder, [x, y, z]: [u32; 3], vertices: u32) {
         let mut pass = self.pass(encoder, "mc emit", 4);
         pass.set_bind_group(0, self.group.as_ref(), &[0]);
-        let (x, y) = dispatch_dims(groups);
+        pass.set_pipeline(&self.emit_edges);
+        pass.dispatch_workgroups(x, y, z);
+        let groups = vertices.div_ceil(WG).max(1);
+        let fold = groups.div_ceil(65535);
         pass.set_pipeline(&self.emit_vertices);
-        pass.dispatch_workgroups(x, y, 1);
+        pass.dispatch_workgroups(groups.div_ceil(fold), fold, 1);
         pass.set_pipeline(&self.emit_triangles);
-        pass.dispatch_workgroups(x, y, 1);
+        pass.dispatch_workgroups(x, y, z);
         pass.set_pipeline(&self.emit_indirect);
         pass.dispatch_workgroups(1, 1, 1);
     }
@@ -784,7 +796,7 @@ mod tests {
 
     use super::*;
     use crate::mc::field::Grid;
-    use crate::mc::{CsgPreset, MetaballParams, Normals, Polygonizer, ThreeBench, topology};
+    use crate::mc::{CsgPreset, MeshVertex, MetaballParams, Normals, Polygonizer, ThreeBench, topology};
 
     /// A headless device, or None (with a note) off CI; on CI a missing adapter fails.
     fn gpu() -> Option<Gpu> {
