@@ -1,5 +1,9 @@
 // Scalar fields for the GPU marching cubes (render/mc_gpu.rs): the same fields as
-// src/mc/field.rs, one invocation per grid point, written as density at index x + n·(y + n·z).
+// src/mc/field.rs, written as density at index x + n·(y + n·z). Each invocation fills a
+// column of COLUMN points along z, so a blob's x and y terms are loaded and computed once
+// per column rather than once per point.
+
+const COLUMN: u32 = 8u;
 
 const KIND_GAUSS: u32 = 0u;
 const KIND_WYVILL: u32 = 1u;
@@ -60,30 +64,37 @@ fn wyvill(a2: f32) -> f32 {
     return 1.0 - (4.0 / 9.0) * a4 * a2 + (17.0 / 9.0) * a4 - (22.0 / 9.0) * a2;
 }
 
-// Σ kernel over the blobs, in the CPU's operation order (Gauss as the product of its three
-// separable factors, as sample_closed builds it). The CPU also drops Gauss terms below
-// 1e-7·τ; summing them here moves the density by far less than the tests' tolerance.
-fn blob_sum(p: vec3<f32>) -> f32 {
-    var sum = 0.0;
+// Σ kernel over the blobs at the column's points (x, y, z0 + k), in the CPU's operation
+// order (Gauss as the product of its three separable factors, as sample_closed builds it).
+// The CPU also drops Gauss terms below 1e-7·τ; summing them here moves the density by far
+// less than the tests' tolerance.
+fn blob_sums(x: u32, y: u32, z0: u32) -> array<f32, COLUMN> {
+    var sums: array<f32, COLUMN>;
+    let px = desc.origin.x + desc.step * f32(x);
+    let py = desc.origin.y + desc.step * f32(y);
     for (var i = 0u; i < desc.blobs; i++) {
         let b = blobs[i];
-        let d = p - b.center;
-        switch desc.kind {
-            case KIND_GAUSS: {
-                let e = exp(-b.size * d * d);
-                sum += b.strength * e.z * e.y * e.x;
-            }
-            case KIND_WYVILL: {
-                let r2 = d.x * d.x + (d.y * d.y + d.z * d.z);
-                sum += b.strength * wyvill(r2 / (b.size * b.size));
-            }
-            default: {
-                let r2 = d.x * d.x + (d.y * d.y + d.z * d.z);
-                sum += max(b.size / (1e-6 + 0.25 * r2) - THREE_SUBTRACT, 0.0);
+        let dx = px - b.center.x;
+        let dy = py - b.center.y;
+        let ex = exp(-b.size * dx * dx);
+        let ey = exp(-b.size * dy * dy);
+        for (var k = 0u; k < COLUMN; k++) {
+            let dz = desc.origin.z + desc.step * f32(z0 + k) - b.center.z;
+            let r2 = dx * dx + (dy * dy + dz * dz);
+            switch desc.kind {
+                case KIND_GAUSS: {
+                    sums[k] += b.strength * exp(-b.size * dz * dz) * ey * ex;
+                }
+                case KIND_WYVILL: {
+                    sums[k] += b.strength * wyvill(r2 / (b.size * b.size));
+                }
+                default: {
+                    sums[k] += max(b.size / (1e-6 + 0.25 * r2) - THREE_SUBTRACT, 0.0);
+                }
             }
         }
     }
-    return sum;
+    return sums;
 }
 
 fn primitive_value(p: vec3<f32>) -> f32 {
@@ -108,9 +119,9 @@ fn primitive_value(p: vec3<f32>) -> f32 {
     }
 }
 
-// MetaballField::value with CsgOp::apply.
-fn implicit_value(p: vec3<f32>) -> f32 {
-    let f = desc.threshold - blob_sum(p);
+// MetaballField::value at `p` from the blobs' sum there, with CsgOp::apply.
+fn implicit_value(p: vec3<f32>, sum: f32) -> f32 {
+    let f = desc.threshold - sum;
     switch desc.csg {
         case CSG_UNION: {
             return min(f, primitive_value(p));
@@ -128,50 +139,68 @@ fn implicit_value(p: vec3<f32>) -> f32 {
 }
 
 // sample_closed: density −f, with the outermost layer forced outside so the surface closes.
-fn closed_density(g: vec3<u32>) -> f32 {
-    let p = desc.origin + desc.step * vec3<f32>(g);
-    let d = -implicit_value(p);
-    let last = desc.n - 1u;
-    if (any(g == vec3<u32>(0u)) || any(g == vec3<u32>(last))) {
+fn closed_density(g: vec3<u32>, sum: f32) -> f32 {
+    let d = -implicit_value(desc.origin + desc.step * vec3<f32>(g), sum);
+    if (any(g == vec3<u32>(0u)) || any(g == vec3<u32>(desc.n - 1u))) {
         return min(d, -1e-6);
     }
     return d;
 }
 
-// ThreeField::field, dense: every ball whose box holds the voxel, in order, then the floor.
-fn three_density(g: vec3<u32>) -> f32 {
+// ThreeField::field, dense: every ball whose box holds the point, in order, then the floor.
+fn three_column(x: u32, y: u32, z0: u32) -> array<f32, COLUMN> {
+    var sums: array<f32, COLUMN>;
     let size = desc.three_size;
-    let u = vec3<f32>(g) / size;
-    var v = 0.0;
+    let u = vec2<f32>(f32(x), f32(y)) / size;
     for (var i = 0u; i < desc.blobs; i++) {
         let b = blobs[i];
-        if (all(g >= b.lo.xyz) && all(g < b.hi.xyz)) {
-            let f = u - b.center;
-            let val = desc.three_strength / (1e-6 + f.x * f.x + f.y * f.y + f.z * f.z) - THREE_SUBTRACT;
-            if (val > 0.0) {
-                v += val;
+        if (x < b.lo.x || x >= b.hi.x || y < b.lo.y || y >= b.hi.y) {
+            continue;
+        }
+        let fx = u.x - b.center.x;
+        let fy = u.y - b.center.y;
+        let axy = 1e-6 + fx * fx + fy * fy;
+        for (var k = 0u; k < COLUMN; k++) {
+            let z = z0 + k;
+            let fz = f32(z) / size - b.center.z;
+            let val = desc.three_strength / (axy + fz * fz) - THREE_SUBTRACT;
+            if (z >= b.lo.z && z < b.hi.z && val > 0.0) {
+                sums[k] += val;
             }
         }
     }
-    if (g.y < desc.plane_rows) {
+    if (y < desc.plane_rows) {
         let val = 2.0 / (0.0001 + u.y * u.y) - 12.0;
         if (val > 0.0) {
-            v += val;
+            for (var k = 0u; k < COLUMN; k++) {
+                sums[k] += val;
+            }
         }
     }
-    return v;
+    return sums;
 }
 
-@compute @workgroup_size(8, 8, 4)
-fn cs_field(@builtin(global_invocation_id) g: vec3<u32>) {
+@compute @workgroup_size(16, 16, 1)
+fn cs_field(@builtin(global_invocation_id) id: vec3<u32>) {
     let n = desc.n;
-    if (any(g >= vec3<u32>(n))) {
+    if (id.x >= n || id.y >= n) {
         return;
     }
-    let i = g.x + n * (g.y + n * g.z);
-    if (desc.kind == KIND_THREE_SCENE) {
-        field[i] = three_density(g);
+    let z0 = id.z * COLUMN;
+    let three = desc.kind == KIND_THREE_SCENE;
+    var sums: array<f32, COLUMN>;
+    if (three) {
+        sums = three_column(id.x, id.y, z0);
     } else {
-        field[i] = closed_density(g);
+        sums = blob_sums(id.x, id.y, z0);
+    }
+    for (var k = 0u; k < COLUMN && z0 + k < n; k++) {
+        let g = vec3<u32>(id.x, id.y, z0 + k);
+        let i = g.x + n * (g.y + n * g.z);
+        if (three) {
+            field[i] = sums[k];
+        } else {
+            field[i] = closed_density(g, sums[k]);
+        }
     }
 }

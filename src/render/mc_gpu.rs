@@ -61,7 +61,8 @@ pub fn closed_input(field: &MetaballField, res: usize) -> GpuMcInput<'_> {
 
 /// Invocations per workgroup of the polygonize passes (`WG` in the shader).
 const WG: u32 = 256;
-/// Each per-point workgroup takes a brick of TILE × TILE × COLUMN region points.
+/// Every per-point workgroup (both shaders) takes a brick of TILE × TILE × COLUMN points, one
+/// column along z per invocation.
 const TILE: u32 = 16;
 const COLUMN: u32 = 8;
 /// Block-scan levels the uniform buffer has room for: 256⁸ workgroups, far beyond any grid.
@@ -145,7 +146,7 @@ fn scan_levels(groups: u32) -> Vec<ScanLevel> {
     }
 }
 
-/// The bricks covering a region of `m`³ points (the per-point passes' dispatch).
+/// The bricks covering `m`³ points (the per-point passes' dispatch).
 fn bricks(m: u32) -> [u32; 3] {
     [m.div_ceil(TILE), m.div_ceil(TILE), m.div_ceil(COLUMN)]
 }
@@ -178,7 +179,12 @@ fn storage_rw(binding: u32) -> wgpu::BindGroupLayoutEntry {
 }
 
 fn buffer(device: &wgpu::Device, label: &str, size: u64, usage: wgpu::BufferUsages) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor { label: Some(label), size: size.max(16), usage, mapped_at_creation: false })
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: size.max(16),
+        usage,
+        mapped_at_creation: false,
+    })
 }
 
 /// Replaces `buf` with a `size`-byte one when it is smaller; true when it did.
@@ -243,9 +249,14 @@ impl Timer {
             ty: wgpu::QueryType::Timestamp,
             count: 6,
         });
-        let resolve =
-            buffer(device, "mc timestamp resolve", 512, wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC);
-        let read = buffer(device, "mc timestamp read", 512, wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ);
+        let resolve = buffer(
+            device,
+            "mc timestamp resolve",
+            512,
+            wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+        );
+        let read =
+            buffer(device, "mc timestamp read", 512, wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ);
         Self { queries, resolve, read }
     }
 
@@ -478,7 +489,9 @@ impl GpuMarchingCubes {
             self.ensure_groups(&gpu.device);
         }
         if vertices > params.vertex_capacity || 3 * triangles as u64 > params.index_capacity as u64 {
-            log::warn!("marching cubes: {vertices} vertices, {triangles} triangles exceed the GPU buffers; mesh cut short");
+            log::warn!(
+                "marching cubes: {vertices} vertices, {triangles} triangles exceed the GPU buffers; mesh cut short"
+            );
         }
 
         let mut encoder = new_encoder();
@@ -530,12 +543,8 @@ impl GpuMarchingCubes {
     /// Writes the field's description (true: a field pass must run) or the uploaded values.
     fn write_field_source(&mut self, gpu: &Gpu, input: &GpuMcInput) -> bool {
         let n = input.n;
-        let mut desc = FieldDesc {
-            n: n as u32,
-            origin: input.origin.to_array(),
-            step: input.step,
-            ..Default::default()
-        };
+        let mut desc =
+            FieldDesc { n: n as u32, origin: input.origin.to_array(), step: input.step, ..Default::default() };
         let blobs: Vec<GpuBlob> = match &input.source {
             GpuFieldSource::Upload(values) => {
                 assert_eq!(values.len(), n * n * n, "an uploaded field has n³ values");
@@ -547,7 +556,12 @@ impl GpuMarchingCubes {
                 field
                     .blobs
                     .iter()
-                    .map(|b| GpuBlob { center: b.center.to_array(), strength: b.strength, size: b.size, ..Default::default() })
+                    .map(|b| GpuBlob {
+                        center: b.center.to_array(),
+                        strength: b.strength,
+                        size: b.size,
+                        ..Default::default()
+                    })
                     .collect()
             }
             GpuFieldSource::Three { balls, strength, floor } => describe_three(n, balls, *strength, *floor, &mut desc),
@@ -622,8 +636,8 @@ impl GpuMarchingCubes {
         let mut pass = self.pass(encoder, "mc field", 0);
         pass.set_pipeline(&self.field_pipeline);
         pass.set_bind_group(0, self.field_group.as_ref(), &[]);
-        let n = n as u32;
-        pass.dispatch_workgroups(n.div_ceil(8), n.div_ceil(8), n.div_ceil(4));
+        let [x, y, z] = bricks(n as u32);
+        pass.dispatch_workgroups(x, y, z);
     }
 
     /// Per-workgroup counts, the block scan down to the totals, and their copy to `totals`.
@@ -740,7 +754,10 @@ pub fn run_bench(opts: &McBenchOptions) -> Result<McBenchReport, String> {
     let (res, blobs) = (opts.res, opts.blobs);
     let limit = gpu.device.limits().max_storage_buffer_binding_size;
     if res < 4 || (res as u64).pow(3) * 4 > limit {
-        return Err(format!("res {res}: the grid must have 4 to ∛({limit}/4) points per axis on {}", gpu.adapter_name()));
+        return Err(format!(
+            "res {res}: the grid must have 4 to ∛({limit}/4) points per axis on {}",
+            gpu.adapter_name()
+        ));
     }
     let mut mc = GpuMarchingCubes::new(&gpu.device);
     let strength = three::strength(blobs);
@@ -864,7 +881,8 @@ mod tests {
         let by_edge: HashMap<[i64; 4], &MeshVertex> = cpu.vertices.iter().map(|v| (edge_key(grid, v), v)).collect();
         assert_eq!(by_edge.len(), cpu.vertices.len(), "{what}: one CPU vertex per edge");
         for v in &gpu_mesh.vertices {
-            let c = by_edge.get(&edge_key(grid, v)).unwrap_or_else(|| panic!("{what}: GPU vertex {v:?} on no CPU edge"));
+            let c =
+                by_edge.get(&edge_key(grid, v)).unwrap_or_else(|| panic!("{what}: GPU vertex {v:?} on no CPU edge"));
             let d = (Vec3::from(v.position) - Vec3::from(c.position)).abs().max_element();
             assert!(d <= 1e-5, "{what}: vertex {v:?} vs CPU {c:?}");
             let dot = Vec3::from(v.normal).dot(Vec3::from(c.normal));
@@ -876,8 +894,9 @@ mod tests {
 
     fn cases() -> Vec<MetaballParams> {
         let mut out = Vec::new();
-        for (i, (kernel, res)) in
-            [(Kernel::Gauss, 24), (Kernel::Wyvill, 40), (Kernel::Gauss, 64), (Kernel::Wyvill, 64)].into_iter().enumerate()
+        for (i, (kernel, res)) in [(Kernel::Gauss, 24), (Kernel::Wyvill, 40), (Kernel::Gauss, 64), (Kernel::Wyvill, 64)]
+            .into_iter()
+            .enumerate()
         {
             for csg in [CsgPreset::None, CsgPreset::SubtractTorus] {
                 let mut p = MetaballParams::for_kernel(kernel, 8 + 3 * i, res);
@@ -896,6 +915,19 @@ mod tests {
         assert_eq!(l.iter().map(|l| l.count).collect::<Vec<_>>(), [67_251, 263, 2]);
         assert!(l.windows(2).all(|w| w[0].next == w[1].offset));
         assert_eq!(l.last().unwrap().next, 67_251 + 263 + 2);
+    }
+
+    #[test]
+    fn empty_field_draws_nothing() {
+        let Some(gpu) = gpu() else { return };
+        let mut mc = GpuMarchingCubes::new(&gpu.device);
+        let mut grid = Grid { n: 20, origin: Vec3::splat(-1.0), step: 0.1, values: vec![1.0; 8000] };
+        grid.values[20 * 20 * 10 + 20 * 10 + 10] = -1.0;
+        assert_eq!(mc.run(&gpu, &upload(&grid, 0.0, Region::all(20))), (6, 8), "one outside point: an octahedron");
+        grid.values.fill(-1.0);
+        assert_eq!(mc.run(&gpu, &upload(&grid, 0.0, Region::all(20))), (0, 0));
+        let indirect: [u32; 5] = bytemuck::pod_read_unaligned(&read_back(&gpu, mc.indirect_buffer(), 20));
+        assert_eq!(indirect, [0, 1, 0, 0, 0]);
     }
 
     #[test]
