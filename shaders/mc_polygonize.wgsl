@@ -64,6 +64,7 @@ const F32_MAX: f32 = 3.40282347e38;
 @group(0) @binding(9) var<storage, read_write> vertex_edges: array<u32>;
 
 var<workgroup> scratch: array<vec2<u32>, WG>;
+var<workgroup> brick_total: vec2<u32>;
 
 // Workgroup `wid`'s index in the dispatch, which is its brick's slot in `blocks`.
 fn brick_index(wid: vec3<u32>, groups: vec3<u32>) -> u32 {
@@ -137,6 +138,17 @@ fn corner_offset(bits: i32) -> vec3<u32> {
 
 fn triangle_count(case_index: u32) -> u32 {
     return u32(tables[T_COUNTS + case_index]);
+}
+
+// What brick `b` (of `bricks`) emits, (vertices, triangles), once the scan has run: the next
+// brick's offset minus its own, the same in every invocation, so an empty brick (most of them)
+// can return before any other work.
+fn brick_counts(li: u32, b: u32, bricks: u32) -> vec2<u32> {
+    if (li == 0u) {
+        let next = select(blocks[params.totals_at], blocks[b + 1u], b + 1u < bricks);
+        brick_total = next - blocks[b];
+    }
+    return workgroupUniformLoad(&brick_total);
 }
 
 // Exclusive prefix of `v` over the workgroup (Hillis–Steele); the workgroup total is left in
@@ -252,6 +264,10 @@ fn cs_edges(
     @builtin(local_invocation_id) lid: vec3<u32>,
     @builtin(local_invocation_index) li: u32,
 ) {
+    let brick = brick_index(wid, groups);
+    if (brick_counts(li, brick, groups.x * groups.y * groups.z).x == 0u) {
+        return;
+    }
     let column = column_start(wid, lid);
     var bottom = face(column);
     var masks: array<u32, COLUMN>;
@@ -265,7 +281,7 @@ fn cs_edges(
             count += countOneBits(masks[k]);
         }
     }
-    var at = blocks[brick_index(wid, groups)].x + workgroup_scan(li, vec2<u32>(count, 0u)).x;
+    var at = blocks[brick].x + workgroup_scan(li, vec2<u32>(count, 0u)).x;
     for (var k = 0u; k < COLUMN; k++) {
         let mask = masks[k];
         if (mask == 0u) {
@@ -317,6 +333,10 @@ fn cs_triangles(
     @builtin(local_invocation_id) lid: vec3<u32>,
     @builtin(local_invocation_index) li: u32,
 ) {
+    let brick = brick_index(wid, groups);
+    if (brick_counts(li, brick, groups.x * groups.y * groups.z).y == 0u) {
+        return;
+    }
     let column = column_start(wid, lid);
     var bottom = face(column);
     var cases: array<u32, COLUMN>;
@@ -330,7 +350,7 @@ fn cs_triangles(
             count += triangle_count(cases[k]);
         }
     }
-    var at = 3u * (blocks[brick_index(wid, groups)].y + workgroup_scan(li, vec2<u32>(0u, count)).y);
+    var at = 3u * (blocks[brick].y + workgroup_scan(li, vec2<u32>(0u, count)).y);
     for (var k = 0u; k < COLUMN; k++) {
         let l = column + vec3<u32>(0u, 0u, k);
         let corners = 3u * triangle_count(cases[k]);
