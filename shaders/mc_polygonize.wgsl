@@ -1,15 +1,19 @@
 // Marching cubes over a density grid (render/mc_gpu.rs), the GPU form of src/mc/polygonize.rs.
 //
 // A point of the region lo..=hi owns its +x, +y, +z edges and the cell it is the lowest
-// corner of. The per-point passes tile the region in bricks of 16 × 16 × 4 points, one brick
-// per workgroup, each invocation taking a column of 4 points along z (a workgroup scan per
-// 1024 points rather than per 256: the scan's barriers are most of a pass's cost where the
-// driver runs invocations as coroutines, as llvmpipe does; and no division is needed to find
-// a point). cs_classify writes each brick's (vertex, triangle) counts to `blocks`; cs_scan
-// and cs_add turn those into exclusive offsets, level by level; cs_edges and cs_triangles
-// recount their brick, scan it in workgroup memory and write at brick offset + local offset,
-// so no per-point count array is stored. `vbase` keeps each point's first vertex (<< 3) and
-// its crossed-edge bits, which is how a cell finds the shared vertex on each of its edges.
+// corner of. The per-point passes tile the region in bricks of 16 × 16 × 8 points, one brick
+// per workgroup, each invocation walking a column of 8 points up z: a cell's upper face is
+// the next cell's lower one, so each value is loaded once; there is one workgroup scan per
+// 2048 points (its barriers are most of a pass's cost where the driver runs invocations as
+// coroutines, as llvmpipe does); and no division is needed to find a point.
+//
+// cs_classify writes each brick's (vertex, triangle) counts to `blocks`; cs_scan and cs_add
+// turn those into exclusive offsets, level by level. cs_edges and cs_triangles skip bricks
+// that emit nothing, recount the others, scan them in workgroup memory and write at brick
+// offset + local offset, so no per-point count array is stored. cs_edges gives each point
+// with a crossed edge its `vbase` word (first vertex << 3 | crossed-edge bits), which is how
+// a cell finds the shared vertex on each of its edges, and lists each vertex's edge for
+// cs_vertex_attributes, which computes the vertices one invocation each.
 
 const WG: u32 = 256u;
 const TILE: u32 = 16u;
@@ -96,16 +100,14 @@ fn axis_step(axis: u32) -> vec3<u32> {
 // `l`, and 4–7 of the cell below (tables::CORNERS). Clamped to the grid; what the clamp
 // repeats lies outside the region's edges and cells and is never used.
 fn face(l: vec3<u32>) -> vec4<f32> {
-    let g = l + vec3<u32>(params.lo);
-    let last = params.n - 1u;
-    let x1 = min(g.x + 1u, last);
-    let y1 = min(g.y + 1u, last);
-    let z = min(g.z, last);
+    let last = vec3<u32>(params.n - 1u);
+    let g = min(l + vec3<u32>(params.lo), last);
+    let g1 = min(g + vec3<u32>(1u), last);
     return vec4<f32>(
-        value(vec3<u32>(g.x, g.y, z)),
-        value(vec3<u32>(x1, g.y, z)),
-        value(vec3<u32>(x1, y1, z)),
-        value(vec3<u32>(g.x, y1, z)),
+        value(g),
+        value(vec3<u32>(g1.x, g.y, g.z)),
+        value(vec3<u32>(g1.x, g1.y, g.z)),
+        value(vec3<u32>(g.x, g1.y, g.z)),
     );
 }
 

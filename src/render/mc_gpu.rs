@@ -260,12 +260,12 @@ impl Timer {
         Self { queries, resolve, read }
     }
 
-    fn writes(&self, first: u32) -> Option<wgpu::ComputePassTimestampWrites<'_>> {
-        Some(wgpu::ComputePassTimestampWrites {
+    fn writes(&self, first: u32) -> wgpu::ComputePassTimestampWrites<'_> {
+        wgpu::ComputePassTimestampWrites {
             query_set: &self.queries,
             beginning_of_pass_write_index: Some(first),
             end_of_pass_write_index: Some(first + 1),
-        })
+        }
     }
 
     fn resolve(&self, encoder: &mut wgpu::CommandEncoder, field: bool) {
@@ -470,9 +470,10 @@ impl GpuMarchingCubes {
         }
         if m == 0 {
             gpu.queue.write_buffer(&self.indirect, 0, bytemuck::cast_slice(&[0u32, 1, 0, 0, 0]));
-            submit_and_wait(gpu, encoder);
+            // This submission holds the field pass, unless it was timed on its own above.
+            let wall = submit_and_wait(gpu, encoder);
             self.counts = (0, 0);
-            self.timings = (field_ms, 0.0);
+            self.timings = (field_ms + wall, 0.0);
             return self.counts;
         }
 
@@ -506,9 +507,7 @@ impl GpuMarchingCubes {
         };
         self.counts
     }
-}
 
-impl GpuMarchingCubes {
     /// Sizes the field (`n`³), the vertex bases (`m`³ region points) and the block sums.
     fn grow_grid(&mut self, device: &wgpu::Device, n: usize, m: usize, levels: &[ScanLevel]) {
         let blocks = levels.last().map_or(1, |l| l.next + 1) as u64;
@@ -628,7 +627,7 @@ impl GpuMarchingCubes {
     fn pass<'e>(&self, encoder: &'e mut wgpu::CommandEncoder, label: &str, first_query: u32) -> wgpu::ComputePass<'e> {
         encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some(label),
-            timestamp_writes: self.timer.as_ref().and_then(|t| t.writes(first_query)),
+            timestamp_writes: self.timer.as_ref().map(|t| t.writes(first_query)),
         })
     }
 
@@ -753,11 +752,9 @@ pub fn run_bench(opts: &McBenchOptions) -> Result<McBenchReport, String> {
     let gpu = Gpu::headless().map_err(|e| e.to_string())?;
     let (res, blobs) = (opts.res, opts.blobs);
     let limit = gpu.device.limits().max_storage_buffer_binding_size;
-    if res < 4 || (res as u64).pow(3) * 4 > limit {
-        return Err(format!(
-            "res {res}: the grid must have 4 to ∛({limit}/4) points per axis on {}",
-            gpu.adapter_name()
-        ));
+    let max_res = (((limit / 4) as f64).cbrt() as usize).min(1024);
+    if !(4..=max_res).contains(&res) {
+        return Err(format!("res {res}: {} takes 4 to {max_res} points per axis", gpu.adapter_name()));
     }
     let mut mc = GpuMarchingCubes::new(&gpu.device);
     let strength = three::strength(blobs);
@@ -906,6 +903,17 @@ mod tests {
             }
         }
         out
+    }
+
+    /// mc_polygonize.wgsl reads a cell as two faces of corners (x, y), (x+1, y), (x+1, y+1),
+    /// (x, y+1) and a point's own edges as corners 0–1, 0–3 and 0–4.
+    #[test]
+    fn corner_numbering_is_the_shaders() {
+        let face = [[0, 0], [1, 0], [1, 1], [0, 1]];
+        for (c, corner) in CORNERS.iter().enumerate() {
+            assert_eq!(*corner, [face[c % 4][0], face[c % 4][1], (c / 4) as u32], "corner {c}");
+        }
+        assert_eq!([EDGES[0], EDGES[3], EDGES[8]], [[0, 1], [0, 3], [0, 4]]);
     }
 
     #[test]
