@@ -12,7 +12,8 @@ struct Draw {
     base_color: vec4<f32>,
     // x: palette offset, y: 1 when skinned, z: 1 when textured, w: SKIN_LBS or SKIN_DQS.
     flags: vec4<u32>,
-    // x: 1 = colour by the weight of joint y (index into the skin's joints).
+    // x: 1 = colour by the weight of joint y (index into the skin's joints); z: 1 = flat
+    // shading (face normals from screen-space derivatives).
     view: vec4<u32>,
 }
 
@@ -67,6 +68,24 @@ fn vs_main(v: VertexIn) -> VertexOut {
     return out;
 }
 
+struct PlainIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+}
+
+// Unskinned position + normal meshes (metaballs).
+@vertex
+fn vs_plain(v: PlainIn) -> VertexOut {
+    let world = draw.model * vec4<f32>(v.position, 1.0);
+    var out: VertexOut;
+    out.clip = camera.view_proj * world;
+    out.world_pos = world.xyz;
+    out.normal = normal_matrix(draw.model) * v.normal;
+    out.uv = vec2<f32>(0.0);
+    out.weight = 0.0;
+    return out;
+}
+
 // Weight → colour: dark blue (0) through cyan, green, yellow to red (1).
 fn weight_ramp(w: f32) -> vec3<f32> {
     let t = clamp(w, 0.0, 1.0);
@@ -83,6 +102,8 @@ fn weight_ramp(w: f32) -> vec3<f32> {
 
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    // Derivatives in uniform control flow, before any branch.
+    let face = cross(dpdx(in.world_pos), dpdy(in.world_pos));
     var base = draw.base_color;
     if (draw.flags.z == 1u) {
         base = base * textureSample(base_texture, base_sampler, in.uv);
@@ -94,8 +115,15 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if (!front) {
         n = -n;
     }
-    let l = normalize(camera.light_dir.xyz);
     let v = normalize(camera.eye.xyz - in.world_pos);
+    if (draw.view.z == 1u) {
+        // Flat: the face's own normal, turned to the viewer.
+        n = normalize(face);
+        if (dot(n, v) < 0.0) {
+            n = -n;
+        }
+    }
+    let l = normalize(camera.light_dir.xyz);
     let h = normalize(l + v);
     let diffuse = max(dot(n, l), 0.0);
     let spec = pow(max(dot(n, h), 0.0), 48.0) * 0.15;

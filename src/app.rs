@@ -13,11 +13,17 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::camera::{Camera, DragKind};
+use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
-use crate::render::{FrameInput, Gpu, LineVertex, Renderer, SkinningMode, egui_pass, gpu};
+use crate::render::mc_gpu::{self, GpuMarchingCubes};
+use crate::render::{
+    DrawItem, FrameInput, FrameItems, Gpu, LineVertex, Material, MeshId, ModelOptions, Renderer, VertexFormat,
+    egui_pass, gpu,
+};
 use crate::skeleton::{self, JointMarker};
-use crate::ui::{self, ClipInfo, PanelState};
+use crate::ui::{self, ClipInfo, MetaballPanel, PanelState};
+use crate::view::{self, SceneMode, SkinningMode};
 
 /// Everything that exists only while a window does.
 struct Gfx {
@@ -28,6 +34,10 @@ struct Gfx {
     renderer: Renderer,
     egui_state: egui_winit::State,
     egui_renderer: egui_wgpu::Renderer,
+    /// The metaballs surface: rewritten by the CPU path, or written by the compute passes.
+    cpu_mesh: MeshId,
+    gpu_mesh: MeshId,
+    mc_gpu: GpuMarchingCubes,
 }
 
 struct App {
@@ -52,7 +62,16 @@ struct App {
     press: Option<Vec2>,
     /// Whether the last frame was split, to reframe when a view's width halves or doubles.
     was_split: bool,
+    metaballs: Metaballs,
+    mb_panel: MetaballPanel,
+    slice: mc::slice::Slice,
+    /// The scene mode the camera and grid were last framed for.
+    framed_mode: SceneMode,
+    items: FrameItems,
 }
+
+/// The metaballs' base colour (linear): a warm clay, apart from the characters' materials.
+const METABALL_COLOR: [f32; 4] = [0.85, 0.42, 0.25, 1.0];
 
 /// (skin, joint, name) of every joint, for the weight view's list.
 fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
@@ -91,6 +110,11 @@ pub fn run(model: Model) -> Result<(), String> {
         overlay: Vec::new(),
         press: None,
         was_split: false,
+        metaballs: Metaballs::default(),
+        mb_panel: MetaballPanel::default(),
+        slice: mc::slice::Slice::default(),
+        framed_mode: SceneMode::Character,
+        items: FrameItems::default(),
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -143,6 +167,11 @@ impl App {
         );
         let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, format, egui_wgpu::RendererOptions::default());
         self.panel.adapter = gpu.adapter_name();
+        let cpu_mesh = renderer.store.add_dynamic(VertexFormat::Plain);
+        let gpu_mesh = renderer.store.add_dynamic(VertexFormat::Plain);
+        let mc_gpu = GpuMarchingCubes::new(&gpu.device);
+        self.mb_panel.gpu_available = true;
+        self.mb_panel.wireframe_available = renderer.has_wireframe();
         self.camera.set_home(&self.model.bounds, aspect(&config));
         eprintln!(
             "sinew: window open on {} ({}x{}, {}x MSAA)",
@@ -151,7 +180,7 @@ impl App {
             config.height,
             renderer.sample_count()
         );
-        Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer })
+        Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer, cpu_mesh, gpu_mesh, mc_gpu })
     }
 
     /// Loads `path`; on failure the current model stays and the banner explains why.
@@ -169,7 +198,10 @@ impl App {
                 if let Some(g) = &mut self.gfx {
                     g.renderer.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
                     g.window.set_title(&format!("sinew — {}", self.model.scene.name));
-                    self.camera.set_home(&self.model.bounds, self.view_aspect());
+                    self.framed_mode = self.mb_panel.scene;
+                    let bounds = view::view_bounds(self.framed_mode, &self.model.bounds);
+                    g.renderer.set_grid(&g.gpu, &bounds);
+                    self.camera.set_home(&bounds, self.view_aspect());
                 }
                 eprintln!("sinew: opened {}", path.display());
             }
@@ -238,8 +270,10 @@ impl App {
         let hovered = self.hovered.map(|i| self.model.scene.nodes[self.markers[i].node].name.as_str());
         let mouse = self.mouse;
         let mut ui_free = egui::Rect::NOTHING;
+        let (mb_panel, slice) = (&mut self.mb_panel, &self.slice);
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
+            ui::metaballs_panel(ui, mb_panel, slice);
             ui::timeline_panel(ui, clips, playback);
             ui_free = ui.available_rect_before_wrap();
             let ppp = ui.ctx().pixels_per_point();
@@ -265,9 +299,12 @@ impl App {
         self.view_rect = [x0, y0, vw.clamp(1.0, w - x0), vh.clamp(1.0, h - y0)];
         let first = split_rects(self.view_rect, self.panel.skinning)[0];
         let a = first[2].max(1.0) / first[3].max(1.0);
-        if self.frames == 0 {
-            // Only now is the 3D view's size known: frame the model in it.
-            self.camera.set_home(&self.model.bounds, a);
+        if self.frames == 0 || self.mb_panel.scene != self.framed_mode {
+            // Only now is the 3D view's size known (or what it shows changed): frame it.
+            self.framed_mode = self.mb_panel.scene;
+            let bounds = view::view_bounds(self.framed_mode, &self.model.bounds);
+            g.renderer.set_grid(&g.gpu, &bounds);
+            self.camera.set_home(&bounds, a);
         }
         let split = self.panel.skinning == SkinningMode::Split;
         if split != self.was_split {
@@ -288,13 +325,76 @@ impl App {
             skeleton::skeleton_lines(&self.markers, self.camera.scene_radius, weight, &mut self.overlay);
         }
         let size = (g.config.width, g.config.height);
+        let items = &mut self.items;
+        items.clear();
+        let mode = self.mb_panel.scene;
+        if mode.shows_character() {
+            let opts = ModelOptions {
+                dqs: self.panel.skinning != SkinningMode::Lbs,
+                weight_joint: weight,
+                ..ModelOptions::default()
+            };
+            g.renderer.push_model(items, &self.model.scene, &self.model.globals, &opts);
+        }
+        if mode.shows_metaballs() {
+            let mb = &mut self.mb_panel;
+            if !mb.paused {
+                mb.time += dt.min(0.1);
+            }
+            let field = mb.params.field(mb.time);
+            let mesh = if mb.gpu {
+                let input = mc_gpu::closed_input(&field, mb.params.resolution);
+                let (vertices, triangles) = g.mc_gpu.run(&g.gpu, &input);
+                let (field_ms, poly_ms) = g.mc_gpu.last_timings();
+                mb.stats =
+                    mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 };
+                mb.stats_path = "gpu";
+                g.renderer.store.set_indirect(
+                    g.gpu_mesh,
+                    g.mc_gpu.vertex_buffer(),
+                    g.mc_gpu.index_buffer(),
+                    g.mc_gpu.indirect_buffer(),
+                );
+                g.gpu_mesh
+            } else {
+                self.metaballs.update(&mb.params, mb.time);
+                mb.stats = self.metaballs.stats;
+                mb.stats_path = "cpu";
+                let m = &self.metaballs.mesh;
+                g.renderer.store.write(
+                    &g.gpu.device,
+                    &g.gpu.queue,
+                    g.cpu_mesh,
+                    bytemuck::cast_slice(&m.vertices),
+                    &m.indices,
+                );
+                g.cpu_mesh
+            };
+            if mb.show_slice {
+                mc::slice::slice_field(&field, mb.params.resolution.min(96), mb.slice_at, &mut self.slice);
+            }
+            items.items.push(DrawItem {
+                mesh,
+                transform: view::metaball_transform(mode, &self.model.bounds),
+                material: Material {
+                    base_color: METABALL_COLOR,
+                    flat: mb.flat,
+                    wireframe: mb.wireframe,
+                    ..Material::default()
+                },
+                skin: None,
+            });
+        }
+        if self.panel.show_grid {
+            g.renderer.push_grid(items);
+        }
+        g.renderer.push_overlay(&g.gpu, items, &self.overlay);
         let input = FrameInput {
-            show_grid: self.panel.show_grid,
+            items: &items.items,
+            palettes: &items.palettes,
+            camera: &self.camera,
             viewport: Some(self.view_rect),
             skinning: self.panel.skinning,
-            weight_joint: weight,
-            overlay: &self.overlay,
-            ..FrameInput::new(&self.model.scene, &self.model.globals, &self.camera)
         };
         g.renderer.prepare(&g.gpu, &input, size);
         let mut encoder =

@@ -7,7 +7,7 @@ use crate::anim::pose;
 use crate::anim::sample::RotationBlend;
 use crate::camera::Camera;
 use crate::model::Model;
-use crate::render::{FrameInput, Gpu, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+use crate::render::{FrameInput, FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
 /// What to measure.
 #[derive(Clone, Debug)]
@@ -90,15 +90,25 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
     let clip = (!model.scene.clips.is_empty()).then_some(0);
     let duration = clip.map_or(0.0, |c| model.scene.clips[c].duration);
     let mut time = 0.0f32;
+    let mut items = FrameItems::default();
     let mut frame = |mode: SkinningMode, model: &mut Model| -> f64 {
         let start = Instant::now();
         time = if duration > 0.0 { (time + 1.0 / 60.0) % duration } else { 0.0 };
         model.pose_at(clip, time, RotationBlend::Slerp);
-        let input = FrameInput {
-            skinning: mode,
+        items.clear();
+        let model_opts = ModelOptions {
+            dqs: mode != SkinningMode::Lbs,
             instances: opts.instances.max(1),
-            show_grid: false,
-            ..FrameInput::new(&model.scene, &model.globals, &camera)
+            spacing: camera.scene_radius * 2.2,
+            ..ModelOptions::default()
+        };
+        renderer.push_model(&mut items, &model.scene, &model.globals, &model_opts);
+        let input = FrameInput {
+            items: &items.items,
+            palettes: &items.palettes,
+            camera: &camera,
+            viewport: None,
+            skinning: mode,
         };
         renderer.prepare(&gpu, &input, (w, h));
         let mut encoder =

@@ -4,7 +4,7 @@ use std::path::Path;
 
 use crate::camera::{Camera, DEFAULT_PITCH_DEG, DEFAULT_YAW_DEG};
 use crate::model::Model;
-use crate::render::{FrameInput, Gpu, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+use crate::render::{FrameInput, FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
 /// The format egui paints labels in (a view of the sRGB offscreen texture).
 const LABEL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -58,8 +58,38 @@ impl RenderOptions {
 
 /// Renders one frame of `model` and returns it as RGBA8 (sRGB).
 pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &RenderOptions) -> image::RgbaImage {
-    let (w, h) = (opts.width.max(1), opts.height.max(1));
     let camera = opts.camera(model);
+    let mut items = FrameItems::default();
+    let model_opts = ModelOptions {
+        dqs: opts.skinning != SkinningMode::Lbs,
+        weight_joint: opts.weight_joint,
+        ..ModelOptions::default()
+    };
+    renderer.push_model(&mut items, &model.scene, &model.globals, &model_opts);
+    if opts.show_grid {
+        renderer.push_grid(&mut items);
+    }
+    if opts.skeleton {
+        let mut markers = Vec::new();
+        let mut overlay = Vec::new();
+        crate::skeleton::joint_markers(&model.scene, &model.globals, &mut markers);
+        crate::skeleton::skeleton_lines(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
+        renderer.push_overlay(gpu, &mut items, &overlay);
+    }
+    render_items(gpu, renderer, &camera, &items, opts.skinning, (opts.width, opts.height))
+}
+
+/// Renders `items` as the window would (Split labelled "LBS" / "DQS") into a new `size`
+/// texture and reads it back as RGBA8 (sRGB).
+pub fn render_items(
+    gpu: &Gpu,
+    renderer: &mut Renderer,
+    camera: &Camera,
+    items: &FrameItems,
+    skinning: SkinningMode,
+    size: (u32, u32),
+) -> image::RgbaImage {
+    let (w, h) = (size.0.max(1), size.1.max(1));
     let device = &gpu.device;
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("offscreen colour"),
@@ -73,23 +103,11 @@ pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &Re
         view_formats: &[LABEL_FORMAT],
     });
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    let mut overlay = Vec::new();
-    if opts.skeleton {
-        let mut markers = Vec::new();
-        crate::skeleton::joint_markers(&model.scene, &model.globals, &mut markers);
-        crate::skeleton::skeleton_lines(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
-    }
-    let input = FrameInput {
-        show_grid: opts.show_grid,
-        skinning: opts.skinning,
-        weight_joint: opts.weight_joint,
-        overlay: &overlay,
-        ..FrameInput::new(&model.scene, &model.globals, &camera)
-    };
+    let input = FrameInput { items: &items.items, palettes: &items.palettes, camera, viewport: None, skinning };
     renderer.prepare(gpu, &input, (w, h));
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen frame") });
     renderer.render(&mut encoder, &view);
-    if opts.skinning == SkinningMode::Split {
+    if skinning == SkinningMode::Split {
         let rects = renderer.view_rects();
         let label_view =
             texture.create_view(&wgpu::TextureViewDescriptor { format: Some(LABEL_FORMAT), ..Default::default() });

@@ -19,3 +19,4 @@ pub mod scene;
 pub mod skeleton;
 pub mod skin;
 pub mod ui;
+pub mod view;

@@ -373,9 +373,9 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             let opts = sinew::mc::bench::McBenchOptions { res: res as usize, blobs: blobs as usize, frames, threads };
             let report = if gpu { sinew::render::mc_gpu::run_bench(&opts) } else { sinew::mc::bench::run_cpu(&opts) }
                 .map_err(|e| {
-                    eprintln!("sinew: {e}");
-                    ExitCode::from(3)
-                })?;
+                eprintln!("sinew: {e}");
+                ExitCode::from(3)
+            })?;
             if json {
                 println!("{}", serde_json::to_string(&report).expect("report serializes"));
             } else {

@@ -52,12 +52,25 @@ pub struct Blob {
 /// An implicit primitive; `value` is its signed distance (negative inside).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Primitive {
-    Sphere { center: Vec3, radius: f32 },
+    Sphere {
+        center: Vec3,
+        radius: f32,
+    },
     /// About the Y axis through `center`.
-    Torus { center: Vec3, major: f32, minor: f32 },
+    Torus {
+        center: Vec3,
+        major: f32,
+        minor: f32,
+    },
     /// The half-space `n·p < offset` is inside.
-    Plane { normal: Vec3, offset: f32 },
-    Box { center: Vec3, half: Vec3 },
+    Plane {
+        normal: Vec3,
+        offset: f32,
+    },
+    Box {
+        center: Vec3,
+        half: Vec3,
+    },
 }
 
 impl Primitive {
@@ -360,7 +373,7 @@ pub fn sample_closed(field: &MetaballField, res: usize, grid: &mut Grid) {
 
 /// three.js's benchmark scene, exactly as `../shared/peers/README.md` defines it.
 pub mod three {
-    
+
     /// Ball `i`'s Lissajous position at simulation time `t`, in the unit cube.
     pub fn ball_position(i: usize, t: f64) -> [f64; 3] {
         let i = i as f64;

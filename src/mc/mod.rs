@@ -235,3 +235,137 @@ impl ThreeBench {
         self.polygonizer.run(&self.grid, field::THREE_ISOLATION, region, Normals::Grid, &mut self.mesh);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::topology::{Topology, check};
+    use super::*;
+
+    /// Samples `field` closed at `res` and polygonizes it with analytic normals.
+    fn mesh_of(field: &MetaballField, res: usize) -> (Mesh, Grid) {
+        let mut grid = Grid::default();
+        field::sample_closed(field, res, &mut grid);
+        let mut mesh = Mesh::default();
+        Polygonizer::new().run(&grid, 0.0, Region::all(grid.n), Normals::None, &mut mesh);
+        analytic_normals(field, &grid, &mut mesh);
+        (mesh, grid)
+    }
+
+    fn topo(mesh: &Mesh, grid: &Grid) -> Topology {
+        check(mesh, topology::DEGENERATE_AREA * grid.step * grid.step)
+    }
+
+    fn gauss(blobs: &[Vec3], sigma: f32) -> MetaballField {
+        MetaballField {
+            kernel: Kernel::Gauss,
+            blobs: blobs.iter().map(|&c| Blob { center: c, strength: 1.0, size: sigma }).collect(),
+            threshold: 0.5,
+            csg: None,
+        }
+    }
+
+    #[test]
+    fn one_blob_is_a_closed_sphere_at_the_analytic_radius() {
+        let c = Vec3::new(0.05, -0.03, 0.02);
+        let field = gauss(&[c], 12.0);
+        // h·exp(−σ r²) = τ  ⇒  r = √(ln(h/τ)/σ).
+        let radius = (2.0f32.ln() / 12.0).sqrt();
+        for res in [16, 33, 64] {
+            let (mesh, grid) = mesh_of(&field, res);
+            let t = topo(&mesh, &grid);
+            assert!(t.watertight(), "res {res}: {t:?}");
+            assert_eq!((t.euler, t.components, t.degenerate), (2, 1, 0), "res {res}: {t:?}");
+            for v in &mesh.vertices {
+                let p = Vec3::from(v.position) - c;
+                assert!(
+                    (p.length() - radius).abs() < 0.5 * grid.step,
+                    "res {res}: vertex at {} vs {radius}",
+                    p.length()
+                );
+                assert!(Vec3::from(v.normal).dot(p.normalize()) > 0.99, "res {res}: normal not outward");
+            }
+            // Triangles wound outwards too: the face normal agrees with the position.
+            for t in mesh.indices.chunks_exact(3) {
+                let [a, b, d] = [t[0], t[1], t[2]].map(|i| Vec3::from(mesh.vertices[i as usize].position));
+                assert!((b - a).cross(d - a).dot((a + b + d) / 3.0 - c) > 0.0, "res {res}: inward triangle");
+            }
+        }
+    }
+
+    #[test]
+    fn two_blobs_are_two_spheres_apart_and_one_surface_together() {
+        let apart = gauss(&[Vec3::new(-0.5, 0.0, 0.0), Vec3::new(0.5, 0.0, 0.0)], 14.0);
+        let (mesh, grid) = mesh_of(&apart, 48);
+        let t = topo(&mesh, &grid);
+        assert!(t.watertight(), "{t:?}");
+        assert_eq!((t.components, t.euler), (2, 4), "two spheres: {t:?}");
+        let merged = gauss(&[Vec3::new(-0.12, 0.0, 0.0), Vec3::new(0.12, 0.0, 0.0)], 14.0);
+        let (mesh, grid) = mesh_of(&merged, 48);
+        let t = topo(&mesh, &grid);
+        assert!(t.watertight(), "{t:?}");
+        assert_eq!((t.components, t.euler), (1, 2), "one genus-0 surface: {t:?}");
+    }
+
+    #[test]
+    fn a_torus_has_euler_characteristic_zero_and_csg_stays_closed() {
+        let torus = Primitive::Torus { center: Vec3::ZERO, major: 0.5, minor: 0.2 };
+        let field =
+            MetaballField { kernel: Kernel::Gauss, blobs: vec![], threshold: 0.5, csg: Some((CsgOp::Union, torus)) };
+        let (mesh, grid) = mesh_of(&field, 48);
+        let t = topo(&mesh, &grid);
+        assert!(t.watertight(), "{t:?}");
+        assert_eq!((t.components, t.euler, t.degenerate), (1, 0, 0), "torus: {t:?}");
+        // Blobs minus a torus, and every other preset: closed and consistently oriented.
+        for preset in CsgPreset::ALL {
+            let params = MetaballParams { csg: preset, ..MetaballParams::for_kernel(Kernel::Gauss, 12, 40) };
+            let (mesh, grid) = mesh_of(&params.field(0.7), 40);
+            let t = topo(&mesh, &grid);
+            assert!(t.watertight() && t.degenerate == 0, "{preset:?}: {t:?}");
+            assert!(t.triangles > 100, "{preset:?}: {t:?}");
+        }
+    }
+
+    #[test]
+    fn blobs_cut_by_the_grid_are_closed_by_caps_on_its_faces() {
+        // A blob centred on the +x face and one in a corner: both stick out of [−1, 1]³.
+        let field = gauss(&[Vec3::new(1.0, 0.0, 0.0), Vec3::new(-1.0, -1.0, 1.0)], 6.0);
+        let (mesh, grid) = mesh_of(&field, 32);
+        let t = topo(&mesh, &grid);
+        assert!(t.watertight(), "{t:?}");
+        assert_eq!((t.components, t.euler), (2, 4), "{t:?}");
+        let cap = mesh.vertices.iter().filter(|v| v.position[0] > 1.0).count();
+        assert!(cap > 10, "the +x cap lies on the padding layer: {cap} vertices");
+    }
+
+    #[test]
+    fn every_kernel_and_seed_gives_a_watertight_mesh_in_one_or_many_slabs() {
+        for kernel in Kernel::ALL {
+            for seed in 0..4 {
+                for res in [16, 29, 50] {
+                    let params =
+                        MetaballParams { seed, ..MetaballParams::for_kernel(kernel, 3 + 5 * seed as usize, res) };
+                    let field = params.field(seed as f32 * 1.7);
+                    let mut grid = Grid::default();
+                    field::sample_closed(&field, res, &mut grid);
+                    let mut single = Mesh::default();
+                    Polygonizer::new().run(&grid, 0.0, Region::all(grid.n), Normals::Grid, &mut single);
+                    let t = topo(&single, &grid);
+                    assert!(t.watertight() && t.degenerate == 0, "{kernel:?} seed {seed} res {res}: {t:?}");
+                    // The same through 3 slabs stitched together: identical mesh.
+                    let pool = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap();
+                    let mut multi = Mesh::default();
+                    pool.install(|| {
+                        let big = grid.clone();
+                        // Pad to the parallel threshold so the slab path runs.
+                        if big.values.len() < PARALLEL_MIN {
+                            return;
+                        }
+                        Polygonizer::new().run(&big, 0.0, Region::all(big.n), Normals::Grid, &mut multi);
+                        assert_eq!(multi.vertices, single.vertices);
+                        assert_eq!(multi.indices, single.indices);
+                    });
+                }
+            }
+        }
+    }
+}

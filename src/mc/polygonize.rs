@@ -242,7 +242,11 @@ impl Polygonizer {
         self.classify(grid, iso, region);
         let cells = region.hi - region.lo;
         // Slabs of at least 16 layers, one per thread; small grids in one go.
-        let slabs = if n * n * n < super::PARALLEL_MIN { 1 } else { rayon::current_num_threads().clamp(1, (cells / 16).max(1)) };
+        let slabs = if n * n * n < super::PARALLEL_MIN {
+            1
+        } else {
+            rayon::current_num_threads().clamp(1, (cells / 16).max(1))
+        };
         self.slabs.resize_with(slabs.max(self.slabs.len()), Slab::default);
         let inner = region.lo >= 1 && region.hi + 2 <= n;
         let ctx = Ctx { grid, iso, region, normals, words: self.words, bits: &self.bits, inner };
@@ -389,8 +393,7 @@ fn cells(ctx: &Ctx, z: usize, ids: &[u32], bases: [usize; 5], mesh: &mut Mesh) {
     let (lo, hi) = (ctx.region.lo, ctx.region.hi);
     let [xa, ya, xb, yb, zz] = bases;
     // Where each table edge's id lives, relative to the cell's `x + n·y`.
-    let off: [usize; 12] =
-        [xa, ya + 1, xa + n, ya, xb, yb + 1, xb + n, yb, zz, zz + 1, zz + n + 1, zz + n];
+    let off: [usize; 12] = [xa, ya + 1, xa + n, ya, xb, yb + 1, xb + n, yb, zz, zz + 1, zz + n + 1, zz + n];
     for y in lo..hi {
         let (r00, r10, r01, r11) = (ctx.row(y, z), ctx.row(y + 1, z), ctx.row(y, z + 1), ctx.row(y + 1, z + 1));
         for w in 0..ctx.words {

@@ -98,7 +98,10 @@ mod tests {
         let mut r2 = r1.clone();
         add_ball_row(&mut r1, &ax, 0.01, 0.002, 0.64, 12.0);
         add_ball_row_plain(&mut r2, &ax, 0.01, 0.002, 0.64, 12.0);
-        assert_eq!(r1.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), r2.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+        assert_eq!(
+            r1.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            r2.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
         assert!(r1.iter().zip(0..).any(|(v, i)| *v != i as f32 * 0.3), "the ball added something");
     }
 }

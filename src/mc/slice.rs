@@ -60,3 +60,50 @@ pub fn slice(grid: &Grid, iso: f32, z: usize, out: &mut Slice) {
     }
     out.segments = segments;
 }
+
+/// The slice of `field` at height `z01` (0..1 over [−1, 1]) on `res`² points, evaluated
+/// directly from the field (so it does not depend on which path polygonized the volume).
+pub fn slice_field(field: &super::MetaballField, res: usize, z01: f32, out: &mut Slice) {
+    let n = res.max(2);
+    let step = 2.0 / (n - 1) as f32;
+    let z = -1.0 + 2.0 * z01.clamp(0.0, 1.0);
+    let mut grid = Grid { n, origin: glam::Vec3::new(-1.0, -1.0, z), step, values: Vec::with_capacity(n * n) };
+    for j in 0..n {
+        for i in 0..n {
+            let p = glam::Vec3::new(-1.0 + step * i as f32, -1.0 + step * j as f32, z);
+            grid.values.push(-field.value(p));
+        }
+    }
+    slice(&grid, 0.0, 0, out);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_circle_slice_is_one_closed_loop_at_the_radius() {
+        // d = r − |p| for r = 0.613 about the centre: one loop, every point at radius 0.613 (off the grid points).
+        let n = 41;
+        let step = 2.0 / (n - 1) as f32;
+        let mut grid = Grid { n, origin: glam::Vec3::splat(-1.0), step, values: Vec::new() };
+        for j in 0..n {
+            for i in 0..n {
+                let (x, y) = (-1.0 + step * i as f32, -1.0 + step * j as f32);
+                grid.values.push(0.613 - (x * x + y * y).sqrt());
+            }
+        }
+        let mut out = Slice::default();
+        slice(&grid, 0.0, 0, &mut out);
+        assert!(out.segments.len() > 40, "{} segments", out.segments.len());
+        // Closed: every end point is shared by exactly two segments.
+        let ends: Vec<[f32; 2]> = out.segments.iter().flatten().copied().collect();
+        for p in &ends {
+            let twins = ends.iter().filter(|q| (q[0] - p[0]).abs() < 1e-5 && (q[1] - p[1]).abs() < 1e-5).count();
+            assert_eq!(twins, 2, "open isoline at {p:?}");
+            // Unit square → [−1, 1]: within a cell's chord error of the radius.
+            let (x, y) = (p[0] * 2.0 - 1.0, p[1] * 2.0 - 1.0);
+            assert!(((x * x + y * y).sqrt() - 0.613).abs() < step * 0.2, "({x}, {y})");
+        }
+    }
+}

@@ -304,6 +304,10 @@ mod tests {
         ([1, 2, 6, 5], [1, 10, 5, 9]),
     ];
 
+    /// Outward normals of `FACES`.
+    const FACE_NORMALS: [[f32; 3]; 6] =
+        [[0.0, 0.0, -1.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]];
+
     fn below(case: usize, corner: usize) -> bool {
         case >> corner & 1 == 1
     }
@@ -318,14 +322,7 @@ mod tests {
     }
 
     fn triangles(case: usize) -> Vec<[usize; 3]> {
-        (0..triangle_count(case))
-            .map(|t| std::array::from_fn(|k| TRI_TABLE[case][t * 3 + k] as usize))
-            .collect()
-    }
-
-    /// The face two cube edges lie on together, if any.
-    fn common_face(a: usize, b: usize) -> Option<usize> {
-        FACES.iter().position(|(_, edges)| edges.contains(&a) && edges.contains(&b))
+        (0..triangle_count(case)).map(|t| std::array::from_fn(|k| TRI_TABLE[case][t * 3 + k] as usize)).collect()
     }
 
     #[test]
@@ -382,7 +379,11 @@ mod tests {
                         assert!(uses_a != uses_b, "case {case}: ambiguous face {corners:?} resolved {uses_a}/{uses_b}");
                         let cut = if uses_a { corners[1] } else { corners[0] };
                         let cuts_below = below(case, cut);
-                        assert_eq!(*rule.get_or_insert(cuts_below), cuts_below, "case {case}: face {corners:?} resolved against the rule");
+                        assert_eq!(
+                            *rule.get_or_insert(cuts_below),
+                            cuts_below,
+                            "case {case}: face {corners:?} resolved against the rule"
+                        );
                         expected.extend(if uses_a { a_pairing } else { b_pairing });
                     }
                     n => panic!("case {case}: {n} crossings on a face"),
@@ -406,18 +407,32 @@ mod tests {
             let euler = used.len() as i64 - undirected.len() as i64 + tris.len() as i64;
             assert_eq!(euler, loops, "case {case}: not {loops} discs");
             assert_eq!(tris.len(), used.len() - 2 * loops as usize, "case {case}: triangle count");
-            // Outward: each triangle faces the below-iso end of every edge it has a vertex on.
-            for t in &tris {
-                let [p0, p1, p2] = t.map(midpoint);
-                let u = [p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]];
-                let v = [p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]];
-                let n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
-                for &e in t {
-                    let [a, b] = EDGES[e];
-                    let (lo, hi) = if below(case, a) { (a, b) } else { (b, a) };
-                    let d: Vec<f32> = (0..3).map(|k| CORNERS[lo][k] as f32 - CORNERS[hi][k] as f32).collect();
-                    let dot = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-                    assert!(dot > 0.0, "case {case}: triangle {t:?} faces inwards along edge {e}");
+            // Outward: the patch is wound so that, walking its boundary a→b on a face with
+            // outward normal n, n × (b − a) points to the side of the segment that is below
+            // the iso value (where the normals must point). A face with one segment has all
+            // four corners to check; on an ambiguous face, each segment's cut corner.
+            for (fi, (corners, edges)) in FACES.iter().enumerate() {
+                let n = FACE_NORMALS[fi];
+                let on_face: Vec<(usize, usize)> = directed
+                    .keys()
+                    .copied()
+                    .filter(|&(a, b)| !directed.contains_key(&(b, a)) && edges.contains(&a) && edges.contains(&b))
+                    .collect();
+                for &(a, b) in &on_face {
+                    let (pa, pb) = (midpoint(a), midpoint(b));
+                    let d = [pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]];
+                    let side = [n[1] * d[2] - n[2] * d[1], n[2] * d[0] - n[0] * d[2], n[0] * d[1] - n[1] * d[0]];
+                    let mid = [(pa[0] + pb[0]) * 0.5, (pa[1] + pb[1]) * 0.5, (pa[2] + pb[2]) * 0.5];
+                    let shared: Vec<usize> = EDGES[a].iter().copied().filter(|c| EDGES[b].contains(c)).collect();
+                    let check: Vec<usize> = if on_face.len() == 1 { corners.to_vec() } else { shared };
+                    for c in check {
+                        let q = CORNERS[c].map(|v| v as f32);
+                        let s = (0..3).map(|k| side[k] * (q[k] - mid[k])).sum::<f32>();
+                        assert!(
+                            s != 0.0 && (s > 0.0) == below(case, c),
+                            "case {case}: boundary {a}->{b} wound inwards"
+                        );
+                    }
                 }
             }
         }

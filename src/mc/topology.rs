@@ -5,6 +5,12 @@ use std::collections::HashMap;
 
 use super::polygonize::Mesh;
 
+/// The area, in cell faces (step²), under which a marching-cubes triangle counts as
+/// degenerate. Crossings are kept [`super::polygonize::T_EPS`] (1e-4) of an edge away from its
+/// ends, so two vertices of a triangle are never closer than about 1e-4 cells; thin slivers
+/// of MC's near-corner cases still go down to about 1e-8 cell faces.
+pub const DEGENERATE_AREA: f32 = 1e-10;
+
 /// What [`check`] found.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Topology {

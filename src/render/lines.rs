@@ -1,10 +1,10 @@
 //! Line drawing: the ground grid under the model (lines on the plane y = bounds.min.y, spaced
 //! by a power of ten that suits the model's size, every fifth line brighter) and overlays
-//! drawn on top of everything (the skeleton).
+//! drawn on top of everything (the skeleton). Both are line meshes in the mesh store.
 
 use glam::{Vec3, Vec4};
 
-use super::{DEPTH_FORMAT, buffer_init};
+use super::DEPTH_FORMAT;
 use crate::scene::Aabb;
 
 /// One end of a line: world position and straight (linear) RGBA with alpha.
@@ -24,15 +24,13 @@ pub enum LineDepth {
     OnTop,
 }
 
+/// The line pipeline; line meshes live in the [`super::store::MeshStore`].
 pub struct LinePipeline {
-    pipeline: wgpu::RenderPipeline,
-    vertices: Option<(wgpu::Buffer, u32)>,
-    capacity: usize,
-    pub visible: bool,
+    pub pipeline: wgpu::RenderPipeline,
 }
 
 /// Line endpoints and colours of the grid for `bounds`.
-fn grid_lines(bounds: &Aabb) -> Vec<LineVertex> {
+pub fn grid_lines(bounds: &Aabb) -> Vec<LineVertex> {
     let (center, size) =
         if bounds.is_empty() { (Vec3::ZERO, 2.0) } else { (bounds.center(), bounds.diagonal().max(1e-3)) };
     let spacing = 10f32.powf((size / 4.0).log10().floor());
@@ -115,49 +113,6 @@ impl LinePipeline {
             multiview_mask: None,
             cache: None,
         });
-        Self { pipeline, vertices: None, capacity: 0, visible: true }
-    }
-
-    /// Makes these lines the ground grid for `bounds`.
-    pub fn set_grid(&mut self, device: &wgpu::Device, bounds: &Aabb) {
-        let lines = grid_lines(bounds);
-        let buf = buffer_init(device, "grid vertices", bytemuck::cast_slice(&lines), wgpu::BufferUsages::VERTEX);
-        self.capacity = lines.len();
-        self.vertices = Some((buf, lines.len() as u32));
-    }
-
-    /// Replaces the lines (pairs of vertices), reusing the buffer when it is big enough.
-    pub fn set_lines(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, lines: &[LineVertex]) {
-        if lines.is_empty() {
-            if let Some((_, n)) = &mut self.vertices {
-                *n = 0;
-            }
-            return;
-        }
-        if lines.len() > self.capacity || self.vertices.is_none() {
-            self.capacity = lines.len().next_power_of_two();
-            let buf = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("overlay lines"),
-                size: (self.capacity * std::mem::size_of::<LineVertex>()) as u64,
-                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            self.vertices = Some((buf, 0));
-        }
-        if let Some((buf, n)) = &mut self.vertices {
-            queue.write_buffer(buf, 0, bytemuck::cast_slice(lines));
-            *n = lines.len() as u32;
-        }
-    }
-
-    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, frame_group: &wgpu::BindGroup) {
-        let (true, Some((buf, count))) = (self.visible, &self.vertices) else { return };
-        if *count == 0 {
-            return;
-        }
-        pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, frame_group, &[]);
-        pass.set_vertex_buffer(0, buf.slice(..));
-        pass.draw(0..*count, 0..1);
+        Self { pipeline }
     }
 }

@@ -1,6 +1,7 @@
 //! The skinned mesh pipeline and the scene's geometry on the GPU.
 
-use super::{DEPTH_FORMAT, Gpu, buffer_init};
+use super::store::{MeshId, MeshStore, VertexFormat};
+use super::{DEPTH_FORMAT, Gpu};
 use crate::scene::{Primitive, Scene, Texture};
 
 /// One interleaved vertex: attributes plus up to 8 joint influences.
@@ -62,7 +63,22 @@ pub struct MeshPipeline {
     draw_layout: wgpu::BindGroupLayout,
     material_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
+    /// Skinned glTF primitives ([`GpuVertex`]).
     pub pipeline: wgpu::RenderPipeline,
+    /// Position + normal meshes ([`crate::mc::MeshVertex`]), e.g. metaballs.
+    pub plain: wgpu::RenderPipeline,
+    /// The same as lines, where the adapter can draw polygons as lines.
+    pub wireframe: Option<wgpu::RenderPipeline>,
+}
+
+/// The vertex layout of [`crate::mc::MeshVertex`].
+fn plain_layout() -> wgpu::VertexBufferLayout<'static> {
+    const ATTRS: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+    wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<crate::mc::MeshVertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &ATTRS,
+    }
 }
 
 /// A read-only storage buffer binding.
@@ -144,42 +160,51 @@ impl MeshPipeline {
             label: Some("mesh.wgsl"),
             source: wgpu::ShaderSource::Wgsl(shader_source().into()),
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("mesh pipeline"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(GpuVertex::layout())],
-            },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::TriangleList,
-                // Drawn from both sides: many real files have open or inconsistently wound meshes.
-                cull_mode: None,
-                ..Default::default()
-            },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: color_format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let make = |label, entry, buffer: wgpu::VertexBufferLayout<'static>, polygon_mode| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(buffer)],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    // Drawn from both sides: many real files have open or inconsistently wound meshes.
+                    cull_mode: None,
+                    polygon_mode,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: color_format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let pipeline = make("mesh pipeline", "vs_main", GpuVertex::layout(), wgpu::PolygonMode::Fill);
+        let plain = make("plain mesh pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Fill);
+        let wireframe = device
+            .features()
+            .contains(wgpu::Features::POLYGON_MODE_LINE)
+            .then(|| make("wireframe pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Line));
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("base colour sampler"),
             address_mode_u: wgpu::AddressMode::Repeat,
@@ -189,7 +214,7 @@ impl MeshPipeline {
             mipmap_filter: wgpu::MipmapFilterMode::Linear,
             ..Default::default()
         });
-        Self { frame_layout, draw_layout, material_layout, sampler, pipeline }
+        Self { frame_layout, draw_layout, material_layout, sampler, pipeline, plain, wireframe }
     }
 
     pub fn frame_group(
@@ -225,6 +250,12 @@ impl MeshPipeline {
         })
     }
 
+    /// The material bind group of an untextured item (a white texel).
+    pub fn white_group(&self, gpu: &Gpu) -> wgpu::BindGroup {
+        let white = upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] });
+        self.material_group(&gpu.device, &white)
+    }
+
     fn material_group(&self, device: &wgpu::Device, view: &wgpu::TextureView) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("material group"),
@@ -237,16 +268,10 @@ impl MeshPipeline {
     }
 }
 
-pub struct GpuPrimitive {
-    pub vertices: wgpu::Buffer,
-    pub indices: wgpu::Buffer,
-    pub index_count: u32,
-    pub material: Option<usize>,
-}
-
-/// Geometry and material bind groups of one scene.
+/// The scene's primitives in the mesh store, with their materials' bind groups.
 pub struct GpuScene {
-    meshes: Vec<Vec<Option<GpuPrimitive>>>,
+    /// Per mesh, per primitive: the store id and material (None: not drawable).
+    meshes: Vec<Vec<Option<(MeshId, Option<usize>)>>>,
     /// One per material (textured or white), then a default one.
     material_groups: Vec<wgpu::BindGroup>,
     textured: Vec<bool>,
@@ -324,7 +349,8 @@ fn upload_texture(gpu: &Gpu, t: &Texture) -> wgpu::TextureView {
 }
 
 impl GpuScene {
-    pub fn upload(gpu: &Gpu, pipeline: &MeshPipeline, scene: &Scene) -> Self {
+    /// Uploads every primitive into `store` and makes the material bind groups.
+    pub fn upload(gpu: &Gpu, pipeline: &MeshPipeline, store: &mut MeshStore, scene: &Scene) -> Self {
         let device = &gpu.device;
         let meshes = scene
             .meshes
@@ -337,22 +363,9 @@ impl GpuScene {
                             return None;
                         }
                         let verts = GpuVertex::from_primitive(p);
-                        Some(GpuPrimitive {
-                            vertices: buffer_init(
-                                device,
-                                "vertices",
-                                bytemuck::cast_slice(&verts),
-                                wgpu::BufferUsages::VERTEX,
-                            ),
-                            indices: buffer_init(
-                                device,
-                                "indices",
-                                bytemuck::cast_slice(&p.indices),
-                                wgpu::BufferUsages::INDEX,
-                            ),
-                            index_count: p.indices.len() as u32,
-                            material: p.material,
-                        })
+                        let id =
+                            store.add_static(device, VertexFormat::Skinned, bytemuck::cast_slice(&verts), &p.indices);
+                        Some((id, p.material))
                     })
                     .collect()
             })
@@ -370,14 +383,21 @@ impl GpuScene {
         Self { meshes, material_groups, textured }
     }
 
-    pub fn primitive(&self, mesh: usize, prim: usize) -> Option<&GpuPrimitive> {
-        self.meshes.get(mesh)?.get(prim)?.as_ref()
+    /// The store id and material of a primitive.
+    pub fn primitive(&self, mesh: usize, prim: usize) -> Option<(MeshId, Option<usize>)> {
+        *self.meshes.get(mesh)?.get(prim)?
+    }
+
+    /// Every mesh id this scene put into the store (to free them).
+    pub fn mesh_ids(&self) -> impl Iterator<Item = MeshId> + '_ {
+        self.meshes.iter().flatten().flatten().map(|(id, _)| *id)
     }
 
     pub fn has_texture(&self, material: Option<usize>) -> bool {
         material.is_some_and(|m| self.textured.get(m).copied().unwrap_or(false))
     }
 
+    /// The bind group of a material; None or out of range: the white default.
     pub fn material_group(&self, material: Option<usize>) -> &wgpu::BindGroup {
         let default = self.material_groups.len() - 1;
         &self.material_groups[material.filter(|&m| m < default).unwrap_or(default)]

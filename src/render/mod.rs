@@ -1,14 +1,17 @@
-//! The renderer: one [`Renderer`] draws the scene into a window surface or an offscreen
-//! texture. Per frame the caller passes the scene, the node globals of the current pose and
-//! the camera; the renderer builds the joint palettes (matrices for LBS, dual quaternions for
-//! DQS), uploads them to storage buffers and the vertex shader skins with them.
+//! The renderer: one [`Renderer`] draws a list of [`DrawItem`]s into a window surface or an
+//! offscreen texture. Items refer to meshes in the [`MeshStore`] — glTF primitives (skinned
+//! in the vertex shader with palettes from [`crate::skin::stage`]), dynamic meshes such as the
+//! metaballs (rewritten by the CPU or written by compute passes and drawn indirectly), and
+//! line meshes (the ground grid, overlays). The window and headless paths build the same
+//! items.
 
 pub mod egui_pass;
 pub mod gpu;
-pub mod mc_gpu;
 mod lines;
+pub mod mc_gpu;
 mod mesh;
 pub mod skin_check;
+pub mod store;
 
 use glam::{Mat4, Vec3};
 use wgpu::util::DeviceExt;
@@ -16,11 +19,11 @@ use wgpu::util::DeviceExt;
 pub use gpu::{Gpu, GpuError};
 pub use lines::LineVertex;
 pub use mesh::GpuVertex;
+pub use store::{MeshId, MeshStore, VertexFormat};
 
-use crate::anim::pose;
 use crate::camera::Camera;
 use crate::scene::{Aabb, Scene};
-use crate::skin::dqs::{self, GpuJointDq};
+use crate::skin::stage::{PaletteRange, Palettes};
 
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Offscreen colour format; sRGB so that shading happens in linear space.
@@ -28,25 +31,7 @@ pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unor
 /// Background colour (linear).
 pub const CLEAR_COLOR: wgpu::Color = wgpu::Color { r: 0.045, g: 0.05, b: 0.062, a: 1.0 };
 
-/// Which skinning the vertex shader runs; `Split` draws LBS on the left half of the view and
-/// DQS on the right, from the same pose and camera.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
-pub enum SkinningMode {
-    #[default]
-    Lbs,
-    Dqs,
-    Split,
-}
-
-impl SkinningMode {
-    pub fn label(self) -> &'static str {
-        match self {
-            Self::Lbs => "LBS",
-            Self::Dqs => "DQS",
-            Self::Split => "Split",
-        }
-    }
-}
+pub use crate::view::SkinningMode;
 
 /// Shader constants SKIN_LBS / SKIN_DQS.
 const SHADER_LBS: u32 = 0;
@@ -71,38 +56,82 @@ struct DrawUniform {
     view: [u32; 4],
 }
 
+/// How an item is shaded.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Linear RGBA factor.
+    pub base_color: [f32; 4],
+    /// The glTF material whose base colour texture to sample (see [`Renderer::set_scene`]).
+    pub texture: Option<usize>,
+    /// Face normals instead of the vertex normals.
+    pub flat: bool,
+    /// Polygons as lines (where the adapter can; filled otherwise).
+    pub wireframe: bool,
+    /// Lines only: drawn over everything instead of depth-tested.
+    pub on_top: bool,
+    /// Weight view: colour by the weight of this joint (index into the item's skin);
+    /// `Some(u32::MAX)` shows weight 0 (meshes of other skins, unskinned meshes).
+    pub weight_joint: Option<u32>,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Self { base_color: [1.0; 4], texture: None, flat: false, wireframe: false, on_top: false, weight_joint: None }
+    }
+}
+
+/// One thing to draw: a mesh from the store, where, how, and (for skinned meshes) which
+/// joints of this frame's palettes deform it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrawItem {
+    pub mesh: MeshId,
+    pub transform: Mat4,
+    pub material: Material,
+    pub skin: Option<PaletteRange>,
+}
+
 /// What one frame shows.
 pub struct FrameInput<'a> {
-    pub scene: &'a Scene,
-    /// Global matrix of every node for the current pose.
-    pub globals: &'a [Mat4],
+    pub items: &'a [DrawItem],
+    /// The palettes the items' skins index.
+    pub palettes: &'a Palettes,
     pub camera: &'a Camera,
-    pub show_grid: bool,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
     pub skinning: SkinningMode,
-    /// Colour skinned meshes by the weights of this joint: (skin, index into its joints).
-    pub weight_joint: Option<(usize, usize)>,
-    /// Lines drawn on top of everything (the skeleton overlay).
-    pub overlay: &'a [LineVertex],
-    /// Draw every mesh this many times on a square grid (benchmarks of heavy scenes).
-    pub instances: u32,
 }
 
-impl<'a> FrameInput<'a> {
-    /// A plain frame: whole target, LBS, grid on, no overlay, one instance.
-    pub fn new(scene: &'a Scene, globals: &'a [Mat4], camera: &'a Camera) -> Self {
-        Self {
-            scene,
-            globals,
-            camera,
-            show_grid: true,
-            viewport: None,
-            skinning: SkinningMode::Lbs,
-            weight_joint: None,
-            overlay: &[],
-            instances: 1,
-        }
+/// How [`Renderer::push_model`] draws the glTF scene.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelOptions {
+    /// Build the DQS palettes too (a view skins with DQS).
+    pub dqs: bool,
+    /// Colour skinned meshes by the weights of this joint: (skin, index into its joints).
+    pub weight_joint: Option<(usize, usize)>,
+    /// Draw every mesh this many times on a square grid, `spacing` apart (benchmarks).
+    pub instances: u32,
+    pub spacing: f32,
+    /// Moves the whole model (e.g. beside the metaballs).
+    pub transform: Mat4,
+}
+
+impl Default for ModelOptions {
+    fn default() -> Self {
+        Self { dqs: false, weight_joint: None, instances: 1, spacing: 0.0, transform: Mat4::IDENTITY }
+    }
+}
+
+/// A frame's items and palettes, kept between frames so building a frame does not allocate.
+#[derive(Default)]
+pub struct FrameItems {
+    pub items: Vec<DrawItem>,
+    pub palettes: Palettes,
+}
+
+impl FrameItems {
+    pub fn clear(&mut self) {
+        self.items.clear();
+        self.palettes.clear();
     }
 }
 
@@ -113,11 +142,10 @@ struct Targets {
     depth: wgpu::TextureView,
 }
 
-/// One draw: which primitive, its uniform offset.
+/// One draw: which item, its uniform offset.
 #[derive(Clone, Copy)]
 struct DrawRecord {
-    mesh: usize,
-    primitive: usize,
+    item: usize,
     uniform_offset: u32,
 }
 
@@ -131,8 +159,9 @@ pub struct Renderer {
     color_format: wgpu::TextureFormat,
     sample_count: u32,
     mesh: mesh::MeshPipeline,
-    grid: lines::LinePipeline,
-    overlay: lines::LinePipeline,
+    lines: lines::LinePipeline,
+    lines_on_top: lines::LinePipeline,
+    pub store: MeshStore,
     camera_buffer: wgpu::Buffer,
     palette_buffer: wgpu::Buffer,
     dq_buffer: wgpu::Buffer,
@@ -143,11 +172,12 @@ pub struct Renderer {
     draw_stride: u64,
     draw_group: wgpu::BindGroup,
     scene: Option<mesh::GpuScene>,
+    white_group: wgpu::BindGroup,
+    grid: Option<MeshId>,
+    overlay: MeshId,
     targets: Option<Targets>,
     // Scratch kept between frames so a frame does not allocate.
-    palette: Vec<Mat4>,
-    dq_palette: Vec<GpuJointDq>,
-    joint_scratch: Vec<Mat4>,
+    items: Vec<DrawItem>,
     draws: Vec<DrawRecord>,
     views: Vec<View>,
     draw_bytes: Vec<u8>,
@@ -158,9 +188,9 @@ impl Renderer {
         let device = &gpu.device;
         let sample_count = gpu.sample_count(color_format);
         let mesh = mesh::MeshPipeline::new(device, color_format, sample_count);
-        let grid =
+        let lines =
             lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::Tested);
-        let overlay =
+        let lines_on_top =
             lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::OnTop);
         let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("camera uniform"),
@@ -176,12 +206,16 @@ impl Renderer {
         let draw_capacity = 64;
         let draw_buffer = Self::draw_buffer(device, draw_capacity, draw_stride);
         let draw_group = mesh.draw_group(device, &draw_buffer);
+        let mut store = MeshStore::default();
+        let overlay = store.add_dynamic(VertexFormat::Lines);
+        let white_group = mesh.white_group(gpu);
         Self {
             color_format,
             sample_count,
             mesh,
-            grid,
-            overlay,
+            lines,
+            lines_on_top,
+            store,
             camera_buffer,
             palette_buffer,
             dq_buffer,
@@ -192,10 +226,11 @@ impl Renderer {
             draw_stride,
             draw_group,
             scene: None,
+            white_group,
+            grid: None,
+            overlay,
             targets: None,
-            palette: Vec::new(),
-            dq_palette: Vec::new(),
-            joint_scratch: Vec::new(),
+            items: Vec::new(),
             draws: Vec::new(),
             views: Vec::new(),
             draw_bytes: Vec::new(),
@@ -210,6 +245,11 @@ impl Renderer {
         self.color_format
     }
 
+    /// Whether wireframe materials draw as lines on this adapter.
+    pub fn has_wireframe(&self) -> bool {
+        self.mesh.wireframe.is_some()
+    }
+
     /// The joint matrix and joint dual-quaternion storage buffers for `joints` joints.
     fn palette_buffers(device: &wgpu::Device, joints: usize) -> (wgpu::Buffer, wgpu::Buffer) {
         let make = |label, size: usize| {
@@ -220,7 +260,10 @@ impl Renderer {
                 mapped_at_creation: false,
             })
         };
-        (make("joint matrices (LBS)", 64), make("joint dual quaternions (DQS)", std::mem::size_of::<GpuJointDq>()))
+        (
+            make("joint matrices (LBS)", 64),
+            make("joint dual quaternions (DQS)", std::mem::size_of::<crate::skin::GpuJointDq>()),
+        )
     }
 
     fn draw_buffer(device: &wgpu::Device, draws: usize, stride: u64) -> wgpu::Buffer {
@@ -232,26 +275,115 @@ impl Renderer {
         })
     }
 
-    /// Uploads the scene's geometry and textures, and a ground grid under `bounds`.
+    /// Uploads the scene's geometry and textures into the store (replacing the previous
+    /// scene's), and a ground grid under `bounds`.
     pub fn set_scene(&mut self, gpu: &Gpu, scene: &Scene, bounds: &Aabb) {
-        self.scene = Some(mesh::GpuScene::upload(gpu, &self.mesh, scene));
-        self.grid.set_grid(&gpu.device, bounds);
+        if let Some(old) = self.scene.take() {
+            for id in old.mesh_ids() {
+                self.store.remove(id);
+            }
+        }
+        self.scene = Some(mesh::GpuScene::upload(gpu, &self.mesh, &mut self.store, scene));
+        self.set_grid(gpu, bounds);
     }
 
-    /// Builds palettes and per-draw data for this frame and uploads them.
+    /// A ground grid under `bounds` (see [`Renderer::push_grid`]).
+    pub fn set_grid(&mut self, gpu: &Gpu, bounds: &Aabb) {
+        if let Some(old) = self.grid.take() {
+            self.store.remove(old);
+        }
+        let lines = lines::grid_lines(bounds);
+        self.grid = Some(self.store.add_static(&gpu.device, VertexFormat::Lines, bytemuck::cast_slice(&lines), &[]));
+    }
+
+    /// Adds the glTF scene's primitives in the pose `globals`: palettes from the skin stage,
+    /// one item per primitive (and instance).
+    pub fn push_model(&self, frame: &mut FrameItems, scene: &Scene, globals: &[Mat4], opts: &ModelOptions) {
+        let Some(gpu_scene) = &self.scene else { return };
+        let instances = opts.instances.max(1);
+        let cols = (instances as f32).sqrt().ceil() as u32;
+        let start = frame.items.len();
+        for node in scene.mesh_nodes() {
+            let n = &scene.nodes[node];
+            let skin = n.skin.map(|s| frame.palettes.push_skin(scene, s, node, globals, opts.dqs));
+            let mesh = n.mesh.unwrap_or(0);
+            for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
+                let Some((id, material)) = gpu_scene.primitive(mesh, pi) else { continue };
+                let m = material.and_then(|m| scene.materials.get(m)).cloned().unwrap_or_default();
+                let skinned = skin.filter(|_| prim.is_skinned());
+                frame.items.push(DrawItem {
+                    mesh: id,
+                    transform: opts.transform * globals[node],
+                    material: Material {
+                        base_color: m.base_color,
+                        texture: material.filter(|_| gpu_scene.has_texture(material)),
+                        weight_joint: opts.weight_joint.map(|(s, j)| {
+                            // Meshes of other skins show weight 0 everywhere.
+                            if n.skin == Some(s) && skinned.is_some() { j as u32 } else { u32::MAX }
+                        }),
+                        ..Material::default()
+                    },
+                    skin: skinned,
+                });
+            }
+        }
+        let one = frame.items.len() - start;
+        let spacing = opts.spacing;
+        for i in 1..instances {
+            let shift = Vec3::new((i % cols) as f32 - (cols - 1) as f32 * 0.5, 0.0, -((i / cols) as f32)) * spacing;
+            for k in 0..one {
+                let mut item = frame.items[start + k];
+                item.transform = Mat4::from_translation(shift) * item.transform;
+                frame.items.push(item);
+            }
+        }
+        if instances > 1 {
+            // The first instance sits at its own grid cell too.
+            let shift = Vec3::new(-((cols - 1) as f32) * 0.5, 0.0, 0.0) * spacing;
+            for item in &mut frame.items[start..start + one] {
+                item.transform = Mat4::from_translation(shift) * item.transform;
+            }
+        }
+    }
+
+    /// Adds the ground grid.
+    pub fn push_grid(&self, frame: &mut FrameItems) {
+        if let Some(grid) = self.grid {
+            frame.items.push(DrawItem {
+                mesh: grid,
+                transform: Mat4::IDENTITY,
+                material: Material::default(),
+                skin: None,
+            });
+        }
+    }
+
+    /// Uploads `lines` (pairs of vertices) as this frame's overlay and adds it, on top.
+    pub fn push_overlay(&mut self, gpu: &Gpu, frame: &mut FrameItems, lines: &[LineVertex]) {
+        if lines.is_empty() {
+            return;
+        }
+        self.store.write(&gpu.device, &gpu.queue, self.overlay, bytemuck::cast_slice(lines), &[]);
+        frame.items.push(DrawItem {
+            mesh: self.overlay,
+            transform: Mat4::IDENTITY,
+            material: Material { on_top: true, ..Material::default() },
+            skin: None,
+        });
+    }
+
+    /// Builds the per-draw data of this frame and uploads it with the palettes.
     pub fn prepare(&mut self, gpu: &Gpu, frame: &FrameInput, size: (u32, u32)) {
         let (device, queue) = (&gpu.device, &gpu.queue);
         self.ensure_targets(device, size);
         let full = frame.viewport.filter(|v| v[2] >= 1.0 && v[3] >= 1.0);
         let [x, y, w, h] = full.unwrap_or([0.0, 0.0, size.0 as f32, size.1.max(1) as f32]);
         // Split: two halves side by side, LBS left and DQS right, one camera for both.
-        let halves: Vec<(Option<[f32; 4]>, u32)> = match frame.skinning {
-            SkinningMode::Lbs => vec![(full, SHADER_LBS)],
-            SkinningMode::Dqs => vec![(full, SHADER_DQS)],
-            SkinningMode::Split => {
-                let hw = (w * 0.5).floor().max(1.0);
-                vec![(Some([x, y, hw, h]), SHADER_LBS), (Some([x + hw, y, w - hw, h]), SHADER_DQS)]
-            }
+        let hw = (w * 0.5).floor().max(1.0);
+        let halves: [(Option<[f32; 4]>, u32); 2] = match frame.skinning {
+            SkinningMode::Lbs => [(full, SHADER_LBS), (None, u32::MAX)],
+            SkinningMode::Dqs => [(full, SHADER_DQS), (None, u32::MAX)],
+            SkinningMode::Split => [(Some([x, y, hw, h]), SHADER_LBS), (Some([x + hw, y, w - hw, h]), SHADER_DQS)],
         };
         let aspect = halves[0].0.map_or(w / h, |v| v[2] / v[3].max(1.0));
         let eye = frame.camera.eye();
@@ -264,66 +396,40 @@ impl Renderer {
         };
         queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&cam));
 
-        let scene = frame.scene;
-        self.palette.clear();
-        self.dq_palette.clear();
+        self.items.clear();
         self.draws.clear();
         self.views.clear();
         self.draw_bytes.clear();
-        // Palettes once per skinned mesh node. The dual quaternions (a polar decomposition per
-        // joint) are only made when a view skins with DQS; LBS never reads their buffer.
-        let needs_dqs = frame.skinning != SkinningMode::Lbs;
-        let mut offsets = Vec::new();
-        for node in scene.mesh_nodes() {
-            let offset = self.palette.len() as u32;
-            if let Some(s) = scene.nodes[node].skin {
-                pose::joint_palette(scene, s, node, frame.globals, &mut self.joint_scratch);
-                self.palette.extend_from_slice(&self.joint_scratch);
-                if needs_dqs {
-                    self.dq_palette.extend(self.joint_scratch.iter().map(|m| dqs::joint_dq(*m).to_gpu()));
-                }
-            }
-            offsets.push((node, offset));
-        }
-        let instances = frame.instances.max(1);
-        let cols = (instances as f32).sqrt().ceil() as u32;
-        let spacing = frame.camera.scene_radius * 2.2;
-        for &(viewport, shader_mode) in &halves {
+        // Depth-tested items first, then what is drawn on top.
+        self.items.extend(frame.items.iter().filter(|i| !i.material.on_top));
+        self.items.extend(frame.items.iter().filter(|i| i.material.on_top));
+        for &(viewport, shader_mode) in halves.iter().filter(|h| h.1 != u32::MAX) {
             let start = self.draws.len();
-            for i in 0..instances {
-                let shift = Vec3::new((i % cols) as f32 - (cols - 1) as f32 * 0.5, 0.0, -((i / cols) as f32)) * spacing;
-                for &(node, offset) in &offsets {
-                    let n = &scene.nodes[node];
-                    let mesh = n.mesh.unwrap_or(0);
-                    for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
-                        let material = prim.material.and_then(|m| scene.materials.get(m)).cloned().unwrap_or_default();
-                        let textured = self.scene.as_ref().is_some_and(|s| s.has_texture(prim.material));
-                        let skinned = n.skin.is_some() && prim.is_skinned();
-                        let draw = DrawUniform {
-                            model: (Mat4::from_translation(shift) * frame.globals[node]).to_cols_array(),
-                            base_color: material.base_color,
-                            flags: [offset, skinned as u32, textured as u32, shader_mode],
-                            view: match frame.weight_joint {
-                                // Meshes of other skins show weight 0 everywhere.
-                                Some((s, j)) => [1, if n.skin == Some(s) { j as u32 } else { u32::MAX }, 0, 0],
-                                None => [0; 4],
-                            },
-                        };
-                        let at = self.draw_bytes.len();
-                        self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
-                        self.draw_bytes.resize(at + self.draw_stride as usize, 0);
-                        let uniform_offset = (self.draws.len() as u64 * self.draw_stride) as u32;
-                        self.draws.push(DrawRecord { mesh, primitive: pi, uniform_offset });
-                    }
-                }
+            for (index, item) in self.items.iter().enumerate() {
+                let m = &item.material;
+                let draw = DrawUniform {
+                    model: item.transform.to_cols_array(),
+                    base_color: m.base_color,
+                    flags: [
+                        item.skin.map_or(0, |r| r.offset),
+                        item.skin.is_some() as u32,
+                        m.texture.is_some() as u32,
+                        shader_mode,
+                    ],
+                    view: [m.weight_joint.is_some() as u32, m.weight_joint.unwrap_or(0), m.flat as u32, 0],
+                };
+                let at = self.draw_bytes.len();
+                self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
+                self.draw_bytes.resize(at + self.draw_stride as usize, 0);
+                let uniform_offset = (self.draws.len() as u64 * self.draw_stride) as u32;
+                self.draws.push(DrawRecord { item: index, uniform_offset });
             }
             self.views.push(View { viewport, draws: start..self.draws.len() });
         }
-        if self.palette.is_empty() {
-            self.palette.push(Mat4::IDENTITY);
-        }
-        if self.palette.len() > self.palette_capacity {
-            self.palette_capacity = self.palette.len().next_power_of_two();
+        let palettes = frame.palettes;
+        let joints = palettes.lbs.len().max(1);
+        if joints > self.palette_capacity {
+            self.palette_capacity = joints.next_power_of_two();
             (self.palette_buffer, self.dq_buffer) = Self::palette_buffers(device, self.palette_capacity);
             self.frame_group =
                 self.mesh.frame_group(device, &self.camera_buffer, &self.palette_buffer, &self.dq_buffer);
@@ -333,15 +439,15 @@ impl Renderer {
             self.draw_buffer = Self::draw_buffer(device, self.draw_capacity, self.draw_stride);
             self.draw_group = self.mesh.draw_group(device, &self.draw_buffer);
         }
-        queue.write_buffer(&self.palette_buffer, 0, bytemuck::cast_slice(&self.palette));
-        if !self.dq_palette.is_empty() {
-            queue.write_buffer(&self.dq_buffer, 0, bytemuck::cast_slice(&self.dq_palette));
+        if !palettes.lbs.is_empty() {
+            queue.write_buffer(&self.palette_buffer, 0, bytemuck::cast_slice(&palettes.lbs));
+        }
+        if !palettes.dqs.is_empty() {
+            queue.write_buffer(&self.dq_buffer, 0, bytemuck::cast_slice(&palettes.dqs));
         }
         if !self.draw_bytes.is_empty() {
             queue.write_buffer(&self.draw_buffer, 0, &self.draw_bytes);
         }
-        self.grid.visible = frame.show_grid;
-        self.overlay.set_lines(device, queue, frame.overlay);
     }
 
     fn ensure_targets(&mut self, device: &wgpu::Device, size: (u32, u32)) {
@@ -400,20 +506,44 @@ impl Renderer {
         for v in &self.views {
             let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
-            if let Some(scene) = &self.scene {
-                pass.set_pipeline(&self.mesh.pipeline);
+            for d in &self.draws[v.draws.clone()] {
+                let item = &self.items[d.item];
+                let Some(mesh) = self.store.get(item.mesh) else { continue };
+                let Some(vertices) = &mesh.vertices else { continue };
+                let m = &item.material;
                 pass.set_bind_group(0, &self.frame_group, &[]);
-                for d in &self.draws[v.draws.clone()] {
-                    let Some(p) = scene.primitive(d.mesh, d.primitive) else { continue };
-                    pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
-                    pass.set_bind_group(2, scene.material_group(p.material), &[]);
-                    pass.set_vertex_buffer(0, p.vertices.slice(..));
-                    pass.set_index_buffer(p.indices.slice(..), wgpu::IndexFormat::Uint32);
-                    pass.draw_indexed(0..p.index_count, 0, 0..1);
+                if mesh.format == VertexFormat::Lines {
+                    let pipe = if m.on_top { &self.lines_on_top } else { &self.lines };
+                    let store::Count::Direct(n) = mesh.count else { continue };
+                    if n == 0 {
+                        continue;
+                    }
+                    pass.set_pipeline(&pipe.pipeline);
+                    pass.set_vertex_buffer(0, vertices.slice(..));
+                    pass.draw(0..n, 0..1);
+                    continue;
+                }
+                let Some(indices) = &mesh.indices else { continue };
+                let pipeline = match (mesh.format, m.wireframe, &self.mesh.wireframe) {
+                    (VertexFormat::Skinned, _, _) => &self.mesh.pipeline,
+                    (_, true, Some(wire)) => wire,
+                    _ => &self.mesh.plain,
+                };
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
+                let group = match (&self.scene, m.texture) {
+                    (Some(s), Some(t)) => s.material_group(Some(t)),
+                    _ => &self.white_group,
+                };
+                pass.set_bind_group(2, group, &[]);
+                pass.set_vertex_buffer(0, vertices.slice(..));
+                pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+                match &mesh.count {
+                    store::Count::Direct(0) => {}
+                    store::Count::Direct(n) => pass.draw_indexed(0..*n, 0, 0..1),
+                    store::Count::Indirect(args) => pass.draw_indexed_indirect(args, 0),
                 }
             }
-            self.grid.draw(&mut pass, &self.frame_group);
-            self.overlay.draw(&mut pass, &self.frame_group);
         }
     }
 

@@ -5,6 +5,7 @@
 
 pub mod bench;
 pub mod dqs;
+pub mod stage;
 
 use glam::{Mat3, Mat4, Vec3};
 

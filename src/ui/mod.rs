@@ -1,11 +1,13 @@
 //! egui panels. Each panel is a function of the state it edits; nothing else reaches into it.
 
+pub mod metaballs;
 pub mod timeline;
 
+pub use metaballs::{MetaballPanel, metaballs_panel};
 pub use timeline::{ClipInfo, timeline_panel};
 
-use crate::render::SkinningMode;
 use crate::scene::Summary;
+use crate::view::SkinningMode;
 
 /// Labels ("LBS", "DQS") centred at the top of each view rectangle, given in pixels;
 /// `pixels_per_point` converts them to egui points.

@@ -1,0 +1,161 @@
+//! The mesh store: every mesh the renderer can draw, by id — static meshes uploaded once
+//! (glTF primitives, the ground grid), dynamic meshes rewritten by the CPU every frame (grown
+//! when needed, never reallocated otherwise), and meshes written by compute passes and drawn
+//! indirectly.
+
+use crate::mc::MeshVertex;
+
+use super::lines::LineVertex;
+use super::mesh::GpuVertex;
+
+/// A mesh in the [`MeshStore`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct MeshId(pub(crate) usize);
+
+/// The vertex layout of a mesh, which decides its pipeline.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VertexFormat {
+    /// [`GpuVertex`]: position, normal, uv and 8 joint influences (glTF primitives).
+    Skinned,
+    /// [`MeshVertex`]: position and normal (metaballs).
+    Plain,
+    /// [`LineVertex`] pairs, no indices (grid, overlays).
+    Lines,
+}
+
+/// What draws the mesh's elements.
+pub(crate) enum Count {
+    /// `draw_indexed(0..n)` (or `draw(0..n)` for lines).
+    Direct(u32),
+    /// `draw_indexed_indirect` from this buffer (written on the GPU).
+    Indirect(wgpu::Buffer),
+}
+
+pub(crate) struct GpuMesh {
+    pub format: VertexFormat,
+    pub vertices: Option<wgpu::Buffer>,
+    pub indices: Option<wgpu::Buffer>,
+    pub count: Count,
+    /// Capacities in bytes of the buffers (dynamic meshes grow them).
+    vertex_bytes: u64,
+    index_bytes: u64,
+}
+
+#[derive(Default)]
+pub struct MeshStore {
+    meshes: Vec<Option<GpuMesh>>,
+}
+
+fn stride(format: VertexFormat) -> usize {
+    match format {
+        VertexFormat::Skinned => std::mem::size_of::<GpuVertex>(),
+        VertexFormat::Plain => std::mem::size_of::<MeshVertex>(),
+        VertexFormat::Lines => std::mem::size_of::<LineVertex>(),
+    }
+}
+
+impl MeshStore {
+    fn insert(&mut self, mesh: GpuMesh) -> MeshId {
+        if let Some(i) = self.meshes.iter().position(Option::is_none) {
+            self.meshes[i] = Some(mesh);
+            return MeshId(i);
+        }
+        self.meshes.push(Some(mesh));
+        MeshId(self.meshes.len() - 1)
+    }
+
+    pub(crate) fn get(&self, id: MeshId) -> Option<&GpuMesh> {
+        self.meshes.get(id.0)?.as_ref()
+    }
+
+    /// Frees a mesh; its id may be reused.
+    pub fn remove(&mut self, id: MeshId) {
+        if let Some(m) = self.meshes.get_mut(id.0) {
+            *m = None;
+        }
+    }
+
+    /// An empty mesh to be filled with [`MeshStore::write`] (or [`MeshStore::set_indirect`]).
+    pub fn add_dynamic(&mut self, format: VertexFormat) -> MeshId {
+        self.insert(GpuMesh {
+            format,
+            vertices: None,
+            indices: None,
+            count: Count::Direct(0),
+            vertex_bytes: 0,
+            index_bytes: 0,
+        })
+    }
+
+    /// A mesh uploaded once.
+    pub fn add_static(
+        &mut self,
+        device: &wgpu::Device,
+        format: VertexFormat,
+        vertices: &[u8],
+        indices: &[u32],
+    ) -> MeshId {
+        let id = self.add_dynamic(format);
+        let vb = super::buffer_init(device, "static vertices", vertices, wgpu::BufferUsages::VERTEX);
+        let count = if format == VertexFormat::Lines { vertices.len() / stride(format) } else { indices.len() };
+        let ib = (format != VertexFormat::Lines).then(|| {
+            super::buffer_init(device, "static indices", bytemuck::cast_slice(indices), wgpu::BufferUsages::INDEX)
+        });
+        if let Some(Some(m)) = self.meshes.get_mut(id.0) {
+            m.vertex_bytes = vertices.len() as u64;
+            m.index_bytes = std::mem::size_of_val(indices) as u64;
+            m.vertices = Some(vb);
+            m.indices = ib;
+            m.count = Count::Direct(count as u32);
+        }
+        id
+    }
+
+    /// Rewrites a dynamic mesh. Buffers grow to the next power of two when too small and are
+    /// reused otherwise; only the bytes given are uploaded.
+    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, id: MeshId, vertices: &[u8], indices: &[u32]) {
+        let Some(Some(m)) = self.meshes.get_mut(id.0) else { return };
+        let grow = |buf: &mut Option<wgpu::Buffer>, cap: &mut u64, need: u64, usage, label| {
+            if need > *cap || buf.is_none() {
+                *cap = need.max(256).next_power_of_two();
+                *buf = Some(device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some(label),
+                    size: *cap,
+                    usage: usage | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                }));
+            }
+        };
+        grow(
+            &mut m.vertices,
+            &mut m.vertex_bytes,
+            vertices.len() as u64,
+            wgpu::BufferUsages::VERTEX,
+            "dynamic vertices",
+        );
+        if !vertices.is_empty() {
+            queue.write_buffer(m.vertices.as_ref().expect("grown"), 0, vertices);
+        }
+        let count = if m.format == VertexFormat::Lines {
+            vertices.len() / stride(m.format)
+        } else {
+            let bytes: &[u8] = bytemuck::cast_slice(indices);
+            grow(&mut m.indices, &mut m.index_bytes, bytes.len() as u64, wgpu::BufferUsages::INDEX, "dynamic indices");
+            if !bytes.is_empty() {
+                queue.write_buffer(m.indices.as_ref().expect("grown"), 0, bytes);
+            }
+            indices.len()
+        };
+        m.count = Count::Direct(count as u32);
+    }
+
+    /// Points a mesh at buffers written on the GPU, drawn with `draw_indexed_indirect`.
+    pub fn set_indirect(&mut self, id: MeshId, vertices: &wgpu::Buffer, indices: &wgpu::Buffer, args: &wgpu::Buffer) {
+        let Some(Some(m)) = self.meshes.get_mut(id.0) else { return };
+        m.vertices = Some(vertices.clone());
+        m.indices = Some(indices.clone());
+        m.vertex_bytes = vertices.size();
+        m.index_bytes = indices.size();
+        m.count = Count::Indirect(args.clone());
+    }
+}

@@ -1,0 +1,54 @@
+//! The skin stage: pose → joint palettes for the GPU, once per frame, for every skinned mesh
+//! node: matrices for LBS and, when a view needs them, dual quaternions (with the scale part)
+//! for DQS. The renderer only uploads what this builds.
+
+use glam::Mat4;
+
+use super::dqs::{self, GpuJointDq};
+use crate::anim::pose;
+use crate::scene::Scene;
+
+/// Where one skin's joints start in the palettes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PaletteRange {
+    pub offset: u32,
+    pub len: u32,
+}
+
+/// Joint palettes of one frame; buffers are kept between frames.
+#[derive(Default)]
+pub struct Palettes {
+    /// Joint matrices (LBS).
+    pub lbs: Vec<Mat4>,
+    /// Joint dual quaternions + scale (DQS), parallel to `lbs` when built.
+    pub dqs: Vec<GpuJointDq>,
+    scratch: Vec<Mat4>,
+}
+
+impl Palettes {
+    pub fn clear(&mut self) {
+        self.lbs.clear();
+        self.dqs.clear();
+    }
+
+    /// Appends the palette of `skin` as used by `mesh_node` in the pose `globals`; builds the
+    /// dual quaternions too when `with_dqs`.
+    pub fn push_skin(
+        &mut self,
+        scene: &Scene,
+        skin: usize,
+        mesh_node: usize,
+        globals: &[Mat4],
+        with_dqs: bool,
+    ) -> PaletteRange {
+        pose::joint_palette(scene, skin, mesh_node, globals, &mut self.scratch);
+        let offset = self.lbs.len() as u32;
+        self.lbs.extend_from_slice(&self.scratch);
+        if with_dqs {
+            // Keep the two palettes parallel even if an earlier skin was pushed without DQS.
+            self.dqs.resize(offset as usize, dqs::JointDq::IDENTITY.to_gpu());
+            self.dqs.extend(self.scratch.iter().map(|m| dqs::joint_dq(*m).to_gpu()));
+        }
+        PaletteRange { offset, len: self.scratch.len() as u32 }
+    }
+}

@@ -1,0 +1,83 @@
+//! What the viewer shows: plain choices that the panels edit and the renderer reads.
+
+/// Which skinning the vertex shader runs; `Split` draws LBS on the left half of the view and
+/// DQS on the right, from the same pose and camera.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub enum SkinningMode {
+    #[default]
+    Lbs,
+    Dqs,
+    Split,
+}
+
+impl SkinningMode {
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Lbs => "LBS",
+            Self::Dqs => "DQS",
+            Self::Split => "Split",
+        }
+    }
+}
+
+/// Which of the two halves of sinew the 3D view shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub enum SceneMode {
+    /// The glTF character.
+    #[default]
+    Character,
+    /// The marching-cubes metaballs.
+    Metaballs,
+    /// Both, the metaballs beside the character.
+    Both,
+}
+
+impl SceneMode {
+    pub const ALL: [SceneMode; 3] = [SceneMode::Character, SceneMode::Metaballs, SceneMode::Both];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Character => "character",
+            Self::Metaballs => "metaballs",
+            Self::Both => "both",
+        }
+    }
+
+    pub fn shows_character(self) -> bool {
+        self != Self::Metaballs
+    }
+
+    pub fn shows_metaballs(self) -> bool {
+        self != Self::Character
+    }
+}
+
+use glam::{Mat4, Vec3};
+
+use crate::scene::Aabb;
+
+/// Where the metaballs' [−1, 1]³ box goes: at the origin when shown alone; beside the
+/// character, as tall as it, when both are shown.
+pub fn metaball_transform(mode: SceneMode, character: &Aabb) -> Mat4 {
+    if mode != SceneMode::Both || character.is_empty() {
+        return Mat4::IDENTITY;
+    }
+    let s = ((character.max.y - character.min.y).max(character.diagonal() * 0.3) * 0.5).max(1e-3);
+    let at = Vec3::new(character.max.x + 1.3 * s, character.min.y + s, character.center().z);
+    Mat4::from_scale_rotation_translation(Vec3::splat(s), glam::Quat::IDENTITY, at)
+}
+
+/// The bounds the camera frames and the grid lies under for `mode`.
+pub fn view_bounds(mode: SceneMode, character: &Aabb) -> Aabb {
+    let mut b = Aabb::EMPTY;
+    if mode.shows_character() {
+        b = *character;
+    }
+    if mode.shows_metaballs() {
+        let t = metaball_transform(mode, character);
+        for c in (Aabb { min: Vec3::splat(-1.0), max: Vec3::splat(1.0) }).corners() {
+            b.extend(t.transform_point3(c));
+        }
+    }
+    b
+}
