@@ -70,9 +70,6 @@ struct App {
     items: FrameItems,
 }
 
-/// The metaballs' base colour (linear): a warm clay, apart from the characters' materials.
-const METABALL_COLOR: [f32; 4] = [0.85, 0.42, 0.25, 1.0];
-
 /// (skin, joint, name) of every joint, for the weight view's list.
 fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
     let s = &model.scene;
@@ -377,7 +374,7 @@ impl App {
                 mesh,
                 transform: view::metaball_transform(mode, &self.model.bounds),
                 material: Material {
-                    base_color: METABALL_COLOR,
+                    base_color: crate::render::METABALL_COLOR,
                     flat: mb.flat,
                     wireframe: mb.wireframe,
                     ..Material::default()

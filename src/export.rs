@@ -78,3 +78,41 @@ pub fn to_text(scene: &Scene, posed: &[PosedPrimitive], format: Format, comment:
     }
     s
 }
+
+/// The file text of a plain indexed mesh (positions, normals, triangles), e.g. metaballs.
+pub fn mesh_text(mesh: &crate::mc::Mesh, format: Format, comment: &str) -> String {
+    let (verts, tris) = (mesh.vertices.len(), mesh.indices.len() / 3);
+    let mut s = String::with_capacity(verts * 64 + tris * 24);
+    match format {
+        Format::Ply => {
+            let _ = write!(
+                s,
+                "ply\nformat ascii 1.0\ncomment {comment}\nelement vertex {verts}\nproperty float x\nproperty float y\nproperty float z\n\
+                 property float nx\nproperty float ny\nproperty float nz\nelement face {tris}\nproperty list uchar uint vertex_indices\nend_header\n"
+            );
+            for v in &mesh.vertices {
+                let ([x, y, z], [a, b, c]) = (v.position, v.normal);
+                let _ = writeln!(s, "{x} {y} {z} {a} {b} {c}");
+            }
+            for t in mesh.indices.chunks_exact(3) {
+                let _ = writeln!(s, "3 {} {} {}", t[0], t[1], t[2]);
+            }
+        }
+        Format::Obj => {
+            let _ = writeln!(s, "# {comment}");
+            for v in &mesh.vertices {
+                let [x, y, z] = v.position;
+                let _ = writeln!(s, "v {x} {y} {z}");
+            }
+            for v in &mesh.vertices {
+                let [x, y, z] = v.normal;
+                let _ = writeln!(s, "vn {x} {y} {z}");
+            }
+            for t in mesh.indices.chunks_exact(3) {
+                let (a, b, c) = (t[0] + 1, t[1] + 1, t[2] + 1);
+                let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}");
+            }
+        }
+    }
+    s
+}

@@ -195,3 +195,73 @@ pub fn render_to_png(model: &Model, opts: &RenderOptions, out: &Path) -> Result<
     let img = render_image(&gpu, &mut renderer, model, opts);
     img.save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))
 }
+
+/// What `sinew metaballs` draws: the field, its time, the path, and the picture's settings.
+#[derive(Clone, Debug)]
+pub struct MetaballRender {
+    pub params: crate::mc::MetaballParams,
+    pub time: f32,
+    pub gpu_path: bool,
+    pub width: u32,
+    pub height: u32,
+    pub yaw_deg: f32,
+    pub pitch_deg: f32,
+    pub wireframe: bool,
+    pub flat: bool,
+}
+
+/// The metaball mesh of `r` by the CPU path, or by the compute passes (read back), with the
+/// figures of that run.
+pub fn metaball_mesh(gpu: Option<&Gpu>, r: &MetaballRender) -> Result<(crate::mc::Mesh, crate::mc::McStats), String> {
+    let field = r.params.field(r.time);
+    if r.gpu_path {
+        let gpu = gpu.ok_or("the GPU path needs an adapter")?;
+        let mut mc = crate::render::mc_gpu::GpuMarchingCubes::new(&gpu.device);
+        let (vertices, triangles) = mc.run(gpu, &crate::render::mc_gpu::closed_input(&field, r.params.resolution));
+        let (field_ms, poly_ms) = mc.last_timings();
+        let mesh = mc.read_mesh(gpu);
+        let stats =
+            crate::mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 };
+        return Ok((mesh, stats));
+    }
+    let mut mb = crate::mc::Metaballs::default();
+    mb.update(&r.params, r.time);
+    Ok((std::mem::take(&mut mb.mesh), mb.stats))
+}
+
+/// Renders the metaballs of `r` (CPU or GPU path) over a ground grid, framed as the window
+/// frames the metaballs-only view.
+pub fn metaballs_image(gpu: &Gpu, r: &MetaballRender) -> Result<(image::RgbaImage, crate::mc::McStats), String> {
+    let mut renderer = Renderer::new(gpu, OFFSCREEN_FORMAT);
+    let bounds = crate::scene::Aabb { min: glam::Vec3::splat(-1.0), max: glam::Vec3::splat(1.0) };
+    renderer.set_grid(gpu, &bounds);
+    let mut items = FrameItems::default();
+    let field = r.params.field(r.time);
+    let mesh_id = renderer.store.add_dynamic(crate::render::VertexFormat::Plain);
+    let mut mc = crate::render::mc_gpu::GpuMarchingCubes::new(&gpu.device);
+    let stats = if r.gpu_path {
+        let (vertices, triangles) = mc.run(gpu, &crate::render::mc_gpu::closed_input(&field, r.params.resolution));
+        let (field_ms, poly_ms) = mc.last_timings();
+        renderer.store.set_indirect(mesh_id, mc.vertex_buffer(), mc.index_buffer(), mc.indirect_buffer());
+        crate::mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 }
+    } else {
+        let (mesh, stats) = metaball_mesh(None, r)?;
+        renderer.store.write(&gpu.device, &gpu.queue, mesh_id, bytemuck::cast_slice(&mesh.vertices), &mesh.indices);
+        stats
+    };
+    items.items.push(crate::render::DrawItem {
+        mesh: mesh_id,
+        transform: glam::Mat4::IDENTITY,
+        material: crate::render::Material {
+            base_color: crate::render::METABALL_COLOR,
+            flat: r.flat,
+            wireframe: r.wireframe,
+            ..Default::default()
+        },
+        skin: None,
+    });
+    renderer.push_grid(&mut items);
+    let camera = Camera::framing(&bounds, r.width as f32 / r.height.max(1) as f32, r.yaw_deg, r.pitch_deg);
+    let img = render_items(gpu, &mut renderer, &camera, &items, SkinningMode::Lbs, (r.width, r.height));
+    Ok((img, stats))
+}

@@ -79,6 +79,52 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Marching-cubes metaballs: render a picture or export the mesh (deterministic for the
+    /// same arguments).
+    #[command(group(clap::ArgGroup::new("output").required(true).args(["out", "export"])))]
+    Metaballs {
+        /// Grid points per axis over [-1, 1] (16-256).
+        #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(16..=256))]
+        res: u32,
+        /// Number of blobs (1-64).
+        #[arg(long, default_value_t = 12, value_parser = clap::value_parser!(u32).range(1..=64))]
+        blobs: u32,
+        /// Animation time in seconds.
+        #[arg(long, default_value_t = 0.0, value_parser = parse_time, allow_negative_numbers = true)]
+        time: f32,
+        /// Which family of blob paths (0: the benchmark's).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// gauss, wyvill or three.
+        #[arg(long, default_value = "gauss", value_parser = parse_kernel)]
+        kernel: sinew::mc::Kernel,
+        /// Threshold τ (default: the kernel's).
+        #[arg(long)]
+        threshold: Option<f32>,
+        /// none, subtract-torus, union-torus, intersect-sphere, subtract-box, subtract-plane.
+        #[arg(long, default_value = "none", value_parser = parse_csg)]
+        csg: sinew::mc::CsgPreset,
+        /// Polygonize with the GPU compute passes.
+        #[arg(long)]
+        gpu: bool,
+        /// Write a PNG.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Write the mesh as OBJ or PLY (by the extension).
+        #[arg(long)]
+        export: Option<PathBuf>,
+        #[arg(long, default_value = "800x600", value_parser = parse_size)]
+        size: (u32, u32),
+        #[arg(long, default_value_t = sinew::camera::DEFAULT_YAW_DEG, allow_negative_numbers = true)]
+        yaw: f32,
+        #[arg(long, default_value_t = sinew::camera::DEFAULT_PITCH_DEG, allow_negative_numbers = true)]
+        pitch: f32,
+        #[arg(long)]
+        wireframe: bool,
+        /// Flat shading (face normals).
+        #[arg(long)]
+        flat: bool,
+    },
     /// Regenerate the project's own models into DIR.
     #[command(hide = true)]
     GenAssets { dir: PathBuf },
@@ -152,6 +198,20 @@ enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+}
+
+fn parse_kernel(s: &str) -> Result<sinew::mc::Kernel, String> {
+    sinew::mc::Kernel::ALL
+        .into_iter()
+        .find(|k| k.label() == s.to_ascii_lowercase())
+        .ok_or_else(|| "expected gauss, wyvill or three".into())
+}
+
+fn parse_csg(s: &str) -> Result<sinew::mc::CsgPreset, String> {
+    sinew::mc::CsgPreset::parse(&s.to_ascii_lowercase()).ok_or_else(|| {
+        let names: Vec<&str> = sinew::mc::CsgPreset::ALL.iter().map(|p| p.label()).collect();
+        format!("expected one of {}", names.join(", "))
+    })
 }
 
 fn parse_cpu_skinning(s: &str) -> Result<Skinning, String> {
@@ -381,6 +441,86 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             } else {
                 println!("{}", report.summary());
             }
+            Ok(())
+        }
+        Some(Command::Metaballs {
+            res,
+            blobs,
+            time,
+            seed,
+            kernel,
+            threshold,
+            csg,
+            gpu,
+            out,
+            export,
+            size,
+            yaw,
+            pitch,
+            wireframe,
+            flat,
+        }) => {
+            let mut params = sinew::mc::MetaballParams::for_kernel(kernel, blobs as usize, res as usize);
+            params.seed = seed;
+            params.csg = csg;
+            if let Some(t) = threshold {
+                params.threshold = t;
+            }
+            let r = headless::MetaballRender {
+                params,
+                time,
+                gpu_path: gpu,
+                width: size.0,
+                height: size.1,
+                yaw_deg: yaw,
+                pitch_deg: pitch,
+                wireframe,
+                flat,
+            };
+            let device = if gpu || out.is_some() {
+                Some(sinew::render::Gpu::headless().map_err(|e| {
+                    eprintln!("sinew: {e}");
+                    ExitCode::from(3)
+                })?)
+            } else {
+                None
+            };
+            let fail = |e: String| {
+                eprintln!("sinew: {e}");
+                ExitCode::from(3)
+            };
+            let stats = if let Some(path) = &export {
+                let format = export::Format::from_path(path).ok_or_else(|| {
+                    eprintln!("sinew: {}: the mesh is written as .obj or .ply", path.display());
+                    ExitCode::from(2)
+                })?;
+                let (mesh, stats) = headless::metaball_mesh(device.as_ref(), &r).map_err(fail)?;
+                let comment = format!(
+                    "sinew metaballs --res {res} --blobs {blobs} --time {time} --seed {seed} --kernel {} --csg {}{}",
+                    kernel.label(),
+                    csg.label(),
+                    if gpu { " --gpu" } else { "" }
+                );
+                std::fs::write(path, export::mesh_text(&mesh, format, &comment))
+                    .map_err(|e| fail(format!("cannot write {}: {e}", path.display())))?;
+                stats
+            } else {
+                let path = out.as_ref().expect("clap requires --out or --export");
+                let gpu = device.as_ref().expect("made for --out");
+                let (img, stats) = headless::metaballs_image(gpu, &r).map_err(fail)?;
+                img.save(path).map_err(|e| fail(format!("cannot write {}: {e}", path.display())))?;
+                stats
+            };
+            eprintln!(
+                "sinew: metaballs res {res}, {blobs} blobs ({}, csg {}, {}): {} triangles, {} vertices; field {:.2} ms, polygonize {:.2} ms",
+                kernel.label(),
+                csg.label(),
+                if gpu { "gpu" } else { "cpu" },
+                stats.triangles,
+                stats.vertices,
+                stats.field_ms,
+                stats.polygonize_ms
+            );
             Ok(())
         }
         Some(Command::GenAssets { dir }) => {

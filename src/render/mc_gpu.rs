@@ -31,6 +31,9 @@ impl GpuMarchingCubes {
     pub fn run(&mut self, _gpu: &super::Gpu, _input: &GpuMcInput) -> (usize, usize) {
         (0, 0)
     }
+    pub fn read_mesh(&self, _gpu: &super::Gpu) -> crate::mc::Mesh {
+        crate::mc::Mesh::default()
+    }
     pub fn last_timings(&self) -> (f64, f64) {
         (0.0, 0.0)
     }

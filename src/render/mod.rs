@@ -28,6 +28,8 @@ use crate::skin::stage::{PaletteRange, Palettes};
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Offscreen colour format; sRGB so that shading happens in linear space.
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The metaballs' base colour (linear): a warm clay, apart from the characters' materials.
+pub const METABALL_COLOR: [f32; 4] = [0.85, 0.42, 0.25, 1.0];
 /// Background colour (linear).
 pub const CLEAR_COLOR: wgpu::Color = wgpu::Color { r: 0.045, g: 0.05, b: 0.062, a: 1.0 };
 
