@@ -68,6 +68,8 @@ struct App {
     /// The scene mode the camera and grid were last framed for.
     framed_mode: SceneMode,
     items: FrameItems,
+    /// Print the Metaballs panel's control rectangles once (SINEW_LOG_WIDGETS=1).
+    log_widgets: bool,
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.
@@ -80,8 +82,15 @@ fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
         .collect()
 }
 
+/// How the viewer starts.
+#[derive(Clone, Debug, Default)]
+pub struct ViewerOptions {
+    /// What the 3D view shows first.
+    pub scene: SceneMode,
+}
+
 /// Opens the viewer on `model` and runs until the window closes.
-pub fn run(model: Model) -> Result<(), String> {
+pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
     let event_loop = EventLoop::new().map_err(|e| format!("cannot open a window: {e}"))?;
     let panel = PanelState::new(model.scene.summary(), joint_list(&model));
     let mut app = App {
@@ -108,10 +117,11 @@ pub fn run(model: Model) -> Result<(), String> {
         press: None,
         was_split: false,
         metaballs: Metaballs::default(),
-        mb_panel: MetaballPanel::default(),
+        mb_panel: MetaballPanel { scene: options.scene, ..MetaballPanel::default() },
         slice: mc::slice::Slice::default(),
-        framed_mode: SceneMode::Character,
+        framed_mode: options.scene,
         items: FrameItems::default(),
+        log_widgets: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -270,8 +280,8 @@ impl App {
         let (mb_panel, slice) = (&mut self.mb_panel, &self.slice);
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
-            ui::metaballs_panel(ui, mb_panel, slice);
             ui::timeline_panel(ui, clips, playback);
+            ui::metaballs_panel(ui, mb_panel, slice);
             ui_free = ui.available_rect_before_wrap();
             let ppp = ui.ctx().pixels_per_point();
             if panel.skinning == SkinningMode::Split {
@@ -290,6 +300,15 @@ impl App {
             }
         });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
+        if self.log_widgets && !self.mb_panel.widget_rects.is_empty() {
+            // Physical pixels, for scripts/window_metaballs.sh.
+            self.log_widgets = false;
+            let ppp = out.pixels_per_point;
+            for (name, r) in &self.mb_panel.widget_rects {
+                let [x, y, w, h] = rect_px(*r, ppp);
+                eprintln!("sinew: widget {name} {x:.0} {y:.0} {w:.0} {h:.0}");
+            }
+        }
         let (w, h) = (g.config.width as f32, g.config.height as f32);
         let [x0, y0, vw, vh] = rect_px(ui_free, out.pixels_per_point);
         let (x0, y0) = (x0.clamp(0.0, w - 1.0), y0.clamp(0.0, h - 1.0));
@@ -335,7 +354,8 @@ impl App {
         }
         if mode.shows_metaballs() {
             let mb = &mut self.mb_panel;
-            if !mb.paused {
+            // Space pauses everything; the panel's checkbox pauses the blobs alone.
+            if !mb.paused && self.playback.playing {
                 mb.time += dt.min(0.1);
             }
             let field = mb.params.field(mb.time);
@@ -551,6 +571,12 @@ impl ApplicationHandler for App {
                     Key::Character("3") => self.panel.skinning = SkinningMode::Split,
                     Key::Character(c) if c.eq_ignore_ascii_case("b") => self.panel.show_skeleton ^= true,
                     Key::Character(c) if c.eq_ignore_ascii_case("w") => self.panel.weight_view ^= true,
+                    Key::Character(c) if c.eq_ignore_ascii_case("m") => {
+                        // Character → metaballs → both.
+                        let all = SceneMode::ALL;
+                        let i = all.iter().position(|&m| m == self.mb_panel.scene).unwrap_or(0);
+                        self.mb_panel.scene = all[(i + 1) % all.len()];
+                    }
                     Key::Named(NamedKey::Space) => {
                         let d = self.clip_duration();
                         self.playback.toggle(d);

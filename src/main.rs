@@ -19,6 +19,9 @@ use sinew::{assets, export, scene};
 struct Cli {
     /// A .gltf or .glb file to open (default: the project's own model in assets/).
     file: Option<PathBuf>,
+    /// What the 3D view shows first: character, metaballs or both (key M cycles them).
+    #[arg(long, default_value = "character", value_parser = parse_scene)]
+    scene: sinew::view::SceneMode,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -200,6 +203,13 @@ enum BenchCommand {
     },
 }
 
+fn parse_scene(s: &str) -> Result<sinew::view::SceneMode, String> {
+    sinew::view::SceneMode::ALL
+        .into_iter()
+        .find(|m| m.label() == s.to_ascii_lowercase())
+        .ok_or_else(|| "expected character, metaballs or both".into())
+}
+
 fn parse_kernel(s: &str) -> Result<sinew::mc::Kernel, String> {
     sinew::mc::Kernel::ALL
         .into_iter()
@@ -318,7 +328,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 Some(f) => load(f)?,
                 None => default_model()?,
             };
-            sinew::app::run(model).map_err(|e| {
+            sinew::app::run(model, sinew::app::ViewerOptions { scene: cli.scene }).map_err(|e| {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)
             })

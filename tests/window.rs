@@ -79,3 +79,64 @@ fn window_shows_the_model_and_a_drag_turns_it() {
     assert!(still < 50, "the animation kept running after space: {still} pixels changed");
     assert!(log.contains("first frame presented") && !log.contains("panicked"), "viewer log: {log}");
 }
+
+/// The 3D view between the panels, in the 1280×800 window (the left panel ends near 260 px,
+/// the Metaballs panel starts near 1022 px, the timeline near 735 px).
+fn view_pixels(img: &image::RgbImage) -> impl Iterator<Item = (u32, u32, &image::Rgb<u8>)> {
+    img.enumerate_pixels().filter(|(x, y, _)| (280..1000).contains(x) && *y < 720)
+}
+
+fn view_diff(a: &image::RgbImage, b: &image::RgbImage) -> usize {
+    view_pixels(a).filter(|(x, y, p)| **p != *b.get_pixel(*x, *y)).count()
+}
+
+/// Pixels of the 3D view in the metaballs' clay colour.
+fn clay_pixels(img: &image::RgbImage) -> usize {
+    view_pixels(img).filter(|(_, _, p)| p.0[0] as i32 > p.0[2] as i32 + 50 && p.0[1] as i32 > p.0[2] as i32).count()
+}
+
+#[test]
+fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
+    if !tools_present() {
+        assert!(!common::on_ci(), "CI is set but xvfb-run/import/xdotool are missing");
+        eprintln!("note: xvfb-run, import or xdotool missing; window test skipped");
+        return;
+    }
+    if common::gpu().is_none() {
+        return;
+    }
+    let out = common::temp_dir("window-metaballs");
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/window_metaballs.sh");
+    let run = Command::new("bash").args([script, common::sinew_bin(), out.to_str().unwrap()]).output().unwrap();
+    let log = std::fs::read_to_string(out.join("viewer.log")).unwrap_or_default();
+    assert!(
+        run.status.success(),
+        "window script failed\nstdout: {}\nstderr: {}\nviewer log: {log}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let shot = |name: &str| image::open(out.join(format!("mb-{name}.png"))).unwrap().to_rgb8();
+    let (moving_a, moving_b) = (shot("moving-a"), shot("moving-b"));
+    let (paused_a, paused_b) = (shot("paused-a"), shot("paused-b"));
+    let (one, coarse) = (shot("one-blob"), shot("coarse"));
+    // The blobs move on their own, and the pause checkbox stops them: any later change is
+    // the sliders' doing.
+    let moved = view_diff(&moving_a, &moving_b);
+    let still = view_diff(&paused_a, &paused_b);
+    eprintln!("metaballs window: {moved} px moved unpaused, {still} px while paused");
+    assert!(moved > 2000, "the blobs are not animating: {moved} px changed");
+    assert!(still < 50, "the blobs kept moving after pause: {still} px changed");
+    // Twelve blobs cover much of the view; the blobs slider at its left end leaves one.
+    let (many, single) = (clay_pixels(&paused_b), clay_pixels(&one));
+    eprintln!("metaballs window: clay pixels {many} with 12 blobs, {single} with 1");
+    assert!(many > 20_000, "12 blobs cover only {many} px");
+    assert!(single > 1_000 && single * 3 < many, "blobs slider: {many} → {single} px");
+    // The resolution slider at 16 points per axis facets the same blob: the picture changes,
+    // the blob stays about as large.
+    let faceted = view_diff(&one, &coarse);
+    let coarse_clay = clay_pixels(&coarse);
+    eprintln!("metaballs window: resolution slider changed {faceted} px; clay {single} → {coarse_clay}");
+    assert!(faceted > 300, "resolution slider changed only {faceted} px");
+    assert!(coarse_clay * 2 > single && coarse_clay < single * 2, "the coarse blob is not the same blob");
+    assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
+}

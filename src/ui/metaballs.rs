@@ -26,6 +26,9 @@ pub struct MetaballPanel {
     pub stats: McStats,
     /// Which path made `stats`.
     pub stats_path: &'static str,
+    /// Where the main controls were drawn this frame (egui points), so a test driving the
+    /// real window can find them.
+    pub widget_rects: Vec<(&'static str, egui::Rect)>,
 }
 
 impl Default for MetaballPanel {
@@ -44,6 +47,7 @@ impl Default for MetaballPanel {
             slice_at: 0.5,
             stats: McStats::default(),
             stats_path: "cpu",
+            widget_rects: Vec::new(),
         }
     }
 }
@@ -51,13 +55,16 @@ impl Default for MetaballPanel {
 /// The panel (a right side panel). `slice` is the current slice, drawn as a heat map with
 /// its isoline when the slice view is on.
 pub fn metaballs_panel(ui: &mut egui::Ui, state: &mut MetaballPanel, slice: &Slice) {
+    state.widget_rects.clear();
     egui::Panel::right("metaballs").default_size(250.0).show(ui, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
+            let mut rects = Vec::new();
             ui.heading("Metaballs");
             ui.horizontal(|ui| {
                 ui.label("show");
                 for m in SceneMode::ALL {
-                    ui.selectable_value(&mut state.scene, m, m.label());
+                    let r = ui.selectable_value(&mut state.scene, m, m.label());
+                    rects.push((m.label(), r.rect));
                 }
             });
             if !state.scene.shows_metaballs() {
@@ -76,20 +83,20 @@ pub fn metaballs_panel(ui: &mut egui::Ui, state: &mut MetaballPanel, slice: &Sli
                 let (blobs, res, csg, seed, speed) = (p.blobs, p.resolution, p.csg, p.seed, p.speed);
                 *p = MetaballParams { csg, seed, speed, ..MetaballParams::for_kernel(p.kernel, blobs, res) };
             }
-            ui.add(egui::Slider::new(&mut p.blobs, 1..=64).text("blobs"));
-            ui.add(egui::Slider::new(&mut p.resolution, 16..=256).text("resolution"));
+            rects.push(("blobs", ui.add(egui::Slider::new(&mut p.blobs, 1..=64).text("blobs")).rect));
+            rects.push(("resolution", ui.add(egui::Slider::new(&mut p.resolution, 16..=256).text("resolution")).rect));
             let (t_range, s_range, s_label) = match p.kernel {
                 Kernel::Gauss => (0.05..=2.0, 2.0..=60.0, "size σ"),
                 Kernel::Wyvill => (0.05..=0.95, 0.1..=1.0, "radius R"),
                 Kernel::Three => (10.0..=300.0, 0.1..=2.0, "ball strength"),
             };
-            ui.add(egui::Slider::new(&mut p.threshold, t_range).text("threshold τ"));
+            rects.push(("threshold", ui.add(egui::Slider::new(&mut p.threshold, t_range).text("threshold τ")).rect));
             ui.add(egui::Slider::new(&mut p.size, s_range).text(s_label));
             if p.kernel != Kernel::Three {
                 ui.add(egui::Slider::new(&mut p.strength, 0.1..=3.0).text("strength h"));
             }
             ui.add(egui::Slider::new(&mut p.speed, 0.0..=8.0).text("speed"));
-            ui.checkbox(&mut state.paused, "pause");
+            rects.push(("pause", ui.checkbox(&mut state.paused, "pause").rect));
             egui::ComboBox::from_label("CSG").selected_text(p.csg.label()).show_ui(ui, |ui| {
                 for c in CsgPreset::ALL {
                     ui.selectable_value(&mut p.csg, c, c.label());
@@ -130,6 +137,7 @@ pub fn metaballs_panel(ui: &mut egui::Ui, state: &mut MetaballPanel, slice: &Sli
                 ui.add(egui::Slider::new(&mut state.slice_at, 0.0..=1.0).text("z"));
                 slice_view(ui, slice);
             }
+            state.widget_rects = rects;
         });
     });
 }
