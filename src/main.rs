@@ -182,6 +182,9 @@ enum BenchCommand {
         /// Run the GPU compute path instead of the CPU one.
         #[arg(long)]
         gpu: bool,
+        /// CPU field in three.js's exact f64 arithmetic (default: f32, exact near the surface).
+        #[arg(long)]
+        exact: bool,
         #[arg(long)]
         json: bool,
     },
@@ -439,8 +442,9 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             }
             Ok(())
         }
-        Some(Command::Bench(BenchCommand::Metaballs { res, blobs, frames, threads, gpu, json })) => {
-            let opts = sinew::mc::bench::McBenchOptions { res: res as usize, blobs: blobs as usize, frames, threads };
+        Some(Command::Bench(BenchCommand::Metaballs { res, blobs, frames, threads, gpu, exact, json })) => {
+            let opts =
+                sinew::mc::bench::McBenchOptions { res: res as usize, blobs: blobs as usize, frames, threads, exact };
             let report = if gpu { sinew::render::mc_gpu::run_bench(&opts) } else { sinew::mc::bench::run_cpu(&opts) }
                 .map_err(|e| {
                 eprintln!("sinew: {e}");

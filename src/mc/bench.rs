@@ -13,6 +13,9 @@ pub struct McBenchOptions {
     /// Timed frames (after frame 0, untimed, and 20 warm-up frames).
     pub frames: usize,
     pub threads: usize,
+    /// Compute the field bit-identically to three.js (f64) instead of the f32 fast path
+    /// (which gives the same mesh topology; see `field::three::Precision`).
+    pub exact: bool,
 }
 
 /// What one configuration measured. Milliseconds per frame.
@@ -34,18 +37,21 @@ pub struct McBenchReport {
     /// Σ of every triangle corner's x + y + z at frame 0, as three.js's soup sums it.
     pub position_sum_t0: f64,
     pub cells_polygonized: usize,
+    /// "exact" (three.js's f64 arithmetic) or "fast" (f32, exact near the iso value).
+    pub field_precision: String,
 }
 
 impl McBenchReport {
     pub fn summary(&self) -> String {
         format!(
-            "metaballs res {} blobs {} ({}, {} thread{}): {:.3} ms/frame median (p10 {:.3}, p90 {:.3}); \
+            "metaballs res {} blobs {} ({}, {} thread{}, {} field): {:.3} ms/frame median (p10 {:.3}, p90 {:.3}); \
              field {:.3} ms, polygonize {:.3} ms; {} triangles, {} vertices at t=0 over {} cells; {} frames",
             self.res,
             self.blobs,
             self.path,
             self.threads,
             if self.threads == 1 { "" } else { "s" },
+            self.field_precision,
             self.ms_median,
             self.ms_p10,
             self.ms_p90,
@@ -90,7 +96,12 @@ pub fn run_cpu(opts: &McBenchOptions) -> Result<McBenchReport, String> {
     Ok(pool.install(|| {
         let mut b = ThreeBench::default();
         let (res, blobs) = (opts.res, opts.blobs);
-        b.field(res, blobs, 0);
+        let precision = if opts.exact {
+            super::field::three::Precision::Exact
+        } else {
+            super::field::three::Precision::Fast { iso: super::field::THREE_ISOLATION }
+        };
+        b.field(res, blobs, 0, precision);
         b.polygonize();
         let mut report = McBenchReport {
             res,
@@ -101,16 +112,17 @@ pub fn run_cpu(opts: &McBenchOptions) -> Result<McBenchReport, String> {
             vertices_t0: b.mesh.vertices.len(),
             position_sum_t0: position_sum(&b.mesh),
             cells_polygonized: res.saturating_sub(3).pow(3),
+            field_precision: if opts.exact { "exact" } else { "fast" }.into(),
             ..Default::default()
         };
         for f in 1..=20 {
-            b.field(res, blobs, f);
+            b.field(res, blobs, f, precision);
             b.polygonize();
         }
         let (mut total, mut field, mut poly) = (Vec::new(), Vec::new(), Vec::new());
         for f in 21..21 + opts.frames.max(1) {
             let t0 = Instant::now();
-            b.field(res, blobs, f);
+            b.field(res, blobs, f, precision);
             let t1 = Instant::now();
             b.polygonize();
             let t2 = Instant::now();

@@ -395,6 +395,23 @@ pub mod three {
         f as f64 / 120.0
     }
 
+    /// How [`ThreeField::field`] computes.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub enum Precision {
+        /// three.js's f64 arithmetic in its order, stored to f32: bit-identical values.
+        Exact,
+        /// f32 arithmetic (twice the lanes per division), then every sample within
+        /// [`NEAR_ISO`] of `iso` is recomputed exactly. The f32 sum differs from the exact one
+        /// by less than 5e-4 where the field is near 80 (each of ≤ 51 terms is ≤ 92 there, with
+        /// a relative error of a few f32 ulps, plus one rounding per term), far inside
+        /// NEAR_ISO, so every sample is on the same side of `iso` as in three.js and the mesh
+        /// has the same cells, cases and triangles; vertex positions move by ~1e-7.
+        Fast { iso: f32 },
+    }
+
+    /// Samples closer than this to the iso value are recomputed exactly in `Precision::Fast`.
+    pub const NEAR_ISO: f32 = 0.01;
+
     /// Per-ball box and the squares of its x offsets, made once per frame.
     struct Ball {
         pos: [f64; 3],
@@ -402,9 +419,36 @@ pub mod three {
         hi: [usize; 3],
         /// 1e-6 + fx² for x in lo..hi, in three's evaluation order.
         ax: Vec<f64>,
+        /// The same rounded to f32 (fast path).
+        ax32: Vec<f32>,
     }
 
-    /// Reusable scratch for [`field`].
+    /// One sample as three.js computes it: each ball whose box holds it, in order, then the
+    /// floor, in f64 with a store to f32 after each addition.
+    #[allow(clippy::too_many_arguments)]
+    fn exact_sample(balls: &[Ball], plane: &[f64], x: usize, y: usize, z: usize, size: f64, s: f64, sub: f64) -> f32 {
+        let mut v = 0.0f32;
+        for b in balls {
+            let inside =
+                (b.lo[0]..b.hi[0]).contains(&x) && (b.lo[1]..b.hi[1]).contains(&y) && (b.lo[2]..b.hi[2]).contains(&z);
+            if !inside {
+                continue;
+            }
+            let (fy, fz) = (y as f64 / size - b.pos[1], z as f64 / size - b.pos[2]);
+            let val = s / (b.ax[x - b.lo[0]] + fy * fy + fz * fz) - sub;
+            if val > 0.0 {
+                v = (v as f64 + val) as f32;
+            }
+        }
+        if let Some(&val) = plane.get(y)
+            && val > 0.0
+        {
+            v = (v as f64 + val) as f32;
+        }
+        v
+    }
+
+    /// Reusable scratch for [`ThreeField::field`].
     #[derive(Default)]
     pub struct ThreeField {
         balls: Vec<Ball>,
@@ -415,12 +459,26 @@ pub mod three {
         /// f64 arithmetic in the same order, stored into f32 as a Float32Array does, so the
         /// field is bit-identical to three.js's. Slabs of z run in parallel; every voxel still
         /// sees the balls in order.
-        pub fn field(&mut self, res: usize, balls: &[[f64; 3]], strength: f64, floor: bool, out: &mut Vec<f32>) {
+        pub fn field(
+            &mut self,
+            res: usize,
+            balls: &[[f64; 3]],
+            strength: f64,
+            floor: bool,
+            precision: Precision,
+            out: &mut Vec<f32>,
+        ) {
             let size = res as f64;
             let subtract = super::THREE_SUBTRACT as f64;
             out.resize(res * res * res, 0.0);
             let radius = size * (strength / subtract).sqrt();
-            self.balls.resize_with(balls.len(), || Ball { pos: [0.0; 3], lo: [0; 3], hi: [0; 3], ax: Vec::new() });
+            self.balls.resize_with(balls.len(), || Ball {
+                pos: [0.0; 3],
+                lo: [0; 3],
+                hi: [0; 3],
+                ax: Vec::new(),
+                ax32: Vec::new(),
+            });
             for (b, &pos) in self.balls.iter_mut().zip(balls) {
                 b.pos = pos;
                 for k in 0..3 {
@@ -433,6 +491,8 @@ pub mod three {
                     let fx = x as f64 / size - pos[0];
                     0.000001 + fx * fx
                 }));
+                b.ax32.clear();
+                b.ax32.extend(b.ax.iter().map(|&a| a as f32));
             }
             let plane: Vec<f64> = if floor {
                 let dist = (size * (2.0f64 / 12.0).sqrt()).min(size);
@@ -473,13 +533,35 @@ pub mod three {
                         let x1 = ((cx + w).ceil().max(0.0) as usize).clamp(x0, b.hi[0].max(b.lo[0]));
                         let (a0, a1) = (x0 - b.lo[0], x1 - b.lo[0]);
                         let row = &mut slab[y * res + x0..y * res + x1];
-                        super::super::simd::add_ball_row(row, &b.ax[a0..a1], fy2, fz2, strength, subtract);
+                        match precision {
+                            Precision::Exact => {
+                                super::super::simd::add_ball_row(row, &b.ax[a0..a1], fy2, fz2, strength, subtract)
+                            }
+                            Precision::Fast { .. } => super::super::simd::add_ball_row_f32(
+                                row,
+                                &b.ax32[a0..a1],
+                                fy2 as f32,
+                                fz2 as f32,
+                                strength as f32,
+                                subtract as f32,
+                            ),
+                        }
                     }
                 }
                 for (y, &val) in plane.iter().enumerate() {
                     if val > 0.0 {
                         for v in &mut slab[y * res..y * res + res] {
-                            *v = (*v as f64 + val) as f32;
+                            *v = match precision {
+                                Precision::Exact => (*v as f64 + val) as f32,
+                                Precision::Fast { .. } => *v + val as f32,
+                            };
+                        }
+                    }
+                }
+                if let Precision::Fast { iso } = precision {
+                    for (i, v) in slab.iter_mut().enumerate() {
+                        if (*v - iso).abs() < NEAR_ISO {
+                            *v = exact_sample(balls, &plane, i % res, i / res, z, size, strength, subtract);
                         }
                     }
                 }

@@ -219,11 +219,11 @@ pub struct ThreeBench {
 
 impl ThreeBench {
     /// The field of frame `frame` (with the floor plane), in mesh space [−1, 1).
-    pub fn field(&mut self, res: usize, blobs: usize, frame: usize) {
+    pub fn field(&mut self, res: usize, blobs: usize, frame: usize, precision: field::three::Precision) {
         let t = field::three::frame_time(frame);
         self.balls.clear();
         self.balls.extend((0..blobs).map(|i| field::three::ball_position(i, t)));
-        self.field.field(res, &self.balls, field::three::strength(blobs), true, &mut self.grid.values);
+        self.field.field(res, &self.balls, field::three::strength(blobs), true, precision, &mut self.grid.values);
         self.grid.n = res;
         self.grid.origin = Vec3::splat(-1.0);
         self.grid.step = 2.0 / res as f32;
@@ -335,6 +335,48 @@ mod tests {
         assert_eq!((t.components, t.euler), (2, 4), "{t:?}");
         let cap = mesh.vertices.iter().filter(|v| v.position[0] > 1.0).count();
         assert!(cap > 10, "the +x cap lies on the padding layer: {cap} vertices");
+    }
+
+    #[test]
+    fn the_fast_three_field_gives_the_exact_fields_mesh() {
+        use field::three::Precision;
+        for (res, blobs) in [(28, 10), (28, 50), (64, 20), (97, 13)] {
+            for frame in [0, 1, 37, 400] {
+                let (mut exact, mut fast) = (ThreeBench::default(), ThreeBench::default());
+                exact.field(res, blobs, frame, Precision::Exact);
+                fast.field(res, blobs, frame, Precision::Fast { iso: field::THREE_ISOLATION });
+                // Near the surface (values within a factor of 2 of the iso value) the f32 sum
+                // stays well inside NEAR_ISO of the exact one, as `Precision::Fast` claims.
+                let iso = field::THREE_ISOLATION;
+                let worst = exact
+                    .grid
+                    .values
+                    .iter()
+                    .zip(&fast.grid.values)
+                    .filter(|(a, _)| (iso * 0.5..iso * 2.0).contains(*a))
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f32::max);
+                assert!(worst < field::three::NEAR_ISO * 0.1, "res {res} blobs {blobs} frame {frame}: {worst}");
+                // Every sample on the same side of the iso value.
+                let sides =
+                    exact.grid.values.iter().zip(&fast.grid.values).filter(|(a, b)| (**a < iso) != (**b < iso)).count();
+                assert_eq!(sides, 0, "res {res} blobs {blobs} frame {frame}: {sides} samples changed side");
+                exact.polygonize();
+                fast.polygonize();
+                assert_eq!(exact.mesh.indices, fast.mesh.indices, "res {res} blobs {blobs} frame {frame}");
+                let moved = exact
+                    .mesh
+                    .vertices
+                    .iter()
+                    .zip(&fast.mesh.vertices)
+                    .map(|(a, b)| (Vec3::from(a.position) - Vec3::from(b.position)).length())
+                    .fold(0.0, f32::max);
+                assert!(
+                    moved < 1e-4 * exact.grid.step,
+                    "res {res}: vertices moved {moved} (field differs by ≤ {worst})"
+                );
+            }
+        }
     }
 
     #[test]

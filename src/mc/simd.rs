@@ -81,6 +81,32 @@ fn add_ball_row_avx2(row: &mut [f32], ax: &[f64], fy2: f64, fz2: f64, strength: 
     add_ball_row_plain(row, ax, fy2, fz2, strength, subtract)
 }
 
+/// The same in f32 (eight lanes a division instead of four): `v += max(0, s / (ax + fy2 +
+/// fz2) − sub)`. Not bit-identical to three.js; see `three::Precision::Fast`.
+pub fn add_ball_row_f32(row: &mut [f32], ax: &[f32], fy2: f32, fz2: f32, strength: f32, subtract: f32) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2, checked just above.
+        unsafe { add_ball_row_f32_avx2(row, ax, fy2, fz2, strength, subtract) };
+        return;
+    }
+    add_ball_row_f32_plain(row, ax, fy2, fz2, strength, subtract)
+}
+
+#[inline(always)]
+fn add_ball_row_f32_plain(row: &mut [f32], ax: &[f32], fy2: f32, fz2: f32, strength: f32, subtract: f32) {
+    for (v, &a) in row.iter_mut().zip(ax) {
+        let val = strength / (a + fy2 + fz2) - subtract;
+        *v += if val > 0.0 { val } else { 0.0 };
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn add_ball_row_f32_avx2(row: &mut [f32], ax: &[f32], fy2: f32, fz2: f32, strength: f32, subtract: f32) {
+    add_ball_row_f32_plain(row, ax, fy2, fz2, strength, subtract)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
