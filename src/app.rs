@@ -70,6 +70,8 @@ struct App {
     items: FrameItems,
     /// Print the Metaballs panel's control rectangles once (SINEW_LOG_WIDGETS=1).
     log_widgets: bool,
+    /// What the metaballs mesh on the GPU was made from (params, time, GPU path).
+    mb_last: Option<(mc::MetaballParams, f32, bool)>,
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.
@@ -122,6 +124,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         framed_mode: options.scene,
         items: FrameItems::default(),
         log_widgets: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
+        mb_last: None,
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -359,34 +362,43 @@ impl App {
                 mb.time += dt.min(0.1);
             }
             let field = mb.params.field(mb.time);
+            // Only a changed field is polygonized and uploaded again (a paused view costs nothing).
+            let key = (mb.params.clone(), mb.time, mb.gpu);
+            let changed = self.mb_last.as_ref() != Some(&key);
             let mesh = if mb.gpu {
-                let input = mc_gpu::closed_input(&field, mb.params.resolution);
-                let (vertices, triangles) = g.mc_gpu.run(&g.gpu, &input);
-                let (field_ms, poly_ms) = g.mc_gpu.last_timings();
-                mb.stats =
-                    mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 };
-                mb.stats_path = "gpu";
-                g.renderer.store.set_indirect(
-                    g.gpu_mesh,
-                    g.mc_gpu.vertex_buffer(),
-                    g.mc_gpu.index_buffer(),
-                    g.mc_gpu.indirect_buffer(),
-                );
+                if changed {
+                    let input = mc_gpu::closed_input(&field, mb.params.resolution);
+                    let (vertices, triangles) = g.mc_gpu.run(&g.gpu, &input);
+                    let (field_ms, poly_ms) = g.mc_gpu.last_timings();
+                    mb.stats =
+                        mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 };
+                    mb.stats_path = "gpu";
+                    // The compute path may have grown its buffers.
+                    g.renderer.store.set_indirect(
+                        g.gpu_mesh,
+                        g.mc_gpu.vertex_buffer(),
+                        g.mc_gpu.index_buffer(),
+                        g.mc_gpu.indirect_buffer(),
+                    );
+                }
                 g.gpu_mesh
             } else {
-                self.metaballs.update(&mb.params, mb.time);
-                mb.stats = self.metaballs.stats;
-                mb.stats_path = "cpu";
-                let m = &self.metaballs.mesh;
-                g.renderer.store.write(
-                    &g.gpu.device,
-                    &g.gpu.queue,
-                    g.cpu_mesh,
-                    bytemuck::cast_slice(&m.vertices),
-                    &m.indices,
-                );
+                if changed {
+                    self.metaballs.update(&mb.params, mb.time);
+                    mb.stats = self.metaballs.stats;
+                    mb.stats_path = "cpu";
+                    let m = &self.metaballs.mesh;
+                    g.renderer.store.write(
+                        &g.gpu.device,
+                        &g.gpu.queue,
+                        g.cpu_mesh,
+                        bytemuck::cast_slice(&m.vertices),
+                        &m.indices,
+                    );
+                }
                 g.cpu_mesh
             };
+            self.mb_last = Some(key);
             if mb.show_slice {
                 mc::slice::slice_field(&field, mb.params.resolution.min(96), mb.slice_at, &mut self.slice);
             }
