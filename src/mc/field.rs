@@ -452,6 +452,7 @@ pub mod three {
     #[derive(Default)]
     pub struct ThreeField {
         balls: Vec<Ball>,
+        coord: Vec<f64>,
     }
 
     impl ThreeField {
@@ -509,16 +510,20 @@ pub mod three {
             let layer = res * res;
             let balls = &self.balls;
             let threshold = strength / subtract;
+            // i / res, as three divides (exact; a multiply by 1/res would round differently).
+            self.coord.clear();
+            self.coord.extend((0..res).map(|i| i as f64 / size));
+            let coord = &self.coord;
             super::super::for_each_layer(out, layer, |z, slab| {
                 slab.fill(0.0);
                 for b in balls {
                     if z < b.lo[2] || z >= b.hi[2] {
                         continue;
                     }
-                    let fz = z as f64 / size - b.pos[2];
+                    let fz = coord[z] - b.pos[2];
                     let fz2 = fz * fz;
                     for y in b.lo[1]..b.hi[1] {
-                        let fy = y as f64 / size - b.pos[1];
+                        let fy = coord[y] - b.pos[1];
                         let fy2 = fy * fy;
                         // Only the part of the row inside the ball's sphere can add anything:
                         // outside [c − w, c + w] with w = √rem·size + 1, fx² exceeds rem by at
@@ -529,8 +534,9 @@ pub mod three {
                         }
                         let w = rem.sqrt() * size + 1.0;
                         let cx = b.pos[0] * size;
-                        let x0 = ((cx - w).floor().max(b.lo[0] as f64) as usize).min(b.hi[0].max(b.lo[0]));
-                        let x1 = ((cx + w).ceil().max(0.0) as usize).clamp(x0, b.hi[0].max(b.lo[0]));
+                        // Truncation is floor for the non-negative values kept; `+ 1` covers ceil.
+                        let x0 = ((cx - w).max(b.lo[0] as f64) as usize).min(b.hi[0].max(b.lo[0]));
+                        let x1 = ((cx + w).max(0.0) as usize + 1).clamp(x0, b.hi[0].max(b.lo[0]));
                         let (a0, a1) = (x0 - b.lo[0], x1 - b.lo[0]);
                         let row = &mut slab[y * res + x0..y * res + x1];
                         match precision {
@@ -559,9 +565,18 @@ pub mod three {
                     }
                 }
                 if let Precision::Fast { iso } = precision {
-                    for (i, v) in slab.iter_mut().enumerate() {
-                        if (*v - iso).abs() < NEAR_ISO {
-                            *v = exact_sample(balls, &plane, i % res, i / res, z, size, strength, subtract);
+                    for (c, chunk) in slab.chunks_mut(64).enumerate() {
+                        // A branch-free count first (vectorized): most chunks have no sample
+                        // near the iso value.
+                        let near = chunk.iter().map(|&v| ((v - iso).abs() < NEAR_ISO) as u32).sum::<u32>();
+                        if near == 0 {
+                            continue;
+                        }
+                        for (k, v) in chunk.iter_mut().enumerate() {
+                            if (*v - iso).abs() < NEAR_ISO {
+                                let i = c * 64 + k;
+                                *v = exact_sample(balls, &plane, i % res, i / res, z, size, strength, subtract);
+                            }
                         }
                     }
                 }

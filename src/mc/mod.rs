@@ -33,8 +33,13 @@ pub(crate) fn for_each_layer<T: Send>(data: &mut [T], layer: usize, f: impl Fn(u
     }
 }
 
-/// Grids with fewer values than this run on one thread.
-pub(crate) const PARALLEL_MIN: usize = 48 * 48 * 48;
+/// Layer loops (fields, classification) over grids with fewer values than this run on one
+/// thread; measured here, 2 threads start paying off at about 40³.
+pub(crate) const PARALLEL_MIN: usize = 40 * 40 * 40;
+
+/// The polygonizer splits into slabs only from this many grid values (about 72³): below it the
+/// stitching costs more than the second thread saves.
+pub(crate) const SLABS_MIN: usize = 72 * 72 * 72;
 
 /// A primitive combined with the blobs, as the panel and `--csg` name them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
@@ -381,9 +386,10 @@ mod tests {
 
     #[test]
     fn every_kernel_and_seed_gives_a_watertight_mesh_in_one_or_many_slabs() {
+        let mut slab_runs = 0;
         for kernel in Kernel::ALL {
             for seed in 0..4 {
-                for res in [16, 29, 50] {
+                for res in [16, 29, 80] {
                     let params =
                         MetaballParams { seed, ..MetaballParams::for_kernel(kernel, 3 + 5 * seed as usize, res) };
                     let field = params.field(seed as f32 * 1.7);
@@ -397,17 +403,18 @@ mod tests {
                     let pool = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap();
                     let mut multi = Mesh::default();
                     pool.install(|| {
-                        let big = grid.clone();
-                        // Pad to the parallel threshold so the slab path runs.
-                        if big.values.len() < PARALLEL_MIN {
+                        // Only grids past the slab threshold take the slab path (res 80 here).
+                        if grid.values.len() < SLABS_MIN {
                             return;
                         }
-                        Polygonizer::new().run(&big, 0.0, Region::all(big.n), Normals::Grid, &mut multi);
-                        assert_eq!(multi.vertices, single.vertices);
-                        assert_eq!(multi.indices, single.indices);
+                        Polygonizer::new().run(&grid, 0.0, Region::all(grid.n), Normals::Grid, &mut multi);
+                        assert_eq!(multi.vertices, single.vertices, "{kernel:?} seed {seed} res {res}");
+                        assert_eq!(multi.indices, single.indices, "{kernel:?} seed {seed} res {res}");
+                        slab_runs += 1;
                     });
                 }
             }
         }
+        assert_eq!(slab_runs, 12, "every res-80 field went through the slab path");
     }
 }

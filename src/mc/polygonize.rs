@@ -242,11 +242,8 @@ impl Polygonizer {
         self.classify(grid, iso, region);
         let cells = region.hi - region.lo;
         // Slabs of at least 16 layers, one per thread; small grids in one go.
-        let slabs = if n * n * n < super::PARALLEL_MIN {
-            1
-        } else {
-            rayon::current_num_threads().clamp(1, (cells / 16).max(1))
-        };
+        let slabs =
+            if n * n * n < super::SLABS_MIN { 1 } else { rayon::current_num_threads().clamp(1, (cells / 16).max(1)) };
         self.slabs.resize_with(slabs.max(self.slabs.len()), Slab::default);
         let inner = region.lo >= 1 && region.hi + 2 <= n;
         let ctx = Ctx { grid, iso, region, normals, words: self.words, bits: &self.bits, inner };
