@@ -137,7 +137,7 @@ fn a_metaballs_picture_shows_the_blobs_and_changes_with_the_arguments() {
     assert!(share > 0.05, "only {:.1}% clay-coloured pixels", share * 100.0);
     for (x, y) in [(2, 2), (317, 2)] {
         let p = plain.get_pixel(x, y).0;
-        assert!(!(p[0] as i32 > p[2] as i32 + 50), "corner ({x}, {y}) is clay: {p:?}");
+        assert!(p[0] as i32 <= p[2] as i32 + 50, "corner ({x}, {y}) is clay: {p:?}");
     }
     // One blob is smaller than twelve; a torus cut out of them removes surface; each changes
     // only that argument.

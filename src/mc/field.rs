@@ -482,8 +482,8 @@ pub mod three {
             });
             for (b, &pos) in self.balls.iter_mut().zip(balls) {
                 b.pos = pos;
-                for k in 0..3 {
-                    let c = pos[k] * size;
+                for (k, &p) in pos.iter().enumerate() {
+                    let c = p * size;
                     b.lo[k] = ((c - radius).floor().max(1.0)) as usize;
                     b.hi[k] = ((c + radius).floor().min(size - 1.0)).max(0.0) as usize;
                 }

@@ -326,6 +326,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::needless_range_loop)] // `case` is a bit pattern as much as an index
     fn every_case_is_a_set_of_discs_bounded_by_the_face_segments() {
         // Ambiguous faces: does the table cut off the two corners below the iso value?
         let mut rule: Option<bool> = None;

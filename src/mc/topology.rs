@@ -58,7 +58,8 @@ pub fn check(mesh: &Mesh, degenerate_area: f32) -> Topology {
         }
         let p = |i: u32| glam::Vec3::from(mesh.vertices[i as usize].position);
         let area = 0.5 * (p(b) - p(a)).cross(p(c) - p(a)).length();
-        if a == b || b == c || a == c || !(area >= degenerate_area) {
+        // NaN areas count as degenerate too.
+        if a == b || b == c || a == c || area.is_nan() || area < degenerate_area {
             degenerate += 1;
         }
         for (x, y) in [(a, b), (b, c)] {

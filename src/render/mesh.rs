@@ -268,10 +268,13 @@ impl MeshPipeline {
     }
 }
 
+/// A drawable primitive: its mesh in the store and its glTF material.
+type StoredPrimitive = (MeshId, Option<usize>);
+
 /// The scene's primitives in the mesh store, with their materials' bind groups.
 pub struct GpuScene {
-    /// Per mesh, per primitive: the store id and material (None: not drawable).
-    meshes: Vec<Vec<Option<(MeshId, Option<usize>)>>>,
+    /// Per mesh, per primitive (None: not drawable).
+    meshes: Vec<Vec<Option<StoredPrimitive>>>,
     /// One per material (textured or white), then a default one.
     material_groups: Vec<wgpu::BindGroup>,
     textured: Vec<bool>,
