@@ -22,11 +22,11 @@ SINEW_LOG_WIDGETS=1 "$bin" --scene metaballs >"$out/viewer.log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 for _ in $(seq 1 120); do
-  grep -q "first frame presented" "$out/viewer.log" 2>/dev/null && grep -q "widget pause" "$out/viewer.log" && break
+  grep -q "first frame presented" "$out/viewer.log" 2>/dev/null && grep -q "widget gpu" "$out/viewer.log" && break
   kill -0 $pid 2>/dev/null || { echo "viewer exited early:"; cat "$out/viewer.log"; exit 1; }
   sleep 0.5
 done
-grep -q "widget pause" "$out/viewer.log" || { echo "no widget positions within 60 s:"; cat "$out/viewer.log"; exit 1; }
+grep -q "widget gpu" "$out/viewer.log" || { echo "no widget positions within 60 s:"; cat "$out/viewer.log"; exit 1; }
 # "sinew: widget NAME X Y W H" -> the centre of a control, or a point on a slider's rail
 # (egui's rail is the first 100 points of the slider's rectangle).
 widget() { grep "widget $1 " "$out/viewer.log" | head -1 | awk '{print $4, $5, $6, $7}'; }
@@ -55,6 +55,11 @@ for x in 20 10 4 1; do xdotool mousemove $((rx + x)) $((ry + rh / 2)); sleep 0.0
 xdotool mouseup 1
 sleep 1.5
 import -window root "$out/mb-coarse.png"
+# Switch the same field to the GPU path (compute passes, drawn indirectly).
+read -r gx gy gw gh <<<"$(widget gpu)"
+xdotool mousemove $((gx + gw / 2)) $((gy + gh / 2)) click 1
+sleep 1.5
+import -window root "$out/mb-gpu.png"
 kill -0 $pid || { echo "viewer died during the test:"; cat "$out/viewer.log"; exit 1; }
 INNER
 echo "window_metaballs: screenshots in $out"

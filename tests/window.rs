@@ -138,5 +138,17 @@ fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
     eprintln!("metaballs window: resolution slider changed {faceted} px; clay {single} → {coarse_clay}");
     assert!(faceted > 300, "resolution slider changed only {faceted} px");
     assert!(coarse_clay * 2 > single && coarse_clay < single * 2, "the coarse blob is not the same blob");
+    // The GPU path draws the same blob (its normals come from the grid, so shading differs a
+    // little): about the same clay area, and not the CPU picture pixel for pixel.
+    let gpu = shot("gpu");
+    let gpu_clay = clay_pixels(&gpu);
+    eprintln!(
+        "metaballs window: GPU path clay {gpu_clay} px, {} px differ from the CPU path",
+        view_diff(&coarse, &gpu)
+    );
+    assert!(
+        gpu_clay * 10 > coarse_clay * 8 && gpu_clay * 10 < coarse_clay * 12,
+        "GPU path: {gpu_clay} vs {coarse_clay} px"
+    );
     assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
 }

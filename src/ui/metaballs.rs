@@ -105,9 +105,9 @@ pub fn metaballs_panel(ui: &mut egui::Ui, state: &mut MetaballPanel, slice: &Sli
             ui.separator();
             ui.horizontal(|ui| {
                 ui.label("path");
-                ui.selectable_value(&mut state.gpu, false, "CPU");
+                rects.push(("cpu", ui.selectable_value(&mut state.gpu, false, "CPU").rect));
                 ui.add_enabled_ui(state.gpu_available, |ui| {
-                    ui.selectable_value(&mut state.gpu, true, "GPU");
+                    rects.push(("gpu", ui.selectable_value(&mut state.gpu, true, "GPU").rect));
                 });
             });
             ui.add_enabled(state.wireframe_available, egui::Checkbox::new(&mut state.wireframe, "wireframe"));
