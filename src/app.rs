@@ -13,11 +13,17 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::camera::{Camera, DragKind};
+use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
-use crate::render::{FrameInput, Gpu, LineVertex, Renderer, SkinningMode, egui_pass, gpu};
+use crate::render::mc_gpu::{self, GpuMarchingCubes};
+use crate::render::{
+    DrawItem, FrameInput, FrameItems, Gpu, LineVertex, Material, MeshId, ModelOptions, Renderer, VertexFormat,
+    egui_pass, gpu,
+};
 use crate::skeleton::{self, JointMarker};
-use crate::ui::{self, ClipInfo, PanelState};
+use crate::ui::{self, ClipInfo, MetaballPanel, PanelState};
+use crate::view::{self, SceneMode, SkinningMode};
 
 /// Everything that exists only while a window does.
 struct Gfx {
@@ -28,6 +34,10 @@ struct Gfx {
     renderer: Renderer,
     egui_state: egui_winit::State,
     egui_renderer: egui_wgpu::Renderer,
+    /// The metaballs surface: rewritten by the CPU path, or written by the compute passes.
+    cpu_mesh: MeshId,
+    gpu_mesh: MeshId,
+    mc_gpu: GpuMarchingCubes,
 }
 
 struct App {
@@ -52,6 +62,16 @@ struct App {
     press: Option<Vec2>,
     /// Whether the last frame was split, to reframe when a view's width halves or doubles.
     was_split: bool,
+    metaballs: Metaballs,
+    mb_panel: MetaballPanel,
+    slice: mc::slice::Slice,
+    /// The scene mode the camera and grid were last framed for.
+    framed_mode: SceneMode,
+    items: FrameItems,
+    /// Print the Metaballs panel's control rectangles once (SINEW_LOG_WIDGETS=1).
+    log_widgets: bool,
+    /// What the metaballs mesh on the GPU was made from (params, time, GPU path).
+    mb_last: Option<(mc::MetaballParams, f32, bool)>,
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.
@@ -64,8 +84,15 @@ fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
         .collect()
 }
 
+/// How the viewer starts.
+#[derive(Clone, Debug, Default)]
+pub struct ViewerOptions {
+    /// What the 3D view shows first.
+    pub scene: SceneMode,
+}
+
 /// Opens the viewer on `model` and runs until the window closes.
-pub fn run(model: Model) -> Result<(), String> {
+pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
     let event_loop = EventLoop::new().map_err(|e| format!("cannot open a window: {e}"))?;
     let panel = PanelState::new(model.scene.summary(), joint_list(&model));
     let mut app = App {
@@ -91,6 +118,13 @@ pub fn run(model: Model) -> Result<(), String> {
         overlay: Vec::new(),
         press: None,
         was_split: false,
+        metaballs: Metaballs::default(),
+        mb_panel: MetaballPanel { scene: options.scene, ..MetaballPanel::default() },
+        slice: mc::slice::Slice::default(),
+        framed_mode: options.scene,
+        items: FrameItems::default(),
+        log_widgets: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
+        mb_last: None,
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -143,6 +177,11 @@ impl App {
         );
         let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, format, egui_wgpu::RendererOptions::default());
         self.panel.adapter = gpu.adapter_name();
+        let cpu_mesh = renderer.store.add_dynamic(VertexFormat::Plain);
+        let gpu_mesh = renderer.store.add_dynamic(VertexFormat::Plain);
+        let mc_gpu = GpuMarchingCubes::new(&gpu.device);
+        self.mb_panel.gpu_available = true;
+        self.mb_panel.wireframe_available = renderer.has_wireframe();
         self.camera.set_home(&self.model.bounds, aspect(&config));
         eprintln!(
             "sinew: window open on {} ({}x{}, {}x MSAA)",
@@ -151,7 +190,7 @@ impl App {
             config.height,
             renderer.sample_count()
         );
-        Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer })
+        Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer, cpu_mesh, gpu_mesh, mc_gpu })
     }
 
     /// Loads `path`; on failure the current model stays and the banner explains why.
@@ -169,7 +208,10 @@ impl App {
                 if let Some(g) = &mut self.gfx {
                     g.renderer.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
                     g.window.set_title(&format!("sinew — {}", self.model.scene.name));
-                    self.camera.set_home(&self.model.bounds, self.view_aspect());
+                    self.framed_mode = self.mb_panel.scene;
+                    let bounds = view::view_bounds(self.framed_mode, &self.model.bounds);
+                    g.renderer.set_grid(&g.gpu, &bounds);
+                    self.camera.set_home(&bounds, self.view_aspect());
                 }
                 eprintln!("sinew: opened {}", path.display());
             }
@@ -238,9 +280,11 @@ impl App {
         let hovered = self.hovered.map(|i| self.model.scene.nodes[self.markers[i].node].name.as_str());
         let mouse = self.mouse;
         let mut ui_free = egui::Rect::NOTHING;
+        let (mb_panel, slice) = (&mut self.mb_panel, &self.slice);
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
             ui::timeline_panel(ui, clips, playback);
+            ui::metaballs_panel(ui, mb_panel, slice);
             ui_free = ui.available_rect_before_wrap();
             let ppp = ui.ctx().pixels_per_point();
             if panel.skinning == SkinningMode::Split {
@@ -259,15 +303,27 @@ impl App {
             }
         });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
+        if self.log_widgets && !self.mb_panel.widget_rects.is_empty() {
+            // Physical pixels, for scripts/window_metaballs.sh.
+            self.log_widgets = false;
+            let ppp = out.pixels_per_point;
+            for (name, r) in &self.mb_panel.widget_rects {
+                let [x, y, w, h] = rect_px(*r, ppp);
+                eprintln!("sinew: widget {name} {x:.0} {y:.0} {w:.0} {h:.0}");
+            }
+        }
         let (w, h) = (g.config.width as f32, g.config.height as f32);
         let [x0, y0, vw, vh] = rect_px(ui_free, out.pixels_per_point);
         let (x0, y0) = (x0.clamp(0.0, w - 1.0), y0.clamp(0.0, h - 1.0));
         self.view_rect = [x0, y0, vw.clamp(1.0, w - x0), vh.clamp(1.0, h - y0)];
         let first = split_rects(self.view_rect, self.panel.skinning)[0];
         let a = first[2].max(1.0) / first[3].max(1.0);
-        if self.frames == 0 {
-            // Only now is the 3D view's size known: frame the model in it.
-            self.camera.set_home(&self.model.bounds, a);
+        if self.frames == 0 || self.mb_panel.scene != self.framed_mode {
+            // Only now is the 3D view's size known (or what it shows changed): frame it.
+            self.framed_mode = self.mb_panel.scene;
+            let bounds = view::view_bounds(self.framed_mode, &self.model.bounds);
+            g.renderer.set_grid(&g.gpu, &bounds);
+            self.camera.set_home(&bounds, a);
         }
         let split = self.panel.skinning == SkinningMode::Split;
         if split != self.was_split {
@@ -288,13 +344,86 @@ impl App {
             skeleton::skeleton_lines(&self.markers, self.camera.scene_radius, weight, &mut self.overlay);
         }
         let size = (g.config.width, g.config.height);
+        let items = &mut self.items;
+        items.clear();
+        let mode = self.mb_panel.scene;
+        if mode.shows_character() {
+            let opts = ModelOptions {
+                dqs: self.panel.skinning != SkinningMode::Lbs,
+                weight_joint: weight,
+                ..ModelOptions::default()
+            };
+            g.renderer.push_model(items, &self.model.scene, &self.model.globals, &opts);
+        }
+        if mode.shows_metaballs() {
+            let mb = &mut self.mb_panel;
+            // Space pauses everything; the panel's checkbox pauses the blobs alone.
+            if !mb.paused && self.playback.playing {
+                mb.time += dt.min(0.1);
+            }
+            let field = mb.params.field(mb.time);
+            // Only a changed field is polygonized and uploaded again (a paused view costs nothing).
+            let key = (mb.params.clone(), mb.time, mb.gpu);
+            let changed = self.mb_last.as_ref() != Some(&key);
+            let mesh = if mb.gpu {
+                if changed {
+                    let input = mc_gpu::closed_input(&field, mb.params.resolution);
+                    let (vertices, triangles) = g.mc_gpu.run(&g.gpu, &input);
+                    let (field_ms, poly_ms) = g.mc_gpu.last_timings();
+                    mb.stats =
+                        mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 };
+                    mb.stats_path = "gpu";
+                    // The compute path may have grown its buffers.
+                    g.renderer.store.set_indirect(
+                        g.gpu_mesh,
+                        g.mc_gpu.vertex_buffer(),
+                        g.mc_gpu.index_buffer(),
+                        g.mc_gpu.indirect_buffer(),
+                    );
+                }
+                g.gpu_mesh
+            } else {
+                if changed {
+                    self.metaballs.update(&mb.params, mb.time);
+                    mb.stats = self.metaballs.stats;
+                    mb.stats_path = "cpu";
+                    let m = &self.metaballs.mesh;
+                    g.renderer.store.write(
+                        &g.gpu.device,
+                        &g.gpu.queue,
+                        g.cpu_mesh,
+                        bytemuck::cast_slice(&m.vertices),
+                        &m.indices,
+                    );
+                }
+                g.cpu_mesh
+            };
+            self.mb_last = Some(key);
+            if mb.show_slice {
+                mc::slice::slice_field(&field, mb.params.resolution.min(96), mb.slice_at, &mut self.slice);
+            }
+            items.items.push(DrawItem {
+                mesh,
+                transform: view::metaball_transform(mode, &self.model.bounds),
+                material: Material {
+                    base_color: crate::render::METABALL_COLOR,
+                    flat: mb.flat,
+                    wireframe: mb.wireframe,
+                    ..Material::default()
+                },
+                skin: None,
+            });
+        }
+        if self.panel.show_grid {
+            g.renderer.push_grid(items);
+        }
+        g.renderer.push_overlay(&g.gpu, items, &self.overlay);
         let input = FrameInput {
-            show_grid: self.panel.show_grid,
+            items: &items.items,
+            palettes: &items.palettes,
+            camera: &self.camera,
             viewport: Some(self.view_rect),
             skinning: self.panel.skinning,
-            weight_joint: weight,
-            overlay: &self.overlay,
-            ..FrameInput::new(&self.model.scene, &self.model.globals, &self.camera)
         };
         g.renderer.prepare(&g.gpu, &input, size);
         let mut encoder =
@@ -454,6 +583,12 @@ impl ApplicationHandler for App {
                     Key::Character("3") => self.panel.skinning = SkinningMode::Split,
                     Key::Character(c) if c.eq_ignore_ascii_case("b") => self.panel.show_skeleton ^= true,
                     Key::Character(c) if c.eq_ignore_ascii_case("w") => self.panel.weight_view ^= true,
+                    Key::Character(c) if c.eq_ignore_ascii_case("m") => {
+                        // Character → metaballs → both.
+                        let all = SceneMode::ALL;
+                        let i = all.iter().position(|&m| m == self.mb_panel.scene).unwrap_or(0);
+                        self.mb_panel.scene = all[(i + 1) % all.len()];
+                    }
                     Key::Named(NamedKey::Space) => {
                         let d = self.clip_duration();
                         self.playback.toggle(d);

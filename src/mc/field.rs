@@ -52,12 +52,25 @@ pub struct Blob {
 /// An implicit primitive; `value` is its signed distance (negative inside).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Primitive {
-    Sphere { center: Vec3, radius: f32 },
+    Sphere {
+        center: Vec3,
+        radius: f32,
+    },
     /// About the Y axis through `center`.
-    Torus { center: Vec3, major: f32, minor: f32 },
+    Torus {
+        center: Vec3,
+        major: f32,
+        minor: f32,
+    },
     /// The half-space `n·p < offset` is inside.
-    Plane { normal: Vec3, offset: f32 },
-    Box { center: Vec3, half: Vec3 },
+    Plane {
+        normal: Vec3,
+        offset: f32,
+    },
+    Box {
+        center: Vec3,
+        half: Vec3,
+    },
 }
 
 impl Primitive {
@@ -360,7 +373,7 @@ pub fn sample_closed(field: &MetaballField, res: usize, grid: &mut Grid) {
 
 /// three.js's benchmark scene, exactly as `../shared/peers/README.md` defines it.
 pub mod three {
-    
+
     /// Ball `i`'s Lissajous position at simulation time `t`, in the unit cube.
     pub fn ball_position(i: usize, t: f64) -> [f64; 3] {
         let i = i as f64;
@@ -382,6 +395,23 @@ pub mod three {
         f as f64 / 120.0
     }
 
+    /// How [`ThreeField::field`] computes.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub enum Precision {
+        /// three.js's f64 arithmetic in its order, stored to f32: bit-identical values.
+        Exact,
+        /// f32 arithmetic (twice the lanes per division), then every sample within
+        /// [`NEAR_ISO`] of `iso` is recomputed exactly. The f32 sum differs from the exact one
+        /// by less than 5e-4 where the field is near 80 (each of ≤ 51 terms is ≤ 92 there, with
+        /// a relative error of a few f32 ulps, plus one rounding per term), far inside
+        /// NEAR_ISO, so every sample is on the same side of `iso` as in three.js and the mesh
+        /// has the same cells, cases and triangles; vertex positions move by ~1e-7.
+        Fast { iso: f32 },
+    }
+
+    /// Samples closer than this to the iso value are recomputed exactly in `Precision::Fast`.
+    pub const NEAR_ISO: f32 = 0.01;
+
     /// Per-ball box and the squares of its x offsets, made once per frame.
     struct Ball {
         pos: [f64; 3],
@@ -389,12 +419,40 @@ pub mod three {
         hi: [usize; 3],
         /// 1e-6 + fx² for x in lo..hi, in three's evaluation order.
         ax: Vec<f64>,
+        /// The same rounded to f32 (fast path).
+        ax32: Vec<f32>,
     }
 
-    /// Reusable scratch for [`field`].
+    /// One sample as three.js computes it: each ball whose box holds it, in order, then the
+    /// floor, in f64 with a store to f32 after each addition.
+    #[allow(clippy::too_many_arguments)]
+    fn exact_sample(balls: &[Ball], plane: &[f64], x: usize, y: usize, z: usize, size: f64, s: f64, sub: f64) -> f32 {
+        let mut v = 0.0f32;
+        for b in balls {
+            let inside =
+                (b.lo[0]..b.hi[0]).contains(&x) && (b.lo[1]..b.hi[1]).contains(&y) && (b.lo[2]..b.hi[2]).contains(&z);
+            if !inside {
+                continue;
+            }
+            let (fy, fz) = (y as f64 / size - b.pos[1], z as f64 / size - b.pos[2]);
+            let val = s / (b.ax[x - b.lo[0]] + fy * fy + fz * fz) - sub;
+            if val > 0.0 {
+                v = (v as f64 + val) as f32;
+            }
+        }
+        if let Some(&val) = plane.get(y)
+            && val > 0.0
+        {
+            v = (v as f64 + val) as f32;
+        }
+        v
+    }
+
+    /// Reusable scratch for [`ThreeField::field`].
     #[derive(Default)]
     pub struct ThreeField {
         balls: Vec<Ball>,
+        coord: Vec<f64>,
     }
 
     impl ThreeField {
@@ -402,16 +460,30 @@ pub mod three {
         /// f64 arithmetic in the same order, stored into f32 as a Float32Array does, so the
         /// field is bit-identical to three.js's. Slabs of z run in parallel; every voxel still
         /// sees the balls in order.
-        pub fn field(&mut self, res: usize, balls: &[[f64; 3]], strength: f64, floor: bool, out: &mut Vec<f32>) {
+        pub fn field(
+            &mut self,
+            res: usize,
+            balls: &[[f64; 3]],
+            strength: f64,
+            floor: bool,
+            precision: Precision,
+            out: &mut Vec<f32>,
+        ) {
             let size = res as f64;
             let subtract = super::THREE_SUBTRACT as f64;
             out.resize(res * res * res, 0.0);
             let radius = size * (strength / subtract).sqrt();
-            self.balls.resize_with(balls.len(), || Ball { pos: [0.0; 3], lo: [0; 3], hi: [0; 3], ax: Vec::new() });
+            self.balls.resize_with(balls.len(), || Ball {
+                pos: [0.0; 3],
+                lo: [0; 3],
+                hi: [0; 3],
+                ax: Vec::new(),
+                ax32: Vec::new(),
+            });
             for (b, &pos) in self.balls.iter_mut().zip(balls) {
                 b.pos = pos;
-                for k in 0..3 {
-                    let c = pos[k] * size;
+                for (k, &p) in pos.iter().enumerate() {
+                    let c = p * size;
                     b.lo[k] = ((c - radius).floor().max(1.0)) as usize;
                     b.hi[k] = ((c + radius).floor().min(size - 1.0)).max(0.0) as usize;
                 }
@@ -420,6 +492,8 @@ pub mod three {
                     let fx = x as f64 / size - pos[0];
                     0.000001 + fx * fx
                 }));
+                b.ax32.clear();
+                b.ax32.extend(b.ax.iter().map(|&a| a as f32));
             }
             let plane: Vec<f64> = if floor {
                 let dist = (size * (2.0f64 / 12.0).sqrt()).min(size);
@@ -436,16 +510,20 @@ pub mod three {
             let layer = res * res;
             let balls = &self.balls;
             let threshold = strength / subtract;
+            // i / res, as three divides (exact; a multiply by 1/res would round differently).
+            self.coord.clear();
+            self.coord.extend((0..res).map(|i| i as f64 / size));
+            let coord = &self.coord;
             super::super::for_each_layer(out, layer, |z, slab| {
                 slab.fill(0.0);
                 for b in balls {
                     if z < b.lo[2] || z >= b.hi[2] {
                         continue;
                     }
-                    let fz = z as f64 / size - b.pos[2];
+                    let fz = coord[z] - b.pos[2];
                     let fz2 = fz * fz;
                     for y in b.lo[1]..b.hi[1] {
-                        let fy = y as f64 / size - b.pos[1];
+                        let fy = coord[y] - b.pos[1];
                         let fy2 = fy * fy;
                         // Only the part of the row inside the ball's sphere can add anything:
                         // outside [c − w, c + w] with w = √rem·size + 1, fx² exceeds rem by at
@@ -456,17 +534,49 @@ pub mod three {
                         }
                         let w = rem.sqrt() * size + 1.0;
                         let cx = b.pos[0] * size;
-                        let x0 = ((cx - w).floor().max(b.lo[0] as f64) as usize).min(b.hi[0].max(b.lo[0]));
-                        let x1 = ((cx + w).ceil().max(0.0) as usize).clamp(x0, b.hi[0].max(b.lo[0]));
+                        // Truncation is floor for the non-negative values kept; `+ 1` covers ceil.
+                        let x0 = ((cx - w).max(b.lo[0] as f64) as usize).min(b.hi[0].max(b.lo[0]));
+                        let x1 = ((cx + w).max(0.0) as usize + 1).clamp(x0, b.hi[0].max(b.lo[0]));
                         let (a0, a1) = (x0 - b.lo[0], x1 - b.lo[0]);
                         let row = &mut slab[y * res + x0..y * res + x1];
-                        super::super::simd::add_ball_row(row, &b.ax[a0..a1], fy2, fz2, strength, subtract);
+                        match precision {
+                            Precision::Exact => {
+                                super::super::simd::add_ball_row(row, &b.ax[a0..a1], fy2, fz2, strength, subtract)
+                            }
+                            Precision::Fast { .. } => super::super::simd::add_ball_row_f32(
+                                row,
+                                &b.ax32[a0..a1],
+                                fy2 as f32,
+                                fz2 as f32,
+                                strength as f32,
+                                subtract as f32,
+                            ),
+                        }
                     }
                 }
                 for (y, &val) in plane.iter().enumerate() {
                     if val > 0.0 {
                         for v in &mut slab[y * res..y * res + res] {
-                            *v = (*v as f64 + val) as f32;
+                            *v = match precision {
+                                Precision::Exact => (*v as f64 + val) as f32,
+                                Precision::Fast { .. } => *v + val as f32,
+                            };
+                        }
+                    }
+                }
+                if let Precision::Fast { iso } = precision {
+                    for (c, chunk) in slab.chunks_mut(64).enumerate() {
+                        // A branch-free count first (vectorized): most chunks have no sample
+                        // near the iso value.
+                        let near = chunk.iter().map(|&v| ((v - iso).abs() < NEAR_ISO) as u32).sum::<u32>();
+                        if near == 0 {
+                            continue;
+                        }
+                        for (k, v) in chunk.iter_mut().enumerate() {
+                            if (*v - iso).abs() < NEAR_ISO {
+                                let i = c * 64 + k;
+                                *v = exact_sample(balls, &plane, i % res, i / res, z, size, strength, subtract);
+                            }
                         }
                     }
                 }

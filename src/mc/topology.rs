@@ -5,6 +5,12 @@ use std::collections::HashMap;
 
 use super::polygonize::Mesh;
 
+/// The area, in cell faces (step²), under which a marching-cubes triangle counts as
+/// degenerate. Crossings are kept [`super::polygonize::T_EPS`] (1e-4) of an edge away from its
+/// ends, so two vertices of a triangle are never closer than about 1e-4 cells; thin slivers
+/// of MC's near-corner cases still go down to about 1e-8 cell faces.
+pub const DEGENERATE_AREA: f32 = 1e-10;
+
 /// What [`check`] found.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Topology {
@@ -52,7 +58,8 @@ pub fn check(mesh: &Mesh, degenerate_area: f32) -> Topology {
         }
         let p = |i: u32| glam::Vec3::from(mesh.vertices[i as usize].position);
         let area = 0.5 * (p(b) - p(a)).cross(p(c) - p(a)).length();
-        if a == b || b == c || a == c || !(area >= degenerate_area) {
+        // NaN areas count as degenerate too.
+        if a == b || b == c || a == c || area.is_nan() || area < degenerate_area {
             degenerate += 1;
         }
         for (x, y) in [(a, b), (b, c)] {

@@ -985,7 +985,7 @@ mod tests {
         let mut mc = GpuMarchingCubes::new(&gpu.device);
         for (res, expected) in [(28, 3206), (64, 18014)] {
             let mut bench = ThreeBench::default();
-            bench.field(res, 10, 0);
+            bench.field(res, 10, 0, three::Precision::Exact);
             bench.polygonize();
             assert_eq!(bench.mesh.triangle_count(), expected, "res {res}: CPU vs three.js");
             let grid = &bench.grid;
