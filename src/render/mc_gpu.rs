@@ -749,6 +749,9 @@ fn describe_three(res: usize, balls: &[[f64; 3]], strength: f64, floor: bool, de
 /// (frame 0 untimed, 20 warm-up frames, then the timed ones), field and polygonize timed on
 /// the GPU, the whole frame by the wall clock.
 pub fn run_bench(opts: &McBenchOptions) -> Result<McBenchReport, String> {
+    if opts.exact {
+        return Err("--exact is the CPU's f64 field; the GPU path evaluates the field in f32".into());
+    }
     let gpu = Gpu::headless().map_err(|e| e.to_string())?;
     let (res, blobs) = (opts.res, opts.blobs);
     let limit = gpu.device.limits().max_storage_buffer_binding_size;
@@ -781,6 +784,7 @@ pub fn run_bench(opts: &McBenchOptions) -> Result<McBenchReport, String> {
         vertices_t0: vertices,
         position_sum_t0: position_sum(&mc.read_mesh(&gpu)),
         cells_polygonized: res.saturating_sub(3).pow(3),
+        field_precision: "f32".into(),
         ..Default::default()
     };
     for f in 1..=20 {
