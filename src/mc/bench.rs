@@ -43,14 +43,16 @@ pub struct McBenchReport {
 
 impl McBenchReport {
     pub fn summary(&self) -> String {
+        let how = if self.path == "cpu" {
+            format!("cpu, {} thread{}", self.threads, if self.threads == 1 { "" } else { "s" })
+        } else {
+            self.path.clone()
+        };
         format!(
-            "metaballs res {} blobs {} ({}, {} thread{}, {} field): {:.3} ms/frame median (p10 {:.3}, p90 {:.3}); \
+            "metaballs res {} blobs {} ({how}, {} field): {:.3} ms/frame median (p10 {:.3}, p90 {:.3}); \
              field {:.3} ms, polygonize {:.3} ms; {} triangles, {} vertices at t=0 over {} cells; {} frames",
             self.res,
             self.blobs,
-            self.path,
-            self.threads,
-            if self.threads == 1 { "" } else { "s" },
             self.field_precision,
             self.ms_median,
             self.ms_p10,

@@ -412,6 +412,8 @@ pub mod three {
     /// Samples closer than this to the iso value are recomputed exactly in `Precision::Fast`.
     pub const NEAR_ISO: f32 = 0.01;
 
+    use super::super::simd;
+
     /// Per-ball box and the squares of its x offsets, made once per frame.
     struct Ball {
         pos: [f64; 3],
@@ -446,6 +448,108 @@ pub mod three {
             v = (v as f64 + val) as f32;
         }
         v
+    }
+
+    /// One frame's inputs to a z layer of the field.
+    struct LayerJob<'a> {
+        res: usize,
+        size: f64,
+        strength: f64,
+        subtract: f64,
+        /// strength / subtract: r² inside which a ball adds anything.
+        threshold: f64,
+        precision: Precision,
+        balls: &'a [Ball],
+        plane: &'a [f64],
+        coord: &'a [f64],
+    }
+
+    impl LayerJob<'_> {
+        /// Layer `z`, with the whole loop nest compiled for AVX2 when the CPU has it: one
+        /// dispatch per layer, so the short rows of a small grid pay no call per row.
+        fn run(&self, z: usize, slab: &mut [f32]) {
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2, checked just above.
+                unsafe { self.run_avx2(z, slab) };
+                return;
+            }
+            self.layer(z, slab)
+        }
+
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2")]
+        fn run_avx2(&self, z: usize, slab: &mut [f32]) {
+            self.layer(z, slab)
+        }
+
+        #[inline(always)]
+        fn layer(&self, z: usize, slab: &mut [f32]) {
+            let LayerJob { res, size, strength, subtract, threshold, precision, balls, plane, coord } = *self;
+            slab.fill(0.0);
+            for b in balls {
+                if z < b.lo[2] || z >= b.hi[2] {
+                    continue;
+                }
+                let fz = coord[z] - b.pos[2];
+                let fz2 = fz * fz;
+                for y in b.lo[1]..b.hi[1] {
+                    let fy = coord[y] - b.pos[1];
+                    let fy2 = fy * fy;
+                    // Only the part of the row inside the ball's sphere can add anything:
+                    // outside [c − w, c + w] with w = √rem·size + 1, fx² exceeds rem by at
+                    // least 2√rem/size + 1/size², far beyond rounding, so val < 0 there.
+                    let rem = threshold - fy2 - fz2;
+                    if rem <= 0.0 {
+                        continue;
+                    }
+                    let w = rem.sqrt() * size + 1.0;
+                    let cx = b.pos[0] * size;
+                    // Truncation is floor for the non-negative values kept; `+ 1` covers ceil.
+                    let x0 = ((cx - w).max(b.lo[0] as f64) as usize).min(b.hi[0].max(b.lo[0]));
+                    let x1 = ((cx + w).max(0.0) as usize + 1).clamp(x0, b.hi[0].max(b.lo[0]));
+                    let (a0, a1) = (x0 - b.lo[0], x1 - b.lo[0]);
+                    let row = &mut slab[y * res + x0..y * res + x1];
+                    match precision {
+                        Precision::Exact => simd::add_ball_row(row, &b.ax[a0..a1], fy2, fz2, strength, subtract),
+                        Precision::Fast { .. } => simd::add_ball_row_f32(
+                            row,
+                            &b.ax32[a0..a1],
+                            fy2 as f32,
+                            fz2 as f32,
+                            strength as f32,
+                            subtract as f32,
+                        ),
+                    }
+                }
+            }
+            for (y, &val) in plane.iter().enumerate() {
+                if val > 0.0 {
+                    for v in &mut slab[y * res..y * res + res] {
+                        *v = match precision {
+                            Precision::Exact => (*v as f64 + val) as f32,
+                            Precision::Fast { .. } => *v + val as f32,
+                        };
+                    }
+                }
+            }
+            if let Precision::Fast { iso } = precision {
+                for (c, chunk) in slab.chunks_mut(64).enumerate() {
+                    // A branch-free count first (vectorized): most chunks have no sample
+                    // near the iso value.
+                    let near = chunk.iter().map(|&v| ((v - iso).abs() < NEAR_ISO) as u32).sum::<u32>();
+                    if near == 0 {
+                        continue;
+                    }
+                    for (k, v) in chunk.iter_mut().enumerate() {
+                        if (*v - iso).abs() < NEAR_ISO {
+                            let i = c * 64 + k;
+                            *v = exact_sample(balls, plane, i % res, i / res, z, size, strength, subtract);
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// Reusable scratch for [`ThreeField::field`].
@@ -514,73 +618,8 @@ pub mod three {
             self.coord.clear();
             self.coord.extend((0..res).map(|i| i as f64 / size));
             let coord = &self.coord;
-            super::super::for_each_layer(out, layer, |z, slab| {
-                slab.fill(0.0);
-                for b in balls {
-                    if z < b.lo[2] || z >= b.hi[2] {
-                        continue;
-                    }
-                    let fz = coord[z] - b.pos[2];
-                    let fz2 = fz * fz;
-                    for y in b.lo[1]..b.hi[1] {
-                        let fy = coord[y] - b.pos[1];
-                        let fy2 = fy * fy;
-                        // Only the part of the row inside the ball's sphere can add anything:
-                        // outside [c − w, c + w] with w = √rem·size + 1, fx² exceeds rem by at
-                        // least 2√rem/size + 1/size², far beyond rounding, so val < 0 there.
-                        let rem = threshold - fy2 - fz2;
-                        if rem <= 0.0 {
-                            continue;
-                        }
-                        let w = rem.sqrt() * size + 1.0;
-                        let cx = b.pos[0] * size;
-                        // Truncation is floor for the non-negative values kept; `+ 1` covers ceil.
-                        let x0 = ((cx - w).max(b.lo[0] as f64) as usize).min(b.hi[0].max(b.lo[0]));
-                        let x1 = ((cx + w).max(0.0) as usize + 1).clamp(x0, b.hi[0].max(b.lo[0]));
-                        let (a0, a1) = (x0 - b.lo[0], x1 - b.lo[0]);
-                        let row = &mut slab[y * res + x0..y * res + x1];
-                        match precision {
-                            Precision::Exact => {
-                                super::super::simd::add_ball_row(row, &b.ax[a0..a1], fy2, fz2, strength, subtract)
-                            }
-                            Precision::Fast { .. } => super::super::simd::add_ball_row_f32(
-                                row,
-                                &b.ax32[a0..a1],
-                                fy2 as f32,
-                                fz2 as f32,
-                                strength as f32,
-                                subtract as f32,
-                            ),
-                        }
-                    }
-                }
-                for (y, &val) in plane.iter().enumerate() {
-                    if val > 0.0 {
-                        for v in &mut slab[y * res..y * res + res] {
-                            *v = match precision {
-                                Precision::Exact => (*v as f64 + val) as f32,
-                                Precision::Fast { .. } => *v + val as f32,
-                            };
-                        }
-                    }
-                }
-                if let Precision::Fast { iso } = precision {
-                    for (c, chunk) in slab.chunks_mut(64).enumerate() {
-                        // A branch-free count first (vectorized): most chunks have no sample
-                        // near the iso value.
-                        let near = chunk.iter().map(|&v| ((v - iso).abs() < NEAR_ISO) as u32).sum::<u32>();
-                        if near == 0 {
-                            continue;
-                        }
-                        for (k, v) in chunk.iter_mut().enumerate() {
-                            if (*v - iso).abs() < NEAR_ISO {
-                                let i = c * 64 + k;
-                                *v = exact_sample(balls, &plane, i % res, i / res, z, size, strength, subtract);
-                            }
-                        }
-                    }
-                }
-            });
+            let job = LayerJob { res, size, strength, subtract, threshold, precision, balls, plane: &plane, coord };
+            super::super::for_each_layer(out, layer, |z, slab| job.run(z, slab));
         }
     }
 }

@@ -234,10 +234,11 @@ impl ThreeBench {
         self.grid.step = 2.0 / res as f32;
     }
 
-    /// Marching cubes over three's cells `[1, res−3]³`, normals by central differences.
+    /// Marching cubes over three's cells `[1, res−3]³`, normals by central differences left
+    /// unnormalized, as three.js leaves them (the shader normalizes).
     pub fn polygonize(&mut self) {
         let region = Region::three(self.grid.n);
-        self.polygonizer.run(&self.grid, field::THREE_ISOLATION, region, Normals::Grid, &mut self.mesh);
+        self.polygonizer.run(&self.grid, field::THREE_ISOLATION, region, Normals::GridUnnormalized, &mut self.mesh);
     }
 }
 

@@ -61,11 +61,13 @@ impl Region {
     }
 }
 
-/// Vertex normals: from the grid by central differences (what three.js and VTK do), or none
+/// Vertex normals: from the grid by central differences (what three.js and VTK do), unit
+/// length or as the differences come (three.js's, left for the shader to normalize), or none
 /// (the caller fills them, e.g. analytically from the field).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Normals {
     Grid,
+    GridUnnormalized,
     None,
 }
 
@@ -87,6 +89,17 @@ const fn case_lut() -> [u8; 256] {
     lut
 }
 const CASE: [u8; 256] = case_lut();
+
+/// Indices (3 per triangle) of each case.
+const TRI_INDICES: [u8; 256] = {
+    let mut t = [0u8; 256];
+    let mut c = 0;
+    while c < 256 {
+        t[c] = (super::tables::triangle_count(c) * 3) as u8;
+        c += 1;
+    }
+    t
+};
 
 /// Per-slab scratch, kept between frames.
 #[derive(Default)]
@@ -178,7 +191,7 @@ impl Ctx<'_> {
         let g = self.grid;
         let position = [g.origin.x + p[0] * g.step, g.origin.y + p[1] * g.step, g.origin.z + p[2] * g.step];
         let normal = match self.normals {
-            Normals::Grid => {
+            Normals::Grid | Normals::GridUnnormalized => {
                 let (g0, g1) = if self.inner {
                     (self.gradient_inner(i0), self.gradient_inner(i1))
                 } else {
@@ -188,7 +201,9 @@ impl Ctx<'_> {
                 };
                 let n: [f32; 3] = std::array::from_fn(|k| g0[k] + (g1[k] - g0[k]) * t);
                 let len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-                if len2 > 0.0 && len2.is_finite() {
+                if self.normals == Normals::GridUnnormalized {
+                    n
+                } else if len2 > 0.0 && len2.is_finite() {
                     let inv = 1.0 / len2.sqrt();
                     n.map(|c| c * inv)
                 } else {
@@ -306,11 +321,8 @@ impl Polygonizer {
             if z < lo || z > hi {
                 return;
             }
-            for y in lo..=hi {
-                let row = &grid.values[n * (y + n * z)..n * (y + n * z) + n];
-                let out = &mut layer[y * words..y * words + words];
-                super::simd::classify_row(row, iso, out);
-            }
+            let values = &grid.values[n * n * z..n * n * (z + 1)];
+            super::simd::classify_layer(values, n, lo..=hi, iso, words, layer);
         });
     }
 }
@@ -389,8 +401,9 @@ fn cells(ctx: &Ctx, z: usize, ids: &[u32], bases: [usize; 5], mesh: &mut Mesh) {
     let n = ctx.grid.n;
     let (lo, hi) = (ctx.region.lo, ctx.region.hi);
     let [xa, ya, xb, yb, zz] = bases;
-    // Where each table edge's id lives, relative to the cell's `x + n·y`.
-    let off: [usize; 12] = [xa, ya + 1, xa + n, ya, xb, yb + 1, xb + n, yb, zz, zz + 1, zz + n + 1, zz + n];
+    // Where each table edge's id lives, relative to the cell's `x + n·y` (padded to 16 so a
+    // masked edge number needs no bounds check).
+    let off: [usize; 16] = [xa, ya + 1, xa + n, ya, xb, yb + 1, xb + n, yb, zz, zz + 1, zz + n + 1, zz + n, 0, 0, 0, 0];
     for y in lo..hi {
         let (r00, r10, r01, r11) = (ctx.row(y, z), ctx.row(y + 1, z), ctx.row(y, z + 1), ctx.row(y + 1, z + 1));
         for w in 0..ctx.words {
@@ -403,9 +416,13 @@ fn cells(ctx: &Ctx, z: usize, ids: &[u32], bases: [usize; 5], mesh: &mut Mesh) {
                 let k = two_bits(r00, x) | two_bits(r10, x) << 2 | two_bits(r01, x) << 4 | two_bits(r11, x) << 6;
                 let case = CASE[k] as usize;
                 let c = x + n * y;
-                for &e in TRI_TABLE[case].iter().take_while(|&&e| e >= 0) {
-                    mesh.indices.push(ids[off[e as usize] + c]);
+                // Gather the case's indices locally, then one append (one length update).
+                let count = TRI_INDICES[case] as usize;
+                let mut local = [0u32; 15];
+                for (slot, &e) in local.iter_mut().zip(&TRI_TABLE[case][..count]) {
+                    *slot = ids[off[e as usize & 15] + c];
                 }
+                mesh.indices.extend_from_slice(&local[..count]);
             });
         }
     }
