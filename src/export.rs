@@ -39,11 +39,7 @@ pub fn to_text(scene: &Scene, posed: &[PosedPrimitive], format: Format, comment:
     let mut s = String::with_capacity(verts * 64 + tris * 24);
     match format {
         Format::Ply => {
-            let _ = write!(
-                s,
-                "ply\nformat ascii 1.0\ncomment {comment}\nelement vertex {verts}\nproperty float x\nproperty float y\nproperty float z\n\
-                 property float nx\nproperty float ny\nproperty float nz\nelement face {tris}\nproperty list uchar uint vertex_indices\nend_header\n"
-            );
+            ply_header(&mut s, verts, tris, comment);
             for p in posed {
                 for (v, n) in p.positions.iter().zip(&p.normals) {
                     let _ = writeln!(s, "{} {} {} {} {} {}", v.x, v.y, v.z, n.x, n.y, n.z);
@@ -79,17 +75,22 @@ pub fn to_text(scene: &Scene, posed: &[PosedPrimitive], format: Format, comment:
     s
 }
 
+/// An ASCII PLY header for vertices with normals and triangle faces.
+fn ply_header(s: &mut String, verts: usize, tris: usize, comment: &str) {
+    let _ = write!(
+        s,
+        "ply\nformat ascii 1.0\ncomment {comment}\nelement vertex {verts}\nproperty float x\nproperty float y\nproperty float z\n\
+         property float nx\nproperty float ny\nproperty float nz\nelement face {tris}\nproperty list uchar uint vertex_indices\nend_header\n"
+    );
+}
+
 /// The file text of a plain indexed mesh (positions, normals, triangles), e.g. metaballs.
 pub fn mesh_text(mesh: &crate::mc::Mesh, format: Format, comment: &str) -> String {
     let (verts, tris) = (mesh.vertices.len(), mesh.indices.len() / 3);
     let mut s = String::with_capacity(verts * 64 + tris * 24);
     match format {
         Format::Ply => {
-            let _ = write!(
-                s,
-                "ply\nformat ascii 1.0\ncomment {comment}\nelement vertex {verts}\nproperty float x\nproperty float y\nproperty float z\n\
-                 property float nx\nproperty float ny\nproperty float nz\nelement face {tris}\nproperty list uchar uint vertex_indices\nend_header\n"
-            );
+            ply_header(&mut s, verts, tris, comment);
             for v in &mesh.vertices {
                 let ([x, y, z], [a, b, c]) = (v.position, v.normal);
                 let _ = writeln!(s, "{x} {y} {z} {a} {b} {c}");

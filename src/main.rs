@@ -435,11 +435,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)
             })?;
-            if json {
-                println!("{}", serde_json::to_string(&report).expect("report serializes"));
-            } else {
-                println!("{}", report.summary());
-            }
+            print_report(json, &report, report.summary());
             Ok(())
         }
         Some(Command::Bench(BenchCommand::Metaballs { res, blobs, frames, threads, gpu, exact, json })) => {
@@ -450,11 +446,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)
             })?;
-            if json {
-                println!("{}", serde_json::to_string(&report).expect("report serializes"));
-            } else {
-                println!("{}", report.summary());
-            }
+            print_report(json, &report, report.summary());
             Ok(())
         }
         Some(Command::Metaballs {
@@ -552,6 +544,15 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             }
             Ok(())
         }
+    }
+}
+
+/// A benchmark's result: one JSON object, or its one-line summary.
+fn print_report(json: bool, report: &impl serde::Serialize, summary: String) {
+    if json {
+        println!("{}", serde_json::to_string(report).expect("report serializes"));
+    } else {
+        println!("{summary}");
     }
 }
 

@@ -1,5 +1,6 @@
 //! A real window under Xvfb: the viewer starts, presents frames, and a mouse drag turns the
-//! model. Runs scripts/window_test.sh (xvfb-run, ImageMagick's import, xdotool).
+//! model; the Metaballs panel's controls change the surface. Runs scripts/window_test.sh and
+//! scripts/window_metaballs.sh (xvfb-run, ImageMagick's import, xdotool).
 
 mod common;
 
@@ -11,27 +12,32 @@ fn tools_present() -> bool {
         .all(|t| Command::new("sh").args(["-c", &format!("command -v {t}")]).output().is_ok_and(|o| o.status.success()))
 }
 
-#[test]
-fn window_shows_the_model_and_a_drag_turns_it() {
+/// Runs `scripts/{script}` against the viewer and returns its output folder and the viewer's
+/// log; None (with a note) when the tools or a GPU are missing off CI.
+fn run_window_script(script: &str, tag: &str) -> Option<(std::path::PathBuf, String)> {
     if !tools_present() {
         assert!(!common::on_ci(), "CI is set but xvfb-run/import/xdotool are missing");
         eprintln!("note: xvfb-run, import or xdotool missing; window test skipped");
-        return;
+        return None;
     }
-    if common::gpu().is_none() {
-        return;
-    }
-    let out = common::temp_dir("window");
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/window_test.sh");
-    let run = Command::new("bash").args([script, common::sinew_bin(), out.to_str().unwrap()]).output().unwrap();
+    common::gpu()?;
+    let out = common::temp_dir(tag);
+    let script = format!("{}/scripts/{script}", env!("CARGO_MANIFEST_DIR"));
+    let run = Command::new("bash").args([&script, common::sinew_bin(), out.to_str().unwrap()]).output().unwrap();
     let log = std::fs::read_to_string(out.join("viewer.log")).unwrap_or_default();
-    let log = log.as_str();
     assert!(
         run.status.success(),
         "window script failed\nstdout: {}\nstderr: {}\nviewer log: {log}",
         String::from_utf8_lossy(&run.stdout),
         String::from_utf8_lossy(&run.stderr)
     );
+    Some((out, log))
+}
+
+#[test]
+fn window_shows_the_model_and_a_drag_turns_it() {
+    let Some((out, log)) = run_window_script("window_test.sh", "window") else { return };
+    let log = log.as_str();
     let before = image::open(out.join("shot-before.png")).unwrap().to_rgb8();
     let after = image::open(out.join("shot-after.png")).unwrap().to_rgb8();
     assert_eq!(before.dimensions(), (1280, 800));
@@ -97,24 +103,7 @@ fn clay_pixels(img: &image::RgbImage) -> usize {
 
 #[test]
 fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
-    if !tools_present() {
-        assert!(!common::on_ci(), "CI is set but xvfb-run/import/xdotool are missing");
-        eprintln!("note: xvfb-run, import or xdotool missing; window test skipped");
-        return;
-    }
-    if common::gpu().is_none() {
-        return;
-    }
-    let out = common::temp_dir("window-metaballs");
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/window_metaballs.sh");
-    let run = Command::new("bash").args([script, common::sinew_bin(), out.to_str().unwrap()]).output().unwrap();
-    let log = std::fs::read_to_string(out.join("viewer.log")).unwrap_or_default();
-    assert!(
-        run.status.success(),
-        "window script failed\nstdout: {}\nstderr: {}\nviewer log: {log}",
-        String::from_utf8_lossy(&run.stdout),
-        String::from_utf8_lossy(&run.stderr)
-    );
+    let Some((out, log)) = run_window_script("window_metaballs.sh", "window-metaballs") else { return };
     let shot = |name: &str| image::open(out.join(format!("mb-{name}.png"))).unwrap().to_rgb8();
     let (moving_a, moving_b) = (shot("moving-a"), shot("moving-b"));
     let (paused_a, paused_b) = (shot("paused-a"), shot("paused-b"));
