@@ -102,8 +102,6 @@ fn weight_ramp(w: f32) -> vec3<f32> {
 
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    // Derivatives in uniform control flow, before any branch.
-    let face = cross(dpdx(in.world_pos), dpdy(in.world_pos));
     var base = draw.base_color;
     if (draw.flags.z == 1u) {
         base = base * textureSample(base_texture, base_sampler, in.uv);
@@ -117,8 +115,9 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     }
     let v = normalize(camera.eye.xyz - in.world_pos);
     if (draw.view.z == 1u) {
-        // Flat: the face's own normal, turned to the viewer.
-        n = normalize(face);
+        // Flat: the face's own normal, turned to the viewer. (A uniform branch, so the
+        // derivatives are allowed here, and only flat items pay for them.)
+        n = normalize(cross(dpdx(in.world_pos), dpdy(in.world_pos)));
         if (dot(n, v) < 0.0) {
             n = -n;
         }
