@@ -60,6 +60,12 @@ read -r gx gy gw gh <<<"$(widget gpu)"
 xdotool mousemove $((gx + gw / 2)) $((gy + gh / 2)) click 1
 sleep 1.5
 import -window root "$out/mb-gpu.png"
+# The slice view: marching squares on a z-slice, drawn in the panel below the checkbox.
+read -r sx sy sw sh <<<"$(widget slice)"
+xdotool mousemove $((sx + 8)) $((sy + sh / 2)) click 1
+sleep 1.5
+import -window root "$out/mb-slice.png"
+echo "slice $sx $sy $sw $sh" > "$out/slice-rect.txt"
 kill -0 $pid || { echo "viewer died during the test:"; cat "$out/viewer.log"; exit 1; }
 INNER
 echo "window_metaballs: screenshots in $out"

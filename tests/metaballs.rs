@@ -150,6 +150,19 @@ fn a_metaballs_picture_shows_the_blobs_and_changes_with_the_arguments() {
     // Later in time the blobs have moved.
     let later = shot("later.png", &["--time", "4"]);
     assert!(plain.pixels().zip(later.pixels()).filter(|(a, b)| a != b).count() > 500);
+    // Flat shading keeps the silhouette and changes the shading inside it; wireframe lets the
+    // background show between the lines.
+    let flat = shot("flat.png", &["--flat"]);
+    let silhouette =
+        |img: &image::RgbaImage| img.pixels().filter(|p| p.0[0] as i32 > p.0[2] as i32 + 50).count() as f32;
+    let (s0, s1) = (silhouette(&plain), silhouette(&flat));
+    assert!((s1 / s0 - 1.0).abs() < 0.02, "flat shading changed the silhouette: {s0} → {s1}");
+    let shaded = plain.pixels().zip(flat.pixels()).filter(|(a, b)| a != b).count();
+    assert!(shaded > 1000, "flat shading changed only {shaded} pixels");
+    // (On a coarse grid, where the lines are far enough apart at this size.)
+    let coarse = shot("coarse.png", &["--res", "16"]);
+    let wire = shot("wire.png", &["--res", "16", "--wireframe"]);
+    assert!(clay(&wire) < clay(&coarse) * 0.8, "wireframe {:.3} vs filled {:.3}", clay(&wire), clay(&coarse));
 }
 
 #[test]

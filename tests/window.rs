@@ -139,5 +139,26 @@ fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
         gpu_clay * 10 > coarse_clay * 8 && gpu_clay * 10 < coarse_clay * 12,
         "GPU path: {gpu_clay} vs {coarse_clay} px"
     );
+    // The slice view appears under its checkbox in the panel: a heat map (warm inside the blob,
+    // blue outside) and a white isoline where the panel had only its dark background.
+    let slice = shot("slice");
+    let rect = std::fs::read_to_string(out.join("slice-rect.txt")).unwrap();
+    let v: Vec<u32> = rect.split_whitespace().skip(1).map(|t| t.parse().unwrap()).collect();
+    let (x0, y0) = (v[0], v[1] + v[3] + 30);
+    let area = |img: &image::RgbImage, test: &dyn Fn(&[u8; 3]) -> bool| {
+        (x0..(x0 + 200).min(1279))
+            .flat_map(|x| (y0..(y0 + 200).min(799)).map(move |y| (x, y)))
+            .filter(|&(x, y)| test(&img.get_pixel(x, y).0))
+            .count()
+    };
+    let blue = |p: &[u8; 3]| p[2] as i32 > p[0] as i32 + 40;
+    let white = |p: &[u8; 3]| p.iter().all(|&c| c > 200);
+    let (blue_before, blue_after) = (area(&gpu, &blue), area(&slice, &blue));
+    let (white_after, warm_after) = (area(&slice, &white), area(&slice, &|p: &[u8; 3]| p[0] as i32 > p[2] as i32 + 60));
+    eprintln!(
+        "metaballs window: slice view blue {blue_before} → {blue_after}, warm {warm_after}, isoline {white_after} px"
+    );
+    assert!(blue_after > 5000 && blue_before < 500, "no heat map under the slice checkbox");
+    assert!(warm_after > 50 && white_after > 20, "the slice shows no inside or no isoline");
     assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
 }

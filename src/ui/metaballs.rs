@@ -132,7 +132,7 @@ pub fn metaballs_panel(ui: &mut egui::Ui, state: &mut MetaballPanel, slice: &Sli
                 }
             });
             ui.separator();
-            ui.checkbox(&mut state.show_slice, "slice view (marching squares)");
+            rects.push(("slice", ui.checkbox(&mut state.show_slice, "slice view (marching squares)").rect));
             if state.show_slice {
                 ui.add(egui::Slider::new(&mut state.slice_at, 0.0..=1.0).text("z"));
                 slice_view(ui, slice);
@@ -153,7 +153,8 @@ fn slice_view(ui: &mut egui::Ui, slice: &Slice) {
         return;
     }
     let peak = slice.values.iter().fold(1e-6f32, |m, v| m.max(v.abs()));
-    let cell = rect.width() / n as f32;
+    // Samples sit at i/(n − 1) of the square, so each covers that spacing.
+    let cell = rect.width() / (n - 1) as f32;
     // y up: row j is drawn from the bottom.
     let at = |u: f32, v: f32| egui::pos2(rect.left() + u * rect.width(), rect.bottom() - v * rect.height());
     let step = (n / 64).max(1);
