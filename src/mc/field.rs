@@ -496,25 +496,19 @@ pub mod three {
                 for y in b.lo[1]..b.hi[1] {
                     let fy = coord[y] - b.pos[1];
                     let fy2 = fy * fy;
-                    // Only the part of the row inside the ball's sphere can add anything:
-                    // outside [c − w, c + w] with w = √rem·size + 1, fx² exceeds rem by at
-                    // least 2√rem/size + 1/size², far beyond rounding, so val < 0 there.
-                    let rem = threshold - fy2 - fz2;
-                    if rem <= 0.0 {
+                    // A row farther from the centre than the ball's radius adds nothing: there
+                    // fy² + fz² ≥ strength/subtract, so every val ≤ 0 (and 1e-6 more keeps it
+                    // strictly below, far beyond rounding). Trimming rows further to the sphere
+                    // was measured slower than adding the whole box row.
+                    if threshold - fy2 - fz2 <= 0.0 {
                         continue;
                     }
-                    let w = rem.sqrt() * size + 1.0;
-                    let cx = b.pos[0] * size;
-                    // Truncation is floor for the non-negative values kept; `+ 1` covers ceil.
-                    let x0 = ((cx - w).max(b.lo[0] as f64) as usize).min(b.hi[0].max(b.lo[0]));
-                    let x1 = ((cx + w).max(0.0) as usize + 1).clamp(x0, b.hi[0].max(b.lo[0]));
-                    let (a0, a1) = (x0 - b.lo[0], x1 - b.lo[0]);
-                    let row = &mut slab[y * res + x0..y * res + x1];
+                    let row = &mut slab[y * res + b.lo[0]..y * res + b.lo[0] + b.ax.len()];
                     match precision {
-                        Precision::Exact => simd::add_ball_row(row, &b.ax[a0..a1], fy2, fz2, strength, subtract),
+                        Precision::Exact => simd::add_ball_row(row, &b.ax, fy2, fz2, strength, subtract),
                         Precision::Fast { .. } => simd::add_ball_row_f32(
                             row,
-                            &b.ax32[a0..a1],
+                            &b.ax32,
                             fy2 as f32,
                             fz2 as f32,
                             strength as f32,
