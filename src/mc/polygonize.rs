@@ -101,6 +101,24 @@ const TRI_INDICES: [u8; 256] = {
     t
 };
 
+/// Points per axis the polygonizer takes (16 words of flags per row).
+pub const MAX_POINTS: usize = 1024;
+
+/// A slab runner specialized for `words` words per row (their loops unroll).
+type SlabFn = fn(&Ctx, usize, usize, &mut Slab);
+
+fn slab_fn(words: usize) -> Option<SlabFn> {
+    macro_rules! by_words {
+        ($($w:literal)*) => {
+            match words {
+                $($w => Some(run_slab::<$w> as SlabFn),)*
+                _ => None,
+            }
+        };
+    }
+    by_words!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
+}
+
 /// Per-slab scratch, kept between frames.
 #[derive(Default)]
 struct Slab {
@@ -128,16 +146,17 @@ struct Ctx<'a> {
     iso: f32,
     region: Region,
     normals: Normals,
-    words: usize,
     bits: &'a [u64],
     /// Every point of the region has all six neighbours in the grid.
     inner: bool,
 }
 
 impl Ctx<'_> {
-    fn row(&self, y: usize, z: usize) -> &[u64] {
-        let at = (y + self.grid.n * z) * self.words;
-        &self.bits[at..at + self.words]
+    /// Row (y, z) as `W` words (`W` = words, a constant so the word loops unroll).
+    #[inline(always)]
+    fn row_w<const W: usize>(&self, y: usize, z: usize) -> &[u64; W] {
+        let at = (y + self.grid.n * z) * W;
+        self.bits[at..at + W].try_into().expect("W words per row")
     }
 
     /// Bits `lo..=hi` (points) or `lo..hi` (edges and cells) of word `w`.
@@ -254,6 +273,10 @@ impl Polygonizer {
         if n < 2 || region.hi <= region.lo || region.hi >= n {
             return;
         }
+        let Some(slab_fn) = slab_fn(n.div_ceil(64)) else {
+            log::warn!("marching cubes: {n} points per axis is more than the {MAX_POINTS} supported");
+            return;
+        };
         self.classify(grid, iso, region);
         let cells = region.hi - region.lo;
         // Slabs of at least 16 layers, one per thread; small grids in one go.
@@ -261,18 +284,18 @@ impl Polygonizer {
             if n * n * n < super::SLABS_MIN { 1 } else { rayon::current_num_threads().clamp(1, (cells / 16).max(1)) };
         self.slabs.resize_with(slabs.max(self.slabs.len()), Slab::default);
         let inner = region.lo >= 1 && region.hi + 2 <= n;
-        let ctx = Ctx { grid, iso, region, normals, words: self.words, bits: &self.bits, inner };
+        let ctx = Ctx { grid, iso, region, normals, bits: &self.bits, inner };
         let layers = |s: usize| (region.lo + cells * s / slabs, region.lo + cells * (s + 1) / slabs);
         if slabs == 1 {
             let slab = &mut self.slabs[0];
             std::mem::swap(&mut slab.mesh, out);
-            run_slab(&ctx, region.lo, region.hi, slab);
+            slab_fn(&ctx, region.lo, region.hi, slab);
             std::mem::swap(&mut slab.mesh, out);
             return;
         }
         self.slabs[..slabs].par_iter_mut().enumerate().for_each(|(s, slab)| {
             let (z0, z1) = layers(s);
-            run_slab(&ctx, z0, z1, slab);
+            slab_fn(&ctx, z0, z1, slab);
         });
         // Stitch: slab s's top layer is slab s+1's first block, in the same order.
         let slabs = &mut self.slabs[..slabs];
@@ -330,7 +353,7 @@ impl Polygonizer {
 /// Slab of cell layers `z0..z1`: vertices of point layers z0..=z1 (x and y edges) and of the
 /// z edges between them, then triangles; vertex order L(z0), Z(z0), L(z0+1), …, Z(z1−1), L(z1)
 /// so that L(z1) comes last and is the next slab's first block.
-fn run_slab(ctx: &Ctx, z0: usize, z1: usize, slab: &mut Slab) {
+fn run_slab<const W: usize>(ctx: &Ctx, z0: usize, z1: usize, slab: &mut Slab) {
     let n = ctx.grid.n;
     let nn = n * n;
     slab.ids.resize(5 * nn, u32::MAX);
@@ -339,27 +362,27 @@ fn run_slab(ctx: &Ctx, z0: usize, z1: usize, slab: &mut Slab) {
     // Layout of `ids`: [x edges of layer A | y edges of A | x of B | y of B | z edges].
     let (mut a, mut b) = (0usize, 2 * nn);
     let zoff = 4 * nn;
-    layer_xy(ctx, z0, &mut ids[a..a + 2 * nn], mesh);
+    layer_xy::<W>(ctx, z0, &mut ids[a..a + 2 * nn], mesh);
     for z in z0..z1 {
-        z_edges(ctx, z, &mut ids[zoff..zoff + nn], mesh);
+        z_edges::<W>(ctx, z, &mut ids[zoff..zoff + nn], mesh);
         if z + 1 == z1 {
             slab.own = mesh.vertices.len();
         }
-        layer_xy(ctx, z + 1, &mut ids[b..b + 2 * nn], mesh);
-        cells(ctx, z, ids, [a, a + nn, b, b + nn, zoff], mesh);
+        layer_xy::<W>(ctx, z + 1, &mut ids[b..b + 2 * nn], mesh);
+        cells::<W>(ctx, z, ids, [a, a + nn, b, b + nn, zoff], mesh);
         std::mem::swap(&mut a, &mut b);
     }
 }
 
 /// Vertices on the crossed x and y edges of point layer `z`; ids into `ids[..nn]` (x) and
 /// `ids[nn..]` (y), indexed `x + n·y`.
-fn layer_xy(ctx: &Ctx, z: usize, ids: &mut [u32], mesh: &mut Mesh) {
+fn layer_xy<const W: usize>(ctx: &Ctx, z: usize, ids: &mut [u32], mesh: &mut Mesh) {
     let n = ctx.grid.n;
     let (lo, hi) = (ctx.region.lo, ctx.region.hi);
     let (xids, yids) = ids.split_at_mut(n * n);
     for y in lo..=hi {
-        let row = ctx.row(y, z);
-        for w in 0..ctx.words {
+        let row = ctx.row_w::<W>(y, z);
+        for w in 0..W {
             let cross = (row[w] ^ shr1(row, w)) & ctx.mask(w, hi - 1);
             for_bits(cross, w, |x| {
                 xids[x + n * y] = mesh.vertices.len() as u32;
@@ -367,8 +390,8 @@ fn layer_xy(ctx: &Ctx, z: usize, ids: &mut [u32], mesh: &mut Mesh) {
             });
         }
         if y < hi {
-            let up = ctx.row(y + 1, z);
-            for w in 0..ctx.words {
+            let up = ctx.row_w::<W>(y + 1, z);
+            for w in 0..W {
                 let cross = (row[w] ^ up[w]) & ctx.mask(w, hi);
                 for_bits(cross, w, |x| {
                     yids[x + n * y] = mesh.vertices.len() as u32;
@@ -380,12 +403,12 @@ fn layer_xy(ctx: &Ctx, z: usize, ids: &mut [u32], mesh: &mut Mesh) {
 }
 
 /// Vertices on the crossed z edges between point layers `z` and `z + 1`.
-fn z_edges(ctx: &Ctx, z: usize, ids: &mut [u32], mesh: &mut Mesh) {
+fn z_edges<const W: usize>(ctx: &Ctx, z: usize, ids: &mut [u32], mesh: &mut Mesh) {
     let n = ctx.grid.n;
     let (lo, hi) = (ctx.region.lo, ctx.region.hi);
     for y in lo..=hi {
-        let (r0, r1) = (ctx.row(y, z), ctx.row(y, z + 1));
-        for w in 0..ctx.words {
+        let (r0, r1) = (ctx.row_w::<W>(y, z), ctx.row_w::<W>(y, z + 1));
+        for w in 0..W {
             let cross = (r0[w] ^ r1[w]) & ctx.mask(w, hi);
             for_bits(cross, w, |x| {
                 ids[x + n * y] = mesh.vertices.len() as u32;
@@ -397,7 +420,7 @@ fn z_edges(ctx: &Ctx, z: usize, ids: &mut [u32], mesh: &mut Mesh) {
 
 /// Triangles of cell layer `z`. `bases`: where x/y ids of layer z, x/y of layer z+1 and the
 /// z ids start in `ids`.
-fn cells(ctx: &Ctx, z: usize, ids: &[u32], bases: [usize; 5], mesh: &mut Mesh) {
+fn cells<const W: usize>(ctx: &Ctx, z: usize, ids: &[u32], bases: [usize; 5], mesh: &mut Mesh) {
     let n = ctx.grid.n;
     let (lo, hi) = (ctx.region.lo, ctx.region.hi);
     let [xa, ya, xb, yb, zz] = bases;
@@ -405,8 +428,9 @@ fn cells(ctx: &Ctx, z: usize, ids: &[u32], bases: [usize; 5], mesh: &mut Mesh) {
     // masked edge number needs no bounds check).
     let off: [usize; 16] = [xa, ya + 1, xa + n, ya, xb, yb + 1, xb + n, yb, zz, zz + 1, zz + n + 1, zz + n, 0, 0, 0, 0];
     for y in lo..hi {
-        let (r00, r10, r01, r11) = (ctx.row(y, z), ctx.row(y + 1, z), ctx.row(y, z + 1), ctx.row(y + 1, z + 1));
-        for w in 0..ctx.words {
+        let (r00, r10, r01, r11) =
+            (ctx.row_w::<W>(y, z), ctx.row_w::<W>(y + 1, z), ctx.row_w::<W>(y, z + 1), ctx.row_w::<W>(y + 1, z + 1));
+        for w in 0..W {
             let all = r00[w] & r10[w] & r01[w] & r11[w];
             let any = r00[w] | r10[w] | r01[w] | r11[w];
             let all_next = shr1(r00, w) & shr1(r10, w) & shr1(r01, w) & shr1(r11, w);
@@ -422,7 +446,10 @@ fn cells(ctx: &Ctx, z: usize, ids: &[u32], bases: [usize; 5], mesh: &mut Mesh) {
                 for (slot, &e) in local.iter_mut().zip(&TRI_TABLE[case][..count]) {
                     *slot = ids[off[e as usize & 15] + c];
                 }
-                mesh.indices.extend_from_slice(&local[..count]);
+                // A fixed-size copy (inlined, no memmove call), then drop the unused tail.
+                let len = mesh.indices.len();
+                mesh.indices.extend_from_slice(&local);
+                mesh.indices.truncate(len + count);
             });
         }
     }
