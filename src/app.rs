@@ -16,7 +16,7 @@ use crate::camera::{Camera, DragKind};
 use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
-use crate::render::mc_gpu::{self, GpuMarchingCubes};
+use crate::render::mc_gpu::GpuMarchingCubes;
 use crate::render::{
     DrawItem, FrameInput, FrameItems, Gpu, LineVertex, Material, MeshId, ModelOptions, Renderer, VertexFormat,
     egui_pass, gpu,
@@ -37,7 +37,8 @@ struct Gfx {
     /// The metaballs surface: rewritten by the CPU path, or written by the compute passes.
     cpu_mesh: MeshId,
     gpu_mesh: MeshId,
-    mc_gpu: GpuMarchingCubes,
+    /// Made on first use of the GPU path.
+    mc_gpu: Option<GpuMarchingCubes>,
 }
 
 struct App {
@@ -72,6 +73,8 @@ struct App {
     log_widgets: bool,
     /// What the metaballs mesh on the GPU was made from (params, time, GPU path).
     mb_last: Option<(mc::MetaballParams, f32, bool)>,
+    /// The height the slice view was last cut at.
+    slice_at: Option<f32>,
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.
@@ -125,6 +128,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         items: FrameItems::default(),
         log_widgets: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
         mb_last: None,
+        slice_at: None,
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -179,7 +183,7 @@ impl App {
         self.panel.adapter = gpu.adapter_name();
         let cpu_mesh = renderer.store.add_dynamic(VertexFormat::Plain);
         let gpu_mesh = renderer.store.add_dynamic(VertexFormat::Plain);
-        let mc_gpu = GpuMarchingCubes::new(&gpu.device);
+        let mc_gpu = None;
         self.mb_panel.gpu_available = true;
         self.mb_panel.wireframe_available = renderer.has_wireframe();
         self.camera.set_home(&self.model.bounds, aspect(&config));
@@ -361,46 +365,44 @@ impl App {
             if !mb.paused && self.playback.playing {
                 mb.time += dt.min(0.1);
             }
-            let field = mb.params.field(mb.time);
             // Only a changed field is polygonized and uploaded again (a paused view costs nothing).
             let key = (mb.params.clone(), mb.time, mb.gpu);
             let changed = self.mb_last.as_ref() != Some(&key);
+            let slice_stale = mb.show_slice && (changed || self.slice_at != Some(mb.slice_at));
+            let field = (changed || slice_stale).then(|| mb.params.field(mb.time));
             let mesh = if mb.gpu {
-                if changed {
-                    let input = mc_gpu::closed_input(&field, mb.params.resolution);
-                    let (vertices, triangles) = g.mc_gpu.run(&g.gpu, &input);
-                    let (field_ms, poly_ms) = g.mc_gpu.last_timings();
-                    mb.stats =
-                        mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 };
+                if let Some(field) = field.as_ref().filter(|_| changed) {
+                    // The compute pipelines are made the first time the GPU path is chosen.
+                    let mc = g.mc_gpu.get_or_insert_with(|| GpuMarchingCubes::new(&g.gpu.device));
+                    mb.stats = mc.run_metaballs(&g.gpu, field, mb.params.resolution);
                     mb.stats_path = "gpu";
                     // The compute path may have grown its buffers.
                     g.renderer.store.set_indirect(
                         g.gpu_mesh,
-                        g.mc_gpu.vertex_buffer(),
-                        g.mc_gpu.index_buffer(),
-                        g.mc_gpu.indirect_buffer(),
+                        mc.vertex_buffer(),
+                        mc.index_buffer(),
+                        mc.indirect_buffer(),
                     );
                 }
                 g.gpu_mesh
             } else {
-                if changed {
-                    self.metaballs.update(&mb.params, mb.time);
+                if let Some(field) = field.as_ref().filter(|_| changed) {
+                    self.metaballs.update(field, mb.params.resolution);
                     mb.stats = self.metaballs.stats;
                     mb.stats_path = "cpu";
                     let m = &self.metaballs.mesh;
-                    g.renderer.store.write(
-                        &g.gpu.device,
-                        &g.gpu.queue,
-                        g.cpu_mesh,
-                        bytemuck::cast_slice(&m.vertices),
-                        &m.indices,
-                    );
+                    let (device, queue) = (&g.gpu.device, &g.gpu.queue);
+                    g.renderer.store.write(device, queue, g.cpu_mesh, bytemuck::cast_slice(&m.vertices), &m.indices);
                 }
                 g.cpu_mesh
             };
             self.mb_last = Some(key);
-            if mb.show_slice {
-                mc::slice::slice_field(&field, mb.params.resolution.min(96), mb.slice_at, &mut self.slice);
+            if let Some(field) = field.as_ref().filter(|_| slice_stale) {
+                mc::slice::slice_field(field, mb.params.resolution.min(96), mb.slice_at, &mut self.slice);
+                self.slice_at = Some(mb.slice_at);
+            } else if !mb.show_slice {
+                // Hidden: cut it again when it is shown.
+                self.slice_at = None;
             }
             items.items.push(DrawItem {
                 mesh,

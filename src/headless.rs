@@ -217,15 +217,11 @@ pub fn metaball_mesh(gpu: Option<&Gpu>, r: &MetaballRender) -> Result<(crate::mc
     if r.gpu_path {
         let gpu = gpu.ok_or("the GPU path needs an adapter")?;
         let mut mc = crate::render::mc_gpu::GpuMarchingCubes::new(&gpu.device);
-        let (vertices, triangles) = mc.run(gpu, &crate::render::mc_gpu::closed_input(&field, r.params.resolution));
-        let (field_ms, poly_ms) = mc.last_timings();
-        let mesh = mc.read_mesh(gpu);
-        let stats =
-            crate::mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 };
-        return Ok((mesh, stats));
+        let stats = mc.run_metaballs(gpu, &field, r.params.resolution);
+        return Ok((mc.read_mesh(gpu), stats));
     }
     let mut mb = crate::mc::Metaballs::default();
-    mb.update(&r.params, r.time);
+    mb.update(&field, r.params.resolution);
     Ok((std::mem::take(&mut mb.mesh), mb.stats))
 }
 
@@ -236,14 +232,13 @@ pub fn metaballs_image(gpu: &Gpu, r: &MetaballRender) -> Result<(image::RgbaImag
     let bounds = crate::scene::Aabb { min: glam::Vec3::splat(-1.0), max: glam::Vec3::splat(1.0) };
     renderer.set_grid(gpu, &bounds);
     let mut items = FrameItems::default();
-    let field = r.params.field(r.time);
     let mesh_id = renderer.store.add_dynamic(crate::render::VertexFormat::Plain);
-    let mut mc = crate::render::mc_gpu::GpuMarchingCubes::new(&gpu.device);
     let stats = if r.gpu_path {
-        let (vertices, triangles) = mc.run(gpu, &crate::render::mc_gpu::closed_input(&field, r.params.resolution));
-        let (field_ms, poly_ms) = mc.last_timings();
+        // Drawn straight from the compute passes' buffers, indirectly.
+        let mut mc = crate::render::mc_gpu::GpuMarchingCubes::new(&gpu.device);
+        let stats = mc.run_metaballs(gpu, &r.params.field(r.time), r.params.resolution);
         renderer.store.set_indirect(mesh_id, mc.vertex_buffer(), mc.index_buffer(), mc.indirect_buffer());
-        crate::mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 }
+        stats
     } else {
         let (mesh, stats) = metaball_mesh(None, r)?;
         renderer.store.write(&gpu.device, &gpu.queue, mesh_id, bytemuck::cast_slice(&mesh.vertices), &mesh.indices);

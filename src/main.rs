@@ -36,12 +36,8 @@ enum Command {
         /// Image size as WIDTHxHEIGHT.
         #[arg(long, default_value = "800x600", value_parser = parse_size)]
         size: (u32, u32),
-        /// Camera yaw around +Y in degrees.
-        #[arg(long, default_value_t = sinew::camera::DEFAULT_YAW_DEG, allow_negative_numbers = true)]
-        yaw: f32,
-        /// Camera pitch above the horizon in degrees.
-        #[arg(long, default_value_t = sinew::camera::DEFAULT_PITCH_DEG, allow_negative_numbers = true)]
-        pitch: f32,
+        #[command(flatten)]
+        angles: ViewAngles,
         /// Camera distance from the model's centre (default: frame the model).
         #[arg(long, value_parser = parse_distance)]
         distance: Option<f32>,
@@ -118,10 +114,8 @@ enum Command {
         export: Option<PathBuf>,
         #[arg(long, default_value = "800x600", value_parser = parse_size)]
         size: (u32, u32),
-        #[arg(long, default_value_t = sinew::camera::DEFAULT_YAW_DEG, allow_negative_numbers = true)]
-        yaw: f32,
-        #[arg(long, default_value_t = sinew::camera::DEFAULT_PITCH_DEG, allow_negative_numbers = true)]
-        pitch: f32,
+        #[command(flatten)]
+        angles: ViewAngles,
         #[arg(long)]
         wireframe: bool,
         /// Flat shading (face normals).
@@ -131,6 +125,17 @@ enum Command {
     /// Regenerate the project's own models into DIR.
     #[command(hide = true)]
     GenAssets { dir: PathBuf },
+}
+
+/// The camera's direction around the target.
+#[derive(clap::Args, Clone, Copy, Debug)]
+struct ViewAngles {
+    /// Camera yaw around +Y in degrees.
+    #[arg(long, default_value_t = sinew::camera::DEFAULT_YAW_DEG, allow_negative_numbers = true)]
+    yaw: f32,
+    /// Camera pitch above the horizon in degrees.
+    #[arg(long, default_value_t = sinew::camera::DEFAULT_PITCH_DEG, allow_negative_numbers = true)]
+    pitch: f32,
 }
 
 /// Which pose to show: a clip and a time. Without them: the first clip at 0 s (the frame the
@@ -336,7 +341,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 ExitCode::from(3)
             })
         }
-        Some(Command::Render { file, out, size, yaw, pitch, distance, no_grid, pose, skinning, weights, skeleton }) => {
+        Some(Command::Render { file, out, size, angles, distance, no_grid, pose, skinning, weights, skeleton }) => {
             let mut model = load(&file)?;
             apply_pose(&mut model, &pose)?;
             for w in &model.scene.warnings {
@@ -345,8 +350,8 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             let opts = RenderOptions {
                 width: size.0,
                 height: size.1,
-                yaw_deg: yaw,
-                pitch_deg: pitch,
+                yaw_deg: angles.yaw,
+                pitch_deg: angles.pitch,
                 distance,
                 show_grid: !no_grid,
                 skinning,
@@ -461,8 +466,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             out,
             export,
             size,
-            yaw,
-            pitch,
+            angles,
             wireframe,
             flat,
         }) => {
@@ -478,8 +482,8 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 gpu_path: gpu,
                 width: size.0,
                 height: size.1,
-                yaw_deg: yaw,
-                pitch_deg: pitch,
+                yaw_deg: angles.yaw,
+                pitch_deg: angles.pitch,
                 wireframe,
                 flat,
             };

@@ -131,10 +131,10 @@ fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
     // little): about the same clay area, and not the CPU picture pixel for pixel.
     let gpu = shot("gpu");
     let gpu_clay = clay_pixels(&gpu);
-    eprintln!(
-        "metaballs window: GPU path clay {gpu_clay} px, {} px differ from the CPU path",
-        view_diff(&coarse, &gpu)
-    );
+    let gpu_diff = view_diff(&coarse, &gpu);
+    eprintln!("metaballs window: GPU path clay {gpu_clay} px, {gpu_diff} px differ from the CPU path");
+    // Grid normals shade differently from the CPU's analytic ones: a still-drawn CPU mesh fails.
+    assert!(gpu_diff > 200, "the GPU path shows the CPU picture: {gpu_diff} px differ");
     assert!(
         gpu_clay * 10 > coarse_clay * 8 && gpu_clay * 10 < coarse_clay * 12,
         "GPU path: {gpu_clay} vs {coarse_clay} px"

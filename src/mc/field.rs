@@ -281,29 +281,44 @@ const GAUSS_TINY: f32 = 1e-7;
 /// of padding all round that is forced outside (d < 0), so the polygonized surface is closed
 /// where blobs reach the edge of the grid. The grid has `res + 2` points per axis.
 pub fn sample_closed(field: &MetaballField, res: usize, grid: &mut Grid) {
+    sample_closed_with(field, res, grid, &mut SampleScratch::default());
+}
+
+/// Per-blob tables of [`sample_closed_with`], kept between frames so sampling allocates
+/// nothing once they have grown.
+#[derive(Default)]
+pub struct SampleScratch {
+    coords: Vec<f32>,
+    reach: Vec<f32>,
+    /// exp(−σ(u − c)²) along x, y and z for each Gauss blob: 3·n values a blob.
+    gauss: Vec<f32>,
+}
+
+/// [`sample_closed`] with caller-owned scratch.
+pub fn sample_closed_with(field: &MetaballField, res: usize, grid: &mut Grid, scratch: &mut SampleScratch) {
     let res = res.max(2);
     let n = res + 2;
     let step = 2.0 / (res - 1) as f32;
     grid.origin = Vec3::splat(-1.0 - step);
     grid.step = step;
     grid.resize(n);
-    let coords: Vec<f32> = (0..n).map(|i| -1.0 - step + step * i as f32).collect();
+    let SampleScratch { coords, reach, gauss } = scratch;
+    coords.clear();
+    coords.extend((0..n).map(|i| -1.0 - step + step * i as f32));
     let layer = n * n;
     let tiny = GAUSS_TINY * field.threshold.abs().max(1e-3);
     // Per-blob separable factors (Gauss) or boxes (finite support).
-    let reach: Vec<f32> = field.blobs.iter().map(|b| field.reach(b, tiny)).collect();
-    let gauss: Vec<[Vec<f32>; 3]> = if field.kernel == Kernel::Gauss {
-        field
-            .blobs
-            .iter()
-            .map(|b| {
-                let axis = |c: f32| coords.iter().map(|&u| (-b.size * (u - c) * (u - c)).exp()).collect::<Vec<_>>();
-                [axis(b.center.x), axis(b.center.y), axis(b.center.z)]
-            })
-            .collect()
-    } else {
-        Vec::new()
-    };
+    reach.clear();
+    reach.extend(field.blobs.iter().map(|b| field.reach(b, tiny)));
+    gauss.clear();
+    if field.kernel == Kernel::Gauss {
+        for b in &field.blobs {
+            for c in [b.center.x, b.center.y, b.center.z] {
+                gauss.extend(coords.iter().map(|&u| (-b.size * (u - c) * (u - c)).exp()));
+            }
+        }
+    }
+    let (coords, reach, gauss) = (&*coords, &*reach, &*gauss);
     let range = |c: f32, r: f32| {
         let lo = ((c - r - coords[0]) / step).floor().max(0.0) as usize;
         let hi = (((c + r - coords[0]) / step).ceil() as isize + 1).clamp(0, n as isize) as usize;
@@ -320,7 +335,8 @@ pub fn sample_closed(field: &MetaballField, res: usize, grid: &mut Grid) {
             let (ys, xs) = (range(b.center.y, r), range(b.center.x, r));
             match field.kernel {
                 Kernel::Gauss => {
-                    let [ex, ey, ez] = &gauss[bi];
+                    let axis = |k: usize| &gauss[(3 * bi + k) * n..(3 * bi + k + 1) * n];
+                    let (ex, ey, ez) = (axis(0), axis(1), axis(2));
                     let cz = b.strength * ez[z];
                     for y in ys {
                         let c = cz * ey[y];
@@ -551,6 +567,8 @@ pub mod three {
     pub struct ThreeField {
         balls: Vec<Ball>,
         coord: Vec<f64>,
+        /// addPlaneY's value per y layer.
+        plane: Vec<f64>,
     }
 
     impl ThreeField {
@@ -593,18 +611,14 @@ pub mod three {
                 b.ax32.clear();
                 b.ax32.extend(b.ax.iter().map(|&a| a as f32));
             }
-            let plane: Vec<f64> = if floor {
+            self.plane.clear();
+            if floor {
                 let dist = (size * (2.0f64 / 12.0).sqrt()).min(size);
-                (0..res)
-                    .take_while(|&y| (y as f64) < dist)
-                    .map(|y| {
-                        let yd = y as f64 / size;
-                        2.0 / (0.0001 + yd * yd) - 12.0
-                    })
-                    .collect()
-            } else {
-                Vec::new()
-            };
+                self.plane.extend((0..res).take_while(|&y| (y as f64) < dist).map(|y| {
+                    let yd = y as f64 / size;
+                    2.0 / (0.0001 + yd * yd) - 12.0
+                }));
+            }
             let layer = res * res;
             let balls = &self.balls;
             let threshold = strength / subtract;
@@ -612,7 +626,8 @@ pub mod three {
             self.coord.clear();
             self.coord.extend((0..res).map(|i| i as f64 / size));
             let coord = &self.coord;
-            let job = LayerJob { res, size, strength, subtract, threshold, precision, balls, plane: &plane, coord };
+            let job =
+                LayerJob { res, size, strength, subtract, threshold, precision, balls, plane: &self.plane, coord };
             super::super::for_each_layer(out, layer, |z, slab| job.run(z, slab));
         }
     }

@@ -174,21 +174,21 @@ pub struct McStats {
 #[derive(Default)]
 pub struct Metaballs {
     pub grid: Grid,
+    sampler: field::SampleScratch,
     polygonizer: Polygonizer,
     pub mesh: Mesh,
     pub stats: McStats,
 }
 
 impl Metaballs {
-    /// Rebuilds the mesh for `params` at time `t`.
-    pub fn update(&mut self, params: &MetaballParams, t: f32) {
-        let field = params.field(t);
+    /// Rebuilds the mesh of `field` (e.g. `params.field(t)`) sampled at `res` points per axis.
+    pub fn update(&mut self, field: &MetaballField, res: usize) {
         let start = Instant::now();
-        field::sample_closed(&field, params.resolution, &mut self.grid);
+        field::sample_closed_with(field, res, &mut self.grid, &mut self.sampler);
         let sampled = Instant::now();
         let region = Region::all(self.grid.n);
         self.polygonizer.run(&self.grid, 0.0, region, Normals::None, &mut self.mesh);
-        analytic_normals(&field, &self.grid, &mut self.mesh);
+        analytic_normals(field, &self.grid, &mut self.mesh);
         self.stats = McStats {
             triangles: self.mesh.triangle_count(),
             vertices: self.mesh.vertices.len(),

@@ -409,6 +409,14 @@ impl GpuMarchingCubes {
         }
     }
 
+    /// Polygonizes metaballs on the closed grid (as the CPU `Metaballs` does) and returns the
+    /// figures the panel and the CLI show.
+    pub fn run_metaballs(&mut self, gpu: &Gpu, field: &MetaballField, res: usize) -> crate::mc::McStats {
+        let (vertices, triangles) = self.run(gpu, &closed_input(field, res));
+        let (field_ms, poly_ms) = self.last_timings();
+        crate::mc::McStats { triangles, vertices, field_ms: field_ms as f32, polygonize_ms: poly_ms as f32 }
+    }
+
     pub fn vertex_buffer(&self) -> &wgpu::Buffer {
         &self.vertices
     }

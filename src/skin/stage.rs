@@ -12,7 +12,6 @@ use crate::scene::Scene;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PaletteRange {
     pub offset: u32,
-    pub len: u32,
 }
 
 /// Joint palettes of one frame; buffers are kept between frames.
@@ -49,6 +48,6 @@ impl Palettes {
             self.dqs.resize(offset as usize, dqs::JointDq::IDENTITY.to_gpu());
             self.dqs.extend(self.scratch.iter().map(|m| dqs::joint_dq(*m).to_gpu()));
         }
-        PaletteRange { offset, len: self.scratch.len() as u32 }
+        PaletteRange { offset }
     }
 }
