@@ -435,11 +435,21 @@ pub mod three {
         pos: [f64; 3],
         lo: [usize; 3],
         hi: [usize; 3],
-        /// 1e-6 + fx² for x in lo..hi, in three's evaluation order.
+        /// First x of `ax`: the box's rows are widened to whole SIMD vectors (shifted left
+        /// where they would leave the grid), so a row has no scalar tail.
+        row_start: usize,
+        /// 1e-6 + fx² for x in row_start.., in three's evaluation order; [`PAD`] outside the
+        /// box, where the ball then adds exactly +0.0 (a no-op on the field's values ≥ 0).
         ax: Vec<f64>,
         /// The same rounded to f32 (fast path).
         ax32: Vec<f32>,
     }
+
+    /// `ax` outside a ball's box: s / (PAD + …) − sub < 0, so the ball adds nothing there.
+    const PAD: f64 = 1e30;
+
+    /// Rows are widened to a multiple of this many samples (one AVX2 vector of f32).
+    const LANES: usize = 8;
 
     /// One sample as three.js computes it: each ball whose box holds it, in order, then the
     /// floor, in f64 with a store to f32 after each addition.
@@ -453,7 +463,7 @@ pub mod three {
                 continue;
             }
             let (fy, fz) = (y as f64 / size - b.pos[1], z as f64 / size - b.pos[2]);
-            let val = s / (b.ax[x - b.lo[0]] + fy * fy + fz * fz) - sub;
+            let val = s / (b.ax[x - b.row_start] + fy * fy + fz * fz) - sub;
             if val > 0.0 {
                 v = (v as f64 + val) as f32;
             }
@@ -519,7 +529,7 @@ pub mod three {
                     if threshold - fy2 - fz2 <= 0.0 {
                         continue;
                     }
-                    let row = &mut slab[y * res + b.lo[0]..y * res + b.lo[0] + b.ax.len()];
+                    let row = &mut slab[y * res + b.row_start..y * res + b.row_start + b.ax.len()];
                     match precision {
                         Precision::Exact => simd::add_ball_row(row, &b.ax, fy2, fz2, strength, subtract),
                         Precision::Fast { .. } => simd::add_ball_row_f32(
@@ -593,6 +603,7 @@ pub mod three {
                 pos: [0.0; 3],
                 lo: [0; 3],
                 hi: [0; 3],
+                row_start: 0,
                 ax: Vec::new(),
                 ax32: Vec::new(),
             });
@@ -603,8 +614,15 @@ pub mod three {
                     b.lo[k] = ((c - radius).floor().max(1.0)) as usize;
                     b.hi[k] = ((c + radius).floor().min(size - 1.0)).max(0.0) as usize;
                 }
+                let width = b.hi[0].saturating_sub(b.lo[0]);
+                let padded = width.div_ceil(LANES) * LANES;
+                let (start, len) = if width > 0 && padded <= res { (b.lo[0].min(res - padded), padded) } else { (b.lo[0], width) };
+                b.row_start = start;
                 b.ax.clear();
-                b.ax.extend((b.lo[0]..b.hi[0].max(b.lo[0])).map(|x| {
+                b.ax.extend((start..start + len).map(|x| {
+                    if !(b.lo[0]..b.hi[0]).contains(&x) {
+                        return PAD;
+                    }
                     let fx = x as f64 / size - pos[0];
                     0.000001 + fx * fx
                 }));

@@ -440,16 +440,19 @@ fn cells<const W: usize>(ctx: &Ctx, z: usize, ids: &[u32], bases: [usize; 5], me
                 let k = two_bits(r00, x) | two_bits(r10, x) << 2 | two_bits(r01, x) << 4 | two_bits(r11, x) << 6;
                 let case = CASE[k] as usize;
                 let c = x + n * y;
-                // Gather the case's indices locally, then one append (one length update).
+                // Always 15 lookups straight into the spare capacity (a table row's unused
+                // entries are −1, which the mask sends to a valid slot), so there is no
+                // loop whose length depends on the case; then the length grows by the case's
+                // count.
                 let count = TRI_INDICES[case] as usize;
-                let mut local = [0u32; 15];
-                for (slot, &e) in local.iter_mut().zip(&TRI_TABLE[case][..count]) {
-                    *slot = ids[off[e as usize & 15] + c];
-                }
-                // A fixed-size copy (inlined, no memmove call), then drop the unused tail.
                 let len = mesh.indices.len();
-                mesh.indices.extend_from_slice(&local);
-                mesh.indices.truncate(len + count);
+                mesh.indices.reserve(15);
+                let spare = &mut mesh.indices.spare_capacity_mut()[..15];
+                for (slot, &e) in spare.iter_mut().zip(&TRI_TABLE[case][..15]) {
+                    slot.write(ids[off[e as usize & 15] + c]);
+                }
+                // SAFETY: `count` ≤ 15 and the first 15 spare slots were written just above.
+                unsafe { mesh.indices.set_len(len + count) };
             });
         }
     }

@@ -59,8 +59,22 @@ fn classify_layer_avx2(
             let m = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(v, t)) as u32 as u64;
             bits[block / 8] |= m << (block % 8 * 8);
         }
-        for (x, &v) in row.iter().enumerate().skip(full * 8) {
-            bits[x / 64] |= ((v < iso) as u64) << (x % 64);
+        if n % 8 != 0 && n >= 8 {
+            // The last 8 values, overlapping the blocks before: OR-ing a bit twice is harmless,
+            // and there is no scalar tail.
+            let at = n - 8;
+            // SAFETY: at + 8 = n = row.len().
+            let v = unsafe { _mm256_loadu_ps(row.as_ptr().add(at)) };
+            let m = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(v, t)) as u32 as u64;
+            let (w, b) = (at / 64, at % 64);
+            bits[w] |= m << b;
+            if b > 56 {
+                bits[w + 1] |= m >> (64 - b);
+            }
+        } else {
+            for (x, &v) in row.iter().enumerate().skip(full * 8) {
+                bits[x / 64] |= ((v < iso) as u64) << (x % 64);
+            }
         }
     }
 }
@@ -94,7 +108,7 @@ mod tests {
 
     #[test]
     fn dispatched_classification_equals_the_plain_one() {
-        for n in [28usize, 64, 200] {
+        for n in [5usize, 28, 63, 64, 67, 125, 200] {
             let layer: Vec<f32> = (0..n * n).map(|i| ((i * 37 % 101) as f32 - 50.0) * 0.7).collect();
             let words = n.div_ceil(64);
             let mut a = vec![u64::MAX; n * words];
@@ -106,6 +120,7 @@ mod tests {
                 assert_eq!(a[y * words] & 1, (layer[y * n] < 3.5) as u64);
             }
             assert_eq!(a[..words], vec![u64::MAX; words][..], "rows outside the range are left alone");
+            assert_eq!(a[(n - 1) * words..], vec![u64::MAX; words][..], "rows outside the range are left alone");
         }
     }
 }
