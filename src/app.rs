@@ -71,6 +71,10 @@ struct App {
     items: FrameItems,
     /// Print the Metaballs panel's control rectangles once (SINEW_LOG_WIDGETS=1).
     log_widgets: bool,
+    /// SINEW_LOG_WIDGETS=1 also prints what a window test needs to predict the picture: the
+    /// 3D view's rectangle when it changes, the clip and time when playback pauses, and the
+    /// camera after a drag.
+    log_state: bool,
     /// What the metaballs mesh on the GPU was made from (params, time, GPU path).
     mb_last: Option<(mc::MetaballParams, f32, bool)>,
     /// The height the slice view was last cut at.
@@ -127,6 +131,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         framed_mode: options.scene,
         items: FrameItems::default(),
         log_widgets: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
+        log_state: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
         mb_last: None,
         slice_at: None,
     };
@@ -319,7 +324,12 @@ impl App {
         let (w, h) = (g.config.width as f32, g.config.height as f32);
         let [x0, y0, vw, vh] = rect_px(ui_free, out.pixels_per_point);
         let (x0, y0) = (x0.clamp(0.0, w - 1.0), y0.clamp(0.0, h - 1.0));
-        self.view_rect = [x0, y0, vw.clamp(1.0, w - x0), vh.clamp(1.0, h - y0)];
+        let view_rect = [x0, y0, vw.clamp(1.0, w - x0), vh.clamp(1.0, h - y0)];
+        if self.log_state && view_rect != self.view_rect {
+            let [x, y, w, h] = view_rect;
+            eprintln!("sinew: view {x} {y} {w} {h}");
+        }
+        self.view_rect = view_rect;
         let first = split_rects(self.view_rect, self.panel.skinning)[0];
         let a = first[2].max(1.0) / first[3].max(1.0);
         if self.frames == 0 || self.mb_panel.scene != self.framed_mode {
@@ -539,7 +549,11 @@ impl ApplicationHandler for App {
                 }
             }
             WindowEvent::MouseInput { state, button, .. } => match state {
-                ElementState::Pressed if !egui_pointer && !response.consumed => {
+                // Only a press inside the 3D view starts a drag: one on a panel's empty
+                // background is not egui's (it consumes nothing) but must not turn the model.
+                ElementState::Pressed
+                    if !egui_pointer && !response.consumed && contains(self.view_rect, self.mouse) =>
+                {
                     let kind = match button {
                         MouseButton::Left => Some(DragKind::Rotate),
                         MouseButton::Right | MouseButton::Middle => Some(DragKind::Pan),
@@ -554,6 +568,10 @@ impl ApplicationHandler for App {
                     }
                 }
                 ElementState::Released => {
+                    if self.log_state && self.camera.is_dragging() {
+                        let q = self.camera.rotation;
+                        eprintln!("sinew: camera rotation {} {} {} {}", q.x, q.y, q.z, q.w);
+                    }
                     self.camera.end_drag();
                     // A click (not a drag) near a joint picks it for the weight view.
                     let clicked = self.press.take().is_some_and(|p| p.distance(self.mouse) < 4.0);
@@ -594,6 +612,10 @@ impl ApplicationHandler for App {
                     Key::Named(NamedKey::Space) => {
                         let d = self.clip_duration();
                         self.playback.toggle(d);
+                        if self.log_state && !self.playback.playing {
+                            let clip = self.playback.clip.map_or(-1, |c| c as i64);
+                            eprintln!("sinew: paused clip {clip} time {:?}", self.playback.time);
+                        }
                     }
                     Key::Named(NamedKey::ArrowLeft) => {
                         let d = self.clip_duration();

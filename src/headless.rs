@@ -58,7 +58,18 @@ impl RenderOptions {
 
 /// Renders one frame of `model` and returns it as RGBA8 (sRGB).
 pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &RenderOptions) -> image::RgbaImage {
-    let camera = opts.camera(model);
+    render_with_camera(gpu, renderer, model, opts, &opts.camera(model))
+}
+
+/// [`render_image`] from `camera` instead of the options' yaw, pitch and distance (a window
+/// test predicts the camera a drag leads to).
+pub fn render_with_camera(
+    gpu: &Gpu,
+    renderer: &mut Renderer,
+    model: &Model,
+    opts: &RenderOptions,
+    camera: &Camera,
+) -> image::RgbaImage {
     let mut items = FrameItems::default();
     let model_opts = ModelOptions {
         dqs: opts.skinning != SkinningMode::Lbs,
@@ -76,7 +87,7 @@ pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &Re
         crate::skeleton::skeleton_lines(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
         renderer.push_overlay(gpu, &mut items, &overlay);
     }
-    render_items(gpu, renderer, &camera, &items, opts.skinning, (opts.width, opts.height))
+    render_items(gpu, renderer, camera, &items, opts.skinning, (opts.width, opts.height))
 }
 
 /// Renders `items` as the window would (Split labelled "LBS" / "DQS") into a new `size`

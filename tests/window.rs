@@ -1,10 +1,13 @@
-//! A real window under Xvfb: the viewer starts, presents frames, and a mouse drag turns the
-//! model; the Metaballs panel's controls change the surface. Runs scripts/window_test.sh and
+//! A real window under Xvfb: the viewer starts and animates, pauses, and mouse drags turn the
+//! model exactly as the arcball predicts (checked against headless renders of the same pose);
+//! the Metaballs panel's controls change the surface. Runs scripts/window_test.sh and
 //! scripts/window_metaballs.sh (xvfb-run, ImageMagick's import, xdotool).
 
 mod common;
 
 use std::process::Command;
+
+use glam::{Quat, Vec3};
 
 fn tools_present() -> bool {
     ["xvfb-run", "import", "xdotool"]
@@ -14,7 +17,7 @@ fn tools_present() -> bool {
 
 /// Runs `scripts/{script}` against the viewer and returns its output folder and the viewer's
 /// log; None (with a note) when the tools or a GPU are missing off CI.
-fn run_window_script(script: &str, tag: &str) -> Option<(std::path::PathBuf, String)> {
+fn run_window_script(script: &str, tag: &str, args: &[&str]) -> Option<(std::path::PathBuf, String)> {
     if !tools_present() {
         assert!(!common::on_ci(), "CI is set but xvfb-run/import/xdotool are missing");
         eprintln!("note: xvfb-run, import or xdotool missing; window test skipped");
@@ -23,7 +26,11 @@ fn run_window_script(script: &str, tag: &str) -> Option<(std::path::PathBuf, Str
     common::gpu()?;
     let out = common::temp_dir(tag);
     let script = format!("{}/scripts/{script}", env!("CARGO_MANIFEST_DIR"));
-    let run = Command::new("bash").args([&script, common::sinew_bin(), out.to_str().unwrap()]).output().unwrap();
+    let run = Command::new("bash")
+        .args([script.as_str(), common::sinew_bin(), out.to_str().unwrap()])
+        .args(args)
+        .output()
+        .unwrap();
     let log = std::fs::read_to_string(out.join("viewer.log")).unwrap_or_default();
     assert!(
         run.status.success(),
@@ -34,56 +41,186 @@ fn run_window_script(script: &str, tag: &str) -> Option<(std::path::PathBuf, Str
     Some((out, log))
 }
 
-#[test]
-fn window_shows_the_model_and_a_drag_turns_it() {
-    let Some((out, log)) = run_window_script("window_test.sh", "window") else { return };
-    let log = log.as_str();
-    let before = image::open(out.join("shot-before.png")).unwrap().to_rgb8();
-    let after = image::open(out.join("shot-after.png")).unwrap().to_rgb8();
-    assert_eq!(before.dimensions(), (1280, 800));
+/// What the viewer logged (SINEW_LOG_WIDGETS=1): the 3D view's rectangle when it paused, the
+/// clip and time it paused at, and the camera rotation after each drag.
+struct WindowLog {
+    view: [u32; 4],
+    clip: usize,
+    time: f32,
+    drags: Vec<Quat>,
+}
 
-    // Neither is blank: the 3D view (right of the panel) has many colours, and the model's
-    // coral colour (red well above blue) is on screen.
-    for (name, img) in [("before", &before), ("after", &after)] {
-        let coral = img.pixels().filter(|p| p.0[0] as i32 > p.0[2] as i32 + 60).count();
-        assert!(coral > 2000, "{name}: only {coral} model-coloured pixels");
-        let mut colours: Vec<[u8; 3]> = img.pixels().map(|p| p.0).collect();
-        colours.sort();
-        colours.dedup();
-        assert!(colours.len() > 200, "{name}: only {} distinct colours", colours.len());
+fn parse_log(log: &str) -> WindowLog {
+    let nums = |line: &str, skip: usize| -> Vec<f64> {
+        line.split_whitespace().skip(skip).map(|t| t.parse().unwrap_or_else(|_| panic!("{line}"))).collect()
+    };
+    let paused = log.lines().position(|l| l.starts_with("sinew: paused")).expect("the viewer logged no pause");
+    let view_line =
+        log.lines().take(paused).filter(|l| l.starts_with("sinew: view ")).last().expect("no view rectangle logged");
+    let v = nums(view_line, 2);
+    let p: Vec<&str> = log.lines().nth(paused).unwrap().split_whitespace().collect();
+    let drags = log
+        .lines()
+        .filter(|l| l.starts_with("sinew: camera rotation"))
+        .map(|l| {
+            let q = nums(l, 3);
+            Quat::from_xyzw(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32)
+        })
+        .collect();
+    WindowLog {
+        view: [v[0] as u32, v[1] as u32, v[2] as u32, v[3] as u32],
+        clip: p[3].parse().unwrap(),
+        time: p[5].parse().unwrap(),
+        drags,
     }
-    // Already moving: without any input the animation changed the 3D view.
-    let moving = image::open(out.join("shot-moving.png")).unwrap().to_rgb8();
-    let animated =
-        before.enumerate_pixels().filter(|(x, y, p)| *x > 300 && *y < 700 && **p != *moving.get_pixel(*x, *y)).count();
-    eprintln!("window test: {animated} pixels of the 3D view changed with no input (animation)");
-    assert!(animated > 500, "the model is not moving: {animated} pixels changed");
+}
 
-    // The drag changed the view of the model (pixels right of the 300 px panel).
-    let changed_model =
-        before.enumerate_pixels().filter(|(x, y, p)| *x > 300 && **p != *after.get_pixel(*x, *y)).count();
-    eprintln!("window test: {changed_model} pixels of the 3D view changed after the drag");
-    assert!(changed_model > 5000, "drag changed only {changed_model} pixels");
+/// The camera turn a drag from `a` to `b` (pixels in a `w`×`h` view) should make, written out
+/// here from Shoemake's paper rather than taken from `sinew::camera`: both points go onto the
+/// unit sphere that fills the view's shorter side, and the turn is q = [p₁ × p₂, p₁ · p₂]
+/// (twice the arc between them). The surface point under the cursor follows the cursor, so
+/// the camera (camera-to-world rotation R) turns the other way: R' = R · q⁻¹.
+fn predicted_turn(a: (f32, f32), b: (f32, f32), (w, h): (f32, f32)) -> Quat {
+    let on_sphere = |(x, y): (f32, f32)| {
+        let s = w.min(h);
+        let (u, v) = ((2.0 * x - w) / s, (h - 2.0 * y) / s);
+        let r2 = u * u + v * v;
+        assert!(r2 < 1.0, "the test's drags stay inside the arcball");
+        Vec3::new(u, v, (1.0 - r2).sqrt())
+    };
+    let (p1, p2) = (on_sphere(a), on_sphere(b));
+    let c = p1.cross(p2);
+    Quat::from_xyzw(c.x, c.y, c.z, p1.dot(p2)).normalize()
+}
+
+/// The share of the 3D view's pixels (window crop at `view`) that differ from `render` by more
+/// than a small amount in any channel (edges rasterize slightly differently).
+fn mismatch(shot: &image::RgbImage, view: [u32; 4], render: &image::RgbaImage) -> f64 {
+    let [x0, y0, w, h] = view;
+    let mut bad = 0usize;
+    for y in 0..h {
+        for x in 0..w {
+            let (p, q) = (shot.get_pixel(x0 + x, y0 + y).0, render.get_pixel(x, y).0);
+            if (0..3).any(|k| (p[k] as i32 - q[k] as i32).abs() > 24) {
+                bad += 1;
+            }
+        }
+    }
+    bad as f64 / (w * h) as f64
+}
+
+fn view_changes(a: &image::RgbImage, b: &image::RgbImage, [x0, y0, w, h]: [u32; 4]) -> usize {
+    (y0..y0 + h)
+        .flat_map(|y| (x0..x0 + w).map(move |x| (x, y)))
+        .filter(|&(x, y)| a.get_pixel(x, y) != b.get_pixel(x, y))
+        .count()
+}
+
+#[test]
+fn window_drags_turn_the_model_as_the_arcball_predicts() {
+    let model_path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let Some((out, log)) = run_window_script("window_test.sh", "window", &[model_path.to_str().unwrap()]) else {
+        return;
+    };
+    let shot = |name: &str| image::open(out.join(format!("shot-{name}.png"))).unwrap().to_rgb8();
+    let wl = parse_log(&log);
+    let view = wl.view;
+    let [vx, vy, vw, vh] = view;
+    eprintln!("window test: 3D view at {view:?}, paused at clip {} t = {} s", wl.clip, wl.time);
+    assert!(vw > 400 && vh > 400, "the 3D view is {vw}×{vh}");
+    assert!(!log.contains("GPU error") && !log.contains("panicked"), "viewer log: {log}");
+
+    // Already moving: with no input the animation changes the 3D view.
+    let animated = view_changes(&shot("before"), &shot("moving"), view);
+    eprintln!("window test: {animated} px of the 3D view changed with no input (animation)");
+    assert!(animated > 500, "the model is not moving: {animated} px changed");
+    // Paused: two shots without input are the same picture, so what changes later is input.
+    let (paused, paused_b) = (shot("paused-a"), shot("paused-b"));
+    let still = view_changes(&paused, &paused_b, view);
+    assert_eq!(still, 0, "{still} px of the 3D view changed while paused with no input");
+
+    // Headless renders of the paused pose at the view's size, from the starting camera and
+    // from the cameras the drags should lead to.
+    let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
+    let mut model = sinew::model::Model::load(&model_path).unwrap();
+    model.pose_at(Some(wl.clip), wl.time, sinew::anim::sample::RotationBlend::Slerp);
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    let opts = sinew::headless::RenderOptions { width: vw, height: vh, ..Default::default() };
+    let home = opts.camera(&model);
+    let mut render = |rotation: Quat| {
+        let mut camera = home.clone();
+        camera.rotation = rotation;
+        sinew::headless::render_with_camera(&gpu, &mut renderer, &model, &opts, &camera)
+    };
+    let start = render(home.rotation);
+    let m_start = mismatch(&paused, view, &start);
+    eprintln!(
+        "window test: paused window vs headless at the same time and camera: {:.2}% of the view differs",
+        m_start * 100.0
+    );
+    assert!(m_start < 0.002, "the window does not show what headless renders: {:.2}% differ", m_start * 100.0);
+
+    // The drags as scripts/window_test.sh makes them: from the view's centre, 120 px right,
+    // then (after R) 100 px down; the viewer takes positions relative to the view.
+    let centre = ((vw / 2) as f32, ((vy + vh / 2) - vy) as f32);
+    let size = (vw as f32, vh as f32);
+    let cases = [
+        ("yaw", "a horizontal drag to the right", (centre.0 + 120.0, centre.1)),
+        ("pitch", "a vertical drag down", (centre.0, centre.1 + 100.0)),
+    ];
+    assert_eq!(wl.drags.len(), 2, "exactly the two drags in the 3D view turn the camera (not the one from the panel)");
+    for (k, (name, what, end)) in cases.into_iter().enumerate() {
+        let q = predicted_turn(centre, end, size);
+        let (axis, angle) = q.to_axis_angle();
+        let expected = (home.rotation * q.inverse()).normalize();
+        let opposite = (home.rotation * q).normalize();
+        // The camera the viewer logged is the one predicted (the sign of a quaternion is free).
+        let logged = wl.drags[k];
+        assert!(logged.dot(expected).abs() > 0.9999, "{what}: camera {logged:?}, expected {expected:?}");
+        let after = shot(name);
+        let (m_expected, m_opposite, m_none) = (
+            mismatch(&after, view, &render(expected)),
+            mismatch(&after, view, &render(opposite)),
+            mismatch(&after, view, &start),
+        );
+        eprintln!(
+            "window test: {what} (turn {:.1}° about {axis:.2}): differs from the predicted view by {:.2}%, from the opposite turn by {:.2}%, from no turn by {:.2}%",
+            angle.to_degrees(),
+            m_expected * 100.0,
+            m_opposite * 100.0,
+            m_none * 100.0
+        );
+        // A horizontal drag turns about the view's vertical axis, a vertical one about its
+        // horizontal axis.
+        let main = if k == 0 { axis.y.abs() } else { axis.x.abs() };
+        assert!(main > 0.99, "{what}: turn axis {axis}");
+        assert!(m_expected < 0.002, "{what}: the window differs from the predicted view by {:.2}%", m_expected * 100.0);
+        assert!(m_opposite > 0.03 && m_none > 0.03, "{what}: the turn is too small to tell its direction");
+    }
+    // R returned to the starting camera; a drag that starts on the panel left it there.
+    for name in ["reset", "panel-drag"] {
+        let changed = view_changes(&paused, &shot(name), view);
+        eprintln!("window test: {name}: {changed} px of the 3D view differ from the paused start");
+        assert_eq!(changed, 0, "{name}: the 3D view changed");
+    }
 
     // Key 3 switched to Split: the DQS label's bright text appears in the upper right half of
     // the 3D view, where the single view had only background.
-    let split = image::open(out.join("shot-split.png")).unwrap().to_rgb8();
+    let split = shot("split");
     let label_pixels = |img: &image::RgbImage| {
-        (800..1200)
-            .flat_map(|x| (0..45).map(move |y| (x, y)))
+        (vx + vw / 2 + 20..vx + vw - 20)
+            .flat_map(|x| (vy..vy + 45).map(move |y| (x, y)))
             .filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c > 220))
             .count()
     };
-    let (before_label, split_label) = (label_pixels(&after), label_pixels(&split));
+    let (before_label, split_label) = (label_pixels(&paused), label_pixels(&split));
     eprintln!("window test: label pixels in the right half's top band: {before_label} before, {split_label} in Split");
     assert!(split_label > before_label + 30, "Split view (key 3) shows no DQS label");
-    // Space paused the animation: the 3D view holds still.
-    let pa = image::open(out.join("shot-paused-a.png")).unwrap().to_rgb8();
-    let pb = image::open(out.join("shot-paused-b.png")).unwrap().to_rgb8();
-    let still = pa.enumerate_pixels().filter(|(x, y, p)| *x > 300 && *y < 700 && **p != *pb.get_pixel(*x, *y)).count();
-    eprintln!("window test: {still} pixels changed while paused");
-    assert!(still < 50, "the animation kept running after space: {still} pixels changed");
-    assert!(log.contains("first frame presented") && !log.contains("panicked"), "viewer log: {log}");
+    // After a resize and back, playing again: frames still come and change.
+    let resumed = view_changes(&shot("resized-a"), &shot("resized-b"), view);
+    eprintln!("window test: after the resize, {resumed} px changed while playing");
+    assert!(resumed > 500, "no new frames after a resize: {resumed} px changed");
 }
 
 /// The 3D view between the panels, in the 1280×800 window (the left panel ends near 260 px,
@@ -103,7 +240,7 @@ fn clay_pixels(img: &image::RgbImage) -> usize {
 
 #[test]
 fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
-    let Some((out, log)) = run_window_script("window_metaballs.sh", "window-metaballs") else { return };
+    let Some((out, log)) = run_window_script("window_metaballs.sh", "window-metaballs", &[]) else { return };
     let shot = |name: &str| image::open(out.join(format!("mb-{name}.png"))).unwrap().to_rgb8();
     let (moving_a, moving_b) = (shot("moving-a"), shot("moving-b"));
     let (paused_a, paused_b) = (shot("paused-a"), shot("paused-b"));
