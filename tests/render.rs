@@ -113,28 +113,71 @@ fn render_own_default_model_in_portrait() {
 }
 
 #[test]
-fn render_with_grid_and_custom_camera_differs_from_default() {
+fn grid_distance_and_angles_each_do_what_they_say() {
     let Some(gpu) = common::gpu() else { return };
     let model = Model::load(&common::asset(sinew::assets::DEFAULT_MODEL)).unwrap();
     let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    let base = RenderOptions { width: 200, height: 150, ..Default::default() };
-    let a = sinew::headless::render_image(&gpu, &mut renderer, &model, &base);
-    let b =
-        sinew::headless::render_image(&gpu, &mut renderer, &model, &RenderOptions { show_grid: false, ..base.clone() });
-    let c = sinew::headless::render_image(
-        &gpu,
-        &mut renderer,
-        &model,
-        &RenderOptions { yaw_deg: 120.0, pitch_deg: 60.0, distance: Some(20.0), ..base.clone() },
-    );
-    let diff = |x: &image::RgbaImage, y: &image::RgbaImage| x.pixels().zip(y.pixels()).filter(|(p, q)| p != q).count();
-    assert!(diff(&a, &b) > 500, "the grid shows: {} pixels differ", diff(&a, &b));
-    assert!(diff(&a, &c) > 500, "camera options change the view: {} pixels differ", diff(&a, &c));
-    // Far away the model is small: fewer non-background pixels than the framed view.
+    let (w, h) = (400u32, 300u32);
+    let plain = RenderOptions { width: w, height: h, show_grid: false, ..Default::default() };
+    let mut render = |o: &RenderOptions| sinew::headless::render_image(&gpu, &mut renderer, &model, o);
     let bg = background();
-    let count = |x: &image::RgbaImage| x.pixels().filter(|p| !is_background(p, bg)).count();
-    assert!(count(&b) > 0);
+    let drawn = |img: &image::RgbaImage| -> Vec<(u32, u32)> {
+        img.enumerate_pixels().filter(|(_, _, p)| !is_background(p, bg)).map(|(x, y, _)| (x, y)).collect()
+    };
+    let framed = render(&plain);
+    let model_px = drawn(&framed);
+    assert!(model_px.len() > 3000, "the framed model covers only {} px", model_px.len());
+
+    // The grid: the model stays as it was, and every added pixel lies below the horizon (the
+    // ground is seen from above at the default pitch): y > h/2 − tan(pitch)/tan(fov/2)·h/2.
+    let grid = render(&RenderOptions { show_grid: true, ..plain.clone() });
+    let kept = model_px.iter().filter(|&&(x, y)| grid.get_pixel(x, y) == framed.get_pixel(x, y)).count();
+    assert!(kept * 100 >= model_px.len() * 97, "the grid changed the model: {kept} of {} px kept", model_px.len());
+    let fov = plain.camera(&model).fov_y;
+    let horizon = h as f32 / 2.0 * (1.0 - sinew::camera::DEFAULT_PITCH_DEG.to_radians().tan() / (fov / 2.0).tan());
+    let added: Vec<(u32, u32)> =
+        drawn(&grid).into_iter().filter(|&(x, y)| is_background(framed.get_pixel(x, y), bg)).collect();
+    let above = added.iter().filter(|&&(_, y)| (y as f32) < horizon - 1.0).count();
+    eprintln!("grid: {} px added, {above} above the horizon at y = {horizon:.1}", added.len());
+    assert!(added.len() > 2000, "the grid adds only {} px", added.len());
+    assert_eq!(above, 0, "grid pixels above the horizon");
+
+    // Twice the framed distance: the model covers about a quarter of the pixels (perspective
+    // scales lengths by 1/distance), around the same centre.
+    let d = plain.camera(&model).distance;
+    let far = drawn(&render(&RenderOptions { distance: Some(2.0 * d), ..plain.clone() }));
+    let ratio = far.len() as f32 / model_px.len() as f32;
+    let centre = |px: &[(u32, u32)]| {
+        let n = px.len().max(1) as f32;
+        (px.iter().map(|p| p.0 as f32).sum::<f32>() / n, px.iter().map(|p| p.1 as f32).sum::<f32>() / n)
+    };
+    let (c0, c1) = (centre(&model_px), centre(&far));
+    eprintln!("distance ×2: {} → {} px (ratio {ratio:.3}); centre {c0:?} → {c1:?}", model_px.len(), far.len());
+    assert!((0.18..0.32).contains(&ratio), "at twice the distance the model covers {ratio:.3} of its pixels");
+    // The far model's centre moves toward the picture's centre by half its offset.
+    for k in 0..2 {
+        let mid = [w, h][k] as f32 / 2.0;
+        let (near_off, far_off) = ([c0.0, c0.1][k] - mid, [c1.0, c1.1][k] - mid);
+        assert!((far_off - near_off / 2.0).abs() < 4.0, "axis {k}: centre offset {near_off:.1} → {far_off:.1}");
+    }
+
+    // Yaw 120°, pitch 60°: the model lands inside its bounding box as projected by that camera,
+    // and the silhouette is another one (overlap well under the whole).
+    let turned_opts = RenderOptions { yaw_deg: 120.0, pitch_deg: 60.0, ..plain.clone() };
+    let turned = drawn(&render(&turned_opts));
+    let inside = |px: &[(u32, u32)], (x0, y0, x1, y1): (u32, u32, u32, u32)| {
+        px.iter().filter(|&&(x, y)| x + 2 >= x0 && x <= x1 + 2 && y + 2 >= y0 && y <= y1 + 2).count()
+    };
+    let boxed = projected_box(&model, &turned_opts);
+    let inn = inside(&turned, boxed);
+    let set: std::collections::HashSet<(u32, u32)> = model_px.iter().copied().collect();
+    let common = turned.iter().filter(|p| set.contains(p)).count();
+    let iou = common as f32 / (model_px.len() + turned.len() - common) as f32;
+    eprintln!("yaw 120 pitch 60: {} px, {inn} inside its box {boxed:?}; overlap with the default view {iou:.2}", turned.len());
+    assert!(turned.len() > 1000, "the turned model covers only {} px", turned.len());
+    assert_eq!(inn, turned.len(), "model pixels outside the turned camera's projected box");
+    assert!(iou < 0.6, "the turned view overlaps the default one by {iou:.2}: angles ignored?");
 }
 
 #[test]
