@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use glam::{Mat4, Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
 
-use super::{Material, Mesh, Node, Primitive, Scene, Skin, Texture, Transform};
+use super::{Material, Mesh, Node, Primitive, Scene, Skin, Texture, Transform, ext};
 use crate::anim::{Clip, Interpolation, Keys, Property, Track};
 
 /// Why a file was refused. The message always names the object (and JSON pointer where known).
@@ -62,13 +62,30 @@ pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
 fn import_unguarded(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result<Scene> {
     let gltf = gltf::Gltf::from_slice_without_validation(bytes).map_err(describe_gltf_error)?;
     validate(&gltf.document)?;
+    let used = |name: &str| gltf.document.extensions_used().any(|e| e == name);
+    // The extensions the `gltf` crate does not parse are read from the raw JSON.
+    let raw = if used("EXT_meshopt_compression") || used("KHR_texture_transform") {
+        Some(ext::raw_json(bytes).map_err(ImportError::Parse)?)
+    } else {
+        None
+    };
+    let uv_transforms = match &raw {
+        Some(root) => (0..gltf.document.materials().len()).map(|m| ext::UvTransform::base_color(root, m)).collect(),
+        None => Vec::new(),
+    };
     let mut importer = Importer {
         doc: &gltf.document,
         base_dir: base_dir.map(Path::to_path_buf),
         buffers: Vec::new(),
         warnings: Vec::new(),
+        decoded: Vec::new(),
+        quantized: used("KHR_mesh_quantization"),
+        uv_transforms,
     };
     importer.load_buffers(gltf.blob.as_deref())?;
+    if let Some(root) = &raw {
+        importer.decode_meshopt(root)?;
+    }
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
     Ok(scene)
@@ -80,6 +97,12 @@ fn import_unguarded(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
 fn validate(doc: &gltf::Document) -> Result<()> {
     use gltf::json::validation::Validate;
     let root = doc.as_json();
+    // Required extensions are sinew's call, not the crate's (it knows none of gltfpack's).
+    for (i, name) in root.extensions_required.iter().enumerate() {
+        if !ext::SUPPORTED.contains(&name.as_str()) {
+            return Err(ImportError::Parse(ext::unsupported(name, i)));
+        }
+    }
     // gltf-json's own check of POSITION indexes the accessor list unchecked; check it first.
     for (m, mesh) in root.meshes.iter().enumerate() {
         for (p, prim) in mesh.primitives.iter().enumerate() {
@@ -104,7 +127,7 @@ fn validate(doc: &gltf::Document) -> Result<()> {
         let spec_allows = matches!(error, gltf::json::validation::Error::Missing)
             && ((p.starts_with("accessors[") && p.ends_with("].bufferView"))
                 || (p.starts_with("textures[") && p.ends_with("].source")));
-        if !spec_allows {
+        if !spec_allows && !p.starts_with("extensionsRequired") {
             errors.push((path(), error));
         }
     });
@@ -137,6 +160,12 @@ struct Importer<'a> {
     base_dir: Option<PathBuf>,
     buffers: Vec<Vec<u8>>,
     warnings: Vec<String>,
+    /// EXT_meshopt_compression: a compressed buffer view's decoded bytes, by view index.
+    decoded: Vec<Option<Vec<u8>>>,
+    /// KHR_mesh_quantization: POSITION and TEXCOORD may be plain integers.
+    quantized: bool,
+    /// KHR_texture_transform on each material's base colour texture.
+    uv_transforms: Vec<Option<ext::UvTransform>>,
 }
 
 impl<'a> Importer<'a> {
@@ -463,7 +492,7 @@ impl<'a> Importer<'a> {
         };
         let attr = |acc: &gltf::Accessor, name: &str| format!("accessor {} ({name} of {here})", acc.index());
         let what = attr(&pos_acc, "POSITION");
-        let positions: Vec<Vec3> = self.read_floats::<3>(&pos_acc, &what)?.into_iter().map(Vec3::from).collect();
+        let positions: Vec<Vec3> = self.read_attribute::<3>(&pos_acc, &what)?.into_iter().map(Vec3::from).collect();
         if let Some(k) = positions.iter().position(|v| !v.is_finite()) {
             return invalid(format!("{what}: vertex {k} is not finite"));
         }
@@ -517,17 +546,25 @@ impl<'a> Importer<'a> {
                 }
                 v.into_iter().map(|v| v.try_normalize().unwrap_or(Vec3::Y)).collect()
             }
-            None => smooth_normals(&positions, &indices),
+            // Filled in below: the spec asks for flat normals, which need a vertex per corner.
+            None => Vec::new(),
         };
+        let flat = normals.is_empty();
 
         let uvs = match p.get(&Semantic::TexCoords(0)) {
             Some(acc) => {
                 let what = attr(&acc, "TEXCOORD_0");
                 same_count(&acc, &what)?;
-                let v: Vec<[f32; 2]> = self.read_floats(&acc, &what)?;
+                let v: Vec<[f32; 2]> = self.read_attribute(&acc, &what)?;
                 v.into_iter().map(|[u, v]| if u.is_finite() && v.is_finite() { [u, v] } else { [0.0, 0.0] }).collect()
             }
             None => vec![[0.0, 0.0]; n],
+        };
+        // KHR_texture_transform (gltfpack's quantized UVs): baked into the coordinates.
+        let transform = p.material().index().and_then(|m| self.uv_transforms.get(m).copied().flatten());
+        let uvs = match transform {
+            Some(t) if t.tex_coord.unwrap_or(0) == 0 => uvs.into_iter().map(|uv| t.apply(uv)).collect(),
+            _ => uvs,
         };
 
         let (mut joints, mut weights) = (Vec::new(), Vec::new());
@@ -590,7 +627,11 @@ impl<'a> Importer<'a> {
         }
 
         let material = p.material().index();
-        Ok(Some(Primitive { positions, normals, uvs, joints, weights, indices, material }))
+        let mut prim = Primitive { positions, normals, uvs, joints, weights, indices, material };
+        if flat {
+            flat_shade(&mut prim);
+        }
+        Ok(Some(prim))
     }
 
     fn animations(&mut self, node_count: usize) -> Result<Vec<Clip>> {
@@ -735,7 +776,46 @@ impl<'a> Importer<'a> {
 
     // ---- accessors -------------------------------------------------------------------
 
+    /// Decodes every EXT_meshopt_compression view from its encoded bytes (the view's own
+    /// buffer is then only a fallback, often without data).
+    fn decode_meshopt(&mut self, root: &serde_json::Value) -> Result<()> {
+        let views = ext::meshopt_views(root).map_err(ImportError::Invalid)?;
+        self.decoded = vec![None; self.doc.views().len()];
+        let mut total = 0usize;
+        for v in views {
+            let here = format!("/bufferViews/{}/extensions/EXT_meshopt_compression", v.view);
+            let data = self
+                .buffers
+                .get(v.buffer)
+                .ok_or_else(|| ImportError::Invalid(format!("{here}/buffer: buffer {} does not exist", v.buffer)))?;
+            let src = v.offset.checked_add(v.length).and_then(|end| data.get(v.offset..end)).ok_or_else(|| {
+                ImportError::Invalid(format!(
+                    "{here}: bytes {}..{} are outside buffer {} ({} bytes)",
+                    v.offset,
+                    v.offset.saturating_add(v.length),
+                    v.buffer,
+                    data.len()
+                ))
+            })?;
+            total = total.saturating_add(v.decoded_len().unwrap_or(usize::MAX));
+            if total > ext::MAX_DECODED_BYTES {
+                return invalid(format!(
+                    "{here}: the compressed views decode to more than {} bytes in all",
+                    ext::MAX_DECODED_BYTES
+                ));
+            }
+            let bytes = ext::decode_meshopt(&v, src).map_err(ImportError::Invalid)?;
+            if let Some(slot) = self.decoded.get_mut(v.view) {
+                *slot = Some(bytes);
+            }
+        }
+        Ok(())
+    }
+
     fn view_bytes(&self, view: &gltf::buffer::View) -> Result<&[u8]> {
+        if let Some(Some(bytes)) = self.decoded.get(view.index()) {
+            return Ok(bytes);
+        }
         let b = view.buffer().index();
         let data = self
             .buffers
@@ -837,6 +917,17 @@ impl<'a> Importer<'a> {
         Ok(out)
     }
 
+    /// A POSITION or TEXCOORD attribute: floats, or with KHR_mesh_quantization also plain
+    /// (not normalized) integers, taken at their value.
+    fn read_attribute<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[f32; N]>> {
+        let int = matches!(acc.data_type(), DataType::I8 | DataType::U8 | DataType::I16 | DataType::U16);
+        if self.quantized && int && !acc.normalized() {
+            let flat = self.read_components(acc, what, N)?;
+            return Ok(flat.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i] as f32)).collect());
+        }
+        self.read_floats(acc, what)
+    }
+
     fn read_floats<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[f32; N]>> {
         if acc.data_type() != DataType::F32 && !acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be FLOAT or normalized", acc.data_type()));
@@ -884,17 +975,28 @@ fn component(b: &[u8], ty: DataType, normalized: bool) -> f64 {
     }
 }
 
-/// Area-weighted vertex normals; isolated or degenerate vertices get +Y.
-pub(crate) fn smooth_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
-    let mut n = vec![Vec3::ZERO; positions.len()];
-    for t in indices.chunks_exact(3) {
-        let (a, b, c) = (t[0] as usize, t[1] as usize, t[2] as usize);
-        let face = (positions[b] - positions[a]).cross(positions[c] - positions[a]);
-        n[a] += face;
-        n[b] += face;
-        n[c] += face;
+/// A primitive without normals as glTF 2.0 §3.7.2.1 asks: "client implementations MUST
+/// calculate flat normals". Every triangle gets its own three vertices with its face normal
+/// (+Y for a degenerate one), so welded vertices (gltfpack merges them) do not smooth it.
+fn flat_shade(p: &mut Primitive) {
+    let corners = std::mem::take(&mut p.indices);
+    let pick = |v: &[Vec3]| -> Vec<Vec3> { corners.iter().map(|&i| v[i as usize]).collect() };
+    let positions = pick(&p.positions);
+    let normals = positions
+        .chunks_exact(3)
+        .flat_map(|t| {
+            let n = (t[1] - t[0]).cross(t[2] - t[0]).try_normalize().unwrap_or(Vec3::Y);
+            [n; 3]
+        })
+        .collect();
+    p.uvs = corners.iter().map(|&i| p.uvs[i as usize]).collect();
+    if !p.joints.is_empty() {
+        p.joints = corners.iter().map(|&i| p.joints[i as usize]).collect();
+        p.weights = corners.iter().map(|&i| p.weights[i as usize]).collect();
     }
-    n.into_iter().map(|v| v.try_normalize().unwrap_or(Vec3::Y)).collect()
+    p.positions = positions;
+    p.normals = normals;
+    p.indices = (0..corners.len() as u32).collect();
 }
 
 fn base64_decode(s: &str) -> Option<Vec<u8>> {

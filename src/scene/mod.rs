@@ -4,6 +4,7 @@
 //! [`gltf_import`] knows about the `gltf` crate. Conventions follow glTF: right-handed, +Y up,
 //! column-major matrices multiplied on the left (`parent * child`), quaternions `(x, y, z, w)`.
 
+pub mod ext;
 pub mod gltf_import;
 
 use glam::{Mat4, Quat, Vec3};
