@@ -174,7 +174,10 @@ fn grid_distance_and_angles_each_do_what_they_say() {
     let set: std::collections::HashSet<(u32, u32)> = model_px.iter().copied().collect();
     let common = turned.iter().filter(|p| set.contains(p)).count();
     let iou = common as f32 / (model_px.len() + turned.len() - common) as f32;
-    eprintln!("yaw 120 pitch 60: {} px, {inn} inside its box {boxed:?}; overlap with the default view {iou:.2}", turned.len());
+    eprintln!(
+        "yaw 120 pitch 60: {} px, {inn} inside its box {boxed:?}; overlap with the default view {iou:.2}",
+        turned.len()
+    );
     assert!(turned.len() > 1000, "the turned model covers only {} px", turned.len());
     assert_eq!(inn, turned.len(), "model pixels outside the turned camera's projected box");
     assert!(iou < 0.6, "the turned view overlaps the default one by {iou:.2}: angles ignored?");

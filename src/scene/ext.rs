@@ -101,7 +101,9 @@ pub fn meshopt_views(root: &Value) -> Result<Vec<MeshoptView>, String> {
         let here = format!("/bufferViews/{i}/extensions/EXT_meshopt_compression");
         let num = |key: &str, default: Option<u64>| -> Result<usize, String> {
             match ext.get(key) {
-                Some(x) => x.as_u64().map(|x| x as usize).ok_or_else(|| format!("{here}/{key}: not a non-negative integer")),
+                Some(x) => {
+                    x.as_u64().map(|x| x as usize).ok_or_else(|| format!("{here}/{key}: not a non-negative integer"))
+                }
                 None => default.map(|d| d as usize).ok_or_else(|| format!("{here}: {key} is missing")),
             }
         };
@@ -225,8 +227,9 @@ impl UvTransform {
 
     /// The transform on material `m`'s base colour texture, if it has one.
     pub fn base_color(root: &Value, m: usize) -> Option<Self> {
-        let t =
-            root.pointer(&format!("/materials/{m}/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform"))?;
+        let t = root.pointer(&format!(
+            "/materials/{m}/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform"
+        ))?;
         let pair = |key: &str, default: [f32; 2]| {
             t.get(key)
                 .and_then(Value::as_array)
@@ -248,7 +251,12 @@ mod tests {
     #[test]
     fn texture_transform_follows_the_extensions_matrix() {
         // A quarter turn maps u to v: (1, 0) → (0, 1), as R·(1, 0) is R's first column.
-        let t = UvTransform { offset: [0.5, 0.25], rotation: std::f32::consts::FRAC_PI_2, scale: [2.0, 3.0], tex_coord: None };
+        let t = UvTransform {
+            offset: [0.5, 0.25],
+            rotation: std::f32::consts::FRAC_PI_2,
+            scale: [2.0, 3.0],
+            tex_coord: None,
+        };
         let [u, v] = t.apply([1.0, 0.0]);
         assert!((u - 0.5).abs() < 1e-6 && (v - 2.25).abs() < 1e-6, "{u} {v}");
         let [u, v] = t.apply([0.0, 1.0]);
