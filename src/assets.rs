@@ -5,6 +5,8 @@
 
 use std::f32::consts::PI;
 
+pub mod character;
+
 use glam::{Mat4, Quat, Vec3};
 use serde_json::{Value, json};
 
@@ -323,7 +325,12 @@ pub fn bend() -> Vec<u8> {
 
 /// Every generated asset: (file name, bytes).
 pub fn all() -> Vec<(&'static str, Vec<u8>)> {
-    vec![(DEFAULT_MODEL, tentacle()), (TWIST_MODEL, twist()), (BEND_MODEL, bend())]
+    vec![
+        (DEFAULT_MODEL, tentacle()),
+        (TWIST_MODEL, twist()),
+        (BEND_MODEL, bend()),
+        (character::CHARACTER_MODEL, character::character()),
+    ]
 }
 
 #[cfg(test)]
