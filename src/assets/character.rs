@@ -312,6 +312,9 @@ fn walk(g: &mut GlbWriter, joints: &[Joint]) -> Value {
     clip.finish("walk")
 }
 
+/// A joint's rotation as a function of time.
+type RotationTrack = (&'static str, Box<dyn Fn(f32) -> Quat>);
+
 /// `wave`: the right arm goes up and waves, CUBICSPLINE keys with Catmull-Rom tangents; a
 /// STEP blink on the morph weights.
 fn wave(g: &mut GlbWriter, joints: &[Joint]) -> Value {
@@ -320,7 +323,7 @@ fn wave(g: &mut GlbWriter, joints: &[Joint]) -> Value {
     let input = g.times(&times);
     let mut clip = ClipBuilder::new();
     let lift = move |t: f32| (PI * t / duration).sin();
-    let tracks: [(&str, Box<dyn Fn(f32) -> Quat>); 4] = [
+    let tracks: [RotationTrack; 4] = [
         ("upperarm.R", Box::new(move |t| Quat::from_rotation_z(-deg(115.0) * lift(t)))),
         (
             "forearm.R",

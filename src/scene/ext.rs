@@ -131,13 +131,13 @@ pub fn meshopt_views(root: &Value) -> Result<Vec<MeshoptView>, String> {
             filter,
         };
         let stride_ok = match mode {
-            MeshoptMode::Attributes => view.stride % 4 == 0 && (4..=256).contains(&view.stride),
+            MeshoptMode::Attributes => view.stride.is_multiple_of(4) && (4..=256).contains(&view.stride),
             MeshoptMode::Triangles | MeshoptMode::Indices => view.stride == 2 || view.stride == 4,
         };
         if !stride_ok {
             return Err(format!("{here}/byteStride: {} is not allowed for {mode:?}", view.stride));
         }
-        if mode == MeshoptMode::Triangles && view.count % 3 != 0 {
+        if mode == MeshoptMode::Triangles && !view.count.is_multiple_of(3) {
             return Err(format!("{here}/count: {} indices is not a whole number of triangles", view.count));
         }
         let filter_ok = match filter {
