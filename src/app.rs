@@ -238,6 +238,10 @@ impl App {
         // A long stall (window dragged, debugger) must not jump the animation far ahead.
         let duration = self.clip_duration();
         self.playback.advance(dt.min(0.1), duration);
+        if let Some(f) = self.playback.crossfade {
+            let from = self.model.scene.clips.get(f.from).map_or(0.0, |c| c.duration);
+            self.playback.advance_crossfade(dt.min(0.1), from);
+        }
         let Some(g) = &mut self.gfx else { return };
         if g.config.width == 0 || g.config.height == 0 {
             return;
@@ -266,7 +270,13 @@ impl App {
         let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
 
         // Pose and joints first: the panels show them and picking needs them.
-        self.model.pose_at(self.playback.clip, self.playback.time, self.playback.blend);
+        if self.playback.crossfade.is_some() || !self.playback.layers.is_empty() {
+            let durations: Vec<f32> = self.model.scene.clips.iter().map(|c| c.duration).collect();
+            let layers = self.playback.frame_layers(&durations);
+            self.model.pose_layers(&layers, self.playback.blend);
+        } else {
+            self.model.pose_at(self.playback.clip, self.playback.time, self.playback.blend);
+        }
         if self.panel.show_skeleton || self.panel.weight_view {
             skeleton::joint_markers(&self.model.scene, &self.model.globals, &mut self.markers);
         } else {

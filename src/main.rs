@@ -148,6 +148,10 @@ struct PoseArgs {
     /// Clip time in seconds (clamped to the clip).
     #[arg(long, value_parser = parse_time, allow_negative_numbers = true)]
     time: Option<f32>,
+    /// Blend in another clip at the same time with this weight (repeatable); the --clip clip
+    /// keeps 1 − the sum (without --clip, the rest pose fills what is left).
+    #[arg(long = "blend", value_name = "CLIP:WEIGHT", value_parser = sinew::anim::blend::parse_blend_arg)]
+    blend: Vec<(String, f32)>,
 }
 
 #[derive(Subcommand)]
@@ -269,8 +273,8 @@ fn parse_time(s: &str) -> Result<f32, String> {
 
 /// Poses `model` as `pose` asks (always with slerp: renders and exports are references).
 fn apply_pose(model: &mut Model, pose: &PoseArgs) -> Result<(), ExitCode> {
-    let clip = match &pose.clip {
-        Some(c) => Some(model.find_clip(c).ok_or_else(|| {
+    let find = |model: &Model, c: &str| {
+        model.find_clip(c).ok_or_else(|| {
             let names: Vec<String> =
                 model.scene.clips.iter().enumerate().map(|(i, c)| format!("{i}: {}", c.name)).collect();
             eprintln!(
@@ -279,14 +283,31 @@ fn apply_pose(model: &mut Model, pose: &PoseArgs) -> Result<(), ExitCode> {
                 if names.is_empty() { "none".into() } else { names.join(", ") }
             );
             ExitCode::from(2)
-        })?),
-        None => (!model.scene.clips.is_empty()).then_some(0),
+        })
     };
-    let time = match clip {
-        Some(c) => pose.time.unwrap_or(0.0).clamp(0.0, model.scene.clips[c].duration),
-        None => 0.0,
+    let clip = match &pose.clip {
+        Some(c) => Some(find(model, c)?),
+        // With --blend and no --clip the blend layers are the whole pose.
+        None if pose.blend.is_empty() => (!model.scene.clips.is_empty()).then_some(0),
+        None => None,
     };
-    model.pose_at(clip, time, sinew::anim::sample::RotationBlend::Slerp);
+    let at = |model: &Model, c: usize| pose.time.unwrap_or(0.0).clamp(0.0, model.scene.clips[c].duration);
+    let slerp = sinew::anim::sample::RotationBlend::Slerp;
+    if pose.blend.is_empty() {
+        let time = clip.map_or(0.0, |c| at(model, c));
+        model.pose_at(clip, time, slerp);
+        return Ok(());
+    }
+    let mut layers = Vec::new();
+    for (name, weight) in &pose.blend {
+        let c = find(model, name)?;
+        layers.push(sinew::anim::blend::Layer { clip: c, time: at(model, c), weight: *weight });
+    }
+    if let Some(c) = clip {
+        let rest: f32 = pose.blend.iter().map(|(_, w)| w).sum();
+        layers.insert(0, sinew::anim::blend::Layer { clip: c, time: at(model, c), weight: (1.0 - rest).max(0.0) });
+    }
+    model.pose_layers(&layers, slerp);
     Ok(())
 }
 

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use glam::Mat4;
 
+use crate::anim::blend::{self, Layer};
 use crate::anim::pose;
 use crate::anim::sample::{self, RotationBlend, SampleContext};
 use crate::scene::{self, Aabb, ImportError, Scene, Transform};
@@ -21,6 +22,9 @@ pub struct Model {
     pub bounds: Aabb,
     /// One sampling context per clip, so playback keeps its key cursors.
     contexts: Vec<SampleContext>,
+    /// Every node's rest transform, and one sampled pose per blend layer (kept between frames).
+    rest: Vec<Transform>,
+    layer_poses: Vec<Vec<Transform>>,
 }
 
 impl Model {
@@ -35,6 +39,8 @@ impl Model {
         let contexts = scene.clips.iter().map(SampleContext::new).collect();
         let mut m = Self {
             local: pose::rest_pose(&scene),
+            rest: pose::rest_pose(&scene),
+            layer_poses: Vec::new(),
             scene,
             path: None,
             globals: Vec::new(),
@@ -67,6 +73,24 @@ impl Model {
         if let Some(c) = clip.filter(|&c| c < self.scene.clips.len()) {
             sample::sample_clip(&self.scene.clips[c], time, &mut self.contexts[c], blend, &mut self.local);
         }
+        pose::global_matrices(&self.scene, &self.local, &mut self.globals);
+    }
+
+    /// Poses the model from weighted clip layers (see [`crate::anim::blend`]): each layer's
+    /// clip sampled at its time over the rest pose, the poses blended, then globals. One layer
+    /// of weight 1 gives what [`Model::pose_at`] gives.
+    pub fn pose_layers(&mut self, layers: &[Layer], blend: RotationBlend) {
+        self.layer_poses.resize_with(layers.len().max(self.layer_poses.len()), Vec::new);
+        for (l, pose) in layers.iter().zip(self.layer_poses.iter_mut()) {
+            pose.clear();
+            pose.extend_from_slice(&self.rest);
+            if let Some(clip) = self.scene.clips.get(l.clip) {
+                sample::sample_clip(clip, l.time, &mut self.contexts[l.clip], blend, pose);
+            }
+        }
+        let weighted: Vec<(f32, &[Transform])> =
+            layers.iter().zip(&self.layer_poses).map(|(l, p)| (l.weight, p.as_slice())).collect();
+        blend::blend_poses(&weighted, &self.rest, &mut self.local);
         pose::global_matrices(&self.scene, &self.local, &mut self.globals);
     }
 

@@ -1,7 +1,8 @@
 //! What the timeline controls: which clip plays, where, how fast, and the rotation blend.
 //! Plain data; the timeline panel edits it and [`crate::model::Model::pose_at`] reads it.
 
-use crate::anim::sample::RotationBlend;
+use crate::anim::blend::{Crossfade, Layer};
+use crate::anim::sample::{RotationBlend, clip_time};
 
 /// Seconds per "frame" for the step buttons (and the benchmark's tick).
 pub const FRAME_STEP: f32 = 1.0 / 60.0;
@@ -20,11 +21,32 @@ pub struct Playback {
     pub speed: f32,
     /// Teaching switch for LINEAR rotation tracks; export and tests always use slerp.
     pub blend: RotationBlend,
+    /// A fade from the previous clip into `clip`, while it lasts.
+    pub crossfade: Option<Crossfade>,
+    /// Extra clip layers blended over the current clip: (clip, weight 0…1). The current clip
+    /// keeps 1 − their sum (never below 0; above 1 the layers are scaled down).
+    pub layers: Vec<(usize, f32)>,
+    /// Time warping: every layer plays at the same phase of its own length as the current clip
+    /// (a walk and a run stay in step), instead of the same seconds.
+    pub sync_layers: bool,
+    /// How long a crossfade started from the timeline takes (seconds).
+    pub fade_seconds: f32,
 }
 
 impl Default for Playback {
     fn default() -> Self {
-        Self { clip: None, time: 0.0, playing: true, looping: true, speed: 1.0, blend: RotationBlend::Slerp }
+        Self {
+            clip: None,
+            time: 0.0,
+            playing: true,
+            looping: true,
+            speed: 1.0,
+            blend: RotationBlend::Slerp,
+            crossfade: None,
+            layers: Vec::new(),
+            sync_layers: true,
+            fade_seconds: 0.5,
+        }
     }
 }
 
@@ -68,6 +90,54 @@ impl Playback {
         }
     }
 
+    /// Starts a crossfade from the current clip (at its current time) to `to`, from `to`'s
+    /// start, over `duration` seconds of playback.
+    pub fn crossfade_to(&mut self, to: usize, duration: f32) {
+        if let Some(from) = self.clip {
+            self.crossfade = Some(Crossfade { from, from_time: self.time, duration: duration.max(0.0), elapsed: 0.0 });
+        }
+        self.clip = Some(to);
+        self.time = 0.0;
+    }
+
+    /// Advances a running crossfade by `dt` wall seconds (while playing); its outgoing clip,
+    /// `from_duration` long, keeps playing. The fade ends when its weight reaches 1.
+    pub fn advance_crossfade(&mut self, dt: f32, from_duration: f32) {
+        let Some(f) = &mut self.crossfade else { return };
+        if !self.playing {
+            return;
+        }
+        f.elapsed += dt * self.speed.abs();
+        f.from_time = clip_time(f.from_time + dt * self.speed, from_duration, self.looping);
+        if f.done() {
+            self.crossfade = None;
+        }
+    }
+
+    /// The weighted clip layers of the current frame (`durations`: every clip's length): the
+    /// current clip, the outgoing clip of a crossfade, and the extra layers.
+    pub fn frame_layers(&self, durations: &[f32]) -> Vec<Layer> {
+        let Some(clip) = self.clip else { return Vec::new() };
+        let extra: f32 = self.layers.iter().map(|&(_, w)| w.max(0.0)).sum();
+        let main = (1.0 - extra).max(0.0);
+        let fade = self.crossfade.map_or(1.0, |f| f.weight());
+        let mut out = vec![Layer { clip, time: self.time, weight: main * fade }];
+        if let Some(f) = self.crossfade {
+            out.push(Layer { clip: f.from, time: f.from_time, weight: main * (1.0 - fade) });
+        }
+        let duration = durations.get(clip).copied().unwrap_or(0.0);
+        for &(c, w) in &self.layers {
+            let d = durations.get(c).copied().unwrap_or(0.0);
+            let time = if self.sync_layers && duration > 0.0 {
+                self.time / duration * d
+            } else {
+                clip_time(self.time, d, self.looping)
+            };
+            out.push(Layer { clip: c, time, weight: w.max(0.0) });
+        }
+        out
+    }
+
     /// Play/pause; playing a clamped clip from its end starts it over.
     pub fn toggle(&mut self, duration: f32) {
         self.playing = !self.playing;
@@ -107,6 +177,31 @@ mod tests {
         p.time = 0.5;
         p.advance(1.0, 2.0);
         assert_eq!((p.time, p.playing), (0.0, false));
+    }
+
+    #[test]
+    fn a_crossfade_weighs_in_the_new_clip_and_ends() {
+        let mut p = Playback { clip: Some(0), time: 0.4, ..Default::default() };
+        p.crossfade_to(1, 0.5);
+        let layers = p.frame_layers(&[1.0, 2.0]);
+        assert_eq!((layers[0].clip, layers[0].weight), (1, 0.0));
+        assert_eq!((layers[1].clip, layers[1].time, layers[1].weight), (0, 0.4, 1.0));
+        p.advance(0.25, 2.0);
+        p.advance_crossfade(0.25, 1.0);
+        let layers = p.frame_layers(&[1.0, 2.0]);
+        assert!((layers[0].weight - 0.5).abs() < 1e-6 && (layers[1].time - 0.65).abs() < 1e-6, "{layers:?}");
+        p.advance_crossfade(0.3, 1.0);
+        assert!(p.crossfade.is_none());
+        assert_eq!(p.frame_layers(&[1.0, 2.0]).len(), 1);
+    }
+
+    #[test]
+    fn synced_layers_play_at_the_same_phase() {
+        let p = Playback { clip: Some(0), time: 0.5, layers: vec![(1, 0.25)], ..Default::default() };
+        let layers = p.frame_layers(&[1.0, 3.0]);
+        assert_eq!((layers[0].weight, layers[1].weight, layers[1].time), (0.75, 0.25, 1.5));
+        let unsynced = Playback { sync_layers: false, ..p }.frame_layers(&[1.0, 3.0]);
+        assert_eq!(unsynced[1].time, 0.5);
     }
 
     #[test]

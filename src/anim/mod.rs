@@ -4,6 +4,7 @@
 //! lives in [`sample`], local-to-global in [`pose`].
 
 pub mod bench;
+pub mod blend;
 pub mod pose;
 pub mod sample;
 

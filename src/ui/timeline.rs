@@ -69,7 +69,52 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
         });
         let info = &clips[playback.clip.unwrap_or(0).min(clips.len() - 1)];
         scrubber(ui, info, playback);
+        if clips.len() > 1 {
+            blend_row(ui, clips, playback);
+        }
         ui.add_space(4.0);
+    });
+}
+
+/// Crossfade to another clip, and extra clip layers with blend weights.
+fn blend_row(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Playback) {
+    ui.horizontal(|ui| {
+        let current = playback.clip.unwrap_or(0);
+        egui::ComboBox::from_id_salt("crossfade").selected_text("crossfade to…").show_ui(ui, |ui| {
+            for (i, c) in clips.iter().enumerate().filter(|&(i, _)| i != current) {
+                if ui.selectable_label(false, &c.name).clicked() {
+                    playback.crossfade_to(i, playback.fade_seconds);
+                }
+            }
+        });
+        ui.add(egui::Slider::new(&mut playback.fade_seconds, 0.05..=3.0).text("s fade").fixed_decimals(2));
+        if let Some(f) = playback.crossfade {
+            ui.label(format!("fading from {} ({:.0}%)", clips[f.from].name, 100.0 * (1.0 - f.weight())));
+        }
+        ui.separator();
+        let mut remove = None;
+        for (k, (clip, weight)) in playback.layers.iter_mut().enumerate() {
+            egui::ComboBox::from_id_salt(("layer", k)).selected_text(&clips[*clip].name).show_ui(ui, |ui| {
+                for (i, c) in clips.iter().enumerate() {
+                    ui.selectable_value(clip, i, &c.name);
+                }
+            });
+            ui.add(egui::Slider::new(weight, 0.0..=1.0).fixed_decimals(2)).on_hover_text("blend weight of this layer");
+            if ui.small_button("✕").clicked() {
+                remove = Some(k);
+            }
+        }
+        if let Some(k) = remove {
+            playback.layers.remove(k);
+        }
+        if playback.layers.len() < 4 && ui.button("+ blend layer").clicked() {
+            let other = (current + 1) % clips.len();
+            playback.layers.push((other, 0.5));
+        }
+        if !playback.layers.is_empty() {
+            ui.checkbox(&mut playback.sync_layers, "sync")
+                .on_hover_text("layers play at the same phase (time warping)");
+        }
     });
 }
 
