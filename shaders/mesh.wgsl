@@ -41,12 +41,14 @@ struct VertexOut {
     @location(2) uv: vec2<f32>,
     // Weight of the selected joint (weight view only).
     @location(3) weight: f32,
+    // sign(det) of model · skin: -1 where the triangle is mirrored, so its front is clockwise.
+    @location(4) handed: f32,
 }
 
 @vertex
 fn vs_main(v: VertexIn) -> VertexOut {
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
-    var s = Skinned(v.position, v.normal);
+    var s = Skinned(v.position, v.normal, 1.0);
     if (draw.flags.y == 1u) {
         s = skin_vertex(draw.flags.w, inf, v.position, v.normal, draw.flags.x);
     }
@@ -55,6 +57,7 @@ fn vs_main(v: VertexIn) -> VertexOut {
     out.clip = camera.view_proj * world;
     out.world_pos = world.xyz;
     out.normal = normal_matrix(draw.model) * s.normal;
+    out.handed = s.handed * handedness(draw.model);
     out.uv = v.uv;
     var w = 0.0;
     if (draw.view.x == 1u && draw.flags.y == 1u) {
@@ -83,6 +86,7 @@ fn vs_plain(v: PlainIn) -> VertexOut {
     out.normal = normal_matrix(draw.model) * v.normal;
     out.uv = vec2<f32>(0.0);
     out.weight = 0.0;
+    out.handed = handedness(draw.model);
     return out;
 }
 
@@ -109,8 +113,10 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if (draw.view.x == 1u) {
         base = vec4<f32>(weight_ramp(in.weight), 1.0);
     }
+    // Normals point to the outside (skinning.wgsl, normal3). glTF's front-face rule: a
+    // mirrored triangle's outside is its clockwise side, which the rasterizer calls the back.
     var n = normalize(in.normal);
-    if (!front) {
+    if (front != (in.handed > 0.0)) {
         n = -n;
     }
     let v = normalize(camera.eye.xyz - in.world_pos);

@@ -28,6 +28,8 @@ struct JointDq {
 struct Skinned {
     position: vec3<f32>,
     normal: vec3<f32>,
+    // sign(det) of the skin's linear part: -1 where a mirrored joint turns the winding.
+    handed: f32,
 }
 
 fn influence_joint(inf: Influences, k: u32) -> u32 {
@@ -63,14 +65,29 @@ fn lbs_matrix(inf: Influences, offset: u32) -> mat4x4<f32> {
     return m;
 }
 
-// Inverse-transpose of a 3×3 up to a positive factor (the cofactor matrix): exact for
-// normals through any invertible blend, and cheap. The caller renormalizes.
-fn cofactor3(a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) -> mat3x3<f32> {
-    return mat3x3<f32>(cross(b, c), cross(c, a), cross(a, b));
+// The normal transform of the 3×3 map with columns a, b, c: the cofactor matrix times
+// sign(det), i.e. the inverse-transpose up to the positive factor |det|. The plain cofactor
+// is det·inverse-transpose, which points normals inwards through a mirror (det < 0); with the
+// sign they stay outside, on the side glTF's front-face rule for mirrored nodes (clockwise
+// is front) makes the front, as in the CPU reference (skin::normal_matrix). Cheap, and
+// defined for singular maps. The caller renormalizes.
+fn normal3(a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) -> mat3x3<f32> {
+    let cof = mat3x3<f32>(cross(b, c), cross(c, a), cross(a, b));
+    return cof * handedness3(a, cof[0]);
+}
+
+// sign(det) of the map with first column a and first cofactor column b × c, as ±1.
+fn handedness3(a: vec3<f32>, cof0: vec3<f32>) -> f32 {
+    return select(1.0, -1.0, dot(a, cof0) < 0.0);
 }
 
 fn normal_matrix(m: mat4x4<f32>) -> mat3x3<f32> {
-    return cofactor3(m[0].xyz, m[1].xyz, m[2].xyz);
+    return normal3(m[0].xyz, m[1].xyz, m[2].xyz);
+}
+
+// sign(det) of the upper 3×3 of m.
+fn handedness(m: mat4x4<f32>) -> f32 {
+    return handedness3(m[0].xyz, cross(m[1].xyz, m[2].xyz));
 }
 
 fn safe_normalize(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
@@ -83,7 +100,7 @@ fn safe_normalize(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
 
 fn skin_lbs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
     let m = lbs_matrix(inf, offset);
-    return Skinned((m * vec4<f32>(p, 1.0)).xyz, safe_normalize(normal_matrix(m) * n, n));
+    return Skinned((m * vec4<f32>(p, 1.0)).xyz, safe_normalize(normal_matrix(m) * n, n), handedness(m));
 }
 
 // Rotation of v by the unit quaternion q.
@@ -93,19 +110,24 @@ fn quat_rotate(q: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
 
 // Dual quaternion linear blending (Kavan, Collins, Žára, O'Sullivan, ACM TOG 2008):
 // blend the scale parts linearly and apply them first, blend the dual quaternions with the
-// antipodality fix (flip an influence whose real part points away from the first one's),
-// normalize by the real part's length, then transform.
+// antipodality fix (flip an influence whose real part points away from the pivot's),
+// normalize by the real part's length, then transform. The pivot is the heaviest influence
+// (the first of equal weights): glTF does not order weights, and a light pivot between two
+// heavy joints in different hemispheres would split them. Same rule as src/skin/dqs.rs.
 fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
-    var first = 8u;
+    var pivot = 8u;
+    var heaviest = 0.0;
     for (var k = 0u; k < 8u; k = k + 1u) {
-        if (first == 8u && influence_weight(inf, k) > 0.0) {
-            first = k;
+        let w = influence_weight(inf, k);
+        if (w > heaviest) {
+            pivot = k;
+            heaviest = w;
         }
     }
-    if (first == 8u) {
-        return Skinned(p, n);
+    if (pivot == 8u) {
+        return Skinned(p, n, 1.0);
     }
-    let pivot = joint_dqs[offset + influence_joint(inf, first)].real;
+    let rp = joint_dqs[offset + influence_joint(inf, pivot)].real;
     var s0 = vec3<f32>(0.0);
     var s1 = vec3<f32>(0.0);
     var s2 = vec3<f32>(0.0);
@@ -119,7 +141,7 @@ fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned
             s1 = s1 + j.scale[1].xyz * w;
             s2 = s2 + j.scale[2].xyz * w;
             var sw = w;
-            if (dot(pivot, j.real) < 0.0) {
+            if (dot(rp, j.real) < 0.0) {
                 sw = -w;
             }
             real = real + j.real * sw;
@@ -127,12 +149,13 @@ fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned
         }
     }
     let ps = s0 * p.x + s1 * p.y + s2 * p.z;
-    let ns = cofactor3(s0, s1, s2) * n;
+    let ns = normal3(s0, s1, s2) * n;
     let len = length(real);
     let r = real / len;
     let d = dual / len;
     let moved = quat_rotate(r, ps) + 2.0 * (r.w * d.xyz - d.w * r.xyz + cross(r.xyz, d.xyz));
-    return Skinned(moved, safe_normalize(quat_rotate(r, ns), n));
+    // R is a rotation, so the handedness is the blended S's.
+    return Skinned(moved, safe_normalize(quat_rotate(r, ns), n), handedness3(s0, cross(s1, s2)));
 }
 
 fn skin_vertex(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {

@@ -407,8 +407,8 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             let posed = export::export_order(sinew::skin::posed_world_with(&model.scene, &model.globals, skinning));
             let comment = format!(
                 "sinew export of {} (skinning {}, world space)",
-                if skinning == Skinning::Dqs { "dqs" } else { "lbs" },
-                model.scene.name
+                model.scene.name,
+                if skinning == Skinning::Dqs { "dqs" } else { "lbs" }
             );
             std::fs::write(&out, export::to_text(&model.scene, &posed, format, &comment)).map_err(|e| {
                 eprintln!("sinew: cannot write {}: {e}", out.display());

@@ -11,7 +11,7 @@ use sinew::headless::{self, RenderOptions};
 use sinew::model::Model;
 use sinew::render::{Renderer, SkinningMode, skin_check};
 use sinew::scene::{Mesh, Node, Primitive, Scene, Skin, Transform};
-use sinew::skin::{self, Skinning};
+use sinew::skin::{self, GpuJointDq, Skinning};
 
 /// Largest GPU−CPU position difference over every skinned primitive of `model`, relative to
 /// the bounding-box diagonal.
@@ -64,6 +64,37 @@ fn gpu_skinning_equals_cpu_on_cesium_man_and_fox() {
                 assert!(err <= 1e-4, "{name} t={t} {skinning:?}: GPU differs from CPU by {err} of the diagonal");
             }
         }
+    }
+}
+
+#[test]
+fn gpu_dqs_matches_blends_worked_out_by_hand() {
+    // Independent of the CPU port: joints given as literal dual quaternions, expected
+    // positions and normals computed by hand (tests/common/dq_cases.rs), 3 and 4 influences
+    // in different hemispheres, the heaviest not first.
+    use common::dq_cases;
+    let Some(gpu) = common::gpu() else { return };
+    let joints: Vec<GpuJointDq> = dq_cases::JOINTS
+        .iter()
+        .map(|&(real, dual)| GpuJointDq {
+            real,
+            dual,
+            scale: [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]],
+        })
+        .collect();
+    let prim = Primitive {
+        positions: vec![dq_cases::P; 2],
+        normals: vec![dq_cases::N; 2],
+        uvs: vec![[0.0; 2]; 2],
+        joints: dq_cases::CASES.iter().map(|c| c.joints).collect(),
+        weights: dq_cases::CASES.iter().map(|c| c.weights).collect(),
+        ..Default::default()
+    };
+    let (p, n) = skin_check::skin_dq_on_gpu(&gpu, &prim, &joints);
+    for (i, case) in dq_cases::CASES.iter().enumerate() {
+        eprintln!("GPU {}: p' = {:?} (by hand {:?}), n' = {:?}", case.name, p[i], case.position, n[i]);
+        assert!(p[i].abs_diff_eq(case.position, 1e-5), "{}: GPU {:?}, by hand {:?}", case.name, p[i], case.position);
+        assert!(n[i].abs_diff_eq(case.normal, 1e-5), "{}: GPU normal {:?}, by hand {:?}", case.name, n[i], case.normal);
     }
 }
 

@@ -291,6 +291,25 @@ fn antipodality_fix_matters() {
 }
 
 #[test]
+fn heaviest_influence_is_the_antipodality_pivot() {
+    // Blends worked out by hand in tests/common/dq_cases.rs; a light first influence must not
+    // split the two heavy ones (the old rule pivoted on the first influence).
+    use common::dq_cases;
+    let joints: Vec<JointDq> = dq_cases::joint_quats()
+        .into_iter()
+        .map(|(real, dual)| JointDq { dq: DualQuat { real, dual }, scale: Mat3::IDENTITY })
+        .collect();
+    for case in dq_cases::CASES {
+        let pr = prim(&[(dq_cases::P, dq_cases::N, case.joints, case.weights)]);
+        let (p, n) = run_dqs(&pr, &joints);
+        eprintln!("{}: p' = {:?} (by hand {:?}), n' = {:?}", case.name, p[0], case.position, n[0]);
+        assert!(p[0].abs_diff_eq(case.position, 1e-5), "{}: {:?} vs {:?} by hand", case.name, p[0], case.position);
+        assert!(n[0].abs_diff_eq(case.normal, 1e-5), "{}: normal {:?} vs {:?}", case.name, n[0], case.normal);
+        assert!(p[0].distance(case.old_rule_position) > 0.1, "{}: the case does not tell the rules apart", case.name);
+    }
+}
+
+#[test]
 fn zero_weights_and_missing_joints_behave_like_lbs() {
     let palette = [Mat4::from_rotation_translation(Quat::from_rotation_x(0.5), Vec3::Y)];
     let mut joints = Vec::new();

@@ -361,7 +361,25 @@ impl AnimBenchReport {
     }
 }
 
-/// Loads the model and times [`Crowd::step`] at 1/60 s per frame.
+/// The most [`AnimBenchReport::max_rel_error`] may be: both paths round in f32 (about 6e-8
+/// per operation), and a joint chain of a few dozen products stays well below this; a wrong
+/// fast path (a key off by one, a lost sign) is off by far more.
+pub const MAX_REL_ERROR: f32 = 1e-5;
+
+/// Fails when the fast path strays from the reference by more than [`MAX_REL_ERROR`] (or
+/// gives NaN): a timing of wrong palettes is worth nothing.
+fn check_rel_error(max_rel_error: f32) -> Result<(), String> {
+    if max_rel_error <= MAX_REL_ERROR {
+        Ok(())
+    } else {
+        Err(format!(
+            "packed palettes differ from the reference path by {max_rel_error:e} of the model size (bound {MAX_REL_ERROR:e})"
+        ))
+    }
+}
+
+/// Loads the model and times [`Crowd::step`] at 1/60 s per frame. Fails when the palettes
+/// it timed differ from the reference path by more than [`MAX_REL_ERROR`].
 pub fn run_anim_bench(opts: &AnimBenchOptions) -> Result<AnimBenchReport, String> {
     let scene = crate::scene::import_file(&opts.model).map_err(|e| format!("{}: {e}", opts.model.display()))?;
     let (mesh_node, skin) = scene
@@ -402,6 +420,7 @@ pub fn run_anim_bench(opts: &AnimBenchOptions) -> Result<AnimBenchReport, String
         .map(|i| crowd.reference_error(&scene, skin, mesh_node, clip, i * opts.instances / checked))
         .fold(0.0, f32::max)
         / size;
+    check_rel_error(max_rel_error)?;
     Ok(AnimBenchReport {
         model: opts.model.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default(),
         clip: scene.clips[clip].name.clone(),
@@ -422,18 +441,15 @@ pub fn run_anim_bench(opts: &AnimBenchOptions) -> Result<AnimBenchReport, String
 mod crowd_tests {
     use super::*;
 
-    fn fox() -> Option<Scene> {
-        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/Fox.glb");
-        if !p.exists() {
-            eprintln!("note: {} missing; test skipped", p.display());
-            return None;
-        }
+    /// On CI a missing model fails the test (see [`crate::anim::shared_sample`]).
+    fn fox(skipped: &str) -> Option<Scene> {
+        let p = crate::anim::shared_sample("Fox.glb", skipped)?;
         Some(crate::scene::import_file(&p).unwrap())
     }
 
     #[test]
     fn threads_give_the_same_palettes_as_one_thread() {
-        let Some(scene) = fox() else { return };
+        let Some(scene) = fox("the threads-vs-one-thread test") else { return };
         let (mesh, skin) = scene.mesh_nodes().find_map(|n| scene.nodes[n].skin.map(|s| (n, s))).unwrap();
         let mut one = Crowd::new(&scene, skin, mesh, 1, 37);
         let mut many = Crowd::new(&scene, skin, mesh, 1, 37);
@@ -455,10 +471,7 @@ mod crowd_tests {
 
     #[test]
     fn bench_reports_every_field() {
-        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf/CesiumMan.glb");
-        if !p.exists() {
-            return;
-        }
+        let Some(p) = crate::anim::shared_sample("CesiumMan.glb", "the bench report test") else { return };
         let opts = AnimBenchOptions { instances: 10, frames: 5, threads: 2, ..AnimBenchOptions::new(&p) };
         let r = run_anim_bench(&opts).unwrap();
         let j = r.to_json();
@@ -469,7 +482,25 @@ mod crowd_tests {
         }
         assert_eq!((r.joints, r.instances, r.threads), (19, 10, 2));
         assert!(r.ms_p10 <= r.ms_median && r.ms_median <= r.ms_p90);
+        assert!(r.max_rel_error <= MAX_REL_ERROR, "fast path off by {} of the model size", r.max_rel_error);
         let bad = AnimBenchOptions { clip: Some("nope".into()), ..opts };
         assert!(run_anim_bench(&bad).unwrap_err().contains("Anim_0"));
+    }
+
+    #[test]
+    fn bench_refuses_palettes_off_the_reference() {
+        assert!(check_rel_error(0.0).is_ok() && check_rel_error(MAX_REL_ERROR).is_ok());
+        assert!(check_rel_error(2.0 * MAX_REL_ERROR).unwrap_err().contains("bound"));
+        assert!(check_rel_error(f32::NAN).is_err(), "NaN must not pass");
+    }
+
+    #[test]
+    fn bench_on_the_project_model_is_within_the_bound() {
+        // Runs without ../shared: the error bound is checked on every machine.
+        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets").join(crate::assets::DEFAULT_MODEL);
+        let opts = AnimBenchOptions { instances: 16, frames: 20, threads: 2, ..AnimBenchOptions::new(&p) };
+        let r = run_anim_bench(&opts).unwrap();
+        eprintln!("{}", r.summary());
+        assert!(r.max_rel_error <= MAX_REL_ERROR, "{}", r.max_rel_error);
     }
 }

@@ -530,12 +530,16 @@ fn transpose_blocks<T: Copy>(v: &[T], blocks: usize, entries: usize) -> Vec<T> {
     out
 }
 
-/// Lanes of `x`, `y`, `z`, `w` normalized as quaternions.
+/// Lanes of `x`, `y`, `z`, `w` normalized as quaternions. A lane of zero (or non-finite)
+/// length, e.g. cubic tangents that cancel the values, takes `fallback`'s lane instead, as
+/// the reference path's `try_normalize` falls back to the key value.
 #[inline(always)]
-fn normalize4(q: [Vec4; 4]) -> [Vec4; 4] {
+fn normalize4(q: [Vec4; 4], fallback: [Vec4; 4]) -> [Vec4; 4] {
     let [x, y, z, w] = q;
     let inv = sqrt4(x * x + y * y + z * z + w * w).recip();
-    [x * inv, y * inv, z * inv, w * inv]
+    // glam's try_normalize test: 1/len finite and positive (false for NaN too).
+    let ok = inv.cmpgt(Vec4::ZERO) & inv.cmplt(Vec4::INFINITY);
+    std::array::from_fn(|c| Vec4::select(ok, q[c] * inv, fallback[c]))
 }
 
 #[inline(always)]
@@ -620,7 +624,7 @@ impl Timeline {
                 let q = std::array::from_fn(|c| {
                     r0[i].q[c] * h[0] + rb[i].q[c] * h[1] + r1[i].q[c] * h[2] + ra[i].q[c] * h[3]
                 });
-                write_rot(&mut pose[t.block as usize], t, normalize4(q));
+                write_rot(&mut pose[t.block as usize], t, normalize4(q, r0[i].q));
             }
             for (i, (t, p)) in self.vec_targets.iter().enumerate() {
                 let v = std::array::from_fn(|c| v0[i][c] * h[0] + vb[i][c] * h[1] + v1[i][c] * h[2] + va[i][c] * h[3]);
@@ -640,7 +644,7 @@ impl Timeline {
                 RotationBlend::Nlerp | RotationBlend::Lerp => (one_s, s),
             };
             let q = std::array::from_fn(|c| a.q[c] * w0 + b.q[c] * w1);
-            let q = if blend == RotationBlend::Nlerp { normalize4(q) } else { q };
+            let q = if blend == RotationBlend::Nlerp { normalize4(q, a.q) } else { q };
             write_rot(&mut pose[t.block as usize], t, q);
         }
         for ((a, b), (t, p)) in v0.iter().zip(v1).zip(&self.vec_targets) {
@@ -719,12 +723,9 @@ mod tests {
         local
     }
 
-    fn model(name: &str) -> Option<Scene> {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf").join(name);
-        if !path.exists() {
-            eprintln!("note: {} missing; test skipped", path.display());
-            return None;
-        }
+    /// A sample model; on CI a missing one fails the test (see [`crate::anim::shared_sample`]).
+    fn model(name: &str, skipped: &str) -> Option<Scene> {
+        let path = crate::anim::shared_sample(name, skipped)?;
         Some(crate::scene::import_file(&path).unwrap())
     }
 
@@ -1004,7 +1005,7 @@ mod tests {
 
     #[test]
     fn simple_skin_at_time_zero_is_its_bind_pose() {
-        let Some(mut scene) = model("SimpleSkin.gltf") else { return };
+        let Some(mut scene) = model("SimpleSkin.gltf", "the bind-pose test") else { return };
         let clip = scene.clips[0].clone();
         // This file's node transforms are not its bind pose: both inverse bind matrices are
         // T(-0.5, -1, 0) while the joints rest at (0, 1, 0). So first check that the rest
@@ -1201,10 +1202,14 @@ mod tests {
 
     #[test]
     fn packed_clip_matches_reference_on_sample_models() {
+        let mut checked = 0;
         for name in ["Fox.glb", "CesiumMan.glb", "RiggedSimple.glb", "SimpleSkin.gltf"] {
-            let Some(scene) = model(name) else { return };
+            // Each missing model is reported; the others are still checked.
+            let Some(scene) = model(name, "its packed-vs-reference check") else { continue };
             check_packed_all_clips(&scene);
+            checked += 1;
         }
+        eprintln!("packed vs reference: {checked} of 4 sample models checked");
     }
 
     #[test]
@@ -1217,6 +1222,30 @@ mod tests {
                 check_packed_all_clips(&scene);
             }
         }
+    }
+
+    #[test]
+    fn packed_cubic_rotation_whose_tangents_cancel_falls_back_to_the_key_value() {
+        // Keys at t = 0 and 1 (td = 1), both values q, out-tangent −4q, in-tangent 4q. At
+        // s = ½ the Hermite basis is (½, ⅛, ½, −⅛), so p = ½q − ½q + ½q − ½q = 0 exactly (every
+        // product is a power-of-two scaling): nothing to normalize. The reference returns the
+        // key value q; the packed path must too, not NaN.
+        let q = Quat::from_xyzw(0.0, 0.6, 0.0, 0.8);
+        let z = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+        let keys = Keys::Quat(vec![z, q, -q * 4.0, q * 4.0, q, z]);
+        let mut rng = Rng(8);
+        let (scene, _) = synthetic_scene(&mut rng);
+        let clip = clip_of(vec![track(3, Property::Rotation, Interpolation::CubicSpline, &[0.0, 1.0], keys)]);
+        assert_eq!(sample_one(&clip, 0.5, RotationBlend::Slerp, 11)[3].rotation, q, "reference path");
+        let plan = pose::SkinPlan::new(&scene, 0, 9);
+        let packed = PackedClip::new(&clip, &plan);
+        let mut soa = plan.rest_pose().to_vec();
+        packed.sample(0.5, &mut packed.context(), RotationBlend::Slerp, &mut soa);
+        let slot = plan.slot_of_node(3).unwrap();
+        let got = soa[slot / 4].lane(slot % 4).rotation;
+        assert!(got.is_finite() && same_rotation(got, q, 1e-7), "packed path: {got} instead of {q}");
+        // And the whole pose (palettes too) agrees around that time.
+        check_packed(&scene, 0, 9, &clip, &[0.25, 0.5, 0.75]);
     }
 
     #[test]

@@ -25,6 +25,33 @@ struct CheckVertex {
 /// Skins `prim` with `palette` (joint matrices; DQS derives its dual quaternions from them as
 /// the renderer does) on the GPU. Returns positions and normals in the mesh node's space.
 pub fn skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], skinning: Skinning) -> (Vec<Vec3>, Vec<Vec3>) {
+    let mut mats = palette.to_vec();
+    if mats.is_empty() {
+        mats.push(Mat4::IDENTITY);
+    }
+    let dq: Vec<dqs::GpuJointDq> = mats.iter().map(|m| dqs::joint_dq(*m).to_gpu()).collect();
+    run(gpu, prim, &mats, &dq, skinning)
+}
+
+/// DQS of `prim` on the GPU from joints given directly as dual quaternions + scale (for
+/// cases written out by hand, independent of [`dqs::joint_dq`]).
+pub fn skin_dq_on_gpu(gpu: &Gpu, prim: &Primitive, joints: &[dqs::GpuJointDq]) -> (Vec<Vec3>, Vec<Vec3>) {
+    let mut dq = joints.to_vec();
+    if dq.is_empty() {
+        dq.push(dqs::JointDq::IDENTITY.to_gpu());
+    }
+    // The LBS palette is bound but unused in DQS mode.
+    let mats = vec![Mat4::IDENTITY; dq.len()];
+    run(gpu, prim, &mats, &dq, Skinning::Dqs)
+}
+
+fn run(
+    gpu: &Gpu,
+    prim: &Primitive,
+    mats: &[Mat4],
+    dq: &[dqs::GpuJointDq],
+    skinning: Skinning,
+) -> (Vec<Vec3>, Vec<Vec3>) {
     let device = &gpu.device;
     let n = prim.positions.len();
     let verts: Vec<CheckVertex> = (0..n)
@@ -41,11 +68,6 @@ pub fn skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], skinning: Skin
             }
         })
         .collect();
-    let mut mats = palette.to_vec();
-    if mats.is_empty() {
-        mats.push(Mat4::IDENTITY);
-    }
-    let dq: Vec<dqs::GpuJointDq> = mats.iter().map(|m| dqs::joint_dq(*m).to_gpu()).collect();
     let mode = match skinning {
         Skinning::Lbs => 0u32,
         Skinning::Dqs => 1u32,
@@ -54,8 +76,8 @@ pub fn skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], skinning: Skin
         device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
     };
     let params = init("check params", bytemuck::cast_slice(&[n as u32, 0, mode, 0]), wgpu::BufferUsages::UNIFORM);
-    let pal = init("check palette", bytemuck::cast_slice(&mats), wgpu::BufferUsages::STORAGE);
-    let dqb = init("check dual quaternions", bytemuck::cast_slice(&dq), wgpu::BufferUsages::STORAGE);
+    let pal = init("check palette", bytemuck::cast_slice(mats), wgpu::BufferUsages::STORAGE);
+    let dqb = init("check dual quaternions", bytemuck::cast_slice(dq), wgpu::BufferUsages::STORAGE);
     let vin = init("check vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
     let out_size = (n.max(1) * 32) as u64;
     let out = device.create_buffer(&wgpu::BufferDescriptor {

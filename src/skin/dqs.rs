@@ -7,9 +7,11 @@
 //!
 //! Per vertex, with influences `k` (slots with `w_k > 0`):
 //!
-//! 1. `S = Σ w_k S_k`, `p_s = S·p`, `n_s = cofactor(S)·n`;
-//! 2. `b = Σ w_k σ_k q̂_k` with `σ_k = sign(dot(real_f, real_k))` for the first influence `f`
-//!    (the antipodality fix: `q̂` and `−q̂` are the same transform, blending must not mix them);
+//! 1. `S = Σ w_k S_k`, `p_s = S·p`, `n_s = sign(det S)·cofactor(S)·n` (see
+//!    [`super::normal_matrix`]: outward through mirrors, as LBS);
+//! 2. `b = Σ w_k σ_k q̂_k` with `σ_k = sign(dot(real_p, real_k))` for the pivot `p`, the
+//!    heaviest influence (the first of equal weights) — the antipodality fix: `q̂` and `−q̂`
+//!    are the same transform, blending must not mix them;
 //! 3. `q̂ = b / |b.real|`, `p' = q̂(p_s)`, `n' = normalize(rotation of n_s by q̂.real)`.
 //!
 //! The GPU shader implements exactly these steps from [`GpuJointDq`] data.
@@ -194,14 +196,6 @@ fn orthonormal_frame(a: DMat3) -> DMat3 {
     m
 }
 
-/// `cofactor(S)·n` with `cofactor(S)` the matrix of columns `(s1×s2, s2×s0, s0×s1)`, i.e.
-/// `det(S)·S⁻ᵀ`: the normal transform of `S` that needs no inverse.
-#[inline(always)]
-fn cofactor_mul(s: &Mat3, n: Vec3) -> Vec3 {
-    let (s0, s1, s2) = (s.x_axis, s.y_axis, s.z_axis);
-    s1.cross(s2) * n.x + s2.cross(s0) * n.y + s0.cross(s1) * n.z
-}
-
 /// One vertex through DQS: `joint_ids`/`weights` as in [`Primitive`], `p`/`n` in bind space.
 /// `antipodality_fix = false` leaves out the sign correction (only for demonstrating why it
 /// is needed). Returns the skinned position and unit normal.
@@ -214,30 +208,37 @@ pub fn dqs_vertex(
     n: Vec3,
     antipodality_fix: bool,
 ) -> (Vec3, Vec3) {
+    // The antipodality pivot is the heaviest influence (the first of equal ones): glTF does
+    // not order weights, and a light pivot between two heavy joints would split them.
+    let mut pivot: Option<(f32, usize)> = None;
+    for (k, &w) in weights.iter().enumerate() {
+        if w > 0.0 && pivot.is_none_or(|(best, _)| w > best) {
+            pivot = Some((w, k));
+        }
+    }
+    let Some((_, pk)) = pivot else {
+        // No influence: the vertex follows the mesh node rigidly.
+        return (p, n);
+    };
+    let joint = |k: usize| joints.get(joint_ids[k] as usize).unwrap_or(&JointDq::IDENTITY);
+    let rp = Vec4::from(joint(pk).dq.real);
     let mut s = Mat3::ZERO;
     let mut real = Vec4::ZERO;
     let mut dual = Vec4::ZERO;
-    let mut first: Option<Vec4> = None;
-    for k in 0..8 {
-        let w = weights[k];
+    for (k, &w) in weights.iter().enumerate() {
         if w > 0.0 {
-            let j = joints.get(joint_ids[k] as usize).unwrap_or(&JointDq::IDENTITY);
+            let j = joint(k);
             let (r, d) = (Vec4::from(j.dq.real), Vec4::from(j.dq.dual));
-            let rf = *first.get_or_insert(r);
-            let sw = if antipodality_fix && rf.dot(r) < 0.0 { -w } else { w };
+            let sw = if antipodality_fix && rp.dot(r) < 0.0 { -w } else { w };
             s += j.scale * w;
             real += r * sw;
             dual += d * sw;
         }
     }
-    if first.is_none() {
-        // No influence: the vertex follows the mesh node rigidly.
-        return (p, n);
-    }
     let ps = s * p;
-    let ns = cofactor_mul(&s, n);
+    let ns = super::normal_matrix(s) * n;
     let len = real.length();
-    // With the fix `dot(real, real_f) ≥ w_f > 0`, so `len > 0`; only the unfixed blend of
+    // With the fix `dot(real, real_p) ≥ w_p > 0`, so `len > 0`; only the unfixed blend of
     // opposite quaternions can cancel, and then there is no rotation to apply.
     let dq = if len > 0.0 {
         DualQuat { real: Quat::from_vec4(real / len), dual: Quat::from_vec4(dual / len) }

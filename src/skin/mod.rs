@@ -37,8 +37,22 @@ pub(crate) fn begin_output(prim: &Primitive, positions: &mut Vec<Vec3>, normals:
     true
 }
 
-/// Linear Blend Skinning of one primitive: `p' = Σ wᵢ Mᵢ p`, normals through the
-/// inverse-transpose of the blended matrix. Vertices whose weights are all zero stay put.
+/// The normal transform of a linear map `a`: `cofactor(a)·sign(det a)`, which is `a⁻ᵀ` up to
+/// the positive factor `|det a|`. Through a mirror (`det a < 0`) normals stay on the outside
+/// of the surface, the side that glTF's front-face rule for mirrored nodes (clockwise is
+/// front) makes the front; the plain cofactor would turn them inwards. Unlike the inverse it
+/// exists for singular `a` too (the normal of the flattened surface). Every skinning path,
+/// CPU and WGSL, LBS and DQS, uses this convention.
+#[inline(always)]
+pub fn normal_matrix(a: Mat3) -> Mat3 {
+    let (a0, a1, a2) = (a.x_axis, a.y_axis, a.z_axis);
+    let c = Mat3::from_cols(a1.cross(a2), a2.cross(a0), a0.cross(a1));
+    // det a = a0 · (a1 × a2).
+    if a0.dot(c.x_axis) < 0.0 { -c } else { c }
+}
+
+/// Linear Blend Skinning of one primitive: `p' = Σ wᵢ Mᵢ p`, normals through
+/// [`normal_matrix`] of the blended matrix. Vertices whose weights are all zero stay put.
 pub fn lbs(prim: &Primitive, palette: &[Mat4], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
     if !begin_output(prim, positions, normals) {
         return;
@@ -58,8 +72,7 @@ pub fn lbs(prim: &Primitive, palette: &[Mat4], positions: &mut Vec<Vec3>, normal
             m = Mat4::IDENTITY;
         }
         positions.push(m.transform_point3(prim.positions[v]));
-        let nm = Mat3::from_mat4(m).inverse().transpose();
-        let n = nm * prim.normals[v];
+        let n = normal_matrix(Mat3::from_mat4(m)) * prim.normals[v];
         normals.push(n.try_normalize().unwrap_or(prim.normals[v]));
     }
 }
@@ -89,7 +102,7 @@ pub fn posed_world_with(scene: &Scene, globals: &[Mat4], skinning: Skinning) -> 
         let n = &scene.nodes[node];
         let mesh = n.mesh.unwrap();
         let world = globals[node];
-        let nworld = Mat3::from_mat4(world).inverse().transpose();
+        let nworld = normal_matrix(Mat3::from_mat4(world));
         match n.skin {
             Some(s) => pose::joint_palette(scene, s, node, globals, &mut palette),
             None => palette.clear(),

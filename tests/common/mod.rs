@@ -3,6 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
+pub mod dq_cases;
+
 /// True on CI, where nothing that the tests need may be missing.
 pub fn on_ci() -> bool {
     std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
