@@ -283,7 +283,9 @@ pub const BEND_MODEL: &str = "bend.glb";
 /// y = 1; weights blend smoothly over y = 0.5..1.5, so the middle ring (ring 20, y = 1) is a
 /// 50/50 blend. One clip, 2 s long, rotates the upper joint about `axis` from 0° to
 /// `degrees` with LINEAR keys every 10° (slerp between keys then follows the axis exactly).
-fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4]) -> Vec<u8> {
+/// With `mirror` the root joint has scale (−1, 1, 1), so every joint matrix is a reflection
+/// (det < 0).
+fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4], mirror: bool) -> Vec<u8> {
     let (positions, normals, indices) = cylinder(0.25, 2.0, 41, 32);
     let mut g = GlbWriter::default();
     let (attributes, idx, ibm) = g.skinned_chain_mesh(&positions, &normals, &indices, &[0.0, 1.0], 0.5);
@@ -292,12 +294,16 @@ fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4]) -> Ve
     let rot: Vec<Quat> = (0..keys).map(|k| Quat::from_axis_angle(axis, (10 * k) as f32 * PI / 180.0)).collect();
     let t_acc = g.times(&times);
     let r_acc = g.quats(&rot);
+    let mut root = json!({ "name": "root", "children": [2] });
+    if mirror {
+        root["scale"] = json!([-1.0, 1.0, 1.0]);
+    }
     let doc = json!({
         "scene": 0,
         "scenes": [{ "name": name, "nodes": [0, 1] }],
         "nodes": [
             { "name": name, "mesh": 0, "skin": 0 },
-            { "name": "root", "children": [2] },
+            root,
             { "name": "upper", "translation": [0.0, 1.0, 0.0] },
         ],
         "meshes": [{ "name": name, "primitives": [{ "attributes": attributes, "indices": idx, "material": 0 }] }],
@@ -313,12 +319,21 @@ fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4]) -> Ve
 
 /// The candy-wrapper test: clip `twist` turns the upper joint about +Y from 0° to 180°.
 pub fn twist() -> Vec<u8> {
-    limb("twist", "twist", Vec3::Y, 180, [0.2, 0.62, 0.7, 1.0])
+    limb("twist", "twist", Vec3::Y, 180, [0.2, 0.62, 0.7, 1.0], false)
 }
 
 /// The elbow test: clip `bend` turns the upper joint about +Z from 0° to 120°.
 pub fn bend() -> Vec<u8> {
-    limb("bend", "bend", Vec3::Z, 120, [0.62, 0.45, 0.85, 1.0])
+    limb("bend", "bend", Vec3::Z, 120, BEND_COLOR, false)
+}
+
+const BEND_COLOR: [f32; 4] = [0.62, 0.45, 0.85, 1.0];
+
+/// [`bend`] on a mirrored rig (root joint scale (−1, 1, 1)): every joint matrix has det < 0,
+/// so normals and winding go through a reflection. The cylinder is symmetric about x = 0, so
+/// the rest pose covers the same surface as [`bend`]'s. For tests; not a committed asset.
+pub fn mirrored_bend() -> Vec<u8> {
+    limb("mirrored bend", "bend", Vec3::Z, 120, BEND_COLOR, true)
 }
 
 /// Every generated asset: (file name, bytes).

@@ -156,6 +156,65 @@ fn many_joint_scene(joints: usize) -> Scene {
     }
 }
 
+/// `model` in its current pose skinned on the CPU with `skinning`, as a static scene (one
+/// unskinned node per drawn primitive, world space), framed by the same bounds.
+fn cpu_static_copy(model: &Model, skinning: Skinning) -> Model {
+    let scene = &model.scene;
+    let posed = skin::posed_world_with(scene, &model.globals, skinning);
+    let (mut nodes, mut meshes) = (Vec::new(), Vec::new());
+    for (i, pp) in posed.iter().enumerate() {
+        let mut prim = scene.meshes[pp.mesh].primitives[pp.primitive].clone();
+        prim.positions = pp.positions.clone();
+        prim.normals = pp.normals.clone();
+        prim.joints.clear();
+        prim.weights.clear();
+        meshes.push(Mesh { name: format!("cpu {i}"), primitives: vec![prim] });
+        nodes.push(Node {
+            name: format!("cpu {i}"),
+            parent: None,
+            children: vec![],
+            rest: Transform::IDENTITY,
+            rest_matrix: None,
+            mesh: Some(i),
+            skin: None,
+        });
+    }
+    let n = nodes.len();
+    let mut reference = Model::from_scene(Scene {
+        name: format!("{} (CPU {skinning:?})", scene.name),
+        nodes,
+        roots: (0..n).collect(),
+        order: (0..n).collect(),
+        meshes,
+        materials: scene.materials.clone(),
+        textures: scene.textures.clone(),
+        ..Default::default()
+    });
+    reference.bounds = model.bounds;
+    reference
+}
+
+fn render(gpu: &sinew::render::Gpu, model: &Model, opts: &RenderOptions) -> image::RgbaImage {
+    let mut renderer = Renderer::new(gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(gpu, &model.scene, &model.bounds);
+    headless::render_image(gpu, &mut renderer, model, opts)
+}
+
+/// Pixels of `want` (from `rows` on) that are not background, and pixels of `got` that
+/// differ from `want` by more than 24 in a channel; `got` is read at column offset `x0`.
+fn pixel_diff(got: &image::RgbaImage, x0: u32, want: &image::RgbaImage, rows: u32) -> (usize, usize) {
+    let bg = want.get_pixel(0, want.height() - 1).0;
+    let (mut covered, mut differ) = (0, 0);
+    for y in rows..want.height() {
+        for x in 0..want.width() {
+            let (a, b) = (got.get_pixel(x + x0, y).0, want.get_pixel(x, y).0);
+            covered += (b != bg) as usize;
+            differ += (0..3).any(|i| (a[i] as i32 - b[i] as i32).abs() > 24) as usize;
+        }
+    }
+    (covered, differ)
+}
+
 #[test]
 fn thousand_joint_skin_matches_cpu_on_gpu_and_on_screen() {
     let Some(gpu) = common::gpu() else { return };
@@ -166,37 +225,119 @@ fn thousand_joint_skin_matches_cpu_on_gpu_and_on_screen() {
         eprintln!("1000 joints {skinning:?}: max |gpu - cpu| = {err:.2e} of the diagonal");
         assert!(err <= 1e-4, "{skinning:?}: {err}");
     }
-    // The same picture from the CPU-skinned mesh drawn as a static mesh.
-    let posed = skin::posed_world(&model.scene, &model.globals);
-    let mut static_scene = model.scene.clone();
-    static_scene.skins.clear();
-    static_scene.nodes.truncate(1);
-    static_scene.nodes[0].skin = None;
-    static_scene.roots = vec![0];
-    static_scene.order = vec![0];
-    let p = &mut static_scene.meshes[0].primitives[0];
-    p.positions = posed[0].positions.clone();
-    p.normals = posed[0].normals.clone();
-    p.joints.clear();
-    p.weights.clear();
-    let mut reference = Model::from_scene(static_scene);
-    reference.bounds = model.bounds;
+    // Through the real renderer (vertex shader, not the compute check): each mode's picture
+    // equals the CPU-skinned mesh of the same mode drawn as a static mesh.
     let opts = RenderOptions { width: 320, height: 240, show_grid: false, pitch_deg: 60.0, ..Default::default() };
-    let mut renderer = Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
-    renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    let skinned = headless::render_image(&gpu, &mut renderer, &model, &opts);
-    renderer.set_scene(&gpu, &reference.scene, &reference.bounds);
-    let expected = headless::render_image(&gpu, &mut renderer, &reference, &opts);
-    let bg = skinned.get_pixel(0, 0).0;
-    let covered = expected.pixels().filter(|p| p.0 != bg).count();
-    let differ = skinned
-        .pixels()
-        .zip(expected.pixels())
-        .filter(|(a, b)| (0..3).any(|i| (a.0[i] as i32 - b.0[i] as i32).abs() > 24))
-        .count();
-    eprintln!("1000 joints: {covered} pixels covered, {differ} differ from the CPU-skinned picture");
-    assert!(covered > 2000, "the quads cover only {covered} pixels");
-    assert!(differ * 100 < covered, "{differ} of {covered} pixels differ from the CPU reference picture");
+    let mut pictures = Vec::new();
+    for (skinning, mode) in [(Skinning::Lbs, SkinningMode::Lbs), (Skinning::Dqs, SkinningMode::Dqs)] {
+        let opts = RenderOptions { skinning: mode, ..opts.clone() };
+        let skinned = render(&gpu, &model, &opts);
+        let expected = render(&gpu, &cpu_static_copy(&model, skinning), &opts);
+        let (covered, differ) = pixel_diff(&skinned, 0, &expected, 0);
+        eprintln!("1000 joints {skinning:?}: {covered} pixels covered, {differ} differ from the CPU-skinned picture");
+        assert!(covered > 2000, "the quads cover only {covered} pixels");
+        assert!(differ * 100 < covered, "{skinning:?}: {differ} of {covered} pixels differ from the CPU reference");
+        pictures.push(expected);
+    }
+    // The check has teeth: the two modes' references are far apart here.
+    let (covered, differ) = pixel_diff(&pictures[0], 0, &pictures[1], 0);
+    eprintln!("1000 joints: CPU LBS and CPU DQS pictures differ in {differ} of {covered} pixels");
+    assert!(
+        differ * 10 > covered,
+        "LBS and DQS look alike here ({differ} of {covered}): the test cannot tell them apart"
+    );
+}
+
+#[test]
+fn split_halves_are_the_cpu_lbs_and_cpu_dqs_pictures() {
+    // The twist limb at 180°: LBS collapses to a candy wrapper, DQS keeps its radius, so a
+    // wrong DQS (or LBS in the DQS half) shows. Each half is compared with the CPU-skinned
+    // static mesh of its mode and with the single-mode GPU render, below the label band.
+    let Some(gpu) = common::gpu() else { return };
+    let mut model = Model::from_scene(
+        sinew::scene::import_slice(&sinew::assets::twist(), sinew::assets::TWIST_MODEL, None).unwrap(),
+    );
+    model.pose_at(Some(0), 2.0, RotationBlend::Slerp);
+    let (w, h, label_rows) = (320, 300, 40);
+    let split = RenderOptions {
+        width: 2 * w,
+        height: h,
+        show_grid: false,
+        skinning: SkinningMode::Split,
+        ..Default::default()
+    };
+    let split_img = render(&gpu, &model, &split);
+    for (half, skinning, mode) in [(0, Skinning::Lbs, SkinningMode::Lbs), (1, Skinning::Dqs, SkinningMode::Dqs)] {
+        let opts = RenderOptions { width: w, height: h, skinning: mode, ..split.clone() };
+        let cpu = render(&gpu, &cpu_static_copy(&model, skinning), &opts);
+        let single = render(&gpu, &model, &opts);
+        let (covered, differ_cpu) = pixel_diff(&split_img, half * w, &cpu, label_rows);
+        let (_, differ_single) = pixel_diff(&split_img, half * w, &single, label_rows);
+        eprintln!(
+            "split {mode:?} half: {covered} px covered, {differ_cpu} differ from CPU {skinning:?}, {differ_single} from the {mode:?} render"
+        );
+        assert!(covered > 3000, "{mode:?} half nearly blank: {covered}");
+        assert!(
+            differ_cpu * 100 < covered,
+            "{mode:?} half: {differ_cpu} of {covered} px differ from the CPU {skinning:?} mesh"
+        );
+        assert!(
+            differ_single * 100 < covered,
+            "{mode:?} half: {differ_single} of {covered} px differ from the single-mode render"
+        );
+    }
+    // Teeth: the two CPU references differ a lot, so a DQS half showing LBS would fail above.
+    let lbs =
+        render(&gpu, &cpu_static_copy(&model, Skinning::Lbs), &RenderOptions { width: w, height: h, ..split.clone() });
+    let dqs =
+        render(&gpu, &cpu_static_copy(&model, Skinning::Dqs), &RenderOptions { width: w, height: h, ..split.clone() });
+    let (covered, differ) = pixel_diff(&lbs, 0, &dqs, label_rows);
+    eprintln!("twist 180°: CPU LBS and DQS differ in {differ} of {covered} px");
+    assert!(differ * 20 > covered, "LBS and DQS pictures too alike ({differ} of {covered})");
+}
+
+#[test]
+fn mirrored_joints_skin_and_shade_like_the_plain_rig_on_the_gpu() {
+    // Every joint of this rig is a reflection (root scale (−1, 1, 1)). GPU normals must follow
+    // the CPU's outward convention in both modes, and the rest pose (the same cylinder as the
+    // plain bend limb) must look the same as the plain rig's.
+    let Some(gpu) = common::gpu() else { return };
+    let load = |bytes: Vec<u8>| Model::from_scene(sinew::scene::import_slice(&bytes, "limb.glb", None).unwrap());
+    let mut mirrored = load(sinew::assets::mirrored_bend());
+    let mut plain = load(sinew::assets::bend());
+    for t in [0.0, 1.0, 2.0] {
+        mirrored.pose_at(Some(0), t, RotationBlend::Slerp);
+        for skinning in [Skinning::Lbs, Skinning::Dqs] {
+            // Also asserts GPU and CPU normals agree (dot > 0.999) vertex by vertex.
+            let err = gpu_cpu_error(&gpu, &mirrored, skinning);
+            assert!(err <= 1e-4, "t={t} {skinning:?}: {err}");
+        }
+    }
+    mirrored.pose_at(Some(0), 0.0, RotationBlend::Slerp);
+    plain.pose_at(Some(0), 0.0, RotationBlend::Slerp);
+    // Its clip bends the other way, so frame both alike.
+    mirrored.bounds = plain.bounds;
+    let mesh_node = mirrored.scene.mesh_nodes().next().unwrap();
+    let mut palette = Vec::new();
+    pose::joint_palette(&mirrored.scene, 0, mesh_node, &mirrored.globals, &mut palette);
+    assert!(palette.iter().all(|m| m.determinant() < 0.0), "every joint mirrored");
+    let prim = &mirrored.scene.meshes[0].primitives[0];
+    for skinning in [Skinning::Lbs, Skinning::Dqs] {
+        let (p, n) = skin_check::skin_on_gpu(&gpu, prim, &palette, skinning);
+        // Side vertices (41 rings of 32): outward is away from the Y axis.
+        for i in 0..41 * 32 {
+            let out = Vec3::new(p[i].x, 0.0, p[i].z).normalize();
+            assert!(n[i].dot(out) > 0.999, "{skinning:?} vertex {i}: GPU normal {:?}, outward {out:?}", n[i]);
+        }
+    }
+    for mode in [SkinningMode::Lbs, SkinningMode::Dqs] {
+        let opts = RenderOptions { width: 240, height: 240, show_grid: false, skinning: mode, ..Default::default() };
+        let (got, want) = (render(&gpu, &mirrored, &opts), render(&gpu, &plain, &opts));
+        let (covered, differ) = pixel_diff(&got, 0, &want, 0);
+        eprintln!("mirrored rig {mode:?}: {differ} of {covered} px differ from the plain rig");
+        assert!(covered > 2000, "{covered}");
+        assert!(differ * 100 < covered, "{mode:?}: mirrored rig shaded differently ({differ} of {covered} px)");
+    }
 }
 
 #[test]
@@ -205,24 +346,18 @@ fn split_render_of_cesium_man_shows_two_different_non_blank_halves() {
         return;
     }
     let Some(file) = common::sample("CesiumMan.glb") else { return };
-    let out = common::temp_dir("split").join("split.png");
-    let status = std::process::Command::new(common::sinew_bin())
-        .args([
-            "render",
-            file.to_str().unwrap(),
-            "--skinning",
-            "split",
-            "--time",
-            "1.2",
-            "--size",
-            "640x360",
-            "--no-grid",
-        ])
-        .args(["--out", out.to_str().unwrap()])
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let img = image::open(&out).unwrap().to_rgb8();
+    let dir = common::temp_dir("split");
+    let cli = |mode: &str, size: &str| {
+        let out = dir.join(format!("{mode}.png"));
+        let status = std::process::Command::new(common::sinew_bin())
+            .args(["render", file.to_str().unwrap(), "--skinning", mode, "--time", "1.2", "--size", size, "--no-grid"])
+            .args(["--out", out.to_str().unwrap()])
+            .status()
+            .unwrap();
+        assert!(status.success(), "sinew render --skinning {mode}");
+        image::open(&out).unwrap().to_rgba8()
+    };
+    let img = cli("split", "640x360");
     let bg = img.get_pixel(639, 359).0;
     // Below the label band: the model only.
     let (mut left, mut right, mut differ) = (0, 0, 0);
@@ -237,6 +372,13 @@ fn split_render_of_cesium_man_shows_two_different_non_blank_halves() {
     eprintln!("split: left {left} px, right {right} px, {differ} px differ");
     assert!(left > 2000 && right > 2000, "a half is blank: {left} / {right}");
     assert!(differ > 40, "LBS and DQS halves are the same ({differ} px differ)");
+    // Each half is its mode's own picture (same camera, half the width).
+    for (half, mode) in [(0, "lbs"), (1, "dqs")] {
+        let single = cli(mode, "320x360");
+        let (covered, differ) = pixel_diff(&img, half * 320, &single, 60);
+        eprintln!("split half {half} vs --skinning {mode}: {differ} of {covered} px differ");
+        assert!(differ * 100 < covered, "split half {half} is not the {mode} picture ({differ} of {covered} px)");
+    }
     // The labels sit at the top of each half: bright text pixels there.
     let bright = |x0: u32| {
         (x0..x0 + 320)

@@ -93,6 +93,7 @@ fn dist(a: Vec3, b: DVec3) -> f64 {
 /// The posed mesh as `sinew export` writes it.
 struct Ply {
     positions: Vec<Vec3>,
+    normals: Vec<Vec3>,
     triangles: Vec<[u32; 3]>,
 }
 
@@ -111,15 +112,15 @@ fn read_ply(path: &Path) -> Ply {
             _ => {}
         }
     }
-    let positions = lines
+    let (positions, normals): (Vec<Vec3>, Vec<Vec3>) = lines
         .by_ref()
         .take(verts)
         .map(|l| {
             let f: Vec<f32> = l.split_whitespace().map(|w| w.parse().unwrap()).collect();
             assert_eq!(f.len(), 6, "vertex line {l:?}");
-            Vec3::new(f[0], f[1], f[2])
+            (Vec3::new(f[0], f[1], f[2]), Vec3::new(f[3], f[4], f[5]))
         })
-        .collect::<Vec<_>>();
+        .unzip();
     let triangles = lines
         .take(faces)
         .map(|l| {
@@ -129,16 +130,22 @@ fn read_ply(path: &Path) -> Ply {
         })
         .collect::<Vec<_>>();
     assert_eq!((positions.len(), triangles.len()), (verts, faces), "truncated PLY");
-    Ply { positions, triangles }
+    Ply { positions, normals, triangles }
 }
 
 /// Runs `sinew export ASSET --skinning SKINNING --clip CLIP --time TIME` and reads the PLY.
 fn export(asset: &str, skinning: &str, clip: &str, time: f32) -> Ply {
+    export_file(&common::asset(asset), skinning, clip, time)
+}
+
+/// [`export`] of any model file.
+fn export_file(file: &Path, skinning: &str, clip: &str, time: f32) -> Ply {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let asset = file.file_name().unwrap().to_string_lossy();
     let out = dir.join(format!("skinning-cpu-{}-{asset}-{skinning}-{clip}-{time}.ply", std::process::id()));
     let status = Command::new(common::sinew_bin())
         .arg("export")
-        .arg(common::asset(asset))
+        .arg(file)
         .args(["--skinning", skinning, "--clip", clip, "--time", &time.to_string(), "--out"])
         .arg(&out)
         .output()
@@ -400,4 +407,66 @@ fn rest_pose_is_the_same_under_both_methods() {
             assert!(a.abs_diff_eq(*b, 1e-5), "{a:?} vs {b:?}");
         }
     }
+}
+
+// ---- mirrored joints ----------------------------------------------------------------------
+
+/// Outward direction of the limb's surface at `p` (side: away from the axis; caps: along y).
+fn outward(p: Vec3, side: bool) -> Vec3 {
+    if side { Vec3::new(p.x, 0.0, p.z) } else { Vec3::new(0.0, p.y - 1.0, 0.0) }
+}
+
+#[test]
+fn mirrored_joints_give_outward_normals_under_lbs_and_dqs() {
+    // The bend limb on a rig with root scale (−1, 1, 1): every joint matrix has det < 0. The
+    // convention (skin::normal_matrix) is the inverse-transpose direction, outward, the side
+    // glTF's front-face rule for mirrored nodes (clockwise winding is front) makes the front.
+    let file = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("mirrored-bend-{}.glb", std::process::id()));
+    std::fs::write(&file, sinew::assets::mirrored_bend()).unwrap();
+    for time in [0.0, 1.0, 2.0] {
+        let lbs = export_file(&file, "lbs", "bend", time);
+        let dqs = export_file(&file, "dqs", "bend", time);
+        assert_eq!(lbs.positions.len(), dqs.positions.len());
+        let mut worst = 1.0f32;
+        for (i, (l, d)) in lbs.normals.iter().zip(&dqs.normals).enumerate() {
+            worst = worst.min(l.dot(*d));
+            // Both unit; in the 50/50 band LBS and DQS bend differently, so only "same side".
+            assert!(l.dot(*d) > 0.5, "t={time} vertex {i}: lbs normal {l:?}, dqs normal {d:?}");
+        }
+        eprintln!("mirrored bend t={time}: lbs·dqs normals ≥ {worst:.4}");
+        if time == 0.0 {
+            // Rest: the surface is the cylinder itself; every normal points out of it, and the
+            // winding seen from that side is clockwise (the mirrored front face).
+            for (name, ply) in [("lbs", &lbs), ("dqs", &dqs)] {
+                for (i, (p, n)) in ply.positions.iter().zip(&ply.normals).enumerate() {
+                    let out = outward(*p, i < SIDE_VERTICES).normalize();
+                    assert!(n.dot(out) > 0.999, "{name} vertex {i} at {p:?}: normal {n:?}, outward {out:?}");
+                }
+                for t in &ply.triangles {
+                    let [a, b, c] = t.map(|i| ply.positions[i as usize]);
+                    let ccw = (b - a).cross(c - a);
+                    let n = t.iter().map(|&i| ply.normals[i as usize]).sum::<Vec3>();
+                    assert!(ccw.dot(n) < 0.0, "{name} triangle {t:?}: normals on its counter-clockwise side");
+                }
+            }
+        }
+    }
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn normal_matrix_is_the_inverse_transpose_direction() {
+    let mut rng = Rng(0x5eed_1234_abcd_0077);
+    for k in 0..200 {
+        let s = Vec3::new(1.0 + rng.f().abs(), 0.5 + rng.f().abs(), 0.2 + rng.f().abs());
+        let s = if k % 2 == 0 { s * Vec3::new(-1.0, 1.0, 1.0) } else { s };
+        let a = Mat3::from_quat(rng.rotation()) * Mat3::from_diagonal(s) * Mat3::from_quat(rng.rotation());
+        let n = rng.vec3().normalize();
+        let want = (a.inverse().transpose() * n).normalize();
+        let got = (skin::normal_matrix(a) * n).normalize();
+        assert!(got.abs_diff_eq(want, 1e-4), "det {}: {got:?} vs {want:?}", a.determinant());
+    }
+    // Singular: the normal of the flattened surface, not NaN.
+    let flat = Mat3::from_diagonal(Vec3::new(1.0, 0.0, 1.0));
+    assert_eq!((skin::normal_matrix(flat) * Vec3::Y).normalize(), Vec3::Y);
 }
