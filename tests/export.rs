@@ -144,3 +144,350 @@ fn rigid_prop_follows_its_animated_parent() {
     assert!((at_half[0] - Vec3::new(2.0, 1.0, 0.0)).length() < 1e-6, "{:?}", at_half[0]);
     assert!((at_half[1] - Vec3::new(3.0, 1.0, 0.0)).length() < 1e-6);
 }
+
+// ---- export against an independent glTF evaluation -----------------------------------------
+
+/// glTF evaluated from the raw accessors, in f64, without any of sinew's import, sampling,
+/// pose or skinning code: Appendix C sampling (STEP, LINEAR with slerp, CUBICSPLINE), the node
+/// hierarchy, joint matrices `inverse(global(mesh node)) · global(joint) · IBM`, and LBS.
+mod reference {
+    use glam::{DMat4, DQuat, DVec3, DVec4};
+    use gltf::animation::Interpolation;
+    use gltf::animation::util::ReadOutputs;
+
+    /// Where `t` falls on `times`: a held key, or key `k` and the fraction `s` of the way to
+    /// key `k + 1`, `td` seconds later.
+    enum Span {
+        Hold(usize),
+        Between { k: usize, s: f64, td: f64 },
+    }
+
+    fn span(times: &[f32], t: f64) -> Span {
+        let last = times.len() - 1;
+        if last == 0 || t <= times[0] as f64 {
+            return Span::Hold(0);
+        }
+        if t >= times[last] as f64 {
+            return Span::Hold(last);
+        }
+        let k = times.iter().rposition(|&x| x as f64 <= t).unwrap();
+        let (t0, t1) = (times[k] as f64, times[k + 1] as f64);
+        Span::Between { k, s: (t - t0) / (t1 - t0), td: t1 - t0 }
+    }
+
+    /// Cubic Hermite of glTF Appendix C: key entries are (in-tangent, value, out-tangent).
+    fn hermite(v: &[DVec4], k: usize, s: f64, td: f64) -> DVec4 {
+        let (s2, s3) = (s * s, s * s * s);
+        v[3 * k + 1] * (2.0 * s3 - 3.0 * s2 + 1.0)
+            + v[3 * k + 2] * (td * (s3 - 2.0 * s2 + s))
+            + v[3 * (k + 1) + 1] * (-2.0 * s3 + 3.0 * s2)
+            + v[3 * (k + 1)] * (td * (s3 - s2))
+    }
+
+    /// Shortest-arc slerp in f64.
+    fn slerp(a: DVec4, b: DVec4, s: f64) -> DVec4 {
+        let b = if a.dot(b) < 0.0 { -b } else { b };
+        let omega = 2.0 * (a - b).length().atan2((a + b).length());
+        if omega < 1e-12 {
+            return a;
+        }
+        (a * ((1.0 - s) * omega).sin() + b * (s * omega).sin()) / omega.sin()
+    }
+
+    /// One channel's value at `t`: vectors as `DVec4` (xyz, or a quaternion's xyzw).
+    fn sample(times: &[f32], v: &[DVec4], interp: Interpolation, rotation: bool, t: f64) -> DVec4 {
+        let cubic = interp == Interpolation::CubicSpline;
+        let value = |k: usize| if cubic { v[3 * k + 1] } else { v[k] };
+        match span(times, t) {
+            Span::Hold(k) => value(k),
+            Span::Between { k, .. } if interp == Interpolation::Step => value(k),
+            Span::Between { k, s, .. } if interp == Interpolation::Linear => {
+                if rotation {
+                    slerp(v[k], v[k + 1], s)
+                } else {
+                    v[k] + (v[k + 1] - v[k]) * s
+                }
+            }
+            Span::Between { k, s, td } => {
+                let p = hermite(v, k, s, td);
+                if rotation { p.normalize() } else { p }
+            }
+        }
+    }
+
+    #[derive(Clone, Copy)]
+    enum Local {
+        Matrix(DMat4),
+        Trs(DVec3, DQuat, DVec3),
+    }
+
+    /// World-space positions of every mesh primitive of the default scene at `time` of
+    /// animation number `clip`, ordered as `sinew export` writes them (by mesh, then node, then
+    /// primitive; vertices in accessor order).
+    pub fn positions(bytes: &[u8], clip: Option<usize>, time: f32) -> Vec<DVec3> {
+        let gltf = gltf::Gltf::from_slice(bytes).expect("parse");
+        let blob = gltf.blob.as_deref();
+        let get = |b: gltf::Buffer| match b.source() {
+            gltf::buffer::Source::Bin => blob,
+            gltf::buffer::Source::Uri(_) => None,
+        };
+        let doc = &gltf.document;
+        let d3 = |v: [f32; 3]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+        let d4 = |v: [f32; 4]| DVec4::new(v[0] as f64, v[1] as f64, v[2] as f64, v[3] as f64);
+        let mut local: Vec<Local> = doc
+            .nodes()
+            .map(|n| match n.transform() {
+                gltf::scene::Transform::Matrix { matrix } => {
+                    Local::Matrix(DMat4::from_cols_array_2d(&matrix.map(|c| c.map(|x| x as f64))))
+                }
+                gltf::scene::Transform::Decomposed { translation, rotation, scale } => {
+                    Local::Trs(d3(translation), DQuat::from_vec4(d4(rotation)), d3(scale))
+                }
+            })
+            .collect();
+        if let Some(index) = clip {
+            let anim = doc.animations().nth(index).expect("clip");
+            for ch in anim.channels() {
+                let r = ch.reader(get);
+                let times: Vec<f32> = r.read_inputs().unwrap().collect();
+                let interp = ch.sampler().interpolation();
+                let node = ch.target().node().index();
+                let Local::Trs(t, q, s) = &mut local[node] else { panic!("animated matrix node {node}") };
+                let t_ = time as f64;
+                match r.read_outputs().unwrap() {
+                    ReadOutputs::Translations(it) => {
+                        let v: Vec<DVec4> = it.map(|x| d3(x).extend(0.0)).collect();
+                        *t = sample(&times, &v, interp, false, t_).truncate();
+                    }
+                    ReadOutputs::Scales(it) => {
+                        let v: Vec<DVec4> = it.map(|x| d3(x).extend(0.0)).collect();
+                        *s = sample(&times, &v, interp, false, t_).truncate();
+                    }
+                    ReadOutputs::Rotations(it) => {
+                        let v: Vec<DVec4> = it.into_f32().map(d4).collect();
+                        *q = DQuat::from_vec4(sample(&times, &v, interp, true, t_));
+                    }
+                    ReadOutputs::MorphTargetWeights(_) => {}
+                }
+            }
+        }
+        let matrix = |l: Local| match l {
+            Local::Matrix(m) => m,
+            Local::Trs(t, q, s) => DMat4::from_translation(t) * DMat4::from_quat(q) * DMat4::from_scale(s),
+        };
+        let scene = doc.default_scene().or_else(|| doc.scenes().next()).expect("a scene");
+        let mut global = vec![None; doc.nodes().len()];
+        let mut stack: Vec<(gltf::Node, DMat4)> = scene.nodes().map(|n| (n, DMat4::IDENTITY)).collect();
+        while let Some((n, parent)) = stack.pop() {
+            let g = parent * matrix(local[n.index()]);
+            global[n.index()] = Some(g);
+            stack.extend(n.children().map(|c| (c, g)));
+        }
+        let mut out: Vec<((usize, usize, usize), Vec<DVec3>)> = Vec::new();
+        for node in doc.nodes() {
+            let (Some(mesh), Some(g_mesh)) = (node.mesh(), global[node.index()]) else { continue };
+            let joints: Option<Vec<DMat4>> = node.skin().map(|skin| {
+                let ibm: Vec<DMat4> = match skin.reader(get).read_inverse_bind_matrices() {
+                    Some(it) => it.map(|m| DMat4::from_cols_array_2d(&m.map(|c| c.map(|x| x as f64)))).collect(),
+                    None => vec![DMat4::IDENTITY; skin.joints().count()],
+                };
+                let inv_mesh = g_mesh.inverse();
+                skin.joints()
+                    .zip(ibm)
+                    .map(|(j, ibm)| inv_mesh * global[j.index()].expect("joint in scene") * ibm)
+                    .collect()
+            });
+            for (pi, prim) in mesh.primitives().enumerate() {
+                let r = prim.reader(get);
+                let pos: Vec<DVec3> = r.read_positions().unwrap().map(d3).collect();
+                let mut influences: Vec<Vec<(usize, f64)>> = vec![Vec::new(); pos.len()];
+                for set in 0..2 {
+                    if let (Some(j), Some(w)) = (r.read_joints(set), r.read_weights(set)) {
+                        for ((inf, j), w) in influences.iter_mut().zip(j.into_u16()).zip(w.into_f32()) {
+                            inf.extend((0..4).map(|c| (j[c] as usize, w[c] as f64)));
+                        }
+                    }
+                }
+                let world: Vec<DVec3> = pos
+                    .iter()
+                    .zip(&influences)
+                    .map(|(&p, inf)| {
+                        let skinned = match &joints {
+                            Some(jm) if !inf.is_empty() => {
+                                // LBS with the weights renormalized to sum 1 (what glTF requires
+                                // of them, up to the file's rounding).
+                                let total: f64 = inf.iter().map(|&(_, w)| w).sum();
+                                if total > 0.0 {
+                                    inf.iter().map(|&(j, w)| jm[j].transform_point3(p) * (w / total)).sum()
+                                } else {
+                                    p
+                                }
+                            }
+                            _ => p,
+                        };
+                        g_mesh.transform_point3(skinned)
+                    })
+                    .collect();
+                out.push(((mesh.index(), node.index(), pi), world));
+            }
+        }
+        out.sort_by_key(|(k, _)| *k);
+        out.into_iter().flat_map(|(_, v)| v).collect()
+    }
+}
+
+/// Largest distance between `exported` and `want`, relative to `want`'s bounding-box diagonal.
+fn relative_error(exported: &[Vec3], want: &[glam::DVec3]) -> f64 {
+    assert_eq!(exported.len(), want.len(), "vertex count");
+    let (mn, mx) = want
+        .iter()
+        .fold((glam::DVec3::splat(f64::MAX), glam::DVec3::splat(f64::MIN)), |(a, b), p| (a.min(*p), b.max(*p)));
+    let diag = (mx - mn).length();
+    exported.iter().zip(want).map(|(e, w)| (e.as_dvec3() - *w).length()).fold(0.0, f64::max) / diag
+}
+
+/// Exports `file` at each time of animation number `clip` and checks it against
+/// [`reference::positions`].
+fn check_against_reference(file: &std::path::Path, clip: usize, times: &[f32]) {
+    let bytes = std::fs::read(file).unwrap();
+    let dir = common::temp_dir("export-reference");
+    let name = file.file_name().unwrap().to_string_lossy();
+    for &t in times {
+        let out = dir.join(format!("{name}-{clip}-{t}.ply"));
+        let run = export(file, &out, &["--clip", &clip.to_string(), "--time", &t.to_string(), "--skinning", "lbs"]);
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        let (pos, _) = read_ply(&std::fs::read_to_string(&out).unwrap());
+        let want = reference::positions(&bytes, Some(clip), t);
+        let err = relative_error(&pos, &want);
+        eprintln!("{name} clip {clip} t={t}: {} vertices, max error {err:.2e} of the diagonal", pos.len());
+        assert!(err <= 1e-5, "{name} clip {clip} t={t}: export is {err:e} of the diagonal from the reference");
+    }
+}
+
+#[test]
+fn cesium_man_and_fox_exports_match_an_independent_gltf_evaluation() {
+    let Some(dir) = common::samples() else { return };
+    let gltf = dir.join("gltf");
+    check_against_reference(&gltf.join("CesiumMan.glb"), 0, &[0.0, 0.37, 0.81, 1.25, 1.9]);
+    // Fox: Survey, Walk, Run.
+    for clip in 0..3 {
+        check_against_reference(&gltf.join("Fox.glb"), clip, &[0.0, 0.29, 0.53, 0.77]);
+    }
+}
+
+/// A three-joint limb whose clip uses every interpolation: CUBICSPLINE rotation and scale,
+/// STEP translation, LINEAR rotation with keys given as q and −q (shortest arc), under a
+/// mesh node that is itself moved (the joint matrices must take it out again).
+fn every_interpolation_limb() -> Vec<u8> {
+    use glam::{Mat4, Quat};
+    use serde_json::json;
+    let (positions, normals, indices) = sinew::assets::cylinder(0.2, 3.0, 31, 16);
+    let joint_y = [0.0, 1.0, 2.0];
+    let mut g = sinew::assets::GlbWriter::default();
+    let (attributes, idx, ibm) = g.skinned_chain_mesh(&positions, &normals, &indices, &joint_y, 0.4);
+    let times = g.times(&[0.0, 0.6, 1.5, 2.0]);
+    // CUBICSPLINE rotation of joint 1: (in-tangent, value, out-tangent) per key.
+    let q = |x: f32, z: f32| Quat::from_rotation_x(x) * Quat::from_rotation_z(z);
+    let t = |x: f32, y: f32, z: f32, w: f32| Quat::from_xyzw(x, y, z, w);
+    let cubic_rot = g.quats(&[
+        t(0.0, 0.0, 0.0, 0.0),
+        q(0.0, 0.0),
+        t(0.3, 0.1, 0.2, -0.1),
+        t(-0.2, 0.4, 0.1, 0.0),
+        q(0.5, 0.9),
+        t(0.1, -0.3, 0.2, 0.1),
+        t(0.2, 0.2, -0.4, 0.1),
+        q(-0.4, 1.6),
+        t(0.0, 0.5, 0.1, -0.2),
+        t(0.1, 0.0, 0.3, 0.0),
+        q(0.2, -0.7),
+        t(0.0, 0.0, 0.0, 0.0),
+    ]);
+    let cubic_scale = g.vec3(
+        &[
+            Vec3::ZERO,
+            Vec3::ONE,
+            Vec3::new(0.5, -0.2, 0.1),
+            Vec3::new(0.3, 0.3, -0.6),
+            Vec3::new(1.3, 0.8, 1.1),
+            Vec3::new(-0.4, 0.2, 0.2),
+            Vec3::new(0.1, 0.0, 0.5),
+            Vec3::new(0.7, 1.2, 0.9),
+            Vec3::new(0.2, -0.1, 0.0),
+            Vec3::ZERO,
+            Vec3::new(1.0, 1.5, 1.0),
+            Vec3::ZERO,
+        ],
+        false,
+        None,
+    );
+    let step_translation = g.vec3(
+        &[Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.3, 1.0, 0.0), Vec3::new(0.0, 1.2, -0.4), Vec3::new(-0.2, 0.8, 0.1)],
+        false,
+        None,
+    );
+    // LINEAR rotation of joint 0 with every other key negated: the same rotations.
+    let lin: Vec<Quat> = [0.0f32, 0.8, 1.7, 2.6]
+        .iter()
+        .enumerate()
+        .map(|(k, &a)| {
+            let r = Quat::from_rotation_y(a) * Quat::from_rotation_z(0.3 * a);
+            if k % 2 == 1 { -r } else { r }
+        })
+        .collect();
+    let linear_rot = g.quats(&lin);
+    let mesh_matrix = Mat4::from_rotation_translation(Quat::from_rotation_y(0.7), Vec3::new(2.0, 0.5, -1.0));
+    let doc = json!({
+        "scene": 0,
+        "scenes": [{ "nodes": [0, 1] }],
+        "nodes": [
+            { "name": "limb", "mesh": 0, "skin": 0, "matrix": mesh_matrix.to_cols_array() },
+            { "name": "j0", "children": [2], "translation": [0.5, 0.0, 0.0] },
+            { "name": "j1", "children": [3], "translation": [0.0, 1.0, 0.0] },
+            { "name": "j2", "translation": [0.0, 1.0, 0.0] },
+        ],
+        "meshes": [{ "primitives": [{ "attributes": attributes, "indices": idx }] }],
+        "skins": [{ "joints": [1, 2, 3], "inverseBindMatrices": ibm }],
+        "animations": [{ "name": "every interpolation",
+            "samplers": [
+                { "input": times, "output": cubic_rot, "interpolation": "CUBICSPLINE" },
+                { "input": times, "output": cubic_scale, "interpolation": "CUBICSPLINE" },
+                { "input": times, "output": step_translation, "interpolation": "STEP" },
+                { "input": times, "output": linear_rot, "interpolation": "LINEAR" },
+            ],
+            "channels": [
+                { "sampler": 0, "target": { "node": 2, "path": "rotation" } },
+                { "sampler": 1, "target": { "node": 3, "path": "scale" } },
+                { "sampler": 2, "target": { "node": 3, "path": "translation" } },
+                { "sampler": 3, "target": { "node": 1, "path": "rotation" } },
+            ] }],
+    });
+    g.finish(doc)
+}
+
+#[test]
+fn step_linear_and_cubic_exports_match_an_independent_gltf_evaluation() {
+    // Runs without ../shared: the generated file exercises what the samples may not.
+    let file = common::temp_dir("export-interp").join("every-interpolation.glb");
+    std::fs::write(&file, every_interpolation_limb()).unwrap();
+    // Key times, just before and after them, and between.
+    check_against_reference(&file, 0, &[0.0, 0.3, 0.5999, 0.6, 0.61, 1.0, 1.4999, 1.5, 1.77, 2.0]);
+}
+
+#[test]
+fn export_header_names_the_model_then_the_skinning() {
+    let file = common::asset(sinew::assets::TWIST_MODEL);
+    let dir = common::temp_dir("export-header");
+    for skinning in ["lbs", "dqs"] {
+        let want = format!("sinew export of {} (skinning {skinning}, world space)", sinew::assets::TWIST_MODEL);
+        let (ply, obj) = (dir.join(format!("{skinning}.ply")), dir.join(format!("{skinning}.obj")));
+        for out in [&ply, &obj] {
+            let run = export(&file, out, &["--skinning", skinning, "--time", "1"]);
+            assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        }
+        let ply = std::fs::read_to_string(&ply).unwrap();
+        let obj = std::fs::read_to_string(&obj).unwrap();
+        assert_eq!(ply.lines().nth(2), Some(format!("comment {want}").as_str()), "PLY header");
+        assert_eq!(obj.lines().next(), Some(format!("# {want}").as_str()), "OBJ header");
+    }
+}
