@@ -59,7 +59,7 @@ fn classify_layer_avx2(
             let m = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(v, t)) as u32 as u64;
             bits[block / 8] |= m << (block % 8 * 8);
         }
-        if n % 8 != 0 && n >= 8 {
+        if !n.is_multiple_of(8) && n >= 8 {
             // The last 8 values, overlapping the blocks before: OR-ing a bit twice is harmless,
             // and there is no scalar tail.
             let at = n - 8;
