@@ -338,6 +338,15 @@ fn mirrored_joints_skin_and_shade_like_the_plain_rig_on_the_gpu() {
         assert!(covered > 2000, "{covered}");
         assert!(differ * 100 < covered, "{mode:?}: mirrored rig shaded differently ({differ} of {covered} px)");
     }
+    // A mirrored node (no skin): the CPU-posed plain limb under a node scaled (−1, 1, 1).
+    let mut node_mirrored = cpu_static_copy(&plain, Skinning::Lbs);
+    node_mirrored.scene.nodes[0].rest.scale = Vec3::new(-1.0, 1.0, 1.0);
+    node_mirrored.pose_at(None, 0.0, RotationBlend::Slerp);
+    assert!(node_mirrored.globals[0].determinant() < 0.0);
+    let opts = RenderOptions { width: 240, height: 240, show_grid: false, ..Default::default() };
+    let (covered, differ) = pixel_diff(&render(&gpu, &node_mirrored, &opts), 0, &render(&gpu, &plain, &opts), 0);
+    eprintln!("mirrored node: {differ} of {covered} px differ from the plain rig");
+    assert!(differ * 100 < covered, "mirrored node shaded differently ({differ} of {covered} px)");
 }
 
 #[test]
