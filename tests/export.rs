@@ -30,6 +30,20 @@ fn read_ply(text: &str) -> (Vec<Vec3>, usize) {
     (pos, faces)
 }
 
+/// Vertex normals of an ASCII PLY written by sinew.
+fn ply_normals(text: &str) -> Vec<Vec3> {
+    let verts: usize = text.lines().find_map(|l| l.strip_prefix("element vertex ")).unwrap().trim().parse().unwrap();
+    text.lines()
+        .skip_while(|l| *l != "end_header")
+        .skip(1)
+        .take(verts)
+        .map(|l| {
+            let v: Vec<f32> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            Vec3::new(v[3], v[4], v[5])
+        })
+        .collect()
+}
+
 fn export(file: &std::path::Path, out: &std::path::Path, extra: &[&str]) -> std::process::Output {
     Command::new(common::sinew_bin())
         .args(["export", file.to_str().unwrap(), "--out", out.to_str().unwrap()])
@@ -221,10 +235,10 @@ mod reference {
         Trs(DVec3, DQuat, DVec3),
     }
 
-    /// World-space positions of every mesh primitive of the default scene at `time` of
-    /// animation number `clip`, ordered as `sinew export` writes them (by mesh, then node, then
-    /// primitive; vertices in accessor order).
-    pub fn positions(bytes: &[u8], clip: Option<usize>, time: f32) -> Vec<DVec3> {
+    /// World-space positions (and unit normals, where the file has them) of every mesh
+    /// primitive of the default scene at `time` of animation number `clip`, ordered as `sinew
+    /// export` writes them (by mesh, then node, then primitive; vertices in accessor order).
+    pub fn posed(bytes: &[u8], clip: Option<usize>, time: f32) -> Vec<(DVec3, Option<DVec3>)> {
         let gltf = gltf::Gltf::from_slice(bytes).expect("parse");
         let blob = gltf.blob.as_deref();
         let get = |b: gltf::Buffer| match b.source() {
@@ -283,7 +297,7 @@ mod reference {
             global[n.index()] = Some(g);
             stack.extend(n.children().map(|c| (c, g)));
         }
-        let mut out: Vec<((usize, usize, usize), Vec<DVec3>)> = Vec::new();
+        let mut out: Vec<((usize, usize, usize), Vec<(DVec3, Option<DVec3>)>)> = Vec::new();
         for node in doc.nodes() {
             let (Some(mesh), Some(g_mesh)) = (node.mesh(), global[node.index()]) else { continue };
             let joints: Option<Vec<DMat4>> = node.skin().map(|skin| {
@@ -308,27 +322,27 @@ mod reference {
                         }
                     }
                 }
-                let world: Vec<DVec3> = pos
+                let normals: Option<Vec<DVec3>> = r.read_normals().map(|it| it.map(d3).collect());
+                let (world, world_normals): (Vec<DVec3>, Vec<Option<DVec3>>) = pos
                     .iter()
                     .zip(&influences)
-                    .map(|(&p, inf)| {
-                        let skinned = match &joints {
-                            Some(jm) if !inf.is_empty() => {
-                                // LBS with the weights renormalized to sum 1 (what glTF requires
-                                // of them, up to the file's rounding).
-                                let total: f64 = inf.iter().map(|&(_, w)| w).sum();
-                                if total > 0.0 {
-                                    inf.iter().map(|&(j, w)| jm[j].transform_point3(p) * (w / total)).sum()
-                                } else {
-                                    p
-                                }
-                            }
-                            _ => p,
+                    .enumerate()
+                    .map(|(v, (&p, inf))| {
+                        // LBS: M = Σ (w / Σw) J; the weights renormalized to sum 1 (what glTF
+                        // requires of them, up to the file's rounding).
+                        let total: f64 = inf.iter().map(|&(_, w)| w).sum();
+                        let m = match &joints {
+                            Some(jm) if total > 0.0 => inf.iter().map(|&(j, w)| jm[j] * (w / total)).sum(),
+                            _ => DMat4::IDENTITY,
                         };
-                        g_mesh.transform_point3(skinned)
+                        let world = g_mesh * m;
+                        // Normals: the inverse transpose, which keeps them outside through mirrors.
+                        let nm = glam::DMat3::from_mat4(world).inverse().transpose();
+                        let n = normals.as_ref().map(|ns| (nm * ns[v]).normalize());
+                        (world.transform_point3(p), n)
                     })
-                    .collect();
-                out.push(((mesh.index(), node.index(), pi), world));
+                    .unzip();
+                out.push(((mesh.index(), node.index(), pi), world.into_iter().zip(world_normals).collect()));
             }
         }
         out.sort_by_key(|(k, _)| *k);
@@ -347,7 +361,7 @@ fn relative_error(exported: &[Vec3], want: &[glam::DVec3]) -> f64 {
 }
 
 /// Exports `file` at each time of animation number `clip` and checks it against
-/// [`reference::positions`].
+/// [`reference::posed`]: positions within 1e-5 of the diagonal, normals within 1e-3.
 fn check_against_reference(file: &std::path::Path, clip: usize, times: &[f32]) {
     let bytes = std::fs::read(file).unwrap();
     let dir = common::temp_dir("export-reference");
@@ -356,11 +370,24 @@ fn check_against_reference(file: &std::path::Path, clip: usize, times: &[f32]) {
         let out = dir.join(format!("{name}-{clip}-{t}.ply"));
         let run = export(file, &out, &["--clip", &clip.to_string(), "--time", &t.to_string(), "--skinning", "lbs"]);
         assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
-        let (pos, _) = read_ply(&std::fs::read_to_string(&out).unwrap());
-        let want = reference::positions(&bytes, Some(clip), t);
-        let err = relative_error(&pos, &want);
-        eprintln!("{name} clip {clip} t={t}: {} vertices, max error {err:.2e} of the diagonal", pos.len());
+        let text = std::fs::read_to_string(&out).unwrap();
+        let (pos, _) = read_ply(&text);
+        let want = reference::posed(&bytes, Some(clip), t);
+        let want_pos: Vec<glam::DVec3> = want.iter().map(|w| w.0).collect();
+        let err = relative_error(&pos, &want_pos);
+        // Normals: unit vectors, so the distance is about the angle in radians.
+        let normal_err = ply_normals(&text)
+            .iter()
+            .zip(&want)
+            .filter_map(|(n, w)| w.1.map(|wn| (n.as_dvec3() - wn).length()))
+            .fold(0.0, f64::max);
+        let with_normals = want.iter().filter(|w| w.1.is_some()).count();
+        eprintln!(
+            "{name} clip {clip} t={t}: {} vertices, max error {err:.2e} of the diagonal; {with_normals} normals, max error {normal_err:.2e}",
+            pos.len()
+        );
         assert!(err <= 1e-5, "{name} clip {clip} t={t}: export is {err:e} of the diagonal from the reference");
+        assert!(normal_err <= 1e-3, "{name} clip {clip} t={t}: a normal is {normal_err:e} from the reference");
     }
 }
 
@@ -472,6 +499,10 @@ fn step_linear_and_cubic_exports_match_an_independent_gltf_evaluation() {
     std::fs::write(&file, every_interpolation_limb()).unwrap();
     // Key times, just before and after them, and between.
     check_against_reference(&file, 0, &[0.0, 0.3, 0.5999, 0.6, 0.61, 1.0, 1.4999, 1.5, 1.77, 2.0]);
+    // A mirrored rig (every joint det < 0): normals as the inverse transpose gives them.
+    let mirrored = common::temp_dir("export-interp").join("mirrored-bend.glb");
+    std::fs::write(&mirrored, sinew::assets::mirrored_bend()).unwrap();
+    check_against_reference(&mirrored, 0, &[0.0, 0.9, 2.0]);
 }
 
 #[test]

@@ -7,21 +7,6 @@ pub mod bench;
 pub mod pose;
 pub mod sample;
 
-/// For unit tests: `../shared/samples/gltf/NAME`, which CI has. When it is missing a test
-/// fails on CI (`CI` set, not `false`/`0`) and elsewhere gets `None` with a note saying what
-/// it skipped.
-#[cfg(test)]
-pub(crate) fn shared_sample(name: &str, skipped: &str) -> Option<std::path::PathBuf> {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf").join(name);
-    if path.exists() {
-        return Some(path);
-    }
-    let ci = std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0");
-    assert!(!ci, "CI is set but {} is missing ({skipped} needs it)", path.display());
-    eprintln!("note: {} missing; skipped {skipped}", path.display());
-    None
-}
-
 use glam::{Quat, Vec3};
 
 /// How values between two keys are computed (glTF 2.0, Appendix C).
@@ -86,4 +71,19 @@ pub struct Clip {
     /// The last key time of any track, in seconds.
     pub duration: f32,
     pub tracks: Vec<Track>,
+}
+
+/// For unit tests: `../shared/samples/gltf/NAME`, which CI has. When it is missing a test
+/// fails on CI (`CI` set, not `false`/`0`) and elsewhere gets `None` with a note saying what
+/// it skipped.
+#[cfg(test)]
+pub(crate) fn shared_sample(name: &str, skipped: &str) -> Option<std::path::PathBuf> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/samples/gltf").join(name);
+    if path.exists() {
+        return Some(path);
+    }
+    let ci = std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0");
+    assert!(!ci, "CI is set but {} is missing ({skipped} needs it)", path.display());
+    eprintln!("note: {} missing; skipped {skipped}", path.display());
+    None
 }
