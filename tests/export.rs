@@ -297,7 +297,9 @@ mod reference {
             global[n.index()] = Some(g);
             stack.extend(n.children().map(|c| (c, g)));
         }
-        let mut out: Vec<((usize, usize, usize), Vec<(DVec3, Option<DVec3>)>)> = Vec::new();
+        // (mesh, node, primitive) → its posed vertices.
+        type Posed = Vec<(DVec3, Option<DVec3>)>;
+        let mut out: Vec<((usize, usize, usize), Posed)> = Vec::new();
         for node in doc.nodes() {
             let (Some(mesh), Some(g_mesh)) = (node.mesh(), global[node.index()]) else { continue };
             let joints: Option<Vec<DMat4>> = node.skin().map(|skin| {
