@@ -60,12 +60,29 @@ read -r gx gy gw gh <<<"$(widget gpu)"
 xdotool mousemove $((gx + gw / 2)) $((gy + gh / 2)) click 1
 sleep 1.5
 import -window root "$out/mb-gpu.png"
-# The slice view: marching squares on a z-slice, drawn in the panel below the checkbox.
+# The slice view: marching squares on a z-slice, drawn in the panel below the checkbox. First
+# the blobs slider back to its right end, so slices cut many blobs wherever they were paused.
+xdotool mousemove $((bx + 2)) $((by + bh / 2)) mousedown 1
+for x in 30 60 90 99; do xdotool mousemove $((bx + x)) $((by + bh / 2)); sleep 0.05; done
+xdotool mouseup 1
+sleep 1.0
 read -r sx sy sw sh <<<"$(widget slice)"
 xdotool mousemove $((sx + 8)) $((sy + sh / 2)) click 1
 sleep 1.5
 import -window root "$out/mb-slice.png"
 echo "slice $sx $sy $sw $sh" > "$out/slice-rect.txt"
+# Where the paused blob sits depends on when it was paused, so sweep the slice's z slider (the
+# row under the checkbox; its rail is the first 100 px) and shoot each: one of them cuts the blob.
+zy=$((sy + sh + 14)); zx=$((sx + 50))
+for k in 1 2 3 4 5; do
+  to=$((sx + 8 + (k - 1) * 21))
+  xdotool mousemove "$zx" "$zy" mousedown 1
+  for step in 1 2 3; do xdotool mousemove $((zx + (to - zx) * step / 3)) "$zy"; sleep 0.05; done
+  xdotool mouseup 1
+  zx=$to
+  sleep 1.0
+  import -window root "$out/mb-slice-$k.png"
+done
 kill -0 $pid || { echo "viewer died during the test:"; cat "$out/viewer.log"; exit 1; }
 INNER
 echo "window_metaballs: screenshots in $out"

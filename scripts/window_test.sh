@@ -3,6 +3,7 @@
 # events (xdotool), taking screenshots (ImageMagick's import) into OUT_DIR:
 #   shot-before, shot-moving     animating, no input
 #   shot-paused-a, shot-paused-b space pressed: two shots with no input in between
+#   idle-cpu.txt                 the viewer's CPU time over 5 s paused and untouched
 #   shot-yaw                     a horizontal drag right from the 3D view's centre
 #   shot-reset                   R: back to the starting camera
 #   shot-pitch                   R, then a vertical drag down from the centre
@@ -46,6 +47,12 @@ xdotool windowfocus "$wid" || true
 xdotool key space
 shot paused-a 1.5
 shot paused-b 0.8
+# Paused and untouched, the viewer should sleep: its CPU time over 5 s (utime + stime, in clock
+# ticks) into idle-cpu.txt as "TICKS TICKS_PER_SECOND SECONDS".
+t0=$(awk '{print $14 + $15}' /proc/$pid/stat)
+sleep 5
+t1=$(awk '{print $14 + $15}' /proc/$pid/stat)
+echo "$((t1 - t0)) $(getconf CLK_TCK) 5" > "$out/idle-cpu.txt"
 # The 3D view's rectangle, as the viewer logs it: drags start at its centre.
 read -r vx vy vw vh < <(grep "sinew: view " "$out/viewer.log" | tail -1 | awk '{print $3, $4, $5, $6}')
 cx=$(awk -v x="$vx" -v w="$vw" 'BEGIN { printf "%d", x + w / 2 }')

@@ -8,7 +8,7 @@ use std::time::Instant;
 use glam::Vec2;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
-use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
@@ -79,6 +79,11 @@ struct App {
     mb_last: Option<(mc::MetaballParams, f32, bool)>,
     /// The height the slice view was last cut at.
     slice_at: Option<f32>,
+    /// When the next frame is due: now while something moves (playback, blobs, a fade, an
+    /// egui animation), at egui's requested time, or never until an event comes.
+    next_frame: Option<Instant>,
+    /// Something the panels show changed after they were laid out: one more frame.
+    refresh: bool,
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.
@@ -134,6 +139,8 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         log_state: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
         mb_last: None,
         slice_at: None,
+        next_frame: Some(Instant::now()),
+        refresh: false,
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -152,6 +159,8 @@ impl App {
                     .with_inner_size(winit::dpi::LogicalSize::new(1280.0, 800.0)),
             )
             .map_err(|e| format!("cannot create window: {e}"))?;
+        // Keys work at once, without a click into the window first.
+        window.focus_window();
         let window = Arc::new(window);
         let instance = gpu::instance();
         let surface = instance.create_surface(window.clone()).map_err(|e| format!("cannot create surface: {e}"))?;
@@ -322,6 +331,8 @@ impl App {
             }
         });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
+        let egui_delay =
+            out.viewport_output.get(&egui::ViewportId::ROOT).map_or(std::time::Duration::MAX, |v| v.repaint_delay);
         if self.log_widgets && !self.mb_panel.widget_rects.is_empty() {
             // Physical pixels, for scripts/window_metaballs.sh.
             self.log_widgets = false;
@@ -417,6 +428,10 @@ impl App {
                 g.cpu_mesh
             };
             self.mb_last = Some(key);
+            // The panel showed the old stats and slice this frame: draw one more with the new.
+            if changed || slice_stale {
+                self.refresh = true;
+            }
             if let Some(field) = field.as_ref().filter(|_| slice_stale) {
                 mc::slice::slice_field(field, mb.params.resolution.min(96), mb.slice_at, &mut self.slice);
                 self.slice_at = Some(mb.slice_at);
@@ -468,6 +483,15 @@ impl App {
         g.window.pre_present_notify();
         g.gpu.queue.present(frame);
         self.frames += 1;
+        // Redraw only while something moves; otherwise wait for input (or egui's timer).
+        let blobs = self.mb_panel.scene.shows_metaballs() && !self.mb_panel.paused;
+        let moving = self.playback.playing && self.playback.clip.is_some() || blobs && self.playback.playing;
+        let refresh = std::mem::take(&mut self.refresh);
+        self.next_frame = if moving || refresh || egui_delay.is_zero() || self.frames < 3 {
+            Some(now)
+        } else {
+            now.checked_add(egui_delay)
+        };
         if self.frames == 1 {
             eprintln!("sinew: first frame presented");
         }
@@ -540,6 +564,10 @@ impl ApplicationHandler for App {
         let response = g.egui_state.on_window_event(&g.window, &event);
         let egui_pointer = self.egui_ctx.egui_wants_pointer_input() || self.egui_ctx.is_pointer_over_egui();
         let egui_keys = self.egui_ctx.egui_wants_keyboard_input();
+        // Input, a resize or a dropped file can change the picture: draw the next frame.
+        if !matches!(event, WindowEvent::RedrawRequested) {
+            g.window.request_redraw();
+        }
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => {
@@ -644,10 +672,16 @@ impl ApplicationHandler for App {
         }
     }
 
-    fn about_to_wait(&mut self, _event_loop: &ActiveEventLoop) {
-        // Continuous redraw: the model animates and the frame time is live.
-        if let Some(g) = &self.gfx {
-            g.window.request_redraw();
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        // A paused, untouched viewer sleeps: frames come only while something moves.
+        let Some(g) = &self.gfx else { return };
+        match self.next_frame {
+            Some(t) if t <= Instant::now() => {
+                g.window.request_redraw();
+                event_loop.set_control_flow(ControlFlow::Wait);
+            }
+            Some(t) => event_loop.set_control_flow(ControlFlow::WaitUntil(t)),
+            None => event_loop.set_control_flow(ControlFlow::Wait),
         }
     }
 }

@@ -139,6 +139,13 @@ fn window_drags_turn_the_model_as_the_arcball_predicts() {
     let still = view_changes(&paused, &paused_b, view);
     assert_eq!(still, 0, "{still} px of the 3D view changed while paused with no input");
 
+    // Paused and untouched, the viewer sleeps: under 5% of one core over 5 s.
+    let idle = std::fs::read_to_string(out.join("idle-cpu.txt")).unwrap();
+    let v: Vec<f64> = idle.split_whitespace().map(|t| t.parse().unwrap()).collect();
+    let share = v[0] / v[1] / v[2];
+    eprintln!("window test: paused and untouched, the viewer used {:.1}% of one core", share * 100.0);
+    assert!(share < 0.05, "a paused viewer keeps {:.0}% of a core busy", share * 100.0);
+
     // Headless renders of the paused pose at the view's size, from the starting camera and
     // from the cameras the drags should lead to.
     let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
@@ -291,11 +298,15 @@ fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
     let blue = |p: &[u8; 3]| p[2] as i32 > p[0] as i32 + 40;
     let white = |p: &[u8; 3]| p.iter().all(|&c| c > 200);
     let (blue_before, blue_after) = (area(&gpu, &blue), area(&slice, &blue));
-    let (white_after, warm_after) = (area(&slice, &white), area(&slice, &|p: &[u8; 3]| p[0] as i32 > p[2] as i32 + 60));
-    eprintln!(
-        "metaballs window: slice view blue {blue_before} → {blue_after}, warm {warm_after}, isoline {white_after} px"
-    );
+    eprintln!("metaballs window: slice view blue {blue_before} → {blue_after} px");
     assert!(blue_after > 5000 && blue_before < 500, "no heat map under the slice checkbox");
-    assert!(warm_after > 50 && white_after > 20, "the slice shows no inside or no isoline");
+    // The z slider sweeps the slice through the grid: some heights cut the blob (warm inside,
+    // a white isoline), and the picture changes with the height.
+    let warm = |p: &[u8; 3]| p[0] as i32 > p[2] as i32 + 60;
+    let sweep: Vec<image::RgbImage> = (1..=5).map(|k| shot(&format!("slice-{k}"))).collect();
+    let cuts: Vec<(usize, usize)> = sweep.iter().map(|img| (area(img, &warm), area(img, &white))).collect();
+    eprintln!("metaballs window: slice sweep (warm px, isoline px) per height: {cuts:?}");
+    assert!(cuts.iter().any(|&(w, i)| w > 50 && i > 20), "no height of the slice shows the blob and its isoline");
+    assert!(cuts.iter().any(|c| *c != cuts[0]), "the z slider does not move the slice");
     assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
 }
