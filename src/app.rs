@@ -485,7 +485,7 @@ impl App {
         self.frames += 1;
         // Redraw only while something moves; otherwise wait for input (or egui's timer).
         let blobs = self.mb_panel.scene.shows_metaballs() && !self.mb_panel.paused;
-        let moving = self.playback.playing && self.playback.clip.is_some() || blobs && self.playback.playing;
+        let moving = self.playback.playing && (self.playback.clip.is_some() || blobs);
         let refresh = std::mem::take(&mut self.refresh);
         self.next_frame = if moving || refresh || egui_delay.is_zero() || self.frames < 3 {
             Some(now)
