@@ -8,6 +8,8 @@
 #   shot-reset                   R: back to the starting camera
 #   shot-pitch                   R, then a vertical drag down from the centre
 #   shot-panel-drag              R, then a drag that starts on the left panel
+#   shot-help-on, shot-help-off  H shows the help overlay, ? hides it
+#   shot-after-p                 after P, which saves sinew-*.png (the 3D view) into OUT_DIR
 #   shot-split                   key 3 (Split), then key 1
 #   shot-resized-a, -b           after a resize and back, space again: frames still change
 # plus viewer.log (SINEW_LOG_WIDGETS=1: view rectangle, paused time, camera after drags).
@@ -22,11 +24,12 @@ for tool in xvfb-run import xdotool; do
   command -v "$tool" >/dev/null || { echo "window_test: $tool is missing (apt-get install xvfb imagemagick xdotool)" >&2; exit 3; }
 done
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
-rm -f "$out"/shot-*.png "$out/viewer.log"
+rm -f "$out"/shot-*.png "$out"/sinew-*.png "$out/viewer.log"
 
 xvfb-run -a -s "-screen 0 1280x800x24" bash -s "$bin" "$out" "$model" <<'INNER'
 set -euo pipefail
 bin=$1; out=$2; model=$3
+cd "$out"
 SINEW_LOG_WIDGETS=1 "$bin" "$model" >"$out/viewer.log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
@@ -75,6 +78,14 @@ xdotool key r
 # From an empty part of the left panel (below its controls) into the 3D view.
 drag 40 $((vy + vh - 40)) $((cx + 120)) "$cy"
 shot panel-drag
+# H shows the keys-and-mouse overlay, ? (Shift+/) hides it again.
+xdotool key h
+shot help-on
+xdotool key question
+shot help-off
+# P saves the 3D view as a PNG in the viewer's folder (this run's OUT_DIR).
+xdotool key p
+shot after-p 1.5
 xdotool key 3
 shot split
 xdotool key 1

@@ -9,10 +9,10 @@ use glam::Vec2;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::camera::{Camera, DragKind};
+use crate::controls::{self, Action};
 use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
@@ -84,6 +84,10 @@ struct App {
     next_frame: Option<Instant>,
     /// Something the panels show changed after they were laid out: one more frame.
     refresh: bool,
+    /// `P` was pressed: save the next frame's 3D view.
+    screenshot: bool,
+    /// Whether the help overlay was shown last frame (its rows are logged when it opens).
+    help_logged: bool,
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.
@@ -141,6 +145,8 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         slice_at: None,
         next_frame: Some(Instant::now()),
         refresh: false,
+        screenshot: false,
+        help_logged: false,
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
@@ -172,7 +178,8 @@ impl App {
         let format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
         let size = window.inner_size();
         let config = wgpu::SurfaceConfiguration {
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            // COPY_SRC where offered, so `P` can read the 3D view back.
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_SRC),
             format,
             width: size.width.max(1),
             height: size.height.max(1),
@@ -308,12 +315,14 @@ impl App {
         let hovered = self.hovered.map(|i| self.model.scene.nodes[self.markers[i].node].name.as_str());
         let mouse = self.mouse;
         let mut ui_free = egui::Rect::NOTHING;
+        let mut help = None;
         let (mb_panel, slice) = (&mut self.mb_panel, &self.slice);
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
             ui::timeline_panel(ui, clips, playback);
             ui::metaballs_panel(ui, mb_panel, slice);
             ui_free = ui.available_rect_before_wrap();
+            help = ui::help::help_overlay(ui.ctx(), &mut panel.show_help);
             let ppp = ui.ctx().pixels_per_point();
             if panel.skinning == SkinningMode::Split {
                 let r = split_rects(rect_px(ui_free, ppp), SkinningMode::Split);
@@ -331,6 +340,20 @@ impl App {
             }
         });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
+        if self.log_state && help.is_some() != self.help_logged {
+            // For the window test: what the overlay lists, and where (pixels).
+            self.help_logged = help.is_some();
+            match &help {
+                Some((rows, r)) => {
+                    let [x, y, w, h] = rect_px(*r, out.pixels_per_point);
+                    eprintln!("sinew: help shown {x:.0} {y:.0} {w:.0} {h:.0}");
+                    for (keys, what) in rows {
+                        eprintln!("sinew: help row {keys} | {what}");
+                    }
+                }
+                None => eprintln!("sinew: help hidden"),
+            }
+        }
         let egui_delay =
             out.viewport_output.get(&egui::ViewportId::ROOT).map_or(std::time::Duration::MAX, |v| v.repaint_delay);
         if self.log_widgets && !self.mb_panel.widget_rects.is_empty() {
@@ -477,6 +500,15 @@ impl App {
             (out.shapes, &out.textures_delta, out.pixels_per_point),
         );
         g.gpu.queue.submit(extra.into_iter().chain([encoder.finish()]));
+        if std::mem::take(&mut self.screenshot) {
+            let note = match save_view(&g.gpu, &frame.texture, g.config.format, self.view_rect) {
+                Ok(path) => format!("saved {}", path.display()),
+                Err(e) => format!("screenshot failed: {e}"),
+            };
+            eprintln!("sinew: {note}");
+            self.panel.toast = Some((note, now + std::time::Duration::from_secs(4)));
+            self.refresh = true;
+        }
         for id in &out.textures_delta.free {
             g.egui_renderer.free_texture(id);
         }
@@ -527,6 +559,45 @@ fn split_rects(r: [f32; 4], mode: SkinningMode) -> Vec<[f32; 4]> {
     } else {
         vec![r]
     }
+}
+
+/// Copies the 3D view's rectangle of the frame just drawn into a PNG named by the local
+/// date and time in the current folder.
+fn save_view(
+    gpu: &Gpu,
+    texture: &wgpu::Texture,
+    format: wgpu::TextureFormat,
+    [x, y, w, h]: [f32; 4],
+) -> Result<PathBuf, String> {
+    if !texture.usage().contains(wgpu::TextureUsages::COPY_SRC) {
+        return Err("this surface cannot be read back".into());
+    }
+    let (x, y, w, h) = (x as u32, y as u32, (w as u32).max(1), (h as u32).max(1));
+    let encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("screenshot") });
+    let mut img = crate::headless::read_texture_region(gpu, encoder, texture, [x, y], w, h);
+    if matches!(format, wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb) {
+        img.pixels_mut().for_each(|p| p.0.swap(0, 2));
+    }
+    img.pixels_mut().for_each(|p| p.0[3] = 255);
+    let path = std::env::current_dir().map_err(|e| e.to_string())?.join(screenshot_name(std::time::SystemTime::now()));
+    img.save(&path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(path)
+}
+
+/// `sinew-YYYYMMDD-HHMMSS.png` in UTC (the civil date from days since 1970, Hinnant's method).
+fn screenshot_name(t: std::time::SystemTime) -> String {
+    let secs = t.duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs()) as i64;
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!("sinew-{y:04}{m:02}{d:02}-{:02}{:02}{:02}.png", rem / 3600, rem % 3600 / 60, rem % 60)
 }
 
 fn contains([x, y, w, h]: [f32; 4], p: Vec2) -> bool {
@@ -631,39 +702,35 @@ impl ApplicationHandler for App {
                 self.camera.zoom(steps);
             }
             WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed && !egui_keys => {
+                let Some(action) = controls::action_for(&event.logical_key) else { return };
                 let a = self.view_aspect();
-                match event.logical_key.as_ref() {
-                    Key::Character(c) if c.eq_ignore_ascii_case("f") => self.camera.frame_home(a),
-                    Key::Character(c) if c.eq_ignore_ascii_case("r") => self.camera.reset(a),
-                    Key::Named(NamedKey::Escape) => event_loop.exit(),
-                    Key::Character("1") => self.panel.skinning = SkinningMode::Lbs,
-                    Key::Character("2") => self.panel.skinning = SkinningMode::Dqs,
-                    Key::Character("3") => self.panel.skinning = SkinningMode::Split,
-                    Key::Character(c) if c.eq_ignore_ascii_case("b") => self.panel.show_skeleton ^= true,
-                    Key::Character(c) if c.eq_ignore_ascii_case("w") => self.panel.weight_view ^= true,
-                    Key::Character(c) if c.eq_ignore_ascii_case("m") => {
+                let d = self.clip_duration();
+                match action {
+                    Action::FrameModel => self.camera.frame_home(a),
+                    Action::ResetView => self.camera.reset(a),
+                    Action::Quit => event_loop.exit(),
+                    Action::SkinningLbs => self.panel.skinning = SkinningMode::Lbs,
+                    Action::SkinningDqs => self.panel.skinning = SkinningMode::Dqs,
+                    Action::SkinningSplit => self.panel.skinning = SkinningMode::Split,
+                    Action::Skeleton => self.panel.show_skeleton ^= true,
+                    Action::WeightView => self.panel.weight_view ^= true,
+                    Action::SceneMode => {
                         // Character → metaballs → both.
                         let all = SceneMode::ALL;
                         let i = all.iter().position(|&m| m == self.mb_panel.scene).unwrap_or(0);
                         self.mb_panel.scene = all[(i + 1) % all.len()];
                     }
-                    Key::Named(NamedKey::Space) => {
-                        let d = self.clip_duration();
+                    Action::PlayPause => {
                         self.playback.toggle(d);
                         if self.log_state && !self.playback.playing {
                             let clip = self.playback.clip.map_or(-1, |c| c as i64);
                             eprintln!("sinew: paused clip {clip} time {:?}", self.playback.time);
                         }
                     }
-                    Key::Named(NamedKey::ArrowLeft) => {
-                        let d = self.clip_duration();
-                        self.playback.step(-1, d);
-                    }
-                    Key::Named(NamedKey::ArrowRight) => {
-                        let d = self.clip_duration();
-                        self.playback.step(1, d);
-                    }
-                    _ => {}
+                    Action::StepBack => self.playback.step(-1, d),
+                    Action::StepForward => self.playback.step(1, d),
+                    Action::Screenshot => self.screenshot = true,
+                    Action::Help => self.panel.show_help ^= true,
                 }
             }
             WindowEvent::DroppedFile(path) => self.open(path),
@@ -683,5 +750,15 @@ impl ApplicationHandler for App {
             Some(t) => event_loop.set_control_flow(ControlFlow::WaitUntil(t)),
             None => event_loop.set_control_flow(ControlFlow::Wait),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn screenshot_names_carry_the_utc_date_and_time() {
+        let t = std::time::UNIX_EPOCH + std::time::Duration::from_secs(1_765_670_400 + 3_723);
+        assert_eq!(super::screenshot_name(t), "sinew-20251214-010203.png");
+        assert_eq!(super::screenshot_name(std::time::UNIX_EPOCH), "sinew-19700101-000000.png");
     }
 }

@@ -158,8 +158,20 @@ fn paint_labels(
 /// Copies `texture` (RGBA8, `w`×`h`) back to the CPU after submitting `encoder`.
 pub fn read_texture(
     gpu: &Gpu,
+    encoder: wgpu::CommandEncoder,
+    texture: &wgpu::Texture,
+    w: u32,
+    h: u32,
+) -> image::RgbaImage {
+    read_texture_region(gpu, encoder, texture, [0, 0], w, h)
+}
+
+/// The `w`×`h` pixels of a 4-byte texture from `origin`, read back after `encoder`'s commands.
+pub fn read_texture_region(
+    gpu: &Gpu,
     mut encoder: wgpu::CommandEncoder,
     texture: &wgpu::Texture,
+    origin: [u32; 2],
     w: u32,
     h: u32,
 ) -> image::RgbaImage {
@@ -174,7 +186,7 @@ pub fn read_texture(
         wgpu::TexelCopyTextureInfo {
             texture,
             mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
+            origin: wgpu::Origin3d { x: origin[0], y: origin[1], z: 0 },
             aspect: wgpu::TextureAspect::All,
         },
         wgpu::TexelCopyBufferInfo {

@@ -212,6 +212,44 @@ fn window_drags_turn_the_model_as_the_arcball_predicts() {
         assert_eq!(changed, 0, "{name}: the 3D view changed");
     }
 
+    // H showed the help overlay over the view, listing every row of the key table the handler
+    // uses; ? hid it again and left the view as it was.
+    let (help_on, help_off) = (shot("help-on"), shot("help-off"));
+    let covered = view_changes(&paused, &help_on, view);
+    eprintln!("window test: the help overlay changed {covered} px of the 3D view");
+    assert!(covered > 20_000, "H shows no overlay ({covered} px changed)");
+    assert_eq!(view_changes(&paused, &help_off, view), 0, "? did not hide the overlay");
+    let listed: Vec<&str> = log.lines().filter_map(|l| l.strip_prefix("sinew: help row ")).collect();
+    for b in sinew::controls::KEYS {
+        let keys = b.keys.iter().map(|k| k.label()).collect::<Vec<_>>().join(" / ");
+        assert!(
+            listed.contains(&format!("{keys} | {}", b.what).as_str()),
+            "the overlay does not list {keys}: {listed:?}"
+        );
+    }
+    assert!(log.contains("sinew: help hidden"), "the overlay did not close");
+    // P saved the 3D view: the same size as the view, and (paused) the same picture as the
+    // view in the screenshot taken after it.
+    let saved: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name().unwrap().to_string_lossy().starts_with("sinew-") && p.extension().is_some_and(|x| x == "png")
+        })
+        .collect();
+    assert_eq!(saved.len(), 1, "P saved {} PNGs: {saved:?}", saved.len());
+    let png = image::open(&saved[0]).unwrap().to_rgba8();
+    assert_eq!(png.dimensions(), (vw, vh), "the screenshot is not the 3D view's size");
+    let m_png = mismatch(&shot("after-p"), view, &png);
+    eprintln!(
+        "window test: P saved {} ({}×{}), {:.3}% off the view on screen",
+        saved[0].display(),
+        vw,
+        vh,
+        m_png * 100.0
+    );
+    assert!(m_png < 0.002, "the saved PNG differs from the 3D view by {:.2}%", m_png * 100.0);
+
     // Key 3 switched to Split: the DQS label's bright text appears in the upper right half of
     // the 3D view, where the single view had only background.
     let split = shot("split");

@@ -1,5 +1,6 @@
 //! egui panels. Each panel is a function of the state it edits; nothing else reaches into it.
 
+pub mod help;
 pub mod metaballs;
 pub mod timeline;
 
@@ -58,6 +59,10 @@ pub struct PanelState {
     pub weight_joint: (usize, usize),
     /// Every joint as (skin, joint, name), for the weight-view list.
     pub joints: Vec<(usize, usize, String)>,
+    /// The keys-and-mouse overlay.
+    pub show_help: bool,
+    /// A short note under the heading (where a screenshot went) and when it goes away.
+    pub toast: Option<(String, std::time::Instant)>,
 }
 
 impl PanelState {
@@ -75,6 +80,8 @@ impl PanelState {
             weight_view: false,
             weight_joint: (0, 0),
             joints,
+            show_help: false,
+            toast: None,
         }
     }
 }
@@ -135,7 +142,20 @@ fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
 /// The left panel: file, counts, frame time, warnings, and the refusal banner.
 pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
     egui::Panel::left("info").default_size(260.0).show(ui, |ui| {
-        ui.heading("sinew");
+        ui.horizontal(|ui| {
+            ui.heading("sinew");
+            if ui.button("?").on_hover_text("keys and mouse (H)").clicked() {
+                state.show_help ^= true;
+            }
+        });
+        if let Some((note, until)) = &state.toast {
+            if std::time::Instant::now() < *until {
+                ui.label(egui::RichText::new(note).color(egui::Color32::from_rgb(140, 220, 140)));
+                ui.ctx().request_repaint_after(std::time::Duration::from_millis(250));
+            } else {
+                state.toast = None;
+            }
+        }
         if let Some(msg) = &state.banner {
             let mut close = false;
             egui::Frame::new().fill(egui::Color32::from_rgb(110, 30, 30)).inner_margin(6.0).corner_radius(4.0).show(

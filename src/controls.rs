@@ -1,0 +1,112 @@
+//! Every key and mouse action of the viewer, in one table: the window's key handling looks keys
+//! up here and the help overlay lists this table, so the two cannot drift apart.
+
+use winit::keyboard::{Key, NamedKey};
+
+/// What a key does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    FrameModel,
+    ResetView,
+    PlayPause,
+    StepBack,
+    StepForward,
+    SkinningLbs,
+    SkinningDqs,
+    SkinningSplit,
+    Skeleton,
+    WeightView,
+    SceneMode,
+    Screenshot,
+    Help,
+    Quit,
+}
+
+/// A key as the table names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum KeyName {
+    /// A character key, matched without regard to case.
+    Char(&'static str),
+    Named(NamedKey),
+}
+
+impl KeyName {
+    fn matches(&self, key: &Key) -> bool {
+        match (self, key) {
+            (KeyName::Char(c), Key::Character(k)) => k.eq_ignore_ascii_case(c),
+            (KeyName::Named(n), Key::Named(k)) => n == k,
+            _ => false,
+        }
+    }
+
+    /// How the help overlay writes the key.
+    pub fn label(&self) -> String {
+        match self {
+            KeyName::Char(c) => c.to_uppercase(),
+            KeyName::Named(NamedKey::Space) => "Space".into(),
+            KeyName::Named(NamedKey::ArrowLeft) => "←".into(),
+            KeyName::Named(NamedKey::ArrowRight) => "→".into(),
+            KeyName::Named(NamedKey::Escape) => "Esc".into(),
+            KeyName::Named(n) => format!("{n:?}"),
+        }
+    }
+}
+
+/// One row of the table: the keys that do it, the action, and what a person reads.
+pub struct Binding {
+    pub keys: &'static [KeyName],
+    pub action: Action,
+    pub what: &'static str,
+}
+
+use KeyName::{Char, Named};
+
+pub const KEYS: &[Binding] = &[
+    Binding { keys: &[Char("f")], action: Action::FrameModel, what: "frame the model's bounds" },
+    Binding { keys: &[Char("r")], action: Action::ResetView, what: "reset the view" },
+    Binding { keys: &[Named(NamedKey::Space)], action: Action::PlayPause, what: "play / pause" },
+    Binding { keys: &[Named(NamedKey::ArrowLeft)], action: Action::StepBack, what: "one frame (1/60 s) back" },
+    Binding { keys: &[Named(NamedKey::ArrowRight)], action: Action::StepForward, what: "one frame forward" },
+    Binding { keys: &[Char("1")], action: Action::SkinningLbs, what: "skinning: LBS" },
+    Binding { keys: &[Char("2")], action: Action::SkinningDqs, what: "skinning: DQS" },
+    Binding { keys: &[Char("3")], action: Action::SkinningSplit, what: "skinning: Split (LBS left, DQS right)" },
+    Binding { keys: &[Char("b")], action: Action::Skeleton, what: "skeleton overlay (hover a joint for its name)" },
+    Binding { keys: &[Char("w")], action: Action::WeightView, what: "weight view; click near a joint for its weights" },
+    Binding { keys: &[Char("m")], action: Action::SceneMode, what: "show: character → metaballs → both" },
+    Binding { keys: &[Char("p")], action: Action::Screenshot, what: "save a PNG of the 3D view in the current folder" },
+    Binding { keys: &[Char("h"), Char("?")], action: Action::Help, what: "this help" },
+    Binding { keys: &[Named(NamedKey::Escape)], action: Action::Quit, what: "quit" },
+];
+
+/// Mouse actions, for the help overlay (the window handles them itself).
+pub const MOUSE: &[(&str, &str)] = &[
+    ("left drag", "rotate about the target (arcball); hold Shift for one screen axis"),
+    ("right or middle drag", "pan"),
+    ("mouse wheel", "zoom toward the target"),
+    ("drop a file", "open it"),
+];
+
+/// The action bound to `key`, if any.
+pub fn action_for(key: &Key) -> Option<Action> {
+    KEYS.iter().find(|b| b.keys.iter().any(|k| k.matches(key))).map(|b| b.action)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_action_has_one_row_and_no_key_is_bound_twice() {
+        for (i, a) in KEYS.iter().enumerate() {
+            assert!(KEYS[i + 1..].iter().all(|b| b.action != a.action), "{:?} twice", a.action);
+            for k in a.keys {
+                let owners = KEYS.iter().filter(|b| b.keys.contains(k)).count();
+                assert_eq!(owners, 1, "{k:?} is bound {owners} times");
+            }
+        }
+        assert_eq!(action_for(&Key::Character("F".into())), Some(Action::FrameModel));
+        assert_eq!(action_for(&Key::Character("?".into())), Some(Action::Help));
+        assert_eq!(action_for(&Key::Named(NamedKey::Space)), Some(Action::PlayPause));
+        assert_eq!(action_for(&Key::Character("z".into())), None);
+    }
+}
