@@ -22,6 +22,9 @@ struct Cli {
     /// What the 3D view shows first: character, metaballs or both (key M cycles them).
     #[arg(long, default_value = "character", value_parser = parse_scene)]
     scene: sinew::view::SceneMode,
+    /// Let the model's buffer and image URIs name files outside its folder (never devices).
+    #[arg(long, global = true)]
+    allow_outside_files: bool,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -308,18 +311,21 @@ fn parse_distance(s: &str) -> Result<f32, String> {
     Ok(d)
 }
 
-fn load(path: &Path) -> Result<Model, ExitCode> {
-    Model::load(path).map_err(|e| {
+fn load(path: &Path, options: scene::ImportOptions) -> Result<Model, ExitCode> {
+    let scene = scene::import_file_with(path, options).map_err(|e| {
         eprintln!("sinew: {}: {e}", path.display());
         ExitCode::from(1)
-    })
+    })?;
+    let mut model = Model::from_scene(scene);
+    model.path = Some(path.to_path_buf());
+    Ok(model)
 }
 
 /// The default model: `assets/` of the source tree, or the same model generated in memory.
 fn default_model() -> Result<Model, ExitCode> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(assets::DEFAULT_MODEL);
     if path.exists() {
-        return load(&path);
+        return load(&path, scene::ImportOptions::default());
     }
     let bytes = assets::tentacle();
     let scene = scene::import_slice(&bytes, assets::DEFAULT_MODEL, None).map_err(|e| {
@@ -330,10 +336,11 @@ fn default_model() -> Result<Model, ExitCode> {
 }
 
 fn run(cli: Cli) -> Result<(), ExitCode> {
+    let import = scene::ImportOptions { allow_outside_files: cli.allow_outside_files };
     match cli.command {
         None => {
             let model = match &cli.file {
-                Some(f) => load(f)?,
+                Some(f) => load(f, import)?,
                 None => default_model()?,
             };
             sinew::app::run(model, sinew::app::ViewerOptions { scene: cli.scene }).map_err(|e| {
@@ -342,7 +349,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             })
         }
         Some(Command::Render { file, out, size, angles, distance, no_grid, pose, skinning, weights, skeleton }) => {
-            let mut model = load(&file)?;
+            let mut model = load(&file, import)?;
             apply_pose(&mut model, &pose)?;
             for w in &model.scene.warnings {
                 eprintln!("sinew: warning: {w}");
@@ -374,7 +381,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             })
         }
         Some(Command::Info { file, json }) => {
-            let model = load(&file)?;
+            let model = load(&file, import)?;
             let s = model.scene.summary();
             if json {
                 println!("{}", serde_json::to_string_pretty(&s).expect("summary serializes"));
@@ -402,7 +409,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 eprintln!("sinew: --out must end in .ply or .obj: {}", out.display());
                 return Err(ExitCode::from(2));
             };
-            let mut model = load(&file)?;
+            let mut model = load(&file, import)?;
             apply_pose(&mut model, &pose)?;
             let posed = export::export_order(sinew::skin::posed_world_with(&model.scene, &model.globals, skinning));
             let comment = format!(
@@ -434,7 +441,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
         }
         Some(Command::Bench(BenchCommand::Skin { model, instances, size, frames, json })) => {
             let path = model.unwrap_or_else(|| sample_or_default("CesiumMan.glb"));
-            let mut model = load(&path)?;
+            let mut model = load(&path, import)?;
             let opts = sinew::frame_bench::SkinBenchOptions { instances, width: size.0, height: size.1, frames };
             let report = sinew::frame_bench::run_skin_bench(&mut model, &opts).map_err(|e| {
                 eprintln!("sinew: {e}");

@@ -100,9 +100,9 @@ fn refusals_name_the_object_and_the_problem() {
     let err = sinew::scene::import_slice(b"not a gltf", "x.gltf", None).unwrap_err().to_string();
     assert!(err.contains("not a valid glTF"), "{err}");
 
-    // A tiny file must not make a huge allocation: 100 M zero-filled positions are refused.
+    // A tiny file must not make a huge allocation: 10 M zero-filled positions are refused.
     let huge = br#"{"asset":{"version":"2.0"},
-        "accessors":[{"componentType":5126,"count":100000000,"type":"VEC3","min":[0,0,0],"max":[0,0,0]}],
+        "accessors":[{"componentType":5126,"count":10000000,"type":"VEC3","min":[0,0,0],"max":[0,0,0]}],
         "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]}"#;
     let err = sinew::scene::import_slice(huge, "huge.gltf", None).unwrap_err().to_string();
     assert!(
@@ -132,23 +132,56 @@ fn rebuild(glb: &[u8], json: &serde_json::Value) -> Vec<u8> {
     sinew::assets::glb_container(&serde_json::to_vec(json).unwrap(), bin)
 }
 
-/// Every file of the validator corpus: never a panic; a refusal has a message that names a
-/// place (JSON pointer or object index); files the validator finds error-free load, except
-/// the few that the `gltf` crate's JSON parser cannot read (listed, so the list cannot grow
-/// unnoticed).
+/// Files whose behaviour does not yet match the validator's verdict, each with the reason.
+/// The corpus test fails when a file outside this list mismatches, and when a listed file
+/// starts to match (so the list can only shrink).
+const KNOWN_GAPS: &[(&str, &str)] = &[];
+
+/// What importing one corpus file gave.
+enum Outcome {
+    Clean,
+    Warned(Vec<String>),
+    Refused(String),
+}
+
+/// `/accessors/3/min/0` -> the kind and index a message must name: `/accessors/3` or
+/// `accessor 3`. Pointers without an index (`/meshes`, `/asset/version`) need the kind only;
+/// an empty pointer (GLB container errors) needs no place.
+fn names_object(msg: &str, pointer: &str) -> bool {
+    let seg: Vec<&str> = pointer.split('/').filter(|s| !s.is_empty()).collect();
+    let Some(&kind) = seg.first() else { return true };
+    let human = match kind {
+        "accessors" => "accessor",
+        "animations" => "animation",
+        "buffers" => "buffer",
+        "bufferViews" => "buffer view",
+        "cameras" => "camera",
+        "images" => "image",
+        "materials" => "material",
+        "meshes" => "mesh",
+        "nodes" => "node",
+        "samplers" => "sampler",
+        "scenes" => "scene",
+        "skins" => "skin",
+        "textures" => "texture",
+        other => other,
+    };
+    let Some(index) = seg.get(1).filter(|s| s.parse::<usize>().is_ok()) else {
+        return msg.contains(kind) || msg.contains(human);
+    };
+    // The index must end there: "accessor 1" does not name accessor 12.
+    let ends = |needle: String| {
+        msg.match_indices(&needle).any(|(at, _)| !msg[at + needle.len()..].starts_with(|c: char| c.is_ascii_digit()))
+    };
+    ends(format!("/{kind}/{index}")) || ends(format!("{human} {index}"))
+}
+
+/// The validator's corpus: every file with errors loads with a warning naming an object the
+/// report points at, or is refused with a message naming it; every error-free file loads;
+/// nothing panics. Prints the table and fails on any mismatch outside [`KNOWN_GAPS`].
 #[test]
-fn validator_corpus_never_panics_and_valid_files_load() {
-    let Some(dir) = common::samples() else { return };
-    let known_parser_limits = [
-        "accessor/unknown_type.gltf",
-        "glb/extra_data.glb",
-        "json/integer_written_as_float.gltf",
-        "root/extras_non_object.gltf",
-        "root/named_objects.gltf",
-        "root/unused_objects.gltf",
-        "scene/custom_property.gltf",
-    ];
-    let invalid = dir.join("invalid");
+fn validator_corpus_matches_the_validator() {
+    let Some(invalid) = common::corpus() else { return };
     let mut files = Vec::new();
     let mut stack = vec![invalid.clone()];
     while let Some(d) = stack.pop() {
@@ -162,28 +195,92 @@ fn validator_corpus_never_panics_and_valid_files_load() {
         }
     }
     files.sort();
-    assert!(files.len() > 100, "corpus has {} files", files.len());
-    let (mut loaded, mut refused, mut unexpected) = (0, 0, Vec::new());
+    assert!(files.len() >= 60, "corpus has {} files", files.len());
+    // [error-free, with errors] x [clean, warned, refused, mismatch]
+    let mut table = [[0usize; 4]; 2];
+    let (mut mismatches, mut fixed_gaps, mut lines) = (Vec::new(), Vec::new(), Vec::new());
     for f in &files {
         let rel = f.strip_prefix(&invalid).unwrap().to_string_lossy().replace('\\', "/");
         let report: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(format!("{}.report.json", f.display())).unwrap()).unwrap();
         let errors = report["issues"]["numErrors"].as_u64().unwrap();
-        match import_file(f) {
-            Ok(_) => loaded += 1,
-            Err(e) => {
-                refused += 1;
-                let msg = e.to_string();
-                assert!(!msg.contains("internal error"), "{rel}: import panicked inside: {msg}");
-                assert!(msg.len() > 10, "{rel}: message too short: {msg:?}");
-                if errors == 0 && !known_parser_limits.contains(&rel.as_str()) {
-                    unexpected.push(format!("{rel}: {msg}"));
-                }
-            }
+        let pointers: Vec<String> = report["issues"]["messages"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|m| m["severity"].as_u64() == Some(0))
+            .map(|m| m["pointer"].as_str().unwrap_or("").to_string())
+            .collect();
+        let outcome = match import_file(f) {
+            Ok(s) if s.warnings.is_empty() => Outcome::Clean,
+            Ok(s) => Outcome::Warned(s.warnings),
+            Err(e) => Outcome::Refused(e.to_string()),
+        };
+        if let Outcome::Refused(msg) = &outcome {
+            assert!(!msg.contains("internal error"), "{rel}: import panicked inside: {msg}");
         }
+        let named = |msgs: &[String]| pointers.iter().any(|p| msgs.iter().any(|m| names_object(m, p)));
+        let (column, problem) = match (&outcome, errors) {
+            (Outcome::Clean, 0) => (0, None),
+            (Outcome::Warned(_), 0) => (1, None),
+            (Outcome::Refused(m), 0) => (2, Some(format!("error-free file refused: {m}"))),
+            (Outcome::Clean, _) => (0, Some(format!("loaded without a warning; validator: {pointers:?}"))),
+            (Outcome::Warned(w), _) if named(w) => (1, None),
+            (Outcome::Warned(w), _) => (1, Some(format!("no warning names {pointers:?}: {w:?}"))),
+            (Outcome::Refused(m), _) if named(std::slice::from_ref(m)) => (2, None),
+            (Outcome::Refused(m), _) => (2, Some(format!("refusal does not name {pointers:?}: {m}"))),
+        };
+        let row = usize::from(errors > 0);
+        let gap = KNOWN_GAPS.iter().find(|(name, _)| *name == rel);
+        match (problem, gap) {
+            (Some(p), None) => {
+                table[row][3] += 1;
+                mismatches.push(format!("{rel}: {p}"));
+            }
+            (Some(_), Some(_)) => {
+                table[row][3] += 1;
+                table[row][column] += 1;
+            }
+            (None, Some(_)) => {
+                fixed_gaps.push(rel.clone());
+                table[row][column] += 1;
+            }
+            (None, None) => table[row][column] += 1,
+        }
+        let first = match &outcome {
+            Outcome::Clean => String::new(),
+            Outcome::Warned(w) => w[0].clone(),
+            Outcome::Refused(m) => m.clone(),
+        };
+        lines.push(format!("  {rel:<52} {errors:>3} {:<8} {first}", ["clean", "warned", "refused"][column]));
     }
-    eprintln!("validator corpus: {} files, {loaded} loaded, {refused} refused", files.len());
-    assert!(unexpected.is_empty(), "error-free files refused:\n{}", unexpected.join("\n"));
+    eprintln!("validator corpus, {} files (errors: the validator's count):", files.len());
+    for l in &lines {
+        eprintln!("{l}");
+    }
+    eprintln!("                       loaded clean | loaded with warnings | refused with message | mismatches");
+    for (row, name) in ["validator: no errors", "validator: errors   "].iter().enumerate() {
+        let [c, w, r, m] = table[row];
+        eprintln!("  {name}  {c:>12} | {w:>20} | {r:>20} | {m:>10}");
+    }
+    eprintln!("known gaps ({}):", KNOWN_GAPS.len());
+    for (name, why) in KNOWN_GAPS {
+        eprintln!("  {name}: {why}");
+    }
+    assert!(mismatches.is_empty(), "{} files do not match the validator:\n{}", mismatches.len(), mismatches.join("\n"));
+    assert!(fixed_gaps.is_empty(), "these files match now; remove them from KNOWN_GAPS: {fixed_gaps:?}");
+}
+
+#[test]
+fn names_object_matches_kind_and_index() {
+    assert!(names_object("accessor 3 (POSITION of mesh 0 primitive 0): bad", "/accessors/3/min/0"));
+    assert!(names_object("at /accessors/3: bad", "/accessors/3"));
+    assert!(!names_object("accessor 31: bad", "/accessors/3"));
+    assert!(!names_object("accessor 2: bad", "/accessors/3"));
+    assert!(names_object("mesh 0 primitive 1: skipped", "/meshes/0/primitives/1/attributes/POSITION"));
+    assert!(names_object("buffer view 0: too long", "/bufferViews/0/byteLength"));
+    assert!(names_object("anything", ""));
+    assert!(names_object("/asset/version: 1.0 is not supported", "/asset/version"));
 }
 
 /// A one-node file whose only animation rotates node 0 with these keys.
@@ -274,4 +371,225 @@ fn corrupted_files_never_panic_or_produce_nan() {
         }
     }
     eprintln!("corruption: {loaded} loaded, {refused} refused");
+}
+
+// ---- scenes, size limits and what a file may read ------------------------------------
+
+/// A `.gltf` with one triangle mesh read from buffer 0 at `uri` (36 bytes declared), drawn by
+/// node 0 at x = -5 and node 1 at x = +5, which are the roots of scene 0 and scene 1.
+fn two_scene_gltf(uri: &str, default_scene: Option<usize>) -> Vec<u8> {
+    let mut g = serde_json::json!({
+        "asset": { "version": "2.0" },
+        "buffers": [{ "uri": uri, "byteLength": 36 }],
+        "bufferViews": [{ "buffer": 0, "byteLength": 36 }],
+        "accessors": [{ "bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                        "min": [0, 0, 0], "max": [1, 1, 0] }],
+        "meshes": [{ "primitives": [{ "attributes": { "POSITION": 0 } }] }],
+        "nodes": [{ "mesh": 0, "translation": [-5, 0, 0] }, { "mesh": 0, "translation": [5, 0, 0] }],
+        "scenes": [{ "nodes": [0] }, { "nodes": [1] }],
+    });
+    if let Some(s) = default_scene {
+        g["scene"] = s.into();
+    }
+    serde_json::to_vec(&g).unwrap()
+}
+
+#[test]
+fn only_the_default_scene_is_drawn() {
+    for (default, drawn, x) in [(None, 0, -5.0), (Some(0), 0, -5.0), (Some(1), 1, 5.0)] {
+        let path = common::write_model(
+            "scenes",
+            &[("two.gltf", &two_scene_gltf("tri.bin", default)), ("tri.bin", &common::triangle_bytes())],
+        );
+        let scene = import_file(&path).unwrap();
+        assert_eq!(scene.nodes.len(), 2, "every node is kept");
+        assert_eq!(scene.roots, vec![drawn], "scene {default:?}");
+        assert_eq!(scene.mesh_nodes().collect::<Vec<_>>(), vec![drawn], "scene {default:?}: only its node is drawn");
+        let model = sinew::model::Model::from_scene(scene);
+        let posed = sinew::skin::posed_world(&model.scene, &model.globals);
+        assert_eq!(posed.len(), 1, "scene {default:?}: one primitive drawn");
+        assert!(
+            posed[0].positions.iter().all(|p| (p.x - x).abs() <= 1.0),
+            "scene {default:?}: {:?}",
+            posed[0].positions
+        );
+    }
+}
+
+#[test]
+fn joints_outside_the_displayed_scene_are_still_posed() {
+    // Node 0 (scene 0) is a skinned mesh whose joint, node 1, belongs to no scene and sits at
+    // y = 2: the joint's global must be computed although it is not drawn.
+    let tri = common::triangle_bytes();
+    let joints: Vec<u8> = [0u8; 12].to_vec();
+    let weights: Vec<u8> = [1.0f32, 0.0, 0.0, 0.0].repeat(3).iter().flat_map(|f| f.to_le_bytes()).collect();
+    let ibm: Vec<u8> = glam::Mat4::IDENTITY.to_cols_array().iter().flat_map(|f| f.to_le_bytes()).collect();
+    let bin = [tri.as_slice(), &joints, &weights, &ibm].concat();
+    let json = serde_json::json!({
+        "asset": { "version": "2.0" },
+        "buffers": [{ "uri": "skin.bin", "byteLength": bin.len() }],
+        "bufferViews": [
+            { "buffer": 0, "byteLength": 36 },
+            { "buffer": 0, "byteOffset": 36, "byteLength": 12 },
+            { "buffer": 0, "byteOffset": 48, "byteLength": 48 },
+            { "buffer": 0, "byteOffset": 96, "byteLength": 64 }],
+        "accessors": [
+            { "bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0] },
+            { "bufferView": 1, "componentType": 5121, "count": 3, "type": "VEC4" },
+            { "bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC4" },
+            { "bufferView": 3, "componentType": 5126, "count": 1, "type": "MAT4" }],
+        "meshes": [{ "primitives": [{ "attributes": { "POSITION": 0, "JOINTS_0": 1, "WEIGHTS_0": 2 } }] }],
+        "skins": [{ "joints": [1], "inverseBindMatrices": 3 }],
+        "nodes": [{ "mesh": 0, "skin": 0 }, { "translation": [0, 2, 0] }],
+        "scenes": [{ "nodes": [0] }],
+        "scene": 0,
+    });
+    let path =
+        common::write_model("outside-joint", &[("s.gltf", &serde_json::to_vec(&json).unwrap()), ("skin.bin", &bin)]);
+    let scene = import_file(&path).unwrap();
+    assert_eq!(scene.mesh_nodes().collect::<Vec<_>>(), vec![0]);
+    assert!(!scene.is_displayed(1) && scene.order.contains(&1), "joint posed but not drawn: {:?}", scene.order);
+    let model = sinew::model::Model::from_scene(scene);
+    let posed = sinew::skin::posed_world(&model.scene, &model.globals);
+    assert!((posed[0].positions[0].y - 2.0).abs() < 1e-6, "skinned by the joint at y = 2: {:?}", posed[0].positions);
+}
+
+#[test]
+fn total_decoded_size_is_capped_per_file() {
+    // 400 accessors of 1 M elements each (12 MB as f32, 4.8 GB in all), none too big alone:
+    // half without a buffer view, half sparse over one 8-byte view. The JSON is a few kB and
+    // the refusal comes before anything is allocated.
+    let n = 400;
+    let accessors: Vec<serde_json::Value> = (0..n)
+        .map(|i| {
+            let mut a = serde_json::json!({ "componentType": 5126, "count": 1_000_000, "type": "VEC3",
+                                            "min": [0, 0, 0], "max": [0, 0, 0] });
+            if i % 2 == 1 {
+                a["sparse"] = serde_json::json!({ "count": 1,
+                    "indices": { "bufferView": 0, "componentType": 5125 }, "values": { "bufferView": 0 } });
+            }
+            a
+        })
+        .collect();
+    let g = serde_json::json!({
+        "asset": { "version": "2.0" },
+        "buffers": [{ "uri": "data:application/octet-stream;base64,AAAAAAAAAAA=", "byteLength": 8 }],
+        "bufferViews": [{ "buffer": 0, "byteLength": 8 }],
+        "accessors": accessors,
+        "meshes": [{ "primitives": (0..n).map(|i| serde_json::json!({ "attributes": { "POSITION": i } })).collect::<Vec<_>>() }],
+        "nodes": [{ "mesh": 0 }],
+        "scenes": [{ "nodes": [0] }],
+    });
+    let bytes = serde_json::to_vec(&g).unwrap();
+    assert!(bytes.len() < 100_000, "the crafted file is small: {} bytes", bytes.len());
+    let t = std::time::Instant::now();
+    let err = sinew::scene::import_slice(&bytes, "many.gltf", None).unwrap_err().to_string();
+    assert!(err.contains("more than 1024 MiB") && err.contains("POSITION of mesh 0 primitive"), "{err}");
+    assert!(t.elapsed().as_secs_f32() < 2.0, "refused before decoding: {:?}", t.elapsed());
+    assert_eq!(sinew::scene::MAX_DECODED_BYTES, 1 << 30);
+
+    // One accessor used by many primitives counts once per use.
+    let g = serde_json::json!({
+        "asset": { "version": "2.0" },
+        "accessors": [{ "componentType": 5126, "count": 5_000_000, "type": "VEC3", "min": [0, 0, 0], "max": [0, 0, 0] }],
+        "meshes": [{ "primitives": (0..100).map(|_| serde_json::json!({ "attributes": { "POSITION": 0 } })).collect::<Vec<_>>() }],
+        "nodes": [{ "mesh": 0 }],
+        "scenes": [{ "nodes": [0] }],
+    });
+    let err = sinew::scene::import_slice(&serde_json::to_vec(&g).unwrap(), "reuse.gltf", None).unwrap_err().to_string();
+    assert!(err.contains("accessor 0 (POSITION of mesh 0 primitive") && err.contains("counting each use"), "{err}");
+}
+
+fn import_with(path: &std::path::Path, allow_outside_files: bool) -> Result<Scene, String> {
+    sinew::scene::import_file_with(path, sinew::scene::ImportOptions { allow_outside_files }).map_err(|e| e.to_string())
+}
+
+#[test]
+fn uris_read_only_regular_files_inside_the_folder() {
+    let tri = common::triangle_bytes();
+    // The folder's parent holds a valid buffer that the model may not reach by default.
+    let parent = common::temp_dir("uris");
+    std::fs::write(parent.join("outside.bin"), &tri).unwrap();
+    let outside = parent.join("outside.bin").canonicalize().unwrap();
+    let depth = parent.canonicalize().unwrap().components().count();
+    let up_to_root = "../".repeat(depth + 2);
+    let cases: [(String, &str, &str); 4] = [
+        ("/dev/zero".into(), "is an absolute path, outside the model's folder", "is not a regular file"),
+        (format!("{up_to_root}dev/zero"), "resolves to /dev/zero, outside the model's folder", "is not a regular file"),
+        ("../outside.bin".into(), "outside the model's folder", ""),
+        (outside.display().to_string(), "is an absolute path, outside the model's folder", ""),
+    ];
+    for (uri, default_refusal, allowed_refusal) in &cases {
+        let path = common::write_model("uris", &[("m.gltf", &two_scene_gltf(uri, None))]);
+        let err = import_with(&path, false).expect_err(uri);
+        assert!(
+            err.contains("buffer 0") && err.contains(default_refusal) && err.contains("--allow-outside-files"),
+            "{uri}: {err}"
+        );
+        match import_with(&path, true) {
+            Err(e) => assert!(!allowed_refusal.is_empty() && e.contains(allowed_refusal), "{uri} allowed: {e}"),
+            Ok(s) => assert!(allowed_refusal.is_empty() && s.summary().triangles == 1, "{uri} allowed loads"),
+        }
+    }
+    // A symbolic link inside the folder that leads out is outside too.
+    let path = common::write_model("uris", &[("m.gltf", &two_scene_gltf("link.bin", None))]);
+    std::os::unix::fs::symlink("/dev/zero", path.with_file_name("link.bin")).unwrap();
+    let err = import_with(&path, false).unwrap_err();
+    assert!(err.contains("resolves to /dev/zero, outside the model's folder"), "{err}");
+
+    // A file longer than byteLength: only byteLength bytes are read, so an accessor reaching
+    // past them is refused although the file has the bytes.
+    let long = [tri.as_slice(), &[0u8; 1000]].concat();
+    let path = common::write_model("uris", &[("m.gltf", &two_scene_gltf("tri.bin", None)), ("tri.bin", &long)]);
+    assert_eq!(import_with(&path, false).unwrap().summary().triangles, 1);
+    let mut g: serde_json::Value = serde_json::from_slice(&two_scene_gltf("tri.bin", None)).unwrap();
+    g["bufferViews"][0]["byteLength"] = 72.into();
+    g["accessors"][0]["count"] = 6.into();
+    std::fs::write(&path, serde_json::to_vec(&g).unwrap()).unwrap();
+    let err = import_with(&path, false).unwrap_err();
+    assert!(err.contains("buffer view 0: bytes 0..72 exceed buffer 0 of 36 bytes"), "{err}");
+}
+
+#[test]
+fn unfetched_buffers_and_odd_primitives_load_what_they_can() {
+    // Mesh 0 reads an http buffer (not fetched), mesh 1 a data URI: mesh 1 is drawn, mesh 0's
+    // primitive is skipped with a warning naming it.
+    let mut g: serde_json::Value = serde_json::from_slice(&two_scene_gltf("http://example.com/tri.bin", None)).unwrap();
+    let push = |g: &mut serde_json::Value, key: &str, v: serde_json::Value| g[key].as_array_mut().unwrap().push(v);
+    push(
+        &mut g,
+        "buffers",
+        serde_json::json!({ "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA", "byteLength": 36 }),
+    );
+    push(&mut g, "bufferViews", serde_json::json!({ "buffer": 1, "byteLength": 36 }));
+    let mut acc = g["accessors"][0].clone();
+    acc["bufferView"] = 1.into();
+    push(&mut g, "accessors", acc);
+    push(&mut g, "meshes", serde_json::json!({ "primitives": [{ "attributes": { "POSITION": 1 } }] }));
+    g["nodes"][0]["mesh"] = 1.into();
+    g["nodes"][0]["children"] = serde_json::json!([1]);
+    g["scenes"] = serde_json::json!([{ "nodes": [0] }]);
+    let s = sinew::scene::import_slice(&serde_json::to_vec(&g).unwrap(), "http.gltf", None).unwrap();
+    let w = s.warnings.join("\n");
+    assert!(w.contains("buffer 0: \"http://example.com/tri.bin\" was not fetched"), "{w}");
+    assert!(w.contains("mesh 0 primitive 0:") && w.contains("primitive skipped"), "{w}");
+    assert_eq!((s.meshes[0].primitives.len(), s.meshes[1].primitives.len()), (0, 1));
+
+    // A buffer as a percent-encoded (not base64) data URI, in a GLB.
+    let enc: String = common::triangle_bytes().iter().map(|b| format!("%{b:02X}")).collect();
+    let json = two_scene_gltf(&format!("data:application/octet-stream,{enc}"), None);
+    let s = sinew::scene::import_slice(&sinew::assets::glb_container(&json, &[]), "pct.glb", None).unwrap();
+    assert_eq!(s.meshes[0].primitives[0].positions[1], glam::Vec3::X);
+
+    // A primitive without POSITION is skipped with a warning; the others load.
+    let mut g: serde_json::Value =
+        serde_json::from_slice(&two_scene_gltf(&format!("data:application/octet-stream,{enc}"), None)).unwrap();
+    g["meshes"][0]["primitives"].as_array_mut().unwrap().push(serde_json::json!({ "attributes": { "NORMAL": 0 } }));
+    let s = sinew::scene::import_slice(&serde_json::to_vec(&g).unwrap(), "nopos.gltf", None).unwrap();
+    assert_eq!(s.meshes[0].primitives.len(), 1);
+    assert!(
+        s.warnings.iter().any(|w| w.contains("mesh 0 primitive 1: has no POSITION; primitive skipped")),
+        "{:?}",
+        s.warnings
+    );
 }

@@ -10,7 +10,9 @@ use glam::{Mat4, Quat, Vec3};
 
 use crate::anim::Clip;
 
-pub use gltf_import::{ImportError, import_file, import_slice};
+pub use gltf_import::{
+    ImportError, ImportOptions, MAX_DECODED_BYTES, import_file, import_file_with, import_slice, import_slice_with,
+};
 
 /// A node's local transform as translation, rotation, scale (applied scale first).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -164,9 +166,10 @@ pub struct Scene {
     /// File name (or "memory") for display.
     pub name: String,
     pub nodes: Vec<Node>,
-    /// Root nodes of the displayed scene.
+    /// Root nodes of the displayed scene (the file's default scene, else its first).
     pub roots: Vec<usize>,
-    /// Nodes of the displayed scene, every parent before its children.
+    /// Nodes of the displayed scene, every parent before its children, followed by any
+    /// nodes outside it that its skins use as joints (posed, never drawn).
     pub order: Vec<usize>,
     pub meshes: Vec<Mesh>,
     pub skins: Vec<Skin>,
@@ -220,8 +223,16 @@ impl Scene {
         }
     }
 
-    /// Nodes in `order` that carry a mesh.
+    /// Nodes of the displayed scene that carry a mesh, parents first.
     pub fn mesh_nodes(&self) -> impl Iterator<Item = usize> + '_ {
-        self.order.iter().copied().filter(|&n| self.nodes[n].mesh.is_some())
+        self.order.iter().copied().filter(|&n| self.nodes[n].mesh.is_some() && self.is_displayed(n))
+    }
+
+    /// Whether node `n` belongs to the displayed scene (its topmost ancestor is a root).
+    pub fn is_displayed(&self, mut n: usize) -> bool {
+        while let Some(p) = self.nodes[n].parent {
+            n = p;
+        }
+        self.roots.contains(&n)
     }
 }

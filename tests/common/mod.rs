@@ -53,3 +53,31 @@ pub fn temp_dir(tag: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// The validator corpus `../shared/samples/invalid`; on CI its absence is a failure.
+pub fn corpus() -> Option<PathBuf> {
+    let dir = samples()?.join("invalid");
+    if dir.is_dir() {
+        return Some(dir);
+    }
+    assert!(!on_ci(), "CI is set but {} is missing", dir.display());
+    eprintln!("note: {} not found; test skipped", dir.display());
+    None
+}
+
+/// Writes `files` (name, bytes) into a fresh temporary folder `tag/model` and returns the
+/// path of the first one; `tag` itself is the model folder's parent, for files outside it.
+pub fn write_model(tag: &str, files: &[(&str, &[u8])]) -> PathBuf {
+    let dir = temp_dir(tag).join("model");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, bytes) in files {
+        std::fs::write(dir.join(name), bytes).unwrap();
+    }
+    dir.join(files[0].0)
+}
+
+/// Three positions of one triangle, little-endian f32 (36 bytes).
+pub fn triangle_bytes() -> Vec<u8> {
+    [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0].iter().flat_map(|f| f.to_le_bytes()).collect()
+}

@@ -4,14 +4,19 @@
 //! with explicit bounds checks so that a broken file produces an [`ImportError`] that names the
 //! object and the problem, never a panic or an allocation larger than the file's own data.
 
+mod sources;
+
+use std::cell::Cell;
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use glam::{Mat4, Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
 
 use super::{Material, Mesh, Node, Primitive, Scene, Skin, Texture, Transform};
 use crate::anim::{Clip, Interpolation, Keys, Property, Track};
+pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
+use sources::{Sources, Unread};
 
 /// Why a file was refused. The message always names the object (and JSON pointer where known).
 #[derive(Debug, thiserror::Error)]
@@ -22,6 +27,9 @@ pub enum ImportError {
     Parse(String),
     #[error("{0}")]
     Invalid(String),
+    /// Data that live in a buffer that was not fetched: what needs it is skipped, not the file.
+    #[error("{0}")]
+    Unavailable(String),
 }
 
 type Result<T> = std::result::Result<T, ImportError>;
@@ -35,19 +43,39 @@ fn invalid<T>(msg: impl Into<String>) -> Result<T> {
 const MAX_VIEWLESS_COMPONENTS: usize = 1 << 24;
 /// Largest decoded texture side; bigger images are skipped with a warning.
 const MAX_TEXTURE_SIDE: u32 = 8192;
+/// Most bytes one file may decode into (accessor components counted as 4 bytes each, images
+/// as RGBA8), summed over every use: many large accessors, or one accessor used by many
+/// primitives, must not exhaust memory even when each read is in bounds.
+pub const MAX_DECODED_BYTES: u64 = 1 << 30;
+/// Largest model file read (`.gltf` or `.glb`); its buffers and images are counted apart.
+const MAX_MODEL_FILE_BYTES: u64 = 2 << 30;
 
-/// Imports a `.gltf` (external or data-URI buffers) or `.glb` file.
+/// Imports a `.gltf` (external or data-URI buffers) or `.glb` file with default options.
 pub fn import_file(path: &Path) -> Result<Scene> {
-    let bytes = std::fs::read(path).map_err(|source| ImportError::Io { path: path.display().to_string(), source })?;
+    import_file_with(path, ImportOptions::default())
+}
+
+/// Imports a `.gltf` or `.glb` file; `options` say what else it may read.
+pub fn import_file_with(path: &Path, options: ImportOptions) -> Result<Scene> {
+    let what = path.display().to_string();
+    let bytes = sources::read_regular_file(path, MAX_MODEL_FILE_BYTES, "model file").map_err(|e| ImportError::Io {
+        path: what,
+        source: std::io::Error::other(e.trim_start_matches("model file: ").to_string()),
+    })?;
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| path.display().to_string());
-    import_slice(&bytes, &name, path.parent())
+    import_slice_with(&bytes, &name, path.parent(), options)
 }
 
 /// Imports from memory; `base_dir` resolves relative URIs (None: external files are refused).
 pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result<Scene> {
+    import_slice_with(bytes, name, base_dir, ImportOptions::default())
+}
+
+/// [`import_slice`] with explicit options.
+pub fn import_slice_with(bytes: &[u8], name: &str, base_dir: Option<&Path>, options: ImportOptions) -> Result<Scene> {
     // The gltf crate unwraps in places its validation does not cover; a panic there must
     // still end as a refusal, never as a crash of the viewer.
-    std::panic::catch_unwind(|| import_unguarded(bytes, name, base_dir)).unwrap_or_else(|p| {
+    std::panic::catch_unwind(|| import_unguarded(bytes, name, Sources::new(base_dir, options))).unwrap_or_else(|p| {
         let what = p
             .downcast_ref::<&str>()
             .map(|s| s.to_string())
@@ -59,24 +87,28 @@ pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
     })
 }
 
-fn import_unguarded(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result<Scene> {
+fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene> {
     let gltf = gltf::Gltf::from_slice_without_validation(bytes).map_err(describe_gltf_error)?;
     validate(&gltf.document)?;
     let mut importer = Importer {
         doc: &gltf.document,
-        base_dir: base_dir.map(Path::to_path_buf),
+        sources,
         buffers: Vec::new(),
+        unfetched: Vec::new(),
+        decoded: Cell::new(0),
         warnings: Vec::new(),
     };
+    importer.check_decoded_total()?;
     importer.load_buffers(gltf.blob.as_deref())?;
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
     Ok(scene)
 }
 
-/// The `gltf` crate's validation (index ranges, required fields), minus two checks that are
-/// stricter than the glTF 2.0 spec: an accessor may omit `bufferView` (its data are zeros), and
-/// a texture may omit `source` (an extension supplies the image). The reader below handles both.
+/// The `gltf` crate's validation (index ranges, required fields), minus three checks that are
+/// stricter than the glTF 2.0 spec: an accessor may omit `bufferView` (its data are zeros), a
+/// texture may omit `source` (an extension supplies the image), and a primitive may omit
+/// POSITION (it is skipped with a warning). The reader below handles all three.
 fn validate(doc: &gltf::Document) -> Result<()> {
     use gltf::json::validation::Validate;
     let root = doc.as_json();
@@ -103,7 +135,8 @@ fn validate(doc: &gltf::Document) -> Result<()> {
         let p = path().to_string();
         let spec_allows = matches!(error, gltf::json::validation::Error::Missing)
             && ((p.starts_with("accessors[") && p.ends_with("].bufferView"))
-                || (p.starts_with("textures[") && p.ends_with("].source")));
+                || (p.starts_with("textures[") && p.ends_with("].source"))
+                || (p.starts_with("meshes[") && p.ends_with(".attributes[\"POSITION\"]")));
         if !spec_allows {
             errors.push((path(), error));
         }
@@ -134,8 +167,12 @@ fn json_pointer(path: &str) -> String {
 
 struct Importer<'a> {
     doc: &'a gltf::Document,
-    base_dir: Option<PathBuf>,
+    sources: Sources,
     buffers: Vec<Vec<u8>>,
+    /// Per buffer: why its bytes are absent (a URI that was not fetched).
+    unfetched: Vec<Option<String>>,
+    /// Bytes decoded so far, against [`MAX_DECODED_BYTES`].
+    decoded: Cell<u64>,
     warnings: Vec<String>,
 }
 
@@ -143,43 +180,123 @@ impl<'a> Importer<'a> {
     fn load_buffers(&mut self, blob: Option<&[u8]>) -> Result<()> {
         for buffer in self.doc.buffers() {
             let i = buffer.index();
-            let data = match buffer.source() {
+            let what = format!("buffer {i}");
+            let declared = buffer.length();
+            let mut missing = None;
+            let mut data = match buffer.source() {
                 // Only the first buffer may live in the GLB chunk; a buffer without data is
                 // legal as long as nothing reads from it (reads are range-checked).
                 gltf::buffer::Source::Bin => match (i, blob) {
-                    (0, Some(b)) => b.to_vec(),
-                    _ => Vec::new(),
+                    (0, Some(b)) => {
+                        // The chunk is padded to 4 bytes.
+                        if b.len() < declared || b.len() > declared + 3 {
+                            self.warnings.push(format!(
+                                "{what}: byteLength is {declared} but the GLB binary chunk has {} bytes",
+                                b.len()
+                            ));
+                        }
+                        b.to_vec()
+                    }
+                    (0, None) => {
+                        self.warnings.push(format!("{what}: has no uri and the file has no GLB binary chunk"));
+                        Vec::new()
+                    }
+                    _ => {
+                        self.warnings.push(format!("{what}: has no uri (only buffer 0 may use the GLB chunk)"));
+                        Vec::new()
+                    }
                 },
-                gltf::buffer::Source::Uri(uri) => self.read_uri(uri, &format!("buffer {i}"))?,
+                gltf::buffer::Source::Uri(uri) => match self.sources.read(uri, declared as u64, &what) {
+                    Ok((bytes, mime)) => {
+                        if let Some(m) = mime
+                            .filter(|m| !matches!(m.as_str(), "application/octet-stream" | "application/gltf-buffer"))
+                        {
+                            self.warnings.push(format!(
+                                "{what}: data URI media type {m:?} is not application/octet-stream or application/gltf-buffer"
+                            ));
+                        }
+                        if bytes.len() != declared {
+                            self.warnings.push(format!(
+                                "{what}: byteLength is {declared} but its data has {} bytes",
+                                bytes.len()
+                            ));
+                        }
+                        bytes
+                    }
+                    Err(Unread::NotFetched(msg)) => {
+                        self.warnings.push(format!("{msg}; what uses it is skipped"));
+                        missing = Some(msg);
+                        Vec::new()
+                    }
+                    Err(Unread::Refused(msg)) => return invalid(msg),
+                },
             };
-            if data.len() < buffer.length() && !data.is_empty() {
-                self.warnings.push(format!(
-                    "buffer {i}: byteLength is {} but only {} bytes are present",
-                    buffer.length(),
-                    data.len()
-                ));
+            if declared == 0 {
+                self.warnings.push(format!("{what}: byteLength is 0 (must be at least 1)"));
             }
+            // Bytes past byteLength are not part of the buffer.
+            data.truncate(declared);
             self.buffers.push(data);
+            self.unfetched.push(missing);
         }
         Ok(())
     }
 
-    fn read_uri(&self, uri: &str, what: &str) -> Result<Vec<u8>> {
-        if let Some(rest) = uri.strip_prefix("data:") {
-            let Some((_, payload)) = rest.split_once(";base64,") else {
-                return invalid(format!("{what}: data URI is not base64"));
-            };
-            return base64_decode(payload)
-                .ok_or_else(|| ImportError::Invalid(format!("{what}: data URI has invalid base64")));
+    fn read_uri(&self, uri: &str, max_len: u64, what: &str) -> Result<Vec<u8>> {
+        match self.sources.read(uri, max_len, what) {
+            Ok((bytes, _)) => Ok(bytes),
+            Err(Unread::NotFetched(m) | Unread::Refused(m)) => invalid(m),
         }
-        if uri.contains("://") {
-            return invalid(format!("{what}: URI scheme of {uri:?} is not supported (only files and data URIs)"));
+    }
+
+    /// Refuses, before anything is allocated, a file whose accessors would decode into more
+    /// than [`MAX_DECODED_BYTES`], counting an accessor once per use.
+    fn check_decoded_total(&self) -> Result<()> {
+        let doc = self.doc;
+        let mut uses: Vec<(gltf::Accessor, String)> = Vec::new();
+        for m in doc.meshes() {
+            for p in m.primitives() {
+                let here = format!("mesh {} primitive {}", m.index(), p.index());
+                uses.extend(p.attributes().map(|(sem, a)| (a, format!("{} of {here}", sem.to_string()))));
+                uses.extend(p.indices().map(|a| (a, format!("indices of {here}"))));
+            }
         }
-        let Some(dir) = &self.base_dir else {
-            return invalid(format!("{what}: refers to external file {uri:?} but no folder was given"));
-        };
-        let path = dir.join(percent_decode(uri));
-        std::fs::read(&path).map_err(|e| ImportError::Invalid(format!("{what}: cannot read {}: {e}", path.display())))
+        for s in doc.skins() {
+            uses.extend(s.inverse_bind_matrices().map(|a| (a, format!("inverseBindMatrices of skin {}", s.index()))));
+        }
+        for a in doc.animations() {
+            for s in a.samplers() {
+                let here = format!("animation {} sampler {}", a.index(), s.index());
+                uses.push((s.input(), format!("input of {here}")));
+                uses.push((s.output(), format!("output of {here}")));
+            }
+        }
+        let mut total = 0u64;
+        for (acc, role) in uses {
+            total = total.saturating_add(decoded_size(&acc));
+            if total > MAX_DECODED_BYTES {
+                return invalid(format!(
+                    "accessor {} ({role}): the file's accessors would decode into more than {} MiB \
+                     (counting each use); refused",
+                    acc.index(),
+                    MAX_DECODED_BYTES >> 20
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Counts `bytes` against [`MAX_DECODED_BYTES`] before they are allocated.
+    fn charge(&self, bytes: u64, what: &str) -> Result<()> {
+        let total = self.decoded.get().saturating_add(bytes);
+        if total > MAX_DECODED_BYTES {
+            return invalid(format!(
+                "{what}: the file decodes into more than {} MiB in all; refused",
+                MAX_DECODED_BYTES >> 20
+            ));
+        }
+        self.decoded.set(total);
+        Ok(())
     }
 
     fn build(&mut self, name: &str) -> Result<Scene> {
@@ -259,16 +376,26 @@ impl<'a> Importer<'a> {
         Ok(nodes)
     }
 
-    /// All nodes parents-first (cycles refused) and the roots of the displayed scene.
+    /// The displayed scene's nodes parents-first, then the nodes outside it that its skins
+    /// need (their globals must be computed but they are not drawn), and the scene's roots.
+    /// The displayed scene is the default one, else scene 0, else every parentless node.
+    /// Cycles are refused.
     fn order_and_roots(&mut self, nodes: &[Node]) -> Result<(Vec<usize>, Vec<usize>)> {
-        let mut order = Vec::with_capacity(nodes.len());
-        let mut stack: Vec<usize> = (0..nodes.len()).rev().filter(|&i| nodes[i].parent.is_none()).collect();
-        while let Some(n) = stack.pop() {
-            order.push(n);
-            stack.extend(nodes[n].children.iter().rev());
-        }
-        if order.len() != nodes.len() {
-            let stuck = (0..nodes.len()).find(|i| !order.contains(i)).unwrap_or(0);
+        let parents_first = |starts: &[usize]| {
+            let mut order = Vec::with_capacity(nodes.len());
+            let mut stack: Vec<usize> = starts.iter().rev().copied().collect();
+            while let Some(n) = stack.pop() {
+                order.push(n);
+                stack.extend(nodes[n].children.iter().rev());
+            }
+            order
+        };
+        let all_roots: Vec<usize> = (0..nodes.len()).filter(|&i| nodes[i].parent.is_none()).collect();
+        let all = parents_first(&all_roots);
+        if all.len() != nodes.len() {
+            let mut seen = vec![false; nodes.len()];
+            all.iter().for_each(|&n| seen[n] = true);
+            let stuck = seen.iter().position(|s| !s).unwrap_or(0);
             return invalid(format!("node {stuck}: is part of a cycle in the node hierarchy"));
         }
         let scene = self.doc.default_scene().or_else(|| self.doc.scenes().next());
@@ -283,12 +410,31 @@ impl<'a> Importer<'a> {
                             n.index()
                         ));
                     }
-                    roots.push(n.index());
+                    if !roots.contains(&n.index()) {
+                        roots.push(n.index());
+                    }
                 }
                 roots
             }
-            None => (0..nodes.len()).filter(|&i| nodes[i].parent.is_none()).collect(),
+            None => all_roots,
         };
+        let mut order = parents_first(&roots);
+        // Joints (and their ancestors) that live outside the displayed scene still move the
+        // displayed meshes: keep them in the order, parents first, after the scene's own.
+        let mut needed = vec![false; nodes.len()];
+        order.iter().for_each(|&n| needed[n] = true);
+        let mut extra = vec![false; nodes.len()];
+        for &n in &order {
+            let Some(skin) = nodes[n].skin else { continue };
+            for j in self.doc.skins().nth(skin).into_iter().flat_map(|s| s.joints()) {
+                let mut at = Some(j.index());
+                while let Some(i) = at.filter(|&i| !needed[i] && !extra[i]) {
+                    extra[i] = true;
+                    at = nodes[i].parent;
+                }
+            }
+        }
+        order.extend(all.into_iter().filter(|&n| extra[n]));
         Ok((order, roots))
     }
 
@@ -366,17 +512,23 @@ impl<'a> Importer<'a> {
             let view = self.doc.views().nth(view.value()).ok_or("buffer view out of range")?;
             self.view_bytes(&view).map_err(|e| e.to_string())?.to_vec()
         } else if let Some(uri) = &json.uri {
-            self.read_uri(uri, &format!("image {index}")).map_err(|e| e.to_string())?
+            self.read_uri(uri, MAX_IMAGE_FILE_BYTES, &format!("image {index}")).map_err(|e| e.to_string())?
         } else {
             return Err("has neither uri nor bufferView".into());
         };
-        let mut reader =
-            image::ImageReader::new(std::io::Cursor::new(bytes)).with_guessed_format().map_err(|e| e.to_string())?;
-        let mut limits = image::Limits::default();
-        limits.max_image_width = Some(MAX_TEXTURE_SIDE);
-        limits.max_image_height = Some(MAX_TEXTURE_SIDE);
-        reader.limits(limits);
-        let img = reader.decode().map_err(|e| e.to_string())?.to_rgba8();
+        let reader = || -> std::result::Result<_, String> {
+            let mut r = image::ImageReader::new(std::io::Cursor::new(&bytes[..]))
+                .with_guessed_format()
+                .map_err(|e| e.to_string())?;
+            let mut limits = image::Limits::default();
+            limits.max_image_width = Some(MAX_TEXTURE_SIDE);
+            limits.max_image_height = Some(MAX_TEXTURE_SIDE);
+            r.limits(limits);
+            Ok(r)
+        };
+        let (w, h) = reader()?.into_dimensions().map_err(|e| e.to_string())?;
+        self.charge(w as u64 * h as u64 * 4, &format!("image {index}")).map_err(|e| e.to_string())?;
+        let img = reader()?.decode().map_err(|e| e.to_string())?.to_rgba8();
         Ok(Texture { width: img.width(), height: img.height(), rgba8: img.into_raw() })
     }
 
@@ -392,7 +544,13 @@ impl<'a> Importer<'a> {
                     if acc.dimensions() != Dimensions::Mat4 || acc.data_type() != DataType::F32 {
                         return invalid(format!("{what}: must be MAT4 of FLOAT"));
                     }
-                    let m: Vec<[f32; 16]> = self.read_floats(&acc, &what)?;
+                    let m: Vec<[f32; 16]> = match self.read_floats(&acc, &what) {
+                        Err(ImportError::Unavailable(why)) => {
+                            self.warnings.push(format!("{what}: {why}; identity matrices used"));
+                            vec![Mat4::IDENTITY.to_cols_array(); joints.len()]
+                        }
+                        other => other?,
+                    };
                     if m.len() < joints.len() {
                         return invalid(format!("{what}: has {} matrices for {} joints", m.len(), joints.len()));
                     }
@@ -430,9 +588,13 @@ impl<'a> Importer<'a> {
             let mi = mesh.index();
             let mut prims = Vec::new();
             for p in mesh.primitives() {
-                match self.primitive(&p, mi, skin_of_mesh.get(&mi).copied())? {
-                    Some(prim) => prims.push(prim),
-                    None => continue,
+                match self.primitive(&p, mi, skin_of_mesh.get(&mi).copied()) {
+                    Ok(Some(prim)) => prims.push(prim),
+                    Ok(None) => {}
+                    Err(ImportError::Unavailable(why)) => {
+                        self.warnings.push(format!("mesh {mi} primitive {}: {why}; primitive skipped", p.index()))
+                    }
+                    Err(e) => return Err(e),
                 }
             }
             out.push(Mesh {
@@ -737,6 +899,9 @@ impl<'a> Importer<'a> {
 
     fn view_bytes(&self, view: &gltf::buffer::View) -> Result<&[u8]> {
         let b = view.buffer().index();
+        if let Some(Some(why)) = self.unfetched.get(b) {
+            return Err(ImportError::Unavailable(format!("buffer view {}: {why}", view.index())));
+        }
         let data = self
             .buffers
             .get(b)
@@ -769,6 +934,7 @@ impl<'a> Importer<'a> {
             .checked_mul(comps)
             .ok_or_else(|| ImportError::Invalid(format!("{what}: count {count} is too large")))?;
         let normalized = acc.normalized();
+        self.charge(decoded_size(acc), what)?;
         let mut out = match acc.view() {
             Some(view) => {
                 let bytes = self.view_bytes(&view)?;
@@ -860,6 +1026,12 @@ impl<'a> Importer<'a> {
     }
 }
 
+/// What reading `acc` costs against [`MAX_DECODED_BYTES`]: 4 bytes per component.
+fn decoded_size(acc: &gltf::Accessor) -> u64 {
+    let comps = acc.dimensions().multiplicity() as u64;
+    (acc.count() as u64).saturating_mul(comps).saturating_mul(4)
+}
+
 /// One component at the start of `b`; little-endian, normalized per glTF 2.0 §3.11.
 fn component(b: &[u8], ty: DataType, normalized: bool) -> f64 {
     match ty {
@@ -897,70 +1069,9 @@ pub(crate) fn smooth_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
     n.into_iter().map(|v| v.try_normalize().unwrap_or(Vec3::Y)).collect()
 }
 
-fn base64_decode(s: &str) -> Option<Vec<u8>> {
-    fn val(c: u8) -> Option<u32> {
-        Some(match c {
-            b'A'..=b'Z' => c - b'A',
-            b'a'..=b'z' => c - b'a' + 26,
-            b'0'..=b'9' => c - b'0' + 52,
-            b'+' | b'-' => 62,
-            b'/' | b'_' => 63,
-            _ => return None,
-        } as u32)
-    }
-    let bytes: Vec<u8> = s.bytes().filter(|c| !c.is_ascii_whitespace() && *c != b'=').collect();
-    let mut out = Vec::with_capacity(bytes.len() * 3 / 4);
-    for chunk in bytes.chunks(4) {
-        let mut acc = 0u32;
-        for (i, &c) in chunk.iter().enumerate() {
-            acc |= val(c)? << (18 - 6 * i);
-        }
-        match chunk.len() {
-            4 => out.extend_from_slice(&[(acc >> 16) as u8, (acc >> 8) as u8, acc as u8]),
-            3 => out.extend_from_slice(&[(acc >> 16) as u8, (acc >> 8) as u8]),
-            2 => out.push((acc >> 16) as u8),
-            _ => return None,
-        }
-    }
-    Some(out)
-}
-
-fn percent_decode(s: &str) -> String {
-    let b = s.as_bytes();
-    let mut out = Vec::with_capacity(b.len());
-    let mut i = 0;
-    while i < b.len() {
-        let hex = |c: u8| (c as char).to_digit(16);
-        if b[i] == b'%'
-            && i + 2 < b.len()
-            && let (Some(h), Some(l)) = (hex(b[i + 1]), hex(b[i + 2]))
-        {
-            out.push((h * 16 + l) as u8);
-            i += 3;
-            continue;
-        }
-        out.push(b[i]);
-        i += 1;
-    }
-    String::from_utf8_lossy(&out).into_owned()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_round_trips_known_values() {
-        assert_eq!(base64_decode("aGVsbG8=").unwrap(), b"hello");
-        assert_eq!(base64_decode("aGVsbG8hIQ==").unwrap(), b"hello!!");
-        assert!(base64_decode("a$bc").is_none());
-    }
-
-    #[test]
-    fn percent_decoding_handles_spaces() {
-        assert_eq!(percent_decode("my%20file.bin"), "my file.bin");
-        assert_eq!(percent_decode("100%"), "100%");
-    }
 
     #[test]
     fn json_pointer_from_path() {
