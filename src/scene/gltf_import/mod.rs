@@ -4,10 +4,12 @@
 //! with explicit bounds checks so that a broken file produces an [`ImportError`] that names the
 //! object and the problem, never a panic or an allocation larger than the file's own data.
 
+mod document;
+mod glb;
 mod sources;
 
 use std::cell::Cell;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
 use glam::{Mat4, Quat, Vec3};
@@ -88,18 +90,29 @@ pub fn import_slice_with(bytes: &[u8], name: &str, base_dir: Option<&Path>, opti
 }
 
 fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene> {
-    let gltf = gltf::Gltf::from_slice_without_validation(bytes).map_err(describe_gltf_error)?;
-    validate(&gltf.document)?;
+    let mut warnings = Vec::new();
+    let (json, blob) = if glb::is_glb(bytes) {
+        let g = glb::parse(bytes).map_err(ImportError::Parse)?;
+        warnings.extend(g.warnings);
+        (g.json, g.bin)
+    } else {
+        (bytes, None)
+    };
+    let parsed = document::parse(json).map_err(ImportError::Parse)?;
+    warnings.extend(parsed.warnings);
+    let doc = gltf::Document::from_json_without_validation(parsed.root);
+    validate(&doc)?;
     let mut importer = Importer {
-        doc: &gltf.document,
+        doc: &doc,
         sources,
         buffers: Vec::new(),
         unfetched: Vec::new(),
         decoded: Cell::new(0),
-        warnings: Vec::new(),
+        nodeless_channels: parsed.nodeless_channels,
+        warnings,
     };
     importer.check_decoded_total()?;
-    importer.load_buffers(gltf.blob.as_deref())?;
+    importer.load_buffers(blob)?;
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
     Ok(scene)
@@ -173,6 +186,8 @@ struct Importer<'a> {
     unfetched: Vec<Option<String>>,
     /// Bytes decoded so far, against [`MAX_DECODED_BYTES`].
     decoded: Cell<u64>,
+    /// (animation, channel) pairs without a target node (see [`document::Parsed`]).
+    nodeless_channels: HashSet<(usize, usize)>,
     warnings: Vec<String>,
 }
 
@@ -766,6 +781,13 @@ impl<'a> Importer<'a> {
                 // The gltf crate leaves channel targets unvalidated (and unwraps them), so
                 // check them on the JSON first.
                 let target = &doc.as_json().animations[ai].channels[ch.index()].target;
+                if self.nodeless_channels.contains(&(ai, ch.index())) {
+                    self.warnings.push(format!(
+                        "animation {ai} ({name}) channel {}: has no target node (an extension's target); channel skipped",
+                        ch.index()
+                    ));
+                    continue;
+                }
                 if target.node.value() >= node_count {
                     self.warnings.push(format!(
                         "animation {ai} ({name}) channel {}: target node {} does not exist; channel skipped",
