@@ -4,12 +4,13 @@
 //! with explicit bounds checks so that a broken file produces an [`ImportError`] that names the
 //! object and the problem, never a panic or an allocation larger than the file's own data.
 
+mod checks;
 mod document;
 mod glb;
 mod sources;
 
 use std::cell::Cell;
-use std::collections::{HashMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::Path;
 
 use glam::{Mat4, Quat, Vec3};
@@ -101,18 +102,23 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene>
     let parsed = document::parse(json).map_err(ImportError::Parse)?;
     warnings.extend(parsed.warnings);
     let doc = gltf::Document::from_json_without_validation(parsed.root);
-    validate(&doc)?;
+    let broken_accessors = validate(&doc)?;
+    for (i, why) in &broken_accessors {
+        warnings.push(format!("accessor {i}: {why}; the accessor cannot be read"));
+    }
     let mut importer = Importer {
         doc: &doc,
         sources,
         buffers: Vec::new(),
-        unfetched: Vec::new(),
+        absent: Vec::new(),
         decoded: Cell::new(0),
         nodeless_channels: parsed.nodeless_channels,
+        broken_accessors,
         warnings,
     };
     importer.check_decoded_total()?;
     importer.load_buffers(blob)?;
+    importer.check_document();
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
     Ok(scene)
@@ -122,7 +128,7 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene>
 /// stricter than the glTF 2.0 spec: an accessor may omit `bufferView` (its data are zeros), a
 /// texture may omit `source` (an extension supplies the image), and a primitive may omit
 /// POSITION (it is skipped with a warning). The reader below handles all three.
-fn validate(doc: &gltf::Document) -> Result<()> {
+fn validate(doc: &gltf::Document) -> Result<BTreeMap<usize, String>> {
     use gltf::json::validation::Validate;
     let root = doc.as_json();
     // gltf-json's own check of POSITION indexes the accessor list unchecked; check it first.
@@ -144,17 +150,29 @@ fn validate(doc: &gltf::Document) -> Result<()> {
         }
     }
     let mut errors = Vec::new();
+    let mut broken = BTreeMap::new();
     root.validate(root, gltf::json::Path::new, &mut |path, error| {
         let p = path().to_string();
         let spec_allows = matches!(error, gltf::json::validation::Error::Missing)
             && ((p.starts_with("accessors[") && p.ends_with("].bufferView"))
                 || (p.starts_with("textures[") && p.ends_with("].source"))
                 || (p.starts_with("meshes[") && p.ends_with(".attributes[\"POSITION\"]")));
+        // An accessor of an unknown type is an error only once something reads it.
+        let bad_type = matches!(error, gltf::json::validation::Error::Invalid)
+            && p.starts_with("accessors[")
+            && (p.ends_with("].type") || p.ends_with("].componentType"));
+        if bad_type {
+            let index = p["accessors[".len()..].split(']').next().and_then(|i| i.parse().ok());
+            if let Some(i) = index {
+                broken.insert(i, format!("{} is not a glTF accessor type", json_pointer(&p)));
+                return;
+            }
+        }
         if !spec_allows {
             errors.push((path(), error));
         }
     });
-    if errors.is_empty() { Ok(()) } else { Err(describe_gltf_error(gltf::Error::Validation(errors))) }
+    if errors.is_empty() { Ok(broken) } else { Err(describe_gltf_error(gltf::Error::Validation(errors))) }
 }
 
 fn describe_gltf_error(err: gltf::Error) -> ImportError {
@@ -182,12 +200,14 @@ struct Importer<'a> {
     doc: &'a gltf::Document,
     sources: Sources,
     buffers: Vec<Vec<u8>>,
-    /// Per buffer: why its bytes are absent (a URI that was not fetched).
-    unfetched: Vec<Option<String>>,
+    /// Per buffer: why its bytes are absent (a URI that was not fetched, no data at all).
+    absent: Vec<Option<String>>,
     /// Bytes decoded so far, against [`MAX_DECODED_BYTES`].
     decoded: Cell<u64>,
     /// (animation, channel) pairs without a target node (see [`document::Parsed`]).
     nodeless_channels: HashSet<(usize, usize)>,
+    /// Accessors whose type is not a glTF type, with the reason.
+    broken_accessors: BTreeMap<usize, String>,
     warnings: Vec<String>,
 }
 
@@ -213,11 +233,15 @@ impl<'a> Importer<'a> {
                         b.to_vec()
                     }
                     (0, None) => {
-                        self.warnings.push(format!("{what}: has no uri and the file has no GLB binary chunk"));
+                        let why = format!("{what} has no uri and the file has no GLB binary chunk");
+                        self.warnings.push(format!("{why}; what uses it is skipped"));
+                        missing = Some(why);
                         Vec::new()
                     }
                     _ => {
-                        self.warnings.push(format!("{what}: has no uri (only buffer 0 may use the GLB chunk)"));
+                        let why = format!("{what} has no uri (only buffer 0 may use the GLB chunk)");
+                        self.warnings.push(format!("{why}; what uses it is skipped"));
+                        missing = Some(why);
                         Vec::new()
                     }
                 },
@@ -252,7 +276,7 @@ impl<'a> Importer<'a> {
             // Bytes past byteLength are not part of the buffer.
             data.truncate(declared);
             self.buffers.push(data);
-            self.unfetched.push(missing);
+            self.absent.push(missing);
         }
         Ok(())
     }
@@ -288,6 +312,9 @@ impl<'a> Importer<'a> {
         }
         let mut total = 0u64;
         for (acc, role) in uses {
+            if self.broken_accessors.contains_key(&acc.index()) {
+                continue;
+            }
             total = total.saturating_add(decoded_size(&acc));
             if total > MAX_DECODED_BYTES {
                 return invalid(format!(
@@ -556,6 +583,7 @@ impl<'a> Importer<'a> {
                 None => vec![Mat4::IDENTITY; joints.len()],
                 Some(acc) => {
                     let what = format!("accessor {} (inverseBindMatrices of skin {i})", acc.index());
+                    self.usable(&acc, &what)?;
                     if acc.dimensions() != Dimensions::Mat4 || acc.data_type() != DataType::F32 {
                         return invalid(format!("{what}: must be MAT4 of FLOAT"));
                     }
@@ -691,6 +719,12 @@ impl<'a> Importer<'a> {
                 let v: Vec<Vec3> = self.read_floats::<3>(&acc, &what)?.into_iter().map(Vec3::from).collect();
                 if let Some(k) = v.iter().position(|v| !v.is_finite()) {
                     return invalid(format!("{what}: normal {k} is not finite"));
+                }
+                if let Some(k) = v.iter().position(|v| (v.length() - 1.0).abs() > 1e-3) {
+                    self.warnings.push(format!(
+                        "{what}: normal {k} has length {:.4} (normals must be unit); normalized",
+                        v[k].length()
+                    ));
                 }
                 v.into_iter().map(|v| v.try_normalize().unwrap_or(Vec3::Y)).collect()
             }
@@ -921,7 +955,7 @@ impl<'a> Importer<'a> {
 
     fn view_bytes(&self, view: &gltf::buffer::View) -> Result<&[u8]> {
         let b = view.buffer().index();
-        if let Some(Some(why)) = self.unfetched.get(b) {
+        if let Some(Some(why)) = self.absent.get(b) {
             return Err(ImportError::Unavailable(format!("buffer view {}: {why}", view.index())));
         }
         let data = self
@@ -944,10 +978,28 @@ impl<'a> Importer<'a> {
     /// Reads every component of an accessor as f64, applying glTF's normalization rules and
     /// sparse substitution. Element size, stride and range are checked against the view.
     fn read_components(&self, acc: &gltf::Accessor, what: &str, comps: usize) -> Result<Vec<f64>> {
+        self.usable(acc, what)?;
         let dims = acc.dimensions().multiplicity();
         if dims != comps {
             return invalid(format!("{what}: has {} components per element, expected {comps}", dims));
         }
+        self.charge(decoded_size(acc), what)?;
+        self.decode(acc, what, acc.normalized())
+    }
+
+    /// Refuses an accessor whose type or component type the file spells wrongly (kept as a
+    /// warning until something reads it).
+    fn usable(&self, acc: &gltf::Accessor, what: &str) -> Result<()> {
+        match self.broken_accessors.get(&acc.index()) {
+            Some(why) => invalid(format!("{what}: {why}")),
+            None => Ok(()),
+        }
+    }
+
+    /// Every component of `acc` as f64 (normalized to [0, 1] or [-1, 1] when `normalized`),
+    /// sparse substitution applied. Element size, stride and range are checked against the view.
+    fn decode(&self, acc: &gltf::Accessor, what: &str, normalized: bool) -> Result<Vec<f64>> {
+        let comps = acc.dimensions().multiplicity();
         let ty = acc.data_type();
         let csize = ty.size();
         let elem = csize * comps;
@@ -955,11 +1007,15 @@ impl<'a> Importer<'a> {
         let total = count
             .checked_mul(comps)
             .ok_or_else(|| ImportError::Invalid(format!("{what}: count {count} is too large")))?;
-        let normalized = acc.normalized();
-        self.charge(decoded_size(acc), what)?;
+        // A view's fault is reported with the accessor (and its use) that reached it.
+        let in_what = |e: ImportError| match e {
+            ImportError::Unavailable(m) => ImportError::Unavailable(format!("{what}: {m}")),
+            ImportError::Invalid(m) => ImportError::Invalid(format!("{what}: {m}")),
+            other => other,
+        };
         let mut out = match acc.view() {
             Some(view) => {
-                let bytes = self.view_bytes(&view)?;
+                let bytes = self.view_bytes(&view).map_err(in_what)?;
                 let stride = view.stride().unwrap_or(elem);
                 if stride < elem {
                     return invalid(format!(
@@ -997,7 +1053,7 @@ impl<'a> Importer<'a> {
         if let Some(sparse) = acc.sparse() {
             let n = sparse.count();
             let iview = sparse.indices().view();
-            let ibytes = self.view_bytes(&iview)?;
+            let ibytes = self.view_bytes(&iview).map_err(in_what)?;
             let ity = match sparse.indices().index_type() {
                 gltf::accessor::sparse::IndexType::U8 => DataType::U8,
                 gltf::accessor::sparse::IndexType::U16 => DataType::U16,
@@ -1005,7 +1061,7 @@ impl<'a> Importer<'a> {
             };
             let ioff = sparse.indices().offset();
             let vview = sparse.values().view();
-            let vbytes = self.view_bytes(&vview)?;
+            let vbytes = self.view_bytes(&vview).map_err(in_what)?;
             let voff = sparse.values().offset();
             let ineed = ioff.checked_add(n.saturating_mul(ity.size()));
             let vneed = voff.checked_add(n.saturating_mul(elem));

@@ -1,0 +1,353 @@
+//! Checks that the glTF-Validator counts as errors but that leave a file loadable: each
+//! becomes one warning naming the object, so a technical artist sees what an engine may
+//! reject. Data checks (min/max, NaN, sparse order) read every accessor that has data,
+//! whether the scene uses it or not.
+
+use std::collections::{HashMap, HashSet};
+
+use gltf::Semantic;
+
+use super::{Importer, MAX_VIEWLESS_COMPONENTS};
+
+/// glTF 2.0 §3.6.2.4: a vertex buffer view's stride is a multiple of 4 in 4..=252.
+const MAX_STRIDE: usize = 252;
+/// `bufferView.target` for index data (ELEMENT_ARRAY_BUFFER).
+const ELEMENT_ARRAY_BUFFER: u32 = 34963;
+
+impl Importer<'_> {
+    /// Every check below, warnings appended in the order of the file's objects.
+    pub(super) fn check_document(&mut self) {
+        self.check_views();
+        self.check_accessors();
+        self.check_meshes();
+        self.check_animations();
+        self.check_images();
+    }
+
+    fn check_views(&mut self) {
+        let doc = self.doc;
+        for v in doc.views() {
+            let i = v.index();
+            if v.length() == 0 {
+                self.warnings.push(format!("buffer view {i}: byteLength is 0 (must be at least 1)"));
+            }
+            let (end, buffer) = (v.offset().saturating_add(v.length()), v.buffer());
+            if end > buffer.length() {
+                self.warnings.push(format!(
+                    "buffer view {i}: bytes {}..{end} exceed the byteLength {} of buffer {}",
+                    v.offset(),
+                    buffer.length(),
+                    buffer.index()
+                ));
+            }
+            // From the JSON: the crate reads a stride of 0 as none.
+            if let Some(stride) = doc.as_json().buffer_views[i].byte_stride.map(|s| s.0) {
+                if !(4..=MAX_STRIDE).contains(&stride) || !stride.is_multiple_of(4) {
+                    self.warnings.push(format!(
+                        "buffer view {i}: byteStride {stride} is not a multiple of 4 in 4..={MAX_STRIDE}"
+                    ));
+                }
+                if stride > v.length() {
+                    self.warnings.push(format!("buffer view {i}: byteStride {stride} is more than its byteLength {}", v.length()));
+                }
+                if v.target() == Some(gltf::buffer::Target::ElementArrayBuffer) {
+                    self.warnings.push(format!("buffer view {i}: byteStride is set on index data (target {ELEMENT_ARRAY_BUFFER})"));
+                }
+            }
+        }
+    }
+
+    fn check_accessors(&mut self) {
+        let doc = self.doc;
+        for acc in doc.accessors() {
+            let i = acc.index();
+            if self.broken_accessors.contains_key(&i) {
+                continue;
+            }
+            let here = format!("accessor {i}");
+            let ty = acc.data_type();
+            let csize = ty.size();
+            let comps = acc.dimensions().multiplicity();
+            let elem = csize * comps;
+            let json = &doc.as_json().accessors[i];
+            if acc.normalized() && matches!(ty, gltf::accessor::DataType::F32 | gltf::accessor::DataType::U32) {
+                self.warnings.push(format!("{here}: normalized is not allowed for {ty:?} components"));
+            }
+            match acc.view() {
+                None if acc.offset() != 0 => {
+                    self.warnings.push(format!("{here}: byteOffset {} without a bufferView", acc.offset()))
+                }
+                None => {}
+                Some(view) => {
+                    if !acc.offset().is_multiple_of(csize) || !(view.offset() + acc.offset()).is_multiple_of(csize) {
+                        self.warnings.push(format!(
+                            "{here}: byteOffset {} (buffer view {} at {}) is not a multiple of its component size {csize}",
+                            acc.offset(),
+                            view.index(),
+                            view.offset()
+                        ));
+                    }
+                    let stride = view.stride().unwrap_or(elem);
+                    if stride < elem {
+                        self.warnings.push(format!(
+                            "{here}: byteStride {stride} of buffer view {} is smaller than the element ({elem} bytes)",
+                            view.index()
+                        ));
+                    }
+                    let need = match acc.count() {
+                        0 => 0,
+                        n => acc.offset().saturating_add(stride.saturating_mul(n - 1)).saturating_add(elem),
+                    };
+                    if need > view.length() {
+                        self.warnings.push(format!(
+                            "{here}: needs {need} bytes but buffer view {} has {}",
+                            view.index(),
+                            view.length()
+                        ));
+                    }
+                }
+            }
+            for (name, bound) in [("min", &json.min), ("max", &json.max)] {
+                if let Some(v) = bound {
+                    let len = v.as_array().map_or(1, Vec::len);
+                    if len != comps {
+                        self.warnings.push(format!("{here}: {name} has {len} values for {comps} components"));
+                    }
+                }
+            }
+            if let Some(sparse) = acc.sparse()
+                && sparse.count() > acc.count()
+            {
+                self.warnings.push(format!(
+                    "{here}: sparse count {} is more than the accessor's count {}",
+                    sparse.count(),
+                    acc.count()
+                ));
+            }
+            self.check_accessor_data(&acc, comps);
+        }
+    }
+
+    /// NaN or infinite floats, values outside the declared min/max (and bounds the data never
+    /// reach), sparse indices that do not increase. Compared in the stored domain (before
+    /// normalization), as the spec defines min and max.
+    fn check_accessor_data(&mut self, acc: &gltf::Accessor, comps: usize) {
+        let here = format!("accessor {}", acc.index());
+        let has_data = acc.view().is_some() || acc.sparse().is_some();
+        if !has_data || acc.count().saturating_mul(comps) > MAX_VIEWLESS_COMPONENTS {
+            return;
+        }
+        // Faults of the data themselves are reported where the accessor is used; an
+        // accessor that cannot be read here is left to that report (or to the view checks).
+        let Ok(values) = self.decode(acc, &here, false) else { return };
+        if let Some(sparse) = acc.sparse() {
+            let idx = sparse.indices();
+            let ity = match idx.index_type() {
+                gltf::accessor::sparse::IndexType::U8 => gltf::accessor::DataType::U8,
+                gltf::accessor::sparse::IndexType::U16 => gltf::accessor::DataType::U16,
+                gltf::accessor::sparse::IndexType::U32 => gltf::accessor::DataType::U32,
+            };
+            if let Ok(bytes) = self.view_bytes(&idx.view()) {
+                let read = |s: usize| {
+                    let at = idx.offset() + s * ity.size();
+                    bytes.get(at..at + ity.size()).map(|b| super::component(b, ity, false))
+                };
+                let order = (1..sparse.count()).find(|&s| matches!((read(s - 1), read(s)), (Some(a), Some(b)) if b <= a));
+                if let Some(s) = order {
+                    self.warnings.push(format!("{here}: sparse index {s} does not increase over index {}", s - 1));
+                }
+            }
+        }
+        if acc.data_type() == gltf::accessor::DataType::F32
+            && let Some(k) = values.iter().position(|v| !v.is_finite())
+        {
+            self.warnings.push(format!(
+                "{here}: component {} of element {} is {} (floats must be finite)",
+                k % comps,
+                k / comps,
+                values[k]
+            ));
+            return;
+        }
+        let json = &self.doc.as_json().accessors[acc.index()];
+        let declared = |b: &Option<gltf::json::Value>| -> Option<Vec<f64>> {
+            let v: Vec<f64> = b.as_ref()?.as_array()?.iter().filter_map(|x| x.as_f64()).collect();
+            (v.len() == comps).then_some(v)
+        };
+        if values.is_empty() {
+            return;
+        }
+        let mut lo = vec![f64::INFINITY; comps];
+        let mut hi = vec![f64::NEG_INFINITY; comps];
+        for e in values.chunks_exact(comps) {
+            for c in 0..comps {
+                lo[c] = lo[c].min(e[c]);
+                hi[c] = hi[c].max(e[c]);
+            }
+        }
+        // JSON bounds of float data are rounded to f32 by writers; allow that rounding.
+        let same = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1.0);
+        for (name, bound, actual, outside) in [
+            ("min", declared(&json.min), &lo, (|v: f64, d: f64| v < d) as fn(f64, f64) -> bool),
+            ("max", declared(&json.max), &hi, |v: f64, d: f64| v > d),
+        ] {
+            let Some(d) = bound else { continue };
+            if let Some(c) = (0..comps).find(|&c| outside(actual[c], d[c]) && !same(actual[c], d[c])) {
+                self.warnings.push(format!(
+                    "{here}: component {c} reaches {} beyond its declared {name} {}",
+                    actual[c], d[c]
+                ));
+            } else if let Some(c) = (0..comps).find(|&c| !same(actual[c], d[c])) {
+                self.warnings.push(format!(
+                    "{here}: declared {name} {} of component {c} is not the data's {name} {}",
+                    d[c], actual[c]
+                ));
+            }
+        }
+    }
+
+    fn check_meshes(&mut self) {
+        let doc = self.doc;
+        for mesh in doc.meshes() {
+            let mi = mesh.index();
+            let target_counts: Vec<usize> = mesh.primitives().map(|p| p.morph_targets().count()).collect();
+            if let Some(&first) = target_counts.first()
+                && let Some(p) = target_counts.iter().position(|&n| n != first)
+            {
+                self.warnings.push(format!(
+                    "mesh {mi} primitive {p}: has {} morph targets where primitive 0 has {first} (all must have the same)",
+                    target_counts[p]
+                ));
+            }
+            if let (Some(w), Some(&n)) = (mesh.weights(), target_counts.first())
+                && w.len() != n
+            {
+                self.warnings.push(format!("mesh {mi}: has {} weights for {n} morph targets", w.len()));
+            }
+            for p in mesh.primitives() {
+                self.check_primitive(&p, mi);
+            }
+        }
+    }
+
+    fn check_primitive(&mut self, p: &gltf::mesh::Primitive, mi: usize) {
+        let here = format!("mesh {mi} primitive {}", p.index());
+        let mut views_used: HashMap<usize, usize> = HashMap::new();
+        for (sem, acc) in p.attributes() {
+            if self.broken_accessors.contains_key(&acc.index()) {
+                continue;
+            }
+            let what = format!("accessor {} ({} of {here})", acc.index(), sem.to_string());
+            if acc.data_type() == gltf::accessor::DataType::U32 {
+                self.warnings.push(format!("{what}: vertex attributes cannot be UNSIGNED_INT"));
+            }
+            if let Some(view) = acc.view() {
+                *views_used.entry(view.index()).or_default() += 1;
+                if !(acc.offset() + view.offset()).is_multiple_of(4) {
+                    self.warnings.push(format!(
+                        "{what}: starts at byte {} of buffer {}, not a multiple of 4 as vertex data must",
+                        acc.offset() + view.offset(),
+                        view.buffer().index()
+                    ));
+                }
+            }
+        }
+        for (view, n) in views_used {
+            if n > 1 && self.doc.views().nth(view).is_some_and(|v| v.stride().is_none()) {
+                self.warnings.push(format!(
+                    "{here}: {n} attributes share buffer view {view}, which has no byteStride"
+                ));
+            }
+        }
+        let has = |s: &Semantic| p.get(s).is_some();
+        for (t, target) in p.morph_targets().enumerate() {
+            for (name, present, base) in [
+                ("POSITION", target.positions().is_some(), Semantic::Positions),
+                ("NORMAL", target.normals().is_some(), Semantic::Normals),
+                ("TANGENT", target.tangents().is_some(), Semantic::Tangents),
+            ] {
+                if present && !has(&base) {
+                    self.warnings.push(format!("{here}: morph target {t} has {name} but the primitive has none"));
+                }
+            }
+        }
+        let material = p.material();
+        let pbr = material.pbr_metallic_roughness();
+        let uses = [
+            ("baseColorTexture", pbr.base_color_texture().map(|t| t.tex_coord())),
+            ("metallicRoughnessTexture", pbr.metallic_roughness_texture().map(|t| t.tex_coord())),
+            ("normalTexture", material.normal_texture().map(|t| t.tex_coord())),
+            ("occlusionTexture", material.occlusion_texture().map(|t| t.tex_coord())),
+            ("emissiveTexture", material.emissive_texture().map(|t| t.tex_coord())),
+        ];
+        for (name, set) in uses {
+            if let Some(set) = set
+                && !has(&Semantic::TexCoords(set))
+            {
+                self.warnings.push(format!(
+                    "{here}: material {} {name} uses TEXCOORD_{set}, which the primitive lacks",
+                    material.index().map_or("default".to_string(), |m| m.to_string())
+                ));
+            }
+        }
+    }
+
+    fn check_animations(&mut self) {
+        let doc = self.doc;
+        for a in doc.animations() {
+            let ai = a.index();
+            let json = &doc.as_json().animations[ai];
+            let mut seen = HashSet::new();
+            for (c, ch) in json.channels.iter().enumerate() {
+                if self.nodeless_channels.contains(&(ai, c)) {
+                    continue;
+                }
+                let node = ch.target.node.value();
+                let path = format!("{:?}", ch.target.path);
+                if !seen.insert((node, path.clone())) {
+                    self.warnings.push(format!(
+                        "animation {ai} channel {c}: node {node} {path} is already animated by another channel"
+                    ));
+                }
+                let weights = matches!(
+                    ch.target.path,
+                    gltf::json::validation::Checked::Valid(gltf::json::animation::Property::MorphTargetWeights)
+                );
+                if weights
+                    && let Some(n) = doc.nodes().nth(node)
+                    && n.mesh().is_none_or(|m| m.primitives().all(|p| p.morph_targets().next().is_none()))
+                {
+                    self.warnings.push(format!(
+                        "animation {ai} channel {c}: animates the morph weights of node {node}, which has no morph targets"
+                    ));
+                }
+            }
+            for s in a.samplers() {
+                for (role, acc) in [("input", s.input()), ("output", s.output())] {
+                    if let Some(stride) = acc.view().and_then(|v| v.stride()) {
+                        self.warnings.push(format!(
+                            "animation {ai} sampler {}: {role} accessor {} has a byteStride ({stride}), not allowed for animation data",
+                            s.index(),
+                            acc.index()
+                        ));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Data URIs of every image must decode as base64, used or not.
+    fn check_images(&mut self) {
+        let doc = self.doc;
+        for (i, img) in doc.as_json().images.iter().enumerate() {
+            if let Some(uri) = img.uri.as_deref().filter(|u| u.starts_with("data:")) {
+                let ok = uri.split_once(',').is_some_and(|(head, data)| {
+                    !head.ends_with(";base64") || super::sources::base64_decode(data).is_some()
+                });
+                if !ok {
+                    self.warnings.push(format!("image {i}: data URI is not valid base64"));
+                }
+            }
+        }
+    }
+}
