@@ -332,9 +332,13 @@ fn animation_validation_names_animation_sampler_and_key() {
 }
 
 /// Random byte corruption of a valid file (fixed seed): import refuses or loads, and whatever
-/// loads can be posed and skinned over its clip without a panic or a non-finite vertex.
+/// loads has unit normals and can be posed and skinned (LBS and DQS) over its clip without a
+/// panic or a non-finite position or normal. About a quarter of the mutations leave a loadable
+/// file (most refusals are indices or joints knocked out of range): a loader that refused
+/// everything would fail here, and so would one that refused nothing.
 #[test]
 fn corrupted_files_never_panic_or_produce_nan() {
+    use sinew::skin::Skinning;
     let good = sinew::assets::tentacle();
     let mut seed = 0x9E3779B97F4A7C15u64;
     let mut next = move || {
@@ -343,8 +347,9 @@ fn corrupted_files_never_panic_or_produce_nan() {
         seed ^= seed << 17;
         seed
     };
-    let (mut loaded, mut refused) = (0, 0);
-    for _ in 0..2000 {
+    let runs = 2000;
+    let (mut loaded, mut refused, mut with_warnings) = (0, 0, 0);
+    for run in 0..runs {
         let mut bytes = good.clone();
         for _ in 0..(1 + next() % 8) {
             let at = (next() as usize) % bytes.len();
@@ -353,24 +358,42 @@ fn corrupted_files_never_panic_or_produce_nan() {
         match sinew::scene::import_slice(&bytes, "fuzz.glb", None) {
             Ok(scene) => {
                 loaded += 1;
+                with_warnings += usize::from(!scene.warnings.is_empty());
+                for p in scene.meshes.iter().flat_map(|m| &m.primitives) {
+                    assert!(
+                        p.normals.iter().all(|n| n.is_finite() && (n.length() - 1.0).abs() < 1e-4),
+                        "run {run}: imported normals must be finite and unit"
+                    );
+                }
                 let mut model = sinew::model::Model::from_scene(scene);
                 for clip in 0..model.scene.clips.len() {
                     let d = model.scene.clips[clip].duration;
                     for t in [0.0, d * 0.5, d] {
                         model.pose_at(Some(clip), t, sinew::anim::sample::RotationBlend::Slerp);
-                        for p in sinew::skin::posed_world(&model.scene, &model.globals) {
-                            assert!(p.positions.iter().all(|v| v.is_finite()), "non-finite vertex after corruption");
+                        for skinning in [Skinning::Lbs, Skinning::Dqs] {
+                            for p in sinew::skin::posed_world_with(&model.scene, &model.globals, skinning) {
+                                assert!(
+                                    p.positions.iter().all(|v| v.is_finite()),
+                                    "run {run}: non-finite vertex ({skinning:?})"
+                                );
+                                assert!(
+                                    p.normals.iter().all(|n| n.is_finite()),
+                                    "run {run}: non-finite normal ({skinning:?})"
+                                );
+                            }
                         }
                     }
                 }
             }
             Err(e) => {
                 refused += 1;
-                assert!(!e.to_string().contains("internal error"), "{e}");
+                assert!(!e.to_string().contains("internal error"), "run {run}: {e}");
             }
         }
     }
-    eprintln!("corruption: {loaded} loaded, {refused} refused");
+    eprintln!("corruption: {runs} runs, {loaded} loaded ({with_warnings} with warnings), {refused} refused");
+    assert!(loaded * 10 >= runs, "only {loaded} of {runs} mutated files loaded (about a quarter should)");
+    assert!(refused > 0, "no mutation was refused: the checks see nothing");
 }
 
 // ---- scenes, size limits and what a file may read ------------------------------------
@@ -592,4 +615,187 @@ fn unfetched_buffers_and_odd_primitives_load_what_they_can() {
         "{:?}",
         s.warnings
     );
+}
+
+/// A valid one-triangle file: buffer 0 is 64 bytes (positions, then a NaN at byte 36, then
+/// zeros), one view over all of it, accessor 0 the positions.
+fn checked_triangle() -> serde_json::Value {
+    let mut bin = common::triangle_bytes();
+    bin.extend_from_slice(&f32::NAN.to_le_bytes());
+    bin.resize(64, 0);
+    let b64 = {
+        // Plain base64, to keep the test free of the importer's own decoder.
+        const A: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        let mut s = String::new();
+        for c in bin.chunks(3) {
+            let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
+            for k in 0..4 {
+                s.push(if k <= c.len() { A[(n >> (18 - 6 * k) & 63) as usize] as char } else { '=' });
+            }
+        }
+        s
+    };
+    serde_json::json!({
+        "asset": { "version": "2.0" },
+        "buffers": [{ "uri": format!("data:application/octet-stream;base64,{b64}"), "byteLength": 64 }],
+        "bufferViews": [{ "buffer": 0, "byteLength": 64 }],
+        "accessors": [{ "bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                        "min": [0, 0, 0], "max": [1, 1, 0] }],
+        "meshes": [{ "primitives": [{ "attributes": { "POSITION": 0 } }] }],
+        "nodes": [{ "mesh": 0 }],
+        "scenes": [{ "nodes": [0] }],
+    })
+}
+
+/// Warnings of a file that loads, or its refusal as the only message.
+fn messages(g: &serde_json::Value) -> (bool, Vec<String>) {
+    match sinew::scene::import_slice(&serde_json::to_vec(g).unwrap(), "check.gltf", None) {
+        Ok(s) => (true, s.warnings),
+        Err(e) => (false, vec![e.to_string()]),
+    }
+}
+
+/// Each fault the validator reports, made in an otherwise valid file: the file loads with a
+/// warning naming the object (or, where the data cannot be read, is refused naming it).
+#[test]
+fn validator_errors_become_warnings_that_name_the_object() {
+    let (loads, w) = messages(&checked_triangle());
+    assert!(loads && w.is_empty(), "the base file is clean: {w:?}");
+    type Edit = fn(&mut serde_json::Value);
+    let cases: &[(&str, Edit, bool, &str)] = &[
+        (
+            "misaligned offset",
+            |g| g["accessors"][0]["byteOffset"] = 2.into(),
+            true,
+            "accessor 0: byteOffset 2 (buffer view 0 at 0) is not a multiple of its component size 4",
+        ),
+        (
+            "offset without view",
+            |g| {
+                g["accessors"]
+                    .as_array_mut()
+                    .unwrap()
+                    .push(serde_json::json!({ "componentType": 5126, "count": 3, "type": "VEC3", "byteOffset": 4 }))
+            },
+            true,
+            "accessor 1: byteOffset 4 without a bufferView",
+        ),
+        (
+            "sparse count",
+            |g| {
+                g["accessors"].as_array_mut().unwrap().push(serde_json::json!({
+            "componentType": 5126, "count": 3, "type": "SCALAR",
+            "sparse": { "count": 5, "indices": { "bufferView": 0, "componentType": 5121 }, "values": { "bufferView": 0 } } }))
+            },
+            true,
+            "accessor 1: sparse count 5 is more than the accessor's count 3",
+        ),
+        (
+            "max not reached",
+            |g| g["accessors"][0]["max"] = serde_json::json!([2, 1, 0]),
+            true,
+            "accessor 0: declared max 2 of component 0 is not the data's max 1",
+        ),
+        (
+            "data beyond max",
+            |g| g["accessors"][0]["max"] = serde_json::json!([0.5, 1, 0]),
+            true,
+            "accessor 0: component 0 reaches 1 beyond its declared max 0.5",
+        ),
+        (
+            "min/max length",
+            |g| {
+                let mut a = g["accessors"][0].clone();
+                a["min"] = serde_json::json!([0, 0]);
+                g["accessors"].as_array_mut().unwrap().push(a);
+            },
+            true,
+            "accessor 1: min has 2 values for 3 components",
+        ),
+        (
+            "NaN element",
+            |g| {
+                g["accessors"].as_array_mut().unwrap().push(
+            serde_json::json!({ "bufferView": 0, "byteOffset": 36, "componentType": 5126, "count": 1, "type": "SCALAR" }))
+            },
+            true,
+            "accessor 1: component 0 of element 0 is NaN (floats must be finite)",
+        ),
+        (
+            "stride too big",
+            |g| g["bufferViews"][0]["byteStride"] = 256.into(),
+            false,
+            "/bufferViews/0/byteStride: Invalid value",
+        ),
+        (
+            "stride past the view",
+            |g| {
+                g["bufferViews"]
+                    .as_array_mut()
+                    .unwrap()
+                    .push(serde_json::json!({ "buffer": 0, "byteLength": 8, "byteStride": 12 }));
+            },
+            true,
+            "buffer view 1: byteStride 12 is more than its byteLength 8",
+        ),
+        (
+            "stride below element",
+            |g| g["bufferViews"][0]["byteStride"] = 8.into(),
+            false,
+            "accessor 0 (POSITION of mesh 0 primitive 0): byteStride 8 of buffer view 0 is smaller than the element (12 bytes)",
+        ),
+        (
+            "view beyond buffer",
+            |g| g["bufferViews"][0]["byteLength"] = 100.into(),
+            false,
+            "buffer view 0: bytes 0..100 exceed buffer 0 of 64 bytes",
+        ),
+        (
+            "offset beyond view",
+            |g| g["accessors"][0]["byteOffset"] = 40.into(),
+            false,
+            "accessor 0 (POSITION of mesh 0 primitive 0): needs 76 bytes from buffer view 0 but it has 64",
+        ),
+        (
+            "index out of range",
+            |g| {
+                g["accessors"].as_array_mut().unwrap().push(serde_json::json!({ "bufferView": 0, "byteOffset": 12, "componentType": 5121, "count": 3, "type": "SCALAR" }));
+                g["meshes"][0]["primitives"][0]["indices"] = 1.into();
+            },
+            false,
+            "accessor 1 (indices of mesh 0 primitive 0): index 128 at position 2 is out of range for 3 vertices",
+        ),
+        (
+            "non-unit node rotation",
+            |g| g["nodes"][0]["rotation"] = serde_json::json!([0, 0, 0, 2]),
+            true,
+            "/nodes/0/rotation: length 2.0000 is not 1; normalized",
+        ),
+        ("empty array", |g| g["nodes"][0]["children"] = serde_json::json!([]), true, "/nodes/0/children: empty array"),
+        (
+            "unused UNSIGNED_INT attribute",
+            |g| {
+                g["accessors"]
+                    .as_array_mut()
+                    .unwrap()
+                    .push(serde_json::json!({ "bufferView": 0, "componentType": 5125, "count": 3, "type": "SCALAR" }));
+                g["meshes"][0]["primitives"][0]["attributes"]["_ID"] = 1.into();
+            },
+            true,
+            "accessor 1 (_ID of mesh 0 primitive 0): vertex attributes cannot be UNSIGNED_INT",
+        ),
+    ];
+    let mut failed = Vec::new();
+    for (name, edit, should_load, expected) in cases {
+        let mut g = checked_triangle();
+        edit(&mut g);
+        let (loads, msgs) = messages(&g);
+        if loads != *should_load || !msgs.iter().any(|m| m.contains(expected)) {
+            failed.push(format!(
+                "{name}: expected {} with {expected:?}, got loads={loads} {msgs:?}",
+                if *should_load { "a load" } else { "a refusal" }
+            ));
+        }
+    }
+    assert!(failed.is_empty(), "{}", failed.join("\n"));
 }

@@ -48,10 +48,15 @@ impl Importer<'_> {
                     ));
                 }
                 if stride > v.length() {
-                    self.warnings.push(format!("buffer view {i}: byteStride {stride} is more than its byteLength {}", v.length()));
+                    self.warnings.push(format!(
+                        "buffer view {i}: byteStride {stride} is more than its byteLength {}",
+                        v.length()
+                    ));
                 }
                 if v.target() == Some(gltf::buffer::Target::ElementArrayBuffer) {
-                    self.warnings.push(format!("buffer view {i}: byteStride is set on index data (target {ELEMENT_ARRAY_BUFFER})"));
+                    self.warnings.push(format!(
+                        "buffer view {i}: byteStride is set on index data (target {ELEMENT_ARRAY_BUFFER})"
+                    ));
                 }
             }
         }
@@ -152,7 +157,8 @@ impl Importer<'_> {
                     let at = idx.offset() + s * ity.size();
                     bytes.get(at..at + ity.size()).map(|b| super::component(b, ity, false))
                 };
-                let order = (1..sparse.count()).find(|&s| matches!((read(s - 1), read(s)), (Some(a), Some(b)) if b <= a));
+                let order =
+                    (1..sparse.count()).find(|&s| matches!((read(s - 1), read(s)), (Some(a), Some(b)) if b <= a));
                 if let Some(s) = order {
                     self.warnings.push(format!("{here}: sparse index {s} does not increase over index {}", s - 1));
                 }
@@ -193,10 +199,8 @@ impl Importer<'_> {
         ] {
             let Some(d) = bound else { continue };
             if let Some(c) = (0..comps).find(|&c| outside(actual[c], d[c]) && !same(actual[c], d[c])) {
-                self.warnings.push(format!(
-                    "{here}: component {c} reaches {} beyond its declared {name} {}",
-                    actual[c], d[c]
-                ));
+                self.warnings
+                    .push(format!("{here}: component {c} reaches {} beyond its declared {name} {}", actual[c], d[c]));
             } else if let Some(c) = (0..comps).find(|&c| !same(actual[c], d[c])) {
                 self.warnings.push(format!(
                     "{here}: declared {name} {} of component {c} is not the data's {name} {}",
@@ -254,9 +258,7 @@ impl Importer<'_> {
         }
         for (view, n) in views_used {
             if n > 1 && self.doc.views().nth(view).is_some_and(|v| v.stride().is_none()) {
-                self.warnings.push(format!(
-                    "{here}: {n} attributes share buffer view {view}, which has no byteStride"
-                ));
+                self.warnings.push(format!("{here}: {n} attributes share buffer view {view}, which has no byteStride"));
             }
         }
         let has = |s: &Semantic| p.get(s).is_some();

@@ -71,7 +71,8 @@ pub(super) fn parse(text: &[u8]) -> Result<Parsed, String> {
 }
 
 fn list(errors: &[String]) -> String {
-    let more = if errors.len() > MAX_LISTED { format!(" (and {} more)", errors.len() - MAX_LISTED) } else { String::new() };
+    let more =
+        if errors.len() > MAX_LISTED { format!(" (and {} more)", errors.len() - MAX_LISTED) } else { String::new() };
     format!("{}{more}", errors.iter().take(MAX_LISTED).cloned().collect::<Vec<_>>().join("; "))
 }
 
@@ -242,7 +243,9 @@ fn check_values(top: &Map<String, Value>, found: &mut Found) {
         if let Some(p) = cam.get("perspective") {
             let (near, far) = (number(p.get("znear")), number(p.get("zfar")));
             if near.is_some_and(|n| n <= 0.0) || matches!((near, far), (Some(n), Some(f)) if f <= n) {
-                found.warnings.push(format!("/cameras/{i}/perspective: znear {near:?} and zfar {far:?} are out of range"));
+                found
+                    .warnings
+                    .push(format!("/cameras/{i}/perspective: znear {near:?} and zfar {far:?} are out of range"));
             }
         }
     }
@@ -293,9 +296,10 @@ fn repair(top: &mut Map<String, Value>, found: &mut Found) -> HashSet<(usize, us
 fn which_object_fails(top: &Map<String, Value>) -> Option<String> {
     fn first<T: serde::de::DeserializeOwned>(top: &Map<String, Value>, name: &str) -> Option<String> {
         let items = top.get(name)?.as_array()?;
-        items.iter().enumerate().find_map(|(i, v)| {
-            serde_json::from_str::<T>(&v.to_string()).err().map(|e| format!("/{name}/{i}: {e}"))
-        })
+        items
+            .iter()
+            .enumerate()
+            .find_map(|(i, v)| serde_json::from_str::<T>(&v.to_string()).err().map(|e| format!("/{name}/{i}: {e}")))
     }
     use gltf::json;
     let asset = top.get("asset").and_then(|a| serde_json::from_str::<json::Asset>(&a.to_string()).err());
@@ -390,7 +394,8 @@ mod tests {
 
     #[test]
     fn structure_faults_name_the_object() {
-        let err = parse(br#"{"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{}}]},{}]}"#).err().unwrap();
+        let err =
+            parse(br#"{"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{}}]},{}]}"#).err().unwrap();
         assert_eq!(err, "/meshes/1: missing required property \"primitives\"");
         let err = parse(br#"{"asset":{"version":"2.0"},"samplers":{}}"#).err().unwrap();
         assert_eq!(err, "/samplers: must be an array");
