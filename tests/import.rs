@@ -799,3 +799,60 @@ fn validator_errors_become_warnings_that_name_the_object() {
     }
     assert!(failed.is_empty(), "{}", failed.join("\n"));
 }
+
+#[test]
+fn image_uris_are_bounded_and_stay_in_the_folder() {
+    let with_image = |uri: &str| {
+        let mut g: serde_json::Value = serde_json::from_slice(&two_scene_gltf("tri.bin", None)).unwrap();
+        g["images"] = serde_json::json!([{ "uri": uri }]);
+        g["textures"] = serde_json::json!([{ "source": 0 }]);
+        g["materials"] = serde_json::json!([{ "pbrMetallicRoughness": { "baseColorTexture": { "index": 0 } } }]);
+        g["meshes"][0]["primitives"][0]["material"] = 0.into();
+        serde_json::to_vec(&g).unwrap()
+    };
+    let tri = common::triangle_bytes();
+    for (uri, expected) in [
+        ("/dev/zero", "is an absolute path, outside the model's folder"),
+        ("../../../../../../../../../../dev/zero", "resolves to /dev/zero, outside the model's folder"),
+        ("big.png", "has 68157440 bytes, more than the 64 MiB sinew reads"),
+    ] {
+        let path = common::write_model("images", &[("m.gltf", &with_image(uri)), ("tri.bin", &tri)]);
+        // A sparse file: 65 MiB stated, nothing written.
+        std::fs::File::create(path.with_file_name("big.png")).unwrap().set_len(65 << 20).unwrap();
+        let s = import_with(&path, false).unwrap_or_else(|e| panic!("{uri}: a bad image is a warning: {e}"));
+        let w = s.warnings.join("\n");
+        assert!(w.contains("image 0 (base color of material 0)") && w.contains(expected), "{uri}: {w}");
+        assert!(s.textures.is_empty() && s.summary().triangles == 1, "{uri}: drawn without the texture");
+    }
+    assert_eq!(sinew::scene::MAX_IMAGE_FILE_BYTES, 64 << 20);
+}
+
+/// `sinew info` on a model whose buffer is `/dev/zero` answers at once with the reason (the
+/// report that started this read until memory ran out).
+#[test]
+fn info_refuses_a_device_buffer_quickly() {
+    let path = common::write_model("cli-dev", &[("m.gltf", &two_scene_gltf("/dev/zero", None))]);
+    for extra in [&[][..], &["--allow-outside-files"][..]] {
+        let mut child = std::process::Command::new(common::sinew_bin())
+            .arg("info")
+            .arg(&path)
+            .args(extra)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let start = std::time::Instant::now();
+        while child.try_wait().unwrap().is_none() {
+            if start.elapsed().as_secs() > 20 {
+                child.kill().unwrap();
+                panic!("sinew info {extra:?} still running after 20 s");
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{extra:?}: {err}");
+        let expected = if extra.is_empty() { "outside the model's folder" } else { "/dev/zero is not a regular file" };
+        assert!(err.contains("buffer 0") && err.contains(expected), "{extra:?}: {err}");
+    }
+}

@@ -11,7 +11,8 @@ use glam::{Mat4, Quat, Vec3};
 use crate::anim::Clip;
 
 pub use gltf_import::{
-    ImportError, ImportOptions, MAX_DECODED_BYTES, import_file, import_file_with, import_slice, import_slice_with,
+    ImportError, ImportOptions, MAX_DECODED_BYTES, MAX_IMAGE_FILE_BYTES, import_file, import_file_with, import_slice,
+    import_slice_with,
 };
 
 /// A node's local transform as translation, rotation, scale (applied scale first).

@@ -19,7 +19,7 @@ use gltf::accessor::{DataType, Dimensions};
 use super::{Material, Mesh, Node, Primitive, Scene, Skin, Texture, Transform};
 use crate::anim::{Clip, Interpolation, Keys, Property, Track};
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
-use sources::{Sources, Unread};
+use sources::{Limit, Sources, Unread};
 
 /// Why a file was refused. The message always names the object (and JSON pointer where known).
 #[derive(Debug, thiserror::Error)]
@@ -245,7 +245,7 @@ impl<'a> Importer<'a> {
                         Vec::new()
                     }
                 },
-                gltf::buffer::Source::Uri(uri) => match self.sources.read(uri, declared as u64, &what) {
+                gltf::buffer::Source::Uri(uri) => match self.sources.read(uri, Limit::Prefix(declared as u64), &what) {
                     Ok((bytes, mime)) => {
                         if let Some(m) = mime
                             .filter(|m| !matches!(m.as_str(), "application/octet-stream" | "application/gltf-buffer"))
@@ -281,8 +281,8 @@ impl<'a> Importer<'a> {
         Ok(())
     }
 
-    fn read_uri(&self, uri: &str, max_len: u64, what: &str) -> Result<Vec<u8>> {
-        match self.sources.read(uri, max_len, what) {
+    fn read_uri(&self, uri: &str, limit: Limit, what: &str) -> Result<Vec<u8>> {
+        match self.sources.read(uri, limit, what) {
             Ok((bytes, _)) => Ok(bytes),
             Err(Unread::NotFetched(m) | Unread::Refused(m)) => invalid(m),
         }
@@ -554,7 +554,8 @@ impl<'a> Importer<'a> {
             let view = self.doc.views().nth(view.value()).ok_or("buffer view out of range")?;
             self.view_bytes(&view).map_err(|e| e.to_string())?.to_vec()
         } else if let Some(uri) = &json.uri {
-            self.read_uri(uri, MAX_IMAGE_FILE_BYTES, &format!("image {index}")).map_err(|e| e.to_string())?
+            self.read_uri(uri, Limit::Whole(MAX_IMAGE_FILE_BYTES), &format!("image {index}"))
+                .map_err(|e| e.to_string())?
         } else {
             return Err("has neither uri nor bufferView".into());
         };

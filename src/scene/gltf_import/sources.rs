@@ -20,6 +20,23 @@ pub struct ImportOptions {
 /// The most bytes read for one image given by URI (the decoder then applies its own limits).
 pub const MAX_IMAGE_FILE_BYTES: u64 = 64 << 20;
 
+/// How much of a file a URI may give.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Limit {
+    /// A buffer: its first `byteLength` bytes (a longer file is fine, the rest is not part of it).
+    Prefix(u64),
+    /// An image: the whole file, refused when it is longer.
+    Whole(u64),
+}
+
+impl Limit {
+    fn bytes(self) -> u64 {
+        match self {
+            Limit::Prefix(n) | Limit::Whole(n) => n,
+        }
+    }
+}
+
 /// Why a URI gave no bytes.
 #[derive(Debug)]
 pub(super) enum Unread {
@@ -40,9 +57,10 @@ impl Sources {
         Self { base_dir: base_dir.map(Path::to_path_buf), options }
     }
 
-    /// At most `max_len` bytes that `uri` names, with the data URI's media type (if any).
-    /// `what` names the object for messages ("buffer 0").
-    pub(super) fn read(&self, uri: &str, max_len: u64, what: &str) -> Result<(Vec<u8>, Option<String>), Unread> {
+    /// The bytes that `uri` names within `limit`, with the data URI's media type (if any).
+    /// `what` names the object for messages ("buffer 0"). A data URI lies inside the model
+    /// file, which bounds it already.
+    pub(super) fn read(&self, uri: &str, limit: Limit, what: &str) -> Result<(Vec<u8>, Option<String>), Unread> {
         if let Some(rest) = uri.strip_prefix("data:") {
             let (header, payload) = rest
                 .split_once(',')
@@ -66,7 +84,18 @@ impl Sources {
             )));
         }
         let path = self.resolve(uri, what).map_err(Unread::Refused)?;
-        read_regular_file(&path, max_len, what).map_err(Unread::Refused).map(|b| (b, None))
+        if let Limit::Whole(max) = limit
+            && let Ok(meta) = std::fs::metadata(&path)
+            && meta.len() > max
+        {
+            return Err(Unread::Refused(format!(
+                "{what}: {} has {} bytes, more than the {} MiB sinew reads for one file of this kind",
+                path.display(),
+                meta.len(),
+                max >> 20
+            )));
+        }
+        read_regular_file(&path, limit.bytes(), what).map_err(Unread::Refused).map(|b| (b, None))
     }
 
     /// The file a relative URI names, checked against the folder rule.
@@ -208,12 +237,13 @@ mod tests {
     #[test]
     fn data_uris_in_base64_and_percent_encoding() {
         let s = Sources::new(None, ImportOptions::default());
-        let (b, mime) = s.read("data:application/octet-stream;base64,aGVsbG8=", 100, "buffer 0").unwrap();
+        let (b, mime) =
+            s.read("data:application/octet-stream;base64,aGVsbG8=", Limit::Prefix(100), "buffer 0").unwrap();
         assert_eq!((b.as_slice(), mime.as_deref()), (&b"hello"[..], Some("application/octet-stream")));
-        let (b, mime) = s.read("data:application/gltf-buffer,%01%02ab", 100, "buffer 0").unwrap();
+        let (b, mime) = s.read("data:application/gltf-buffer,%01%02ab", Limit::Prefix(100), "buffer 0").unwrap();
         assert_eq!((b.as_slice(), mime.as_deref()), (&[1u8, 2, b'a', b'b'][..], Some("application/gltf-buffer")));
         assert!(
-            matches!(s.read("http://x/y.bin", 100, "buffer 0"), Err(Unread::NotFetched(m)) if m.contains("not fetched"))
+            matches!(s.read("http://x/y.bin", Limit::Prefix(100), "buffer 0"), Err(Unread::NotFetched(m)) if m.contains("not fetched"))
         );
     }
 }
