@@ -616,8 +616,7 @@ pub mod three {
                 }
                 let width = b.hi[0].saturating_sub(b.lo[0]);
                 let padded = width.div_ceil(LANES) * LANES;
-                let (start, len) =
-                    if width > 0 && padded <= res { (b.lo[0].min(res - padded), padded) } else { (b.lo[0], width) };
+                let (start, len) = if width > 0 && padded <= res { (b.lo[0].min(res - padded), padded) } else { (b.lo[0], width) };
                 b.row_start = start;
                 b.ax.clear();
                 b.ax.extend((start..start + len).map(|x| {

@@ -55,19 +55,15 @@ pub(super) fn parse(text: &[u8]) -> Result<Parsed, String> {
         return Err(list(&found.errors));
     }
     check_values(top, &mut found);
-    let nodeless_channels = repair(top, &mut found);
     if !found.errors.is_empty() {
         return Err(list(&found.errors));
     }
+    let nodeless_channels = repair(top);
     // Through text, not `from_value`: `extras` are raw JSON, which only the text reader keeps.
     let text = serde_json::to_vec(&root).map_err(|e| e.to_string())?;
-    let root = gltf::json::Root::from_slice(&text).map_err(|e| {
-        let Value::Object(top) = &serde_json::from_slice::<Value>(&text).unwrap_or_default() else {
-            return e.to_string();
-        };
-        which_object_fails(top).unwrap_or_else(|| e.to_string())
-    })?;
-    Ok(Parsed { root, warnings: found.warnings, nodeless_channels })
+    let parsed = gltf::json::Root::from_slice(&text)
+        .map_err(|e| root.as_object().and_then(which_object_fails).unwrap_or_else(|| e.to_string()))?;
+    Ok(Parsed { root: parsed, warnings: found.warnings, nodeless_channels })
 }
 
 fn list(errors: &[String]) -> String {
@@ -266,7 +262,7 @@ fn check_values(top: &Map<String, Value>, found: &mut Found) {
 
 /// What the spec allows and the `gltf` crate cannot read. Returns the channels left without
 /// a target node (they get an index past every node and are skipped later).
-fn repair(top: &mut Map<String, Value>, found: &mut Found) -> HashSet<(usize, usize)> {
+fn repair(top: &mut Map<String, Value>) -> HashSet<(usize, usize)> {
     if let Some(Value::Array(scenes)) = top.get_mut("scenes") {
         for s in scenes.iter_mut().filter_map(Value::as_object_mut) {
             s.entry("nodes").or_insert_with(|| Value::Array(Vec::new()));
@@ -285,9 +281,6 @@ fn repair(top: &mut Map<String, Value>, found: &mut Found) -> HashSet<(usize, us
                 }
             }
         }
-    }
-    if top.get("asset").and_then(|a| a.get("version")).is_some_and(|v| !v.is_string()) {
-        found.errors.push("/asset/version: must be a string".into());
     }
     nodeless
 }
