@@ -766,6 +766,29 @@ fn validator_errors_become_warnings_that_name_the_object() {
             "accessor 1 (indices of mesh 0 primitive 0): index 128 at position 2 is out of range for 3 vertices",
         ),
         (
+            "unknown accessor type, used",
+            |g| g["accessors"][0]["type"] = "VEC9".into(),
+            false,
+            "accessor 0 (POSITION of mesh 0 primitive 0): /accessors/0/type is not a glTF accessor type",
+        ),
+        (
+            "unknown component type, used as joints",
+            |g| {
+                g["accessors"]
+                    .as_array_mut()
+                    .unwrap()
+                    .push(serde_json::json!({ "bufferView": 0, "componentType": 7, "count": 3, "type": "VEC4" }));
+                g["accessors"]
+                    .as_array_mut()
+                    .unwrap()
+                    .push(serde_json::json!({ "bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC4" }));
+                g["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = 1.into();
+                g["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = 2.into();
+            },
+            false,
+            "accessor 1 (JOINTS_0 of mesh 0 primitive 0): /accessors/1/componentType is not a glTF accessor type",
+        ),
+        (
             "non-unit node rotation",
             |g| g["nodes"][0]["rotation"] = serde_json::json!([0, 0, 0, 2]),
             true,

@@ -755,6 +755,7 @@ impl<'a> Importer<'a> {
             let wwhat = attr(&wa, &format!("WEIGHTS_{set}"));
             same_count(&ja, &jwhat)?;
             same_count(&wa, &wwhat)?;
+            self.usable(&ja, &jwhat)?;
             if !matches!(ja.data_type(), DataType::U8 | DataType::U16) {
                 return invalid(format!(
                     "{jwhat}: joints must be UNSIGNED_BYTE or UNSIGNED_SHORT, not {:?}",
@@ -1083,6 +1084,7 @@ impl<'a> Importer<'a> {
     }
 
     fn read_floats<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[f32; N]>> {
+        self.usable(acc, what)?;
         if acc.data_type() != DataType::F32 && !acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be FLOAT or normalized", acc.data_type()));
         }
@@ -1091,6 +1093,7 @@ impl<'a> Importer<'a> {
     }
 
     fn read_uints<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[u32; N]>> {
+        self.usable(acc, what)?;
         if !matches!(acc.data_type(), DataType::U8 | DataType::U16 | DataType::U32) || acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be an unsigned integer", acc.data_type()));
         }
