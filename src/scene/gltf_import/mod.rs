@@ -1,8 +1,13 @@
-//! glTF 2.0 import: the only file that touches the `gltf` crate.
+//! glTF 2.0 import: the only module that touches the `gltf` crate.
 //!
-//! The `gltf` crate parses and validates the JSON; buffers, accessors and images are read here
-//! with explicit bounds checks so that a broken file produces an [`ImportError`] that names the
-//! object and the problem, never a panic or an allocation larger than the file's own data.
+//! The steps, each in its own file: `glb` splits a GLB container; `document` checks and
+//! repairs the JSON and hands it to the `gltf` crate, whose validation runs next; `sources`
+//! reads buffer and image URIs (data URIs, regular files inside the model's folder, never past
+//! a stated length); `checks` turns what the glTF-Validator counts as errors but a viewer can
+//! still show into warnings; this file builds the [`Scene`], reading accessors with explicit
+//! bounds checks. A broken file gives an [`ImportError`] or a warning that names the object
+//! (as the validator's JSON pointer does) and the problem, never a panic, and the bytes decoded
+//! per file are capped by [`MAX_DECODED_BYTES`].
 
 mod checks;
 mod document;
