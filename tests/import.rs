@@ -247,9 +247,12 @@ fn validator_corpus_matches_the_validator() {
             }
             (None, None) => table[row][column] += 1,
         }
+        // The message that names a reported object (else the first one), as evidence.
         let first = match &outcome {
             Outcome::Clean => String::new(),
-            Outcome::Warned(w) => w[0].clone(),
+            Outcome::Warned(w) => {
+                w.iter().find(|m| pointers.iter().any(|p| names_object(m, p))).unwrap_or(&w[0]).clone()
+            }
             Outcome::Refused(m) => m.clone(),
         };
         lines.push(format!("  {rel:<52} {errors:>3} {:<8} {first}", ["clean", "warned", "refused"][column]));
@@ -647,6 +650,20 @@ fn checked_triangle() -> serde_json::Value {
     })
 }
 
+/// Adds primitive 1, drawn as POINTS (so not loaded, but still checked), with one vertex whose
+/// JOINTS_0 are zeros and whose normalized UNSIGNED_BYTE weights are (0, 0, 128, 63) / 255:
+/// two live influences on joint 0, summing to 0.749.
+fn influences_in_a_points_primitive(g: &mut serde_json::Value) {
+    let accessors = g["accessors"].as_array_mut().unwrap();
+    accessors.push(serde_json::json!({ "bufferView": 0, "componentType": 5121, "count": 1, "type": "VEC4" }));
+    accessors.push(serde_json::json!({ "bufferView": 0, "byteOffset": 12, "componentType": 5121,
+                                       "normalized": true, "count": 1, "type": "VEC4" }));
+    g["meshes"][0]["primitives"]
+        .as_array_mut()
+        .unwrap()
+        .push(serde_json::json!({ "mode": 0, "attributes": { "POSITION": 0, "JOINTS_0": 1, "WEIGHTS_0": 2 } }));
+}
+
 /// Warnings of a file that loads, or its refusal as the only message.
 fn messages(g: &serde_json::Value) -> (bool, Vec<String>) {
     match sinew::scene::import_slice(&serde_json::to_vec(g).unwrap(), "check.gltf", None) {
@@ -787,6 +804,24 @@ fn validator_errors_become_warnings_that_name_the_object() {
             },
             false,
             "accessor 1 (JOINTS_0 of mesh 0 primitive 0): /accessors/1/componentType is not a glTF accessor type",
+        ),
+        (
+            "weights not summing to 1",
+            influences_in_a_points_primitive,
+            true,
+            "mesh 0 primitive 1: the weights of vertex 0 sum to 0.7490, not 1",
+        ),
+        (
+            "joint named twice",
+            influences_in_a_points_primitive,
+            true,
+            "mesh 0 primitive 1: vertex 0 names joint 0 in two influences",
+        ),
+        (
+            "attribute name with a leading zero",
+            |g| g["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_01"] = 0.into(),
+            true,
+            "/meshes/0/primitives/0/attributes/TEXCOORD_01: not a glTF attribute name; ignored",
         ),
         (
             "non-unit node rotation",

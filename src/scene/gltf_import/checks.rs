@@ -212,6 +212,17 @@ impl Importer<'_> {
 
     fn check_meshes(&mut self) {
         let doc = self.doc;
+        // The fewest joints among the skins each mesh is drawn with.
+        let mut joints_of_mesh: HashMap<usize, (usize, usize)> = HashMap::new();
+        for n in doc.nodes() {
+            if let (Some(m), Some(s)) = (n.mesh(), n.skin()) {
+                let len = s.joints().count();
+                let e = joints_of_mesh.entry(m.index()).or_insert((s.index(), len));
+                if len < e.1 {
+                    *e = (s.index(), len);
+                }
+            }
+        }
         for mesh in doc.meshes() {
             let mi = mesh.index();
             let target_counts: Vec<usize> = mesh.primitives().map(|p| p.morph_targets().count()).collect();
@@ -230,6 +241,7 @@ impl Importer<'_> {
             }
             for p in mesh.primitives() {
                 self.check_primitive(&p, mi);
+                self.check_influences(&p, mi, joints_of_mesh.get(&mi).copied());
             }
         }
     }
@@ -294,6 +306,69 @@ impl Importer<'_> {
         }
     }
 
+    /// JOINTS_n / WEIGHTS_n of any primitive (drawn or not): weights not negative and summing
+    /// to 1, no joint named twice, joint indices inside the skin that draws the mesh.
+    fn check_influences(&mut self, p: &gltf::mesh::Primitive, mi: usize, skin: Option<(usize, usize)>) {
+        let here = format!("mesh {mi} primitive {}", p.index());
+        let mut influences: Vec<Vec<(f64, f64)>> = Vec::new();
+        for set in 0.. {
+            let (Some(ja), Some(wa)) = (p.get(&Semantic::Joints(set)), p.get(&Semantic::Weights(set))) else { break };
+            if self.broken_accessors.contains_key(&ja.index()) || self.broken_accessors.contains_key(&wa.index()) {
+                return;
+            }
+            let (jwhat, wwhat) = (format!("JOINTS_{set} of {here}"), format!("WEIGHTS_{set} of {here}"));
+            // Like the validator, judge only data a file stores (not the zeros of a view-less
+            // accessor).
+            let stored = |a: &gltf::Accessor| a.view().is_some() || a.sparse().is_some();
+            if ja.count() != wa.count() || ja.count().saturating_mul(4) > MAX_VIEWLESS_COMPONENTS || !stored(&wa) {
+                return;
+            }
+            let (Ok(j), Ok(w)) = (self.decode(&ja, &jwhat, false), self.decode(&wa, &wwhat, wa.normalized())) else {
+                return;
+            };
+            if j.len() != w.len() {
+                return;
+            }
+            if let Some(k) = w.iter().position(|x| *x < 0.0) {
+                self.warnings.push(format!(
+                    "accessor {} ({wwhat}): weight {} of vertex {} is {} (weights must not be negative)",
+                    wa.index(),
+                    k % 4,
+                    k / 4,
+                    w[k]
+                ));
+            }
+            if let Some((s, count)) = skin
+                && let Some(k) = (0..j.len()).find(|&k| w[k] > 0.0 && j[k] as usize >= count)
+            {
+                self.warnings.push(format!(
+                    "accessor {} ({jwhat}): vertex {} names joint {} but skin {s} has {count} joints",
+                    ja.index(),
+                    k / 4,
+                    j[k]
+                ));
+            }
+            influences.resize(ja.count(), Vec::new());
+            for (v, inf) in influences.iter_mut().enumerate() {
+                inf.extend((0..4).map(|c| (j[v * 4 + c], w[v * 4 + c])));
+            }
+        }
+        let sum_off = influences.iter().enumerate().find_map(|(v, inf)| {
+            let sum: f64 = inf.iter().map(|(_, w)| w).sum();
+            ((sum - 1.0).abs() > 2e-3).then_some((v, sum))
+        });
+        if let Some((v, sum)) = sum_off {
+            self.warnings.push(format!("{here}: the weights of vertex {v} sum to {sum:.4}, not 1"));
+        }
+        let twice = influences.iter().enumerate().find_map(|(v, inf)| {
+            let live: Vec<f64> = inf.iter().filter(|(_, w)| *w != 0.0).map(|(j, _)| *j).collect();
+            live.iter().enumerate().find(|(a, j)| live[..*a].contains(j)).map(|(_, j)| (v, *j))
+        });
+        if let Some((v, j)) = twice {
+            self.warnings.push(format!("{here}: vertex {v} names joint {j} in two influences"));
+        }
+    }
+
     fn check_animations(&mut self) {
         let doc = self.doc;
         for a in doc.animations() {
@@ -324,6 +399,25 @@ impl Importer<'_> {
                     ));
                 }
             }
+            let name = a.name().map(str::to_string).unwrap_or_else(|| format!("clip {ai}"));
+            let mut rotation_samplers: Vec<usize> = json
+                .channels
+                .iter()
+                .filter(|ch| {
+                    matches!(
+                        ch.target.path,
+                        gltf::json::validation::Checked::Valid(gltf::json::animation::Property::Rotation)
+                    )
+                })
+                .map(|ch| ch.sampler.value())
+                .collect();
+            rotation_samplers.sort_unstable();
+            rotation_samplers.dedup();
+            for si in rotation_samplers {
+                if let Some(s) = a.samplers().nth(si) {
+                    self.check_rotation_keys(&s, &format!("animation {ai} ({name}) sampler {si}"));
+                }
+            }
             for s in a.samplers() {
                 for (role, acc) in [("input", s.input()), ("output", s.output())] {
                     if let Some(stride) = acc.view().and_then(|v| v.stride()) {
@@ -335,6 +429,29 @@ impl Importer<'_> {
                     }
                 }
             }
+        }
+    }
+
+    /// Rotation keys must be unit quaternions (CUBICSPLINE tangents excepted); one warning per
+    /// sampler, the first key that is not.
+    fn check_rotation_keys(&mut self, s: &gltf::animation::Sampler, here: &str) {
+        let out = s.output();
+        let what = format!("accessor {} (output of {here})", out.index());
+        if self.broken_accessors.contains_key(&out.index())
+            || out.dimensions().multiplicity() != 4
+            || out.count().saturating_mul(4) > MAX_VIEWLESS_COMPONENTS
+        {
+            return;
+        }
+        let Ok(v) = self.decode(&out, &what, out.normalized()) else { return };
+        let cubic = s.interpolation() == gltf::animation::Interpolation::CubicSpline;
+        let bad = v.chunks_exact(4).enumerate().find_map(|(k, q)| {
+            let len = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let is_value = !cubic || k % 3 == 1;
+            (is_value && len > 1e-6 && (len - 1.0).abs() > 1e-3).then_some((k, len))
+        });
+        if let Some((k, len)) = bad {
+            self.warnings.push(format!("{what}: rotation {k} has length {len:.4}; normalized"));
         }
     }
 

@@ -58,6 +58,7 @@ pub(super) fn parse(text: &[u8]) -> Result<Parsed, String> {
     if !found.errors.is_empty() {
         return Err(list(&found.errors));
     }
+    drop_unknown_attributes(top, &mut found);
     let nodeless_channels = repair(top);
     // Through text, not `from_value`: `extras` are raw JSON, which only the text reader keeps.
     let text = serde_json::to_vec(&root).map_err(|e| e.to_string())?;
@@ -260,6 +261,40 @@ fn check_values(top: &Map<String, Value>, found: &mut Found) {
     }
 }
 
+/// glTF 2.0 §3.7.2.1 attribute names: the known semantics, `TEXCOORD_n`-style sets without
+/// leading zeros, or an application's `_NAME`.
+fn is_attribute_name(name: &str) -> bool {
+    if matches!(name, "POSITION" | "NORMAL" | "TANGENT") || (name.starts_with('_') && name.len() > 1) {
+        return true;
+    }
+    let Some((semantic, set)) = name.rsplit_once('_') else { return false };
+    matches!(semantic, "TEXCOORD" | "COLOR" | "JOINTS" | "WEIGHTS")
+        && !set.is_empty()
+        && set.bytes().all(|b| b.is_ascii_digit())
+        && (set == "0" || !set.starts_with('0'))
+}
+
+/// Attributes whose names are not glTF semantics are reported and ignored (the `gltf` crate
+/// would refuse the file without saying which).
+fn drop_unknown_attributes(top: &mut Map<String, Value>, found: &mut Found) {
+    let Some(Value::Array(meshes)) = top.get_mut("meshes") else { return };
+    for (m, mesh) in meshes.iter_mut().enumerate() {
+        let Some(Value::Array(prims)) = mesh.get_mut("primitives") else { continue };
+        for (p, prim) in prims.iter_mut().enumerate() {
+            let Some(Value::Object(attrs)) = prim.get_mut("attributes") else { continue };
+            attrs.retain(|name, _| {
+                let ok = is_attribute_name(name);
+                if !ok {
+                    found.warnings.push(format!(
+                        "/meshes/{m}/primitives/{p}/attributes/{name}: not a glTF attribute name; ignored"
+                    ));
+                }
+                ok
+            });
+        }
+    }
+}
+
 /// What the spec allows and the `gltf` crate cannot read. Returns the channels left without
 /// a target node (they get an index past every node and are skipped later).
 fn repair(top: &mut Map<String, Value>) -> HashSet<(usize, usize)> {
@@ -394,6 +429,17 @@ mod tests {
         assert_eq!(err, "/samplers: must be an array");
         let err = parse(br#"{"asset":{"version":"1.0"}}"#).err().unwrap();
         assert_eq!(err, "/asset/version: 1.0 is not glTF 2.x");
+    }
+
+    #[test]
+    fn attribute_names_follow_the_spec() {
+        for ok in ["POSITION", "TEXCOORD_0", "TEXCOORD_12", "JOINTS_1", "_ID", "COLOR_3"] {
+            assert!(is_attribute_name(ok), "{ok}");
+        }
+        for bad in ["TEXCOORD_00", "TEXCOORD_01", "TEXCOORD", "INVALID_", "_", "COLOR_-1", "texcoord_0", "INVALID_1_1"]
+        {
+            assert!(!is_attribute_name(bad), "{bad}");
+        }
     }
 
     #[test]

@@ -916,7 +916,7 @@ impl<'a> Importer<'a> {
                 let v: Vec<[f32; 4]> = self.read_floats(&output, &out_what)?;
                 check_count(v.len())?;
                 let mut q = Vec::with_capacity(v.len());
-                let mut warned = false;
+                // Non-unit keys are reported by `checks`, for every sampler; here they are made unit.
                 for (k, r) in v.into_iter().enumerate() {
                     let r = Quat::from_array(r);
                     if !r.is_finite() {
@@ -930,11 +930,6 @@ impl<'a> Importer<'a> {
                     let len = r.length();
                     if len < 1e-6 {
                         return invalid(format!("{out_what}: rotation {k} is zero"));
-                    }
-                    if (len - 1.0).abs() > 1e-3 && !warned {
-                        // Reported once per sampler; every key is normalized.
-                        warned = true;
-                        self.warnings.push(format!("{out_what}: rotation {k} has length {len:.4}; normalized"));
                     }
                     q.push(r / len);
                 }
