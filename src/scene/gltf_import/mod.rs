@@ -224,8 +224,8 @@ impl<'a> Importer<'a> {
             let declared = buffer.length();
             let mut missing = None;
             let mut data = match buffer.source() {
-                // Only the first buffer may live in the GLB chunk; a buffer without data is
-                // legal as long as nothing reads from it (reads are range-checked).
+                // Only the first buffer may live in the GLB chunk. A buffer without data is
+                // legal; what reads from it is skipped with a warning (see `absent`).
                 gltf::buffer::Source::Bin => match (i, blob) {
                     (0, Some(b)) => {
                         // The chunk is padded to 4 bytes.
