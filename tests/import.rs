@@ -126,10 +126,15 @@ fn gltf_json_of(glb: &[u8]) -> serde_json::Value {
 
 /// The same GLB with its JSON chunk replaced.
 fn rebuild(glb: &[u8], json: &serde_json::Value) -> Vec<u8> {
+    rebuild_text(glb, &serde_json::to_vec(json).unwrap())
+}
+
+/// The same GLB with its JSON chunk replaced by `text` (which need not be valid JSON).
+fn rebuild_text(glb: &[u8], text: &[u8]) -> Vec<u8> {
     let len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
     // The binary chunk after its 8-byte header.
     let bin = &glb[20 + len + 8..];
-    sinew::assets::glb_container(&serde_json::to_vec(json).unwrap(), bin)
+    sinew::assets::glb_container(text, bin)
 }
 
 /// Files whose behaviour does not yet match the validator's verdict, each with the reason.
@@ -913,4 +918,42 @@ fn info_refuses_a_device_buffer_quickly() {
         let expected = if extra.is_empty() { "outside the model's folder" } else { "/dev/zero is not a regular file" };
         assert!(err.contains("buffer 0") && err.contains(expected), "{extra:?}: {err}");
     }
+}
+
+/// Corruption aimed at the JSON (where the checks and repairs live): single-byte edits of the
+/// text and of its digits. Never a panic; a refusal names a place (a JSON pointer, or an
+/// object kind and index).
+#[test]
+fn corrupted_json_never_panics() {
+    let glb = sinew::assets::tentacle();
+    let json = serde_json::to_vec(&gltf_json_of(&glb)).unwrap();
+    let mut seed = 0x2545F4914F6CDD1Du64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let alphabet = b"0123456789-.e,:[]{}\" ";
+    let (mut loaded, mut refused) = (0, 0);
+    for run in 0..3000 {
+        let mut text = json.clone();
+        for _ in 0..(1 + next() % 3) {
+            let at = (next() as usize) % text.len();
+            text[at] = alphabet[(next() as usize) % alphabet.len()];
+        }
+        match sinew::scene::import_slice(&rebuild_text(&glb, &text), "j.glb", None) {
+            Ok(_) => loaded += 1,
+            Err(e) => {
+                refused += 1;
+                let msg = e.to_string();
+                assert!(!msg.contains("internal error"), "run {run}: {msg}");
+                let kinds = ["accessor ", "buffer ", "buffer view ", "mesh ", "node ", "skin ", "scene ", "animation "];
+                let named = msg.contains(" /") || msg.contains("(in /") || kinds.iter().any(|k| msg.contains(k));
+                assert!(named, "run {run}: the refusal names no place: {msg}");
+            }
+        }
+    }
+    eprintln!("json corruption: {loaded} loaded, {refused} refused");
+    assert!(loaded > 0 && refused > 0, "edits of the JSON both break and keep files");
 }
