@@ -30,7 +30,8 @@ pub const SUPPORTED: &[&str] = &[
     "KHR_materials_sheen",
 ];
 
-/// Decoded bytes per file are capped: a small compressed file can claim any count.
+/// Decoded bytes per view are capped (a small compressed file can claim any count); the
+/// importer also counts them against its per-file cap.
 pub const MAX_DECODED_BYTES: usize = 1 << 30;
 
 /// The message for a required extension sinew does not read.
@@ -89,6 +90,14 @@ impl MeshoptView {
     pub fn decoded_len(&self) -> Option<usize> {
         self.count.checked_mul(self.stride)
     }
+}
+
+/// Buffers marked `EXT_meshopt_compression.fallback`: they may come without data.
+pub fn fallback_buffers(root: &Value) -> Vec<usize> {
+    let Some(buffers) = root.get("buffers").and_then(Value::as_array) else { return Vec::new() };
+    (0..buffers.len())
+        .filter(|&i| buffers[i].pointer("/extensions/EXT_meshopt_compression/fallback") == Some(&Value::Bool(true)))
+        .collect()
 }
 
 /// Every buffer view with `EXT_meshopt_compression`, checked against the extension's rules

@@ -1,17 +1,30 @@
-//! glTF 2.0 import: the only file that touches the `gltf` crate.
+//! glTF 2.0 import: the only module that touches the `gltf` crate.
 //!
-//! The `gltf` crate parses and validates the JSON; buffers, accessors and images are read here
-//! with explicit bounds checks so that a broken file produces an [`ImportError`] that names the
-//! object and the problem, never a panic or an allocation larger than the file's own data.
+//! The steps, each in its own file: `glb` splits a GLB container; `document` checks and
+//! repairs the JSON and hands it to the `gltf` crate, whose validation runs next; `sources`
+//! reads buffer and image URIs (data URIs, regular files inside the model's folder, never past
+//! a stated length); `checks` turns what the glTF-Validator counts as errors but a viewer can
+//! still show into warnings; this file builds the [`Scene`], reading accessors with explicit
+//! bounds checks. A broken file gives an [`ImportError`] or a warning that names the object
+//! (as the validator's JSON pointer does) and the problem, never a panic, and the bytes decoded
+//! per file are capped by [`MAX_DECODED_BYTES`].
 
-use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+mod checks;
+mod document;
+mod glb;
+mod sources;
+
+use std::cell::Cell;
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::path::Path;
 
 use glam::{Mat4, Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
 
 use super::{Material, Mesh, Node, Primitive, Scene, Skin, Texture, Transform, ext};
 use crate::anim::{Clip, Interpolation, Keys, Property, Track};
+pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
+use sources::{Limit, Sources, Unread};
 
 /// Why a file was refused. The message always names the object (and JSON pointer where known).
 #[derive(Debug, thiserror::Error)]
@@ -22,6 +35,9 @@ pub enum ImportError {
     Parse(String),
     #[error("{0}")]
     Invalid(String),
+    /// Data that live in a buffer that was not fetched: what needs it is skipped, not the file.
+    #[error("{0}")]
+    Unavailable(String),
 }
 
 type Result<T> = std::result::Result<T, ImportError>;
@@ -35,19 +51,39 @@ fn invalid<T>(msg: impl Into<String>) -> Result<T> {
 const MAX_VIEWLESS_COMPONENTS: usize = 1 << 24;
 /// Largest decoded texture side; bigger images are skipped with a warning.
 const MAX_TEXTURE_SIDE: u32 = 8192;
+/// Most bytes one file may decode into (accessor components counted as 4 bytes each, images
+/// as RGBA8), summed over every use: many large accessors, or one accessor used by many
+/// primitives, must not exhaust memory even when each read is in bounds.
+pub const MAX_DECODED_BYTES: u64 = 1 << 30;
+/// Largest model file read (`.gltf` or `.glb`); its buffers and images are counted apart.
+const MAX_MODEL_FILE_BYTES: u64 = 2 << 30;
 
-/// Imports a `.gltf` (external or data-URI buffers) or `.glb` file.
+/// Imports a `.gltf` (external or data-URI buffers) or `.glb` file with default options.
 pub fn import_file(path: &Path) -> Result<Scene> {
-    let bytes = std::fs::read(path).map_err(|source| ImportError::Io { path: path.display().to_string(), source })?;
+    import_file_with(path, ImportOptions::default())
+}
+
+/// Imports a `.gltf` or `.glb` file; `options` say what else it may read.
+pub fn import_file_with(path: &Path, options: ImportOptions) -> Result<Scene> {
+    let what = path.display().to_string();
+    let bytes = sources::read_regular_file(path, MAX_MODEL_FILE_BYTES, "model file").map_err(|e| ImportError::Io {
+        path: what,
+        source: std::io::Error::other(e.trim_start_matches("model file: ").to_string()),
+    })?;
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| path.display().to_string());
-    import_slice(&bytes, &name, path.parent())
+    import_slice_with(&bytes, &name, path.parent(), options)
 }
 
 /// Imports from memory; `base_dir` resolves relative URIs (None: external files are refused).
 pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result<Scene> {
+    import_slice_with(bytes, name, base_dir, ImportOptions::default())
+}
+
+/// [`import_slice`] with explicit options.
+pub fn import_slice_with(bytes: &[u8], name: &str, base_dir: Option<&Path>, options: ImportOptions) -> Result<Scene> {
     // The gltf crate unwraps in places its validation does not cover; a panic there must
     // still end as a refusal, never as a crash of the viewer.
-    std::panic::catch_unwind(|| import_unguarded(bytes, name, base_dir)).unwrap_or_else(|p| {
+    std::panic::catch_unwind(|| import_unguarded(bytes, name, Sources::new(base_dir, options))).unwrap_or_else(|p| {
         let what = p
             .downcast_ref::<&str>()
             .map(|s| s.to_string())
@@ -59,10 +95,23 @@ pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
     })
 }
 
-fn import_unguarded(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result<Scene> {
-    let gltf = gltf::Gltf::from_slice_without_validation(bytes).map_err(describe_gltf_error)?;
-    validate(&gltf.document)?;
-    let used = |name: &str| gltf.document.extensions_used().any(|e| e == name);
+fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene> {
+    let mut warnings = Vec::new();
+    let (json, blob) = if glb::is_glb(bytes) {
+        let g = glb::parse(bytes).map_err(ImportError::Parse)?;
+        warnings.extend(g.warnings);
+        (g.json, g.bin)
+    } else {
+        (bytes, None)
+    };
+    let parsed = document::parse(json).map_err(ImportError::Parse)?;
+    warnings.extend(parsed.warnings);
+    let doc = gltf::Document::from_json_without_validation(parsed.root);
+    let broken_accessors = validate(&doc)?;
+    for (i, why) in &broken_accessors {
+        warnings.push(format!("accessor {i}: {why}; the accessor cannot be read"));
+    }
+    let used = |name: &str| doc.extensions_used().any(|e| e == name);
     // The extensions the `gltf` crate does not parse are read from the raw JSON.
     let raw = if used("EXT_meshopt_compression") || used("KHR_texture_transform") {
         Some(ext::raw_json(bytes).map_err(ImportError::Parse)?)
@@ -70,31 +119,40 @@ fn import_unguarded(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
         None
     };
     let uv_transforms = match &raw {
-        Some(root) => (0..gltf.document.materials().len()).map(|m| ext::UvTransform::base_color(root, m)).collect(),
+        Some(root) => (0..doc.materials().len()).map(|m| ext::UvTransform::base_color(root, m)).collect(),
         None => Vec::new(),
     };
+    let quantized = used("KHR_mesh_quantization");
     let mut importer = Importer {
-        doc: &gltf.document,
-        base_dir: base_dir.map(Path::to_path_buf),
+        doc: &doc,
+        sources,
         buffers: Vec::new(),
-        warnings: Vec::new(),
-        decoded: Vec::new(),
-        quantized: used("KHR_mesh_quantization"),
+        absent: Vec::new(),
+        decoded: Cell::new(0),
+        nodeless_channels: parsed.nodeless_channels,
+        broken_accessors,
+        warnings,
+        meshopt_views: Vec::new(),
+        quantized,
         uv_transforms,
+        fallback_buffers: raw.as_ref().map(ext::fallback_buffers).unwrap_or_default(),
     };
-    importer.load_buffers(gltf.blob.as_deref())?;
+    importer.check_decoded_total()?;
+    importer.load_buffers(blob)?;
     if let Some(root) = &raw {
         importer.decode_meshopt(root)?;
     }
+    importer.check_document();
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
     Ok(scene)
 }
 
-/// The `gltf` crate's validation (index ranges, required fields), minus two checks that are
-/// stricter than the glTF 2.0 spec: an accessor may omit `bufferView` (its data are zeros), and
-/// a texture may omit `source` (an extension supplies the image). The reader below handles both.
-fn validate(doc: &gltf::Document) -> Result<()> {
+/// The `gltf` crate's validation (index ranges, required fields), minus three checks that are
+/// stricter than the glTF 2.0 spec: an accessor may omit `bufferView` (its data are zeros), a
+/// texture may omit `source` (an extension supplies the image), and a primitive may omit
+/// POSITION (it is skipped with a warning). The reader below handles all three.
+fn validate(doc: &gltf::Document) -> Result<BTreeMap<usize, String>> {
     use gltf::json::validation::Validate;
     let root = doc.as_json();
     // Required extensions are sinew's call, not the crate's (it knows none of gltfpack's).
@@ -122,16 +180,30 @@ fn validate(doc: &gltf::Document) -> Result<()> {
         }
     }
     let mut errors = Vec::new();
+    let mut broken = BTreeMap::new();
     root.validate(root, gltf::json::Path::new, &mut |path, error| {
         let p = path().to_string();
         let spec_allows = matches!(error, gltf::json::validation::Error::Missing)
             && ((p.starts_with("accessors[") && p.ends_with("].bufferView"))
-                || (p.starts_with("textures[") && p.ends_with("].source")));
+                || (p.starts_with("textures[") && p.ends_with("].source"))
+                || (p.starts_with("meshes[") && p.ends_with(".attributes[\"POSITION\"]")));
+        // An accessor of an unknown type is an error only once something reads it.
+        let bad_type = matches!(error, gltf::json::validation::Error::Invalid)
+            && p.starts_with("accessors[")
+            && (p.ends_with("].type") || p.ends_with("].componentType"));
+        if bad_type {
+            let index = p["accessors[".len()..].split(']').next().and_then(|i| i.parse().ok());
+            if let Some(i) = index {
+                broken.insert(i, format!("{} is not a glTF accessor type", json_pointer(&p)));
+                return;
+            }
+        }
+        // Required extensions were checked above against what sinew reads.
         if !spec_allows && !p.starts_with("extensionsRequired") {
             errors.push((path(), error));
         }
     });
-    if errors.is_empty() { Ok(()) } else { Err(describe_gltf_error(gltf::Error::Validation(errors))) }
+    if errors.is_empty() { Ok(broken) } else { Err(describe_gltf_error(gltf::Error::Validation(errors))) }
 }
 
 fn describe_gltf_error(err: gltf::Error) -> ImportError {
@@ -157,58 +229,161 @@ fn json_pointer(path: &str) -> String {
 
 struct Importer<'a> {
     doc: &'a gltf::Document,
-    base_dir: Option<PathBuf>,
+    sources: Sources,
     buffers: Vec<Vec<u8>>,
+    /// Per buffer: why its bytes are absent (a URI that was not fetched, no data at all).
+    absent: Vec<Option<String>>,
+    /// Bytes decoded so far, against [`MAX_DECODED_BYTES`].
+    decoded: Cell<u64>,
+    /// (animation, channel) pairs without a target node (see [`document::Parsed`]).
+    nodeless_channels: HashSet<(usize, usize)>,
+    /// Accessors whose type is not a glTF type, with the reason.
+    broken_accessors: BTreeMap<usize, String>,
     warnings: Vec<String>,
     /// EXT_meshopt_compression: a compressed buffer view's decoded bytes, by view index.
-    decoded: Vec<Option<Vec<u8>>>,
+    meshopt_views: Vec<Option<Vec<u8>>>,
     /// KHR_mesh_quantization: POSITION and TEXCOORD may be plain integers.
     quantized: bool,
     /// KHR_texture_transform on each material's base colour texture.
     uv_transforms: Vec<Option<ext::UvTransform>>,
+    /// Buffers marked as EXT_meshopt_compression fallbacks.
+    fallback_buffers: Vec<usize>,
 }
 
 impl<'a> Importer<'a> {
     fn load_buffers(&mut self, blob: Option<&[u8]>) -> Result<()> {
         for buffer in self.doc.buffers() {
             let i = buffer.index();
-            let data = match buffer.source() {
-                // Only the first buffer may live in the GLB chunk; a buffer without data is
-                // legal as long as nothing reads from it (reads are range-checked).
+            let what = format!("buffer {i}");
+            let declared = buffer.length();
+            let mut missing = None;
+            let mut data = match buffer.source() {
+                // Only the first buffer may live in the GLB chunk. A buffer without data is
+                // legal; what reads from it is skipped with a warning (see `absent`).
                 gltf::buffer::Source::Bin => match (i, blob) {
-                    (0, Some(b)) => b.to_vec(),
-                    _ => Vec::new(),
+                    (0, Some(b)) => {
+                        // The chunk is padded to 4 bytes.
+                        if b.len() < declared || b.len() > declared + 3 {
+                            self.warnings.push(format!(
+                                "{what}: byteLength is {declared} but the GLB binary chunk has {} bytes",
+                                b.len()
+                            ));
+                        }
+                        b.to_vec()
+                    }
+                    // EXT_meshopt_compression's fallback buffers may have no data: the compressed
+                    // views are decoded from elsewhere (`decode_meshopt`).
+                    _ if self.fallback_buffers.contains(&i) => {
+                        missing = Some(format!("{what} is an EXT_meshopt_compression fallback without data"));
+                        Vec::new()
+                    }
+                    (0, None) => {
+                        let why = format!("{what} has no uri and the file has no GLB binary chunk");
+                        self.warnings.push(format!("{why}; what uses it is skipped"));
+                        missing = Some(why);
+                        Vec::new()
+                    }
+                    _ => {
+                        let why = format!("{what} has no uri (only buffer 0 may use the GLB chunk)");
+                        self.warnings.push(format!("{why}; what uses it is skipped"));
+                        missing = Some(why);
+                        Vec::new()
+                    }
                 },
-                gltf::buffer::Source::Uri(uri) => self.read_uri(uri, &format!("buffer {i}"))?,
+                gltf::buffer::Source::Uri(uri) => match self.sources.read(uri, Limit::Prefix(declared as u64), &what) {
+                    Ok((bytes, mime)) => {
+                        if let Some(m) = mime
+                            .filter(|m| !matches!(m.as_str(), "application/octet-stream" | "application/gltf-buffer"))
+                        {
+                            self.warnings.push(format!(
+                                "{what}: data URI media type {m:?} is not application/octet-stream or application/gltf-buffer"
+                            ));
+                        }
+                        if bytes.len() != declared {
+                            self.warnings.push(format!(
+                                "{what}: byteLength is {declared} but its data has {} bytes",
+                                bytes.len()
+                            ));
+                        }
+                        bytes
+                    }
+                    Err(Unread::NotFetched(msg)) => {
+                        self.warnings.push(format!("{msg}; what uses it is skipped"));
+                        missing = Some(msg);
+                        Vec::new()
+                    }
+                    Err(Unread::Refused(msg)) => return invalid(msg),
+                },
             };
-            if data.len() < buffer.length() && !data.is_empty() {
-                self.warnings.push(format!(
-                    "buffer {i}: byteLength is {} but only {} bytes are present",
-                    buffer.length(),
-                    data.len()
-                ));
+            if declared == 0 {
+                self.warnings.push(format!("{what}: byteLength is 0 (must be at least 1)"));
             }
+            // Bytes past byteLength are not part of the buffer.
+            data.truncate(declared);
             self.buffers.push(data);
+            self.absent.push(missing);
         }
         Ok(())
     }
 
-    fn read_uri(&self, uri: &str, what: &str) -> Result<Vec<u8>> {
-        if let Some(rest) = uri.strip_prefix("data:") {
-            let Some((_, payload)) = rest.split_once(";base64,") else {
-                return invalid(format!("{what}: data URI is not base64"));
-            };
-            return base64_decode(payload)
-                .ok_or_else(|| ImportError::Invalid(format!("{what}: data URI has invalid base64")));
+    fn read_uri(&self, uri: &str, limit: Limit, what: &str) -> Result<Vec<u8>> {
+        match self.sources.read(uri, limit, what) {
+            Ok((bytes, _)) => Ok(bytes),
+            Err(Unread::NotFetched(m) | Unread::Refused(m)) => invalid(m),
         }
-        if uri.contains("://") {
-            return invalid(format!("{what}: URI scheme of {uri:?} is not supported (only files and data URIs)"));
+    }
+
+    /// Refuses, before anything is allocated, a file whose accessors would decode into more
+    /// than [`MAX_DECODED_BYTES`], counting an accessor once per use.
+    fn check_decoded_total(&self) -> Result<()> {
+        let doc = self.doc;
+        let mut uses: Vec<(gltf::Accessor, String)> = Vec::new();
+        for m in doc.meshes() {
+            for p in m.primitives() {
+                let here = format!("mesh {} primitive {}", m.index(), p.index());
+                uses.extend(p.attributes().map(|(sem, a)| (a, format!("{} of {here}", sem.to_string()))));
+                uses.extend(p.indices().map(|a| (a, format!("indices of {here}"))));
+            }
         }
-        let Some(dir) = &self.base_dir else {
-            return invalid(format!("{what}: refers to external file {uri:?} but no folder was given"));
-        };
-        let path = dir.join(percent_decode(uri));
-        std::fs::read(&path).map_err(|e| ImportError::Invalid(format!("{what}: cannot read {}: {e}", path.display())))
+        for s in doc.skins() {
+            uses.extend(s.inverse_bind_matrices().map(|a| (a, format!("inverseBindMatrices of skin {}", s.index()))));
+        }
+        for a in doc.animations() {
+            for s in a.samplers() {
+                let here = format!("animation {} sampler {}", a.index(), s.index());
+                uses.push((s.input(), format!("input of {here}")));
+                uses.push((s.output(), format!("output of {here}")));
+            }
+        }
+        let mut total = 0u64;
+        for (acc, role) in uses {
+            if self.broken_accessors.contains_key(&acc.index()) {
+                continue;
+            }
+            total = total.saturating_add(decoded_size(&acc));
+            if total > MAX_DECODED_BYTES {
+                return invalid(format!(
+                    "accessor {} ({role}): the file's accessors would decode into more than {} MiB \
+                     (counting each use); refused",
+                    acc.index(),
+                    MAX_DECODED_BYTES >> 20
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Counts `bytes` against [`MAX_DECODED_BYTES`] before they are allocated.
+    fn charge(&self, bytes: u64, what: &str) -> Result<()> {
+        let total = self.decoded.get().saturating_add(bytes);
+        if total > MAX_DECODED_BYTES {
+            return invalid(format!(
+                "{what}: the file decodes into more than {} MiB in all; refused",
+                MAX_DECODED_BYTES >> 20
+            ));
+        }
+        self.decoded.set(total);
+        Ok(())
     }
 
     fn build(&mut self, name: &str) -> Result<Scene> {
@@ -288,16 +463,26 @@ impl<'a> Importer<'a> {
         Ok(nodes)
     }
 
-    /// All nodes parents-first (cycles refused) and the roots of the displayed scene.
+    /// The displayed scene's nodes parents-first, then the nodes outside it that its skins
+    /// need (their globals must be computed but they are not drawn), and the scene's roots.
+    /// The displayed scene is the default one, else scene 0, else every parentless node.
+    /// Cycles are refused.
     fn order_and_roots(&mut self, nodes: &[Node]) -> Result<(Vec<usize>, Vec<usize>)> {
-        let mut order = Vec::with_capacity(nodes.len());
-        let mut stack: Vec<usize> = (0..nodes.len()).rev().filter(|&i| nodes[i].parent.is_none()).collect();
-        while let Some(n) = stack.pop() {
-            order.push(n);
-            stack.extend(nodes[n].children.iter().rev());
-        }
-        if order.len() != nodes.len() {
-            let stuck = (0..nodes.len()).find(|i| !order.contains(i)).unwrap_or(0);
+        let parents_first = |starts: &[usize]| {
+            let mut order = Vec::with_capacity(nodes.len());
+            let mut stack: Vec<usize> = starts.iter().rev().copied().collect();
+            while let Some(n) = stack.pop() {
+                order.push(n);
+                stack.extend(nodes[n].children.iter().rev());
+            }
+            order
+        };
+        let all_roots: Vec<usize> = (0..nodes.len()).filter(|&i| nodes[i].parent.is_none()).collect();
+        let all = parents_first(&all_roots);
+        if all.len() != nodes.len() {
+            let mut seen = vec![false; nodes.len()];
+            all.iter().for_each(|&n| seen[n] = true);
+            let stuck = seen.iter().position(|s| !s).unwrap_or(0);
             return invalid(format!("node {stuck}: is part of a cycle in the node hierarchy"));
         }
         let scene = self.doc.default_scene().or_else(|| self.doc.scenes().next());
@@ -312,12 +497,31 @@ impl<'a> Importer<'a> {
                             n.index()
                         ));
                     }
-                    roots.push(n.index());
+                    if !roots.contains(&n.index()) {
+                        roots.push(n.index());
+                    }
                 }
                 roots
             }
-            None => (0..nodes.len()).filter(|&i| nodes[i].parent.is_none()).collect(),
+            None => all_roots,
         };
+        let mut order = parents_first(&roots);
+        // Joints (and their ancestors) that live outside the displayed scene still move the
+        // displayed meshes: keep them in the order, parents first, after the scene's own.
+        let mut needed = vec![false; nodes.len()];
+        order.iter().for_each(|&n| needed[n] = true);
+        let mut extra = vec![false; nodes.len()];
+        for &n in &order {
+            let Some(skin) = nodes[n].skin else { continue };
+            for j in self.doc.skins().nth(skin).into_iter().flat_map(|s| s.joints()) {
+                let mut at = Some(j.index());
+                while let Some(i) = at.filter(|&i| !needed[i] && !extra[i]) {
+                    extra[i] = true;
+                    at = nodes[i].parent;
+                }
+            }
+        }
+        order.extend(all.into_iter().filter(|&n| extra[n]));
         Ok((order, roots))
     }
 
@@ -395,17 +599,24 @@ impl<'a> Importer<'a> {
             let view = self.doc.views().nth(view.value()).ok_or("buffer view out of range")?;
             self.view_bytes(&view).map_err(|e| e.to_string())?.to_vec()
         } else if let Some(uri) = &json.uri {
-            self.read_uri(uri, &format!("image {index}")).map_err(|e| e.to_string())?
+            self.read_uri(uri, Limit::Whole(MAX_IMAGE_FILE_BYTES), &format!("image {index}"))
+                .map_err(|e| e.to_string())?
         } else {
             return Err("has neither uri nor bufferView".into());
         };
-        let mut reader =
-            image::ImageReader::new(std::io::Cursor::new(bytes)).with_guessed_format().map_err(|e| e.to_string())?;
-        let mut limits = image::Limits::default();
-        limits.max_image_width = Some(MAX_TEXTURE_SIDE);
-        limits.max_image_height = Some(MAX_TEXTURE_SIDE);
-        reader.limits(limits);
-        let img = reader.decode().map_err(|e| e.to_string())?.to_rgba8();
+        let reader = || -> std::result::Result<_, String> {
+            let mut r = image::ImageReader::new(std::io::Cursor::new(&bytes[..]))
+                .with_guessed_format()
+                .map_err(|e| e.to_string())?;
+            let mut limits = image::Limits::default();
+            limits.max_image_width = Some(MAX_TEXTURE_SIDE);
+            limits.max_image_height = Some(MAX_TEXTURE_SIDE);
+            r.limits(limits);
+            Ok(r)
+        };
+        let (w, h) = reader()?.into_dimensions().map_err(|e| e.to_string())?;
+        self.charge(w as u64 * h as u64 * 4, &format!("image {index}")).map_err(|e| e.to_string())?;
+        let img = reader()?.decode().map_err(|e| e.to_string())?.to_rgba8();
         Ok(Texture { width: img.width(), height: img.height(), rgba8: img.into_raw() })
     }
 
@@ -418,10 +629,17 @@ impl<'a> Importer<'a> {
                 None => vec![Mat4::IDENTITY; joints.len()],
                 Some(acc) => {
                     let what = format!("accessor {} (inverseBindMatrices of skin {i})", acc.index());
+                    self.usable(&acc, &what)?;
                     if acc.dimensions() != Dimensions::Mat4 || acc.data_type() != DataType::F32 {
                         return invalid(format!("{what}: must be MAT4 of FLOAT"));
                     }
-                    let m: Vec<[f32; 16]> = self.read_floats(&acc, &what)?;
+                    let m: Vec<[f32; 16]> = match self.read_floats(&acc, &what) {
+                        Err(ImportError::Unavailable(why)) => {
+                            self.warnings.push(format!("{what}: {why}; identity matrices used"));
+                            vec![Mat4::IDENTITY.to_cols_array(); joints.len()]
+                        }
+                        other => other?,
+                    };
                     if m.len() < joints.len() {
                         return invalid(format!("{what}: has {} matrices for {} joints", m.len(), joints.len()));
                     }
@@ -459,9 +677,13 @@ impl<'a> Importer<'a> {
             let mi = mesh.index();
             let mut prims = Vec::new();
             for p in mesh.primitives() {
-                match self.primitive(&p, mi, skin_of_mesh.get(&mi).copied())? {
-                    Some(prim) => prims.push(prim),
-                    None => continue,
+                match self.primitive(&p, mi, skin_of_mesh.get(&mi).copied()) {
+                    Ok(Some(prim)) => prims.push(prim),
+                    Ok(None) => {}
+                    Err(ImportError::Unavailable(why)) => {
+                        self.warnings.push(format!("mesh {mi} primitive {}: {why}; primitive skipped", p.index()))
+                    }
+                    Err(e) => return Err(e),
                 }
             }
             out.push(Mesh {
@@ -544,6 +766,15 @@ impl<'a> Importer<'a> {
                 if let Some(k) = v.iter().position(|v| !v.is_finite()) {
                     return invalid(format!("{what}: normal {k} is not finite"));
                 }
+                // Quantized normals (KHR_mesh_quantization) are only as unit as their bits allow:
+                // half a step of 1/127 per component for bytes.
+                let tolerance = if acc.data_type() == DataType::I8 { 0.01 } else { 1e-3 };
+                if let Some(k) = v.iter().position(|v| (v.length() - 1.0).abs() > tolerance) {
+                    self.warnings.push(format!(
+                        "{what}: normal {k} has length {:.4} (normals must be unit); normalized",
+                        v[k].length()
+                    ));
+                }
                 v.into_iter().map(|v| v.try_normalize().unwrap_or(Vec3::Y)).collect()
             }
             // Filled in below: the spec asks for flat normals, which need a vertex per corner.
@@ -580,6 +811,7 @@ impl<'a> Importer<'a> {
             let wwhat = attr(&wa, &format!("WEIGHTS_{set}"));
             same_count(&ja, &jwhat)?;
             same_count(&wa, &wwhat)?;
+            self.usable(&ja, &jwhat)?;
             if !matches!(ja.data_type(), DataType::U8 | DataType::U16) {
                 return invalid(format!(
                     "{jwhat}: joints must be UNSIGNED_BYTE or UNSIGNED_SHORT, not {:?}",
@@ -645,6 +877,13 @@ impl<'a> Importer<'a> {
                 // The gltf crate leaves channel targets unvalidated (and unwraps them), so
                 // check them on the JSON first.
                 let target = &doc.as_json().animations[ai].channels[ch.index()].target;
+                if self.nodeless_channels.contains(&(ai, ch.index())) {
+                    self.warnings.push(format!(
+                        "animation {ai} ({name}) channel {}: has no target node (an extension's target); channel skipped",
+                        ch.index()
+                    ));
+                    continue;
+                }
                 if target.node.value() >= node_count {
                     self.warnings.push(format!(
                         "animation {ai} ({name}) channel {}: target node {} does not exist; channel skipped",
@@ -732,7 +971,7 @@ impl<'a> Importer<'a> {
                 let v: Vec<[f32; 4]> = self.read_floats(&output, &out_what)?;
                 check_count(v.len())?;
                 let mut q = Vec::with_capacity(v.len());
-                let mut warned = false;
+                // Non-unit keys are reported by `checks`, for every sampler; here they are made unit.
                 for (k, r) in v.into_iter().enumerate() {
                     let r = Quat::from_array(r);
                     if !r.is_finite() {
@@ -746,11 +985,6 @@ impl<'a> Importer<'a> {
                     let len = r.length();
                     if len < 1e-6 {
                         return invalid(format!("{out_what}: rotation {k} is zero"));
-                    }
-                    if (len - 1.0).abs() > 1e-3 && !warned {
-                        // Reported once per sampler; every key is normalized.
-                        warned = true;
-                        self.warnings.push(format!("{out_what}: rotation {k} has length {len:.4}; normalized"));
                     }
                     q.push(r / len);
                 }
@@ -780,8 +1014,7 @@ impl<'a> Importer<'a> {
     /// buffer is then only a fallback, often without data).
     fn decode_meshopt(&mut self, root: &serde_json::Value) -> Result<()> {
         let views = ext::meshopt_views(root).map_err(ImportError::Invalid)?;
-        self.decoded = vec![None; self.doc.views().len()];
-        let mut total = 0usize;
+        self.meshopt_views = vec![None; self.doc.views().len()];
         for v in views {
             let here = format!("/bufferViews/{}/extensions/EXT_meshopt_compression", v.view);
             let data = self
@@ -797,15 +1030,10 @@ impl<'a> Importer<'a> {
                     data.len()
                 ))
             })?;
-            total = total.saturating_add(v.decoded_len().unwrap_or(usize::MAX));
-            if total > ext::MAX_DECODED_BYTES {
-                return invalid(format!(
-                    "{here}: the compressed views decode to more than {} bytes in all",
-                    ext::MAX_DECODED_BYTES
-                ));
-            }
+            // Decoded views count against the file's one cap, like every other decoded byte.
+            self.charge(v.decoded_len().map_or(u64::MAX, |n| n as u64), &here)?;
             let bytes = ext::decode_meshopt(&v, src).map_err(ImportError::Invalid)?;
-            if let Some(slot) = self.decoded.get_mut(v.view) {
+            if let Some(slot) = self.meshopt_views.get_mut(v.view) {
                 *slot = Some(bytes);
             }
         }
@@ -813,10 +1041,13 @@ impl<'a> Importer<'a> {
     }
 
     fn view_bytes(&self, view: &gltf::buffer::View) -> Result<&[u8]> {
-        if let Some(Some(bytes)) = self.decoded.get(view.index()) {
+        if let Some(Some(bytes)) = self.meshopt_views.get(view.index()) {
             return Ok(bytes);
         }
         let b = view.buffer().index();
+        if let Some(Some(why)) = self.absent.get(b) {
+            return Err(ImportError::Unavailable(format!("buffer view {}: {why}", view.index())));
+        }
         let data = self
             .buffers
             .get(b)
@@ -837,10 +1068,28 @@ impl<'a> Importer<'a> {
     /// Reads every component of an accessor as f64, applying glTF's normalization rules and
     /// sparse substitution. Element size, stride and range are checked against the view.
     fn read_components(&self, acc: &gltf::Accessor, what: &str, comps: usize) -> Result<Vec<f64>> {
+        self.usable(acc, what)?;
         let dims = acc.dimensions().multiplicity();
         if dims != comps {
             return invalid(format!("{what}: has {} components per element, expected {comps}", dims));
         }
+        self.charge(decoded_size(acc), what)?;
+        self.decode(acc, what, acc.normalized())
+    }
+
+    /// Refuses an accessor whose type or component type the file spells wrongly (kept as a
+    /// warning until something reads it).
+    fn usable(&self, acc: &gltf::Accessor, what: &str) -> Result<()> {
+        match self.broken_accessors.get(&acc.index()) {
+            Some(why) => invalid(format!("{what}: {why}")),
+            None => Ok(()),
+        }
+    }
+
+    /// Every component of `acc` as f64 (normalized to [0, 1] or [-1, 1] when `normalized`),
+    /// sparse substitution applied. Element size, stride and range are checked against the view.
+    fn decode(&self, acc: &gltf::Accessor, what: &str, normalized: bool) -> Result<Vec<f64>> {
+        let comps = acc.dimensions().multiplicity();
         let ty = acc.data_type();
         let csize = ty.size();
         let elem = csize * comps;
@@ -848,10 +1097,15 @@ impl<'a> Importer<'a> {
         let total = count
             .checked_mul(comps)
             .ok_or_else(|| ImportError::Invalid(format!("{what}: count {count} is too large")))?;
-        let normalized = acc.normalized();
+        // A view's fault is reported with the accessor (and its use) that reached it.
+        let in_what = |e: ImportError| match e {
+            ImportError::Unavailable(m) => ImportError::Unavailable(format!("{what}: {m}")),
+            ImportError::Invalid(m) => ImportError::Invalid(format!("{what}: {m}")),
+            other => other,
+        };
         let mut out = match acc.view() {
             Some(view) => {
-                let bytes = self.view_bytes(&view)?;
+                let bytes = self.view_bytes(&view).map_err(in_what)?;
                 let stride = view.stride().unwrap_or(elem);
                 if stride < elem {
                     return invalid(format!(
@@ -889,7 +1143,7 @@ impl<'a> Importer<'a> {
         if let Some(sparse) = acc.sparse() {
             let n = sparse.count();
             let iview = sparse.indices().view();
-            let ibytes = self.view_bytes(&iview)?;
+            let ibytes = self.view_bytes(&iview).map_err(in_what)?;
             let ity = match sparse.indices().index_type() {
                 gltf::accessor::sparse::IndexType::U8 => DataType::U8,
                 gltf::accessor::sparse::IndexType::U16 => DataType::U16,
@@ -897,7 +1151,7 @@ impl<'a> Importer<'a> {
             };
             let ioff = sparse.indices().offset();
             let vview = sparse.values().view();
-            let vbytes = self.view_bytes(&vview)?;
+            let vbytes = self.view_bytes(&vview).map_err(in_what)?;
             let voff = sparse.values().offset();
             let ineed = ioff.checked_add(n.saturating_mul(ity.size()));
             let vneed = voff.checked_add(n.saturating_mul(elem));
@@ -929,6 +1183,7 @@ impl<'a> Importer<'a> {
     }
 
     fn read_floats<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[f32; N]>> {
+        self.usable(acc, what)?;
         if acc.data_type() != DataType::F32 && !acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be FLOAT or normalized", acc.data_type()));
         }
@@ -937,6 +1192,7 @@ impl<'a> Importer<'a> {
     }
 
     fn read_uints<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[u32; N]>> {
+        self.usable(acc, what)?;
         if !matches!(acc.data_type(), DataType::U8 | DataType::U16 | DataType::U32) || acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be an unsigned integer", acc.data_type()));
         }
@@ -949,6 +1205,12 @@ impl<'a> Importer<'a> {
         let flat: Vec<[f32; 1]> = self.read_floats(acc, what)?;
         Ok(flat.into_iter().map(|[x]| x).collect())
     }
+}
+
+/// What reading `acc` costs against [`MAX_DECODED_BYTES`]: 4 bytes per component.
+fn decoded_size(acc: &gltf::Accessor) -> u64 {
+    let comps = acc.dimensions().multiplicity() as u64;
+    (acc.count() as u64).saturating_mul(comps).saturating_mul(4)
 }
 
 /// One component at the start of `b`; little-endian, normalized per glTF 2.0 §3.11.
@@ -999,70 +1261,9 @@ fn flat_shade(p: &mut Primitive) {
     p.indices = (0..corners.len() as u32).collect();
 }
 
-fn base64_decode(s: &str) -> Option<Vec<u8>> {
-    fn val(c: u8) -> Option<u32> {
-        Some(match c {
-            b'A'..=b'Z' => c - b'A',
-            b'a'..=b'z' => c - b'a' + 26,
-            b'0'..=b'9' => c - b'0' + 52,
-            b'+' | b'-' => 62,
-            b'/' | b'_' => 63,
-            _ => return None,
-        } as u32)
-    }
-    let bytes: Vec<u8> = s.bytes().filter(|c| !c.is_ascii_whitespace() && *c != b'=').collect();
-    let mut out = Vec::with_capacity(bytes.len() * 3 / 4);
-    for chunk in bytes.chunks(4) {
-        let mut acc = 0u32;
-        for (i, &c) in chunk.iter().enumerate() {
-            acc |= val(c)? << (18 - 6 * i);
-        }
-        match chunk.len() {
-            4 => out.extend_from_slice(&[(acc >> 16) as u8, (acc >> 8) as u8, acc as u8]),
-            3 => out.extend_from_slice(&[(acc >> 16) as u8, (acc >> 8) as u8]),
-            2 => out.push((acc >> 16) as u8),
-            _ => return None,
-        }
-    }
-    Some(out)
-}
-
-fn percent_decode(s: &str) -> String {
-    let b = s.as_bytes();
-    let mut out = Vec::with_capacity(b.len());
-    let mut i = 0;
-    while i < b.len() {
-        let hex = |c: u8| (c as char).to_digit(16);
-        if b[i] == b'%'
-            && i + 2 < b.len()
-            && let (Some(h), Some(l)) = (hex(b[i + 1]), hex(b[i + 2]))
-        {
-            out.push((h * 16 + l) as u8);
-            i += 3;
-            continue;
-        }
-        out.push(b[i]);
-        i += 1;
-    }
-    String::from_utf8_lossy(&out).into_owned()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_round_trips_known_values() {
-        assert_eq!(base64_decode("aGVsbG8=").unwrap(), b"hello");
-        assert_eq!(base64_decode("aGVsbG8hIQ==").unwrap(), b"hello!!");
-        assert!(base64_decode("a$bc").is_none());
-    }
-
-    #[test]
-    fn percent_decoding_handles_spaces() {
-        assert_eq!(percent_decode("my%20file.bin"), "my file.bin");
-        assert_eq!(percent_decode("100%"), "100%");
-    }
 
     #[test]
     fn json_pointer_from_path() {
