@@ -432,7 +432,12 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             };
             let mut model = load(&file, import)?;
             apply_pose(&mut model, &pose)?;
-            let posed = export::export_order(sinew::skin::posed_world_with(&model.scene, &model.globals, skinning));
+            let posed = export::export_order(sinew::skin::posed_world_morphed(
+                &model.scene,
+                &model.globals,
+                &model.morph,
+                skinning,
+            ));
             let comment = format!(
                 "sinew export of {} (skinning {}, world space)",
                 model.scene.name,

@@ -18,6 +18,9 @@ pub struct Model {
     pub local: Vec<Transform>,
     /// Global matrix of every node in the current pose.
     pub globals: Vec<Mat4>,
+    /// Morph target weights of every node in the current pose (empty for nodes whose mesh has
+    /// no targets): the mesh's defaults, then the clip's weight track where it has one.
+    pub morph: Vec<Vec<f32>>,
     /// World bounds of the rest pose and of the first clip over its length (what framing uses).
     pub bounds: Aabb,
     /// One sampling context per clip, so playback keeps its key cursors.
@@ -41,6 +44,7 @@ impl Model {
             local: pose::rest_pose(&scene),
             rest: pose::rest_pose(&scene),
             layer_poses: Vec::new(),
+            morph: Vec::new(),
             scene,
             path: None,
             globals: Vec::new(),
@@ -74,6 +78,38 @@ impl Model {
             sample::sample_clip(&self.scene.clips[c], time, &mut self.contexts[c], blend, &mut self.local);
         }
         pose::global_matrices(&self.scene, &self.local, &mut self.globals);
+        let layer = clip.map(|c| Layer { clip: c, time, weight: 1.0 });
+        self.pose_morph(layer.as_slice());
+    }
+
+    /// Morph weights for `layers`: each layer's weight track (or the mesh defaults where the
+    /// clip has none) weighted like the poses, the defaults filling what is left below 1.
+    fn pose_morph(&mut self, layers: &[Layer]) {
+        let scene = &self.scene;
+        self.morph.resize_with(scene.nodes.len(), Vec::new);
+        for (node, out) in self.morph.iter_mut().enumerate() {
+            out.clear();
+            let Some(mesh) = scene.nodes[node].mesh.and_then(|m| scene.meshes.get(m)) else { continue };
+            let defaults = &mesh.weights;
+            if defaults.is_empty() {
+                continue;
+            }
+            out.resize(defaults.len(), 0.0);
+            let mut tmp = defaults.clone();
+            let mut total = 0.0f32;
+            for l in layers.iter().filter(|l| l.weight > 0.0 && l.weight.is_finite()) {
+                let Some(clip) = scene.clips.get(l.clip) else { continue };
+                tmp.copy_from_slice(defaults);
+                sample::sample_weights(clip, l.time, &mut self.contexts[l.clip], node, &mut tmp);
+                out.iter_mut().zip(&tmp).for_each(|(o, w)| *o += l.weight * w);
+                total += l.weight;
+            }
+            if total > 1.0 {
+                out.iter_mut().for_each(|o| *o /= total);
+            } else {
+                out.iter_mut().zip(defaults).for_each(|(o, d)| *o += (1.0 - total) * d);
+            }
+        }
     }
 
     /// Poses the model from weighted clip layers (see [`crate::anim::blend`]): each layer's
@@ -92,6 +128,7 @@ impl Model {
             layers.iter().zip(&self.layer_poses).map(|(l, p)| (l.weight, p.as_slice())).collect();
         blend::blend_poses(&weighted, &self.rest, &mut self.local);
         pose::global_matrices(&self.scene, &self.local, &mut self.globals);
+        self.pose_morph(layers);
     }
 
     /// Finds a joint as (skin, index in its joints): by node name in any skin, else by index

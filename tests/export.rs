@@ -133,7 +133,7 @@ fn rigid_prop_follows_its_animated_parent() {
         nodes: vec![node("arm", None, vec![1], None), node("prop", Some(0), vec![], Some(0))],
         roots: vec![0],
         order: vec![0, 1],
-        meshes: vec![Mesh { name: "prop".into(), primitives: vec![prim] }],
+        meshes: vec![Mesh { name: "prop".into(), primitives: vec![prim], ..Default::default() }],
         clips: vec![Clip {
             name: "slide".into(),
             duration: 1.0,

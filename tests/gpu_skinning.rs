@@ -146,7 +146,7 @@ fn many_joint_scene(joints: usize) -> Scene {
         nodes,
         roots: (0..=joints).collect(),
         order: (0..=joints).collect(),
-        meshes: vec![Mesh { name: "quads".into(), primitives: vec![prim] }],
+        meshes: vec![Mesh { name: "quads".into(), primitives: vec![prim], ..Default::default() }],
         skins: vec![Skin {
             name: "big".into(),
             joints: (1..=joints).collect(),
@@ -168,7 +168,7 @@ fn cpu_static_copy(model: &Model, skinning: Skinning) -> Model {
         prim.normals = pp.normals.clone();
         prim.joints.clear();
         prim.weights.clear();
-        meshes.push(Mesh { name: format!("cpu {i}"), primitives: vec![prim] });
+        meshes.push(Mesh { name: format!("cpu {i}"), primitives: vec![prim], ..Default::default() });
         nodes.push(Node {
             name: format!("cpu {i}"),
             parent: None,

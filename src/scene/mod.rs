@@ -61,11 +61,30 @@ impl Node {
     }
 }
 
-/// A mesh: a list of triangle primitives.
+/// A mesh: a list of triangle primitives, and the default weights and names of their morph
+/// targets (every primitive of a mesh has the same targets).
 #[derive(Clone, Debug, Default)]
 pub struct Mesh {
     pub name: String,
     pub primitives: Vec<Primitive>,
+    /// `mesh.weights`, one per target (zeros when the file gives none).
+    pub weights: Vec<f32>,
+    /// `mesh.extras.targetNames` when the file has them.
+    pub target_names: Vec<String>,
+}
+
+impl Mesh {
+    /// Morph targets per primitive.
+    pub fn target_count(&self) -> usize {
+        self.primitives.iter().map(|p| p.targets.len()).max().unwrap_or(0)
+    }
+}
+
+/// One morph target of a primitive: per-vertex deltas, each empty when the target has none.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MorphTarget {
+    pub positions: Vec<Vec3>,
+    pub normals: Vec<Vec3>,
 }
 
 /// Triangle geometry with per-vertex attributes, all arrays the same length as `positions`.
@@ -81,6 +100,8 @@ pub struct Primitive {
     /// Triangle list indices (always present; generated when the file has none).
     pub indices: Vec<u32>,
     pub material: Option<usize>,
+    /// Morph targets (applied before skinning: glTF 2.0 §3.7.2.2).
+    pub targets: Vec<MorphTarget>,
 }
 
 impl Primitive {

@@ -88,13 +88,52 @@ pub struct PosedPrimitive {
 }
 
 /// Every primitive of every mesh node in the displayed scene, skinned with LBS and placed in
-/// world space, in glTF order (node order, then primitive order).
+/// world space, in glTF order (node order, then primitive order); morph targets at the
+/// meshes' default weights.
 pub fn posed_world(scene: &Scene, globals: &[Mat4]) -> Vec<PosedPrimitive> {
     posed_world_with(scene, globals, Skinning::Lbs)
 }
 
 /// [`posed_world`] with the given skinning method.
 pub fn posed_world_with(scene: &Scene, globals: &[Mat4], skinning: Skinning) -> Vec<PosedPrimitive> {
+    posed_world_morphed(scene, globals, &[], skinning)
+}
+
+/// A primitive with its morph targets applied at `weights`: p + Σ wₜ·Δpₜ, and normals
+/// n + Σ wₜ·Δnₜ renormalized. None when no target has a weight (use the primitive as it is).
+pub fn morphed(prim: &Primitive, weights: &[f32]) -> Option<Primitive> {
+    let live: Vec<(f32, &crate::scene::MorphTarget)> =
+        weights.iter().zip(&prim.targets).filter(|(w, _)| **w != 0.0 && w.is_finite()).map(|(w, t)| (*w, t)).collect();
+    if live.is_empty() {
+        return None;
+    }
+    let mut out = prim.clone();
+    for (w, t) in &live {
+        if t.positions.len() == out.positions.len() {
+            out.positions.iter_mut().zip(&t.positions).for_each(|(p, d)| *p += *w * *d);
+        }
+        if t.normals.len() == out.normals.len() {
+            out.normals.iter_mut().zip(&t.normals).for_each(|(n, d)| *n += *w * *d);
+        }
+    }
+    let had_normal_deltas = live.iter().any(|(_, t)| !t.normals.is_empty());
+    if had_normal_deltas {
+        for (n, n0) in out.normals.iter_mut().zip(&prim.normals) {
+            *n = n.try_normalize().unwrap_or(*n0);
+        }
+    }
+    Some(out)
+}
+
+/// [`posed_world_with`] with morph weights per node (`morph[node]`, as [`crate::model::Model`]
+/// keeps them); a node without an entry uses its mesh's default weights. Morphing comes before
+/// skinning, as glTF 2.0 implies.
+pub fn posed_world_morphed(
+    scene: &Scene,
+    globals: &[Mat4],
+    morph: &[Vec<f32>],
+    skinning: Skinning,
+) -> Vec<PosedPrimitive> {
     let mut out = Vec::new();
     let mut palette = Vec::new();
     let mut joints = Vec::new();
@@ -110,7 +149,10 @@ pub fn posed_world_with(scene: &Scene, globals: &[Mat4], skinning: Skinning) -> 
         if skinning == Skinning::Dqs {
             joint_dqs(&palette, &mut joints);
         }
+        let weights = morph.get(node).filter(|w| !w.is_empty()).unwrap_or(&scene.meshes[mesh].weights);
         for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
+            let target_pose = morphed(prim, weights);
+            let prim = target_pose.as_ref().unwrap_or(prim);
             let (mut p, mut nr) = (Vec::new(), Vec::new());
             match skinning {
                 Skinning::Lbs => lbs(prim, &palette, &mut p, &mut nr),

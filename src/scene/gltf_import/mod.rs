@@ -21,7 +21,7 @@ use std::path::Path;
 use glam::{Mat4, Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
 
-use super::{Material, Mesh, Node, Primitive, Scene, Skin, Texture, Transform, ext};
+use super::{Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Texture, Transform, ext};
 use crate::anim::{Clip, Interpolation, Keys, Property, Track};
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
@@ -686,9 +686,25 @@ impl<'a> Importer<'a> {
                     Err(e) => return Err(e),
                 }
             }
+            let targets = prims.iter().map(|p| p.targets.len()).max().unwrap_or(0);
+            let mut weights: Vec<f32> = mesh.weights().map(<[f32]>::to_vec).unwrap_or_default();
+            weights.resize(targets, 0.0);
+            weights.iter_mut().filter(|w| !w.is_finite()).for_each(|w| *w = 0.0);
+            // extras.targetNames: the de facto convention (Blender, three.js) for target names.
+            let target_names = mesh
+                .extras()
+                .as_ref()
+                .and_then(|raw| serde_json::from_str::<serde_json::Value>(raw.get()).ok())
+                .and_then(|v| {
+                    let names = v.get("targetNames")?.as_array()?;
+                    names.iter().map(|n| n.as_str().map(str::to_string)).collect::<Option<Vec<_>>>()
+                })
+                .unwrap_or_default();
             out.push(Mesh {
                 name: mesh.name().map(str::to_string).unwrap_or_else(|| format!("mesh {mi}")),
                 primitives: prims,
+                weights,
+                target_names,
             });
         }
         Ok(out)
@@ -858,8 +874,26 @@ impl<'a> Importer<'a> {
             weights.clear();
         }
 
+        // Morph targets: POSITION and NORMAL deltas (quantized ones allowed, as for POSITION).
+        let mut targets = Vec::new();
+        for (t, target) in p.morph_targets().enumerate() {
+            let read = |acc: Option<gltf::Accessor>, name: &str| -> Result<Vec<Vec3>> {
+                let Some(acc) = acc else { return Ok(Vec::new()) };
+                let what = attr(&acc, &format!("{name} of morph target {t}"));
+                same_count(&acc, &what)?;
+                let v: Vec<Vec3> = self.read_attribute::<3>(&acc, &what)?.into_iter().map(Vec3::from).collect();
+                if let Some(k) = v.iter().position(|d| !d.is_finite()) {
+                    return invalid(format!("{what}: delta {k} is not finite"));
+                }
+                Ok(v)
+            };
+            let positions = read(target.positions(), "POSITION")?;
+            // Flat-shaded primitives get their normals from the faces, so normal deltas go.
+            let normals = if flat { Vec::new() } else { read(target.normals(), "NORMAL")? };
+            targets.push(MorphTarget { positions, normals });
+        }
         let material = p.material().index();
-        let mut prim = Primitive { positions, normals, uvs, joints, weights, indices, material };
+        let mut prim = Primitive { positions, normals, uvs, joints, weights, indices, material, targets };
         if flat {
             flat_shade(&mut prim);
         }
@@ -1174,6 +1208,8 @@ impl<'a> Importer<'a> {
     /// A POSITION or TEXCOORD attribute: floats, or with KHR_mesh_quantization also plain
     /// (not normalized) integers, taken at their value.
     fn read_attribute<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[f32; N]>> {
+        // An accessor of no glTF type must be refused before its type is asked for.
+        self.usable(acc, what)?;
         let int = matches!(acc.data_type(), DataType::I8 | DataType::U8 | DataType::I16 | DataType::U16);
         if self.quantized && int && !acc.normalized() {
             let flat = self.read_components(acc, what, N)?;
@@ -1252,6 +1288,11 @@ fn flat_shade(p: &mut Primitive) {
         })
         .collect();
     p.uvs = corners.iter().map(|&i| p.uvs[i as usize]).collect();
+    for t in &mut p.targets {
+        if !t.positions.is_empty() {
+            t.positions = corners.iter().map(|&i| t.positions[i as usize]).collect();
+        }
+    }
     if !p.joints.is_empty() {
         p.joints = corners.iter().map(|&i| p.joints[i as usize]).collect();
         p.weights = corners.iter().map(|&i| p.weights[i as usize]).collect();
