@@ -7,6 +7,7 @@
 #   shot-yaw                     a horizontal drag right from the 3D view's centre
 #   shot-reset                   R: back to the starting camera
 #   shot-pitch                   R, then a vertical drag down from the centre
+#   shot-dragging, shot-shift-yaw R, then a Shift-drag diagonally (mid-drag, then released)
 #   shot-panel-drag              R, then a drag that starts on the left panel
 #   shot-help-on, shot-help-off  H shows the help overlay, ? hides it
 #   shot-after-p                 after P, which saves sinew-*.png (the 3D view) into OUT_DIR
@@ -74,6 +75,14 @@ xdotool key r
 shot reset
 drag "$cx" "$cy" "$cx" $((cy + 100))
 shot pitch
+xdotool key r
+# Shift-drag diagonally: the turn stays about the vertical axis. A shot mid-drag shows the
+# arcball circle and the drag arc.
+xdotool keydown shift mousemove "$cx" "$cy" mousedown 1
+for k in 1 2 3 4 5 6; do xdotool mousemove $((cx + 120 * k / 6)) $((cy + 45 * k / 6)); sleep 0.05; done
+shot dragging 1.0
+xdotool mouseup 1 keyup shift
+shot shift-yaw
 xdotool key r
 # From an empty part of the left panel (below its controls) into the 3D view.
 drag 40 $((vy + vh - 40)) $((cx + 120)) "$cy"

@@ -86,6 +86,8 @@ struct App {
     refresh: bool,
     /// `P` was pressed: save the next frame's 3D view.
     screenshot: bool,
+    /// Shift is held: rotation drags turn about one screen axis.
+    shift: bool,
     /// Whether the help overlay was shown last frame (its rows are logged when it opens).
     help_logged: bool,
 }
@@ -146,6 +148,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         next_frame: Some(Instant::now()),
         refresh: false,
         screenshot: false,
+        shift: false,
         help_logged: false,
     };
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
@@ -258,6 +261,15 @@ impl App {
             let from = self.model.scene.clips.get(f.from).map_or(0.0, |c| c.duration);
             self.playback.advance_crossfade(dt.min(0.1), from);
         }
+        // The arcball and the drag arc while rotating (Shoemake draws both), in pixels.
+        let arcball = {
+            let (m, vp) = self.view_mouse();
+            let r = split_rects(self.view_rect, self.panel.skinning)
+                .into_iter()
+                .find(|r| contains(*r, self.mouse))
+                .unwrap_or(split_rects(self.view_rect, self.panel.skinning)[0]);
+            self.camera.drag_points(m, vp, self.shift).map(|(a, b)| (r, crate::camera::drag_arc(a, b, 24)))
+        };
         let Some(g) = &mut self.gfx else { return };
         if g.config.width == 0 || g.config.height == 0 {
             return;
@@ -323,6 +335,14 @@ impl App {
             ui::metaballs_panel(ui, mb_panel, slice);
             ui_free = ui.available_rect_before_wrap();
             help = ui::help::help_overlay(ui.ctx(), &mut panel.show_help);
+            if let Some(([x, y, w, h], arc)) = &arcball {
+                let ppp = ui.ctx().pixels_per_point();
+                let (c, s) = (egui::pos2((x + w * 0.5) / ppp, (y + h * 0.5) / ppp), w.min(*h) * 0.5 / ppp);
+                let painter = ui.painter();
+                painter.circle_stroke(c, s, egui::Stroke::new(1.5, egui::Color32::from_white_alpha(90)));
+                let pts: Vec<egui::Pos2> = arc.iter().map(|p| egui::pos2(c.x + p.x * s, c.y - p.y * s)).collect();
+                painter.add(egui::Shape::line(pts, egui::Stroke::new(2.5, egui::Color32::from_rgb(255, 190, 60))));
+            }
             let ppp = ui.ctx().pixels_per_point();
             if panel.skinning == SkinningMode::Split {
                 let r = split_rects(rect_px(ui_free, ppp), SkinningMode::Split);
@@ -654,7 +674,7 @@ impl ApplicationHandler for App {
                 self.mouse = Vec2::new(position.x as f32, position.y as f32);
                 if self.camera.is_dragging() {
                     let (m, vp) = self.view_mouse();
-                    self.camera.drag_to(m, vp);
+                    self.camera.drag_to_constrained(m, vp, self.shift);
                 }
             }
             WindowEvent::MouseInput { state, button, .. } => match state {
@@ -733,6 +753,7 @@ impl ApplicationHandler for App {
                     Action::Help => self.panel.show_help ^= true,
                 }
             }
+            WindowEvent::ModifiersChanged(m) => self.shift = m.state().shift_key(),
             WindowEvent::DroppedFile(path) => self.open(path),
             WindowEvent::RedrawRequested => self.draw(),
             _ => {}

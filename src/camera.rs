@@ -86,6 +86,19 @@ pub fn sphere_point(mouse: Vec2, viewport: Vec2) -> Vec3 {
     }
 }
 
+/// The screen axis a constrained drag turns about (camera space): +Y for a mostly horizontal
+/// mouse movement, +X otherwise.
+pub fn constraint_axis(delta: Vec2) -> Vec3 {
+    if delta.x.abs() >= delta.y.abs() { Vec3::Y } else { Vec3::X }
+}
+
+/// Points of the drag arc from `a` to `b` on the arcball (camera space, unit), for drawing:
+/// `n + 1` points along the great circle.
+pub fn drag_arc(a: Vec3, b: Vec3, n: usize) -> Vec<Vec3> {
+    let q = Quat::from_rotation_arc(a, b);
+    (0..=n).map(|k| Quat::IDENTITY.slerp(q, k as f32 / n.max(1) as f32) * a).collect()
+}
+
 /// Shoemake's drag quaternion `[p₁ × p₂, p₁ · p₂]` between two unit sphere points.
 pub fn drag_rotation(p1: Vec3, p2: Vec3) -> Quat {
     let c = p1.cross(p2);
@@ -202,12 +215,39 @@ impl Camera {
         self.drag.is_some()
     }
 
+    /// The two arcball points of a rotation drag to `mouse` (camera space), constrained to one
+    /// screen axis with `constrain`; None outside a rotation drag.
+    pub fn drag_points(&self, mouse: Vec2, viewport: Vec2, constrain: bool) -> Option<(Vec3, Vec3)> {
+        let d = self.drag.filter(|d| d.kind == DragKind::Rotate)?;
+        let (p1, p2) = (sphere_point(d.start_mouse, viewport), sphere_point(mouse, viewport));
+        if !constrain {
+            return Some((p1, p2));
+        }
+        let axis = constraint_axis(mouse - d.start_mouse);
+        let flat = |p: Vec3| (p - axis * p.dot(axis)).try_normalize();
+        Some(flat(p1).zip(flat(p2)).unwrap_or((Vec3::Z, Vec3::Z)))
+    }
+
+    /// Where a rotation drag started (view pixels), for drawing the arcball.
+    pub fn rotate_drag_start(&self) -> Option<Vec2> {
+        self.drag.filter(|d| d.kind == DragKind::Rotate).map(|d| d.start_mouse)
+    }
+
     /// Updates the camera for the mouse at `mouse` during a drag.
     pub fn drag_to(&mut self, mouse: Vec2, viewport: Vec2) {
+        self.drag_to_constrained(mouse, viewport, false);
+    }
+
+    /// [`Camera::drag_to`]; with `constrain` (Shift) a rotation turns about one screen axis
+    /// only: the vertical one for a mostly horizontal drag, else the horizontal one. Both
+    /// sphere points are projected onto the plane across that axis first (Shoemake's
+    /// constrained arcball), so the turn is exactly about it.
+    pub fn drag_to_constrained(&mut self, mouse: Vec2, viewport: Vec2, constrain: bool) {
         let Some(d) = self.drag else { return };
         match d.kind {
             DragKind::Rotate => {
-                let q = drag_rotation(sphere_point(d.start_mouse, viewport), sphere_point(mouse, viewport));
+                let (p1, p2) = self.drag_points(mouse, viewport, constrain).unwrap_or((Vec3::Z, Vec3::Z));
+                let q = drag_rotation(p1, p2);
                 self.rotation = (d.start_rotation * q.conjugate()).normalize();
             }
             DragKind::Pan => {

@@ -79,8 +79,13 @@ fn parse_log(log: &str) -> WindowLog {
 /// here from Shoemake's paper rather than taken from `sinew::camera`: both points go onto the
 /// unit sphere that fills the view's shorter side, and the turn is q = [p₁ × p₂, p₁ · p₂]
 /// (twice the arc between them). The surface point under the cursor follows the cursor, so
-/// the camera (camera-to-world rotation R) turns the other way: R' = R · q⁻¹.
-fn predicted_turn(a: (f32, f32), b: (f32, f32), (w, h): (f32, f32)) -> Quat {
+/// the camera (camera-to-world rotation R) turns the other way: R' = R · q⁻¹. With an `axis`
+/// (a Shift-drag) both points are first projected onto the plane across it.
+fn predicted_turn(a: (f32, f32), b: (f32, f32), size: (f32, f32)) -> Quat {
+    predicted_turn_about(a, b, size, None)
+}
+
+fn predicted_turn_about(a: (f32, f32), b: (f32, f32), (w, h): (f32, f32), axis: Option<Vec3>) -> Quat {
     let on_sphere = |(x, y): (f32, f32)| {
         let s = w.min(h);
         let (u, v) = ((2.0 * x - w) / s, (h - 2.0 * y) / s);
@@ -88,7 +93,11 @@ fn predicted_turn(a: (f32, f32), b: (f32, f32), (w, h): (f32, f32)) -> Quat {
         assert!(r2 < 1.0, "the test's drags stay inside the arcball");
         Vec3::new(u, v, (1.0 - r2).sqrt())
     };
-    let (p1, p2) = (on_sphere(a), on_sphere(b));
+    let (mut p1, mut p2) = (on_sphere(a), on_sphere(b));
+    if let Some(axis) = axis {
+        p1 = (p1 - axis * p1.dot(axis)).normalize();
+        p2 = (p2 - axis * p2.dot(axis)).normalize();
+    }
     let c = p1.cross(p2);
     Quat::from_xyzw(c.x, c.y, c.z, p1.dot(p2)).normalize()
 }
@@ -107,6 +116,10 @@ fn mismatch(shot: &image::RgbImage, view: [u32; 4], render: &image::RgbaImage) -
         }
     }
     bad as f64 / (w * h) as f64
+}
+
+fn view_pixels_of(img: &image::RgbImage, [x0, y0, w, h]: [u32; 4], test: impl Fn(&[u8; 3]) -> bool) -> usize {
+    (y0..y0 + h).flat_map(|y| (x0..x0 + w).map(move |x| (x, y))).filter(|&(x, y)| test(&img.get_pixel(x, y).0)).count()
 }
 
 fn view_changes(a: &image::RgbImage, b: &image::RgbImage, [x0, y0, w, h]: [u32; 4]) -> usize {
@@ -176,7 +189,11 @@ fn window_drags_turn_the_model_as_the_arcball_predicts() {
         ("yaw", "a horizontal drag to the right", (centre.0 + 120.0, centre.1)),
         ("pitch", "a vertical drag down", (centre.0, centre.1 + 100.0)),
     ];
-    assert_eq!(wl.drags.len(), 2, "exactly the two drags in the 3D view turn the camera (not the one from the panel)");
+    assert_eq!(
+        wl.drags.len(),
+        3,
+        "exactly the three drags in the 3D view turn the camera (not the one from the panel)"
+    );
     for (k, (name, what, end)) in cases.into_iter().enumerate() {
         let q = predicted_turn(centre, end, size);
         let (axis, angle) = q.to_axis_angle();
@@ -205,6 +222,29 @@ fn window_drags_turn_the_model_as_the_arcball_predicts() {
         assert!(m_expected < 0.002, "{what}: the window differs from the predicted view by {:.2}%", m_expected * 100.0);
         assert!(m_opposite > 0.03 && m_none > 0.03, "{what}: the turn is too small to tell its direction");
     }
+    // A Shift-drag down and to the right turns about the vertical axis only: the picture is the
+    // pure yaw of the constrained points, not the free turn of the same drag.
+    let end = (centre.0 + 120.0, centre.1 + 45.0);
+    let q = predicted_turn_about(centre, end, size, Some(Vec3::Y));
+    let free = predicted_turn(centre, end, size);
+    let (expected, unconstrained) =
+        ((home.rotation * q.inverse()).normalize(), (home.rotation * free.inverse()).normalize());
+    assert!(wl.drags[2].dot(expected).abs() > 0.9999, "Shift-drag: camera {:?}, expected {expected:?}", wl.drags[2]);
+    let after = shot("shift-yaw");
+    let (m_axis, m_free) = (mismatch(&after, view, &render(expected)), mismatch(&after, view, &render(unconstrained)));
+    eprintln!(
+        "window test: Shift-drag (turn {:.1}° about Y): {:.2}% off the one-axis view, {:.2}% off the free turn",
+        q.to_axis_angle().1.to_degrees(),
+        m_axis * 100.0,
+        m_free * 100.0
+    );
+    assert!(m_axis < 0.002 && m_free > 0.02, "the Shift-drag is not a turn about the vertical axis");
+    // Mid-drag the arcball circle and the drag arc (orange) are drawn over the view.
+    let arc = view_pixels_of(&shot("dragging"), view, |p| p[0] > 230 && (170..210).contains(&p[1]) && p[2] < 90);
+    eprintln!("window test: {arc} px of the drag arc drawn mid-drag");
+    assert!(arc > 60, "no drag arc while dragging ({arc} px)");
+    assert_eq!(view_pixels_of(&paused, view, |p| p[0] > 230 && (170..210).contains(&p[1]) && p[2] < 90), 0);
+
     // R returned to the starting camera; a drag that starts on the panel left it there.
     for name in ["reset", "panel-drag"] {
         let changed = view_changes(&paused, &shot(name), view);
