@@ -24,6 +24,7 @@ use crate::render::{
 use crate::skeleton::{self, JointMarker};
 use crate::ui::{self, ClipInfo, MetaballPanel, PanelState};
 use crate::view::{self, SceneMode, SkinningMode};
+use crate::watch::FileWatch;
 
 /// Everything that exists only while a window does.
 struct Gfx {
@@ -88,6 +89,9 @@ struct App {
     screenshot: bool,
     /// Shift is held: rotation drags turn about one screen axis.
     shift: bool,
+    /// The open file, polled for changes while the panel's "watch" is on.
+    watch: Option<FileWatch>,
+    import: crate::scene::ImportOptions,
     /// Whether the help overlay was shown last frame (its rows are logged when it opens).
     help_logged: bool,
 }
@@ -107,6 +111,10 @@ fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
 pub struct ViewerOptions {
     /// What the 3D view shows first.
     pub scene: SceneMode,
+    /// Reload the file when it changes on disk (`--watch`).
+    pub watch: bool,
+    /// What opened and reloaded files may read.
+    pub import: crate::scene::ImportOptions,
 }
 
 /// Opens the viewer on `model` and runs until the window closes.
@@ -149,8 +157,13 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         refresh: false,
         screenshot: false,
         shift: false,
+        watch: None,
+        import: options.import,
         help_logged: false,
     };
+    app.panel.watch = options.watch;
+    app.panel.can_watch = app.model.path.is_some();
+    app.sync_watch();
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {
         Some(e) => Err(e),
@@ -221,21 +234,64 @@ impl App {
         Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer, cpu_mesh, gpu_mesh, mc_gpu })
     }
 
+    /// Starts or stops polling the open file as the panel's "watch" says.
+    fn sync_watch(&mut self) {
+        let path = self.model.path.clone().filter(|_| self.panel.watch);
+        if self.watch.as_ref().map(|w| &w.path) != path.as_ref() {
+            self.watch = path.map(FileWatch::new);
+        }
+    }
+
+    /// `--watch`: the file changed on disk. Reload it keeping the camera, clip, time and
+    /// skinning mode; a refused reload shows the banner and keeps the last good model.
+    fn reload(&mut self) {
+        let Some(path) = self.model.path.clone() else { return };
+        match Model::load_with(&path, self.import) {
+            Ok(model) => {
+                let mut playback = self.playback.clone();
+                let clips = model.scene.clips.len();
+                playback.clip = playback.clip.filter(|&c| c < clips).or((clips > 0).then_some(0));
+                if let Some(d) = playback.clip.map(|c| model.scene.clips[c].duration) {
+                    playback.time = playback.time.clamp(0.0, d);
+                }
+                playback.crossfade = None;
+                playback.layers.retain(|&(c, _)| c < clips);
+                self.install(model);
+                self.playback = playback;
+                eprintln!("sinew: reloaded {}", path.display());
+            }
+            Err(e) => {
+                eprintln!("sinew: refused reload of {}: {e}", path.display());
+                self.panel.banner = Some(format!("{}: {e}", path.display()));
+            }
+        }
+        self.refresh = true;
+    }
+
+    /// Puts `model` on screen in place of the current one (the camera is left alone).
+    fn install(&mut self, model: Model) {
+        self.model = model;
+        self.clip_infos = self.model.scene.clips.iter().map(ClipInfo::new).collect();
+        self.panel.summary = self.model.scene.summary();
+        self.panel.joints = joint_list(&self.model);
+        self.panel.weight_joint = (0, 0);
+        self.panel.banner = None;
+        self.panel.can_watch = self.model.path.is_some();
+        if let Some(g) = &mut self.gfx {
+            g.renderer.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
+            g.window.set_title(&format!("sinew — {}", self.model.scene.name));
+        }
+        self.sync_watch();
+    }
+
     /// Loads `path`; on failure the current model stays and the banner explains why.
     fn open(&mut self, path: PathBuf) {
-        match Model::load(&path) {
+        match Model::load_with(&path, self.import) {
             Ok(model) => {
-                self.model = model;
+                self.install(model);
                 self.playback =
                     Playback { blend: self.playback.blend, ..Playback::for_clip_count(self.model.scene.clips.len()) };
-                self.clip_infos = self.model.scene.clips.iter().map(ClipInfo::new).collect();
-                self.panel.summary = self.model.scene.summary();
-                self.panel.joints = joint_list(&self.model);
-                self.panel.weight_joint = (0, 0);
-                self.panel.banner = None;
                 if let Some(g) = &mut self.gfx {
-                    g.renderer.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
-                    g.window.set_title(&format!("sinew — {}", self.model.scene.name));
                     self.framed_mode = self.mb_panel.scene;
                     let bounds = view::view_bounds(self.framed_mode, &self.model.bounds);
                     g.renderer.set_grid(&g.gpu, &bounds);
@@ -761,9 +817,19 @@ impl ApplicationHandler for App {
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
-        // A paused, untouched viewer sleeps: frames come only while something moves.
+        self.sync_watch();
+        if self.watch.as_mut().is_some_and(|w| w.poll(Instant::now())) {
+            self.reload();
+            self.next_frame = Some(Instant::now());
+        }
+        // A paused, untouched viewer sleeps: frames come only while something moves (and a
+        // watched file is looked at a few times a second).
         let Some(g) = &self.gfx else { return };
-        match self.next_frame {
+        let next = match (self.next_frame, self.watch.as_ref().map(FileWatch::next_poll)) {
+            (Some(f), Some(w)) => Some(f.min(w)),
+            (f, w) => f.or(w),
+        };
+        match next {
             Some(t) if t <= Instant::now() => {
                 g.window.request_redraw();
                 event_loop.set_control_flow(ControlFlow::Wait);

@@ -21,3 +21,4 @@ pub mod skeleton;
 pub mod skin;
 pub mod ui;
 pub mod view;
+pub mod watch;

@@ -25,6 +25,9 @@ struct Cli {
     /// Let the model's buffer and image URIs name files outside its folder (never devices).
     #[arg(long, global = true)]
     allow_outside_files: bool,
+    /// Reload FILE when it changes on disk (the camera, clip, time and skinning mode stay).
+    #[arg(long, requires = "file")]
+    watch: bool,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -364,7 +367,8 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 Some(f) => load(f, import)?,
                 None => default_model()?,
             };
-            sinew::app::run(model, sinew::app::ViewerOptions { scene: cli.scene }).map_err(|e| {
+            let options = sinew::app::ViewerOptions { scene: cli.scene, watch: cli.watch, import };
+            sinew::app::run(model, options).map_err(|e| {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)
             })

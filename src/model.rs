@@ -32,7 +32,12 @@ pub struct Model {
 
 impl Model {
     pub fn load(path: &Path) -> Result<Self, ImportError> {
-        let scene = scene::import_file(path)?;
+        Self::load_with(path, scene::ImportOptions::default())
+    }
+
+    /// [`Model::load`] with import options (what else the file may read).
+    pub fn load_with(path: &Path, options: scene::ImportOptions) -> Result<Self, ImportError> {
+        let scene = scene::import_file_with(path, options)?;
         let mut m = Self::from_scene(scene);
         m.path = Some(path.to_path_buf());
         Ok(m)

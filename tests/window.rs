@@ -388,3 +388,46 @@ fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
     assert!(cuts.iter().any(|c| *c != cuts[0]), "the z slider does not move the slice");
     assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
 }
+
+#[test]
+fn watch_reloads_a_changed_file_and_keeps_the_last_good_one() {
+    let (first, second) = (common::asset(sinew::assets::DEFAULT_MODEL), common::asset(sinew::assets::TWIST_MODEL));
+    let Some((out, log)) =
+        run_window_script("window_watch.sh", "window-watch", &[first.to_str().unwrap(), second.to_str().unwrap()])
+    else {
+        return;
+    };
+    let shot = |name: &str| image::open(out.join(format!("watch-{name}.png"))).unwrap().to_rgb8();
+    let (a, b, c) = (shot("a"), shot("b"), shot("c"));
+    let wl = parse_log(&log);
+    let view = wl.view;
+    assert!(log.contains("sinew: reloaded") && log.contains("sinew: refused reload"), "viewer log: {log}");
+    assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
+    // The new model is on screen, from the camera the first one had (a reload keeps the view),
+    // at the paused time (clamped to its clip): the headless render of exactly that.
+    let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
+    let old = sinew::model::Model::load(&first).unwrap();
+    let mut new = sinew::model::Model::load(&second).unwrap();
+    let t = wl.time.min(new.scene.clips[0].duration);
+    new.pose_at(Some(0), t, sinew::anim::sample::RotationBlend::Slerp);
+    let opts = sinew::headless::RenderOptions { width: view[2], height: view[3], ..Default::default() };
+    let camera = opts.camera(&old);
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, &new.scene, &new.bounds);
+    let want = sinew::headless::render_with_camera(&gpu, &mut renderer, &new, &opts, &camera);
+    let (changed, m_new) = (view_changes(&a, &b, view), mismatch(&b, view, &want));
+    eprintln!("watch: the reload changed {changed} px; {:.2}% off the new model from the kept camera", m_new * 100.0);
+    assert!(changed > 5000, "the reload did not change the picture ({changed} px)");
+    assert!(
+        m_new < 0.005,
+        "after the reload the view is not the new model from the old camera ({:.2}%)",
+        m_new * 100.0
+    );
+    // The broken file: the 3D view keeps the last good model, and the red banner shows in the
+    // left panel.
+    assert_eq!(view_changes(&b, &c, view), 0, "a refused reload changed the 3D view");
+    let banner =
+        |img: &image::RgbImage| view_pixels_of(img, [0, 0, view[0], 300], |p| p[0] > 90 && p[1] < 50 && p[2] < 50);
+    eprintln!("watch: banner pixels {} before, {} after the broken file", banner(&b), banner(&c));
+    assert!(banner(&b) == 0 && banner(&c) > 500, "no red banner for the refused reload");
+}

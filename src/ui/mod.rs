@@ -61,6 +61,9 @@ pub struct PanelState {
     pub joints: Vec<(usize, usize, String)>,
     /// The keys-and-mouse overlay.
     pub show_help: bool,
+    /// Reload the file when it changes on disk; offered when the model came from a file.
+    pub watch: bool,
+    pub can_watch: bool,
     /// A short note under the heading (where a screenshot went) and when it goes away.
     pub toast: Option<(String, std::time::Instant)>,
 }
@@ -81,6 +84,8 @@ impl PanelState {
             weight_joint: (0, 0),
             joints,
             show_help: false,
+            watch: false,
+            can_watch: false,
             toast: None,
         }
     }
@@ -174,7 +179,12 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         }
         ui.separator();
         let s = &state.summary;
-        ui.label(egui::RichText::new(&s.file).strong());
+        ui.horizontal(|ui| {
+            ui.label(egui::RichText::new(&s.file).strong());
+            if state.can_watch {
+                ui.checkbox(&mut state.watch, "watch").on_hover_text("reload when the file changes on disk");
+            }
+        });
         egui::Grid::new("counts").num_columns(2).striped(true).show(ui, |ui| {
             for (k, v) in [
                 ("nodes", s.nodes),
