@@ -21,6 +21,7 @@ use crate::render::{
     DrawItem, FrameInput, FrameItems, Gpu, LineVertex, Material, MeshId, ModelOptions, Renderer, VertexFormat,
     egui_pass, gpu,
 };
+use crate::settings::Settings;
 use crate::skeleton::{self, JointMarker};
 use crate::ui::{self, ClipInfo, MetaballPanel, PanelState};
 use crate::view::{self, SceneMode, SkinningMode};
@@ -91,6 +92,9 @@ struct App {
     shift: bool,
     /// The open file, polled for changes while the panel's "watch" is on.
     watch: Option<FileWatch>,
+    /// What is remembered between runs, and where (None: no config folder).
+    settings: Settings,
+    settings_path: Option<PathBuf>,
     import: crate::scene::ImportOptions,
     /// Whether the help overlay was shown last frame (its rows are logged when it opens).
     help_logged: bool,
@@ -109,8 +113,10 @@ fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
 /// How the viewer starts.
 #[derive(Clone, Debug, Default)]
 pub struct ViewerOptions {
-    /// What the 3D view shows first.
-    pub scene: SceneMode,
+    /// What the 3D view shows first (None: as the settings remember).
+    pub scene: Option<SceneMode>,
+    /// Ignore the saved settings (`--reset-settings`).
+    pub reset_settings: bool,
     /// Reload the file when it changes on disk (`--watch`).
     pub watch: bool,
     /// What opened and reloaded files may read.
@@ -145,9 +151,9 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         press: None,
         was_split: false,
         metaballs: Metaballs::default(),
-        mb_panel: MetaballPanel { scene: options.scene, ..MetaballPanel::default() },
+        mb_panel: MetaballPanel { scene: options.scene.unwrap_or_default(), ..MetaballPanel::default() },
         slice: mc::slice::Slice::default(),
-        framed_mode: options.scene,
+        framed_mode: options.scene.unwrap_or_default(),
         items: FrameItems::default(),
         log_widgets: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
         log_state: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
@@ -159,9 +165,11 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         shift: false,
         watch: None,
         import: options.import,
+        settings: Settings::default(),
+        settings_path: crate::settings::path(),
         help_logged: false,
     };
-    app.panel.watch = options.watch;
+    app.apply_settings(&options);
     app.panel.can_watch = app.model.path.is_some();
     app.sync_watch();
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
@@ -234,6 +242,56 @@ impl App {
         Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer, cpu_mesh, gpu_mesh, mc_gpu })
     }
 
+    /// Loads the remembered settings (unless reset) and applies them under what the command
+    /// line asked for.
+    fn apply_settings(&mut self, options: &ViewerOptions) {
+        if let Some(file) = self.settings_path.as_deref().filter(|_| !options.reset_settings) {
+            let (settings, warning) = Settings::load(file);
+            if let Some(w) = warning {
+                eprintln!("sinew: {w}");
+                self.panel.toast = Some((w, Instant::now() + std::time::Duration::from_secs(8)));
+            }
+            self.settings = settings;
+        }
+        let s = &self.settings;
+        self.panel.skinning = SkinningMode::parse(&s.skinning).unwrap_or_default();
+        self.panel.show_grid = s.show_grid;
+        self.panel.show_skeleton = s.show_skeleton;
+        let scene = options.scene.unwrap_or_else(|| SceneMode::parse(&s.scene).unwrap_or_default());
+        self.mb_panel.scene = scene;
+        self.framed_mode = scene;
+        self.panel.watch = options.watch || s.watch;
+        if let Some(p) = self.model.path.clone() {
+            self.settings.opened(&p);
+        }
+        self.panel.recent = self.settings.recent.clone();
+        if self.log_state {
+            eprintln!(
+                "sinew: settings skinning={} grid={} skeleton={} scene={} recent={}",
+                self.panel.skinning.label(),
+                self.panel.show_grid,
+                self.panel.show_skeleton,
+                scene.label(),
+                self.panel.recent.len()
+            );
+        }
+    }
+
+    /// Writes what should be remembered (at exit).
+    fn save_settings(&mut self) {
+        let Some(file) = self.settings_path.clone() else { return };
+        let s = &mut self.settings;
+        s.skinning = self.panel.skinning.label().to_ascii_lowercase();
+        s.show_grid = self.panel.show_grid;
+        s.show_skeleton = self.panel.show_skeleton;
+        s.scene = self.mb_panel.scene.label().into();
+        s.watch = self.panel.watch;
+        match s.save(&file) {
+            Ok(()) => eprintln!("sinew: settings saved to {}", file.display()),
+            Err(e) => eprintln!("sinew: cannot save settings: {e}"),
+        }
+    }
+
     /// Starts or stops polling the open file as the panel's "watch" says.
     fn sync_watch(&mut self) {
         let path = self.model.path.clone().filter(|_| self.panel.watch);
@@ -298,6 +356,8 @@ impl App {
                     self.camera.set_home(&bounds, self.view_aspect());
                 }
                 eprintln!("sinew: opened {}", path.display());
+                self.settings.opened(&path);
+                self.panel.recent = self.settings.recent.clone();
             }
             Err(e) => {
                 eprintln!("sinew: refused {}: {e}", path.display());
@@ -816,7 +876,15 @@ impl ApplicationHandler for App {
         }
     }
 
+    fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
+        self.save_settings();
+    }
+
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        if let Some(path) = self.panel.open_requested.take() {
+            self.open(path);
+            self.next_frame = Some(Instant::now());
+        }
         self.sync_watch();
         if self.watch.as_mut().is_some_and(|w| w.poll(Instant::now())) {
             self.reload();

@@ -17,6 +17,7 @@ pub mod model;
 pub mod playback;
 pub mod render;
 pub mod scene;
+pub mod settings;
 pub mod skeleton;
 pub mod skin;
 pub mod ui;

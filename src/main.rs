@@ -19,9 +19,13 @@ use sinew::{assets, export, scene};
 struct Cli {
     /// A .gltf or .glb file to open (default: the project's own model in assets/).
     file: Option<PathBuf>,
-    /// What the 3D view shows first: character, metaballs or both (key M cycles them).
-    #[arg(long, default_value = "character", value_parser = parse_scene)]
-    scene: sinew::view::SceneMode,
+    /// What the 3D view shows first: character, metaballs or both (key M cycles them; default:
+    /// as last time).
+    #[arg(long, value_parser = parse_scene)]
+    scene: Option<sinew::view::SceneMode>,
+    /// Start from the default settings (the settings file is rewritten on exit).
+    #[arg(long)]
+    reset_settings: bool,
     /// Let the model's buffer and image URIs name files outside its folder (never devices).
     #[arg(long, global = true)]
     allow_outside_files: bool,
@@ -367,7 +371,12 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 Some(f) => load(f, import)?,
                 None => default_model()?,
             };
-            let options = sinew::app::ViewerOptions { scene: cli.scene, watch: cli.watch, import };
+            let options = sinew::app::ViewerOptions {
+                scene: cli.scene,
+                watch: cli.watch,
+                import,
+                reset_settings: cli.reset_settings,
+            };
             sinew::app::run(model, options).map_err(|e| {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)

@@ -11,6 +11,13 @@ pub enum SkinningMode {
 }
 
 impl SkinningMode {
+    pub const ALL: [SkinningMode; 3] = [SkinningMode::Lbs, SkinningMode::Dqs, SkinningMode::Split];
+
+    /// The mode named by its label, any case ("lbs", "DQS", "split").
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.label().eq_ignore_ascii_case(s))
+    }
+
     pub fn label(self) -> &'static str {
         match self {
             Self::Lbs => "LBS",
@@ -34,6 +41,11 @@ pub enum SceneMode {
 
 impl SceneMode {
     pub const ALL: [SceneMode; 3] = [SceneMode::Character, SceneMode::Metaballs, SceneMode::Both];
+
+    /// The mode named by its label ("character", "metaballs", "both"), any case.
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.label().eq_ignore_ascii_case(s))
+    }
 
     pub fn label(self) -> &'static str {
         match self {

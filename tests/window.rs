@@ -27,6 +27,8 @@ fn run_window_script(script: &str, tag: &str, args: &[&str]) -> Option<(std::pat
     let out = common::temp_dir(tag);
     let script = format!("{}/scripts/{script}", env!("CARGO_MANIFEST_DIR"));
     let run = Command::new("bash")
+        // A settings folder of the test's own, so no run depends on another's saved state.
+        .env("SINEW_CONFIG_DIR", out.join("config"))
         .args([script.as_str(), common::sinew_bin(), out.to_str().unwrap()])
         .args(args)
         .output()
@@ -430,4 +432,43 @@ fn watch_reloads_a_changed_file_and_keeps_the_last_good_one() {
         |img: &image::RgbImage| view_pixels_of(img, [0, 0, view[0], 300], |p| p[0] > 90 && p[1] < 50 && p[2] < 50);
     eprintln!("watch: banner pixels {} before, {} after the broken file", banner(&b), banner(&c));
     assert!(banner(&b) == 0 && banner(&c) > 500, "no red banner for the refused reload");
+}
+
+#[test]
+fn settings_persist_and_a_corrupt_file_gives_the_defaults() {
+    let model = common::asset(sinew::assets::DEFAULT_MODEL);
+    let Some((out, _)) = run_window_script("window_settings.sh", "window-settings", &[model.to_str().unwrap()]) else {
+        return;
+    };
+    let log = |n: u32| std::fs::read_to_string(out.join(format!("viewer-{n}.log"))).unwrap();
+    for n in 1..=3 {
+        let l = log(n);
+        assert!(l.contains("first frame presented") && !l.contains("panicked"), "run {n}: {l}");
+        assert!(l.contains("sinew: settings saved"), "run {n} did not save its settings on Esc: {l}");
+    }
+    // Run 1 starts from nothing (LBS) and picks Split; run 2 starts in Split; run 3 finds the
+    // file corrupt, says so, and starts from the defaults.
+    assert!(log(1).contains("settings skinning=LBS"), "{}", log(1));
+    assert!(log(2).contains("settings skinning=Split"), "{}", log(2));
+    assert!(log(3).contains("are not valid") && log(3).contains("settings skinning=LBS"), "{}", log(3));
+    // The pictures agree: the Split labels are on screen in run 2 only.
+    let shot = |n: u32| image::open(out.join(format!("settings-{n}.png"))).unwrap().to_rgb8();
+    let wl = parse_view(&log(2));
+    let [vx, vy, vw, _] = wl;
+    let label = |img: &image::RgbImage| {
+        (vx + vw / 2 + 20..vx + vw - 20)
+            .flat_map(|x| (vy..vy + 45).map(move |y| (x, y)))
+            .filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c > 220))
+            .count()
+    };
+    let (l1, l2, l3) = (label(&shot(1)), label(&shot(2)), label(&shot(3)));
+    eprintln!("settings: DQS label pixels per run: {l1}, {l2}, {l3}");
+    assert!(l1 == 0 && l2 > 30 && l3 == 0, "Split remembered in run 2 only: {l1}, {l2}, {l3}");
+}
+
+/// The first 3D view rectangle a viewer log names.
+fn parse_view(log: &str) -> [u32; 4] {
+    let line = log.lines().find(|l| l.starts_with("sinew: view ")).expect("no view rectangle logged");
+    let v: Vec<f32> = line.split_whitespace().skip(2).map(|t| t.parse().unwrap()).collect();
+    [v[0] as u32, v[1] as u32, v[2] as u32, v[3] as u32]
 }

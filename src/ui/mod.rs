@@ -64,6 +64,9 @@ pub struct PanelState {
     /// Reload the file when it changes on disk; offered when the model came from a file.
     pub watch: bool,
     pub can_watch: bool,
+    /// Recently opened files (most recent first), and the one the user picked to open.
+    pub recent: Vec<std::path::PathBuf>,
+    pub open_requested: Option<std::path::PathBuf>,
     /// A short note under the heading (where a screenshot went) and when it goes away.
     pub toast: Option<(String, std::time::Instant)>,
 }
@@ -86,6 +89,8 @@ impl PanelState {
             show_help: false,
             watch: false,
             can_watch: false,
+            recent: Vec::new(),
+            open_requested: None,
             toast: None,
         }
     }
@@ -185,6 +190,17 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
                 ui.checkbox(&mut state.watch, "watch").on_hover_text("reload when the file changes on disk");
             }
         });
+        if state.recent.len() > 1 {
+            egui::ComboBox::from_id_salt("recent").selected_text("recent files…").show_ui(ui, |ui| {
+                for f in state.recent.iter().skip(1) {
+                    let name =
+                        f.file_name().map_or_else(|| f.display().to_string(), |n| n.to_string_lossy().into_owned());
+                    if ui.selectable_label(false, name).on_hover_text(f.display().to_string()).clicked() {
+                        state.open_requested = Some(f.clone());
+                    }
+                }
+            });
+        }
         egui::Grid::new("counts").num_columns(2).striped(true).show(ui, |ui| {
             for (k, v) in [
                 ("nodes", s.nodes),
