@@ -28,6 +28,10 @@ pub enum RotationBlend {
     /// Component lerp, not normalized: the quaternion shrinks between distant keys, which
     /// shows up as the mesh shrinking.
     Lerp,
+    /// Shoemake's spherical spline (squad) through the keys: unit length and smooth across
+    /// keys (no corner in angular velocity), but not the glTF curve. The packed crowd path
+    /// samples it as slerp.
+    Squad,
 }
 
 /// Below this angle (radians, between the two quaternions on the 4-sphere) slerp uses the
@@ -212,9 +216,49 @@ fn sample_quat(keys: &[Quat], interp: Interpolation, sp: Span, blend: RotationBl
                 RotationBlend::Slerp => slerp(a, b, sp.s),
                 RotationBlend::Nlerp => nlerp(a, b, sp.s),
                 RotationBlend::Lerp => lerp_raw(a, b, sp.s),
+                RotationBlend::Squad => squad(keys, sp.k0, sp.k1, sp.s),
             }
         }
     }
+}
+
+/// log of a unit quaternion: the rotation vector's half, (θ/2)·axis.
+fn quat_log(q: Quat) -> Vec3 {
+    let v = Vec3::new(q.x, q.y, q.z);
+    let len = v.length();
+    if len < 1e-9 { Vec3::ZERO } else { v * (len.atan2(q.w) / len) }
+}
+
+/// exp of a pure quaternion (0, v): (cos |v|, sin |v| · v/|v|).
+fn quat_exp(v: Vec3) -> Quat {
+    let a = v.length();
+    if a < 1e-9 {
+        return Quat::IDENTITY;
+    }
+    let (s, c) = a.sin_cos();
+    let u = v * (s / a);
+    Quat::from_xyzw(u.x, u.y, u.z, c)
+}
+
+/// Shoemake's squad between keys `k0` and `k1 = k0 + 1` at `s`:
+/// slerp(slerp(qᵢ, qᵢ₊₁, s), slerp(aᵢ, aᵢ₊₁, s), 2s(1 − s)) with the inner control points
+/// aᵢ = qᵢ·exp(−(log(qᵢ⁻¹qᵢ₊₁) + log(qᵢ⁻¹qᵢ₋₁))/4); the ends repeat their key. Neighbours are
+/// first put in the same hemisphere as the key before them.
+fn squad(keys: &[Quat], k0: usize, k1: usize, s: f32) -> Quat {
+    let last = keys.len() - 1;
+    let align = |q: Quat, to: Quat| if q.dot(to) < 0.0 { -q } else { q };
+    let q1 = keys[k0];
+    let q0 = align(keys[k0.saturating_sub(1)], q1);
+    let q2 = align(keys[k1], q1);
+    let q3 = align(keys[(k1 + 1).min(last)], q2);
+    let control = |prev: Quat, q: Quat, next: Quat| {
+        let inv = q.conjugate();
+        (q * quat_exp(-(quat_log(inv * next) + quat_log(inv * prev)) * 0.25)).normalize()
+    };
+    let (a1, a2) = (control(q0, q1, q2), control(q1, q2, q3));
+    let outer = slerp(q1, q2, s);
+    let inner = slerp(a1, align(a2, a1), s);
+    slerp(outer, align(inner, outer), 2.0 * s * (1.0 - s))
 }
 
 /// Samples every translation, rotation and scale track of `clip` at `time` (seconds, clip
@@ -639,8 +683,11 @@ impl Timeline {
         let one_s = Vec4::splat(1.0 - sp.s);
         for ((a, b), t) in r0.iter().zip(r1).zip(&self.rot_targets) {
             let (w0, w1) = match blend {
-                // sin(sω)/sin ω = s · sinc(sω) · ω/sin ω, which tends to s as ω → 0.
-                RotationBlend::Slerp => (one_s * a.ratio * sinc4(one_s * a.omega), s * a.ratio * sinc4(s * a.omega)),
+                // sin(sω)/sin ω = s · sinc(sω) · ω/sin ω, which tends to s as ω → 0. The crowd
+                // path has no neighbour keys at hand, so squad (a teaching mode) is slerp here.
+                RotationBlend::Slerp | RotationBlend::Squad => {
+                    (one_s * a.ratio * sinc4(one_s * a.omega), s * a.ratio * sinc4(s * a.omega))
+                }
                 RotationBlend::Nlerp | RotationBlend::Lerp => (one_s, s),
             };
             let q = std::array::from_fn(|c| a.q[c] * w0 + b.q[c] * w1);
@@ -656,6 +703,41 @@ impl Timeline {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn squad_passes_through_the_keys_smoothly_and_is_slerp_for_steady_turns() {
+        let keys: Vec<Quat> = [0.0f32, 0.7, 1.0, 2.2, 2.5]
+            .iter()
+            .zip([Vec3::Y, Vec3::X, Vec3::Z, Vec3::Y, Vec3::X])
+            .map(|(&a, axis)| Quat::from_axis_angle((axis + Vec3::splat(0.3)).normalize(), a))
+            .collect();
+        for k in 0..keys.len() - 1 {
+            assert!(squad(&keys, k, k + 1, 0.0).dot(keys[k]).abs() > 1.0 - 1e-6, "starts at key {k}");
+            assert!(squad(&keys, k, k + 1, 1.0).dot(keys[k + 1]).abs() > 1.0 - 1e-6, "ends at key {}", k + 1);
+            for s in [0.25f32, 0.5, 0.75] {
+                assert!((squad(&keys, k, k + 1, s).length() - 1.0).abs() < 1e-5);
+            }
+        }
+        // Angular velocity just before and after an inner key: squad's nearly agree (C¹), slerp's
+        // jump (a corner), for keys that change axis.
+        let rate = |f: &dyn Fn(usize, f32) -> Quat, k: usize| {
+            let h = 1e-3;
+            let before = (f(k - 1, 1.0 - h).conjugate() * f(k - 1, 1.0)).to_scaled_axis() / h;
+            let after = (f(k, 0.0).conjugate() * f(k, h)).to_scaled_axis() / h;
+            (before - after).length() / before.length().max(after.length())
+        };
+        let sq = |k: usize, s: f32| squad(&keys, k, k + 1, s);
+        let sl = |k: usize, s: f32| slerp(keys[k], keys[k + 1], s);
+        for k in 1..keys.len() - 1 {
+            let (a, b) = (rate(&sq, k), rate(&sl, k));
+            assert!(a < 0.3 * b, "key {k}: squad's velocity jumps by {a:.3}, slerp's by {b:.3}");
+        }
+        // Equal turns about one axis: squad is slerp.
+        let steady: Vec<Quat> = (0..5).map(|k| Quat::from_rotation_y(0.4 * k as f32)).collect();
+        for s in [0.2f32, 0.5, 0.9] {
+            assert!(squad(&steady, 1, 2, s).dot(slerp(steady[1], steady[2], s)).abs() > 1.0 - 1e-6);
+        }
+    }
+
     use std::f32::consts::PI;
 
     use glam::{DQuat, DVec4, Mat4, Vec3};

@@ -66,6 +66,8 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
                 .on_hover_text("normalized lerp: uneven speed");
             ui.radio_value(&mut playback.blend, RotationBlend::Lerp, "lerp")
                 .on_hover_text("raw lerp: the mesh shrinks between distant keys");
+            ui.radio_value(&mut playback.blend, RotationBlend::Squad, "squad")
+                .on_hover_text("Shoemake's spherical spline through the keys: smooth across keys, not glTF's curve");
         });
         let info = &clips[playback.clip.unwrap_or(0).min(clips.len() - 1)];
         scrubber(ui, info, playback);
