@@ -95,6 +95,7 @@ struct App {
     /// What is remembered between runs, and where (None: no config folder).
     settings: Settings,
     settings_path: Option<PathBuf>,
+    curves: ui::curves::CurvesView,
     import: crate::scene::ImportOptions,
     /// Whether the help overlay was shown last frame (its rows are logged when it opens).
     help_logged: bool,
@@ -167,6 +168,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         import: options.import,
         settings: Settings::default(),
         settings_path: crate::settings::path(),
+        curves: ui::curves::CurvesView::default(),
         help_logged: false,
     };
     app.apply_settings(&options);
@@ -274,6 +276,28 @@ impl App {
                 scene.label(),
                 self.panel.recent.len()
             );
+        }
+    }
+
+    /// Remakes the curves view's data when its clip, node or blend changed.
+    fn refresh_curves(&mut self) {
+        let v = &mut self.curves;
+        let Some(clip) = self.playback.clip.filter(|_| v.open) else { return };
+        let scene = &self.model.scene;
+        let Some(c) = scene.clips.get(clip) else { return };
+        let mut nodes: Vec<usize> =
+            c.tracks.iter().filter(|t| t.property != crate::anim::Property::Weights).map(|t| t.node).collect();
+        nodes.sort_unstable();
+        nodes.dedup();
+        v.nodes = nodes.iter().map(|&n| (n, scene.nodes[n].name.clone())).collect();
+        if v.node.is_none_or(|n| !nodes.contains(&n)) {
+            v.node = nodes.first().copied();
+        }
+        let Some(node) = v.node else { return };
+        let key = (clip, node, self.playback.blend);
+        if v.made_for != Some(key) {
+            v.channels = ui::curves::curves_for(c, node, scene.nodes[node].rest, self.playback.blend);
+            v.made_for = Some(key);
         }
     }
 
@@ -386,6 +410,7 @@ impl App {
                 .unwrap_or(split_rects(self.view_rect, self.panel.skinning)[0]);
             self.camera.drag_points(m, vp, self.shift).map(|(a, b)| (r, crate::camera::drag_arc(a, b, 24)))
         };
+        self.refresh_curves();
         let Some(g) = &mut self.gfx else { return };
         if g.config.width == 0 || g.config.height == 0 {
             return;
@@ -445,9 +470,12 @@ impl App {
         let mut ui_free = egui::Rect::NOTHING;
         let mut help = None;
         let (mb_panel, slice) = (&mut self.mb_panel, &self.slice);
+        let curves = &mut self.curves;
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
-            ui::timeline_panel(ui, clips, playback);
+            ui::timeline_panel(ui, clips, playback, &mut curves.open);
+            let duration = playback.clip.and_then(|c| clips.get(c)).map_or(0.0, |c| c.duration);
+            ui::curves::curves_bottom(ui, curves, playback.time, duration);
             ui::metaballs_panel(ui, mb_panel, slice);
             ui_free = ui.available_rect_before_wrap();
             help = ui::help::help_overlay(ui.ctx(), &mut panel.show_help);
@@ -866,6 +894,7 @@ impl ApplicationHandler for App {
                     Action::StepBack => self.playback.step(-1, d),
                     Action::StepForward => self.playback.step(1, d),
                     Action::Screenshot => self.screenshot = true,
+                    Action::Curves => self.curves.open ^= true,
                     Action::Help => self.panel.show_help ^= true,
                 }
             }

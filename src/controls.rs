@@ -18,6 +18,7 @@ pub enum Action {
     WeightView,
     SceneMode,
     Screenshot,
+    Curves,
     Help,
     Quit,
 }
@@ -74,6 +75,7 @@ pub const KEYS: &[Binding] = &[
     Binding { keys: &[Char("w")], action: Action::WeightView, what: "weight view; click near a joint for its weights" },
     Binding { keys: &[Char("m")], action: Action::SceneMode, what: "show: character → metaballs → both" },
     Binding { keys: &[Char("p")], action: Action::Screenshot, what: "save a PNG of the 3D view in the current folder" },
+    Binding { keys: &[Char("c")], action: Action::Curves, what: "curves: a node's channels over the clip" },
     Binding { keys: &[Char("h"), Char("?")], action: Action::Help, what: "this help" },
     Binding { keys: &[Named(NamedKey::Escape)], action: Action::Quit, what: "quit" },
 ];

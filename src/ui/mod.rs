@@ -1,5 +1,6 @@
 //! egui panels. Each panel is a function of the state it edits; nothing else reaches into it.
 
+pub mod curves;
 pub mod help;
 pub mod metaballs;
 pub mod timeline;

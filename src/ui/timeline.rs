@@ -24,7 +24,7 @@ impl ClipInfo {
 }
 
 /// The bottom panel. Does nothing visible for a model without clips beyond saying so.
-pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Playback) {
+pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Playback, curves_open: &mut bool) {
     egui::Panel::bottom("timeline").show(ui, |ui| {
         ui.add_space(4.0);
         if clips.is_empty() {
@@ -66,6 +66,8 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
                 .on_hover_text("normalized lerp: uneven speed");
             ui.radio_value(&mut playback.blend, RotationBlend::Lerp, "lerp")
                 .on_hover_text("raw lerp: the mesh shrinks between distant keys");
+            ui.separator();
+            ui.checkbox(curves_open, "curves").on_hover_text("the selected node's channels over the clip");
             ui.radio_value(&mut playback.blend, RotationBlend::Squad, "squad")
                 .on_hover_text("Shoemake's spherical spline through the keys: smooth across keys, not glTF's curve");
         });
