@@ -18,8 +18,7 @@ use crate::model::Model;
 use crate::playback::Playback;
 use crate::render::mc_gpu::GpuMarchingCubes;
 use crate::render::{
-    DrawItem, FrameInput, FrameItems, Gpu, LineVertex, Material, MeshId, ModelOptions, Renderer, VertexFormat,
-    egui_pass, gpu,
+    DrawItem, FrameItems, Gpu, LineVertex, Material, MeshId, ModelOptions, Renderer, VertexFormat, egui_pass, gpu,
 };
 use crate::skeleton::{self, JointMarker};
 use crate::ui::{self, ClipInfo, MetaballPanel, PanelState};
@@ -434,19 +433,14 @@ impl App {
                     ..Material::default()
                 },
                 skin: None,
+                instances: None,
             });
         }
         if self.panel.show_grid {
             g.renderer.push_grid(items);
         }
         g.renderer.push_overlay(&g.gpu, items, &self.overlay);
-        let input = FrameInput {
-            items: &items.items,
-            palettes: &items.palettes,
-            camera: &self.camera,
-            viewport: Some(self.view_rect),
-            skinning: self.panel.skinning,
-        };
+        let input = items.input(&self.camera, Some(self.view_rect), self.panel.skinning);
         g.renderer.prepare(&g.gpu, &input, size);
         let mut encoder =
             g.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("window frame") });

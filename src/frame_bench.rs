@@ -7,7 +7,7 @@ use crate::anim::pose;
 use crate::anim::sample::RotationBlend;
 use crate::camera::Camera;
 use crate::model::Model;
-use crate::render::{FrameInput, FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+use crate::render::{FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
 /// What to measure.
 #[derive(Clone, Debug)]
@@ -103,13 +103,7 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
             ..ModelOptions::default()
         };
         renderer.push_model(&mut items, &model.scene, &model.globals, &model_opts);
-        let input = FrameInput {
-            items: &items.items,
-            palettes: &items.palettes,
-            camera: &camera,
-            viewport: None,
-            skinning: mode,
-        };
+        let input = items.input(&camera, None, mode);
         renderer.prepare(&gpu, &input, (w, h));
         let mut encoder =
             gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("bench frame") });

@@ -4,7 +4,7 @@ use std::path::Path;
 
 use crate::camera::{Camera, DEFAULT_PITCH_DEG, DEFAULT_YAW_DEG};
 use crate::model::Model;
-use crate::render::{FrameInput, FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+use crate::render::{FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
 /// The format egui paints labels in (a view of the sRGB offscreen texture).
 const LABEL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -114,7 +114,7 @@ pub fn render_items(
         view_formats: &[LABEL_FORMAT],
     });
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    let input = FrameInput { items: &items.items, palettes: &items.palettes, camera, viewport: None, skinning };
+    let input = items.input(camera, None, skinning);
     renderer.prepare(gpu, &input, (w, h));
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen frame") });
     renderer.render(&mut encoder, &view);
@@ -265,6 +265,7 @@ pub fn metaballs_image(gpu: &Gpu, r: &MetaballRender) -> Result<(image::RgbaImag
             ..Default::default()
         },
         skin: None,
+        instances: None,
     });
     renderer.push_grid(&mut items);
     let camera = Camera::framing(&bounds, r.width as f32 / r.height.max(1) as f32, r.yaw_deg, r.pitch_deg);

@@ -8,6 +8,7 @@ pub mod anim;
 pub mod app;
 pub mod assets;
 pub mod camera;
+pub mod crowd;
 pub mod export;
 pub mod frame_bench;
 pub mod headless;

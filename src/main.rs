@@ -175,6 +175,33 @@ enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+    /// A crowd: CPU ms per frame for sampling + palettes of every instance, and the frame
+    /// rendered headless in one instanced draw per primitive vs one draw per instance.
+    Crowd {
+        /// Model (default: Fox.glb from ../shared/samples, else the project's model).
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Clip name (default: the first clip).
+        #[arg(long)]
+        clip: Option<String>,
+        #[arg(long, default_value_t = 1000, value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
+        instances: u64,
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// Also time the CPU part with crossfades into the next clip active on half of the instances.
+        #[arg(long)]
+        blend: bool,
+        /// Timed CPU frames.
+        #[arg(long, default_value_t = 300)]
+        frames: usize,
+        /// Timed rendered frames (each way of drawing).
+        #[arg(long, default_value_t = 20)]
+        render_frames: usize,
+        #[arg(long, default_value = "800x600", value_parser = parse_size)]
+        size: (u32, u32),
+        #[arg(long)]
+        json: bool,
+    },
     /// The three.js metaball benchmark scene: ms per frame (field + polygonize) and triangles.
     Metaballs {
         /// Grid resolution (points per axis), as three.js's `resolution`.
@@ -451,6 +478,36 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             } else {
                 println!("{}", report.summary());
             }
+            Ok(())
+        }
+        Some(Command::Bench(BenchCommand::Crowd {
+            model,
+            clip,
+            instances,
+            threads,
+            blend,
+            frames,
+            render_frames,
+            size,
+            json,
+        })) => {
+            let model = model.unwrap_or_else(|| sample_or_default("Fox.glb"));
+            let opts = sinew::crowd::bench::CrowdBenchOptions {
+                model,
+                clip,
+                instances: instances as usize,
+                threads,
+                blend,
+                frames,
+                render_frames,
+                width: size.0,
+                height: size.1,
+            };
+            let report = sinew::crowd::bench::run_crowd_bench(&opts).map_err(|e| {
+                eprintln!("sinew: {e}");
+                ExitCode::from(1)
+            })?;
+            print_report(json, &report, report.summary());
             Ok(())
         }
         Some(Command::Bench(BenchCommand::Skin { model, instances, size, frames, json })) => {

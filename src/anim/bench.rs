@@ -12,12 +12,14 @@ use std::sync::mpsc::{Receiver, Sender, TryRecvError, channel};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use glam::Mat4;
+use glam::{Mat4, Vec4};
 use serde_json::json;
 
+use super::blend;
 use super::pose::{self, PoseScratch, SkinPlan, SoaTransform};
 use super::sample::{self, PackedClip, PackedContext, RotationBlend, SampleContext};
 use crate::scene::Scene;
+use crate::skin::dqs::{self, GpuJointDq};
 
 /// Golden-ratio spacing of the instances' start phases, so no two look alike.
 const PHASE_STEP: f32 = 0.618_034;
@@ -28,6 +30,26 @@ struct Instance {
     /// Clip time in seconds.
     time: f32,
     ctx: PackedContext,
+    /// Set on instances that crossfade into the second clip.
+    fade: Option<FadeState>,
+}
+
+/// A crossfading instance's second layer.
+#[derive(Clone, Debug)]
+struct FadeState {
+    /// Time in the incoming clip (seconds).
+    time: f32,
+    ctx: PackedContext,
+    /// Seconds into the fade; wraps at the fade's length, so the fade never ends.
+    elapsed: f32,
+}
+
+/// The clip that crossfading instances fade into, and the fade's length.
+#[derive(Debug)]
+struct FadeClip {
+    clip: PackedClip,
+    index: usize,
+    seconds: f32,
 }
 
 /// What every instance shares.
@@ -35,6 +57,7 @@ struct Instance {
 struct Shared {
     plan: SkinPlan,
     clip: PackedClip,
+    fade: Option<FadeClip>,
 }
 
 /// A contiguous run of instances with their palettes and the buffers one thread needs to
@@ -44,8 +67,48 @@ struct Shard {
     instances: Vec<Instance>,
     /// `instances × joints` matrices, instance-major.
     palettes: Vec<Mat4>,
+    /// The same joints as DQS data, when the crowd builds them.
+    dqs: Vec<GpuJointDq>,
     pose: Vec<SoaTransform>,
+    /// The incoming clip's pose and the blend of both (crossfading instances).
+    pose_b: Vec<SoaTransform>,
+    pose_mix: Vec<SoaTransform>,
     scratch: PoseScratch,
+}
+
+impl Shard {
+    fn new(plan: &SkinPlan, instances: Vec<Instance>, palettes: Vec<Mat4>) -> Self {
+        Self {
+            instances,
+            palettes,
+            dqs: Vec::new(),
+            pose: plan.rest_pose().to_vec(),
+            pose_b: plan.rest_pose().to_vec(),
+            pose_mix: plan.rest_pose().to_vec(),
+            scratch: plan.scratch(),
+        }
+    }
+}
+
+/// The crossfade of two slot poses with weight `w` on `b`: [`crate::anim::blend::blend_poses`]
+/// with layers `(1 − w, a)` and `(w, b)`, four slots per instruction: translations and scales
+/// weighted, `b`'s rotations flipped into `a`'s hemisphere, summed and normalized.
+pub fn crossfade_soa(a: &[SoaTransform], b: &[SoaTransform], w: f32, out: &mut [SoaTransform]) {
+    let (wa, wb) = (Vec4::splat(1.0 - w), Vec4::splat(w));
+    for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
+        let [ax, ay, az, aw] = a.rotation;
+        let [bx, by, bz, bw] = b.rotation;
+        let dot = ax * bx + ay * by + az * bz + aw * bw;
+        let sb = Vec4::select(dot.cmplt(Vec4::ZERO), -wb, wb);
+        let q = [ax * wa + bx * sb, ay * wa + by * sb, az * wa + bz * sb, aw * wa + bw * sb];
+        // Aligned unit quaternions with weights summing to 1 have length ≥ 1/√2: no zero here.
+        let len = Vec4::from_array((q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).to_array().map(f32::sqrt));
+        o.rotation = q.map(|c| c / len);
+        for k in 0..3 {
+            o.translation[k] = a.translation[k] * wa + b.translation[k] * wb;
+            o.scale[k] = a.scale[k] * wa + b.scale[k] * wb;
+        }
+    }
 }
 
 /// One frame's work for one shard.
@@ -56,6 +119,7 @@ struct Job {
     dt: f32,
     blend: RotationBlend,
     looping: bool,
+    dqs: bool,
 }
 
 impl Job {
@@ -66,7 +130,20 @@ impl Job {
         for (inst, pal) in shard.instances.iter_mut().zip(shard.palettes.chunks_exact_mut(joints)) {
             inst.time = sample::clip_time(inst.time + self.dt, clip.duration, self.looping);
             clip.sample(inst.time, &mut inst.ctx, self.blend, &mut shard.pose);
-            plan.palette(&shard.pose, &mut shard.scratch, pal);
+            match (&mut inst.fade, &shared.fade) {
+                (Some(f), Some(into)) => {
+                    f.time = sample::clip_time(f.time + self.dt, into.clip.duration, self.looping);
+                    f.elapsed = (f.elapsed + self.dt).rem_euclid(into.seconds);
+                    into.clip.sample(f.time, &mut f.ctx, self.blend, &mut shard.pose_b);
+                    crossfade_soa(&shard.pose, &shard.pose_b, f.elapsed / into.seconds, &mut shard.pose_mix);
+                    plan.palette(&shard.pose_mix, &mut shard.scratch, pal);
+                }
+                _ => plan.palette(&shard.pose, &mut shard.scratch, pal),
+            }
+        }
+        shard.dqs.clear();
+        if self.dqs {
+            shard.dqs.extend(shard.palettes.iter().map(|m| dqs::joint_dq(*m).to_gpu()));
         }
     }
 }
@@ -146,6 +223,8 @@ pub struct Crowd {
     pub blend: RotationBlend,
     /// Wrap at the clip end (otherwise instances stop at the last key).
     pub looping: bool,
+    /// Also build every instance's DQS joints ([`Self::dqs_chunks`]).
+    pub dqs: bool,
     len: usize,
     /// Instances per shard (the last may have fewer).
     per_shard: usize,
@@ -158,20 +237,54 @@ impl Crowd {
     /// starts at `frac(k · 0.618034) · duration`, looping, with slerp. Palettes are computed
     /// once at creation.
     pub fn new(scene: &Scene, skin: usize, mesh_node: usize, clip: usize, instances: usize) -> Self {
+        Self::build(scene, skin, mesh_node, clip, None, instances)
+    }
+
+    /// [`Self::new`], with every odd instance crossfading from `clip` into clip `into` over
+    /// `seconds` (both clips keep playing; the fade restarts when it ends, so it is always
+    /// under way). Instance `k`'s fade starts `frac(k · 0.618034) · seconds` in.
+    pub fn with_crossfade(
+        scene: &Scene,
+        skin: usize,
+        mesh_node: usize,
+        (clip, into, seconds): (usize, usize, f32),
+        instances: usize,
+    ) -> Self {
+        Self::build(scene, skin, mesh_node, clip, Some((into, seconds.max(1e-3))), instances)
+    }
+
+    fn build(
+        scene: &Scene,
+        skin: usize,
+        mesh_node: usize,
+        clip: usize,
+        fade: Option<(usize, f32)>,
+        instances: usize,
+    ) -> Self {
         let plan = SkinPlan::new(scene, skin, mesh_node);
         let clip = PackedClip::new(&scene.clips[clip], &plan);
-        let shard = Shard {
-            instances: (0..instances)
-                .map(|k| Instance { time: (k as f32 * PHASE_STEP).fract() * clip.duration, ctx: clip.context() })
-                .collect(),
-            palettes: vec![Mat4::IDENTITY; instances * plan.joint_count()],
-            pose: plan.rest_pose().to_vec(),
-            scratch: plan.scratch(),
-        };
+        let fade =
+            fade.map(|(index, seconds)| FadeClip { clip: PackedClip::new(&scene.clips[index], &plan), index, seconds });
+        let list = (0..instances)
+            .map(|k| {
+                let phase = (k as f32 * PHASE_STEP).fract();
+                Instance {
+                    time: phase * clip.duration,
+                    ctx: clip.context(),
+                    fade: fade.as_ref().filter(|_| k % 2 == 1).map(|f| FadeState {
+                        time: phase * f.clip.duration,
+                        ctx: f.clip.context(),
+                        elapsed: phase * f.seconds,
+                    }),
+                }
+            })
+            .collect();
+        let shard = Shard::new(&plan, list, vec![Mat4::IDENTITY; instances * plan.joint_count()]);
         let mut crowd = Self {
-            shared: Arc::new(Shared { plan, clip }),
+            shared: Arc::new(Shared { plan, clip, fade }),
             blend: RotationBlend::Slerp,
             looping: true,
+            dqs: false,
             len: instances,
             per_shard: instances.max(1),
             shards: vec![shard],
@@ -211,6 +324,24 @@ impl Crowd {
         self.shards[i / self.per_shard].instances[i % self.per_shard].time
     }
 
+    /// Instance `i`'s crossfade, if it has one: (incoming clip, its time, the incoming
+    /// weight), as of the last [`Self::step`].
+    pub fn fade(&self, i: usize) -> Option<(usize, f32, f32)> {
+        let f = self.shared.fade.as_ref()?;
+        let s = self.shards[i / self.per_shard].instances[i % self.per_shard].fade.as_ref()?;
+        Some((f.index, s.time, s.elapsed / f.seconds))
+    }
+
+    /// Every instance's joint palette in instance order, as contiguous runs (one per thread).
+    pub fn lbs_chunks(&self) -> impl Iterator<Item = &[Mat4]> {
+        self.shards.iter().map(|s| s.palettes.as_slice())
+    }
+
+    /// The same for the DQS joints (empty unless [`Self::dqs`] was set for the last step).
+    pub fn dqs_chunks(&self) -> impl Iterator<Item = &[GpuJointDq]> {
+        self.shards.iter().map(|s| s.dqs.as_slice())
+    }
+
     /// Joint palette of instance `i` as of the last [`Self::step`].
     pub fn palette(&self, i: usize) -> &[Mat4] {
         let j = self.joint_count();
@@ -226,8 +357,8 @@ impl Crowd {
         if self.shards.len() != threads {
             self.reshard(threads);
         }
-        let (blend, looping) = (self.blend, self.looping);
-        let job = |index, shard| Job { index, shard, dt, blend, looping };
+        let (blend, looping, dqs) = (self.blend, self.looping, self.dqs);
+        let job = |index, shard| Job { index, shard, dt, blend, looping, dqs };
         if threads == 1 {
             let mut j = job(0, std::mem::take(&mut self.shards[0]));
             j.run(&self.shared);
@@ -264,24 +395,28 @@ impl Crowd {
         let mut pals = palettes.chunks(self.per_shard * joints.max(1));
         self.shards = instances
             .chunks(self.per_shard)
-            .map(|c| Shard {
-                instances: c.to_vec(),
-                palettes: pals.next().map(<[Mat4]>::to_vec).unwrap_or_default(),
-                pose: plan.rest_pose().to_vec(),
-                scratch: plan.scratch(),
-            })
+            .map(|c| Shard::new(plan, c.to_vec(), pals.next().map(<[Mat4]>::to_vec).unwrap_or_default()))
             .collect();
         if self.shards.is_empty() {
-            self.shards.push(Shard { pose: plan.rest_pose().to_vec(), scratch: plan.scratch(), ..Shard::default() });
+            self.shards.push(Shard::new(plan, Vec::new(), Vec::new()));
         }
     }
 
     /// Largest absolute difference between instance `i`'s palette and the reference path
-    /// ([`sample::sample_clip`] → [`pose::global_matrices`] → [`pose::joint_palette`]).
+    /// ([`sample::sample_clip`] → [`blend::blend_poses`] for a crossfading instance →
+    /// [`pose::global_matrices`] → [`pose::joint_palette`]).
     pub fn reference_error(&self, scene: &Scene, skin: usize, mesh_node: usize, clip: usize, i: usize) -> f32 {
         let c = &scene.clips[clip];
-        let mut local = pose::rest_pose(scene);
+        let rest = pose::rest_pose(scene);
+        let mut local = rest.clone();
         sample::sample_clip(c, self.time(i), &mut SampleContext::new(c), self.blend, &mut local);
+        if let Some((into, time, w)) = self.fade(i) {
+            let c = &scene.clips[into];
+            let mut b = rest.clone();
+            sample::sample_clip(c, time, &mut SampleContext::new(c), self.blend, &mut b);
+            let a = std::mem::take(&mut local);
+            blend::blend_poses(&[(1.0 - w, &a), (w, &b)], &rest, &mut local);
+        }
         let (mut globals, mut palette) = (Vec::new(), Vec::new());
         pose::global_matrices(scene, &local, &mut globals);
         pose::joint_palette(scene, skin, mesh_node, &globals, &mut palette);
@@ -368,7 +503,7 @@ pub const MAX_REL_ERROR: f32 = 1e-5;
 
 /// Fails when the fast path strays from the reference by more than [`MAX_REL_ERROR`] (or
 /// gives NaN): a timing of wrong palettes is worth nothing.
-fn check_rel_error(max_rel_error: f32) -> Result<(), String> {
+pub fn check_rel_error(max_rel_error: f32) -> Result<(), String> {
     if max_rel_error <= MAX_REL_ERROR {
         Ok(())
     } else {

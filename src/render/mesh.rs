@@ -112,11 +112,12 @@ impl MeshPipeline {
     pub fn new(device: &wgpu::Device, color_format: wgpu::TextureFormat, samples: u32) -> Self {
         let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("frame: camera + joint palettes"),
+            label: Some("frame: camera + joint palettes + instance placements"),
             entries: &[
                 uniform_entry(0, vf, false),
                 storage_entry(1, wgpu::ShaderStages::VERTEX),
                 storage_entry(2, wgpu::ShaderStages::VERTEX),
+                storage_entry(3, wgpu::ShaderStages::VERTEX),
             ],
         });
         let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -223,6 +224,7 @@ impl MeshPipeline {
         camera: &wgpu::Buffer,
         palette: &wgpu::Buffer,
         dqs: &wgpu::Buffer,
+        placements: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame group"),
@@ -231,6 +233,7 @@ impl MeshPipeline {
                 wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: palette.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 2, resource: dqs.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 3, resource: placements.as_entire_binding() },
             ],
         })
     }

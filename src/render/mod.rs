@@ -13,6 +13,8 @@ mod mesh;
 pub mod skin_check;
 pub mod store;
 
+use std::sync::atomic::{AtomicU32, Ordering};
+
 use glam::{Mat4, Vec3};
 use wgpu::util::DeviceExt;
 
@@ -56,6 +58,8 @@ struct DrawUniform {
     flags: [u32; 4],
     /// x: weight view on, y: the joint (index into the skin) whose weights are shown.
     view: [u32; 4],
+    /// x: instanced, y: first placement, z: palette stride (joints per instance).
+    instance: [u32; 4],
 }
 
 /// How an item is shaded.
@@ -90,6 +94,41 @@ pub struct DrawItem {
     pub transform: Mat4,
     pub material: Material,
     pub skin: Option<PaletteRange>,
+    /// Many copies in one instanced draw; None: one copy.
+    pub instances: Option<Instances>,
+}
+
+/// Instanced drawing of one item: instance `i` is skinned by the joints at
+/// `skin.offset + i · palette_stride` and placed in the world at
+/// `placements[placement + i] · transform` (see [`FrameItems::placements`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Instances {
+    /// The instances drawn are `first..first + count`.
+    pub first: u32,
+    pub count: u32,
+    /// Index of instance 0's placement.
+    pub placement: u32,
+    /// Joints per instance; 0 when every instance shares one palette.
+    pub palette_stride: u32,
+}
+
+impl DrawItem {
+    /// The same picture as one plain item per instance (the way before instancing; for
+    /// benchmarks and tests), appended to `out`.
+    pub fn expand_instances(&self, placements: &[Mat4], out: &mut Vec<DrawItem>) {
+        let Some(inst) = self.instances else {
+            out.push(*self);
+            return;
+        };
+        for i in inst.first..inst.first + inst.count {
+            out.push(DrawItem {
+                transform: placements[(inst.placement + i) as usize] * self.transform,
+                skin: self.skin.map(|r| PaletteRange { offset: r.offset + i * inst.palette_stride }),
+                instances: None,
+                ..*self
+            });
+        }
+    }
 }
 
 /// What one frame shows.
@@ -97,6 +136,8 @@ pub struct FrameInput<'a> {
     pub items: &'a [DrawItem],
     /// The palettes the items' skins index.
     pub palettes: &'a Palettes,
+    /// World placements of instanced items ([`Instances::placement`]).
+    pub placements: &'a [Mat4],
     pub camera: &'a Camera,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
@@ -128,13 +169,47 @@ impl Default for ModelOptions {
 pub struct FrameItems {
     pub items: Vec<DrawItem>,
     pub palettes: Palettes,
+    /// Per-instance world placements of instanced items.
+    pub placements: Vec<Mat4>,
 }
 
 impl FrameItems {
     pub fn clear(&mut self) {
         self.items.clear();
         self.palettes.clear();
+        self.placements.clear();
     }
+
+    /// This frame as [`Renderer::prepare`] takes it.
+    pub fn input<'a>(
+        &'a self,
+        camera: &'a Camera,
+        viewport: Option<[f32; 4]>,
+        skinning: SkinningMode,
+    ) -> FrameInput<'a> {
+        FrameInput {
+            items: &self.items,
+            palettes: &self.palettes,
+            placements: &self.placements,
+            camera,
+            viewport,
+            skinning,
+        }
+    }
+}
+
+/// One skinned mesh node drawn many times in one instanced draw per primitive (a crowd):
+/// palettes already in the frame, one placement per instance.
+#[derive(Clone, Copy, Debug)]
+pub struct InstancedNode<'a> {
+    pub node: usize,
+    /// Instance 0's palette; instance `i`'s starts `i · joints` later.
+    pub skin: PaletteRange,
+    pub joints: u32,
+    /// The node's transform (its global matrix), before each placement.
+    pub transform: Mat4,
+    pub placements: &'a [Mat4],
+    pub weight_joint: Option<(usize, usize)>,
 }
 
 /// Colour and depth attachments of one size.
@@ -168,6 +243,8 @@ pub struct Renderer {
     palette_buffer: wgpu::Buffer,
     dq_buffer: wgpu::Buffer,
     palette_capacity: usize,
+    placement_buffer: wgpu::Buffer,
+    placement_capacity: usize,
     frame_group: wgpu::BindGroup,
     draw_buffer: wgpu::Buffer,
     draw_capacity: usize,
@@ -183,6 +260,8 @@ pub struct Renderer {
     draws: Vec<DrawRecord>,
     views: Vec<View>,
     draw_bytes: Vec<u8>,
+    /// Draw calls the last [`Renderer::render`] recorded (atomic: `render` takes `&self`).
+    draw_calls: AtomicU32,
 }
 
 impl Renderer {
@@ -202,7 +281,9 @@ impl Renderer {
         });
         let palette_capacity = 256;
         let (palette_buffer, dq_buffer) = Self::palette_buffers(device, palette_capacity);
-        let frame_group = mesh.frame_group(device, &camera_buffer, &palette_buffer, &dq_buffer);
+        let placement_capacity = 16;
+        let placement_buffer = Self::placement_buffer(device, placement_capacity);
+        let frame_group = mesh.frame_group(device, &camera_buffer, &palette_buffer, &dq_buffer, &placement_buffer);
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let draw_stride = (std::mem::size_of::<DrawUniform>() as u64).div_ceil(align) * align;
         let draw_capacity = 64;
@@ -222,6 +303,8 @@ impl Renderer {
             palette_buffer,
             dq_buffer,
             palette_capacity,
+            placement_buffer,
+            placement_capacity,
             frame_group,
             draw_buffer,
             draw_capacity,
@@ -236,7 +319,13 @@ impl Renderer {
             draws: Vec::new(),
             views: Vec::new(),
             draw_bytes: Vec::new(),
+            draw_calls: AtomicU32::new(0),
         }
+    }
+
+    /// Draw calls (of any kind) the last [`Renderer::render`] recorded.
+    pub fn draw_calls(&self) -> u32 {
+        self.draw_calls.load(Ordering::Relaxed)
     }
 
     pub fn sample_count(&self) -> u32 {
@@ -266,6 +355,15 @@ impl Renderer {
             make("joint matrices (LBS)", 64),
             make("joint dual quaternions (DQS)", std::mem::size_of::<crate::skin::GpuJointDq>()),
         )
+    }
+
+    fn placement_buffer(device: &wgpu::Device, placements: usize) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("instance placements"),
+            size: (placements * 64) as u64,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
     }
 
     fn draw_buffer(device: &wgpu::Device, draws: usize, stride: u64) -> wgpu::Buffer {
@@ -299,52 +397,67 @@ impl Renderer {
     }
 
     /// Adds the glTF scene's primitives in the pose `globals`: palettes from the skin stage,
-    /// one item per primitive (and instance).
+    /// one item per primitive; with `opts.instances > 1` each item is one instanced draw of
+    /// every copy (all in this pose, on a grid).
     pub fn push_model(&self, frame: &mut FrameItems, scene: &Scene, globals: &[Mat4], opts: &ModelOptions) {
-        let Some(gpu_scene) = &self.scene else { return };
         let instances = opts.instances.max(1);
-        let cols = (instances as f32).sqrt().ceil() as u32;
-        let start = frame.items.len();
-        for node in scene.mesh_nodes() {
-            let n = &scene.nodes[node];
-            let skin = n.skin.map(|s| frame.palettes.push_skin(scene, s, node, globals, opts.dqs));
-            let mesh = n.mesh.unwrap_or(0);
-            for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
-                let Some((id, material)) = gpu_scene.primitive(mesh, pi) else { continue };
-                let m = material.and_then(|m| scene.materials.get(m)).cloned().unwrap_or_default();
-                let skinned = skin.filter(|_| prim.is_skinned());
-                frame.items.push(DrawItem {
-                    mesh: id,
-                    transform: opts.transform * globals[node],
-                    material: Material {
-                        base_color: m.base_color,
-                        texture: material.filter(|_| gpu_scene.has_texture(material)),
-                        weight_joint: opts.weight_joint.map(|(s, j)| {
-                            // Meshes of other skins show weight 0 everywhere.
-                            if n.skin == Some(s) && skinned.is_some() { j as u32 } else { u32::MAX }
-                        }),
-                        ..Material::default()
-                    },
-                    skin: skinned,
-                });
-            }
-        }
-        let one = frame.items.len() - start;
-        let spacing = opts.spacing;
-        for i in 1..instances {
-            let shift = Vec3::new((i % cols) as f32 - (cols - 1) as f32 * 0.5, 0.0, -((i / cols) as f32)) * spacing;
-            for k in 0..one {
-                let mut item = frame.items[start + k];
-                item.transform = Mat4::from_translation(shift) * item.transform;
-                frame.items.push(item);
-            }
-        }
+        let placement = frame.placements.len() as u32;
         if instances > 1 {
-            // The first instance sits at its own grid cell too.
-            let shift = Vec3::new(-((cols - 1) as f32) * 0.5, 0.0, 0.0) * spacing;
-            for item in &mut frame.items[start..start + one] {
-                item.transform = Mat4::from_translation(shift) * item.transform;
-            }
+            frame.placements.extend(crate::crowd::grid_placements(instances as usize, opts.spacing));
+        }
+        for node in scene.mesh_nodes() {
+            let skin = scene.nodes[node].skin.map(|s| frame.palettes.push_skin(scene, s, node, globals, opts.dqs));
+            let inst =
+                (instances > 1).then_some(Instances { first: 0, count: instances, placement, palette_stride: 0 });
+            self.push_node(frame, scene, node, opts.transform * globals[node], skin, inst, opts.weight_joint);
+        }
+    }
+
+    /// Adds one instanced item per primitive of `n.node`, its instances at `n.placements`.
+    pub fn push_instanced(&self, frame: &mut FrameItems, scene: &Scene, n: &InstancedNode) {
+        if n.placements.is_empty() {
+            return;
+        }
+        let placement = frame.placements.len() as u32;
+        frame.placements.extend_from_slice(n.placements);
+        let inst = Instances { first: 0, count: n.placements.len() as u32, placement, palette_stride: n.joints };
+        self.push_node(frame, scene, n.node, n.transform, Some(n.skin), Some(inst), n.weight_joint);
+    }
+
+    /// The items of mesh node `node`'s primitives.
+    #[allow(clippy::too_many_arguments)]
+    fn push_node(
+        &self,
+        frame: &mut FrameItems,
+        scene: &Scene,
+        node: usize,
+        transform: Mat4,
+        skin: Option<PaletteRange>,
+        instances: Option<Instances>,
+        weight_joint: Option<(usize, usize)>,
+    ) {
+        let Some(gpu_scene) = &self.scene else { return };
+        let n = &scene.nodes[node];
+        let mesh = n.mesh.unwrap_or(0);
+        for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
+            let Some((id, material)) = gpu_scene.primitive(mesh, pi) else { continue };
+            let m = material.and_then(|m| scene.materials.get(m)).cloned().unwrap_or_default();
+            let skinned = skin.filter(|_| prim.is_skinned() && n.skin.is_some());
+            frame.items.push(DrawItem {
+                mesh: id,
+                transform,
+                material: Material {
+                    base_color: m.base_color,
+                    texture: material.filter(|_| gpu_scene.has_texture(material)),
+                    weight_joint: weight_joint.map(|(s, j)| {
+                        // Meshes of other skins show weight 0 everywhere.
+                        if n.skin == Some(s) && skinned.is_some() { j as u32 } else { u32::MAX }
+                    }),
+                    ..Material::default()
+                },
+                skin: skinned,
+                instances,
+            });
         }
     }
 
@@ -356,6 +469,7 @@ impl Renderer {
                 transform: Mat4::IDENTITY,
                 material: Material::default(),
                 skin: None,
+                instances: None,
             });
         }
     }
@@ -371,6 +485,7 @@ impl Renderer {
             transform: Mat4::IDENTITY,
             material: Material { on_top: true, ..Material::default() },
             skin: None,
+            instances: None,
         });
     }
 
@@ -419,6 +534,7 @@ impl Renderer {
                         shader_mode,
                     ],
                     view: [m.weight_joint.is_some() as u32, m.weight_joint.unwrap_or(0), m.flat as u32, 0],
+                    instance: item.instances.map_or([0; 4], |i| [1, i.placement, i.palette_stride, 0]),
                 };
                 let at = self.draw_bytes.len();
                 self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
@@ -430,11 +546,26 @@ impl Renderer {
         }
         let palettes = frame.palettes;
         let joints = palettes.lbs.len().max(1);
-        if joints > self.palette_capacity {
-            self.palette_capacity = joints.next_power_of_two();
-            (self.palette_buffer, self.dq_buffer) = Self::palette_buffers(device, self.palette_capacity);
-            self.frame_group =
-                self.mesh.frame_group(device, &self.camera_buffer, &self.palette_buffer, &self.dq_buffer);
+        let placements = frame.placements.len().max(1);
+        if joints > self.palette_capacity || placements > self.placement_capacity {
+            if joints > self.palette_capacity {
+                self.palette_capacity = joints.next_power_of_two();
+                (self.palette_buffer, self.dq_buffer) = Self::palette_buffers(device, self.palette_capacity);
+            }
+            if placements > self.placement_capacity {
+                self.placement_capacity = placements.next_power_of_two();
+                self.placement_buffer = Self::placement_buffer(device, self.placement_capacity);
+            }
+            self.frame_group = self.mesh.frame_group(
+                device,
+                &self.camera_buffer,
+                &self.palette_buffer,
+                &self.dq_buffer,
+                &self.placement_buffer,
+            );
+        }
+        if !frame.placements.is_empty() {
+            queue.write_buffer(&self.placement_buffer, 0, bytemuck::cast_slice(frame.placements));
         }
         if self.draws.len() > self.draw_capacity {
             self.draw_capacity = self.draws.len().next_power_of_two();
@@ -505,6 +636,7 @@ impl Renderer {
             multiview_mask: None,
         });
         let (tw, th) = (targets.size.0 as f32, targets.size.1 as f32);
+        let mut calls = 0;
         for v in &self.views {
             let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
@@ -523,6 +655,7 @@ impl Renderer {
                     pass.set_pipeline(&pipe.pipeline);
                     pass.set_vertex_buffer(0, vertices.slice(..));
                     pass.draw(0..n, 0..1);
+                    calls += 1;
                     continue;
                 }
                 let Some(indices) = &mesh.indices else { continue };
@@ -540,13 +673,23 @@ impl Renderer {
                 pass.set_bind_group(2, group, &[]);
                 pass.set_vertex_buffer(0, vertices.slice(..));
                 pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+                // Instance indices start at `first`, so the shader indexes placements and
+                // palettes by them directly.
+                let range = item.instances.map_or(0..1, |i| i.first..i.first + i.count);
                 match &mesh.count {
                     store::Count::Direct(0) => {}
-                    store::Count::Direct(n) => pass.draw_indexed(0..*n, 0, 0..1),
-                    store::Count::Indirect(args) => pass.draw_indexed_indirect(args, 0),
+                    store::Count::Direct(n) => {
+                        pass.draw_indexed(0..*n, 0, range);
+                        calls += 1;
+                    }
+                    store::Count::Indirect(args) => {
+                        pass.draw_indexed_indirect(args, 0);
+                        calls += 1;
+                    }
                 }
             }
         }
+        self.draw_calls.store(calls, Ordering::Relaxed);
     }
 
     /// The viewports of this frame's views (one, or two for Split), for labels.

@@ -50,4 +50,24 @@ impl Palettes {
         }
         PaletteRange { offset }
     }
+
+    /// Appends many instances' palettes at once (instance-major runs, e.g. one per thread of
+    /// a crowd) and their DQS joints; where the DQS runs do not cover every joint (not built
+    /// this frame) identity joints keep the two palettes parallel.
+    pub fn push_instances<'a>(
+        &mut self,
+        lbs: impl IntoIterator<Item = &'a [Mat4]>,
+        dqs: impl IntoIterator<Item = &'a [GpuJointDq]>,
+    ) -> PaletteRange {
+        let offset = self.lbs.len();
+        for run in lbs {
+            self.lbs.extend_from_slice(run);
+        }
+        self.dqs.resize(offset, dqs::JointDq::IDENTITY.to_gpu());
+        for run in dqs {
+            self.dqs.extend_from_slice(run);
+        }
+        self.dqs.resize(self.lbs.len(), dqs::JointDq::IDENTITY.to_gpu());
+        PaletteRange { offset: offset as u32 }
+    }
 }
