@@ -605,6 +605,71 @@ mod crowd_tests {
     }
 
     #[test]
+    fn soa_crossfade_is_the_blend_of_two_layers() {
+        use crate::scene::Transform;
+        use glam::{Quat, Vec3};
+        // Lane 1's second rotation is the first one's antipode turned a little: it must be
+        // flipped before summing (the sign rule), not cancel.
+        let t = |i: f32, flip: f32| Transform {
+            translation: Vec3::new(i, 2.0 - i, 0.5 * i),
+            rotation: Quat::from_rotation_y(0.3 + i) * Quat::from_rotation_x(i * 0.7) * flip,
+            scale: Vec3::new(1.0 + 0.1 * i, 1.0, 0.9),
+        };
+        let (mut a, mut b) = ([SoaTransform::IDENTITY; 2], [SoaTransform::IDENTITY; 2]);
+        let (mut la, mut lb) = (Vec::new(), Vec::new());
+        for s in 0..8 {
+            let (x, y) = (t(s as f32 * 0.4, 1.0), t(s as f32 * 0.4 + 0.25, if s == 1 { -1.0 } else { 1.0 }));
+            a[s / 4].set_lane(s % 4, &x);
+            b[s / 4].set_lane(s % 4, &y);
+            la.push(x);
+            lb.push(y);
+        }
+        for w in [0.0, 0.3, 0.5, 0.9] {
+            let mut out = [SoaTransform::IDENTITY; 2];
+            crossfade_soa(&a, &b, w, &mut out);
+            let mut expected = Vec::new();
+            blend::blend_poses(&[(1.0 - w, &la), (w, &lb)], &la, &mut expected);
+            for (s, e) in expected.iter().enumerate() {
+                let got = out[s / 4].lane(s % 4);
+                assert!(got.translation.abs_diff_eq(e.translation, 1e-6), "w {w} slot {s}");
+                assert!(got.scale.abs_diff_eq(e.scale, 1e-6), "w {w} slot {s}");
+                assert!(Vec4::from(got.rotation).abs_diff_eq(Vec4::from(e.rotation), 1e-6), "w {w} slot {s}");
+                assert!((got.rotation.length() - 1.0).abs() < 1e-6);
+            }
+        }
+    }
+
+    #[test]
+    fn crossfading_instances_match_the_reference_blend() {
+        let Some(scene) = fox("the crowd crossfade test") else { return };
+        let (mesh, skin) = scene.mesh_nodes().find_map(|n| scene.nodes[n].skin.map(|s| (n, s))).unwrap();
+        // Walk into Run on odd instances, over 0.8 s.
+        let mut fading = Crowd::with_crossfade(&scene, skin, mesh, (1, 2, 0.8), 9);
+        let mut plain = Crowd::new(&scene, skin, mesh, 1, 9);
+        let scale = scene.skins[skin].inverse_bind.iter().map(|m| m.w_axis.truncate().length()).fold(1.0, f32::max);
+        for frame in 0..30 {
+            fading.step(1.0 / 30.0, 1 + frame % 3);
+            plain.step(1.0 / 30.0, 1);
+            for i in 0..fading.len() {
+                let err = fading.reference_error(&scene, skin, mesh, 1, i);
+                assert!(err < 1e-5 * scale, "frame {frame} instance {i}: {err}");
+                match fading.fade(i) {
+                    None => {
+                        assert!(i % 2 == 0);
+                        assert_eq!(fading.palette(i), plain.palette(i), "instance {i} does not fade");
+                    }
+                    Some((into, _, w)) => {
+                        assert!(i % 2 == 1 && into == 2 && (0.0..1.0).contains(&w), "instance {i}: {w}");
+                        if w > 0.05 {
+                            assert_ne!(fading.palette(i), plain.palette(i), "instance {i} fades with weight {w}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn bench_reports_every_field() {
         let Some(p) = crate::anim::shared_sample("CesiumMan.glb", "the bench report test") else { return };
         let opts = AnimBenchOptions { instances: 10, frames: 5, threads: 2, ..AnimBenchOptions::new(&p) };

@@ -101,6 +101,9 @@ pub struct CrowdBenchReport {
     pub separate_draw: Spread,
     /// separate / instanced drawing time.
     pub separate_over_instanced: f64,
+    /// The CPU side of drawing alone (items, upload, recording, submit; no GPU wait), each way.
+    pub submit_ms_median: f64,
+    pub separate_submit_ms_median: f64,
     /// Draw calls the renderer issued per frame each way.
     pub draw_calls: u32,
     pub separate_draw_calls: u32,
@@ -117,8 +120,8 @@ impl CrowdBenchReport {
         };
         format!(
             "{} '{}' x{} ({} joints, {} primitive(s)), {} thread(s): CPU sample + palettes {:.3} ms/frame (p10 {:.3}, p90 {:.3}){blend}; \
-             on {} at {}x{}: frame {:.2} ms, drawing instanced {:.2} ms ({} draws) vs one draw per instance {:.2} ms ({} draws), {:.1}x; \
-             max rel. error {:.1e}",
+             on {} at {}x{}: frame {:.2} ms, drawing instanced {:.2} ms ({} draws) vs one draw per instance {:.2} ms ({} draws), {:.2}x; \
+             CPU side of drawing {:.3} ms vs {:.3} ms; max rel. error {:.1e}",
             self.model,
             self.clip,
             self.instances,
@@ -137,6 +140,8 @@ impl CrowdBenchReport {
             self.separate_draw_ms_median,
             self.separate_draw_calls,
             self.separate_over_instanced,
+            self.submit_ms_median,
+            self.separate_submit_ms_median,
             self.max_rel_error,
         )
     }
@@ -225,17 +230,20 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
     let bounds = grid_bounds(&model.bounds, opts.instances, gap);
     let camera = Camera::framing(&bounds, w as f32 / h as f32, 30.0, 25.0);
     let (mut items, mut separate) = (FrameItems::default(), FrameItems::default());
-    let draw = |renderer: &mut Renderer, frame: &FrameItems| -> (f64, u32) {
+    // (ms until submitted, ms until the GPU is done, draw calls).
+    let draw = |renderer: &mut Renderer, frame: &FrameItems| -> (f64, f64, u32) {
         let t0 = Instant::now();
         renderer.prepare(&gpu, &frame.input(&camera, None, SkinningMode::Lbs), (w, h));
         let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("crowd") });
         renderer.render(&mut encoder, &view);
         gpu.queue.submit([encoder.finish()]);
+        let submitted = t0.elapsed().as_secs_f64() * 1e3;
         let _ = gpu.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: None });
-        (t0.elapsed().as_secs_f64() * 1e3, renderer.draw_calls())
+        (submitted, t0.elapsed().as_secs_f64() * 1e3, renderer.draw_calls())
     };
     let transform = model.globals[crowd.mesh_node];
     let (mut frame_ms, mut inst_ms, mut sep_ms) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut inst_cpu, mut sep_cpu) = (Vec::new(), Vec::new());
     let (mut calls, mut sep_calls) = (0, 0);
     for f in 0..opts.render_frames.max(1) + 3 {
         let t0 = Instant::now();
@@ -245,7 +253,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
         items.clear();
         crowd.push(&renderer, &mut items, &model.scene, transform, None);
         let build_ms = t1.elapsed().as_secs_f64() * 1e3;
-        let (ms, c) = draw(&mut renderer, &items);
+        let (enc, ms, c) = draw(&mut renderer, &items);
         // The old way: the same palettes, one plain item per instance and primitive.
         let t2 = Instant::now();
         separate.clear();
@@ -254,17 +262,20 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
             item.expand_instances(&items.placements, &mut separate.items);
         }
         let sep_build_ms = t2.elapsed().as_secs_f64() * 1e3;
-        let (sms, sc) = draw(&mut renderer, &separate);
+        let (senc, sms, sc) = draw(&mut renderer, &separate);
         (calls, sep_calls) = (c, sc);
         if f >= 3 {
             // The first frames grow buffers and compile nothing worth timing.
             frame_ms.push(cpu_ms + build_ms + ms);
             inst_ms.push(build_ms + ms);
             sep_ms.push(sep_build_ms + sms);
+            inst_cpu.push(build_ms + enc);
+            sep_cpu.push(sep_build_ms + senc);
         }
     }
     let (frame, instanced, separate_draw) =
         (Spread::of(&mut frame_ms), Spread::of(&mut inst_ms), Spread::of(&mut sep_ms));
+    let (submit, separate_submit) = (Spread::of(&mut inst_cpu), Spread::of(&mut sep_cpu));
     let scene = &model.scene;
     let mesh = &scene.meshes[scene.nodes[crowd.mesh_node].mesh.unwrap_or(0)];
     Ok(CrowdBenchReport {
@@ -291,6 +302,8 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
         separate_draw_ms_median: separate_draw.median,
         separate_draw,
         separate_over_instanced: separate_draw.median / instanced.median.max(1e-9),
+        submit_ms_median: submit.median,
+        separate_submit_ms_median: separate_submit.median,
         draw_calls: calls,
         separate_draw_calls: sep_calls,
         max_rel_error,

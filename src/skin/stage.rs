@@ -52,8 +52,8 @@ impl Palettes {
     }
 
     /// Appends many instances' palettes at once (instance-major runs, e.g. one per thread of
-    /// a crowd) and their DQS joints; where the DQS runs do not cover every joint (not built
-    /// this frame) identity joints keep the two palettes parallel.
+    /// a crowd) and their DQS joints when there are any; identity joints fill what the DQS
+    /// runs leave out, so the two palettes stay parallel.
     pub fn push_instances<'a>(
         &mut self,
         lbs: impl IntoIterator<Item = &'a [Mat4]>,
@@ -63,11 +63,15 @@ impl Palettes {
         for run in lbs {
             self.lbs.extend_from_slice(run);
         }
-        self.dqs.resize(offset, dqs::JointDq::IDENTITY.to_gpu());
-        for run in dqs {
-            self.dqs.extend_from_slice(run);
+        let mut dqs = dqs.into_iter().filter(|r| !r.is_empty()).peekable();
+        // Without DQS joints (an LBS frame) the DQS palette stays as short as it was.
+        if dqs.peek().is_some() {
+            self.dqs.resize(offset, dqs::JointDq::IDENTITY.to_gpu());
+            for run in dqs {
+                self.dqs.extend_from_slice(run);
+            }
+            self.dqs.resize(self.lbs.len(), dqs::JointDq::IDENTITY.to_gpu());
         }
-        self.dqs.resize(self.lbs.len(), dqs::JointDq::IDENTITY.to_gpu());
         PaletteRange { offset: offset as u32 }
     }
 }
