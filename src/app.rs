@@ -13,6 +13,7 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::camera::{Camera, DragKind};
+use crate::crowd::{self, Crowd};
 use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
@@ -67,6 +68,11 @@ struct App {
     slice: mc::slice::Slice,
     /// The scene mode the camera and grid were last framed for.
     framed_mode: SceneMode,
+    /// The instance count the camera and grid were last framed for.
+    framed_instances: usize,
+    /// Copies of the character on a grid (instance count > 1), rebuilt when the count or
+    /// the clip changes.
+    crowd: Option<Crowd>,
     items: FrameItems,
     /// Print the Metaballs panel's control rectangles once (SINEW_LOG_WIDGETS=1).
     log_widgets: bool,
@@ -78,6 +84,24 @@ struct App {
     mb_last: Option<(mc::MetaballParams, f32, bool)>,
     /// The height the slice view was last cut at.
     slice_at: Option<f32>,
+}
+
+/// The crowd of `count` copies playing `clip`, made again when either changed; None when the
+/// model cannot make one (no skinned mesh).
+fn crowd_for<'a>(slot: &'a mut Option<Crowd>, model: &Model, clip: usize, count: usize) -> Option<&'a mut Crowd> {
+    if slot.as_ref().is_none_or(|c| c.len() != count || c.clip != clip) {
+        *slot = Crowd::new(&model.scene, clip, count, crowd::spacing(&model.bounds), None).ok();
+    }
+    slot.as_mut()
+}
+
+/// Where the character stands: the model, or the crowd's grid of `instances` copies.
+fn character_bounds(model: &Model, playback: &Playback, instances: usize) -> crate::scene::Aabb {
+    let n = instances.clamp(1, crowd::MAX_INSTANCES);
+    if n == 1 || playback.clip.is_none() || crowd::skinned_node(&model.scene).is_none() {
+        return model.bounds;
+    }
+    crowd::grid_bounds(&model.bounds, n, crowd::spacing(&model.bounds))
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.
@@ -95,12 +119,15 @@ fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
 pub struct ViewerOptions {
     /// What the 3D view shows first.
     pub scene: SceneMode,
+    /// Copies of the character (the Crowd slider's start value; 0 counts as 1).
+    pub instances: usize,
 }
 
 /// Opens the viewer on `model` and runs until the window closes.
 pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
     let event_loop = EventLoop::new().map_err(|e| format!("cannot open a window: {e}"))?;
-    let panel = PanelState::new(model.scene.summary(), joint_list(&model));
+    let mut panel = PanelState::new(model.scene.summary(), joint_list(&model));
+    panel.instances = options.instances.clamp(1, crowd::MAX_INSTANCES);
     let mut app = App {
         camera: Camera::framing(
             &model.bounds,
@@ -128,6 +155,8 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         mb_panel: MetaballPanel { scene: options.scene, ..MetaballPanel::default() },
         slice: mc::slice::Slice::default(),
         framed_mode: options.scene,
+        framed_instances: 1,
+        crowd: None,
         items: FrameItems::default(),
         log_widgets: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
         log_state: std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
@@ -217,7 +246,11 @@ impl App {
                     g.renderer.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
                     g.window.set_title(&format!("sinew — {}", self.model.scene.name));
                     self.framed_mode = self.mb_panel.scene;
-                    let bounds = view::view_bounds(self.framed_mode, &self.model.bounds);
+                    self.crowd = None;
+                    let bounds = view::view_bounds(
+                        self.framed_mode,
+                        &character_bounds(&self.model, &self.playback, self.panel.instances),
+                    );
                     g.renderer.set_grid(&g.gpu, &bounds);
                     self.camera.set_home(&bounds, self.view_aspect());
                 }
@@ -341,10 +374,15 @@ impl App {
         self.view_rect = view_rect;
         let first = split_rects(self.view_rect, self.panel.skinning)[0];
         let a = first[2].max(1.0) / first[3].max(1.0);
-        if self.frames == 0 || self.mb_panel.scene != self.framed_mode {
+        if self.frames == 0 || self.mb_panel.scene != self.framed_mode || self.panel.instances != self.framed_instances
+        {
             // Only now is the 3D view's size known (or what it shows changed): frame it.
             self.framed_mode = self.mb_panel.scene;
-            let bounds = view::view_bounds(self.framed_mode, &self.model.bounds);
+            self.framed_instances = self.panel.instances;
+            let bounds = view::view_bounds(
+                self.framed_mode,
+                &character_bounds(&self.model, &self.playback, self.panel.instances),
+            );
             g.renderer.set_grid(&g.gpu, &bounds);
             self.camera.set_home(&bounds, a);
         }
@@ -370,13 +408,25 @@ impl App {
         let items = &mut self.items;
         items.clear();
         let mode = self.mb_panel.scene;
+        let character = character_bounds(&self.model, &self.playback, self.panel.instances);
         if mode.shows_character() {
             let opts = ModelOptions {
                 dqs: self.panel.skinning != SkinningMode::Lbs,
                 weight_joint: weight,
                 ..ModelOptions::default()
             };
-            g.renderer.push_model(items, &self.model.scene, &self.model.globals, &opts);
+            let count = self.panel.instances.clamp(1, crowd::MAX_INSTANCES);
+            let clip = self.playback.clip.filter(|_| count > 1);
+            match clip.and_then(|c| crowd_for(&mut self.crowd, &self.model, c, count)) {
+                Some(c) => {
+                    // Every instance keeps its own phase and follows the timeline's speed and pause.
+                    let step = if self.playback.playing { dt.min(0.1) * self.playback.speed } else { 0.0 };
+                    c.step(step, 2, opts.dqs);
+                    let transform = self.model.globals[c.mesh_node];
+                    c.push(&g.renderer, items, &self.model.scene, transform, weight);
+                }
+                None => g.renderer.push_model(items, &self.model.scene, &self.model.globals, &opts),
+            }
         }
         if mode.shows_metaballs() {
             let mb = &mut self.mb_panel;
@@ -425,7 +475,7 @@ impl App {
             }
             items.items.push(DrawItem {
                 mesh,
-                transform: view::metaball_transform(mode, &self.model.bounds),
+                transform: view::metaball_transform(mode, &character),
                 material: Material {
                     base_color: crate::render::METABALL_COLOR,
                     flat: mb.flat,

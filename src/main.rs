@@ -22,6 +22,9 @@ struct Cli {
     /// What the 3D view shows first: character, metaballs or both (key M cycles them).
     #[arg(long, default_value = "character", value_parser = parse_scene)]
     scene: sinew::view::SceneMode,
+    /// How many copies of the character the viewer starts with (the Crowd slider, 1 to 1000).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    instances: u64,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -384,10 +387,11 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 Some(f) => load(f)?,
                 None => default_model()?,
             };
-            sinew::app::run(model, sinew::app::ViewerOptions { scene: cli.scene }).map_err(|e| {
-                eprintln!("sinew: {e}");
-                ExitCode::from(3)
-            })
+            sinew::app::run(model, sinew::app::ViewerOptions { scene: cli.scene, instances: cli.instances as usize })
+                .map_err(|e| {
+                    eprintln!("sinew: {e}");
+                    ExitCode::from(3)
+                })
         }
         Some(Command::Render { file, out, size, angles, distance, no_grid, pose, skinning, weights, skeleton }) => {
             let mut model = load(&file)?;

@@ -58,6 +58,8 @@ pub struct PanelState {
     pub weight_joint: (usize, usize),
     /// Every joint as (skin, joint, name), for the weight-view list.
     pub joints: Vec<(usize, usize, String)>,
+    /// Copies of the character drawn on a grid, each at its own time (1 = just the one).
+    pub instances: usize,
 }
 
 impl PanelState {
@@ -75,6 +77,7 @@ impl PanelState {
             weight_view: false,
             weight_joint: (0, 0),
             joints,
+            instances: 1,
         }
     }
 }
@@ -132,6 +135,15 @@ fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
     }
 }
 
+/// The crowd slider: how many copies of the character the view draws.
+fn crowd_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    ui.label(egui::RichText::new("Crowd").strong());
+    ui.add(
+        egui::Slider::new(&mut state.instances, 1..=crate::crowd::MAX_INSTANCES).logarithmic(true).text("instances"),
+    )
+    .on_hover_text("copies on a grid, each at its own time in the current clip; one instanced draw per primitive");
+}
+
 /// The left panel: file, counts, frame time, warnings, and the refusal banner.
 pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
     egui::Panel::left("info").default_size(260.0).show(ui, |ui| {
@@ -183,6 +195,8 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.label(egui::RichText::new(&state.adapter).small());
         ui.separator();
         skinning_section(ui, state);
+        ui.separator();
+        crowd_section(ui, state);
         ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");
         ui.horizontal(|ui| {
