@@ -15,15 +15,16 @@ struct Draw {
     // x: 1 = colour by the weight of joint y (index into the skin's joints); z: 1 = flat
     // shading (face normals from screen-space derivatives).
     view: vec4<u32>,
-    // x: 1 = instanced: instance i is placed by placements[y + i] and skinned by the joints
-    // z · i after the palette offset (z = 0: every instance shares one palette).
+    // x: 1 = instanced: instance i's world matrix is instance_models[y + i] (placement · model,
+    // multiplied on the CPU) and its joints start z · i after the palette offset (z = 0: every
+    // instance shares one palette).
     instance: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<storage, read> palette: array<mat4x4<f32>>;
 @group(0) @binding(2) var<storage, read> joint_dqs: array<JointDq>;
-@group(0) @binding(3) var<storage, read> placements: array<mat4x4<f32>>;
+@group(0) @binding(3) var<storage, read> instance_models: array<mat4x4<f32>>;
 @group(1) @binding(0) var<uniform> draw: Draw;
 @group(2) @binding(0) var base_texture: texture_2d<f32>;
 @group(2) @binding(1) var base_sampler: sampler;
@@ -52,11 +53,11 @@ struct VertexOut {
 @vertex
 fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
-    // A single draw takes the same arithmetic as before instancing (no identity placement).
+    // A single draw takes the same arithmetic as before instancing, an instance no more.
     var model = draw.model;
     var offset = draw.flags.x;
     if (draw.instance.x == 1u) {
-        model = placements[draw.instance.y + instance] * draw.model;
+        model = instance_models[draw.instance.y + instance];
         offset = offset + instance * draw.instance.z;
     }
     var s = Skinned(v.position, v.normal, 1.0);

@@ -77,6 +77,8 @@ pub struct CrowdBenchReport {
     pub adapter: String,
     pub instances: usize,
     pub threads: usize,
+    /// Threads actually used ([`Crowd::threads_used`]).
+    pub threads_used: usize,
     pub joints: usize,
     /// Drawable primitives of the crowd's mesh node.
     pub primitives: usize,
@@ -119,7 +121,7 @@ impl CrowdBenchReport {
             _ => String::new(),
         };
         format!(
-            "{} '{}' x{} ({} joints, {} primitive(s)), {} thread(s): CPU sample + palettes {:.3} ms/frame (p10 {:.3}, p90 {:.3}){blend}; \
+            "{} '{}' x{} ({} joints, {} primitive(s)), {} thread(s) used: CPU sample + palettes {:.3} ms/frame (p10 {:.3}, p90 {:.3}){blend}; \
              on {} at {}x{}: frame {:.2} ms, drawing instanced {:.2} ms ({} draws) vs one draw per instance {:.2} ms ({} draws), {:.2}x; \
              CPU side of drawing {:.3} ms vs {:.3} ms; max rel. error {:.1e}",
             self.model,
@@ -127,7 +129,7 @@ impl CrowdBenchReport {
             self.instances,
             self.joints,
             self.primitives,
-            self.threads,
+            self.threads_used,
             self.cpu_ms_median,
             self.cpu.p10,
             self.cpu.p90,
@@ -259,7 +261,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
         separate.clear();
         separate.palettes.lbs.extend_from_slice(&items.palettes.lbs);
         for item in &items.items {
-            item.expand_instances(&items.placements, &mut separate.items);
+            item.expand_instances(&items.instance_models, &mut separate.items);
         }
         let sep_build_ms = t2.elapsed().as_secs_f64() * 1e3;
         let (senc, sms, sc) = draw(&mut renderer, &separate);
@@ -284,6 +286,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
         adapter: gpu.adapter_name(),
         instances: opts.instances,
         threads,
+        threads_used: crowd.threads_used(threads),
         joints: crowd.sampler.joint_count(),
         primitives: mesh.primitives.iter().filter(|p| !p.indices.is_empty()).count(),
         vertices_per_instance: mesh.primitives.iter().map(|p| p.positions.len()).sum(),

@@ -15,6 +15,10 @@ use crate::scene::{Aabb, Scene};
 /// The most instances the viewer's slider offers.
 pub const MAX_INSTANCES: usize = 1000;
 
+/// Fewer instances than this per thread are not worth a thread: handing a shard to a worker
+/// and back costs tens of microseconds on a busy machine, a Fox instance about 0.35 µs.
+pub const MIN_INSTANCES_PER_THREAD: usize = 256;
+
 /// Where instance `i` of `count` stands: a square grid `spacing` apart, centred on x, rows
 /// going back along −z from the origin (the layout `sinew bench skin` always used).
 pub fn grid_offset(i: usize, count: usize, spacing: f32) -> Vec3 {
@@ -102,11 +106,17 @@ impl Crowd {
         self.placements.is_empty()
     }
 
+    /// The threads [`Crowd::step`] uses when asked for `threads`: at most one per
+    /// [`MIN_INSTANCES_PER_THREAD`] instances.
+    pub fn threads_used(&self, threads: usize) -> usize {
+        threads.min(self.len().div_ceil(MIN_INSTANCES_PER_THREAD)).max(1)
+    }
+
     /// Advances every instance by `dt` and rebuilds the palettes (and the DQS joints when
-    /// `dqs`) on `threads` threads.
+    /// `dqs`) on up to `threads` threads ([`Crowd::threads_used`]).
     pub fn step(&mut self, dt: f32, threads: usize, dqs: bool) {
         self.sampler.dqs = dqs;
-        self.sampler.step(dt, threads);
+        self.sampler.step(dt, self.threads_used(threads));
     }
 
     /// Adds the palettes of the last [`Crowd::step`] and one instanced item per primitive.

@@ -112,7 +112,7 @@ impl MeshPipeline {
     pub fn new(device: &wgpu::Device, color_format: wgpu::TextureFormat, samples: u32) -> Self {
         let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("frame: camera + joint palettes + instance placements"),
+            label: Some("frame: camera + joint palettes + instance world matrices"),
             entries: &[
                 uniform_entry(0, vf, false),
                 storage_entry(1, wgpu::ShaderStages::VERTEX),
@@ -224,7 +224,7 @@ impl MeshPipeline {
         camera: &wgpu::Buffer,
         palette: &wgpu::Buffer,
         dqs: &wgpu::Buffer,
-        placements: &wgpu::Buffer,
+        instance_models: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame group"),
@@ -233,7 +233,7 @@ impl MeshPipeline {
                 wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: palette.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 2, resource: dqs.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 3, resource: placements.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 3, resource: instance_models.as_entire_binding() },
             ],
         })
     }

@@ -58,7 +58,7 @@ struct DrawUniform {
     flags: [u32; 4],
     /// x: weight view on, y: the joint (index into the skin) whose weights are shown.
     view: [u32; 4],
-    /// x: instanced, y: first placement, z: palette stride (joints per instance).
+    /// x: instanced, y: instance 0's world matrix, z: palette stride (joints per instance).
     instance: [u32; 4],
 }
 
@@ -99,15 +99,17 @@ pub struct DrawItem {
 }
 
 /// Instanced drawing of one item: instance `i` is skinned by the joints at
-/// `skin.offset + i · palette_stride` and placed in the world at
-/// `placements[placement + i] · transform` (see [`FrameItems::placements`]).
+/// `skin.offset + i · palette_stride` and drawn with the world matrix
+/// `instance_models[models + i]` (see [`FrameItems::instance_models`]), which is its
+/// placement times the item's `transform`, multiplied once on the CPU so that an instanced
+/// vertex costs what a single draw's does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Instances {
     /// The instances drawn are `first..first + count`.
     pub first: u32,
     pub count: u32,
-    /// Index of instance 0's placement.
-    pub placement: u32,
+    /// Index of instance 0's world matrix.
+    pub models: u32,
     /// Joints per instance; 0 when every instance shares one palette.
     pub palette_stride: u32,
 }
@@ -115,14 +117,14 @@ pub struct Instances {
 impl DrawItem {
     /// The same picture as one plain item per instance (the way before instancing; for
     /// benchmarks and tests), appended to `out`.
-    pub fn expand_instances(&self, placements: &[Mat4], out: &mut Vec<DrawItem>) {
+    pub fn expand_instances(&self, instance_models: &[Mat4], out: &mut Vec<DrawItem>) {
         let Some(inst) = self.instances else {
             out.push(*self);
             return;
         };
         for i in inst.first..inst.first + inst.count {
             out.push(DrawItem {
-                transform: placements[(inst.placement + i) as usize] * self.transform,
+                transform: instance_models[(inst.models + i) as usize],
                 skin: self.skin.map(|r| PaletteRange { offset: r.offset + i * inst.palette_stride }),
                 instances: None,
                 ..*self
@@ -136,8 +138,8 @@ pub struct FrameInput<'a> {
     pub items: &'a [DrawItem],
     /// The palettes the items' skins index.
     pub palettes: &'a Palettes,
-    /// World placements of instanced items ([`Instances::placement`]).
-    pub placements: &'a [Mat4],
+    /// World matrices of instanced items ([`Instances::models`]).
+    pub instance_models: &'a [Mat4],
     pub camera: &'a Camera,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
@@ -169,15 +171,15 @@ impl Default for ModelOptions {
 pub struct FrameItems {
     pub items: Vec<DrawItem>,
     pub palettes: Palettes,
-    /// Per-instance world placements of instanced items.
-    pub placements: Vec<Mat4>,
+    /// The world matrix of every instance of instanced items.
+    pub instance_models: Vec<Mat4>,
 }
 
 impl FrameItems {
     pub fn clear(&mut self) {
         self.items.clear();
         self.palettes.clear();
-        self.placements.clear();
+        self.instance_models.clear();
     }
 
     /// This frame as [`Renderer::prepare`] takes it.
@@ -190,7 +192,7 @@ impl FrameItems {
         FrameInput {
             items: &self.items,
             palettes: &self.palettes,
-            placements: &self.placements,
+            instance_models: &self.instance_models,
             camera,
             viewport,
             skinning,
@@ -243,8 +245,8 @@ pub struct Renderer {
     palette_buffer: wgpu::Buffer,
     dq_buffer: wgpu::Buffer,
     palette_capacity: usize,
-    placement_buffer: wgpu::Buffer,
-    placement_capacity: usize,
+    instance_buffer: wgpu::Buffer,
+    instance_capacity: usize,
     frame_group: wgpu::BindGroup,
     draw_buffer: wgpu::Buffer,
     draw_capacity: usize,
@@ -281,9 +283,9 @@ impl Renderer {
         });
         let palette_capacity = 256;
         let (palette_buffer, dq_buffer) = Self::palette_buffers(device, palette_capacity);
-        let placement_capacity = 16;
-        let placement_buffer = Self::placement_buffer(device, placement_capacity);
-        let frame_group = mesh.frame_group(device, &camera_buffer, &palette_buffer, &dq_buffer, &placement_buffer);
+        let instance_capacity = 16;
+        let instance_buffer = Self::instance_buffer(device, instance_capacity);
+        let frame_group = mesh.frame_group(device, &camera_buffer, &palette_buffer, &dq_buffer, &instance_buffer);
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let draw_stride = (std::mem::size_of::<DrawUniform>() as u64).div_ceil(align) * align;
         let draw_capacity = 64;
@@ -303,8 +305,8 @@ impl Renderer {
             palette_buffer,
             dq_buffer,
             palette_capacity,
-            placement_buffer,
-            placement_capacity,
+            instance_buffer,
+            instance_capacity,
             frame_group,
             draw_buffer,
             draw_capacity,
@@ -357,10 +359,10 @@ impl Renderer {
         )
     }
 
-    fn placement_buffer(device: &wgpu::Device, placements: usize) -> wgpu::Buffer {
+    fn instance_buffer(device: &wgpu::Device, instances: usize) -> wgpu::Buffer {
         device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("instance placements"),
-            size: (placements * 64) as u64,
+            label: Some("instance world matrices"),
+            size: (instances * 64) as u64,
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         })
@@ -401,15 +403,16 @@ impl Renderer {
     /// every copy (all in this pose, on a grid).
     pub fn push_model(&self, frame: &mut FrameItems, scene: &Scene, globals: &[Mat4], opts: &ModelOptions) {
         let instances = opts.instances.max(1);
-        let placement = frame.placements.len() as u32;
-        if instances > 1 {
-            frame.placements.extend(crate::crowd::grid_placements(instances as usize, opts.spacing));
-        }
         for node in scene.mesh_nodes() {
             let skin = scene.nodes[node].skin.map(|s| frame.palettes.push_skin(scene, s, node, globals, opts.dqs));
-            let inst =
-                (instances > 1).then_some(Instances { first: 0, count: instances, placement, palette_stride: 0 });
-            self.push_node(frame, scene, node, opts.transform * globals[node], skin, inst, opts.weight_joint);
+            let transform = opts.transform * globals[node];
+            let models = frame.instance_models.len() as u32;
+            let inst = (instances > 1).then_some(Instances { first: 0, count: instances, models, palette_stride: 0 });
+            if instances > 1 {
+                let grid = crate::crowd::grid_placements(instances as usize, opts.spacing);
+                frame.instance_models.extend(grid.map(|p| p * transform));
+            }
+            self.push_node(frame, scene, node, transform, skin, inst, opts.weight_joint);
         }
     }
 
@@ -418,9 +421,9 @@ impl Renderer {
         if n.placements.is_empty() {
             return;
         }
-        let placement = frame.placements.len() as u32;
-        frame.placements.extend_from_slice(n.placements);
-        let inst = Instances { first: 0, count: n.placements.len() as u32, placement, palette_stride: n.joints };
+        let models = frame.instance_models.len() as u32;
+        frame.instance_models.extend(n.placements.iter().map(|p| *p * n.transform));
+        let inst = Instances { first: 0, count: n.placements.len() as u32, models, palette_stride: n.joints };
         self.push_node(frame, scene, n.node, n.transform, Some(n.skin), Some(inst), n.weight_joint);
     }
 
@@ -534,7 +537,7 @@ impl Renderer {
                         shader_mode,
                     ],
                     view: [m.weight_joint.is_some() as u32, m.weight_joint.unwrap_or(0), m.flat as u32, 0],
-                    instance: item.instances.map_or([0; 4], |i| [1, i.placement, i.palette_stride, 0]),
+                    instance: item.instances.map_or([0; 4], |i| [1, i.models, i.palette_stride, 0]),
                 };
                 let at = self.draw_bytes.len();
                 self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
@@ -546,26 +549,26 @@ impl Renderer {
         }
         let palettes = frame.palettes;
         let joints = palettes.lbs.len().max(1);
-        let placements = frame.placements.len().max(1);
-        if joints > self.palette_capacity || placements > self.placement_capacity {
+        let instances = frame.instance_models.len().max(1);
+        if joints > self.palette_capacity || instances > self.instance_capacity {
             if joints > self.palette_capacity {
                 self.palette_capacity = joints.next_power_of_two();
                 (self.palette_buffer, self.dq_buffer) = Self::palette_buffers(device, self.palette_capacity);
             }
-            if placements > self.placement_capacity {
-                self.placement_capacity = placements.next_power_of_two();
-                self.placement_buffer = Self::placement_buffer(device, self.placement_capacity);
+            if instances > self.instance_capacity {
+                self.instance_capacity = instances.next_power_of_two();
+                self.instance_buffer = Self::instance_buffer(device, self.instance_capacity);
             }
             self.frame_group = self.mesh.frame_group(
                 device,
                 &self.camera_buffer,
                 &self.palette_buffer,
                 &self.dq_buffer,
-                &self.placement_buffer,
+                &self.instance_buffer,
             );
         }
-        if !frame.placements.is_empty() {
-            queue.write_buffer(&self.placement_buffer, 0, bytemuck::cast_slice(frame.placements));
+        if !frame.instance_models.is_empty() {
+            queue.write_buffer(&self.instance_buffer, 0, bytemuck::cast_slice(frame.instance_models));
         }
         if self.draws.len() > self.draw_capacity {
             self.draw_capacity = self.draws.len().next_power_of_two();
@@ -673,7 +676,7 @@ impl Renderer {
                 pass.set_bind_group(2, group, &[]);
                 pass.set_vertex_buffer(0, vertices.slice(..));
                 pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-                // Instance indices start at `first`, so the shader indexes placements and
+                // Instance indices start at `first`, so the shader indexes world matrices and
                 // palettes by them directly.
                 let range = item.instances.map_or(0..1, |i| i.first..i.first + i.count);
                 match &mesh.count {
