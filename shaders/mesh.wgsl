@@ -15,9 +15,10 @@ struct Draw {
     // x: 1 = colour by the weight of joint y (index into the skin's joints); z: 1 = flat
     // shading (face normals from screen-space derivatives).
     view: vec4<u32>,
-    // x: 1 = instanced: instance i's world matrix is instance_models[y + i] (placement · model,
-    // multiplied on the CPU) and its joints start z · i after the palette offset (z = 0: every
-    // instance shares one palette).
+    // Instance i (0 for a single draw) has the world matrix instance_models[y + i] (placement ·
+    // model, multiplied on the CPU) and its joints start z · i after the palette offset (z = 0:
+    // one palette for all). x: 1 when instanced. One path for both: a branch on instancing made
+    // lavapipe's single draws several times slower.
     instance: vec4<u32>,
 }
 
@@ -54,12 +55,8 @@ struct VertexOut {
 fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
     // A single draw takes the same arithmetic as before instancing, an instance no more.
-    var model = draw.model;
-    var offset = draw.flags.x;
-    if (draw.instance.x == 1u) {
-        model = instance_models[draw.instance.y + instance];
-        offset = offset + instance * draw.instance.z;
-    }
+    let model = instance_models[draw.instance.y + instance];
+    let offset = draw.flags.x + instance * draw.instance.z;
     var s = Skinned(v.position, v.normal, 1.0);
     if (draw.flags.y == 1u) {
         s = skin_vertex(draw.flags.w, inf, v.position, v.normal, offset);

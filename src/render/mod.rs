@@ -58,7 +58,8 @@ struct DrawUniform {
     flags: [u32; 4],
     /// x: weight view on, y: the joint (index into the skin) whose weights are shown.
     view: [u32; 4],
-    /// x: instanced, y: instance 0's world matrix, z: palette stride (joints per instance).
+    /// x: instanced, y: instance 0's world matrix (index into the instance buffer, single
+    /// draws too), z: palette stride (joints per instance).
     instance: [u32; 4],
 }
 
@@ -262,6 +263,8 @@ pub struct Renderer {
     draws: Vec<DrawRecord>,
     views: Vec<View>,
     draw_bytes: Vec<u8>,
+    /// World matrices of this frame's instances, then of its single draws.
+    models: Vec<Mat4>,
     /// Draw calls the last [`Renderer::render`] recorded (atomic: `render` takes `&self`).
     draw_calls: AtomicU32,
 }
@@ -321,6 +324,7 @@ impl Renderer {
             draws: Vec::new(),
             views: Vec::new(),
             draw_bytes: Vec::new(),
+            models: Vec::new(),
             draw_calls: AtomicU32::new(0),
         }
     }
@@ -520,6 +524,12 @@ impl Renderer {
         self.draws.clear();
         self.views.clear();
         self.draw_bytes.clear();
+        // Every skinned item reads its world matrix from the instance buffer (a single draw
+        // is one instance), so the vertex shader has one path and no branch on instancing.
+        self.models.clear();
+        self.models.extend_from_slice(frame.instance_models);
+        let single_models = self.models.len() as u32;
+        let mut singles = 0u32;
         // Depth-tested items first, then what is drawn on top.
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top));
         self.items.extend(frame.items.iter().filter(|i| i.material.on_top));
@@ -537,8 +547,17 @@ impl Renderer {
                         shader_mode,
                     ],
                     view: [m.weight_joint.is_some() as u32, m.weight_joint.unwrap_or(0), m.flat as u32, 0],
-                    instance: item.instances.map_or([0; 4], |i| [1, i.models, i.palette_stride, 0]),
+                    instance: match item.instances {
+                        Some(i) => [1, i.models, i.palette_stride, 0],
+                        None => {
+                            singles += 1;
+                            [0, single_models + singles - 1, 0, 0]
+                        }
+                    },
                 };
+                if item.instances.is_none() {
+                    self.models.push(item.transform);
+                }
                 let at = self.draw_bytes.len();
                 self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
                 self.draw_bytes.resize(at + self.draw_stride as usize, 0);
@@ -549,7 +568,7 @@ impl Renderer {
         }
         let palettes = frame.palettes;
         let joints = palettes.lbs.len().max(1);
-        let instances = frame.instance_models.len().max(1);
+        let instances = self.models.len().max(1);
         if joints > self.palette_capacity || instances > self.instance_capacity {
             if joints > self.palette_capacity {
                 self.palette_capacity = joints.next_power_of_two();
@@ -567,8 +586,8 @@ impl Renderer {
                 &self.instance_buffer,
             );
         }
-        if !frame.instance_models.is_empty() {
-            queue.write_buffer(&self.instance_buffer, 0, bytemuck::cast_slice(frame.instance_models));
+        if !self.models.is_empty() {
+            queue.write_buffer(&self.instance_buffer, 0, bytemuck::cast_slice(&self.models));
         }
         if self.draws.len() > self.draw_capacity {
             self.draw_capacity = self.draws.len().next_power_of_two();
