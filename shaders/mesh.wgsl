@@ -54,7 +54,7 @@ struct VertexOut {
 @vertex
 fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
-    // A single draw takes the same arithmetic as before instancing, an instance no more.
+    // For a single draw this is its draw.model, so it computes what it did before instancing.
     let model = instance_models[draw.instance.y + instance];
     let offset = draw.flags.x + instance * draw.instance.z;
     var s = Skinned(v.position, v.normal, 1.0);

@@ -255,8 +255,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
         items.clear();
         crowd.push(&renderer, &mut items, &model.scene, transform, None);
         let build_ms = t1.elapsed().as_secs_f64() * 1e3;
-        let (enc, ms, c) =
-            if std::env::var_os("NOINST").is_some() { (0.0, 0.0, 1) } else { draw(&mut renderer, &items) };
+        let (enc, ms, c) = draw(&mut renderer, &items);
         // The old way: the same palettes, one plain item per instance and primitive.
         let t2 = Instant::now();
         separate.clear();
