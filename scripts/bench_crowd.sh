@@ -14,8 +14,10 @@ fox=../shared/samples/gltf/Fox.glb
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 cargo build --release --quiet
 out=$(mktemp -d)
+# Two threads only where a crowd uses them (at least 256 instances per thread).
 for k in 1 10 100 1000; do
-  for t in 1 2; do
+  threads=(1); [ $k -ge 512 ] && threads=(1 2)
+  for t in "${threads[@]}"; do
     target/release/sinew bench crowd --model "$fox" --clip Walk --instances $k --threads $t --blend \
       --frames "$frames" --render-frames "$render_frames" --json > "$out/sinew-$k-$t.json"
   done
@@ -27,13 +29,17 @@ out = sys.argv[1]
 peer = {r["K"]: r for r in json.load(open(os.path.join(out, "threejs.json")))["results"] if r["model"] == "Fox"}
 first = json.load(open(os.path.join(out, "sinew-1-1.json")))
 print(f"Fox ({first['clip']}, {first['joints']} joints); crossfades into {first['blend_clip']} on half; frames on {first['adapter']} at {first['width']}x{first['height']}\n")
-print("| N | threads used | sinew CPU ms | with crossfades ms | three.js full ms | speed-up | speed-up (crossfades) | frame ms (1 instanced draw) | drawing ms: instanced / one draw per instance | draw calls |")
-print("|---:|---:|---:|---:|---:|---:|---:|---:|---|---|")
+print("| N | threads | sinew CPU ms | with crossfades ms | three.js full ms | speed-up | speed-up (crossfades) | frame ms (1 instanced draw) | drawing ms: instanced / one draw per instance | CPU side of drawing ms: instanced / per instance | draw calls |")
+print("|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---|")
 for k in [1, 10, 100, 1000]:
     p = peer[k]["full"]["ms_median"]
     for t in [1, 2]:
-        s = json.load(open(os.path.join(out, f"sinew-{k}-{t}.json")))
+        f = os.path.join(out, f"sinew-{k}-{t}.json")
+        if not os.path.exists(f):
+            continue
+        s = json.load(open(f))
         c, b = s["cpu_ms_median"], s["blend_cpu_ms_median"]
         print(f"| {k} | {s['threads_used']} | {c:.4f} | {b:.4f} | {p:.4f} | {p / c:.1f}x | {p / b:.1f}x | {s['frame_ms_median']:.2f} | "
-              f"{s['draw_ms_median']:.2f} / {s['separate_draw_ms_median']:.2f} | {s['draw_calls']} / {s['separate_draw_calls']} |")
+              f"{s['draw_ms_median']:.2f} / {s['separate_draw_ms_median']:.2f} | "
+              f"{s['submit_ms_median']:.3f} / {s['separate_submit_ms_median']:.3f} | {s['draw_calls']} / {s['separate_draw_calls']} |")
 PY
