@@ -154,7 +154,8 @@ pub struct ModelOptions {
     pub dqs: bool,
     /// Colour skinned meshes by the weights of this joint: (skin, index into its joints).
     pub weight_joint: Option<(usize, usize)>,
-    /// Draw every mesh this many times on a square grid, `spacing` apart (benchmarks).
+    /// Draw every mesh this many times on a square grid, `spacing` apart, all in this pose, in
+    /// one instanced draw per primitive (benchmarks).
     pub instances: u32,
     pub spacing: f32,
     /// Moves the whole model (e.g. beside the metaballs).
