@@ -141,3 +141,34 @@ impl Crowd {
         renderer.push_instanced(frame, scene, &node);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_is_square_centred_on_x_and_its_bounds_hold_every_instance() {
+        let b = Aabb { min: Vec3::new(-1.0, 0.0, -2.0), max: Vec3::new(1.0, 3.0, 2.0) };
+        let gap = spacing(&b);
+        assert!(gap >= 4.0, "copies must not overlap: {gap}");
+        for n in [1, 2, 10, 37, 1000] {
+            let cols = (n as f32).sqrt().ceil() as usize;
+            let offsets: Vec<Vec3> = (0..n).map(|i| grid_offset(i, n, gap)).collect();
+            // The first row is centred on x, and rows go back along −z.
+            let row: Vec<f32> = offsets.iter().take(cols.min(n)).map(|o| o.x).collect();
+            if n >= cols {
+                assert!((row[0] + row[cols - 1]).abs() < 1e-3, "n {n}: {row:?}");
+            }
+            assert!(offsets.iter().all(|o| o.z <= 0.0 && o.y == 0.0));
+            let all = grid_bounds(&b, n, gap);
+            for o in &offsets {
+                assert!(all.min.cmple(b.min + *o).all() && all.max.cmpge(b.max + *o).all(), "n {n}: {o}");
+            }
+            // Distinct cells.
+            for (i, a) in offsets.iter().enumerate() {
+                assert!(offsets[i + 1..].iter().all(|c| a.distance(*c) >= gap * 0.999), "n {n}");
+            }
+            assert_eq!(grid_placements(n, gap).count(), n);
+        }
+    }
+}
