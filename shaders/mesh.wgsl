@@ -15,11 +15,17 @@ struct Draw {
     // x: 1 = colour by the weight of joint y (index into the skin's joints); z: 1 = flat
     // shading (face normals from screen-space derivatives).
     view: vec4<u32>,
+    // Instance i (0 for a single draw) has the world matrix instance_models[y + i] (placement ·
+    // model, multiplied on the CPU) and its joints start z · i after the palette offset (z = 0:
+    // one palette for all). x: 1 when instanced. One path for both: a branch on instancing made
+    // lavapipe's single draws several times slower.
+    instance: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<storage, read> palette: array<mat4x4<f32>>;
 @group(0) @binding(2) var<storage, read> joint_dqs: array<JointDq>;
+@group(0) @binding(3) var<storage, read> instance_models: array<mat4x4<f32>>;
 @group(1) @binding(0) var<uniform> draw: Draw;
 @group(2) @binding(0) var base_texture: texture_2d<f32>;
 @group(2) @binding(1) var base_sampler: sampler;
@@ -46,18 +52,21 @@ struct VertexOut {
 }
 
 @vertex
-fn vs_main(v: VertexIn) -> VertexOut {
+fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
+    // For a single draw this is its draw.model, so it computes what it did before instancing.
+    let model = instance_models[draw.instance.y + instance];
+    let offset = draw.flags.x + instance * draw.instance.z;
     var s = Skinned(v.position, v.normal, 1.0);
     if (draw.flags.y == 1u) {
-        s = skin_vertex(draw.flags.w, inf, v.position, v.normal, draw.flags.x);
+        s = skin_vertex(draw.flags.w, inf, v.position, v.normal, offset);
     }
-    let world = draw.model * vec4<f32>(s.position, 1.0);
+    let world = model * vec4<f32>(s.position, 1.0);
     var out: VertexOut;
     out.clip = camera.view_proj * world;
     out.world_pos = world.xyz;
-    out.normal = normal_matrix(draw.model) * s.normal;
-    out.handed = s.handed * handedness(draw.model);
+    out.normal = normal_matrix(model) * s.normal;
+    out.handed = s.handed * handedness(model);
     out.uv = v.uv;
     var w = 0.0;
     if (draw.view.x == 1u && draw.flags.y == 1u) {

@@ -50,4 +50,28 @@ impl Palettes {
         }
         PaletteRange { offset }
     }
+
+    /// Appends many instances' palettes at once (instance-major runs, e.g. one per thread of
+    /// a crowd) and their DQS joints when there are any; identity joints fill what the DQS
+    /// runs leave out, so the two palettes stay parallel.
+    pub fn push_instances<'a>(
+        &mut self,
+        lbs: impl IntoIterator<Item = &'a [Mat4]>,
+        dqs: impl IntoIterator<Item = &'a [GpuJointDq]>,
+    ) -> PaletteRange {
+        let offset = self.lbs.len();
+        for run in lbs {
+            self.lbs.extend_from_slice(run);
+        }
+        let mut dqs = dqs.into_iter().filter(|r| !r.is_empty()).peekable();
+        // Without DQS joints (an LBS frame) the DQS palette stays as short as it was.
+        if dqs.peek().is_some() {
+            self.dqs.resize(offset, dqs::JointDq::IDENTITY.to_gpu());
+            for run in dqs {
+                self.dqs.extend_from_slice(run);
+            }
+            self.dqs.resize(self.lbs.len(), dqs::JointDq::IDENTITY.to_gpu());
+        }
+        PaletteRange { offset: offset as u32 }
+    }
 }

@@ -70,6 +70,8 @@ pub struct PanelState {
     pub open_requested: Option<std::path::PathBuf>,
     /// A short note under the heading (where a screenshot went) and when it goes away.
     pub toast: Option<(String, std::time::Instant)>,
+    /// Copies of the character drawn on a grid, each at its own time (1 = just the one).
+    pub instances: usize,
 }
 
 impl PanelState {
@@ -93,6 +95,7 @@ impl PanelState {
             recent: Vec::new(),
             open_requested: None,
             toast: None,
+            instances: 1,
         }
     }
 }
@@ -148,6 +151,15 @@ fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
             ui.label("1");
         });
     }
+}
+
+/// The crowd slider: how many copies of the character the view draws.
+fn crowd_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    ui.label(egui::RichText::new("Crowd").strong());
+    ui.add(
+        egui::Slider::new(&mut state.instances, 1..=crate::crowd::MAX_INSTANCES).logarithmic(true).text("instances"),
+    )
+    .on_hover_text("copies on a grid, each at its own time in the current clip; one instanced draw per primitive");
 }
 
 /// The left panel: file, counts, frame time, warnings, and the refusal banner.
@@ -230,6 +242,8 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.label(egui::RichText::new(&state.adapter).small());
         ui.separator();
         skinning_section(ui, state);
+        ui.separator();
+        crowd_section(ui, state);
         ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");
         ui.horizontal(|ui| {
