@@ -20,12 +20,17 @@ struct Draw {
     // one palette for all). x: 1 when instanced. One path for both: a branch on instancing made
     // lavapipe's single draws several times slower.
     instance: vec4<u32>,
+    // Morph targets (see morph_vertex): first delta, vertex count, target count (0: none),
+    // first weight.
+    morph: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<storage, read> palette: array<mat4x4<f32>>;
 @group(0) @binding(2) var<storage, read> joint_dqs: array<JointDq>;
 @group(0) @binding(3) var<storage, read> instance_models: array<mat4x4<f32>>;
+@group(0) @binding(4) var<storage, read> morph_deltas: array<vec4<f32>>;
+@group(0) @binding(5) var<storage, read> morph_weights: array<f32>;
 @group(1) @binding(0) var<uniform> draw: Draw;
 @group(2) @binding(0) var base_texture: texture_2d<f32>;
 @group(2) @binding(1) var base_sampler: sampler;
@@ -52,14 +57,17 @@ struct VertexOut {
 }
 
 @vertex
-fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
+fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_index) vertex: u32) -> VertexOut {
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
     // For a single draw this is its draw.model, so it computes what it did before instancing.
     let model = instance_models[draw.instance.y + instance];
     let offset = draw.flags.x + instance * draw.instance.z;
-    var s = Skinned(v.position, v.normal, 1.0);
+    // Morph first, then skin. Every primitive has its own vertex buffer, so vertex_index is
+    // the vertex's index in the primitive.
+    let m = morph_vertex(draw.morph, vertex, v.position, v.normal);
+    var s = Skinned(m.position, m.normal, 1.0);
     if (draw.flags.y == 1u) {
-        s = skin_vertex(draw.flags.w, inf, v.position, v.normal, offset);
+        s = skin_vertex(draw.flags.w, inf, m.position, m.normal, offset);
     }
     let world = model * vec4<f32>(s.position, 1.0);
     var out: VertexOut;

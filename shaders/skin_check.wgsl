@@ -5,6 +5,8 @@
 struct CheckParams {
     // x: vertex count, y: palette offset, z: SKIN_LBS or SKIN_DQS.
     info: vec4<u32>,
+    // As Draw.morph in mesh.wgsl.
+    morph: vec4<u32>,
 }
 
 struct CheckVertex {
@@ -22,6 +24,8 @@ struct CheckVertex {
 @group(0) @binding(3) var<storage, read> vertices: array<CheckVertex>;
 // Per vertex: position (xyz) then normal (xyz), each padded to vec4.
 @group(0) @binding(4) var<storage, read_write> results: array<vec4<f32>>;
+@group(0) @binding(5) var<storage, read> morph_deltas: array<vec4<f32>>;
+@group(0) @binding(6) var<storage, read> morph_weights: array<f32>;
 
 @compute @workgroup_size(64)
 fn cs_skin(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -31,7 +35,8 @@ fn cs_skin(@builtin(global_invocation_id) id: vec3<u32>) {
     }
     let v = vertices[i];
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
-    let s = skin_vertex(params.info.z, inf, v.position.xyz, v.normal.xyz, params.info.y);
+    let m = morph_vertex(params.morph, i, v.position.xyz, v.normal.xyz);
+    let s = skin_vertex(params.info.z, inf, m.position, m.normal, params.info.y);
     results[2u * i] = vec4<f32>(s.position, 1.0);
     results[2u * i + 1u] = vec4<f32>(s.normal, 0.0);
 }

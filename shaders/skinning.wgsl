@@ -3,8 +3,11 @@
 // the compute entry point runs exactly the GPU skinning code.
 //
 // The including file declares, before use:
-//   palette:    array<mat4x4<f32>>  joint matrices (LBS), one range per skinned mesh node
-//   joint_dqs:  array<JointDq>      the same joints as unit dual quaternions + scale (DQS)
+//   palette:       array<mat4x4<f32>>  joint matrices (LBS), one range per skinned mesh node
+//   joint_dqs:     array<JointDq>      the same joints as unit dual quaternions + scale (DQS)
+//   morph_deltas:  array<vec4<f32>>    morph targets: per primitive, per target, per vertex,
+//                                      Δposition then Δnormal (xyz)
+//   morph_weights: array<f32>          the morph weights of every draw
 // The CPU reference with the same math is src/skin/ (lbs, dqs).
 
 const SKIN_LBS: u32 = 0u;
@@ -163,4 +166,34 @@ fn skin_vertex(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u
         return skin_dqs(inf, p, n, offset);
     }
     return skin_lbs(inf, p, n, offset);
+}
+
+// Morph targets (glTF 2.0 §3.7.2.2), applied before skinning: p + Σ wₜ·Δpₜ and n + Σ wₜ·Δnₜ,
+// the normal renormalized, as the CPU reference (skin::morphed) does. `info`: x = the
+// primitive's first entry in morph_deltas, y = its vertex count, z = its target count (0: no
+// morphing), w = the draw's first weight in morph_weights.
+struct Morphed {
+    position: vec3<f32>,
+    normal: vec3<f32>,
+}
+
+fn morph_vertex(info: vec4<u32>, vertex: u32, p: vec3<f32>, n: vec3<f32>) -> Morphed {
+    var mp = p;
+    var mn = n;
+    var moved = false;
+    for (var t = 0u; t < info.z; t = t + 1u) {
+        let w = morph_weights[info.w + t];
+        if (w != 0.0) {
+            let at = info.x + 2u * (t * info.y + vertex);
+            mp = mp + w * morph_deltas[at].xyz;
+            mn = mn + w * morph_deltas[at + 1u].xyz;
+            moved = true;
+        }
+    }
+    if (moved && dot(mn, mn) > 0.0) {
+        mn = normalize(mn);
+    } else {
+        mn = n;
+    }
+    return Morphed(mp, mn);
 }

@@ -124,6 +124,12 @@ fn character_bounds(model: &Model, playback: &Playback, instances: usize) -> cra
     crowd::grid_bounds(&model.bounds, n, crowd::spacing(&model.bounds))
 }
 
+/// The names of the first morphed mesh's targets (`extras.targetNames`, else "target k").
+fn morph_names(model: &Model) -> Vec<String> {
+    let Some(mesh) = model.scene.meshes.iter().find(|m| m.target_count() > 0) else { return Vec::new() };
+    (0..mesh.target_count()).map(|t| mesh.target_names.get(t).cloned().unwrap_or_else(|| format!("target {t}"))).collect()
+}
+
 /// (skin, joint, name) of every joint, for the weight view's list.
 fn joint_list(model: &Model) -> Vec<(usize, usize, String)> {
     let s = &model.scene;
@@ -199,6 +205,8 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         curves: ui::curves::CurvesView::default(),
         help_logged: false,
     };
+    app.panel.morph_names = morph_names(&app.model);
+    app.panel.morph_weights = vec![0.0; app.panel.morph_names.len()];
     app.apply_settings(&options);
     app.panel.can_watch = app.model.path.is_some();
     app.sync_watch();
@@ -381,6 +389,8 @@ impl App {
     /// Puts `model` on screen in place of the current one (the camera is left alone).
     fn install(&mut self, model: Model) {
         self.model = model;
+        self.panel.morph_names = morph_names(&self.model);
+        self.panel.morph_weights = vec![0.0; self.panel.morph_names.len()];
         self.clip_infos = self.model.scene.clips.iter().map(ClipInfo::new).collect();
         self.panel.summary = self.model.scene.summary();
         self.panel.joints = joint_list(&self.model);
@@ -477,6 +487,18 @@ impl App {
             self.model.pose_layers(&layers, self.playback.blend);
         } else {
             self.model.pose_at(self.playback.clip, self.playback.time, self.playback.blend);
+        }
+        // The morph sliders: while set by hand they are the weights of every morphed node,
+        // otherwise they show the pose's.
+        if let Some(first) = self.model.morph.iter().position(|w| !w.is_empty()) {
+            if self.panel.morph_override {
+                let wanted = self.panel.morph_weights.clone();
+                for w in self.model.morph.iter_mut().filter(|w| !w.is_empty()) {
+                    w.iter_mut().zip(&wanted).for_each(|(w, v)| *w = *v);
+                }
+            } else {
+                self.panel.morph_weights.clone_from(&self.model.morph[first]);
+            }
         }
         if self.panel.show_skeleton || self.panel.weight_view {
             skeleton::joint_markers(&self.model.scene, &self.model.globals, &mut self.markers);
@@ -623,7 +645,10 @@ impl App {
                     let transform = self.model.globals[c.mesh_node];
                     c.push(&g.renderer, items, &self.model.scene, transform, weight);
                 }
-                None => g.renderer.push_model(items, &self.model.scene, &self.model.globals, &opts),
+                None => {
+                    items.set_morph(&self.model.morph);
+                    g.renderer.push_model(items, &self.model.scene, &self.model.globals, &opts)
+                }
             }
         }
         if mode.shows_metaballs() {
@@ -686,6 +711,7 @@ impl App {
                 },
                 skin: None,
                 instances: None,
+                morph: None,
             });
         }
         if self.panel.show_grid {

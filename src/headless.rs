@@ -76,6 +76,7 @@ pub fn render_with_camera(
         weight_joint: opts.weight_joint,
         ..ModelOptions::default()
     };
+    items.set_morph(&model.morph);
     renderer.push_model(&mut items, &model.scene, &model.globals, &model_opts);
     if opts.show_grid {
         renderer.push_grid(&mut items);
@@ -278,6 +279,7 @@ pub fn metaballs_image(gpu: &Gpu, r: &MetaballRender) -> Result<(image::RgbaImag
         },
         skin: None,
         instances: None,
+        morph: None,
     });
     renderer.push_grid(&mut items);
     let camera = Camera::framing(&bounds, r.width as f32 / r.height.max(1) as f32, r.yaw_deg, r.pitch_deg);

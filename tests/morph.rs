@@ -173,3 +173,85 @@ fn target_names_and_default_weights_are_imported() {
     let moved = p.targets[1].positions.iter().filter(|d| d.length() > 1e-4).count();
     assert!(moved * 10 > p.positions.len() * 9, "squash moves only {moved} vertices");
 }
+
+/// The character posed at `t` of walk with morph weights `w` on every morphed node.
+fn posed_character(w: &[f32]) -> sinew::model::Model {
+    let mut model = sinew::model::Model::load(&common::asset(sinew::assets::character::CHARACTER_MODEL)).unwrap();
+    model.pose_at(Some(0), 0.3, sinew::anim::sample::RotationBlend::Slerp);
+    for m in model.morph.iter_mut().filter(|m| !m.is_empty()) {
+        m.copy_from_slice(w);
+    }
+    model
+}
+
+#[test]
+fn gpu_morph_then_skin_equals_the_cpu_reference() {
+    let Some(gpu) = common::gpu() else { return };
+    let model = posed_character(&[0.6, 0.8]);
+    let scene = &model.scene;
+    let node = scene.mesh_nodes().next().unwrap();
+    let prim = &scene.meshes[0].primitives[0];
+    let mut palette = Vec::new();
+    sinew::anim::pose::joint_palette(scene, 0, node, &model.globals, &mut palette);
+    let diag = model.bounds.diagonal();
+    for skinning in [sinew::skin::Skinning::Lbs, sinew::skin::Skinning::Dqs] {
+        // The CPU reference: morph (skin::morphed), then skin.
+        let morphed = sinew::skin::morphed(prim, &[0.6, 0.8]).expect("weights apply");
+        let (mut cp, mut cn) = (Vec::new(), Vec::new());
+        match skinning {
+            sinew::skin::Skinning::Lbs => sinew::skin::lbs(&morphed, &palette, &mut cp, &mut cn),
+            sinew::skin::Skinning::Dqs => {
+                let mut joints = Vec::new();
+                sinew::skin::joint_dqs(&palette, &mut joints);
+                sinew::skin::dqs(&morphed, &joints, &mut cp, &mut cn);
+            }
+        }
+        let (gp, gn) = sinew::render::skin_check::morph_skin_on_gpu(&gpu, prim, &[0.6, 0.8], &palette, skinning);
+        let dp = cp.iter().zip(&gp).map(|(a, b)| (*a - *b).length()).fold(0.0f32, f32::max) / diag;
+        let dn = cn.iter().zip(&gn).map(|(a, b)| (*a - *b).length()).fold(0.0f32, f32::max);
+        // Without the morph the GPU would be far off: the squash moves vertices by centimetres.
+        let unmorphed = sinew::render::skin_check::skin_on_gpu(&gpu, prim, &palette, skinning).0;
+        let off = cp.iter().zip(&unmorphed).map(|(a, b)| (*a - *b).length()).fold(0.0f32, f32::max) / diag;
+        eprintln!("{skinning:?}: GPU morph + skin vs CPU: positions {dp:.2e} of the diagonal, normals {dn:.2e}; unmorphed {off:.2e}");
+        assert!(dp < 1e-5 && dn < 1e-4, "{skinning:?}: GPU morph + skin differs: {dp:.2e}, {dn:.2e}");
+        assert!(off > 1e-2, "the weights change too little to test ({off:.2e})");
+    }
+}
+
+#[test]
+fn the_renderer_draws_morphed_meshes_like_the_cpu_reference() {
+    let Some(gpu) = common::gpu() else { return };
+    let model = posed_character(&[0.0, 0.8]);
+    // The CPU reference as a static mesh: morphed and skinned on the CPU, drawn rigid.
+    let posed = sinew::skin::posed_world_morphed(&model.scene, &model.globals, &model.morph, sinew::skin::Skinning::Lbs);
+    let mut scene = model.scene.clone();
+    let node = scene.mesh_nodes().next().unwrap();
+    let mut prim = scene.meshes[0].primitives[0].clone();
+    prim.positions = posed[0].positions.clone();
+    prim.normals = posed[0].normals.clone();
+    prim.joints.clear();
+    prim.weights.clear();
+    prim.targets.clear();
+    scene.meshes[0].primitives = vec![prim];
+    scene.nodes[node].skin = None;
+    scene.clips.clear();
+    let mut reference = sinew::model::Model::from_scene(scene);
+    // The posed vertices are in world space: draw the node with identity.
+    reference.globals[node] = glam::Mat4::IDENTITY;
+    reference.bounds = model.bounds;
+    let opts = sinew::headless::RenderOptions { width: 240, height: 320, ..Default::default() };
+    let render = |m: &sinew::model::Model| {
+        let mut r = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+        r.set_scene(&gpu, &m.scene, &model.bounds);
+        sinew::headless::render_image(&gpu, &mut r, m, &opts)
+    };
+    let (gpu_img, cpu_img) = (render(&model), render(&reference));
+    let unsquashed = render(&posed_character(&[0.0, 0.0]));
+    let differ = |a: &image::RgbaImage, b: &image::RgbaImage| {
+        a.pixels().zip(b.pixels()).filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24)).count()
+    };
+    let (d, squash) = (differ(&gpu_img, &cpu_img), differ(&gpu_img, &unsquashed));
+    eprintln!("renderer: morphed GPU draw vs CPU reference: {d} px differ; vs weight 0: {squash} px");
+    assert!(squash > 500, "the squash weight changes only {squash} px");
+    assert!(d < 30, "the GPU-morphed draw differs from the CPU reference in {d} px");
+}

@@ -118,6 +118,8 @@ impl MeshPipeline {
                 storage_entry(1, wgpu::ShaderStages::VERTEX),
                 storage_entry(2, wgpu::ShaderStages::VERTEX),
                 storage_entry(3, wgpu::ShaderStages::VERTEX),
+                storage_entry(4, wgpu::ShaderStages::VERTEX),
+                storage_entry(5, wgpu::ShaderStages::VERTEX),
             ],
         });
         let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -225,6 +227,8 @@ impl MeshPipeline {
         palette: &wgpu::Buffer,
         dqs: &wgpu::Buffer,
         instance_models: &wgpu::Buffer,
+        morph_deltas: &wgpu::Buffer,
+        morph_weights: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame group"),
@@ -234,6 +238,8 @@ impl MeshPipeline {
                 wgpu::BindGroupEntry { binding: 1, resource: palette.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 2, resource: dqs.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 3, resource: instance_models.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 4, resource: morph_deltas.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 5, resource: morph_weights.as_entire_binding() },
             ],
         })
     }
@@ -274,10 +280,38 @@ impl MeshPipeline {
 /// A drawable primitive: its mesh in the store and its glTF material.
 type StoredPrimitive = (MeshId, Option<usize>);
 
+/// Where a primitive's morph targets sit in the renderer's delta buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MorphSlot {
+    /// First vec4 entry.
+    pub base: u32,
+    pub vertices: u32,
+    pub targets: u32,
+}
+
+/// A primitive's morph deltas as the shader reads them (`morph_vertex` in skinning.wgsl): per
+/// target, per vertex, Δposition then Δnormal, each a vec4 (w unused; absent deltas are 0).
+pub fn morph_deltas(p: &Primitive) -> Vec<[f32; 4]> {
+    let n = p.positions.len();
+    let mut out = Vec::with_capacity(p.targets.len() * n * 2);
+    for t in &p.targets {
+        for v in 0..n {
+            let d = |list: &[glam::Vec3]| list.get(v).map_or([0.0; 4], |d| d.extend(0.0).to_array());
+            out.push(d(&t.positions));
+            out.push(d(&t.normals));
+        }
+    }
+    out
+}
+
 /// The scene's primitives in the mesh store, with their materials' bind groups.
 pub struct GpuScene {
     /// Per mesh, per primitive (None: not drawable).
     meshes: Vec<Vec<Option<StoredPrimitive>>>,
+    /// Per mesh, per primitive: its morph targets' place in `deltas` (None: no targets).
+    morph: Vec<Vec<Option<MorphSlot>>>,
+    /// Every primitive's morph deltas, for the renderer's storage buffer (never empty).
+    pub deltas: Vec<[f32; 4]>,
     /// One per material (textured or white), then a default one.
     material_groups: Vec<wgpu::BindGroup>,
     textured: Vec<bool>,
@@ -358,6 +392,28 @@ impl GpuScene {
     /// Uploads every primitive into `store` and makes the material bind groups.
     pub fn upload(gpu: &Gpu, pipeline: &MeshPipeline, store: &mut MeshStore, scene: &Scene) -> Self {
         let device = &gpu.device;
+        let mut deltas = vec![[0.0f32; 4]];
+        let morph = scene
+            .meshes
+            .iter()
+            .map(|m| {
+                m.primitives
+                    .iter()
+                    .map(|p| {
+                        if p.targets.is_empty() {
+                            return None;
+                        }
+                        let slot = MorphSlot {
+                            base: deltas.len() as u32,
+                            vertices: p.positions.len() as u32,
+                            targets: p.targets.len() as u32,
+                        };
+                        deltas.extend(morph_deltas(p));
+                        Some(slot)
+                    })
+                    .collect()
+            })
+            .collect();
         let meshes = scene
             .meshes
             .iter()
@@ -386,7 +442,12 @@ impl GpuScene {
             material_groups.push(pipeline.material_group(device, view.unwrap_or(&white)));
         }
         material_groups.push(pipeline.material_group(device, &white));
-        Self { meshes, material_groups, textured }
+        Self { meshes, morph, deltas, material_groups, textured }
+    }
+
+    /// Where a primitive's morph targets are, if it has any.
+    pub fn morph_slot(&self, mesh: usize, prim: usize) -> Option<MorphSlot> {
+        self.morph.get(mesh).and_then(|m| m.get(prim)).copied().flatten()
     }
 
     /// The store id and material of a primitive.

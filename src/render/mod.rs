@@ -61,6 +61,8 @@ struct DrawUniform {
     /// x: instanced, y: instance 0's world matrix (index into the instance buffer, single
     /// draws too), z: palette stride (joints per instance).
     instance: [u32; 4],
+    /// First morph delta, vertex count, target count (0: none), first weight.
+    morph: [u32; 4],
 }
 
 /// How an item is shaded.
@@ -97,6 +99,16 @@ pub struct DrawItem {
     pub skin: Option<PaletteRange>,
     /// Many copies in one instanced draw; None: one copy.
     pub instances: Option<Instances>,
+    /// Morph targets to apply (before skinning), and where the draw's weights start in
+    /// [`FrameItems::morph_weights`].
+    pub morph: Option<MorphDraw>,
+}
+
+/// A draw's morph targets: the primitive's deltas and the draw's weights.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MorphDraw {
+    pub slot: mesh::MorphSlot,
+    pub weights: u32,
 }
 
 /// Instanced drawing of one item: instance `i` is skinned by the joints at
@@ -141,6 +153,8 @@ pub struct FrameInput<'a> {
     pub palettes: &'a Palettes,
     /// World matrices of instanced items ([`Instances::models`]).
     pub instance_models: &'a [Mat4],
+    /// Morph weights the items' [`MorphDraw::weights`] index.
+    pub morph_weights: &'a [f32],
     pub camera: &'a Camera,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
@@ -175,6 +189,11 @@ pub struct FrameItems {
     pub palettes: Palettes,
     /// The world matrix of every instance of instanced items.
     pub instance_models: Vec<Mat4>,
+    /// The morph weights of every morphed item.
+    pub morph_weights: Vec<f32>,
+    /// Morph weights per node for [`Renderer::push_model`] (a model's `morph`); a node
+    /// without an entry draws its mesh's default weights.
+    pub node_morph: Vec<Vec<f32>>,
 }
 
 impl FrameItems {
@@ -182,6 +201,14 @@ impl FrameItems {
         self.items.clear();
         self.palettes.clear();
         self.instance_models.clear();
+        self.morph_weights.clear();
+        self.node_morph.clear();
+    }
+
+    /// Sets the morph weights per node that the next [`Renderer::push_model`] draws.
+    pub fn set_morph(&mut self, morph: &[Vec<f32>]) {
+        self.node_morph.clear();
+        self.node_morph.extend(morph.iter().cloned());
     }
 
     /// This frame as [`Renderer::prepare`] takes it.
@@ -195,6 +222,7 @@ impl FrameItems {
             items: &self.items,
             palettes: &self.palettes,
             instance_models: &self.instance_models,
+            morph_weights: &self.morph_weights,
             camera,
             viewport,
             skinning,
@@ -249,6 +277,10 @@ pub struct Renderer {
     palette_capacity: usize,
     instance_buffer: wgpu::Buffer,
     instance_capacity: usize,
+    /// The scene's morph deltas (made by `set_scene`) and this frame's morph weights.
+    morph_delta_buffer: wgpu::Buffer,
+    morph_weight_buffer: wgpu::Buffer,
+    morph_weight_capacity: usize,
     frame_group: wgpu::BindGroup,
     draw_buffer: wgpu::Buffer,
     draw_capacity: usize,
@@ -289,7 +321,18 @@ impl Renderer {
         let (palette_buffer, dq_buffer) = Self::palette_buffers(device, palette_capacity);
         let instance_capacity = 16;
         let instance_buffer = Self::instance_buffer(device, instance_capacity);
-        let frame_group = mesh.frame_group(device, &camera_buffer, &palette_buffer, &dq_buffer, &instance_buffer);
+        let morph_delta_buffer = Self::storage_buffer(device, "morph deltas", 16);
+        let morph_weight_capacity = 64;
+        let morph_weight_buffer = Self::storage_buffer(device, "morph weights", 4 * morph_weight_capacity as u64);
+        let frame_group = mesh.frame_group(
+            device,
+            &camera_buffer,
+            &palette_buffer,
+            &dq_buffer,
+            &instance_buffer,
+            &morph_delta_buffer,
+            &morph_weight_buffer,
+        );
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let draw_stride = (std::mem::size_of::<DrawUniform>() as u64).div_ceil(align) * align;
         let draw_capacity = 64;
@@ -311,6 +354,9 @@ impl Renderer {
             palette_capacity,
             instance_buffer,
             instance_capacity,
+            morph_delta_buffer,
+            morph_weight_buffer,
+            morph_weight_capacity,
             frame_group,
             draw_buffer,
             draw_capacity,
@@ -346,6 +392,27 @@ impl Renderer {
     /// Whether wireframe materials draw as lines on this adapter.
     pub fn has_wireframe(&self) -> bool {
         self.mesh.wireframe.is_some()
+    }
+
+    fn storage_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: size.max(16),
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    fn rebuild_frame_group(&mut self, device: &wgpu::Device) {
+        self.frame_group = self.mesh.frame_group(
+            device,
+            &self.camera_buffer,
+            &self.palette_buffer,
+            &self.dq_buffer,
+            &self.instance_buffer,
+            &self.morph_delta_buffer,
+            &self.morph_weight_buffer,
+        );
     }
 
     /// The joint matrix and joint dual-quaternion storage buffers for `joints` joints.
@@ -390,7 +457,12 @@ impl Renderer {
                 self.store.remove(id);
             }
         }
-        self.scene = Some(mesh::GpuScene::upload(gpu, &self.mesh, &mut self.store, scene));
+        let gpu_scene = mesh::GpuScene::upload(gpu, &self.mesh, &mut self.store, scene);
+        let deltas: &[u8] = bytemuck::cast_slice(&gpu_scene.deltas);
+        self.morph_delta_buffer = Self::storage_buffer(&gpu.device, "morph deltas", deltas.len() as u64);
+        gpu.queue.write_buffer(&self.morph_delta_buffer, 0, deltas);
+        self.scene = Some(gpu_scene);
+        self.rebuild_frame_group(&gpu.device);
         self.set_grid(gpu, bounds);
     }
 
@@ -451,6 +523,12 @@ impl Renderer {
             let Some((id, material)) = gpu_scene.primitive(mesh, pi) else { continue };
             let m = material.and_then(|m| scene.materials.get(m)).cloned().unwrap_or_default();
             let skinned = skin.filter(|_| prim.is_skinned() && n.skin.is_some());
+            let morph = gpu_scene.morph_slot(mesh, pi).map(|slot| {
+                let weights = frame.morph_weights.len() as u32;
+                let source = frame.node_morph.get(node).filter(|w| !w.is_empty()).unwrap_or(&scene.meshes[mesh].weights);
+                frame.morph_weights.extend((0..slot.targets as usize).map(|t| source.get(t).copied().unwrap_or(0.0)));
+                MorphDraw { slot, weights }
+            });
             frame.items.push(DrawItem {
                 mesh: id,
                 transform,
@@ -465,6 +543,7 @@ impl Renderer {
                 },
                 skin: skinned,
                 instances,
+                morph,
             });
         }
     }
@@ -478,6 +557,7 @@ impl Renderer {
                 material: Material::default(),
                 skin: None,
                 instances: None,
+                morph: None,
             });
         }
     }
@@ -555,6 +635,7 @@ impl Renderer {
                             [0, single_models + singles - 1, 0, 0]
                         }
                     },
+                    morph: item.morph.map_or([0; 4], |d| [d.slot.base, d.slot.vertices, d.slot.targets, d.weights]),
                 };
                 if item.instances.is_none() {
                     self.models.push(item.transform);
@@ -579,13 +660,16 @@ impl Renderer {
                 self.instance_capacity = instances.next_power_of_two();
                 self.instance_buffer = Self::instance_buffer(device, self.instance_capacity);
             }
-            self.frame_group = self.mesh.frame_group(
-                device,
-                &self.camera_buffer,
-                &self.palette_buffer,
-                &self.dq_buffer,
-                &self.instance_buffer,
-            );
+            self.rebuild_frame_group(device);
+        }
+        if frame.morph_weights.len() > self.morph_weight_capacity {
+            self.morph_weight_capacity = frame.morph_weights.len().next_power_of_two();
+            self.morph_weight_buffer =
+                Self::storage_buffer(device, "morph weights", 4 * self.morph_weight_capacity as u64);
+            self.rebuild_frame_group(device);
+        }
+        if !frame.morph_weights.is_empty() {
+            queue.write_buffer(&self.morph_weight_buffer, 0, bytemuck::cast_slice(frame.morph_weights));
         }
         if !self.models.is_empty() {
             queue.write_buffer(&self.instance_buffer, 0, bytemuck::cast_slice(&self.models));

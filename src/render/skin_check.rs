@@ -25,12 +25,24 @@ struct CheckVertex {
 /// Skins `prim` with `palette` (joint matrices; DQS derives its dual quaternions from them as
 /// the renderer does) on the GPU. Returns positions and normals in the mesh node's space.
 pub fn skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], skinning: Skinning) -> (Vec<Vec3>, Vec<Vec3>) {
+    morph_skin_on_gpu(gpu, prim, &[], palette, skinning)
+}
+
+/// [`skin_on_gpu`] with `prim`'s morph targets at `weights` applied first, by the same WGSL
+/// the vertex shader runs (`morph_vertex`).
+pub fn morph_skin_on_gpu(
+    gpu: &Gpu,
+    prim: &Primitive,
+    weights: &[f32],
+    palette: &[Mat4],
+    skinning: Skinning,
+) -> (Vec<Vec3>, Vec<Vec3>) {
     let mut mats = palette.to_vec();
     if mats.is_empty() {
         mats.push(Mat4::IDENTITY);
     }
     let dq: Vec<dqs::GpuJointDq> = mats.iter().map(|m| dqs::joint_dq(*m).to_gpu()).collect();
-    run(gpu, prim, &mats, &dq, skinning)
+    run_morphed(gpu, prim, weights, &mats, &dq, skinning)
 }
 
 /// DQS of `prim` on the GPU from joints given directly as dual quaternions + scale (for
@@ -48,6 +60,17 @@ pub fn skin_dq_on_gpu(gpu: &Gpu, prim: &Primitive, joints: &[dqs::GpuJointDq]) -
 fn run(
     gpu: &Gpu,
     prim: &Primitive,
+    mats: &[Mat4],
+    dq: &[dqs::GpuJointDq],
+    skinning: Skinning,
+) -> (Vec<Vec3>, Vec<Vec3>) {
+    run_morphed(gpu, prim, &[], mats, dq, skinning)
+}
+
+fn run_morphed(
+    gpu: &Gpu,
+    prim: &Primitive,
+    weights: &[f32],
     mats: &[Mat4],
     dq: &[dqs::GpuJointDq],
     skinning: Skinning,
@@ -75,7 +98,21 @@ fn run(
     let init = |label, contents: &[u8], usage| {
         device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
     };
-    let params = init("check params", bytemuck::cast_slice(&[n as u32, 0, mode, 0]), wgpu::BufferUsages::UNIFORM);
+    // The deltas laid out as the renderer lays them out (mesh::morph_deltas), from entry 0.
+    let targets = if weights.is_empty() { 0 } else { prim.targets.len() };
+    let mut deltas = vec![[0.0f32; 4]];
+    if targets > 0 {
+        deltas = super::mesh::morph_deltas(prim);
+    }
+    let mut w = weights.to_vec();
+    w.resize(targets.max(1), 0.0);
+    let params = init(
+        "check params",
+        bytemuck::cast_slice(&[n as u32, 0, mode, 0, 0, n as u32, targets as u32, 0]),
+        wgpu::BufferUsages::UNIFORM,
+    );
+    let md = init("check morph deltas", bytemuck::cast_slice(&deltas), wgpu::BufferUsages::STORAGE);
+    let mw = init("check morph weights", bytemuck::cast_slice(&w), wgpu::BufferUsages::STORAGE);
     let pal = init("check palette", bytemuck::cast_slice(mats), wgpu::BufferUsages::STORAGE);
     let dqb = init("check dual quaternions", bytemuck::cast_slice(dq), wgpu::BufferUsages::STORAGE);
     let vin = init("check vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
@@ -110,6 +147,8 @@ fn run(
                 },
                 count: None,
             },
+            storage_entry(5, cs),
+            storage_entry(6, cs),
         ],
     });
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -139,6 +178,8 @@ fn run(
             wgpu::BindGroupEntry { binding: 2, resource: dqb.as_entire_binding() },
             wgpu::BindGroupEntry { binding: 3, resource: vin.as_entire_binding() },
             wgpu::BindGroupEntry { binding: 4, resource: out.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 5, resource: md.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 6, resource: mw.as_entire_binding() },
         ],
     });
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("skin check") });

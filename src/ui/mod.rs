@@ -72,6 +72,11 @@ pub struct PanelState {
     pub toast: Option<(String, std::time::Instant)>,
     /// Copies of the character drawn on a grid, each at its own time (1 = just the one).
     pub instances: usize,
+    /// Morph targets of the model's first morphed mesh: names, the weights shown (the pose's,
+    /// or the sliders' while `morph_override` is on).
+    pub morph_names: Vec<String>,
+    pub morph_weights: Vec<f32>,
+    pub morph_override: bool,
 }
 
 impl PanelState {
@@ -96,6 +101,9 @@ impl PanelState {
             open_requested: None,
             toast: None,
             instances: 1,
+            morph_names: Vec::new(),
+            morph_weights: Vec::new(),
+            morph_override: false,
         }
     }
 }
@@ -245,6 +253,10 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.separator();
         crowd_section(ui, state);
         ui.separator();
+        if !state.morph_names.is_empty() {
+            morph_section(ui, state);
+            ui.separator();
+        }
         ui.checkbox(&mut state.show_grid, "ground grid");
         ui.horizontal(|ui| {
             state.frame_requested |= ui.button("Frame (F)").clicked();
@@ -264,4 +276,17 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.separator();
         ui.label(egui::RichText::new("Drop a .gltf/.glb file on the window to open it.").small());
     });
+}
+
+/// Morph target weights: what the pose gives, or sliders that override it.
+fn morph_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    ui.horizontal(|ui| {
+        ui.label("Morph targets");
+        ui.checkbox(&mut state.morph_override, "set by hand")
+            .on_hover_text("off: the mesh's default weights and the clip's weight track");
+    });
+    let editable = state.morph_override;
+    for (name, w) in state.morph_names.iter().zip(state.morph_weights.iter_mut()) {
+        ui.add_enabled(editable, egui::Slider::new(w, 0.0..=1.0).text(name.as_str()).fixed_decimals(2));
+    }
 }
