@@ -127,7 +127,9 @@ fn character_bounds(model: &Model, playback: &Playback, instances: usize) -> cra
 /// The names of the first morphed mesh's targets (`extras.targetNames`, else "target k").
 fn morph_names(model: &Model) -> Vec<String> {
     let Some(mesh) = model.scene.meshes.iter().find(|m| m.target_count() > 0) else { return Vec::new() };
-    (0..mesh.target_count()).map(|t| mesh.target_names.get(t).cloned().unwrap_or_else(|| format!("target {t}"))).collect()
+    (0..mesh.target_count())
+        .map(|t| mesh.target_names.get(t).cloned().unwrap_or_else(|| format!("target {t}")))
+        .collect()
 }
 
 /// (skin, joint, name) of every joint, for the weight view's list.

@@ -212,7 +212,9 @@ fn gpu_morph_then_skin_equals_the_cpu_reference() {
         // Without the morph the GPU would be far off: the squash moves vertices by centimetres.
         let unmorphed = sinew::render::skin_check::skin_on_gpu(&gpu, prim, &palette, skinning).0;
         let off = cp.iter().zip(&unmorphed).map(|(a, b)| (*a - *b).length()).fold(0.0f32, f32::max) / diag;
-        eprintln!("{skinning:?}: GPU morph + skin vs CPU: positions {dp:.2e} of the diagonal, normals {dn:.2e}; unmorphed {off:.2e}");
+        eprintln!(
+            "{skinning:?}: GPU morph + skin vs CPU: positions {dp:.2e} of the diagonal, normals {dn:.2e}; unmorphed {off:.2e}"
+        );
         assert!(dp < 1e-5 && dn < 1e-4, "{skinning:?}: GPU morph + skin differs: {dp:.2e}, {dn:.2e}");
         assert!(off > 1e-2, "the weights change too little to test ({off:.2e})");
     }
@@ -223,7 +225,8 @@ fn the_renderer_draws_morphed_meshes_like_the_cpu_reference() {
     let Some(gpu) = common::gpu() else { return };
     let model = posed_character(&[0.0, 0.8]);
     // The CPU reference as a static mesh: morphed and skinned on the CPU, drawn rigid.
-    let posed = sinew::skin::posed_world_morphed(&model.scene, &model.globals, &model.morph, sinew::skin::Skinning::Lbs);
+    let posed =
+        sinew::skin::posed_world_morphed(&model.scene, &model.globals, &model.morph, sinew::skin::Skinning::Lbs);
     let mut scene = model.scene.clone();
     let node = scene.mesh_nodes().next().unwrap();
     let mut prim = scene.meshes[0].primitives[0].clone();

@@ -220,6 +220,8 @@ impl MeshPipeline {
         Self { frame_layout, draw_layout, material_layout, sampler, pipeline, plain, wireframe }
     }
 
+    /// The frame's bind group: every buffer the vertex stage reads, one argument each.
+    #[allow(clippy::too_many_arguments)]
     pub fn frame_group(
         &self,
         device: &wgpu::Device,

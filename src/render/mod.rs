@@ -525,7 +525,8 @@ impl Renderer {
             let skinned = skin.filter(|_| prim.is_skinned() && n.skin.is_some());
             let morph = gpu_scene.morph_slot(mesh, pi).map(|slot| {
                 let weights = frame.morph_weights.len() as u32;
-                let source = frame.node_morph.get(node).filter(|w| !w.is_empty()).unwrap_or(&scene.meshes[mesh].weights);
+                let source =
+                    frame.node_morph.get(node).filter(|w| !w.is_empty()).unwrap_or(&scene.meshes[mesh].weights);
                 frame.morph_weights.extend((0..slot.targets as usize).map(|t| source.get(t).copied().unwrap_or(0.0)));
                 MorphDraw { slot, weights }
             });
@@ -574,6 +575,7 @@ impl Renderer {
             material: Material { on_top: true, ..Material::default() },
             skin: None,
             instances: None,
+            morph: None,
         });
     }
 
