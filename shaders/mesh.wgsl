@@ -13,7 +13,8 @@ struct Draw {
     // x: palette offset, y: 1 when skinned, z: 1 when textured, w: SKIN_LBS or SKIN_DQS.
     flags: vec4<u32>,
     // x: 1 = colour by the weight of joint y (index into the skin's joints); z: 1 = flat
-    // shading (face normals from screen-space derivatives).
+    // shading (face normals from screen-space derivatives); w: the DQS share of SKIN_BLEND
+    // (f32 bits).
     view: vec4<u32>,
     // Instance i (0 for a single draw) has the world matrix instance_models[y + i] (placement ·
     // model, multiplied on the CPU) and its joints start z · i after the palette offset (z = 0:
@@ -67,7 +68,7 @@ fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_
     let m = morph_vertex(draw.morph, vertex, v.position, v.normal);
     var s = Skinned(m.position, m.normal, 1.0);
     if (draw.flags.y == 1u) {
-        s = skin_vertex(draw.flags.w, inf, m.position, m.normal, offset);
+        s = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, offset, bitcast<f32>(draw.view.w));
     }
     let world = model * vec4<f32>(s.position, 1.0);
     var out: VertexOut;

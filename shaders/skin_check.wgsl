@@ -3,7 +3,8 @@
 // skinning.wgsl by render/skin_check.rs.
 
 struct CheckParams {
-    // x: vertex count, y: palette offset, z: SKIN_LBS or SKIN_DQS.
+    // x: vertex count, y: palette offset, z: SKIN_LBS, SKIN_DQS or SKIN_BLEND, w: the blend's
+    // DQS share (f32 bits).
     info: vec4<u32>,
     // As Draw.morph in mesh.wgsl.
     morph: vec4<u32>,
@@ -36,7 +37,7 @@ fn cs_skin(@builtin(global_invocation_id) id: vec3<u32>) {
     let v = vertices[i];
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
     let m = morph_vertex(params.morph, i, v.position.xyz, v.normal.xyz);
-    let s = skin_vertex(params.info.z, inf, m.position, m.normal, params.info.y);
+    let s = skin_vertex_t(params.info.z, inf, m.position, m.normal, params.info.y, bitcast<f32>(params.info.w));
     results[2u * i] = vec4<f32>(s.position, 1.0);
     results[2u * i + 1u] = vec4<f32>(s.normal, 0.0);
 }

@@ -12,6 +12,8 @@
 
 const SKIN_LBS: u32 = 0u;
 const SKIN_DQS: u32 = 1u;
+// LBS and DQS results mixed by a factor t (weight-blended skinning).
+const SKIN_BLEND: u32 = 2u;
 
 struct Influences {
     joints0: vec4<u32>,
@@ -196,4 +198,26 @@ fn morph_vertex(info: vec4<u32>, vertex: u32, p: vec3<f32>, n: vec3<f32>) -> Mor
         mn = n;
     }
     return Morphed(mp, mn);
+}
+
+// Weight-blended skinning: the LBS and DQS results mixed, t = 0 exactly LBS and t = 1 exactly
+// DQS (neither is computed then), the normal renormalized. The CPU reference is skin::blend.
+fn skin_blend(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32, t: f32) -> Skinned {
+    if (t <= 0.0) {
+        return skin_lbs(inf, p, n, offset);
+    }
+    if (t >= 1.0) {
+        return skin_dqs(inf, p, n, offset);
+    }
+    let a = skin_lbs(inf, p, n, offset);
+    let b = skin_dqs(inf, p, n, offset);
+    return Skinned(mix(a.position, b.position, t), safe_normalize(mix(a.normal, b.normal, t), a.normal), a.handed);
+}
+
+// skin_vertex with the blend mode: `t` is the DQS share when mode is SKIN_BLEND.
+fn skin_vertex_t(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32, t: f32) -> Skinned {
+    if (mode == SKIN_BLEND) {
+        return skin_blend(inf, p, n, offset, t);
+    }
+    return skin_vertex(mode, inf, p, n, offset);
 }

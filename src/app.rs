@@ -629,6 +629,7 @@ impl App {
         let size = (g.config.width, g.config.height);
         let items = &mut self.items;
         items.clear();
+        items.dqs_blend = self.panel.dqs_blend;
         let mode = self.mb_panel.scene;
         let character = character_bounds(&self.model, &self.playback, self.panel.instances);
         if mode.shows_character() {
@@ -948,6 +949,7 @@ impl ApplicationHandler for App {
                     Action::SkinningLbs => self.panel.skinning = SkinningMode::Lbs,
                     Action::SkinningDqs => self.panel.skinning = SkinningMode::Dqs,
                     Action::SkinningSplit => self.panel.skinning = SkinningMode::Split,
+                    Action::SkinningBlend => self.panel.skinning = SkinningMode::Blend,
                     Action::Skeleton => self.panel.show_skeleton ^= true,
                     Action::WeightView => self.panel.weight_view ^= true,
                     Action::SceneMode => {

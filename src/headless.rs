@@ -20,6 +20,8 @@ pub struct RenderOptions {
     pub distance: Option<f32>,
     pub show_grid: bool,
     pub skinning: SkinningMode,
+    /// The DQS share of [`SkinningMode::Blend`].
+    pub dqs_blend: f32,
     /// Weight view: colour by the weights of (skin, joint).
     pub weight_joint: Option<(usize, usize)>,
     /// Draw the skeleton overlay.
@@ -36,6 +38,7 @@ impl Default for RenderOptions {
             distance: None,
             show_grid: true,
             skinning: SkinningMode::Lbs,
+            dqs_blend: 0.5,
             weight_joint: None,
             skeleton: false,
         }
@@ -77,6 +80,7 @@ pub fn render_with_camera(
         ..ModelOptions::default()
     };
     items.set_morph(&model.morph);
+    items.dqs_blend = opts.dqs_blend;
     renderer.push_model(&mut items, &model.scene, &model.globals, &model_opts);
     if opts.show_grid {
         renderer.push_grid(&mut items);

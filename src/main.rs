@@ -59,9 +59,12 @@ enum Command {
         no_grid: bool,
         #[command(flatten)]
         pose: PoseArgs,
-        /// GPU skinning: lbs, dqs, or split (LBS left, DQS right).
+        /// GPU skinning: lbs, dqs, split (LBS left, DQS right) or blend (see --dqs-blend).
         #[arg(long, default_value = "lbs", value_parser = parse_skinning_mode)]
         skinning: SkinningMode,
+        /// With --skinning blend: the DQS share of weight-blended skinning, 0 (LBS) to 1 (DQS).
+        #[arg(long, default_value_t = 0.5, value_parser = parse_unit)]
+        dqs_blend: f32,
         /// Weight view: colour the mesh by the weights of this joint (name, or index in skin 0).
         #[arg(long)]
         weights: Option<String>,
@@ -299,8 +302,14 @@ fn parse_skinning_mode(s: &str) -> Result<SkinningMode, String> {
         "lbs" => Ok(SkinningMode::Lbs),
         "dqs" => Ok(SkinningMode::Dqs),
         "split" => Ok(SkinningMode::Split),
-        _ => Err("expected lbs, dqs or split".into()),
+        "blend" => Ok(SkinningMode::Blend),
+        _ => Err("expected lbs, dqs, split or blend".into()),
     }
+}
+
+fn parse_unit(s: &str) -> Result<f32, String> {
+    let v: f32 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
+    if (0.0..=1.0).contains(&v) { Ok(v) } else { Err("expected a number from 0 to 1".into()) }
 }
 
 fn parse_time(s: &str) -> Result<f32, String> {
@@ -413,7 +422,19 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 ExitCode::from(3)
             })
         }
-        Some(Command::Render { file, out, size, angles, distance, no_grid, pose, skinning, weights, skeleton }) => {
+        Some(Command::Render {
+            file,
+            out,
+            size,
+            angles,
+            distance,
+            no_grid,
+            pose,
+            skinning,
+            dqs_blend,
+            weights,
+            skeleton,
+        }) => {
             let mut model = load(&file, import)?;
             apply_pose(&mut model, &pose)?;
             for w in &model.scene.warnings {
@@ -427,6 +448,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 distance,
                 show_grid: !no_grid,
                 skinning,
+                dqs_blend,
                 weight_joint: match &weights {
                     Some(j) => Some(model.find_joint(j).ok_or_else(|| {
                         eprintln!(

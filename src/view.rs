@@ -8,10 +8,13 @@ pub enum SkinningMode {
     Lbs,
     Dqs,
     Split,
+    /// Weight-blended skinning (Maya's third method): LBS and DQS results mixed by a global
+    /// factor, 0 = LBS, 1 = DQS (see `FrameItems::dqs_blend`).
+    Blend,
 }
 
 impl SkinningMode {
-    pub const ALL: [SkinningMode; 3] = [SkinningMode::Lbs, SkinningMode::Dqs, SkinningMode::Split];
+    pub const ALL: [SkinningMode; 4] = [SkinningMode::Lbs, SkinningMode::Dqs, SkinningMode::Split, SkinningMode::Blend];
 
     /// The mode named by its label, any case ("lbs", "DQS", "split").
     pub fn parse(s: &str) -> Option<Self> {
@@ -23,6 +26,7 @@ impl SkinningMode {
             Self::Lbs => "LBS",
             Self::Dqs => "DQS",
             Self::Split => "Split",
+            Self::Blend => "Blend",
         }
     }
 }

@@ -40,6 +40,7 @@ pub use crate::view::SkinningMode;
 /// Shader constants SKIN_LBS / SKIN_DQS.
 const SHADER_LBS: u32 = 0;
 const SHADER_DQS: u32 = 1;
+const SHADER_BLEND: u32 = 2;
 
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -155,6 +156,8 @@ pub struct FrameInput<'a> {
     pub instance_models: &'a [Mat4],
     /// Morph weights the items' [`MorphDraw::weights`] index.
     pub morph_weights: &'a [f32],
+    /// The DQS share in [`SkinningMode::Blend`] (0 = LBS, 1 = DQS).
+    pub dqs_blend: f32,
     pub camera: &'a Camera,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
@@ -194,6 +197,8 @@ pub struct FrameItems {
     /// Morph weights per node for [`Renderer::push_model`] (a model's `morph`); a node
     /// without an entry draws its mesh's default weights.
     pub node_morph: Vec<Vec<f32>>,
+    /// The DQS share of [`SkinningMode::Blend`] (a setting: `clear` keeps it).
+    pub dqs_blend: f32,
 }
 
 impl FrameItems {
@@ -223,6 +228,7 @@ impl FrameItems {
             palettes: &self.palettes,
             instance_models: &self.instance_models,
             morph_weights: &self.morph_weights,
+            dqs_blend: self.dqs_blend,
             camera,
             viewport,
             skinning,
@@ -591,6 +597,7 @@ impl Renderer {
             SkinningMode::Lbs => [(full, SHADER_LBS), (None, u32::MAX)],
             SkinningMode::Dqs => [(full, SHADER_DQS), (None, u32::MAX)],
             SkinningMode::Split => [(Some([x, y, hw, h]), SHADER_LBS), (Some([x + hw, y, w - hw, h]), SHADER_DQS)],
+            SkinningMode::Blend => [(full, SHADER_BLEND), (None, u32::MAX)],
         };
         let aspect = halves[0].0.map_or(w / h, |v| v[2] / v[3].max(1.0));
         let eye = frame.camera.eye();
@@ -629,7 +636,12 @@ impl Renderer {
                         m.texture.is_some() as u32,
                         shader_mode,
                     ],
-                    view: [m.weight_joint.is_some() as u32, m.weight_joint.unwrap_or(0), m.flat as u32, 0],
+                    view: [
+                        m.weight_joint.is_some() as u32,
+                        m.weight_joint.unwrap_or(0),
+                        m.flat as u32,
+                        frame.dqs_blend.clamp(0.0, 1.0).to_bits(),
+                    ],
                     instance: match item.instances {
                         Some(i) => [1, i.models, i.palette_stride, 0],
                         None => {

@@ -37,12 +37,41 @@ pub fn morph_skin_on_gpu(
     palette: &[Mat4],
     skinning: Skinning,
 ) -> (Vec<Vec3>, Vec<Vec3>) {
+    let (mats, dq) = palettes(palette);
+    run_morphed(gpu, prim, weights, &mats, &dq, CheckMode::of(skinning))
+}
+
+/// Weight-blended skinning of `prim` on the GPU: the shader's SKIN_BLEND with DQS share `t`.
+pub fn blend_skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], t: f32) -> (Vec<Vec3>, Vec<Vec3>) {
+    let (mats, dq) = palettes(palette);
+    run_morphed(gpu, prim, &[], &mats, &dq, CheckMode { mode: 2, blend: t })
+}
+
+/// The LBS matrices (at least one) and the dual quaternions the renderer derives from them.
+fn palettes(palette: &[Mat4]) -> (Vec<Mat4>, Vec<dqs::GpuJointDq>) {
     let mut mats = palette.to_vec();
     if mats.is_empty() {
         mats.push(Mat4::IDENTITY);
     }
-    let dq: Vec<dqs::GpuJointDq> = mats.iter().map(|m| dqs::joint_dq(*m).to_gpu()).collect();
-    run_morphed(gpu, prim, weights, &mats, &dq, skinning)
+    let dq = mats.iter().map(|m| dqs::joint_dq(*m).to_gpu()).collect();
+    (mats, dq)
+}
+
+/// The shader's skinning mode (SKIN_LBS, SKIN_DQS, SKIN_BLEND) and the blend's DQS share.
+#[derive(Clone, Copy)]
+struct CheckMode {
+    mode: u32,
+    blend: f32,
+}
+
+impl CheckMode {
+    fn of(skinning: Skinning) -> Self {
+        let mode = match skinning {
+            Skinning::Lbs => 0,
+            Skinning::Dqs => 1,
+        };
+        Self { mode, blend: 0.0 }
+    }
 }
 
 /// DQS of `prim` on the GPU from joints given directly as dual quaternions + scale (for
@@ -64,7 +93,7 @@ fn run(
     dq: &[dqs::GpuJointDq],
     skinning: Skinning,
 ) -> (Vec<Vec3>, Vec<Vec3>) {
-    run_morphed(gpu, prim, &[], mats, dq, skinning)
+    run_morphed(gpu, prim, &[], mats, dq, CheckMode::of(skinning))
 }
 
 fn run_morphed(
@@ -73,7 +102,7 @@ fn run_morphed(
     weights: &[f32],
     mats: &[Mat4],
     dq: &[dqs::GpuJointDq],
-    skinning: Skinning,
+    mode: CheckMode,
 ) -> (Vec<Vec3>, Vec<Vec3>) {
     let device = &gpu.device;
     let n = prim.positions.len();
@@ -91,10 +120,7 @@ fn run_morphed(
             }
         })
         .collect();
-    let mode = match skinning {
-        Skinning::Lbs => 0u32,
-        Skinning::Dqs => 1u32,
-    };
+    let (t_bits, mode) = (mode.blend.to_bits(), mode.mode);
     let init = |label, contents: &[u8], usage| {
         device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
     };
@@ -108,7 +134,7 @@ fn run_morphed(
     w.resize(targets.max(1), 0.0);
     let params = init(
         "check params",
-        bytemuck::cast_slice(&[n as u32, 0, mode, 0, 0, n as u32, targets as u32, 0]),
+        bytemuck::cast_slice(&[n as u32, 0, mode, t_bits, 0, n as u32, targets as u32, 0]),
         wgpu::BufferUsages::UNIFORM,
     );
     let md = init("check morph deltas", bytemuck::cast_slice(&deltas), wgpu::BufferUsages::STORAGE);

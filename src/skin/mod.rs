@@ -87,6 +87,29 @@ pub struct PosedPrimitive {
     pub normals: Vec<Vec3>,
 }
 
+/// Weight-blended skinning (Maya's third method): the LBS and DQS results of one primitive
+/// mixed, `t` = 0 exactly LBS, 1 exactly DQS, normals renormalized; what the shader's
+/// SKIN_BLEND computes.
+pub fn blend(prim: &Primitive, palette: &[Mat4], t: f32, positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
+    let mut joints = Vec::new();
+    joint_dqs(palette, &mut joints);
+    if t <= 0.0 {
+        return lbs(prim, palette, positions, normals);
+    }
+    if t >= 1.0 {
+        return dqs(prim, &joints, positions, normals);
+    }
+    let (mut dp, mut dn) = (Vec::new(), Vec::new());
+    lbs(prim, palette, positions, normals);
+    dqs(prim, &joints, &mut dp, &mut dn);
+    for (p, q) in positions.iter_mut().zip(&dp) {
+        *p = p.lerp(*q, t);
+    }
+    for (n, m) in normals.iter_mut().zip(&dn) {
+        *n = n.lerp(*m, t).try_normalize().unwrap_or(*n);
+    }
+}
+
 /// Every primitive of every mesh node in the displayed scene, skinned with LBS and placed in
 /// world space, in glTF order (node order, then primitive order); morph targets at the
 /// meshes' default weights.

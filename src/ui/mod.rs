@@ -77,6 +77,8 @@ pub struct PanelState {
     pub morph_names: Vec<String>,
     pub morph_weights: Vec<f32>,
     pub morph_override: bool,
+    /// The DQS share of Blend skinning.
+    pub dqs_blend: f32,
 }
 
 impl PanelState {
@@ -104,6 +106,7 @@ impl PanelState {
             morph_names: Vec::new(),
             morph_weights: Vec::new(),
             morph_override: false,
+            dqs_blend: 0.5,
         }
     }
 }
@@ -124,10 +127,16 @@ pub fn weight_ramp(w: f32) -> egui::Color32 {
 fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
     ui.label(egui::RichText::new("Skinning").strong());
     ui.horizontal(|ui| {
-        for (mode, key) in [(SkinningMode::Lbs, "1"), (SkinningMode::Dqs, "2"), (SkinningMode::Split, "3")] {
+        for (mode, key) in
+            [(SkinningMode::Lbs, "1"), (SkinningMode::Dqs, "2"), (SkinningMode::Split, "3"), (SkinningMode::Blend, "4")]
+        {
             ui.selectable_value(&mut state.skinning, mode, mode.label()).on_hover_text(format!("key {key}"));
         }
     });
+    if state.skinning == SkinningMode::Blend {
+        ui.add(egui::Slider::new(&mut state.dqs_blend, 0.0..=1.0).text("LBS ↔ DQS").fixed_decimals(2))
+            .on_hover_text("weight-blended skinning: 0 is LBS, 1 is DQS");
+    }
     ui.checkbox(&mut state.show_skeleton, "skeleton (B)");
     if state.joints.is_empty() {
         return;
