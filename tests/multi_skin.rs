@@ -66,6 +66,9 @@ fn two_skins_and_a_box() -> Vec<u8> {
     g.finish(doc)
 }
 
+/// Where a rest vertex of a part should be at the clip's end.
+type Expected = Box<dyn Fn(Vec3) -> Vec3>;
+
 fn model() -> Model {
     let scene = sinew::scene::import_slice(&two_skins_and_a_box(), "multi.glb", None).unwrap();
     assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
@@ -82,7 +85,7 @@ fn every_mesh_and_skin_follows_one_pose_on_the_cpu() {
     let rest = |i: usize| &m.scene.meshes[posed[i].mesh].primitives[0].positions;
     // By hand: the limbs' upper halves (y ≥ 1.5, weighted fully to the upper joint) turn 90°
     // about their joint at (±1, 1, 0); the box rises by 1.
-    let cases: [(usize, Box<dyn Fn(Vec3) -> Vec3>); 3] = [
+    let cases: [(usize, Expected); 3] = [
         (0, Box::new(|p: Vec3| Vec3::new(-1.0, 1.0, 0.0) + Quat::from_rotation_z(FRAC_PI_2) * (p - Vec3::Y))),
         (1, Box::new(|p: Vec3| Vec3::new(1.0, 1.0, 0.0) + Quat::from_rotation_x(FRAC_PI_2) * (p - Vec3::Y))),
         (2, Box::new(|p: Vec3| p + Vec3::new(0.0, 1.0, 2.0))),
