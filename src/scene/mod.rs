@@ -4,12 +4,13 @@
 //! [`gltf_import`] knows about the `gltf` crate. Conventions follow glTF: right-handed, +Y up,
 //! column-major matrices multiplied on the left (`parent * child`), quaternions `(x, y, z, w)`.
 
+pub mod clip;
 pub mod ext;
 pub mod gltf_import;
 
 use glam::{Mat4, Quat, Vec3};
 
-use crate::anim::Clip;
+use clip::Clip;
 
 pub use gltf_import::{
     ImportError, ImportOptions, MAX_DECODED_BYTES, MAX_IMAGE_FILE_BYTES, import_file, import_file_with, import_slice,

@@ -251,18 +251,18 @@ pub fn dqs_vertex(
 }
 
 fn dqs_impl(
-    prim: &Primitive,
+    input: super::SkinInput,
     joints: &[JointDq],
     positions: &mut Vec<Vec3>,
     normals: &mut Vec<Vec3>,
     antipodality_fix: bool,
 ) {
-    if !super::begin_output(prim, positions, normals) {
+    if !super::begin_output(input, positions, normals) {
         return;
     }
-    positions.reserve(prim.positions.len());
-    normals.reserve(prim.positions.len());
-    for (((p, n), ids), w) in prim.positions.iter().zip(&prim.normals).zip(&prim.joints).zip(&prim.weights) {
+    positions.reserve(input.positions.len());
+    normals.reserve(input.positions.len());
+    for (((p, n), ids), w) in input.positions.iter().zip(input.normals).zip(input.joints).zip(input.weights) {
         let (p, n) = dqs_vertex(joints, ids, w, *p, *n, antipodality_fix);
         positions.push(p);
         normals.push(n);
@@ -273,7 +273,12 @@ fn dqs_impl(
 /// [`joint_dqs`] of the palette). Vertices whose weights are all zero stay put; joint indices
 /// past `joints` act as the identity joint.
 pub fn dqs(prim: &Primitive, joints: &[JointDq], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
-    dqs_impl(prim, joints, positions, normals, true);
+    dqs_impl(super::SkinInput::of(prim), joints, positions, normals, true);
+}
+
+/// [`dqs`] over slices.
+pub fn dqs_input(input: super::SkinInput, joints: &[JointDq], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
+    dqs_impl(input, joints, positions, normals, true);
 }
 
 /// [`dqs`] without the antipodality fix (every `σ_k = +1`): wrong whenever two influences'
@@ -284,7 +289,7 @@ pub fn dqs_without_antipodality_fix(
     positions: &mut Vec<Vec3>,
     normals: &mut Vec<Vec3>,
 ) {
-    dqs_impl(prim, joints, positions, normals, false);
+    dqs_impl(super::SkinInput::of(prim), joints, positions, normals, false);
 }
 
 #[cfg(test)]

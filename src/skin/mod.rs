@@ -24,14 +24,30 @@ pub enum Skinning {
     Dqs,
 }
 
-/// Starts an output: cleared, or for a primitive without skin data filled with its own
-/// vertices (it moves with its node only). Returns true when there is skinning left to do.
-pub(crate) fn begin_output(prim: &Primitive, positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) -> bool {
+/// What CPU skinning reads, as slices (the shape of ozz-animation's skinning job), so a morph
+/// step can hand over its own positions and normals. Empty `joints`: not skinned.
+#[derive(Clone, Copy, Debug)]
+pub struct SkinInput<'a> {
+    pub positions: &'a [Vec3],
+    pub normals: &'a [Vec3],
+    pub joints: &'a [[u16; 8]],
+    pub weights: &'a [[f32; 8]],
+}
+
+impl<'a> SkinInput<'a> {
+    pub fn of(prim: &'a Primitive) -> Self {
+        Self { positions: &prim.positions, normals: &prim.normals, joints: &prim.joints, weights: &prim.weights }
+    }
+}
+
+/// Starts an output: cleared, or for vertices without skin data filled with the input (they
+/// move with their node only). Returns true when there is skinning left to do.
+pub(crate) fn begin_output(input: SkinInput, positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) -> bool {
     positions.clear();
     normals.clear();
-    if !prim.is_skinned() {
-        positions.extend_from_slice(&prim.positions);
-        normals.extend_from_slice(&prim.normals);
+    if input.joints.is_empty() {
+        positions.extend_from_slice(input.positions);
+        normals.extend_from_slice(input.normals);
         return false;
     }
     true
@@ -54,16 +70,21 @@ pub fn normal_matrix(a: Mat3) -> Mat3 {
 /// Linear Blend Skinning of one primitive: `p' = Σ wᵢ Mᵢ p`, normals through
 /// [`normal_matrix`] of the blended matrix. Vertices whose weights are all zero stay put.
 pub fn lbs(prim: &Primitive, palette: &[Mat4], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
-    if !begin_output(prim, positions, normals) {
+    lbs_input(SkinInput::of(prim), palette, positions, normals);
+}
+
+/// [`lbs`] over slices.
+pub fn lbs_input(input: SkinInput, palette: &[Mat4], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {
+    if !begin_output(input, positions, normals) {
         return;
     }
-    for v in 0..prim.positions.len() {
+    for v in 0..input.positions.len() {
         let mut m = Mat4::ZERO;
         let mut total = 0.0;
         for k in 0..8 {
-            let w = prim.weights[v][k];
+            let w = input.weights[v][k];
             if w > 0.0 {
-                let j = prim.joints[v][k] as usize;
+                let j = input.joints[v][k] as usize;
                 m += palette.get(j).copied().unwrap_or(Mat4::IDENTITY) * w;
                 total += w;
             }
@@ -71,9 +92,9 @@ pub fn lbs(prim: &Primitive, palette: &[Mat4], positions: &mut Vec<Vec3>, normal
         if total == 0.0 {
             m = Mat4::IDENTITY;
         }
-        positions.push(m.transform_point3(prim.positions[v]));
-        let n = normal_matrix(Mat3::from_mat4(m)) * prim.normals[v];
-        normals.push(n.try_normalize().unwrap_or(prim.normals[v]));
+        positions.push(m.transform_point3(input.positions[v]));
+        let n = normal_matrix(Mat3::from_mat4(m)) * input.normals[v];
+        normals.push(n.try_normalize().unwrap_or(input.normals[v]));
     }
 }
 
@@ -122,30 +143,45 @@ pub fn posed_world_with(scene: &Scene, globals: &[Mat4], skinning: Skinning) -> 
     posed_world_morphed(scene, globals, &[], skinning)
 }
 
-/// A primitive with its morph targets applied at `weights`: p + Σ wₜ·Δpₜ, and normals
-/// n + Σ wₜ·Δnₜ renormalized. None when no target has a weight (use the primitive as it is).
+/// A primitive with its morph targets applied at `weights` (see [`morph_into`]). None when no
+/// target has a weight (use the primitive as it is).
 pub fn morphed(prim: &Primitive, weights: &[f32]) -> Option<Primitive> {
+    let (mut p, mut n) = (Vec::new(), Vec::new());
+    morph_into(prim, weights, &mut p, &mut n).then(|| Primitive { positions: p, normals: n, ..prim.clone() })
+}
+
+/// The morph step: `prim`'s positions p + Σ wₜ·Δpₜ and normals n + Σ wₜ·Δnₜ (renormalized
+/// when a target moves them) into `positions` and `normals`, ready for [`SkinInput`]. Returns
+/// false, leaving the outputs alone, when no target has a weight.
+pub fn morph_into(prim: &Primitive, weights: &[f32], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) -> bool {
+    let Some(m) = morph_primitive(prim, weights) else { return false };
+    *positions = m.0;
+    *normals = m.1;
+    true
+}
+
+fn morph_primitive(prim: &Primitive, weights: &[f32]) -> Option<(Vec<Vec3>, Vec<Vec3>)> {
     let live: Vec<(f32, &crate::scene::MorphTarget)> =
         weights.iter().zip(&prim.targets).filter(|(w, _)| **w != 0.0 && w.is_finite()).map(|(w, t)| (*w, t)).collect();
     if live.is_empty() {
         return None;
     }
-    let mut out = prim.clone();
+    let (mut positions, mut normals) = (prim.positions.clone(), prim.normals.clone());
     for (w, t) in &live {
-        if t.positions.len() == out.positions.len() {
-            out.positions.iter_mut().zip(&t.positions).for_each(|(p, d)| *p += *w * *d);
+        if t.positions.len() == positions.len() {
+            positions.iter_mut().zip(&t.positions).for_each(|(p, d)| *p += *w * *d);
         }
-        if t.normals.len() == out.normals.len() {
-            out.normals.iter_mut().zip(&t.normals).for_each(|(n, d)| *n += *w * *d);
+        if t.normals.len() == normals.len() {
+            normals.iter_mut().zip(&t.normals).for_each(|(n, d)| *n += *w * *d);
         }
     }
     let had_normal_deltas = live.iter().any(|(_, t)| !t.normals.is_empty());
     if had_normal_deltas {
-        for (n, n0) in out.normals.iter_mut().zip(&prim.normals) {
+        for (n, n0) in normals.iter_mut().zip(&prim.normals) {
             *n = n.try_normalize().unwrap_or(*n0);
         }
     }
-    Some(out)
+    Some((positions, normals))
 }
 
 /// [`posed_world_with`] with morph weights per node (`morph[node]`, as [`crate::model::Model`]
@@ -173,13 +209,18 @@ pub fn posed_world_morphed(
             joint_dqs(&palette, &mut joints);
         }
         let weights = morph.get(node).filter(|w| !w.is_empty()).unwrap_or(&scene.meshes[mesh].weights);
+        let (mut mp, mut mn) = (Vec::new(), Vec::new());
         for (pi, prim) in scene.meshes[mesh].primitives.iter().enumerate() {
-            let target_pose = morphed(prim, weights);
-            let prim = target_pose.as_ref().unwrap_or(prim);
+            // Morph first (into scratch), then skin those positions and normals.
+            let mut input = SkinInput::of(prim);
+            if morph_into(prim, weights, &mut mp, &mut mn) {
+                input.positions = &mp;
+                input.normals = &mn;
+            }
             let (mut p, mut nr) = (Vec::new(), Vec::new());
             match skinning {
-                Skinning::Lbs => lbs(prim, &palette, &mut p, &mut nr),
-                Skinning::Dqs => dqs(prim, &joints, &mut p, &mut nr),
+                Skinning::Lbs => lbs_input(input, &palette, &mut p, &mut nr),
+                Skinning::Dqs => dqs::dqs_input(input, &joints, &mut p, &mut nr),
             }
             p.iter_mut().for_each(|v| *v = world.transform_point3(*v));
             nr.iter_mut().for_each(|v| *v = (nworld * *v).try_normalize().unwrap_or(*v));

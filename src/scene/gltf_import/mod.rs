@@ -21,8 +21,8 @@ use std::path::Path;
 use glam::{Mat4, Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
 
+use super::clip::{Clip, Interpolation, Keys, Property, Track};
 use super::{Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Texture, Transform, ext};
-use crate::anim::{Clip, Interpolation, Keys, Property, Track};
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
 
