@@ -624,7 +624,7 @@ impl App {
         let weight = self.panel.weight_view.then_some(self.panel.weight_joint);
         self.overlay.clear();
         if self.panel.show_skeleton {
-            skeleton::skeleton_lines(&self.markers, self.camera.scene_radius, weight, &mut self.overlay);
+            skeleton::skeleton_solids(&self.markers, self.camera.scene_radius, weight, &mut self.overlay);
         }
         let size = (g.config.width, g.config.height);
         let items = &mut self.items;
@@ -720,7 +720,7 @@ impl App {
         if self.panel.show_grid {
             g.renderer.push_grid(items);
         }
-        g.renderer.push_overlay(&g.gpu, items, &self.overlay);
+        g.renderer.push_overlay_solids(&g.gpu, items, &self.overlay);
         let input = items.input(&self.camera, Some(self.view_rect), self.panel.skinning);
         g.renderer.prepare(&g.gpu, &input, size);
         let mut encoder =

@@ -26,6 +26,8 @@ pub struct RenderOptions {
     pub weight_joint: Option<(usize, usize)>,
     /// Draw the skeleton overlay.
     pub skeleton: bool,
+    /// The skeleton as 1-pixel lines (what it was) instead of outlined solids.
+    pub thin_skeleton: bool,
 }
 
 impl Default for RenderOptions {
@@ -41,6 +43,7 @@ impl Default for RenderOptions {
             dqs_blend: 0.5,
             weight_joint: None,
             skeleton: false,
+            thin_skeleton: false,
         }
     }
 }
@@ -89,8 +92,13 @@ pub fn render_with_camera(
         let mut markers = Vec::new();
         let mut overlay = Vec::new();
         crate::skeleton::joint_markers(&model.scene, &model.globals, &mut markers);
-        crate::skeleton::skeleton_lines(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
-        renderer.push_overlay(gpu, &mut items, &overlay);
+        if opts.thin_skeleton {
+            crate::skeleton::skeleton_lines(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
+            renderer.push_overlay(gpu, &mut items, &overlay);
+        } else {
+            crate::skeleton::skeleton_solids(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
+            renderer.push_overlay_solids(gpu, &mut items, &overlay);
+        }
     }
     render_items(gpu, renderer, camera, &items, opts.skinning, (opts.width, opts.height))
 }

@@ -461,6 +461,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                     None => None,
                 },
                 skeleton,
+                thin_skeleton: false,
             };
             headless::render_to_png(&model, &opts, &out).map_err(|e| {
                 eprintln!("sinew: {e}");

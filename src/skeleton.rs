@@ -1,5 +1,5 @@
-//! The skeleton overlay: joints as small crosses, bones as lines from each joint to its parent
-//! joint (leaf joints included), and picking the joint nearest the mouse.
+//! The skeleton overlay: bones from each joint to its parent joint (leaf joints included) and
+//! joints, as outlined solids (or as thin lines), and picking the joint nearest the mouse.
 
 use glam::{Mat4, Vec2, Vec3};
 
@@ -68,6 +68,77 @@ pub fn skeleton_lines(
         for axis in [Vec3::X, Vec3::Y, Vec3::Z] {
             push(m.position - axis * r, m.position + axis * r, c);
         }
+    }
+}
+
+/// The solid skeleton, as triangles (three [`LineVertex`]es each) drawn over the model: every
+/// bone an octahedron from its parent joint to the joint (thick at a fifth of its length),
+/// every joint a small octahedron, the picked one larger and white. Each solid is drawn twice,
+/// first a larger dark copy and then the lit one over it, which leaves a dark outline: the
+/// bones read on light and on dark models alike. Faces are shaded by a fixed light.
+pub fn skeleton_solids(
+    markers: &[JointMarker],
+    radius: f32,
+    highlight: Option<(usize, usize)>,
+    out: &mut Vec<LineVertex>,
+) {
+    out.clear();
+    let light = Vec3::new(0.35, 0.85, 0.4).normalize();
+    let bone_color = Vec3::new(1.0, 0.62, 0.18);
+    let joint_color = Vec3::new(1.0, 0.9, 0.5);
+    let picked_color = Vec3::new(1.0, 1.0, 1.0);
+    // (axis start, axis end, width, colour) of every solid; outlines first, then fills.
+    let mut solids: Vec<(Vec3, Vec3, f32, Vec3)> = Vec::new();
+    let thin = radius * 0.012;
+    for m in markers {
+        for (a, b) in [(m.parent, Some(m.position)), (m.leaf_tip.map(|_| m.position), m.leaf_tip)] {
+            if let (Some(a), Some(b)) = (a, b) {
+                let len = (b - a).length();
+                if len > 1e-6 {
+                    solids.push((a, b, (len * 0.12).clamp(thin * 0.5, thin * 2.5), bone_color));
+                }
+            }
+        }
+        let picked = highlight == Some((m.skin, m.joint));
+        let r = radius * if picked { 0.035 } else { 0.016 };
+        let c = if picked { picked_color } else { joint_color };
+        solids.push((m.position - Vec3::Y * r, m.position + Vec3::Y * r, r, c));
+    }
+    // `color` None: the dark outline, a little wider and longer than the solid.
+    let mut emit = |a: Vec3, b: Vec3, w: f32, color: Option<Vec3>| {
+        let axis = b - a;
+        let len = axis.length().max(1e-9);
+        let d = axis / len;
+        let u = d.any_orthonormal_vector();
+        let v = d.cross(u);
+        // A bone swells a fifth of the way along; a joint (length 2w) at its middle.
+        let at = if (len - 2.0 * w).abs() < 1e-6 * len.max(1.0) { 0.5 } else { 0.2 };
+        let c0 = a + axis * at;
+        let (w, a, b) = match color {
+            Some(_) => (w, a, b),
+            None => (w * 1.45, a - d * w * 0.45, b + d * w * 0.45),
+        };
+        let ring = [c0 + u * w, c0 + v * w, c0 - u * w, c0 - v * w];
+        for k in 0..4 {
+            let (r0, r1) = (ring[k], ring[(k + 1) % 4]);
+            for (p, q, r) in [(a, r1, r0), (b, r0, r1)] {
+                let n = (q - p).cross(r - p).normalize_or_zero();
+                let rgb = match color {
+                    Some(c) => c * (0.45 + 0.55 * n.dot(light).abs()),
+                    None => Vec3::new(0.06, 0.04, 0.02),
+                };
+                let c = [rgb.x, rgb.y, rgb.z, 1.0];
+                for x in [p, q, r] {
+                    out.push(LineVertex { position: x.to_array(), color: c });
+                }
+            }
+        }
+    };
+    for &(a, b, w, _) in &solids {
+        emit(a, b, w, None);
+    }
+    for &(a, b, w, c) in &solids {
+        emit(a, b, w, Some(c));
     }
 }
 

@@ -301,3 +301,41 @@ fn every_importable_corpus_file_renders() {
     eprintln!("rendered {rendered} corpus files");
     assert!(rendered > 50);
 }
+
+#[test]
+fn the_solid_skeleton_covers_far_more_than_thin_lines_on_light_and_dark_models() {
+    let Some(file) = common::sample("CesiumMan.glb") else { return };
+    let Some(gpu) = common::gpu() else { return };
+    let light = Model::load(&file).unwrap();
+    // The same figure in near-black, no texture: bones must read on a dark model too.
+    let mut dark = Model::load(&file).unwrap();
+    for m in &mut dark.scene.materials {
+        m.base_color = [0.04, 0.04, 0.05, 1.0];
+        m.base_color_texture = None;
+    }
+    for (name, mut model) in [("light", light), ("dark", dark)] {
+        model.pose_at(Some(0), 0.5, sinew::anim::sample::RotationBlend::Slerp);
+        let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+        renderer.set_scene(&gpu, &model.scene, &model.bounds);
+        let base = RenderOptions { width: 400, height: 400, show_grid: false, ..Default::default() };
+        let mut render = |o: &RenderOptions| sinew::headless::render_image(&gpu, &mut renderer, &model, o);
+        let plain = render(&base);
+        let thin = render(&RenderOptions { skeleton: true, thin_skeleton: true, ..base.clone() });
+        let solid = render(&RenderOptions { skeleton: true, ..base.clone() });
+        let bg = background();
+        let model_px = plain.pixels().filter(|p| !is_background(p, bg)).count();
+        let changed = |img: &image::RgbaImage| {
+            img.pixels()
+                .zip(plain.pixels())
+                .filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 40))
+                .count()
+        };
+        let (t, s) = (changed(&thin) as f64 / model_px as f64, changed(&solid) as f64 / model_px as f64);
+        eprintln!(
+            "{name} CesiumMan: the skeleton covers {:.1}% of the model's pixels as solids, {:.1}% as 1-pixel lines",
+            s * 100.0,
+            t * 100.0
+        );
+        assert!(s > 2.0 * t && s > 0.15, "{name}: solids cover {:.1}%, lines {:.1}%", s * 100.0, t * 100.0);
+    }
+}

@@ -64,6 +64,7 @@ impl LinePipeline {
         color_format: wgpu::TextureFormat,
         samples: u32,
         depth: LineDepth,
+        topology: wgpu::PrimitiveTopology,
     ) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("lines.wgsl"),
@@ -88,7 +89,7 @@ impl LinePipeline {
                     attributes: &ATTRS,
                 })],
             },
-            primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::LineList, ..Default::default() },
+            primitive: wgpu::PrimitiveState { topology, ..Default::default() },
             depth_stencil: Some(wgpu::DepthStencilState {
                 format: DEPTH_FORMAT,
                 depth_write_enabled: Some(false),

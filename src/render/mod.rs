@@ -276,6 +276,8 @@ pub struct Renderer {
     mesh: mesh::MeshPipeline,
     lines: lines::LinePipeline,
     lines_on_top: lines::LinePipeline,
+    /// Unlit coloured triangles drawn over everything (the solid skeleton).
+    solids_on_top: lines::LinePipeline,
     pub store: MeshStore,
     camera_buffer: wgpu::Buffer,
     palette_buffer: wgpu::Buffer,
@@ -296,6 +298,7 @@ pub struct Renderer {
     white_group: wgpu::BindGroup,
     grid: Option<MeshId>,
     overlay: MeshId,
+    overlay_solids: MeshId,
     targets: Option<Targets>,
     // Scratch kept between frames so a frame does not allocate.
     items: Vec<DrawItem>,
@@ -313,10 +316,12 @@ impl Renderer {
         let device = &gpu.device;
         let sample_count = gpu.sample_count(color_format);
         let mesh = mesh::MeshPipeline::new(device, color_format, sample_count);
-        let lines =
-            lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::Tested);
-        let lines_on_top =
-            lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, lines::LineDepth::OnTop);
+        let line = |depth, topology| {
+            lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, depth, topology)
+        };
+        let lines = line(lines::LineDepth::Tested, wgpu::PrimitiveTopology::LineList);
+        let lines_on_top = line(lines::LineDepth::OnTop, wgpu::PrimitiveTopology::LineList);
+        let solids_on_top = line(lines::LineDepth::OnTop, wgpu::PrimitiveTopology::TriangleList);
         let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("camera uniform"),
             size: std::mem::size_of::<CameraUniform>() as u64,
@@ -346,6 +351,7 @@ impl Renderer {
         let draw_group = mesh.draw_group(device, &draw_buffer);
         let mut store = MeshStore::default();
         let overlay = store.add_dynamic(VertexFormat::Lines);
+        let overlay_solids = store.add_dynamic(VertexFormat::Solids);
         let white_group = mesh.white_group(gpu);
         Self {
             color_format,
@@ -353,6 +359,7 @@ impl Renderer {
             mesh,
             lines,
             lines_on_top,
+            solids_on_top,
             store,
             camera_buffer,
             palette_buffer,
@@ -372,6 +379,7 @@ impl Renderer {
             white_group,
             grid: None,
             overlay,
+            overlay_solids,
             targets: None,
             items: Vec::new(),
             draws: Vec::new(),
@@ -567,6 +575,23 @@ impl Renderer {
                 morph: None,
             });
         }
+    }
+
+    /// Uploads `triangles` (three vertices each) as this frame's solid overlay and adds it,
+    /// over everything, in the order given (so outlines drawn first stay behind fills).
+    pub fn push_overlay_solids(&mut self, gpu: &Gpu, frame: &mut FrameItems, triangles: &[LineVertex]) {
+        if triangles.is_empty() {
+            return;
+        }
+        self.store.write(&gpu.device, &gpu.queue, self.overlay_solids, bytemuck::cast_slice(triangles), &[]);
+        frame.items.push(DrawItem {
+            mesh: self.overlay_solids,
+            transform: Mat4::IDENTITY,
+            material: Material { on_top: true, ..Material::default() },
+            skin: None,
+            instances: None,
+            morph: None,
+        });
     }
 
     /// Uploads `lines` (pairs of vertices) as this frame's overlay and adds it, on top.
@@ -767,8 +792,12 @@ impl Renderer {
                 let Some(vertices) = &mesh.vertices else { continue };
                 let m = &item.material;
                 pass.set_bind_group(0, &self.frame_group, &[]);
-                if mesh.format == VertexFormat::Lines {
-                    let pipe = if m.on_top { &self.lines_on_top } else { &self.lines };
+                if mesh.format.unindexed() {
+                    let pipe = match (mesh.format, m.on_top) {
+                        (VertexFormat::Solids, _) => &self.solids_on_top,
+                        (_, true) => &self.lines_on_top,
+                        _ => &self.lines,
+                    };
                     let store::Count::Direct(n) = mesh.count else { continue };
                     if n == 0 {
                         continue;

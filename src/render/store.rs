@@ -21,6 +21,15 @@ pub enum VertexFormat {
     Plain,
     /// [`LineVertex`] pairs, no indices (grid, overlays).
     Lines,
+    /// [`LineVertex`] triangles, no indices, lit by their colour only (the solid skeleton).
+    Solids,
+}
+
+impl VertexFormat {
+    /// Drawn without an index buffer.
+    pub fn unindexed(self) -> bool {
+        matches!(self, VertexFormat::Lines | VertexFormat::Solids)
+    }
 }
 
 /// What draws the mesh's elements.
@@ -50,7 +59,7 @@ fn stride(format: VertexFormat) -> usize {
     match format {
         VertexFormat::Skinned => std::mem::size_of::<GpuVertex>(),
         VertexFormat::Plain => std::mem::size_of::<MeshVertex>(),
-        VertexFormat::Lines => std::mem::size_of::<LineVertex>(),
+        VertexFormat::Lines | VertexFormat::Solids => std::mem::size_of::<LineVertex>(),
     }
 }
 
@@ -97,8 +106,8 @@ impl MeshStore {
     ) -> MeshId {
         let id = self.add_dynamic(format);
         let vb = super::buffer_init(device, "static vertices", vertices, wgpu::BufferUsages::VERTEX);
-        let count = if format == VertexFormat::Lines { vertices.len() / stride(format) } else { indices.len() };
-        let ib = (format != VertexFormat::Lines).then(|| {
+        let count = if format.unindexed() { vertices.len() / stride(format) } else { indices.len() };
+        let ib = (!format.unindexed()).then(|| {
             super::buffer_init(device, "static indices", bytemuck::cast_slice(indices), wgpu::BufferUsages::INDEX)
         });
         if let Some(Some(m)) = self.meshes.get_mut(id.0) {
@@ -136,7 +145,7 @@ impl MeshStore {
         if !vertices.is_empty() {
             queue.write_buffer(m.vertices.as_ref().expect("grown"), 0, vertices);
         }
-        let count = if m.format == VertexFormat::Lines {
+        let count = if m.format.unindexed() {
             vertices.len() / stride(m.format)
         } else {
             let bytes: &[u8] = bytemuck::cast_slice(indices);
