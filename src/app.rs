@@ -306,6 +306,7 @@ impl App {
         }
         self.panel.recent = self.settings.recent.clone();
         if self.log_state {
+            eprintln!("sinew: model {}", self.model.scene.name);
             eprintln!(
                 "sinew: settings skinning={} grid={} skeleton={} scene={} recent={}",
                 self.panel.skinning.label(),

@@ -10,8 +10,10 @@ pub mod character;
 use glam::{Mat4, Quat, Vec3};
 use serde_json::{Value, json};
 
-/// The default model opened by `sinew` with no file.
-pub const DEFAULT_MODEL: &str = "sinew-tentacle.glb";
+/// The default model opened by `sinew` with no file: the character.
+pub const DEFAULT_MODEL: &str = character::CHARACTER_MODEL;
+/// File name of [`tentacle`] (the default model before the character; the tests' small rig).
+pub const TENTACLE_MODEL: &str = "sinew-tentacle.glb";
 
 /// Builds a `.glb`: JSON arrays plus one binary buffer.
 #[derive(Default)]
@@ -220,7 +222,7 @@ pub fn chain_weights(positions: &[Vec3], joint_y: &[f32], blend: f32) -> (Vec<[u
         .unzip()
 }
 
-/// The default model: a four-joint tentacle waving in a two-second loop.
+/// A four-joint tentacle waving in a two-second loop.
 pub fn tentacle() -> Vec<u8> {
     let (height, joints) = (2.0f32, 4usize);
     let (positions, normals, indices) = cylinder(0.22, height, 41, 32);
@@ -341,7 +343,7 @@ pub fn mirrored_bend() -> Vec<u8> {
 /// Every generated asset: (file name, bytes).
 pub fn all() -> Vec<(&'static str, Vec<u8>)> {
     vec![
-        (DEFAULT_MODEL, tentacle()),
+        (TENTACLE_MODEL, tentacle()),
         (TWIST_MODEL, twist()),
         (BEND_MODEL, bend()),
         (character::CHARACTER_MODEL, character::character()),

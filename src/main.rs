@@ -394,7 +394,7 @@ fn default_model() -> Result<Model, ExitCode> {
     if path.exists() {
         return load(&path, scene::ImportOptions::default());
     }
-    let bytes = assets::tentacle();
+    let bytes = assets::character::character();
     let scene = scene::import_slice(&bytes, assets::DEFAULT_MODEL, None).map_err(|e| {
         eprintln!("sinew: built-in model: {e}");
         ExitCode::from(1)

@@ -79,7 +79,7 @@ fn cesium_man_export_moves_over_the_clip() {
 
 #[test]
 fn export_obj_and_ply_agree_and_bad_arguments_are_refused() {
-    let file = common::asset(sinew::assets::DEFAULT_MODEL);
+    let file = common::asset(sinew::assets::TENTACLE_MODEL);
     let dir = common::temp_dir("export-formats");
     let (ply, obj) = (dir.join("t.ply"), dir.join("t.obj"));
     assert!(export(&file, &ply, &["--time", "0.7"]).status.success());

@@ -81,12 +81,12 @@ fn morph_stress_test_has_clips_and_no_skin() {
 
 #[test]
 fn own_default_asset_matches_its_generator() {
-    let path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let path = common::asset(sinew::assets::TENTACLE_MODEL);
     let on_disk = std::fs::read(&path).expect("assets/ has the default model");
     assert!(
         on_disk == sinew::assets::tentacle(),
         "assets/{} is stale: run `sinew gen-assets assets`",
-        sinew::assets::DEFAULT_MODEL
+        sinew::assets::TENTACLE_MODEL
     );
     let s = import_file(&path).unwrap();
     assert_eq!(s.summary().joints, 4);

@@ -109,13 +109,13 @@ fn render_own_default_model_in_portrait() {
     if common::gpu().is_none() {
         return;
     }
-    render_and_check(&common::asset(sinew::assets::DEFAULT_MODEL), 240, 360);
+    render_and_check(&common::asset(sinew::assets::TENTACLE_MODEL), 240, 360);
 }
 
 #[test]
 fn grid_distance_and_angles_each_do_what_they_say() {
     let Some(gpu) = common::gpu() else { return };
-    let model = Model::load(&common::asset(sinew::assets::DEFAULT_MODEL)).unwrap();
+    let model = Model::load(&common::asset(sinew::assets::TENTACLE_MODEL)).unwrap();
     let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let (w, h) = (400u32, 300u32);
@@ -211,7 +211,7 @@ fn exit_codes_follow_the_contract() {
 #[test]
 fn info_json_is_stable() {
     let out = Command::new(common::sinew_bin())
-        .args(["info", common::asset(sinew::assets::DEFAULT_MODEL).to_str().unwrap(), "--json"])
+        .args(["info", common::asset(sinew::assets::TENTACLE_MODEL).to_str().unwrap(), "--json"])
         .output()
         .unwrap();
     assert!(out.status.success());

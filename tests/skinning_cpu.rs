@@ -396,7 +396,7 @@ fn bend_120_dqs_loses_less_volume_than_lbs() {
 
 #[test]
 fn rest_pose_is_the_same_under_both_methods() {
-    let scene = sinew::scene::import_file(&common::asset(sinew::assets::DEFAULT_MODEL)).unwrap();
+    let scene = sinew::scene::import_file(&common::asset(sinew::assets::TENTACLE_MODEL)).unwrap();
     let mut globals = Vec::new();
     sinew::anim::pose::global_matrices(&scene, &sinew::anim::pose::rest_pose(&scene), &mut globals);
     let lbs = skin::posed_world_with(&scene, &globals, skin::Skinning::Lbs);

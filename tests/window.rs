@@ -133,7 +133,7 @@ fn view_changes(a: &image::RgbImage, b: &image::RgbImage, [x0, y0, w, h]: [u32; 
 
 #[test]
 fn window_drags_turn_the_model_as_the_arcball_predicts() {
-    let model_path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let model_path = common::asset(sinew::assets::TENTACLE_MODEL);
     let Some((out, log)) = run_window_script("window_test.sh", "window", &[model_path.to_str().unwrap()]) else {
         return;
     };
@@ -389,11 +389,13 @@ fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
     assert!(cuts.iter().any(|&(w, i)| w > 50 && i > 20), "no height of the slice shows the blob and its isoline");
     assert!(cuts.iter().any(|c| *c != cuts[0]), "the z slider does not move the slice");
     assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
+    // Started without a file, the viewer opened the project's character.
+    assert!(log.contains(&format!("sinew: model {}", sinew::assets::DEFAULT_MODEL)), "viewer log: {log}");
 }
 
 #[test]
 fn watch_reloads_a_changed_file_and_keeps_the_last_good_one() {
-    let (first, second) = (common::asset(sinew::assets::DEFAULT_MODEL), common::asset(sinew::assets::TWIST_MODEL));
+    let (first, second) = (common::asset(sinew::assets::TENTACLE_MODEL), common::asset(sinew::assets::TWIST_MODEL));
     let Some((out, log)) =
         run_window_script("window_watch.sh", "window-watch", &[first.to_str().unwrap(), second.to_str().unwrap()])
     else {
@@ -436,7 +438,7 @@ fn watch_reloads_a_changed_file_and_keeps_the_last_good_one() {
 
 #[test]
 fn settings_persist_and_a_corrupt_file_gives_the_defaults() {
-    let model = common::asset(sinew::assets::DEFAULT_MODEL);
+    let model = common::asset(sinew::assets::TENTACLE_MODEL);
     let Some((out, _)) = run_window_script("window_settings.sh", "window-settings", &[model.to_str().unwrap()]) else {
         return;
     };

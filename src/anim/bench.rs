@@ -697,7 +697,7 @@ mod crowd_tests {
     #[test]
     fn bench_on_the_project_model_is_within_the_bound() {
         // Runs without ../shared: the error bound is checked on every machine.
-        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets").join(crate::assets::DEFAULT_MODEL);
+        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets").join(crate::assets::TENTACLE_MODEL);
         let opts = AnimBenchOptions { instances: 16, frames: 20, threads: 2, ..AnimBenchOptions::new(&p) };
         let r = run_anim_bench(&opts).unwrap();
         eprintln!("{}", r.summary());
