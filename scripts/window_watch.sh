@@ -2,7 +2,8 @@
 # `sinew --watch` in a real window under Xvfb: the viewer opens a copy of the tentacle, is
 # paused, and the file is then overwritten, first with another model and then with garbage.
 # Writes watch-a.png (before), watch-b.png (after the new model), watch-c.png (after the
-# broken file) and viewer.log into OUT_DIR. tests/window.rs checks them.
+# broken file), then, playing again, watch-d.png after a 1 000 000-triangle file that loads on a
+# worker thread, and viewer.log into OUT_DIR. tests/window.rs checks them.
 #
 # usage: scripts/window_watch.sh SINEW_BINARY OUT_DIR FIRST.glb SECOND.glb
 set -euo pipefail
@@ -15,6 +16,8 @@ done
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 rm -f "$out"/watch-*.png "$out/viewer.log"
 cp "$first" "$out/model.glb"
+# A 1 000 000-triangle model for the last step (made before the viewer starts).
+"$bin" gen-big "$out/big.glb" --triangles 1000000 >/dev/null
 
 xvfb-run -a -s "-screen 0 1280x800x24" bash -s "$bin" "$out" "$second" <<'INNER'
 set -euo pipefail
@@ -48,5 +51,13 @@ for _ in $(seq 1 40); do grep -q "sinew: refused reload" "$out/viewer.log" && br
 sleep 1.0
 import -window root "$out/watch-c.png"
 alive "after the refused reload"
+# Playing again, then a large file: it loads on a worker thread while frames keep coming.
+xdotool key space
+sleep 0.5
+cp "$out/big.glb" "$out/model.glb"
+for _ in $(seq 1 120); do [ "$(grep -c "sinew: reloaded" "$out/viewer.log")" -ge 2 ] && break; sleep 0.25; done
+sleep 1.0
+import -window root "$out/watch-d.png"
+alive "after loading the large file"
 INNER
 echo "window_watch: screenshots in $out"

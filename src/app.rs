@@ -14,6 +14,7 @@ use winit::window::{Window, WindowId};
 use crate::camera::{Camera, DragKind};
 use crate::controls::{self, Action};
 use crate::crowd::{self, Crowd};
+use crate::loader::{LoadKind, Loaded, Loader};
 use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
@@ -102,6 +103,10 @@ struct App {
     settings_path: Option<PathBuf>,
     curves: ui::curves::CurvesView,
     import: crate::scene::ImportOptions,
+    /// Opens and reloads run here, off the event loop.
+    loader: Loader,
+    /// `frames` when the running load started (the log says how many frames the load let by).
+    frames_at_load: u64,
     /// Whether the help overlay was shown last frame (its rows are logged when it opens).
     help_logged: bool,
 }
@@ -202,6 +207,8 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         shift: false,
         watch: None,
         import: options.import,
+        loader: Loader::default(),
+        frames_at_load: 0,
         settings: Settings::default(),
         settings_path: crate::settings::path(),
         curves: ui::curves::CurvesView::default(),
@@ -367,7 +374,32 @@ impl App {
     /// skinning mode; a refused reload shows the banner and keeps the last good model.
     fn reload(&mut self) {
         let Some(path) = self.model.path.clone() else { return };
-        match Model::load_with(&path, self.import) {
+        self.start_load(path, LoadKind::Reload);
+    }
+
+    /// Loads on the worker thread; [`App::finish_load`] puts the result on screen.
+    fn start_load(&mut self, path: PathBuf, kind: LoadKind) {
+        eprintln!("sinew: loading {}", path.display());
+        self.frames_at_load = self.frames;
+        self.loader.start(path, kind, self.import);
+    }
+
+    /// A load finished: open or reload with its model, or show why it was refused.
+    fn finish_load(&mut self, loaded: Loaded) {
+        let drawn = self.frames - self.frames_at_load;
+        eprintln!(
+            "sinew: load of {} took {:.2} s; {drawn} frames drawn meanwhile",
+            loaded.path.display(),
+            loaded.seconds
+        );
+        match loaded.kind {
+            LoadKind::Open => self.opened(loaded.path, loaded.result),
+            LoadKind::Reload => self.reloaded(loaded.path, loaded.result),
+        }
+    }
+
+    fn reloaded(&mut self, path: PathBuf, result: Result<Model, crate::scene::ImportError>) {
+        match result {
             Ok(model) => {
                 let mut playback = self.playback.clone();
                 let clips = model.scene.clips.len();
@@ -407,9 +439,14 @@ impl App {
         self.sync_watch();
     }
 
-    /// Loads `path`; on failure the current model stays and the banner explains why.
+    /// Loads `path` in the background; on failure the current model stays and the banner
+    /// explains why.
     fn open(&mut self, path: PathBuf) {
-        match Model::load_with(&path, self.import) {
+        self.start_load(path, LoadKind::Open);
+    }
+
+    fn opened(&mut self, path: PathBuf, result: Result<Model, crate::scene::ImportError>) {
+        match result {
             Ok(model) => {
                 self.install(model);
                 self.playback =
@@ -985,6 +1022,24 @@ impl ApplicationHandler for App {
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        if let Some(loaded) = self.loader.poll() {
+            self.finish_load(loaded);
+            self.next_frame = Some(Instant::now());
+        }
+        if std::mem::take(&mut self.panel.cancel_load) {
+            self.loader.cancel();
+            eprintln!("sinew: load cancelled");
+        }
+        self.panel.loading = self.loader.pending.as_ref().map(|p| {
+            let name =
+                p.path.file_name().map_or_else(|| p.path.display().to_string(), |n| n.to_string_lossy().into_owned());
+            (name, p.since)
+        });
+        if self.loader.pending.is_some() {
+            // The panel's load note ticks; the model keeps animating meanwhile.
+            let soon = Instant::now() + std::time::Duration::from_millis(100);
+            self.next_frame = Some(self.next_frame.map_or(soon, |t| t.min(soon)));
+        }
         if let Some(path) = self.panel.open_requested.take() {
             self.open(path);
             self.next_frame = Some(Instant::now());

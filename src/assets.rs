@@ -224,8 +224,14 @@ pub fn chain_weights(positions: &[Vec3], joint_y: &[f32], blend: f32) -> (Vec<[u
 
 /// A four-joint tentacle waving in a two-second loop.
 pub fn tentacle() -> Vec<u8> {
+    tentacle_with(41, 32)
+}
+
+/// The tentacle with `rings` × `segments` vertices (about 2·rings·segments triangles): large
+/// ones test loading (`sinew gen-big`).
+pub fn tentacle_with(rings: usize, segments: usize) -> Vec<u8> {
     let (height, joints) = (2.0f32, 4usize);
-    let (positions, normals, indices) = cylinder(0.22, height, 41, 32);
+    let (positions, normals, indices) = cylinder(0.22, height, rings, segments);
     // Taper towards the tip so the bend reads clearly.
     let positions: Vec<Vec3> = positions
         .iter()

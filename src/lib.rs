@@ -13,6 +13,7 @@ pub mod crowd;
 pub mod export;
 pub mod frame_bench;
 pub mod headless;
+pub mod loader;
 pub mod mc;
 pub mod model;
 pub mod playback;

@@ -141,6 +141,13 @@ enum Command {
     /// Regenerate the project's own models into DIR.
     #[command(hide = true)]
     GenAssets { dir: PathBuf },
+    /// Write a large skinned tentacle (about TRIANGLES triangles) to OUT, for load tests.
+    #[command(hide = true)]
+    GenBig {
+        out: PathBuf,
+        #[arg(long, default_value_t = 1_000_000)]
+        triangles: usize,
+    },
 }
 
 /// The camera's direction around the target.
@@ -661,6 +668,16 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 stats.field_ms,
                 stats.polygonize_ms
             );
+            Ok(())
+        }
+        Some(Command::GenBig { out, triangles }) => {
+            let segments = 500usize;
+            let rings = (triangles / (2 * segments)).max(2);
+            std::fs::write(&out, assets::tentacle_with(rings, segments)).map_err(|e| {
+                eprintln!("sinew: {}: {e}", out.display());
+                ExitCode::from(3)
+            })?;
+            println!("wrote {} ({} rings × {segments})", out.display(), rings);
             Ok(())
         }
         Some(Command::GenAssets { dir }) => {

@@ -434,6 +434,16 @@ fn watch_reloads_a_changed_file_and_keeps_the_last_good_one() {
         |img: &image::RgbImage| view_pixels_of(img, [0, 0, view[0], 300], |p| p[0] > 90 && p[1] < 50 && p[2] < 50);
     eprintln!("watch: banner pixels {} before, {} after the broken file", banner(&b), banner(&c));
     assert!(banner(&b) == 0 && banner(&c) > 500, "no red banner for the refused reload");
+    // The large file loaded on a worker thread: the window kept drawing (and animating) while
+    // it loaded, and then showed it.
+    let last = log.lines().filter(|l| l.starts_with("sinew: load of")).last().expect("no load logged");
+    let nums: Vec<f64> = last.split_whitespace().filter_map(|t| t.parse().ok()).collect();
+    let (seconds, frames) = (nums[0], nums[1]);
+    eprintln!("watch: the 1 000 000-triangle reload took {seconds:.2} s, {frames} frames drawn meanwhile");
+    assert!(seconds > 0.2, "the large load took only {seconds} s: too quick to show anything");
+    assert!(frames >= 3.0, "the window stopped while the large file loaded ({frames} frames in {seconds:.2} s)");
+    assert_eq!(log.matches("sinew: reloaded").count(), 2, "the large file was not shown");
+    assert!(view_changes(&c, &shot("d"), view) > 2000, "the large model is not on screen");
 }
 
 #[test]

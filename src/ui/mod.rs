@@ -79,6 +79,9 @@ pub struct PanelState {
     pub morph_override: bool,
     /// The DQS share of Blend skinning.
     pub dqs_blend: f32,
+    /// A file loading in the background (name, since when), and the cancel button's request.
+    pub loading: Option<(String, std::time::Instant)>,
+    pub cancel_load: bool,
 }
 
 impl PanelState {
@@ -107,6 +110,8 @@ impl PanelState {
             morph_weights: Vec::new(),
             morph_override: false,
             dqs_blend: 0.5,
+            loading: None,
+            cancel_load: false,
         }
     }
 }
@@ -195,6 +200,13 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             } else {
                 state.toast = None;
             }
+        }
+        if let Some((name, since)) = &state.loading {
+            ui.horizontal(|ui| {
+                ui.spinner();
+                ui.label(format!("loading {name}… {:.1} s", since.elapsed().as_secs_f32()));
+                state.cancel_load |= ui.small_button("cancel").clicked();
+            });
         }
         if let Some(msg) = &state.banner {
             let mut close = false;
