@@ -436,7 +436,7 @@ fn watch_reloads_a_changed_file_and_keeps_the_last_good_one() {
     assert!(banner(&b) == 0 && banner(&c) > 500, "no red banner for the refused reload");
     // The large file loaded on a worker thread: the window kept drawing (and animating) while
     // it loaded, and then showed it.
-    let last = log.lines().filter(|l| l.starts_with("sinew: load of")).last().expect("no load logged");
+    let last = log.lines().rfind(|l| l.starts_with("sinew: load of")).expect("no load logged");
     let nums: Vec<f64> = last.split_whitespace().filter_map(|t| t.parse().ok()).collect();
     let (seconds, frames) = (nums[0], nums[1]);
     eprintln!("watch: the 1 000 000-triangle reload took {seconds:.2} s, {frames} frames drawn meanwhile");
