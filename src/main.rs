@@ -476,8 +476,12 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             })
         }
         Some(Command::Info { file, json }) => {
-            let model = load(&file, import)?;
-            let s = model.scene.summary();
+            // The summary needs the scene only, not a posed model with framing bounds.
+            let scene = scene::import_file_with(&file, import).map_err(|e| {
+                eprintln!("sinew: {}: {e}", file.display());
+                ExitCode::from(1)
+            })?;
+            let s = scene.summary();
             if json {
                 println!("{}", serde_json::to_string_pretty(&s).expect("summary serializes"));
             } else {
