@@ -8,6 +8,7 @@ pub mod anim;
 pub mod app;
 pub mod assets;
 pub mod camera;
+pub mod check;
 pub mod controls;
 pub mod crowd;
 pub mod export;

@@ -91,6 +91,18 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Rig check: what will deform badly in an engine (weights, bind pose, scale, twist, …).
+    /// Exit 0 without error-level findings, 1 with any (or when the file is refused).
+    Check {
+        file: PathBuf,
+        /// Print one JSON object {"file", "findings": [{"code", "severity", "object", "count",
+        /// "message"}]}.
+        #[arg(long)]
+        json: bool,
+        /// Check only this clip (name or index) in the animation checks.
+        #[arg(long)]
+        clip: Option<String>,
+    },
     /// Marching-cubes metaballs: render a picture or export the mesh (deterministic for the
     /// same arguments).
     #[command(group(clap::ArgGroup::new("output").required(true).args(["out", "export"])))]
@@ -468,6 +480,36 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 }
             }
             Ok(())
+        }
+        Some(Command::Check { file, json, clip }) => {
+            let scene = scene::import_file_with(&file, import).map_err(|e| {
+                eprintln!("sinew: {}: {e}", file.display());
+                ExitCode::from(1)
+            })?;
+            let clip = match clip {
+                Some(c) => Some(
+                    scene
+                        .clips
+                        .iter()
+                        .position(|x| x.name == c)
+                        .or_else(|| c.parse::<usize>().ok().filter(|&i| i < scene.clips.len()))
+                        .ok_or_else(|| {
+                            eprintln!("sinew: no clip {c:?} in {} ({} clips)", scene.name, scene.clips.len());
+                            ExitCode::from(2)
+                        })?,
+                ),
+                None => None,
+            };
+            let report = sinew::check::Report {
+                file: file.display().to_string(),
+                findings: sinew::check::check(&scene, sinew::check::Options { clip }),
+            };
+            if json {
+                println!("{}", serde_json::to_string_pretty(&report).expect("report serializes"));
+            } else {
+                print!("{}", sinew::check::table(&report));
+            }
+            if report.has_errors() { Err(ExitCode::from(1)) } else { Ok(()) }
         }
         Some(Command::Export { file, out, pose, skinning }) => {
             let Some(format) = export::Format::from_path(&out) else {

@@ -97,6 +97,9 @@ pub struct Primitive {
     pub joints: Vec<[u16; 8]>,
     /// Weights matching `joints`, renormalized to sum to 1 (all zero: follow the node rigidly).
     pub weights: Vec<[f32; 8]>,
+    /// Each vertex's weight sum as the file stored it, before that renormalization (empty
+    /// when not skinned); the rig check reports sums away from 1.
+    pub weight_sums: Vec<f32>,
     /// Triangle list indices (always present; generated when the file has none).
     pub indices: Vec<u32>,
     pub material: Option<usize>,

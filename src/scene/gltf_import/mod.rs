@@ -862,8 +862,10 @@ impl<'a> Importer<'a> {
                 }
             }
         }
+        let mut weight_sums = Vec::with_capacity(weights.len());
         for w in &mut weights {
             let sum: f32 = w.iter().sum();
+            weight_sums.push(sum);
             if sum > 0.0 {
                 w.iter_mut().for_each(|x| *x /= sum);
             }
@@ -872,6 +874,7 @@ impl<'a> Importer<'a> {
             // Drawn by a node without a skin: the mesh is rigid there.
             joints.clear();
             weights.clear();
+            weight_sums.clear();
         }
 
         // Morph targets: POSITION and NORMAL deltas (quantized ones allowed, as for POSITION).
@@ -893,7 +896,7 @@ impl<'a> Importer<'a> {
             targets.push(MorphTarget { positions, normals });
         }
         let material = p.material().index();
-        let mut prim = Primitive { positions, normals, uvs, joints, weights, indices, material, targets };
+        let mut prim = Primitive { positions, normals, uvs, joints, weights, weight_sums, indices, material, targets };
         if flat {
             flat_shade(&mut prim);
         }
@@ -1296,6 +1299,7 @@ fn flat_shade(p: &mut Primitive) {
     if !p.joints.is_empty() {
         p.joints = corners.iter().map(|&i| p.joints[i as usize]).collect();
         p.weights = corners.iter().map(|&i| p.weights[i as usize]).collect();
+        p.weight_sums = corners.iter().map(|&i| p.weight_sums[i as usize]).collect();
     }
     p.positions = positions;
     p.normals = normals;

@@ -1,0 +1,670 @@
+//! Rig check (`sinew check`): what will go wrong with this character in an engine, found from
+//! the imported [`Scene`] alone (plain data in, [`Finding`]s out; no GPU).
+//!
+//! Objects are JSON pointers into the file (`/skins/0/joints/3`, `/meshes/1/primitives/0`,
+//! `/animations/2/channels/5`). Mesh, skin, node and animation indices are the file's; primitive
+//! and channel indices count what the importer kept, so they shift only where the import
+//! warnings say a primitive or channel was skipped.
+//!
+//! Pose-dependent checks sample every clip at [`SAMPLE_HZ`] plus its last key, with slerp.
+
+pub mod rig;
+
+use std::collections::HashSet;
+
+use glam::{Mat4, Quat, Vec3};
+use rayon::prelude::*;
+
+use crate::anim::pose;
+use crate::anim::sample::RotationBlend;
+use crate::anim::{Interpolation, Keys, Property};
+use crate::model::Model;
+use crate::scene::{Primitive, Scene};
+
+/// `|Σw − 1|` above this is [`WEIGHTS_NOT_NORMALIZED`]: wider than the rounding of 8-bit
+/// normalized weights (4 × ½ / 255 ≈ 0.008) so quantized files stay quiet.
+pub const WEIGHT_SUM_EPSILON: f32 = 0.01;
+/// Influences most engines keep per vertex.
+pub const MAX_INFLUENCES: usize = 4;
+/// A rest-pose offset counts as a bind-pose mismatch above this fraction of the mesh's bounding
+/// box diagonal (float noise in exported matrices stays well below it).
+pub const BIND_EPSILON_REL: f32 = 1e-4;
+/// Scale components differing by more than this fraction of the largest are non-uniform.
+pub const SCALE_EPSILON_REL: f32 = 1e-3;
+/// Joint counts that common skinning paths cap a skin at: 8-bit joint indices / many
+/// engines' 256-bone skins, and 1024 for the larger uniform- or texture-based palettes.
+pub const JOINT_CAPS: [usize; 2] = [256, 1024];
+/// Twist of a joint about its bone relative to its parent above this, in degrees, is where
+/// LBS visibly collapses the blended vertices (the candy wrapper).
+pub const TWIST_LIMIT_DEG: f32 = 90.0;
+/// A triangle whose area grows or shrinks by more than this factor between the rest pose
+/// and a clip's pose is stretched.
+pub const AREA_FACTOR: f32 = 4.0;
+/// Sampling rate of the pose-dependent checks (CANDY_WRAPPER_RISK, STRETCHED_TRIANGLES).
+pub const SAMPLE_HZ: f32 = 30.0;
+
+pub const WEIGHTS_NOT_NORMALIZED: &str = "WEIGHTS_NOT_NORMALIZED";
+pub const TOO_MANY_INFLUENCES: &str = "TOO_MANY_INFLUENCES";
+pub const UNWEIGHTED_VERTEX: &str = "UNWEIGHTED_VERTEX";
+pub const UNUSED_JOINT: &str = "UNUSED_JOINT";
+pub const BIND_POSE_MISMATCH: &str = "BIND_POSE_MISMATCH";
+pub const NON_UNIFORM_SCALE: &str = "NON_UNIFORM_SCALE";
+pub const QUATERNION_HEMISPHERE_FLIP: &str = "QUATERNION_HEMISPHERE_FLIP";
+pub const JOINT_CAP: &str = "JOINT_CAP";
+pub const CANDY_WRAPPER_RISK: &str = "CANDY_WRAPPER_RISK";
+pub const STRETCHED_TRIANGLES: &str = "STRETCHED_TRIANGLES";
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Severity {
+    Error,
+    Warning,
+    Info,
+}
+
+impl Severity {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Info => "info",
+        }
+    }
+}
+
+/// One thing wrong with the rig.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Finding {
+    pub code: &'static str,
+    pub severity: Severity,
+    /// JSON pointer to the object in the file.
+    pub object: String,
+    /// Affected vertices, triangles, keys or joints, where that applies.
+    pub count: Option<usize>,
+    pub message: String,
+    /// Figures for tests and tools (not printed): the bind offset, a twist angle in degrees, an
+    /// area ratio; and the clip time where it applies.
+    #[serde(skip)]
+    pub value: Option<f32>,
+    #[serde(skip)]
+    pub time: Option<f32>,
+}
+
+impl Finding {
+    fn new(code: &'static str, severity: Severity, object: String, count: Option<usize>, message: String) -> Self {
+        Self { code, severity, object, count, message, value: None, time: None }
+    }
+}
+
+/// What `--json` prints.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Report {
+    pub file: String,
+    pub findings: Vec<Finding>,
+}
+
+impl Report {
+    pub fn has_errors(&self) -> bool {
+        self.findings.iter().any(|f| f.severity == Severity::Error)
+    }
+}
+
+/// Which clips the animation checks look at: all, or one (`--clip`).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Options {
+    pub clip: Option<usize>,
+}
+
+/// Every check on `scene`, errors first.
+pub fn check(scene: &Scene, options: Options) -> Vec<Finding> {
+    let mut out = Vec::new();
+    let clips: Vec<usize> = match options.clip {
+        Some(c) if c < scene.clips.len() => vec![c],
+        Some(_) => Vec::new(),
+        None => (0..scene.clips.len()).collect(),
+    };
+    weights(scene, &mut out);
+    unused_joints(scene, &mut out);
+    joint_caps(scene, &mut out);
+    bind_pose(scene, &mut out);
+    scales(scene, &clips, &mut out);
+    hemisphere(scene, &clips, &mut out);
+    posed(scene, &clips, &mut out);
+    out.sort_by_key(|f| f.severity);
+    out
+}
+
+fn node_name(scene: &Scene, n: usize) -> String {
+    let name = &scene.nodes[n].name;
+    if name.is_empty() { format!("node {n}") } else { format!("'{name}'") }
+}
+
+fn mesh_label(scene: &Scene, m: usize, p: usize) -> String {
+    format!("mesh '{}' primitive {p}", scene.meshes[m].name)
+}
+
+/// (mesh node, mesh, skin) for every skinned mesh node of the displayed scene.
+fn skinned_nodes(scene: &Scene) -> Vec<(usize, usize, usize)> {
+    scene
+        .mesh_nodes()
+        .filter_map(|n| {
+            let node = &scene.nodes[n];
+            let (m, s) = (node.mesh?, node.skin?);
+            (m < scene.meshes.len() && s < scene.skins.len()).then_some((n, m, s))
+        })
+        .collect()
+}
+
+/// Influences of vertex `v` with weight above zero.
+fn influences(p: &Primitive, v: usize) -> impl Iterator<Item = (usize, f32)> + '_ {
+    (0..8).filter(move |&k| p.weights[v][k] > 0.0).map(move |k| (p.joints[v][k] as usize, p.weights[v][k]))
+}
+
+fn weights(scene: &Scene, out: &mut Vec<Finding>) {
+    for (m, mesh) in scene.meshes.iter().enumerate() {
+        for (pi, p) in mesh.primitives.iter().enumerate() {
+            if !p.is_skinned() {
+                continue;
+            }
+            let object = format!("/meshes/{m}/primitives/{pi}");
+            let n = p.positions.len();
+            let off: Vec<usize> = (0..n)
+                .filter(|&v| {
+                    let s = p.weight_sums.get(v).copied().unwrap_or(1.0);
+                    s > 0.0 && (s - 1.0).abs() > WEIGHT_SUM_EPSILON
+                })
+                .collect();
+            if let Some(&worst) = off.iter().max_by(|&&a, &&b| {
+                (p.weight_sums[a] - 1.0).abs().total_cmp(&(p.weight_sums[b] - 1.0).abs())
+            }) {
+                out.push(Finding::new(
+                    WEIGHTS_NOT_NORMALIZED,
+                    Severity::Warning,
+                    object.clone(),
+                    Some(off.len()),
+                    format!(
+                        "{}: {} of {n} vertices have weights that do not sum to 1 (±{WEIGHT_SUM_EPSILON}); worst: vertex {worst} sums to {:.4}. sinew renormalizes them, engines may not",
+                        mesh_label(scene, m, pi),
+                        off.len(),
+                        p.weight_sums[worst]
+                    ),
+                ));
+            }
+            let many: Vec<usize> = (0..n).filter(|&v| influences(p, v).count() > MAX_INFLUENCES).collect();
+            if let Some(&first) = many.first() {
+                let most = many.iter().map(|&v| influences(p, v).count()).max().unwrap_or(0);
+                out.push(Finding::new(
+                    TOO_MANY_INFLUENCES,
+                    Severity::Warning,
+                    object.clone(),
+                    Some(many.len()),
+                    format!(
+                        "{}: {} vertices have more than {MAX_INFLUENCES} joint influences (up to {most}, first: vertex {first}); engines that keep {MAX_INFLUENCES} drop the smallest and the shape changes",
+                        mesh_label(scene, m, pi),
+                        many.len()
+                    ),
+                ));
+            }
+            let none: Vec<usize> = (0..n).filter(|&v| influences(p, v).next().is_none()).collect();
+            if let Some(&first) = none.first() {
+                out.push(Finding::new(
+                    UNWEIGHTED_VERTEX,
+                    Severity::Error,
+                    object,
+                    Some(none.len()),
+                    format!(
+                        "{}: {} of {n} skinned vertices have all weights zero (first: vertex {first}); they do not follow any joint (engines leave them behind or collapse them to the origin)",
+                        mesh_label(scene, m, pi),
+                        none.len()
+                    ),
+                ));
+            }
+        }
+    }
+}
+
+/// Joints of skin `s` that some vertex of a mesh drawn with it depends on.
+fn used_joints(scene: &Scene, s: usize) -> Vec<bool> {
+    let mut used = vec![false; scene.skins[s].joints.len()];
+    let meshes: HashSet<usize> = skinned_nodes(scene).into_iter().filter(|x| x.2 == s).map(|x| x.1).collect();
+    for &m in &meshes {
+        for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
+            for v in 0..p.positions.len() {
+                for (j, _) in influences(p, v) {
+                    if let Some(u) = used.get_mut(j) {
+                        *u = true;
+                    }
+                }
+            }
+        }
+    }
+    used
+}
+
+fn unused_joints(scene: &Scene, out: &mut Vec<Finding>) {
+    let drawn: HashSet<usize> = skinned_nodes(scene).into_iter().map(|x| x.2).collect();
+    for s in 0..scene.skins.len() {
+        // A skin no drawn mesh uses says nothing about its joints.
+        if !drawn.contains(&s) {
+            continue;
+        }
+        for (j, used) in used_joints(scene, s).into_iter().enumerate() {
+            if !used {
+                let n = scene.skins[s].joints[j];
+                out.push(Finding::new(
+                    UNUSED_JOINT,
+                    Severity::Info,
+                    format!("/skins/{s}/joints/{j}"),
+                    None,
+                    format!(
+                        "joint {j} ({}, /nodes/{n}) of skin '{}': no vertex depends on it (fine for a helper or end bone; otherwise it costs a palette slot for nothing)",
+                        node_name(scene, n),
+                        scene.skins[s].name
+                    ),
+                ));
+            }
+        }
+    }
+}
+
+fn joint_caps(scene: &Scene, out: &mut Vec<Finding>) {
+    for (s, skin) in scene.skins.iter().enumerate() {
+        let over: Vec<String> = JOINT_CAPS.iter().filter(|&&c| skin.joints.len() > c).map(|c| c.to_string()).collect();
+        if !over.is_empty() {
+            out.push(Finding::new(
+                JOINT_CAP,
+                Severity::Warning,
+                format!("/skins/{s}"),
+                Some(skin.joints.len()),
+                format!(
+                    "skin '{}' has {} joints, more than the common cap(s) of {} joints per skin (8-bit joint indices and many engines stop at 256; GPU palettes often at 1024): split the mesh",
+                    skin.name,
+                    skin.joints.len(),
+                    over.join(" and ")
+                ),
+            ));
+        }
+    }
+}
+
+/// Positions of `p` skinned with `palette` (LBS; unweighted vertices stay put).
+fn skin_positions(p: &Primitive, palette: &[Mat4], out: &mut Vec<Vec3>) {
+    out.resize(p.positions.len(), Vec3::ZERO);
+    out.par_iter_mut().enumerate().with_min_len(4096).for_each(|(v, o)| {
+        let mut m = Mat4::ZERO;
+        let mut any = false;
+        for (j, w) in influences(p, v) {
+            m += palette.get(j).copied().unwrap_or(Mat4::IDENTITY) * w;
+            any = true;
+        }
+        *o = if any { m.transform_point3(p.positions[v]) } else { p.positions[v] };
+    });
+}
+
+fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
+    let mut globals = Vec::new();
+    pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
+    let mut palette = Vec::new();
+    // Worst per skin: (offset, worst joint, vertices beyond epsilon, mismatched joints, mesh).
+    let mut worst: Vec<Option<(f32, usize, usize, HashSet<usize>, usize)>> = vec![None; scene.skins.len()];
+    for (node, m, s) in skinned_nodes(scene) {
+        pose::joint_palette(scene, s, node, &globals, &mut palette);
+        for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
+            let mut bounds = crate::scene::Aabb::EMPTY;
+            p.positions.iter().for_each(|&v| bounds.extend(v));
+            let eps = (BIND_EPSILON_REL * bounds.diagonal()).max(1e-6);
+            let mut beyond = 0;
+            let mut joints = HashSet::new();
+            let (mut max, mut max_joint) = (0.0f32, 0);
+            for v in 0..p.positions.len() {
+                let mut m4 = Mat4::ZERO;
+                let mut any = false;
+                for (j, w) in influences(p, v) {
+                    let pj = palette.get(j).copied().unwrap_or(Mat4::IDENTITY);
+                    m4 += pj * w;
+                    any = true;
+                    let dj = (pj.transform_point3(p.positions[v]) - p.positions[v]).length();
+                    if dj > eps {
+                        joints.insert(j);
+                    }
+                    if dj > max {
+                        (max, max_joint) = (dj, j);
+                    }
+                }
+                let d = if any { (m4.transform_point3(p.positions[v]) - p.positions[v]).length() } else { 0.0 };
+                if d > eps && d.is_finite() {
+                    beyond += 1;
+                }
+            }
+            if beyond > 0 && worst[s].as_ref().is_none_or(|w| max > w.0) {
+                worst[s] = Some((max, max_joint, beyond, joints, m));
+            }
+        }
+    }
+    for (s, w) in worst.into_iter().enumerate() {
+        let Some((offset, j, beyond, joints, m)) = w else { continue };
+        let skin = &scene.skins[s];
+        let n = skin.joints[j];
+        let mut f = Finding::new(
+            BIND_POSE_MISMATCH,
+            Severity::Warning,
+            format!("/skins/{s}/joints/{j}"),
+            Some(beyond),
+            format!(
+                "skin '{}': the inverse bind matrices of {} of {} joints are not the inverse of their rest pose, so without animation {beyond} vertices of mesh '{}' sit up to {offset:.4} away from the modelled shape (worst: joint {j}, {}, /nodes/{n})",
+                skin.name,
+                joints.len(),
+                skin.joints.len(),
+                scene.meshes[m].name,
+                node_name(scene, n)
+            ),
+        );
+        f.value = Some(offset);
+        out.push(f);
+    }
+}
+
+fn joint_nodes(scene: &Scene) -> Vec<usize> {
+    let mut v: Vec<usize> = scene.skins.iter().flat_map(|s| s.joints.iter().copied()).collect();
+    v.sort_unstable();
+    v.dedup();
+    v
+}
+
+fn non_uniform(s: Vec3) -> bool {
+    let big = s.abs().max_element();
+    big > 0.0 && ((s.x - s.y).abs().max((s.y - s.z).abs()).max((s.x - s.z).abs()) > SCALE_EPSILON_REL * big)
+}
+
+fn scales(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
+    let joints = joint_nodes(scene);
+    for &n in &joints {
+        let node = &scene.nodes[n];
+        // A kept matrix is one TRS cannot express (shear): non-uniform by definition.
+        let rest = node.rest_matrix.map(|m| m.to_scale_rotation_translation().0).unwrap_or(node.rest.scale);
+        if non_uniform(rest) || node.rest_matrix.is_some() {
+            out.push(Finding::new(
+                NON_UNIFORM_SCALE,
+                Severity::Warning,
+                format!("/nodes/{n}"),
+                None,
+                format!(
+                    "joint {} has a non-uniform rest scale ({:.4}, {:.4}, {:.4}){}: DQS handles scale apart from the rotation and some engines ignore it",
+                    node_name(scene, n),
+                    rest.x,
+                    rest.y,
+                    rest.z,
+                    if node.rest_matrix.is_some() { " with shear" } else { "" }
+                ),
+            ));
+        }
+    }
+    for &c in clips {
+        let clip = &scene.clips[c];
+        for (t, track) in clip.tracks.iter().enumerate() {
+            let (Property::Scale, Keys::Vec3(keys)) = (track.property, &track.keys) else { continue };
+            if joints.binary_search(&track.node).is_err() {
+                continue;
+            }
+            let stride = if track.interpolation == Interpolation::CubicSpline { 3 } else { 1 };
+            let off = stride / 2;
+            let bad: Vec<usize> =
+                (0..track.times.len()).filter(|&k| keys.get(k * stride + off).is_some_and(|&s| non_uniform(s))).collect();
+            if let (Some(&first), Some(&last)) = (bad.first(), bad.last()) {
+                let s = keys[first * stride + off];
+                let mut f = Finding::new(
+                    NON_UNIFORM_SCALE,
+                    Severity::Warning,
+                    format!("/animations/{c}/channels/{t}"),
+                    Some(bad.len()),
+                    format!(
+                        "clip '{}' scales joint {} non-uniformly at {} of {} keys, t = {:.3}–{:.3} s (first: ({:.3}, {:.3}, {:.3})): DQS handles scale apart from the rotation and some engines ignore it",
+                        clip.name,
+                        node_name(scene, track.node),
+                        bad.len(),
+                        track.times.len(),
+                        track.times[first],
+                        track.times[last],
+                        s.x,
+                        s.y,
+                        s.z
+                    ),
+                );
+                f.time = Some(track.times[first]);
+                out.push(f);
+            }
+        }
+    }
+}
+
+fn hemisphere(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
+    for &c in clips {
+        let clip = &scene.clips[c];
+        for (t, track) in clip.tracks.iter().enumerate() {
+            let (Property::Rotation, Keys::Quat(keys)) = (track.property, &track.keys) else { continue };
+            if track.interpolation == Interpolation::Step {
+                continue;
+            }
+            let stride = if track.interpolation == Interpolation::CubicSpline { 3 } else { 1 };
+            let off = stride / 2;
+            let values: Vec<Quat> = (0..track.times.len()).filter_map(|k| keys.get(k * stride + off).copied()).collect();
+            let flips: Vec<usize> = values.windows(2).enumerate().filter(|(_, w)| w[0].dot(w[1]) < 0.0).map(|(k, _)| k).collect();
+            if let Some(&k) = flips.first() {
+                let mut f = Finding::new(
+                    QUATERNION_HEMISPHERE_FLIP,
+                    Severity::Warning,
+                    format!("/animations/{c}/channels/{t}"),
+                    Some(flips.len()),
+                    format!(
+                        "clip '{}', rotation of {}: {} consecutive key pair(s) have a negative dot product (first: keys {k} and {}, t = {:.3} s); nlerp and component-wise interpolation take the long way round (slerp corrects it): negate the second key",
+                        clip.name,
+                        node_name(scene, track.node),
+                        flips.len(),
+                        k + 1,
+                        track.times[k]
+                    ),
+                );
+                f.time = Some(track.times[k]);
+                out.push(f);
+            }
+        }
+    }
+}
+
+/// Sample times of a clip: every 1/SAMPLE_HZ s and its last key.
+fn sample_times(duration: f32) -> Vec<f32> {
+    if !(duration.is_finite() && duration > 0.0) {
+        return vec![0.0];
+    }
+    // Bounded so a file with an absurd duration cannot make the check run for hours.
+    let n = ((duration * SAMPLE_HZ).ceil() as usize).min(100_000);
+    let mut t: Vec<f32> = (0..n).map(|k| k as f32 / SAMPLE_HZ).collect();
+    t.push(duration);
+    t
+}
+
+/// Twist angle (radians, 0..π) of `q` about the unit `axis`.
+fn twist_angle(q: Quat, axis: Vec3) -> f32 {
+    let along = Vec3::new(q.x, q.y, q.z).dot(axis).abs();
+    2.0 * along.atan2(q.w.abs())
+}
+
+/// Pose-dependent checks: candy-wrapper twist and stretched triangles over every clip.
+fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
+    if clips.is_empty() {
+        return;
+    }
+    let nodes = skinned_nodes(scene);
+    let mut model = Model::from_scene(scene.clone());
+
+    // Candy wrapper: (skin, joint, parent joint, bone axis in bind space) for joint pairs that
+    // share vertices — only there does LBS blend the two.
+    let mut pairs = Vec::new();
+    for s in 0..scene.skins.len() {
+        let skin = &scene.skins[s];
+        let mut shared = HashSet::new();
+        for &(_, m, _) in nodes.iter().filter(|x| x.2 == s) {
+            for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
+                for v in 0..p.positions.len() {
+                    let inf: Vec<usize> = influences(p, v).map(|x| x.0).collect();
+                    for &a in &inf {
+                        for &b in &inf {
+                            if a < b {
+                                shared.insert((a, b));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        for (j, &n) in skin.joints.iter().enumerate() {
+            // The nearest ancestor that is a joint of this skin.
+            let mut up = scene.nodes[n].parent;
+            let parent = loop {
+                match up {
+                    Some(a) => match skin.joints.iter().position(|&x| x == a) {
+                        Some(p) => break Some(p),
+                        None => up = scene.nodes[a].parent,
+                    },
+                    None => break None,
+                }
+            };
+            let Some(p) = parent else { continue };
+            if !shared.contains(&(p.min(j), p.max(j))) {
+                continue;
+            }
+            let (Some(ij), Some(ip)) = (skin.inverse_bind.get(j), skin.inverse_bind.get(p)) else { continue };
+            let axis = ij.inverse().w_axis.truncate() - ip.inverse().w_axis.truncate();
+            if let Some(axis) = axis.try_normalize() {
+                pairs.push((s, j, p, axis));
+            }
+        }
+    }
+
+    // Stretched triangles: rest areas per (mesh node, primitive).
+    let mut globals = Vec::new();
+    pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
+    let mut palette = Vec::new();
+    let mut buf = Vec::new();
+    let mut rest_areas: Vec<Vec<f32>> = Vec::new();
+    let mut prims = Vec::new();
+    for &(node, m, s) in &nodes {
+        pose::joint_palette(scene, s, node, &globals, &mut palette);
+        for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
+            skin_positions(p, &palette, &mut buf);
+            rest_areas.push(areas(&buf, &p.indices));
+            prims.push((node, m, s, pi));
+        }
+    }
+    // Per primitive: triangles beyond the factor in any clip, and the worst (ratio, clip, time, triangle).
+    let mut stretched: Vec<Vec<bool>> = rest_areas.iter().map(|a| vec![false; a.len()]).collect();
+    let mut worst_stretch: Vec<Option<(f32, usize, f32, usize)>> = vec![None; prims.len()];
+    // Per (clip, pair): the largest twist and its time.
+    let mut worst_twist: Vec<Vec<(f32, f32)>> = vec![vec![(0.0, 0.0); pairs.len()]; scene.clips.len()];
+
+    for &c in clips {
+        for t in sample_times(scene.clips[c].duration) {
+            model.pose_at(Some(c), t, RotationBlend::Slerp);
+            for (k, &(s, j, p, axis)) in pairs.iter().enumerate() {
+                let skin = &scene.skins[s];
+                let mj = model.globals[skin.joints[j]] * skin.inverse_bind[j];
+                let mp = model.globals[skin.joints[p]] * skin.inverse_bind[p];
+                let (_, q, _) = (mp.inverse() * mj).to_scale_rotation_translation();
+                let a = twist_angle(q, axis);
+                if a.is_finite() && a > worst_twist[c][k].0 {
+                    worst_twist[c][k] = (a, t);
+                }
+            }
+            for (k, &(node, m, s, pi)) in prims.iter().enumerate() {
+                let p = &scene.meshes[m].primitives[pi];
+                pose::joint_palette(scene, s, node, &model.globals, &mut palette);
+                skin_positions(p, &palette, &mut buf);
+                let now = areas(&buf, &p.indices);
+                let rest = &rest_areas[k];
+                let tiny = 1e-12 * rest.iter().fold(0.0f32, |a, &b| a.max(b)).max(f32::MIN_POSITIVE);
+                for (tri, (&a0, &a1)) in rest.iter().zip(&now).enumerate() {
+                    if a0 <= tiny || !a1.is_finite() {
+                        continue;
+                    }
+                    let r = a1 / a0;
+                    let factor = if r > 1.0 { r } else { 1.0 / r.max(1e-9) };
+                    if factor > AREA_FACTOR {
+                        stretched[k][tri] = true;
+                        if worst_stretch[k].is_none_or(|w| factor > w.0) {
+                            worst_stretch[k] = Some((factor, c, t, tri));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    for &c in clips {
+        for (k, &(s, j, p, _)) in pairs.iter().enumerate() {
+            let (angle, t) = worst_twist[c][k];
+            let deg = angle.to_degrees();
+            if deg > TWIST_LIMIT_DEG {
+                let skin = &scene.skins[s];
+                let mut f = Finding::new(
+                    CANDY_WRAPPER_RISK,
+                    Severity::Warning,
+                    format!("/skins/{s}/joints/{j}"),
+                    None,
+                    format!(
+                        "clip '{}': joint {j} ({}) twists {deg:.1}° about its bone relative to joint {p} ({}) at t = {t:.3} s (over {TWIST_LIMIT_DEG}°): LBS collapses the vertices they share (candy wrapper); use DQS or add a twist joint",
+                        scene.clips[c].name,
+                        node_name(scene, skin.joints[j]),
+                        node_name(scene, skin.joints[p])
+                    ),
+                );
+                (f.value, f.time) = (Some(deg), Some(t));
+                out.push(f);
+            }
+        }
+    }
+    for (k, &(_, m, _, pi)) in prims.iter().enumerate() {
+        let Some((factor, c, t, tri)) = worst_stretch[k] else { continue };
+        let count = stretched[k].iter().filter(|&&b| b).count();
+        let mut f = Finding::new(
+            STRETCHED_TRIANGLES,
+            Severity::Warning,
+            format!("/meshes/{m}/primitives/{pi}"),
+            Some(count),
+            format!(
+                "{}: {count} of {} triangles grow or shrink by more than {AREA_FACTOR}× in area between the rest pose and a clip (worst: triangle {tri}, {factor:.1}× in clip '{}' at t = {t:.3} s): LBS volume loss or bad weights",
+                mesh_label(scene, m, pi),
+                rest_areas[k].len(),
+                scene.clips[c].name
+            ),
+        );
+        (f.value, f.time) = (Some(factor), Some(t));
+        out.push(f);
+    }
+}
+
+/// Triangle areas of `positions` indexed by `indices` (indices are in range after import).
+fn areas(positions: &[Vec3], indices: &[u32]) -> Vec<f32> {
+    indices
+        .par_chunks_exact(3)
+        .with_min_len(4096)
+        .map(|t| {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+            0.5 * (b - a).cross(c - a).length()
+        })
+        .collect()
+}
+
+/// The findings as a plain-text table (what `sinew check` prints without `--json`).
+pub fn table(report: &Report) -> String {
+    let mut s = format!("{}: {} finding(s)\n", report.file, report.findings.len());
+    if report.findings.is_empty() {
+        return s;
+    }
+    let ow = report.findings.iter().map(|f| f.object.len()).max().unwrap_or(6).max(6);
+    s += &format!("{:<8} {:<27} {:<ow$} {:>6}  message\n", "severity", "code", "object", "count");
+    for f in &report.findings {
+        let count = f.count.map(|c| c.to_string()).unwrap_or_else(|| "-".into());
+        s += &format!("{:<8} {:<27} {:<ow$} {:>6}  {}\n", f.severity.as_str(), f.code, f.object, count, f.message);
+    }
+    s
+}
