@@ -40,6 +40,9 @@ pub const TWIST_LIMIT_DEG: f32 = 90.0;
 /// A triangle whose area grows or shrinks by more than this factor between the rest pose
 /// and a clip's pose is stretched.
 pub const AREA_FACTOR: f32 = 4.0;
+/// Triangles whose rest area is below this fraction of the primitive's mean are slivers,
+/// left out of STRETCHED_TRIANGLES.
+pub const SLIVER_REL: f32 = 1e-3;
 /// Sampling rate of the pose-dependent checks (CANDY_WRAPPER_RISK, STRETCHED_TRIANGLES).
 pub const SAMPLE_HZ: f32 = 30.0;
 
@@ -558,7 +561,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
     }
     // Per primitive: triangles beyond the factor in any clip, and the worst (ratio, clip, time, triangle).
     let mut stretched: Vec<Vec<bool>> = rest_areas.iter().map(|a| vec![false; a.len()]).collect();
-    let mut worst_stretch: Vec<Option<(f32, usize, f32, usize)>> = vec![None; prims.len()];
+    let mut worst_stretch: Vec<Option<(f32, usize, f32, usize, f32)>> = vec![None; prims.len()];
     // Per (clip, pair): the largest twist and its time.
     let mut worst_twist: Vec<Vec<(f32, f32)>> = vec![vec![(0.0, 0.0); pairs.len()]; scene.clips.len()];
 
@@ -581,7 +584,8 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                 skin_positions(p, &palette, &mut buf);
                 let now = areas(&buf, &p.indices);
                 let rest = &rest_areas[k];
-                let tiny = 1e-12 * rest.iter().fold(0.0f32, |a, &b| a.max(b)).max(f32::MIN_POSITIVE);
+                // Slivers far below the mean area have meaningless ratios (and are invisible).
+                let tiny = (SLIVER_REL * rest.iter().sum::<f32>() / rest.len().max(1) as f32).max(f32::MIN_POSITIVE);
                 for (tri, (&a0, &a1)) in rest.iter().zip(&now).enumerate() {
                     if a0 <= tiny || !a1.is_finite() {
                         continue;
@@ -591,7 +595,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                     if factor > AREA_FACTOR {
                         stretched[k][tri] = true;
                         if worst_stretch[k].is_none_or(|w| factor > w.0) {
-                            worst_stretch[k] = Some((factor, c, t, tri));
+                            worst_stretch[k] = Some((factor, c, t, tri, r));
                         }
                     }
                 }
@@ -623,7 +627,12 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
         }
     }
     for (k, &(_, m, _, pi)) in prims.iter().enumerate() {
-        let Some((factor, c, t, tri)) = worst_stretch[k] else { continue };
+        let Some((factor, c, t, tri, ratio)) = worst_stretch[k] else { continue };
+        let change = if ratio > 1.0 {
+            format!("grows {ratio:.1}×")
+        } else {
+            format!("shrinks to {:.1}% of its rest area", 100.0 * ratio)
+        };
         let count = stretched[k].iter().filter(|&&b| b).count();
         let mut f = Finding::new(
             STRETCHED_TRIANGLES,
@@ -631,7 +640,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             format!("/meshes/{m}/primitives/{pi}"),
             Some(count),
             format!(
-                "{}: {count} of {} triangles grow or shrink by more than {AREA_FACTOR}× in area between the rest pose and a clip (worst: triangle {tri}, {factor:.1}× in clip '{}' at t = {t:.3} s): LBS volume loss or bad weights",
+                "{}: {count} of {} triangles grow or shrink by more than {AREA_FACTOR}× in area between the rest pose and a clip (worst: triangle {tri} {change} in clip '{}' at t = {t:.3} s): LBS volume loss or bad weights",
                 mesh_label(scene, m, pi),
                 rest_areas[k].len(),
                 scene.clips[c].name
