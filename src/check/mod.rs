@@ -177,9 +177,9 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                     s > 0.0 && (s - 1.0).abs() > WEIGHT_SUM_EPSILON
                 })
                 .collect();
-            if let Some(&worst) = off.iter().max_by(|&&a, &&b| {
-                (p.weight_sums[a] - 1.0).abs().total_cmp(&(p.weight_sums[b] - 1.0).abs())
-            }) {
+            if let Some(&worst) =
+                off.iter().max_by(|&&a, &&b| (p.weight_sums[a] - 1.0).abs().total_cmp(&(p.weight_sums[b] - 1.0).abs()))
+            {
                 out.push(Finding::new(
                     WEIGHTS_NOT_NORMALIZED,
                     Severity::Warning,
@@ -411,8 +411,9 @@ fn scales(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             }
             let stride = if track.interpolation == Interpolation::CubicSpline { 3 } else { 1 };
             let off = stride / 2;
-            let bad: Vec<usize> =
-                (0..track.times.len()).filter(|&k| keys.get(k * stride + off).is_some_and(|&s| non_uniform(s))).collect();
+            let bad: Vec<usize> = (0..track.times.len())
+                .filter(|&k| keys.get(k * stride + off).is_some_and(|&s| non_uniform(s)))
+                .collect();
             if let (Some(&first), Some(&last)) = (bad.first(), bad.last()) {
                 let s = keys[first * stride + off];
                 let mut f = Finding::new(
@@ -450,8 +451,10 @@ fn hemisphere(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             }
             let stride = if track.interpolation == Interpolation::CubicSpline { 3 } else { 1 };
             let off = stride / 2;
-            let values: Vec<Quat> = (0..track.times.len()).filter_map(|k| keys.get(k * stride + off).copied()).collect();
-            let flips: Vec<usize> = values.windows(2).enumerate().filter(|(_, w)| w[0].dot(w[1]) < 0.0).map(|(k, _)| k).collect();
+            let values: Vec<Quat> =
+                (0..track.times.len()).filter_map(|k| keys.get(k * stride + off).copied()).collect();
+            let flips: Vec<usize> =
+                values.windows(2).enumerate().filter(|(_, w)| w[0].dot(w[1]) < 0.0).map(|(k, _)| k).collect();
             if let Some(&k) = flips.first() {
                 let mut f = Finding::new(
                     QUATERNION_HEMISPHERE_FLIP,

@@ -24,7 +24,8 @@ const JOINT_Y: [f32; 3] = [0.0, 0.7, 1.4];
 pub enum Defect {
     /// Ring 0's weights scaled by 0.5 (16 vertices sum to 0.5).
     WeightsNotNormalized,
-    /// Ring 10 gets a second weight set: 5 influences per vertex (16 vertices).
+    /// Ring 10 gets a second weight set: 5 influences per vertex (16 vertices), root's share
+    /// split over root and three helper joints (skin joints 3–5) that sit on it.
     TooManyInfluences,
     /// Ring 5's weights all zero (16 vertices).
     UnweightedVertex,
@@ -73,9 +74,14 @@ pub fn rig(defect: Option<Defect>) -> Vec<u8> {
         Some(Defect::UnweightedVertex) => ring(5).for_each(|v| ww[v] = [0.0; 4]),
         Some(Defect::TooManyInfluences) => {
             let (mut j1, mut w1) = (vec![[0u16; 4]; positions.len()], vec![[0f32; 4]; positions.len()]);
+            // Ring 10 blends root and mid; root's share is split over root and three helper
+            // joints that sit exactly on it, so the shape is the same but with 5 influences.
             for v in ring(10) {
-                (jw[v], ww[v]) = ([0, 1, 2, 0], [0.2, 0.2, 0.2, 0.2]);
-                (j1[v], w1[v]) = ([1, 0, 0, 0], [0.2, 0.0, 0.0, 0.0]);
+                let [r, m, _, _] = ww[v];
+                let q = if jw[v][0] == 0 { r } else { m } / 4.0;
+                let mid = if jw[v][0] == 0 { m } else { r };
+                (jw[v], ww[v]) = ([0, 3, 4, 5], [q; 4]);
+                (j1[v], w1[v]) = ([1, 0, 0, 0], [mid, 0.0, 0.0, 0.0]);
             }
             second = Some((j1, w1));
         }
@@ -99,16 +105,30 @@ pub fn rig(defect: Option<Defect>) -> Vec<u8> {
     let idx = g.indices_u32(&indices);
 
     // Nodes: 0 mesh, 1 root, 2 mid, 3 tip, then any extra joints under tip.
-    let extra = match defect {
-        Some(Defect::UnusedJoint) => 1,
-        Some(Defect::JointCap) => 297,
-        _ => 0,
+    // Extra joints: helpers on root (TooManyInfluences), else leaves 0.5 above tip, each
+    // turned about +Y; their inverse bind matrices match their rest pose.
+    let (extra, under_root) = match defect {
+        Some(Defect::UnusedJoint) => (1, false),
+        Some(Defect::JointCap) => (297, false),
+        Some(Defect::TooManyInfluences) => (3, true),
+        _ => (0, false),
+    };
+    let spare = |e: usize| -> (Vec3, Quat) {
+        if under_root {
+            (Vec3::ZERO, Quat::IDENTITY)
+        } else {
+            (Vec3::new(0.0, 0.5, 0.0), Quat::from_rotation_y(2.0 * PI * e as f32 / extra as f32))
+        }
     };
     let mut ibm: Vec<Mat4> = JOINT_Y.iter().map(|&y| Mat4::from_translation(Vec3::new(0.0, -y, 0.0))).collect();
     if defect == Some(Defect::BindPoseMismatch) {
         ibm[2] = Mat4::from_translation(Vec3::new(0.5, 0.0, 0.0)) * ibm[2];
     }
-    ibm.extend((0..extra).map(|_| Mat4::from_translation(Vec3::new(0.0, -1.9, 0.0))));
+    let base = if under_root { Mat4::IDENTITY } else { Mat4::from_translation(Vec3::new(0.0, JOINT_Y[2], 0.0)) };
+    ibm.extend((0..extra).map(|e| {
+        let (t, r) = spare(e);
+        (base * Mat4::from_rotation_translation(r, t)).inverse()
+    }));
     let ibm = g.mat4(&ibm);
 
     let times: Vec<f32> = (0..9).map(|k| k as f32 * 0.25).collect();
@@ -119,7 +139,9 @@ pub fn rig(defect: Option<Defect>) -> Vec<u8> {
         mid[4] = -mid[4];
     }
     let tip: Vec<Quat> = match defect {
-        Some(Defect::CandyWrapper) => (0..9).map(|k| Quat::from_rotation_y(120f32.to_radians() * k as f32 / 8.0)).collect(),
+        Some(Defect::CandyWrapper) => {
+            (0..9).map(|k| Quat::from_rotation_y(120f32.to_radians() * k as f32 / 8.0)).collect()
+        }
         _ => (0..9).map(bend).collect(),
     };
     let mid_acc = g.quats(&mid);
@@ -146,10 +168,15 @@ pub fn rig(defect: Option<Defect>) -> Vec<u8> {
         json!({ "name": "tip", "translation": [0.0, JOINT_Y[2] - JOINT_Y[1], 0.0] }),
     ];
     if extra > 0 {
-        nodes[3]["children"] = json!((4..4 + extra).collect::<Vec<_>>());
+        let spares: Vec<usize> = (4..4 + extra).collect();
+        if under_root {
+            nodes[1]["children"] = json!([2].into_iter().chain(spares).collect::<Vec<_>>());
+        } else {
+            nodes[3]["children"] = json!(spares);
+        }
         for e in 0..extra {
-            let a = 2.0 * PI * e as f32 / extra as f32;
-            nodes.push(json!({ "name": format!("spare{e}"), "translation": [0.0, 0.5, 0.0], "rotation": Quat::from_rotation_y(a).to_array() }));
+            let (t, r) = spare(e);
+            nodes.push(json!({ "name": format!("spare{e}"), "translation": t.to_array(), "rotation": r.to_array() }));
         }
     }
     let doc = json!({

@@ -1,0 +1,192 @@
+//! Rig check (#11): each problem put into a generated rig gives its finding, a clean rig none;
+//! the shared samples give what their rigs really have; the CLI's JSON and exit codes.
+
+mod common;
+
+use std::process::Command;
+
+use sinew::check::rig::{Defect, rig};
+use sinew::check::{self, Finding, Options, Severity};
+use sinew::scene::{import_file, import_slice};
+
+fn findings_of(bytes: &[u8]) -> Vec<Finding> {
+    let scene = import_slice(bytes, "rig.glb", None).expect("generated rig imports");
+    // The importer itself warns about weight sums; nothing else may be repaired.
+    let repaired: Vec<&String> = scene.warnings.iter().filter(|w| !w.contains("weights of vertex")).collect();
+    assert!(repaired.is_empty(), "the generated rig imports cleanly: {repaired:?}");
+    check::check(&scene, Options::default())
+}
+
+fn show(f: &[Finding]) -> String {
+    f.iter().map(|f| format!("\n  {} {} {:?} {}", f.code, f.object, f.count, f.message)).collect()
+}
+
+#[test]
+fn clean_rig_gives_no_findings() {
+    let f = findings_of(&rig(None));
+    assert!(f.is_empty(), "clean rig: {}", show(&f));
+}
+
+/// Each defect alone: its code on its object (and count where it is known exactly).
+#[test]
+fn each_defect_gives_its_finding() {
+    use check::*;
+    let expected: [(Defect, &str, &str, Option<usize>); 10] = [
+        (Defect::WeightsNotNormalized, WEIGHTS_NOT_NORMALIZED, "/meshes/0/primitives/0", Some(16)),
+        (Defect::TooManyInfluences, TOO_MANY_INFLUENCES, "/meshes/0/primitives/0", Some(16)),
+        (Defect::UnweightedVertex, UNWEIGHTED_VERTEX, "/meshes/0/primitives/0", Some(16)),
+        (Defect::UnusedJoint, UNUSED_JOINT, "/skins/0/joints/3", None),
+        (Defect::BindPoseMismatch, BIND_POSE_MISMATCH, "/skins/0/joints/2", None),
+        // Keys 1..8 of the scale track are non-uniform; key 0 is (1, 1, 1).
+        (Defect::NonUniformScale, NON_UNIFORM_SCALE, "/animations/0/channels/2", Some(8)),
+        // The negated key 4 flips against both neighbours.
+        (Defect::HemisphereFlip, QUATERNION_HEMISPHERE_FLIP, "/animations/0/channels/0", Some(2)),
+        (Defect::JointCap, JOINT_CAP, "/skins/0", Some(300)),
+        (Defect::CandyWrapper, CANDY_WRAPPER_RISK, "/skins/0/joints/2", None),
+        (Defect::StretchedTriangles, STRETCHED_TRIANGLES, "/meshes/0/primitives/0", None),
+    ];
+    assert_eq!(expected.len(), Defect::ALL.len());
+    for (defect, code, object, count) in expected {
+        let f = findings_of(&rig(Some(defect)));
+        let hit = f.iter().find(|x| x.code == code).unwrap_or_else(|| panic!("{defect:?}: no {code}: {}", show(&f)));
+        assert_eq!(hit.object, object, "{defect:?}: {}", show(&f));
+        if count.is_some() {
+            assert_eq!(hit.count, count, "{defect:?}: {}", show(&f));
+        }
+        assert!(!hit.message.is_empty());
+        // Only the problem put in (plus what it implies: spare joints are unused, a twist
+        // squeezes triangles).
+        let implied: &[&str] = match defect {
+            Defect::JointCap => &[UNUSED_JOINT],
+            Defect::CandyWrapper => &[STRETCHED_TRIANGLES],
+            _ => &[],
+        };
+        let other: Vec<&Finding> = f.iter().filter(|x| x.code != code && !implied.contains(&x.code)).collect();
+        assert!(other.is_empty(), "{defect:?} gave other findings: {other:?}");
+        eprintln!("{defect:?}: {}", show(&f));
+        match defect {
+            Defect::UnweightedVertex => assert_eq!(hit.severity, Severity::Error),
+            Defect::UnusedJoint => assert_eq!(hit.severity, Severity::Info),
+            _ => assert_eq!(hit.severity, Severity::Warning, "{defect:?}"),
+        }
+        if defect == Defect::BindPoseMismatch {
+            let offset = hit.value.unwrap();
+            assert!((offset - 0.5).abs() < 1e-4, "tip's bind matrix moved 0.5: offset {offset}");
+        }
+        if defect == Defect::CandyWrapper {
+            let (deg, t) = (hit.value.unwrap(), hit.time.unwrap());
+            assert!((deg - 120.0).abs() < 0.1 && (t - 2.0).abs() < 1e-3, "120° at the end: {deg}° at {t} s");
+        }
+        if defect == Defect::JointCap {
+            assert!(hit.message.contains("256") && !hit.message.contains("1024 joints"), "{}", hit.message);
+        }
+    }
+}
+
+#[test]
+fn simple_skin_bind_pose_mismatch_is_half_a_unit() {
+    let Some(path) = common::sample("SimpleSkin.gltf") else { return };
+    let f = check::check(&import_file(&path).unwrap(), Options::default());
+    let hit = f.iter().find(|x| x.code == check::BIND_POSE_MISMATCH).unwrap_or_else(|| panic!("{}", show(&f)));
+    let offset = hit.value.unwrap();
+    eprintln!("SimpleSkin: offset {offset}: {}", hit.message);
+    assert!((offset - 0.5).abs() < 1e-5, "offset {offset}");
+    assert!(hit.object.starts_with("/skins/0/joints/"), "{}", hit.object);
+    assert!(hit.message.contains("0.5000"), "{}", hit.message);
+}
+
+/// Real characters: no errors. The warnings they do get are printed (and were checked by
+/// hand: CesiumMan's two arm tracks flip hemisphere, Fox's root joints carry no weights).
+#[test]
+fn real_characters_give_no_errors() {
+    let mut files = vec![common::asset("sinew.glb")];
+    for name in ["CesiumMan.glb", "Fox.glb"] {
+        let Some(p) = common::sample(name) else { return };
+        files.push(p);
+    }
+    for path in files {
+        let f = check::check(&import_file(&path).unwrap(), Options::default());
+        eprintln!("{}: {}", path.display(), show(&f));
+        let errors: Vec<&Finding> = f.iter().filter(|x| x.severity == Severity::Error).collect();
+        assert!(errors.is_empty(), "{}: {errors:?}", path.display());
+    }
+}
+
+#[test]
+fn candy_wrapper_on_twist_not_on_bend() {
+    let twist = check::check(&import_file(&common::asset("twist.glb")).unwrap(), Options::default());
+    let hit = twist.iter().find(|x| x.code == check::CANDY_WRAPPER_RISK).unwrap_or_else(|| panic!("{}", show(&twist)));
+    let t = hit.time.unwrap();
+    assert!(t > 1.8, "worst twist near the end of the 2 s clip: {t}");
+    assert_eq!(hit.object, "/skins/0/joints/1");
+    let bend = check::check(&import_file(&common::asset("bend.glb")).unwrap(), Options::default());
+    assert!(!bend.iter().any(|x| x.code == check::CANDY_WRAPPER_RISK), "{}", show(&bend));
+}
+
+#[test]
+fn clip_option_limits_the_animation_checks() {
+    let scene = import_slice(&rig(Some(Defect::HemisphereFlip)), "rig.glb", None).unwrap();
+    assert!(!check::check(&scene, Options { clip: Some(0) }).is_empty());
+    // A clip index past the end checks no clip.
+    assert!(check::check(&scene, Options { clip: Some(1) }).is_empty());
+}
+
+#[test]
+fn cli_json_and_exit_codes() {
+    let dir = common::temp_dir("check-cli");
+    let bad = dir.join("unweighted.glb");
+    std::fs::write(&bad, rig(Some(Defect::UnweightedVertex))).unwrap();
+    let clean = dir.join("clean.glb");
+    std::fs::write(&clean, rig(None)).unwrap();
+    let run = |args: &[&str]| Command::new(common::sinew_bin()).args(args).output().unwrap();
+
+    let out = run(&["check", bad.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(1), "an error-level finding exits 1");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!(v["file"].as_str().unwrap(), bad.to_str().unwrap());
+    let f = &v["findings"][0];
+    assert_eq!(f["code"], "UNWEIGHTED_VERTEX");
+    assert_eq!(f["severity"], "error");
+    assert_eq!(f["object"], "/meshes/0/primitives/0");
+    assert_eq!(f["count"], 16);
+    assert!(f["message"].as_str().unwrap().contains("limb"));
+    let keys: Vec<&String> = f.as_object().unwrap().keys().collect();
+    assert_eq!(keys.len(), 5, "{keys:?}");
+
+    let out = run(&["check", clean.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("0 finding"));
+
+    // Warnings alone exit 0; the table names the code.
+    let warn = dir.join("flip.glb");
+    std::fs::write(&warn, rig(Some(Defect::HemisphereFlip))).unwrap();
+    let out = run(&["check", warn.to_str().unwrap(), "--clip", "wave"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("QUATERNION_HEMISPHERE_FLIP"));
+
+    assert_eq!(run(&["check", clean.to_str().unwrap(), "--clip", "nope"]).status.code(), Some(2));
+    assert_eq!(run(&["check"]).status.code(), Some(2));
+    assert_eq!(run(&["check", dir.join("missing.glb").to_str().unwrap()]).status.code(), Some(1));
+}
+
+/// Every file of the validator corpus that imports: the check finishes without panicking.
+#[test]
+fn validator_corpus_never_panics() {
+    let Some(invalid) = common::corpus() else { return };
+    let mut stack = vec![invalid];
+    let mut checked = 0;
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if matches!(p.extension().and_then(|x| x.to_str()), Some("gltf" | "glb")) {
+                if let Ok(scene) = import_file(&p) {
+                    let _ = check::check(&scene, Options::default());
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 0);
+}
