@@ -180,11 +180,11 @@ fn validator_corpus_never_panics() {
             let p = e.unwrap().path();
             if p.is_dir() {
                 stack.push(p);
-            } else if matches!(p.extension().and_then(|x| x.to_str()), Some("gltf" | "glb")) {
-                if let Ok(scene) = import_file(&p) {
-                    let _ = check::check(&scene, Options::default());
-                    checked += 1;
-                }
+            } else if matches!(p.extension().and_then(|x| x.to_str()), Some("gltf" | "glb"))
+                && let Ok(scene) = import_file(&p)
+            {
+                let _ = check::check(&scene, Options::default());
+                checked += 1;
             }
         }
     }

@@ -309,7 +309,8 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
     pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
     let mut palette = Vec::new();
     // Worst per skin: (offset, worst joint, vertices beyond epsilon, mismatched joints, mesh).
-    let mut worst: Vec<Option<(f32, usize, usize, HashSet<usize>, usize)>> = vec![None; scene.skins.len()];
+    type Worst = (f32, usize, usize, HashSet<usize>, usize);
+    let mut worst: Vec<Option<Worst>> = vec![None; scene.skins.len()];
     for (node, m, s) in skinned_nodes(scene) {
         pose::joint_palette(scene, s, node, &globals, &mut palette);
         for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
@@ -564,7 +565,9 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
     }
     // Per primitive: triangles beyond the factor in any clip, and the worst (ratio, clip, time, triangle).
     let mut stretched: Vec<Vec<bool>> = rest_areas.iter().map(|a| vec![false; a.len()]).collect();
-    let mut worst_stretch: Vec<Option<(f32, usize, f32, usize, f32)>> = vec![None; prims.len()];
+    // (factor, clip, time, triangle, area ratio)
+    type Stretch = (f32, usize, f32, usize, f32);
+    let mut worst_stretch: Vec<Option<Stretch>> = vec![None; prims.len()];
     // Per (clip, pair): the largest twist and its time.
     let mut worst_twist: Vec<Vec<(f32, f32)>> = vec![vec![(0.0, 0.0); pairs.len()]; scene.clips.len()];
 
@@ -679,4 +682,31 @@ pub fn table(report: &Report) -> String {
         s += &format!("{:<8} {:<27} {:<ow$} {:>6}  {}\n", f.severity.as_str(), f.code, f.object, count, f.message);
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn twist_is_the_rotation_about_the_axis_only() {
+        let q = Quat::from_rotation_y(120f32.to_radians()) * Quat::from_rotation_z(0.3);
+        // A pure swing has no twist; a twist about the axis is all twist, past 180° too.
+        assert!(twist_angle(Quat::from_rotation_z(1.0), Vec3::Y) < 1e-6);
+        assert!((twist_angle(Quat::from_rotation_y(2.0), Vec3::Y) - 2.0).abs() < 1e-5);
+        assert!((twist_angle(Quat::from_rotation_y(4.0), Vec3::Y) - (2.0 * PI_F - 4.0)).abs() < 1e-5);
+        assert!(twist_angle(q, Vec3::Y).to_degrees() > 100.0);
+    }
+    const PI_F: f32 = std::f32::consts::PI;
+
+    #[test]
+    fn scale_uniformity_and_sample_times() {
+        assert!(!non_uniform(Vec3::splat(2.0)));
+        assert!(non_uniform(Vec3::new(1.0, 1.01, 1.0)));
+        assert!(non_uniform(Vec3::new(-1.0, 1.0, 1.0)), "a mirror is not uniform either");
+        assert!(!non_uniform(Vec3::ZERO));
+        let t = sample_times(1.0);
+        assert_eq!((t.len(), t[1], *t.last().unwrap()), (31, 1.0 / 30.0, 1.0));
+        assert_eq!(sample_times(f32::NAN), vec![0.0]);
+    }
 }

@@ -60,6 +60,9 @@ impl Defect {
     ];
 }
 
+/// JOINTS_n and WEIGHTS_n of one set.
+type WeightSet = (Vec<[u16; 4]>, Vec<[f32; 4]>);
+
 fn ring(r: usize) -> std::ops::Range<usize> {
     r * SEGMENTS..(r + 1) * SEGMENTS
 }
@@ -68,7 +71,7 @@ fn ring(r: usize) -> std::ops::Range<usize> {
 pub fn rig(defect: Option<Defect>) -> Vec<u8> {
     let (positions, normals, indices) = cylinder(0.25, 2.0, RINGS, SEGMENTS);
     let (mut jw, mut ww) = chain_weights(&positions, &JOINT_Y, 0.3);
-    let mut second: Option<(Vec<[u16; 4]>, Vec<[f32; 4]>)> = None;
+    let mut second: Option<WeightSet> = None;
     match defect {
         Some(Defect::WeightsNotNormalized) => ring(0).for_each(|v| ww[v].iter_mut().for_each(|w| *w *= 0.5)),
         Some(Defect::UnweightedVertex) => ring(5).for_each(|v| ww[v] = [0.0; 4]),
