@@ -190,3 +190,18 @@ fn validator_corpus_never_panics() {
     }
     assert!(checked > 0);
 }
+
+/// The speed figure: a 1 000 000-triangle skinned limb with a 2 s clip, sampled at
+/// 30 Hz. Prints the time; run with `--ignored` (release) to get it.
+#[test]
+#[ignore]
+fn speed_one_million_triangles() {
+    // 501 rings × 998 segments ≈ 1 000 000 side triangles (+ caps).
+    let scene = import_slice(&sinew::check::rig::sized_clean(502, 998), "big.glb", None).unwrap();
+    let tris = scene.summary().triangles;
+    let start = std::time::Instant::now();
+    let f = check::check(&scene, Options::default());
+    let s = start.elapsed().as_secs_f64();
+    eprintln!("check of {tris} triangles, {} clip(s): {s:.3} s, {} findings", scene.clips.len(), f.len());
+    assert!(tris >= 1_000_000);
+}

@@ -16,9 +16,8 @@ use glam::{Mat4, Quat, Vec3};
 use rayon::prelude::*;
 
 use crate::anim::pose;
-use crate::anim::sample::RotationBlend;
+use crate::anim::sample::{self, RotationBlend, SampleContext};
 use crate::anim::{Interpolation, Keys, Property};
-use crate::model::Model;
 use crate::scene::{Primitive, Scene};
 
 /// `|Σw − 1|` above this is [`WEIGHTS_NOT_NORMALIZED`]: wider than the rounding of 8-bit
@@ -502,7 +501,9 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
         return;
     }
     let nodes = skinned_nodes(scene);
-    let mut model = Model::from_scene(scene.clone());
+    let rest_local = pose::rest_pose(scene);
+    let mut local = rest_local.clone();
+    let mut posed_globals = Vec::new();
 
     // Candy wrapper: (skin, joint, parent joint, bone axis in bind space) for joint pairs that
     // share vertices — only there does LBS blend the two.
@@ -563,6 +564,11 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             prims.push((node, m, s, pi));
         }
     }
+    // Slivers far below the mean area have meaningless ratios (and are invisible).
+    let tiny_area: Vec<f32> = rest_areas
+        .iter()
+        .map(|a| (SLIVER_REL * a.iter().sum::<f32>() / a.len().max(1) as f32).max(f32::MIN_POSITIVE))
+        .collect();
     // Per primitive: triangles beyond the factor in any clip, and the worst (ratio, clip, time, triangle).
     let mut stretched: Vec<Vec<bool>> = rest_areas.iter().map(|a| vec![false; a.len()]).collect();
     // (factor, clip, time, triangle, area ratio)
@@ -572,12 +578,15 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
     let mut worst_twist: Vec<Vec<(f32, f32)>> = vec![vec![(0.0, 0.0); pairs.len()]; scene.clips.len()];
 
     for &c in clips {
+        let mut ctx = SampleContext::new(&scene.clips[c]);
         for t in sample_times(scene.clips[c].duration) {
-            model.pose_at(Some(c), t, RotationBlend::Slerp);
+            local.copy_from_slice(&rest_local);
+            sample::sample_clip(&scene.clips[c], t, &mut ctx, RotationBlend::Slerp, &mut local);
+            pose::global_matrices(scene, &local, &mut posed_globals);
             for (k, &(s, j, p, axis)) in pairs.iter().enumerate() {
                 let skin = &scene.skins[s];
-                let mj = model.globals[skin.joints[j]] * skin.inverse_bind[j];
-                let mp = model.globals[skin.joints[p]] * skin.inverse_bind[p];
+                let mj = posed_globals[skin.joints[j]] * skin.inverse_bind[j];
+                let mp = posed_globals[skin.joints[p]] * skin.inverse_bind[p];
                 let (_, q, _) = (mp.inverse() * mj).to_scale_rotation_translation();
                 let a = twist_angle(q, axis);
                 if a.is_finite() && a > worst_twist[c][k].0 {
@@ -586,24 +595,35 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             }
             for (k, &(node, m, s, pi)) in prims.iter().enumerate() {
                 let p = &scene.meshes[m].primitives[pi];
-                pose::joint_palette(scene, s, node, &model.globals, &mut palette);
+                pose::joint_palette(scene, s, node, &posed_globals, &mut palette);
                 skin_positions(p, &palette, &mut buf);
-                let now = areas(&buf, &p.indices);
                 let rest = &rest_areas[k];
-                // Slivers far below the mean area have meaningless ratios (and are invisible).
-                let tiny = (SLIVER_REL * rest.iter().sum::<f32>() / rest.len().max(1) as f32).max(f32::MIN_POSITIVE);
-                for (tri, (&a0, &a1)) in rest.iter().zip(&now).enumerate() {
-                    if a0 <= tiny || !a1.is_finite() {
-                        continue;
-                    }
-                    let r = a1 / a0;
-                    let factor = if r > 1.0 { r } else { 1.0 / r.max(1e-9) };
-                    if factor > AREA_FACTOR {
-                        stretched[k][tri] = true;
-                        if worst_stretch[k].is_none_or(|w| factor > w.0) {
-                            worst_stretch[k] = Some((factor, c, t, tri, r));
+                let tiny = tiny_area[k];
+                let pos = &buf;
+                // (factor, triangle, ratio) of the worst triangle of this pose.
+                let worst = p
+                    .indices
+                    .par_chunks_exact(3)
+                    .zip(rest.par_iter())
+                    .zip(stretched[k].par_iter_mut())
+                    .enumerate()
+                    .with_min_len(4096)
+                    .filter_map(|(tri, ((ix, &a0), flag))| {
+                        if a0 <= tiny {
+                            return None;
                         }
-                    }
+                        let r = area(pos, ix) / a0;
+                        let factor = if r > 1.0 { r } else { 1.0 / r.max(1e-9) };
+                        (factor > AREA_FACTOR && factor.is_finite()).then(|| {
+                            *flag = true;
+                            (factor, tri, r)
+                        })
+                    })
+                    .max_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)));
+                if let Some((factor, tri, r)) = worst
+                    && worst_stretch[k].is_none_or(|w| factor > w.0)
+                {
+                    worst_stretch[k] = Some((factor, c, t, tri, r));
                 }
             }
         }
@@ -657,16 +677,15 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
     }
 }
 
-/// Triangle areas of `positions` indexed by `indices` (indices are in range after import).
+/// Area of triangle `t` (three indices; out of range reads the origin, never panics).
+fn area(positions: &[Vec3], t: &[u32]) -> f32 {
+    let [a, b, c] = [t[0], t[1], t[2]].map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+    0.5 * (b - a).cross(c - a).length()
+}
+
+/// Triangle areas of `positions` indexed by `indices`.
 fn areas(positions: &[Vec3], indices: &[u32]) -> Vec<f32> {
-    indices
-        .par_chunks_exact(3)
-        .with_min_len(4096)
-        .map(|t| {
-            let [a, b, c] = [t[0], t[1], t[2]].map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
-            0.5 * (b - a).cross(c - a).length()
-        })
-        .collect()
+    indices.par_chunks_exact(3).with_min_len(4096).map(|t| area(positions, t)).collect()
 }
 
 /// The findings as a plain-text table (what `sinew check` prints without `--json`).

@@ -63,13 +63,20 @@ impl Defect {
 /// JOINTS_n and WEIGHTS_n of one set.
 type WeightSet = (Vec<[u16; 4]>, Vec<[f32; 4]>);
 
-fn ring(r: usize) -> std::ops::Range<usize> {
-    r * SEGMENTS..(r + 1) * SEGMENTS
-}
-
 /// The limb as a `.glb`, clean (`None`) or with one defect.
 pub fn rig(defect: Option<Defect>) -> Vec<u8> {
-    let (positions, normals, indices) = cylinder(0.25, 2.0, RINGS, SEGMENTS);
+    sized(defect, RINGS, SEGMENTS)
+}
+
+/// The clean limb with `rings` × `segments` vertices (for timing the check on big meshes;
+/// the ring numbers in [`Defect`] assume the default size).
+pub fn sized_clean(rings: usize, segments: usize) -> Vec<u8> {
+    sized(None, rings, segments)
+}
+
+fn sized(defect: Option<Defect>, rings: usize, segments: usize) -> Vec<u8> {
+    let ring = |r: usize| r * segments..(r + 1) * segments;
+    let (positions, normals, indices) = cylinder(0.25, 2.0, rings, segments);
     let (mut jw, mut ww) = chain_weights(&positions, &JOINT_Y, 0.3);
     let mut second: Option<WeightSet> = None;
     match defect {
