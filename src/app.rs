@@ -161,6 +161,7 @@ pub struct ViewerOptions {
 pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
     let event_loop = EventLoop::new().map_err(|e| format!("cannot open a window: {e}"))?;
     let mut panel = PanelState::new(model.scene.summary(), joint_list(&model));
+    panel.rig_findings = crate::check::check(&model.scene, crate::check::Options::default());
     panel.instances = options.instances.clamp(1, crowd::MAX_INSTANCES);
     let mut app = App {
         camera: Camera::framing(
@@ -397,6 +398,8 @@ impl App {
         self.panel.summary = self.model.scene.summary();
         self.panel.joints = joint_list(&self.model);
         self.panel.weight_joint = (0, 0);
+        self.panel.rig_findings = crate::check::check(&self.model.scene, crate::check::Options::default());
+        self.panel.rig_selected = None;
         self.panel.banner = None;
         self.panel.can_watch = self.model.path.is_some();
         if let Some(g) = &mut self.gfx {
@@ -529,6 +532,15 @@ impl App {
         let curves = &mut self.curves;
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
+            // A rig-check finding clicked: show its worst pose, paused.
+            if let Some((c, t)) = panel.seek_requested.take()
+                && c < clips.len()
+            {
+                playback.clip = Some(c);
+                playback.time = t;
+                playback.playing = false;
+                playback.crossfade = None;
+            }
             ui::timeline_panel(ui, clips, playback, &mut curves.open);
             let duration = playback.clip.and_then(|c| clips.get(c)).map_or(0.0, |c| c.duration);
             ui::curves::curves_bottom(ui, curves, playback.time, duration);

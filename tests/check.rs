@@ -83,6 +83,25 @@ fn each_defect_gives_its_finding() {
     }
 }
 
+/// What a click in the viewer's Rig check list does: select the joint, scrub to the worst time.
+#[test]
+fn findings_point_the_viewer_at_joint_and_time() {
+    let f = findings_of(&rig(Some(Defect::CandyWrapper)));
+    let candy = f.iter().find(|x| x.code == check::CANDY_WRAPPER_RISK).unwrap();
+    let t = candy.target();
+    assert_eq!(t.joint, Some((0, 2)));
+    let (clip, time) = t.seek.unwrap();
+    assert_eq!(clip, 0);
+    assert!((time - 2.0).abs() < 1e-3, "{time}");
+    let f = findings_of(&rig(Some(Defect::StretchedTriangles)));
+    let stretched = f.iter().find(|x| x.code == check::STRETCHED_TRIANGLES).unwrap();
+    assert_eq!(stretched.target().joint, None);
+    assert!(stretched.target().seek.is_some());
+    let f = findings_of(&rig(Some(Defect::JointCap)));
+    let cap = f.iter().find(|x| x.code == check::JOINT_CAP).unwrap();
+    assert_eq!(cap.target(), check::Target::default());
+}
+
 #[test]
 fn simple_skin_bind_pose_mismatch_is_half_a_unit() {
     let Some(path) = common::sample("SimpleSkin.gltf") else { return };

@@ -90,11 +90,33 @@ pub struct Finding {
     pub value: Option<f32>,
     #[serde(skip)]
     pub time: Option<f32>,
+    /// The clip `time` belongs to (index into `Scene::clips`).
+    #[serde(skip)]
+    pub clip: Option<usize>,
 }
 
 impl Finding {
     fn new(code: &'static str, severity: Severity, object: String, count: Option<usize>, message: String) -> Self {
-        Self { code, severity, object, count, message, value: None, time: None }
+        Self { code, severity, object, count, message, value: None, time: None, clip: None }
+    }
+}
+
+/// What clicking a finding in the viewer does: select a joint (skin, joint) for the skeleton
+/// and weight view, and/or scrub a clip to a time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Target {
+    pub joint: Option<(usize, usize)>,
+    pub seek: Option<(usize, f32)>,
+}
+
+impl Finding {
+    pub fn target(&self) -> Target {
+        let parts: Vec<&str> = self.object.split('/').collect();
+        let joint = match parts.as_slice() {
+            ["", "skins", s, "joints", j] => s.parse().ok().zip(j.parse().ok()),
+            _ => None,
+        };
+        Target { joint, seek: self.clip.zip(self.time) }
     }
 }
 
@@ -434,7 +456,7 @@ fn scales(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                         s.z
                     ),
                 );
-                f.time = Some(track.times[first]);
+                (f.time, f.clip) = (Some(track.times[first]), Some(c));
                 out.push(f);
             }
         }
@@ -470,7 +492,7 @@ fn hemisphere(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                         track.times[k]
                     ),
                 );
-                f.time = Some(track.times[k]);
+                (f.time, f.clip) = (Some(track.times[k]), Some(c));
                 out.push(f);
             }
         }
@@ -647,7 +669,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                         node_name(scene, skin.joints[p])
                     ),
                 );
-                (f.value, f.time) = (Some(deg), Some(t));
+                (f.value, f.time, f.clip) = (Some(deg), Some(t), Some(c));
                 out.push(f);
             }
         }
@@ -672,7 +694,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                 scene.clips[c].name
             ),
         );
-        (f.value, f.time) = (Some(factor), Some(t));
+        (f.value, f.time, f.clip) = (Some(factor), Some(t), Some(c));
         out.push(f);
     }
 }

@@ -77,6 +77,11 @@ pub struct PanelState {
     pub morph_names: Vec<String>,
     pub morph_weights: Vec<f32>,
     pub morph_override: bool,
+    /// The rig check's findings for the loaded model, the one last clicked, and the clip time
+    /// a click asked the timeline to jump to.
+    pub rig_findings: Vec<crate::check::Finding>,
+    pub rig_selected: Option<usize>,
+    pub seek_requested: Option<(usize, f32)>,
 }
 
 impl PanelState {
@@ -104,6 +109,9 @@ impl PanelState {
             morph_names: Vec::new(),
             morph_weights: Vec::new(),
             morph_override: false,
+            rig_findings: Vec::new(),
+            rig_selected: None,
+            seek_requested: None,
         }
     }
 }
@@ -257,6 +265,8 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             morph_section(ui, state);
             ui.separator();
         }
+        rig_section(ui, state);
+        ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");
         ui.horizontal(|ui| {
             state.frame_requested |= ui.button("Frame (F)").clicked();
@@ -289,4 +299,47 @@ fn morph_section(ui: &mut egui::Ui, state: &mut PanelState) {
     for (name, w) in state.morph_names.iter().zip(state.morph_weights.iter_mut()) {
         ui.add_enabled(editable, egui::Slider::new(w, 0.0..=1.0).text(name.as_str()).fixed_decimals(2));
     }
+}
+
+/// The rig check (`sinew check`): findings with a count badge; a click selects the joint
+/// (skeleton and weight view) and scrubs the timeline to the worst time.
+fn rig_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    use crate::check::Severity;
+    let errors = state.rig_findings.iter().filter(|f| f.severity == Severity::Error).count();
+    let header = egui::RichText::new(format!("Rig check ({})", state.rig_findings.len()));
+    let header = if errors > 0 { header.color(egui::Color32::from_rgb(240, 90, 80)) } else { header };
+    egui::CollapsingHeader::new(header).id_salt("rig check").show(ui, |ui| {
+        if state.rig_findings.is_empty() {
+            ui.label("no findings");
+            return;
+        }
+        egui::ScrollArea::vertical().max_height(220.0).show(ui, |ui| {
+            let mut clicked = None;
+            for (i, f) in state.rig_findings.iter().enumerate() {
+                let color = match f.severity {
+                    Severity::Error => egui::Color32::from_rgb(240, 90, 80),
+                    Severity::Warning => egui::Color32::YELLOW,
+                    Severity::Info => egui::Color32::LIGHT_GRAY,
+                };
+                let count = f.count.map(|c| format!(" ×{c}")).unwrap_or_default();
+                let text = egui::RichText::new(format!("{} {}{count}", f.code, f.object)).small().color(color);
+                if ui.selectable_label(state.rig_selected == Some(i), text).on_hover_text(&f.message).clicked() {
+                    clicked = Some(i);
+                }
+            }
+            if let Some(i) = clicked {
+                state.rig_selected = Some(i);
+                let target = state.rig_findings[i].target();
+                if let Some(j) = target.joint {
+                    state.weight_joint = j;
+                    state.weight_view = true;
+                    state.show_skeleton = true;
+                }
+                state.seek_requested = target.seek;
+            }
+        });
+        if let Some(f) = state.rig_selected.and_then(|i| state.rig_findings.get(i)) {
+            ui.label(egui::RichText::new(&f.message).small());
+        }
+    });
 }
