@@ -116,6 +116,22 @@ impl PanelState {
     }
 }
 
+impl PanelState {
+    /// A rig-check finding clicked: its joint in the skeleton and weight view, its worst time
+    /// on the timeline (the app applies `seek_requested`).
+    pub fn select_finding(&mut self, i: usize) {
+        let Some(f) = self.rig_findings.get(i) else { return };
+        let target = f.target();
+        self.rig_selected = Some(i);
+        if let Some(j) = target.joint {
+            self.weight_joint = j;
+            self.weight_view = true;
+            self.show_skeleton = true;
+        }
+        self.seek_requested = target.seek;
+    }
+}
+
 /// The weight view's colour ramp (the same stops as `weight_ramp` in shaders/mesh.wgsl), as
 /// sRGB bytes for the legend.
 pub fn weight_ramp(w: f32) -> egui::Color32 {
@@ -328,18 +344,41 @@ fn rig_section(ui: &mut egui::Ui, state: &mut PanelState) {
                 }
             }
             if let Some(i) = clicked {
-                state.rig_selected = Some(i);
-                let target = state.rig_findings[i].target();
-                if let Some(j) = target.joint {
-                    state.weight_joint = j;
-                    state.weight_view = true;
-                    state.show_skeleton = true;
-                }
-                state.seek_requested = target.seek;
+                state.select_finding(i);
             }
         });
         if let Some(f) = state.rig_selected.and_then(|i| state.rig_findings.get(i)) {
             ui.label(egui::RichText::new(&f.message).small());
         }
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Rig check section draws (open, with findings) and a click selects joint and time.
+    #[test]
+    fn rig_check_section_selects_joint_and_time() {
+        let bytes = crate::check::rig::rig(Some(crate::check::rig::Defect::CandyWrapper));
+        let scene = crate::scene::import_slice(&bytes, "rig.glb", None).unwrap();
+        let mut state = PanelState::new(scene.summary(), Vec::new());
+        state.rig_findings = crate::check::check(&scene, crate::check::Options::default());
+        let i = state.rig_findings.iter().position(|f| f.code == crate::check::CANDY_WRAPPER_RISK).unwrap();
+        let ctx = egui::Context::default();
+        for _ in 0..2 {
+            let raw = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0))),
+                ..Default::default()
+            };
+            let _ = ctx.run_ui(raw, |ui| info_panel(ui, &mut state));
+        }
+        state.select_finding(i);
+        assert_eq!((state.weight_joint, state.weight_view, state.show_skeleton), ((0, 2), true, true));
+        let (clip, t) = state.seek_requested.unwrap();
+        assert_eq!(clip, 0);
+        assert!((t - 2.0).abs() < 1e-3);
+        state.select_finding(99);
+        assert_eq!(state.rig_selected, Some(i), "an index past the list changes nothing");
+    }
 }
