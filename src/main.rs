@@ -102,6 +102,10 @@ enum Command {
         /// Check only this clip (name or index) in the animation checks.
         #[arg(long)]
         clip: Option<String>,
+        /// Also write a report to share: HTML for .html, else Markdown, with pictures of the
+        /// worst poses (Split view: LBS | DQS) in PATH's folder where a GPU is available.
+        #[arg(long, value_name = "PATH")]
+        report: Option<PathBuf>,
     },
     /// Marching-cubes metaballs: render a picture or export the mesh (deterministic for the
     /// same arguments).
@@ -381,6 +385,59 @@ fn parse_distance(s: &str) -> Result<f32, String> {
     Ok(d)
 }
 
+/// Most pictures a check report renders (the first findings with a worst time).
+const REPORT_PICTURES: usize = 4;
+
+/// `sinew check --report`: the page, and Split-view pictures of the worst poses next to it
+/// (skipped with a note in the page when no GPU renders them).
+fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::Scene) -> Result<(), ExitCode> {
+    use sinew::check::report::{self, Picture};
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let stem = path.file_stem().map_or_else(|| "report".into(), |s| s.to_string_lossy().into_owned());
+    let mut model = Model::from_scene(scene);
+    let (mut pictures, mut note) = (Vec::new(), None);
+    let mut posed: Vec<((usize, u32), String)> = Vec::new();
+    for (i, f) in report.findings.iter().enumerate() {
+        let Some((clip, time)) = f.target().seek else { continue };
+        if posed.len() == REPORT_PICTURES {
+            break;
+        }
+        let clip_name = &model.scene.clips[clip].name;
+        let caption = format!("{} at {}, clip '{clip_name}', t = {time:.3} s (left LBS, right DQS)", f.code, f.object);
+        // Findings with the same worst pose share its picture.
+        if let Some((_, shared)) = posed.iter().find(|(key, _)| *key == (clip, time.to_bits())) {
+            pictures.push(Picture { finding: i, path: shared.clone(), caption });
+            continue;
+        }
+        model.pose_at(Some(clip), time, sinew::anim::sample::RotationBlend::Slerp);
+        let name = format!("{stem}-{i}.png");
+        let opts = RenderOptions {
+            width: 800,
+            height: 500,
+            skinning: SkinningMode::Split,
+            skeleton: true,
+            ..RenderOptions::default()
+        };
+        if let Err(e) = headless::render_to_png(&model, &opts, &dir.join(&name)) {
+            eprintln!("sinew: report pictures skipped: {e}");
+            note = Some(format!("Pictures skipped: {e}"));
+            break;
+        }
+        posed.push(((clip, time.to_bits()), name.clone()));
+        pictures.push(Picture { finding: i, path: name, caption });
+    }
+    let html = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm"));
+    let text = if html {
+        report::html(report, &pictures, note.as_deref())
+    } else {
+        report::markdown(report, &pictures, note.as_deref())
+    };
+    std::fs::write(path, text).map_err(|e| {
+        eprintln!("sinew: cannot write {}: {e}", path.display());
+        ExitCode::from(3)
+    })
+}
+
 fn load(path: &Path, options: scene::ImportOptions) -> Result<Model, ExitCode> {
     let scene = scene::import_file_with(path, options).map_err(|e| {
         eprintln!("sinew: {}: {e}", path.display());
@@ -481,7 +538,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             }
             Ok(())
         }
-        Some(Command::Check { file, json, clip }) => {
+        Some(Command::Check { file, json, clip, report: report_path }) => {
             let scene = scene::import_file_with(&file, import).map_err(|e| {
                 eprintln!("sinew: {}: {e}", file.display());
                 ExitCode::from(1)
@@ -508,6 +565,9 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 println!("{}", serde_json::to_string_pretty(&report).expect("report serializes"));
             } else {
                 print!("{}", sinew::check::table(&report));
+            }
+            if let Some(path) = report_path {
+                write_check_report(&path, &report, scene)?;
             }
             if report.has_errors() { Err(ExitCode::from(1)) } else { Ok(()) }
         }

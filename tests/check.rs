@@ -188,6 +188,38 @@ fn cli_json_and_exit_codes() {
     assert_eq!(run(&["check", dir.join("missing.glb").to_str().unwrap()]).status.code(), Some(1));
 }
 
+/// `--report`: the HTML table names every finding; with a GPU the worst pose is pictured
+/// (findings with the same pose share one picture).
+#[test]
+fn cli_report_html_and_markdown() {
+    let dir = common::temp_dir("check-report");
+    let model = common::asset("twist.glb");
+    let html = dir.join("twist.html");
+    let out = Command::new(common::sinew_bin())
+        .args(["check", model.to_str().unwrap(), "--report", html.to_str().unwrap()])
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.starts_with("<!doctype html>") && page.contains("CANDY_WRAPPER_RISK"), "{page}");
+    assert!(page.contains("STRETCHED_TRIANGLES") && page.contains("/skins/0/joints/1"));
+    if common::gpu().is_some() {
+        assert!(dir.join("twist-0.png").is_file(), "{page}");
+        assert!(!dir.join("twist-1.png").exists(), "the same pose is rendered once");
+        assert_eq!(page.matches("src=\"twist-0.png\"").count(), 2, "{page}");
+    }
+    let md = dir.join("twist.md");
+    let out = Command::new(common::sinew_bin())
+        .args(["check", model.to_str().unwrap(), "--report", md.to_str().unwrap(), "--json"])
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let text = std::fs::read_to_string(&md).unwrap();
+    assert!(text.starts_with("# Rig check") && text.contains("| 0 | warning | `CANDY_WRAPPER_RISK` |"), "{text}");
+}
+
 /// Every file of the validator corpus that imports: the check finishes without panicking.
 #[test]
 fn validator_corpus_never_panics() {

@@ -8,6 +8,7 @@
 //!
 //! Pose-dependent checks sample every clip at [`SAMPLE_HZ`] plus its last key, with slerp.
 
+pub mod report;
 pub mod rig;
 
 use std::collections::HashSet;
