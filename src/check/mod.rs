@@ -40,6 +40,9 @@ pub const TWIST_LIMIT_DEG: f32 = 90.0;
 /// A triangle whose area grows or shrinks by more than this factor between the rest pose
 /// and a clip's pose is stretched.
 pub const AREA_FACTOR: f32 = 4.0;
+/// Float slack on [`AREA_FACTOR`], so a triangle at exactly 4× (SimpleSkin's at 90°) is not
+/// reported as "more than" it.
+const AREA_SLACK: f32 = 1e-3;
 /// Triangles whose rest area is below this fraction of the primitive's mean are slivers,
 /// left out of STRETCHED_TRIANGLES.
 pub const SLIVER_REL: f32 = 1e-3;
@@ -180,6 +183,22 @@ fn skinned_nodes(scene: &Scene) -> Vec<(usize, usize, usize)> {
         .collect()
 }
 
+/// The file's vertex that vertex `v` of `p` is (flat-shaded primitives copy them per corner).
+fn file_vertex(p: &Primitive, v: usize) -> usize {
+    p.flat_source.get(v).map_or(v, |&s| s as usize)
+}
+
+/// How many of the file's vertices `vs` (vertices of `p`) are.
+fn file_count(p: &Primitive, vs: impl Iterator<Item = usize>) -> usize {
+    if p.flat_source.is_empty() {
+        return vs.count();
+    }
+    let mut f: Vec<usize> = vs.map(|v| file_vertex(p, v)).collect();
+    f.sort_unstable();
+    f.dedup();
+    f.len()
+}
+
 /// Influences of vertex `v` with weight above zero.
 fn influences(p: &Primitive, v: usize) -> impl Iterator<Item = (usize, f32)> + '_ {
     (0..8).filter(move |&k| p.weights[v][k] > 0.0).map(move |k| (p.joints[v][k] as usize, p.weights[v][k]))
@@ -192,8 +211,9 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                 continue;
             }
             let object = format!("/meshes/{m}/primitives/{pi}");
-            let n = p.positions.len();
-            let off: Vec<usize> = (0..n)
+            let n = file_count(p, 0..p.positions.len());
+            let all = p.positions.len();
+            let off: Vec<usize> = (0..all)
                 .filter(|&v| {
                     let s = p.weight_sums.get(v).copied().unwrap_or(1.0);
                     s > 0.0 && (s - 1.0).abs() > WEIGHT_SUM_EPSILON
@@ -206,41 +226,44 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                     WEIGHTS_NOT_NORMALIZED,
                     Severity::Warning,
                     object.clone(),
-                    Some(off.len()),
+                    Some(file_count(p, off.iter().copied())),
                     format!(
-                        "{}: {} of {n} vertices have weights that do not sum to 1 (±{WEIGHT_SUM_EPSILON}); worst: vertex {worst} sums to {:.4}. sinew renormalizes them, engines may not",
+                        "{}: {} of {n} vertices have weights that do not sum to 1 (±{WEIGHT_SUM_EPSILON}); worst: vertex {} sums to {:.4}. sinew renormalizes them, engines may not",
                         mesh_label(scene, m, pi),
-                        off.len(),
+                        file_count(p, off.iter().copied()),
+                        file_vertex(p, worst),
                         p.weight_sums[worst]
                     ),
                 ));
             }
-            let many: Vec<usize> = (0..n).filter(|&v| influences(p, v).count() > MAX_INFLUENCES).collect();
+            let many: Vec<usize> = (0..all).filter(|&v| influences(p, v).count() > MAX_INFLUENCES).collect();
             if let Some(&first) = many.first() {
                 let most = many.iter().map(|&v| influences(p, v).count()).max().unwrap_or(0);
                 out.push(Finding::new(
                     TOO_MANY_INFLUENCES,
                     Severity::Warning,
                     object.clone(),
-                    Some(many.len()),
+                    Some(file_count(p, many.iter().copied())),
                     format!(
-                        "{}: {} vertices have more than {MAX_INFLUENCES} joint influences (up to {most}, first: vertex {first}); engines that keep {MAX_INFLUENCES} drop the smallest and the shape changes",
+                        "{}: {} vertices have more than {MAX_INFLUENCES} joint influences (up to {most}, first: vertex {}); engines that keep {MAX_INFLUENCES} drop the smallest and the shape changes",
                         mesh_label(scene, m, pi),
-                        many.len()
+                        file_count(p, many.iter().copied()),
+                        file_vertex(p, first)
                     ),
                 ));
             }
-            let none: Vec<usize> = (0..n).filter(|&v| influences(p, v).next().is_none()).collect();
+            let none: Vec<usize> = (0..all).filter(|&v| influences(p, v).next().is_none()).collect();
             if let Some(&first) = none.first() {
                 out.push(Finding::new(
                     UNWEIGHTED_VERTEX,
                     Severity::Error,
                     object,
-                    Some(none.len()),
+                    Some(file_count(p, none.iter().copied())),
                     format!(
-                        "{}: {} of {n} skinned vertices have all weights zero (first: vertex {first}); they do not follow any joint (engines leave them behind or collapse them to the origin)",
+                        "{}: {} of {n} skinned vertices have all weights zero (first: vertex {}); they do not follow any joint (engines leave them behind or collapse them to the origin)",
                         mesh_label(scene, m, pi),
-                        none.len()
+                        file_count(p, none.iter().copied()),
+                        file_vertex(p, first)
                     ),
                 ));
             }
@@ -339,7 +362,7 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
             let mut bounds = crate::scene::Aabb::EMPTY;
             p.positions.iter().for_each(|&v| bounds.extend(v));
             let eps = (BIND_EPSILON_REL * bounds.diagonal()).max(1e-6);
-            let mut beyond = 0;
+            let mut beyond = Vec::new();
             let mut joints = HashSet::new();
             let (mut max, mut max_joint) = (0.0f32, 0);
             for v in 0..p.positions.len() {
@@ -359,11 +382,11 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
                 }
                 let d = if any { (m4.transform_point3(p.positions[v]) - p.positions[v]).length() } else { 0.0 };
                 if d > eps && d.is_finite() {
-                    beyond += 1;
+                    beyond.push(v);
                 }
             }
-            if beyond > 0 && worst[s].as_ref().is_none_or(|w| max > w.0) {
-                worst[s] = Some((max, max_joint, beyond, joints, m));
+            if !beyond.is_empty() && worst[s].as_ref().is_none_or(|w| max > w.0) {
+                worst[s] = Some((max, max_joint, file_count(p, beyond.into_iter()), joints, m));
             }
         }
     }
@@ -637,7 +660,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                         }
                         let r = area(pos, ix) / a0;
                         let factor = if r > 1.0 { r } else { 1.0 / r.max(1e-9) };
-                        (factor > AREA_FACTOR && factor.is_finite()).then(|| {
+                        (factor > AREA_FACTOR * (1.0 + AREA_SLACK) && factor.is_finite()).then(|| {
                             *flag = true;
                             (factor, tri, r)
                         })

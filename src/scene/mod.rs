@@ -100,6 +100,9 @@ pub struct Primitive {
     /// Each vertex's weight sum as the file stored it, before that renormalization (empty
     /// when not skinned); the rig check reports sums away from 1.
     pub weight_sums: Vec<f32>,
+    /// For a primitive the importer flat-shaded (the file has no NORMAL, so every triangle got
+    /// its own corners): the file's vertex each vertex copies. Empty otherwise.
+    pub flat_source: Vec<u32>,
     /// Triangle list indices (always present; generated when the file has none).
     pub indices: Vec<u32>,
     pub material: Option<usize>,

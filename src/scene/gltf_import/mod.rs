@@ -896,7 +896,18 @@ impl<'a> Importer<'a> {
             targets.push(MorphTarget { positions, normals });
         }
         let material = p.material().index();
-        let mut prim = Primitive { positions, normals, uvs, joints, weights, weight_sums, indices, material, targets };
+        let mut prim = Primitive {
+            positions,
+            normals,
+            uvs,
+            joints,
+            weights,
+            weight_sums,
+            flat_source: Vec::new(),
+            indices,
+            material,
+            targets,
+        };
         if flat {
             flat_shade(&mut prim);
         }
@@ -1304,6 +1315,7 @@ fn flat_shade(p: &mut Primitive) {
     p.positions = positions;
     p.normals = normals;
     p.indices = (0..corners.len() as u32).collect();
+    p.flat_source = corners;
 }
 
 #[cfg(test)]
