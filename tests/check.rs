@@ -223,6 +223,32 @@ fn cli_report_html_and_markdown() {
     assert!(text.starts_with("# Rig check") && text.contains("| 0 | warning | `CANDY_WRAPPER_RISK` |"), "{text}");
 }
 
+/// Rewrites the JSON chunk of a GLB.
+fn edit_glb(glb: &[u8], edit: impl FnOnce(&mut serde_json::Value)) -> Vec<u8> {
+    let len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
+    let mut doc: serde_json::Value = serde_json::from_slice(&glb[20..20 + len]).unwrap();
+    edit(&mut doc);
+    let bin = &glb[20 + len + 8..];
+    sinew::assets::glb_container(&serde_json::to_vec(&doc).unwrap(), bin)
+}
+
+/// A channel the importer skips shifts the kept channels' numbers: the message says so.
+#[test]
+fn skipped_channel_is_noted_in_the_message() {
+    let glb = edit_glb(&rig(Some(Defect::HemisphereFlip)), |doc| {
+        let ch = doc["animations"][0]["channels"].as_array_mut().unwrap();
+        ch.insert(0, serde_json::json!({ "sampler": 1, "target": { "node": 999, "path": "rotation" } }));
+    });
+    let scene = import_slice(&glb, "rig.glb", None).unwrap();
+    assert!(!scene.warnings.is_empty());
+    let f = check::check(&scene, Options::default());
+    let flip = f.iter().find(|x| x.code == check::QUATERNION_HEMISPHERE_FLIP).unwrap();
+    assert!(flip.message.contains("skipped some"), "{}", flip.message);
+    // Without a skipped channel there is no such note.
+    let f = findings_of(&rig(Some(Defect::HemisphereFlip)));
+    assert!(!f[0].message.contains("skipped some"));
+}
+
 /// Every file of the validator corpus that imports: the check finishes without panicking.
 #[test]
 fn validator_corpus_never_panics() {

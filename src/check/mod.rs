@@ -158,8 +158,26 @@ pub fn check(scene: &Scene, options: Options) -> Vec<Finding> {
     scales(scene, &clips, &mut out);
     hemisphere(scene, &clips, &mut out);
     posed(scene, &clips, &mut out);
+    note_shifted_indices(scene, &mut out);
     out.sort_by_key(|f| f.severity);
     out
+}
+
+/// Primitive and channel numbers count what the importer kept; where its warnings say it
+/// skipped some of that mesh or animation, the message says so (the pointer may be early).
+fn note_shifted_indices(scene: &Scene, out: &mut [Finding]) {
+    for f in out.iter_mut() {
+        let parts: Vec<&str> = f.object.split('/').collect();
+        let prefix = match parts.as_slice() {
+            ["", "meshes", m, "primitives", _] => format!("mesh {m} primitive "),
+            ["", "animations", a, "channels", _] => format!("animation {a} ("),
+            _ => continue,
+        };
+        if scene.warnings.iter().any(|w| w.starts_with(&prefix) && w.contains("skipped")) {
+            f.message +=
+                " (the import skipped some of its siblings, so the index counts the kept ones: see `sinew info`)";
+        }
+    }
 }
 
 fn node_name(scene: &Scene, n: usize) -> String {
