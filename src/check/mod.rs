@@ -43,9 +43,11 @@ pub const AREA_FACTOR: f32 = 4.0;
 /// Float slack on [`AREA_FACTOR`], so a triangle at exactly 4× (SimpleSkin's at 90°) is not
 /// reported as "more than" it.
 const AREA_SLACK: f32 = 1e-3;
-/// Triangles whose rest area is below this fraction of the primitive's mean are slivers,
-/// left out of STRETCHED_TRIANGLES.
-pub const SLIVER_REL: f32 = 1e-3;
+/// Area floor of STRETCHED_TRIANGLES, as a fraction of the primitive's median rest area: a
+/// sliver (marching-cubes and decimated meshes have many) changes its area by large factors
+/// while staying invisible, so growth is measured against at least this floor and a triangle
+/// below it is not reported for shrinking.
+pub const SLIVER_REL: f32 = 0.25;
 /// Sampling rate of the pose-dependent checks (CANDY_WRAPPER_RISK, STRETCHED_TRIANGLES).
 pub const SAMPLE_HZ: f32 = 30.0;
 
@@ -628,10 +630,14 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             prims.push((node, m, s, pi));
         }
     }
-    // Slivers far below the mean area have meaningless ratios (and are invisible).
     let tiny_area: Vec<f32> = rest_areas
         .iter()
-        .map(|a| (SLIVER_REL * a.iter().sum::<f32>() / a.len().max(1) as f32).max(f32::MIN_POSITIVE))
+        .map(|a| {
+            let mut sorted = a.clone();
+            let mid = sorted.len() / 2;
+            let median = if sorted.is_empty() { 0.0 } else { *sorted.select_nth_unstable_by(mid, f32::total_cmp).1 };
+            (SLIVER_REL * median).max(f32::MIN_POSITIVE)
+        })
         .collect();
     // Per primitive: triangles beyond the factor in any clip, and the worst (ratio, clip, time, triangle).
     let mut stretched: Vec<Vec<bool>> = rest_areas.iter().map(|a| vec![false; a.len()]).collect();
@@ -673,10 +679,11 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                     .enumerate()
                     .with_min_len(4096)
                     .filter_map(|(tri, ((ix, &a0), flag))| {
-                        if a0 <= tiny {
+                        let a1 = area(pos, ix);
+                        let r = a1 / a0.max(tiny);
+                        if r < 1.0 && a0 < tiny {
                             return None;
                         }
-                        let r = area(pos, ix) / a0;
                         let factor = if r > 1.0 { r } else { 1.0 / r.max(1e-9) };
                         (factor > AREA_FACTOR * (1.0 + AREA_SLACK) && factor.is_finite()).then(|| {
                             *flag = true;
