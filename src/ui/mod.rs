@@ -82,6 +82,11 @@ pub struct PanelState {
     /// A file loading in the background (name, since when), and the cancel button's request.
     pub loading: Option<(String, std::time::Instant)>,
     pub cancel_load: bool,
+    /// The rig check's findings for the loaded model, the one last clicked, and the clip time
+    /// a click asked the timeline to jump to.
+    pub rig_findings: Vec<crate::check::Finding>,
+    pub rig_selected: Option<usize>,
+    pub seek_requested: Option<(usize, f32)>,
 }
 
 impl PanelState {
@@ -112,7 +117,26 @@ impl PanelState {
             dqs_blend: 0.5,
             loading: None,
             cancel_load: false,
+            rig_findings: Vec::new(),
+            rig_selected: None,
+            seek_requested: None,
         }
+    }
+}
+
+impl PanelState {
+    /// A rig-check finding clicked: its joint in the skeleton and weight view, its worst time
+    /// on the timeline (the app applies `seek_requested`).
+    pub fn select_finding(&mut self, i: usize) {
+        let Some(f) = self.rig_findings.get(i) else { return };
+        let target = f.target();
+        self.rig_selected = Some(i);
+        if let Some(j) = target.joint {
+            self.weight_joint = j;
+            self.weight_view = true;
+            self.show_skeleton = true;
+        }
+        self.seek_requested = target.seek;
     }
 }
 
@@ -278,6 +302,8 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             morph_section(ui, state);
             ui.separator();
         }
+        rig_section(ui, state);
+        ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");
         ui.horizontal(|ui| {
             state.frame_requested |= ui.button("Frame (F)").clicked();
@@ -309,5 +335,71 @@ fn morph_section(ui: &mut egui::Ui, state: &mut PanelState) {
     let editable = state.morph_override;
     for (name, w) in state.morph_names.iter().zip(state.morph_weights.iter_mut()) {
         ui.add_enabled(editable, egui::Slider::new(w, 0.0..=1.0).text(name.as_str()).fixed_decimals(2));
+    }
+}
+
+/// The rig check (`sinew check`): findings with a count badge; a click selects the joint
+/// (skeleton and weight view) and scrubs the timeline to the worst time.
+fn rig_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    use crate::check::Severity;
+    let errors = state.rig_findings.iter().filter(|f| f.severity == Severity::Error).count();
+    let header = egui::RichText::new(format!("Rig check ({})", state.rig_findings.len()));
+    let header = if errors > 0 { header.color(egui::Color32::from_rgb(240, 90, 80)) } else { header };
+    egui::CollapsingHeader::new(header).id_salt("rig check").show(ui, |ui| {
+        if state.rig_findings.is_empty() {
+            ui.label("no findings");
+            return;
+        }
+        egui::ScrollArea::vertical().max_height(220.0).show(ui, |ui| {
+            let mut clicked = None;
+            for (i, f) in state.rig_findings.iter().enumerate() {
+                let color = match f.severity {
+                    Severity::Error => egui::Color32::from_rgb(240, 90, 80),
+                    Severity::Warning => egui::Color32::YELLOW,
+                    Severity::Info => egui::Color32::LIGHT_GRAY,
+                };
+                let count = f.count.map(|c| format!(" ×{c}")).unwrap_or_default();
+                let text = egui::RichText::new(format!("{} {}{count}", f.code, f.object)).small().color(color);
+                if ui.selectable_label(state.rig_selected == Some(i), text).on_hover_text(&f.message).clicked() {
+                    clicked = Some(i);
+                }
+            }
+            if let Some(i) = clicked {
+                state.select_finding(i);
+            }
+        });
+        if let Some(f) = state.rig_selected.and_then(|i| state.rig_findings.get(i)) {
+            ui.label(egui::RichText::new(&f.message).small());
+        }
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Rig check section draws (open, with findings) and a click selects joint and time.
+    #[test]
+    fn rig_check_section_selects_joint_and_time() {
+        let bytes = crate::check::rig::rig(Some(crate::check::rig::Defect::CandyWrapper));
+        let scene = crate::scene::import_slice(&bytes, "rig.glb", None).unwrap();
+        let mut state = PanelState::new(scene.summary(), Vec::new());
+        state.rig_findings = crate::check::check(&scene, crate::check::Options::default());
+        let i = state.rig_findings.iter().position(|f| f.code == crate::check::CANDY_WRAPPER_RISK).unwrap();
+        let ctx = egui::Context::default();
+        for _ in 0..2 {
+            let raw = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0))),
+                ..Default::default()
+            };
+            let _ = ctx.run_ui(raw, |ui| info_panel(ui, &mut state));
+        }
+        state.select_finding(i);
+        assert_eq!((state.weight_joint, state.weight_view, state.show_skeleton), ((0, 2), true, true));
+        let (clip, t) = state.seek_requested.unwrap();
+        assert_eq!(clip, 0);
+        assert!((t - 2.0).abs() < 1e-3);
+        state.select_finding(99);
+        assert_eq!(state.rig_selected, Some(i), "an index past the list changes nothing");
     }
 }
