@@ -15,6 +15,9 @@ use crate::camera::{Camera, DragKind};
 use crate::controls::{self, Action};
 use crate::crowd::{self, Crowd};
 use crate::loader::{LoadKind, Loaded, Loader};
+
+/// A finished load: the model and its rig check, or why it was refused.
+type LoadResult = Result<(Model, Vec<crate::check::Finding>), crate::scene::ImportError>;
 use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
@@ -399,9 +402,9 @@ impl App {
         }
     }
 
-    fn reloaded(&mut self, path: PathBuf, result: Result<Model, crate::scene::ImportError>) {
+    fn reloaded(&mut self, path: PathBuf, result: LoadResult) {
         match result {
-            Ok(model) => {
+            Ok((model, findings)) => {
                 let mut playback = self.playback.clone();
                 let clips = model.scene.clips.len();
                 playback.clip = playback.clip.filter(|&c| c < clips).or((clips > 0).then_some(0));
@@ -410,7 +413,7 @@ impl App {
                 }
                 playback.crossfade = None;
                 playback.layers.retain(|&(c, _)| c < clips);
-                self.install(model);
+                self.install(model, findings);
                 self.playback = playback;
                 eprintln!("sinew: reloaded {}", path.display());
             }
@@ -423,7 +426,7 @@ impl App {
     }
 
     /// Puts `model` on screen in place of the current one (the camera is left alone).
-    fn install(&mut self, model: Model) {
+    fn install(&mut self, model: Model, findings: Vec<crate::check::Finding>) {
         self.model = model;
         self.panel.morph_names = morph_names(&self.model);
         self.panel.morph_weights = vec![0.0; self.panel.morph_names.len()];
@@ -431,7 +434,7 @@ impl App {
         self.panel.summary = self.model.scene.summary();
         self.panel.joints = joint_list(&self.model);
         self.panel.weight_joint = (0, 0);
-        self.panel.rig_findings = crate::check::check(&self.model.scene, crate::check::Options::default());
+        self.panel.rig_findings = findings;
         self.panel.rig_selected = None;
         self.panel.banner = None;
         self.panel.can_watch = self.model.path.is_some();
@@ -448,10 +451,10 @@ impl App {
         self.start_load(path, LoadKind::Open);
     }
 
-    fn opened(&mut self, path: PathBuf, result: Result<Model, crate::scene::ImportError>) {
+    fn opened(&mut self, path: PathBuf, result: LoadResult) {
         match result {
-            Ok(model) => {
-                self.install(model);
+            Ok((model, findings)) => {
+                self.install(model, findings);
                 self.playback =
                     Playback { blend: self.playback.blend, ..Playback::for_clip_count(self.model.scene.clips.len()) };
                 if let Some(g) = &mut self.gfx {

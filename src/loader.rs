@@ -22,7 +22,8 @@ pub enum LoadKind {
 pub struct Loaded {
     pub path: PathBuf,
     pub kind: LoadKind,
-    pub result: Result<Model, ImportError>,
+    /// The model and its rig check (run here too: it takes as long as the load on big files).
+    pub result: Result<(Model, Vec<crate::check::Finding>), ImportError>,
     pub seconds: f32,
 }
 
@@ -56,7 +57,10 @@ impl Loader {
         let (generation, tx, file) = (self.generation, self.tx.clone(), path.clone());
         let since = Instant::now();
         std::thread::spawn(move || {
-            let result = Model::load_with(&file, options);
+            let result = Model::load_with(&file, options).map(|m| {
+                let findings = crate::check::check(&m.scene, crate::check::Options::default());
+                (m, findings)
+            });
             let seconds = since.elapsed().as_secs_f32();
             // The viewer may be gone or want another file by now: both are fine.
             let _ = tx.send((generation, Loaded { path: file, kind, result, seconds }));
