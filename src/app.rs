@@ -504,6 +504,10 @@ impl App {
             return;
         }
         self.panel.stats.add(dt);
+        if self.log_state && self.frames > 0 && self.frames % 60 == 0 {
+            // For measurements under Xvfb: the smoothed frame time the panel shows.
+            eprintln!("sinew: frame {} ms {:.1}", self.frames, self.panel.stats.frame_ms);
+        }
 
         let frame = match g.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
