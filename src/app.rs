@@ -504,7 +504,7 @@ impl App {
             return;
         }
         self.panel.stats.add(dt);
-        if self.log_state && self.frames > 0 && self.frames % 60 == 0 {
+        if self.log_state && self.frames > 0 && self.frames.is_multiple_of(60) {
             // For measurements under Xvfb: the smoothed frame time the panel shows.
             eprintln!("sinew: frame {} ms {:.1}", self.frames, self.panel.stats.frame_ms);
         }
