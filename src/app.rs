@@ -108,6 +108,8 @@ struct App {
     import: crate::scene::ImportOptions,
     /// Opens and reloads run here, off the event loop.
     loader: Loader,
+    /// The start-up model's rig check, until it arrives.
+    first_check: Option<std::sync::mpsc::Receiver<Vec<crate::check::Finding>>>,
     /// `frames` when the running load started (the log says how many frames the load let by).
     frames_at_load: u64,
     /// Whether the help overlay was shown last frame (its rows are logged when it opens).
@@ -169,7 +171,15 @@ pub struct ViewerOptions {
 pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
     let event_loop = EventLoop::new().map_err(|e| format!("cannot open a window: {e}"))?;
     let mut panel = PanelState::new(model.scene.summary(), joint_list(&model));
-    panel.rig_findings = crate::check::check(&model.scene, crate::check::Options::default());
+    // The first model's rig check runs beside the window opening, not before it.
+    let first_check = {
+        let (tx, rx) = std::sync::mpsc::channel();
+        let scene = model.scene.clone();
+        std::thread::spawn(move || {
+            let _ = tx.send(crate::check::check(&scene, crate::check::Options::default()));
+        });
+        Some(rx)
+    };
     panel.instances = options.instances.clamp(1, crowd::MAX_INSTANCES);
     let mut app = App {
         camera: Camera::framing(
@@ -212,6 +222,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         watch: None,
         import: options.import,
         loader: Loader::default(),
+        first_check,
         frames_at_load: 0,
         settings: Settings::default(),
         settings_path: crate::settings::path(),
@@ -335,13 +346,16 @@ impl App {
         let Some(clip) = self.playback.clip.filter(|_| v.open) else { return };
         let scene = &self.model.scene;
         let Some(c) = scene.clips.get(clip) else { return };
-        let mut nodes: Vec<usize> =
-            c.tracks.iter().filter(|t| t.property != crate::anim::Property::Weights).map(|t| t.node).collect();
-        nodes.sort_unstable();
-        nodes.dedup();
-        v.nodes = nodes.iter().map(|&n| (n, scene.nodes[n].name.clone())).collect();
-        if v.node.is_none_or(|n| !nodes.contains(&n)) {
-            v.node = nodes.first().copied();
+        if v.nodes_for != Some(clip) {
+            let mut nodes: Vec<usize> =
+                c.tracks.iter().filter(|t| t.property != crate::anim::Property::Weights).map(|t| t.node).collect();
+            nodes.sort_unstable();
+            nodes.dedup();
+            v.nodes = nodes.iter().map(|&n| (n, scene.nodes[n].name.clone())).collect();
+            v.nodes_for = Some(clip);
+        }
+        if v.node.is_none_or(|n| !v.nodes.iter().any(|(m, _)| *m == n)) {
+            v.node = v.nodes.first().map(|(n, _)| *n);
         }
         let Some(node) = v.node else { return };
         let key = (clip, node, self.playback.blend);
@@ -436,6 +450,10 @@ impl App {
         self.panel.weight_joint = (0, 0);
         self.panel.rig_findings = findings;
         self.panel.rig_selected = None;
+        // The start-up model's check, if still running, no longer applies.
+        self.first_check = None;
+        // A new scene: the curves view lists and samples it afresh.
+        (self.curves.nodes_for, self.curves.made_for) = (None, None);
         self.panel.banner = None;
         self.panel.can_watch = self.model.path.is_some();
         if let Some(g) = &mut self.gfx {
@@ -1041,6 +1059,11 @@ impl ApplicationHandler for App {
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        if let Some(findings) = self.first_check.as_ref().and_then(|rx| rx.try_recv().ok()) {
+            self.panel.rig_findings = findings;
+            self.first_check = None;
+            self.next_frame = Some(Instant::now());
+        }
         if let Some(loaded) = self.loader.poll() {
             self.finish_load(loaded);
             self.next_frame = Some(Instant::now());

@@ -70,17 +70,7 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
     let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let (w, h) = (opts.width.max(1), opts.height.max(1));
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("bench target"),
-        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: OFFSCREEN_FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-        view_formats: &[],
-    });
-    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    let (_texture, view) = crate::headless::offscreen_target(&gpu, "bench target", (w, h));
     // Frame the whole crowd: the grid of instances is `cols` wide and deep.
     let cols = (opts.instances.max(1) as f32).sqrt().ceil();
     let mut camera = Camera::framing(&model.bounds, w as f32 / h as f32, 30.0, 25.0);

@@ -115,18 +115,7 @@ pub fn render_items(
 ) -> image::RgbaImage {
     let (w, h) = (size.0.max(1), size.1.max(1));
     let device = &gpu.device;
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("offscreen colour"),
-        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: OFFSCREEN_FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        // egui writes gamma-space colours; it draws the labels through a non-sRGB view.
-        view_formats: &[LABEL_FORMAT],
-    });
-    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    let (texture, view) = offscreen_target(gpu, "offscreen colour", (w, h));
     let input = items.input(camera, None, skinning);
     renderer.prepare(gpu, &input, (w, h));
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen frame") });
@@ -220,6 +209,24 @@ pub fn read_texture_region(
     drop(data);
     buffer.unmap();
     image::RgbaImage::from_raw(w, h, pixels).expect("image size")
+}
+
+/// A `size` colour target in [`OFFSCREEN_FORMAT`] that can be read back (and labelled by egui
+/// through a non-sRGB view), with its view: what headless renders and the benchmarks draw into.
+pub fn offscreen_target(gpu: &Gpu, label: &str, size: (u32, u32)) -> (wgpu::Texture, wgpu::TextureView) {
+    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: size.0.max(1), height: size.1.max(1), depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: OFFSCREEN_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        // egui writes gamma-space colours; it draws the labels through a non-sRGB view.
+        view_formats: &[LABEL_FORMAT],
+    });
+    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    (texture, view)
 }
 
 /// `sinew render`: load, render, write a PNG.

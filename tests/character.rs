@@ -102,14 +102,8 @@ fn every_clip_moves_the_character_on_screen() {
     let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let opts = sinew::headless::RenderOptions { width: 240, height: 320, show_grid: false, ..Default::default() };
-    let clear = sinew::render::CLEAR_COLOR;
-    let srgb = |x: f64| {
-        let s = if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 };
-        (s * 255.0).round() as i32
-    };
-    let bg = [srgb(clear.r), srgb(clear.g), srgb(clear.b)];
-    let covered =
-        |img: &image::RgbaImage| img.pixels().filter(|p| (0..3).any(|k| (p.0[k] as i32 - bg[k]).abs() > 3)).count();
+    let bg = common::background();
+    let covered = |img: &image::RgbaImage| img.pixels().filter(|p| !common::is_background(p, bg)).count();
     for c in 0..model.scene.clips.len() {
         let (name, d) = (model.scene.clips[c].name.clone(), model.scene.clips[c].duration);
         let frames: Vec<image::RgbaImage> = [0.2, 0.45, 0.7]

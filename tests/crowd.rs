@@ -16,18 +16,7 @@ use sinew::render::{FrameItems, ModelOptions, OFFSCREEN_FORMAT, Renderer, Skinni
 /// Fox's Walk clip.
 const WALK: usize = 1;
 
-fn background() -> [u8; 3] {
-    let c = sinew::render::CLEAR_COLOR;
-    let enc = |x: f64| {
-        let s = if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 };
-        (s * 255.0).round() as u8
-    };
-    [enc(c.r), enc(c.g), enc(c.b)]
-}
-
-fn is_background(p: &image::Rgba<u8>, bg: [u8; 3]) -> bool {
-    (0..3).all(|i| (p.0[i] as i32 - bg[i] as i32).abs() <= 3)
-}
+use common::{background, is_background};
 
 fn fox() -> Option<Model> {
     let path = common::sample("Fox.glb")?;

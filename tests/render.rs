@@ -9,19 +9,7 @@ use std::process::Command;
 use sinew::headless::RenderOptions;
 use sinew::model::Model;
 
-/// The clear colour as it lands in an sRGB PNG.
-fn background() -> [u8; 3] {
-    let c = sinew::render::CLEAR_COLOR;
-    let enc = |x: f64| {
-        let s = if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 };
-        (s * 255.0).round() as u8
-    };
-    [enc(c.r), enc(c.g), enc(c.b)]
-}
-
-fn is_background(p: &image::Rgba<u8>, bg: [u8; 3]) -> bool {
-    (0..3).all(|i| (p.0[i] as i32 - bg[i] as i32).abs() <= 3)
-}
+use common::{background, is_background};
 
 /// Pixel rectangle (x0, y0, x1, y1) covering the projected bounding box.
 fn projected_box(model: &Model, opts: &RenderOptions) -> (u32, u32, u32, u32) {

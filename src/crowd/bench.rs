@@ -218,17 +218,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     model.pose_at(Some(clip), 0.0, crate::anim::sample::RotationBlend::Slerp);
     let (w, h) = (opts.width.max(1), opts.height.max(1));
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("crowd bench target"),
-        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: OFFSCREEN_FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-        view_formats: &[],
-    });
-    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    let (_texture, view) = crate::headless::offscreen_target(&gpu, "crowd bench target", (w, h));
     let bounds = grid_bounds(&model.bounds, opts.instances, gap);
     let camera = Camera::framing(&bounds, w as f32 / h as f32, 30.0, 25.0);
     let (mut items, mut separate) = (FrameItems::default(), FrameItems::default());

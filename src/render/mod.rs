@@ -207,13 +207,16 @@ impl FrameItems {
         self.palettes.clear();
         self.instance_models.clear();
         self.morph_weights.clear();
-        self.node_morph.clear();
+        self.node_morph.iter_mut().for_each(Vec::clear);
     }
 
     /// Sets the morph weights per node that the next [`Renderer::push_model`] draws.
     pub fn set_morph(&mut self, morph: &[Vec<f32>]) {
-        self.node_morph.clear();
-        self.node_morph.extend(morph.iter().cloned());
+        // Copied into the kept buffers: a frame does not allocate once they have grown.
+        self.node_morph.resize_with(morph.len(), Vec::new);
+        for (dst, src) in self.node_morph.iter_mut().zip(morph) {
+            dst.clone_from(src);
+        }
     }
 
     /// This frame as [`Renderer::prepare`] takes it.

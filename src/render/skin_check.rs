@@ -83,17 +83,7 @@ pub fn skin_dq_on_gpu(gpu: &Gpu, prim: &Primitive, joints: &[dqs::GpuJointDq]) -
     }
     // The LBS palette is bound but unused in DQS mode.
     let mats = vec![Mat4::IDENTITY; dq.len()];
-    run(gpu, prim, &mats, &dq, Skinning::Dqs)
-}
-
-fn run(
-    gpu: &Gpu,
-    prim: &Primitive,
-    mats: &[Mat4],
-    dq: &[dqs::GpuJointDq],
-    skinning: Skinning,
-) -> (Vec<Vec3>, Vec<Vec3>) {
-    run_morphed(gpu, prim, &[], mats, dq, CheckMode::of(skinning))
+    run_morphed(gpu, prim, &[], &mats, &dq, CheckMode::of(Skinning::Dqs))
 }
 
 fn run_morphed(

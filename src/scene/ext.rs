@@ -30,10 +30,6 @@ pub const SUPPORTED: &[&str] = &[
     "KHR_materials_sheen",
 ];
 
-/// Decoded bytes per view are capped (a small compressed file can claim any count); the
-/// importer also counts them against its per-file cap.
-pub const MAX_DECODED_BYTES: usize = 1 << 30;
-
 /// The message for a required extension sinew does not read.
 pub fn unsupported(name: &str, index: usize) -> String {
     format!(
@@ -175,9 +171,12 @@ pub fn meshopt_views(root: &Value) -> Result<Vec<MeshoptView>, String> {
 /// buffer) into `count × stride` bytes, then applies its filter.
 pub fn decode_meshopt(v: &MeshoptView, src: &[u8]) -> Result<Vec<u8>, String> {
     let here = format!("/bufferViews/{}/extensions/EXT_meshopt_compression", v.view);
-    let len = v.decoded_len().filter(|&n| n <= MAX_DECODED_BYTES).ok_or_else(|| {
-        format!("{here}: {} × {} bytes is more than sinew decodes ({MAX_DECODED_BYTES} bytes)", v.count, v.stride)
-    })?;
+    // A small compressed file can claim any count: the importer's per-file cap bounds it.
+    let cap = super::gltf_import::MAX_DECODED_BYTES;
+    let len = v
+        .decoded_len()
+        .filter(|&n| n as u64 <= cap)
+        .ok_or_else(|| format!("{here}: {} × {} bytes is more than sinew decodes ({cap} bytes)", v.count, v.stride))?;
     // u32 storage keeps the destination aligned for the filters, which work on 16- and 32-bit
     // words in place.
     let mut words = vec![0u32; len.div_ceil(4)];

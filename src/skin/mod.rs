@@ -151,37 +151,29 @@ pub fn morphed(prim: &Primitive, weights: &[f32]) -> Option<Primitive> {
 }
 
 /// The morph step: `prim`'s positions p + Σ wₜ·Δpₜ and normals n + Σ wₜ·Δnₜ (renormalized
-/// when a target moves them) into `positions` and `normals`, ready for [`SkinInput`]. Returns
-/// false, leaving the outputs alone, when no target has a weight.
+/// when a target moves them) into `positions` and `normals` (their buffers reused), ready for
+/// [`SkinInput`]. Returns false, leaving the outputs alone, when no target has a weight.
 pub fn morph_into(prim: &Primitive, weights: &[f32], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) -> bool {
-    let Some(m) = morph_primitive(prim, weights) else { return false };
-    *positions = m.0;
-    *normals = m.1;
-    true
-}
-
-fn morph_primitive(prim: &Primitive, weights: &[f32]) -> Option<(Vec<Vec3>, Vec<Vec3>)> {
-    let live: Vec<(f32, &crate::scene::MorphTarget)> =
-        weights.iter().zip(&prim.targets).filter(|(w, _)| **w != 0.0 && w.is_finite()).map(|(w, t)| (*w, t)).collect();
-    if live.is_empty() {
-        return None;
+    let live = || weights.iter().zip(&prim.targets).filter(|(w, _)| **w != 0.0 && w.is_finite());
+    if live().next().is_none() {
+        return false;
     }
-    let (mut positions, mut normals) = (prim.positions.clone(), prim.normals.clone());
-    for (w, t) in &live {
+    positions.clone_from(&prim.positions);
+    normals.clone_from(&prim.normals);
+    for (&w, t) in live() {
         if t.positions.len() == positions.len() {
-            positions.iter_mut().zip(&t.positions).for_each(|(p, d)| *p += *w * *d);
+            positions.iter_mut().zip(&t.positions).for_each(|(p, d)| *p += w * *d);
         }
         if t.normals.len() == normals.len() {
-            normals.iter_mut().zip(&t.normals).for_each(|(n, d)| *n += *w * *d);
+            normals.iter_mut().zip(&t.normals).for_each(|(n, d)| *n += w * *d);
         }
     }
-    let had_normal_deltas = live.iter().any(|(_, t)| !t.normals.is_empty());
-    if had_normal_deltas {
+    if live().any(|(_, t)| !t.normals.is_empty()) {
         for (n, n0) in normals.iter_mut().zip(&prim.normals) {
             *n = n.try_normalize().unwrap_or(*n0);
         }
     }
-    Some((positions, normals))
+    true
 }
 
 /// [`posed_world_with`] with morph weights per node (`morph[node]`, as [`crate::model::Model`]

@@ -85,8 +85,9 @@ const COLORS: [egui::Color32; 4] = [
 #[derive(Clone, Debug, Default)]
 pub struct CurvesView {
     pub open: bool,
-    /// Animated nodes of the current clip: (node, name).
+    /// Animated nodes of the current clip: (node, name), and the clip they were listed for.
     pub nodes: Vec<(usize, String)>,
+    pub nodes_for: Option<usize>,
     pub node: Option<usize>,
     /// (clip, node, blend) the channels were made for.
     pub made_for: Option<(usize, usize, RotationBlend)>,

@@ -83,3 +83,18 @@ pub fn write_model(tag: &str, files: &[(&str, &[u8])]) -> PathBuf {
 pub fn triangle_bytes() -> Vec<u8> {
     [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0].iter().flat_map(|f| f.to_le_bytes()).collect()
 }
+
+/// The clear colour as it lands in an sRGB image.
+pub fn background() -> [u8; 3] {
+    let c = sinew::render::CLEAR_COLOR;
+    let enc = |x: f64| {
+        let s = if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 };
+        (s * 255.0).round() as u8
+    };
+    [enc(c.r), enc(c.g), enc(c.b)]
+}
+
+/// Within 3 of the clear colour in every channel.
+pub fn is_background(p: &image::Rgba<u8>, bg: [u8; 3]) -> bool {
+    (0..3).all(|i| (p.0[i] as i32 - bg[i] as i32).abs() <= 3)
+}

@@ -1226,8 +1226,7 @@ impl<'a> Importer<'a> {
         self.usable(acc, what)?;
         let int = matches!(acc.data_type(), DataType::I8 | DataType::U8 | DataType::I16 | DataType::U16);
         if self.quantized && int && !acc.normalized() {
-            let flat = self.read_components(acc, what, N)?;
-            return Ok(flat.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i] as f32)).collect());
+            return Ok(to_f32_arrays(&self.read_components(acc, what, N)?));
         }
         self.read_floats(acc, what)
     }
@@ -1237,8 +1236,7 @@ impl<'a> Importer<'a> {
         if acc.data_type() != DataType::F32 && !acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be FLOAT or normalized", acc.data_type()));
         }
-        let flat = self.read_components(acc, what, N)?;
-        Ok(flat.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i] as f32)).collect())
+        Ok(to_f32_arrays(&self.read_components(acc, what, N)?))
     }
 
     fn read_uints<const N: usize>(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<[u32; N]>> {
@@ -1261,6 +1259,11 @@ impl<'a> Importer<'a> {
 fn decoded_size(acc: &gltf::Accessor) -> u64 {
     let comps = acc.dimensions().multiplicity() as u64;
     (acc.count() as u64).saturating_mul(comps).saturating_mul(4)
+}
+
+/// Flat f64 components as f32 arrays of `N`.
+fn to_f32_arrays<const N: usize>(flat: &[f64]) -> Vec<[f32; N]> {
+    flat.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i] as f32)).collect()
 }
 
 /// One component at the start of `b`; little-endian, normalized per glTF 2.0 §3.11.
