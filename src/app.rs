@@ -18,6 +18,7 @@ use crate::loader::{LoadKind, Loaded, Loader};
 
 /// A finished load: the model and its rig check, or why it was refused.
 type LoadResult = Result<(Model, Vec<crate::check::Finding>), crate::scene::ImportError>;
+use crate::instance::Instance;
 use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
@@ -48,7 +49,9 @@ struct Gfx {
 }
 
 struct App {
+    /// The shared asset, and the one character the timeline drives (a crowd has its own).
     model: Model,
+    instance: Instance,
     playback: Playback,
     clip_infos: Vec<ClipInfo>,
     camera: Camera,
@@ -190,6 +193,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         ),
         playback: Playback::for_clip_count(model.scene.clips.len()),
         clip_infos: model.scene.clips.iter().map(ClipInfo::new).collect(),
+        instance: model.instance(),
         model,
         panel,
         egui_ctx: egui::Context::default(),
@@ -441,6 +445,7 @@ impl App {
 
     /// Puts `model` on screen in place of the current one (the camera is left alone).
     fn install(&mut self, model: Model, findings: Vec<crate::check::Finding>) {
+        self.instance = model.instance();
         self.model = model;
         self.panel.morph_names = morph_names(&self.model);
         self.panel.morph_weights = vec![0.0; self.panel.morph_names.len()];
@@ -552,24 +557,24 @@ impl App {
         if self.playback.crossfade.is_some() || !self.playback.layers.is_empty() {
             let durations: Vec<f32> = self.model.scene.clips.iter().map(|c| c.duration).collect();
             let layers = self.playback.frame_layers(&durations);
-            self.model.pose_layers(&layers, self.playback.blend);
+            self.instance.pose_layers(&self.model.scene, &layers, self.playback.blend);
         } else {
-            self.model.pose_at(self.playback.clip, self.playback.time, self.playback.blend);
+            self.instance.pose_at(&self.model.scene, self.playback.clip, self.playback.time, self.playback.blend);
         }
         // The morph sliders: while set by hand they are the weights of every morphed node,
         // otherwise they show the pose's.
-        if let Some(first) = self.model.morph.iter().position(|w| !w.is_empty()) {
+        if let Some(first) = self.instance.morph.iter().position(|w| !w.is_empty()) {
             if self.panel.morph_override {
                 let wanted = self.panel.morph_weights.clone();
-                for w in self.model.morph.iter_mut().filter(|w| !w.is_empty()) {
+                for w in self.instance.morph.iter_mut().filter(|w| !w.is_empty()) {
                     w.iter_mut().zip(&wanted).for_each(|(w, v)| *w = *v);
                 }
             } else {
-                self.panel.morph_weights.clone_from(&self.model.morph[first]);
+                self.panel.morph_weights.clone_from(&self.instance.morph[first]);
             }
         }
         if self.panel.show_skeleton || self.panel.weight_view {
-            skeleton::joint_markers(&self.model.scene, &self.model.globals, &mut self.markers);
+            skeleton::joint_markers(&self.model.scene, &self.instance.globals, &mut self.markers);
         } else {
             self.markers.clear();
         }
@@ -708,25 +713,18 @@ impl App {
         let mode = self.mb_panel.scene;
         let character = character_bounds(&self.model, &self.playback, self.panel.instances);
         if mode.shows_character() {
-            let opts = ModelOptions {
-                dqs: self.panel.skinning != SkinningMode::Lbs,
-                weight_joint: weight,
-                ..ModelOptions::default()
-            };
+            let opts = ModelOptions { weight_joint: weight, ..ModelOptions::default() };
             let count = self.panel.instances.clamp(1, crowd::MAX_INSTANCES);
             let clip = self.playback.clip.filter(|_| count > 1);
             match clip.and_then(|c| crowd_for(&mut self.crowd, &self.model, c, count)) {
                 Some(c) => {
                     // Every instance keeps its own phase and follows the timeline's speed and pause.
                     let step = if self.playback.playing { dt.min(0.1) * self.playback.speed } else { 0.0 };
-                    c.step(step, 2, opts.dqs);
-                    let transform = self.model.globals[c.mesh_node];
+                    c.step(step, 2, self.panel.skinning != SkinningMode::Lbs);
+                    let transform = self.instance.globals[c.mesh_node];
                     c.push(&g.renderer, items, &self.model.scene, transform, weight);
                 }
-                None => {
-                    items.set_morph(&self.model.morph);
-                    g.renderer.push_model(items, &self.model.scene, &self.model.globals, &opts)
-                }
+                None => g.renderer.push_model(items, &self.model.scene, &self.instance, &opts),
             }
         }
         if mode.shows_metaballs() {

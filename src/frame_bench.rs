@@ -3,9 +3,9 @@
 
 use std::time::Instant;
 
-use crate::anim::pose;
 use crate::anim::sample::RotationBlend;
 use crate::camera::Camera;
+use crate::instance::Instance;
 use crate::model::Model;
 use crate::render::{FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
@@ -65,7 +65,7 @@ fn median(v: &mut [f64]) -> f64 {
 /// Renders `model` (first clip, advancing 1/60 s per frame) with LBS and with DQS, frames
 /// interleaved so both see the same machine state. Each frame: pose, palettes, upload, draw,
 /// and wait for the GPU to finish.
-pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<SkinBenchReport, String> {
+pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenchReport, String> {
     let gpu = Gpu::headless().map_err(|e| e.to_string())?;
     let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
@@ -81,18 +81,18 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
     let duration = clip.map_or(0.0, |c| model.scene.clips[c].duration);
     let mut time = 0.0f32;
     let mut items = FrameItems::default();
-    let mut frame = |mode: SkinningMode, model: &mut Model| -> f64 {
+    let mut instance = Instance::new(&model.scene);
+    let mut frame = |mode: SkinningMode, instance: &mut Instance| -> f64 {
         let start = Instant::now();
         time = if duration > 0.0 { (time + 1.0 / 60.0) % duration } else { 0.0 };
-        model.pose_at(clip, time, RotationBlend::Slerp);
+        instance.pose_at(&model.scene, clip, time, RotationBlend::Slerp);
         items.clear();
         let model_opts = ModelOptions {
-            dqs: mode != SkinningMode::Lbs,
             instances: opts.instances.max(1),
             spacing: camera.scene_radius * 2.2,
             ..ModelOptions::default()
         };
-        renderer.push_model(&mut items, &model.scene, &model.globals, &model_opts);
+        renderer.push_model(&mut items, &model.scene, instance, &model_opts);
         let input = items.input(&camera, None, mode);
         renderer.prepare(&gpu, &input, (w, h));
         let mut encoder =
@@ -103,13 +103,13 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
         start.elapsed().as_secs_f64() * 1000.0
     };
     for _ in 0..10 {
-        frame(SkinningMode::Lbs, model);
-        frame(SkinningMode::Dqs, model);
+        frame(SkinningMode::Lbs, &mut instance);
+        frame(SkinningMode::Dqs, &mut instance);
     }
     let (mut lbs, mut dqs) = (Vec::new(), Vec::new());
     for _ in 0..opts.frames.max(1) {
-        lbs.push(frame(SkinningMode::Lbs, model));
-        dqs.push(frame(SkinningMode::Dqs, model));
+        lbs.push(frame(SkinningMode::Lbs, &mut instance));
+        dqs.push(frame(SkinningMode::Dqs, &mut instance));
     }
     let (lbs_ms, dqs_ms) = (median(&mut lbs), median(&mut dqs));
 
@@ -117,10 +117,9 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
     let scene = &model.scene;
     let (mut cpu_lbs, mut cpu_dqs) = (0.0, 0.0);
     if let Some(node) = scene.mesh_nodes().find(|&n| scene.nodes[n].skin.is_some()) {
-        let mut palette = Vec::new();
-        pose::joint_palette(scene, scene.nodes[node].skin.unwrap_or(0), node, &model.globals, &mut palette);
+        let palette = instance.palette_of(scene, node).unwrap_or_default();
         if let Some(prim) = scene.meshes[scene.nodes[node].mesh.unwrap_or(0)].primitives.first() {
-            (cpu_lbs, cpu_dqs) = crate::skin::bench::cpu_skinning_bench(prim, &palette, 9);
+            (cpu_lbs, cpu_dqs) = crate::skin::bench::cpu_skinning_bench(prim, palette, 9);
         }
     }
     let vertices: usize = scene

@@ -3,6 +3,7 @@
 use std::path::Path;
 
 use crate::camera::{Camera, DEFAULT_PITCH_DEG, DEFAULT_YAW_DEG};
+use crate::instance::Instance;
 use crate::model::Model;
 use crate::render::{FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
@@ -62,9 +63,15 @@ impl RenderOptions {
     }
 }
 
-/// Renders one frame of `model` and returns it as RGBA8 (sRGB).
-pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, model: &Model, opts: &RenderOptions) -> image::RgbaImage {
-    render_with_camera(gpu, renderer, model, opts, &opts.camera(model))
+/// Renders one frame of `model` as `instance` poses it and returns it as RGBA8 (sRGB).
+pub fn render_image(
+    gpu: &Gpu,
+    renderer: &mut Renderer,
+    model: &Model,
+    instance: &Instance,
+    opts: &RenderOptions,
+) -> image::RgbaImage {
+    render_with_camera(gpu, renderer, model, instance, opts, &opts.camera(model))
 }
 
 /// [`render_image`] from `camera` instead of the options' yaw, pitch and distance (a window
@@ -73,25 +80,21 @@ pub fn render_with_camera(
     gpu: &Gpu,
     renderer: &mut Renderer,
     model: &Model,
+    instance: &Instance,
     opts: &RenderOptions,
     camera: &Camera,
 ) -> image::RgbaImage {
     let mut items = FrameItems::default();
-    let model_opts = ModelOptions {
-        dqs: opts.skinning != SkinningMode::Lbs,
-        weight_joint: opts.weight_joint,
-        ..ModelOptions::default()
-    };
-    items.set_morph(&model.morph);
+    let model_opts = ModelOptions { weight_joint: opts.weight_joint, ..ModelOptions::default() };
     items.dqs_blend = opts.dqs_blend;
-    renderer.push_model(&mut items, &model.scene, &model.globals, &model_opts);
+    renderer.push_model(&mut items, &model.scene, instance, &model_opts);
     if opts.show_grid {
         renderer.push_grid(&mut items);
     }
     if opts.skeleton {
         let mut markers = Vec::new();
         let mut overlay = Vec::new();
-        crate::skeleton::joint_markers(&model.scene, &model.globals, &mut markers);
+        crate::skeleton::joint_markers(&model.scene, &instance.globals, &mut markers);
         if opts.thin_skeleton {
             crate::skeleton::skeleton_lines(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
             renderer.push_overlay(gpu, &mut items, &overlay);
@@ -230,12 +233,12 @@ pub fn offscreen_target(gpu: &Gpu, label: &str, size: (u32, u32)) -> (wgpu::Text
 }
 
 /// `sinew render`: load, render, write a PNG.
-pub fn render_to_png(model: &Model, opts: &RenderOptions, out: &Path) -> Result<(), String> {
+pub fn render_to_png(model: &Model, instance: &Instance, opts: &RenderOptions, out: &Path) -> Result<(), String> {
     let gpu = Gpu::headless().map_err(|e| e.to_string())?;
     log::info!("adapter: {}", gpu.adapter_name());
     let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    let img = render_image(&gpu, &mut renderer, model, opts);
+    let img = render_image(&gpu, &mut renderer, model, instance, opts);
     img.save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))
 }
 

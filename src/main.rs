@@ -9,6 +9,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use sinew::headless::{self, RenderOptions};
+use sinew::instance::Instance;
 use sinew::model::Model;
 use sinew::render::SkinningMode;
 use sinew::skin::Skinning;
@@ -343,8 +344,10 @@ fn parse_time(s: &str) -> Result<f32, String> {
     Ok(t)
 }
 
-/// Poses `model` as `pose` asks (always with slerp: renders and exports are references).
-fn apply_pose(model: &mut Model, pose: &PoseArgs) -> Result<(), ExitCode> {
+/// An instance of `model` posed as `pose` asks (always with slerp: renders and exports are
+/// references).
+fn posed_instance(model: &Model, pose: &PoseArgs) -> Result<Instance, ExitCode> {
+    let mut instance = Instance::new(&model.scene);
     let find = |model: &Model, c: &str| {
         model.find_clip(c).ok_or_else(|| {
             let names: Vec<String> =
@@ -367,8 +370,8 @@ fn apply_pose(model: &mut Model, pose: &PoseArgs) -> Result<(), ExitCode> {
     let slerp = sinew::anim::sample::RotationBlend::Slerp;
     if pose.blend.is_empty() {
         let time = clip.map_or(0.0, |c| at(model, c));
-        model.pose_at(clip, time, slerp);
-        return Ok(());
+        instance.pose_at(&model.scene, clip, time, slerp);
+        return Ok(instance);
     }
     let mut layers = Vec::new();
     for (name, weight) in &pose.blend {
@@ -379,8 +382,8 @@ fn apply_pose(model: &mut Model, pose: &PoseArgs) -> Result<(), ExitCode> {
         let rest: f32 = pose.blend.iter().map(|(_, w)| w).sum();
         layers.insert(0, sinew::anim::blend::Layer { clip: c, time: at(model, c), weight: (1.0 - rest).max(0.0) });
     }
-    model.pose_layers(&layers, slerp);
-    Ok(())
+    instance.pose_layers(&model.scene, &layers, slerp);
+    Ok(instance)
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -410,7 +413,8 @@ fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::
     use sinew::check::report::{self, Picture};
     let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let stem = path.file_stem().map_or_else(|| "report".into(), |s| s.to_string_lossy().into_owned());
-    let mut model = Model::from_scene(scene);
+    let model = Model::from_scene(scene);
+    let mut instance = Instance::new(&model.scene);
     let (mut pictures, mut note) = (Vec::new(), None);
     let mut posed: Vec<((usize, u32), String)> = Vec::new();
     for (i, f) in report.findings.iter().enumerate() {
@@ -425,7 +429,7 @@ fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::
             pictures.push(Picture { finding: i, path: shared.clone(), caption });
             continue;
         }
-        model.pose_at(Some(clip), time, sinew::anim::sample::RotationBlend::Slerp);
+        instance.pose_at(&model.scene, Some(clip), time, sinew::anim::sample::RotationBlend::Slerp);
         let name = format!("{stem}-{i}.png");
         let opts = RenderOptions {
             width: 800,
@@ -434,7 +438,7 @@ fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::
             skeleton: true,
             ..RenderOptions::default()
         };
-        if let Err(e) = headless::render_to_png(&model, &opts, &dir.join(&name)) {
+        if let Err(e) = headless::render_to_png(&model, &instance, &opts, &dir.join(&name)) {
             eprintln!("sinew: report pictures skipped: {e}");
             note = Some(format!("Pictures skipped: {e}"));
             break;
@@ -511,8 +515,8 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             weights,
             skeleton,
         }) => {
-            let mut model = load(&file, import)?;
-            apply_pose(&mut model, &pose)?;
+            let model = load(&file, import)?;
+            let instance = posed_instance(&model, &pose)?;
             for w in &model.scene.warnings {
                 eprintln!("sinew: warning: {w}");
             }
@@ -539,7 +543,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 skeleton,
                 thin_skeleton: false,
             };
-            headless::render_to_png(&model, &opts, &out).map_err(|e| {
+            headless::render_to_png(&model, &instance, &opts, &out).map_err(|e| {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)
             })
@@ -610,14 +614,9 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 eprintln!("sinew: --out must end in .ply or .obj: {}", out.display());
                 return Err(ExitCode::from(2));
             };
-            let mut model = load(&file, import)?;
-            apply_pose(&mut model, &pose)?;
-            let posed = export::export_order(sinew::skin::posed_world_morphed(
-                &model.scene,
-                &model.globals,
-                &model.morph,
-                skinning,
-            ));
+            let model = load(&file, import)?;
+            let instance = posed_instance(&model, &pose)?;
+            let posed = export::export_order(instance.posed_world(&model.scene, skinning));
             let comment = format!(
                 "sinew export of {} (skinning {}, world space)",
                 model.scene.name,
@@ -677,9 +676,9 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
         }
         Some(Command::Bench(BenchCommand::Skin { model, instances, size, frames, json })) => {
             let path = model.unwrap_or_else(|| sample_or_default("CesiumMan.glb"));
-            let mut model = load(&path, import)?;
+            let model = load(&path, import)?;
             let opts = sinew::frame_bench::SkinBenchOptions { instances, width: size.0, height: size.1, frames };
-            let report = sinew::frame_bench::run_skin_bench(&mut model, &opts).map_err(|e| {
+            let report = sinew::frame_bench::run_skin_bench(&model, &opts).map_err(|e| {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)
             })?;

@@ -8,13 +8,14 @@ use std::process::Command;
 use glam::{Quat, Vec4};
 use sinew::anim::sample::RotationBlend;
 use sinew::assets::character::CHARACTER_MODEL;
+use sinew::instance::Instance;
 use sinew::model::Model;
 use sinew::playback::Playback;
 use sinew::scene::Transform;
 
-fn posed(model: &mut Model, clip: usize, t: f32) -> Vec<Transform> {
-    model.pose_at(Some(clip), t, RotationBlend::Slerp);
-    model.local.clone()
+fn posed(model: &Model, inst: &mut Instance, clip: usize, t: f32) -> Vec<Transform> {
+    inst.pose_at(&model.scene, Some(clip), t, RotationBlend::Slerp);
+    inst.local.clone()
 }
 
 fn close(a: &[Transform], b: &[Transform], what: &str) {
@@ -30,7 +31,8 @@ fn close(a: &[Transform], b: &[Transform], what: &str) {
 
 #[test]
 fn a_crossfade_starts_on_a_ends_on_b_and_is_the_weighted_blend_halfway() {
-    let mut model = Model::load(&common::asset(CHARACTER_MODEL)).unwrap();
+    let model = Model::load(&common::asset(CHARACTER_MODEL)).unwrap();
+    let mut inst = model.instance();
     let clip = |m: &Model, name: &str| m.find_clip(name).unwrap();
     let (walk, wave) = (clip(&model, "walk"), clip(&model, "wave"));
     let durations: Vec<f32> = model.scene.clips.iter().map(|c| c.duration).collect();
@@ -38,16 +40,16 @@ fn a_crossfade_starts_on_a_ends_on_b_and_is_the_weighted_blend_halfway() {
     p.crossfade_to(wave, 0.5);
 
     // Start: all walk.
-    model.pose_layers(&p.frame_layers(&durations), RotationBlend::Slerp);
-    let start = model.local.clone();
-    close(&start, &posed(&mut model, walk, 0.3), "fade start vs walk");
+    inst.pose_layers(&model.scene, &p.frame_layers(&durations), RotationBlend::Slerp);
+    let start = inst.local.clone();
+    close(&start, &posed(&model, &mut inst, walk, 0.3), "fade start vs walk");
 
     // Halfway (0.25 s of playback): walk at 0.55, wave at 0.25, half each.
     p.advance(0.25, durations[wave]);
     p.advance_crossfade(0.25, durations[walk]);
-    model.pose_layers(&p.frame_layers(&durations), RotationBlend::Slerp);
-    let half = model.local.clone();
-    let (a, b) = (posed(&mut model, walk, 0.55), posed(&mut model, wave, 0.25));
+    inst.pose_layers(&model.scene, &p.frame_layers(&durations), RotationBlend::Slerp);
+    let half = inst.local.clone();
+    let (a, b) = (posed(&model, &mut inst, walk, 0.55), posed(&model, &mut inst, wave, 0.25));
     // By hand: translations and scales average; the rotations' sum, walk's quaternion first
     // flipped into wave's hemisphere (the incoming clip is the first layer), normalized.
     let expected: Vec<Transform> = a
@@ -71,9 +73,9 @@ fn a_crossfade_starts_on_a_ends_on_b_and_is_the_weighted_blend_halfway() {
     p.advance(0.3, durations[wave]);
     p.advance_crossfade(0.3, durations[walk]);
     assert!(p.crossfade.is_none());
-    model.pose_layers(&p.frame_layers(&durations), RotationBlend::Slerp);
-    let end = model.local.clone();
-    close(&end, &posed(&mut model, wave, 0.55), "fade end vs wave");
+    inst.pose_layers(&model.scene, &p.frame_layers(&durations), RotationBlend::Slerp);
+    let end = inst.local.clone();
+    close(&end, &posed(&model, &mut inst, wave, 0.55), "fade end vs wave");
 }
 
 fn export(args: &[&str]) -> String {

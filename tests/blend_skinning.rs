@@ -6,26 +6,28 @@ mod common;
 
 use sinew::anim::sample::RotationBlend;
 use sinew::headless::RenderOptions;
+use sinew::instance::Instance;
 use sinew::model::Model;
 use sinew::render::skin_check::{blend_skin_on_gpu, skin_on_gpu};
 use sinew::skin::Skinning;
 use sinew::view::SkinningMode;
 
 /// The candy-wrapper limb at 150° of twist, where LBS and DQS differ most.
-fn twisted() -> Model {
-    let mut m = Model::load(&common::asset(sinew::assets::TWIST_MODEL)).unwrap();
-    m.pose_at(Some(0), 1.5 * 2.0 / 1.8, RotationBlend::Slerp);
-    m
+fn twisted() -> (Model, Instance) {
+    let m = Model::load(&common::asset(sinew::assets::TWIST_MODEL)).unwrap();
+    let mut pose = m.instance();
+    pose.pose_at(&m.scene, Some(0), 1.5 * 2.0 / 1.8, RotationBlend::Slerp);
+    (m, pose)
 }
 
 #[test]
 fn blend_factor_0_and_1_are_exactly_lbs_and_dqs_on_the_gpu() {
     let Some(gpu) = common::gpu() else { return };
-    let m = twisted();
+    let (m, pose) = twisted();
     let node = m.scene.mesh_nodes().next().unwrap();
     let prim = &m.scene.meshes[0].primitives[0];
     let mut palette = Vec::new();
-    sinew::anim::pose::joint_palette(&m.scene, 0, node, &m.globals, &mut palette);
+    sinew::anim::pose::joint_palette(&m.scene, 0, node, &pose.globals, &mut palette);
     let (lbs, dqs) =
         (skin_on_gpu(&gpu, prim, &palette, Skinning::Lbs), skin_on_gpu(&gpu, prim, &palette, Skinning::Dqs));
     assert!(blend_skin_on_gpu(&gpu, prim, &palette, 0.0) == lbs, "blend 0 is not LBS bit for bit");
@@ -46,12 +48,12 @@ fn blend_factor_0_and_1_are_exactly_lbs_and_dqs_on_the_gpu() {
 #[test]
 fn the_renderer_blends_between_the_lbs_and_dqs_pictures() {
     let Some(gpu) = common::gpu() else { return };
-    let m = twisted();
+    let (m, pose) = twisted();
     let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &m.scene, &m.bounds);
     let mut render = |skinning, dqs_blend| {
         let opts = RenderOptions { width: 200, height: 300, skinning, dqs_blend, ..Default::default() };
-        sinew::headless::render_image(&gpu, &mut renderer, &m, &opts)
+        sinew::headless::render_image(&gpu, &mut renderer, &m, &pose, &opts)
     };
     let (lbs, dqs) = (render(SkinningMode::Lbs, 0.5), render(SkinningMode::Dqs, 0.5));
     let (b0, b1, half) =

@@ -58,14 +58,15 @@ fn the_character_regenerates_byte_for_byte_and_imports_cleanly() {
 /// Mean distance from the forearm's axis of the vertices that sit at the middle of the left
 /// forearm (the blend between forearm and forearm_twist) in the rest pose, posed at `t` of the
 /// twist clip with LBS or DQS.
-fn mid_forearm_radius(model: &mut Model, t: f32, skinning: sinew::skin::Skinning) -> f32 {
+fn mid_forearm_radius(model: &Model, t: f32, skinning: sinew::skin::Skinning) -> f32 {
     let s = &model.scene;
     let joint = |name: &str| s.nodes.iter().position(|n| n.name == name).unwrap();
     let clip = s.clips.iter().position(|c| c.name == "twist").unwrap();
     let (fore, twist) = (joint("forearm.L"), joint("forearm_twist.L"));
-    model.pose_at(Some(clip), 0.0, RotationBlend::Slerp);
-    let rest: Vec<Vec3> = sinew::skin::posed_world(&model.scene, &model.globals).remove(0).positions;
-    let (a, b) = (model.globals[fore].w_axis.truncate(), model.globals[twist].w_axis.truncate());
+    let mut pose = model.instance();
+    pose.pose_at(&model.scene, Some(clip), 0.0, RotationBlend::Slerp);
+    let rest: Vec<Vec3> = sinew::skin::posed_world(&model.scene, &pose.globals).remove(0).positions;
+    let (a, b) = (pose.globals[fore].w_axis.truncate(), pose.globals[twist].w_axis.truncate());
     let axis = (b - a).normalize();
     let ring: Vec<usize> = (0..rest.len())
         .filter(|&v| {
@@ -74,8 +75,8 @@ fn mid_forearm_radius(model: &mut Model, t: f32, skinning: sinew::skin::Skinning
         })
         .collect();
     assert!(ring.len() > 20, "only {} vertices at the middle of the forearm", ring.len());
-    model.pose_at(Some(clip), t, RotationBlend::Slerp);
-    let posed = sinew::skin::posed_world_with(&model.scene, &model.globals, skinning).remove(0).positions;
+    pose.pose_at(&model.scene, Some(clip), t, RotationBlend::Slerp);
+    let posed = sinew::skin::posed_world_with(&model.scene, &pose.globals, skinning).remove(0).positions;
     let radius = |p: Vec3| {
         let d = p - b;
         (d - axis * d.dot(axis)).length()
@@ -85,11 +86,11 @@ fn mid_forearm_radius(model: &mut Model, t: f32, skinning: sinew::skin::Skinning
 
 #[test]
 fn the_twist_clip_collapses_lbs_at_the_forearm_and_not_dqs() {
-    let mut model = Model::load(&common::asset(CHARACTER_MODEL)).unwrap();
+    let model = Model::load(&common::asset(CHARACTER_MODEL)).unwrap();
     // The twist peaks at 150° halfway through the 3 s clip; the forearm itself does not move.
-    let rest = mid_forearm_radius(&mut model, 0.0, sinew::skin::Skinning::Lbs);
-    let lbs = mid_forearm_radius(&mut model, 1.5, sinew::skin::Skinning::Lbs);
-    let dqs = mid_forearm_radius(&mut model, 1.5, sinew::skin::Skinning::Dqs);
+    let rest = mid_forearm_radius(&model, 0.0, sinew::skin::Skinning::Lbs);
+    let lbs = mid_forearm_radius(&model, 1.5, sinew::skin::Skinning::Lbs);
+    let dqs = mid_forearm_radius(&model, 1.5, sinew::skin::Skinning::Dqs);
     eprintln!("mid-forearm radius: rest {rest:.4} m, LBS at 150° {lbs:.4} m, DQS {dqs:.4} m");
     assert!(lbs < 0.6 * rest, "LBS keeps {:.0}% of the radius: no candy wrapper", 100.0 * lbs / rest);
     assert!(dqs > 0.9 * rest, "DQS keeps only {:.0}% of the radius", 100.0 * dqs / rest);
@@ -98,7 +99,8 @@ fn the_twist_clip_collapses_lbs_at_the_forearm_and_not_dqs() {
 #[test]
 fn every_clip_moves_the_character_on_screen() {
     let Some(gpu) = common::gpu() else { return };
-    let mut model = Model::load(&common::asset(CHARACTER_MODEL)).unwrap();
+    let model = Model::load(&common::asset(CHARACTER_MODEL)).unwrap();
+    let mut pose = model.instance();
     let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let opts = sinew::headless::RenderOptions { width: 240, height: 320, show_grid: false, ..Default::default() };
@@ -109,8 +111,8 @@ fn every_clip_moves_the_character_on_screen() {
         let frames: Vec<image::RgbaImage> = [0.2, 0.45, 0.7]
             .iter()
             .map(|f| {
-                model.pose_at(Some(c), d * f, RotationBlend::Slerp);
-                sinew::headless::render_image(&gpu, &mut renderer, &model, &opts)
+                pose.pose_at(&model.scene, Some(c), d * f, RotationBlend::Slerp);
+                sinew::headless::render_image(&gpu, &mut renderer, &model, &pose, &opts)
             })
             .collect();
         for (k, f) in frames.iter().enumerate() {

@@ -31,15 +31,16 @@ fn primitives(model: &Model, crowd: &Crowd) -> u32 {
 #[test]
 fn thousand_foxes_in_one_instanced_draw_per_primitive_all_visible() {
     let Some(gpu) = common::gpu() else { return };
-    let Some(mut model) = fox() else { return };
+    let Some(model) = fox() else { return };
+    let mut pose = model.instance();
     let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    model.pose_at(Some(WALK), 0.0, RotationBlend::Slerp);
+    pose.pose_at(&model.scene, Some(WALK), 0.0, RotationBlend::Slerp);
     let gap = crowd::spacing(&model.bounds);
     let mut c = Crowd::new(&model.scene, WALK, 1000, gap, None).unwrap();
     c.step(0.25, 2, false);
     let mut items = FrameItems::default();
-    c.push(&renderer, &mut items, &model.scene, model.globals[c.mesh_node], None);
+    c.push(&renderer, &mut items, &model.scene, pose.globals[c.mesh_node], None);
     assert_eq!(items.items.len() as u32, primitives(&model, &c));
 
     // From straight above, so every instance has its own patch of screen.
@@ -79,11 +80,12 @@ fn thousand_foxes_in_one_instanced_draw_per_primitive_all_visible() {
 #[test]
 fn instance_k_equals_a_single_fox_at_k_time() {
     let Some(gpu) = common::gpu() else { return };
-    let Some(mut model) = fox() else { return };
+    let Some(model) = fox() else { return };
+    let mut pose = model.instance();
     let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    model.pose_at(Some(WALK), 0.0, RotationBlend::Slerp);
-    let transform = model.globals[crowd::skinned_node(&model.scene).unwrap().0];
+    pose.pose_at(&model.scene, Some(WALK), 0.0, RotationBlend::Slerp);
+    let transform = pose.globals[crowd::skinned_node(&model.scene).unwrap().0];
     let gap = crowd::spacing(&model.bounds);
     let mut c = Crowd::new(&model.scene, WALK, 1000, gap, None).unwrap();
     let (w, h) = (320, 240);
@@ -100,10 +102,9 @@ fn instance_k_equals_a_single_fox_at_k_time() {
             }
             // A single Fox the plain way: the reference sampler at k's time, placed at k's cell.
             let time = c.sampler.time(k);
-            model.pose_at(Some(WALK), time, RotationBlend::Slerp);
+            pose.pose_at(&model.scene, Some(WALK), time, RotationBlend::Slerp);
             let mut single = FrameItems::default();
-            let opts = ModelOptions { dqs: mode == SkinningMode::Dqs, ..ModelOptions::default() };
-            renderer.push_model(&mut single, &model.scene, &model.globals, &opts);
+            renderer.push_model(&mut single, &model.scene, &pose, &ModelOptions::default());
             let at = glam::Mat4::from_translation(crowd::grid_offset(k, c.len(), gap));
             for item in &mut single.items {
                 assert!(item.instances.is_none());

@@ -97,9 +97,10 @@ fn export_obj_and_ply_agree_and_bad_arguments_are_refused() {
     assert_eq!(pos, obj_pos, "both formats carry the same f32 values");
 
     // Written values are the CPU reference exactly (shortest round-trip floats).
-    let mut model = sinew::model::Model::load(&file).unwrap();
-    model.pose_at(Some(0), 0.7, sinew::anim::sample::RotationBlend::Slerp);
-    let posed = sinew::skin::posed_world(&model.scene, &model.globals);
+    let model = sinew::model::Model::load(&file).unwrap();
+    let mut pose = model.instance();
+    pose.pose_at(&model.scene, Some(0), 0.7, sinew::anim::sample::RotationBlend::Slerp);
+    let posed = sinew::skin::posed_world(&model.scene, &pose.globals);
     assert_eq!(posed[0].positions, pos);
 
     assert_eq!(export(&file, &dir.join("x.stl"), &[]).status.code(), Some(2), "unknown extension");
@@ -147,12 +148,13 @@ fn rigid_prop_follows_its_animated_parent() {
         }],
         ..Default::default()
     };
-    let mut model = sinew::model::Model::from_scene(scene);
+    let model = sinew::model::Model::from_scene(scene);
+    let mut pose = model.instance();
     let blend = sinew::anim::sample::RotationBlend::Slerp;
-    model.pose_at(Some(0), 0.0, blend);
-    let at0 = sinew::skin::posed_world(&model.scene, &model.globals)[0].positions.clone();
-    model.pose_at(Some(0), 0.5, blend);
-    let at_half = sinew::skin::posed_world(&model.scene, &model.globals)[0].positions.clone();
+    pose.pose_at(&model.scene, Some(0), 0.0, blend);
+    let at0 = sinew::skin::posed_world(&model.scene, &pose.globals)[0].positions.clone();
+    pose.pose_at(&model.scene, Some(0), 0.5, blend);
+    let at_half = sinew::skin::posed_world(&model.scene, &pose.globals)[0].positions.clone();
     // Parent slides to x = 2 at t = 0.5; the child adds its own rest offset of y = 1.
     assert!((at0[0] - Vec3::new(0.0, 1.0, 0.0)).length() < 1e-6, "{:?}", at0[0]);
     assert!((at_half[0] - Vec3::new(2.0, 1.0, 0.0)).length() < 1e-6, "{:?}", at_half[0]);

@@ -33,9 +33,10 @@ fn gltfpack(input: &Path, out: &Path, args: &[&str]) -> Option<()> {
 }
 
 /// Posed world-space vertices of every drawn primitive (LBS, sinew's CPU reference).
-fn posed_points(model: &mut Model, clip: usize, t: f32) -> Vec<Vec3> {
-    model.pose_at(Some(clip), t, sinew::anim::sample::RotationBlend::Slerp);
-    sinew::skin::posed_world(&model.scene, &model.globals).into_iter().flat_map(|p| p.positions).collect()
+fn posed_points(model: &Model, clip: usize, t: f32) -> Vec<Vec3> {
+    let mut pose = model.instance();
+    pose.pose_at(&model.scene, Some(clip), t, sinew::anim::sample::RotationBlend::Slerp);
+    sinew::skin::posed_world(&model.scene, &pose.globals).into_iter().flat_map(|p| p.positions).collect()
 }
 
 /// The largest distance from a point of `a` to its nearest point of `b`.
@@ -57,7 +58,7 @@ fn gltfpack_output_poses_and_renders_like_the_original() {
     let dir = common::temp_dir("gltfpack");
     for name in ["CesiumMan.glb", "Fox.glb"] {
         let source = samples.join("gltf").join(name);
-        let mut original = Model::load(&source).unwrap();
+        let original = Model::load(&source).unwrap();
         let diag = original.bounds.diagonal();
         // gltfpack's defaults resample clips at 30 Hz and keep 12 bits of rotation, which moves
         // CesiumMan's and Fox's vertices by up to 4e-3 of the diagonal between keys: that is
@@ -86,7 +87,7 @@ fn gltfpack_output_poses_and_renders_like_the_original() {
                     "{tag} {name}: gltfpack did not require {ext}: {required:?}"
                 );
             }
-            let mut packed = Model::load(&packed_path).unwrap_or_else(|e| panic!("{tag} {name}: {e}"));
+            let packed = Model::load(&packed_path).unwrap_or_else(|e| panic!("{tag} {name}: {e}"));
             assert!(packed.scene.warnings.is_empty(), "{tag} {name}: warnings {:?}", packed.scene.warnings);
             let names = |m: &Model| m.scene.clips.iter().map(|c| c.name.clone()).collect::<Vec<_>>();
             assert_eq!(names(&packed), names(&original), "{tag} {name}: clips");
@@ -95,7 +96,7 @@ fn gltfpack_output_poses_and_renders_like_the_original() {
                 let d = original.scene.clips[c].duration;
                 for f in [0.0, 0.31, 0.62, 0.93] {
                     let t = d * f;
-                    let (a, b) = (posed_points(&mut original, c, t), posed_points(&mut packed, c, t));
+                    let (a, b) = (posed_points(&original, c, t), posed_points(&packed, c, t));
                     // Both ways: every original vertex has a packed one nearby and vice versa.
                     let e = farthest_nearest(&a, &b).max(farthest_nearest(&b, &a)) / diag;
                     worst = worst.max(e);
@@ -112,14 +113,15 @@ fn gltfpack_output_poses_and_renders_like_the_original() {
             let opts = sinew::headless::RenderOptions { width: 320, height: 320, ..Default::default() };
             let camera = opts.camera(&original);
             let bounds = original.bounds;
-            let picture = |m: &mut Model| {
+            let picture = |m: &Model| {
                 let t = m.scene.clips[0].duration * 0.4;
-                m.pose_at(Some(0), t, sinew::anim::sample::RotationBlend::Slerp);
+                let mut pose = m.instance();
+                pose.pose_at(&m.scene, Some(0), t, sinew::anim::sample::RotationBlend::Slerp);
                 let mut r = sinew::render::Renderer::new(gpu, sinew::render::OFFSCREEN_FORMAT);
                 r.set_scene(gpu, &m.scene, &bounds);
-                sinew::headless::render_with_camera(gpu, &mut r, m, &opts, &camera)
+                sinew::headless::render_with_camera(gpu, &mut r, m, &pose, &opts, &camera)
             };
-            let (a, b) = (picture(&mut original), picture(&mut packed));
+            let (a, b) = (picture(&original), picture(&packed));
             let differ = a
                 .pixels()
                 .zip(b.pixels())

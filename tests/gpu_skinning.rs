@@ -8,6 +8,7 @@ use glam::{Mat4, Quat, Vec3};
 use sinew::anim::pose;
 use sinew::anim::sample::RotationBlend;
 use sinew::headless::{self, RenderOptions};
+use sinew::instance::Instance;
 use sinew::model::Model;
 use sinew::render::{Renderer, SkinningMode, skin_check};
 use sinew::scene::{Mesh, Node, Primitive, Scene, Skin, Transform};
@@ -15,7 +16,7 @@ use sinew::skin::{self, GpuJointDq, Skinning};
 
 /// Largest GPU−CPU position difference over every skinned primitive of `model`, relative to
 /// the bounding-box diagonal.
-fn gpu_cpu_error(gpu: &sinew::render::Gpu, model: &Model, skinning: Skinning) -> f32 {
+fn gpu_cpu_error(gpu: &sinew::render::Gpu, model: &Model, pose: &Instance, skinning: Skinning) -> f32 {
     let scene = &model.scene;
     let diag = model.bounds.diagonal().max(1e-6);
     let mut worst = 0.0f32;
@@ -23,7 +24,7 @@ fn gpu_cpu_error(gpu: &sinew::render::Gpu, model: &Model, skinning: Skinning) ->
     let mut checked = 0;
     for node in scene.mesh_nodes() {
         let Some(s) = scene.nodes[node].skin else { continue };
-        pose::joint_palette(scene, s, node, &model.globals, &mut palette);
+        pose::joint_palette(scene, s, node, &pose.globals, &mut palette);
         for prim in &scene.meshes[scene.nodes[node].mesh.unwrap()].primitives {
             let (gp, gn) = skin_check::skin_on_gpu(gpu, prim, &palette, skinning);
             let (mut cp, mut cn) = (Vec::new(), Vec::new());
@@ -54,12 +55,13 @@ fn gpu_skinning_equals_cpu_on_cesium_man_and_fox() {
     let Some(gpu) = common::gpu() else { return };
     let Some(dir) = common::samples() else { return };
     for (name, clip) in [("CesiumMan.glb", 0usize), ("Fox.glb", 2)] {
-        let mut model = Model::load(&dir.join("gltf").join(name)).unwrap();
+        let model = Model::load(&dir.join("gltf").join(name)).unwrap();
+        let mut pose = model.instance();
         let duration = model.scene.clips[clip].duration;
         for t in [0.0, duration * 0.37, duration * 0.81] {
-            model.pose_at(Some(clip), t, RotationBlend::Slerp);
+            pose.pose_at(&model.scene, Some(clip), t, RotationBlend::Slerp);
             for skinning in [Skinning::Lbs, Skinning::Dqs] {
-                let err = gpu_cpu_error(&gpu, &model, skinning);
+                let err = gpu_cpu_error(&gpu, &model, &pose, skinning);
                 eprintln!("{name} t={t:.3} {skinning:?}: max |gpu - cpu| = {err:.2e} of the diagonal");
                 assert!(err <= 1e-4, "{name} t={t} {skinning:?}: GPU differs from CPU by {err} of the diagonal");
             }
@@ -158,9 +160,9 @@ fn many_joint_scene(joints: usize) -> Scene {
 
 /// `model` in its current pose skinned on the CPU with `skinning`, as a static scene (one
 /// unskinned node per drawn primitive, world space), framed by the same bounds.
-fn cpu_static_copy(model: &Model, skinning: Skinning) -> Model {
+fn cpu_static_copy(model: &Model, pose: &Instance, skinning: Skinning) -> Model {
     let scene = &model.scene;
-    let posed = skin::posed_world_with(scene, &model.globals, skinning);
+    let posed = skin::posed_world_with(scene, &pose.globals, skinning);
     let (mut nodes, mut meshes) = (Vec::new(), Vec::new());
     for (i, pp) in posed.iter().enumerate() {
         let mut prim = scene.meshes[pp.mesh].primitives[pp.primitive].clone();
@@ -194,10 +196,15 @@ fn cpu_static_copy(model: &Model, skinning: Skinning) -> Model {
     reference
 }
 
-fn render(gpu: &sinew::render::Gpu, model: &Model, opts: &RenderOptions) -> image::RgbaImage {
+fn render(gpu: &sinew::render::Gpu, model: &Model, pose: &Instance, opts: &RenderOptions) -> image::RgbaImage {
     let mut renderer = Renderer::new(gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(gpu, &model.scene, &model.bounds);
-    headless::render_image(gpu, &mut renderer, model, opts)
+    headless::render_image(gpu, &mut renderer, model, pose, opts)
+}
+
+/// [`render`] of a static model (its rest pose).
+fn render_rest(gpu: &sinew::render::Gpu, model: &Model, opts: &RenderOptions) -> image::RgbaImage {
+    render(gpu, model, &model.instance(), opts)
 }
 
 /// Pixels of `want` (from `rows` on) that are not background, and pixels of `got` that
@@ -219,9 +226,10 @@ fn pixel_diff(got: &image::RgbaImage, x0: u32, want: &image::RgbaImage, rows: u3
 fn thousand_joint_skin_matches_cpu_on_gpu_and_on_screen() {
     let Some(gpu) = common::gpu() else { return };
     let model = Model::from_scene(many_joint_scene(1000));
+    let pose = model.instance();
     assert_eq!(model.scene.skins[0].joints.len(), 1000);
     for skinning in [Skinning::Lbs, Skinning::Dqs] {
-        let err = gpu_cpu_error(&gpu, &model, skinning);
+        let err = gpu_cpu_error(&gpu, &model, &pose, skinning);
         eprintln!("1000 joints {skinning:?}: max |gpu - cpu| = {err:.2e} of the diagonal");
         assert!(err <= 1e-4, "{skinning:?}: {err}");
     }
@@ -231,8 +239,8 @@ fn thousand_joint_skin_matches_cpu_on_gpu_and_on_screen() {
     let mut pictures = Vec::new();
     for (skinning, mode) in [(Skinning::Lbs, SkinningMode::Lbs), (Skinning::Dqs, SkinningMode::Dqs)] {
         let opts = RenderOptions { skinning: mode, ..opts.clone() };
-        let skinned = render(&gpu, &model, &opts);
-        let expected = render(&gpu, &cpu_static_copy(&model, skinning), &opts);
+        let skinned = render(&gpu, &model, &pose, &opts);
+        let expected = render_rest(&gpu, &cpu_static_copy(&model, &pose, skinning), &opts);
         let (covered, differ) = pixel_diff(&skinned, 0, &expected, 0);
         eprintln!("1000 joints {skinning:?}: {covered} pixels covered, {differ} differ from the CPU-skinned picture");
         assert!(covered > 2000, "the quads cover only {covered} pixels");
@@ -254,10 +262,11 @@ fn split_halves_are_the_cpu_lbs_and_cpu_dqs_pictures() {
     // wrong DQS (or LBS in the DQS half) shows. Each half is compared with the CPU-skinned
     // static mesh of its mode and with the single-mode GPU render, below the label band.
     let Some(gpu) = common::gpu() else { return };
-    let mut model = Model::from_scene(
+    let model = Model::from_scene(
         sinew::scene::import_slice(&sinew::assets::twist(), sinew::assets::TWIST_MODEL, None).unwrap(),
     );
-    model.pose_at(Some(0), 2.0, RotationBlend::Slerp);
+    let mut pose = model.instance();
+    pose.pose_at(&model.scene, Some(0), 2.0, RotationBlend::Slerp);
     let (w, h, label_rows) = (320, 300, 40);
     let split = RenderOptions {
         width: 2 * w,
@@ -266,11 +275,11 @@ fn split_halves_are_the_cpu_lbs_and_cpu_dqs_pictures() {
         skinning: SkinningMode::Split,
         ..Default::default()
     };
-    let split_img = render(&gpu, &model, &split);
+    let split_img = render(&gpu, &model, &pose, &split);
     for (half, skinning, mode) in [(0, Skinning::Lbs, SkinningMode::Lbs), (1, Skinning::Dqs, SkinningMode::Dqs)] {
         let opts = RenderOptions { width: w, height: h, skinning: mode, ..split.clone() };
-        let cpu = render(&gpu, &cpu_static_copy(&model, skinning), &opts);
-        let single = render(&gpu, &model, &opts);
+        let cpu = render_rest(&gpu, &cpu_static_copy(&model, &pose, skinning), &opts);
+        let single = render(&gpu, &model, &pose, &opts);
         let (covered, differ_cpu) = pixel_diff(&split_img, half * w, &cpu, label_rows);
         let (_, differ_single) = pixel_diff(&split_img, half * w, &single, label_rows);
         eprintln!(
@@ -287,10 +296,16 @@ fn split_halves_are_the_cpu_lbs_and_cpu_dqs_pictures() {
         );
     }
     // Teeth: the two CPU references differ a lot, so a DQS half showing LBS would fail above.
-    let lbs =
-        render(&gpu, &cpu_static_copy(&model, Skinning::Lbs), &RenderOptions { width: w, height: h, ..split.clone() });
-    let dqs =
-        render(&gpu, &cpu_static_copy(&model, Skinning::Dqs), &RenderOptions { width: w, height: h, ..split.clone() });
+    let lbs = render_rest(
+        &gpu,
+        &cpu_static_copy(&model, &pose, Skinning::Lbs),
+        &RenderOptions { width: w, height: h, ..split.clone() },
+    );
+    let dqs = render_rest(
+        &gpu,
+        &cpu_static_copy(&model, &pose, Skinning::Dqs),
+        &RenderOptions { width: w, height: h, ..split.clone() },
+    );
     let (covered, differ) = pixel_diff(&lbs, 0, &dqs, label_rows);
     eprintln!("twist 180°: CPU LBS and DQS differ in {differ} of {covered} px");
     assert!(differ * 20 > covered, "LBS and DQS pictures too alike ({differ} of {covered})");
@@ -304,22 +319,24 @@ fn mirrored_joints_skin_and_shade_like_the_plain_rig_on_the_gpu() {
     let Some(gpu) = common::gpu() else { return };
     let load = |bytes: Vec<u8>| Model::from_scene(sinew::scene::import_slice(&bytes, "limb.glb", None).unwrap());
     let mut mirrored = load(sinew::assets::mirrored_bend());
-    let mut plain = load(sinew::assets::bend());
+    let mut mirrored_pose = mirrored.instance();
+    let plain = load(sinew::assets::bend());
+    let mut plain_pose = plain.instance();
     for t in [0.0, 1.0, 2.0] {
-        mirrored.pose_at(Some(0), t, RotationBlend::Slerp);
+        mirrored_pose.pose_at(&mirrored.scene, Some(0), t, RotationBlend::Slerp);
         for skinning in [Skinning::Lbs, Skinning::Dqs] {
             // Also asserts GPU and CPU normals agree (dot > 0.999) vertex by vertex.
-            let err = gpu_cpu_error(&gpu, &mirrored, skinning);
+            let err = gpu_cpu_error(&gpu, &mirrored, &mirrored_pose, skinning);
             assert!(err <= 1e-4, "t={t} {skinning:?}: {err}");
         }
     }
-    mirrored.pose_at(Some(0), 0.0, RotationBlend::Slerp);
-    plain.pose_at(Some(0), 0.0, RotationBlend::Slerp);
+    mirrored_pose.pose_at(&mirrored.scene, Some(0), 0.0, RotationBlend::Slerp);
+    plain_pose.pose_at(&plain.scene, Some(0), 0.0, RotationBlend::Slerp);
     // Its clip bends the other way, so frame both alike.
     mirrored.bounds = plain.bounds;
     let mesh_node = mirrored.scene.mesh_nodes().next().unwrap();
     let mut palette = Vec::new();
-    pose::joint_palette(&mirrored.scene, 0, mesh_node, &mirrored.globals, &mut palette);
+    pose::joint_palette(&mirrored.scene, 0, mesh_node, &mirrored_pose.globals, &mut palette);
     assert!(palette.iter().all(|m| m.determinant() < 0.0), "every joint mirrored");
     let prim = &mirrored.scene.meshes[0].primitives[0];
     for skinning in [Skinning::Lbs, Skinning::Dqs] {
@@ -332,19 +349,20 @@ fn mirrored_joints_skin_and_shade_like_the_plain_rig_on_the_gpu() {
     }
     for mode in [SkinningMode::Lbs, SkinningMode::Dqs] {
         let opts = RenderOptions { width: 240, height: 240, show_grid: false, skinning: mode, ..Default::default() };
-        let (got, want) = (render(&gpu, &mirrored, &opts), render(&gpu, &plain, &opts));
+        let (got, want) = (render(&gpu, &mirrored, &mirrored_pose, &opts), render(&gpu, &plain, &plain_pose, &opts));
         let (covered, differ) = pixel_diff(&got, 0, &want, 0);
         eprintln!("mirrored rig {mode:?}: {differ} of {covered} px differ from the plain rig");
         assert!(covered > 2000, "{covered}");
         assert!(differ * 100 < covered, "{mode:?}: mirrored rig shaded differently ({differ} of {covered} px)");
     }
     // A mirrored node (no skin): the CPU-posed plain limb under a node scaled (−1, 1, 1).
-    let mut node_mirrored = cpu_static_copy(&plain, Skinning::Lbs);
+    let mut node_mirrored = cpu_static_copy(&plain, &plain_pose, Skinning::Lbs);
     node_mirrored.scene.nodes[0].rest.scale = Vec3::new(-1.0, 1.0, 1.0);
-    node_mirrored.pose_at(None, 0.0, RotationBlend::Slerp);
-    assert!(node_mirrored.globals[0].determinant() < 0.0);
+    let node_pose = Instance::new(&node_mirrored.scene);
+    assert!(node_pose.globals[0].determinant() < 0.0);
     let opts = RenderOptions { width: 240, height: 240, show_grid: false, ..Default::default() };
-    let (covered, differ) = pixel_diff(&render(&gpu, &node_mirrored, &opts), 0, &render(&gpu, &plain, &opts), 0);
+    let (covered, differ) =
+        pixel_diff(&render(&gpu, &node_mirrored, &node_pose, &opts), 0, &render(&gpu, &plain, &plain_pose, &opts), 0);
     eprintln!("mirrored node: {differ} of {covered} px differ from the plain rig");
     assert!(differ * 100 < covered, "mirrored node shaded differently ({differ} of {covered} px)");
 }

@@ -380,13 +380,14 @@ fn corrupted_files_never_panic_or_produce_nan() {
                         "run {run}: imported normals must be finite and unit"
                     );
                 }
-                let mut model = sinew::model::Model::from_scene(scene);
+                let model = sinew::model::Model::from_scene(scene);
+                let mut pose = model.instance();
                 for clip in 0..model.scene.clips.len() {
                     let d = model.scene.clips[clip].duration;
                     for t in [0.0, d * 0.5, d] {
-                        model.pose_at(Some(clip), t, sinew::anim::sample::RotationBlend::Slerp);
+                        pose.pose_at(&model.scene, Some(clip), t, sinew::anim::sample::RotationBlend::Slerp);
                         for skinning in [Skinning::Lbs, Skinning::Dqs] {
-                            for p in sinew::skin::posed_world_with(&model.scene, &model.globals, skinning) {
+                            for p in sinew::skin::posed_world_with(&model.scene, &pose.globals, skinning) {
                                 assert!(
                                     p.positions.iter().all(|v| v.is_finite()),
                                     "run {run}: non-finite vertex ({skinning:?})"
@@ -444,7 +445,7 @@ fn only_the_default_scene_is_drawn() {
         assert_eq!(scene.roots, vec![drawn], "scene {default:?}");
         assert_eq!(scene.mesh_nodes().collect::<Vec<_>>(), vec![drawn], "scene {default:?}: only its node is drawn");
         let model = sinew::model::Model::from_scene(scene);
-        let posed = sinew::skin::posed_world(&model.scene, &model.globals);
+        let posed = sinew::skin::posed_world(&model.scene, &model.instance().globals);
         assert_eq!(posed.len(), 1, "scene {default:?}: one primitive drawn");
         assert!(
             posed[0].positions.iter().all(|p| (p.x - x).abs() <= 1.0),
@@ -488,7 +489,7 @@ fn joints_outside_the_displayed_scene_are_still_posed() {
     assert_eq!(scene.mesh_nodes().collect::<Vec<_>>(), vec![0]);
     assert!(!scene.is_displayed(1) && scene.order.contains(&1), "joint posed but not drawn: {:?}", scene.order);
     let model = sinew::model::Model::from_scene(scene);
-    let posed = sinew::skin::posed_world(&model.scene, &model.globals);
+    let posed = sinew::skin::posed_world(&model.scene, &model.instance().globals);
     assert!((posed[0].positions[0].y - 2.0).abs() < 1e-6, "skinned by the joint at y = 2: {:?}", posed[0].positions);
 }
 

@@ -175,24 +175,25 @@ fn target_names_and_default_weights_are_imported() {
 }
 
 /// The character posed at `t` of walk with morph weights `w` on every morphed node.
-fn posed_character(w: &[f32]) -> sinew::model::Model {
-    let mut model = sinew::model::Model::load(&common::asset(sinew::assets::character::CHARACTER_MODEL)).unwrap();
-    model.pose_at(Some(0), 0.3, sinew::anim::sample::RotationBlend::Slerp);
-    for m in model.morph.iter_mut().filter(|m| !m.is_empty()) {
+fn posed_character(w: &[f32]) -> (sinew::model::Model, sinew::instance::Instance) {
+    let model = sinew::model::Model::load(&common::asset(sinew::assets::character::CHARACTER_MODEL)).unwrap();
+    let mut pose = model.instance();
+    pose.pose_at(&model.scene, Some(0), 0.3, sinew::anim::sample::RotationBlend::Slerp);
+    for m in pose.morph.iter_mut().filter(|m| !m.is_empty()) {
         m.copy_from_slice(w);
     }
-    model
+    (model, pose)
 }
 
 #[test]
 fn gpu_morph_then_skin_equals_the_cpu_reference() {
     let Some(gpu) = common::gpu() else { return };
-    let model = posed_character(&[0.6, 0.8]);
+    let (model, pose) = posed_character(&[0.6, 0.8]);
     let scene = &model.scene;
     let node = scene.mesh_nodes().next().unwrap();
     let prim = &scene.meshes[0].primitives[0];
     let mut palette = Vec::new();
-    sinew::anim::pose::joint_palette(scene, 0, node, &model.globals, &mut palette);
+    sinew::anim::pose::joint_palette(scene, 0, node, &pose.globals, &mut palette);
     let diag = model.bounds.diagonal();
     for skinning in [sinew::skin::Skinning::Lbs, sinew::skin::Skinning::Dqs] {
         // The CPU reference: morph (skin::morphed), then skin.
@@ -223,10 +224,9 @@ fn gpu_morph_then_skin_equals_the_cpu_reference() {
 #[test]
 fn the_renderer_draws_morphed_meshes_like_the_cpu_reference() {
     let Some(gpu) = common::gpu() else { return };
-    let model = posed_character(&[0.0, 0.8]);
+    let (model, pose) = posed_character(&[0.0, 0.8]);
     // The CPU reference as a static mesh: morphed and skinned on the CPU, drawn rigid.
-    let posed =
-        sinew::skin::posed_world_morphed(&model.scene, &model.globals, &model.morph, sinew::skin::Skinning::Lbs);
+    let posed = sinew::skin::posed_world_morphed(&model.scene, &pose.globals, &pose.morph, sinew::skin::Skinning::Lbs);
     let mut scene = model.scene.clone();
     let node = scene.mesh_nodes().next().unwrap();
     let mut prim = scene.meshes[0].primitives[0].clone();
@@ -240,16 +240,18 @@ fn the_renderer_draws_morphed_meshes_like_the_cpu_reference() {
     scene.clips.clear();
     let mut reference = sinew::model::Model::from_scene(scene);
     // The posed vertices are in world space: draw the node with identity.
-    reference.globals[node] = glam::Mat4::IDENTITY;
+    let mut reference_pose = reference.instance();
+    reference_pose.globals[node] = glam::Mat4::IDENTITY;
     reference.bounds = model.bounds;
     let opts = sinew::headless::RenderOptions { width: 240, height: 320, ..Default::default() };
-    let render = |m: &sinew::model::Model| {
+    let render = |m: &sinew::model::Model, pose: &sinew::instance::Instance| {
         let mut r = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
         r.set_scene(&gpu, &m.scene, &model.bounds);
-        sinew::headless::render_image(&gpu, &mut r, m, &opts)
+        sinew::headless::render_image(&gpu, &mut r, m, pose, &opts)
     };
-    let (gpu_img, cpu_img) = (render(&model), render(&reference));
-    let unsquashed = render(&posed_character(&[0.0, 0.0]));
+    let (gpu_img, cpu_img) = (render(&model, &pose), render(&reference, &reference_pose));
+    let (plain, plain_pose) = posed_character(&[0.0, 0.0]);
+    let unsquashed = render(&plain, &plain_pose);
     let differ = |a: &image::RgbaImage, b: &image::RgbaImage| {
         a.pixels().zip(b.pixels()).filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24)).count()
     };

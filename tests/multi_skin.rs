@@ -77,10 +77,11 @@ fn model() -> Model {
 
 #[test]
 fn every_mesh_and_skin_follows_one_pose_on_the_cpu() {
-    let mut m = model();
+    let m = model();
+    let mut pose = m.instance();
     assert_eq!((m.scene.skins.len(), m.scene.meshes.len()), (2, 3));
-    m.pose_at(Some(0), 1.0, RotationBlend::Slerp);
-    let posed = sinew::skin::posed_world(&m.scene, &m.globals);
+    pose.pose_at(&m.scene, Some(0), 1.0, RotationBlend::Slerp);
+    let posed = sinew::skin::posed_world(&m.scene, &pose.globals);
     assert_eq!(posed.len(), 3, "two skinned limbs and the rigid box are drawn");
     let rest = |i: usize| &m.scene.meshes[posed[i].mesh].primitives[0].positions;
     // By hand: the limbs' upper halves (y ≥ 1.5, weighted fully to the upper joint) turn 90°
@@ -108,10 +109,11 @@ fn every_mesh_and_skin_follows_one_pose_on_the_cpu() {
 #[test]
 fn every_mesh_and_skin_follows_one_pose_on_the_gpu() {
     let Some(gpu) = common::gpu() else { return };
-    let mut m = model();
-    m.pose_at(Some(0), 1.0, RotationBlend::Slerp);
+    let m = model();
+    let mut pose = m.instance();
+    pose.pose_at(&m.scene, Some(0), 1.0, RotationBlend::Slerp);
     // The CPU-posed parts as one static scene of rigid world-space meshes.
-    let posed = sinew::skin::posed_world(&m.scene, &m.globals);
+    let posed = sinew::skin::posed_world(&m.scene, &pose.globals);
     let mut scene = m.scene.clone();
     scene.clips.clear();
     for (i, pp) in posed.iter().enumerate() {
@@ -128,15 +130,16 @@ fn every_mesh_and_skin_follows_one_pose_on_the_gpu() {
     let mut reference = Model::from_scene(scene);
     reference.bounds = m.bounds;
     let opts = sinew::headless::RenderOptions { width: 320, height: 240, ..Default::default() };
-    let render = |model: &Model| {
+    let render = |model: &Model, pose: &sinew::instance::Instance| {
         let mut r = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
         r.set_scene(&gpu, &model.scene, &m.bounds);
-        sinew::headless::render_image(&gpu, &mut r, model, &opts)
+        sinew::headless::render_image(&gpu, &mut r, model, pose, &opts)
     };
-    let (gpu_img, cpu_img) = (render(&m), render(&reference));
-    let mut rest = model();
-    rest.pose_at(Some(0), 0.0, RotationBlend::Slerp);
-    let still = render(&rest);
+    let (gpu_img, cpu_img) = (render(&m, &pose), render(&reference, &reference.instance()));
+    let rest = model();
+    let mut rest_pose = rest.instance();
+    rest_pose.pose_at(&rest.scene, Some(0), 0.0, RotationBlend::Slerp);
+    let still = render(&rest, &rest_pose);
     let differ = |a: &image::RgbaImage, b: &image::RgbaImage| {
         a.pixels().zip(b.pixels()).filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24)).count()
     };

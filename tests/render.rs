@@ -108,7 +108,8 @@ fn grid_distance_and_angles_each_do_what_they_say() {
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let (w, h) = (400u32, 300u32);
     let plain = RenderOptions { width: w, height: h, show_grid: false, ..Default::default() };
-    let mut render = |o: &RenderOptions| sinew::headless::render_image(&gpu, &mut renderer, &model, o);
+    let pose = model.instance();
+    let mut render = |o: &RenderOptions| sinew::headless::render_image(&gpu, &mut renderer, &model, &pose, o);
     let bg = background();
     let drawn = |img: &image::RgbaImage| -> Vec<(u32, u32)> {
         img.enumerate_pixels().filter(|(_, _, p)| !is_background(p, bg)).map(|(x, y, _)| (x, y)).collect()
@@ -224,10 +225,12 @@ fn weight_view_and_skeleton_overlay_show_where_expected() {
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let opts = RenderOptions { width: 300, height: 300, show_grid: false, pitch_deg: 0.0, ..Default::default() };
     let (x0, y0, x1, y1) = projected_box(&model, &opts);
+    let pose = model.instance();
     let weights = sinew::headless::render_image(
         &gpu,
         &mut renderer,
         &model,
+        &pose,
         &RenderOptions { weight_joint: Some((0, 1)), ..opts.clone() },
     );
     let (cx, h) = ((x0 + x1) / 2, y1 - y0);
@@ -242,9 +245,14 @@ fn weight_view_and_skeleton_overlay_show_where_expected() {
     assert!(top_r > top_b + 60.0, "top of the twist is not red for joint 1");
     assert!(bot_b > bot_r + 40.0, "bottom of the twist is not blue for joint 1");
 
-    let plain = sinew::headless::render_image(&gpu, &mut renderer, &model, &opts);
-    let bones =
-        sinew::headless::render_image(&gpu, &mut renderer, &model, &RenderOptions { skeleton: true, ..opts.clone() });
+    let plain = sinew::headless::render_image(&gpu, &mut renderer, &model, &pose, &opts);
+    let bones = sinew::headless::render_image(
+        &gpu,
+        &mut renderer,
+        &model,
+        &pose,
+        &RenderOptions { skeleton: true, ..opts.clone() },
+    );
     let changed: Vec<(u32, u32)> =
         plain.enumerate_pixels().filter(|(x, y, p)| *p != bones.get_pixel(*x, *y)).map(|(x, y, _)| (x, y)).collect();
     assert!(changed.len() > 30, "the skeleton overlay drew {} pixels", changed.len());
@@ -279,6 +287,7 @@ fn every_importable_corpus_file_renders() {
                     &gpu,
                     &mut renderer,
                     &model,
+                    &model.instance(),
                     &RenderOptions { width: 48, height: 32, skinning, ..Default::default() },
                 );
                 assert_eq!(img.dimensions(), (48, 32), "{}", p.display());
@@ -301,12 +310,13 @@ fn the_solid_skeleton_covers_far_more_than_thin_lines_on_light_and_dark_models()
         m.base_color = [0.04, 0.04, 0.05, 1.0];
         m.base_color_texture = None;
     }
-    for (name, mut model) in [("light", light), ("dark", dark)] {
-        model.pose_at(Some(0), 0.5, sinew::anim::sample::RotationBlend::Slerp);
+    for (name, model) in [("light", light), ("dark", dark)] {
+        let mut pose = model.instance();
+        pose.pose_at(&model.scene, Some(0), 0.5, sinew::anim::sample::RotationBlend::Slerp);
         let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
         renderer.set_scene(&gpu, &model.scene, &model.bounds);
         let base = RenderOptions { width: 400, height: 400, show_grid: false, ..Default::default() };
-        let mut render = |o: &RenderOptions| sinew::headless::render_image(&gpu, &mut renderer, &model, o);
+        let mut render = |o: &RenderOptions| sinew::headless::render_image(&gpu, &mut renderer, &model, &pose, o);
         let plain = render(&base);
         let thin = render(&RenderOptions { skeleton: true, thin_skeleton: true, ..base.clone() });
         let solid = render(&RenderOptions { skeleton: true, ..base.clone() });

@@ -164,8 +164,9 @@ fn window_drags_turn_the_model_as_the_arcball_predicts() {
     // Headless renders of the paused pose at the view's size, from the starting camera and
     // from the cameras the drags should lead to.
     let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
-    let mut model = sinew::model::Model::load(&model_path).unwrap();
-    model.pose_at(Some(wl.clip), wl.time, sinew::anim::sample::RotationBlend::Slerp);
+    let model = sinew::model::Model::load(&model_path).unwrap();
+    let mut pose = model.instance();
+    pose.pose_at(&model.scene, Some(wl.clip), wl.time, sinew::anim::sample::RotationBlend::Slerp);
     let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let opts = sinew::headless::RenderOptions { width: vw, height: vh, ..Default::default() };
@@ -173,7 +174,7 @@ fn window_drags_turn_the_model_as_the_arcball_predicts() {
     let mut render = |rotation: Quat| {
         let mut camera = home.clone();
         camera.rotation = rotation;
-        sinew::headless::render_with_camera(&gpu, &mut renderer, &model, &opts, &camera)
+        sinew::headless::render_with_camera(&gpu, &mut renderer, &model, &pose, &opts, &camera)
     };
     let start = render(home.rotation);
     let m_start = mismatch(&paused, view, &start);
@@ -411,14 +412,15 @@ fn watch_reloads_a_changed_file_and_keeps_the_last_good_one() {
     // at the paused time (clamped to its clip): the headless render of exactly that.
     let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
     let old = sinew::model::Model::load(&first).unwrap();
-    let mut new = sinew::model::Model::load(&second).unwrap();
+    let new = sinew::model::Model::load(&second).unwrap();
+    let mut new_pose = new.instance();
     let t = wl.time.min(new.scene.clips[0].duration);
-    new.pose_at(Some(0), t, sinew::anim::sample::RotationBlend::Slerp);
+    new_pose.pose_at(&new.scene, Some(0), t, sinew::anim::sample::RotationBlend::Slerp);
     let opts = sinew::headless::RenderOptions { width: view[2], height: view[3], ..Default::default() };
     let camera = opts.camera(&old);
     let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &new.scene, &new.bounds);
-    let want = sinew::headless::render_with_camera(&gpu, &mut renderer, &new, &opts, &camera);
+    let want = sinew::headless::render_with_camera(&gpu, &mut renderer, &new, &new_pose, &opts, &camera);
     let (changed, m_new) = (view_changes(&a, &b, view), mismatch(&b, view, &want));
     eprintln!("watch: the reload changed {changed} px; {:.2}% off the new model from the kept camera", m_new * 100.0);
     assert!(changed > 5000, "the reload did not change the picture ({changed} px)");

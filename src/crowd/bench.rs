@@ -182,7 +182,7 @@ fn rel_error(crowd: &Crowd, model: &Model) -> f32 {
 /// Loads the model and measures; fails without a skinned mesh, a clip, or an adapter, and
 /// when the packed palettes stray from the reference path.
 pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, String> {
-    let mut model = Model::load(&opts.model).map_err(|e| format!("{}: {e}", opts.model.display()))?;
+    let model = Model::load(&opts.model).map_err(|e| format!("{}: {e}", opts.model.display()))?;
     let names: Vec<String> = model.scene.clips.iter().map(|c| c.name.clone()).collect();
     let clip = match &opts.clip {
         None if names.is_empty() => return Err(format!("{}: no animation clips", opts.model.display())),
@@ -216,7 +216,8 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
     let gpu = Gpu::headless().map_err(|e| e.to_string())?;
     let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    model.pose_at(Some(clip), 0.0, crate::anim::sample::RotationBlend::Slerp);
+    let mut instance = crate::instance::Instance::new(&model.scene);
+    instance.pose_at(&model.scene, Some(clip), 0.0, crate::anim::sample::RotationBlend::Slerp);
     let (w, h) = (opts.width.max(1), opts.height.max(1));
     let (_texture, view) = crate::headless::offscreen_target(&gpu, "crowd bench target", (w, h));
     let bounds = grid_bounds(&model.bounds, opts.instances, gap);
@@ -233,7 +234,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
         let _ = gpu.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: None });
         (submitted, t0.elapsed().as_secs_f64() * 1e3, renderer.draw_calls())
     };
-    let transform = model.globals[crowd.mesh_node];
+    let transform = instance.globals[crowd.mesh_node];
     let (mut frame_ms, mut inst_ms, mut sep_ms) = (Vec::new(), Vec::new(), Vec::new());
     let (mut inst_cpu, mut sep_cpu) = (Vec::new(), Vec::new());
     let (mut calls, mut sep_calls) = (0, 0);

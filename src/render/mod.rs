@@ -24,6 +24,7 @@ pub use mesh::GpuVertex;
 pub use store::{MeshId, MeshStore, VertexFormat};
 
 use crate::camera::Camera;
+use crate::instance::Instance;
 use crate::scene::{Aabb, Scene};
 use crate::skin::stage::{PaletteRange, Palettes};
 
@@ -167,8 +168,6 @@ pub struct FrameInput<'a> {
 /// How [`Renderer::push_model`] draws the glTF scene.
 #[derive(Clone, Copy, Debug)]
 pub struct ModelOptions {
-    /// Build the DQS palettes too (a view skins with DQS).
-    pub dqs: bool,
     /// Colour skinned meshes by the weights of this joint: (skin, index into its joints).
     pub weight_joint: Option<(usize, usize)>,
     /// Draw every mesh this many times on a square grid, `spacing` apart, all in this pose, in
@@ -181,7 +180,7 @@ pub struct ModelOptions {
 
 impl Default for ModelOptions {
     fn default() -> Self {
-        Self { dqs: false, weight_joint: None, instances: 1, spacing: 0.0, transform: Mat4::IDENTITY }
+        Self { weight_joint: None, instances: 1, spacing: 0.0, transform: Mat4::IDENTITY }
     }
 }
 
@@ -194,9 +193,6 @@ pub struct FrameItems {
     pub instance_models: Vec<Mat4>,
     /// The morph weights of every morphed item.
     pub morph_weights: Vec<f32>,
-    /// Morph weights per node for [`Renderer::push_model`] (a model's `morph`); a node
-    /// without an entry draws its mesh's default weights.
-    pub node_morph: Vec<Vec<f32>>,
     /// The DQS share of [`SkinningMode::Blend`] (a setting: `clear` keeps it).
     pub dqs_blend: f32,
 }
@@ -207,16 +203,6 @@ impl FrameItems {
         self.palettes.clear();
         self.instance_models.clear();
         self.morph_weights.clear();
-        self.node_morph.iter_mut().for_each(Vec::clear);
-    }
-
-    /// Sets the morph weights per node that the next [`Renderer::push_model`] draws.
-    pub fn set_morph(&mut self, morph: &[Vec<f32>]) {
-        // Copied into the kept buffers: a frame does not allocate once they have grown.
-        self.node_morph.resize_with(morph.len(), Vec::new);
-        for (dst, src) in self.node_morph.iter_mut().zip(morph) {
-            dst.clone_from(src);
-        }
     }
 
     /// This frame as [`Renderer::prepare`] takes it.
@@ -251,6 +237,16 @@ pub struct InstancedNode<'a> {
     pub transform: Mat4,
     pub placements: &'a [Mat4],
     pub weight_joint: Option<(usize, usize)>,
+}
+
+/// One mesh node as [`Renderer::push_node`] draws it.
+struct NodeDraw<'a> {
+    node: usize,
+    transform: Mat4,
+    skin: Option<PaletteRange>,
+    instances: Option<Instances>,
+    /// The node's morph weights; empty: its mesh's defaults.
+    morph: &'a [f32],
 }
 
 /// Colour and depth attachments of one size.
@@ -492,21 +488,29 @@ impl Renderer {
         self.grid = Some(self.store.add_static(&gpu.device, VertexFormat::Lines, bytemuck::cast_slice(&lines), &[]));
     }
 
-    /// Adds the glTF scene's primitives in the pose `globals`: palettes from the skin stage,
-    /// one item per primitive; with `opts.instances > 1` each item is one instanced draw of
-    /// every copy (all in this pose, on a grid).
-    pub fn push_model(&self, frame: &mut FrameItems, scene: &Scene, globals: &[Mat4], opts: &ModelOptions) {
+    /// Adds the glTF scene's primitives as `instance` poses and skins them (its palettes from
+    /// the skin stage and its morph weights), one item per primitive; with `opts.instances > 1`
+    /// each item is one instanced draw of every copy (all in this pose, on a grid).
+    pub fn push_model(&self, frame: &mut FrameItems, scene: &Scene, instance: &Instance, opts: &ModelOptions) {
         let instances = opts.instances.max(1);
+        let base =
+            frame.palettes.push_instances([instance.palettes.lbs.as_slice()], [instance.palettes.dqs.as_slice()]);
         for node in scene.mesh_nodes() {
-            let skin = scene.nodes[node].skin.map(|s| frame.palettes.push_skin(scene, s, node, globals, opts.dqs));
-            let transform = opts.transform * globals[node];
+            let skin = instance
+                .palette_ranges
+                .get(node)
+                .copied()
+                .flatten()
+                .map(|r| PaletteRange { offset: base.offset + r.offset });
+            let transform = opts.transform * instance.globals[node];
             let models = frame.instance_models.len() as u32;
             let inst = (instances > 1).then_some(Instances { first: 0, count: instances, models, palette_stride: 0 });
             if instances > 1 {
                 let grid = crate::crowd::grid_placements(instances as usize, opts.spacing);
                 frame.instance_models.extend(grid.map(|p| p * transform));
             }
-            self.push_node(frame, scene, node, transform, skin, inst, opts.weight_joint);
+            let morph = instance.morph.get(node).map_or(&[][..], Vec::as_slice);
+            self.push_node(frame, scene, NodeDraw { node, transform, skin, instances: inst, morph }, opts.weight_joint);
         }
     }
 
@@ -518,21 +522,14 @@ impl Renderer {
         let models = frame.instance_models.len() as u32;
         frame.instance_models.extend(n.placements.iter().map(|p| *p * n.transform));
         let inst = Instances { first: 0, count: n.placements.len() as u32, models, palette_stride: n.joints };
-        self.push_node(frame, scene, n.node, n.transform, Some(n.skin), Some(inst), n.weight_joint);
+        let draw =
+            NodeDraw { node: n.node, transform: n.transform, skin: Some(n.skin), instances: Some(inst), morph: &[] };
+        self.push_node(frame, scene, draw, n.weight_joint);
     }
 
-    /// The items of mesh node `node`'s primitives.
-    #[allow(clippy::too_many_arguments)]
-    fn push_node(
-        &self,
-        frame: &mut FrameItems,
-        scene: &Scene,
-        node: usize,
-        transform: Mat4,
-        skin: Option<PaletteRange>,
-        instances: Option<Instances>,
-        weight_joint: Option<(usize, usize)>,
-    ) {
+    /// The items of one mesh node's primitives.
+    fn push_node(&self, frame: &mut FrameItems, scene: &Scene, draw: NodeDraw, weight_joint: Option<(usize, usize)>) {
+        let NodeDraw { node, transform, skin, instances, morph } = draw;
         let Some(gpu_scene) = &self.scene else { return };
         let n = &scene.nodes[node];
         let mesh = n.mesh.unwrap_or(0);
@@ -542,8 +539,8 @@ impl Renderer {
             let skinned = skin.filter(|_| prim.is_skinned() && n.skin.is_some());
             let morph = gpu_scene.morph_slot(mesh, pi).map(|slot| {
                 let weights = frame.morph_weights.len() as u32;
-                let source =
-                    frame.node_morph.get(node).filter(|w| !w.is_empty()).unwrap_or(&scene.meshes[mesh].weights);
+                // A node without weights of its own draws its mesh's defaults.
+                let source = if morph.is_empty() { &scene.meshes[mesh].weights[..] } else { morph };
                 frame.morph_weights.extend((0..slot.targets as usize).map(|t| source.get(t).copied().unwrap_or(0.0)));
                 MorphDraw { slot, weights }
             });

@@ -9,7 +9,6 @@ pub mod stage;
 
 use glam::{Mat3, Mat4, Vec3};
 
-use crate::anim::pose;
 use crate::scene::{Aabb, Primitive, Scene};
 
 pub use dqs::{DualQuat, GpuJointDq, JointDq, dqs, dqs_without_antipodality_fix, joint_dq, joint_dqs};
@@ -186,19 +185,21 @@ pub fn posed_world_morphed(
     skinning: Skinning,
 ) -> Vec<PosedPrimitive> {
     let mut out = Vec::new();
-    let mut palette = Vec::new();
+    // The skin stage the renderer uses; the CPU makes its own DQS joints from its matrices.
+    let (mut palettes, mut ranges) = (stage::Palettes::default(), Vec::new());
+    palettes.push_pose(scene, globals, false, &mut ranges);
     let mut joints = Vec::new();
     for node in scene.mesh_nodes() {
         let n = &scene.nodes[node];
         let mesh = n.mesh.unwrap();
         let world = globals[node];
         let nworld = normal_matrix(Mat3::from_mat4(world));
-        match n.skin {
-            Some(s) => pose::joint_palette(scene, s, node, globals, &mut palette),
-            None => palette.clear(),
-        }
+        let palette = match (n.skin, ranges[node]) {
+            (Some(s), Some(r)) => palettes.lbs_of(scene, s, r),
+            _ => &[],
+        };
         if skinning == Skinning::Dqs {
-            joint_dqs(&palette, &mut joints);
+            joint_dqs(palette, &mut joints);
         }
         let weights = morph.get(node).filter(|w| !w.is_empty()).unwrap_or(&scene.meshes[mesh].weights);
         let (mut mp, mut mn) = (Vec::new(), Vec::new());
@@ -211,7 +212,7 @@ pub fn posed_world_morphed(
             }
             let (mut p, mut nr) = (Vec::new(), Vec::new());
             match skinning {
-                Skinning::Lbs => lbs_input(input, &palette, &mut p, &mut nr),
+                Skinning::Lbs => lbs_input(input, palette, &mut p, &mut nr),
                 Skinning::Dqs => dqs::dqs_input(input, &joints, &mut p, &mut nr),
             }
             p.iter_mut().for_each(|v| *v = world.transform_point3(*v));

@@ -51,6 +51,31 @@ impl Palettes {
         PaletteRange { offset }
     }
 
+    /// The skin stage for one pose: appends the palette of every skinned mesh node of `scene`
+    /// in the pose `globals` (with the DQS joints when `with_dqs`) and records in `ranges`,
+    /// indexed by node, where each starts (None for nodes without a skinned mesh).
+    pub fn push_pose(
+        &mut self,
+        scene: &Scene,
+        globals: &[Mat4],
+        with_dqs: bool,
+        ranges: &mut Vec<Option<PaletteRange>>,
+    ) {
+        ranges.clear();
+        ranges.resize(scene.nodes.len(), None);
+        for node in scene.mesh_nodes() {
+            if let Some(s) = scene.nodes[node].skin {
+                ranges[node] = Some(self.push_skin(scene, s, node, globals, with_dqs));
+            }
+        }
+    }
+
+    /// The joint matrices of `range` for `skin` (its joint count long).
+    pub fn lbs_of(&self, scene: &Scene, skin: usize, range: PaletteRange) -> &[Mat4] {
+        let start = range.offset as usize;
+        &self.lbs[start..start + scene.skins[skin].joints.len()]
+    }
+
     /// Appends many instances' palettes at once (instance-major runs, e.g. one per thread of
     /// a crowd) and their DQS joints when there are any; identity joints fill what the DQS
     /// runs leave out, so the two palettes stay parallel.
