@@ -24,6 +24,9 @@ struct Draw {
     // Morph targets (see morph_vertex): first delta, vertex count, target count (0: none),
     // first weight.
     morph: vec4<u32>,
+    // The per-vertex DQS share map of SKIN_BLEND (see dqs_share): x = 1 when used, y = its
+    // first entry in morph_deltas.
+    blend_map: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
@@ -68,7 +71,8 @@ fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_
     let m = morph_vertex(draw.morph, vertex, v.position, v.normal);
     var s = Skinned(m.position, m.normal, 1.0);
     if (draw.flags.y == 1u) {
-        s = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, offset, bitcast<f32>(draw.view.w));
+        let t = dqs_share(draw.blend_map, vertex, bitcast<f32>(draw.view.w));
+        s = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, offset, t);
     }
     let world = model * vec4<f32>(s.position, 1.0);
     var out: VertexOut;

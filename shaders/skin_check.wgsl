@@ -6,8 +6,9 @@ struct CheckParams {
     // x: vertex count, y: palette offset, z: SKIN_LBS, SKIN_DQS or SKIN_BLEND, w: the blend's
     // DQS share (f32 bits).
     info: vec4<u32>,
-    // As Draw.morph in mesh.wgsl.
+    // As Draw.morph and Draw.blend_map in mesh.wgsl.
     morph: vec4<u32>,
+    blend_map: vec4<u32>,
 }
 
 struct CheckVertex {
@@ -37,7 +38,8 @@ fn cs_skin(@builtin(global_invocation_id) id: vec3<u32>) {
     let v = vertices[i];
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
     let m = morph_vertex(params.morph, i, v.position.xyz, v.normal.xyz);
-    let s = skin_vertex_t(params.info.z, inf, m.position, m.normal, params.info.y, bitcast<f32>(params.info.w));
+    let t = dqs_share(params.blend_map, i, bitcast<f32>(params.info.w));
+    let s = skin_vertex_t(params.info.z, inf, m.position, m.normal, params.info.y, t);
     results[2u * i] = vec4<f32>(s.position, 1.0);
     results[2u * i + 1u] = vec4<f32>(s.normal, 0.0);
 }

@@ -5,8 +5,9 @@
 // The including file declares, before use:
 //   palette:       array<mat4x4<f32>>  joint matrices (LBS), one range per skinned mesh node
 //   joint_dqs:     array<JointDq>      the same joints as unit dual quaternions + scale (DQS)
-//   morph_deltas:  array<vec4<f32>>    morph targets: per primitive, per target, per vertex,
-//                                      Δposition then Δnormal (xyz)
+//   morph_deltas:  array<vec4<f32>>    per-vertex data of primitives: morph targets (per
+//                                      target, per vertex, Δposition then Δnormal, xyz) and
+//                                      DQS blend maps (four vertices' shares to an entry)
 //   morph_weights: array<f32>          the morph weights of every draw
 // The CPU reference with the same math is src/skin/ (lbs, dqs).
 
@@ -212,6 +213,16 @@ fn skin_blend(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32, t: f32) 
     let a = skin_lbs(inf, p, n, offset);
     let b = skin_dqs(inf, p, n, offset);
     return Skinned(mix(a.position, b.position, t), safe_normalize(mix(a.normal, b.normal, t), a.normal), a.handed);
+}
+
+// The DQS share of `vertex` for SKIN_BLEND: from the primitive's per-vertex blend map
+// (_DQS_BLEND, four shares to an entry of morph_deltas from map.y) when map.x == 1, else the
+// draw's `t`. The CPU reference is skin::blend_per_vertex.
+fn dqs_share(map: vec4<u32>, vertex: u32, t: f32) -> f32 {
+    if (map.x == 1u) {
+        return morph_deltas[map.y + vertex / 4u][vertex % 4u];
+    }
+    return t;
 }
 
 // skin_vertex with the blend mode: `t` is the DQS share when mode is SKIN_BLEND.

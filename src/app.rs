@@ -137,6 +137,11 @@ fn character_bounds(model: &Model, playback: &Playback, instances: usize) -> cra
     crowd::grid_bounds(&model.bounds, n, crowd::spacing(&model.bounds))
 }
 
+/// Whether any skinned primitive carries a per-vertex DQS share map (`_DQS_BLEND`).
+fn has_dqs_map(model: &Model) -> bool {
+    model.scene.meshes.iter().flat_map(|m| &m.primitives).any(|p| p.is_skinned() && !p.dqs_blend.is_empty())
+}
+
 /// The names of the first morphed mesh's targets (`extras.targetNames`, else "target k").
 fn morph_names(model: &Model) -> Vec<String> {
     let Some(mesh) = model.scene.meshes.iter().find(|m| m.target_count() > 0) else { return Vec::new() };
@@ -234,6 +239,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         help_logged: false,
     };
     app.panel.morph_names = morph_names(&app.model);
+    app.panel.has_dqs_map = has_dqs_map(&app.model);
     app.panel.morph_weights = vec![0.0; app.panel.morph_names.len()];
     app.apply_settings(&options);
     app.panel.can_watch = app.model.path.is_some();
@@ -448,6 +454,7 @@ impl App {
         self.instance = model.instance();
         self.model = model;
         self.panel.morph_names = morph_names(&self.model);
+        self.panel.has_dqs_map = has_dqs_map(&self.model);
         self.panel.morph_weights = vec![0.0; self.panel.morph_names.len()];
         self.clip_infos = self.model.scene.clips.iter().map(ClipInfo::new).collect();
         self.panel.summary = self.model.scene.summary();
@@ -710,6 +717,7 @@ impl App {
         let items = &mut self.items;
         items.clear();
         items.dqs_blend = self.panel.dqs_blend;
+        items.ignore_dqs_maps = !self.panel.use_dqs_map;
         let mode = self.mb_panel.scene;
         let character = character_bounds(&self.model, &self.playback, self.panel.instances);
         if mode.shows_character() {
@@ -788,6 +796,7 @@ impl App {
                 skin: None,
                 instances: None,
                 morph: None,
+                dqs_map: None,
             });
         }
         if self.panel.show_grid {

@@ -71,6 +71,11 @@ impl GlbWriter {
         self.push_accessor(bytemuck::cast_slice(v), 5126, "VEC4", v.len(), target, json!({}))
     }
 
+    /// SCALAR floats (a vertex attribute).
+    pub fn scalar(&mut self, v: &[f32]) -> usize {
+        self.push_accessor(bytemuck::cast_slice(v), 5126, "SCALAR", v.len(), Some(34962), json!({}))
+    }
+
     pub fn joints_u16(&mut self, v: &[[u16; 4]]) -> usize {
         self.push_accessor(bytemuck::cast_slice(v), 5123, "VEC4", v.len(), Some(34962), json!({}))
     }
@@ -296,9 +301,26 @@ pub const BEND_MODEL: &str = "bend.glb";
 /// With `mirror` the root joint has scale (−1, 1, 1), so every joint matrix is a reflection
 /// (det < 0).
 fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4], mirror: bool) -> Vec<u8> {
+    limb_with(name, clip, axis, degrees, color, mirror, None)
+}
+
+/// [`limb`], with a per-vertex DQS share (`_DQS_BLEND`) from `dqs_share(rest position)`.
+fn limb_with(
+    name: &str,
+    clip: &str,
+    axis: Vec3,
+    degrees: u32,
+    color: [f32; 4],
+    mirror: bool,
+    dqs_share: Option<&dyn Fn(Vec3) -> f32>,
+) -> Vec<u8> {
     let (positions, normals, indices) = cylinder(0.25, 2.0, 41, 32);
     let mut g = GlbWriter::default();
-    let (attributes, idx, ibm) = g.skinned_chain_mesh(&positions, &normals, &indices, &[0.0, 1.0], 0.5);
+    let (mut attributes, idx, ibm) = g.skinned_chain_mesh(&positions, &normals, &indices, &[0.0, 1.0], 0.5);
+    if let Some(share) = dqs_share {
+        let shares: Vec<f32> = positions.iter().map(|p| share(*p)).collect();
+        attributes[crate::scene::DQS_BLEND_ATTRIBUTE] = json!(g.scalar(&shares));
+    }
     let keys = degrees / 10 + 1;
     let times = key_times(keys, 2.0);
     let rot: Vec<Quat> = (0..keys).map(|k| Quat::from_axis_angle(axis, (10 * k) as f32 * PI / 180.0)).collect();
@@ -330,6 +352,12 @@ fn limb(name: &str, clip: &str, axis: Vec3, degrees: u32, color: [f32; 4], mirro
 /// The candy-wrapper test: clip `twist` turns the upper joint about +Y from 0° to 180°.
 pub fn twist() -> Vec<u8> {
     limb("twist", "twist", Vec3::Y, 180, [0.2, 0.62, 0.7, 1.0], false)
+}
+
+/// [`twist`] with a per-vertex DQS share (`_DQS_BLEND`) of `dqs_share(rest position)`, for
+/// weight-blended skinning with a blend map. For tests; not a committed asset.
+pub fn twist_with_dqs_map(dqs_share: &dyn Fn(Vec3) -> f32) -> Vec<u8> {
+    limb_with("twist", "twist", Vec3::Y, 180, [0.2, 0.62, 0.7, 1.0], false, Some(dqs_share))
 }
 
 /// The elbow test: clip `bend` turns the upper joint about +Z from 0° to 120°.

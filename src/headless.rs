@@ -23,6 +23,8 @@ pub struct RenderOptions {
     pub skinning: SkinningMode,
     /// The DQS share of [`SkinningMode::Blend`].
     pub dqs_blend: f32,
+    /// Blend with `dqs_blend` everywhere, ignoring the file's per-vertex `_DQS_BLEND` maps.
+    pub ignore_dqs_maps: bool,
     /// Weight view: colour by the weights of (skin, joint).
     pub weight_joint: Option<(usize, usize)>,
     /// Draw the skeleton overlay.
@@ -42,6 +44,7 @@ impl Default for RenderOptions {
             show_grid: true,
             skinning: SkinningMode::Lbs,
             dqs_blend: 0.5,
+            ignore_dqs_maps: false,
             weight_joint: None,
             skeleton: false,
             thin_skeleton: false,
@@ -87,6 +90,7 @@ pub fn render_with_camera(
     let mut items = FrameItems::default();
     let model_opts = ModelOptions { weight_joint: opts.weight_joint, ..ModelOptions::default() };
     items.dqs_blend = opts.dqs_blend;
+    items.ignore_dqs_maps = opts.ignore_dqs_maps;
     renderer.push_model(&mut items, &model.scene, instance, &model_opts);
     if opts.show_grid {
         renderer.push_grid(&mut items);
@@ -302,6 +306,7 @@ pub fn metaballs_image(gpu: &Gpu, r: &MetaballRender) -> Result<(image::RgbaImag
         skin: None,
         instances: None,
         morph: None,
+        dqs_map: None,
     });
     renderer.push_grid(&mut items);
     let camera = Camera::framing(&bounds, r.width as f32 / r.height.max(1) as f32, r.yaw_deg, r.pitch_deg);

@@ -66,6 +66,10 @@ enum Command {
         /// With --skinning blend: the DQS share of weight-blended skinning, 0 (LBS) to 1 (DQS).
         #[arg(long, default_value_t = 0.5, value_parser = parse_unit)]
         dqs_blend: f32,
+        /// With --skinning blend: use --dqs-blend everywhere, ignoring the file's per-vertex
+        /// DQS shares (the _DQS_BLEND vertex attribute), which are used by default.
+        #[arg(long)]
+        no_dqs_map: bool,
         /// Weight view: colour the mesh by the weights of this joint (name, or index in skin 0).
         #[arg(long)]
         weights: Option<String>,
@@ -512,6 +516,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             pose,
             skinning,
             dqs_blend,
+            no_dqs_map,
             weights,
             skeleton,
         }) => {
@@ -529,6 +534,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 show_grid: !no_grid,
                 skinning,
                 dqs_blend,
+                ignore_dqs_maps: no_dqs_map,
                 weight_joint: match &weights {
                     Some(j) => Some(model.find_joint(j).ok_or_else(|| {
                         eprintln!(

@@ -306,12 +306,20 @@ pub fn morph_deltas(p: &Primitive) -> Vec<[f32; 4]> {
     out
 }
 
+/// A primitive's per-vertex DQS shares ([`Primitive::dqs_blend`]) as the shader reads them
+/// (`dqs_share` in skinning.wgsl): four vertices to a vec4 entry.
+pub fn blend_map_entries(p: &Primitive) -> Vec<[f32; 4]> {
+    p.dqs_blend.chunks(4).map(|c| std::array::from_fn(|i| c.get(i).copied().unwrap_or(0.0))).collect()
+}
+
 /// The scene's primitives in the mesh store, with their materials' bind groups.
 pub struct GpuScene {
     /// Per mesh, per primitive (None: not drawable).
     meshes: Vec<Vec<Option<StoredPrimitive>>>,
     /// Per mesh, per primitive: its morph targets' place in `deltas` (None: no targets).
     morph: Vec<Vec<Option<MorphSlot>>>,
+    /// Per mesh, per primitive: its DQS blend map's first entry in `deltas` (None: no map).
+    blend_maps: Vec<Vec<Option<u32>>>,
     /// Every primitive's morph deltas, for the renderer's storage buffer (never empty).
     pub deltas: Vec<[f32; 4]>,
     /// One per material (textured or white), then a default one.
@@ -416,6 +424,23 @@ impl GpuScene {
                     .collect()
             })
             .collect();
+        // Blend maps after every morph target, in the same buffer.
+        let blend_maps = scene
+            .meshes
+            .iter()
+            .map(|m| {
+                m.primitives
+                    .iter()
+                    .map(|p| {
+                        (p.is_skinned() && p.dqs_blend.len() == p.positions.len()).then(|| {
+                            let base = deltas.len() as u32;
+                            deltas.extend(blend_map_entries(p));
+                            base
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
         let meshes = scene
             .meshes
             .iter()
@@ -444,7 +469,12 @@ impl GpuScene {
             material_groups.push(pipeline.material_group(device, view.unwrap_or(&white)));
         }
         material_groups.push(pipeline.material_group(device, &white));
-        Self { meshes, morph, deltas, material_groups, textured }
+        Self { meshes, morph, blend_maps, deltas, material_groups, textured }
+    }
+
+    /// Where a primitive's per-vertex DQS shares start in the delta buffer, if it has a map.
+    pub fn blend_map(&self, mesh: usize, prim: usize) -> Option<u32> {
+        self.blend_maps.get(mesh).and_then(|m| m.get(prim)).copied().flatten()
     }
 
     /// Where a primitive's morph targets are, if it has any.

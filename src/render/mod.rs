@@ -65,6 +65,8 @@ struct DrawUniform {
     instance: [u32; 4],
     /// First morph delta, vertex count, target count (0: none), first weight.
     morph: [u32; 4],
+    /// x: 1 when the vertices' DQS shares come from a blend map, y: its first entry.
+    blend_map: [u32; 4],
 }
 
 /// How an item is shaded.
@@ -104,6 +106,9 @@ pub struct DrawItem {
     /// Morph targets to apply (before skinning), and where the draw's weights start in
     /// [`FrameItems::morph_weights`].
     pub morph: Option<MorphDraw>,
+    /// The primitive's per-vertex DQS share map (`_DQS_BLEND`) in the renderer's per-vertex
+    /// data, for [`SkinningMode::Blend`]; None: the frame's one share.
+    pub dqs_map: Option<u32>,
 }
 
 /// A draw's morph targets: the primitive's deltas and the draw's weights.
@@ -159,6 +164,9 @@ pub struct FrameInput<'a> {
     pub morph_weights: &'a [f32],
     /// The DQS share in [`SkinningMode::Blend`] (0 = LBS, 1 = DQS).
     pub dqs_blend: f32,
+    /// In [`SkinningMode::Blend`], primitives with a per-vertex map (`_DQS_BLEND`) take their
+    /// vertices' shares from it instead of `dqs_blend`, unless this is set.
+    pub ignore_dqs_maps: bool,
     pub camera: &'a Camera,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
@@ -195,6 +203,8 @@ pub struct FrameItems {
     pub morph_weights: Vec<f32>,
     /// The DQS share of [`SkinningMode::Blend`] (a setting: `clear` keeps it).
     pub dqs_blend: f32,
+    /// Ignore the per-vertex `_DQS_BLEND` maps (a setting: `clear` keeps it).
+    pub ignore_dqs_maps: bool,
 }
 
 impl FrameItems {
@@ -218,6 +228,7 @@ impl FrameItems {
             instance_models: &self.instance_models,
             morph_weights: &self.morph_weights,
             dqs_blend: self.dqs_blend,
+            ignore_dqs_maps: self.ignore_dqs_maps,
             camera,
             viewport,
             skinning,
@@ -559,6 +570,7 @@ impl Renderer {
                 skin: skinned,
                 instances,
                 morph,
+                dqs_map: skinned.and_then(|_| gpu_scene.blend_map(mesh, pi)),
             });
         }
     }
@@ -573,6 +585,7 @@ impl Renderer {
                 skin: None,
                 instances: None,
                 morph: None,
+                dqs_map: None,
             });
         }
     }
@@ -591,6 +604,7 @@ impl Renderer {
             skin: None,
             instances: None,
             morph: None,
+            dqs_map: None,
         });
     }
 
@@ -607,6 +621,7 @@ impl Renderer {
             skin: None,
             instances: None,
             morph: None,
+            dqs_map: None,
         });
     }
 
@@ -675,6 +690,10 @@ impl Renderer {
                         }
                     },
                     morph: item.morph.map_or([0; 4], |d| [d.slot.base, d.slot.vertices, d.slot.targets, d.weights]),
+                    blend_map: match item.dqs_map.filter(|_| !frame.ignore_dqs_maps) {
+                        Some(base) => [1, base, 0, 0],
+                        None => [0; 4],
+                    },
                 };
                 if item.instances.is_none() {
                     self.models.push(item.transform);

@@ -44,7 +44,14 @@ pub fn morph_skin_on_gpu(
 /// Weight-blended skinning of `prim` on the GPU: the shader's SKIN_BLEND with DQS share `t`.
 pub fn blend_skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4], t: f32) -> (Vec<Vec3>, Vec<Vec3>) {
     let (mats, dq) = palettes(palette);
-    run_morphed(gpu, prim, &[], &mats, &dq, CheckMode { mode: 2, blend: t })
+    run_morphed(gpu, prim, &[], &mats, &dq, CheckMode { mode: 2, blend: t, map: false })
+}
+
+/// [`blend_skin_on_gpu`] with the primitive's per-vertex DQS shares ([`Primitive::dqs_blend`],
+/// laid out as the renderer lays out blend maps) instead of one share.
+pub fn blend_map_skin_on_gpu(gpu: &Gpu, prim: &Primitive, palette: &[Mat4]) -> (Vec<Vec3>, Vec<Vec3>) {
+    let (mats, dq) = palettes(palette);
+    run_morphed(gpu, prim, &[], &mats, &dq, CheckMode { mode: 2, blend: 0.0, map: true })
 }
 
 /// The LBS matrices (at least one) and the dual quaternions the renderer derives from them.
@@ -62,6 +69,8 @@ fn palettes(palette: &[Mat4]) -> (Vec<Mat4>, Vec<dqs::GpuJointDq>) {
 struct CheckMode {
     mode: u32,
     blend: f32,
+    /// Use the primitive's per-vertex DQS shares.
+    map: bool,
 }
 
 impl CheckMode {
@@ -70,7 +79,7 @@ impl CheckMode {
             Skinning::Lbs => 0,
             Skinning::Dqs => 1,
         };
-        Self { mode, blend: 0.0 }
+        Self { mode, blend: 0.0, map: false }
     }
 }
 
@@ -110,7 +119,7 @@ fn run_morphed(
             }
         })
         .collect();
-    let (t_bits, mode) = (mode.blend.to_bits(), mode.mode);
+    let (t_bits, use_map, mode) = (mode.blend.to_bits(), mode.map, mode.mode);
     let init = |label, contents: &[u8], usage| {
         device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
     };
@@ -122,9 +131,27 @@ fn run_morphed(
     }
     let mut w = weights.to_vec();
     w.resize(targets.max(1), 0.0);
+    // The blend map after the deltas, as the renderer appends it.
+    let map_base = deltas.len() as u32;
+    if use_map {
+        deltas.extend(super::mesh::blend_map_entries(prim));
+    }
     let params = init(
         "check params",
-        bytemuck::cast_slice(&[n as u32, 0, mode, t_bits, 0, n as u32, targets as u32, 0]),
+        bytemuck::cast_slice(&[
+            n as u32,
+            0,
+            mode,
+            t_bits,
+            0,
+            n as u32,
+            targets as u32,
+            0,
+            use_map as u32,
+            map_base,
+            0,
+            0,
+        ]),
         wgpu::BufferUsages::UNIFORM,
     );
     let md = init("check morph deltas", bytemuck::cast_slice(&deltas), wgpu::BufferUsages::STORAGE);

@@ -109,7 +109,14 @@ pub struct Primitive {
     pub material: Option<usize>,
     /// Morph targets (applied before skinning: glTF 2.0 §3.7.2.2).
     pub targets: Vec<MorphTarget>,
+    /// The per-vertex DQS share of weight-blended skinning (0 = LBS, 1 = DQS), from the
+    /// custom attribute [`DQS_BLEND_ATTRIBUTE`]; empty when the file has none.
+    pub dqs_blend: Vec<f32>,
 }
+
+/// The custom vertex attribute (SCALAR; FLOAT, or normalized UNSIGNED_BYTE/SHORT) that holds
+/// each vertex's DQS share for weight-blended skinning, Maya's per-vertex blend map.
+pub const DQS_BLEND_ATTRIBUTE: &str = "_DQS_BLEND";
 
 impl Primitive {
     pub fn is_skinned(&self) -> bool {

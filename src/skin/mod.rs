@@ -130,6 +130,31 @@ pub fn blend(prim: &Primitive, palette: &[Mat4], t: f32, positions: &mut Vec<Vec
     }
 }
 
+/// Weight-blended skinning with a DQS share per vertex (`shares[v]`, e.g. the file's
+/// `_DQS_BLEND` map in [`Primitive::dqs_blend`]): vertex by vertex what [`blend`] gives for
+/// that share, so a share of 0 is exactly LBS and 1 exactly DQS.
+pub fn blend_per_vertex(
+    prim: &Primitive,
+    palette: &[Mat4],
+    shares: &[f32],
+    positions: &mut Vec<Vec3>,
+    normals: &mut Vec<Vec3>,
+) {
+    let mut joints = Vec::new();
+    joint_dqs(palette, &mut joints);
+    let (mut dp, mut dn) = (Vec::new(), Vec::new());
+    lbs(prim, palette, positions, normals);
+    dqs(prim, &joints, &mut dp, &mut dn);
+    for (v, &t) in shares.iter().enumerate().take(positions.len()) {
+        if t >= 1.0 {
+            (positions[v], normals[v]) = (dp[v], dn[v]);
+        } else if t > 0.0 {
+            positions[v] = positions[v].lerp(dp[v], t);
+            normals[v] = normals[v].lerp(dn[v], t).try_normalize().unwrap_or(normals[v]);
+        }
+    }
+}
+
 /// Every primitive of every mesh node in the displayed scene, skinned with LBS and placed in
 /// world space, in glTF order (node order, then primitive order); morph targets at the
 /// meshes' default weights.

@@ -79,6 +79,9 @@ pub struct PanelState {
     pub morph_override: bool,
     /// The DQS share of Blend skinning.
     pub dqs_blend: f32,
+    /// The model has a per-vertex DQS share map (`_DQS_BLEND`), and whether to use it.
+    pub has_dqs_map: bool,
+    pub use_dqs_map: bool,
     /// A file loading in the background (name, since when), and the cancel button's request.
     pub loading: Option<(String, std::time::Instant)>,
     pub cancel_load: bool,
@@ -115,6 +118,8 @@ impl PanelState {
             morph_weights: Vec::new(),
             morph_override: false,
             dqs_blend: 0.5,
+            has_dqs_map: false,
+            use_dqs_map: true,
             loading: None,
             cancel_load: false,
             rig_findings: Vec::new(),
@@ -163,6 +168,10 @@ fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
         }
     });
     if state.skinning == SkinningMode::Blend {
+        if state.has_dqs_map {
+            ui.checkbox(&mut state.use_dqs_map, "per-vertex map (_DQS_BLEND)")
+                .on_hover_text("the file's per-vertex DQS shares; the slider applies where a mesh has none");
+        }
         ui.add(egui::Slider::new(&mut state.dqs_blend, 0.0..=1.0).text("LBS ↔ DQS").fixed_decimals(2))
             .on_hover_text("weight-blended skinning: 0 is LBS, 1 is DQS");
     }

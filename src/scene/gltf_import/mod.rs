@@ -814,6 +814,20 @@ impl<'a> Importer<'a> {
             _ => uvs,
         };
 
+        // The per-vertex DQS share (custom attribute; gltf names it without its underscore).
+        let dqs_blend = match p.get(&Semantic::Extras(crate::scene::DQS_BLEND_ATTRIBUTE[1..].into())) {
+            Some(acc) => {
+                let what = attr(&acc, crate::scene::DQS_BLEND_ATTRIBUTE);
+                same_count(&acc, &what)?;
+                let v: Vec<[f32; 1]> = self.read_floats(&acc, &what)?;
+                if let Some(bad) = v.iter().position(|[t]| !(0.0..=1.0).contains(t)) {
+                    return invalid(format!("{what}: vertex {bad} has {} (must be from 0 to 1)", v[bad][0]));
+                }
+                v.into_iter().map(|[t]| t).collect()
+            }
+            None => Vec::new(),
+        };
+
         let (mut joints, mut weights) = (Vec::new(), Vec::new());
         for set in 0..2u32 {
             let (Some(ja), Some(wa)) = (p.get(&Semantic::Joints(set)), p.get(&Semantic::Weights(set))) else {
@@ -907,6 +921,7 @@ impl<'a> Importer<'a> {
             indices,
             material,
             targets,
+            dqs_blend,
         };
         if flat {
             flat_shade(&mut prim);
@@ -1305,6 +1320,9 @@ fn flat_shade(p: &mut Primitive) {
         })
         .collect();
     p.uvs = corners.iter().map(|&i| p.uvs[i as usize]).collect();
+    if !p.dqs_blend.is_empty() {
+        p.dqs_blend = corners.iter().map(|&i| p.dqs_blend[i as usize]).collect();
+    }
     for t in &mut p.targets {
         if !t.positions.is_empty() {
             t.positions = corners.iter().map(|&i| t.positions[i as usize]).collect();
