@@ -398,67 +398,42 @@ fn upload_texture(gpu: &Gpu, t: &Texture) -> wgpu::TextureView {
     texture.create_view(&wgpu::TextureViewDescriptor::default())
 }
 
+/// `f` of every primitive, per mesh, in glTF order (the shape of [`GpuScene`]'s tables).
+fn per_primitive<T>(scene: &Scene, mut f: impl FnMut(&Primitive) -> Option<T>) -> Vec<Vec<Option<T>>> {
+    scene.meshes.iter().map(|m| m.primitives.iter().map(&mut f).collect()).collect()
+}
+
 impl GpuScene {
     /// Uploads every primitive into `store` and makes the material bind groups.
     pub fn upload(gpu: &Gpu, pipeline: &MeshPipeline, store: &mut MeshStore, scene: &Scene) -> Self {
         let device = &gpu.device;
         let mut deltas = vec![[0.0f32; 4]];
-        let morph = scene
-            .meshes
-            .iter()
-            .map(|m| {
-                m.primitives
-                    .iter()
-                    .map(|p| {
-                        if p.targets.is_empty() {
-                            return None;
-                        }
-                        let slot = MorphSlot {
-                            base: deltas.len() as u32,
-                            vertices: p.positions.len() as u32,
-                            targets: p.targets.len() as u32,
-                        };
-                        deltas.extend(morph_deltas(p));
-                        Some(slot)
-                    })
-                    .collect()
+        let morph = per_primitive(scene, |p| {
+            (!p.targets.is_empty()).then(|| {
+                let slot = MorphSlot {
+                    base: deltas.len() as u32,
+                    vertices: p.positions.len() as u32,
+                    targets: p.targets.len() as u32,
+                };
+                deltas.extend(morph_deltas(p));
+                slot
             })
-            .collect();
+        });
         // Blend maps after every morph target, in the same buffer.
-        let blend_maps = scene
-            .meshes
-            .iter()
-            .map(|m| {
-                m.primitives
-                    .iter()
-                    .map(|p| {
-                        (p.is_skinned() && p.dqs_blend.len() == p.positions.len()).then(|| {
-                            let base = deltas.len() as u32;
-                            deltas.extend(blend_map_entries(p));
-                            base
-                        })
-                    })
-                    .collect()
+        let blend_maps = per_primitive(scene, |p| {
+            (p.is_skinned() && p.dqs_blend.len() == p.positions.len()).then(|| {
+                let base = deltas.len() as u32;
+                deltas.extend(blend_map_entries(p));
+                base
             })
-            .collect();
-        let meshes = scene
-            .meshes
-            .iter()
-            .map(|m| {
-                m.primitives
-                    .iter()
-                    .map(|p| {
-                        if p.indices.is_empty() {
-                            return None;
-                        }
-                        let verts = GpuVertex::from_primitive(p);
-                        let id =
-                            store.add_static(device, VertexFormat::Skinned, bytemuck::cast_slice(&verts), &p.indices);
-                        Some((id, p.material))
-                    })
-                    .collect()
+        });
+        let meshes = per_primitive(scene, |p| {
+            (!p.indices.is_empty()).then(|| {
+                let verts = GpuVertex::from_primitive(p);
+                let id = store.add_static(device, VertexFormat::Skinned, bytemuck::cast_slice(&verts), &p.indices);
+                (id, p.material)
             })
-            .collect();
+        });
         let white = upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] });
         let views: Vec<wgpu::TextureView> = scene.textures.iter().map(|t| upload_texture(gpu, t)).collect();
         let mut material_groups = Vec::new();
