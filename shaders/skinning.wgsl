@@ -52,16 +52,27 @@ fn influence_weight(inf: Influences, k: u32) -> f32 {
     return inf.weights1[k - 4u];
 }
 
-// Σ wᵢ Mᵢ over up to 8 influences. Weights were renormalized on import; a vertex whose
-// weights are all zero follows its node rigidly (identity).
+// Σ wᵢ Mᵢ over up to 8 influences, in influence order. Weights were renormalized on import;
+// a vertex whose weights are all zero follows its node rigidly (identity). The second set is
+// skipped when it is empty (most files: 4 influences at most), which a software rasterizer's
+// SIMD batches can branch over.
 fn lbs_matrix(inf: Influences, offset: u32) -> mat4x4<f32> {
     var m = mat4x4<f32>(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
     var total = 0.0;
-    for (var k = 0u; k < 8u; k = k + 1u) {
-        let w = influence_weight(inf, k);
+    for (var k = 0u; k < 4u; k = k + 1u) {
+        let w = inf.weights0[k];
         if (w > 0.0) {
-            m = m + palette[offset + influence_joint(inf, k)] * w;
+            m = m + palette[offset + inf.joints0[k]] * w;
             total = total + w;
+        }
+    }
+    if (any(inf.weights1 > vec4<f32>(0.0))) {
+        for (var k = 0u; k < 4u; k = k + 1u) {
+            let w = inf.weights1[k];
+            if (w > 0.0) {
+                m = m + palette[offset + inf.joints1[k]] * w;
+                total = total + w;
+            }
         }
     }
     if (total <= 0.0) {
@@ -121,9 +132,11 @@ fn quat_rotate(q: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
 // (the first of equal weights): glTF does not order weights, and a light pivot between two
 // heavy joints in different hemispheres would split them. Same rule as src/skin/dqs.rs.
 fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
+    // Influences 4..8 only when the vertex has any (as in lbs_matrix).
+    let count = select(4u, 8u, any(inf.weights1 > vec4<f32>(0.0)));
     var pivot = 8u;
     var heaviest = 0.0;
-    for (var k = 0u; k < 8u; k = k + 1u) {
+    for (var k = 0u; k < count; k = k + 1u) {
         let w = influence_weight(inf, k);
         if (w > heaviest) {
             pivot = k;
@@ -139,7 +152,7 @@ fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned
     var s2 = vec3<f32>(0.0);
     var real = vec4<f32>(0.0);
     var dual = vec4<f32>(0.0);
-    for (var k = 0u; k < 8u; k = k + 1u) {
+    for (var k = 0u; k < count; k = k + 1u) {
         let w = influence_weight(inf, k);
         if (w > 0.0) {
             let j = joint_dqs[offset + influence_joint(inf, k)];

@@ -428,3 +428,52 @@ fn split_mode_frames_each_half() {
         assert!(p.x.abs() <= 1.0 && p.y.abs() <= 1.0, "{p:?}");
     }
 }
+
+#[test]
+fn eight_influences_skin_like_the_cpu_on_the_gpu() {
+    // Vertices with 5 to 8 influences (JOINTS_1/WEIGHTS_1 in use, some of set 0 left empty)
+    // beside ones with at most 4: the shader's second set must be read when present.
+    let Some(gpu) = common::gpu() else { return };
+    let mut prim = Primitive::default();
+    let mut palette = Vec::new();
+    for j in 0..12 {
+        let a = j as f32 * 0.37;
+        let q = Quat::from_euler(glam::EulerRot::XYZ, a, 1.3 * a, -0.7 * a);
+        palette.push(Mat4::from_rotation_translation(q, Vec3::new(a.sin(), a.cos(), 0.3 * a)));
+    }
+    for v in 0..200u16 {
+        let x = v as f32 * 0.05;
+        prim.positions.push(Vec3::new(x.sin(), x * 0.1, x.cos()));
+        prim.normals.push(Vec3::new(x.sin(), 0.0, x.cos()));
+        let count = 1 + (v % 8) as usize;
+        let mut joints = [0u16; 8];
+        let mut weights = [0f32; 8];
+        for k in 0..count {
+            // Every third vertex leaves a slot of set 0 empty and fills set 1 instead.
+            let slot = if v % 3 == 0 && k == 1 { 7 } else { k };
+            joints[slot] = (v + 5 * k as u16) % 12;
+            weights[slot] = 1.0 + k as f32;
+        }
+        let sum: f32 = weights.iter().sum();
+        weights.iter_mut().for_each(|w| *w /= sum);
+        prim.joints.push(joints);
+        prim.weights.push(weights);
+    }
+    assert!(prim.weights.iter().filter(|w| w[4..].iter().any(|x| *x > 0.0)).count() > 50);
+    for skinning in [Skinning::Lbs, Skinning::Dqs] {
+        let (gp, gn) = skin_check::skin_on_gpu(&gpu, &prim, &palette, skinning);
+        let (mut cp, mut cn) = (Vec::new(), Vec::new());
+        match skinning {
+            Skinning::Lbs => skin::lbs(&prim, &palette, &mut cp, &mut cn),
+            Skinning::Dqs => {
+                let mut joints = Vec::new();
+                skin::joint_dqs(&palette, &mut joints);
+                skin::dqs(&prim, &joints, &mut cp, &mut cn);
+            }
+        }
+        let worst = gp.iter().zip(&cp).map(|(a, b)| (*a - *b).length()).fold(0.0f32, f32::max);
+        let worst_n = gn.iter().zip(&cn).map(|(a, b)| (*a - *b).length()).fold(0.0f32, f32::max);
+        eprintln!("8 influences {skinning:?}: max |gpu - cpu| = {worst:.2e} (normals {worst_n:.2e})");
+        assert!(worst < 1e-5 && worst_n < 1e-4, "{skinning:?}: GPU differs from CPU: {worst:.2e}, {worst_n:.2e}");
+    }
+}
