@@ -573,6 +573,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             Ok(())
         }
         Some(Command::Check { file, json, clip, report: report_path }) => {
+            let start = std::time::Instant::now();
             let scene = scene::import_file_with(&file, import).map_err(|e| {
                 eprintln!("sinew: {}: {e}", file.display());
                 ExitCode::from(1)
@@ -591,10 +592,13 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 ),
                 None => None,
             };
+            let imported = start.elapsed().as_secs_f64();
             let report = sinew::check::Report {
                 file: file.display().to_string(),
                 findings: sinew::check::check(&scene, sinew::check::Options { clip }),
             };
+            // RUST_LOG=info: the two stages' times (the check's speed figure is the second).
+            log::info!("import {imported:.3} s, check {:.3} s", start.elapsed().as_secs_f64() - imported);
             if json {
                 println!("{}", serde_json::to_string_pretty(&report).expect("report serializes"));
             } else {

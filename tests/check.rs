@@ -285,3 +285,17 @@ fn speed_one_million_triangles() {
     eprintln!("check of {tris} triangles, {} clip(s): {s:.3} s, {} findings", scene.clips.len(), f.len());
     assert!(tris >= 1_000_000);
 }
+
+/// Writes the generated rigs (clean and each defect) into `$SINEW_RIGS_DIR` for
+/// `scripts/check_compare.sh`, which compares two builds' `--json` on them.
+#[test]
+#[ignore]
+fn write_rigs_for_comparison() {
+    let Some(dir) = std::env::var_os("SINEW_RIGS_DIR") else { return };
+    let dir = std::path::PathBuf::from(dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("rig-clean.glb"), rig(None)).unwrap();
+    for d in Defect::ALL {
+        std::fs::write(dir.join(format!("rig-{d:?}.glb")), rig(Some(d))).unwrap();
+    }
+}

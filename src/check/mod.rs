@@ -8,12 +8,14 @@
 //!
 //! Pose-dependent checks sample every clip at [`SAMPLE_HZ`] plus its last key, with slerp.
 
+mod posed;
 pub mod report;
 pub mod rig;
 
 use std::collections::HashSet;
 
 use glam::{Mat4, Quat, Vec3};
+#[cfg(test)]
 use rayon::prelude::*;
 
 use crate::anim::pose;
@@ -48,6 +50,8 @@ const AREA_SLACK: f32 = 1e-3;
 /// while staying invisible, so growth is measured against at least this floor and a triangle
 /// below it is not reported for shrinking.
 pub const SLIVER_REL: f32 = 0.25;
+/// Poses the pose loop tests each primitive at in one go (their palettes kept together).
+const POSE_BATCH: usize = 64;
 /// Sampling rate of the pose-dependent checks (CANDY_WRAPPER_RISK, STRETCHED_TRIANGLES).
 pub const SAMPLE_HZ: f32 = 30.0;
 
@@ -99,11 +103,41 @@ pub struct Finding {
     /// The clip `time` belongs to (index into `Scene::clips`).
     #[serde(skip)]
     pub clip: Option<usize>,
+    /// The vertices a finding about vertices or triangles is about (WEIGHTS_NOT_NORMALIZED,
+    /// TOO_MANY_INFLUENCES, UNWEIGHTED_VERTEX, BIND_POSE_MISMATCH, STRETCHED_TRIANGLES), for
+    /// the viewer's highlight. Not in `--json`.
+    #[serde(skip)]
+    pub vertices: Option<Vertices>,
 }
 
 impl Finding {
     fn new(code: &'static str, severity: Severity, object: String, count: Option<usize>, message: String) -> Self {
-        Self { code, severity, object, count, message, value: None, time: None, clip: None }
+        Self { code, severity, object, count, message, value: None, time: None, clip: None, vertices: None }
+    }
+}
+
+/// Most vertices a finding keeps for the highlight (the rest are counted in
+/// [`Vertices::total`]).
+pub const MAX_HIGHLIGHT: usize = 4096;
+
+/// Vertices of one primitive that a finding is about: indices into
+/// `scene.meshes[mesh].primitives[primitive].positions` (the importer's vertices, which is
+/// what the renderer draws), at most [`MAX_HIGHLIGHT`] of them spread evenly over all
+/// `total`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Vertices {
+    pub mesh: usize,
+    pub primitive: usize,
+    pub indices: Vec<u32>,
+    pub total: usize,
+}
+
+impl Vertices {
+    /// `vs` (ascending) of primitive `primitive` of mesh `mesh`, capped.
+    pub fn capped(mesh: usize, primitive: usize, vs: &[usize]) -> Self {
+        let step = vs.len().div_ceil(MAX_HIGHLIGHT).max(1);
+        let indices = vs.iter().step_by(step).map(|&v| v as u32).collect();
+        Self { mesh, primitive, indices, total: vs.len() }
     }
 }
 
@@ -153,13 +187,24 @@ pub fn check(scene: &Scene, options: Options) -> Vec<Finding> {
         Some(_) => Vec::new(),
         None => (0..scene.clips.len()).collect(),
     };
+    // RUST_LOG=sinew::check=debug: each stage's time.
+    let mut clock = std::time::Instant::now();
+    let mut lap = |stage: &str| {
+        log::debug!("{stage}: {:.1} ms", clock.elapsed().as_secs_f64() * 1e3);
+        clock = std::time::Instant::now();
+    };
     weights(scene, &mut out);
+    lap("weights");
     unused_joints(scene, &mut out);
     joint_caps(scene, &mut out);
+    lap("joints");
     bind_pose(scene, &mut out);
+    lap("bind pose");
     scales(scene, &clips, &mut out);
     hemisphere(scene, &clips, &mut out);
+    lap("keys");
     posed(scene, &clips, &mut out);
+    lap("posed");
     note_shifted_indices(scene, &mut out);
     out.sort_by_key(|f| f.severity);
     out
@@ -242,7 +287,7 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
             if let Some(&worst) =
                 off.iter().max_by(|&&a, &&b| (p.weight_sums[a] - 1.0).abs().total_cmp(&(p.weight_sums[b] - 1.0).abs()))
             {
-                out.push(Finding::new(
+                let mut f = Finding::new(
                     WEIGHTS_NOT_NORMALIZED,
                     Severity::Warning,
                     object.clone(),
@@ -254,12 +299,14 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                         file_vertex(p, worst),
                         p.weight_sums[worst]
                     ),
-                ));
+                );
+                f.vertices = Some(Vertices::capped(m, pi, &off));
+                out.push(f);
             }
             let many: Vec<usize> = (0..all).filter(|&v| influences(p, v).count() > MAX_INFLUENCES).collect();
             if let Some(&first) = many.first() {
                 let most = many.iter().map(|&v| influences(p, v).count()).max().unwrap_or(0);
-                out.push(Finding::new(
+                let mut f = Finding::new(
                     TOO_MANY_INFLUENCES,
                     Severity::Warning,
                     object.clone(),
@@ -270,11 +317,13 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                         file_count(p, many.iter().copied()),
                         file_vertex(p, first)
                     ),
-                ));
+                );
+                f.vertices = Some(Vertices::capped(m, pi, &many));
+                out.push(f);
             }
             let none: Vec<usize> = (0..all).filter(|&v| influences(p, v).next().is_none()).collect();
             if let Some(&first) = none.first() {
-                out.push(Finding::new(
+                let mut f = Finding::new(
                     UNWEIGHTED_VERTEX,
                     Severity::Error,
                     object,
@@ -285,7 +334,9 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                         file_count(p, none.iter().copied()),
                         file_vertex(p, first)
                     ),
-                ));
+                );
+                f.vertices = Some(Vertices::capped(m, pi, &none));
+                out.push(f);
             }
         }
     }
@@ -355,7 +406,9 @@ fn joint_caps(scene: &Scene, out: &mut Vec<Finding>) {
     }
 }
 
-/// Positions of `p` skinned with `palette` (LBS; unweighted vertices stay put).
+/// Positions of `p` skinned with `palette` (LBS; unweighted vertices stay put): the plain
+/// loop the pose loop's kernels are tested against.
+#[cfg(test)]
 fn skin_positions(p: &Primitive, palette: &[Mat4], out: &mut Vec<Vec3>) {
     out.resize(p.positions.len(), Vec3::ZERO);
     out.par_iter_mut().enumerate().with_min_len(4096).for_each(|(v, o)| {
@@ -373,12 +426,13 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
     let mut globals = Vec::new();
     pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
     let mut palette = Vec::new();
-    // Worst per skin: (offset, worst joint, vertices beyond epsilon, mismatched joints, mesh).
-    type Worst = (f32, usize, usize, HashSet<usize>, usize);
+    // Worst per skin: (offset, worst joint, vertices beyond epsilon, mismatched joints, mesh,
+    // and those vertices of the primitive).
+    type Worst = (f32, usize, usize, HashSet<usize>, usize, Vertices);
     let mut worst: Vec<Option<Worst>> = vec![None; scene.skins.len()];
     for (node, m, s) in skinned_nodes(scene) {
         pose::joint_palette(scene, s, node, &globals, &mut palette);
-        for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
+        for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
             let mut bounds = crate::scene::Aabb::EMPTY;
             p.positions.iter().for_each(|&v| bounds.extend(v));
             let eps = (BIND_EPSILON_REL * bounds.diagonal()).max(1e-6);
@@ -406,12 +460,13 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
                 }
             }
             if !beyond.is_empty() && worst[s].as_ref().is_none_or(|w| max > w.0) {
-                worst[s] = Some((max, max_joint, file_count(p, beyond.into_iter()), joints, m));
+                let highlight = Vertices::capped(m, pi, &beyond);
+                worst[s] = Some((max, max_joint, file_count(p, beyond.into_iter()), joints, m, highlight));
             }
         }
     }
     for (s, w) in worst.into_iter().enumerate() {
-        let Some((offset, j, beyond, joints, m)) = w else { continue };
+        let Some((offset, j, beyond, joints, m, highlight)) = w else { continue };
         let skin = &scene.skins[s];
         let n = skin.joints[j];
         let mut f = Finding::new(
@@ -429,6 +484,7 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
             ),
         );
         f.value = Some(offset);
+        f.vertices = Some(highlight);
         out.push(f);
     }
 }
@@ -566,6 +622,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
     if clips.is_empty() {
         return;
     }
+    let started = std::time::Instant::now();
     let nodes = skinned_nodes(scene);
     let rest_local = pose::rest_pose(scene);
     let mut local = rest_local.clone();
@@ -579,10 +636,22 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
         let mut shared = HashSet::new();
         for &(_, m, _) in nodes.iter().filter(|x| x.2 == s) {
             for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
+                // Neighbouring vertices mostly share their joints: each vertex's set is
+                // compared with the last one's before any pair goes into the set.
+                let mut last = ([0usize; 8], usize::MAX);
                 for v in 0..p.positions.len() {
-                    let inf: Vec<usize> = influences(p, v).map(|x| x.0).collect();
-                    for &a in &inf {
-                        for &b in &inf {
+                    let mut inf = [0usize; 8];
+                    let mut n = 0;
+                    for (j, _) in influences(p, v) {
+                        inf[n] = j;
+                        n += 1;
+                    }
+                    if n < 2 || (n == last.1 && inf[..n] == last.0[..n]) {
+                        continue;
+                    }
+                    last = (inf, n);
+                    for &a in &inf[..n] {
+                        for &b in &inf[..n] {
                             if a < b {
                                 shared.insert((a, b));
                             }
@@ -615,6 +684,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
         }
     }
 
+    log::debug!("posed: joint pairs {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
     // Stretched triangles: rest areas per (mesh node, primitive).
     let mut globals = Vec::new();
     pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
@@ -622,12 +692,15 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
     let mut buf = Vec::new();
     let mut rest_areas: Vec<Vec<f32>> = Vec::new();
     let mut prims = Vec::new();
+    let mut packed = Vec::new();
     for &(node, m, s) in &nodes {
         pose::joint_palette(scene, s, node, &globals, &mut palette);
         for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
-            skin_positions(p, &palette, &mut buf);
-            rest_areas.push(areas(&buf, &p.indices));
+            let pk = posed::Packed::new(p);
+            pk.skin_all(p, &palette, &mut buf);
+            rest_areas.push(posed::areas(&buf, &p.indices));
             prims.push((node, m, s, pi));
+            packed.push(pk);
         }
     }
     let tiny_area: Vec<f32> = rest_areas
@@ -644,14 +717,22 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
     // (factor, clip, time, triangle, area ratio)
     type Stretch = (f32, usize, f32, usize, f32);
     let mut worst_stretch: Vec<Option<Stretch>> = vec![None; prims.len()];
+    log::debug!("posed: rest areas {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
     // Per (clip, pair): the largest twist and its time.
     let mut worst_twist: Vec<Vec<(f32, f32)>> = vec![vec![(0.0, 0.0); pairs.len()]; scene.clips.len()];
 
-    for &c in clips {
-        let mut ctx = SampleContext::new(&scene.clips[c]);
-        for t in sample_times(scene.clips[c].duration) {
+    // Every pose of every clip, in batches: sample the batch's poses (twists measured on the
+    // way) and build their palettes, then test each primitive at all of them at once.
+    let poses: Vec<(usize, f32)> =
+        clips.iter().flat_map(|&c| sample_times(scene.clips[c].duration).into_iter().map(move |t| (c, t))).collect();
+    let limit = AREA_FACTOR * (1.0 + AREA_SLACK);
+    let mut ctx: Vec<SampleContext> = scene.clips.iter().map(SampleContext::new).collect();
+    let mut batch_palettes: Vec<Vec<Mat4>> = vec![Vec::new(); prims.len()];
+    for batch in poses.chunks(POSE_BATCH) {
+        batch_palettes.iter_mut().for_each(Vec::clear);
+        for &(c, t) in batch {
             local.copy_from_slice(&rest_local);
-            sample::sample_clip(&scene.clips[c], t, &mut ctx, RotationBlend::Slerp, &mut local);
+            sample::sample_clip(&scene.clips[c], t, &mut ctx[c], RotationBlend::Slerp, &mut local);
             pose::global_matrices(scene, &local, &mut posed_globals);
             for (k, &(s, j, p, axis)) in pairs.iter().enumerate() {
                 let skin = &scene.skins[s];
@@ -663,35 +744,24 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                     worst_twist[c][k] = (a, t);
                 }
             }
-            for (k, &(node, m, s, pi)) in prims.iter().enumerate() {
-                let p = &scene.meshes[m].primitives[pi];
+            for (k, &(node, _, s, _)) in prims.iter().enumerate() {
                 pose::joint_palette(scene, s, node, &posed_globals, &mut palette);
-                skin_positions(p, &palette, &mut buf);
-                let rest = &rest_areas[k];
-                let tiny = tiny_area[k];
-                let pos = &buf;
-                // (factor, triangle, ratio) of the worst triangle of this pose.
-                let worst = p
-                    .indices
-                    .par_chunks_exact(3)
-                    .zip(rest.par_iter())
-                    .zip(stretched[k].par_iter_mut())
-                    .enumerate()
-                    .with_min_len(4096)
-                    .filter_map(|(tri, ((ix, &a0), flag))| {
-                        let a1 = area(pos, ix);
-                        let r = a1 / a0.max(tiny);
-                        if r < 1.0 && a0 < tiny {
-                            return None;
-                        }
-                        let factor = if r > 1.0 { r } else { 1.0 / r.max(1e-9) };
-                        (factor > AREA_FACTOR * (1.0 + AREA_SLACK) && factor.is_finite()).then(|| {
-                            *flag = true;
-                            (factor, tri, r)
-                        })
-                    })
-                    .max_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)));
-                if let Some((factor, tri, r)) = worst
+                batch_palettes[k].extend_from_slice(&palette);
+            }
+        }
+        for (k, &(_, m, s, pi)) in prims.iter().enumerate() {
+            let test = posed::Stretch {
+                p: &scene.meshes[m].primitives[pi],
+                packed: &packed[k],
+                rest: &rest_areas[k],
+                tiny: tiny_area[k],
+                limit,
+            };
+            // What `joint_palette` makes per pose.
+            let joints = scene.skins[s].joints.len().min(scene.skins[s].inverse_bind.len());
+            let worst = test.batch(&batch_palettes[k], joints, batch.len(), &mut stretched[k]);
+            for (&(c, t), w) in batch.iter().zip(worst) {
+                if let Some((factor, tri, r)) = w
                     && worst_stretch[k].is_none_or(|w| factor > w.0)
                 {
                     worst_stretch[k] = Some((factor, c, t, tri, r));
@@ -744,17 +814,32 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             ),
         );
         (f.value, f.time, f.clip) = (Some(factor), Some(t), Some(c));
+        // The corners of the stretched triangles.
+        let p = &scene.meshes[m].primitives[pi];
+        let mut corner = vec![false; p.positions.len()];
+        for (ix, _) in p.indices.chunks_exact(3).zip(&stretched[k]).filter(|(_, s)| **s) {
+            for &i in ix {
+                if let Some(c) = corner.get_mut(i as usize) {
+                    *c = true;
+                }
+            }
+        }
+        let vs: Vec<usize> = (0..corner.len()).filter(|&v| corner[v]).collect();
+        f.vertices = Some(Vertices::capped(m, pi, &vs));
         out.push(f);
     }
 }
 
-/// Area of triangle `t` (three indices; out of range reads the origin, never panics).
+/// Area of triangle `t` (three indices; out of range reads the origin, never panics): the
+/// plain form of the pose loop's area test.
+#[cfg(test)]
 fn area(positions: &[Vec3], t: &[u32]) -> f32 {
     let [a, b, c] = [t[0], t[1], t[2]].map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
     0.5 * (b - a).cross(c - a).length()
 }
 
 /// Triangle areas of `positions` indexed by `indices`.
+#[cfg(test)]
 fn areas(positions: &[Vec3], indices: &[u32]) -> Vec<f32> {
     indices.par_chunks_exact(3).with_min_len(4096).map(|t| area(positions, t)).collect()
 }

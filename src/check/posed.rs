@@ -1,0 +1,349 @@
+//! The pose loop's kernels: a primitive's influences packed for skinning it at many poses,
+//! LBS of every vertex into a reused buffer, and the per-triangle area test of
+//! STRETCHED_TRIANGLES with a squared-area pre-test, both in vertex or triangle chunks on
+//! every core.
+//!
+//! Exactness: the blended matrix is summed in the order [`super::influences`] gives (slot
+//! order, weights above zero), with the same glam operations the plain loop used, so every
+//! skinned position is the same float; the pre-test only skips triangles it proves cannot
+//! pass the area test (see [`Stretch::test`]), and the rest take the plain test.
+
+use glam::{Mat4, Vec3A};
+use rayon::prelude::*;
+
+use crate::scene::Primitive;
+
+/// Vertices per parallel skinning chunk.
+const VERTEX_CHUNK: usize = 16 * 1024;
+/// Triangles per parallel area chunk.
+const TRIANGLE_CHUNK: usize = 16 * 1024;
+
+/// Influences of a primitive packed for the pose loop: vertex `v`'s are
+/// `start[v]..start[v + 1]` of `joint` and `weight`, those with weight above zero, in slot
+/// order.
+pub(super) struct Packed {
+    start: Vec<u32>,
+    joint: Vec<u32>,
+    weight: Vec<f32>,
+}
+
+impl Packed {
+    pub(super) fn new(p: &Primitive) -> Self {
+        let n = p.positions.len();
+        let mut start = Vec::with_capacity(n + 1);
+        let (mut joint, mut weight) = (Vec::with_capacity(n * 2), Vec::with_capacity(n * 2));
+        start.push(0);
+        for v in 0..n {
+            for (j, w) in super::influences(p, v) {
+                joint.push(j as u32);
+                weight.push(w);
+            }
+            start.push(joint.len() as u32);
+        }
+        Self { start, joint, weight }
+    }
+
+    /// LBS of vertex `v` at `pos` with `palette` (joints past it act as the identity);
+    /// unweighted vertices stay put.
+    #[inline(always)]
+    fn skin(&self, palette: &[Mat4], v: usize, pos: glam::Vec3) -> Vec3A {
+        let (a, b) = (self.start[v] as usize, self.start[v + 1] as usize);
+        let get = |k: usize| palette.get(self.joint[k] as usize).copied().unwrap_or(Mat4::IDENTITY);
+        match b - a {
+            0 => pos.into(),
+            // One full influence: `0 + M·1` is M (up to the sign of zeros), so skip the sum.
+            1 if self.weight[a] == 1.0 => get(a).transform_point3a(pos.into()),
+            _ => {
+                let mut m = Mat4::ZERO;
+                for k in a..b {
+                    m += get(k) * self.weight[k];
+                }
+                m.transform_point3a(pos.into())
+            }
+        }
+    }
+
+    /// Every vertex of `p` skinned with `palette` into `out` (resized, not reallocated once
+    /// grown).
+    pub(super) fn skin_all(&self, p: &Primitive, palette: &[Mat4], out: &mut Vec<Vec3A>) {
+        out.resize(p.positions.len(), Vec3A::ZERO);
+        out.par_chunks_mut(VERTEX_CHUNK).enumerate().for_each(|(c, chunk)| {
+            let base = c * VERTEX_CHUNK;
+            for (i, o) in chunk.iter_mut().enumerate() {
+                let v = base + i;
+                *o = self.skin(palette, v, p.positions[v]);
+            }
+        });
+    }
+}
+
+/// The cross product `(b − a) × (c − a)` of triangle `t` (twice its area as a vector) with
+/// vertex `i` at `positions[i − base]`; indices outside read the origin, never panic.
+#[inline(always)]
+fn cross(positions: &[Vec3A], base: u32, t: &[u32]) -> Vec3A {
+    let get = |i: u32| positions.get(i.wrapping_sub(base) as usize).copied().unwrap_or(Vec3A::ZERO);
+    let (a, b, c) = (get(t[0]), get(t[1]), get(t[2]));
+    (b - a).cross(c - a)
+}
+
+/// Area of triangle `t` (three indices), as the plain loop computed it.
+#[inline(always)]
+pub(super) fn area(positions: &[Vec3A], t: &[u32]) -> f32 {
+    0.5 * cross(positions, 0, t).length()
+}
+
+/// Triangle areas of `positions` indexed by `indices`.
+pub(super) fn areas(positions: &[Vec3A], indices: &[u32]) -> Vec<f32> {
+    indices.par_chunks_exact(3).with_min_len(4096).map(|t| area(positions, t)).collect()
+}
+
+/// The worst stretched triangle of a pose: (factor, triangle, area ratio).
+pub(super) type Worst = (f32, usize, f32);
+
+/// The larger factor, the first triangle of equal ones.
+fn better(a: Worst, b: Worst) -> Worst {
+    if b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).is_gt() { b } else { a }
+}
+
+/// The STRETCHED_TRIANGLES test of one primitive against its rest areas, at many poses.
+pub(super) struct Stretch<'a> {
+    pub p: &'a Primitive,
+    pub packed: &'a Packed,
+    pub rest: &'a [f32],
+    /// The sliver floor ([`super::SLIVER_REL`] of the median rest area).
+    pub tiny: f32,
+    /// Factor beyond which a triangle is stretched (with its float slack).
+    pub limit: f32,
+}
+
+/// Relative margin of the pre-test: far above the few float roundings between the squared
+/// and the plain test (~1e-6), far below anything that matters.
+const PRETEST_MARGIN: f32 = 1e-4;
+
+/// Triangles per chunk of the chunked pose loop.
+const LOCAL_TRIANGLES: usize = 4096;
+
+impl Stretch<'_> {
+    /// `(factor, area ratio)` when triangle `ix` (rest area `a0`) is stretched in `pos`
+    /// (vertex `i` at `pos[i − base]`): the area grows or shrinks by more than `limit`,
+    /// growth measured against at least `tiny` and slivers below it never reported for
+    /// shrinking.
+    ///
+    /// The pre-test compares the squared cross product `l²` (area = ½·√l²) with the squared
+    /// bounds `(2·d·k)²` and `(2·d/k)²`, `d = max(a0, tiny)`, `k = limit·(1 − 1e-4)`: a
+    /// triangle inside both is at most `k·(1 + few ulp) < limit` times `d` and at least
+    /// `1/limit` of it, so the plain test would reject it too. NaN and infinite `l²` fail
+    /// the pre-test and take the plain one; so does any `d` outside 1e-15..1e15, where the
+    /// squares could leave the normal float range.
+    #[inline(always)]
+    fn test(&self, pos: &[Vec3A], base: u32, ix: &[u32], a0: f32) -> Option<(f32, f32)> {
+        let c = cross(pos, base, ix);
+        let l2 = c.length_squared();
+        let tiny = self.tiny;
+        let d = a0.max(tiny);
+        if d > 1e-15 && d < 1e15 {
+            let k = self.limit * (1.0 - PRETEST_MARGIN);
+            let (hi, lo) = (2.0 * d * k, 2.0 * d / k);
+            if l2 <= hi * hi && (a0 < tiny || l2 >= lo * lo) {
+                return None;
+            }
+        }
+        // The plain test.
+        let a1 = 0.5 * c.length();
+        let r = a1 / d;
+        if r < 1.0 && a0 < tiny {
+            return None;
+        }
+        let factor = if r > 1.0 { r } else { 1.0 / r.max(1e-9) };
+        (factor > self.limit && factor.is_finite()).then_some((factor, r))
+    }
+
+    /// Tests triangles `first..` (`ix`, `rest`, `flags` theirs) in `pos`, flagging the
+    /// stretched ones; the worst.
+    #[inline(always)]
+    fn triangles(&self, pos: &[Vec3A], base: u32, first: usize, ix: &[u32], flags: &mut [bool]) -> Option<Worst> {
+        let rest = &self.rest[first..first + flags.len()];
+        let mut worst: Option<Worst> = None;
+        for (i, (t, (&a0, flag))) in ix.chunks_exact(3).zip(rest.iter().zip(flags.iter_mut())).enumerate() {
+            if let Some((factor, r)) = self.test(pos, base, t, a0) {
+                *flag = true;
+                let hit = (factor, first + i, r);
+                worst = Some(worst.map_or(hit, |w| better(w, hit)));
+            }
+        }
+        worst
+    }
+
+    /// The vertex range `lo..hi` each chunk of [`LOCAL_TRIANGLES`] triangles uses (indices
+    /// past the vertices left out), when the mesh is local enough for the chunked loop: the
+    /// ranges add up to at most twice the vertices.
+    fn chunk_ranges(&self) -> Option<Vec<(u32, u32)>> {
+        let n = self.p.positions.len() as u32;
+        let tris = self.rest.len();
+        let ranges: Vec<(u32, u32)> = self.p.indices[..tris * 3]
+            .chunks(LOCAL_TRIANGLES * 3)
+            .map(|ix| {
+                let (lo, hi) =
+                    ix.iter().filter(|&&i| i < n).fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i + 1)));
+                (lo.min(hi), hi)
+            })
+            .collect();
+        let used: u64 = ranges.iter().map(|&(lo, hi)| (hi - lo) as u64).sum();
+        (used <= 2 * n as u64).then_some(ranges)
+    }
+
+    /// The test at `poses` poses — pose `b` skins with `palettes[b·joints..][..joints]`
+    /// (joints past it act as the identity) — flagging stretched triangles in `flags`; each
+    /// pose's worst.
+    ///
+    /// Local meshes (most: see [`Self::chunk_ranges`]) run chunk by chunk, every pose of the
+    /// batch while the chunk's indices, rest areas and vertices stay in cache; others skin the
+    /// whole primitive per pose.
+    pub(super) fn batch(
+        &self,
+        palettes: &[Mat4],
+        joints: usize,
+        poses: usize,
+        flags: &mut [bool],
+    ) -> Vec<Option<Worst>> {
+        let palette = |b: usize| &palettes[b * joints..(b + 1) * joints];
+        let (p, tris) = (self.p, self.rest.len());
+        let indices = &p.indices[..tris * 3];
+        let Some(ranges) = self.chunk_ranges() else {
+            return self.batch_whole(palettes, joints, poses, flags);
+        };
+        let per_chunk: Vec<Vec<Option<Worst>>> = indices
+            .par_chunks(LOCAL_TRIANGLES * 3)
+            .zip(flags.par_chunks_mut(LOCAL_TRIANGLES))
+            .zip(ranges.par_iter())
+            .enumerate()
+            .map(|(c, ((ix, flags), &(lo, hi)))| {
+                let mut local = vec![Vec3A::ZERO; (hi - lo) as usize];
+                (0..poses)
+                    .map(|b| {
+                        let pal = palette(b);
+                        for (o, v) in local.iter_mut().zip(lo as usize..hi as usize) {
+                            *o = self.packed.skin(pal, v, p.positions[v]);
+                        }
+                        self.triangles(&local, lo, c * LOCAL_TRIANGLES, ix, flags)
+                    })
+                    .collect()
+            })
+            .collect();
+        (0..poses).map(|b| per_chunk.iter().filter_map(|w| w[b]).reduce(better)).collect()
+    }
+
+    /// [`Self::batch`] for any mesh: the whole primitive skinned per pose, then its
+    /// triangles tested, each step on every core.
+    fn batch_whole(&self, palettes: &[Mat4], joints: usize, poses: usize, flags: &mut [bool]) -> Vec<Option<Worst>> {
+        let (p, tris) = (self.p, self.rest.len());
+        let indices = &p.indices[..tris * 3];
+        let mut buf = Vec::new();
+        (0..poses)
+            .map(|b| {
+                self.packed.skin_all(p, &palettes[b * joints..(b + 1) * joints], &mut buf);
+                let buf = &buf;
+                indices
+                    .par_chunks(TRIANGLE_CHUNK * 3)
+                    .zip(flags.par_chunks_mut(TRIANGLE_CHUNK))
+                    .enumerate()
+                    .filter_map(|(c, (ix, flags))| self.triangles(buf, 0, c * TRIANGLE_CHUNK, ix, flags))
+                    .reduce_with(better)
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::{Quat, Vec3};
+
+    use super::*;
+    use crate::check::rig::{Defect, rig};
+
+    /// The old pose loop's per-triangle test, verbatim: the reference.
+    fn plain(pos: &[Vec3], ix: &[u32], a0: f32, tiny: f32, limit: f32) -> Option<(f32, f32)> {
+        let a1 = super::super::area(pos, ix);
+        let r = a1 / a0.max(tiny);
+        if r < 1.0 && a0 < tiny {
+            return None;
+        }
+        let factor = if r > 1.0 { r } else { 1.0 / r.max(1e-9) };
+        (factor > limit && factor.is_finite()).then_some((factor, r))
+    }
+
+    /// Packed skinning gives the plain loop's positions, and the pre-tested area test its
+    /// verdicts, on every generated rig under random palettes (scaled, squashed, rotated
+    /// joints, so triangles cross the limit both ways).
+    #[test]
+    fn kernels_match_the_plain_loop() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let mut files: Vec<Vec<u8>> = Defect::ALL.iter().map(|&d| rig(Some(d))).collect();
+        files.push(rig(None));
+        files.push(crate::assets::tentacle_with(30, 24));
+        let (mut flagged, mut total) = (0, 0);
+        for bytes in files {
+            let scene = crate::scene::import_slice(&bytes, "rig.glb", None).unwrap();
+            for p in scene.meshes.iter().flat_map(|m| &m.primitives).filter(|p| p.is_skinned()) {
+                let pk = Packed::new(p);
+                let joints = p.joints.iter().flatten().map(|&j| j as usize + 1).max().unwrap_or(1);
+                let rest = super::super::areas(&p.positions, &p.indices);
+                let tiny = 0.25 * rest.iter().copied().fold(0.0, f32::max);
+                for _ in 0..8 {
+                    // Joint 0 may be left out of the palette: joints past it are the identity.
+                    let palette: Vec<Mat4> = (0..joints - (rnd() < 0.3) as usize)
+                        .map(|_| {
+                            let s = Vec3::new(0.2 + 3.0 * rnd(), 0.2 + 3.0 * rnd(), 0.2 + 3.0 * rnd());
+                            let q = Quat::from_euler(glam::EulerRot::XYZ, 6.0 * rnd(), 6.0 * rnd(), 6.0 * rnd());
+                            Mat4::from_scale_rotation_translation(s, q, Vec3::new(rnd(), rnd(), rnd()))
+                        })
+                        .collect();
+                    let mut want = Vec::new();
+                    super::super::skin_positions(p, &palette, &mut want);
+                    let mut got = Vec::new();
+                    pk.skin_all(p, &palette, &mut got);
+                    for (a, b) in want.iter().zip(&got) {
+                        assert_eq!(*a, Vec3::from(*b));
+                    }
+                    let limit = 4.0 * (1.0 + 1e-3);
+                    let test = Stretch { p, packed: &pk, rest: &rest, tiny, limit };
+                    let mut want_worst: Option<Worst> = None;
+                    let mut want_flags = vec![false; rest.len()];
+                    for (t, ix) in p.indices.chunks_exact(3).enumerate() {
+                        let verdict = plain(&want, ix, rest[t], tiny, limit);
+                        assert_eq!(verdict, test.test(&got, 0, ix, rest[t]), "triangle {t}");
+                        want_flags[t] = verdict.is_some();
+                        if let Some((f, r)) = verdict
+                            && want_worst.is_none_or(|w| f > w.0)
+                        {
+                            want_worst = Some((f, t, r));
+                        }
+                        flagged += verdict.is_some() as usize;
+                        total += 1;
+                    }
+                    // The batch, chunked (these meshes are local) and whole, gives the same.
+                    let batch: Vec<Mat4> = palette.iter().chain(&palette).copied().collect();
+                    for chunked in [true, false] {
+                        let mut flags = vec![false; rest.len()];
+                        let worst = if chunked {
+                            assert!(test.chunk_ranges().is_some());
+                            test.batch(&batch, palette.len(), 2, &mut flags)
+                        } else {
+                            test.batch_whole(&batch, palette.len(), 2, &mut flags)
+                        };
+                        assert_eq!(worst, vec![want_worst; 2]);
+                        assert_eq!(flags, want_flags);
+                    }
+                }
+            }
+        }
+        // Both verdicts occur often enough to mean something.
+        assert!(flagged > total / 20 && flagged < total * 19 / 20, "{flagged} of {total} stretched");
+    }
+}
