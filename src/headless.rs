@@ -28,6 +28,8 @@ pub struct RenderOptions {
     pub skeleton: bool,
     /// The skeleton as 1-pixel lines (what it was) instead of outlined solids.
     pub thin_skeleton: bool,
+    /// Vertices to highlight (a rig-check finding's), drawn as dots over everything.
+    pub highlight: Option<crate::check::Vertices>,
 }
 
 impl Default for RenderOptions {
@@ -44,6 +46,7 @@ impl Default for RenderOptions {
             weight_joint: None,
             skeleton: false,
             thin_skeleton: false,
+            highlight: None,
         }
     }
 }
@@ -99,6 +102,20 @@ pub fn render_with_camera(
             crate::skeleton::skeleton_solids(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
             renderer.push_overlay_solids(gpu, &mut items, &overlay);
         }
+    }
+    if let Some(vertices) = &opts.highlight {
+        let (mut points, mut dots) = (Vec::new(), Vec::new());
+        crate::highlight::points(
+            &model.scene,
+            &model.globals,
+            &model.morph,
+            vertices,
+            opts.skinning,
+            opts.dqs_blend,
+            &mut points,
+        );
+        crate::highlight::dots(&points, camera, opts.height as f32, &mut dots);
+        renderer.push_highlight(gpu, &mut items, &dots);
     }
     render_items(gpu, renderer, camera, &items, opts.skinning, (opts.width, opts.height))
 }

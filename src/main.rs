@@ -71,6 +71,13 @@ enum Command {
         /// Draw the skeleton overlay.
         #[arg(long)]
         skeleton: bool,
+        /// Highlight the vertices of the first rig-check finding with this code (as
+        /// `sinew check` lists them; e.g. UNWEIGHTED_VERTEX).
+        #[arg(long, conflicts_with = "highlight_finding")]
+        highlight: Option<String>,
+        /// Highlight the vertices of rig-check finding N (0 = the first `sinew check` lists).
+        #[arg(long)]
+        highlight_finding: Option<usize>,
     },
     /// Write the posed model in world space as PLY or OBJ (by the --out extension).
     Export {
@@ -401,6 +408,35 @@ fn parse_distance(s: &str) -> Result<f32, String> {
     Ok(d)
 }
 
+/// `sinew render --highlight CODE | --highlight-finding N`: that rig-check finding's vertices.
+fn highlighted(
+    model: &Model,
+    code: Option<&str>,
+    index: Option<usize>,
+) -> Result<Option<sinew::check::Vertices>, ExitCode> {
+    if code.is_none() && index.is_none() {
+        return Ok(None);
+    }
+    let findings = sinew::check::check(&model.scene, sinew::check::Options::default());
+    let found = match (code, index) {
+        (Some(c), _) => findings.iter().find(|f| f.code.eq_ignore_ascii_case(c)),
+        (None, Some(i)) => findings.get(i),
+        (None, None) => None,
+    };
+    let Some(f) = found else {
+        let what = code.map_or_else(|| format!("finding {}", index.unwrap_or(0)), |c| format!("{c} finding"));
+        eprintln!("sinew: no {what} in {} ({} findings: see `sinew check`)", model.scene.name, findings.len());
+        return Err(ExitCode::from(2));
+    };
+    match &f.vertices {
+        Some(v) => Ok(Some(v.clone())),
+        None => {
+            eprintln!("sinew: {} {} is not about vertices: nothing to highlight", f.code, f.object);
+            Err(ExitCode::from(2))
+        }
+    }
+}
+
 /// Most pictures a check report renders (the first findings with a worst time).
 const REPORT_PICTURES: usize = 4;
 
@@ -510,12 +546,15 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             dqs_blend,
             weights,
             skeleton,
+            highlight,
+            highlight_finding,
         }) => {
             let mut model = load(&file, import)?;
             apply_pose(&mut model, &pose)?;
             for w in &model.scene.warnings {
                 eprintln!("sinew: warning: {w}");
             }
+            let highlight = highlighted(&model, highlight.as_deref(), highlight_finding)?;
             let opts = RenderOptions {
                 width: size.0,
                 height: size.1,
@@ -538,6 +577,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 },
                 skeleton,
                 thin_skeleton: false,
+                highlight,
             };
             headless::render_to_png(&model, &opts, &out).map_err(|e| {
                 eprintln!("sinew: {e}");

@@ -302,6 +302,8 @@ pub struct Renderer {
     grid: Option<MeshId>,
     overlay: MeshId,
     overlay_solids: MeshId,
+    /// The vertex highlight's dots (solids, on top of the skeleton).
+    overlay_highlight: MeshId,
     targets: Option<Targets>,
     // Scratch kept between frames so a frame does not allocate.
     items: Vec<DrawItem>,
@@ -355,6 +357,7 @@ impl Renderer {
         let mut store = MeshStore::default();
         let overlay = store.add_dynamic(VertexFormat::Lines);
         let overlay_solids = store.add_dynamic(VertexFormat::Solids);
+        let overlay_highlight = store.add_dynamic(VertexFormat::Solids);
         let white_group = mesh.white_group(gpu);
         Self {
             color_format,
@@ -383,6 +386,7 @@ impl Renderer {
             grid: None,
             overlay,
             overlay_solids,
+            overlay_highlight,
             targets: None,
             items: Vec::new(),
             draws: Vec::new(),
@@ -583,12 +587,22 @@ impl Renderer {
     /// Uploads `triangles` (three vertices each) as this frame's solid overlay and adds it,
     /// over everything, in the order given (so outlines drawn first stay behind fills).
     pub fn push_overlay_solids(&mut self, gpu: &Gpu, frame: &mut FrameItems, triangles: &[LineVertex]) {
+        self.push_solids(gpu, frame, self.overlay_solids, triangles);
+    }
+
+    /// Uploads `triangles` as this frame's vertex highlight (see [`crate::highlight`]) and
+    /// adds it over everything; push it after the skeleton so the dots stay in front.
+    pub fn push_highlight(&mut self, gpu: &Gpu, frame: &mut FrameItems, triangles: &[LineVertex]) {
+        self.push_solids(gpu, frame, self.overlay_highlight, triangles);
+    }
+
+    fn push_solids(&mut self, gpu: &Gpu, frame: &mut FrameItems, mesh: MeshId, triangles: &[LineVertex]) {
         if triangles.is_empty() {
             return;
         }
-        self.store.write(&gpu.device, &gpu.queue, self.overlay_solids, bytemuck::cast_slice(triangles), &[]);
+        self.store.write(&gpu.device, &gpu.queue, mesh, bytemuck::cast_slice(triangles), &[]);
         frame.items.push(DrawItem {
-            mesh: self.overlay_solids,
+            mesh,
             transform: Mat4::IDENTITY,
             material: Material { on_top: true, ..Material::default() },
             skin: None,
