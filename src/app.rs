@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
@@ -65,6 +65,12 @@ struct App {
     markers: Vec<JointMarker>,
     hovered: Option<usize>,
     overlay: Vec<LineVertex>,
+    /// The selected rig-check finding's vertices this frame (world) and their dots.
+    highlight_points: Vec<Vec3>,
+    highlight_dots: Vec<LineVertex>,
+    /// The Rig check rectangles last logged (SINEW_LOG_WIDGETS=1), and the highlight's size.
+    logged_rig_rects: Vec<(Option<usize>, egui::Rect)>,
+    logged_highlight: usize,
     /// Where the left button went down, to tell a click from a drag.
     press: Option<Vec2>,
     /// Whether the last frame was split, to reframe when a view's width halves or doubles.
@@ -202,6 +208,10 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         markers: Vec::new(),
         hovered: None,
         overlay: Vec::new(),
+        highlight_points: Vec::new(),
+        highlight_dots: Vec::new(),
+        logged_rig_rects: Vec::new(),
+        logged_highlight: 0,
         press: None,
         was_split: false,
         metaballs: Metaballs::default(),
@@ -664,6 +674,15 @@ impl App {
         let [x0, y0, vw, vh] = rect_px(ui_free, out.pixels_per_point);
         let (x0, y0) = (x0.clamp(0.0, w - 1.0), y0.clamp(0.0, h - 1.0));
         let view_rect = [x0, y0, vw.clamp(1.0, w - x0), vh.clamp(1.0, h - y0)];
+        if self.log_state && self.panel.rig_rects != self.logged_rig_rects {
+            // Physical pixels, for scripts/window_rig.sh.
+            self.logged_rig_rects.clone_from(&self.panel.rig_rects);
+            for (what, r) in &self.panel.rig_rects {
+                let [x, y, w, h] = rect_px(*r, out.pixels_per_point);
+                let name = what.map_or_else(|| "rig-header".to_string(), |i| format!("rig-finding-{i}"));
+                eprintln!("sinew: widget {name} {x:.0} {y:.0} {w:.0} {h:.0}");
+            }
+        }
         if self.log_state && view_rect != self.view_rect {
             let [x, y, w, h] = view_rect;
             eprintln!("sinew: view {x} {y} {w} {h}");
@@ -796,6 +815,29 @@ impl App {
             g.renderer.push_grid(items);
         }
         g.renderer.push_overlay_solids(&g.gpu, items, &self.overlay);
+        // The clicked finding's vertices, skinned at this frame's pose, over everything.
+        let selected = self.panel.rig_selected.and_then(|i| self.panel.rig_findings.get(i));
+        match selected.and_then(|f| f.vertices.as_ref()).filter(|_| mode.shows_character()) {
+            Some(v) => {
+                crate::highlight::points(
+                    &self.model.scene,
+                    &self.model.globals,
+                    &self.model.morph,
+                    v,
+                    self.panel.skinning,
+                    self.panel.dqs_blend,
+                    &mut self.highlight_points,
+                );
+                let view_height = split_rects(self.view_rect, self.panel.skinning)[0][3];
+                crate::highlight::dots(&self.highlight_points, &self.camera, view_height, &mut self.highlight_dots);
+                g.renderer.push_highlight(&g.gpu, items, &self.highlight_dots);
+            }
+            None => self.highlight_points.clear(),
+        }
+        if self.log_state && self.highlight_points.len() != self.logged_highlight {
+            self.logged_highlight = self.highlight_points.len();
+            eprintln!("sinew: highlight {} vertices", self.logged_highlight);
+        }
         let input = items.input(&self.camera, Some(self.view_rect), self.panel.skinning);
         g.renderer.prepare(&g.gpu, &input, size);
         let mut encoder =

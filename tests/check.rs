@@ -299,3 +299,117 @@ fn write_rigs_for_comparison() {
         std::fs::write(dir.join(format!("rig-{d:?}.glb")), rig(Some(d))).unwrap();
     }
 }
+
+/// The highlight: a headless render of a rig with a known set of vertices (ring 5's 16
+/// unweighted ones; at the worst pose, the corners of the stretched triangles) shows
+/// highlight-coloured pixels at the projections of exactly those vertices — computed here
+/// from the camera and the CPU reference skinning, not the highlight's own code — and none
+/// far from them; without the highlight there are none.
+#[test]
+fn highlight_marks_exactly_the_finding_vertices() {
+    use sinew::anim::sample::RotationBlend;
+    use sinew::headless::{RenderOptions, render_image};
+    use sinew::highlight::{DOT_PX, OUTLINE_PX, is_highlight_pixel};
+    use sinew::model::Model;
+    use sinew::render::{OFFSCREEN_FORMAT, Renderer};
+    let Some(gpu) = common::gpu() else { return };
+    let cases = [
+        (Defect::UnweightedVertex, check::UNWEIGHTED_VERTEX),
+        (Defect::WeightsNotNormalized, check::WEIGHTS_NOT_NORMALIZED),
+        (Defect::StretchedTriangles, check::STRETCHED_TRIANGLES),
+    ];
+    for (defect, code) in cases {
+        let scene = import_slice(&rig(Some(defect)), "rig.glb", None).unwrap();
+        let f = check::check(&scene, Options::default()).into_iter().find(|f| f.code == code).unwrap();
+        let v = f.vertices.clone().unwrap_or_else(|| panic!("{code} carries no vertices"));
+        assert_eq!((v.mesh, v.primitive), (0, 0));
+        let ring = |r: u32| (r * 16..(r + 1) * 16).collect::<Vec<u32>>();
+        match defect {
+            Defect::UnweightedVertex => assert_eq!((v.indices.clone(), v.total), (ring(5), 16)),
+            Defect::WeightsNotNormalized => assert_eq!((v.indices.clone(), v.total), (ring(0), 16)),
+            // The repainted vertex of ring 30 is a corner of every stretched triangle.
+            _ => assert!(v.indices.contains(&(30 * 16)) && v.total == v.indices.len(), "{v:?}"),
+        }
+        let mut model = Model::from_scene(scene);
+        if let Some((clip, t)) = f.target().seek {
+            model.pose_at(Some(clip), t, RotationBlend::Slerp);
+        }
+        let (w, h) = (480u32, 360u32);
+        let opts =
+            RenderOptions { width: w, height: h, show_grid: false, highlight: Some(v.clone()), ..Default::default() };
+        let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
+        renderer.set_scene(&gpu, &model.scene, &model.bounds);
+        let lit = render_image(&gpu, &mut renderer, &model, &opts);
+        let plain = render_image(&gpu, &mut renderer, &model, &RenderOptions { highlight: None, ..opts.clone() });
+        lit.save(common::temp_dir("check-highlight").join(format!("{code}.png"))).unwrap();
+
+        // Where the vertices land: CPU LBS, then the camera's projection.
+        let posed = sinew::skin::posed_world(&model.scene, &model.globals);
+        let prim = posed.iter().find(|p| p.mesh == 0 && p.primitive == 0).unwrap();
+        let vp = opts.camera(&model).view_projection(w as f32 / h as f32);
+        let spots: Vec<(f32, f32)> = v
+            .indices
+            .iter()
+            .map(|&i| {
+                let p = vp.project_point3(prim.positions[i as usize]);
+                ((p.x + 1.0) * 0.5 * w as f32, (1.0 - p.y) * 0.5 * h as f32)
+            })
+            .collect();
+        let hot = |img: &image::RgbaImage| -> Vec<(f32, f32)> {
+            img.enumerate_pixels()
+                .filter(|(_, _, p)| is_highlight_pixel([p[0], p[1], p[2]]))
+                .map(|(x, y, _)| (x as f32 + 0.5, y as f32 + 0.5))
+                .collect()
+        };
+        let near = |(x, y): (f32, f32), (a, b): (f32, f32)| ((x - a).powi(2) + (y - b).powi(2)).sqrt();
+        let (on, off) = (hot(&lit), hot(&plain));
+        assert!(off.is_empty(), "{code}: {} highlight-coloured pixels without the highlight", off.len());
+        // Every pixel within a dot (plus a pixel of rasterization) of some vertex.
+        let far: Vec<_> =
+            on.iter().filter(|&&q| spots.iter().all(|&s| near(q, s) > DOT_PX + OUTLINE_PX + 1.0)).collect();
+        assert!(far.is_empty(), "{code}: {} highlight pixels far from every vertex, e.g. {:?}", far.len(), far[0]);
+        // Every vertex has highlight pixels right at it (the dot's fill is on top).
+        for (i, &s) in spots.iter().enumerate() {
+            let at = on.iter().filter(|&&q| near(q, s) <= DOT_PX).count();
+            assert!(at >= 4, "{code}: vertex {} at {s:?} has {at} highlight pixels", v.indices[i]);
+        }
+        eprintln!("{code}: {} vertices, {} highlight pixels, all within a dot of them", spots.len(), on.len());
+    }
+}
+
+/// `sinew render --highlight CODE` and `--highlight-finding N` draw the same picture; a code
+/// the file lacks or a finding not about vertices is refused.
+#[test]
+fn cli_render_highlight() {
+    if common::gpu().is_none() {
+        return;
+    }
+    let dir = common::temp_dir("render-highlight");
+    let model = dir.join("unweighted.glb");
+    std::fs::write(&model, rig(Some(Defect::UnweightedVertex))).unwrap();
+    let render = |extra: &[&str], out: &str| {
+        Command::new(common::sinew_bin())
+            .args(["render", model.to_str().unwrap(), "--size", "200x200", "--out"])
+            .arg(dir.join(out))
+            .args(extra)
+            .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+            .output()
+            .unwrap()
+    };
+    assert!(render(&["--highlight", "UNWEIGHTED_VERTEX"], "a.png").status.success());
+    assert!(render(&["--highlight-finding", "0"], "b.png").status.success());
+    let (a, b) = (image::open(dir.join("a.png")).unwrap(), image::open(dir.join("b.png")).unwrap());
+    assert_eq!(a.as_bytes(), b.as_bytes());
+    let hot = a.to_rgb8().pixels().filter(|p| sinew::highlight::is_highlight_pixel(p.0)).count();
+    assert!(hot > 100, "{hot} highlight pixels");
+    assert_eq!(render(&["--highlight", "JOINT_CAP"], "c.png").status.code(), Some(2));
+    assert_eq!(render(&["--highlight-finding", "7"], "c.png").status.code(), Some(2));
+    let twist = common::asset("twist.glb");
+    let out = Command::new(common::sinew_bin())
+        .args(["render", twist.to_str().unwrap(), "--highlight", "CANDY_WRAPPER_RISK", "--out"])
+        .arg(dir.join("d.png"))
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "a joint finding has no vertices to highlight");
+}

@@ -484,3 +484,27 @@ fn parse_view(log: &str) -> [u32; 4] {
     let v: Vec<f32> = line.split_whitespace().skip(2).map(|t| t.parse().unwrap()).collect();
     [v[0] as u32, v[1] as u32, v[2] as u32, v[3] as u32]
 }
+
+/// The Rig check list in a real window: a click on a finding about vertices highlights them
+/// in the 3D view (highlight-coloured dots appear there), a second click clears them.
+#[test]
+fn rig_check_click_highlights_the_vertices_and_a_second_click_clears_them() {
+    use sinew::check::rig::{Defect, rig};
+    let dir = common::temp_dir("window-rig-model");
+    let model = dir.join("unweighted.glb");
+    std::fs::write(&model, rig(Some(Defect::UnweightedVertex))).unwrap();
+    let Some((out, log)) = run_window_script("window_rig.sh", "window-rig", &[model.to_str().unwrap()]) else {
+        return;
+    };
+    let view = parse_view(&log);
+    let shot = |name: &str| image::open(out.join(format!("rig-{name}.png"))).unwrap().to_rgb8();
+    let hot = |img: &image::RgbImage| view_pixels_of(img, view, |p| sinew::highlight::is_highlight_pixel(*p));
+    let (open, on, off) = (hot(&shot("open")), hot(&shot("on")), hot(&shot("off")));
+    eprintln!("rig window: highlight pixels in the 3D view: {open} open, {on} clicked, {off} clicked again");
+    assert!(log.contains("sinew: highlight 16 vertices"), "viewer log: {log}");
+    assert_eq!(open, 0, "highlight pixels before any click");
+    // 16 dots of radius 3.5 px: ~600 px (fewer where dots overlap at the ring's sides).
+    assert!(on > 16 * 12, "only {on} highlight pixels after the click");
+    assert_eq!(off, 0, "the second click left {off} highlight pixels");
+    assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
+}

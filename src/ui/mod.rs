@@ -87,6 +87,9 @@ pub struct PanelState {
     pub rig_findings: Vec<crate::check::Finding>,
     pub rig_selected: Option<usize>,
     pub seek_requested: Option<(usize, f32)>,
+    /// Where the Rig check section drew its header (`None`) and each finding (`Some(i)`) last
+    /// frame, in points, for the window tests (SINEW_LOG_WIDGETS=1).
+    pub rig_rects: Vec<(Option<usize>, egui::Rect)>,
 }
 
 impl PanelState {
@@ -118,6 +121,7 @@ impl PanelState {
             loading: None,
             cancel_load: false,
             rig_findings: Vec::new(),
+            rig_rects: Vec::new(),
             rig_selected: None,
             seek_requested: None,
         }
@@ -127,8 +131,15 @@ impl PanelState {
 impl PanelState {
     /// A rig-check finding clicked: its joint in the skeleton and weight view, its worst time
     /// on the timeline (the app applies `seek_requested`).
+    /// What a click on finding `i` does: select it (its joint in the skeleton and weight
+    /// view, its worst time on the timeline, its vertices highlighted in the 3D view), or,
+    /// when it is already selected, clear the selection and the highlight.
     pub fn select_finding(&mut self, i: usize) {
         let Some(f) = self.rig_findings.get(i) else { return };
+        if self.rig_selected == Some(i) {
+            self.rig_selected = None;
+            return;
+        }
         let target = f.target();
         self.rig_selected = Some(i);
         if let Some(j) = target.joint {
@@ -339,13 +350,15 @@ fn morph_section(ui: &mut egui::Ui, state: &mut PanelState) {
 }
 
 /// The rig check (`sinew check`): findings with a count badge; a click selects the joint
-/// (skeleton and weight view) and scrubs the timeline to the worst time.
+/// (skeleton and weight view), scrubs the timeline to the worst time and highlights the
+/// finding's vertices in the 3D view; a second click clears it.
 fn rig_section(ui: &mut egui::Ui, state: &mut PanelState) {
     use crate::check::Severity;
     let errors = state.rig_findings.iter().filter(|f| f.severity == Severity::Error).count();
     let header = egui::RichText::new(format!("Rig check ({})", state.rig_findings.len()));
     let header = if errors > 0 { header.color(egui::Color32::from_rgb(240, 90, 80)) } else { header };
-    egui::CollapsingHeader::new(header).id_salt("rig check").show(ui, |ui| {
+    state.rig_rects.clear();
+    let shown = egui::CollapsingHeader::new(header).id_salt("rig check").show(ui, |ui| {
         if state.rig_findings.is_empty() {
             ui.label("no findings");
             return;
@@ -360,7 +373,9 @@ fn rig_section(ui: &mut egui::Ui, state: &mut PanelState) {
                 };
                 let count = f.count.map(|c| format!(" ×{c}")).unwrap_or_default();
                 let text = egui::RichText::new(format!("{} {}{count}", f.code, f.object)).small().color(color);
-                if ui.selectable_label(state.rig_selected == Some(i), text).on_hover_text(&f.message).clicked() {
+                let row = ui.selectable_label(state.rig_selected == Some(i), text).on_hover_text(&f.message);
+                state.rig_rects.push((Some(i), row.rect));
+                if row.clicked() {
                     clicked = Some(i);
                 }
             }
@@ -370,8 +385,17 @@ fn rig_section(ui: &mut egui::Ui, state: &mut PanelState) {
         });
         if let Some(f) = state.rig_selected.and_then(|i| state.rig_findings.get(i)) {
             ui.label(egui::RichText::new(&f.message).small());
+            if let Some(v) = &f.vertices {
+                let shown = if v.indices.len() < v.total {
+                    format!("{} of {} vertices highlighted", v.indices.len(), v.total)
+                } else {
+                    format!("{} vertices highlighted", v.total)
+                };
+                ui.label(egui::RichText::new(shown).small().color(egui::Color32::from_rgb(255, 80, 255)));
+            }
         }
     });
+    state.rig_rects.insert(0, (None, shown.header_response.rect));
 }
 
 #[cfg(test)]
