@@ -28,8 +28,8 @@ pub struct RenderOptions {
     pub skeleton: bool,
     /// The skeleton as 1-pixel lines (what it was) instead of outlined solids.
     pub thin_skeleton: bool,
-    /// Vertices to highlight (a rig-check finding's), drawn as dots over everything.
-    pub highlight: Option<crate::check::Vertices>,
+    /// Vertices to highlight (rig-check findings'), drawn as dots over everything.
+    pub highlight: Vec<crate::check::Vertices>,
 }
 
 impl Default for RenderOptions {
@@ -46,7 +46,7 @@ impl Default for RenderOptions {
             weight_joint: None,
             skeleton: false,
             thin_skeleton: false,
-            highlight: None,
+            highlight: Vec::new(),
         }
     }
 }
@@ -103,18 +103,21 @@ pub fn render_with_camera(
             renderer.push_overlay_solids(gpu, &mut items, &overlay);
         }
     }
-    if let Some(vertices) = &opts.highlight {
-        let (mut points, mut dots) = (Vec::new(), Vec::new());
-        crate::highlight::points(
-            &model.scene,
-            &model.globals,
-            &model.morph,
-            vertices,
-            opts.skinning,
-            opts.dqs_blend,
-            &mut points,
-        );
-        crate::highlight::dots(&points, camera, opts.height as f32, &mut dots);
+    if !opts.highlight.is_empty() {
+        let (mut points, mut all, mut dots) = (Vec::new(), Vec::new(), Vec::new());
+        for vertices in &opts.highlight {
+            crate::highlight::points(
+                &model.scene,
+                &model.globals,
+                &model.morph,
+                vertices,
+                opts.skinning,
+                opts.dqs_blend,
+                &mut points,
+            );
+            all.extend_from_slice(&points);
+        }
+        crate::highlight::dots(&all, camera, opts.height as f32, &mut dots);
         renderer.push_highlight(gpu, &mut items, &dots);
     }
     render_items(gpu, renderer, camera, &items, opts.skinning, (opts.width, opts.height))

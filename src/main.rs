@@ -413,9 +413,9 @@ fn highlighted(
     model: &Model,
     code: Option<&str>,
     index: Option<usize>,
-) -> Result<Option<sinew::check::Vertices>, ExitCode> {
+) -> Result<Vec<sinew::check::Vertices>, ExitCode> {
     if code.is_none() && index.is_none() {
-        return Ok(None);
+        return Ok(Vec::new());
     }
     let findings = sinew::check::check(&model.scene, sinew::check::Options::default());
     let found = match (code, index) {
@@ -429,7 +429,7 @@ fn highlighted(
         return Err(ExitCode::from(2));
     };
     match &f.vertices {
-        Some(v) => Ok(Some(v.clone())),
+        Some(v) => Ok(vec![v.clone()]),
         None => {
             eprintln!("sinew: {} {} is not about vertices: nothing to highlight", f.code, f.object);
             Err(ExitCode::from(2))
@@ -440,34 +440,42 @@ fn highlighted(
 /// Most pictures a check report renders (the first findings with a worst time).
 const REPORT_PICTURES: usize = 4;
 
-/// `sinew check --report`: the page, and Split-view pictures of the worst poses next to it
-/// (skipped with a note in the page when no GPU renders them).
+/// `sinew check --report`: the page, and Split-view pictures of the worst poses next to it,
+/// with the vertices of findings about vertices highlighted (the dots at their LBS
+/// positions in both halves); skipped with a note in the page when no GPU renders them.
 fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::Scene) -> Result<(), ExitCode> {
     use sinew::check::report::{self, Picture};
     let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let stem = path.file_stem().map_or_else(|| "report".into(), |s| s.to_string_lossy().into_owned());
     let mut model = Model::from_scene(scene);
     let (mut pictures, mut note) = (Vec::new(), None);
-    let mut posed: Vec<((usize, u32), String)> = Vec::new();
+    // One picture per pose: a finding's worst time, or the rest pose for findings about
+    // vertices that have none; the vertices of every finding pictured in it highlighted.
+    // Findings with the same pose share its picture.
+    type Pose = Option<(usize, u32)>;
+    let mut poses: Vec<(Pose, Vec<usize>)> = Vec::new();
     for (i, f) in report.findings.iter().enumerate() {
-        let Some((clip, time)) = f.target().seek else { continue };
-        if posed.len() == REPORT_PICTURES {
-            break;
+        let pose = match f.target().seek {
+            Some((clip, time)) => Some((clip, time.to_bits())),
+            None if f.vertices.is_some() => None,
+            None => continue,
+        };
+        if let Some((_, members)) = poses.iter_mut().find(|(p, _)| *p == pose) {
+            members.push(i);
+        } else if poses.len() < REPORT_PICTURES {
+            poses.push((pose, vec![i]));
         }
-        let clip_name = &model.scene.clips[clip].name;
-        let caption = format!("{} at {}, clip '{clip_name}', t = {time:.3} s (left LBS, right DQS)", f.code, f.object);
-        // Findings with the same worst pose share its picture.
-        if let Some((_, shared)) = posed.iter().find(|(key, _)| *key == (clip, time.to_bits())) {
-            pictures.push(Picture { finding: i, path: shared.clone(), caption });
-            continue;
-        }
-        model.pose_at(Some(clip), time, sinew::anim::sample::RotationBlend::Slerp);
-        let name = format!("{stem}-{i}.png");
+    }
+    for (pose, members) in &poses {
+        let (clip, time) = pose.map_or((None, 0.0), |(c, t)| (Some(c), f32::from_bits(t)));
+        model.pose_at(clip, time, sinew::anim::sample::RotationBlend::Slerp);
+        let name = format!("{stem}-{}.png", members[0]);
         let opts = RenderOptions {
             width: 800,
             height: 500,
             skinning: SkinningMode::Split,
             skeleton: true,
+            highlight: members.iter().filter_map(|&i| report.findings[i].vertices.clone()).collect(),
             ..RenderOptions::default()
         };
         if let Err(e) = headless::render_to_png(&model, &opts, &dir.join(&name)) {
@@ -475,9 +483,18 @@ fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::
             note = Some(format!("Pictures skipped: {e}"));
             break;
         }
-        posed.push(((clip, time.to_bits()), name.clone()));
-        pictures.push(Picture { finding: i, path: name, caption });
+        for &i in members {
+            let f = &report.findings[i];
+            let when = match clip {
+                Some(c) => format!("clip '{}', t = {time:.3} s", model.scene.clips[c].name),
+                None => "rest pose".to_string(),
+            };
+            let marked = if f.vertices.is_some() { "; its vertices marked in magenta" } else { "" };
+            let caption = format!("{} at {}, {when} (left LBS, right DQS{marked})", f.code, f.object);
+            pictures.push(Picture { finding: i, path: name.clone(), caption });
+        }
     }
+    pictures.sort_by_key(|p| p.finding);
     let html = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm"));
     let text = if html {
         report::html(report, &pictures, note.as_deref())

@@ -336,11 +336,11 @@ fn highlight_marks_exactly_the_finding_vertices() {
         }
         let (w, h) = (480u32, 360u32);
         let opts =
-            RenderOptions { width: w, height: h, show_grid: false, highlight: Some(v.clone()), ..Default::default() };
+            RenderOptions { width: w, height: h, show_grid: false, highlight: vec![v.clone()], ..Default::default() };
         let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
         renderer.set_scene(&gpu, &model.scene, &model.bounds);
         let lit = render_image(&gpu, &mut renderer, &model, &opts);
-        let plain = render_image(&gpu, &mut renderer, &model, &RenderOptions { highlight: None, ..opts.clone() });
+        let plain = render_image(&gpu, &mut renderer, &model, &RenderOptions { highlight: Vec::new(), ..opts.clone() });
         lit.save(common::temp_dir("check-highlight").join(format!("{code}.png"))).unwrap();
 
         // Where the vertices land: CPU LBS, then the camera's projection.
@@ -412,4 +412,28 @@ fn cli_render_highlight() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2), "a joint finding has no vertices to highlight");
+}
+
+/// `--report` pictures a finding about vertices (here at the rest pose: unweighted vertices
+/// have no worst time) with its vertices highlighted.
+#[test]
+fn cli_report_pictures_highlight_vertex_findings() {
+    if common::gpu().is_none() {
+        return;
+    }
+    let dir = common::temp_dir("check-report-highlight");
+    let model = dir.join("unweighted.glb");
+    std::fs::write(&model, rig(Some(Defect::UnweightedVertex))).unwrap();
+    let md = dir.join("unweighted.md");
+    let out = Command::new(common::sinew_bin())
+        .args(["check", model.to_str().unwrap(), "--report", md.to_str().unwrap()])
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "an error-level finding exits 1");
+    let text = std::fs::read_to_string(&md).unwrap();
+    assert!(text.contains("](unweighted-0.png)") && text.contains("rest pose"), "{text}");
+    let img = image::open(dir.join("unweighted-0.png")).unwrap().to_rgb8();
+    let hot = img.pixels().filter(|p| sinew::highlight::is_highlight_pixel(p.0)).count();
+    assert!(hot > 200, "{hot} highlight pixels in the report picture");
 }
