@@ -817,7 +817,9 @@ impl App {
         g.renderer.push_overlay_solids(&g.gpu, items, &self.overlay);
         // The clicked finding's vertices, skinned at this frame's pose, over everything.
         let selected = self.panel.rig_selected.and_then(|i| self.panel.rig_findings.get(i));
-        match selected.and_then(|f| f.vertices.as_ref()).filter(|_| mode.shows_character()) {
+        // (A crowd's copies each have their own pose: the highlight is for the single model.)
+        let single = mode.shows_character() && self.panel.instances <= 1;
+        match selected.and_then(|f| f.vertices.as_ref()).filter(|_| single) {
             Some(v) => {
                 crate::highlight::points(
                     &self.model.scene,
