@@ -135,20 +135,38 @@ impl Stretch<'_> {
     /// `1/limit` of it, so the plain test would reject it too. NaN and infinite `l²` fail
     /// the pre-test and take the plain one; so does any `d` outside 1e-15..1e15, where the
     /// squares could leave the normal float range.
-    #[inline(always)]
+    #[cfg(test)]
     fn test(&self, pos: &[Vec3A], base: u32, ix: &[u32], a0: f32) -> Option<(f32, f32)> {
-        let c = cross(pos, base, ix);
-        let l2 = c.length_squared();
+        self.test_within(pos, base, ix, a0, self.bounds(a0))
+    }
+
+    /// The pre-test's bounds `(hi², lo²)` on `l²` for rest area `a0`: inside both
+    /// (`lo² ≤ l² ≤ hi²`) the triangle is not stretched. `lo²` is 0 for slivers (never
+    /// reported for shrinking; `l²` is a sum of squares, so only NaN fails `l² ≥ 0`), and
+    /// `hi²` is −1 (nothing passes) where `d` leaves 1e-15..1e15.
+    #[inline(always)]
+    fn bounds(&self, a0: f32) -> (f32, f32) {
         let tiny = self.tiny;
         let d = a0.max(tiny);
-        if d > 1e-15 && d < 1e15 {
-            let k = self.limit * (1.0 - PRETEST_MARGIN);
-            let (hi, lo) = (2.0 * d * k, 2.0 * d / k);
-            if l2 <= hi * hi && (a0 < tiny || l2 >= lo * lo) {
-                return None;
-            }
+        if !(d > 1e-15 && d < 1e15) {
+            return (-1.0, 0.0);
+        }
+        let k = self.limit * (1.0 - PRETEST_MARGIN);
+        let (hi, lo) = (2.0 * d * k, 2.0 * d / k);
+        (hi * hi, if a0 < tiny { 0.0 } else { lo * lo })
+    }
+
+    /// [`Self::test`] with the bounds of its rest area worked out before.
+    #[inline(always)]
+    fn test_within(&self, pos: &[Vec3A], base: u32, ix: &[u32], a0: f32, (hi2, lo2): (f32, f32)) -> Option<(f32, f32)> {
+        let c = cross(pos, base, ix);
+        let l2 = c.length_squared();
+        if l2 <= hi2 && l2 >= lo2 {
+            return None;
         }
         // The plain test.
+        let tiny = self.tiny;
+        let d = a0.max(tiny);
         let a1 = 0.5 * c.length();
         let r = a1 / d;
         if r < 1.0 && a0 < tiny {
@@ -158,14 +176,23 @@ impl Stretch<'_> {
         (factor > self.limit && factor.is_finite()).then_some((factor, r))
     }
 
-    /// Tests triangles `first..` (`ix`, `rest`, `flags` theirs) in `pos`, flagging the
-    /// stretched ones; the worst.
+    /// Tests triangles `first..` (`ix`, `rest`, `flags` theirs; their pre-test bounds, or
+    /// None to work them out) in `pos`, flagging the stretched ones; the worst.
     #[inline(always)]
-    fn triangles(&self, pos: &[Vec3A], base: u32, first: usize, ix: &[u32], flags: &mut [bool]) -> Option<Worst> {
+    fn triangles(
+        &self,
+        pos: &[Vec3A],
+        base: u32,
+        first: usize,
+        ix: &[u32],
+        bounds: Option<&[(f32, f32)]>,
+        flags: &mut [bool],
+    ) -> Option<Worst> {
         let rest = &self.rest[first..first + flags.len()];
         let mut worst: Option<Worst> = None;
         for (i, (t, (&a0, flag))) in ix.chunks_exact(3).zip(rest.iter().zip(flags.iter_mut())).enumerate() {
-            if let Some((factor, r)) = self.test(pos, base, t, a0) {
+            let b = bounds.map_or_else(|| self.bounds(a0), |b| b[i]);
+            if let Some((factor, r)) = self.test_within(pos, base, t, a0, b) {
                 *flag = true;
                 let hit = (factor, first + i, r);
                 worst = Some(worst.map_or(hit, |w| better(w, hit)));
@@ -219,13 +246,16 @@ impl Stretch<'_> {
             .enumerate()
             .map(|(c, ((ix, flags), &(lo, hi)))| {
                 let mut local = vec![Vec3A::ZERO; (hi - lo) as usize];
+                let first = c * LOCAL_TRIANGLES;
+                let bounds: Vec<(f32, f32)> =
+                    self.rest[first..first + flags.len()].iter().map(|&a0| self.bounds(a0)).collect();
                 (0..poses)
                     .map(|b| {
                         let pal = palette(b);
                         for (o, v) in local.iter_mut().zip(lo as usize..hi as usize) {
                             *o = self.packed.skin(pal, v, p.positions[v]);
                         }
-                        self.triangles(&local, lo, c * LOCAL_TRIANGLES, ix, flags)
+                        self.triangles(&local, lo, first, ix, Some(&bounds), flags)
                     })
                     .collect()
             })
@@ -247,7 +277,7 @@ impl Stretch<'_> {
                     .par_chunks(TRIANGLE_CHUNK * 3)
                     .zip(flags.par_chunks_mut(TRIANGLE_CHUNK))
                     .enumerate()
-                    .filter_map(|(c, (ix, flags))| self.triangles(buf, 0, c * TRIANGLE_CHUNK, ix, flags))
+                    .filter_map(|(c, (ix, flags))| self.triangles(buf, 0, c * TRIANGLE_CHUNK, ix, None, flags))
                     .reduce_with(better)
             })
             .collect()
