@@ -425,5 +425,14 @@ mod tests {
         assert!((t - 2.0).abs() < 1e-3);
         state.select_finding(99);
         assert_eq!(state.rig_selected, Some(i), "an index past the list changes nothing");
+        // A second click on the selected finding clears the selection (and its highlight);
+        // another finding replaces it.
+        state.select_finding(i);
+        assert_eq!(state.rig_selected, None);
+        state.select_finding(i);
+        state.rig_findings.push(state.rig_findings[i].clone());
+        let other = state.rig_findings.len() - 1;
+        state.select_finding(other);
+        assert_eq!(state.rig_selected, Some(other));
     }
 }
