@@ -31,6 +31,8 @@ pub struct RenderOptions {
     pub skeleton: bool,
     /// The skeleton as 1-pixel lines (what it was) instead of outlined solids.
     pub thin_skeleton: bool,
+    /// Vertices to highlight (rig-check findings'), drawn as dots over everything.
+    pub highlight: Vec<crate::check::Vertices>,
 }
 
 impl Default for RenderOptions {
@@ -48,6 +50,7 @@ impl Default for RenderOptions {
             weight_joint: None,
             skeleton: false,
             thin_skeleton: false,
+            highlight: Vec::new(),
         }
     }
 }
@@ -106,6 +109,23 @@ pub fn render_with_camera(
             crate::skeleton::skeleton_solids(&markers, camera.scene_radius, opts.weight_joint, &mut overlay);
             renderer.push_overlay_solids(gpu, &mut items, &overlay);
         }
+    }
+    if !opts.highlight.is_empty() {
+        let (mut points, mut all, mut dots) = (Vec::new(), Vec::new(), Vec::new());
+        for vertices in &opts.highlight {
+            crate::highlight::points(
+                &model.scene,
+                instance,
+                vertices,
+                opts.skinning,
+                opts.dqs_blend,
+                opts.ignore_dqs_maps,
+                &mut points,
+            );
+            all.extend_from_slice(&points);
+        }
+        crate::highlight::dots(&all, camera, opts.height as f32, &mut dots);
+        renderer.push_highlight(gpu, &mut items, &dots);
     }
     render_items(gpu, renderer, camera, &items, opts.skinning, (opts.width, opts.height))
 }

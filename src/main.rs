@@ -76,6 +76,13 @@ enum Command {
         /// Draw the skeleton overlay.
         #[arg(long)]
         skeleton: bool,
+        /// Highlight the vertices of the first rig-check finding with this code (as
+        /// `sinew check` lists them; e.g. UNWEIGHTED_VERTEX).
+        #[arg(long, conflicts_with = "highlight_finding")]
+        highlight: Option<String>,
+        /// Highlight the vertices of rig-check finding N (0 = the first `sinew check` lists).
+        #[arg(long)]
+        highlight_finding: Option<usize>,
     },
     /// Write the posed model in world space as PLY or OBJ (by the --out extension).
     Export {
@@ -408,11 +415,41 @@ fn parse_distance(s: &str) -> Result<f32, String> {
     Ok(d)
 }
 
+/// `sinew render --highlight CODE | --highlight-finding N`: that rig-check finding's vertices.
+fn highlighted(
+    model: &Model,
+    code: Option<&str>,
+    index: Option<usize>,
+) -> Result<Vec<sinew::check::Vertices>, ExitCode> {
+    if code.is_none() && index.is_none() {
+        return Ok(Vec::new());
+    }
+    let findings = sinew::check::check(&model.scene, sinew::check::Options::default());
+    let found = match (code, index) {
+        (Some(c), _) => findings.iter().find(|f| f.code.eq_ignore_ascii_case(c)),
+        (None, Some(i)) => findings.get(i),
+        (None, None) => None,
+    };
+    let Some(f) = found else {
+        let what = code.map_or_else(|| format!("finding {}", index.unwrap_or(0)), |c| format!("{c} finding"));
+        eprintln!("sinew: no {what} in {} ({} findings: see `sinew check`)", model.scene.name, findings.len());
+        return Err(ExitCode::from(2));
+    };
+    match &f.vertices {
+        Some(v) => Ok(vec![v.clone()]),
+        None => {
+            eprintln!("sinew: {} {} is not about vertices: nothing to highlight", f.code, f.object);
+            Err(ExitCode::from(2))
+        }
+    }
+}
+
 /// Most pictures a check report renders (the first findings with a worst time).
 const REPORT_PICTURES: usize = 4;
 
-/// `sinew check --report`: the page, and Split-view pictures of the worst poses next to it
-/// (skipped with a note in the page when no GPU renders them).
+/// `sinew check --report`: the page, and Split-view pictures of the worst poses next to it,
+/// with the vertices of findings about vertices highlighted (the dots at their LBS
+/// positions in both halves); skipped with a note in the page when no GPU renders them.
 fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::Scene) -> Result<(), ExitCode> {
     use sinew::check::report::{self, Picture};
     let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
@@ -420,26 +457,33 @@ fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::
     let model = Model::from_scene(scene);
     let mut instance = Instance::new(&model.scene);
     let (mut pictures, mut note) = (Vec::new(), None);
-    let mut posed: Vec<((usize, u32), String)> = Vec::new();
+    // One picture per pose: a finding's worst time, or the rest pose for findings about
+    // vertices that have none; the vertices of every finding pictured in it highlighted.
+    // Findings with the same pose share its picture.
+    type Pose = Option<(usize, u32)>;
+    let mut poses: Vec<(Pose, Vec<usize>)> = Vec::new();
     for (i, f) in report.findings.iter().enumerate() {
-        let Some((clip, time)) = f.target().seek else { continue };
-        if posed.len() == REPORT_PICTURES {
-            break;
+        let pose = match f.target().seek {
+            Some((clip, time)) => Some((clip, time.to_bits())),
+            None if f.vertices.is_some() => None,
+            None => continue,
+        };
+        if let Some((_, members)) = poses.iter_mut().find(|(p, _)| *p == pose) {
+            members.push(i);
+        } else if poses.len() < REPORT_PICTURES {
+            poses.push((pose, vec![i]));
         }
-        let clip_name = &model.scene.clips[clip].name;
-        let caption = format!("{} at {}, clip '{clip_name}', t = {time:.3} s (left LBS, right DQS)", f.code, f.object);
-        // Findings with the same worst pose share its picture.
-        if let Some((_, shared)) = posed.iter().find(|(key, _)| *key == (clip, time.to_bits())) {
-            pictures.push(Picture { finding: i, path: shared.clone(), caption });
-            continue;
-        }
-        instance.pose_at(&model.scene, Some(clip), time, sinew::anim::sample::RotationBlend::Slerp);
-        let name = format!("{stem}-{i}.png");
+    }
+    for (pose, members) in &poses {
+        let (clip, time) = pose.map_or((None, 0.0), |(c, t)| (Some(c), f32::from_bits(t)));
+        instance.pose_at(&model.scene, clip, time, sinew::anim::sample::RotationBlend::Slerp);
+        let name = format!("{stem}-{}.png", members[0]);
         let opts = RenderOptions {
             width: 800,
             height: 500,
             skinning: SkinningMode::Split,
             skeleton: true,
+            highlight: members.iter().filter_map(|&i| report.findings[i].vertices.clone()).collect(),
             ..RenderOptions::default()
         };
         if let Err(e) = headless::render_to_png(&model, &instance, &opts, &dir.join(&name)) {
@@ -447,9 +491,18 @@ fn write_check_report(path: &Path, report: &sinew::check::Report, scene: scene::
             note = Some(format!("Pictures skipped: {e}"));
             break;
         }
-        posed.push(((clip, time.to_bits()), name.clone()));
-        pictures.push(Picture { finding: i, path: name, caption });
+        for &i in members {
+            let f = &report.findings[i];
+            let when = match clip {
+                Some(c) => format!("clip '{}', t = {time:.3} s", model.scene.clips[c].name),
+                None => "rest pose".to_string(),
+            };
+            let marked = if f.vertices.is_some() { "; its vertices marked in magenta" } else { "" };
+            let caption = format!("{} at {}, {when} (left LBS, right DQS{marked})", f.code, f.object);
+            pictures.push(Picture { finding: i, path: name.clone(), caption });
+        }
     }
+    pictures.sort_by_key(|p| p.finding);
     let html = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm"));
     let text = if html {
         report::html(report, &pictures, note.as_deref())
@@ -519,12 +572,15 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             no_dqs_map,
             weights,
             skeleton,
+            highlight,
+            highlight_finding,
         }) => {
             let model = load(&file, import)?;
             let instance = posed_instance(&model, &pose)?;
             for w in &model.scene.warnings {
                 eprintln!("sinew: warning: {w}");
             }
+            let highlight = highlighted(&model, highlight.as_deref(), highlight_finding)?;
             let opts = RenderOptions {
                 width: size.0,
                 height: size.1,
@@ -548,6 +604,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 },
                 skeleton,
                 thin_skeleton: false,
+                highlight,
             };
             headless::render_to_png(&model, &instance, &opts, &out).map_err(|e| {
                 eprintln!("sinew: {e}");
@@ -583,6 +640,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             Ok(())
         }
         Some(Command::Check { file, json, clip, report: report_path }) => {
+            let start = std::time::Instant::now();
             let scene = scene::import_file_with(&file, import).map_err(|e| {
                 eprintln!("sinew: {}: {e}", file.display());
                 ExitCode::from(1)
@@ -601,10 +659,13 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 ),
                 None => None,
             };
+            let imported = start.elapsed().as_secs_f64();
             let report = sinew::check::Report {
                 file: file.display().to_string(),
                 findings: sinew::check::check(&scene, sinew::check::Options { clip }),
             };
+            // RUST_LOG=info: the two stages' times (the check's speed figure is the second).
+            log::info!("import {imported:.3} s, check {:.3} s", start.elapsed().as_secs_f64() - imported);
             if json {
                 println!("{}", serde_json::to_string_pretty(&report).expect("report serializes"));
             } else {
