@@ -22,6 +22,7 @@ use crate::mc::{self, Metaballs};
 use crate::model::Model;
 use crate::playback::Playback;
 use crate::render::mc_gpu::GpuMarchingCubes;
+use crate::render::timing::{GpuTimer, Stages};
 use crate::render::{
     DrawItem, FrameItems, Gpu, LineVertex, Material, MeshId, ModelOptions, Renderer, VertexFormat, egui_pass, gpu,
 };
@@ -45,6 +46,8 @@ struct Gfx {
     gpu_mesh: MeshId,
     /// Made on first use of the GPU path.
     mc_gpu: Option<GpuMarchingCubes>,
+    /// GPU timestamps of the scene pass (0) and the egui pass (1), while frames are logged.
+    gpu_timer: Option<GpuTimer>,
 }
 
 struct App {
@@ -114,6 +117,20 @@ struct App {
     frames_at_load: u64,
     /// Whether the help overlay was shown last frame (its rows are logged when it opens).
     help_logged: bool,
+    /// sinew's own "Open file" window (where the native dialog is unavailable), and the
+    /// native dialog's answer while it is up.
+    open_dialog: ui::open::OpenDialog,
+    native_pick: Option<std::sync::mpsc::Receiver<crate::file_dialog::Pick>>,
+    /// Whether the open dialog's widgets were logged since it opened.
+    open_logged: bool,
+    /// The window has keyboard focus (winit said so); until then the viewer takes it itself
+    /// a few times after its first frames (no window manager hands it over).
+    focused: bool,
+    focus_tries: u32,
+    /// Per-stage frame times, logged as medians every 60 frames (SINEW_LOG_FRAMES=1 or
+    /// SINEW_LOG_WIDGETS=1).
+    log_frames: bool,
+    stages: Stages,
 }
 
 /// The crowd of `count` copies playing `clip`, made again when either changed; None when the
@@ -165,6 +182,8 @@ pub struct ViewerOptions {
     pub import: crate::scene::ImportOptions,
     /// Copies of the character (the Crowd slider's start value; 0 counts as 1).
     pub instances: usize,
+    /// MSAA samples per pixel (`--msaa N`; None: as the settings remember).
+    pub msaa: Option<u32>,
 }
 
 /// Opens the viewer on `model` and runs until the window closes.
@@ -228,6 +247,17 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         settings_path: crate::settings::path(),
         curves: ui::curves::CurvesView::default(),
         help_logged: false,
+        open_dialog: ui::open::OpenDialog::default(),
+        native_pick: None,
+        open_logged: false,
+        focused: false,
+        focus_tries: 0,
+        log_frames: std::env::var_os("SINEW_LOG_FRAMES").is_some() || std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
+        stages: if std::env::var_os("SINEW_LOG_FRAMES").is_some() || std::env::var_os("SINEW_LOG_WIDGETS").is_some() {
+            Stages::recording()
+        } else {
+            Stages::default()
+        },
     };
     app.panel.morph_names = morph_names(&app.model);
     app.panel.morph_weights = vec![0.0; app.panel.morph_names.len()];
@@ -276,7 +306,13 @@ impl App {
             color_space: Default::default(),
         };
         surface.configure(&gpu.device, &config);
-        let mut renderer = Renderer::new(&gpu, format);
+        self.panel.msaa_options = gpu.sample_counts(format);
+        if !self.panel.msaa_options.contains(&self.panel.msaa) {
+            let n = gpu.sample_count_for(format, self.panel.msaa);
+            eprintln!("sinew: {}x MSAA is not offered by {}; using {n}x", self.panel.msaa, gpu.adapter_name());
+            self.panel.msaa = n;
+        }
+        let mut renderer = Renderer::with_msaa(&gpu, format, self.panel.msaa);
         renderer.set_scene(&gpu, &self.model.scene, &self.model.bounds);
         let egui_state = egui_winit::State::new(
             self.egui_ctx.clone(),
@@ -291,17 +327,32 @@ impl App {
         let cpu_mesh = renderer.store.add_dynamic(VertexFormat::Plain);
         let gpu_mesh = renderer.store.add_dynamic(VertexFormat::Plain);
         let mc_gpu = None;
+        let gpu_timer = if self.log_frames { GpuTimer::new(&gpu, 2) } else { None };
         self.mb_panel.gpu_available = true;
         self.mb_panel.wireframe_available = renderer.has_wireframe();
         self.camera.set_home(&self.model.bounds, aspect(&config));
         eprintln!(
-            "sinew: window open on {} ({}x{}, {}x MSAA)",
+            "sinew: window open on {} ({}x{}, {}x MSAA, {:?}; MSAA offered: {:?})",
             gpu.adapter_name(),
             config.width,
             config.height,
-            renderer.sample_count()
+            renderer.sample_count(),
+            config.present_mode,
+            self.panel.msaa_options
         );
-        Ok(Gfx { window, surface, config, gpu, renderer, egui_state, egui_renderer, cpu_mesh, gpu_mesh, mc_gpu })
+        Ok(Gfx {
+            window,
+            surface,
+            config,
+            gpu,
+            renderer,
+            egui_state,
+            egui_renderer,
+            cpu_mesh,
+            gpu_mesh,
+            mc_gpu,
+            gpu_timer,
+        })
     }
 
     /// Loads the remembered settings (unless reset) and applies them under what the command
@@ -323,6 +374,7 @@ impl App {
         self.mb_panel.scene = scene;
         self.framed_mode = scene;
         self.panel.watch = options.watch || s.watch;
+        self.panel.msaa = options.msaa.unwrap_or(s.msaa).max(1);
         if let Some(p) = self.model.path.clone() {
             self.settings.opened(&p);
         }
@@ -330,11 +382,12 @@ impl App {
         if self.log_state {
             eprintln!("sinew: model {}", self.model.scene.name);
             eprintln!(
-                "sinew: settings skinning={} grid={} skeleton={} scene={} recent={}",
+                "sinew: settings skinning={} grid={} skeleton={} scene={} msaa={} recent={}",
                 self.panel.skinning.label(),
                 self.panel.show_grid,
                 self.panel.show_skeleton,
                 scene.label(),
+                self.panel.msaa,
                 self.panel.recent.len()
             );
         }
@@ -374,6 +427,7 @@ impl App {
         s.show_skeleton = self.panel.show_skeleton;
         s.scene = self.mb_panel.scene.label().into();
         s.watch = self.panel.watch;
+        s.msaa = self.panel.msaa;
         match s.save(&file) {
             Ok(()) => eprintln!("sinew: settings saved to {}", file.display()),
             Err(e) => eprintln!("sinew: cannot save settings: {e}"),
@@ -469,6 +523,64 @@ impl App {
         self.start_load(path, LoadKind::Open);
     }
 
+    /// The folder a file dialog starts in: the open file's, else the current one.
+    fn dialog_folder(&self) -> PathBuf {
+        let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("/"));
+        let folder = self.model.path.as_deref().and_then(|p| p.parent()).map(std::path::Path::to_path_buf);
+        match folder {
+            Some(f) if f.as_os_str().is_empty() => cwd,
+            Some(f) => cwd.join(f),
+            None => cwd,
+        }
+    }
+
+    /// `O`, Ctrl+O or "Open…": the native dialog on its own thread (the answer is polled in
+    /// `about_to_wait`), or sinew's own window where there is none.
+    fn request_open(&mut self) {
+        if self.native_pick.is_some() || self.open_dialog.open {
+            return;
+        }
+        self.native_pick = Some(crate::file_dialog::pick_model(Some(self.dialog_folder())));
+        self.next_frame = Some(Instant::now());
+    }
+
+    /// The native dialog's answer, once it came.
+    fn poll_native_pick(&mut self) {
+        use crate::file_dialog::Pick;
+        let Some(answer) = self.native_pick.as_ref().and_then(|rx| rx.try_recv().ok()) else { return };
+        self.native_pick = None;
+        match answer {
+            Pick::Chosen(path) => self.open(path),
+            Pick::Cancelled => eprintln!("sinew: open cancelled"),
+            Pick::Unavailable(why) => {
+                eprintln!("sinew: native file dialog unavailable: {why}");
+                let folder = self.dialog_folder();
+                self.open_dialog.show(folder, why);
+                self.open_logged = false;
+            }
+        }
+        self.next_frame = Some(Instant::now());
+    }
+
+    /// The panel's MSAA choice changed: a renderer with the new sample count, holding the
+    /// same scene, grid and metaballs meshes.
+    fn rebuild_renderer(&mut self) {
+        let Some(g) = &mut self.gfx else { return };
+        let mut r = Renderer::with_msaa(&g.gpu, g.config.format, self.panel.msaa);
+        r.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
+        let bounds =
+            view::view_bounds(self.framed_mode, &character_bounds(&self.model, &self.playback, self.panel.instances));
+        r.set_grid(&g.gpu, &bounds);
+        g.cpu_mesh = r.store.add_dynamic(VertexFormat::Plain);
+        g.gpu_mesh = r.store.add_dynamic(VertexFormat::Plain);
+        g.renderer = r;
+        // The metaballs are polygonized and uploaded again into the new store.
+        self.mb_last = None;
+        self.crowd = None;
+        self.panel.msaa = g.renderer.sample_count();
+        eprintln!("sinew: MSAA {}x", self.panel.msaa);
+    }
+
     fn opened(&mut self, path: PathBuf, result: LoadResult) {
         match result {
             Ok((model, findings)) => {
@@ -497,6 +609,9 @@ impl App {
     }
 
     fn draw(&mut self) {
+        if self.gfx.as_ref().is_some_and(|g| g.renderer.sample_count() != self.panel.msaa) {
+            self.rebuild_renderer();
+        }
         let now = Instant::now();
         let dt = (now - self.last_frame).as_secs_f32();
         self.last_frame = now;
@@ -526,6 +641,28 @@ impl App {
             // For measurements under Xvfb: the smoothed frame time the panel shows.
             eprintln!("sinew: frame {} ms {:.1}", self.frames, self.panel.stats.frame_ms);
         }
+        if self.log_frames {
+            // Per-stage medians over the last 60 frames, and the GPU passes that arrived.
+            if let Some(t) = &mut g.gpu_timer {
+                for passes in t.collect(&g.gpu) {
+                    self.stages.add("gpu_3d", passes[0]);
+                    self.stages.add("gpu_egui", passes[1]);
+                }
+            }
+            self.stages.add("interval", dt as f64 * 1000.0);
+            if self.stages.len() >= 60 {
+                let [_, _, vw, vh] = self.view_rect;
+                eprintln!(
+                    "sinew: stages {}x{} view {vw}x{vh} msaa {} ms {}",
+                    g.config.width,
+                    g.config.height,
+                    g.renderer.sample_count(),
+                    self.stages.line()
+                );
+                self.stages.clear();
+            }
+        }
+        let mut lap = Instant::now();
 
         let frame = match g.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
@@ -547,6 +684,7 @@ impl App {
             }
         };
         let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        self.stages.lap("acquire", &mut lap);
 
         // Pose and joints first: the panels show them and picking needs them.
         if self.playback.crossfade.is_some() || !self.playback.layers.is_empty() {
@@ -583,6 +721,7 @@ impl App {
             _ => None,
         };
 
+        self.stages.lap("pose", &mut lap);
         // egui next, so its buttons act on this frame.
         let raw = g.egui_state.take_egui_input(&g.window);
         let panel = &mut self.panel;
@@ -593,6 +732,8 @@ impl App {
         let mut help = None;
         let (mb_panel, slice) = (&mut self.mb_panel, &self.slice);
         let curves = &mut self.curves;
+        let open_dialog = &mut self.open_dialog;
+        let mut open_chosen = None;
         let out = self.egui_ctx.run_ui(raw, |ui| {
             ui::info_panel(ui, panel);
             // A rig-check finding clicked: show its worst pose, paused.
@@ -610,6 +751,7 @@ impl App {
             ui::metaballs_panel(ui, mb_panel, slice);
             ui_free = ui.available_rect_before_wrap();
             help = ui::help::help_overlay(ui.ctx(), &mut panel.show_help);
+            open_chosen = ui::open::open_window(ui.ctx(), open_dialog);
             if let Some(([x, y, w, h], arc)) = &arcball {
                 let ppp = ui.ctx().pixels_per_point();
                 let (c, s) = (egui::pos2((x + w * 0.5) / ppp, (y + h * 0.5) / ppp), w.min(*h) * 0.5 / ppp);
@@ -635,6 +777,21 @@ impl App {
             }
         });
         g.egui_state.handle_platform_output(&g.window, out.platform_output);
+        self.stages.lap("egui_run", &mut lap);
+        if let Some(path) = open_chosen {
+            eprintln!("sinew: open dialog chose {}", path.display());
+            self.panel.open_requested = Some(path);
+            self.refresh = true;
+        }
+        if self.log_state && self.open_dialog.open && !self.open_logged {
+            // For the window test: the dialog's reason and where its field and files are.
+            self.open_logged = true;
+            eprintln!("sinew: open dialog shown: {}", self.open_dialog.why);
+            for (name, r) in &self.open_dialog.widget_rects {
+                let [x, y, w, h] = rect_px(*r, out.pixels_per_point);
+                eprintln!("sinew: widget {name} {x:.0} {y:.0} {w:.0} {h:.0}");
+            }
+        }
         if self.log_state && help.is_some() != self.help_logged {
             // For the window test: what the overlay lists, and where (pixels).
             self.help_logged = help.is_some();
@@ -796,11 +953,16 @@ impl App {
             g.renderer.push_grid(items);
         }
         g.renderer.push_overlay_solids(&g.gpu, items, &self.overlay);
+        self.stages.lap("palettes", &mut lap);
         let input = items.input(&self.camera, Some(self.view_rect), self.panel.skinning);
         g.renderer.prepare(&g.gpu, &input, size);
+        self.stages.lap("upload", &mut lap);
         let mut encoder =
             g.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("window frame") });
-        g.renderer.render(&mut encoder, &view);
+        let timed = g.gpu_timer.as_mut().is_some_and(GpuTimer::begin);
+        let timer = g.gpu_timer.as_ref().filter(|_| timed);
+        g.renderer.render_timed(&mut encoder, &view, timer.and_then(|t| t.writes(0)));
+        self.stages.lap("encode_3d", &mut lap);
 
         let extra = egui_pass::paint(
             &g.gpu,
@@ -810,8 +972,17 @@ impl App {
             size,
             &self.egui_ctx,
             (out.shapes, &out.textures_delta, out.pixels_per_point),
+            timer.and_then(|t| t.writes(1)),
         );
+        if let Some(t) = timer {
+            t.resolve(&mut encoder);
+        }
+        self.stages.lap("egui_paint", &mut lap);
         g.gpu.queue.submit(extra.into_iter().chain([encoder.finish()]));
+        if let Some(t) = g.gpu_timer.as_mut().filter(|_| timed) {
+            t.after_submit();
+        }
+        self.stages.lap("submit", &mut lap);
         if std::mem::take(&mut self.screenshot) {
             let note = match save_view(&g.gpu, &frame.texture, g.config.format, self.view_rect) {
                 Ok(path) => format!("saved {}", path.display()),
@@ -826,7 +997,22 @@ impl App {
         }
         g.window.pre_present_notify();
         g.gpu.queue.present(frame);
+        self.stages.lap("present", &mut lap);
+        self.stages.add("draw", (lap - now).as_secs_f64() * 1000.0);
         self.frames += 1;
+        if !self.focused && self.focus_tries < 5 {
+            // No window manager handed the window the keyboard: take it (X11), once it is
+            // viewable; a few tries, as mapping may lag the first frames.
+            self.focus_tries += 1;
+            match crate::focus::take_keyboard_focus(&g.window) {
+                Ok(true) => {
+                    self.focused = true;
+                    eprintln!("sinew: took the keyboard focus (X11 SetInputFocus)");
+                }
+                Ok(false) => self.focus_tries = u32::MAX,
+                Err(e) => log::debug!("keyboard focus: {e}"),
+            }
+        }
         // Redraw only while something moves; otherwise wait for input (or egui's timer).
         let blobs = self.mb_panel.scene.shows_metaballs() && !self.mb_panel.paused;
         let moving = self.playback.playing && (self.playback.clip.is_some() || blobs);
@@ -1015,12 +1201,18 @@ impl ApplicationHandler for App {
             }
             WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed && !egui_keys => {
                 let Some(action) = controls::action_for(&event.logical_key) else { return };
+                if self.log_state {
+                    eprintln!("sinew: key action {action:?}");
+                }
                 let a = self.view_aspect();
                 let d = self.clip_duration();
                 match action {
                     Action::FrameModel => self.camera.frame_home(a),
                     Action::ResetView => self.camera.reset(a),
+                    // Esc closes the open-file window first.
+                    Action::Quit if self.open_dialog.open => self.open_dialog.open = false,
                     Action::Quit => event_loop.exit(),
+                    Action::Open => self.request_open(),
                     Action::SkinningLbs => self.panel.skinning = SkinningMode::Lbs,
                     Action::SkinningDqs => self.panel.skinning = SkinningMode::Dqs,
                     Action::SkinningSplit => self.panel.skinning = SkinningMode::Split,
@@ -1048,6 +1240,7 @@ impl ApplicationHandler for App {
                 }
             }
             WindowEvent::ModifiersChanged(m) => self.shift = m.state().shift_key(),
+            WindowEvent::Focused(f) => self.focused |= f,
             WindowEvent::DroppedFile(path) => self.open(path),
             WindowEvent::RedrawRequested => self.draw(),
             _ => {}
@@ -1079,6 +1272,15 @@ impl ApplicationHandler for App {
         });
         if self.loader.pending.is_some() {
             // The panel's load note ticks; the model keeps animating meanwhile.
+            let soon = Instant::now() + std::time::Duration::from_millis(100);
+            self.next_frame = Some(self.next_frame.map_or(soon, |t| t.min(soon)));
+        }
+        self.poll_native_pick();
+        if std::mem::take(&mut self.panel.open_dialog_requested) {
+            self.request_open();
+        }
+        if self.native_pick.is_some() {
+            // Look for the dialog's answer a few times a second.
             let soon = Instant::now() + std::time::Duration::from_millis(100);
             self.next_frame = Some(self.next_frame.map_or(soon, |t| t.min(soon)));
         }

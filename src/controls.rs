@@ -20,6 +20,7 @@ pub enum Action {
     SceneMode,
     Screenshot,
     Curves,
+    Open,
     Help,
     Quit,
 }
@@ -82,6 +83,11 @@ pub const KEYS: &[Binding] = &[
     Binding { keys: &[Char("m")], action: Action::SceneMode, what: "show: character → metaballs → both" },
     Binding { keys: &[Char("p")], action: Action::Screenshot, what: "save a PNG of the 3D view in the current folder" },
     Binding { keys: &[Char("c")], action: Action::Curves, what: "curves: a node's channels over the clip" },
+    Binding {
+        keys: &[Char("o")],
+        action: Action::Open,
+        what: "open a file (Ctrl+O too): the native dialog, or sinew's own where there is none",
+    },
     Binding { keys: &[Char("h"), Char("?")], action: Action::Help, what: "this help" },
     Binding { keys: &[Named(NamedKey::Escape)], action: Action::Quit, what: "quit" },
 ];
@@ -116,5 +122,6 @@ mod tests {
         assert_eq!(action_for(&Key::Character("?".into())), Some(Action::Help));
         assert_eq!(action_for(&Key::Named(NamedKey::Space)), Some(Action::PlayPause));
         assert_eq!(action_for(&Key::Character("z".into())), None);
+        assert_eq!(action_for(&Key::Character("o".into())), Some(Action::Open));
     }
 }

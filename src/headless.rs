@@ -28,6 +28,9 @@ pub struct RenderOptions {
     pub skeleton: bool,
     /// The skeleton as 1-pixel lines (what it was) instead of outlined solids.
     pub thin_skeleton: bool,
+    /// MSAA samples per pixel ([`render_to_png`] refuses a count the adapter lacks); None:
+    /// the default, 4× or the most the adapter has below it.
+    pub msaa: Option<u32>,
 }
 
 impl Default for RenderOptions {
@@ -44,6 +47,7 @@ impl Default for RenderOptions {
             weight_joint: None,
             skeleton: false,
             thin_skeleton: false,
+            msaa: None,
         }
     }
 }
@@ -153,6 +157,7 @@ fn paint_labels(
         size,
         &ctx,
         (out.shapes, &out.textures_delta, out.pixels_per_point),
+        None,
     );
     gpu.queue.submit(extra);
 }
@@ -233,7 +238,11 @@ pub fn offscreen_target(gpu: &Gpu, label: &str, size: (u32, u32)) -> (wgpu::Text
 pub fn render_to_png(model: &Model, opts: &RenderOptions, out: &Path) -> Result<(), String> {
     let gpu = Gpu::headless().map_err(|e| e.to_string())?;
     log::info!("adapter: {}", gpu.adapter_name());
-    let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
+    let samples = match opts.msaa {
+        Some(n) => crate::render::gpu::check_msaa(&gpu, OFFSCREEN_FORMAT, n)?,
+        None => gpu.sample_count(OFFSCREEN_FORMAT),
+    };
+    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let img = render_image(&gpu, &mut renderer, model, opts);
     img.save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))

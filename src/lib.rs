@@ -12,6 +12,8 @@ pub mod check;
 pub mod controls;
 pub mod crowd;
 pub mod export;
+pub mod file_dialog;
+pub mod focus;
 pub mod frame_bench;
 pub mod headless;
 pub mod loader;

@@ -35,6 +35,10 @@ struct Cli {
     /// How many copies of the character the viewer starts with (the Crowd slider, 1 to 1000).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1000))]
     instances: u64,
+    /// MSAA samples per pixel: 1, 4, or 8 where the adapter has it (default: as last time, 4
+    /// at first; the panel's MSAA buttons change it).
+    #[arg(long, value_parser = parse_msaa)]
+    msaa: Option<u32>,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -71,6 +75,9 @@ enum Command {
         /// Draw the skeleton overlay.
         #[arg(long)]
         skeleton: bool,
+        /// MSAA samples per pixel: 1, 4, or 8 where the adapter has it (default 4).
+        #[arg(long, value_parser = parse_msaa)]
+        msaa: Option<u32>,
     },
     /// Write the posed model in world space as PLY or OBJ (by the --out extension).
     Export {
@@ -276,9 +283,23 @@ enum BenchCommand {
         /// Timed frames per mode.
         #[arg(long, default_value_t = 60)]
         frames: usize,
+        /// MSAA samples per pixel (1, 4, or 8 where the adapter has it).
+        #[arg(long, default_value_t = 4, value_parser = parse_msaa)]
+        msaa: u32,
+        /// Also paint the viewer's panels with egui over each frame, as the window does, so the
+        /// per-stage times compare with the window's.
+        #[arg(long)]
+        ui: bool,
         #[arg(long)]
         json: bool,
     },
+}
+
+fn parse_msaa(s: &str) -> Result<u32, String> {
+    match s.parse::<u32>() {
+        Ok(n) if [1, 2, 4, 8, 16].contains(&n) => Ok(n),
+        _ => Err(format!("{s:?}: MSAA samples are 1, 2, 4, 8 or 16")),
+    }
 }
 
 fn parse_scene(s: &str) -> Result<sinew::view::SceneMode, String> {
@@ -492,6 +513,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 import,
                 reset_settings: cli.reset_settings,
                 instances: cli.instances as usize,
+                msaa: cli.msaa,
             };
             sinew::app::run(model, options).map_err(|e| {
                 eprintln!("sinew: {e}");
@@ -510,6 +532,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             dqs_blend,
             weights,
             skeleton,
+            msaa,
         }) => {
             let mut model = load(&file, import)?;
             apply_pose(&mut model, &pose)?;
@@ -538,6 +561,7 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
                 },
                 skeleton,
                 thin_skeleton: false,
+                msaa,
             };
             headless::render_to_png(&model, &opts, &out).map_err(|e| {
                 eprintln!("sinew: {e}");
@@ -675,10 +699,11 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             print_report(json, &report, report.summary());
             Ok(())
         }
-        Some(Command::Bench(BenchCommand::Skin { model, instances, size, frames, json })) => {
+        Some(Command::Bench(BenchCommand::Skin { model, instances, size, frames, msaa, ui, json })) => {
             let path = model.unwrap_or_else(|| sample_or_default("CesiumMan.glb"));
             let mut model = load(&path, import)?;
-            let opts = sinew::frame_bench::SkinBenchOptions { instances, width: size.0, height: size.1, frames };
+            let opts =
+                sinew::frame_bench::SkinBenchOptions { instances, width: size.0, height: size.1, frames, msaa, ui };
             let report = sinew::frame_bench::run_skin_bench(&mut model, &opts).map_err(|e| {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)

@@ -1,5 +1,5 @@
 //! What the viewer remembers between runs: skinning mode, grid, skeleton, scene mode, the watch
-//! switch and the recent files (the last opened first). A small JSON file in the platform's
+//! switch, the MSAA sample count and the recent files (the last opened first). A small JSON file in the platform's
 //! config folder (`SINEW_CONFIG_DIR` overrides it, for tests); a missing or corrupt file gives
 //! the defaults with a warning, never a failure.
 
@@ -20,6 +20,8 @@ pub struct Settings {
     /// "character", "metaballs" or "both".
     pub scene: String,
     pub watch: bool,
+    /// MSAA samples per pixel (1, 4, or 8 where the adapter has it).
+    pub msaa: u32,
     /// Most recent first; the first is the last file opened.
     pub recent: Vec<PathBuf>,
 }
@@ -32,6 +34,7 @@ impl Default for Settings {
             show_skeleton: false,
             scene: "character".into(),
             watch: false,
+            msaa: crate::render::gpu::DEFAULT_MSAA,
             recent: Vec::new(),
         }
     }
@@ -93,7 +96,7 @@ mod tests {
         let file = dir.join("settings.json");
         let _ = std::fs::remove_file(&file);
         assert_eq!(Settings::load(&file), (Settings::default(), None), "missing: defaults, quietly");
-        let mut s = Settings { skinning: "dqs".into(), show_grid: false, ..Settings::default() };
+        let mut s = Settings { skinning: "dqs".into(), show_grid: false, msaa: 1, ..Settings::default() };
         for k in 0..10 {
             s.opened(Path::new(&format!("/tmp/m{k}.glb")));
         }

@@ -327,3 +327,101 @@ fn the_solid_skeleton_covers_far_more_than_thin_lines_on_light_and_dark_models()
         assert!(s > 2.0 * t && s > 0.15, "{name}: solids cover {:.1}%, lines {:.1}%", s * 100.0, t * 100.0);
     }
 }
+
+/// MSAA 1× against 4× (and 8× where the adapter has it) of the same frame: both show the model,
+/// they differ only near its silhouette (within 2 px of an edge of the 1× coverage mask), and
+/// the multisampled one has more partly covered edge pixels (colours between the background and
+/// the surface next to them).
+#[test]
+fn msaa_changes_only_the_silhouette_edges() {
+    let Some(gpu) = common::gpu() else { return };
+    let model = Model::load(&common::asset(sinew::assets::TENTACLE_MODEL)).unwrap();
+    let opts = RenderOptions { width: 320, height: 320, show_grid: false, ..Default::default() };
+    let counts = gpu.sample_counts(sinew::render::OFFSCREEN_FORMAT);
+    assert!(counts.contains(&1), "{counts:?}");
+    if !counts.contains(&4) {
+        assert!(!common::on_ci(), "CI's lavapipe offers 4× MSAA, this adapter only {counts:?}");
+        eprintln!("note: no 4× MSAA on {}; test skipped", gpu.adapter_name());
+        return;
+    }
+    let render = |samples: u32| {
+        let mut r = sinew::render::Renderer::with_msaa(&gpu, sinew::render::OFFSCREEN_FORMAT, samples);
+        assert_eq!(r.sample_count(), samples);
+        r.set_scene(&gpu, &model.scene, &model.bounds);
+        sinew::headless::render_image(&gpu, &mut r, &model, &opts)
+    };
+    let (one, four) = (render(1), render(4));
+    let bg = background();
+    let (w, h) = one.dimensions();
+    let covered = |img: &image::RgbaImage| img.pixels().filter(|p| !is_background(p, bg)).count();
+    let (c1, c4) = (covered(&one), covered(&four));
+    eprintln!("msaa: {c1} px covered at 1×, {c4} at 4× of {}", w * h);
+    assert!(c1 > 2000 && c4 > 2000, "a blank render: {c1}, {c4} px covered");
+    // The 1× coverage mask's edge pixels, and every pixel within 2 px (Chebyshev) of one.
+    let mask = |x: i64, y: i64| {
+        x >= 0 && y >= 0 && x < w as i64 && y < h as i64 && !is_background(one.get_pixel(x as u32, y as u32), bg)
+    };
+    let edge =
+        |x: i64, y: i64| [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().any(|(dx, dy)| mask(x + dx, y + dy) != mask(x, y));
+    let near_edge = |x: i64, y: i64| (-2..=2).any(|dy| (-2..=2).any(|dx| edge(x + dx, y + dy)));
+    let (mut differ, mut off_edge) = (0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            let (p, q) = (one.get_pixel(x, y).0, four.get_pixel(x, y).0);
+            if (0..3).any(|k| (p[k] as i32 - q[k] as i32).abs() > 8) {
+                differ += 1;
+                if !near_edge(x as i64, y as i64) {
+                    off_edge += 1;
+                }
+            }
+        }
+    }
+    eprintln!("msaa: {differ} px differ between 1× and 4×, {off_edge} of them away from the silhouette");
+    assert!(differ > 50, "4× looks like 1×: {differ} px differ");
+    assert_eq!(off_edge, 0, "1× and 4× differ away from the silhouette edges");
+    // Partly covered: not background, next to background, and under 60% as far from the
+    // background colour as its brightest neighbour.
+    let partial = |img: &image::RgbaImage| {
+        let d = |x: i64, y: i64| {
+            if x < 0 || y < 0 || x >= w as i64 || y >= h as i64 {
+                return 0;
+            }
+            let p = img.get_pixel(x as u32, y as u32).0;
+            (0..3).map(|k| (p[k] as i32 - bg[k] as i32).abs()).max().unwrap()
+        };
+        let mut n = 0;
+        for y in 0..h as i64 {
+            for x in 0..w as i64 {
+                let around: Vec<i32> = [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)]
+                    .iter()
+                    .map(|(dx, dy)| d(x + dx, y + dy))
+                    .collect();
+                let here = d(x, y);
+                let brightest = *around.iter().max().unwrap();
+                if here > 3 && around.iter().any(|&a| a <= 3) && (here as f32) < 0.6 * brightest as f32 {
+                    n += 1;
+                }
+            }
+        }
+        n
+    };
+    let (p1, p4) = (partial(&one), partial(&four));
+    eprintln!("msaa: partly covered edge pixels: {p1} at 1×, {p4} at 4×");
+    assert!(p4 > p1 + 20 && p4 > 2 * p1, "4× does not soften the silhouette: {p1} vs {p4}");
+    if counts.contains(&8) {
+        let p8 = partial(&render(8));
+        eprintln!("msaa: {p8} partly covered edge pixels at 8×");
+        assert!(p8 > p1, "8× does not soften the silhouette");
+    }
+    one.save(common::temp_dir("msaa").join("msaa-1x.png")).unwrap();
+    four.save(common::temp_dir("msaa").join("msaa-4x.png")).unwrap();
+}
+
+/// `--msaa` takes 1, 2, 4, 8 or 16; another count is a usage error.
+#[test]
+fn msaa_flag_refuses_odd_counts() {
+    let out =
+        Command::new(common::sinew_bin()).args(["render", "--msaa", "3", "x.glb", "--out", "x.png"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("MSAA"));
+}

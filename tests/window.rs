@@ -484,3 +484,83 @@ fn parse_view(log: &str) -> [u32; 4] {
     let v: Vec<f32> = line.split_whitespace().skip(2).map(|t| t.parse().unwrap()).collect();
     [v[0] as u32, v[1] as u32, v[2] as u32, v[3] as u32]
 }
+
+/// Under bare Xvfb (no window manager) the viewer takes the keyboard focus itself: H, pressed
+/// with no focus given and no click, shows the help overlay.
+#[test]
+fn keys_work_without_a_window_manager_or_a_click() {
+    let model = common::asset(sinew::assets::TENTACLE_MODEL);
+    let Some((out, log)) = run_window_script("window_focus.sh", "window-focus", &[model.to_str().unwrap()]) else {
+        return;
+    };
+    assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
+    assert!(log.contains("sinew: took the keyboard focus"), "the viewer did not take the focus: {log}");
+    assert!(log.contains("sinew: help shown"), "H did not reach the viewer: {log}");
+    let shot = |name: &str| image::open(out.join(format!("focus-{name}.png"))).unwrap().to_rgb8();
+    let view = parse_view(&log);
+    let covered = view_changes(&shot("before"), &shot("help"), view);
+    eprintln!("focus: H without a click changed {covered} px of the 3D view (the overlay)");
+    assert!(covered > 20_000, "no overlay on screen ({covered} px changed)");
+}
+
+/// O opens sinew's own "Open file" window where the native dialog is unavailable (bare Xvfb: no
+/// desktop portal), saying why; a typed path and Enter open that model, and the letters typed
+/// into the field (h, r, …) did not act as keys: the new model is shown from the camera the
+/// drag left, exactly as headless renders it.
+#[test]
+fn open_dialog_falls_back_and_typing_a_path_opens_it() {
+    let (first, second) = (common::asset(sinew::assets::TENTACLE_MODEL), common::asset(sinew::assets::TWIST_MODEL));
+    let Some((out, log)) =
+        run_window_script("window_open.sh", "window-open", &[first.to_str().unwrap(), second.to_str().unwrap()])
+    else {
+        return;
+    };
+    assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
+    let shown = log.lines().position(|l| l.starts_with("sinew: open dialog shown: ")).expect("no open dialog");
+    let why = &log.lines().nth(shown).unwrap()["sinew: open dialog shown: ".len()..];
+    eprintln!("open: the native dialog is unavailable: {why}");
+    assert!(log.contains("native file dialog unavailable") && why.len() > 10, "no reason given: {log}");
+    let opened = log.lines().position(|l| l.starts_with("sinew: opened ")).expect("the typed path was not opened");
+    assert!(log.lines().nth(opened).unwrap().ends_with("rh-second.glb"), "{log}");
+    let typed: Vec<&str> =
+        log.lines().skip(shown).take(opened - shown).filter(|l| l.starts_with("sinew: key action")).collect();
+    assert!(typed.is_empty(), "keys typed into the path field acted: {typed:?}");
+    assert!(!log.contains("sinew: help shown"), "typing h into the field toggled the help");
+    // The dialog was on screen where its path field was logged.
+    let field = log.lines().find(|l| l.starts_with("sinew: widget open-path ")).unwrap();
+    let r: Vec<f32> = field.split_whitespace().skip(3).map(|t| t.parse().unwrap()).collect();
+    let shot = |name: &str| image::open(out.join(format!("open-{name}.png"))).unwrap().to_rgb8();
+    let field_rect = [r[0] as u32, r[1] as u32, r[2] as u32, r[3] as u32];
+    let drawn = view_changes(&shot("before"), &shot("dialog"), field_rect);
+    let typed_px = view_changes(&shot("dialog"), &shot("typed"), field_rect);
+    eprintln!("open: the path field {field_rect:?}: {drawn} px drawn, {typed_px} px changed by typing");
+    assert!(drawn > 500 && typed_px > 100, "the dialog's path field is not on screen");
+    // The new model, paused, from the dragged camera: the headless render of exactly that.
+    let view = parse_view(&log);
+    let drag = log.lines().filter(|l| l.starts_with("sinew: camera rotation")).last().expect("no drag logged");
+    let q: Vec<f32> = drag.split_whitespace().skip(3).map(|t| t.parse().unwrap()).collect();
+    let pause = log.lines().filter(|l| l.starts_with("sinew: paused")).last().unwrap();
+    let p: Vec<&str> = pause.split_whitespace().collect();
+    let (clip, time): (usize, f32) = (p[3].parse().unwrap(), p[5].parse().unwrap());
+    let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
+    let mut new = sinew::model::Model::load(&second).unwrap();
+    new.pose_at(Some(clip), time, sinew::anim::sample::RotationBlend::Slerp);
+    let opts = sinew::headless::RenderOptions { width: view[2], height: view[3], ..Default::default() };
+    let mut camera = opts.camera(&new);
+    camera.rotation = Quat::from_xyzw(q[0], q[1], q[2], q[3]);
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, &new.scene, &new.bounds);
+    let want = sinew::headless::render_with_camera(&gpu, &mut renderer, &new, &opts, &camera);
+    let mut home = camera.clone();
+    home.rotation = opts.camera(&new).rotation;
+    let unturned = sinew::headless::render_with_camera(&gpu, &mut renderer, &new, &opts, &home);
+    let after = shot("after");
+    let (m_want, m_home) = (mismatch(&after, view, &want), mismatch(&after, view, &unturned));
+    eprintln!(
+        "open: the opened model differs {:.2}% from headless at the dragged camera, {:.2}% from the reset camera",
+        m_want * 100.0,
+        m_home * 100.0
+    );
+    assert!(m_want < 0.005, "the view is not the opened model from the kept camera ({:.2}%)", m_want * 100.0);
+    assert!(m_home > 0.01, "the drag was too small to tell a reset");
+}

@@ -5,7 +5,9 @@ use super::Gpu;
 
 /// Uploads egui's texture changes and geometry and records a pass that draws `shapes` over
 /// what `view` already holds. Returns command buffers to submit before `encoder`. Textures
-/// egui frees must be freed by the caller after the frame is submitted.
+/// egui frees must be freed by the caller after the frame is submitted. `timestamps` times
+/// the pass on the GPU.
+#[allow(clippy::too_many_arguments)]
 pub fn paint(
     gpu: &Gpu,
     renderer: &mut egui_wgpu::Renderer,
@@ -14,6 +16,7 @@ pub fn paint(
     size: (u32, u32),
     ctx: &egui::Context,
     output: (Vec<egui::epaint::ClippedShape>, &egui::TexturesDelta, f32),
+    timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
 ) -> Vec<wgpu::CommandBuffer> {
     let (shapes, textures, pixels_per_point) = output;
     let prims = ctx.tessellate(shapes, pixels_per_point);
@@ -34,7 +37,7 @@ pub fn paint(
                 ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
             })],
             depth_stencil_attachment: None,
-            timestamp_writes: None,
+            timestamp_writes: timestamps,
             occlusion_query_set: None,
             multiview_mask: None,
         })

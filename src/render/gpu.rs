@@ -78,10 +78,42 @@ impl Gpu {
         format!("{} ({:?})", info.name, info.backend)
     }
 
-    /// The MSAA sample count to use for `format`: 4 when supported, else 1.
-    pub fn sample_count(&self, format: wgpu::TextureFormat) -> u32 {
+    /// The MSAA sample counts (1, 2, 4, 8, 16) the adapter supports for a `format` colour
+    /// target together with the depth buffer, read from the adapter's format features rather
+    /// than assumed; 1 is always in the list.
+    pub fn sample_counts(&self, format: wgpu::TextureFormat) -> Vec<u32> {
         let flags = self.adapter.get_texture_format_features(format).flags;
         let depth = self.adapter.get_texture_format_features(super::DEPTH_FORMAT).flags;
-        if flags.sample_count_supported(4) && depth.sample_count_supported(4) { 4 } else { 1 }
+        let mut counts = vec![1];
+        counts.extend(
+            [2, 4, 8, 16].into_iter().filter(|&n| flags.sample_count_supported(n) && depth.sample_count_supported(n)),
+        );
+        counts
+    }
+
+    /// The sample count to use for `format` when `wanted` is asked for: `wanted` where
+    /// supported, else the largest supported count below it (1 at least).
+    pub fn sample_count_for(&self, format: wgpu::TextureFormat, wanted: u32) -> u32 {
+        self.sample_counts(format).into_iter().filter(|&n| n <= wanted.max(1)).max().unwrap_or(1)
+    }
+
+    /// The default MSAA sample count for `format`: 4 when supported, else the largest below.
+    pub fn sample_count(&self, format: wgpu::TextureFormat) -> u32 {
+        self.sample_count_for(format, DEFAULT_MSAA)
+    }
+}
+
+/// The MSAA sample count used when nothing asks for another.
+pub const DEFAULT_MSAA: u32 = 4;
+
+/// Checks a `--msaa N` request against what the adapter offers for `format`: the count, or a
+/// message that names the supported ones.
+pub fn check_msaa(gpu: &Gpu, format: wgpu::TextureFormat, wanted: u32) -> Result<u32, String> {
+    let counts = gpu.sample_counts(format);
+    if counts.contains(&wanted) {
+        Ok(wanted)
+    } else {
+        let list = counts.iter().map(u32::to_string).collect::<Vec<_>>().join(", ");
+        Err(format!("--msaa {wanted}: {} supports {list}× MSAA for {format:?}", gpu.adapter_name()))
     }
 }

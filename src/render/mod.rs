@@ -12,6 +12,7 @@ pub mod mc_gpu;
 mod mesh;
 pub mod skin_check;
 pub mod store;
+pub mod timing;
 
 use std::sync::atomic::{AtomicU32, Ordering};
 
@@ -315,9 +316,16 @@ pub struct Renderer {
 }
 
 impl Renderer {
+    /// A renderer for `color_format` targets with the default MSAA ([`gpu::DEFAULT_MSAA`],
+    /// or the largest count below it that the adapter supports).
     pub fn new(gpu: &Gpu, color_format: wgpu::TextureFormat) -> Self {
+        Self::with_msaa(gpu, color_format, gpu::DEFAULT_MSAA)
+    }
+
+    /// A renderer with `samples`× MSAA (1: none), or the largest supported count below it.
+    pub fn with_msaa(gpu: &Gpu, color_format: wgpu::TextureFormat, samples: u32) -> Self {
         let device = &gpu.device;
-        let sample_count = gpu.sample_count(color_format);
+        let sample_count = gpu.sample_count_for(color_format, samples);
         let mesh = mesh::MeshPipeline::new(device, color_format, sample_count);
         let line = |depth, topology| {
             lines::LinePipeline::new(device, &mesh.frame_layout, color_format, sample_count, depth, topology)
@@ -759,6 +767,17 @@ impl Renderer {
 
     /// Records the scene pass into `view` (cleared first). Call [`Renderer::prepare`] before.
     pub fn render(&self, encoder: &mut wgpu::CommandEncoder, view: &wgpu::TextureView) {
+        self.render_timed(encoder, view, None);
+    }
+
+    /// [`Renderer::render`] with GPU timestamps at the start and end of the scene pass (which
+    /// includes the MSAA resolve into `view`).
+    pub fn render_timed(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &wgpu::TextureView,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
         let Some(targets) = &self.targets else { return };
         let (color, resolve) = match &targets.msaa {
             Some(msaa) => (msaa, Some(view)),
@@ -780,7 +799,7 @@ impl Renderer {
                 depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                 stencil_ops: None,
             }),
-            timestamp_writes: None,
+            timestamp_writes: timestamps,
             occlusion_query_set: None,
             multiview_mask: None,
         });

@@ -3,6 +3,7 @@
 pub mod curves;
 pub mod help;
 pub mod metaballs;
+pub mod open;
 pub mod timeline;
 
 pub use metaballs::{MetaballPanel, metaballs_panel};
@@ -68,6 +69,11 @@ pub struct PanelState {
     /// Recently opened files (most recent first), and the one the user picked to open.
     pub recent: Vec<std::path::PathBuf>,
     pub open_requested: Option<std::path::PathBuf>,
+    /// The "Open…" button was pressed (the app opens the file dialog).
+    pub open_dialog_requested: bool,
+    /// MSAA samples per pixel, and the counts the adapter offers (1, 4, 8 …).
+    pub msaa: u32,
+    pub msaa_options: Vec<u32>,
     /// A short note under the heading (where a screenshot went) and when it goes away.
     pub toast: Option<(String, std::time::Instant)>,
     /// Copies of the character drawn on a grid, each at its own time (1 = just the one).
@@ -109,6 +115,9 @@ impl PanelState {
             can_watch: false,
             recent: Vec::new(),
             open_requested: None,
+            open_dialog_requested: false,
+            msaa: crate::render::gpu::DEFAULT_MSAA,
+            msaa_options: Vec::new(),
             toast: None,
             instances: 1,
             morph_names: Vec::new(),
@@ -251,6 +260,8 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.separator();
         let s = &state.summary;
         ui.horizontal(|ui| {
+            state.open_dialog_requested |=
+                ui.button("Open…").on_hover_text("open a .gltf/.glb file (O, Ctrl+O)").clicked();
             ui.label(egui::RichText::new(&s.file).strong());
             if state.can_watch {
                 ui.checkbox(&mut state.watch, "watch").on_hover_text("reload when the file changes on disk");
@@ -293,6 +304,15 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.separator();
         ui.label(format!("{:.2} ms/frame  {:.0} FPS", state.stats.frame_ms, state.stats.fps));
         ui.label(egui::RichText::new(&state.adapter).small());
+        if state.msaa_options.len() > 1 {
+            ui.horizontal(|ui| {
+                ui.label("MSAA");
+                for &n in &state.msaa_options {
+                    ui.selectable_value(&mut state.msaa, n, format!("{n}×"))
+                        .on_hover_text("samples per pixel of the 3D view (remembered)");
+                }
+            });
+        }
         ui.separator();
         skinning_section(ui, state);
         ui.separator();
@@ -321,7 +341,7 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             });
         }
         ui.separator();
-        ui.label(egui::RichText::new("Drop a .gltf/.glb file on the window to open it.").small());
+        ui.label(egui::RichText::new("Open… (O), or drop a .gltf/.glb file on the window.").small());
     });
 }
 
