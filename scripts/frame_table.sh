@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=$(realpath "${1:-target/release/sinew}")
 model=$(realpath "${2:-../shared/samples/gltf/CesiumMan.glb}")
-secs=${3:-12}
+secs=${3:-25}
 for tool in xvfb-run; do
   command -v "$tool" >/dev/null || { echo "frame_table: $tool is missing" >&2; exit 3; }
 done
@@ -26,7 +26,7 @@ for msaa in 1 4; do
     "SINEW_LOG_FRAMES=1 timeout $secs '$bin' --reset-settings --msaa $msaa '$model' >'$tmp/window-$msaa.log' 2>&1 || true"
   line=$(grep "sinew: stages " "$tmp/window-$msaa.log" | tail -1 || true)
   [ -n "$line" ] || { echo "frame_table: the window logged no stages:"; cat "$tmp/window-$msaa.log"; exit 1; }
-  adapter=$(grep -o "window open on [^(]*([A-Za-z]*)" "$tmp/window-$msaa.log" | head -1 | sed 's/window open on //')
+  adapter=$(sed -n 's/.*window open on \(.*\) ([0-9]*x[0-9]*, .*/\1/p' "$tmp/window-$msaa.log" | head -1)
   view=$(echo "$line" | awk '{print $5}')
   W[view]=$view
   for kv in $(echo "$line" | sed 's/.* ms //'); do W[$msaa,${kv%%=*}]=${kv#*=}; done

@@ -291,7 +291,17 @@ impl App {
         // logged (tests render headless, where the default handler still panics).
         gpu.device.on_uncaptured_error(Arc::new(|e| log::error!("GPU error: {e}")));
         let caps = surface.get_capabilities(&gpu.adapter);
-        let format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
+        // The 3D pass shades in linear space and writes through an sRGB view; egui paints in
+        // gamma space, as it is designed to, straight into the plain (non-sRGB) surface. That also
+        // spares a software rasterizer the sRGB decode and encode of every blended egui pixel,
+        // which doubled the egui pass on lavapipe (see the README's frame-time table).
+        let scene_format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
+        let plain = scene_format.remove_srgb_suffix();
+        let (format, view_formats) = if plain != scene_format && caps.formats.contains(&plain) {
+            (plain, vec![scene_format])
+        } else {
+            (scene_format, vec![])
+        };
         let size = window.inner_size();
         let config = wgpu::SurfaceConfiguration {
             // COPY_SRC where offered, so `P` can read the 3D view back.
@@ -302,7 +312,7 @@ impl App {
             present_mode: wgpu::PresentMode::AutoVsync,
             desired_maximum_frame_latency: 2,
             alpha_mode: caps.alpha_modes[0],
-            view_formats: vec![],
+            view_formats,
             color_space: Default::default(),
         };
         surface.configure(&gpu.device, &config);
@@ -312,7 +322,7 @@ impl App {
             eprintln!("sinew: {}x MSAA is not offered by {}; using {n}x", self.panel.msaa, gpu.adapter_name());
             self.panel.msaa = n;
         }
-        let mut renderer = Renderer::with_msaa(&gpu, format, self.panel.msaa);
+        let mut renderer = Renderer::with_msaa(&gpu, scene_format, self.panel.msaa);
         renderer.set_scene(&gpu, &self.model.scene, &self.model.bounds);
         let egui_state = egui_winit::State::new(
             self.egui_ctx.clone(),
@@ -566,7 +576,7 @@ impl App {
     /// same scene, grid and metaballs meshes.
     fn rebuild_renderer(&mut self) {
         let Some(g) = &mut self.gfx else { return };
-        let mut r = Renderer::with_msaa(&g.gpu, g.config.format, self.panel.msaa);
+        let mut r = Renderer::with_msaa(&g.gpu, g.renderer.color_format(), self.panel.msaa);
         r.set_scene(&g.gpu, &self.model.scene, &self.model.bounds);
         let bounds =
             view::view_bounds(self.framed_mode, &character_bounds(&self.model, &self.playback, self.panel.instances));
@@ -683,7 +693,12 @@ impl App {
                 return;
             }
         };
-        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        // The 3D pass draws through the sRGB view, egui into the surface's own format.
+        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor {
+            format: Some(g.renderer.color_format()),
+            ..Default::default()
+        });
+        let ui_view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
         self.stages.lap("acquire", &mut lap);
 
         // Pose and joints first: the panels show them and picking needs them.
@@ -968,7 +983,7 @@ impl App {
             &g.gpu,
             &mut g.egui_renderer,
             &mut encoder,
-            &view,
+            &ui_view,
             size,
             &self.egui_ctx,
             (out.shapes, &out.textures_delta, out.pixels_per_point),
