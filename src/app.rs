@@ -121,8 +121,9 @@ struct App {
     /// native dialog's answer while it is up.
     open_dialog: ui::open::OpenDialog,
     native_pick: Option<std::sync::mpsc::Receiver<crate::file_dialog::Pick>>,
-    /// Whether the open dialog's widgets were logged since it opened.
+    /// Whether the open dialog's opening was logged, and the widget rectangles last logged.
     open_logged: bool,
+    open_rects_logged: Vec<(String, egui::Rect)>,
     /// The window has keyboard focus (winit said so); until then the viewer takes it itself
     /// a few times after its first frames (no window manager hands it over).
     focused: bool,
@@ -250,6 +251,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         open_dialog: ui::open::OpenDialog::default(),
         native_pick: None,
         open_logged: false,
+        open_rects_logged: Vec::new(),
         focused: false,
         focus_tries: 0,
         log_frames: std::env::var_os("SINEW_LOG_FRAMES").is_some() || std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
@@ -798,13 +800,20 @@ impl App {
             self.panel.open_requested = Some(path);
             self.refresh = true;
         }
-        if self.log_state && self.open_dialog.open && !self.open_logged {
-            // For the window test: the dialog's reason and where its field and files are.
-            self.open_logged = true;
-            eprintln!("sinew: open dialog shown: {}", self.open_dialog.why);
-            for (name, r) in &self.open_dialog.widget_rects {
-                let [x, y, w, h] = rect_px(*r, out.pixels_per_point);
-                eprintln!("sinew: widget {name} {x:.0} {y:.0} {w:.0} {h:.0}");
+        if self.log_state && self.open_dialog.open {
+            // For the window test: the dialog's reason, and where its field and files are each
+            // time that changes (the window settles its size over its first frames).
+            if !self.open_logged {
+                self.open_logged = true;
+                self.open_rects_logged.clear();
+                eprintln!("sinew: open dialog shown: {}", self.open_dialog.why);
+            }
+            if self.open_dialog.widget_rects != self.open_rects_logged {
+                self.open_rects_logged.clone_from(&self.open_dialog.widget_rects);
+                for (name, r) in &self.open_dialog.widget_rects {
+                    let [x, y, w, h] = rect_px(*r, out.pixels_per_point);
+                    eprintln!("sinew: widget {name} {x:.0} {y:.0} {w:.0} {h:.0}");
+                }
             }
         }
         if self.log_state && help.is_some() != self.help_logged {

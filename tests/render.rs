@@ -336,7 +336,17 @@ fn the_solid_skeleton_covers_far_more_than_thin_lines_on_light_and_dark_models()
 fn msaa_changes_only_the_silhouette_edges() {
     let Some(gpu) = common::gpu() else { return };
     let model = Model::load(&common::asset(sinew::assets::TENTACLE_MODEL)).unwrap();
-    let opts = RenderOptions { width: 320, height: 320, show_grid: false, ..Default::default() };
+    // From behind (yaw 210°), where the tentacle's cut end faces away: every geometric edge in
+    // the picture is then a silhouette edge (the rim of a visible end cap is a crease inside the
+    // coverage mask, which MSAA smooths too).
+    let opts = RenderOptions {
+        width: 320,
+        height: 320,
+        show_grid: false,
+        yaw_deg: 210.0,
+        pitch_deg: 5.0,
+        ..Default::default()
+    };
     let counts = gpu.sample_counts(sinew::render::OFFSCREEN_FORMAT);
     assert!(counts.contains(&1), "{counts:?}");
     if !counts.contains(&4) {

@@ -527,7 +527,8 @@ fn open_dialog_falls_back_and_typing_a_path_opens_it() {
     assert!(typed.is_empty(), "keys typed into the path field acted: {typed:?}");
     assert!(!log.contains("sinew: help shown"), "typing h into the field toggled the help");
     // The dialog was on screen where its path field was logged.
-    let field = log.lines().find(|l| l.starts_with("sinew: widget open-path ")).unwrap();
+    // Where the field was last logged (the window settles its size over its first frames).
+    let field = log.lines().filter(|l| l.starts_with("sinew: widget open-path ")).last().unwrap();
     let r: Vec<f32> = field.split_whitespace().skip(3).map(|t| t.parse().unwrap()).collect();
     let shot = |name: &str| image::open(out.join(format!("open-{name}.png"))).unwrap().to_rgb8();
     let field_rect = [r[0] as u32, r[1] as u32, r[2] as u32, r[3] as u32];
