@@ -299,7 +299,9 @@ impl App {
         // which doubled the egui pass on lavapipe (see the README's frame-time table).
         let scene_format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
         let plain = scene_format.remove_srgb_suffix();
-        let (format, view_formats) = if plain != scene_format && caps.formats.contains(&plain) {
+        // SINEW_SURFACE_SRGB=1 keeps the sRGB surface for egui too (to measure the difference).
+        let srgb_surface = std::env::var_os("SINEW_SURFACE_SRGB").is_some();
+        let (format, view_formats) = if plain != scene_format && caps.formats.contains(&plain) && !srgb_surface {
             (plain, vec![scene_format])
         } else {
             (scene_format, vec![])
@@ -344,12 +346,14 @@ impl App {
         self.mb_panel.wireframe_available = renderer.has_wireframe();
         self.camera.set_home(&self.model.bounds, aspect(&config));
         eprintln!(
-            "sinew: window open on {} ({}x{}, {}x MSAA, {:?}; MSAA offered: {:?})",
+            "sinew: window open on {} ({}x{}, {}x MSAA, {:?}, surface {:?}, 3D view {:?}; MSAA offered: {:?})",
             gpu.adapter_name(),
             config.width,
             config.height,
             renderer.sample_count(),
             config.present_mode,
+            config.format,
+            renderer.color_format(),
             self.panel.msaa_options
         );
         Ok(Gfx {

@@ -226,7 +226,7 @@ pub fn run_skin_bench(model: &mut Model, opts: &SkinBenchOptions) -> Result<Skin
             }
         }
         let ms = start.elapsed().as_secs_f64() * 1000.0;
-        if let Some(s) = st.as_deref_mut() {
+        if let Some(s) = st {
             s.add("frame", ms);
         }
         ms

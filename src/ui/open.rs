@@ -7,6 +7,9 @@ use std::path::{Path, PathBuf};
 
 use crate::file_dialog::{is_model, list_folder};
 
+/// A folder's listing: its sub-folders and model files, or why it could not be read.
+type Listing = Result<(Vec<PathBuf>, Vec<PathBuf>), String>;
+
 /// The window's state.
 #[derive(Clone, Debug, Default)]
 pub struct OpenDialog {
@@ -20,7 +23,7 @@ pub struct OpenDialog {
     /// A path that could not be opened or listed.
     pub error: Option<String>,
     /// The listing of `folder` (sub-folders, model files), made when the folder changes.
-    listing: Option<(PathBuf, Result<(Vec<PathBuf>, Vec<PathBuf>), String>)>,
+    listing: Option<(PathBuf, Listing)>,
     /// Put the keyboard focus into the path field on the next frame.
     focus_field: bool,
     /// Where the path field and the listing's first rows were last drawn (points).
