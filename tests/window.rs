@@ -528,7 +528,7 @@ fn open_dialog_falls_back_and_typing_a_path_opens_it() {
     assert!(!log.contains("sinew: help shown"), "typing h into the field toggled the help");
     // The dialog was on screen where its path field was logged.
     // Where the field was last logged (the window settles its size over its first frames).
-    let field = log.lines().filter(|l| l.starts_with("sinew: widget open-path ")).next_back().unwrap();
+    let field = log.lines().rfind(|l| l.starts_with("sinew: widget open-path ")).unwrap();
     let r: Vec<f32> = field.split_whitespace().skip(3).map(|t| t.parse().unwrap()).collect();
     let shot = |name: &str| image::open(out.join(format!("open-{name}.png"))).unwrap().to_rgb8();
     let field_rect = [r[0] as u32, r[1] as u32, r[2] as u32, r[3] as u32];
@@ -538,9 +538,9 @@ fn open_dialog_falls_back_and_typing_a_path_opens_it() {
     assert!(drawn > 500 && typed_px > 100, "the dialog's path field is not on screen");
     // The new model, paused, from the dragged camera: the headless render of exactly that.
     let view = parse_view(&log);
-    let drag = log.lines().filter(|l| l.starts_with("sinew: camera rotation")).next_back().expect("no drag logged");
+    let drag = log.lines().rfind(|l| l.starts_with("sinew: camera rotation")).expect("no drag logged");
     let q: Vec<f32> = drag.split_whitespace().skip(3).map(|t| t.parse().unwrap()).collect();
-    let pause = log.lines().filter(|l| l.starts_with("sinew: paused")).next_back().unwrap();
+    let pause = log.lines().rfind(|l| l.starts_with("sinew: paused")).unwrap();
     let p: Vec<&str> = pause.split_whitespace().collect();
     let (clip, time): (usize, f32) = (p[3].parse().unwrap(), p[5].parse().unwrap());
     let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
