@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Where a frame's time goes, window against headless: runs the viewer in a real window under
 # Xvfb (CesiumMan playing, 1280x800, SINEW_LOG_FRAMES=1) and `sinew bench skin --ui` headless at
-# the same size, each at 1x and 4x MSAA, and prints a Markdown table of the per-stage medians.
+# the same size (and without --ui: the bare frame), each at 1x and 4x MSAA, and prints a
+# Markdown table of the per-stage medians.
 # Stages: acquire (surface texture), pose (sampling), egui_run (the panels' layout),
 # palettes (joint palettes and draw items), upload (buffers), encode_3d, egui_paint (tessellate,
 # upload, record), submit, present (window) or gpu_wait (headless), draw (all of them),
@@ -19,7 +20,7 @@ for tool in xvfb-run; do
 done
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 tmp=$(mktemp -d)
-declare -A W H
+declare -A W H B
 adapter=""
 for msaa in 1 4; do
   SINEW_CONFIG_DIR="$tmp/config" xvfb-run -a -s "-screen 0 1280x800x24" bash -c \
@@ -32,14 +33,17 @@ for msaa in 1 4; do
   for kv in $(echo "$line" | sed 's/.* ms //'); do W[$msaa,${kv%%=*}]=${kv#*=}; done
   "$bin" bench skin --model "$model" --size 1280x800 --msaa "$msaa" --ui --frames 40 >"$tmp/headless-$msaa.txt"
   for kv in $(grep "LBS stages" "$tmp/headless-$msaa.txt" | sed 's/.*(ms): //'); do H[$msaa,${kv%%=*}]=${kv#*=}; done
+  # The bare frame (no panels), as `sinew bench skin` measured it before.
+  "$bin" bench skin --model "$model" --size 1280x800 --msaa "$msaa" --frames 40 >"$tmp/bare-$msaa.txt"
+  for kv in $(grep "LBS stages" "$tmp/bare-$msaa.txt" | sed 's/.*(ms): //'); do B[$msaa,${kv%%=*}]=${kv#*=}; done
 done
 echo "Adapter: $adapter; window 1280x800 under Xvfb (3D view ${W[view]}), headless 1280x800 with the same panels (--ui); $(basename "$model") playing; medians in ms"
 echo
-echo "| stage | window 1x | window 4x | headless 1x | headless 4x |"
-echo "|---|---|---|---|---|"
+echo "| stage | window 1x | window 4x | headless 1x | headless 4x | headless 1x, no panels | headless 4x, no panels |"
+echo "|---|---|---|---|---|---|---|"
 for s in acquire pose egui_run palettes upload encode_3d egui_paint submit present gpu_wait draw frame interval gpu_3d gpu_egui; do
-  a=${W[1,$s]:-}; b=${W[4,$s]:-}; c=${H[1,$s]:-}; d=${H[4,$s]:-}
-  [ -z "$a$b$c$d" ] && continue
-  echo "| $s | ${a:--} | ${b:--} | ${c:--} | ${d:--} |"
+  a=${W[1,$s]:-}; b=${W[4,$s]:-}; c=${H[1,$s]:-}; d=${H[4,$s]:-}; e=${B[1,$s]:-}; f=${B[4,$s]:-}
+  [ -z "$a$b$c$d$e$f" ] && continue
+  echo "| $s | ${a:--} | ${b:--} | ${c:--} | ${d:--} | ${e:--} | ${f:--} |"
 done
 rm -rf "$tmp"
