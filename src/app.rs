@@ -48,6 +48,19 @@ struct Gfx {
     mc_gpu: Option<GpuMarchingCubes>,
     /// GPU timestamps of the scene pass (0) and the egui pass (1), while frames are logged.
     gpu_timer: Option<GpuTimer>,
+    /// The 3D view's own target, when the surface can be copied into.
+    view_target: Option<ViewTarget>,
+}
+
+/// A colour texture the size of the 3D view: the scene pass (and its MSAA targets) cover only
+/// the view, not the panels around it, and the result is copied into the surface. On a
+/// software rasterizer clearing and resolving the panels' share of a 4× target cost more than
+/// the copy. `SINEW_VIEW_IN_WINDOW=1` draws into the surface directly (to measure).
+struct ViewTarget {
+    texture: wgpu::Texture,
+    /// Through the renderer's (sRGB) format.
+    view: wgpu::TextureView,
+    size: (u32, u32),
 }
 
 struct App {
@@ -309,7 +322,10 @@ impl App {
         let size = window.inner_size();
         let config = wgpu::SurfaceConfiguration {
             // COPY_SRC where offered, so `P` can read the 3D view back.
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_SRC),
+            // COPY_DST where offered, so the 3D view can be drawn in a target of its own size
+            // and copied in (see `ViewTarget`).
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                | (caps.usages & (wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST)),
             format,
             width: size.width.max(1),
             height: size.height.max(1),
@@ -368,6 +384,7 @@ impl App {
             gpu_mesh,
             mc_gpu,
             gpu_timer,
+            view_target: None,
         })
     }
 
@@ -982,14 +999,59 @@ impl App {
         }
         g.renderer.push_overlay_solids(&g.gpu, items, &self.overlay);
         self.stages.lap("palettes", &mut lap);
-        let input = items.input(&self.camera, Some(self.view_rect), self.panel.skinning);
-        g.renderer.prepare(&g.gpu, &input, size);
+        // The 3D view in a target of its own size, copied into the surface, where the surface
+        // can be copied into; else drawn into the surface's view rectangle.
+        let [vx, vy, vw, vh] = self.view_rect.map(|v| v.round().max(0.0) as u32);
+        let (vw, vh) = (vw.clamp(1, size.0 - vx.min(size.0 - 1)), vh.clamp(1, size.1 - vy.min(size.1 - 1)));
+        let own_target = frame.texture.usage().contains(wgpu::TextureUsages::COPY_DST)
+            && std::env::var_os("SINEW_VIEW_IN_WINDOW").is_none();
+        if own_target && g.view_target.as_ref().is_none_or(|t| t.size != (vw, vh)) {
+            let format = g.config.format;
+            let texture = g.gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("3D view"),
+                size: wgpu::Extent3d { width: vw, height: vh, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[g.renderer.color_format()],
+            });
+            let view = texture.create_view(&wgpu::TextureViewDescriptor {
+                format: Some(g.renderer.color_format()),
+                ..Default::default()
+            });
+            g.view_target = Some(ViewTarget { texture, view, size: (vw, vh) });
+        }
+        let target = g.view_target.as_ref().filter(|_| own_target);
+        let input = match target {
+            Some(_) => items.input(&self.camera, None, self.panel.skinning),
+            None => items.input(&self.camera, Some(self.view_rect), self.panel.skinning),
+        };
+        g.renderer.prepare(&g.gpu, &input, target.map_or(size, |t| t.size));
         self.stages.lap("upload", &mut lap);
         let mut encoder =
             g.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("window frame") });
         let timed = g.gpu_timer.as_mut().is_some_and(GpuTimer::begin);
         let timer = g.gpu_timer.as_ref().filter(|_| timed);
-        g.renderer.render_timed(&mut encoder, &view, timer.and_then(|t| t.writes(0)));
+        g.renderer.render_timed(&mut encoder, target.map_or(&view, |t| &t.view), timer.and_then(|t| t.writes(0)));
+        if let Some(t) = target {
+            encoder.copy_texture_to_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &t.texture,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyTextureInfo {
+                    texture: &frame.texture,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d { x: vx, y: vy, z: 0 },
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::Extent3d { width: vw, height: vh, depth_or_array_layers: 1 },
+            );
+        }
         self.stages.lap("encode_3d", &mut lap);
 
         let extra = egui_pass::paint(
