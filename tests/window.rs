@@ -1,7 +1,8 @@
 //! A real window under Xvfb: the viewer starts and animates, pauses, and mouse drags turn the
 //! model exactly as the arcball predicts (checked against headless renders of the same pose);
-//! the Metaballs panel's controls change the surface. Runs scripts/window_test.sh and
-//! scripts/window_metaballs.sh (xvfb-run, ImageMagick's import, xdotool).
+//! the Metaballs panel's controls change the surface; keys work without a window manager or a
+//! click; O opens sinew's own "Open file" window where no portal answers. Runs the
+//! scripts/window_*.sh scripts (xvfb-run, ImageMagick's import, xdotool).
 
 mod common;
 
