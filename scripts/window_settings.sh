@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Settings that persist, in a real window under Xvfb. Three runs with one config folder
-# (SINEW_CONFIG_DIR=OUT_DIR/config): run 1 switches to Split (key 3) and quits with Esc, which
+# (SINEW_CONFIG_DIR=OUT_DIR/config): run 1 switches to Split (key 3), clicks the panel's MSAA 1× button
+# (found through the logged widget rectangles) and quits with Esc, which
 # saves; run 2 starts again (settings-2.png); then the settings file is corrupted and run 3
 # starts (settings-3.png). Logs: viewer-N.log, all of them also in viewer.log.
 #
@@ -32,12 +33,20 @@ run() { # N KEYS...: start, wait for a frame, shoot, press the keys, then Esc an
   local wid; wid=$(xdotool search --name "sinew" | head -1)
   xdotool windowfocus "$wid" || true
   import -window root "$out/settings-$n.png"
-  for k in "$@"; do xdotool key "$k"; sleep 0.5; done
+  for k in "$@"; do
+    case $k in
+      click:*) # click the centre of a logged widget
+        read -r x y w h < <(grep "widget ${k#click:} " "$out/viewer-$n.log" | tail -1 | awk '{print $4, $5, $6, $7}')
+        xdotool mousemove $((x + w / 2)) $((y + h / 2)) click 1 ;;
+      *) xdotool key "$k" ;;
+    esac
+    sleep 0.8
+  done
   xdotool key Escape
   for _ in $(seq 1 40); do kill -0 $pid 2>/dev/null || break; sleep 0.25; done
   if kill -0 $pid 2>/dev/null; then echo "run $n: Esc did not quit"; kill $pid; exit 1; fi
 }
-run 1 3
+run 1 3 click:msaa-1
 run 2
 printf '{ "skinning": ' > "$out/config/settings.json"
 run 3

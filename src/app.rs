@@ -137,6 +137,8 @@ struct App {
     /// Whether the open dialog's opening was logged, and the widget rectangles last logged.
     open_logged: bool,
     open_rects_logged: Vec<(String, egui::Rect)>,
+    /// The left panel's widget rectangles as last logged.
+    panel_widgets_logged: Vec<(String, egui::Rect)>,
     /// The window has keyboard focus (winit said so); until then the viewer takes it itself
     /// a few times after its first frames (no window manager hands it over).
     focused: bool,
@@ -265,6 +267,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         native_pick: None,
         open_logged: false,
         open_rects_logged: Vec::new(),
+        panel_widgets_logged: Vec::new(),
         focused: false,
         focus_tries: 0,
         log_frames: std::env::var_os("SINEW_LOG_FRAMES").is_some() || std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
@@ -853,6 +856,15 @@ impl App {
         }
         let egui_delay =
             out.viewport_output.get(&egui::ViewportId::ROOT).map_or(std::time::Duration::MAX, |v| v.repaint_delay);
+        if self.log_state && self.panel.widget_rects != self.panel_widgets_logged {
+            // Physical pixels, for scripts/window_settings.sh (the MSAA buttons), each time
+            // they move.
+            self.panel_widgets_logged.clone_from(&self.panel.widget_rects);
+            for (name, r) in &self.panel.widget_rects {
+                let [x, y, w, h] = rect_px(*r, out.pixels_per_point);
+                eprintln!("sinew: widget {name} {x:.0} {y:.0} {w:.0} {h:.0}");
+            }
+        }
         if self.log_widgets && !self.mb_panel.widget_rects.is_empty() {
             // Physical pixels, for scripts/window_metaballs.sh.
             self.log_widgets = false;

@@ -464,6 +464,10 @@ fn settings_persist_and_a_corrupt_file_gives_the_defaults() {
     assert!(log(1).contains("settings skinning=LBS"), "{}", log(1));
     assert!(log(2).contains("settings skinning=Split"), "{}", log(2));
     assert!(log(3).contains("are not valid") && log(3).contains("settings skinning=LBS"), "{}", log(3));
+    // The MSAA button clicked in run 1 switched the view to 1× at once and was remembered.
+    assert!(log(1).contains("sinew: MSAA 1x"), "the MSAA button did nothing: {}", log(1));
+    assert!(log(2).contains("msaa=1") && log(2).contains("1x MSAA"), "1× MSAA not remembered: {}", log(2));
+    assert!(log(3).contains("msaa=4"), "{}", log(3));
     // The pictures agree: the Split labels are on screen in run 2 only.
     let shot = |n: u32| image::open(out.join(format!("settings-{n}.png"))).unwrap().to_rgb8();
     let wl = parse_view(&log(2));

@@ -74,6 +74,8 @@ pub struct PanelState {
     /// MSAA samples per pixel, and the counts the adapter offers (1, 4, 8 …).
     pub msaa: u32,
     pub msaa_options: Vec<u32>,
+    /// Where the panel's MSAA buttons were drawn (points), for the window tests' log.
+    pub widget_rects: Vec<(String, egui::Rect)>,
     /// A short note under the heading (where a screenshot went) and when it goes away.
     pub toast: Option<(String, std::time::Instant)>,
     /// Copies of the character drawn on a grid, each at its own time (1 = just the one).
@@ -118,6 +120,7 @@ impl PanelState {
             open_dialog_requested: false,
             msaa: crate::render::gpu::DEFAULT_MSAA,
             msaa_options: Vec::new(),
+            widget_rects: Vec::new(),
             toast: None,
             instances: 1,
             morph_names: Vec::new(),
@@ -307,9 +310,12 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         if state.msaa_options.len() > 1 {
             ui.horizontal(|ui| {
                 ui.label("MSAA");
+                state.widget_rects.clear();
                 for &n in &state.msaa_options {
-                    ui.selectable_value(&mut state.msaa, n, format!("{n}×"))
+                    let r = ui
+                        .selectable_value(&mut state.msaa, n, format!("{n}×"))
                         .on_hover_text("samples per pixel of the 3D view (remembered)");
+                    state.widget_rects.push((format!("msaa-{n}"), r.rect));
                 }
             });
         }
