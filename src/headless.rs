@@ -33,6 +33,9 @@ pub struct RenderOptions {
     pub thin_skeleton: bool,
     /// Vertices to highlight (rig-check findings'), drawn as dots over everything.
     pub highlight: Vec<crate::check::Vertices>,
+    /// MSAA samples per pixel ([`render_to_png`] refuses a count the adapter lacks); None:
+    /// the default, 4× or the most the adapter has below it.
+    pub msaa: Option<u32>,
 }
 
 impl Default for RenderOptions {
@@ -51,6 +54,7 @@ impl Default for RenderOptions {
             skeleton: false,
             thin_skeleton: false,
             highlight: Vec::new(),
+            msaa: None,
         }
     }
 }
@@ -180,6 +184,7 @@ fn paint_labels(
         size,
         &ctx,
         (out.shapes, &out.textures_delta, out.pixels_per_point),
+        None,
     );
     gpu.queue.submit(extra);
 }
@@ -260,7 +265,11 @@ pub fn offscreen_target(gpu: &Gpu, label: &str, size: (u32, u32)) -> (wgpu::Text
 pub fn render_to_png(model: &Model, instance: &Instance, opts: &RenderOptions, out: &Path) -> Result<(), String> {
     let gpu = Gpu::headless().map_err(|e| e.to_string())?;
     log::info!("adapter: {}", gpu.adapter_name());
-    let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
+    let samples = match opts.msaa {
+        Some(n) => crate::render::gpu::check_msaa(&gpu, OFFSCREEN_FORMAT, n)?,
+        None => gpu.sample_count(OFFSCREEN_FORMAT),
+    };
+    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let img = render_image(&gpu, &mut renderer, model, instance, opts);
     img.save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))
