@@ -14,6 +14,7 @@ pub mod crowd;
 pub mod export;
 pub mod frame_bench;
 pub mod headless;
+pub mod load_bench;
 pub mod loader;
 pub mod mc;
 pub mod model;

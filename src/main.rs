@@ -263,6 +263,16 @@ enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Import time of one file, split into the importer's stages (median of the runs), and MB/s.
+    Load {
+        file: PathBuf,
+        /// Timed imports.
+        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u64).range(1..=1000))]
+        runs: u64,
+        /// Print one JSON object (keys in README.md).
+        #[arg(long)]
+        json: bool,
+    },
     /// Frame time of LBS vs DQS rendered headless (same adapter, one run), and CPU skinning rates.
     Skin {
         /// Model (default: CesiumMan.glb from ../shared/samples, else the project's model).
@@ -682,6 +692,15 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             let report = sinew::frame_bench::run_skin_bench(&mut model, &opts).map_err(|e| {
                 eprintln!("sinew: {e}");
                 ExitCode::from(3)
+            })?;
+            print_report(json, &report, report.summary());
+            Ok(())
+        }
+        Some(Command::Bench(BenchCommand::Load { file, runs, json })) => {
+            let opts = sinew::load_bench::LoadBenchOptions { file: file.clone(), runs: runs as usize, import };
+            let report = sinew::load_bench::run_load_bench(&opts).map_err(|e| {
+                eprintln!("sinew: {}: {e}", file.display());
+                ExitCode::from(1)
             })?;
             print_report(json, &report, report.summary());
             Ok(())

@@ -7,7 +7,9 @@ use std::collections::{HashMap, HashSet};
 
 use gltf::Semantic;
 
-use super::{Importer, MAX_VIEWLESS_COMPONENTS};
+use gltf::accessor::DataType;
+
+use super::{Component, Dense, Importer, MAX_VIEWLESS_COMPONENTS};
 
 /// glTF 2.0 §3.6.2.4: a vertex buffer view's stride is a multiple of 4 in 4..=252.
 const MAX_STRIDE: usize = 252;
@@ -142,15 +144,40 @@ impl Importer<'_> {
         if !has_data || acc.count().saturating_mul(comps) > MAX_VIEWLESS_COMPONENTS {
             return;
         }
+        if super::is_dense(acc) {
+            // Straight from the view's bytes: one pass, nothing allocated per component.
+            // An accessor that cannot be read here is left to the report where it is used.
+            let Ok(Some(d)) = self.dense(acc, &here) else { return };
+            let scan = match acc.data_type() {
+                DataType::I8 => scan::<i8>(&d, comps),
+                DataType::U8 => scan::<u8>(&d, comps),
+                DataType::I16 => scan::<i16>(&d, comps),
+                DataType::U16 => scan::<u16>(&d, comps),
+                DataType::U32 => scan::<u32>(&d, comps),
+                DataType::F32 => scan::<f32>(&d, comps),
+            };
+            if let Some((k, v)) = scan.non_finite {
+                self.warnings.push(format!(
+                    "{here}: component {} of element {} is {v} (floats must be finite)",
+                    k % comps,
+                    k / comps
+                ));
+                return;
+            }
+            if acc.count() > 0 {
+                self.check_bounds(acc, &here, comps, &scan.lo, &scan.hi);
+            }
+            return;
+        }
         // Faults of the data themselves are reported where the accessor is used; an
         // accessor that cannot be read here is left to that report (or to the view checks).
         let Ok(values) = self.decode(acc, &here, false) else { return };
         if let Some(sparse) = acc.sparse() {
             let idx = sparse.indices();
             let ity = match idx.index_type() {
-                gltf::accessor::sparse::IndexType::U8 => gltf::accessor::DataType::U8,
-                gltf::accessor::sparse::IndexType::U16 => gltf::accessor::DataType::U16,
-                gltf::accessor::sparse::IndexType::U32 => gltf::accessor::DataType::U32,
+                gltf::accessor::sparse::IndexType::U8 => DataType::U8,
+                gltf::accessor::sparse::IndexType::U16 => DataType::U16,
+                gltf::accessor::sparse::IndexType::U32 => DataType::U32,
             };
             if let Ok(bytes) = self.view_bytes(&idx.view()) {
                 let read = |s: usize| {
@@ -164,7 +191,7 @@ impl Importer<'_> {
                 }
             }
         }
-        if acc.data_type() == gltf::accessor::DataType::F32
+        if acc.data_type() == DataType::F32
             && let Some(k) = values.iter().position(|v| !v.is_finite())
         {
             self.warnings.push(format!(
@@ -175,11 +202,6 @@ impl Importer<'_> {
             ));
             return;
         }
-        let json = &self.doc.as_json().accessors[acc.index()];
-        let declared = |b: &Option<gltf::json::Value>| -> Option<Vec<f64>> {
-            let v: Vec<f64> = b.as_ref()?.as_array()?.iter().filter_map(|x| x.as_f64()).collect();
-            (v.len() == comps).then_some(v)
-        };
         if values.is_empty() {
             return;
         }
@@ -191,11 +213,21 @@ impl Importer<'_> {
                 hi[c] = hi[c].max(e[c]);
             }
         }
+        self.check_bounds(acc, &here, comps, &lo, &hi);
+    }
+
+    /// The data's per-component `lo` and `hi` against the accessor's declared min and max.
+    fn check_bounds(&mut self, acc: &gltf::Accessor, here: &str, comps: usize, lo: &[f64], hi: &[f64]) {
+        let json = &self.doc.as_json().accessors[acc.index()];
+        let declared = |b: &Option<gltf::json::Value>| -> Option<Vec<f64>> {
+            let v: Vec<f64> = b.as_ref()?.as_array()?.iter().filter_map(|x| x.as_f64()).collect();
+            (v.len() == comps).then_some(v)
+        };
         // JSON bounds of float data are rounded to f32 by writers; allow that rounding.
         let same = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1.0);
         for (name, bound, actual, outside) in [
-            ("min", declared(&json.min), &lo, (|v: f64, d: f64| v < d) as fn(f64, f64) -> bool),
-            ("max", declared(&json.max), &hi, |v: f64, d: f64| v > d),
+            ("min", declared(&json.min), lo, (|v: f64, d: f64| v < d) as fn(f64, f64) -> bool),
+            ("max", declared(&json.max), hi, |v: f64, d: f64| v > d),
         ] {
             let Some(d) = bound else { continue };
             if let Some(c) = (0..comps).find(|&c| outside(actual[c], d[c]) && !same(actual[c], d[c])) {
@@ -309,6 +341,9 @@ impl Importer<'_> {
     /// JOINTS_n / WEIGHTS_n of any primitive (drawn or not): weights not negative and summing
     /// to 1, no joint named twice, joint indices inside the skin that draws the mesh.
     fn check_influences(&mut self, p: &gltf::mesh::Primitive, mi: usize, skin: Option<(usize, usize)>) {
+        if self.check_influences_dense(p, mi, skin) {
+            return;
+        }
         let here = format!("mesh {mi} primitive {}", p.index());
         let mut influences: Vec<Vec<(f64, f64)>> = Vec::new();
         for set in 0.. {
@@ -367,6 +402,108 @@ impl Importer<'_> {
         if let Some((v, j)) = twice {
             self.warnings.push(format!("{here}: vertex {v} names joint {j} in two influences"));
         }
+    }
+
+    /// [`Self::check_influences`] for the usual layout, straight from the views' bytes in a
+    /// few passes with nothing allocated per vertex: every set dense, joints unsigned
+    /// integers, weights FLOAT or normalized UNSIGNED_BYTE/SHORT, all sets of one count.
+    /// The same warnings in the same order; false (nothing checked) for any other layout.
+    fn check_influences_dense(&mut self, p: &gltf::mesh::Primitive, mi: usize, skin: Option<(usize, usize)>) -> bool {
+        let mut sets = Vec::new();
+        for set in 0.. {
+            let (Some(ja), Some(wa)) = (p.get(&Semantic::Joints(set)), p.get(&Semantic::Weights(set))) else { break };
+            if set >= 2 {
+                return false;
+            }
+            let joints_ok = matches!(ja.data_type(), DataType::U8 | DataType::U16 | DataType::U32);
+            let weights_ok = match wa.data_type() {
+                DataType::F32 => true,
+                DataType::U8 | DataType::U16 => wa.normalized(),
+                _ => false,
+            };
+            let four = ja.dimensions().multiplicity() == 4 && wa.dimensions().multiplicity() == 4;
+            if self.broken_accessors.contains_key(&ja.index())
+                || self.broken_accessors.contains_key(&wa.index())
+                || !(joints_ok && weights_ok && four && super::is_dense(&ja) && super::is_dense(&wa))
+                || sets.first().is_some_and(|(a, _): &(gltf::Accessor, gltf::Accessor)| a.count() != ja.count())
+            {
+                return false;
+            }
+            sets.push((ja, wa));
+        }
+        let here = format!("mesh {mi} primitive {}", p.index());
+        let mut decoded: Vec<(Vec<[u32; 4]>, Vec<[f32; 4]>, f64)> = Vec::new();
+        for (set, (ja, wa)) in sets.iter().enumerate() {
+            let (jwhat, wwhat) = (format!("JOINTS_{set} of {here}"), format!("WEIGHTS_{set} of {here}"));
+            if ja.count() != wa.count() || ja.count().saturating_mul(4) > MAX_VIEWLESS_COMPONENTS {
+                return true;
+            }
+            let (Ok(Some(jd)), Ok(Some(wd))) = (self.dense(ja, &jwhat), self.dense(wa, &wwhat)) else { return true };
+            let j = match ja.data_type() {
+                DataType::U8 => jd.gather::<u8, u32, 4>(u32::from),
+                DataType::U16 => jd.gather::<u16, u32, 4>(u32::from),
+                _ => jd.gather::<u32, u32, 4>(|x| x),
+            };
+            // Weights as stored (exact in f32); the normalized value is stored / divisor in
+            // f64, exactly as the generic decoder computes it.
+            let (w, div) = match wa.data_type() {
+                DataType::U8 => (wd.gather::<u8, f32, 4>(f32::from), 255.0),
+                DataType::U16 => (wd.gather::<u16, f32, 4>(f32::from), 65535.0),
+                _ => (wd.gather::<f32, f32, 4>(|x| x), 1.0),
+            };
+            let flat_w = w.as_flattened();
+            if let Some(k) = flat_w.iter().position(|x| *x < 0.0) {
+                self.warnings.push(format!(
+                    "accessor {} ({wwhat}): weight {} of vertex {} is {} (weights must not be negative)",
+                    wa.index(),
+                    k % 4,
+                    k / 4,
+                    flat_w[k] as f64 / div
+                ));
+            }
+            if let Some((s, count)) = skin {
+                let flat_j = j.as_flattened();
+                if let Some(k) = (0..flat_j.len()).find(|&k| flat_w[k] > 0.0 && flat_j[k] as usize >= count) {
+                    self.warnings.push(format!(
+                        "accessor {} ({jwhat}): vertex {} names joint {} but skin {s} has {count} joints",
+                        ja.index(),
+                        k / 4,
+                        flat_j[k]
+                    ));
+                }
+            }
+            decoded.push((j, w, div));
+        }
+        let Some(n) = decoded.first().map(|(j, _, _)| j.len()) else { return true };
+        let sum_off = (0..n).find_map(|v| {
+            let sum: f64 = decoded.iter().flat_map(|(_, w, div)| w[v].iter().map(move |&x| x as f64 / div)).sum();
+            ((sum - 1.0).abs() > 2e-3).then_some((v, sum))
+        });
+        if let Some((v, sum)) = sum_off {
+            self.warnings.push(format!("{here}: the weights of vertex {v} sum to {sum:.4}, not 1"));
+        }
+        let twice = (0..n).find_map(|v| {
+            let mut live = [0u32; 8];
+            let mut len = 0;
+            for (j, w, _) in &decoded {
+                for c in 0..4 {
+                    if w[v][c] != 0.0 {
+                        if live[..len].contains(&j[v][c]) {
+                            return Some((v, j[v][c]));
+                        }
+                        if len < live.len() {
+                            live[len] = j[v][c];
+                            len += 1;
+                        }
+                    }
+                }
+            }
+            None
+        });
+        if let Some((v, j)) = twice {
+            self.warnings.push(format!("{here}: vertex {v} names joint {j} in two influences"));
+        }
+        true
     }
 
     fn check_animations(&mut self) {
@@ -469,4 +606,29 @@ impl Importer<'_> {
             }
         }
     }
+}
+
+/// What one pass over an accessor's stored values finds.
+struct Scan {
+    /// Per component, the smallest and largest value.
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    /// The first NaN or infinite component (flat index) and its value.
+    non_finite: Option<(usize, f64)>,
+}
+
+/// Per-component bounds of `d`'s values (in the stored domain), and its first non-finite one.
+fn scan<T: Component>(d: &Dense, comps: usize) -> Scan {
+    let mut lo = vec![f64::INFINITY; comps];
+    let mut hi = vec![f64::NEG_INFINITY; comps];
+    let mut non_finite = None;
+    d.for_each::<T>(comps, |e, c, v| {
+        let x = v.to_f64();
+        if !x.is_finite() && non_finite.is_none() {
+            non_finite = Some((e * comps + c, x));
+        }
+        lo[c] = lo[c].min(x);
+        hi[c] = hi[c].max(x);
+    });
+    Scan { lo, hi, non_finite }
 }

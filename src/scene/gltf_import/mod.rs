@@ -14,9 +14,11 @@ mod document;
 mod glb;
 mod sources;
 
+use std::borrow::Cow;
 use std::cell::Cell;
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::Path;
+use std::time::Instant;
 
 use glam::{Mat4, Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
@@ -65,13 +67,23 @@ pub fn import_file(path: &Path) -> Result<Scene> {
 
 /// Imports a `.gltf` or `.glb` file; `options` say what else it may read.
 pub fn import_file_with(path: &Path, options: ImportOptions) -> Result<Scene> {
+    import_file_timed(path, options).map(|(scene, _)| scene)
+}
+
+/// [`import_file_with`], and where its time went (`sinew bench load`).
+pub fn import_file_timed(path: &Path, options: ImportOptions) -> Result<(Scene, ImportTimings)> {
+    let start = Instant::now();
     let what = path.display().to_string();
     let bytes = sources::read_regular_file(path, MAX_MODEL_FILE_BYTES, "model file").map_err(|e| ImportError::Io {
         path: what,
         source: std::io::Error::other(e.trim_start_matches("model file: ").to_string()),
     })?;
+    let read_ms = ms_since(start);
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| path.display().to_string());
-    import_slice_with(&bytes, &name, path.parent(), options)
+    let (scene, mut timings) = import_guarded(&bytes, &name, path.parent(), options)?;
+    timings.read_ms = read_ms;
+    timings.total_ms = ms_since(start);
+    Ok((scene, timings))
 }
 
 /// Imports from memory; `base_dir` resolves relative URIs (None: external files are refused).
@@ -81,6 +93,98 @@ pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
 
 /// [`import_slice`] with explicit options.
 pub fn import_slice_with(bytes: &[u8], name: &str, base_dir: Option<&Path>, options: ImportOptions) -> Result<Scene> {
+    import_guarded(bytes, name, base_dir, options).map(|(scene, _)| scene)
+}
+
+/// Where one import's time went, in milliseconds. The stages do not overlap, so they sum to
+/// at most `total_ms` (the rest is glue between them).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct ImportTimings {
+    /// Reading the model file into memory.
+    pub read_ms: f64,
+    /// Splitting the GLB; reading, checking and repairing the JSON; the `gltf` crate's parse.
+    pub parse_ms: f64,
+    /// The `gltf` crate's validation, the decode cap, the glTF-Validator's checks (views,
+    /// accessor bounds, min/max, finite floats, weights) and the checks of the values read
+    /// (indices in range, joints inside the skin, finite positions, key times).
+    pub validate_ms: f64,
+    /// Buffers: the GLB binary chunk (borrowed, not copied), data URIs, external files.
+    pub buffers_ms: f64,
+    /// Extensions: the raw JSON for EXT_meshopt_compression and KHR_texture_transform,
+    /// meshopt decoding.
+    pub extensions_ms: f64,
+    /// Accessor decoding into the scene's types (positions, indices, joints, weights, UVs,
+    /// matrices, keys).
+    pub decode_ms: f64,
+    /// Normals: the file's checked for unit length and normalized, or flat normals made.
+    pub normals_ms: f64,
+    /// Images decoded into textures.
+    pub images_ms: f64,
+    /// The rest of building the scene: nodes and hierarchy, materials, skins, weight
+    /// renormalization, clips.
+    pub scene_ms: f64,
+    /// The whole import, file read included.
+    pub total_ms: f64,
+}
+
+impl ImportTimings {
+    /// The stages by name, in the order they run (`total_ms` not included).
+    pub fn stages(&self) -> [(&'static str, f64); 9] {
+        [
+            ("read", self.read_ms),
+            ("parse", self.parse_ms),
+            ("validate", self.validate_ms),
+            ("buffers", self.buffers_ms),
+            ("extensions", self.extensions_ms),
+            ("decode", self.decode_ms),
+            ("normals", self.normals_ms),
+            ("images", self.images_ms),
+            ("scene", self.scene_ms),
+        ]
+    }
+}
+
+fn ms_since(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+/// Where the time of one import is being counted.
+#[derive(Clone, Copy)]
+enum Stage {
+    Validate,
+    Decode,
+    Normals,
+    Images,
+}
+
+/// Milliseconds per [`Stage`], added up as the build runs (the build's other time is `scene_ms`).
+#[derive(Default)]
+struct Clock {
+    spent: Cell<[f64; 4]>,
+}
+
+impl Clock {
+    /// Runs `f`, counting its time to `stage`. Timed calls never nest.
+    fn time<T>(&self, stage: Stage, f: impl FnOnce() -> T) -> T {
+        let t = Instant::now();
+        let out = f();
+        let mut spent = self.spent.get();
+        spent[stage as usize] += ms_since(t);
+        self.spent.set(spent);
+        out
+    }
+
+    fn get(&self, stage: Stage) -> f64 {
+        self.spent.get()[stage as usize]
+    }
+}
+
+fn import_guarded(
+    bytes: &[u8],
+    name: &str,
+    base_dir: Option<&Path>,
+    options: ImportOptions,
+) -> Result<(Scene, ImportTimings)> {
     // The gltf crate unwraps in places its validation does not cover; a panic there must
     // still end as a refusal, never as a crash of the viewer.
     std::panic::catch_unwind(|| import_unguarded(bytes, name, Sources::new(base_dir, options))).unwrap_or_else(|p| {
@@ -95,7 +199,9 @@ pub fn import_slice_with(bytes: &[u8], name: &str, base_dir: Option<&Path>, opti
     })
 }
 
-fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene> {
+fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<(Scene, ImportTimings)> {
+    let start = Instant::now();
+    let mut t = ImportTimings::default();
     let mut warnings = Vec::new();
     let (json, blob) = if glb::is_glb(bytes) {
         let g = glb::parse(bytes).map_err(ImportError::Parse)?;
@@ -107,10 +213,14 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene>
     let parsed = document::parse(json).map_err(ImportError::Parse)?;
     warnings.extend(parsed.warnings);
     let doc = gltf::Document::from_json_without_validation(parsed.root);
+    t.parse_ms = ms_since(start);
+    let at = Instant::now();
     let broken_accessors = validate(&doc)?;
     for (i, why) in &broken_accessors {
         warnings.push(format!("accessor {i}: {why}; the accessor cannot be read"));
     }
+    t.validate_ms = ms_since(at);
+    let at = Instant::now();
     let used = |name: &str| doc.extensions_used().any(|e| e == name);
     // The extensions the `gltf` crate does not parse are read from the raw JSON.
     let raw = if used("EXT_meshopt_compression") || used("KHR_texture_transform") {
@@ -123,6 +233,7 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene>
         None => Vec::new(),
     };
     let quantized = used("KHR_mesh_quantization");
+    t.extensions_ms = ms_since(at);
     let mut importer = Importer {
         doc: &doc,
         sources,
@@ -136,16 +247,39 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene>
         quantized,
         uv_transforms,
         fallback_buffers: raw.as_ref().map(ext::fallback_buffers).unwrap_or_default(),
+        clock: Clock::default(),
     };
+    let at = Instant::now();
     importer.check_decoded_total()?;
+    t.validate_ms += ms_since(at);
+    let at = Instant::now();
     importer.load_buffers(blob)?;
+    t.buffers_ms = ms_since(at);
+    let at = Instant::now();
     if let Some(root) = &raw {
         importer.decode_meshopt(root)?;
     }
+    t.extensions_ms += ms_since(at);
+    let at = Instant::now();
     importer.check_document();
+    t.validate_ms += ms_since(at);
+    let at = Instant::now();
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
-    Ok(scene)
+    let build_ms = ms_since(at);
+    let clock = &importer.clock;
+    t.validate_ms += clock.get(Stage::Validate);
+    t.decode_ms = clock.get(Stage::Decode);
+    t.normals_ms = clock.get(Stage::Normals);
+    t.images_ms = clock.get(Stage::Images);
+    t.scene_ms = (build_ms
+        - clock.get(Stage::Validate)
+        - clock.get(Stage::Decode)
+        - clock.get(Stage::Normals)
+        - clock.get(Stage::Images))
+    .max(0.0);
+    t.total_ms = ms_since(start);
+    Ok((scene, t))
 }
 
 /// The `gltf` crate's validation (index ranges, required fields), minus three checks that are
@@ -230,7 +364,8 @@ fn json_pointer(path: &str) -> String {
 struct Importer<'a> {
     doc: &'a gltf::Document,
     sources: Sources,
-    buffers: Vec<Vec<u8>>,
+    /// Each buffer's bytes; the GLB binary chunk is borrowed from the file, not copied.
+    buffers: Vec<Cow<'a, [u8]>>,
     /// Per buffer: why its bytes are absent (a URI that was not fetched, no data at all).
     absent: Vec<Option<String>>,
     /// Bytes decoded so far, against [`MAX_DECODED_BYTES`].
@@ -248,10 +383,12 @@ struct Importer<'a> {
     uv_transforms: Vec<Option<ext::UvTransform>>,
     /// Buffers marked as EXT_meshopt_compression fallbacks.
     fallback_buffers: Vec<usize>,
+    /// Time spent per stage while the scene is built.
+    clock: Clock,
 }
 
 impl<'a> Importer<'a> {
-    fn load_buffers(&mut self, blob: Option<&[u8]>) -> Result<()> {
+    fn load_buffers(&mut self, blob: Option<&'a [u8]>) -> Result<()> {
         for buffer in self.doc.buffers() {
             let i = buffer.index();
             let what = format!("buffer {i}");
@@ -269,25 +406,25 @@ impl<'a> Importer<'a> {
                                 b.len()
                             ));
                         }
-                        b.to_vec()
+                        Cow::Borrowed(b)
                     }
                     // EXT_meshopt_compression's fallback buffers may have no data: the compressed
                     // views are decoded from elsewhere (`decode_meshopt`).
                     _ if self.fallback_buffers.contains(&i) => {
                         missing = Some(format!("{what} is an EXT_meshopt_compression fallback without data"));
-                        Vec::new()
+                        Cow::Borrowed(&[][..])
                     }
                     (0, None) => {
                         let why = format!("{what} has no uri and the file has no GLB binary chunk");
                         self.warnings.push(format!("{why}; what uses it is skipped"));
                         missing = Some(why);
-                        Vec::new()
+                        Cow::Borrowed(&[][..])
                     }
                     _ => {
                         let why = format!("{what} has no uri (only buffer 0 may use the GLB chunk)");
                         self.warnings.push(format!("{why}; what uses it is skipped"));
                         missing = Some(why);
-                        Vec::new()
+                        Cow::Borrowed(&[][..])
                     }
                 },
                 gltf::buffer::Source::Uri(uri) => match self.sources.read(uri, Limit::Prefix(declared as u64), &what) {
@@ -305,12 +442,12 @@ impl<'a> Importer<'a> {
                                 bytes.len()
                             ));
                         }
-                        bytes
+                        Cow::Owned(bytes)
                     }
                     Err(Unread::NotFetched(msg)) => {
                         self.warnings.push(format!("{msg}; what uses it is skipped"));
                         missing = Some(msg);
-                        Vec::new()
+                        Cow::Borrowed(&[][..])
                     }
                     Err(Unread::Refused(msg)) => return invalid(msg),
                 },
@@ -319,7 +456,10 @@ impl<'a> Importer<'a> {
                 self.warnings.push(format!("{what}: byteLength is 0 (must be at least 1)"));
             }
             // Bytes past byteLength are not part of the buffer.
-            data.truncate(declared);
+            match &mut data {
+                Cow::Borrowed(b) => *b = &b[..declared.min(b.len())],
+                Cow::Owned(v) => v.truncate(declared),
+            }
             self.buffers.push(data);
             self.absent.push(missing);
         }
@@ -577,15 +717,17 @@ impl<'a> Importer<'a> {
                 resolved.push(None);
                 continue;
             };
-            let slot = *by_image.entry(img).or_insert_with(|| match self.decode_image(img) {
-                Ok(t) => {
-                    textures.push(t);
-                    Some(textures.len() - 1)
-                }
-                Err(msg) => {
-                    self.warnings
-                        .push(format!("image {img} (base color of material {mi}): {msg}; drawn without texture"));
-                    None
+            let slot = *by_image.entry(img).or_insert_with(|| {
+                match self.clock.time(Stage::Images, || self.decode_image(img)) {
+                    Ok(t) => {
+                        textures.push(t);
+                        Some(textures.len() - 1)
+                    }
+                    Err(msg) => {
+                        self.warnings
+                            .push(format!("image {img} (base color of material {mi}): {msg}; drawn without texture"));
+                        None
+                    }
                 }
             });
             resolved.push(slot);
@@ -731,7 +873,7 @@ impl<'a> Importer<'a> {
         let attr = |acc: &gltf::Accessor, name: &str| format!("accessor {} ({name} of {here})", acc.index());
         let what = attr(&pos_acc, "POSITION");
         let positions: Vec<Vec3> = self.read_attribute::<3>(&pos_acc, &what)?.into_iter().map(Vec3::from).collect();
-        if let Some(k) = positions.iter().position(|v| !v.is_finite()) {
+        if let Some(k) = self.clock.time(Stage::Validate, || first_non_finite(&positions)) {
             return invalid(format!("{what}: vertex {k} is not finite"));
         }
         let n = positions.len();
@@ -747,7 +889,12 @@ impl<'a> Importer<'a> {
                 let what = format!("accessor {} (indices of {here})", acc.index());
                 let idx: Vec<[u32; 1]> = self.read_uints(&acc, &what)?;
                 let mut idx: Vec<u32> = idx.into_iter().map(|[i]| i).collect();
-                if let Some(k) = idx.iter().position(|&i| i as usize >= n) {
+                // One branch-free pass for the maximum; the position only when it is too big.
+                let too_big = self.clock.time(Stage::Validate, || {
+                    let max = idx.iter().copied().fold(0u32, u32::max);
+                    if idx.is_empty() || (max as usize) < n { None } else { idx.iter().position(|&i| i as usize >= n) }
+                });
+                if let Some(k) = too_big {
                     return invalid(format!(
                         "{what}: index {} at position {k} is out of range for {n} vertices",
                         idx[k]
@@ -779,19 +926,18 @@ impl<'a> Importer<'a> {
                 let what = attr(&acc, "NORMAL");
                 same_count(&acc, &what)?;
                 let v: Vec<Vec3> = self.read_floats::<3>(&acc, &what)?.into_iter().map(Vec3::from).collect();
-                if let Some(k) = v.iter().position(|v| !v.is_finite()) {
+                if let Some(k) = self.clock.time(Stage::Validate, || first_non_finite(&v)) {
                     return invalid(format!("{what}: normal {k} is not finite"));
                 }
                 // Quantized normals (KHR_mesh_quantization) are only as unit as their bits allow:
                 // half a step of 1/127 per component for bytes.
                 let tolerance = if acc.data_type() == DataType::I8 { 0.01 } else { 1e-3 };
-                if let Some(k) = v.iter().position(|v| (v.length() - 1.0).abs() > tolerance) {
-                    self.warnings.push(format!(
-                        "{what}: normal {k} has length {:.4} (normals must be unit); normalized",
-                        v[k].length()
-                    ));
+                let (v, off) = self.clock.time(Stage::Normals, || normalize_normals(v, tolerance));
+                if let Some((k, len)) = off {
+                    self.warnings
+                        .push(format!("{what}: normal {k} has length {len:.4} (normals must be unit); normalized"));
                 }
-                v.into_iter().map(|v| v.try_normalize().unwrap_or(Vec3::Y)).collect()
+                v
             }
             // Filled in below: the spec asks for flat normals, which need a vertex per corner.
             None => Vec::new(),
@@ -840,27 +986,47 @@ impl<'a> Importer<'a> {
                 joints = vec![[0u16; 8]; n];
                 weights = vec![[0f32; 8]; n];
             }
-            let base = set as usize * 4;
-            for v in 0..n {
-                for k in 0..4 {
-                    let wt = w[v][k];
-                    if !wt.is_finite() || wt < 0.0 {
-                        return invalid(format!("{wwhat}: weight {k} of vertex {v} is {wt} (must be finite and >= 0)"));
+            // One pass without early exits (it vectorizes) says whether any influence is bad;
+            // only then is the first one looked for, in vertex order.
+            let bad = self.clock.time(Stage::Validate, || {
+                let count = skin.map_or(usize::MAX, |(_, c)| c);
+                j.iter().zip(&w).fold(false, |bad, (jv, wv)| {
+                    (0..4).fold(bad, |bad, k| {
+                        bad | !(wv[k] >= 0.0 && wv[k].is_finite()) | (wv[k] > 0.0 && jv[k] as usize >= count)
+                    })
+                })
+            });
+            if bad {
+                for v in 0..n {
+                    for k in 0..4 {
+                        let wt = w[v][k];
+                        if !wt.is_finite() || wt < 0.0 {
+                            return invalid(format!(
+                                "{wwhat}: weight {k} of vertex {v} is {wt} (must be finite and >= 0)"
+                            ));
+                        }
+                        let jt = j[v][k];
+                        if let Some((s, count)) = skin
+                            && jt as usize >= count
+                            && wt > 0.0
+                        {
+                            return invalid(format!(
+                                "{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"
+                            ));
+                        }
                     }
-                    let jt = j[v][k];
-                    if let Some((s, count)) = skin
-                        && jt as usize >= count
-                        && wt > 0.0
-                    {
-                        return invalid(format!(
-                            "{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"
-                        ));
-                    }
-                    // A zero-weight influence may name any joint; point it at 0 so it stays harmless.
-                    joints[v][base + k] = if wt > 0.0 { jt as u16 } else { 0 };
-                    weights[v][base + k] = wt;
                 }
             }
+            let base = set as usize * 4;
+            self.clock.time(Stage::Decode, || {
+                for ((jo, wo), (jv, wv)) in joints.iter_mut().zip(weights.iter_mut()).zip(j.iter().zip(&w)) {
+                    for k in 0..4 {
+                        // A zero-weight influence may name any joint; point it at 0 so it stays harmless.
+                        jo[base + k] = if wv[k] > 0.0 { jv[k] as u16 } else { 0 };
+                        wo[base + k] = wv[k];
+                    }
+                }
+            });
         }
         let mut weight_sums = Vec::with_capacity(weights.len());
         for w in &mut weights {
@@ -909,7 +1075,7 @@ impl<'a> Importer<'a> {
             targets,
         };
         if flat {
-            flat_shade(&mut prim);
+            self.clock.time(Stage::Normals, || flat_shade(&mut prim));
         }
         Ok(Some(prim))
     }
@@ -1122,7 +1288,32 @@ impl<'a> Importer<'a> {
             return invalid(format!("{what}: has {} components per element, expected {comps}", dims));
         }
         self.charge(decoded_size(acc), what)?;
-        self.decode(acc, what, acc.normalized())
+        self.clock.time(Stage::Decode, || self.decode(acc, what, acc.normalized()))
+    }
+
+    /// The fast path of [`Self::read_components`] for an accessor with a view and no sparse
+    /// substitution: the same checks and charge, then `gather` turns the checked layout into
+    /// the caller's type without a detour through f64.
+    fn read_dense<U>(
+        &self,
+        acc: &gltf::Accessor,
+        what: &str,
+        comps: usize,
+        gather: impl FnOnce(&Dense) -> Vec<U>,
+    ) -> Result<Vec<U>> {
+        self.usable(acc, what)?;
+        let dims = acc.dimensions().multiplicity();
+        if dims != comps {
+            return invalid(format!("{what}: has {} components per element, expected {comps}", dims));
+        }
+        self.charge(decoded_size(acc), what)?;
+        self.clock.time(Stage::Decode, || {
+            component_total(acc, what)?;
+            match self.dense(acc, what)? {
+                Some(d) => Ok(gather(&d)),
+                None => invalid(format!("{what}: has no buffer view")),
+            }
+        })
     }
 
     /// Refuses an accessor whose type or component type the file spells wrongly (kept as a
@@ -1134,6 +1325,40 @@ impl<'a> Importer<'a> {
         }
     }
 
+    /// Where the elements of `acc` lie in its buffer view, checked: every element fits.
+    /// None for an accessor without a view (its elements are zeros).
+    fn dense(&self, acc: &gltf::Accessor, what: &str) -> Result<Option<Dense<'_>>> {
+        let Some(view) = acc.view() else { return Ok(None) };
+        let comps = acc.dimensions().multiplicity();
+        let elem = acc.data_type().size() * comps;
+        let count = acc.count();
+        // A view's fault is reported with the accessor (and its use) that reached it.
+        let bytes = self.view_bytes(&view).map_err(|e| match e {
+            ImportError::Unavailable(m) => ImportError::Unavailable(format!("{what}: {m}")),
+            ImportError::Invalid(m) => ImportError::Invalid(format!("{what}: {m}")),
+            other => other,
+        })?;
+        let stride = view.stride().unwrap_or(elem);
+        if stride < elem {
+            return invalid(format!(
+                "{what}: byteStride {stride} of buffer view {} is smaller than the element ({elem} bytes)",
+                view.index()
+            ));
+        }
+        let need = match count {
+            0 => 0,
+            n => acc.offset().saturating_add(stride.saturating_mul(n - 1)).saturating_add(elem),
+        };
+        if need > bytes.len() {
+            return invalid(format!(
+                "{what}: needs {need} bytes from buffer view {} but it has {}",
+                view.index(),
+                bytes.len()
+            ));
+        }
+        Ok(Some(Dense { bytes: &bytes[acc.offset()..need.max(acc.offset())], stride, elem, count }))
+    }
+
     /// Every component of `acc` as f64 (normalized to [0, 1] or [-1, 1] when `normalized`),
     /// sparse substitution applied. Element size, stride and range are checked against the view.
     fn decode(&self, acc: &gltf::Accessor, what: &str, normalized: bool) -> Result<Vec<f64>> {
@@ -1142,38 +1367,19 @@ impl<'a> Importer<'a> {
         let csize = ty.size();
         let elem = csize * comps;
         let count = acc.count();
-        let total = count
-            .checked_mul(comps)
-            .ok_or_else(|| ImportError::Invalid(format!("{what}: count {count} is too large")))?;
-        // A view's fault is reported with the accessor (and its use) that reached it.
+        let total = component_total(acc, what)?;
         let in_what = |e: ImportError| match e {
             ImportError::Unavailable(m) => ImportError::Unavailable(format!("{what}: {m}")),
             ImportError::Invalid(m) => ImportError::Invalid(format!("{what}: {m}")),
             other => other,
         };
-        let mut out = match acc.view() {
-            Some(view) => {
-                let bytes = self.view_bytes(&view).map_err(in_what)?;
-                let stride = view.stride().unwrap_or(elem);
-                if stride < elem {
-                    return invalid(format!(
-                        "{what}: byteStride {stride} of buffer view {} is smaller than the element ({elem} bytes)",
-                        view.index()
-                    ));
-                }
-                let need = if count == 0 { 0 } else { acc.offset() + stride * (count - 1) + elem };
-                if need > bytes.len() {
-                    return invalid(format!(
-                        "{what}: needs {need} bytes from buffer view {} but it has {}",
-                        view.index(),
-                        bytes.len()
-                    ));
-                }
+        let mut out = match self.dense(acc, what)? {
+            Some(d) => {
                 let mut out = Vec::with_capacity(total);
                 for e in 0..count {
-                    let start = acc.offset() + e * stride;
+                    let el = d.element(e);
                     for c in 0..comps {
-                        out.push(component(&bytes[start + c * csize..], ty, normalized));
+                        out.push(component(&el[c * csize..], ty, normalized));
                     }
                 }
                 out
@@ -1236,6 +1442,9 @@ impl<'a> Importer<'a> {
         if acc.data_type() != DataType::F32 && !acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be FLOAT or normalized", acc.data_type()));
         }
+        if acc.data_type() == DataType::F32 && is_dense(acc) {
+            return self.read_dense(acc, what, N, |d| d.gather::<f32, f32, N>(|x| x));
+        }
         Ok(to_f32_arrays(&self.read_components(acc, what, N)?))
     }
 
@@ -1243,6 +1452,13 @@ impl<'a> Importer<'a> {
         self.usable(acc, what)?;
         if !matches!(acc.data_type(), DataType::U8 | DataType::U16 | DataType::U32) || acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be an unsigned integer", acc.data_type()));
+        }
+        if is_dense(acc) {
+            return self.read_dense(acc, what, N, |d| match acc.data_type() {
+                DataType::U8 => d.gather::<u8, u32, N>(u32::from),
+                DataType::U16 => d.gather::<u16, u32, N>(u32::from),
+                _ => d.gather::<u32, u32, N>(|x| x),
+            });
         }
         let flat = self.read_components(acc, what, N)?;
         Ok(flat.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i] as u32)).collect())
@@ -1254,6 +1470,87 @@ impl<'a> Importer<'a> {
         Ok(flat.into_iter().map(|[x]| x).collect())
     }
 }
+
+/// Whether `acc` has a view and no sparse substitution: its elements are read straight from
+/// the view's bytes.
+fn is_dense(acc: &gltf::Accessor) -> bool {
+    acc.view().is_some() && acc.sparse().is_none()
+}
+
+/// Elements × components of `acc`, refused when it overflows.
+fn component_total(acc: &gltf::Accessor, what: &str) -> Result<usize> {
+    let count = acc.count();
+    count
+        .checked_mul(acc.dimensions().multiplicity())
+        .ok_or_else(|| ImportError::Invalid(format!("{what}: count {count} is too large")))
+}
+
+/// The checked bytes of an accessor with a view: `count` elements of `elem` bytes, `stride`
+/// apart, the first at `bytes[0]` (every element lies inside `bytes`).
+pub(super) struct Dense<'b> {
+    bytes: &'b [u8],
+    stride: usize,
+    elem: usize,
+    count: usize,
+}
+
+impl Dense<'_> {
+    /// Element `e`'s bytes.
+    fn element(&self, e: usize) -> &[u8] {
+        &self.bytes[e * self.stride..e * self.stride + self.elem]
+    }
+
+    /// Every element as `[U; N]`, each component of type `T` converted by `conv`.
+    fn gather<T: Component, U, const N: usize>(&self, conv: impl Fn(T) -> U) -> Vec<[U; N]> {
+        let elem = T::SIZE * N;
+        debug_assert_eq!(elem, self.elem);
+        let read = |c: &[u8]| -> [U; N] { std::array::from_fn(|i| conv(T::read(&c[i * T::SIZE..(i + 1) * T::SIZE]))) };
+        let mut out = Vec::with_capacity(self.count);
+        if self.stride == elem {
+            // Tightly packed: a straight pass the compiler turns into wide loads.
+            out.extend(self.bytes[..self.count * elem].chunks_exact(elem).map(read));
+        } else {
+            out.extend((0..self.count).map(|e| read(&self.bytes[e * self.stride..e * self.stride + elem])));
+        }
+        out
+    }
+
+    /// Calls `f(element, component, value)` for every component, in order.
+    pub(super) fn for_each<T: Component>(&self, comps: usize, mut f: impl FnMut(usize, usize, T)) {
+        for e in 0..self.count {
+            let el = self.element(e);
+            for c in 0..comps {
+                f(e, c, T::read(&el[c * T::SIZE..(c + 1) * T::SIZE]));
+            }
+        }
+    }
+}
+
+/// A glTF component type read from its little-endian bytes.
+pub(super) trait Component: Copy {
+    const SIZE: usize;
+    /// The value in the first `SIZE` bytes of `b` (exactly `SIZE` long).
+    fn read(b: &[u8]) -> Self;
+    /// The stored value as f64 (exact for every glTF component type).
+    fn to_f64(self) -> f64;
+}
+
+macro_rules! component_type {
+    ($($t:ty),*) => {$(
+        impl Component for $t {
+            const SIZE: usize = std::mem::size_of::<$t>();
+            #[inline(always)]
+            fn read(b: &[u8]) -> Self {
+                <$t>::from_le_bytes(b.try_into().expect("SIZE bytes"))
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+        }
+    )*};
+}
+component_type!(u8, i8, u16, i16, u32, f32);
 
 /// What reading `acc` costs against [`MAX_DECODED_BYTES`]: 4 bytes per component.
 fn decoded_size(acc: &gltf::Accessor) -> u64 {
@@ -1288,6 +1585,29 @@ fn component(b: &[u8], ty: DataType, normalized: bool) -> f64 {
         DataType::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
         DataType::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
     }
+}
+
+/// The first element with a NaN or infinite component.
+fn first_non_finite(v: &[Vec3]) -> Option<usize> {
+    // The common case (all finite) in one pass without an early exit, which vectorizes.
+    let all = v.iter().fold(true, |ok, p| ok & p.is_finite());
+    if all { None } else { v.iter().position(|p| !p.is_finite()) }
+}
+
+/// The file's normals made unit (a zero one becomes +Y), and the first one whose length is
+/// off by more than `tolerance`, with that length.
+fn normalize_normals(mut v: Vec<Vec3>, tolerance: f32) -> (Vec<Vec3>, Option<(usize, f32)>) {
+    let mut off = None;
+    for (k, n) in v.iter_mut().enumerate() {
+        let len = n.length();
+        if off.is_none() && (len - 1.0).abs() > tolerance {
+            off = Some((k, len));
+        }
+        // As `try_normalize`: a zero or non-finite reciprocal gives +Y.
+        let r = len.recip();
+        *n = if r.is_finite() && r > 0.0 { *n * r } else { Vec3::Y };
+    }
+    (v, off)
 }
 
 /// A primitive without normals as glTF 2.0 §3.7.2.1 asks: "client implementations MUST
