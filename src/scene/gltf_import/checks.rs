@@ -3,6 +3,7 @@
 //! reject. Data checks (min/max, NaN, sparse order) read every accessor that has data,
 //! whether the scene uses it or not.
 
+use std::borrow::Cow;
 use std::collections::{HashMap, HashSet};
 
 use gltf::Semantic;
@@ -66,6 +67,10 @@ impl Importer<'_> {
 
     fn check_accessors(&mut self) {
         let doc = self.doc;
+        // The data checks of dense accessors run first, in parallel (they only read the
+        // bytes); their warnings are emitted below in the file's order. What a primitive will
+        // read is kept, decoded, for the build.
+        let mut scans = self.scan_dense_accessors();
         for acc in doc.accessors() {
             let i = acc.index();
             if self.broken_accessors.contains_key(&i) {
@@ -131,7 +136,96 @@ impl Importer<'_> {
                     acc.count()
                 ));
             }
-            self.check_accessor_data(&acc, comps);
+            match scans[i].take() {
+                Some(scan) => self.report_scan(&acc, comps, scan),
+                None => self.check_accessor_data(&acc, comps),
+            }
+        }
+    }
+
+    /// For every accessor with a view and no sparse data: its per-component bounds and first
+    /// non-finite value, computed in parallel. Accessors that a primitive reads as FLOAT (any
+    /// attribute) or as unsigned integers (indices, JOINTS_n) are decoded into the type the
+    /// build asks for, and that decoding is kept in `self.decoded_cache`.
+    fn scan_dense_accessors(&mut self) -> Vec<Option<Scan>> {
+        use rayon::prelude::*;
+        let doc = self.doc;
+        let (mut floats, mut uints) = (HashSet::new(), HashSet::new());
+        for m in doc.meshes() {
+            for p in m.primitives() {
+                for (sem, a) in p.attributes() {
+                    floats.insert(a.index());
+                    if matches!(sem, Semantic::Joints(_)) {
+                        uints.insert(a.index());
+                    }
+                }
+                for t in p.morph_targets() {
+                    floats.extend([t.positions(), t.normals(), t.tangents()].into_iter().flatten().map(|a| a.index()));
+                }
+                uints.extend(p.indices().map(|a| a.index()));
+            }
+        }
+        let jobs: Vec<(usize, Dense, DataType, usize, Keep)> = doc
+            .accessors()
+            .filter_map(|acc| {
+                let i = acc.index();
+                let comps = acc.dimensions().multiplicity();
+                if self.broken_accessors.contains_key(&i)
+                    || !super::is_dense(&acc)
+                    || acc.count().saturating_mul(comps) > MAX_VIEWLESS_COMPONENTS
+                {
+                    return None;
+                }
+                // An accessor that cannot be read here is left to the report where it is used.
+                let d = self.dense(&acc, "").ok().flatten()?;
+                let ty = acc.data_type();
+                let keep = match ty {
+                    DataType::F32 if floats.contains(&i) => Keep::Floats,
+                    DataType::U8 | DataType::U16 | DataType::U32 if uints.contains(&i) && !acc.normalized() => {
+                        Keep::Uints
+                    }
+                    _ => Keep::Nothing,
+                };
+                Some((i, d, ty, comps, keep))
+            })
+            .collect();
+        let start = std::time::Instant::now();
+        let results: Vec<(usize, Scan, Option<super::Decoded>, [f64; 2])> = jobs
+            .into_par_iter()
+            .map(|(i, d, ty, comps, keep)| {
+                let (scan, kept, spent) = scan_keep(&d, ty, comps, keep);
+                (i, scan, kept, spent)
+            })
+            .collect();
+        // The pass's wall time, split between decoding and checking as their CPU time was.
+        let (decode, check) = results.iter().fold((0.0, 0.0), |(a, b), r| (a + r.3[0], b + r.3[1]));
+        if decode + check > 0.0 {
+            self.clock.add(super::Stage::CheckDecode, super::ms_since(start) * decode / (decode + check));
+        }
+        let mut scans: Vec<Option<Scan>> = (0..doc.accessors().len()).map(|_| None).collect();
+        let cache = self.decoded_cache.get_mut();
+        for (i, scan, kept, _) in results {
+            scans[i] = Some(scan);
+            if let Some(k) = kept {
+                cache.insert(i, k);
+            }
+        }
+        scans
+    }
+
+    /// The warnings of one dense accessor's [`Scan`] (as [`Self::check_accessor_data`] gives).
+    fn report_scan(&mut self, acc: &gltf::Accessor, comps: usize, scan: Scan) {
+        let here = format!("accessor {}", acc.index());
+        if let Some((k, v)) = scan.non_finite {
+            self.warnings.push(format!(
+                "{here}: component {} of element {} is {v} (floats must be finite)",
+                k % comps,
+                k / comps
+            ));
+            return;
+        }
+        if acc.count() > 0 {
+            self.check_bounds(acc, &here, comps, &scan.lo, &scan.hi);
         }
     }
 
@@ -432,24 +526,30 @@ impl Importer<'_> {
             sets.push((ja, wa));
         }
         let here = format!("mesh {mi} primitive {}", p.index());
-        let mut decoded: Vec<(Vec<[u32; 4]>, Vec<[f32; 4]>, f64)> = Vec::new();
+        // The build's decodings where the accessor scan kept them, else decoded here.
+        let cache = self.decoded_cache.borrow();
+        let kept_joints = |i: usize| cache.get(&i).and_then(|d| d.downcast_ref::<Vec<[u32; 4]>>());
+        let kept_weights = |i: usize| cache.get(&i).and_then(|d| d.downcast_ref::<Vec<[f32; 4]>>());
+        let mut decoded: Vec<(Cow<[[u32; 4]]>, Cow<[[f32; 4]]>, f64)> = Vec::new();
         for (set, (ja, wa)) in sets.iter().enumerate() {
             let (jwhat, wwhat) = (format!("JOINTS_{set} of {here}"), format!("WEIGHTS_{set} of {here}"));
             if ja.count() != wa.count() || ja.count().saturating_mul(4) > MAX_VIEWLESS_COMPONENTS {
                 return true;
             }
             let (Ok(Some(jd)), Ok(Some(wd))) = (self.dense(ja, &jwhat), self.dense(wa, &wwhat)) else { return true };
-            let j = match ja.data_type() {
-                DataType::U8 => jd.gather::<u8, u32, 4>(u32::from),
-                DataType::U16 => jd.gather::<u16, u32, 4>(u32::from),
-                _ => jd.gather::<u32, u32, 4>(|x| x),
+            let j: Cow<[[u32; 4]]> = match (kept_joints(ja.index()), ja.data_type()) {
+                (Some(v), _) => Cow::Borrowed(&v[..]),
+                (None, DataType::U8) => Cow::Owned(jd.gather::<u8, u32, 4>(u32::from)),
+                (None, DataType::U16) => Cow::Owned(jd.gather::<u16, u32, 4>(u32::from)),
+                (None, _) => Cow::Owned(jd.gather::<u32, u32, 4>(|x| x)),
             };
             // Weights as stored (exact in f32); the normalized value is stored / divisor in
             // f64, exactly as the generic decoder computes it.
-            let (w, div) = match wa.data_type() {
-                DataType::U8 => (wd.gather::<u8, f32, 4>(f32::from), 255.0),
-                DataType::U16 => (wd.gather::<u16, f32, 4>(f32::from), 65535.0),
-                _ => (wd.gather::<f32, f32, 4>(|x| x), 1.0),
+            let (w, div): (Cow<[[f32; 4]]>, f64) = match (kept_weights(wa.index()), wa.data_type()) {
+                (Some(v), DataType::F32) => (Cow::Borrowed(&v[..]), 1.0),
+                (_, DataType::U8) => (Cow::Owned(wd.gather::<u8, f32, 4>(f32::from)), 255.0),
+                (_, DataType::U16) => (Cow::Owned(wd.gather::<u16, f32, 4>(f32::from)), 65535.0),
+                _ => (Cow::Owned(wd.gather::<f32, f32, 4>(|x| x)), 1.0),
             };
             let flat_w = w.as_flattened();
             if let Some(k) = flat_w.iter().position(|x| *x < 0.0) {
@@ -475,31 +575,42 @@ impl Importer<'_> {
             decoded.push((j, w, div));
         }
         let Some(n) = decoded.first().map(|(j, _, _)| j.len()) else { return true };
-        let sum_off = (0..n).find_map(|v| {
-            let sum: f64 = decoded.iter().flat_map(|(_, w, div)| w[v].iter().map(move |&x| x as f64 / div)).sum();
-            ((sum - 1.0).abs() > 2e-3).then_some((v, sum))
-        });
-        if let Some((v, sum)) = sum_off {
-            self.warnings.push(format!("{here}: the weights of vertex {v} sum to {sum:.4}, not 1"));
-        }
-        let twice = (0..n).find_map(|v| {
+        // One pass for both: the first vertex whose weights do not sum to 1, the first that
+        // names a joint twice among its non-zero influences.
+        let (mut sum_off, mut twice) = (None, None);
+        for v in 0..n {
+            // From -0.0, as `Iterator::sum` of f64 starts (the generic check's sum).
+            let mut sum = -0.0f64;
             let mut live = [0u32; 8];
             let mut len = 0;
-            for (j, w, _) in &decoded {
+            let mut dup = None;
+            for (j, w, div) in &decoded {
+                let (jv, wv) = (&j[v], &w[v]);
                 for c in 0..4 {
-                    if w[v][c] != 0.0 {
-                        if live[..len].contains(&j[v][c]) {
-                            return Some((v, j[v][c]));
+                    let x = wv[c] as f64;
+                    sum += if *div == 1.0 { x } else { x / div };
+                    if wv[c] != 0.0 {
+                        if dup.is_none() && live[..len].contains(&jv[c]) {
+                            dup = Some(jv[c]);
                         }
-                        if len < live.len() {
-                            live[len] = j[v][c];
-                            len += 1;
-                        }
+                        live[len] = jv[c];
+                        len += 1;
                     }
                 }
             }
-            None
-        });
+            if sum_off.is_none() && (sum - 1.0).abs() > 2e-3 {
+                sum_off = Some((v, sum));
+            }
+            if twice.is_none() {
+                twice = dup.map(|j| (v, j));
+            }
+            if sum_off.is_some() && twice.is_some() {
+                break;
+            }
+        }
+        if let Some((v, sum)) = sum_off {
+            self.warnings.push(format!("{here}: the weights of vertex {v} sum to {sum:.4}, not 1"));
+        }
         if let Some((v, j)) = twice {
             self.warnings.push(format!("{here}: vertex {v} names joint {j} in two influences"));
         }
@@ -619,6 +730,49 @@ struct Scan {
 
 /// Per-component bounds of `d`'s values (in the stored domain), and its first non-finite one.
 fn scan<T: Component>(d: &Dense, comps: usize) -> Scan {
+    match comps {
+        1 => scan_n::<T, 1>(d),
+        2 => scan_n::<T, 2>(d),
+        3 => scan_n::<T, 3>(d),
+        4 => scan_n::<T, 4>(d),
+        9 => scan_n::<T, 9>(d),
+        16 => scan_n::<T, 16>(d),
+        _ => scan_any::<T>(d, comps),
+    }
+}
+
+/// [`scan`] for `N` components: bounds kept in the component type (exact: f64 holds every
+/// value of every glTF component type), so the pass has no conversions and no early exit.
+fn scan_n<T: Component, const N: usize>(d: &Dense) -> Scan {
+    let mut bounds: Option<([T; N], [T; N])> = None;
+    let mut finite = true;
+    d.each::<T, N>(|e| {
+        let (lo, hi) = bounds.get_or_insert((e, e));
+        for c in 0..N {
+            finite &= e[c].is_finite();
+            lo[c] = lo[c].min_of(e[c]);
+            hi[c] = hi[c].max_of(e[c]);
+        }
+    });
+    let Some((lo, hi)) = bounds else {
+        return Scan { lo: vec![f64::INFINITY; N], hi: vec![f64::NEG_INFINITY; N], non_finite: None };
+    };
+    let mut non_finite = None;
+    if !finite {
+        let mut k = 0;
+        d.each::<T, N>(|e| {
+            for x in e {
+                if non_finite.is_none() && !x.is_finite() {
+                    non_finite = Some((k, x.to_f64()));
+                }
+                k += 1;
+            }
+        });
+    }
+    Scan { lo: lo.iter().map(|x| x.to_f64()).collect(), hi: hi.iter().map(|x| x.to_f64()).collect(), non_finite }
+}
+
+fn scan_any<T: Component>(d: &Dense, comps: usize) -> Scan {
     let mut lo = vec![f64::INFINITY; comps];
     let mut hi = vec![f64::NEG_INFINITY; comps];
     let mut non_finite = None;
@@ -631,4 +785,81 @@ fn scan<T: Component>(d: &Dense, comps: usize) -> Scan {
         hi[c] = hi[c].max(x);
     });
     Scan { lo, hi, non_finite }
+}
+
+/// Which decoding of an accessor the build will want.
+#[derive(Clone, Copy)]
+enum Keep {
+    Nothing,
+    /// `[f32; N]` elements.
+    Floats,
+    /// `[u32; N]` elements.
+    Uints,
+}
+
+/// [`scan`], and the accessor decoded for the build when `keep` asks (for 1 to 4
+/// components), with the milliseconds spent [decoding, checking].
+fn scan_keep(d: &Dense, ty: DataType, comps: usize, keep: Keep) -> (Scan, Option<super::Decoded>, [f64; 2]) {
+    fn go<T: Component, U: Component + 'static, const N: usize>(
+        d: &Dense,
+        conv: impl Fn(T) -> U,
+    ) -> (Scan, Option<super::Decoded>, [f64; 2]) {
+        let t = std::time::Instant::now();
+        let v: Vec<[U; N]> = d.gather::<T, U, N>(conv);
+        let decode = super::ms_since(t);
+        let t = std::time::Instant::now();
+        let scan = scan_slice(&v);
+        (scan, Some(Box::new(v)), [decode, super::ms_since(t)])
+    }
+    let only_scan = |f: fn(&Dense, usize) -> Scan| {
+        let t = std::time::Instant::now();
+        let scan = f(d, comps);
+        (scan, None, [0.0, super::ms_since(t)])
+    };
+    macro_rules! by_comps {
+        ($t:ty, $u:ty, $conv:expr) => {
+            match comps {
+                1 => go::<$t, $u, 1>(d, $conv),
+                2 => go::<$t, $u, 2>(d, $conv),
+                3 => go::<$t, $u, 3>(d, $conv),
+                4 => go::<$t, $u, 4>(d, $conv),
+                _ => only_scan(scan::<$t>),
+            }
+        };
+    }
+    match (keep, ty) {
+        (Keep::Floats, DataType::F32) => by_comps!(f32, f32, |x| x),
+        (Keep::Uints, DataType::U8) => by_comps!(u8, u32, u32::from),
+        (Keep::Uints, DataType::U16) => by_comps!(u16, u32, u32::from),
+        (Keep::Uints, DataType::U32) => by_comps!(u32, u32, |x| x),
+        (_, DataType::I8) => only_scan(scan::<i8>),
+        (_, DataType::U8) => only_scan(scan::<u8>),
+        (_, DataType::I16) => only_scan(scan::<i16>),
+        (_, DataType::U16) => only_scan(scan::<u16>),
+        (_, DataType::U32) => only_scan(scan::<u32>),
+        (_, DataType::F32) => only_scan(scan::<f32>),
+    }
+}
+
+/// [`scan`] over decoded elements (u32 holds every unsigned value exactly, so the bounds are
+/// those of the stored values).
+fn scan_slice<U: Component, const N: usize>(v: &[[U; N]]) -> Scan {
+    let Some(first) = v.first() else {
+        return Scan { lo: vec![f64::INFINITY; N], hi: vec![f64::NEG_INFINITY; N], non_finite: None };
+    };
+    let (mut lo, mut hi, mut finite) = (*first, *first, true);
+    for e in v {
+        for c in 0..N {
+            finite &= e[c].is_finite();
+            lo[c] = lo[c].min_of(e[c]);
+            hi[c] = hi[c].max_of(e[c]);
+        }
+    }
+    let non_finite = if finite {
+        None
+    } else {
+        let flat = v.as_flattened();
+        flat.iter().position(|x| !x.is_finite()).map(|k| (k, flat[k].to_f64()))
+    };
+    Scan { lo: lo.iter().map(|x| x.to_f64()).collect(), hi: hi.iter().map(|x| x.to_f64()).collect(), non_finite }
 }

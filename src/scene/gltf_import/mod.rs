@@ -155,12 +155,15 @@ enum Stage {
     Decode,
     Normals,
     Images,
+    /// The share of the checks' accessor pass that decoded data for the build (the pass
+    /// decodes and checks in one go; its time is split by what each part took).
+    CheckDecode,
 }
 
 /// Milliseconds per [`Stage`], added up as the build runs (the build's other time is `scene_ms`).
 #[derive(Default)]
 struct Clock {
-    spent: Cell<[f64; 4]>,
+    spent: Cell<[f64; 5]>,
 }
 
 impl Clock {
@@ -172,6 +175,12 @@ impl Clock {
         spent[stage as usize] += ms_since(t);
         self.spent.set(spent);
         out
+    }
+
+    fn add(&self, stage: Stage, ms: f64) {
+        let mut spent = self.spent.get();
+        spent[stage as usize] += ms;
+        self.spent.set(spent);
     }
 
     fn get(&self, stage: Stage) -> f64 {
@@ -248,6 +257,7 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<(Scene
         uv_transforms,
         fallback_buffers: raw.as_ref().map(ext::fallback_buffers).unwrap_or_default(),
         clock: Clock::default(),
+        decoded_cache: Default::default(),
     };
     let at = Instant::now();
     importer.check_decoded_total()?;
@@ -262,14 +272,15 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<(Scene
     t.extensions_ms += ms_since(at);
     let at = Instant::now();
     importer.check_document();
-    t.validate_ms += ms_since(at);
+    let moved = importer.clock.get(Stage::CheckDecode);
+    t.validate_ms += (ms_since(at) - moved).max(0.0);
     let at = Instant::now();
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
     let build_ms = ms_since(at);
     let clock = &importer.clock;
     t.validate_ms += clock.get(Stage::Validate);
-    t.decode_ms = clock.get(Stage::Decode);
+    t.decode_ms = clock.get(Stage::Decode) + moved;
     t.normals_ms = clock.get(Stage::Normals);
     t.images_ms = clock.get(Stage::Images);
     t.scene_ms = (build_ms
@@ -385,7 +396,14 @@ struct Importer<'a> {
     fallback_buffers: Vec<usize>,
     /// Time spent per stage while the scene is built.
     clock: Clock,
+    /// Accessors the checks already decoded for the build (by index; see
+    /// `checks::scan_dense_accessors`), each a `Vec<[f32; N]>` or `Vec<[u32; N]>`, taken by
+    /// the first read.
+    decoded_cache: std::cell::RefCell<HashMap<usize, Decoded>>,
 }
+
+/// A decoded accessor waiting in [`Importer::decoded_cache`].
+type Decoded = Box<dyn std::any::Any + Send>;
 
 impl<'a> Importer<'a> {
     fn load_buffers(&mut self, blob: Option<&'a [u8]>) -> Result<()> {
@@ -1294,7 +1312,7 @@ impl<'a> Importer<'a> {
     /// The fast path of [`Self::read_components`] for an accessor with a view and no sparse
     /// substitution: the same checks and charge, then `gather` turns the checked layout into
     /// the caller's type without a detour through f64.
-    fn read_dense<U>(
+    fn read_dense<U: 'static>(
         &self,
         acc: &gltf::Accessor,
         what: &str,
@@ -1310,7 +1328,13 @@ impl<'a> Importer<'a> {
         self.clock.time(Stage::Decode, || {
             component_total(acc, what)?;
             match self.dense(acc, what)? {
-                Some(d) => Ok(gather(&d)),
+                Some(d) => {
+                    let cached = self.decoded_cache.borrow_mut().remove(&acc.index());
+                    match cached.map(|c| c.downcast::<Vec<U>>()) {
+                        Some(Ok(v)) => Ok(*v),
+                        _ => Ok(gather(&d)),
+                    }
+                }
                 None => invalid(format!("{what}: has no buffer view")),
             }
         })
@@ -1502,17 +1526,23 @@ impl Dense<'_> {
 
     /// Every element as `[U; N]`, each component of type `T` converted by `conv`.
     fn gather<T: Component, U, const N: usize>(&self, conv: impl Fn(T) -> U) -> Vec<[U; N]> {
-        let elem = T::SIZE * N;
-        debug_assert_eq!(elem, self.elem);
-        let read = |c: &[u8]| -> [U; N] { std::array::from_fn(|i| conv(T::read(&c[i * T::SIZE..(i + 1) * T::SIZE]))) };
         let mut out = Vec::with_capacity(self.count);
+        self.each::<T, N>(|e| out.push(e.map(&conv)));
+        out
+    }
+
+    /// Calls `f` with every element, in order, nothing allocated.
+    #[inline(always)]
+    pub(super) fn each<T: Component, const N: usize>(&self, mut f: impl FnMut([T; N])) {
+        let elem = T::SIZE * N;
+        assert_eq!(elem, self.elem, "element size");
+        let read = |c: &[u8]| -> [T; N] { std::array::from_fn(|i| T::read(&c[i * T::SIZE..(i + 1) * T::SIZE])) };
         if self.stride == elem {
             // Tightly packed: a straight pass the compiler turns into wide loads.
-            out.extend(self.bytes[..self.count * elem].chunks_exact(elem).map(read));
+            self.bytes[..self.count * elem].chunks_exact(elem).for_each(|c| f(read(c)));
         } else {
-            out.extend((0..self.count).map(|e| read(&self.bytes[e * self.stride..e * self.stride + elem])));
+            (0..self.count).for_each(|e| f(read(&self.bytes[e * self.stride..e * self.stride + elem])));
         }
-        out
     }
 
     /// Calls `f(element, component, value)` for every component, in order.
@@ -1527,12 +1557,18 @@ impl Dense<'_> {
 }
 
 /// A glTF component type read from its little-endian bytes.
-pub(super) trait Component: Copy {
+pub(super) trait Component: Copy + Send + Sync {
     const SIZE: usize;
     /// The value in the first `SIZE` bytes of `b` (exactly `SIZE` long).
     fn read(b: &[u8]) -> Self;
     /// The stored value as f64 (exact for every glTF component type).
     fn to_f64(self) -> f64;
+    /// Whether the value is neither NaN nor infinite (always, for integers).
+    fn is_finite(self) -> bool;
+    /// The smaller and the larger of two values (for floats: as `f32::min`/`max`, the
+    /// number when one is NaN).
+    fn min_of(self, other: Self) -> Self;
+    fn max_of(self, other: Self) -> Self;
 }
 
 macro_rules! component_type {
@@ -1547,10 +1583,46 @@ macro_rules! component_type {
             fn to_f64(self) -> f64 {
                 self as f64
             }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                true
+            }
+            #[inline(always)]
+            fn min_of(self, other: Self) -> Self {
+                Ord::min(self, other)
+            }
+            #[inline(always)]
+            fn max_of(self, other: Self) -> Self {
+                Ord::max(self, other)
+            }
         }
     )*};
 }
-component_type!(u8, i8, u16, i16, u32, f32);
+component_type!(u8, i8, u16, i16, u32);
+
+impl Component for f32 {
+    const SIZE: usize = 4;
+    #[inline(always)]
+    fn read(b: &[u8]) -> Self {
+        f32::from_le_bytes(b.try_into().expect("4 bytes"))
+    }
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        self as f64
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        f32::is_finite(self)
+    }
+    #[inline(always)]
+    fn min_of(self, other: Self) -> Self {
+        self.min(other)
+    }
+    #[inline(always)]
+    fn max_of(self, other: Self) -> Self {
+        self.max(other)
+    }
+}
 
 /// What reading `acc` costs against [`MAX_DECODED_BYTES`]: 4 bytes per component.
 fn decoded_size(acc: &gltf::Accessor) -> u64 {
