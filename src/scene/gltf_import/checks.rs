@@ -576,38 +576,16 @@ impl Importer<'_> {
         }
         let Some(n) = decoded.first().map(|(j, _, _)| j.len()) else { return true };
         // One pass for both: the first vertex whose weights do not sum to 1, the first that
-        // names a joint twice among its non-zero influences.
-        let (mut sum_off, mut twice) = (None, None);
-        for v in 0..n {
-            // From -0.0, as `Iterator::sum` of f64 starts (the generic check's sum).
-            let mut sum = -0.0f64;
-            let mut live = [0u32; 8];
-            let mut len = 0;
-            let mut dup = None;
-            for (j, w, div) in &decoded {
-                let (jv, wv) = (&j[v], &w[v]);
-                for c in 0..4 {
-                    let x = wv[c] as f64;
-                    sum += if *div == 1.0 { x } else { x / div };
-                    if wv[c] != 0.0 {
-                        if dup.is_none() && live[..len].contains(&jv[c]) {
-                            dup = Some(jv[c]);
-                        }
-                        live[len] = jv[c];
-                        len += 1;
-                    }
-                }
-            }
-            if sum_off.is_none() && (sum - 1.0).abs() > 2e-3 {
-                sum_off = Some((v, sum));
-            }
-            if twice.is_none() {
-                twice = dup.map(|j| (v, j));
-            }
-            if sum_off.is_some() && twice.is_some() {
-                break;
-            }
-        }
+        // names a joint twice among its non-zero influences; vertex ranges in parallel, the
+        // earliest finding of each kind wins.
+        use rayon::prelude::*;
+        const RANGE: usize = 1 << 15;
+        let found: Vec<(Option<(usize, f64)>, Option<(usize, u32)>)> = (0..n.div_ceil(RANGE))
+            .into_par_iter()
+            .map(|r| influence_faults(&decoded, r * RANGE..n.min((r + 1) * RANGE)))
+            .collect();
+        let sum_off = found.iter().find_map(|f| f.0);
+        let twice = found.iter().find_map(|f| f.1);
         if let Some((v, sum)) = sum_off {
             self.warnings.push(format!("{here}: the weights of vertex {v} sum to {sum:.4}, not 1"));
         }
@@ -785,6 +763,48 @@ fn scan_any<T: Component>(d: &Dense, comps: usize) -> Scan {
         hi[c] = hi[c].max(x);
     });
     Scan { lo, hi, non_finite }
+}
+
+/// In `range` of vertices: the first whose weights (over every set, normalized values
+/// stored / divisor) do not sum to 1 within 2e-3, with the sum; the first that names a joint
+/// twice among its non-zero influences, with that joint.
+#[allow(clippy::type_complexity)]
+fn influence_faults(
+    sets: &[(Cow<[[u32; 4]]>, Cow<[[f32; 4]]>, f64)],
+    range: std::ops::Range<usize>,
+) -> (Option<(usize, f64)>, Option<(usize, u32)>) {
+    let (mut sum_off, mut twice) = (None, None);
+    for v in range {
+        // From -0.0, as `Iterator::sum` of f64 starts (the generic check's sum).
+        let mut sum = -0.0f64;
+        let mut live = [0u32; 8];
+        let mut len = 0;
+        let mut dup = None;
+        for (j, w, div) in sets {
+            let (jv, wv) = (&j[v], &w[v]);
+            for c in 0..4 {
+                let x = wv[c] as f64;
+                sum += if *div == 1.0 { x } else { x / div };
+                if wv[c] != 0.0 {
+                    if dup.is_none() && live[..len].contains(&jv[c]) {
+                        dup = Some(jv[c]);
+                    }
+                    live[len] = jv[c];
+                    len += 1;
+                }
+            }
+        }
+        if sum_off.is_none() && (sum - 1.0).abs() > 2e-3 {
+            sum_off = Some((v, sum));
+        }
+        if twice.is_none() {
+            twice = dup.map(|j| (v, j));
+        }
+        if sum_off.is_some() && twice.is_some() {
+            break;
+        }
+    }
+    (sum_off, twice)
 }
 
 /// Which decoding of an accessor the build will want.
