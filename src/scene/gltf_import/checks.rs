@@ -169,11 +169,12 @@ impl Importer<'_> {
             .accessors()
             .filter_map(|acc| {
                 let i = acc.index();
+                // An accessor of no glTF type has no dimensions to ask for.
+                if self.broken_accessors.contains_key(&i) {
+                    return None;
+                }
                 let comps = acc.dimensions().multiplicity();
-                if self.broken_accessors.contains_key(&i)
-                    || !super::is_dense(&acc)
-                    || acc.count().saturating_mul(comps) > MAX_VIEWLESS_COMPONENTS
-                {
+                if !super::is_dense(&acc) || acc.count().saturating_mul(comps) > MAX_VIEWLESS_COMPONENTS {
                     return None;
                 }
                 // An accessor that cannot be read here is left to the report where it is used.
@@ -506,7 +507,11 @@ impl Importer<'_> {
         let mut sets = Vec::new();
         for set in 0.. {
             let (Some(ja), Some(wa)) = (p.get(&Semantic::Joints(set)), p.get(&Semantic::Weights(set))) else { break };
-            if set >= 2 {
+            // An accessor of no glTF type has no component type to ask for.
+            if set >= 2
+                || self.broken_accessors.contains_key(&ja.index())
+                || self.broken_accessors.contains_key(&wa.index())
+            {
                 return false;
             }
             let joints_ok = matches!(ja.data_type(), DataType::U8 | DataType::U16 | DataType::U32);
@@ -516,9 +521,7 @@ impl Importer<'_> {
                 _ => false,
             };
             let four = ja.dimensions().multiplicity() == 4 && wa.dimensions().multiplicity() == 4;
-            if self.broken_accessors.contains_key(&ja.index())
-                || self.broken_accessors.contains_key(&wa.index())
-                || !(joints_ok && weights_ok && four && super::is_dense(&ja) && super::is_dense(&wa))
+            if !(joints_ok && weights_ok && four && super::is_dense(&ja) && super::is_dense(&wa))
                 || sets.first().is_some_and(|(a, _): &(gltf::Accessor, gltf::Accessor)| a.count() != ja.count())
             {
                 return false;
