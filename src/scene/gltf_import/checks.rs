@@ -533,7 +533,7 @@ impl Importer<'_> {
         let cache = self.decoded_cache.borrow();
         let kept_joints = |i: usize| cache.get(&i).and_then(|d| d.downcast_ref::<Vec<[u32; 4]>>());
         let kept_weights = |i: usize| cache.get(&i).and_then(|d| d.downcast_ref::<Vec<[f32; 4]>>());
-        let mut decoded: Vec<(Cow<[[u32; 4]]>, Cow<[[f32; 4]]>, f64)> = Vec::new();
+        let mut decoded: Vec<InfluenceSet> = Vec::new();
         for (set, (ja, wa)) in sets.iter().enumerate() {
             let (jwhat, wwhat) = (format!("JOINTS_{set} of {here}"), format!("WEIGHTS_{set} of {here}"));
             if ja.count() != wa.count() || ja.count().saturating_mul(4) > MAX_VIEWLESS_COMPONENTS {
@@ -583,7 +583,7 @@ impl Importer<'_> {
         // earliest finding of each kind wins.
         use rayon::prelude::*;
         const RANGE: usize = 1 << 15;
-        let found: Vec<(Option<(usize, f64)>, Option<(usize, u32)>)> = (0..n.div_ceil(RANGE))
+        let found: Vec<InfluenceFaults> = (0..n.div_ceil(RANGE))
             .into_par_iter()
             .map(|r| influence_faults(&decoded, r * RANGE..n.min((r + 1) * RANGE)))
             .collect();
@@ -768,14 +768,18 @@ fn scan_any<T: Component>(d: &Dense, comps: usize) -> Scan {
     Scan { lo, hi, non_finite }
 }
 
+/// One JOINTS_n/WEIGHTS_n set as the influence checks read it: joints, weights as stored, and
+/// the divisor that normalizes them (1 for floats).
+type InfluenceSet<'a> = (Cow<'a, [[u32; 4]]>, Cow<'a, [[f32; 4]]>, f64);
+
+/// The first vertex whose weights do not sum to 1 (with the sum), the first that names a joint
+/// twice (with the joint).
+type InfluenceFaults = (Option<(usize, f64)>, Option<(usize, u32)>);
+
 /// In `range` of vertices: the first whose weights (over every set, normalized values
 /// stored / divisor) do not sum to 1 within 2e-3, with the sum; the first that names a joint
 /// twice among its non-zero influences, with that joint.
-#[allow(clippy::type_complexity)]
-fn influence_faults(
-    sets: &[(Cow<[[u32; 4]]>, Cow<[[f32; 4]]>, f64)],
-    range: std::ops::Range<usize>,
-) -> (Option<(usize, f64)>, Option<(usize, u32)>) {
+fn influence_faults(sets: &[InfluenceSet], range: std::ops::Range<usize>) -> InfluenceFaults {
     let (mut sum_off, mut twice) = (None, None);
     for v in range {
         // From -0.0, as `Iterator::sum` of f64 starts (the generic check's sum).

@@ -22,6 +22,7 @@ use std::time::Instant;
 
 use glam::{Mat4, Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
+use rayon::prelude::*;
 
 use super::clip::{Clip, Interpolation, Keys, Property, Track};
 use super::{Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Texture, Transform, ext};
@@ -909,7 +910,8 @@ impl<'a> Importer<'a> {
                 let mut idx: Vec<u32> = idx.into_iter().map(|[i]| i).collect();
                 // One branch-free pass for the maximum; the position only when it is too big.
                 let too_big = self.clock.time(Stage::Validate, || {
-                    let max = idx.iter().copied().fold(0u32, u32::max);
+                    let max =
+                        idx.par_chunks(PAR_MIN).map(|c| c.iter().copied().fold(0u32, u32::max)).max().unwrap_or(0);
                     if idx.is_empty() || (max as usize) < n { None } else { idx.iter().position(|&i| i as usize >= n) }
                 });
                 if let Some(k) = too_big {
@@ -1008,9 +1010,11 @@ impl<'a> Importer<'a> {
             // only then is the first one looked for, in vertex order.
             let bad = self.clock.time(Stage::Validate, || {
                 let count = skin.map_or(usize::MAX, |(_, c)| c);
-                j.iter().zip(&w).fold(false, |bad, (jv, wv)| {
-                    (0..4).fold(bad, |bad, k| {
-                        bad | !(wv[k] >= 0.0 && wv[k].is_finite()) | (wv[k] > 0.0 && jv[k] as usize >= count)
+                j.par_chunks(PAR_MIN).zip(w.par_chunks(PAR_MIN)).any(|(j, w)| {
+                    j.iter().zip(w).fold(false, |bad, (jv, wv)| {
+                        (0..4).fold(bad, |bad, k| {
+                            bad | !(wv[k] >= 0.0 && wv[k].is_finite()) | (wv[k] > 0.0 && jv[k] as usize >= count)
+                        })
                     })
                 })
             });
@@ -1037,23 +1041,33 @@ impl<'a> Importer<'a> {
             }
             let base = set as usize * 4;
             self.clock.time(Stage::Decode, || {
-                for ((jo, wo), (jv, wv)) in joints.iter_mut().zip(weights.iter_mut()).zip(j.iter().zip(&w)) {
-                    for k in 0..4 {
-                        // A zero-weight influence may name any joint; point it at 0 so it stays harmless.
-                        jo[base + k] = if wv[k] > 0.0 { jv[k] as u16 } else { 0 };
-                        wo[base + k] = wv[k];
-                    }
-                }
+                let (j, w) = (&j, &w);
+                joints
+                    .par_iter_mut()
+                    .zip(weights.par_iter_mut())
+                    .zip(j.par_iter().zip(w))
+                    .with_min_len(PAR_MIN)
+                    .for_each(|((jo, wo), (jv, wv))| {
+                        for k in 0..4 {
+                            // A zero-weight influence may name any joint; point it at 0 so it stays harmless.
+                            jo[base + k] = if wv[k] > 0.0 { jv[k] as u16 } else { 0 };
+                            wo[base + k] = wv[k];
+                        }
+                    });
             });
         }
         let mut weight_sums = Vec::with_capacity(weights.len());
-        for w in &mut weights {
-            let sum: f32 = w.iter().sum();
-            weight_sums.push(sum);
-            if sum > 0.0 {
-                w.iter_mut().for_each(|x| *x /= sum);
-            }
-        }
+        weights
+            .par_iter_mut()
+            .with_min_len(PAR_MIN)
+            .map(|w| {
+                let sum: f32 = w.iter().sum();
+                if sum > 0.0 {
+                    w.iter_mut().for_each(|x| *x /= sum);
+                }
+                sum
+            })
+            .collect_into_vec(&mut weight_sums);
         if !joints.is_empty() && skin.is_none() {
             // Drawn by a node without a skin: the mesh is rigid there.
             joints.clear();
@@ -1662,25 +1676,39 @@ fn component(b: &[u8], ty: DataType, normalized: bool) -> f64 {
 /// The first element with a NaN or infinite component.
 fn first_non_finite(v: &[Vec3]) -> Option<usize> {
     // The common case (all finite) in one pass without an early exit, which vectorizes.
-    let all = v.iter().fold(true, |ok, p| ok & p.is_finite());
+    let all = v.par_chunks(PAR_MIN).all(|c| c.iter().fold(true, |ok, p| ok & p.is_finite()));
     if all { None } else { v.iter().position(|p| !p.is_finite()) }
 }
 
 /// The file's normals made unit (a zero one becomes +Y), and the first one whose length is
 /// off by more than `tolerance`, with that length.
 fn normalize_normals(mut v: Vec<Vec3>, tolerance: f32) -> (Vec<Vec3>, Option<(usize, f32)>) {
-    let mut off = None;
-    for (k, n) in v.iter_mut().enumerate() {
-        let len = n.length();
-        if off.is_none() && (len - 1.0).abs() > tolerance {
-            off = Some((k, len));
-        }
-        // As `try_normalize`: a zero or non-finite reciprocal gives +Y.
-        let r = len.recip();
-        *n = if r.is_finite() && r > 0.0 { *n * r } else { Vec3::Y };
-    }
+    // Ranges in parallel; the earliest finding wins.
+    let off = v
+        .par_chunks_mut(PAR_MIN)
+        .enumerate()
+        .map(|(c, chunk)| {
+            let mut off = None;
+            for (k, n) in chunk.iter_mut().enumerate() {
+                let len = n.length();
+                if off.is_none() && (len - 1.0).abs() > tolerance {
+                    off = Some((c * PAR_MIN + k, len));
+                }
+                // As `try_normalize`: a zero or non-finite reciprocal gives +Y.
+                let r = len.recip();
+                *n = if r.is_finite() && r > 0.0 { *n * r } else { Vec3::Y };
+            }
+            off
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .flatten()
+        .next();
     (v, off)
 }
+
+/// Elements per parallel task in the per-vertex passes (smaller arrays stay on one thread).
+const PAR_MIN: usize = 1 << 15;
 
 /// A primitive without normals as glTF 2.0 §3.7.2.1 asks: "client implementations MUST
 /// calculate flat normals". Every triangle gets its own three vertices with its face normal
