@@ -890,3 +890,78 @@ fn scan_slice<U: Component, const N: usize>(v: &[[U; N]]) -> Scan {
     };
     Scan { lo: lo.iter().map(|x| x.to_f64()).collect(), hi: hi.iter().map(|x| x.to_f64()).collect(), non_finite }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn noise(n: usize) -> Vec<u8> {
+        let mut x = 0x9e37_79b9_u32;
+        (0..n)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 17;
+                x ^= x << 5;
+                x as u8
+            })
+            .collect()
+    }
+
+    fn same(a: &Scan, b: &Scan) -> bool {
+        let eq = |x: f64, y: f64| x == y || (x.is_nan() && y.is_nan());
+        a.lo.len() == b.lo.len()
+            && a.lo.iter().zip(&b.lo).all(|(x, y)| eq(*x, *y))
+            && a.hi.iter().zip(&b.hi).all(|(x, y)| eq(*x, *y))
+            && match (a.non_finite, b.non_finite) {
+                (None, None) => true,
+                (Some((k, x)), Some((l, y))) => k == l && eq(x, y),
+                _ => false,
+            }
+    }
+
+    /// The typed scans (by component count, and over kept decodings) find what the plain
+    /// per-component f64 scan finds, for every component type, finite floats or not.
+    #[test]
+    fn typed_scans_match_the_plain_scan() {
+        let mut bytes = noise(8192);
+        for comps in [1, 2, 3, 4, 9, 16] {
+            for ty in [DataType::I8, DataType::U8, DataType::I16, DataType::U16, DataType::U32, DataType::F32] {
+                let elem = ty.size() * comps;
+                let count = 4096 / elem.max(1) / 2;
+                let d = Dense { bytes: &bytes, stride: elem, elem, count };
+                let plain = match ty {
+                    DataType::I8 => scan_any::<i8>(&d, comps),
+                    DataType::U8 => scan_any::<u8>(&d, comps),
+                    DataType::I16 => scan_any::<i16>(&d, comps),
+                    DataType::U16 => scan_any::<u16>(&d, comps),
+                    DataType::U32 => scan_any::<u32>(&d, comps),
+                    DataType::F32 => scan_any::<f32>(&d, comps),
+                };
+                let typed = match ty {
+                    DataType::I8 => scan::<i8>(&d, comps),
+                    DataType::U8 => scan::<u8>(&d, comps),
+                    DataType::I16 => scan::<i16>(&d, comps),
+                    DataType::U16 => scan::<u16>(&d, comps),
+                    DataType::U32 => scan::<u32>(&d, comps),
+                    DataType::F32 => scan::<f32>(&d, comps),
+                };
+                assert!(same(&plain, &typed), "{ty:?} x{comps}");
+                for keep in [Keep::Floats, Keep::Uints, Keep::Nothing] {
+                    let (kept, _, _) = scan_keep(&d, ty, comps, keep);
+                    assert!(same(&plain, &kept), "{ty:?} x{comps} kept");
+                }
+            }
+        }
+        // Finite floats: the bounds themselves are compared.
+        for (i, b) in bytes.iter_mut().enumerate() {
+            if i % 4 == 3 {
+                *b &= 0x3f;
+            }
+        }
+        let d = Dense { bytes: &bytes, stride: 12, elem: 12, count: 600 };
+        let (kept, v, _) = scan_keep(&d, DataType::F32, 3, Keep::Floats);
+        assert!(kept.non_finite.is_none());
+        assert!(same(&scan_any::<f32>(&d, 3), &kept));
+        assert_eq!(v.unwrap().downcast::<Vec<[f32; 3]>>().unwrap().len(), 600);
+    }
+}

@@ -1745,6 +1745,52 @@ fn flat_shade(p: &mut Primitive) {
 mod tests {
     use super::*;
 
+    /// Bytes from a little generator: every value of each component type occurs.
+    fn noise(n: usize) -> Vec<u8> {
+        let mut x = 0x2545_f491_u32;
+        (0..n)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 17;
+                x ^= x << 5;
+                x as u8
+            })
+            .collect()
+    }
+
+    #[test]
+    fn dense_reads_match_the_generic_component_reader() {
+        let bytes = noise(4096);
+        for (stride, count) in [(12, 100), (16, 90), (28, 50), (12, 0)] {
+            let d = Dense { bytes: &bytes[4..], stride, elem: 12, count };
+            let f: Vec<[f32; 3]> = d.gather::<f32, f32, 3>(|x| x);
+            let u: Vec<[u32; 3]> = d.gather::<u32, u32, 3>(|x| x);
+            assert_eq!(f.len(), count);
+            for e in 0..count {
+                for c in 0..3 {
+                    let at = &bytes[4 + e * stride + c * 4..];
+                    let want = component(at, DataType::F32, false);
+                    assert!(f[e][c] as f64 == want || (want.is_nan() && f[e][c].is_nan()), "{e} {c}");
+                    assert_eq!(u[e][c] as f64, component(at, DataType::U32, false));
+                }
+            }
+        }
+        for stride in [2, 4, 6] {
+            let d = Dense { bytes: &bytes, stride, elem: 2, count: 300 };
+            let v: Vec<[u32; 1]> = d.gather::<u16, u32, 1>(u32::from);
+            let i: Vec<[i16; 1]> = d.gather::<i16, i16, 1>(|x| x);
+            for e in 0..300 {
+                assert_eq!(v[e][0] as f64, component(&bytes[e * stride..], DataType::U16, false));
+                assert_eq!(i[e][0] as f64, component(&bytes[e * stride..], DataType::I16, false));
+            }
+        }
+        let d = Dense { bytes: &bytes, stride: 5, elem: 4, count: 200 };
+        let mut seen = Vec::new();
+        d.for_each::<u8>(4, |e, c, v| seen.push((e, c, v)));
+        assert_eq!(seen.len(), 800);
+        assert!(seen.iter().all(|&(e, c, v)| v == bytes[e * 5 + c]));
+    }
+
     #[test]
     fn json_pointer_from_path() {
         assert_eq!(json_pointer("meshes[0].primitives[1].attributes"), "/meshes/0/primitives/1/attributes");
