@@ -555,12 +555,12 @@ fn run(cli: Cli) -> Result<(), ExitCode> {
             })
         }
         Some(Command::Info { file, json }) => {
-            // The summary needs the scene only, not a posed model with framing bounds.
-            let scene = scene::import_file_with(&file, import).map_err(|e| {
+            // The summary needs neither a posed model with framing bounds nor the arrays that
+            // only drawing uses; the file is read and checked as for the viewer.
+            let s = scene::import_file_summary(&file, import).map_err(|e| {
                 eprintln!("sinew: {}: {e}", file.display());
                 ExitCode::from(1)
             })?;
-            let s = scene.summary();
             if json {
                 println!("{}", serde_json::to_string_pretty(&s).expect("summary serializes"));
             } else {

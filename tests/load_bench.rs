@@ -63,3 +63,42 @@ fn bench_load_exit_codes() {
     assert_eq!(run(&["bench", "load", dir.join("missing.glb").to_str().unwrap()]).status.code(), Some(1));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `import_file_summary` (what `sinew info` prints) gives what the full import's summary
+/// gives, and the same refusals, for every file at hand: the project's assets, a generated
+/// large tentacle, the sample models and the whole validator corpus.
+#[test]
+fn summary_import_matches_the_full_import() {
+    use sinew::scene::{ImportOptions, import_file_summary, import_file_with};
+    let mut files: Vec<std::path::PathBuf> = std::fs::read_dir(common::asset(""))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "glb" || e == "gltf"))
+        .collect();
+    let dir = common::temp_dir("summary-import");
+    let big = dir.join("tentacle.glb");
+    std::fs::write(&big, sinew::assets::tentacle_with(120, 64)).unwrap();
+    files.push(big);
+    let mut stack: Vec<std::path::PathBuf> = common::sample("").into_iter().chain(common::corpus()).collect();
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|e| e == "glb" || e == "gltf") {
+                files.push(p);
+            }
+        }
+    }
+    let (mut loaded, mut refused) = (0, 0);
+    for f in &files {
+        let options = ImportOptions::default();
+        let full = import_file_with(f, options).map(|s| s.summary()).map_err(|e| e.to_string());
+        let summary = import_file_summary(f, options).map_err(|e| e.to_string());
+        assert_eq!(full, summary, "{}", f.display());
+        if full.is_ok() { loaded += 1 } else { refused += 1 }
+    }
+    eprintln!("{} files: {loaded} loaded, {refused} refused, the same summary or refusal both ways", files.len());
+    assert!(loaded >= 4);
+    let _ = std::fs::remove_dir_all(&dir);
+}

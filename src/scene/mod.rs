@@ -13,8 +13,8 @@ use glam::{Mat4, Quat, Vec3};
 use clip::Clip;
 
 pub use gltf_import::{
-    ImportError, ImportOptions, ImportTimings, MAX_DECODED_BYTES, MAX_IMAGE_FILE_BYTES, import_file, import_file_timed,
-    import_file_with, import_slice, import_slice_with,
+    ImportError, ImportOptions, ImportTimings, MAX_DECODED_BYTES, MAX_IMAGE_FILE_BYTES, import_file,
+    import_file_summary, import_file_timed, import_file_with, import_slice, import_slice_with,
 };
 
 /// A node's local transform as translation, rotation, scale (applied scale first).

@@ -25,7 +25,7 @@ use gltf::accessor::{DataType, Dimensions};
 use rayon::prelude::*;
 
 use super::clip::{Clip, Interpolation, Keys, Property, Track};
-use super::{Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Texture, Transform, ext};
+use super::{Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, ext};
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
 
@@ -73,6 +73,27 @@ pub fn import_file_with(path: &Path, options: ImportOptions) -> Result<Scene> {
 
 /// [`import_file_with`], and where its time went (`sinew bench load`).
 pub fn import_file_timed(path: &Path, options: ImportOptions) -> Result<(Scene, ImportTimings)> {
+    import_file_as(path, options, Purpose::Scene)
+}
+
+/// The [`Summary`] of a `.gltf` or `.glb` file (`sinew info`): the same file checked the same
+/// way, with the same counts and warnings as `import_file_with(..).summary()` and the same
+/// refusals, but the per-vertex arrays that only drawing needs (8-wide joints and weights) are
+/// not built.
+pub fn import_file_summary(path: &Path, options: ImportOptions) -> Result<Summary> {
+    import_file_as(path, options, Purpose::Summary).map(|(scene, _)| scene.summary())
+}
+
+/// What an import is for.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Purpose {
+    /// A complete scene.
+    Scene,
+    /// Its summary only: everything is read and checked, the drawing-only arrays are skipped.
+    Summary,
+}
+
+fn import_file_as(path: &Path, options: ImportOptions, purpose: Purpose) -> Result<(Scene, ImportTimings)> {
     let start = Instant::now();
     let what = path.display().to_string();
     let bytes = sources::read_regular_file(path, MAX_MODEL_FILE_BYTES, "model file").map_err(|e| ImportError::Io {
@@ -81,7 +102,7 @@ pub fn import_file_timed(path: &Path, options: ImportOptions) -> Result<(Scene, 
     })?;
     let read_ms = ms_since(start);
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| path.display().to_string());
-    let (scene, mut timings) = import_guarded(&bytes, &name, path.parent(), options)?;
+    let (scene, mut timings) = import_guarded(&bytes, &name, path.parent(), options, purpose)?;
     timings.read_ms = read_ms;
     timings.total_ms = ms_since(start);
     Ok((scene, timings))
@@ -94,7 +115,7 @@ pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
 
 /// [`import_slice`] with explicit options.
 pub fn import_slice_with(bytes: &[u8], name: &str, base_dir: Option<&Path>, options: ImportOptions) -> Result<Scene> {
-    import_guarded(bytes, name, base_dir, options).map(|(scene, _)| scene)
+    import_guarded(bytes, name, base_dir, options, Purpose::Scene).map(|(scene, _)| scene)
 }
 
 /// Where one import's time went, in milliseconds. The stages do not overlap, so they sum to
@@ -194,22 +215,25 @@ fn import_guarded(
     name: &str,
     base_dir: Option<&Path>,
     options: ImportOptions,
+    purpose: Purpose,
 ) -> Result<(Scene, ImportTimings)> {
     // The gltf crate unwraps in places its validation does not cover; a panic there must
     // still end as a refusal, never as a crash of the viewer.
-    std::panic::catch_unwind(|| import_unguarded(bytes, name, Sources::new(base_dir, options))).unwrap_or_else(|p| {
-        let what = p
-            .downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| p.downcast_ref::<String>().cloned())
-            .unwrap_or_default();
-        Err(ImportError::Invalid(format!(
-            "internal error while reading the file (a bug in sinew, please report it): {what}"
-        )))
-    })
+    std::panic::catch_unwind(|| import_unguarded(bytes, name, Sources::new(base_dir, options), purpose)).unwrap_or_else(
+        |p| {
+            let what = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_default();
+            Err(ImportError::Invalid(format!(
+                "internal error while reading the file (a bug in sinew, please report it): {what}"
+            )))
+        },
+    )
 }
 
-fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<(Scene, ImportTimings)> {
+fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose) -> Result<(Scene, ImportTimings)> {
     let start = Instant::now();
     let mut t = ImportTimings::default();
     let mut warnings = Vec::new();
@@ -259,6 +283,7 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<(Scene
         fallback_buffers: raw.as_ref().map(ext::fallback_buffers).unwrap_or_default(),
         clock: Clock::default(),
         decoded_cache: Default::default(),
+        purpose,
     };
     let at = Instant::now();
     importer.check_decoded_total()?;
@@ -401,6 +426,8 @@ struct Importer<'a> {
     /// `checks::scan_dense_accessors`), each a `Vec<[f32; N]>` or `Vec<[u32; N]>`, taken by
     /// the first read.
     decoded_cache: std::cell::RefCell<HashMap<usize, Decoded>>,
+    /// For [`Purpose::Summary`] the drawing-only arrays are not built.
+    purpose: Purpose,
 }
 
 /// A decoded accessor waiting in [`Importer::decoded_cache`].
@@ -1002,7 +1029,7 @@ impl<'a> Importer<'a> {
             }
             let j: Vec<[u32; 4]> = self.read_uints(&ja, &jwhat)?;
             let w: Vec<[f32; 4]> = self.read_floats(&wa, &wwhat)?;
-            if joints.is_empty() {
+            if joints.is_empty() && self.purpose == Purpose::Scene {
                 joints = vec![[0u16; 8]; n];
                 weights = vec![[0f32; 8]; n];
             }
@@ -1040,6 +1067,7 @@ impl<'a> Importer<'a> {
                 }
             }
             let base = set as usize * 4;
+            // For a summary the influences are checked (above) but not laid out for drawing.
             self.clock.time(Stage::Decode, || {
                 let (j, w) = (&j, &w);
                 joints
