@@ -555,7 +555,10 @@ impl Importer<'_> {
                 _ => (Cow::Owned(wd.gather::<f32, f32, 4>(|x| x)), 1.0),
             };
             let flat_w = w.as_flattened();
-            if let Some(k) = flat_w.iter().position(|x| *x < 0.0) {
+            // Each check first as one pass without an early exit (it vectorizes); the position
+            // only when there is something to find.
+            let negative = flat_w.iter().fold(false, |any, x| any | (*x < 0.0));
+            if let Some(k) = negative.then(|| flat_w.iter().position(|x| *x < 0.0)).flatten() {
                 self.warnings.push(format!(
                     "accessor {} ({wwhat}): weight {} of vertex {} is {} (weights must not be negative)",
                     wa.index(),
@@ -566,7 +569,9 @@ impl Importer<'_> {
             }
             if let Some((s, count)) = skin {
                 let flat_j = j.as_flattened();
-                if let Some(k) = (0..flat_j.len()).find(|&k| flat_w[k] > 0.0 && flat_j[k] as usize >= count) {
+                let outside = |(w, j): (&f32, &u32)| *w > 0.0 && *j as usize >= count;
+                let any = flat_w.iter().zip(flat_j).fold(false, |any, p| any | outside(p));
+                if let Some(k) = any.then(|| flat_w.iter().zip(flat_j).position(outside)).flatten() {
                     self.warnings.push(format!(
                         "accessor {} ({jwhat}): vertex {} names joint {} but skin {s} has {count} joints",
                         ja.index(),
