@@ -18,6 +18,7 @@ pub mod frame_bench;
 pub mod headless;
 pub mod highlight;
 pub mod instance;
+pub mod load_bench;
 pub mod loader;
 pub mod mc;
 pub mod model;

@@ -14,15 +14,18 @@ mod document;
 mod glb;
 mod sources;
 
+use std::borrow::Cow;
 use std::cell::Cell;
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::Path;
+use std::time::Instant;
 
 use glam::{Mat4, Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
+use rayon::prelude::*;
 
 use super::clip::{Clip, Interpolation, Keys, Property, Track};
-use super::{Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Texture, Transform, ext};
+use super::{Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, ext};
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
 
@@ -65,13 +68,44 @@ pub fn import_file(path: &Path) -> Result<Scene> {
 
 /// Imports a `.gltf` or `.glb` file; `options` say what else it may read.
 pub fn import_file_with(path: &Path, options: ImportOptions) -> Result<Scene> {
+    import_file_timed(path, options).map(|(scene, _)| scene)
+}
+
+/// [`import_file_with`], and where its time went (`sinew bench load`).
+pub fn import_file_timed(path: &Path, options: ImportOptions) -> Result<(Scene, ImportTimings)> {
+    import_file_as(path, options, Purpose::Scene)
+}
+
+/// The [`Summary`] of a `.gltf` or `.glb` file (`sinew info`): the same file checked the same
+/// way, with the same counts and warnings as `import_file_with(..).summary()` and the same
+/// refusals, but the per-vertex arrays that only drawing needs (8-wide joints and weights) are
+/// not built.
+pub fn import_file_summary(path: &Path, options: ImportOptions) -> Result<Summary> {
+    import_file_as(path, options, Purpose::Summary).map(|(scene, _)| scene.summary())
+}
+
+/// What an import is for.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Purpose {
+    /// A complete scene.
+    Scene,
+    /// Its summary only: everything is read and checked, the drawing-only arrays are skipped.
+    Summary,
+}
+
+fn import_file_as(path: &Path, options: ImportOptions, purpose: Purpose) -> Result<(Scene, ImportTimings)> {
+    let start = Instant::now();
     let what = path.display().to_string();
     let bytes = sources::read_regular_file(path, MAX_MODEL_FILE_BYTES, "model file").map_err(|e| ImportError::Io {
         path: what,
         source: std::io::Error::other(e.trim_start_matches("model file: ").to_string()),
     })?;
+    let read_ms = ms_since(start);
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| path.display().to_string());
-    import_slice_with(&bytes, &name, path.parent(), options)
+    let (scene, mut timings) = import_guarded(&bytes, &name, path.parent(), options, purpose)?;
+    timings.read_ms = read_ms;
+    timings.total_ms = ms_since(start);
+    Ok((scene, timings))
 }
 
 /// Imports from memory; `base_dir` resolves relative URIs (None: external files are refused).
@@ -81,21 +115,127 @@ pub fn import_slice(bytes: &[u8], name: &str, base_dir: Option<&Path>) -> Result
 
 /// [`import_slice`] with explicit options.
 pub fn import_slice_with(bytes: &[u8], name: &str, base_dir: Option<&Path>, options: ImportOptions) -> Result<Scene> {
-    // The gltf crate unwraps in places its validation does not cover; a panic there must
-    // still end as a refusal, never as a crash of the viewer.
-    std::panic::catch_unwind(|| import_unguarded(bytes, name, Sources::new(base_dir, options))).unwrap_or_else(|p| {
-        let what = p
-            .downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| p.downcast_ref::<String>().cloned())
-            .unwrap_or_default();
-        Err(ImportError::Invalid(format!(
-            "internal error while reading the file (a bug in sinew, please report it): {what}"
-        )))
-    })
+    import_guarded(bytes, name, base_dir, options, Purpose::Scene).map(|(scene, _)| scene)
 }
 
-fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene> {
+/// Where one import's time went, in milliseconds. The stages do not overlap, so they sum to
+/// at most `total_ms` (the rest is glue between them).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct ImportTimings {
+    /// Reading the model file into memory.
+    pub read_ms: f64,
+    /// Splitting the GLB; reading, checking and repairing the JSON; the `gltf` crate's parse.
+    pub parse_ms: f64,
+    /// The `gltf` crate's validation, the decode cap, the glTF-Validator's checks (views,
+    /// accessor bounds, min/max, finite floats, weights) and the checks of the values read
+    /// (indices in range, joints inside the skin, finite positions, key times).
+    pub validate_ms: f64,
+    /// Buffers: the GLB binary chunk (borrowed, not copied), data URIs, external files.
+    pub buffers_ms: f64,
+    /// Extensions: the raw JSON for EXT_meshopt_compression and KHR_texture_transform,
+    /// meshopt decoding.
+    pub extensions_ms: f64,
+    /// Accessor decoding into the scene's types (positions, indices, joints, weights, UVs,
+    /// matrices, keys).
+    pub decode_ms: f64,
+    /// Normals: the file's checked for unit length and normalized, or flat normals made.
+    pub normals_ms: f64,
+    /// Images decoded into textures.
+    pub images_ms: f64,
+    /// The rest of building the scene: nodes and hierarchy, materials, skins, weight
+    /// renormalization, clips.
+    pub scene_ms: f64,
+    /// The whole import, file read included.
+    pub total_ms: f64,
+}
+
+impl ImportTimings {
+    /// The stages by name, in the order they run (`total_ms` not included).
+    pub fn stages(&self) -> [(&'static str, f64); 9] {
+        [
+            ("read", self.read_ms),
+            ("parse", self.parse_ms),
+            ("validate", self.validate_ms),
+            ("buffers", self.buffers_ms),
+            ("extensions", self.extensions_ms),
+            ("decode", self.decode_ms),
+            ("normals", self.normals_ms),
+            ("images", self.images_ms),
+            ("scene", self.scene_ms),
+        ]
+    }
+}
+
+fn ms_since(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+/// Where the time of one import is being counted.
+#[derive(Clone, Copy)]
+enum Stage {
+    Validate,
+    Decode,
+    Normals,
+    Images,
+    /// The share of the checks' accessor pass that decoded data for the build (the pass
+    /// decodes and checks in one go; its time is split by what each part took).
+    CheckDecode,
+}
+
+/// Milliseconds per [`Stage`], added up as the build runs (the build's other time is `scene_ms`).
+#[derive(Default)]
+struct Clock {
+    spent: Cell<[f64; 5]>,
+}
+
+impl Clock {
+    /// Runs `f`, counting its time to `stage`. Timed calls never nest.
+    fn time<T>(&self, stage: Stage, f: impl FnOnce() -> T) -> T {
+        let t = Instant::now();
+        let out = f();
+        let mut spent = self.spent.get();
+        spent[stage as usize] += ms_since(t);
+        self.spent.set(spent);
+        out
+    }
+
+    fn add(&self, stage: Stage, ms: f64) {
+        let mut spent = self.spent.get();
+        spent[stage as usize] += ms;
+        self.spent.set(spent);
+    }
+
+    fn get(&self, stage: Stage) -> f64 {
+        self.spent.get()[stage as usize]
+    }
+}
+
+fn import_guarded(
+    bytes: &[u8],
+    name: &str,
+    base_dir: Option<&Path>,
+    options: ImportOptions,
+    purpose: Purpose,
+) -> Result<(Scene, ImportTimings)> {
+    // The gltf crate unwraps in places its validation does not cover; a panic there must
+    // still end as a refusal, never as a crash of the viewer.
+    std::panic::catch_unwind(|| import_unguarded(bytes, name, Sources::new(base_dir, options), purpose)).unwrap_or_else(
+        |p| {
+            let what = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_default();
+            Err(ImportError::Invalid(format!(
+                "internal error while reading the file (a bug in sinew, please report it): {what}"
+            )))
+        },
+    )
+}
+
+fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose) -> Result<(Scene, ImportTimings)> {
+    let start = Instant::now();
+    let mut t = ImportTimings::default();
     let mut warnings = Vec::new();
     let (json, blob) = if glb::is_glb(bytes) {
         let g = glb::parse(bytes).map_err(ImportError::Parse)?;
@@ -107,10 +247,14 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene>
     let parsed = document::parse(json).map_err(ImportError::Parse)?;
     warnings.extend(parsed.warnings);
     let doc = gltf::Document::from_json_without_validation(parsed.root);
+    t.parse_ms = ms_since(start);
+    let at = Instant::now();
     let broken_accessors = validate(&doc)?;
     for (i, why) in &broken_accessors {
         warnings.push(format!("accessor {i}: {why}; the accessor cannot be read"));
     }
+    t.validate_ms = ms_since(at);
+    let at = Instant::now();
     let used = |name: &str| doc.extensions_used().any(|e| e == name);
     // The extensions the `gltf` crate does not parse are read from the raw JSON.
     let raw = if used("EXT_meshopt_compression") || used("KHR_texture_transform") {
@@ -123,6 +267,7 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene>
         None => Vec::new(),
     };
     let quantized = used("KHR_mesh_quantization");
+    t.extensions_ms = ms_since(at);
     let mut importer = Importer {
         doc: &doc,
         sources,
@@ -136,16 +281,42 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources) -> Result<Scene>
         quantized,
         uv_transforms,
         fallback_buffers: raw.as_ref().map(ext::fallback_buffers).unwrap_or_default(),
+        clock: Clock::default(),
+        decoded_cache: Default::default(),
+        purpose,
     };
+    let at = Instant::now();
     importer.check_decoded_total()?;
+    t.validate_ms += ms_since(at);
+    let at = Instant::now();
     importer.load_buffers(blob)?;
+    t.buffers_ms = ms_since(at);
+    let at = Instant::now();
     if let Some(root) = &raw {
         importer.decode_meshopt(root)?;
     }
+    t.extensions_ms += ms_since(at);
+    let at = Instant::now();
     importer.check_document();
+    let moved = importer.clock.get(Stage::CheckDecode);
+    t.validate_ms += (ms_since(at) - moved).max(0.0);
+    let at = Instant::now();
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
-    Ok(scene)
+    let build_ms = ms_since(at);
+    let clock = &importer.clock;
+    t.validate_ms += clock.get(Stage::Validate);
+    t.decode_ms = clock.get(Stage::Decode) + moved;
+    t.normals_ms = clock.get(Stage::Normals);
+    t.images_ms = clock.get(Stage::Images);
+    t.scene_ms = (build_ms
+        - clock.get(Stage::Validate)
+        - clock.get(Stage::Decode)
+        - clock.get(Stage::Normals)
+        - clock.get(Stage::Images))
+    .max(0.0);
+    t.total_ms = ms_since(start);
+    Ok((scene, t))
 }
 
 /// The `gltf` crate's validation (index ranges, required fields), minus three checks that are
@@ -230,7 +401,8 @@ fn json_pointer(path: &str) -> String {
 struct Importer<'a> {
     doc: &'a gltf::Document,
     sources: Sources,
-    buffers: Vec<Vec<u8>>,
+    /// Each buffer's bytes; the GLB binary chunk is borrowed from the file, not copied.
+    buffers: Vec<Cow<'a, [u8]>>,
     /// Per buffer: why its bytes are absent (a URI that was not fetched, no data at all).
     absent: Vec<Option<String>>,
     /// Bytes decoded so far, against [`MAX_DECODED_BYTES`].
@@ -248,10 +420,21 @@ struct Importer<'a> {
     uv_transforms: Vec<Option<ext::UvTransform>>,
     /// Buffers marked as EXT_meshopt_compression fallbacks.
     fallback_buffers: Vec<usize>,
+    /// Time spent per stage while the scene is built.
+    clock: Clock,
+    /// Accessors the checks already decoded for the build (by index; see
+    /// `checks::scan_dense_accessors`), each a `Vec<[f32; N]>` or `Vec<[u32; N]>`, taken by
+    /// the first read.
+    decoded_cache: std::cell::RefCell<HashMap<usize, Decoded>>,
+    /// For [`Purpose::Summary`] the drawing-only arrays are not built.
+    purpose: Purpose,
 }
 
+/// A decoded accessor waiting in [`Importer::decoded_cache`].
+type Decoded = Box<dyn std::any::Any + Send>;
+
 impl<'a> Importer<'a> {
-    fn load_buffers(&mut self, blob: Option<&[u8]>) -> Result<()> {
+    fn load_buffers(&mut self, blob: Option<&'a [u8]>) -> Result<()> {
         for buffer in self.doc.buffers() {
             let i = buffer.index();
             let what = format!("buffer {i}");
@@ -269,25 +452,25 @@ impl<'a> Importer<'a> {
                                 b.len()
                             ));
                         }
-                        b.to_vec()
+                        Cow::Borrowed(b)
                     }
                     // EXT_meshopt_compression's fallback buffers may have no data: the compressed
                     // views are decoded from elsewhere (`decode_meshopt`).
                     _ if self.fallback_buffers.contains(&i) => {
                         missing = Some(format!("{what} is an EXT_meshopt_compression fallback without data"));
-                        Vec::new()
+                        Cow::Borrowed(&[][..])
                     }
                     (0, None) => {
                         let why = format!("{what} has no uri and the file has no GLB binary chunk");
                         self.warnings.push(format!("{why}; what uses it is skipped"));
                         missing = Some(why);
-                        Vec::new()
+                        Cow::Borrowed(&[][..])
                     }
                     _ => {
                         let why = format!("{what} has no uri (only buffer 0 may use the GLB chunk)");
                         self.warnings.push(format!("{why}; what uses it is skipped"));
                         missing = Some(why);
-                        Vec::new()
+                        Cow::Borrowed(&[][..])
                     }
                 },
                 gltf::buffer::Source::Uri(uri) => match self.sources.read(uri, Limit::Prefix(declared as u64), &what) {
@@ -305,12 +488,12 @@ impl<'a> Importer<'a> {
                                 bytes.len()
                             ));
                         }
-                        bytes
+                        Cow::Owned(bytes)
                     }
                     Err(Unread::NotFetched(msg)) => {
                         self.warnings.push(format!("{msg}; what uses it is skipped"));
                         missing = Some(msg);
-                        Vec::new()
+                        Cow::Borrowed(&[][..])
                     }
                     Err(Unread::Refused(msg)) => return invalid(msg),
                 },
@@ -319,7 +502,10 @@ impl<'a> Importer<'a> {
                 self.warnings.push(format!("{what}: byteLength is 0 (must be at least 1)"));
             }
             // Bytes past byteLength are not part of the buffer.
-            data.truncate(declared);
+            match &mut data {
+                Cow::Borrowed(b) => *b = &b[..declared.min(b.len())],
+                Cow::Owned(v) => v.truncate(declared),
+            }
             self.buffers.push(data);
             self.absent.push(missing);
         }
@@ -577,15 +763,17 @@ impl<'a> Importer<'a> {
                 resolved.push(None);
                 continue;
             };
-            let slot = *by_image.entry(img).or_insert_with(|| match self.decode_image(img) {
-                Ok(t) => {
-                    textures.push(t);
-                    Some(textures.len() - 1)
-                }
-                Err(msg) => {
-                    self.warnings
-                        .push(format!("image {img} (base color of material {mi}): {msg}; drawn without texture"));
-                    None
+            let slot = *by_image.entry(img).or_insert_with(|| {
+                match self.clock.time(Stage::Images, || self.decode_image(img)) {
+                    Ok(t) => {
+                        textures.push(t);
+                        Some(textures.len() - 1)
+                    }
+                    Err(msg) => {
+                        self.warnings
+                            .push(format!("image {img} (base color of material {mi}): {msg}; drawn without texture"));
+                        None
+                    }
                 }
             });
             resolved.push(slot);
@@ -731,7 +919,7 @@ impl<'a> Importer<'a> {
         let attr = |acc: &gltf::Accessor, name: &str| format!("accessor {} ({name} of {here})", acc.index());
         let what = attr(&pos_acc, "POSITION");
         let positions: Vec<Vec3> = self.read_attribute::<3>(&pos_acc, &what)?.into_iter().map(Vec3::from).collect();
-        if let Some(k) = positions.iter().position(|v| !v.is_finite()) {
+        if let Some(k) = self.clock.time(Stage::Validate, || first_non_finite(&positions)) {
             return invalid(format!("{what}: vertex {k} is not finite"));
         }
         let n = positions.len();
@@ -747,7 +935,13 @@ impl<'a> Importer<'a> {
                 let what = format!("accessor {} (indices of {here})", acc.index());
                 let idx: Vec<[u32; 1]> = self.read_uints(&acc, &what)?;
                 let mut idx: Vec<u32> = idx.into_iter().map(|[i]| i).collect();
-                if let Some(k) = idx.iter().position(|&i| i as usize >= n) {
+                // One branch-free pass for the maximum; the position only when it is too big.
+                let too_big = self.clock.time(Stage::Validate, || {
+                    let max =
+                        idx.par_chunks(PAR_MIN).map(|c| c.iter().copied().fold(0u32, u32::max)).max().unwrap_or(0);
+                    if idx.is_empty() || (max as usize) < n { None } else { idx.iter().position(|&i| i as usize >= n) }
+                });
+                if let Some(k) = too_big {
                     return invalid(format!(
                         "{what}: index {} at position {k} is out of range for {n} vertices",
                         idx[k]
@@ -779,19 +973,18 @@ impl<'a> Importer<'a> {
                 let what = attr(&acc, "NORMAL");
                 same_count(&acc, &what)?;
                 let v: Vec<Vec3> = self.read_floats::<3>(&acc, &what)?.into_iter().map(Vec3::from).collect();
-                if let Some(k) = v.iter().position(|v| !v.is_finite()) {
+                if let Some(k) = self.clock.time(Stage::Validate, || first_non_finite(&v)) {
                     return invalid(format!("{what}: normal {k} is not finite"));
                 }
                 // Quantized normals (KHR_mesh_quantization) are only as unit as their bits allow:
                 // half a step of 1/127 per component for bytes.
                 let tolerance = if acc.data_type() == DataType::I8 { 0.01 } else { 1e-3 };
-                if let Some(k) = v.iter().position(|v| (v.length() - 1.0).abs() > tolerance) {
-                    self.warnings.push(format!(
-                        "{what}: normal {k} has length {:.4} (normals must be unit); normalized",
-                        v[k].length()
-                    ));
+                let (v, off) = self.clock.time(Stage::Normals, || normalize_normals(v, tolerance));
+                if let Some((k, len)) = off {
+                    self.warnings
+                        .push(format!("{what}: normal {k} has length {len:.4} (normals must be unit); normalized"));
                 }
-                v.into_iter().map(|v| v.try_normalize().unwrap_or(Vec3::Y)).collect()
+                v
             }
             // Filled in below: the spec asks for flat normals, which need a vertex per corner.
             None => Vec::new(),
@@ -850,40 +1043,73 @@ impl<'a> Importer<'a> {
             }
             let j: Vec<[u32; 4]> = self.read_uints(&ja, &jwhat)?;
             let w: Vec<[f32; 4]> = self.read_floats(&wa, &wwhat)?;
-            if joints.is_empty() {
+            if joints.is_empty() && self.purpose == Purpose::Scene {
                 joints = vec![[0u16; 8]; n];
                 weights = vec![[0f32; 8]; n];
             }
-            let base = set as usize * 4;
-            for v in 0..n {
-                for k in 0..4 {
-                    let wt = w[v][k];
-                    if !wt.is_finite() || wt < 0.0 {
-                        return invalid(format!("{wwhat}: weight {k} of vertex {v} is {wt} (must be finite and >= 0)"));
+            // One pass without early exits (it vectorizes) says whether any influence is bad;
+            // only then is the first one looked for, in vertex order.
+            let bad = self.clock.time(Stage::Validate, || {
+                let count = skin.map_or(usize::MAX, |(_, c)| c);
+                j.par_chunks(PAR_MIN).zip(w.par_chunks(PAR_MIN)).any(|(j, w)| {
+                    j.iter().zip(w).fold(false, |bad, (jv, wv)| {
+                        (0..4).fold(bad, |bad, k| {
+                            bad | !(wv[k] >= 0.0 && wv[k].is_finite()) | (wv[k] > 0.0 && jv[k] as usize >= count)
+                        })
+                    })
+                })
+            });
+            if bad {
+                for v in 0..n {
+                    for k in 0..4 {
+                        let wt = w[v][k];
+                        if !wt.is_finite() || wt < 0.0 {
+                            return invalid(format!(
+                                "{wwhat}: weight {k} of vertex {v} is {wt} (must be finite and >= 0)"
+                            ));
+                        }
+                        let jt = j[v][k];
+                        if let Some((s, count)) = skin
+                            && jt as usize >= count
+                            && wt > 0.0
+                        {
+                            return invalid(format!(
+                                "{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"
+                            ));
+                        }
                     }
-                    let jt = j[v][k];
-                    if let Some((s, count)) = skin
-                        && jt as usize >= count
-                        && wt > 0.0
-                    {
-                        return invalid(format!(
-                            "{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"
-                        ));
-                    }
-                    // A zero-weight influence may name any joint; point it at 0 so it stays harmless.
-                    joints[v][base + k] = if wt > 0.0 { jt as u16 } else { 0 };
-                    weights[v][base + k] = wt;
                 }
             }
+            let base = set as usize * 4;
+            // For a summary the influences are checked (above) but not laid out for drawing.
+            self.clock.time(Stage::Decode, || {
+                let (j, w) = (&j, &w);
+                joints
+                    .par_iter_mut()
+                    .zip(weights.par_iter_mut())
+                    .zip(j.par_iter().zip(w))
+                    .with_min_len(PAR_MIN)
+                    .for_each(|((jo, wo), (jv, wv))| {
+                        for k in 0..4 {
+                            // A zero-weight influence may name any joint; point it at 0 so it stays harmless.
+                            jo[base + k] = if wv[k] > 0.0 { jv[k] as u16 } else { 0 };
+                            wo[base + k] = wv[k];
+                        }
+                    });
+            });
         }
         let mut weight_sums = Vec::with_capacity(weights.len());
-        for w in &mut weights {
-            let sum: f32 = w.iter().sum();
-            weight_sums.push(sum);
-            if sum > 0.0 {
-                w.iter_mut().for_each(|x| *x /= sum);
-            }
-        }
+        weights
+            .par_iter_mut()
+            .with_min_len(PAR_MIN)
+            .map(|w| {
+                let sum: f32 = w.iter().sum();
+                if sum > 0.0 {
+                    w.iter_mut().for_each(|x| *x /= sum);
+                }
+                sum
+            })
+            .collect_into_vec(&mut weight_sums);
         if !joints.is_empty() && skin.is_none() {
             // Drawn by a node without a skin: the mesh is rigid there.
             joints.clear();
@@ -924,7 +1150,7 @@ impl<'a> Importer<'a> {
             dqs_blend,
         };
         if flat {
-            flat_shade(&mut prim);
+            self.clock.time(Stage::Normals, || flat_shade(&mut prim));
         }
         Ok(Some(prim))
     }
@@ -1137,7 +1363,38 @@ impl<'a> Importer<'a> {
             return invalid(format!("{what}: has {} components per element, expected {comps}", dims));
         }
         self.charge(decoded_size(acc), what)?;
-        self.decode(acc, what, acc.normalized())
+        self.clock.time(Stage::Decode, || self.decode(acc, what, acc.normalized()))
+    }
+
+    /// The fast path of [`Self::read_components`] for an accessor with a view and no sparse
+    /// substitution: the same checks and charge, then `gather` turns the checked layout into
+    /// the caller's type without a detour through f64.
+    fn read_dense<U: 'static>(
+        &self,
+        acc: &gltf::Accessor,
+        what: &str,
+        comps: usize,
+        gather: impl FnOnce(&Dense) -> Vec<U>,
+    ) -> Result<Vec<U>> {
+        self.usable(acc, what)?;
+        let dims = acc.dimensions().multiplicity();
+        if dims != comps {
+            return invalid(format!("{what}: has {} components per element, expected {comps}", dims));
+        }
+        self.charge(decoded_size(acc), what)?;
+        self.clock.time(Stage::Decode, || {
+            component_total(acc, what)?;
+            match self.dense(acc, what)? {
+                Some(d) => {
+                    let cached = self.decoded_cache.borrow_mut().remove(&acc.index());
+                    match cached.map(|c| c.downcast::<Vec<U>>()) {
+                        Some(Ok(v)) => Ok(*v),
+                        _ => Ok(gather(&d)),
+                    }
+                }
+                None => invalid(format!("{what}: has no buffer view")),
+            }
+        })
     }
 
     /// Refuses an accessor whose type or component type the file spells wrongly (kept as a
@@ -1149,6 +1406,40 @@ impl<'a> Importer<'a> {
         }
     }
 
+    /// Where the elements of `acc` lie in its buffer view, checked: every element fits.
+    /// None for an accessor without a view (its elements are zeros).
+    fn dense(&self, acc: &gltf::Accessor, what: &str) -> Result<Option<Dense<'_>>> {
+        let Some(view) = acc.view() else { return Ok(None) };
+        let comps = acc.dimensions().multiplicity();
+        let elem = acc.data_type().size() * comps;
+        let count = acc.count();
+        // A view's fault is reported with the accessor (and its use) that reached it.
+        let bytes = self.view_bytes(&view).map_err(|e| match e {
+            ImportError::Unavailable(m) => ImportError::Unavailable(format!("{what}: {m}")),
+            ImportError::Invalid(m) => ImportError::Invalid(format!("{what}: {m}")),
+            other => other,
+        })?;
+        let stride = view.stride().unwrap_or(elem);
+        if stride < elem {
+            return invalid(format!(
+                "{what}: byteStride {stride} of buffer view {} is smaller than the element ({elem} bytes)",
+                view.index()
+            ));
+        }
+        let need = match count {
+            0 => 0,
+            n => acc.offset().saturating_add(stride.saturating_mul(n - 1)).saturating_add(elem),
+        };
+        if need > bytes.len() {
+            return invalid(format!(
+                "{what}: needs {need} bytes from buffer view {} but it has {}",
+                view.index(),
+                bytes.len()
+            ));
+        }
+        Ok(Some(Dense { bytes: &bytes[acc.offset()..need.max(acc.offset())], stride, elem, count }))
+    }
+
     /// Every component of `acc` as f64 (normalized to [0, 1] or [-1, 1] when `normalized`),
     /// sparse substitution applied. Element size, stride and range are checked against the view.
     fn decode(&self, acc: &gltf::Accessor, what: &str, normalized: bool) -> Result<Vec<f64>> {
@@ -1157,38 +1448,19 @@ impl<'a> Importer<'a> {
         let csize = ty.size();
         let elem = csize * comps;
         let count = acc.count();
-        let total = count
-            .checked_mul(comps)
-            .ok_or_else(|| ImportError::Invalid(format!("{what}: count {count} is too large")))?;
-        // A view's fault is reported with the accessor (and its use) that reached it.
+        let total = component_total(acc, what)?;
         let in_what = |e: ImportError| match e {
             ImportError::Unavailable(m) => ImportError::Unavailable(format!("{what}: {m}")),
             ImportError::Invalid(m) => ImportError::Invalid(format!("{what}: {m}")),
             other => other,
         };
-        let mut out = match acc.view() {
-            Some(view) => {
-                let bytes = self.view_bytes(&view).map_err(in_what)?;
-                let stride = view.stride().unwrap_or(elem);
-                if stride < elem {
-                    return invalid(format!(
-                        "{what}: byteStride {stride} of buffer view {} is smaller than the element ({elem} bytes)",
-                        view.index()
-                    ));
-                }
-                let need = if count == 0 { 0 } else { acc.offset() + stride * (count - 1) + elem };
-                if need > bytes.len() {
-                    return invalid(format!(
-                        "{what}: needs {need} bytes from buffer view {} but it has {}",
-                        view.index(),
-                        bytes.len()
-                    ));
-                }
+        let mut out = match self.dense(acc, what)? {
+            Some(d) => {
                 let mut out = Vec::with_capacity(total);
                 for e in 0..count {
-                    let start = acc.offset() + e * stride;
+                    let el = d.element(e);
                     for c in 0..comps {
-                        out.push(component(&bytes[start + c * csize..], ty, normalized));
+                        out.push(component(&el[c * csize..], ty, normalized));
                     }
                 }
                 out
@@ -1251,6 +1523,9 @@ impl<'a> Importer<'a> {
         if acc.data_type() != DataType::F32 && !acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be FLOAT or normalized", acc.data_type()));
         }
+        if acc.data_type() == DataType::F32 && is_dense(acc) {
+            return self.read_dense(acc, what, N, |d| d.gather::<f32, f32, N>(|x| x));
+        }
         Ok(to_f32_arrays(&self.read_components(acc, what, N)?))
     }
 
@@ -1258,6 +1533,13 @@ impl<'a> Importer<'a> {
         self.usable(acc, what)?;
         if !matches!(acc.data_type(), DataType::U8 | DataType::U16 | DataType::U32) || acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be an unsigned integer", acc.data_type()));
+        }
+        if is_dense(acc) {
+            return self.read_dense(acc, what, N, |d| match acc.data_type() {
+                DataType::U8 => d.gather::<u8, u32, N>(u32::from),
+                DataType::U16 => d.gather::<u16, u32, N>(u32::from),
+                _ => d.gather::<u32, u32, N>(|x| x),
+            });
         }
         let flat = self.read_components(acc, what, N)?;
         Ok(flat.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i] as u32)).collect())
@@ -1267,6 +1549,135 @@ impl<'a> Importer<'a> {
     fn read_scalars(&self, acc: &gltf::Accessor, what: &str) -> Result<Vec<f32>> {
         let flat: Vec<[f32; 1]> = self.read_floats(acc, what)?;
         Ok(flat.into_iter().map(|[x]| x).collect())
+    }
+}
+
+/// Whether `acc` has a view and no sparse substitution: its elements are read straight from
+/// the view's bytes.
+fn is_dense(acc: &gltf::Accessor) -> bool {
+    acc.view().is_some() && acc.sparse().is_none()
+}
+
+/// Elements × components of `acc`, refused when it overflows.
+fn component_total(acc: &gltf::Accessor, what: &str) -> Result<usize> {
+    let count = acc.count();
+    count
+        .checked_mul(acc.dimensions().multiplicity())
+        .ok_or_else(|| ImportError::Invalid(format!("{what}: count {count} is too large")))
+}
+
+/// The checked bytes of an accessor with a view: `count` elements of `elem` bytes, `stride`
+/// apart, the first at `bytes[0]` (every element lies inside `bytes`).
+pub(super) struct Dense<'b> {
+    bytes: &'b [u8],
+    stride: usize,
+    elem: usize,
+    count: usize,
+}
+
+impl Dense<'_> {
+    /// Element `e`'s bytes.
+    fn element(&self, e: usize) -> &[u8] {
+        &self.bytes[e * self.stride..e * self.stride + self.elem]
+    }
+
+    /// Every element as `[U; N]`, each component of type `T` converted by `conv`.
+    fn gather<T: Component, U, const N: usize>(&self, conv: impl Fn(T) -> U) -> Vec<[U; N]> {
+        let mut out = Vec::with_capacity(self.count);
+        self.each::<T, N>(|e| out.push(e.map(&conv)));
+        out
+    }
+
+    /// Calls `f` with every element, in order, nothing allocated.
+    #[inline(always)]
+    pub(super) fn each<T: Component, const N: usize>(&self, mut f: impl FnMut([T; N])) {
+        let elem = T::SIZE * N;
+        assert_eq!(elem, self.elem, "element size");
+        let read = |c: &[u8]| -> [T; N] { std::array::from_fn(|i| T::read(&c[i * T::SIZE..(i + 1) * T::SIZE])) };
+        if self.stride == elem {
+            // Tightly packed: a straight pass the compiler turns into wide loads.
+            self.bytes[..self.count * elem].chunks_exact(elem).for_each(|c| f(read(c)));
+        } else {
+            (0..self.count).for_each(|e| f(read(&self.bytes[e * self.stride..e * self.stride + elem])));
+        }
+    }
+
+    /// Calls `f(element, component, value)` for every component, in order.
+    pub(super) fn for_each<T: Component>(&self, comps: usize, mut f: impl FnMut(usize, usize, T)) {
+        for e in 0..self.count {
+            let el = self.element(e);
+            for c in 0..comps {
+                f(e, c, T::read(&el[c * T::SIZE..(c + 1) * T::SIZE]));
+            }
+        }
+    }
+}
+
+/// A glTF component type read from its little-endian bytes.
+pub(super) trait Component: Copy + Send + Sync {
+    const SIZE: usize;
+    /// The value in the first `SIZE` bytes of `b` (exactly `SIZE` long).
+    fn read(b: &[u8]) -> Self;
+    /// The stored value as f64 (exact for every glTF component type).
+    fn to_f64(self) -> f64;
+    /// Whether the value is neither NaN nor infinite (always, for integers).
+    fn is_finite(self) -> bool;
+    /// The smaller and the larger of two values (for floats: as `f32::min`/`max`, the
+    /// number when one is NaN).
+    fn min_of(self, other: Self) -> Self;
+    fn max_of(self, other: Self) -> Self;
+}
+
+macro_rules! component_type {
+    ($($t:ty),*) => {$(
+        impl Component for $t {
+            const SIZE: usize = std::mem::size_of::<$t>();
+            #[inline(always)]
+            fn read(b: &[u8]) -> Self {
+                <$t>::from_le_bytes(b.try_into().expect("SIZE bytes"))
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                true
+            }
+            #[inline(always)]
+            fn min_of(self, other: Self) -> Self {
+                Ord::min(self, other)
+            }
+            #[inline(always)]
+            fn max_of(self, other: Self) -> Self {
+                Ord::max(self, other)
+            }
+        }
+    )*};
+}
+component_type!(u8, i8, u16, i16, u32);
+
+impl Component for f32 {
+    const SIZE: usize = 4;
+    #[inline(always)]
+    fn read(b: &[u8]) -> Self {
+        f32::from_le_bytes(b.try_into().expect("4 bytes"))
+    }
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        self as f64
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        f32::is_finite(self)
+    }
+    #[inline(always)]
+    fn min_of(self, other: Self) -> Self {
+        self.min(other)
+    }
+    #[inline(always)]
+    fn max_of(self, other: Self) -> Self {
+        self.max(other)
     }
 }
 
@@ -1305,6 +1716,43 @@ fn component(b: &[u8], ty: DataType, normalized: bool) -> f64 {
     }
 }
 
+/// The first element with a NaN or infinite component.
+fn first_non_finite(v: &[Vec3]) -> Option<usize> {
+    // The common case (all finite) in one pass without an early exit, which vectorizes.
+    let all = v.par_chunks(PAR_MIN).all(|c| c.iter().fold(true, |ok, p| ok & p.is_finite()));
+    if all { None } else { v.iter().position(|p| !p.is_finite()) }
+}
+
+/// The file's normals made unit (a zero one becomes +Y), and the first one whose length is
+/// off by more than `tolerance`, with that length.
+fn normalize_normals(mut v: Vec<Vec3>, tolerance: f32) -> (Vec<Vec3>, Option<(usize, f32)>) {
+    // Ranges in parallel; the earliest finding wins.
+    let off = v
+        .par_chunks_mut(PAR_MIN)
+        .enumerate()
+        .map(|(c, chunk)| {
+            let mut off = None;
+            for (k, n) in chunk.iter_mut().enumerate() {
+                let len = n.length();
+                if off.is_none() && (len - 1.0).abs() > tolerance {
+                    off = Some((c * PAR_MIN + k, len));
+                }
+                // As `try_normalize`: a zero or non-finite reciprocal gives +Y.
+                let r = len.recip();
+                *n = if r.is_finite() && r > 0.0 { *n * r } else { Vec3::Y };
+            }
+            off
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .flatten()
+        .next();
+    (v, off)
+}
+
+/// Elements per parallel task in the per-vertex passes (smaller arrays stay on one thread).
+const PAR_MIN: usize = 1 << 15;
+
 /// A primitive without normals as glTF 2.0 §3.7.2.1 asks: "client implementations MUST
 /// calculate flat normals". Every triangle gets its own three vertices with its face normal
 /// (+Y for a degenerate one), so welded vertices (gltfpack merges them) do not smooth it.
@@ -1342,6 +1790,52 @@ fn flat_shade(p: &mut Primitive) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Bytes from a little generator: every value of each component type occurs.
+    fn noise(n: usize) -> Vec<u8> {
+        let mut x = 0x2545_f491_u32;
+        (0..n)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 17;
+                x ^= x << 5;
+                x as u8
+            })
+            .collect()
+    }
+
+    #[test]
+    fn dense_reads_match_the_generic_component_reader() {
+        let bytes = noise(4096);
+        for (stride, count) in [(12, 100), (16, 90), (28, 50), (12, 0)] {
+            let d = Dense { bytes: &bytes[4..], stride, elem: 12, count };
+            let f: Vec<[f32; 3]> = d.gather::<f32, f32, 3>(|x| x);
+            let u: Vec<[u32; 3]> = d.gather::<u32, u32, 3>(|x| x);
+            assert_eq!(f.len(), count);
+            for e in 0..count {
+                for c in 0..3 {
+                    let at = &bytes[4 + e * stride + c * 4..];
+                    let want = component(at, DataType::F32, false);
+                    assert!(f[e][c] as f64 == want || (want.is_nan() && f[e][c].is_nan()), "{e} {c}");
+                    assert_eq!(u[e][c] as f64, component(at, DataType::U32, false));
+                }
+            }
+        }
+        for stride in [2, 4, 6] {
+            let d = Dense { bytes: &bytes, stride, elem: 2, count: 300 };
+            let v: Vec<[u32; 1]> = d.gather::<u16, u32, 1>(u32::from);
+            let i: Vec<[i16; 1]> = d.gather::<i16, i16, 1>(|x| x);
+            for e in 0..300 {
+                assert_eq!(v[e][0] as f64, component(&bytes[e * stride..], DataType::U16, false));
+                assert_eq!(i[e][0] as f64, component(&bytes[e * stride..], DataType::I16, false));
+            }
+        }
+        let d = Dense { bytes: &bytes, stride: 5, elem: 4, count: 200 };
+        let mut seen = Vec::new();
+        d.for_each::<u8>(4, |e, c, v| seen.push((e, c, v)));
+        assert_eq!(seen.len(), 800);
+        assert!(seen.iter().all(|&(e, c, v)| v == bytes[e * 5 + c]));
+    }
 
     #[test]
     fn json_pointer_from_path() {
