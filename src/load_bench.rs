@@ -25,25 +25,17 @@ pub struct LoadBenchReport {
     pub vertices: usize,
     pub triangles: usize,
     pub warnings: usize,
-    /// The median import.
-    pub total_ms: f64,
     pub total_ms_min: f64,
-    /// `bytes` over `total_ms`, in 10^6 bytes per second.
+    /// `bytes` over the median total, in 10^6 bytes per second.
     pub mb_per_s: f64,
-    pub read_ms: f64,
-    pub parse_ms: f64,
-    pub validate_ms: f64,
-    pub buffers_ms: f64,
-    pub extensions_ms: f64,
-    pub decode_ms: f64,
-    pub normals_ms: f64,
-    pub images_ms: f64,
-    pub scene_ms: f64,
+    /// The median import's stages and total (`total_ms`), flattened into the JSON.
+    #[serde(flatten)]
+    pub median: ImportTimings,
 }
 
 impl LoadBenchReport {
     pub fn summary(&self) -> String {
-        let t = self.timings();
+        let t = self.median;
         let stages: Vec<String> = t.stages().iter().map(|(name, ms)| format!("{name} {ms:.2}")).collect();
         format!(
             "{} ({:.1} MB, {} vertices, {} triangles, {} warnings): import {:.2} ms (median of {}, min {:.2}), \
@@ -53,28 +45,12 @@ impl LoadBenchReport {
             self.vertices,
             self.triangles,
             self.warnings,
-            self.total_ms,
+            t.total_ms,
             self.runs,
             self.total_ms_min,
             self.mb_per_s,
             stages.join(", ")
         )
-    }
-
-    /// The stage split as [`ImportTimings`].
-    pub fn timings(&self) -> ImportTimings {
-        ImportTimings {
-            read_ms: self.read_ms,
-            parse_ms: self.parse_ms,
-            validate_ms: self.validate_ms,
-            buffers_ms: self.buffers_ms,
-            extensions_ms: self.extensions_ms,
-            decode_ms: self.decode_ms,
-            normals_ms: self.normals_ms,
-            images_ms: self.images_ms,
-            scene_ms: self.scene_ms,
-            total_ms: self.total_ms,
-        }
     }
 }
 
@@ -100,17 +76,8 @@ pub fn run_load_bench(opts: &LoadBenchOptions) -> Result<LoadBenchReport, Import
         vertices: s.vertices,
         triangles: s.triangles,
         warnings: s.warnings.len(),
-        total_ms: m.total_ms,
         total_ms_min,
         mb_per_s: if m.total_ms > 0.0 { bytes as f64 / 1e6 / (m.total_ms / 1e3) } else { 0.0 },
-        read_ms: m.read_ms,
-        parse_ms: m.parse_ms,
-        validate_ms: m.validate_ms,
-        buffers_ms: m.buffers_ms,
-        extensions_ms: m.extensions_ms,
-        decode_ms: m.decode_ms,
-        normals_ms: m.normals_ms,
-        images_ms: m.images_ms,
-        scene_ms: m.scene_ms,
+        median: m,
     })
 }

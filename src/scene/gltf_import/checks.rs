@@ -251,17 +251,7 @@ impl Importer<'_> {
                 DataType::U32 => scan::<u32>(&d, comps),
                 DataType::F32 => scan::<f32>(&d, comps),
             };
-            if let Some((k, v)) = scan.non_finite {
-                self.warnings.push(format!(
-                    "{here}: component {} of element {} is {v} (floats must be finite)",
-                    k % comps,
-                    k / comps
-                ));
-                return;
-            }
-            if acc.count() > 0 {
-                self.check_bounds(acc, &here, comps, &scan.lo, &scan.hi);
-            }
+            self.report_scan(acc, comps, scan);
             return;
         }
         // Faults of the data themselves are reported where the accessor is used; an
@@ -899,18 +889,7 @@ fn scan_slice<U: Component, const N: usize>(v: &[[U; N]]) -> Scan {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn noise(n: usize) -> Vec<u8> {
-        let mut x = 0x9e37_79b9_u32;
-        (0..n)
-            .map(|_| {
-                x ^= x << 13;
-                x ^= x >> 17;
-                x ^= x << 5;
-                x as u8
-            })
-            .collect()
-    }
+    use crate::scene::gltf_import::tests::noise;
 
     fn same(a: &Scan, b: &Scan) -> bool {
         let eq = |x: f64, y: f64| x == y || (x.is_nan() && y.is_nan());

@@ -1792,7 +1792,7 @@ mod tests {
     use super::*;
 
     /// Bytes from a little generator: every value of each component type occurs.
-    fn noise(n: usize) -> Vec<u8> {
+    pub(super) fn noise(n: usize) -> Vec<u8> {
         let mut x = 0x2545_f491_u32;
         (0..n)
             .map(|_| {
