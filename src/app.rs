@@ -230,6 +230,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         Some(rx)
     };
     panel.instances = options.instances.clamp(1, crowd::MAX_INSTANCES);
+    let log_frames = std::env::var_os("SINEW_LOG_FRAMES").is_some() || std::env::var_os("SINEW_LOG_WIDGETS").is_some();
     let mut app = App {
         camera: Camera::framing(
             &model.bounds,
@@ -289,12 +290,8 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
         panel_widgets_logged: Vec::new(),
         focused: false,
         focus_tries: 0,
-        log_frames: std::env::var_os("SINEW_LOG_FRAMES").is_some() || std::env::var_os("SINEW_LOG_WIDGETS").is_some(),
-        stages: if std::env::var_os("SINEW_LOG_FRAMES").is_some() || std::env::var_os("SINEW_LOG_WIDGETS").is_some() {
-            Stages::recording()
-        } else {
-            Stages::default()
-        },
+        log_frames,
+        stages: if log_frames { Stages::recording() } else { Stages::default() },
     };
     app.panel.morph_names = morph_names(&app.model);
     app.panel.has_dqs_map = has_dqs_map(&app.model);

@@ -605,20 +605,22 @@ impl Renderer {
     /// Uploads `triangles` (three vertices each) as this frame's solid overlay and adds it,
     /// over everything, in the order given (so outlines drawn first stay behind fills).
     pub fn push_overlay_solids(&mut self, gpu: &Gpu, frame: &mut FrameItems, triangles: &[LineVertex]) {
-        self.push_solids(gpu, frame, self.overlay_solids, triangles);
+        self.push_on_top(gpu, frame, self.overlay_solids, triangles);
     }
 
     /// Uploads `triangles` as this frame's vertex highlight (see [`crate::highlight`]) and
     /// adds it over everything; push it after the skeleton so the dots stay in front.
     pub fn push_highlight(&mut self, gpu: &Gpu, frame: &mut FrameItems, triangles: &[LineVertex]) {
-        self.push_solids(gpu, frame, self.overlay_highlight, triangles);
+        self.push_on_top(gpu, frame, self.overlay_highlight, triangles);
     }
 
-    fn push_solids(&mut self, gpu: &Gpu, frame: &mut FrameItems, mesh: MeshId, triangles: &[LineVertex]) {
-        if triangles.is_empty() {
+    /// Writes `vertices` into the overlay mesh `mesh` (lines or solids, by its format) and adds
+    /// it, drawn over everything.
+    fn push_on_top(&mut self, gpu: &Gpu, frame: &mut FrameItems, mesh: MeshId, vertices: &[LineVertex]) {
+        if vertices.is_empty() {
             return;
         }
-        self.store.write(&gpu.device, &gpu.queue, mesh, bytemuck::cast_slice(triangles), &[]);
+        self.store.write(&gpu.device, &gpu.queue, mesh, bytemuck::cast_slice(vertices), &[]);
         frame.items.push(DrawItem {
             mesh,
             transform: Mat4::IDENTITY,
@@ -632,19 +634,7 @@ impl Renderer {
 
     /// Uploads `lines` (pairs of vertices) as this frame's overlay and adds it, on top.
     pub fn push_overlay(&mut self, gpu: &Gpu, frame: &mut FrameItems, lines: &[LineVertex]) {
-        if lines.is_empty() {
-            return;
-        }
-        self.store.write(&gpu.device, &gpu.queue, self.overlay, bytemuck::cast_slice(lines), &[]);
-        frame.items.push(DrawItem {
-            mesh: self.overlay,
-            transform: Mat4::IDENTITY,
-            material: Material { on_top: true, ..Material::default() },
-            skin: None,
-            instances: None,
-            morph: None,
-            dqs_map: None,
-        });
+        self.push_on_top(gpu, frame, self.overlay, lines);
     }
 
     /// Builds the per-draw data of this frame and uploads it with the palettes.
