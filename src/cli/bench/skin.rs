@@ -1,0 +1,49 @@
+//! `sinew bench skin`: LBS vs DQS frame time, rendered headless, and CPU skinning rates.
+
+use std::path::PathBuf;
+
+use sinew::frame_bench::{SkinBenchOptions, run_skin_bench};
+
+use crate::cli::common::{self, Context, Exit, Outcome, fail};
+
+/// Frame time of LBS vs DQS rendered headless (same adapter, one run), and CPU skinning rates.
+#[derive(clap::Args, Debug)]
+pub struct SkinArgs {
+    /// Model (default: CesiumMan.glb from ../shared/samples, else the project's model).
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Draw the model this many times (e.g. 100 for the heavy case).
+    #[arg(long, default_value_t = 1)]
+    instances: u32,
+    #[arg(long, default_value = "800x600", value_parser = common::parse_size)]
+    size: (u32, u32),
+    /// Timed frames per mode.
+    #[arg(long, default_value_t = 60)]
+    frames: usize,
+    /// MSAA samples per pixel (1, 4, or 8 where the adapter has it).
+    #[arg(long, default_value_t = 4, value_parser = common::parse_msaa)]
+    msaa: u32,
+    /// Also paint the viewer's panels with egui over each frame, as the window does, so the
+    /// per-stage times compare with the window's.
+    #[arg(long)]
+    ui: bool,
+    #[arg(long)]
+    json: bool,
+}
+
+/// Prints the report; a refused model exits 1, a failed render (no GPU) 3.
+pub fn run(args: SkinArgs, ctx: &Context) -> Outcome {
+    let path = args.model.unwrap_or_else(|| common::sample_or_default("CesiumMan.glb"));
+    let model = common::open_model(&path, ctx.import)?;
+    let opts = SkinBenchOptions {
+        instances: args.instances,
+        width: args.size.0,
+        height: args.size.1,
+        frames: args.frames,
+        msaa: args.msaa,
+        ui: args.ui,
+    };
+    let report = run_skin_bench(&model, &opts).map_err(|e| fail(Exit::Failed, e))?;
+    super::print_report(args.json, &report, report.summary());
+    Ok(())
+}

@@ -1,0 +1,143 @@
+//! `sinew render FILE --out PNG`: one frame offscreen, with the viewer's renderer.
+
+use std::path::PathBuf;
+
+use sinew::headless::{self, RenderOptions};
+use sinew::model::Model;
+use sinew::render::SkinningMode;
+
+use super::common::{self, Context, Exit, Outcome, PoseArgs, ViewAngles, fail};
+
+/// Render one frame offscreen and write a PNG.
+#[derive(clap::Args, Debug)]
+pub struct RenderArgs {
+    file: PathBuf,
+    #[arg(long)]
+    out: PathBuf,
+    /// Image size as WIDTHxHEIGHT.
+    #[arg(long, default_value = "800x600", value_parser = common::parse_size)]
+    size: (u32, u32),
+    #[command(flatten)]
+    angles: ViewAngles,
+    /// Camera distance from the model's centre (default: frame the model).
+    #[arg(long, value_parser = parse_distance)]
+    distance: Option<f32>,
+    /// Leave out the ground grid.
+    #[arg(long)]
+    no_grid: bool,
+    #[command(flatten)]
+    pose: PoseArgs,
+    /// GPU skinning: lbs, dqs, split (LBS left, DQS right) or blend (see --dqs-blend).
+    #[arg(long, default_value = "lbs", value_parser = parse_skinning_mode)]
+    skinning: SkinningMode,
+    /// With --skinning blend: the DQS share of weight-blended skinning, 0 (LBS) to 1 (DQS).
+    #[arg(long, default_value_t = 0.5, value_parser = parse_unit)]
+    dqs_blend: f32,
+    /// With --skinning blend: use --dqs-blend everywhere, ignoring the file's per-vertex
+    /// DQS shares (the _DQS_BLEND vertex attribute), which are used by default.
+    #[arg(long)]
+    no_dqs_map: bool,
+    /// Weight view: colour the mesh by the weights of this joint (name, or index in skin 0).
+    #[arg(long)]
+    weights: Option<String>,
+    /// Draw the skeleton overlay.
+    #[arg(long)]
+    skeleton: bool,
+    /// Highlight the vertices of the first rig-check finding with this code (as
+    /// `sinew check` lists them; e.g. UNWEIGHTED_VERTEX).
+    #[arg(long, conflicts_with = "highlight_finding")]
+    highlight: Option<String>,
+    /// Highlight the vertices of rig-check finding N (0 = the first `sinew check` lists).
+    #[arg(long)]
+    highlight_finding: Option<usize>,
+    /// MSAA samples per pixel: 1, 4, or 8 where the adapter has it (default 4).
+    #[arg(long, value_parser = common::parse_msaa)]
+    msaa: Option<u32>,
+}
+
+/// Poses the model, prints its import warnings, renders and writes the PNG. An unknown clip,
+/// joint or finding exits 2; no GPU or an unwritable PNG exits 3.
+pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
+    let model = common::open_model(&args.file, ctx.import)?;
+    let instance = args.pose.posed_instance(&model)?;
+    common::print_warnings(&model);
+    let highlight = highlighted(&model, args.highlight.as_deref(), args.highlight_finding)?;
+    let weight_joint = match &args.weights {
+        Some(j) => Some(find_joint(&model, j)?),
+        None => None,
+    };
+    let opts = RenderOptions {
+        width: args.size.0,
+        height: args.size.1,
+        yaw_deg: args.angles.yaw,
+        pitch_deg: args.angles.pitch,
+        distance: args.distance,
+        show_grid: !args.no_grid,
+        skinning: args.skinning,
+        dqs_blend: args.dqs_blend,
+        ignore_dqs_maps: args.no_dqs_map,
+        weight_joint,
+        skeleton: args.skeleton,
+        thin_skeleton: false,
+        highlight,
+        msaa: args.msaa,
+    };
+    headless::render_to_png(&model, &instance, &opts, &args.out).map_err(|e| fail(Exit::Failed, e))
+}
+
+/// `--weights JOINT`: the joint as (skin, index in its joints); exit 2 when the model has no
+/// such joint.
+fn find_joint(model: &Model, joint: &str) -> Outcome<(usize, usize)> {
+    model.find_joint(joint).ok_or_else(|| {
+        let joints = model.scene.summary().joints;
+        fail(Exit::Usage, format!("no joint {joint:?} in {} ({joints} joints)", model.scene.name))
+    })
+}
+
+/// `--highlight CODE | --highlight-finding N`: that rig-check finding's vertices; exit 2 when
+/// there is no such finding or it is not about vertices.
+fn highlighted(model: &Model, code: Option<&str>, index: Option<usize>) -> Outcome<Vec<sinew::check::Vertices>> {
+    if code.is_none() && index.is_none() {
+        return Ok(Vec::new());
+    }
+    let findings = sinew::check::check(&model.scene, sinew::check::Options::default());
+    let found = match (code, index) {
+        (Some(c), _) => findings.iter().find(|f| f.code.eq_ignore_ascii_case(c)),
+        (None, Some(i)) => findings.get(i),
+        (None, None) => None,
+    };
+    let Some(f) = found else {
+        let what = code.map_or_else(|| format!("finding {}", index.unwrap_or(0)), |c| format!("{c} finding"));
+        let n = findings.len();
+        return Err(fail(Exit::Usage, format!("no {what} in {} ({n} findings: see `sinew check`)", model.scene.name)));
+    };
+    match &f.vertices {
+        Some(v) => Ok(vec![v.clone()]),
+        None => Err(fail(Exit::Usage, format!("{} {} is not about vertices: nothing to highlight", f.code, f.object))),
+    }
+}
+
+fn parse_skinning_mode(s: &str) -> Result<SkinningMode, String> {
+    match s.to_ascii_lowercase().as_str() {
+        "lbs" => Ok(SkinningMode::Lbs),
+        "dqs" => Ok(SkinningMode::Dqs),
+        "split" => Ok(SkinningMode::Split),
+        "blend" => Ok(SkinningMode::Blend),
+        _ => Err("expected lbs, dqs, split or blend".into()),
+    }
+}
+
+/// `--dqs-blend T`: a number from 0 to 1.
+fn parse_unit(s: &str) -> Result<f32, String> {
+    let v: f32 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
+    if (0.0..=1.0).contains(&v) { Ok(v) } else { Err("expected a number from 0 to 1".into()) }
+}
+
+/// `--distance D`: a positive finite number.
+fn parse_distance(s: &str) -> Result<f32, String> {
+    let d: f32 = s.parse().map_err(|_| format!("bad distance {s:?}"))?;
+    if !(d.is_finite() && d > 0.0) {
+        return Err("distance must be a positive number".into());
+    }
+    Ok(d)
+}
