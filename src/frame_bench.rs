@@ -6,9 +6,10 @@ use std::time::Instant;
 use crate::anim::sample::RotationBlend;
 use crate::camera::Camera;
 use crate::instance::Instance;
+use crate::items::{self, ModelOptions};
 use crate::model::Model;
 use crate::render::timing::{GpuTimer, Stages, median};
-use crate::render::{FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+use crate::render::{FrameItems, Gpu, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
 /// What to measure.
 #[derive(Clone, Debug)]
@@ -179,7 +180,7 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
             spacing: camera.scene_radius * 2.2,
             ..ModelOptions::default()
         };
-        renderer.push_model(&mut items, &model.scene, instance, &model_opts);
+        items::push_model(&renderer, &mut items, &model.scene, instance, &model_opts);
         mark("palettes", &mut lap);
         let input = items.input(&camera, viewport, mode);
         renderer.prepare(&gpu, &input, (w, h));

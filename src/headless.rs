@@ -4,8 +4,9 @@ use std::path::Path;
 
 use crate::camera::{Camera, DEFAULT_PITCH_DEG, DEFAULT_YAW_DEG};
 use crate::instance::Instance;
+use crate::items::{self, ModelOptions};
 use crate::model::Model;
-use crate::render::{FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+use crate::render::{FrameItems, Gpu, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
 /// The format egui paints labels in (a view of the sRGB offscreen texture).
 const LABEL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -98,7 +99,7 @@ pub fn render_with_camera(
     let model_opts = ModelOptions { weight_joint: opts.weight_joint, ..ModelOptions::default() };
     items.dqs_blend = opts.dqs_blend;
     items.ignore_dqs_maps = opts.ignore_dqs_maps;
-    renderer.push_model(&mut items, &model.scene, instance, &model_opts);
+    items::push_model(renderer, &mut items, &model.scene, instance, &model_opts);
     if opts.show_grid {
         renderer.push_grid(&mut items);
     }

@@ -10,8 +10,9 @@ use sinew::anim::sample::RotationBlend;
 use sinew::camera::Camera;
 use sinew::crowd::{self, Crowd};
 use sinew::headless::render_items;
+use sinew::items::{ModelOptions, push_model};
 use sinew::model::Model;
-use sinew::render::{FrameItems, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
+use sinew::render::{FrameItems, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
 /// Fox's Walk clip.
 const WALK: usize = 1;
@@ -104,7 +105,7 @@ fn instance_k_equals_a_single_fox_at_k_time() {
             let time = c.sampler.time(k);
             pose.pose_at(&model.scene, Some(WALK), time, RotationBlend::Slerp);
             let mut single = FrameItems::default();
-            renderer.push_model(&mut single, &model.scene, &pose, &ModelOptions::default());
+            push_model(&renderer, &mut single, &model.scene, &pose, &ModelOptions::default());
             let at = glam::Mat4::from_translation(crowd::grid_offset(k, c.len(), gap));
             for item in &mut single.items {
                 assert!(item.instances.is_none());

@@ -13,6 +13,7 @@ mod mesh;
 pub mod skin_check;
 pub mod store;
 pub mod timing;
+pub mod vertex;
 
 use std::sync::atomic::{AtomicU32, Ordering};
 
@@ -21,11 +22,10 @@ use wgpu::util::DeviceExt;
 
 pub use gpu::{Gpu, GpuError};
 pub use lines::LineVertex;
-pub use mesh::GpuVertex;
 pub use store::{MeshId, MeshStore, VertexFormat};
+pub use vertex::GpuVertex;
 
 use crate::camera::Camera;
-use crate::instance::Instance;
 use crate::scene::{Aabb, Scene};
 use crate::skin::stage::{PaletteRange, Palettes};
 
@@ -174,25 +174,6 @@ pub struct FrameInput<'a> {
     pub skinning: SkinningMode,
 }
 
-/// How [`Renderer::push_model`] draws the glTF scene.
-#[derive(Clone, Copy, Debug)]
-pub struct ModelOptions {
-    /// Colour skinned meshes by the weights of this joint: (skin, index into its joints).
-    pub weight_joint: Option<(usize, usize)>,
-    /// Draw every mesh this many times on a square grid, `spacing` apart, all in this pose, in
-    /// one instanced draw per primitive (benchmarks).
-    pub instances: u32,
-    pub spacing: f32,
-    /// Moves the whole model (e.g. beside the metaballs).
-    pub transform: Mat4,
-}
-
-impl Default for ModelOptions {
-    fn default() -> Self {
-        Self { weight_joint: None, instances: 1, spacing: 0.0, transform: Mat4::IDENTITY }
-    }
-}
-
 /// A frame's items and palettes, kept between frames so building a frame does not allocate.
 #[derive(Default)]
 pub struct FrameItems {
@@ -251,14 +232,18 @@ pub struct InstancedNode<'a> {
     pub weight_joint: Option<(usize, usize)>,
 }
 
-/// One mesh node as [`Renderer::push_node`] draws it.
-struct NodeDraw<'a> {
-    node: usize,
-    transform: Mat4,
-    skin: Option<PaletteRange>,
-    instances: Option<Instances>,
+/// One mesh node as [`Renderer::push_node`] draws it: plain data, whoever posed it.
+#[derive(Clone, Copy, Debug)]
+pub struct NodeDraw<'a> {
+    pub node: usize,
+    pub transform: Mat4,
+    /// The node's joints in the frame's palettes (None: unskinned).
+    pub skin: Option<PaletteRange>,
+    pub instances: Option<Instances>,
     /// The node's morph weights; empty: its mesh's defaults.
-    morph: &'a [f32],
+    pub morph: &'a [f32],
+    /// Weight view: (skin, index into its joints).
+    pub weight_joint: Option<(usize, usize)>,
 }
 
 /// Colour and depth attachments of one size.
@@ -511,32 +496,6 @@ impl Renderer {
         self.grid = Some(self.store.add_static(&gpu.device, VertexFormat::Lines, bytemuck::cast_slice(&lines), &[]));
     }
 
-    /// Adds the glTF scene's primitives as `instance` poses and skins them (its palettes from
-    /// the skin stage and its morph weights), one item per primitive; with `opts.instances > 1`
-    /// each item is one instanced draw of every copy (all in this pose, on a grid).
-    pub fn push_model(&self, frame: &mut FrameItems, scene: &Scene, instance: &Instance, opts: &ModelOptions) {
-        let instances = opts.instances.max(1);
-        let base =
-            frame.palettes.push_instances([instance.palettes.lbs.as_slice()], [instance.palettes.dqs.as_slice()]);
-        for node in scene.mesh_nodes() {
-            let skin = instance
-                .palette_ranges
-                .get(node)
-                .copied()
-                .flatten()
-                .map(|r| PaletteRange { offset: base.offset + r.offset });
-            let transform = opts.transform * instance.globals[node];
-            let models = frame.instance_models.len() as u32;
-            let inst = (instances > 1).then_some(Instances { first: 0, count: instances, models, palette_stride: 0 });
-            if instances > 1 {
-                let grid = crate::crowd::grid_placements(instances as usize, opts.spacing);
-                frame.instance_models.extend(grid.map(|p| p * transform));
-            }
-            let morph = instance.morph.get(node).map_or(&[][..], Vec::as_slice);
-            self.push_node(frame, scene, NodeDraw { node, transform, skin, instances: inst, morph }, opts.weight_joint);
-        }
-    }
-
     /// Adds one instanced item per primitive of `n.node`, its instances at `n.placements`.
     pub fn push_instanced(&self, frame: &mut FrameItems, scene: &Scene, n: &InstancedNode) {
         if n.placements.is_empty() {
@@ -545,14 +504,20 @@ impl Renderer {
         let models = frame.instance_models.len() as u32;
         frame.instance_models.extend(n.placements.iter().map(|p| *p * n.transform));
         let inst = Instances { first: 0, count: n.placements.len() as u32, models, palette_stride: n.joints };
-        let draw =
-            NodeDraw { node: n.node, transform: n.transform, skin: Some(n.skin), instances: Some(inst), morph: &[] };
-        self.push_node(frame, scene, draw, n.weight_joint);
+        let draw = NodeDraw {
+            node: n.node,
+            transform: n.transform,
+            skin: Some(n.skin),
+            instances: Some(inst),
+            morph: &[],
+            weight_joint: n.weight_joint,
+        };
+        self.push_node(frame, scene, draw);
     }
 
-    /// The items of one mesh node's primitives.
-    fn push_node(&self, frame: &mut FrameItems, scene: &Scene, draw: NodeDraw, weight_joint: Option<(usize, usize)>) {
-        let NodeDraw { node, transform, skin, instances, morph } = draw;
+    /// Adds the items of one mesh node's primitives (one item each).
+    pub fn push_node(&self, frame: &mut FrameItems, scene: &Scene, draw: NodeDraw) {
+        let NodeDraw { node, transform, skin, instances, morph, weight_joint } = draw;
         let Some(gpu_scene) = &self.scene else { return };
         let n = &scene.nodes[node];
         let mesh = n.mesh.unwrap_or(0);
@@ -639,29 +604,29 @@ impl Renderer {
 
     /// Builds the per-draw data of this frame and uploads it with the palettes.
     pub fn prepare(&mut self, gpu: &Gpu, frame: &FrameInput, size: (u32, u32)) {
-        let (device, queue) = (&gpu.device, &gpu.queue);
-        self.ensure_targets(device, size);
-        let full = frame.viewport.filter(|v| v[2] >= 1.0 && v[3] >= 1.0);
-        let [x, y, w, h] = full.unwrap_or([0.0, 0.0, size.0 as f32, size.1.max(1) as f32]);
-        // Split: two halves side by side, LBS left and DQS right, one camera for both.
-        let hw = (w * 0.5).floor().max(1.0);
-        let halves: [(Option<[f32; 4]>, u32); 2] = match frame.skinning {
-            SkinningMode::Lbs => [(full, SHADER_LBS), (None, u32::MAX)],
-            SkinningMode::Dqs => [(full, SHADER_DQS), (None, u32::MAX)],
-            SkinningMode::Split => [(Some([x, y, hw, h]), SHADER_LBS), (Some([x + hw, y, w - hw, h]), SHADER_DQS)],
-            SkinningMode::Blend => [(full, SHADER_BLEND), (None, u32::MAX)],
-        };
-        let aspect = halves[0].0.map_or(w / h, |v| v[2] / v[3].max(1.0));
-        let eye = frame.camera.eye();
+        self.ensure_targets(&gpu.device, size);
+        let (halves, aspect) = views_of(frame, size);
+        self.write_camera(&gpu.queue, frame.camera, aspect);
+        self.build_draws(frame, &halves);
+        self.upload(gpu, frame);
+    }
+
+    /// The camera and key light of this frame, for views of `aspect`.
+    fn write_camera(&self, queue: &wgpu::Queue, camera: &Camera, aspect: f32) {
+        let eye = camera.eye();
         // Key light from above, to the upper left of the viewer.
-        let light = (frame.camera.rotation * Vec3::new(-0.45, 0.55, 0.7)).normalize() + Vec3::new(0.0, 0.35, 0.0);
+        let light = (camera.rotation * Vec3::new(-0.45, 0.55, 0.7)).normalize() + Vec3::new(0.0, 0.35, 0.0);
         let cam = CameraUniform {
-            view_proj: frame.camera.view_projection(aspect).to_cols_array(),
+            view_proj: camera.view_projection(aspect).to_cols_array(),
             eye: eye.extend(1.0).to_array(),
             light_dir: light.normalize().extend(0.0).to_array(),
         };
         queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&cam));
+    }
 
+    /// One draw record per item and view (the views' shader modes), depth-tested items first,
+    /// then what is drawn on top; the world matrices of single draws after the instances'.
+    fn build_draws(&mut self, frame: &FrameInput, halves: &[(Option<[f32; 4]>, u32); 2]) {
         self.items.clear();
         self.draws.clear();
         self.views.clear();
@@ -672,41 +637,19 @@ impl Renderer {
         self.models.extend_from_slice(frame.instance_models);
         let single_models = self.models.len() as u32;
         let mut singles = 0u32;
-        // Depth-tested items first, then what is drawn on top.
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top));
         self.items.extend(frame.items.iter().filter(|i| i.material.on_top));
         for &(viewport, shader_mode) in halves.iter().filter(|h| h.1 != u32::MAX) {
             let start = self.draws.len();
             for (index, item) in self.items.iter().enumerate() {
-                let m = &item.material;
-                let draw = DrawUniform {
-                    model: item.transform.to_cols_array(),
-                    base_color: m.base_color,
-                    flags: [
-                        item.skin.map_or(0, |r| r.offset),
-                        item.skin.is_some() as u32,
-                        m.texture.is_some() as u32,
-                        shader_mode,
-                    ],
-                    view: [
-                        m.weight_joint.is_some() as u32,
-                        m.weight_joint.unwrap_or(0),
-                        m.flat as u32,
-                        frame.dqs_blend.clamp(0.0, 1.0).to_bits(),
-                    ],
-                    instance: match item.instances {
-                        Some(i) => [1, i.models, i.palette_stride, 0],
-                        None => {
-                            singles += 1;
-                            [0, single_models + singles - 1, 0, 0]
-                        }
-                    },
-                    morph: item.morph.map_or([0; 4], |d| [d.slot.base, d.slot.vertices, d.slot.targets, d.weights]),
-                    blend_map: match item.dqs_map.filter(|_| !frame.ignore_dqs_maps) {
-                        Some(base) => [1, base, 0, 0],
-                        None => [0; 4],
-                    },
+                let model_index = match item.instances {
+                    Some(i) => i.models,
+                    None => {
+                        singles += 1;
+                        single_models + singles - 1
+                    }
                 };
+                let draw = draw_uniform(item, shader_mode, model_index, frame);
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }
@@ -718,6 +661,12 @@ impl Renderer {
             }
             self.views.push(View { viewport, draws: start..self.draws.len() });
         }
+    }
+
+    /// Grows the buffers that are too small for this frame and writes the palettes, the
+    /// instances' world matrices, the morph weights and the draw records.
+    fn upload(&mut self, gpu: &Gpu, frame: &FrameInput) {
+        let (device, queue) = (&gpu.device, &gpu.queue);
         let palettes = frame.palettes;
         let joints = palettes.lbs.len().max(1);
         let instances = self.models.len().max(1);
@@ -892,6 +841,48 @@ impl Renderer {
 }
 
 /// Helper for buffers made from data.
+/// The frame's views and their shader skinning modes (Split: two halves side by side, LBS
+/// left and DQS right, one camera for both; `u32::MAX`: no second view), and one view's aspect.
+fn views_of(frame: &FrameInput, size: (u32, u32)) -> ([(Option<[f32; 4]>, u32); 2], f32) {
+    let full = frame.viewport.filter(|v| v[2] >= 1.0 && v[3] >= 1.0);
+    let [x, y, w, h] = full.unwrap_or([0.0, 0.0, size.0 as f32, size.1.max(1) as f32]);
+    let hw = (w * 0.5).floor().max(1.0);
+    let halves: [(Option<[f32; 4]>, u32); 2] = match frame.skinning {
+        SkinningMode::Lbs => [(full, SHADER_LBS), (None, u32::MAX)],
+        SkinningMode::Dqs => [(full, SHADER_DQS), (None, u32::MAX)],
+        SkinningMode::Split => [(Some([x, y, hw, h]), SHADER_LBS), (Some([x + hw, y, w - hw, h]), SHADER_DQS)],
+        SkinningMode::Blend => [(full, SHADER_BLEND), (None, u32::MAX)],
+    };
+    let aspect = halves[0].0.map_or(w / h, |v| v[2] / v[3].max(1.0));
+    (halves, aspect)
+}
+
+/// One item's uniforms in a view drawn with `shader_mode`; `model_index`: its first world
+/// matrix in the instance buffer.
+fn draw_uniform(item: &DrawItem, shader_mode: u32, model_index: u32, frame: &FrameInput) -> DrawUniform {
+    let m = &item.material;
+    DrawUniform {
+        model: item.transform.to_cols_array(),
+        base_color: m.base_color,
+        flags: [item.skin.map_or(0, |r| r.offset), item.skin.is_some() as u32, m.texture.is_some() as u32, shader_mode],
+        view: [
+            m.weight_joint.is_some() as u32,
+            m.weight_joint.unwrap_or(0),
+            m.flat as u32,
+            frame.dqs_blend.clamp(0.0, 1.0).to_bits(),
+        ],
+        instance: match item.instances {
+            Some(i) => [1, model_index, i.palette_stride, 0],
+            None => [0, model_index, 0, 0],
+        },
+        morph: item.morph.map_or([0; 4], |d| [d.slot.base, d.slot.vertices, d.slot.targets, d.weights]),
+        blend_map: match item.dqs_map.filter(|_| !frame.ignore_dqs_maps) {
+            Some(base) => [1, base, 0, 0],
+            None => [0; 4],
+        },
+    }
+}
+
 fn buffer_init(device: &wgpu::Device, label: &str, contents: &[u8], usage: wgpu::BufferUsages) -> wgpu::Buffer {
     device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
 }

@@ -6,7 +6,7 @@
 use crate::mc::MeshVertex;
 
 use super::lines::LineVertex;
-use super::mesh::GpuVertex;
+use super::vertex::GpuVertex;
 
 /// A mesh in the [`MeshStore`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -249,96 +249,11 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
                 state.show_help ^= true;
             }
         });
-        if let Some((note, until)) = &state.toast {
-            if std::time::Instant::now() < *until {
-                ui.label(egui::RichText::new(note).color(egui::Color32::from_rgb(140, 220, 140)));
-                ui.ctx().request_repaint_after(std::time::Duration::from_millis(250));
-            } else {
-                state.toast = None;
-            }
-        }
-        if let Some((name, since)) = &state.loading {
-            ui.horizontal(|ui| {
-                ui.spinner();
-                ui.label(format!("loading {name}… {:.1} s", since.elapsed().as_secs_f32()));
-                state.cancel_load |= ui.small_button("cancel").clicked();
-            });
-        }
-        if let Some(msg) = &state.banner {
-            let mut close = false;
-            egui::Frame::new().fill(egui::Color32::from_rgb(110, 30, 30)).inner_margin(6.0).corner_radius(4.0).show(
-                ui,
-                |ui| {
-                    ui.colored_label(egui::Color32::WHITE, format!("File refused: {msg}"));
-                    ui.label(
-                        egui::RichText::new("The previous model is still shown.").color(egui::Color32::LIGHT_GRAY),
-                    );
-                    close = ui.button("Dismiss").clicked();
-                },
-            );
-            if close {
-                state.banner = None;
-            }
-        }
+        notes_section(ui, state);
         ui.separator();
-        let s = &state.summary;
-        ui.horizontal(|ui| {
-            state.open_dialog_requested |=
-                ui.button("Open…").on_hover_text("open a .gltf/.glb file (O, Ctrl+O)").clicked();
-            ui.label(egui::RichText::new(&s.file).strong());
-            if state.can_watch {
-                ui.checkbox(&mut state.watch, "watch").on_hover_text("reload when the file changes on disk");
-            }
-        });
-        if state.recent.len() > 1 {
-            egui::ComboBox::from_id_salt("recent").selected_text("recent files…").show_ui(ui, |ui| {
-                for f in state.recent.iter().skip(1) {
-                    let name =
-                        f.file_name().map_or_else(|| f.display().to_string(), |n| n.to_string_lossy().into_owned());
-                    if ui.selectable_label(false, name).on_hover_text(f.display().to_string()).clicked() {
-                        state.open_requested = Some(f.clone());
-                    }
-                }
-            });
-        }
-        egui::Grid::new("counts").num_columns(2).striped(true).show(ui, |ui| {
-            for (k, v) in [
-                ("nodes", s.nodes),
-                ("meshes", s.meshes),
-                ("primitives", s.primitives),
-                ("vertices", s.vertices),
-                ("triangles", s.triangles),
-                ("skins", s.skins),
-                ("joints", s.joints),
-                ("clips", s.clips.len()),
-            ] {
-                ui.label(k);
-                ui.label(v.to_string());
-                ui.end_row();
-            }
-        });
-        if !s.clips.is_empty() {
-            ui.collapsing("clips", |ui| {
-                for c in &s.clips {
-                    ui.label(format!("{}  {:.2} s  ({} tracks)", c.name, c.duration, c.tracks));
-                }
-            });
-        }
+        file_section(ui, state);
         ui.separator();
-        ui.label(format!("{:.2} ms/frame  {:.0} FPS", state.stats.frame_ms, state.stats.fps));
-        ui.label(egui::RichText::new(&state.adapter).small());
-        if state.msaa_options.len() > 1 {
-            ui.horizontal(|ui| {
-                ui.label("MSAA");
-                state.widget_rects.clear();
-                for &n in &state.msaa_options {
-                    let r = ui
-                        .selectable_value(&mut state.msaa, n, format!("{n}×"))
-                        .on_hover_text("samples per pixel of the 3D view (remembered)");
-                    state.widget_rects.push((format!("msaa-{n}"), r.rect));
-                }
-            });
-        }
+        frame_section(ui, state);
         ui.separator();
         skinning_section(ui, state);
         ui.separator();
@@ -355,20 +270,121 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             state.frame_requested |= ui.button("Frame (F)").clicked();
             state.reset_requested |= ui.button("Reset (R)").clicked();
         });
-        let s = &state.summary;
-        if !s.warnings.is_empty() {
-            ui.separator();
-            ui.collapsing(format!("{} load warnings", s.warnings.len()), |ui| {
-                egui::ScrollArea::vertical().max_height(200.0).show(ui, |ui| {
-                    for w in &s.warnings {
-                        ui.label(egui::RichText::new(w).small().color(egui::Color32::YELLOW));
-                    }
-                });
-            });
-        }
+        warnings_section(ui, state);
         ui.separator();
         ui.label(egui::RichText::new("Open… (O), or drop a .gltf/.glb file on the window.").small());
     });
+}
+
+/// The screenshot note, the running load (with its cancel button), the refusal banner.
+fn notes_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    if let Some((note, until)) = &state.toast {
+        if std::time::Instant::now() < *until {
+            ui.label(egui::RichText::new(note).color(egui::Color32::from_rgb(140, 220, 140)));
+            ui.ctx().request_repaint_after(std::time::Duration::from_millis(250));
+        } else {
+            state.toast = None;
+        }
+    }
+    if let Some((name, since)) = &state.loading {
+        ui.horizontal(|ui| {
+            ui.spinner();
+            ui.label(format!("loading {name}… {:.1} s", since.elapsed().as_secs_f32()));
+            state.cancel_load |= ui.small_button("cancel").clicked();
+        });
+    }
+    if let Some(msg) = &state.banner {
+        let mut close = false;
+        egui::Frame::new().fill(egui::Color32::from_rgb(110, 30, 30)).inner_margin(6.0).corner_radius(4.0).show(
+            ui,
+            |ui| {
+                ui.colored_label(egui::Color32::WHITE, format!("File refused: {msg}"));
+                ui.label(egui::RichText::new("The previous model is still shown.").color(egui::Color32::LIGHT_GRAY));
+                close = ui.button("Dismiss").clicked();
+            },
+        );
+        if close {
+            state.banner = None;
+        }
+    }
+}
+
+/// The open file (Open…, watch, recent files), its counts and clips.
+fn file_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    let s = &state.summary;
+    ui.horizontal(|ui| {
+        state.open_dialog_requested |= ui.button("Open…").on_hover_text("open a .gltf/.glb file (O, Ctrl+O)").clicked();
+        ui.label(egui::RichText::new(&s.file).strong());
+        if state.can_watch {
+            ui.checkbox(&mut state.watch, "watch").on_hover_text("reload when the file changes on disk");
+        }
+    });
+    if state.recent.len() > 1 {
+        egui::ComboBox::from_id_salt("recent").selected_text("recent files…").show_ui(ui, |ui| {
+            for f in state.recent.iter().skip(1) {
+                let name = f.file_name().map_or_else(|| f.display().to_string(), |n| n.to_string_lossy().into_owned());
+                if ui.selectable_label(false, name).on_hover_text(f.display().to_string()).clicked() {
+                    state.open_requested = Some(f.clone());
+                }
+            }
+        });
+    }
+    egui::Grid::new("counts").num_columns(2).striped(true).show(ui, |ui| {
+        for (k, v) in [
+            ("nodes", s.nodes),
+            ("meshes", s.meshes),
+            ("primitives", s.primitives),
+            ("vertices", s.vertices),
+            ("triangles", s.triangles),
+            ("skins", s.skins),
+            ("joints", s.joints),
+            ("clips", s.clips.len()),
+        ] {
+            ui.label(k);
+            ui.label(v.to_string());
+            ui.end_row();
+        }
+    });
+    if !s.clips.is_empty() {
+        ui.collapsing("clips", |ui| {
+            for c in &s.clips {
+                ui.label(format!("{}  {:.2} s  ({} tracks)", c.name, c.duration, c.tracks));
+            }
+        });
+    }
+}
+
+/// Frame time, adapter, MSAA.
+fn frame_section(ui: &mut egui::Ui, state: &mut PanelState) {
+    ui.label(format!("{:.2} ms/frame  {:.0} FPS", state.stats.frame_ms, state.stats.fps));
+    ui.label(egui::RichText::new(&state.adapter).small());
+    if state.msaa_options.len() > 1 {
+        ui.horizontal(|ui| {
+            ui.label("MSAA");
+            state.widget_rects.clear();
+            for &n in &state.msaa_options {
+                let r = ui
+                    .selectable_value(&mut state.msaa, n, format!("{n}×"))
+                    .on_hover_text("samples per pixel of the 3D view (remembered)");
+                state.widget_rects.push((format!("msaa-{n}"), r.rect));
+            }
+        });
+    }
+}
+
+/// The importer's warnings, when there are any.
+fn warnings_section(ui: &mut egui::Ui, state: &PanelState) {
+    let s = &state.summary;
+    if !s.warnings.is_empty() {
+        ui.separator();
+        ui.collapsing(format!("{} load warnings", s.warnings.len()), |ui| {
+            egui::ScrollArea::vertical().max_height(200.0).show(ui, |ui| {
+                for w in &s.warnings {
+                    ui.label(egui::RichText::new(w).small().color(egui::Color32::YELLOW));
+                }
+            });
+        });
+    }
 }
 
 /// Morph target weights: what the pose gives, or sliders that override it.

@@ -1,0 +1,115 @@
+//! Step 4 of a frame: what the 3D view shows this frame, as the renderer's items — the
+//! character (or its crowd), the metaballs, the grid and the overlays. Each producer adds
+//! its own items; a new thing on screen is one more producer here.
+
+use glam::Vec3;
+
+use crate::crowd;
+use crate::items::{self, ModelOptions};
+use crate::render::{FrameItems, Gpu, LineVertex, Renderer};
+use crate::skeleton;
+use crate::view::{self, SkinningMode};
+
+use super::metaballs::{self, MetaballMeshes, MetaballsRun};
+use super::shown::Shown;
+use super::state::ViewerState;
+
+/// What building a frame's items keeps between frames, so it does not allocate.
+#[derive(Default)]
+pub struct Scratch {
+    pub items: FrameItems,
+    overlay: Vec<LineVertex>,
+    /// The selected rig-check finding's vertices this frame (world) and their dots.
+    pub highlight_points: Vec<Vec3>,
+    highlight_dots: Vec<LineVertex>,
+}
+
+/// The GPU side the producers upload into.
+pub struct Target<'a> {
+    pub gpu: &'a Gpu,
+    pub renderer: &'a mut Renderer,
+    pub meshes: &'a mut MetaballMeshes,
+}
+
+/// Builds this frame's items into `scratch.items`; true when the panels showed something
+/// stale this frame (one more frame is due).
+pub fn build(
+    state: &mut ViewerState,
+    shown: &mut Shown,
+    mb: &mut MetaballsRun,
+    scratch: &mut Scratch,
+    target: Target,
+    dt: f32,
+) -> bool {
+    let items = &mut scratch.items;
+    items.clear();
+    items.dqs_blend = state.panel.dqs_blend;
+    items.ignore_dqs_maps = !state.panel.use_dqs_map;
+    let mode = state.mb_panel.scene;
+    let character = shown.character_bounds(&state.playback, state.panel.instances);
+    if mode.shows_character() {
+        push_character(state, shown, target.renderer, items, dt);
+    }
+    let mut stale = false;
+    if mode.shows_metaballs() {
+        let playing = state.playback.playing;
+        let (mesh, changed) = mb.step(&mut state.mb_panel, playing, dt, (target.gpu, target.renderer, target.meshes));
+        stale = changed;
+        items.items.push(metaballs::item(mesh, view::metaball_transform(mode, &character), &state.mb_panel));
+    }
+    push_overlays(state, shown, scratch, target.gpu, target.renderer);
+    stale
+}
+
+/// The character: the one the timeline poses, or a crowd of copies each at its own phase.
+fn push_character(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, items: &mut FrameItems, dt: f32) {
+    let panel = &state.panel;
+    let weight = panel.weight_view.then_some(panel.weight_joint);
+    let count = panel.instances.clamp(1, crowd::MAX_INSTANCES);
+    let clip = state.playback.clip.filter(|_| count > 1);
+    let Shown { model, instance, crowd: slot, .. } = shown;
+    match clip.and_then(|c| super::shown::crowd_for(slot, model, c, count)) {
+        Some(c) => {
+            // Every instance keeps its own phase and follows the timeline's speed and pause.
+            let playback = &state.playback;
+            let step = if playback.playing { dt.min(0.1) * playback.speed } else { 0.0 };
+            c.step(step, 2, panel.skinning != SkinningMode::Lbs);
+            let transform = instance.globals[c.mesh_node];
+            c.push(renderer, items, &model.scene, transform, weight);
+        }
+        None => {
+            let opts = ModelOptions { weight_joint: weight, ..ModelOptions::default() };
+            items::push_model(renderer, items, &model.scene, instance, &opts);
+        }
+    }
+}
+
+/// The ground grid, the solid skeleton, and the clicked rig-check finding's vertices skinned
+/// at this frame's pose, over everything (in that order: the dots stay in front).
+fn push_overlays(state: &ViewerState, shown: &Shown, scratch: &mut Scratch, gpu: &Gpu, renderer: &mut Renderer) {
+    let panel = &state.panel;
+    let items = &mut scratch.items;
+    if panel.show_grid {
+        renderer.push_grid(items);
+    }
+    scratch.overlay.clear();
+    if panel.show_skeleton {
+        let weight = panel.weight_view.then_some(panel.weight_joint);
+        skeleton::skeleton_solids(&shown.markers, state.camera.scene_radius, weight, &mut scratch.overlay);
+    }
+    renderer.push_overlay_solids(gpu, items, &scratch.overlay);
+    let selected = panel.rig_selected.and_then(|i| panel.rig_findings.get(i));
+    // (A crowd's copies each have their own pose: the highlight is for the single model.)
+    let single = state.mb_panel.scene.shows_character() && panel.instances <= 1;
+    match selected.and_then(|f| f.vertices.as_ref()).filter(|_| single) {
+        Some(v) => {
+            let points = &mut scratch.highlight_points;
+            let (scene, instance) = (&shown.model.scene, &shown.instance);
+            crate::highlight::points(scene, instance, v, panel.skinning, panel.dqs_blend, !panel.use_dqs_map, points);
+            let view_height = state.view_rects()[0][3];
+            crate::highlight::dots(points, &state.camera, view_height, &mut scratch.highlight_dots);
+            renderer.push_highlight(gpu, items, &scratch.highlight_dots);
+        }
+        None => scratch.highlight_points.clear(),
+    }
+}
