@@ -157,5 +157,6 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     // Sky/ground hemisphere ambient keeps the unlit side readable.
     let ambient = mix(vec3<f32>(0.16, 0.15, 0.14), vec3<f32>(0.32, 0.34, 0.38), n.y * 0.5 + 0.5);
     let rgb = base.rgb * (ambient + vec3<f32>(0.85) * diffuse) + vec3<f32>(spec);
-    return vec4<f32>(rgb, 1.0);
+    // Opaque items write alpha 1 whatever their colour's alpha; translucent ones keep it.
+    return vec4<f32>(rgb, select(1.0, base.a, draw.instance.w == 1u));
 }

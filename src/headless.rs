@@ -37,6 +37,21 @@ pub struct RenderOptions {
     /// MSAA samples per pixel ([`render_to_png`] refuses a count the adapter lacks); None:
     /// the default, 4× or the most the adapter has below it.
     pub msaa: Option<u32>,
+    /// Motion trails to draw over the model (see [`crate::motion::trail`]).
+    pub trails: Vec<crate::motion::trail::Trail>,
+    /// Onion-skin ghosts: the character at other times, translucent in their tints.
+    pub ghosts: Ghosts,
+}
+
+/// Posed ghosts and their tints (linear RGB, alpha the opacity), drawn in this order.
+#[derive(Clone, Default)]
+pub struct Ghosts(pub Vec<(Instance, [f32; 4])>);
+
+impl std::fmt::Debug for Ghosts {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let tints: Vec<_> = self.0.iter().map(|(_, t)| t).collect();
+        f.debug_tuple("Ghosts").field(&tints).finish()
+    }
 }
 
 impl Default for RenderOptions {
@@ -56,6 +71,8 @@ impl Default for RenderOptions {
             thin_skeleton: false,
             highlight: Vec::new(),
             msaa: None,
+            trails: Vec::new(),
+            ghosts: Ghosts::default(),
         }
     }
 }
@@ -100,8 +117,16 @@ pub fn render_with_camera(
     items.dqs_blend = opts.dqs_blend;
     items.ignore_dqs_maps = opts.ignore_dqs_maps;
     items::push_model(renderer, &mut items, &model.scene, instance, &model_opts);
+    for (ghost, tint) in &opts.ghosts.0 {
+        let ghost_opts = ModelOptions { tint: Some(*tint), ..ModelOptions::default() };
+        items::push_model(renderer, &mut items, &model.scene, ghost, &ghost_opts);
+    }
     if opts.show_grid {
         renderer.push_grid(&mut items);
+    }
+    if !opts.trails.is_empty() {
+        let tick = crate::motion::trail::tick_size(camera.scene_radius);
+        items::push_trails(renderer, gpu, &mut items, &opts.trails, tick, &mut Vec::new());
     }
     if opts.skeleton {
         let mut markers = Vec::new();

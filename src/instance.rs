@@ -13,6 +13,7 @@ use crate::scene::{Scene, Transform};
 use crate::skin::stage::{PaletteRange, Palettes};
 use crate::skin::{self, PosedPrimitive, Skinning};
 
+#[derive(Clone)]
 pub struct Instance {
     /// The layers of the last pose (one of weight 1 for a single clip; empty: rest pose).
     pub layers: Vec<Layer>,

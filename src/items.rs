@@ -23,11 +23,13 @@ pub struct ModelOptions {
     pub spacing: f32,
     /// Moves the whole model (e.g. beside the metaballs).
     pub transform: Mat4,
+    /// Translucent in this colour: an onion-skin ghost (see [`crate::motion::ghosts`]).
+    pub tint: Option<[f32; 4]>,
 }
 
 impl Default for ModelOptions {
     fn default() -> Self {
-        Self { weight_joint: None, instances: 1, spacing: 0.0, transform: Mat4::IDENTITY }
+        Self { weight_joint: None, instances: 1, spacing: 0.0, transform: Mat4::IDENTITY, tint: None }
     }
 }
 
@@ -58,7 +60,24 @@ pub fn push_model(
             frame.instance_models.extend(grid.map(|p| p * transform));
         }
         let morph = instance.morph.get(node).map_or(&[][..], Vec::as_slice);
-        let draw = NodeDraw { node, transform, skin, instances: copies, morph, weight_joint: opts.weight_joint };
+        let weight_joint = opts.weight_joint.filter(|_| opts.tint.is_none());
+        let draw = NodeDraw { node, transform, skin, instances: copies, morph, weight_joint, tint: opts.tint };
         renderer.push_node(frame, scene, draw);
     }
+}
+
+/// Adds a trail's lines (see [`crate::motion::trail::lines`]), drawn over everything.
+pub fn push_trails(
+    renderer: &mut Renderer,
+    gpu: &crate::render::Gpu,
+    frame: &mut FrameItems,
+    trails: &[crate::motion::trail::Trail],
+    tick: f32,
+    scratch: &mut Vec<crate::render::LineVertex>,
+) {
+    scratch.clear();
+    for t in trails {
+        crate::motion::trail::lines(t, tick, scratch);
+    }
+    renderer.push_trail_lines(gpu, frame, scratch);
 }

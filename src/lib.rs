@@ -23,6 +23,7 @@ pub mod load_bench;
 pub mod loader;
 pub mod mc;
 pub mod model;
+pub mod motion;
 pub mod playback;
 pub mod render;
 pub mod scene;

@@ -123,6 +123,23 @@ impl PoseArgs {
     /// An instance of `model` posed as these flags ask (always with slerp: renders and exports
     /// are references). A clip the model lacks exits 2, listing the clips it has.
     pub fn posed_instance(&self, model: &Model) -> Outcome<Instance> {
+        self.posed_at(model, self.time)
+    }
+
+    /// The clip `--clip` names (without it: the first clip, unless --blend layers are the
+    /// whole pose) and the time the pose is at (clamped to it).
+    pub fn clip_and_time(&self, model: &Model) -> Outcome<(Option<usize>, f32)> {
+        let clip = match &self.clip {
+            Some(c) => Some(find_clip(model, c)?),
+            None if self.blend.is_empty() => (!model.scene.clips.is_empty()).then_some(0),
+            None => None,
+        };
+        let time = clip.map_or(0.0, |c| self.time.unwrap_or(0.0).clamp(0.0, model.scene.clips[c].duration));
+        Ok((clip, time))
+    }
+
+    /// The same pose (clip, blend layers) at another `time` (seconds; None: 0).
+    pub fn posed_at(&self, model: &Model, time: Option<f32>) -> Outcome<Instance> {
         let mut instance = Instance::new(&model.scene);
         let clip = match &self.clip {
             Some(c) => Some(find_clip(model, c)?),
@@ -130,7 +147,7 @@ impl PoseArgs {
             None if self.blend.is_empty() => (!model.scene.clips.is_empty()).then_some(0),
             None => None,
         };
-        let at = |c: usize| self.time.unwrap_or(0.0).clamp(0.0, model.scene.clips[c].duration);
+        let at = |c: usize| time.unwrap_or(0.0).clamp(0.0, model.scene.clips[c].duration);
         let slerp = sinew::anim::sample::RotationBlend::Slerp;
         if self.blend.is_empty() {
             let time = clip.map_or(0.0, at);

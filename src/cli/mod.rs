@@ -16,6 +16,7 @@ mod export;
 mod generate;
 mod info;
 mod metaballs;
+mod motion;
 mod render;
 mod view;
 

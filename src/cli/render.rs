@@ -53,6 +53,8 @@ pub struct RenderArgs {
     /// MSAA samples per pixel: 1, 4, or 8 where the adapter has it (default 4).
     #[arg(long, value_parser = common::parse_msaa)]
     msaa: Option<u32>,
+    #[command(flatten)]
+    motion: super::motion::MotionArgs,
 }
 
 /// Poses the model, prints its import warnings, renders and writes the PNG. An unknown clip,
@@ -81,6 +83,8 @@ pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
         thin_skeleton: false,
         highlight,
         msaa: args.msaa,
+        trails: args.motion.trails(&model, &args.pose)?,
+        ghosts: args.motion.ghosts(&model, &args.pose)?,
     };
     headless::render_to_png(&model, &instance, &opts, &args.out).map_err(|e| fail(Exit::Failed, e))
 }

@@ -20,6 +20,8 @@ pub struct MeshPipeline {
     sampler: wgpu::Sampler,
     /// Skinned glTF primitives ([`GpuVertex`]).
     pub pipeline: wgpu::RenderPipeline,
+    /// The same, alpha-blended without writing depth (onion-skin ghosts).
+    pub translucent: wgpu::RenderPipeline,
     /// Position + normal meshes ([`crate::mc::MeshVertex`]), e.g. metaballs.
     pub plain: wgpu::RenderPipeline,
     /// The same as lines, where the adapter can draw polygons as lines.
@@ -118,7 +120,7 @@ impl MeshPipeline {
             label: Some("mesh.wgsl"),
             source: wgpu::ShaderSource::Wgsl(shader_source().into()),
         });
-        let make = |label, entry, buffer: wgpu::VertexBufferLayout<'static>, polygon_mode| {
+        let make_with = |label, entry, buffer: wgpu::VertexBufferLayout<'static>, polygon_mode, translucent: bool| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&layout),
@@ -137,7 +139,7 @@ impl MeshPipeline {
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
+                    depth_write_enabled: Some(!translucent),
                     depth_compare: Some(wgpu::CompareFunction::Less),
                     stencil: Default::default(),
                     bias: Default::default(),
@@ -149,7 +151,7 @@ impl MeshPipeline {
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: color_format,
-                        blend: None,
+                        blend: translucent.then_some(wgpu::BlendState::ALPHA_BLENDING),
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
                 }),
@@ -157,7 +159,10 @@ impl MeshPipeline {
                 cache: None,
             })
         };
+        let make = |label, entry, buffer, polygon_mode| make_with(label, entry, buffer, polygon_mode, false);
         let pipeline = make("mesh pipeline", "vs_main", GpuVertex::layout(), wgpu::PolygonMode::Fill);
+        let translucent =
+            make_with("translucent mesh pipeline", "vs_main", GpuVertex::layout(), wgpu::PolygonMode::Fill, true);
         let plain = make("plain mesh pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Fill);
         let wireframe = device
             .features()
@@ -172,7 +177,7 @@ impl MeshPipeline {
             mipmap_filter: wgpu::MipmapFilterMode::Linear,
             ..Default::default()
         });
-        Self { frame_layout, draw_layout, material_layout, sampler, pipeline, plain, wireframe }
+        Self { frame_layout, draw_layout, material_layout, sampler, pipeline, translucent, plain, wireframe }
     }
 
     /// The frame's bind group: every buffer the vertex stage reads, one argument each.

@@ -62,7 +62,7 @@ struct DrawUniform {
     /// x: weight view on, y: the joint (index into the skin) whose weights are shown.
     view: [u32; 4],
     /// x: instanced, y: instance 0's world matrix (index into the instance buffer, single
-    /// draws too), z: palette stride (joints per instance).
+    /// draws too), z: palette stride (joints per instance), w: translucent (alpha kept).
     instance: [u32; 4],
     /// First morph delta, vertex count, target count (0: none), first weight.
     morph: [u32; 4],
@@ -86,11 +86,22 @@ pub struct Material {
     /// Weight view: colour by the weight of this joint (index into the item's skin);
     /// `Some(u32::MAX)` shows weight 0 (meshes of other skins, unskinned meshes).
     pub weight_joint: Option<u32>,
+    /// Translucent (onion-skin ghosts): blended with `base_color`'s alpha over what is
+    /// already drawn, depth-tested but not written, after every opaque item.
+    pub translucent: bool,
 }
 
 impl Default for Material {
     fn default() -> Self {
-        Self { base_color: [1.0; 4], texture: None, flat: false, wireframe: false, on_top: false, weight_joint: None }
+        Self {
+            base_color: [1.0; 4],
+            texture: None,
+            flat: false,
+            wireframe: false,
+            on_top: false,
+            weight_joint: None,
+            translucent: false,
+        }
     }
 }
 
@@ -244,6 +255,9 @@ pub struct NodeDraw<'a> {
     pub morph: &'a [f32],
     /// Weight view: (skin, index into its joints).
     pub weight_joint: Option<(usize, usize)>,
+    /// Drawn translucent in this colour (linear RGB, alpha the opacity) instead of the
+    /// file's materials: an onion-skin ghost.
+    pub tint: Option<[f32; 4]>,
 }
 
 /// Colour and depth attachments of one size.
@@ -297,6 +311,8 @@ pub struct Renderer {
     overlay_solids: MeshId,
     /// The vertex highlight's dots (solids, on top of the skeleton).
     overlay_highlight: MeshId,
+    /// Motion trails (lines, on top).
+    overlay_trails: MeshId,
     targets: Option<Targets>,
     // Scratch kept between frames so a frame does not allocate.
     items: Vec<DrawItem>,
@@ -358,6 +374,7 @@ impl Renderer {
         let overlay = store.add_dynamic(VertexFormat::Lines);
         let overlay_solids = store.add_dynamic(VertexFormat::Solids);
         let overlay_highlight = store.add_dynamic(VertexFormat::Solids);
+        let overlay_trails = store.add_dynamic(VertexFormat::Lines);
         let white_group = mesh.white_group(gpu);
         Self {
             color_format,
@@ -387,6 +404,7 @@ impl Renderer {
             overlay,
             overlay_solids,
             overlay_highlight,
+            overlay_trails,
             targets: None,
             items: Vec::new(),
             draws: Vec::new(),
@@ -511,13 +529,14 @@ impl Renderer {
             instances: Some(inst),
             morph: &[],
             weight_joint: n.weight_joint,
+            tint: None,
         };
         self.push_node(frame, scene, draw);
     }
 
     /// Adds the items of one mesh node's primitives (one item each).
     pub fn push_node(&self, frame: &mut FrameItems, scene: &Scene, draw: NodeDraw) {
-        let NodeDraw { node, transform, skin, instances, morph, weight_joint } = draw;
+        let NodeDraw { node, transform, skin, instances, morph, weight_joint, tint } = draw;
         let Some(gpu_scene) = &self.scene else { return };
         let n = &scene.nodes[node];
         let mesh = n.mesh.unwrap_or(0);
@@ -532,10 +551,9 @@ impl Renderer {
                 frame.morph_weights.extend((0..slot.targets as usize).map(|t| source.get(t).copied().unwrap_or(0.0)));
                 MorphDraw { slot, weights }
             });
-            frame.items.push(DrawItem {
-                mesh: id,
-                transform,
-                material: Material {
+            let material = match tint {
+                Some(tint) => Material { base_color: tint, translucent: true, ..Material::default() },
+                None => Material {
                     base_color: m.base_color,
                     texture: material.filter(|_| gpu_scene.has_texture(material)),
                     weight_joint: weight_joint.map(|(s, j)| {
@@ -544,6 +562,11 @@ impl Renderer {
                     }),
                     ..Material::default()
                 },
+            };
+            frame.items.push(DrawItem {
+                mesh: id,
+                transform,
+                material,
                 skin: skinned,
                 instances,
                 morph,
@@ -597,6 +620,11 @@ impl Renderer {
         });
     }
 
+    /// Uploads `lines` (pairs of vertices) as this frame's motion trails and adds them, on top.
+    pub fn push_trail_lines(&mut self, gpu: &Gpu, frame: &mut FrameItems, lines: &[LineVertex]) {
+        self.push_on_top(gpu, frame, self.overlay_trails, lines);
+    }
+
     /// Uploads `lines` (pairs of vertices) as this frame's overlay and adds it, on top.
     pub fn push_overlay(&mut self, gpu: &Gpu, frame: &mut FrameItems, lines: &[LineVertex]) {
         self.push_on_top(gpu, frame, self.overlay, lines);
@@ -637,7 +665,10 @@ impl Renderer {
         self.models.extend_from_slice(frame.instance_models);
         let single_models = self.models.len() as u32;
         let mut singles = 0u32;
-        self.items.extend(frame.items.iter().filter(|i| !i.material.on_top));
+        // Opaque items, then translucent ones over them, then what is drawn on top.
+        let opaque = |i: &&DrawItem| !i.material.on_top && !i.material.translucent;
+        self.items.extend(frame.items.iter().filter(opaque));
+        self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.translucent));
         self.items.extend(frame.items.iter().filter(|i| i.material.on_top));
         for &(viewport, shader_mode) in halves.iter().filter(|h| h.1 != u32::MAX) {
             let start = self.draws.len();
@@ -801,6 +832,7 @@ impl Renderer {
                 }
                 let Some(indices) = &mesh.indices else { continue };
                 let pipeline = match (mesh.format, m.wireframe, &self.mesh.wireframe) {
+                    (VertexFormat::Skinned, _, _) if m.translucent => &self.mesh.translucent,
                     (VertexFormat::Skinned, _, _) => &self.mesh.pipeline,
                     (_, true, Some(wire)) => wire,
                     _ => &self.mesh.plain,
@@ -872,8 +904,8 @@ fn draw_uniform(item: &DrawItem, shader_mode: u32, model_index: u32, frame: &Fra
             frame.dqs_blend.clamp(0.0, 1.0).to_bits(),
         ],
         instance: match item.instances {
-            Some(i) => [1, model_index, i.palette_stride, 0],
-            None => [0, model_index, 0, 0],
+            Some(i) => [1, model_index, i.palette_stride, m.translucent as u32],
+            None => [0, model_index, 0, m.translucent as u32],
         },
         morph: item.morph.map_or([0; 4], |d| [d.slot.base, d.slot.vertices, d.slot.targets, d.weights]),
         blend_map: match item.dqs_map.filter(|_| !frame.ignore_dqs_maps) {

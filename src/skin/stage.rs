@@ -15,7 +15,7 @@ pub struct PaletteRange {
 }
 
 /// Joint palettes of one frame; buffers are kept between frames.
-#[derive(Default)]
+#[derive(Clone, Default)]
 pub struct Palettes {
     /// Joint matrices (LBS).
     pub lbs: Vec<Mat4>,
