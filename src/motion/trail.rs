@@ -28,8 +28,9 @@ pub struct Trail {
     pub times: Vec<f32>,
     pub points: Vec<Vec3>,
     /// The joint's world position at each key time of its tracks (and its parents' when it
-    /// has none of its own) inside the sampled span.
+    /// has none of its own) inside the sampled span, and those times.
     pub keys: Vec<Vec3>,
+    pub key_times: Vec<f32>,
 }
 
 /// The key times that move `node`: its own tracks' keys, else its nearest animated parent's
@@ -72,7 +73,7 @@ pub fn sample(
     let mut trails: Vec<Trail> = spec
         .nodes
         .iter()
-        .map(|&node| Trail { node, times: times.clone(), points: Vec::with_capacity(times.len()), keys: Vec::new() })
+        .map(|&node| Trail { node, times: times.clone(), points: Vec::with_capacity(times.len()), ..Trail::default() })
         .collect();
     for &t in &times {
         pose.pose_at(t, scratch);
@@ -85,6 +86,7 @@ pub fn sample(
         for t in key_times(scene, clip, trail.node).into_iter().filter(|&t| t >= start - 1e-5 && t <= end + 1e-5) {
             pose.pose_at(t, scratch);
             trail.keys.push(scratch.globals[trail.node].w_axis.truncate());
+            trail.key_times.push(t);
         }
     }
     trails
@@ -100,6 +102,15 @@ pub fn tick_size(radius: f32) -> f32 {
 pub const PATH_COLOR: [f32; 4] = [1.0, 0.78, 0.2, 1.0];
 pub const TICK_COLOR: [f32; 4] = [1.0, 1.0, 1.0, 1.0];
 pub const KEY_COLOR: [f32; 4] = [1.0, 0.25, 0.45, 1.0];
+
+/// Keeps the frames and keys of `trail` within `[lo, hi]` seconds (a window around a time).
+pub fn keep_within(trail: &mut Trail, lo: f32, hi: f32) {
+    let inside = |s: f32| s >= lo - 1e-5 && s <= hi + 1e-5;
+    let (times, points) = (std::mem::take(&mut trail.times), std::mem::take(&mut trail.points));
+    (trail.times, trail.points) = times.into_iter().zip(points).filter(|(s, _)| inside(*s)).unzip();
+    let (times, keys) = (std::mem::take(&mut trail.key_times), std::mem::take(&mut trail.keys));
+    (trail.key_times, trail.keys) = times.into_iter().zip(keys).filter(|(s, _)| inside(*s)).unzip();
+}
 
 /// The trail as line pairs: the path, a tick across it at every frame (`size` long, in world
 /// units), and a diamond as wide as a tick at every key.
@@ -134,6 +145,7 @@ mod tests {
             times: vec![0.0, 0.5, 1.0],
             points: vec![Vec3::ZERO, Vec3::X, Vec3::new(2.0, 0.0, 0.0)],
             keys: vec![Vec3::ZERO],
+            key_times: vec![0.0],
         };
         let mut out = Vec::new();
         lines(&trail, 0.1, &mut out);

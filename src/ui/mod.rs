@@ -3,6 +3,7 @@
 pub mod curves;
 pub mod help;
 pub mod metaballs;
+pub mod motion;
 pub mod open;
 pub mod timeline;
 
@@ -59,8 +60,11 @@ pub struct PanelState {
     pub weight_view: bool,
     /// (skin, index into its joints).
     pub weight_joint: (usize, usize),
-    /// Every joint as (skin, joint, name), for the weight-view list.
+    /// Every joint as (skin, joint, name), for the weight-view list, and each one's node.
     pub joints: Vec<(usize, usize, String)>,
+    pub joint_nodes: Vec<usize>,
+    /// Motion trails and onion-skin ghosts.
+    pub motion: motion::MotionView,
     /// The keys-and-mouse overlay.
     pub show_help: bool,
     /// Reload the file when it changes on disk; offered when the model came from a file.
@@ -118,6 +122,8 @@ impl PanelState {
             weight_view: false,
             weight_joint: (0, 0),
             joints,
+            joint_nodes: Vec::new(),
+            motion: motion::MotionView::default(),
             show_help: false,
             watch: false,
             can_watch: false,
@@ -263,6 +269,8 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             morph_section(ui, state);
             ui.separator();
         }
+        motion::motion_section(ui, &mut state.motion, &state.joints, &state.joint_nodes);
+        ui.separator();
         rig_section(ui, state);
         ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");

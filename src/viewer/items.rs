@@ -19,6 +19,7 @@ use super::state::ViewerState;
 pub struct Scratch {
     pub items: FrameItems,
     overlay: Vec<LineVertex>,
+    trail_lines: Vec<LineVertex>,
     /// The selected rig-check finding's vertices this frame (world) and their dots.
     pub highlight_points: Vec<Vec3>,
     highlight_dots: Vec<LineVertex>,
@@ -49,6 +50,7 @@ pub fn build(
     let character = shown.character_bounds(&state.playback, state.panel.instances);
     if mode.shows_character() {
         push_character(state, shown, target.renderer, items, dt);
+        push_ghosts(state, shown, target.renderer, items);
     }
     let mut stale = false;
     if mode.shows_metaballs() {
@@ -84,8 +86,23 @@ fn push_character(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, i
     }
 }
 
-/// The ground grid, the solid skeleton, and the clicked rig-check finding's vertices skinned
-/// at this frame's pose, over everything (in that order: the dots stay in front).
+/// Onion-skin ghosts of the single character (a crowd's copies each have their own time),
+/// translucent after it; the motion step also samples the trails drawn with the overlays.
+fn push_ghosts(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, items: &mut FrameItems) {
+    if state.panel.instances > 1 {
+        return;
+    }
+    let Shown { model, motion, .. } = shown;
+    motion.step(&state.panel.motion, &state.playback, &model.scene);
+    for (ghost, tint) in &motion.ghosts {
+        let opts = ModelOptions { tint: Some(*tint), ..ModelOptions::default() };
+        items::push_model(renderer, items, &model.scene, ghost, &opts);
+    }
+}
+
+/// The ground grid, the solid skeleton, the motion trails, and the clicked rig-check
+/// finding's vertices skinned at this frame's pose, over everything (in that order: the dots
+/// stay in front).
 fn push_overlays(state: &ViewerState, shown: &Shown, scratch: &mut Scratch, gpu: &Gpu, renderer: &mut Renderer) {
     let panel = &state.panel;
     let items = &mut scratch.items;
@@ -98,6 +115,11 @@ fn push_overlays(state: &ViewerState, shown: &Shown, scratch: &mut Scratch, gpu:
         skeleton::skeleton_solids(&shown.markers, state.camera.scene_radius, weight, &mut scratch.overlay);
     }
     renderer.push_overlay_solids(gpu, items, &scratch.overlay);
+    let trails = &shown.motion.trails;
+    if state.mb_panel.scene.shows_character() && panel.instances <= 1 && !trails.is_empty() {
+        let tick = crate::motion::trail::tick_size(state.camera.scene_radius);
+        items::push_trails(renderer, gpu, items, trails, tick, &mut scratch.trail_lines);
+    }
     let selected = panel.rig_selected.and_then(|i| panel.rig_findings.get(i));
     // (A crowd's copies each have their own pose: the highlight is for the single model.)
     let single = state.mb_panel.scene.shows_character() && panel.instances <= 1;

@@ -12,6 +12,7 @@
 pub mod items;
 pub mod log;
 pub mod metaballs;
+pub mod motion;
 pub mod panels;
 pub mod shown;
 pub mod state;

@@ -22,6 +22,8 @@ pub struct Shown {
     /// Joints of the current pose, and the one under the mouse (index into `markers`).
     pub markers: Vec<JointMarker>,
     pub hovered: Option<usize>,
+    /// Motion trails and ghosts of the character.
+    pub motion: super::motion::MotionRun,
 }
 
 impl Shown {
@@ -33,6 +35,7 @@ impl Shown {
             crowd: None,
             markers: Vec::new(),
             hovered: None,
+            motion: Default::default(),
         }
     }
 
@@ -121,6 +124,9 @@ pub fn fill_panel(panel: &mut PanelState, model: &Model) {
     panel.morph_weights = vec![0.0; panel.morph_names.len()];
     panel.summary = model.scene.summary();
     panel.joints = joint_list(model);
+    panel.joint_nodes = model.scene.skins.iter().flat_map(|s| s.joints.iter().copied()).collect();
+    // Another model's joints: its trails start afresh.
+    panel.motion.trail_nodes.clear();
 }
 
 /// Whether any skinned primitive carries a per-vertex DQS share map (`_DQS_BLEND`).

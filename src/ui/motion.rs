@@ -1,0 +1,63 @@
+//! The Motion section of the left panel: motion trails for chosen joints and onion-skin
+//! ghosts around the current frame.
+
+use crate::motion::ghosts::GhostSpec;
+
+/// What the Motion section edits.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MotionView {
+    /// Joints (nodes) whose paths are drawn.
+    pub trail_nodes: Vec<usize>,
+    /// Seconds before and after the current time; 0: the whole clip.
+    pub trail_window: f32,
+    pub ghosts: GhostSpec,
+}
+
+/// The section: a joint list to add trails from, the trail window, and the ghosts' count,
+/// spacing and "at keys" switch. `joints`: (skin, joint, name) as the weight view lists them;
+/// `node_of`: each joint's node.
+pub fn motion_section(ui: &mut egui::Ui, view: &mut MotionView, joints: &[(usize, usize, String)], node_of: &[usize]) {
+    // Closed at first, so the panel below it keeps its place.
+    egui::CollapsingHeader::new(egui::RichText::new("Motion").strong())
+        .id_salt("motion")
+        .show(ui, |ui| motion_controls(ui, view, joints, node_of));
+}
+
+fn motion_controls(ui: &mut egui::Ui, view: &mut MotionView, joints: &[(usize, usize, String)], node_of: &[usize]) {
+    ui.horizontal(|ui| {
+        ui.label("trail");
+        egui::ComboBox::from_id_salt("trail-joint").selected_text("add joint…").show_ui(ui, |ui| {
+            for (k, (_, _, name)) in joints.iter().enumerate() {
+                let Some(&node) = node_of.get(k) else { continue };
+                if !view.trail_nodes.contains(&node) && ui.selectable_label(false, name).clicked() {
+                    view.trail_nodes.push(node);
+                }
+            }
+        });
+        if !view.trail_nodes.is_empty() && ui.small_button("clear").clicked() {
+            view.trail_nodes.clear();
+        }
+    });
+    if !view.trail_nodes.is_empty() {
+        let names: Vec<&str> = view
+            .trail_nodes
+            .iter()
+            .filter_map(|n| node_of.iter().position(|m| m == n).map(|k| joints[k].2.as_str()))
+            .collect();
+        ui.label(egui::RichText::new(names.join(", ")).small());
+        ui.add(egui::Slider::new(&mut view.trail_window, 0.0..=2.0).text("window s (0: clip)"));
+    }
+    ui.horizontal(|ui| {
+        let mut n = view.ghosts.count as u32;
+        ui.add(egui::Slider::new(&mut n, 0..=8).text("ghosts"));
+        view.ghosts.count = n as usize;
+    });
+    if view.ghosts.count > 0 || view.ghosts.at_keys {
+        ui.horizontal(|ui| {
+            ui.add(egui::Slider::new(&mut view.ghosts.step_frames, 1..=10).text("frames apart"));
+            ui.checkbox(&mut view.ghosts.at_keys, "at keys");
+        });
+    } else {
+        ui.checkbox(&mut view.ghosts.at_keys, "ghosts at keys");
+    }
+}

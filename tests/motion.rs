@@ -1,0 +1,192 @@
+//! Motion trails and onion-skin ghosts, against computations that do not share sinew's code:
+//! the joint's world path from an f64 evaluation of the file's own accessors, and ghost
+//! pictures against plain renders at the ghosts' times.
+
+mod common;
+
+use glam::{DMat4, DQuat, DVec3};
+use sinew::instance::Instance;
+use sinew::model::Model;
+use sinew::motion::trail::{self, TrailSpec};
+
+/// The world position of node `target` at `time` of animation `clip`, evaluated in f64 from
+/// the raw accessors: LINEAR translation (lerp), rotation (shortest-arc slerp) and scale,
+/// STEP holds; the node hierarchy from the default scene's roots.
+fn world_position(bytes: &[u8], clip: usize, time: f64, target: usize) -> DVec3 {
+    let gltf = gltf::Gltf::from_slice(bytes).unwrap();
+    let blob = gltf.blob.as_deref();
+    let get = |b: gltf::Buffer| match b.source() {
+        gltf::buffer::Source::Bin => blob,
+        _ => None,
+    };
+    let doc = &gltf.document;
+    let mut trs: Vec<(DVec3, DQuat, DVec3)> = doc
+        .nodes()
+        .map(|n| {
+            let (t, r, s) = n.transform().decomposed();
+            let d3 = |v: [f32; 3]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+            (d3(t), DQuat::from_xyzw(r[0] as f64, r[1] as f64, r[2] as f64, r[3] as f64), d3(s))
+        })
+        .collect();
+    for ch in doc.animations().nth(clip).unwrap().channels() {
+        let r = ch.reader(get);
+        let times: Vec<f64> = r.read_inputs().unwrap().map(|t| t as f64).collect();
+        let (k, s) = match times.iter().rposition(|&x| x <= time) {
+            None => (0, 0.0),
+            Some(k) if k + 1 >= times.len() => (k, 0.0),
+            Some(k) => (k, (time - times[k]) / (times[k + 1] - times[k])),
+        };
+        let step = ch.sampler().interpolation() == gltf::animation::Interpolation::Step;
+        let s = if step { 0.0 } else { s };
+        let k1 = (k + 1).min(times.len() - 1);
+        let node = &mut trs[ch.target().node().index()];
+        use gltf::animation::util::ReadOutputs;
+        match r.read_outputs().unwrap() {
+            ReadOutputs::Translations(it) => {
+                let v: Vec<DVec3> = it.map(|x| DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64)).collect();
+                node.0 = v[k].lerp(v[k1], s);
+            }
+            ReadOutputs::Scales(it) => {
+                let v: Vec<DVec3> = it.map(|x| DVec3::new(x[0] as f64, x[1] as f64, x[2] as f64)).collect();
+                node.2 = v[k].lerp(v[k1], s);
+            }
+            ReadOutputs::Rotations(it) => {
+                let v: Vec<DQuat> = it
+                    .into_f32()
+                    .map(|q| DQuat::from_xyzw(q[0] as f64, q[1] as f64, q[2] as f64, q[3] as f64))
+                    .collect();
+                node.1 = v[k].slerp(v[k1], s);
+            }
+            ReadOutputs::MorphTargetWeights(_) => {}
+        }
+    }
+    let parent: Vec<Option<usize>> = {
+        let mut p = vec![None; doc.nodes().len()];
+        for n in doc.nodes() {
+            for c in n.children() {
+                p[c.index()] = Some(n.index());
+            }
+        }
+        p
+    };
+    let mut m = DMat4::IDENTITY;
+    let mut at = Some(target);
+    while let Some(n) = at {
+        let (t, r, s) = trs[n];
+        m = DMat4::from_scale_rotation_translation(s, r, t) * m;
+        at = parent[n];
+    }
+    m.w_axis.truncate()
+}
+
+#[test]
+fn a_trail_is_the_joints_world_path_at_every_frame_and_key() {
+    // The character's walk (LINEAR keys): the left foot swings through an arc.
+    let path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let bytes = std::fs::read(&path).unwrap();
+    let model = Model::load(&path).unwrap();
+    let scene = &model.scene;
+    let walk = model.find_clip("walk").unwrap();
+    let node = scene.nodes.iter().position(|n| n.name == "foot.L").unwrap();
+    let clip = &scene.clips[walk];
+    let spec = TrailSpec { nodes: vec![node], window: None, fps: 30.0 };
+    let mut scratch = Instance::new(scene);
+    let mut pose = |t: f32, i: &mut Instance| i.pose_at(scene, Some(walk), t, Default::default());
+    let trails = trail::sample(scene, Some(clip), &spec, (0.0, clip.duration), &mut pose, &mut scratch);
+    let t = &trails[0];
+    let frames = (clip.duration * 30.0).round() as usize + 1;
+    assert_eq!(t.points.len(), frames, "one point per frame of {} s", clip.duration);
+    let size = model.bounds.max - model.bounds.min;
+    let tolerance = 1e-5 * size.length() as f64;
+    for (&time, p) in t.times.iter().zip(&t.points) {
+        let expect = world_position(&bytes, walk, time as f64, node);
+        let err = (p.as_dvec3() - expect).length();
+        assert!(err < tolerance, "t = {time}: trail {p} vs f64 {expect} ({err:e})");
+    }
+    assert!(!t.keys.is_empty(), "no key markers");
+    for (&time, k) in t.key_times.iter().zip(&t.keys) {
+        let expect = world_position(&bytes, walk, time as f64, node);
+        assert!((k.as_dvec3() - expect).length() < tolerance, "key at {time}: {k} vs {expect}");
+    }
+    // The foot swings: the path is not a point, and it is an arc, not a line (some frame lies
+    // off the line from the first point to the farthest one).
+    let a = t.points[0];
+    let far = t.points.iter().copied().max_by(|p, q| p.distance(a).total_cmp(&q.distance(a))).unwrap();
+    assert!(a.distance(far) > 0.05 * size.length(), "the foot hardly moves: {a} → {far}");
+    let chord = (far - a).normalize();
+    let off = t.points.iter().map(|&p| ((p - a) - chord * (p - a).dot(chord)).length()).fold(0.0, f32::max);
+    assert!(off > 0.01 * size.length(), "the path is straight: {off}");
+    // A window keeps only the frames within it.
+    let mut w = t.clone();
+    trail::keep_within(&mut w, 0.2, 0.4);
+    assert!(w.times.iter().all(|&s| (0.2 - 1e-5..=0.4 + 1e-5).contains(&s)) && w.times.len() == 7);
+    assert_eq!(w.points.len(), w.times.len());
+}
+
+#[test]
+fn ghosts_show_the_character_at_their_times_tinted_over_the_background_only_there() {
+    let Some(gpu) = common::gpu() else { return };
+    let path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let model = Model::load(&path).unwrap();
+    let scene = &model.scene;
+    let walk = model.find_clip("walk").unwrap();
+    let posed = |t: f32| {
+        let mut i = Instance::new(scene);
+        i.pose_at(scene, Some(walk), t, Default::default());
+        i
+    };
+    let mut renderer = sinew::render::Renderer::with_msaa(&gpu, sinew::render::OFFSCREEN_FORMAT, 1);
+    renderer.set_scene(&gpu, scene, &model.bounds);
+    let opts = sinew::headless::RenderOptions {
+        width: 320,
+        height: 240,
+        show_grid: false,
+        msaa: Some(1),
+        ..Default::default()
+    };
+    let now = 0.5;
+    let spec = sinew::motion::ghosts::GhostSpec { count: 1, step_frames: 6, fps: 30.0, at_keys: false };
+    let ghosts = sinew::motion::ghosts::ghosts(&spec, scene, Some(&scene.clips[walk]), now, false);
+    assert_eq!(ghosts.len(), 2);
+    let plain = sinew::headless::render_image(&gpu, &mut renderer, &model, &posed(now), &opts);
+    let alone: Vec<_> = ghosts
+        .iter()
+        .map(|g| sinew::headless::render_image(&gpu, &mut renderer, &model, &posed(g.time), &opts))
+        .collect();
+    let with = sinew::headless::RenderOptions {
+        ghosts: sinew::headless::Ghosts(ghosts.iter().map(|g| (posed(g.time), g.tint)).collect()),
+        ..opts.clone()
+    };
+    let ghosted = sinew::headless::render_image(&gpu, &mut renderer, &model, &posed(now), &with);
+    let bg = common::background();
+    let (mut outside, mut tinted, mut inside_changed) = (0, 0, 0);
+    for (x, y, p) in ghosted.enumerate_pixels() {
+        let base = plain.get_pixel(x, y);
+        let in_model = !common::is_background(base, bg);
+        let in_ghost = alone.iter().any(|a| !common::is_background(a.get_pixel(x, y), bg));
+        let changed = p.0[..3].iter().zip(&base.0[..3]).any(|(a, b)| a.abs_diff(*b) > 2);
+        if changed && !in_ghost {
+            outside += 1;
+        }
+        if in_ghost && !in_model && changed {
+            tinted += 1;
+        }
+        if in_model && !in_ghost && changed {
+            inside_changed += 1;
+        }
+    }
+    let ghost_only = (0..240u32)
+        .flat_map(|y| (0..320u32).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            common::is_background(plain.get_pixel(x, y), bg)
+                && alone.iter().any(|a| !common::is_background(a.get_pixel(x, y), bg))
+        })
+        .count();
+    eprintln!(
+        "ghosts: {tinted} of {ghost_only} ghost-only px tinted, {outside} changed outside, {inside_changed} inside the model only"
+    );
+    // Nothing changes where no ghost is; where only a ghost is, it shows (translucent).
+    assert!(outside < 20, "{outside} px changed outside every ghost's silhouette");
+    assert!(inside_changed < 20, "{inside_changed} px of the model changed where no ghost is");
+    assert!(ghost_only > 300 && tinted * 10 > ghost_only * 9, "ghosts show on {tinted} of {ghost_only} px");
+}
