@@ -654,7 +654,7 @@ impl Renderer {
 
     /// One draw record per item and view (the views' shader modes), depth-tested items first,
     /// then what is drawn on top; the world matrices of single draws after the instances'.
-    fn build_draws(&mut self, frame: &FrameInput, halves: &[(Option<[f32; 4]>, u32); 2]) {
+    fn build_draws(&mut self, frame: &FrameInput, halves: &ViewModes) {
         self.items.clear();
         self.draws.clear();
         self.views.clear();
@@ -873,13 +873,17 @@ impl Renderer {
 }
 
 /// Helper for buffers made from data.
+/// Up to two views: a viewport (None: the whole target) and its shader skinning mode
+/// (`u32::MAX`: no such view).
+type ViewModes = [(Option<[f32; 4]>, u32); 2];
+
 /// The frame's views and their shader skinning modes (Split: two halves side by side, LBS
 /// left and DQS right, one camera for both; `u32::MAX`: no second view), and one view's aspect.
-fn views_of(frame: &FrameInput, size: (u32, u32)) -> ([(Option<[f32; 4]>, u32); 2], f32) {
+fn views_of(frame: &FrameInput, size: (u32, u32)) -> (ViewModes, f32) {
     let full = frame.viewport.filter(|v| v[2] >= 1.0 && v[3] >= 1.0);
     let [x, y, w, h] = full.unwrap_or([0.0, 0.0, size.0 as f32, size.1.max(1) as f32]);
     let hw = (w * 0.5).floor().max(1.0);
-    let halves: [(Option<[f32; 4]>, u32); 2] = match frame.skinning {
+    let halves: ViewModes = match frame.skinning {
         SkinningMode::Lbs => [(full, SHADER_LBS), (None, u32::MAX)],
         SkinningMode::Dqs => [(full, SHADER_DQS), (None, u32::MAX)],
         SkinningMode::Split => [(Some([x, y, hw, h]), SHADER_LBS), (Some([x + hw, y, w - hw, h]), SHADER_DQS)],
