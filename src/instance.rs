@@ -4,7 +4,7 @@
 //! crowd (whose packed, SIMD form is [`crate::crowd`]); several layers of one instance are a
 //! blend. Nothing here owns the scene: every call takes it.
 
-use glam::Mat4;
+use glam::{Mat3, Mat4};
 
 use crate::anim::blend::{self, Layer};
 use crate::anim::pose;
@@ -18,6 +18,10 @@ pub struct Instance {
     pub layers: Vec<Layer>,
     /// Local transform of every node in the current pose.
     pub local: Vec<Transform>,
+    /// The general 3×3 linear part of nodes whose local matrix the matrix-lerp rotation blend
+    /// made more than rotation and scale (indexed by node, `T · linear · S`); empty when the
+    /// pose used another blend. `globals` already include it.
+    pub linear: Vec<Option<Mat3>>,
     /// Global matrix of every node in the current pose.
     pub globals: Vec<Mat4>,
     /// Morph target weights of every node in the current pose (empty for nodes whose mesh has
@@ -32,6 +36,8 @@ pub struct Instance {
     /// Every node's rest transform, and one sampled pose per blend layer (kept between frames).
     rest: Vec<Transform>,
     layer_poses: Vec<Vec<Transform>>,
+    /// Each layer's general linear parts (matrix lerp only).
+    layer_linear: Vec<Vec<Option<Mat3>>>,
 }
 
 impl Instance {
@@ -40,6 +46,7 @@ impl Instance {
         let mut i = Self {
             layers: Vec::new(),
             local: pose::rest_pose(scene),
+            linear: Vec::new(),
             globals: Vec::new(),
             morph: Vec::new(),
             palettes: Palettes::default(),
@@ -47,6 +54,7 @@ impl Instance {
             contexts: scene.clips.iter().map(SampleContext::new).collect(),
             rest: pose::rest_pose(scene),
             layer_poses: Vec::new(),
+            layer_linear: Vec::new(),
         };
         i.pose_at(scene, None, 0.0, RotationBlend::Slerp);
         i
@@ -58,11 +66,25 @@ impl Instance {
         self.local.clear();
         self.local.extend_from_slice(&self.rest);
         self.layers.clear();
+        self.linear.clear();
+        let general = blend.is_general_linear();
+        if general {
+            self.linear.resize(scene.nodes.len(), None);
+        }
         if let Some(c) = clip.filter(|&c| c < scene.clips.len()) {
-            sample::sample_clip(&scene.clips[c], time, &mut self.contexts[c], blend, &mut self.local);
+            let (clip, ctx) = (&scene.clips[c], &mut self.contexts[c]);
+            if general {
+                sample::sample_clip_linear(clip, time, ctx, blend, &mut self.local, &mut self.linear);
+            } else {
+                sample::sample_clip(clip, time, ctx, blend, &mut self.local);
+            }
             self.layers.push(Layer { clip: c, time, weight: 1.0 });
         }
-        pose::global_matrices(scene, &self.local, &mut self.globals);
+        if general {
+            pose::global_matrices_linear(scene, &self.local, &self.linear, &mut self.globals);
+        } else {
+            pose::global_matrices(scene, &self.local, &mut self.globals);
+        }
         self.pose_morph(scene);
         self.skin(scene);
     }
@@ -71,18 +93,31 @@ impl Instance {
     /// layer's clip sampled at its time over the rest pose, the poses blended, then globals.
     /// One layer of weight 1 gives what [`Instance::pose_at`] gives.
     pub fn pose_layers(&mut self, scene: &Scene, layers: &[Layer], blend: RotationBlend) {
-        self.layer_poses.resize_with(layers.len().max(self.layer_poses.len()), Vec::new);
-        for (l, pose) in layers.iter().zip(self.layer_poses.iter_mut()) {
+        let general = blend.is_general_linear();
+        let n = layers.len().max(self.layer_poses.len());
+        self.layer_poses.resize_with(n, Vec::new);
+        self.layer_linear.resize_with(n, Vec::new);
+        for ((l, pose), lin) in layers.iter().zip(self.layer_poses.iter_mut()).zip(self.layer_linear.iter_mut()) {
             pose.clear();
             pose.extend_from_slice(&self.rest);
+            lin.clear();
+            lin.resize(if general { scene.nodes.len() } else { 0 }, None);
             if let Some(clip) = scene.clips.get(l.clip) {
-                sample::sample_clip(clip, l.time, &mut self.contexts[l.clip], blend, pose);
+                sample::sample_clip_linear(clip, l.time, &mut self.contexts[l.clip], blend, pose, lin);
             }
         }
         let weighted: Vec<(f32, &[Transform])> =
             layers.iter().zip(&self.layer_poses).map(|(l, p)| (l.weight, p.as_slice())).collect();
         blend::blend_poses(&weighted, &self.rest, &mut self.local);
-        pose::global_matrices(scene, &self.local, &mut self.globals);
+        if general {
+            let with_linear: Vec<blend::LinearLayer> =
+                weighted.iter().zip(&self.layer_linear).map(|(&(w, p), lin)| (w, p, lin.as_slice())).collect();
+            blend::blend_linear(&with_linear, &self.rest, &mut self.linear);
+            pose::global_matrices_linear(scene, &self.local, &self.linear, &mut self.globals);
+        } else {
+            self.linear.clear();
+            pose::global_matrices(scene, &self.local, &mut self.globals);
+        }
         self.layers.clear();
         self.layers.extend_from_slice(layers);
         self.pose_morph(scene);

@@ -19,7 +19,8 @@ pub struct Playback {
     pub looping: bool,
     /// Playback rate; negative plays in reverse.
     pub speed: f32,
-    /// Teaching switch for LINEAR rotation tracks; export and tests always use slerp.
+    /// Teaching switch for LINEAR rotation tracks (slerp, nlerp, lerp, squad, matrix and Euler
+    /// lerp; see [`RotationBlend`]). `sinew render`/`export` take it as `--rotation-blend`.
     pub blend: RotationBlend,
     /// A fade from the previous clip into `clip`, while it lasts.
     pub crossfade: Option<Crossfade>,

@@ -4,7 +4,7 @@
 //! Where the weights add up to less than 1 the rest pose fills the remainder; where they add up
 //! to more they are scaled to 1. Plain data in, plain data out.
 
-use glam::{Quat, Vec3, Vec4};
+use glam::{Mat3, Quat, Vec3, Vec4};
 
 use crate::scene::Transform;
 
@@ -38,28 +38,53 @@ impl Crossfade {
     }
 }
 
+/// How the layers' weights share a blend.
+enum Shares {
+    /// No layer has weight: the rest pose.
+    Rest,
+    /// One layer with weight ≥ 1 and no other: that layer as is.
+    Only(usize),
+    /// Every layer weighted by `weight(w) · scale`, the rest pose by `rest_weight`.
+    Weighted { scale: f32, rest_weight: f32 },
+}
+
+/// A layer's weight as the blend counts it: non-finite and negative weights are 0.
+fn weight(w: f32) -> f32 {
+    if w.is_finite() && w > 0.0 { w } else { 0.0 }
+}
+
+fn shares(weights: impl Iterator<Item = f32> + Clone) -> Shares {
+    let total: f32 = weights.clone().map(weight).sum();
+    if total <= 0.0 {
+        return Shares::Rest;
+    }
+    let mut live = weights.enumerate().filter(|(_, w)| weight(*w) > 0.0);
+    if let (Some((i, w)), None) = (live.next(), live.next())
+        && w >= 1.0
+    {
+        return Shares::Only(i);
+    }
+    // Above 1 the layers share the whole; below it the rest pose takes what is left.
+    let (scale, rest_weight) = if total > 1.0 { (1.0 / total, 0.0) } else { (1.0, 1.0 - total) };
+    Shares::Weighted { scale, rest_weight }
+}
+
 /// Blends `layers` (weight, local pose indexed by node) over `rest` into `out`. Non-finite
 /// and negative weights count as 0; no layer with weight leaves the rest pose.
 pub fn blend_poses(layers: &[(f32, &[Transform])], rest: &[Transform], out: &mut Vec<Transform>) {
     out.clear();
     out.extend_from_slice(rest);
-    let weight = |w: f32| if w.is_finite() && w > 0.0 { w } else { 0.0 };
-    let total: f32 = layers.iter().map(|(w, _)| weight(*w)).sum();
-    if total <= 0.0 {
-        return;
-    }
-    // One layer with all the weight is that pose, bit for bit (no renormalization).
-    let mut live = layers.iter().filter(|(w, _)| weight(*w) > 0.0);
-    if let (Some(&(w, pose)), None) = (live.next(), live.next())
-        && w >= 1.0
-    {
-        for (o, p) in out.iter_mut().zip(pose) {
-            *o = *p;
+    let (scale, rest_weight) = match shares(layers.iter().map(|l| l.0)) {
+        Shares::Rest => return,
+        // One layer with all the weight is that pose, bit for bit (no renormalization).
+        Shares::Only(i) => {
+            for (o, p) in out.iter_mut().zip(layers[i].1) {
+                *o = *p;
+            }
+            return;
         }
-        return;
-    }
-    // Above 1 the layers share the whole; below it the rest pose takes what is left.
-    let (scale, rest_weight) = if total > 1.0 { (1.0 / total, 0.0) } else { (1.0, 1.0 - total) };
+        Shares::Weighted { scale, rest_weight } => (scale, rest_weight),
+    };
     for (node, o) in out.iter_mut().enumerate() {
         let r = rest[node];
         let mut t = r.translation * rest_weight;
@@ -93,6 +118,46 @@ pub fn blend_poses(layers: &[(f32, &[Transform])], rest: &[Transform], out: &mut
         } else {
             reference.map_or(r.rotation, Quat::from_vec4)
         };
+    }
+}
+
+/// One layer of [`blend_linear`]: weight, local pose, and the pose's general 3×3 linear parts
+/// (indexed by node; `None` or missing: the rotation's matrix).
+pub type LinearLayer<'a> = (f32, &'a [Transform], &'a [Option<Mat3>]);
+
+/// The linear parts that go with [`blend_poses`]' result when some layers were sampled with
+/// matrix lerp ([`crate::anim::sample::sample_clip_linear`]): for every node where a layer with
+/// weight has a 3×3, the same weighted sum blend_poses takes of translations, over every
+/// layer's 3×3 (its matrix, or its rotation's) and the rest rotation's; `None` elsewhere, so
+/// the blended rotation stands. Matrices need no sign alignment: R(q) = R(−q).
+pub fn blend_linear(layers: &[LinearLayer], rest: &[Transform], out: &mut Vec<Option<Mat3>>) {
+    out.clear();
+    out.resize(rest.len(), None);
+    let (scale, rest_weight) = match shares(layers.iter().map(|l| l.0)) {
+        Shares::Rest => return,
+        Shares::Only(i) => {
+            for (o, m) in out.iter_mut().zip(layers[i].2) {
+                *o = *m;
+            }
+            return;
+        }
+        Shares::Weighted { scale, rest_weight } => (scale, rest_weight),
+    };
+    for (node, o) in out.iter_mut().enumerate() {
+        if !layers.iter().any(|&(w, _, lin)| weight(w) > 0.0 && matches!(lin.get(node), Some(Some(_)))) {
+            continue;
+        }
+        let r = rest[node];
+        let mut m = Mat3::from_quat(r.rotation) * rest_weight;
+        for &(w, pose, lin) in layers {
+            let w = weight(w) * scale;
+            if w == 0.0 {
+                continue;
+            }
+            let own = lin.get(node).copied().flatten();
+            m += own.unwrap_or_else(|| Mat3::from_quat(pose.get(node).map_or(r.rotation, |p| p.rotation))) * w;
+        }
+        *o = Some(m);
     }
 }
 
@@ -148,5 +213,28 @@ mod tests {
                 && parse_blend_arg("Walk:x").is_err()
                 && parse_blend_arg("Walk:-1").is_err()
         );
+    }
+
+    #[test]
+    fn linear_parts_blend_with_the_pose_weights() {
+        let q = Quat::from_rotation_z(1.0);
+        let rest = [tr(Vec3::ZERO, Quat::IDENTITY); 2];
+        let (a, b) = ([tr(Vec3::ZERO, Quat::IDENTITY); 2], [tr(Vec3::ZERO, q); 2]);
+        let m = Mat3::from_cols(Vec3::X * 0.5, Vec3::Y, Vec3::Z * 2.0);
+        let lin_a = [Some(m), None];
+        let mut out = Vec::new();
+        // A layer of weight 1 alone: its linear parts as they are.
+        blend_linear(&[(1.0, &a, &lin_a)], &rest, &mut out);
+        assert_eq!(out, vec![Some(m), None]);
+        // Half and half: ½·M + ½·R(q) where A has a 3×3; None where no layer has one.
+        blend_linear(&[(0.5, &a, &lin_a), (0.5, &b, &[])], &rest, &mut out);
+        let want = m * 0.5 + Mat3::from_quat(q) * 0.5;
+        assert!(out[0].unwrap().abs_diff_eq(want, 1e-6) && out[1].is_none(), "{out:?}");
+        // A quarter: the rest rotation fills three quarters.
+        blend_linear(&[(0.25, &a, &lin_a)], &rest, &mut out);
+        assert!(out[0].unwrap().abs_diff_eq(m * 0.25 + Mat3::IDENTITY * 0.75, 1e-6));
+        // No weight: the rest pose, no 3×3.
+        blend_linear(&[(0.0, &a, &lin_a)], &rest, &mut out);
+        assert_eq!(out, vec![None, None]);
     }
 }

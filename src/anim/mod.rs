@@ -1,10 +1,13 @@
 //! Algorithms over keyframe animation: sampling ([`sample`]), local-to-global and joint
-//! matrices ([`pose`]), clip layers ([`blend`]). The clips themselves are plain scene data
+//! matrices ([`pose`]), clip layers ([`blend`]), Euler angles ([`euler`]) and every rotation
+//! blend side by side ([`rotation_lab`]). The clips themselves are plain scene data
 //! ([`crate::scene::clip`]).
 
 pub mod bench;
 pub mod blend;
+pub mod euler;
 pub mod pose;
+pub mod rotation_lab;
 pub mod sample;
 
 // Clips are scene data (src/scene/clip.rs); the algorithms here work on them.

@@ -8,7 +8,7 @@
 //! [`SkinPlan`] is the fast path for many instances: only the nodes one palette depends on,
 //! poses in SIMD-friendly [`SoaTransform`] blocks, `Affine3A` products.
 
-use glam::{Affine3A, Mat3A, Mat4, Quat, Vec3, Vec3A, Vec4};
+use glam::{Affine3A, Mat3, Mat3A, Mat4, Quat, Vec3, Vec3A, Vec4};
 
 use crate::scene::{Scene, Transform};
 
@@ -29,6 +29,35 @@ pub fn global_matrices(scene: &Scene, local: &[Transform], out: &mut Vec<Mat4>) 
             None => m,
         };
     }
+}
+
+/// [`global_matrices`] for a pose in which some nodes' linear parts are general 3×3 matrices
+/// (matrix-lerp rotations, see [`crate::anim::sample::sample_clip_linear`]): node `i`'s local
+/// matrix is `T · linear[i] · S` where `linear[i]` is `Some`, `T · R · S` elsewhere (and
+/// where `linear` is shorter than the node list). Kept apart from [`global_matrices`] so the
+/// usual path does not pay for the lookup.
+pub fn global_matrices_linear(scene: &Scene, local: &[Transform], linear: &[Option<Mat3>], out: &mut Vec<Mat4>) {
+    out.resize(scene.nodes.len(), Mat4::IDENTITY);
+    for &i in &scene.order {
+        let node = &scene.nodes[i];
+        let m = node.rest_matrix.unwrap_or_else(|| local_matrix(&local[i], linear.get(i).copied().flatten()));
+        out[i] = match node.parent {
+            Some(p) => out[p] * m,
+            None => m,
+        };
+    }
+}
+
+/// `T · L · S` with `L` = `linear`, or the rotation's matrix when `linear` is None (then this
+/// is [`Transform::to_mat4`]).
+pub fn local_matrix(t: &Transform, linear: Option<Mat3>) -> Mat4 {
+    let Some(l) = linear else { return t.to_mat4() };
+    Mat4::from_cols(
+        (l.x_axis * t.scale.x).extend(0.0),
+        (l.y_axis * t.scale.y).extend(0.0),
+        (l.z_axis * t.scale.z).extend(0.0),
+        t.translation.extend(1.0),
+    )
 }
 
 /// Joint matrices of `skin` as seen from `mesh_node`; `out` is resized to the joint count.
@@ -338,5 +367,60 @@ mod tests {
         assert_eq!((plan.slot_of_node(3), plan.slot_of_node(5), plan.slot_of_node(2)), (None, None, Some(3)));
         assert_eq!(plan.joint_count(), 1);
         assert_eq!(plan.rest_pose().len(), 1);
+    }
+
+    #[test]
+    fn general_linear_parts_replace_only_the_rotation() {
+        let node = |parent| Node {
+            name: String::new(),
+            parent,
+            children: Vec::new(),
+            rest: Transform::IDENTITY,
+            rest_matrix: None,
+            mesh: None,
+            skin: None,
+        };
+        let mut scene = Scene::default();
+        scene.nodes = vec![node(None), node(Some(0))];
+        scene.nodes[0].children = vec![1];
+        scene.order = vec![0, 1];
+        let local = [
+            Transform { translation: Vec3::new(1.0, 2.0, 3.0), rotation: Quat::from_rotation_y(0.4), scale: Vec3::ONE },
+            Transform {
+                translation: Vec3::new(0.0, 1.0, 0.0),
+                rotation: Quat::from_rotation_x(0.3),
+                scale: Vec3::new(2.0, 1.0, 0.5),
+            },
+        ];
+        let (mut plain, mut general) = (Vec::new(), Vec::new());
+        global_matrices(&scene, &local, &mut plain);
+        global_matrices_linear(&scene, &local, &[None, None], &mut general);
+        assert_eq!(plain, general);
+        global_matrices_linear(&scene, &local, &[], &mut general);
+        assert_eq!(plain, general);
+        // By hand: T · M · S, column by column.
+        let m = Mat3::from_cols(Vec3::new(0.5, 0.0, 0.0), Vec3::new(0.1, 0.7, 0.0), Vec3::new(0.0, 0.0, 1.0));
+        global_matrices_linear(&scene, &local, &[None, Some(m)], &mut general);
+        let t = local[1];
+        let by_hand = Mat4::from_cols_array(&[
+            0.5 * 2.0,
+            0.0,
+            0.0,
+            0.0, //
+            0.1,
+            0.7,
+            0.0,
+            0.0, //
+            0.0,
+            0.0,
+            0.5,
+            0.0, //
+            t.translation.x,
+            t.translation.y,
+            t.translation.z,
+            1.0,
+        ]);
+        assert!(general[1].abs_diff_eq(plain[0] * by_hand, 1e-6), "{}", general[1]);
+        assert_eq!(general[0], plain[0]);
     }
 }

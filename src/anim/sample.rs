@@ -10,14 +10,16 @@
 //! Both keep one cursor per timeline in a caller-owned context, so forward playback finds
 //! its keys in amortized O(1) and a seek falls back to binary search.
 
-use glam::{BVec4A, Quat, Vec3, Vec4};
+use glam::{BVec4A, Mat3, Quat, Vec3, Vec4};
 
+use super::euler::{self, EulerOrder};
 use super::pose::{SkinPlan, SoaTransform};
 use super::{Clip, Interpolation, Keys, Property, Track};
 use crate::scene::Transform;
 
 /// How LINEAR rotation tracks blend between keys (a teaching switch; other interpolations and
-/// properties ignore it). Every mode takes the shortest arc, so `q` and `-q` keys agree.
+/// properties ignore it). Every mode takes the shortest arc, so `q` and `-q` keys agree (matrix
+/// and Euler lerp cannot tell them apart anyway).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub enum RotationBlend {
     /// Spherical linear interpolation: unit length, constant angular speed. What glTF asks.
@@ -32,6 +34,66 @@ pub enum RotationBlend {
     /// keys (no corner in angular velocity), but not the glTF curve. The packed crowd path
     /// samples it as slerp.
     Squad,
+    /// The lecture's "flawed solution": the two keys' rotation matrices lerped entry by entry,
+    /// `M = (1 − s)·R(a) + s·R(b)`, and *not* re-orthonormalized. With `R(a)ᵀR(b)` a turn by θ
+    /// about u, `M = R(a)·((1 − s)I + s·R_u(θ))`: unchanged along u, shrunk by
+    /// ρ = |(1 − s) + s·e^{iθ}| across it (det M = ρ², 0.5 halfway through 90°), so the mesh
+    /// shrinks and, under a parent, shears. A quaternion cannot hold that, so
+    /// [`sample_clip`] writes the matrix's rotation part (its polar factor, R(a)·R_u(φ) with
+    /// φ = atan2(s sin θ, 1 − s + s cos θ)) into `rotation` and [`sample_clip_linear`] the
+    /// matrix itself; the packed crowd path, whose slots hold quaternions, uses the rotation
+    /// part.
+    Matrix,
+    /// Both keys decomposed into Euler angles in this order ([`crate::anim::euler`]: intrinsic,
+    /// `XYZ` = Rx·Ry·Rz), each angle lerped the short way round, recomposed: a rotation, but
+    /// neither the shortest path nor constant speed, and wild near gimbal lock.
+    Euler(EulerOrder),
+}
+
+impl RotationBlend {
+    /// Every blend, in the order the panel and `--rotation-blend` list them.
+    pub const ALL: [RotationBlend; 11] = [
+        RotationBlend::Slerp,
+        RotationBlend::Nlerp,
+        RotationBlend::Lerp,
+        RotationBlend::Squad,
+        RotationBlend::Matrix,
+        RotationBlend::Euler(EulerOrder::Xyz),
+        RotationBlend::Euler(EulerOrder::Xzy),
+        RotationBlend::Euler(EulerOrder::Yxz),
+        RotationBlend::Euler(EulerOrder::Yzx),
+        RotationBlend::Euler(EulerOrder::Zxy),
+        RotationBlend::Euler(EulerOrder::Zyx),
+    ];
+
+    /// The command line's name: slerp, nlerp, lerp, squad, matrix, euler-xyz, ...
+    pub fn name(self) -> String {
+        match self {
+            RotationBlend::Slerp => "slerp".into(),
+            RotationBlend::Nlerp => "nlerp".into(),
+            RotationBlend::Lerp => "lerp".into(),
+            RotationBlend::Squad => "squad".into(),
+            RotationBlend::Matrix => "matrix".into(),
+            RotationBlend::Euler(o) => format!("euler-{}", o.name()),
+        }
+    }
+
+    /// Whether local matrices under this blend can be more than rotation and scale (only
+    /// [`RotationBlend::Matrix`]; see [`sample_clip_linear`]).
+    pub fn is_general_linear(self) -> bool {
+        self == RotationBlend::Matrix
+    }
+}
+
+impl std::str::FromStr for RotationBlend {
+    type Err = String;
+
+    /// Parses [`RotationBlend::name`] (any case).
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL.into_iter().find(|b| b.name().eq_ignore_ascii_case(s.trim())).ok_or_else(|| {
+            format!("unknown rotation blend {s:?}: expected one of {}", Self::ALL.map(|b| b.name()).join(", "))
+        })
+    }
 }
 
 /// Below this angle (radians, between the two quaternions on the 4-sphere) slerp uses the
@@ -76,6 +138,33 @@ pub fn nlerp(a: Quat, b: Quat, s: f32) -> Quat {
 /// Shortest-arc component lerp from `a` to `b`, *not* normalized (see [`RotationBlend::Lerp`]).
 pub fn lerp_raw(a: Quat, b: Quat, s: f32) -> Quat {
     Quat::from_vec4(lerp4(a.into(), shortest(a, b), s))
+}
+
+/// Entry-by-entry lerp of the rotation matrices of `a` and `b`, not re-orthonormalized (see
+/// [`RotationBlend::Matrix`]). Sign-blind: `R(q) = R(−q)`.
+pub fn matrix_lerp(a: Quat, b: Quat, s: f32) -> Mat3 {
+    Mat3::from_quat(a) * (1.0 - s) + Mat3::from_quat(b) * s
+}
+
+/// The rotation part (polar factor) of [`matrix_lerp`]: `R(a)·R_u(φ)` where `R(a)ᵀR(b)` turns
+/// by θ about u and φ = atan2(s·sin θ, 1 − s + s·cos θ). Where the matrix is singular (θ = π
+/// at s = ½) φ is 0: `a`.
+pub fn matrix_lerp_rotation(a: Quat, b: Quat, s: f32) -> Quat {
+    let d = a.conjugate() * b;
+    let d = if d.w < 0.0 { -d } else { d };
+    let v = Vec3::new(d.x, d.y, d.z);
+    let len = v.length();
+    if len < 1e-12 {
+        return a;
+    }
+    let theta = 2.0 * len.atan2(d.w);
+    let phi = (s * theta.sin()).atan2(1.0 - s + s * theta.cos());
+    a * Quat::from_axis_angle(v / len, phi)
+}
+
+/// Euler-angle lerp ([`euler::lerp`], in f64) from `a` to `b`.
+pub fn euler_lerp(order: EulerOrder, a: Quat, b: Quat, s: f32) -> Quat {
+    euler::lerp(order, a.as_dquat(), b.as_dquat(), s as f64).as_quat()
 }
 
 /// `b` or `-b`, whichever is on `a`'s side of the 4-sphere.
@@ -217,6 +306,8 @@ fn sample_quat(keys: &[Quat], interp: Interpolation, sp: Span, blend: RotationBl
                 RotationBlend::Nlerp => nlerp(a, b, sp.s),
                 RotationBlend::Lerp => lerp_raw(a, b, sp.s),
                 RotationBlend::Squad => squad(keys, sp.k0, sp.k1, sp.s),
+                RotationBlend::Matrix => matrix_lerp_rotation(a, b, sp.s),
+                RotationBlend::Euler(order) => euler_lerp(order, a, b, sp.s),
             }
         }
     }
@@ -244,7 +335,7 @@ fn quat_exp(v: Vec3) -> Quat {
 /// slerp(slerp(qᵢ, qᵢ₊₁, s), slerp(aᵢ, aᵢ₊₁, s), 2s(1 − s)) with the inner control points
 /// aᵢ = qᵢ·exp(−(log(qᵢ⁻¹qᵢ₊₁) + log(qᵢ⁻¹qᵢ₋₁))/4); the ends repeat their key. Neighbours are
 /// first put in the same hemisphere as the key before them.
-fn squad(keys: &[Quat], k0: usize, k1: usize, s: f32) -> Quat {
+pub(crate) fn squad(keys: &[Quat], k0: usize, k1: usize, s: f32) -> Quat {
     let last = keys.len() - 1;
     let align = |q: Quat, to: Quat| if q.dot(to) < 0.0 { -q } else { q };
     let q1 = keys[k0];
@@ -265,8 +356,38 @@ fn squad(keys: &[Quat], k0: usize, k1: usize, s: f32) -> Quat {
 /// time: see [`clip_time`]) into `local`, indexed by node. Only animated properties of
 /// tracked nodes are written, so start `local` from the rest pose. Morph weight tracks are
 /// skipped here; see [`sample_weights`]. Does not allocate (after the first call with a
-/// context made for another clip).
+/// context made for another clip). With [`RotationBlend::Matrix`] the rotations are the
+/// matrices' rotation parts; [`sample_clip_linear`] also gives the matrices.
 pub fn sample_clip(clip: &Clip, time: f32, ctx: &mut SampleContext, blend: RotationBlend, local: &mut [Transform]) {
+    sample_tracks(clip, time, ctx, blend, local, None);
+}
+
+/// [`sample_clip`], and for [`RotationBlend::Matrix`] the general 3×3 linear parts: for every
+/// rotation track, `linear[node]` (indexed by node, like `local`) becomes `Some(M)`, the
+/// [`matrix_lerp`] of its two keys, where the track is LINEAR and `time` falls between two of
+/// its keys, and `None` otherwise (held, stepped, cubic, or another blend), so
+/// `T · M · S` replaces `T · R · S` for that node (see
+/// [`crate::anim::pose::global_matrices_linear`]). Nodes without a rotation track are left
+/// alone: start `linear` as all `None`.
+pub fn sample_clip_linear(
+    clip: &Clip,
+    time: f32,
+    ctx: &mut SampleContext,
+    blend: RotationBlend,
+    local: &mut [Transform],
+    linear: &mut [Option<Mat3>],
+) {
+    sample_tracks(clip, time, ctx, blend, local, Some(linear));
+}
+
+fn sample_tracks(
+    clip: &Clip,
+    time: f32,
+    ctx: &mut SampleContext,
+    blend: RotationBlend,
+    local: &mut [Transform],
+    mut linear: Option<&mut [Option<Mat3>]>,
+) {
     ctx.fit(clip.tracks.len());
     for (track, cursor) in clip.tracks.iter().zip(ctx.cursors.iter_mut()) {
         let Some(out) = local.get_mut(track.node) else { continue };
@@ -278,7 +399,13 @@ pub fn sample_clip(clip: &Clip, time: f32, ctx: &mut SampleContext, blend: Rotat
                 out.scale = sample_vec3(keys, track.interpolation, locate(&track.times, time, cursor));
             }
             (Keys::Quat(keys), Property::Rotation) => {
-                out.rotation = sample_quat(keys, track.interpolation, locate(&track.times, time, cursor), blend);
+                let sp = locate(&track.times, time, cursor);
+                out.rotation = sample_quat(keys, track.interpolation, sp, blend);
+                if let Some(slot) = linear.as_deref_mut().and_then(|l| l.get_mut(track.node)) {
+                    let between = track.interpolation == Interpolation::Linear && sp.k0 != sp.k1;
+                    *slot = (between && blend == RotationBlend::Matrix)
+                        .then(|| matrix_lerp(keys[sp.k0], keys[sp.k1], sp.s));
+                }
             }
             _ => {}
         }
@@ -636,6 +763,24 @@ fn write_vec(out: &mut SoaTransform, target: &Target, prop: Property, v: [Vec4; 
     }
 }
 
+/// Matrix or Euler lerp of the four lanes of `a` and `b`, one lane at a time: for matrix lerp
+/// the rotation part ([`matrix_lerp_rotation`]), since a slot holds a quaternion, not a 3×3.
+fn rotations_lane_by_lane(a: &RotKey, b: &RotKey, s: f32, blend: RotationBlend) -> [Vec4; 4] {
+    let mut out = [Vec4::ZERO; 4];
+    for lane in 0..4 {
+        let qa = Quat::from_xyzw(a.q[0][lane], a.q[1][lane], a.q[2][lane], a.q[3][lane]);
+        let qb = Quat::from_xyzw(b.q[0][lane], b.q[1][lane], b.q[2][lane], b.q[3][lane]);
+        let q = match blend {
+            RotationBlend::Euler(order) => euler_lerp(order, qa, qb, s),
+            _ => matrix_lerp_rotation(qa, qb, s),
+        };
+        for (c, v) in out.iter_mut().zip(q.to_array()) {
+            c[lane] = v;
+        }
+    }
+    out
+}
+
 impl Timeline {
     /// Entry rows `e` of the rotation and translation/scale blocks.
     #[inline(always)]
@@ -681,18 +826,24 @@ impl Timeline {
         let (r1, v1) = self.rows(sp.k1);
         let s = Vec4::splat(sp.s);
         let one_s = Vec4::splat(1.0 - sp.s);
-        for ((a, b), t) in r0.iter().zip(r1).zip(&self.rot_targets) {
-            let (w0, w1) = match blend {
-                // sin(sω)/sin ω = s · sinc(sω) · ω/sin ω, which tends to s as ω → 0. The crowd
-                // path has no neighbour keys at hand, so squad (a teaching mode) is slerp here.
-                RotationBlend::Slerp | RotationBlend::Squad => {
-                    (one_s * a.ratio * sinc4(one_s * a.omega), s * a.ratio * sinc4(s * a.omega))
-                }
-                RotationBlend::Nlerp | RotationBlend::Lerp => (one_s, s),
-            };
-            let q = std::array::from_fn(|c| a.q[c] * w0 + b.q[c] * w1);
-            let q = if blend == RotationBlend::Nlerp { normalize4(q, a.q) } else { q };
-            write_rot(&mut pose[t.block as usize], t, q);
+        if matches!(blend, RotationBlend::Matrix | RotationBlend::Euler(_)) {
+            // Teaching modes, lane by lane with the reference's scalar code.
+            for ((a, b), t) in r0.iter().zip(r1).zip(&self.rot_targets) {
+                write_rot(&mut pose[t.block as usize], t, rotations_lane_by_lane(a, b, sp.s, blend));
+            }
+        } else {
+            for ((a, b), t) in r0.iter().zip(r1).zip(&self.rot_targets) {
+                let (w0, w1) = match blend {
+                    RotationBlend::Nlerp | RotationBlend::Lerp => (one_s, s),
+                    // sin(sω)/sin ω = s · sinc(sω) · ω/sin ω, which tends to s as ω → 0. The
+                    // crowd path has no neighbour keys at hand, so squad (a teaching mode) is
+                    // slerp here. (Matrix and Euler took the branch above.)
+                    _ => (one_s * a.ratio * sinc4(one_s * a.omega), s * a.ratio * sinc4(s * a.omega)),
+                };
+                let q = std::array::from_fn(|c| a.q[c] * w0 + b.q[c] * w1);
+                let q = if blend == RotationBlend::Nlerp { normalize4(q, a.q) } else { q };
+                write_rot(&mut pose[t.block as usize], t, q);
+            }
         }
         for ((a, b), (t, p)) in v0.iter().zip(v1).zip(&self.vec_targets) {
             let v = std::array::from_fn(|c| a[c] * one_s + b[c] * s);
@@ -850,7 +1001,7 @@ mod tests {
         for interp in [Interpolation::Linear, Interpolation::Step] {
             let a = clip_of(vec![track(0, Property::Rotation, interp, &times, Keys::Quat(keys.clone()))]);
             let b = clip_of(vec![track(0, Property::Rotation, interp, &times, Keys::Quat(flipped.clone()))]);
-            for blend in [RotationBlend::Slerp, RotationBlend::Nlerp, RotationBlend::Lerp] {
+            for blend in RotationBlend::ALL {
                 for i in 0..=230 {
                     let t = i as f32 / 100.0;
                     let (qa, qb) = (sample_one(&a, t, blend, 1)[0].rotation, sample_one(&b, t, blend, 1)[0].rotation);
@@ -1170,7 +1321,16 @@ mod tests {
         let mut scratch = plan.scratch();
         let mut fast = vec![Mat4::IDENTITY; plan.joint_count()];
         let (mut globals, mut reference) = (Vec::new(), Vec::new());
-        for blend in [RotationBlend::Slerp, RotationBlend::Nlerp, RotationBlend::Lerp] {
+        // Matrix lerp's slots hold its rotation part, which is what `sample_clip` writes too.
+        let blends = [
+            RotationBlend::Slerp,
+            RotationBlend::Nlerp,
+            RotationBlend::Lerp,
+            RotationBlend::Matrix,
+            RotationBlend::Euler(EulerOrder::Xyz),
+            RotationBlend::Euler(EulerOrder::Zxy),
+        ];
+        for blend in blends {
             for &t in times {
                 let mut local = pose::rest_pose(scene);
                 sample_clip(clip, t, &mut SampleContext::new(clip), blend, &mut local);
@@ -1355,5 +1515,43 @@ mod tests {
             let got = sinc4(Vec4::splat(u as f32)).x as f64;
             assert!((got - exact).abs() < 2e-7, "u={u}: {got} vs {exact}");
         }
+    }
+
+    #[test]
+    fn rotation_blends_parse_by_name_and_say_what_they_expect() {
+        for b in RotationBlend::ALL {
+            assert_eq!(b.name().parse::<RotationBlend>(), Ok(b));
+        }
+        assert_eq!("EULER-ZYX".parse::<RotationBlend>(), Ok(RotationBlend::Euler(EulerOrder::Zyx)));
+        let e = "euler".parse::<RotationBlend>().unwrap_err();
+        assert!(e.contains("\"euler\"") && e.contains("matrix") && e.contains("euler-yzx"), "{e}");
+    }
+
+    #[test]
+    fn only_matrix_lerp_between_keys_writes_a_general_linear_part() {
+        let (a, b) = (Quat::IDENTITY, Quat::from_rotation_z(2.0));
+        let rot =
+            |interp, times: &[f32], keys: Vec<Quat>| track(1, Property::Rotation, interp, times, Keys::Quat(keys));
+        let clip = clip_of(vec![
+            rot(Interpolation::Linear, &[0.0, 1.0], vec![a, b]),
+            track(0, Property::Rotation, Interpolation::Step, &[0.0, 1.0], Keys::Quat(vec![a, b])),
+        ]);
+        for blend in RotationBlend::ALL {
+            let (mut local, mut linear) = (vec![Transform::IDENTITY; 3], vec![None; 3]);
+            sample_clip_linear(&clip, 0.25, &mut SampleContext::new(&clip), blend, &mut local, &mut linear);
+            assert_eq!(linear[1].is_some(), blend == RotationBlend::Matrix, "{blend:?}");
+            assert!(linear[0].is_none() && linear[2].is_none(), "{blend:?}: stepped and untracked nodes");
+            // The plain sampler gives the same rotations.
+            let plain = sample_one(&clip, 0.25, blend, 3);
+            assert_eq!(plain, local, "{blend:?}");
+        }
+        // The matrix shrinks across the axis by |(1 − s) + s·e^{iθ}|, not along it.
+        let (mut local, mut linear) = (vec![Transform::IDENTITY; 3], vec![None; 3]);
+        sample_clip_linear(&clip, 0.5, &mut SampleContext::new(&clip), RotationBlend::Matrix, &mut local, &mut linear);
+        let m = linear[1].unwrap();
+        let rho = (0.5 + 0.5 * 2.0f32.cos()).hypot(0.5 * 2.0f32.sin());
+        assert!((m.x_axis.length() - rho).abs() < 1e-6 && (m.z_axis - Vec3::Z).length() < 1e-6, "{m}");
+        // And its rotation part turns by atan2(s sin θ, 1 − s + s cos θ) = 1 (half of 2 rad).
+        assert!((local[1].rotation.angle_between(Quat::from_rotation_z(1.0))).abs() < 1e-6);
     }
 }

@@ -2,6 +2,7 @@
 //! ticks, frame stepping, and the rotation-blend teaching switch. Edits only [`Playback`].
 
 use crate::anim::Clip;
+use crate::anim::euler::EulerOrder;
 use crate::anim::sample::RotationBlend;
 use crate::playback::{MAX_SPEED, MIN_SPEED, Playback};
 
@@ -66,10 +67,14 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
                 .on_hover_text("normalized lerp: uneven speed");
             ui.radio_value(&mut playback.blend, RotationBlend::Lerp, "lerp")
                 .on_hover_text("raw lerp: the mesh shrinks between distant keys");
-            ui.separator();
-            ui.checkbox(curves_open, "curves").on_hover_text("the selected node's channels over the clip");
             ui.radio_value(&mut playback.blend, RotationBlend::Squad, "squad")
                 .on_hover_text("Shoemake's spherical spline through the keys: smooth across keys, not glTF's curve");
+            ui.radio_value(&mut playback.blend, RotationBlend::Matrix, "matrix").on_hover_text(
+                "the keys' rotation matrices lerped entry by entry, not re-orthonormalized: the mesh shears and shrinks",
+            );
+            euler_choice(ui, &mut playback.blend);
+            ui.separator();
+            ui.checkbox(curves_open, "curves").on_hover_text("the selected node's channels over the clip");
         });
         let info = &clips[playback.clip.unwrap_or(0).min(clips.len() - 1)];
         scrubber(ui, info, playback);
@@ -77,6 +82,31 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
             blend_row(ui, clips, playback);
         }
         ui.add_space(4.0);
+    });
+}
+
+/// Euler-angle lerp: a radio button, and the order it decomposes in.
+fn euler_choice(ui: &mut egui::Ui, blend: &mut RotationBlend) {
+    let order = match *blend {
+        RotationBlend::Euler(o) => o,
+        _ => EulerOrder::default(),
+    };
+    let selected = matches!(*blend, RotationBlend::Euler(_));
+    if ui
+        .radio(selected, "euler")
+        .on_hover_text(
+            "Euler angles lerped one by one (intrinsic, XYZ = Rx·Ry·Rz): not the shortest path, wild near gimbal lock",
+        )
+        .clicked()
+    {
+        *blend = RotationBlend::Euler(order);
+    }
+    egui::ComboBox::from_id_salt("euler order").selected_text(order.to_string()).width(52.0).show_ui(ui, |ui| {
+        for o in EulerOrder::ALL {
+            if ui.selectable_label(selected && o == order, o.to_string()).clicked() {
+                *blend = RotationBlend::Euler(o);
+            }
+        }
     });
 }
 
