@@ -238,7 +238,7 @@ impl LostDof {
 /// angle, wrapped into `[−π, π]`, is within `tolerance` radians of ±90°, i.e.
 /// `| |b| − π/2 | ≤ tolerance`. Non-finite angles or a negative/non-finite tolerance give None.
 pub fn gimbal_lock(order: EulerOrder, angles: [f64; 3], tolerance: f64) -> Option<LostDof> {
-    if !angles.iter().all(|a| a.is_finite()) || !(tolerance >= 0.0 && tolerance.is_finite()) {
+    if !angles.iter().all(|a| a.is_finite()) || tolerance.is_nan() || tolerance < 0.0 || tolerance.is_infinite() {
         return None;
     }
     let b = wrap_angle(angles[1]);

@@ -380,10 +380,8 @@ mod tests {
             mesh: None,
             skin: None,
         };
-        let mut scene = Scene::default();
-        scene.nodes = vec![node(None), node(Some(0))];
+        let mut scene = Scene { nodes: vec![node(None), node(Some(0))], order: vec![0, 1], ..Scene::default() };
         scene.nodes[0].children = vec![1];
-        scene.order = vec![0, 1];
         let local = [
             Transform { translation: Vec3::new(1.0, 2.0, 3.0), rotation: Quat::from_rotation_y(0.4), scale: Vec3::ONE },
             Transform {

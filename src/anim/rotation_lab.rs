@@ -425,11 +425,11 @@ mod tests {
                 let (mut local, mut linear) = (vec![Transform::IDENTITY], vec![None]);
                 let ctx = &mut SampleContext::new(&clip);
                 sample_clip_linear(&clip, t as f32, ctx, tr.blend, &mut local, &mut linear);
-                let m = linear[0].map_or_else(|| local[0].to_mat4(), |l| glam::Mat4::from_mat3(l));
+                let m = linear[0].map_or_else(|| local[0].to_mat4(), glam::Mat4::from_mat3);
                 let cols = [m.x_axis.truncate(), m.y_axis.truncate(), m.z_axis.truncate()];
-                for c in 0..3 {
-                    let err = (cols[c].as_dvec3() - tr.axes[i][c]).abs().max_element();
-                    assert!(err < 2e-6, "{:?} t={t} column {c}: sampler {} lab {}", tr.blend, cols[c], tr.axes[i][c]);
+                for (c, (col, lab_col)) in cols.iter().zip(tr.axes[i]).enumerate() {
+                    let err = (col.as_dvec3() - lab_col).abs().max_element();
+                    assert!(err < 2e-6, "{:?} t={t} column {c}: sampler {col} lab {lab_col}", tr.blend);
                 }
                 // The plain sampler's rotation is the lab's rotation part.
                 let mut plain = vec![Transform::IDENTITY];
@@ -449,11 +449,11 @@ mod tests {
         for s in [0.1, 0.5, 0.9] {
             let r = interpolate(a, b, s, RotationBlend::Matrix);
             let stretch = mat_of(DMat3::from_quat(r.rotation).transpose() * r.matrix);
-            for i in 0..3 {
-                for j in 0..3 {
-                    assert!((stretch[i][j] - stretch[j][i]).abs() < 1e-12, "s={s}: not symmetric");
+            for (i, row) in stretch.iter().enumerate() {
+                for (j, v) in row.iter().enumerate() {
+                    assert!((v - stretch[j][i]).abs() < 1e-12, "s={s}: not symmetric");
                 }
-                assert!(stretch[i][i] > 0.0);
+                assert!(row[i] > 0.0);
             }
         }
     }
