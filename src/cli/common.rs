@@ -8,6 +8,7 @@ use std::fmt::Display;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use sinew::anim::sample::RotationBlend;
 use sinew::instance::Instance;
 use sinew::model::Model;
 use sinew::{assets, scene};
@@ -117,11 +118,22 @@ pub struct PoseArgs {
     /// keeps 1 − the sum (without --clip, the rest pose fills what is left).
     #[arg(long = "blend", value_name = "CLIP:WEIGHT", value_parser = sinew::anim::blend::parse_blend_arg)]
     pub blend: Vec<(String, f32)>,
+    /// How LINEAR rotation tracks blend between keys: slerp (what glTF asks), nlerp, lerp
+    /// (raw), squad, matrix (the keys' matrices lerped entry by entry, not re-orthonormalized:
+    /// the mesh shears and shrinks), or euler-xyz, euler-xzy, euler-yxz, euler-yzx, euler-zxy,
+    /// euler-zyx (Euler angles lerped in that order; XYZ = Rx·Ry·Rz).
+    #[arg(long = "rotation-blend", value_name = "METHOD", default_value = "slerp", value_parser = parse_rotation_blend)]
+    pub rotation_blend: RotationBlend,
+}
+
+/// `--rotation-blend METHOD`: [`RotationBlend`]'s names.
+fn parse_rotation_blend(s: &str) -> Result<RotationBlend, String> {
+    s.parse()
 }
 
 impl PoseArgs {
-    /// An instance of `model` posed as these flags ask (always with slerp: renders and exports
-    /// are references). A clip the model lacks exits 2, listing the clips it has.
+    /// An instance of `model` posed as these flags ask (slerp unless `--rotation-blend` says
+    /// otherwise). A clip the model lacks exits 2, listing the clips it has.
     pub fn posed_instance(&self, model: &Model) -> Outcome<Instance> {
         let mut instance = Instance::new(&model.scene);
         let clip = match &self.clip {
@@ -131,10 +143,10 @@ impl PoseArgs {
             None => None,
         };
         let at = |c: usize| self.time.unwrap_or(0.0).clamp(0.0, model.scene.clips[c].duration);
-        let slerp = sinew::anim::sample::RotationBlend::Slerp;
+        let blend = self.rotation_blend;
         if self.blend.is_empty() {
             let time = clip.map_or(0.0, at);
-            instance.pose_at(&model.scene, clip, time, slerp);
+            instance.pose_at(&model.scene, clip, time, blend);
             return Ok(instance);
         }
         let mut layers = Vec::new();
@@ -146,7 +158,7 @@ impl PoseArgs {
             let rest: f32 = self.blend.iter().map(|(_, w)| w).sum();
             layers.insert(0, sinew::anim::blend::Layer { clip: c, time: at(c), weight: (1.0 - rest).max(0.0) });
         }
-        instance.pose_layers(&model.scene, &layers, slerp);
+        instance.pose_layers(&model.scene, &layers, blend);
         Ok(instance)
     }
 }
