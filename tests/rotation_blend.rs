@@ -68,7 +68,7 @@ fn write_box_model() -> PathBuf {
     let mut put = |bytes: &[u8]| {
         let at = bin.len();
         bin.extend_from_slice(bytes);
-        while bin.len() % 4 != 0 {
+        while !bin.len().is_multiple_of(4) {
             bin.push(0);
         }
         (at, bytes.len())
@@ -132,8 +132,8 @@ fn read_ply(path: &Path) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
     let (nv, nf) = (count("element vertex "), count("element face "));
     let mut body = text.lines().skip_while(|l| *l != "end_header").skip(1);
     let nums = |l: &str| l.split_whitespace().map(|x| x.parse::<f64>().unwrap()).collect::<Vec<_>>();
-    let verts = body.by_ref().take(nv).map(|l| nums(l)).map(|v| [v[0], v[1], v[2]]).collect();
-    let faces = body.take(nf).map(|l| nums(l)).map(|v| [v[1] as u32, v[2] as u32, v[3] as u32]).collect();
+    let verts = body.by_ref().take(nv).map(nums).map(|v| [v[0], v[1], v[2]]).collect();
+    let faces = body.take(nf).map(nums).map(|v| [v[1] as u32, v[2] as u32, v[3] as u32]).collect();
     (verts, faces)
 }
 
