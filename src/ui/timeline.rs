@@ -60,22 +60,10 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
                 playback.speed = 1.0;
             }
             ui.separator();
-            ui.label("rotation blend:");
-            ui.radio_value(&mut playback.blend, RotationBlend::Slerp, "slerp")
-                .on_hover_text("correct: constant speed, unit length");
-            ui.radio_value(&mut playback.blend, RotationBlend::Nlerp, "nlerp")
-                .on_hover_text("normalized lerp: uneven speed");
-            ui.radio_value(&mut playback.blend, RotationBlend::Lerp, "lerp")
-                .on_hover_text("raw lerp: the mesh shrinks between distant keys");
-            ui.radio_value(&mut playback.blend, RotationBlend::Squad, "squad")
-                .on_hover_text("Shoemake's spherical spline through the keys: smooth across keys, not glTF's curve");
-            ui.radio_value(&mut playback.blend, RotationBlend::Matrix, "matrix").on_hover_text(
-                "the keys' rotation matrices lerped entry by entry, not re-orthonormalized: the mesh shears and shrinks",
-            );
-            euler_choice(ui, &mut playback.blend);
-            ui.separator();
             ui.checkbox(curves_open, "curves").on_hover_text("the selected node's channels over the clip");
         });
+        // Its own row: six choices and an order do not fit beside the transport.
+        ui.horizontal(|ui| blend_choice(ui, &mut playback.blend));
         let info = &clips[playback.clip.unwrap_or(0).min(clips.len() - 1)];
         scrubber(ui, info, playback);
         if clips.len() > 1 {
@@ -83,6 +71,20 @@ pub fn timeline_panel(ui: &mut egui::Ui, clips: &[ClipInfo], playback: &mut Play
         }
         ui.add_space(4.0);
     });
+}
+
+/// The rotation-blend teaching switch.
+fn blend_choice(ui: &mut egui::Ui, blend: &mut RotationBlend) {
+    ui.label("rotation blend:");
+    ui.radio_value(blend, RotationBlend::Slerp, "slerp").on_hover_text("correct: constant speed, unit length");
+    ui.radio_value(blend, RotationBlend::Nlerp, "nlerp").on_hover_text("normalized lerp: uneven speed");
+    ui.radio_value(blend, RotationBlend::Lerp, "lerp").on_hover_text("raw lerp: the mesh shrinks between distant keys");
+    ui.radio_value(blend, RotationBlend::Squad, "squad")
+        .on_hover_text("Shoemake's spherical spline through the keys: smooth across keys, not glTF's curve");
+    ui.radio_value(blend, RotationBlend::Matrix, "matrix").on_hover_text(
+        "the keys' rotation matrices lerped entry by entry, not re-orthonormalized: the mesh shears and shrinks",
+    );
+    euler_choice(ui, blend);
 }
 
 /// Euler-angle lerp: a radio button, and the order it decomposes in.
