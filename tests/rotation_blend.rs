@@ -60,8 +60,8 @@ fn volume(p: &[[f64; 3]], tris: &[[u32; 3]]) -> f64 {
 
 /// A .gltf + .bin: mesh node 0 skinned to joints [1, 2] (root at the origin, child at
 /// [`PIVOT`]), every vertex on joint 2, and one LINEAR rotation track on joint 2 from the
-/// identity to [`TURN_DEG`] about +Z over one second.
-fn write_box_model() -> PathBuf {
+/// identity to [`TURN_DEG`] about +Z over one second. Each test has its own `tag` (folder).
+fn write_box_model(tag: &str) -> PathBuf {
     let c = corners();
     let tris = triangles(&c);
     let mut bin: Vec<u8> = Vec::new();
@@ -120,7 +120,7 @@ fn write_box_model() -> PathBuf {
         views = views.join(","),
         len = bin.len()
     );
-    common::write_model("rotation-blend", &[("box.gltf", gltf.as_bytes()), ("box.bin", &bin)])
+    common::write_model(&format!("rotation-blend-{tag}"), &[("box.gltf", gltf.as_bytes()), ("box.bin", &bin)])
 }
 
 /// Positions and triangles of an ASCII PLY written by `sinew export`.
@@ -165,7 +165,7 @@ fn max_error(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
 
 #[test]
 fn matrix_lerp_shrinks_the_exported_mesh_and_the_rotation_blends_do_not() {
-    let model = write_box_model();
+    let model = write_box_model("shrink");
     let c = corners();
     let (rest, faces) = posed(&model, "slerp", "0");
     assert!(max_error(&rest, &c) < 1e-6, "t = 0 is the rest box");
@@ -204,8 +204,31 @@ fn matrix_lerp_shrinks_the_exported_mesh_and_the_rotation_blends_do_not() {
 }
 
 #[test]
+fn matrix_lerp_layers_blend_their_matrices_with_the_rest_pose() {
+    // `--blend turn:0.5` without `--clip`: the clip at weight ½, the rest pose (the identity)
+    // the other ½. With matrix lerp the box's linear part is ½·½(I + Rz(120°)) + ½·I on x, y.
+    let model = write_box_model("layers");
+    let (s2, c2) = TURN_DEG.to_radians().sin_cos();
+    let l = [[0.75 + c2 / 4.0, -s2 / 4.0], [s2 / 4.0, 0.75 + c2 / 4.0]];
+    let out = model.with_file_name("layered.ply");
+    let run = export(&model, &out, &["--blend", "turn:0.5", "--time", "0.5", "--rotation-blend", "matrix"]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let (p, faces) = read_ply(&out);
+    let want: Vec<[f64; 3]> = corners().iter().map(|c| about_pivot(*c, l)).collect();
+    assert!(max_error(&p, &want) < 1e-5, "layered matrix lerp");
+    let det = l[0][0] * l[1][1] - l[0][1] * l[1][0];
+    let ratio = volume(&p, &faces) / 0.125;
+    assert!((ratio - det).abs() < 1e-5 && det < 0.5, "volume ×{ratio}, expected ×{det}");
+    // The same layers under slerp stay rigid (the blend of rotations is a rotation).
+    let run = export(&model, &out, &["--blend", "turn:0.5", "--time", "0.5", "--rotation-blend", "slerp"]);
+    assert!(run.status.success());
+    let (p, faces) = read_ply(&out);
+    assert!((volume(&p, &faces) / 0.125 - 1.0).abs() < 1e-5);
+}
+
+#[test]
 fn an_unknown_rotation_blend_is_a_usage_error_naming_the_choices() {
-    let model = write_box_model();
+    let model = write_box_model("usage");
     let out = model.with_file_name("never.ply");
     let run = export(&model, &out, &["--rotation-blend", "euler"]);
     assert_eq!(run.status.code(), Some(2));

@@ -2,7 +2,8 @@
 //! a weight. Translations and scales are weighted sums; rotations are the weighted sum of the
 //! layers' quaternions, each first flipped into the first layer's hemisphere, then normalized.
 //! Where the weights add up to less than 1 the rest pose fills the remainder; where they add up
-//! to more they are scaled to 1. Plain data in, plain data out.
+//! to more they are scaled to 1. Layers sampled with matrix lerp also carry general 3×3 linear
+//! parts, blended with the same weights ([`blend_linear`]). Plain data in, plain data out.
 
 use glam::{Mat3, Quat, Vec3, Vec4};
 
