@@ -97,24 +97,11 @@ struct Panels {
     curves: crate::ui::curves::CurvesView,
 }
 
-/// Renders `model` (first clip, advancing 1/60 s per frame) with LBS and with DQS, frames
-/// interleaved so both see the same machine state. Each frame: pose, palettes, upload, draw,
-/// and wait for the GPU to finish.
-pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenchReport, String> {
-    let gpu = Gpu::headless().map_err(|e| e.to_string())?;
-    let samples = crate::render::gpu::check_msaa(&gpu, OFFSCREEN_FORMAT, opts.msaa)?;
-    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
-    renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    let (w, h) = (opts.width.max(1), opts.height.max(1));
-    let (texture, view) = crate::headless::offscreen_target(&gpu, "bench target", (w, h));
-    let ui_view = texture.create_view(&wgpu::TextureViewDescriptor {
-        format: Some(wgpu::TextureFormat::Rgba8Unorm),
-        ..Default::default()
-    });
-    let mut panels = opts.ui.then(|| {
+impl Panels {
+    fn new(model: &Model, gpu: &Gpu) -> Self {
         let mut panel = crate::ui::PanelState::new(model.scene.summary(), Vec::new());
         panel.adapter = gpu.adapter_name();
-        Panels {
+        Self {
             ctx: egui::Context::default(),
             renderer: egui_wgpu::Renderer::new(
                 &gpu.device,
@@ -128,144 +115,238 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
             slice: crate::mc::slice::Slice::default(),
             curves: crate::ui::curves::CurvesView::default(),
         }
-    });
-    let mut timer = GpuTimer::new(&gpu, 2);
-    // Frame the whole crowd: the grid of instances is `cols` wide and deep.
-    let cols = (opts.instances.max(1) as f32).sqrt().ceil();
-    let mut camera = Camera::framing(&model.bounds, w as f32 / h as f32, 30.0, 25.0);
-    let r = camera.scene_radius;
-    camera.distance *= cols.max(1.0);
-    camera.target.z -= (cols - 1.0) * r * 1.1;
-    let clip = (!model.scene.clips.is_empty()).then_some(0);
-    let duration = clip.map_or(0.0, |c| model.scene.clips[c].duration);
-    let mut time = 0.0f32;
-    let mut items = FrameItems::default();
-    let mut instance = Instance::new(&model.scene);
-    let mut stages = Stages::recording();
-    let mut frame = |mode: SkinningMode, instance: &mut Instance, timed: bool| -> f64 {
-        let start = Instant::now();
-        let mut lap = start;
-        let mut st = if timed && mode == SkinningMode::Lbs { Some(&mut stages) } else { None };
-        let mut mark = |name: &'static str, lap: &mut Instant| {
-            if let Some(s) = st.as_deref_mut() {
-                s.lap(name, lap);
-            }
+    }
+
+    /// Lays out the panels on a `w`×`h` screen; returns the rectangle they leave for the 3D
+    /// view (`[x, y, width, height]`) and what egui wants painted.
+    fn run(&mut self, (w, h): (u32, u32)) -> ([f32; 4], egui::FullOutput) {
+        let raw = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32, h as f32))),
+            ..Default::default()
         };
-        time = if duration > 0.0 { (time + 1.0 / 60.0) % duration } else { 0.0 };
-        instance.pose_at(&model.scene, clip, time, RotationBlend::Slerp);
-        mark("pose", &mut lap);
+        let mut free = egui::Rect::NOTHING;
+        let out = self.ctx.run_ui(raw, |ui| {
+            crate::ui::info_panel(ui, &mut self.panel);
+            crate::ui::timeline_panel(ui, &self.clips, &mut self.playback, &mut self.curves.open);
+            crate::ui::metaballs_panel(ui, &mut self.metaballs, &self.slice);
+            free = ui.available_rect_before_wrap();
+        });
+        ([free.min.x, free.min.y, free.width().max(1.0), free.height().max(1.0)], out)
+    }
+
+    /// Records the egui pass over `view`; returns the command buffers egui needs submitted first.
+    fn paint(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &wgpu::TextureView,
+        size: (u32, u32),
+        out: egui::FullOutput,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let extra = crate::render::egui_pass::paint(
+            gpu,
+            &mut self.renderer,
+            encoder,
+            view,
+            size,
+            &self.ctx,
+            (out.shapes, &out.textures_delta, out.pixels_per_point),
+            timestamps,
+        );
+        for id in &out.textures_delta.free {
+            self.renderer.free_texture(id);
+        }
+        extra
+    }
+}
+
+/// One frame's lap times, kept only for the timed LBS frames.
+struct Laps<'s> {
+    stages: Option<&'s mut Stages>,
+    lap: Instant,
+}
+
+impl Laps<'_> {
+    fn mark(&mut self, name: &'static str) {
+        if let Some(s) = self.stages.as_deref_mut() {
+            s.lap(name, &mut self.lap);
+        }
+    }
+}
+
+/// Everything a benchmark frame draws with: the adapter, the renderer, the offscreen target,
+/// the panels, the camera framing the crowd, and the clip time.
+struct SkinBench<'m> {
+    model: &'m Model,
+    gpu: Gpu,
+    samples: u32,
+    renderer: Renderer,
+    _texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    /// The same target without sRGB encoding, as egui paints it.
+    ui_view: wgpu::TextureView,
+    panels: Option<Panels>,
+    timer: Option<GpuTimer>,
+    camera: Camera,
+    clip: Option<usize>,
+    duration: f32,
+    time: f32,
+    items: FrameItems,
+    size: (u32, u32),
+    instances: u32,
+}
+
+impl<'m> SkinBench<'m> {
+    fn new(model: &'m Model, opts: &SkinBenchOptions) -> Result<Self, String> {
+        let gpu = Gpu::headless().map_err(|e| e.to_string())?;
+        let samples = crate::render::gpu::check_msaa(&gpu, OFFSCREEN_FORMAT, opts.msaa)?;
+        let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
+        renderer.set_scene(&gpu, &model.scene, &model.bounds);
+        let (w, h) = (opts.width.max(1), opts.height.max(1));
+        let (texture, view) = crate::headless::offscreen_target(&gpu, "bench target", (w, h));
+        let ui_view = texture.create_view(&wgpu::TextureViewDescriptor {
+            format: Some(wgpu::TextureFormat::Rgba8Unorm),
+            ..Default::default()
+        });
+        let panels = opts.ui.then(|| Panels::new(model, &gpu));
+        let timer = GpuTimer::new(&gpu, 2);
+        // Frame the whole crowd: the grid of instances is `cols` wide and deep.
+        let cols = (opts.instances.max(1) as f32).sqrt().ceil();
+        let mut camera = Camera::framing(&model.bounds, w as f32 / h as f32, 30.0, 25.0);
+        let r = camera.scene_radius;
+        camera.distance *= cols.max(1.0);
+        camera.target.z -= (cols - 1.0) * r * 1.1;
+        let clip = (!model.scene.clips.is_empty()).then_some(0);
+        let duration = clip.map_or(0.0, |c| model.scene.clips[c].duration);
+        Ok(Self {
+            model,
+            gpu,
+            samples,
+            renderer,
+            _texture: texture,
+            view,
+            ui_view,
+            panels,
+            timer,
+            camera,
+            clip,
+            duration,
+            time: 0.0,
+            items: FrameItems::default(),
+            size: (w, h),
+            instances: opts.instances.max(1),
+        })
+    }
+
+    /// One frame (the clip 1/60 s on): pose, panels, palettes, upload, draw, wait for the GPU.
+    /// Returns its milliseconds; `timed` LBS frames also record their stages.
+    fn frame(&mut self, mode: SkinningMode, instance: &mut Instance, timed: bool, stages: &mut Stages) -> f64 {
+        let start = Instant::now();
+        let mut laps =
+            Laps { stages: if timed && mode == SkinningMode::Lbs { Some(stages) } else { None }, lap: start };
+        let duration = self.duration;
+        self.time = if duration > 0.0 { (self.time + 1.0 / 60.0) % duration } else { 0.0 };
+        instance.pose_at(&self.model.scene, self.clip, self.time, RotationBlend::Slerp);
+        laps.mark("pose");
         // The panels first, as in the window: the 3D view goes where they leave room.
         let mut viewport = None;
         let mut ui_out = None;
-        if let Some(p) = panels.as_mut() {
-            let raw = egui::RawInput {
-                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32, h as f32))),
-                ..Default::default()
-            };
-            let mut free = egui::Rect::NOTHING;
-            let out = p.ctx.run_ui(raw, |ui| {
-                crate::ui::info_panel(ui, &mut p.panel);
-                crate::ui::timeline_panel(ui, &p.clips, &mut p.playback, &mut p.curves.open);
-                crate::ui::metaballs_panel(ui, &mut p.metaballs, &p.slice);
-                free = ui.available_rect_before_wrap();
-            });
-            viewport = Some([free.min.x, free.min.y, free.width().max(1.0), free.height().max(1.0)]);
-            ui_out = Some(out);
-            mark("egui_run", &mut lap);
+        if let Some(p) = self.panels.as_mut() {
+            let (free, out) = p.run(self.size);
+            (viewport, ui_out) = (Some(free), Some(out));
+            laps.mark("egui_run");
         }
-        items.clear();
+        self.items.clear();
         let model_opts = ModelOptions {
-            instances: opts.instances.max(1),
-            spacing: camera.scene_radius * 2.2,
+            instances: self.instances,
+            spacing: self.camera.scene_radius * 2.2,
             ..ModelOptions::default()
         };
-        renderer.push_model(&mut items, &model.scene, instance, &model_opts);
-        mark("palettes", &mut lap);
-        let input = items.input(&camera, viewport, mode);
-        renderer.prepare(&gpu, &input, (w, h));
-        mark("upload", &mut lap);
+        self.renderer.push_model(&mut self.items, &self.model.scene, instance, &model_opts);
+        laps.mark("palettes");
+        let input = self.items.input(&self.camera, viewport, mode);
+        self.renderer.prepare(&self.gpu, &input, self.size);
+        laps.mark("upload");
+        self.draw(ui_out, timed, &mut laps);
+        let ms = start.elapsed().as_secs_f64() * 1000.0;
+        if let Some(s) = laps.stages {
+            s.add("frame", ms);
+        }
+        ms
+    }
+
+    /// Encodes the 3D pass and the panels (timestamped when `timed`), submits, waits for the
+    /// GPU, and adds the GPU pass times to the laps' stages.
+    fn draw(&mut self, ui_out: Option<egui::FullOutput>, timed: bool, laps: &mut Laps) {
+        let gpu = &self.gpu;
         let mut encoder =
             gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("bench frame") });
-        let began = timed && timer.as_mut().is_some_and(GpuTimer::begin);
-        let t = timer.as_ref().filter(|_| began);
-        renderer.render_timed(&mut encoder, &view, t.and_then(|t| t.writes(0)));
-        mark("encode_3d", &mut lap);
+        let began = timed && self.timer.as_mut().is_some_and(GpuTimer::begin);
+        let t = self.timer.as_ref().filter(|_| began);
+        self.renderer.render_timed(&mut encoder, &self.view, t.and_then(|t| t.writes(0)));
+        laps.mark("encode_3d");
         let mut extra = Vec::new();
-        if let (Some(p), Some(out)) = (panels.as_mut(), ui_out) {
-            extra = crate::render::egui_pass::paint(
-                &gpu,
-                &mut p.renderer,
-                &mut encoder,
-                &ui_view,
-                (w, h),
-                &p.ctx,
-                (out.shapes, &out.textures_delta, out.pixels_per_point),
-                t.and_then(|t| t.writes(1)),
-            );
-            for id in &out.textures_delta.free {
-                p.renderer.free_texture(id);
-            }
-            mark("egui_paint", &mut lap);
+        if let (Some(p), Some(out)) = (self.panels.as_mut(), ui_out) {
+            extra = p.paint(gpu, &mut encoder, &self.ui_view, self.size, out, t.and_then(|t| t.writes(1)));
+            laps.mark("egui_paint");
         }
         if let Some(t) = t {
             t.resolve(&mut encoder);
         }
         gpu.queue.submit(extra.into_iter().chain([encoder.finish()]));
-        if began && let Some(t) = timer.as_mut() {
+        if began && let Some(t) = self.timer.as_mut() {
             t.after_submit();
         }
-        mark("submit", &mut lap);
+        laps.mark("submit");
         let _ = gpu.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: None });
-        mark("gpu_wait", &mut lap);
-        if let (Some(t), Some(s)) = (timer.as_mut(), st.as_deref_mut()) {
-            for passes in t.collect(&gpu) {
+        laps.mark("gpu_wait");
+        if let (Some(t), Some(s)) = (self.timer.as_mut(), laps.stages.as_deref_mut()) {
+            for passes in t.collect(gpu) {
                 s.add("gpu_3d", passes[0]);
-                if panels.is_some() {
+                if self.panels.is_some() {
                     s.add("gpu_egui", passes[1]);
                 }
             }
         }
-        let ms = start.elapsed().as_secs_f64() * 1000.0;
-        if let Some(s) = st {
-            s.add("frame", ms);
-        }
-        ms
-    };
+    }
+}
+
+/// Renders `model` (first clip, advancing 1/60 s per frame) with LBS and with DQS, frames
+/// interleaved so both see the same machine state. Each frame: pose, palettes, upload, draw,
+/// and wait for the GPU to finish.
+pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenchReport, String> {
+    let mut bench = SkinBench::new(model, opts)?;
+    let mut instance = Instance::new(&model.scene);
+    let mut stages = Stages::recording();
     for _ in 0..10 {
-        frame(SkinningMode::Lbs, &mut instance, false);
-        frame(SkinningMode::Dqs, &mut instance, false);
+        bench.frame(SkinningMode::Lbs, &mut instance, false, &mut stages);
+        bench.frame(SkinningMode::Dqs, &mut instance, false, &mut stages);
     }
     let (mut lbs, mut dqs) = (Vec::new(), Vec::new());
     for _ in 0..opts.frames.max(1) {
-        lbs.push(frame(SkinningMode::Lbs, &mut instance, true));
-        dqs.push(frame(SkinningMode::Dqs, &mut instance, true));
+        lbs.push(bench.frame(SkinningMode::Lbs, &mut instance, true, &mut stages));
+        dqs.push(bench.frame(SkinningMode::Dqs, &mut instance, true, &mut stages));
     }
     let (lbs_ms, dqs_ms) = (median(&mut lbs), median(&mut dqs));
     let stages = stages.medians().into_iter().map(|(stage, ms)| StageMs { stage, ms }).collect();
-
-    // CPU reference on the first skinned primitive, in the current pose.
     let scene = &model.scene;
-    let (mut cpu_lbs, mut cpu_dqs) = (0.0, 0.0);
-    if let Some(node) = scene.mesh_nodes().find(|&n| scene.nodes[n].skin.is_some()) {
-        let palette = instance.palette_of(scene, node).unwrap_or_default();
-        if let Some(prim) = scene.meshes[scene.nodes[node].mesh.unwrap_or(0)].primitives.first() {
-            (cpu_lbs, cpu_dqs) = crate::skin::bench::cpu_skinning_bench(prim, palette, 9);
-        }
-    }
+    let (cpu_lbs, cpu_dqs) = cpu_reference(scene, &instance);
     let vertices: usize = scene
         .mesh_nodes()
         .map(|n| {
             scene.meshes[scene.nodes[n].mesh.unwrap_or(0)].primitives.iter().map(|p| p.positions.len()).sum::<usize>()
         })
         .sum();
+    let (w, h) = bench.size;
     Ok(SkinBenchReport {
         model: scene.name.clone(),
-        adapter: gpu.adapter_name(),
+        adapter: bench.gpu.adapter_name(),
         instances: opts.instances.max(1),
         vertices_per_frame: vertices * opts.instances.max(1) as usize,
         width: w,
         height: h,
-        msaa: samples,
+        msaa: bench.samples,
         ui: opts.ui,
         frames: opts.frames.max(1),
         lbs_ms_median: lbs_ms,
@@ -275,4 +356,17 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
         cpu_lbs_vertices_per_second: cpu_lbs,
         cpu_dqs_vertices_per_second: cpu_dqs,
     })
+}
+
+/// CPU reference skinning (vertices per second, LBS and DQS) on the first skinned
+/// primitive, in `instance`'s current pose; zeros without one.
+fn cpu_reference(scene: &crate::scene::Scene, instance: &Instance) -> (f64, f64) {
+    let (mut cpu_lbs, mut cpu_dqs) = (0.0, 0.0);
+    if let Some(node) = scene.mesh_nodes().find(|&n| scene.nodes[n].skin.is_some()) {
+        let palette = instance.palette_of(scene, node).unwrap_or_default();
+        if let Some(prim) = scene.meshes[scene.nodes[node].mesh.unwrap_or(0)].primitives.first() {
+            (cpu_lbs, cpu_dqs) = crate::skin::bench::cpu_skinning_bench(prim, palette, 9);
+        }
+    }
+    (cpu_lbs, cpu_dqs)
 }

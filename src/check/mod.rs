@@ -624,42 +624,26 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
     }
     let started = std::time::Instant::now();
     let nodes = skinned_nodes(scene);
-    let rest_local = pose::rest_pose(scene);
-    let mut local = rest_local.clone();
-    let mut posed_globals = Vec::new();
+    let pairs = twist_pairs(scene, &nodes);
+    log::debug!("posed: joint pairs {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
+    let rest = RestAreas::new(scene, &nodes);
+    log::debug!("posed: rest areas {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
+    let worst = sweep_poses(scene, clips, &pairs, &rest);
+    twist_findings(scene, clips, &pairs, &worst.twist, out);
+    stretch_findings(scene, &rest, &worst, out);
+}
 
-    // Candy wrapper: (skin, joint, parent joint, bone axis in bind space) for joint pairs that
-    // share vertices — only there does LBS blend the two.
+/// A joint pair the candy-wrapper check watches: (skin, joint, parent joint, bone axis in
+/// bind space).
+type TwistPair = (usize, usize, usize, Vec3);
+
+/// Candy wrapper: the (joint, nearest joint ancestor) pairs of each skin that share vertices —
+/// only there does LBS blend the two — with the bone axis between them.
+fn twist_pairs(scene: &Scene, nodes: &[(usize, usize, usize)]) -> Vec<TwistPair> {
     let mut pairs = Vec::new();
     for s in 0..scene.skins.len() {
         let skin = &scene.skins[s];
-        let mut shared = HashSet::new();
-        for &(_, m, _) in nodes.iter().filter(|x| x.2 == s) {
-            for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
-                // Neighbouring vertices mostly share their joints: each vertex's set is
-                // compared with the last one's before any pair goes into the set.
-                let mut last = ([0usize; 8], usize::MAX);
-                for v in 0..p.positions.len() {
-                    let mut inf = [0usize; 8];
-                    let mut n = 0;
-                    for (j, _) in influences(p, v) {
-                        inf[n] = j;
-                        n += 1;
-                    }
-                    if n < 2 || (n == last.1 && inf[..n] == last.0[..n]) {
-                        continue;
-                    }
-                    last = (inf, n);
-                    for &a in &inf[..n] {
-                        for &b in &inf[..n] {
-                            if a < b {
-                                shared.insert((a, b));
-                            }
-                        }
-                    }
-                }
-            }
-        }
+        let shared = shared_joint_pairs(scene, nodes, s);
         for (j, &n) in skin.joints.iter().enumerate() {
             // The nearest ancestor that is a joint of this skin.
             let mut up = scene.nodes[n].parent;
@@ -683,46 +667,112 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             }
         }
     }
+    pairs
+}
 
-    log::debug!("posed: joint pairs {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
-    // Stretched triangles: rest areas per (mesh node, primitive).
-    let mut globals = Vec::new();
-    pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
-    let mut palette = Vec::new();
-    let mut buf = Vec::new();
-    let mut rest_areas: Vec<Vec<f32>> = Vec::new();
-    let mut prims = Vec::new();
-    let mut packed = Vec::new();
-    for &(node, m, s) in &nodes {
-        pose::joint_palette(scene, s, node, &globals, &mut palette);
-        for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
-            let pk = posed::Packed::new(p);
-            pk.skin_all(p, &palette, &mut buf);
-            rest_areas.push(posed::areas(&buf, &p.indices));
-            prims.push((node, m, s, pi));
-            packed.push(pk);
+/// The joint pairs `(a, b)`, `a < b`, that influence one vertex together in a mesh drawn
+/// with skin `s`.
+fn shared_joint_pairs(scene: &Scene, nodes: &[(usize, usize, usize)], s: usize) -> HashSet<(usize, usize)> {
+    let mut shared = HashSet::new();
+    for &(_, m, _) in nodes.iter().filter(|x| x.2 == s) {
+        for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
+            // Neighbouring vertices mostly share their joints: each vertex's set is
+            // compared with the last one's before any pair goes into the set.
+            let mut last = ([0usize; 8], usize::MAX);
+            for v in 0..p.positions.len() {
+                let mut inf = [0usize; 8];
+                let mut n = 0;
+                for (j, _) in influences(p, v) {
+                    inf[n] = j;
+                    n += 1;
+                }
+                if n < 2 || (n == last.1 && inf[..n] == last.0[..n]) {
+                    continue;
+                }
+                last = (inf, n);
+                for &a in &inf[..n] {
+                    for &b in &inf[..n] {
+                        if a < b {
+                            shared.insert((a, b));
+                        }
+                    }
+                }
+            }
         }
     }
-    let tiny_area: Vec<f32> = rest_areas
-        .iter()
-        .map(|a| {
-            let mut sorted = a.clone();
-            let mid = sorted.len() / 2;
-            let median = if sorted.is_empty() { 0.0 } else { *sorted.select_nth_unstable_by(mid, f32::total_cmp).1 };
-            (SLIVER_REL * median).max(f32::MIN_POSITIVE)
-        })
-        .collect();
-    // Per primitive: triangles beyond the factor in any clip, and the worst (ratio, clip, time, triangle).
-    let mut stretched: Vec<Vec<bool>> = rest_areas.iter().map(|a| vec![false; a.len()]).collect();
-    // (factor, clip, time, triangle, area ratio)
-    type Stretch = (f32, usize, f32, usize, f32);
-    let mut worst_stretch: Vec<Option<Stretch>> = vec![None; prims.len()];
-    log::debug!("posed: rest areas {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
-    // Per (clip, pair): the largest twist and its time.
-    let mut worst_twist: Vec<Vec<(f32, f32)>> = vec![vec![(0.0, 0.0); pairs.len()]; scene.clips.len()];
+    shared
+}
 
-    // Every pose of every clip, in batches: sample the batch's poses (twists measured on the
-    // way) and build their palettes, then test each primitive at all of them at once.
+/// Stretched triangles: per skinned (mesh node, primitive), the rest pose's triangle areas,
+/// the sliver floor below which a triangle is not judged, and the packed vertices.
+struct RestAreas {
+    /// (mesh node, mesh, skin, primitive).
+    prims: Vec<(usize, usize, usize, usize)>,
+    packed: Vec<posed::Packed>,
+    areas: Vec<Vec<f32>>,
+    /// [`SLIVER_REL`] of the median rest area (at least the smallest positive float).
+    tiny: Vec<f32>,
+}
+
+impl RestAreas {
+    fn new(scene: &Scene, nodes: &[(usize, usize, usize)]) -> Self {
+        let mut globals = Vec::new();
+        pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
+        let mut palette = Vec::new();
+        let mut buf = Vec::new();
+        let mut areas: Vec<Vec<f32>> = Vec::new();
+        let mut prims = Vec::new();
+        let mut packed = Vec::new();
+        for &(node, m, s) in nodes {
+            pose::joint_palette(scene, s, node, &globals, &mut palette);
+            for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
+                let pk = posed::Packed::new(p);
+                pk.skin_all(p, &palette, &mut buf);
+                areas.push(posed::areas(&buf, &p.indices));
+                prims.push((node, m, s, pi));
+                packed.push(pk);
+            }
+        }
+        let tiny = areas
+            .iter()
+            .map(|a| {
+                let mut sorted = a.clone();
+                let mid = sorted.len() / 2;
+                let median =
+                    if sorted.is_empty() { 0.0 } else { *sorted.select_nth_unstable_by(mid, f32::total_cmp).1 };
+                (SLIVER_REL * median).max(f32::MIN_POSITIVE)
+            })
+            .collect();
+        Self { prims, packed, areas, tiny }
+    }
+}
+
+/// (factor, clip, time, triangle, area ratio)
+type Stretch = (f32, usize, f32, usize, f32);
+
+/// What the pose sweep found.
+struct Worst {
+    /// Per (clip, pair): the largest twist and its time.
+    twist: Vec<Vec<(f32, f32)>>,
+    /// Per primitive: the worst stretch in any clip.
+    stretch: Vec<Option<Stretch>>,
+    /// Per primitive and triangle: beyond the factor in any clip.
+    stretched: Vec<Vec<bool>>,
+}
+
+/// Every pose of every clip, in batches: sample the batch's poses (twists measured on the
+/// way) and build their palettes, then test each primitive at all of them at once.
+fn sweep_poses(scene: &Scene, clips: &[usize], pairs: &[TwistPair], rest: &RestAreas) -> Worst {
+    let rest_local = pose::rest_pose(scene);
+    let mut local = rest_local.clone();
+    let mut posed_globals = Vec::new();
+    let mut palette = Vec::new();
+    let prims = &rest.prims;
+    let mut worst = Worst {
+        twist: vec![vec![(0.0, 0.0); pairs.len()]; scene.clips.len()],
+        stretch: vec![None; prims.len()],
+        stretched: rest.areas.iter().map(|a| vec![false; a.len()]).collect(),
+    };
     let poses: Vec<(usize, f32)> =
         clips.iter().flat_map(|&c| sample_times(scene.clips[c].duration).into_iter().map(move |t| (c, t))).collect();
     let limit = AREA_FACTOR * (1.0 + AREA_SLACK);
@@ -740,8 +790,8 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
                 let mp = posed_globals[skin.joints[p]] * skin.inverse_bind[p];
                 let (_, q, _) = (mp.inverse() * mj).to_scale_rotation_translation();
                 let a = twist_angle(q, axis);
-                if a.is_finite() && a > worst_twist[c][k].0 {
-                    worst_twist[c][k] = (a, t);
+                if a.is_finite() && a > worst.twist[c][k].0 {
+                    worst.twist[c][k] = (a, t);
                 }
             }
             for (k, &(node, _, s, _)) in prims.iter().enumerate() {
@@ -752,24 +802,34 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
         for (k, &(_, m, s, pi)) in prims.iter().enumerate() {
             let test = posed::Stretch {
                 p: &scene.meshes[m].primitives[pi],
-                packed: &packed[k],
-                rest: &rest_areas[k],
-                tiny: tiny_area[k],
+                packed: &rest.packed[k],
+                rest: &rest.areas[k],
+                tiny: rest.tiny[k],
                 limit,
             };
             // What `joint_palette` makes per pose.
             let joints = scene.skins[s].joints.len().min(scene.skins[s].inverse_bind.len());
-            let worst = test.batch(&batch_palettes[k], joints, batch.len(), &mut stretched[k]);
-            for (&(c, t), w) in batch.iter().zip(worst) {
+            let found = test.batch(&batch_palettes[k], joints, batch.len(), &mut worst.stretched[k]);
+            for (&(c, t), w) in batch.iter().zip(found) {
                 if let Some((factor, tri, r)) = w
-                    && worst_stretch[k].is_none_or(|w| factor > w.0)
+                    && worst.stretch[k].is_none_or(|w| factor > w.0)
                 {
-                    worst_stretch[k] = Some((factor, c, t, tri, r));
+                    worst.stretch[k] = Some((factor, c, t, tri, r));
                 }
             }
         }
     }
+    worst
+}
 
+/// [`CANDY_WRAPPER_RISK`] for each (clip, pair) that twists past [`TWIST_LIMIT_DEG`].
+fn twist_findings(
+    scene: &Scene,
+    clips: &[usize],
+    pairs: &[TwistPair],
+    worst_twist: &[Vec<(f32, f32)>],
+    out: &mut Vec<Finding>,
+) {
     for &c in clips {
         for (k, &(s, j, p, _)) in pairs.iter().enumerate() {
             let (angle, t) = worst_twist[c][k];
@@ -793,14 +853,20 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             }
         }
     }
-    for (k, &(_, m, _, pi)) in prims.iter().enumerate() {
-        let Some((factor, c, t, tri, ratio)) = worst_stretch[k] else { continue };
+}
+
+/// [`STRETCHED_TRIANGLES`] for each primitive with a triangle beyond [`AREA_FACTOR`], with
+/// the stretched triangles' corners as its vertices.
+fn stretch_findings(scene: &Scene, rest: &RestAreas, worst: &Worst, out: &mut Vec<Finding>) {
+    for (k, &(_, m, _, pi)) in rest.prims.iter().enumerate() {
+        let Some((factor, c, t, tri, ratio)) = worst.stretch[k] else { continue };
         let change = if ratio > 1.0 {
             format!("grows {ratio:.1}×")
         } else {
             format!("shrinks to {:.1}% of its rest area", 100.0 * ratio)
         };
-        let count = stretched[k].iter().filter(|&&b| b).count();
+        let stretched = &worst.stretched[k];
+        let count = stretched.iter().filter(|&&b| b).count();
         let mut f = Finding::new(
             STRETCHED_TRIANGLES,
             Severity::Warning,
@@ -809,7 +875,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
             format!(
                 "{}: {count} of {} triangles grow or shrink by more than {AREA_FACTOR}× in area between the rest pose and a clip (worst: triangle {tri} {change} in clip '{}' at t = {t:.3} s): LBS volume loss or bad weights",
                 mesh_label(scene, m, pi),
-                rest_areas[k].len(),
+                rest.areas[k].len(),
                 scene.clips[c].name
             ),
         );
@@ -817,7 +883,7 @@ fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
         // The corners of the stretched triangles.
         let p = &scene.meshes[m].primitives[pi];
         let mut corner = vec![false; p.positions.len()];
-        for (ix, _) in p.indices.chunks_exact(3).zip(&stretched[k]).filter(|(_, s)| **s) {
+        for (ix, _) in p.indices.chunks_exact(3).zip(stretched).filter(|(_, s)| **s) {
             for &i in ix {
                 if let Some(c) = corner.get_mut(i as usize) {
                     *c = true;

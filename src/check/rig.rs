@@ -75,9 +75,45 @@ pub fn sized_clean(rings: usize, segments: usize) -> Vec<u8> {
 }
 
 fn sized(defect: Option<Defect>, rings: usize, segments: usize) -> Vec<u8> {
-    let ring = |r: usize| r * segments..(r + 1) * segments;
     let (positions, normals, indices) = cylinder(0.25, 2.0, rings, segments);
-    let (mut jw, mut ww) = chain_weights(&positions, &JOINT_Y, 0.3);
+    let (jw, ww, second) = limb_weights(defect, &positions, segments);
+    // Buffer order is the file's layout: attributes, indices, inverse binds, clip.
+    let mut g = GlbWriter::default();
+    let mut attributes = json!({
+        "POSITION": g.vec3(&positions, true, Some(34962)),
+        "NORMAL": g.vec3(&normals, false, Some(34962)),
+        "JOINTS_0": g.joints_u16(&jw),
+        "WEIGHTS_0": g.vec4(&ww, Some(34962)),
+    });
+    if let Some((j1, w1)) = second {
+        attributes["JOINTS_1"] = json!(g.joints_u16(&j1));
+        attributes["WEIGHTS_1"] = json!(g.vec4(&w1, Some(34962)));
+    }
+    let idx = g.indices_u32(&indices);
+    let spares = Spares::of(defect);
+    let ibm = g.mat4(&inverse_binds(defect, spares));
+    let (samplers, channels) = wave_clip(&mut g, defect);
+    let extra = spares.count;
+    let doc = json!({
+        "scene": 0,
+        "scenes": [{ "name": "rig check limb", "nodes": [0, 1] }],
+        "nodes": limb_nodes(spares),
+        "meshes": [{ "name": "limb", "primitives": [{ "attributes": attributes, "indices": idx }] }],
+        "skins": [{ "name": "limb rig", "joints": (1..4 + extra).collect::<Vec<_>>(), "inverseBindMatrices": ibm, "skeleton": 1 }],
+        "animations": [{ "name": "wave", "samplers": samplers, "channels": channels }],
+    });
+    g.finish(doc)
+}
+
+/// The chain's weights (set 0) with the defect's weight changes, and the second set that
+/// [`Defect::TooManyInfluences`] adds.
+fn limb_weights(
+    defect: Option<Defect>,
+    positions: &[Vec3],
+    segments: usize,
+) -> (Vec<[u16; 4]>, Vec<[f32; 4]>, Option<WeightSet>) {
+    let ring = |r: usize| r * segments..(r + 1) * segments;
+    let (mut jw, mut ww) = chain_weights(positions, &JOINT_Y, 0.3);
     let mut second: Option<WeightSet> = None;
     match defect {
         Some(Defect::WeightsNotNormalized) => ring(0).for_each(|v| ww[v].iter_mut().for_each(|w| *w *= 0.5)),
@@ -101,46 +137,56 @@ fn sized(defect: Option<Defect>, rings: usize, segments: usize) -> Vec<u8> {
         }
         _ => {}
     }
-    let mut g = GlbWriter::default();
-    let mut attributes = json!({
-        "POSITION": g.vec3(&positions, true, Some(34962)),
-        "NORMAL": g.vec3(&normals, false, Some(34962)),
-        "JOINTS_0": g.joints_u16(&jw),
-        "WEIGHTS_0": g.vec4(&ww, Some(34962)),
-    });
-    if let Some((j1, w1)) = second {
-        attributes["JOINTS_1"] = json!(g.joints_u16(&j1));
-        attributes["WEIGHTS_1"] = json!(g.vec4(&w1, Some(34962)));
-    }
-    let idx = g.indices_u32(&indices);
+    (jw, ww, second)
+}
 
-    // Nodes: 0 mesh, 1 root, 2 mid, 3 tip, then any extra joints under tip.
-    // Extra joints: helpers on root (TooManyInfluences), else leaves 0.5 above tip, each
-    // turned about +Y; their inverse bind matrices match their rest pose.
-    let (extra, under_root) = match defect {
-        Some(Defect::UnusedJoint) => (1, false),
-        Some(Defect::JointCap) => (297, false),
-        Some(Defect::TooManyInfluences) => (3, true),
-        _ => (0, false),
-    };
-    let spare = |e: usize| -> (Vec3, Quat) {
-        if under_root {
+/// Joints beyond root, mid and tip (nodes 4.., skin joints 3..): helpers on root
+/// ([`Defect::TooManyInfluences`]), else leaves 0.5 above tip, each turned about +Y.
+#[derive(Clone, Copy)]
+struct Spares {
+    count: usize,
+    under_root: bool,
+}
+
+impl Spares {
+    fn of(defect: Option<Defect>) -> Self {
+        let (count, under_root) = match defect {
+            Some(Defect::UnusedJoint) => (1, false),
+            Some(Defect::JointCap) => (297, false),
+            Some(Defect::TooManyInfluences) => (3, true),
+            _ => (0, false),
+        };
+        Self { count, under_root }
+    }
+
+    /// Spare `e`'s local translation and rotation.
+    fn local(self, e: usize) -> (Vec3, Quat) {
+        if self.under_root {
             (Vec3::ZERO, Quat::IDENTITY)
         } else {
-            (Vec3::new(0.0, 0.5, 0.0), Quat::from_rotation_y(2.0 * PI * e as f32 / extra as f32))
+            (Vec3::new(0.0, 0.5, 0.0), Quat::from_rotation_y(2.0 * PI * e as f32 / self.count as f32))
         }
-    };
+    }
+}
+
+/// Inverse bind matrices: root, mid, tip at their rest heights (tip's moved for
+/// [`Defect::BindPoseMismatch`]), then the spares at their rest pose.
+fn inverse_binds(defect: Option<Defect>, spares: Spares) -> Vec<Mat4> {
     let mut ibm: Vec<Mat4> = JOINT_Y.iter().map(|&y| Mat4::from_translation(Vec3::new(0.0, -y, 0.0))).collect();
     if defect == Some(Defect::BindPoseMismatch) {
         ibm[2] = Mat4::from_translation(Vec3::new(0.5, 0.0, 0.0)) * ibm[2];
     }
-    let base = if under_root { Mat4::IDENTITY } else { Mat4::from_translation(Vec3::new(0.0, JOINT_Y[2], 0.0)) };
-    ibm.extend((0..extra).map(|e| {
-        let (t, r) = spare(e);
+    let base = if spares.under_root { Mat4::IDENTITY } else { Mat4::from_translation(Vec3::new(0.0, JOINT_Y[2], 0.0)) };
+    ibm.extend((0..spares.count).map(|e| {
+        let (t, r) = spares.local(e);
         (base * Mat4::from_rotation_translation(r, t)).inverse()
     }));
-    let ibm = g.mat4(&ibm);
+    ibm
+}
 
+/// Clip `wave`'s samplers and channels (written into `g`): mid and tip bend about +Z, or the
+/// defect's keys instead.
+fn wave_clip(g: &mut GlbWriter, defect: Option<Defect>) -> (Vec<serde_json::Value>, Vec<serde_json::Value>) {
     let times: Vec<f32> = (0..9).map(|k| k as f32 * 0.25).collect();
     let t_acc = g.times(&times);
     let bend = |k: usize| Quat::from_rotation_z(45f32.to_radians() * k as f32 / 8.0);
@@ -170,32 +216,29 @@ fn sized(defect: Option<Defect>, rings: usize, segments: usize) -> Vec<u8> {
         samplers.push(json!({ "input": t_acc, "output": s_acc, "interpolation": "LINEAR" }));
         channels.push(json!({ "sampler": 2, "target": { "node": 3, "path": "scale" } }));
     }
+    (samplers, channels)
+}
 
+/// Nodes: 0 mesh, 1 root, 2 mid, 3 tip, then the spares (under root or tip).
+fn limb_nodes(spares: Spares) -> Vec<serde_json::Value> {
     let mut nodes = vec![
         json!({ "name": "limb", "mesh": 0, "skin": 0 }),
         json!({ "name": "root", "children": [2] }),
         json!({ "name": "mid", "translation": [0.0, JOINT_Y[1], 0.0], "children": [3] }),
         json!({ "name": "tip", "translation": [0.0, JOINT_Y[2] - JOINT_Y[1], 0.0] }),
     ];
+    let extra = spares.count;
     if extra > 0 {
-        let spares: Vec<usize> = (4..4 + extra).collect();
-        if under_root {
-            nodes[1]["children"] = json!([2].into_iter().chain(spares).collect::<Vec<_>>());
+        let ids: Vec<usize> = (4..4 + extra).collect();
+        if spares.under_root {
+            nodes[1]["children"] = json!([2].into_iter().chain(ids).collect::<Vec<_>>());
         } else {
-            nodes[3]["children"] = json!(spares);
+            nodes[3]["children"] = json!(ids);
         }
         for e in 0..extra {
-            let (t, r) = spare(e);
+            let (t, r) = spares.local(e);
             nodes.push(json!({ "name": format!("spare{e}"), "translation": t.to_array(), "rotation": r.to_array() }));
         }
     }
-    let doc = json!({
-        "scene": 0,
-        "scenes": [{ "name": "rig check limb", "nodes": [0, 1] }],
-        "nodes": nodes,
-        "meshes": [{ "name": "limb", "primitives": [{ "attributes": attributes, "indices": idx }] }],
-        "skins": [{ "name": "limb rig", "joints": (1..4 + extra).collect::<Vec<_>>(), "inverseBindMatrices": ibm, "skeleton": 1 }],
-        "animations": [{ "name": "wave", "samplers": samplers, "channels": channels }],
-    });
-    g.finish(doc)
+    nodes
 }

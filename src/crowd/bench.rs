@@ -184,14 +184,7 @@ fn rel_error(crowd: &Crowd, model: &Model) -> f32 {
 pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, String> {
     let model = Model::load(&opts.model).map_err(|e| format!("{}: {e}", opts.model.display()))?;
     let names: Vec<String> = model.scene.clips.iter().map(|c| c.name.clone()).collect();
-    let clip = match &opts.clip {
-        None if names.is_empty() => return Err(format!("{}: no animation clips", opts.model.display())),
-        None => 0,
-        Some(name) => names
-            .iter()
-            .position(|c| c == name)
-            .ok_or_else(|| format!("no clip named '{name}' (clips: {})", names.join(", ")))?,
-    };
+    let clip = pick_clip(opts, &names)?;
     if opts.instances == 0 || opts.frames == 0 {
         return Err("instances and frames must be at least 1".into());
     }
@@ -212,6 +205,78 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
     };
     crate::anim::bench::check_rel_error(max_rel_error)?;
 
+    let drawn = time_drawing(&model, &mut crowd, clip, opts, gap, threads)?;
+    let scene = &model.scene;
+    let mesh = &scene.meshes[scene.nodes[crowd.mesh_node].mesh.unwrap_or(0)];
+    Ok(CrowdBenchReport {
+        model: opts.model.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default(),
+        clip: names[clip].clone(),
+        adapter: drawn.adapter,
+        instances: opts.instances,
+        threads,
+        threads_used: crowd.threads_used(threads),
+        joints: crowd.sampler.joint_count(),
+        primitives: mesh.primitives.iter().filter(|p| !p.indices.is_empty()).count(),
+        vertices_per_instance: mesh.primitives.iter().map(|p| p.positions.len()).sum(),
+        frames: opts.frames,
+        render_frames: opts.render_frames.max(1),
+        width: drawn.size.0,
+        height: drawn.size.1,
+        cpu_ms_median: cpu.median,
+        cpu,
+        blend_clip: blend.map(|_| names[into].clone()),
+        blend_cpu_ms_median: blend.map(|s| s.median),
+        blend_cpu: blend,
+        frame_ms_median: drawn.frame.median,
+        frame: drawn.frame,
+        draw_ms_median: drawn.instanced.median,
+        separate_draw_ms_median: drawn.separate.median,
+        separate_draw: drawn.separate,
+        separate_over_instanced: drawn.separate.median / drawn.instanced.median.max(1e-9),
+        submit_ms_median: drawn.submit.median,
+        separate_submit_ms_median: drawn.separate_submit.median,
+        draw_calls: drawn.calls,
+        separate_draw_calls: drawn.separate_calls,
+        max_rel_error,
+    })
+}
+
+/// The clip `opts` names (the first when it names none).
+fn pick_clip(opts: &CrowdBenchOptions, names: &[String]) -> Result<usize, String> {
+    match &opts.clip {
+        None if names.is_empty() => Err(format!("{}: no animation clips", opts.model.display())),
+        None => Ok(0),
+        Some(name) => names
+            .iter()
+            .position(|c| c == name)
+            .ok_or_else(|| format!("no clip named '{name}' (clips: {})", names.join(", "))),
+    }
+}
+
+/// What [`time_drawing`] measured, each way of drawing.
+struct Drawn {
+    adapter: String,
+    size: (u32, u32),
+    /// Whole frames, instanced.
+    frame: Spread,
+    instanced: Spread,
+    separate: Spread,
+    submit: Spread,
+    separate_submit: Spread,
+    calls: u32,
+    separate_calls: u32,
+}
+
+/// Renders the crowd's frames headless, each drawn instanced and then one draw per
+/// instance; the first three frames grow buffers and are not timed.
+fn time_drawing(
+    model: &Model,
+    crowd: &mut Crowd,
+    clip: usize,
+    opts: &CrowdBenchOptions,
+    gap: f32,
+    threads: usize,
+) -> Result<Drawn, String> {
     // Rendering: the crowd's mesh node in the clip's pose at 0 (its global matrix).
     let gpu = Gpu::headless().map_err(|e| e.to_string())?;
     let mut renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
@@ -223,17 +288,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
     let bounds = grid_bounds(&model.bounds, opts.instances, gap);
     let camera = Camera::framing(&bounds, w as f32 / h as f32, 30.0, 25.0);
     let (mut items, mut separate) = (FrameItems::default(), FrameItems::default());
-    // (ms until submitted, ms until the GPU is done, draw calls).
-    let draw = |renderer: &mut Renderer, frame: &FrameItems| -> (f64, f64, u32) {
-        let t0 = Instant::now();
-        renderer.prepare(&gpu, &frame.input(&camera, None, SkinningMode::Lbs), (w, h));
-        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("crowd") });
-        renderer.render(&mut encoder, &view);
-        gpu.queue.submit([encoder.finish()]);
-        let submitted = t0.elapsed().as_secs_f64() * 1e3;
-        let _ = gpu.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: None });
-        (submitted, t0.elapsed().as_secs_f64() * 1e3, renderer.draw_calls())
-    };
+    let target = Target { gpu: &gpu, view: &view, camera: &camera, size: (w, h) };
     let transform = instance.globals[crowd.mesh_node];
     let (mut frame_ms, mut inst_ms, mut sep_ms) = (Vec::new(), Vec::new(), Vec::new());
     let (mut inst_cpu, mut sep_cpu) = (Vec::new(), Vec::new());
@@ -246,7 +301,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
         items.clear();
         crowd.push(&renderer, &mut items, &model.scene, transform, None);
         let build_ms = t1.elapsed().as_secs_f64() * 1e3;
-        let (enc, ms, c) = draw(&mut renderer, &items);
+        let (enc, ms, c) = target.draw(&mut renderer, &items);
         // The old way: the same palettes, one plain item per instance and primitive.
         let t2 = Instant::now();
         separate.clear();
@@ -255,7 +310,7 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
             item.expand_instances(&items.instance_models, &mut separate.items);
         }
         let sep_build_ms = t2.elapsed().as_secs_f64() * 1e3;
-        let (senc, sms, sc) = draw(&mut renderer, &separate);
+        let (senc, sms, sc) = target.draw(&mut renderer, &separate);
         (calls, sep_calls) = (c, sc);
         if f >= 3 {
             // The first frames grow buffers and compile nothing worth timing.
@@ -266,40 +321,39 @@ pub fn run_crowd_bench(opts: &CrowdBenchOptions) -> Result<CrowdBenchReport, Str
             sep_cpu.push(sep_build_ms + senc);
         }
     }
-    let (frame, instanced, separate_draw) =
-        (Spread::of(&mut frame_ms), Spread::of(&mut inst_ms), Spread::of(&mut sep_ms));
-    let (submit, separate_submit) = (Spread::of(&mut inst_cpu), Spread::of(&mut sep_cpu));
-    let scene = &model.scene;
-    let mesh = &scene.meshes[scene.nodes[crowd.mesh_node].mesh.unwrap_or(0)];
-    Ok(CrowdBenchReport {
-        model: opts.model.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default(),
-        clip: names[clip].clone(),
+    Ok(Drawn {
         adapter: gpu.adapter_name(),
-        instances: opts.instances,
-        threads,
-        threads_used: crowd.threads_used(threads),
-        joints: crowd.sampler.joint_count(),
-        primitives: mesh.primitives.iter().filter(|p| !p.indices.is_empty()).count(),
-        vertices_per_instance: mesh.primitives.iter().map(|p| p.positions.len()).sum(),
-        frames: opts.frames,
-        render_frames: opts.render_frames.max(1),
-        width: w,
-        height: h,
-        cpu_ms_median: cpu.median,
-        cpu,
-        blend_clip: blend.map(|_| names[into].clone()),
-        blend_cpu_ms_median: blend.map(|s| s.median),
-        blend_cpu: blend,
-        frame_ms_median: frame.median,
-        frame,
-        draw_ms_median: instanced.median,
-        separate_draw_ms_median: separate_draw.median,
-        separate_draw,
-        separate_over_instanced: separate_draw.median / instanced.median.max(1e-9),
-        submit_ms_median: submit.median,
-        separate_submit_ms_median: separate_submit.median,
-        draw_calls: calls,
-        separate_draw_calls: sep_calls,
-        max_rel_error,
+        size: (w, h),
+        frame: Spread::of(&mut frame_ms),
+        instanced: Spread::of(&mut inst_ms),
+        separate: Spread::of(&mut sep_ms),
+        submit: Spread::of(&mut inst_cpu),
+        separate_submit: Spread::of(&mut sep_cpu),
+        calls,
+        separate_calls: sep_calls,
     })
+}
+
+/// Where the bench draws: the adapter, the offscreen target, the camera.
+struct Target<'a> {
+    gpu: &'a Gpu,
+    view: &'a wgpu::TextureView,
+    camera: &'a Camera,
+    size: (u32, u32),
+}
+
+impl Target<'_> {
+    /// Uploads and draws `frame` (LBS), waits for the GPU: (ms until submitted, ms until
+    /// the GPU is done, draw calls).
+    fn draw(&self, renderer: &mut Renderer, frame: &FrameItems) -> (f64, f64, u32) {
+        let gpu = self.gpu;
+        let t0 = Instant::now();
+        renderer.prepare(gpu, &frame.input(self.camera, None, SkinningMode::Lbs), self.size);
+        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("crowd") });
+        renderer.render(&mut encoder, self.view);
+        gpu.queue.submit([encoder.finish()]);
+        let submitted = t0.elapsed().as_secs_f64() * 1e3;
+        let _ = gpu.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: None });
+        (submitted, t0.elapsed().as_secs_f64() * 1e3, renderer.draw_calls())
+    }
 }

@@ -105,7 +105,61 @@ fn run_morphed(
 ) -> (Vec<Vec3>, Vec<Vec3>) {
     let device = &gpu.device;
     let n = prim.positions.len();
-    let verts: Vec<CheckVertex> = (0..n)
+    let verts = check_vertices(prim);
+    let morph = MorphInputs::new(prim, weights, mode.map);
+    let init = |label, contents: &[u8], usage| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
+    };
+    let params = init(
+        "check params",
+        bytemuck::cast_slice(&[
+            n as u32,
+            0,
+            mode.mode,
+            mode.blend.to_bits(),
+            0,
+            n as u32,
+            morph.targets as u32,
+            0,
+            mode.map as u32,
+            morph.map_base,
+            0,
+            0,
+        ]),
+        wgpu::BufferUsages::UNIFORM,
+    );
+    let md = init("check morph deltas", bytemuck::cast_slice(&morph.deltas), wgpu::BufferUsages::STORAGE);
+    let mw = init("check morph weights", bytemuck::cast_slice(&morph.weights), wgpu::BufferUsages::STORAGE);
+    let pal = init("check palette", bytemuck::cast_slice(mats), wgpu::BufferUsages::STORAGE);
+    let dqb = init("check dual quaternions", bytemuck::cast_slice(dq), wgpu::BufferUsages::STORAGE);
+    let vin = init("check vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
+    let out_size = (n.max(1) * 32) as u64;
+    let out = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("check results"),
+        size: out_size,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let (layout, pipeline) = check_pipeline(device);
+    let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("skin check group"),
+        layout: &layout,
+        entries: &[
+            wgpu::BindGroupEntry { binding: 0, resource: params.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 1, resource: pal.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 2, resource: dqb.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 3, resource: vin.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 4, resource: out.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 5, resource: md.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 6, resource: mw.as_entire_binding() },
+        ],
+    });
+    dispatch_and_read(gpu, &pipeline, &group, &out, n)
+}
+
+/// `prim`'s vertices as the compute shader reads them (zero influences when rigid).
+fn check_vertices(prim: &Primitive) -> Vec<CheckVertex> {
+    (0..prim.positions.len())
         .map(|v| {
             let (j, w) = if prim.is_skinned() { (prim.joints[v], prim.weights[v]) } else { ([0; 8], [0.0; 8]) };
             let j = j.map(u32::from);
@@ -118,60 +172,41 @@ fn run_morphed(
                 weights1: [w[4], w[5], w[6], w[7]],
             }
         })
-        .collect();
-    let (t_bits, use_map, mode) = (mode.blend.to_bits(), mode.map, mode.mode);
-    let init = |label, contents: &[u8], usage| {
-        device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
-    };
-    // The deltas laid out as the renderer lays them out (mesh::morph_deltas), from entry 0.
-    let targets = if weights.is_empty() { 0 } else { prim.targets.len() };
-    let mut deltas = vec![[0.0f32; 4]];
-    if targets > 0 {
-        deltas = super::mesh::morph_deltas(prim);
+        .collect()
+}
+
+/// The morph deltas and weights bound for the check, laid out as the renderer lays them out
+/// (`mesh::morph_deltas` from entry 0, the blend map appended after them).
+struct MorphInputs {
+    /// Targets applied (none when no weights are given).
+    targets: usize,
+    deltas: Vec<[f32; 4]>,
+    /// One per target (at least one entry).
+    weights: Vec<f32>,
+    /// Where the blend map starts in `deltas`.
+    map_base: u32,
+}
+
+impl MorphInputs {
+    fn new(prim: &Primitive, weights: &[f32], use_map: bool) -> Self {
+        let targets = if weights.is_empty() { 0 } else { prim.targets.len() };
+        let mut deltas = vec![[0.0f32; 4]];
+        if targets > 0 {
+            deltas = super::mesh::morph_deltas(prim);
+        }
+        let mut w = weights.to_vec();
+        w.resize(targets.max(1), 0.0);
+        let map_base = deltas.len() as u32;
+        if use_map {
+            deltas.extend(super::mesh::blend_map_entries(prim));
+        }
+        Self { targets, deltas, weights: w, map_base }
     }
-    let mut w = weights.to_vec();
-    w.resize(targets.max(1), 0.0);
-    // The blend map after the deltas, as the renderer appends it.
-    let map_base = deltas.len() as u32;
-    if use_map {
-        deltas.extend(super::mesh::blend_map_entries(prim));
-    }
-    let params = init(
-        "check params",
-        bytemuck::cast_slice(&[
-            n as u32,
-            0,
-            mode,
-            t_bits,
-            0,
-            n as u32,
-            targets as u32,
-            0,
-            use_map as u32,
-            map_base,
-            0,
-            0,
-        ]),
-        wgpu::BufferUsages::UNIFORM,
-    );
-    let md = init("check morph deltas", bytemuck::cast_slice(&deltas), wgpu::BufferUsages::STORAGE);
-    let mw = init("check morph weights", bytemuck::cast_slice(&w), wgpu::BufferUsages::STORAGE);
-    let pal = init("check palette", bytemuck::cast_slice(mats), wgpu::BufferUsages::STORAGE);
-    let dqb = init("check dual quaternions", bytemuck::cast_slice(dq), wgpu::BufferUsages::STORAGE);
-    let vin = init("check vertices", bytemuck::cast_slice(&verts), wgpu::BufferUsages::STORAGE);
-    let out_size = (n.max(1) * 32) as u64;
-    let out = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("check results"),
-        size: out_size,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    });
-    let read = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("check readback"),
-        size: out_size,
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
+}
+
+/// The check's bind group layout (params, palette, dual quaternions, vertices, results,
+/// morph deltas, morph weights) and its compute pipeline over skin_check.wgsl.
+fn check_pipeline(device: &wgpu::Device) -> (wgpu::BindGroupLayout, wgpu::ComputePipeline) {
     let cs = wgpu::ShaderStages::COMPUTE;
     let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("skin check layout"),
@@ -212,28 +247,34 @@ fn run_morphed(
         compilation_options: Default::default(),
         cache: None,
     });
-    let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("skin check group"),
-        layout: &layout,
-        entries: &[
-            wgpu::BindGroupEntry { binding: 0, resource: params.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 1, resource: pal.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 2, resource: dqb.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 3, resource: vin.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 4, resource: out.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 5, resource: md.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 6, resource: mw.as_entire_binding() },
-        ],
+    (layout, pipeline)
+}
+
+/// Runs the check over `n` vertices, copies `out` back and splits it into positions and
+/// normals (two `vec4`s per vertex).
+fn dispatch_and_read(
+    gpu: &Gpu,
+    pipeline: &wgpu::ComputePipeline,
+    group: &wgpu::BindGroup,
+    out: &wgpu::Buffer,
+    n: usize,
+) -> (Vec<Vec3>, Vec<Vec3>) {
+    let out_size = out.size();
+    let read = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("check readback"),
+        size: out_size,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
     });
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("skin check") });
+    let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("skin check") });
     {
         let mut pass = encoder
             .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("skin check"), timestamp_writes: None });
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &group, &[]);
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, group, &[]);
         pass.dispatch_workgroups((n as u32).div_ceil(64).max(1), 1, 1);
     }
-    encoder.copy_buffer_to_buffer(&out, 0, &read, 0, out_size);
+    encoder.copy_buffer_to_buffer(out, 0, &read, 0, out_size);
     gpu.queue.submit([encoder.finish()]);
     let slice = read.slice(..);
     slice.map_async(wgpu::MapMode::Read, |r| r.expect("map skin check results"));

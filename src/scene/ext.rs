@@ -171,8 +171,8 @@ pub fn meshopt_views(root: &Value) -> Result<Vec<MeshoptView>, String> {
 /// buffer) into `count × stride` bytes, then applies its filter.
 pub fn decode_meshopt(v: &MeshoptView, src: &[u8]) -> Result<Vec<u8>, String> {
     let here = format!("/bufferViews/{}/extensions/EXT_meshopt_compression", v.view);
-    // A small compressed file can claim any count: the importer's per-file cap bounds it.
-    let cap = super::gltf_import::MAX_DECODED_BYTES;
+    // A small compressed file can claim any count: the per-file cap bounds it.
+    let cap = super::limits::MAX_DECODED_BYTES;
     let len = v
         .decoded_len()
         .filter(|&n| n as u64 <= cap)

@@ -7,6 +7,7 @@
 pub mod clip;
 pub mod ext;
 pub mod gltf_import;
+pub mod limits;
 
 use glam::{Mat4, Quat, Vec3};
 

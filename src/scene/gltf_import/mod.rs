@@ -25,7 +25,10 @@ use gltf::accessor::{DataType, Dimensions};
 use rayon::prelude::*;
 
 use super::clip::{Clip, Interpolation, Keys, Property, Track};
-use super::{Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, ext};
+pub use super::limits::MAX_DECODED_BYTES;
+use super::{
+    DQS_BLEND_ATTRIBUTE, Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, ext,
+};
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
 
@@ -54,10 +57,6 @@ fn invalid<T>(msg: impl Into<String>) -> Result<T> {
 const MAX_VIEWLESS_COMPONENTS: usize = 1 << 24;
 /// Largest decoded texture side; bigger images are skipped with a warning.
 const MAX_TEXTURE_SIDE: u32 = 8192;
-/// Most bytes one file may decode into (accessor components counted as 4 bytes each, images
-/// as RGBA8), summed over every use: many large accessors, or one accessor used by many
-/// primitives, must not exhaust memory even when each read is in bounds.
-pub const MAX_DECODED_BYTES: u64 = 1 << 30;
 /// Largest model file read (`.gltf` or `.glb`); its buffers and images are counted apart.
 const MAX_MODEL_FILE_BYTES: u64 = 2 << 30;
 
@@ -904,184 +903,164 @@ impl<'a> Importer<'a> {
         mi: usize,
         skin: Option<(usize, usize)>,
     ) -> Result<Option<Primitive>> {
-        use gltf::Semantic;
-        let pi = p.index();
-        let here = format!("mesh {mi} primitive {pi}");
+        let here = format!("mesh {mi} primitive {}", p.index());
         if p.mode() != gltf::mesh::Mode::Triangles {
             self.warnings
                 .push(format!("{here}: mode {:?} is not supported (only TRIANGLES); primitive skipped", p.mode()));
             return Ok(None);
         }
-        let Some(pos_acc) = p.get(&Semantic::Positions) else {
+        let Some(pos_acc) = p.get(&gltf::Semantic::Positions) else {
             self.warnings.push(format!("{here}: has no POSITION; primitive skipped"));
             return Ok(None);
         };
-        let attr = |acc: &gltf::Accessor, name: &str| format!("accessor {} ({name} of {here})", acc.index());
-        let what = attr(&pos_acc, "POSITION");
+        let what = attr_name(&pos_acc, "POSITION", &here);
         let positions: Vec<Vec3> = self.read_attribute::<3>(&pos_acc, &what)?.into_iter().map(Vec3::from).collect();
         if let Some(k) = self.clock.time(Stage::Validate, || first_non_finite(&positions)) {
             return invalid(format!("{what}: vertex {k} is not finite"));
         }
-        let n = positions.len();
-        let same_count = |acc: &gltf::Accessor, what: &str| -> Result<()> {
-            if acc.count() != n {
-                return invalid(format!("{what}: has {} elements but POSITION has {n}", acc.count()));
-            }
-            Ok(())
-        };
-
-        let indices: Vec<u32> = match p.indices() {
-            Some(acc) => {
-                let what = format!("accessor {} (indices of {here})", acc.index());
-                let idx: Vec<[u32; 1]> = self.read_uints(&acc, &what)?;
-                let mut idx: Vec<u32> = idx.into_iter().map(|[i]| i).collect();
-                // One branch-free pass for the maximum; the position only when it is too big.
-                let too_big = self.clock.time(Stage::Validate, || {
-                    let max =
-                        idx.par_chunks(PAR_MIN).map(|c| c.iter().copied().fold(0u32, u32::max)).max().unwrap_or(0);
-                    if idx.is_empty() || (max as usize) < n { None } else { idx.iter().position(|&i| i as usize >= n) }
-                });
-                if let Some(k) = too_big {
-                    return invalid(format!(
-                        "{what}: index {} at position {k} is out of range for {n} vertices",
-                        idx[k]
-                    ));
-                }
-                if !idx.len().is_multiple_of(3) {
-                    self.warnings.push(format!(
-                        "{what}: {} indices is not a multiple of 3; the last {} ignored",
-                        idx.len(),
-                        idx.len() % 3
-                    ));
-                    idx.truncate(idx.len() / 3 * 3);
-                }
-                idx
-            }
-            None => {
-                if !n.is_multiple_of(3) {
-                    self.warnings.push(format!(
-                        "{here}: {n} vertices without indices is not a multiple of 3; the last {} ignored",
-                        n % 3
-                    ));
-                }
-                (0..(n / 3 * 3) as u32).collect()
-            }
-        };
-
-        let normals = match p.get(&Semantic::Normals) {
-            Some(acc) => {
-                let what = attr(&acc, "NORMAL");
-                same_count(&acc, &what)?;
-                let v: Vec<Vec3> = self.read_floats::<3>(&acc, &what)?.into_iter().map(Vec3::from).collect();
-                if let Some(k) = self.clock.time(Stage::Validate, || first_non_finite(&v)) {
-                    return invalid(format!("{what}: normal {k} is not finite"));
-                }
-                // Quantized normals (KHR_mesh_quantization) are only as unit as their bits allow:
-                // half a step of 1/127 per component for bytes.
-                let tolerance = if acc.data_type() == DataType::I8 { 0.01 } else { 1e-3 };
-                let (v, off) = self.clock.time(Stage::Normals, || normalize_normals(v, tolerance));
-                if let Some((k, len)) = off {
-                    self.warnings
-                        .push(format!("{what}: normal {k} has length {len:.4} (normals must be unit); normalized"));
-                }
-                v
-            }
-            // Filled in below: the spec asks for flat normals, which need a vertex per corner.
-            None => Vec::new(),
-        };
+        let at = PrimSite { here: &here, n: positions.len() };
+        let indices = self.prim_indices(p, at)?;
+        let normals = self.prim_normals(p, at)?;
+        // No normals: the spec asks for flat ones, which need a vertex per corner (below).
         let flat = normals.is_empty();
+        let uvs = self.prim_uvs(p, at)?;
+        let dqs_blend = self.prim_dqs_blend(p, at)?;
+        let (joints, weights, weight_sums) = self.prim_influences(p, at, skin)?;
+        let targets = self.prim_targets(p, at, flat)?;
+        let material = p.material().index();
+        let mut prim = Primitive {
+            positions,
+            normals,
+            uvs,
+            joints,
+            weights,
+            weight_sums,
+            flat_source: Vec::new(),
+            indices,
+            material,
+            targets,
+            dqs_blend,
+        };
+        if flat {
+            self.clock.time(Stage::Normals, || flat_shade(&mut prim));
+        }
+        Ok(Some(prim))
+    }
 
-        let uvs = match p.get(&Semantic::TexCoords(0)) {
+    /// The triangle list: the index accessor checked against the vertex count, or 0..n.
+    fn prim_indices(&mut self, p: &gltf::mesh::Primitive, at: PrimSite) -> Result<Vec<u32>> {
+        let (here, n) = (at.here, at.n);
+        let Some(acc) = p.indices() else {
+            if !n.is_multiple_of(3) {
+                self.warnings.push(format!(
+                    "{here}: {n} vertices without indices is not a multiple of 3; the last {} ignored",
+                    n % 3
+                ));
+            }
+            return Ok((0..(n / 3 * 3) as u32).collect());
+        };
+        let what = format!("accessor {} (indices of {here})", acc.index());
+        let idx: Vec<[u32; 1]> = self.read_uints(&acc, &what)?;
+        let mut idx: Vec<u32> = idx.into_iter().map(|[i]| i).collect();
+        // One branch-free pass for the maximum; the position only when it is too big.
+        let too_big = self.clock.time(Stage::Validate, || {
+            let max = idx.par_chunks(PAR_MIN).map(|c| c.iter().copied().fold(0u32, u32::max)).max().unwrap_or(0);
+            if idx.is_empty() || (max as usize) < n { None } else { idx.iter().position(|&i| i as usize >= n) }
+        });
+        if let Some(k) = too_big {
+            return invalid(format!("{what}: index {} at position {k} is out of range for {n} vertices", idx[k]));
+        }
+        if !idx.len().is_multiple_of(3) {
+            self.warnings.push(format!(
+                "{what}: {} indices is not a multiple of 3; the last {} ignored",
+                idx.len(),
+                idx.len() % 3
+            ));
+            idx.truncate(idx.len() / 3 * 3);
+        }
+        Ok(idx)
+    }
+
+    /// NORMAL, checked finite and made unit (with a warning); empty when absent.
+    fn prim_normals(&mut self, p: &gltf::mesh::Primitive, at: PrimSite) -> Result<Vec<Vec3>> {
+        let Some(acc) = p.get(&gltf::Semantic::Normals) else { return Ok(Vec::new()) };
+        let what = at.attr(&acc, "NORMAL");
+        at.same_count(&acc, &what)?;
+        let v: Vec<Vec3> = self.read_floats::<3>(&acc, &what)?.into_iter().map(Vec3::from).collect();
+        if let Some(k) = self.clock.time(Stage::Validate, || first_non_finite(&v)) {
+            return invalid(format!("{what}: normal {k} is not finite"));
+        }
+        // Quantized normals (KHR_mesh_quantization) are only as unit as their bits allow:
+        // half a step of 1/127 per component for bytes.
+        let tolerance = if acc.data_type() == DataType::I8 { 0.01 } else { 1e-3 };
+        let (v, off) = self.clock.time(Stage::Normals, || normalize_normals(v, tolerance));
+        if let Some((k, len)) = off {
+            self.warnings.push(format!("{what}: normal {k} has length {len:.4} (normals must be unit); normalized"));
+        }
+        Ok(v)
+    }
+
+    /// TEXCOORD_0 (non-finite pairs read as 0), with the material's KHR_texture_transform
+    /// baked in; zeros when absent.
+    fn prim_uvs(&mut self, p: &gltf::mesh::Primitive, at: PrimSite) -> Result<Vec<[f32; 2]>> {
+        let uvs = match p.get(&gltf::Semantic::TexCoords(0)) {
             Some(acc) => {
-                let what = attr(&acc, "TEXCOORD_0");
-                same_count(&acc, &what)?;
+                let what = at.attr(&acc, "TEXCOORD_0");
+                at.same_count(&acc, &what)?;
                 let v: Vec<[f32; 2]> = self.read_attribute(&acc, &what)?;
                 v.into_iter().map(|[u, v]| if u.is_finite() && v.is_finite() { [u, v] } else { [0.0, 0.0] }).collect()
             }
-            None => vec![[0.0, 0.0]; n],
+            None => vec![[0.0, 0.0]; at.n],
         };
         // KHR_texture_transform (gltfpack's quantized UVs): baked into the coordinates.
         let transform = p.material().index().and_then(|m| self.uv_transforms.get(m).copied().flatten());
-        let uvs = match transform {
+        Ok(match transform {
             Some(t) if t.tex_coord.unwrap_or(0) == 0 => uvs.into_iter().map(|uv| t.apply(uv)).collect(),
             _ => uvs,
-        };
+        })
+    }
 
-        // The per-vertex DQS share (custom attribute; gltf names it without its underscore).
-        let dqs_blend = match p.get(&Semantic::Extras(crate::scene::DQS_BLEND_ATTRIBUTE[1..].into())) {
-            Some(acc) => {
-                let what = attr(&acc, crate::scene::DQS_BLEND_ATTRIBUTE);
-                same_count(&acc, &what)?;
-                let v: Vec<[f32; 1]> = self.read_floats(&acc, &what)?;
-                if let Some(bad) = v.iter().position(|[t]| !(0.0..=1.0).contains(t)) {
-                    return invalid(format!("{what}: vertex {bad} has {} (must be from 0 to 1)", v[bad][0]));
-                }
-                v.into_iter().map(|[t]| t).collect()
-            }
-            None => Vec::new(),
+    /// The per-vertex DQS share (custom attribute; gltf names it without its underscore),
+    /// each from 0 to 1; empty when absent.
+    fn prim_dqs_blend(&mut self, p: &gltf::mesh::Primitive, at: PrimSite) -> Result<Vec<f32>> {
+        let Some(acc) = p.get(&gltf::Semantic::Extras(DQS_BLEND_ATTRIBUTE[1..].into())) else {
+            return Ok(Vec::new());
         };
+        let what = at.attr(&acc, DQS_BLEND_ATTRIBUTE);
+        at.same_count(&acc, &what)?;
+        let v: Vec<[f32; 1]> = self.read_floats(&acc, &what)?;
+        if let Some(bad) = v.iter().position(|[t]| !(0.0..=1.0).contains(t)) {
+            return invalid(format!("{what}: vertex {bad} has {} (must be from 0 to 1)", v[bad][0]));
+        }
+        Ok(v.into_iter().map(|[t]| t).collect())
+    }
 
+    /// JOINTS_0/1 and WEIGHTS_0/1 laid out as 8 influences per vertex, weights normalized
+    /// (their sums before that kept); empty for a mesh drawn without a skin, and for a
+    /// summary (checked, not laid out).
+    fn prim_influences(
+        &mut self,
+        p: &gltf::mesh::Primitive,
+        at: PrimSite,
+        skin: Option<(usize, usize)>,
+    ) -> Result<Influences> {
         let (mut joints, mut weights) = (Vec::new(), Vec::new());
         for set in 0..2u32 {
+            use gltf::Semantic;
             let (Some(ja), Some(wa)) = (p.get(&Semantic::Joints(set)), p.get(&Semantic::Weights(set))) else {
                 if p.get(&Semantic::Joints(set)).is_some() != p.get(&Semantic::Weights(set)).is_some() {
                     self.warnings
-                        .push(format!("{here}: JOINTS_{set} and WEIGHTS_{set} must come together; set ignored"));
+                        .push(format!("{}: JOINTS_{set} and WEIGHTS_{set} must come together; set ignored", at.here));
                 }
                 continue;
             };
-            let jwhat = attr(&ja, &format!("JOINTS_{set}"));
-            let wwhat = attr(&wa, &format!("WEIGHTS_{set}"));
-            same_count(&ja, &jwhat)?;
-            same_count(&wa, &wwhat)?;
-            self.usable(&ja, &jwhat)?;
-            if !matches!(ja.data_type(), DataType::U8 | DataType::U16) {
-                return invalid(format!(
-                    "{jwhat}: joints must be UNSIGNED_BYTE or UNSIGNED_SHORT, not {:?}",
-                    ja.data_type()
-                ));
-            }
-            let j: Vec<[u32; 4]> = self.read_uints(&ja, &jwhat)?;
-            let w: Vec<[f32; 4]> = self.read_floats(&wa, &wwhat)?;
+            let (j, w) = self.influence_set(&ja, &wa, set, at, skin)?;
             if joints.is_empty() && self.purpose == Purpose::Scene {
-                joints = vec![[0u16; 8]; n];
-                weights = vec![[0f32; 8]; n];
-            }
-            // One pass without early exits (it vectorizes) says whether any influence is bad;
-            // only then is the first one looked for, in vertex order.
-            let bad = self.clock.time(Stage::Validate, || {
-                let count = skin.map_or(usize::MAX, |(_, c)| c);
-                j.par_chunks(PAR_MIN).zip(w.par_chunks(PAR_MIN)).any(|(j, w)| {
-                    j.iter().zip(w).fold(false, |bad, (jv, wv)| {
-                        (0..4).fold(bad, |bad, k| {
-                            bad | !(wv[k] >= 0.0 && wv[k].is_finite()) | (wv[k] > 0.0 && jv[k] as usize >= count)
-                        })
-                    })
-                })
-            });
-            if bad {
-                for v in 0..n {
-                    for k in 0..4 {
-                        let wt = w[v][k];
-                        if !wt.is_finite() || wt < 0.0 {
-                            return invalid(format!(
-                                "{wwhat}: weight {k} of vertex {v} is {wt} (must be finite and >= 0)"
-                            ));
-                        }
-                        let jt = j[v][k];
-                        if let Some((s, count)) = skin
-                            && jt as usize >= count
-                            && wt > 0.0
-                        {
-                            return invalid(format!(
-                                "{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"
-                            ));
-                        }
-                    }
-                }
+                joints = vec![[0u16; 8]; at.n];
+                weights = vec![[0f32; 8]; at.n];
             }
             let base = set as usize * 4;
-            // For a summary the influences are checked (above) but not laid out for drawing.
+            // For a summary the influences are checked (in `influence_set`) but not laid out for drawing.
             self.clock.time(Stage::Decode, || {
                 let (j, w) = (&j, &w);
                 joints
@@ -1116,43 +1095,73 @@ impl<'a> Importer<'a> {
             weights.clear();
             weight_sums.clear();
         }
+        Ok((joints, weights, weight_sums))
+    }
 
-        // Morph targets: POSITION and NORMAL deltas (quantized ones allowed, as for POSITION).
+    /// One JOINTS_n/WEIGHTS_n pair read and checked: counts, joint component type, weights
+    /// finite and ≥ 0, weighted joints inside `skin` (index, joint count).
+    fn influence_set(
+        &mut self,
+        ja: &gltf::Accessor,
+        wa: &gltf::Accessor,
+        set: u32,
+        at: PrimSite,
+        skin: Option<(usize, usize)>,
+    ) -> Result<(Vec<[u32; 4]>, Vec<[f32; 4]>)> {
+        let jwhat = at.attr(ja, &format!("JOINTS_{set}"));
+        let wwhat = at.attr(wa, &format!("WEIGHTS_{set}"));
+        at.same_count(ja, &jwhat)?;
+        at.same_count(wa, &wwhat)?;
+        self.usable(ja, &jwhat)?;
+        if !matches!(ja.data_type(), DataType::U8 | DataType::U16) {
+            return invalid(format!(
+                "{jwhat}: joints must be UNSIGNED_BYTE or UNSIGNED_SHORT, not {:?}",
+                ja.data_type()
+            ));
+        }
+        let j: Vec<[u32; 4]> = self.read_uints(ja, &jwhat)?;
+        let w: Vec<[f32; 4]> = self.read_floats(wa, &wwhat)?;
+        // One pass without early exits (it vectorizes) says whether any influence is bad;
+        // only then is the first one looked for, in vertex order.
+        let bad = self.clock.time(Stage::Validate, || {
+            let count = skin.map_or(usize::MAX, |(_, c)| c);
+            j.par_chunks(PAR_MIN).zip(w.par_chunks(PAR_MIN)).any(|(j, w)| {
+                j.iter().zip(w).fold(false, |bad, (jv, wv)| {
+                    (0..4).fold(bad, |bad, k| {
+                        bad | !(wv[k] >= 0.0 && wv[k].is_finite()) | (wv[k] > 0.0 && jv[k] as usize >= count)
+                    })
+                })
+            })
+        });
+        if bad {
+            first_bad_influence(&j, &w, skin, &jwhat, &wwhat)?;
+        }
+        Ok((j, w))
+    }
+
+    /// Morph targets: POSITION and NORMAL deltas (quantized ones allowed, as for POSITION),
+    /// checked finite; flat-shaded primitives get their normals from the faces, so their
+    /// normal deltas go.
+    fn prim_targets(&mut self, p: &gltf::mesh::Primitive, at: PrimSite, flat: bool) -> Result<Vec<MorphTarget>> {
         let mut targets = Vec::new();
         for (t, target) in p.morph_targets().enumerate() {
-            let read = |acc: Option<gltf::Accessor>, name: &str| -> Result<Vec<Vec3>> {
-                let Some(acc) = acc else { return Ok(Vec::new()) };
-                let what = attr(&acc, &format!("{name} of morph target {t}"));
-                same_count(&acc, &what)?;
-                let v: Vec<Vec3> = self.read_attribute::<3>(&acc, &what)?.into_iter().map(Vec3::from).collect();
-                if let Some(k) = v.iter().position(|d| !d.is_finite()) {
-                    return invalid(format!("{what}: delta {k} is not finite"));
-                }
-                Ok(v)
-            };
-            let positions = read(target.positions(), "POSITION")?;
-            // Flat-shaded primitives get their normals from the faces, so normal deltas go.
-            let normals = if flat { Vec::new() } else { read(target.normals(), "NORMAL")? };
+            let positions = self.target_deltas(target.positions(), at, t, "POSITION")?;
+            let normals = if flat { Vec::new() } else { self.target_deltas(target.normals(), at, t, "NORMAL")? };
             targets.push(MorphTarget { positions, normals });
         }
-        let material = p.material().index();
-        let mut prim = Primitive {
-            positions,
-            normals,
-            uvs,
-            joints,
-            weights,
-            weight_sums,
-            flat_source: Vec::new(),
-            indices,
-            material,
-            targets,
-            dqs_blend,
-        };
-        if flat {
-            self.clock.time(Stage::Normals, || flat_shade(&mut prim));
+        Ok(targets)
+    }
+
+    /// One morph target attribute's deltas (empty when absent).
+    fn target_deltas(&self, acc: Option<gltf::Accessor>, at: PrimSite, t: usize, name: &str) -> Result<Vec<Vec3>> {
+        let Some(acc) = acc else { return Ok(Vec::new()) };
+        let what = at.attr(&acc, &format!("{name} of morph target {t}"));
+        at.same_count(&acc, &what)?;
+        let v: Vec<Vec3> = self.read_attribute::<3>(&acc, &what)?.into_iter().map(Vec3::from).collect();
+        if let Some(k) = v.iter().position(|d| !d.is_finite()) {
+            return invalid(format!("{what}: delta {k} is not finite"));
         }
-        Ok(Some(prim))
+        Ok(v)
     }
 
     fn animations(&mut self, node_count: usize) -> Result<Vec<Clip>> {
@@ -1714,6 +1723,62 @@ fn component(b: &[u8], ty: DataType, normalized: bool) -> f64 {
         DataType::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
         DataType::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
     }
+}
+
+/// Where a primitive's attributes are read: its name for messages (`mesh M primitive P`)
+/// and its vertex count (POSITION's), which every other attribute must match.
+#[derive(Clone, Copy)]
+struct PrimSite<'h> {
+    here: &'h str,
+    n: usize,
+}
+
+impl PrimSite<'_> {
+    /// `accessor A (NAME of mesh M primitive P)`.
+    fn attr(&self, acc: &gltf::Accessor, name: &str) -> String {
+        attr_name(acc, name, self.here)
+    }
+
+    fn same_count(&self, acc: &gltf::Accessor, what: &str) -> Result<()> {
+        if acc.count() != self.n {
+            return invalid(format!("{what}: has {} elements but POSITION has {}", acc.count(), self.n));
+        }
+        Ok(())
+    }
+}
+
+fn attr_name(acc: &gltf::Accessor, name: &str, here: &str) -> String {
+    format!("accessor {} ({name} of {here})", acc.index())
+}
+
+/// Joints (8 per vertex), normalized weights, and each vertex's weight sum before that.
+type Influences = (Vec<[u16; 8]>, Vec<[f32; 8]>, Vec<f32>);
+
+/// The first bad influence in vertex order, as an error: a weight that is not finite or
+/// negative, or a weighted joint index outside `skin` (index, joint count).
+fn first_bad_influence(
+    j: &[[u32; 4]],
+    w: &[[f32; 4]],
+    skin: Option<(usize, usize)>,
+    jwhat: &str,
+    wwhat: &str,
+) -> Result<()> {
+    for v in 0..j.len().min(w.len()) {
+        for k in 0..4 {
+            let wt = w[v][k];
+            if !wt.is_finite() || wt < 0.0 {
+                return invalid(format!("{wwhat}: weight {k} of vertex {v} is {wt} (must be finite and >= 0)"));
+            }
+            let jt = j[v][k];
+            if let Some((s, count)) = skin
+                && jt as usize >= count
+                && wt > 0.0
+            {
+                return invalid(format!("{jwhat}: joint index {jt} out of range for skin {s} with {count} joints"));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The first element with a NaN or infinite component.
