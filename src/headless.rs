@@ -5,10 +5,9 @@ use std::path::Path;
 use crate::camera::{Camera, DEFAULT_PITCH_DEG, DEFAULT_YAW_DEG};
 use crate::instance::Instance;
 use crate::model::Model;
+use crate::render::gpu::LABEL_FORMAT;
+pub use crate::render::gpu::offscreen_target;
 use crate::render::{FrameItems, Gpu, ModelOptions, OFFSCREEN_FORMAT, Renderer, SkinningMode};
-
-/// The format egui paints labels in (a view of the sRGB offscreen texture).
-const LABEL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// What `sinew render` can change about the picture.
 #[derive(Clone, Debug)]
@@ -241,24 +240,6 @@ pub fn read_texture_region(
     drop(data);
     buffer.unmap();
     image::RgbaImage::from_raw(w, h, pixels).expect("image size")
-}
-
-/// A `size` colour target in [`OFFSCREEN_FORMAT`] that can be read back (and labelled by egui
-/// through a non-sRGB view), with its view: what headless renders and the benchmarks draw into.
-pub fn offscreen_target(gpu: &Gpu, label: &str, size: (u32, u32)) -> (wgpu::Texture, wgpu::TextureView) {
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d { width: size.0.max(1), height: size.1.max(1), depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: OFFSCREEN_FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        // egui writes gamma-space colours; it draws the labels through a non-sRGB view.
-        view_formats: &[LABEL_FORMAT],
-    });
-    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    (texture, view)
 }
 
 /// `sinew render`: load, render, write a PNG.

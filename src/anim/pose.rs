@@ -11,6 +11,9 @@
 use glam::{Affine3A, Mat3A, Mat4, Quat, Vec3, Vec3A, Vec4};
 
 use crate::scene::{Scene, Transform};
+/// The joint matrix formula is the skin stage's (skinning sits below posing); posing code
+/// reaches it here.
+pub use crate::skin::stage::joint_palette;
 
 /// The rest pose: every node's own transform from the file.
 pub fn rest_pose(scene: &Scene) -> Vec<Transform> {
@@ -29,14 +32,6 @@ pub fn global_matrices(scene: &Scene, local: &[Transform], out: &mut Vec<Mat4>) 
             None => m,
         };
     }
-}
-
-/// Joint matrices of `skin` as seen from `mesh_node`; `out` is resized to the joint count.
-pub fn joint_palette(scene: &Scene, skin: usize, mesh_node: usize, globals: &[Mat4], out: &mut Vec<Mat4>) {
-    let skin = &scene.skins[skin];
-    let inv_mesh = globals[mesh_node].inverse();
-    out.clear();
-    out.extend(skin.joints.iter().zip(&skin.inverse_bind).map(|(&j, ibm)| inv_mesh * globals[j] * *ibm));
 }
 
 // ---- fast path: many instances of one skinned mesh -------------------------------------

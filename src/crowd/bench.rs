@@ -284,7 +284,7 @@ fn time_drawing(
     let mut instance = crate::instance::Instance::new(&model.scene);
     instance.pose_at(&model.scene, Some(clip), 0.0, crate::anim::sample::RotationBlend::Slerp);
     let (w, h) = (opts.width.max(1), opts.height.max(1));
-    let (_texture, view) = crate::headless::offscreen_target(&gpu, "crowd bench target", (w, h));
+    let (_texture, view) = crate::render::gpu::offscreen_target(&gpu, "crowd bench target", (w, h));
     let bounds = grid_bounds(&model.bounds, opts.instances, gap);
     let camera = Camera::framing(&bounds, w as f32 / h as f32, 30.0, 25.0);
     let (mut items, mut separate) = (FrameItems::default(), FrameItems::default());

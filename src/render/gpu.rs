@@ -117,3 +117,25 @@ pub fn check_msaa(gpu: &Gpu, format: wgpu::TextureFormat, wanted: u32) -> Result
         Err(format!("--msaa {wanted}: {} supports {list}× MSAA for {format:?}", gpu.adapter_name()))
     }
 }
+
+/// The format egui paints labels in (a view of the sRGB offscreen texture).
+pub const LABEL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// A `size` colour target in [`OFFSCREEN_FORMAT`](super::OFFSCREEN_FORMAT) that can be read
+/// back (and labelled by egui through a [`LABEL_FORMAT`] view), with its view: what headless
+/// renders and the benchmarks draw into.
+pub fn offscreen_target(gpu: &Gpu, label: &str, size: (u32, u32)) -> (wgpu::Texture, wgpu::TextureView) {
+    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: size.0.max(1), height: size.1.max(1), depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: super::OFFSCREEN_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        // egui writes gamma-space colours; it draws the labels through a non-sRGB view.
+        view_formats: &[LABEL_FORMAT],
+    });
+    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    (texture, view)
+}

@@ -5,8 +5,17 @@
 use glam::Mat4;
 
 use super::dqs::{self, GpuJointDq};
-use crate::anim::pose;
 use crate::scene::Scene;
+
+/// Joint matrices of `skin` as seen from `mesh_node`, from every node's global matrix:
+/// `inverse(global(mesh node)) · global(joint) · inverseBindMatrix(joint)` (glTF), so skinned
+/// positions come out in the mesh node's space. `out` is resized to the joint count.
+pub fn joint_palette(scene: &Scene, skin: usize, mesh_node: usize, globals: &[Mat4], out: &mut Vec<Mat4>) {
+    let skin = &scene.skins[skin];
+    let inv_mesh = globals[mesh_node].inverse();
+    out.clear();
+    out.extend(skin.joints.iter().zip(&skin.inverse_bind).map(|(&j, ibm)| inv_mesh * globals[j] * *ibm));
+}
 
 /// Where one skin's joints start in the palettes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -40,7 +49,7 @@ impl Palettes {
         globals: &[Mat4],
         with_dqs: bool,
     ) -> PaletteRange {
-        pose::joint_palette(scene, skin, mesh_node, globals, &mut self.scratch);
+        joint_palette(scene, skin, mesh_node, globals, &mut self.scratch);
         let offset = self.lbs.len() as u32;
         self.lbs.extend_from_slice(&self.scratch);
         if with_dqs {
