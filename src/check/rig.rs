@@ -76,7 +76,7 @@ pub fn sized_clean(rings: usize, segments: usize) -> Vec<u8> {
 
 fn sized(defect: Option<Defect>, rings: usize, segments: usize) -> Vec<u8> {
     let (positions, normals, indices) = cylinder(0.25, 2.0, rings, segments);
-    let (jw, ww, second) = limb_weights(defect, &positions, segments);
+    let ((jw, ww), second) = limb_weights(defect, &positions, segments);
     // Buffer order is the file's layout: attributes, indices, inverse binds, clip.
     let mut g = GlbWriter::default();
     let mut attributes = json!({
@@ -107,11 +107,7 @@ fn sized(defect: Option<Defect>, rings: usize, segments: usize) -> Vec<u8> {
 
 /// The chain's weights (set 0) with the defect's weight changes, and the second set that
 /// [`Defect::TooManyInfluences`] adds.
-fn limb_weights(
-    defect: Option<Defect>,
-    positions: &[Vec3],
-    segments: usize,
-) -> (Vec<[u16; 4]>, Vec<[f32; 4]>, Option<WeightSet>) {
+fn limb_weights(defect: Option<Defect>, positions: &[Vec3], segments: usize) -> (WeightSet, Option<WeightSet>) {
     let ring = |r: usize| r * segments..(r + 1) * segments;
     let (mut jw, mut ww) = chain_weights(positions, &JOINT_Y, 0.3);
     let mut second: Option<WeightSet> = None;
@@ -137,7 +133,7 @@ fn limb_weights(
         }
         _ => {}
     }
-    (jw, ww, second)
+    ((jw, ww), second)
 }
 
 /// Joints beyond root, mid and tip (nodes 4.., skin joints 3..): helpers on root

@@ -1107,7 +1107,7 @@ impl<'a> Importer<'a> {
         set: u32,
         at: PrimSite,
         skin: Option<(usize, usize)>,
-    ) -> Result<(Vec<[u32; 4]>, Vec<[f32; 4]>)> {
+    ) -> Result<InfluenceSet> {
         let jwhat = at.attr(ja, &format!("JOINTS_{set}"));
         let wwhat = at.attr(wa, &format!("WEIGHTS_{set}"));
         at.same_count(ja, &jwhat)?;
@@ -1750,6 +1750,9 @@ impl PrimSite<'_> {
 fn attr_name(acc: &gltf::Accessor, name: &str, here: &str) -> String {
     format!("accessor {} ({name} of {here})", acc.index())
 }
+
+/// One JOINTS_n/WEIGHTS_n pair as read: 4 joints and 4 weights per vertex.
+type InfluenceSet = (Vec<[u32; 4]>, Vec<[f32; 4]>);
 
 /// Joints (8 per vertex), normalized weights, and each vertex's weight sum before that.
 type Influences = (Vec<[u16; 8]>, Vec<[f32; 8]>, Vec<f32>);
