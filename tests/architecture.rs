@@ -339,7 +339,8 @@ fn blank_literals(text: &str) -> String {
             }
             j + 1
         } else if c[i] == '\'' && c.get(i + 1) == Some(&'\\') {
-            let mut j = i + 2;
+            // Past the backslash and the escaped character (`'\''`, `'\u{..}'`).
+            let mut j = i + 3;
             while j < c.len() && c[j] != '\'' {
                 j += 1;
             }
@@ -657,7 +658,10 @@ mod fixture {
         let low = format!(
             "//! See [`crate::high`].\n\
              pub fn f() -> &'static str {{ \"crate::high::g\" }}\n\
-             pub fn c() -> char {{ '{{' }}\n\
+             pub fn c() -> [char; 4] {{ ['{{', '\\'', '\"', '\\u{{7d}}'] }}\n\
+             pub fn s() -> &'static [u8] {{ br#\"crate::high \"{{\"#.as_slice() }}\n\
+             pub fn t() -> &'static str {{ \"\\\" }} crate::high \\\"\" }}\n\
+             /* crate::high /* nested */ crate::high */\n\
              #[cfg(test)]\nmod tests {{\n    use crate::high::*;\n{}}}\n\
              #[cfg(test)]\nfn helper() -> u32 {{ crate::mid::h() }}\n",
             function("long_but_a_test", 200)
@@ -673,6 +677,22 @@ mod fixture {
             ("src/main.rs", &function("main", 30)),
             ("src/top.rs", "pub struct T;\n"),
         ])
+    }
+
+    #[test]
+    fn literals_and_comments_hide_only_themselves() {
+        let code = blank_literals(concat!(
+            "let c = ['{', '\\'', '\"', '\\u{7d}'];\n",
+            "let s = br#\"crate::a \"{\"#;\n",
+            "let t = \"\\\" } crate::a \\\"\";\n",
+            "/* crate::a /* nested */ crate::a */ let l: &'static str = x;\n",
+            "crate::b::f(); // crate::a\n",
+        ));
+        assert_eq!(mentions(&code, &["m".to_string()]), vec![(5, vec!["b".to_string(), "f".to_string()])]);
+        // Every brace here is inside a literal: none may be left to unbalance a body.
+        assert_eq!(code.matches(['{', '}']).count(), 0, "{code}");
+        assert_eq!(code.lines().count(), 5);
+        assert!(code.contains("&'static str"), "{code}");
     }
 
     #[test]
