@@ -45,22 +45,22 @@ const MAX_FN_LINES: usize = 120;
 /// 2. A model and what reads it: model and instance (a loaded file, a posed copy of it),
 ///    playback state, the rig check (it builds its test rigs from the assets), the loader
 ///    (file → checked model).
-/// 3. What is drawn from models and instances: crowds, skeleton lines, highlights.
+/// 3. What is drawn from models and instances: crowds, skeleton lines, highlights, the item
+///    producers (a posed instance as the renderer's node draws), motion trails and ghosts.
 /// 4. The viewer's panels, the file dialog they open, the saved settings.
 /// 5. Whole pictures, files and figures, made headless: `render` (it draws the panels' view
-///    labels), exports, the benchmarks (`bench skin` runs the panels).
-/// 6. The window.
-///
-/// Known to break it while others rearrange them: `render` → `crowd` and `render` →
-/// `instance` (the renderer still places crowds and poses instances).
+///    labels), exports, the benchmarks (`bench skin` runs the panels); the viewer's frame
+///    steps (`viewer`: state, pose, panels, items), free of the window.
+/// 6. The window (`app`: winit and surface glue) and the command line (`cli`, a module of the
+///    binary, which reaches the library through `sinew::` paths).
 const LAYERS: &[&[&str]] = &[
     &["scene", "anim", "skin", "mc", "camera", "view", "controls", "focus", "watch"],
     &["render", "assets"],
     &["model", "instance", "playback", "check", "loader"],
-    &["crowd", "skeleton", "highlight"],
+    &["crowd", "skeleton", "highlight", "items", "motion"],
     &["ui", "file_dialog", "settings"],
-    &["headless", "export", "frame_bench", "load_bench"],
-    &["app"],
+    &["headless", "export", "frame_bench", "load_bench", "viewer"],
+    &["app", "cli"],
 ];
 
 #[test]
