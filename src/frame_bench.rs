@@ -24,11 +24,22 @@ pub struct SkinBenchOptions {
     /// Paint the viewer's panels with egui over each frame, and draw the 3D view into the
     /// rectangle they leave, as the window does.
     pub ui: bool,
+    /// Also time LBS frames with this many onion-skin ghosts of the character (posed each
+    /// frame, drawn translucent), interleaved with the plain frames.
+    pub ghosts: usize,
 }
 
 impl Default for SkinBenchOptions {
     fn default() -> Self {
-        Self { instances: 1, width: 800, height: 600, frames: 60, msaa: crate::render::gpu::DEFAULT_MSAA, ui: false }
+        Self {
+            instances: 1,
+            width: 800,
+            height: 600,
+            frames: 60,
+            msaa: crate::render::gpu::DEFAULT_MSAA,
+            ui: false,
+            ghosts: 0,
+        }
     }
 }
 
@@ -61,6 +72,11 @@ pub struct SkinBenchReport {
     pub stages: Vec<StageMs>,
     pub cpu_lbs_vertices_per_second: f64,
     pub cpu_dqs_vertices_per_second: f64,
+    /// With `--ghosts N`: N, the LBS frame with the ghosts (median), and what the ghosts add
+    /// over the plain frame as a multiple of that frame (the goal: at most N).
+    pub ghosts: usize,
+    pub ghosted_lbs_ms_median: Option<f64>,
+    pub ghosts_cost_over_character: Option<f64>,
 }
 
 impl SkinBenchReport {
@@ -82,7 +98,18 @@ impl SkinBenchReport {
             self.dqs_over_lbs,
             self.cpu_lbs_vertices_per_second / 1e6,
             self.cpu_dqs_vertices_per_second / 1e6
-        )
+        ) + &self.ghost_summary()
+    }
+
+    fn ghost_summary(&self) -> String {
+        match (self.ghosted_lbs_ms_median, self.ghosts_cost_over_character) {
+            (Some(ms), Some(x)) => format!(
+                "\nwith {} ghosts: LBS {ms:.3} ms/frame; the ghosts add {x:.2}x the plain frame ({:.2}x per ghost)",
+                self.ghosts,
+                x / self.ghosts.max(1) as f64
+            ),
+            _ => String::new(),
+        }
     }
 }
 
@@ -196,6 +223,9 @@ struct SkinBench<'m> {
     items: FrameItems,
     size: (u32, u32),
     instances: u32,
+    /// Onion-skin ghosts posed each frame (drawn only by `frame_ghosted`).
+    ghosts: Vec<(Instance, [f32; 4])>,
+    ghosts_on: bool,
 }
 
 impl<'m> SkinBench<'m> {
@@ -237,6 +267,8 @@ impl<'m> SkinBench<'m> {
             items: FrameItems::default(),
             size: (w, h),
             instances: opts.instances.max(1),
+            ghosts: Vec::new(),
+            ghosts_on: false,
         })
     }
 
@@ -265,6 +297,9 @@ impl<'m> SkinBench<'m> {
             ..ModelOptions::default()
         };
         items::push_model(&self.renderer, &mut self.items, &self.model.scene, instance, &model_opts);
+        if self.ghosts_on {
+            self.push_ghosts(&model_opts);
+        }
         laps.mark("palettes");
         let input = self.items.input(&self.camera, viewport, mode);
         self.renderer.prepare(&self.gpu, &input, self.size);
@@ -275,6 +310,24 @@ impl<'m> SkinBench<'m> {
             s.add("frame", ms);
         }
         ms
+    }
+
+    /// Poses the ghosts around this frame's time (as the viewer does, 2 frames apart at 30
+    /// fps) and adds them, translucent.
+    fn push_ghosts(&mut self, model_opts: &ModelOptions) {
+        let scene = &self.model.scene;
+        let n = self.ghosts.len();
+        let spec = crate::motion::ghosts::GhostSpec { count: n.div_ceil(2), ..Default::default() };
+        let clip = self.clip.map(|c| &scene.clips[c]);
+        let times = crate::motion::ghosts::ghosts(&spec, scene, clip, self.time, true);
+        for ((ghost, tint), g) in self.ghosts.iter_mut().zip(&times) {
+            ghost.pose_at(scene, self.clip, g.time, RotationBlend::Slerp);
+            *tint = g.tint;
+        }
+        for (ghost, tint) in &self.ghosts {
+            let opts = ModelOptions { tint: Some(*tint), ..*model_opts };
+            items::push_model(&self.renderer, &mut self.items, scene, ghost, &opts);
+        }
     }
 
     /// Encodes the 3D pass and the panels (timestamped when `timed`), submits, waits for the
@@ -330,6 +383,7 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
         dqs.push(bench.frame(SkinningMode::Dqs, &mut instance, true, &mut stages));
     }
     let (lbs_ms, dqs_ms) = (median(&mut lbs), median(&mut dqs));
+    let ghosted = time_ghosts(&mut bench, &mut instance, opts, &mut stages);
     let stages = stages.medians().into_iter().map(|(stage, ms)| StageMs { stage, ms }).collect();
     let scene = &model.scene;
     let (cpu_lbs, cpu_dqs) = cpu_reference(scene, &instance);
@@ -356,7 +410,37 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
         stages,
         cpu_lbs_vertices_per_second: cpu_lbs,
         cpu_dqs_vertices_per_second: cpu_dqs,
+        ghosts: opts.ghosts,
+        ghosted_lbs_ms_median: ghosted.map(|(g, _)| g),
+        ghosts_cost_over_character: ghosted.map(|(g, plain)| (g - plain) / plain.max(1e-9)),
     })
+}
+
+/// With `opts.ghosts`: LBS frames with the ghosts interleaved with plain ones (same machine
+/// state); their medians (ghosted, plain).
+fn time_ghosts(
+    bench: &mut SkinBench,
+    instance: &mut Instance,
+    opts: &SkinBenchOptions,
+    stages: &mut Stages,
+) -> Option<(f64, f64)> {
+    if opts.ghosts == 0 {
+        return None;
+    }
+    let scene = &bench.model.scene;
+    bench.ghosts = (0..opts.ghosts).map(|_| (Instance::new(scene), [0.0; 4])).collect();
+    let (mut with, mut without) = (Vec::new(), Vec::new());
+    for k in 0..opts.frames.max(1) + 10 {
+        bench.ghosts_on = true;
+        let g = bench.frame(SkinningMode::Lbs, instance, false, stages);
+        bench.ghosts_on = false;
+        let p = bench.frame(SkinningMode::Lbs, instance, false, stages);
+        if k >= 10 {
+            with.push(g);
+            without.push(p);
+        }
+    }
+    Some((median(&mut with), median(&mut without)))
 }
 
 /// CPU reference skinning (vertices per second, LBS and DQS) on the first skinned

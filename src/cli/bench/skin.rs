@@ -27,6 +27,10 @@ pub struct SkinArgs {
     /// per-stage times compare with the window's.
     #[arg(long)]
     ui: bool,
+    /// Also time frames with N onion-skin ghosts of the model (translucent, posed every frame)
+    /// against plain frames, interleaved.
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=64))]
+    ghosts: u32,
     #[arg(long)]
     json: bool,
 }
@@ -42,6 +46,7 @@ pub fn run(args: SkinArgs, ctx: &Context) -> Outcome {
         frames: args.frames,
         msaa: args.msaa,
         ui: args.ui,
+        ghosts: args.ghosts as usize,
     };
     let report = run_skin_bench(&model, &opts).map_err(|e| fail(Exit::Failed, e))?;
     super::print_report(args.json, &report, report.summary());
