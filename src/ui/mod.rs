@@ -5,6 +5,7 @@ pub mod help;
 pub mod metaballs;
 pub mod motion;
 pub mod open;
+pub mod rotation_lab;
 pub mod timeline;
 
 pub use metaballs::{MetaballPanel, metaballs_panel};

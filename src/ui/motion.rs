@@ -11,6 +11,8 @@ pub struct MotionView {
     /// Seconds before and after the current time; 0: the whole clip.
     pub trail_window: f32,
     pub ghosts: GhostSpec,
+    /// The rotation lab's window (interpolation methods side by side, the gimbal).
+    pub lab: super::rotation_lab::LabView,
 }
 
 /// The section: a joint list to add trails from, the trail window, and the ghosts' count,
@@ -52,6 +54,7 @@ fn motion_controls(ui: &mut egui::Ui, view: &mut MotionView, joints: &[(usize, u
         ui.add(egui::Slider::new(&mut n, 0..=8).text("ghosts"));
         view.ghosts.count = n as usize;
     });
+    ui.checkbox(&mut view.lab.open, "rotation lab (interpolation, gimbal)");
     if view.ghosts.count > 0 || view.ghosts.at_keys {
         ui.horizontal(|ui| {
             ui.add(egui::Slider::new(&mut view.ghosts.step_frames, 1..=10).text("frames apart"));
