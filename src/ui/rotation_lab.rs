@@ -43,7 +43,7 @@ impl Default for LabView {
             t: 0.5,
             shown: vec![RotationBlend::Slerp, RotationBlend::Nlerp, RotationBlend::Matrix],
             order: EulerOrder::Xyz,
-            gimbal_deg: [30.0, 60.0, 20.0],
+            gimbal_deg: [20.0, 40.0, 10.0],
             dragging: None,
             cache: None,
         }
@@ -194,7 +194,7 @@ fn speed_plot(ui: &mut egui::Ui, lab: &Lab, shown: &[RotationBlend]) {
 fn numbers(ui: &mut egui::Ui, lab: &Lab, shown: &[RotationBlend], t: f64) {
     let k = ((t * (lab.t.len() - 1) as f64).round() as usize).min(lab.t.len() - 1);
     egui::Grid::new("lab-numbers").striped(true).show(ui, |ui| {
-        for h in ["method", "det", "‖MᵀM − I‖", "off slerp °"] {
+        for h in ["method", "det", "|MtM − I|", "off slerp °"] {
             ui.label(egui::RichText::new(h).strong());
         }
         ui.end_row();
