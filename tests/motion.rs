@@ -190,3 +190,54 @@ fn ghosts_show_the_character_at_their_times_tinted_over_the_background_only_ther
     assert!(inside_changed < 20, "{inside_changed} px of the model changed where no ghost is");
     assert!(ghost_only > 300 && tinted * 10 > ghost_only * 9, "ghosts show on {tinted} of {ghost_only} px");
 }
+
+/// Vertex `index` of the first primitive in a PLY that `sinew export` wrote.
+fn ply_vertex(path: &std::path::Path, index: usize) -> glam::Vec3 {
+    let text = std::fs::read_to_string(path).unwrap();
+    let body = text.split("end_header\n").nth(1).unwrap();
+    let v: Vec<f32> = body.lines().nth(index).unwrap().split_whitespace().take(3).map(|x| x.parse().unwrap()).collect();
+    glam::Vec3::new(v[0], v[1], v[2])
+}
+
+#[test]
+fn a_vertex_trail_is_the_exported_vertex_over_time() {
+    let path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let model = Model::load(&path).unwrap();
+    let scene = &model.scene;
+    let walk = model.find_clip("walk").unwrap();
+    let vertex = trail::VertexRef { mesh: 0, primitive: 0, index: 5000 };
+    let mut scratch = Instance::new(scene);
+    let mut pose = |t: f32, i: &mut Instance| i.pose_at(scene, Some(walk), t, Default::default());
+    let skinning = (sinew::render::SkinningMode::Lbs, 0.5);
+    let duration = scene.clips[walk].duration;
+    let t = trail::sample_vertex(
+        scene,
+        Some(&scene.clips[walk]),
+        vertex,
+        skinning,
+        (0.0, duration, 30.0),
+        &mut pose,
+        &mut scratch,
+    )
+    .expect("vertex 5000 is drawn");
+    let dir = common::temp_dir("vertex-trail");
+    let size = (model.bounds.max - model.bounds.min).length();
+    for k in (0..t.times.len()).step_by(5) {
+        let out = dir.join(format!("f{k}.ply"));
+        let time = format!("{}", t.times[k]);
+        let status = std::process::Command::new(common::sinew_bin())
+            .args(["export", path.to_str().unwrap(), "--out", out.to_str().unwrap(), "--clip", "walk", "--time", &time])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let exported = ply_vertex(&out, 5000);
+        let err = exported.distance(t.points[k]);
+        assert!(err < 1e-5 * size, "t = {time}: trail {} vs export {exported}", t.points[k]);
+    }
+    // The walk moves the vertex: the trail is not a point.
+    let spread = t.points.iter().map(|p| p.distance(t.points[0])).fold(0.0, f32::max);
+    assert!(spread > 0.01 * size, "vertex 5000 hardly moves ({spread})");
+    // A vertex past the primitive is not drawn: no trail.
+    let past = trail::VertexRef { index: 1 << 30, ..vertex };
+    assert!(trail::sample_vertex(scene, None, past, skinning, (0.0, 0.1, 30.0), &mut pose, &mut scratch).is_none());
+}

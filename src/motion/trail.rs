@@ -20,9 +20,10 @@ pub struct TrailSpec {
     pub fps: f32,
 }
 
-/// One joint's path.
+/// One joint's (or one vertex's) path.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Trail {
+    /// The joint's node; for a vertex trail ([`sample_vertex`]), the mesh node it is on.
     pub node: usize,
     /// The frame times and the joint's world position at each.
     pub times: Vec<f32>,
@@ -96,6 +97,55 @@ pub fn sample(
 /// that frames it.
 pub fn tick_size(radius: f32) -> f32 {
     radius * 0.025
+}
+
+/// A vertex of the skinned mesh: primitive `primitive` of mesh `mesh`, its `index` in the
+/// primitive's accessors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct VertexRef {
+    pub mesh: usize,
+    pub primitive: usize,
+    pub index: u32,
+}
+
+/// A vertex's world path over `[start, end]`: the vertex skinned (and morphed) as `skinning`
+/// draws it (see [`crate::highlight::points`]) at every frame, and at the clip's keys (those of
+/// every track, since a vertex moves with all its joints). None when the vertex is not drawn.
+pub fn sample_vertex(
+    scene: &Scene,
+    clip: Option<&Clip>,
+    vertex: VertexRef,
+    (skinning, dqs_blend): (crate::view::SkinningMode, f32),
+    (start, end, fps): (f32, f32, f32),
+    pose: &mut impl PoseAt,
+    scratch: &mut Instance,
+) -> Option<Trail> {
+    let node = scene.mesh_nodes().find(|&n| scene.nodes[n].mesh == Some(vertex.mesh))?;
+    let which = crate::check::Vertices {
+        mesh: vertex.mesh,
+        primitive: vertex.primitive,
+        indices: vec![vertex.index],
+        total: 1,
+    };
+    let mut out = Vec::new();
+    let mut at = |t: f32, scratch: &mut Instance| {
+        pose.pose_at(t, scratch);
+        crate::highlight::points(scene, scratch, &which, skinning, dqs_blend, false, &mut out);
+        out.first().copied()
+    };
+    let mut trail = Trail { node, ..Trail::default() };
+    frame_times(start, end, fps, &mut trail.times);
+    for &t in &trail.times {
+        trail.points.push(at(t, scratch)?);
+    }
+    let mut keys: Vec<f32> = clip.map_or(Vec::new(), |c| c.tracks.iter().flat_map(|t| t.times.clone()).collect());
+    keys.sort_by(f32::total_cmp);
+    keys.dedup_by(|a, b| (*a - *b).abs() < 1e-6);
+    for t in keys.into_iter().filter(|&t| t >= start - 1e-5 && t <= end + 1e-5) {
+        trail.keys.push(at(t, scratch)?);
+        trail.key_times.push(t);
+    }
+    Some(trail)
 }
 
 /// The trail's colours: the path, the frame ticks, the key markers.
