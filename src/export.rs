@@ -1,7 +1,9 @@
 //! `sinew export`: the posed model in world space as PLY or OBJ, for vertex-by-vertex
 //! comparison with other tools. Primitives come mesh by mesh (and, for a mesh drawn by several
 //! nodes, node by node), primitive by primitive; vertices in accessor order. Floats are written
-//! in Rust's shortest round-trip form, so reading them back gives the same f32 bits.
+//! in Rust's shortest round-trip form, so reading them back gives the same f32 bits. A primitive
+//! without normals in the file (drawn flat) has none in the export either: zeros in PLY, whose
+//! vertex element has one layout for the whole file, and no `vn` lines in OBJ.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -41,7 +43,10 @@ pub fn to_text(scene: &Scene, posed: &[PosedPrimitive], format: Format, comment:
         Format::Ply => {
             ply_header(&mut s, verts, tris, comment);
             for p in posed {
+                // A primitive without normals (flat-shaded) writes zeros: no normal.
+                let flat = scene.meshes[p.mesh].primitives[p.primitive].flat;
                 for (v, n) in p.positions.iter().zip(&p.normals) {
+                    let n = if flat { glam::Vec3::ZERO } else { *n };
                     let _ = writeln!(s, "{} {} {} {} {} {}", v.x, v.y, v.z, n.x, n.y, n.z);
                 }
             }
@@ -61,12 +66,18 @@ pub fn to_text(scene: &Scene, posed: &[PosedPrimitive], format: Format, comment:
                 for v in &p.positions {
                     let _ = writeln!(s, "v {} {} {}", v.x, v.y, v.z);
                 }
-                for n in &p.normals {
+                let prim = &scene.meshes[p.mesh].primitives[p.primitive];
+                // A primitive without normals (flat-shaded) writes none, and faces without them.
+                for n in p.normals.iter().filter(|_| !prim.flat) {
                     let _ = writeln!(s, "vn {} {} {}", n.x, n.y, n.z);
                 }
-                for t in scene.meshes[p.mesh].primitives[p.primitive].indices.chunks_exact(3) {
+                for t in prim.indices.chunks_exact(3) {
                     let (a, b, c) = (base + t[0], base + t[1], base + t[2]);
-                    let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}");
+                    if prim.flat {
+                        let _ = writeln!(s, "f {a} {b} {c}");
+                    } else {
+                        let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}");
+                    }
                 }
                 base += p.positions.len() as u32;
             }

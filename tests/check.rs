@@ -112,8 +112,8 @@ fn simple_skin_bind_pose_mismatch_is_half_a_unit() {
     assert!((offset - 0.5).abs() < 1e-5, "offset {offset}");
     assert!(hit.object.starts_with("/skins/0/joints/"), "{}", hit.object);
     assert!(hit.message.contains("0.5000"), "{}", hit.message);
-    // Every one of its 10 vertices moves (counted in the file's vertices, though the importer
-    // flat-shades the normal-less strip into 24 corners).
+    // Every one of its 10 vertices moves (the file's vertices: the normal-less strip is drawn
+    // flat without duplicating them).
     assert_eq!(hit.count, Some(10), "{}", hit.message);
 }
 

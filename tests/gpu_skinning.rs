@@ -40,8 +40,13 @@ fn gpu_cpu_error(gpu: &sinew::render::Gpu, model: &Model, pose: &Instance, skinn
             for i in 0..cp.len() {
                 worst = worst.max((gp[i] - cp[i]).length() / diag);
                 assert!(gp[i].is_finite() && gn[i].is_finite(), "vertex {i} not finite on the GPU");
-                // Normals agree in direction (both unit).
-                assert!(gn[i].dot(cn[i]) > 0.999, "normal {i}: gpu {:?} cpu {:?}", gn[i], cn[i]);
+                // Normals agree in direction (both unit); a primitive without normals in the
+                // file (Fox) is drawn flat from its faces, and its zero normals stay zero.
+                if prim.flat {
+                    assert!(gn[i] == glam::Vec3::ZERO && cn[i] == glam::Vec3::ZERO, "normal {i} of a flat primitive");
+                } else {
+                    assert!(gn[i].dot(cn[i]) > 0.999, "normal {i}: gpu {:?} cpu {:?}", gn[i], cn[i]);
+                }
             }
             checked += cp.len();
         }

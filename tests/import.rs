@@ -53,19 +53,18 @@ fn simple_skin_reads_data_uri_buffers() {
     let Some(s) = load("SimpleSkin.gltf") else { return };
     let sum = s.summary();
     assert_eq!((sum.skins, sum.joints, sum.clips.len()), (1, 2, 1));
-    // No NORMAL in the file: flat normals, as glTF 2.0 §3.7.2.1 requires, so each of the 8
-    // triangles has its own 3 vertices (the file has 10 shared ones).
-    assert_eq!((sum.vertices, sum.triangles), (24, 8));
+    // No NORMAL in the file: glTF 2.0 §3.7.2.1 asks for flat normals. The accessor's 10 shared
+    // vertices stay as they are (the renderer derives each face's normal), marked flat, with
+    // zero normals standing for "none".
+    assert_eq!((sum.vertices, sum.triangles), (10, 8));
     let p = &s.meshes[0].primitives[0];
+    assert!(p.flat, "a primitive without NORMAL must be marked flat");
+    assert!(p.normals.iter().all(|n| *n == glam::Vec3::ZERO) && p.normals.len() == 10);
     // The tutorial's mesh spans (0, 0, 0) to (1, 2, 0).
     assert!(p.positions.contains(&glam::Vec3::ZERO) && p.positions.contains(&glam::Vec3::new(1.0, 2.0, 0.0)));
-    for t in p.indices.chunks_exact(3) {
-        let [a, b, c] = [t[0], t[1], t[2]].map(|i| p.positions[i as usize]);
-        let face = (b - a).cross(c - a).normalize();
-        for &i in t {
-            let n = p.normals[i as usize];
-            assert!((n - face).length() < 1e-5, "vertex {i}: normal {n} is not its face's {face}");
-        }
+    // A file with normals is not flat.
+    if let Some(c) = load("CesiumMan.glb") {
+        assert!(c.meshes.iter().flat_map(|m| &m.primitives).all(|p| !p.flat));
     }
 }
 

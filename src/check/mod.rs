@@ -248,22 +248,6 @@ fn skinned_nodes(scene: &Scene) -> Vec<(usize, usize, usize)> {
         .collect()
 }
 
-/// The file's vertex that vertex `v` of `p` is (flat-shaded primitives copy them per corner).
-fn file_vertex(p: &Primitive, v: usize) -> usize {
-    p.flat_source.get(v).map_or(v, |&s| s as usize)
-}
-
-/// How many of the file's vertices `vs` (vertices of `p`) are.
-fn file_count(p: &Primitive, vs: impl Iterator<Item = usize>) -> usize {
-    if p.flat_source.is_empty() {
-        return vs.count();
-    }
-    let mut f: Vec<usize> = vs.map(|v| file_vertex(p, v)).collect();
-    f.sort_unstable();
-    f.dedup();
-    f.len()
-}
-
 /// Influences of vertex `v` with weight above zero.
 fn influences(p: &Primitive, v: usize) -> impl Iterator<Item = (usize, f32)> + '_ {
     (0..8).filter(move |&k| p.weights[v][k] > 0.0).map(move |k| (p.joints[v][k] as usize, p.weights[v][k]))
@@ -276,7 +260,7 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                 continue;
             }
             let object = format!("/meshes/{m}/primitives/{pi}");
-            let n = file_count(p, 0..p.positions.len());
+            let n = p.positions.len();
             let all = p.positions.len();
             let off: Vec<usize> = (0..all)
                 .filter(|&v| {
@@ -291,12 +275,12 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                     WEIGHTS_NOT_NORMALIZED,
                     Severity::Warning,
                     object.clone(),
-                    Some(file_count(p, off.iter().copied())),
+                    Some(off.len()),
                     format!(
                         "{}: {} of {n} vertices have weights that do not sum to 1 (±{WEIGHT_SUM_EPSILON}); worst: vertex {} sums to {:.4}. sinew renormalizes them, engines may not",
                         mesh_label(scene, m, pi),
-                        file_count(p, off.iter().copied()),
-                        file_vertex(p, worst),
+                        off.len(),
+                        worst,
                         p.weight_sums[worst]
                     ),
                 );
@@ -310,12 +294,12 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                     TOO_MANY_INFLUENCES,
                     Severity::Warning,
                     object.clone(),
-                    Some(file_count(p, many.iter().copied())),
+                    Some(many.len()),
                     format!(
                         "{}: {} vertices have more than {MAX_INFLUENCES} joint influences (up to {most}, first: vertex {}); engines that keep {MAX_INFLUENCES} drop the smallest and the shape changes",
                         mesh_label(scene, m, pi),
-                        file_count(p, many.iter().copied()),
-                        file_vertex(p, first)
+                        many.len(),
+                        first
                     ),
                 );
                 f.vertices = Some(Vertices::capped(m, pi, &many));
@@ -327,12 +311,12 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                     UNWEIGHTED_VERTEX,
                     Severity::Error,
                     object,
-                    Some(file_count(p, none.iter().copied())),
+                    Some(none.len()),
                     format!(
                         "{}: {} of {n} skinned vertices have all weights zero (first: vertex {}); they do not follow any joint (engines leave them behind or collapse them to the origin)",
                         mesh_label(scene, m, pi),
-                        file_count(p, none.iter().copied()),
-                        file_vertex(p, first)
+                        none.len(),
+                        first
                     ),
                 );
                 f.vertices = Some(Vertices::capped(m, pi, &none));
@@ -461,7 +445,7 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
             }
             if !beyond.is_empty() && worst[s].as_ref().is_none_or(|w| max > w.0) {
                 let highlight = Vertices::capped(m, pi, &beyond);
-                worst[s] = Some((max, max_joint, file_count(p, beyond.into_iter()), joints, m, highlight));
+                worst[s] = Some((max, max_joint, beyond.len(), joints, m, highlight));
             }
         }
     }

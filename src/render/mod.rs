@@ -552,10 +552,12 @@ impl Renderer {
                 MorphDraw { slot, weights }
             });
             let material = match tint {
-                Some(tint) => Material { base_color: tint, translucent: true, ..Material::default() },
+                Some(tint) => Material { base_color: tint, translucent: true, flat: prim.flat, ..Material::default() },
                 None => Material {
                     base_color: m.base_color,
                     texture: material.filter(|_| gpu_scene.has_texture(material)),
+                    // No NORMAL in the file: the faces' own normals, from the fragment stage.
+                    flat: prim.flat,
                     weight_joint: weight_joint.map(|(s, j)| {
                         // Meshes of other skins show weight 0 everywhere.
                         if n.skin == Some(s) && skinned.is_some() { j as u32 } else { u32::MAX }

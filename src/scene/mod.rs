@@ -102,9 +102,11 @@ pub struct Primitive {
     /// Each vertex's weight sum as the file stored it, before that renormalization (empty
     /// when not skinned); the rig check reports sums away from 1.
     pub weight_sums: Vec<f32>,
-    /// For a primitive the importer flat-shaded (the file has no NORMAL, so every triangle got
-    /// its own corners): the file's vertex each vertex copies. Empty otherwise.
-    pub flat_source: Vec<u32>,
+    /// The file has no NORMAL: glTF asks for flat normals, so the renderer shades it with each
+    /// triangle's own normal (the fragment stage's screen-space derivatives of the position,
+    /// skinned and morphed), and `normals` hold zeros. The accessor's vertices are kept as
+    /// they are (none duplicated), so vertex `i` is the file's vertex `i`.
+    pub flat: bool,
     /// Triangle list indices (always present; generated when the file has none).
     pub indices: Vec<u32>,
     pub material: Option<usize>,

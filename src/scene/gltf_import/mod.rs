@@ -935,14 +935,15 @@ impl<'a> Importer<'a> {
             joints,
             weights,
             weight_sums,
-            flat_source: Vec::new(),
+            flat,
             indices,
             material,
             targets,
             dqs_blend,
         };
         if flat {
-            self.clock.time(Stage::Normals, || flat_shade(&mut prim));
+            // Zeros stand for "no normal": the renderer derives the faces' own.
+            self.clock.time(Stage::Normals, || prim.normals = vec![Vec3::ZERO; prim.positions.len()]);
         }
         Ok(Some(prim))
     }
@@ -1820,40 +1821,6 @@ fn normalize_normals(mut v: Vec<Vec3>, tolerance: f32) -> (Vec<Vec3>, Option<(us
 
 /// Elements per parallel task in the per-vertex passes (smaller arrays stay on one thread).
 const PAR_MIN: usize = 1 << 15;
-
-/// A primitive without normals as glTF 2.0 §3.7.2.1 asks: "client implementations MUST
-/// calculate flat normals". Every triangle gets its own three vertices with its face normal
-/// (+Y for a degenerate one), so welded vertices (gltfpack merges them) do not smooth it.
-fn flat_shade(p: &mut Primitive) {
-    let corners = std::mem::take(&mut p.indices);
-    let pick = |v: &[Vec3]| -> Vec<Vec3> { corners.iter().map(|&i| v[i as usize]).collect() };
-    let positions = pick(&p.positions);
-    let normals = positions
-        .chunks_exact(3)
-        .flat_map(|t| {
-            let n = (t[1] - t[0]).cross(t[2] - t[0]).try_normalize().unwrap_or(Vec3::Y);
-            [n; 3]
-        })
-        .collect();
-    p.uvs = corners.iter().map(|&i| p.uvs[i as usize]).collect();
-    if !p.dqs_blend.is_empty() {
-        p.dqs_blend = corners.iter().map(|&i| p.dqs_blend[i as usize]).collect();
-    }
-    for t in &mut p.targets {
-        if !t.positions.is_empty() {
-            t.positions = corners.iter().map(|&i| t.positions[i as usize]).collect();
-        }
-    }
-    if !p.joints.is_empty() {
-        p.joints = corners.iter().map(|&i| p.joints[i as usize]).collect();
-        p.weights = corners.iter().map(|&i| p.weights[i as usize]).collect();
-        p.weight_sums = corners.iter().map(|&i| p.weight_sums[i as usize]).collect();
-    }
-    p.positions = positions;
-    p.normals = normals;
-    p.indices = (0..corners.len() as u32).collect();
-    p.flat_source = corners;
-}
 
 #[cfg(test)]
 mod tests {
