@@ -17,6 +17,7 @@ pub mod focus;
 pub mod frame_bench;
 pub mod headless;
 pub mod highlight;
+pub mod ik;
 pub mod instance;
 pub mod load_bench;
 pub mod loader;

@@ -1,0 +1,401 @@
+//! `sinew bench ik`: the peer's cases (three chains along +X, 1 000 seeded reachable targets
+//! each, every solve from the rest pose; `../shared/peers/run.sh ik --dump-cases FILE`), per
+//! chain and solver: ns per solve (median), error median/p90/max as a fraction of the chain's
+//! length, the share within 1e-4; and a crowd: characters × four two-bone goals and a look-at
+//! per frame, on 1 and 2 threads.
+
+use std::time::Instant;
+
+use glam::{Mat4, Vec3};
+use rayon::prelude::*;
+
+use super::aim::AimJob;
+use super::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
+use super::dls::{DlsGoal, DlsJoint, DlsJob, DlsScratch, DlsSettings};
+use super::layer::{Limb, find_head, find_limb, two_bone_job};
+use super::two_bone::TwoBoneJob;
+use crate::anim::sample::RotationBlend;
+use crate::instance::Instance;
+use crate::scene::{Scene, Transform};
+
+/// One chain of the peer's cases: bone lengths and targets (f64, as the peer wrote them).
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+pub struct Case {
+    pub name: String,
+    pub lengths: Vec<f64>,
+    pub targets: Vec<[f64; 3]>,
+}
+
+#[derive(serde::Deserialize)]
+struct CasesFile {
+    cases: Vec<Case>,
+}
+
+/// Reads a `--dump-cases` file.
+pub fn read_cases(path: &std::path::Path) -> Result<Vec<Case>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let file: CasesFile = serde_json::from_str(&text).map_err(|e| format!("{}: not a cases file: {e}", path.display()))?;
+    for c in &file.cases {
+        if c.lengths.is_empty() || c.lengths.iter().any(|l| !(l.is_finite() && *l > 0.0)) {
+            return Err(format!("{}: chain {:?} needs positive finite lengths", path.display(), c.name));
+        }
+        if let Some(t) = c.targets.iter().find(|t| t.iter().any(|x| !x.is_finite())) {
+            return Err(format!("{}: chain {:?} has a non-finite target {t:?}", path.display(), c.name));
+        }
+    }
+    Ok(file.cases)
+}
+
+/// The peer's generator (threejs/ik_bench.mjs): xorshift32 (13, 17, 5) seeded 0x9e3779b9 and
+/// restarted for every chain; per target z = 2u−1, φ = 2πu, d = (0.15 + 0.8u)·length, all in
+/// f64 as JavaScript computes them.
+pub fn generate_cases(targets: usize) -> Vec<Case> {
+    let chains: [(&str, Vec<f64>); 3] =
+        [("arm2", vec![0.30, 0.30]), ("spine5", vec![0.12; 5]), ("tentacle20", vec![0.04; 20])];
+    chains
+        .into_iter()
+        .map(|(name, lengths)| {
+            let total = lengths.iter().fold(0.0, |a, b| a + b);
+            let mut x: u32 = 0x9e37_79b9;
+            let mut rnd = || {
+                x ^= x << 13;
+                x ^= x >> 17;
+                x ^= x << 5;
+                x as f64 / 4_294_967_296.0
+            };
+            let targets = (0..targets)
+                .map(|_| {
+                    let z = 2.0 * rnd() - 1.0;
+                    let phi = 2.0 * std::f64::consts::PI * rnd();
+                    let r = (1.0 - z * z).sqrt();
+                    let d = (0.15 + 0.8 * rnd()) * total;
+                    [d * r * phi.cos(), d * r * phi.sin(), d * z]
+                })
+                .collect();
+            Case { name: name.to_string(), lengths, targets }
+        })
+        .collect()
+}
+
+/// One chain × solver row of the report.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ChainRow {
+    pub chain: String,
+    pub solver: String,
+    pub ns_per_solve_median: f64,
+    pub err_median: f64,
+    pub err_p90: f64,
+    pub err_max: f64,
+    pub within_1e4: f64,
+}
+
+/// The crowd figure.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct CrowdRow {
+    pub characters: usize,
+    pub ms_1_thread: f64,
+    pub ms_2_threads: f64,
+}
+
+/// The whole report; [`IkBenchReport::to_json`] is what `--json` prints.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct IkBenchReport {
+    pub chains: Vec<ChainRow>,
+    pub crowd: CrowdRow,
+}
+
+impl IkBenchReport {
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("report serializes")
+    }
+
+    /// A table for people.
+    pub fn table(&self) -> String {
+        let mut s = String::from("chain       solver     ns/solve   err median   p90        max        within 1e-4\n");
+        for r in &self.chains {
+            s += &format!(
+                "{:<11} {:<9} {:>9.0}   {:<10.2e}   {:<9.2e}  {:<9.2e}  {:>6.1}%\n",
+                r.chain,
+                r.solver,
+                r.ns_per_solve_median,
+                r.err_median,
+                r.err_p90,
+                r.err_max,
+                100.0 * r.within_1e4
+            );
+        }
+        s += &format!(
+            "crowd: {} characters × 4 two-bone + look-at: {:.3} ms on 1 thread, {:.3} ms on 2\n",
+            self.crowd.characters, self.crowd.ms_1_thread, self.crowd.ms_2_threads
+        );
+        s
+    }
+}
+
+/// The settings the chain solvers run with in the benchmark (and by default).
+#[derive(Clone, Copy, Debug)]
+pub struct BenchSettings {
+    /// Tolerance as a share of the chain's length.
+    pub tolerance: f64,
+    pub max_iterations: u32,
+    /// Characters in the crowd.
+    pub characters: usize,
+    /// Crowd frames timed.
+    pub frames: usize,
+}
+
+impl Default for BenchSettings {
+    fn default() -> Self {
+        Self { tolerance: 1e-5, max_iterations: 256, characters: 1000, frames: 200 }
+    }
+}
+
+/// The rest pose of a case's chain: joint 0 at the origin, joint i at (l_(i−1), 0, 0) in its
+/// parent, identity rotations; the effector is the last joint.
+pub fn rest_chain(lengths: &[f64]) -> Vec<Transform> {
+    std::iter::once(0.0)
+        .chain(lengths.iter().copied())
+        .map(|l| Transform { translation: Vec3::new(l as f32, 0.0, 0.0), ..Transform::IDENTITY })
+        .collect()
+}
+
+/// One solver on one case: returns (ns per solve for each target, error for each target).
+type Solve<'a> = dyn FnMut(Vec3, &mut [Transform]) + 'a;
+
+fn measure(case: &Case, solve: &mut Solve) -> (Vec<f64>, Vec<f64>) {
+    let rest = rest_chain(&case.lengths);
+    let total: f64 = case.lengths.iter().sum();
+    let mut out = rest.clone();
+    let targets: Vec<Vec3> = case.targets.iter().map(|t| Vec3::new(t[0] as f32, t[1] as f32, t[2] as f32)).collect();
+    // Warm-up pass, which also sizes the batches: each timing covers at least ~4 µs.
+    let mut reps = Vec::with_capacity(targets.len());
+    for &t in &targets {
+        let start = Instant::now();
+        solve(t, &mut out);
+        let ns = start.elapsed().as_nanos() as f64;
+        reps.push(((4000.0 / ns.max(1.0)).ceil() as usize).clamp(1, 64));
+    }
+    let mut ns = Vec::with_capacity(targets.len());
+    let mut err = Vec::with_capacity(targets.len());
+    for (&t, &r) in targets.iter().zip(&reps) {
+        let start = Instant::now();
+        for _ in 0..r {
+            solve(std::hint::black_box(t), &mut out);
+        }
+        ns.push(start.elapsed().as_nanos() as f64 / r as f64);
+        let p = chain_points(Mat4::IDENTITY, &out, Vec3::ZERO);
+        let target = glam::DVec3::new(t.x as f64, t.y as f64, t.z as f64);
+        err.push((*p.last().unwrap() - target).length() / total);
+    }
+    (ns, err)
+}
+
+fn quantile(v: &[f64], p: f64) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    s[((p * s.len() as f64) as usize).min(s.len() - 1)]
+}
+
+fn row(case: &Case, solver: &str, (ns, err): (Vec<f64>, Vec<f64>)) -> ChainRow {
+    ChainRow {
+        chain: case.name.clone(),
+        solver: solver.to_string(),
+        ns_per_solve_median: quantile(&ns, 0.5),
+        err_median: quantile(&err, 0.5),
+        err_p90: quantile(&err, 0.9),
+        err_max: quantile(&err, 1.0),
+        within_1e4: err.iter().filter(|&&e| e <= 1e-4).count() as f64 / err.len().max(1) as f64,
+    }
+}
+
+/// The analytic solve on a two-link case, pole +Y and mid axis +Z (ozz's sample settings).
+fn two_bone_solve(rest: &[Transform]) -> impl FnMut(Vec3, &mut [Transform]) + '_ {
+    let start = rest[0].to_mat4();
+    let mid = start * rest[1].to_mat4();
+    let end = mid * rest[2].to_mat4();
+    move |target, out| {
+        let job = TwoBoneJob { start, mid, end, target, pole: Vec3::Y, mid_axis: Vec3::Z, ..TwoBoneJob::default() };
+        let r = job.solve();
+        out.copy_from_slice(rest);
+        out[0].rotation = rest[0].rotation * r.start_correction;
+        out[1].rotation = rest[1].rotation * r.mid_correction;
+    }
+}
+
+/// Every chain × solver on `cases`.
+pub fn run_chains(cases: &[Case], settings: &BenchSettings) -> Vec<ChainRow> {
+    let mut rows = Vec::new();
+    for case in cases {
+        let rest = rest_chain(&case.lengths);
+        let total: f64 = case.lengths.iter().sum();
+        let tol = (settings.tolerance * total) as f32;
+        if case.lengths.len() == 2 {
+            rows.push(row(case, "two-bone", measure(case, &mut two_bone_solve(&rest))));
+        }
+        for (name, solver) in [("ccd", ChainSolver::Ccd), ("fabrik", ChainSolver::Fabrik)] {
+            let mut scratch = ChainScratch::default();
+            let mut solve = |target, out: &mut [Transform]| {
+                let job = ChainJob {
+                    base: Mat4::IDENTITY,
+                    locals: &rest,
+                    limits: &[],
+                    effector: Vec3::ZERO,
+                    target,
+                    tolerance: tol,
+                    max_iterations: settings.max_iterations,
+                };
+                job.run(solver, &mut scratch, out).expect("bench chain is valid");
+            };
+            rows.push(row(case, name, measure(case, &mut solve)));
+        }
+        let parents: Vec<Option<usize>> = (0..rest.len()).map(|i| i.checked_sub(1)).collect();
+        let joints = vec![DlsJoint::free(0.0); rest.len()];
+        let mut scratch = DlsScratch::default();
+        let mut theta = vec![Vec3::ZERO; rest.len()];
+        let mut solve = |target, out: &mut [Transform]| {
+            let goals = [DlsGoal { joint: rest.len() - 1, offset: Vec3::ZERO, target, weight: 1.0 }];
+            let job = DlsJob {
+                base: Mat4::IDENTITY,
+                parents: &parents,
+                locals: &rest,
+                joints: &joints,
+                goals: &goals,
+                warm_start: None,
+                settings: DlsSettings { max_iterations: settings.max_iterations, tolerance: tol, damping: 1e-3 },
+            };
+            job.run(&mut scratch, out, &mut theta).expect("bench chain is valid");
+        };
+        rows.push(row(case, "dls", measure(case, &mut solve)));
+    }
+    rows
+}
+
+/// One character of the crowd: its clip pose (locals and globals) and its goals.
+struct Character {
+    locals: Vec<Transform>,
+    globals: Vec<Mat4>,
+    clip_locals: Vec<Transform>,
+    clip_globals: Vec<Mat4>,
+    targets: [Vec3; 4],
+    look: Vec3,
+}
+
+/// The crowd's plan: the four limbs, the head, and for each limb the nodes below its start
+/// (parents first) whose globals a correction moves.
+pub struct CrowdPlan {
+    limbs: [Limb; 4],
+    below: [Vec<usize>; 4],
+    head: usize,
+}
+
+impl CrowdPlan {
+    /// Plans hands and feet (`hand.L`, `hand.R`, `foot.L`, `foot.R`) and `head` of the
+    /// project's character.
+    pub fn new(scene: &Scene) -> Result<Self, super::IkError> {
+        let find = |n: &str| super::layer::find_node(scene, n);
+        let ends = [find("hand.L")?, find("hand.R")?, find("foot.L")?, find("foot.R")?];
+        let limbs = [find_limb(scene, ends[0])?, find_limb(scene, ends[1])?, find_limb(scene, ends[2])?, find_limb(scene, ends[3])?];
+        let below = limbs.map(|l| {
+            scene.order.iter().copied().filter(|&n| n != l.start && is_below(scene, n, l.start)).collect::<Vec<_>>()
+        });
+        let head = find_head(scene).ok_or_else(|| super::IkError::NotAChain("no head".into()))?;
+        Ok(Self { limbs, below, head })
+    }
+
+    /// The IK of one character: the four limbs and the head's aim on the clip's pose, each
+    /// correction applied to the locals and the moved globals refreshed from their parents.
+    pub fn solve(&self, scene: &Scene, locals: &mut [Transform], globals: &mut [Mat4], targets: &[Vec3; 4], look: Vec3) {
+        for ((limb, below), &target) in self.limbs.iter().zip(&self.below).zip(targets) {
+            let r = two_bone_job(*limb, globals, target, 1.0).solve();
+            locals[limb.start].rotation *= r.start_correction;
+            locals[limb.mid].rotation *= r.mid_correction;
+            let parent = scene.nodes[limb.start].parent.map_or(Mat4::IDENTITY, |p| globals[p]);
+            globals[limb.start] = parent * locals[limb.start].to_mat4();
+            for &n in below {
+                globals[n] = globals[scene.nodes[n].parent.expect("below the start")] * locals[n].to_mat4();
+            }
+        }
+        let g = globals[self.head];
+        let inv = g.inverse();
+        let aim = AimJob {
+            joint: g,
+            target: look,
+            forward: inv.transform_vector3(Vec3::Z),
+            up: inv.transform_vector3(Vec3::Y),
+            ..AimJob::default()
+        };
+        let c = aim.solve().correction;
+        locals[self.head].rotation *= c;
+        globals[self.head] = g * Mat4::from_quat(c);
+    }
+}
+
+fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
+    while let Some(p) = scene.nodes[n].parent {
+        if p == top {
+            return true;
+        }
+        n = p;
+    }
+    false
+}
+
+/// Milliseconds per frame (median) of the crowd's IK on `threads` threads.
+fn crowd_ms(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], frames: usize, threads: usize) -> f64 {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
+    let chunk = chars.len().div_ceil(threads).max(1);
+    let mut times = Vec::with_capacity(frames);
+    for _ in 0..frames + 5 {
+        for c in chars.iter_mut() {
+            c.locals.copy_from_slice(&c.clip_locals);
+            c.globals.copy_from_slice(&c.clip_globals);
+        }
+        let start = Instant::now();
+        pool.install(|| {
+            chars.par_chunks_mut(chunk).for_each(|cs| {
+                for c in cs {
+                    plan.solve(scene, &mut c.locals, &mut c.globals, &c.targets, c.look);
+                }
+            })
+        });
+        times.push(start.elapsed().as_secs_f64() * 1e3);
+    }
+    quantile(&times[5..], 0.5)
+}
+
+/// The crowd: the project's character, each instance at its own time of `walk` with its own
+/// goals (hands and feet moved a few centimetres from where the clip puts them, a look
+/// target ahead), IK only (sampling happens before the timing).
+pub fn run_crowd(settings: &BenchSettings) -> Result<CrowdRow, String> {
+    let bytes = crate::assets::character::character();
+    let scene = crate::scene::import_slice(&bytes, "sinew.glb", None).map_err(|e| e.to_string())?;
+    let plan = CrowdPlan::new(&scene).map_err(|e| e.to_string())?;
+    let clip = scene.clips.iter().position(|c| c.name == "walk");
+    let mut inst = Instance::new(&scene);
+    let mut chars: Vec<Character> = (0..settings.characters)
+        .map(|i| {
+            let t = (i as f32 * 0.618_034).fract();
+            inst.pose_at(&scene, clip, t, RotationBlend::Slerp);
+            let k = i as f32 * 0.37;
+            let off = Vec3::new(0.05 * k.sin(), 0.04 * (1.3 * k).cos(), 0.05 * (0.7 * k).sin());
+            let at = |l: &Limb| inst.globals[l.end].w_axis.truncate() + off;
+            Character {
+                locals: inst.local.clone(),
+                globals: inst.globals.clone(),
+                clip_locals: inst.local.clone(),
+                clip_globals: inst.globals.clone(),
+                targets: plan.limbs.each_ref().map(at),
+                look: Vec3::new(0.8 * k.cos(), 1.6 + 0.3 * k.sin(), 2.0),
+            }
+        })
+        .collect();
+    let one = crowd_ms(&scene, &plan, &mut chars, settings.frames, 1);
+    let two = crowd_ms(&scene, &plan, &mut chars, settings.frames, 2);
+    Ok(CrowdRow { characters: settings.characters, ms_1_thread: one, ms_2_threads: two })
+}
+
+/// The whole benchmark on `cases` (None: [`generate_cases`] with 1 000 targets).
+pub fn run(cases: Option<Vec<Case>>, settings: &BenchSettings) -> Result<IkBenchReport, String> {
+    let cases = cases.unwrap_or_else(|| generate_cases(1000));
+    Ok(IkBenchReport { chains: run_chains(&cases, settings), crowd: run_crowd(settings)? })
+}

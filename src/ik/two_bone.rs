@@ -1,0 +1,207 @@
+//! The analytic two-bone solve (shoulder–elbow–wrist, hip–knee–ankle), after ozz-animation's
+//! IKTwoBoneJob.
+//!
+//! Given the globals of the start, mid and end joints, the mid joint turns about its hinge axis
+//! until the start–end distance is the (softened, clamped) target distance — the law of
+//! cosines, written for bones that need not be perpendicular to the axis — then the start
+//! joint turns the end onto the start→target line, and twists about that line so the mid joint
+//! lies in the half-plane of the pole vector (plus an optional twist angle). Both results are
+//! corrections in the joints' own frames: `local.rotation * correction`.
+//!
+//! The mid joint always bends by a *positive* rotation about `mid_axis`: that axis fixes which
+//! way the knee or elbow folds.
+
+use glam::{Mat4, Quat, Vec3, Vec3A};
+
+use super::{IkError, check_direction, check_finite, check_unit};
+
+/// Inputs of one two-bone solve. Positions and the pole are in the globals' (model or world)
+/// space; `mid_axis` is in the mid joint's own frame.
+#[derive(Clone, Copy, Debug)]
+pub struct TwoBoneJob {
+    /// Global matrix of the start joint (shoulder, hip).
+    pub start: Mat4,
+    /// Global matrix of the mid joint (elbow, knee), a descendant of start.
+    pub mid: Mat4,
+    /// Global matrix of the end joint (wrist, ankle), a descendant of mid.
+    pub end: Mat4,
+    /// Where the end joint should be.
+    pub target: Vec3,
+    /// The mid joint lies in the half-plane from the start→target line toward this direction.
+    pub pole: Vec3,
+    /// The mid joint's hinge axis in its own frame.
+    pub mid_axis: Vec3,
+    /// Extra turn about the start→target line, radians.
+    pub twist: f32,
+    /// Softening starts at this share of the chain's length (1: none). Past it the reach
+    /// approaches full extension as `da + ds·(1 − e^(−(x−da)/ds))`, continuous and with a
+    /// continuous slope, so the knee never snaps straight.
+    pub soften: f32,
+    /// 0: the input pose unchanged, 1: the full correction (nlerp in between).
+    pub weight: f32,
+}
+
+/// The result: corrections for the start and mid joints' local rotations.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TwoBoneOutput {
+    pub start_correction: Quat,
+    pub mid_correction: Quat,
+    /// Whether the end reaches the target (within 1e-5 of the chain's length) at weight 1.
+    pub reached: bool,
+}
+
+impl TwoBoneOutput {
+    pub const IDENTITY: Self =
+        Self { start_correction: Quat::IDENTITY, mid_correction: Quat::IDENTITY, reached: false };
+}
+
+impl Default for TwoBoneJob {
+    fn default() -> Self {
+        Self {
+            start: Mat4::IDENTITY,
+            mid: Mat4::IDENTITY,
+            end: Mat4::IDENTITY,
+            target: Vec3::ZERO,
+            pole: Vec3::Y,
+            mid_axis: Vec3::Z,
+            twist: 0.0,
+            soften: 1.0,
+            weight: 1.0,
+        }
+    }
+}
+
+/// The shortest rotation from unit `u` to unit `v`; antiparallel: π about `fallback`.
+#[inline]
+fn arc_unit(u: Vec3A, v: Vec3A, fallback: Vec3A) -> Quat {
+    let d = u.dot(v);
+    if d < -1.0 + 1e-6 {
+        let axis = (fallback - u * u.dot(fallback)).try_normalize().unwrap_or_else(|| u.any_orthonormal_vector());
+        return Quat::from_xyzw(axis.x, axis.y, axis.z, 0.0);
+    }
+    // 1 + u·v cancels when the two are nearly opposite; |u + v|²/2 is the same number
+    // without the cancellation, and keeps the turn's angle to a few ulps.
+    let w = if d < 0.0 { 0.5 * (u + v).length_squared() } else { 1.0 + d };
+    let c = u.cross(v);
+    Quat::from_xyzw(c.x, c.y, c.z, w).normalize()
+}
+
+/// `v` in a matrix's rotation frame: `R⁻¹ v` with R the matrix's normalized columns.
+#[inline]
+fn to_frame(m: &Mat4, v: Vec3A) -> Vec3A {
+    let c = |a: glam::Vec4| Vec3A::from_vec4(a).normalize_or_zero();
+    Vec3A::new(c(m.x_axis).dot(v), c(m.y_axis).dot(v), c(m.z_axis).dot(v))
+}
+
+/// A world-space rotation turned into the same rotation in `m`'s own frame.
+#[inline]
+fn world_to_local(m: &Mat4, q: Quat) -> Quat {
+    let v = to_frame(m, Vec3A::new(q.x, q.y, q.z));
+    Quat::from_xyzw(v.x, v.y, v.z, q.w)
+}
+
+/// nlerp from the identity to `q` by `w` (sign-aligned).
+#[inline]
+fn weighted(q: Quat, w: f32) -> Quat {
+    if w >= 1.0 {
+        return q;
+    }
+    let q = if q.w < 0.0 { -q } else { q };
+    Quat::IDENTITY.lerp(q, w).normalize()
+}
+
+impl TwoBoneJob {
+    /// Checks the inputs: finite matrices and target, a non-zero pole and mid axis, weight and
+    /// soften in 0…1.
+    pub fn validate(&self) -> Result<(), IkError> {
+        for (what, m) in [("start joint matrix", &self.start), ("mid joint matrix", &self.mid), ("end joint matrix", &self.end)] {
+            if !m.is_finite() {
+                return Err(IkError::NotFinite { what: what.into(), value: format!("{m}") });
+            }
+        }
+        check_finite("two-bone target", self.target)?;
+        check_direction("pole vector", self.pole)?;
+        check_direction("mid axis", self.mid_axis)?;
+        check_unit("two-bone weight", self.weight)?;
+        check_unit("soften ratio", self.soften)?;
+        if !self.twist.is_finite() {
+            return Err(IkError::NotFinite { what: "twist angle".into(), value: self.twist.to_string() });
+        }
+        Ok(())
+    }
+
+    /// Validates, then solves.
+    pub fn run(&self) -> Result<TwoBoneOutput, IkError> {
+        self.validate()?;
+        Ok(self.solve())
+    }
+
+    /// The solve itself on inputs [`Self::validate`] accepted (the hot path; no checks).
+    pub fn solve(&self) -> TwoBoneOutput {
+        if self.weight <= 0.0 {
+            return TwoBoneOutput::IDENTITY;
+        }
+        let s = Vec3A::from_vec4(self.start.w_axis);
+        let m = Vec3A::from_vec4(self.mid.w_axis);
+        let e = Vec3A::from_vec4(self.end.w_axis);
+        let t = Vec3A::from(self.target);
+        let (sm, me) = (m - s, e - m);
+        let (a, b) = (sm.length(), me.length());
+        let chain = a + b;
+        if a <= 0.0 || b <= 0.0 {
+            return TwoBoneOutput::IDENTITY;
+        }
+        let st = t - s;
+        let x = st.length();
+        let c = soften_reach(x, chain, self.soften).clamp((a - b).abs(), chain);
+
+        // Mid joint: turn `me` about the hinge axis n so |s − e'| = c. With the parts of both
+        // bones along n (an, bn) fixed, |s − e'|² = a² + b² − 2(an·bn + |A⊥||B⊥| cos ψ).
+        let n = Vec3A::from_vec4(self.mid * self.mid_axis.normalize().extend(0.0)).normalize();
+        let (ma, mb) = (-sm, me);
+        let (an, bn) = (n.dot(ma), n.dot(mb));
+        let (pa, pb) = (ma - n * an, mb - n * bn);
+        let (la, lb) = (pa.length(), pb.length());
+        let mut mid_world = Quat::IDENTITY;
+        if la > 1e-12 && lb > 1e-12 {
+            let k = (((a * a + b * b - c * c) * 0.5 - an * bn) / (la * lb)).clamp(-1.0, 1.0);
+            let ua = pa / la;
+            // The bend side: B⊥ at −acos(k) from A⊥ about n (a positive turn from straight).
+            let want = ua * k - n.cross(ua) * (1.0 - k * k).max(0.0).sqrt();
+            mid_world = arc_unit(pb / lb, want, n);
+        }
+        let e1 = m + mid_world * me;
+
+        // Start joint: the end onto the target line, then the mid into the pole's half-plane.
+        let u = if x > 1e-12 * chain { st / x } else { (e1 - s).normalize_or_zero() };
+        let se = e1 - s;
+        let r1 = match se.try_normalize() {
+            Some(d) if u != Vec3A::ZERO => arc_unit(d, u, n),
+            _ => Quat::IDENTITY,
+        };
+        let m1 = r1 * sm;
+        let pole = Vec3A::from(self.pole);
+        let (pp, mp) = (pole - u * u.dot(pole), m1 - u * u.dot(m1));
+        let mut start_world = r1;
+        if let (Some(pp), Some(mp)) = (pp.try_normalize(), mp.try_normalize()) {
+            start_world = arc_unit(mp, pp, u) * start_world;
+        }
+        if self.twist != 0.0 {
+            start_world = Quat::from_axis_angle(u.into(), self.twist) * start_world;
+        }
+        TwoBoneOutput {
+            start_correction: weighted(world_to_local(&self.start, start_world), self.weight),
+            mid_correction: weighted(world_to_local(&self.mid, mid_world), self.weight),
+            reached: self.weight >= 1.0 && (c - x).abs() <= 1e-5 * chain,
+        }
+    }
+}
+
+/// The reach the solve aims for at target distance `x` on a chain of length `chain`: `x` up
+/// to `soften·chain`, then `da + ds·(1 − e^(−(x − da)/ds))` (da = soften·chain,
+/// ds = chain − da), which approaches the full length smoothly.
+pub fn soften_reach(x: f32, chain: f32, soften: f32) -> f32 {
+    let da = chain * soften;
+    let ds = chain - da;
+    if x > da && ds > 0.0 { da + ds * (1.0 - (-(x - da) / ds).exp()) } else { x }
+}
