@@ -126,6 +126,21 @@ impl Instance {
         self.palettes.push_pose(scene, &self.globals, true, &mut self.palette_ranges);
     }
 
+    /// The IK layer on the current pose (after sampling and blending, before the skin stage):
+    /// corrects the locals toward `request`'s goals, then recomputes the globals and the
+    /// palettes, so skinning, morphs and export all see the corrected pose. `state` is the
+    /// caller's warm start between frames.
+    pub fn apply_ik(
+        &mut self,
+        scene: &Scene,
+        request: &crate::ik::layer::IkRequest,
+        state: &mut crate::ik::layer::IkState,
+    ) -> Result<crate::ik::layer::IkReport, crate::ik::IkError> {
+        let report = crate::ik::layer::apply(scene, request, state, &mut self.local, &mut self.globals)?;
+        self.skin(scene);
+        Ok(report)
+    }
+
     /// Node `node`'s joint matrices in the current pose; None when it has no skinned mesh.
     pub fn palette_of(&self, scene: &Scene, node: usize) -> Option<&[Mat4]> {
         let range = (*self.palette_ranges.get(node)?)?;

@@ -113,7 +113,9 @@ impl AimJob {
             let pole = Vec3A::from(inv.transform_vector3(self.pole));
             let (pu, pp) = (up - a * a.dot(up), pole - a * a.dot(pole));
             if pu.length_squared() > 1e-12 && pp.length_squared() > 1e-12 {
-                c = arc(pu, pp) * c;
+                // About the aim direction exactly, so the aim stays on the target.
+                let angle = a.dot(pu.cross(pp)).atan2(pu.dot(pp));
+                c = Quat::from_axis_angle(a.into(), angle) * c;
             }
             if self.twist != 0.0 {
                 c = Quat::from_axis_angle(a.into(), self.twist) * c;

@@ -219,6 +219,25 @@ pub fn apply(
     globals: &mut Vec<Mat4>,
 ) -> Result<IkReport, IkError> {
     validate(scene, request)?;
+    // The head's axes as the clip poses it, kept through the solve.
+    let look = request.look_at.filter(|l| l.1 > 0.0).map(|(target, weight)| {
+        let head = find_head(scene).expect("validated");
+        (target, weight, head, head_axes(globals, head))
+    });
+    // The look-at first: turning the spine moves the arms, which the limb goals then fix.
+    if let Some((target, weight, head, (forward, up))) = look {
+        if request.solver != Solver::Dls {
+            let nodes = aim_chain_of(scene, head);
+            let base = scene.nodes[nodes[0]].parent.map_or(Mat4::IDENTITY, |p| globals[p]);
+            let chain: Vec<Transform> = nodes.iter().map(|&n| locals[n]).collect();
+            let mut out = chain.clone();
+            AimChainJob { base, locals: &chain, target, forward, up, pole: Vec3::Y, offset: Vec3::ZERO, weight }.run(&mut out)?;
+            for (&n, o) in nodes.iter().zip(&out) {
+                locals[n] = *o;
+            }
+            pose::global_matrices(scene, locals, globals);
+        }
+    }
     if request.solver == Solver::Dls {
         apply_dls(scene, request, state, locals, globals)?;
     } else {
@@ -248,26 +267,12 @@ pub fn apply(
             pose::global_matrices(scene, locals, globals);
         }
     }
-    let mut look_error = None;
-    if let Some((target, weight)) = request.look_at.filter(|l| l.1 > 0.0) {
-        let head = find_head(scene).expect("validated");
-        if request.solver != Solver::Dls {
-            let nodes = aim_chain_of(scene, head);
-            let base = scene.nodes[nodes[0]].parent.map_or(Mat4::IDENTITY, |p| globals[p]);
-            let chain: Vec<Transform> = nodes.iter().map(|&n| locals[n]).collect();
-            let mut out = chain.clone();
-            let (forward, up) = head_axes(globals, head);
-            AimChainJob { base, locals: &chain, target, forward, up, pole: Vec3::Y, offset: Vec3::ZERO, weight }.run(&mut out)?;
-            for (&n, o) in nodes.iter().zip(&out) {
-                locals[n] = *o;
-            }
-            pose::global_matrices(scene, locals, globals);
-        }
+    let look_error = look.map(|(target, _, head, (forward, _))| {
         let g = globals[head];
-        let fwd = g.transform_vector3(head_axes(globals, head).0).normalize_or_zero();
+        let fwd = g.transform_vector3(forward).normalize_or_zero();
         let to = (target - g.w_axis.truncate()).normalize_or_zero();
-        look_error = Some(fwd.dot(to).clamp(-1.0, 1.0).acos());
-    }
+        fwd.dot(to).clamp(-1.0, 1.0).acos()
+    });
     let goal_errors = request.goals.iter().map(|g| (globals[g.joint].w_axis.truncate() - g.target).length()).collect();
     Ok(IkReport { goal_errors, look_error })
 }
@@ -280,9 +285,11 @@ fn head_axes(globals: &[Mat4], head: usize) -> (Vec3, Vec3) {
     (inv.transform_vector3(Vec3::Z).normalize_or(Vec3::Z), inv.transform_vector3(Vec3::Y).normalize_or(Vec3::Y))
 }
 
-/// Default stiffness of the whole-body solve: small against goal weight 1, so goals are met
-/// to well under a millimetre while untouched joints keep the clip's rotations.
+/// Default stiffness of the whole-body solve, and the penalty weight of a goal of weight 1:
+/// the goal is met to about stiffness·angle/(weight·lever arm), well under a tenth of a
+/// millimetre for a limb, while joints no goal needs keep the clip's rotations.
 pub const DLS_STIFFNESS: f32 = 1e-4;
+pub const DLS_GOAL_WEIGHT: f32 = 100.0;
 
 /// All goals (and the look-at) in one whole-body solve over the union of their limbs and
 /// the aim chain, the joints above them fixed.
@@ -333,13 +340,13 @@ fn apply_dls(
         .goals
         .iter()
         .filter(|g| g.weight > 0.0)
-        .map(|g| DlsGoal { joint: slot_of[g.joint], offset: Vec3::ZERO, target: g.target, weight: g.weight })
+        .map(|g| DlsGoal { joint: slot_of[g.joint], offset: Vec3::ZERO, target: g.target, weight: g.weight * DLS_GOAL_WEIGHT })
         .collect();
     if let Some(((target, weight), head)) = look {
         let (forward, _) = head_axes(globals, head);
         let dist = (target - globals[head].w_axis.truncate()).length();
         let scale = globals[head].transform_vector3(forward).length().max(1e-12);
-        goals.push(DlsGoal { joint: slot_of[head], offset: forward * (dist / scale), target, weight });
+        goals.push(DlsGoal { joint: slot_of[head], offset: forward * (dist / scale), target, weight: weight * DLS_GOAL_WEIGHT });
     }
     state.dls_theta.resize(n, Vec3::ZERO);
     let warm: Vec<Vec3> = slots.iter().map(|&i| state.dls_theta[i]).collect();

@@ -86,6 +86,29 @@ fn arc_unit(u: Vec3A, v: Vec3A, fallback: Vec3A) -> Quat {
     Quat::from_xyzw(c.x, c.y, c.z, w).normalize()
 }
 
+/// The turn about unit `n` taking the part of `u` perpendicular to `n` onto that of `v`,
+/// built with the axis exactly `n` (so points on `n` stay put) and without trigonometry:
+/// (1 + cos θ, sin θ) is a multiple of (cos θ/2, sin θ/2). Identity when either part vanishes
+/// (below `eps` of length).
+#[inline]
+fn turn_about(n: Vec3A, u: Vec3A, v: Vec3A, eps: f32) -> Quat {
+    let (pu, pv) = (u - n * n.dot(u), v - n * n.dot(v));
+    let (lu, lv) = (pu.length(), pv.length());
+    if lu <= eps || lv <= eps {
+        return Quat::IDENTITY;
+    }
+    let (pu, pv) = (pu / lu, pv / lv);
+    let c = pu.dot(pv);
+    let s = n.dot(pu.cross(pv));
+    let w = if c < 0.0 { 0.5 * (pu + pv).length_squared() } else { 1.0 + c };
+    if w <= 1e-12 {
+        // A half turn.
+        return Quat::from_xyzw(n.x, n.y, n.z, 0.0);
+    }
+    let h = n * s;
+    Quat::from_xyzw(h.x, h.y, h.z, w).normalize()
+}
+
 /// `v` in a matrix's rotation frame: `R⁻¹ v` with R the matrix's normalized columns.
 #[inline]
 fn to_frame(m: &Mat4, v: Vec3A) -> Vec3A {
@@ -168,7 +191,7 @@ impl TwoBoneJob {
             let ua = pa / la;
             // The bend side: B⊥ at −acos(k) from A⊥ about n (a positive turn from straight).
             let want = ua * k - n.cross(ua) * (1.0 - k * k).max(0.0).sqrt();
-            mid_world = arc_unit(pb / lb, want, n);
+            mid_world = turn_about(n, pb, want, 0.0);
         }
         let e1 = m + mid_world * me;
 
@@ -179,13 +202,11 @@ impl TwoBoneJob {
             Some(d) if u != Vec3A::ZERO => arc_unit(d, u, n),
             _ => Quat::IDENTITY,
         };
+        // The twist turns about u exactly, so the end stays on the target line; a mid joint
+        // (nearly) on that line has no half-plane to keep.
         let m1 = r1 * sm;
-        let pole = Vec3A::from(self.pole);
-        let (pp, mp) = (pole - u * u.dot(pole), m1 - u * u.dot(m1));
-        let mut start_world = r1;
-        if let (Some(pp), Some(mp)) = (pp.try_normalize(), mp.try_normalize()) {
-            start_world = arc_unit(mp, pp, u) * start_world;
-        }
+        let start_world = turn_about(u, m1, Vec3A::from(self.pole), 1e-5 * a) * r1;
+        let mut start_world = start_world;
         if self.twist != 0.0 {
             start_world = Quat::from_axis_angle(u.into(), self.twist) * start_world;
         }
