@@ -16,6 +16,8 @@ pub struct ExportArgs {
     out: PathBuf,
     #[command(flatten)]
     pose: PoseArgs,
+    #[command(flatten)]
+    ik: super::ik::IkArgs,
     /// CPU reference skinning to use: lbs or dqs.
     #[arg(long, default_value = "lbs", value_parser = parse_cpu_skinning)]
     skinning: Skinning,
@@ -28,7 +30,8 @@ pub fn run(args: ExportArgs, ctx: &Context) -> Outcome {
         return Err(fail(Exit::Usage, format!("--out must end in .ply or .obj: {}", args.out.display())));
     };
     let model = common::open_model(&args.file, ctx.import)?;
-    let instance = args.pose.posed_instance(&model)?;
+    let mut instance = args.pose.posed_instance(&model)?;
+    args.ik.apply(&model, &mut instance)?;
     let posed = export::export_order(instance.posed_world(&model.scene, args.skinning));
     let comment = format!(
         "sinew export of {} (skinning {}, world space)",

@@ -14,6 +14,7 @@ mod check;
 mod common;
 mod export;
 mod generate;
+mod ik;
 mod info;
 mod metaballs;
 mod render;

@@ -27,6 +27,8 @@ pub struct RenderArgs {
     no_grid: bool,
     #[command(flatten)]
     pose: PoseArgs,
+    #[command(flatten)]
+    ik: super::ik::IkArgs,
     /// GPU skinning: lbs, dqs, split (LBS left, DQS right) or blend (see --dqs-blend).
     #[arg(long, default_value = "lbs", value_parser = parse_skinning_mode)]
     skinning: SkinningMode,
@@ -59,7 +61,8 @@ pub struct RenderArgs {
 /// joint or finding exits 2; no GPU or an unwritable PNG exits 3.
 pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
     let model = common::open_model(&args.file, ctx.import)?;
-    let instance = args.pose.posed_instance(&model)?;
+    let mut instance = args.pose.posed_instance(&model)?;
+    args.ik.apply(&model, &mut instance)?;
     common::print_warnings(&model);
     let highlight = highlighted(&model, args.highlight.as_deref(), args.highlight_finding)?;
     let weight_joint = match &args.weights {

@@ -375,3 +375,38 @@ fn apply_dls(
 pub fn rotation_about(pivot: Vec3, q: Quat) -> Mat4 {
     Mat4::from_translation(pivot) * Mat4::from_quat(q) * Mat4::from_translation(-pivot)
 }
+
+/// `x,y,z`: a finite point.
+pub fn parse_point(s: &str) -> Result<Vec3, String> {
+    let v: Vec<f32> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f32>().map_err(|_| format!("{x:?} in {s:?} is not a number")))
+        .collect::<Result<_, _>>()?;
+    match v[..] {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Vec3::new(x, y, z)),
+        [_, _, _] => Err(format!("{s:?} is not a finite point")),
+        _ => Err(format!("expected x,y,z, got {s:?}")),
+    }
+}
+
+/// `JOINT=x,y,z[,weight]` (the `--ik` flag): a joint name, a finite world point, and a weight
+/// in 0…1 (default 1). The name may itself contain `=`; the last one splits.
+pub fn parse_goal_arg(s: &str) -> Result<(String, Vec3, f32), String> {
+    let (name, rest) = s.rsplit_once('=').ok_or_else(|| format!("expected JOINT=x,y,z[,weight], got {s:?}"))?;
+    if name.is_empty() {
+        return Err(format!("no joint name in {s:?}"));
+    }
+    let parts: Vec<&str> = rest.split(',').collect();
+    let (point, weight) = match parts.len() {
+        3 => (rest.to_string(), 1.0),
+        4 => {
+            let w: f32 = parts[3].trim().parse().map_err(|_| format!("weight {:?} in {s:?} is not a number", parts[3]))?;
+            if !(0.0..=1.0).contains(&w) {
+                return Err(format!("weight {w} in {s:?} is outside 0…1"));
+            }
+            (parts[..3].join(","), w)
+        }
+        _ => return Err(format!("expected JOINT=x,y,z[,weight], got {s:?}")),
+    };
+    Ok((name.to_string(), parse_point(&point)?, weight))
+}

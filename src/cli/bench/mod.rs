@@ -5,6 +5,7 @@
 
 mod anim;
 mod crowd;
+mod ik;
 mod load;
 mod metaballs;
 mod skin;
@@ -16,6 +17,7 @@ use super::common::{Context, Outcome};
 pub enum BenchCommand {
     Anim(anim::AnimArgs),
     Crowd(crowd::CrowdArgs),
+    Ik(ik::IkArgs),
     Metaballs(metaballs::MetaballsArgs),
     Load(load::LoadArgs),
     Skin(skin::SkinArgs),
@@ -26,6 +28,7 @@ pub fn run(command: BenchCommand, ctx: &Context) -> Outcome {
     match command {
         BenchCommand::Anim(a) => anim::run(a, ctx),
         BenchCommand::Crowd(a) => crowd::run(a, ctx),
+        BenchCommand::Ik(a) => ik::run(a, ctx),
         BenchCommand::Metaballs(a) => metaballs::run(a, ctx),
         BenchCommand::Load(a) => load::run(a, ctx),
         BenchCommand::Skin(a) => skin::run(a, ctx),
