@@ -512,3 +512,129 @@ fn layer_puts_the_hand_on_the_goal_in_the_exported_pose() {
         assert!(inst.palettes.lbs.len() > 0);
     }
 }
+
+/// The character posed by `walk` at 0.25 s with hand goals and a look-at (two-bone).
+fn ik_posed(model: &sinew::model::Model) -> (sinew::instance::Instance, sinew::instance::Instance) {
+    let scene = &model.scene;
+    let walk = scene.clips.iter().position(|c| c.name == "walk");
+    let mut plain = sinew::instance::Instance::new(scene);
+    plain.pose_at(scene, walk, 0.25, sinew::anim::sample::RotationBlend::Slerp);
+    let mut inst = sinew::instance::Instance::new(scene);
+    inst.pose_at(scene, walk, 0.25, sinew::anim::sample::RotationBlend::Slerp);
+    let node = |n: &str| sinew::ik::layer::find_node(scene, n).unwrap();
+    let request = sinew::ik::layer::IkRequest {
+        goals: vec![
+            sinew::ik::layer::Goal { joint: node("hand.R"), target: Vec3::new(-0.35, 1.75, 0.25), weight: 1.0 },
+            sinew::ik::layer::Goal { joint: node("hand.L"), target: Vec3::new(0.3, 1.2, 0.3), weight: 1.0 },
+        ],
+        look_at: Some((Vec3::new(1.5, 2.2, 2.0), 1.0)),
+        solver: sinew::ik::layer::Solver::TwoBone,
+    };
+    let r = inst.apply_ik(scene, &request, &mut Default::default()).unwrap();
+    assert!(r.goal_errors.iter().all(|&e| e < 1e-4), "{r:?}");
+    (plain, inst)
+}
+
+/// The CPU export of `inst` as a static model: one unskinned node per posed primitive.
+fn exported_as_static(model: &sinew::model::Model, inst: &sinew::instance::Instance, skinning: sinew::skin::Skinning) -> sinew::model::Model {
+    use sinew::scene::{Mesh, Node, Primitive, Scene};
+    let src = &model.scene;
+    let posed = sinew::export::export_order(inst.posed_world(src, skinning));
+    let mut scene = Scene { name: "export".into(), materials: src.materials.clone(), textures: src.textures.clone(), ..Scene::default() };
+    for p in posed {
+        let orig = &src.meshes[p.mesh].primitives[p.primitive];
+        let prim = Primitive {
+            positions: p.positions,
+            normals: p.normals,
+            uvs: orig.uvs.clone(),
+            indices: orig.indices.clone(),
+            material: orig.material,
+            ..Primitive::default()
+        };
+        scene.meshes.push(Mesh { name: "posed".into(), primitives: vec![prim], ..Mesh::default() });
+        let i = scene.nodes.len();
+        scene.nodes.push(Node {
+            name: format!("posed{i}"),
+            parent: None,
+            children: Vec::new(),
+            rest: Transform::IDENTITY,
+            rest_matrix: None,
+            mesh: Some(i),
+            skin: None,
+        });
+        scene.roots.push(i);
+        scene.order.push(i);
+    }
+    sinew::model::Model::from_scene(scene)
+}
+
+#[test]
+fn gpu_render_of_the_ik_pose_equals_the_cpu_export() {
+    use sinew::render::SkinningMode;
+    use sinew::skin::Skinning;
+    let Some(gpu) = common::gpu() else { return };
+    let model = sinew::model::Model::from_scene(character());
+    let (plain, inst) = ik_posed(&model);
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    let dir = common::temp_dir("ik_render");
+    let differ = |a: &image::RgbaImage, b: &image::RgbaImage| {
+        a.pixels().zip(b.pixels()).filter(|(p, q)| p.0.iter().zip(q.0).any(|(x, y)| x.abs_diff(y) > 8)).count()
+    };
+    for (gpu_mode, cpu_mode, name) in [(SkinningMode::Lbs, Skinning::Lbs, "lbs"), (SkinningMode::Dqs, Skinning::Dqs, "dqs")] {
+        let opts = sinew::headless::RenderOptions {
+            width: 320,
+            height: 280,
+            show_grid: false,
+            msaa: Some(1),
+            skinning: gpu_mode,
+            ..Default::default()
+        };
+        let cam = opts.camera(&model);
+        renderer.set_scene(&gpu, &model.scene, &model.bounds);
+        let gpu_ik = sinew::headless::render_with_camera(&gpu, &mut renderer, &model, &inst, &opts, &cam);
+        let gpu_plain = sinew::headless::render_with_camera(&gpu, &mut renderer, &model, &plain, &opts, &cam);
+        let exported = exported_as_static(&model, &inst, cpu_mode);
+        renderer.set_scene(&gpu, &exported.scene, &exported.bounds);
+        let cpu_ik = sinew::headless::render_with_camera(&gpu, &mut renderer, &exported, &exported.instance(), &opts, &cam);
+        let total = (opts.width * opts.height) as usize;
+        let (same, moved) = (differ(&gpu_ik, &cpu_ik), differ(&gpu_ik, &gpu_plain));
+        for (file, img) in [("gpu_ik", &gpu_ik), ("cpu_ik", &cpu_ik), ("gpu_plain", &gpu_plain)] {
+            img.save(dir.join(format!("{file}_{name}.png"))).unwrap();
+        }
+        eprintln!("{name}: GPU IK vs CPU export: {same} of {total} pixels differ; IK vs no IK: {moved} ({})", dir.display());
+        assert!(moved > total / 100, "{name}: the IK pose should look different from the clip's ({moved} pixels)");
+        assert!(same <= total / 1000, "{name}: {same} pixels differ between the GPU's IK pose and the CPU export");
+    }
+}
+
+#[test]
+fn cli_export_with_ik_writes_the_corrected_pose_and_refuses_bad_goals() {
+    let dir = common::temp_dir("ik_cli");
+    let out = dir.join("posed.ply");
+    let run = |args: &[&str]| std::process::Command::new(common::sinew_bin()).args(args).output().unwrap();
+    let asset = common::asset("sinew.glb");
+    let asset = asset.to_str().unwrap();
+    let o = run(&["export", asset, "--out", out.to_str().unwrap(), "--clip", "walk", "--time", "0.25", "--ik", "hand.R=-0.35,1.75,0.25", "--ik", "hand.L=0.3,1.2,0.3", "--look-at", "1.5,2.2,2"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The file's vertices are the library's IK pose, vertex for vertex.
+    let model = sinew::model::Model::from_scene(character());
+    let (_, inst) = ik_posed(&model);
+    let posed = sinew::export::export_order(inst.posed_world(&model.scene, sinew::skin::Skinning::Lbs));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let body = text.split("end_header\n").nth(1).unwrap();
+    let first: Vec<f32> = body.lines().next().unwrap().split(' ').take(3).map(|x| x.parse().unwrap()).collect();
+    assert_eq!(first, posed[0].positions[0].to_array().to_vec());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("ik hand.R: 0.000 mm"), "{stderr}");
+    for (bad, why) in [
+        ("hand.X=0,1,0", "no joint \"hand.X\""),
+        ("hips=0,1,0", "not a chain"),
+        ("hand.L=0,inf,0", "not a finite point"),
+        ("hand.L=0,1", "expected JOINT=x,y,z"),
+    ] {
+        let o = run(&["export", asset, "--out", out.to_str().unwrap(), "--ik", bad]);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{bad}: {stderr}");
+        assert!(stderr.contains(why), "{bad}: {stderr}");
+    }
+}
