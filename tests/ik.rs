@@ -261,7 +261,7 @@ fn chain_solvers_keep_bone_lengths_and_limits() {
         let t = root + rng.dir() * (0.1 + 0.35 * rng.next());
         for limited in [false, true] {
             let lim: &[Option<JointLimit>] = if limited { &limits } else { &[] };
-            for solver in [ChainSolver::Ccd, ChainSolver::Fabrik] {
+            for solver in [ChainSolver::Ccd, ChainSolver::Fabrik, ChainSolver::FabrikArc] {
                 let job = ChainJob {
                     base,
                     locals: &locals,

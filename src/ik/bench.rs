@@ -232,7 +232,9 @@ pub fn run_chains(cases: &[Case], settings: &BenchSettings) -> Vec<ChainRow> {
         if case.lengths.len() == 2 {
             rows.push(row(case, "two-bone", measure(case, &mut two_bone_solve(&rest))));
         }
-        for (name, solver) in [("ccd", ChainSolver::Ccd), ("fabrik", ChainSolver::Fabrik)] {
+        for (name, solver) in
+            [("ccd", ChainSolver::Ccd), ("fabrik", ChainSolver::Fabrik), ("fabrik-arc", ChainSolver::FabrikArc)]
+        {
             let mut scratch = ChainScratch::default();
             let mut solve = |target, out: &mut [Transform]| {
                 let job = ChainJob {
@@ -271,7 +273,7 @@ pub fn run_chains(cases: &[Case], settings: &BenchSettings) -> Vec<ChainRow> {
 }
 
 /// One character of the crowd: its clip pose (locals and globals) and its goals.
-struct Character {
+pub struct Character {
     locals: Vec<Transform>,
     globals: Vec<Mat4>,
     clip_locals: Vec<Transform>,
@@ -316,12 +318,11 @@ impl CrowdPlan {
             }
         }
         let g = globals[self.head];
-        let inv = g.inverse();
         let aim = AimJob {
             joint: g,
             target: look,
-            forward: inv.transform_vector3(Vec3::Z),
-            up: inv.transform_vector3(Vec3::Y),
+            forward: super::two_bone::to_frame(&g, glam::Vec3A::Z).into(),
+            up: super::two_bone::to_frame(&g, glam::Vec3A::Y).into(),
             ..AimJob::default()
         };
         let c = aim.solve().correction;
@@ -341,7 +342,7 @@ fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
 }
 
 /// Milliseconds per frame (median) of the crowd's IK on `threads` threads.
-fn crowd_ms(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], frames: usize, threads: usize) -> f64 {
+pub fn crowd_ms(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], frames: usize, threads: usize) -> f64 {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
     let chunk = chars.len().div_ceil(threads).max(1);
     let mut times = Vec::with_capacity(frames);

@@ -20,6 +20,10 @@ use crate::scene::Transform;
 pub enum ChainSolver {
     Ccd,
     Fabrik,
+    /// FABRIK started from [`arc_seed`]'s pose instead of the input's: a planar chain with
+    /// the same turn at every joint whose tip is on the target (exact when the target is in
+    /// reach of such a curl, so FABRIK then has nothing or little left to do).
+    FabrikArc,
 }
 
 /// Inputs of one chain solve.
@@ -155,17 +159,22 @@ impl ChainJob<'_> {
         let tol = self.tolerance as f64;
         let mut st = self.load(scratch);
         let constrained = self.limits.iter().any(Option::is_some);
+        if solver == ChainSolver::FabrikArc && arc_seed(&mut st, target) {
+            orient_to_points(&mut st, constrained.then_some(self.limits));
+        }
         let mut iterations = 0;
         let mut error = (st.effector() - target).length();
         while error > tol && iterations < self.max_iterations {
             match solver {
                 ChainSolver::Ccd => self.ccd_sweep(&mut st, target),
-                ChainSolver::Fabrik => fabrik_iteration(&mut st, target, constrained.then_some(self.limits)),
+                ChainSolver::Fabrik | ChainSolver::FabrikArc => {
+                    fabrik_iteration(&mut st, target, constrained.then_some(self.limits))
+                }
             }
             iterations += 1;
             error = (st.effector() - target).length();
         }
-        if solver == ChainSolver::Fabrik && !constrained {
+        if solver != ChainSolver::Ccd && !constrained && iterations > 0 {
             // The positional passes left the rotations behind; fit them to the points.
             orient_to_points(&mut st, None);
             error = (st.effector() - target).length();
@@ -221,6 +230,67 @@ fn fabrik_iteration(st: &mut State, target: DVec3, limits: Option<&[Option<Joint
             }
         }
     }
+}
+
+/// The uniform curl through the target: points `P_i` of a planar polyline with the chain's
+/// segment lengths, segment i turned by i·φ, φ found (bracketed Newton on the chord length
+/// |Σ l_i e^(i·iφ)|, which falls from the chain's length at φ = 0) so the chord is the target's
+/// distance; the plane holds the root→target line and the first bone (or any perpendicular).
+/// False (points untouched) when no such curl reaches the target.
+fn arc_seed(st: &mut State, target: DVec3) -> bool {
+    let n = st.q.len();
+    let root = st.p[0];
+    let to = target - root;
+    let d = to.length();
+    let segs = st.len.iter().filter(|&&l| l > 0.0).count();
+    let total: f64 = st.len.iter().sum();
+    if segs == 0 || d > total || d < 1e-12 * total {
+        return false;
+    }
+    // Chord S(φ) = Σ l_i (cos iφ, sin iφ) over the non-zero segments, and dS/dφ.
+    let chord = |phi: f64| {
+        let (step_s, step_c) = phi.sin_cos();
+        let (mut c, mut s) = (1.0f64, 0.0f64);
+        let (mut sx, mut sy, mut dx, mut dy, mut k) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for &l in st.len.iter().filter(|&&l| l > 0.0) {
+            sx += l * c;
+            sy += l * s;
+            dx -= l * k * s;
+            dy += l * k * c;
+            (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
+            k += 1.0;
+        }
+        let len = (sx * sx + sy * sy).sqrt();
+        (len, (sx * dx + sy * dy) / len.max(1e-300), sy.atan2(sx))
+    };
+    let (mut lo, mut hi) = (0.0, std::f64::consts::TAU / segs as f64);
+    if chord(hi).0 > d {
+        return false;
+    }
+    let mut phi = 0.5 * (lo + hi);
+    for _ in 0..60 {
+        let (c, dc, _) = chord(phi);
+        let f = c - d;
+        if f.abs() <= 1e-13 * total {
+            break;
+        }
+        if f > 0.0 { lo = phi } else { hi = phi }
+        let next = phi - f / dc;
+        phi = if dc < 0.0 && next > lo && next < hi { next } else { 0.5 * (lo + hi) };
+    }
+    let (_, _, alpha) = chord(phi);
+    let u = to / d;
+    let first = (st.w[0] * st.v[0]).normalize_or_zero();
+    let normal = u.cross(first).try_normalize().unwrap_or_else(|| u.any_orthonormal_vector());
+    let mut dir = DQuat::from_axis_angle(normal, -alpha) * u;
+    let turn = DQuat::from_axis_angle(normal, phi);
+    for i in 0..n {
+        st.p[i + 1] = st.p[i] + dir * st.len[i];
+        if st.len[i] > 0.0 {
+            dir = turn * dir;
+        }
+    }
+    true
 }
 
 /// Root to tip, turns each joint (by the shortest arc, in world space) so its bone points at

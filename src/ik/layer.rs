@@ -152,10 +152,10 @@ pub fn aim_chain_of(scene: &Scene, head: usize) -> Vec<usize> {
     chain
 }
 
-/// The head: the first node whose name, lower-cased, ends in "head" (so `head`, `Head`,
-/// `mixamorig:Head`) and is not a "headtop" end marker.
+/// The head, found by name ([`super::discover`]: `head`, `Head`, `mixamorig:Head`, not an
+/// end marker like `HeadTop_End`).
 pub fn find_head(scene: &Scene) -> Option<usize> {
-    scene.nodes.iter().position(|n| n.name.to_ascii_lowercase().ends_with("head"))
+    super::discover::discover(scene).into_iter().find(|(r, _)| *r == super::discover::Role::Head).map(|(_, n)| n)
 }
 
 fn translation(m: &Mat4) -> Vec3A {
@@ -170,7 +170,7 @@ pub fn two_bone_job(limb: Limb, globals: &[Mat4], target: Vec3, weight: f32) -> 
     let axis_world = (e - m).cross(s - m);
     let (mid_axis, pole) = match axis_world.try_normalize() {
         Some(n) => {
-            let local = gm.inverse().transform_vector3(n.into()).normalize();
+            let local = super::two_bone::to_frame(&gm, n).normalize().into();
             let line = (e - s).normalize_or_zero();
             let off = (m - s) - line * line.dot(m - s);
             (local, off.try_normalize().unwrap_or(Vec3A::Y).into())
@@ -202,7 +202,7 @@ pub fn validate(scene: &Scene, request: &IkRequest) -> Result<(), IkError> {
             return Err(IkError::UnknownJoint {
                 name: "head".into(),
                 scene: scene.name.clone(),
-                hint: " (--look-at needs a node whose name ends in \"head\")".into(),
+                hint: " (--look-at needs a joint named like head, Head or mixamorig:Head)".into(),
             });
         }
     }

@@ -12,6 +12,7 @@
 //!   clip's pose, damped least squares with Levenberg–Marquardt damping.
 //! * [`layer`]: goals on a scene's pose, run after sampling and blending and before the skin
 //!   stage.
+//! * [`discover`]: hands, feet and head found from joint names.
 //! * [`bench`]: `sinew bench ik` (the peer's chains and targets, and a crowd).
 //!
 //! Conventions: glTF's (right-handed, column vectors, `parent * child`). A *correction* is a
@@ -22,6 +23,7 @@
 pub mod aim;
 pub mod bench;
 pub mod chain;
+pub mod discover;
 pub mod dls;
 pub mod layer;
 pub mod limits;

@@ -111,7 +111,7 @@ fn turn_about(n: Vec3A, u: Vec3A, v: Vec3A, eps: f32) -> Quat {
 
 /// `v` in a matrix's rotation frame: `R⁻¹ v` with R the matrix's normalized columns.
 #[inline]
-fn to_frame(m: &Mat4, v: Vec3A) -> Vec3A {
+pub fn to_frame(m: &Mat4, v: Vec3A) -> Vec3A {
     let c = |a: glam::Vec4| Vec3A::from_vec4(a).normalize_or_zero();
     Vec3A::new(c(m.x_axis).dot(v), c(m.y_axis).dot(v), c(m.z_axis).dot(v))
 }
@@ -180,7 +180,7 @@ impl TwoBoneJob {
 
         // Mid joint: turn `me` about the hinge axis n so |s − e'| = c. With the parts of both
         // bones along n (an, bn) fixed, |s − e'|² = a² + b² − 2(an·bn + |A⊥||B⊥| cos ψ).
-        let n = Vec3A::from_vec4(self.mid * self.mid_axis.normalize().extend(0.0)).normalize();
+        let n = Vec3A::from_vec4(self.mid * self.mid_axis.extend(0.0)).normalize();
         let (ma, mb) = (-sm, me);
         let (an, bn) = (n.dot(ma), n.dot(mb));
         let (pa, pb) = (ma - n * an, mb - n * bn);

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Side by side in one run: three.js CCDIKSolver (../shared/peers/run.sh ik) and `sinew bench ik` on
+# the same cases (the peer dumps them; sinew reads that file), then the ratios.
+# usage: scripts/bench_ik.sh [PEERS_RUN_SH]   (default ../shared/peers/run.sh)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+peer=${1:-../shared/peers/run.sh}
+cargo build --release --quiet
+out=$(mktemp -d)
+"$peer" ik --targets 1000 --out "$out/peer.json" --dump-cases "$out/cases.json"
+target/release/sinew bench ik --cases "$out/cases.json" --json > "$out/sinew.json"
+python3 - "$out" <<'PY'
+import json, sys
+out = sys.argv[1]
+peer = json.load(open(f"{out}/peer.json"))["results"]
+ours = json.load(open(f"{out}/sinew.json"))
+p64 = {r["chain"]: r for r in peer if r["iterations"] == 64}
+print("three.js CCDIKSolver, 64 iterations:")
+for c, r in p64.items():
+    print(f"  {c:<11} {r['us_per_solve_median']:8.2f} µs  within 1e-3 {100*r['converged_1e3']:5.1f}%  max {r['err_max']:.1e}")
+print("sinew:")
+for r in ours["chains"]:
+    ratio = p64[r["chain"]]["us_per_solve_median"] * 1000 / r["ns_per_solve_median"]
+    print(f"  {r['chain']:<11} {r['solver']:<9} {r['ns_per_solve_median']/1000:8.3f} µs  within 1e-4 {100*r['within_1e4']:5.1f}%"
+          f"  max {r['err_max']:.1e}  {ratio:6.1f}× three.js's time")
+c = ours["crowd"]
+print(f"crowd: {c['characters']} characters × 4 two-bone + look-at: {c['ms_1_thread']:.3f} ms (1 thread), {c['ms_2_threads']:.3f} ms (2 threads)")
+print(f"(JSON in {out})")
+PY
