@@ -7,7 +7,7 @@ mod common;
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 use sinew::ik::bench::{self, generate_cases, rest_chain};
 use sinew::ik::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
-use sinew::ik::dls::{DlsGoal, DlsJoint, DlsJob, DlsScratch, DlsSettings};
+use sinew::ik::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use sinew::ik::limits::{JointLimit, LimitKind};
 use sinew::ik::two_bone::TwoBoneJob;
 use sinew::scene::Transform;
@@ -38,7 +38,7 @@ fn fk(base: Mat4, locals: &[Transform]) -> Vec<DVec3> {
         } else {
             pos = base.as_dmat4().transform_point3(t.translation.as_dvec3());
         }
-        rot = rot * t.rotation.as_dquat().normalize();
+        rot *= t.rotation.as_dquat().normalize();
         out.push(pos);
     }
     out
@@ -47,10 +47,17 @@ fn fk(base: Mat4, locals: &[Transform]) -> Vec<DVec3> {
 /// An arm: shoulder under a turned base, upper arm 0.31 along +X, forearm 0.27, slightly bent
 /// about Z in the clip's pose.
 fn arm() -> (Mat4, Vec<Transform>) {
-    let base = Mat4::from_rotation_translation(Quat::from_euler(glam::EulerRot::XYZ, 0.3, -0.7, 0.2), Vec3::new(0.1, 1.4, -0.2));
+    let base = Mat4::from_rotation_translation(
+        Quat::from_euler(glam::EulerRot::XYZ, 0.3, -0.7, 0.2),
+        Vec3::new(0.1, 1.4, -0.2),
+    );
     let locals = vec![
         Transform { translation: Vec3::ZERO, rotation: Quat::from_rotation_y(0.2), ..Transform::IDENTITY },
-        Transform { translation: Vec3::new(0.31, 0.0, 0.0), rotation: Quat::from_rotation_z(0.4), ..Transform::IDENTITY },
+        Transform {
+            translation: Vec3::new(0.31, 0.0, 0.0),
+            rotation: Quat::from_rotation_z(0.4),
+            ..Transform::IDENTITY
+        },
         Transform { translation: Vec3::new(0.27, 0.0, 0.0), ..Transform::IDENTITY },
     ];
     (base, locals)
@@ -115,7 +122,8 @@ fn two_bone_weight_zero_is_the_clip_bit_for_bit() {
     let s = base * locals[0].to_mat4();
     let m = s * locals[1].to_mat4();
     let e = m * locals[2].to_mat4();
-    let job = TwoBoneJob { start: s, mid: m, end: e, target: Vec3::new(0.3, 1.2, 0.1), weight: 0.0, ..TwoBoneJob::default() };
+    let job =
+        TwoBoneJob { start: s, mid: m, end: e, target: Vec3::new(0.3, 1.2, 0.1), weight: 0.0, ..TwoBoneJob::default() };
     let r = job.run().unwrap();
     assert_eq!(r.start_correction, Quat::IDENTITY);
     assert_eq!(r.mid_correction, Quat::IDENTITY);
@@ -142,8 +150,16 @@ fn two_bone_weight_zero_is_the_clip_bit_for_bit() {
 
 fn bits(t: &Transform) -> [u32; 10] {
     let v = [
-        t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w, t.scale.x,
-        t.scale.y, t.scale.z,
+        t.translation.x,
+        t.translation.y,
+        t.translation.z,
+        t.rotation.x,
+        t.rotation.y,
+        t.rotation.z,
+        t.rotation.w,
+        t.scale.x,
+        t.scale.y,
+        t.scale.z,
     ];
     v.map(f32::to_bits)
 }
@@ -409,7 +425,8 @@ fn dls_with_conflicting_goals_finds_the_gradient_descent_minimum() {
                 let (mut tp, mut tm) = (theta.clone(), theta.clone());
                 tp[j][a] += h;
                 tm[j][a] -= h;
-                grad[j][a] = (objective(base, &locals, s, &goals, &tp) - objective(base, &locals, s, &goals, &tm)) / (2.0 * h);
+                grad[j][a] =
+                    (objective(base, &locals, s, &goals, &tp) - objective(base, &locals, s, &goals, &tm)) / (2.0 * h);
             }
         }
         let gn: f64 = grad.iter().map(|g| g.length_squared()).sum::<f64>().sqrt();
@@ -433,8 +450,10 @@ fn dls_with_conflicting_goals_finds_the_gradient_descent_minimum() {
     }
     let parents: Vec<Option<usize>> = (0..n).map(|i| i.checked_sub(1)).collect();
     let joints = vec![DlsJoint::free(s as f32); n];
-    let dgoals: Vec<DlsGoal> =
-        goals.iter().map(|(j, t)| DlsGoal { joint: *j, offset: Vec3::ZERO, target: t.as_vec3(), weight: 1.0 }).collect();
+    let dgoals: Vec<DlsGoal> = goals
+        .iter()
+        .map(|(j, t)| DlsGoal { joint: *j, offset: Vec3::ZERO, target: t.as_vec3(), weight: 1.0 })
+        .collect();
     let job = DlsJob {
         base,
         parents: &parents,
@@ -447,7 +466,10 @@ fn dls_with_conflicting_goals_finds_the_gradient_descent_minimum() {
     let (mut out, mut th) = (locals.clone(), vec![Vec3::ZERO; n]);
     let r = job.run(&mut DlsScratch::default(), &mut out, &mut th).unwrap();
     let fd = objective(base, &locals, s, &goals, &th.iter().map(|t| t.as_dvec3()).collect::<Vec<_>>());
-    eprintln!("gradient descent F = {f:.9}, DLS F = {fd:.9} (reported {:.9}, {} iterations)", r.objective, r.iterations);
+    eprintln!(
+        "gradient descent F = {f:.9}, DLS F = {fd:.9} (reported {:.9}, {} iterations)",
+        r.objective, r.iterations
+    );
     assert!(r.max_error > 0.05, "the goals should conflict");
     assert!((fd - f).abs() <= 1e-6 * f.max(1e-3), "F: dls {fd} vs gradient descent {f}");
     for (a, b) in th.iter().zip(&theta) {
@@ -509,7 +531,7 @@ fn layer_puts_the_hand_on_the_goal_in_the_exported_pose() {
         let mut g = Vec::new();
         sinew::anim::pose::global_matrices(&scene, &inst.local, &mut g);
         assert!((g[hand].w_axis.truncate() - target).length() < 1e-4);
-        assert!(inst.palettes.lbs.len() > 0);
+        assert!(!inst.palettes.lbs.is_empty());
     }
 }
 
@@ -536,11 +558,20 @@ fn ik_posed(model: &sinew::model::Model) -> (sinew::instance::Instance, sinew::i
 }
 
 /// The CPU export of `inst` as a static model: one unskinned node per posed primitive.
-fn exported_as_static(model: &sinew::model::Model, inst: &sinew::instance::Instance, skinning: sinew::skin::Skinning) -> sinew::model::Model {
+fn exported_as_static(
+    model: &sinew::model::Model,
+    inst: &sinew::instance::Instance,
+    skinning: sinew::skin::Skinning,
+) -> sinew::model::Model {
     use sinew::scene::{Mesh, Node, Primitive, Scene};
     let src = &model.scene;
     let posed = sinew::export::export_order(inst.posed_world(src, skinning));
-    let mut scene = Scene { name: "export".into(), materials: src.materials.clone(), textures: src.textures.clone(), ..Scene::default() };
+    let mut scene = Scene {
+        name: "export".into(),
+        materials: src.materials.clone(),
+        textures: src.textures.clone(),
+        ..Scene::default()
+    };
     for p in posed {
         let orig = &src.meshes[p.mesh].primitives[p.primitive];
         let prim = Primitive {
@@ -580,7 +611,9 @@ fn gpu_render_of_the_ik_pose_equals_the_cpu_export() {
     let differ = |a: &image::RgbaImage, b: &image::RgbaImage| {
         a.pixels().zip(b.pixels()).filter(|(p, q)| p.0.iter().zip(q.0).any(|(x, y)| x.abs_diff(y) > 8)).count()
     };
-    for (gpu_mode, cpu_mode, name) in [(SkinningMode::Lbs, Skinning::Lbs, "lbs"), (SkinningMode::Dqs, Skinning::Dqs, "dqs")] {
+    for (gpu_mode, cpu_mode, name) in
+        [(SkinningMode::Lbs, Skinning::Lbs, "lbs"), (SkinningMode::Dqs, Skinning::Dqs, "dqs")]
+    {
         let opts = sinew::headless::RenderOptions {
             width: 320,
             height: 280,
@@ -595,13 +628,17 @@ fn gpu_render_of_the_ik_pose_equals_the_cpu_export() {
         let gpu_plain = sinew::headless::render_with_camera(&gpu, &mut renderer, &model, &plain, &opts, &cam);
         let exported = exported_as_static(&model, &inst, cpu_mode);
         renderer.set_scene(&gpu, &exported.scene, &exported.bounds);
-        let cpu_ik = sinew::headless::render_with_camera(&gpu, &mut renderer, &exported, &exported.instance(), &opts, &cam);
+        let cpu_ik =
+            sinew::headless::render_with_camera(&gpu, &mut renderer, &exported, &exported.instance(), &opts, &cam);
         let total = (opts.width * opts.height) as usize;
         let (same, moved) = (differ(&gpu_ik, &cpu_ik), differ(&gpu_ik, &gpu_plain));
         for (file, img) in [("gpu_ik", &gpu_ik), ("cpu_ik", &cpu_ik), ("gpu_plain", &gpu_plain)] {
             img.save(dir.join(format!("{file}_{name}.png"))).unwrap();
         }
-        eprintln!("{name}: GPU IK vs CPU export: {same} of {total} pixels differ; IK vs no IK: {moved} ({})", dir.display());
+        eprintln!(
+            "{name}: GPU IK vs CPU export: {same} of {total} pixels differ; IK vs no IK: {moved} ({})",
+            dir.display()
+        );
         assert!(moved > total / 100, "{name}: the IK pose should look different from the clip's ({moved} pixels)");
         assert!(same <= total / 1000, "{name}: {same} pixels differ between the GPU's IK pose and the CPU export");
     }
@@ -614,7 +651,22 @@ fn cli_export_with_ik_writes_the_corrected_pose_and_refuses_bad_goals() {
     let run = |args: &[&str]| std::process::Command::new(common::sinew_bin()).args(args).output().unwrap();
     let asset = common::asset("sinew.glb");
     let asset = asset.to_str().unwrap();
-    let o = run(&["export", asset, "--out", out.to_str().unwrap(), "--clip", "walk", "--time", "0.25", "--ik", "hand.R=-0.35,1.75,0.25", "--ik", "hand.L=0.3,1.2,0.3", "--look-at", "1.5,2.2,2"]);
+    let o = run(&[
+        "export",
+        asset,
+        "--out",
+        out.to_str().unwrap(),
+        "--clip",
+        "walk",
+        "--time",
+        "0.25",
+        "--ik",
+        "hand.R=-0.35,1.75,0.25",
+        "--ik",
+        "hand.L=0.3,1.2,0.3",
+        "--look-at",
+        "1.5,2.2,2",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     // The file's vertices are the library's IK pose, vertex for vertex.
     let model = sinew::model::Model::from_scene(character());

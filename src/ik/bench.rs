@@ -11,7 +11,7 @@ use rayon::prelude::*;
 
 use super::aim::AimJob;
 use super::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
-use super::dls::{DlsGoal, DlsJoint, DlsJob, DlsScratch, DlsSettings};
+use super::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use super::layer::{Limb, find_head, find_limb, two_bone_job};
 use super::two_bone::TwoBoneJob;
 use crate::anim::sample::RotationBlend;
@@ -34,7 +34,8 @@ struct CasesFile {
 /// Reads a `--dump-cases` file.
 pub fn read_cases(path: &std::path::Path) -> Result<Vec<Case>, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let file: CasesFile = serde_json::from_str(&text).map_err(|e| format!("{}: not a cases file: {e}", path.display()))?;
+    let file: CasesFile =
+        serde_json::from_str(&text).map_err(|e| format!("{}: not a cases file: {e}", path.display()))?;
     for c in &file.cases {
         if c.lengths.is_empty() || c.lengths.iter().any(|l| !(l.is_finite() && *l > 0.0)) {
             return Err(format!("{}: chain {:?} needs positive finite lengths", path.display(), c.name));
@@ -296,7 +297,12 @@ impl CrowdPlan {
     pub fn new(scene: &Scene) -> Result<Self, super::IkError> {
         let find = |n: &str| super::layer::find_node(scene, n);
         let ends = [find("hand.L")?, find("hand.R")?, find("foot.L")?, find("foot.R")?];
-        let limbs = [find_limb(scene, ends[0])?, find_limb(scene, ends[1])?, find_limb(scene, ends[2])?, find_limb(scene, ends[3])?];
+        let limbs = [
+            find_limb(scene, ends[0])?,
+            find_limb(scene, ends[1])?,
+            find_limb(scene, ends[2])?,
+            find_limb(scene, ends[3])?,
+        ];
         let below = limbs.map(|l| {
             scene.order.iter().copied().filter(|&n| n != l.start && is_below(scene, n, l.start)).collect::<Vec<_>>()
         });
@@ -306,7 +312,14 @@ impl CrowdPlan {
 
     /// The IK of one character: the four limbs and the head's aim on the clip's pose, each
     /// correction applied to the locals and the moved globals refreshed from their parents.
-    pub fn solve(&self, scene: &Scene, locals: &mut [Transform], globals: &mut [Mat4], targets: &[Vec3; 4], look: Vec3) {
+    pub fn solve(
+        &self,
+        scene: &Scene,
+        locals: &mut [Transform],
+        globals: &mut [Mat4],
+        targets: &[Vec3; 4],
+        look: Vec3,
+    ) {
         for ((limb, below), &target) in self.limbs.iter().zip(&self.below).zip(targets) {
             let r = two_bone_job(*limb, globals, target, 1.0).solve();
             locals[limb.start].rotation *= r.start_correction;

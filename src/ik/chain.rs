@@ -107,7 +107,10 @@ impl ChainJob<'_> {
         }
         for (i, t) in self.locals.iter().enumerate() {
             if !(t.translation.is_finite() && t.rotation.is_finite() && t.scale.is_finite()) {
-                return Err(IkError::NotFinite { what: format!("joint {i}'s local transform"), value: format!("{t:?}") });
+                return Err(IkError::NotFinite {
+                    what: format!("joint {i}'s local transform"),
+                    value: format!("{t:?}"),
+                });
             }
         }
         for (i, l) in self.limits.iter().enumerate() {
@@ -143,14 +146,26 @@ impl ChainJob<'_> {
         s.w.resize(n, DQuat::IDENTITY);
         s.p.resize(n + 1, DVec3::ZERO);
         s.p[0] = self.base.as_dmat4().transform_point3(self.locals[0].translation.as_dvec3());
-        let mut st = State { base_rot: base_rot.as_dquat().normalize(), q: &mut s.q, w: &mut s.w, v: &s.v, len: &s.len, p: &mut s.p };
+        let mut st = State {
+            base_rot: base_rot.as_dquat().normalize(),
+            q: &mut s.q,
+            w: &mut s.w,
+            v: &s.v,
+            len: &s.len,
+            p: &mut s.p,
+        };
         st.fk();
         st
     }
 
     /// Validates, solves with `solver`, and writes the joints' locals to `out` (same length
     /// as `locals`; only rotations change).
-    pub fn run(&self, solver: ChainSolver, scratch: &mut ChainScratch, out: &mut [Transform]) -> Result<ChainOutput, IkError> {
+    pub fn run(
+        &self,
+        solver: ChainSolver,
+        scratch: &mut ChainScratch,
+        out: &mut [Transform],
+    ) -> Result<ChainOutput, IkError> {
         self.validate()?;
         if out.len() != self.locals.len() {
             return Err(IkError::Mismatch(format!("{} output locals for {} joints", out.len(), self.locals.len())));
@@ -274,7 +289,11 @@ fn arc_seed(st: &mut State, target: DVec3) -> bool {
         if f.abs() <= 1e-13 * total {
             break;
         }
-        if f > 0.0 { lo = phi } else { hi = phi }
+        if f > 0.0 {
+            lo = phi
+        } else {
+            hi = phi
+        }
         let next = phi - f / dc;
         phi = if dc < 0.0 && next > lo && next < hi { next } else { 0.5 * (lo + hi) };
     }

@@ -53,8 +53,9 @@ pub fn words(name: &str) -> Vec<String> {
     out
 }
 
-const NOT_THE_JOINT: [&str; 14] =
-    ["index", "thumb", "middle", "ring", "pinky", "finger", "toe", "end", "top", "nub", "twist", "ik", "target", "pole"];
+const NOT_THE_JOINT: [&str; 14] = [
+    "index", "thumb", "middle", "ring", "pinky", "finger", "toe", "end", "top", "nub", "twist", "ik", "target", "pole",
+];
 
 /// The role a joint name plays, if any.
 pub fn role_of(name: &str) -> Option<Role> {
@@ -87,10 +88,13 @@ pub fn role_of(name: &str) -> Option<Role> {
 pub fn discover(scene: &Scene) -> Vec<(Role, usize)> {
     let mut is_joint = vec![false; scene.nodes.len()];
     scene.skins.iter().flat_map(|s| s.joints.iter()).for_each(|&j| is_joint[j] = true);
-    let ordered: Vec<usize> = scene.order.iter().copied().filter(|&n| is_joint[n]).chain(scene.order.iter().copied()).collect();
+    let ordered: Vec<usize> =
+        scene.order.iter().copied().filter(|&n| is_joint[n]).chain(scene.order.iter().copied()).collect();
     Role::ALL
         .iter()
-        .filter_map(|&role| ordered.iter().copied().find(|&n| role_of(&scene.nodes[n].name) == Some(role)).map(|n| (role, n)))
+        .filter_map(|&role| {
+            ordered.iter().copied().find(|&n| role_of(&scene.nodes[n].name) == Some(role)).map(|n| (role, n))
+        })
         .collect()
 }
 

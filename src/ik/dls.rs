@@ -197,10 +197,17 @@ impl DlsJob<'_> {
         }
         for (i, (t, j)) in self.locals.iter().zip(self.joints).enumerate() {
             if !(t.translation.is_finite() && t.rotation.is_finite() && t.scale.is_finite()) {
-                return Err(IkError::NotFinite { what: format!("joint {i}'s local transform"), value: format!("{t:?}") });
+                return Err(IkError::NotFinite {
+                    what: format!("joint {i}'s local transform"),
+                    value: format!("{t:?}"),
+                });
             }
             if !(j.stiffness >= 0.0 && j.stiffness.is_finite()) {
-                return Err(IkError::OutOfRange { what: format!("joint {i}'s stiffness"), value: j.stiffness, range: "≥ 0" });
+                return Err(IkError::OutOfRange {
+                    what: format!("joint {i}'s stiffness"),
+                    value: j.stiffness,
+                    range: "≥ 0",
+                });
             }
             if let Some(l) = &j.limit {
                 l.validate(i)?;
@@ -213,7 +220,11 @@ impl DlsJob<'_> {
             check_finite(&format!("goal {g}'s target"), goal.target)?;
             check_finite(&format!("goal {g}'s offset"), goal.offset)?;
             if !(goal.weight > 0.0 && goal.weight.is_finite()) {
-                return Err(IkError::OutOfRange { what: format!("goal {g}'s weight"), value: goal.weight, range: "> 0" });
+                return Err(IkError::OutOfRange {
+                    what: format!("goal {g}'s weight"),
+                    value: goal.weight,
+                    range: "> 0",
+                });
             }
         }
         if let Some(w) = self.warm_start {
@@ -221,7 +232,10 @@ impl DlsJob<'_> {
                 return Err(IkError::Mismatch(format!("warm start has {} rotations for {n} joints", w.len())));
             }
             if let Some(i) = w.iter().position(|v| !v.is_finite()) {
-                return Err(IkError::NotFinite { what: format!("warm start of joint {i}"), value: format!("{}", w[i]) });
+                return Err(IkError::NotFinite {
+                    what: format!("warm start of joint {i}"),
+                    value: format!("{}", w[i]),
+                });
             }
         }
         Ok(())
@@ -233,11 +247,11 @@ impl DlsJob<'_> {
         fk.w.resize(n, DQuat::IDENTITY);
         fk.p.resize(n, DVec3::ZERO);
         let mut f = 0.0;
-        for i in 0..n {
+        for (i, th) in theta.iter().enumerate().take(n) {
             let mut q = self.locals[i].rotation.as_dquat().normalize();
             if self.joints[i].free {
-                q *= DQuat::from_scaled_axis(theta[i]);
-                f += self.joints[i].stiffness as f64 * theta[i].length_squared();
+                q *= DQuat::from_scaled_axis(*th);
+                f += self.joints[i].stiffness as f64 * th.length_squared();
             }
             match self.parents[i] {
                 Some(p) => {
@@ -268,7 +282,11 @@ impl DlsJob<'_> {
         self.validate()?;
         let n = self.locals.len();
         if out.len() != n || theta_out.len() != n {
-            return Err(IkError::Mismatch(format!("outputs hold {} and {} joints, not {n}", out.len(), theta_out.len())));
+            return Err(IkError::Mismatch(format!(
+                "outputs hold {} and {} joints, not {n}",
+                out.len(),
+                theta_out.len()
+            )));
         }
         self.prepare(s);
         let (_, br, _) = self.base.to_scale_rotation_translation();
@@ -417,10 +435,10 @@ impl DlsJob<'_> {
         if m > 0 && !cholesky_solve(mm, z, m) {
             return false;
         }
-        for r in 0..m {
+        for (r, zr) in z.iter().enumerate() {
             let row = &s.jac[r * dof..(r + 1) * dof];
-            for i in 0..dof {
-                s.step[i] -= row[i] * z[r] / d(i);
+            for (i, (st, j)) in s.step.iter_mut().zip(row).enumerate() {
+                *st -= j * zr / d(i);
             }
         }
         for i in 0..n {

@@ -13,7 +13,7 @@ use glam::{Mat4, Quat, Vec3, Vec3A};
 
 use super::aim::AimChainJob;
 use super::chain::{ChainJob, ChainScratch, ChainSolver};
-use super::dls::{DlsGoal, DlsJoint, DlsJob, DlsScratch, DlsSettings};
+use super::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use super::two_bone::TwoBoneJob;
 use super::{IkError, check_finite, check_unit};
 use crate::anim::pose;
@@ -132,7 +132,11 @@ pub fn find_node(scene: &Scene, name: &str) -> Result<usize, IkError> {
         IkError::UnknownJoint {
             name: name.to_string(),
             scene: scene.name.clone(),
-            hint: if joints.is_empty() { " (it has no joints)".into() } else { format!(" (joints: {})", joints.join(", ")) },
+            hint: if joints.is_empty() {
+                " (it has no joints)".into()
+            } else {
+                format!(" (joints: {})", joints.join(", "))
+            },
         }
     })
 }
@@ -225,18 +229,19 @@ pub fn apply(
         (target, weight, head, head_axes(globals, head))
     });
     // The look-at first: turning the spine moves the arms, which the limb goals then fix.
-    if let Some((target, weight, head, (forward, up))) = look {
-        if request.solver != Solver::Dls {
-            let nodes = aim_chain_of(scene, head);
-            let base = scene.nodes[nodes[0]].parent.map_or(Mat4::IDENTITY, |p| globals[p]);
-            let chain: Vec<Transform> = nodes.iter().map(|&n| locals[n]).collect();
-            let mut out = chain.clone();
-            AimChainJob { base, locals: &chain, target, forward, up, pole: Vec3::Y, offset: Vec3::ZERO, weight }.run(&mut out)?;
-            for (&n, o) in nodes.iter().zip(&out) {
-                locals[n] = *o;
-            }
-            pose::global_matrices(scene, locals, globals);
+    if let Some((target, weight, head, (forward, up))) = look
+        && request.solver != Solver::Dls
+    {
+        let nodes = aim_chain_of(scene, head);
+        let base = scene.nodes[nodes[0]].parent.map_or(Mat4::IDENTITY, |p| globals[p]);
+        let chain: Vec<Transform> = nodes.iter().map(|&n| locals[n]).collect();
+        let mut out = chain.clone();
+        AimChainJob { base, locals: &chain, target, forward, up, pole: Vec3::Y, offset: Vec3::ZERO, weight }
+            .run(&mut out)?;
+        for (&n, o) in nodes.iter().zip(&out) {
+            locals[n] = *o;
         }
+        pose::global_matrices(scene, locals, globals);
     }
     if request.solver == Solver::Dls {
         apply_dls(scene, request, state, locals, globals)?;
@@ -255,7 +260,15 @@ pub fn apply(
                     let chain: Vec<Transform> = nodes.iter().map(|&n| locals[n]).collect();
                     let mut out = chain.clone();
                     let tol = 1e-5 * chain.iter().map(|t| t.translation.length()).sum::<f32>();
-                    let job = ChainJob { base, locals: &chain, limits: &[], effector: Vec3::ZERO, target: g.target, tolerance: tol, max_iterations: 64 };
+                    let job = ChainJob {
+                        base,
+                        locals: &chain,
+                        limits: &[],
+                        effector: Vec3::ZERO,
+                        target: g.target,
+                        tolerance: tol,
+                        max_iterations: 64,
+                    };
                     let solver = if request.solver == Solver::Ccd { ChainSolver::Ccd } else { ChainSolver::Fabrik };
                     job.run(solver, &mut ChainScratch::default(), &mut out)?;
                     for ((&n, o), c) in nodes.iter().zip(&out).zip(&chain) {
@@ -340,13 +353,23 @@ fn apply_dls(
         .goals
         .iter()
         .filter(|g| g.weight > 0.0)
-        .map(|g| DlsGoal { joint: slot_of[g.joint], offset: Vec3::ZERO, target: g.target, weight: g.weight * DLS_GOAL_WEIGHT })
+        .map(|g| DlsGoal {
+            joint: slot_of[g.joint],
+            offset: Vec3::ZERO,
+            target: g.target,
+            weight: g.weight * DLS_GOAL_WEIGHT,
+        })
         .collect();
     if let Some(((target, weight), head)) = look {
         let (forward, _) = head_axes(globals, head);
         let dist = (target - globals[head].w_axis.truncate()).length();
         let scale = globals[head].transform_vector3(forward).length().max(1e-12);
-        goals.push(DlsGoal { joint: slot_of[head], offset: forward * (dist / scale), target, weight: weight * DLS_GOAL_WEIGHT });
+        goals.push(DlsGoal {
+            joint: slot_of[head],
+            offset: forward * (dist / scale),
+            target,
+            weight: weight * DLS_GOAL_WEIGHT,
+        });
     }
     state.dls_theta.resize(n, Vec3::ZERO);
     let warm: Vec<Vec3> = slots.iter().map(|&i| state.dls_theta[i]).collect();
@@ -400,7 +423,8 @@ pub fn parse_goal_arg(s: &str) -> Result<(String, Vec3, f32), String> {
     let (point, weight) = match parts.len() {
         3 => (rest.to_string(), 1.0),
         4 => {
-            let w: f32 = parts[3].trim().parse().map_err(|_| format!("weight {:?} in {s:?} is not a number", parts[3]))?;
+            let w: f32 =
+                parts[3].trim().parse().map_err(|_| format!("weight {:?} in {s:?} is not a number", parts[3]))?;
             if !(0.0..=1.0).contains(&w) {
                 return Err(format!("weight {w} in {s:?} is outside 0…1"));
             }

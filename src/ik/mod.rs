@@ -56,11 +56,7 @@ pub enum IkError {
 
 /// Checks that every component of `v` is finite.
 pub(crate) fn check_finite(what: &str, v: Vec3) -> Result<(), IkError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(IkError::NotFinite { what: what.to_string(), value: format!("{v}") })
-    }
+    if v.is_finite() { Ok(()) } else { Err(IkError::NotFinite { what: what.to_string(), value: format!("{v}") }) }
 }
 
 /// Checks that `v` is finite and not (nearly) zero.

@@ -137,7 +137,9 @@ impl TwoBoneJob {
     /// Checks the inputs: finite matrices and target, a non-zero pole and mid axis, weight and
     /// soften in 0…1.
     pub fn validate(&self) -> Result<(), IkError> {
-        for (what, m) in [("start joint matrix", &self.start), ("mid joint matrix", &self.mid), ("end joint matrix", &self.end)] {
+        for (what, m) in
+            [("start joint matrix", &self.start), ("mid joint matrix", &self.mid), ("end joint matrix", &self.end)]
+        {
             if !m.is_finite() {
                 return Err(IkError::NotFinite { what: what.into(), value: format!("{m}") });
             }

@@ -26,6 +26,10 @@ pub fn run(args: IkArgs, _ctx: &Context) -> Outcome {
         None => None,
     };
     let report = bench::run(cases, &BenchSettings::default()).map_err(|e| fail(Exit::Failed, e))?;
-    if args.json { println!("{}", report.to_json()) } else { print!("{}", report.table()) }
+    if args.json {
+        println!("{}", report.to_json())
+    } else {
+        print!("{}", report.table())
+    }
     Ok(())
 }
