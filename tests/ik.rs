@@ -690,3 +690,37 @@ fn cli_export_with_ik_writes_the_corrected_pose_and_refuses_bad_goals() {
         assert!(stderr.contains(why), "{bad}: {stderr}");
     }
 }
+
+#[test]
+fn dls_warm_start_from_the_last_frame_needs_fewer_iterations() {
+    let (base, locals) = snake();
+    let n = locals.len();
+    let parents: Vec<Option<usize>> = (0..n).map(|i| i.checked_sub(1)).collect();
+    let joints = vec![DlsJoint::free(1e-4); n];
+    let root = fk(base, &locals)[0];
+    let solve = |target: DVec3, warm: Option<&[Vec3]>| {
+        let goals = [DlsGoal { joint: n - 1, offset: Vec3::ZERO, target: target.as_vec3(), weight: 100.0 }];
+        let job = DlsJob {
+            base,
+            parents: &parents,
+            locals: &locals,
+            joints: &joints,
+            goals: &goals,
+            warm_start: warm,
+            settings: DlsSettings { max_iterations: 200, tolerance: 1e-5, damping: 1e-3 },
+        };
+        let (mut out, mut theta) = (locals.clone(), vec![Vec3::ZERO; n]);
+        let r = job.run(&mut DlsScratch::default(), &mut out, &mut theta).unwrap();
+        (r, out, theta)
+    };
+    let a = root + DVec3::new(0.1, 0.25, 0.12);
+    let (ra, _, theta_a) = solve(a, None);
+    // The next frame: the target moved 5 mm.
+    let b = a + DVec3::new(0.004, -0.003, 0.0);
+    let (cold, _, _) = solve(b, None);
+    let (warm, out, _) = solve(b, Some(&theta_a));
+    eprintln!("frame 1: {} iterations; frame 2 cold {}, warm {}", ra.iterations, cold.iterations, warm.iterations);
+    assert!(warm.max_error <= 1e-5, "{warm:?} (cold: {cold:?})");
+    assert!(warm.iterations < cold.iterations, "warm {} vs cold {}", warm.iterations, cold.iterations);
+    assert!((fk(base, &out)[n - 1] - b).length() < 1.2e-5);
+}

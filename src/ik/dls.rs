@@ -311,7 +311,7 @@ impl DlsJob<'_> {
                 s.theta.copy_from_slice(&theta_c);
                 s.theta_c = theta_c;
                 mu = (mu * 0.2).max(1e-12);
-                if gain <= 1e-15 * cur.f {
+                if gain <= 1e-12 * cur.f {
                     break;
                 }
             } else {
