@@ -112,8 +112,13 @@ fn turn_about(n: Vec3A, u: Vec3A, v: Vec3A, eps: f32) -> Quat {
 /// `v` in a matrix's rotation frame: `R⁻¹ v` with R the matrix's normalized columns.
 #[inline]
 pub fn to_frame(m: &Mat4, v: Vec3A) -> Vec3A {
-    let c = |a: glam::Vec4| Vec3A::from_vec4(a).normalize_or_zero();
-    Vec3A::new(c(m.x_axis).dot(v), c(m.y_axis).dot(v), c(m.z_axis).dot(v))
+    // The three dots and the three column lengths side by side (one square root and one
+    // division for all three).
+    let t = glam::Mat3A::from_cols(Vec3A::from_vec4(m.x_axis), Vec3A::from_vec4(m.y_axis), Vec3A::from_vec4(m.z_axis))
+        .transpose();
+    let len2 = t.x_axis * t.x_axis + t.y_axis * t.y_axis + t.z_axis * t.z_axis;
+    let dots = t.x_axis * v.x + t.y_axis * v.y + t.z_axis * v.z;
+    dots / len2.max(Vec3A::splat(1e-30)).sqrt()
 }
 
 /// A world-space rotation turned into the same rotation in `m`'s own frame.
