@@ -6,6 +6,7 @@ pub mod bench;
 pub mod blend;
 pub mod pose;
 pub mod sample;
+pub mod spacing;
 
 // Clips are scene data (src/scene/clip.rs); the algorithms here work on them.
 pub use crate::scene::clip::{Clip, Interpolation, Keys, Property, Track};
