@@ -24,6 +24,7 @@ pub mod loader;
 pub mod mc;
 pub mod model;
 pub mod playback;
+pub mod plot;
 pub mod render;
 pub mod scene;
 pub mod settings;

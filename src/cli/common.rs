@@ -152,7 +152,7 @@ impl PoseArgs {
 }
 
 /// The clip `name` (a name, or an index) of `model`; exit 2 naming the clips it has.
-fn find_clip(model: &Model, name: &str) -> Outcome<usize> {
+pub fn find_clip(model: &Model, name: &str) -> Outcome<usize> {
     model.find_clip(name).ok_or_else(|| {
         let names: Vec<String> =
             model.scene.clips.iter().enumerate().map(|(i, c)| format!("{i}: {}", c.name)).collect();

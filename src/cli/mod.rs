@@ -16,6 +16,7 @@ mod export;
 mod generate;
 mod info;
 mod metaballs;
+mod plot;
 mod render;
 mod view;
 
@@ -45,6 +46,7 @@ enum Command {
     Info(info::InfoArgs),
     Check(check::CheckArgs),
     Metaballs(metaballs::MetaballsArgs),
+    Plot(plot::PlotArgs),
     #[command(hide = true)]
     GenAssets(generate::GenAssetsArgs),
     #[command(hide = true)]
@@ -64,6 +66,7 @@ pub fn run(cli: Cli) -> Outcome {
         Command::Info(a) => info::run(a, &ctx),
         Command::Check(a) => check::run(a, &ctx),
         Command::Metaballs(a) => metaballs::run(a, &ctx),
+        Command::Plot(a) => plot::run(a, &ctx),
         Command::GenAssets(a) => generate::run_assets(a, &ctx),
         Command::GenBig(a) => generate::run_big(a, &ctx),
     }
