@@ -27,7 +27,7 @@ record() {
   case_ top-h -h
   case_ top-version --version
   case_ top-help-cmd help
-  for c in render export bench info check metaballs gen-assets gen-big help; do
+  for c in render export bench info check metaballs plot gen-assets gen-big help; do
     case_ "$c-help" "$c" --help
     case_ "$c-h" "$c" -h
     case_ "help-$c" help "$c"

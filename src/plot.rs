@@ -126,7 +126,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &Spacing, title: &
     let angular: Vec<(f32, f32)> = s.angular_speed.iter().map(|&(t, w)| (t, w * deg)).collect();
     let tangents = tangent_points(s, true, deg);
     curve(&mid, s, "angular speed (deg/s)", &angular, &tangents, rgb(ANGULAR_COLOR))?;
-    ruler(&bottom, s)
+    draw_ruler(&bottom, s)
 }
 
 /// One band: `points` as a line, the key times as verticals, `tangents` as markers.
@@ -182,9 +182,40 @@ pub fn ease_label(start: Pace, end: Pace) -> String {
     }
 }
 
-/// The ruler band: per key interval its line, key ticks, in-between ticks by spacing above
-/// and frame ticks by timing below, and the ease label where there is room.
-fn ruler<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Spacing) -> Result<(), String> {
+/// The ruler band as plain data (time axis in seconds, both pictures draw it): per key
+/// interval its line, a tick at each key, a tick where each in-between falls by spacing
+/// (`start + fraction · (end − start)`), every frame's timing tick, and the ease label.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Ruler {
+    /// (start, end) of each key interval's line.
+    pub lines: Vec<(f32, f32)>,
+    pub keys: Vec<f32>,
+    /// Where the in-betweens fall by distance travelled, mapped onto the time axis.
+    pub inbetweens: Vec<f32>,
+    /// Every frame's time.
+    pub frames: Vec<f32>,
+    /// (start, end, words) per key interval: "slow out, slow in", "even", "hold", …
+    pub labels: Vec<(f32, f32, String)>,
+}
+
+/// The ruler of `s`.
+pub fn ruler(s: &Spacing) -> Ruler {
+    let mut r = Ruler { frames: s.frames.clone(), keys: s.keys.clone(), ..Ruler::default() };
+    for iv in &s.intervals {
+        r.lines.push((iv.start, iv.end));
+        r.inbetweens.extend(iv.inbetweens.iter().map(|&(_, f)| iv.start + f * (iv.end - iv.start)));
+        let label = match iv.measure {
+            Measure::Still => "hold".to_string(),
+            _ => ease_label(iv.start_pace, iv.end_pace),
+        };
+        r.labels.push((iv.start, iv.end, label));
+    }
+    r
+}
+
+/// The ruler band: [`ruler`] drawn, in-between ticks above the line, frame ticks below, and
+/// the ease label where there is room.
+fn draw_ruler<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Spacing) -> Result<(), String> {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let end = end_time(s);
     let mut chart = ChartBuilder::on(area)
@@ -195,27 +226,40 @@ fn ruler<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Spacing) -> Resu
         .build_cartesian_2d(0f32..end, 0f32..1f32)
         .map_err(err)?;
     chart.configure_mesh().disable_mesh().y_labels(0).label_style((FONT, 11)).draw().map_err(err)?;
+    let r = ruler(s);
     let tick =
         |x: f32, y0: f32, y1: f32, c: RGBColor, w: u32| PathElement::new(vec![(x, y0), (x, y1)], c.stroke_width(w));
-    let frames = s.frames.iter().map(|&t| tick(t, 0.12, 0.3, KEY_COLOR, 1));
-    chart.draw_series(frames).map_err(err)?;
+    chart.draw_series(r.frames.iter().map(|&t| tick(t, 0.12, 0.3, KEY_COLOR, 1))).map_err(err)?;
+    let lines = r.lines.iter().map(|&(a, b)| PathElement::new(vec![(a, 0.45), (b, 0.45)], BLACK.stroke_width(1)));
+    chart.draw_series(lines).map_err(err)?;
+    chart.draw_series(r.keys.iter().map(|&t| tick(t, 0.25, 0.7, BLACK, 2))).map_err(err)?;
+    chart.draw_series(r.inbetweens.iter().map(|&x| tick(x, 0.45, 0.62, rgb(RULER_COLOR), 2))).map_err(err)?;
     let width_px = chart.plotting_area().dim_in_pixel().0 as f32;
-    for iv in &s.intervals {
-        let line = PathElement::new(vec![(iv.start, 0.45), (iv.end, 0.45)], BLACK.stroke_width(1));
-        chart
-            .draw_series([line, tick(iv.start, 0.25, 0.7, BLACK, 2), tick(iv.end, 0.25, 0.7, BLACK, 2)])
-            .map_err(err)?;
-        let at = |f: f32| iv.start + f * (iv.end - iv.start);
-        let ticks = iv.inbetweens.iter().map(|&(_, f)| tick(at(f), 0.45, 0.62, rgb(RULER_COLOR), 2));
-        chart.draw_series(ticks).map_err(err)?;
-        let label = match iv.measure {
-            Measure::Still => "hold".to_string(),
-            _ => ease_label(iv.start_pace, iv.end_pace),
-        };
-        if (iv.end - iv.start) / end * width_px > 7.0 * label.len() as f32 {
-            let text = Text::new(label, (iv.start, 0.95), (FONT, 11).into_font().color(&BLACK));
-            chart.draw_series([text]).map_err(err)?;
-        }
-    }
+    let fits = |a: f32, b: f32, label: &str| (b - a) / end * width_px > 7.0 * label.len() as f32;
+    let labels = r.labels.into_iter().filter(|(a, b, l)| fits(*a, *b, l));
+    let texts = labels.map(|(a, _, l)| Text::new(l, (a, 0.95), (FONT, 11).into_font().color(&BLACK)));
+    chart.draw_series(texts).map_err(err)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ease_words_name_each_slow_or_fast_end() {
+        assert_eq!(ease_label(Pace::Even, Pace::Even), "even");
+        assert_eq!(ease_label(Pace::Slow, Pace::Even), "slow out");
+        assert_eq!(ease_label(Pace::Even, Pace::Fast), "fast in");
+        assert_eq!(ease_label(Pace::Slow, Pace::Slow), "slow out, slow in");
+    }
+
+    #[test]
+    fn formats_are_known_by_extension_in_any_case() {
+        use std::path::Path;
+        assert_eq!(Format::from_path(Path::new("a/chart.PNG")), Some(Format::Png));
+        assert_eq!(Format::from_path(Path::new("chart.svg")), Some(Format::Svg));
+        assert_eq!(Format::from_path(Path::new("chart.pdf")), None);
+        assert_eq!(Format::from_path(Path::new("chart")), None);
+    }
 }

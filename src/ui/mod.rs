@@ -4,6 +4,7 @@ pub mod curves;
 pub mod help;
 pub mod metaballs;
 pub mod open;
+pub mod spacing;
 pub mod timeline;
 
 pub use metaballs::{MetaballPanel, metaballs_panel};
