@@ -120,3 +120,46 @@ fn bad_requests_exit_2_and_say_why() {
     let o = plot(&file, &["--joint", "mover", "--fps", "0", "--out", png]);
     assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
 }
+
+/// Every animated node of every clip of the project's assets (and of the shared samples when
+/// present) charts with finite values, fractions rising from 0 to 1, and one speed per frame
+/// step.
+#[test]
+fn every_animated_joint_of_every_model_charts_with_finite_values() {
+    let mut files: Vec<PathBuf> =
+        ["sinew.glb", "sinew-tentacle.glb", "twist.glb", "bend.glb"].iter().map(|n| common::asset(n)).collect();
+    if let Some(dir) = common::samples() {
+        files.extend(
+            ["CesiumMan.glb", "Fox.glb", "RiggedSimple.glb", "SimpleSkin.gltf"].map(|n| dir.join("gltf").join(n)),
+        );
+    }
+    let mut charts = 0;
+    for file in &files {
+        let scene = sinew::scene::import_file(file).unwrap();
+        for clip in &scene.clips {
+            let mut nodes: Vec<usize> =
+                clip.tracks.iter().filter(|t| t.property != sinew::anim::Property::Weights).map(|t| t.node).collect();
+            nodes.sort_unstable();
+            nodes.dedup();
+            for node in nodes {
+                let blend = sinew::anim::sample::RotationBlend::Slerp;
+                let s = sinew::anim::spacing::spacing_chart(&scene, clip, node, 30.0, blend).unwrap();
+                let what = format!("{} clip {:?} node {node}", file.display(), clip.name);
+                assert_eq!(s.speed.len(), s.frames.len() - 1, "{what}");
+                let finite = |v: &[(f32, f32)]| v.iter().all(|&(t, x)| t.is_finite() && x.is_finite() && x >= 0.0);
+                assert!(finite(&s.speed) && finite(&s.angular_speed), "{what}");
+                for iv in &s.intervals {
+                    let f: Vec<f32> = iv.inbetweens.iter().map(|p| p.1).collect();
+                    assert!(
+                        f.windows(2).all(|w| w[0] <= w[1]) && f.iter().all(|x| (0.0..=1.0).contains(x)),
+                        "{what}: {f:?}"
+                    );
+                    assert!(iv.start_ratio.is_finite() && iv.end_ratio.is_finite(), "{what}");
+                }
+                charts += 1;
+            }
+        }
+    }
+    assert!(charts > 20, "only {charts} charts");
+    eprintln!("{charts} charts from {} files", files.len());
+}

@@ -97,18 +97,22 @@ pub fn spacing_panel(
     }
     view.refresh(scene, clip, blend);
     let mut open = view.open;
-    egui::Window::new("Spacing and timing").open(&mut open).default_size([560.0, 480.0]).show(ui.ctx(), |ui| {
-        controls(ui, view);
-        match &view.chart {
-            None => {
-                ui.label("Pick a clip to see its spacing.");
+    egui::Window::new("Spacing and timing")
+        .open(&mut open)
+        .default_pos([270.0, 20.0])
+        .default_size([560.0, 480.0])
+        .show(ui.ctx(), |ui| {
+            controls(ui, view);
+            match &view.chart {
+                None => {
+                    ui.label("Pick a clip to see its spacing.");
+                }
+                Some(Err(e)) => {
+                    ui.colored_label(egui::Color32::from_rgb(230, 120, 90), e);
+                }
+                Some(Ok(s)) => chart(ui, s, time),
             }
-            Some(Err(e)) => {
-                ui.colored_label(egui::Color32::from_rgb(230, 120, 90), e);
-            }
-            Some(Ok(s)) => chart(ui, s, time),
-        }
-    });
+        });
     view.open = open;
 }
 
