@@ -120,12 +120,17 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &Spacing, title: &
     let (top, rest) = root.split_vertically(h * 2 / 5);
     let (mid, bottom) = rest.split_vertically(h * 2 / 5);
     let speed: Vec<(f32, f32)> = s.speed.clone();
+    // The markers are the joint's own track, in its parent's space: beside a moving parent
+    // they differ from the world curve, and the caption says so.
+    let marked = |name: &str, t: &[(f32, f32, bool)]| {
+        if t.is_empty() { name.to_string() } else { format!("{name} · x / o: own track's in / out tangent (local)") }
+    };
     let tangents = tangent_points(s, false, 1.0);
-    curve(&top, s, "speed |v| (units/s)", &speed, &tangents, rgb(SPEED_COLOR))?;
+    curve(&top, s, &marked("speed |v| (units/s)", &tangents), &speed, &tangents, rgb(SPEED_COLOR))?;
     let deg = 180.0 / std::f32::consts::PI;
     let angular: Vec<(f32, f32)> = s.angular_speed.iter().map(|&(t, w)| (t, w * deg)).collect();
     let tangents = tangent_points(s, true, deg);
-    curve(&mid, s, "angular speed (deg/s)", &angular, &tangents, rgb(ANGULAR_COLOR))?;
+    curve(&mid, s, &marked("angular speed (deg/s)", &tangents), &angular, &tangents, rgb(ANGULAR_COLOR))?;
     draw_ruler(&bottom, s)
 }
 

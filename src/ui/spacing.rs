@@ -155,8 +155,18 @@ fn chart(ui: &mut egui::Ui, s: &Spacing, time: f32) {
                 key_lines(p, s, time);
                 p.line(Line::new(name, points).color(color(c)).width(2.0));
                 let marker = color(TANGENT_COLOR);
-                p.points(Points::new("in-tangent", ins).shape(MarkerShape::Cross).radius(4.0).color(marker));
-                p.points(Points::new("out-tangent", outs).shape(MarkerShape::Circle).radius(4.0).color(marker));
+                p.points(
+                    Points::new("in-tangent (own track, local)", ins)
+                        .shape(MarkerShape::Cross)
+                        .radius(4.0)
+                        .color(marker),
+                );
+                p.points(
+                    Points::new("out-tangent (own track, local)", outs)
+                        .shape(MarkerShape::Circle)
+                        .radius(4.0)
+                        .color(marker),
+                );
             });
     }
     ui.label(egui::RichText::new("spacing: in-betweens by distance (above the line), frames by time (below)").small());
