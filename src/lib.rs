@@ -26,6 +26,7 @@ pub mod mc;
 pub mod model;
 pub mod motion;
 pub mod playback;
+pub mod plot;
 pub mod render;
 pub mod scene;
 pub mod settings;

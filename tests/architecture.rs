@@ -55,7 +55,7 @@ const MAX_FN_LINES: usize = 120;
 ///    binary, which reaches the library through `sinew::` paths).
 const LAYERS: &[&[&str]] = &[
     &["scene", "anim", "skin", "mc", "camera", "view", "controls", "focus", "watch"],
-    &["render", "assets", "ik"],
+    &["render", "assets", "ik", "plot"],
     &["model", "instance", "playback", "check", "loader"],
     &["crowd", "skeleton", "highlight", "items", "motion"],
     &["ui", "file_dialog", "settings"],

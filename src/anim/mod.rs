@@ -9,6 +9,7 @@ pub mod euler;
 pub mod pose;
 pub mod rotation_lab;
 pub mod sample;
+pub mod spacing;
 
 // Clips are scene data (src/scene/clip.rs); the algorithms here work on them.
 pub use crate::scene::clip::{Clip, Interpolation, Keys, Property, Track};

@@ -165,6 +165,7 @@ impl App {
         self.first_check = None;
         // A new scene: the curves view lists and samples it afresh.
         (self.state.curves.nodes_for, self.state.curves.made_for) = (None, None);
+        self.state.spacing.forget();
         panel.banner = None;
         panel.can_watch = self.shown.model.path.is_some();
         if let Some(g) = &mut self.gfx {

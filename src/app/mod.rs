@@ -119,6 +119,7 @@ impl App {
             panel,
             mb_panel: MetaballPanel { scene: scene_mode, ..MetaballPanel::default() },
             curves: Default::default(),
+            spacing: Default::default(),
             open_dialog: Default::default(),
             mouse: glam::Vec2::ZERO,
             press: None,

@@ -6,6 +6,7 @@ pub mod metaballs;
 pub mod motion;
 pub mod open;
 pub mod rotation_lab;
+pub mod spacing;
 pub mod timeline;
 
 pub use metaballs::{MetaballPanel, metaballs_panel};

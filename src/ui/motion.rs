@@ -11,6 +11,8 @@ pub struct MotionView {
     /// Seconds before and after the current time; 0: the whole clip.
     pub trail_window: f32,
     pub ghosts: GhostSpec,
+    /// The spacing and timing chart's window (see [`super::spacing`]).
+    pub spacing_open: bool,
     /// The rotation lab's window (interpolation methods side by side, the gimbal).
     pub lab: super::rotation_lab::LabView,
 }
@@ -54,6 +56,7 @@ fn motion_controls(ui: &mut egui::Ui, view: &mut MotionView, joints: &[(usize, u
         ui.add(egui::Slider::new(&mut n, 0..=8).text("ghosts"));
         view.ghosts.count = n as usize;
     });
+    ui.checkbox(&mut view.spacing_open, "spacing and timing chart");
     ui.checkbox(&mut view.lab.open, "rotation lab (interpolation, gimbal)");
     if view.ghosts.count > 0 || view.ghosts.at_keys {
         ui.horizontal(|ui| {

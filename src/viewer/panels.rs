@@ -33,7 +33,7 @@ pub fn run(
     slice: &crate::mc::slice::Slice,
     arcball: Option<([f32; 4], Vec<Vec3>)>,
 ) -> PanelsOut {
-    let ViewerState { panel, playback, mb_panel, curves, open_dialog, mouse, .. } = state;
+    let ViewerState { panel, playback, mb_panel, curves, spacing, open_dialog, mouse, .. } = state;
     let clips = &shown.clip_infos;
     let hovered = shown.hovered.map(|i| shown.model.scene.nodes[shown.markers[i].node].name.as_str());
     let (mut ui_free, mut help, mut open_chosen) = (egui::Rect::NOTHING, None, None);
@@ -43,6 +43,10 @@ pub fn run(
         ui::timeline_panel(ui, clips, playback, &mut curves.open);
         let duration = playback.clip.and_then(|c| clips.get(c)).map_or(0.0, |c| c.duration);
         ui::curves::curves_bottom(ui, curves, playback.time, duration);
+        // The Motion section's switch opens the chart; its window's close button closes it.
+        spacing.open = panel.motion.spacing_open;
+        ui::spacing::spacing_panel(ui, spacing, &shown.model.scene, playback.clip, playback.blend, playback.time);
+        panel.motion.spacing_open = spacing.open;
         ui::metaballs_panel(ui, mb_panel, slice);
         ui_free = ui.available_rect_before_wrap();
         help = ui::help::help_overlay(ui.ctx(), &mut panel.show_help);

@@ -18,6 +18,8 @@ pub struct ViewerState {
     pub panel: PanelState,
     pub mb_panel: MetaballPanel,
     pub curves: CurvesView,
+    /// The spacing and timing chart window.
+    pub spacing: crate::ui::spacing::SpacingView,
     /// sinew's own "Open file" window (where the native dialog is unavailable).
     pub open_dialog: OpenDialog,
     /// The mouse in physical pixels, and where the left button went down (a click or a drag).
