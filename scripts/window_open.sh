@@ -9,65 +9,55 @@
 #
 # usage: scripts/window_open.sh SINEW_BINARY OUT_DIR FIRST.glb SECOND.glb
 set -euo pipefail
-bin=$(realpath "$1")
+source "$(dirname "$0")/window_lib.sh"
+win_init window_open "$(realpath "$1")"
 out=$(mkdir -p "$2" && realpath "$2")
-first=$(realpath "$3"); second=$(realpath "$4")
-for tool in xvfb-run import xdotool; do
-  command -v "$tool" >/dev/null || { echo "window_open: $tool is missing" >&2; exit 3; }
-done
+first=$(realpath "$3") second=$(realpath "$4")
 rm -rf "$out"/open-*.png "$out/viewer.log" "$out/hr"
 mkdir -p "$out/hr"
 cp "$second" "$out/hr/rh-second.glb"
 # No session bus (a fresh runtime folder, no address): the desktop portal cannot be reached. A
 # machine with zenity would show zenity's dialog instead; there the native dialog is turned off.
 unset DBUS_SESSION_BUS_ADDRESS
-export XDG_RUNTIME_DIR=$(mktemp -d)
-command -v zenity >/dev/null && export SINEW_NO_NATIVE_DIALOG=1
-
-xvfb-run -a -s "-screen 0 1280x800x24" bash -s "$bin" "$out" "$first" <<'INNER'
-set -euo pipefail
-bin=$1; out=$2; first=$3
+XDG_RUNTIME_DIR=$(mktemp -d)
+export XDG_RUNTIME_DIR
+if command -v zenity >/dev/null; then export SINEW_NO_NATIVE_DIALOG=1; fi
 cd "$out"
-SINEW_LOG_WIDGETS=1 "$bin" "$first" >"$out/viewer.log" 2>&1 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-alive() { kill -0 $pid 2>/dev/null || { echo "viewer died ($1):"; cat "$out/viewer.log"; exit 1; }; }
-for _ in $(seq 1 120); do
-  grep -q "first frame presented" "$out/viewer.log" 2>/dev/null && break
-  alive "before its first frame"
-  sleep 0.5
-done
-sleep 1.5
-xdotool key space
-sleep 1.0
+
+win_start "$out/viewer.log" "$first"
+WIN_AT=0
+wait_log '^sinew: took the keyboard focus'
+key space PlayPause
+wait_still
 read -r vx vy vw vh < <(grep "sinew: view " "$out/viewer.log" | tail -1 | awk '{print $3, $4, $5, $6}')
 cx=$(awk -v x="$vx" -v w="$vw" 'BEGIN { printf "%d", x + w / 2 }')
 cy=$(awk -v y="$vy" -v h="$vh" 'BEGIN { printf "%d", y + h / 2 }')
 # Turn the camera: a horizontal drag right from the view's centre.
-xdotool mousemove "$cx" "$cy" mousedown 1
-for k in 1 2 3 4 5 6; do xdotool mousemove $((cx + 20 * k)) "$cy"; sleep 0.05; done
-xdotool mouseup 1
+drag "$cx" "$cy" $((cx + 120)) "$cy"
+wait_log '^sinew: camera rotation '
 # Out of the way of the dialog.
-xdotool mousemove $((vx + vw - 10)) $((vy + 10))
-sleep 1.2
-import -window root "$out/open-before.png"
-xdotool key o
-for _ in $(seq 1 40); do grep -q "widget open-path" "$out/viewer.log" && break; sleep 0.25; done
-grep -q "widget open-path" "$out/viewer.log" || { echo "no open dialog:"; cat "$out/viewer.log"; exit 1; }
-sleep 1.0
-import -window root "$out/open-dialog.png"
-# The path field has the keyboard: select what it holds and type the new path over it.
+point $((vx + vw - 10)) $((vy + 10))
+wait_still
+shot "$out/open-before.png"
+key o Open
+wait_log '^sinew: widget open-path '
+wait_still
+shot "$out/open-dialog.png"
+# The path field has the keyboard: select what it holds and type the new path over it. The
+# field's text shows in the frame after the viewer took the last letter (the path ends in b).
+mark
 xdotool key ctrl+a
 xdotool type --delay 40 "$out/hr/rh-second.glb"
-sleep 1.0
-import -window root "$out/open-typed.png"
+wait_log '^sinew: input key Character\("b"\) Released$'
+wait_still
+shot "$out/open-typed.png"
+mark
 xdotool key Return
-for _ in $(seq 1 40); do grep -q "sinew: opened" "$out/viewer.log" && break; sleep 0.25; done
-alive "after Enter"
-sleep 1.0
-xdotool key space
-sleep 1.5
-import -window root "$out/open-after.png"
-alive "at the end"
-INNER
+wait_log '^sinew: opened '
+# The new model plays from its start: a frame of it, then pause it.
+wait_frames 1
+key space PlayPause
+wait_still
+shot "$out/open-after.png"
+kill -0 "$WIN_PID" 2>/dev/null || win_fail "the viewer died at the end"
 echo "window_open: screenshots in $out"

@@ -14,99 +14,126 @@
 #   shot-split                   key 3 (Split), then key 1
 #   shot-resized-a, -b           after a resize and back, space again: frames still change
 # plus viewer.log (SINEW_LOG_WIDGETS=1: view rectangle, paused time, camera after drags).
-# tests/window.rs calls this and checks the pictures against headless renders.
+# Every step waits for the viewer to log that it took the input and then for the frame drawn
+# after it (scripts/window_lib.sh). tests/window.rs calls this and checks the pictures against
+# headless renders.
 #
 # usage: scripts/window_test.sh SINEW_BINARY OUT_DIR MODEL
 set -euo pipefail
-bin=$(realpath "$1")
+source "$(dirname "$0")/window_lib.sh"
+win_init window_test "$(realpath "$1")"
 out=$(mkdir -p "$2" && realpath "$2")
 model=$(realpath "$3")
-for tool in xvfb-run import xdotool; do
-  command -v "$tool" >/dev/null || { echo "window_test: $tool is missing (apt-get install xvfb imagemagick xdotool)" >&2; exit 3; }
-done
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 rm -f "$out"/shot-*.png "$out"/sinew-*.png "$out/viewer.log"
-
-xvfb-run -a -s "-screen 0 1280x800x24" bash -s "$bin" "$out" "$model" <<'INNER'
-set -euo pipefail
-bin=$1; out=$2; model=$3
 cd "$out"
-SINEW_LOG_WIDGETS=1 "$bin" "$model" >"$out/viewer.log" 2>&1 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-alive() { kill -0 $pid 2>/dev/null || { echo "viewer died ($1):"; cat "$out/viewer.log"; exit 1; }; }
-shot() { sleep "${2:-1.2}"; import -window root "$out/shot-$1.png"; }
-for _ in $(seq 1 120); do
-  grep -q "first frame presented" "$out/viewer.log" 2>/dev/null && break
-  alive "before its first frame"
-  sleep 0.5
-done
-grep -q "first frame presented" "$out/viewer.log" || { echo "no frame within 60 s:"; cat "$out/viewer.log"; exit 1; }
-shot before 2
-# No input for a moment: the model is animated, so the picture changes by itself.
-shot moving 0.7
+
+win_start "$out/viewer.log" "$model"
+wait_frames 3
+shot "$out/shot-before.png"
+# No input for a moment: the model is animated, so the picture changes by itself. The
+# animation runs on the wall clock, so this one wait is a time, then a frame drawn after it.
+sleep 0.7
+mark
+wait_frames 1
+shot "$out/shot-moving.png"
 wid=$(xdotool search --name "sinew" | head -1)
 xdotool windowfocus "$wid" || true
 # Space pauses; from here on only input changes the picture.
-xdotool key space
-shot paused-a 1.5
-shot paused-b 0.8
+key space PlayPause
+wait_log '^sinew: paused clip '
+wait_still
+shot "$out/shot-paused-a.png"
+# What is checked is that time passing changes nothing: there is nothing to wait for but time.
+sleep 0.8
+shot "$out/shot-paused-b.png"
 # Paused and untouched, the viewer should sleep: its CPU time over 5 s (utime + stime, in clock
-# ticks) into idle-cpu.txt as "TICKS TICKS_PER_SECOND SECONDS".
-t0=$(awk '{print $14 + $15}' /proc/$pid/stat)
+# ticks) into idle-cpu.txt as "TICKS TICKS_PER_SECOND SECONDS". A measurement over a span of
+# time: the one fixed wait that stays.
+t0=$(awk '{print $14 + $15}' "/proc/$WIN_PID/stat")
 sleep 5
-t1=$(awk '{print $14 + $15}' /proc/$pid/stat)
-echo "$((t1 - t0)) $(getconf CLK_TCK) 5" > "$out/idle-cpu.txt"
+t1=$(awk '{print $14 + $15}' "/proc/$WIN_PID/stat")
+echo "$((t1 - t0)) $(getconf CLK_TCK) 5" >"$out/idle-cpu.txt"
 # The 3D view's rectangle, as the viewer logs it: drags start at its centre.
 read -r vx vy vw vh < <(grep "sinew: view " "$out/viewer.log" | tail -1 | awk '{print $3, $4, $5, $6}')
 cx=$(awk -v x="$vx" -v w="$vw" 'BEGIN { printf "%d", x + w / 2 }')
 cy=$(awk -v y="$vy" -v h="$vh" 'BEGIN { printf "%d", y + h / 2 }')
-drag() { # x0 y0 x1 y1: press, move in steps, release
-  xdotool mousemove "$1" "$2" mousedown 1
-  for k in 1 2 3 4 5 6; do
-    xdotool mousemove $(( $1 + ($3 - $1) * k / 6 )) $(( $2 + ($4 - $2) * k / 6 )); sleep 0.05
-  done
-  xdotool mouseup 1
-}
+# A drag in the 3D view ends with the camera the viewer logs, then the frame drawn from it.
 drag "$cx" "$cy" $((cx + 120)) "$cy"
-shot yaw
-alive "after a drag"
-xdotool key r
-shot reset
+wait_log '^sinew: camera rotation '
+wait_still
+shot "$out/shot-yaw.png"
+key r ResetView
+wait_still
+shot "$out/shot-reset.png"
 drag "$cx" "$cy" "$cx" $((cy + 100))
-shot pitch
-xdotool key r
+wait_log '^sinew: camera rotation '
+wait_still
+shot "$out/shot-pitch.png"
+key r ResetView
 # Shift-drag diagonally: the turn stays about the vertical axis. A shot mid-drag shows the
 # arcball circle and the drag arc.
-xdotool keydown shift mousemove "$cx" "$cy" mousedown 1
-for k in 1 2 3 4 5 6; do xdotool mousemove $((cx + 120 * k / 6)) $((cy + 45 * k / 6)); sleep 0.05; done
-shot dragging 1.0
-xdotool mouseup 1 keyup shift
-shot shift-yaw
-xdotool key r
-# From an empty part of the left panel (below its controls) into the 3D view.
+mark
+xdotool keydown shift
+wait_log '^sinew: input key Named\(Shift\) Pressed$'
+point "$cx" "$cy"
+press
+wait_frames 1
+for k in 1 2 3 4 5 6; do
+  point $((cx + 120 * k / 6)) $((cy + 45 * k / 6))
+  wait_frames 1
+done
+wait_still
+shot "$out/shot-dragging.png"
+release
+wait_log '^sinew: camera rotation '
+mark
+xdotool keyup shift
+wait_log '^sinew: input key Named\(Shift\) Released$'
+wait_still
+shot "$out/shot-shift-yaw.png"
+key r ResetView
+# From an empty part of the left panel (below its controls) into the 3D view: no turn, so
+# nothing to wait for but the frame after the release.
 drag 40 $((vy + vh - 40)) $((cx + 120)) "$cy"
-shot panel-drag
+wait_still
+shot "$out/shot-panel-drag.png"
 # H shows the keys-and-mouse overlay, ? (Shift+/) hides it again.
-xdotool key h
-shot help-on
-xdotool key question
-shot help-off
+key h Help
+wait_log '^sinew: help shown '
+wait_still
+shot "$out/shot-help-on.png"
+key question Help
+wait_log '^sinew: help hidden$'
+wait_still
+shot "$out/shot-help-off.png"
 # P saves the 3D view as a PNG in the viewer's folder (this run's OUT_DIR).
-xdotool key p
-shot after-p 1.5
-xdotool key 3
-shot split
-xdotool key 1
-# Resizing must not crash the viewer, and frames must still come afterwards.
+key p Screenshot
+wait_log '^sinew: saved '
+wait_still
+shot "$out/shot-after-p.png"
+key 3 SkinningSplit
+wait_still
+shot "$out/shot-split.png"
+key 1 SkinningLbs
+wait_still
+# Resizing must not crash the viewer, and frames must still come afterwards: each size is
+# taken once the viewer logs the new 3D view and draws a frame at it.
+mark
 xdotool windowsize "$wid" 700 480
-sleep 1.5
+wait_log '^sinew: view '
+wait_still
+mark
 xdotool windowsize "$wid" 1280 800
-sleep 1.5
-alive "after a resize"
-xdotool key space
-shot resized-a 1.5
-shot resized-b 0.8
-alive "at the end"
-INNER
+wait_log "^sinew: view $vx $vy $vw $vh\$"
+wait_still
+key space PlayPause
+wait_frames 2
+shot "$out/shot-resized-a.png"
+# Playing: the animation moves on the wall clock (as for shot-moving above).
+sleep 0.8
+mark
+wait_frames 1
+shot "$out/shot-resized-b.png"
+kill -0 "$WIN_PID" 2>/dev/null || win_fail "the viewer died at the end"
 echo "window_test: screenshots in $out"

@@ -1172,6 +1172,11 @@ impl App {
         } else {
             now.checked_add(egui_delay)
         };
+        if self.log_state {
+            // The window tests wait on this: a frame is on screen, and whether (and when) the next comes.
+            let next = self.next_frame.map_or("never".into(), |t| format!("{:.0}", (t - now).as_secs_f64() * 1e3));
+            eprintln!("sinew: presented {} next {next}", self.frames);
+        }
         if self.frames == 1 {
             eprintln!("sinew: first frame presented");
         }
@@ -1283,6 +1288,11 @@ impl ApplicationHandler for App {
         let response = g.egui_state.on_window_event(&g.window, &event);
         let egui_pointer = self.egui_ctx.egui_wants_pointer_input() || self.egui_ctx.is_pointer_over_egui();
         let egui_keys = self.egui_ctx.egui_wants_keyboard_input();
+        if self.log_state
+            && let Some(note) = controls::input_note(&event)
+        {
+            eprintln!("sinew: input {note}");
+        }
         // Input, a resize or a dropped file can change the picture: draw the next frame.
         if !matches!(event, WindowEvent::RedrawRequested) {
             g.window.request_redraw();

@@ -105,6 +105,20 @@ pub fn action_for(key: &Key) -> Option<Action> {
     KEYS.iter().find(|b| b.keys.iter().any(|k| k.matches(key))).map(|b| b.action)
 }
 
+/// The input a window event carries, as the window log names it (`SINEW_LOG_WIDGETS=1`):
+/// `cursor X Y` (physical pixels in the window), `mouse BUTTON STATE`, `key KEY STATE`; None
+/// for any other event. The window tests wait for these lines to know the viewer has taken an
+/// input before they wait for the frame that shows it.
+pub fn input_note(event: &winit::event::WindowEvent) -> Option<String> {
+    use winit::event::WindowEvent as E;
+    match event {
+        E::CursorMoved { position: p, .. } => Some(format!("cursor {:.0} {:.0}", p.x, p.y)),
+        E::MouseInput { state, button, .. } => Some(format!("mouse {button:?} {state:?}")),
+        E::KeyboardInput { event: k, .. } => Some(format!("key {:?} {:?}", k.logical_key, k.state)),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,81 +2,16 @@
 //! model exactly as the arcball predicts (checked against headless renders of the same pose);
 //! the Metaballs panel's controls change the surface; keys work without a window manager or a
 //! click; O opens sinew's own "Open file" window where no portal answers. Runs the
-//! scripts/window_*.sh scripts (xvfb-run, ImageMagick's import, xdotool).
+//! scripts/window_*.sh scripts, which share one harness (scripts/window_lib.sh: a private Xvfb,
+//! xdotool, ImageMagick's import, and waits on the viewer's log instead of fixed sleeps); the
+//! Rust side of it is tests/common/window.rs.
 
 mod common;
-
-use std::process::Command;
+#[path = "common/window.rs"]
+mod harness;
 
 use glam::{Quat, Vec3};
-
-fn tools_present() -> bool {
-    ["xvfb-run", "import", "xdotool"]
-        .iter()
-        .all(|t| Command::new("sh").args(["-c", &format!("command -v {t}")]).output().is_ok_and(|o| o.status.success()))
-}
-
-/// Runs `scripts/{script}` against the viewer and returns its output folder and the viewer's
-/// log; None (with a note) when the tools or a GPU are missing off CI.
-fn run_window_script(script: &str, tag: &str, args: &[&str]) -> Option<(std::path::PathBuf, String)> {
-    if !tools_present() {
-        assert!(!common::on_ci(), "CI is set but xvfb-run/import/xdotool are missing");
-        eprintln!("note: xvfb-run, import or xdotool missing; window test skipped");
-        return None;
-    }
-    common::gpu()?;
-    let out = common::temp_dir(tag);
-    let script = format!("{}/scripts/{script}", env!("CARGO_MANIFEST_DIR"));
-    let run = Command::new("bash")
-        // A settings folder of the test's own, so no run depends on another's saved state.
-        .env("SINEW_CONFIG_DIR", out.join("config"))
-        .args([script.as_str(), common::sinew_bin(), out.to_str().unwrap()])
-        .args(args)
-        .output()
-        .unwrap();
-    let log = std::fs::read_to_string(out.join("viewer.log")).unwrap_or_default();
-    assert!(
-        run.status.success(),
-        "window script failed\nstdout: {}\nstderr: {}\nviewer log: {log}",
-        String::from_utf8_lossy(&run.stdout),
-        String::from_utf8_lossy(&run.stderr)
-    );
-    Some((out, log))
-}
-
-/// What the viewer logged (SINEW_LOG_WIDGETS=1): the 3D view's rectangle when it paused, the
-/// clip and time it paused at, and the camera rotation after each drag.
-struct WindowLog {
-    view: [u32; 4],
-    clip: usize,
-    time: f32,
-    drags: Vec<Quat>,
-}
-
-fn parse_log(log: &str) -> WindowLog {
-    let nums = |line: &str, skip: usize| -> Vec<f64> {
-        line.split_whitespace().skip(skip).map(|t| t.parse().unwrap_or_else(|_| panic!("{line}"))).collect()
-    };
-    let paused = log.lines().position(|l| l.starts_with("sinew: paused")).expect("the viewer logged no pause");
-    let view_line =
-        log.lines().take(paused).filter(|l| l.starts_with("sinew: view ")).last().expect("no view rectangle logged");
-    let v = nums(view_line, 2);
-    let p: Vec<&str> = log.lines().nth(paused).unwrap().split_whitespace().collect();
-    let drags = log
-        .lines()
-        .filter(|l| l.starts_with("sinew: camera rotation"))
-        .map(|l| {
-            let q = nums(l, 3);
-            Quat::from_xyzw(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32)
-        })
-        .collect();
-    WindowLog {
-        view: [v[0] as u32, v[1] as u32, v[2] as u32, v[3] as u32],
-        clip: p[3].parse().unwrap(),
-        time: p[5].parse().unwrap(),
-        drags,
-    }
-}
+use harness::{mismatch, parse_log, parse_view, read_log, run_window_script, view_changes, view_pixels_of};
 
 /// The camera turn a drag from `a` to `b` (pixels in a `w`×`h` view) should make, written out
 /// here from Shoemake's paper rather than taken from `sinew::camera`: both points go onto the
@@ -105,40 +40,13 @@ fn predicted_turn_about(a: (f32, f32), b: (f32, f32), (w, h): (f32, f32), axis: 
     Quat::from_xyzw(c.x, c.y, c.z, p1.dot(p2)).normalize()
 }
 
-/// The share of the 3D view's pixels (window crop at `view`) that differ from `render` by more
-/// than a small amount in any channel (edges rasterize slightly differently).
-fn mismatch(shot: &image::RgbImage, view: [u32; 4], render: &image::RgbaImage) -> f64 {
-    let [x0, y0, w, h] = view;
-    let mut bad = 0usize;
-    for y in 0..h {
-        for x in 0..w {
-            let (p, q) = (shot.get_pixel(x0 + x, y0 + y).0, render.get_pixel(x, y).0);
-            if (0..3).any(|k| (p[k] as i32 - q[k] as i32).abs() > 24) {
-                bad += 1;
-            }
-        }
-    }
-    bad as f64 / (w * h) as f64
-}
-
-fn view_pixels_of(img: &image::RgbImage, [x0, y0, w, h]: [u32; 4], test: impl Fn(&[u8; 3]) -> bool) -> usize {
-    (y0..y0 + h).flat_map(|y| (x0..x0 + w).map(move |x| (x, y))).filter(|&(x, y)| test(&img.get_pixel(x, y).0)).count()
-}
-
-fn view_changes(a: &image::RgbImage, b: &image::RgbImage, [x0, y0, w, h]: [u32; 4]) -> usize {
-    (y0..y0 + h)
-        .flat_map(|y| (x0..x0 + w).map(move |x| (x, y)))
-        .filter(|&(x, y)| a.get_pixel(x, y) != b.get_pixel(x, y))
-        .count()
-}
-
 #[test]
 fn window_drags_turn_the_model_as_the_arcball_predicts() {
     let model_path = common::asset(sinew::assets::TENTACLE_MODEL);
     let Some((out, log)) = run_window_script("window_test.sh", "window", &[model_path.to_str().unwrap()]) else {
         return;
     };
-    let shot = |name: &str| image::open(out.join(format!("shot-{name}.png"))).unwrap().to_rgb8();
+    let shot = |name: &str| harness::shot(&out, &format!("shot-{name}"));
     let wl = parse_log(&log);
     let view = wl.view;
     let [vx, vy, vw, vh] = view;
@@ -330,7 +238,7 @@ fn clay_pixels(img: &image::RgbImage) -> usize {
 #[test]
 fn metaballs_panel_sliders_change_the_surface_in_a_real_window() {
     let Some((out, log)) = run_window_script("window_metaballs.sh", "window-metaballs", &[]) else { return };
-    let shot = |name: &str| image::open(out.join(format!("mb-{name}.png"))).unwrap().to_rgb8();
+    let shot = |name: &str| harness::shot(&out, &format!("mb-{name}"));
     let (moving_a, moving_b) = (shot("moving-a"), shot("moving-b"));
     let (paused_a, paused_b) = (shot("paused-a"), shot("paused-b"));
     let (one, coarse) = (shot("one-blob"), shot("coarse"));
@@ -403,7 +311,7 @@ fn watch_reloads_a_changed_file_and_keeps_the_last_good_one() {
     else {
         return;
     };
-    let shot = |name: &str| image::open(out.join(format!("watch-{name}.png"))).unwrap().to_rgb8();
+    let shot = |name: &str| harness::shot(&out, &format!("watch-{name}"));
     let (a, b, c) = (shot("a"), shot("b"), shot("c"));
     let wl = parse_log(&log);
     let view = wl.view;
@@ -455,7 +363,7 @@ fn settings_persist_and_a_corrupt_file_gives_the_defaults() {
     let Some((out, _)) = run_window_script("window_settings.sh", "window-settings", &[model.to_str().unwrap()]) else {
         return;
     };
-    let log = |n: u32| std::fs::read_to_string(out.join(format!("viewer-{n}.log"))).unwrap();
+    let log = |n: u32| read_log(&out.join(format!("viewer-{n}.log")));
     for n in 1..=3 {
         let l = log(n);
         assert!(l.contains("first frame presented") && !l.contains("panicked"), "run {n}: {l}");
@@ -471,7 +379,7 @@ fn settings_persist_and_a_corrupt_file_gives_the_defaults() {
     assert!(log(2).contains("msaa=1") && log(2).contains("1x MSAA"), "1× MSAA not remembered: {}", log(2));
     assert!(log(3).contains("msaa=4"), "{}", log(3));
     // The pictures agree: the Split labels are on screen in run 2 only.
-    let shot = |n: u32| image::open(out.join(format!("settings-{n}.png"))).unwrap().to_rgb8();
+    let shot = |n: u32| harness::shot(&out, &format!("settings-{n}"));
     let wl = parse_view(&log(2));
     let [vx, vy, vw, _] = wl;
     let label = |img: &image::RgbImage| {
@@ -483,13 +391,6 @@ fn settings_persist_and_a_corrupt_file_gives_the_defaults() {
     let (l1, l2, l3) = (label(&shot(1)), label(&shot(2)), label(&shot(3)));
     eprintln!("settings: DQS label pixels per run: {l1}, {l2}, {l3}");
     assert!(l1 == 0 && l2 > 30 && l3 == 0, "Split remembered in run 2 only: {l1}, {l2}, {l3}");
-}
-
-/// The first 3D view rectangle a viewer log names.
-fn parse_view(log: &str) -> [u32; 4] {
-    let line = log.lines().find(|l| l.starts_with("sinew: view ")).expect("no view rectangle logged");
-    let v: Vec<f32> = line.split_whitespace().skip(2).map(|t| t.parse().unwrap()).collect();
-    [v[0] as u32, v[1] as u32, v[2] as u32, v[3] as u32]
 }
 
 /// The Rig check list in a real window: a click on a finding about vertices highlights them
@@ -504,7 +405,7 @@ fn rig_check_click_highlights_the_vertices_and_a_second_click_clears_them() {
         return;
     };
     let view = parse_view(&log);
-    let shot = |name: &str| image::open(out.join(format!("rig-{name}.png"))).unwrap().to_rgb8();
+    let shot = |name: &str| harness::shot(&out, &format!("rig-{name}"));
     let hot = |img: &image::RgbImage| view_pixels_of(img, view, |p| sinew::highlight::is_highlight_pixel(*p));
     let (open, on, off) = (hot(&shot("open")), hot(&shot("on")), hot(&shot("off")));
     eprintln!("rig window: highlight pixels in the 3D view: {open} open, {on} clicked, {off} clicked again");
@@ -527,7 +428,7 @@ fn keys_work_without_a_window_manager_or_a_click() {
     assert!(!log.contains("panicked") && !log.contains("GPU error"), "viewer log: {log}");
     assert!(log.contains("sinew: took the keyboard focus"), "the viewer did not take the focus: {log}");
     assert!(log.contains("sinew: help shown"), "H did not reach the viewer: {log}");
-    let shot = |name: &str| image::open(out.join(format!("focus-{name}.png"))).unwrap().to_rgb8();
+    let shot = |name: &str| harness::shot(&out, &format!("focus-{name}"));
     let view = parse_view(&log);
     let covered = view_changes(&shot("before"), &shot("help"), view);
     eprintln!("focus: H without a click changed {covered} px of the 3D view (the overlay)");
@@ -561,7 +462,7 @@ fn open_dialog_falls_back_and_typing_a_path_opens_it() {
     // Where the field was last logged (the window settles its size over its first frames).
     let field = log.lines().rfind(|l| l.starts_with("sinew: widget open-path ")).unwrap();
     let r: Vec<f32> = field.split_whitespace().skip(3).map(|t| t.parse().unwrap()).collect();
-    let shot = |name: &str| image::open(out.join(format!("open-{name}.png"))).unwrap().to_rgb8();
+    let shot = |name: &str| harness::shot(&out, &format!("open-{name}"));
     let field_rect = [r[0] as u32, r[1] as u32, r[2] as u32, r[3] as u32];
     let drawn = view_changes(&shot("before"), &shot("dialog"), field_rect);
     let typed_px = view_changes(&shot("dialog"), &shot("typed"), field_rect);
