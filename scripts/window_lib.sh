@@ -41,12 +41,25 @@ win_init() {
   trap win_cleanup EXIT
   # -displayfd: the server takes the first free display itself and writes its number once it
   # accepts clients (xvfb-run -a picks the number before starting, which two runs at once can
-  # both pick).
+  # both pick). A server started in the same instant by another program can still take the
+  # display this one was binding, and this one then exits: try again, a few times.
+  local try
+  for try in 1 2 3 4 5; do
+    win_xvfb && return 0
+    echo "$WIN_NAME: Xvfb did not start (try $try):" >&2
+    cat "$WIN_TMP/xvfb.log" >&2
+  done
+  exit 1
+}
+
+# Starts Xvfb; false if it exits before naming its display.
+win_xvfb() {
+  : >"$WIN_TMP/display"
   Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$WIN_TMP/display" >"$WIN_TMP/xvfb.log" 2>&1 &
   WIN_XVFB=$!
   local t0=$SECONDS
   until [ "$(wc -l <"$WIN_TMP/display")" -ge 1 ]; do
-    kill -0 "$WIN_XVFB" 2>/dev/null || { echo "$WIN_NAME: Xvfb did not start:" >&2; cat "$WIN_TMP/xvfb.log" >&2; exit 1; }
+    kill -0 "$WIN_XVFB" 2>/dev/null || { WIN_XVFB=''; return 1; }
     ((SECONDS - t0 < WIN_TIMEOUT)) || { echo "$WIN_NAME: Xvfb gave no display in ${WIN_TIMEOUT} s" >&2; exit 1; }
     sleep 0.05
   done
@@ -69,8 +82,9 @@ win_start() {
 
 win_fail() {
   echo "$WIN_NAME: $1" >&2
-  echo "--- the viewer's log, last 40 lines:" >&2
-  tail -n 40 "$WIN_LOG" >&2
+  echo "--- the viewer's log, last 40 lines but the frame lines, then the last frame line:" >&2
+  grep -v '^sinew: presented ' "$WIN_LOG" | tail -n 40 >&2 || true
+  grep '^sinew: presented ' "$WIN_LOG" | tail -n 1 >&2 || true
   exit 1
 }
 

@@ -16,7 +16,7 @@ rm -rf "$out/config" "$out"/settings-*.png "$out"/viewer*.log
 export SINEW_CONFIG_DIR="$out/config"
 
 run() { # N STEPS...: start, shoot the first settled frame, take the steps, then Esc and wait for the exit
-  local n=$1 step x y w h
+  local n=$1 step what want x y w h
   shift
   win_start "$out/viewer-$n.log" "$model"
   local wid
@@ -28,9 +28,13 @@ run() { # N STEPS...: start, shoot the first settled frame, take the steps, then
   shot "$out/settings-$n.png"
   for step in "$@"; do
     case $step in
-      click:*) # click the centre of a logged widget; its new state shows two frames later
-        read -r x y w h < <(grep "widget ${step#click:} " "$out/viewer-$n.log" | tail -1 | awk '{print $4, $5, $6, $7}')
+      click:*) # click:NAME[:PATTERN]: click the centre of a logged widget, wait for the line it
+        # leads to (if given); its new state shows two frames later
+        what=${step#click:} want=''
+        if [[ $what == *:* ]]; then want=${what#*:} what=${what%%:*}; fi
+        read -r x y w h < <(grep "widget $what " "$out/viewer-$n.log" | tail -1 | awk '{print $4, $5, $6, $7}')
         click $((x + w / 2)) $((y + h / 2))
+        if [ -n "$want" ]; then wait_log "$want"; fi
         wait_frames 2 ;;
       *=*) key "${step%%=*}" "${step#*=}" ;; # KEYSYM=ACTION
     esac
@@ -39,7 +43,7 @@ run() { # N STEPS...: start, shoot the first settled frame, take the steps, then
   wait_log '^sinew: settings saved to '
   win_wait_exit
 }
-run 1 3=SkinningSplit click:msaa-1
+run 1 3=SkinningSplit 'click:msaa-1:^sinew: MSAA 1x$'
 run 2
 printf '{ "skinning": ' >"$out/config/settings.json"
 run 3
