@@ -24,6 +24,7 @@
 #   key KEYSYM ACTION             presses a key and waits for the viewer's `key action ACTION`
 #   point X Y / press / release   pointer moves and left button, each waited for in the log
 #   click X Y                     point, then a click: returns once the viewer took the release
+#                                 (the press and release go together: egui times clicks)
 #   drag X0 Y0 X1 Y1 [STEPS]      press at the first point, STEPS moves (each in a frame of its
 #                                 own, as a person's drag arrives), release
 #   win_wait_exit                 waits for the viewer to exit by itself
@@ -146,10 +147,14 @@ release() {
   wait_log '^sinew: input mouse Left Released$'
 }
 
+# egui counts a press and release as a click only if they come within 0.8 s of its frame
+# clock, so both go in one xdotool call, microseconds apart (not a press, a wait for the log,
+# then a release: under load that spans frames and egui sees a long press).
 click() {
   point "$1" "$2"
-  press
-  release
+  mark
+  xdotool mousedown 1 mouseup 1
+  wait_log '^sinew: input mouse Left Released$'
 }
 
 # Each move waits for the viewer to take it and draw a frame, so egui sees a drag (a press,

@@ -43,12 +43,12 @@ key o Open
 wait_log '^sinew: widget open-path '
 wait_still
 shot "$out/open-dialog.png"
-# The path field has the keyboard: select what it holds and type the new path over it. The
-# field's text shows in the frame after the viewer took the last letter (the path ends in b).
-mark
+# The path field has the keyboard: select what it holds and type the new path over it. Then a
+# pointer move the viewer logs: X delivers events in order, so once it took the move it took
+# every letter, and the frame after it shows the typed path.
 xdotool key ctrl+a
 xdotool type --delay 40 "$out/hr/rh-second.glb"
-wait_log '^sinew: input key Character\("b"\) Released$'
+point $((vx + vw - 11)) $((vy + 10))
 wait_still
 shot "$out/open-typed.png"
 mark

@@ -123,6 +123,19 @@ pub fn input_note(event: &winit::event::WindowEvent) -> Option<String> {
 mod tests {
     use super::*;
 
+    /// scripts/window_lib.sh waits for exactly these words.
+    #[test]
+    fn input_notes_name_the_pointer_and_the_buttons_and_nothing_else() {
+        use winit::dpi::PhysicalPosition;
+        use winit::event::{DeviceId, ElementState, MouseButton, WindowEvent};
+        let device_id = DeviceId::dummy();
+        let moved = WindowEvent::CursorMoved { device_id, position: PhysicalPosition::new(136.0, 516.0) };
+        assert_eq!(input_note(&moved).as_deref(), Some("cursor 136 516"));
+        let up = WindowEvent::MouseInput { device_id, state: ElementState::Released, button: MouseButton::Left };
+        assert_eq!(input_note(&up).as_deref(), Some("mouse Left Released"));
+        assert_eq!(input_note(&WindowEvent::Focused(true)), None);
+    }
+
     #[test]
     fn every_action_has_one_row_and_no_key_is_bound_twice() {
         for (i, a) in KEYS.iter().enumerate() {
