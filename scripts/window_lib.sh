@@ -76,6 +76,8 @@ win_cleanup() {
 win_start() {
   WIN_LOG=$1 WIN_AT=0
   shift
+  # The log exists before the viewer starts: the background job opens it only once it runs.
+  : >"$WIN_LOG"
   SINEW_LOG_WIDGETS=1 "$WIN_BIN" "$@" >"$WIN_LOG" 2>&1 &
   WIN_PID=$!
   wait_log '^sinew: first frame presented$'
