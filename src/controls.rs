@@ -105,9 +105,36 @@ pub fn action_for(key: &Key) -> Option<Action> {
     KEYS.iter().find(|b| b.keys.iter().any(|k| k.matches(key))).map(|b| b.action)
 }
 
+/// The input a window event carries, as the window log names it (`SINEW_LOG_WIDGETS=1`):
+/// `cursor X Y` (physical pixels in the window), `mouse BUTTON STATE`, `key KEY STATE`; None
+/// for any other event. The window tests wait for these lines to know the viewer has taken an
+/// input before they wait for the frame that shows it.
+pub fn input_note(event: &winit::event::WindowEvent) -> Option<String> {
+    use winit::event::WindowEvent as E;
+    match event {
+        E::CursorMoved { position: p, .. } => Some(format!("cursor {:.0} {:.0}", p.x, p.y)),
+        E::MouseInput { state, button, .. } => Some(format!("mouse {button:?} {state:?}")),
+        E::KeyboardInput { event: k, .. } => Some(format!("key {:?} {:?}", k.logical_key, k.state)),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// scripts/window_lib.sh waits for exactly these words.
+    #[test]
+    fn input_notes_name_the_pointer_and_the_buttons_and_nothing_else() {
+        use winit::dpi::PhysicalPosition;
+        use winit::event::{DeviceId, ElementState, MouseButton, WindowEvent};
+        let device_id = DeviceId::dummy();
+        let moved = WindowEvent::CursorMoved { device_id, position: PhysicalPosition::new(136.0, 516.0) };
+        assert_eq!(input_note(&moved).as_deref(), Some("cursor 136 516"));
+        let up = WindowEvent::MouseInput { device_id, state: ElementState::Released, button: MouseButton::Left };
+        assert_eq!(input_note(&up).as_deref(), Some("mouse Left Released"));
+        assert_eq!(input_note(&WindowEvent::Focused(true)), None);
+    }
 
     #[test]
     fn every_action_has_one_row_and_no_key_is_bound_twice() {

@@ -21,6 +21,11 @@ impl App {
         let response = g.egui_state.on_window_event(&g.window, &event);
         let egui_pointer = self.egui_ctx.egui_wants_pointer_input() || self.egui_ctx.is_pointer_over_egui();
         let egui_keys = self.egui_ctx.egui_wants_keyboard_input();
+        if self.log.state
+            && let Some(note) = controls::input_note(&event)
+        {
+            eprintln!("sinew: input {note}");
+        }
         // Input, a resize or a dropped file can change the picture: draw the next frame.
         if !matches!(event, WindowEvent::RedrawRequested) {
             g.window.request_redraw();

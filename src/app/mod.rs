@@ -238,6 +238,12 @@ impl App {
         } else {
             now.checked_add(egui_delay)
         };
+        if self.log.state {
+            // For the window tests: every frame presented, and when the next one is due (ms;
+            // 0: at once), so a test waits for a frame drawn after its input.
+            let next = self.next_frame.map_or("never".into(), |t| format!("{:.0}", (t - now).as_secs_f64() * 1e3));
+            eprintln!("sinew: presented {} next {next}", self.frames);
+        }
         if self.frames == 1 {
             eprintln!("sinew: first frame presented");
         }
