@@ -1,7 +1,8 @@
 //! A real window under Xvfb: the viewer starts and animates, pauses, and mouse drags turn the
 //! model exactly as the arcball predicts (checked against headless renders of the same pose);
 //! the Metaballs panel's controls change the surface; keys work without a window manager or a
-//! click; O opens sinew's own "Open file" window where no portal answers. Runs the
+//! click; O opens sinew's own "Open file" window where no portal answers; a motion trail
+//! (`--trail`) is on screen where the headless render puts it. Runs the
 //! scripts/window_*.sh scripts, which share one harness (scripts/window_lib.sh: a private Xvfb,
 //! xdotool, ImageMagick's import, and waits on the viewer's log instead of fixed sleeps); the
 //! Rust side of it is tests/common/window.rs.
@@ -497,4 +498,54 @@ fn open_dialog_falls_back_and_typing_a_path_opens_it() {
     );
     assert!(m_want < 0.005, "the view is not the opened model from the kept camera ({:.2}%)", m_want * 100.0);
     assert!(m_home > 0.01, "the drag was too small to tell a reset");
+}
+
+#[test]
+fn the_window_shows_the_motion_trail_where_the_headless_render_puts_it() {
+    let model_path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let args = [model_path.to_str().unwrap(), "hand.R"];
+    let Some((out, log)) = run_window_script("window_trail.sh", "window-trail", &args) else { return };
+    let wl = parse_log(&log);
+    let [_, _, vw, vh] = wl.view;
+    let shot = harness::shot(&out, "trail-paused");
+    // The headless picture of the paused pose from the starting camera, with the right hand's
+    // trail over the clip the window plays, sampled as `render --trail` samples it.
+    let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
+    let model = sinew::model::Model::load(&model_path).unwrap();
+    let scene = &model.scene;
+    let node = scene.nodes.iter().position(|n| n.name == "hand.R").unwrap();
+    let clip = &scene.clips[wl.clip];
+    let slerp = sinew::anim::sample::RotationBlend::Slerp;
+    let mut pose = model.instance();
+    pose.pose_at(scene, Some(wl.clip), wl.time, slerp);
+    let spec = sinew::motion::trail::TrailSpec { nodes: vec![node], window: None, fps: 30.0 };
+    let mut scratch = model.instance();
+    let mut at = |t: f32, i: &mut sinew::instance::Instance| i.pose_at(scene, Some(wl.clip), t, slerp);
+    let trails = sinew::motion::trail::sample(scene, Some(clip), &spec, (0.0, clip.duration), &mut at, &mut scratch);
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, scene, &model.bounds);
+    let opts = sinew::headless::RenderOptions { width: vw, height: vh, trails, ..Default::default() };
+    let with = sinew::headless::render_image(&gpu, &mut renderer, &model, &pose, &opts);
+    let plain_opts = sinew::headless::RenderOptions { width: vw, height: vh, ..Default::default() };
+    let plain = sinew::headless::render_image(&gpu, &mut renderer, &model, &pose, &plain_opts);
+    // Where the trail is: the pixels the trail changes in the headless pictures.
+    let trail_px: Vec<(u32, u32)> = with
+        .enumerate_pixels()
+        .filter(|(x, y, p)| p.0[..3].iter().zip(&plain.get_pixel(*x, *y).0[..3]).any(|(a, b)| a.abs_diff(*b) > 40))
+        .map(|(x, y, _)| (x, y))
+        .collect();
+    let m = mismatch(&shot, wl.view, &with);
+    let m_plain = mismatch(&shot, wl.view, &plain);
+    eprintln!(
+        "window trail: {} trail px headless; window vs headless with the trail {:.3}% differ, without it {:.3}%",
+        trail_px.len(),
+        m * 100.0,
+        m_plain * 100.0
+    );
+    assert!(trail_px.len() > 80, "the headless trail covers only {} px", trail_px.len());
+    assert!(m < 0.002, "the window does not show the trail where headless puts it: {:.2}% differ", m * 100.0);
+    // The trail's pixels are a small share of the view: what proves them on screen is that the
+    // window matches the render with the trail better than the one without it.
+    assert!(m_plain > m, "the trail is not on screen: the window matches the render without it as well");
+    assert!(!log.contains("GPU error") && !log.contains("panicked"), "viewer log: {log}");
 }

@@ -84,6 +84,8 @@ pub struct ViewerOptions {
     pub instances: usize,
     /// MSAA samples per pixel (`--msaa N`; None: as the settings remember).
     pub msaa: Option<u32>,
+    /// Joints (nodes) whose motion trails show from the start (`--trail`).
+    pub trail: Vec<usize>,
 }
 
 /// Opens the viewer on `model` and runs until the window closes.
@@ -105,6 +107,7 @@ impl App {
         let mut panel = PanelState::new(model.scene.summary(), shown::joint_list(&model));
         shown::fill_panel(&mut panel, &model);
         panel.instances = options.instances.clamp(1, crowd::MAX_INSTANCES);
+        panel.motion.trail_nodes.clone_from(&options.trail);
         // The first model's rig check runs beside the window opening, not before it.
         let (tx, rx) = std::sync::mpsc::channel();
         let scene = model.scene.clone();

@@ -31,6 +31,10 @@ pub struct ViewArgs {
     /// at first; the panel's MSAA buttons change it).
     #[arg(long, value_parser = common::parse_msaa)]
     pub msaa: Option<u32>,
+    /// Start with motion trails of these joints (names or indices in skin 0, comma-separated;
+    /// the Motion section adds and clears them).
+    #[arg(long, value_delimiter = ',', value_name = "JOINT[,JOINT…]")]
+    pub trail: Vec<String>,
 }
 
 /// Opens FILE (or the default model) and runs the viewer until its window closes; a window or
@@ -40,7 +44,15 @@ pub fn run(args: ViewArgs, ctx: &Context) -> Outcome {
         Some(f) => common::open_model(f, ctx.import)?,
         None => common::default_model()?,
     };
+    let mut trail = Vec::new();
+    for name in &args.trail {
+        let Some((skin, joint)) = model.find_joint(name.trim()) else {
+            return Err(fail(Exit::Usage, format!("--trail: no joint {name:?} in {}", model.scene.name)));
+        };
+        trail.push(model.scene.skins[skin].joints[joint]);
+    }
     let options = sinew::app::ViewerOptions {
+        trail,
         scene: args.scene,
         watch: args.watch,
         import: ctx.import,
