@@ -30,6 +30,8 @@ pub struct LabView {
     /// Ring being dragged, and the last angle change a drag made (ring, degrees): what a
     /// window test reads back.
     pub dragging: Option<usize>,
+    /// Where each ring was last drawn (points, outer first): what a drag is tested against.
+    pub ring_curves: Vec<Vec<egui::Pos2>>,
     cache: Option<([f64; 3], [f64; 3], Lab)>,
 }
 
@@ -45,6 +47,7 @@ impl Default for LabView {
             order: EulerOrder::Xyz,
             gimbal_deg: [20.0, 40.0, 10.0],
             dragging: None,
+            ring_curves: Vec::new(),
             cache: None,
         }
     }
@@ -269,8 +272,9 @@ fn rings(ui: &mut egui::Ui, view: &mut LabView, gimbal: &Gimbal) {
         curves.push(pts);
     }
     if response.drag_started()
-        && let Some(p) = response.interact_pointer_pos()
+        && let Some(p) = ui.input(|i| i.pointer.press_origin())
     {
+        // The ring under the point where the button went down.
         view.dragging = nearest_ring(&curves, p).filter(|(_, d)| *d < 10.0).map(|(k, _)| k);
     }
     if let Some(k) = view.dragging {
@@ -280,6 +284,7 @@ fn rings(ui: &mut egui::Ui, view: &mut LabView, gimbal: &Gimbal) {
     if response.drag_stopped() {
         view.dragging = None;
     }
+    view.ring_curves = curves;
 }
 
 /// The ring whose drawn curve passes nearest `p`, and how near (points).
@@ -294,6 +299,67 @@ fn nearest_ring(curves: &[Vec<egui::Pos2>], p: egui::Pos2) -> Option<(usize, f32
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// One frame of the lab's window with `events`, in a 1280×800 screen.
+    fn frame(ctx: &egui::Context, view: &mut LabView, events: Vec<egui::Event>) {
+        let raw = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0))),
+            events,
+            ..Default::default()
+        };
+        let _ = ctx.run_ui(raw, |ui| lab_window(ui.ctx(), view));
+    }
+
+    /// A point of ring `k`'s curve at least 14 points from every other ring's.
+    fn grab_point(curves: &[Vec<egui::Pos2>], k: usize) -> egui::Pos2 {
+        *curves[k]
+            .iter()
+            .find(|p| {
+                curves
+                    .iter()
+                    .enumerate()
+                    .filter(|(j, _)| *j != k)
+                    .all(|(_, c)| c.iter().all(|q| q.distance(**p) > 14.0))
+            })
+            .expect("a free stretch of the ring")
+    }
+
+    #[test]
+    fn a_drag_on_a_gimbal_ring_changes_only_that_angle() {
+        for k in 0..3 {
+            let ctx = egui::Context::default();
+            let mut view = LabView { open: true, ..LabView::default() };
+            frame(&ctx, &mut view, Vec::new());
+            frame(&ctx, &mut view, Vec::new());
+            let before = view.gimbal_deg;
+            let p = grab_point(&view.ring_curves, k);
+            let button = |pressed, pos| egui::Event::PointerButton {
+                pos,
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: Default::default(),
+            };
+            frame(&ctx, &mut view, vec![egui::Event::PointerMoved(p), button(true, p)]);
+            let mut at = p;
+            for _ in 0..6 {
+                at += egui::vec2(5.0, 0.0);
+                frame(&ctx, &mut view, vec![egui::Event::PointerMoved(at)]);
+            }
+            frame(&ctx, &mut view, vec![button(false, at)]);
+            let after = view.gimbal_deg;
+            for j in 0..3 {
+                if j == k {
+                    assert!(
+                        (after[j] - before[j]).abs() > 10.0,
+                        "ring {k}: its angle moved only {before:?} → {after:?}"
+                    );
+                } else {
+                    assert_eq!(after[j], before[j], "ring {k}'s drag changed angle {j}: {before:?} → {after:?}");
+                }
+            }
+            assert_eq!(view.dragging, None, "the drag did not end");
+        }
+    }
 
     #[test]
     fn at_the_middle_angle_90_degrees_the_first_and_last_rings_share_an_axis() {
