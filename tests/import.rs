@@ -374,9 +374,14 @@ fn corrupted_files_never_panic_or_produce_nan() {
                 loaded += 1;
                 with_warnings += usize::from(!scene.warnings.is_empty());
                 for p in scene.meshes.iter().flat_map(|m| &m.primitives) {
+                    // Unit normals, or, for a primitive without NORMAL (drawn flat), zeros.
                     assert!(
-                        p.normals.iter().all(|n| n.is_finite() && (n.length() - 1.0).abs() < 1e-4),
-                        "run {run}: imported normals must be finite and unit"
+                        p.normals.iter().all(|n| if p.flat {
+                            *n == glam::Vec3::ZERO
+                        } else {
+                            n.is_finite() && (n.length() - 1.0).abs() < 1e-4
+                        }),
+                        "run {run}: imported normals must be finite and unit (zero when flat)"
                     );
                 }
                 let model = sinew::model::Model::from_scene(scene);
