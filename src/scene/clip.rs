@@ -67,3 +67,14 @@ pub struct Clip {
     pub duration: f32,
     pub tracks: Vec<Track>,
 }
+
+impl Clip {
+    /// The nodes whose translation, rotation or scale the clip animates, ascending, each once.
+    pub fn animated_nodes(&self) -> Vec<usize> {
+        let mut nodes: Vec<usize> =
+            self.tracks.iter().filter(|t| t.property != Property::Weights).map(|t| t.node).collect();
+        nodes.sort_unstable();
+        nodes.dedup();
+        nodes
+    }
+}

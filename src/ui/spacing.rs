@@ -55,11 +55,7 @@ impl SpacingView {
             return;
         };
         if self.nodes_for != Some(clip) {
-            let mut nodes: Vec<usize> =
-                c.tracks.iter().filter(|t| t.property != Property::Weights).map(|t| t.node).collect();
-            nodes.sort_unstable();
-            nodes.dedup();
-            self.nodes = nodes.iter().map(|&n| (n, scene.nodes[n].name.clone())).collect();
+            self.nodes = c.animated_nodes().into_iter().map(|n| (n, scene.nodes[n].name.clone())).collect();
             self.nodes_for = Some(clip);
         }
         if self.node.is_none_or(|n| !self.nodes.iter().any(|(m, _)| *m == n)) {

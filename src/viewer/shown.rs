@@ -159,11 +159,7 @@ pub fn refresh_curves(state: &mut ViewerState, shown: &Shown) {
     let scene = &shown.model.scene;
     let Some(c) = scene.clips.get(clip) else { return };
     if v.nodes_for != Some(clip) {
-        let mut nodes: Vec<usize> =
-            c.tracks.iter().filter(|t| t.property != crate::anim::Property::Weights).map(|t| t.node).collect();
-        nodes.sort_unstable();
-        nodes.dedup();
-        v.nodes = nodes.iter().map(|&n| (n, scene.nodes[n].name.clone())).collect();
+        v.nodes = c.animated_nodes().into_iter().map(|n| (n, scene.nodes[n].name.clone())).collect();
         v.nodes_for = Some(clip);
     }
     if v.node.is_none_or(|n| !v.nodes.iter().any(|(m, _)| *m == n)) {
