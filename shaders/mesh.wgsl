@@ -160,3 +160,9 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     // Opaque items write alpha 1 whatever their colour's alpha; translucent ones keep it.
     return vec4<f32>(rgb, select(1.0, base.a, draw.instance.w == 1u));
 }
+
+// A translucent item's depth step writes no colour: the cheapest fragment that fits the pass.
+@fragment
+fn fs_depth() -> @location(0) vec4<f32> {
+    return vec4<f32>(0.0);
+}

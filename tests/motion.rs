@@ -1,6 +1,7 @@
 //! Motion trails and onion-skin ghosts, against computations that do not share sinew's code:
-//! the joint's world path from an f64 evaluation of the file's own accessors, and ghost
-//! pictures against plain renders at the ghosts' times.
+//! the joint's world path from an f64 evaluation of the file's own accessors, ghost pictures
+//! against plain renders at the ghosts' times, and each ghost's pixels against the one-layer
+//! blend of its lit colour over the background computed here.
 
 mod common;
 
@@ -189,6 +190,58 @@ fn ghosts_show_the_character_at_their_times_tinted_over_the_background_only_ther
     assert!(outside < 20, "{outside} px changed outside every ghost's silhouette");
     assert!(inside_changed < 20, "{inside_changed} px of the model changed where no ghost is");
     assert!(ghost_only > 300 && tinted * 10 > ghost_only * 9, "ghosts show on {tinted} of {ghost_only} px");
+
+    // Each ghost is one translucent layer: where only ghost k covers the background (and its
+    // neighbours too, away from edges), the pixel is the blend, in linear light, of the ghost
+    // lit in its tint (rendered alone, opaque) over the background with the tint's alpha,
+    // worked out here from the two pictures.
+    let camera = opts.camera(&model);
+    let lit: Vec<image::RgbaImage> = ghosts
+        .iter()
+        .map(|g| {
+            let mut items = sinew::render::FrameItems::default();
+            let tint = [g.tint[0], g.tint[1], g.tint[2], 1.0];
+            let o = sinew::items::ModelOptions { tint: Some(tint), ..Default::default() };
+            sinew::items::push_model(&renderer, &mut items, scene, &posed(g.time), &o);
+            let skinning = sinew::render::SkinningMode::Lbs;
+            sinew::headless::render_items(&gpu, &mut renderer, &camera, &items, skinning, (320, 240))
+        })
+        .collect();
+    let lin = |c: u8| {
+        let c = c as f64 / 255.0;
+        if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+    };
+    let enc = |l: f64| {
+        let c = if l <= 0.0031308 { l * 12.92 } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
+        (c * 255.0).round()
+    };
+    let only = |x: u32, y: u32| -> Option<usize> {
+        if !common::is_background(plain.get_pixel(x, y), bg) {
+            return None;
+        }
+        let covering: Vec<usize> =
+            (0..alone.len()).filter(|&k| !common::is_background(alone[k].get_pixel(x, y), bg)).collect();
+        (covering.len() == 1).then(|| covering[0])
+    };
+    let (mut checked, mut worst) = (0, 0.0f64);
+    for y in 1..239 {
+        for x in 1..319 {
+            let Some(k) = only(x, y) else { continue };
+            if [(x - 1, y), (x + 1, y), (x, y - 1), (x, y + 1)].iter().any(|&(u, v)| only(u, v) != Some(k)) {
+                continue;
+            }
+            let a = ghosts[k].tint[3] as f64;
+            let (got, l, b) = (ghosted.get_pixel(x, y).0, lit[k].get_pixel(x, y).0, plain.get_pixel(x, y).0);
+            for c in 0..3 {
+                let want = enc(a * lin(l[c]) + (1.0 - a) * lin(b[c]));
+                worst = worst.max((got[c] as f64 - want).abs());
+            }
+            checked += 1;
+        }
+    }
+    eprintln!("ghosts: {checked} ghost-only px are the one-layer blend within {worst} of 255");
+    assert!(checked > 200, "only {checked} pixels to check the blend on");
+    assert!(worst <= 3.0, "a ghost pixel is {worst}/255 off the one-layer blend of its lit colour over the background");
 }
 
 /// Vertex `index` of the first primitive in a PLY that `sinew export` wrote.

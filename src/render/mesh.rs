@@ -13,6 +13,15 @@ pub fn shader_source() -> String {
     format!("{SKINNING_WGSL}\n{}", include_str!("../../shaders/mesh.wgsl"))
 }
 
+/// What a mesh pipeline writes: colour and depth, depth only, or blended colour over a depth
+/// already written.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Step {
+    Opaque,
+    Depth,
+    Colour,
+}
+
 pub struct MeshPipeline {
     pub frame_layout: wgpu::BindGroupLayout,
     draw_layout: wgpu::BindGroupLayout,
@@ -20,7 +29,10 @@ pub struct MeshPipeline {
     sampler: wgpu::Sampler,
     /// Skinned glTF primitives ([`GpuVertex`]).
     pub pipeline: wgpu::RenderPipeline,
-    /// The same, alpha-blended without writing depth (onion-skin ghosts).
+    /// Translucent items (onion-skin ghosts) in two steps: their depth alone, then their colour
+    /// alpha-blended where they are that depth, so each shows as one layer (its hidden faces do
+    /// not blend in too).
+    pub translucent_depth: wgpu::RenderPipeline,
     pub translucent: wgpu::RenderPipeline,
     /// Position + normal meshes ([`crate::mc::MeshVertex`]), e.g. metaballs.
     pub plain: wgpu::RenderPipeline,
@@ -120,7 +132,7 @@ impl MeshPipeline {
             label: Some("mesh.wgsl"),
             source: wgpu::ShaderSource::Wgsl(shader_source().into()),
         });
-        let make_with = |label, entry, buffer: wgpu::VertexBufferLayout<'static>, polygon_mode, translucent: bool| {
+        let make_with = |label, entry, buffer: wgpu::VertexBufferLayout<'static>, polygon_mode, step: Step| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&layout),
@@ -139,30 +151,37 @@ impl MeshPipeline {
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(!translucent),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    depth_write_enabled: Some(step != Step::Colour),
+                    depth_compare: Some(match step {
+                        Step::Colour => wgpu::CompareFunction::LessEqual,
+                        _ => wgpu::CompareFunction::Less,
+                    }),
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
                 multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
-                    entry_point: Some("fs_main"),
+                    entry_point: Some(if step == Step::Depth { "fs_depth" } else { "fs_main" }),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: color_format,
-                        blend: translucent.then_some(wgpu::BlendState::ALPHA_BLENDING),
-                        write_mask: wgpu::ColorWrites::ALL,
+                        blend: (step == Step::Colour).then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        write_mask: match step {
+                            Step::Depth => wgpu::ColorWrites::empty(),
+                            _ => wgpu::ColorWrites::ALL,
+                        },
                     })],
                 }),
                 multiview_mask: None,
                 cache: None,
             })
         };
-        let make = |label, entry, buffer, polygon_mode| make_with(label, entry, buffer, polygon_mode, false);
+        let make = |label, entry, buffer, polygon_mode| make_with(label, entry, buffer, polygon_mode, Step::Opaque);
         let pipeline = make("mesh pipeline", "vs_main", GpuVertex::layout(), wgpu::PolygonMode::Fill);
-        let translucent =
-            make_with("translucent mesh pipeline", "vs_main", GpuVertex::layout(), wgpu::PolygonMode::Fill, true);
+        let fill = wgpu::PolygonMode::Fill;
+        let translucent_depth = make_with("translucent depth", "vs_main", GpuVertex::layout(), fill, Step::Depth);
+        let translucent = make_with("translucent colour", "vs_main", GpuVertex::layout(), fill, Step::Colour);
         let plain = make("plain mesh pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Fill);
         let wireframe = device
             .features()
@@ -177,7 +196,17 @@ impl MeshPipeline {
             mipmap_filter: wgpu::MipmapFilterMode::Linear,
             ..Default::default()
         });
-        Self { frame_layout, draw_layout, material_layout, sampler, pipeline, translucent, plain, wireframe }
+        Self {
+            frame_layout,
+            draw_layout,
+            material_layout,
+            sampler,
+            pipeline,
+            translucent_depth,
+            translucent,
+            plain,
+            wireframe,
+        }
     }
 
     /// The frame's bind group: every buffer the vertex stage reads, one argument each.

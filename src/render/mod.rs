@@ -86,8 +86,9 @@ pub struct Material {
     /// Weight view: colour by the weight of this joint (index into the item's skin);
     /// `Some(u32::MAX)` shows weight 0 (meshes of other skins, unskinned meshes).
     pub weight_joint: Option<u32>,
-    /// Translucent (onion-skin ghosts): blended with `base_color`'s alpha over what is
-    /// already drawn, depth-tested but not written, after every opaque item.
+    /// Translucent (onion-skin ghosts): after every opaque item, its depth first, then its
+    /// colour blended with `base_color`'s alpha where it is nearest, so each translucent item
+    /// shows as one layer over what is behind it.
     pub translucent: bool,
 }
 
@@ -272,6 +273,8 @@ struct Targets {
 struct DrawRecord {
     item: usize,
     uniform_offset: u32,
+    /// A translucent item's first step: its depth alone (see `MeshPipeline::translucent_depth`).
+    depth_only: bool,
 }
 
 /// A viewport and the draws that go into it.
@@ -689,8 +692,11 @@ impl Renderer {
                 let at = self.draw_bytes.len();
                 self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
                 self.draw_bytes.resize(at + self.draw_stride as usize, 0);
-                let uniform_offset = (self.draws.len() as u64 * self.draw_stride) as u32;
-                self.draws.push(DrawRecord { item: index, uniform_offset });
+                let uniform_offset = at as u32;
+                if item.material.translucent {
+                    self.draws.push(DrawRecord { item: index, uniform_offset, depth_only: true });
+                }
+                self.draws.push(DrawRecord { item: index, uniform_offset, depth_only: false });
             }
             self.views.push(View { viewport, draws: start..self.draws.len() });
         }
@@ -834,6 +840,7 @@ impl Renderer {
                 }
                 let Some(indices) = &mesh.indices else { continue };
                 let pipeline = match (mesh.format, m.wireframe, &self.mesh.wireframe) {
+                    (VertexFormat::Skinned, _, _) if m.translucent && d.depth_only => &self.mesh.translucent_depth,
                     (VertexFormat::Skinned, _, _) if m.translucent => &self.mesh.translucent,
                     (VertexFormat::Skinned, _, _) => &self.mesh.pipeline,
                     (_, true, Some(wire)) => wire,

@@ -115,7 +115,7 @@ fn push_overlays(state: &ViewerState, shown: &Shown, scratch: &mut Scratch, gpu:
         skeleton::skeleton_solids(&shown.markers, state.camera.scene_radius, weight, &mut scratch.overlay);
     }
     renderer.push_overlay_solids(gpu, items, &scratch.overlay);
-    let trails = &shown.motion.trails;
+    let trails = shown.motion.trails();
     if state.mb_panel.scene.shows_character() && panel.instances <= 1 && !trails.is_empty() {
         let tick = crate::motion::trail::tick_size(state.camera.scene_radius);
         items::push_trails(renderer, gpu, items, trails, tick, &mut scratch.trail_lines);

@@ -24,9 +24,11 @@ struct TrailKey {
 #[derive(Default)]
 pub struct MotionRun {
     key: Option<TrailKey>,
-    /// The whole clip's trails, and this frame's (windowed) selection of them.
+    /// The whole clip's trails, and the window of them shown (when a window is set), with the
+    /// time and window it was cut for.
     whole: Vec<Trail>,
-    pub trails: Vec<Trail>,
+    windowed: Vec<Trail>,
+    window_for: Option<(f32, f32)>,
     /// This frame's ghosts: posed instances and their tints.
     pub ghosts: Vec<(Instance, [f32; 4])>,
     /// What the ghosts were posed for (the trails' key, the time, the spec).
@@ -38,30 +40,48 @@ pub struct MotionRun {
 pub const FPS: f32 = 30.0;
 
 impl MotionRun {
-    /// Brings the trails and ghosts up to date with the view and the timeline.
+    /// Brings the trails and ghosts up to date with the view and the timeline. Nothing asked
+    /// for costs nothing; trails are sampled again only when their key changes, cut again only
+    /// when the time moves under a window, and ghosts posed again only when the time moves.
     pub fn step(&mut self, view: &MotionView, playback: &Playback, scene: &Scene) {
-        let scratch = self.scratch.get_or_insert_with(|| Instance::new(scene));
+        if view.trail_nodes.is_empty() && view.ghosts.count == 0 && !view.ghosts.at_keys {
+            self.whole.clear();
+            self.ghosts.clear();
+            (self.key, self.ghost_key, self.window_for) = (None, None, None);
+            return;
+        }
         let key = key_of(view, playback);
-        let clip = playback.clip.and_then(|c| scene.clips.get(c));
         if self.key.as_ref() != Some(&key) {
+            let scratch = self.scratch.get_or_insert_with(|| Instance::new(scene));
+            let clip = playback.clip.and_then(|c| scene.clips.get(c));
             let spec = TrailSpec { nodes: view.trail_nodes.clone(), window: None, fps: FPS };
             let span = (0.0, clip.map_or(0.0, |c| c.duration));
             let mut pose = |t: f32, i: &mut Instance| pose_shifted(scene, playback, t, i);
             self.whole = trail::sample(scene, clip, &spec, span, &mut pose, scratch);
-            self.key = Some(key);
+            self.key = Some(key.clone());
+            self.window_for = None;
         }
-        self.trails.clone_from(&self.whole);
-        if view.trail_window > 0.0 {
+        let window = (view.trail_window > 0.0).then_some((playback.time, view.trail_window));
+        if window.is_none() {
+            self.window_for = None;
+        } else if self.window_for != window {
+            self.windowed.clone_from(&self.whole);
             let (lo, hi) = (playback.time - view.trail_window, playback.time + view.trail_window);
-            for t in &mut self.trails {
+            for t in &mut self.windowed {
                 trail::keep_within(t, lo, hi);
             }
+            self.window_for = window;
         }
-        let ghost_key = Some((key_of(view, playback), playback.time, view.ghosts));
+        let ghost_key = Some((key, playback.time, view.ghosts));
         if self.ghost_key != ghost_key {
             self.pose_ghosts(view, playback, scene);
             self.ghost_key = ghost_key;
         }
+    }
+
+    /// The trails to draw this frame: the whole clip's, or their window.
+    pub fn trails(&self) -> &[Trail] {
+        if self.window_for.is_some() { &self.windowed } else { &self.whole }
     }
 
     fn pose_ghosts(&mut self, view: &MotionView, playback: &Playback, scene: &Scene) {
