@@ -77,52 +77,59 @@ pub fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, dynamic: bool
     }
 }
 
+/// The mesh pipelines' bind group layouts: the frame (camera, palettes, instances, morphs),
+/// one draw (dynamic offset into the draw records), the material (base colour texture).
+fn bind_group_layouts(device: &wgpu::Device) -> [wgpu::BindGroupLayout; 3] {
+    let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
+    let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("frame: camera + joint palettes + instance world matrices"),
+        entries: &[
+            uniform_entry(0, vf, false),
+            storage_entry(1, wgpu::ShaderStages::VERTEX),
+            storage_entry(2, wgpu::ShaderStages::VERTEX),
+            storage_entry(3, wgpu::ShaderStages::VERTEX),
+            storage_entry(4, wgpu::ShaderStages::VERTEX),
+            storage_entry(5, wgpu::ShaderStages::VERTEX),
+        ],
+    });
+    let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("draw: model + material factors"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: true,
+                min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<super::DrawUniform>() as u64),
+            },
+            ..uniform_entry(0, vf, true)
+        }],
+    });
+    let material_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("material: base colour texture"),
+        entries: &[
+            wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+        ],
+    });
+    [frame_layout, draw_layout, material_layout]
+}
+
 impl MeshPipeline {
     pub fn new(device: &wgpu::Device, color_format: wgpu::TextureFormat, samples: u32) -> Self {
-        let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
-        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("frame: camera + joint palettes + instance world matrices"),
-            entries: &[
-                uniform_entry(0, vf, false),
-                storage_entry(1, wgpu::ShaderStages::VERTEX),
-                storage_entry(2, wgpu::ShaderStages::VERTEX),
-                storage_entry(3, wgpu::ShaderStages::VERTEX),
-                storage_entry(4, wgpu::ShaderStages::VERTEX),
-                storage_entry(5, wgpu::ShaderStages::VERTEX),
-            ],
-        });
-        let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("draw: model + material factors"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: true,
-                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<super::DrawUniform>() as u64),
-                },
-                ..uniform_entry(0, vf, true)
-            }],
-        });
-        let material_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("material: base colour texture"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
-        });
+        let [frame_layout, draw_layout, material_layout] = bind_group_layouts(device);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("mesh pipeline layout"),
             bind_group_layouts: &[Some(&frame_layout), Some(&draw_layout), Some(&material_layout)],
