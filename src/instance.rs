@@ -172,7 +172,18 @@ impl Instance {
         request: &crate::ik::layer::IkRequest,
         state: &mut crate::ik::layer::IkState,
     ) -> Result<crate::ik::layer::IkReport, crate::ik::IkError> {
-        let report = crate::ik::layer::apply(scene, request, state, &mut self.local, &mut self.globals)?;
+        self.apply_ik_with(scene, request, &crate::ik::layer::IkSettings::default(), state)
+    }
+
+    /// [`Instance::apply_ik`] with the solvers' settings (the viewer's IK panel's).
+    pub fn apply_ik_with(
+        &mut self,
+        scene: &Scene,
+        request: &crate::ik::layer::IkRequest,
+        settings: &crate::ik::layer::IkSettings,
+        state: &mut crate::ik::layer::IkState,
+    ) -> Result<crate::ik::layer::IkReport, crate::ik::IkError> {
+        let report = crate::ik::layer::apply_with(scene, request, settings, state, &mut self.local, &mut self.globals)?;
         self.skin(scene);
         Ok(report)
     }

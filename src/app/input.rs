@@ -10,6 +10,7 @@ use winit::event_loop::ActiveEventLoop;
 
 use crate::camera::DragKind;
 use crate::controls::{self, Action};
+use crate::viewer::ik;
 use crate::viewer::state::{Request, ViewerState, contains};
 
 use super::App;
@@ -43,7 +44,9 @@ impl App {
             }
             WindowEvent::CursorMoved { position, .. } => {
                 self.state.mouse = Vec2::new(position.x as f32, position.y as f32);
-                if self.state.camera.is_dragging() {
+                if self.shown.ik.drag.is_some() {
+                    self.ik_drag();
+                } else if self.state.camera.is_dragging() {
                     let (m, vp) = self.state.view_mouse();
                     self.state.camera.drag_to_constrained(m, vp, self.state.shift);
                 }
@@ -73,11 +76,16 @@ impl App {
     /// A mouse button: a press inside the 3D view (`free`: not egui's) starts a drag; a
     /// release ends it, and a click (not a drag) near a joint picks it for the weight view.
     fn mouse_button(&mut self, pressed: ElementState, button: MouseButton, free: bool) {
-        let s = &mut self.state;
+        let s = &self.state;
         match pressed {
             // Only a press inside the 3D view starts a drag: one on a panel's empty
             // background is not egui's (it consumes nothing) but must not turn the model.
             ElementState::Pressed if free && contains(s.view_rect, s.mouse) => {
+                // A press on an IK handle drags its goal and never turns the camera.
+                if button == MouseButton::Left && self.ik_press() {
+                    return;
+                }
+                let s = &mut self.state;
                 let kind = match button {
                     MouseButton::Left => Some(DragKind::Rotate),
                     MouseButton::Right | MouseButton::Middle => Some(DragKind::Pan),
@@ -92,6 +100,8 @@ impl App {
                 }
             }
             ElementState::Released => {
+                self.ik_release();
+                let s = &mut self.state;
                 if self.log.state && s.camera.is_dragging() {
                     let q = s.camera.rotation;
                     eprintln!("sinew: camera rotation {} {} {} {}", q.x, q.y, q.z, q.w);
@@ -107,6 +117,43 @@ impl App {
                 }
             }
             _ => {}
+        }
+    }
+
+    /// A left press in the 3D view, offered to the IK handles first (viewer::ik): true when
+    /// it grabbed one (or picked a joint as a new goal).
+    fn ik_press(&mut self) -> bool {
+        let s = &mut self.state;
+        let rects = s.view_rects();
+        let view = ik::ViewInput { camera: &s.camera, rects: &rects, mouse: s.mouse, shift: s.shift };
+        let shown = &mut self.shown;
+        let taken = ik::press(&mut s.panel.ik, &mut shown.ik, &shown.model.scene, &shown.instance, view);
+        if taken && self.log.state {
+            eprintln!("sinew: ik press taken");
+        }
+        taken
+    }
+
+    /// The pointer moved while a goal is dragged.
+    fn ik_drag(&mut self) {
+        let s = &mut self.state;
+        let rects = s.view_rects();
+        let view = ik::ViewInput { camera: &s.camera, rects: &rects, mouse: s.mouse, shift: s.shift };
+        ik::drag_to(&mut s.panel.ik, &mut self.shown.ik, view);
+    }
+
+    /// The button went up: a goal drag ends (its goal stays pinned).
+    fn ik_release(&mut self) {
+        if let Some(id) = ik::release(&mut self.shown.ik)
+            && self.log.state
+        {
+            let goal = match id {
+                ik::HandleId::Goal(i) => self.state.panel.ik.goals.get(i).map(|g| (g.name.clone(), g.target)),
+                ik::HandleId::LookAt => Some(("look-at".into(), self.state.panel.ik.look.target)),
+            };
+            if let Some((name, p)) = goal {
+                eprintln!("sinew: ik drag end {name} {:?} {:?} {:?}", p.x, p.y, p.z);
+            }
         }
     }
 

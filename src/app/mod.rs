@@ -199,6 +199,9 @@ impl App {
         let target = Target { gpu: &g.gpu, renderer: &mut g.renderer, meshes: &mut g.meshes };
         self.refresh |= items::build(&mut self.state, &mut self.shown, &mut self.mb, &mut self.scratch, target, dt);
         self.log.highlight(self.scratch.highlight_points.len());
+        if self.log.state {
+            crate::viewer::ik::log(&mut self.shown.ik, &self.state.panel.ik, out.egui.pixels_per_point);
+        }
         self.log.stages.lap("palettes", &mut lap);
         let paint = EguiPaint { ctx: &self.egui_ctx, output: out.egui };
         let screenshot = std::mem::take(&mut self.state.screenshot);

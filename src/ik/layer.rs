@@ -59,6 +59,58 @@ pub struct IkRequest {
     pub solver: Solver,
 }
 
+/// The solvers' settings ([`apply_with`]; [`apply`] uses the defaults, which are what
+/// `render --ik` and `export --ik` use).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkSettings {
+    /// Two-bone: softening starts at this share of the chain's length (1: none).
+    pub soften: f32,
+    /// Two-bone: an extra turn of the bend plane about the start→target line, radians (the
+    /// pole taken from the clip's own bend, turned by this).
+    pub twist: f32,
+    /// CCD, FABRIK and DLS: the iteration cap.
+    pub iterations: u32,
+    /// CCD and FABRIK: stop within this share of the chain's length; DLS: within this many
+    /// world units of every goal.
+    pub tolerance: f32,
+    /// DLS: the first Levenberg–Marquardt damping μ (it adapts from there).
+    pub damping: f32,
+}
+
+impl Default for IkSettings {
+    fn default() -> Self {
+        Self { soften: 1.0, twist: 0.0, iterations: 64, tolerance: 1e-5, damping: 1e-3 }
+    }
+}
+
+impl IkSettings {
+    /// The DLS iteration cap the defaults mean: 100 (the whole-body solve needs more than a
+    /// chain's 64), else what was set.
+    fn dls_iterations(&self) -> u32 {
+        if self.iterations == Self::default().iterations { 100 } else { self.iterations }
+    }
+
+    /// Checks the ranges: soften in (0, 1], a finite twist, at least one iteration, a
+    /// positive tolerance and damping.
+    pub fn validate(&self) -> Result<(), IkError> {
+        if !(self.soften > 0.0 && self.soften <= 1.0) {
+            return Err(IkError::OutOfRange { what: "the soften ratio".into(), value: self.soften, range: "(0, 1]" });
+        }
+        if !self.twist.is_finite() {
+            return Err(IkError::NotFinite { what: "the pole twist".into(), value: self.twist.to_string() });
+        }
+        if self.iterations == 0 {
+            return Err(IkError::OutOfRange { what: "the iterations".into(), value: 0.0, range: "1…" });
+        }
+        for (what, v) in [("the tolerance", self.tolerance), ("the damping", self.damping)] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(IkError::OutOfRange { what: what.into(), value: v, range: "(0, ∞)" });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// What the caller keeps between frames: the whole-body solve's rotations per node (its warm
 /// start).
 #[derive(Clone, Debug, Default)]
@@ -222,7 +274,20 @@ pub fn apply(
     locals: &mut [Transform],
     globals: &mut Vec<Mat4>,
 ) -> Result<IkReport, IkError> {
+    apply_with(scene, request, &IkSettings::default(), state, locals, globals)
+}
+
+/// [`apply`] with the solvers' settings (the viewer's IK panel chooses them).
+pub fn apply_with(
+    scene: &Scene,
+    request: &IkRequest,
+    settings: &IkSettings,
+    state: &mut IkState,
+    locals: &mut [Transform],
+    globals: &mut Vec<Mat4>,
+) -> Result<IkReport, IkError> {
     validate(scene, request)?;
+    settings.validate()?;
     // The head's axes as the clip poses it, kept through the solve.
     let look = request.look_at.filter(|l| l.1 > 0.0).map(|(target, weight)| {
         let head = find_head(scene).expect("validated");
@@ -244,13 +309,15 @@ pub fn apply(
         pose::global_matrices(scene, locals, globals);
     }
     if request.solver == Solver::Dls {
-        apply_dls(scene, request, state, locals, globals)?;
+        apply_dls(scene, request, settings, state, locals, globals)?;
     } else {
         for g in request.goals.iter().filter(|g| g.weight > 0.0) {
             let limb = find_limb(scene, g.joint)?;
             match request.solver {
                 Solver::TwoBone => {
-                    let out = two_bone_job(limb, globals, g.target, g.weight).run()?;
+                    let mut job = two_bone_job(limb, globals, g.target, g.weight);
+                    (job.soften, job.twist) = (settings.soften, settings.twist);
+                    let out = job.run()?;
                     locals[limb.start].rotation = (locals[limb.start].rotation * out.start_correction).normalize();
                     locals[limb.mid].rotation = (locals[limb.mid].rotation * out.mid_correction).normalize();
                 }
@@ -259,7 +326,7 @@ pub fn apply(
                     let base = scene.nodes[limb.start].parent.map_or(Mat4::IDENTITY, |p| globals[p]);
                     let chain: Vec<Transform> = nodes.iter().map(|&n| locals[n]).collect();
                     let mut out = chain.clone();
-                    let tol = 1e-5 * chain.iter().map(|t| t.translation.length()).sum::<f32>();
+                    let tol = settings.tolerance * chain.iter().map(|t| t.translation.length()).sum::<f32>();
                     let job = ChainJob {
                         base,
                         locals: &chain,
@@ -267,7 +334,7 @@ pub fn apply(
                         effector: Vec3::ZERO,
                         target: g.target,
                         tolerance: tol,
-                        max_iterations: 64,
+                        max_iterations: settings.iterations,
                     };
                     let solver = if request.solver == Solver::Ccd { ChainSolver::Ccd } else { ChainSolver::Fabrik };
                     job.run(solver, &mut ChainScratch::default(), &mut out)?;
@@ -309,6 +376,7 @@ pub const DLS_GOAL_WEIGHT: f32 = 100.0;
 fn apply_dls(
     scene: &Scene,
     request: &IkRequest,
+    settings: &IkSettings,
     state: &mut IkState,
     locals: &mut [Transform],
     globals: &mut Vec<Mat4>,
@@ -380,7 +448,11 @@ fn apply_dls(
         joints: &joints,
         goals: &goals,
         warm_start: Some(&warm),
-        settings: DlsSettings { max_iterations: 100, tolerance: 1e-5, damping: 1e-3 },
+        settings: DlsSettings {
+            max_iterations: settings.dls_iterations(),
+            tolerance: settings.tolerance,
+            damping: settings.damping,
+        },
     };
     let mut out = sub.clone();
     let mut theta = warm.clone();

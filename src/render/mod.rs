@@ -314,6 +314,8 @@ pub struct Renderer {
     overlay_solids: MeshId,
     /// The vertex highlight's dots (solids, on top of the skeleton).
     overlay_highlight: MeshId,
+    /// The IK handles' discs (viewer::handles), over everything.
+    overlay_handles: MeshId,
     /// Motion trails (lines, on top).
     overlay_trails: MeshId,
     targets: Option<Targets>,
@@ -377,6 +379,7 @@ impl Renderer {
         let overlay = store.add_dynamic(VertexFormat::Lines);
         let overlay_solids = store.add_dynamic(VertexFormat::Solids);
         let overlay_highlight = store.add_dynamic(VertexFormat::Solids);
+        let overlay_handles = store.add_dynamic(VertexFormat::Solids);
         let overlay_trails = store.add_dynamic(VertexFormat::Lines);
         let white_group = mesh.white_group(gpu);
         Self {
@@ -407,6 +410,7 @@ impl Renderer {
             overlay,
             overlay_solids,
             overlay_highlight,
+            overlay_handles,
             overlay_trails,
             targets: None,
             items: Vec::new(),
@@ -605,6 +609,12 @@ impl Renderer {
     /// adds it over everything; push it after the skeleton so the dots stay in front.
     pub fn push_highlight(&mut self, gpu: &Gpu, frame: &mut FrameItems, triangles: &[LineVertex]) {
         self.push_on_top(gpu, frame, self.overlay_highlight, triangles);
+    }
+
+    /// Uploads `triangles` as this frame's IK handles and adds them over everything; push
+    /// them last so they stay in front.
+    pub fn push_handles(&mut self, gpu: &Gpu, frame: &mut FrameItems, triangles: &[LineVertex]) {
+        self.push_on_top(gpu, frame, self.overlay_handles, triangles);
     }
 
     /// Writes `vertices` into the overlay mesh `mesh` (lines or solids, by its format) and adds

@@ -2,6 +2,7 @@
 
 pub mod curves;
 pub mod help;
+pub mod ik;
 pub mod metaballs;
 pub mod motion;
 pub mod open;
@@ -107,6 +108,8 @@ pub struct PanelState {
     /// Where the Rig check section drew its header (`None`) and each finding (`Some(i)`) last
     /// frame, in points, for the window tests (SINEW_LOG_WIDGETS=1).
     pub rig_rects: Vec<(Option<usize>, egui::Rect)>,
+    /// The IK panel: goals, solver and settings (see [`ik`]).
+    pub ik: ik::IkPanel,
 }
 
 impl PanelState {
@@ -149,6 +152,7 @@ impl PanelState {
             rig_rects: Vec::new(),
             rig_selected: None,
             seek_requested: None,
+            ik: ik::IkPanel::default(),
         }
     }
 }
@@ -272,6 +276,7 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             ui.separator();
         }
         motion::motion_section(ui, &mut state.motion, &state.joints, &state.joint_nodes);
+        ik::ik_toggle(ui, &mut state.ik);
         ui.separator();
         rig_section(ui, state);
         ui.separator();

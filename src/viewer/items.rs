@@ -60,6 +60,7 @@ pub fn build(
         items.items.push(metaballs::item(mesh, view::metaball_transform(mode, &character), &state.mb_panel));
     }
     push_overlays(state, shown, scratch, target.gpu, target.renderer);
+    push_ik_handles(state, shown, target.gpu, target.renderer, &mut scratch.items);
     stale
 }
 
@@ -69,13 +70,22 @@ fn push_character(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, i
     let weight = panel.weight_view.then_some(panel.weight_joint);
     let count = panel.instances.clamp(1, crowd::MAX_INSTANCES);
     let clip = state.playback.clip.filter(|_| count > 1);
-    let Shown { model, instance, crowd: slot, .. } = shown;
+    let Shown { model, instance, crowd: slot, ik, .. } = shown;
     match clip.and_then(|c| super::shown::crowd_for(slot, model, c, count)) {
         Some(c) => {
             // Every instance keeps its own phase and follows the timeline's speed and pause.
             let playback = &state.playback;
             let step = if playback.playing { dt.min(0.1) * playback.speed } else { 0.0 };
             c.step(step, 2, panel.skinning != SkinningMode::Lbs);
+            // With IK goals pinned, each copy is posed and solved on its own (viewer::ik).
+            let times: Vec<f32> = (0..c.len()).map(|k| c.sampler.time(k)).collect();
+            if let Some(copies) = super::ik::crowd(&panel.ik, ik, &model.scene, c.clip, &times, playback.blend) {
+                for ((copy, _), place) in copies.iter().zip(&c.placements) {
+                    let opts = ModelOptions { weight_joint: weight, transform: *place, ..ModelOptions::default() };
+                    items::push_model(renderer, items, &model.scene, copy, &opts);
+                }
+                return;
+            }
             let transform = instance.globals[c.mesh_node];
             c.push(renderer, items, &model.scene, transform, weight);
         }
@@ -134,4 +144,16 @@ fn push_overlays(state: &ViewerState, shown: &Shown, scratch: &mut Scratch, gpu:
         }
         None => scratch.highlight_points.clear(),
     }
+}
+
+/// The IK handles (see [`super::ik`]), placed for this frame's camera and drawn over
+/// everything, while the IK panel is open and the character is shown.
+fn push_ik_handles(state: &ViewerState, shown: &mut Shown, gpu: &Gpu, renderer: &mut Renderer, items: &mut FrameItems) {
+    if !state.mb_panel.scene.shows_character() {
+        shown.ik.handles.clear();
+    }
+    let rects = state.view_rects();
+    super::ik::project(&mut shown.ik, &state.camera, &rects, state.mouse);
+    let markers = super::ik::markers(&mut shown.ik, &state.panel.ik, &state.camera, rects[0][3]);
+    renderer.push_handles(gpu, items, markers);
 }

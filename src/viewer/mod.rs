@@ -9,6 +9,8 @@
 //!
 //! A new feature adds a state field, a panel function and an item producer.
 
+pub mod handles;
+pub mod ik;
 pub mod items;
 pub mod log;
 pub mod metaballs;

@@ -48,6 +48,7 @@ pub fn run(
         ui::spacing::spacing_panel(ui, spacing, &shown.model.scene, playback.clip, playback.blend, playback.time);
         panel.motion.spacing_open = spacing.open;
         ui::metaballs_panel(ui, mb_panel, slice);
+        ui::ik::ik_panel(ui, &mut panel.ik);
         ui_free = ui.available_rect_before_wrap();
         help = ui::help::help_overlay(ui.ctx(), &mut panel.show_help);
         open_chosen = ui::open::open_window(ui.ctx(), open_dialog);

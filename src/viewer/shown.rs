@@ -24,6 +24,8 @@ pub struct Shown {
     pub hovered: Option<usize>,
     /// Motion trails and ghosts of the character.
     pub motion: super::motion::MotionRun,
+    /// The IK step's state: handles, the drag, warm starts (see [`super::ik`]).
+    pub ik: super::ik::IkRun,
 }
 
 impl Shown {
@@ -36,6 +38,7 @@ impl Shown {
             markers: Vec::new(),
             hovered: None,
             motion: Default::default(),
+            ik: Default::default(),
         }
     }
 
@@ -85,6 +88,9 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
     } else {
         shown.instance.pose_at(scene, playback.clip, playback.time, playback.blend);
     }
+    // The IK layer: after sampling and blending, before anything reads the pose.
+    let reach = 0.35 * (shown.model.bounds.max - shown.model.bounds.min).length();
+    super::ik::solve(&mut state.panel.ik, &mut shown.ik, scene, &mut shown.instance, reach);
     sync_morph_sliders(state, &mut shown.instance);
     let panel = &state.panel;
     if panel.show_skeleton || panel.weight_view {
