@@ -549,3 +549,183 @@ fn the_window_shows_the_motion_trail_where_the_headless_render_puts_it() {
     assert!(m_plain > m, "the trail is not on screen: the window matches the render without it as well");
     assert!(!log.contains("GPU error") && !log.contains("panicked"), "viewer log: {log}");
 }
+
+/// The fields after `prefix` of the last line of `log` that starts with it.
+fn last_fields<'a>(log: &'a str, prefix: &str) -> Option<Vec<&'a str>> {
+    log.lines().rfind(|l| l.starts_with(prefix)).map(|l| l[prefix.len()..].split_whitespace().collect())
+}
+
+fn nums(fields: &[&str]) -> Vec<f32> {
+    fields.iter().map(|t| t.parse().unwrap_or_else(|_| panic!("not a number: {t} in {fields:?}"))).collect()
+}
+
+/// The IK handle of `name` as last logged (window pixels).
+fn ik_handle(log: &str, name: &str) -> (f32, f32) {
+    let v = nums(&last_fields(log, &format!("sinew: ik handle {name} ")).expect("no handle logged"));
+    (v[0], v[1])
+}
+
+/// Every IK handle as last logged.
+fn ik_handles(log: &str) -> Vec<(f32, f32)> {
+    let mut last = std::collections::BTreeMap::new();
+    for l in log.lines().filter_map(|l| l.strip_prefix("sinew: ik handle ")) {
+        let f: Vec<&str> = l.split_whitespace().collect();
+        last.insert(f[0].to_string(), (f[1].parse().unwrap(), f[2].parse().unwrap()));
+    }
+    last.into_values().collect()
+}
+
+/// The IK goal of `name` as last logged: pinned, and its target (world).
+fn ik_goal(log: &str, name: &str) -> (bool, Vec3) {
+    let f = last_fields(log, &format!("sinew: ik goal {name} ")).expect("no goal logged");
+    let v = nums(&f[1..4]);
+    (f[0] == "pinned", Vec3::new(v[0], v[1], v[2]))
+}
+
+/// [`mismatch`] leaving out the discs of `radius` px around `handles` (window pixels): the
+/// handles are drawn in the window and not by `render`.
+fn mismatch_without_handles(
+    shot: &image::RgbImage,
+    view: [u32; 4],
+    render: &image::RgbaImage,
+    handles: &[(f32, f32)],
+    radius: f32,
+) -> f64 {
+    let [x0, y0, w, h] = view;
+    let (mut bad, mut counted) = (0usize, 0usize);
+    for y in 0..h {
+        for x in 0..w {
+            let (wx, wy) = ((x0 + x) as f32 + 0.5, (y0 + y) as f32 + 0.5);
+            if handles.iter().any(|&(hx, hy)| (wx - hx).hypot(wy - hy) <= radius) {
+                continue;
+            }
+            counted += 1;
+            let (p, q) = (shot.get_pixel(x0 + x, y0 + y).0, render.get_pixel(x, y).0);
+            if (0..3).any(|k| (p[k] as i32 - q[k] as i32).abs() > 24) {
+                bad += 1;
+            }
+        }
+    }
+    bad as f64 / counted as f64
+}
+
+/// A pinhole written here in f64 from the camera's parameters (not its matrices): window
+/// pixels of world point `p` in view `view`, and its depth along the camera's forward axis.
+fn pinhole(c: &sinew::camera::Camera, [vx, vy, vw, vh]: [u32; 4], p: Vec3) -> (f64, f64, f64) {
+    let q = c.rotation.as_dquat();
+    let rel = p.as_dvec3() - c.eye().as_dvec3();
+    let (x, y, z) = (rel.dot(q * glam::DVec3::X), rel.dot(q * glam::DVec3::Y), rel.dot(q * -glam::DVec3::Z));
+    let (t, w, h) = ((c.fov_y as f64 * 0.5).tan(), vw as f64, vh as f64);
+    (vx as f64 + (x / (z * t * w / h) + 1.0) * 0.5 * w, vy as f64 + (1.0 - y / (z * t)) * 0.5 * h, z)
+}
+
+/// IK handles in a real window: the right hand's handle is drawn on the hand; dragging it
+/// 40 px right and 50 px up moves the goal on the plane through the hand facing the camera
+/// (the f64 pinhole says where), and the window then shows what `sinew render --ik
+/// hand.R=GOAL` renders headless at the same clip, time and camera (≤ 0.2% of the view's
+/// pixels more than 24/255 off in a channel, the handles' discs left out), and not the
+/// clip's own pose or the opposite goal; the press on the handle did not turn the camera,
+/// and a drag on empty space then turns the camera and leaves the goal where it was.
+#[test]
+fn dragging_a_hand_handle_puts_the_hand_where_the_headless_ik_render_does() {
+    let model_path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let hand = "hand.R";
+    let Some((out, log)) = run_window_script("window_ik.sh", "window-ik", &[model_path.to_str().unwrap(), hand]) else {
+        return;
+    };
+    assert!(!log.contains("GPU error") && !log.contains("panicked"), "viewer log: {log}");
+    let at = |name: &str| read_log(&out.join(format!("ik-{name}.log")));
+    let (before, dragged, turned) = (at("before"), at("dragged"), at("turned"));
+    let shot = |name: &str| harness::shot(&out, &format!("ik-{name}"));
+    let view_of = |log: &str| {
+        let v = nums(&last_fields(log, "sinew: view ").unwrap());
+        [v[0] as u32, v[1] as u32, v[2] as u32, v[3] as u32]
+    };
+    let view = view_of(&dragged);
+    assert_eq!(view, view_of(&before), "the 3D view moved between the shots");
+    let paused = parse_log(&log);
+    let (clip, time) = (paused.clip, paused.time);
+
+    // The handle sits on the clip's hand, where the pinhole puts it.
+    let model = sinew::model::Model::load(&model_path).unwrap();
+    let scene = &model.scene;
+    let node = sinew::ik::layer::find_node(scene, hand).unwrap();
+    let mut pose = model.instance();
+    pose.pose_at(scene, Some(clip), time, sinew::anim::sample::RotationBlend::Slerp);
+    let hand_at = pose.globals[node].w_axis.truncate();
+    let opts = sinew::headless::RenderOptions { width: view[2], height: view[3], ..Default::default() };
+    let camera = opts.camera(&model);
+    let (h0, h1) = (ik_handle(&before, hand), ik_handle(&dragged, hand));
+    let (px, py, depth) = pinhole(&camera, view, hand_at);
+    eprintln!("window ik: {hand}'s handle at {h0:?} px, the pinhole puts the hand at ({px:.1}, {py:.1})");
+    assert!((h0.0 as f64 - px).abs() < 0.2 && (h0.1 as f64 - py).abs() < 0.2, "the handle is not on the hand");
+
+    // The drag moved the goal 40 px right and 50 px up on the camera-facing plane, and pinned it.
+    let (pinned, goal) = ik_goal(&dragged, hand);
+    assert!(pinned, "the dragged goal is not pinned");
+    let (gx, gy, gz) = pinhole(&camera, view, goal);
+    eprintln!("window ik: goal {goal} at ({gx:.2}, {gy:.2}) px, depth {gz:.5} (the hand's {depth:.5})");
+    assert!((gz - depth).abs() < 1e-4 * depth, "the goal left the plane facing the camera");
+    assert!((gx - (px + 40.0)).abs() < 0.6 && (gy - (py - 50.0)).abs() < 0.6, "the goal is not under the cursor");
+    assert!((h1.0 - h0.0 - 40.0).abs() < 0.6 && (h1.1 - h0.1 + 50.0).abs() < 0.6, "handle at {h1:?}");
+    assert!(dragged.contains("sinew: ik press taken"), "the press was not the handle's");
+    assert!(!dragged.contains("sinew: camera rotation"), "the press on the handle turned the camera");
+
+    // The window against `sinew render --ik` at the logged goal, the clip's pose, and the
+    // goal as far the other way.
+    let render = |tag: &str, ik: Option<Vec3>| {
+        let png = out.join(format!("render-{tag}.png"));
+        let mut cmd = std::process::Command::new(common::sinew_bin());
+        cmd.arg("render").arg(&model_path).arg("--out").arg(&png);
+        cmd.args(["--size", &format!("{}x{}", view[2], view[3]), "--clip", &clip.to_string()]);
+        cmd.args(["--time", &format!("{time:?}")]);
+        if let Some(p) = ik {
+            cmd.arg("--ik").arg(format!("{hand}={:?},{:?},{:?}", p.x, p.y, p.z));
+        }
+        let run = cmd.output().unwrap();
+        assert!(run.status.success(), "sinew render: {}", String::from_utf8_lossy(&run.stderr));
+        image::open(&png).unwrap().to_rgba8()
+    };
+    let handles = ik_handles(&dragged);
+    let window = shot("dragged");
+    let m = |img: &image::RgbaImage| mismatch_without_handles(&window, view, img, &handles, 14.0);
+    let opposite = hand_at - (goal - hand_at);
+    let (m_ik, m_clip, m_opposite) =
+        (m(&render("ik", Some(goal))), m(&render("clip", None)), m(&render("opp", Some(opposite))));
+    eprintln!(
+        "window ik: the dragged window differs from `render --ik {hand}=goal` by {:.3}%, from the clip's pose by {:.3}%, from the opposite goal by {:.3}% ({} handles left out)",
+        m_ik * 100.0,
+        m_clip * 100.0,
+        m_opposite * 100.0,
+        handles.len()
+    );
+    assert!(m_ik < 0.002, "the window does not show the headless --ik pose: {:.3}% differ", m_ik * 100.0);
+    assert!(m_clip > 0.002 && m_clip > 3.0 * m_ik, "the drag did not move the hand on screen");
+    assert!(m_opposite > 0.002 && m_opposite > 3.0 * m_ik, "the opposite goal looks the same");
+
+    // A drag on empty space turns the camera and leaves the goal.
+    let q = nums(&last_fields(&turned, "sinew: camera rotation ").expect("the drag on empty space turned nothing"));
+    let turned_to = Quat::from_xyzw(q[0], q[1], q[2], q[3]);
+    assert!(turned_to.dot(camera.rotation).abs() < 0.9999, "the camera did not turn");
+    assert_eq!(ik_goal(&turned, hand), (true, goal), "the drag on empty space moved the goal");
+    let h2 = ik_handle(&turned, hand);
+    assert!((h2.0 - h1.0).hypot(h2.1 - h1.1) > 3.0, "the pinned handle did not move with the camera");
+    // And the turned window is the IK'd pose from the turned camera.
+    let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
+    let request = sinew::ik::layer::IkRequest {
+        goals: vec![sinew::ik::layer::Goal { joint: node, target: goal, weight: 1.0 }],
+        ..Default::default()
+    };
+    pose.apply_ik(scene, &request, &mut Default::default()).unwrap();
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, scene, &model.bounds);
+    let mut cam = camera.clone();
+    cam.rotation = turned_to;
+    let want = sinew::headless::render_with_camera(&gpu, &mut renderer, &model, &pose, &opts, &cam);
+    let m_turned = mismatch_without_handles(&shot("turned"), view, &want, &ik_handles(&turned), 14.0);
+    eprintln!(
+        "window ik: after the drag on empty space, {:.3}% off the IK'd pose from the turned camera",
+        m_turned * 100.0
+    );
+    assert!(m_turned < 0.002, "the turned view is not the IK'd pose from the turned camera");
+}
