@@ -370,6 +370,7 @@ pub fn log(run: &mut IkRun, panel: &IkPanel, pixels_per_point: f32) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Mat4;
 
     fn character() -> Scene {
         crate::scene::import_slice(&crate::assets::character::character(), "sinew.glb", None).unwrap()
@@ -436,5 +437,97 @@ mod tests {
         assert!(panel.goals[1].pinned, "released, the goal stays where it was put");
         panel.open = false;
         assert!(!press(&mut panel, &mut run, &scene, &inst, view(at, false)), "a closed panel grabs nothing");
+    }
+
+    /// The panel's settings reach the solver: CCD capped at one iteration leaves the goal
+    /// farther than at 64; a soften ratio of 0 is refused by name (the panel's note says so,
+    /// and the pose stays the clip's).
+    #[test]
+    fn settings_reach_the_solver_and_bad_ones_are_refused() {
+        let scene = character();
+        let mut panel = IkPanel { open: true, solver: layer::Solver::Ccd, ..Default::default() };
+        let mut run = IkRun::default();
+        let mut inst = Instance::new(&scene);
+        let solve_at = |panel: &mut IkPanel, run: &mut IkRun, inst: &mut Instance| {
+            inst.pose_at(&scene, Some(0), 0.4, Default::default());
+            solve(panel, run, &scene, inst, 0.5);
+        };
+        solve_at(&mut panel, &mut run, &mut inst);
+        let hand = panel.goals[1].node;
+        let target = inst.globals[hand].w_axis.truncate() + Vec3::new(0.08, 0.1, 0.05);
+        set_target(&mut panel, HandleId::Goal(1), target);
+        let mut error_at = |iterations: u32, panel: &mut IkPanel, run: &mut IkRun| {
+            panel.settings.iterations = iterations;
+            solve_at(panel, run, &mut inst);
+            inst.globals[hand].w_axis.truncate().distance(target)
+        };
+        let (one, many) = (error_at(1, &mut panel, &mut run), error_at(64, &mut panel, &mut run));
+        assert!(many < 1e-3 && one > 2.0 * many, "1 iteration: {one}, 64: {many}");
+        panel.settings.soften = 0.0;
+        inst.pose_at(&scene, Some(0), 0.4, Default::default());
+        let clip_pose = inst.globals.clone();
+        solve(&mut panel, &mut run, &scene, &mut inst, 0.5);
+        assert!(panel.note.as_deref().is_some_and(|n| n.contains("soften")), "{:?}", panel.note);
+        assert_eq!(inst.globals, clip_pose);
+    }
+
+    /// A pinned look-at turns the head toward its target: the angle between the head's
+    /// forward axis (the model's +Z in the clip's pose) and the target, measured here, falls.
+    #[test]
+    fn a_pinned_look_at_turns_the_head() {
+        let scene = character();
+        let mut panel = IkPanel { open: true, ..Default::default() };
+        let mut run = IkRun::default();
+        let mut inst = Instance::new(&scene);
+        inst.pose_at(&scene, Some(0), 0.4, Default::default());
+        let before = inst.globals.clone();
+        solve(&mut panel, &mut run, &scene, &mut inst, 0.5);
+        let head = panel.look.head.unwrap();
+        let h = before[head].w_axis.truncate();
+        let target = h + Vec3::new(0.6, 0.25, 0.6);
+        set_target(&mut panel, HandleId::LookAt, target);
+        inst.pose_at(&scene, Some(0), 0.4, Default::default());
+        solve(&mut panel, &mut run, &scene, &mut inst, 0.5);
+        // The head's forward axis in its own frame is the clip pose's world +Z.
+        let fwd_local = before[head].inverse().transform_vector3(Vec3::Z);
+        let angle = |g: &Mat4| {
+            let f = g.transform_vector3(fwd_local).normalize();
+            f.angle_between((target - g.w_axis.truncate()).normalize()).to_degrees()
+        };
+        let (was, now) = (angle(&before[head]), angle(&inst.globals[head]));
+        assert!(was > 30.0 && now < 0.5 * was, "the head looked {was:.1}° off, now {now:.1}°");
+        assert!((panel.look.error_deg.unwrap() - now).abs() < 0.5, "{:?} vs {now}", panel.look.error_deg);
+        assert_eq!(run.handles.last().map(|h| (h.id, h.world)), Some((HandleId::LookAt, target)));
+    }
+
+    /// In a crowd each copy is solved on its own: copy k at its own time reaches the goal in
+    /// its own frame (it is drawn moved by its placement), and nothing is solved when nothing
+    /// is pinned or the crowd is too large.
+    #[test]
+    fn each_crowd_copy_reaches_the_goal_relative_to_itself() {
+        let scene = character();
+        let mut panel = IkPanel { open: true, ..Default::default() };
+        let mut run = IkRun::default();
+        let mut inst = Instance::new(&scene);
+        inst.pose_at(&scene, Some(0), 0.4, Default::default());
+        solve(&mut panel, &mut run, &scene, &mut inst, 0.5);
+        let times = [0.1, 0.5, 0.9];
+        let blend = Default::default();
+        assert!(crowd(&panel, &mut run, &scene, 0, &times, blend).is_none(), "nothing pinned");
+        let hand = panel.goals[0].node;
+        let target = inst.globals[hand].w_axis.truncate() + Vec3::new(-0.05, 0.06, 0.03);
+        set_target(&mut panel, HandleId::Goal(0), target);
+        let copies = crowd(&panel, &mut run, &scene, 0, &times, blend).unwrap();
+        assert_eq!(copies.len(), 3);
+        for ((copy, _), &t) in copies.iter().zip(&times) {
+            let at = copy.globals[hand].w_axis.truncate();
+            assert!(at.distance(target) < 1e-4, "copy at t = {t}: {at} vs {target}");
+            let mut clip = Instance::new(&scene);
+            clip.pose_at(&scene, Some(0), t, blend);
+            let other = panel.goals[2].node;
+            assert_eq!(copy.globals[other], clip.globals[other], "the copy's feet keep its own clip pose");
+        }
+        let many = vec![0.0; CROWD_IK_MAX + 1];
+        assert!(crowd(&panel, &mut run, &scene, 0, &many, blend).is_none());
     }
 }
