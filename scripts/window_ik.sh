@@ -7,15 +7,17 @@
 #   ik-before.png / .log     the panel open, handles shown, nothing dragged
 #   ik-dragged.png / .log    after the handle drag (the goal pinned where it was left)
 #   ik-turned.png / .log     after the drag on empty space (the camera turned, not the goal)
+#   ik-deeper.png / .log     after a Shift-drag of joint OTHER's handle 40 px up (along the view)
 # tests/window.rs renders `sinew render MODEL --ik HAND=x,y,z` at the logged goal and compares.
 #
-# usage: scripts/window_ik.sh SINEW_BINARY OUT_DIR MODEL HAND
+# usage: scripts/window_ik.sh SINEW_BINARY OUT_DIR MODEL HAND OTHER
 set -euo pipefail
 source "$(dirname "$0")/window_lib.sh"
 win_init window_ik "$(realpath "$1")"
 out=$(mkdir -p "$2" && realpath "$2")
 model=$(realpath "$3")
 hand=$4
+other=$5
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 rm -f "$out"/ik-*.png "$out"/ik-*.log "$out/viewer.log"
 cd "$out"
@@ -60,5 +62,20 @@ drag "$ex" "$ey" $((ex - 90)) $((ey + 20))
 wait_log '^sinew: camera rotation '
 wait_still
 snap turned
+
+# Shift-drag the other handle 40 px up: its goal goes away along the view ray, under the same
+# pixel.
+read -r ox oy < <(last "sinew: ik handle $other " 5 | awk '{ printf "%d %d\n", $1 + 0.5, $2 + 0.5 }')
+mark
+xdotool keydown shift
+wait_log '^sinew: input key Named\(Shift\) Pressed$'
+drag "$ox" "$oy" "$ox" $((oy - 40)) 8
+wait_log "^sinew: ik drag end $other "
+mark
+xdotool keyup shift
+wait_log '^sinew: input key Named\(Shift\) Released$'
+point $((ox + 50)) $((oy + 70))
+wait_still
+snap deeper
 kill -0 "$WIN_PID" 2>/dev/null || win_fail "the viewer died during the test"
 echo "window_ik: screenshots in $out"

@@ -95,6 +95,7 @@ pub const KEYS: &[Binding] = &[
 /// Mouse actions, for the help overlay (the window handles them itself).
 pub const MOUSE: &[(&str, &str)] = &[
     ("left drag", "rotate about the target (arcball); hold Shift for one screen axis"),
+    ("left drag on an IK handle", "move its goal in the plane facing you (Shift: along the view); IK panel"),
     ("right or middle drag", "pan"),
     ("mouse wheel", "zoom toward the target"),
     ("drop a file", "open it"),

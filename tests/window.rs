@@ -629,8 +629,9 @@ fn pinhole(c: &sinew::camera::Camera, [vx, vy, vw, vh]: [u32; 4], p: Vec3) -> (f
 #[test]
 fn dragging_a_hand_handle_puts_the_hand_where_the_headless_ik_render_does() {
     let model_path = common::asset(sinew::assets::DEFAULT_MODEL);
-    let hand = "hand.R";
-    let Some((out, log)) = run_window_script("window_ik.sh", "window-ik", &[model_path.to_str().unwrap(), hand]) else {
+    let (hand, other) = ("hand.R", "hand.L");
+    let args = [model_path.to_str().unwrap(), hand, other];
+    let Some((out, log)) = run_window_script("window_ik.sh", "window-ik", &args) else {
         return;
     };
     assert!(!log.contains("GPU error") && !log.contains("panicked"), "viewer log: {log}");
@@ -728,4 +729,41 @@ fn dragging_a_hand_handle_puts_the_hand_where_the_headless_ik_render_does() {
         m_turned * 100.0
     );
     assert!(m_turned < 0.002, "the turned view is not the IK'd pose from the turned camera");
+
+    // A Shift-drag 40 px up takes the other hand's goal away along the view ray through it:
+    // under the same pixel, 40 pixel-sizes (at its depth) farther.
+    let deeper = at("deeper");
+    let other_node = sinew::ik::layer::find_node(scene, other).unwrap();
+    let start = pose.globals[other_node].w_axis.truncate();
+    let (pinned, goal2) = ik_goal(&deeper, other);
+    let (sx, sy, sz) = pinhole(&cam, view, start);
+    let (gx, gy, gz) = pinhole(&cam, view, goal2);
+    let pixel = 2.0 * (cam.fov_y as f64 * 0.5).tan() * sz / view[3] as f64;
+    let moved = (goal2 - start).length() as f64;
+    eprintln!(
+        "window ik: the Shift-drag moved {other}'s goal {moved:.4} (40 px at its depth: {:.4}), from ({sx:.2}, {sy:.2}) to ({gx:.2}, {gy:.2}) px, depth {sz:.4} → {gz:.4}",
+        40.0 * pixel
+    );
+    assert!(pinned && gz > sz, "the Shift-drag up did not take the goal away");
+    assert!((moved - 40.0 * pixel).abs() < 0.02 * moved, "moved {moved}, expected {}", 40.0 * pixel);
+    assert!((gx - sx).abs() < 0.6 && (gy - sy).abs() < 0.6, "the goal left its pixel");
+    assert_eq!(ik_goal(&deeper, hand), (true, goal), "the Shift-drag moved the other goal");
+    let mut after_turn = deeper.lines().skip(turned.lines().count());
+    assert!(
+        !after_turn.any(|l| l.starts_with("sinew: camera rotation")),
+        "the Shift-drag on a handle turned the camera"
+    );
+    let request = sinew::ik::layer::IkRequest {
+        goals: vec![
+            sinew::ik::layer::Goal { joint: other_node, target: goal2, weight: 1.0 },
+            sinew::ik::layer::Goal { joint: node, target: goal, weight: 1.0 },
+        ],
+        ..Default::default()
+    };
+    pose.pose_at(scene, Some(clip), time, sinew::anim::sample::RotationBlend::Slerp);
+    pose.apply_ik(scene, &request, &mut Default::default()).unwrap();
+    let want = sinew::headless::render_with_camera(&gpu, &mut renderer, &model, &pose, &opts, &cam);
+    let m_deeper = mismatch_without_handles(&shot("deeper"), view, &want, &ik_handles(&deeper), 14.0);
+    eprintln!("window ik: after the Shift-drag, {:.3}% off both hands' IK from the turned camera", m_deeper * 100.0);
+    assert!(m_deeper < 0.002, "the window does not show both goals met");
 }

@@ -407,6 +407,12 @@ mod tests {
         let left = panel.goals[0].node;
         assert_eq!(inst.globals[left], clip_pose[left], "the left hand keeps the clip's pose");
         assert_eq!(run.handles[1].world, target, "a pinned handle sits on its target");
+        // Released, it follows the clip again.
+        panel.goals[1].pinned = false;
+        inst.pose_at(&scene, Some(0), 0.4, Default::default());
+        solve(&mut panel, &mut run, &scene, &mut inst, 0.5);
+        assert_eq!(inst.globals, clip_pose, "released: the clip's pose bit for bit");
+        assert_eq!(run.handles[1].world, clip_pose[hand].w_axis.truncate());
     }
 
     /// A press on a handle grabs it and a drag moves it (the handle math is tested in
