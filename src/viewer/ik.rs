@@ -122,6 +122,10 @@ pub fn solve(panel: &mut IkPanel, run: &mut IkRun, scene: &Scene, instance: &mut
         discover_goals(panel, scene);
         run.discovered = true;
     }
+    // A goal removed in the panel mid-drag ends the drag (its index now names another).
+    if run.drag.is_some_and(|d| matches!(d.id, HandleId::Goal(i) if i >= panel.goals.len())) || !panel.open {
+        run.drag = None;
+    }
     let req = request(panel);
     let active = !req.goals.is_empty() || req.look_at.is_some();
     let report = if active {
