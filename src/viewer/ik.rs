@@ -540,4 +540,40 @@ mod tests {
         let many = vec![0.0; CROWD_IK_MAX + 1];
         assert!(crowd(&panel, &mut run, &scene, 0, &many, blend).is_none());
     }
+
+    /// "pick in view": a click on a joint's projection adds it as a goal (a released one)
+    /// and ends the picking; a click on a joint that ends no limb says why and adds nothing.
+    #[test]
+    fn pick_in_view_adds_the_clicked_joint() {
+        let scene = character();
+        let mut panel = IkPanel { open: true, ..Default::default() };
+        let mut run = IkRun::default();
+        let mut inst = Instance::new(&scene);
+        inst.pose_at(&scene, Some(0), 0.4, Default::default());
+        solve(&mut panel, &mut run, &scene, &mut inst, 0.5);
+        let b = crate::scene::Aabb { min: Vec3::new(-0.5, 0.0, -0.3), max: Vec3::new(0.5, 1.8, 0.3) };
+        let camera = Camera::framing(&b, 1.0, 30.0, 15.0);
+        let rects = [[100.0, 0.0, 600.0, 600.0]];
+        let screen = |name: &str| {
+            let n = layer::find_node(&scene, name).unwrap();
+            let vp = handles::view_projection(&camera, rects[0]);
+            (n, handles::project(vp, rects[0], inst.globals[n].w_axis.truncate()).unwrap())
+        };
+        let (forearm, at) = screen("forearm.R");
+        assert!(!panel.goals.iter().any(|g| g.node == forearm));
+        panel.picking = true;
+        let view = ViewInput { camera: &camera, rects: &rects, mouse: at + Vec2::new(2.0, -1.0), shift: false };
+        assert!(press(&mut panel, &mut run, &scene, &inst, view));
+        let g = panel.goals.last().unwrap();
+        assert_eq!((g.node, g.role.as_str(), g.pinned, panel.picking), (forearm, "picked", false, false));
+        let root = scene.skins[0].joints[0];
+        let vp = handles::view_projection(&camera, rects[0]);
+        let at = handles::project(vp, rects[0], inst.globals[root].w_axis.truncate()).unwrap();
+        let count = panel.goals.len();
+        panel.picking = true;
+        let view = ViewInput { mouse: at, ..view };
+        assert!(press(&mut panel, &mut run, &scene, &inst, view));
+        assert_eq!(panel.goals.len(), count, "{:?}", panel.note);
+        assert!(panel.note.as_deref().is_some_and(|n| n.contains("no limb ends there")), "{:?}", panel.note);
+    }
 }
