@@ -177,6 +177,19 @@ impl Instance {
         Ok(report)
     }
 
+    /// The foot lock on the current pose, which must be `plan`'s clip at clip time `t`
+    /// ([`crate::ik::foot::apply`]), then the palettes again.
+    pub fn apply_foot_lock(
+        &mut self,
+        scene: &Scene,
+        plan: &crate::ik::foot::FootPlan,
+        t: f32,
+    ) -> Result<crate::ik::foot::FootFrame, crate::ik::IkError> {
+        let frame = crate::ik::foot::apply(scene, plan, t, &mut self.local, &mut self.globals)?;
+        self.skin(scene);
+        Ok(frame)
+    }
+
     /// Node `node`'s joint matrices in the current pose; None when it has no skinned mesh.
     pub fn palette_of(&self, scene: &Scene, node: usize) -> Option<&[Mat4]> {
         let range = (*self.palette_ranges.get(node)?)?;

@@ -31,7 +31,7 @@ pub fn run(args: ExportArgs, ctx: &Context) -> Outcome {
     };
     let model = common::open_model(&args.file, ctx.import)?;
     let mut instance = args.pose.posed_instance(&model)?;
-    args.ik.apply(&model, &mut instance)?;
+    args.ik.apply(&model, &args.pose, &mut instance)?;
     let posed = export::export_order(instance.posed_world(&model.scene, args.skinning));
     let comment = format!(
         "sinew export of {} (skinning {}, world space)",

@@ -64,7 +64,7 @@ pub struct RenderArgs {
 pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
     let model = common::open_model(&args.file, ctx.import)?;
     let mut instance = args.pose.posed_instance(&model)?;
-    args.ik.apply(&model, &mut instance)?;
+    args.ik.apply(&model, &args.pose, &mut instance)?;
     common::print_warnings(&model);
     let highlight = highlighted(&model, args.highlight.as_deref(), args.highlight_finding)?;
     let weight_joint = match &args.weights {

@@ -13,6 +13,8 @@
 //! * [`layer`]: goals on a scene's pose, run after sampling and blending and before the skin
 //!   stage.
 //! * [`discover`]: hands, feet and head found from joint names.
+//! * [`foot`]: feet on the ground: contacts ([`contact`]) locked where they landed, on a
+//!   plane, a slope or the metaballs ([`ground`]), the pelvis lowered so both feet reach.
 //! * [`bench`]: `sinew bench ik` (the peer's chains and targets, and a crowd).
 //!
 //! Conventions: glTF's (right-handed, column vectors, `parent * child`). A *correction* is a
@@ -23,8 +25,11 @@
 pub mod aim;
 pub mod bench;
 pub mod chain;
+pub mod contact;
 pub mod discover;
 pub mod dls;
+pub mod foot;
+pub mod ground;
 pub mod layer;
 pub mod limits;
 pub mod two_bone;
