@@ -252,9 +252,11 @@ pub struct FootFrame {
     pub targets: Vec<Vec3>,
 }
 
-/// The largest share of a leg's length the solve is asked to reach (just short of straight,
-/// where the knee angle would change fastest).
-pub const REACH: f32 = 0.995;
+/// The largest share of a leg's length the solve is asked to reach: the knee stays bent at
+/// least 23°. Near straight the knee angle changes fastest for a given change of the
+/// hip–ankle distance (as 1/sin(bend/2)): at 0.995 (an 11° bend) a foot riding over a bump
+/// turned the knee at 960°/s, at 0.98 at 580°/s.
+pub const REACH: f32 = 0.98;
 
 /// How far the pelvis must go down so every target is within [`REACH`] of its hip.
 fn pelvis_drop(plan: &FootPlan, globals: &[Mat4], targets: &[Vec3]) -> f32 {

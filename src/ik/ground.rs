@@ -5,7 +5,8 @@
 //!   model's front (+Z, glTF's forward) by an angle.
 //! * A height field: sinew's metaballs ([`crate::mc`]) as uneven ground. The metaballs panel's
 //!   default blobs (at time 0) are laid on one level below the ground plane, so only their
-//!   caps rise above it, and the ground is the plane or the top of the metaball surface,
+//!   caps rise above it, flattened to half their height (slopes up to about 30°, which a
+//!   walk can take), and the ground is the plane or the top of the metaball surface,
 //!   whichever is higher — found by a vertical ray query on the field's implicit function
 //!   (the column's point on the plane, then a march and bisection to where the ray leaves
 //!   the surface). Blobs on one level make the top of the surface a single-valued,
@@ -18,23 +19,28 @@ use glam::Vec3;
 use crate::mc::{Kernel, MetaballField, MetaballParams};
 
 /// The metaballs as ground: `field` lives in its own space, mapped to the world by
-/// `world = (scale·x, base + scale·y, scale·z)`; the plane `y = 0` of that space is the
-/// ground plane.
+/// `world = (scale·x, base + flatten·scale·y, scale·z)`; the plane `y = 0` of that space is
+/// the ground plane.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MetaballGround {
     pub field: MetaballField,
     /// World metres per metaball unit.
     pub scale: f32,
+    /// The vertical squash (1: the blobs' own shape).
+    pub flatten: f32,
     /// World height of the plane under the blobs.
     pub base: f32,
 }
 
 /// Metres per metaball unit of `--ground metaballs` by default: the blobs' paths (within
-/// ±0.54 units of the centre) spread over ±0.38 m around the character's feet.
-pub const METABALL_SCALE: f32 = 0.7;
-/// How far below the plane (metaball units) the blobs' centres lie: a lone blob's cap rises
-/// about 2 cm (at the default scale), merged blobs up to about 8 cm.
+/// ±0.54 units of the centre) spread over ±0.54 m around the character's feet.
+pub const METABALL_SCALE: f32 = 1.0;
+/// How far below the plane (metaball units) the blobs' centres lie: a lone blob's cap barely
+/// rises; merged blobs make bumps up to about 6 cm under the walk's feet (default scale).
 pub const METABALL_SINK: f32 = 0.2;
+/// The vertical squash of the metaball ground: half height keeps its steepest slope near 30°
+/// (measured over the walk's feet: 48° unsquashed).
+pub const METABALL_FLATTEN: f32 = 0.5;
 
 impl MetaballGround {
     /// The metaballs panel's default field at time 0, every blob moved to `y = −SINK`.
@@ -43,7 +49,7 @@ impl MetaballGround {
         for b in &mut field.blobs {
             b.center.y = -METABALL_SINK;
         }
-        Self { field, scale, base }
+        Self { field, scale, flatten: METABALL_FLATTEN, base }
     }
 
     /// The top of the metaball surface above world `(x, z)`, or None where the column holds
@@ -65,7 +71,7 @@ impl MetaballGround {
             lo = hi;
             if hi > 4.0 {
                 // The field's blobs end well inside ±1; a column this tall is not ground.
-                return Some(self.base + self.scale * hi);
+                return Some(self.base + self.flatten * self.scale * hi);
             }
         }
         for _ in 0..30 {
@@ -76,7 +82,7 @@ impl MetaballGround {
                 hi = mid;
             }
         }
-        Some(self.base + self.scale * 0.5 * (lo + hi))
+        Some(self.base + self.flatten * self.scale * 0.5 * (lo + hi))
     }
 }
 
