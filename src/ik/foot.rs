@@ -11,7 +11,8 @@
 //!    weight that rises over `blend` seconds *before* the contact and falls over `blend`
 //!    seconds after it (so inside a contact the foot does not move at all), then lifted so
 //!    neither the ankle nor the toe is below the ground (each keeps its rest-pose height
-//!    above the rest ground: the sole's thickness under it). The foot's world rotation
+//!    above the rest ground, the sole's thickness under it, or the clip's lowest where that is
+//!    lower: a rest pose that is not a stance). The foot's world rotation
 //!    blends the same way toward the landed one.
 //! 2. The pelvis (the legs' lowest common ancestor) lowers by the most any target lies below
 //!    the clip's foot, and further where a target is out of reach, so both feet reach.
@@ -87,13 +88,11 @@ impl FootRig {
         let found = discover::discover(scene);
         let foot = |role: Role| found.iter().find(|(r, _)| *r == role).map(|&(_, n)| n);
         let (Some(left), Some(right)) = (foot(Role::LeftFoot), foot(Role::RightFoot)) else {
-            return Err(IkError::UnknownJoint {
-                name: "left and right foot".into(),
-                scene: scene.name.clone(),
-                hint:
-                    " (the foot lock needs joints named like foot.L/foot.R, LeftFoot/RightFoot or mixamorig:LeftFoot)"
-                        .into(),
-            });
+            return Err(IkError::Mismatch(format!(
+                "{} has no left and right foot joints (the foot lock finds them by name: foot.L/foot.R, \
+                 LeftFoot/RightFoot, mixamorig:LeftFoot, Bip01 L Foot, …)",
+                scene.name
+            )));
         };
         let mut rest_globals = Vec::new();
         pose::global_matrices(scene, &pose::rest_pose(scene), &mut rest_globals);
@@ -222,6 +221,14 @@ pub fn plan(
             toes[l].push(leg.toe.map_or(g.w_axis.truncate(), |n| globals[n].w_axis.truncate()));
             frames[l].push(rotation_scale(&g));
         }
+    }
+    // The clip was made on the flat rest ground: where it takes a foot point lower than the
+    // rest pose has it (a rest pose that is not the stance), its lowest is the sole.
+    let mut rig = rig;
+    for (l, leg) in rig.legs.iter_mut().enumerate() {
+        let lowest = |path: &[Vec3]| path.iter().map(|p| p.y - rig.rest_ground).fold(f32::INFINITY, f32::min);
+        leg.ankle_clearance = leg.ankle_clearance.min(lowest(&ankles[l])).max(0.0);
+        leg.toe_clearance = leg.toe_clearance.min(lowest(&toes[l])).max(0.0);
     }
     let mut locks = Vec::new();
     for (l, leg) in rig.legs.iter().enumerate() {
