@@ -86,6 +86,8 @@ pub struct ViewerOptions {
     pub msaa: Option<u32>,
     /// Joints (nodes) whose motion trails show from the start (`--trail`).
     pub trail: Vec<usize>,
+    /// Start with the foot lock on (`--foot-lock`; the panel's checkbox).
+    pub foot_lock: bool,
 }
 
 /// Opens the viewer on `model` and runs until the window closes.
@@ -94,6 +96,7 @@ pub fn run(model: Model, options: ViewerOptions) -> Result<(), String> {
     let mut app = App::new(model, &options);
     app.apply_settings(&options);
     app.state.panel.can_watch = app.shown.model.path.is_some();
+    app.state.panel.foot_lock |= options.foot_lock;
     app.sync_watch();
     event_loop.run_app(&mut app).map_err(|e| format!("event loop: {e}"))?;
     match app.error {

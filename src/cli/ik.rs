@@ -7,7 +7,6 @@ use sinew::ik::ground;
 use sinew::ik::layer::{self, Goal, IkRequest, IkState, Solver};
 use sinew::instance::Instance;
 use sinew::model::Model;
-use sinew::skin::Skinning;
 
 use super::common::{Exit, Outcome, PoseArgs, fail};
 
@@ -43,20 +42,6 @@ fn check_ground(s: &str) -> Result<String, String> {
     ground::parse_ground(s, 0.0).map(|_| s.to_string())
 }
 
-/// The world height of the rest-pose mesh's lowest point (where the grid lies), or of the
-/// lowest joint for a model without vertices.
-pub fn rest_ground(model: &Model) -> f32 {
-    let scene = &model.scene;
-    let rest = Instance::new(scene);
-    let lowest = rest
-        .posed_world(scene, Skinning::Lbs)
-        .iter()
-        .flat_map(|p| p.positions.iter())
-        .map(|p| p.y)
-        .fold(f32::INFINITY, f32::min);
-    if lowest.is_finite() { lowest } else { rest.globals.iter().map(|g| g.w_axis.y).fold(0.0, f32::min) }
-}
-
 /// The foot lock's plan for the pose flags' clip on `ground_spec`: the clip read from its
 /// start. A model without feet or a clip exits 2.
 pub fn foot_plan(model: &Model, pose: &PoseArgs, ground_spec: &str) -> Outcome<FootPlan> {
@@ -64,7 +49,7 @@ pub fn foot_plan(model: &Model, pose: &PoseArgs, ground_spec: &str) -> Outcome<F
     let (Some(clip), _) = pose.clip_and_time(model)? else {
         return Err(fail(Exit::Usage, format!("--foot-lock needs a clip to play, and {} has none", scene.name)));
     };
-    let base = rest_ground(model);
+    let base = foot::rest_ground(scene);
     let ground = ground::parse_ground(ground_spec, base).map_err(|e| fail(Exit::Usage, e))?;
     let rig = FootRig::find(scene, base).map_err(|e| fail(Exit::Usage, e))?;
     let duration = scene.clips[clip].duration;

@@ -35,6 +35,10 @@ pub struct ViewArgs {
     /// the Motion section adds and clears them).
     #[arg(long, value_delimiter = ',', value_name = "JOINT[,JOINT…]")]
     pub trail: Vec<String>,
+    /// Start with the foot lock on: the playing clip's planted feet locked where they land, on
+    /// the grid's plane (the panel's "foot lock" checkbox).
+    #[arg(long)]
+    pub foot_lock: bool,
 }
 
 /// Opens FILE (or the default model) and runs the viewer until its window closes; a window or
@@ -59,6 +63,7 @@ pub fn run(args: ViewArgs, ctx: &Context) -> Outcome {
         reset_settings: args.reset_settings,
         instances: args.instances as usize,
         msaa: args.msaa,
+        foot_lock: args.foot_lock,
     };
     sinew::app::run(model, options).map_err(|e| fail(Exit::Failed, e))
 }

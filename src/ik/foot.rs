@@ -57,6 +57,16 @@ pub struct FootRig {
     pub rest_ground: f32,
 }
 
+/// The world height of the rest-pose mesh's lowest point (where the grid lies under a model
+/// framed at rest), or of the lowest node for a scene without vertices.
+pub fn rest_ground(scene: &Scene) -> f32 {
+    let mut globals = Vec::new();
+    pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
+    let posed = crate::skin::posed_world(scene, &globals);
+    let lowest = posed.iter().flat_map(|p| p.positions.iter()).map(|p| p.y).fold(f32::INFINITY, f32::min);
+    if lowest.is_finite() { lowest } else { globals.iter().map(|g| g.w_axis.y).fold(0.0, f32::min) }
+}
+
 /// Nodes from `n` up to the root, `n` first.
 fn ancestors(scene: &Scene, n: usize) -> Vec<usize> {
     let mut out = vec![n];

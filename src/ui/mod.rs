@@ -53,6 +53,8 @@ pub struct PanelState {
     /// Set when a file was refused; the previous model stays on screen.
     pub banner: Option<String>,
     pub show_grid: bool,
+    /// Lock the feet of the playing clip on the grid's plane (`--foot-lock`).
+    pub foot_lock: bool,
     /// Set by the buttons; the app acts on them and clears them.
     pub frame_requested: bool,
     pub reset_requested: bool,
@@ -117,6 +119,7 @@ impl PanelState {
             stats: FrameStats::default(),
             banner: None,
             show_grid: true,
+            foot_lock: false,
             frame_requested: false,
             reset_requested: false,
             skinning: SkinningMode::Lbs,
@@ -276,6 +279,7 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         rig_section(ui, state);
         ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");
+        ui.checkbox(&mut state.foot_lock, "foot lock (feet planted on the grid)");
         ui.horizontal(|ui| {
             state.frame_requested |= ui.button("Frame (F)").clicked();
             state.reset_requested |= ui.button("Reset (R)").clicked();

@@ -24,6 +24,9 @@ pub struct Shown {
     pub hovered: Option<usize>,
     /// Motion trails and ghosts of the character.
     pub motion: super::motion::MotionRun,
+    /// The foot lock's plan for (clip, rotation blend), made when the panel's foot lock is
+    /// first on for them.
+    pub foot: Option<(usize, crate::anim::sample::RotationBlend, crate::ik::foot::FootPlan)>,
 }
 
 impl Shown {
@@ -36,6 +39,7 @@ impl Shown {
             markers: Vec::new(),
             hovered: None,
             motion: Default::default(),
+            foot: None,
         }
     }
 
@@ -84,6 +88,9 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
         shown.instance.pose_layers(scene, &layers, playback.blend);
     } else {
         shown.instance.pose_at(scene, playback.clip, playback.time, playback.blend);
+        if let (true, Some(clip)) = (state.panel.foot_lock, playback.clip) {
+            lock_feet(&mut shown.foot, &shown.model, &mut shown.instance, clip, playback);
+        }
     }
     sync_morph_sliders(state, &mut shown.instance);
     let panel = &state.panel;
@@ -101,6 +108,38 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
         }
         _ => None,
     };
+}
+
+/// The foot lock on the single clip's pose (the plan read from the clip's start once per clip
+/// and blend; a model without feet is left as the clip poses it).
+fn lock_feet(
+    cache: &mut Option<(usize, crate::anim::sample::RotationBlend, crate::ik::foot::FootPlan)>,
+    model: &Model,
+    instance: &mut Instance,
+    clip: usize,
+    playback: &Playback,
+) {
+    use crate::ik::foot;
+    let scene = &model.scene;
+    if cache.as_ref().is_none_or(|(c, b, _)| *c != clip || *b != playback.blend) {
+        let base = foot::rest_ground(scene);
+        let Ok(rig) = foot::FootRig::find(scene, base) else { return };
+        let mut source = Instance::new(scene);
+        let mut pose = |t: f32, l: &mut Vec<crate::scene::Transform>, g: &mut Vec<glam::Mat4>| {
+            source.pose_at(scene, Some(clip), t, playback.blend);
+            l.clone_from(&source.local);
+            g.clone_from(&source.globals);
+        };
+        let ground = crate::ik::ground::Ground::Plane { height: base };
+        let settings = crate::ik::contact::ContactSettings::default();
+        let duration = scene.clips.get(clip).map_or(0.0, |c| c.duration);
+        let Ok(plan) = foot::plan(rig, ground, settings, duration, &mut pose) else { return };
+        *cache = Some((clip, playback.blend, plan));
+    }
+    if let Some((_, _, plan)) = cache.as_ref() {
+        // The clip's own pose stays where the lock cannot be solved (a non-finite pose).
+        let _ = instance.apply_foot_lock(scene, plan, playback.time);
+    }
 }
 
 /// The morph sliders: while set by hand they are the weights of every morphed node,
@@ -201,4 +240,28 @@ pub fn reframe(state: &mut ViewerState, shown: &Shown, first_frame: bool) -> Opt
         state.camera.reset(a);
     }
     grid
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_viewer_locks_the_feet_as_the_headless_path_does() {
+        let scene = crate::scene::import_slice(&crate::assets::character::character(), "sinew.glb", None).unwrap();
+        let model = Model::from_scene(scene);
+        let scene = &model.scene;
+        let playback = Playback { clip: Some(0), time: 0.22, ..Playback::default() };
+        let mut cache = None;
+        let mut viewer = Instance::new(scene);
+        viewer.pose_at(scene, playback.clip, playback.time, playback.blend);
+        let clip_pose = viewer.globals.clone();
+        lock_feet(&mut cache, &model, &mut viewer, 0, &playback);
+        let (_, _, plan) = cache.as_ref().expect("the character has feet");
+        let mut headless = Instance::new(scene);
+        headless.pose_at(scene, Some(0), 0.22, playback.blend);
+        headless.apply_foot_lock(scene, plan, 0.22).unwrap();
+        assert_eq!(viewer.globals, headless.globals);
+        assert_ne!(viewer.globals, clip_pose, "0.22 s is inside a contact: the lock moves the legs");
+    }
 }
