@@ -48,7 +48,7 @@ fn plan(model: &Model, spec: &str) -> FootPlan {
         *l = inst.local.clone();
         *g = inst.globals.clone();
     };
-    foot::plan(rig, ground, ContactSettings::default(), scene.clips[clip].duration, &mut source).unwrap()
+    foot::plan(scene, rig, ground, ContactSettings::default(), scene.clips[clip].duration, &mut source).unwrap()
 }
 
 /// The world positions of `names` at clip time `t`, with or without the lock.
@@ -317,4 +317,57 @@ fn a_model_without_feet_is_refused_by_name() {
     let scene = sinew::scene::import_slice(&sinew::assets::tentacle(), "sinew-tentacle.glb", None).unwrap();
     let e = FootRig::find(&scene, 0.0).unwrap_err().to_string();
     assert!(e.contains("foot"), "{e}");
+}
+
+#[test]
+fn a_contact_track_in_the_file_gives_the_phases() {
+    // The walk with an empty per foot, `contact.foot.L` / `foot.R_contact`, whose translation
+    // y is 1 while that foot is planted: here 0.40–0.60 s and 0.05–0.20 s, where the speed
+    // finds no contact.
+    let mut model = character();
+    let scene = &mut model.scene;
+    let mut tracks = Vec::new();
+    for name in ["contact.foot.L", "foot.R_contact"] {
+        let n = scene.nodes.len();
+        let mut node = scene.nodes[0].clone();
+        (node.name, node.parent, node.children, node.mesh, node.skin) = (name.into(), None, vec![], None, None);
+        node.rest = Transform::IDENTITY;
+        node.rest_matrix = None;
+        scene.nodes.push(node);
+        scene.roots.push(n);
+        scene.order.push(n);
+        tracks.push(n);
+    }
+    let scene = &model.scene;
+    let clip = walk(scene);
+    let windows = [(0.40f32, 0.60f32), (0.05, 0.20)];
+    let base = rest_ground(&model);
+    let rig = FootRig::find(scene, base).unwrap();
+    let ground = ground::parse_ground("plane", base).unwrap();
+    let mut inst = Instance::new(scene);
+    let mut source = |t: f32, l: &mut Vec<Transform>, g: &mut Vec<Mat4>| {
+        inst.pose_at(scene, Some(clip), t, RotationBlend::Slerp);
+        for (&n, &(s, e)) in tracks.iter().zip(&windows) {
+            inst.local[n].translation.y = if t >= s && t <= e { 1.0 } else { 0.0 };
+        }
+        *l = inst.local.clone();
+        *g = inst.globals.clone();
+    };
+    let plan = foot::plan(scene, rig, ground, ContactSettings::default(), 1.0, &mut source).unwrap();
+    assert_eq!(plan.tracks, vec![Some(tracks[0]), Some(tracks[1])]);
+    for (leg, (s, e)) in windows.iter().enumerate() {
+        let p: Vec<(f32, f32)> = plan.locks[leg].iter().map(|l| (l.phase.start, l.phase.end)).collect();
+        assert_eq!(p.len(), 1, "leg {leg}: {p:?}");
+        // The plan samples every 1/120 s: the phase is the samples inside the window.
+        assert!((p[0].0 - s).abs() <= 1.0 / 120.0 && (p[0].1 - e).abs() <= 1.0 / 120.0, "leg {leg}: {p:?}");
+    }
+    // Locked there: the ankle stays put through the track's phase.
+    let ankle = node(scene, "foot.L");
+    let first = joints_at(&model, Some(&plan), plan.locks[0][0].phase.start, &[ankle])[0];
+    for i in 0..=40 {
+        let t = plan.locks[0][0].phase.start
+            + (plan.locks[0][0].phase.end - plan.locks[0][0].phase.start) * i as f32 / 40.0;
+        let d = (joints_at(&model, Some(&plan), t, &[ankle])[0] - first).length();
+        assert!(d <= 1e-3, "the ankle slides {:.3} mm at {t} s", d * 1e3);
+    }
 }

@@ -54,7 +54,7 @@ pub fn foot_plan(model: &Model, pose: &PoseArgs, ground_spec: &str) -> Outcome<F
     let rig = FootRig::find(scene, base).map_err(|e| fail(Exit::Usage, e))?;
     let duration = scene.clips[clip].duration;
     let mut source = pose_source(model, pose);
-    foot::plan(rig, ground, ContactSettings::default(), duration, &mut source).map_err(|e| fail(Exit::Usage, e))
+    foot::plan(scene, rig, ground, ContactSettings::default(), duration, &mut source).map_err(|e| fail(Exit::Usage, e))
 }
 
 /// The pose flags' pose at a clip time, as locals and globals.

@@ -8,6 +8,9 @@
 //! (the gap between the two thresholds is the hysteresis: noise around one threshold does not
 //! flicker the contact). Phases shorter than `min_phase` are dropped. Speeds and heights are in
 //! leg lengths (per second), so the same settings fit a character of any size.
+//!
+//! A file may instead carry the contacts itself ([`from_track`]): a per-clip track that is 1
+//! while the foot is planted.
 
 use glam::Vec3;
 
@@ -99,6 +102,29 @@ pub fn detect(times: &[f32], ankle: &[Vec3], toe: &[Vec3], leg: f32, s: &Contact
         phases.push(Phase { start: times[first], end: times[n - 1] });
     }
     phases.retain(|p| p.end - p.start >= s.min_phase);
+    phases
+}
+
+/// The contact phases of a per-clip contact track sampled at `times`: planted while the value
+/// is at least 0.5 (a flag the file animates), phases shorter than `min_phase` dropped.
+pub fn from_track(times: &[f32], values: &[f32], min_phase: f32) -> Vec<Phase> {
+    let n = times.len().min(values.len());
+    let mut phases = Vec::new();
+    let mut open: Option<usize> = None;
+    for i in 0..n {
+        match (open, values[i] >= 0.5) {
+            (None, true) => open = Some(i),
+            (Some(first), false) => {
+                phases.push(Phase { start: times[first], end: times[i - 1] });
+                open = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(first) = open {
+        phases.push(Phase { start: times[first], end: times[n - 1] });
+    }
+    phases.retain(|p| p.end - p.start >= min_phase);
     phases
 }
 

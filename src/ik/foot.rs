@@ -67,6 +67,16 @@ pub fn rest_ground(scene: &Scene) -> f32 {
     if lowest.is_finite() { lowest } else { globals.iter().map(|g| g.w_axis.y).fold(0.0, f32::min) }
 }
 
+/// The node that carries a foot's contact track, if the file has one: a node named
+/// `contact.FOOT`, `FOOT.contact` or `FOOT_contact` (FOOT: the foot joint's name) whose local
+/// translation's y the clip animates, at least 0.5 while the foot is planted (an empty's
+/// channel, which every glTF exporter writes).
+pub fn contact_track(scene: &Scene, foot: usize) -> Option<usize> {
+    let f = &scene.nodes[foot].name;
+    let names = [format!("contact.{f}"), format!("{f}.contact"), format!("{f}_contact")];
+    scene.nodes.iter().position(|n| names.contains(&n.name))
+}
+
 /// Nodes from `n` up to the root, `n` first.
 fn ancestors(scene: &Scene, n: usize) -> Vec<usize> {
     let mut out = vec![n];
@@ -172,6 +182,9 @@ pub struct FootPlan {
     pub duration: f32,
     /// Per leg (the rig's order: left, right), its locks in time order.
     pub locks: Vec<Vec<LockPhase>>,
+    /// Per leg, the node of the file's contact track the phases came from (None: found from
+    /// the foot's speed).
+    pub tracks: Vec<Option<usize>>,
 }
 
 /// A pose source: fills the clip's locals and globals at a clip time (the pose before the
@@ -207,8 +220,11 @@ fn on_ground(rig: &FootRig, ground: &Ground, ankle: Vec3) -> Vec3 {
 }
 
 /// Reads the clip from its start (every `settings.step` seconds up to `duration`) and plans
-/// each leg's locks. The pose source gives the clip's pose at a time.
+/// each leg's locks: contacts from the file's contact track where it has one
+/// ([`contact_track`]), else from the foot's speed. The pose source gives the clip's pose at a
+/// time.
 pub fn plan(
+    scene: &Scene,
     rig: FootRig,
     ground: Ground,
     settings: ContactSettings,
@@ -223,8 +239,15 @@ pub fn plan(
     let (mut locals, mut globals) = (Vec::new(), Vec::new());
     let legs = rig.legs.len();
     let (mut ankles, mut toes, mut frames) = (vec![Vec::new(); legs], vec![Vec::new(); legs], vec![Vec::new(); legs]);
+    let tracks: Vec<Option<usize>> = rig.legs.iter().map(|l| contact_track(scene, l.limb.end)).collect();
+    let mut flags = vec![Vec::new(); legs];
     for &t in &times {
         pose(t, &mut locals, &mut globals);
+        for (l, track) in tracks.iter().enumerate() {
+            if let Some(n) = *track {
+                flags[l].push(locals.get(n).map_or(0.0, |x| x.translation.y));
+            }
+        }
         for (l, leg) in rig.legs.iter().enumerate() {
             let g = globals[leg.limb.end];
             ankles[l].push(g.w_axis.truncate());
@@ -242,7 +265,10 @@ pub fn plan(
     }
     let mut locks = Vec::new();
     for (l, leg) in rig.legs.iter().enumerate() {
-        let phases = contact::detect(&times, &ankles[l], &toes[l], leg.length, &settings);
+        let phases = match tracks[l] {
+            Some(_) => contact::from_track(&times, &flags[l], settings.min_phase),
+            None => contact::detect(&times, &ankles[l], &toes[l], leg.length, &settings),
+        };
         let mut out: Vec<LockPhase> = Vec::new();
         for (k, p) in phases.iter().enumerate() {
             let i = times.iter().position(|&t| t >= p.start).unwrap_or(0);
@@ -256,7 +282,7 @@ pub fn plan(
         }
         locks.push(out);
     }
-    Ok(FootPlan { rig, ground, settings, duration, locks })
+    Ok(FootPlan { rig, ground, settings, duration, locks, tracks })
 }
 
 /// What [`apply`] did to one frame.
@@ -367,6 +393,8 @@ pub struct FootMetrics {
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct FootReport {
     pub ground: String,
+    /// Where the contacts came from: `foot speed`, `contact track` or both (per leg).
+    pub contacts_from: String,
     /// Contact phases, all legs.
     pub contact_phases: usize,
     pub frames: usize,
@@ -391,9 +419,10 @@ impl FootReport {
         };
         vec![
             format!(
-                "sinew: foot lock on {}: {} contact phases, {} frames every {:.2} ms",
+                "sinew: foot lock on {}: {} contact phases (from {}), {} frames every {:.2} ms",
                 self.ground,
                 self.contact_phases,
+                self.contacts_from,
                 self.frames,
                 1e3 * self.step_s
             ),
@@ -462,6 +491,12 @@ pub fn report(scene: &Scene, plan: &FootPlan, pose: &mut PoseFn) -> Result<FootR
     }
     Ok(FootReport {
         ground: plan.ground.describe(),
+        contacts_from: match (plan.tracks.iter().all(Option::is_some), plan.tracks.iter().any(Option::is_some)) {
+            (true, _) => "the clip's contact tracks",
+            (false, true) => "contact tracks and foot speed",
+            _ => "foot speed",
+        }
+        .into(),
         contact_phases: plan.locks.iter().map(Vec::len).sum(),
         frames: times.len(),
         step_s: plan.settings.step,

@@ -133,7 +133,7 @@ fn lock_feet(
         let ground = crate::ik::ground::Ground::Plane { height: base };
         let settings = crate::ik::contact::ContactSettings::default();
         let duration = scene.clips.get(clip).map_or(0.0, |c| c.duration);
-        let Ok(plan) = foot::plan(rig, ground, settings, duration, &mut pose) else { return };
+        let Ok(plan) = foot::plan(scene, rig, ground, settings, duration, &mut pose) else { return };
         *cache = Some((clip, playback.blend, plan));
     }
     if let Some((_, _, plan)) = cache.as_ref() {
