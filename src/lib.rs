@@ -32,6 +32,7 @@ pub mod scene;
 pub mod settings;
 pub mod skeleton;
 pub mod skin;
+pub mod spring;
 pub mod ui;
 pub mod view;
 pub mod viewer;

@@ -8,6 +8,7 @@ pub mod clip;
 pub mod ext;
 pub mod gltf_import;
 pub mod limits;
+pub mod vrm;
 
 use glam::{Mat4, Quat, Vec3};
 
@@ -216,6 +217,10 @@ pub struct Scene {
     pub materials: Vec<Material>,
     pub textures: Vec<Texture>,
     pub clips: Vec<Clip>,
+    /// The file's `VRMC_springBone` spring chains and colliders (empty when it has none).
+    pub springs: vrm::SpringBones,
+    /// The file's `VRMC_vrm` data: humanoid bone map, expressions (None when it has none).
+    pub vrm: Option<vrm::Vrm>,
     /// Problems that were repaired or primitives that were skipped, each naming the object.
     pub warnings: Vec<String>,
 }
