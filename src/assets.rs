@@ -381,6 +381,7 @@ pub fn all() -> Vec<(&'static str, Vec<u8>)> {
         (TWIST_MODEL, twist()),
         (BEND_MODEL, bend()),
         (character::CHARACTER_MODEL, character::character()),
+        (character::CHARACTER_VRM, character::character_vrm()),
     ]
 }
 

@@ -61,7 +61,7 @@ pub fn pick_model(folder: Option<PathBuf>) -> Receiver<Pick> {
         let start = Instant::now();
         let mut dialog = rfd::FileDialog::new()
             .set_title("Open a glTF model")
-            .add_filter("glTF", &["gltf", "glb"])
+            .add_filter("glTF, VRM", &["gltf", "glb", "vrm"])
             .add_filter("all files", &["*"]);
         if let Some(f) = folder {
             dialog = dialog.set_directory(f);
@@ -103,9 +103,9 @@ pub fn list_folder(folder: &Path) -> Result<(Vec<PathBuf>, Vec<PathBuf>), String
     Ok((dirs, files))
 }
 
-/// Whether `path` is named like a glTF file.
+/// Whether `path` is named like a glTF file (a `.vrm` is a GLB with the VRM extensions).
 pub fn is_model(path: &Path) -> bool {
-    path.extension().is_some_and(|x| x.eq_ignore_ascii_case("gltf") || x.eq_ignore_ascii_case("glb"))
+    path.extension().is_some_and(|x| ["gltf", "glb", "vrm"].iter().any(|e| x.eq_ignore_ascii_case(e)))
 }
 
 #[cfg(test)]
@@ -118,12 +118,12 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(dir.join("sub")).unwrap();
         std::fs::create_dir_all(dir.join(".hidden")).unwrap();
-        for f in ["b.glb", "a.GLTF", "notes.txt", "c.bin"] {
+        for f in ["b.glb", "a.GLTF", "notes.txt", "c.bin", "d.vrm"] {
             std::fs::write(dir.join(f), b"x").unwrap();
         }
         let (dirs, files) = list_folder(&dir).unwrap();
         assert_eq!(dirs, vec![dir.join("sub")]);
-        assert_eq!(files, vec![dir.join("a.GLTF"), dir.join("b.glb")]);
+        assert_eq!(files, vec![dir.join("a.GLTF"), dir.join("b.glb"), dir.join("d.vrm")]);
         assert!(list_folder(&dir.join("missing")).unwrap_err().contains("cannot list"));
         let _ = std::fs::remove_dir_all(&dir);
     }

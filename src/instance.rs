@@ -177,6 +177,38 @@ impl Instance {
         Ok(report)
     }
 
+    /// The spring bones on the current pose (after sampling, blending and IK, before the
+    /// skin stage): one step of `dt` seconds of `rig` with this character's `state` (a reset
+    /// instead when the state is new or the root teleported), then the palettes again.
+    pub fn step_springs(
+        &mut self,
+        scene: &Scene,
+        rig: &crate::spring::SpringRig,
+        state: &mut crate::spring::SpringState,
+        dt: f64,
+    ) {
+        rig.step(scene, state, &mut self.local, &mut self.globals, dt);
+        self.skin(scene);
+    }
+
+    /// The springs put at rest on the current pose (see [`crate::spring::SpringRig::reset`]).
+    pub fn reset_springs(
+        &mut self,
+        scene: &Scene,
+        rig: &crate::spring::SpringRig,
+        state: &mut crate::spring::SpringState,
+    ) {
+        rig.reset(scene, state, &mut self.local, &mut self.globals);
+        self.skin(scene);
+    }
+
+    /// The spring joints given the rotations `state` holds, without a step (a frame that
+    /// falls between two steps), then the palettes again.
+    pub fn hold_springs(&mut self, scene: &Scene, rig: &crate::spring::SpringRig, state: &crate::spring::SpringState) {
+        rig.hold(scene, state, &mut self.local, &mut self.globals);
+        self.skin(scene);
+    }
+
     /// Node `node`'s joint matrices in the current pose; None when it has no skinned mesh.
     pub fn palette_of(&self, scene: &Scene, node: usize) -> Option<&[Mat4]> {
         let range = (*self.palette_ranges.get(node)?)?;

@@ -47,6 +47,41 @@ fn arm_direction(side: f32) -> Vec3 {
     v(0.866_025_4 * side, -0.5, 0.0)
 }
 
+/// The ponytail's joints (under `head`) and the tail's (under `hips`), root to tip; the last
+/// of each is only the tip (a bone of its own so the tip's mesh follows the last bone).
+const PONYTAIL: [[f32; 3]; 6] = [
+    [0.0, 1.78, -0.09],
+    [0.0, 1.73, -0.15],
+    [0.0, 1.65, -0.18],
+    [0.0, 1.56, -0.19],
+    [0.0, 1.47, -0.19],
+    [0.0, 1.39, -0.18],
+];
+const TAIL: [[f32; 3]; 7] = [
+    [0.0, 0.90, -0.12],
+    [0.0, 0.86, -0.18],
+    [0.0, 0.80, -0.23],
+    [0.0, 0.72, -0.26],
+    [0.0, 0.63, -0.27],
+    [0.0, 0.54, -0.27],
+    [0.0, 0.46, -0.26],
+];
+
+/// The joints of a chain of `points` under `parent`, named `name.0`, `name.1`, …; the last
+/// bone ends a little beyond the last point.
+fn add_chain(j: &mut Vec<Joint>, name: &str, parent: usize, points: &[[f32; 3]]) {
+    let mut parent = parent;
+    for (k, p) in points.iter().enumerate() {
+        let head = Vec3::from(*p);
+        let tail = match points.get(k + 1) {
+            Some(n) => Vec3::from(*n),
+            None => head + (head - Vec3::from(points[k - 1])) * 0.5,
+        };
+        j.push(Joint { name: format!("{name}.{k}"), parent: Some(parent), head, tail });
+        parent = j.len() - 1;
+    }
+}
+
 fn skeleton() -> Vec<Joint> {
     let mut j: Vec<Joint> = Vec::new();
     let mut add = |name: &str, parent: Option<usize>, head: Vec3, tail: Vec3| {
@@ -78,6 +113,15 @@ fn skeleton() -> Vec<Joint> {
         let foot = add(&format!("foot.{side}"), Some(shin), ankle, ball);
         add(&format!("toe.{side}"), Some(foot), ball, ball + v(0.0, 0.0, 0.08));
     }
+    j
+}
+
+/// [`skeleton`] with the ponytail and the tail after the 23 joints.
+fn skeleton_with_springs() -> Vec<Joint> {
+    let mut j = skeleton();
+    let (head, hips) = (find(&j, "head"), find(&j, "hips"));
+    add_chain(&mut j, "ponytail", head, &PONYTAIL);
+    add_chain(&mut j, "tail", hips, &TAIL);
     j
 }
 
@@ -135,6 +179,19 @@ fn body_parts() -> Vec<Part> {
         parts.push(p(hip, knee, 0.085, 0.06, 0.05));
         parts.push(p(knee, ankle, 0.058, 0.04, 0.02));
         parts.push(p(ankle + v(0.0, -0.03, -0.03), ankle + v(0.0, -0.05, 0.17), 0.045, 0.038, 0.03));
+    }
+    parts
+}
+
+/// [`body_parts`] with a ponytail and a tail, thin capsules along the chains.
+fn body_parts_with_springs() -> Vec<Part> {
+    let mut parts = body_parts();
+    for (chain, r0, r1) in [(&PONYTAIL[..], 0.03f32, 0.012f32), (&TAIL[..], 0.035, 0.015)] {
+        let n = chain.len() - 1;
+        for k in 0..n {
+            let (ra, rb) = (r0 + (r1 - r0) * k as f32 / n as f32, r0 + (r1 - r0) * (k + 1) as f32 / n as f32);
+            parts.push(Part { a: Vec3::from(chain[k]), b: Vec3::from(chain[k + 1]), ra, rb, k: 0.01 });
+        }
     }
     parts
 }
@@ -399,8 +456,24 @@ fn morph_targets(mesh: &Mesh) -> [(Vec<Vec3>, Vec<Vec3>); 2] {
 
 /// The default character as a GLB.
 pub fn character() -> Vec<u8> {
-    let joints = skeleton();
-    let mesh = body_mesh(&body_parts());
+    build(false)
+}
+
+/// File name of [`character_vrm`].
+pub const CHARACTER_VRM: &str = "sinew.vrm";
+
+/// The character as a VRM 1.0 file (`assets/sinew.vrm`): the same figure with a ponytail
+/// (5 spring bones under the head) and a tail (6 under the hips) as `VRMC_springBone` chains
+/// colliding with a head sphere and body capsules, the humanoid bone map and a `blink`
+/// expression in `VRMC_vrm`, an MToon material, and a fourth clip, `swing`, that sways the
+/// hips and turns the head so the springs follow through. CC0, like everything sinew makes.
+pub fn character_vrm() -> Vec<u8> {
+    build(true)
+}
+
+fn build(springs: bool) -> Vec<u8> {
+    let joints = if springs { skeleton_with_springs() } else { skeleton() };
+    let mesh = body_mesh(&if springs { body_parts_with_springs() } else { body_parts() });
     let (jw, ww) = skin_weights(&joints, &mesh);
     let positions: Vec<Vec3> = mesh.vertices.iter().map(|m| Vec3::from(m.position)).collect();
     let normals: Vec<Vec3> = mesh.vertices.iter().map(|m| Vec3::from(m.normal)).collect();
@@ -418,7 +491,10 @@ pub fn character() -> Vec<u8> {
     let indices = g.indices_u32(&mesh.indices);
     let ibm: Vec<Mat4> = joints.iter().map(|j| Mat4::from_translation(-j.head)).collect();
     let ibm = g.mat4(&ibm);
-    let clips = [walk(&mut g, &joints), wave(&mut g, &joints), twist(&mut g, &joints)];
+    let mut clips = vec![walk(&mut g, &joints), wave(&mut g, &joints), twist(&mut g, &joints)];
+    if springs {
+        clips.push(swing(&mut g, &joints));
+    }
     let mut nodes = vec![json!({ "name": "sinew", "mesh": 0, "skin": 0 })];
     for (k, j) in joints.iter().enumerate() {
         let local = j.head - j.parent.map_or(Vec3::ZERO, |p| joints[p].head);
@@ -429,7 +505,13 @@ pub fn character() -> Vec<u8> {
         }
         nodes.push(n);
     }
-    let doc = json!({
+    let mut material = json!({ "name": "clay", "pbrMetallicRoughness": {
+        "baseColorFactor": [0.36, 0.62, 0.78, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.55 } });
+    if springs {
+        material["extensions"] = json!({ "VRMC_materials_mtoon": {
+            "specVersion": "1.0", "shadeColorFactor": [0.2, 0.36, 0.5], "shadingToonyFactor": 0.9 } });
+    }
+    let mut doc = json!({
         "scene": 0,
         "scenes": [{ "name": "sinew", "nodes": [0, 1] }],
         "nodes": nodes,
@@ -439,10 +521,120 @@ pub fn character() -> Vec<u8> {
             "weights": [0.0, 0.0],
             "extras": { "targetNames": ["blink", "squash"] },
         }],
-        "materials": [{ "name": "clay", "pbrMetallicRoughness": {
-            "baseColorFactor": [0.36, 0.62, 0.78, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.55 } }],
+        "materials": [material],
         "skins": [{ "name": "sinew rig", "joints": (1..=joints.len()).collect::<Vec<_>>(), "inverseBindMatrices": ibm, "skeleton": 1 }],
         "animations": clips,
     });
+    if springs {
+        doc["extensionsUsed"] = json!(["VRMC_vrm", "VRMC_springBone", "VRMC_materials_mtoon"]);
+        doc["extensions"] = json!({ "VRMC_vrm": vrm_extension(&joints), "VRMC_springBone": spring_extension(&joints) });
+    }
     g.finish(doc)
+}
+
+/// `VRMC_vrm`: meta (CC0), the humanoid bone map, the `blink` expression.
+fn vrm_extension(joints: &[Joint]) -> Value {
+    let mut bones = serde_json::Map::new();
+    let mut bone = |vrm: &str, ours: &str| {
+        bones.insert(vrm.to_string(), json!({ "node": node(find(joints, ours)) }));
+    };
+    for (vrm, ours) in [("hips", "hips"), ("spine", "spine"), ("chest", "chest"), ("neck", "neck"), ("head", "head")] {
+        bone(vrm, ours);
+    }
+    for (side, s) in [("left", "L"), ("right", "R")] {
+        for (vrm, ours) in [
+            ("Shoulder", "clavicle"),
+            ("UpperArm", "upperarm"),
+            ("LowerArm", "forearm"),
+            ("Hand", "hand"),
+            ("UpperLeg", "thigh"),
+            ("LowerLeg", "shin"),
+            ("Foot", "foot"),
+            ("Toes", "toe"),
+        ] {
+            bone(&format!("{side}{vrm}"), &format!("{ours}.{s}"));
+        }
+    }
+    json!({
+        "specVersion": "1.0",
+        "meta": {
+            "name": "sinew", "version": "1", "authors": ["the sinew project"],
+            "licenseUrl": "https://vrm.dev/licenses/1.0/", "otherLicenseUrl": "https://creativecommons.org/publicdomain/zero/1.0/",
+            "avatarPermission": "everyone", "commercialUsage": "corporation", "allowRedistribution": true,
+            "modification": "allowModificationRedistribution", "creditNotation": "unnecessary"
+        },
+        "humanoid": { "humanBones": bones },
+        "expressions": { "preset": { "blink": { "morphTargetBinds": [{ "node": 0, "index": 0, "weight": 1.0 }] } } },
+    })
+}
+
+/// `VRMC_springBone`: the ponytail against the head sphere and the chest capsule, the tail
+/// against the hips and thigh capsules.
+fn spring_extension(joints: &[Joint]) -> Value {
+    let at = |name: &str| node(find(joints, name));
+    let sphere =
+        |n: &str, o: [f32; 3], r: f32| json!({ "node": at(n), "shape": { "sphere": { "offset": o, "radius": r } } });
+    let capsule = |n: &str, o: [f32; 3], t: [f32; 3], r: f32| json!({ "node": at(n), "shape": { "capsule": { "offset": o, "tail": t, "radius": r } } });
+    let colliders = [
+        sphere("head", [0.0, 0.12, 0.0], 0.11),
+        capsule("chest", [0.0, -0.2, -0.01], [0.0, 0.08, -0.01], 0.13),
+        capsule("hips", [-0.07, -0.02, 0.0], [0.07, -0.02, 0.0], 0.13),
+        capsule("thigh.L", [0.0, 0.0, 0.0], [0.0, -0.42, 0.015], 0.08),
+        capsule("thigh.R", [0.0, 0.0, 0.0], [0.0, -0.42, 0.015], 0.08),
+    ];
+    let chain = |name: &str, n: usize, stiffness: f32, gravity: f32, drag: f32, hit: f32| -> Vec<Value> {
+        (0..n)
+            .map(|k| {
+                json!({ "node": at(&format!("{name}.{k}")), "hitRadius": hit, "stiffness": stiffness,
+                        "gravityPower": gravity, "gravityDir": [0.0, -1.0, 0.0], "dragForce": drag })
+            })
+            .collect()
+    };
+    json!({
+        "specVersion": "1.0",
+        "colliders": colliders,
+        "colliderGroups": [
+            { "name": "head", "colliders": [0] },
+            { "name": "body", "colliders": [1, 2] },
+            { "name": "legs", "colliders": [3, 4] },
+        ],
+        "springs": [
+            { "name": "ponytail", "joints": chain("ponytail", PONYTAIL.len(), 1.2, 0.6, 0.4, 0.02), "colliderGroups": [0, 1] },
+            { "name": "tail", "joints": chain("tail", TAIL.len(), 0.8, 0.4, 0.3, 0.025), "colliderGroups": [1, 2] },
+        ],
+    })
+}
+
+/// `swing`: five seconds of the hips swaying side to side and back and forth and turning,
+/// the chest leaning and the head turning and nodding (LINEAR keys at 30 per second, periodic
+/// so it loops); the spring joints are not animated, the springs move them.
+fn swing(g: &mut GlbWriter, joints: &[Joint]) -> Value {
+    let duration = 5.0f32;
+    let times = key_times(151, duration);
+    let input = g.times(&times);
+    let mut clip = ClipBuilder::new();
+    // Frequencies that are whole multiples of 1/5 Hz, so the clip ends where it starts.
+    let w = |cycles: f32, t: f32| 2.0 * PI * cycles * t / duration;
+    let hips: Vec<Vec3> = times
+        .iter()
+        .map(|&t| v(0.12 * w(3.0, t).sin(), 0.95 + 0.03 * w(6.0, t).cos(), 0.06 * w(2.0, t).sin()))
+        .collect();
+    let out = g.vec3(&hips, false, None);
+    clip.channel(input, out, "LINEAR", node(find(joints, "hips")), "translation");
+    let tracks: [(&str, Box<dyn Fn(f32) -> Quat>); 3] = [
+        ("hips", Box::new(move |t| Quat::from_rotation_y(deg(35.0) * w(2.0, t).sin()))),
+        ("chest", Box::new(move |t| Quat::from_rotation_z(deg(12.0) * w(3.0, t).sin()))),
+        (
+            "head",
+            Box::new(move |t| {
+                Quat::from_rotation_y(deg(40.0) * w(4.0, t).sin()) * Quat::from_rotation_x(deg(15.0) * w(5.0, t).sin())
+            }),
+        ),
+    ];
+    for (name, f) in &tracks {
+        let q: Vec<Quat> = times.iter().map(|&t| f(t)).collect();
+        let out = g.quats(&q);
+        clip.channel(input, out, "LINEAR", node(find(joints, name)), "rotation");
+    }
+    clip.finish("swing")
 }

@@ -124,6 +124,21 @@ pub struct PoseArgs {
     /// euler-zyx (Euler angles lerped in that order; XYZ = Rx·Ry·Rz).
     #[arg(long = "rotation-blend", value_name = "METHOD", default_value = "slerp", value_parser = parse_rotation_blend)]
     pub rotation_blend: RotationBlend,
+    /// The spring bones' internal step in seconds (the springs are simulated from t = 0 to
+    /// --time at this step, so the pose at T depends on the file and T alone).
+    #[arg(long = "spring-step", value_name = "SECONDS", default_value_t = sinew::spring::DEFAULT_STEP, value_parser = parse_spring_step)]
+    pub spring_step: f64,
+    /// Leave the spring bones (VRMC_springBone) at their clip pose.
+    #[arg(long = "no-springs")]
+    pub no_springs: bool,
+}
+
+/// `--spring-step SECONDS`: a finite step from 1e-4 s to 0.1 s.
+fn parse_spring_step(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(x) if (1e-4..=0.1).contains(&x) => Ok(x),
+        _ => Err(format!("{s:?}: the spring step is a number of seconds from 0.0001 to 0.1")),
+    }
 }
 
 /// `--rotation-blend METHOD`: [`RotationBlend`]'s names.
@@ -150,8 +165,31 @@ impl PoseArgs {
         Ok((clip, time))
     }
 
-    /// The same pose (clip, blend layers) at another `time` (seconds; None: 0).
+    /// The same pose (clip, blend layers) at another `time` (seconds; None: 0), with the
+    /// model's spring bones simulated from 0 to that time at `--spring-step` (unless
+    /// `--no-springs`); a spring the job refuses exits 2 naming it.
     pub fn posed_at(&self, model: &Model, time: Option<f32>) -> Outcome<Instance> {
+        let mut instance = self.posed_without_springs(model, time)?;
+        if self.no_springs || model.scene.springs.is_empty() {
+            return Ok(instance);
+        }
+        let rig = sinew::spring::SpringRig::new(&model.scene).map_err(|e| fail(Exit::Usage, e.to_string()))?;
+        let mut state = rig.state();
+        let end = time.unwrap_or(0.0) as f64;
+        let plan = sinew::spring::SpringClock::from_zero(self.spring_step, end);
+        let mut at = self.posed_without_springs(model, Some(0.0))?;
+        at.reset_springs(&model.scene, &rig, &mut state);
+        for &t in &plan.steps {
+            at = self.posed_without_springs(model, Some(t as f32))?;
+            at.step_springs(&model.scene, &rig, &mut state, plan.step);
+        }
+        // The pose at `time` itself (up to a step after the last one) keeps the last step's
+        // rotations, as a frame between steps does.
+        instance.hold_springs(&model.scene, &rig, &state);
+        Ok(instance)
+    }
+
+    fn posed_without_springs(&self, model: &Model, time: Option<f32>) -> Outcome<Instance> {
         let mut instance = Instance::new(&model.scene);
         let clip = match &self.clip {
             Some(c) => Some(find_clip(model, c)?),

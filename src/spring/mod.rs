@@ -363,6 +363,18 @@ impl SpringRig {
         self.note_roots(state, globals);
     }
 
+    /// The heads given the rotations `state` holds, without a step: a frame between two
+    /// steps. Does nothing to a state that is not ready.
+    pub fn hold(&self, scene: &Scene, state: &SpringState, local: &mut [Transform], globals: &mut Vec<Mat4>) {
+        if !state.ready || state.rotations.len() != self.pairs.len() {
+            return;
+        }
+        for (k, p) in self.pairs.iter().enumerate() {
+            local[p.node].rotation = state.rotations[k];
+        }
+        pose::global_matrices(scene, local, globals);
+    }
+
     /// The world position of every pair's tail as the state holds it (tests).
     pub fn tails(&self, state: &SpringState, globals: &[Mat4]) -> Vec<Vec3> {
         self.pairs

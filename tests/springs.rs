@@ -1,0 +1,207 @@
+//! Spring bones end to end: `assets/sinew.vrm` (the character with a ponytail and a tail as
+//! `VRMC_springBone` chains) opens like a `.glb` with its springs, humanoid map and
+//! expressions; broken VRM extensions give warnings naming the JSON pointer; and sinew's
+//! springs agree with the reference implementation, `@pixiv/three-vrm-springbone` 3.5.5 on
+//! `three` 0.187.0, run in node (`tests/springs/oracle.mjs`, installed with npm into a cache
+//! folder the way `tests/gltfpack.rs` installs gltfpack).
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use glam::Vec3;
+use sinew::model::Model;
+use sinew::spring::SpringRig;
+
+fn vrm() -> Model {
+    Model::load(&common::asset("sinew.vrm")).expect("assets/sinew.vrm")
+}
+
+#[test]
+fn committed_vrm_matches_its_generator() {
+    let committed = std::fs::read(common::asset("sinew.vrm")).unwrap();
+    assert!(
+        committed == sinew::assets::character::character_vrm(),
+        "assets/sinew.vrm differs from its generator: run `sinew gen-assets assets/`"
+    );
+}
+
+#[test]
+fn the_vrm_opens_with_its_springs_humanoid_expressions_and_material() {
+    let m = vrm();
+    let s = &m.scene;
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    let names =
+        |js: &[sinew::scene::vrm::SpringJoint]| js.iter().map(|j| s.nodes[j.node].name.clone()).collect::<Vec<_>>();
+    assert_eq!(s.springs.springs.len(), 2);
+    assert_eq!(names(&s.springs.springs[0].joints), (0..6).map(|k| format!("ponytail.{k}")).collect::<Vec<_>>());
+    assert_eq!(names(&s.springs.springs[1].joints), (0..7).map(|k| format!("tail.{k}")).collect::<Vec<_>>());
+    assert_eq!((s.springs.colliders.len(), s.springs.collider_groups.len()), (5, 3));
+    let vrm = s.vrm.as_ref().expect("VRMC_vrm");
+    assert_eq!(vrm.spec_version, "1.0");
+    for (bone, node) in [("head", "head"), ("hips", "hips"), ("leftHand", "hand.L"), ("rightUpperLeg", "thigh.R")] {
+        assert_eq!(vrm.bone(bone).map(|n| s.nodes[n].name.as_str()), Some(node), "{bone}");
+    }
+    assert_eq!(vrm.expressions.len(), 1);
+    assert_eq!(
+        (vrm.expressions[0].name.as_str(), vrm.expressions[0].morph_binds.clone()),
+        ("blink", vec![(0, 0, 1.0)])
+    );
+    // The MToon material draws with its base colour.
+    assert_eq!(s.materials[0].base_color, [0.36, 0.62, 0.78, 1.0]);
+    let clips: Vec<&str> = s.clips.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(clips, ["walk", "wave", "twist", "swing"]);
+    let rig = SpringRig::new(s).unwrap();
+    let lengths = rig.chain_lengths();
+    assert!(lengths.iter().all(|&l| l > 0.3 && l < 0.6), "{lengths:?}");
+}
+
+#[test]
+fn broken_vrm_extensions_and_unlit_materials_import_with_warnings_not_refusals() {
+    let gltf = |ext: &str| {
+        format!(
+            r#"{{"asset":{{"version":"2.0"}},"nodes":[{{"name":"a","children":[1]}},{{"name":"b","translation":[0,1,0]}}],
+            "scenes":[{{"nodes":[0]}}],"extensionsUsed":["VRMC_springBone","VRMC_vrm","KHR_materials_unlit"],
+            "extensionsRequired":["KHR_materials_unlit"],
+            "materials":[{{"pbrMetallicRoughness":{{"baseColorFactor":[0.5,0.25,1,1]}},"extensions":{{"KHR_materials_unlit":{{}}}}}}],
+            "extensions":{ext}}}"#
+        )
+    };
+    let cases = [
+        (
+            r#"{"VRMC_springBone":{"specVersion":"1.0","springs":[{"joints":[{"node":0},{"node":7}]}]}}"#,
+            "/extensions/VRMC_springBone/springs/0/joints/1/node: node 7 does not exist",
+        ),
+        (r#"{"VRMC_springBone":{"specVersion":"0.9"}}"#, "/extensions/VRMC_springBone/specVersion"),
+        (
+            r#"{"VRMC_vrm":{"specVersion":"1.0","humanoid":{"humanBones":{"head":{"node":"x"}}}}}"#,
+            "/extensions/VRMC_vrm/humanoid/humanBones/head/node",
+        ),
+    ];
+    for (ext, pointer) in cases {
+        let s =
+            sinew::scene::import_slice(gltf(ext).as_bytes(), "t.gltf", None).unwrap_or_else(|e| panic!("{ext}: {e}"));
+        assert!(s.warnings.iter().any(|w| w.contains(pointer)), "{ext}: {:?}", s.warnings);
+        assert_eq!(s.materials[0].base_color, [0.5, 0.25, 1.0, 1.0]);
+    }
+    // A good spring in the same file reads, and runs.
+    let ok =
+        r#"{"VRMC_springBone":{"specVersion":"1.0","springs":[{"joints":[{"node":0,"stiffness":-1},{"node":1}]}]}}"#;
+    let s = sinew::scene::import_slice(gltf(ok).as_bytes(), "t.gltf", None).unwrap();
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    let e = SpringRig::new(&s).unwrap_err().to_string();
+    assert!(e.contains("/extensions/VRMC_springBone/springs/0/joints/0: stiffness -1 is negative"), "{e}");
+}
+
+/// The reference's install: `tests/springs/` copied into a cache folder, `npm ci` there once.
+fn oracle_dir() -> Option<PathBuf> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/springs");
+    let dst = std::env::temp_dir().join("sinew-spring-oracle");
+    std::fs::create_dir_all(&dst).ok()?;
+    for f in ["package.json", "package-lock.json", "oracle.mjs"] {
+        std::fs::copy(src.join(f), dst.join(f)).ok()?;
+    }
+    let installed = dst.join("node_modules/@pixiv/three-vrm-springbone/package.json").is_file()
+        && dst.join("node_modules/three/package.json").is_file();
+    if !installed {
+        let out =
+            Command::new("npm").args(["ci", "--no-audit", "--no-fund", "--loglevel=error"]).current_dir(&dst).output();
+        let ok = out.as_ref().is_ok_and(|o| o.status.success());
+        if !ok {
+            let why = match &out {
+                Ok(o) => String::from_utf8_lossy(&o.stderr).into_owned(),
+                Err(e) => e.to_string(),
+            };
+            assert!(!common::on_ci(), "CI is set but npm could not install the spring oracle: {why}");
+            eprintln!("note: npm could not install three-vrm ({why}); test skipped");
+            return None;
+        }
+    }
+    Some(dst)
+}
+
+/// sinew's spring joints' world positions, frame by frame, driven as `oracle.mjs` drives
+/// three-vrm: reset on the clip at t = 0, then per frame k the clip at k·step and one step.
+fn sinew_frames(m: &Model, rig: &SpringRig, clip: usize, frames: usize, step: f64, nodes: &[usize]) -> Vec<Vec<Vec3>> {
+    let s = &m.scene;
+    let mut pose = m.instance();
+    let mut state = rig.state();
+    let blend = sinew::anim::sample::RotationBlend::Slerp;
+    pose.pose_at(s, Some(clip), 0.0, blend);
+    rig.reset(s, &mut state, &mut pose.local, &mut pose.globals);
+    (1..=frames)
+        .map(|k| {
+            pose.pose_at(s, Some(clip), (k as f64 * step) as f32, blend);
+            rig.step(s, &mut state, &mut pose.local, &mut pose.globals, step);
+            nodes.iter().map(|&n| pose.globals[n].w_axis.truncate()).collect()
+        })
+        .collect()
+}
+
+#[test]
+fn three_vrm_agrees_within_1e5_of_the_chain_length_over_600_frames() {
+    let m = vrm();
+    let s = &m.scene;
+    let rig = SpringRig::new(s).unwrap();
+    let clip = s.clips.iter().position(|c| c.name == "swing").unwrap();
+    let (frames, step) = (600usize, 1.0 / 120.0);
+    let chains: Vec<Vec<usize>> =
+        s.springs.springs.iter().map(|sp| sp.joints.iter().map(|j| j.node).collect()).collect();
+    let nodes: Vec<usize> = chains.concat();
+    let ours = sinew_frames(&m, &rig, clip, frames, step, &nodes);
+    // The springs do move: the tips swing by more than a tenth of their chain.
+    let rest = sinew_frames(&m, &SpringRig::default(), clip, frames, step, &nodes);
+    let lengths = rig.chain_lengths();
+    let swing = ours.iter().zip(&rest).map(|(a, b)| a[5].distance(b[5])).fold(0.0, f32::max);
+    assert!(swing > 0.1 * lengths[0], "the ponytail's tip moved only {swing} off the unsprung pose");
+
+    let Some(dir) = oracle_dir() else { return };
+    let out = dir.join(format!("frames-{}.json", std::process::id()));
+    let list = nodes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(",");
+    let file = common::asset("sinew.vrm");
+    let run = Command::new("node")
+        .arg(dir.join("oracle.mjs"))
+        .args([file.to_str().unwrap(), "swing", &frames.to_string(), &format!("{step:.17}"), &list])
+        .arg(&out)
+        .output();
+    let ok = run.as_ref().is_ok_and(|o| o.status.success());
+    if !ok {
+        let why = match &run {
+            Ok(o) => String::from_utf8_lossy(&o.stderr).into_owned(),
+            Err(e) => e.to_string(),
+        };
+        assert!(!common::on_ci(), "CI is set but the spring oracle could not run: {why}");
+        eprintln!("note: node could not run the spring oracle ({why}); test skipped");
+        return;
+    }
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    std::fs::remove_file(&out).ok();
+    assert_eq!(json["joints"], 11, "three-vrm made a different number of joint pairs");
+    let theirs = json["frames"].as_array().unwrap();
+    assert_eq!(theirs.len(), frames);
+    let mut worst = vec![(0.0f64, 0usize, 0usize); chains.len()];
+    for (f, (row, mine)) in theirs.iter().zip(&ours).enumerate() {
+        let row: Vec<f64> = row.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        let mut at = 0;
+        for (c, chain) in chains.iter().enumerate() {
+            for k in 0..chain.len() {
+                let p = glam::DVec3::new(row[3 * at], row[3 * at + 1], row[3 * at + 2]);
+                let e = p.distance(mine[at].as_dvec3()) / lengths[c] as f64;
+                if e > worst[c].0 {
+                    worst[c] = (e, f + 1, k);
+                }
+                at += 1;
+            }
+        }
+    }
+    for (c, &(e, frame, joint)) in worst.iter().enumerate() {
+        let name = &s.springs.springs[c].name;
+        eprintln!(
+            "{name}: sinew and three-vrm agree within {e:.2e} of the chain length ({:.3} m) over {frames} frames at 1/120 s \
+             (worst: frame {frame}, joint {joint})",
+            lengths[c]
+        );
+        assert!(e < 1e-5, "{name}: frame {frame} joint {joint} is {e:.2e} of the chain length off three-vrm");
+    }
+}
