@@ -180,9 +180,42 @@ fn three_vrm_agrees_within_1e5_of_the_chain_length_over_600_frames() {
     assert_eq!(json["joints"], 11, "three-vrm made a different number of joint pairs");
     let theirs = json["frames"].as_array().unwrap();
     assert_eq!(theirs.len(), frames);
+    let theirs: Vec<Vec<f64>> =
+        theirs.iter().map(|row| row.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()).collect();
+    let worst = compare(&theirs, &ours, &chains, &lengths);
+    for (c, &(e, frame, joint)) in worst.iter().enumerate() {
+        let name = &s.springs.springs[c].name;
+        eprintln!(
+            "{name}: sinew and three-vrm agree within {e:.2e} of the chain length ({:.3} m) over {frames} frames at 1/120 s \
+             (worst: frame {frame}, joint {joint})",
+            lengths[c]
+        );
+        assert!(e < 1e-5, "{name}: frame {frame} joint {joint} is {e:.2e} of the chain length off three-vrm");
+    }
+    // The comparison can tell: 1% more drag, or no colliders, puts sinew off three-vrm.
+    let mut variant = m.scene.clone();
+    variant.springs.springs.iter_mut().flat_map(|sp| sp.joints.iter_mut()).for_each(|j| j.drag_force *= 1.01);
+    let drag = sinew_frames(&m, &SpringRig::new(&variant).unwrap(), clip, frames, step, &nodes);
+    let mut variant = m.scene.clone();
+    variant.springs.springs.iter_mut().for_each(|sp| sp.collider_groups.clear());
+    let free = sinew_frames(&m, &SpringRig::new(&variant).unwrap(), clip, frames, step, &nodes);
+    for (what, frames) in [("1% more drag", drag), ("no colliders", free)] {
+        let off = compare(&theirs, &frames, &chains, &lengths);
+        eprintln!("with {what}: {:.2e} and {:.2e} of the chain length off three-vrm", off[0].0, off[1].0);
+        assert!(off.iter().all(|o| o.0 > 1e-4), "with {what} sinew still agrees with three-vrm: {off:?}");
+    }
+}
+
+/// Per chain: the largest distance between the two runs' joints as a share of the chain's
+/// length, and the frame (from 1) and joint where it is.
+fn compare(
+    theirs: &[Vec<f64>],
+    ours: &[Vec<Vec3>],
+    chains: &[Vec<usize>],
+    lengths: &[f32],
+) -> Vec<(f64, usize, usize)> {
     let mut worst = vec![(0.0f64, 0usize, 0usize); chains.len()];
-    for (f, (row, mine)) in theirs.iter().zip(&ours).enumerate() {
-        let row: Vec<f64> = row.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    for (f, (row, mine)) in theirs.iter().zip(ours).enumerate() {
         let mut at = 0;
         for (c, chain) in chains.iter().enumerate() {
             for k in 0..chain.len() {
@@ -195,13 +228,33 @@ fn three_vrm_agrees_within_1e5_of_the_chain_length_over_600_frames() {
             }
         }
     }
-    for (c, &(e, frame, joint)) in worst.iter().enumerate() {
-        let name = &s.springs.springs[c].name;
-        eprintln!(
-            "{name}: sinew and three-vrm agree within {e:.2e} of the chain length ({:.3} m) over {frames} frames at 1/120 s \
-             (worst: frame {frame}, joint {joint})",
-            lengths[c]
-        );
-        assert!(e < 1e-5, "{name}: frame {frame} joint {joint} is {e:.2e} of the chain length off three-vrm");
-    }
+    worst
+}
+
+#[test]
+fn export_at_a_time_is_a_function_of_the_file_and_the_time() {
+    let dir = common::temp_dir("springs-export");
+    let file = common::asset("sinew.vrm");
+    let export = |name: &str, extra: &[&str]| -> Result<Vec<u8>, String> {
+        let out = dir.join(name);
+        let o = Command::new(common::sinew_bin())
+            .args(["export", file.to_str().unwrap(), "--clip", "swing", "--time", "2.5", "--out"])
+            .arg(&out)
+            .args(extra)
+            .output()
+            .unwrap();
+        if !o.status.success() {
+            return Err(format!("exit {:?}: {}", o.status.code(), String::from_utf8_lossy(&o.stderr)));
+        }
+        Ok(std::fs::read(&out).unwrap())
+    };
+    let a = export("a.ply", &[]).unwrap();
+    let b = export("b.ply", &[]).unwrap();
+    assert!(a == b, "two exports at the same time differ");
+    let still = export("still.ply", &["--no-springs"]).unwrap();
+    assert!(a != still, "--no-springs changed nothing");
+    let finer = export("finer.ply", &["--spring-step", "0.004166666666666667"]).unwrap();
+    assert!(finer != a, "--spring-step changed nothing");
+    let e = export("bad.ply", &["--spring-step", "0"]).unwrap_err();
+    assert!(e.contains("exit Some(2)") && e.contains("spring step"), "{e}");
 }

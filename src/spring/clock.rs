@@ -31,6 +31,9 @@ pub struct SpringClock {
 /// forward is not worth simulating in the viewer (headless runs start from 0 anyway).
 pub const MAX_STEPS_PER_FRAME: u64 = 1200;
 
+/// How close (in steps) a frame's time must come to a step for the step to be due.
+const SNAP: f64 = 1e-3;
+
 impl SpringClock {
     pub fn new(step: f64) -> Self {
         Self { step, last: None, done: 0, at: 0.0 }
@@ -55,8 +58,10 @@ impl SpringClock {
             return Plan { reset_at: Some(time), steps: Vec::new(), step: self.step };
         }
         let (_, start, _) = self.last.expect("set above");
-        // The steps due by `time`, counted from the reset so no rounding accumulates.
-        let due = ((time - start) / step + 1e-9).floor().max(0.0) as u64;
+        // The steps due by `time`, counted from the reset so no rounding accumulates; a step
+        // within a thousandth of a step of `time` is due (a frame time summed in f32 lands
+        // a little before or after the step it means).
+        let due = ((time - start) / step + SNAP).floor().max(0.0) as u64;
         if due.saturating_sub(self.done) > MAX_STEPS_PER_FRAME {
             self.last = Some((clip, time, self.step));
             (self.done, self.at) = (0, time);

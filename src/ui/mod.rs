@@ -58,6 +58,9 @@ pub struct PanelState {
     pub reset_requested: bool,
     pub skinning: SkinningMode,
     pub show_skeleton: bool,
+    /// Run the model's spring bones (`spring_joints` of them; no checkbox when 0).
+    pub springs_on: bool,
+    pub spring_joints: usize,
     /// Colour the mesh by the weights of `weight_joint`.
     pub weight_view: bool,
     /// (skin, index into its joints).
@@ -121,6 +124,8 @@ impl PanelState {
             reset_requested: false,
             skinning: SkinningMode::Lbs,
             show_skeleton: false,
+            springs_on: true,
+            spring_joints: 0,
             weight_view: false,
             weight_joint: (0, 0),
             joints,
@@ -207,6 +212,10 @@ fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
             .on_hover_text("weight-blended skinning: 0 is LBS, 1 is DQS");
     }
     ui.checkbox(&mut state.show_skeleton, "skeleton (B)");
+    if state.spring_joints > 0 {
+        ui.checkbox(&mut state.springs_on, format!("spring bones ({} joints)", state.spring_joints))
+            .on_hover_text("VRMC_springBone: hair and tails follow through at a fixed 1/120 s step");
+    }
     if state.joints.is_empty() {
         return;
     }

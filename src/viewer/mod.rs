@@ -1,7 +1,8 @@
 //! The viewer's frame as a pipeline of steps over plain data, free of the window:
 //!
 //! 1. [`shown::advance`]: the timeline moves on;
-//! 2. [`shown::pose`]: the character's pose, morph weights, joints and the hovered one;
+//! 2. [`shown::pose`]: the character's pose (with [`springs::step`]: the spring bones),
+//!    morph weights, joints and the hovered one;
 //! 3. [`panels::run`]: the egui panels edit the [`state::ViewerState`];
 //! 4. [`shown::reframe`] and [`items::build`]: the camera framed, and what the 3D view shows
 //!    as the renderer's items (character or crowd, metaballs, grid, overlays);
@@ -15,4 +16,5 @@ pub mod metaballs;
 pub mod motion;
 pub mod panels;
 pub mod shown;
+pub mod springs;
 pub mod state;

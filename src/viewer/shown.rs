@@ -24,12 +24,15 @@ pub struct Shown {
     pub hovered: Option<usize>,
     /// Motion trails and ghosts of the character.
     pub motion: super::motion::MotionRun,
+    /// The model's spring bones and the character's state of them.
+    pub springs: super::springs::SpringRun,
 }
 
 impl Shown {
     pub fn new(model: Model) -> Self {
         Self {
             clip_infos: model.scene.clips.iter().map(ClipInfo::new).collect(),
+            springs: super::springs::SpringRun::new(&model.scene),
             instance: model.instance(),
             model,
             crowd: None,
@@ -85,6 +88,8 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
     } else {
         shown.instance.pose_at(scene, playback.clip, playback.time, playback.blend);
     }
+    super::springs::step(state, shown);
+    let scene = &shown.model.scene;
     sync_morph_sliders(state, &mut shown.instance);
     let panel = &state.panel;
     if panel.show_skeleton || panel.weight_view {
@@ -123,6 +128,11 @@ pub fn fill_panel(panel: &mut PanelState, model: &Model) {
     panel.has_dqs_map = has_dqs_map(model);
     panel.morph_weights = vec![0.0; panel.morph_names.len()];
     panel.summary = model.scene.summary();
+    panel.spring_joints = model.scene.springs.joint_count();
+    if let Err(e) = crate::spring::SpringRig::new(&model.scene) {
+        panel.spring_joints = 0;
+        panel.summary.warnings.push(format!("{e}; the spring bones are off"));
+    }
     panel.joints = joint_list(model);
     panel.joint_nodes = model.scene.skins.iter().flat_map(|s| s.joints.iter().copied()).collect();
     // Another model's joints: its trails start afresh.
