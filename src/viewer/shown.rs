@@ -88,7 +88,9 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
     } else {
         shown.instance.pose_at(scene, playback.clip, playback.time, playback.blend);
     }
-    super::springs::step(state, shown);
+    let duration = shown.clip_duration(&state.playback);
+    let Shown { model, instance, springs, .. } = &mut *shown;
+    super::springs::step(state.panel.springs_on, &state.playback, duration, model, instance, springs);
     let scene = &shown.model.scene;
     sync_morph_sliders(state, &mut shown.instance);
     let panel = &state.panel;

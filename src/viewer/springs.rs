@@ -12,8 +12,8 @@ use crate::playback::Playback;
 use crate::scene::Scene;
 use crate::spring::{SpringClock, SpringRig, SpringState};
 
-use super::shown::Shown;
-use super::state::ViewerState;
+use crate::instance::Instance;
+use crate::model::Model;
 
 /// The model's springs and one character's state of them.
 #[derive(Clone, Debug, Default)]
@@ -61,15 +61,16 @@ fn moved(last: &mut Option<(Option<usize>, f32)>, playback: &Playback, duration:
     (d >= 0.0).then_some(d)
 }
 
-/// Step 2b: the springs on the posed character, when the panel has them on.
-pub fn step(state: &ViewerState, shown: &mut Shown) {
-    step_with(state.panel.springs_on, &state.playback, shown);
-}
-
-/// [`step`] on its inputs: the panel's switch and the timeline.
-pub fn step_with(on: bool, playback: &Playback, shown: &mut Shown) {
-    let duration = shown.clip_duration(playback);
-    let Shown { model, instance, springs, .. } = shown;
+/// Step 2b: the springs on the posed character (`instance` of `model`, posed by the
+/// timeline `playback` whose clip lasts `duration`), when the panel's switch `on` is set.
+pub fn step(
+    on: bool,
+    playback: &Playback,
+    duration: f32,
+    model: &Model,
+    instance: &mut Instance,
+    springs: &mut SpringRun,
+) {
     if !on {
         springs.last = None;
         return;
@@ -112,7 +113,7 @@ pub fn step_with(on: bool, playback: &Playback, shown: &mut Shown) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Model;
+    use crate::viewer::shown::Shown;
 
     fn vrm() -> Shown {
         let bytes = crate::assets::character::character_vrm();
@@ -129,7 +130,8 @@ mod tests {
                 playback.advance(1.0 / fps, duration);
             }
             shown.instance.pose_at(&shown.model.scene, playback.clip, playback.time, playback.blend);
-            step_with(on, &playback, shown);
+            let Shown { model, instance, springs, .. } = &mut *shown;
+            step(on, &playback, duration, model, instance, springs);
         }
         let nodes = shown.springs.rig.as_ref().unwrap().joint_nodes();
         nodes.iter().map(|&n| shown.instance.globals[n].w_axis.truncate()).collect()
