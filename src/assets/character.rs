@@ -614,14 +614,14 @@ fn swing(g: &mut GlbWriter, joints: &[Joint]) -> Value {
     let input = g.times(&times);
     let mut clip = ClipBuilder::new();
     // Frequencies that are whole multiples of 1/5 Hz, so the clip ends where it starts.
-    let w = |cycles: f32, t: f32| 2.0 * PI * cycles * t / duration;
+    let w = move |cycles: f32, t: f32| 2.0 * PI * cycles * t / duration;
     let hips: Vec<Vec3> = times
         .iter()
         .map(|&t| v(0.12 * w(3.0, t).sin(), 0.95 + 0.03 * w(6.0, t).cos(), 0.06 * w(2.0, t).sin()))
         .collect();
     let out = g.vec3(&hips, false, None);
     clip.channel(input, out, "LINEAR", node(find(joints, "hips")), "translation");
-    let tracks: [(&str, Box<dyn Fn(f32) -> Quat>); 3] = [
+    let tracks: [RotationTrack; 3] = [
         ("hips", Box::new(move |t| Quat::from_rotation_y(deg(35.0) * w(2.0, t).sin()))),
         ("chest", Box::new(move |t| Quat::from_rotation_z(deg(12.0) * w(3.0, t).sin()))),
         (

@@ -52,7 +52,7 @@ impl SpringClock {
             None => true,
             Some((c, _, s)) => c != clip || time < self.at || s != self.step,
         };
-        if reset || !(step > 0.0) {
+        if reset || step.is_nan() || step <= 0.0 {
             self.last = Some((clip, time, self.step));
             (self.done, self.at) = (0, time);
             return Plan { reset_at: Some(time), steps: Vec::new(), step: self.step };

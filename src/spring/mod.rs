@@ -192,7 +192,7 @@ impl SpringRig {
                     return err(s, Some(j), "the node has a (sheared) matrix, which cannot be turned");
                 }
                 let initial_child = rest[head.node].inverse().transform_point3(rest[tail.node].w_axis.truncate());
-                if !(initial_child.length() > 1e-9) {
+                if initial_child.length() <= 1e-9 || !initial_child.is_finite() {
                     return err(s, Some(j + 1), "the tail sits on its head (a bone of zero length)");
                 }
                 length += rest[head.node].transform_vector3(initial_child).length() as f32;
