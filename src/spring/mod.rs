@@ -20,6 +20,7 @@
 //!
 //! The arithmetic is f64 (the reference's JavaScript numbers); the pose stays f32.
 
+pub mod bench;
 pub mod clock;
 
 use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
@@ -74,6 +75,9 @@ struct Pair {
 pub struct SpringRig {
     pairs: Vec<Pair>,
     colliders: Vec<(usize, ColliderShape)>,
+    /// Per collider: whether its node hangs under a spring head (it moves within a step, so
+    /// it is placed when used; the others are placed once per step).
+    moving: Vec<bool>,
     /// Per spring: the pairs' rest lengths summed (the chain length), and its first pair.
     chains: Vec<(f32, usize)>,
 }
@@ -86,6 +90,9 @@ pub struct SpringState {
     prev: Vec<DVec3>,
     rotations: Vec<Quat>,
     roots: Vec<Vec3>,
+    /// Scratch of a step: each tail at its start, each still collider in world space.
+    tails_at_start: Vec<DVec3>,
+    world_colliders: Vec<WorldShape>,
     /// Whether [`SpringRig::reset`] has run.
     pub ready: bool,
     /// Resets since the state was made (teleports included), for tests and the panel.
@@ -215,9 +222,13 @@ impl SpringRig {
             chains.push((length, first));
         }
         let order = evaluation_order(scene, &pairs, bones);
-        let pairs = order.into_iter().map(|i| pairs[i].clone()).collect();
-        let colliders = bones.colliders.iter().map(|c| (c.node, c.shape)).collect();
-        let mut rig = Self { pairs, colliders, chains: Vec::new() };
+        let pairs: Vec<Pair> = order.into_iter().map(|i| pairs[i].clone()).collect();
+        let colliders: Vec<(usize, ColliderShape)> = bones.colliders.iter().map(|c| (c.node, c.shape)).collect();
+        let moving = colliders
+            .iter()
+            .map(|&(n, _)| pairs.iter().any(|p: &Pair| p.node == n || is_ancestor(scene, p.node, n)))
+            .collect();
+        let mut rig = Self { pairs, colliders, moving, chains: Vec::new() };
         // The chains' first pairs, found again after sorting.
         rig.chains = chains
             .iter()
@@ -255,6 +266,8 @@ impl SpringRig {
             prev: vec![DVec3::ZERO; k],
             rotations: self.pairs.iter().map(|p| p.initial_rotation.as_quat()).collect(),
             roots: vec![Vec3::ZERO; self.chains.len()],
+            tails_at_start: Vec::new(),
+            world_colliders: Vec::new(),
             ready: false,
             resets: 0,
         }
@@ -322,8 +335,12 @@ impl SpringRig {
             local[p.node].rotation = state.rotations[k];
         }
         pose::global_matrices(scene, local, globals);
-        let tails_at_start: Vec<DVec3> =
-            self.pairs.iter().map(|p| globals[p.child].w_axis.truncate().as_dvec3()).collect();
+        let mut tails_at_start = std::mem::take(&mut state.tails_at_start);
+        tails_at_start.clear();
+        tails_at_start.extend(self.pairs.iter().map(|p| globals[p.child].w_axis.truncate().as_dvec3()));
+        let mut still = std::mem::take(&mut state.world_colliders);
+        still.clear();
+        still.extend(self.colliders.iter().map(|&(n, shape)| WorldShape::new(shape, &globals[n].as_dmat4())));
         for (k, p) in self.pairs.iter().enumerate() {
             let parent = p.parent.map_or(DMat4::IDENTITY, |i| globals[i].as_dmat4());
             let head = globals[p.node].w_axis.truncate().as_dvec3();
@@ -341,7 +358,14 @@ impl SpringRig {
             next = keep_length(head, next, length, axis);
             for &c in &p.colliders {
                 let (node, shape) = self.colliders[c];
-                if let Some(push) = collide(shape, &globals[node].as_dmat4(), next, j.hit_radius as f64) {
+                let moved;
+                let world = if self.moving[c] {
+                    moved = WorldShape::new(shape, &globals[node].as_dmat4());
+                    &moved
+                } else {
+                    &still[c]
+                };
+                if let Some(push) = world.push(next, j.hit_radius as f64) {
                     next = keep_length(head, next + push, length, axis);
                 }
             }
@@ -360,6 +384,7 @@ impl SpringRig {
                 globals[d] = node.parent.map_or(m, |q| globals[q] * m);
             }
         }
+        (state.tails_at_start, state.world_colliders) = (tails_at_start, still);
         self.note_roots(state, globals);
     }
 
@@ -395,34 +420,49 @@ fn keep_length(head: DVec3, p: DVec3, length: f64, fallback: DVec3) -> DVec3 {
     head + dir * length
 }
 
-/// How far a sphere of `hit` radius at `p` must move to leave the collider (None: it is
-/// outside). The shape's offset and tail are points in the collider node's space (`world`);
-/// its radius is used as given, as the reference does.
-fn collide(shape: ColliderShape, world: &DMat4, p: DVec3, hit: f64) -> Option<DVec3> {
-    let (closest, radius) = match shape {
-        ColliderShape::Sphere { offset, radius } => (world.transform_point3(offset.as_dvec3()), radius),
-        ColliderShape::Capsule { offset, tail, radius } => {
-            let a = world.transform_point3(offset.as_dvec3());
-            let ab = world.transform_point3(tail.as_dvec3()) - a;
-            let along = ab.dot(p - a);
-            let len2 = ab.length_squared();
-            let on = if along <= 0.0 {
-                a
-            } else if len2 <= along {
-                a + ab
-            } else {
-                a + ab * (along / len2)
-            };
-            (on, radius)
+/// A collider placed in world space: the segment from `a` along `ab` (zero for a sphere)
+/// and its radius. The shape's offset and tail are points in the collider node's space; the
+/// radius is used as given, as the reference does.
+#[derive(Clone, Copy, Debug, Default)]
+struct WorldShape {
+    a: DVec3,
+    ab: DVec3,
+    radius: f64,
+}
+
+impl WorldShape {
+    fn new(shape: ColliderShape, world: &DMat4) -> Self {
+        match shape {
+            ColliderShape::Sphere { offset, radius } => {
+                Self { a: world.transform_point3(offset.as_dvec3()), ab: DVec3::ZERO, radius: radius as f64 }
+            }
+            ColliderShape::Capsule { offset, tail, radius } => {
+                let a = world.transform_point3(offset.as_dvec3());
+                Self { a, ab: world.transform_point3(tail.as_dvec3()) - a, radius: radius as f64 }
+            }
         }
-    };
-    let d = p - closest;
-    let len = d.length();
-    let dist = len - hit - radius as f64;
-    if dist >= 0.0 || len == 0.0 {
-        return None;
     }
-    Some(d / len * -dist)
+
+    /// How far a sphere of `hit` radius at `p` must move to leave the collider (None: it
+    /// is outside).
+    fn push(&self, p: DVec3, hit: f64) -> Option<DVec3> {
+        let along = self.ab.dot(p - self.a);
+        let len2 = self.ab.length_squared();
+        let closest = if along <= 0.0 {
+            self.a
+        } else if len2 <= along {
+            self.a + self.ab
+        } else {
+            self.a + self.ab * (along / len2)
+        };
+        let d = p - closest;
+        let len = d.length();
+        let dist = len - hit - self.radius;
+        if dist >= 0.0 || len == 0.0 {
+            return None;
+        }
+        Some(d / len * -dist)
+    }
 }
 
 /// The order pairs run in: a pair after every pair whose head is an ancestor-or-self of its

@@ -9,6 +9,7 @@ mod ik;
 mod load;
 mod metaballs;
 mod skin;
+mod springs;
 
 use super::common::{Context, Outcome};
 
@@ -21,6 +22,7 @@ pub enum BenchCommand {
     Metaballs(metaballs::MetaballsArgs),
     Load(load::LoadArgs),
     Skin(skin::SkinArgs),
+    Springs(springs::SpringsArgs),
 }
 
 /// Runs the benchmark `command` names.
@@ -32,6 +34,7 @@ pub fn run(command: BenchCommand, ctx: &Context) -> Outcome {
         BenchCommand::Metaballs(a) => metaballs::run(a, ctx),
         BenchCommand::Load(a) => load::run(a, ctx),
         BenchCommand::Skin(a) => skin::run(a, ctx),
+        BenchCommand::Springs(a) => springs::run(a, ctx),
     }
 }
 

@@ -1,0 +1,142 @@
+//! `sinew bench springs`: the spring job's cost for a crowd, ms per frame for N characters of
+//! `joints` spring joints (chains of 10 under one root) and `colliders` colliders each, on 1
+//! and 2 threads. Each character is posed (its root swaying at its own phase, globals
+//! composed) and stepped once per frame at 1/120 s.
+
+use std::time::Instant;
+
+use glam::{Quat, Vec3};
+use rayon::prelude::*;
+
+use super::{DEFAULT_STEP, SpringRig, SpringState};
+use crate::anim::pose;
+use crate::scene::vrm::{Collider, ColliderGroup, ColliderShape, Spring, SpringBones, SpringJoint};
+use crate::scene::{Node, Scene, Transform};
+
+/// What `--json` prints.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SpringBenchReport {
+    pub characters: usize,
+    pub joints: usize,
+    pub colliders: usize,
+    pub ms_1_thread: f64,
+    pub ms_2_threads: f64,
+}
+
+/// Spring joints per chain in the bench character.
+const CHAIN: usize = 10;
+
+/// A root, and `chains` chains of [`CHAIN`] spring joints (plus a tail each) fanned around it.
+fn bench_scene(chains: usize) -> Scene {
+    let node = |name: String, parent: Option<usize>, t: Vec3| Node {
+        name,
+        parent,
+        children: Vec::new(),
+        rest: Transform { translation: t, ..Transform::IDENTITY },
+        rest_matrix: None,
+        mesh: None,
+        skin: None,
+    };
+    let mut nodes = vec![node("root".into(), None, Vec3::ZERO)];
+    for c in 0..chains {
+        let a = c as f32 / chains as f32 * std::f32::consts::TAU;
+        let dir = Vec3::new(a.cos(), -0.5, a.sin()).normalize() * 0.05;
+        let mut parent = 0;
+        for k in 0..=CHAIN {
+            let t = if k == 0 { Vec3::new(0.1 * a.cos(), 1.5, 0.1 * a.sin()) } else { dir };
+            nodes.push(node(format!("c{c}.{k}"), Some(parent), t));
+            parent = nodes.len() - 1;
+        }
+    }
+    for i in 1..nodes.len() {
+        let p = nodes[i].parent.unwrap_or(0);
+        nodes[p].children.push(i);
+    }
+    let n = nodes.len();
+    Scene { name: "spring bench".into(), nodes, roots: vec![0], order: (0..n).collect(), ..Default::default() }
+}
+
+fn bench_springs(chains: usize, colliders: usize) -> SpringBones {
+    let colliders: Vec<Collider> = (0..colliders)
+        .map(|i| {
+            let y = 0.8 + 0.6 * i as f32 / colliders.max(1) as f32;
+            let shape = if i % 2 == 0 {
+                ColliderShape::Sphere { offset: Vec3::new(0.0, y, 0.0), radius: 0.12 }
+            } else {
+                ColliderShape::Capsule { offset: Vec3::new(-0.1, y, 0.0), tail: Vec3::new(0.1, y, 0.0), radius: 0.1 }
+            };
+            Collider { node: 0, shape }
+        })
+        .collect();
+    let group = ColliderGroup { name: "body".into(), colliders: (0..colliders.len()).collect() };
+    let joint =
+        SpringJoint { stiffness: 1.0, gravity_power: 0.5, drag_force: 0.4, hit_radius: 0.02, ..SpringJoint::new(0) };
+    let springs = (0..chains)
+        .map(|c| Spring {
+            name: format!("c{c}"),
+            joints: (0..=CHAIN).map(|k| SpringJoint { node: 1 + c * (CHAIN + 1) + k, ..joint.clone() }).collect(),
+            collider_groups: vec![0],
+            center: None,
+        })
+        .collect();
+    SpringBones { colliders, collider_groups: vec![group], springs }
+}
+
+/// One character: its pose buffers and spring state.
+struct Character {
+    local: Vec<Transform>,
+    globals: Vec<glam::Mat4>,
+    state: SpringState,
+    phase: f32,
+}
+
+fn frame(scene: &Scene, rig: &SpringRig, chars: &mut [Character], t: f32) {
+    chars.par_iter_mut().for_each(|c| {
+        let s = t + c.phase;
+        c.local[0].translation = Vec3::new(0.3 * (3.0 * s).sin(), 0.0, 0.2 * (2.0 * s).cos());
+        c.local[0].rotation = Quat::from_rotation_y(0.7 * (1.3 * s).sin());
+        pose::global_matrices(scene, &c.local, &mut c.globals);
+        rig.step(scene, &mut c.state, &mut c.local, &mut c.globals, DEFAULT_STEP);
+    });
+}
+
+/// Runs the bench: `characters` × `joints` (rounded up to chains of 10) × `colliders`, timed
+/// over `frames` frames after as many warm-up frames, on 1 and 2 threads.
+pub fn run(characters: usize, joints: usize, colliders: usize, frames: usize) -> Result<SpringBenchReport, String> {
+    let chains = joints.div_ceil(CHAIN).max(1);
+    let scene = bench_scene(chains);
+    let rig = SpringRig::with(&scene, &bench_springs(chains, colliders)).map_err(|e| e.to_string())?;
+    let time = |threads: usize| -> Result<f64, String> {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
+        let mut chars: Vec<Character> = (0..characters)
+            .map(|i| Character {
+                local: pose::rest_pose(&scene),
+                globals: Vec::new(),
+                state: rig.state(),
+                phase: i as f32 * 0.37,
+            })
+            .collect();
+        let dt = DEFAULT_STEP as f32;
+        pool.install(|| (0..frames.max(1)).for_each(|f| frame(&scene, &rig, &mut chars, f as f32 * dt)));
+        let start = Instant::now();
+        pool.install(|| (0..frames.max(1)).for_each(|f| frame(&scene, &rig, &mut chars, (frames + f) as f32 * dt)));
+        Ok(start.elapsed().as_secs_f64() * 1e3 / frames.max(1) as f64)
+    };
+    Ok(SpringBenchReport {
+        characters,
+        joints: chains * CHAIN,
+        colliders,
+        ms_1_thread: time(1)?,
+        ms_2_threads: time(2)?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_bench_rig_has_the_joints_and_colliders_asked() {
+        let r = super::run(3, 40, 10, 2).unwrap();
+        assert_eq!((r.characters, r.joints, r.colliders), (3, 40, 10));
+        assert!(r.ms_1_thread > 0.0 && r.ms_2_threads > 0.0);
+    }
+}
