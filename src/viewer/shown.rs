@@ -29,12 +29,15 @@ pub struct Shown {
     /// The foot lock's plan for (clip, rotation blend), made when the panel's foot lock is
     /// first on for them.
     pub foot: Option<(usize, crate::anim::sample::RotationBlend, crate::ik::foot::FootPlan)>,
+    /// The model's spring bones and the character's state of them.
+    pub springs: super::springs::SpringRun,
 }
 
 impl Shown {
     pub fn new(model: Model) -> Self {
         Self {
             clip_infos: model.scene.clips.iter().map(ClipInfo::new).collect(),
+            springs: super::springs::SpringRun::new(&model.scene),
             instance: model.instance(),
             model,
             crowd: None,
@@ -85,16 +88,24 @@ pub fn advance(state: &mut ViewerState, shown: &Shown, dt: f32) {
 /// them and picking needs them.
 pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
     let (scene, playback) = (&shown.model.scene, &state.playback);
-    if playback.crossfade.is_some() || !playback.layers.is_empty() {
+    let single = playback.crossfade.is_none() && playback.layers.is_empty();
+    if !single {
         let durations: Vec<f32> = scene.clips.iter().map(|c| c.duration).collect();
         let layers = playback.frame_layers(&durations);
         shown.instance.pose_layers(scene, &layers, playback.blend);
     } else {
         shown.instance.pose_at(scene, playback.clip, playback.time, playback.blend);
-        if let (true, Some(clip)) = (state.panel.foot_lock, playback.clip) {
-            lock_feet(&mut shown.foot, &shown.model, &mut shown.instance, clip, playback);
-        }
     }
+    // The springs pose the single clip again at each internal step's own time, so they run
+    // on the sampled pose, before the layers that edit it (foot lock, IK) and that keep the
+    // spring joints' locals.
+    let duration = shown.clip_duration(&state.playback);
+    let Shown { model, instance, springs, .. } = &mut *shown;
+    super::springs::step(state.panel.springs_on, &state.playback, duration, model, instance, springs);
+    if let (true, true, Some(clip)) = (single, state.panel.foot_lock, state.playback.clip) {
+        lock_feet(&mut shown.foot, &shown.model, &mut shown.instance, clip, &state.playback);
+    }
+    let scene = &shown.model.scene;
     // The IK layer: after sampling and blending, before anything reads the pose.
     let reach = 0.35 * (shown.model.bounds.max - shown.model.bounds.min).length();
     super::ik::solve(&mut state.panel.ik, &mut shown.ik, scene, &mut shown.instance, reach);
@@ -168,6 +179,11 @@ pub fn fill_panel(panel: &mut PanelState, model: &Model) {
     panel.has_dqs_map = has_dqs_map(model);
     panel.morph_weights = vec![0.0; panel.morph_names.len()];
     panel.summary = model.scene.summary();
+    panel.spring_joints = model.scene.springs.joint_count();
+    if let Err(e) = crate::spring::SpringRig::new(&model.scene) {
+        panel.spring_joints = 0;
+        panel.summary.warnings.push(format!("{e}; the spring bones are off"));
+    }
     panel.joints = joint_list(model);
     panel.joint_nodes = model.scene.skins.iter().flat_map(|s| s.joints.iter().copied()).collect();
     // Another model's joints: its trails start afresh.
