@@ -177,6 +177,30 @@ impl Instance {
         Ok(report)
     }
 
+    /// Sets nodes' local rotations over the current pose (a pose override: the rotation lab's
+    /// gimbal turning a joint), then recomputes the globals and the palettes. A node past the
+    /// scene is left out; a matrix-lerp pose keeps its general linear parts elsewhere.
+    pub fn override_rotations(&mut self, scene: &Scene, rotations: &[(usize, glam::Quat)]) {
+        let mut any = false;
+        for &(node, q) in rotations {
+            let Some(t) = self.local.get_mut(node) else { continue };
+            t.rotation = q;
+            if let Some(l) = self.linear.get_mut(node) {
+                *l = None;
+            }
+            any = true;
+        }
+        if !any {
+            return;
+        }
+        if self.linear.is_empty() {
+            pose::global_matrices(scene, &self.local, &mut self.globals);
+        } else {
+            pose::global_matrices_linear(scene, &self.local, &self.linear, &mut self.globals);
+        }
+        self.skin(scene);
+    }
+
     /// Node `node`'s joint matrices in the current pose; None when it has no skinned mesh.
     pub fn palette_of(&self, scene: &Scene, node: usize) -> Option<&[Mat4]> {
         let range = (*self.palette_ranges.get(node)?)?;

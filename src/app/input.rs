@@ -79,6 +79,8 @@ impl App {
             // background is not egui's (it consumes nothing) but must not turn the model.
             ElementState::Pressed if free && contains(s.view_rect, s.mouse) => {
                 let kind = match button {
+                    // Picking a vertex: a left click picks, it does not turn the model.
+                    MouseButton::Left if s.panel.motion.picking_vertex => None,
                     MouseButton::Left => Some(DragKind::Rotate),
                     MouseButton::Right | MouseButton::Middle => Some(DragKind::Pan),
                     _ => None,
@@ -98,6 +100,10 @@ impl App {
                 }
                 s.camera.end_drag();
                 let clicked = s.press.take().is_some_and(|p| p.distance(s.mouse) < 4.0);
+                if clicked && button == MouseButton::Left && s.panel.motion.picking_vertex {
+                    crate::viewer::vertex_pick::click(s, &self.shown, self.log.state);
+                    return;
+                }
                 if clicked
                     && button == MouseButton::Left
                     && s.panel.weight_view

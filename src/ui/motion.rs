@@ -15,6 +15,14 @@ pub struct MotionView {
     pub spacing_open: bool,
     /// The rotation lab's window (interpolation methods side by side, the gimbal).
     pub lab: super::rotation_lab::LabView,
+    /// "pick vertex" is on: the next click in the 3D view picks the vertex under the cursor
+    /// (see `viewer::vertex_pick`).
+    pub picking_vertex: bool,
+    /// The skinned-mesh vertex whose path is drawn, skinned as the view shows the mesh.
+    pub trail_vertex: Option<crate::motion::trail::VertexRef>,
+    /// Where the section's header and its "pick vertex" button were drawn (points), for the
+    /// window tests' log.
+    pub widget_rects: Vec<(String, egui::Rect)>,
 }
 
 /// The section: a joint list to add trails from, the trail window, and the ghosts' count,
@@ -22,9 +30,33 @@ pub struct MotionView {
 /// `node_of`: each joint's node.
 pub fn motion_section(ui: &mut egui::Ui, view: &mut MotionView, joints: &[(usize, usize, String)], node_of: &[usize]) {
     // Closed at first, so the panel below it keeps its place.
-    egui::CollapsingHeader::new(egui::RichText::new("Motion").strong())
+    view.widget_rects.clear();
+    let r = egui::CollapsingHeader::new(egui::RichText::new("Motion").strong())
         .id_salt("motion")
         .show(ui, |ui| motion_controls(ui, view, joints, node_of));
+    view.widget_rects.insert(0, ("motion-header".into(), r.header_response.rect));
+}
+
+/// The vertex trail's row: "pick vertex" (the next click in the 3D view picks one), the
+/// picked vertex as MESH:PRIM:INDEX, and its clear button.
+fn vertex_row(ui: &mut egui::Ui, view: &mut MotionView) {
+    ui.horizontal(|ui| {
+        let r = ui
+            .selectable_label(view.picking_vertex, "pick vertex")
+            .on_hover_text("click a vertex of the mesh in the 3D view: its path over the clip, skinned as shown");
+        if r.clicked() {
+            view.picking_vertex ^= true;
+        }
+        view.widget_rects.push(("pick-vertex".into(), r.rect));
+        if let Some(v) = view.trail_vertex {
+            ui.label(egui::RichText::new(format!("vertex {}:{}:{}", v.mesh, v.primitive, v.index)).small());
+            if ui.small_button("clear").clicked() {
+                view.trail_vertex = None;
+            }
+        } else if view.picking_vertex {
+            ui.label(egui::RichText::new("click the mesh…").small());
+        }
+    });
 }
 
 fn motion_controls(ui: &mut egui::Ui, view: &mut MotionView, joints: &[(usize, usize, String)], node_of: &[usize]) {
@@ -42,13 +74,16 @@ fn motion_controls(ui: &mut egui::Ui, view: &mut MotionView, joints: &[(usize, u
             view.trail_nodes.clear();
         }
     });
-    if !view.trail_nodes.is_empty() {
+    vertex_row(ui, view);
+    if !view.trail_nodes.is_empty() || view.trail_vertex.is_some() {
         let names: Vec<&str> = view
             .trail_nodes
             .iter()
             .filter_map(|n| node_of.iter().position(|m| m == n).map(|k| joints[k].2.as_str()))
             .collect();
-        ui.label(egui::RichText::new(names.join(", ")).small());
+        if !names.is_empty() {
+            ui.label(egui::RichText::new(names.join(", ")).small());
+        }
         ui.add(egui::Slider::new(&mut view.trail_window, 0.0..=2.0).text("window s (0: clip)"));
     }
     ui.horizontal(|ui| {

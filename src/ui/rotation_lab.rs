@@ -1,7 +1,9 @@
 //! The rotation lab: two orientations interpolated by every method — the paths of the
 //! joint's axes on a sphere, the angular speed over t, the determinant and orthogonality
 //! error of the matrix result — and a gimbal: an orientation as Euler angles in a chosen
-//! order, three rings, and which degree of freedom gimbal lock takes away.
+//! order, three rings, and which degree of freedom gimbal lock takes away. With a joint
+//! chosen, the gimbal shows that joint's current local rotation and a ring drag turns the joint
+//! itself (a pose override on the shown character, [`GimbalOverride`]).
 
 use std::f64::consts::PI;
 
@@ -32,7 +34,28 @@ pub struct LabView {
     pub dragging: Option<usize>,
     /// Where each ring was last drawn (points, outer first): what a drag is tested against.
     pub ring_curves: Vec<Vec<egui::Pos2>>,
+    /// The joint (node) the gimbal acts on; None: the lab's own orientation.
+    pub joint: Option<usize>,
+    /// The rotation a ring drag gave the joint, kept over the animation until released.
+    pub pose_override: Option<GimbalOverride>,
     cache: Option<([f64; 3], [f64; 3], Lab)>,
+}
+
+/// A joint's local rotation set from the gimbal's Euler angles (radians, in `order`) over
+/// whatever poses the character: what the 3D view, the trails and the ghosts then show.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GimbalOverride {
+    pub node: usize,
+    pub order: EulerOrder,
+    pub angles: [f64; 3],
+}
+
+impl GimbalOverride {
+    /// The local rotation these angles make (see [`euler::to_quat`]).
+    pub fn rotation(&self) -> Quat {
+        let q = euler::to_quat(self.order, self.angles);
+        Quat::from_xyzw(q.x as f32, q.y as f32, q.z as f32, q.w as f32).normalize()
+    }
 }
 
 impl Default for LabView {
@@ -48,6 +71,8 @@ impl Default for LabView {
             gimbal_deg: [20.0, 40.0, 10.0],
             dragging: None,
             ring_curves: Vec::new(),
+            joint: None,
+            pose_override: None,
             cache: None,
         }
     }
@@ -71,13 +96,71 @@ fn quat_deg(order: EulerOrder, deg: [f64; 3]) -> DQuat {
     euler::to_quat(order, deg.map(f64::to_radians))
 }
 
-/// The lab's window, while open.
-pub fn lab_window(ctx: &egui::Context, view: &mut LabView) {
+/// The joints the gimbal can act on, and the chosen one's local rotation in this frame's pose.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LabJoints<'a> {
+    /// (node, name) of every joint.
+    pub joints: &'a [(usize, String)],
+    /// The chosen joint's current local rotation (after any override).
+    pub current: Option<Quat>,
+}
+
+impl LabView {
+    /// Follows the chosen joint: with no override, the gimbal shows the joint's `current`
+    /// local rotation decomposed in the chosen order; an override shows its own angles (kept
+    /// as dragged, not re-decomposed, so a drag through ±90° goes on smoothly).
+    pub fn follow_joint(&mut self, current: Option<Quat>) {
+        if self.pose_override.is_some_and(|o| Some(o.node) != self.joint) {
+            self.pose_override = None;
+        }
+        match (self.pose_override, self.joint, current) {
+            (Some(o), _, _) => self.gimbal_deg = o.angles.map(f64::to_degrees),
+            (None, Some(_), Some(q)) => {
+                let q = DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64);
+                self.gimbal_deg = euler::from_quat(self.order, q).map(f64::to_degrees);
+            }
+            _ => {}
+        }
+    }
+
+    /// Turns ring `ring` (0: the first axis of the order) by `delta_deg`, the other two angles
+    /// unchanged: what a drag on that ring does. With a joint chosen this sets the joint's
+    /// pose override to the gimbal's new angles.
+    pub fn turn_ring(&mut self, ring: usize, delta_deg: f64) {
+        let Some(a) = self.gimbal_deg.get_mut(ring) else { return };
+        *a = (*a + delta_deg).clamp(-180.0, 180.0);
+        if let Some(node) = self.joint {
+            let angles = self.gimbal_deg.map(f64::to_radians);
+            self.pose_override = Some(GimbalOverride { node, order: self.order, angles });
+        }
+    }
+
+    /// A new order: an override keeps its rotation, now written in the new order's angles.
+    pub fn set_order(&mut self, order: EulerOrder) {
+        if order == self.order {
+            return;
+        }
+        self.order = order;
+        if let Some(o) = &mut self.pose_override {
+            *o = GimbalOverride { order, angles: euler::from_quat(order, euler::to_quat(o.order, o.angles)), ..*o };
+            self.gimbal_deg = o.angles.map(f64::to_degrees);
+        }
+    }
+
+    /// The gimbal as the panel shows it.
+    pub fn gimbal(&self) -> Gimbal {
+        Gimbal::from_angles(self.order, self.gimbal_deg.map(f64::to_radians), LOCK_TOLERANCE_DEG.to_radians())
+    }
+}
+
+/// The lab's window, while open; `joints`: what the gimbal can act on.
+pub fn lab_window(ctx: &egui::Context, view: &mut LabView, joints: LabJoints) {
     let mut open = view.open;
+    view.follow_joint(joints.current);
     egui::Window::new("Rotation lab").open(&mut open).default_width(520.0).show(ctx, |ui| {
         interpolation_section(ui, view);
         ui.separator();
-        gimbal_section(ui, view);
+        gimbal_section(ui, view, joints.joints);
     });
     view.open = open;
 }
@@ -213,20 +296,27 @@ fn numbers(ui: &mut egui::Ui, lab: &Lab, shown: &[RotationBlend], t: f64) {
 
 /// The gimbal: the order, an angle per ring (dragging a ring turns that angle only), the
 /// rings drawn nested (outer: the first axis), and the lost degree of freedom when locked.
-fn gimbal_section(ui: &mut egui::Ui, view: &mut LabView) {
+fn gimbal_section(ui: &mut egui::Ui, view: &mut LabView, joints: &[(usize, String)]) {
     ui.label(egui::RichText::new("Gimbal").strong());
+    joint_row(ui, view, joints);
     ui.horizontal(|ui| {
-        egui::ComboBox::from_id_salt("gimbal-order").selected_text(view.order.name()).show_ui(ui, |ui| {
+        let mut order = view.order;
+        egui::ComboBox::from_id_salt("gimbal-order").selected_text(order.name()).show_ui(ui, |ui| {
             for o in EulerOrder::ALL {
-                ui.selectable_value(&mut view.order, o, o.name());
+                ui.selectable_value(&mut order, o, o.name());
             }
         });
+        view.set_order(order);
         let axes = view.order.axes();
-        for (d, axis) in view.gimbal_deg.iter_mut().zip(axes) {
-            ui.add(egui::DragValue::new(d).range(-180.0..=180.0).speed(1.0).prefix(format!("{axis} ")));
+        for (k, axis) in axes.into_iter().enumerate() {
+            let mut d = view.gimbal_deg[k];
+            let r = ui.add(egui::DragValue::new(&mut d).range(-180.0..=180.0).speed(1.0).prefix(format!("{axis} ")));
+            if r.changed() {
+                view.turn_ring(k, d - view.gimbal_deg[k]);
+            }
         }
     });
-    let gimbal = Gimbal::from_angles(view.order, view.gimbal_deg.map(f64::to_radians), LOCK_TOLERANCE_DEG.to_radians());
+    let gimbal = view.gimbal();
     rings(ui, view, &gimbal);
     match &gimbal.lock {
         Some(lost) => ui.colored_label(egui::Color32::from_rgb(255, 120, 100), lost.describe()),
@@ -234,6 +324,33 @@ fn gimbal_section(ui: &mut egui::Ui, view: &mut LabView) {
             ui.label(format!("no lock: the middle angle is {:.1}° from ±90°", (90.0 - view.gimbal_deg[1].abs()).abs()))
         }
     };
+}
+
+/// Which joint the gimbal acts on (or the lab's own orientation), and the override's release.
+fn joint_row(ui: &mut egui::Ui, view: &mut LabView, joints: &[(usize, String)]) {
+    ui.horizontal(|ui| {
+        let name = |n: Option<usize>| {
+            n.and_then(|n| joints.iter().find(|(m, _)| *m == n)).map_or("the lab's own orientation", |(_, s)| s.as_str())
+        };
+        let mut joint = view.joint;
+        egui::ComboBox::from_id_salt("gimbal-joint").selected_text(name(joint)).show_ui(ui, |ui| {
+            ui.selectable_value(&mut joint, None, name(None));
+            for (n, s) in joints {
+                ui.selectable_value(&mut joint, Some(*n), s);
+            }
+        });
+        if joint != view.joint {
+            view.joint = joint;
+            view.pose_override = None;
+        }
+        if view.pose_override.is_some() && ui.small_button("release").on_hover_text("back to the animation").clicked() {
+            view.pose_override = None;
+        }
+    });
+    if view.joint.is_some() {
+        let what = if view.pose_override.is_some() { "set by the gimbal (over the animation)" } else { "as animated" };
+        ui.label(egui::RichText::new(format!("the joint's local rotation, {what}")).small());
+    }
 }
 
 /// Ring `k`'s axis in world space: the first ring turns about its axis, the second about its
@@ -279,7 +396,10 @@ fn rings(ui: &mut egui::Ui, view: &mut LabView, gimbal: &Gimbal) {
     }
     if let Some(k) = view.dragging {
         // Horizontal drag turns the ring: a degree per pixel.
-        view.gimbal_deg[k] = (view.gimbal_deg[k] + response.drag_delta().x as f64).clamp(-180.0, 180.0);
+        let dx = response.drag_delta().x as f64;
+        if dx != 0.0 {
+            view.turn_ring(k, dx);
+        }
     }
     if response.drag_stopped() {
         view.dragging = None;
@@ -307,7 +427,7 @@ mod tests {
             events,
             ..Default::default()
         };
-        let _ = ctx.run_ui(raw, |ui| lab_window(ui.ctx(), view));
+        let _ = ctx.run_ui(raw, |ui| lab_window(ui.ctx(), view, LabJoints::default()));
     }
 
     /// A point of ring `k`'s curve at least 14 points from every other ring's.

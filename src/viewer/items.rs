@@ -93,7 +93,8 @@ fn push_ghosts(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, item
         return;
     }
     let Shown { model, motion, .. } = shown;
-    motion.step(&state.panel.motion, &state.playback, &model.scene);
+    let skin = (state.panel.skinning, state.panel.dqs_blend);
+    motion.step(&state.panel.motion, &state.playback, &model.scene, skin);
     for (ghost, tint) in &motion.ghosts {
         let opts = ModelOptions { tint: Some(*tint), ..ModelOptions::default() };
         items::push_model(renderer, items, &model.scene, ghost, &opts);

@@ -25,6 +25,7 @@ pub struct WindowLog {
     open_shown: bool,
     open_rects: Vec<(String, egui::Rect)>,
     panel_widgets: Vec<(String, egui::Rect)>,
+    motion_widgets: Vec<(String, egui::Rect)>,
 }
 
 impl WindowLog {
@@ -97,6 +98,11 @@ impl WindowLog {
             // For scripts/window_settings.sh (the MSAA buttons), each time they move.
             self.panel_widgets.clone_from(&state.panel.widget_rects);
             widgets(&self.panel_widgets, ppp);
+        }
+        if self.state && state.panel.motion.widget_rects != self.motion_widgets {
+            // For scripts/window_vertex.sh (the Motion section and its "pick vertex").
+            self.motion_widgets.clone_from(&state.panel.motion.widget_rects);
+            widgets(&self.motion_widgets, ppp);
         }
         if self.widgets_once && !state.mb_panel.widget_rects.is_empty() {
             // For scripts/window_metaballs.sh.

@@ -16,3 +16,4 @@ pub mod motion;
 pub mod panels;
 pub mod shown;
 pub mod state;
+pub mod vertex_pick;

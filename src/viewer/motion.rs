@@ -1,15 +1,22 @@
 //! The viewer's motion step: motion trails of the chosen joints and onion-skin ghosts,
 //! posed the way the timeline poses the character (its clip, layers and crossfade, shifted
 //! in time). Trails are sampled over the whole clip once per change of what they depend on;
-//! a window around the current time is a slice of that.
+//! a window around the current time is a slice of that. A picked vertex's trail is skinned
+//! the way the view draws the mesh; the rotation lab's gimbal override is applied to every
+//! pose here too, so trails and ghosts show the joint as the 3D view does.
 
 use crate::anim::sample::RotationBlend;
 use crate::instance::Instance;
 use crate::motion::ghosts;
-use crate::motion::trail::{self, Trail, TrailSpec};
+use crate::motion::trail::{self, Trail, TrailSpec, VertexRef};
 use crate::playback::Playback;
 use crate::scene::Scene;
 use crate::ui::motion::MotionView;
+use crate::ui::rotation_lab::GimbalOverride;
+use crate::view::SkinningMode;
+
+/// How the view skins the mesh (mode, DQS share of Blend): what a vertex trail follows.
+pub type VertexSkinning = (SkinningMode, f32);
 
 /// What the trails were sampled for: the view's joints, the clip, the layers and the blend.
 #[derive(Clone, Debug, PartialEq)]
@@ -18,6 +25,9 @@ struct TrailKey {
     clip: Option<usize>,
     layers: Vec<(usize, f32)>,
     blend: RotationBlend,
+    /// The picked vertex, with the skinning it follows (the share's bits).
+    vertex: Option<(VertexRef, SkinningMode, u32)>,
+    pose_override: Option<GimbalOverride>,
 }
 
 /// Trails and ghosts between frames.
@@ -43,21 +53,37 @@ impl MotionRun {
     /// Brings the trails and ghosts up to date with the view and the timeline. Nothing asked
     /// for costs nothing; trails are sampled again only when their key changes, cut again only
     /// when the time moves under a window, and ghosts posed again only when the time moves.
-    pub fn step(&mut self, view: &MotionView, playback: &Playback, scene: &Scene) {
-        if view.trail_nodes.is_empty() && view.ghosts.count == 0 && !view.ghosts.at_keys {
+    pub fn step(&mut self, view: &MotionView, playback: &Playback, scene: &Scene, skin: VertexSkinning) {
+        let no_trails = view.trail_nodes.is_empty() && view.trail_vertex.is_none();
+        if no_trails && view.ghosts.count == 0 && !view.ghosts.at_keys {
             self.whole.clear();
             self.ghosts.clear();
             (self.key, self.ghost_key, self.window_for) = (None, None, None);
             return;
         }
-        let key = key_of(view, playback);
+        let key = key_of(view, playback, skin);
         if self.key.as_ref() != Some(&key) {
             let scratch = self.scratch.get_or_insert_with(|| Instance::new(scene));
             let clip = playback.clip.and_then(|c| scene.clips.get(c));
             let spec = TrailSpec { nodes: view.trail_nodes.clone(), window: None, fps: FPS };
             let span = (0.0, clip.map_or(0.0, |c| c.duration));
-            let mut pose = |t: f32, i: &mut Instance| pose_shifted(scene, playback, t, i);
+            let mut pose = |t: f32, i: &mut Instance| {
+                pose_shifted(scene, playback, t, i);
+                apply_override(view, scene, i);
+            };
             self.whole = trail::sample(scene, clip, &spec, span, &mut pose, scratch);
+            if let Some(v) = view.trail_vertex {
+                // Split shows both: the LBS half's path and the DQS half's.
+                let modes: &[SkinningMode] = match skin.0 {
+                    SkinningMode::Split => &[SkinningMode::Lbs, SkinningMode::Dqs],
+                    m => &[m],
+                };
+                for &m in modes {
+                    let at = (span.0, span.1, FPS);
+                    let t = trail::sample_vertex(scene, clip, v, (m, skin.1), at, &mut pose, scratch);
+                    self.whole.extend(t);
+                }
+            }
             self.key = Some(key.clone());
             self.window_for = None;
         }
@@ -93,6 +119,7 @@ impl MotionRun {
         }
         for ((instance, tint), g) in self.ghosts.iter_mut().zip(&wanted) {
             pose_shifted(scene, playback, g.time, instance);
+            apply_override(view, scene, instance);
             *tint = g.tint;
         }
     }
@@ -103,12 +130,22 @@ impl MotionRun {
     }
 }
 
-fn key_of(view: &MotionView, playback: &Playback) -> TrailKey {
+fn key_of(view: &MotionView, playback: &Playback, (mode, share): VertexSkinning) -> TrailKey {
     TrailKey {
         nodes: view.trail_nodes.clone(),
         clip: playback.clip,
         layers: playback.layers.clone(),
         blend: playback.blend,
+        vertex: view.trail_vertex.map(|v| (v, mode, share.to_bits())),
+        pose_override: view.lab.pose_override,
+    }
+}
+
+/// The rotation lab's gimbal override (see [`crate::ui::rotation_lab::GimbalOverride`]) on the
+/// posed `instance`: the joint's local rotation replaced, the globals and palettes redone.
+pub fn apply_override(view: &MotionView, scene: &Scene, instance: &mut Instance) {
+    if let Some(o) = view.lab.pose_override {
+        instance.override_rotations(scene, &[(o.node, o.rotation())]);
     }
 }
 
@@ -127,4 +164,30 @@ pub fn pose_shifted(scene: &Scene, playback: &Playback, t: f32, instance: &mut I
     }
     let durations: Vec<f32> = scene.clips.iter().map(|c| c.duration).collect();
     instance.pose_layers(scene, &shifted.frame_layers(&durations), playback.blend);
+}
+
+/// What the rotation lab's gimbal can act on this frame (only gathered while the lab is open).
+pub struct LabJointList {
+    joints: Vec<(usize, String)>,
+    current: Option<glam::Quat>,
+}
+
+impl LabJointList {
+    pub fn as_joints(&self) -> crate::ui::rotation_lab::LabJoints<'_> {
+        crate::ui::rotation_lab::LabJoints { joints: &self.joints, current: self.current }
+    }
+}
+
+/// Every skin joint (node, name) once, and the chosen joint's local rotation in this pose.
+pub fn lab_joints(lab: &crate::ui::rotation_lab::LabView, shown: &super::shown::Shown) -> LabJointList {
+    let scene = &shown.model.scene;
+    let mut joints = Vec::new();
+    if lab.open {
+        let mut nodes: Vec<usize> = scene.skins.iter().flat_map(|s| s.joints.iter().copied()).collect();
+        nodes.sort_unstable();
+        nodes.dedup();
+        joints = nodes.into_iter().filter_map(|n| Some((n, scene.nodes.get(n)?.name.clone()))).collect();
+    }
+    let current = lab.joint.and_then(|n| shown.instance.local.get(n)).map(|t| t.rotation);
+    LabJointList { joints, current }
 }

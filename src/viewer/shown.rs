@@ -85,6 +85,7 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
     } else {
         shown.instance.pose_at(scene, playback.clip, playback.time, playback.blend);
     }
+    super::motion::apply_override(&state.panel.motion, scene, &mut shown.instance);
     sync_morph_sliders(state, &mut shown.instance);
     let panel = &state.panel;
     if panel.show_skeleton || panel.weight_view {
