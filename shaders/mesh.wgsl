@@ -25,7 +25,8 @@ struct Draw {
     // first weight.
     morph: vec4<u32>,
     // The per-vertex DQS share map of SKIN_BLEND (see dqs_share): x = 1 when used, y = its
-    // first entry in morph_deltas.
+    // first entry in morph_deltas. z = 1: instanced ghosts, instance i tinted
+    // instance_tints[w + i] and morphed by its own weights, i · (target count) after the draw's.
     blend_map: vec4<u32>,
 }
 
@@ -35,6 +36,7 @@ struct Draw {
 @group(0) @binding(3) var<storage, read> instance_models: array<mat4x4<f32>>;
 @group(0) @binding(4) var<storage, read> morph_deltas: array<vec4<f32>>;
 @group(0) @binding(5) var<storage, read> morph_weights: array<f32>;
+@group(0) @binding(6) var<storage, read> instance_tints: array<vec4<f32>>;
 @group(1) @binding(0) var<uniform> draw: Draw;
 @group(2) @binding(0) var base_texture: texture_2d<f32>;
 @group(2) @binding(1) var base_sampler: sampler;
@@ -58,6 +60,8 @@ struct VertexOut {
     @location(3) weight: f32,
     // sign(det) of model · skin: -1 where the triangle is mirrored, so its front is clockwise.
     @location(4) handed: f32,
+    // The base colour: the draw's, or an instanced ghost's own tint.
+    @location(5) @interpolate(flat) tint: vec4<f32>,
 }
 
 @vertex
@@ -68,7 +72,13 @@ fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_
     let offset = draw.flags.x + instance * draw.instance.z;
     // Morph first, then skin. Every primitive has its own vertex buffer, so vertex_index is
     // the vertex's index in the primitive.
-    let m = morph_vertex(draw.morph, vertex, v.position, v.normal);
+    // Instanced ghosts (blend_map.z = 1) each have their own weights and tint; without a
+    // branch, so other draws pay one multiply and one read.
+    let per = draw.blend_map.z;
+    var info = draw.morph;
+    info.w = info.w + instance * info.z * per;
+    let tint = select(draw.base_color, instance_tints[draw.blend_map.w + instance * per], per == 1u);
+    let m = morph_vertex(info, vertex, v.position, v.normal);
     var s = Skinned(m.position, m.normal, 1.0);
     if (draw.flags.y == 1u) {
         let t = dqs_share(draw.blend_map, vertex, bitcast<f32>(draw.view.w));
@@ -81,6 +91,7 @@ fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_
     out.normal = normal_matrix(model) * s.normal;
     out.handed = s.handed * handedness(model);
     out.uv = v.uv;
+    out.tint = tint;
     var w = 0.0;
     if (draw.view.x == 1u && draw.flags.y == 1u) {
         for (var k = 0u; k < 8u; k = k + 1u) {
@@ -109,6 +120,7 @@ fn vs_plain(v: PlainIn) -> VertexOut {
     out.uv = vec2<f32>(0.0);
     out.weight = 0.0;
     out.handed = handedness(draw.model);
+    out.tint = draw.base_color;
     return out;
 }
 
@@ -128,7 +140,7 @@ fn weight_ramp(w: f32) -> vec3<f32> {
 
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    var base = draw.base_color;
+    var base = in.tint;
     if (draw.flags.z == 1u) {
         base = base * textureSample(base_texture, base_sampler, in.uv);
     }

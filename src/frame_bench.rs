@@ -324,10 +324,7 @@ impl<'m> SkinBench<'m> {
             ghost.pose_at(scene, self.clip, g.time, RotationBlend::Slerp);
             *tint = g.tint;
         }
-        for (ghost, tint) in &self.ghosts {
-            let opts = ModelOptions { tint: Some(*tint), ..*model_opts };
-            items::push_model(&self.renderer, &mut self.items, scene, ghost, &opts);
-        }
+        items::push_ghosts(&self.renderer, &mut self.items, scene, &self.ghosts, model_opts.transform);
     }
 
     /// Encodes the 3D pass and the panels (timestamped when `timed`), submits, waits for the

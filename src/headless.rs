@@ -116,10 +116,7 @@ pub fn render_with_camera(
     items.dqs_blend = opts.dqs_blend;
     items.ignore_dqs_maps = opts.ignore_dqs_maps;
     items::push_model(renderer, &mut items, &model.scene, instance, &model_opts);
-    for (ghost, tint) in &opts.ghosts.0 {
-        let ghost_opts = ModelOptions { tint: Some(*tint), ..ModelOptions::default() };
-        items::push_model(renderer, &mut items, &model.scene, ghost, &ghost_opts);
-    }
+    items::push_ghosts(renderer, &mut items, &model.scene, &opts.ghosts.0, glam::Mat4::IDENTITY);
     if opts.show_grid {
         renderer.push_grid(&mut items);
     }

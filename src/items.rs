@@ -8,7 +8,7 @@ use glam::Mat4;
 
 use crate::crowd;
 use crate::instance::Instance;
-use crate::render::{FrameItems, Instances, NodeDraw, Renderer};
+use crate::render::{FrameItems, GhostNode, Instances, NodeDraw, Renderer};
 use crate::scene::Scene;
 use crate::skin::stage::PaletteRange;
 
@@ -63,6 +63,38 @@ pub fn push_model(
         let weight_joint = opts.weight_joint.filter(|_| opts.tint.is_none());
         let draw = NodeDraw { node, transform, skin, instances: copies, morph, weight_joint, tint: opts.tint };
         renderer.push_node(frame, scene, draw);
+    }
+}
+
+/// Adds onion-skin ghosts (posed instances and their tints) as one instanced, translucent draw
+/// per primitive of each mesh node ([`Renderer::push_ghosts`]): their palettes follow one
+/// another in the frame, so ghost `i`'s joints are `i` palettes after the first's. `transform`
+/// moves them all, as [`ModelOptions::transform`] moves the model.
+pub fn push_ghosts(
+    renderer: &Renderer,
+    frame: &mut FrameItems,
+    scene: &Scene,
+    ghosts: &[(Instance, [f32; 4])],
+    transform: Mat4,
+) {
+    let Some((first, _)) = ghosts.first() else { return };
+    let stride = first.palettes.lbs.len();
+    if ghosts.iter().any(|(g, _)| g.palettes.lbs.len() != stride || g.palettes.dqs.len() != first.palettes.dqs.len())
+    {
+        // Not one scene's instances: one instanced draw cannot index their palettes.
+        return;
+    }
+    let lbs = ghosts.iter().map(|(g, _)| g.palettes.lbs.as_slice());
+    let base = frame.palettes.push_instances(lbs, ghosts.iter().map(|(g, _)| g.palettes.dqs.as_slice()));
+    let tints: Vec<[f32; 4]> = ghosts.iter().map(|(_, t)| *t).collect();
+    let mut transforms = Vec::with_capacity(ghosts.len());
+    for node in scene.mesh_nodes() {
+        let skin = first.palette_ranges.get(node).copied().flatten().map(|r| PaletteRange { offset: base.offset + r.offset });
+        transforms.clear();
+        transforms.extend(ghosts.iter().map(|(g, _)| transform * g.globals[node]));
+        let morph: Vec<&[f32]> = ghosts.iter().map(|(g, _)| g.morph.get(node).map_or(&[][..], Vec::as_slice)).collect();
+        let draw = GhostNode { node, skin, palette_stride: stride as u32, transforms: &transforms, morph: &morph, tints: &tints };
+        renderer.push_ghosts(frame, scene, &draw);
     }
 }
 

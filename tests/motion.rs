@@ -14,6 +14,11 @@ use sinew::motion::trail::{self, TrailSpec};
 /// the raw accessors: LINEAR translation (lerp), rotation (shortest-arc slerp) and scale,
 /// STEP holds; the node hierarchy from the default scene's roots.
 fn world_position(bytes: &[u8], clip: usize, time: f64, target: usize) -> DVec3 {
+    world_position_over(bytes, clip, time, target, None)
+}
+
+/// [`world_position`] with node `over.0`'s local rotation replaced by `over.1` after sampling.
+fn world_position_over(bytes: &[u8], clip: usize, time: f64, target: usize, over: Option<(usize, DQuat)>) -> DVec3 {
     let gltf = gltf::Gltf::from_slice(bytes).unwrap();
     let blob = gltf.blob.as_deref();
     let get = |b: gltf::Buffer| match b.source() {
@@ -60,6 +65,9 @@ fn world_position(bytes: &[u8], clip: usize, time: f64, target: usize) -> DVec3 
             }
             ReadOutputs::MorphTargetWeights(_) => {}
         }
+    }
+    if let Some((n, q)) = over {
+        trs[n].1 = q;
     }
     let parent: Vec<Option<usize>> = {
         let mut p = vec![None; doc.nodes().len()];
@@ -293,4 +301,96 @@ fn a_vertex_trail_is_the_exported_vertex_over_time() {
     // A vertex past the primitive is not drawn: no trail.
     let past = trail::VertexRef { index: 1 << 30, ..vertex };
     assert!(trail::sample_vertex(scene, None, past, skinning, (0.0, 0.1, 30.0), &mut pose, &mut scratch).is_none());
+}
+
+/// The viewer's state as the window starts it on `model` (see `App::new`), paused.
+fn viewer_state(model: &Model) -> sinew::viewer::state::ViewerState {
+    use sinew::viewer::shown;
+    let mut panel = sinew::ui::PanelState::new(model.scene.summary(), shown::joint_list(model));
+    shown::fill_panel(&mut panel, model);
+    let mut playback = sinew::playback::Playback::for_clip_count(model.scene.clips.len());
+    playback.playing = false;
+    sinew::viewer::state::ViewerState {
+        camera: sinew::camera::Camera::framing(&model.bounds, 1.6, 30.0, 15.0),
+        playback,
+        panel,
+        mb_panel: Default::default(),
+        curves: Default::default(),
+        spacing: Default::default(),
+        open_dialog: Default::default(),
+        mouse: glam::Vec2::ZERO,
+        press: None,
+        shift: false,
+        view_rect: [0.0, 0.0, 1280.0, 800.0],
+        screenshot: false,
+        was_split: false,
+        framed_mode: Default::default(),
+        framed_instances: 1,
+    }
+}
+
+/// R = R_first(a) · R_mid(b) · R_last(c) for an order's three axis letters, in f64.
+fn euler_quat(axes: [DVec3; 3], deg: [f64; 3]) -> DQuat {
+    let r = |k: usize| DQuat::from_axis_angle(axes[k], deg[k].to_radians());
+    r(0) * r(1) * r(2)
+}
+
+#[test]
+fn the_gimbal_turns_the_chosen_joint_and_its_child_lands_where_f64_fk_says() {
+    use sinew::anim::euler::EulerOrder;
+    use sinew::viewer::shown::{self, Shown};
+    let path = common::asset(sinew::assets::DEFAULT_MODEL);
+    let bytes = std::fs::read(&path).unwrap();
+    let model = Model::load(&path).unwrap();
+    let scene = model.scene.clone();
+    let hand = scene.nodes.iter().position(|n| n.name == "hand.R").unwrap();
+    let joint = scene.nodes[hand].parent.expect("the hand hangs from the forearm");
+    let walk = model.find_clip("walk").unwrap();
+    let mut state = viewer_state(&model);
+    (state.playback.clip, state.playback.time) = (Some(walk), 0.4);
+    let mut shown = Shown::new(model);
+    shown::pose(&mut state, &mut shown);
+    let animated = shown.instance.local[joint].rotation;
+    // The gimbal on the forearm, in ZYX: the rings show the joint's own rotation.
+    let lab = &mut state.panel.motion.lab;
+    lab.joint = Some(joint);
+    lab.set_order(EulerOrder::Zyx);
+    lab.follow_joint(Some(animated));
+    let zyx = [DVec3::Z, DVec3::Y, DVec3::X];
+    let before = lab.gimbal_deg;
+    let shown_q = euler_quat(zyx, before);
+    let a = animated.as_dquat();
+    assert!(shown_q.dot(a).abs() > 1.0 - 1e-9, "the rings show {before:?}, not the joint's rotation {animated:?}");
+    // A turn of the middle (Y) ring by 25°: that angle only, and the joint takes it.
+    lab.turn_ring(1, 25.0);
+    let after = lab.gimbal_deg;
+    assert_eq!((after[0], after[2]), (before[0], before[2]), "a middle-ring turn changed another angle");
+    assert!((after[1] - before[1] - 25.0).abs() < 1e-9);
+    shown::pose(&mut state, &mut shown);
+    let want = euler_quat(zyx, after);
+    let got = shown.instance.local[joint].rotation.as_dquat();
+    assert!(got.dot(want).abs() > 1.0 - 1e-7, "local rotation {got:?}, the test's Euler angles give {want:?}");
+    // The hand (the forearm's child) lands where f64 forward kinematics puts it.
+    let fk = world_position_over(&bytes, walk, 0.4, hand, Some((joint, want)));
+    let free = world_position(&bytes, walk, 0.4, hand);
+    let at = shown.instance.globals[hand].w_axis.truncate().as_dvec3();
+    eprintln!("gimbal: hand at {at:?}, f64 FK {fk:?}, without the override {free:?}");
+    assert!(at.distance(fk) < 1e-4, "the posed hand is {} from f64 FK", at.distance(fk));
+    assert!(fk.distance(free) > 1e-2, "the override hardly moves the hand: the test proves nothing");
+    // The override stays over the animation as time moves.
+    state.playback.time = 0.7;
+    shown::pose(&mut state, &mut shown);
+    let later = world_position_over(&bytes, walk, 0.7, hand, Some((joint, want)));
+    assert!(shown.instance.globals[hand].w_axis.truncate().as_dvec3().distance(later) < 1e-4);
+    // The middle angle at 90°: locked, and the panel says which degree of freedom is lost.
+    let lab = &mut state.panel.motion.lab;
+    lab.turn_ring(1, 90.0 - lab.gimbal_deg[1]);
+    let lock = lab.gimbal().lock.expect("the middle angle at 90° is gimbal lock");
+    let said = lock.describe();
+    assert!(said.contains("Z and X rings coincide") && said.contains("degree of freedom is lost"), "{said}");
+    // Released: the joint is animated again.
+    lab.pose_override = None;
+    state.playback.time = 0.4;
+    shown::pose(&mut state, &mut shown);
+    assert!(shown.instance.local[joint].rotation.as_dquat().dot(a).abs() > 1.0 - 1e-9);
 }

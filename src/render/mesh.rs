@@ -90,6 +90,7 @@ fn bind_group_layouts(device: &wgpu::Device) -> [wgpu::BindGroupLayout; 3] {
             storage_entry(3, wgpu::ShaderStages::VERTEX),
             storage_entry(4, wgpu::ShaderStages::VERTEX),
             storage_entry(5, wgpu::ShaderStages::VERTEX),
+            storage_entry(6, wgpu::ShaderStages::VERTEX),
         ],
     });
     let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -217,16 +218,12 @@ impl MeshPipeline {
     }
 
     /// The frame's bind group: every buffer the vertex stage reads, one argument each.
-    #[allow(clippy::too_many_arguments)]
     pub fn frame_group(
         &self,
         device: &wgpu::Device,
-        camera: &wgpu::Buffer,
-        palette: &wgpu::Buffer,
-        dqs: &wgpu::Buffer,
-        instance_models: &wgpu::Buffer,
-        morph_deltas: &wgpu::Buffer,
+        [camera, palette, dqs, instance_models, morph_deltas]: [&wgpu::Buffer; 5],
         morph_weights: &wgpu::Buffer,
+        instance_tints: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame group"),
@@ -238,6 +235,7 @@ impl MeshPipeline {
                 wgpu::BindGroupEntry { binding: 3, resource: instance_models.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 4, resource: morph_deltas.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 5, resource: morph_weights.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 6, resource: instance_tints.as_entire_binding() },
             ],
         })
     }

@@ -66,7 +66,8 @@ struct DrawUniform {
     instance: [u32; 4],
     /// First morph delta, vertex count, target count (0: none), first weight.
     morph: [u32; 4],
-    /// x: 1 when the vertices' DQS shares come from a blend map, y: its first entry.
+    /// x: 1 when the vertices' DQS shares come from a blend map, y: its first entry; z: 1 when
+    /// each instance has its own tint (`instance_tints[w + i]`) and morph weights (a ghost).
     blend_map: [u32; 4],
 }
 
@@ -90,6 +91,9 @@ pub struct Material {
     /// colour blended with `base_color`'s alpha where it is nearest, so each translucent item
     /// shows as one layer over what is behind it.
     pub translucent: bool,
+    /// Instanced ghosts: instance `i` is tinted `FrameItems::instance_tints[k + i]` (instead of
+    /// `base_color`) and morphed by its own weights, `i · targets` after the draw's.
+    pub instance_tints: Option<u32>,
 }
 
 impl Default for Material {
@@ -102,6 +106,7 @@ impl Default for Material {
             on_top: false,
             weight_joint: None,
             translucent: false,
+            instance_tints: None,
         }
     }
 }
@@ -175,6 +180,8 @@ pub struct FrameInput<'a> {
     pub instance_models: &'a [Mat4],
     /// Morph weights the items' [`MorphDraw::weights`] index.
     pub morph_weights: &'a [f32],
+    /// Instanced ghosts' tints ([`Material::instance_tints`]).
+    pub instance_tints: &'a [[f32; 4]],
     /// The DQS share in [`SkinningMode::Blend`] (0 = LBS, 1 = DQS).
     pub dqs_blend: f32,
     /// In [`SkinningMode::Blend`], primitives with a per-vertex map (`_DQS_BLEND`) take their
@@ -195,6 +202,8 @@ pub struct FrameItems {
     pub instance_models: Vec<Mat4>,
     /// The morph weights of every morphed item.
     pub morph_weights: Vec<f32>,
+    /// The tints (linear RGBA) of instanced ghosts ([`Material::instance_tints`]).
+    pub instance_tints: Vec<[f32; 4]>,
     /// The DQS share of [`SkinningMode::Blend`] (a setting: `clear` keeps it).
     pub dqs_blend: f32,
     /// Ignore the per-vertex `_DQS_BLEND` maps (a setting: `clear` keeps it).
@@ -207,6 +216,7 @@ impl FrameItems {
         self.palettes.clear();
         self.instance_models.clear();
         self.morph_weights.clear();
+        self.instance_tints.clear();
     }
 
     /// This frame as [`Renderer::prepare`] takes it.
@@ -221,6 +231,7 @@ impl FrameItems {
             palettes: &self.palettes,
             instance_models: &self.instance_models,
             morph_weights: &self.morph_weights,
+            instance_tints: &self.instance_tints,
             dqs_blend: self.dqs_blend,
             ignore_dqs_maps: self.ignore_dqs_maps,
             camera,
@@ -259,6 +270,20 @@ pub struct NodeDraw<'a> {
     /// Drawn translucent in this colour (linear RGB, alpha the opacity) instead of the
     /// file's materials: an onion-skin ghost.
     pub tint: Option<[f32; 4]>,
+}
+
+/// Onion-skin ghosts of one mesh node, all in one instanced draw per primitive (and step):
+/// ghost `i` placed by `transforms[i]`, skinned by the joints at `skin.offset + i ·
+/// palette_stride`, morphed by `morph[i]` (empty: the mesh's defaults) and tinted `tints[i]`
+/// (linear RGB, alpha the opacity).
+#[derive(Clone, Copy, Debug)]
+pub struct GhostNode<'a> {
+    pub node: usize,
+    pub skin: Option<PaletteRange>,
+    pub palette_stride: u32,
+    pub transforms: &'a [Mat4],
+    pub morph: &'a [&'a [f32]],
+    pub tints: &'a [[f32; 4]],
 }
 
 /// Colour and depth attachments of one size.
@@ -302,6 +327,9 @@ pub struct Renderer {
     morph_delta_buffer: wgpu::Buffer,
     morph_weight_buffer: wgpu::Buffer,
     morph_weight_capacity: usize,
+    /// Instanced ghosts' tints, one vec4 per instance.
+    tint_buffer: wgpu::Buffer,
+    tint_capacity: usize,
     frame_group: wgpu::BindGroup,
     draw_buffer: wgpu::Buffer,
     draw_capacity: usize,
@@ -320,6 +348,8 @@ pub struct Renderer {
     // Scratch kept between frames so a frame does not allocate.
     items: Vec<DrawItem>,
     draws: Vec<DrawRecord>,
+    /// Translucent items' colour steps, held back until every translucent depth step is in.
+    translucent_colour: Vec<DrawRecord>,
     views: Vec<View>,
     draw_bytes: Vec<u8>,
     /// World matrices of this frame's instances, then of its single draws.
@@ -359,15 +389,10 @@ impl Renderer {
         let morph_delta_buffer = Self::storage_buffer(device, "morph deltas", 16);
         let morph_weight_capacity = 64;
         let morph_weight_buffer = Self::storage_buffer(device, "morph weights", 4 * morph_weight_capacity as u64);
-        let frame_group = mesh.frame_group(
-            device,
-            &camera_buffer,
-            &palette_buffer,
-            &dq_buffer,
-            &instance_buffer,
-            &morph_delta_buffer,
-            &morph_weight_buffer,
-        );
+        let tint_capacity = 16;
+        let tint_buffer = Self::storage_buffer(device, "instance tints", 16 * tint_capacity as u64);
+        let buffers = [&camera_buffer, &palette_buffer, &dq_buffer, &instance_buffer, &morph_delta_buffer];
+        let frame_group = mesh.frame_group(device, buffers, &morph_weight_buffer, &tint_buffer);
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let draw_stride = (std::mem::size_of::<DrawUniform>() as u64).div_ceil(align) * align;
         let draw_capacity = 64;
@@ -396,6 +421,8 @@ impl Renderer {
             morph_delta_buffer,
             morph_weight_buffer,
             morph_weight_capacity,
+            tint_buffer,
+            tint_capacity,
             frame_group,
             draw_buffer,
             draw_capacity,
@@ -411,6 +438,7 @@ impl Renderer {
             targets: None,
             items: Vec::new(),
             draws: Vec::new(),
+            translucent_colour: Vec::new(),
             views: Vec::new(),
             draw_bytes: Vec::new(),
             models: Vec::new(),
@@ -446,15 +474,9 @@ impl Renderer {
     }
 
     fn rebuild_frame_group(&mut self, device: &wgpu::Device) {
-        self.frame_group = self.mesh.frame_group(
-            device,
-            &self.camera_buffer,
-            &self.palette_buffer,
-            &self.dq_buffer,
-            &self.instance_buffer,
-            &self.morph_delta_buffer,
-            &self.morph_weight_buffer,
-        );
+        let buffers =
+            [&self.camera_buffer, &self.palette_buffer, &self.dq_buffer, &self.instance_buffer, &self.morph_delta_buffer];
+        self.frame_group = self.mesh.frame_group(device, buffers, &self.morph_weight_buffer, &self.tint_buffer);
     }
 
     /// The joint matrix and joint dual-quaternion storage buffers for `joints` joints.
@@ -580,6 +602,46 @@ impl Renderer {
         }
     }
 
+    /// Adds the items of ghosts of one mesh node: one instanced, translucent item per primitive
+    /// whose instances carry their own world matrix, palette, morph weights and tint.
+    pub fn push_ghosts(&self, frame: &mut FrameItems, scene: &Scene, g: &GhostNode) {
+        let count = g.transforms.len().min(g.tints.len());
+        if count == 0 {
+            return;
+        }
+        let models = frame.instance_models.len() as u32;
+        frame.instance_models.extend_from_slice(&g.transforms[..count]);
+        let tints = frame.instance_tints.len() as u32;
+        frame.instance_tints.extend_from_slice(&g.tints[..count]);
+        let inst = Instances { first: 0, count: count as u32, models, palette_stride: g.palette_stride };
+        let first = frame.items.len();
+        let morph_of = |i: usize| g.morph.get(i).copied().unwrap_or(&[]);
+        let draw = NodeDraw {
+            node: g.node,
+            transform: g.transforms[0],
+            skin: g.skin,
+            instances: Some(inst),
+            morph: morph_of(0),
+            weight_joint: None,
+            tint: Some(g.tints[0]),
+        };
+        self.push_node(frame, scene, draw);
+        let defaults = scene.nodes[g.node].mesh.and_then(|m| scene.meshes.get(m)).map_or(&[][..], |m| &m.weights[..]);
+        for item in &mut frame.items[first..] {
+            item.material.instance_tints = Some(tints);
+            // Every instance's weights in a row, `targets` apart (instance 0's from push_node
+            // are left unused).
+            if let Some(md) = &mut item.morph {
+                md.weights = frame.morph_weights.len() as u32;
+                for i in 0..count {
+                    let source = if morph_of(i).is_empty() { defaults } else { morph_of(i) };
+                    let targets = 0..md.slot.targets as usize;
+                    frame.morph_weights.extend(targets.map(|t| source.get(t).copied().unwrap_or(0.0)));
+                }
+            }
+        }
+    }
+
     /// Adds the ground grid.
     pub fn push_grid(&self, frame: &mut FrameItems) {
         if let Some(grid) = self.grid {
@@ -693,11 +755,19 @@ impl Renderer {
                 self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
                 self.draw_bytes.resize(at + self.draw_stride as usize, 0);
                 let uniform_offset = at as u32;
+                let record = DrawRecord { item: index, uniform_offset, depth_only: false };
                 if item.material.translucent {
-                    self.draws.push(DrawRecord { item: index, uniform_offset, depth_only: true });
+                    // Every translucent depth step first, then every colour step: at each pixel
+                    // the nearest ghost is blended once, whatever the order of ghosts and
+                    // primitives.
+                    self.draws.push(DrawRecord { depth_only: true, ..record });
+                    self.translucent_colour.push(record);
+                } else {
+                    self.draws.append(&mut self.translucent_colour);
+                    self.draws.push(record);
                 }
-                self.draws.push(DrawRecord { item: index, uniform_offset, depth_only: false });
             }
+            self.draws.append(&mut self.translucent_colour);
             self.views.push(View { viewport, draws: start..self.draws.len() });
         }
     }
@@ -728,6 +798,14 @@ impl Renderer {
         }
         if !frame.morph_weights.is_empty() {
             queue.write_buffer(&self.morph_weight_buffer, 0, bytemuck::cast_slice(frame.morph_weights));
+        }
+        if frame.instance_tints.len() > self.tint_capacity {
+            self.tint_capacity = frame.instance_tints.len().next_power_of_two();
+            self.tint_buffer = Self::storage_buffer(device, "instance tints", 16 * self.tint_capacity as u64);
+            self.rebuild_frame_group(device);
+        }
+        if !frame.instance_tints.is_empty() {
+            queue.write_buffer(&self.tint_buffer, 0, bytemuck::cast_slice(frame.instance_tints));
         }
         if !self.models.is_empty() {
             queue.write_buffer(&self.instance_buffer, 0, bytemuck::cast_slice(&self.models));
@@ -921,9 +999,10 @@ fn draw_uniform(item: &DrawItem, shader_mode: u32, model_index: u32, frame: &Fra
             None => [0, model_index, 0, m.translucent as u32],
         },
         morph: item.morph.map_or([0; 4], |d| [d.slot.base, d.slot.vertices, d.slot.targets, d.weights]),
-        blend_map: match item.dqs_map.filter(|_| !frame.ignore_dqs_maps) {
-            Some(base) => [1, base, 0, 0],
-            None => [0; 4],
+        blend_map: {
+            let (map, base) = item.dqs_map.filter(|_| !frame.ignore_dqs_maps).map_or((0, 0), |b| (1, b));
+            let (tinted, first) = m.instance_tints.map_or((0, 0), |k| (1, k));
+            [map, base, tinted, first]
         },
     }
 }

@@ -95,10 +95,7 @@ fn push_ghosts(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, item
     let Shown { model, motion, .. } = shown;
     let skin = (state.panel.skinning, state.panel.dqs_blend);
     motion.step(&state.panel.motion, &state.playback, &model.scene, skin);
-    for (ghost, tint) in &motion.ghosts {
-        let opts = ModelOptions { tint: Some(*tint), ..ModelOptions::default() };
-        items::push_model(renderer, items, &model.scene, ghost, &opts);
-    }
+    items::push_ghosts(renderer, items, &model.scene, &motion.ghosts, glam::Mat4::IDENTITY);
 }
 
 /// The ground grid, the solid skeleton, the motion trails, and the clicked rig-check

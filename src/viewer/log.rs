@@ -26,6 +26,7 @@ pub struct WindowLog {
     open_rects: Vec<(String, egui::Rect)>,
     panel_widgets: Vec<(String, egui::Rect)>,
     motion_widgets: Vec<(String, egui::Rect)>,
+    picking_vertex: bool,
 }
 
 impl WindowLog {
@@ -103,6 +104,10 @@ impl WindowLog {
             // For scripts/window_vertex.sh (the Motion section and its "pick vertex").
             self.motion_widgets.clone_from(&state.panel.motion.widget_rects);
             widgets(&self.motion_widgets, ppp);
+        }
+        if self.state && state.panel.motion.picking_vertex != self.picking_vertex {
+            self.picking_vertex = state.panel.motion.picking_vertex;
+            eprintln!("sinew: picking vertex {}", if self.picking_vertex { "on" } else { "off" });
         }
         if self.widgets_once && !state.mb_panel.widget_rects.is_empty() {
             // For scripts/window_metaballs.sh.

@@ -11,7 +11,7 @@ use crate::common;
 /// The tools scripts/window_lib.sh drives the window with.
 pub const TOOLS: [&str; 3] = ["Xvfb", "import", "xdotool"];
 
-fn tools_present() -> bool {
+pub fn tools_present() -> bool {
     TOOLS
         .iter()
         .all(|t| Command::new("sh").args(["-c", &format!("command -v {t}")]).output().is_ok_and(|o| o.status.success()))
