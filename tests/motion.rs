@@ -252,6 +252,35 @@ fn ghosts_show_the_character_at_their_times_tinted_over_the_background_only_ther
     assert!(worst <= 3.0, "a ghost pixel is {worst}/255 off the one-layer blend of its lit colour over the background");
 }
 
+#[test]
+fn ghosts_are_one_instanced_draw_per_primitive_and_step_however_many_there_are() {
+    let Some(gpu) = common::gpu() else { return };
+    let model = Model::load(&common::asset(sinew::assets::DEFAULT_MODEL)).unwrap();
+    let scene = &model.scene;
+    let walk = model.find_clip("walk").unwrap();
+    let posed = |t: f32| {
+        let mut i = Instance::new(scene);
+        i.pose_at(scene, Some(walk), t, Default::default());
+        i
+    };
+    let prims: u32 = scene.mesh_nodes().map(|n| scene.meshes[scene.nodes[n].mesh.unwrap()].primitives.len() as u32).sum();
+    let mut renderer = sinew::render::Renderer::with_msaa(&gpu, sinew::render::OFFSCREEN_FORMAT, 1);
+    renderer.set_scene(&gpu, scene, &model.bounds);
+    let opts =
+        sinew::headless::RenderOptions { width: 160, height: 120, show_grid: false, msaa: Some(1), ..Default::default() };
+    sinew::headless::render_image(&gpu, &mut renderer, &model, &posed(0.5), &opts);
+    let plain = renderer.draw_calls();
+    for n in [1usize, 3, 8] {
+        let ghosts = (0..n).map(|k| (posed(k as f32 * 0.1), [0.3, 0.5, 1.0, 0.3])).collect();
+        let with = sinew::headless::RenderOptions { ghosts: sinew::headless::Ghosts(ghosts), ..opts.clone() };
+        sinew::headless::render_image(&gpu, &mut renderer, &model, &posed(0.5), &with);
+        let calls = renderer.draw_calls();
+        eprintln!("ghosts: {n} ghosts add {} draw calls to {plain} ({prims} primitives)", calls - plain);
+        // Each primitive: one depth step and one colour step for all the ghosts.
+        assert_eq!(calls - plain, 2 * prims, "{n} ghosts");
+    }
+}
+
 /// Vertex `index` of the first primitive in a PLY that `sinew export` wrote.
 fn ply_vertex(path: &std::path::Path, index: usize) -> glam::Vec3 {
     let text = std::fs::read_to_string(path).unwrap();
