@@ -144,7 +144,10 @@ fn a_click_on_a_vertex_in_the_window_picks_it_and_shows_its_trail() {
         ids
     );
     // The trail on screen: the window matches the headless picture with that vertex's trail
-    // better than the one without it.
+    // better than the one without it. (The panel may have widened to name the vertex: the view
+    // drawn last is the one the screenshot shows, with the camera framed for the first.)
+    let (_, view) = views(&log);
+    let view = view.map(f32::round);
     let shot = harness::shot(&out, "vertex-trail");
     let vertex = sinew::motion::trail::VertexRef { mesh: ids[0] as usize, primitive: ids[1] as usize, index: ids[2] };
     let clip = &scene.clips[wl.clip];
