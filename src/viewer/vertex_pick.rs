@@ -1,9 +1,9 @@
 //! Picking a vertex of the skinned mesh under the cursor, for a vertex motion trail: every
 //! vertex skinned on the CPU as the view draws it (this pose, this skinning mode — Split: the
-//! half under the cursor), projected with the view's camera, and kept only where nothing of
-//! the mesh is nearer along the cursor's ray than the nearest triangle it hits (so a vertex
-//! on the far side of the body is never picked through it). Of those, the nearest to the
-//! cursor on screen.
+//! half under the cursor), projected with the view's camera. The cursor must be over the mesh
+//! (its ray hits a triangle); of the vertices near it on screen, nearest first, the first that
+//! no triangle hides from the eye (so a vertex on the far side of the body is never picked
+//! through it).
 
 use glam::{Mat4, Vec2, Vec3, Vec4};
 
@@ -19,8 +19,9 @@ pub const PICK_RADIUS_PX: f32 = 12.0;
 /// How the view skins and shows the mesh.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PickView {
-    /// The view's camera, for views of the rectangle's aspect.
+    /// The view's camera, for views of the rectangle's aspect, and its eye.
     pub view_proj: Mat4,
+    pub eye: Vec3,
     /// The view's rectangle in pixels (x, y, w, h).
     pub rect: [f32; 4],
     /// The skinning of that view (Split is resolved to the half's LBS or DQS by the caller).
@@ -115,28 +116,28 @@ fn ray_triangle(origin: Vec3, dir: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Option<f3
     (t > 0.0).then_some(t)
 }
 
-/// The nearest hit of the ray over every triangle: its depth along the view and the longest
-/// edge of the triangle it hit (the mesh's local size, the depth test's tolerance).
-fn nearest_hit(prims: &[PosedPrim], scene: &Scene, vp: Mat4, origin: Vec3, dir: Vec3) -> Option<(f32, f32)> {
-    let mut best: Option<(f32, f32)> = None;
-    for pp in prims {
+/// Every triangle of the posed primitives, in world space.
+fn triangles(prims: &[PosedPrim], scene: &Scene) -> impl Iterator<Item = [Vec3; 3]> {
+    prims.iter().flat_map(move |pp| {
         let prim = &scene.meshes[pp.mesh].primitives[pp.primitive];
-        for tri in prim.indices.chunks_exact(3) {
-            let Some([a, b, c]) = tri.iter().map(|&i| pp.positions.get(i as usize).copied()).collect::<Option<Vec<_>>>()
-                .and_then(|v| <[Vec3; 3]>::try_from(v).ok())
-            else {
-                continue;
-            };
-            let Some(t) = ray_triangle(origin, dir, a, b, c) else { continue };
-            if best.is_none_or(|(bt, _)| t < bt) {
-                let edge = a.distance(b).max(b.distance(c)).max(c.distance(a));
-                best = Some((t, edge));
-            }
-        }
-    }
-    let (t, edge) = best?;
-    let depth = (vp * (origin + dir * t).extend(1.0)).w;
-    Some((depth, edge))
+        prim.indices.chunks_exact(3).filter_map(|t| {
+            let at = |k: usize| pp.positions.get(t[k] as usize).copied();
+            Some([at(0)?, at(1)?, at(2)?])
+        })
+    })
+}
+
+/// Whether the cursor's ray meets the mesh at all.
+fn hits(prims: &[PosedPrim], scene: &Scene, origin: Vec3, dir: Vec3) -> bool {
+    triangles(prims, scene).any(|[a, b, c]| ray_triangle(origin, dir, a, b, c).is_some())
+}
+
+/// Whether `p` can be seen from `eye`: no triangle crosses the segment between them short of
+/// `p` (by a thousandth of the distance, so the vertex's own faces, which meet it at `p`, and
+/// round-off do not hide it).
+fn visible(prims: &[PosedPrim], scene: &Scene, eye: Vec3, p: Vec3) -> bool {
+    let d = p - eye;
+    !triangles(prims, scene).any(|[a, b, c]| ray_triangle(eye, d, a, b, c).is_some_and(|t| t < 1.0 - 1e-3))
 }
 
 /// The nearest visible skinned vertex to `mouse` (pixels) within `radius` pixels: None when
@@ -144,21 +145,23 @@ fn nearest_hit(prims: &[PosedPrim], scene: &Scene, vp: Mat4, origin: Vec3, dir: 
 pub fn pick(scene: &Scene, instance: &Instance, view: &PickView, mouse: Vec2, radius: f32) -> Option<Picked> {
     let (origin, dir) = cursor_ray(view.view_proj, view.rect, mouse)?;
     let prims = posed(scene, instance, view);
-    let (hit_depth, edge) = nearest_hit(&prims, scene, view.view_proj, origin, dir)?;
-    let mut best: Option<Picked> = None;
+    if !hits(&prims, scene, origin, dir) {
+        return None;
+    }
+    let mut near = Vec::new();
     for pp in &prims {
         for (i, &p) in pp.positions.iter().enumerate() {
-            let Some((at, depth)) = project(view.view_proj, view.rect, p) else { continue };
+            let Some((at, _)) = project(view.view_proj, view.rect, p) else { continue };
             let d = at.distance(mouse);
-            // Visible: no farther behind the surface the cursor hits than that triangle is big.
-            if d > radius || depth > hit_depth + edge || best.is_some_and(|b| b.pixel_distance <= d) {
-                continue;
+            if d <= radius {
+                let vertex = VertexRef { mesh: pp.mesh, primitive: pp.primitive, index: i as u32 };
+                near.push(Picked { vertex, world: p, pixel_distance: d });
             }
-            let vertex = VertexRef { mesh: pp.mesh, primitive: pp.primitive, index: i as u32 };
-            best = Some(Picked { vertex, world: p, pixel_distance: d });
         }
     }
-    best
+    // Nearest on screen first; usually the first one or two are visible, so few rays are cast.
+    near.sort_by(|a, b| a.pixel_distance.total_cmp(&b.pixel_distance));
+    near.into_iter().find(|p| visible(&prims, scene, view.eye, p.world))
 }
 
 /// The view under `mouse` as the window shows it: its rectangle, camera and skinning (Split:
@@ -174,6 +177,7 @@ pub fn view_under(state: &super::state::ViewerState, mouse: Vec2) -> Option<Pick
     };
     Some(PickView {
         view_proj: state.camera.view_projection(rect[2] / rect[3].max(1.0)),
+        eye: state.camera.eye(),
         rect,
         skinning,
         dqs_blend: state.panel.dqs_blend,
@@ -204,6 +208,67 @@ pub fn click(state: &mut super::state::ViewerState, shown: &super::shown::Shown,
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    use crate::scene::{Mesh, Node, Primitive, Transform};
+
+    /// One unskinned node with a big triangle at z = 0 (vertices 0–2) and, when `back`, a
+    /// small one at z = −1 (3–5) whose first vertex is on the axis, behind the big one.
+    fn scene(front: bool, back: bool) -> Scene {
+        let positions = vec![
+            Vec3::new(-1.0, -1.0, 0.0),
+            Vec3::new(1.0, -1.0, 0.0),
+            Vec3::new(0.0, 1.5, 0.0),
+            Vec3::new(0.0, 0.0, -1.0),
+            Vec3::new(0.3, 0.0, -1.0),
+            Vec3::new(0.0, 0.3, -1.0),
+        ];
+        let mut indices = Vec::new();
+        if front {
+            indices.extend([0, 1, 2]);
+        }
+        if back {
+            indices.extend([3, 4, 5]);
+        }
+        let prim = Primitive { normals: vec![Vec3::Z; 6], positions, indices, ..Primitive::default() };
+        let node = Node {
+            name: "n".into(),
+            parent: None,
+            children: Vec::new(),
+            rest: Transform::IDENTITY,
+            rest_matrix: None,
+            mesh: Some(0),
+            skin: None,
+        };
+        let mesh = Mesh { name: "m".into(), primitives: vec![prim], weights: Vec::new(), target_names: Vec::new() };
+        Scene { nodes: vec![node], roots: vec![0], order: vec![0], meshes: vec![mesh], ..Scene::default() }
+    }
+
+    /// Looking down −Z from z = 5 into a 200 × 200 view.
+    fn view() -> PickView {
+        let proj = crate::camera::perspective_rh(0.8, 1.0, 0.1, 100.0);
+        let view_proj = proj * Mat4::from_translation(Vec3::new(0.0, 0.0, -5.0));
+        PickView { view_proj, eye: Vec3::new(0.0, 0.0, 5.0), rect: [0.0, 0.0, 200.0, 200.0], skinning: SkinningMode::Lbs, dqs_blend: 0.5, ignore_dqs_maps: false }
+    }
+
+    #[test]
+    fn a_vertex_behind_the_surface_under_the_cursor_is_not_picked() {
+        let centre = Vec2::new(100.0, 100.0);
+        // Alone, the small triangle's vertex on the axis is picked where the cursor is.
+        let s = scene(false, true);
+        let p = pick(&s, &Instance::new(&s), &view(), centre, PICK_RADIUS_PX).expect("the vertex under the cursor");
+        assert_eq!(p.vertex.index, 3);
+        assert!(p.pixel_distance < 0.01);
+        // Behind the big triangle it is hidden, and the big one's corners are far off.
+        let s = scene(true, true);
+        assert_eq!(pick(&s, &Instance::new(&s), &view(), centre, PICK_RADIUS_PX), None);
+        // Near a corner of the big one, that corner.
+        let s = scene(true, false);
+        let (corner, _) = project(view().view_proj, view().rect, Vec3::new(1.0, -1.0, 0.0)).unwrap();
+        let p = pick(&s, &Instance::new(&s), &view(), corner + Vec2::new(-3.0, -2.0), PICK_RADIUS_PX).unwrap();
+        assert_eq!(p.vertex.index, 1);
+        // Off the mesh: nothing.
+        assert_eq!(pick(&s, &Instance::new(&s), &view(), Vec2::new(5.0, 5.0), PICK_RADIUS_PX), None);
+    }
 
     #[test]
     fn a_ray_through_a_triangle_hits_it_at_its_distance_and_misses_beside_it() {
