@@ -103,6 +103,8 @@ pub struct LabJoints<'a> {
     pub joints: &'a [(usize, String)],
     /// The chosen joint's current local rotation (after any override).
     pub current: Option<Quat>,
+    /// Its rotation keys around the timeline's time (the clip's keys before and after it).
+    pub keys: Option<(Quat, Quat)>,
 }
 
 impl LabView {
@@ -147,6 +149,15 @@ impl LabView {
         }
     }
 
+    /// A and B set to two orientations (written as XYZ degrees, as the fields show them).
+    pub fn set_keys(&mut self, a: Quat, b: Quat) {
+        let deg = |q: Quat| {
+            let q = DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64);
+            euler::from_quat(EulerOrder::Xyz, q).map(f64::to_degrees)
+        };
+        (self.a_deg, self.b_deg) = (deg(a), deg(b));
+    }
+
     /// The gimbal as the panel shows it.
     pub fn gimbal(&self) -> Gimbal {
         Gimbal::from_angles(self.order, self.gimbal_deg.map(f64::to_radians), LOCK_TOLERANCE_DEG.to_radians())
@@ -158,6 +169,14 @@ pub fn lab_window(ctx: &egui::Context, view: &mut LabView, joints: LabJoints) {
     let mut open = view.open;
     view.follow_joint(joints.current);
     egui::Window::new("Rotation lab").open(&mut open).default_width(520.0).show(ctx, |ui| {
+        if let Some((a, b)) = joints.keys
+            && ui
+                .button("A, B: the joint's keys around now")
+                .on_hover_text("interpolate the chosen joint's own two rotation keys either side of the timeline's time")
+                .clicked()
+        {
+            view.set_keys(a, b);
+        }
         interpolation_section(ui, view);
         ui.separator();
         gimbal_section(ui, view, joints.joints);

@@ -170,16 +170,18 @@ pub fn pose_shifted(scene: &Scene, playback: &Playback, t: f32, instance: &mut I
 pub struct LabJointList {
     joints: Vec<(usize, String)>,
     current: Option<glam::Quat>,
+    keys: Option<(glam::Quat, glam::Quat)>,
 }
 
 impl LabJointList {
     pub fn as_joints(&self) -> crate::ui::rotation_lab::LabJoints<'_> {
-        crate::ui::rotation_lab::LabJoints { joints: &self.joints, current: self.current }
+        crate::ui::rotation_lab::LabJoints { joints: &self.joints, current: self.current, keys: self.keys }
     }
 }
 
-/// Every skin joint (node, name) once, and the chosen joint's local rotation in this pose.
-pub fn lab_joints(lab: &crate::ui::rotation_lab::LabView, shown: &super::shown::Shown) -> LabJointList {
+/// Every skin joint (node, name) once, the chosen joint's local rotation in this pose, and
+/// the two rotation keys of the timeline's clip around its time.
+pub fn lab_joints(lab: &crate::ui::rotation_lab::LabView, shown: &super::shown::Shown, playback: &Playback) -> LabJointList {
     let scene = &shown.model.scene;
     let mut joints = Vec::new();
     if lab.open {
@@ -189,5 +191,22 @@ pub fn lab_joints(lab: &crate::ui::rotation_lab::LabView, shown: &super::shown::
         joints = nodes.into_iter().filter_map(|n| Some((n, scene.nodes.get(n)?.name.clone()))).collect();
     }
     let current = lab.joint.and_then(|n| shown.instance.local.get(n)).map(|t| t.rotation);
-    LabJointList { joints, current }
+    let clip = playback.clip.and_then(|c| scene.clips.get(c));
+    let keys = lab.joint.zip(clip).and_then(|(n, c)| keys_around(c, n, playback.time));
+    LabJointList { joints, current, keys }
+}
+
+/// Node `node`'s rotation keys before and after `time` in `clip` (the last two at its end),
+/// the values of CUBICSPLINE keys without their tangents.
+pub fn keys_around(clip: &crate::anim::Clip, node: usize, time: f32) -> Option<(glam::Quat, glam::Quat)> {
+    use crate::anim::{Interpolation, Keys, Property};
+    let track = clip.tracks.iter().find(|t| t.node == node && t.property == Property::Rotation)?;
+    let Keys::Quat(q) = &track.keys else { return None };
+    let n = track.times.len();
+    if n < 2 {
+        return None;
+    }
+    let k = track.times.iter().rposition(|&t| t <= time).unwrap_or(0).min(n - 2);
+    let value = |i: usize| if track.interpolation == Interpolation::CubicSpline { q.get(3 * i + 1) } else { q.get(i) };
+    Some((*value(k)?, *value(k + 1)?))
 }
