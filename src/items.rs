@@ -79,8 +79,7 @@ pub fn push_ghosts(
 ) {
     let Some((first, _)) = ghosts.first() else { return };
     let stride = first.palettes.lbs.len();
-    if ghosts.iter().any(|(g, _)| g.palettes.lbs.len() != stride || g.palettes.dqs.len() != first.palettes.dqs.len())
-    {
+    if ghosts.iter().any(|(g, _)| g.palettes.lbs.len() != stride || g.palettes.dqs.len() != first.palettes.dqs.len()) {
         // Not one scene's instances: one instanced draw cannot index their palettes.
         return;
     }
@@ -89,11 +88,19 @@ pub fn push_ghosts(
     let tints: Vec<[f32; 4]> = ghosts.iter().map(|(_, t)| *t).collect();
     let mut transforms = Vec::with_capacity(ghosts.len());
     for node in scene.mesh_nodes() {
-        let skin = first.palette_ranges.get(node).copied().flatten().map(|r| PaletteRange { offset: base.offset + r.offset });
+        let skin =
+            first.palette_ranges.get(node).copied().flatten().map(|r| PaletteRange { offset: base.offset + r.offset });
         transforms.clear();
         transforms.extend(ghosts.iter().map(|(g, _)| transform * g.globals[node]));
         let morph: Vec<&[f32]> = ghosts.iter().map(|(g, _)| g.morph.get(node).map_or(&[][..], Vec::as_slice)).collect();
-        let draw = GhostNode { node, skin, palette_stride: stride as u32, transforms: &transforms, morph: &morph, tints: &tints };
+        let draw = GhostNode {
+            node,
+            skin,
+            palette_stride: stride as u32,
+            transforms: &transforms,
+            morph: &morph,
+            tints: &tints,
+        };
         renderer.push_ghosts(frame, scene, &draw);
     }
 }

@@ -263,11 +263,17 @@ fn ghosts_are_one_instanced_draw_per_primitive_and_step_however_many_there_are()
         i.pose_at(scene, Some(walk), t, Default::default());
         i
     };
-    let prims: u32 = scene.mesh_nodes().map(|n| scene.meshes[scene.nodes[n].mesh.unwrap()].primitives.len() as u32).sum();
+    let prims: u32 =
+        scene.mesh_nodes().map(|n| scene.meshes[scene.nodes[n].mesh.unwrap()].primitives.len() as u32).sum();
     let mut renderer = sinew::render::Renderer::with_msaa(&gpu, sinew::render::OFFSCREEN_FORMAT, 1);
     renderer.set_scene(&gpu, scene, &model.bounds);
-    let opts =
-        sinew::headless::RenderOptions { width: 160, height: 120, show_grid: false, msaa: Some(1), ..Default::default() };
+    let opts = sinew::headless::RenderOptions {
+        width: 160,
+        height: 120,
+        show_grid: false,
+        msaa: Some(1),
+        ..Default::default()
+    };
     sinew::headless::render_image(&gpu, &mut renderer, &model, &posed(0.5), &opts);
     let plain = renderer.draw_calls();
     for n in [1usize, 3, 8] {

@@ -474,8 +474,13 @@ impl Renderer {
     }
 
     fn rebuild_frame_group(&mut self, device: &wgpu::Device) {
-        let buffers =
-            [&self.camera_buffer, &self.palette_buffer, &self.dq_buffer, &self.instance_buffer, &self.morph_delta_buffer];
+        let buffers = [
+            &self.camera_buffer,
+            &self.palette_buffer,
+            &self.dq_buffer,
+            &self.instance_buffer,
+            &self.morph_delta_buffer,
+        ];
         self.frame_group = self.mesh.frame_group(device, buffers, &self.morph_weight_buffer, &self.tint_buffer);
     }
 

@@ -172,7 +172,9 @@ pub fn lab_window(ctx: &egui::Context, view: &mut LabView, joints: LabJoints) {
         if let Some((a, b)) = joints.keys
             && ui
                 .button("A, B: the joint's keys around now")
-                .on_hover_text("interpolate the chosen joint's own two rotation keys either side of the timeline's time")
+                .on_hover_text(
+                    "interpolate the chosen joint's own two rotation keys either side of the timeline's time",
+                )
                 .clicked()
         {
             view.set_keys(a, b);
@@ -349,7 +351,8 @@ fn gimbal_section(ui: &mut egui::Ui, view: &mut LabView, joints: &[(usize, Strin
 fn joint_row(ui: &mut egui::Ui, view: &mut LabView, joints: &[(usize, String)]) {
     ui.horizontal(|ui| {
         let name = |n: Option<usize>| {
-            n.and_then(|n| joints.iter().find(|(m, _)| *m == n)).map_or("the lab's own orientation", |(_, s)| s.as_str())
+            n.and_then(|n| joints.iter().find(|(m, _)| *m == n))
+                .map_or("the lab's own orientation", |(_, s)| s.as_str())
         };
         let mut joint = view.joint;
         egui::ComboBox::from_id_salt("gimbal-joint").selected_text(name(joint)).show_ui(ui, |ui| {

@@ -181,7 +181,11 @@ impl LabJointList {
 
 /// Every skin joint (node, name) once, the chosen joint's local rotation in this pose, and
 /// the two rotation keys of the timeline's clip around its time.
-pub fn lab_joints(lab: &crate::ui::rotation_lab::LabView, shown: &super::shown::Shown, playback: &Playback) -> LabJointList {
+pub fn lab_joints(
+    lab: &crate::ui::rotation_lab::LabView,
+    shown: &super::shown::Shown,
+    playback: &Playback,
+) -> LabJointList {
     let scene = &shown.model.scene;
     let mut joints = Vec::new();
     if lab.open {

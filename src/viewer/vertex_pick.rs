@@ -247,7 +247,14 @@ mod tests {
     fn view() -> PickView {
         let proj = crate::camera::perspective_rh(0.8, 1.0, 0.1, 100.0);
         let view_proj = proj * Mat4::from_translation(Vec3::new(0.0, 0.0, -5.0));
-        PickView { view_proj, eye: Vec3::new(0.0, 0.0, 5.0), rect: [0.0, 0.0, 200.0, 200.0], skinning: SkinningMode::Lbs, dqs_blend: 0.5, ignore_dqs_maps: false }
+        PickView {
+            view_proj,
+            eye: Vec3::new(0.0, 0.0, 5.0),
+            rect: [0.0, 0.0, 200.0, 200.0],
+            skinning: SkinningMode::Lbs,
+            dqs_blend: 0.5,
+            ignore_dqs_maps: false,
+        }
     }
 
     #[test]
