@@ -183,10 +183,9 @@ impl LabJointList {
 /// the two rotation keys of the timeline's clip around its time.
 pub fn lab_joints(
     lab: &crate::ui::rotation_lab::LabView,
-    shown: &super::shown::Shown,
+    (scene, instance): (&Scene, &Instance),
     playback: &Playback,
 ) -> LabJointList {
-    let scene = &shown.model.scene;
     let mut joints = Vec::new();
     if lab.open {
         let mut nodes: Vec<usize> = scene.skins.iter().flat_map(|s| s.joints.iter().copied()).collect();
@@ -194,7 +193,7 @@ pub fn lab_joints(
         nodes.dedup();
         joints = nodes.into_iter().filter_map(|n| Some((n, scene.nodes.get(n)?.name.clone()))).collect();
     }
-    let current = lab.joint.and_then(|n| shown.instance.local.get(n)).map(|t| t.rotation);
+    let current = lab.joint.and_then(|n| instance.local.get(n)).map(|t| t.rotation);
     let clip = playback.clip.and_then(|c| scene.clips.get(c));
     let keys = lab.joint.zip(clip).and_then(|(n, c)| keys_around(c, n, playback.time));
     LabJointList { joints, current, keys }

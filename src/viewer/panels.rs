@@ -51,7 +51,7 @@ pub fn run(
         ui_free = ui.available_rect_before_wrap();
         help = ui::help::help_overlay(ui.ctx(), &mut panel.show_help);
         open_chosen = ui::open::open_window(ui.ctx(), open_dialog);
-        let joints = super::motion::lab_joints(&panel.motion.lab, shown, playback);
+        let joints = super::motion::lab_joints(&panel.motion.lab, (&shown.model.scene, &shown.instance), playback);
         ui::rotation_lab::lab_window(ui.ctx(), &mut panel.motion.lab, joints.as_joints());
         paint_over_view(ui, panel.skinning, ui_free, arcball.as_ref(), hovered, *mouse);
     });
