@@ -29,9 +29,9 @@ pub struct MeshPipeline {
     sampler: wgpu::Sampler,
     /// Skinned glTF primitives ([`GpuVertex`]).
     pub pipeline: wgpu::RenderPipeline,
-    /// Translucent items (onion-skin ghosts) in two steps: their depth alone, then their colour
-    /// alpha-blended where they are that depth, so each shows as one layer (its hidden faces do
-    /// not blend in too).
+    /// Translucent items (onion-skin ghosts) in two steps: all their depth alone, then their
+    /// colour alpha-blended where they are that depth, so each pixel shows one layer (hidden
+    /// faces, and ghosts behind the nearest, do not blend in too).
     pub translucent_depth: wgpu::RenderPipeline,
     pub translucent: wgpu::RenderPipeline,
     /// Position + normal meshes ([`crate::mc::MeshVertex`]), e.g. metaballs.

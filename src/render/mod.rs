@@ -87,9 +87,9 @@ pub struct Material {
     /// Weight view: colour by the weight of this joint (index into the item's skin);
     /// `Some(u32::MAX)` shows weight 0 (meshes of other skins, unskinned meshes).
     pub weight_joint: Option<u32>,
-    /// Translucent (onion-skin ghosts): after every opaque item, its depth first, then its
-    /// colour blended with `base_color`'s alpha where it is nearest, so each translucent item
-    /// shows as one layer over what is behind it.
+    /// Translucent (onion-skin ghosts): after every opaque item, every translucent item's depth
+    /// first, then their colour blended with the tint's alpha where they are nearest, so each
+    /// pixel blends its nearest translucent surface once over what is behind it.
     pub translucent: bool,
     /// Instanced ghosts: instance `i` is tinted `FrameItems::instance_tints[k + i]` (instead of
     /// `base_color`) and morphed by its own weights, `i · targets` after the draw's.
