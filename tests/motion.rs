@@ -304,7 +304,7 @@ fn a_vertex_trail_is_the_exported_vertex_over_time() {
     let vertex = trail::VertexRef { mesh: 0, primitive: 0, index: 5000 };
     let mut scratch = Instance::new(scene);
     let mut pose = |t: f32, i: &mut Instance| i.pose_at(scene, Some(walk), t, Default::default());
-    let skinning = (sinew::render::SkinningMode::Lbs, 0.5);
+    let skinning = (sinew::render::SkinningMode::Lbs, 0.5, false);
     let duration = scene.clips[walk].duration;
     let t = trail::sample_vertex(
         scene,

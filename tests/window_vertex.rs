@@ -153,7 +153,7 @@ fn a_click_on_a_vertex_in_the_window_picks_it_and_shows_its_trail() {
     let clip = &scene.clips[wl.clip];
     let mut scratch = model.instance();
     let mut at_t = |t: f32, i: &mut sinew::instance::Instance| i.pose_at(scene, Some(wl.clip), t, slerp);
-    let lbs = (sinew::view::SkinningMode::Lbs, 0.5);
+    let lbs = (sinew::view::SkinningMode::Lbs, 0.5, false);
     let trail = sinew::motion::trail::sample_vertex(
         scene,
         Some(clip),

@@ -40,7 +40,7 @@ pub struct MotionArgs {
 
 impl MotionArgs {
     /// The trails `--trail` asks for; exit 2 for an unknown joint.
-    pub fn trails(&self, model: &Model, pose: &PoseArgs, skinning: (SkinningMode, f32)) -> Outcome<Vec<Trail>> {
+    pub fn trails(&self, model: &Model, pose: &PoseArgs, skinning: (SkinningMode, f32, bool)) -> Outcome<Vec<Trail>> {
         let mut trails = self.joint_trails(model, pose)?;
         if let Some(v) = self.trail_vertex {
             trails.push(self.vertex_trail(model, pose, v, skinning)?);
@@ -54,7 +54,7 @@ impl MotionArgs {
         model: &Model,
         pose: &PoseArgs,
         v: VertexRef,
-        skinning: (SkinningMode, f32),
+        skinning: (SkinningMode, f32, bool),
     ) -> Outcome<Trail> {
         let (clip, time) = pose.clip_and_time(model)?;
         let clip = clip.map(|c| &model.scene.clips[c]);

@@ -86,7 +86,7 @@ pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
         thin_skeleton: false,
         highlight,
         msaa: args.msaa,
-        trails: args.motion.trails(&model, &args.pose, (args.skinning, args.dqs_blend))?,
+        trails: args.motion.trails(&model, &args.pose, (args.skinning, args.dqs_blend, args.no_dqs_map))?,
         ghosts: args.motion.ghosts(&model, &args.pose)?,
     };
     headless::render_to_png(&model, &instance, &opts, &args.out).map_err(|e| fail(Exit::Failed, e))

@@ -109,13 +109,14 @@ pub struct VertexRef {
 }
 
 /// A vertex's world path over `[start, end]`: the vertex skinned (and morphed) as `skinning`
-/// draws it (see [`crate::highlight::points`]) at every frame, and at the clip's keys (those of
+/// draws it — the mode, Blend's DQS share, and whether Blend ignores the file's per-vertex
+/// shares — (see [`crate::highlight::points`]) at every frame, and at the clip's keys (those of
 /// every track, since a vertex moves with all its joints). None when the vertex is not drawn.
 pub fn sample_vertex(
     scene: &Scene,
     clip: Option<&Clip>,
     vertex: VertexRef,
-    (skinning, dqs_blend): (crate::view::SkinningMode, f32),
+    (skinning, dqs_blend, ignore_dqs_maps): (crate::view::SkinningMode, f32, bool),
     (start, end, fps): (f32, f32, f32),
     pose: &mut impl PoseAt,
     scratch: &mut Instance,
@@ -130,7 +131,7 @@ pub fn sample_vertex(
     let mut out = Vec::new();
     let mut at = |t: f32, scratch: &mut Instance| {
         pose.pose_at(t, scratch);
-        crate::highlight::points(scene, scratch, &which, skinning, dqs_blend, false, &mut out);
+        crate::highlight::points(scene, scratch, &which, skinning, dqs_blend, ignore_dqs_maps, &mut out);
         out.first().copied()
     };
     let mut trail = Trail { node, ..Trail::default() };

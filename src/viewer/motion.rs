@@ -15,8 +15,9 @@ use crate::ui::motion::MotionView;
 use crate::ui::rotation_lab::GimbalOverride;
 use crate::view::SkinningMode;
 
-/// How the view skins the mesh (mode, DQS share of Blend): what a vertex trail follows.
-pub type VertexSkinning = (SkinningMode, f32);
+/// How the view skins the mesh (mode, DQS share of Blend, Blend ignoring the per-vertex
+/// shares): what a vertex trail follows.
+pub type VertexSkinning = (SkinningMode, f32, bool);
 
 /// What the trails were sampled for: the view's joints, the clip, the layers and the blend.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,7 +27,7 @@ struct TrailKey {
     layers: Vec<(usize, f32)>,
     blend: RotationBlend,
     /// The picked vertex, with the skinning it follows (the share's bits).
-    vertex: Option<(VertexRef, SkinningMode, u32)>,
+    vertex: Option<(VertexRef, SkinningMode, u32, bool)>,
     pose_override: Option<GimbalOverride>,
 }
 
@@ -80,7 +81,7 @@ impl MotionRun {
                 };
                 for &m in modes {
                     let at = (span.0, span.1, FPS);
-                    let t = trail::sample_vertex(scene, clip, v, (m, skin.1), at, &mut pose, scratch);
+                    let t = trail::sample_vertex(scene, clip, v, (m, skin.1, skin.2), at, &mut pose, scratch);
                     self.whole.extend(t);
                 }
             }
@@ -130,13 +131,13 @@ impl MotionRun {
     }
 }
 
-fn key_of(view: &MotionView, playback: &Playback, (mode, share): VertexSkinning) -> TrailKey {
+fn key_of(view: &MotionView, playback: &Playback, (mode, share, ignore): VertexSkinning) -> TrailKey {
     TrailKey {
         nodes: view.trail_nodes.clone(),
         clip: playback.clip,
         layers: playback.layers.clone(),
         blend: playback.blend,
-        vertex: view.trail_vertex.map(|v| (v, mode, share.to_bits())),
+        vertex: view.trail_vertex.map(|v| (v, mode, share.to_bits(), ignore)),
         pose_override: view.lab.pose_override,
     }
 }
