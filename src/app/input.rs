@@ -87,6 +87,8 @@ impl App {
                 }
                 let s = &mut self.state;
                 let kind = match button {
+                    // Picking a vertex: a left click picks, it does not turn the model.
+                    MouseButton::Left if s.panel.motion.picking_vertex => None,
                     MouseButton::Left => Some(DragKind::Rotate),
                     MouseButton::Right | MouseButton::Middle => Some(DragKind::Pan),
                     _ => None,
@@ -108,6 +110,10 @@ impl App {
                 }
                 s.camera.end_drag();
                 let clicked = s.press.take().is_some_and(|p| p.distance(s.mouse) < 4.0);
+                if clicked && button == MouseButton::Left && s.panel.motion.picking_vertex {
+                    crate::viewer::vertex_pick::click(s, &self.shown, self.log.state);
+                    return;
+                }
                 if clicked
                     && button == MouseButton::Left
                     && s.panel.weight_view

@@ -103,11 +103,9 @@ fn push_ghosts(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, item
         return;
     }
     let Shown { model, motion, .. } = shown;
-    motion.step(&state.panel.motion, &state.playback, &model.scene);
-    for (ghost, tint) in &motion.ghosts {
-        let opts = ModelOptions { tint: Some(*tint), ..ModelOptions::default() };
-        items::push_model(renderer, items, &model.scene, ghost, &opts);
-    }
+    let skin = (state.panel.skinning, state.panel.dqs_blend, !state.panel.use_dqs_map);
+    motion.step(&state.panel.motion, &state.playback, &model.scene, skin);
+    items::push_ghosts(renderer, items, &model.scene, &motion.ghosts, glam::Mat4::IDENTITY);
 }
 
 /// The ground grid, the solid skeleton, the motion trails, and the clicked rig-check

@@ -20,3 +20,4 @@ pub mod panels;
 pub mod shown;
 pub mod springs;
 pub mod state;
+pub mod vertex_pick;

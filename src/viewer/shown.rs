@@ -97,11 +97,12 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
         shown.instance.pose_at(scene, playback.clip, playback.time, playback.blend);
     }
     // The springs pose the single clip again at each internal step's own time, so they run
-    // on the sampled pose, before the layers that edit it (foot lock, IK) and that keep the
-    // spring joints' locals.
+    // on the sampled pose, before the layers that edit it (the gimbal's override, foot lock,
+    // IK) and that keep the spring joints' locals.
     let duration = shown.clip_duration(&state.playback);
     let Shown { model, instance, springs, .. } = &mut *shown;
     super::springs::step(state.panel.springs_on, &state.playback, duration, model, instance, springs);
+    super::motion::apply_override(&state.panel.motion, &shown.model.scene, &mut shown.instance);
     if let (true, true, Some(clip)) = (single, state.panel.foot_lock, state.playback.clip) {
         lock_feet(&mut shown.foot, &shown.model, &mut shown.instance, clip, &state.playback);
     }
