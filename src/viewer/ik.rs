@@ -380,6 +380,44 @@ mod tests {
         crate::scene::import_slice(&crate::assets::character::character(), "sinew.glb", None).unwrap()
     }
 
+    /// Motion trails and ghosts follow the IK as the character does: with the right hand
+    /// pinned, its trail over the whole walk and every ghost's hand sit at the goal, while
+    /// without the pin the hand sweeps more than 5 cm.
+    #[test]
+    fn trails_and_ghosts_follow_a_pinned_goal() {
+        use crate::ui::motion::MotionView;
+        let scene = character();
+        let mut panel = IkPanel { open: true, ..Default::default() };
+        let mut run = IkRun::default();
+        let mut inst = Instance::new(&scene);
+        inst.pose_at(&scene, Some(0), 0.4, Default::default());
+        solve(&mut panel, &mut run, &scene, &mut inst, 0.5);
+        let hand = panel.goals[1].node;
+        let target = inst.globals[hand].w_axis.truncate() + Vec3::new(0.0, 0.03, 0.03);
+        let mut view = MotionView { trail_nodes: vec![hand], ..Default::default() };
+        view.ghosts.count = 2;
+        let playback = crate::playback::Playback { clip: Some(0), time: 0.4, ..Default::default() };
+        let skin = (crate::view::SkinningMode::Lbs, 0.0, false);
+        let spread = |motion: &crate::viewer::motion::MotionRun| {
+            let t = &motion.trails()[0];
+            t.points.iter().map(|p| p.distance(target)).fold(0.0f32, f32::max)
+        };
+        let mut free = crate::viewer::motion::MotionRun::default();
+        free.step(&view, &panel, &playback, &scene, skin);
+        assert!(spread(&free) > 0.05, "the clip's hand sweeps: {}", spread(&free));
+        set_target(&mut panel, HandleId::Goal(1), target);
+        let mut pinned = crate::viewer::motion::MotionRun::default();
+        pinned.step(&view, &panel, &playback, &scene, skin);
+        let trail = &pinned.trails()[0];
+        assert!(trail.points.len() > 10);
+        assert!(spread(&pinned) < 1e-3, "pinned: the trail stays at the goal, {}", spread(&pinned));
+        assert!(!pinned.ghosts.is_empty());
+        for (ghost, _) in &pinned.ghosts {
+            let at = ghost.globals[hand].w_axis.truncate();
+            assert!(at.distance(target) < 1e-3, "a ghost's hand at {at}, goal {target}");
+        }
+    }
+
     /// The project's character: four limb goals and the head; nothing is solved until a goal
     /// is pinned; a pinned goal is met (its joint ends at the target, measured from the
     /// globals) and the released ones keep the clip's pose.

@@ -104,7 +104,7 @@ fn push_ghosts(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, item
     }
     let Shown { model, motion, .. } = shown;
     let skin = (state.panel.skinning, state.panel.dqs_blend, !state.panel.use_dqs_map);
-    motion.step(&state.panel.motion, &state.playback, &model.scene, skin);
+    motion.step(&state.panel.motion, &state.panel.ik, &state.playback, &model.scene, skin);
     items::push_ghosts(renderer, items, &model.scene, &motion.ghosts, glam::Mat4::IDENTITY);
 }
 

@@ -6,11 +6,13 @@
 //! pose here too, so trails and ghosts show the joint as the 3D view does.
 
 use crate::anim::sample::RotationBlend;
+use crate::ik::layer::{IkRequest, IkSettings, IkState};
 use crate::instance::Instance;
 use crate::motion::ghosts;
 use crate::motion::trail::{self, Trail, TrailSpec, VertexRef};
 use crate::playback::Playback;
 use crate::scene::Scene;
+use crate::ui::ik::IkPanel;
 use crate::ui::motion::MotionView;
 use crate::ui::rotation_lab::GimbalOverride;
 use crate::view::SkinningMode;
@@ -29,6 +31,8 @@ struct TrailKey {
     /// The picked vertex, with the skinning it follows (the share's bits).
     vertex: Option<(VertexRef, SkinningMode, u32, bool)>,
     pose_override: Option<GimbalOverride>,
+    /// The IK panel's pinned goals and settings (None: no goal is pinned).
+    ik: Option<(IkRequest, IkSettings)>,
 }
 
 /// Trails and ghosts between frames.
@@ -54,7 +58,7 @@ impl MotionRun {
     /// Brings the trails and ghosts up to date with the view and the timeline. Nothing asked
     /// for costs nothing; trails are sampled again only when their key changes, cut again only
     /// when the time moves under a window, and ghosts posed again only when the time moves.
-    pub fn step(&mut self, view: &MotionView, playback: &Playback, scene: &Scene, skin: VertexSkinning) {
+    pub fn step(&mut self, view: &MotionView, ik: &IkPanel, playback: &Playback, scene: &Scene, skin: VertexSkinning) {
         let no_trails = view.trail_nodes.is_empty() && view.trail_vertex.is_none();
         if no_trails && view.ghosts.count == 0 && !view.ghosts.at_keys {
             self.whole.clear();
@@ -62,15 +66,17 @@ impl MotionRun {
             (self.key, self.ghost_key, self.window_for) = (None, None, None);
             return;
         }
-        let key = key_of(view, playback, skin);
+        let key = key_of(view, ik, playback, skin);
         if self.key.as_ref() != Some(&key) {
             let scratch = self.scratch.get_or_insert_with(|| Instance::new(scene));
             let clip = playback.clip.and_then(|c| scene.clips.get(c));
             let spec = TrailSpec { nodes: view.trail_nodes.clone(), window: None, fps: FPS };
             let span = (0.0, clip.map_or(0.0, |c| c.duration));
+            let mut ik_state = IkState::default();
             let mut pose = |t: f32, i: &mut Instance| {
                 pose_shifted(scene, playback, t, i);
                 apply_override(view, scene, i);
+                apply_ik(&key.ik, scene, i, &mut ik_state);
             };
             self.whole = trail::sample(scene, clip, &spec, span, &mut pose, scratch);
             if let Some(v) = view.trail_vertex {
@@ -101,7 +107,8 @@ impl MotionRun {
         }
         let ghost_key = Some((key, playback.time, view.ghosts));
         if self.ghost_key != ghost_key {
-            self.pose_ghosts(view, playback, scene);
+            let ik = ghost_key.as_ref().and_then(|k| k.0.ik.clone());
+            self.pose_ghosts(view, &ik, playback, scene);
             self.ghost_key = ghost_key;
         }
     }
@@ -111,7 +118,13 @@ impl MotionRun {
         if self.window_for.is_some() { &self.windowed } else { &self.whole }
     }
 
-    fn pose_ghosts(&mut self, view: &MotionView, playback: &Playback, scene: &Scene) {
+    fn pose_ghosts(
+        &mut self,
+        view: &MotionView,
+        ik: &Option<(IkRequest, IkSettings)>,
+        playback: &Playback,
+        scene: &Scene,
+    ) {
         let clip = playback.clip.and_then(|c| scene.clips.get(c));
         let wanted = ghosts::ghosts(&view.ghosts, scene, clip, playback.time, playback.looping);
         self.ghosts.truncate(wanted.len());
@@ -121,6 +134,7 @@ impl MotionRun {
         for ((instance, tint), g) in self.ghosts.iter_mut().zip(&wanted) {
             pose_shifted(scene, playback, g.time, instance);
             apply_override(view, scene, instance);
+            apply_ik(ik, scene, instance, &mut IkState::default());
             *tint = g.tint;
         }
     }
@@ -131,7 +145,9 @@ impl MotionRun {
     }
 }
 
-fn key_of(view: &MotionView, playback: &Playback, (mode, share, ignore): VertexSkinning) -> TrailKey {
+fn key_of(view: &MotionView, ik: &IkPanel, playback: &Playback, (mode, share, ignore): VertexSkinning) -> TrailKey {
+    let request = super::ik::request(ik);
+    let ik = (!request.goals.is_empty() || request.look_at.is_some()).then(|| (request, ik.settings));
     TrailKey {
         nodes: view.trail_nodes.clone(),
         clip: playback.clip,
@@ -139,6 +155,15 @@ fn key_of(view: &MotionView, playback: &Playback, (mode, share, ignore): VertexS
         blend: playback.blend,
         vertex: view.trail_vertex.map(|v| (v, mode, share.to_bits(), ignore)),
         pose_override: view.lab.pose_override,
+        ik,
+    }
+}
+
+/// The IK panel's pinned goals on a trail's or ghost's pose, as the character gets them (a
+/// goal the solver refuses leaves that pose as the clip has it; the panel shows why).
+fn apply_ik(ik: &Option<(IkRequest, IkSettings)>, scene: &Scene, instance: &mut Instance, state: &mut IkState) {
+    if let Some((request, settings)) = ik {
+        let _ = instance.apply_ik_with(scene, request, settings, state);
     }
 }
 
