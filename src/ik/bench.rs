@@ -6,13 +6,14 @@
 
 use std::time::Instant;
 
-use glam::{Mat4, Vec3};
+use glam::{Mat4, Vec3, Vec4};
 use rayon::prelude::*;
 
 use super::aim::AimJob;
 use super::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
 use super::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use super::layer::{Limb, find_head, find_limb, two_bone_job};
+use super::packed::{TwoBoneJob4, V3x4, sqrt4};
 use super::two_bone::TwoBoneJob;
 use crate::anim::sample::RotationBlend;
 use crate::scene::{Scene, Transform};
@@ -95,6 +96,8 @@ pub struct CrowdRow {
     pub characters: usize,
     pub ms_1_thread: f64,
     pub ms_2_threads: f64,
+    /// The same frame one character at a time ([`CrowdPlan::solve`]), 1 thread, same run.
+    pub scalar_ms_1_thread: f64,
 }
 
 /// The whole report; [`IkBenchReport::to_json`] is what `--json` prints.
@@ -125,8 +128,9 @@ impl IkBenchReport {
             );
         }
         s += &format!(
-            "crowd: {} characters × 4 two-bone + look-at: {:.3} ms on 1 thread, {:.3} ms on 2\n",
-            self.crowd.characters, self.crowd.ms_1_thread, self.crowd.ms_2_threads
+            "crowd: {} characters × 4 two-bone + look-at, packed 4 wide: {:.3} ms on 1 thread, {:.3} ms on 2 \
+             (one at a time: {:.3} ms on 1)\n",
+            self.crowd.characters, self.crowd.ms_1_thread, self.crowd.ms_2_threads, self.crowd.scalar_ms_1_thread
         );
         s
     }
@@ -273,13 +277,25 @@ pub fn run_chains(cases: &[Case], settings: &BenchSettings) -> Vec<ChainRow> {
 }
 
 /// One character of the crowd: its clip pose (locals and globals) and its goals.
+#[derive(Clone, Debug)]
 pub struct Character {
-    locals: Vec<Transform>,
-    globals: Vec<Mat4>,
-    clip_locals: Vec<Transform>,
-    clip_globals: Vec<Mat4>,
-    targets: [Vec3; 4],
-    look: Vec3,
+    /// The pose the IK works on (the clip's, restored by [`Character::reset`]).
+    pub locals: Vec<Transform>,
+    pub globals: Vec<Mat4>,
+    pub clip_locals: Vec<Transform>,
+    pub clip_globals: Vec<Mat4>,
+    /// Where the limbs' ends should go, in [`CrowdPlan::limbs`]' order.
+    pub targets: [Vec3; 4],
+    /// The look-at target.
+    pub look: Vec3,
+}
+
+impl Character {
+    /// Back to the clip's pose.
+    pub fn reset(&mut self) {
+        self.locals.copy_from_slice(&self.clip_locals);
+        self.globals.copy_from_slice(&self.clip_globals);
+    }
 }
 
 /// The crowd's plan: the four limbs, the head, and for each limb the nodes below its start
@@ -287,6 +303,9 @@ pub struct Character {
 pub struct CrowdPlan {
     limbs: [Limb; 4],
     below: [Vec<usize>; 4],
+    /// For each node of `below`, whether it is the mid joint or below it (moved by both
+    /// turns) rather than only below the start.
+    under_mid: [Vec<bool>; 4],
     head: usize,
 }
 
@@ -305,8 +324,16 @@ impl CrowdPlan {
         let below = limbs.map(|l| {
             scene.order.iter().copied().filter(|&n| n != l.start && is_below(scene, n, l.start)).collect::<Vec<_>>()
         });
+        let under_mid = std::array::from_fn(|k| {
+            below[k].iter().map(|&n| n == limbs[k].mid || is_below(scene, n, limbs[k].mid)).collect()
+        });
         let head = find_head(scene).ok_or_else(|| super::IkError::NotAChain("no head".into()))?;
-        Ok(Self { limbs, below, head })
+        Ok(Self { limbs, below, under_mid, head })
+    }
+
+    /// The limbs (hands, then feet).
+    pub fn limbs(&self) -> &[Limb; 4] {
+        &self.limbs
     }
 
     /// The IK of one character: the four limbs and the head's aim on the clip's pose, each
@@ -329,6 +356,11 @@ impl CrowdPlan {
                 globals[n] = globals[scene.nodes[n].parent.expect("below the start")] * locals[n].to_mat4();
             }
         }
+        self.aim_head(locals, globals, look);
+    }
+
+    /// The head's look-at (the model's +Z and +Y as the pose has them), on one character.
+    fn aim_head(&self, locals: &mut [Transform], globals: &mut [Mat4], look: Vec3) {
         let g = globals[self.head];
         let aim = AimJob {
             joint: g,
@@ -340,6 +372,83 @@ impl CrowdPlan {
         let c = aim.solve().correction;
         locals[self.head].rotation *= c;
         globals[self.head] = g * Mat4::from_quat(c);
+    }
+
+    /// [`CrowdPlan::solve`] for four characters at once: each limb solved four lanes wide
+    /// ([`TwoBoneJob4`], lane i = character i), its moved globals refreshed by the solve's
+    /// world turns (a rigid motion about the start, and about the mid below it) rather than
+    /// rebuilt from the locals, then each head's look-at.
+    pub fn solve4(
+        &self,
+        locals: [&mut [Transform]; 4],
+        globals: [&mut [Mat4]; 4],
+        targets: [&[Vec3; 4]; 4],
+        looks: [Vec3; 4],
+    ) {
+        for k in 0..4 {
+            let limb = self.limbs[k];
+            let job = limb_job4(limb, globals.each_ref().map(|g| &**g), targets.map(|t| t[k]));
+            let out = job.solve();
+            for i in 0..4 {
+                let (l, g) = (&mut *locals[i], &mut *globals[i]);
+                l[limb.start].rotation *= out.start_correction.lane(i);
+                l[limb.mid].rotation *= out.mid_correction.lane(i);
+                let (ws, wm) = (out.start_world.lane(i), out.mid_world.lane(i));
+                let (s, m) = (job.start.lane(i), job.mid.lane(i));
+                // x ↦ ws(x − s) + s, and below the mid ws(wm(x − m) + m − s) + s.
+                let about_s = Mat4::from_rotation_translation(ws, s - ws * s);
+                let about_sm = Mat4::from_rotation_translation(ws * wm, ws * (m - wm * m - s) + s);
+                g[limb.start] = about_s * g[limb.start];
+                for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
+                    g[n] = if under { about_sm } else { about_s } * g[n];
+                }
+            }
+        }
+        for i in 0..4 {
+            self.aim_head(locals[i], globals[i], looks[i]);
+        }
+    }
+}
+
+/// Four lanes of [`two_bone_job`]'s inputs for `limb`: hinge axis and pole from each clip
+/// pose's own bend (a straight limb: the mid joint's X axis, the pole across it).
+fn limb_job4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJob4 {
+    let pos = |n: usize| V3x4::from_lanes(globals.map(|g| g[n].w_axis.truncate()));
+    let axes = |n: usize| {
+        let col = |c: usize| V3x4::from_lanes(globals.map(|g| g[n].col(c).truncate()));
+        [col(0), col(1), col(2)]
+    };
+    let (s, m, e, t) = (pos(limb.start), pos(limb.mid), pos(limb.end), V3x4::from_lanes(targets));
+    let mut axis = (e - m).cross(s - m);
+    let (line, ll2) = (e - s, (e - s).length_squared());
+    let line = V3x4::select(ll2.cmpgt(Vec4::ZERO), line.scale(sqrt4(ll2).recip()), V3x4::ZERO);
+    let off = (m - s) - line.scale(line.dot(m - s));
+    let l2 = off.length_squared();
+    let mut pole = V3x4::select(l2.cmpgt(Vec4::ZERO), off.scale(sqrt4(l2).recip()), V3x4::splat(Vec3::Y));
+    let straight = axis.length_squared().cmple(Vec4::splat(1e-30));
+    if straight.any() {
+        let (mut ax, mut po) = ([Vec3::ZERO; 4], [Vec3::ZERO; 4]);
+        for i in 0..4 {
+            (ax[i], po[i]) = (axis.lane(i), pole.lane(i));
+            if straight.test(i) {
+                ax[i] = globals[i][limb.mid].transform_vector3(Vec3::X).normalize_or_zero();
+                po[i] = ax[i].cross(targets[i] - s.lane(i)).try_normalize().unwrap_or(Vec3::Y);
+            }
+        }
+        (axis, pole) = (V3x4::from_lanes(ax), V3x4::from_lanes(po));
+    }
+    TwoBoneJob4 {
+        start: s,
+        mid: m,
+        end: e,
+        start_axes: axes(limb.start),
+        mid_axes: axes(limb.mid),
+        target: t,
+        pole,
+        axis,
+        twist: Vec4::ZERO,
+        soften: Vec4::ONE,
+        weight: Vec4::ONE,
     }
 }
 
@@ -353,23 +462,47 @@ fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
     false
 }
 
-/// Milliseconds per frame (median) of the crowd's IK on `threads` threads.
-pub fn crowd_ms(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], frames: usize, threads: usize) -> f64 {
+/// The crowd's IK on `chars`: four at a time with [`CrowdPlan::solve4`] when `packed` (the
+/// remainder one by one), else each with [`CrowdPlan::solve`].
+pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], packed: bool) {
+    let mut rest = &mut chars[..];
+    if packed {
+        let mut quads = rest.chunks_exact_mut(4);
+        for quad in &mut quads {
+            let [a, b, c, d] = quad else { unreachable!("chunks of four") };
+            plan.solve4(
+                [&mut a.locals, &mut b.locals, &mut c.locals, &mut d.locals],
+                [&mut a.globals, &mut b.globals, &mut c.globals, &mut d.globals],
+                [&a.targets, &b.targets, &c.targets, &d.targets],
+                [a.look, b.look, c.look, d.look],
+            );
+        }
+        rest = quads.into_remainder();
+    }
+    for c in rest {
+        plan.solve(scene, &mut c.locals, &mut c.globals, &c.targets, c.look);
+    }
+}
+
+/// Milliseconds per frame (median) of the crowd's IK on `threads` threads ([`solve_crowd`];
+/// the clip pose is restored before each frame, outside the timing).
+pub fn crowd_ms(
+    scene: &Scene,
+    plan: &CrowdPlan,
+    chars: &mut [Character],
+    frames: usize,
+    threads: usize,
+    packed: bool,
+) -> f64 {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
-    let chunk = chars.len().div_ceil(threads).max(1);
+    // Shards of whole quads, so only the last one has a scalar remainder.
+    let chunk = chars.len().div_ceil(threads).div_ceil(4).max(1) * 4;
     let mut times = Vec::with_capacity(frames);
     for _ in 0..frames + 5 {
-        for c in chars.iter_mut() {
-            c.locals.copy_from_slice(&c.clip_locals);
-            c.globals.copy_from_slice(&c.clip_globals);
-        }
+        chars.iter_mut().for_each(Character::reset);
         let start = Instant::now();
         pool.install(|| {
-            chars.par_chunks_mut(chunk).for_each(|cs| {
-                for c in cs {
-                    plan.solve(scene, &mut c.locals, &mut c.globals, &c.targets, c.look);
-                }
-            })
+            chars.par_chunks_mut(chunk).for_each(|cs| solve_crowd(scene, plan, cs, packed))
         });
         times.push(start.elapsed().as_secs_f64() * 1e3);
     }
@@ -380,13 +513,23 @@ pub fn crowd_ms(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], frames
 /// goals (hands and feet moved a few centimetres from where the clip puts them, a look
 /// target ahead), IK only (sampling happens before the timing).
 pub fn run_crowd(settings: &BenchSettings) -> Result<CrowdRow, String> {
+    let (scene, plan, mut chars) = crowd(settings.characters)?;
+    let one = crowd_ms(&scene, &plan, &mut chars, settings.frames, 1, true);
+    let two = crowd_ms(&scene, &plan, &mut chars, settings.frames, 2, true);
+    let scalar = crowd_ms(&scene, &plan, &mut chars, settings.frames, 1, false);
+    Ok(CrowdRow { characters: settings.characters, ms_1_thread: one, ms_2_threads: two, scalar_ms_1_thread: scalar })
+}
+
+/// The benchmark's crowd: the project's character, its plan, and `characters` characters in
+/// their clip poses with their goals.
+pub fn crowd(characters: usize) -> Result<(Scene, CrowdPlan, Vec<Character>), String> {
     let bytes = crate::assets::character::character();
     let scene = crate::scene::import_slice(&bytes, "sinew.glb", None).map_err(|e| e.to_string())?;
     let plan = CrowdPlan::new(&scene).map_err(|e| e.to_string())?;
     let clip = scene.clips.iter().position(|c| c.name == "walk");
     // Sampled here rather than through an `Instance`: the solvers sit below the character.
     let mut inst = ClipPose::new(&scene);
-    let mut chars: Vec<Character> = (0..settings.characters)
+    let chars: Vec<Character> = (0..characters)
         .map(|i| {
             let t = (i as f32 * 0.618_034).fract();
             inst.pose_at(&scene, clip, t);
@@ -403,9 +546,7 @@ pub fn run_crowd(settings: &BenchSettings) -> Result<CrowdRow, String> {
             }
         })
         .collect();
-    let one = crowd_ms(&scene, &plan, &mut chars, settings.frames, 1);
-    let two = crowd_ms(&scene, &plan, &mut chars, settings.frames, 2);
-    Ok(CrowdRow { characters: settings.characters, ms_1_thread: one, ms_2_threads: two })
+    Ok((scene, plan, chars))
 }
 
 /// The whole benchmark on `cases` (None: [`generate_cases`] with 1 000 targets).

@@ -27,6 +27,7 @@ pub mod discover;
 pub mod dls;
 pub mod layer;
 pub mod limits;
+pub mod packed;
 pub mod two_bone;
 
 use glam::{DQuat, DVec3, Vec3};
