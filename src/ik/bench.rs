@@ -13,7 +13,7 @@ use super::aim::AimJob;
 use super::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
 use super::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use super::layer::{Limb, find_head, find_limb, two_bone_job};
-use super::packed::{TwoBoneJob4, V3x4, sqrt4};
+use super::packed::{AimJob4, TwoBoneJob4, V3x4, sqrt4, to_frames};
 use super::two_bone::TwoBoneJob;
 use crate::anim::sample::RotationBlend;
 use crate::scene::{Scene, Transform};
@@ -404,8 +404,26 @@ impl CrowdPlan {
                 }
             }
         }
-        for i in 0..4 {
-            self.aim_head(locals[i], globals[i], looks[i]);
+        let h = self.head;
+        let col = |c: usize| V3x4::from_lanes(globals.each_ref().map(|g| g[h].col(c).truncate()));
+        let axes = [col(0), col(1), col(2)];
+        let aim = AimJob4 {
+            position: V3x4::from_lanes(globals.each_ref().map(|g| g[h].w_axis.truncate())),
+            axes,
+            target: V3x4::from_lanes(looks),
+            // The model's +Z and +Y in the head's frame, as the pose has it.
+            forward: to_frames(&axes, V3x4::splat(Vec3::Z)),
+            up: to_frames(&axes, V3x4::splat(Vec3::Y)),
+            offset: V3x4::ZERO,
+            pole: V3x4::splat(Vec3::Y),
+            twist: Vec4::ZERO,
+            weight: Vec4::ONE,
+        };
+        let (c, _) = aim.solve();
+        for (i, (l, g)) in locals.into_iter().zip(globals).enumerate() {
+            let c = c.lane(i);
+            l[h].rotation *= c;
+            g[h] *= Mat4::from_quat(c);
         }
     }
 }

@@ -12,6 +12,7 @@
 
 use glam::{BVec4A, Mat4, Quat, Vec3, Vec3A, Vec4};
 
+pub(crate) use super::two_bone::sqrt4;
 use super::two_bone::{TwoBoneJob, soften_reach};
 
 /// Four 3-vectors, one per lane.
@@ -29,19 +30,6 @@ pub struct Q4 {
     pub y: Vec4,
     pub z: Vec4,
     pub w: Vec4,
-}
-
-#[inline(always)]
-pub(crate) fn sqrt4(v: Vec4) -> Vec4 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        // SAFETY: SSE is part of the x86_64 baseline, so the instruction always exists.
-        Vec4::from(unsafe { std::arch::x86_64::_mm_sqrt_ps(v.into()) })
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        Vec4::from_array(v.to_array().map(f32::sqrt))
-    }
 }
 
 impl V3x4 {
@@ -238,7 +226,7 @@ fn axes_of(m: [&Mat4; 4]) -> [V3x4; 3] {
 
 /// `v` (lanes) in the frames of `axes`: the dots with the columns over the columns' lengths.
 #[inline(always)]
-fn to_frames(axes: &[V3x4; 3], v: V3x4) -> V3x4 {
+pub fn to_frames(axes: &[V3x4; 3], v: V3x4) -> V3x4 {
     let d = |a: V3x4| a.dot(v) / sqrt4(a.length_squared().max(Vec4::splat(1e-30)));
     V3x4 { x: d(axes[0]), y: d(axes[1]), z: d(axes[2]) }
 }
@@ -372,4 +360,67 @@ fn arc4(d: V3x4, u: V3x4, fallback: V3x4) -> Q4 {
         Quat::from_xyzw(axis.x, axis.y, axis.z, 0.0)
     });
     Q4::select(opposite, Q4::from_lanes(half), q)
+}
+
+/// `v` (lanes) through the inverse of `axes` as a rotation with a scale per axis (the columns
+/// orthogonal, as a TRS global without shear has them): each column's dot over its length².
+#[inline(always)]
+fn to_frames_inv(axes: &[V3x4; 3], v: V3x4) -> V3x4 {
+    let d = |a: V3x4| a.dot(v) / a.length_squared().max(Vec4::splat(1e-30));
+    V3x4 { x: d(axes[0]), y: d(axes[1]), z: d(axes[2]) }
+}
+
+/// `v` over its length, lanes of zero length left zero (and a mask of the others).
+#[inline(always)]
+fn try_normalize4(v: V3x4) -> (V3x4, BVec4A) {
+    let l2 = v.length_squared();
+    let ok = l2.cmpgt(Vec4::ZERO) & l2.cmplt(Vec4::INFINITY);
+    (V3x4::select(ok, v.scale(sqrt4(l2).recip()), V3x4::ZERO), ok)
+}
+
+/// Four aim solves side by side (as [`super::aim::AimJob`], lane by lane). The joint comes
+/// as its origin and its global matrix's columns, which must be orthogonal (a rotation and a
+/// scale per axis, no shear): the target and the pole go into its frame through them.
+#[derive(Clone, Copy, Debug)]
+pub struct AimJob4 {
+    pub position: V3x4,
+    pub axes: [V3x4; 3],
+    pub target: V3x4,
+    /// In the joint's frame, as the scalar job has them.
+    pub forward: V3x4,
+    pub up: V3x4,
+    pub offset: V3x4,
+    /// World direction the up axis leans toward.
+    pub pole: V3x4,
+    pub twist: Vec4,
+    pub weight: Vec4,
+}
+
+impl AimJob4 {
+    /// The four corrections (the joints' local rotations times these) and which lanes
+    /// reached their targets at full weight.
+    pub fn solve(&self) -> (Q4, BVec4A) {
+        let t = to_frames_inv(&self.axes, self.target - self.position);
+        let (f, _) = try_normalize4(self.forward);
+        let of = self.offset.dot(f);
+        let disc = of * of - self.offset.length_squared() + t.length_squared();
+        let reached = disc.cmpge(Vec4::ZERO);
+        let o = V3x4::select(reached, self.offset, V3x4::ZERO);
+        let lambda = Vec4::select(reached, sqrt4(disc.max(Vec4::ZERO)) - of, sqrt4(t.length_squared()));
+        let (from, from_ok) = try_normalize4(o + f.scale(lambda));
+        let (a, t_ok) = try_normalize4(t);
+        let r1 = Q4::select(from_ok & t_ok, arc4(from, a, V3x4::ZERO), Q4::IDENTITY);
+        let pole = to_frames_inv(&self.axes, self.pole);
+        // About the aim direction exactly, so the aim stays on the target.
+        let lean = turn_about4(a, r1.rotate(self.up), pole, Vec4::splat(1e-6));
+        let mut c = Q4::select(t_ok, lean.mul(r1), r1);
+        if self.twist.cmpne(Vec4::ZERO).any() {
+            let sc: [(f32, f32); 4] = std::array::from_fn(|i| (0.5 * self.twist[i]).sin_cos());
+            let tw = Q4::new(a.scale(Vec4::from_array(sc.map(|p| p.0))), Vec4::from_array(sc.map(|p| p.1)));
+            c = Q4::select(t_ok, tw.mul(c.normalize()), c);
+        }
+        let live = self.weight.cmpgt(Vec4::ZERO);
+        let c = Q4::select(live, weighted4(c, self.weight), Q4::IDENTITY);
+        (c, reached & self.weight.cmpge(Vec4::ONE))
+    }
 }

@@ -11,7 +11,7 @@
 //! The mid joint always bends by a *positive* rotation about `mid_axis`: that axis fixes which
 //! way the knee or elbow folds.
 
-use glam::{Mat4, Quat, Vec3, Vec3A};
+use glam::{Mat4, Quat, Vec3, Vec3A, Vec4};
 
 use super::{IkError, check_direction, check_finite, check_unit};
 
@@ -69,44 +69,6 @@ impl Default for TwoBoneJob {
             weight: 1.0,
         }
     }
-}
-
-/// The shortest rotation from unit `u` to unit `v`; antiparallel: π about `fallback`.
-#[inline]
-fn arc_unit(u: Vec3A, v: Vec3A, fallback: Vec3A) -> Quat {
-    let d = u.dot(v);
-    if d < -1.0 + 1e-6 {
-        let axis = (fallback - u * u.dot(fallback)).try_normalize().unwrap_or_else(|| u.any_orthonormal_vector());
-        return Quat::from_xyzw(axis.x, axis.y, axis.z, 0.0);
-    }
-    // 1 + u·v cancels when the two are nearly opposite; |u + v|²/2 is the same number
-    // without the cancellation, and keeps the turn's angle to a few ulps.
-    let w = if d < 0.0 { 0.5 * (u + v).length_squared() } else { 1.0 + d };
-    let c = u.cross(v);
-    Quat::from_xyzw(c.x, c.y, c.z, w).normalize()
-}
-
-/// The turn about unit `n` taking the part of `u` perpendicular to `n` onto that of `v`,
-/// built with the axis exactly `n` (so points on `n` stay put) and without trigonometry:
-/// (1 + cos θ, sin θ) is a multiple of (cos θ/2, sin θ/2). Identity when either part vanishes
-/// (below `eps` of length).
-#[inline]
-fn turn_about(n: Vec3A, u: Vec3A, v: Vec3A, eps: f32) -> Quat {
-    let (pu, pv) = (u - n * n.dot(u), v - n * n.dot(v));
-    let (lu, lv) = (pu.length(), pv.length());
-    if lu <= eps || lv <= eps {
-        return Quat::IDENTITY;
-    }
-    let (pu, pv) = (pu / lu, pv / lv);
-    let c = pu.dot(pv);
-    let s = n.dot(pu.cross(pv));
-    let w = if c < 0.0 { 0.5 * (pu + pv).length_squared() } else { 1.0 + c };
-    if w <= 1e-12 {
-        // A half turn.
-        return Quat::from_xyzw(n.x, n.y, n.z, 0.0);
-    }
-    let h = n * s;
-    Quat::from_xyzw(h.x, h.y, h.z, w).normalize()
 }
 
 /// `v` in a matrix's rotation frame: `R⁻¹ v` with R the matrix's normalized columns.
@@ -167,6 +129,10 @@ impl TwoBoneJob {
     }
 
     /// The solve itself on inputs [`Self::validate`] accepted (the hot path; no checks).
+    ///
+    /// Written for latency: independent lengths share one SIMD square root, and the turns stay
+    /// unnormalized (a quaternion of any length rotates by `q v q⁻¹`, see [`rotate`]) until
+    /// the end, so only a few square roots and divisions lie one after the other.
     pub fn solve(&self) -> TwoBoneOutput {
         if self.weight <= 0.0 {
             return TwoBoneOutput::IDENTITY;
@@ -175,54 +141,125 @@ impl TwoBoneJob {
         let m = Vec3A::from_vec4(self.mid.w_axis);
         let e = Vec3A::from_vec4(self.end.w_axis);
         let t = Vec3A::from(self.target);
-        let (sm, me) = (m - s, e - m);
-        let (a, b) = (sm.length(), me.length());
-        let chain = a + b;
+        let (sm, me, st) = (m - s, e - m, t - s);
+        let axis = Vec3A::from_vec4(self.mid * self.mid_axis.extend(0.0));
+        let (a2, b2) = (sm.length_squared(), me.length_squared());
+        let l = sqrt4(Vec4::new(a2, b2, st.length_squared(), axis.length_squared()));
+        let (a, b, x) = (l.x, l.y, l.z);
         if a <= 0.0 || b <= 0.0 {
             return TwoBoneOutput::IDENTITY;
         }
-        let st = t - s;
-        let x = st.length();
+        let chain = a + b;
         let c = soften_reach(x, chain, self.soften).clamp((a - b).abs(), chain);
 
         // Mid joint: turn `me` about the hinge axis n so |s − e'| = c. With the parts of both
         // bones along n (an, bn) fixed, |s − e'|² = a² + b² − 2(an·bn + |A⊥||B⊥| cos ψ).
-        let n = Vec3A::from_vec4(self.mid * self.mid_axis.extend(0.0)).normalize();
+        let n = axis / l.w;
         let (ma, mb) = (-sm, me);
         let (an, bn) = (n.dot(ma), n.dot(mb));
         let (pa, pb) = (ma - n * an, mb - n * bn);
-        let (la, lb) = (pa.length(), pb.length());
-        let mut mid_world = Quat::IDENTITY;
-        if la > 1e-12 && lb > 1e-12 {
-            let k = (((a * a + b * b - c * c) * 0.5 - an * bn) / (la * lb)).clamp(-1.0, 1.0);
-            let ua = pa / la;
+        let (la2, lb2) = (pa.length_squared(), pb.length_squared());
+        let mut mid_world = (Vec3A::ZERO, 1.0);
+        if la2 > 1e-24 && lb2 > 1e-24 {
+            let inv = sqrt4(Vec4::new(la2, lb2, la2 * lb2, 1.0)).recip();
+            let k = (((a2 + b2 - c * c) * 0.5 - an * bn) * inv.z).clamp(-1.0, 1.0);
+            let (ua, ub) = (pa * inv.x, pb * inv.y);
             // The bend side: B⊥ at −acos(k) from A⊥ about n (a positive turn from straight).
             let want = ua * k - n.cross(ua) * (1.0 - k * k).max(0.0).sqrt();
-            mid_world = turn_about(n, pb, want, 0.0);
+            mid_world = half_turn_about(n, ub.dot(want), n.dot(ub.cross(want)));
         }
-        let e1 = m + mid_world * me;
+        let e1 = m + rotate(mid_world, me);
 
         // Start joint: the end onto the target line, then the mid into the pole's half-plane.
-        let u = if x > 1e-12 * chain { st / x } else { (e1 - s).normalize_or_zero() };
         let se = e1 - s;
-        let r1 = match se.try_normalize() {
-            Some(d) if u != Vec3A::ZERO => arc_unit(d, u, n),
-            _ => Quat::IDENTITY,
+        let d = se.try_normalize();
+        let u = if x > 1e-12 * chain { st / x } else { d.unwrap_or(Vec3A::ZERO) };
+        let r1 = match d {
+            Some(d) if u != Vec3A::ZERO => arc_unnormalized(d, u, n),
+            _ => (Vec3A::ZERO, 1.0),
         };
         // The twist turns about u exactly, so the end stays on the target line; a mid joint
         // (nearly) on that line has no half-plane to keep.
-        let m1 = r1 * sm;
-        let start_world = turn_about(u, m1, Vec3A::from(self.pole), 1e-5 * a) * r1;
-        let mut start_world = start_world;
+        let m1 = rotate(r1, sm);
+        let twist = turn_about_unnormalized(u, m1, Vec3A::from(self.pole), 1e-5 * a);
+        let mut start_world = quat(twist).mul_quat(quat(r1)).normalize();
         if self.twist != 0.0 {
             start_world = Quat::from_axis_angle(u.into(), self.twist) * start_world;
         }
         TwoBoneOutput {
             start_correction: weighted(world_to_local(&self.start, start_world), self.weight),
-            mid_correction: weighted(world_to_local(&self.mid, mid_world), self.weight),
+            mid_correction: weighted(world_to_local(&self.mid, quat(mid_world).normalize()), self.weight),
             reached: self.weight >= 1.0 && (c - x).abs() <= 1e-5 * chain,
         }
     }
+}
+
+/// Lane-wise square root (SSE's `sqrtps`).
+#[inline(always)]
+pub(crate) fn sqrt4(v: Vec4) -> Vec4 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        // SAFETY: SSE is part of the x86_64 baseline, so the instruction always exists.
+        Vec4::from(unsafe { std::arch::x86_64::_mm_sqrt_ps(v.into()) })
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        Vec4::from_array(v.to_array().map(f32::sqrt))
+    }
+}
+
+/// A turn as (vector part, scalar part), of any non-zero length.
+type Turn = (Vec3A, f32);
+
+#[inline(always)]
+fn quat((v, w): Turn) -> Quat {
+    Quat::from_xyzw(v.x, v.y, v.z, w)
+}
+
+/// `v` turned by `q` of any non-zero length: `q v q⁻¹`, the 2/|q|² doing the normalization.
+#[inline(always)]
+fn rotate((q, w): Turn, v: Vec3A) -> Vec3A {
+    let k = 2.0 / (q.length_squared() + w * w);
+    let t = q.cross(v) * k;
+    v + t * w + q.cross(t)
+}
+
+/// The turn about unit `n` whose angle has cosine `c` and sine `s`, unnormalized:
+/// (1 + cos θ, sin θ) is a multiple of (cos θ/2, sin θ/2); near a half turn, where 1 + cos θ
+/// cancels, sin²θ/(1 − cos θ) is the same number without the cancellation.
+#[inline(always)]
+fn half_turn_about(n: Vec3A, c: f32, s: f32) -> Turn {
+    let w = if c < 0.0 { s * s / (1.0 - c) } else { 1.0 + c };
+    if w <= 1e-12 { (n, 0.0) } else { (n * s, w) }
+}
+
+/// The shortest turn from unit `u` to unit `v`, unnormalized; antiparallel: π about
+/// `fallback` made perpendicular to `u`.
+#[inline(always)]
+fn arc_unnormalized(u: Vec3A, v: Vec3A, fallback: Vec3A) -> Turn {
+    let d = u.dot(v);
+    if d < -1.0 + 1e-6 {
+        let axis = (fallback - u * u.dot(fallback)).try_normalize().unwrap_or_else(|| u.any_orthonormal_vector());
+        return (axis, 0.0);
+    }
+    // 1 + u·v cancels when the two are nearly opposite; |u + v|²/2 is the same number
+    // without the cancellation.
+    let w = if d < 0.0 { 0.5 * (u + v).length_squared() } else { 1.0 + d };
+    (u.cross(v), w)
+}
+
+/// The turn about unit `n` taking the part of `u` perpendicular to `n` onto that of `v`, with
+/// the axis exactly `n` (so points on `n` stay put) and without trigonometry; unnormalized,
+/// one square root for both parts' lengths. Identity when either part is not longer than `eps`.
+#[inline(always)]
+fn turn_about_unnormalized(n: Vec3A, u: Vec3A, v: Vec3A, eps: f32) -> Turn {
+    let (pu, pv) = (u - n * n.dot(u), v - n * n.dot(v));
+    let (lu2, lv2) = (pu.length_squared(), pv.length_squared());
+    if lu2 <= eps * eps || lv2 <= eps * eps {
+        return (Vec3A::ZERO, 1.0);
+    }
+    let r = (lu2 * lv2).sqrt().recip();
+    half_turn_about(n, pu.dot(pv) * r, n.dot(pu.cross(pv)) * r)
 }
 
 /// The reach the solve aims for at target distance `x` on a chain of length `chain`: `x` up
