@@ -13,7 +13,7 @@ use super::aim::AimJob;
 use super::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
 use super::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use super::layer::{Limb, find_head, find_limb, two_bone_job};
-use super::packed::{AimJob4, TwoBoneJob4, V3x4, sqrt4, to_frames};
+use super::packed::{AimJob4, TwoBoneJob4, V3x4, matrix_lanes, sqrt4, to_frames, translation_lanes};
 use super::two_bone::TwoBoneJob;
 use crate::anim::sample::RotationBlend;
 use crate::scene::{Scene, Transform};
@@ -405,10 +405,9 @@ impl CrowdPlan {
             }
         }
         let h = self.head;
-        let col = |c: usize| V3x4::from_lanes(globals.each_ref().map(|g| g[h].col(c).truncate()));
-        let axes = [col(0), col(1), col(2)];
+        let (axes, position) = matrix_lanes(globals.each_ref().map(|g| &g[h]));
         let aim = AimJob4 {
-            position: V3x4::from_lanes(globals.each_ref().map(|g| g[h].w_axis.truncate())),
+            position,
             axes,
             target: V3x4::from_lanes(looks),
             // The model's +Z and +Y in the head's frame, as the pose has it.
@@ -431,12 +430,9 @@ impl CrowdPlan {
 /// Four lanes of [`two_bone_job`]'s inputs for `limb`: hinge axis and pole from each clip
 /// pose's own bend (a straight limb: the mid joint's X axis, the pole across it).
 fn limb_job4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJob4 {
-    let pos = |n: usize| V3x4::from_lanes(globals.map(|g| g[n].w_axis.truncate()));
-    let axes = |n: usize| {
-        let col = |c: usize| V3x4::from_lanes(globals.map(|g| g[n].col(c).truncate()));
-        [col(0), col(1), col(2)]
-    };
-    let (s, m, e, t) = (pos(limb.start), pos(limb.mid), pos(limb.end), V3x4::from_lanes(targets));
+    let (start_axes, s) = matrix_lanes(globals.map(|g| &g[limb.start]));
+    let (mid_axes, m) = matrix_lanes(globals.map(|g| &g[limb.mid]));
+    let (e, t) = (translation_lanes(globals.map(|g| &g[limb.end])), V3x4::from_lanes(targets));
     let mut axis = (e - m).cross(s - m);
     let (line, ll2) = (e - s, (e - s).length_squared());
     let line = V3x4::select(ll2.cmpgt(Vec4::ZERO), line.scale(sqrt4(ll2).recip()), V3x4::ZERO);
@@ -459,8 +455,8 @@ fn limb_job4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJo
         start: s,
         mid: m,
         end: e,
-        start_axes: axes(limb.start),
-        mid_axes: axes(limb.mid),
+        start_axes,
+        mid_axes,
         target: t,
         pole,
         axis,
@@ -519,9 +515,12 @@ pub fn crowd_ms(
     for _ in 0..frames + 5 {
         chars.iter_mut().for_each(Character::reset);
         let start = Instant::now();
-        pool.install(|| {
-            chars.par_chunks_mut(chunk).for_each(|cs| solve_crowd(scene, plan, cs, packed))
-        });
+        if threads == 1 {
+            // On this thread: one thread needs no hand-off to a pool's worker and back.
+            solve_crowd(scene, plan, chars, packed);
+        } else {
+            pool.install(|| chars.par_chunks_mut(chunk).for_each(|cs| solve_crowd(scene, plan, cs, packed)));
+        }
         times.push(start.elapsed().as_secs_f64() * 1e3);
     }
     quantile(&times[5..], 0.5)

@@ -126,7 +126,8 @@ impl ChainJob<'_> {
         Ok(())
     }
 
-    /// The chain in f64 form in `scratch`: base rotation, local rotations, scaled offsets.
+    /// The chain in f64 form in `scratch`: base rotation, local rotations, scaled offsets and
+    /// the root point (the other points and world rotations are left to `fk`).
     fn load<'s>(&self, s: &'s mut ChainScratch) -> State<'s> {
         let n = self.locals.len();
         let (base_scale, base_rot, _) = self.base.to_scale_rotation_translation();
@@ -146,16 +147,7 @@ impl ChainJob<'_> {
         s.w.resize(n, DQuat::IDENTITY);
         s.p.resize(n + 1, DVec3::ZERO);
         s.p[0] = self.base.as_dmat4().transform_point3(self.locals[0].translation.as_dvec3());
-        let mut st = State {
-            base_rot: base_rot.as_dquat().normalize(),
-            q: &mut s.q,
-            w: &mut s.w,
-            v: &s.v,
-            len: &s.len,
-            p: &mut s.p,
-        };
-        st.fk();
-        st
+        State { base_rot: base_rot.as_dquat().normalize(), q: &mut s.q, w: &mut s.w, v: &s.v, len: &s.len, p: &mut s.p }
     }
 
     /// Validates, solves with `solver`, and writes the joints' locals to `out` (same length
@@ -174,8 +166,12 @@ impl ChainJob<'_> {
         let tol = self.tolerance as f64;
         let mut st = self.load(scratch);
         let constrained = self.limits.iter().any(Option::is_some);
+        // The seed places every point and the orientation pass sets every rotation from the
+        // root on, so only the other paths need the input pose's forward kinematics.
         if solver == ChainSolver::FabrikArc && arc_seed(&mut st, target) {
             orient_to_points(&mut st, constrained.then_some(self.limits));
+        } else {
+            st.fk();
         }
         let mut iterations = 0;
         let mut error = (st.effector() - target).length();
@@ -248,21 +244,26 @@ fn fabrik_iteration(st: &mut State, target: DVec3, limits: Option<&[Option<Joint
 }
 
 /// The uniform curl through the target: points `P_i` of a planar polyline with the chain's
-/// segment lengths, segment i turned by i·φ, φ found (bracketed Newton on the chord length
-/// |Σ l_i e^(i·iφ)|, which falls from the chain's length at φ = 0) so the chord is the target's
-/// distance; the plane holds the root→target line and the first bone (or any perpendicular).
-/// False (points untouched) when no such curl reaches the target.
+/// segment lengths, segment i turned by i·φ, φ found (bracketed Newton on the squared chord
+/// |Σ l_i e^(i·iφ)|², which falls from the chain's length² at φ = 0, started from its
+/// small-angle expansion) so the chord is the target's distance; the plane holds the
+/// root→target line and the first bone (or any perpendicular). False (points untouched) when
+/// no such curl reaches the target. No trigonometry but one `sin_cos` per Newton step: the
+/// directions come from the chord's components and rotation recurrences.
 fn arc_seed(st: &mut State, target: DVec3) -> bool {
     let n = st.q.len();
     let root = st.p[0];
     let to = target - root;
     let d = to.length();
-    let segs = st.len.iter().filter(|&&l| l > 0.0).count();
-    let total: f64 = st.len.iter().sum();
+    let (mut segs, mut total, mut m1, mut m2) = (0usize, 0.0f64, 0.0f64, 0.0f64);
+    for &l in st.len.iter().filter(|&&l| l > 0.0) {
+        let k = segs as f64;
+        (segs, total, m1, m2) = (segs + 1, total + l, m1 + l * k, m2 + l * k * k);
+    }
     if segs == 0 || d > total || d < 1e-12 * total {
         return false;
     }
-    // Chord S(φ) = Σ l_i (cos iφ, sin iφ) over the non-zero segments, and dS/dφ.
+    // S(φ) = Σ l_i (cos iφ, sin iφ) over the non-zero segments, |S|² − d² and its slope.
     let chord = |phi: f64| {
         let (step_s, step_c) = phi.sin_cos();
         let (mut c, mut s) = (1.0f64, 0.0f64);
@@ -275,38 +276,48 @@ fn arc_seed(st: &mut State, target: DVec3) -> bool {
             (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
             k += 1.0;
         }
-        let len = (sx * sx + sy * sy).sqrt();
-        (len, (sx * dx + sy * dy) / len.max(1e-300), sy.atan2(sx))
+        let len2 = sx * sx + sy * sy;
+        (len2 - d * d, 2.0 * (sx * dx + sy * dy), sx, sy, step_c, step_s)
     };
     let (mut lo, mut hi) = (0.0, std::f64::consts::TAU / segs as f64);
-    if chord(hi).0 > d {
+    if chord(hi).0 > 0.0 {
         return false;
     }
-    let mut phi = 0.5 * (lo + hi);
+    // |S|² = L² − φ²·(L·Σ l_i i² − (Σ l_i i)²) + O(φ⁴): exact for a target near full reach.
+    let curv = total * m2 - m1 * m1;
+    let mut phi = if curv > 0.0 { ((total * total - d * d) / curv).sqrt() } else { 0.5 * hi };
+    if !(phi > lo && phi < hi) {
+        phi = 0.5 * (lo + hi);
+    }
+    let mut at = chord(phi);
     for _ in 0..60 {
-        let (c, dc, _) = chord(phi);
-        let f = c - d;
-        if f.abs() <= 1e-13 * total {
+        let (g, dg, ..) = at;
+        // |c − d| ≤ 1e-13 of the chain, as |c² − d²| = |c − d|·(c + d).
+        if g.abs() <= 1e-13 * total * ((g + d * d).max(0.0).sqrt() + d) {
             break;
         }
-        if f > 0.0 {
+        if g > 0.0 {
             lo = phi
         } else {
             hi = phi
         }
-        let next = phi - f / dc;
-        phi = if dc < 0.0 && next > lo && next < hi { next } else { 0.5 * (lo + hi) };
+        let next = phi - g / dg;
+        phi = if dg < 0.0 && next > lo && next < hi { next } else { 0.5 * (lo + hi) };
+        at = chord(phi);
     }
-    let (_, _, alpha) = chord(phi);
+    let (_, _, sx, sy, step_c, step_s) = at;
     let u = to / d;
-    let first = (st.w[0] * st.v[0]).normalize_or_zero();
+    let first = (st.base_rot * st.q[0] * st.v[0]).normalize_or_zero();
     let normal = u.cross(first).try_normalize().unwrap_or_else(|| u.any_orthonormal_vector());
-    let mut dir = DQuat::from_axis_angle(normal, -alpha) * u;
-    let turn = DQuat::from_axis_angle(normal, phi);
+    // Segment i points along cos θ_i·u + sin θ_i·(normal × u), θ_i = i·φ − α, α the chord's
+    // angle: (cos α, sin α) = S/|S|, then one turn by (cos φ, sin φ) per segment.
+    let side = normal.cross(u);
+    let inv = (sx * sx + sy * sy).sqrt().recip();
+    let (mut c, mut s) = (sx * inv, -sy * inv);
     for i in 0..n {
-        st.p[i + 1] = st.p[i] + dir * st.len[i];
+        st.p[i + 1] = st.p[i] + (u * c + side * s) * st.len[i];
         if st.len[i] > 0.0 {
-            dir = turn * dir;
+            (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
         }
     }
     true
@@ -322,7 +333,7 @@ fn orient_to_points(st: &mut State, limits: Option<&[Option<JointLimit>]>) {
         let mut q = st.q[i];
         if st.len[i] > 0.0 {
             let turn = arc_f64(w * st.v[i], st.p[i + 1] - st.p[i]);
-            q = parent.conjugate() * turn * w;
+            q = parent.conjugate() * (turn * w);
         }
         if let Some(Some(limit)) = limits.and_then(|l| l.get(i)) {
             q = limit.project(q);

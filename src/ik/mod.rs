@@ -77,19 +77,21 @@ pub(crate) fn check_unit(what: &str, x: f32) -> Result<(), IkError> {
 
 /// The shortest rotation taking direction `from` onto direction `to` (any lengths, f64).
 /// Opposite directions turn by π about an axis perpendicular to `from`; a zero vector gives
-/// the identity.
+/// the identity. One square root for both lengths and one to normalize: (a × b, |a||b| + a·b)
+/// is a multiple of the unit quaternion.
 pub fn arc_f64(from: DVec3, to: DVec3) -> DQuat {
-    let (lf, lt) = (from.length(), to.length());
-    if lf < 1e-300 || lt < 1e-300 {
+    let (lf2, lt2) = (from.length_squared(), to.length_squared());
+    if !(lf2 > 1e-300 && lt2 > 1e-300) {
         return DQuat::IDENTITY;
     }
-    let (u, v) = (from / lf, to / lt);
-    let d = u.dot(v);
-    if d < -1.0 + 1e-15 {
-        return DQuat::from_axis_angle(u.any_orthonormal_vector(), std::f64::consts::PI);
+    let ll = (lf2 * lt2).sqrt();
+    let d = from.dot(to);
+    if d < (-1.0 + 1e-15) * ll {
+        return DQuat::from_axis_angle(from.normalize().any_orthonormal_vector(), std::f64::consts::PI);
     }
-    // |u + v|²/2 = 1 + u·v without the cancellation near opposite directions.
-    let w = if d < 0.0 { 0.5 * (u + v).length_squared() } else { 1.0 + d };
-    let c = u.cross(v);
+    let c = from.cross(to);
+    // |a||b| + a·b cancels when the two are nearly opposite; |a × b|² / (|a||b| − a·b) is the
+    // same number without the cancellation.
+    let w = if d < 0.0 { c.length_squared() / (ll - d) } else { ll + d };
     DQuat::from_xyzw(c.x, c.y, c.z, w).normalize()
 }

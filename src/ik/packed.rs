@@ -220,8 +220,26 @@ pub struct TwoBoneOutput4 {
 
 /// The columns of a matrix's upper 3×3 as lanes.
 fn axes_of(m: [&Mat4; 4]) -> [V3x4; 3] {
-    let col = |c: usize| V3x4::from_lanes(m.map(|m| m.col(c).truncate()));
-    [col(0), col(1), col(2)]
+    let (axes, _) = matrix_lanes(m);
+    axes
+}
+
+/// Four matrices as lanes: the columns of their upper 3×3 and their translations. Each
+/// column of the four is one 4×4 transpose (shuffles) rather than sixteen scalar loads.
+#[inline(always)]
+pub fn matrix_lanes(m: [&Mat4; 4]) -> ([V3x4; 3], V3x4) {
+    let col = |c: usize| {
+        let t = Mat4::from_cols(m[0].col(c), m[1].col(c), m[2].col(c), m[3].col(c)).transpose();
+        V3x4 { x: t.x_axis, y: t.y_axis, z: t.z_axis }
+    };
+    ([col(0), col(1), col(2)], col(3))
+}
+
+/// Lane i is the translation of `m[i]`.
+#[inline(always)]
+pub fn translation_lanes(m: [&Mat4; 4]) -> V3x4 {
+    let t = Mat4::from_cols(m[0].w_axis, m[1].w_axis, m[2].w_axis, m[3].w_axis).transpose();
+    V3x4 { x: t.x_axis, y: t.y_axis, z: t.z_axis }
 }
 
 /// `v` (lanes) in the frames of `axes`: the dots with the columns over the columns' lengths.
