@@ -9,7 +9,7 @@
 //! its frame, scaled; all in f64, so that a 20-joint chain reaches 1e-6 of its length.
 //! Scale is treated as uniform per joint (the mean of its three factors) for the children.
 
-use glam::{DQuat, DVec3, Mat4, Vec3};
+use glam::{DQuat, DVec3, Mat4, Quat, Vec3, Vec3A};
 
 use super::limits::JointLimit;
 use super::{IkError, arc_f64, check_finite};
@@ -169,6 +169,14 @@ impl ChainJob<'_> {
         // The seed places every point and the orientation pass sets every rotation from the
         // root on, so only the other paths need the input pose's forward kinematics.
         if solver == ChainSolver::FabrikArc && arc_seed(&mut st, target) {
+            if !constrained {
+                // The seed is exact, so rotations fitted in f32 (what the output holds
+                // anyway) usually end within the tolerance; else the f64 path goes on.
+                let error = orient_f32(&st, self.locals, out, target);
+                if error <= tol {
+                    return Ok(ChainOutput { iterations: 0, error, reached: true });
+                }
+            }
             orient_to_points(&mut st, constrained.then_some(self.limits));
         } else {
             st.fk();
@@ -190,8 +198,9 @@ impl ChainJob<'_> {
             orient_to_points(&mut st, None);
             error = (st.effector() - target).length();
         }
+        // Every path leaves the rotations normalized (load, the CCD sweep, the orientation).
         for ((o, t), q) in out.iter_mut().zip(self.locals).zip(st.q.iter()) {
-            *o = Transform { rotation: q.normalize().as_quat(), ..*t };
+            *o = Transform { rotation: q.as_quat(), ..*t };
         }
         Ok(ChainOutput { iterations, error, reached: error <= tol })
     }
@@ -329,20 +338,60 @@ fn arc_seed(st: &mut State, target: DVec3) -> bool {
 fn orient_to_points(st: &mut State, limits: Option<&[Option<JointLimit>]>) {
     let mut parent = st.base_rot;
     for i in 0..st.q.len() {
-        let w = parent * st.q[i];
+        let mut w = parent * st.q[i];
         let mut q = st.q[i];
         if st.len[i] > 0.0 {
-            let turn = arc_f64(w * st.v[i], st.p[i + 1] - st.p[i]);
-            q = parent.conjugate() * (turn * w);
+            // The world rotation turned, then the local one read from it (parent⁻¹·w).
+            w = (arc_f64(w * st.v[i], st.p[i + 1] - st.p[i]) * w).normalize();
+            q = (parent.conjugate() * w).normalize();
         }
         if let Some(Some(limit)) = limits.and_then(|l| l.get(i)) {
-            q = limit.project(q);
+            q = limit.project(q).normalize();
+            w = parent * q;
         }
-        st.q[i] = q.normalize();
-        st.w[i] = parent * st.q[i];
-        st.p[i + 1] = st.p[i] + st.w[i] * st.v[i];
-        parent = st.w[i];
+        st.q[i] = q;
+        st.w[i] = w;
+        st.p[i + 1] = st.p[i] + w * st.v[i];
+        parent = w;
     }
+}
+
+/// [`orient_to_points`] without limits in f32 (SSE), written straight to `out` (the inputs'
+/// locals with new rotations); returns the effector's distance to `target`, the effector
+/// placed in f64 by the f32 rotations' bones. `st.q`, `st.w` and the points beyond the root
+/// are left as they were.
+fn orient_f32(st: &State, locals: &[Transform], out: &mut [Transform], target: DVec3) -> f64 {
+    let mut parent = st.base_rot.as_quat();
+    let mut tip = st.p[0];
+    for i in 0..st.q.len() {
+        let mut w = parent * locals[i].rotation.normalize();
+        let v = Vec3A::from(st.v[i].as_vec3());
+        if st.len[i] > 0.0 {
+            w = (arc_f32(w * v, Vec3A::from((st.p[i + 1] - st.p[i]).as_vec3())) * w).normalize();
+        }
+        out[i] = Transform { rotation: (parent.conjugate() * w).normalize(), ..locals[i] };
+        tip += (w * v).as_dvec3();
+        parent = w;
+    }
+    (tip - target).length()
+}
+
+/// [`arc_f64`] in f32 (any lengths; opposite: π about a perpendicular; zero: identity).
+#[inline]
+fn arc_f32(from: Vec3A, to: Vec3A) -> Quat {
+    let (lf2, lt2) = (from.length_squared(), to.length_squared());
+    if !(lf2 > 1e-30 && lt2 > 1e-30) {
+        return Quat::IDENTITY;
+    }
+    let ll = (lf2 * lt2).sqrt();
+    let d = from.dot(to);
+    let c = from.cross(to);
+    if d < (-1.0 + 1e-6) * ll {
+        let a = from.normalize().any_orthonormal_vector();
+        return Quat::from_xyzw(a.x, a.y, a.z, 0.0);
+    }
+    let w = if d < 0.0 { c.length_squared() / (ll - d) } else { ll + d };
+    Quat::from_xyzw(c.x, c.y, c.z, w).normalize()
 }
 
 /// Forward kinematics of a chain's locals in f64: the world position of every joint origin
