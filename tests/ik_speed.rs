@@ -43,7 +43,8 @@ fn fk(base: Mat4, locals: &[Transform]) -> Vec<DMat4> {
     locals
         .iter()
         .map(|t| {
-            let r = DQuat::from_xyzw(t.rotation.x as f64, t.rotation.y as f64, t.rotation.z as f64, t.rotation.w as f64);
+            let r =
+                DQuat::from_xyzw(t.rotation.x as f64, t.rotation.y as f64, t.rotation.z as f64, t.rotation.w as f64);
             g *= DMat4::from_scale_rotation_translation(t.scale.as_dvec3(), r.normalize(), t.translation.as_dvec3());
             g
         })
@@ -119,7 +120,8 @@ fn packed_two_bone_matches_the_scalar_solve_lane_by_lane() {
             let chain = (job.mid.w_axis - job.start.w_axis).length() + (job.end.w_axis - job.mid.w_axis).length();
             // Near full reach (and full fold) the bend is ill-conditioned (d acos(k)/dk = 1/sin): f32 noise in
             // either path moves the rotations by 1e-4 while both reach. Not compared there.
-            let fold = ((job.mid.w_axis - job.start.w_axis).length() - (job.end.w_axis - job.mid.w_axis).length()).abs();
+            let fold =
+                ((job.mid.w_axis - job.start.w_axis).length() - (job.end.w_axis - job.mid.w_axis).length()).abs();
             if (0.97 * chain..1.03 * chain).contains(&x) || x < fold + 0.03 * chain {
                 continue;
             }
@@ -138,11 +140,7 @@ fn packed_two_bone_matches_the_scalar_solve_lane_by_lane() {
             }
             compared += 1;
             worst = worst.max(d);
-            assert!(
-                d < 5e-5,
-                "lane {i}: {d:.2e}, pole ⊥ {pole_perp:.2e}, mid ⊥ {mid_perp:.2e}, x/chain {}",
-                x / chain
-            );
+            assert!(d < 5e-5, "lane {i}: {d:.2e}, pole ⊥ {pole_perp:.2e}, mid ⊥ {mid_perp:.2e}, x/chain {}", x / chain);
             if job.soften >= 1.0 {
                 assert_eq!(r.reached, out.reached.test(i), "lane {i}: reached ({job:?})");
             }
@@ -266,7 +264,8 @@ fn packed_crowd_matches_one_character_at_a_time_and_reaches_its_goals() {
         d_head = d_head.max(quat_diff(p.locals[head].rotation, s.locals[head].rotation));
         for (limb, target) in plan.limbs().iter().zip(p.targets) {
             let chain = |g: &[DMat4]| {
-                (g[limb.mid].w_axis - g[limb.start].w_axis).length() + (g[limb.end].w_axis - g[limb.mid].w_axis).length()
+                (g[limb.mid].w_axis - g[limb.start].w_axis).length()
+                    + (g[limb.end].w_axis - g[limb.mid].w_axis).length()
             };
             let l = chain(&gp);
             let x = (target.as_dvec3() - gp[limb.start].w_axis.truncate()).length();

@@ -389,15 +389,19 @@ impl CrowdPlan {
             let limb = self.limbs[k];
             let job = limb_job4(limb, globals.each_ref().map(|g| &**g), targets.map(|t| t[k]));
             let out = job.solve();
+            // x ↦ ws(x − s) + s, and below the mid ws(wm(x − m) + m − s) + s, in lanes; then
+            // each lane's two rigid motions as matrices.
+            let (ws, wm, s, m) = (out.start_world, out.mid_world, job.start, job.mid);
+            let t_s = (s - ws.rotate(s)).to_lanes();
+            let t_sm = (ws.rotate(m - wm.rotate(m) - s) + s).to_lanes();
+            let (r_s, r_sm) = (ws.to_lanes(), ws.mul(wm).to_lanes());
+            let (c_s, c_m) = (out.start_correction.to_lanes(), out.mid_correction.to_lanes());
             for i in 0..4 {
                 let (l, g) = (&mut *locals[i], &mut *globals[i]);
-                l[limb.start].rotation *= out.start_correction.lane(i);
-                l[limb.mid].rotation *= out.mid_correction.lane(i);
-                let (ws, wm) = (out.start_world.lane(i), out.mid_world.lane(i));
-                let (s, m) = (job.start.lane(i), job.mid.lane(i));
-                // x ↦ ws(x − s) + s, and below the mid ws(wm(x − m) + m − s) + s.
-                let about_s = Mat4::from_rotation_translation(ws, s - ws * s);
-                let about_sm = Mat4::from_rotation_translation(ws * wm, ws * (m - wm * m - s) + s);
+                l[limb.start].rotation *= c_s[i];
+                l[limb.mid].rotation *= c_m[i];
+                let about_s = Mat4::from_rotation_translation(r_s[i], t_s[i]);
+                let about_sm = Mat4::from_rotation_translation(r_sm[i], t_sm[i]);
                 g[limb.start] = about_s * g[limb.start];
                 for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
                     g[n] = if under { about_sm } else { about_s } * g[n];
@@ -418,9 +422,8 @@ impl CrowdPlan {
             twist: Vec4::ZERO,
             weight: Vec4::ONE,
         };
-        let (c, _) = aim.solve();
-        for (i, (l, g)) in locals.into_iter().zip(globals).enumerate() {
-            let c = c.lane(i);
+        let c = aim.solve().0.to_lanes();
+        for ((l, g), c) in locals.into_iter().zip(globals).zip(c) {
             l[h].rotation *= c;
             g[h] *= Mat4::from_quat(c);
         }

@@ -64,11 +64,7 @@ impl V3x4 {
 
     #[inline(always)]
     pub fn cross(self, o: Self) -> Self {
-        Self {
-            x: self.y * o.z - self.z * o.y,
-            y: self.z * o.x - self.x * o.z,
-            z: self.x * o.y - self.y * o.x,
-        }
+        Self { x: self.y * o.z - self.z * o.y, y: self.z * o.x - self.x * o.z, z: self.x * o.y - self.y * o.x }
     }
 
     #[inline(always)]
@@ -85,6 +81,13 @@ impl V3x4 {
     #[inline(always)]
     pub fn select(mask: BVec4A, a: Self, b: Self) -> Self {
         Self { x: Vec4::select(mask, a.x, b.x), y: Vec4::select(mask, a.y, b.y), z: Vec4::select(mask, a.z, b.z) }
+    }
+
+    /// All four lanes at once (one 4×4 transpose).
+    #[inline(always)]
+    pub fn to_lanes(self) -> [Vec3; 4] {
+        let t = Mat4::from_cols(self.x, self.y, self.z, Vec4::ZERO).transpose();
+        [t.x_axis, t.y_axis, t.z_axis, t.w_axis].map(Vec4::truncate)
     }
 }
 
@@ -130,6 +133,13 @@ impl Q4 {
     #[inline(always)]
     pub fn lane(&self, i: usize) -> Quat {
         Quat::from_xyzw(self.x[i], self.y[i], self.z[i], self.w[i])
+    }
+
+    /// All four lanes at once (one 4×4 transpose).
+    #[inline(always)]
+    pub fn to_lanes(self) -> [Quat; 4] {
+        let t = Mat4::from_cols(self.x, self.y, self.z, self.w).transpose();
+        [t.x_axis, t.y_axis, t.z_axis, t.w_axis].map(Quat::from_vec4)
     }
 
     /// Lane i is `q[i]`.
