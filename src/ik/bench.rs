@@ -394,7 +394,7 @@ impl CrowdPlan {
             let (ws, wm, s, m) = (out.start_world, out.mid_world, job.start, job.mid);
             let t_s = (s - ws.rotate(s)).to_lanes();
             let t_sm = (ws.rotate(m - wm.rotate(m) - s) + s).to_lanes();
-            let (r_s, r_sm) = (ws.to_lanes(), ws.mul(wm).to_lanes());
+            let (r_s, r_sm) = (ws.to_lanes(), ws.mul_quat(wm).to_lanes());
             let (c_s, c_m) = (out.start_correction.to_lanes(), out.mid_correction.to_lanes());
             for i in 0..4 {
                 let (l, g) = (&mut *locals[i], &mut *globals[i]);

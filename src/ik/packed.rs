@@ -167,7 +167,7 @@ impl Q4 {
 
     /// The Hamilton product `self * o` lane by lane.
     #[inline(always)]
-    pub fn mul(self, o: Self) -> Self {
+    pub fn mul_quat(self, o: Self) -> Self {
         let (a, b) = (self.vector(), o.vector());
         let v = b.scale(self.w) + a.scale(o.w) + a.cross(b);
         Self::new(v, self.w * o.w - a.dot(b))
@@ -348,11 +348,11 @@ impl TwoBoneJob4 {
         let u = V3x4::select(on_line, u_t, d);
         let r1 = Q4::select(lse2.cmpgt(Vec4::ZERO), arc4(d, u, n), Q4::IDENTITY);
         let m1 = r1.rotate(sm);
-        let mut start_world = turn_about4(u, m1, self.pole, Vec4::splat(1e-5) * a).mul(r1);
+        let mut start_world = turn_about4(u, m1, self.pole, Vec4::splat(1e-5) * a).mul_quat(r1);
         if self.twist.cmpne(Vec4::ZERO).any() {
             let sc: [(f32, f32); 4] = std::array::from_fn(|i| (0.5 * self.twist[i]).sin_cos());
             let tw = Q4::new(u.scale(Vec4::from_array(sc.map(|p| p.0))), Vec4::from_array(sc.map(|p| p.1)));
-            start_world = tw.mul(start_world.normalize());
+            start_world = tw.mul_quat(start_world.normalize());
         }
         // A target on the start joint with the end folded onto it has no direction to keep.
         let l2 = start_world.length_squared();
@@ -441,11 +441,11 @@ impl AimJob4 {
         let pole = to_frames_inv(&self.axes, self.pole);
         // About the aim direction exactly, so the aim stays on the target.
         let lean = turn_about4(a, r1.rotate(self.up), pole, Vec4::splat(1e-6));
-        let mut c = Q4::select(t_ok, lean.mul(r1), r1);
+        let mut c = Q4::select(t_ok, lean.mul_quat(r1), r1);
         if self.twist.cmpne(Vec4::ZERO).any() {
             let sc: [(f32, f32); 4] = std::array::from_fn(|i| (0.5 * self.twist[i]).sin_cos());
             let tw = Q4::new(a.scale(Vec4::from_array(sc.map(|p| p.0))), Vec4::from_array(sc.map(|p| p.1)));
-            c = Q4::select(t_ok, tw.mul(c.normalize()), c);
+            c = Q4::select(t_ok, tw.mul_quat(c.normalize()), c);
         }
         let live = self.weight.cmpgt(Vec4::ZERO);
         let c = Q4::select(live, weighted4(c, self.weight), Q4::IDENTITY);
