@@ -83,10 +83,23 @@ pub fn to_frame(m: &Mat4, v: Vec3A) -> Vec3A {
     dots / len2.max(Vec3A::splat(1e-30)).sqrt()
 }
 
-/// A world-space rotation turned into the same rotation in `m`'s own frame.
-#[inline]
-fn world_to_local(m: &Mat4, q: Quat) -> Quat {
-    let v = to_frame(m, Vec3A::new(q.x, q.y, q.z));
+/// A matrix's rotation frame for [`to_local`]: its transposed 3×3 and the inverses of its
+/// column lengths.
+type Frame = (glam::Mat3A, Vec3A);
+
+#[inline(always)]
+fn frame(m: &Mat4) -> Frame {
+    let t = glam::Mat3A::from_cols(Vec3A::from_vec4(m.x_axis), Vec3A::from_vec4(m.y_axis), Vec3A::from_vec4(m.z_axis))
+        .transpose();
+    let len2 = t.x_axis * t.x_axis + t.y_axis * t.y_axis + t.z_axis * t.z_axis;
+    (t, len2.max(Vec3A::splat(1e-30)).sqrt().recip())
+}
+
+/// A world-space rotation turned into the same rotation in a joint's own frame (as
+/// [`to_frame`] on its vector part).
+#[inline(always)]
+fn to_local((t, inv): Frame, q: Quat) -> Quat {
+    let v = (t.x_axis * q.x + t.y_axis * q.y + t.z_axis * q.z) * inv;
     Quat::from_xyzw(v.x, v.y, v.z, q.w)
 }
 
@@ -143,6 +156,8 @@ impl TwoBoneJob {
         let t = Vec3A::from(self.target);
         let (sm, me, st) = (m - s, e - m, t - s);
         let axis = Vec3A::from_vec4(self.mid * self.mid_axis.extend(0.0));
+        // The joints' frames only depend on the inputs: ready before the turns need them.
+        let (start_frame, mid_frame) = (frame(&self.start), frame(&self.mid));
         let (a2, b2) = (sm.length_squared(), me.length_squared());
         let l = sqrt4(Vec4::new(a2, b2, st.length_squared(), axis.length_squared()));
         let (a, b, x) = (l.x, l.y, l.z);
@@ -172,23 +187,29 @@ impl TwoBoneJob {
 
         // Start joint: the end onto the target line, then the mid into the pole's half-plane.
         let se = e1 - s;
-        let d = se.try_normalize();
-        let u = if x > 1e-12 * chain { st / x } else { d.unwrap_or(Vec3A::ZERO) };
-        let r1 = match d {
-            Some(d) if u != Vec3A::ZERO => arc_unnormalized(d, u, n),
-            _ => (Vec3A::ZERO, 1.0),
+        let lse2 = se.length_squared();
+        let (u, r1) = if x > 1e-12 * chain {
+            let u = st / x;
+            let r1 = if lse2 > 0.0 { arc_to_unit(se, lse2.sqrt(), u, n) } else { (Vec3A::ZERO, 1.0) };
+            (u, r1)
+        } else {
+            // No direction to the target: keep the end's (no turn).
+            (se.try_normalize().unwrap_or(Vec3A::ZERO), (Vec3A::ZERO, 1.0))
         };
         // The twist turns about u exactly, so the end stays on the target line; a mid joint
         // (nearly) on that line has no half-plane to keep.
         let m1 = rotate(r1, sm);
         let twist = turn_about_unnormalized(u, m1, Vec3A::from(self.pole), 1e-5 * a);
-        let mut start_world = quat(twist).mul_quat(quat(r1)).normalize();
+        // |q p| = |q||p|: the product's length from the factors', off the critical path.
+        let len2 = |(v, w): Turn| v.length_squared() + w * w;
+        let inv = (len2(twist) * len2(r1)).sqrt().recip();
+        let mut start_world = quat(twist).mul_quat(quat(r1)) * inv;
         if self.twist != 0.0 {
             start_world = Quat::from_axis_angle(u.into(), self.twist) * start_world;
         }
         TwoBoneOutput {
-            start_correction: weighted(world_to_local(&self.start, start_world), self.weight),
-            mid_correction: weighted(world_to_local(&self.mid, quat(mid_world).normalize()), self.weight),
+            start_correction: weighted(to_local(start_frame, start_world), self.weight),
+            mid_correction: weighted(to_local(mid_frame, quat(mid_world).normalize()), self.weight),
             reached: self.weight >= 1.0 && (c - x).abs() <= 1e-5 * chain,
         }
     }
@@ -233,19 +254,22 @@ fn half_turn_about(n: Vec3A, c: f32, s: f32) -> Turn {
     if w <= 1e-12 { (n, 0.0) } else { (n * s, w) }
 }
 
-/// The shortest turn from unit `u` to unit `v`, unnormalized; antiparallel: π about
-/// `fallback` made perpendicular to `u`.
+/// The shortest turn from `a` (of length `la` > 0) to unit `u`, unnormalized:
+/// (a × u, |a| + a·u) is |a| times (â × u, 1 + â·u). Antiparallel: π about `fallback` made
+/// perpendicular to `a`.
 #[inline(always)]
-fn arc_unnormalized(u: Vec3A, v: Vec3A, fallback: Vec3A) -> Turn {
-    let d = u.dot(v);
-    if d < -1.0 + 1e-6 {
-        let axis = (fallback - u * u.dot(fallback)).try_normalize().unwrap_or_else(|| u.any_orthonormal_vector());
+fn arc_to_unit(a: Vec3A, la: f32, u: Vec3A, fallback: Vec3A) -> Turn {
+    let d = a.dot(u);
+    if d < (-1.0 + 1e-6) * la {
+        let a = a / la;
+        let axis = (fallback - a * a.dot(fallback)).try_normalize().unwrap_or_else(|| a.any_orthonormal_vector());
         return (axis, 0.0);
     }
-    // 1 + u·v cancels when the two are nearly opposite; |u + v|²/2 is the same number
-    // without the cancellation.
-    let w = if d < 0.0 { 0.5 * (u + v).length_squared() } else { 1.0 + d };
-    (u.cross(v), w)
+    let c = a.cross(u);
+    // |a| + a·u cancels when the two are nearly opposite; |a × u|² / (|a| − a·u) is the same
+    // number without the cancellation.
+    let w = if d < 0.0 { c.length_squared() / (la - d) } else { la + d };
+    (c, w)
 }
 
 /// The turn about unit `n` taking the part of `u` perpendicular to `n` onto that of `v`, with
