@@ -364,10 +364,12 @@ fn orient_f32(st: &State, locals: &[Transform], out: &mut [Transform], target: D
     let mut parent = st.base_rot.as_quat();
     let mut tip = st.p[0];
     for i in 0..st.q.len() {
-        let mut w = parent * locals[i].rotation.normalize();
+        let mut w = parent * st.q[i].as_quat();
         let v = Vec3A::from(st.v[i].as_vec3());
         if st.len[i] > 0.0 {
-            w = (arc_f32(w * v, Vec3A::from((st.p[i + 1] - st.p[i]).as_vec3())) * w).normalize();
+            // Unit times unit: no normalization on the joint-to-joint path (the drift is a few
+            // ulps per joint; each output rotation is normalized on its own).
+            w = arc_f32(w * v, Vec3A::from((st.p[i + 1] - st.p[i]).as_vec3())) * w;
         }
         out[i] = Transform { rotation: (parent.conjugate() * w).normalize(), ..locals[i] };
         tip += (w * v).as_dvec3();
