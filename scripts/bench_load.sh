@@ -5,8 +5,23 @@
 # usage: scripts/bench_load.sh [FILE] [RUNS] [ROUNDS]
 #   FILE defaults to /tmp/sinew-big.glb, made by `sinew gen-big` (1 000 000 triangles) if absent.
 #   Each round: RUNS `sinew info` processes, then the peer with --runs RUNS; medians per round.
+# usage: scripts/bench_load.sh --layouts [TRIANGLES] [RUNS] [ROUNDS]
+#   Every `sinew gen-big --layout` (normals, no-normals, unindexed, many-prims, many-nodes,
+#   sparse): `sinew bench load FILE` (in-process import, median of RUNS) against three.js
+#   GLTFLoader's in-process parse (median of RUNS), interleaved per round; the table gives the
+#   medians over the rounds.
+# usage: scripts/bench_load.sh --draco [RUNS] [ROUNDS]
+#   KHR_draco_mesh_compression files made by glTF-Transform (`gltf-transform draco`, defaults)
+#   from the character, CesiumMan, Fox and the 1 000 000-triangle tentacle: `sinew bench load`
+#   against three.js GLTFLoader + DRACOLoader (scripts/draco_peer.mjs), the uncompressed
+#   originals beside them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = --layouts ] || [ "${1:-}" = --draco ]; then
+  mode=${1#--}
+  shift
+  exec bash scripts/bench_load_table.sh "$mode" "$@"
+fi
 file=${1:-/tmp/sinew-big.glb}
 runs=${2:-5}
 rounds=${3:-3}

@@ -5,6 +5,7 @@
 
 use std::f32::consts::PI;
 
+pub mod big;
 pub mod character;
 
 use glam::{Mat4, Quat, Vec3};
@@ -132,9 +133,13 @@ impl GlbWriter {
             "WEIGHTS_0": self.vec4(&ww, Some(34962)),
         });
         let idx = self.indices_u32(indices);
-        let ibm: Vec<Mat4> = joint_y.iter().map(|&y| Mat4::from_translation(Vec3::new(0.0, -y, 0.0))).collect();
-        (attributes, idx, self.mat4(&ibm))
+        (attributes, idx, self.mat4(&chain_ibm(joint_y)))
     }
+}
+
+/// Inverse bind matrices of joints standing on the Y axis at heights `joint_y`.
+fn chain_ibm(joint_y: &[f32]) -> Vec<Mat4> {
+    joint_y.iter().map(|&y| Mat4::from_translation(Vec3::new(0.0, -y, 0.0))).collect()
 }
 
 /// A GLB file from its JSON text and binary chunk (both padded here to 4 bytes).
@@ -235,6 +240,11 @@ pub fn tentacle() -> Vec<u8> {
 /// The tentacle with `rings` × `segments` vertices (about 2·rings·segments triangles): large
 /// ones test loading (`sinew gen-big`).
 pub fn tentacle_with(rings: usize, segments: usize) -> Vec<u8> {
+    tentacle_layout(rings, segments, big::BigLayout::Normals)
+}
+
+/// [`tentacle_with`] stored in `layout` (`sinew gen-big --layout`).
+pub fn tentacle_layout(rings: usize, segments: usize, layout: big::BigLayout) -> Vec<u8> {
     let (height, joints) = (2.0f32, 4usize);
     let (positions, normals, indices) = cylinder(0.22, height, rings, segments);
     // Taper towards the tip so the bend reads clearly.
@@ -248,7 +258,16 @@ pub fn tentacle_with(rings: usize, segments: usize) -> Vec<u8> {
     let seg = height / joints as f32;
     let joint_y: Vec<f32> = (0..joints).map(|k| k as f32 * seg).collect();
     let mut g = GlbWriter::default();
-    let (attributes, idx, ibm) = g.skinned_chain_mesh(&positions, &normals, &indices, &joint_y, seg * 0.35);
+    let chain = big::ChainMesh {
+        positions: &positions,
+        normals: &normals,
+        indices: &indices,
+        joint_y: &joint_y,
+        blend: seg * 0.35,
+    };
+    let (meshes, drawn, ibm) = big::write_mesh(&mut g, &chain, layout);
+    // The drawn nodes come first, then the joints.
+    let first_joint = drawn.len();
     let duration = 2.0;
     let times = key_times(41, duration);
     let t_acc = g.times(&times);
@@ -265,24 +284,24 @@ pub fn tentacle_with(rings: usize, segments: usize) -> Vec<u8> {
             .collect();
         let out = g.quats(&rot);
         samplers.push(json!({ "input": t_acc, "output": out, "interpolation": "LINEAR" }));
-        channels.push(json!({ "sampler": k, "target": { "node": k + 1, "path": "rotation" } }));
+        channels.push(json!({ "sampler": k, "target": { "node": k + first_joint, "path": "rotation" } }));
     }
-    let mut nodes = vec![json!({ "name": "tentacle", "mesh": 0, "skin": 0 })];
+    let mut nodes = drawn;
     for k in 0..joints {
         let mut n = json!({ "name": format!("joint{k}"), "translation": [0.0, if k == 0 { 0.0 } else { seg }, 0.0] });
         if k + 1 < joints {
-            n["children"] = json!([k + 2]);
+            n["children"] = json!([k + first_joint + 1]);
         }
         nodes.push(n);
     }
     let doc = json!({
         "scene": 0,
-        "scenes": [{ "name": "sinew default", "nodes": [0, 1] }],
+        "scenes": [{ "name": "sinew default", "nodes": (0..=first_joint).collect::<Vec<_>>() }],
         "nodes": nodes,
-        "meshes": [{ "name": "tentacle", "primitives": [{ "attributes": attributes, "indices": idx, "material": 0 }] }],
+        "meshes": meshes,
         "materials": [{ "name": "coral", "pbrMetallicRoughness": {
             "baseColorFactor": [0.95, 0.38, 0.22, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.6 } }],
-        "skins": [{ "name": "tentacle rig", "joints": (1..=joints).collect::<Vec<_>>(), "inverseBindMatrices": ibm, "skeleton": 1 }],
+        "skins": [{ "name": "tentacle rig", "joints": (first_joint..first_joint + joints).collect::<Vec<_>>(), "inverseBindMatrices": ibm, "skeleton": first_joint }],
         "animations": [{ "name": "wave", "samplers": samplers, "channels": channels }],
     });
     g.finish(doc)

@@ -136,19 +136,19 @@ fn gltfpack_output_poses_and_renders_like_the_original() {
 
 #[test]
 fn unsupported_required_extensions_are_refused_by_name() {
-    let dir = common::temp_dir("draco");
-    let file = dir.join("draco.gltf");
+    let dir = common::temp_dir("basisu");
+    let file = dir.join("basisu.gltf");
     let json = r#"{ "asset": { "version": "2.0" },
-        "extensionsUsed": ["KHR_mesh_quantization", "KHR_draco_mesh_compression"],
-        "extensionsRequired": ["KHR_mesh_quantization", "KHR_draco_mesh_compression"],
+        "extensionsUsed": ["KHR_mesh_quantization", "KHR_texture_basisu"],
+        "extensionsRequired": ["KHR_mesh_quantization", "KHR_texture_basisu"],
         "nodes": [ {} ], "scenes": [ { "nodes": [0] } ] }"#;
     std::fs::write(&file, json).unwrap();
-    let err = Model::load(&file).err().expect("a file that requires Draco is refused").to_string();
+    let err = Model::load(&file).err().expect("a file that requires Basis Universal textures is refused").to_string();
     // The message names the extension and where it is required, and says what sinew reads.
-    for part in ["/extensionsRequired/1", "KHR_draco_mesh_compression", "does not read", "EXT_meshopt_compression"] {
+    for part in ["/extensionsRequired/1", "KHR_texture_basisu", "does not read", "EXT_meshopt_compression"] {
         assert!(err.contains(part), "the refusal does not say {part:?}: {err}");
     }
     // The same file requiring only what sinew reads loads.
-    std::fs::write(&file, json.replace(", \"KHR_draco_mesh_compression\"", "")).unwrap();
+    std::fs::write(&file, json.replace(", \"KHR_texture_basisu\"", "")).unwrap();
     Model::load(&file).unwrap_or_else(|e| panic!("a file requiring KHR_mesh_quantization alone: {e}"));
 }

@@ -102,3 +102,65 @@ fn summary_import_matches_the_full_import() {
     assert!(loaded >= 4);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The triangles of `model` posed at `t` of clip 0 (LBS), each as its three world positions
+/// starting from the smallest, sorted: a layout-independent picture of the mesh.
+fn posed_triangles(model: &sinew::model::Model, t: f32) -> Vec<[f32; 9]> {
+    let mut pose = model.instance();
+    pose.pose_at(&model.scene, Some(0), t, sinew::anim::sample::RotationBlend::Slerp);
+    let posed = sinew::skin::posed_world(&model.scene, &pose.globals);
+    let mut out = Vec::new();
+    for p in &posed {
+        let prim = &model.scene.meshes[p.mesh].primitives[p.primitive];
+        for tri in prim.indices.chunks(3) {
+            let v = [0, 1, 2].map(|k| p.positions[tri[k] as usize].to_array());
+            let r = (0..3).min_by(|&a, &b| v[a].partial_cmp(&v[b]).unwrap()).unwrap();
+            let mut t = [0.0f32; 9];
+            for k in 0..3 {
+                t[3 * k..3 * k + 3].copy_from_slice(&v[(r + k) % 3]);
+            }
+            out.push(t);
+        }
+    }
+    out.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    out
+}
+
+#[test]
+fn every_gen_big_layout_stores_the_same_posed_triangles() {
+    use sinew::assets::big::BigLayout;
+    let dir = common::temp_dir("layouts");
+    let (rings, segments) = (40, 50);
+    let load = |layout: BigLayout| {
+        let path = dir.join(format!("big-{}.glb", layout.name()));
+        std::fs::write(&path, sinew::assets::tentacle_layout(rings, segments, layout)).unwrap();
+        let m = sinew::model::Model::load(&path).unwrap_or_else(|e| panic!("{}: {e}", layout.name()));
+        assert!(m.scene.warnings.is_empty(), "{}: {:?}", layout.name(), m.scene.warnings);
+        m
+    };
+    let reference = load(BigLayout::Normals);
+    let want = posed_triangles(&reference, 0.7);
+    assert_eq!(want.len(), 2 * (rings - 1) * segments + 2 * segments);
+    for (name, layout) in BigLayout::ALL {
+        let m = load(layout);
+        let got = posed_triangles(&m, 0.7);
+        assert_eq!(got.len(), want.len(), "{name}: triangle count");
+        let worst =
+            got.iter().zip(&want).flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs())).fold(0.0, f32::max);
+        assert!(worst < 1e-5, "{name}: a posed triangle is {worst} away from the normals layout's");
+        let prims: usize = m.scene.meshes.iter().map(|x| x.primitives.len()).sum();
+        let flat = m.scene.meshes.iter().flat_map(|x| &x.primitives).all(|p| p.flat);
+        match layout {
+            BigLayout::ManyPrims => assert_eq!(prims, sinew::assets::big::PARTS_PRIMS, "{name}"),
+            BigLayout::ManyNodes => assert_eq!(m.scene.meshes.len(), sinew::assets::big::PARTS_NODES, "{name}"),
+            BigLayout::NoNormals | BigLayout::Unindexed => assert!(flat, "{name}: drawn flat"),
+            _ => assert!(!flat && prims == 1, "{name}"),
+        }
+    }
+    // The file format itself: unindexed has no indices, sparse has a sparse POSITION.
+    let json = |l: BigLayout| sinew::scene::ext::raw_json(&sinew::assets::tentacle_layout(rings, segments, l)).unwrap();
+    assert!(json(BigLayout::Unindexed)["meshes"][0]["primitives"][0].get("indices").is_none());
+    let s = json(BigLayout::Sparse);
+    let pos = s["meshes"][0]["primitives"][0]["attributes"]["POSITION"].as_u64().unwrap() as usize;
+    assert!(s["accessors"][pos]["sparse"]["count"].as_u64().unwrap() > 0);
+}

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use sinew::assets;
+use sinew::assets::big::BigLayout;
 
 use super::common::{Context, Exit, Outcome, fail};
 
@@ -19,6 +20,18 @@ pub struct GenBigArgs {
     out: PathBuf,
     #[arg(long, default_value_t = 1_000_000)]
     triangles: usize,
+    /// How the mesh is stored: normals (indexed, with NORMAL), no-normals, unindexed (no
+    /// indices, no NORMAL), many-prims (100 primitives), many-nodes (1000 skinned nodes),
+    /// sparse (every 8th POSITION through a sparse substitution).
+    #[arg(long, default_value = "normals", value_parser = layout_name)]
+    layout: BigLayout,
+}
+
+fn layout_name(s: &str) -> Result<BigLayout, String> {
+    BigLayout::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = BigLayout::ALL.iter().map(|(n, _)| *n).collect();
+        format!("{s:?} is not a layout ({})", names.join(", "))
+    })
 }
 
 /// Writes every asset into DIR (made if missing), one `wrote PATH` line each; exit 3 when a
@@ -39,8 +52,8 @@ pub fn run_assets(args: GenAssetsArgs, _ctx: &Context) -> Outcome {
 pub fn run_big(args: GenBigArgs, _ctx: &Context) -> Outcome {
     let segments = 500usize;
     let rings = (args.triangles / (2 * segments)).max(2);
-    std::fs::write(&args.out, assets::tentacle_with(rings, segments))
+    std::fs::write(&args.out, assets::tentacle_layout(rings, segments, args.layout))
         .map_err(|e| fail(Exit::Failed, format!("{}: {e}", args.out.display())))?;
-    println!("wrote {} ({} rings × {segments})", args.out.display(), rings);
+    println!("wrote {} ({} rings × {segments}, layout {})", args.out.display(), rings, args.layout.name());
     Ok(())
 }

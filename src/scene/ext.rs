@@ -4,6 +4,8 @@
 //!   read by the importer's accessor reader (the dequantizing transforms are ordinary node
 //!   transforms and inverse bind matrices);
 //! - `EXT_meshopt_compression`: buffer views decoded here with meshoptimizer's decoder;
+//! - `KHR_draco_mesh_compression`: Draco-compressed primitives, decoded in `scene::draco`
+//!   (with the default `draco` feature);
 //! - `KHR_texture_transform`: the base colour texture's UV transform, baked into the texture
 //!   coordinates (sinew's shading samples that one texture);
 //! - material extensions that only add to the core material: sinew shades with the core
@@ -19,6 +21,8 @@ use serde_json::Value;
 pub const SUPPORTED: &[&str] = &[
     "KHR_mesh_quantization",
     "EXT_meshopt_compression",
+    #[cfg(feature = "draco")]
+    "KHR_draco_mesh_compression",
     "KHR_texture_transform",
     "KHR_materials_unlit",
     "KHR_materials_emissive_strength",

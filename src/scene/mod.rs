@@ -5,6 +5,7 @@
 //! column-major matrices multiplied on the left (`parent * child`), quaternions `(x, y, z, w)`.
 
 pub mod clip;
+pub mod draco;
 pub mod ext;
 pub mod gltf_import;
 pub mod limits;

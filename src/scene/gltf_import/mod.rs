@@ -27,7 +27,8 @@ use rayon::prelude::*;
 use super::clip::{Clip, Interpolation, Keys, Property, Track};
 pub use super::limits::MAX_DECODED_BYTES;
 use super::{
-    DQS_BLEND_ATTRIBUTE, Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, ext,
+    DQS_BLEND_ATTRIBUTE, Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, draco,
+    ext,
 };
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
@@ -256,7 +257,8 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
     let at = Instant::now();
     let used = |name: &str| doc.extensions_used().any(|e| e == name);
     // The extensions the `gltf` crate does not parse are read from the raw JSON.
-    let raw = if used("EXT_meshopt_compression") || used("KHR_texture_transform") {
+    let draco = used("KHR_draco_mesh_compression");
+    let raw = if used("EXT_meshopt_compression") || used("KHR_texture_transform") || draco {
         Some(ext::raw_json(bytes).map_err(ImportError::Parse)?)
     } else {
         None
@@ -277,6 +279,7 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
         broken_accessors,
         warnings,
         meshopt_views: Vec::new(),
+        draco_accessors: HashMap::new(),
         quantized,
         uv_transforms,
         fallback_buffers: raw.as_ref().map(ext::fallback_buffers).unwrap_or_default(),
@@ -293,6 +296,9 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
     let at = Instant::now();
     if let Some(root) = &raw {
         importer.decode_meshopt(root)?;
+        if draco {
+            importer.decode_draco(root)?;
+        }
     }
     t.extensions_ms += ms_since(at);
     let at = Instant::now();
@@ -413,6 +419,9 @@ struct Importer<'a> {
     warnings: Vec<String>,
     /// EXT_meshopt_compression: a compressed buffer view's decoded bytes, by view index.
     meshopt_views: Vec<Option<Vec<u8>>>,
+    /// KHR_draco_mesh_compression: a Draco primitive's accessors, decoded and tightly packed
+    /// in their declared component types, by accessor index.
+    draco_accessors: HashMap<usize, Vec<u8>>,
     /// KHR_mesh_quantization: POSITION and TEXCOORD may be plain integers.
     quantized: bool,
     /// KHR_texture_transform on each material's base colour texture.
@@ -1339,6 +1348,27 @@ impl<'a> Importer<'a> {
         Ok(())
     }
 
+    /// Decodes every KHR_draco_mesh_compression primitive (`scene::draco`); its accessors are
+    /// then read from the decoded bytes instead of a buffer view.
+    fn decode_draco(&mut self, root: &serde_json::Value) -> Result<()> {
+        let views: Vec<gltf::buffer::View> = self.doc.views().collect();
+        let this = &*self;
+        let view = |i: usize| -> std::result::Result<&[u8], String> {
+            let v = views.get(i).ok_or_else(|| format!("buffer view {i} does not exist"))?;
+            this.view_bytes(v).map_err(|e| e.to_string())
+        };
+        let charge = |n: u64, what: &str| this.charge(n, what).map_err(|e| e.to_string());
+        let decoded = draco::decode_all(root, view, charge).map_err(ImportError::Invalid)?;
+        self.draco_accessors = decoded;
+        Ok(())
+    }
+
+    /// An accessor read straight from bytes: a view without sparse substitution, or a Draco
+    /// primitive's decoded accessor.
+    fn is_dense(&self, acc: &gltf::Accessor) -> bool {
+        is_dense(acc) || (self.draco_accessors.contains_key(&acc.index()) && acc.sparse().is_none())
+    }
+
     fn view_bytes(&self, view: &gltf::buffer::View) -> Result<&[u8]> {
         if let Some(Some(bytes)) = self.meshopt_views.get(view.index()) {
             return Ok(bytes);
@@ -1419,10 +1449,17 @@ impl<'a> Importer<'a> {
     /// Where the elements of `acc` lie in its buffer view, checked: every element fits.
     /// None for an accessor without a view (its elements are zeros).
     fn dense(&self, acc: &gltf::Accessor, what: &str) -> Result<Option<Dense<'_>>> {
-        let Some(view) = acc.view() else { return Ok(None) };
         let comps = acc.dimensions().multiplicity();
         let elem = acc.data_type().size() * comps;
         let count = acc.count();
+        if let Some(bytes) = self.draco_accessors.get(&acc.index()) {
+            // Decoded for exactly this layout (`draco::decode_all` checked type and count).
+            if bytes.len() != elem.saturating_mul(count) || acc.offset() != 0 {
+                return invalid(format!("{what}: its Draco data do not fit the accessor"));
+            }
+            return Ok(Some(Dense { bytes, stride: elem, elem, count }));
+        }
+        let Some(view) = acc.view() else { return Ok(None) };
         // A view's fault is reported with the accessor (and its use) that reached it.
         let bytes = self.view_bytes(&view).map_err(|e| match e {
             ImportError::Unavailable(m) => ImportError::Unavailable(format!("{what}: {m}")),
@@ -1533,7 +1570,7 @@ impl<'a> Importer<'a> {
         if acc.data_type() != DataType::F32 && !acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be FLOAT or normalized", acc.data_type()));
         }
-        if acc.data_type() == DataType::F32 && is_dense(acc) {
+        if acc.data_type() == DataType::F32 && self.is_dense(acc) {
             return self.read_dense(acc, what, N, |d| d.gather::<f32, f32, N>(|x| x));
         }
         Ok(to_f32_arrays(&self.read_components(acc, what, N)?))
@@ -1544,7 +1581,7 @@ impl<'a> Importer<'a> {
         if !matches!(acc.data_type(), DataType::U8 | DataType::U16 | DataType::U32) || acc.normalized() {
             return invalid(format!("{what}: component type {:?} must be an unsigned integer", acc.data_type()));
         }
-        if is_dense(acc) {
+        if self.is_dense(acc) {
             return self.read_dense(acc, what, N, |d| match acc.data_type() {
                 DataType::U8 => d.gather::<u8, u32, N>(u32::from),
                 DataType::U16 => d.gather::<u16, u32, N>(u32::from),
