@@ -110,15 +110,26 @@ fn same_as_oracle(tag: &str, p: &Primitive, (indices, attrs): &(Vec<u32>, HashMa
     }
     if let (Some(j), Some(w)) = (attrs.get("JOINTS_0"), attrs.get("WEIGHTS_0")) {
         for i in 0..p.positions.len() {
+            // Influences as joint → weight (sinew keeps them renormalized to a sum of 1 and
+            // may store a zero-weight slot's joint as 0).
             let sum: f32 = w[4 * i..4 * i + 4].iter().sum();
-            for k in 0..4 {
-                assert_eq!(p.joints[i][k] as f32, j[4 * i + k], "{tag}: joint {k} of vertex {i}");
-                // sinew keeps the weights renormalized to a sum of 1.
-                let o = if sum > 0.0 { w[4 * i + k] / sum } else { 0.0 };
-                assert!((p.weights[i][k] - o).abs() < 1e-5, "{tag}: weight {k} of vertex {i}");
+            let theirs = influences((0..4).map(|k| (j[4 * i + k] as u16, w[4 * i + k] / sum)));
+            let ours = influences((0..8).map(|k| (p.joints[i][k], p.weights[i][k])));
+            assert_eq!(theirs.len(), ours.len(), "{tag}: influences of vertex {i}: {theirs:?} / {ours:?}");
+            for ((a, x), (b, y)) in theirs.iter().zip(&ours) {
+                assert!(a == b && (x - y).abs() < 1e-5, "{tag}: influences of vertex {i}: {theirs:?} / {ours:?}");
             }
         }
     }
+}
+
+/// Non-zero influences summed per joint, by joint.
+fn influences(it: impl Iterator<Item = (u16, f32)>) -> Vec<(u16, f32)> {
+    let mut m = std::collections::BTreeMap::new();
+    for (j, w) in it.filter(|x| x.1 > 0.0) {
+        *m.entry(j).or_insert(0.0) += w;
+    }
+    m.into_iter().collect()
 }
 
 /// The largest distance from a point of `a` to its nearest point of `b`, and that nearest
@@ -159,39 +170,51 @@ fn same_as_original(tag: &str, d: &Primitive, o: &Primitive, bits: u32) -> f32 {
         "{tag}: points {there:.3e} / {back:.3e} from the originals (step·√3/2 = {tol:.3e})"
     );
     assert_eq!(d.triangle_count(), o.triangle_count(), "{tag}: triangle count");
-    // Original vertices that share a position are one class: a Draco point may match any.
-    let mut class: HashMap<[u32; 3], usize> = HashMap::new();
-    let of: Vec<usize> = o
-        .positions
-        .iter()
-        .map(|p| {
-            let n = class.len();
-            *class.entry(p.to_array().map(f32::to_bits)).or_insert(n)
-        })
-        .collect();
-    let canon = |t: [usize; 3]| {
-        let r = (0..3).min_by_key(|&k| t[k]).unwrap();
-        [t[r], t[(r + 1) % 3], t[(r + 2) % 3]]
-    };
-    let mut a: Vec<[usize; 3]> =
-        d.indices.chunks(3).map(|t| canon([0, 1, 2].map(|k| of[to_original[t[k] as usize]]))).collect();
-    let mut b: Vec<[usize; 3]> = o.indices.chunks(3).map(|t| canon([0, 1, 2].map(|k| of[t[k] as usize]))).collect();
-    a.sort();
-    b.sort();
-    assert!(a == b, "{tag}: the triangles differ from the original's");
+    // Topology: every decoded triangle is an original one (same corners in the same turning
+    // order, each within the step), one to one. Matched by a hash of the first corner.
+    let cell = |p: Vec3| (p / (4.0 * tol)).floor().as_ivec3();
+    let mut grid: HashMap<glam::IVec3, Vec<usize>> = HashMap::new();
+    for (t, tri) in o.indices.chunks(3).enumerate() {
+        grid.entry(cell(o.positions[tri[0] as usize])).or_default().push(t);
+    }
+    let mut used = vec![false; o.triangle_count()];
+    let mut unmatched = 0;
+    for tri in d.indices.chunks(3) {
+        let v = [0, 1, 2].map(|k| d.positions[tri[k] as usize]);
+        let found = (0..3).find_map(|r| {
+            let c = cell(v[r]);
+            let near =
+                (-1..=1).flat_map(|x| (-1..=1).flat_map(move |y| (-1..=1).map(move |z| c + glam::IVec3::new(x, y, z))));
+            near.flat_map(|c| grid.get(&c).into_iter().flatten()).copied().find(|&t| {
+                !used[t] && (0..3).all(|k| o.positions[o.indices[3 * t + k] as usize].distance(v[(r + k) % 3]) <= tol)
+            })
+        });
+        match found {
+            Some(t) => used[t] = true,
+            None => unmatched += 1,
+        }
+    }
+    assert_eq!(unmatched, 0, "{tag}: {unmatched} of {} decoded triangles are no original triangle", d.triangle_count());
     if o.is_skinned() {
+        let mut at: HashMap<glam::IVec3, Vec<usize>> = HashMap::new();
+        for (k, p) in o.positions.iter().enumerate() {
+            at.entry(cell(*p)).or_default().push(k);
+        }
         let wtol = 2.0 / 4095.0 + 1e-6;
-        for (i, &k) in to_original.iter().enumerate() {
-            // Vertices at one position may carry different influences; any of them will do.
-            let ok = (0..o.positions.len()).filter(|&m| of[m] == of[k]).any(|m| {
-                (0..4).all(|c| o.weights[m][c] == 0.0 || d.joints[i][c] == o.joints[m][c])
-                    && (0..4).all(|c| (d.weights[i][c] - o.weights[m][c]).abs() <= wtol)
+        for i in 0..d.positions.len() {
+            let ours = influences((0..8).map(|c| (d.joints[i][c], d.weights[i][c])));
+            let c = cell(d.positions[i]);
+            let near =
+                (-1..=1).flat_map(|x| (-1..=1).flat_map(move |y| (-1..=1).map(move |z| c + glam::IVec3::new(x, y, z))));
+            // Any original vertex within the step will do (several may share a place).
+            let ok = near.flat_map(|c| at.get(&c).into_iter().flatten()).any(|&m| {
+                let theirs = influences((0..8).map(|c| (o.joints[m][c], o.weights[m][c])));
+                // A weight quantized to 0 drops its joint: compare over the union.
+                let weight = |v: &[(u16, f32)], j: u16| v.iter().find(|x| x.0 == j).map_or(0.0, |x| x.1);
+                o.positions[m].distance(d.positions[i]) <= tol
+                    && ours.iter().chain(&theirs).all(|&(j, _)| (weight(&ours, j) - weight(&theirs, j)).abs() <= wtol)
             });
-            assert!(
-                ok,
-                "{tag}: vertex {i}: joints {:?} weights {:?} match no original at its place",
-                d.joints[i], d.weights[i]
-            );
+            assert!(ok, "{tag}: vertex {i}: influences {ours:?} match no original vertex at its place");
         }
     }
     there / tol
