@@ -132,23 +132,31 @@ fn influences(it: impl Iterator<Item = (u16, f32)>) -> Vec<(u16, f32)> {
     m.into_iter().collect()
 }
 
-/// The largest distance from a point of `a` to its nearest point of `b`, and that nearest
-/// point's index for each point of `a`.
-fn nearest(a: &[Vec3], b: &[Vec3]) -> (f32, Vec<usize>) {
+/// The largest distance from a point of `a` to its nearest point of `b`, looked up in a grid
+/// of cells `reach` wide (the 27 cells around a point): a point with nothing of `b` in reach
+/// counts as infinitely far, so the result is exact whenever it is at most `reach`.
+fn nearest(a: &[Vec3], b: &[Vec3], reach: f32) -> f32 {
+    let cell = |p: Vec3| (p / reach).floor().as_ivec3();
+    let mut grid: HashMap<glam::IVec3, Vec<Vec3>> = HashMap::new();
+    for q in b {
+        grid.entry(cell(*q)).or_default().push(*q);
+    }
     let mut worst = 0.0f32;
-    let idx = a
-        .iter()
-        .map(|p| {
-            let (k, d) = b
-                .iter()
-                .enumerate()
-                .map(|(k, q)| (k, p.distance_squared(*q)))
-                .fold((0, f32::MAX), |x, y| if y.1 < x.1 { y } else { x });
-            worst = worst.max(d);
-            k
-        })
-        .collect();
-    (worst.sqrt(), idx)
+    for p in a {
+        let c = cell(*p);
+        let mut best = f32::INFINITY;
+        for x in -1..=1 {
+            for y in -1..=1 {
+                for z in -1..=1 {
+                    for q in grid.get(&(c + glam::IVec3::new(x, y, z))).into_iter().flatten() {
+                        best = best.min(p.distance(*q));
+                    }
+                }
+            }
+        }
+        worst = worst.max(best);
+    }
+    worst
 }
 
 /// Draco's quantization step for `bits` over the primitive's largest extent.
@@ -163,8 +171,7 @@ fn step(p: &Primitive, bits: u32) -> f32 {
 /// joints equal and weights within the generic attributes' step at the matched vertices.
 fn same_as_original(tag: &str, d: &Primitive, o: &Primitive, bits: u32) -> f32 {
     let tol = step(o, bits) * 0.87 + 1e-7;
-    let (there, to_original) = nearest(&d.positions, &o.positions);
-    let (back, _) = nearest(&o.positions, &d.positions);
+    let (there, back) = (nearest(&d.positions, &o.positions, tol), nearest(&o.positions, &d.positions, tol));
     assert!(
         there <= tol && back <= tol,
         "{tag}: points {there:.3e} / {back:.3e} from the originals (step·√3/2 = {tol:.3e})"
@@ -286,7 +293,8 @@ fn draco_files_decode_like_googles_decoder_and_pose_like_the_originals() {
                 let d = original.scene.clips[c].duration;
                 for f in [0.0, 0.31, 0.62, 0.93] {
                     let (a, b) = (posed_points(&original, c, d * f), posed_points(&model, c, d * f));
-                    let e = nearest(&a, &b).0.max(nearest(&b, &a).0) / diag;
+                    let reach = tolerance * diag;
+                    let e = nearest(&a, &b, reach).max(nearest(&b, &a, reach)) / diag;
                     posed = posed.max(e);
                     assert!(
                         e < tolerance,
@@ -346,19 +354,23 @@ fn a_broken_draco_buffer_is_refused_naming_the_primitive() {
     compress(&tools, &samples.join("gltf/Fox.glb"), &file, &[]);
     let here = "/meshes/0/primitives/0/extensions/KHR_draco_mesh_compression";
     let load = |bytes: &[u8]| sinew::scene::import_slice(bytes, "broken.glb", None);
+    let refusal = |bytes: &[u8], what: &str| match load(bytes) {
+        Ok(_) => panic!("{what}"),
+        Err(e) => e.to_string(),
+    };
     // Cut short: the view keeps only half of the bitstream.
     let cut = with_draco_bytes(&file, |root, _| {
         let (v, _, len) = draco_view(root);
         root["bufferViews"][v]["byteLength"] = Value::from(len / 2);
     });
-    let e = load(&cut).err().expect("a cut Draco buffer is refused").to_string();
+    let e = refusal(&cut, "a cut Draco buffer is refused");
     assert!(e.contains(here) && e.contains("Draco"), "{e}");
     // Not Draco at all.
     let zeros = with_draco_bytes(&file, |root, bin| {
         let (_, off, len) = draco_view(root);
         bin[off..off + len].fill(0);
     });
-    let e = load(&zeros).err().expect("zeros are refused").to_string();
+    let e = refusal(&zeros, "zeros are refused");
     assert!(e.contains(here) && e.contains("no DRACO header"), "{e}");
     // A face count that does not match the indices accessor.
     let wrong = with_draco_bytes(&file, |root, _| {
@@ -366,7 +378,7 @@ fn a_broken_draco_buffer_is_refused_naming_the_primitive() {
         let n = root["accessors"][idx]["count"].as_u64().unwrap();
         root["accessors"][idx]["count"] = Value::from(n + 3);
     });
-    let e = load(&wrong).err().expect("a wrong count is refused").to_string();
+    let e = refusal(&wrong, "a wrong count is refused");
     assert!(e.contains(here) && e.contains("faces"), "{e}");
     // Random corruption, seeded: every result is a clean refusal or a file that loads, never
     // a panic; a loaded file's positions are finite.
