@@ -257,7 +257,9 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
     let at = Instant::now();
     let used = |name: &str| doc.extensions_used().any(|e| e == name);
     // The extensions the `gltf` crate does not parse are read from the raw JSON.
-    let draco = used("KHR_draco_mesh_compression");
+    // Without the `draco` feature a file that only uses Draco (not requires it) is read from
+    // its uncompressed fallback.
+    let draco = used("KHR_draco_mesh_compression") && cfg!(feature = "draco");
     let raw = if used("EXT_meshopt_compression") || used("KHR_texture_transform") || draco {
         Some(ext::raw_json(bytes).map_err(ImportError::Parse)?)
     } else {
