@@ -29,7 +29,10 @@ fn main() {
         .include(&out)
         .include("third_party/draco/src")
         .flag_if_supported("-w")
-        .opt_level(2)
+        // As Draco's own Release build: its DCHECKs are asserts, which must not abort sinew
+        // on a malformed file (the decoder returns errors for those) nor slow it down.
+        .define("NDEBUG", None)
+        .opt_level(3)
         .file("native/draco_shim.cc");
     for f in list.lines().filter(|l| !l.trim().is_empty()) {
         build.file(format!("third_party/draco/{}", f.trim()));

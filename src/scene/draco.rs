@@ -413,7 +413,9 @@ fn decode_primitive(
         total = total.saturating_add((c as u64).saturating_mul(16));
     }
     charge(total, &here)?;
+    let at = std::time::Instant::now();
     let mesh = Mesh::decode(bytes)?;
+    log::debug!("{here}: Draco decoded {} bytes in {:.2} ms", bytes.len(), at.elapsed().as_secs_f64() * 1e3);
     let points = mesh.points();
     let mut out = Vec::new();
     let faces = mesh.faces();
@@ -437,10 +439,12 @@ fn decode_primitive(
         ib.extend_from_slice(&i.to_le_bytes()[..isize]);
     }
     out.push((prim.indices, ib));
+    let at = std::time::Instant::now();
     for (sem, id, acc) in &prim.attributes {
         let data = decode_attribute(root, &mesh, *id, *acc, points).map_err(|e| format!("attributes/{sem}: {e}"))?;
         out.push((*acc, data));
     }
+    log::debug!("{here}: attributes read out in {:.2} ms", at.elapsed().as_secs_f64() * 1e3);
     Ok(out)
 }
 

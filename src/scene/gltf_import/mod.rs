@@ -953,8 +953,10 @@ impl<'a> Importer<'a> {
             dqs_blend,
         };
         if flat {
-            // Zeros stand for "no normal": the renderer derives the faces' own.
-            self.clock.time(Stage::Normals, || prim.normals = vec![Vec3::ZERO; prim.positions.len()]);
+            // Zeros stand for "no normal": the renderer derives the faces' own. Allocated
+            // zeroed (fresh pages from the system, not written here): 3 M vertices of an
+            // unindexed file cost 140 ms to fill.
+            self.clock.time(Stage::Normals, || prim.normals = bytemuck::zeroed_vec(prim.positions.len()));
         }
         Ok(Some(prim))
     }
