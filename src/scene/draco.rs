@@ -42,7 +42,7 @@ pub struct Header {
     pub version: (u8, u8),
     /// 0: sequential, 1: edgebreaker.
     pub method: u8,
-    /// Faces the connectivity declares; None when metadata comes first (Draco checks it then).
+    /// Faces the connectivity declares.
     pub faces: Option<u64>,
     /// Points (sequential encoding only).
     pub points: Option<u64>,
@@ -159,8 +159,10 @@ pub fn header(b: &[u8]) -> Result<Header, String> {
     let flags = u16::from_le_bytes([b[9], b[10]]);
     let short = || "the Draco bitstream is cut short in its connectivity header".to_string();
     let mut h = Header { version: (major, minor), method, faces: None, points: None };
+    // Metadata would come before the counts that bound what the decoder allocates; glTF
+    // exporters (glTF-Transform, gltf-pipeline, Blender) write none.
     if flags & 0x8000 != 0 {
-        return Ok(h);
+        return Err("the Draco bitstream carries metadata, which sinew does not read".into());
     }
     let mut at = 11;
     let v = (major, minor);
@@ -529,6 +531,8 @@ mod tests {
         assert!(header(&cloud).unwrap_err().contains("not a triangle mesh"));
         let future = [b'D', b'R', b'A', b'C', b'O', 2, 9, 1, 1, 0, 0];
         assert!(header(&future).unwrap_err().contains("version 2.9"));
+        let metadata = [b'D', b'R', b'A', b'C', b'O', 2, 2, 1, 1, 0, 0x80, 0, 5, 0x81, 0x01];
+        assert!(header(&metadata).unwrap_err().contains("metadata"));
     }
 
     #[test]
