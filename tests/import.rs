@@ -155,38 +155,6 @@ enum Outcome {
     Refused(String),
 }
 
-/// `/accessors/3/min/0` -> the kind and index a message must name: `/accessors/3` or
-/// `accessor 3`. Pointers without an index (`/meshes`, `/asset/version`) need the kind only;
-/// an empty pointer (GLB container errors) needs no place.
-fn names_object(msg: &str, pointer: &str) -> bool {
-    let seg: Vec<&str> = pointer.split('/').filter(|s| !s.is_empty()).collect();
-    let Some(&kind) = seg.first() else { return true };
-    let human = match kind {
-        "accessors" => "accessor",
-        "animations" => "animation",
-        "buffers" => "buffer",
-        "bufferViews" => "buffer view",
-        "cameras" => "camera",
-        "images" => "image",
-        "materials" => "material",
-        "meshes" => "mesh",
-        "nodes" => "node",
-        "samplers" => "sampler",
-        "scenes" => "scene",
-        "skins" => "skin",
-        "textures" => "texture",
-        other => other,
-    };
-    let Some(index) = seg.get(1).filter(|s| s.parse::<usize>().is_ok()) else {
-        return msg.contains(kind) || msg.contains(human);
-    };
-    // The index must end there: "accessor 1" does not name accessor 12.
-    let ends = |needle: String| {
-        msg.match_indices(&needle).any(|(at, _)| !msg[at + needle.len()..].starts_with(|c: char| c.is_ascii_digit()))
-    };
-    ends(format!("/{kind}/{index}")) || ends(format!("{human} {index}"))
-}
-
 /// The validator's corpus: every file with errors loads with a warning naming an object the
 /// report points at, or is refused with a message naming it; every error-free file loads;
 /// nothing panics. Prints the table and fails on any mismatch outside [`KNOWN_GAPS`].
@@ -230,7 +198,7 @@ fn validator_corpus_matches_the_validator() {
         if let Outcome::Refused(msg) = &outcome {
             assert!(!msg.contains("internal error"), "{rel}: import panicked inside: {msg}");
         }
-        let named = |msgs: &[String]| pointers.iter().any(|p| msgs.iter().any(|m| names_object(m, p)));
+        let named = |msgs: &[String]| pointers.iter().any(|p| msgs.iter().any(|m| common::names_object(m, p)));
         let (column, problem) = match (&outcome, errors) {
             (Outcome::Clean, 0) => (0, None),
             (Outcome::Warned(_), 0) => (1, None),
@@ -262,7 +230,7 @@ fn validator_corpus_matches_the_validator() {
         let first = match &outcome {
             Outcome::Clean => String::new(),
             Outcome::Warned(w) => {
-                w.iter().find(|m| pointers.iter().any(|p| names_object(m, p))).unwrap_or(&w[0]).clone()
+                w.iter().find(|m| pointers.iter().any(|p| common::names_object(m, p))).unwrap_or(&w[0]).clone()
             }
             Outcome::Refused(m) => m.clone(),
         };
@@ -287,14 +255,14 @@ fn validator_corpus_matches_the_validator() {
 
 #[test]
 fn names_object_matches_kind_and_index() {
-    assert!(names_object("accessor 3 (POSITION of mesh 0 primitive 0): bad", "/accessors/3/min/0"));
-    assert!(names_object("at /accessors/3: bad", "/accessors/3"));
-    assert!(!names_object("accessor 31: bad", "/accessors/3"));
-    assert!(!names_object("accessor 2: bad", "/accessors/3"));
-    assert!(names_object("mesh 0 primitive 1: skipped", "/meshes/0/primitives/1/attributes/POSITION"));
-    assert!(names_object("buffer view 0: too long", "/bufferViews/0/byteLength"));
-    assert!(names_object("anything", ""));
-    assert!(names_object("/asset/version: 1.0 is not supported", "/asset/version"));
+    assert!(common::names_object("accessor 3 (POSITION of mesh 0 primitive 0): bad", "/accessors/3/min/0"));
+    assert!(common::names_object("at /accessors/3: bad", "/accessors/3"));
+    assert!(!common::names_object("accessor 31: bad", "/accessors/3"));
+    assert!(!common::names_object("accessor 2: bad", "/accessors/3"));
+    assert!(common::names_object("mesh 0 primitive 1: skipped", "/meshes/0/primitives/1/attributes/POSITION"));
+    assert!(common::names_object("buffer view 0: too long", "/bufferViews/0/byteLength"));
+    assert!(common::names_object("anything", ""));
+    assert!(common::names_object("/asset/version: 1.0 is not supported", "/asset/version"));
 }
 
 /// A one-node file whose only animation rotates node 0 with these keys.

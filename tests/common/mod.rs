@@ -98,3 +98,35 @@ pub fn background() -> [u8; 3] {
 pub fn is_background(p: &image::Rgba<u8>, bg: [u8; 3]) -> bool {
     (0..3).all(|i| (p.0[i] as i32 - bg[i] as i32).abs() <= 3)
 }
+
+/// `/accessors/3/min/0` -> the kind and index a message must name: `/accessors/3` or
+/// `accessor 3`. Pointers without an index (`/meshes`, `/asset/version`) need the kind only;
+/// an empty pointer (GLB container errors) needs no place.
+pub fn names_object(msg: &str, pointer: &str) -> bool {
+    let seg: Vec<&str> = pointer.split('/').filter(|s| !s.is_empty()).collect();
+    let Some(&kind) = seg.first() else { return true };
+    let human = match kind {
+        "accessors" => "accessor",
+        "animations" => "animation",
+        "buffers" => "buffer",
+        "bufferViews" => "buffer view",
+        "cameras" => "camera",
+        "images" => "image",
+        "materials" => "material",
+        "meshes" => "mesh",
+        "nodes" => "node",
+        "samplers" => "sampler",
+        "scenes" => "scene",
+        "skins" => "skin",
+        "textures" => "texture",
+        other => other,
+    };
+    let Some(index) = seg.get(1).filter(|s| s.parse::<usize>().is_ok()) else {
+        return msg.contains(kind) || msg.contains(human);
+    };
+    // The index must end there: "accessor 1" does not name accessor 12.
+    let ends = |needle: String| {
+        msg.match_indices(&needle).any(|(at, _)| !msg[at + needle.len()..].starts_with(|c: char| c.is_ascii_digit()))
+    };
+    ends(format!("/{kind}/{index}")) || ends(format!("{human} {index}"))
+}
