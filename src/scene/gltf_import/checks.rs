@@ -10,7 +10,7 @@ use gltf::Semantic;
 
 use gltf::accessor::DataType;
 
-use super::{Component, Dense, Importer, MAX_VIEWLESS_COMPONENTS};
+use super::{Component, Dense, Importer, MAX_VIEWLESS_COMPONENTS, formats};
 
 /// glTF 2.0 §3.6.2.4: a vertex buffer view's stride is a multiple of 4 in 4..=252.
 const MAX_STRIDE: usize = 252;
@@ -371,6 +371,9 @@ impl Importer<'_> {
                 continue;
             }
             let what = format!("accessor {} ({} of {here})", acc.index(), sem.to_string());
+            if formats::attribute_allows(&sem.to_string(), format_of(&acc), self.quantized) == Some(false) {
+                self.warnings.push(format!("{what}: {} is not a format this attribute may have", describe(&acc)));
+            }
             if acc.data_type() == gltf::accessor::DataType::U32 {
                 self.warnings.push(format!("{what}: vertex attributes cannot be UNSIGNED_INT"));
             }
@@ -388,6 +391,29 @@ impl Importer<'_> {
         for (view, n) in views_used {
             if n > 1 && self.doc.views().nth(view).is_some_and(|v| v.stride().is_none()) {
                 self.warnings.push(format!("{here}: {n} attributes share buffer view {view}, which has no byteStride"));
+            }
+        }
+        if let Some(acc) = p.indices()
+            && !self.broken_accessors.contains_key(&acc.index())
+            && !formats::indices_allow(format_of(&acc))
+        {
+            self.warnings.push(format!(
+                "accessor {} (indices of {here}): {} is not an index format (unsigned integer scalars)",
+                acc.index(),
+                describe(&acc)
+            ));
+        }
+        for (t, target) in p.morph_targets().enumerate() {
+            for (name, acc) in [("POSITION", target.positions()), ("NORMAL", target.normals()), ("TANGENT", target.tangents())] {
+                if let Some(acc) = acc.filter(|a| !self.broken_accessors.contains_key(&a.index()))
+                    && !formats::target_allows(format_of(&acc), self.quantized)
+                {
+                    self.warnings.push(format!(
+                        "accessor {} ({name} of {here} morph target {t}): {} is not a morph target format",
+                        acc.index(),
+                        describe(&acc)
+                    ));
+                }
             }
         }
         let has = |s: &Semantic| p.get(s).is_some();
@@ -642,6 +668,7 @@ impl Importer<'_> {
                     self.check_rotation_keys(&s, &format!("animation {ai} ({name}) sampler {si}"));
                 }
             }
+            self.check_sampler_formats(&a);
             for s in a.samplers() {
                 for (role, acc) in [("input", s.input()), ("output", s.output())] {
                     if let Some(stride) = acc.view().and_then(|v| v.stride()) {
@@ -680,19 +707,102 @@ impl Importer<'_> {
     }
 
     /// Data URIs of every image must decode as base64, used or not.
+    /// Every image, used or not: readable, a whole PNG or JPEG, of the MIME type it declares.
+    /// An image that cannot be read is named once here and left out of the textures.
     fn check_images(&mut self) {
         let doc = self.doc;
+        let (mut warnings, mut bad) = (Vec::new(), Vec::new());
         for (i, img) in doc.as_json().images.iter().enumerate() {
-            if let Some(uri) = img.uri.as_deref().filter(|u| u.starts_with("data:")) {
-                let ok = uri.split_once(',').is_some_and(|(head, data)| {
-                    !head.ends_with(";base64") || super::sources::base64_decode(data).is_some()
-                });
-                if !ok {
-                    self.warnings.push(format!("image {i}: data URI is not valid base64"));
+            let here = format!("image {i}");
+            let (bytes, media): (Result<Cow<[u8]>, String>, Option<String>) = if let Some(v) = img.buffer_view {
+                let bytes = match doc.views().nth(v.value()) {
+                    Some(view) => self.view_bytes(&view).map(Cow::Borrowed).map_err(|e| e.to_string()),
+                    None => continue,
+                };
+                (bytes, None)
+            } else if let Some(uri) = img.uri.as_deref() {
+                match self.sources.read(uri, super::Limit::Whole(super::MAX_IMAGE_FILE_BYTES), &here) {
+                    Ok((b, media)) => (Ok(Cow::Owned(b)), media),
+                    Err(super::Unread::NotFetched(m) | super::Unread::Refused(m)) => (Err(m), None),
                 }
+            } else {
+                continue;
+            };
+            let bytes = match bytes {
+                Ok(b) => b,
+                Err(why) => {
+                    let why = why.strip_prefix(&format!("{here}: ")).unwrap_or(&why).to_string();
+                    warnings.push(format!("{here}: {why}; drawn without it"));
+                    bad.push(i);
+                    continue;
+                }
+            };
+            let declared = img.mime_type.as_ref().map(|m| m.0.clone()).or(media.filter(|m| m.starts_with("image/")));
+            match formats::sniff(&bytes) {
+                formats::Sniffed::Image(found) => {
+                    if let Some(d) = declared.filter(|d| d != found) {
+                        warnings.push(format!("{here}: the data are {found} but the file declares {d}"));
+                    }
+                }
+                formats::Sniffed::Broken(found, why) => {
+                    warnings.push(format!("{here}: {why} ({found}); drawn without it"));
+                    bad.push(i);
+                    continue;
+                }
+                formats::Sniffed::Unknown => {}
+            }
+            if let Cow::Owned(b) = bytes {
+                self.image_files.borrow_mut().insert(i, b);
+            }
+        }
+        self.warnings.append(&mut warnings);
+        self.bad_images.extend(bad);
+    }
+
+    /// Sampler inputs are float scalars; outputs have the format their channel's path needs.
+    fn check_sampler_formats(&mut self, a: &gltf::Animation) {
+        let ai = a.index();
+        for s in a.samplers() {
+            let input = s.input();
+            if !self.broken_accessors.contains_key(&input.index()) && !formats::input_allows(format_of(&input)) {
+                self.warnings.push(format!(
+                    "animation {ai} sampler {}: input accessor {} is {}, key times must be FLOAT scalars",
+                    s.index(),
+                    input.index(),
+                    describe(&input)
+                ));
+            }
+        }
+        for ch in a.channels() {
+            let out = ch.sampler().output();
+            if !self.broken_accessors.contains_key(&out.index())
+                && !formats::output_allows(ch.target().property(), format_of(&out))
+            {
+                self.warnings.push(format!(
+                    "animation {ai} sampler {}: output accessor {} is {}, not a format for {:?}",
+                    ch.sampler().index(),
+                    out.index(),
+                    describe(&out),
+                    ch.target().property()
+                ));
             }
         }
     }
+}
+
+fn format_of(acc: &gltf::Accessor) -> formats::Format {
+    (acc.dimensions(), acc.data_type(), acc.normalized())
+}
+
+fn describe(acc: &gltf::Accessor) -> String {
+    format!("{:?} of {:?}{}", acc.dimensions(), acc.data_type(), if acc.normalized() { " (normalized)" } else { "" })
+}
+
+/// An inverse bind matrix (or any transform) that is affine, last row (0, 0, 0, 1), and
+/// invertible.
+pub(super) fn is_affine_invertible(m: &glam::Mat4) -> bool {
+    let row = m.row(3);
+    (row - glam::Vec4::W).abs().max_element() <= 1e-5 && glam::Mat3::from_mat4(*m).determinant().abs() > 1e-12
 }
 
 /// What one pass over an accessor's stored values finds.

@@ -55,6 +55,7 @@ pub(super) fn parse(text: &[u8]) -> Result<Parsed, String> {
         return Err(list(&found.errors));
     }
     check_values(top, &mut found);
+    super::rules::check(top, &mut found.warnings, &mut found.errors);
     if !found.errors.is_empty() {
         return Err(list(&found.errors));
     }

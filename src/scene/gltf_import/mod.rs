@@ -11,7 +11,9 @@
 
 mod checks;
 mod document;
+mod formats;
 mod glb;
+mod rules;
 mod sources;
 
 use std::borrow::Cow;
@@ -282,6 +284,8 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
         fallback_buffers: raw.as_ref().map(ext::fallback_buffers).unwrap_or_default(),
         clock: Clock::default(),
         decoded_cache: Default::default(),
+        bad_images: HashSet::new(),
+        image_files: Default::default(),
         purpose,
     };
     let at = Instant::now();
@@ -425,6 +429,10 @@ struct Importer<'a> {
     /// `checks::scan_dense_accessors`), each a `Vec<[f32; N]>` or `Vec<[u32; N]>`, taken by
     /// the first read.
     decoded_cache: std::cell::RefCell<HashMap<usize, Decoded>>,
+    /// Images that cannot be read or are cut short (already named in a warning).
+    bad_images: HashSet<usize>,
+    /// The bytes of images read from URIs by the checks, kept for decoding.
+    image_files: std::cell::RefCell<HashMap<usize, Vec<u8>>>,
     /// For [`Purpose::Summary`] the drawing-only arrays are not built.
     purpose: Purpose,
 }
@@ -762,6 +770,10 @@ impl<'a> Importer<'a> {
                 resolved.push(None);
                 continue;
             };
+            if self.bad_images.contains(&img) {
+                resolved.push(None);
+                continue;
+            }
             let slot = *by_image.entry(img).or_insert_with(|| {
                 match self.clock.time(Stage::Images, || self.decode_image(img)) {
                     Ok(t) => {
@@ -785,6 +797,8 @@ impl<'a> Importer<'a> {
         let bytes = if let Some(view) = json.buffer_view {
             let view = self.doc.views().nth(view.value()).ok_or("buffer view out of range")?;
             self.view_bytes(&view).map_err(|e| e.to_string())?.to_vec()
+        } else if let Some(b) = self.image_files.borrow_mut().remove(&index) {
+            b
         } else if let Some(uri) = &json.uri {
             self.read_uri(uri, Limit::Whole(MAX_IMAGE_FILE_BYTES), &format!("image {index}"))
                 .map_err(|e| e.to_string())?
@@ -833,6 +847,13 @@ impl<'a> Importer<'a> {
                     let mats: Vec<Mat4> = m.iter().take(joints.len()).map(Mat4::from_cols_array).collect();
                     if let Some(k) = mats.iter().position(|m| !m.is_finite()) {
                         return invalid(format!("{what}: matrix {k} has a non-finite value"));
+                    }
+                    // glTF 2.0 §3.7.3.1: inverse bind matrices are affine and invertible.
+                    if let Some(k) = mats.iter().position(|m| !checks::is_affine_invertible(m)) {
+                        self.warnings.push(format!(
+                            "{what}: matrix {k} is not an invertible affine matrix (last row {:?})",
+                            mats[k].row(3).to_array()
+                        ));
                     }
                     mats
                 }
