@@ -773,7 +773,7 @@ impl Importer<'_> {
                 ));
             }
         }
-        for ch in a.channels() {
+        for ch in a.channels().filter(|c| !self.nodeless_channels.contains(&(ai, c.index()))) {
             let out = ch.sampler().output();
             if !self.broken_accessors.contains_key(&out.index())
                 && !formats::output_allows(ch.target().property(), format_of(&out))

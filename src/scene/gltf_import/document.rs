@@ -50,6 +50,13 @@ pub(super) fn parse(text: &[u8]) -> Result<Parsed, String> {
     let Value::Object(top) = &mut root else {
         return Err("/: the top level must be a JSON object".into());
     };
+    // A file of another major version is judged by nothing else.
+    if let Some(v) = top.get("asset").and_then(|a| a.get("version")).and_then(Value::as_str)
+        && !v.starts_with("2.")
+        && v.split_once('.').is_some_and(|(major, minor)| major.parse::<u64>().is_ok() && minor.parse::<u64>().is_ok())
+    {
+        return Err(format!("/asset/version: {v} is not glTF 2.x"));
+    }
     check_structure(top, &mut found);
     if !found.errors.is_empty() {
         return Err(list(&found.errors));

@@ -40,6 +40,7 @@ const WRAPS: &[u64] = &[33071, 33648, 10497];
 pub(super) fn check(top: &mut Map<String, Value>, warnings: &mut Vec<String>, errors: &mut Vec<String>) {
     check_indices_in(top, "", errors);
     repair_samplers(top, warnings);
+    repair_enums(top, warnings);
     let top = &*top;
     check_extensions(top, warnings);
     check_dependencies(top, warnings);
@@ -49,6 +50,8 @@ pub(super) fn check(top: &mut Map<String, Value>, warnings: &mut Vec<String>, er
     let parents = parents(top);
     check_nodes(top, warnings);
     check_skins(top, &parents, warnings);
+    check_skin_scenes(top, warnings);
+    check_usage(top, warnings);
     check_bounds_present(top, warnings);
     check_weights(top, warnings);
     check_images(top, warnings);
@@ -64,7 +67,8 @@ fn index(v: Option<&Value>) -> Option<usize> {
 
 /// An index past `u32::MAX` (the crate would wrap it onto another object) refuses the file.
 fn check_indices_in(m: &Map<String, Value>, ptr: &str, errors: &mut Vec<String>) {
-    let too_big = |x: &Value| x.as_f64().is_some_and(|f| f > u32::MAX as f64);
+    // A number that is not a u32 (negative, fractional, too big); other types are the crate's.
+    let too_big = |x: &Value| x.is_number() && x.as_u64().is_none_or(|i| i > u32::MAX as u64);
     for (k, x) in m {
         if k == "extras" || k == "extensions" {
             continue;
@@ -111,6 +115,56 @@ fn repair_samplers(top: &mut Map<String, Value>, warnings: &mut Vec<String>) {
     }
 }
 
+/// Enums the crate cannot read, repaired the way a reader falls back: an unknown channel
+/// path leaves the channel without a target (skipped), an unknown interpolation is LINEAR
+/// (the default), an unknown buffer view target is dropped, an accessor component type or
+/// type that is not even a number or string is marked unknown (the accessor is unreadable).
+fn repair_enums(top: &mut Map<String, Value>, warnings: &mut Vec<String>) {
+    let empty = &mut Vec::new();
+    let anims = top.get_mut("animations").and_then(Value::as_array_mut).unwrap_or(empty);
+    for (a, anim) in anims.iter_mut().enumerate() {
+        for (c, ch) in anim.get_mut("channels").and_then(Value::as_array_mut).into_iter().flatten().enumerate() {
+            let Some(t) = ch.get_mut("target").and_then(Value::as_object_mut) else { continue };
+            let path = t.get("path").cloned().unwrap_or(Value::Null);
+            if !matches!(path.as_str(), Some("translation" | "rotation" | "scale" | "weights")) {
+                warnings.push(format!("/animations/{a}/channels/{c}/target/path: {path} is not an animated property; channel skipped"));
+                t.insert("path".into(), Value::from("translation"));
+                t.remove("node");
+            }
+        }
+        for (s, smp) in anim.get_mut("samplers").and_then(Value::as_array_mut).into_iter().flatten().enumerate() {
+            let Some(smp) = smp.as_object_mut() else { continue };
+            if let Some(i) = smp.get("interpolation")
+                && !matches!(i.as_str(), Some("LINEAR" | "STEP" | "CUBICSPLINE"))
+            {
+                warnings.push(format!("/animations/{a}/samplers/{s}/interpolation: {i} is not an interpolation; LINEAR used"));
+                smp.insert("interpolation".into(), Value::from("LINEAR"));
+            }
+        }
+    }
+    if let Some(Value::Array(views)) = top.get_mut("bufferViews") {
+        for (v, view) in views.iter_mut().enumerate() {
+            let Some(view) = view.as_object_mut() else { continue };
+            if let Some(t) = view.get("target")
+                && !t.as_u64().is_some_and(|t| t == 34962 || t == 34963)
+            {
+                warnings.push(format!("/bufferViews/{v}/target: {t} is not a buffer view target; ignored"));
+                view.remove("target");
+            }
+        }
+    }
+    if let Some(Value::Array(accs)) = top.get_mut("accessors") {
+        for acc in accs.iter_mut().filter_map(Value::as_object_mut) {
+            if acc.get("componentType").is_some_and(|t| t.as_u64().is_none_or(|t| t > u32::MAX as u64)) {
+                acc.insert("componentType".into(), Value::from(0));
+            }
+            if acc.get("type").is_some_and(|t| !t.is_string()) {
+                acc.insert("type".into(), Value::from("not a type"));
+            }
+        }
+    }
+}
+
 /// Every `extensions` key is declared in `extensionsUsed`; every required one is used.
 fn check_extensions(top: &Map<String, Value>, warnings: &mut Vec<String>) {
     let names = |key: &str| -> Vec<String> {
@@ -128,6 +182,9 @@ fn check_extensions(top: &Map<String, Value>, warnings: &mut Vec<String>) {
                 continue;
             }
             let here = format!("{ptr}/{k}");
+            if x.is_null() {
+                warnings.push(format!("{here}: null is not a valid value; ignored"));
+            }
             if k == "extensions"
                 && let Some(exts) = x.as_object()
             {
@@ -163,6 +220,11 @@ fn check_dependencies(top: &Map<String, Value>, warnings: &mut Vec<String>) {
     for (i, a) in items(top, "accessors").iter().enumerate() {
         if a.get("byteOffset").is_some() && a.get("bufferView").is_none() {
             warnings.push(format!("/accessors/{i}/byteOffset: set without a bufferView"));
+        }
+    }
+    for (i, img) in items(top, "images").iter().enumerate() {
+        if img.get("bufferView").is_some() && img.get("mimeType").is_none() {
+            warnings.push(format!("/images/{i}/bufferView: set without a mimeType"));
         }
     }
     if top.contains_key("extensionsRequired") && !top.contains_key("extensionsUsed") {
@@ -372,6 +434,67 @@ fn check_skins(top: &Map<String, Value>, parents: &HashMap<usize, usize>, w: &mu
         });
         if meshes.get(m).is_some() && !skinned {
             w.push(format!("/nodes/{n}/skin: mesh {m} has no JOINTS_0 to skin with"));
+        }
+    }
+}
+
+/// A node drawn with a skin is in a scene that holds the skin's joints.
+fn check_skin_scenes(top: &Map<String, Value>, w: &mut Vec<String>) {
+    let nodes = items(top, "nodes");
+    let skins = items(top, "skins");
+    for scene in items(top, "scenes") {
+        let mut inside = HashSet::new();
+        let mut stack: Vec<usize> = scene.get("nodes").and_then(Value::as_array).into_iter().flatten().filter_map(|n| index(Some(n))).collect();
+        while let Some(n) = stack.pop() {
+            if n < nodes.len() && inside.insert(n) {
+                stack.extend(nodes[n].get("children").and_then(Value::as_array).into_iter().flatten().filter_map(|c| index(Some(c))));
+            }
+        }
+        let mut drawn: Vec<usize> = inside.iter().copied().collect();
+        drawn.sort_unstable();
+        for n in drawn {
+            let Some(skin) = index(nodes[n].get("skin")).and_then(|s| skins.get(s)) else { continue };
+            let joints = skin.get("joints").and_then(Value::as_array).into_iter().flatten().filter_map(|j| index(Some(j)));
+            if let Some(j) = joints.filter(|j| *j < nodes.len()).find(|j| !inside.contains(j)) {
+                w.push(format!("/nodes/{n}: its skin's joint node {j} is not in the scene that draws it"));
+            }
+        }
+    }
+}
+
+/// An accessor serves one kind of use: vertex data, indices, inverse bind matrices, key
+/// times or keyed values.
+fn check_usage(top: &Map<String, Value>, w: &mut Vec<String>) {
+    let mut uses: Vec<(Option<usize>, &str, String)> = Vec::new();
+    for (m, mesh) in items(top, "meshes").iter().enumerate() {
+        for (p, prim) in mesh.get("primitives").and_then(Value::as_array).into_iter().flatten().enumerate() {
+            let here = format!("/meshes/{m}/primitives/{p}");
+            for (k, a) in prim.get("attributes").and_then(Value::as_object).into_iter().flatten() {
+                uses.push((index(Some(a)), "vertex data", format!("{here}/attributes/{k}")));
+            }
+            for (t, target) in prim.get("targets").and_then(Value::as_array).into_iter().flatten().enumerate() {
+                for (k, a) in target.as_object().into_iter().flatten() {
+                    uses.push((index(Some(a)), "vertex data", format!("{here}/targets/{t}/{k}")));
+                }
+            }
+            uses.push((index(prim.get("indices")), "indices", format!("{here}/indices")));
+        }
+    }
+    for (s, skin) in items(top, "skins").iter().enumerate() {
+        uses.push((index(skin.get("inverseBindMatrices")), "inverse bind matrices", format!("/skins/{s}/inverseBindMatrices")));
+    }
+    for (a, anim) in items(top, "animations").iter().enumerate() {
+        for (s, smp) in anim.get("samplers").and_then(Value::as_array).into_iter().flatten().enumerate() {
+            uses.push((index(smp.get("input")), "key times", format!("/animations/{a}/samplers/{s}/input")));
+            uses.push((index(smp.get("output")), "keyed values", format!("/animations/{a}/samplers/{s}/output")));
+        }
+    }
+    let mut first: HashMap<usize, &str> = HashMap::new();
+    for (acc, kind, ptr) in &uses {
+        let Some(acc) = acc else { continue };
+        let was = *first.entry(*acc).or_insert(kind);
+        if was != *kind {
+            w.push(format!("{ptr}: accessor {acc} is used as {kind} here but as {was} elsewhere"));
         }
     }
 }
