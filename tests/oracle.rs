@@ -158,8 +158,55 @@ fn make_case(bases: &[(String, u32, Doc)], seed: u64, k: u64) -> Case {
     let mut what: Vec<String> = (0..n).map(|_| gltf_mutate::mutate(&mut doc, &mut rng, &mut resources)).collect();
     let form = rng.below(3);
     what.push(["as GLB", "as glTF with data URIs", "as glTF with .bin files"][form].to_string());
-    let (name, bytes, resources) = doc.write(form, &format!("case{k}"), resources);
+    let (name, mut bytes, resources) = doc.write(form, &format!("case{k}"), resources);
+    if form == 0 && rng.chance(25) {
+        what.push(glb_container_fault(&mut bytes, &mut rng));
+    }
     Case { name, bytes, resources, what: format!("{base_name}: {}", what.join("; ")) }
+}
+
+/// One fault in a GLB's header or chunk headers (the JSON and data themselves intact).
+fn glb_container_fault(b: &mut Vec<u8>, rng: &mut Rng) -> String {
+    let put = |b: &mut Vec<u8>, at: usize, v: u32| b[at..at + 4].copy_from_slice(&v.to_le_bytes());
+    let get = |b: &[u8], at: usize| u32::from_le_bytes(b[at..at + 4].try_into().unwrap());
+    let json_len = get(b, 12) as usize;
+    let bin_at = 20 + json_len;
+    match rng.below(8) {
+        0 => {
+            b[0] = b'g';
+            "GLB magic glTf -> gltF".into()
+        }
+        1 => {
+            put(b, 4, 1);
+            "GLB version 1".into()
+        }
+        2 => {
+            let total = get(b, 8);
+            put(b, 8, total + 4);
+            "GLB total length 4 too long".into()
+        }
+        3 => {
+            put(b, 12, json_len as u32 + 3);
+            "JSON chunk length 3 too long".into()
+        }
+        4 => {
+            b.extend_from_slice(&[0; 8]);
+            "8 bytes after the GLB's end (length not updated)".into()
+        }
+        5 if b.len() >= bin_at + 8 => {
+            b[bin_at + 4..bin_at + 8].copy_from_slice(b"XYZ\0");
+            "BIN chunk type unknown".into()
+        }
+        6 => {
+            b[16..20].copy_from_slice(b"BIN\0");
+            "first chunk typed BIN".into()
+        }
+        _ => {
+            let cut = b.len() - 4;
+            b.truncate(cut);
+            "GLB cut 4 bytes short".into()
+        }
+    }
 }
 
 /// What sinew made of a case.
@@ -239,10 +286,25 @@ fn sinew_agrees_with_the_validator_on_generated_files() {
     });
     let dir = common::temp_dir("oracle");
     let mut validator_failed = Vec::new();
+    // Validator error codes over the run, and how many messages of each.
+    let mut seen = BTreeMap::<String, usize>::new();
     let (mut mismatches, mut tally, mut by_code) = (Vec::new(), [0usize; 4], BTreeMap::<String, usize>::new());
+    let mut slowest = (0.0f64, 0u64);
     for (id, (k, case)) in rx.iter().enumerate() {
+        let asked = Instant::now();
+        if only.is_some() {
+            eprintln!("case {k}: {}", case.what);
+        }
         let outcome = import(&case, &dir.join("model"));
-        let messages = match oracle.answer(id) {
+        let answer = oracle.answer(id);
+        let waited = asked.elapsed().as_secs_f64();
+        if waited > slowest.0 {
+            slowest = (waited, k);
+        }
+        if (id + 1) % 1000 == 0 {
+            eprintln!("oracle: {} files, {:.1} s", id + 1, started.elapsed().as_secs_f64());
+        }
+        let messages = match answer {
             Ok(m) => m,
             Err(why) => {
                 // No verdict to compare with; sinew must still not panic.
@@ -254,6 +316,9 @@ fn sinew_agrees_with_the_validator_on_generated_files() {
             }
         };
         let has_errors = messages.iter().any(|m| m.severity == 0);
+        for m in messages.iter().filter(|m| m.severity == 0) {
+            *seen.entry(m.code.clone()).or_default() += 1;
+        }
         tally[usize::from(has_errors) * 2 + usize::from(!matches!(outcome, Outcome::Refused(_)))] += 1;
         if only.is_some() {
             let file = dir.join(&case.name);
@@ -290,6 +355,8 @@ fn sinew_agrees_with_the_validator_on_generated_files() {
         eprintln!("  {f}");
     }
     eprintln!("allowed to be silent: {SILENT_OK:?}\nallowed to refuse: {REFUSE_OK:?}");
+    eprintln!("longest wait for one verdict: {:.2} s (case {})", slowest.0, slowest.1);
+    eprintln!("validator error codes met ({}): {seen:?}", seen.len());
     eprintln!("mismatches by validator error code: {by_code:?}");
     let shown: Vec<&String> = mismatches.iter().take(40).collect();
     assert!(

@@ -120,9 +120,9 @@ impl Doc {
 
     /// Appends `bytes` to buffer 0 (4-aligned) as a new buffer view; returns its index.
     pub fn push_view(&mut self, bytes: &[u8], target: Option<u32>) -> usize {
-        if self.buffers.is_empty() {
-            self.buffers.push(Vec::new());
-            self.list("buffers").push(json!({ "byteLength": 0 }));
+        if self.buffers.is_empty() || self.count("buffers") == 0 || !self.json["buffers"][0].is_object() {
+            self.buffers.insert(0, Vec::new());
+            self.list("buffers").insert(0, json!({ "byteLength": 0 }));
         }
         let b = &mut self.buffers[0];
         while !b.len().is_multiple_of(4) {
@@ -246,7 +246,7 @@ pub fn jpeg_4x4() -> Vec<u8> {
 /// The tiny base: one of everything sinew reads, valid for the validator. A skinned quad
 /// (two triangles, u16 indices) with normals, UVs and a morph target, two joints under one
 /// root, a textured material (PNG in a buffer view), a clip animating translation, rotation,
-/// scale and morph weights (LINEAR, STEP, CUBICSPLINE).
+/// scale and morph weights (LINEAR, STEP, CUBICSPLINE); the second morph target is sparse.
 pub fn tiny() -> Doc {
     let mut d = Doc { json: json!({ "asset": { "version": "2.0" } }), buffers: Vec::new() };
     let pos = [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0];
@@ -269,12 +269,19 @@ pub fn tiny() -> Doc {
         ibm.extend_from_slice(&[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, y, 0.0, 1.0]);
     }
     let ibm = d.push_floats(&ibm, "MAT4", 16, false, None);
+    // A second target as a sparse accessor over zeros: vertex 2 moves up by 0.25.
+    let si = d.push_view(&2u16.to_le_bytes(), None);
+    let sv = d.push_view(&[0.0f32, 0.25, 0.0].iter().flat_map(|f| f.to_le_bytes()).collect::<Vec<_>>(), None);
+    d.list("accessors").push(json!({ "componentType": 5126, "type": "VEC3", "count": 4,
+        "min": [0.0, 0.0, 0.0], "max": [0.0, 0.25, 0.0], "sparse": { "count": 1,
+        "indices": { "bufferView": si, "componentType": 5123 }, "values": { "bufferView": sv } } }));
+    let t2 = d.count("accessors") - 1;
     let times = d.push_floats(&[0.0, 0.5, 1.0], "SCALAR", 1, true, None);
     let rot = [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.382_683_43, 0.923_879_5, 0.0, 0.0, 0.0, 1.0];
     let rot = d.push_floats(&rot, "VEC4", 4, false, None);
     let tr = d.push_floats(&[0.0, 0.5, 0.0, 0.1, 0.5, 0.0, 0.0, 0.5, 0.0], "VEC3", 3, false, None);
     let sc = d.push_floats(&[1.0; 9].repeat(3), "VEC3", 3, false, None);
-    let mw = d.push_floats(&[0.0, 1.0, 0.0], "SCALAR", 1, false, None);
+    let mw = d.push_floats(&[0.0, 0.0, 1.0, 0.5, 0.0, 1.0], "SCALAR", 1, false, None);
     let png = png_4x4();
     let img = d.push_view(&png, None);
     d.json["images"] = json!([{ "bufferView": img, "mimeType": "image/png" }]);
@@ -282,13 +289,13 @@ pub fn tiny() -> Doc {
     d.json["textures"] = json!([{ "source": 0, "sampler": 0 }]);
     d.json["materials"] = json!([{ "pbrMetallicRoughness": { "baseColorTexture": { "index": 0 }, "baseColorFactor": [1, 0.8, 0.6, 1] } }]);
     d.json["meshes"] = json!([{ "primitives": [{ "attributes": { "POSITION": p, "NORMAL": n, "TEXCOORD_0": uv,
-        "JOINTS_0": j, "WEIGHTS_0": w }, "indices": i, "material": 0, "targets": [{ "POSITION": t }] }], "weights": [0.0] }]);
+        "JOINTS_0": j, "WEIGHTS_0": w }, "indices": i, "material": 0, "targets": [{ "POSITION": t }, { "POSITION": t2 }] }], "weights": [0.0, 0.0] }]);
     d.json["skins"] = json!([{ "joints": [1, 2], "inverseBindMatrices": ibm, "skeleton": 1 }]);
     d.json["nodes"] = json!([
         { "mesh": 0, "skin": 0, "name": "quad" },
         { "name": "root", "children": [2], "translation": [0.0, 0.0, 0.0] },
         { "name": "tip", "translation": [0.0, 0.5, 0.0] },
-        { "name": "morph", "mesh": 0, "weights": [0.5] }
+        { "name": "morph", "mesh": 0, "weights": [0.5, 0.5] }
     ]);
     // Node 3 uses the skinned mesh without a skin only to carry weights: give it its own mesh.
     let mut plain = d.json["meshes"][0].clone();

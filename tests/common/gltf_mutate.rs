@@ -48,8 +48,13 @@ pub fn mutate(doc: &mut Doc, rng: &mut Rng, res: &mut Resources) -> String {
         let mut r = rng.below(total as usize) as u32;
         for (w, name, f) in MUTATIONS {
             if r < *w {
-                if let Some(what) = f(doc, rng, res) {
-                    return format!("{name}: {what}");
+                // A mutation that trips over what an earlier one left (an emptied array) is
+                // undone and another drawn: the generator's own slips are not under test.
+                let before = doc.clone();
+                match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(doc, rng, res))) {
+                    Ok(Some(what)) => return format!("{name}: {what}"),
+                    Ok(None) => {}
+                    Err(_) => *doc = before,
                 }
                 break;
             }
@@ -141,6 +146,9 @@ fn number_out_of_range(doc: &mut Doc, rng: &mut Rng, _: &mut Resources) -> Optio
         7 => json!(-x - 0.25),
         _ => json!(1e30),
     };
+    // The validator walks every element of an accessor (2^32 of them takes it minutes); a
+    // count stays within a thousand times the real one. tests/import.rs covers huge counts.
+    let new = if p.ends_with("/count") && new.as_f64().is_some_and(|n| n > 1e6) { json!(x as u64 * 1000 + 7) } else { new };
     let text = format!("{p}: {x} -> {new}");
     *v = new;
     Some(text)
@@ -388,6 +396,9 @@ fn ibm(doc: &mut Doc, rng: &mut Rng, _: &mut Resources) -> Option<String> {
 fn skin_joints(doc: &mut Doc, rng: &mut Rng, _: &mut Resources) -> Option<String> {
     let s = some_index(doc, rng, "skins")?;
     let joints = doc.json["skins"][s]["joints"].as_array()?.clone();
+    if joints.is_empty() {
+        return None;
+    }
     match rng.below(4) {
         0 => {
             // A second root, made a joint: the joints have no common root.
@@ -469,13 +480,16 @@ fn sampler_channel(doc: &mut Doc, rng: &mut Rng, _: &mut Resources) -> Option<St
         }
         1 => {
             let c = anim["channels"].as_array()?.len();
+            if c == 0 {
+                return None;
+            }
             let k = rng.below(c);
             let p = *rng.pick(&["weights", "scale", "translation", "rotation", "matrix"]);
             anim["channels"][k]["target"]["path"] = json!(p);
             Some(format!("animation {a} channel {k} path {p}"))
         }
         2 => {
-            let ch = anim["channels"].as_array_mut()?;
+            let ch = anim["channels"].as_array_mut().filter(|c| !c.is_empty())?;
             let k = rng.below(ch.len());
             let dup = ch[k].clone();
             ch.push(dup);

@@ -308,8 +308,10 @@ impl Importer<'_> {
             let v: Vec<f64> = b.as_ref()?.as_array()?.iter().filter_map(|x| x.as_f64()).collect();
             (v.len() == comps).then_some(v)
         };
-        // JSON bounds of float data are rounded to f32 by writers; allow that rounding.
-        let same = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1.0);
+        // JSON bounds of float data are the f32 values written in decimal: equal once read
+        // back as f32 (as the validator compares them); integer data compare exactly.
+        let float = acc.data_type() == DataType::F32;
+        let same = |a: f64, b: f64| if float { a as f32 == b as f32 } else { a == b };
         for (name, bound, actual, outside) in [
             ("min", declared(&json.min), lo, (|v: f64, d: f64| v < d) as fn(f64, f64) -> bool),
             ("max", declared(&json.max), hi, |v: f64, d: f64| v > d),
@@ -485,7 +487,7 @@ impl Importer<'_> {
                 ));
             }
             if let Some((s, count)) = skin
-                && let Some(k) = (0..j.len()).find(|&k| w[k] > 0.0 && j[k] as usize >= count)
+                && let Some(k) = (0..j.len()).find(|&k| j[k] as usize >= count)
             {
                 self.warnings.push(format!(
                     "accessor {} ({jwhat}): vertex {} names joint {} but skin {s} has {count} joints",
@@ -585,7 +587,8 @@ impl Importer<'_> {
             }
             if let Some((s, count)) = skin {
                 let flat_j = j.as_flattened();
-                let outside = |(w, j): (&f32, &u32)| *w > 0.0 && *j as usize >= count;
+                // Weighted or not, as the validator counts it (an unweighted one is only a warning).
+                let outside = |(_, j): (&f32, &u32)| *j as usize >= count;
                 let any = flat_w.iter().zip(flat_j).fold(false, |any, p| any | outside(p));
                 if let Some(k) = any.then(|| flat_w.iter().zip(flat_j).position(outside)).flatten() {
                     self.warnings.push(format!(
@@ -775,6 +778,24 @@ impl Importer<'_> {
         }
         for ch in a.channels().filter(|c| !self.nodeless_channels.contains(&(ai, c.index()))) {
             let out = ch.sampler().output();
+            // Morph weights: one value per target per key (three with CUBICSPLINE).
+            let node = self.doc.as_json().animations[ai].channels[ch.index()].target.node.value();
+            if ch.target().property() == gltf::animation::Property::MorphTargetWeights
+                && let Some(mesh) = self.doc.nodes().nth(node).and_then(|n| n.mesh())
+            {
+                let targets = mesh.primitives().next().map_or(0, |p| p.morph_targets().count());
+                let per_key = if ch.sampler().interpolation() == gltf::animation::Interpolation::CubicSpline { 3 } else { 1 };
+                let need = ch.sampler().input().count() * targets * per_key;
+                if targets > 0 && out.count() != need {
+                    self.warnings.push(format!(
+                        "animation {ai} channel {}: output accessor {} has {} values, {} keys of {targets} morph weights need {need}",
+                        ch.index(),
+                        out.index(),
+                        out.count(),
+                        ch.sampler().input().count()
+                    ));
+                }
+            }
             if !self.broken_accessors.contains_key(&out.index())
                 && !formats::output_allows(ch.target().property(), format_of(&out))
             {

@@ -304,7 +304,7 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
     let moved = importer.clock.get(Stage::CheckDecode);
     t.validate_ms += (ms_since(at) - moved).max(0.0);
     let at = Instant::now();
-    let mut scene = importer.build(name)?;
+    let mut scene = importer.build(name).map_err(|e| with_buffer_faults(e, &importer.warnings))?;
     scene.warnings.append(&mut importer.warnings);
     let build_ms = ms_since(at);
     let clock = &importer.clock;
@@ -320,6 +320,16 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
     .max(0.0);
     t.total_ms = ms_since(start);
     Ok((scene, t))
+}
+
+/// A refusal that may follow from a buffer's fault (bytes missing, a short file) says so:
+/// the buffer warnings found before it are added to its message.
+fn with_buffer_faults(e: ImportError, warnings: &[String]) -> ImportError {
+    let faults: Vec<&str> = warnings.iter().filter(|w| w.starts_with("buffer ")).take(3).map(String::as_str).collect();
+    match e {
+        ImportError::Invalid(m) if !faults.is_empty() => ImportError::Invalid(format!("{m} (after: {})", faults.join("; "))),
+        other => other,
+    }
 }
 
 /// The `gltf` crate's validation (index ranges, required fields), minus three checks that are
@@ -645,7 +655,12 @@ impl<'a> Importer<'a> {
         for i in 0..nodes.len() {
             for c in nodes[i].children.clone() {
                 if c == i {
-                    return invalid(format!("node {i}: lists itself as a child"));
+                    let listed: Vec<String> = (0..nodes.len())
+                        .filter(|&n| n != i && nodes[n].children.contains(&c))
+                        .map(|n| format!("node {n}"))
+                        .collect();
+                    let also = if listed.is_empty() { String::new() } else { format!(" (also a child of {})", listed.join(", ")) };
+                    return invalid(format!("node {i}: lists itself as a child{also}"));
                 }
                 if let Some(p) = nodes[c].parent {
                     return invalid(format!("node {c}: is a child of both node {p} and node {i}"));
@@ -675,8 +690,12 @@ impl<'a> Importer<'a> {
         if all.len() != nodes.len() {
             let mut seen = vec![false; nodes.len()];
             all.iter().for_each(|&n| seen[n] = true);
-            let stuck = seen.iter().position(|s| !s).unwrap_or(0);
-            return invalid(format!("node {stuck}: is part of a cycle in the node hierarchy"));
+            let stuck: Vec<String> = (0..nodes.len()).filter(|&n| !seen[n]).take(8).map(|n| format!("node {n}")).collect();
+            return invalid(format!(
+                "{}: is part of a cycle in the node hierarchy (nodes no root reaches: {})",
+                stuck[0],
+                stuck.join(", ")
+            ));
         }
         let scene = self.doc.default_scene().or_else(|| self.doc.scenes().next());
         let roots = match scene {

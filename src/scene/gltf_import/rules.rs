@@ -52,6 +52,8 @@ pub(super) fn check(top: &mut Map<String, Value>, warnings: &mut Vec<String>, er
     check_skins(top, &parents, warnings);
     check_skin_scenes(top, warnings);
     check_usage(top, warnings);
+    check_views_of_uses(top, warnings);
+    check_primitive_shapes(top, warnings);
     check_bounds_present(top, warnings);
     check_weights(top, warnings);
     check_images(top, warnings);
@@ -75,15 +77,38 @@ fn check_indices_in(m: &Map<String, Value>, ptr: &str, errors: &mut Vec<String>)
         }
         let here = format!("{ptr}/{k}");
         let index_list = matches!(k.as_str(), "children" | "nodes" | "joints");
-        if INDEX_KEYS.contains(&k.as_str()) && too_big(x) {
+        let scalar = !x.is_array() && !x.is_object();
+        if INDEX_KEYS.contains(&k.as_str()) && (too_big(x) || (!x.is_number() && scalar) || (ptr.is_empty() && !x.is_number())) {
             errors.push(format!("{here}: {x} is not a valid index"));
         } else if index_list && let Some(a) = x.as_array() {
             if let Some((i, e)) = a.iter().enumerate().find(|(_, e)| too_big(e)) {
                 errors.push(format!("{here}/{i}: {e} is not a valid index"));
             }
+            check_indices(x, &here, errors);
+        } else if k == "attributes" || k == "targets" {
+            // Attribute maps: every value is an accessor index.
+            check_index_map(x, &here, errors);
         } else {
             check_indices(x, &here, errors);
         }
+    }
+}
+
+/// `attributes` (an object of indices) or `targets` (an array of such objects).
+fn check_index_map(v: &Value, ptr: &str, errors: &mut Vec<String>) {
+    let too_big = |x: &Value| x.is_number() && x.as_u64().is_none_or(|i| i > u32::MAX as u64);
+    match v {
+        Value::Object(m) => {
+            if let Some((k, x)) = m.iter().find(|(_, x)| too_big(x)) {
+                errors.push(format!("{ptr}/{k}: {x} is not a valid index"));
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                check_index_map(x, &format!("{ptr}/{i}"), errors);
+            }
+        }
+        _ => {}
     }
 }
 
@@ -330,6 +355,13 @@ fn check_numeric_arrays(top: &Map<String, Value>, w: &mut Vec<String>) {
     for (i, n) in items(top, "nodes").iter().enumerate() {
         check(n.get("weights"), format!("/nodes/{i}/weights"));
     }
+    for (i, a) in items(top, "accessors").iter().enumerate() {
+        for key in ["min", "max"] {
+            if a.get(key).is_some_and(|v| !v.is_array() && !v.is_null()) {
+                w.push(format!("/accessors/{i}/{key}: must be an array of numbers; ignored"));
+            }
+        }
+    }
 }
 
 /// Each node's parent (the first one found; a second is the crate's and the hierarchy's
@@ -495,6 +527,72 @@ fn check_usage(top: &Map<String, Value>, w: &mut Vec<String>) {
         let was = *first.entry(*acc).or_insert(kind);
         if was != *kind {
             w.push(format!("{ptr}: accessor {acc} is used as {kind} here but as {was} elsewhere"));
+        }
+    }
+}
+
+/// Buffer views by use: no byteStride for inverse bind matrices and sparse data, a target
+/// that matches the use (vertex data or indices).
+fn check_views_of_uses(top: &Map<String, Value>, w: &mut Vec<String>) {
+    let accessors = items(top, "accessors");
+    let views = items(top, "bufferViews");
+    let view_of = |a: Option<usize>| index(a.and_then(|a| accessors.get(a)).and_then(|a| a.get("bufferView")));
+    let stride = |v: Option<usize>| v.and_then(|v| views.get(v)).is_some_and(|v| v.get("byteStride").is_some());
+    let target = |v: Option<usize>| v.and_then(|v| views.get(v)).and_then(|v| v.get("target")).and_then(Value::as_u64);
+    for (s, skin) in items(top, "skins").iter().enumerate() {
+        if stride(view_of(index(skin.get("inverseBindMatrices")))) {
+            w.push(format!("/skins/{s}/inverseBindMatrices: its buffer view has a byteStride (not allowed)"));
+        }
+    }
+    for (i, a) in accessors.iter().enumerate() {
+        for part in ["indices", "values"] {
+            let v = index(a.get("sparse").and_then(|s| s.get(part)).and_then(|p| p.get("bufferView")));
+            if stride(v) {
+                w.push(format!("/accessors/{i}/sparse/{part}/bufferView: a sparse {part} buffer view has a byteStride"));
+            }
+        }
+    }
+    for (m, mesh) in items(top, "meshes").iter().enumerate() {
+        for (p, prim) in mesh.get("primitives").and_then(Value::as_array).into_iter().flatten().enumerate() {
+            let here = format!("/meshes/{m}/primitives/{p}");
+            for (k, a) in prim.get("attributes").and_then(Value::as_object).into_iter().flatten() {
+                if target(view_of(index(Some(a)))) == Some(34963) {
+                    w.push(format!("{here}/attributes/{k}: its buffer view is marked as index data (target 34963)"));
+                }
+            }
+            if target(view_of(index(prim.get("indices")))) == Some(34962) {
+                w.push(format!("{here}/indices: its buffer view is marked as vertex data (target 34962)"));
+            }
+        }
+    }
+}
+
+/// Attribute sets numbered from 0 without gaps (TEXCOORD_0, TEXCOORD_1, …); no empty morph
+/// target or attribute map.
+fn check_primitive_shapes(top: &Map<String, Value>, w: &mut Vec<String>) {
+    for (m, mesh) in items(top, "meshes").iter().enumerate() {
+        for (p, prim) in mesh.get("primitives").and_then(Value::as_array).into_iter().flatten().enumerate() {
+            let here = format!("/meshes/{m}/primitives/{p}");
+            if let Some(attrs) = prim.get("attributes").and_then(Value::as_object) {
+                for family in ["TEXCOORD", "COLOR", "JOINTS", "WEIGHTS"] {
+                    let mut sets: Vec<u64> = attrs
+                        .keys()
+                        .filter_map(|k| k.strip_prefix(family)?.strip_prefix('_')?.parse().ok())
+                        .collect();
+                    sets.sort_unstable();
+                    if sets.iter().enumerate().any(|(i, s)| *s != i as u64) {
+                        w.push(format!("{here}/attributes: {family} sets {sets:?} do not run 0, 1, 2, …"));
+                    }
+                }
+                if attrs.is_empty() {
+                    w.push(format!("{here}/attributes: empty"));
+                }
+            }
+            for (t, target) in prim.get("targets").and_then(Value::as_array).into_iter().flatten().enumerate() {
+                if target.as_object().is_some_and(Map::is_empty) {
+                    w.push(format!("{here}/targets/{t}: an empty morph target"));
+                }
+            }
         }
     }
 }
