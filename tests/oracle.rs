@@ -95,7 +95,8 @@ impl Oracle {
     fn request(id: usize, case: &Case) -> String {
         let res: serde_json::Map<String, serde_json::Value> =
             case.resources.iter().map(|(k, v)| (k.clone(), base64_encode(v).into())).collect();
-        let line = serde_json::json!({ "id": id, "uri": case.name, "data": base64_encode(&case.bytes), "resources": res });
+        let line =
+            serde_json::json!({ "id": id, "uri": case.name, "data": base64_encode(&case.bytes), "resources": res });
         format!("{line}\n")
     }
 
@@ -103,7 +104,8 @@ impl Oracle {
     fn answer(&mut self, id: usize) -> Result<Vec<Message>, String> {
         let mut line = String::new();
         self.out.read_line(&mut line).expect("the validator answers");
-        let v: serde_json::Value = serde_json::from_str(&line).unwrap_or_else(|e| panic!("validator said {line:?}: {e}"));
+        let v: serde_json::Value =
+            serde_json::from_str(&line).unwrap_or_else(|e| panic!("validator said {line:?}: {e}"));
         assert_eq!(v["id"].as_u64(), Some(id as u64), "answers come in order");
         if let Some(f) = v.get("failed") {
             return Err(f.to_string());
@@ -131,9 +133,13 @@ fn bases() -> Vec<(String, u32, Doc)> {
         out.push((name.to_string(), weight, Doc::parse(&std::fs::read(common::asset(name)).unwrap())));
     }
     if let Some(samples) = common::samples() {
-        for (name, weight) in
-            [("SimpleSkin.gltf", 15), ("RiggedSimple.glb", 8), ("Fox.glb", 4), ("CesiumMan.glb", 2), ("MorphStressTest.gltf", 2)]
-        {
+        for (name, weight) in [
+            ("SimpleSkin.gltf", 15),
+            ("RiggedSimple.glb", 8),
+            ("Fox.glb", 4),
+            ("CesiumMan.glb", 2),
+            ("MorphStressTest.gltf", 2),
+        ] {
             out.push((name.to_string(), weight, Doc::parse(&std::fs::read(samples.join("gltf").join(name)).unwrap())));
         }
     }
@@ -145,7 +151,17 @@ fn make_case(bases: &[(String, u32, Doc)], seed: u64, k: u64) -> Case {
     let mut rng = Rng::new(seed, k);
     let total: u32 = bases.iter().map(|b| b.1).sum();
     let mut r = rng.below(total as usize) as u32;
-    let (base_name, _, base) = bases.iter().find(|b| if r < b.1 { true } else { r -= b.1; false }).unwrap();
+    let (base_name, _, base) = bases
+        .iter()
+        .find(|b| {
+            if r < b.1 {
+                true
+            } else {
+                r -= b.1;
+                false
+            }
+        })
+        .unwrap();
     let mut doc = base.clone();
     let mut resources = Vec::new();
     // One mutation mostly (one rule broken), sometimes none (the base must load), sometimes more.
@@ -383,4 +399,43 @@ fn the_judge_sees_silence_unnamed_warnings_and_refused_good_files() {
     let b = vec![("tiny".to_string(), 1, gltf_gen::tiny())];
     assert_eq!(make_case(&b, 7, 3).bytes, make_case(&b, 7, 3).bytes);
     assert_ne!(make_case(&b, 7, 3).what, make_case(&b, 7, 4).what);
+}
+
+/// A texture that is missing, cut short or not what its MIME type says: the model still
+/// loads, drawn with its base colour factor, and one warning names the image.
+#[test]
+fn a_missing_or_broken_image_is_a_warning_and_the_model_still_shows() {
+    let png = gltf_gen::png_4x4();
+    let dir = common::temp_dir("oracle-images");
+    let cases: Vec<(&str, serde_json::Value, Vec<(&str, Vec<u8>)>)> = vec![
+        ("missing file", serde_json::json!({ "uri": "missing.png" }), vec![]),
+        ("cut PNG", serde_json::json!({ "uri": "cut.png" }), vec![("cut.png", png[..png.len() / 2].to_vec())]),
+        (
+            "PNG signature then garbage",
+            serde_json::json!({ "uri": "g.png" }),
+            vec![("g.png", b"\x89PNG\r\n\x1a\nxx".to_vec())],
+        ),
+    ];
+    for (what, image, files) in cases {
+        let mut doc = gltf_gen::tiny();
+        doc.json["images"][0] = image;
+        let (name, bytes, _) = doc.write(0, "image", Vec::new());
+        let model = dir.join(what.replace(' ', "-"));
+        let _ = std::fs::remove_dir_all(&model);
+        std::fs::create_dir_all(&model).unwrap();
+        for (f, b) in &files {
+            std::fs::write(model.join(f), b).unwrap();
+        }
+        let scene = sinew::scene::import_slice(&bytes, &name, Some(&model)).unwrap_or_else(|e| panic!("{what}: {e}"));
+        let named: Vec<&String> = scene.warnings.iter().filter(|w| common::names_object(w, "/images/0")).collect();
+        assert_eq!(named.len(), 1, "{what}: one warning names image 0: {:?}", scene.warnings);
+        assert!(scene.textures.is_empty(), "{what}: no texture is made of it");
+        let m = &scene.materials[0];
+        assert_eq!((m.base_color, m.base_color_texture), ([1.0, 0.8, 0.6, 1.0], None), "{what}: the factor stays");
+        assert_eq!(scene.meshes[0].primitives.len(), 1, "{what}: the mesh is still drawn");
+    }
+    // The intact tiny file has its texture and no warning.
+    let (name, bytes, _) = gltf_gen::tiny().write(0, "image", Vec::new());
+    let scene = sinew::scene::import_slice(&bytes, &name, Some(&dir)).unwrap();
+    assert!(scene.warnings.is_empty() && scene.textures.len() == 1, "{:?}", scene.warnings);
 }

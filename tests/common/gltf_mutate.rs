@@ -148,7 +148,8 @@ fn number_out_of_range(doc: &mut Doc, rng: &mut Rng, _: &mut Resources) -> Optio
     };
     // The validator walks every element of an accessor (2^32 of them takes it minutes); a
     // count stays within a thousand times the real one. tests/import.rs covers huge counts.
-    let new = if p.ends_with("/count") && new.as_f64().is_some_and(|n| n > 1e6) { json!(x as u64 * 1000 + 7) } else { new };
+    let new =
+        if p.ends_with("/count") && new.as_f64().is_some_and(|n| n > 1e6) { json!(x as u64 * 1000 + 7) } else { new };
     let text = format!("{p}: {x} -> {new}");
     *v = new;
     Some(text)
@@ -458,13 +459,15 @@ fn sampler_keys(doc: &mut Doc, rng: &mut Rng, _: &mut Resources) -> Option<Strin
         }
         _ => {
             // A rotation key that is not a unit quaternion.
-            let ch = doc.json["animations"][a]["channels"].as_array()?.iter().find(|c| {
-                c["sampler"].as_u64() == Some(s as u64) && c["target"]["path"] == "rotation"
-            })?;
+            let ch = doc.json["animations"][a]["channels"]
+                .as_array()?
+                .iter()
+                .find(|c| c["sampler"].as_u64() == Some(s as u64) && c["target"]["path"] == "rotation")?;
             let _ = ch;
             let out = smp["output"].as_u64()? as usize;
             let k = rng.below(doc.json["accessors"][out]["count"].as_u64()? as usize);
-            doc.write_element(out, k, &[0.0, 0.0, 0.0, 3.0]).then(|| format!("animation {a} sampler {s}: rotation {k} length 3"))
+            doc.write_element(out, k, &[0.0, 0.0, 0.0, 3.0])
+                .then(|| format!("animation {a} sampler {s}: rotation {k} length 3"))
         }
     }
 }
@@ -639,7 +642,8 @@ fn attributes(doc: &mut Doc, rng: &mut Rng, _: &mut Resources) -> Option<String>
     let k = keys.get(rng.below(keys.len()))?.clone();
     match rng.below(3) {
         0 => {
-            let to = *rng.pick(&["FOO", "TEXCOORD_3", "JOINTS_1", "COLOR_0", "_CUSTOM", "TANGENT", "NORMAL", "position"]);
+            let to =
+                *rng.pick(&["FOO", "TEXCOORD_3", "JOINTS_1", "COLOR_0", "_CUSTOM", "TANGENT", "NORMAL", "position"]);
             let v = attrs.remove(&k)?;
             attrs.insert(to.into(), v);
             Some(format!("mesh {m}: attribute {k} renamed {to}"))

@@ -406,7 +406,9 @@ impl Importer<'_> {
             ));
         }
         for (t, target) in p.morph_targets().enumerate() {
-            for (name, acc) in [("POSITION", target.positions()), ("NORMAL", target.normals()), ("TANGENT", target.tangents())] {
+            for (name, acc) in
+                [("POSITION", target.positions()), ("NORMAL", target.normals()), ("TANGENT", target.tangents())]
+            {
                 if let Some(acc) = acc.filter(|a| !self.broken_accessors.contains_key(&a.index()))
                     && !formats::target_allows(format_of(&acc), self.quantized)
                 {
@@ -715,8 +717,22 @@ impl Importer<'_> {
     fn check_images(&mut self) {
         let doc = self.doc;
         let (mut warnings, mut bad) = (Vec::new(), Vec::new());
+        // The first material that draws each image as its base colour, for the messages.
+        let mut material_of: HashMap<usize, usize> = HashMap::new();
+        for m in doc.materials() {
+            let tex =
+                doc.as_json().materials[m.index().unwrap_or(0)].pbr_metallic_roughness.base_color_texture.as_ref();
+            let source = tex.and_then(|t| doc.as_json().textures.get(t.index.value())).map(|t| t.source);
+            if let (Some(mi), Some(src)) = (m.index(), source) {
+                material_of.entry(src.value()).or_insert(mi);
+            }
+        }
         for (i, img) in doc.as_json().images.iter().enumerate() {
-            let here = format!("image {i}");
+            let short = format!("image {i}");
+            let here = match material_of.get(&i) {
+                Some(m) => format!("image {i} (base color of material {m})"),
+                None => short.clone(),
+            };
             let (bytes, media): (Result<Cow<[u8]>, String>, Option<String>) = if let Some(v) = img.buffer_view {
                 let bytes = match doc.views().nth(v.value()) {
                     Some(view) => self.view_bytes(&view).map(Cow::Borrowed).map_err(|e| e.to_string()),
@@ -724,7 +740,7 @@ impl Importer<'_> {
                 };
                 (bytes, None)
             } else if let Some(uri) = img.uri.as_deref() {
-                match self.sources.read(uri, super::Limit::Whole(super::MAX_IMAGE_FILE_BYTES), &here) {
+                match self.sources.read(uri, super::Limit::Whole(super::MAX_IMAGE_FILE_BYTES), &short) {
                     Ok((b, media)) => (Ok(Cow::Owned(b)), media),
                     Err(super::Unread::NotFetched(m) | super::Unread::Refused(m)) => (Err(m), None),
                 }
@@ -734,8 +750,8 @@ impl Importer<'_> {
             let bytes = match bytes {
                 Ok(b) => b,
                 Err(why) => {
-                    let why = why.strip_prefix(&format!("{here}: ")).unwrap_or(&why).to_string();
-                    warnings.push(format!("{here}: {why}; drawn without it"));
+                    let why = why.strip_prefix(&format!("{short}: ")).unwrap_or(&why).to_string();
+                    warnings.push(format!("{here}: {why}; drawn without texture"));
                     bad.push(i);
                     continue;
                 }
@@ -748,7 +764,7 @@ impl Importer<'_> {
                     }
                 }
                 formats::Sniffed::Broken(found, why) => {
-                    warnings.push(format!("{here}: {why} ({found}); drawn without it"));
+                    warnings.push(format!("{here}: {why} ({found}); drawn without texture"));
                     bad.push(i);
                     continue;
                 }
@@ -784,7 +800,8 @@ impl Importer<'_> {
                 && let Some(mesh) = self.doc.nodes().nth(node).and_then(|n| n.mesh())
             {
                 let targets = mesh.primitives().next().map_or(0, |p| p.morph_targets().count());
-                let per_key = if ch.sampler().interpolation() == gltf::animation::Interpolation::CubicSpline { 3 } else { 1 };
+                let per_key =
+                    if ch.sampler().interpolation() == gltf::animation::Interpolation::CubicSpline { 3 } else { 1 };
                 let need = ch.sampler().input().count() * targets * per_key;
                 if targets > 0 && out.count() != need {
                     self.warnings.push(format!(

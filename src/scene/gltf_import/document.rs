@@ -454,8 +454,10 @@ mod tests {
     fn spec_legal_forms_are_repaired() {
         let p = parse(
             br#"{"asset":{"version":"2.0"},"scenes":[{}],"nodes":[{"mesh":0.0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
-                "accessors":[{"componentType":5126,"count":1,"type":"VEC3"}],"extras":42,
-                "animations":[{"channels":[{"sampler":0,"target":{"path":"rotation"}}],"samplers":[{"input":0,"output":0}]}]}"#,
+                "accessors":[{"componentType":5126,"count":1,"type":"VEC3","min":[0,0,0],"max":[0,0,0]},
+                    {"componentType":5126,"count":1,"type":"SCALAR","min":[0],"max":[0]},
+                    {"componentType":5126,"count":1,"type":"VEC4"}],"extras":42,
+                "animations":[{"channels":[{"sampler":0,"target":{"path":"rotation"}}],"samplers":[{"input":1,"output":2}]}]}"#,
         )
         .unwrap();
         assert!(p.warnings.is_empty(), "{:?}", p.warnings);

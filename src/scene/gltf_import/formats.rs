@@ -34,7 +34,8 @@ pub(super) fn attribute_allows(name: &str, f: Format, quantized: bool) -> Option
 /// A morph target's attribute (positions, normals and tangents are displacements: VEC3).
 pub(super) fn target_allows(f: Format, quantized: bool) -> bool {
     let (dims, ty, norm) = f;
-    dims == Dimensions::Vec3 && ((ty == DataType::F32 && !norm) || (quantized && ty != DataType::U32 && ty != DataType::F32))
+    dims == Dimensions::Vec3
+        && ((ty == DataType::F32 && !norm) || (quantized && ty != DataType::U32 && ty != DataType::F32))
 }
 
 /// Indices: unsigned integer scalars, not normalized.

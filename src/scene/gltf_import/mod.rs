@@ -327,7 +327,9 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
 fn with_buffer_faults(e: ImportError, warnings: &[String]) -> ImportError {
     let faults: Vec<&str> = warnings.iter().filter(|w| w.starts_with("buffer ")).take(3).map(String::as_str).collect();
     match e {
-        ImportError::Invalid(m) if !faults.is_empty() => ImportError::Invalid(format!("{m} (after: {})", faults.join("; "))),
+        ImportError::Invalid(m) if !faults.is_empty() => {
+            ImportError::Invalid(format!("{m} (after: {})", faults.join("; ")))
+        }
         other => other,
     }
 }
@@ -659,7 +661,11 @@ impl<'a> Importer<'a> {
                         .filter(|&n| n != i && nodes[n].children.contains(&c))
                         .map(|n| format!("node {n}"))
                         .collect();
-                    let also = if listed.is_empty() { String::new() } else { format!(" (also a child of {})", listed.join(", ")) };
+                    let also = if listed.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" (also a child of {})", listed.join(", "))
+                    };
                     return invalid(format!("node {i}: lists itself as a child{also}"));
                 }
                 if let Some(p) = nodes[c].parent {
@@ -690,7 +696,8 @@ impl<'a> Importer<'a> {
         if all.len() != nodes.len() {
             let mut seen = vec![false; nodes.len()];
             all.iter().for_each(|&n| seen[n] = true);
-            let stuck: Vec<String> = (0..nodes.len()).filter(|&n| !seen[n]).take(8).map(|n| format!("node {n}")).collect();
+            let stuck: Vec<String> =
+                (0..nodes.len()).filter(|&n| !seen[n]).take(8).map(|n| format!("node {n}")).collect();
             return invalid(format!(
                 "{}: is part of a cycle in the node hierarchy (nodes no root reaches: {})",
                 stuck[0],

@@ -78,7 +78,9 @@ fn check_indices_in(m: &Map<String, Value>, ptr: &str, errors: &mut Vec<String>)
         let here = format!("{ptr}/{k}");
         let index_list = matches!(k.as_str(), "children" | "nodes" | "joints");
         let scalar = !x.is_array() && !x.is_object();
-        if INDEX_KEYS.contains(&k.as_str()) && (too_big(x) || (!x.is_number() && scalar) || (ptr.is_empty() && !x.is_number())) {
+        if INDEX_KEYS.contains(&k.as_str())
+            && (too_big(x) || (!x.is_number() && scalar) || (ptr.is_empty() && !x.is_number()))
+        {
             errors.push(format!("{here}: {x} is not a valid index"));
         } else if index_list && let Some(a) = x.as_array() {
             if let Some((i, e)) = a.iter().enumerate().find(|(_, e)| too_big(e)) {
@@ -129,7 +131,9 @@ fn repair_samplers(top: &mut Map<String, Value>, warnings: &mut Vec<String>) {
     let Some(Value::Array(samplers)) = top.get_mut("samplers") else { return };
     for (i, s) in samplers.iter_mut().enumerate() {
         let Some(s) = s.as_object_mut() else { continue };
-        for (key, allowed) in [("magFilter", MAG_FILTERS), ("minFilter", MIN_FILTERS), ("wrapS", WRAPS), ("wrapT", WRAPS)] {
+        for (key, allowed) in
+            [("magFilter", MAG_FILTERS), ("minFilter", MIN_FILTERS), ("wrapS", WRAPS), ("wrapT", WRAPS)]
+        {
             if let Some(v) = s.get(key)
                 && !v.as_u64().is_some_and(|x| allowed.contains(&x))
             {
@@ -152,7 +156,9 @@ fn repair_enums(top: &mut Map<String, Value>, warnings: &mut Vec<String>) {
             let Some(t) = ch.get_mut("target").and_then(Value::as_object_mut) else { continue };
             let path = t.get("path").cloned().unwrap_or(Value::Null);
             if !matches!(path.as_str(), Some("translation" | "rotation" | "scale" | "weights")) {
-                warnings.push(format!("/animations/{a}/channels/{c}/target/path: {path} is not an animated property; channel skipped"));
+                warnings.push(format!(
+                    "/animations/{a}/channels/{c}/target/path: {path} is not an animated property; channel skipped"
+                ));
                 t.insert("path".into(), Value::from("translation"));
                 t.remove("node");
             }
@@ -162,7 +168,9 @@ fn repair_enums(top: &mut Map<String, Value>, warnings: &mut Vec<String>) {
             if let Some(i) = smp.get("interpolation")
                 && !matches!(i.as_str(), Some("LINEAR" | "STEP" | "CUBICSPLINE"))
             {
-                warnings.push(format!("/animations/{a}/samplers/{s}/interpolation: {i} is not an interpolation; LINEAR used"));
+                warnings.push(format!(
+                    "/animations/{a}/samplers/{s}/interpolation: {i} is not an interpolation; LINEAR used"
+                ));
                 smp.insert("interpolation".into(), Value::from("LINEAR"));
             }
         }
@@ -192,9 +200,8 @@ fn repair_enums(top: &mut Map<String, Value>, warnings: &mut Vec<String>) {
 
 /// Every `extensions` key is declared in `extensionsUsed`; every required one is used.
 fn check_extensions(top: &Map<String, Value>, warnings: &mut Vec<String>) {
-    let names = |key: &str| -> Vec<String> {
-        items(top, key).iter().filter_map(Value::as_str).map(str::to_string).collect()
-    };
+    let names =
+        |key: &str| -> Vec<String> { items(top, key).iter().filter_map(Value::as_str).map(str::to_string).collect() };
     let used = names("extensionsUsed");
     for (i, r) in names("extensionsRequired").iter().enumerate() {
         if !used.contains(r) {
@@ -461,9 +468,11 @@ fn check_skins(top: &Map<String, Value>, parents: &HashMap<usize, usize>, w: &mu
     let meshes = items(top, "meshes");
     for (n, node) in items(top, "nodes").iter().enumerate() {
         let (Some(_), Some(m)) = (index(node.get("skin")), index(node.get("mesh"))) else { continue };
-        let skinned = meshes.get(m).and_then(|m| m.get("primitives")).and_then(Value::as_array).is_some_and(|p| {
-            p.iter().any(|p| p.get("attributes").and_then(|a| a.get("JOINTS_0")).is_some())
-        });
+        let skinned = meshes
+            .get(m)
+            .and_then(|m| m.get("primitives"))
+            .and_then(Value::as_array)
+            .is_some_and(|p| p.iter().any(|p| p.get("attributes").and_then(|a| a.get("JOINTS_0")).is_some()));
         if meshes.get(m).is_some() && !skinned {
             w.push(format!("/nodes/{n}/skin: mesh {m} has no JOINTS_0 to skin with"));
         }
@@ -476,17 +485,26 @@ fn check_skin_scenes(top: &Map<String, Value>, w: &mut Vec<String>) {
     let skins = items(top, "skins");
     for scene in items(top, "scenes") {
         let mut inside = HashSet::new();
-        let mut stack: Vec<usize> = scene.get("nodes").and_then(Value::as_array).into_iter().flatten().filter_map(|n| index(Some(n))).collect();
+        let mut stack: Vec<usize> =
+            scene.get("nodes").and_then(Value::as_array).into_iter().flatten().filter_map(|n| index(Some(n))).collect();
         while let Some(n) = stack.pop() {
             if n < nodes.len() && inside.insert(n) {
-                stack.extend(nodes[n].get("children").and_then(Value::as_array).into_iter().flatten().filter_map(|c| index(Some(c))));
+                stack.extend(
+                    nodes[n]
+                        .get("children")
+                        .and_then(Value::as_array)
+                        .into_iter()
+                        .flatten()
+                        .filter_map(|c| index(Some(c))),
+                );
             }
         }
         let mut drawn: Vec<usize> = inside.iter().copied().collect();
         drawn.sort_unstable();
         for n in drawn {
             let Some(skin) = index(nodes[n].get("skin")).and_then(|s| skins.get(s)) else { continue };
-            let joints = skin.get("joints").and_then(Value::as_array).into_iter().flatten().filter_map(|j| index(Some(j)));
+            let joints =
+                skin.get("joints").and_then(Value::as_array).into_iter().flatten().filter_map(|j| index(Some(j)));
             if let Some(j) = joints.filter(|j| *j < nodes.len()).find(|j| !inside.contains(j)) {
                 w.push(format!("/nodes/{n}: its skin's joint node {j} is not in the scene that draws it"));
             }
@@ -513,7 +531,11 @@ fn check_usage(top: &Map<String, Value>, w: &mut Vec<String>) {
         }
     }
     for (s, skin) in items(top, "skins").iter().enumerate() {
-        uses.push((index(skin.get("inverseBindMatrices")), "inverse bind matrices", format!("/skins/{s}/inverseBindMatrices")));
+        uses.push((
+            index(skin.get("inverseBindMatrices")),
+            "inverse bind matrices",
+            format!("/skins/{s}/inverseBindMatrices"),
+        ));
     }
     for (a, anim) in items(top, "animations").iter().enumerate() {
         for (s, smp) in anim.get("samplers").and_then(Value::as_array).into_iter().flatten().enumerate() {
@@ -548,7 +570,9 @@ fn check_views_of_uses(top: &Map<String, Value>, w: &mut Vec<String>) {
         for part in ["indices", "values"] {
             let v = index(a.get("sparse").and_then(|s| s.get(part)).and_then(|p| p.get("bufferView")));
             if stride(v) {
-                w.push(format!("/accessors/{i}/sparse/{part}/bufferView: a sparse {part} buffer view has a byteStride"));
+                w.push(format!(
+                    "/accessors/{i}/sparse/{part}/bufferView: a sparse {part} buffer view has a byteStride"
+                ));
             }
         }
     }
@@ -575,10 +599,8 @@ fn check_primitive_shapes(top: &Map<String, Value>, w: &mut Vec<String>) {
             let here = format!("/meshes/{m}/primitives/{p}");
             if let Some(attrs) = prim.get("attributes").and_then(Value::as_object) {
                 for family in ["TEXCOORD", "COLOR", "JOINTS", "WEIGHTS"] {
-                    let mut sets: Vec<u64> = attrs
-                        .keys()
-                        .filter_map(|k| k.strip_prefix(family)?.strip_prefix('_')?.parse().ok())
-                        .collect();
+                    let mut sets: Vec<u64> =
+                        attrs.keys().filter_map(|k| k.strip_prefix(family)?.strip_prefix('_')?.parse().ok()).collect();
                     sets.sort_unstable();
                     if sets.iter().enumerate().any(|(i, s)| *s != i as u64) {
                         w.push(format!("{here}/attributes: {family} sets {sets:?} do not run 0, 1, 2, …"));
@@ -695,7 +717,8 @@ fn is_uri(uri: &str) -> bool {
     while i < b.len() {
         match b[i] {
             b'%' => {
-                if !(b.get(i + 1).is_some_and(u8::is_ascii_hexdigit) && b.get(i + 2).is_some_and(u8::is_ascii_hexdigit)) {
+                if !(b.get(i + 1).is_some_and(u8::is_ascii_hexdigit) && b.get(i + 2).is_some_and(u8::is_ascii_hexdigit))
+                {
                     return false;
                 }
                 i += 3;
