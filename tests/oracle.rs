@@ -27,7 +27,7 @@ use std::time::Instant;
 use gltf_gen::{Case, Doc, Rng, base64_encode};
 
 const VALIDATOR: &str = "gltf-validator@2.0.0-dev.3.10";
-const DEFAULT_SEED: u64 = 0x5EED_0F_0AC1E;
+const DEFAULT_SEED: u64 = 0x05EE_D0F0_AC1E;
 
 /// Error codes sinew may leave unreported, each with the reason: they concern what sinew
 /// does not read, so the file shows as the validator's readers would show it.
@@ -407,7 +407,8 @@ fn the_judge_sees_silence_unnamed_warnings_and_refused_good_files() {
 fn a_missing_or_broken_image_is_a_warning_and_the_model_still_shows() {
     let png = gltf_gen::png_4x4();
     let dir = common::temp_dir("oracle-images");
-    let cases: Vec<(&str, serde_json::Value, Vec<(&str, Vec<u8>)>)> = vec![
+    type Files = Vec<(&'static str, Vec<u8>)>;
+    let cases: Vec<(&str, serde_json::Value, Files)> = vec![
         ("missing file", serde_json::json!({ "uri": "missing.png" }), vec![]),
         ("cut PNG", serde_json::json!({ "uri": "cut.png" }), vec![("cut.png", png[..png.len() / 2].to_vec())]),
         (

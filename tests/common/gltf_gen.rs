@@ -45,6 +45,9 @@ pub struct Doc {
     pub buffers: Vec<Vec<u8>>,
 }
 
+/// Files beside a model: (name, bytes).
+pub type Files = Vec<(String, Vec<u8>)>;
+
 /// One generated file: the bytes the validator and sinew read, and the files next to it.
 pub struct Case {
     pub name: String,
@@ -79,12 +82,7 @@ impl Doc {
 
     /// Writes the document as a GLB (buffer 0 in the BIN chunk), a `.gltf` with data URIs, or
     /// a `.gltf` with `.bin` files beside it. A buffer whose `uri` a mutation set keeps it.
-    pub fn write(
-        mut self,
-        form: usize,
-        name: &str,
-        mut resources: Vec<(String, Vec<u8>)>,
-    ) -> (String, Vec<u8>, Vec<(String, Vec<u8>)>) {
+    pub fn write(mut self, form: usize, name: &str, mut resources: Files) -> (String, Vec<u8>, Files) {
         let mut bin = None;
         let n = self.json["buffers"].as_array().map_or(0, Vec::len);
         for i in 0..n {
