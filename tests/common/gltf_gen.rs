@@ -248,7 +248,7 @@ pub fn jpeg_4x4() -> Vec<u8> {
 
 /// The tiny base: one of everything sinew reads, valid for the validator. A skinned quad
 /// (two triangles, u16 indices) with normals, UVs and a morph target, two joints under one
-/// root, a textured material (PNG in a buffer view), a clip animating translation, rotation,
+/// root, two cameras, a textured material (PNG in a buffer view), a clip animating translation, rotation,
 /// scale and morph weights (LINEAR, STEP, CUBICSPLINE); the second morph target is sparse.
 pub fn tiny() -> Doc {
     let mut d = Doc { json: json!({ "asset": { "version": "2.0" } }), buffers: Vec::new() };
@@ -307,7 +307,14 @@ pub fn tiny() -> Doc {
     attrs.remove("WEIGHTS_0");
     d.list("meshes").push(plain);
     d.json["nodes"][3]["mesh"] = json!(1);
-    d.json["scenes"] = json!([{ "nodes": [0, 1, 3] }]);
+    // Cameras are not drawn by sinew, but their rules are checked.
+    d.json["cameras"] = json!([
+        { "type": "perspective", "perspective": { "yfov": 0.8, "znear": 0.1, "zfar": 100.0, "aspectRatio": 1.5 } },
+        { "type": "orthographic", "orthographic": { "xmag": 1.0, "ymag": 1.0, "znear": 0.1, "zfar": 10.0 } }
+    ]);
+    d.list("nodes").push(json!({ "name": "eye", "camera": 0, "translation": [0.0, 0.5, 3.0] }));
+    d.list("nodes").push(json!({ "name": "plan", "camera": 1 }));
+    d.json["scenes"] = json!([{ "nodes": [0, 1, 3, 4, 5] }]);
     d.json["scene"] = json!(0);
     d.json["animations"] = json!([{ "name": "all", "samplers": [
         { "input": times, "output": rot, "interpolation": "LINEAR" },

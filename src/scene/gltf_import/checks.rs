@@ -840,7 +840,14 @@ fn describe(acc: &gltf::Accessor) -> String {
 /// invertible.
 pub(super) fn is_affine_invertible(m: &glam::Mat4) -> bool {
     let row = m.row(3);
-    (row - glam::Vec4::W).abs().max_element() <= 1e-5 && glam::Mat3::from_mat4(*m).determinant().abs() > 1e-12
+    (row - glam::Vec4::W).abs().max_element() <= 1e-5 && is_invertible(&glam::Mat3::from_mat4(*m))
+}
+
+/// Invertible at any scale: the determinant against the product of the column lengths (the
+/// volume of the box the columns span), so a dequantizing 1/16384 scale still counts.
+pub(super) fn is_invertible(m: &glam::Mat3) -> bool {
+    let volume = m.x_axis.length() * m.y_axis.length() * m.z_axis.length();
+    volume > 0.0 && volume.is_finite() && m.determinant().abs() > 1e-6 * volume
 }
 
 /// What one pass over an accessor's stored values finds.

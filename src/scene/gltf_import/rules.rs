@@ -187,7 +187,16 @@ fn repair_enums(top: &mut Map<String, Value>, warnings: &mut Vec<String>) {
         }
     }
     if let Some(Value::Array(accs)) = top.get_mut("accessors") {
-        for acc in accs.iter_mut().filter_map(Value::as_object_mut) {
+        for (i, acc) in accs.iter_mut().enumerate().filter_map(|(i, a)| Some((i, a.as_object_mut()?))) {
+            let sparse_type = acc.get("sparse").and_then(|s| s.get("indices")).and_then(|x| x.get("componentType"));
+            if let Some(t) = sparse_type
+                && !t.as_u64().is_some_and(|t| matches!(t, 5121 | 5123 | 5125))
+            {
+                warnings.push(format!(
+                    "/accessors/{i}/sparse/indices/componentType: {t} is not an index type; the sparse values are ignored"
+                ));
+                acc.remove("sparse");
+            }
             if acc.get("componentType").is_some_and(|t| t.as_u64().is_none_or(|t| t > u32::MAX as u64)) {
                 acc.insert("componentType".into(), Value::from(0));
             }
@@ -431,7 +440,7 @@ fn check_nodes(top: &Map<String, Value>, w: &mut Vec<String>) {
 /// decomposition multiplies back to it.
 fn is_trs(m: &[f32]) -> bool {
     let mat = glam::Mat4::from_cols_slice(m);
-    if mat.row(3) != glam::Vec4::W || mat.determinant().abs() < 1e-12 || !mat.is_finite() {
+    if mat.row(3) != glam::Vec4::W || !mat.is_finite() || !super::checks::is_invertible(&glam::Mat3::from_mat4(mat)) {
         return false;
     }
     let (s, r, t) = mat.to_scale_rotation_translation();
@@ -574,6 +583,56 @@ fn check_views_of_uses(top: &Map<String, Value>, w: &mut Vec<String>) {
                     "/accessors/{i}/sparse/{part}/bufferView: a sparse {part} buffer view has a byteStride"
                 ));
             }
+        }
+    }
+    // Data that is neither vertices nor indices lives in views without a target.
+    let mut other: Vec<(Option<usize>, String)> = Vec::new();
+    for (s, skin) in items(top, "skins").iter().enumerate() {
+        other.push((view_of(index(skin.get("inverseBindMatrices"))), format!("/skins/{s}/inverseBindMatrices")));
+    }
+    for (a, anim) in items(top, "animations").iter().enumerate() {
+        for (s, smp) in anim.get("samplers").and_then(Value::as_array).into_iter().flatten().enumerate() {
+            for key in ["input", "output"] {
+                other.push((view_of(index(smp.get(key))), format!("/animations/{a}/samplers/{s}/{key}")));
+            }
+        }
+    }
+    for (i, a) in accessors.iter().enumerate() {
+        for part in ["indices", "values"] {
+            let v = index(a.get("sparse").and_then(|s| s.get(part)).and_then(|p| p.get("bufferView")));
+            other.push((v, format!("/accessors/{i}/sparse/{part}/bufferView")));
+        }
+    }
+    let image_views: HashMap<usize, usize> = items(top, "images")
+        .iter()
+        .enumerate()
+        .filter_map(|(i, img)| Some((index(img.get("bufferView"))?, i)))
+        .collect();
+    for (i, img) in items(top, "images").iter().enumerate() {
+        other.push((index(img.get("bufferView")), format!("/images/{i}/bufferView")));
+    }
+    for (m, mesh) in items(top, "meshes").iter().enumerate() {
+        for (p, prim) in mesh.get("primitives").and_then(Value::as_array).into_iter().flatten().enumerate() {
+            let here = format!("/meshes/{m}/primitives/{p}");
+            for (k, a) in prim.get("attributes").and_then(Value::as_object).into_iter().flatten() {
+                other.push((view_of(index(Some(a))), format!("{here}/attributes/{k}")));
+            }
+            other.push((view_of(index(prim.get("indices"))), format!("{here}/indices")));
+        }
+    }
+    for (v, ptr) in other {
+        // An image's bytes are no accessor's data.
+        if let Some(img) = v.and_then(|v| image_views.get(&v))
+            && !ptr.starts_with("/images/")
+        {
+            w.push(format!("{ptr}: its buffer view {} holds image {img}, not accessor data", v.unwrap_or(0)));
+        }
+        let vertex_or_index = ptr.contains("/attributes/") || ptr.ends_with("/indices");
+        if let Some(t) = target(v).filter(|_| !vertex_or_index) {
+            w.push(format!(
+                "{ptr}: its buffer view {} has target {t}, which is for vertex or index data",
+                v.unwrap_or(0)
+            ));
         }
     }
     for (m, mesh) in items(top, "meshes").iter().enumerate() {
