@@ -376,6 +376,21 @@ impl Importer<'_> {
             if formats::attribute_allows(&sem.to_string(), format_of(&acc), self.quantized) == Some(false) {
                 self.warnings.push(format!("{what}: {} is not a format this attribute may have", describe(&acc)));
             }
+            // Float colours are clamped to 0..1 (the validator's ACCESSOR_NON_CLAMPED).
+            if matches!(sem, Semantic::Colors(_))
+                && acc.data_type() == DataType::F32
+                && acc.view().is_some()
+                && let Ok(values) = self.decode(&acc, &what, false)
+                && let Some(k) = values.iter().position(|v| !(0.0..=1.0).contains(v))
+            {
+                let comps = acc.dimensions().multiplicity();
+                self.warnings.push(format!(
+                    "{what}: component {} of element {} is {} (colours must lie in 0..1)",
+                    k % comps,
+                    k / comps,
+                    values[k]
+                ));
+            }
             if acc.data_type() == gltf::accessor::DataType::U32 {
                 self.warnings.push(format!("{what}: vertex attributes cannot be UNSIGNED_INT"));
             }
