@@ -10,7 +10,7 @@ use gltf::Semantic;
 
 use gltf::accessor::DataType;
 
-use super::{Component, Dense, Importer, MAX_VIEWLESS_COMPONENTS};
+use super::{Component, Dense, Importer, MAX_VIEWLESS_COMPONENTS, formats};
 
 /// glTF 2.0 §3.6.2.4: a vertex buffer view's stride is a multiple of 4 in 4..=252.
 const MAX_STRIDE: usize = 252;
@@ -308,8 +308,10 @@ impl Importer<'_> {
             let v: Vec<f64> = b.as_ref()?.as_array()?.iter().filter_map(|x| x.as_f64()).collect();
             (v.len() == comps).then_some(v)
         };
-        // JSON bounds of float data are rounded to f32 by writers; allow that rounding.
-        let same = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1.0);
+        // JSON bounds of float data are the f32 values written in decimal: equal once read
+        // back as f32 (as the validator compares them); integer data compare exactly.
+        let float = acc.data_type() == DataType::F32;
+        let same = |a: f64, b: f64| if float { a as f32 == b as f32 } else { a == b };
         for (name, bound, actual, outside) in [
             ("min", declared(&json.min), lo, (|v: f64, d: f64| v < d) as fn(f64, f64) -> bool),
             ("max", declared(&json.max), hi, |v: f64, d: f64| v > d),
@@ -371,6 +373,24 @@ impl Importer<'_> {
                 continue;
             }
             let what = format!("accessor {} ({} of {here})", acc.index(), sem.to_string());
+            if formats::attribute_allows(&sem.to_string(), format_of(&acc), self.quantized) == Some(false) {
+                self.warnings.push(format!("{what}: {} is not a format this attribute may have", describe(&acc)));
+            }
+            // Float colours are clamped to 0..1 (the validator's ACCESSOR_NON_CLAMPED).
+            if matches!(sem, Semantic::Colors(_))
+                && acc.data_type() == DataType::F32
+                && acc.view().is_some()
+                && let Ok(values) = self.decode(&acc, &what, false)
+                && let Some(k) = values.iter().position(|v| !(0.0..=1.0).contains(v))
+            {
+                let comps = acc.dimensions().multiplicity();
+                self.warnings.push(format!(
+                    "{what}: component {} of element {} is {} (colours must lie in 0..1)",
+                    k % comps,
+                    k / comps,
+                    values[k]
+                ));
+            }
             if acc.data_type() == gltf::accessor::DataType::U32 {
                 self.warnings.push(format!("{what}: vertex attributes cannot be UNSIGNED_INT"));
             }
@@ -388,6 +408,31 @@ impl Importer<'_> {
         for (view, n) in views_used {
             if n > 1 && self.doc.views().nth(view).is_some_and(|v| v.stride().is_none()) {
                 self.warnings.push(format!("{here}: {n} attributes share buffer view {view}, which has no byteStride"));
+            }
+        }
+        if let Some(acc) = p.indices()
+            && !self.broken_accessors.contains_key(&acc.index())
+            && !formats::indices_allow(format_of(&acc))
+        {
+            self.warnings.push(format!(
+                "accessor {} (indices of {here}): {} is not an index format (unsigned integer scalars)",
+                acc.index(),
+                describe(&acc)
+            ));
+        }
+        for (t, target) in p.morph_targets().enumerate() {
+            for (name, acc) in
+                [("POSITION", target.positions()), ("NORMAL", target.normals()), ("TANGENT", target.tangents())]
+            {
+                if let Some(acc) = acc.filter(|a| !self.broken_accessors.contains_key(&a.index()))
+                    && !formats::target_allows(format_of(&acc), self.quantized)
+                {
+                    self.warnings.push(format!(
+                        "accessor {} ({name} of {here} morph target {t}): {} is not a morph target format",
+                        acc.index(),
+                        describe(&acc)
+                    ));
+                }
             }
         }
         let has = |s: &Semantic| p.get(s).is_some();
@@ -459,7 +504,7 @@ impl Importer<'_> {
                 ));
             }
             if let Some((s, count)) = skin
-                && let Some(k) = (0..j.len()).find(|&k| w[k] > 0.0 && j[k] as usize >= count)
+                && let Some(k) = (0..j.len()).find(|&k| j[k] as usize >= count)
             {
                 self.warnings.push(format!(
                     "accessor {} ({jwhat}): vertex {} names joint {} but skin {s} has {count} joints",
@@ -559,7 +604,8 @@ impl Importer<'_> {
             }
             if let Some((s, count)) = skin {
                 let flat_j = j.as_flattened();
-                let outside = |(w, j): (&f32, &u32)| *w > 0.0 && *j as usize >= count;
+                // Weighted or not, as the validator counts it (an unweighted one is only a warning).
+                let outside = |(_, j): (&f32, &u32)| *j as usize >= count;
                 let any = flat_w.iter().zip(flat_j).fold(false, |any, p| any | outside(p));
                 if let Some(k) = any.then(|| flat_w.iter().zip(flat_j).position(outside)).flatten() {
                     self.warnings.push(format!(
@@ -642,6 +688,7 @@ impl Importer<'_> {
                     self.check_rotation_keys(&s, &format!("animation {ai} ({name}) sampler {si}"));
                 }
             }
+            self.check_sampler_formats(&a);
             for s in a.samplers() {
                 for (role, acc) in [("input", s.input()), ("output", s.output())] {
                     if let Some(stride) = acc.view().and_then(|v| v.stride()) {
@@ -680,19 +727,142 @@ impl Importer<'_> {
     }
 
     /// Data URIs of every image must decode as base64, used or not.
+    /// Every image, used or not: readable, a whole PNG or JPEG, of the MIME type it declares.
+    /// An image that cannot be read is named once here and left out of the textures.
     fn check_images(&mut self) {
         let doc = self.doc;
+        let (mut warnings, mut bad) = (Vec::new(), Vec::new());
+        // The first material that draws each image as its base colour, for the messages.
+        let mut material_of: HashMap<usize, usize> = HashMap::new();
+        for m in doc.materials() {
+            let tex =
+                doc.as_json().materials[m.index().unwrap_or(0)].pbr_metallic_roughness.base_color_texture.as_ref();
+            let source = tex.and_then(|t| doc.as_json().textures.get(t.index.value())).map(|t| t.source);
+            if let (Some(mi), Some(src)) = (m.index(), source) {
+                material_of.entry(src.value()).or_insert(mi);
+            }
+        }
         for (i, img) in doc.as_json().images.iter().enumerate() {
-            if let Some(uri) = img.uri.as_deref().filter(|u| u.starts_with("data:")) {
-                let ok = uri.split_once(',').is_some_and(|(head, data)| {
-                    !head.ends_with(";base64") || super::sources::base64_decode(data).is_some()
-                });
-                if !ok {
-                    self.warnings.push(format!("image {i}: data URI is not valid base64"));
+            let short = format!("image {i}");
+            let here = match material_of.get(&i) {
+                Some(m) => format!("image {i} (base color of material {m})"),
+                None => short.clone(),
+            };
+            let (bytes, media): (Result<Cow<[u8]>, String>, Option<String>) = if let Some(v) = img.buffer_view {
+                let bytes = match doc.views().nth(v.value()) {
+                    Some(view) => self.view_bytes(&view).map(Cow::Borrowed).map_err(|e| e.to_string()),
+                    None => continue,
+                };
+                (bytes, None)
+            } else if let Some(uri) = img.uri.as_deref() {
+                match self.sources.read(uri, super::Limit::Whole(super::MAX_IMAGE_FILE_BYTES), &short) {
+                    Ok((b, media)) => (Ok(Cow::Owned(b)), media),
+                    Err(super::Unread::NotFetched(m) | super::Unread::Refused(m)) => (Err(m), None),
                 }
+            } else {
+                continue;
+            };
+            let bytes = match bytes {
+                Ok(b) => b,
+                Err(why) => {
+                    let why = why.strip_prefix(&format!("{short}: ")).unwrap_or(&why).to_string();
+                    warnings.push(format!("{here}: {why}; drawn without texture"));
+                    bad.push(i);
+                    continue;
+                }
+            };
+            let declared = img.mime_type.as_ref().map(|m| m.0.clone()).or(media.filter(|m| m.starts_with("image/")));
+            match formats::sniff(&bytes) {
+                formats::Sniffed::Image(found) => {
+                    if let Some(d) = declared.filter(|d| d != found) {
+                        warnings.push(format!("{here}: the data are {found} but the file declares {d}"));
+                    }
+                }
+                formats::Sniffed::Broken(found, why) => {
+                    warnings.push(format!("{here}: {why} ({found}); drawn without texture"));
+                    bad.push(i);
+                    continue;
+                }
+                formats::Sniffed::Unknown => {}
+            }
+            if let Cow::Owned(b) = bytes {
+                self.image_files.borrow_mut().insert(i, b);
+            }
+        }
+        self.warnings.append(&mut warnings);
+        self.bad_images.extend(bad);
+    }
+
+    /// Sampler inputs are float scalars; outputs have the format their channel's path needs.
+    fn check_sampler_formats(&mut self, a: &gltf::Animation) {
+        let ai = a.index();
+        for s in a.samplers() {
+            let input = s.input();
+            if !self.broken_accessors.contains_key(&input.index()) && !formats::input_allows(format_of(&input)) {
+                self.warnings.push(format!(
+                    "animation {ai} sampler {}: input accessor {} is {}, key times must be FLOAT scalars",
+                    s.index(),
+                    input.index(),
+                    describe(&input)
+                ));
+            }
+        }
+        for ch in a.channels().filter(|c| !self.nodeless_channels.contains(&(ai, c.index()))) {
+            let out = ch.sampler().output();
+            // Morph weights: one value per target per key (three with CUBICSPLINE).
+            let node = self.doc.as_json().animations[ai].channels[ch.index()].target.node.value();
+            if ch.target().property() == gltf::animation::Property::MorphTargetWeights
+                && let Some(mesh) = self.doc.nodes().nth(node).and_then(|n| n.mesh())
+            {
+                let targets = mesh.primitives().next().map_or(0, |p| p.morph_targets().count());
+                let per_key =
+                    if ch.sampler().interpolation() == gltf::animation::Interpolation::CubicSpline { 3 } else { 1 };
+                let need = ch.sampler().input().count() * targets * per_key;
+                if targets > 0 && out.count() != need {
+                    self.warnings.push(format!(
+                        "animation {ai} channel {}: output accessor {} has {} values, {} keys of {targets} morph weights need {need}",
+                        ch.index(),
+                        out.index(),
+                        out.count(),
+                        ch.sampler().input().count()
+                    ));
+                }
+            }
+            if !self.broken_accessors.contains_key(&out.index())
+                && !formats::output_allows(ch.target().property(), format_of(&out))
+            {
+                self.warnings.push(format!(
+                    "animation {ai} sampler {}: output accessor {} is {}, not a format for {:?}",
+                    ch.sampler().index(),
+                    out.index(),
+                    describe(&out),
+                    ch.target().property()
+                ));
             }
         }
     }
+}
+
+fn format_of(acc: &gltf::Accessor) -> formats::Format {
+    (acc.dimensions(), acc.data_type(), acc.normalized())
+}
+
+fn describe(acc: &gltf::Accessor) -> String {
+    format!("{:?} of {:?}{}", acc.dimensions(), acc.data_type(), if acc.normalized() { " (normalized)" } else { "" })
+}
+
+/// An inverse bind matrix (or any transform) that is affine, last row (0, 0, 0, 1), and
+/// invertible.
+pub(super) fn is_affine_invertible(m: &glam::Mat4) -> bool {
+    let row = m.row(3);
+    (row - glam::Vec4::W).abs().max_element() <= 1e-5 && is_invertible(&glam::Mat3::from_mat4(*m))
+}
+
+/// Invertible at any scale: the determinant against the product of the column lengths (the
+/// volume of the box the columns span), so a dequantizing 1/16384 scale still counts.
+pub(super) fn is_invertible(m: &glam::Mat3) -> bool {
+    let volume = m.x_axis.length() * m.y_axis.length() * m.z_axis.length();
+    volume > 0.0 && volume.is_finite() && m.determinant().abs() > 1e-6 * volume
 }
 
 /// What one pass over an accessor's stored values finds.

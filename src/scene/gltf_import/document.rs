@@ -50,11 +50,19 @@ pub(super) fn parse(text: &[u8]) -> Result<Parsed, String> {
     let Value::Object(top) = &mut root else {
         return Err("/: the top level must be a JSON object".into());
     };
+    // A file of another major version is judged by nothing else.
+    if let Some(v) = top.get("asset").and_then(|a| a.get("version")).and_then(Value::as_str)
+        && !v.starts_with("2.")
+        && v.split_once('.').is_some_and(|(major, minor)| major.parse::<u64>().is_ok() && minor.parse::<u64>().is_ok())
+    {
+        return Err(format!("/asset/version: {v} is not glTF 2.x"));
+    }
     check_structure(top, &mut found);
     if !found.errors.is_empty() {
         return Err(list(&found.errors));
     }
     check_values(top, &mut found);
+    super::rules::check(top, &mut found.warnings, &mut found.errors);
     if !found.errors.is_empty() {
         return Err(list(&found.errors));
     }
@@ -446,8 +454,10 @@ mod tests {
     fn spec_legal_forms_are_repaired() {
         let p = parse(
             br#"{"asset":{"version":"2.0"},"scenes":[{}],"nodes":[{"mesh":0.0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
-                "accessors":[{"componentType":5126,"count":1,"type":"VEC3"}],"extras":42,
-                "animations":[{"channels":[{"sampler":0,"target":{"path":"rotation"}}],"samplers":[{"input":0,"output":0}]}]}"#,
+                "accessors":[{"componentType":5126,"count":1,"type":"VEC3","min":[0,0,0],"max":[0,0,0]},
+                    {"componentType":5126,"count":1,"type":"SCALAR","min":[0],"max":[0]},
+                    {"componentType":5126,"count":1,"type":"VEC4"}],"extras":42,
+                "animations":[{"channels":[{"sampler":0,"target":{"path":"rotation"}}],"samplers":[{"input":1,"output":2}]}]}"#,
         )
         .unwrap();
         assert!(p.warnings.is_empty(), "{:?}", p.warnings);

@@ -11,7 +11,9 @@
 
 mod checks;
 mod document;
+mod formats;
 mod glb;
+mod rules;
 mod sources;
 
 use std::borrow::Cow;
@@ -287,6 +289,8 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
         fallback_buffers: raw.as_ref().map(ext::fallback_buffers).unwrap_or_default(),
         clock: Clock::default(),
         decoded_cache: Default::default(),
+        bad_images: HashSet::new(),
+        image_files: Default::default(),
         purpose,
     };
     let at = Instant::now();
@@ -308,7 +312,7 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
     let moved = importer.clock.get(Stage::CheckDecode);
     t.validate_ms += (ms_since(at) - moved).max(0.0);
     let at = Instant::now();
-    let mut scene = importer.build(name)?;
+    let mut scene = importer.build(name).map_err(|e| with_buffer_faults(e, &importer.warnings))?;
     scene.warnings.append(&mut importer.warnings);
     // The VRM extensions (the gltf crate does not know them): a hook into `scene::vrm`.
     if [vrm::SPRING_BONE, vrm::VRM, vrm::VRM0].iter().any(|e| used(e)) {
@@ -329,6 +333,18 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
     .max(0.0);
     t.total_ms = ms_since(start);
     Ok((scene, t))
+}
+
+/// A refusal that may follow from a buffer's fault (bytes missing, a short file) says so:
+/// the buffer warnings found before it are added to its message.
+fn with_buffer_faults(e: ImportError, warnings: &[String]) -> ImportError {
+    let faults: Vec<&str> = warnings.iter().filter(|w| w.starts_with("buffer ")).take(3).map(String::as_str).collect();
+    match e {
+        ImportError::Invalid(m) if !faults.is_empty() => {
+            ImportError::Invalid(format!("{m} (after: {})", faults.join("; ")))
+        }
+        other => other,
+    }
 }
 
 /// The `gltf` crate's validation (index ranges, required fields), minus three checks that are
@@ -441,6 +457,10 @@ struct Importer<'a> {
     /// `checks::scan_dense_accessors`), each a `Vec<[f32; N]>` or `Vec<[u32; N]>`, taken by
     /// the first read.
     decoded_cache: std::cell::RefCell<HashMap<usize, Decoded>>,
+    /// Images that cannot be read or are cut short (already named in a warning).
+    bad_images: HashSet<usize>,
+    /// The bytes of images read from URIs by the checks, kept for decoding.
+    image_files: std::cell::RefCell<HashMap<usize, Vec<u8>>>,
     /// For [`Purpose::Summary`] the drawing-only arrays are not built.
     purpose: Purpose,
 }
@@ -654,7 +674,16 @@ impl<'a> Importer<'a> {
         for i in 0..nodes.len() {
             for c in nodes[i].children.clone() {
                 if c == i {
-                    return invalid(format!("node {i}: lists itself as a child"));
+                    let listed: Vec<String> = (0..nodes.len())
+                        .filter(|&n| n != i && nodes[n].children.contains(&c))
+                        .map(|n| format!("node {n}"))
+                        .collect();
+                    let also = if listed.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" (also a child of {})", listed.join(", "))
+                    };
+                    return invalid(format!("node {i}: lists itself as a child{also}"));
                 }
                 if let Some(p) = nodes[c].parent {
                     return invalid(format!("node {c}: is a child of both node {p} and node {i}"));
@@ -684,8 +713,13 @@ impl<'a> Importer<'a> {
         if all.len() != nodes.len() {
             let mut seen = vec![false; nodes.len()];
             all.iter().for_each(|&n| seen[n] = true);
-            let stuck = seen.iter().position(|s| !s).unwrap_or(0);
-            return invalid(format!("node {stuck}: is part of a cycle in the node hierarchy"));
+            let stuck: Vec<String> =
+                (0..nodes.len()).filter(|&n| !seen[n]).take(8).map(|n| format!("node {n}")).collect();
+            return invalid(format!(
+                "{}: is part of a cycle in the node hierarchy (nodes no root reaches: {})",
+                stuck[0],
+                stuck.join(", ")
+            ));
         }
         let scene = self.doc.default_scene().or_else(|| self.doc.scenes().next());
         let roots = match scene {
@@ -779,6 +813,10 @@ impl<'a> Importer<'a> {
                 resolved.push(None);
                 continue;
             };
+            if self.bad_images.contains(&img) {
+                resolved.push(None);
+                continue;
+            }
             let slot = *by_image.entry(img).or_insert_with(|| {
                 match self.clock.time(Stage::Images, || self.decode_image(img)) {
                     Ok(t) => {
@@ -802,6 +840,8 @@ impl<'a> Importer<'a> {
         let bytes = if let Some(view) = json.buffer_view {
             let view = self.doc.views().nth(view.value()).ok_or("buffer view out of range")?;
             self.view_bytes(&view).map_err(|e| e.to_string())?.to_vec()
+        } else if let Some(b) = self.image_files.borrow_mut().remove(&index) {
+            b
         } else if let Some(uri) = &json.uri {
             self.read_uri(uri, Limit::Whole(MAX_IMAGE_FILE_BYTES), &format!("image {index}"))
                 .map_err(|e| e.to_string())?
@@ -850,6 +890,13 @@ impl<'a> Importer<'a> {
                     let mats: Vec<Mat4> = m.iter().take(joints.len()).map(Mat4::from_cols_array).collect();
                     if let Some(k) = mats.iter().position(|m| !m.is_finite()) {
                         return invalid(format!("{what}: matrix {k} has a non-finite value"));
+                    }
+                    // glTF 2.0 §3.7.3.1: inverse bind matrices are affine and invertible.
+                    if let Some(k) = mats.iter().position(|m| !checks::is_affine_invertible(m)) {
+                        self.warnings.push(format!(
+                            "{what}: matrix {k} is not an invertible affine matrix (last row {:?})",
+                            mats[k].row(3).to_array()
+                        ));
                     }
                     mats
                 }
