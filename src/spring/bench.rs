@@ -27,7 +27,7 @@ pub struct SpringBenchReport {
 const CHAIN: usize = 10;
 
 /// A root, and `chains` chains of [`CHAIN`] spring joints (plus a tail each) fanned around it.
-fn bench_scene(chains: usize) -> Scene {
+pub(crate) fn bench_scene(chains: usize) -> Scene {
     let node = |name: String, parent: Option<usize>, t: Vec3| Node {
         name,
         parent,
@@ -56,7 +56,7 @@ fn bench_scene(chains: usize) -> Scene {
     Scene { name: "spring bench".into(), nodes, roots: vec![0], order: (0..n).collect(), ..Default::default() }
 }
 
-fn bench_springs(chains: usize, colliders: usize) -> SpringBones {
+pub(crate) fn bench_springs(chains: usize, colliders: usize) -> SpringBones {
     let colliders: Vec<Collider> = (0..colliders)
         .map(|i| {
             let y = 0.8 + 0.6 * i as f32 / colliders.max(1) as f32;

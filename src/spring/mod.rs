@@ -22,6 +22,7 @@
 
 pub mod bench;
 pub mod clock;
+pub mod crowd;
 
 use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 

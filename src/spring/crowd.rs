@@ -1,0 +1,615 @@
+//! Many characters of one rig stepped together: the crowd path of the spring job.
+//!
+//! [`SpringRig::step`] is exact and general (f64, every descendant posed again after each
+//! head turns); a crowd of the same character needs neither the generality nor a whole pose
+//! per joint. [`CrowdRig`] takes a rig whose springs are plain chains (each tail the head's
+//! child, no center space, colliders not under a spring head, chain bases not moved by
+//! another spring) and [`Crowd`] keeps the state of many characters packed [`LANES`] to a
+//! block, one lane per character (structure of arrays, so each operation runs across the
+//! block's characters at once). A step walks each chain down from its base's world frame,
+//! places each collider once per block, allocates nothing, and runs the blocks in parallel
+//! (rayon). The arithmetic is the f64 job's, in [`Lane`] precision; `tests::crowd_*` bound
+//! the difference.
+
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
+use rayon::prelude::*;
+
+use super::SpringRig;
+use crate::scene::vrm::ColliderShape;
+use crate::scene::{Scene, Transform};
+
+/// The precision of the packed arithmetic.
+pub type Lane = f64;
+/// Characters per block.
+pub const LANES: usize = 8;
+
+type Mask = [bool; LANES];
+
+/// One number per character of a block.
+#[derive(Clone, Copy, Debug)]
+struct W([Lane; LANES]);
+
+macro_rules! lanewise {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for W {
+            type Output = W;
+            #[inline(always)]
+            fn $f(self, o: W) -> W {
+                W(std::array::from_fn(|i| self.0[i] $op o.0[i]))
+            }
+        }
+    };
+}
+lanewise!(Add, add, +);
+lanewise!(Sub, sub, -);
+lanewise!(Mul, mul, *);
+lanewise!(Div, div, /);
+
+impl Neg for W {
+    type Output = W;
+    #[inline(always)]
+    fn neg(self) -> W {
+        W(self.0.map(|v| -v))
+    }
+}
+
+impl W {
+    #[inline(always)]
+    fn splat(v: Lane) -> W {
+        W([v; LANES])
+    }
+    #[inline(always)]
+    fn sqrt(self) -> W {
+        W(self.0.map(|v| v.sqrt()))
+    }
+    #[inline(always)]
+    fn lt(self, o: W) -> Mask {
+        std::array::from_fn(|i| self.0[i] < o.0[i])
+    }
+    #[inline(always)]
+    fn select(m: Mask, a: W, b: W) -> W {
+        W(std::array::from_fn(|i| if m[i] { a.0[i] } else { b.0[i] }))
+    }
+}
+
+fn and(a: Mask, b: Mask) -> Mask {
+    std::array::from_fn(|i| a[i] && b[i])
+}
+
+fn any(m: Mask) -> bool {
+    m.iter().any(|&b| b)
+}
+
+/// A vector per character.
+#[derive(Clone, Copy, Debug)]
+struct V3 {
+    x: W,
+    y: W,
+    z: W,
+}
+
+impl Add for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn add(self, o: V3) -> V3 {
+        V3 { x: self.x + o.x, y: self.y + o.y, z: self.z + o.z }
+    }
+}
+
+impl Sub for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn sub(self, o: V3) -> V3 {
+        V3 { x: self.x - o.x, y: self.y - o.y, z: self.z - o.z }
+    }
+}
+
+impl Mul<W> for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn mul(self, s: W) -> V3 {
+        V3 { x: self.x * s, y: self.y * s, z: self.z * s }
+    }
+}
+
+impl V3 {
+    const ZERO: V3 = V3 { x: W([0.0; LANES]), y: W([0.0; LANES]), z: W([0.0; LANES]) };
+
+    #[inline(always)]
+    fn splat(v: [Lane; 3]) -> V3 {
+        V3 { x: W::splat(v[0]), y: W::splat(v[1]), z: W::splat(v[2]) }
+    }
+    #[inline(always)]
+    fn dot(self, o: V3) -> W {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+    #[inline(always)]
+    fn cross(self, o: V3) -> V3 {
+        V3 { x: self.y * o.z - self.z * o.y, y: self.z * o.x - self.x * o.z, z: self.x * o.y - self.y * o.x }
+    }
+    #[inline(always)]
+    fn select(m: Mask, a: V3, b: V3) -> V3 {
+        V3 { x: W::select(m, a.x, b.x), y: W::select(m, a.y, b.y), z: W::select(m, a.z, b.z) }
+    }
+    /// glam's `normalize_or_zero`: times the reciprocal length, zero where that is not finite.
+    #[inline(always)]
+    fn normalize_or_zero(self) -> V3 {
+        let rcp = W::splat(1.0) / self.dot(self).sqrt();
+        let ok: Mask = std::array::from_fn(|i| rcp.0[i].is_finite() && rcp.0[i] > 0.0);
+        V3::select(ok, self * rcp, V3::ZERO)
+    }
+    fn set(&mut self, l: usize, v: DVec3) {
+        (self.x.0[l], self.y.0[l], self.z.0[l]) = (v.x as Lane, v.y as Lane, v.z as Lane);
+    }
+    fn get(&self, l: usize) -> DVec3 {
+        DVec3::new(self.x.0[l] as f64, self.y.0[l] as f64, self.z.0[l] as f64)
+    }
+}
+
+/// A 3×3 matrix per character, by columns.
+#[derive(Clone, Copy, Debug)]
+struct M3([V3; 3]);
+
+impl M3 {
+    #[inline(always)]
+    fn mul_vec(&self, v: V3) -> V3 {
+        self.0[0] * v.x + self.0[1] * v.y + self.0[2] * v.z
+    }
+    #[inline(always)]
+    fn mul(&self, o: &M3) -> M3 {
+        M3([self.mul_vec(o.0[0]), self.mul_vec(o.0[1]), self.mul_vec(o.0[2])])
+    }
+    /// `self⁻¹ · v` by the adjugate.
+    #[inline(always)]
+    fn solve(&self, v: V3) -> V3 {
+        let [a, b, c] = self.0;
+        let (bc, ca, ab) = (b.cross(c), c.cross(a), a.cross(b));
+        let det = a.dot(bc);
+        V3 { x: bc.dot(v) / det, y: ca.dot(v) / det, z: ab.dot(v) / det }
+    }
+}
+
+/// A constant 3×3 matrix (the rig's), by columns.
+type C3 = [[Lane; 3]; 3];
+
+#[inline(always)]
+fn mul_const(m: &C3, v: V3) -> V3 {
+    V3::splat(m[0]) * v.x + V3::splat(m[1]) * v.y + V3::splat(m[2]) * v.z
+}
+
+/// An affine frame per character (a node's world matrix).
+#[derive(Clone, Copy, Debug)]
+struct Frame {
+    m: M3,
+    t: V3,
+}
+
+impl Frame {
+    #[inline(always)]
+    fn point(&self, p: [Lane; 3]) -> V3 {
+        self.m.mul_vec(V3::splat(p)) + self.t
+    }
+    /// The frame of a link's head under this one, turned by `q`.
+    #[inline(always)]
+    fn child(&self, link: &Link, q: &Q) -> Frame {
+        let r = q.to_m3();
+        let s = link.scale;
+        let rs = M3([r.0[0] * W::splat(s[0]), r.0[1] * W::splat(s[1]), r.0[2] * W::splat(s[2])]);
+        Frame { m: self.m.mul(&rs), t: self.point(link.t) }
+    }
+    fn set(&mut self, l: usize, m: &Mat4) {
+        let cols = [m.x_axis, m.y_axis, m.z_axis];
+        for (c, v) in self.m.0.iter_mut().zip(cols) {
+            c.set(l, v.truncate().as_dvec3());
+        }
+        self.t.set(l, m.w_axis.truncate().as_dvec3());
+    }
+}
+
+/// A rotation per character.
+#[derive(Clone, Copy, Debug)]
+struct Q {
+    x: W,
+    y: W,
+    z: W,
+    w: W,
+}
+
+impl Q {
+    fn splat(q: [Lane; 4]) -> Q {
+        Q { x: W::splat(q[0]), y: W::splat(q[1]), z: W::splat(q[2]), w: W::splat(q[3]) }
+    }
+    /// `a · self` for a constant `a` (glam's Hamilton product).
+    #[inline(always)]
+    fn pre(self, a: [Lane; 4]) -> Q {
+        let [ax, ay, az, aw] = a.map(W::splat);
+        Q {
+            x: aw * self.x + ax * self.w + ay * self.z - az * self.y,
+            y: aw * self.y - ax * self.z + ay * self.w + az * self.x,
+            z: aw * self.z + ax * self.y - ay * self.x + az * self.w,
+            w: aw * self.w - ax * self.x - ay * self.y - az * self.z,
+        }
+    }
+    #[inline(always)]
+    fn normalize(self) -> Q {
+        let r = W::splat(1.0) / (self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w).sqrt();
+        Q { x: self.x * r, y: self.y * r, z: self.z * r, w: self.w * r }
+    }
+    #[inline(always)]
+    fn to_m3(&self) -> M3 {
+        let one = W::splat(1.0);
+        let (x2, y2, z2) = (self.x + self.x, self.y + self.y, self.z + self.z);
+        let (xx, xy, xz) = (self.x * x2, self.x * y2, self.x * z2);
+        let (yy, yz, zz) = (self.y * y2, self.y * z2, self.z * z2);
+        let (wx, wy, wz) = (self.w * x2, self.w * y2, self.w * z2);
+        M3([
+            V3 { x: one - (yy + zz), y: xy + wz, z: xz - wy },
+            V3 { x: xy - wz, y: one - (xx + zz), z: yz + wx },
+            V3 { x: xz + wy, y: yz - wx, z: one - (xx + yy) },
+        ])
+    }
+    fn select(m: Mask, a: Q, b: Q) -> Q {
+        Q { x: W::select(m, a.x, b.x), y: W::select(m, a.y, b.y), z: W::select(m, a.z, b.z), w: W::select(m, a.w, b.w) }
+    }
+    fn get(&self, l: usize) -> Quat {
+        Quat::from_xyzw(self.x.0[l] as f32, self.y.0[l] as f32, self.z.0[l] as f32, self.w.0[l] as f32)
+    }
+    fn set(&mut self, l: usize, q: DQuat) {
+        (self.x.0[l], self.y.0[l], self.z.0[l], self.w.0[l]) = (q.x as Lane, q.y as Lane, q.z as Lane, q.w as Lane);
+    }
+}
+
+/// One head → tail pair of a chain, its rest geometry and settings in lane precision.
+#[derive(Clone, Debug)]
+struct Link {
+    node: usize,
+    child: usize,
+    /// The head's rest translation and scale, and the tail's translation under the head.
+    t: [Lane; 3],
+    scale: [Lane; 3],
+    tail_t: [Lane; 3],
+    /// The inverse of the head's rest rotation·scale, and the rest axis under the head's
+    /// parent (rotation·scale·axis) and under the head.
+    rest_inv: C3,
+    axis_parent: [Lane; 3],
+    axis: [Lane; 3],
+    axis64: DVec3,
+    rotation: [Lane; 4],
+    keep: Lane,
+    stiffness: Lane,
+    gravity: [Lane; 3],
+    hit: Lane,
+    colliders: Vec<usize>,
+}
+
+#[derive(Clone, Debug)]
+struct Chain {
+    /// Index into [`CrowdRig::inputs`] of the first head's parent.
+    base: usize,
+    links: std::ops::Range<usize>,
+    length: Lane,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Shape {
+    input: usize,
+    a: [Lane; 3],
+    /// The capsule's tail (None: a sphere).
+    b: Option<[Lane; 3]>,
+    radius: Lane,
+}
+
+/// A [`SpringRig`] in the form the crowd path runs (shared by every character).
+#[derive(Clone, Debug)]
+pub struct CrowdRig {
+    /// The nodes whose world matrices each character gives a step: the chains' bases, then
+    /// the colliders' nodes.
+    pub inputs: Vec<usize>,
+    chains: Vec<Chain>,
+    links: Vec<Link>,
+    shapes: Vec<Shape>,
+}
+
+fn lane3(v: DVec3) -> [Lane; 3] {
+    [v.x as Lane, v.y as Lane, v.z as Lane]
+}
+
+fn input_of(inputs: &mut Vec<usize>, node: usize) -> usize {
+    inputs.iter().position(|&n| n == node).unwrap_or_else(|| {
+        inputs.push(node);
+        inputs.len() - 1
+    })
+}
+
+impl CrowdRig {
+    /// The crowd form of `rig` (made from `scene`), or why its springs are not plain chains.
+    pub fn new(scene: &Scene, rig: &SpringRig) -> Result<Self, String> {
+        let moved = |n: usize| rig.pairs.iter().any(|p| p.node == n || p.descendants.contains(&n));
+        let (mut inputs, mut chains, mut links) = (Vec::new(), Vec::new(), Vec::new());
+        for (s, &(length, first)) in rig.chains.iter().enumerate() {
+            let count = rig.pairs.iter().filter(|p| p.spring == s).count();
+            let mut at = Some(first);
+            let start = links.len();
+            while let Some(k) = at {
+                let p = &rig.pairs[k];
+                if p.center.is_some() {
+                    return Err(format!("spring {s} has a center space"));
+                }
+                if scene.nodes[p.child].parent != Some(p.node) {
+                    return Err(format!("spring {s}: node {} is not node {}'s child", p.child, p.node));
+                }
+                let rest = DMat3::from_mat4(p.initial_local);
+                let node = &scene.nodes[p.node];
+                let j = &p.joint;
+                links.push(Link {
+                    node: p.node,
+                    child: p.child,
+                    t: lane3(node.rest.translation.as_dvec3()),
+                    scale: lane3(node.rest.scale.as_dvec3()),
+                    tail_t: lane3(scene.nodes[p.child].rest.translation.as_dvec3()),
+                    rest_inv: rest.inverse().to_cols_array_2d().map(|c| c.map(|v| v as Lane)),
+                    axis_parent: lane3(rest * p.axis),
+                    axis: lane3(p.axis),
+                    axis64: p.axis,
+                    rotation: p.initial_rotation.to_array().map(|v| v as Lane),
+                    keep: 1.0 - j.drag_force as Lane,
+                    stiffness: j.stiffness as Lane,
+                    gravity: lane3(j.gravity_dir.as_dvec3() * j.gravity_power as f64),
+                    hit: j.hit_radius as Lane,
+                    colliders: p.colliders.clone(),
+                });
+                at = rig.pairs.iter().position(|q| q.spring == s && q.node == p.child);
+            }
+            if links.len() - start != count {
+                return Err(format!("spring {s}'s joints are not one chain"));
+            }
+            let Some(base) = scene.nodes[rig.pairs[first].node].parent.filter(|&b| !moved(b)) else {
+                return Err(format!("spring {s}'s first joint has no parent, or a spring moves it"));
+            };
+            chains.push(Chain { base: input_of(&mut inputs, base), links: start..links.len(), length: length as Lane });
+        }
+        let mut shapes = Vec::new();
+        for (c, &(node, shape)) in rig.colliders.iter().enumerate() {
+            if rig.moving[c] {
+                return Err(format!("collider {c} hangs under a spring joint"));
+            }
+            let input = input_of(&mut inputs, node);
+            shapes.push(match shape {
+                ColliderShape::Sphere { offset, radius } => {
+                    Shape { input, a: lane3(offset.as_dvec3()), b: None, radius: radius as Lane }
+                }
+                ColliderShape::Capsule { offset, tail, radius } => Shape {
+                    input,
+                    a: lane3(offset.as_dvec3()),
+                    b: Some(lane3(tail.as_dvec3())),
+                    radius: radius as Lane,
+                },
+            });
+        }
+        Ok(Self { inputs, chains, links, shapes })
+    }
+
+    /// A crowd of `characters` characters, not ready (the first step resets them).
+    pub fn crowd(&self, characters: usize) -> Crowd {
+        let frame = Frame { m: M3([V3::ZERO; 3]), t: V3::ZERO };
+        let block = Block {
+            current: vec![V3::ZERO; self.links.len()],
+            prev: vec![V3::ZERO; self.links.len()],
+            rotations: self.links.iter().map(|l| Q::splat(l.rotation)).collect(),
+            roots: vec![V3::ZERO; self.chains.len()],
+            ready: false,
+            frames: vec![frame; self.inputs.len()],
+            shapes: vec![
+                WorldShape { a: V3::ZERO, ab: V3::ZERO, len2: W::splat(0.0), radius: W::splat(0.0) };
+                self.shapes.len()
+            ],
+            tails: vec![V3::ZERO; self.links.len()],
+        };
+        Crowd { characters, blocks: vec![block; characters.div_ceil(LANES)] }
+    }
+}
+
+/// A collider placed in world space for a block's characters (see [`super::WorldShape`]).
+#[derive(Clone, Copy, Debug)]
+struct WorldShape {
+    a: V3,
+    ab: V3,
+    len2: W,
+    radius: W,
+}
+
+/// [`LANES`] characters' state and the scratch of their step.
+#[derive(Clone, Debug)]
+struct Block {
+    current: Vec<V3>,
+    prev: Vec<V3>,
+    rotations: Vec<Q>,
+    roots: Vec<V3>,
+    ready: bool,
+    frames: Vec<Frame>,
+    shapes: Vec<WorldShape>,
+    tails: Vec<V3>,
+}
+
+/// The spring state of many characters of one [`CrowdRig`], packed by blocks of [`LANES`].
+#[derive(Clone, Debug)]
+pub struct Crowd {
+    characters: usize,
+    blocks: Vec<Block>,
+}
+
+/// `p` put at `length` from `head` (along `fallback` where `p` is on `head`).
+#[inline(always)]
+fn keep_length(head: V3, p: V3, length: W, fallback: V3) -> V3 {
+    let d = p - head;
+    let l2 = d.dot(d);
+    let dir = V3::select(W::splat(0.0).lt(l2), d * (W::splat(1.0) / l2.sqrt()), fallback);
+    head + dir * length
+}
+
+impl Crowd {
+    pub fn len(&self) -> usize {
+        self.characters
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.characters == 0
+    }
+
+    /// One step of `dt` seconds for every character. `inputs` holds each character's world
+    /// matrices of [`CrowdRig::inputs`], character by character. A character not ready yet,
+    /// or whose chain root moved more than two chain lengths (a teleport), is reset instead,
+    /// as [`SpringRig::step`] does.
+    pub fn step(&mut self, rig: &CrowdRig, inputs: &[Mat4], dt: f64) -> Result<(), String> {
+        let per = rig.inputs.len();
+        if inputs.len() != self.characters * per {
+            return Err(format!("{} input matrices for {} characters × {per}", inputs.len(), self.characters));
+        }
+        let n = self.characters;
+        self.blocks.par_iter_mut().enumerate().for_each(|(b, block)| {
+            for l in 0..LANES {
+                let c = (b * LANES + l).min(n - 1);
+                for (i, f) in block.frames.iter_mut().enumerate() {
+                    f.set(l, &inputs[c * per + i]);
+                }
+            }
+            block.step(rig, dt as Lane);
+        });
+        Ok(())
+    }
+
+    /// Character `c`'s spring joints' rotations written into its locals.
+    pub fn apply(&self, rig: &CrowdRig, c: usize, local: &mut [Transform]) {
+        let (b, l) = (c / LANES, c % LANES);
+        for (k, link) in rig.links.iter().enumerate() {
+            local[link.node].rotation = self.blocks[b].rotations[k].get(l);
+        }
+    }
+
+    /// Character `c`'s tails in world space, each with its node.
+    pub fn tails(&self, rig: &CrowdRig, c: usize) -> Vec<(usize, Vec3)> {
+        let (b, l) = (c / LANES, c % LANES);
+        rig.links.iter().enumerate().map(|(k, link)| (link.child, self.blocks[b].current[k].get(l).as_vec3())).collect()
+    }
+}
+
+impl Block {
+    fn step(&mut self, rig: &CrowdRig, dt: Lane) {
+        for (w, s) in self.shapes.iter_mut().zip(&rig.shapes) {
+            let f = &self.frames[s.input];
+            let a = f.point(s.a);
+            let ab = s.b.map_or(V3::ZERO, |b| f.point(b) - a);
+            *w = WorldShape { a, ab, len2: ab.dot(ab), radius: W::splat(s.radius) };
+        }
+        let mut reset = [!self.ready; LANES];
+        for (chain, root) in rig.chains.iter().zip(&self.roots) {
+            let now = self.frames[chain.base].point(rig.links[chain.links.start].t);
+            let d = now - *root;
+            let limit = W::splat(2.0 * chain.length);
+            let far = (limit * limit).lt(d.dot(d));
+            reset = std::array::from_fn(|i| reset[i] || far[i]);
+        }
+        for (s, chain) in rig.chains.iter().enumerate() {
+            if self.ready {
+                self.step_chain(rig, chain, dt);
+            }
+            if any(reset) {
+                self.reset_chain(rig, chain, reset);
+            }
+            self.roots[s] = self.frames[chain.base].point(rig.links[chain.links.start].t);
+        }
+        self.ready = true;
+    }
+
+    fn reset_chain(&mut self, rig: &CrowdRig, chain: &Chain, mask: Mask) {
+        let mut f = self.frames[chain.base];
+        for k in chain.links.clone() {
+            let link = &rig.links[k];
+            let q = Q::splat(link.rotation);
+            f = f.child(link, &q);
+            let tail = f.point(link.tail_t);
+            self.rotations[k] = Q::select(mask, q, self.rotations[k]);
+            self.current[k] = V3::select(mask, tail, self.current[k]);
+            self.prev[k] = V3::select(mask, tail, self.prev[k]);
+        }
+    }
+
+    fn step_chain(&mut self, rig: &CrowdRig, chain: &Chain, dt: Lane) {
+        // Each bone's length is measured to where its tail was at the start of the step.
+        let mut f = self.frames[chain.base];
+        for k in chain.links.clone() {
+            f = f.child(&rig.links[k], &self.rotations[k]);
+            self.tails[k] = f.point(rig.links[k].tail_t);
+        }
+        let mut parent = self.frames[chain.base];
+        for k in chain.links.clone() {
+            let link = &rig.links[k];
+            let head = parent.point(link.t);
+            let d = self.tails[k] - head;
+            let length = d.dot(d).sqrt();
+            let axis = parent.m.mul_vec(V3::splat(link.axis_parent)).normalize_or_zero();
+            let (current, prev) = (self.current[k], self.prev[k]);
+            let inertia = current + (current - prev) * W::splat(link.keep);
+            let next = inertia + axis * W::splat(link.stiffness * dt) + V3::splat(link.gravity) * W::splat(dt);
+            let mut next = keep_length(head, next, length, axis);
+            for &c in &link.colliders {
+                next = self.collide(c, link.hit, head, next, length, axis);
+            }
+            self.prev[k] = current;
+            self.current[k] = next;
+            let to = mul_const(&link.rest_inv, parent.m.solve(next - head)).normalize_or_zero();
+            let q = self.arc(link, to);
+            self.rotations[k] = q;
+            parent = parent.child(link, &q);
+        }
+    }
+
+    /// `next` pushed out of collider `c` (grown by `hit`) where it is inside, the length kept.
+    #[inline(always)]
+    fn collide(&self, c: usize, hit: Lane, head: V3, next: V3, length: W, axis: V3) -> V3 {
+        let s = &self.shapes[c];
+        let along = s.ab.dot(next - s.a);
+        let zero = W::splat(0.0);
+        let t = W(std::array::from_fn(|i| {
+            if along.0[i] <= 0.0 {
+                0.0
+            } else if s.len2.0[i] <= along.0[i] {
+                1.0
+            } else {
+                along.0[i] / s.len2.0[i]
+            }
+        }));
+        let d = next - (s.a + s.ab * t);
+        let len = d.dot(d).sqrt();
+        let dist = len - W::splat(hit) - s.radius;
+        let inside = and(dist.lt(zero), zero.lt(len));
+        if !any(inside) {
+            return next;
+        }
+        let pushed = keep_length(head, next + d * (-dist / len), length, axis);
+        V3::select(inside, pushed, next)
+    }
+
+    /// The head's rotation: its rest rotation turned by the arc from the rest axis to `to`
+    /// (glam's `from_rotation_arc`, its half-turn case per character).
+    #[inline(always)]
+    fn arc(&self, link: &Link, to: V3) -> Q {
+        let from = V3::splat(link.axis);
+        let dot = from.dot(to);
+        let c = from.cross(to);
+        let mut arc = Q { x: c.x, y: c.y, z: c.z, w: W::splat(1.0) + dot }.normalize();
+        let opposite = dot.lt(W::splat(-1.0 + 2.0 * Lane::EPSILON));
+        if any(opposite) {
+            let half = DQuat::from_axis_angle(link.axis64.any_orthonormal_vector(), std::f64::consts::PI);
+            for (l, _) in opposite.iter().enumerate().filter(|o| *o.1) {
+                arc.set(l, half);
+            }
+        }
+        arc.pre(link.rotation).normalize()
+    }
+}
+
+#[cfg(test)]
+mod tests;
