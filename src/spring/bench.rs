@@ -1,13 +1,16 @@
-//! `sinew bench springs`: the spring job's cost for a crowd, ms per frame for N characters of
+//! `sinew bench springs`: the spring bones' cost for a crowd, ms per frame for N characters of
 //! `joints` spring joints (chains of 10 under one root) and `colliders` colliders each, on 1
-//! and 2 threads. Each character is posed (its root swaying at its own phase, globals
-//! composed) and stepped once per frame at 1/120 s.
+//! and 2 threads, stepped once per frame at 1/120 s, each root swaying at its own phase.
+//! The crowd path ([`super::crowd`]) is timed with each character's root matrix made per
+//! frame (its input); the exact job ([`SpringRig::step`]) on one thread beside it, with each
+//! character's whole pose composed (it needs it).
 
 use std::time::Instant;
 
-use glam::{Quat, Vec3};
+use glam::{Mat4, Quat, Vec3};
 use rayon::prelude::*;
 
+use super::crowd::{CrowdRig, LANES, Lane};
 use super::{DEFAULT_STEP, SpringRig, SpringState};
 use crate::anim::pose;
 use crate::scene::vrm::{Collider, ColliderGroup, ColliderShape, Spring, SpringBones, SpringJoint};
@@ -19,8 +22,13 @@ pub struct SpringBenchReport {
     pub characters: usize,
     pub joints: usize,
     pub colliders: usize,
+    /// The crowd path (packed lanes), ms per frame.
     pub ms_1_thread: f64,
     pub ms_2_threads: f64,
+    /// The lanes: e.g. `8 × f64`.
+    pub lanes: String,
+    /// The exact f64 job, one character at a time, on 1 thread (pose included).
+    pub exact_ms_1_thread: f64,
 }
 
 /// Spring joints per chain in the bench character.
@@ -87,47 +95,77 @@ struct Character {
     local: Vec<Transform>,
     globals: Vec<glam::Mat4>,
     state: SpringState,
-    phase: f32,
+    index: usize,
+}
+
+/// Character `i`'s root at time `t`.
+fn sway(i: usize, t: f32) -> Transform {
+    let s = t + i as f32 * 0.37;
+    Transform {
+        translation: Vec3::new(0.3 * (3.0 * s).sin(), 0.0, 0.2 * (2.0 * s).cos()),
+        rotation: Quat::from_rotation_y(0.7 * (1.3 * s).sin()),
+        ..Transform::IDENTITY
+    }
 }
 
 fn frame(scene: &Scene, rig: &SpringRig, chars: &mut [Character], t: f32) {
     chars.par_iter_mut().for_each(|c| {
-        let s = t + c.phase;
-        c.local[0].translation = Vec3::new(0.3 * (3.0 * s).sin(), 0.0, 0.2 * (2.0 * s).cos());
-        c.local[0].rotation = Quat::from_rotation_y(0.7 * (1.3 * s).sin());
+        c.local[0] = sway(c.index, t);
         pose::global_matrices(scene, &c.local, &mut c.globals);
         rig.step(scene, &mut c.state, &mut c.local, &mut c.globals, DEFAULT_STEP);
     });
 }
 
+/// The exact job: ms per frame over `frames` frames (after as many warm-up frames).
+fn time_exact(scene: &Scene, rig: &SpringRig, characters: usize, frames: usize) -> Result<f64, String> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().map_err(|e| e.to_string())?;
+    let mut chars: Vec<Character> = (0..characters)
+        .map(|i| Character { local: pose::rest_pose(scene), globals: Vec::new(), state: rig.state(), index: i })
+        .collect();
+    let dt = DEFAULT_STEP as f32;
+    pool.install(|| (0..frames).for_each(|f| frame(scene, rig, &mut chars, f as f32 * dt)));
+    let start = Instant::now();
+    pool.install(|| (0..frames).for_each(|f| frame(scene, rig, &mut chars, (frames + f) as f32 * dt)));
+    Ok(start.elapsed().as_secs_f64() * 1e3 / frames as f64)
+}
+
+/// The crowd path on `threads` threads: each frame, every character's root matrix (the
+/// crowd's only input here) and one packed step.
+fn time_crowd(rig: &CrowdRig, characters: usize, frames: usize, threads: usize) -> Result<f64, String> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
+    if rig.inputs != [0] {
+        return Err(format!("the bench rig's inputs are nodes {:?}, not the root alone", rig.inputs));
+    }
+    let mut crowd = rig.crowd(characters);
+    let mut inputs = vec![Mat4::IDENTITY; characters];
+    let dt = DEFAULT_STEP as f32;
+    let mut frame = |f: usize| {
+        inputs.par_iter_mut().enumerate().for_each(|(i, m)| *m = sway(i, f as f32 * dt).to_mat4());
+        crowd.step(rig, &inputs, DEFAULT_STEP)
+    };
+    pool.install(|| (0..frames).try_for_each(&mut frame))?;
+    let start = Instant::now();
+    pool.install(|| (frames..2 * frames).try_for_each(&mut frame))?;
+    Ok(start.elapsed().as_secs_f64() * 1e3 / frames as f64)
+}
+
 /// Runs the bench: `characters` × `joints` (rounded up to chains of 10) × `colliders`, timed
-/// over `frames` frames after as many warm-up frames, on 1 and 2 threads.
+/// over `frames` frames after as many warm-up frames, the crowd path on 1 and 2 threads and
+/// the exact job on 1.
 pub fn run(characters: usize, joints: usize, colliders: usize, frames: usize) -> Result<SpringBenchReport, String> {
     let chains = joints.div_ceil(CHAIN).max(1);
+    let frames = frames.max(1);
     let scene = bench_scene(chains);
     let rig = SpringRig::with(&scene, &bench_springs(chains, colliders)).map_err(|e| e.to_string())?;
-    let time = |threads: usize| -> Result<f64, String> {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
-        let mut chars: Vec<Character> = (0..characters)
-            .map(|i| Character {
-                local: pose::rest_pose(&scene),
-                globals: Vec::new(),
-                state: rig.state(),
-                phase: i as f32 * 0.37,
-            })
-            .collect();
-        let dt = DEFAULT_STEP as f32;
-        pool.install(|| (0..frames.max(1)).for_each(|f| frame(&scene, &rig, &mut chars, f as f32 * dt)));
-        let start = Instant::now();
-        pool.install(|| (0..frames.max(1)).for_each(|f| frame(&scene, &rig, &mut chars, (frames + f) as f32 * dt)));
-        Ok(start.elapsed().as_secs_f64() * 1e3 / frames.max(1) as f64)
-    };
+    let crowd = CrowdRig::new(&scene, &rig)?;
     Ok(SpringBenchReport {
         characters,
         joints: chains * CHAIN,
         colliders,
-        ms_1_thread: time(1)?,
-        ms_2_threads: time(2)?,
+        ms_1_thread: time_crowd(&crowd, characters, frames, 1)?,
+        ms_2_threads: time_crowd(&crowd, characters, frames, 2)?,
+        lanes: format!("{LANES} × {}", std::any::type_name::<Lane>()),
+        exact_ms_1_thread: time_exact(&scene, &rig, characters, frames)?,
     })
 }
 
@@ -137,6 +175,6 @@ mod tests {
     fn the_bench_rig_has_the_joints_and_colliders_asked() {
         let r = super::run(3, 40, 10, 2).unwrap();
         assert_eq!((r.characters, r.joints, r.colliders), (3, 40, 10));
-        assert!(r.ms_1_thread > 0.0 && r.ms_2_threads > 0.0);
+        assert!(r.ms_1_thread > 0.0 && r.ms_2_threads > 0.0 && r.exact_ms_1_thread > 0.0);
     }
 }

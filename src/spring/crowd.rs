@@ -20,8 +20,10 @@ use super::SpringRig;
 use crate::scene::vrm::ColliderShape;
 use crate::scene::{Scene, Transform};
 
-/// The precision of the packed arithmetic.
-pub type Lane = f64;
+/// The precision of the packed arithmetic: f32 (8 lanes are two SSE registers); f64 lanes
+/// follow the f64 job more closely (about 9e-6 of the chain length against 5.1e-5 in
+/// `tests::crowd_follows_the_f64_job…`) at 2.3× the time (`sinew bench springs`).
+pub type Lane = f32;
 /// Characters per block.
 pub const LANES: usize = 8;
 
@@ -582,12 +584,15 @@ impl Block {
             }
         }));
         let d = next - (s.a + s.ab * t);
-        let len = d.dot(d).sqrt();
-        let dist = len - W::splat(hit) - s.radius;
-        let inside = and(dist.lt(zero), zero.lt(len));
-        if !any(inside) {
+        // Squared distances first: most tails touch nothing, and then no root is taken.
+        let len2 = d.dot(d);
+        let reach = W::splat(hit) + s.radius;
+        if !any(and(len2.lt(reach * reach), zero.lt(len2))) {
             return next;
         }
+        let len = len2.sqrt();
+        let dist = len - reach;
+        let inside = and(dist.lt(zero), zero.lt(len));
         let pushed = keep_length(head, next + d * (-dist / len), length, axis);
         V3::select(inside, pushed, next)
     }
