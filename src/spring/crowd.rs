@@ -196,7 +196,7 @@ impl Frame {
     /// The frame of a link's head under this one, turned by `q`.
     #[inline(always)]
     fn child(&self, link: &Link, q: &Q) -> Frame {
-        let r = q.to_m3();
+        let r = q.matrix();
         let s = link.scale;
         let rs = M3([r.0[0] * W::splat(s[0]), r.0[1] * W::splat(s[1]), r.0[2] * W::splat(s[2])]);
         Frame { m: self.m.mul(&rs), t: self.point(link.t) }
@@ -240,7 +240,7 @@ impl Q {
         Q { x: self.x * r, y: self.y * r, z: self.z * r, w: self.w * r }
     }
     #[inline(always)]
-    fn to_m3(&self) -> M3 {
+    fn matrix(self) -> M3 {
         let one = W::splat(1.0);
         let (x2, y2, z2) = (self.x + self.x, self.y + self.y, self.z + self.z);
         let (xx, xy, xz) = (self.x * x2, self.x * y2, self.x * z2);
@@ -255,6 +255,8 @@ impl Q {
     fn select(m: Mask, a: Q, b: Q) -> Q {
         Q { x: W::select(m, a.x, b.x), y: W::select(m, a.y, b.y), z: W::select(m, a.z, b.z), w: W::select(m, a.w, b.w) }
     }
+    // The cast is needed when `Lane` is f64.
+    #[allow(clippy::unnecessary_cast)]
     fn get(&self, l: usize) -> Quat {
         Quat::from_xyzw(self.x.0[l] as f32, self.y.0[l] as f32, self.z.0[l] as f32, self.w.0[l] as f32)
     }
