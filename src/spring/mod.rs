@@ -23,6 +23,7 @@
 pub mod bench;
 pub mod clock;
 pub mod crowd;
+mod fan;
 
 use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 

@@ -2,7 +2,7 @@ use glam::{Mat4, Quat, Vec3};
 
 use super::*;
 use crate::anim::pose;
-use crate::spring::bench::{bench_scene, bench_springs};
+use crate::spring::fan::{bench_scene, bench_springs};
 use crate::spring::{DEFAULT_STEP, SpringState};
 
 /// Character `c`'s root at time `t`: each its own sway (amplitude, speed, phase), and
