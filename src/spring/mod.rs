@@ -22,6 +22,8 @@
 
 pub mod bench;
 pub mod clock;
+pub mod crowd;
+mod fan;
 
 use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 
