@@ -22,6 +22,8 @@
 
 pub mod bench;
 pub mod clock;
+// The viewer's springs panel (scales and wind on a copy of the rig's joints).
+pub mod tune;
 
 use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 

@@ -1,6 +1,7 @@
 //! egui panels. Each panel is a function of the state it edits; nothing else reaches into it.
 
 pub mod curves;
+pub mod expressions;
 pub mod help;
 pub mod ik;
 pub mod metaballs;
@@ -8,6 +9,7 @@ pub mod motion;
 pub mod open;
 pub mod rotation_lab;
 pub mod spacing;
+pub mod springs;
 pub mod timeline;
 
 pub use metaballs::{MetaballPanel, metaballs_panel};
@@ -64,6 +66,10 @@ pub struct PanelState {
     /// Run the model's spring bones (`spring_joints` of them; no checkbox when 0).
     pub springs_on: bool,
     pub spring_joints: usize,
+    /// The Springs section's scales, wind, colliders and shake.
+    pub springs: springs::SpringPanel,
+    /// The VRM's expressions and their weights.
+    pub expressions: expressions::ExpressionPanel,
     /// Colour the mesh by the weights of `weight_joint`.
     pub weight_view: bool,
     /// (skin, index into its joints).
@@ -132,6 +138,8 @@ impl PanelState {
             show_skeleton: false,
             springs_on: true,
             spring_joints: 0,
+            springs: springs::SpringPanel::default(),
+            expressions: expressions::ExpressionPanel::default(),
             weight_view: false,
             weight_joint: (0, 0),
             joints,
@@ -219,10 +227,6 @@ fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
             .on_hover_text("weight-blended skinning: 0 is LBS, 1 is DQS");
     }
     ui.checkbox(&mut state.show_skeleton, "skeleton (B)");
-    if state.spring_joints > 0 {
-        ui.checkbox(&mut state.springs_on, format!("spring bones ({} joints)", state.spring_joints))
-            .on_hover_text("VRMC_springBone: hair and tails follow through at a fixed 1/120 s step");
-    }
     if state.joints.is_empty() {
         return;
     }
@@ -287,6 +291,10 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             morph_section(ui, state);
             ui.separator();
         }
+        if state.spring_joints > 0 {
+            springs::springs_section(ui, &mut state.springs_on, state.spring_joints, &mut state.springs);
+        }
+        expressions::expressions_section(ui, &mut state.expressions);
         motion::motion_section(ui, &mut state.motion, &state.joints, &state.joint_nodes);
         ik::ik_toggle(ui, &mut state.ik);
         ui.separator();

@@ -20,6 +20,7 @@ pub struct Scratch {
     pub items: FrameItems,
     overlay: Vec<LineVertex>,
     trail_lines: Vec<LineVertex>,
+    collider_lines: Vec<LineVertex>,
     /// The selected rig-check finding's vertices this frame (world) and their dots.
     pub highlight_points: Vec<Vec3>,
     highlight_dots: Vec<LineVertex>,
@@ -102,9 +103,10 @@ fn push_ghosts(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, item
     if state.panel.instances > 1 {
         return;
     }
-    let Shown { model, motion, .. } = shown;
+    let Shown { model, motion, springs, .. } = shown;
     let skin = (state.panel.skinning, state.panel.dqs_blend, !state.panel.use_dqs_map);
-    motion.step(&state.panel.motion, &state.panel.ik, &state.playback, &model.scene, skin);
+    let springs = (state.panel.springs_on && springs.rig.is_some()).then_some((&*springs, &state.panel.springs));
+    motion.step(&state.panel.motion, &state.panel.ik, &state.playback, &model.scene, skin, springs);
     items::push_ghosts(renderer, items, &model.scene, &motion.ghosts, glam::Mat4::IDENTITY);
 }
 
@@ -123,6 +125,11 @@ fn push_overlays(state: &ViewerState, shown: &Shown, scratch: &mut Scratch, gpu:
         skeleton::skeleton_solids(&shown.markers, state.camera.scene_radius, weight, &mut scratch.overlay);
     }
     renderer.push_overlay_solids(gpu, items, &scratch.overlay);
+    scratch.collider_lines.clear();
+    if panel.springs.show_colliders && state.mb_panel.scene.shows_character() && panel.instances <= 1 {
+        super::colliders::wire(&shown.model.scene, &shown.instance.globals, &mut scratch.collider_lines);
+        renderer.push_overlay(gpu, items, &scratch.collider_lines);
+    }
     let trails = shown.motion.trails();
     if state.mb_panel.scene.shows_character() && panel.instances <= 1 && !trails.is_empty() {
         let tick = crate::motion::trail::tick_size(state.camera.scene_radius);

@@ -1,7 +1,8 @@
 //! The viewer's frame as a pipeline of steps over plain data, free of the window:
 //!
 //! 1. [`shown::advance`]: the timeline moves on;
-//! 2. [`shown::pose`]: the character's pose (with [`springs::step`]: the spring bones),
+//! 2. [`shown::pose`]: the character's pose (with [`springs::step`]: the spring bones, and
+//!    [`expressions::apply`]: the VRM expressions),
 //!    morph weights, joints and the hovered one;
 //! 3. [`panels::run`]: the egui panels edit the [`state::ViewerState`];
 //! 4. [`shown::reframe`] and [`items::build`]: the camera framed, and what the 3D view shows
@@ -10,6 +11,8 @@
 //!
 //! A new feature adds a state field, a panel function and an item producer.
 
+pub mod colliders;
+pub mod expressions;
 pub mod handles;
 pub mod ik;
 pub mod items;

@@ -3,7 +3,10 @@
 //! in time). Trails are sampled over the whole clip once per change of what they depend on;
 //! a window around the current time is a slice of that. A picked vertex's trail is skinned
 //! the way the view draws the mesh; the rotation lab's gimbal override is applied to every
-//! pose here too, so trails and ghosts show the joint as the 3D view does.
+//! pose here too, so trails and ghosts show the joint as the 3D view does. With the spring
+//! bones on, the trails are simulated: the springs run forward from the clip's start through
+//! the times the sampler visits (a time before the last starts them again from 0), so a
+//! spring joint's trail is its simulated path (ghosts show the clip's pose of the springs).
 
 use crate::anim::sample::RotationBlend;
 use crate::ik::layer::{IkRequest, IkSettings, IkState};
@@ -15,6 +18,7 @@ use crate::scene::Scene;
 use crate::ui::ik::IkPanel;
 use crate::ui::motion::MotionView;
 use crate::ui::rotation_lab::GimbalOverride;
+use crate::ui::springs::SpringPanel;
 use crate::view::SkinningMode;
 
 /// How the view skins the mesh (mode, DQS share of Blend, Blend ignoring the per-vertex
@@ -33,6 +37,34 @@ struct TrailKey {
     pose_override: Option<GimbalOverride>,
     /// The IK panel's pinned goals and settings (None: no goal is pinned).
     ik: Option<(IkRequest, IkSettings)>,
+    /// The springs panel's scales and wind while the springs run (None: off).
+    springs: Option<SpringPanel>,
+}
+
+/// The springs of a trail's poses: a run of their own, stepped forward to each time the
+/// sampler asks for (started again from 0 when a time comes before the last).
+struct TrailSprings {
+    base: super::springs::SpringRun,
+    run: super::springs::SpringRun,
+    knobs: SpringPanel,
+    last: Option<f32>,
+}
+
+impl TrailSprings {
+    /// `instance`, posed at `t` by `playback`, gets the springs simulated from 0 to `t`.
+    fn pose(&mut self, scene: &Scene, playback: &Playback, duration: f32, t: f32, instance: &mut Instance) {
+        let at = |time: f32| Playback { time, looping: false, ..playback.clone() };
+        if self.last.is_none_or(|l| t < l) {
+            self.run = self.base.fresh();
+            if t > 0.0 {
+                pose_shifted(scene, playback, 0.0, instance);
+                super::springs::step(true, &self.knobs, &at(0.0), duration, scene, instance, &mut self.run);
+                pose_shifted(scene, playback, t, instance);
+            }
+        }
+        super::springs::step(true, &self.knobs, &at(t), duration, scene, instance, &mut self.run);
+        self.last = Some(t);
+    }
 }
 
 /// Trails and ghosts between frames.
@@ -58,7 +90,17 @@ impl MotionRun {
     /// Brings the trails and ghosts up to date with the view and the timeline. Nothing asked
     /// for costs nothing; trails are sampled again only when their key changes, cut again only
     /// when the time moves under a window, and ghosts posed again only when the time moves.
-    pub fn step(&mut self, view: &MotionView, ik: &IkPanel, playback: &Playback, scene: &Scene, skin: VertexSkinning) {
+    ///
+    /// `springs`: the model's springs and the panel's knobs while the springs are on.
+    pub fn step(
+        &mut self,
+        view: &MotionView,
+        ik: &IkPanel,
+        playback: &Playback,
+        scene: &Scene,
+        skin: VertexSkinning,
+        springs: Option<(&super::springs::SpringRun, &SpringPanel)>,
+    ) {
         let no_trails = view.trail_nodes.is_empty() && view.trail_vertex.is_none();
         if no_trails && view.ghosts.count == 0 && !view.ghosts.at_keys {
             self.whole.clear();
@@ -66,15 +108,26 @@ impl MotionRun {
             (self.key, self.ghost_key, self.window_for) = (None, None, None);
             return;
         }
-        let key = key_of(view, ik, playback, skin);
+        let mut key = key_of(view, ik, playback, skin);
+        key.springs = springs.map(|(_, k)| trail_knobs(k));
         if self.key.as_ref() != Some(&key) {
             let scratch = self.scratch.get_or_insert_with(|| Instance::new(scene));
             let clip = playback.clip.and_then(|c| scene.clips.get(c));
             let spec = TrailSpec { nodes: view.trail_nodes.clone(), window: None, fps: FPS };
             let span = (0.0, clip.map_or(0.0, |c| c.duration));
             let mut ik_state = IkState::default();
+            let duration = span.1;
+            let mut sim = springs.map(|(run, knobs)| TrailSprings {
+                base: run.fresh(),
+                run: run.fresh(),
+                knobs: knobs.clone(),
+                last: None,
+            });
             let mut pose = |t: f32, i: &mut Instance| {
                 pose_shifted(scene, playback, t, i);
+                if let Some(sim) = &mut sim {
+                    sim.pose(scene, playback, duration, t, i);
+                }
                 apply_override(view, scene, i);
                 apply_ik(&key.ik, scene, i, &mut ik_state);
             };
@@ -156,7 +209,13 @@ fn key_of(view: &MotionView, ik: &IkPanel, playback: &Playback, (mode, share, ig
         vertex: view.trail_vertex.map(|v| (v, mode, share.to_bits(), ignore)),
         pose_override: view.lab.pose_override,
         ik,
+        springs: None,
     }
+}
+
+/// What of the springs panel a trail depends on (not the colliders shown or the shake).
+fn trail_knobs(k: &SpringPanel) -> SpringPanel {
+    SpringPanel { show_colliders: false, shake_requested: false, shake_amplitude: 0.0, ..k.clone() }
 }
 
 /// The IK panel's pinned goals on a trail's or ghost's pose, as the character gets them (a

@@ -101,7 +101,12 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
     // IK) and that keep the spring joints' locals.
     let duration = shown.clip_duration(&state.playback);
     let Shown { model, instance, springs, .. } = &mut *shown;
-    super::springs::step(state.panel.springs_on, &state.playback, duration, model, instance, springs);
+    let knobs = &mut state.panel.springs;
+    if std::mem::take(&mut knobs.shake_requested) {
+        springs.start_shake(knobs.shake_amplitude);
+    }
+    let on = state.panel.springs_on;
+    super::springs::step(on, knobs, &state.playback, duration, &model.scene, instance, springs);
     super::motion::apply_override(&state.panel.motion, &shown.model.scene, &mut shown.instance);
     if let (true, true, Some(clip)) = (single, state.panel.foot_lock, state.playback.clip) {
         lock_feet(&mut shown.foot, &shown.model, &mut shown.instance, clip, &state.playback);
@@ -110,6 +115,9 @@ pub fn pose(state: &mut ViewerState, shown: &mut Shown) {
     // The IK layer: after sampling and blending, before anything reads the pose.
     let reach = 0.35 * (shown.model.bounds.max - shown.model.bounds.min).length();
     super::ik::solve(&mut state.panel.ik, &mut shown.ik, scene, &mut shown.instance, reach);
+    if let Some(vrm) = &scene.vrm {
+        super::expressions::apply(vrm, &state.panel.expressions.weights, &mut shown.instance);
+    }
     sync_morph_sliders(state, &mut shown.instance);
     let panel = &state.panel;
     if panel.show_skeleton || panel.weight_view {
@@ -181,6 +189,7 @@ pub fn fill_panel(panel: &mut PanelState, model: &Model) {
     panel.morph_weights = vec![0.0; panel.morph_names.len()];
     panel.summary = model.scene.summary();
     panel.spring_joints = model.scene.springs.joint_count();
+    panel.expressions = crate::ui::expressions::ExpressionPanel::for_vrm(model.scene.vrm.as_ref());
     if let Err(e) = crate::spring::SpringRig::new(&model.scene) {
         panel.spring_joints = 0;
         panel.summary.warnings.push(format!("{e}; the spring bones are off"));
