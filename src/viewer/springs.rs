@@ -345,10 +345,11 @@ mod tests {
 
     #[test]
     fn a_shake_moves_the_root_out_and_back_and_the_springs_follow_through() {
+        // Per frame: the root's offset from rest and the spring joints' world positions.
         let run = |shake: bool| {
             let mut shown = vrm();
             let mut playback = Playback { clip: None, looping: false, ..Playback::default() };
-            let mut roots = Vec::new();
+            let (mut roots, mut joints) = (Vec::new(), Vec::new());
             for f in 0..90 {
                 playback.time = f as f32 / 60.0;
                 if shake && f == 10 {
@@ -359,9 +360,10 @@ mod tests {
                 step(true, &SpringPanel::default(), &playback, 0.0, &model.scene, instance, springs);
                 let root = model.scene.nodes.iter().position(|n| n.parent.is_none()).unwrap();
                 roots.push(instance.local[root].translation - model.scene.nodes[root].rest.translation);
+                let nodes = springs.rig.as_ref().unwrap().joint_nodes();
+                joints.push(nodes.iter().map(|&n| instance.globals[n].w_axis.truncate()).collect::<Vec<_>>());
             }
-            let nodes = shown.springs.rig.as_ref().unwrap().joint_nodes();
-            (roots, nodes.iter().map(|&n| shown.instance.globals[n].w_axis.truncate()).collect::<Vec<_>>())
+            (roots, joints)
         };
         let (roots, shaken) = run(true);
         let (_, calm) = run(false);
@@ -372,9 +374,15 @@ mod tests {
                 if (0.0..=0.5).contains(&s) { 0.2 * (std::f64::consts::PI * s / 0.5).sin().powi(2) } else { 0.0 };
             assert!((r.x as f64 - want).abs() < 1e-5 && r.y == 0.0 && r.z == 0.0, "frame {f}: root moved by {r}");
         }
-        // 0.5 s after the shake ended the root is back; the chains still swing.
-        let swing = shaken.iter().zip(&calm).map(|(a, b)| a.distance(*b)).fold(0.0, f32::max);
-        assert!(swing > 1e-3, "the springs did not follow through ({swing} m)");
+        // Carried rigidly, each joint would sit at its calm place plus the root's offset; the
+        // springs lag behind it instead.
+        let mut lag: f32 = 0.0;
+        for f in 0..roots.len() {
+            for (a, b) in shaken[f].iter().zip(&calm[f]) {
+                lag = lag.max(a.distance(*b + roots[f]));
+            }
+        }
+        assert!(lag > 0.01, "the springs moved rigidly with the root (lag {lag} m)");
     }
 
     #[test]
