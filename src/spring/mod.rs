@@ -24,6 +24,8 @@ pub mod bench;
 pub mod clock;
 pub mod crowd;
 mod fan;
+// The viewer's springs panel (scales and wind on a copy of the rig's joints).
+pub mod tune;
 
 use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 
