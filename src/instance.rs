@@ -201,6 +201,17 @@ impl Instance {
         Ok(frame)
     }
 
+    /// The node constraints (`VRMC_node_constraint`, see [`crate::constraint`]) on the
+    /// current pose: after sampling and blending, before the springs read it; then the
+    /// palettes again.
+    pub fn apply_constraints(&mut self, scene: &Scene, rig: &crate::constraint::ConstraintRig) {
+        if rig.is_empty() {
+            return;
+        }
+        rig.apply(scene, &mut self.local, &mut self.globals);
+        self.skin(scene);
+    }
+
     /// The spring bones on the current pose (after sampling, blending and IK, before the
     /// skin stage): one step of `dt` seconds of `rig` with this character's `state` (a reset
     /// instead when the state is new or the root teleported), then the palettes again.

@@ -9,6 +9,7 @@ pub mod app;
 pub mod assets;
 pub mod camera;
 pub mod check;
+pub mod constraint;
 pub mod controls;
 pub mod crowd;
 pub mod export;

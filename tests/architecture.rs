@@ -41,7 +41,8 @@ const MAX_FN_LINES: usize = 120;
 ///    math and the skin stage, marching cubes, the camera, what the view shows, the key table,
 ///    keyboard focus, the file watcher.
 /// 1. What only needs those: the renderer (draw items in, pictures out), the project's own
-///    generated assets, the IK solvers and the spring bones (jobs over a pose's locals and globals).
+///    generated assets, the IK solvers, the spring bones and the node constraints (jobs over a pose's
+///    locals and globals).
 /// 2. A model and what reads it: model and instance (a loaded file, a posed copy of it),
 ///    playback state, the rig check (it builds its test rigs from the assets), the loader
 ///    (file → checked model).
@@ -55,7 +56,7 @@ const MAX_FN_LINES: usize = 120;
 ///    binary, which reaches the library through `sinew::` paths).
 const LAYERS: &[&[&str]] = &[
     &["scene", "anim", "skin", "mc", "camera", "view", "controls", "focus", "watch"],
-    &["render", "assets", "ik", "spring", "plot"],
+    &["render", "assets", "ik", "spring", "constraint", "plot"],
     &["model", "instance", "playback", "check", "loader"],
     &["crowd", "skeleton", "highlight", "items", "motion"],
     &["ui", "file_dialog", "settings"],

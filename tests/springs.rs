@@ -258,3 +258,200 @@ fn export_at_a_time_is_a_function_of_the_file_and_the_time() {
     let e = export("bad.ply", &["--spring-step", "0"]).unwrap_err();
     assert!(e.contains("exit Some(2)") && e.contains("spring step"), "{e}");
 }
+
+/// The GLB's JSON and binary chunks.
+fn glb_parts(bytes: &[u8]) -> (serde_json::Value, Vec<u8>) {
+    let word = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+    let json_len = word(12);
+    let json = serde_json::from_slice(&bytes[20..20 + json_len]).unwrap();
+    let bin_at = 20 + json_len;
+    (json, bytes[bin_at + 8..bin_at + 8 + word(bin_at)].to_vec())
+}
+
+fn glb(json: &serde_json::Value, bin: &[u8]) -> Vec<u8> {
+    let mut j = serde_json::to_vec(json).unwrap();
+    j.resize(j.len().div_ceil(4) * 4, b' ');
+    let mut b = bin.to_vec();
+    b.resize(b.len().div_ceil(4) * 4, 0);
+    let mut out = b"glTF".to_vec();
+    out.extend(2u32.to_le_bytes());
+    out.extend(((28 + j.len() + b.len()) as u32).to_le_bytes());
+    out.extend((j.len() as u32).to_le_bytes());
+    out.extend(b"JSON");
+    out.extend(j);
+    out.extend((b.len() as u32).to_le_bytes());
+    out.extend(b"BIN\0");
+    out.extend(b);
+    out
+}
+
+/// `assets/sinew.vrm` written two ways with the same springs, written here apart from the
+/// readers: as VRM 0.x (`VRM`: `secondaryAnimation` bone groups rooted at each chain's first
+/// joint, sphere colliders with z negated, `blendShapeMaster`, the humanoid list) and as
+/// VRM 1.0 with the same spheres (0.x has no capsules: each capsule becomes a sphere at either
+/// end). `flip_z: false` writes the 0.x offsets unflipped (to show the axis matters).
+fn vrm0_and_spheres(flip_z: bool) -> (Vec<u8>, Vec<u8>) {
+    use serde_json::{Value, json};
+    let (doc, bin) = glb_parts(&std::fs::read(common::asset("sinew.vrm")).unwrap());
+    let sb = &doc["extensions"]["VRMC_springBone"];
+    let (mut spheres, mut groups_of) = (Vec::new(), Vec::new());
+    for c in sb["colliders"].as_array().unwrap() {
+        let shape = &c["shape"];
+        let mut ids = Vec::new();
+        let ends: Vec<(&Value, &Value)> = match (shape.get("sphere"), shape.get("capsule")) {
+            (Some(s), _) => vec![(&s["offset"], &s["radius"])],
+            (_, Some(k)) => vec![(&k["offset"], &k["radius"]), (&k["tail"], &k["radius"])],
+            _ => unreachable!(),
+        };
+        for (o, r) in ends {
+            ids.push(spheres.len());
+            spheres.push((c["node"].as_u64().unwrap(), [0, 1, 2].map(|k| o[k].as_f64().unwrap()), r.as_f64().unwrap()));
+        }
+        groups_of.push(ids);
+    }
+    let groups: Vec<Vec<usize>> = sb["colliderGroups"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| g["colliders"].as_array().unwrap().iter().flat_map(|c| groups_of[c.as_u64().unwrap() as usize].clone()).collect())
+        .collect();
+    // VRM 1.0 with spheres only.
+    let mut v1 = doc.clone();
+    let colliders: Vec<Value> =
+        spheres.iter().map(|(n, o, r)| json!({ "node": n, "shape": { "sphere": { "offset": o, "radius": r } } })).collect();
+    v1["extensions"]["VRMC_springBone"]["colliders"] = json!(colliders);
+    for (g, list) in groups.iter().enumerate() {
+        v1["extensions"]["VRMC_springBone"]["colliderGroups"][g]["colliders"] = json!(list);
+    }
+    // VRM 0.x.
+    let z = if flip_z { -1.0 } else { 1.0 };
+    // 0.x puts a collider group on one node: one group per 1.0 collider (its spheres).
+    let collider_groups: Vec<Value> = groups_of
+        .iter()
+        .map(|list| {
+            let cs: Vec<Value> = list
+                .iter()
+                .map(|&c| {
+                    let (_, o, r) = spheres[c];
+                    json!({ "offset": { "x": o[0], "y": o[1], "z": z * o[2] }, "radius": r })
+                })
+                .collect();
+            json!({ "node": spheres[list[0]].0, "colliders": cs })
+        })
+        .collect();
+    let groups_1 = sb["colliderGroups"].as_array().unwrap();
+    let bone_groups: Vec<Value> = sb["springs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            let j = &s["joints"][0];
+            assert!(s["joints"].as_array().unwrap().iter().all(|k| k["stiffness"] == j["stiffness"]));
+            json!({ "comment": s["name"], "stiffiness": j["stiffness"], "gravityPower": j["gravityPower"],
+                    "gravityDir": { "x": j["gravityDir"][0], "y": j["gravityDir"][1], "z": j["gravityDir"][2] },
+                    "dragForce": j["dragForce"], "hitRadius": j["hitRadius"], "center": -1,
+                    "bones": [j["node"]], "colliderGroups": s["colliderGroups"].as_array().unwrap().iter()
+                        .flat_map(|g| groups_1[g.as_u64().unwrap() as usize]["colliders"].as_array().unwrap().clone())
+                        .collect::<Vec<_>>() })
+        })
+        .collect();
+    let vrm = &doc["extensions"]["VRMC_vrm"];
+    let bones: Vec<Value> = vrm["humanoid"]["humanBones"]
+        .as_object()
+        .unwrap()
+        .iter()
+        .map(|(b, n)| json!({ "bone": b, "node": n["node"] }))
+        .collect();
+    let mut v0 = doc.clone();
+    v0["extensionsUsed"] = json!(["VRM"]);
+    v0["materials"][0].as_object_mut().unwrap().remove("extensions");
+    v0["extensions"] = json!({ "VRM": {
+        "specVersion": "0.0", "meta": { "title": "sinew" },
+        "humanoid": { "humanBones": bones },
+        "blendShapeMaster": { "blendShapeGroups": [{ "name": "Blink", "presetName": "blink", "binds": [{ "mesh": 0, "index": 0, "weight": 100 }] }] },
+        "secondaryAnimation": { "boneGroups": bone_groups, "colliderGroups": collider_groups }
+    } });
+    (glb(&v0, &bin), glb(&v1, &bin))
+}
+
+/// Runs `oracle.mjs` on `file`; None (with a note) where node or npm is missing off CI.
+fn run_oracle(dir: &Path, file: &Path, frames: usize, step: f64, nodes: &[usize]) -> Option<serde_json::Value> {
+    let out = dir.join(format!("frames-{}-{}.json", std::process::id(), file.file_stem()?.to_str()?));
+    let list = nodes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(",");
+    let run = Command::new("node")
+        .arg(dir.join("oracle.mjs"))
+        .args([file.to_str()?, "swing", &frames.to_string(), &format!("{step:.17}"), &list])
+        .arg(&out)
+        .output();
+    if !run.as_ref().is_ok_and(|o| o.status.success()) {
+        let why = match &run {
+            Ok(o) => String::from_utf8_lossy(&o.stderr).into_owned(),
+            Err(e) => e.to_string(),
+        };
+        assert!(!common::on_ci(), "CI is set but the spring oracle could not run: {why}");
+        eprintln!("note: node could not run the spring oracle ({why}); test skipped");
+        return None;
+    }
+    let json = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    std::fs::remove_file(&out).ok();
+    Some(json)
+}
+
+#[test]
+fn vrm0_secondary_animation_runs_as_its_vrm1_twin_and_as_three_vrm() {
+    let dir = common::temp_dir("springs-vrm0");
+    let (v0, v1) = vrm0_and_spheres(true);
+    let (p0, p1) = (dir.join("sinew-vrm0.vrm"), dir.join("sinew-spheres.vrm"));
+    std::fs::write(&p0, &v0).unwrap();
+    std::fs::write(&p1, &v1).unwrap();
+    let (m0, m1) = (Model::load(&p0).unwrap(), Model::load(&p1).unwrap());
+    assert!(m0.scene.warnings.is_empty(), "{:?}", m0.scene.warnings);
+    // Each chain gains its leaf's tail (0.07 m along the leaf), one node each.
+    assert_eq!(m0.scene.nodes.len(), m1.scene.nodes.len() + 2);
+    let vrm = m0.scene.vrm.as_ref().unwrap();
+    assert_eq!((vrm.spec_version.as_str(), vrm.bone("head")), ("0.0", m1.scene.vrm.as_ref().unwrap().bone("head")));
+    assert_eq!((vrm.expressions[0].name.as_str(), vrm.expressions[0].morph_binds.clone()), ("blink", vec![(0, 0, 1.0)]));
+    let chains: Vec<Vec<usize>> =
+        m1.scene.springs.springs.iter().map(|sp| sp.joints.iter().map(|j| j.node).collect()).collect();
+    for (c, sp) in chains.iter().zip(&m0.scene.springs.springs) {
+        assert_eq!(&sp.joints.iter().map(|j| j.node).collect::<Vec<_>>()[..c.len()], &c[..]);
+    }
+    let nodes: Vec<usize> = chains.concat();
+    let clip = m1.scene.clips.iter().position(|c| c.name == "swing").unwrap();
+    let (frames, step) = (600usize, 1.0 / 120.0);
+    let lengths = SpringRig::new(&m1.scene).unwrap().chain_lengths();
+    let ours = sinew_frames(&m0, &SpringRig::new(&m0.scene).unwrap(), clip, frames, step, &nodes);
+    let twin = sinew_frames(&m1, &SpringRig::new(&m1.scene).unwrap(), clip, frames, step, &nodes);
+    let as_f64 = |f: &[Vec<Vec3>]| -> Vec<Vec<f64>> {
+        f.iter().map(|row| row.iter().flat_map(|p| p.as_dvec3().to_array()).collect()).collect()
+    };
+    let off = compare(&as_f64(&twin), &ours, &chains, &lengths);
+    eprintln!("VRM 0.x vs its VRM 1.0 twin in sinew: {:.2e} and {:.2e} of the chain length", off[0].0, off[1].0);
+    assert!(off.iter().all(|o| o.0 < 1e-6), "{off:?}");
+    // The offsets' z flip matters: unflipped, the 0.x file runs off its twin.
+    let p2 = dir.join("sinew-vrm0-unflipped.vrm");
+    std::fs::write(&p2, vrm0_and_spheres(false).0).unwrap();
+    let m2 = Model::load(&p2).unwrap();
+    let unflipped = sinew_frames(&m2, &SpringRig::new(&m2.scene).unwrap(), clip, frames, step, &nodes);
+    let off = compare(&as_f64(&twin), &unflipped, &chains, &lengths);
+    eprintln!("with z unflipped: {:.2e} and {:.2e} of the chain length off the twin", off[0].0, off[1].0);
+    assert!(off.iter().any(|o| o.0 > 1e-4), "{off:?}");
+
+    let Some(oracle) = oracle_dir() else { return };
+    let Some(json) = run_oracle(&oracle, &p0, frames, step, &nodes) else { return };
+    assert_eq!(json["joints"], 13, "three-vrm made a different number of joint pairs (6 + 7 with the leaf tails)");
+    let theirs: Vec<Vec<f64>> = json["frames"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|row| row.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect())
+        .collect();
+    assert_eq!(theirs.len(), frames);
+    for (c, &(e, frame, joint)) in compare(&theirs, &ours, &chains, &lengths).iter().enumerate() {
+        eprintln!(
+            "VRM 0.x chain {c}: sinew and three-vrm agree within {e:.2e} of the chain length over {frames} frames at 1/120 s \
+             (worst: frame {frame}, joint {joint})"
+        );
+        assert!(e < 1e-5, "chain {c}: frame {frame} joint {joint} is {e:.2e} of the chain length off three-vrm");
+    }
+}

@@ -202,6 +202,7 @@ impl PoseArgs {
         if self.blend.is_empty() {
             let time = clip.map_or(0.0, at);
             instance.pose_at(&model.scene, clip, time, blend);
+            constrain(model, &mut instance)?;
             return Ok(instance);
         }
         let mut layers = Vec::new();
@@ -214,8 +215,20 @@ impl PoseArgs {
             layers.insert(0, sinew::anim::blend::Layer { clip: c, time: at(c), weight: (1.0 - rest).max(0.0) });
         }
         instance.pose_layers(&model.scene, &layers, blend);
+        constrain(model, &mut instance)?;
         Ok(instance)
     }
+}
+
+/// The model's node constraints on a sampled pose (before its springs); a set the job
+/// refuses (a circle) exits 2 naming the node.
+fn constrain(model: &Model, instance: &mut Instance) -> Outcome<()> {
+    if model.scene.constraints.is_empty() {
+        return Ok(());
+    }
+    let rig = sinew::constraint::ConstraintRig::new(&model.scene).map_err(|e| fail(Exit::Usage, e.to_string()))?;
+    instance.apply_constraints(&model.scene, &rig);
+    Ok(())
 }
 
 /// The clip `name` (a name, or an index) of `model`; exit 2 naming the clips it has.

@@ -9,7 +9,9 @@ pub mod draco;
 pub mod ext;
 pub mod gltf_import;
 pub mod limits;
+pub mod node_constraint;
 pub mod vrm;
+pub mod vrm0;
 
 use glam::{Mat4, Quat, Vec3};
 
@@ -222,6 +224,8 @@ pub struct Scene {
     pub springs: vrm::SpringBones,
     /// The file's `VRMC_vrm` data: humanoid bone map, expressions (None when it has none).
     pub vrm: Option<vrm::Vrm>,
+    /// The file's `VRMC_node_constraint` constraints, in node order (applied by `constraint`).
+    pub constraints: Vec<node_constraint::NodeConstraint>,
     /// Problems that were repaired or primitives that were skipped, each naming the object.
     pub warnings: Vec<String>,
 }

@@ -14,7 +14,7 @@ use serde_json::Value;
 pub const SPRING_BONE: &str = "VRMC_springBone";
 /// The `VRMC_vrm` extension's name.
 pub const VRM: &str = "VRMC_vrm";
-/// The VRM 0.x extension's name (not read yet: a warning says so).
+/// The VRM 0.x extension's name (read by `scene::vrm0`).
 pub const VRM0: &str = "VRM";
 
 /// One spring joint (`springs[i].joints[j]`); its settings drive the pair it heads
@@ -135,8 +135,6 @@ impl Vrm {
 
 /// The spring bones and VRM data of a file's JSON (`node_count` nodes), and the warnings.
 pub fn read(root: &Value, node_count: usize, warnings: &mut Vec<String>) -> (SpringBones, Option<Vrm>) {
-    let used =
-        |name: &str| root.get("extensionsUsed").and_then(Value::as_array).is_some_and(|a| a.iter().any(|e| e == name));
     let exts = root.get("extensions");
     let springs = match exts.and_then(|e| e.get(SPRING_BONE)) {
         Some(ext) => read_spring_bones(ext, node_count).unwrap_or_else(|why| {
@@ -152,22 +150,15 @@ pub fn read(root: &Value, node_count: usize, warnings: &mut Vec<String>) -> (Spr
             None
         }
     });
-    if used(VRM0) || exts.and_then(|e| e.get(VRM0)).is_some() {
-        warnings.push(
-            "/extensions/VRM: VRM 0.x (secondaryAnimation, blendShapeMaster) is not read yet; \
-             the avatar is shown without its springs and expressions"
-                .into(),
-        );
-    }
     (springs, vrm)
 }
 
 /// `ptr`: the JSON pointer of `v` for messages.
-fn object<'a>(v: &'a Value, ptr: &str) -> Result<&'a serde_json::Map<String, Value>, String> {
+pub(super) fn object<'a>(v: &'a Value, ptr: &str) -> Result<&'a serde_json::Map<String, Value>, String> {
     v.as_object().ok_or_else(|| format!("{ptr}: must be a JSON object"))
 }
 
-fn array<'a>(v: Option<&'a Value>, ptr: &str) -> Result<&'a [Value], String> {
+pub(super) fn array<'a>(v: Option<&'a Value>, ptr: &str) -> Result<&'a [Value], String> {
     match v {
         None => Ok(&[]),
         Some(Value::Array(a)) => Ok(a),
@@ -176,7 +167,7 @@ fn array<'a>(v: Option<&'a Value>, ptr: &str) -> Result<&'a [Value], String> {
 }
 
 /// A non-negative integer index below `len` (what it indexes: `what`).
-fn index(v: Option<&Value>, ptr: &str, len: usize, what: &str) -> Result<usize, String> {
+pub(super) fn index(v: Option<&Value>, ptr: &str, len: usize, what: &str) -> Result<usize, String> {
     let v = v.ok_or_else(|| format!("{ptr}: missing"))?;
     let i = v.as_u64().ok_or_else(|| format!("{ptr}: {v} is not a non-negative integer"))?;
     if i as usize >= len || i > u32::MAX as u64 {
@@ -185,7 +176,7 @@ fn index(v: Option<&Value>, ptr: &str, len: usize, what: &str) -> Result<usize, 
     Ok(i as usize)
 }
 
-fn number(v: Option<&Value>, ptr: &str, default: f32) -> Result<f32, String> {
+pub(super) fn number(v: Option<&Value>, ptr: &str, default: f32) -> Result<f32, String> {
     match v {
         None => Ok(default),
         Some(x) => {
@@ -209,7 +200,7 @@ fn vec3(v: Option<&Value>, ptr: &str, default: Vec3) -> Result<Vec3, String> {
     Ok(Vec3::from_array(out))
 }
 
-fn name(v: &serde_json::Map<String, Value>) -> String {
+pub(super) fn name(v: &serde_json::Map<String, Value>) -> String {
     v.get("name").and_then(Value::as_str).unwrap_or_default().to_string()
 }
 

@@ -28,7 +28,7 @@ use super::clip::{Clip, Interpolation, Keys, Property, Track};
 pub use super::limits::MAX_DECODED_BYTES;
 use super::{
     DQS_BLEND_ATTRIBUTE, Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, draco,
-    ext, vrm,
+    ext, node_constraint, vrm,
 };
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
@@ -311,9 +311,11 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
     let mut scene = importer.build(name)?;
     scene.warnings.append(&mut importer.warnings);
     // The VRM extensions (the gltf crate does not know them): a hook into `scene::vrm`.
-    if [vrm::SPRING_BONE, vrm::VRM, vrm::VRM0].iter().any(|e| used(e)) {
+    if [vrm::SPRING_BONE, vrm::VRM, vrm::VRM0, node_constraint::NODE_CONSTRAINT].iter().any(|e| used(e)) {
         let root = ext::raw_json(bytes).map_err(ImportError::Parse)?;
         (scene.springs, scene.vrm) = vrm::read(&root, scene.nodes.len(), &mut scene.warnings);
+        crate::scene::vrm0::apply(&root, &mut scene);
+        scene.constraints = node_constraint::read(&root, &mut scene.warnings);
     }
     let build_ms = ms_since(at);
     let clock = &importer.clock;
