@@ -15,7 +15,7 @@
 //!   parent's world rotation), as a local turn `P⁻¹ · fromTo · P · dstRest`, slerped from
 //!   `dstRest` by `w`.
 
-use glam::{Mat4, Quat, Vec3};
+use glam::{Mat4, Quat};
 
 use crate::scene::node_constraint::{ConstraintKind, NodeConstraint};
 use crate::scene::{Scene, Transform};

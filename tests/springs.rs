@@ -305,7 +305,7 @@ fn vrm0_and_spheres(flip_z: bool) -> (Vec<u8>, Vec<u8>) {
         };
         for (o, r) in ends {
             ids.push(spheres.len());
-            spheres.push((c["node"].as_u64().unwrap(), [0, 1, 2].map(|k| o[k].as_f64().unwrap()), r.as_f64().unwrap()));
+            spheres.push((c["node"].as_u64().unwrap(), [0usize, 1, 2].map(|k| o[k].as_f64().unwrap()), r.as_f64().unwrap()));
         }
         groups_of.push(ids);
     }
@@ -346,13 +346,17 @@ fn vrm0_and_spheres(flip_z: bool) -> (Vec<u8>, Vec<u8>) {
         .iter()
         .map(|s| {
             let j = &s["joints"][0];
+            let groups: Vec<Value> = s["colliderGroups"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .flat_map(|g| groups_1[g.as_u64().unwrap() as usize]["colliders"].as_array().unwrap().clone())
+                .collect();
             assert!(s["joints"].as_array().unwrap().iter().all(|k| k["stiffness"] == j["stiffness"]));
             json!({ "comment": s["name"], "stiffiness": j["stiffness"], "gravityPower": j["gravityPower"],
                     "gravityDir": { "x": j["gravityDir"][0], "y": j["gravityDir"][1], "z": j["gravityDir"][2] },
                     "dragForce": j["dragForce"], "hitRadius": j["hitRadius"], "center": -1,
-                    "bones": [j["node"]], "colliderGroups": s["colliderGroups"].as_array().unwrap().iter()
-                        .flat_map(|g| groups_1[g.as_u64().unwrap() as usize]["colliders"].as_array().unwrap().clone())
-                        .collect::<Vec<_>>() })
+                    "bones": [j["node"]], "colliderGroups": groups })
         })
         .collect();
     let vrm = &doc["extensions"]["VRMC_vrm"];

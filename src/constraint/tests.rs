@@ -1,4 +1,4 @@
-use glam::{DQuat, DVec3, Mat4, Quat, Vec3};
+use glam::{DQuat, DVec3, DVec4, Mat4, Quat, Vec3};
 
 use super::*;
 use crate::anim::pose;
@@ -51,8 +51,11 @@ fn run(s: &Scene, cs: &[NodeConstraint], turn: Quat) -> (Vec<Transform>, Vec<Mat
     (local, globals)
 }
 
+/// How far apart two rotations are: the quaternions' distance, sign-blind (about half the
+/// angle between them; an acos of their dot would lose f32 rounding to its square root).
 fn angle(a: DQuat, b: DQuat) -> f64 {
-    a.angle_between(b)
+    let (a, b) = (DVec4::from(a), DVec4::from(b));
+    a.distance(b).min(a.distance(-b))
 }
 
 #[test]
@@ -134,8 +137,8 @@ fn a_constraint_runs_after_the_one_it_reads_and_circles_are_refused() {
     let (local, _) = run(&s, &chained, turn);
     let delta2 = s.nodes[2].rest.rotation.inverse() * local[2].rotation;
     let want = s.nodes[4].rest.rotation * delta2;
-    assert!(local[4].rotation.angle_between(want) < 1e-5);
-    assert!(delta2.angle_between(turn) < 1e-5);
+    assert!(angle(local[4].rotation.as_dquat(), want.as_dquat()) < 1e-5);
+    assert!(angle(delta2.as_dquat(), turn.as_dquat()) < 1e-5);
     // An aim reading node 5, whose parent 4 is constrained, runs after it.
     let aim = [c(2, 5, 1.0, ConstraintKind::Aim { axis: Vec3::Y }), c(4, 1, 1.0, ConstraintKind::Rotation)];
     assert_eq!(ConstraintRig::with(&s, &aim).unwrap().order(), vec![4, 2]);
