@@ -105,7 +105,8 @@ impl ConstraintRig {
             .into_iter()
             .map(|k| {
                 let c = constraints[k].clone();
-                let subtree = scene.order.iter().copied().filter(|&d| d == c.node || is_ancestor(scene, c.node, d)).collect();
+                let subtree =
+                    scene.order.iter().copied().filter(|&d| d == c.node || is_ancestor(scene, c.node, d)).collect();
                 Item {
                     src_rest: scene.nodes[c.source].rest.rotation,
                     dst_rest: scene.nodes[c.node].rest.rotation,

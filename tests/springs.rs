@@ -305,7 +305,11 @@ fn vrm0_and_spheres(flip_z: bool) -> (Vec<u8>, Vec<u8>) {
         };
         for (o, r) in ends {
             ids.push(spheres.len());
-            spheres.push((c["node"].as_u64().unwrap(), [0usize, 1, 2].map(|k| o[k].as_f64().unwrap()), r.as_f64().unwrap()));
+            spheres.push((
+                c["node"].as_u64().unwrap(),
+                [0usize, 1, 2].map(|k| o[k].as_f64().unwrap()),
+                r.as_f64().unwrap(),
+            ));
         }
         groups_of.push(ids);
     }
@@ -313,12 +317,21 @@ fn vrm0_and_spheres(flip_z: bool) -> (Vec<u8>, Vec<u8>) {
         .as_array()
         .unwrap()
         .iter()
-        .map(|g| g["colliders"].as_array().unwrap().iter().flat_map(|c| groups_of[c.as_u64().unwrap() as usize].clone()).collect())
+        .map(|g| {
+            g["colliders"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .flat_map(|c| groups_of[c.as_u64().unwrap() as usize].clone())
+                .collect()
+        })
         .collect();
     // VRM 1.0 with spheres only.
     let mut v1 = doc.clone();
-    let colliders: Vec<Value> =
-        spheres.iter().map(|(n, o, r)| json!({ "node": n, "shape": { "sphere": { "offset": o, "radius": r } } })).collect();
+    let colliders: Vec<Value> = spheres
+        .iter()
+        .map(|(n, o, r)| json!({ "node": n, "shape": { "sphere": { "offset": o, "radius": r } } }))
+        .collect();
     v1["extensions"]["VRMC_springBone"]["colliders"] = json!(colliders);
     for (g, list) in groups.iter().enumerate() {
         v1["extensions"]["VRMC_springBone"]["colliderGroups"][g]["colliders"] = json!(list);
@@ -414,7 +427,10 @@ fn vrm0_secondary_animation_runs_as_its_vrm1_twin_and_as_three_vrm() {
     assert_eq!(m0.scene.nodes.len(), m1.scene.nodes.len() + 2);
     let vrm = m0.scene.vrm.as_ref().unwrap();
     assert_eq!((vrm.spec_version.as_str(), vrm.bone("head")), ("0.0", m1.scene.vrm.as_ref().unwrap().bone("head")));
-    assert_eq!((vrm.expressions[0].name.as_str(), vrm.expressions[0].morph_binds.clone()), ("blink", vec![(0, 0, 1.0)]));
+    assert_eq!(
+        (vrm.expressions[0].name.as_str(), vrm.expressions[0].morph_binds.clone()),
+        ("blink", vec![(0, 0, 1.0)])
+    );
     let chains: Vec<Vec<usize>> =
         m1.scene.springs.springs.iter().map(|sp| sp.joints.iter().map(|j| j.node).collect()).collect();
     for (c, sp) in chains.iter().zip(&m0.scene.springs.springs) {

@@ -113,7 +113,11 @@ mod tests {
     #[test]
     fn each_kind_reads_with_its_axis_and_weight() {
         let cases = [
-            (json!({ "roll": { "source": 0, "rollAxis": "Y", "weight": 0.5 } }), ConstraintKind::Roll { axis: Vec3::Y }, 0.5),
+            (
+                json!({ "roll": { "source": 0, "rollAxis": "Y", "weight": 0.5 } }),
+                ConstraintKind::Roll { axis: Vec3::Y },
+                0.5,
+            ),
             (json!({ "aim": { "source": 2, "aimAxis": "NegativeZ" } }), ConstraintKind::Aim { axis: Vec3::NEG_Z }, 1.0),
             (json!({ "rotation": { "source": 0, "weight": 0.0 } }), ConstraintKind::Rotation, 0.0),
         ];

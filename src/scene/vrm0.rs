@@ -65,8 +65,7 @@ pub struct Secondary {
 /// Reads the file's `VRM` 0.x extension into `scene` where the 1.0 extensions gave nothing.
 pub fn apply(root: &Value, scene: &mut Scene) {
     let Some(ext) = root.get("extensions").and_then(|e| e.get(vrm::VRM0)) else { return };
-    let used =
-        |n: &str| root.get("extensionsUsed").and_then(Value::as_array).is_some_and(|a| a.iter().any(|e| e == n));
+    let used = |n: &str| root.get("extensionsUsed").and_then(Value::as_array).is_some_and(|a| a.iter().any(|e| e == n));
     if !used(vrm::SPRING_BONE) && scene.springs.is_empty() && ext.get("secondaryAnimation").is_some() {
         match read_secondary(ext, &scene.nodes, &mut scene.warnings) {
             Ok(s) => install(scene, s),

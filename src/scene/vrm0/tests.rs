@@ -6,7 +6,8 @@ use super::*;
 /// root 0 → a 1 → b 2 → { c 3 (a leaf), d 4 → e 5 (a leaf) }, and a mesh node 6 (mesh 0),
 /// all in `order`.
 fn scene() -> Scene {
-    let t = [Vec3::ZERO, Vec3::Y, Vec3::new(0.0, 0.5, 0.0), Vec3::new(0.0, 0.0, 0.3), Vec3::X, Vec3::new(0.2, 0.0, 0.0)];
+    let t =
+        [Vec3::ZERO, Vec3::Y, Vec3::new(0.0, 0.5, 0.0), Vec3::new(0.0, 0.0, 0.3), Vec3::X, Vec3::new(0.2, 0.0, 0.0)];
     let parents = [None, Some(0), Some(1), Some(2), Some(2), Some(4)];
     let mut nodes: Vec<Node> = (0..6)
         .map(|i| Node {
@@ -93,7 +94,10 @@ fn vrm_1_springs_win_and_overlapping_roots_are_used_once() {
 #[test]
 fn broken_parts_are_warnings_naming_the_pointer() {
     let cases = [
-        (json!({ "secondaryAnimation": { "boneGroups": [{ "bones": [9] }] } }), "/secondaryAnimation/boneGroups/0/bones/0"),
+        (
+            json!({ "secondaryAnimation": { "boneGroups": [{ "bones": [9] }] } }),
+            "/secondaryAnimation/boneGroups/0/bones/0",
+        ),
         (
             json!({ "secondaryAnimation": { "boneGroups": [{ "bones": [1], "colliderGroups": [2] }] } }),
             "/boneGroups/0/colliderGroups/0: collider group 2",
@@ -114,7 +118,11 @@ fn broken_parts_are_warnings_naming_the_pointer() {
     // Out-of-range values are kept for the job to refuse, with a warning naming the key.
     let mut s = scene();
     apply(&file(json!({ "secondaryAnimation": { "boneGroups": [{ "bones": [4], "dragForce": 1.5 }] } })), &mut s);
-    assert!(s.warnings[0].starts_with("/extensions/VRM/secondaryAnimation/boneGroups/0/dragForce: 1.5"), "{:?}", s.warnings);
+    assert!(
+        s.warnings[0].starts_with("/extensions/VRM/secondaryAnimation/boneGroups/0/dragForce: 1.5"),
+        "{:?}",
+        s.warnings
+    );
     assert!(crate::spring::SpringRig::new(&s).unwrap_err().to_string().contains("dragForce 1.5 is outside 0…1"));
 }
 
@@ -141,9 +149,17 @@ fn blend_shape_groups_become_expressions_and_humanoid_a_bone_map() {
     // Node 6 carries mesh 0; mesh 3 is on no node; a second `joy` and a nameless group drop.
     assert_eq!(
         e,
-        vec![("happy", true, false, vec![(6, 1, 0.5)]), ("aa", true, false, vec![(6, 0, 1.0)]), ("Wink", false, true, vec![])]
+        vec![
+            ("happy", true, false, vec![(6, 1, 0.5)]),
+            ("aa", true, false, vec![(6, 0, 1.0)]),
+            ("Wink", false, true, vec![])
+        ]
     );
     let mut s = scene();
     apply(&file(json!({ "humanoid": { "humanBones": [{ "bone": "head", "node": 70 }] } })), &mut s);
-    assert!(s.vrm.is_none() && s.warnings[0].contains("/extensions/VRM/humanoid/humanBones/0/node"), "{:?}", s.warnings);
+    assert!(
+        s.vrm.is_none() && s.warnings[0].contains("/extensions/VRM/humanoid/humanBones/0/node"),
+        "{:?}",
+        s.warnings
+    );
 }
