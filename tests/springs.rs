@@ -475,3 +475,29 @@ fn vrm0_secondary_animation_runs_as_its_vrm1_twin_and_as_three_vrm() {
         assert!(e < 1e-5, "chain {c}: frame {frame} joint {joint} is {e:.2e} of the chain length off three-vrm");
     }
 }
+
+#[test]
+fn node_constraints_import_with_warnings_and_turn_the_pose() {
+    let gltf = r#"{"asset":{"version":"2.0"},"extensionsUsed":["VRMC_node_constraint"],
+        "nodes":[{"name":"root","children":[1,2,3]},{"name":"src","translation":[0,1,0]},
+          {"name":"dst","translation":[1,0,0],"extensions":{"VRMC_node_constraint":{"specVersion":"1.0",
+            "constraint":{"rotation":{"source":1,"weight":0.5}}}}},
+          {"name":"bad","extensions":{"VRMC_node_constraint":{"specVersion":"1.0",
+            "constraint":{"roll":{"source":1,"rollAxis":"W"}}}}}],
+        "scenes":[{"nodes":[0]}]}"#;
+    let s = sinew::scene::import_slice(gltf.as_bytes(), "t.gltf", None).unwrap();
+    assert_eq!(s.constraints.len(), 1);
+    assert_eq!((s.constraints[0].node, s.constraints[0].source, s.constraints[0].weight), (2, 1, 0.5));
+    let pointer = "/nodes/3/extensions/VRMC_node_constraint/constraint/roll/rollAxis";
+    assert!(s.warnings.len() == 1 && s.warnings[0].starts_with(pointer), "{:?}", s.warnings);
+    let rig = sinew::constraint::ConstraintRig::new(&s).unwrap();
+    let mut pose = sinew::instance::Instance::new(&s);
+    pose.pose_at(&s, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
+    pose.local[1].rotation = glam::Quat::from_rotation_z(1.0);
+    sinew::anim::pose::global_matrices(&s, &pose.local, &mut pose.globals);
+    pose.apply_constraints(&s, &rig);
+    // Half the source's turn (rest: identity), and the globals follow.
+    let want = glam::Quat::from_rotation_z(0.5);
+    assert!(pose.local[2].rotation.abs_diff_eq(want, 1e-6), "{:?}", pose.local[2].rotation);
+    assert!(pose.globals[2].abs_diff_eq(glam::Mat4::from_rotation_translation(want, Vec3::X), 1e-6));
+}

@@ -147,7 +147,7 @@ impl MotionRun {
 
 fn key_of(view: &MotionView, ik: &IkPanel, playback: &Playback, (mode, share, ignore): VertexSkinning) -> TrailKey {
     let request = super::ik::request(ik);
-    let ik = (!request.goals.is_empty() || request.look_at.is_some()).then(|| (request, ik.settings));
+    let ik = (!request.goals.is_empty() || request.look_at.is_some()).then_some((request, ik.settings));
     TrailKey {
         nodes: view.trail_nodes.clone(),
         clip: playback.clip,

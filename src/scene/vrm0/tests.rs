@@ -144,7 +144,8 @@ fn blend_shape_groups_become_expressions_and_humanoid_a_bone_map() {
     assert!(s.warnings.is_empty(), "{:?}", s.warnings);
     let v = s.vrm.unwrap();
     assert_eq!((v.name.as_str(), v.bone("hips"), v.bone("head")), ("old", Some(1), Some(2)));
-    let e: Vec<(&str, bool, bool, Vec<(usize, usize, f32)>)> =
+    type Row<'a> = (&'a str, bool, bool, Vec<(usize, usize, f32)>);
+    let e: Vec<Row> =
         v.expressions.iter().map(|e| (e.name.as_str(), e.preset, e.is_binary, e.morph_binds.clone())).collect();
     // Node 6 carries mesh 0; mesh 3 is on no node; a second `joy` and a nameless group drop.
     assert_eq!(
