@@ -501,3 +501,17 @@ fn node_constraints_import_with_warnings_and_turn_the_pose() {
     assert!(pose.local[2].rotation.abs_diff_eq(want, 1e-6), "{:?}", pose.local[2].rotation);
     assert!(pose.globals[2].abs_diff_eq(glam::Mat4::from_rotation_translation(want, Vec3::X), 1e-6));
 }
+
+#[test]
+fn a_vrm0_bone_group_out_of_range_is_a_warning_then_a_refusal() {
+    let gltf = r#"{"asset":{"version":"2.0"},"extensionsUsed":["VRM"],
+        "nodes":[{"name":"a","children":[1]},{"name":"b","translation":[0,1,0]}],"scenes":[{"nodes":[0]}],
+        "extensions":{"VRM":{"secondaryAnimation":{"boneGroups":[{"bones":[0],"dragForce":1.5}]}}}}"#;
+    let s = sinew::scene::import_slice(gltf.as_bytes(), "t.gltf", None).unwrap();
+    let pointer = "/extensions/VRM/secondaryAnimation/boneGroups/0/dragForce: 1.5";
+    assert!(s.warnings.len() == 1 && s.warnings[0].starts_with(pointer), "{:?}", s.warnings);
+    // a → b, and b's 0.07 m tail.
+    assert_eq!(s.springs.springs[0].joints.iter().map(|j| j.node).collect::<Vec<_>>(), [0, 1, 2]);
+    let e = SpringRig::new(&s).unwrap_err().to_string();
+    assert!(e.contains("dragForce 1.5 is outside 0…1"), "{e}");
+}

@@ -62,8 +62,6 @@ fn bone_groups_become_chains_along_first_children_with_leaf_tails() {
     );
     assert_eq!(s.springs.colliders[1].shape, ColliderShape::Sphere { offset: Vec3::ZERO, radius: 0.0 });
     assert_eq!(s.springs.collider_groups[0].colliders, vec![0, 1]);
-    // The rig takes the mapped data as it is.
-    crate::spring::SpringRig::new(&s).unwrap();
 }
 
 #[test]
@@ -115,7 +113,7 @@ fn broken_parts_are_warnings_naming_the_pointer() {
         assert!(s.springs.is_empty() && s.nodes.len() == 7, "{ext}");
         assert!(s.warnings.iter().any(|w| w.contains(pointer) && w.contains("ignored")), "{ext}: {:?}", s.warnings);
     }
-    // Out-of-range values are kept for the job to refuse, with a warning naming the key.
+    // Out-of-range values are kept for the job to refuse (tests/springs.rs), with a warning naming the key.
     let mut s = scene();
     apply(&file(json!({ "secondaryAnimation": { "boneGroups": [{ "bones": [4], "dragForce": 1.5 }] } })), &mut s);
     assert!(
@@ -123,7 +121,6 @@ fn broken_parts_are_warnings_naming_the_pointer() {
         "{:?}",
         s.warnings
     );
-    assert!(crate::spring::SpringRig::new(&s).unwrap_err().to_string().contains("dragForce 1.5 is outside 0…1"));
 }
 
 #[test]
