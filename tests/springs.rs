@@ -515,3 +515,54 @@ fn a_vrm0_bone_group_out_of_range_is_a_warning_then_a_refusal() {
     let e = SpringRig::new(&s).unwrap_err().to_string();
     assert!(e.contains("dragForce 1.5 is outside 0…1"), "{e}");
 }
+
+#[test]
+fn export_applies_node_constraints_and_refuses_a_circle() {
+    let dir = common::temp_dir("springs-constraint");
+    let (mut doc, bin) = glb_parts(&std::fs::read(common::asset("sinew.vrm")).unwrap());
+    let at = |doc: &serde_json::Value, name: &str| {
+        doc["nodes"].as_array().unwrap().iter().position(|n| n["name"] == name).unwrap()
+    };
+    let (head, forearm, hand) = (at(&doc, "head"), at(&doc, "forearm.L"), at(&doc, "hand.L"));
+    let constraint = |source: usize| {
+        serde_json::json!({ "VRMC_node_constraint": {
+        "specVersion": "1.0", "constraint": { "rotation": { "source": source, "weight": 1.0 } } } })
+    };
+    doc["extensionsUsed"].as_array_mut().unwrap().push("VRMC_node_constraint".into());
+    doc["nodes"][forearm]["extensions"] = constraint(head);
+    let with = dir.join("constrained.vrm");
+    std::fs::write(&with, glb(&doc, &bin)).unwrap();
+    doc["nodes"][head]["extensions"] = constraint(forearm);
+    let circle = dir.join("circle.vrm");
+    std::fs::write(&circle, glb(&doc, &bin)).unwrap();
+    let export = |file: &Path, name: &str| {
+        let out = dir.join(name);
+        let o = Command::new(common::sinew_bin())
+            .args(["export", file.to_str().unwrap(), "--clip", "swing", "--time", "1.3", "--no-springs", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        (o.status.code(), String::from_utf8_lossy(&o.stderr).into_owned(), std::fs::read(&out).unwrap_or_default())
+    };
+    let plain = export(&common::asset("sinew.vrm"), "plain.ply");
+    let constrained = export(&with, "constrained.ply");
+    assert_eq!((plain.0, constrained.0), (Some(0), Some(0)), "{} {}", plain.1, constrained.1);
+    assert!(plain.2 != constrained.2, "the forearm's constraint changed nothing");
+    // The constrained pose is the clip's with the forearm given the head's turn from rest.
+    let m = Model::load(&with).unwrap();
+    let s = &m.scene;
+    let mut pose = m.instance();
+    let clip = s.clips.iter().position(|c| c.name == "swing").unwrap();
+    pose.pose_at(s, Some(clip), 1.3, sinew::anim::sample::RotationBlend::Slerp);
+    let want = s.nodes[forearm].rest.rotation * s.nodes[head].rest.rotation.inverse() * pose.local[head].rotation;
+    pose.apply_constraints(s, &sinew::constraint::ConstraintRig::new(s).unwrap());
+    assert!(pose.local[forearm].rotation.abs_diff_eq(want, 1e-6));
+    // hand.L hangs under forearm_twist.L, under the forearm: both follow its new turn.
+    let parent = s.nodes[hand].parent.unwrap();
+    assert_eq!(s.nodes[parent].parent, Some(forearm));
+    let hand_at = pose.globals[parent] * pose.local[hand].to_mat4();
+    assert!(pose.globals[hand].abs_diff_eq(hand_at, 1e-5), "{:?} {hand_at:?}", pose.globals[hand]);
+    let refused = export(&circle, "circle.ply");
+    assert_eq!(refused.0, Some(2), "{}", refused.1);
+    assert!(refused.1.contains("VRMC_node_constraint: a circular dependency"), "{}", refused.1);
+}
