@@ -343,25 +343,10 @@ fn viewer_state(model: &Model) -> sinew::viewer::state::ViewerState {
     use sinew::viewer::shown;
     let mut panel = sinew::ui::PanelState::new(model.scene.summary(), shown::joint_list(model));
     shown::fill_panel(&mut panel, model);
-    let mut playback = sinew::playback::Playback::for_clip_count(model.scene.clips.len());
-    playback.playing = false;
-    sinew::viewer::state::ViewerState {
-        camera: sinew::camera::Camera::framing(&model.bounds, 1.6, 30.0, 15.0),
-        playback,
-        panel,
-        mb_panel: Default::default(),
-        curves: Default::default(),
-        spacing: Default::default(),
-        open_dialog: Default::default(),
-        mouse: glam::Vec2::ZERO,
-        press: None,
-        shift: false,
-        view_rect: [0.0, 0.0, 1280.0, 800.0],
-        screenshot: false,
-        was_split: false,
-        framed_mode: Default::default(),
-        framed_instances: 1,
-    }
+    let mut state =
+        sinew::viewer::state::ViewerState::new(panel, &model.bounds, model.scene.clips.len(), Default::default());
+    state.playback.playing = false;
+    state
 }
 
 /// R = R_first(a) · R_mid(b) · R_last(c) for an order's three axis letters, in f64.

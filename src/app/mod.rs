@@ -15,13 +15,11 @@ use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::window::WindowId;
 
-use crate::camera::Camera;
 use crate::crowd;
 use crate::loader::Loader;
 use crate::model::Model;
-use crate::playback::Playback;
 use crate::settings::Settings;
-use crate::ui::{MetaballPanel, PanelState};
+use crate::ui::PanelState;
 use crate::view::SceneMode;
 use crate::viewer::items::{self, Scratch, Target};
 use crate::viewer::log::WindowLog;
@@ -117,25 +115,8 @@ impl App {
         std::thread::spawn(move || {
             let _ = tx.send(crate::check::check(&scene, crate::check::Options::default()));
         });
-        let (yaw, pitch) = (crate::camera::DEFAULT_YAW_DEG, crate::camera::DEFAULT_PITCH_DEG);
         let scene_mode = options.scene.unwrap_or_default();
-        let state = ViewerState {
-            camera: Camera::framing(&model.bounds, 1280.0 / 800.0, yaw, pitch),
-            playback: Playback::for_clip_count(model.scene.clips.len()),
-            panel,
-            mb_panel: MetaballPanel { scene: scene_mode, ..MetaballPanel::default() },
-            curves: Default::default(),
-            spacing: Default::default(),
-            open_dialog: Default::default(),
-            mouse: glam::Vec2::ZERO,
-            press: None,
-            shift: false,
-            view_rect: [0.0, 0.0, 1280.0, 800.0],
-            screenshot: false,
-            was_split: false,
-            framed_mode: scene_mode,
-            framed_instances: 1,
-        };
+        let state = ViewerState::new(panel, &model.bounds, model.scene.clips.len(), scene_mode);
         Self {
             state,
             shown: Shown::new(model),

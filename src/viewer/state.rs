@@ -46,6 +46,29 @@ pub enum Request {
 }
 
 impl ViewerState {
+    /// The state a window of 1280×800 starts with: `panel` (filled for the model), the camera
+    /// framing `bounds` from the default angles, `clips` clips on the timeline, showing `scene`.
+    pub fn new(panel: PanelState, bounds: &crate::scene::Aabb, clips: usize, scene: SceneMode) -> Self {
+        let (yaw, pitch) = (crate::camera::DEFAULT_YAW_DEG, crate::camera::DEFAULT_PITCH_DEG);
+        Self {
+            camera: Camera::framing(bounds, 1280.0 / 800.0, yaw, pitch),
+            playback: Playback::for_clip_count(clips),
+            panel,
+            mb_panel: MetaballPanel { scene, ..MetaballPanel::default() },
+            curves: Default::default(),
+            spacing: Default::default(),
+            open_dialog: Default::default(),
+            mouse: Vec2::ZERO,
+            press: None,
+            shift: false,
+            view_rect: [0.0, 0.0, 1280.0, 800.0],
+            screenshot: false,
+            was_split: false,
+            framed_mode: scene,
+            framed_instances: 1,
+        }
+    }
+
     /// Applies a key's action (`duration`: the current clip's); what only the window can do
     /// comes back as a [`Request`].
     pub fn apply(&mut self, action: Action, duration: f32) -> Option<Request> {
