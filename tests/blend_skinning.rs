@@ -169,9 +169,7 @@ fn the_renderer_uses_the_map_in_blend_mode_and_the_slider_when_told_to_ignore_it
     let mut r = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     r.set_scene(&gpu, &reference.scene, &reference.bounds);
     let cpu = sinew::headless::render_image(&gpu, &mut r, &reference, &reference_pose, &opts);
-    let close = |a: &image::RgbaImage, b: &image::RgbaImage| {
-        a.pixels().zip(b.pixels()).filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24)).count()
-    };
+    let close = common::visibly_different;
     let off = close(&mapped, &cpu);
     eprintln!("the mapped draw differs from the CPU-blended mesh in {off} px");
     assert!(off < 30, "the GPU's blend map differs from the CPU reference on screen ({off} px)");

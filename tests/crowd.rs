@@ -121,11 +121,7 @@ fn instance_k_equals_a_single_fox_at_k_time() {
             assert!(covered > 3000, "{mode:?} instance {k}: nearly blank ({covered} pixels)");
             // Both paths round differently in f32 (about 1e-6 of the model size): a few edge
             // pixels may flip, a different pose or place moves thousands.
-            let differ = a
-                .pixels()
-                .zip(s.pixels())
-                .filter(|(p, q)| (0..3).any(|i| (p.0[i] as i32 - q.0[i] as i32).abs() > 24))
-                .count();
+            let differ = common::visibly_different(&a, &s);
             eprintln!("{mode:?} instance {k} (t = {time:.3}): {differ} of {covered} pixels differ");
             if differ > 20 {
                 a.save(std::env::temp_dir().join(format!("sinew-crowd-{k}-instanced.png"))).unwrap();

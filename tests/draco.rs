@@ -313,11 +313,7 @@ fn draco_files_decode_like_googles_decoder_and_pose_like_the_originals() {
             let camera = opts.camera(&original);
             let (a, b) =
                 (picture(gpu, &original, &original.bounds, &camera), picture(gpu, &model, &original.bounds, &camera));
-            let differ = a
-                .pixels()
-                .zip(b.pixels())
-                .filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24))
-                .count();
+            let differ = common::visibly_different(&a, &b);
             let share = differ as f64 / (320.0 * 320.0);
             eprintln!("{tag}: {differ} of 102400 pixels differ visibly ({:.3}%)", share * 100.0);
             assert!(share < 0.005, "{tag}: {:.2}% of the picture differs", share * 100.0);

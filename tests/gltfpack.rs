@@ -122,11 +122,7 @@ fn gltfpack_output_poses_and_renders_like_the_original() {
                 sinew::headless::render_with_camera(gpu, &mut r, m, &pose, &opts, &camera)
             };
             let (a, b) = (picture(&original), picture(&packed));
-            let differ = a
-                .pixels()
-                .zip(b.pixels())
-                .filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24))
-                .count();
+            let differ = common::visibly_different(&a, &b);
             let share = differ as f64 / (320.0 * 320.0);
             eprintln!("{tag} {name}: {differ} of 102400 pixels differ visibly ({:.3}%)", share * 100.0);
             assert!(share < 0.003, "{tag} {name}: {:.2}% of the picture differs", share * 100.0);

@@ -252,9 +252,7 @@ fn the_renderer_draws_morphed_meshes_like_the_cpu_reference() {
     let (gpu_img, cpu_img) = (render(&model, &pose), render(&reference, &reference_pose));
     let (plain, plain_pose) = posed_character(&[0.0, 0.0]);
     let unsquashed = render(&plain, &plain_pose);
-    let differ = |a: &image::RgbaImage, b: &image::RgbaImage| {
-        a.pixels().zip(b.pixels()).filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24)).count()
-    };
+    let differ = common::visibly_different;
     let (d, squash) = (differ(&gpu_img, &cpu_img), differ(&gpu_img, &unsquashed));
     eprintln!("renderer: morphed GPU draw vs CPU reference: {d} px differ; vs weight 0: {squash} px");
     assert!(squash > 500, "the squash weight changes only {squash} px");

@@ -140,9 +140,7 @@ fn every_mesh_and_skin_follows_one_pose_on_the_gpu() {
     let mut rest_pose = rest.instance();
     rest_pose.pose_at(&rest.scene, Some(0), 0.0, RotationBlend::Slerp);
     let still = render(&rest, &rest_pose);
-    let differ = |a: &image::RgbaImage, b: &image::RgbaImage| {
-        a.pixels().zip(b.pixels()).filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24)).count()
-    };
+    let differ = common::visibly_different;
     let (d, moved) = (differ(&gpu_img, &cpu_img), differ(&gpu_img, &still));
     eprintln!("two skins and a box: GPU vs CPU-posed {d} px differ; the clip moved {moved} px");
     assert!(moved > 1000, "the clip moves too little to test ({moved} px)");

@@ -5,6 +5,11 @@ use std::path::{Path, PathBuf};
 
 pub mod dq_cases;
 
+/// Pixels of `a` and `b` (same size) that differ visibly: more than 24/255 in a colour channel.
+pub fn visibly_different(a: &image::RgbaImage, b: &image::RgbaImage) -> usize {
+    a.pixels().zip(b.pixels()).filter(|(p, q)| (0..3).any(|k| (p.0[k] as i32 - q.0[k] as i32).abs() > 24)).count()
+}
+
 /// True on CI, where nothing that the tests need may be missing.
 pub fn on_ci() -> bool {
     std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
