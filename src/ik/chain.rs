@@ -168,7 +168,7 @@ impl ChainJob<'_> {
         let constrained = self.limits.iter().any(Option::is_some);
         // The seed places every point and the orientation pass sets every rotation from the
         // root on, so only the other paths need the input pose's forward kinematics.
-        if solver == ChainSolver::FabrikArc && arc_seed(&mut st, target) {
+        if solver == ChainSolver::FabrikArc && arc_seed(&mut st, target, tol) {
             if !constrained {
                 // The seed is exact, so rotations fitted in f32 (what the output holds
                 // anyway) usually end within the tolerance; else the f64 path goes on.
@@ -253,70 +253,118 @@ fn fabrik_iteration(st: &mut State, target: DVec3, limits: Option<&[Option<Joint
 }
 
 /// The uniform curl through the target: points `P_i` of a planar polyline with the chain's
-/// segment lengths, segment i turned by i·φ, φ found (bracketed Newton on the squared chord
-/// |Σ l_i e^(i·iφ)|², which falls from the chain's length² at φ = 0, started from its
-/// small-angle expansion) so the chord is the target's distance; the plane holds the
-/// root→target line and the first bone (or any perpendicular). False (points untouched) when
-/// no such curl reaches the target. No trigonometry but one `sin_cos` per Newton step: the
-/// directions come from the chord's components and rotation recurrences.
-fn arc_seed(st: &mut State, target: DVec3) -> bool {
+/// segment lengths, segment i turned by i·φ, φ found so the chord is the target's distance;
+/// the plane holds the root→target line and the first bone (or any perpendicular). False
+/// (points untouched) when no such curl reaches the target.
+///
+/// The unknown is c = cos φ rather than φ: with T_k and U_k the Chebyshev polynomials,
+/// cos kφ = T_k(c) and sin kφ = sin φ·U_(k−1)(c), so the chord S(φ) = Σ l_k e^(i·kφ) has
+/// |S|² = X² + (1 − c²)·Y², X = Σ l_k T_k(c), Y = Σ l_k U_(k−1)(c): a polynomial in c of
+/// degree (segments − 1), rising from its value at c = cos(2π/segments) to the chain's
+/// length² at c = 1. Bracketed Newton on it needs no trigonometry (one square root at the end
+/// for sin φ), and for two segments it is linear, so the first step (the expansion at full
+/// reach) is the law of cosines and exact.
+fn arc_seed(st: &mut State, target: DVec3, tol: f64) -> bool {
     let n = st.q.len();
     let root = st.p[0];
     let to = target - root;
-    let d = to.length();
+    let d2 = to.length_squared();
+    let d = d2.sqrt();
     let (mut segs, mut total, mut m1, mut m2) = (0usize, 0.0f64, 0.0f64, 0.0f64);
     for &l in st.len.iter().filter(|&&l| l > 0.0) {
         let k = segs as f64;
         (segs, total, m1, m2) = (segs + 1, total + l, m1 + l * k, m2 + l * k * k);
     }
-    if segs == 0 || d > total || d < 1e-12 * total {
+    if segs < 2 || d > total || d < 1e-12 * total {
         return false;
     }
-    // S(φ) = Σ l_i (cos iφ, sin iφ) over the non-zero segments, |S|² − d² and its slope.
-    let chord = |phi: f64| {
-        let (step_s, step_c) = phi.sin_cos();
-        let (mut c, mut s) = (1.0f64, 0.0f64);
-        let (mut sx, mut sy, mut dx, mut dy, mut k) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        for &l in st.len.iter().filter(|&&l| l > 0.0) {
-            sx += l * c;
-            sy += l * s;
-            dx -= l * k * s;
-            dy += l * k * c;
-            (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
-            k += 1.0;
+    let len = st.len;
+    // |S|² − d² at c, its first and second slopes, and X, Y; T and U (and their slopes) by
+    // their recurrence P_(k+1) = 2c·P_k − P_(k−1).
+    let chord = |c: f64| {
+        let c2 = c + c;
+        let (mut t0, mut t1, mut dt0, mut dt1, mut et0, mut et1) = (1.0f64, c, 0.0f64, 1.0f64, 0.0f64, 0.0f64);
+        let (mut u0, mut u1, mut du0, mut du1, mut eu0, mut eu1) = (0.0f64, 1.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let (mut x, mut y, mut dx, mut dy, mut ex, mut ey) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        for &l in len.iter().filter(|&&l| l > 0.0) {
+            (x, dx, ex) = (x + l * t0, dx + l * dt0, ex + l * et0);
+            (y, dy, ey) = (y + l * u0, dy + l * du0, ey + l * eu0);
+            (t0, t1, dt0, dt1, et0, et1) =
+                (t1, c2 * t1 - t0, dt1, 2.0 * t1 + c2 * dt1 - dt0, et1, 4.0 * dt1 + c2 * et1 - et0);
+            (u0, u1, du0, du1, eu0, eu1) =
+                (u1, c2 * u1 - u0, du1, 2.0 * u1 + c2 * du1 - du0, eu1, 4.0 * du1 + c2 * eu1 - eu0);
         }
-        let len2 = sx * sx + sy * sy;
-        (len2 - d * d, 2.0 * (sx * dx + sy * dy), sx, sy, step_c, step_s)
+        let s2 = 1.0 - c * c;
+        let g = x * x + s2 * y * y - d2;
+        let g1 = 2.0 * (x * dx - c * y * y + s2 * y * dy);
+        let g2 = 2.0 * (dx * dx + x * ex - y * y - 4.0 * c * y * dy + s2 * (dy * dy + y * ey));
+        (g, g1, g2, x, y)
     };
-    let (mut lo, mut hi) = (0.0, std::f64::consts::TAU / segs as f64);
-    if chord(hi).0 > 0.0 {
-        return false;
-    }
-    // |S|² = L² − φ²·(L·Σ l_i i² − (Σ l_i i)²) + O(φ⁴): exact for a target near full reach.
+    let (mut lo, mut hi) = (
+        match segs {
+            2 => -1.0,
+            3 => -0.5,
+            4 => 0.0,
+            _ => (std::f64::consts::TAU / segs as f64).cos(),
+        },
+        1.0f64,
+    );
+    // Whether the curl reaches at all (|S|² ≤ d² at the bracket's low end) is asked only when
+    // the iteration would leave the bracket: a root found inside answers it.
+    let mut lo_checked = false;
+    let mut reaches_lo = |lo: f64| {
+        let ok = lo_checked || chord(lo).0 <= 0.0;
+        lo_checked = true;
+        ok
+    };
+    // |S|² = L² − 2(1 − c)·(L·Σ l_k k² − (Σ l_k k)²) + O((1 − c)²): exact for two segments,
+    // and for any chain near full reach.
     let curv = total * m2 - m1 * m1;
-    let mut phi = if curv > 0.0 { ((total * total - d * d) / curv).sqrt() } else { 0.5 * hi };
-    if !(phi > lo && phi < hi) {
-        phi = 0.5 * (lo + hi);
+    let mut c = if curv > 0.0 { 1.0 - (total * total - d2) / (2.0 * curv) } else { 0.5 * (lo + hi) };
+    if !(c > lo && c < hi) {
+        if !reaches_lo(lo) {
+            return false;
+        }
+        c = 0.5 * (lo + hi);
     }
-    let mut at = chord(phi);
+    let mut at = chord(c);
+    // The chord within 1e-13 of the chain, or a thousandth of the solve's tolerance: the
+    // f32 rotations that carry the seed out end ~1e-7 of the chain away anyway.
+    let close = (1e-13 * total).max(1e-3 * tol);
     for _ in 0..60 {
-        let (g, dg, ..) = at;
-        // |c − d| ≤ 1e-13 of the chain, as |c² − d²| = |c − d|·(c + d).
-        if g.abs() <= 1e-13 * total * ((g + d * d).max(0.0).sqrt() + d) {
+        let (g, dg, ddg, ..) = at;
+        // |c − d| ≤ close, as |c² − d²| = |c − d|·(c + d).
+        if g.abs() <= close * ((g + d2).max(0.0).sqrt() + d) {
             break;
         }
         if g > 0.0 {
-            lo = phi
+            hi = c
         } else {
-            hi = phi
+            lo = c
         }
-        let next = phi - g / dg;
-        phi = if dg < 0.0 && next > lo && next < hi { next } else { 0.5 * (lo + hi) };
-        at = chord(phi);
+        // Halley's step (third order; the polynomial bends too much for Newton's to be quick
+        // on deep curls), bisection where it would leave the bracket.
+        let den = 2.0 * dg * dg - g * ddg;
+        let next = if den != 0.0 { c - 2.0 * g * dg / den } else { c - g / dg };
+        c = if dg > 0.0 && next > lo && next < hi {
+            next
+        } else {
+            if !reaches_lo(lo) {
+                return false;
+            }
+            0.5 * (lo + hi)
+        };
+        at = chord(c);
     }
-    let (_, _, sx, sy, step_c, step_s) = at;
-    let u = to / d;
-    let first = (st.base_rot * st.q[0] * st.v[0]).normalize_or_zero();
+    if at.0.abs() > close * ((at.0 + d2).max(0.0).sqrt() + d) && !reaches_lo(lo) {
+        return false;
+    }
+    let (.., x, y) = at;
+    let (step_c, step_s) = (c, (1.0 - c * c).max(0.0).sqrt());
+    let (sx, sy) = (x, step_s * y);
+    let u = to * d.recip();
+    // Any length: only the direction of its cross product with u is used.
+    let first = st.base_rot * st.q[0] * st.v[0];
     let normal = u.cross(first).try_normalize().unwrap_or_else(|| u.any_orthonormal_vector());
     // Segment i points along cos θ_i·u + sin θ_i·(normal × u), θ_i = i·φ − α, α the chord's
     // angle: (cos α, sin α) = S/|S|, then one turn by (cos φ, sin φ) per segment.
@@ -360,22 +408,58 @@ fn orient_to_points(st: &mut State, limits: Option<&[Option<JointLimit>]>) {
 /// locals with new rotations); returns the effector's distance to `target`, the effector
 /// placed in f64 by the f32 rotations' bones. `st.q`, `st.w` and the points beyond the root
 /// are left as they were.
+///
+/// Only the world rotations carry from joint to joint, so the loop keeps that chain short:
+/// they are left unnormalized (a rotation by `q` is `q v q*` over |q|², and the turn onto the
+/// next segment only needs the bone's direction), so no square root or division sits on it;
+/// each output rotation is normalized on its own, off the chain.
 fn orient_f32(st: &State, locals: &[Transform], out: &mut [Transform], target: DVec3) -> f64 {
     let mut parent = st.base_rot.as_quat();
     let mut tip = st.p[0];
     for i in 0..st.q.len() {
-        let mut w = parent * st.q[i].as_quat();
+        let mut n = parent.length_squared();
+        if !(1e-12..=1e12).contains(&n) {
+            // Far from unit after many joints' turns: back to unit before f32 runs out.
+            parent = parent.normalize();
+            n = 1.0;
+        }
+        let q = st.q[i].as_quat();
         let v = Vec3A::from(st.v[i].as_vec3());
+        let mut w = parent * q;
         if st.len[i] > 0.0 {
-            // Unit times unit: no normalization on the joint-to-joint path (the drift is a few
-            // ulps per joint; each output rotation is normalized on its own).
-            w = arc_f32(w * v, Vec3A::from((st.p[i + 1] - st.p[i]).as_vec3())) * w;
+            // The bone in world space times n, and the segment: both of length len[i].
+            let from = rotate_unnormalized(parent, q * v);
+            let to = Vec3A::from((st.p[i + 1] - st.p[i]).as_vec3());
+            w = arc_scaled_f32(from, to, n * (st.len[i] * st.len[i]) as f32) * w;
         }
         out[i] = Transform { rotation: (parent.conjugate() * w).normalize(), ..locals[i] };
-        tip += (w * v).as_dvec3();
+        tip += (rotate_unnormalized(w, v) / w.length_squared()).as_dvec3();
         parent = w;
     }
     (tip - target).length()
+}
+
+/// `q v q*` for any quaternion: `v` turned by the rotation `q` stands for, times |q|².
+#[inline(always)]
+fn rotate_unnormalized(q: Quat, v: Vec3A) -> Vec3A {
+    let u = Vec3A::new(q.x, q.y, q.z);
+    v * (q.w * q.w - u.dot(u)) + u * (2.0 * u.dot(v)) + u.cross(v) * (2.0 * q.w)
+}
+
+/// The shortest turn from `from` onto `to` whose lengths multiply to `ll` > 0, as a
+/// quaternion of length² 2(1 + cos θ) (not normalized: see [`orient_f32`]); opposite
+/// directions: a unit half turn about a perpendicular.
+#[inline(always)]
+fn arc_scaled_f32(from: Vec3A, to: Vec3A, ll: f32) -> Quat {
+    let d = from.dot(to);
+    let c = from.cross(to);
+    if !(ll > 1e-30 && ll < f32::INFINITY) || d < (-1.0 + 1e-6) * ll {
+        return arc_f32(from, to);
+    }
+    let k = ll.recip();
+    // |a||b| + a·b cancels when the two are nearly opposite (see arc_f64).
+    let w = if d < 0.0 { c.length_squared() / (ll - d) } else { ll + d };
+    Quat::from_xyzw(c.x * k, c.y * k, c.z * k, w * k)
 }
 
 /// [`arc_f64`] in f32 (any lengths; opposite: π about a perpendicular; zero: identity).
