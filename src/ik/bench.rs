@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat3A, Mat4, Vec3, Vec3A, Vec4};
 use rayon::prelude::*;
 
 use super::aim::AimJob;
@@ -377,7 +377,9 @@ impl CrowdPlan {
     /// [`CrowdPlan::solve`] for four characters at once: each limb solved four lanes wide
     /// ([`TwoBoneJob4`], lane i = character i), its moved globals refreshed by the solve's
     /// world turns (a rigid motion about the start, and about the mid below it) rather than
-    /// rebuilt from the locals, then each head's look-at.
+    /// rebuilt from the locals, then each head's look-at. Inlined into [`solve_crowd`]'s
+    /// paths (see there).
+    #[inline(always)]
     pub fn solve4(
         &self,
         locals: [&mut [Transform]; 4],
@@ -400,11 +402,11 @@ impl CrowdPlan {
                 let (l, g) = (&mut *locals[i], &mut *globals[i]);
                 l[limb.start].rotation *= c_s[i];
                 l[limb.mid].rotation *= c_m[i];
-                let about_s = Mat4::from_rotation_translation(r_s[i], t_s[i]);
-                let about_sm = Mat4::from_rotation_translation(r_sm[i], t_sm[i]);
-                g[limb.start] = about_s * g[limb.start];
+                let about_s = (Mat3A::from_quat(r_s[i]), t_s[i]);
+                let about_sm = (Mat3A::from_quat(r_sm[i]), t_sm[i]);
+                g[limb.start] = rigid(about_s, &g[limb.start]);
                 for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
-                    g[n] = if under { about_sm } else { about_s } * g[n];
+                    g[n] = rigid(if under { about_sm } else { about_s }, &g[n]);
                 }
             }
         }
@@ -430,8 +432,20 @@ impl CrowdPlan {
     }
 }
 
+/// `(r, t) · m` for the rigid motion x ↦ r·x + t and an affine `m` (bottom row 0 0 0 1, as
+/// every product of TRS matrices has): its axes turned, its translation moved; the product
+/// `Mat4` would give, without the terms that are zero for an affine `m`.
+#[inline(always)]
+fn rigid((r, t): (Mat3A, Vec3), m: &Mat4) -> Mat4 {
+    let turn = |c: Vec4| Vec4::from((r * Vec3A::from_vec4(c), c.w));
+    let mut w = turn(m.w_axis);
+    w += Vec4::from((t, 0.0));
+    Mat4::from_cols(turn(m.x_axis), turn(m.y_axis), turn(m.z_axis), w)
+}
+
 /// Four lanes of [`two_bone_job`]'s inputs for `limb`: hinge axis and pole from each clip
 /// pose's own bend (a straight limb: the mid joint's X axis, the pole across it).
+#[inline(always)]
 fn limb_job4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJob4 {
     let (start_axes, s) = matrix_lanes(globals.map(|g| &g[limb.start]));
     let (mid_axes, m) = matrix_lanes(globals.map(|g| &g[limb.mid]));
@@ -480,8 +494,32 @@ fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
 }
 
 /// The crowd's IK on `chars`: four at a time with [`CrowdPlan::solve4`] when `packed` (the
-/// remainder one by one), else each with [`CrowdPlan::solve`].
+/// remainder one by one), else each with [`CrowdPlan::solve`]. On a CPU with AVX2 the packed
+/// path runs as the same code compiled for it (three-operand encodings, so the lanes need no
+/// register copies): the same operations in the same order, so the same results.
 pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], packed: bool) {
+    #[cfg(target_arch = "x86_64")]
+    if packed && std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked on the line above.
+        unsafe { solve_crowd_avx2(scene, plan, chars) };
+        return;
+    }
+    solve_crowd_with(scene, plan, chars, packed);
+}
+
+/// [`solve_crowd_with`], packed, compiled for AVX2.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn solve_crowd_avx2(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
+    solve_crowd_with(scene, plan, chars, true);
+}
+
+/// [`solve_crowd`] in whatever instruction set its caller is compiled for.
+#[inline(always)]
+fn solve_crowd_with(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], packed: bool) {
     let mut rest = &mut chars[..];
     if packed {
         let mut quads = rest.chunks_exact_mut(4);

@@ -313,6 +313,9 @@ impl TwoBoneJob4 {
     }
 
     /// The four solves (inputs as [`TwoBoneJob::validate`] accepts them, lane by lane).
+    /// Inlined into its callers so that a caller compiled for a wider instruction set (the
+    /// crowd's AVX2 path) gets this in that set too.
+    #[inline(always)]
     pub fn solve(&self) -> TwoBoneOutput4 {
         let (s, m, e, t) = (self.start, self.mid, self.end, self.target);
         let (sm, me, st) = (m - s, e - m, t - s);
@@ -427,6 +430,8 @@ pub struct AimJob4 {
 impl AimJob4 {
     /// The four corrections (the joints' local rotations times these) and which lanes
     /// reached their targets at full weight.
+    /// Inlined for the same reason as [`TwoBoneJob4::solve`].
+    #[inline(always)]
     pub fn solve(&self) -> (Q4, BVec4A) {
         let t = to_frames_inv(&self.axes, self.target - self.position);
         let (f, _) = try_normalize4(self.forward);
