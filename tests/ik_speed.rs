@@ -389,3 +389,48 @@ fn packed_two_bone_on_the_peers_arm2_cases_is_within_1e6() {
     println!("packed two-bone on arm2: worst error {worst:.2e} of the chain");
     assert!(worst <= 1e-6, "{worst:.2e}");
 }
+
+/// A second target set for the peer's three chains (its rest poses, bones along +X), from a
+/// generator of this test's own rather than the peer's: directions uniform on the sphere,
+/// distances from deep curls (2% of the length) to near full reach (99.9%). Every distance in
+/// 0…L is reachable for chains of equal bones, so every target is by construction. The
+/// chain solver the bench calls best (`fabrik-arc`, at the bench's tolerance of 1e-5 of the
+/// length) must put every tip within 1e-4 of the length, through the test's own f64 FK.
+#[test]
+fn fabrik_arc_reaches_a_second_target_set_on_the_peers_chains() {
+    let mut rng = Rng(0x5eed_dddd_0000_0005);
+    let mut scratch = ChainScratch::default();
+    for (name, bones) in [("arm2", vec![0.30f32; 2]), ("spine5", vec![0.12; 5]), ("tentacle20", vec![0.04; 20])] {
+        let total: f32 = bones.iter().sum();
+        let rest: Vec<Transform> = std::iter::once(0.0)
+            .chain(bones.iter().copied())
+            .map(|l| Transform { translation: Vec3::new(l, 0.0, 0.0), ..Transform::IDENTITY })
+            .collect();
+        let (mut worst, mut within) = (0.0f64, 0);
+        let targets = 1000;
+        for _ in 0..targets {
+            let target = rng.dir() * total * rng.range(0.02, 0.999);
+            let mut out = rest.clone();
+            let job = ChainJob {
+                base: Mat4::IDENTITY,
+                locals: &rest,
+                limits: &[],
+                effector: Vec3::ZERO,
+                target,
+                tolerance: 1e-5 * total,
+                max_iterations: 256,
+            };
+            job.run(ChainSolver::FabrikArc, &mut scratch, &mut out).expect("valid chain");
+            let g = fk(Mat4::IDENTITY, &out);
+            let err = (g.last().unwrap().w_axis.truncate() - target.as_dvec3()).length() / total as f64;
+            worst = worst.max(err);
+            within += usize::from(err <= 1e-4);
+            for (i, w) in g.windows(2).enumerate() {
+                let bone = (w[1].w_axis - w[0].w_axis).truncate().length();
+                assert!((bone - bones[i] as f64).abs() <= 1e-6 * total as f64, "{name}: bone {i} is {bone}");
+            }
+        }
+        println!("{name}: fabrik-arc on a second target set: {within} of {targets} within 1e-4, worst {worst:.2e}");
+        assert_eq!(within, targets, "{name}: worst {worst:.2e} of the chain's length");
+    }
+}

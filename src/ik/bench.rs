@@ -427,7 +427,17 @@ impl CrowdPlan {
         let c = aim.solve().0.to_lanes();
         for ((l, g), c) in locals.into_iter().zip(globals).zip(c) {
             l[h].rotation *= c;
-            g[h] *= Mat4::from_quat(c);
+            // g · R(c): the axes through the turn's columns, the origin kept (an affine g).
+            let (r, m) = (Mat3A::from_quat(c), g[h]);
+            let axes = |v: Vec3A| {
+                Vec4::from((
+                    Vec3A::from_vec4(m.x_axis) * v.x
+                        + Vec3A::from_vec4(m.y_axis) * v.y
+                        + Vec3A::from_vec4(m.z_axis) * v.z,
+                    0.0,
+                ))
+            };
+            g[h] = Mat4::from_cols(axes(r.x_axis), axes(r.y_axis), axes(r.z_axis), m.w_axis);
         }
     }
 }

@@ -278,28 +278,7 @@ fn arc_seed(st: &mut State, target: DVec3, tol: f64) -> bool {
     if segs < 2 || d > total || d < 1e-12 * total {
         return false;
     }
-    let len = st.len;
-    // |S|² − d² at c, its first and second slopes, and X, Y; T and U (and their slopes) by
-    // their recurrence P_(k+1) = 2c·P_k − P_(k−1).
-    let chord = |c: f64| {
-        let c2 = c + c;
-        let (mut t0, mut t1, mut dt0, mut dt1, mut et0, mut et1) = (1.0f64, c, 0.0f64, 1.0f64, 0.0f64, 0.0f64);
-        let (mut u0, mut u1, mut du0, mut du1, mut eu0, mut eu1) = (0.0f64, 1.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        let (mut x, mut y, mut dx, mut dy, mut ex, mut ey) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-        for &l in len.iter().filter(|&&l| l > 0.0) {
-            (x, dx, ex) = (x + l * t0, dx + l * dt0, ex + l * et0);
-            (y, dy, ey) = (y + l * u0, dy + l * du0, ey + l * eu0);
-            (t0, t1, dt0, dt1, et0, et1) =
-                (t1, c2 * t1 - t0, dt1, 2.0 * t1 + c2 * dt1 - dt0, et1, 4.0 * dt1 + c2 * et1 - et0);
-            (u0, u1, du0, du1, eu0, eu1) =
-                (u1, c2 * u1 - u0, du1, 2.0 * u1 + c2 * du1 - du0, eu1, 4.0 * du1 + c2 * eu1 - eu0);
-        }
-        let s2 = 1.0 - c * c;
-        let g = x * x + s2 * y * y - d2;
-        let g1 = 2.0 * (x * dx - c * y * y + s2 * y * dy);
-        let g2 = 2.0 * (dx * dx + x * ex - y * y - 4.0 * c * y * dy + s2 * (dy * dy + y * ey));
-        (g, g1, g2, x, y)
-    };
+    let chord = |c: f64| curl_chord(st.len, c, d2);
     let (mut lo, mut hi) = (
         match segs {
             2 => -1.0,
@@ -378,6 +357,29 @@ fn arc_seed(st: &mut State, target: DVec3, tol: f64) -> bool {
         }
     }
     true
+}
+
+/// The uniform curl's |S|² − d² at c = cos φ, its first and second slopes in c, and X, Y
+/// (see [`arc_seed`]); T_k and U_(k−1) and their slopes by the recurrence
+/// P_(k+1) = 2c·P_k − P_(k−1), over the segments of non-zero length.
+fn curl_chord(len: &[f64], c: f64, d2: f64) -> (f64, f64, f64, f64, f64) {
+    let c2 = c + c;
+    let (mut t0, mut t1, mut dt0, mut dt1, mut et0, mut et1) = (1.0f64, c, 0.0f64, 1.0f64, 0.0f64, 0.0f64);
+    let (mut u0, mut u1, mut du0, mut du1, mut eu0, mut eu1) = (0.0f64, 1.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let (mut x, mut y, mut dx, mut dy, mut ex, mut ey) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    for &l in len.iter().filter(|&&l| l > 0.0) {
+        (x, dx, ex) = (x + l * t0, dx + l * dt0, ex + l * et0);
+        (y, dy, ey) = (y + l * u0, dy + l * du0, ey + l * eu0);
+        (t0, t1, dt0, dt1, et0, et1) =
+            (t1, c2 * t1 - t0, dt1, 2.0 * t1 + c2 * dt1 - dt0, et1, 4.0 * dt1 + c2 * et1 - et0);
+        (u0, u1, du0, du1, eu0, eu1) =
+            (u1, c2 * u1 - u0, du1, 2.0 * u1 + c2 * du1 - du0, eu1, 4.0 * du1 + c2 * eu1 - eu0);
+    }
+    let s2 = 1.0 - c * c;
+    let g = x * x + s2 * y * y - d2;
+    let g1 = 2.0 * (x * dx - c * y * y + s2 * y * dy);
+    let g2 = 2.0 * (dx * dx + x * ex - y * y - 4.0 * c * y * dy + s2 * (dy * dy + y * ey));
+    (g, g1, g2, x, y)
 }
 
 /// Root to tip, turns each joint (by the shortest arc, in world space) so its bone points at
