@@ -51,13 +51,19 @@ pub fn read_cases(path: &std::path::Path) -> Result<Vec<Case>, String> {
 /// restarted for every chain; per target z = 2u−1, φ = 2πu, d = (0.15 + 0.8u)·length, all in
 /// f64 as JavaScript computes them.
 pub fn generate_cases(targets: usize) -> Vec<Case> {
+    generate_cases_seeded(targets, 0x9e37_79b9)
+}
+
+/// [`generate_cases`] with another xorshift32 seed (not zero): a second set of targets on the
+/// same chains, for figures that must not hold on the peer's targets only.
+pub fn generate_cases_seeded(targets: usize, seed: u32) -> Vec<Case> {
     let chains: [(&str, Vec<f64>); 3] =
         [("arm2", vec![0.30, 0.30]), ("spine5", vec![0.12; 5]), ("tentacle20", vec![0.04; 20])];
     chains
         .into_iter()
         .map(|(name, lengths)| {
             let total = lengths.iter().fold(0.0, |a, b| a + b);
-            let mut x: u32 = 0x9e37_79b9;
+            let mut x: u32 = seed.max(1);
             let mut rnd = || {
                 x ^= x << 13;
                 x ^= x >> 17;

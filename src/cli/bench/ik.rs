@@ -14,6 +14,10 @@ pub struct IkArgs {
     /// The peer's cases file (default: generate the same cases).
     #[arg(long)]
     cases: Option<PathBuf>,
+    /// Generate the cases with this seed instead of the peer's (a second target set on the
+    /// same three chains; not with --cases).
+    #[arg(long, conflicts_with = "cases")]
+    seed: Option<u32>,
     /// Print one JSON object: {"chains": [...], "crowd": {...}}.
     #[arg(long)]
     json: bool,
@@ -21,9 +25,11 @@ pub struct IkArgs {
 
 /// Prints the report; an unreadable cases file exits 1.
 pub fn run(args: IkArgs, _ctx: &Context) -> Outcome {
-    let cases = match &args.cases {
-        Some(p) => Some(bench::read_cases(p).map_err(|e| fail(Exit::Refused, e))?),
-        None => None,
+    let cases = match (&args.cases, args.seed) {
+        (Some(p), _) => Some(bench::read_cases(p).map_err(|e| fail(Exit::Refused, e))?),
+        (None, Some(0)) => return Err(fail(Exit::Refused, "--seed 0: xorshift needs a non-zero seed".to_string())),
+        (None, Some(seed)) => Some(bench::generate_cases_seeded(1000, seed)),
+        (None, None) => None,
     };
     let report = bench::run(cases, &BenchSettings::default()).map_err(|e| fail(Exit::Failed, e))?;
     if args.json {
