@@ -434,3 +434,37 @@ fn fabrik_arc_reaches_a_second_target_set_on_the_peers_chains() {
         assert_eq!(within, targets, "{name}: worst {worst:.2e} of the chain's length");
     }
 }
+
+/// `solve_crowd`'s packed path (on a CPU with AVX2, the code compiled for it) against
+/// `CrowdPlan::solve4` called here, in this test's baseline build: the same operations in the
+/// same order, so the same bits.
+#[test]
+fn crowd_paths_for_each_instruction_set_agree_bit_for_bit() {
+    use sinew::ik::bench::{crowd, solve_crowd};
+    let (scene, plan, chars) = crowd(16).expect("the project's character");
+    let mut dispatched = chars.clone();
+    solve_crowd(&scene, &plan, &mut dispatched, true);
+    let mut here = chars.clone();
+    for quad in here.chunks_exact_mut(4) {
+        let [a, b, c, d] = quad else { unreachable!() };
+        plan.solve4(
+            [&mut a.locals, &mut b.locals, &mut c.locals, &mut d.locals],
+            [&mut a.globals, &mut b.globals, &mut c.globals, &mut d.globals],
+            [&a.targets, &b.targets, &c.targets, &d.targets],
+            [a.look, b.look, c.look, d.look],
+        );
+    }
+    for (k, (x, y)) in dispatched.iter().zip(&here).enumerate() {
+        for (n, (p, q)) in x.locals.iter().zip(&y.locals).enumerate() {
+            assert_eq!(
+                p.rotation.to_array().map(f32::to_bits),
+                q.rotation.to_array().map(f32::to_bits),
+                "char {k} node {n}"
+            );
+        }
+        for (n, (p, q)) in x.globals.iter().zip(&y.globals).enumerate() {
+            assert_eq!(p.to_cols_array().map(f32::to_bits), q.to_cols_array().map(f32::to_bits), "char {k} node {n}");
+        }
+        assert_ne!(x.locals, chars[k].locals, "char {k}: the IK changed nothing");
+    }
+}
