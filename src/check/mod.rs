@@ -11,6 +11,7 @@
 mod posed;
 pub mod report;
 pub mod rig;
+mod weld;
 
 use std::collections::HashSet;
 
@@ -181,6 +182,12 @@ pub struct Options {
 
 /// Every check on `scene`, errors first.
 pub fn check(scene: &Scene, options: Options) -> Vec<Finding> {
+    check_merged(scene, options, true)
+}
+
+/// [`check`], with exact repeats of a vertex checked once (`merge`) or each on its own (the
+/// reference the merged check is tested against).
+fn check_merged(scene: &Scene, options: Options, merge: bool) -> Vec<Finding> {
     let mut out = Vec::new();
     let clips: Vec<usize> = match options.clip {
         Some(c) if c < scene.clips.len() => vec![c],
@@ -193,17 +200,24 @@ pub fn check(scene: &Scene, options: Options) -> Vec<Finding> {
         log::debug!("{stage}: {:.1} ms", clock.elapsed().as_secs_f64() * 1e3);
         clock = std::time::Instant::now();
     };
-    weights(scene, &mut out);
+    // Exact repeats of a vertex (an unindexed file's) are checked once: see `weld`.
+    let welds = if merge {
+        weld::weld_all(scene)
+    } else {
+        scene.meshes.iter().map(|m| m.primitives.iter().map(|_| None).collect()).collect()
+    };
+    lap("weld");
+    weights(scene, &welds, &mut out);
     lap("weights");
-    unused_joints(scene, &mut out);
+    unused_joints(scene, &welds, &mut out);
     joint_caps(scene, &mut out);
     lap("joints");
-    bind_pose(scene, &mut out);
+    bind_pose(scene, &welds, &mut out);
     lap("bind pose");
     scales(scene, &clips, &mut out);
     hemisphere(scene, &clips, &mut out);
     lap("keys");
-    posed(scene, &clips, &mut out);
+    posed(scene, &clips, &welds, &mut out);
     lap("posed");
     note_shifted_indices(scene, &mut out);
     out.sort_by_key(|f| f.severity);
@@ -253,21 +267,22 @@ fn influences(p: &Primitive, v: usize) -> impl Iterator<Item = (usize, f32)> + '
     (0..8).filter(move |&k| p.weights[v][k] > 0.0).map(move |k| (p.joints[v][k] as usize, p.weights[v][k]))
 }
 
-fn weights(scene: &Scene, out: &mut Vec<Finding>) {
+/// Merged vertices per `[mesh][primitive]` (see [`weld`]).
+type Welds = [Vec<Option<weld::Welded>>];
+
+fn weights(scene: &Scene, welds: &Welds, out: &mut Vec<Finding>) {
     for (m, mesh) in scene.meshes.iter().enumerate() {
         for (pi, p) in mesh.primitives.iter().enumerate() {
             if !p.is_skinned() {
                 continue;
             }
+            let w = welds[m][pi].as_ref();
             let object = format!("/meshes/{m}/primitives/{pi}");
             let n = p.positions.len();
-            let all = p.positions.len();
-            let off: Vec<usize> = (0..all)
-                .filter(|&v| {
-                    let s = p.weight_sums.get(v).copied().unwrap_or(1.0);
-                    s > 0.0 && (s - 1.0).abs() > WEIGHT_SUM_EPSILON
-                })
-                .collect();
+            let off: Vec<usize> = weld::select(p, w, |v| {
+                let s = p.weight_sums.get(v).copied().unwrap_or(1.0);
+                s > 0.0 && (s - 1.0).abs() > WEIGHT_SUM_EPSILON
+            });
             if let Some(&worst) =
                 off.iter().max_by(|&&a, &&b| (p.weight_sums[a] - 1.0).abs().total_cmp(&(p.weight_sums[b] - 1.0).abs()))
             {
@@ -287,7 +302,7 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                 f.vertices = Some(Vertices::capped(m, pi, &off));
                 out.push(f);
             }
-            let many: Vec<usize> = (0..all).filter(|&v| influences(p, v).count() > MAX_INFLUENCES).collect();
+            let many: Vec<usize> = weld::select(p, w, |v| influences(p, v).count() > MAX_INFLUENCES);
             if let Some(&first) = many.first() {
                 let most = many.iter().map(|&v| influences(p, v).count()).max().unwrap_or(0);
                 let mut f = Finding::new(
@@ -305,7 +320,7 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
                 f.vertices = Some(Vertices::capped(m, pi, &many));
                 out.push(f);
             }
-            let none: Vec<usize> = (0..all).filter(|&v| influences(p, v).next().is_none()).collect();
+            let none: Vec<usize> = weld::select(p, w, |v| influences(p, v).next().is_none());
             if let Some(&first) = none.first() {
                 let mut f = Finding::new(
                     UNWEIGHTED_VERTEX,
@@ -327,12 +342,12 @@ fn weights(scene: &Scene, out: &mut Vec<Finding>) {
 }
 
 /// Joints of skin `s` that some vertex of a mesh drawn with it depends on.
-fn used_joints(scene: &Scene, s: usize) -> Vec<bool> {
+fn used_joints(scene: &Scene, welds: &Welds, s: usize) -> Vec<bool> {
     let mut used = vec![false; scene.skins[s].joints.len()];
     let meshes: HashSet<usize> = skinned_nodes(scene).into_iter().filter(|x| x.2 == s).map(|x| x.1).collect();
     for &m in &meshes {
-        for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
-            for v in 0..p.positions.len() {
+        for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
+            for v in weld::visit(p, welds[m][pi].as_ref()) {
                 for (j, _) in influences(p, v) {
                     if let Some(u) = used.get_mut(j) {
                         *u = true;
@@ -344,14 +359,14 @@ fn used_joints(scene: &Scene, s: usize) -> Vec<bool> {
     used
 }
 
-fn unused_joints(scene: &Scene, out: &mut Vec<Finding>) {
+fn unused_joints(scene: &Scene, welds: &Welds, out: &mut Vec<Finding>) {
     let drawn: HashSet<usize> = skinned_nodes(scene).into_iter().map(|x| x.2).collect();
     for s in 0..scene.skins.len() {
         // A skin no drawn mesh uses says nothing about its joints.
         if !drawn.contains(&s) {
             continue;
         }
-        for (j, used) in used_joints(scene, s).into_iter().enumerate() {
+        for (j, used) in used_joints(scene, welds, s).into_iter().enumerate() {
             if !used {
                 let n = scene.skins[s].joints[j];
                 out.push(Finding::new(
@@ -406,7 +421,7 @@ fn skin_positions(p: &Primitive, palette: &[Mat4], out: &mut Vec<Vec3>) {
     });
 }
 
-fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
+fn bind_pose(scene: &Scene, welds: &Welds, out: &mut Vec<Finding>) {
     let mut globals = Vec::new();
     pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
     let mut palette = Vec::new();
@@ -423,7 +438,10 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
             let mut beyond = Vec::new();
             let mut joints = HashSet::new();
             let (mut max, mut max_joint) = (0.0f32, 0);
-            for v in 0..p.positions.len() {
+            let w = welds[m][pi].as_ref();
+            // Repeats of a merged vertex give its values again: none changes `max` (a strict
+            // comparison) or `joints`, and `beyond` is spread to them below.
+            for v in weld::visit(p, w) {
                 let mut m4 = Mat4::ZERO;
                 let mut any = false;
                 for (j, w) in influences(p, v) {
@@ -442,6 +460,11 @@ fn bind_pose(scene: &Scene, out: &mut Vec<Finding>) {
                 if d > eps && d.is_finite() {
                     beyond.push(v);
                 }
+            }
+            if let Some(w) = w {
+                let mut hit = vec![false; w.source.len()];
+                beyond.iter().for_each(|&v| hit[w.remap[v] as usize] = true);
+                beyond = weld::spread(w, &hit);
             }
             if !beyond.is_empty() && worst[s].as_ref().is_none_or(|w| max > w.0) {
                 let highlight = Vertices::capped(m, pi, &beyond);
@@ -602,17 +625,17 @@ fn twist_angle(q: Quat, axis: Vec3) -> f32 {
 }
 
 /// Pose-dependent checks: candy-wrapper twist and stretched triangles over every clip.
-fn posed(scene: &Scene, clips: &[usize], out: &mut Vec<Finding>) {
+fn posed(scene: &Scene, clips: &[usize], welds: &Welds, out: &mut Vec<Finding>) {
     if clips.is_empty() {
         return;
     }
     let started = std::time::Instant::now();
     let nodes = skinned_nodes(scene);
-    let pairs = twist_pairs(scene, &nodes);
+    let pairs = twist_pairs(scene, &nodes, welds);
     log::debug!("posed: joint pairs {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
-    let rest = RestAreas::new(scene, &nodes);
+    let rest = RestAreas::new(scene, &nodes, welds);
     log::debug!("posed: rest areas {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
-    let worst = sweep_poses(scene, clips, &pairs, &rest);
+    let worst = sweep_poses(scene, clips, &pairs, &rest, welds);
     twist_findings(scene, clips, &pairs, &worst.twist, out);
     stretch_findings(scene, &rest, &worst, out);
 }
@@ -623,11 +646,11 @@ type TwistPair = (usize, usize, usize, Vec3);
 
 /// Candy wrapper: the (joint, nearest joint ancestor) pairs of each skin that share vertices —
 /// only there does LBS blend the two — with the bone axis between them.
-fn twist_pairs(scene: &Scene, nodes: &[(usize, usize, usize)]) -> Vec<TwistPair> {
+fn twist_pairs(scene: &Scene, nodes: &[(usize, usize, usize)], welds: &Welds) -> Vec<TwistPair> {
     let mut pairs = Vec::new();
     for s in 0..scene.skins.len() {
         let skin = &scene.skins[s];
-        let shared = shared_joint_pairs(scene, nodes, s);
+        let shared = shared_joint_pairs(scene, nodes, welds, s);
         for (j, &n) in skin.joints.iter().enumerate() {
             // The nearest ancestor that is a joint of this skin.
             let mut up = scene.nodes[n].parent;
@@ -656,14 +679,19 @@ fn twist_pairs(scene: &Scene, nodes: &[(usize, usize, usize)]) -> Vec<TwistPair>
 
 /// The joint pairs `(a, b)`, `a < b`, that influence one vertex together in a mesh drawn
 /// with skin `s`.
-fn shared_joint_pairs(scene: &Scene, nodes: &[(usize, usize, usize)], s: usize) -> HashSet<(usize, usize)> {
+fn shared_joint_pairs(
+    scene: &Scene,
+    nodes: &[(usize, usize, usize)],
+    welds: &Welds,
+    s: usize,
+) -> HashSet<(usize, usize)> {
     let mut shared = HashSet::new();
     for &(_, m, _) in nodes.iter().filter(|x| x.2 == s) {
-        for p in scene.meshes[m].primitives.iter().filter(|p| p.is_skinned()) {
+        for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
             // Neighbouring vertices mostly share their joints: each vertex's set is
             // compared with the last one's before any pair goes into the set.
             let mut last = ([0usize; 8], usize::MAX);
-            for v in 0..p.positions.len() {
+            for v in weld::visit(p, welds[m][pi].as_ref()) {
                 let mut inf = [0usize; 8];
                 let mut n = 0;
                 for (j, _) in influences(p, v) {
@@ -692,6 +720,7 @@ fn shared_joint_pairs(scene: &Scene, nodes: &[(usize, usize, usize)], s: usize) 
 struct RestAreas {
     /// (mesh node, mesh, skin, primitive).
     prims: Vec<(usize, usize, usize, usize)>,
+    /// Of the merged vertices where the primitive has them (see [`weld`]).
     packed: Vec<posed::Packed>,
     areas: Vec<Vec<f32>>,
     /// [`SLIVER_REL`] of the median rest area (at least the smallest positive float).
@@ -699,7 +728,7 @@ struct RestAreas {
 }
 
 impl RestAreas {
-    fn new(scene: &Scene, nodes: &[(usize, usize, usize)]) -> Self {
+    fn new(scene: &Scene, nodes: &[(usize, usize, usize)], welds: &Welds) -> Self {
         let mut globals = Vec::new();
         pose::global_matrices(scene, &pose::rest_pose(scene), &mut globals);
         let mut palette = Vec::new();
@@ -710,9 +739,14 @@ impl RestAreas {
         for &(node, m, s) in nodes {
             pose::joint_palette(scene, s, node, &globals, &mut palette);
             for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
-                let pk = posed::Packed::new(p);
-                pk.skin_all(p, &palette, &mut buf);
-                areas.push(posed::areas(&buf, &p.indices));
+                let w = welds[m][pi].as_ref();
+                let pk = match w {
+                    Some(w) => posed::Packed::of(p, w.source.iter().copied()),
+                    None => posed::Packed::new(p),
+                };
+                let (positions, indices) = w.map_or((&p.positions, &p.indices), |w| (&w.positions, &w.indices));
+                pk.skin_all(positions, &palette, &mut buf);
+                areas.push(posed::areas(&buf, indices));
                 prims.push((node, m, s, pi));
                 packed.push(pk);
             }
@@ -746,7 +780,7 @@ struct Worst {
 
 /// Every pose of every clip, in batches: sample the batch's poses (twists measured on the
 /// way) and build their palettes, then test each primitive at all of them at once.
-fn sweep_poses(scene: &Scene, clips: &[usize], pairs: &[TwistPair], rest: &RestAreas) -> Worst {
+fn sweep_poses(scene: &Scene, clips: &[usize], pairs: &[TwistPair], rest: &RestAreas, welds: &Welds) -> Worst {
     let rest_local = pose::rest_pose(scene);
     let mut local = rest_local.clone();
     let mut posed_globals = Vec::new();
@@ -784,8 +818,12 @@ fn sweep_poses(scene: &Scene, clips: &[usize], pairs: &[TwistPair], rest: &RestA
             }
         }
         for (k, &(_, m, s, pi)) in prims.iter().enumerate() {
+            let p = &scene.meshes[m].primitives[pi];
+            let (positions, indices) =
+                welds[m][pi].as_ref().map_or((&p.positions, &p.indices), |w| (&w.positions, &w.indices));
             let test = posed::Stretch {
-                p: &scene.meshes[m].primitives[pi],
+                positions,
+                indices,
                 packed: &rest.packed[k],
                 rest: &rest.areas[k],
                 tiny: rest.tiny[k],
@@ -923,6 +961,56 @@ mod tests {
         assert!(twist_angle(q, Vec3::Y).to_degrees() > 100.0);
     }
     const PI_F: f32 = std::f32::consts::PI;
+
+    /// `p` unindexed: every triangle corner its own vertex (each attribute gathered).
+    fn unindexed(p: &Primitive) -> Primitive {
+        let ix: Vec<usize> = p.indices.iter().map(|&i| i as usize).collect();
+        fn gather<T: Copy>(v: &[T], ix: &[usize]) -> Vec<T> {
+            if v.is_empty() { Vec::new() } else { ix.iter().map(|&i| v[i]).collect() }
+        }
+        Primitive {
+            positions: gather(&p.positions, &ix),
+            normals: gather(&p.normals, &ix),
+            uvs: gather(&p.uvs, &ix),
+            joints: gather(&p.joints, &ix),
+            weights: gather(&p.weights, &ix),
+            weight_sums: gather(&p.weight_sums, &ix),
+            indices: (0..ix.len() as u32).collect(),
+            targets: p
+                .targets
+                .iter()
+                .map(|t| crate::scene::MorphTarget {
+                    positions: gather(&t.positions, &ix),
+                    normals: gather(&t.normals, &ix),
+                })
+                .collect(),
+            dqs_blend: gather(&p.dqs_blend, &ix),
+            ..p.clone()
+        }
+    }
+
+    /// On unindexed copies of every defect rig (each vertex repeated per triangle), checking
+    /// each merged vertex once gives exactly the findings of checking every vertex: codes,
+    /// counts, messages, figures and the accessor vertices named.
+    #[test]
+    fn merged_vertices_give_the_findings_of_every_vertex() {
+        let (mut with_vertices, mut merged) = (0, 0);
+        let mut files: Vec<Vec<u8>> = rig::Defect::ALL.iter().map(|&d| rig::rig(Some(d))).collect();
+        files.push(crate::assets::tentacle_with(30, 24));
+        for bytes in files {
+            let mut scene = crate::scene::import_slice(&bytes, "rig.glb", None).unwrap();
+            for p in scene.meshes.iter_mut().flat_map(|m| &mut m.primitives) {
+                *p = unindexed(p);
+            }
+            merged += weld::weld_all(&scene).iter().flatten().filter(|w| w.is_some()).count();
+            let a = check_merged(&scene, Options::default(), true);
+            let b = check_merged(&scene, Options::default(), false);
+            assert_eq!(a, b);
+            with_vertices += a.iter().filter(|f| f.vertices.is_some()).count();
+        }
+        assert!(merged >= rig::Defect::ALL.len(), "{merged} primitives merged");
+        assert!(with_vertices >= 5, "{with_vertices} findings name vertices");
+    }
 
     #[test]
     fn scale_uniformity_and_sample_times() {

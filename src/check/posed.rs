@@ -29,12 +29,18 @@ pub(super) struct Packed {
 
 impl Packed {
     pub(super) fn new(p: &Primitive) -> Self {
-        let n = p.positions.len();
+        Self::of(p, 0..p.positions.len() as u32)
+    }
+
+    /// The influences of `p`'s vertices `source` (in that order: packed vertex `u` is
+    /// accessor vertex `source[u]`).
+    pub(super) fn of(p: &Primitive, source: impl ExactSizeIterator<Item = u32>) -> Self {
+        let n = source.len();
         let mut start = Vec::with_capacity(n + 1);
         let (mut joint, mut weight) = (Vec::with_capacity(n * 2), Vec::with_capacity(n * 2));
         start.push(0);
-        for v in 0..n {
-            for (j, w) in super::influences(p, v) {
+        for v in source {
+            for (j, w) in super::influences(p, v as usize) {
                 joint.push(j as u32);
                 weight.push(w);
             }
@@ -63,15 +69,15 @@ impl Packed {
         }
     }
 
-    /// Every vertex of `p` skinned with `palette` into `out` (resized, not reallocated once
-    /// grown).
-    pub(super) fn skin_all(&self, p: &Primitive, palette: &[Mat4], out: &mut Vec<Vec3A>) {
-        out.resize(p.positions.len(), Vec3A::ZERO);
+    /// Every vertex of `positions` (the packed ones) skinned with `palette` into `out`
+    /// (resized, not reallocated once grown).
+    pub(super) fn skin_all(&self, positions: &[glam::Vec3], palette: &[Mat4], out: &mut Vec<Vec3A>) {
+        out.resize(positions.len(), Vec3A::ZERO);
         out.par_chunks_mut(VERTEX_CHUNK).enumerate().for_each(|(c, chunk)| {
             let base = c * VERTEX_CHUNK;
             for (i, o) in chunk.iter_mut().enumerate() {
                 let v = base + i;
-                *o = self.skin(palette, v, p.positions[v]);
+                *o = self.skin(palette, v, positions[v]);
             }
         });
     }
@@ -107,7 +113,10 @@ fn better(a: Worst, b: Worst) -> Worst {
 
 /// The STRETCHED_TRIANGLES test of one primitive against its rest areas, at many poses.
 pub(super) struct Stretch<'a> {
-    pub p: &'a Primitive,
+    /// The vertices skinned (the primitive's, or welded: [`super::weld`]), their triangles
+    /// and influences.
+    pub positions: &'a [glam::Vec3],
+    pub indices: &'a [u32],
     pub packed: &'a Packed,
     pub rest: &'a [f32],
     /// The sliver floor ([`super::SLIVER_REL`] of the median rest area).
@@ -205,9 +214,9 @@ impl Stretch<'_> {
     /// past the vertices left out), when the mesh is local enough for the chunked loop: the
     /// ranges add up to at most twice the vertices.
     fn chunk_ranges(&self) -> Option<Vec<(u32, u32)>> {
-        let n = self.p.positions.len() as u32;
+        let n = self.positions.len() as u32;
         let tris = self.rest.len();
-        let ranges: Vec<(u32, u32)> = self.p.indices[..tris * 3]
+        let ranges: Vec<(u32, u32)> = self.indices[..tris * 3]
             .chunks(LOCAL_TRIANGLES * 3)
             .map(|ix| {
                 let (lo, hi) =
@@ -234,8 +243,8 @@ impl Stretch<'_> {
         flags: &mut [bool],
     ) -> Vec<Option<Worst>> {
         let palette = |b: usize| &palettes[b * joints..(b + 1) * joints];
-        let (p, tris) = (self.p, self.rest.len());
-        let indices = &p.indices[..tris * 3];
+        let tris = self.rest.len();
+        let indices = &self.indices[..tris * 3];
         let Some(ranges) = self.chunk_ranges() else {
             return self.batch_whole(palettes, joints, poses, flags);
         };
@@ -253,7 +262,7 @@ impl Stretch<'_> {
                     .map(|b| {
                         let pal = palette(b);
                         for (o, v) in local.iter_mut().zip(lo as usize..hi as usize) {
-                            *o = self.packed.skin(pal, v, p.positions[v]);
+                            *o = self.packed.skin(pal, v, self.positions[v]);
                         }
                         self.triangles(&local, lo, first, ix, Some(&bounds), flags)
                     })
@@ -266,12 +275,12 @@ impl Stretch<'_> {
     /// [`Self::batch`] for any mesh: the whole primitive skinned per pose, then its
     /// triangles tested, each step on every core.
     fn batch_whole(&self, palettes: &[Mat4], joints: usize, poses: usize, flags: &mut [bool]) -> Vec<Option<Worst>> {
-        let (p, tris) = (self.p, self.rest.len());
-        let indices = &p.indices[..tris * 3];
+        let tris = self.rest.len();
+        let indices = &self.indices[..tris * 3];
         let mut buf = Vec::new();
         (0..poses)
             .map(|b| {
-                self.packed.skin_all(p, &palettes[b * joints..(b + 1) * joints], &mut buf);
+                self.packed.skin_all(self.positions, &palettes[b * joints..(b + 1) * joints], &mut buf);
                 let buf = &buf;
                 indices
                     .par_chunks(TRIANGLE_CHUNK * 3)
@@ -337,12 +346,13 @@ mod tests {
                     let mut want = Vec::new();
                     super::super::skin_positions(p, &palette, &mut want);
                     let mut got = Vec::new();
-                    pk.skin_all(p, &palette, &mut got);
+                    pk.skin_all(&p.positions, &palette, &mut got);
                     for (a, b) in want.iter().zip(&got) {
                         assert_eq!(*a, Vec3::from(*b));
                     }
                     let limit = 4.0 * (1.0 + 1e-3);
-                    let test = Stretch { p, packed: &pk, rest: &rest, tiny, limit };
+                    let test =
+                        Stretch { positions: &p.positions, indices: &p.indices, packed: &pk, rest: &rest, tiny, limit };
                     let mut want_worst: Option<Worst> = None;
                     let mut want_flags = vec![false; rest.len()];
                     for (t, ix) in p.indices.chunks_exact(3).enumerate() {

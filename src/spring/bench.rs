@@ -25,6 +25,9 @@ pub struct SpringBenchReport {
     /// The crowd path (packed lanes), ms per frame.
     pub ms_1_thread: f64,
     pub ms_2_threads: f64,
+    /// The fastest frame of each (on a shared machine, the one least disturbed).
+    pub ms_1_thread_min: f64,
+    pub ms_2_threads_min: f64,
     /// The lanes: e.g. `8 × f64`.
     pub lanes: String,
     /// The exact f64 job, one character at a time, on 1 thread (pose included).
@@ -71,8 +74,8 @@ fn time_exact(scene: &Scene, rig: &SpringRig, characters: usize, frames: usize) 
 }
 
 /// The crowd path on `threads` threads: each frame, every character's root matrix (the
-/// crowd's only input here) and one packed step.
-fn time_crowd(rig: &CrowdRig, characters: usize, frames: usize, threads: usize) -> Result<f64, String> {
+/// crowd's only input here) and one packed step. (mean, fastest frame) in ms.
+fn time_crowd(rig: &CrowdRig, characters: usize, frames: usize, threads: usize) -> Result<(f64, f64), String> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
     if rig.inputs != [0] {
         return Err(format!("the bench rig's inputs are nodes {:?}, not the root alone", rig.inputs));
@@ -85,9 +88,17 @@ fn time_crowd(rig: &CrowdRig, characters: usize, frames: usize, threads: usize) 
         crowd.step(rig, &inputs, DEFAULT_STEP)
     };
     pool.install(|| (0..frames).try_for_each(&mut frame))?;
+    let mut fastest = f64::INFINITY;
     let start = Instant::now();
-    pool.install(|| (frames..2 * frames).try_for_each(&mut frame))?;
-    Ok(start.elapsed().as_secs_f64() * 1e3 / frames as f64)
+    pool.install(|| {
+        (frames..2 * frames).try_for_each(|f| {
+            let t = Instant::now();
+            frame(f)?;
+            fastest = fastest.min(t.elapsed().as_secs_f64() * 1e3);
+            Ok::<(), String>(())
+        })
+    })?;
+    Ok((start.elapsed().as_secs_f64() * 1e3 / frames as f64, fastest))
 }
 
 /// Runs the bench: `characters` × `joints` (rounded up to chains of 10) × `colliders`, timed
@@ -99,12 +110,16 @@ pub fn run(characters: usize, joints: usize, colliders: usize, frames: usize) ->
     let scene = bench_scene(chains);
     let rig = SpringRig::with(&scene, &bench_springs(chains, colliders)).map_err(|e| e.to_string())?;
     let crowd = CrowdRig::new(&scene, &rig)?;
+    let (ms_1_thread, ms_1_thread_min) = time_crowd(&crowd, characters, frames, 1)?;
+    let (ms_2_threads, ms_2_threads_min) = time_crowd(&crowd, characters, frames, 2)?;
     Ok(SpringBenchReport {
         characters,
         joints: chains * CHAIN,
         colliders,
-        ms_1_thread: time_crowd(&crowd, characters, frames, 1)?,
-        ms_2_threads: time_crowd(&crowd, characters, frames, 2)?,
+        ms_1_thread,
+        ms_2_threads,
+        ms_1_thread_min,
+        ms_2_threads_min,
         lanes: format!("{LANES} × {}", std::any::type_name::<Lane>()),
         exact_ms_1_thread: time_exact(&scene, &rig, characters, frames)?,
     })

@@ -27,10 +27,30 @@ pub type Lane = f32;
 /// Characters per block.
 pub const LANES: usize = 8;
 
-type Mask = [bool; LANES];
-
-/// One number per character of a block.
+/// A yes or no per character: all bits set or none, so comparisons, `and` and selects are
+/// plain vector compares and bit operations.
 #[derive(Clone, Copy, Debug)]
+#[repr(align(32))]
+struct Mask([u32; LANES]);
+
+impl Mask {
+    #[inline(always)]
+    fn splat(b: bool) -> Mask {
+        Mask([if b { u32::MAX } else { 0 }; LANES])
+    }
+    #[inline(always)]
+    fn or(self, o: Mask) -> Mask {
+        Mask(std::array::from_fn(|i| self.0[i] | o.0[i]))
+    }
+    #[inline(always)]
+    fn get(self, l: usize) -> bool {
+        self.0[l] != 0
+    }
+}
+
+/// One number per character of a block (aligned as one AVX register).
+#[derive(Clone, Copy, Debug)]
+#[repr(align(32))]
 struct W([Lane; LANES]);
 
 macro_rules! lanewise {
@@ -68,20 +88,23 @@ impl W {
     }
     #[inline(always)]
     fn lt(self, o: W) -> Mask {
-        std::array::from_fn(|i| self.0[i] < o.0[i])
+        Mask(std::array::from_fn(|i| if self.0[i] < o.0[i] { u32::MAX } else { 0 }))
     }
+    /// `a` where `m`, else `b`, by bits.
     #[inline(always)]
     fn select(m: Mask, a: W, b: W) -> W {
-        W(std::array::from_fn(|i| if m[i] { a.0[i] } else { b.0[i] }))
+        W(std::array::from_fn(|i| Lane::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i]))))
     }
 }
 
+#[inline(always)]
 fn and(a: Mask, b: Mask) -> Mask {
-    std::array::from_fn(|i| a[i] && b[i])
+    Mask(std::array::from_fn(|i| a.0[i] & b.0[i]))
 }
 
+#[inline(always)]
 fn any(m: Mask) -> bool {
-    m.iter().any(|&b| b)
+    m.0.iter().fold(0, |a, &b| a | b) != 0
 }
 
 /// A vector per character.
@@ -139,7 +162,8 @@ impl V3 {
     #[inline(always)]
     fn normalize_or_zero(self) -> V3 {
         let rcp = W::splat(1.0) / self.dot(self).sqrt();
-        let ok: Mask = std::array::from_fn(|i| rcp.0[i].is_finite() && rcp.0[i] > 0.0);
+        // Finite and above zero (NaN fails both).
+        let ok = and(W::splat(0.0).lt(rcp), rcp.lt(W::splat(Lane::INFINITY)));
         V3::select(ok, self * rcp, V3::ZERO)
     }
     fn set(&mut self, l: usize, v: DVec3) {
@@ -220,6 +244,7 @@ struct Q {
 }
 
 impl Q {
+    #[inline(always)]
     fn splat(q: [Lane; 4]) -> Q {
         Q { x: W::splat(q[0]), y: W::splat(q[1]), z: W::splat(q[2]), w: W::splat(q[3]) }
     }
@@ -252,6 +277,7 @@ impl Q {
             V3 { x: xz + wy, y: yz - wx, z: one - (xx + yy) },
         ])
     }
+    #[inline(always)]
     fn select(m: Mask, a: Q, b: Q) -> Q {
         Q { x: W::select(m, a.x, b.x), y: W::select(m, a.y, b.y), z: W::select(m, a.z, b.z), w: W::select(m, a.w, b.w) }
     }
@@ -406,7 +432,13 @@ impl CrowdRig {
             ready: false,
             frames: vec![frame; self.inputs.len()],
             shapes: vec![
-                WorldShape { a: V3::ZERO, ab: V3::ZERO, len2: W::splat(0.0), radius: W::splat(0.0) };
+                WorldShape {
+                    a: V3::ZERO,
+                    ab: V3::ZERO,
+                    len2: W::splat(0.0),
+                    radius: W::splat(0.0),
+                    sphere: true
+                };
                 self.shapes.len()
             ],
             tails: vec![V3::ZERO; self.links.len()],
@@ -422,6 +454,8 @@ struct WorldShape {
     ab: V3,
     len2: W,
     radius: W,
+    /// A sphere: `ab` is zero, the nearest point `a` (the rig's, the same in every lane).
+    sphere: bool,
 }
 
 /// [`LANES`] characters' state and the scratch of their step.
@@ -479,7 +513,7 @@ impl Crowd {
                     f.set(l, &inputs[c * per + i]);
                 }
             }
-            block.step(rig, dt as Lane);
+            block.step_fast(rig, dt as Lane);
         });
         Ok(())
     }
@@ -500,20 +534,40 @@ impl Crowd {
 }
 
 impl Block {
+    /// [`Self::step`] compiled for AVX2 where the CPU has it (one 8-lane register per [`W`]
+    /// instead of two SSE ones; the same IEEE operations, so the same results), else the
+    /// portable build.
+    fn step_fast(&mut self, rig: &CrowdRig, dt: Lane) {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            unsafe { self.step_avx2(rig, dt) };
+            return;
+        }
+        self.step(rig, dt);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn step_avx2(&mut self, rig: &CrowdRig, dt: Lane) {
+        self.step(rig, dt);
+    }
+
+    #[inline(always)]
     fn step(&mut self, rig: &CrowdRig, dt: Lane) {
         for (w, s) in self.shapes.iter_mut().zip(&rig.shapes) {
             let f = &self.frames[s.input];
             let a = f.point(s.a);
             let ab = s.b.map_or(V3::ZERO, |b| f.point(b) - a);
-            *w = WorldShape { a, ab, len2: ab.dot(ab), radius: W::splat(s.radius) };
+            *w = WorldShape { a, ab, len2: ab.dot(ab), radius: W::splat(s.radius), sphere: s.b.is_none() };
         }
-        let mut reset = [!self.ready; LANES];
+        let mut reset = Mask::splat(!self.ready);
         for (chain, root) in rig.chains.iter().zip(&self.roots) {
             let now = self.frames[chain.base].point(rig.links[chain.links.start].t);
             let d = now - *root;
             let limit = W::splat(2.0 * chain.length);
             let far = (limit * limit).lt(d.dot(d));
-            reset = std::array::from_fn(|i| reset[i] || far[i]);
+            reset = reset.or(far);
         }
         for (s, chain) in rig.chains.iter().enumerate() {
             if self.ready {
@@ -527,6 +581,7 @@ impl Block {
         self.ready = true;
     }
 
+    #[inline(always)]
     fn reset_chain(&mut self, rig: &CrowdRig, chain: &Chain, mask: Mask) {
         let mut f = self.frames[chain.base];
         for k in chain.links.clone() {
@@ -540,6 +595,7 @@ impl Block {
         }
     }
 
+    #[inline(always)]
     fn step_chain(&mut self, rig: &CrowdRig, chain: &Chain, dt: Lane) {
         // Each bone's length is measured to where its tail was at the start of the step.
         let mut f = self.frames[chain.base];
@@ -574,18 +630,22 @@ impl Block {
     #[inline(always)]
     fn collide(&self, c: usize, hit: Lane, head: V3, next: V3, length: W, axis: V3) -> V3 {
         let s = &self.shapes[c];
-        let along = s.ab.dot(next - s.a);
         let zero = W::splat(0.0);
-        let t = W(std::array::from_fn(|i| {
-            if along.0[i] <= 0.0 {
-                0.0
-            } else if s.len2.0[i] <= along.0[i] {
-                1.0
-            } else {
-                along.0[i] / s.len2.0[i]
-            }
-        }));
-        let d = next - (s.a + s.ab * t);
+        let d = if s.sphere {
+            next - s.a
+        } else {
+            let along = s.ab.dot(next - s.a);
+            let t = W(std::array::from_fn(|i| {
+                if along.0[i] <= 0.0 {
+                    0.0
+                } else if s.len2.0[i] <= along.0[i] {
+                    1.0
+                } else {
+                    along.0[i] / s.len2.0[i]
+                }
+            }));
+            next - (s.a + s.ab * t)
+        };
         // Squared distances first: most tails touch nothing, and then no root is taken.
         let len2 = d.dot(d);
         let reach = W::splat(hit) + s.radius;
@@ -610,7 +670,7 @@ impl Block {
         let opposite = dot.lt(W::splat(-1.0 + 2.0 * Lane::EPSILON));
         if any(opposite) {
             let half = DQuat::from_axis_angle(link.axis64.any_orthonormal_vector(), std::f64::consts::PI);
-            for (l, _) in opposite.iter().enumerate().filter(|o| *o.1) {
+            for l in (0..LANES).filter(|&l| opposite.get(l)) {
                 arc.set(l, half);
             }
         }
