@@ -287,6 +287,54 @@ fn ghosts_are_one_instanced_draw_per_primitive_and_step_however_many_there_are()
     }
 }
 
+#[test]
+fn ghosts_are_skinned_once_for_both_steps_and_not_again_while_their_poses_stand() {
+    let Some(gpu) = common::gpu() else { return };
+    let model = Model::load(&common::asset(sinew::assets::DEFAULT_MODEL)).unwrap();
+    let scene = &model.scene;
+    let walk = model.find_clip("walk").unwrap();
+    let posed = |t: f32| {
+        let mut i = Instance::new(scene);
+        i.pose_at(scene, Some(walk), t, Default::default());
+        i
+    };
+    let prims: u32 =
+        scene.mesh_nodes().map(|n| scene.meshes[scene.nodes[n].mesh.unwrap()].primitives.len() as u32).sum();
+    let mut renderer = sinew::render::Renderer::with_msaa(&gpu, sinew::render::OFFSCREEN_FORMAT, 1);
+    renderer.set_scene(&gpu, scene, &model.bounds);
+    let opts = sinew::headless::RenderOptions {
+        width: 160,
+        height: 120,
+        show_grid: false,
+        msaa: Some(1),
+        ..Default::default()
+    };
+    let at = |t0: f32| {
+        let ghosts = (0..3).map(|k| (posed(t0 + k as f32 * 0.15), [0.3, 0.5, 1.0, 0.3])).collect();
+        sinew::headless::RenderOptions { ghosts: sinew::headless::Ghosts(ghosts), ..opts.clone() }
+    };
+    let mut render = |o: &sinew::headless::RenderOptions| {
+        let img = sinew::headless::render_image(&gpu, &mut renderer, &model, &posed(0.5), o);
+        (img, renderer.ghost_skin_runs())
+    };
+    let (first, runs) = render(&at(0.1));
+    // One compute job per primitive (every ghost in it), for both steps.
+    assert_eq!(runs, prims);
+    let (again, runs_again) = render(&at(0.1));
+    assert_eq!(runs_again, runs, "the same poses were skinned again");
+    assert!(first == again, "the kept vertices draw another picture");
+    let (moved, runs_moved) = render(&at(0.6));
+    assert_eq!(runs_moved, 2 * prims, "new poses were not skinned");
+    let diff = common::visibly_different(&first, &moved);
+    assert!(diff > 200, "the ghosts at other times changed only {diff} px");
+    let (back, _) = render(&at(0.1));
+    assert!(back == first, "the first poses again draw another picture");
+    // Split: each half skins its ghosts in its own mode.
+    let split = sinew::headless::RenderOptions { skinning: sinew::render::SkinningMode::Split, ..at(0.1) };
+    let (_, runs_split) = render(&split);
+    assert_eq!(runs_split, 5 * prims);
+}
+
 /// Vertex `index` of the first primitive in a PLY that `sinew export` wrote.
 fn ply_vertex(path: &std::path::Path, index: usize) -> glam::Vec3 {
     let text = std::fs::read_to_string(path).unwrap();

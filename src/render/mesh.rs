@@ -8,9 +8,11 @@ use crate::scene::{Primitive, Scene, Texture};
 /// The shared skinning functions (shaders/skinning.wgsl).
 pub const SKINNING_WGSL: &str = include_str!("../../shaders/skinning.wgsl");
 
-/// The WGSL source of the mesh shader: the shared skinning functions plus the mesh stages.
+/// The WGSL source of the mesh shader: the shared skinning functions plus the mesh stages
+/// (and the ghosts' vertex stage, shaders/ghost_vertex.wgsl).
 pub fn shader_source() -> String {
-    format!("{SKINNING_WGSL}\n{}", include_str!("../../shaders/mesh.wgsl"))
+    let ghost = include_str!("../../shaders/ghost_vertex.wgsl");
+    format!("{SKINNING_WGSL}\n{}\n{ghost}", include_str!("../../shaders/mesh.wgsl"))
 }
 
 /// What a mesh pipeline writes: colour and depth, depth only, or blended colour over a depth
@@ -34,6 +36,9 @@ pub struct MeshPipeline {
     /// faces, and ghosts behind the nearest, do not blend in too).
     pub translucent_depth: wgpu::RenderPipeline,
     pub translucent: wgpu::RenderPipeline,
+    /// The same two steps for ghosts skinned by the ghost-skin compute pass (`vs_ghost`).
+    pub ghost_depth: wgpu::RenderPipeline,
+    pub ghost: wgpu::RenderPipeline,
     /// Position + normal meshes ([`crate::mc::MeshVertex`]), e.g. metaballs.
     pub plain: wgpu::RenderPipeline,
     /// The same as lines, where the adapter can draw polygons as lines.
@@ -91,6 +96,7 @@ fn bind_group_layouts(device: &wgpu::Device) -> [wgpu::BindGroupLayout; 3] {
             storage_entry(4, wgpu::ShaderStages::VERTEX),
             storage_entry(5, wgpu::ShaderStages::VERTEX),
             storage_entry(6, wgpu::ShaderStages::VERTEX),
+            storage_entry(7, wgpu::ShaderStages::VERTEX),
         ],
     });
     let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -190,6 +196,8 @@ impl MeshPipeline {
         let fill = wgpu::PolygonMode::Fill;
         let translucent_depth = make_with("translucent depth", "vs_main", GpuVertex::layout(), fill, Step::Depth);
         let translucent = make_with("translucent colour", "vs_main", GpuVertex::layout(), fill, Step::Colour);
+        let ghost_depth = make_with("ghost depth", "vs_ghost", GpuVertex::layout(), fill, Step::Depth);
+        let ghost = make_with("ghost colour", "vs_ghost", GpuVertex::layout(), fill, Step::Colour);
         let plain = make("plain mesh pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Fill);
         let wireframe = device
             .features()
@@ -212,6 +220,8 @@ impl MeshPipeline {
             pipeline,
             translucent_depth,
             translucent,
+            ghost_depth,
+            ghost,
             plain,
             wireframe,
         }
@@ -224,6 +234,7 @@ impl MeshPipeline {
         [camera, palette, dqs, instance_models, morph_deltas]: [&wgpu::Buffer; 5],
         morph_weights: &wgpu::Buffer,
         instance_tints: &wgpu::Buffer,
+        ghost_skinned: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame group"),
@@ -236,6 +247,7 @@ impl MeshPipeline {
                 wgpu::BindGroupEntry { binding: 4, resource: morph_deltas.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 5, resource: morph_weights.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 6, resource: instance_tints.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 7, resource: ghost_skinned.as_entire_binding() },
             ],
         })
     }

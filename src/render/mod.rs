@@ -6,6 +6,7 @@
 //! items.
 
 pub mod egui_pass;
+mod ghost_skin;
 pub mod gpu;
 mod lines;
 pub mod mc_gpu;
@@ -300,6 +301,8 @@ struct DrawRecord {
     uniform_offset: u32,
     /// A translucent item's first step: its depth alone (see `MeshPipeline::translucent_depth`).
     depth_only: bool,
+    /// Instanced ghosts skinned by the ghost-skin pass this frame: drawn with `vs_ghost`.
+    pre_skinned: bool,
 }
 
 /// A viewport and the draws that go into it.
@@ -331,6 +334,8 @@ pub struct Renderer {
     tint_buffer: wgpu::Buffer,
     tint_capacity: usize,
     frame_group: wgpu::BindGroup,
+    /// Skins instanced ghosts once per frame for both their steps.
+    ghost_skin: ghost_skin::GhostSkin,
     draw_buffer: wgpu::Buffer,
     draw_capacity: usize,
     draw_stride: u64,
@@ -394,7 +399,8 @@ impl Renderer {
         let tint_capacity = 16;
         let tint_buffer = Self::storage_buffer(device, "instance tints", 16 * tint_capacity as u64);
         let buffers = [&camera_buffer, &palette_buffer, &dq_buffer, &instance_buffer, &morph_delta_buffer];
-        let frame_group = mesh.frame_group(device, buffers, &morph_weight_buffer, &tint_buffer);
+        let ghost_skin = ghost_skin::GhostSkin::new(device);
+        let frame_group = mesh.frame_group(device, buffers, &morph_weight_buffer, &tint_buffer, ghost_skin.output());
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let draw_stride = (std::mem::size_of::<DrawUniform>() as u64).div_ceil(align) * align;
         let draw_capacity = 64;
@@ -427,6 +433,7 @@ impl Renderer {
             tint_buffer,
             tint_capacity,
             frame_group,
+            ghost_skin,
             draw_buffer,
             draw_capacity,
             draw_stride,
@@ -448,6 +455,13 @@ impl Renderer {
             models: Vec::new(),
             draw_calls: AtomicU32::new(0),
         }
+    }
+
+    /// Ghost items (one per primitive and view) the ghost-skin pass has skinned since the
+    /// renderer was made: it runs only when the ghosts' poses (or morph weights, skinning mode)
+    /// changed since its last run.
+    pub fn ghost_skin_runs(&self) -> u32 {
+        self.ghost_skin.runs()
     }
 
     /// Draw calls (of any kind) the last [`Renderer::render`] recorded.
@@ -485,7 +499,8 @@ impl Renderer {
             &self.instance_buffer,
             &self.morph_delta_buffer,
         ];
-        self.frame_group = self.mesh.frame_group(device, buffers, &self.morph_weight_buffer, &self.tint_buffer);
+        let ghosts = self.ghost_skin.output();
+        self.frame_group = self.mesh.frame_group(device, buffers, &self.morph_weight_buffer, &self.tint_buffer, ghosts);
     }
 
     /// The joint matrix and joint dual-quaternion storage buffers for `joints` joints.
@@ -531,6 +546,7 @@ impl Renderer {
             }
         }
         let gpu_scene = mesh::GpuScene::upload(gpu, &self.mesh, &mut self.store, scene);
+        self.ghost_skin.set_scene(gpu, scene, &gpu_scene);
         let deltas: &[u8] = bytemuck::cast_slice(&gpu_scene.deltas);
         self.morph_delta_buffer = Self::storage_buffer(&gpu.device, "morph deltas", deltas.len() as u64);
         gpu.queue.write_buffer(&self.morph_delta_buffer, 0, deltas);
@@ -741,6 +757,7 @@ impl Renderer {
         self.draws.clear();
         self.views.clear();
         self.draw_bytes.clear();
+        self.ghost_skin.begin();
         // Every skinned item reads its world matrix from the instance buffer (a single draw
         // is one instance), so the vertex shader has one path and no branch on instancing.
         self.models.clear();
@@ -762,7 +779,14 @@ impl Renderer {
                         single_models + singles - 1
                     }
                 };
-                let draw = draw_uniform(item, shader_mode, model_index, frame);
+                let mut draw = draw_uniform(item, shader_mode, model_index, frame);
+                // Instanced ghosts: skinned once by the ghost-skin pass, placed by vs_ghost.
+                let ghost = item.instances.filter(|_| item.material.translucent && item.material.instance_tints.is_some());
+                let pre = ghost.and_then(|i| self.ghost_skin.job(item.mesh, &draw, i.count, frame));
+                if let Some((first, vertices)) = pre {
+                    draw.flags[0] = first;
+                    draw.flags[1] = vertices;
+                }
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }
@@ -770,7 +794,7 @@ impl Renderer {
                 self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
                 self.draw_bytes.resize(at + self.draw_stride as usize, 0);
                 let uniform_offset = at as u32;
-                let record = DrawRecord { item: index, uniform_offset, depth_only: false };
+                let record = DrawRecord { item: index, uniform_offset, depth_only: false, pre_skinned: pre.is_some() };
                 if item.material.translucent {
                     // Every translucent depth step first, then every colour step: at each pixel
                     // the nearest ghost is blended once, whatever the order of ghosts and
@@ -839,6 +863,10 @@ impl Renderer {
         if !self.draw_bytes.is_empty() {
             queue.write_buffer(&self.draw_buffer, 0, &self.draw_bytes);
         }
+        let read = [&self.palette_buffer, &self.dq_buffer, &self.morph_delta_buffer, &self.morph_weight_buffer];
+        if self.ghost_skin.finish(gpu, read) {
+            self.rebuild_frame_group(device);
+        }
     }
 
     fn ensure_targets(&mut self, device: &wgpu::Device, size: (u32, u32)) {
@@ -880,6 +908,7 @@ impl Renderer {
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
         let Some(targets) = &self.targets else { return };
+        self.ghost_skin.encode(encoder);
         let (color, resolve) = match &targets.msaa {
             Some(msaa) => (msaa, Some(view)),
             None => (view, None),
@@ -933,6 +962,8 @@ impl Renderer {
                 }
                 let Some(indices) = &mesh.indices else { continue };
                 let pipeline = match (mesh.format, m.wireframe, &self.mesh.wireframe) {
+                    (VertexFormat::Skinned, _, _) if d.pre_skinned && d.depth_only => &self.mesh.ghost_depth,
+                    (VertexFormat::Skinned, _, _) if d.pre_skinned => &self.mesh.ghost,
                     (VertexFormat::Skinned, _, _) if m.translucent && d.depth_only => &self.mesh.translucent_depth,
                     (VertexFormat::Skinned, _, _) if m.translucent => &self.mesh.translucent,
                     (VertexFormat::Skinned, _, _) => &self.mesh.pipeline,

@@ -403,11 +403,11 @@ mod tests {
             t.points.iter().map(|p| p.distance(target)).fold(0.0f32, f32::max)
         };
         let mut free = crate::viewer::motion::MotionRun::default();
-        free.step(&view, &panel, &playback, &scene, skin, None);
+        free.step(&view, &panel, &playback, &scene, skin, (&Default::default(), None));
         assert!(spread(&free) > 0.05, "the clip's hand sweeps: {}", spread(&free));
         set_target(&mut panel, HandleId::Goal(1), target);
         let mut pinned = crate::viewer::motion::MotionRun::default();
-        pinned.step(&view, &panel, &playback, &scene, skin, None);
+        pinned.step(&view, &panel, &playback, &scene, skin, (&Default::default(), None));
         let trail = &pinned.trails()[0];
         assert!(trail.points.len() > 10);
         assert!(spread(&pinned) < 1e-3, "pinned: the trail stays at the goal, {}", spread(&pinned));

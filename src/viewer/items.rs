@@ -105,7 +105,7 @@ fn push_ghosts(state: &ViewerState, shown: &mut Shown, renderer: &Renderer, item
     }
     let Shown { model, motion, springs, .. } = shown;
     let skin = (state.panel.skinning, state.panel.dqs_blend, !state.panel.use_dqs_map);
-    let springs = (state.panel.springs_on && springs.rig.is_some()).then_some((&*springs, &state.panel.springs));
+    let springs = (&*springs, state.panel.springs_on.then_some(&state.panel.springs));
     motion.step(&state.panel.motion, &state.panel.ik, &state.playback, &model.scene, skin, springs);
     items::push_ghosts(renderer, items, &model.scene, &motion.ghosts, glam::Mat4::IDENTITY);
 }

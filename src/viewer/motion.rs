@@ -6,7 +6,10 @@
 //! pose here too, so trails and ghosts show the joint as the 3D view does. With the spring
 //! bones on, the trails are simulated: the springs run forward from the clip's start through
 //! the times the sampler visits (a time before the last starts them again from 0), so a
-//! spring joint's trail is its simulated path (ghosts show the clip's pose of the springs).
+//! spring joint's trail is its simulated path; the ghosts too show the springs as `render`
+//! and `export` simulate them at the ghost's time (from 0 at the fixed step), the run kept at
+//! the earliest ghost between frames so that moving on only steps from there. The model's
+//! node constraints are applied to every pose here, as to the character's.
 
 use crate::anim::sample::RotationBlend;
 use crate::ik::layer::{IkRequest, IkSettings, IkState};
@@ -41,8 +44,9 @@ struct TrailKey {
     springs: Option<SpringPanel>,
 }
 
-/// The springs of a trail's poses: a run of their own, stepped forward to each time the
-/// sampler asks for (started again from 0 when a time comes before the last).
+/// The springs of a trail's (or the ghosts') poses: a run of their own, stepped forward to
+/// each time the sampler asks for (started again from 0 when a time comes before the last).
+#[derive(Clone)]
 struct TrailSprings {
     base: super::springs::SpringRun,
     run: super::springs::SpringRun,
@@ -80,6 +84,12 @@ pub struct MotionRun {
     pub ghosts: Vec<(Instance, [f32; 4])>,
     /// What the ghosts were posed for (the trails' key, the time, the spec).
     ghost_key: Option<(TrailKey, f32, crate::motion::ghosts::GhostSpec)>,
+    /// With the springs on: the ghosts' spring run as it was at the earliest ghost's time,
+    /// for the key it was simulated with; the next poses resume from it when their times
+    /// are all later (the timeline moved on), else start from 0 again.
+    ghost_springs: Option<(TrailKey, TrailSprings)>,
+    /// Springs simulated for the ghosts (steps taken by the ghosts' runs; tests).
+    pub ghost_spring_steps: u64,
     scratch: Option<Instance>,
 }
 
@@ -91,7 +101,8 @@ impl MotionRun {
     /// for costs nothing; trails are sampled again only when their key changes, cut again only
     /// when the time moves under a window, and ghosts posed again only when the time moves.
     ///
-    /// `springs`: the model's springs and the panel's knobs while the springs are on.
+    /// `springs`: the model's springs (and its node constraints), and the panel's knobs
+    /// while the springs are on.
     pub fn step(
         &mut self,
         view: &MotionView,
@@ -99,8 +110,9 @@ impl MotionRun {
         playback: &Playback,
         scene: &Scene,
         skin: VertexSkinning,
-        springs: Option<(&super::springs::SpringRun, &SpringPanel)>,
+        (model_springs, knobs): (&super::springs::SpringRun, Option<&SpringPanel>),
     ) {
+        let springs = knobs.filter(|_| model_springs.rig.is_some()).map(|k| (model_springs, k));
         let no_trails = view.trail_nodes.is_empty() && view.trail_vertex.is_none();
         if no_trails && view.ghosts.count == 0 && !view.ghosts.at_keys {
             self.whole.clear();
@@ -125,8 +137,9 @@ impl MotionRun {
             });
             let mut pose = |t: f32, i: &mut Instance| {
                 pose_shifted(scene, playback, t, i);
-                if let Some(sim) = &mut sim {
-                    sim.pose(scene, playback, duration, t, i);
+                match &mut sim {
+                    Some(sim) => sim.pose(scene, playback, duration, t, i),
+                    None => model_springs.constrain(scene, i),
                 }
                 apply_override(view, scene, i);
                 apply_ik(&key.ik, scene, i, &mut ik_state);
@@ -160,8 +173,10 @@ impl MotionRun {
         }
         let ghost_key = Some((key, playback.time, view.ghosts));
         if self.ghost_key != ghost_key {
-            let ik = ghost_key.as_ref().and_then(|k| k.0.ik.clone());
-            self.pose_ghosts(view, &ik, playback, scene);
+            let key = ghost_key.as_ref().map(|k| &k.0);
+            if let Some(key) = key {
+                self.pose_ghosts(view, key, playback, scene, (model_springs, springs.map(|(_, k)| k)));
+            }
             self.ghost_key = ghost_key;
         }
     }
@@ -171,24 +186,55 @@ impl MotionRun {
         if self.window_for.is_some() { &self.windowed } else { &self.whole }
     }
 
+    /// Poses the ghosts at their times; with the springs on (`springs.1`), each ghost's
+    /// springs simulated from 0 to its time, in time order from the run kept at the earliest
+    /// ghost when every time is past it.
     fn pose_ghosts(
         &mut self,
         view: &MotionView,
-        ik: &Option<(IkRequest, IkSettings)>,
+        key: &TrailKey,
         playback: &Playback,
         scene: &Scene,
+        (model_springs, knobs): (&super::springs::SpringRun, Option<&SpringPanel>),
     ) {
         let clip = playback.clip.and_then(|c| scene.clips.get(c));
+        let duration = clip.map_or(0.0, |c| c.duration);
         let wanted = ghosts::ghosts(&view.ghosts, scene, clip, playback.time, playback.looping);
         self.ghosts.truncate(wanted.len());
         while self.ghosts.len() < wanted.len() {
             self.ghosts.push((Instance::new(scene), [0.0; 4]));
         }
-        for ((instance, tint), g) in self.ghosts.iter_mut().zip(&wanted) {
-            pose_shifted(scene, playback, g.time, instance);
+        let mut order: Vec<usize> = (0..wanted.len()).collect();
+        order.sort_by(|&a, &b| wanted[a].time.total_cmp(&wanted[b].time));
+        let fresh = || TrailSprings {
+            base: model_springs.fresh(),
+            run: model_springs.fresh(),
+            knobs: knobs.map(trail_knobs).unwrap_or_default(),
+            last: None,
+        };
+        let first = order.first().map(|&k| wanted[k].time);
+        let mut sim = knobs.map(|_| match self.ghost_springs.take() {
+            Some((k, s)) if &k == key && first.is_some_and(|t| s.last.is_some_and(|l| l <= t)) => s,
+            _ => fresh(),
+        });
+        for (rank, &k) in order.iter().enumerate() {
+            let (instance, tint) = &mut self.ghosts[k];
+            let t = wanted[k].time;
+            pose_shifted(scene, playback, t, instance);
+            match &mut sim {
+                Some(sim) => {
+                    let before = sim.run.steps_taken();
+                    sim.pose(scene, playback, duration, t, instance);
+                    self.ghost_spring_steps += sim.run.steps_taken().saturating_sub(before);
+                    if rank == 0 {
+                        self.ghost_springs = Some((key.clone(), sim.clone()));
+                    }
+                }
+                None => model_springs.constrain(scene, instance),
+            }
             apply_override(view, scene, instance);
-            apply_ik(ik, scene, instance, &mut IkState::default());
-            *tint = g.tint;
+            apply_ik(&key.ik, scene, instance, &mut IkState::default());
+            *tint = wanted[k].tint;
         }
     }
 

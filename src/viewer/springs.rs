@@ -8,10 +8,15 @@
 //! at any frame rate (`spring::clock`). The springs panel's scales and wind are applied to
 //! a copy of the rig at each step (the scene is not edited), and its shake moves the
 //! character's roots sideways at each step's time.
+//!
+//! The model's node constraints (`VRMC_node_constraint`) run here too, in the order `render`
+//! and `export` use: on every sampled pose (the frame's, and each step's own) before the
+//! springs step on it, so the springs follow constrained parents.
 
 use glam::Vec3;
 
 use crate::anim::sample::clip_time;
+use crate::constraint::ConstraintRig;
 use crate::instance::Instance;
 use crate::playback::Playback;
 use crate::scene::Scene;
@@ -38,16 +43,37 @@ pub struct SpringRun {
     last: Option<(Option<usize>, f32)>,
     /// A shake going on: the forward clock time it started and its amplitude (metres).
     shake: Option<(f64, f32)>,
+    /// The model's node constraints (None: it has none, or the job refused them, and
+    /// `constraint_error` says why).
+    constraints: Option<ConstraintRig>,
+    pub constraint_error: Option<String>,
+    /// Internal steps this run has taken (tests: what a cache saved).
+    steps: u64,
 }
 
 impl SpringRun {
     pub fn new(scene: &Scene) -> Self {
-        if scene.springs.is_empty() {
-            return Self::default();
+        let mut run = if scene.springs.is_empty() {
+            Self::default()
+        } else {
+            match SpringRig::new(scene) {
+                Ok(rig) => Self::with_rig(rig),
+                Err(e) => Self { error: Some(e.to_string()), ..Self::default() },
+            }
+        };
+        if !scene.constraints.is_empty() {
+            match ConstraintRig::new(scene) {
+                Ok(rig) => run.constraints = Some(rig),
+                Err(e) => run.constraint_error = Some(e.to_string()),
+            }
         }
-        match SpringRig::new(scene) {
-            Ok(rig) => Self::with_rig(rig),
-            Err(e) => Self { error: Some(e.to_string()), ..Self::default() },
+        run
+    }
+
+    /// The model's node constraints on a sampled pose (nothing when it has none).
+    pub fn constrain(&self, scene: &Scene, instance: &mut Instance) {
+        if let Some(rig) = &self.constraints {
+            instance.apply_constraints(scene, rig);
         }
     }
 
@@ -58,10 +84,16 @@ impl SpringRun {
 
     /// The same rig with a fresh state and clock (the motion trails' own run).
     pub fn fresh(&self) -> Self {
-        match &self.base {
+        let run = match &self.base {
             Some(rig) => Self::with_rig(rig.clone()),
             None => Self { error: self.error.clone(), ..Self::default() },
-        }
+        };
+        Self { constraints: self.constraints.clone(), constraint_error: self.constraint_error.clone(), ..run }
+    }
+
+    /// Internal steps this run has taken since it was made.
+    pub fn steps_taken(&self) -> u64 {
+        self.steps
     }
 
     /// Spring joints of the model (0 when it has none).
@@ -131,6 +163,7 @@ pub fn step(
     instance: &mut Instance,
     springs: &mut SpringRun,
 ) {
+    springs.constrain(scene, instance);
     if !on {
         springs.last = None;
         return;
@@ -146,7 +179,13 @@ pub fn step(
         }
     }
     let plan = clock.plan(playback.clip, springs.forward);
-    let SpringRun { rig, base, state: spring_state, forward, shake, .. } = springs;
+    springs.steps += plan.steps.len() as u64;
+    let SpringRun { rig, base, state: spring_state, forward, shake, constraints, .. } = springs;
+    let constrain = |instance: &mut Instance| {
+        if let Some(c) = constraints.as_ref() {
+            instance.apply_constraints(scene, c);
+        }
+    };
     let (Some(rig), Some(base)) = (rig.as_mut(), base.as_ref()) else { return };
     let offset_at = |t: f64| shake.map_or(Vec3::ZERO, |(start, a)| shake_offset(t - start, a));
     if plan.reset_at.is_some() {
@@ -165,6 +204,7 @@ pub fn step(
                 let back = (*forward - t) as f32;
                 let at = clip_time(frame_time - back, duration, playback.looping);
                 instance.pose_at(scene, playback.clip, at, playback.blend);
+                constrain(instance);
             }
             Some(local) => {
                 instance.local.clone_from(local);
@@ -182,7 +222,10 @@ pub fn step(
     }
     if !plan.steps.is_empty() {
         match &frame_pose {
-            None => instance.pose_at(scene, playback.clip, frame_time, playback.blend),
+            None => {
+                instance.pose_at(scene, playback.clip, frame_time, playback.blend);
+                constrain(instance);
+            }
             Some(local) => {
                 instance.local.clone_from(local);
                 crate::anim::pose::global_matrices(scene, &instance.local, &mut instance.globals);
@@ -397,9 +440,9 @@ mod tests {
         let skin = (crate::view::SkinningMode::Lbs, 0.0, false);
         let knobs = SpringPanel::default();
         let mut clip_only = crate::viewer::motion::MotionRun::default();
-        clip_only.step(&view, &ik, &playback, scene, skin, None);
+        clip_only.step(&view, &ik, &playback, scene, skin, (&shown.springs, None));
         let mut simulated = crate::viewer::motion::MotionRun::default();
-        simulated.step(&view, &ik, &playback, scene, skin, Some((&shown.springs, &knobs)));
+        simulated.step(&view, &ik, &playback, scene, skin, (&shown.springs, Some(&knobs)));
         let trail = simulated.trails()[0].clone();
         assert!(trail.points.len() > 100, "{} points", trail.points.len());
         // The reference: the springs stepped through the trail's times from the start.
@@ -417,5 +460,122 @@ mod tests {
         let apart =
             trail.points.iter().zip(&clip_only.trails()[0].points).map(|(a, b)| a.distance(*b)).fold(0.0, f32::max);
         assert!(apart > 0.02, "the simulated trail is only {apart} m from the clip's");
+    }
+
+    /// The reference for a pose at `t`: `render`/`export`'s definition, written out here — the
+    /// springs reset on the pose at 0 and stepped at the fixed step to `t`, each step on the
+    /// clip posed at its own time with the node constraints applied, then held at `t`.
+    fn from_zero(scene: &Scene, clip: usize, t: f32, constraints: bool) -> Instance {
+        let rig = SpringRig::new(scene).unwrap();
+        let cons = crate::constraint::ConstraintRig::new(scene).unwrap();
+        let mut state = rig.state();
+        let mut i = Instance::new(scene);
+        let pose = |i: &mut Instance, at: f32| {
+            i.pose_at(scene, Some(clip), at, Default::default());
+            if constraints {
+                i.apply_constraints(scene, &cons);
+            }
+        };
+        pose(&mut i, 0.0);
+        i.reset_springs(scene, &rig, &mut state);
+        let plan = SpringClock::from_zero(crate::spring::DEFAULT_STEP, t as f64);
+        for &at in &plan.steps {
+            pose(&mut i, at as f32);
+            i.step_springs(scene, &rig, &mut state, plan.step);
+        }
+        pose(&mut i, t);
+        i.hold_springs(scene, &rig, &state);
+        i
+    }
+
+    #[test]
+    fn ghosts_show_the_springs_simulated_from_zero_to_their_times_and_moving_on_steps_from_the_first() {
+        let shown = vrm();
+        let scene = &shown.model.scene;
+        let clip = scene.clips.iter().position(|c| c.name == "swing").unwrap();
+        let tip = scene.springs.springs[0].joints.last().unwrap().node;
+        let spec = crate::motion::ghosts::GhostSpec { count: 2, step_frames: 6, fps: 30.0, at_keys: false };
+        let view = crate::ui::motion::MotionView { ghosts: spec, ..Default::default() };
+        let ik = crate::ui::ik::IkPanel::default();
+        let skin = (crate::view::SkinningMode::Lbs, 0.0, false);
+        let knobs = SpringPanel::default();
+        let mut run = crate::viewer::motion::MotionRun::default();
+        let mut clip_only = crate::viewer::motion::MotionRun::default();
+        let mut playback = Playback { clip: Some(clip), looping: false, playing: false, ..Playback::default() };
+        let mut steps = Vec::new();
+        for now in [2.0f32, 2.1, 1.0] {
+            playback.time = now;
+            let before = run.ghost_spring_steps;
+            run.step(&view, &ik, &playback, scene, skin, (&shown.springs, Some(&knobs)));
+            clip_only.step(&view, &ik, &playback, scene, skin, (&shown.springs, None));
+            steps.push(run.ghost_spring_steps - before);
+            let times = crate::motion::ghosts::ghosts(&spec, scene, Some(&scene.clips[clip]), now, false);
+            assert_eq!(run.ghosts.len(), 4);
+            let mut apart: f32 = 0.0;
+            for (((g, _), (c, _)), gt) in run.ghosts.iter().zip(&clip_only.ghosts).zip(&times) {
+                let want = from_zero(scene, clip, gt.time, false).globals[tip].w_axis.truncate();
+                let got = g.globals[tip].w_axis.truncate();
+                assert!(got.distance(want) < 1e-5, "at {now}: the ghost at {} is {} m off", gt.time, got.distance(want));
+                apart = apart.max(c.globals[tip].w_axis.truncate().distance(got));
+            }
+            assert!(apart > 0.02, "at {now}: the simulated ghosts are only {apart} m from the clip's pose");
+        }
+        // From 0 to 2.4 s at 1/120 s is 288 steps; moving on by 0.1 s resumes at the earliest
+        // ghost (1.6 s): 1.7 … 2.5 s, about 108; going back starts from 0 again (to 1.4 s, 168).
+        eprintln!("ghost spring steps: {steps:?}");
+        assert!(steps[0] >= 280 && steps[1] < 130 && steps[2] >= 160, "{steps:?}");
+    }
+
+    #[test]
+    fn node_constraints_pose_the_viewers_character_before_its_springs_as_render_does() {
+        let bytes = crate::assets::character::character_vrm();
+        let mut scene = crate::scene::import_slice(&bytes, "sinew.vrm", None).unwrap();
+        let node = |name: &str| scene.nodes.iter().position(|n| n.name == name).unwrap();
+        let (head, forearm) = (node("head"), node("forearm.L"));
+        // The head (the ponytail's parent) follows the left forearm's turn from its rest.
+        scene.constraints.push(crate::scene::node_constraint::NodeConstraint {
+            node: head,
+            source: forearm,
+            weight: 1.0,
+            kind: crate::scene::node_constraint::ConstraintKind::Rotation,
+        });
+        let shown = Shown::new(Model::from_scene(scene));
+        let clip = shown.model.scene.clips.iter().position(|c| c.name == "swing").unwrap();
+        let tip = shown.model.scene.springs.springs[0].joints.last().unwrap().node;
+        // Frames at 60 FPS to 1.5 s, then one at 1.5 s + half a step (so both runs take the
+        // same 180 steps whatever the rounding of the frame times).
+        let end = 1.5 + 0.5 / 120.0;
+        let times: Vec<f32> = (0..=90).map(|k| k as f32 / 60.0).chain([end]).collect();
+        for on in [false, true] {
+            let mut shown = Shown::new(Model::from_scene(shown.model.scene.clone()));
+            let mut playback = Playback { clip: Some(clip), looping: false, ..Playback::default() };
+            let duration = shown.clip_duration(&playback);
+            for &t in &times {
+                playback.time = t;
+                shown.instance.pose_at(&shown.model.scene, playback.clip, t, playback.blend);
+                let Shown { model, instance, springs, .. } = &mut shown;
+                step(on, &SpringPanel::default(), &playback, duration, &model.scene, instance, springs);
+            }
+            let scene = &shown.model.scene;
+            // The rotation constraint's rule in f64: head = rest_head · rest_forearm⁻¹ · forearm.
+            let (r, l) = (&scene.nodes, &shown.instance.local);
+            let d = |q: glam::Quat| q.as_dquat();
+            let want = d(r[head].rest.rotation) * d(r[forearm].rest.rotation).inverse() * d(l[forearm].rotation);
+            let have = d(l[head].rotation);
+            let off = want.dot(have).abs().min(1.0).acos() * 2.0;
+            assert!(off < 1e-4, "springs {on}: the head is {off} rad off its constraint");
+            let mut plain = Instance::new(scene);
+            plain.pose_at(scene, Some(clip), end, Default::default());
+            let turned = d(plain.local[head].rotation).dot(have).abs().min(1.0).acos() * 2.0;
+            assert!(turned > 0.05, "the constraint turned the head by only {turned} rad");
+            if on {
+                let got = shown.instance.globals[tip].w_axis.truncate();
+                let want = from_zero(scene, clip, end, true).globals[tip].w_axis.truncate();
+                assert!(got.distance(want) < 1e-5, "the ponytail tip is {} m off render's", got.distance(want));
+                let unconstrained = from_zero(scene, clip, end, false).globals[tip].w_axis.truncate();
+                let moved = got.distance(unconstrained);
+                assert!(moved > 0.01, "the constrained head moved the ponytail tip by only {moved} m");
+            }
+        }
     }
 }

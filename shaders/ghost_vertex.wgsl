@@ -1,0 +1,27 @@
+// The ghosts' vertex stage: their vertices were morphed and skinned once this frame by the
+// compute pass (ghost_skin.wgsl), so both translucent steps (depth, then colour) only place
+// them. Concatenated after mesh.wgsl by render/mesh.rs; it computes what vs_main does for an
+// instanced ghost from the same skinned values.
+//
+// For these draws Draw.flags.x is the draw's first vertex in `ghost_skinned` and flags.y its
+// vertex count (instance i's vertices follow instance i − 1's).
+
+@group(0) @binding(7) var<storage, read> ghost_skinned: array<vec4<f32>>;
+
+@vertex
+fn vs_ghost(@builtin(instance_index) instance: u32, @builtin(vertex_index) vertex: u32) -> VertexOut {
+    let at = 2u * (draw.flags.x + instance * draw.flags.y + vertex);
+    let p = ghost_skinned[at];
+    let n = ghost_skinned[at + 1u].xyz;
+    let model = instance_models[draw.instance.y + instance];
+    let world = model * vec4<f32>(p.xyz, 1.0);
+    var out: VertexOut;
+    out.clip = camera.view_proj * world;
+    out.world_pos = world.xyz;
+    out.normal = normal_matrix(model) * n;
+    out.handed = p.w * handedness(model);
+    out.uv = vec2<f32>(0.0);
+    out.tint = instance_tints[draw.blend_map.w + instance];
+    out.weight = 0.0;
+    return out;
+}
