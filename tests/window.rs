@@ -767,3 +767,131 @@ fn dragging_a_hand_handle_puts_the_hand_where_the_headless_ik_render_does() {
     eprintln!("window ik: after the Shift-drag, {:.3}% off both hands' IK from the turned camera", m_deeper * 100.0);
     assert!(m_deeper < 0.002, "the window does not show both goals met");
 }
+
+/// The Springs and Expressions sections in a real window (scripts/window_springs.sh) on
+/// `assets/sinew.vrm`: paused, then "spring bones" unticked, the window shows what `sinew
+/// render --no-springs` renders at the paused time — over the whole view (≤ 0.2% of its pixels
+/// more than 24/255 off) and on the ponytail's and tail's pixels (those the springs move in the
+/// headless renders with and without them, simulated here from 0 as `render` does), where the
+/// shot with the springs on did not; then a click near the right end of an expression's slider
+/// changes the face only where the headless render with that morph weight (each bound target at
+/// weight × bind weight, the rule written out here) differs from the one without it: at most 10%
+/// of the changed pixels lie outside that region (grown by 2 px).
+#[test]
+fn the_springs_and_expressions_panels_change_the_window_as_the_headless_render_does() {
+    use sinew::instance::Instance;
+    let model_path = common::asset("sinew.vrm");
+    let model = sinew::model::Model::load(&model_path).unwrap();
+    let scene = &model.scene;
+    let vrm = scene.vrm.as_ref().expect("sinew.vrm has VRMC_vrm");
+    let k = vrm.expressions.iter().position(|e| !e.morph_binds.is_empty()).expect("an expression with binds");
+    let ks = k.to_string();
+    let args = [model_path.to_str().unwrap(), ks.as_str()];
+    let Some((out, log)) = run_window_script("window_springs.sh", "window-springs", &args) else { return };
+    assert!(!log.contains("GPU error") && !log.contains("panicked"), "viewer log: {log}");
+    let wl = parse_log(&log);
+    let at = |name: &str| read_log(&out.join(format!("{name}.log")));
+    let view = |name: &str| {
+        let l = at(name);
+        let line = l.lines().filter(|l| l.starts_with("sinew: view ")).last().expect("no view logged").to_string();
+        let v: Vec<f32> = line.split_whitespace().skip(2).map(|t| t.parse().unwrap()).collect();
+        [v[0] as u32, v[1] as u32, v[2] as u32, v[3] as u32]
+    };
+    let (v_on, v_off, v_face) = (view("springs-on"), view("springs-off"), view("expression"));
+    assert_eq!(v_on, v_off, "the view moved when the springs went off");
+    let (on, off, face) =
+        (harness::shot(&out, "springs-on"), harness::shot(&out, "springs-off"), harness::shot(&out, "expression"));
+    let gpu = common::gpu().expect("the window test found a GPU, so headless must too");
+    let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
+    renderer.set_scene(&gpu, scene, &model.bounds);
+    let slerp = sinew::anim::sample::RotationBlend::Slerp;
+    let (clip, t) = (wl.clip, wl.time);
+    let mut plain = model.instance();
+    plain.pose_at(scene, Some(clip), t, slerp);
+    // `render`'s springs, written out: reset on the pose at 0, fixed steps each posed at its
+    // own time, held at t.
+    let rig = sinew::spring::SpringRig::new(scene).unwrap();
+    let mut state = rig.state();
+    let mut sprung = model.instance();
+    sprung.pose_at(scene, Some(clip), 0.0, slerp);
+    sprung.reset_springs(scene, &rig, &mut state);
+    let plan = sinew::spring::SpringClock::from_zero(sinew::spring::DEFAULT_STEP, t as f64);
+    for &s in &plan.steps {
+        sprung.pose_at(scene, Some(clip), s as f32, slerp);
+        sprung.step_springs(scene, &rig, &mut state, plan.step);
+    }
+    sprung.pose_at(scene, Some(clip), t, slerp);
+    sprung.hold_springs(scene, &rig, &state);
+    let [_, _, vw, vh] = v_off;
+    let opts = sinew::headless::RenderOptions { width: vw, height: vh, ..Default::default() };
+    let mut render = |i: &Instance| sinew::headless::render_image(&gpu, &mut renderer, &model, i, &opts);
+    let (r_off, r_on) = (render(&plain), render(&sprung));
+    let differs = |p: [u8; 3], q: [u8; 3]| (0..3).any(|c| (p[c] as i32 - q[c] as i32).abs() > 24);
+    let rgb = |img: &image::RgbaImage, x: u32, y: u32| {
+        let p = img.get_pixel(x, y).0;
+        [p[0], p[1], p[2]]
+    };
+    let [x0, y0, _, _] = v_off;
+    let tails: Vec<(u32, u32)> = (0..vh)
+        .flat_map(|y| (0..vw).map(move |x| (x, y)))
+        .filter(|&(x, y)| differs(rgb(&r_on, x, y), rgb(&r_off, x, y)))
+        .collect();
+    let off_by = |shot: &image::RgbImage| {
+        tails.iter().filter(|&&(x, y)| differs(shot.get_pixel(x0 + x, y0 + y).0, rgb(&r_off, x, y))).count()
+    };
+    let (m_off, tails_off, tails_on) = (mismatch(&off, v_off, &r_off), off_by(&off), off_by(&on));
+    eprintln!(
+        "window springs: paused at {t} s of clip {clip}; {} px the springs move; springs off: {:.3}% of the view and {tails_off} of them off the --no-springs render, springs on: {tails_on}",
+        tails.len(),
+        m_off * 100.0
+    );
+    assert!(tails.len() > 30, "the springs move only {} px at {t} s: nothing to tell", tails.len());
+    assert!(m_off < 0.002, "springs off: {:.2}% of the view differs from --no-springs", m_off * 100.0);
+    assert!(tails_off * 10 <= tails.len(), "springs off: {tails_off} of {} spring px differ", tails.len());
+    assert!(tails_on * 2 > tails.len(), "springs on: the window showed the clip's pose ({tails_on} of {})", tails.len());
+    // The expression: its weight as the viewer logged it, each bound target at weight × bind.
+    let face_log = at("expression");
+    let w: f32 = face_log
+        .lines()
+        .filter_map(|l| l.strip_prefix(&format!("sinew: expression {k} ")))
+        .last()
+        .and_then(|l| l.rsplit(' ').next())
+        .and_then(|w| w.parse().ok())
+        .expect("no expression weight logged");
+    assert!(w > 0.5, "the click set the weight to only {w}");
+    let mut morphed = plain.clone();
+    for &(node, target, bind) in &vrm.expressions[k].morph_binds {
+        let weights = &mut morphed.morph[node];
+        if weights.len() <= target {
+            weights.resize(target + 1, 0.0);
+        }
+        weights[target] = w * bind;
+    }
+    let r_face = render(&morphed);
+    let moved: Vec<bool> = (0..vh)
+        .flat_map(|y| (0..vw).map(move |x| (x, y)))
+        .map(|(x, y)| differs(rgb(&r_face, x, y), rgb(&r_off, x, y)))
+        .collect();
+    let near = |x: u32, y: u32| {
+        let (lo_x, hi_x, lo_y, hi_y) = (x.saturating_sub(2), (x + 2).min(vw - 1), y.saturating_sub(2), (y + 2).min(vh - 1));
+        (lo_y..=hi_y).any(|yy| (lo_x..=hi_x).any(|xx| moved[(yy * vw + xx) as usize]))
+    };
+    let (mut changed, mut outside) = (0usize, 0usize);
+    for y in 0..vh {
+        for x in 0..vw {
+            if differs(face.get_pixel(x0 + x, y0 + y).0, off.get_pixel(x0 + x, y0 + y).0) {
+                changed += 1;
+                outside += !near(x, y) as usize;
+            }
+        }
+    }
+    let m_face = mismatch(&face, v_face, &r_face);
+    eprintln!(
+        "window expression {k} at {w}: {} px move headless, {changed} changed in the window, {outside} outside; {:.3}% of the view off the render",
+        moved.iter().filter(|&&m| m).count(),
+        m_face * 100.0
+    );
+    assert!(changed > 20, "the expression changed only {changed} px of the window");
+    assert!(outside * 10 <= changed, "{outside} of {changed} changed px are away from where the morph moves the face");
+    assert!(m_face < 0.002, "with the expression: {:.2}% of the view differs from the headless render", m_face * 100.0);
+}

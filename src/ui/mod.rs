@@ -94,6 +94,9 @@ pub struct PanelState {
     pub msaa_options: Vec<u32>,
     /// Where the panel's MSAA buttons were drawn (points), for the window tests' log.
     pub widget_rects: Vec<(String, egui::Rect)>,
+    /// Where the Springs and Expressions sections' header, switch and sliders were drawn
+    /// (points), for the window tests' log.
+    pub section_rects: Vec<(String, egui::Rect)>,
     /// A short note under the heading (where a screenshot went) and when it goes away.
     pub toast: Option<(String, std::time::Instant)>,
     /// Copies of the character drawn on a grid, each at its own time (1 = just the one).
@@ -154,6 +157,7 @@ impl PanelState {
             msaa: crate::render::gpu::DEFAULT_MSAA,
             msaa_options: Vec::new(),
             widget_rects: Vec::new(),
+            section_rects: Vec::new(),
             toast: None,
             instances: 1,
             morph_names: Vec::new(),
@@ -291,10 +295,12 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
             morph_section(ui, state);
             ui.separator();
         }
+        state.section_rects.clear();
         if state.spring_joints > 0 {
-            springs::springs_section(ui, &mut state.springs_on, state.spring_joints, &mut state.springs);
+            let rects = &mut state.section_rects;
+            springs::springs_section(ui, &mut state.springs_on, state.spring_joints, &mut state.springs, rects);
         }
-        expressions::expressions_section(ui, &mut state.expressions);
+        expressions::expressions_section(ui, &mut state.expressions, &mut state.section_rects);
         motion::motion_section(ui, &mut state.motion, &state.joints, &state.joint_nodes);
         ik::ik_toggle(ui, &mut state.ik);
         ui.separator();

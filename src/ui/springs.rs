@@ -52,11 +52,19 @@ impl SpringPanel {
 }
 
 /// The section (shown when the model has `joints` spring joints): `on` is the panel's
-/// spring switch.
-pub fn springs_section(ui: &mut egui::Ui, on: &mut bool, joints: usize, panel: &mut SpringPanel) {
-    egui::CollapsingHeader::new(egui::RichText::new("Springs").strong()).id_salt("springs").show(ui, |ui| {
-        ui.checkbox(on, format!("spring bones ({joints} joints)"))
+/// spring switch; where its header and switch are drawn goes into `rects` (the window log).
+pub fn springs_section(
+    ui: &mut egui::Ui,
+    on: &mut bool,
+    joints: usize,
+    panel: &mut SpringPanel,
+    rects: &mut Vec<(String, egui::Rect)>,
+) {
+    let header = egui::CollapsingHeader::new(egui::RichText::new("Springs").strong()).id_salt("springs").show(ui, |ui| {
+        let r = ui
+            .checkbox(on, format!("spring bones ({joints} joints)"))
             .on_hover_text("VRMC_springBone: hair and tails follow through at a fixed 1/120 s step");
+        rects.push(("springs-on".into(), r.rect));
         ui.add(egui::Slider::new(&mut panel.gravity_scale, 0.0..=5.0).text("gravity ×"));
         ui.add(egui::Slider::new(&mut panel.stiffness_scale, 0.0..=5.0).text("stiffness ×"));
         ui.add(egui::Slider::new(&mut panel.wind_strength, 0.0..=5.0).text("wind"))
@@ -74,4 +82,5 @@ pub fn springs_section(ui: &mut egui::Ui, on: &mut bool, joints: usize, panel: &
             ui.add(egui::Slider::new(&mut panel.shake_amplitude, 0.0..=0.5).text("m"));
         });
     });
+    rects.push(("springs-header".into(), header.header_response.rect));
 }

@@ -26,6 +26,10 @@ pub struct WindowLog {
     open_rects: Vec<(String, egui::Rect)>,
     panel_widgets: Vec<(String, egui::Rect)>,
     motion_widgets: Vec<(String, egui::Rect)>,
+    section_widgets: Vec<(String, egui::Rect)>,
+    /// The springs switch and the expression weights as last logged.
+    springs_on: Option<bool>,
+    expressions: Vec<f32>,
     picking_vertex: bool,
 }
 
@@ -105,6 +109,7 @@ impl WindowLog {
             self.motion_widgets.clone_from(&state.panel.motion.widget_rects);
             widgets(&self.motion_widgets, ppp);
         }
+        self.sections(state, ppp);
         if self.state && state.panel.motion.picking_vertex != self.picking_vertex {
             self.picking_vertex = state.panel.motion.picking_vertex;
             eprintln!("sinew: picking vertex {}", if self.picking_vertex { "on" } else { "off" });
@@ -122,6 +127,31 @@ impl WindowLog {
                 let name = what.map_or_else(|| "rig-header".to_string(), |i| format!("rig-finding-{i}"));
                 eprintln!("sinew: widget {name} {x:.0} {y:.0} {w:.0} {h:.0}");
             }
+        }
+    }
+
+    /// For scripts/window_springs.sh: the Springs and Expressions sections' widgets each time
+    /// they move, the springs switch and the expression weights each time they change.
+    fn sections(&mut self, state: &ViewerState, ppp: f32) {
+        if !self.state {
+            return;
+        }
+        let p = &state.panel;
+        if p.section_rects != self.section_widgets {
+            self.section_widgets.clone_from(&p.section_rects);
+            widgets(&self.section_widgets, ppp);
+        }
+        if self.springs_on != Some(p.springs_on) {
+            self.springs_on = Some(p.springs_on);
+            eprintln!("sinew: springs {}", if p.springs_on { "on" } else { "off" });
+        }
+        if p.expressions.weights != self.expressions {
+            for (k, w) in p.expressions.weights.iter().enumerate() {
+                if self.expressions.get(k) != Some(w) {
+                    eprintln!("sinew: expression {k} {} weight {w}", p.expressions.names[k]);
+                }
+            }
+            self.expressions.clone_from(&p.expressions.weights);
         }
     }
 
