@@ -848,7 +848,11 @@ fn the_springs_and_expressions_panels_change_the_window_as_the_headless_render_d
     assert!(tails.len() > 30, "the springs move only {} px at {t} s: nothing to tell", tails.len());
     assert!(m_off < 0.002, "springs off: {:.2}% of the view differs from --no-springs", m_off * 100.0);
     assert!(tails_off * 10 <= tails.len(), "springs off: {tails_off} of {} spring px differ", tails.len());
-    assert!(tails_on * 2 > tails.len(), "springs on: the window showed the clip's pose ({tails_on} of {})", tails.len());
+    assert!(
+        tails_on * 2 > tails.len(),
+        "springs on: the window showed the clip's pose ({tails_on} of {})",
+        tails.len()
+    );
     // The expression: its weight as the viewer logged it, each bound target at weight × bind.
     let face_log = at("expression");
     let w: f32 = face_log
@@ -873,7 +877,8 @@ fn the_springs_and_expressions_panels_change_the_window_as_the_headless_render_d
         .map(|(x, y)| differs(rgb(&r_face, x, y), rgb(&r_off, x, y)))
         .collect();
     let near = |x: u32, y: u32| {
-        let (lo_x, hi_x, lo_y, hi_y) = (x.saturating_sub(2), (x + 2).min(vw - 1), y.saturating_sub(2), (y + 2).min(vh - 1));
+        let (lo_x, hi_x, lo_y, hi_y) =
+            (x.saturating_sub(2), (x + 2).min(vw - 1), y.saturating_sub(2), (y + 2).min(vh - 1));
         (lo_y..=hi_y).any(|yy| (lo_x..=hi_x).any(|xx| moved[(yy * vw + xx) as usize]))
     };
     let (mut changed, mut outside) = (0usize, 0usize);

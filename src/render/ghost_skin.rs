@@ -216,8 +216,7 @@ impl GhostSkin {
     pub fn job(&mut self, mesh: MeshId, draw: &DrawUniform, count: u32, frame: &FrameInput) -> Option<(u32, u32)> {
         let &(first, vertices) = self.primitives.get(&mesh)?;
         let total = u64::from(vertices) * u64::from(count);
-        if (self.written + total) * OUT_VERTEX_BYTES > self.max_output_bytes || self.written + total > u32::MAX as u64
-        {
+        if (self.written + total) * OUT_VERTEX_BYTES > self.max_output_bytes || self.written + total > u32::MAX as u64 {
             return None;
         }
         let base = self.written as u32;
@@ -303,8 +302,8 @@ impl GhostSkin {
     /// Records the pass (before the scene pass reads its output) when this frame needs it.
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
         let Some(group) = self.group.as_ref().filter(|_| self.dirty) else { return };
-        let mut pass =
-            encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("ghost skin"), timestamp_writes: None });
+        let mut pass = encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("ghost skin"), timestamp_writes: None });
         pass.set_pipeline(&self.pipeline);
         for (k, j) in self.jobs.iter().enumerate() {
             let groups = (j.info[0] as u64 * j.job[1] as u64).div_ceil(64);

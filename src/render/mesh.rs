@@ -196,8 +196,10 @@ impl MeshPipeline {
         let fill = wgpu::PolygonMode::Fill;
         let translucent_depth = make_with("translucent depth", "vs_main", GpuVertex::layout(), fill, Step::Depth);
         let translucent = make_with("translucent colour", "vs_main", GpuVertex::layout(), fill, Step::Colour);
-        let ghost_depth = make_with("ghost depth", "vs_ghost", GpuVertex::layout(), fill, Step::Depth);
-        let ghost = make_with("ghost colour", "vs_ghost", GpuVertex::layout(), fill, Step::Colour);
+        // The ghosts read no vertex attributes (the compute pass skinned them): none fetched.
+        let none = || wgpu::VertexBufferLayout { attributes: &[], ..GpuVertex::layout() };
+        let ghost_depth = make_with("ghost depth", "vs_ghost_depth", none(), fill, Step::Depth);
+        let ghost = make_with("ghost colour", "vs_ghost", none(), fill, Step::Colour);
         let plain = make("plain mesh pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Fill);
         let wireframe = device
             .features()

@@ -781,7 +781,8 @@ impl Renderer {
                 };
                 let mut draw = draw_uniform(item, shader_mode, model_index, frame);
                 // Instanced ghosts: skinned once by the ghost-skin pass, placed by vs_ghost.
-                let ghost = item.instances.filter(|_| item.material.translucent && item.material.instance_tints.is_some());
+                let ghost =
+                    item.instances.filter(|_| item.material.translucent && item.material.instance_tints.is_some());
                 let pre = ghost.and_then(|i| self.ghost_skin.job(item.mesh, &draw, i.count, frame));
                 if let Some((first, vertices)) = pre {
                     draw.flags[0] = first;

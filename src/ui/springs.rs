@@ -60,27 +60,29 @@ pub fn springs_section(
     panel: &mut SpringPanel,
     rects: &mut Vec<(String, egui::Rect)>,
 ) {
-    let header = egui::CollapsingHeader::new(egui::RichText::new("Springs").strong()).id_salt("springs").show(ui, |ui| {
-        let r = ui
-            .checkbox(on, format!("spring bones ({joints} joints)"))
-            .on_hover_text("VRMC_springBone: hair and tails follow through at a fixed 1/120 s step");
-        rects.push(("springs-on".into(), r.rect));
-        ui.add(egui::Slider::new(&mut panel.gravity_scale, 0.0..=5.0).text("gravity ×"));
-        ui.add(egui::Slider::new(&mut panel.stiffness_scale, 0.0..=5.0).text("stiffness ×"));
-        ui.add(egui::Slider::new(&mut panel.wind_strength, 0.0..=5.0).text("wind"))
-            .on_hover_text("added to each joint's gravity term, gusting at the frequency below");
-        ui.horizontal(|ui| {
-            ui.label("toward");
-            for (name, d) in [("+X", Vec3::X), ("−X", Vec3::NEG_X), ("+Z", Vec3::Z), ("−Z", Vec3::NEG_Z)] {
-                ui.selectable_value(&mut panel.wind_dir, d, name);
-            }
+    let header =
+        egui::CollapsingHeader::new(egui::RichText::new("Springs").strong()).id_salt("springs").show(ui, |ui| {
+            let r = ui
+                .checkbox(on, format!("spring bones ({joints} joints)"))
+                .on_hover_text("VRMC_springBone: hair and tails follow through at a fixed 1/120 s step");
+            rects.push(("springs-on".into(), r.rect));
+            ui.add(egui::Slider::new(&mut panel.gravity_scale, 0.0..=5.0).text("gravity ×"));
+            ui.add(egui::Slider::new(&mut panel.stiffness_scale, 0.0..=5.0).text("stiffness ×"));
+            ui.add(egui::Slider::new(&mut panel.wind_strength, 0.0..=5.0).text("wind"))
+                .on_hover_text("added to each joint's gravity term, gusting at the frequency below");
+            ui.horizontal(|ui| {
+                ui.label("toward");
+                for (name, d) in [("+X", Vec3::X), ("−X", Vec3::NEG_X), ("+Z", Vec3::Z), ("−Z", Vec3::NEG_Z)] {
+                    ui.selectable_value(&mut panel.wind_dir, d, name);
+                }
+            });
+            ui.add(egui::Slider::new(&mut panel.gust_hz, 0.0..=3.0).text("gust Hz"));
+            ui.checkbox(&mut panel.show_colliders, "show colliders");
+            ui.horizontal(|ui| {
+                panel.shake_requested |=
+                    ui.button("shake").on_hover_text("swing the root sideways for a moment").clicked();
+                ui.add(egui::Slider::new(&mut panel.shake_amplitude, 0.0..=0.5).text("m"));
+            });
         });
-        ui.add(egui::Slider::new(&mut panel.gust_hz, 0.0..=3.0).text("gust Hz"));
-        ui.checkbox(&mut panel.show_colliders, "show colliders");
-        ui.horizontal(|ui| {
-            panel.shake_requested |= ui.button("shake").on_hover_text("swing the root sideways for a moment").clicked();
-            ui.add(egui::Slider::new(&mut panel.shake_amplitude, 0.0..=0.5).text("m"));
-        });
-    });
     rects.push(("springs-header".into(), header.header_response.rect));
 }

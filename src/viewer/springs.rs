@@ -515,7 +515,12 @@ mod tests {
             for (((g, _), (c, _)), gt) in run.ghosts.iter().zip(&clip_only.ghosts).zip(&times) {
                 let want = from_zero(scene, clip, gt.time, false).globals[tip].w_axis.truncate();
                 let got = g.globals[tip].w_axis.truncate();
-                assert!(got.distance(want) < 1e-5, "at {now}: the ghost at {} is {} m off", gt.time, got.distance(want));
+                assert!(
+                    got.distance(want) < 1e-5,
+                    "at {now}: the ghost at {} is {} m off",
+                    gt.time,
+                    got.distance(want)
+                );
                 apart = apart.max(c.globals[tip].w_axis.truncate().distance(got));
             }
             assert!(apart > 0.02, "at {now}: the simulated ghosts are only {apart} m from the clip's pose");
