@@ -2,8 +2,8 @@
 # The Springs and Expressions sections in a real window: opens the viewer on MODEL (a VRM with
 # spring bones and expressions), pauses, opens the Springs section (its header found where the
 # viewer logs it) and takes a screenshot with the springs on; unticks "spring bones" and takes
-# another; then opens the Expressions section and clicks expression K's slider near its right
-# end (the weight the viewer logs) and takes a third. After each step the log is kept as it was:
+# another; then closes it, opens the Expressions section and clicks expression K's slider along its rail
+# to near its right end (the weight the viewer logs) and takes a third. After each step the log is kept as it was:
 #   springs-on.png / .log      paused, the springs on (the pose they reached)
 #   springs-off.png / .log     after the untick: the clip's own pose of the spring joints
 #   expression.png / .log      after the slider click (springs still off)
@@ -54,13 +54,25 @@ point "$park_x" "$park_y"
 wait_still
 snap springs-off
 
+# The Springs section closed again (the Expressions one comes up, on the screen), then the
+# Expressions one opened; each waited for until its widgets stop moving (headers animate).
+read -r x y w h < <(last 'sinew: widget springs-header ' 4)
+mark
+click $((x + 10)) $((y + h / 2))
+wait_log '^sinew: widget expressions-header '
+wait_still
 read -r x y w h < <(last 'sinew: widget expressions-header ' 4)
 mark
 click $((x + 10)) $((y + h / 2))
 wait_log "^sinew: widget expression-$k "
+wait_still
 read -r x y w h < <(last "sinew: widget expression-$k " 4)
-mark
-click $((x + w - 3)) $((y + h / 2))
+# A drag along the rail to near its right end (a slider follows a held pointer; a click's
+# press and release in one frame would not move it).
+from=$(wc -l <"$WIN_LOG")
+drag $((x + 10)) $((y + h / 2)) $((x + w - 3)) $((y + h / 2)) 4
+# The weight is logged during the drag, before the waits of its release.
+WIN_AT=$from
 wait_log "^sinew: expression $k "
 point "$park_x" "$park_y"
 wait_still

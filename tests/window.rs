@@ -771,7 +771,7 @@ fn dragging_a_hand_handle_puts_the_hand_where_the_headless_ik_render_does() {
 /// The Springs and Expressions sections in a real window (scripts/window_springs.sh) on
 /// `assets/sinew.vrm`: paused, then "spring bones" unticked, the window shows what `sinew
 /// render --no-springs` renders at the paused time — over the whole view (≤ 0.2% of its pixels
-/// more than 24/255 off) and on the ponytail's and tail's pixels (those the springs move in the
+/// more than 24/255 off every render pixel within 1 px: the view starts at a fractional pixel) and on the ponytail's and tail's pixels (those the springs move in the
 /// headless renders with and without them, simulated here from 0 as `render` does), where the
 /// shot with the springs on did not; then a click near the right end of an expression's slider
 /// changes the face only where the headless render with that morph weight (each bound target at
@@ -832,14 +832,24 @@ fn the_springs_and_expressions_panels_change_the_window_as_the_headless_render_d
         [p[0], p[1], p[2]]
     };
     let [x0, y0, _, _] = v_off;
+    // The view starts at a fractional pixel here (the panel's width with this model's labels),
+    // so the window's pixels sit up to a pixel off the render's: a window pixel matches when a
+    // render pixel within 1 px of it does.
+    let off_render = |shot: &image::RgbImage, img: &image::RgbaImage, x: u32, y: u32| {
+        let p = shot.get_pixel(x0 + x, y0 + y).0;
+        let (lx, hx, ly, hy) = (x.saturating_sub(1), (x + 1).min(vw - 1), y.saturating_sub(1), (y + 1).min(vh - 1));
+        !(ly..=hy).any(|yy| (lx..=hx).any(|xx| !differs(p, rgb(img, xx, yy))))
+    };
+    let share_off = |shot: &image::RgbImage, img: &image::RgbaImage| {
+        let bad = (0..vh).flat_map(|y| (0..vw).map(move |x| (x, y))).filter(|&(x, y)| off_render(shot, img, x, y));
+        bad.count() as f64 / (vw * vh) as f64
+    };
     let tails: Vec<(u32, u32)> = (0..vh)
         .flat_map(|y| (0..vw).map(move |x| (x, y)))
         .filter(|&(x, y)| differs(rgb(&r_on, x, y), rgb(&r_off, x, y)))
         .collect();
-    let off_by = |shot: &image::RgbImage| {
-        tails.iter().filter(|&&(x, y)| differs(shot.get_pixel(x0 + x, y0 + y).0, rgb(&r_off, x, y))).count()
-    };
-    let (m_off, tails_off, tails_on) = (mismatch(&off, v_off, &r_off), off_by(&off), off_by(&on));
+    let off_by = |shot: &image::RgbImage| tails.iter().filter(|&&(x, y)| off_render(shot, &r_off, x, y)).count();
+    let (m_off, tails_off, tails_on) = (share_off(&off, &r_off), off_by(&off), off_by(&on));
     eprintln!(
         "window springs: paused at {t} s of clip {clip}; {} px the springs move; springs off: {:.3}% of the view and {tails_off} of them off the --no-springs render, springs on: {tails_on}",
         tails.len(),
@@ -890,7 +900,8 @@ fn the_springs_and_expressions_panels_change_the_window_as_the_headless_render_d
             }
         }
     }
-    let m_face = mismatch(&face, v_face, &r_face);
+    assert_eq!(v_face, v_off, "the view moved with the Expressions section");
+    let m_face = share_off(&face, &r_face);
     eprintln!(
         "window expression {k} at {w}: {} px move headless, {changed} changed in the window, {outside} outside; {:.3}% of the view off the render",
         moved.iter().filter(|&&m| m).count(),
