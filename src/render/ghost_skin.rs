@@ -138,7 +138,7 @@ impl GhostSkin {
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let params_stride = (std::mem::size_of::<GhostJob>() as u64).div_ceil(align) * align;
         let limits = device.limits();
-        let max_output_bytes = (limits.max_storage_buffer_binding_size as u64).min(limits.max_buffer_size);
+        let max_output_bytes = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
         let storage = wgpu::BufferUsages::STORAGE;
         Self {
             pipeline,
