@@ -40,6 +40,8 @@ pub struct RenderOptions {
     pub trails: Vec<crate::motion::trail::Trail>,
     /// Onion-skin ghosts: the character at other times, translucent in their tints.
     pub ghosts: Ghosts,
+    /// The key light's shadow on the model and the ground (`--shadows on|off`).
+    pub shadows: bool,
 }
 
 /// Posed ghosts and their tints (linear RGB, alpha the opacity), drawn in this order.
@@ -72,6 +74,7 @@ impl Default for RenderOptions {
             msaa: None,
             trails: Vec::new(),
             ghosts: Ghosts::default(),
+            shadows: true,
         }
     }
 }
@@ -115,6 +118,9 @@ pub fn render_with_camera(
     let model_opts = ModelOptions { weight_joint: opts.weight_joint, ..ModelOptions::default() };
     items.dqs_blend = opts.dqs_blend;
     items.ignore_dqs_maps = opts.ignore_dqs_maps;
+    items.shadows = opts.shadows;
+    items.shadow_focus = Some(model.bounds);
+    crate::render::shadow::frame_lights(&model.scene, &instance.globals, &mut items.lights);
     items::push_model(renderer, &mut items, &model.scene, instance, &model_opts);
     items::push_ghosts(renderer, &mut items, &model.scene, &opts.ghosts.0, glam::Mat4::IDENTITY);
     if opts.show_grid {

@@ -16,6 +16,8 @@ pub struct Settings {
     /// "lbs", "dqs" or "split".
     pub skinning: String,
     pub show_grid: bool,
+    /// The key light's shadow.
+    pub shadows: bool,
     pub show_skeleton: bool,
     /// "character", "metaballs" or "both".
     pub scene: String,
@@ -31,6 +33,7 @@ impl Default for Settings {
         Self {
             skinning: "lbs".into(),
             show_grid: true,
+            shadows: true,
             show_skeleton: false,
             scene: "character".into(),
             watch: false,

@@ -57,6 +57,9 @@ pub struct RenderArgs {
     msaa: Option<u32>,
     #[command(flatten)]
     motion: super::motion::MotionArgs,
+    /// The key light's shadow on the model and on the ground under the grid: on or off.
+    #[arg(long, default_value = "on", value_parser = parse_on_off)]
+    shadows: bool,
 }
 
 /// Poses the model, prints its import warnings, renders and writes the PNG. An unknown clip,
@@ -88,8 +91,18 @@ pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
         msaa: args.msaa,
         trails: args.motion.trails(&model, &args.pose, (args.skinning, args.dqs_blend, args.no_dqs_map))?,
         ghosts: args.motion.ghosts(&model, &args.pose)?,
+        shadows: args.shadows,
     };
     headless::render_to_png(&model, &instance, &opts, &args.out).map_err(|e| fail(Exit::Failed, e))
+}
+
+/// `on` or `off`.
+fn parse_on_off(s: &str) -> Result<bool, String> {
+    match s {
+        "on" => Ok(true),
+        "off" => Ok(false),
+        _ => Err(format!("{s:?} is not on or off")),
+    }
 }
 
 /// `--weights JOINT`: the joint as (skin, index in its joints); exit 2 when the model has no

@@ -24,7 +24,7 @@ enum Step {
 
 pub struct MeshPipeline {
     pub frame_layout: wgpu::BindGroupLayout,
-    draw_layout: wgpu::BindGroupLayout,
+    pub draw_layout: wgpu::BindGroupLayout,
     material_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     /// Skinned glTF primitives ([`GpuVertex`]).

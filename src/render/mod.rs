@@ -10,6 +10,7 @@ pub mod gpu;
 mod lines;
 pub mod mc_gpu;
 mod mesh;
+pub mod shadow;
 pub mod skin_check;
 pub mod store;
 pub mod timing;
@@ -22,6 +23,7 @@ use wgpu::util::DeviceExt;
 
 pub use gpu::{Gpu, GpuError};
 pub use lines::LineVertex;
+pub use shadow::{PunctualLight, ShadowMap};
 pub use store::{MeshId, MeshStore, VertexFormat};
 pub use vertex::GpuVertex;
 
@@ -188,6 +190,12 @@ pub struct FrameInput<'a> {
     /// vertices' shares from it instead of `dqs_blend`, unless this is set.
     pub ignore_dqs_maps: bool,
     pub camera: &'a Camera,
+    /// The frame's punctual lights in world space (empty: the default key light).
+    pub lights: &'a [PunctualLight],
+    /// What casts the key light's shadow: the character's (or crowd's) bounds.
+    pub shadow_focus: Option<Aabb>,
+    /// Draw the key light's shadow (`--shadows on`).
+    pub shadows: bool,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
     pub skinning: SkinningMode,
@@ -208,11 +216,19 @@ pub struct FrameItems {
     pub dqs_blend: f32,
     /// Ignore the per-vertex `_DQS_BLEND` maps (a setting: `clear` keeps it).
     pub ignore_dqs_maps: bool,
+    /// The frame's punctual lights ([`shadow::frame_lights`]; empty: the default key light).
+    pub lights: Vec<PunctualLight>,
+    /// The bounds the key light's shadow map is fitted to (None: no shadow this frame).
+    pub shadow_focus: Option<Aabb>,
+    /// Draw the key light's shadow (a setting: `clear` keeps it).
+    pub shadows: bool,
 }
 
 impl FrameItems {
     pub fn clear(&mut self) {
         self.items.clear();
+        self.lights.clear();
+        self.shadow_focus = None;
         self.palettes.clear();
         self.instance_models.clear();
         self.morph_weights.clear();
@@ -235,6 +251,9 @@ impl FrameItems {
             dqs_blend: self.dqs_blend,
             ignore_dqs_maps: self.ignore_dqs_maps,
             camera,
+            lights: &self.lights,
+            shadow_focus: self.shadow_focus,
+            shadows: self.shadows,
             viewport,
             skinning,
         }
@@ -338,6 +357,10 @@ pub struct Renderer {
     scene: Option<mesh::GpuScene>,
     white_group: wgpu::BindGroup,
     grid: Option<MeshId>,
+    /// The grid's height (the ground receiver's plane).
+    grid_y: f32,
+    /// The key light's shadow map, its pass and the ground receiver.
+    shadow: shadow::ShadowPass,
     overlay: MeshId,
     overlay_solids: MeshId,
     /// The vertex highlight's dots (solids, on top of the skeleton).
@@ -407,6 +430,7 @@ impl Renderer {
         let overlay_handles = store.add_dynamic(VertexFormat::Solids);
         let overlay_trails = store.add_dynamic(VertexFormat::Lines);
         let white_group = mesh.white_group(gpu);
+        let shadow = shadow::ShadowPass::new(device, [&mesh.frame_layout, &mesh.draw_layout], color_format, sample_count);
         Self {
             color_format,
             sample_count,
@@ -434,6 +458,8 @@ impl Renderer {
             scene: None,
             white_group,
             grid: None,
+            grid_y: 0.0,
+            shadow,
             overlay,
             overlay_solids,
             overlay_highlight,
@@ -545,6 +571,7 @@ impl Renderer {
             self.store.remove(old);
         }
         let lines = lines::grid_lines(bounds);
+        self.grid_y = if bounds.is_empty() { 0.0 } else { bounds.min.y };
         self.grid = Some(self.store.add_static(&gpu.device, VertexFormat::Lines, bytemuck::cast_slice(&lines), &[]));
     }
 
@@ -719,6 +746,53 @@ impl Renderer {
         self.write_camera(&gpu.queue, frame.camera, aspect);
         self.build_draws(frame, &halves);
         self.upload(gpu, frame);
+        let grid_shown = self.grid.is_some_and(|g| frame.items.iter().any(|i| i.mesh == g));
+        let shadow_frame = shadow::ShadowFrame {
+            enabled: frame.shadows,
+            lights: frame.lights,
+            focus: frame.shadow_focus,
+            ground_y: grid_shown.then_some(self.grid_y),
+            camera_view_proj: frame.camera.view_projection(aspect),
+        };
+        self.shadow.prepare(&gpu.queue, &shadow_frame);
+    }
+
+    /// The key light's shadow map of the last [`Renderer::prepare`] (`enabled` false: none).
+    pub fn shadow_map(&self) -> &ShadowMap {
+        &self.shadow.map
+    }
+
+    /// The lights of the last [`Renderer::prepare`] (never empty) and which one casts the
+    /// shadow.
+    pub fn frame_lights(&self) -> (&[PunctualLight], Option<usize>) {
+        (&self.shadow.lights, self.shadow.key)
+    }
+
+    /// The shadow pass: the first view's opaque skinned items (in that view's skinning mode),
+    /// depth only, from the key light. Returns its draw calls.
+    fn render_shadow(&self, encoder: &mut wgpu::CommandEncoder) -> u32 {
+        let Some(view) = self.views.first().filter(|_| self.shadow.active()) else { return 0 };
+        let mut pass = self.shadow.begin(encoder);
+        pass.set_bind_group(0, &self.frame_group, &[]);
+        let mut calls = 0;
+        for d in &self.draws[view.draws.clone()] {
+            let item = &self.items[d.item];
+            if item.material.translucent || item.material.on_top {
+                continue;
+            }
+            let Some(mesh) = self.store.get(item.mesh).filter(|m| m.format == VertexFormat::Skinned) else { continue };
+            let (Some(vertices), Some(indices)) = (&mesh.vertices, &mesh.indices) else { continue };
+            let store::Count::Direct(n) = mesh.count else { continue };
+            if n == 0 {
+                continue;
+            }
+            pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
+            pass.set_vertex_buffer(0, vertices.slice(..));
+            pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..n, 0, item.instances.map_or(0..1, |i| i.first..i.first + i.count));
+            calls += 1;
+        }
+        calls
     }
 
     /// The camera and key light of this frame, for views of `aspect`.
@@ -880,6 +954,7 @@ impl Renderer {
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
         let Some(targets) = &self.targets else { return };
+        let shadow_calls = self.render_shadow(encoder);
         let (color, resolve) = match &targets.msaa {
             Some(msaa) => (msaa, Some(view)),
             None => (view, None),
@@ -905,10 +980,12 @@ impl Renderer {
             multiview_mask: None,
         });
         let (tw, th) = (targets.size.0 as f32, targets.size.1 as f32);
-        let mut calls = 0;
+        let mut calls = shadow_calls;
         for v in &self.views {
             let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
+            // The ground first: it writes no depth, so the grid and the character go over it.
+            calls += self.shadow.draw_ground(&mut pass);
             for d in &self.draws[v.draws.clone()] {
                 let item = &self.items[d.item];
                 let Some(mesh) = self.store.get(item.mesh) else { continue };

@@ -32,6 +32,7 @@ pub const SUPPORTED: &[&str] = &[
     "KHR_materials_volume",
     "KHR_materials_clearcoat",
     "KHR_materials_sheen",
+    "KHR_lights_punctual",
 ];
 
 /// The message for a required extension sinew does not read.

@@ -8,6 +8,7 @@ pub mod clip;
 pub mod draco;
 pub mod ext;
 pub mod gltf_import;
+pub mod lights;
 pub mod limits;
 pub mod node_constraint;
 pub mod vrm;
@@ -226,6 +227,8 @@ pub struct Scene {
     pub vrm: Option<vrm::Vrm>,
     /// The file's `VRMC_node_constraint` constraints, in node order (applied by `constraint`).
     pub constraints: Vec<node_constraint::NodeConstraint>,
+    /// The file's `KHR_lights_punctual` lights and the nodes that carry them (empty: none).
+    pub lights: lights::Lights,
     /// Problems that were repaired or primitives that were skipped, each naming the object.
     pub warnings: Vec<String>,
 }

@@ -56,6 +56,8 @@ pub struct PanelState {
     /// Set when a file was refused; the previous model stays on screen.
     pub banner: Option<String>,
     pub show_grid: bool,
+    /// The key light's shadow on the model and the ground (`--shadows`).
+    pub shadows: bool,
     /// Lock the feet of the playing clip on the grid's plane (`--foot-lock`).
     pub foot_lock: bool,
     /// Set by the buttons; the app acts on them and clears them.
@@ -131,6 +133,7 @@ impl PanelState {
             stats: FrameStats::default(),
             banner: None,
             show_grid: true,
+            shadows: true,
             foot_lock: false,
             frame_requested: false,
             reset_requested: false,
@@ -301,6 +304,7 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         rig_section(ui, state);
         ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");
+        ui.checkbox(&mut state.shadows, "shadows (key light, on the model and the ground)");
         ui.checkbox(&mut state.foot_lock, "foot lock (feet planted on the grid)");
         ui.horizontal(|ui| {
             state.frame_requested |= ui.button("Frame (F)").clicked();

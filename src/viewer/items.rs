@@ -49,7 +49,11 @@ pub fn build(
     items.ignore_dqs_maps = !state.panel.use_dqs_map;
     let mode = state.mb_panel.scene;
     let character = shown.character_bounds(&state.playback, state.panel.instances);
+    items.shadows = state.panel.shadows;
     if mode.shows_character() {
+        // The key light's shadow is fitted to the character (or crowd) over its clip.
+        items.shadow_focus = Some(character);
+        crate::render::shadow::frame_lights(&shown.model.scene, &shown.instance.globals, &mut items.lights);
         push_character(state, shown, target.renderer, items, dt);
         push_ghosts(state, shown, target.renderer, items);
     }

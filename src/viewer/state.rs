@@ -107,6 +107,7 @@ impl ViewerState {
     pub fn take_settings(&mut self, s: &Settings, scene: Option<SceneMode>, watch: bool, msaa: Option<u32>) {
         self.panel.skinning = SkinningMode::parse(&s.skinning).unwrap_or_default();
         self.panel.show_grid = s.show_grid;
+        self.panel.shadows = s.shadows;
         self.panel.show_skeleton = s.show_skeleton;
         let scene = scene.unwrap_or_else(|| SceneMode::parse(&s.scene).unwrap_or_default());
         self.mb_panel.scene = scene;
@@ -119,6 +120,7 @@ impl ViewerState {
     pub fn store_settings(&self, s: &mut Settings) {
         s.skinning = self.panel.skinning.label().to_ascii_lowercase();
         s.show_grid = self.panel.show_grid;
+        s.shadows = self.panel.shadows;
         s.show_skeleton = self.panel.show_skeleton;
         s.scene = self.mb_panel.scene.label().into();
         s.watch = self.panel.watch;

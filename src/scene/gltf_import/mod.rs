@@ -30,7 +30,7 @@ use super::clip::{Clip, Interpolation, Keys, Property, Track};
 pub use super::limits::MAX_DECODED_BYTES;
 use super::{
     DQS_BLEND_ATTRIBUTE, Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, draco,
-    ext, node_constraint, vrm,
+    ext, lights, node_constraint, vrm,
 };
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
@@ -320,6 +320,10 @@ fn import_unguarded(bytes: &[u8], name: &str, sources: Sources, purpose: Purpose
         (scene.springs, scene.vrm) = vrm::read(&root, scene.nodes.len(), &mut scene.warnings);
         crate::scene::vrm0::apply(&root, &mut scene);
         scene.constraints = node_constraint::read(&root, &mut scene.warnings);
+    }
+    if used(lights::LIGHTS_PUNCTUAL) {
+        let root = ext::raw_json(bytes).map_err(ImportError::Parse)?;
+        scene.lights = lights::read(&root, scene.nodes.len(), &mut scene.warnings);
     }
     let build_ms = ms_since(at);
     let clock = &importer.clock;

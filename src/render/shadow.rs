@@ -1,0 +1,576 @@
+//! Lights and the key light's shadow.
+//!
+//! [`frame_lights`] places the file's `KHR_lights_punctual` lights at a pose (each node's
+//! global matrix: position, and the −Z it shines along) as the GPU records [`PunctualLight`]
+//! the mesh shader's lighting group reads; a file without lights gets [`default_key_light`].
+//! The key light (the brightest directional one, [`key_light`]) casts the shadow: [`fit`]
+//! places an orthographic view over the character's bounds and the ground its shadow falls
+//! on, snapped to whole texels so the shadow does not shimmer as the character moves; the
+//! [`ShadowPass`] draws the frame's opaque skinned items into a 2048² depth map with
+//! shaders/shadow.wgsl (the same skinning functions as the picture), and draws the ground
+//! receiver (shaders/ground.wgsl) that shows that shadow on the grid's plane.
+
+use glam::{Mat4, Vec3, Vec4};
+
+use super::DEPTH_FORMAT;
+use super::mesh::{SKINNING_WGSL, uniform_entry};
+use crate::scene::lights::LightKind;
+use crate::scene::{Aabb, Scene};
+
+/// The shadow map's side in texels.
+pub const SHADOW_MAP_SIZE: u32 = 2048;
+/// The shadow map's format.
+pub const SHADOW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The default key light's direction *towards* the light (world, unit): from above the
+/// character's front (+Z, where glTF characters face) and its left side (+X), 55° above the
+/// ground, 35° round from the front: (cos 55° sin 35°, sin 55°, cos 55° cos 35°).
+pub const DEFAULT_KEY_TOWARDS: Vec3 = Vec3::new(0.328_990_3, 0.819_152, 0.469_846_3);
+/// The default key light's illuminance in lux: with the studio environment (intensity 1)
+/// under PBR Neutral at 0 EV, a white diffuse surface facing it reads near, not past, white.
+pub const DEFAULT_KEY_LUX: f32 = 2.5;
+/// How dark the shadow is on the ground receiver (the opacity of black where no key light
+/// reaches).
+pub const GROUND_SHADOW_OPACITY: f32 = 0.6;
+/// PCF radius in texels on the ground: (2r+1)² hardware 2×2 comparisons.
+const PCF_RADIUS: f32 = 1.0;
+
+/// One light as `shaders/mesh.wgsl`'s lighting group reads it (`PunctualLight`, in world
+/// space). `position.w`: 0 directional, 1 point, 2 spot; `direction.xyz` the way the light
+/// travels (the node's −Z), `direction.w` its range (0 = infinite); `color.rgb` colour ×
+/// intensity (lux for directional, candela for point and spot); `cone.xy` cos(inner),
+/// cos(outer) of a spot.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct PunctualLight {
+    pub position: [f32; 4],
+    pub direction: [f32; 4],
+    pub color: [f32; 4],
+    pub cone: [f32; 4],
+}
+
+/// `PunctualLight.position.w` of each kind.
+pub const LIGHT_DIRECTIONAL: f32 = 0.0;
+pub const LIGHT_POINT: f32 = 1.0;
+pub const LIGHT_SPOT: f32 = 2.0;
+
+impl PunctualLight {
+    /// Whether this is a directional light.
+    pub fn is_directional(&self) -> bool {
+        self.position[3] == LIGHT_DIRECTIONAL
+    }
+    /// The way its light travels (unit).
+    pub fn travel(&self) -> Vec3 {
+        Vec3::from_slice(&self.direction[..3])
+    }
+}
+
+/// The file's lights at the pose whose global matrices are `globals` (one per node), into
+/// `out` (cleared first): every node that carries a light, in node order. A node whose matrix
+/// has no usable −Z (scaled to nothing) places no light.
+pub fn frame_lights(scene: &Scene, globals: &[Mat4], out: &mut Vec<PunctualLight>) {
+    out.clear();
+    for ln in &scene.lights.nodes {
+        let (Some(light), Some(m)) = (scene.lights.lights.get(ln.light), globals.get(ln.node)) else { continue };
+        let position = m.transform_point3(Vec3::ZERO);
+        let Some(travel) = m.transform_vector3(Vec3::NEG_Z).try_normalize() else { continue };
+        let (kind, cone) = match light.kind {
+            LightKind::Directional => (LIGHT_DIRECTIONAL, [1.0, 1.0]),
+            LightKind::Point => (LIGHT_POINT, [-1.0, -1.0]),
+            LightKind::Spot { inner, outer } => (LIGHT_SPOT, [inner.cos(), outer.cos()]),
+        };
+        let c = light.color.map(|c| c * light.intensity);
+        out.push(PunctualLight {
+            position: position.extend(kind).to_array(),
+            direction: travel.extend(light.range.unwrap_or(0.0)).to_array(),
+            color: [c[0], c[1], c[2], 0.0],
+            cone: [cone[0], cone[1], 0.0, 0.0],
+        });
+    }
+}
+
+/// The key light of a file without lights: white, [`DEFAULT_KEY_LUX`], shining along
+/// −[`DEFAULT_KEY_TOWARDS`].
+pub fn default_key_light() -> PunctualLight {
+    PunctualLight {
+        position: [0.0, 0.0, 0.0, LIGHT_DIRECTIONAL],
+        direction: (-DEFAULT_KEY_TOWARDS).extend(0.0).to_array(),
+        color: [DEFAULT_KEY_LUX, DEFAULT_KEY_LUX, DEFAULT_KEY_LUX, 0.0],
+        cone: [1.0, 1.0, 0.0, 0.0],
+    }
+}
+
+/// The light that casts the shadow: the brightest directional light (by luminance), None
+/// when there is none.
+pub fn key_light(lights: &[PunctualLight]) -> Option<usize> {
+    let luminance = |l: &PunctualLight| 0.2126 * l.color[0] + 0.7152 * l.color[1] + 0.0722 * l.color[2];
+    (0..lights.len())
+        .filter(|&i| lights[i].is_directional() && luminance(&lights[i]) > 0.0)
+        .max_by(|&a, &b| luminance(&lights[a]).total_cmp(&luminance(&lights[b])))
+}
+
+/// Where the shadow map looks and the ground patch it darkens.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowFit {
+    /// World → the light's clip space (wgpu depth 0..1).
+    pub view_proj: Mat4,
+    /// One shadow-map texel, in world units across the light's view.
+    pub texel: f32,
+    /// World units from the map's depth 0 to depth 1.
+    pub depth_range: f32,
+    /// The ground receiver's centre (its y is the ground's) and half side.
+    pub ground_center: Vec3,
+    pub ground_half: f32,
+}
+
+/// The orthographic view of a directional light travelling along `travel` that holds `focus`
+/// (the character's or crowd's bounds) and the ground at height `ground_y` where its shadow
+/// falls (a grazing light's reach is capped at three diagonals), in a `size`² map. The view's
+/// origin is the world's and its square extent changes in steps of 2^¼, so moving the focus
+/// moves the window by whole texels: a still world point keeps its place in a texel, and the
+/// shadow's edges do not shimmer. None: no direction or an empty focus.
+pub fn fit(travel: Vec3, focus: &Aabb, ground_y: f32, size: u32) -> Option<ShadowFit> {
+    let d = travel.try_normalize()?;
+    if focus.is_empty() || !focus.min.is_finite() || !focus.max.is_finite() {
+        return None;
+    }
+    let reach = 3.0 * focus.diagonal().max(1e-3);
+    let mut points = Vec::with_capacity(24);
+    for c in focus.corners() {
+        points.push(c);
+        points.push(Vec3::new(c.x, ground_y, c.z));
+        if d.y < -1e-4 {
+            let t = ((c.y - ground_y) / -d.y).clamp(0.0, reach);
+            points.push(c + d * t);
+        }
+    }
+    let up = if d.y.abs() > 0.99 { Vec3::Z } else { Vec3::Y };
+    let view = look_along(d, up);
+    let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+    let (mut glo, mut ghi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+    for p in &points {
+        let q = view.transform_point3(*p);
+        lo = lo.min(q);
+        hi = hi.max(q);
+        glo = glo.min(*p);
+        ghi = ghi.max(*p);
+    }
+    let raw = (hi.x - lo.x).max(hi.y - lo.y).max(1e-3) * 1.05;
+    let extent = 2f32.powf((raw.log2() * 4.0).ceil() / 4.0);
+    let texel = extent / size.max(1) as f32;
+    let snap = |v: f32| (v / texel).floor() * texel;
+    let (cx, cy) = (snap((lo.x + hi.x) * 0.5), snap((lo.y + hi.y) * 0.5));
+    let margin = 0.05 * focus.diagonal() + 2.0 * texel;
+    // The view looks down −Z: what is in front has negative z.
+    let (near, far) = (-hi.z - margin, -lo.z + margin);
+    let half = extent * 0.5;
+    let proj = orthographic(cx - half, cx + half, cy - half, cy + half, near, far);
+    let ground_center = Vec3::new((glo.x + ghi.x) * 0.5, ground_y, (glo.z + ghi.z) * 0.5);
+    // A quarter more than the shadow's reach: the receiver fades out over its outer fifth.
+    let ground_half = (ghi.x - glo.x).max(ghi.z - glo.z) * 0.5 * 1.25 + texel;
+    Some(ShadowFit { view_proj: proj * view, texel, depth_range: far - near, ground_center, ground_half })
+}
+
+/// A right-handed view from the origin looking along unit `f` (`up` not parallel to it).
+fn look_along(f: Vec3, up: Vec3) -> Mat4 {
+    let s = f.cross(up).normalize();
+    let u = s.cross(f);
+    Mat4::from_cols(
+        Vec4::new(s.x, u.x, -f.x, 0.0),
+        Vec4::new(s.y, u.y, -f.y, 0.0),
+        Vec4::new(s.z, u.z, -f.z, 0.0),
+        Vec4::W,
+    )
+}
+
+/// Right-handed orthographic projection, depth 0 at `near` and 1 at `far` (wgpu's clip space).
+fn orthographic(l: f32, r: f32, b: f32, t: f32, near: f32, far: f32) -> Mat4 {
+    Mat4::from_cols(
+        Vec4::new(2.0 / (r - l), 0.0, 0.0, 0.0),
+        Vec4::new(0.0, 2.0 / (t - b), 0.0, 0.0),
+        Vec4::new(0.0, 0.0, 1.0 / (near - far), 0.0),
+        Vec4::new(-(r + l) / (r - l), -(t + b) / (t - b), near / (near - far), 1.0),
+    )
+}
+
+/// The shadow map of the frame's key light, as the lighting group binds it.
+pub struct ShadowMap {
+    /// The depth map (`SHADOW_FORMAT`, `size`²).
+    pub view: wgpu::TextureView,
+    /// A comparison sampler (LessEqual: 1 where the reference is at or before the stored
+    /// depth, i.e. lit), linear, clamp to edge.
+    pub sampler: wgpu::Sampler,
+    /// World → the light's clip space (wgpu depth 0..1).
+    pub view_proj: Mat4,
+    /// The receiver's depth bias, in the map's depth units.
+    pub depth_bias: f32,
+    /// The receiver's offset along its normal before the look-up, in world units.
+    pub normal_bias: f32,
+    pub size: u32,
+    /// Whether this frame drew it (a key light, something to cast, shadows on).
+    pub enabled: bool,
+}
+
+impl ShadowMap {
+    /// `LightsUniform.shadow`: enabled, depth bias, normal-offset bias, 1/size.
+    pub fn params(&self) -> [f32; 4] {
+        [self.enabled as u32 as f32, self.depth_bias, self.normal_bias, 1.0 / self.size as f32]
+    }
+}
+
+/// The shadow pass uniform (shaders/shadow.wgsl's `ShadowLight`).
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct ShadowLightUniform {
+    view_proj: [f32; 16],
+}
+
+/// shaders/ground.wgsl's `Ground`.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct GroundUniform {
+    view_proj: [f32; 16],
+    shadow_view_proj: [f32; 16],
+    patch: [f32; 4],
+    params: [f32; 4],
+}
+
+/// What the shadow of one frame needs from the renderer.
+pub struct ShadowFrame<'a> {
+    /// Shadows wanted (`--shadows`, the panel).
+    pub enabled: bool,
+    /// The frame's lights (empty: the default key light).
+    pub lights: &'a [PunctualLight],
+    /// What casts: the character's or crowd's bounds (None: nothing to fit to).
+    pub focus: Option<Aabb>,
+    /// The grid's height, when the grid is drawn (the ground receiver goes with it).
+    pub ground_y: Option<f32>,
+    /// The camera's world → clip (for the ground quad).
+    pub camera_view_proj: Mat4,
+}
+
+/// The shadow pass and the ground receiver's pipeline, with the map they share.
+pub struct ShadowPass {
+    pub map: ShadowMap,
+    pipeline: wgpu::RenderPipeline,
+    light_buffer: wgpu::Buffer,
+    light_group: wgpu::BindGroup,
+    ground_pipeline: wgpu::RenderPipeline,
+    ground_buffer: wgpu::Buffer,
+    ground_group: wgpu::BindGroup,
+    /// This frame draws the ground receiver.
+    ground: bool,
+    /// This frame's lights as the shader reads them (never empty) and the key light's index.
+    pub lights: Vec<PunctualLight>,
+    pub key: Option<usize>,
+}
+
+/// The source of the shadow pass: the shared skinning functions plus its vertex stage.
+pub fn shader_source() -> String {
+    format!("{SKINNING_WGSL}\n{}", include_str!("../../shaders/shadow.wgsl"))
+}
+
+fn make_buffer(device: &wgpu::Device, label: &str, size: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: size as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+impl ShadowPass {
+    /// The pass for items bound like the mesh pipeline's (`frame_layout`, `draw_layout`), and
+    /// the ground receiver for `color_format` targets with `samples`× MSAA.
+    pub fn new(
+        device: &wgpu::Device,
+        [frame_layout, draw_layout]: [&wgpu::BindGroupLayout; 2],
+        color_format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> Self {
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("shadow map"),
+            size: wgpu::Extent3d { width: SHADOW_MAP_SIZE, height: SHADOW_MAP_SIZE, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: SHADOW_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("shadow comparison sampler"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            compare: Some(wgpu::CompareFunction::LessEqual),
+            ..Default::default()
+        });
+        let light_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("shadow light"),
+            entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX, false)],
+        });
+        let light_buffer = make_buffer(device, "shadow light uniform", std::mem::size_of::<ShadowLightUniform>());
+        let light_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("shadow light group"),
+            layout: &light_layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: light_buffer.as_entire_binding() }],
+        });
+        let pipeline = caster_pipeline(device, &[frame_layout, draw_layout, &light_layout]);
+        let (ground_pipeline, ground_layout) = ground_pipeline(device, color_format, samples);
+        let ground_buffer = make_buffer(device, "ground uniform", std::mem::size_of::<GroundUniform>());
+        let ground_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("ground group"),
+            layout: &ground_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: ground_buffer.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&view) },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&sampler) },
+            ],
+        });
+        let map = ShadowMap {
+            view,
+            sampler,
+            view_proj: Mat4::IDENTITY,
+            depth_bias: 0.0,
+            normal_bias: 0.0,
+            size: SHADOW_MAP_SIZE,
+            enabled: false,
+        };
+        Self {
+            map,
+            pipeline,
+            light_buffer,
+            light_group,
+            ground_pipeline,
+            ground_buffer,
+            ground_group,
+            ground: false,
+            lights: vec![default_key_light()],
+            key: Some(0),
+        }
+    }
+
+    /// Chooses this frame's lights and key light, fits the map and writes the uniforms.
+    pub fn prepare(&mut self, queue: &wgpu::Queue, f: &ShadowFrame) {
+        self.lights.clear();
+        match f.lights.is_empty() {
+            true => self.lights.push(default_key_light()),
+            false => self.lights.extend_from_slice(f.lights),
+        }
+        self.key = key_light(&self.lights);
+        let ground_y = f.ground_y.unwrap_or_else(|| f.focus.map_or(0.0, |b| b.min.y));
+        let fit = match (f.enabled, self.key, &f.focus) {
+            (true, Some(k), Some(focus)) => fit(self.lights[k].travel(), focus, ground_y, self.map.size),
+            _ => None,
+        };
+        self.map.enabled = fit.is_some();
+        self.ground = fit.is_some() && f.ground_y.is_some();
+        let Some(fit) = fit else { return };
+        self.map.view_proj = fit.view_proj;
+        // A texel and a half: a surface's own depth, sampled a texel away on a slope, stays lit.
+        self.map.depth_bias = 1.5 * fit.texel / fit.depth_range.max(1e-6);
+        self.map.normal_bias = 1.5 * fit.texel;
+        let light = ShadowLightUniform { view_proj: fit.view_proj.to_cols_array() };
+        queue.write_buffer(&self.light_buffer, 0, bytemuck::bytes_of(&light));
+        let ground = GroundUniform {
+            view_proj: f.camera_view_proj.to_cols_array(),
+            shadow_view_proj: fit.view_proj.to_cols_array(),
+            patch: fit.ground_center.extend(fit.ground_half).to_array(),
+            // The ground is not in the map, so half a texel of bias keeps contact shadows.
+            params: [GROUND_SHADOW_OPACITY, 0.5 * self.map.depth_bias, 1.0 / self.map.size as f32, PCF_RADIUS],
+        };
+        queue.write_buffer(&self.ground_buffer, 0, bytemuck::bytes_of(&ground));
+    }
+
+    /// Whether this frame draws the shadow pass.
+    pub fn active(&self) -> bool {
+        self.map.enabled
+    }
+
+    /// Begins the depth pass into the map (cleared) with the caster pipeline and the light
+    /// bound at group 2; the caller binds groups 0 and 1 and draws the casters.
+    pub fn begin<'e>(&self, encoder: &'e mut wgpu::CommandEncoder) -> wgpu::RenderPass<'e> {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("shadow pass"),
+            color_attachments: &[],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &self.map.view,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(2, &self.light_group, &[]);
+        pass
+    }
+
+    /// Draws the ground receiver into the scene pass (its viewport already set); nothing when
+    /// this frame has no shadow or no grid.
+    pub fn draw_ground(&self, pass: &mut wgpu::RenderPass<'_>) -> u32 {
+        if !self.ground {
+            return 0;
+        }
+        pass.set_pipeline(&self.ground_pipeline);
+        pass.set_bind_group(0, &self.ground_group, &[]);
+        pass.draw(0..6, 0..1);
+        1
+    }
+}
+
+/// The depth-only pipeline of the casters (no fragment stage; drawn from both sides like the
+/// picture; a slope-scaled bias against acne on surfaces the light grazes).
+fn caster_pipeline(device: &wgpu::Device, layouts: &[&wgpu::BindGroupLayout; 3]) -> wgpu::RenderPipeline {
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("shadow pipeline layout"),
+        bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
+        immediate_size: 0,
+    });
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("shadow.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(shader_source().into()),
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("shadow pipeline"),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs_shadow"),
+            compilation_options: Default::default(),
+            buffers: &[Some(super::GpuVertex::layout())],
+        },
+        primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::TriangleList, ..Default::default() },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: SHADOW_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: Default::default(),
+            bias: wgpu::DepthBiasState { constant: 0, slope_scale: 1.5, clamp: 0.0 },
+        }),
+        multisample: wgpu::MultisampleState::default(),
+        fragment: None,
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// The ground receiver's pipeline and bind group layout: blended over what is there,
+/// depth-tested against the scene, writing no depth (the grid and the character go on it).
+fn ground_pipeline(
+    device: &wgpu::Device,
+    color_format: wgpu::TextureFormat,
+    samples: u32,
+) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("ground: uniform + shadow map"),
+        entries: &[
+            uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT, false),
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Depth,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 2,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
+                count: None,
+            },
+        ],
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("ground pipeline layout"),
+        bind_group_layouts: &[Some(&layout)],
+        immediate_size: 0,
+    });
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("ground.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/ground.wgsl").into()),
+    });
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("ground receiver"),
+        layout: Some(&pipeline_layout),
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs_ground"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::TriangleList, ..Default::default() },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(false),
+            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("fs_ground"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: color_format,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    (pipeline, layout)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec4Swizzles;
+
+    fn frac(v: f32) -> f32 {
+        v - v.floor()
+    }
+
+    #[test]
+    fn the_fit_moves_by_whole_texels() {
+        let travel = -DEFAULT_KEY_TOWARDS;
+        let a = Aabb { min: Vec3::new(-0.4, 0.0, -0.3), max: Vec3::new(0.4, 1.8, 0.3) };
+        let fa = fit(travel, &a, 0.0, SHADOW_MAP_SIZE).unwrap();
+        let p = Vec3::new(0.123, 0.456, -0.0789);
+        let texel_of = |f: &ShadowFit| {
+            let c = f.view_proj * p.extend(1.0);
+            (c.xy() / c.w * 0.5 + 0.5) * SHADOW_MAP_SIZE as f32
+        };
+        let ta = texel_of(&fa);
+        for shift in [Vec3::new(0.0137, 0.0, 0.0021), Vec3::new(-0.31, 0.02, 0.77), Vec3::new(2.5, 0.0, -1.3)] {
+            let b = Aabb { min: a.min + shift, max: a.max + shift };
+            let fb = fit(travel, &b, shift.y, SHADOW_MAP_SIZE).unwrap();
+            assert_eq!(fa.texel, fb.texel, "same size, same texel");
+            let tb = texel_of(&fb);
+            for k in 0..2 {
+                let d = (frac(ta[k]) - frac(tb[k])).abs();
+                assert!(d.min(1.0 - d) < 2e-2, "texel fraction moved: {ta} {tb} (shift {shift})");
+            }
+        }
+        // Every corner of the focus and its shadow on the ground are inside the map.
+        for c in a.corners() {
+            let q = fa.view_proj * c.extend(1.0);
+            assert!(q.x.abs() <= 1.0 && q.y.abs() <= 1.0 && (0.0..=1.0).contains(&q.z), "{c} → {q}");
+        }
+    }
+
+    #[test]
+    fn the_key_is_the_brightest_directional_light() {
+        let mut dim = default_key_light();
+        dim.color = [0.5, 0.5, 0.5, 0.0];
+        let point = PunctualLight { position: [0.0, 1.0, 0.0, LIGHT_POINT], color: [99.0; 4], ..dim };
+        assert_eq!(key_light(&[point, dim, default_key_light(), dim]), Some(2));
+        assert_eq!(key_light(&[point]), None);
+    }
+}
