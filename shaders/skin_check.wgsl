@@ -37,9 +37,10 @@ fn cs_skin(@builtin(global_invocation_id) id: vec3<u32>) {
     }
     let v = vertices[i];
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
-    let m = morph_vertex(params.morph, i, v.position.xyz, v.normal.xyz);
+    // The tangent input is unused by the check (its results are positions and normals).
+    let m = morph_vertex(params.morph, i, v.position.xyz, v.normal.xyz, vec3<f32>(1.0, 0.0, 0.0));
     let t = dqs_share(params.blend_map, i, bitcast<f32>(params.info.w));
-    let s = skin_vertex_t(params.info.z, inf, m.position, m.normal, params.info.y, t);
+    let s = skin_vertex_t(params.info.z, inf, m.position, m.normal, m.tangent, params.info.y, t);
     results[2u * i] = vec4<f32>(s.position, 1.0);
     results[2u * i + 1u] = vec4<f32>(s.normal, 0.0);
 }

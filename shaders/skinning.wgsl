@@ -36,6 +36,9 @@ struct Skinned {
     normal: vec3<f32>,
     // sign(det) of the skin's linear part: -1 where a mirrored joint turns the winding.
     handed: f32,
+    // The tangent through the skin's linear part (not the cofactor: tangents lie in the
+    // surface and move with it), unit. The bitangent's sign needs `handed` as well.
+    tangent: vec3<f32>,
 }
 
 fn influence_joint(inf: Influences, k: u32) -> u32 {
@@ -115,9 +118,10 @@ fn safe_normalize(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
     return fallback;
 }
 
-fn skin_lbs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
+fn skin_lbs(inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>, offset: u32) -> Skinned {
     let m = lbs_matrix(inf, offset);
-    return Skinned((m * vec4<f32>(p, 1.0)).xyz, safe_normalize(normal_matrix(m) * n, n), handedness(m));
+    let linear = mat3x3<f32>(m[0].xyz, m[1].xyz, m[2].xyz);
+    return Skinned((m * vec4<f32>(p, 1.0)).xyz, safe_normalize(normal_matrix(m) * n, n), handedness(m), safe_normalize(linear * tg, tg));
 }
 
 // Rotation of v by the unit quaternion q.
@@ -131,7 +135,7 @@ fn quat_rotate(q: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
 // normalize by the real part's length, then transform. The pivot is the heaviest influence
 // (the first of equal weights): glTF does not order weights, and a light pivot between two
 // heavy joints in different hemispheres would split them. Same rule as src/skin/dqs.rs.
-fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
+fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>, offset: u32) -> Skinned {
     // Influences 4..8 only when the vertex has any (as in lbs_matrix).
     let count = select(4u, 8u, any(inf.weights1 > vec4<f32>(0.0)));
     var pivot = 8u;
@@ -144,7 +148,7 @@ fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned
         }
     }
     if (pivot == 8u) {
-        return Skinned(p, n, 1.0);
+        return Skinned(p, n, 1.0, tg);
     }
     let rp = joint_dqs[offset + influence_joint(inf, pivot)].real;
     var s0 = vec3<f32>(0.0);
@@ -169,19 +173,20 @@ fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned
     }
     let ps = s0 * p.x + s1 * p.y + s2 * p.z;
     let ns = normal3(s0, s1, s2) * n;
+    let ts = s0 * tg.x + s1 * tg.y + s2 * tg.z;
     let len = length(real);
     let r = real / len;
     let d = dual / len;
     let moved = quat_rotate(r, ps) + 2.0 * (r.w * d.xyz - d.w * r.xyz + cross(r.xyz, d.xyz));
     // R is a rotation, so the handedness is the blended S's.
-    return Skinned(moved, safe_normalize(quat_rotate(r, ns), n), handedness3(s0, cross(s1, s2)));
+    return Skinned(moved, safe_normalize(quat_rotate(r, ns), n), handedness3(s0, cross(s1, s2)), safe_normalize(quat_rotate(r, ts), tg));
 }
 
-fn skin_vertex(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32) -> Skinned {
+fn skin_vertex(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>, offset: u32) -> Skinned {
     if (mode == SKIN_DQS) {
-        return skin_dqs(inf, p, n, offset);
+        return skin_dqs(inf, p, n, tg, offset);
     }
-    return skin_lbs(inf, p, n, offset);
+    return skin_lbs(inf, p, n, tg, offset);
 }
 
 // Morph targets (glTF 2.0 §3.7.2.2), applied before skinning: p + Σ wₜ·Δpₜ and n + Σ wₜ·Δnₜ,
@@ -191,18 +196,23 @@ fn skin_vertex(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u
 struct Morphed {
     position: vec3<f32>,
     normal: vec3<f32>,
+    // The tangent plus Σ wₜ·Δtₜ (TANGENT deltas, zero when the file has none), renormalized.
+    tangent: vec3<f32>,
 }
 
-fn morph_vertex(info: vec4<u32>, vertex: u32, p: vec3<f32>, n: vec3<f32>) -> Morphed {
+// Per target and vertex three vec4 entries: Δposition, Δnormal, Δtangent.
+fn morph_vertex(info: vec4<u32>, vertex: u32, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>) -> Morphed {
     var mp = p;
     var mn = n;
+    var mt = tg;
     var moved = false;
     for (var t = 0u; t < info.z; t = t + 1u) {
         let w = morph_weights[info.w + t];
         if (w != 0.0) {
-            let at = info.x + 2u * (t * info.y + vertex);
+            let at = info.x + 3u * (t * info.y + vertex);
             mp = mp + w * morph_deltas[at].xyz;
             mn = mn + w * morph_deltas[at + 1u].xyz;
+            mt = mt + w * morph_deltas[at + 2u].xyz;
             moved = true;
         }
     }
@@ -211,21 +221,23 @@ fn morph_vertex(info: vec4<u32>, vertex: u32, p: vec3<f32>, n: vec3<f32>) -> Mor
     } else {
         mn = n;
     }
-    return Morphed(mp, mn);
+    mt = safe_normalize(mt, tg);
+    return Morphed(mp, mn, mt);
 }
 
 // Weight-blended skinning: the LBS and DQS results mixed, t = 0 exactly LBS and t = 1 exactly
 // DQS (neither is computed then), the normal renormalized. The CPU reference is skin::blend.
-fn skin_blend(inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32, t: f32) -> Skinned {
+fn skin_blend(inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>, offset: u32, t: f32) -> Skinned {
     if (t <= 0.0) {
-        return skin_lbs(inf, p, n, offset);
+        return skin_lbs(inf, p, n, tg, offset);
     }
     if (t >= 1.0) {
-        return skin_dqs(inf, p, n, offset);
+        return skin_dqs(inf, p, n, tg, offset);
     }
-    let a = skin_lbs(inf, p, n, offset);
-    let b = skin_dqs(inf, p, n, offset);
-    return Skinned(mix(a.position, b.position, t), safe_normalize(mix(a.normal, b.normal, t), a.normal), a.handed);
+    let a = skin_lbs(inf, p, n, tg, offset);
+    let b = skin_dqs(inf, p, n, tg, offset);
+    let normal = safe_normalize(mix(a.normal, b.normal, t), a.normal);
+    return Skinned(mix(a.position, b.position, t), normal, a.handed, safe_normalize(mix(a.tangent, b.tangent, t), a.tangent));
 }
 
 // The DQS share of `vertex` for SKIN_BLEND: from the primitive's per-vertex blend map
@@ -239,9 +251,9 @@ fn dqs_share(map: vec4<u32>, vertex: u32, t: f32) -> f32 {
 }
 
 // skin_vertex with the blend mode: `t` is the DQS share when mode is SKIN_BLEND.
-fn skin_vertex_t(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, offset: u32, t: f32) -> Skinned {
+fn skin_vertex_t(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>, offset: u32, t: f32) -> Skinned {
     if (mode == SKIN_BLEND) {
-        return skin_blend(inf, p, n, offset, t);
+        return skin_blend(inf, p, n, tg, offset, t);
     }
-    return skin_vertex(mode, inf, p, n, offset);
+    return skin_vertex(mode, inf, p, n, tg, offset);
 }

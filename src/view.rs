@@ -97,3 +97,55 @@ pub fn view_bounds(mode: SceneMode, character: &Aabb) -> Aabb {
     }
     b
 }
+
+/// The tone mapping at the end of the mesh shader (after exposure, before the sRGB encode).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub enum ToneMap {
+    /// Khronos PBR Neutral (KhronosGroup/ToneMapping).
+    #[default]
+    Neutral,
+    /// ACES filmic, the Narkowicz/Hill fit three.js's `ACESFilmicToneMapping` uses.
+    Aces,
+    /// Linear, clamped by the target.
+    None,
+}
+
+impl ToneMap {
+    pub const ALL: [ToneMap; 3] = [ToneMap::Neutral, ToneMap::Aces, ToneMap::None];
+
+    /// The tone mapping named by its label ("neutral", "aces", "none"), any case.
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.label().eq_ignore_ascii_case(s))
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Neutral => "neutral",
+            Self::Aces => "aces",
+            Self::None => "none",
+        }
+    }
+
+    /// The shader's constant (mesh.wgsl `TONEMAP_*`).
+    pub fn shader_id(self) -> u32 {
+        match self {
+            Self::None => 0,
+            Self::Neutral => 1,
+            Self::Aces => 2,
+        }
+    }
+}
+
+/// How the light is turned into pixels: exposure, tone mapping, and clay (every material a
+/// plain grey, to judge deformation alone).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct Look {
+    /// Exposure in EV: radiance × 2^EV before tone mapping.
+    pub exposure: f32,
+    pub tone_map: ToneMap,
+    pub clay: bool,
+}
+
+/// Clay's base colour (linear grey, the albedo of a mid-grey card), roughness and metalness.
+pub const CLAY_BASE_COLOR: f32 = 0.5;
+pub const CLAY_ROUGHNESS: f32 = 0.5;

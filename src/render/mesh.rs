@@ -1,9 +1,13 @@
 //! The skinned mesh pipeline and the scene's geometry on the GPU.
 
+use std::collections::HashMap;
+
+use wgpu::util::DeviceExt;
+
 use super::store::{MeshId, MeshStore, VertexFormat};
 use super::vertex::GpuVertex;
 use super::{DEPTH_FORMAT, Gpu};
-use crate::scene::{Primitive, Scene, Texture};
+use crate::scene::{AlphaMode, Filter, Material, Primitive, Sampler, Scene, Texture, Wrap};
 
 /// The shared skinning functions (shaders/skinning.wgsl).
 pub const SKINNING_WGSL: &str = include_str!("../../shaders/skinning.wgsl");
@@ -20,15 +24,21 @@ enum Step {
     Opaque,
     Depth,
     Colour,
+    /// glTF BLEND: blended over what is drawn, depth-tested but not written (items sorted
+    /// far to near).
+    Blend,
 }
 
 pub struct MeshPipeline {
     pub frame_layout: wgpu::BindGroupLayout,
     draw_layout: wgpu::BindGroupLayout,
     material_layout: wgpu::BindGroupLayout,
-    sampler: wgpu::Sampler,
+    /// Group 3 (see [`super::lighting`]).
+    pub lighting_layout: wgpu::BindGroupLayout,
     /// Skinned glTF primitives ([`GpuVertex`]).
     pub pipeline: wgpu::RenderPipeline,
+    /// glTF BLEND primitives, after every opaque item, far to near.
+    pub blend: wgpu::RenderPipeline,
     /// Translucent items (onion-skin ghosts) in two steps: all their depth alone, then their
     /// colour alpha-blended where they are that depth, so each pixel shows one layer (hidden
     /// faces, and ghosts behind the nearest, do not blend in too).
@@ -78,7 +88,8 @@ pub fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, dynamic: bool
 }
 
 /// The mesh pipelines' bind group layouts: the frame (camera, palettes, instances, morphs),
-/// one draw (dynamic offset into the draw records), the material (base colour texture).
+/// one draw (dynamic offset into the draw records), the material (five textures, their
+/// samplers, the factors).
 fn bind_group_layouts(device: &wgpu::Device) -> [wgpu::BindGroupLayout; 3] {
     let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
     let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -104,26 +115,33 @@ fn bind_group_layouts(device: &wgpu::Device) -> [wgpu::BindGroupLayout; 3] {
             ..uniform_entry(0, vf, true)
         }],
     });
-    let material_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("material: base colour texture"),
-        entries: &[
-            wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
+    let mut entries: Vec<wgpu::BindGroupLayoutEntry> = (0..TEXTURE_SLOTS as u32)
+        .flat_map(|k| {
+            let f = wgpu::ShaderStages::FRAGMENT;
+            [
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2 * k,
+                    visibility: f,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
                 },
-                count: None,
-            },
-            wgpu::BindGroupLayoutEntry {
-                binding: 1,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                count: None,
-            },
-        ],
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2 * k + 1,
+                    visibility: f,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ]
+        })
+        .collect();
+    entries.push(uniform_entry(2 * TEXTURE_SLOTS as u32, wgpu::ShaderStages::FRAGMENT, false));
+    let material_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("material: textures, samplers, factors"),
+        entries: &entries,
     });
     [frame_layout, draw_layout, material_layout]
 }
@@ -131,9 +149,15 @@ fn bind_group_layouts(device: &wgpu::Device) -> [wgpu::BindGroupLayout; 3] {
 impl MeshPipeline {
     pub fn new(device: &wgpu::Device, color_format: wgpu::TextureFormat, samples: u32) -> Self {
         let [frame_layout, draw_layout, material_layout] = bind_group_layouts(device);
+        let lighting_layout = super::lighting::Lighting::layout(device);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("mesh pipeline layout"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&draw_layout), Some(&material_layout)],
+            bind_group_layouts: &[
+                Some(&frame_layout),
+                Some(&draw_layout),
+                Some(&material_layout),
+                Some(&lighting_layout),
+            ],
             immediate_size: 0,
         });
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -159,7 +183,7 @@ impl MeshPipeline {
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(step != Step::Colour),
+                    depth_write_enabled: Some(!matches!(step, Step::Colour | Step::Blend)),
                     depth_compare: Some(match step {
                         Step::Colour => wgpu::CompareFunction::LessEqual,
                         _ => wgpu::CompareFunction::Less,
@@ -170,11 +194,15 @@ impl MeshPipeline {
                 multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
-                    entry_point: Some(if step == Step::Depth { "fs_depth" } else { "fs_main" }),
+                    entry_point: Some(match (step, entry) {
+                        (Step::Depth, _) => "fs_depth",
+                        (_, "vs_plain") => "fs_plain",
+                        _ => "fs_main",
+                    }),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: color_format,
-                        blend: (step == Step::Colour).then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        blend: matches!(step, Step::Colour | Step::Blend).then_some(wgpu::BlendState::ALPHA_BLENDING),
                         write_mask: match step {
                             Step::Depth => wgpu::ColorWrites::empty(),
                             _ => wgpu::ColorWrites::ALL,
@@ -190,26 +218,19 @@ impl MeshPipeline {
         let fill = wgpu::PolygonMode::Fill;
         let translucent_depth = make_with("translucent depth", "vs_main", GpuVertex::layout(), fill, Step::Depth);
         let translucent = make_with("translucent colour", "vs_main", GpuVertex::layout(), fill, Step::Colour);
+        let blend = make_with("alpha blend", "vs_main", GpuVertex::layout(), fill, Step::Blend);
         let plain = make("plain mesh pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Fill);
         let wireframe = device
             .features()
             .contains(wgpu::Features::POLYGON_MODE_LINE)
             .then(|| make("wireframe pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Line));
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            label: Some("base colour sampler"),
-            address_mode_u: wgpu::AddressMode::Repeat,
-            address_mode_v: wgpu::AddressMode::Repeat,
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            mipmap_filter: wgpu::MipmapFilterMode::Linear,
-            ..Default::default()
-        });
         Self {
             frame_layout,
             draw_layout,
             material_layout,
-            sampler,
+            lighting_layout,
             pipeline,
+            blend,
             translucent_depth,
             translucent,
             plain,
@@ -255,21 +276,153 @@ impl MeshPipeline {
         })
     }
 
-    /// The material bind group of an untextured item (a white texel).
+    /// The material bind group of items without a glTF material (metaballs, ghosts, the
+    /// ground): white, dielectric, roughness 0.5.
     pub fn white_group(&self, gpu: &Gpu) -> wgpu::BindGroup {
-        let white = upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] });
-        self.material_group(&gpu.device, &white)
+        let mut textures = Textures::new(gpu);
+        let plain = Material { metallic: 0.0, roughness: 0.5, ..Material::default() };
+        self.material_group(gpu, &mut textures, &plain, &[])
     }
 
-    fn material_group(&self, device: &wgpu::Device, view: &wgpu::TextureView) -> wgpu::BindGroup {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
+    /// One material's bind group: its textures (white where absent) and factors.
+    fn material_group(&self, gpu: &Gpu, textures: &mut Textures, m: &Material, images: &[Texture]) -> wgpu::BindGroup {
+        let uniform = material_uniform(m, images.len());
+        let buffer = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("material factors"),
+            contents: bytemuck::bytes_of(&uniform),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let mut views = Vec::with_capacity(TEXTURE_SLOTS);
+        let mut samplers = Vec::with_capacity(TEXTURE_SLOTS);
+        for (slot, r) in m.texture_slots().into_iter().enumerate() {
+            let r = r.filter(|r| r.image < images.len());
+            // Base colour and emissive hold colours (sRGB); the others hold data (linear).
+            let srgb = slot == 0 || slot == 4;
+            let sampler = r.map_or(Sampler::default(), |r| r.sampler);
+            views.push(match r {
+                Some(r) => textures.view(gpu, &images[r.image], r.image, srgb, sampler.mipmap.is_some()),
+                None => textures.white(gpu, srgb),
+            });
+            samplers.push(textures.sampler(&gpu.device, sampler));
+        }
+        let mut entries: Vec<wgpu::BindGroupEntry> = Vec::with_capacity(2 * TEXTURE_SLOTS + 1);
+        for k in 0..TEXTURE_SLOTS {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2 * k as u32,
+                resource: wgpu::BindingResource::TextureView(&views[k]),
+            });
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2 * k as u32 + 1,
+                resource: wgpu::BindingResource::Sampler(&samplers[k]),
+            });
+        }
+        entries.push(wgpu::BindGroupEntry { binding: 2 * TEXTURE_SLOTS as u32, resource: buffer.as_entire_binding() });
+        gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("material group"),
             layout: &self.material_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(view) },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&self.sampler) },
-            ],
+            entries: &entries,
         })
+    }
+}
+
+/// The textures a material binds: base colour, metallic-roughness, normal, occlusion, emissive.
+pub const TEXTURE_SLOTS: usize = 5;
+
+/// A material's factors as the shader reads them (`MaterialFactors` in mesh.wgsl).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct MaterialUniform {
+    /// rgb: emissive (strength applied), w: normal scale.
+    pub emissive: [f32; 4],
+    /// metallic, roughness, occlusion strength, alpha cutoff.
+    pub params: [f32; 4],
+    /// x: bit k set when texture slot k is bound; y: bit k set when slot k reads TEXCOORD_1;
+    /// z: alpha mode (0 opaque, 1 mask, 2 blend); w: double-sided.
+    pub flags: [u32; 4],
+}
+
+/// `m`'s factors; texture references past `images` (not decoded) count as absent.
+pub fn material_uniform(m: &Material, images: usize) -> MaterialUniform {
+    let (mut bound, mut set1) = (0u32, 0u32);
+    for (k, r) in m.texture_slots().into_iter().enumerate() {
+        if let Some(r) = r.filter(|r| r.image < images) {
+            bound |= 1 << k;
+            set1 |= ((r.tex_coord == 1) as u32) << k;
+        }
+    }
+    let mode = match m.alpha_mode {
+        AlphaMode::Opaque => 0,
+        AlphaMode::Mask => 1,
+        AlphaMode::Blend => 2,
+    };
+    MaterialUniform {
+        emissive: [m.emissive[0], m.emissive[1], m.emissive[2], m.normal_scale],
+        params: [m.metallic, m.roughness, m.occlusion_strength, m.alpha_cutoff],
+        flags: [bound, set1, mode, m.double_sided as u32],
+    }
+}
+
+fn address(w: Wrap) -> wgpu::AddressMode {
+    match w {
+        Wrap::Repeat => wgpu::AddressMode::Repeat,
+        Wrap::MirroredRepeat => wgpu::AddressMode::MirrorRepeat,
+        Wrap::ClampToEdge => wgpu::AddressMode::ClampToEdge,
+    }
+}
+
+fn filter(f: Filter) -> wgpu::FilterMode {
+    match f {
+        Filter::Nearest => wgpu::FilterMode::Nearest,
+        Filter::Linear => wgpu::FilterMode::Linear,
+    }
+}
+
+/// The GPU textures and samplers of a scene's materials, each made once: an image is
+/// uploaded once per encoding it is used in (sRGB colour or linear data) and per whether a
+/// sampler asks for mipmaps.
+struct Textures {
+    views: HashMap<(usize, bool, bool), wgpu::TextureView>,
+    samplers: HashMap<(u8, u8, u8, u8, u8), wgpu::Sampler>,
+    white: [Option<wgpu::TextureView>; 2],
+}
+
+impl Textures {
+    fn new(_gpu: &Gpu) -> Self {
+        Self { views: HashMap::new(), samplers: HashMap::new(), white: [None, None] }
+    }
+
+    fn white(&mut self, gpu: &Gpu, srgb: bool) -> wgpu::TextureView {
+        self.white[srgb as usize]
+            .get_or_insert_with(|| upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] }, srgb, false))
+            .clone()
+    }
+
+    fn view(&mut self, gpu: &Gpu, t: &Texture, image: usize, srgb: bool, mips: bool) -> wgpu::TextureView {
+        self.views.entry((image, srgb, mips)).or_insert_with(|| upload_texture(gpu, t, srgb, mips)).clone()
+    }
+
+    fn sampler(&mut self, device: &wgpu::Device, s: Sampler) -> wgpu::Sampler {
+        let key = (s.mag as u8, s.min as u8, s.mipmap.map_or(2, |m| m as u8), s.wrap_s as u8, s.wrap_t as u8);
+        self.samplers
+            .entry(key)
+            .or_insert_with(|| {
+                device.create_sampler(&wgpu::SamplerDescriptor {
+                    label: Some("material sampler"),
+                    address_mode_u: address(s.wrap_s),
+                    address_mode_v: address(s.wrap_t),
+                    mag_filter: filter(s.mag),
+                    min_filter: filter(s.min),
+                    mipmap_filter: match s.mipmap {
+                        Some(Filter::Nearest) | None => wgpu::MipmapFilterMode::Nearest,
+                        Some(Filter::Linear) => wgpu::MipmapFilterMode::Linear,
+                    },
+                    // No mipmaps asked for: level 0 only (the texture may have a chain for
+                    // another use).
+                    lod_max_clamp: if s.mipmap.is_some() { 32.0 } else { 0.0 },
+                    ..Default::default()
+                })
+            })
+            .clone()
     }
 }
 
@@ -286,15 +439,17 @@ pub struct MorphSlot {
 }
 
 /// A primitive's morph deltas as the shader reads them (`morph_vertex` in skinning.wgsl): per
-/// target, per vertex, Δposition then Δnormal, each a vec4 (w unused; absent deltas are 0).
+/// target, per vertex, Δposition, Δnormal, Δtangent, each a vec4 (w unused; absent deltas
+/// are 0).
 pub fn morph_deltas(p: &Primitive) -> Vec<[f32; 4]> {
     let n = p.positions.len();
-    let mut out = Vec::with_capacity(p.targets.len() * n * 2);
+    let mut out = Vec::with_capacity(p.targets.len() * n * 3);
     for t in &p.targets {
         for v in 0..n {
             let d = |list: &[glam::Vec3]| list.get(v).map_or([0.0; 4], |d| d.extend(0.0).to_array());
             out.push(d(&t.positions));
             out.push(d(&t.normals));
+            out.push(d(&t.tangents));
         }
     }
     out
@@ -316,21 +471,35 @@ pub struct GpuScene {
     blend_maps: Vec<Vec<Option<u32>>>,
     /// Every primitive's morph deltas, for the renderer's storage buffer (never empty).
     pub deltas: Vec<[f32; 4]>,
-    /// One per material (textured or white), then a default one.
+    /// One per material, then the default one (no material).
     material_groups: Vec<wgpu::BindGroup>,
-    textured: Vec<bool>,
+    /// Per mesh, per primitive: the centre of its bounds (for sorting blended items).
+    centers: Vec<Vec<glam::Vec3>>,
 }
 
-/// The next mip level of an sRGB RGBA8 image: a 2×2 box filter in linear light (alpha
-/// averaged as is); odd sizes clamp at the edge.
-fn downsample_srgb(src: &[u8], w: u32, h: u32) -> (Vec<u8>, u32, u32) {
+/// The next mip level of an RGBA8 image: a 2×2 box filter, in linear light for sRGB
+/// colour (`srgb`), on the stored values for data (alpha averaged as is); odd sizes clamp at
+/// the edge.
+fn downsample(src: &[u8], w: u32, h: u32, srgb: bool) -> (Vec<u8>, u32, u32) {
     let to_linear = |c: u8| {
         let c = c as f32 / 255.0;
-        if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+        if !srgb {
+            c
+        } else if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
     };
     let lut: Vec<f32> = (0..=255).map(to_linear).collect();
     let to_srgb = |l: f32| {
-        let s = if l <= 0.0031308 { l * 12.92 } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
+        let s = if !srgb {
+            l
+        } else if l <= 0.0031308 {
+            l * 12.92
+        } else {
+            1.055 * l.powf(1.0 / 2.4) - 0.055
+        };
         (s.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
     };
     let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
@@ -357,18 +526,18 @@ fn downsample_srgb(src: &[u8], w: u32, h: u32) -> (Vec<u8>, u32, u32) {
     (out, nw, nh)
 }
 
-/// Uploads a base colour texture with a full mip chain (made on the CPU), so that distant,
-/// minified textures do not shimmer.
-fn upload_texture(gpu: &Gpu, t: &Texture) -> wgpu::TextureView {
+/// Uploads a texture, sRGB-encoded colour or linear data, with a full mip chain (made on
+/// the CPU) when `mips`, so that distant, minified textures do not shimmer.
+fn upload_texture(gpu: &Gpu, t: &Texture, srgb: bool, mips: bool) -> wgpu::TextureView {
     let (w, h) = (t.width.max(1), t.height.max(1));
-    let levels = 32 - w.max(h).leading_zeros();
+    let levels = if mips { 32 - w.max(h).leading_zeros() } else { 1 };
     let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("base colour texture"),
+        label: Some("material texture"),
         size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
         mip_level_count: levels,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8UnormSrgb,
+        format: if srgb { wgpu::TextureFormat::Rgba8UnormSrgb } else { wgpu::TextureFormat::Rgba8Unorm },
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         view_formats: &[],
     });
@@ -386,7 +555,7 @@ fn upload_texture(gpu: &Gpu, t: &Texture) -> wgpu::TextureView {
             wgpu::Extent3d { width: lw, height: lh, depth_or_array_layers: 1 },
         );
         if level + 1 < levels {
-            (data, lw, lh) = downsample_srgb(&data, lw, lh);
+            (data, lw, lh) = downsample(&data, lw, lh, srgb);
         }
     }
     texture.create_view(&wgpu::TextureViewDescriptor::default())
@@ -428,17 +597,30 @@ impl GpuScene {
                 (id, p.material)
             })
         });
-        let white = upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] });
-        let views: Vec<wgpu::TextureView> = scene.textures.iter().map(|t| upload_texture(gpu, t)).collect();
-        let mut material_groups = Vec::new();
-        let mut textured = Vec::new();
-        for m in &scene.materials {
-            let view = m.base_color_texture.and_then(|t| views.get(t));
-            textured.push(view.is_some());
-            material_groups.push(pipeline.material_group(device, view.unwrap_or(&white)));
-        }
-        material_groups.push(pipeline.material_group(device, &white));
-        Self { meshes, morph, blend_maps, deltas, material_groups, textured }
+        let mut textures = Textures::new(gpu);
+        let mut material_groups: Vec<wgpu::BindGroup> =
+            scene.materials.iter().map(|m| pipeline.material_group(gpu, &mut textures, m, &scene.textures)).collect();
+        material_groups.push(pipeline.material_group(gpu, &mut textures, &Material::default(), &[]));
+        let centers = scene
+            .meshes
+            .iter()
+            .map(|m| {
+                m.primitives
+                    .iter()
+                    .map(|p| {
+                        let mut b = crate::scene::Aabb::EMPTY;
+                        p.positions.iter().for_each(|&q| b.extend(q));
+                        if b.is_empty() { glam::Vec3::ZERO } else { b.center() }
+                    })
+                    .collect()
+            })
+            .collect();
+        Self { meshes, morph, blend_maps, deltas, material_groups, centers }
+    }
+
+    /// The centre of a primitive's bounds in its mesh's space.
+    pub fn center(&self, mesh: usize, prim: usize) -> glam::Vec3 {
+        self.centers.get(mesh).and_then(|m| m.get(prim)).copied().unwrap_or_default()
     }
 
     /// Where a primitive's per-vertex DQS shares start in the delta buffer, if it has a map.
@@ -461,10 +643,6 @@ impl GpuScene {
         self.meshes.iter().flatten().flatten().map(|(id, _)| *id)
     }
 
-    pub fn has_texture(&self, material: Option<usize>) -> bool {
-        material.is_some_and(|m| self.textured.get(m).copied().unwrap_or(false))
-    }
-
     /// The bind group of a material; None or out of range: the white default.
     pub fn material_group(&self, material: Option<usize>) -> &wgpu::BindGroup {
         let default = self.material_groups.len() - 1;
@@ -474,18 +652,21 @@ impl GpuScene {
 
 #[cfg(test)]
 mod tests {
-    use super::downsample_srgb;
+    use super::downsample;
 
     #[test]
     fn mip_downsampling_averages_in_linear_light() {
         // Black and white halves average to mid-grey in linear light: sRGB 188, not 128.
         let src = [0, 0, 0, 255, 255, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255];
-        let (out, w, h) = downsample_srgb(&src, 2, 2);
+        let (out, w, h) = downsample(&src, 2, 2, true);
         assert_eq!((w, h), (1, 1));
         assert!((186..=190).contains(&out[0]), "{out:?}");
         assert_eq!(out[3], 255);
         // Odd sizes clamp: a 3×1 image halves to 1×1.
-        let (out, w, h) = downsample_srgb(&[10, 10, 10, 255, 10, 10, 10, 255, 200, 200, 200, 255], 3, 1);
+        let (out, w, h) = downsample(&[10, 10, 10, 255, 10, 10, 10, 255, 200, 200, 200, 255], 3, 1, true);
         assert_eq!((w, h, out[0]), (1, 1, 10));
+        // Data (normal maps, metallic-roughness) average their stored values: 0 and 255 give 128.
+        let (out, _, _) = downsample(&src, 2, 2, false);
+        assert_eq!(out[0], 128);
     }
 }

@@ -7,6 +7,7 @@
 
 pub mod egui_pass;
 pub mod gpu;
+pub mod lighting;
 mod lines;
 pub mod mc_gpu;
 mod mesh;
@@ -37,7 +38,8 @@ pub const METABALL_COLOR: [f32; 4] = [0.85, 0.42, 0.25, 1.0];
 /// Background colour (linear).
 pub const CLEAR_COLOR: wgpu::Color = wgpu::Color { r: 0.045, g: 0.05, b: 0.062, a: 1.0 };
 
-pub use crate::view::SkinningMode;
+pub use crate::view::{Look, SkinningMode, ToneMap};
+pub use lighting::{LightingInputs, PunctualLight};
 
 /// Shader constants SKIN_LBS / SKIN_DQS.
 const SHADER_LBS: u32 = 0;
@@ -49,7 +51,10 @@ const SHADER_BLEND: u32 = 2;
 struct CameraUniform {
     view_proj: [f32; 16],
     eye: [f32; 4],
+    /// The inspection views' key light (weights, ghosts, metaballs keep their old look).
     light_dir: [f32; 4],
+    /// x: exposure scale 2^EV, y: tone mapping (`ToneMap::shader_id`), z: 1 = clay.
+    look: [f32; 4],
 }
 
 #[repr(C)]
@@ -57,7 +62,7 @@ struct CameraUniform {
 struct DrawUniform {
     model: [f32; 16],
     base_color: [f32; 4],
-    /// x: palette offset, y: skinned, z: textured, w: shader skinning mode.
+    /// x: palette offset, y: skinned, z: 1 = PBR shading (0: inspection), w: shader skinning mode.
     flags: [u32; 4],
     /// x: weight view on, y: the joint (index into the skin) whose weights are shown.
     view: [u32; 4],
@@ -76,8 +81,12 @@ struct DrawUniform {
 pub struct Material {
     /// Linear RGBA factor.
     pub base_color: [f32; 4],
-    /// The glTF material whose base colour texture to sample (see [`Renderer::set_scene`]).
-    pub texture: Option<usize>,
+    /// The glTF material (textures and factors) to shade with (see [`Renderer::set_scene`]);
+    /// None: a plain white dielectric of roughness 0.5 tinted `base_color`.
+    pub gltf_material: Option<usize>,
+    /// glTF BLEND: drawn after the opaque items, far to near by the view depth of this point
+    /// (the primitive's bounds' centre, in the item's model space).
+    pub blend: Option<Vec3>,
     /// Face normals instead of the vertex normals.
     pub flat: bool,
     /// Polygons as lines (where the adapter can; filled otherwise).
@@ -100,7 +109,8 @@ impl Default for Material {
     fn default() -> Self {
         Self {
             base_color: [1.0; 4],
-            texture: None,
+            gltf_material: None,
+            blend: None,
             flat: false,
             wireframe: false,
             on_top: false,
@@ -337,6 +347,9 @@ pub struct Renderer {
     draw_group: wgpu::BindGroup,
     scene: Option<mesh::GpuScene>,
     white_group: wgpu::BindGroup,
+    /// Group 3: environment, shadow map, punctual lights.
+    lighting: lighting::Lighting,
+    look: Look,
     grid: Option<MeshId>,
     overlay: MeshId,
     overlay_solids: MeshId,
@@ -407,7 +420,12 @@ impl Renderer {
         let overlay_handles = store.add_dynamic(VertexFormat::Solids);
         let overlay_trails = store.add_dynamic(VertexFormat::Lines);
         let white_group = mesh.white_group(gpu);
+        let mut lighting = lighting::Lighting::new(gpu, mesh.lighting_layout.clone());
+        let look = Look::default();
+        lighting.set(gpu, &Self::default_lighting(&[]));
         Self {
+            lighting,
+            look,
             color_format,
             sample_count,
             mesh,
@@ -466,6 +484,40 @@ impl Renderer {
     /// Whether wireframe materials draw as lines on this adapter.
     pub fn has_wireframe(&self) -> bool {
         self.mesh.wireframe.is_some()
+    }
+
+    /// Exposure, tone mapping and clay for the frames that follow.
+    pub fn set_look(&mut self, look: Look) {
+        self.look = look;
+    }
+
+    pub fn look(&self) -> Look {
+        self.look
+    }
+
+    /// Group 3 from `inputs` (an environment, a shadow map, punctual lights).
+    pub fn set_lighting(&mut self, gpu: &Gpu, inputs: &LightingInputs) {
+        self.lighting.set(gpu, inputs);
+    }
+
+    /// The light a file is seen in until an environment and the shadow work provide
+    /// theirs: `lights`, or when there are none a white key light from above, in front and
+    /// to the left (3 lux), with a sky/ground gradient as diffuse ambient and no specular
+    /// environment.
+    pub fn default_lighting(lights: &[PunctualLight]) -> LightingInputs<'_> {
+        const KEY: [PunctualLight; 1] = [PunctualLight {
+            position: [0.0, 0.0, 0.0, lighting::LIGHT_DIRECTIONAL],
+            // Travels down, back and to the right: (0.45, −0.75, −0.5) normalized.
+            direction: [0.462_910_1, -0.771_516_8, -0.514_344_5, 0.0],
+            color: [3.0, 3.0, 3.0, 0.0],
+            cone: [0.0; 4],
+        }];
+        LightingInputs {
+            env: None,
+            shadow: None,
+            lights: if lights.is_empty() { &KEY } else { lights },
+            ambient_sh: lighting::gradient_sh([0.38, 0.40, 0.45], [0.16, 0.15, 0.14]),
+        }
     }
 
     fn storage_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
@@ -589,7 +641,8 @@ impl Renderer {
                 Some(tint) => Material { base_color: tint, translucent: true, flat: prim.flat, ..Material::default() },
                 None => Material {
                     base_color: m.base_color,
-                    texture: material.filter(|_| gpu_scene.has_texture(material)),
+                    gltf_material: material.filter(|&i| i < scene.materials.len()),
+                    blend: (m.alpha_mode == crate::scene::AlphaMode::Blend).then(|| gpu_scene.center(mesh, pi)),
                     // No NORMAL in the file: the faces' own normals, from the fragment stage.
                     flat: prim.flat,
                     weight_joint: weight_joint.map(|(s, j)| {
@@ -724,12 +777,14 @@ impl Renderer {
     /// The camera and key light of this frame, for views of `aspect`.
     fn write_camera(&self, queue: &wgpu::Queue, camera: &Camera, aspect: f32) {
         let eye = camera.eye();
-        // Key light from above, to the upper left of the viewer.
+        let look = &self.look;
+        // The inspection views' key light: from above, to the upper left of the viewer.
         let light = (camera.rotation * Vec3::new(-0.45, 0.55, 0.7)).normalize() + Vec3::new(0.0, 0.35, 0.0);
         let cam = CameraUniform {
             view_proj: camera.view_projection(aspect).to_cols_array(),
             eye: eye.extend(1.0).to_array(),
             light_dir: light.normalize().extend(0.0).to_array(),
+            look: [look.exposure.exp2(), look.tone_map.shader_id() as f32, look.clay as u32 as f32, 0.0],
         };
         queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&cam));
     }
@@ -747,9 +802,19 @@ impl Renderer {
         self.models.extend_from_slice(frame.instance_models);
         let single_models = self.models.len() as u32;
         let mut singles = 0u32;
-        // Opaque items, then translucent ones over them, then what is drawn on top.
-        let opaque = |i: &&DrawItem| !i.material.on_top && !i.material.translucent;
+        // Opaque items, then blended ones far to near, then translucent ones (ghosts) over
+        // them, then what is drawn on top.
+        let opaque = |i: &&DrawItem| !i.material.on_top && !i.material.translucent && i.material.blend.is_none();
         self.items.extend(frame.items.iter().filter(opaque));
+        let first_blend = self.items.len();
+        self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.blend.is_some()));
+        let view_proj = frame.camera.view_projection(1.0);
+        let depth = |i: &DrawItem| {
+            let model = i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
+            let c = view_proj * (model * i.material.blend.unwrap_or_default().extend(1.0));
+            c.w
+        };
+        self.items[first_blend..].sort_by(|a, b| depth(b).total_cmp(&depth(a)));
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.translucent));
         self.items.extend(frame.items.iter().filter(|i| i.material.on_top));
         for &(viewport, shader_mode) in halves.iter().filter(|h| h.1 != u32::MAX) {
@@ -935,17 +1000,19 @@ impl Renderer {
                 let pipeline = match (mesh.format, m.wireframe, &self.mesh.wireframe) {
                     (VertexFormat::Skinned, _, _) if m.translucent && d.depth_only => &self.mesh.translucent_depth,
                     (VertexFormat::Skinned, _, _) if m.translucent => &self.mesh.translucent,
+                    (VertexFormat::Skinned, _, _) if m.blend.is_some() => &self.mesh.blend,
                     (VertexFormat::Skinned, _, _) => &self.mesh.pipeline,
                     (_, true, Some(wire)) => wire,
                     _ => &self.mesh.plain,
                 };
                 pass.set_pipeline(pipeline);
                 pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
-                let group = match (&self.scene, m.texture) {
+                let group = match (&self.scene, m.gltf_material) {
                     (Some(s), Some(t)) => s.material_group(Some(t)),
                     _ => &self.white_group,
                 };
                 pass.set_bind_group(2, group, &[]);
+                pass.set_bind_group(3, &self.lighting.group, &[]);
                 pass.set_vertex_buffer(0, vertices.slice(..));
                 pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
                 // Instance indices start at `first`, so the shader indexes world matrices and
@@ -999,10 +1066,12 @@ fn views_of(frame: &FrameInput, size: (u32, u32)) -> (ViewModes, f32) {
 /// matrix in the instance buffer.
 fn draw_uniform(item: &DrawItem, shader_mode: u32, model_index: u32, frame: &FrameInput) -> DrawUniform {
     let m = &item.material;
+    // flags.z: 1 = the PBR path; ghosts and the weight view keep the inspection shading.
+    let pbr = !m.translucent && m.weight_joint.is_none();
     DrawUniform {
         model: item.transform.to_cols_array(),
         base_color: m.base_color,
-        flags: [item.skin.map_or(0, |r| r.offset), item.skin.is_some() as u32, m.texture.is_some() as u32, shader_mode],
+        flags: [item.skin.map_or(0, |r| r.offset), item.skin.is_some() as u32, pbr as u32, shader_mode],
         view: [
             m.weight_joint.is_some() as u32,
             m.weight_joint.unwrap_or(0),
@@ -1010,8 +1079,8 @@ fn draw_uniform(item: &DrawItem, shader_mode: u32, model_index: u32, frame: &Fra
             frame.dqs_blend.clamp(0.0, 1.0).to_bits(),
         ],
         instance: match item.instances {
-            Some(i) => [1, model_index, i.palette_stride, m.translucent as u32],
-            None => [0, model_index, 0, m.translucent as u32],
+            Some(i) => [1, model_index, i.palette_stride, (m.translucent || m.blend.is_some()) as u32],
+            None => [0, model_index, 0, (m.translucent || m.blend.is_some()) as u32],
         },
         morph: item.morph.map_or([0; 4], |d| [d.slot.base, d.slot.vertices, d.slot.targets, d.weights]),
         blend_map: {

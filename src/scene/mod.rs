@@ -10,6 +10,7 @@ pub mod ext;
 pub mod gltf_import;
 pub mod limits;
 pub mod node_constraint;
+pub mod tangents;
 pub mod vrm;
 pub mod vrm0;
 
@@ -91,6 +92,8 @@ impl Mesh {
 pub struct MorphTarget {
     pub positions: Vec<Vec3>,
     pub normals: Vec<Vec3>,
+    /// TANGENT deltas (xyz; empty when absent).
+    pub tangents: Vec<Vec3>,
 }
 
 /// Triangle geometry with per-vertex attributes, all arrays the same length as `positions`.
@@ -99,6 +102,13 @@ pub struct Primitive {
     pub positions: Vec<Vec3>,
     pub normals: Vec<Vec3>,
     pub uvs: Vec<[f32; 2]>,
+    /// TEXCOORD_1 (empty when absent: the renderer reads TEXCOORD_0 then).
+    pub uvs1: Vec<[f32; 2]>,
+    /// COLOR_0 as linear RGBA (empty when absent: white).
+    pub colors: Vec<[f32; 4]>,
+    /// Tangents (xyz unit, w = ±1 bitangent sign): the file's TANGENT, else MikkTSpace ones
+    /// computed at import for primitives whose material has a normal map; empty otherwise.
+    pub tangents: Vec<[f32; 4]>,
     /// Up to 8 influences per vertex (JOINTS_0/1 + WEIGHTS_0/1); empty when not skinned.
     pub joints: Vec<[u16; 8]>,
     /// Weights matching `joints`, renormalized to sum to 1 (all zero: follow the node rigidly).
@@ -142,23 +152,128 @@ pub struct Skin {
     pub inverse_bind: Vec<Mat4>,
 }
 
-/// The part of a glTF material the renderer uses.
-#[derive(Clone, Debug)]
+/// How a material's alpha is used (glTF `alphaMode`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum AlphaMode {
+    /// Alpha ignored: fully opaque.
+    #[default]
+    Opaque,
+    /// Opaque where alpha ≥ the cutoff, discarded below it.
+    Mask,
+    /// Blended over what is behind (drawn after the opaque items, far before near).
+    Blend,
+}
+
+/// A texture filter (glTF sampler `magFilter`/`minFilter`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Filter {
+    Nearest,
+    #[default]
+    Linear,
+}
+
+/// A texture wrap mode (glTF sampler `wrapS`/`wrapT`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Wrap {
+    #[default]
+    Repeat,
+    MirroredRepeat,
+    ClampToEdge,
+}
+
+/// A glTF sampler as plain data. `mipmap` is the minification's mip filter (None: the
+/// `minFilter` asks for no mipmaps, so none are made or read).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sampler {
+    pub mag: Filter,
+    pub min: Filter,
+    pub mipmap: Option<Filter>,
+    pub wrap_s: Wrap,
+    pub wrap_t: Wrap,
+}
+
+impl Default for Sampler {
+    /// glTF leaves an absent filter to the viewer: linear with linear mipmaps; wraps repeat.
+    fn default() -> Self {
+        Self { mag: Filter::Linear, min: Filter::Linear, mipmap: Some(Filter::Linear), wrap_s: Wrap::Repeat, wrap_t: Wrap::Repeat }
+    }
+}
+
+/// A material's use of a texture: the decoded image ([`Scene::textures`] index), its
+/// sampler and the UV set (0: TEXCOORD_0, 1: TEXCOORD_1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TextureRef {
+    pub image: usize,
+    pub sampler: Sampler,
+    pub tex_coord: u32,
+}
+
+/// A glTF metallic-roughness material (glTF 2.0 §3.9 and Appendix B).
+#[derive(Clone, Debug, PartialEq)]
 pub struct Material {
     pub name: String,
     /// Linear RGBA factor.
     pub base_color: [f32; 4],
-    pub base_color_texture: Option<usize>,
+    /// sRGB-encoded RGBA.
+    pub base_color_texture: Option<TextureRef>,
+    pub metallic: f32,
+    pub roughness: f32,
+    /// Linear; B = metalness, G = roughness (times the factors).
+    pub metallic_roughness_texture: Option<TextureRef>,
+    /// Linear tangent-space normal map.
+    pub normal_texture: Option<TextureRef>,
+    pub normal_scale: f32,
+    /// Linear; R = occlusion.
+    pub occlusion_texture: Option<TextureRef>,
+    pub occlusion_strength: f32,
+    /// Linear RGB factor times `KHR_materials_emissive_strength` (1 without it).
+    pub emissive: [f32; 3],
+    /// sRGB-encoded RGB.
+    pub emissive_texture: Option<TextureRef>,
+    pub alpha_mode: AlphaMode,
+    pub alpha_cutoff: f32,
     pub double_sided: bool,
 }
 
 impl Default for Material {
+    /// glTF's default material, with the viewer's light grey base colour.
     fn default() -> Self {
-        Self { name: "default".into(), base_color: [0.8, 0.8, 0.8, 1.0], base_color_texture: None, double_sided: false }
+        Self {
+            name: "default".into(),
+            base_color: [0.8, 0.8, 0.8, 1.0],
+            base_color_texture: None,
+            metallic: 0.0,
+            roughness: 0.5,
+            metallic_roughness_texture: None,
+            normal_texture: None,
+            normal_scale: 1.0,
+            occlusion_texture: None,
+            occlusion_strength: 1.0,
+            emissive: [0.0; 3],
+            emissive_texture: None,
+            alpha_mode: AlphaMode::Opaque,
+            alpha_cutoff: 0.5,
+            double_sided: false,
+        }
     }
 }
 
-/// A decoded image, RGBA8 in sRGB encoding (as glTF base color textures are).
+impl Material {
+    /// Every texture the material uses, in the shader's binding order (base colour,
+    /// metallic-roughness, normal, occlusion, emissive).
+    pub fn texture_slots(&self) -> [Option<TextureRef>; 5] {
+        [
+            self.base_color_texture,
+            self.metallic_roughness_texture,
+            self.normal_texture,
+            self.occlusion_texture,
+            self.emissive_texture,
+        ]
+    }
+}
+
+/// A decoded image, RGBA8 as stored (sRGB for colour uses, linear data for the others: the
+/// renderer picks the upload format per use).
 #[derive(Clone, Debug)]
 pub struct Texture {
     pub width: u32,

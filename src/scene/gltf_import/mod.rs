@@ -13,6 +13,7 @@ mod checks;
 mod document;
 mod formats;
 mod glb;
+mod material;
 mod rules;
 mod sources;
 
@@ -29,7 +30,7 @@ use rayon::prelude::*;
 use super::clip::{Clip, Interpolation, Keys, Property, Track};
 pub use super::limits::MAX_DECODED_BYTES;
 use super::{
-    DQS_BLEND_ATTRIBUTE, Material, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, draco,
+    DQS_BLEND_ATTRIBUTE, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, draco,
     ext, node_constraint, vrm,
 };
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
@@ -612,11 +613,8 @@ impl<'a> Importer<'a> {
     fn build(&mut self, name: &str) -> Result<Scene> {
         let nodes = self.nodes()?;
         let (order, roots) = self.order_and_roots(&nodes)?;
-        let (mut materials, wanted_images) = self.materials();
-        let (textures, texture_of_material) = self.textures(&wanted_images);
-        for (m, t) in materials.iter_mut().zip(texture_of_material) {
-            m.base_color_texture = t;
-        }
+        let mut materials = self.materials();
+        let textures = self.resolve_textures(&mut materials);
         let skins = self.skins()?;
         let meshes = self.meshes(&nodes, &skins)?;
         let clips = self.animations(nodes.len())?;
@@ -763,81 +761,7 @@ impl<'a> Importer<'a> {
         Ok((order, roots))
     }
 
-    /// Materials plus, per material, the image it wants as base color (resolved later).
-    fn materials(&mut self) -> (Vec<Material>, Vec<Option<usize>>) {
-        let mut out = Vec::new();
-        let mut images = Vec::new();
-        let doc = self.doc;
-        for m in doc.materials() {
-            let i = m.index().unwrap_or(0);
-            let pbr = m.pbr_metallic_roughness();
-            let mut image = None;
-            if let Some(info) = pbr.base_color_texture() {
-                if info.tex_coord() != 0 {
-                    self.warnings.push(format!(
-                        "material {i}: base color texture uses TEXCOORD_{}; only TEXCOORD_0 is supported, texture ignored",
-                        info.tex_coord()
-                    ));
-                } else {
-                    // `source` may be absent (an extension supplies the image).
-                    image = doc
-                        .as_json()
-                        .textures
-                        .get(info.texture().index())
-                        .map(|t| t.source.value())
-                        .filter(|&s| s < doc.as_json().images.len());
-                }
-            }
-            let mut base_color = pbr.base_color_factor();
-            if !base_color.iter().all(|c| c.is_finite()) {
-                self.warnings.push(format!("material {i}: base color factor is not finite, using white"));
-                base_color = [1.0; 4];
-            }
-            out.push(Material {
-                name: m.name().map(str::to_string).unwrap_or_else(|| format!("material {i}")),
-                base_color,
-                base_color_texture: None,
-                double_sided: m.double_sided(),
-            });
-            images.push(image);
-        }
-        (out, images)
-    }
-
-    /// Decodes the images that materials use; a bad image becomes a warning, not a refusal.
-    /// Returns the textures and, per material, the index of its texture.
-    fn textures(&mut self, wanted: &[Option<usize>]) -> (Vec<Texture>, Vec<Option<usize>>) {
-        let mut textures = Vec::new();
-        let mut by_image: HashMap<usize, Option<usize>> = HashMap::new();
-        let mut resolved = Vec::with_capacity(wanted.len());
-        for (mi, w) in wanted.iter().enumerate() {
-            let Some(img) = *w else {
-                resolved.push(None);
-                continue;
-            };
-            if self.bad_images.contains(&img) {
-                resolved.push(None);
-                continue;
-            }
-            let slot = *by_image.entry(img).or_insert_with(|| {
-                match self.clock.time(Stage::Images, || self.decode_image(img)) {
-                    Ok(t) => {
-                        textures.push(t);
-                        Some(textures.len() - 1)
-                    }
-                    Err(msg) => {
-                        self.warnings
-                            .push(format!("image {img} (base color of material {mi}): {msg}; drawn without texture"));
-                        None
-                    }
-                }
-            });
-            resolved.push(slot);
-        }
-        (textures, resolved)
-    }
-
-    fn decode_image(&self, index: usize) -> std::result::Result<Texture, String> {
+    pub(super) fn decode_image(&self, index: usize) -> std::result::Result<Texture, String> {
         let json = &self.doc.as_json().images[index];
         let bytes = if let Some(view) = json.buffer_view {
             let view = self.doc.views().nth(view.value()).ok_or("buffer view out of range")?;
@@ -990,6 +914,9 @@ impl<'a> Importer<'a> {
         // No normals: the spec asks for flat ones, which need a vertex per corner (below).
         let flat = normals.is_empty();
         let uvs = self.prim_uvs(p, at)?;
+        let uvs1 = self.prim_uvs1(p, at)?;
+        let colors = self.prim_colors(p, at)?;
+        let file_tangents = if flat { Vec::new() } else { self.prim_tangents(p, at)? };
         let dqs_blend = self.prim_dqs_blend(p, at)?;
         let (joints, weights, weight_sums) = self.prim_influences(p, at, skin)?;
         let targets = self.prim_targets(p, at, flat)?;
@@ -998,6 +925,9 @@ impl<'a> Importer<'a> {
             positions,
             normals,
             uvs,
+            uvs1,
+            colors,
+            tangents: file_tangents,
             joints,
             weights,
             weight_sums,
@@ -1012,6 +942,14 @@ impl<'a> Importer<'a> {
             // zeroed (fresh pages from the system, not written here): 3 M vertices of an
             // unindexed file cost 140 ms to fill.
             self.clock.time(Stage::Normals, || prim.normals = bytemuck::zeroed_vec(prim.positions.len()));
+        }
+        // Tangents only where a normal map needs them: other primitives pay nothing.
+        let mapped = p.material().normal_texture().is_some_and(|n| n.tex_coord() == 0);
+        if mapped && prim.tangents.is_empty() && !flat && self.purpose != Purpose::Summary {
+            match self.clock.time(Stage::Normals, || super::tangents::mikktspace(&prim)) {
+                Some(t) => prim.tangents = t,
+                None => self.warnings.push(format!("{here}: MikkTSpace found no tangents; the normal map is ignored")),
+            }
         }
         Ok(Some(prim))
     }
@@ -1087,6 +1025,53 @@ impl<'a> Importer<'a> {
             Some(t) if t.tex_coord.unwrap_or(0) == 0 => uvs.into_iter().map(|uv| t.apply(uv)).collect(),
             _ => uvs,
         })
+    }
+
+    /// TEXCOORD_1 (non-finite pairs read as 0); empty when absent.
+    fn prim_uvs1(&mut self, p: &gltf::mesh::Primitive, at: PrimSite) -> Result<Vec<[f32; 2]>> {
+        let Some(acc) = p.get(&gltf::Semantic::TexCoords(1)) else { return Ok(Vec::new()) };
+        let what = at.attr(&acc, "TEXCOORD_1");
+        at.same_count(&acc, &what)?;
+        let v: Vec<[f32; 2]> = self.read_attribute(&acc, &what)?;
+        Ok(v.into_iter().map(|[u, v]| if u.is_finite() && v.is_finite() { [u, v] } else { [0.0, 0.0] }).collect())
+    }
+
+    /// COLOR_0 (VEC3 or VEC4; float, or normalized unsigned byte/short) as linear RGBA,
+    /// clamped to 0..1 (the checks warn about values outside); empty when absent.
+    fn prim_colors(&mut self, p: &gltf::mesh::Primitive, at: PrimSite) -> Result<Vec<[f32; 4]>> {
+        let Some(acc) = p.get(&gltf::Semantic::Colors(0)) else { return Ok(Vec::new()) };
+        let what = at.attr(&acc, "COLOR_0");
+        at.same_count(&acc, &what)?;
+        let clamp = |c: f32| if c.is_finite() { c.clamp(0.0, 1.0) } else { 1.0 };
+        Ok(match acc.dimensions() {
+            Dimensions::Vec3 => {
+                self.read_floats::<3>(&acc, &what)?.into_iter().map(|[r, g, b]| [clamp(r), clamp(g), clamp(b), 1.0]).collect()
+            }
+            Dimensions::Vec4 => self.read_floats::<4>(&acc, &what)?.into_iter().map(|c| c.map(clamp)).collect(),
+            d => return invalid(format!("{what}: type {d:?} must be VEC3 or VEC4")),
+        })
+    }
+
+    /// TANGENT (VEC4, w = ±1): xyz made unit, w snapped to its sign; a zero or non-finite
+    /// tangent is an error naming the vertex. Empty when absent.
+    fn prim_tangents(&mut self, p: &gltf::mesh::Primitive, at: PrimSite) -> Result<Vec<[f32; 4]>> {
+        let Some(acc) = p.get(&gltf::Semantic::Tangents) else { return Ok(Vec::new()) };
+        let what = at.attr(&acc, "TANGENT");
+        at.same_count(&acc, &what)?;
+        if acc.dimensions() != Dimensions::Vec4 {
+            return invalid(format!("{what}: type {:?} must be VEC4", acc.dimensions()));
+        }
+        let mut v: Vec<[f32; 4]> = self.read_floats::<4>(&acc, &what)?;
+        for (k, t) in v.iter_mut().enumerate() {
+            let xyz = Vec3::new(t[0], t[1], t[2]);
+            let len = xyz.length();
+            if !(len.is_finite() && len > 0.0 && t[3].is_finite()) {
+                return invalid(format!("{what}: tangent {k} ({t:?}) is zero or not finite"));
+            }
+            let n = xyz / len;
+            *t = [n.x, n.y, n.z, if t[3] < 0.0 { -1.0 } else { 1.0 }];
+        }
+        Ok(v)
     }
 
     /// The per-vertex DQS share (custom attribute; gltf names it without its underscore),
@@ -1216,7 +1201,8 @@ impl<'a> Importer<'a> {
         for (t, target) in p.morph_targets().enumerate() {
             let positions = self.target_deltas(target.positions(), at, t, "POSITION")?;
             let normals = if flat { Vec::new() } else { self.target_deltas(target.normals(), at, t, "NORMAL")? };
-            targets.push(MorphTarget { positions, normals });
+            let tangents = if flat { Vec::new() } else { self.target_deltas(target.tangents(), at, t, "TANGENT")? };
+            targets.push(MorphTarget { positions, normals, tangents });
         }
         Ok(targets)
     }
