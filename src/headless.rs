@@ -40,6 +40,8 @@ pub struct RenderOptions {
     pub trails: Vec<crate::motion::trail::Trail>,
     /// Onion-skin ghosts: the character at other times, translucent in their tints.
     pub ghosts: Ghosts,
+    /// Exposure, tone mapping, clay.
+    pub look: crate::render::Look,
 }
 
 /// Posed ghosts and their tints (linear RGB, alpha the opacity), drawn in this order.
@@ -72,6 +74,7 @@ impl Default for RenderOptions {
             msaa: None,
             trails: Vec::new(),
             ghosts: Ghosts::default(),
+            look: crate::render::Look::default(),
         }
     }
 }
@@ -111,6 +114,7 @@ pub fn render_with_camera(
     opts: &RenderOptions,
     camera: &Camera,
 ) -> image::RgbaImage {
+    renderer.set_look(opts.look);
     let mut items = FrameItems::default();
     let model_opts = ModelOptions { weight_joint: opts.weight_joint, ..ModelOptions::default() };
     items.dqs_blend = opts.dqs_blend;

@@ -57,6 +57,40 @@ pub struct RenderArgs {
     msaa: Option<u32>,
     #[command(flatten)]
     motion: super::motion::MotionArgs,
+    #[command(flatten)]
+    look: LookArgs,
+}
+
+/// Exposure, tone mapping and clay (`sinew render`, `sinew bench skin`).
+#[derive(clap::Args, Debug, Clone, Copy)]
+pub struct LookArgs {
+    /// Exposure in EV: the light × 2^EV before tone mapping.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_parser = parse_ev)]
+    pub exposure: f32,
+    /// Tone mapping: neutral (Khronos PBR Neutral), aces (ACES filmic, as three.js) or none.
+    #[arg(long, default_value = "neutral", value_parser = parse_tonemap)]
+    pub tonemap: sinew::render::ToneMap,
+    /// Clay: every material a plain grey (linear 0.5, roughness 0.5, not metallic, no
+    /// textures), to judge deformation alone.
+    #[arg(long)]
+    pub clay: bool,
+}
+
+impl LookArgs {
+    pub fn look(&self) -> sinew::render::Look {
+        sinew::render::Look { exposure: self.exposure, tone_map: self.tonemap, clay: self.clay }
+    }
+}
+
+fn parse_ev(s: &str) -> Result<f32, String> {
+    match s.parse::<f32>() {
+        Ok(v) if v.is_finite() && v.abs() <= 20.0 => Ok(v),
+        _ => Err(format!("{s:?} is not an exposure in EV from -20 to 20")),
+    }
+}
+
+fn parse_tonemap(s: &str) -> Result<sinew::render::ToneMap, String> {
+    sinew::render::ToneMap::parse(s).ok_or_else(|| format!("{s:?} is not neutral, aces or none"))
 }
 
 /// Poses the model, prints its import warnings, renders and writes the PNG. An unknown clip,
@@ -88,6 +122,7 @@ pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
         msaa: args.msaa,
         trails: args.motion.trails(&model, &args.pose, (args.skinning, args.dqs_blend, args.no_dqs_map))?,
         ghosts: args.motion.ghosts(&model, &args.pose)?,
+        look: args.look.look(),
     };
     headless::render_to_png(&model, &instance, &opts, &args.out).map_err(|e| fail(Exit::Failed, e))
 }

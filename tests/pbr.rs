@@ -1,0 +1,555 @@
+//! The glTF material model (#21), each check against a computation written here in f64:
+//! a sphere under one directional light against the BRDF of glTF 2.0 Appendix B evaluated
+//! from each pixel's ray-sphere normal; a normal-mapped plane (and a mirrored, a UV-flipped
+//! and a skinned-through-a-mirrored-joint copy) against the map's normals; alpha MASK at the
+//! cutoff; BLEND far before near; MikkTSpace tangents of a plane whose answer is known.
+
+mod common;
+
+use glam::{Quat, Vec3};
+use serde_json::{Value, json};
+use sinew::camera::Camera;
+use sinew::headless::{self, RenderOptions};
+use sinew::instance::Instance;
+use sinew::model::Model;
+use sinew::render::{LightingInputs, Look, OFFSCREEN_FORMAT, PunctualLight, Renderer, ToneMap};
+
+/// A GLB written piece by piece: one binary buffer, its views and accessors, and images.
+#[derive(Default)]
+struct Glb {
+    bin: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+    images: Vec<Value>,
+}
+
+impl Glb {
+    fn view(&mut self, bytes: &[u8]) -> usize {
+        while !self.bin.len().is_multiple_of(4) {
+            self.bin.push(0);
+        }
+        self.views.push(json!({ "buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len() }));
+        self.bin.extend_from_slice(bytes);
+        self.views.len() - 1
+    }
+
+    fn floats(&mut self, data: &[f32], ty: &str, comps: usize) -> usize {
+        let bytes: Vec<u8> = data.iter().flat_map(|f| f.to_le_bytes()).collect();
+        let view = self.view(&bytes);
+        let mut acc = json!({ "bufferView": view, "componentType": 5126, "count": data.len() / comps, "type": ty });
+        if ty == "VEC3" {
+            let (mut lo, mut hi) = ([f32::MAX; 3], [f32::MIN; 3]);
+            for p in data.chunks(3) {
+                for k in 0..3 {
+                    lo[k] = lo[k].min(p[k]);
+                    hi[k] = hi[k].max(p[k]);
+                }
+            }
+            acc["min"] = json!(lo);
+            acc["max"] = json!(hi);
+        }
+        self.accessors.push(acc);
+        self.accessors.len() - 1
+    }
+
+    fn indices(&mut self, idx: &[u32]) -> usize {
+        let bytes: Vec<u8> = idx.iter().flat_map(|i| i.to_le_bytes()).collect();
+        let view = self.view(&bytes);
+        self.accessors.push(json!({ "bufferView": view, "componentType": 5125, "count": idx.len(), "type": "SCALAR" }));
+        self.accessors.len() - 1
+    }
+
+    fn joints(&mut self, count: usize) -> usize {
+        let view = self.view(&vec![0u8; 4 * count]);
+        self.accessors.push(json!({ "bufferView": view, "componentType": 5121, "count": count, "type": "VEC4" }));
+        self.accessors.len() - 1
+    }
+
+    fn png(&mut self, img: &image::RgbaImage) -> usize {
+        let mut bytes = Vec::new();
+        img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png).unwrap();
+        let view = self.view(&bytes);
+        self.images.push(json!({ "bufferView": view, "mimeType": "image/png" }));
+        self.images.len() - 1
+    }
+
+    /// The GLB of `doc` (its buffers, views, accessors and images are filled in).
+    fn finish(mut self, mut doc: Value) -> Vec<u8> {
+        while !self.bin.len().is_multiple_of(4) {
+            self.bin.push(0);
+        }
+        doc["asset"] = json!({ "version": "2.0" });
+        doc["buffers"] = json!([{ "byteLength": self.bin.len() }]);
+        doc["bufferViews"] = Value::Array(self.views);
+        doc["accessors"] = Value::Array(self.accessors);
+        if !self.images.is_empty() {
+            doc["images"] = Value::Array(self.images);
+        }
+        let mut text = serde_json::to_vec(&doc).unwrap();
+        while !text.len().is_multiple_of(4) {
+            text.push(b' ');
+        }
+        let total = 12 + 8 + text.len() + 8 + self.bin.len();
+        let mut out = Vec::with_capacity(total);
+        out.extend_from_slice(b"glTF");
+        out.extend_from_slice(&2u32.to_le_bytes());
+        out.extend_from_slice(&(total as u32).to_le_bytes());
+        out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+        out.extend_from_slice(b"JSON");
+        out.extend_from_slice(&text);
+        out.extend_from_slice(&(self.bin.len() as u32).to_le_bytes());
+        out.extend_from_slice(b"BIN\0");
+        out.extend_from_slice(&self.bin);
+        out
+    }
+}
+
+/// A UV sphere of radius 1 at the origin: positions, normals (exact), uvs, indices.
+fn sphere(g: &mut Glb, rings: usize, segments: usize) -> Value {
+    let (mut p, mut n, mut uv, mut idx) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for r in 0..=rings {
+        let theta = std::f64::consts::PI * r as f64 / rings as f64;
+        for s in 0..=segments {
+            let phi = 2.0 * std::f64::consts::PI * s as f64 / segments as f64;
+            let d = [theta.sin() * phi.cos(), theta.cos(), -theta.sin() * phi.sin()];
+            p.extend(d.map(|x| x as f32));
+            n.extend(d.map(|x| x as f32));
+            uv.extend([s as f32 / segments as f32, r as f32 / rings as f32]);
+        }
+    }
+    let w = segments as u32 + 1;
+    for r in 0..rings as u32 {
+        for s in 0..segments as u32 {
+            let (a, b, c, d) = (r * w + s, r * w + s + 1, (r + 1) * w + s, (r + 1) * w + s + 1);
+            idx.extend([a, c, b, b, c, d]);
+        }
+    }
+    let attributes = json!({
+        "POSITION": g.floats(&p, "VEC3", 3),
+        "NORMAL": g.floats(&n, "VEC3", 3),
+        "TEXCOORD_0": g.floats(&uv, "VEC2", 2),
+    });
+    json!({ "attributes": attributes, "indices": g.indices(&idx) })
+}
+
+fn srgb_encode(x: f64) -> f64 {
+    let x = x.clamp(0.0, 1.0);
+    255.0 * if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 }
+}
+
+type V3 = [f64; 3];
+fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn norm(a: V3) -> V3 {
+    let l = dot(a, a).sqrt();
+    [a[0] / l, a[1] / l, a[2] / l]
+}
+fn add(a: V3, b: V3) -> V3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+/// glTF 2.0 Appendix B, written out from the spec in f64: the BRDF times N·L of a material
+/// (base colour, metallic, roughness) for normal n, view v and light l, all unit.
+fn brdf_cos(base: V3, metallic: f64, roughness: f64, n: V3, v: V3, l: V3) -> V3 {
+    let nl = dot(n, l);
+    if nl <= 0.0 {
+        return [0.0; 3];
+    }
+    let h = norm(add(l, v));
+    let (nv, nh, vh) = (dot(n, v).abs().max(1e-4), dot(n, h).max(0.0), dot(v, h).max(0.0));
+    let a = roughness * roughness;
+    let a2 = a * a;
+    let d = a2 / (std::f64::consts::PI * (nh * nh * (a2 - 1.0) + 1.0).powi(2));
+    // Smith height-correlated: V = 0.5 / (N·L √(N·V²(1−α²)+α²) + N·V √(N·L²(1−α²)+α²)).
+    let vis = 0.5 / (nl * (nv * nv * (1.0 - a2) + a2).sqrt() + nv * (nl * nl * (1.0 - a2) + a2).sqrt());
+    let spec = vis * d;
+    let x = (1.0 - vh).powi(5);
+    let mut out = [0.0; 3];
+    for c in 0..3 {
+        let f_dielectric = 0.04 + 0.96 * x;
+        let dielectric = (1.0 - f_dielectric) * base[c] / std::f64::consts::PI + f_dielectric * spec;
+        let metal = spec * (base[c] + (1.0 - base[c]) * x);
+        out[c] = ((1.0 - metallic) * dielectric + metallic * metal) * nl;
+    }
+    out
+}
+
+/// The test's camera: at +Z looking down −Z (no rotation), so a pixel's ray is computed here
+/// from the field of view alone.
+struct View {
+    eye: V3,
+    fov_y: f64,
+    size: (u32, u32),
+}
+
+impl View {
+    fn camera(&self) -> Camera {
+        let mut c = Camera::default();
+        c.target = Vec3::ZERO;
+        c.rotation = Quat::IDENTITY;
+        c.distance = self.eye[2] as f32;
+        c.fov_y = self.fov_y as f32;
+        c.scene_radius = 3.0;
+        c
+    }
+
+    /// The unit ray through the centre of pixel (x, y).
+    fn ray(&self, x: u32, y: u32) -> V3 {
+        let (w, h) = (self.size.0 as f64, self.size.1 as f64);
+        let t = (self.fov_y * 0.5).tan();
+        let sx = (2.0 * (x as f64 + 0.5) / w - 1.0) * t * w / h;
+        let sy = (1.0 - 2.0 * (y as f64 + 0.5) / h) * t;
+        norm([sx, sy, -1.0])
+    }
+}
+
+fn render(path: &std::path::Path, view: &View, lights: &[PunctualLight]) -> Option<image::RgbaImage> {
+    let gpu = common::gpu()?;
+    let model = Model::load(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    for w in &model.scene.warnings {
+        eprintln!("warning: {w}");
+    }
+    let mut instance = Instance::new(&model.scene);
+    instance.pose_at(&model.scene, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
+    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    renderer.set_lighting(&gpu, &LightingInputs { env: None, shadow: None, lights, ambient_sh: [[0.0; 4]; 9] });
+    let opts = RenderOptions {
+        width: view.size.0,
+        height: view.size.1,
+        show_grid: false,
+        msaa: Some(1),
+        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
+        ..RenderOptions::default()
+    };
+    Some(headless::render_with_camera(&gpu, &mut renderer, &model, &instance, &opts, &view.camera()))
+}
+
+/// Light travelling along `d` with illuminance `e` (lux, white).
+fn sun(d: V3, e: f32) -> PunctualLight {
+    PunctualLight::directional(Vec3::new(d[0] as f32, d[1] as f32, d[2] as f32), [e; 3])
+}
+
+/// Tolerance for the analytic comparisons, in 8-bit sRGB steps: half a step of quantization
+/// on each side plus the rasterized sphere's facets (its interpolated normals are within
+/// 1 − cos(π/96) of the true ones at these pixels).
+const ANALYTIC_TOLERANCE: f64 = 3.0;
+
+#[test]
+fn a_sphere_under_one_directional_light_matches_the_brdf() {
+    let view = View { eye: [0.0, 0.0, 4.0], fov_y: 0.6, size: (240, 240) };
+    let light_dir = norm([0.4, -0.5, -0.75]);
+    let to_light = light_dir.map(|x| -x);
+    let illuminance = 2.5;
+    for (base, metallic, roughness) in [([0.8, 0.3, 0.2], 0.0, 0.5), ([0.9, 0.7, 0.3], 1.0, 0.35), ([0.5, 0.5, 0.5], 0.0, 1.0)] {
+        let mut g = Glb::default();
+        let prim = sphere(&mut g, 96, 192);
+        let material = json!({ "pbrMetallicRoughness": {
+            "baseColorFactor": [base[0], base[1], base[2], 1.0], "metallicFactor": metallic, "roughnessFactor": roughness } });
+        let mut prim = prim;
+        prim["material"] = json!(0);
+        let doc = json!({ "scene": 0, "scenes": [{ "nodes": [0] }], "nodes": [{ "mesh": 0 }],
+            "meshes": [{ "primitives": [prim] }], "materials": [material] });
+        let path = common::write_model(&format!("pbr-sphere-{metallic}-{roughness}"), &[("s.glb", &g.finish(doc))]);
+        let Some(img) = render(&path, &view, &[sun(light_dir, illuminance as f32)]) else { return };
+        let (mut checked, mut worst) = (0, 0.0f64);
+        // A grid of pixels over the sphere's disc, away from its silhouette.
+        for py in (20..220).step_by(12) {
+            for px in (20..220).step_by(12) {
+                let d = view.ray(px, py);
+                // Ray-sphere: |e + t d| = 1.
+                let b = dot(view.eye, d);
+                let c = dot(view.eye, view.eye) - 1.0;
+                let disc = b * b - c;
+                if disc <= 0.0 {
+                    continue;
+                }
+                let t = -b - disc.sqrt();
+                let hit = add(view.eye, d.map(|x| x * t));
+                let n = norm(hit);
+                let v = d.map(|x| -x);
+                if dot(n, v) < 0.35 {
+                    continue;
+                }
+                let want = brdf_cos(base, metallic, roughness, n, v, to_light).map(|x| srgb_encode(x * illuminance));
+                let got = img.get_pixel(px, py).0;
+                for k in 0..3 {
+                    let err = (got[k] as f64 - want[k]).abs();
+                    worst = worst.max(err);
+                    assert!(
+                        err <= ANALYTIC_TOLERANCE,
+                        "base {base:?} metallic {metallic} roughness {roughness}: pixel ({px}, {py}) n {n:?} channel {k}: got {got:?}, want {want:?}"
+                    );
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked >= 20, "only {checked} pixels checked");
+        eprintln!("metallic {metallic} roughness {roughness}: {checked} pixels, worst {worst:.2}/255");
+    }
+}
+
+/// The normal map: 16×16 texels, each a known tilt (a ripple in u and v), as 8-bit RGB.
+fn bump_map() -> image::RgbaImage {
+    image::RgbaImage::from_fn(16, 16, |i, j| {
+        let (u, v) = ((i as f64 + 0.5) / 16.0, (j as f64 + 0.5) / 16.0);
+        let n = norm([0.6 * (2.0 * std::f64::consts::PI * u).sin(), 0.5 * (2.0 * std::f64::consts::PI * 2.0 * v).cos(), 1.0]);
+        let enc = |x: f64| ((x * 0.5 + 0.5) * 255.0).round() as u8;
+        image::Rgba([enc(n[0]), enc(n[1]), enc(n[2]), 255])
+    })
+}
+
+/// The map's normal at texel (i, j) as the shader decodes it (tangent space, unit).
+fn decoded(map: &image::RgbaImage, i: u32, j: u32) -> V3 {
+    let p = map.get_pixel(i, j).0;
+    norm([0, 1, 2].map(|k| p[k] as f64 / 255.0 * 2.0 - 1.0))
+}
+
+/// A 2×2 plane in z = 0 facing +Z, u along +x, glTF's v down the image (v = (1 − y) / 2).
+fn plane(g: &mut Glb, flip_u: bool, skinned: bool) -> Value {
+    let corners = [[-1.0f32, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]];
+    let p: Vec<f32> = corners.iter().flat_map(|c| [c[0], c[1], 0.0]).collect();
+    let n: Vec<f32> = corners.iter().flat_map(|_| [0.0, 0.0, 1.0]).collect();
+    let uv: Vec<f32> = corners
+        .iter()
+        .flat_map(|c| {
+            let u = (c[0] + 1.0) / 2.0;
+            [if flip_u { 1.0 - u } else { u }, (1.0 - c[1]) / 2.0]
+        })
+        .collect();
+    let mut attributes = json!({
+        "POSITION": g.floats(&p, "VEC3", 3),
+        "NORMAL": g.floats(&n, "VEC3", 3),
+        "TEXCOORD_0": g.floats(&uv, "VEC2", 2),
+    });
+    if skinned {
+        attributes["JOINTS_0"] = json!(g.joints(4));
+        attributes["WEIGHTS_0"] = json!(g.floats(&[1.0, 0.0, 0.0, 0.0].repeat(4), "VEC4", 4));
+    }
+    json!({ "attributes": attributes, "indices": g.indices(&[0, 1, 2, 0, 2, 3]), "material": if flip_u { 1 } else { 0 } })
+}
+
+#[test]
+fn normal_maps_shade_as_the_map_says_mirrored_flipped_and_skinned_too() {
+    let map = bump_map();
+    // The UV-flipped copy's map: mirrored in u, its x (red) negated.
+    let flipped = image::RgbaImage::from_fn(16, 16, |i, j| {
+        let p = map.get_pixel(15 - i, j).0;
+        image::Rgba([255 - p[0], p[1], p[2], 255])
+    });
+    let mut g = Glb::default();
+    let (m0, m1) = (g.png(&map), g.png(&flipped));
+    let meshes = json!([
+        { "primitives": [plane(&mut g, false, false)] },
+        { "primitives": [plane(&mut g, true, false)] },
+        { "primitives": [plane(&mut g, false, true)] },
+    ]);
+    let nearest = json!([{ "magFilter": 9728, "minFilter": 9728 }]);
+    let mat = |t: usize| json!({ "pbrMetallicRoughness": { "metallicFactor": 0.0, "roughnessFactor": 1.0 },
+        "normalTexture": { "index": t } });
+    // Copies at x = −4.4 (plain), −2.2 (mirrored by its node), 0 (UV-flipped), 2.2 (skinned
+    // to a joint that mirrors).
+    let doc = json!({
+        "scene": 0, "scenes": [{ "nodes": [0, 1, 2, 3, 4] }],
+        "nodes": [
+            { "mesh": 0, "translation": [-3.3, 0.0, 0.0] },
+            { "mesh": 0, "translation": [-1.1, 0.0, 0.0], "scale": [-1.0, 1.0, 1.0] },
+            { "mesh": 1, "translation": [1.1, 0.0, 0.0] },
+            { "mesh": 2, "skin": 0 },
+            { "translation": [3.3, 0.0, 0.0], "scale": [-1.0, 1.0, 1.0] },
+        ],
+        "skins": [{ "joints": [4] }],
+        "meshes": meshes,
+        "materials": [mat(0), mat(1)],
+        "samplers": nearest,
+        "textures": [{ "source": m0, "sampler": 0 }, { "source": m1, "sampler": 0 }],
+    });
+    let path = common::write_model("pbr-normal-map", &[("n.glb", &g.finish(doc))]);
+    let view = View { eye: [0.0, 0.0, 9.0], fov_y: 0.75, size: (480, 160) };
+    let to_light = norm([-0.3, 0.4, 1.0]);
+    let e = 2.0;
+    let Some(img) = render(&path, &view, &[sun(to_light.map(|x| -x), e as f32)]) else { return };
+    let (mut checked, mut worst) = ([0; 4], 0.0f64);
+    for py in (0..160).step_by(3) {
+        for px in (0..480).step_by(3) {
+            let d = view.ray(px, py);
+            let t = -view.eye[2] / d[2];
+            let (x, y) = (view.eye[0] + t * d[0], view.eye[1] + t * d[1]);
+            // Which copy, and the point in its own (object) space.
+            let copy = ((x + 4.4) / 2.2).floor();
+            if !(0.0..4.0).contains(&copy) {
+                continue;
+            }
+            let copy = copy as usize;
+            let cx = -3.3 + 2.2 * copy as f64;
+            let mirrored = copy == 1 || copy == 3;
+            let ox = if mirrored { cx - x } else { x - cx };
+            if ox.abs() > 0.95 || y.abs() > 0.95 {
+                continue;
+            }
+            // The texel under the point (of the plain map: the flipped copy shows it too).
+            let (u, v) = ((ox + 1.0) / 2.0 * 16.0, (1.0 - y) / 2.0 * 16.0);
+            if (u - u.round()).abs() < 0.15 || (v - v.round()).abs() < 0.15 {
+                continue;
+            }
+            let m = decoded(&map, u.floor() as u32, v.floor() as u32);
+            // Tangent +X, bitangent +Y, normal +Z in object space; a mirror in x turns x.
+            let n = if mirrored { [-m[0], m[1], m[2]] } else { m };
+            let vdir = d.map(|x| -x);
+            let want = brdf_cos([1.0; 3], 0.0, 1.0, n, vdir, to_light).map(|c| srgb_encode(c * e));
+            let got = img.get_pixel(px, py).0;
+            for k in 0..3 {
+                let err = (got[k] as f64 - want[k]).abs();
+                worst = worst.max(err);
+                assert!(err <= ANALYTIC_TOLERANCE, "copy {copy} at ({x:.3}, {y:.3}) n {n:?}: got {got:?}, want {want:?}");
+            }
+            checked[copy] += 1;
+        }
+    }
+    assert!(checked.iter().all(|&c| c >= 20), "pixels checked per copy: {checked:?}");
+    eprintln!("normal map: {checked:?} pixels per copy, worst {worst:.2}/255");
+}
+
+/// A quad of `alpha`-mode material facing the camera at depth z, from x0 to x1.
+fn quad(g: &mut Glb, x0: f32, x1: f32, z: f32, material: usize) -> Value {
+    let p = [x0, -1.0, z, x1, -1.0, z, x1, 1.0, z, x0, 1.0, z];
+    let uv = [0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0];
+    let n = [0.0, 0.0, 1.0].repeat(4);
+    json!({ "attributes": { "POSITION": g.floats(&p, "VEC3", 3), "NORMAL": g.floats(&n, "VEC3", 3),
+        "TEXCOORD_0": g.floats(&uv, "VEC2", 2) }, "indices": g.indices(&[0, 1, 2, 0, 2, 3]), "material": material })
+}
+
+#[test]
+fn alpha_mask_cuts_exactly_at_the_cutoff() {
+    // Eight texels of alpha around the cutoff 0.5 (127/255 < 0.5 ≤ 128/255).
+    let alphas = [0u8, 64, 126, 127, 128, 129, 200, 255];
+    let tex = image::RgbaImage::from_fn(8, 1, |i, _| image::Rgba([255, 255, 255, alphas[i as usize]]));
+    let mut g = Glb::default();
+    let img_index = g.png(&tex);
+    let prim = quad(&mut g, -2.0, 2.0, 0.0, 0);
+    let doc = json!({ "scene": 0, "scenes": [{ "nodes": [0] }], "nodes": [{ "mesh": 0 }],
+        "meshes": [{ "primitives": [prim] }],
+        "materials": [{ "alphaMode": "MASK", "alphaCutoff": 0.5, "emissiveFactor": [1.0, 1.0, 1.0],
+            "pbrMetallicRoughness": { "baseColorTexture": { "index": 0 }, "metallicFactor": 0.0 } }],
+        "samplers": [{ "magFilter": 9728, "minFilter": 9728 }],
+        "textures": [{ "source": img_index, "sampler": 0 }] });
+    let path = common::write_model("pbr-mask", &[("m.glb", &g.finish(doc))]);
+    let view = View { eye: [0.0, 0.0, 5.0], fov_y: 0.9, size: (320, 80) };
+    let Some(img) = render(&path, &view, &[]) else { return };
+    let bg = common::background();
+    for (i, &a) in alphas.iter().enumerate() {
+        // The pixel over texel i's centre: x = −2 + 4 (i + 0.5) / 8 at y = 0.
+        let x = -2.0 + 4.0 * (i as f64 + 0.5) / 8.0;
+        let t = (0.9f64 * 0.5).tan();
+        let px = ((x / (5.0 * t * 4.0) + 1.0) * 0.5 * 320.0) as u32;
+        let p = img.get_pixel(px, 40);
+        let kept = f64::from(a) / 255.0 >= 0.5;
+        assert_eq!(!common::is_background(p, bg), kept, "texel {i} (alpha {a}/255): pixel {px} is {p:?}");
+    }
+}
+
+#[test]
+fn alpha_blend_draws_far_before_near_whatever_the_file_order() {
+    let view = View { eye: [0.0, 0.0, 5.0], fov_y: 0.9, size: (160, 80) };
+    let mut pictures = Vec::new();
+    for near_first in [false, true] {
+        let mut g = Glb::default();
+        // Red far (z = −1) on the left, blue near (z = 0) on the right, overlapping in the middle.
+        let far = quad(&mut g, -1.5, 0.5, -1.0, 0);
+        let near = quad(&mut g, -0.5, 1.5, 0.0, 1);
+        let nodes = if near_first { json!([{ "mesh": 1 }, { "mesh": 0 }]) } else { json!([{ "mesh": 0 }, { "mesh": 1 }]) };
+        let mat = |e: [f32; 3]| json!({ "alphaMode": "BLEND", "emissiveFactor": e,
+            "pbrMetallicRoughness": { "baseColorFactor": [0.0, 0.0, 0.0, 0.5], "metallicFactor": 0.0 } });
+        let doc = json!({ "scene": 0, "scenes": [{ "nodes": [0, 1] }], "nodes": nodes,
+            "meshes": [{ "primitives": [far] }, { "primitives": [near] }],
+            "materials": [mat([1.0, 0.0, 0.0]), mat([0.0, 0.0, 1.0])] });
+        let path = common::write_model(&format!("pbr-blend-{near_first}"), &[("b.glb", &g.finish(doc))]);
+        let Some(img) = render(&path, &view, &[]) else { return };
+        pictures.push(img);
+    }
+    // At the centre both overlap: near over (far over background), each at alpha 0.5, in
+    // linear light (the target blends linear values).
+    let c = sinew::render::CLEAR_COLOR;
+    let bg = [c.r, c.g, c.b];
+    let far = [1.0, 0.0, 0.0];
+    let near = [0.0, 0.0, 1.0];
+    let want: Vec<f64> = (0..3).map(|k| srgb_encode(near[k] * 0.5 + (far[k] * 0.5 + bg[k] * 0.5) * 0.5)).collect();
+    for (order, img) in pictures.iter().enumerate() {
+        let got = img.get_pixel(80, 40).0;
+        for k in 0..3 {
+            assert!((got[k] as f64 - want[k]).abs() <= 2.0, "file order {order}: got {got:?}, want {want:?}");
+        }
+    }
+}
+
+#[test]
+fn mikktspace_tangents_of_a_plane_are_the_known_ones() {
+    // A normal-mapped plane without TANGENT: the importer computes MikkTSpace tangents, +X
+    // with w = +1 for u along +x and v down the image; −X with w = −1 when u is mirrored.
+    for flip in [false, true] {
+        let mut g = Glb::default();
+        let map = g.png(&bump_map());
+        let prim = plane(&mut g, flip, false);
+        let doc = json!({ "scene": 0, "scenes": [{ "nodes": [0] }], "nodes": [{ "mesh": 0 }],
+            "meshes": [{ "primitives": [prim] }],
+            "materials": [{ "normalTexture": { "index": 0 } }, { "normalTexture": { "index": 0 } }],
+            "textures": [{ "source": map }] });
+        let path = common::write_model(&format!("pbr-tangents-{flip}"), &[("t.glb", &g.finish(doc))]);
+        let model = Model::load(&path).unwrap();
+        let p = &model.scene.meshes[0].primitives[0];
+        let want = if flip { [-1.0, 0.0, 0.0, -1.0] } else { [1.0, 0.0, 0.0, 1.0] };
+        assert_eq!(p.tangents.len(), 4);
+        for t in &p.tangents {
+            assert!((0..4).all(|k| (t[k] - want[k]).abs() < 1e-5), "flip {flip}: {t:?} != {want:?}");
+        }
+    }
+}
+
+#[test]
+fn materials_import_every_factor_texture_and_sampler() {
+    let mut g = Glb::default();
+    let img = g.png(&bump_map());
+    let prim = plane(&mut g, false, false);
+    let doc = json!({ "scene": 0, "scenes": [{ "nodes": [0] }], "nodes": [{ "mesh": 0 }],
+        "meshes": [{ "primitives": [prim] }],
+        "extensionsUsed": ["KHR_materials_emissive_strength"],
+        "materials": [{
+            "pbrMetallicRoughness": { "baseColorFactor": [0.1, 0.2, 0.3, 0.4], "metallicFactor": 0.25, "roughnessFactor": 0.75,
+                "baseColorTexture": { "index": 0 }, "metallicRoughnessTexture": { "index": 1, "texCoord": 1 } },
+            "normalTexture": { "index": 0, "scale": 0.5 }, "occlusionTexture": { "index": 1, "strength": 0.3 },
+            "emissiveTexture": { "index": 0 }, "emissiveFactor": [1.0, 0.5, 0.0],
+            "extensions": { "KHR_materials_emissive_strength": { "emissiveStrength": 4.0 } },
+            "alphaMode": "MASK", "alphaCutoff": 0.25, "doubleSided": true }, { "normalTexture": { "index": 0 } }],
+        "samplers": [{ "magFilter": 9728, "minFilter": 9985, "wrapS": 33071, "wrapT": 33648 }],
+        "textures": [{ "source": img }, { "source": img, "sampler": 0 }] });
+    let path = common::write_model("pbr-materials", &[("m.glb", &g.finish(doc))]);
+    let scene = Model::load(&path).unwrap().scene;
+    use sinew::scene::{AlphaMode, Filter, Wrap};
+    let m = &scene.materials[0];
+    assert_eq!(m.base_color, [0.1, 0.2, 0.3, 0.4]);
+    assert_eq!((m.metallic, m.roughness, m.normal_scale, m.occlusion_strength), (0.25, 0.75, 0.5, 0.3));
+    assert_eq!(m.emissive, [4.0, 2.0, 0.0]);
+    assert_eq!((m.alpha_mode, m.alpha_cutoff, m.double_sided), (AlphaMode::Mask, 0.25, true));
+    let mr = m.metallic_roughness_texture.unwrap();
+    assert_eq!(mr.tex_coord, 1);
+    assert_eq!((mr.sampler.mag, mr.sampler.min, mr.sampler.mipmap), (Filter::Nearest, Filter::Linear, Some(Filter::Nearest)));
+    assert_eq!((mr.sampler.wrap_s, mr.sampler.wrap_t), (Wrap::ClampToEdge, Wrap::MirroredRepeat));
+    // One image, decoded once, used by every slot.
+    assert_eq!(scene.textures.len(), 1);
+    assert!(m.texture_slots().iter().all(|t| t.is_some_and(|t| t.image == 0)));
+}
+
+#[test]
+fn out_of_range_factors_are_clamped_with_a_warning_naming_the_pointer() {
+    let mut g = Glb::default();
+    let prim = plane(&mut g, false, false);
+    let doc = json!({ "scene": 0, "scenes": [{ "nodes": [0] }], "nodes": [{ "mesh": 0 }],
+        "meshes": [{ "primitives": [prim] }],
+        "materials": [{ "pbrMetallicRoughness": { "roughnessFactor": 1.5 } }, {}] });
+    let path = common::write_model("pbr-range", &[("r.glb", &g.finish(doc))]);
+    let Ok(model) = Model::load(&path) else { return };
+    let w = model.scene.warnings.join("\n");
+    assert!(w.contains("/materials/0/pbrMetallicRoughness/roughnessFactor"), "{w}");
+    assert_eq!(model.scene.materials[0].roughness, 1.0);
+}
