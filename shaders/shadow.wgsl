@@ -43,11 +43,14 @@ fn vs_shadow(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(verte
     let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
     let model = instance_models[draw.instance.y + instance];
     let offset = draw.flags.x + instance * draw.instance.z;
-    let m = morph_vertex(draw.morph, vertex, v.position, v.normal);
+    // Normals and tangents go through too (the functions' shape); nothing reads them, so
+    // the compiler drops their arithmetic.
+    let tangent = vec3<f32>(1.0, 0.0, 0.0);
+    let m = morph_vertex(draw.morph, vertex, v.position, v.normal, tangent);
     var p = m.position;
     if (draw.flags.y == 1u) {
         let t = dqs_share(draw.blend_map, vertex, bitcast<f32>(draw.view.w));
-        p = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, offset, t).position;
+        p = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, m.tangent, offset, t).position;
     }
     return light.view_proj * (model * vec4<f32>(p, 1.0));
 }

@@ -42,6 +42,8 @@ pub struct RenderOptions {
     pub ghosts: Ghosts,
     /// The key light's shadow on the model and the ground (`--shadows on|off`).
     pub shadows: bool,
+    /// Exposure, tone mapping, clay.
+    pub look: crate::render::Look,
 }
 
 /// Posed ghosts and their tints (linear RGB, alpha the opacity), drawn in this order.
@@ -75,6 +77,7 @@ impl Default for RenderOptions {
             trails: Vec::new(),
             ghosts: Ghosts::default(),
             shadows: true,
+            look: crate::render::Look::default(),
         }
     }
 }
@@ -114,6 +117,7 @@ pub fn render_with_camera(
     opts: &RenderOptions,
     camera: &Camera,
 ) -> image::RgbaImage {
+    renderer.set_look(opts.look);
     let mut items = FrameItems::default();
     let model_opts = ModelOptions { weight_joint: opts.weight_joint, ..ModelOptions::default() };
     items.dqs_blend = opts.dqs_blend;

@@ -25,33 +25,24 @@ pub const SHADOW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float
 /// character's front (+Z, where glTF characters face) and its left side (+X), 55° above the
 /// ground, 35° round from the front: (cos 55° sin 35°, sin 55°, cos 55° cos 35°).
 pub const DEFAULT_KEY_TOWARDS: Vec3 = Vec3::new(0.328_990_3, 0.819_152, 0.469_846_3);
-/// The default key light's illuminance in lux: with the studio environment (intensity 1)
-/// under PBR Neutral at 0 EV, a white diffuse surface facing it reads near, not past, white.
-pub const DEFAULT_KEY_LUX: f32 = 2.5;
+/// The default key light's illuminance in lux: under PBR Neutral at 0 EV a mid-grey (0.5)
+/// diffuse surface facing it reads a bright but unclipped 0.5 · 3 / π ≈ 0.48 before the
+/// environment's share.
+pub const DEFAULT_KEY_LUX: f32 = 3.0;
+/// The default key light: white, [`DEFAULT_KEY_LUX`], travelling along −[`DEFAULT_KEY_TOWARDS`].
+pub const DEFAULT_KEY_LIGHT: PunctualLight = PunctualLight {
+    position: [0.0, 0.0, 0.0, LIGHT_DIRECTIONAL],
+    direction: [-0.328_990_3, -0.819_152, -0.469_846_3, 0.0],
+    color: [DEFAULT_KEY_LUX, DEFAULT_KEY_LUX, DEFAULT_KEY_LUX, 0.0],
+    cone: [1.0, 1.0, 0.0, 0.0],
+};
 /// How dark the shadow is on the ground receiver (the opacity of black where no key light
 /// reaches).
 pub const GROUND_SHADOW_OPACITY: f32 = 0.6;
 /// PCF radius in texels on the ground: (2r+1)² hardware 2×2 comparisons.
 const PCF_RADIUS: f32 = 1.0;
 
-/// One light as `shaders/mesh.wgsl`'s lighting group reads it (`PunctualLight`, in world
-/// space). `position.w`: 0 directional, 1 point, 2 spot; `direction.xyz` the way the light
-/// travels (the node's −Z), `direction.w` its range (0 = infinite); `color.rgb` colour ×
-/// intensity (lux for directional, candela for point and spot); `cone.xy` cos(inner),
-/// cos(outer) of a spot.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct PunctualLight {
-    pub position: [f32; 4],
-    pub direction: [f32; 4],
-    pub color: [f32; 4],
-    pub cone: [f32; 4],
-}
-
-/// `PunctualLight.position.w` of each kind.
-pub const LIGHT_DIRECTIONAL: f32 = 0.0;
-pub const LIGHT_POINT: f32 = 1.0;
-pub const LIGHT_SPOT: f32 = 2.0;
+pub use super::lighting::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT, PunctualLight};
 
 impl PunctualLight {
     /// Whether this is a directional light.
@@ -88,15 +79,9 @@ pub fn frame_lights(scene: &Scene, globals: &[Mat4], out: &mut Vec<PunctualLight
     }
 }
 
-/// The key light of a file without lights: white, [`DEFAULT_KEY_LUX`], shining along
-/// −[`DEFAULT_KEY_TOWARDS`].
+/// The key light of a file without lights ([`DEFAULT_KEY_LIGHT`]).
 pub fn default_key_light() -> PunctualLight {
-    PunctualLight {
-        position: [0.0, 0.0, 0.0, LIGHT_DIRECTIONAL],
-        direction: (-DEFAULT_KEY_TOWARDS).extend(0.0).to_array(),
-        color: [DEFAULT_KEY_LUX, DEFAULT_KEY_LUX, DEFAULT_KEY_LUX, 0.0],
-        cone: [1.0, 1.0, 0.0, 0.0],
-    }
+    DEFAULT_KEY_LIGHT
 }
 
 /// The light that casts the shadow: the brightest directional light (by luminance), None
