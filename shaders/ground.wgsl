@@ -8,7 +8,7 @@ struct Ground {
     // World → the shadow map's clip space (render/shadow.rs fits it).
     shadow_view_proj: mat4x4<f32>,
     // xyz: the quad's centre (y = the grid's height), w: its half size.
-    patch: vec4<f32>,
+    area: vec4<f32>,
     // x: the shadow's opacity, y: depth bias, z: 1 / shadow map size, w: the PCF radius in texels.
     params: vec4<f32>,
 }
@@ -32,7 +32,7 @@ fn vs_ground(@builtin(vertex_index) i: u32) -> GroundOut {
         vec2<f32>(-1.0, 1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
     );
     let c = corner[i];
-    let world = vec3<f32>(ground.patch.x + c.x * ground.patch.w, ground.patch.y, ground.patch.z + c.y * ground.patch.w);
+    let world = vec3<f32>(ground.area.x + c.x * ground.area.w, ground.area.y, ground.area.z + c.y * ground.area.w);
     var out: GroundOut;
     out.clip = ground.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
@@ -65,7 +65,7 @@ fn lit_fraction(world: vec3<f32>) -> f32 {
 @fragment
 fn fs_ground(in: GroundOut) -> @location(0) vec4<f32> {
     let shadow = 1.0 - lit_fraction(in.world);
-    // Fade out over the outer fifth of the quad: no hard edge where the patch ends.
+    // Fade out over the outer fifth of the quad: no hard edge where the area ends.
     let rim = max(abs(in.local.x), abs(in.local.y));
     let fade = 1.0 - smoothstep(0.8, 1.0, rim);
     return vec4<f32>(0.0, 0.0, 0.0, ground.params.x * shadow * fade);

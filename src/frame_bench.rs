@@ -27,6 +27,9 @@ pub struct SkinBenchOptions {
     /// Also time LBS frames with this many onion-skin ghosts of the character (posed each
     /// frame, drawn translucent), interleaved with the plain frames.
     pub ghosts: usize,
+    /// The key light's shadow in every frame (the default look); when on, LBS frames with and
+    /// without it are also timed, interleaved, for what the shadow pass costs.
+    pub shadows: bool,
 }
 
 impl Default for SkinBenchOptions {
@@ -39,6 +42,7 @@ impl Default for SkinBenchOptions {
             msaa: crate::render::gpu::DEFAULT_MSAA,
             ui: false,
             ghosts: 0,
+            shadows: true,
         }
     }
 }
@@ -77,6 +81,11 @@ pub struct SkinBenchReport {
     pub ghosts: usize,
     pub ghosted_lbs_ms_median: Option<f64>,
     pub ghosts_cost_over_character: Option<f64>,
+    /// With the shadow on: LBS frames with and without it (medians, interleaved), and what
+    /// the shadow (its depth pass and the ground receiver) adds as a share of the frame.
+    pub shadowed_lbs_ms_median: Option<f64>,
+    pub unshadowed_lbs_ms_median: Option<f64>,
+    pub shadow_cost_over_frame: Option<f64>,
 }
 
 impl SkinBenchReport {
@@ -99,6 +108,18 @@ impl SkinBenchReport {
             self.cpu_lbs_vertices_per_second / 1e6,
             self.cpu_dqs_vertices_per_second / 1e6
         ) + &self.ghost_summary()
+            + &self.shadow_summary()
+    }
+
+    fn shadow_summary(&self) -> String {
+        match (self.shadowed_lbs_ms_median, self.unshadowed_lbs_ms_median, self.shadow_cost_over_frame) {
+            (Some(on), Some(off), Some(x)) => format!(
+                "\nshadow: LBS {on:.3} ms/frame with it, {off:.3} without; the shadow adds {:.3} ms ({:.1}% of the frame)",
+                on - off,
+                x * 100.0
+            ),
+            _ => String::new(),
+        }
     }
 
     fn ghost_summary(&self) -> String {
@@ -226,6 +247,8 @@ struct SkinBench<'m> {
     /// Onion-skin ghosts posed each frame (drawn only by `frame_ghosted`).
     ghosts: Vec<(Instance, [f32; 4])>,
     ghosts_on: bool,
+    /// The key light's shadow in this frame.
+    shadows_on: bool,
 }
 
 impl<'m> SkinBench<'m> {
@@ -269,6 +292,7 @@ impl<'m> SkinBench<'m> {
             instances: opts.instances.max(1),
             ghosts: Vec::new(),
             ghosts_on: false,
+            shadows_on: opts.shadows,
         })
     }
 
@@ -297,6 +321,11 @@ impl<'m> SkinBench<'m> {
             ..ModelOptions::default()
         };
         items::push_model(&self.renderer, &mut self.items, &self.model.scene, instance, &model_opts);
+        // The shadow as the viewer draws it: fitted to the whole crowd, the file's lights.
+        self.items.shadows = self.shadows_on;
+        let crowd = crate::crowd::grid_bounds(&self.model.bounds, self.instances as usize, model_opts.spacing);
+        self.items.shadow_focus = Some(crowd);
+        crate::render::shadow::frame_lights(&self.model.scene, &instance.globals, &mut self.items.lights);
         if self.ghosts_on {
             self.push_ghosts(&model_opts);
         }
@@ -381,6 +410,7 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
     }
     let (lbs_ms, dqs_ms) = (median(&mut lbs), median(&mut dqs));
     let ghosted = time_ghosts(&mut bench, &mut instance, opts, &mut stages);
+    let shadowed = time_shadows(&mut bench, &mut instance, opts, &mut stages);
     let stages = stages.medians().into_iter().map(|(stage, ms)| StageMs { stage, ms }).collect();
     let scene = &model.scene;
     let (cpu_lbs, cpu_dqs) = cpu_reference(scene, &instance);
@@ -410,7 +440,36 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
         ghosts: opts.ghosts,
         ghosted_lbs_ms_median: ghosted.map(|(g, _)| g),
         ghosts_cost_over_character: ghosted.map(|(g, plain)| (g - plain) / plain.max(1e-9)),
+        shadowed_lbs_ms_median: shadowed.map(|(on, _)| on),
+        unshadowed_lbs_ms_median: shadowed.map(|(_, off)| off),
+        shadow_cost_over_frame: shadowed.map(|(on, off)| (on - off) / off.max(1e-9)),
     })
+}
+
+/// With `opts.shadows`: LBS frames with the shadow interleaved with frames without it (same
+/// machine state); their medians (with, without).
+fn time_shadows(
+    bench: &mut SkinBench,
+    instance: &mut Instance,
+    opts: &SkinBenchOptions,
+    stages: &mut Stages,
+) -> Option<(f64, f64)> {
+    if !opts.shadows {
+        return None;
+    }
+    let (mut with, mut without) = (Vec::new(), Vec::new());
+    for k in 0..opts.frames.max(1) + 10 {
+        bench.shadows_on = true;
+        let s = bench.frame(SkinningMode::Lbs, instance, false, stages);
+        bench.shadows_on = false;
+        let p = bench.frame(SkinningMode::Lbs, instance, false, stages);
+        if k >= 10 {
+            with.push(s);
+            without.push(p);
+        }
+    }
+    bench.shadows_on = true;
+    Some((median(&mut with), median(&mut without)))
 }
 
 /// With `opts.ghosts`: LBS frames with the ghosts interleaved with plain ones (same machine

@@ -132,7 +132,7 @@ pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
 }
 
 /// `on` or `off`.
-fn parse_on_off(s: &str) -> Result<bool, String> {
+pub(crate) fn parse_on_off(s: &str) -> Result<bool, String> {
     match s {
         "on" => Ok(true),
         "off" => Ok(false),

@@ -215,7 +215,7 @@ struct ShadowLightUniform {
 struct GroundUniform {
     view_proj: [f32; 16],
     shadow_view_proj: [f32; 16],
-    patch: [f32; 4],
+    area: [f32; 4],
     params: [f32; 4],
 }
 
@@ -360,7 +360,7 @@ impl ShadowPass {
         let ground = GroundUniform {
             view_proj: f.camera_view_proj.to_cols_array(),
             shadow_view_proj: fit.view_proj.to_cols_array(),
-            patch: fit.ground_center.extend(fit.ground_half).to_array(),
+            area: fit.ground_center.extend(fit.ground_half).to_array(),
             // The ground is not in the map, so half a texel of bias keeps contact shadows.
             params: [GROUND_SHADOW_OPACITY, 0.5 * self.map.depth_bias, 1.0 / self.map.size as f32, PCF_RADIUS],
         };

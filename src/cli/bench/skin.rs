@@ -31,6 +31,10 @@ pub struct SkinArgs {
     /// against plain frames, interleaved.
     #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=64))]
     ghosts: u32,
+    /// The key light's shadow in every frame: on (the default look; frames with and without
+    /// it are also timed, interleaved) or off.
+    #[arg(long, default_value = "on", value_parser = crate::cli::render::parse_on_off)]
+    shadows: bool,
     #[arg(long)]
     json: bool,
 }
@@ -47,6 +51,7 @@ pub fn run(args: SkinArgs, ctx: &Context) -> Outcome {
         msaa: args.msaa,
         ui: args.ui,
         ghosts: args.ghosts as usize,
+        shadows: args.shadows,
     };
     let report = run_skin_bench(&model, &opts).map_err(|e| fail(Exit::Failed, e))?;
     super::print_report(args.json, &report, report.summary());
