@@ -1,6 +1,7 @@
 // The ground receiver: a quad in the grid's plane, under the character, that shows only the
 // key light's shadow (black at an opacity, transparent where lit), so the feet meet the
-// floor; drawn first in the scene pass, blended, depth-tested and writing no depth.
+// floor; drawn after the opaque items and the grid, blended (so it darkens the grid lines too),
+// depth-tested (so it never darkens what stands on it) and writing no depth.
 
 struct Ground {
     // The camera's world → clip.

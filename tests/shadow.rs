@@ -165,6 +165,10 @@ fn a_cube_shadow_falls_where_the_rays_say() {
     let opts = RenderOptions { width: 320, height: 240, pitch_deg: 40.0, ..RenderOptions::default() };
     let Some(on) = render(&model, &opts) else { return };
     let off = render(&model, &RenderOptions { shadows: false, ..opts.clone() }).unwrap();
+    let dir = common::temp_dir("shadow-cube");
+    on.save(dir.join("on.png")).unwrap();
+    off.save(dir.join("off.png")).unwrap();
+    eprintln!("pictures in {}", dir.display());
     let inv = opts.camera(&model).view_projection(320.0 / 240.0).inverse();
     let (mut inside, mut outside) = (Vec::new(), Vec::new());
     for y in 0..240 {
@@ -185,7 +189,7 @@ fn a_cube_shadow_falls_where_the_rays_say() {
     let mean = |p: &image::Rgba<u8>| (p.0[0] as f32 + p.0[1] as f32 + p.0[2] as f32) / 3.0;
     let too_light: Vec<_> =
         inside.iter().filter(|&&(x, y)| mean(off.get_pixel(x, y)) - mean(on.get_pixel(x, y)) < 12.0).collect();
-    assert!(too_light.is_empty(), "{} of {} shadowed pixels not darker by 12: {:?}", too_light.len(), inside.len(), &too_light[..too_light.len().min(5)]);
+    assert!(too_light.is_empty(), "{} of {} shadowed pixels not darker by 12: {:?}", too_light.len(), inside.len(), too_light.iter().take(5).map(|&&(x, y)| (x, y, on.get_pixel(x, y).0, off.get_pixel(x, y).0)).collect::<Vec<_>>());
     let changed: Vec<_> = outside
         .iter()
         .filter(|&&(x, y)| (0..3).any(|k| (on.get_pixel(x, y).0[k] as i32 - off.get_pixel(x, y).0[k] as i32).abs() > 1))
@@ -322,4 +326,89 @@ fn punctual_lights_import_and_follow_their_nodes() {
     assert!((lights[1].cone[0] - 0.25f32.cos()).abs() < 1e-6 && (lights[1].cone[1] - 0.6f32.cos()).abs() < 1e-6);
     // No directional light: nothing casts (the default key is only for files without lights).
     assert_eq!(shadow::key_light(&lights), None);
+}
+
+/// The glTF BRDF (Appendix B, written here in f64) times N·L: the dielectric's Lambert and
+/// GGX specular mixed by Fresnel–Schlick from 0.04, Smith height-correlated visibility.
+fn brdf_cos(base: f64, roughness: f64, n: [f64; 3], v: [f64; 3], l: [f64; 3]) -> f64 {
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let norm = |a: [f64; 3]| {
+        let m = dot(a, a).sqrt();
+        [a[0] / m, a[1] / m, a[2] / m]
+    };
+    let h = norm([l[0] + v[0], l[1] + v[1], l[2] + v[2]]);
+    let (nl, nv, nh, vh) = (dot(n, l).max(0.0), dot(n, v).abs().max(1e-4), dot(n, h).max(0.0), dot(v, h).max(0.0));
+    let a2 = (roughness * roughness).powi(2);
+    let d = a2 / (std::f64::consts::PI * (nh * nh * (a2 - 1.0) + 1.0).powi(2));
+    let vis = 0.5 / (nl * (nv * nv * (1.0 - a2) + a2).sqrt() + nv * (nl * nl * (1.0 - a2) + a2).sqrt());
+    let f = 0.04 + 0.96 * (1.0 - vh).powi(5);
+    ((1.0 - f) * base / std::f64::consts::PI + f * d * vis) * nl
+}
+
+/// A point light from the file over a grey plane, no environment, no tone mapping: at
+/// chosen pixels the picture is KHR_lights_punctual's falloff, intensity · (1 − (d/range)⁴)₊
+/// / d², times the BRDF and N·L, all computed here from the pixel's ray.
+#[test]
+fn a_point_light_falls_off_as_the_spec_says() {
+    let s = 2.0f32;
+    let p = [-s, 0.0, -s, s, 0.0, -s, s, 0.0, s, -s, 0.0, s];
+    let n = [0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0];
+    let (light, intensity, range, base, roughness) = ([0.3f64, 0.9, -0.2], 1.5f64, 2.5f64, 0.8f64, 0.7f64);
+    let doc = json!({
+        "extensionsUsed": ["KHR_lights_punctual"],
+        "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "intensity": intensity, "range": range}]}},
+        "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [base, base, base, 1.0], "metallicFactor": 0.0, "roughnessFactor": roughness}}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 0}]}],
+        "nodes": [{"mesh": 0}, {"translation": light, "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+        "scenes": [{"nodes": [0, 1]}],
+        "scene": 0,
+    });
+    let bytes = gltf_with(&[(&p, "VEC3"), (&n, "VEC3")], &[0, 2, 1, 0, 3, 2], doc);
+    let file = common::write_model("shadow-point", &[("point.gltf", &bytes)]);
+    let model = Model::load(&file).unwrap();
+    let Some(gpu) = common::gpu() else { return };
+    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    let none = sinew::render::LightingInputs { env: None, shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] };
+    renderer.set_lighting(&gpu, &none);
+    let look = sinew::render::Look { exposure: 0.0, tone_map: sinew::render::ToneMap::None, clay: false };
+    let (w, h) = (240u32, 180u32);
+    let opts = RenderOptions { width: w, height: h, pitch_deg: 50.0, show_grid: false, msaa: Some(1), look, ..RenderOptions::default() };
+    let img = headless::render_image(&gpu, &mut renderer, &model, &Instance::new(&model.scene), &opts);
+    let cam = opts.camera(&model);
+    let inv = cam.view_projection(w as f32 / h as f32).inverse();
+    let eye = cam.eye().as_dvec3();
+    let srgb = |x: f64| {
+        let x = x.clamp(0.0, 1.0);
+        255.0 * if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 }
+    };
+    let (mut checked, mut worst) = (0, 0.0f64);
+    for y in (4..h).step_by(8) {
+        for x in (4..w).step_by(8) {
+            let (o, d) = pixel_ray(inv, x, y, w, h);
+            if d.y >= -1e-3 {
+                continue;
+            }
+            let g = (o + d * (-o.y / d.y)).as_dvec3();
+            if g.x.abs() > 1.8 || g.z.abs() > 1.8 {
+                continue;
+            }
+            let to = glam::DVec3::from_array(light) - g;
+            let dist = to.length();
+            let falloff = (1.0 - (dist / range).powi(4)).clamp(0.0, 1.0) / (dist * dist);
+            let v = (eye - g).normalize();
+            let radiance = intensity * falloff * brdf_cos(base, roughness, [0.0, 1.0, 0.0], v.to_array(), (to / dist).to_array());
+            if !(0.01..0.9).contains(&radiance) {
+                continue;
+            }
+            let want = srgb(radiance);
+            let got = img.get_pixel(x, y).0;
+            let err = (0..3).map(|k| (got[k] as f64 - want).abs()).fold(0.0, f64::max);
+            worst = worst.max(err);
+            assert!(err <= 3.0, "pixel ({x}, {y}) at {g}: {got:?}, the spec gives {want:.1} (d = {dist:.3})");
+            checked += 1;
+        }
+    }
+    assert!(checked > 100, "only {checked} pixels checked");
+    eprintln!("{checked} pixels within {worst:.2} of the spec's falloff");
 }

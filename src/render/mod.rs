@@ -1061,13 +1061,19 @@ impl Renderer {
         for v in &self.views {
             let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
-            // The ground first: it writes no depth, so the grid and the character go over it.
-            calls += self.shadow.draw_ground(&mut pass);
+            // The ground receiver after the opaque items and the grid (it writes no depth and
+            // is depth-tested, so it darkens the grid and the floor, not what stands on it),
+            // before anything blended.
+            let mut ground_drawn = false;
             for d in &self.draws[v.draws.clone()] {
                 let item = &self.items[d.item];
+                let m = &item.material;
+                if !ground_drawn && (m.translucent || m.on_top || m.blend.is_some()) {
+                    calls += self.shadow.draw_ground(&mut pass);
+                    ground_drawn = true;
+                }
                 let Some(mesh) = self.store.get(item.mesh) else { continue };
                 let Some(vertices) = &mesh.vertices else { continue };
-                let m = &item.material;
                 pass.set_bind_group(0, &self.frame_group, &[]);
                 if mesh.format.unindexed() {
                     let pipe = match (mesh.format, m.on_top) {
@@ -1118,6 +1124,9 @@ impl Renderer {
                         calls += 1;
                     }
                 }
+            }
+            if !ground_drawn {
+                calls += self.shadow.draw_ground(&mut pass);
             }
         }
         self.draw_calls.store(calls, Ordering::Relaxed);
