@@ -369,8 +369,8 @@ fn a_point_light_falls_off_as_the_spec_says() {
     let Some(gpu) = common::gpu() else { return };
     let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    let none = sinew::render::LightingInputs { env: None, shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] };
-    renderer.set_lighting(&gpu, &none);
+    // No environment and no ambient; the lights stay the frame's (the file's point light).
+    renderer.set_environment(&gpu, None, [[0.0; 4]; 9]);
     let look = sinew::render::Look { exposure: 0.0, tone_map: sinew::render::ToneMap::None, clay: false };
     let (w, h) = (240u32, 180u32);
     let opts = RenderOptions { width: w, height: h, pitch_deg: 50.0, show_grid: false, msaa: Some(1), look, ..RenderOptions::default() };

@@ -369,8 +369,9 @@ pub struct Renderer {
     /// Group 3: environment, shadow map, punctual lights.
     lighting: lighting::Lighting,
     look: Look,
-    /// Lights [`Renderer::set_lighting`] fixed (empty: each frame's own, or the default key).
-    lights_override: Vec<PunctualLight>,
+    /// The lights [`Renderer::set_lighting`] fixed (empty: none at all); None: each frame's
+    /// own ([`FrameInput::lights`]), or the default key light when the frame has none.
+    lights_override: Option<Vec<PunctualLight>>,
     grid: Option<MeshId>,
     /// The grid's height (the ground receiver's plane).
     grid_y: f32,
@@ -452,7 +453,7 @@ impl Renderer {
         Self {
             lighting,
             look,
-            lights_override: Vec::new(),
+            lights_override: None,
             color_format,
             sample_count,
             mesh,
@@ -525,11 +526,19 @@ impl Renderer {
     }
 
     /// Group 3 from `inputs` (an environment, a shadow map, punctual lights).
-    /// Its lights, when there are any, replace every frame's (the file's or the default
-    /// key light); the shadow map is the renderer's own, drawn each frame from the key light.
+    /// Its lights replace every frame's from now on (none: no punctual light at all); the
+    /// shadow map is the renderer's own, drawn each frame from the key light among them.
     pub fn set_lighting(&mut self, gpu: &Gpu, inputs: &LightingInputs) {
-        self.lights_override = inputs.lights.to_vec();
+        self.lights_override = Some(inputs.lights.to_vec());
         self.lighting.set(gpu, inputs);
+    }
+
+    /// Group 3's environment (None: absent) and the diffuse SH used without one, the lights
+    /// left to each frame (the file's, or the default key light).
+    pub fn set_environment(&mut self, gpu: &Gpu, env: Option<lighting::EnvironmentView>, ambient_sh: [[f32; 4]; 9]) {
+        self.lights_override = None;
+        let lights = self.shadow.lights.clone();
+        self.lighting.set(gpu, &LightingInputs { env, shadow: None, lights: &lights, ambient_sh });
     }
 
     /// The light a file is seen in until an environment and the shadow work provide
@@ -801,10 +810,10 @@ impl Renderer {
         self.build_draws(frame, &halves);
         self.upload(gpu, frame);
         let grid_shown = self.grid.is_some_and(|g| frame.items.iter().any(|i| i.mesh == g));
-        let lights = if self.lights_override.is_empty() { frame.lights } else { &self.lights_override };
         let shadow_frame = shadow::ShadowFrame {
             enabled: frame.shadows,
-            lights,
+            lights: self.lights_override.as_deref().unwrap_or(frame.lights),
+            default_key: self.lights_override.is_none(),
             focus: frame.shadow_focus,
             ground_y: grid_shown.then_some(self.grid_y),
             camera_view_proj: frame.camera.view_projection(aspect),
@@ -827,7 +836,7 @@ impl Renderer {
         &self.shadow.map
     }
 
-    /// The lights of the last [`Renderer::prepare`] (never empty) and which one casts the
+    /// The lights of the last [`Renderer::prepare`] and which one casts the
     /// shadow.
     pub fn frame_lights(&self) -> (&[PunctualLight], Option<usize>) {
         (&self.shadow.lights, self.shadow.key)

@@ -223,8 +223,10 @@ struct GroundUniform {
 pub struct ShadowFrame<'a> {
     /// Shadows wanted (`--shadows`, the panel).
     pub enabled: bool,
-    /// The frame's lights (empty: the default key light).
+    /// The frame's lights.
     pub lights: &'a [PunctualLight],
+    /// No lights: the default key light (false: none at all).
+    pub default_key: bool,
     /// What casts: the character's or crowd's bounds (None: nothing to fit to).
     pub focus: Option<Aabb>,
     /// The grid's height, when the grid is drawn (the ground receiver goes with it).
@@ -244,7 +246,7 @@ pub struct ShadowPass {
     ground_group: wgpu::BindGroup,
     /// This frame draws the ground receiver.
     ground: bool,
-    /// This frame's lights as the shader reads them (never empty) and the key light's index.
+    /// This frame's lights as the shader reads them and the key light's index.
     pub lights: Vec<PunctualLight>,
     pub key: Option<usize>,
 }
@@ -338,9 +340,9 @@ impl ShadowPass {
     /// Chooses this frame's lights and key light, fits the map and writes the uniforms.
     pub fn prepare(&mut self, queue: &wgpu::Queue, f: &ShadowFrame) {
         self.lights.clear();
-        match f.lights.is_empty() {
-            true => self.lights.push(default_key_light()),
-            false => self.lights.extend_from_slice(f.lights),
+        self.lights.extend_from_slice(f.lights);
+        if self.lights.is_empty() && f.default_key {
+            self.lights.push(default_key_light());
         }
         self.key = key_light(&self.lights);
         let ground_y = f.ground_y.unwrap_or_else(|| f.focus.map_or(0.0, |b| b.min.y));
