@@ -35,11 +35,14 @@ fn gltf_with(chunks: &[(&[f32], &str)], indices: &[u32], doc: serde_json::Value)
             hi[i % comps] = hi[i % comps].max(*v);
         }
         views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": values.len() * 4}));
-        accessors.push(json!({"bufferView": views.len() - 1, "componentType": 5126, "count": n, "type": ty, "min": lo, "max": hi}));
+        accessors.push(
+            json!({"bufferView": views.len() - 1, "componentType": 5126, "count": n, "type": ty, "min": lo, "max": hi}),
+        );
         bin.extend(floats(values));
     }
     views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": indices.len() * 4}));
-    accessors.push(json!({"bufferView": views.len() - 1, "componentType": 5125, "count": indices.len(), "type": "SCALAR"}));
+    accessors
+        .push(json!({"bufferView": views.len() - 1, "componentType": 5125, "count": indices.len(), "type": "SCALAR"}));
     bin.extend(indices.iter().flat_map(|i| i.to_le_bytes()));
     let b64 = {
         use std::fmt::Write;
@@ -189,12 +192,28 @@ fn a_cube_shadow_falls_where_the_rays_say() {
     let mean = |p: &image::Rgba<u8>| (p.0[0] as f32 + p.0[1] as f32 + p.0[2] as f32) / 3.0;
     let too_light: Vec<_> =
         inside.iter().filter(|&&(x, y)| mean(off.get_pixel(x, y)) - mean(on.get_pixel(x, y)) < 12.0).collect();
-    assert!(too_light.is_empty(), "{} of {} shadowed pixels not darker by 12: {:?}", too_light.len(), inside.len(), too_light.iter().take(5).map(|&&(x, y)| (x, y, on.get_pixel(x, y).0, off.get_pixel(x, y).0)).collect::<Vec<_>>());
+    assert!(
+        too_light.is_empty(),
+        "{} of {} shadowed pixels not darker by 12: {:?}",
+        too_light.len(),
+        inside.len(),
+        too_light
+            .iter()
+            .take(5)
+            .map(|&&(x, y)| (x, y, on.get_pixel(x, y).0, off.get_pixel(x, y).0))
+            .collect::<Vec<_>>()
+    );
     let changed: Vec<_> = outside
         .iter()
         .filter(|&&(x, y)| (0..3).any(|k| (on.get_pixel(x, y).0[k] as i32 - off.get_pixel(x, y).0[k] as i32).abs() > 1))
         .collect();
-    assert!(changed.is_empty(), "{} of {} lit pixels changed: {:?}", changed.len(), outside.len(), &changed[..changed.len().min(5)]);
+    assert!(
+        changed.is_empty(),
+        "{} of {} lit pixels changed: {:?}",
+        changed.len(),
+        outside.len(),
+        &changed[..changed.len().min(5)]
+    );
 }
 
 /// Pixels darker with the shadow than without by more than 8/255 where the picture without
@@ -230,7 +249,13 @@ fn the_shadow_follows_the_pose() {
         let mut instance = Instance::new(&model.scene);
         instance.pose_at(&model.scene, Some(0), time, Default::default());
         let on = headless::render_image(&gpu, &mut renderer, &model, &instance, &opts);
-        let off = headless::render_image(&gpu, &mut renderer, &model, &instance, &RenderOptions { shadows: false, ..opts.clone() });
+        let off = headless::render_image(
+            &gpu,
+            &mut renderer,
+            &model,
+            &instance,
+            &RenderOptions { shadows: false, ..opts.clone() },
+        );
         let mask = shadow_mask(&on, &off);
         // Every vertex along the light onto the ground, then onto the screen.
         let mut predicted = vec![false; (w * h) as usize];
@@ -254,12 +279,23 @@ fn the_shadow_follows_the_pose() {
         let shadowed = mask.iter().filter(|&&m| m).count();
         let explained = mask.iter().zip(&predicted).filter(|(m, p)| **m && **p).count();
         assert!(shadowed > 150, "t={time}: only {shadowed} shadow pixels");
-        assert!(explained as f32 >= 0.9 * shadowed as f32, "t={time}: {explained} of {shadowed} shadow pixels where vertices project");
+        assert!(
+            explained as f32 >= 0.9 * shadowed as f32,
+            "t={time}: {explained} of {shadowed} shadow pixels where vertices project"
+        );
         // Projected vertices on the bare ground fall in the shadow (within a pixel: PCF edges).
-        let near_mask = |x: i32, y: i32| (-1..=1).any(|dy| (-1..=1).any(|dx| mask[((y + dy) * w as i32 + x + dx) as usize]));
-        let bare: Vec<_> = hits.iter().filter(|&&(x, y)| common::is_background(off.get_pixel(x as u32, y as u32), common::background())).collect();
+        let near_mask =
+            |x: i32, y: i32| (-1..=1).any(|dy| (-1..=1).any(|dx| mask[((y + dy) * w as i32 + x + dx) as usize]));
+        let bare: Vec<_> = hits
+            .iter()
+            .filter(|&&(x, y)| common::is_background(off.get_pixel(x as u32, y as u32), common::background()))
+            .collect();
         let inside = bare.iter().filter(|&&&(x, y)| near_mask(x, y)).count();
-        assert!(bare.len() > 100 && inside as f32 >= 0.85 * bare.len() as f32, "t={time}: {inside} of {} ground vertices in the shadow", bare.len());
+        assert!(
+            bare.len() > 100 && inside as f32 >= 0.85 * bare.len() as f32,
+            "t={time}: {inside} of {} ground vertices in the shadow",
+            bare.len()
+        );
         masks.push(mask);
     }
     let moved = masks[0].iter().zip(&masks[1]).filter(|(a, b)| a != b).count();
@@ -304,7 +340,8 @@ fn punctual_lights_import_and_follow_their_nodes() {
     assert_eq!(l.lights[1].kind, LightKind::Spot { inner: 0.25, outer: 0.6 });
     assert_eq!((l.lights[1].color, l.lights[1].intensity, l.lights[1].range), ([0.2, 0.4, 1.0], 250.0, None));
     assert_eq!(l.nodes.len(), 2, "the broken spot (inner ≥ outer) is left out");
-    let warned = model.scene.warnings.iter().any(|w| w.contains("/extensions/KHR_lights_punctual/lights/2/spot/innerConeAngle"));
+    let warned =
+        model.scene.warnings.iter().any(|w| w.contains("/extensions/KHR_lights_punctual/lights/2/spot/innerConeAngle"));
     assert!(warned, "{:?}", model.scene.warnings);
 
     let instance = Instance::new(&model.scene);
@@ -373,7 +410,15 @@ fn a_point_light_falls_off_as_the_spec_says() {
     renderer.set_environment(&gpu, None, [[0.0; 4]; 9]);
     let look = sinew::render::Look { exposure: 0.0, tone_map: sinew::render::ToneMap::None, clay: false };
     let (w, h) = (240u32, 180u32);
-    let opts = RenderOptions { width: w, height: h, pitch_deg: 50.0, show_grid: false, msaa: Some(1), look, ..RenderOptions::default() };
+    let opts = RenderOptions {
+        width: w,
+        height: h,
+        pitch_deg: 50.0,
+        show_grid: false,
+        msaa: Some(1),
+        look,
+        ..RenderOptions::default()
+    };
     let img = headless::render_image(&gpu, &mut renderer, &model, &Instance::new(&model.scene), &opts);
     let cam = opts.camera(&model);
     let inv = cam.view_projection(w as f32 / h as f32).inverse();
@@ -397,7 +442,8 @@ fn a_point_light_falls_off_as_the_spec_says() {
             let dist = to.length();
             let falloff = (1.0 - (dist / range).powi(4)).clamp(0.0, 1.0) / (dist * dist);
             let v = (eye - g).normalize();
-            let radiance = intensity * falloff * brdf_cos(base, roughness, [0.0, 1.0, 0.0], v.to_array(), (to / dist).to_array());
+            let radiance =
+                intensity * falloff * brdf_cos(base, roughness, [0.0, 1.0, 0.0], v.to_array(), (to / dist).to_array());
             if !(0.01..0.9).contains(&radiance) {
                 continue;
             }

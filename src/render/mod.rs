@@ -446,7 +446,8 @@ impl Renderer {
         let overlay_handles = store.add_dynamic(VertexFormat::Solids);
         let overlay_trails = store.add_dynamic(VertexFormat::Lines);
         let white_group = mesh.white_group(gpu);
-        let shadow = shadow::ShadowPass::new(device, [&mesh.frame_layout, &mesh.draw_layout], color_format, sample_count);
+        let shadow =
+            shadow::ShadowPass::new(device, [&mesh.frame_layout, &mesh.draw_layout], color_format, sample_count);
         let mut lighting = lighting::Lighting::new(gpu, mesh.lighting_layout.clone());
         let look = Look::default();
         lighting.set(gpu, &Self::default_lighting(&[]));
@@ -905,7 +906,8 @@ impl Renderer {
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.blend.is_some()));
         let view_proj = frame.camera.view_projection(1.0);
         let depth = |i: &DrawItem| {
-            let model = i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
+            let model =
+                i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
             let c = view_proj * (model * i.material.blend.unwrap_or_default().extend(1.0));
             c.w
         };

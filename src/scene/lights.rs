@@ -86,7 +86,8 @@ pub fn read(root: &Value, node_count: usize, warnings: &mut Vec<String>) -> Ligh
     for (n, node) in nodes_json.iter().enumerate().take(node_count) {
         let Some(ext) = node.get("extensions").and_then(|e| e.get(LIGHTS_PUNCTUAL)) else { continue };
         let ptr = format!("/nodes/{n}/extensions/{LIGHTS_PUNCTUAL}");
-        let light = object(ext, &ptr).and_then(|o| index(o.get("light"), &format!("{ptr}/light"), lights.len(), "light"));
+        let light =
+            object(ext, &ptr).and_then(|o| index(o.get("light"), &format!("{ptr}/light"), lights.len(), "light"));
         match light {
             Ok(l) if !broken.contains(&l) => nodes.push(LightNode { node: n, light: l }),
             Ok(_) => {}
