@@ -27,6 +27,9 @@ pub struct SkinBenchOptions {
     /// Also time LBS frames with this many onion-skin ghosts of the character (posed each
     /// frame, drawn translucent), interleaved with the plain frames.
     pub ghosts: usize,
+    /// Also time LBS frames in clay and in the single-light shading sinew had before PBR
+    /// (#21's "today's frame"), interleaved with the PBR frames.
+    pub clay: bool,
 }
 
 impl Default for SkinBenchOptions {
@@ -39,6 +42,7 @@ impl Default for SkinBenchOptions {
             msaa: crate::render::gpu::DEFAULT_MSAA,
             ui: false,
             ghosts: 0,
+            clay: false,
         }
     }
 }
@@ -77,6 +81,13 @@ pub struct SkinBenchReport {
     pub ghosts: usize,
     pub ghosted_lbs_ms_median: Option<f64>,
     pub ghosts_cost_over_character: Option<f64>,
+    /// With `--clay`: LBS frame medians, interleaved, of the PBR look, clay, and the old
+    /// single-light shading; and PBR over the old shading (#21's goal: at most 1.5).
+    pub pbr_ms_median: Option<f64>,
+    pub clay_ms_median: Option<f64>,
+    pub old_shading_ms_median: Option<f64>,
+    pub pbr_over_old: Option<f64>,
+    pub pbr_over_clay: Option<f64>,
 }
 
 impl SkinBenchReport {
@@ -99,6 +110,19 @@ impl SkinBenchReport {
             self.cpu_lbs_vertices_per_second / 1e6,
             self.cpu_dqs_vertices_per_second / 1e6
         ) + &self.ghost_summary()
+            + &self.clay_summary()
+    }
+
+    fn clay_summary(&self) -> String {
+        match (self.pbr_ms_median, self.clay_ms_median, self.old_shading_ms_median) {
+            (Some(pbr), Some(clay), Some(old)) => format!(
+                "\nPBR {pbr:.3} ms/frame, clay {clay:.3} ms/frame, old single-light shading {old:.3} ms/frame: \
+                 PBR/old {:.3}, PBR/clay {:.3}",
+                pbr / old.max(1e-9),
+                pbr / clay.max(1e-9)
+            ),
+            _ => String::new(),
+        }
     }
 
     fn ghost_summary(&self) -> String {
@@ -381,6 +405,7 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
     }
     let (lbs_ms, dqs_ms) = (median(&mut lbs), median(&mut dqs));
     let ghosted = time_ghosts(&mut bench, &mut instance, opts, &mut stages);
+    let looks = time_looks(&mut bench, &mut instance, opts, &mut stages);
     let stages = stages.medians().into_iter().map(|(stage, ms)| StageMs { stage, ms }).collect();
     let scene = &model.scene;
     let (cpu_lbs, cpu_dqs) = cpu_reference(scene, &instance);
@@ -410,7 +435,37 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
         ghosts: opts.ghosts,
         ghosted_lbs_ms_median: ghosted.map(|(g, _)| g),
         ghosts_cost_over_character: ghosted.map(|(g, plain)| (g - plain) / plain.max(1e-9)),
+        pbr_ms_median: looks.map(|l| l[0]),
+        clay_ms_median: looks.map(|l| l[1]),
+        old_shading_ms_median: looks.map(|l| l[2]),
+        pbr_over_old: looks.map(|l| l[0] / l[2].max(1e-9)),
+        pbr_over_clay: looks.map(|l| l[0] / l[1].max(1e-9)),
     })
+}
+
+/// With `opts.clay`: LBS frames of the PBR look, clay and the old shading, interleaved (same
+/// machine state); their medians in that order.
+fn time_looks(bench: &mut SkinBench, instance: &mut Instance, opts: &SkinBenchOptions, stages: &mut Stages) -> Option<[f64; 3]> {
+    if !opts.clay {
+        return None;
+    }
+    let pbr = bench.renderer.look();
+    let clay = crate::render::Look { clay: true, ..pbr };
+    let mut times: [Vec<f64>; 3] = Default::default();
+    for k in 0..opts.frames.max(1) + 10 {
+        for (i, (look, old)) in [(pbr, false), (clay, false), (pbr, true)].into_iter().enumerate() {
+            bench.renderer.set_look(look);
+            bench.renderer.set_old_shading(old);
+            let ms = bench.frame(SkinningMode::Lbs, instance, false, stages);
+            if k >= 10 {
+                times[i].push(ms);
+            }
+        }
+    }
+    bench.renderer.set_look(pbr);
+    bench.renderer.set_old_shading(false);
+    let [a, b, c] = &mut times;
+    Some([median(a), median(b), median(c)])
 }
 
 /// With `opts.ghosts`: LBS frames with the ghosts interleaved with plain ones (same machine

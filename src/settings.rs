@@ -24,6 +24,11 @@ pub struct Settings {
     pub msaa: u32,
     /// Most recent first; the first is the last file opened.
     pub recent: Vec<PathBuf>,
+    /// "neutral", "aces" or "none".
+    pub tonemap: String,
+    /// Exposure in EV.
+    pub exposure: f32,
+    pub clay: bool,
 }
 
 impl Default for Settings {
@@ -36,6 +41,9 @@ impl Default for Settings {
             watch: false,
             msaa: crate::render::gpu::DEFAULT_MSAA,
             recent: Vec::new(),
+            tonemap: "neutral".into(),
+            exposure: 0.0,
+            clay: false,
         }
     }
 }

@@ -203,6 +203,7 @@ impl Gfx {
             Some(_) => items.input(&state.camera, None, state.panel.skinning),
             None => items.input(&state.camera, Some(state.view_rect), state.panel.skinning),
         };
+        self.renderer.set_look(state.panel.look);
         self.renderer.prepare(&self.gpu, &input, target.map_or(size, |t| t.size));
         stages.lap("upload", lap);
         let mut encoder =

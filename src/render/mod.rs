@@ -350,6 +350,9 @@ pub struct Renderer {
     /// Group 3: environment, shadow map, punctual lights.
     lighting: lighting::Lighting,
     look: Look,
+    /// Every item in the single-light shading sinew had before PBR (`bench skin --clay`'s
+    /// "today's frame").
+    old_shading: bool,
     grid: Option<MeshId>,
     overlay: MeshId,
     overlay_solids: MeshId,
@@ -426,6 +429,7 @@ impl Renderer {
         Self {
             lighting,
             look,
+            old_shading: false,
             color_format,
             sample_count,
             mesh,
@@ -493,6 +497,11 @@ impl Renderer {
 
     pub fn look(&self) -> Look {
         self.look
+    }
+
+    /// Draw every item in the old single-light shading (for timing it against PBR).
+    pub fn set_old_shading(&mut self, on: bool) {
+        self.old_shading = on;
     }
 
     /// Group 3 from `inputs` (an environment, a shadow map, punctual lights).
@@ -827,7 +836,10 @@ impl Renderer {
                         single_models + singles - 1
                     }
                 };
-                let draw = draw_uniform(item, shader_mode, model_index, frame);
+                let mut draw = draw_uniform(item, shader_mode, model_index, frame);
+                if self.old_shading {
+                    draw.flags[2] = 0;
+                }
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }

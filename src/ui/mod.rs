@@ -55,6 +55,8 @@ pub struct PanelState {
     pub stats: FrameStats,
     /// Set when a file was refused; the previous model stays on screen.
     pub banner: Option<String>,
+    /// Exposure, tone mapping and clay (the Light section).
+    pub look: crate::view::Look,
     pub show_grid: bool,
     /// Lock the feet of the playing clip on the grid's plane (`--foot-lock`).
     pub foot_lock: bool,
@@ -130,6 +132,7 @@ impl PanelState {
             adapter: String::new(),
             stats: FrameStats::default(),
             banner: None,
+            look: crate::view::Look::default(),
             show_grid: true,
             foot_lock: false,
             frame_requested: false,
@@ -259,6 +262,21 @@ fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
     }
 }
 
+/// The Light section: tone mapping, exposure (EV) and clay.
+pub fn light_section(ui: &mut egui::Ui, look: &mut crate::view::Look) {
+    ui.label(egui::RichText::new("Light").strong());
+    ui.horizontal(|ui| {
+        ui.label("tone mapping");
+        for t in crate::view::ToneMap::ALL {
+            ui.selectable_value(&mut look.tone_map, t, t.label());
+        }
+    });
+    ui.add(egui::Slider::new(&mut look.exposure, -6.0..=6.0).text("exposure (EV)").fixed_decimals(1))
+        .on_hover_text("the light × 2^EV before tone mapping");
+    ui.checkbox(&mut look.clay, "clay")
+        .on_hover_text("every material a plain grey (roughness 0.5): judge the deformation alone");
+}
+
 /// The crowd slider: how many copies of the character the view draws.
 fn crowd_section(ui: &mut egui::Ui, state: &mut PanelState) {
     ui.label(egui::RichText::new("Crowd").strong());
@@ -286,6 +304,8 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         skinning_section(ui, state);
         ui.separator();
         crowd_section(ui, state);
+        ui.separator();
+        light_section(ui, &mut state.look);
         ui.separator();
         if !state.morph_names.is_empty() {
             morph_section(ui, state);

@@ -113,6 +113,11 @@ impl ViewerState {
         self.framed_mode = scene;
         self.panel.watch = watch || s.watch;
         self.panel.msaa = msaa.unwrap_or(s.msaa).max(1);
+        self.panel.look = crate::view::Look {
+            exposure: if s.exposure.is_finite() { s.exposure.clamp(-6.0, 6.0) } else { 0.0 },
+            tone_map: crate::view::ToneMap::parse(&s.tonemap).unwrap_or_default(),
+            clay: s.clay,
+        };
     }
 
     /// Writes what is remembered between runs into `s`.
@@ -123,6 +128,9 @@ impl ViewerState {
         s.scene = self.mb_panel.scene.label().into();
         s.watch = self.panel.watch;
         s.msaa = self.panel.msaa;
+        s.tonemap = self.panel.look.tone_map.label().into();
+        s.exposure = self.panel.look.exposure;
+        s.clay = self.panel.look.clay;
     }
 
     /// The view rectangles (pixels): the whole 3D area, or its two halves in Split.

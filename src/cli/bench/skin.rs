@@ -31,6 +31,10 @@ pub struct SkinArgs {
     /// against plain frames, interleaved.
     #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=64))]
     ghosts: u32,
+    /// Also time frames in clay and in the old single-light shading against the PBR frame,
+    /// interleaved, and print the ratios (#21's goal: PBR at most 1.5x the old frame).
+    #[arg(long)]
+    clay: bool,
     #[arg(long)]
     json: bool,
 }
@@ -47,6 +51,7 @@ pub fn run(args: SkinArgs, ctx: &Context) -> Outcome {
         msaa: args.msaa,
         ui: args.ui,
         ghosts: args.ghosts as usize,
+        clay: args.clay,
     };
     let report = run_skin_bench(&model, &opts).map_err(|e| fail(Exit::Failed, e))?;
     super::print_report(args.json, &report, report.summary());
