@@ -14,6 +14,9 @@ $bin render assets/sinew.glb --clip wave --time 1.0 --size 450x450 --out docs/ch
 $bin plot assets/sinew.glb --joint forearm.R --clip wave --size 900x600 --out docs/spacing-wave.png
 # The candy wrapper on the two-joint limb.
 $bin render assets/twist.glb --clip twist --time 2 --skinning split --pitch 10 --size 800x400 --out docs/candy-wrapper.png
+# Light (#21): CesiumMan's materials in the default PBR look, and in clay.
+$bin render ../shared/samples/gltf/CesiumMan.glb --time 0.5 --size 450x450 --out docs/pbr-cesiumman.png
+$bin render ../shared/samples/gltf/CesiumMan.glb --time 0.5 --size 450x450 --clay --out docs/pbr-cesiumman-clay.png
 # Metaballs minus a box.
 $bin metaballs --blobs 20 --time 1 --csg subtract-box --res 128 --size 800x400 --pitch 30 --yaw 50 --out docs/metaballs.png
 echo "docs/: $(ls docs | tr '\n' ' ')"

@@ -4,6 +4,8 @@
 //! and a skinned-through-a-mirrored-joint copy) against the map's normals; alpha MASK at the
 //! cutoff; BLEND far before near; MikkTSpace tangents of a plane whose answer is known.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use glam::{Quat, Vec3};
@@ -184,6 +186,7 @@ struct View {
 }
 
 impl View {
+    #[allow(clippy::field_reassign_with_default)]
     fn camera(&self) -> Camera {
         let mut c = Camera::default();
         c.target = Vec3::ZERO;
@@ -232,9 +235,10 @@ fn sun(d: V3, e: f32) -> PunctualLight {
 }
 
 /// Tolerance for the analytic comparisons, in 8-bit sRGB steps: half a step of quantization
-/// on each side plus the rasterized sphere's facets (its interpolated normals are within
-/// 1 − cos(π/96) of the true ones at these pixels).
-const ANALYTIC_TOLERANCE: f64 = 3.0;
+/// plus the rasterization (the sphere's facets: its interpolated normals are within
+/// 1 − cos(π/96) of the true ones at these pixels) and f32 shading. Measured on lavapipe:
+/// at most 0.63/255 over 579 sphere pixels and 492 normal-map pixels.
+const ANALYTIC_TOLERANCE: f64 = 1.5;
 
 #[test]
 fn a_sphere_under_one_directional_light_matches_the_brdf() {

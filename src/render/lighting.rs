@@ -104,9 +104,9 @@ pub struct LightingInputs<'a> {
 pub fn gradient_sh(sky: [f32; 3], ground: [f32; 3]) -> [[f32; 4]; 9] {
     // Y00 = 0.282095, Y1-1 = 0.488603·y: E = a + b·y with a = (sky+ground)/2, b = (sky−ground)/2.
     let mut sh = [[0.0; 4]; 9];
-    for c in 0..3 {
-        sh[0][c] = (sky[c] + ground[c]) * 0.5 / 0.282_095;
-        sh[1][c] = (sky[c] - ground[c]) * 0.5 / 0.488_603;
+    for (c, (s, g)) in sky.iter().zip(ground).enumerate() {
+        sh[0][c] = (s + g) * 0.5 / 0.282_095;
+        sh[1][c] = (s - g) * 0.5 / 0.488_603;
     }
     sh
 }
@@ -146,7 +146,7 @@ fn sampler_entry(binding: u32, ty: wgpu::SamplerBindingType) -> wgpu::BindGroupL
 
 /// A 1×1 texture of `format` filled with zeros (`layers` 6 for a cube).
 fn zero_texture(gpu: &Gpu, label: &str, format: wgpu::TextureFormat, layers: u32, usage: wgpu::TextureUsages) -> wgpu::Texture {
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+    gpu.device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
         mip_level_count: 1,
@@ -155,8 +155,7 @@ fn zero_texture(gpu: &Gpu, label: &str, format: wgpu::TextureFormat, layers: u32
         format,
         usage: usage | wgpu::TextureUsages::TEXTURE_BINDING,
         view_formats: &[],
-    });
-    texture
+    })
 }
 
 impl Lighting {

@@ -279,7 +279,7 @@ impl MeshPipeline {
     /// The material bind group of items without a glTF material (metaballs, ghosts, the
     /// ground): white, dielectric, roughness 0.5.
     pub fn white_group(&self, gpu: &Gpu) -> wgpu::BindGroup {
-        let mut textures = Textures::new(gpu);
+        let mut textures = Textures::new();
         let plain = Material { metallic: 0.0, roughness: 0.5, ..Material::default() };
         self.material_group(gpu, &mut textures, &plain, &[])
     }
@@ -306,15 +306,9 @@ impl MeshPipeline {
             samplers.push(textures.sampler(&gpu.device, sampler));
         }
         let mut entries: Vec<wgpu::BindGroupEntry> = Vec::with_capacity(2 * TEXTURE_SLOTS + 1);
-        for k in 0..TEXTURE_SLOTS {
-            entries.push(wgpu::BindGroupEntry {
-                binding: 2 * k as u32,
-                resource: wgpu::BindingResource::TextureView(&views[k]),
-            });
-            entries.push(wgpu::BindGroupEntry {
-                binding: 2 * k as u32 + 1,
-                resource: wgpu::BindingResource::Sampler(&samplers[k]),
-            });
+        for (k, (view, sampler)) in views.iter().zip(&samplers).enumerate() {
+            entries.push(wgpu::BindGroupEntry { binding: 2 * k as u32, resource: wgpu::BindingResource::TextureView(view) });
+            entries.push(wgpu::BindGroupEntry { binding: 2 * k as u32 + 1, resource: wgpu::BindingResource::Sampler(sampler) });
         }
         entries.push(wgpu::BindGroupEntry { binding: 2 * TEXTURE_SLOTS as u32, resource: buffer.as_entire_binding() });
         gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -387,7 +381,7 @@ struct Textures {
 }
 
 impl Textures {
-    fn new(_gpu: &Gpu) -> Self {
+    fn new() -> Self {
         Self { views: HashMap::new(), samplers: HashMap::new(), white: [None, None] }
     }
 
@@ -597,7 +591,7 @@ impl GpuScene {
                 (id, p.material)
             })
         });
-        let mut textures = Textures::new(gpu);
+        let mut textures = Textures::new();
         let mut material_groups: Vec<wgpu::BindGroup> =
             scene.materials.iter().map(|m| pipeline.material_group(gpu, &mut textures, m, &scene.textures)).collect();
         material_groups.push(pipeline.material_group(gpu, &mut textures, &Material::default(), &[]));
