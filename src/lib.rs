@@ -12,6 +12,7 @@ pub mod check;
 pub mod constraint;
 pub mod controls;
 pub mod crowd;
+pub mod env;
 pub mod export;
 pub mod file_dialog;
 pub mod focus;

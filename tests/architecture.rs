@@ -39,7 +39,7 @@ const MAX_FN_LINES: usize = 120;
 ///
 /// 0. Plain data and math: the scene types and their import, sampling and posing, skinning
 ///    math and the skin stage, marching cubes, the camera, what the view shows, the key table,
-///    keyboard focus, the file watcher.
+///    keyboard focus, the file watcher, environments (`env`: equirect radiance, the studio).
 /// 1. What only needs those: the renderer (draw items in, pictures out), the project's own
 ///    generated assets, the IK solvers, the spring bones and the node constraints (jobs over a pose's
 ///    locals and globals).
@@ -55,7 +55,7 @@ const MAX_FN_LINES: usize = 120;
 /// 6. The window (`app`: winit and surface glue) and the command line (`cli`, a module of the
 ///    binary, which reaches the library through `sinew::` paths).
 const LAYERS: &[&[&str]] = &[
-    &["scene", "anim", "skin", "mc", "camera", "view", "controls", "focus", "watch"],
+    &["scene", "anim", "skin", "mc", "camera", "view", "controls", "focus", "watch", "env"],
     &["render", "assets", "ik", "spring", "constraint", "plot"],
     &["model", "instance", "playback", "check", "loader"],
     &["crowd", "skeleton", "highlight", "items", "motion"],

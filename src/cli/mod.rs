@@ -12,6 +12,7 @@
 mod bench;
 mod check;
 mod common;
+mod env;
 mod export;
 mod generate;
 mod ik;
@@ -46,6 +47,9 @@ enum Command {
     #[command(subcommand)]
     Bench(bench::BenchCommand),
     Info(info::InfoArgs),
+    /// Environments for image-based light (the generated studio as a .hdr).
+    #[command(subcommand)]
+    Env(env::EnvCommand),
     Check(check::CheckArgs),
     Metaballs(metaballs::MetaballsArgs),
     Plot(plot::PlotArgs),
@@ -66,6 +70,7 @@ pub fn run(cli: Cli) -> Outcome {
         Command::Export(a) => export::run(a, &ctx),
         Command::Bench(c) => bench::run(c, &ctx),
         Command::Info(a) => info::run(a, &ctx),
+        Command::Env(c) => env::run(c, &ctx),
         Command::Check(a) => check::run(a, &ctx),
         Command::Metaballs(a) => metaballs::run(a, &ctx),
         Command::Plot(a) => plot::run(a, &ctx),

@@ -7,6 +7,7 @@
 
 pub mod egui_pass;
 pub mod gpu;
+pub mod ibl;
 mod lines;
 pub mod mc_gpu;
 mod mesh;

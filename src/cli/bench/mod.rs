@@ -5,6 +5,7 @@
 
 mod anim;
 mod crowd;
+mod ibl;
 mod ik;
 mod load;
 mod metaballs;
@@ -18,6 +19,7 @@ use super::common::{Context, Outcome};
 pub enum BenchCommand {
     Anim(anim::AnimArgs),
     Crowd(crowd::CrowdArgs),
+    Ibl(ibl::IblArgs),
     Ik(ik::IkArgs),
     Metaballs(metaballs::MetaballsArgs),
     Load(load::LoadArgs),
@@ -30,6 +32,7 @@ pub fn run(command: BenchCommand, ctx: &Context) -> Outcome {
     match command {
         BenchCommand::Anim(a) => anim::run(a, ctx),
         BenchCommand::Crowd(a) => crowd::run(a, ctx),
+        BenchCommand::Ibl(a) => ibl::run(a, ctx),
         BenchCommand::Ik(a) => ik::run(a, ctx),
         BenchCommand::Metaballs(a) => metaballs::run(a, ctx),
         BenchCommand::Load(a) => load::run(a, ctx),
