@@ -40,6 +40,8 @@ pub struct RenderOptions {
     pub trails: Vec<crate::motion::trail::Trail>,
     /// Onion-skin ghosts: the character at other times, translucent in their tints.
     pub ghosts: Ghosts,
+    /// Image-based light: the environment, its rotation and intensity, the background.
+    pub env: crate::env::EnvOptions,
 }
 
 /// Posed ghosts and their tints (linear RGB, alpha the opacity), drawn in this order.
@@ -72,6 +74,7 @@ impl Default for RenderOptions {
             msaa: None,
             trails: Vec::new(),
             ghosts: Ghosts::default(),
+            env: crate::env::EnvOptions::default(),
         }
     }
 }
@@ -275,8 +278,21 @@ pub fn render_to_png(model: &Model, instance: &Instance, opts: &RenderOptions, o
     };
     let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    set_environment(&gpu, &mut renderer, &opts.env)?;
     let img = render_image(&gpu, &mut renderer, model, instance, opts);
     img.save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))
+}
+
+/// Prefilters `env`'s environment (if any) into `renderer`'s maps and sets how it is seen.
+pub fn set_environment(gpu: &Gpu, renderer: &mut Renderer, env: &crate::env::EnvOptions) -> Result<(), String> {
+    let maps = match &env.environment {
+        Some(e) => Some(crate::render::ibl::EnvironmentMaps::build(gpu, e)?),
+        None => None,
+    };
+    renderer.env.set_maps(gpu, maps);
+    renderer.env.view = crate::render::ibl::EnvView { rotate_deg: env.rotate_deg, intensity: env.intensity };
+    renderer.env.background = env.background;
+    Ok(())
 }
 
 /// What `sinew metaballs` draws: the field, its time, the path, and the picture's settings.

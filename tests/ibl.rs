@@ -399,3 +399,122 @@ fn hdr_files_round_trip_within_rgbe_precision() {
         }
     }
 }
+
+/// sRGB encoding of a linear value, as the Rgba8UnormSrgb target does it.
+fn srgb(x: f64) -> f64 {
+    let x = x.clamp(0.0, 1.0);
+    if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 }
+}
+
+/// Khronos PBR Neutral for a grey value (min = max channel), f64.
+fn neutral_grey(x: f64) -> f64 {
+    let offset = if x < 0.08 { x - 6.25 * x * x } else { 0.04 };
+    let c = x - offset;
+    let start = 0.76;
+    if c < start {
+        return c;
+    }
+    let d = 1.0 - start;
+    1.0 - d * d / (c + d - start)
+}
+
+fn render_with_env(gpu: &Gpu, env: sinew::env::EnvOptions) -> image::RgbaImage {
+    let model = sinew::model::Model::load(&common::asset("bend.glb")).expect("bend.glb");
+    let opts = sinew::headless::RenderOptions { width: 160, height: 120, show_grid: false, env, ..Default::default() };
+    let mut r = sinew::render::Renderer::new(gpu, sinew::render::OFFSCREEN_FORMAT);
+    r.set_scene(gpu, &model.scene, &model.bounds);
+    sinew::headless::set_environment(gpu, &mut r, &opts.env).unwrap();
+    sinew::headless::render_image(gpu, &mut r, &model, &model.instance(), &opts)
+}
+
+#[test]
+fn the_background_pass_draws_the_tone_mapped_environment_and_turns_with_it() {
+    let Some(gpu) = common::gpu() else { return };
+    let arc = |e: Environment| Some(std::sync::Arc::new(e));
+    // A uniform grey: every background pixel is sRGB(PBR Neutral(L · intensity)).
+    for (l, intensity) in [(0.5f32, 1.0f32), (0.25, 4.0)] {
+        let env = sinew::env::EnvOptions {
+            environment: arc(Environment::uniform([l; 3], 64, 32)),
+            intensity,
+            background: true,
+            ..Default::default()
+        };
+        let img = render_with_env(&gpu, env);
+        let want = (srgb(neutral_grey((l * intensity) as f64)) * 255.0).round() as i32;
+        for (x, y) in [(0, 0), (159, 0), (0, 119), (159, 119), (80, 2)] {
+            let p = img.get_pixel(x, y).0;
+            assert!(
+                (0..3).all(|k| (p[k] as i32 - want).abs() <= 1),
+                "L {l} × {intensity} at ({x}, {y}): {p:?}, want {want}"
+            );
+        }
+    }
+    // +X half red, −X half blue: turned 180° about +Y the two swap at every background pixel
+    // away from the seam.
+    let halves = || {
+        arc(Environment::from_fn("halves", 256, 128, |d| if d[0] > 0.0 { [0.6, 0.0, 0.0] } else { [0.0, 0.0, 0.6] }))
+    };
+    let a =
+        render_with_env(&gpu, sinew::env::EnvOptions { environment: halves(), background: true, ..Default::default() });
+    let b = render_with_env(
+        &gpu,
+        sinew::env::EnvOptions { environment: halves(), background: true, rotate_deg: 180.0, ..Default::default() },
+    );
+    let mut checked = 0;
+    for (x, y) in [(0, 0), (159, 0), (0, 119), (159, 119)] {
+        let (p, q) = (a.get_pixel(x, y).0, b.get_pixel(x, y).0);
+        if p[0].abs_diff(p[2]) > 100 {
+            assert_eq!((p[0], p[2]), (q[2], q[0]), "({x}, {y}): {p:?} vs turned {q:?}");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 2, "too few corners away from the seam");
+    // `none` keeps the clear colour.
+    let none = render_with_env(&gpu, sinew::env::EnvOptions { environment: halves(), ..Default::default() });
+    let c = sinew::render::CLEAR_COLOR;
+    let want = [srgb(c.r), srgb(c.g), srgb(c.b)].map(|v| (v * 255.0).round() as i32);
+    let p = none.get_pixel(0, 0).0;
+    assert!((0..3).all(|k| (p[k] as i32 - want[k]).abs() <= 1), "background none: {p:?} vs clear {want:?}");
+}
+
+#[test]
+fn the_command_line_refuses_a_bad_env_file_by_name_and_writes_the_studio() {
+    let bad = write_tmp("cli-bad.hdr", b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\n\x02\x02");
+    let out = std::env::temp_dir().join(format!("sinew-ibl-{}-x.png", std::process::id()));
+    let model = common::asset("bend.glb");
+    let run = std::process::Command::new(common::sinew_bin())
+        .args([
+            "render".as_ref(),
+            model.as_os_str(),
+            "--out".as_ref(),
+            out.as_os_str(),
+            "--env".as_ref(),
+            bad.as_os_str(),
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{err}");
+    assert!(err.contains(&bad.display().to_string()) && err.contains("truncated"), "{err}");
+    // `sinew env studio` writes the map `--env studio` uses, bit for bit after RGBE.
+    let hdr_path = std::env::temp_dir().join(format!("sinew-ibl-{}-studio.hdr", std::process::id()));
+    let run = std::process::Command::new(common::sinew_bin())
+        .args([
+            "env".as_ref(),
+            "studio".as_ref(),
+            "--out".as_ref(),
+            hdr_path.as_os_str(),
+            "--size".as_ref(),
+            "256x128".as_ref(),
+        ])
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let read = hdr::read(&hdr_path).unwrap();
+    let made = sinew::env::studio::studio(256, 128).unwrap();
+    assert_eq!(read.pixels, made.pixels);
+    // The studio is what it says: brighter softboxes over a grey sky over a darker floor.
+    let up = sinew::env::studio::radiance([0.0, 1.0, 0.0])[0];
+    let down = sinew::env::studio::radiance([0.0, -1.0, 0.0])[0];
+    assert!(made.max_value() > 5.0 && up > down && down > 0.0, "max {} up {up} down {down}", made.max_value());
+}

@@ -57,6 +57,18 @@ pub struct RenderArgs {
     msaa: Option<u32>,
     #[command(flatten)]
     motion: super::motion::MotionArgs,
+    /// Image-based light from an equirectangular Radiance .hdr, or `studio` (generated).
+    #[arg(long, value_name = "FILE.hdr|studio")]
+    env: Option<String>,
+    /// Turn the environment about +Y, degrees.
+    #[arg(long, default_value_t = 0.0, value_parser = parse_degrees, requires = "env")]
+    env_rotate: f32,
+    /// Scale the environment's radiance.
+    #[arg(long, default_value_t = 1.0, value_parser = parse_intensity, requires = "env")]
+    env_intensity: f32,
+    /// Behind the model: `env` (the environment, unblurred) or `none` (the clear colour).
+    #[arg(long, default_value = "none", value_parser = ["env", "none"], requires = "env")]
+    background: String,
 }
 
 /// Poses the model, prints its import warnings, renders and writes the PNG. An unknown clip,
@@ -88,8 +100,37 @@ pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
         msaa: args.msaa,
         trails: args.motion.trails(&model, &args.pose, (args.skinning, args.dqs_blend, args.no_dqs_map))?,
         ghosts: args.motion.ghosts(&model, &args.pose)?,
+        env: env_options(&args)?,
     };
     headless::render_to_png(&model, &instance, &opts, &args.out).map_err(|e| fail(Exit::Failed, e))
+}
+
+/// `--env`, `--env-rotate`, `--env-intensity`, `--background`: a bad or missing .hdr exits 1.
+fn env_options(args: &RenderArgs) -> Outcome<sinew::env::EnvOptions> {
+    let environment = match &args.env {
+        Some(s) => {
+            Some(std::sync::Arc::new(sinew::env::EnvSource::parse(s).load().map_err(|e| fail(Exit::Refused, e))?))
+        }
+        None => None,
+    };
+    Ok(sinew::env::EnvOptions {
+        environment,
+        rotate_deg: args.env_rotate,
+        intensity: args.env_intensity,
+        background: args.background == "env",
+    })
+}
+
+/// `--env-rotate DEG`: a finite number of degrees.
+fn parse_degrees(s: &str) -> Result<f32, String> {
+    let v: f32 = s.parse().map_err(|_| format!("{s:?} is not a number of degrees"))?;
+    if v.is_finite() { Ok(v) } else { Err("degrees must be finite".into()) }
+}
+
+/// `--env-intensity X`: a finite number ≥ 0.
+fn parse_intensity(s: &str) -> Result<f32, String> {
+    let v: f32 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
+    if v.is_finite() && v >= 0.0 { Ok(v) } else { Err("intensity must be a finite number ≥ 0".into()) }
 }
 
 /// `--weights JOINT`: the joint as (skin, index in its joints); exit 2 when the model has no

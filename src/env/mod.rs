@@ -87,3 +87,53 @@ impl Environment {
         Ok(())
     }
 }
+
+/// Where an environment comes from: the generated studio, or a `.hdr` file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum EnvSource {
+    Studio,
+    File(std::path::PathBuf),
+}
+
+impl EnvSource {
+    /// `studio` (any case) is the generated one; anything else is a file path.
+    pub fn parse(s: &str) -> Self {
+        if s.eq_ignore_ascii_case("studio") { Self::Studio } else { Self::File(s.into()) }
+    }
+
+    /// Reads or generates the environment (the studio at [`studio::DEFAULT_SIZE`]); errors
+    /// name the file.
+    pub fn load(&self) -> Result<Environment, String> {
+        match self {
+            Self::Studio => studio::studio(studio::DEFAULT_SIZE.0, studio::DEFAULT_SIZE.1),
+            Self::File(p) => hdr::read(p),
+        }
+    }
+
+    /// "studio" or the path, as settings and the panel show it.
+    pub fn label(&self) -> String {
+        match self {
+            Self::Studio => "studio".into(),
+            Self::File(p) => p.display().to_string(),
+        }
+    }
+}
+
+/// How a picture is lit by an environment: plain data for `sinew render` and the viewer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnvOptions {
+    /// The environment (None: no image-based light).
+    pub environment: Option<std::sync::Arc<Environment>>,
+    /// Turn about +Y, degrees.
+    pub rotate_deg: f32,
+    /// Radiance scale.
+    pub intensity: f32,
+    /// Draw the environment behind the model (else the clear colour).
+    pub background: bool,
+}
+
+impl Default for EnvOptions {
+    fn default() -> Self {
+        Self { environment: None, rotate_deg: 0.0, intensity: 1.0, background: false }
+    }
+}

@@ -570,3 +570,151 @@ pub fn probe(
     let bytes = read_buffer(gpu, &results, size)?;
     Ok(bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec())
 }
+
+/// How linear radiance becomes display values at the end of a shader (the pbr shader's
+/// choice; the background follows it).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ToneMap {
+    None,
+    /// Khronos PBR Neutral (the default after #21).
+    #[default]
+    Neutral,
+    /// three.js's ACES filmic fit.
+    Aces,
+}
+
+/// The renderer's environment: the maps (None: no image-based light), how they are seen,
+/// and whether they are drawn behind the model.
+pub struct SceneEnv {
+    pub maps: Option<EnvironmentMaps>,
+    pub view: EnvView,
+    /// Draw the unblurred environment behind the model (`--background env`).
+    pub background: bool,
+    /// Exposure in EV and tone map, applied to the background as the pbr shader applies them.
+    pub exposure_ev: f32,
+    pub tone_map: ToneMap,
+    color_format: wgpu::TextureFormat,
+    sample_count: u32,
+    pass: Option<BackgroundPass>,
+}
+
+struct BackgroundPass {
+    pipeline: wgpu::RenderPipeline,
+    uniform: wgpu::Buffer,
+    group: wgpu::BindGroup,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct BackgroundUniform {
+    inv_view_proj: [f32; 16],
+    world_to_env: [[f32; 4]; 3],
+    params: [f32; 4],
+}
+
+impl SceneEnv {
+    /// No environment yet, for a renderer drawing `color_format` targets at `sample_count`.
+    pub fn new(color_format: wgpu::TextureFormat, sample_count: u32) -> Self {
+        Self {
+            maps: None,
+            view: EnvView::default(),
+            background: false,
+            exposure_ev: 0.0,
+            tone_map: ToneMap::default(),
+            color_format,
+            sample_count,
+            pass: None,
+        }
+    }
+
+    /// Replaces the maps (None: no environment), rebuilding the background pass's bindings.
+    pub fn set_maps(&mut self, gpu: &Gpu, maps: Option<EnvironmentMaps>) {
+        self.pass = maps.as_ref().map(|m| self.background_pass(gpu, m));
+        self.maps = maps;
+    }
+
+    fn background_pass(&self, gpu: &Gpu, maps: &EnvironmentMaps) -> BackgroundPass {
+        let d = &gpu.device;
+        let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("ibl background"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/ibl_background.wgsl").into()),
+        });
+        let pipeline = d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("ibl background"),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: super::DEPTH_FORMAT,
+                depth_write_enabled: Some(false),
+                depth_compare: Some(wgpu::CompareFunction::Always),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState { count: self.sample_count, ..Default::default() },
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(self.color_format.into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let uniform = d.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("ibl background uniform"),
+            size: std::mem::size_of::<BackgroundUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let group = d.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("ibl background"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&maps.background) },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&maps.sampler) },
+                wgpu::BindGroupEntry { binding: 2, resource: uniform.as_entire_binding() },
+            ],
+        });
+        BackgroundPass { pipeline, uniform, group }
+    }
+
+    /// This frame's camera (`view_proj`: world → clip) for the background's view rays.
+    pub fn write_camera(&self, queue: &wgpu::Queue, view_proj: glam::Mat4) {
+        let Some(pass) = &self.pass else { return };
+        let env = EnvUniform::absent(self.view);
+        let tone = match self.tone_map {
+            ToneMap::None => 0.0,
+            ToneMap::Neutral => 1.0,
+            ToneMap::Aces => 2.0,
+        };
+        let u = BackgroundUniform {
+            inv_view_proj: view_proj.inverse().to_cols_array(),
+            world_to_env: env.world_to_env,
+            params: [self.view.intensity, self.exposure_ev.exp2(), tone, 0.0],
+        };
+        queue.write_buffer(&pass.uniform, 0, bytemuck::bytes_of(&u));
+    }
+
+    /// Draws the background into the current viewport of `pass` when it is switched on.
+    pub fn draw_background(&self, pass: &mut wgpu::RenderPass<'_>) {
+        let Some(bg) = self.pass.as_ref().filter(|_| self.background) else { return };
+        pass.set_pipeline(&bg.pipeline);
+        pass.set_bind_group(0, &bg.group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+
+    /// The uniform of group(3) binding 3 for the pbr shader: the maps' SH and mip count
+    /// with this view, or the absent state.
+    pub fn uniform(&self) -> EnvUniform {
+        match &self.maps {
+            Some(m) => EnvUniform::new(m, self.view),
+            None => EnvUniform::absent(self.view),
+        }
+    }
+}

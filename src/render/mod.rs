@@ -359,6 +359,8 @@ pub struct Renderer {
     models: Vec<Mat4>,
     /// Draw calls the last [`Renderer::render`] recorded (atomic: `render` takes `&self`).
     draw_calls: AtomicU32,
+    /// The environment (image-based light maps, rotation, intensity, background).
+    pub env: ibl::SceneEnv,
 }
 
 impl Renderer {
@@ -448,6 +450,7 @@ impl Renderer {
             draw_bytes: Vec::new(),
             models: Vec::new(),
             draw_calls: AtomicU32::new(0),
+            env: ibl::SceneEnv::new(color_format, sample_count),
         }
     }
 
@@ -733,6 +736,7 @@ impl Renderer {
             light_dir: light.normalize().extend(0.0).to_array(),
         };
         queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&cam));
+        self.env.write_camera(queue, camera.view_projection(aspect));
     }
 
     /// One draw record per item and view (the views' shader modes), depth-tested items first,
@@ -910,6 +914,8 @@ impl Renderer {
         for v in &self.views {
             let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
+            // The background first, behind everything the view draws.
+            self.env.draw_background(&mut pass);
             for d in &self.draws[v.draws.clone()] {
                 let item = &self.items[d.item];
                 let Some(mesh) = self.store.get(item.mesh) else { continue };
