@@ -42,6 +42,8 @@ pub struct RenderOptions {
     pub ghosts: Ghosts,
     /// Exposure, tone mapping, clay.
     pub look: crate::render::Look,
+    /// Image-based light: the environment, its rotation and intensity, the background.
+    pub env: crate::env::EnvOptions,
 }
 
 /// Posed ghosts and their tints (linear RGB, alpha the opacity), drawn in this order.
@@ -75,6 +77,7 @@ impl Default for RenderOptions {
             trails: Vec::new(),
             ghosts: Ghosts::default(),
             look: crate::render::Look::default(),
+            env: crate::env::EnvOptions::default(),
         }
     }
 }
@@ -279,8 +282,22 @@ pub fn render_to_png(model: &Model, instance: &Instance, opts: &RenderOptions, o
     };
     let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    set_environment(&gpu, &mut renderer, &opts.env)?;
     let img = render_image(&gpu, &mut renderer, model, instance, opts);
     img.save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))
+}
+
+/// Prefilters `env`'s environment (if any) into `renderer`'s maps and sets how it is seen.
+pub fn set_environment(gpu: &Gpu, renderer: &mut Renderer, env: &crate::env::EnvOptions) -> Result<(), String> {
+    let maps = match &env.environment {
+        Some(e) => Some(crate::render::ibl::EnvironmentMaps::build(gpu, e)?),
+        None => None,
+    };
+    renderer.env.set_maps(gpu, maps);
+    renderer.env.view = crate::render::ibl::EnvView { rotate_deg: env.rotate_deg, intensity: env.intensity };
+    renderer.env.background = env.background;
+    renderer.update_lighting(gpu, &[]);
+    Ok(())
 }
 
 /// What `sinew metaballs` draws: the field, its time, the path, and the picture's settings.

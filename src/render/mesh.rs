@@ -307,8 +307,14 @@ impl MeshPipeline {
         }
         let mut entries: Vec<wgpu::BindGroupEntry> = Vec::with_capacity(2 * TEXTURE_SLOTS + 1);
         for (k, (view, sampler)) in views.iter().zip(&samplers).enumerate() {
-            entries.push(wgpu::BindGroupEntry { binding: 2 * k as u32, resource: wgpu::BindingResource::TextureView(view) });
-            entries.push(wgpu::BindGroupEntry { binding: 2 * k as u32 + 1, resource: wgpu::BindingResource::Sampler(sampler) });
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2 * k as u32,
+                resource: wgpu::BindingResource::TextureView(view),
+            });
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2 * k as u32 + 1,
+                resource: wgpu::BindingResource::Sampler(sampler),
+            });
         }
         entries.push(wgpu::BindGroupEntry { binding: 2 * TEXTURE_SLOTS as u32, resource: buffer.as_entire_binding() });
         gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -387,7 +393,9 @@ impl Textures {
 
     fn white(&mut self, gpu: &Gpu, srgb: bool) -> wgpu::TextureView {
         self.white[srgb as usize]
-            .get_or_insert_with(|| upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] }, srgb, false))
+            .get_or_insert_with(|| {
+                upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] }, srgb, false)
+            })
             .clone()
     }
 

@@ -7,6 +7,7 @@
 
 pub mod egui_pass;
 pub mod gpu;
+pub mod ibl;
 pub mod lighting;
 mod lines;
 pub mod mc_gpu;
@@ -374,6 +375,8 @@ pub struct Renderer {
     models: Vec<Mat4>,
     /// Draw calls the last [`Renderer::render`] recorded (atomic: `render` takes `&self`).
     draw_calls: AtomicU32,
+    /// The environment (image-based light maps, rotation, intensity, background).
+    pub env: ibl::SceneEnv,
 }
 
 impl Renderer {
@@ -469,6 +472,7 @@ impl Renderer {
             draw_bytes: Vec::new(),
             models: Vec::new(),
             draw_calls: AtomicU32::new(0),
+            env: ibl::SceneEnv::new(color_format, sample_count),
         }
     }
 
@@ -490,9 +494,32 @@ impl Renderer {
         self.mesh.wireframe.is_some()
     }
 
-    /// Exposure, tone mapping and clay for the frames that follow.
+    /// Exposure, tone mapping and clay for the frames that follow (the background pass
+    /// applies the same exposure and tone mapping).
     pub fn set_look(&mut self, look: Look) {
         self.look = look;
+        self.env.exposure_ev = look.exposure;
+        self.env.tone_map = match look.tone_map {
+            ToneMap::Neutral => ibl::ToneMap::Neutral,
+            ToneMap::Aces => ibl::ToneMap::Aces,
+            ToneMap::None => ibl::ToneMap::None,
+        };
+    }
+
+    /// Rebuilds group 3 from the renderer's environment (`env`: its maps, rotation and
+    /// intensity; without maps the sky/ground ambient of [`Renderer::default_lighting`]) and
+    /// `lights` (none: the default key light). Call after changing `env`.
+    pub fn update_lighting(&mut self, gpu: &Gpu, lights: &[PunctualLight]) {
+        let mut inputs = Self::default_lighting(lights);
+        inputs.env = self.env.maps.as_ref().map(|m| lighting::EnvironmentView {
+            specular: &m.specular,
+            mip_count: m.mip_count,
+            brdf_lut: &m.brdf_lut,
+            sh: m.sh,
+            world_to_env: ibl::world_to_env(self.env.view.rotate_deg),
+            intensity: self.env.view.intensity,
+        });
+        self.lighting.set(gpu, &inputs);
     }
 
     pub fn look(&self) -> Look {
@@ -796,6 +823,7 @@ impl Renderer {
             look: [look.exposure.exp2(), look.tone_map.shader_id() as f32, look.clay as u32 as f32, 0.0],
         };
         queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&cam));
+        self.env.write_camera(queue, camera.view_projection(aspect));
     }
 
     /// One draw record per item and view (the views' shader modes), depth-tested items first,
@@ -819,7 +847,8 @@ impl Renderer {
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.blend.is_some()));
         let view_proj = frame.camera.view_projection(1.0);
         let depth = |i: &DrawItem| {
-            let model = i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
+            let model =
+                i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
             let c = view_proj * (model * i.material.blend.unwrap_or_default().extend(1.0));
             c.w
         };
@@ -986,6 +1015,8 @@ impl Renderer {
         for v in &self.views {
             let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
+            // The background first, behind everything the view draws.
+            self.env.draw_background(&mut pass);
             for d in &self.draws[v.draws.clone()] {
                 let item = &self.items[d.item];
                 let Some(mesh) = self.store.get(item.mesh) else { continue };
