@@ -30,6 +30,9 @@ pub struct SkinBenchOptions {
     /// The key light's shadow in every frame (the default look); when on, LBS frames with and
     /// without it are also timed, interleaved, for what the shadow pass costs.
     pub shadows: bool,
+    /// Also time LBS frames in clay and in the single-light shading sinew had before PBR
+    /// (#21's "today's frame"), interleaved with the PBR frames.
+    pub clay: bool,
 }
 
 impl Default for SkinBenchOptions {
@@ -43,6 +46,7 @@ impl Default for SkinBenchOptions {
             ui: false,
             ghosts: 0,
             shadows: true,
+            clay: false,
         }
     }
 }
@@ -86,6 +90,13 @@ pub struct SkinBenchReport {
     pub shadowed_lbs_ms_median: Option<f64>,
     pub unshadowed_lbs_ms_median: Option<f64>,
     pub shadow_cost_over_frame: Option<f64>,
+    /// With `--clay`: LBS frame medians, interleaved, of the PBR look, clay, and the old
+    /// single-light shading; and PBR over the old shading (#21's goal: at most 1.5).
+    pub pbr_ms_median: Option<f64>,
+    pub clay_ms_median: Option<f64>,
+    pub old_shading_ms_median: Option<f64>,
+    pub pbr_over_old: Option<f64>,
+    pub pbr_over_clay: Option<f64>,
 }
 
 impl SkinBenchReport {
@@ -109,6 +120,7 @@ impl SkinBenchReport {
             self.cpu_dqs_vertices_per_second / 1e6
         ) + &self.ghost_summary()
             + &self.shadow_summary()
+            + &self.clay_summary()
     }
 
     fn shadow_summary(&self) -> String {
@@ -117,6 +129,18 @@ impl SkinBenchReport {
                 "\nshadow: LBS {on:.3} ms/frame with it, {off:.3} without; the shadow adds {:.3} ms ({:.1}% of the frame)",
                 on - off,
                 x * 100.0
+            ),
+            _ => String::new(),
+        }
+    }
+
+    fn clay_summary(&self) -> String {
+        match (self.pbr_ms_median, self.clay_ms_median, self.old_shading_ms_median) {
+            (Some(pbr), Some(clay), Some(old)) => format!(
+                "\nPBR {pbr:.3} ms/frame, clay {clay:.3} ms/frame, old single-light shading {old:.3} ms/frame: \
+                 PBR/old {:.3}, PBR/clay {:.3}",
+                pbr / old.max(1e-9),
+                pbr / clay.max(1e-9)
             ),
             _ => String::new(),
         }
@@ -411,6 +435,7 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
     let (lbs_ms, dqs_ms) = (median(&mut lbs), median(&mut dqs));
     let ghosted = time_ghosts(&mut bench, &mut instance, opts, &mut stages);
     let shadowed = time_shadows(&mut bench, &mut instance, opts, &mut stages);
+    let looks = time_looks(&mut bench, &mut instance, opts, &mut stages);
     let stages = stages.medians().into_iter().map(|(stage, ms)| StageMs { stage, ms }).collect();
     let scene = &model.scene;
     let (cpu_lbs, cpu_dqs) = cpu_reference(scene, &instance);
@@ -443,7 +468,42 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
         shadowed_lbs_ms_median: shadowed.map(|(on, _)| on),
         unshadowed_lbs_ms_median: shadowed.map(|(_, off)| off),
         shadow_cost_over_frame: shadowed.map(|(on, off)| (on - off) / off.max(1e-9)),
+        pbr_ms_median: looks.map(|l| l[0]),
+        clay_ms_median: looks.map(|l| l[1]),
+        old_shading_ms_median: looks.map(|l| l[2]),
+        pbr_over_old: looks.map(|l| l[0] / l[2].max(1e-9)),
+        pbr_over_clay: looks.map(|l| l[0] / l[1].max(1e-9)),
     })
+}
+
+/// With `opts.clay`: LBS frames of the PBR look, clay and the old shading, interleaved (same
+/// machine state); their medians in that order.
+fn time_looks(
+    bench: &mut SkinBench,
+    instance: &mut Instance,
+    opts: &SkinBenchOptions,
+    stages: &mut Stages,
+) -> Option<[f64; 3]> {
+    if !opts.clay {
+        return None;
+    }
+    let pbr = bench.renderer.look();
+    let clay = crate::render::Look { clay: true, ..pbr };
+    let mut times: [Vec<f64>; 3] = Default::default();
+    for k in 0..opts.frames.max(1) + 10 {
+        for (i, (look, old)) in [(pbr, false), (clay, false), (pbr, true)].into_iter().enumerate() {
+            bench.renderer.set_look(look);
+            bench.renderer.set_old_shading(old);
+            let ms = bench.frame(SkinningMode::Lbs, instance, false, stages);
+            if k >= 10 {
+                times[i].push(ms);
+            }
+        }
+    }
+    bench.renderer.set_look(pbr);
+    bench.renderer.set_old_shading(false);
+    let [a, b, c] = &mut times;
+    Some([median(a), median(b), median(c)])
 }
 
 /// With `opts.shadows`: LBS frames with the shadow interleaved with frames without it (same

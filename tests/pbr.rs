@@ -4,6 +4,8 @@
 //! and a skinned-through-a-mirrored-joint copy) against the map's normals; alpha MASK at the
 //! cutoff; BLEND far before near; MikkTSpace tangents of a plane whose answer is known.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use glam::{Quat, Vec3};
@@ -184,6 +186,7 @@ struct View {
 }
 
 impl View {
+    #[allow(clippy::field_reassign_with_default)]
     fn camera(&self) -> Camera {
         let mut c = Camera::default();
         c.target = Vec3::ZERO;
@@ -232,9 +235,10 @@ fn sun(d: V3, e: f32) -> PunctualLight {
 }
 
 /// Tolerance for the analytic comparisons, in 8-bit sRGB steps: half a step of quantization
-/// on each side plus the rasterized sphere's facets (its interpolated normals are within
-/// 1 − cos(π/96) of the true ones at these pixels).
-const ANALYTIC_TOLERANCE: f64 = 3.0;
+/// plus the rasterization (the sphere's facets: its interpolated normals are within
+/// 1 − cos(π/96) of the true ones at these pixels) and f32 shading. Measured on lavapipe:
+/// at most 0.63/255 over 579 sphere pixels and 492 normal-map pixels.
+const ANALYTIC_TOLERANCE: f64 = 1.5;
 
 #[test]
 fn a_sphere_under_one_directional_light_matches_the_brdf() {
@@ -242,7 +246,9 @@ fn a_sphere_under_one_directional_light_matches_the_brdf() {
     let light_dir = norm([0.4, -0.5, -0.75]);
     let to_light = light_dir.map(|x| -x);
     let illuminance = 2.5;
-    for (base, metallic, roughness) in [([0.8, 0.3, 0.2], 0.0, 0.5), ([0.9, 0.7, 0.3], 1.0, 0.35), ([0.5, 0.5, 0.5], 0.0, 1.0)] {
+    for (base, metallic, roughness) in
+        [([0.8, 0.3, 0.2], 0.0, 0.5), ([0.9, 0.7, 0.3], 1.0, 0.35), ([0.5, 0.5, 0.5], 0.0, 1.0)]
+    {
         let mut g = Glb::default();
         let prim = sphere(&mut g, 96, 192);
         let material = json!({ "pbrMetallicRoughness": {
@@ -294,7 +300,11 @@ fn a_sphere_under_one_directional_light_matches_the_brdf() {
 fn bump_map() -> image::RgbaImage {
     image::RgbaImage::from_fn(16, 16, |i, j| {
         let (u, v) = ((i as f64 + 0.5) / 16.0, (j as f64 + 0.5) / 16.0);
-        let n = norm([0.6 * (2.0 * std::f64::consts::PI * u).sin(), 0.5 * (2.0 * std::f64::consts::PI * 2.0 * v).cos(), 1.0]);
+        let n = norm([
+            0.6 * (2.0 * std::f64::consts::PI * u).sin(),
+            0.5 * (2.0 * std::f64::consts::PI * 2.0 * v).cos(),
+            1.0,
+        ]);
         let enc = |x: f64| ((x * 0.5 + 0.5) * 255.0).round() as u8;
         image::Rgba([enc(n[0]), enc(n[1]), enc(n[2]), 255])
     })
@@ -346,8 +356,10 @@ fn normal_maps_shade_as_the_map_says_mirrored_flipped_and_skinned_too() {
         { "primitives": [plane(&mut g, false, true)] },
     ]);
     let nearest = json!([{ "magFilter": 9728, "minFilter": 9728 }]);
-    let mat = |t: usize| json!({ "pbrMetallicRoughness": { "metallicFactor": 0.0, "roughnessFactor": 1.0 },
-        "normalTexture": { "index": t } });
+    let mat = |t: usize| {
+        json!({ "pbrMetallicRoughness": { "metallicFactor": 0.0, "roughnessFactor": 1.0 },
+        "normalTexture": { "index": t } })
+    };
     // Copies at x = −4.4 (plain), −2.2 (mirrored by its node), 0 (UV-flipped), 2.2 (skinned
     // to a joint that mirrors).
     let doc = json!({
@@ -402,7 +414,10 @@ fn normal_maps_shade_as_the_map_says_mirrored_flipped_and_skinned_too() {
             for k in 0..3 {
                 let err = (got[k] as f64 - want[k]).abs();
                 worst = worst.max(err);
-                assert!(err <= ANALYTIC_TOLERANCE, "copy {copy} at ({x:.3}, {y:.3}) n {n:?}: got {got:?}, want {want:?}");
+                assert!(
+                    err <= ANALYTIC_TOLERANCE,
+                    "copy {copy} at ({x:.3}, {y:.3}) n {n:?}: got {got:?}, want {want:?}"
+                );
             }
             checked[copy] += 1;
         }
@@ -458,9 +473,12 @@ fn alpha_blend_draws_far_before_near_whatever_the_file_order() {
         // Red far (z = −1) on the left, blue near (z = 0) on the right, overlapping in the middle.
         let far = quad(&mut g, -1.5, 0.5, -1.0, 0);
         let near = quad(&mut g, -0.5, 1.5, 0.0, 1);
-        let nodes = if near_first { json!([{ "mesh": 1 }, { "mesh": 0 }]) } else { json!([{ "mesh": 0 }, { "mesh": 1 }]) };
-        let mat = |e: [f32; 3]| json!({ "alphaMode": "BLEND", "emissiveFactor": e,
-            "pbrMetallicRoughness": { "baseColorFactor": [0.0, 0.0, 0.0, 0.5], "metallicFactor": 0.0 } });
+        let nodes =
+            if near_first { json!([{ "mesh": 1 }, { "mesh": 0 }]) } else { json!([{ "mesh": 0 }, { "mesh": 1 }]) };
+        let mat = |e: [f32; 3]| {
+            json!({ "alphaMode": "BLEND", "emissiveFactor": e,
+            "pbrMetallicRoughness": { "baseColorFactor": [0.0, 0.0, 0.0, 0.5], "metallicFactor": 0.0 } })
+        };
         let doc = json!({ "scene": 0, "scenes": [{ "nodes": [0, 1] }], "nodes": nodes,
             "meshes": [{ "primitives": [far] }, { "primitives": [near] }],
             "materials": [mat([1.0, 0.0, 0.0]), mat([0.0, 0.0, 1.0])] });
@@ -533,7 +551,10 @@ fn materials_import_every_factor_texture_and_sampler() {
     assert_eq!((m.alpha_mode, m.alpha_cutoff, m.double_sided), (AlphaMode::Mask, 0.25, true));
     let mr = m.metallic_roughness_texture.unwrap();
     assert_eq!(mr.tex_coord, 1);
-    assert_eq!((mr.sampler.mag, mr.sampler.min, mr.sampler.mipmap), (Filter::Nearest, Filter::Linear, Some(Filter::Nearest)));
+    assert_eq!(
+        (mr.sampler.mag, mr.sampler.min, mr.sampler.mipmap),
+        (Filter::Nearest, Filter::Linear, Some(Filter::Nearest))
+    );
     assert_eq!((mr.sampler.wrap_s, mr.sampler.wrap_t), (Wrap::ClampToEdge, Wrap::MirroredRepeat));
     // One image, decoded once, used by every slot.
     assert_eq!(scene.textures.len(), 1);
@@ -552,4 +573,143 @@ fn out_of_range_factors_are_clamped_with_a_warning_naming_the_pointer() {
     let w = model.scene.warnings.join("\n");
     assert!(w.contains("/materials/0/pbrMetallicRoughness/roughnessFactor"), "{w}");
     assert_eq!(model.scene.materials[0].roughness, 1.0);
+}
+
+/// The single-scattering directional albedo of GGX with F = 1 (what the split-sum LUT's
+/// A + B holds for a white metal), ∫ D·V·4·(n·l)(v·h)/(n·h) over GGX-sampled half vectors,
+/// in f64 with 4096 Hammersley samples.
+fn single_scattering_albedo(n_dot_v: f64, roughness: f64) -> f64 {
+    let a = (roughness * roughness).max(1e-4);
+    let v = [(1.0 - n_dot_v * n_dot_v).max(0.0).sqrt(), 0.0, n_dot_v];
+    let count = 4096u32;
+    let mut sum = 0.0;
+    for i in 0..count {
+        let e1 = (i as f64 + 0.5) / count as f64;
+        let e2 = (i.reverse_bits() as f64) / 4_294_967_296.0;
+        let phi = 2.0 * std::f64::consts::PI * e2;
+        let cos_t = ((1.0 - e1) / (1.0 + (a * a - 1.0) * e1)).sqrt();
+        let sin_t = (1.0 - cos_t * cos_t).sqrt();
+        let h = [sin_t * phi.cos(), sin_t * phi.sin(), cos_t];
+        let vh = dot(v, h);
+        let l = [2.0 * vh * h[0] - v[0], 2.0 * vh * h[1] - v[1], 2.0 * vh * h[2] - v[2]];
+        let (nl, nh) = (l[2], h[2]);
+        if nl <= 0.0 || vh <= 0.0 {
+            continue;
+        }
+        let a2 = a * a;
+        let vis =
+            0.5 / (nl * (n_dot_v * n_dot_v * (1.0 - a2) + a2).sqrt() + n_dot_v * (nl * nl * (1.0 - a2) + a2).sqrt());
+        sum += vis * 4.0 * nl * vh / nh;
+    }
+    sum / count as f64
+}
+
+#[test]
+fn white_furnace_spheres_vanish_into_a_uniform_environment() {
+    let Some(gpu) = common::gpu() else { return };
+    let roughness = [0.0, 0.25, 0.5, 0.75, 1.0];
+    let mut g = Glb::default();
+    let prim = sphere(&mut g, 48, 96);
+    let (mut meshes, mut nodes, mut materials, mut centres) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (row, metallic) in [(0, 0.0), (1, 1.0)] {
+        for (col, &r) in roughness.iter().enumerate() {
+            let mut p = prim.clone();
+            p["material"] = json!(materials.len());
+            materials.push(json!({ "pbrMetallicRoughness": { "baseColorFactor": [1.0, 1.0, 1.0, 1.0],
+                "metallicFactor": metallic, "roughnessFactor": r } }));
+            let c = [-5.0 + 2.5 * col as f64, 1.25 - 2.5 * row as f64, 0.0];
+            nodes.push(json!({ "mesh": meshes.len(), "translation": c }));
+            meshes.push(json!({ "primitives": [p] }));
+            centres.push((c, metallic, r));
+        }
+    }
+    let doc = json!({ "scene": 0, "scenes": [{ "nodes": (0..nodes.len()).collect::<Vec<_>>() }], "nodes": nodes,
+        "meshes": meshes, "materials": materials });
+    let path = common::write_model("pbr-furnace", &[("f.glb", &g.finish(doc))]);
+    let model = Model::load(&path).unwrap();
+    let mut instance = Instance::new(&model.scene);
+    instance.pose_at(&model.scene, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
+    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    let white = sinew::env::Environment::uniform([1.0; 3], 64, 32);
+    let env = sinew::env::EnvOptions {
+        environment: Some(std::sync::Arc::new(white)),
+        rotate_deg: 0.0,
+        intensity: 1.0,
+        background: true,
+    };
+    headless::set_environment(&gpu, &mut renderer, &env).unwrap();
+    let maps = renderer.env.maps.as_ref().unwrap();
+    let (specular, lut, sh, mips) = (maps.specular.clone(), maps.brdf_lut.clone(), maps.sh, maps.mip_count);
+    let view_env = sinew::render::lighting::EnvironmentView {
+        specular: &specular,
+        mip_count: mips,
+        brdf_lut: &lut,
+        sh,
+        world_to_env: glam::Mat3::IDENTITY,
+        intensity: 1.0,
+    };
+    // The environment alone: no punctual light.
+    renderer.set_lighting(
+        &gpu,
+        &LightingInputs { env: Some(view_env), shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] },
+    );
+    let view = View { eye: [0.0, 0.0, 14.0], fov_y: 0.5, size: (500, 200) };
+    let opts = RenderOptions {
+        width: 500,
+        height: 200,
+        show_grid: false,
+        msaa: Some(1),
+        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
+        ..RenderOptions::default()
+    };
+    let img = headless::render_with_camera(&gpu, &mut renderer, &model, &instance, &opts, &view.camera());
+    let background = img.get_pixel(2, 2).0;
+    assert!(background[..3].iter().all(|&c| c >= 254), "the background is the white environment: {background:?}");
+    // Tolerance: 8-bit steps of sRGB near white are 0.008 in linear; 3 steps cover the
+    // cube's and LUT's half floats and their filtering.
+    const TOLERANCE: f64 = 3.0;
+    let mut worst_loss: Vec<f64> = vec![0.0; roughness.len()];
+    let mut checked = 0;
+    for py in 0..200 {
+        for px in 0..500 {
+            let d = view.ray(px, py);
+            for &(c, metallic, r) in &centres {
+                let o = [view.eye[0] - c[0], view.eye[1] - c[1], view.eye[2] - c[2]];
+                let b = dot(o, d);
+                let disc = b * b - (dot(o, o) - 1.0);
+                if disc <= 0.0 {
+                    continue;
+                }
+                let t = -b - disc.sqrt();
+                let n = norm(add(o, d.map(|x| x * t)));
+                let nv = -dot(n, d);
+                if nv < 0.3 {
+                    continue;
+                }
+                // Dielectric: mix(diffuse, specular, F) of a white surface under white light is
+                // 1 whatever F; a white metal keeps A + B of the split sum (single scattering).
+                let albedo = if metallic == 1.0 { single_scattering_albedo(nv, r) } else { 1.0 };
+                let k = roughness.iter().position(|&x| x == r).unwrap();
+                if metallic == 1.0 {
+                    worst_loss[k] = worst_loss[k].max(1.0 - albedo);
+                }
+                let want = srgb_encode(albedo);
+                let got = img.get_pixel(px, py).0;
+                for ch in 0..3 {
+                    assert!(
+                        (got[ch] as f64 - want).abs() <= TOLERANCE,
+                        "metallic {metallic} roughness {r} at ({px}, {py}), n·v {nv:.3}: got {got:?}, want {want:.1}"
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 2000, "only {checked} sphere pixels");
+    // The energy single scattering loses, largest at the roughest white metal: stated and bounded.
+    eprintln!(
+        "white furnace: {checked} sphere pixels; white metal's single-scattering loss per roughness {roughness:?}: {worst_loss:.3?}"
+    );
+    assert!(worst_loss[0] < 0.01 && worst_loss[4] < 0.6, "{worst_loss:?}");
 }

@@ -406,8 +406,12 @@ fn a_point_light_falls_off_as_the_spec_says() {
     let Some(gpu) = common::gpu() else { return };
     let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    // No environment and no ambient; the lights stay the frame's (the file's point light).
-    renderer.set_environment(&gpu, None, [[0.0; 4]; 9]);
+    // No environment and no ambient; the file's point light where its node puts it.
+    let mut lights = Vec::new();
+    shadow::frame_lights(&model.scene, &Instance::new(&model.scene).globals, &mut lights);
+    assert_eq!(lights.len(), 1);
+    let none = sinew::render::LightingInputs { env: None, shadow: None, lights: &lights, ambient_sh: [[0.0; 4]; 9] };
+    renderer.set_lighting(&gpu, &none);
     let look = sinew::render::Look { exposure: 0.0, tone_map: sinew::render::ToneMap::None, clay: false };
     let (w, h) = (240u32, 180u32);
     let opts = RenderOptions {

@@ -104,9 +104,9 @@ pub struct LightingInputs<'a> {
 pub fn gradient_sh(sky: [f32; 3], ground: [f32; 3]) -> [[f32; 4]; 9] {
     // Y00 = 0.282095, Y1-1 = 0.488603·y: E = a + b·y with a = (sky+ground)/2, b = (sky−ground)/2.
     let mut sh = [[0.0; 4]; 9];
-    for c in 0..3 {
-        sh[0][c] = (sky[c] + ground[c]) * 0.5 / 0.282_095;
-        sh[1][c] = (sky[c] - ground[c]) * 0.5 / 0.488_603;
+    for (c, (s, g)) in sky.iter().zip(ground).enumerate() {
+        sh[0][c] = (s + g) * 0.5 / 0.282_095;
+        sh[1][c] = (s - g) * 0.5 / 0.488_603;
     }
     sh
 }
@@ -130,7 +130,11 @@ pub struct Lighting {
     pub group: wgpu::BindGroup,
 }
 
-fn texture_entry(binding: u32, dim: wgpu::TextureViewDimension, sample: wgpu::TextureSampleType) -> wgpu::BindGroupLayoutEntry {
+fn texture_entry(
+    binding: u32,
+    dim: wgpu::TextureViewDimension,
+    sample: wgpu::TextureSampleType,
+) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::FRAGMENT,
@@ -149,8 +153,14 @@ fn sampler_entry(binding: u32, ty: wgpu::SamplerBindingType) -> wgpu::BindGroupL
 }
 
 /// A 1×1 texture of `format` filled with zeros (`layers` 6 for a cube).
-fn zero_texture(gpu: &Gpu, label: &str, format: wgpu::TextureFormat, layers: u32, usage: wgpu::TextureUsages) -> wgpu::Texture {
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+fn zero_texture(
+    gpu: &Gpu,
+    label: &str,
+    format: wgpu::TextureFormat,
+    layers: u32,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
+    gpu.device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
         mip_level_count: 1,
@@ -159,8 +169,7 @@ fn zero_texture(gpu: &Gpu, label: &str, format: wgpu::TextureFormat, layers: u32
         format,
         usage: usage | wgpu::TextureUsages::TEXTURE_BINDING,
         view_formats: &[],
-    });
-    texture
+    })
 }
 
 impl Lighting {
@@ -237,13 +246,24 @@ impl Lighting {
                 usage: usage | wgpu::BufferUsages::COPY_DST,
             })
         };
-        let env_buffer = init("environment uniform", &[0u8; std::mem::size_of::<EnvUniform>()], wgpu::BufferUsages::UNIFORM);
-        let info_buffer = init("lights uniform", &[0u8; std::mem::size_of::<LightsUniform>()], wgpu::BufferUsages::UNIFORM);
+        let env_buffer =
+            init("environment uniform", &[0u8; std::mem::size_of::<EnvUniform>()], wgpu::BufferUsages::UNIFORM);
+        let info_buffer =
+            init("lights uniform", &[0u8; std::mem::size_of::<LightsUniform>()], wgpu::BufferUsages::UNIFORM);
         let lights_buffer = init("punctual lights", &[0u8; 64], wgpu::BufferUsages::STORAGE);
         let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("lighting group (absent)"),
             layout: &layout,
-            entries: &Self::entries(&black_cube, &env_sampler, &black_lut, &env_buffer, &no_shadow, &shadow_sampler, &info_buffer, &lights_buffer),
+            entries: &Self::entries(
+                &black_cube,
+                &env_sampler,
+                &black_lut,
+                &env_buffer,
+                &no_shadow,
+                &shadow_sampler,
+                &info_buffer,
+                &lights_buffer,
+            ),
         });
         let mut out = Self {
             layout,
@@ -297,7 +317,11 @@ impl Lighting {
                 let m = e.world_to_env;
                 EnvUniform {
                     sh: e.sh,
-                    world_to_env: [m.x_axis.extend(0.0).to_array(), m.y_axis.extend(0.0).to_array(), m.z_axis.extend(0.0).to_array()],
+                    world_to_env: [
+                        m.x_axis.extend(0.0).to_array(),
+                        m.y_axis.extend(0.0).to_array(),
+                        m.z_axis.extend(0.0).to_array(),
+                    ],
                     params: [e.intensity, e.mip_count as f32, 1.0, 0.0],
                 }
             }

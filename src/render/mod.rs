@@ -7,6 +7,7 @@
 
 pub mod egui_pass;
 pub mod gpu;
+pub mod ibl;
 pub mod lighting;
 mod lines;
 pub mod mc_gpu;
@@ -372,6 +373,9 @@ pub struct Renderer {
     /// The lights [`Renderer::set_lighting`] fixed (empty: none at all); None: each frame's
     /// own ([`FrameInput::lights`]), or the default key light when the frame has none.
     lights_override: Option<Vec<PunctualLight>>,
+    /// Every item in the single-light shading sinew had before PBR (`bench skin --clay`'s
+    /// "today's frame").
+    old_shading: bool,
     grid: Option<MeshId>,
     /// The grid's height (the ground receiver's plane).
     grid_y: f32,
@@ -397,6 +401,8 @@ pub struct Renderer {
     models: Vec<Mat4>,
     /// Draw calls the last [`Renderer::render`] recorded (atomic: `render` takes `&self`).
     draw_calls: AtomicU32,
+    /// The environment (image-based light maps, rotation, intensity, background).
+    pub env: ibl::SceneEnv,
 }
 
 impl Renderer {
@@ -455,6 +461,7 @@ impl Renderer {
             lighting,
             look,
             lights_override: None,
+            old_shading: false,
             color_format,
             sample_count,
             mesh,
@@ -496,6 +503,7 @@ impl Renderer {
             draw_bytes: Vec::new(),
             models: Vec::new(),
             draw_calls: AtomicU32::new(0),
+            env: ibl::SceneEnv::new(color_format, sample_count),
         }
     }
 
@@ -517,13 +525,44 @@ impl Renderer {
         self.mesh.wireframe.is_some()
     }
 
-    /// Exposure, tone mapping and clay for the frames that follow.
+    /// Exposure, tone mapping and clay for the frames that follow (the background pass
+    /// applies the same exposure and tone mapping).
     pub fn set_look(&mut self, look: Look) {
         self.look = look;
+        self.env.exposure_ev = look.exposure;
+        self.env.tone_map = match look.tone_map {
+            ToneMap::Neutral => ibl::ToneMap::Neutral,
+            ToneMap::Aces => ibl::ToneMap::Aces,
+            ToneMap::None => ibl::ToneMap::None,
+        };
+    }
+
+    /// Rebuilds group 3 from the renderer's environment (`env`: its maps, rotation and
+    /// intensity; without maps the sky/ground ambient of [`Renderer::default_lighting`]) and
+    /// `lights` (none: the default key light). Call after changing `env`.
+    /// Lights given here replace every frame's; none leaves them to each frame (the file's,
+    /// or the default key light).
+    pub fn update_lighting(&mut self, gpu: &Gpu, lights: &[PunctualLight]) {
+        self.lights_override = (!lights.is_empty()).then(|| lights.to_vec());
+        let mut inputs = Self::default_lighting(lights);
+        inputs.env = self.env.maps.as_ref().map(|m| lighting::EnvironmentView {
+            specular: &m.specular,
+            mip_count: m.mip_count,
+            brdf_lut: &m.brdf_lut,
+            sh: m.sh,
+            world_to_env: ibl::world_to_env(self.env.view.rotate_deg),
+            intensity: self.env.view.intensity,
+        });
+        self.lighting.set(gpu, &inputs);
     }
 
     pub fn look(&self) -> Look {
         self.look
+    }
+
+    /// Draw every item in the old single-light shading (for timing it against PBR).
+    pub fn set_old_shading(&mut self, on: bool) {
+        self.old_shading = on;
     }
 
     /// Group 3 from `inputs` (an environment, a shadow map, punctual lights).
@@ -532,14 +571,6 @@ impl Renderer {
     pub fn set_lighting(&mut self, gpu: &Gpu, inputs: &LightingInputs) {
         self.lights_override = Some(inputs.lights.to_vec());
         self.lighting.set(gpu, inputs);
-    }
-
-    /// Group 3's environment (None: absent) and the diffuse SH used without one, the lights
-    /// left to each frame (the file's, or the default key light).
-    pub fn set_environment(&mut self, gpu: &Gpu, env: Option<lighting::EnvironmentView>, ambient_sh: [[f32; 4]; 9]) {
-        self.lights_override = None;
-        let lights = self.shadow.lights.clone();
-        self.lighting.set(gpu, &LightingInputs { env, shadow: None, lights: &lights, ambient_sh });
     }
 
     /// The light a file is seen in until an environment and the shadow work provide
@@ -883,6 +914,7 @@ impl Renderer {
             look: [look.exposure.exp2(), look.tone_map.shader_id() as f32, look.clay as u32 as f32, 0.0],
         };
         queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&cam));
+        self.env.write_camera(queue, camera.view_projection(aspect));
     }
 
     /// One draw record per item and view (the views' shader modes), depth-tested items first,
@@ -924,7 +956,10 @@ impl Renderer {
                         single_models + singles - 1
                     }
                 };
-                let draw = draw_uniform(item, shader_mode, model_index, frame);
+                let mut draw = draw_uniform(item, shader_mode, model_index, frame);
+                if self.old_shading {
+                    draw.flags[2] = 0;
+                }
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }
@@ -1072,6 +1107,8 @@ impl Renderer {
         for v in &self.views {
             let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
+            // The background first, behind everything the view draws.
+            self.env.draw_background(&mut pass);
             // The ground receiver after the opaque items and the grid (it writes no depth and
             // is depth-tested, so it darkens the grid and the floor, not what stands on it),
             // before anything blended.

@@ -35,6 +35,10 @@ pub struct SkinArgs {
     /// it are also timed, interleaved) or off.
     #[arg(long, default_value = "on", value_parser = crate::cli::render::parse_on_off)]
     shadows: bool,
+    /// Also time frames in clay and in the old single-light shading against the PBR frame,
+    /// interleaved, and print the ratios (#21's goal: PBR at most 1.5x the old frame).
+    #[arg(long)]
+    clay: bool,
     #[arg(long)]
     json: bool,
 }
@@ -52,6 +56,7 @@ pub fn run(args: SkinArgs, ctx: &Context) -> Outcome {
         ui: args.ui,
         ghosts: args.ghosts as usize,
         shadows: args.shadows,
+        clay: args.clay,
     };
     let report = run_skin_bench(&model, &opts).map_err(|e| fail(Exit::Failed, e))?;
     super::print_report(args.json, &report, report.summary());
