@@ -107,7 +107,9 @@ fn grid_distance_and_angles_each_do_what_they_say() {
     let mut renderer = sinew::render::Renderer::new(&gpu, sinew::render::OFFSCREEN_FORMAT);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let (w, h) = (400u32, 300u32);
-    let plain = RenderOptions { width: w, height: h, show_grid: false, ..Default::default() };
+    // The key light's shadow off: with it on the grid brings the ground receiver too, whose
+    // shadow touches the model's antialiased edges (tests/shadow.rs checks the shadow).
+    let plain = RenderOptions { width: w, height: h, show_grid: false, shadows: false, ..Default::default() };
     let pose = model.instance();
     let mut render = |o: &RenderOptions| sinew::headless::render_image(&gpu, &mut renderer, &model, &pose, o);
     let bg = background();
