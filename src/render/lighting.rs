@@ -8,7 +8,34 @@ use glam::{Mat3, Mat4, Vec3};
 use wgpu::util::DeviceExt;
 
 use super::Gpu;
-use super::mesh::{storage_entry, uniform_entry};
+
+/// A uniform buffer binding (the mesh module has its own; this one keeps the two apart).
+fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+/// A read-only storage buffer binding.
+fn storage_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
 
 /// A punctual light (KHR_lights_punctual) in world space, as `lights` holds it.
 #[repr(C)]
@@ -179,10 +206,10 @@ impl Lighting {
                 texture_entry(0, D::Cube, S::Float { filterable: true }),
                 sampler_entry(1, wgpu::SamplerBindingType::Filtering),
                 texture_entry(2, D::D2, S::Float { filterable: true }),
-                uniform_entry(3, f, false),
+                uniform_entry(3, f),
                 texture_entry(4, D::D2, S::Depth),
                 sampler_entry(5, wgpu::SamplerBindingType::Comparison),
-                uniform_entry(6, f, false),
+                uniform_entry(6, f),
                 storage_entry(7, f),
             ],
         })
