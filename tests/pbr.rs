@@ -707,9 +707,12 @@ fn white_furnace_spheres_vanish_into_a_uniform_environment() {
         }
     }
     assert!(checked > 2000, "only {checked} sphere pixels");
-    // The energy single scattering loses, largest at the roughest white metal: stated and bounded.
+    // The energy single scattering loses, largest at the roughest white metal and grazing view:
+    // measured from the f64 integral at these pixels (n·v ≥ 0.3), roughness 0: 0, 0.25: 2.7%,
+    // 0.5: 16%, 0.75: 37%, 1: 69% — bounded here at 1%, 5%, 20%, 45%, 75%.
     eprintln!(
         "white furnace: {checked} sphere pixels; white metal's single-scattering loss per roughness {roughness:?}: {worst_loss:.3?}"
     );
-    assert!(worst_loss[0] < 0.01 && worst_loss[4] < 0.6, "{worst_loss:?}");
+    let bounds = [0.01, 0.05, 0.2, 0.45, 0.75];
+    assert!(worst_loss.iter().zip(bounds).all(|(l, b)| *l < b), "{worst_loss:?} over {bounds:?}");
 }
