@@ -50,7 +50,10 @@ pub fn mikktspace(p: &Primitive) -> Option<Vec<[f32; 4]>> {
         return None;
     }
     let mut g = Geometry { p, out: vec![[1.0, 0.0, 0.0, 1.0]; p.positions.len()] };
-    mikktspace::generate_tangents(&mut g).then_some(g.out)
+    // The crate indexes past its arrays on some degenerate meshes (the validator corpus's
+    // primitive_generated_tangent_space.gltf): such a primitive gets no tangents, not a panic.
+    let ok = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| mikktspace::generate_tangents(&mut g)));
+    ok.unwrap_or(false).then_some(g.out)
 }
 
 #[cfg(test)]

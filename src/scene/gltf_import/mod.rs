@@ -946,9 +946,10 @@ impl<'a> Importer<'a> {
         // Tangents only where a normal map needs them: other primitives pay nothing.
         let mapped = p.material().normal_texture().is_some_and(|n| n.tex_coord() == 0);
         if mapped && prim.tangents.is_empty() && !flat && self.purpose != Purpose::Summary {
-            match self.clock.time(Stage::Normals, || super::tangents::mikktspace(&prim)) {
-                Some(t) => prim.tangents = t,
-                None => self.warnings.push(format!("{here}: MikkTSpace found no tangents; the normal map is ignored")),
+            // No warning when it finds none (degenerate UVs): the summary import, which skips
+            // this step, must report the same warnings. The normal map is then ignored.
+            if let Some(t) = self.clock.time(Stage::Normals, || super::tangents::mikktspace(&prim)) {
+                prim.tangents = t;
             }
         }
         Ok(Some(prim))
