@@ -435,6 +435,13 @@ fn fs_plain(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) v
         n = -n;
     }
     let v = normalize(camera.eye.xyz - in.world_pos);
+    if (draw.view.z == 1u) {
+        // Flat (`--flat`): the face's own normal, turned to the viewer (a uniform branch).
+        n = normalize(cross(dpdx(in.world_pos), dpdy(in.world_pos)));
+        if (dot(n, v) < 0.0) {
+            n = -n;
+        }
+    }
     return vec4<f32>(inspection(in.tint.rgb, n, v), 1.0);
 }
 
