@@ -36,5 +36,8 @@ fn vs_ghost(@builtin(instance_index) instance: u32, @builtin(vertex_index) verte
     out.uv = vec2<f32>(0.0);
     out.tint = instance_tints[draw.blend_map.w + instance];
     out.weight = 0.0;
+    out.tangent = vec4<f32>(0.0);
+    out.color = vec4<f32>(1.0);
+    out.uv1 = vec2<f32>(0.0);
     return out;
 }

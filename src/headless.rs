@@ -40,6 +40,12 @@ pub struct RenderOptions {
     pub trails: Vec<crate::motion::trail::Trail>,
     /// Onion-skin ghosts: the character at other times, translucent in their tints.
     pub ghosts: Ghosts,
+    /// The key light's shadow on the model and the ground (`--shadows on|off`).
+    pub shadows: bool,
+    /// Exposure, tone mapping, clay.
+    pub look: crate::render::Look,
+    /// Image-based light: the environment, its rotation and intensity, the background.
+    pub env: crate::env::EnvOptions,
 }
 
 /// Posed ghosts and their tints (linear RGB, alpha the opacity), drawn in this order.
@@ -72,6 +78,9 @@ impl Default for RenderOptions {
             msaa: None,
             trails: Vec::new(),
             ghosts: Ghosts::default(),
+            shadows: true,
+            look: crate::render::Look::default(),
+            env: crate::env::EnvOptions::default(),
         }
     }
 }
@@ -111,10 +120,14 @@ pub fn render_with_camera(
     opts: &RenderOptions,
     camera: &Camera,
 ) -> image::RgbaImage {
+    renderer.set_look(opts.look);
     let mut items = FrameItems::default();
     let model_opts = ModelOptions { weight_joint: opts.weight_joint, ..ModelOptions::default() };
     items.dqs_blend = opts.dqs_blend;
     items.ignore_dqs_maps = opts.ignore_dqs_maps;
+    items.shadows = opts.shadows;
+    items.shadow_focus = Some(model.bounds);
+    crate::render::shadow::frame_lights(&model.scene, &instance.globals, &mut items.lights);
     items::push_model(renderer, &mut items, &model.scene, instance, &model_opts);
     items::push_ghosts(renderer, &mut items, &model.scene, &opts.ghosts.0, glam::Mat4::IDENTITY);
     if opts.show_grid {
@@ -275,8 +288,22 @@ pub fn render_to_png(model: &Model, instance: &Instance, opts: &RenderOptions, o
     };
     let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
     renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    set_environment(&gpu, &mut renderer, &opts.env)?;
     let img = render_image(&gpu, &mut renderer, model, instance, opts);
     img.save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))
+}
+
+/// Prefilters `env`'s environment (if any) into `renderer`'s maps and sets how it is seen.
+pub fn set_environment(gpu: &Gpu, renderer: &mut Renderer, env: &crate::env::EnvOptions) -> Result<(), String> {
+    let maps = match &env.environment {
+        Some(e) => Some(crate::render::ibl::EnvironmentMaps::build(gpu, e)?),
+        None => None,
+    };
+    renderer.env.set_maps(gpu, maps);
+    renderer.env.view = crate::render::ibl::EnvView { rotate_deg: env.rotate_deg, intensity: env.intensity };
+    renderer.env.background = env.background;
+    renderer.update_lighting(gpu, &[]);
+    Ok(())
 }
 
 /// What `sinew metaballs` draws: the field, its time, the path, and the picture's settings.

@@ -16,6 +16,8 @@ pub struct Settings {
     /// "lbs", "dqs" or "split".
     pub skinning: String,
     pub show_grid: bool,
+    /// The key light's shadow.
+    pub shadows: bool,
     pub show_skeleton: bool,
     /// "character", "metaballs" or "both".
     pub scene: String,
@@ -24,6 +26,11 @@ pub struct Settings {
     pub msaa: u32,
     /// Most recent first; the first is the last file opened.
     pub recent: Vec<PathBuf>,
+    /// "neutral", "aces" or "none".
+    pub tonemap: String,
+    /// Exposure in EV.
+    pub exposure: f32,
+    pub clay: bool,
 }
 
 impl Default for Settings {
@@ -31,11 +38,15 @@ impl Default for Settings {
         Self {
             skinning: "lbs".into(),
             show_grid: true,
+            shadows: true,
             show_skeleton: false,
             scene: "character".into(),
             watch: false,
             msaa: crate::render::gpu::DEFAULT_MSAA,
             recent: Vec::new(),
+            tonemap: "neutral".into(),
+            exposure: 0.0,
+            clay: false,
         }
     }
 }

@@ -12,6 +12,7 @@
 mod bench;
 mod check;
 mod common;
+mod env;
 mod export;
 mod generate;
 mod ik;
@@ -40,12 +41,15 @@ pub struct Cli {
 // The variants' help texts are the doc comments of their `Args` structs.
 #[derive(Subcommand, Debug)]
 enum Command {
-    Render(render::RenderArgs),
+    Render(Box<render::RenderArgs>),
     Export(export::ExportArgs),
     /// Benchmarks that print the figures the issues ask for.
     #[command(subcommand)]
     Bench(bench::BenchCommand),
     Info(info::InfoArgs),
+    /// Environments for image-based light (the generated studio as a .hdr).
+    #[command(subcommand)]
+    Env(env::EnvCommand),
     Check(check::CheckArgs),
     Metaballs(metaballs::MetaballsArgs),
     Plot(plot::PlotArgs),
@@ -62,10 +66,11 @@ pub fn run(cli: Cli) -> Outcome {
         return view::run(cli.view, &ctx);
     };
     match command {
-        Command::Render(a) => render::run(a, &ctx),
+        Command::Render(a) => render::run(*a, &ctx),
         Command::Export(a) => export::run(a, &ctx),
         Command::Bench(c) => bench::run(c, &ctx),
         Command::Info(a) => info::run(a, &ctx),
+        Command::Env(c) => env::run(c, &ctx),
         Command::Check(a) => check::run(a, &ctx),
         Command::Metaballs(a) => metaballs::run(a, &ctx),
         Command::Plot(a) => plot::run(a, &ctx),

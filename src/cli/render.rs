@@ -57,6 +57,55 @@ pub struct RenderArgs {
     msaa: Option<u32>,
     #[command(flatten)]
     motion: super::motion::MotionArgs,
+    /// The key light's shadow on the model and on the ground under the grid: on or off.
+    #[arg(long, default_value = "on", value_parser = parse_on_off)]
+    shadows: bool,
+    #[command(flatten)]
+    look: LookArgs,
+    /// Image-based light from an equirectangular Radiance .hdr, or `studio` (generated).
+    #[arg(long, value_name = "FILE.hdr|studio")]
+    env: Option<String>,
+    /// Turn the environment about +Y, degrees.
+    #[arg(long, default_value_t = 0.0, value_parser = parse_degrees, requires = "env")]
+    env_rotate: f32,
+    /// Scale the environment's radiance.
+    #[arg(long, default_value_t = 1.0, value_parser = parse_intensity, requires = "env")]
+    env_intensity: f32,
+    /// Behind the model: `env` (the environment, unblurred) or `none` (the clear colour).
+    #[arg(long, default_value = "none", value_parser = ["env", "none"], requires = "env")]
+    background: String,
+}
+
+/// Exposure, tone mapping and clay (`sinew render`, `sinew bench skin`).
+#[derive(clap::Args, Debug, Clone, Copy)]
+pub struct LookArgs {
+    /// Exposure in EV: the light × 2^EV before tone mapping.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_parser = parse_ev)]
+    pub exposure: f32,
+    /// Tone mapping: neutral (Khronos PBR Neutral), aces (ACES filmic, as three.js) or none.
+    #[arg(long, default_value = "neutral", value_parser = parse_tonemap)]
+    pub tonemap: sinew::render::ToneMap,
+    /// Clay: every material a plain grey (linear 0.5, roughness 0.5, not metallic, no
+    /// textures), to judge deformation alone.
+    #[arg(long)]
+    pub clay: bool,
+}
+
+impl LookArgs {
+    pub fn look(&self) -> sinew::render::Look {
+        sinew::render::Look { exposure: self.exposure, tone_map: self.tonemap, clay: self.clay }
+    }
+}
+
+fn parse_ev(s: &str) -> Result<f32, String> {
+    match s.parse::<f32>() {
+        Ok(v) if v.is_finite() && v.abs() <= 20.0 => Ok(v),
+        _ => Err(format!("{s:?} is not an exposure in EV from -20 to 20")),
+    }
+}
+
+fn parse_tonemap(s: &str) -> Result<sinew::render::ToneMap, String> {
+    sinew::render::ToneMap::parse(s).ok_or_else(|| format!("{s:?} is not neutral, aces or none"))
 }
 
 /// Poses the model, prints its import warnings, renders and writes the PNG. An unknown clip,
@@ -88,8 +137,48 @@ pub fn run(args: RenderArgs, ctx: &Context) -> Outcome {
         msaa: args.msaa,
         trails: args.motion.trails(&model, &args.pose, (args.skinning, args.dqs_blend, args.no_dqs_map))?,
         ghosts: args.motion.ghosts(&model, &args.pose)?,
+        shadows: args.shadows,
+        look: args.look.look(),
+        env: env_options(&args)?,
     };
     headless::render_to_png(&model, &instance, &opts, &args.out).map_err(|e| fail(Exit::Failed, e))
+}
+
+/// `on` or `off`.
+pub(crate) fn parse_on_off(s: &str) -> Result<bool, String> {
+    match s {
+        "on" => Ok(true),
+        "off" => Ok(false),
+        _ => Err(format!("{s:?} is not on or off")),
+    }
+}
+
+/// `--env`, `--env-rotate`, `--env-intensity`, `--background`: a bad or missing .hdr exits 1.
+fn env_options(args: &RenderArgs) -> Outcome<sinew::env::EnvOptions> {
+    let environment = match &args.env {
+        Some(s) => {
+            Some(std::sync::Arc::new(sinew::env::EnvSource::parse(s).load().map_err(|e| fail(Exit::Refused, e))?))
+        }
+        None => None,
+    };
+    Ok(sinew::env::EnvOptions {
+        environment,
+        rotate_deg: args.env_rotate,
+        intensity: args.env_intensity,
+        background: args.background == "env",
+    })
+}
+
+/// `--env-rotate DEG`: a finite number of degrees.
+fn parse_degrees(s: &str) -> Result<f32, String> {
+    let v: f32 = s.parse().map_err(|_| format!("{s:?} is not a number of degrees"))?;
+    if v.is_finite() { Ok(v) } else { Err("degrees must be finite".into()) }
+}
+
+/// `--env-intensity X`: a finite number ≥ 0.
+fn parse_intensity(s: &str) -> Result<f32, String> {
+    let v: f32 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
+    if v.is_finite() && v >= 0.0 { Ok(v) } else { Err("intensity must be a finite number ≥ 0".into()) }
 }
 
 /// `--weights JOINT`: the joint as (skin, index in its joints); exit 2 when the model has no

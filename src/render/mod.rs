@@ -8,9 +8,12 @@
 pub mod egui_pass;
 mod ghost_skin;
 pub mod gpu;
+pub mod ibl;
+pub mod lighting;
 mod lines;
 pub mod mc_gpu;
 mod mesh;
+pub mod shadow;
 pub mod skin_check;
 pub mod store;
 pub mod timing;
@@ -23,6 +26,7 @@ use wgpu::util::DeviceExt;
 
 pub use gpu::{Gpu, GpuError};
 pub use lines::LineVertex;
+pub use shadow::ShadowMap;
 pub use store::{MeshId, MeshStore, VertexFormat};
 pub use vertex::GpuVertex;
 
@@ -38,7 +42,8 @@ pub const METABALL_COLOR: [f32; 4] = [0.85, 0.42, 0.25, 1.0];
 /// Background colour (linear).
 pub const CLEAR_COLOR: wgpu::Color = wgpu::Color { r: 0.045, g: 0.05, b: 0.062, a: 1.0 };
 
-pub use crate::view::SkinningMode;
+pub use crate::view::{Look, SkinningMode, ToneMap};
+pub use lighting::{LightingInputs, PunctualLight};
 
 /// Shader constants SKIN_LBS / SKIN_DQS.
 const SHADER_LBS: u32 = 0;
@@ -50,7 +55,10 @@ const SHADER_BLEND: u32 = 2;
 struct CameraUniform {
     view_proj: [f32; 16],
     eye: [f32; 4],
+    /// The inspection views' key light (weights, ghosts, metaballs keep their old look).
     light_dir: [f32; 4],
+    /// x: exposure scale 2^EV, y: tone mapping (`ToneMap::shader_id`), z: 1 = clay.
+    look: [f32; 4],
 }
 
 #[repr(C)]
@@ -58,7 +66,7 @@ struct CameraUniform {
 struct DrawUniform {
     model: [f32; 16],
     base_color: [f32; 4],
-    /// x: palette offset, y: skinned, z: textured, w: shader skinning mode.
+    /// x: palette offset, y: skinned, z: 1 = PBR shading (0: inspection), w: shader skinning mode.
     flags: [u32; 4],
     /// x: weight view on, y: the joint (index into the skin) whose weights are shown.
     view: [u32; 4],
@@ -77,8 +85,12 @@ struct DrawUniform {
 pub struct Material {
     /// Linear RGBA factor.
     pub base_color: [f32; 4],
-    /// The glTF material whose base colour texture to sample (see [`Renderer::set_scene`]).
-    pub texture: Option<usize>,
+    /// The glTF material (textures and factors) to shade with (see [`Renderer::set_scene`]);
+    /// None: a plain white dielectric of roughness 0.5 tinted `base_color`.
+    pub gltf_material: Option<usize>,
+    /// glTF BLEND: drawn after the opaque items, far to near by the view depth of this point
+    /// (the primitive's bounds' centre, in the item's model space).
+    pub blend: Option<Vec3>,
     /// Face normals instead of the vertex normals.
     pub flat: bool,
     /// Polygons as lines (where the adapter can; filled otherwise).
@@ -101,7 +113,8 @@ impl Default for Material {
     fn default() -> Self {
         Self {
             base_color: [1.0; 4],
-            texture: None,
+            gltf_material: None,
+            blend: None,
             flat: false,
             wireframe: false,
             on_top: false,
@@ -189,6 +202,12 @@ pub struct FrameInput<'a> {
     /// vertices' shares from it instead of `dqs_blend`, unless this is set.
     pub ignore_dqs_maps: bool,
     pub camera: &'a Camera,
+    /// The frame's punctual lights in world space (empty: the default key light).
+    pub lights: &'a [PunctualLight],
+    /// What casts the key light's shadow: the character's (or crowd's) bounds.
+    pub shadow_focus: Option<Aabb>,
+    /// Draw the key light's shadow (`--shadows on`).
+    pub shadows: bool,
     /// The part of the target to draw into, in pixels `(x, y, width, height)`; None: all of it.
     pub viewport: Option<[f32; 4]>,
     pub skinning: SkinningMode,
@@ -209,11 +228,19 @@ pub struct FrameItems {
     pub dqs_blend: f32,
     /// Ignore the per-vertex `_DQS_BLEND` maps (a setting: `clear` keeps it).
     pub ignore_dqs_maps: bool,
+    /// The frame's punctual lights ([`shadow::frame_lights`]; empty: the default key light).
+    pub lights: Vec<PunctualLight>,
+    /// The bounds the key light's shadow map is fitted to (None: no shadow this frame).
+    pub shadow_focus: Option<Aabb>,
+    /// Draw the key light's shadow (a setting: `clear` keeps it).
+    pub shadows: bool,
 }
 
 impl FrameItems {
     pub fn clear(&mut self) {
         self.items.clear();
+        self.lights.clear();
+        self.shadow_focus = None;
         self.palettes.clear();
         self.instance_models.clear();
         self.morph_weights.clear();
@@ -236,6 +263,9 @@ impl FrameItems {
             dqs_blend: self.dqs_blend,
             ignore_dqs_maps: self.ignore_dqs_maps,
             camera,
+            lights: &self.lights,
+            shadow_focus: self.shadow_focus,
+            shadows: self.shadows,
             viewport,
             skinning,
         }
@@ -342,7 +372,20 @@ pub struct Renderer {
     draw_group: wgpu::BindGroup,
     scene: Option<mesh::GpuScene>,
     white_group: wgpu::BindGroup,
+    /// Group 3: environment, shadow map, punctual lights.
+    lighting: lighting::Lighting,
+    look: Look,
+    /// The lights [`Renderer::set_lighting`] fixed (empty: none at all); None: each frame's
+    /// own ([`FrameInput::lights`]), or the default key light when the frame has none.
+    lights_override: Option<Vec<PunctualLight>>,
+    /// Every item in the single-light shading sinew had before PBR (`bench skin --clay`'s
+    /// "today's frame").
+    old_shading: bool,
     grid: Option<MeshId>,
+    /// The grid's height (the ground receiver's plane).
+    grid_y: f32,
+    /// The key light's shadow map, its pass and the ground receiver.
+    shadow: shadow::ShadowPass,
     overlay: MeshId,
     overlay_solids: MeshId,
     /// The vertex highlight's dots (solids, on top of the skeleton).
@@ -363,6 +406,8 @@ pub struct Renderer {
     models: Vec<Mat4>,
     /// Draw calls the last [`Renderer::render`] recorded (atomic: `render` takes `&self`).
     draw_calls: AtomicU32,
+    /// The environment (image-based light maps, rotation, intensity, background).
+    pub env: ibl::SceneEnv,
 }
 
 impl Renderer {
@@ -413,7 +458,16 @@ impl Renderer {
         let overlay_handles = store.add_dynamic(VertexFormat::Solids);
         let overlay_trails = store.add_dynamic(VertexFormat::Lines);
         let white_group = mesh.white_group(gpu);
+        let shadow =
+            shadow::ShadowPass::new(device, [&mesh.frame_layout, &mesh.draw_layout], color_format, sample_count);
+        let mut lighting = lighting::Lighting::new(gpu, mesh.lighting_layout.clone());
+        let look = Look::default();
+        lighting.set(gpu, &Self::default_lighting(&[]));
         Self {
+            lighting,
+            look,
+            lights_override: None,
+            old_shading: false,
             color_format,
             sample_count,
             mesh,
@@ -441,6 +495,8 @@ impl Renderer {
             scene: None,
             white_group,
             grid: None,
+            grid_y: 0.0,
+            shadow,
             overlay,
             overlay_solids,
             overlay_highlight,
@@ -454,6 +510,7 @@ impl Renderer {
             draw_bytes: Vec::new(),
             models: Vec::new(),
             draw_calls: AtomicU32::new(0),
+            env: ibl::SceneEnv::new(color_format, sample_count),
         }
     }
 
@@ -480,6 +537,69 @@ impl Renderer {
     /// Whether wireframe materials draw as lines on this adapter.
     pub fn has_wireframe(&self) -> bool {
         self.mesh.wireframe.is_some()
+    }
+
+    /// Exposure, tone mapping and clay for the frames that follow (the background pass
+    /// applies the same exposure and tone mapping).
+    pub fn set_look(&mut self, look: Look) {
+        self.look = look;
+        self.env.exposure_ev = look.exposure;
+        self.env.tone_map = match look.tone_map {
+            ToneMap::Neutral => ibl::ToneMap::Neutral,
+            ToneMap::Aces => ibl::ToneMap::Aces,
+            ToneMap::None => ibl::ToneMap::None,
+        };
+    }
+
+    /// Rebuilds group 3 from the renderer's environment (`env`: its maps, rotation and
+    /// intensity; without maps the sky/ground ambient of [`Renderer::default_lighting`]) and
+    /// `lights` (none: the default key light). Call after changing `env`.
+    /// Lights given here replace every frame's; none leaves them to each frame (the file's,
+    /// or the default key light).
+    pub fn update_lighting(&mut self, gpu: &Gpu, lights: &[PunctualLight]) {
+        self.lights_override = (!lights.is_empty()).then(|| lights.to_vec());
+        let mut inputs = Self::default_lighting(lights);
+        inputs.env = self.env.maps.as_ref().map(|m| lighting::EnvironmentView {
+            specular: &m.specular,
+            mip_count: m.mip_count,
+            brdf_lut: &m.brdf_lut,
+            sh: m.sh,
+            world_to_env: ibl::world_to_env(self.env.view.rotate_deg),
+            intensity: self.env.view.intensity,
+        });
+        self.lighting.set(gpu, &inputs);
+    }
+
+    pub fn look(&self) -> Look {
+        self.look
+    }
+
+    /// Draw every item in the old single-light shading (for timing it against PBR).
+    pub fn set_old_shading(&mut self, on: bool) {
+        self.old_shading = on;
+    }
+
+    /// Group 3 from `inputs` (an environment, a shadow map, punctual lights).
+    /// Its lights replace every frame's from now on (none: no punctual light at all); the
+    /// shadow map is the renderer's own, drawn each frame from the key light among them.
+    pub fn set_lighting(&mut self, gpu: &Gpu, inputs: &LightingInputs) {
+        self.lights_override = Some(inputs.lights.to_vec());
+        self.lighting.set(gpu, inputs);
+    }
+
+    /// The light a file is seen in until an environment and the shadow work provide
+    /// theirs: `lights`, or when there are none the default key light
+    /// ([`shadow::DEFAULT_KEY_LIGHT`]), with a sky/ground gradient as diffuse ambient and no specular
+    /// environment.
+    pub fn default_lighting(lights: &[PunctualLight]) -> LightingInputs<'_> {
+        // The default key light (render::shadow), the one that casts the shadow.
+        const KEY: [PunctualLight; 1] = [shadow::DEFAULT_KEY_LIGHT];
+        LightingInputs {
+            env: None,
+            shadow: None,
+            lights: if lights.is_empty() { &KEY } else { lights },
+            ambient_sh: lighting::gradient_sh([0.38, 0.40, 0.45], [0.16, 0.15, 0.14]),
+        }
     }
 
     fn storage_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
@@ -561,6 +681,7 @@ impl Renderer {
             self.store.remove(old);
         }
         let lines = lines::grid_lines(bounds);
+        self.grid_y = if bounds.is_empty() { 0.0 } else { bounds.min.y };
         self.grid = Some(self.store.add_static(&gpu.device, VertexFormat::Lines, bytemuck::cast_slice(&lines), &[]));
     }
 
@@ -605,7 +726,8 @@ impl Renderer {
                 Some(tint) => Material { base_color: tint, translucent: true, flat: prim.flat, ..Material::default() },
                 None => Material {
                     base_color: m.base_color,
-                    texture: material.filter(|_| gpu_scene.has_texture(material)),
+                    gltf_material: material.filter(|&i| i < scene.materials.len()),
+                    blend: (m.alpha_mode == crate::scene::AlphaMode::Blend).then(|| gpu_scene.center(mesh, pi)),
                     // No NORMAL in the file: the faces' own normals, from the fragment stage.
                     flat: prim.flat,
                     weight_joint: weight_joint.map(|(s, j)| {
@@ -735,19 +857,80 @@ impl Renderer {
         self.write_camera(&gpu.queue, frame.camera, aspect);
         self.build_draws(frame, &halves);
         self.upload(gpu, frame);
+        let grid_shown = self.grid.is_some_and(|g| frame.items.iter().any(|i| i.mesh == g));
+        let shadow_frame = shadow::ShadowFrame {
+            enabled: frame.shadows,
+            lights: self.lights_override.as_deref().unwrap_or(frame.lights),
+            default_key: self.lights_override.is_none(),
+            focus: frame.shadow_focus,
+            ground_y: grid_shown.then_some(self.grid_y),
+            camera_view_proj: frame.camera.view_projection(aspect),
+        };
+        self.shadow.prepare(&gpu.queue, &shadow_frame);
+        let map = &self.shadow.map;
+        let view = self.shadow.key.filter(|_| map.enabled).map(|k| lighting::ShadowView {
+            view: &map.view,
+            view_proj: map.view_proj,
+            light: k as u32,
+            depth_bias: map.depth_bias,
+            normal_offset: map.normal_bias,
+            size: map.size,
+        });
+        self.lighting.set_frame(gpu, view, &self.shadow.lights);
+    }
+
+    /// The key light's shadow map of the last [`Renderer::prepare`] (`enabled` false: none).
+    pub fn shadow_map(&self) -> &ShadowMap {
+        &self.shadow.map
+    }
+
+    /// The lights of the last [`Renderer::prepare`] and which one casts the
+    /// shadow.
+    pub fn frame_lights(&self) -> (&[PunctualLight], Option<usize>) {
+        (&self.shadow.lights, self.shadow.key)
+    }
+
+    /// The shadow pass: the first view's opaque skinned items (in that view's skinning mode),
+    /// depth only, from the key light. Returns its draw calls.
+    fn render_shadow(&self, encoder: &mut wgpu::CommandEncoder) -> u32 {
+        let Some(view) = self.views.first().filter(|_| self.shadow.active()) else { return 0 };
+        let mut pass = self.shadow.begin(encoder);
+        pass.set_bind_group(0, &self.frame_group, &[]);
+        let mut calls = 0;
+        for d in &self.draws[view.draws.clone()] {
+            let item = &self.items[d.item];
+            if item.material.translucent || item.material.on_top {
+                continue;
+            }
+            let Some(mesh) = self.store.get(item.mesh).filter(|m| m.format == VertexFormat::Skinned) else { continue };
+            let (Some(vertices), Some(indices)) = (&mesh.vertices, &mesh.indices) else { continue };
+            let store::Count::Direct(n) = mesh.count else { continue };
+            if n == 0 {
+                continue;
+            }
+            pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
+            pass.set_vertex_buffer(0, vertices.slice(..));
+            pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..n, 0, item.instances.map_or(0..1, |i| i.first..i.first + i.count));
+            calls += 1;
+        }
+        calls
     }
 
     /// The camera and key light of this frame, for views of `aspect`.
     fn write_camera(&self, queue: &wgpu::Queue, camera: &Camera, aspect: f32) {
         let eye = camera.eye();
-        // Key light from above, to the upper left of the viewer.
+        let look = &self.look;
+        // The inspection views' key light: from above, to the upper left of the viewer.
         let light = (camera.rotation * Vec3::new(-0.45, 0.55, 0.7)).normalize() + Vec3::new(0.0, 0.35, 0.0);
         let cam = CameraUniform {
             view_proj: camera.view_projection(aspect).to_cols_array(),
             eye: eye.extend(1.0).to_array(),
             light_dir: light.normalize().extend(0.0).to_array(),
+            look: [look.exposure.exp2(), look.tone_map.shader_id() as f32, look.clay as u32 as f32, 0.0],
         };
         queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&cam));
+        self.env.write_camera(queue, camera.view_projection(aspect));
     }
 
     /// One draw record per item and view (the views' shader modes), depth-tested items first,
@@ -764,9 +947,20 @@ impl Renderer {
         self.models.extend_from_slice(frame.instance_models);
         let single_models = self.models.len() as u32;
         let mut singles = 0u32;
-        // Opaque items, then translucent ones over them, then what is drawn on top.
-        let opaque = |i: &&DrawItem| !i.material.on_top && !i.material.translucent;
+        // Opaque items, then blended ones far to near, then translucent ones (ghosts) over
+        // them, then what is drawn on top.
+        let opaque = |i: &&DrawItem| !i.material.on_top && !i.material.translucent && i.material.blend.is_none();
         self.items.extend(frame.items.iter().filter(opaque));
+        let first_blend = self.items.len();
+        self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.blend.is_some()));
+        let view_proj = frame.camera.view_projection(1.0);
+        let depth = |i: &DrawItem| {
+            let model =
+                i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
+            let c = view_proj * (model * i.material.blend.unwrap_or_default().extend(1.0));
+            c.w
+        };
+        self.items[first_blend..].sort_by(|a, b| depth(b).total_cmp(&depth(a)));
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.translucent));
         self.items.extend(frame.items.iter().filter(|i| i.material.on_top));
         for &(viewport, shader_mode) in halves.iter().filter(|h| h.1 != u32::MAX) {
@@ -787,6 +981,9 @@ impl Renderer {
                 if let Some((first, vertices)) = pre {
                     draw.flags[0] = first;
                     draw.flags[1] = vertices;
+                }
+                if self.old_shading {
+                    draw.flags[2] = 0;
                 }
                 if item.instances.is_none() {
                     self.models.push(item.transform);
@@ -910,6 +1107,7 @@ impl Renderer {
     ) {
         let Some(targets) = &self.targets else { return };
         self.ghost_skin.encode(encoder);
+        let shadow_calls = self.render_shadow(encoder);
         let (color, resolve) = match &targets.msaa {
             Some(msaa) => (msaa, Some(view)),
             None => (view, None),
@@ -935,15 +1133,25 @@ impl Renderer {
             multiview_mask: None,
         });
         let (tw, th) = (targets.size.0 as f32, targets.size.1 as f32);
-        let mut calls = 0;
+        let mut calls = shadow_calls;
         for v in &self.views {
             let [x, y, w, h] = v.viewport.unwrap_or([0.0, 0.0, tw, th]);
             pass.set_viewport(x, y, w, h, 0.0, 1.0);
+            // The background first, behind everything the view draws.
+            self.env.draw_background(&mut pass);
+            // The ground receiver after the opaque items and the grid (it writes no depth and
+            // is depth-tested, so it darkens the grid and the floor, not what stands on it),
+            // before anything blended.
+            let mut ground_drawn = false;
             for d in &self.draws[v.draws.clone()] {
                 let item = &self.items[d.item];
+                let m = &item.material;
+                if !ground_drawn && (m.translucent || m.on_top || m.blend.is_some()) {
+                    calls += self.shadow.draw_ground(&mut pass);
+                    ground_drawn = true;
+                }
                 let Some(mesh) = self.store.get(item.mesh) else { continue };
                 let Some(vertices) = &mesh.vertices else { continue };
-                let m = &item.material;
                 pass.set_bind_group(0, &self.frame_group, &[]);
                 if mesh.format.unindexed() {
                     let pipe = match (mesh.format, m.on_top) {
@@ -967,17 +1175,19 @@ impl Renderer {
                     (VertexFormat::Skinned, _, _) if d.pre_skinned => &self.mesh.ghost,
                     (VertexFormat::Skinned, _, _) if m.translucent && d.depth_only => &self.mesh.translucent_depth,
                     (VertexFormat::Skinned, _, _) if m.translucent => &self.mesh.translucent,
+                    (VertexFormat::Skinned, _, _) if m.blend.is_some() => &self.mesh.blend,
                     (VertexFormat::Skinned, _, _) => &self.mesh.pipeline,
                     (_, true, Some(wire)) => wire,
                     _ => &self.mesh.plain,
                 };
                 pass.set_pipeline(pipeline);
                 pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
-                let group = match (&self.scene, m.texture) {
+                let group = match (&self.scene, m.gltf_material) {
                     (Some(s), Some(t)) => s.material_group(Some(t)),
                     _ => &self.white_group,
                 };
                 pass.set_bind_group(2, group, &[]);
+                pass.set_bind_group(3, &self.lighting.group, &[]);
                 pass.set_vertex_buffer(0, vertices.slice(..));
                 pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
                 // Instance indices start at `first`, so the shader indexes world matrices and
@@ -994,6 +1204,9 @@ impl Renderer {
                         calls += 1;
                     }
                 }
+            }
+            if !ground_drawn {
+                calls += self.shadow.draw_ground(&mut pass);
             }
         }
         self.draw_calls.store(calls, Ordering::Relaxed);
@@ -1031,10 +1244,12 @@ fn views_of(frame: &FrameInput, size: (u32, u32)) -> (ViewModes, f32) {
 /// matrix in the instance buffer.
 fn draw_uniform(item: &DrawItem, shader_mode: u32, model_index: u32, frame: &FrameInput) -> DrawUniform {
     let m = &item.material;
+    // flags.z: 1 = the PBR path; ghosts and the weight view keep the inspection shading.
+    let pbr = !m.translucent && m.weight_joint.is_none();
     DrawUniform {
         model: item.transform.to_cols_array(),
         base_color: m.base_color,
-        flags: [item.skin.map_or(0, |r| r.offset), item.skin.is_some() as u32, m.texture.is_some() as u32, shader_mode],
+        flags: [item.skin.map_or(0, |r| r.offset), item.skin.is_some() as u32, pbr as u32, shader_mode],
         view: [
             m.weight_joint.is_some() as u32,
             m.weight_joint.unwrap_or(0),
@@ -1042,8 +1257,8 @@ fn draw_uniform(item: &DrawItem, shader_mode: u32, model_index: u32, frame: &Fra
             frame.dqs_blend.clamp(0.0, 1.0).to_bits(),
         ],
         instance: match item.instances {
-            Some(i) => [1, model_index, i.palette_stride, m.translucent as u32],
-            None => [0, model_index, 0, m.translucent as u32],
+            Some(i) => [1, model_index, i.palette_stride, (m.translucent || m.blend.is_some()) as u32],
+            None => [0, model_index, 0, (m.translucent || m.blend.is_some()) as u32],
         },
         morph: item.morph.map_or([0; 4], |d| [d.slot.base, d.slot.vertices, d.slot.targets, d.weights]),
         blend_map: {

@@ -55,7 +55,11 @@ pub struct PanelState {
     pub stats: FrameStats,
     /// Set when a file was refused; the previous model stays on screen.
     pub banner: Option<String>,
+    /// Exposure, tone mapping and clay (the Light section).
+    pub look: crate::view::Look,
     pub show_grid: bool,
+    /// The key light's shadow on the model and the ground (`--shadows`).
+    pub shadows: bool,
     /// Lock the feet of the playing clip on the grid's plane (`--foot-lock`).
     pub foot_lock: bool,
     /// Set by the buttons; the app acts on them and clears them.
@@ -133,7 +137,9 @@ impl PanelState {
             adapter: String::new(),
             stats: FrameStats::default(),
             banner: None,
+            look: crate::view::Look::default(),
             show_grid: true,
+            shadows: true,
             foot_lock: false,
             frame_requested: false,
             reset_requested: false,
@@ -263,6 +269,21 @@ fn skinning_section(ui: &mut egui::Ui, state: &mut PanelState) {
     }
 }
 
+/// The Light section: tone mapping, exposure (EV) and clay.
+pub fn light_section(ui: &mut egui::Ui, look: &mut crate::view::Look) {
+    ui.label(egui::RichText::new("Light").strong());
+    ui.horizontal(|ui| {
+        ui.label("tone mapping");
+        for t in crate::view::ToneMap::ALL {
+            ui.selectable_value(&mut look.tone_map, t, t.label());
+        }
+    });
+    ui.add(egui::Slider::new(&mut look.exposure, -6.0..=6.0).text("exposure (EV)").fixed_decimals(1))
+        .on_hover_text("the light × 2^EV before tone mapping");
+    ui.checkbox(&mut look.clay, "clay")
+        .on_hover_text("every material a plain grey (roughness 0.5): judge the deformation alone");
+}
+
 /// The crowd slider: how many copies of the character the view draws.
 fn crowd_section(ui: &mut egui::Ui, state: &mut PanelState) {
     ui.label(egui::RichText::new("Crowd").strong());
@@ -291,6 +312,8 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         ui.separator();
         crowd_section(ui, state);
         ui.separator();
+        light_section(ui, &mut state.look);
+        ui.separator();
         if !state.morph_names.is_empty() {
             morph_section(ui, state);
             ui.separator();
@@ -307,6 +330,7 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         rig_section(ui, state);
         ui.separator();
         ui.checkbox(&mut state.show_grid, "ground grid");
+        ui.checkbox(&mut state.shadows, "shadows (key light, on the model and the ground)");
         ui.checkbox(&mut state.foot_lock, "foot lock (feet planted on the grid)");
         ui.horizontal(|ui| {
             state.frame_requested |= ui.button("Frame (F)").clicked();

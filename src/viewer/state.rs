@@ -107,22 +107,32 @@ impl ViewerState {
     pub fn take_settings(&mut self, s: &Settings, scene: Option<SceneMode>, watch: bool, msaa: Option<u32>) {
         self.panel.skinning = SkinningMode::parse(&s.skinning).unwrap_or_default();
         self.panel.show_grid = s.show_grid;
+        self.panel.shadows = s.shadows;
         self.panel.show_skeleton = s.show_skeleton;
         let scene = scene.unwrap_or_else(|| SceneMode::parse(&s.scene).unwrap_or_default());
         self.mb_panel.scene = scene;
         self.framed_mode = scene;
         self.panel.watch = watch || s.watch;
         self.panel.msaa = msaa.unwrap_or(s.msaa).max(1);
+        self.panel.look = crate::view::Look {
+            exposure: if s.exposure.is_finite() { s.exposure.clamp(-6.0, 6.0) } else { 0.0 },
+            tone_map: crate::view::ToneMap::parse(&s.tonemap).unwrap_or_default(),
+            clay: s.clay,
+        };
     }
 
     /// Writes what is remembered between runs into `s`.
     pub fn store_settings(&self, s: &mut Settings) {
         s.skinning = self.panel.skinning.label().to_ascii_lowercase();
         s.show_grid = self.panel.show_grid;
+        s.shadows = self.panel.shadows;
         s.show_skeleton = self.panel.show_skeleton;
         s.scene = self.mb_panel.scene.label().into();
         s.watch = self.panel.watch;
         s.msaa = self.panel.msaa;
+        s.tonemap = self.panel.look.tone_map.label().into();
+        s.exposure = self.panel.look.exposure;
+        s.clay = self.panel.look.clay;
     }
 
     /// The view rectangles (pixels): the whole 3D area, or its two halves in Split.
