@@ -1056,7 +1056,8 @@ impl<'a> Importer<'a> {
     }
 
     /// TANGENT (VEC4, w = ±1): xyz made unit, w snapped to its sign; a zero or non-finite
-    /// tangent is an error naming the vertex. Empty when absent.
+    /// tangent (the validator lets files have them) reads as zero, which the shader takes as
+    /// "no tangent here" (the normal map is skipped there). Empty when absent.
     fn prim_tangents(&mut self, p: &gltf::mesh::Primitive, at: PrimSite) -> Result<Vec<[f32; 4]>> {
         let Some(acc) = p.get(&gltf::Semantic::Tangents) else { return Ok(Vec::new()) };
         let what = at.attr(&acc, "TANGENT");
@@ -1069,7 +1070,9 @@ impl<'a> Importer<'a> {
             let xyz = Vec3::new(t[0], t[1], t[2]);
             let len = xyz.length();
             if !(len.is_finite() && len > 0.0 && t[3].is_finite()) {
-                return invalid(format!("{what}: tangent {k} ({t:?}) is zero or not finite"));
+                let _ = k;
+                *t = [0.0; 4];
+                continue;
             }
             let n = xyz / len;
             *t = [n.x, n.y, n.z, if t[3] < 0.0 { -1.0 } else { 1.0 }];
