@@ -52,6 +52,19 @@ fn on_path(program: &str) -> bool {
 /// Opens the native dialog on a worker thread, starting in `folder`; the answer arrives on
 /// the returned channel (at once, as `Unavailable`, when there is no native dialog here).
 pub fn pick_model(folder: Option<PathBuf>) -> Receiver<Pick> {
+    pick_file("Open a glTF model", ("glTF, VRM", &["gltf", "glb", "vrm"]), folder)
+}
+
+/// [`pick_model`] for an environment: a Radiance `.hdr`.
+pub fn pick_environment(folder: Option<PathBuf>) -> Receiver<Pick> {
+    pick_file("Open an environment (.hdr)", ("Radiance HDR", &["hdr"]), folder)
+}
+
+fn pick_file(
+    title: &'static str,
+    filter: (&'static str, &'static [&'static str]),
+    folder: Option<PathBuf>,
+) -> Receiver<Pick> {
     let (tx, rx) = channel();
     if let Some(why) = unavailable_reason() {
         let _ = tx.send(Pick::Unavailable(why));
@@ -59,10 +72,8 @@ pub fn pick_model(folder: Option<PathBuf>) -> Receiver<Pick> {
     }
     std::thread::spawn(move || {
         let start = Instant::now();
-        let mut dialog = rfd::FileDialog::new()
-            .set_title("Open a glTF model")
-            .add_filter("glTF, VRM", &["gltf", "glb", "vrm"])
-            .add_filter("all files", &["*"]);
+        let mut dialog =
+            rfd::FileDialog::new().set_title(title).add_filter(filter.0, filter.1).add_filter("all files", &["*"]);
         if let Some(f) = folder {
             dialog = dialog.set_directory(f);
         }

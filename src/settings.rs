@@ -24,6 +24,12 @@ pub struct Settings {
     pub msaa: u32,
     /// Most recent first; the first is the last file opened.
     pub recent: Vec<PathBuf>,
+    /// The environment: "none", "studio" or a `.hdr` path; its rotation (degrees about +Y),
+    /// intensity, and whether it is drawn behind the model.
+    pub env: String,
+    pub env_rotate: f32,
+    pub env_intensity: f32,
+    pub env_background: bool,
 }
 
 impl Default for Settings {
@@ -36,6 +42,10 @@ impl Default for Settings {
             watch: false,
             msaa: crate::render::gpu::DEFAULT_MSAA,
             recent: Vec::new(),
+            env: "none".into(),
+            env_rotate: 0.0,
+            env_intensity: 1.0,
+            env_background: false,
         }
     }
 }

@@ -226,6 +226,8 @@ impl App {
         // The metaballs are polygonized and uploaded again into the new store.
         let compute = g.meshes.compute.take();
         g.meshes = MetaballMeshes { compute, ..MetaballMeshes::new(&mut r) };
+        // The environment's maps carry over (the background pass is rebuilt for the new count).
+        r.env.set_maps(&g.gpu, g.renderer.env.maps.take());
         g.renderer = r;
         self.mb.invalidate();
         self.shown.crowd = None;

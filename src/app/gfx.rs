@@ -349,3 +349,62 @@ mod tests {
         assert_eq!(super::screenshot_name(std::time::UNIX_EPOCH), "sinew-19700101-000000.png");
     }
 }
+
+/// Applies the Environment section: opens its dialog when asked (and takes the answer),
+/// prefilters a newly chosen environment (a bad file is shown in the section and the
+/// previous one kept), and passes rotation, intensity and background on every frame (they
+/// cost nothing). True when something changed that needs another frame.
+pub(super) fn sync_environment(
+    g: &mut Gfx,
+    p: &mut crate::ui::env::EnvPanel,
+    pick: &mut Option<std::sync::mpsc::Receiver<crate::file_dialog::Pick>>,
+) -> bool {
+    use crate::file_dialog::Pick;
+    if std::mem::take(&mut p.open_requested) && pick.is_none() {
+        *pick = Some(crate::file_dialog::pick_environment(None));
+    }
+    if let Some(answer) = pick.as_ref().and_then(|rx| rx.try_recv().ok()) {
+        *pick = None;
+        match answer {
+            Pick::Chosen(path) => p.choice = path.display().to_string(),
+            Pick::Cancelled => {}
+            Pick::Unavailable(why) => {
+                p.error = Some(format!("no file dialog here ({why}): type the path and press Load"))
+            }
+        }
+    }
+    let env = &mut g.renderer.env;
+    env.view = crate::render::ibl::EnvView { rotate_deg: p.rotate_deg, intensity: p.intensity };
+    env.background = p.background;
+    if p.choice == p.applied {
+        return pick.is_some();
+    }
+    let loaded = match p.choice.as_str() {
+        "none" => Ok(None),
+        s => crate::env::EnvSource::parse(s)
+            .load()
+            .and_then(|e| crate::render::ibl::EnvironmentMaps::build(&g.gpu, &e))
+            .map(Some),
+    };
+    match loaded {
+        Ok(maps) => {
+            if let Some(m) = &maps {
+                eprintln!(
+                    "sinew: environment {} (cube {}², prefiltered in {:.0} ms)",
+                    m.name,
+                    m.face_size,
+                    m.times.total_ms()
+                );
+            }
+            g.renderer.env.set_maps(&g.gpu, maps);
+            p.applied = p.choice.clone();
+            p.error = None;
+        }
+        Err(e) => {
+            eprintln!("sinew: {e}");
+            p.error = Some(e);
+            p.choice = p.applied.clone();
+        }
+    }
+    true
+}

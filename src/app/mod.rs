@@ -61,6 +61,8 @@ struct App {
     frames_at_load: u64,
     /// The native dialog's answer while it is up.
     native_pick: Option<std::sync::mpsc::Receiver<crate::file_dialog::Pick>>,
+    /// The Environment section's "Open…" dialog, while it is open.
+    env_pick: Option<std::sync::mpsc::Receiver<crate::file_dialog::Pick>>,
     /// The window has keyboard focus (winit said so); until then the viewer takes it itself
     /// a few times after its first frames (no window manager hands it over).
     focused: bool,
@@ -138,6 +140,7 @@ impl App {
             first_check: Some(rx),
             frames_at_load: 0,
             native_pick: None,
+            env_pick: None,
             focused: false,
             focus_tries: 0,
         }
@@ -171,6 +174,7 @@ impl App {
         g.egui_state.handle_platform_output(&g.window, std::mem::take(&mut out.egui.platform_output));
         self.log.stages.lap("egui_run", &mut lap);
         self.refresh |= take_open_choice(&mut self.state, out.open_chosen.take());
+        self.refresh |= gfx::sync_environment(g, &mut self.state.panel.env, &mut self.env_pick);
         self.log.panels(&self.state, &out);
         let egui_delay =
             out.egui.viewport_output.get(&egui::ViewportId::ROOT).map_or(std::time::Duration::MAX, |v| v.repaint_delay);

@@ -1,6 +1,7 @@
 //! egui panels. Each panel is a function of the state it edits; nothing else reaches into it.
 
 pub mod curves;
+pub mod env;
 pub mod expressions;
 pub mod help;
 pub mod ik;
@@ -121,6 +122,8 @@ pub struct PanelState {
     pub rig_rects: Vec<(Option<usize>, egui::Rect)>,
     /// The IK panel: goals, solver and settings (see [`ik`]).
     pub ik: ik::IkPanel,
+    /// The Environment section (image-based light).
+    pub env: env::EnvPanel,
 }
 
 impl PanelState {
@@ -169,6 +172,7 @@ impl PanelState {
             rig_selected: None,
             seek_requested: None,
             ik: ik::IkPanel::default(),
+            env: env::EnvPanel::default(),
         }
     }
 }
@@ -284,6 +288,9 @@ pub fn info_panel(ui: &mut egui::Ui, state: &mut PanelState) {
         frame_section(ui, state);
         ui.separator();
         skinning_section(ui, state);
+        egui::CollapsingHeader::new("Environment")
+            .id_salt("environment")
+            .show(ui, |ui| env::env_section(ui, &mut state.env));
         ui.separator();
         crowd_section(ui, state);
         ui.separator();

@@ -113,6 +113,11 @@ impl ViewerState {
         self.framed_mode = scene;
         self.panel.watch = watch || s.watch;
         self.panel.msaa = msaa.unwrap_or(s.msaa).max(1);
+        let env = &mut self.panel.env;
+        env.choice = if s.env.is_empty() { "none".into() } else { s.env.clone() };
+        env.rotate_deg = if s.env_rotate.is_finite() { s.env_rotate.clamp(-180.0, 180.0) } else { 0.0 };
+        env.intensity = if s.env_intensity.is_finite() { s.env_intensity.clamp(0.0, 4.0) } else { 1.0 };
+        env.background = s.env_background;
     }
 
     /// Writes what is remembered between runs into `s`.
@@ -123,6 +128,11 @@ impl ViewerState {
         s.scene = self.mb_panel.scene.label().into();
         s.watch = self.panel.watch;
         s.msaa = self.panel.msaa;
+        let env = &self.panel.env;
+        s.env = env.choice.clone();
+        s.env_rotate = env.rotate_deg;
+        s.env_intensity = env.intensity;
+        s.env_background = env.background;
     }
 
     /// The view rectangles (pixels): the whole 3D area, or its two halves in Split.
