@@ -340,16 +340,6 @@ fn screenshot_name(t: std::time::SystemTime) -> String {
     format!("sinew-{y:04}{m:02}{d:02}-{:02}{:02}{:02}.png", rem / 3600, rem % 3600 / 60, rem % 60)
 }
 
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn screenshot_names_carry_the_utc_date_and_time() {
-        let t = std::time::UNIX_EPOCH + std::time::Duration::from_secs(1_765_670_400 + 3_723);
-        assert_eq!(super::screenshot_name(t), "sinew-20251214-010203.png");
-        assert_eq!(super::screenshot_name(std::time::UNIX_EPOCH), "sinew-19700101-000000.png");
-    }
-}
-
 /// Applies the Environment section: opens its dialog when asked (and takes the answer),
 /// prefilters a newly chosen environment (a bad file is shown in the section and the
 /// previous one kept), and passes rotation, intensity and background on every frame (they
@@ -407,4 +397,14 @@ pub(super) fn sync_environment(
         }
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn screenshot_names_carry_the_utc_date_and_time() {
+        let t = std::time::UNIX_EPOCH + std::time::Duration::from_secs(1_765_670_400 + 3_723);
+        assert_eq!(super::screenshot_name(t), "sinew-20251214-010203.png");
+        assert_eq!(super::screenshot_name(std::time::UNIX_EPOCH), "sinew-19700101-000000.png");
+    }
 }
