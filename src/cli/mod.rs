@@ -41,7 +41,8 @@ pub struct Cli {
 // The variants' help texts are the doc comments of their `Args` structs.
 #[derive(Subcommand, Debug)]
 enum Command {
-    Render(render::RenderArgs),
+    // Boxed: the render flags outgrow every other variant.
+    Render(Box<render::RenderArgs>),
     Export(export::ExportArgs),
     /// Benchmarks that print the figures the issues ask for.
     #[command(subcommand)]
@@ -66,7 +67,7 @@ pub fn run(cli: Cli) -> Outcome {
         return view::run(cli.view, &ctx);
     };
     match command {
-        Command::Render(a) => render::run(a, &ctx),
+        Command::Render(a) => render::run(*a, &ctx),
         Command::Export(a) => export::run(a, &ctx),
         Command::Bench(c) => bench::run(c, &ctx),
         Command::Info(a) => info::run(a, &ctx),
