@@ -518,3 +518,28 @@ fn the_command_line_refuses_a_bad_env_file_by_name_and_writes_the_studio() {
     let down = sinew::env::studio::radiance([0.0, -1.0, 0.0])[0];
     assert!(made.max_value() > 5.0 && up > down && down > 0.0, "max {} up {up} down {down}", made.max_value());
 }
+
+#[test]
+fn the_environment_choice_is_remembered_and_old_settings_get_the_defaults() {
+    use sinew::settings::Settings;
+    let dir = std::env::temp_dir().join(format!("sinew-ibl-settings-{}", std::process::id()));
+    let file = dir.join("settings.json");
+    let s = Settings {
+        env: "studio".into(),
+        env_rotate: 45.0,
+        env_intensity: 2.0,
+        env_background: true,
+        ..Settings::default()
+    };
+    s.save(&file).unwrap();
+    let (back, warning) = Settings::load(&file);
+    assert!(warning.is_none());
+    assert_eq!(
+        (back.env.as_str(), back.env_rotate, back.env_intensity, back.env_background),
+        ("studio", 45.0, 2.0, true)
+    );
+    // A file written before the environment existed.
+    std::fs::write(&file, r#"{ "skinning": "dqs" }"#).unwrap();
+    let (old, _) = Settings::load(&file);
+    assert_eq!((old.env.as_str(), old.env_rotate, old.env_intensity, old.env_background), ("none", 0.0, 1.0, false));
+}
