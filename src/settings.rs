@@ -31,6 +31,12 @@ pub struct Settings {
     /// Exposure in EV.
     pub exposure: f32,
     pub clay: bool,
+    /// The environment: "none", "studio" or a `.hdr` path; its rotation (degrees about +Y),
+    /// intensity, and whether it is drawn behind the model.
+    pub env: String,
+    pub env_rotate: f32,
+    pub env_intensity: f32,
+    pub env_background: bool,
 }
 
 impl Default for Settings {
@@ -47,6 +53,10 @@ impl Default for Settings {
             tonemap: "neutral".into(),
             exposure: 0.0,
             clay: false,
+            env: "none".into(),
+            env_rotate: 0.0,
+            env_intensity: 1.0,
+            env_background: false,
         }
     }
 }

@@ -41,6 +41,7 @@ pub struct Cli {
 // The variants' help texts are the doc comments of their `Args` structs.
 #[derive(Subcommand, Debug)]
 enum Command {
+    // Boxed: the render flags outgrow every other variant.
     Render(Box<render::RenderArgs>),
     Export(export::ExportArgs),
     /// Benchmarks that print the figures the issues ask for.

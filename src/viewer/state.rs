@@ -119,6 +119,11 @@ impl ViewerState {
             tone_map: crate::view::ToneMap::parse(&s.tonemap).unwrap_or_default(),
             clay: s.clay,
         };
+        let env = &mut self.panel.env;
+        env.choice = if s.env.is_empty() { "none".into() } else { s.env.clone() };
+        env.rotate_deg = if s.env_rotate.is_finite() { s.env_rotate.clamp(-180.0, 180.0) } else { 0.0 };
+        env.intensity = if s.env_intensity.is_finite() { s.env_intensity.clamp(0.0, 4.0) } else { 1.0 };
+        env.background = s.env_background;
     }
 
     /// Writes what is remembered between runs into `s`.
@@ -133,6 +138,11 @@ impl ViewerState {
         s.tonemap = self.panel.look.tone_map.label().into();
         s.exposure = self.panel.look.exposure;
         s.clay = self.panel.look.clay;
+        let env = &self.panel.env;
+        s.env = env.choice.clone();
+        s.env_rotate = env.rotate_deg;
+        s.env_intensity = env.intensity;
+        s.env_background = env.background;
     }
 
     /// The view rectangles (pixels): the whole 3D area, or its two halves in Split.
