@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Runs sinew's whole test suite. On Debian/Ubuntu it first installs what is missing:
 # Mesa's software Vulkan (lavapipe) for the GPU tests, and Xvfb, ImageMagick and xdotool for
-# the real-window test. Extra arguments go to `cargo test`.
+# the real-window test, and Chromium (headless) for the three.js comparison. Extra arguments go to `cargo test`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(mesa-vulkan-drivers libvulkan1 xvfb xauth x11-xkb-utils xkb-data imagemagick xdotool
-          libxkbcommon-x11-0 libxcursor1 libxrandr2 libxi6 libx11-xcb1)
+          libxkbcommon-x11-0 libxcursor1 libxrandr2 libxi6 libx11-xcb1 chromium)
 missing=()
 if command -v dpkg >/dev/null; then
   for p in "${packages[@]}"; do
