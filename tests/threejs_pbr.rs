@@ -32,6 +32,7 @@ mod common;
 #[path = "common/sphere_grid.rs"]
 mod sphere_grid;
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -63,10 +64,10 @@ fn skip_or_fail(why: String) -> Option<Peer> {
 
 fn peer() -> Option<Peer> {
     let chromium = std::env::var("SINEW_CHROMIUM").unwrap_or_else(|_| "chromium".into());
-    if Command::new(&chromium).arg("--version").output().map_or(true, |o| !o.status.success()) {
+    if !Command::new(&chromium).arg("--version").output().is_ok_and(|o| o.status.success()) {
         return skip_or_fail(format!("{chromium} (headless Chromium, Debian package `chromium`) is not installed"));
     }
-    if Command::new("node").arg("--version").output().map_or(true, |o| !o.status.success()) {
+    if !Command::new("node").arg("--version").output().is_ok_and(|o| o.status.success()) {
         return skip_or_fail("node is not installed".into());
     }
     let peers = std::env::var("PEERS_DIR").unwrap_or_else(|_| "/tmp/sinew-peers".into());
@@ -108,50 +109,81 @@ fn sinew_pixel(c: &Camera, p: Vec3) -> [f64; 2] {
     [(ndc.x as f64 + 1.0) * 0.5 * SIZE as f64, (1.0 - ndc.y as f64) * 0.5 * SIZE as f64]
 }
 
-/// Renders `cases` with three.js (and each once more with tone mapping off, the control);
-/// returns (neutral, control) images per case and three's report of the first job.
-fn three_render(peer: &Peer, dir: &Path, env: &str, cases: &[Case]) -> Vec<(RgbaImage, RgbaImage, serde_json::Value)> {
+/// One three.js picture of a case: a tag, its tone mapping, and the diagnostic variants of
+/// tests/threejs/page.mjs it runs with.
+type Variant = (&'static str, &'static str, &'static [&'static str]);
+
+/// The pictures every run makes: the comparison itself and the control (tone mapping off).
+const VARIANTS: &[Variant] = &[("three", "neutral", &[]), ("three-no-tonemap", "none", &[])];
+/// With `SINEW_THREEJS_CAUSES=1`, three.js changed one way at a time toward sinew's model, so
+/// each cause of a difference is measured by how much of it goes away.
+const CAUSES: &[Variant] = &[
+    ("three-single-scatter", "neutral", &["single_scatter"]),
+    ("three-sh-diffuse", "neutral", &["sh_diffuse"]),
+    ("three-rgbe-256", "neutral", &["rgbe_256"]),
+    ("three-all-three", "neutral", &["single_scatter", "sh_diffuse", "rgbe_256"]),
+    ("three-all-three-no-tonemap", "none", &["single_scatter", "sh_diffuse", "rgbe_256"]),
+];
+
+/// Renders every case in every variant with three.js in one Chromium run; returns, per case,
+/// the images by tag and three's report of its first picture.
+fn three_render(
+    peer: &Peer,
+    dir: &Path,
+    env: &str,
+    cases: &[Case],
+    variants: &[Variant],
+) -> Vec<(BTreeMap<&'static str, RgbaImage>, serde_json::Value)> {
     let mut jobs = Vec::new();
     for c in cases {
-        for tone in ["neutral", "none"] {
-            jobs.push(json!({ "name": format!("{}-{tone}", c.name), "model": c.file.file_name().unwrap().to_str().unwrap(),
+        for (tag, tone, changes) in variants {
+            jobs.push(
+                json!({ "name": format!("{}-{tag}", c.name), "model": c.file.file_name().unwrap().to_str().unwrap(),
                 "env": env, "clip": c.pose.map(|p| p.0), "time": c.pose.map_or(0.0, |p| p.1),
-                "width": SIZE, "height": SIZE, "exposure_ev": 0.0, "tone_mapping": tone,
+                "width": SIZE, "height": SIZE, "exposure_ev": 0.0, "tone_mapping": tone, "variants": changes,
                 "clear": [sinew::render::CLEAR_COLOR.r, sinew::render::CLEAR_COLOR.g, sinew::render::CLEAR_COLOR.b],
                 "camera": camera_json(&c.camera),
-                "probes": c.probes.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>() }));
+                "probes": c.probes.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>() }),
+            );
         }
     }
     std::fs::write(dir.join("jobs.json"), serde_json::to_vec_pretty(&jobs).unwrap()).unwrap();
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/threejs/render.mjs");
+    // SwiftShader takes 10–45 s a picture on this 2-core machine under load.
+    let timeout = (90 * jobs.len() + 60).to_string();
     let out = Command::new("node")
         .arg(&script)
         .args(["--three", peer.three.to_str().unwrap(), "--files", dir.to_str().unwrap(), "--chromium", &peer.chromium])
+        .args(["--timeout", &timeout])
         .output()
         .expect("node runs");
     let log = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
     assert!(out.status.success(), "three.js in chromium failed ({}):\n{log}", out.status);
-    let read = |name: &str| {
-        let raw = std::fs::read(dir.join(format!("{name}.rgba"))).unwrap();
-        RgbaImage::from_raw(SIZE, SIZE, raw).expect("three.js wrote width×height×4 bytes")
-    };
     cases
         .iter()
         .map(|c| {
-            let info: serde_json::Value =
-                serde_json::from_slice(&std::fs::read(dir.join(format!("{}-neutral.json", c.name))).unwrap()).unwrap();
-            (read(&format!("{}-neutral", c.name)), read(&format!("{}-none", c.name)), info)
+            let mut images = BTreeMap::new();
+            for (tag, _, _) in variants {
+                let name = format!("{}-{tag}", c.name);
+                let raw = std::fs::read(dir.join(format!("{name}.rgba"))).unwrap();
+                let img = RgbaImage::from_raw(SIZE, SIZE, raw).expect("three.js wrote width×height×4 bytes");
+                img.save(dir.join(format!("{name}.png"))).unwrap();
+                images.insert(*tag, img);
+            }
+            let first = format!("{}-{}.json", c.name, variants[0].0);
+            (images, serde_json::from_slice(&std::fs::read(dir.join(first)).unwrap()).unwrap())
         })
         .collect()
 }
 
 /// `sinew render` of one case, through the command line as a user runs it.
-fn sinew_render(dir: &Path, env: &Path, c: &Case) -> RgbaImage {
-    let out = dir.join(format!("{}-sinew.png", c.name));
+fn sinew_render(dir: &Path, env: &Path, c: &Case, tonemap: &str) -> RgbaImage {
+    let tag = if tonemap == "neutral" { String::new() } else { format!("-{tonemap}") };
+    let out = dir.join(format!("{}-sinew{tag}.png", c.name));
     let size = format!("{SIZE}x{SIZE}");
     let mut cmd = Command::new(common::sinew_bin());
     cmd.arg("render").arg(&c.file).arg("--out").arg(&out).args(["--size", &size, "--no-grid"]);
-    cmd.arg("--env").arg(env).args(["--background", "none", "--exposure", "0", "--tonemap", "neutral"]);
+    cmd.arg("--env").arg(env).args(["--background", "none", "--exposure", "0", "--tonemap", tonemap]);
     // Shadows off where sinew has them: three.js casts none here.
     if sinew_has_flag("--shadows") {
         cmd.args(["--shadows", "off"]);
@@ -295,14 +327,12 @@ fn sphere_grid_and_cesium_man_beside_three_js() {
         cases.push(Case { name, file, pose, camera, probes });
     }
 
-    let three = three_render(&peer, &dir, "env.hdr", &cases);
-    for (c, (img, control, _)) in cases.iter().zip(&three) {
-        img.save(dir.join(format!("{}-three.png", c.name))).unwrap();
-        control.save(dir.join(format!("{}-three-no-tonemap.png", c.name))).unwrap();
-    }
-    println!("three.js r{}: {} ({} MSAA samples)", three[0].2["three"], three[0].2["vendor"], three[0].2["samples"]);
+    let causes = std::env::var_os("SINEW_THREEJS_CAUSES").is_some_and(|v| v == "1");
+    let variants: Vec<Variant> = VARIANTS.iter().chain(if causes { CAUSES } else { &[] }).copied().collect();
+    let three = three_render(&peer, &dir, "env.hdr", &cases, &variants);
+    println!("three.js r{}: {} ({} MSAA samples)", three[0].1["three"], three[0].1["vendor"], three[0].1["samples"]);
     // The camera mapping: every probe on the same pixel in both.
-    for (c, (_, _, info)) in cases.iter().zip(&three) {
+    for (c, (_, info)) in cases.iter().zip(&three) {
         for (p, t) in c.probes.iter().zip(info["probes"].as_array().unwrap()) {
             let s = sinew_pixel(&c.camera, *p);
             let t = [t[0].as_f64().unwrap(), t[1].as_f64().unwrap()];
@@ -312,22 +342,34 @@ fn sphere_grid_and_cesium_man_beside_three_js() {
     }
     // The clear colour reaches both images the same (the mask depends on it).
     let bg = common::background();
-    assert!(common::is_background(three[0].0.get_pixel(0, 0), bg), "three.js clear {:?} vs {bg:?}", three[0].0.get_pixel(0, 0));
+    let corner = *three[0].0["three"].get_pixel(0, 0);
+    assert!(common::is_background(&corner, bg), "three.js clear {corner:?} vs {bg:?}");
 
     let mut failures = Vec::new();
-    for (c, (three_img, control, _)) in cases.iter().zip(&three) {
-        let sinew_img = sinew_render(&dir, &env, c);
+    for (c, (images, _)) in cases.iter().zip(&three) {
+        let three_img = &images["three"];
+        let sinew_img = sinew_render(&dir, &env, c, "neutral");
         assert!(common::is_background(sinew_img.get_pixel(0, 0), bg), "sinew clear {:?}", sinew_img.get_pixel(0, 0));
         write_images(&dir, c.name, three_img, &sinew_img);
         let d = compare(&sinew_img, three_img, |_, _| true);
-        let wrong = compare(control, three_img, |_, _| true);
+        let wrong = compare(&images["three-no-tonemap"], three_img, |_, _| true);
         report(&format!("{} sinew vs three.js", c.name), &d);
         report(&format!("{} control: three.js tone mapping off vs on", c.name), &wrong);
         if c.pose.is_none() {
             for (label, centre, r) in sphere_regions(&c.camera) {
                 let inside = |x: u32, y: u32| (x as f64 + 0.5 - centre[0]).hypot(y as f64 + 0.5 - centre[1]) <= r;
                 let s = compare(&sinew_img, three_img, inside);
-                println!("  {label}: mean {:.2} over {} px, sinew − three {:+.1} {:+.1} {:+.1}", s.mean, s.mask, s.signed[0], s.signed[1], s.signed[2]);
+                println!(
+                    "  {label}: mean {:.2} over {} px, sinew − three {:+.1} {:+.1} {:+.1}",
+                    s.mean, s.mask, s.signed[0], s.signed[1], s.signed[2]
+                );
+            }
+        }
+        if causes {
+            let sinew_linear = sinew_render(&dir, &env, c, "none");
+            for (tag, tone, _) in CAUSES {
+                let ours = if *tone == "none" { &sinew_linear } else { &sinew_img };
+                report(&format!("  cause: sinew vs {tag}"), &compare(ours, &images[tag], |_, _| true));
             }
         }
         let bound = if c.pose.is_none() { GRID_GOAL } else { CESIUM_BOUND };

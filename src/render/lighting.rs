@@ -126,7 +126,11 @@ pub struct Lighting {
     pub group: wgpu::BindGroup,
 }
 
-fn texture_entry(binding: u32, dim: wgpu::TextureViewDimension, sample: wgpu::TextureSampleType) -> wgpu::BindGroupLayoutEntry {
+fn texture_entry(
+    binding: u32,
+    dim: wgpu::TextureViewDimension,
+    sample: wgpu::TextureSampleType,
+) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::FRAGMENT,
@@ -145,7 +149,13 @@ fn sampler_entry(binding: u32, ty: wgpu::SamplerBindingType) -> wgpu::BindGroupL
 }
 
 /// A 1×1 texture of `format` filled with zeros (`layers` 6 for a cube).
-fn zero_texture(gpu: &Gpu, label: &str, format: wgpu::TextureFormat, layers: u32, usage: wgpu::TextureUsages) -> wgpu::Texture {
+fn zero_texture(
+    gpu: &Gpu,
+    label: &str,
+    format: wgpu::TextureFormat,
+    layers: u32,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
     let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: layers },
@@ -233,13 +243,24 @@ impl Lighting {
                 usage: usage | wgpu::BufferUsages::COPY_DST,
             })
         };
-        let env_buffer = init("environment uniform", &[0u8; std::mem::size_of::<EnvUniform>()], wgpu::BufferUsages::UNIFORM);
-        let info_buffer = init("lights uniform", &[0u8; std::mem::size_of::<LightsUniform>()], wgpu::BufferUsages::UNIFORM);
+        let env_buffer =
+            init("environment uniform", &[0u8; std::mem::size_of::<EnvUniform>()], wgpu::BufferUsages::UNIFORM);
+        let info_buffer =
+            init("lights uniform", &[0u8; std::mem::size_of::<LightsUniform>()], wgpu::BufferUsages::UNIFORM);
         let lights_buffer = init("punctual lights", &[0u8; 64], wgpu::BufferUsages::STORAGE);
         let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("lighting group (absent)"),
             layout: &layout,
-            entries: &Self::entries(&black_cube, &env_sampler, &black_lut, &env_buffer, &no_shadow, &shadow_sampler, &info_buffer, &lights_buffer),
+            entries: &Self::entries(
+                &black_cube,
+                &env_sampler,
+                &black_lut,
+                &env_buffer,
+                &no_shadow,
+                &shadow_sampler,
+                &info_buffer,
+                &lights_buffer,
+            ),
         });
         let mut out = Self {
             layout,
@@ -291,7 +312,11 @@ impl Lighting {
                 let m = e.world_to_env;
                 EnvUniform {
                     sh: e.sh,
-                    world_to_env: [m.x_axis.extend(0.0).to_array(), m.y_axis.extend(0.0).to_array(), m.z_axis.extend(0.0).to_array()],
+                    world_to_env: [
+                        m.x_axis.extend(0.0).to_array(),
+                        m.y_axis.extend(0.0).to_array(),
+                        m.z_axis.extend(0.0).to_array(),
+                    ],
                     params: [e.intensity, e.mip_count as f32, 1.0, 0.0],
                 }
             }

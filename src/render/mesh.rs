@@ -393,7 +393,9 @@ impl Textures {
 
     fn white(&mut self, gpu: &Gpu, srgb: bool) -> wgpu::TextureView {
         self.white[srgb as usize]
-            .get_or_insert_with(|| upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] }, srgb, false))
+            .get_or_insert_with(|| {
+                upload_texture(gpu, &Texture { width: 1, height: 1, rgba8: vec![255; 4] }, srgb, false)
+            })
             .clone()
     }
 

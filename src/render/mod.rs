@@ -810,7 +810,8 @@ impl Renderer {
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.blend.is_some()));
         let view_proj = frame.camera.view_projection(1.0);
         let depth = |i: &DrawItem| {
-            let model = i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
+            let model =
+                i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
             let c = view_proj * (model * i.material.blend.unwrap_or_default().extend(1.0));
             c.w
         };

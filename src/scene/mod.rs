@@ -195,7 +195,13 @@ pub struct Sampler {
 impl Default for Sampler {
     /// glTF leaves an absent filter to the viewer: linear with linear mipmaps; wraps repeat.
     fn default() -> Self {
-        Self { mag: Filter::Linear, min: Filter::Linear, mipmap: Some(Filter::Linear), wrap_s: Wrap::Repeat, wrap_t: Wrap::Repeat }
+        Self {
+            mag: Filter::Linear,
+            min: Filter::Linear,
+            mipmap: Some(Filter::Linear),
+            wrap_s: Wrap::Repeat,
+            wrap_t: Wrap::Repeat,
+        }
     }
 }
 

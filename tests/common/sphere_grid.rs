@@ -86,9 +86,11 @@ pub fn sphere_grid_glb(light_lux: f32) -> Vec<u8> {
         for col in 0..COLS {
             let metal = row == 0;
             let c = if metal { METAL_COLOUR } else { DIELECTRIC_COLOUR };
-            materials.push(json!({ "name": format!("{}-r{:.2}", if metal { "metal" } else { "dielectric" }, roughness(col)),
+            materials.push(
+                json!({ "name": format!("{}-r{:.2}", if metal { "metal" } else { "dielectric" }, roughness(col)),
                 "pbrMetallicRoughness": { "baseColorFactor": [c[0], c[1], c[2], 1.0],
-                "metallicFactor": if metal { 1.0 } else { 0.0 }, "roughnessFactor": roughness(col) } }));
+                "metallicFactor": if metal { 1.0 } else { 0.0 }, "roughnessFactor": roughness(col) } }),
+            );
             meshes.push(json!({ "primitives": [{ "attributes": { "POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2 },
                 "indices": 3, "material": materials.len() - 1 }] }));
             nodes.push(json!({ "name": format!("sphere-{col}-{row}"), "mesh": meshes.len() - 1, "translation": centre(col, row) }));
@@ -123,8 +125,7 @@ pub fn with_light(glb: &[u8], light_lux: f32) -> Vec<u8> {
     let mut used: Vec<serde_json::Value> = used.into_iter().filter(|e| e != "KHR_lights_punctual").collect();
     used.push(json!("KHR_lights_punctual"));
     doc["extensionsUsed"] = json!(used);
-    doc["extensions"]["KHR_lights_punctual"] =
-        json!({ "lights": [{ "name": "key", "type": "directional", "color": [1.0, 1.0, 1.0], "intensity": light_lux }] });
+    doc["extensions"]["KHR_lights_punctual"] = json!({ "lights": [{ "name": "key", "type": "directional", "color": [1.0, 1.0, 1.0], "intensity": light_lux }] });
     let nodes = doc["nodes"].as_array_mut().unwrap();
     nodes.push(json!({ "name": "key", "rotation": [q.x, q.y, q.z, q.w], "extensions": { "KHR_lights_punctual": { "light": 0 } } }));
     let key = nodes.len() - 1;

@@ -46,7 +46,8 @@ impl Importer<'_> {
     /// by [`Importer::resolve_textures`]); None with a warning when it cannot be used.
     fn texture_ref(&mut self, texture: gltf::Texture, tex_coord: u32, at: &str) -> Option<TextureRef> {
         if tex_coord > 1 {
-            self.warnings.push(format!("{at}: uses TEXCOORD_{tex_coord}; only TEXCOORD_0 and _1 are read, texture ignored"));
+            self.warnings
+                .push(format!("{at}: uses TEXCOORD_{tex_coord}; only TEXCOORD_0 and _1 are read, texture ignored"));
             return None;
         }
         let doc = self.doc.as_json();
@@ -86,7 +87,13 @@ impl Importer<'_> {
         let metallic = self.ranged(pbr.metallic_factor(), 0.0, 1.0, 1.0, &at("pbrMetallicRoughness/metallicFactor"));
         let roughness = self.ranged(pbr.roughness_factor(), 0.0, 1.0, 1.0, &at("pbrMetallicRoughness/roughnessFactor"));
         let strength = m.emissive_strength().unwrap_or(1.0);
-        let strength = self.ranged(strength, 0.0, f32::MAX, 1.0, &at("extensions/KHR_materials_emissive_strength/emissiveStrength"));
+        let strength = self.ranged(
+            strength,
+            0.0,
+            f32::MAX,
+            1.0,
+            &at("extensions/KHR_materials_emissive_strength/emissiveStrength"),
+        );
         let mut emissive = m.emissive_factor();
         for (k, c) in emissive.iter_mut().enumerate() {
             *c = self.ranged(*c, 0.0, 1.0, 0.0, &at(&format!("emissiveFactor/{k}"))) * strength;
@@ -147,16 +154,18 @@ impl Importer<'_> {
                 let resolved = if self.bad_images.contains(&img) {
                     None
                 } else {
-                    *by_image.entry(img).or_insert_with(|| match self.clock.time(Stage::Images, || self.decode_image(img)) {
-                        Ok(t) => {
-                            textures.push(t);
-                            Some(textures.len() - 1)
-                        }
-                        Err(msg) => {
-                            self.warnings.push(format!(
-                                "image {img} (/materials/{mi}/{name}): {msg}; drawn without texture"
-                            ));
-                            None
+                    *by_image.entry(img).or_insert_with(|| {
+                        match self.clock.time(Stage::Images, || self.decode_image(img)) {
+                            Ok(t) => {
+                                textures.push(t);
+                                Some(textures.len() - 1)
+                            }
+                            Err(msg) => {
+                                self.warnings.push(format!(
+                                    "image {img} (/materials/{mi}/{name}): {msg}; drawn without texture"
+                                ));
+                                None
+                            }
                         }
                     })
                 };

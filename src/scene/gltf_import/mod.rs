@@ -30,8 +30,8 @@ use rayon::prelude::*;
 use super::clip::{Clip, Interpolation, Keys, Property, Track};
 pub use super::limits::MAX_DECODED_BYTES;
 use super::{
-    DQS_BLEND_ATTRIBUTE, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, draco,
-    ext, node_constraint, vrm,
+    DQS_BLEND_ATTRIBUTE, Mesh, MorphTarget, Node, Primitive, Scene, Skin, Summary, Texture, Transform, draco, ext,
+    node_constraint, vrm,
 };
 pub use sources::{ImportOptions, MAX_IMAGE_FILE_BYTES};
 use sources::{Limit, Sources, Unread};
@@ -1044,9 +1044,11 @@ impl<'a> Importer<'a> {
         at.same_count(&acc, &what)?;
         let clamp = |c: f32| if c.is_finite() { c.clamp(0.0, 1.0) } else { 1.0 };
         Ok(match acc.dimensions() {
-            Dimensions::Vec3 => {
-                self.read_floats::<3>(&acc, &what)?.into_iter().map(|[r, g, b]| [clamp(r), clamp(g), clamp(b), 1.0]).collect()
-            }
+            Dimensions::Vec3 => self
+                .read_floats::<3>(&acc, &what)?
+                .into_iter()
+                .map(|[r, g, b]| [clamp(r), clamp(g), clamp(b), 1.0])
+                .collect(),
             Dimensions::Vec4 => self.read_floats::<4>(&acc, &what)?.into_iter().map(|c| c.map(clamp)).collect(),
             d => return invalid(format!("{what}: type {d:?} must be VEC3 or VEC4")),
         })
