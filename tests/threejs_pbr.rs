@@ -176,10 +176,17 @@ fn three_render(
         .collect()
 }
 
-/// `sinew render` of one case, through the command line as a user runs it.
+/// sinew's picture of one case: `sinew render` as a user runs it, or, while the command line
+/// has no `--env` yet, the same steps through the library (the environment's maps built by
+/// `EnvironmentMaps::build` and bound as group 3, no punctual lights, no shadow).
 fn sinew_render(dir: &Path, env: &Path, c: &Case, tonemap: &str) -> RgbaImage {
     let tag = if tonemap == "neutral" { String::new() } else { format!("-{tonemap}") };
     let out = dir.join(format!("{}-sinew{tag}.png", c.name));
+    if !sinew_has_flag("--env") {
+        let img = sinew_render_library(env, c, tonemap);
+        img.save(&out).unwrap();
+        return img;
+    }
     let size = format!("{SIZE}x{SIZE}");
     let mut cmd = Command::new(common::sinew_bin());
     cmd.arg("render").arg(&c.file).arg("--out").arg(&out).args(["--size", &size, "--no-grid"]);
@@ -194,6 +201,32 @@ fn sinew_render(dir: &Path, env: &Path, c: &Case, tonemap: &str) -> RgbaImage {
     let o = cmd.output().unwrap();
     assert!(o.status.success(), "sinew render {} failed: {}", c.name, String::from_utf8_lossy(&o.stderr));
     image::open(&out).unwrap().to_rgba8()
+}
+
+fn sinew_render_library(env: &Path, c: &Case, tonemap: &str) -> RgbaImage {
+    use sinew::render::{LightingInputs, Look, OFFSCREEN_FORMAT, Renderer, ToneMap, ibl::EnvironmentMaps, lighting::EnvironmentView};
+    eprintln!("note: `sinew render` has no --env yet: {} rendered through the library", c.name);
+    let gpu = sinew::render::Gpu::headless().unwrap();
+    let model = Model::load(&c.file).unwrap();
+    let mut instance = model.instance();
+    if let Some((clip, t)) = c.pose {
+        instance.pose_at(&model.scene, Some(clip), t, sinew::anim::sample::RotationBlend::Slerp);
+    }
+    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, gpu.sample_count(OFFSCREEN_FORMAT));
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    let maps = EnvironmentMaps::build(&gpu, &sinew::env::hdr::read(env).unwrap()).unwrap();
+    let view = EnvironmentView {
+        specular: &maps.specular,
+        mip_count: maps.mip_count,
+        brdf_lut: &maps.brdf_lut,
+        sh: maps.sh,
+        world_to_env: glam::Mat3::IDENTITY,
+        intensity: 1.0,
+    };
+    renderer.set_lighting(&gpu, &LightingInputs { env: Some(view), shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] });
+    let look = Look { exposure: 0.0, tone_map: ToneMap::parse(tonemap).unwrap(), clay: false };
+    let opts = RenderOptions { width: SIZE, height: SIZE, show_grid: false, look, ..RenderOptions::default() };
+    sinew::headless::render_image(&gpu, &mut renderer, &model, &instance, &opts)
 }
 
 fn sinew_has_flag(flag: &str) -> bool {
