@@ -351,6 +351,9 @@ pub struct Renderer {
     /// Group 3: environment, shadow map, punctual lights.
     lighting: lighting::Lighting,
     look: Look,
+    /// Every item in the single-light shading sinew had before PBR (`bench skin --clay`'s
+    /// "today's frame").
+    old_shading: bool,
     grid: Option<MeshId>,
     overlay: MeshId,
     overlay_solids: MeshId,
@@ -429,6 +432,7 @@ impl Renderer {
         Self {
             lighting,
             look,
+            old_shading: false,
             color_format,
             sample_count,
             mesh,
@@ -497,6 +501,11 @@ impl Renderer {
 
     pub fn look(&self) -> Look {
         self.look
+    }
+
+    /// Draw every item in the old single-light shading (for timing it against PBR).
+    pub fn set_old_shading(&mut self, on: bool) {
+        self.old_shading = on;
     }
 
     /// Group 3 from `inputs` (an environment, a shadow map, punctual lights).
@@ -815,8 +824,7 @@ impl Renderer {
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.blend.is_some()));
         let view_proj = frame.camera.view_projection(1.0);
         let depth = |i: &DrawItem| {
-            let model =
-                i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
+            let model = i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
             let c = view_proj * (model * i.material.blend.unwrap_or_default().extend(1.0));
             c.w
         };
@@ -833,7 +841,10 @@ impl Renderer {
                         single_models + singles - 1
                     }
                 };
-                let draw = draw_uniform(item, shader_mode, model_index, frame);
+                let mut draw = draw_uniform(item, shader_mode, model_index, frame);
+                if self.old_shading {
+                    draw.flags[2] = 0;
+                }
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }
