@@ -46,9 +46,9 @@ use sinew::model::Model;
 const SIZE: u32 = 512;
 /// The goal on the sphere grid, in 8-bit units.
 const GRID_GOAL: f64 = 4.0;
-/// CesiumMan's bound: looser (a photographed albedo texture, skinning, thin silhouettes),
-/// still well under what a wrong tone map measures (the control, printed and checked).
-const CESIUM_BOUND: f64 = 8.0;
+/// CesiumMan's bound: looser than the grid's goal (a texture, skinning, thin silhouettes:
+/// measured 2.8), and under 1/1.5 of what a wrong tone map measures (the control, 9.4).
+const CESIUM_BOUND: f64 = 6.0;
 
 /// node, the pinned three.js package and chromium, or None (with a note) off CI.
 struct Peer {
@@ -293,91 +293,108 @@ fn sphere_regions(cam: &Camera) -> Vec<(String, [f64; 2], f64)> {
     out
 }
 
-#[test]
-fn sphere_grid_and_cesium_man_beside_three_js() {
-    let Some(peer) = peer() else { return };
-    let Some(cesium) = common::sample("CesiumMan.glb") else { return };
-    if common::gpu().is_none() {
-        return;
-    }
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("threejs_pbr");
+/// Per-sphere means of `a` against `b` on one line.
+fn per_sphere(cam: &Camera, a: &RgbaImage, b: &RgbaImage) -> String {
+    let parts: Vec<String> = sphere_regions(cam)
+        .into_iter()
+        .map(|(label, centre, r)| {
+            let inside = |x: u32, y: u32| (x as f64 + 0.5 - centre[0]).hypot(y as f64 + 0.5 - centre[1]) <= r;
+            format!("{label} {:.1}", compare(a, b, inside).mean)
+        })
+        .collect();
+    parts.join(", ")
+}
+
+/// The whole comparison of one model; returns its mean difference and the control's.
+fn beside_three(name: &'static str, glb: Vec<u8>, pose: Option<(usize, f32)>) -> Option<(f64, f64)> {
+    let peer = peer()?;
+    common::gpu()?;
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("threejs_pbr").join(name);
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     println!("output: {}", dir.display());
-
     let (ew, eh) = (512, 256);
     let env = dir.join("env.hdr");
     std::fs::write(&env, sphere_grid::rgbe_hdr(ew, eh, &sphere_grid::test_environment(ew, eh))).unwrap();
-    let grid = dir.join("sphere_grid.glb");
-    std::fs::write(&grid, sphere_grid::sphere_grid_glb(0.0)).unwrap();
-    let man = dir.join("CesiumMan.glb");
-    std::fs::write(&man, sphere_grid::with_light(&std::fs::read(&cesium).unwrap(), 0.0)).unwrap();
+    let file = dir.join(format!("{name}.glb"));
+    std::fs::write(&file, glb).unwrap();
 
-    let opts = RenderOptions { width: SIZE, height: SIZE, ..RenderOptions::default() };
-    let mut cases = Vec::new();
-    for (name, file, pose) in [("sphere_grid", grid, None), ("CesiumMan", man, Some((0usize, 1.0f32)))] {
-        let model = Model::load(&file).unwrap();
-        let camera = opts.camera(&model);
-        let mut probes: Vec<Vec3> = model.bounds.corners().to_vec();
-        if pose.is_none() {
-            for row in 0..sphere_grid::ROWS {
-                probes.extend((0..sphere_grid::COLS).map(|col| Vec3::from(sphere_grid::centre(col, row))));
-            }
+    let model = Model::load(&file).unwrap();
+    let camera = RenderOptions { width: SIZE, height: SIZE, ..RenderOptions::default() }.camera(&model);
+    let mut probes: Vec<Vec3> = model.bounds.corners().to_vec();
+    let grid = pose.is_none();
+    if grid {
+        for row in 0..sphere_grid::ROWS {
+            probes.extend((0..sphere_grid::COLS).map(|col| Vec3::from(sphere_grid::centre(col, row))));
         }
-        cases.push(Case { name, file, pose, camera, probes });
     }
+    let cases = [Case { name, file, pose, camera, probes }];
+    let c = &cases[0];
 
     let causes = std::env::var_os("SINEW_THREEJS_CAUSES").is_some_and(|v| v == "1");
     let variants: Vec<Variant> = VARIANTS.iter().chain(if causes { CAUSES } else { &[] }).copied().collect();
-    let three = three_render(&peer, &dir, "env.hdr", &cases, &variants);
-    println!("three.js r{}: {} ({} MSAA samples)", three[0].1["three"], three[0].1["vendor"], three[0].1["samples"]);
+    let (images, info) = three_render(&peer, &dir, "env.hdr", &cases, &variants).pop().unwrap();
+    println!("three.js r{}: {} ({} MSAA samples)", info["three"], info["vendor"], info["samples"]);
     // The camera mapping: every probe on the same pixel in both.
-    for (c, (_, info)) in cases.iter().zip(&three) {
-        for (p, t) in c.probes.iter().zip(info["probes"].as_array().unwrap()) {
-            let s = sinew_pixel(&c.camera, *p);
-            let t = [t[0].as_f64().unwrap(), t[1].as_f64().unwrap()];
-            let off = ((s[0] - t[0]).powi(2) + (s[1] - t[1]).powi(2)).sqrt();
-            assert!(off < 0.05, "{}: probe {p} at {s:?} in sinew, {t:?} in three.js", c.name);
-        }
+    for (p, t) in c.probes.iter().zip(info["probes"].as_array().unwrap()) {
+        let s = sinew_pixel(&c.camera, *p);
+        let t = [t[0].as_f64().unwrap(), t[1].as_f64().unwrap()];
+        let off = ((s[0] - t[0]).powi(2) + (s[1] - t[1]).powi(2)).sqrt();
+        assert!(off < 0.05, "{name}: probe {p} at {s:?} in sinew, {t:?} in three.js");
     }
     // The clear colour reaches both images the same (the mask depends on it).
     let bg = common::background();
-    let corner = *three[0].0["three"].get_pixel(0, 0);
-    assert!(common::is_background(&corner, bg), "three.js clear {corner:?} vs {bg:?}");
+    let three_img = &images["three"];
+    assert!(
+        common::is_background(three_img.get_pixel(0, 0), bg),
+        "three.js clear {:?} vs {bg:?}",
+        three_img.get_pixel(0, 0)
+    );
+    let sinew_img = sinew_render(&dir, &env, c, "neutral");
+    assert!(common::is_background(sinew_img.get_pixel(0, 0), bg), "sinew clear {:?}", sinew_img.get_pixel(0, 0));
+    write_images(&dir, name, three_img, &sinew_img);
 
-    let mut failures = Vec::new();
-    for (c, (images, _)) in cases.iter().zip(&three) {
-        let three_img = &images["three"];
-        let sinew_img = sinew_render(&dir, &env, c, "neutral");
-        assert!(common::is_background(sinew_img.get_pixel(0, 0), bg), "sinew clear {:?}", sinew_img.get_pixel(0, 0));
-        write_images(&dir, c.name, three_img, &sinew_img);
-        let d = compare(&sinew_img, three_img, |_, _| true);
-        let wrong = compare(&images["three-no-tonemap"], three_img, |_, _| true);
-        report(&format!("{} sinew vs three.js", c.name), &d);
-        report(&format!("{} control: three.js tone mapping off vs on", c.name), &wrong);
-        if c.pose.is_none() {
-            for (label, centre, r) in sphere_regions(&c.camera) {
-                let inside = |x: u32, y: u32| (x as f64 + 0.5 - centre[0]).hypot(y as f64 + 0.5 - centre[1]) <= r;
-                let s = compare(&sinew_img, three_img, inside);
-                println!(
-                    "  {label}: mean {:.2} over {} px, sinew − three {:+.1} {:+.1} {:+.1}",
-                    s.mean, s.mask, s.signed[0], s.signed[1], s.signed[2]
-                );
+    let d = compare(&sinew_img, three_img, |_, _| true);
+    let wrong = compare(&images["three-no-tonemap"], three_img, |_, _| true);
+    report(&format!("{name} sinew vs three.js"), &d);
+    report(&format!("{name} control: three.js tone mapping off vs on"), &wrong);
+    if grid {
+        println!("  per sphere: {}", per_sphere(&c.camera, &sinew_img, three_img));
+    }
+    if causes {
+        let sinew_linear = sinew_render(&dir, &env, c, "none");
+        for (tag, tone, _) in CAUSES {
+            let ours = if *tone == "none" { &sinew_linear } else { &sinew_img };
+            report(&format!("  cause: sinew vs {tag}"), &compare(ours, &images[tag], |_, _| true));
+            if grid {
+                println!("    per sphere: {}", per_sphere(&c.camera, ours, &images[tag]));
             }
-        }
-        if causes {
-            let sinew_linear = sinew_render(&dir, &env, c, "none");
-            for (tag, tone, _) in CAUSES {
-                let ours = if *tone == "none" { &sinew_linear } else { &sinew_img };
-                report(&format!("  cause: sinew vs {tag}"), &compare(ours, &images[tag], |_, _| true));
-            }
-        }
-        let bound = if c.pose.is_none() { GRID_GOAL } else { CESIUM_BOUND };
-        // The measure must be able to fail: a wrong tone map measures well over the bound.
-        assert!(wrong.mean > 2.0 * bound, "{}: the control measures only {:.2}", c.name, wrong.mean);
-        if d.mean > bound {
-            failures.push(format!("{}: mean difference {:.2}/255 over {} px is over {bound}", c.name, d.mean, d.mask));
         }
     }
-    assert!(failures.is_empty(), "{failures:?} (images in {})", dir.display());
+    Some((d.mean, wrong.mean))
+}
+
+/// The goal: at most 4/255 mean on the sphere grid.
+#[test]
+fn sphere_grid_beside_three_js() {
+    let Some((mean, control)) = beside_three("sphere_grid", sphere_grid::sphere_grid_glb(0.0), None) else { return };
+    // The measure must be able to fail: a wrong tone map measures well over the goal.
+    assert!(control > 1.5 * GRID_GOAL, "the control measures only {control:.2}");
+    assert!(
+        mean <= GRID_GOAL,
+        "sphere grid: mean difference {mean:.2}/255 is over the goal {GRID_GOAL}/255 (target/tmp/threejs_pbr/sphere_grid)"
+    );
+}
+
+/// CesiumMan at t = 1 s: reported, held to a looser bound that a wrong tone map breaks.
+#[test]
+fn cesium_man_beside_three_js() {
+    let Some(cesium) = common::sample("CesiumMan.glb") else { return };
+    let glb = sphere_grid::with_light(&std::fs::read(&cesium).unwrap(), 0.0);
+    let Some((mean, control)) = beside_three("CesiumMan", glb, Some((0, 1.0))) else { return };
+    assert!(control > 1.5 * CESIUM_BOUND, "the control measures only {control:.2}");
+    assert!(
+        mean <= CESIUM_BOUND,
+        "CesiumMan: mean difference {mean:.2}/255 is over {CESIUM_BOUND}/255 (target/tmp/threejs_pbr/CesiumMan)"
+    );
 }
