@@ -178,7 +178,10 @@ fn three_render(
 
 /// `sinew render` of one case, through the command line as a user runs it.
 fn sinew_render(dir: &Path, env: &Path, c: &Case, tonemap: &str) -> RgbaImage {
-    let tag = if tonemap == "neutral" { String::new() } else { format!("-{tonemap}") };
+    let mut tag = if tonemap == "neutral" { String::new() } else { format!("-{tonemap}") };
+    if env.file_name().is_some_and(|f| f != "env.hdr") {
+        tag += &format!("-{}", env.file_stem().unwrap().to_string_lossy());
+    }
     let out = dir.join(format!("{}-sinew{tag}.png", c.name));
     let size = format!("{SIZE}x{SIZE}");
     let mut cmd = Command::new(common::sinew_bin());
@@ -371,7 +374,28 @@ fn beside_three(name: &'static str, glb: Vec<u8>, pose: Option<(usize, f32)>) ->
             }
         }
     }
+    if causes && grid {
+        uniform_environment(&peer, &dir, c);
+    }
     Some((d.mean, wrong.mean))
+}
+
+/// Under a uniform environment every normalized prefilter gives the same radiance, so what
+/// differs there (three.js changed toward sinew's model as in "all-three") is the BRDF's
+/// split-sum factor (the LUTs); the rest of the test environment's difference is prefiltering.
+fn uniform_environment(peer: &Peer, dir: &Path, c: &Case) {
+    let env = dir.join("uniform.hdr");
+    std::fs::write(&env, sphere_grid::rgbe_hdr(64, 32, &[[0.5, 0.5, 0.5]; 64 * 32])).unwrap();
+    let variants: &[Variant] = &[
+        ("three-uniform", "neutral", &[]),
+        ("three-uniform-all-three", "neutral", &["single_scatter", "sh_diffuse", "rgbe_256"]),
+    ];
+    let (images, _) = three_render(peer, dir, "uniform.hdr", std::slice::from_ref(c), variants).pop().unwrap();
+    let ours = sinew_render(dir, &env, c, "neutral");
+    for (tag, _, _) in variants {
+        report(&format!("  uniform environment: sinew vs {tag}"), &compare(&ours, &images[tag], |_, _| true));
+        println!("    per sphere: {}", per_sphere(&c.camera, &ours, &images[tag]));
+    }
 }
 
 /// The goal: at most 4/255 mean on the sphere grid.

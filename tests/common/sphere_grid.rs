@@ -53,7 +53,7 @@ fn uv_sphere(seg: usize) -> (Vec<f32>, Vec<f32>, Vec<f32>, Vec<u32>) {
 }
 
 fn push_bytes(bin: &mut Vec<u8>, views: &mut Vec<serde_json::Value>, bytes: &[u8], target: u32) -> usize {
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     views.push(json!({ "buffer": 0, "byteOffset": bin.len(), "byteLength": bytes.len(), "target": target }));
