@@ -445,7 +445,12 @@ pub fn run_skin_bench(model: &Model, opts: &SkinBenchOptions) -> Result<SkinBenc
 
 /// With `opts.clay`: LBS frames of the PBR look, clay and the old shading, interleaved (same
 /// machine state); their medians in that order.
-fn time_looks(bench: &mut SkinBench, instance: &mut Instance, opts: &SkinBenchOptions, stages: &mut Stages) -> Option<[f64; 3]> {
+fn time_looks(
+    bench: &mut SkinBench,
+    instance: &mut Instance,
+    opts: &SkinBenchOptions,
+    stages: &mut Stages,
+) -> Option<[f64; 3]> {
     if !opts.clay {
         return None;
     }

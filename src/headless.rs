@@ -296,29 +296,8 @@ pub fn set_environment(gpu: &Gpu, renderer: &mut Renderer, env: &crate::env::Env
     renderer.env.set_maps(gpu, maps);
     renderer.env.view = crate::render::ibl::EnvView { rotate_deg: env.rotate_deg, intensity: env.intensity };
     renderer.env.background = env.background;
-    bind_environment(gpu, renderer);
+    renderer.update_lighting(gpu, &[]);
     Ok(())
-}
-
-/// Binds the renderer's environment maps (if any) as the mesh shader's group 3, lit by them
-/// alone: no punctual lights until the shadow work provides the file's and the key light.
-// threecmp: the smallest wiring that makes `render --env` light the model; the pbr/ibl/shadow
-// merge decides the final lights.
-fn bind_environment(gpu: &Gpu, renderer: &mut Renderer) {
-    let Some(maps) = &renderer.env.maps else { return };
-    let (specular, brdf_lut) = (maps.specular.clone(), maps.brdf_lut.clone());
-    let (mip_count, sh) = (maps.mip_count, maps.sh);
-    let view = renderer.env.view;
-    let env = crate::render::lighting::EnvironmentView {
-        specular: &specular,
-        mip_count,
-        brdf_lut: &brdf_lut,
-        sh,
-        world_to_env: crate::render::ibl::world_to_env(view.rotate_deg),
-        intensity: view.intensity,
-    };
-    let inputs = crate::render::LightingInputs { env: Some(env), shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] };
-    renderer.set_lighting(gpu, &inputs);
 }
 
 /// What `sinew metaballs` draws: the field, its time, the path, and the picture's settings.

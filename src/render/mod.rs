@@ -494,9 +494,32 @@ impl Renderer {
         self.mesh.wireframe.is_some()
     }
 
-    /// Exposure, tone mapping and clay for the frames that follow.
+    /// Exposure, tone mapping and clay for the frames that follow (the background pass
+    /// applies the same exposure and tone mapping).
     pub fn set_look(&mut self, look: Look) {
         self.look = look;
+        self.env.exposure_ev = look.exposure;
+        self.env.tone_map = match look.tone_map {
+            ToneMap::Neutral => ibl::ToneMap::Neutral,
+            ToneMap::Aces => ibl::ToneMap::Aces,
+            ToneMap::None => ibl::ToneMap::None,
+        };
+    }
+
+    /// Rebuilds group 3 from the renderer's environment (`env`: its maps, rotation and
+    /// intensity; without maps the sky/ground ambient of [`Renderer::default_lighting`]) and
+    /// `lights` (none: the default key light). Call after changing `env`.
+    pub fn update_lighting(&mut self, gpu: &Gpu, lights: &[PunctualLight]) {
+        let mut inputs = Self::default_lighting(lights);
+        inputs.env = self.env.maps.as_ref().map(|m| lighting::EnvironmentView {
+            specular: &m.specular,
+            mip_count: m.mip_count,
+            brdf_lut: &m.brdf_lut,
+            sh: m.sh,
+            world_to_env: ibl::world_to_env(self.env.view.rotate_deg),
+            intensity: self.env.view.intensity,
+        });
+        self.lighting.set(gpu, &inputs);
     }
 
     pub fn look(&self) -> Look {
@@ -824,7 +847,8 @@ impl Renderer {
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.blend.is_some()));
         let view_proj = frame.camera.view_projection(1.0);
         let depth = |i: &DrawItem| {
-            let model = i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
+            let model =
+                i.instances.and_then(|n| frame.instance_models.get(n.models as usize)).copied().unwrap_or(i.transform);
             let c = view_proj * (model * i.material.blend.unwrap_or_default().extend(1.0));
             c.w
         };
