@@ -15,8 +15,17 @@ if (!args.three || !args.files) { console.error('usage: node render.mjs --three 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const roots = { '/three/': path.resolve(args.three), '/files/': path.resolve(args.files) };
 const types = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.html': 'text/html', '.json': 'application/json' };
-let chrome;
-const finish = (code, msg) => { if (msg) console.error(msg); if (chrome) chrome.kill('SIGKILL'); server.close(); process.exit(code); };
+let chrome, profile, finished = false;
+const finish = (code, msg) => {
+  if (finished) return;
+  finished = true;
+  if (msg) console.error(msg);
+  if (chrome) { const c = chrome; chrome = null; c.kill('SIGKILL'); }
+  server.close();
+  // The browser's profile folder is scratch; the pictures stay.
+  if (profile) setTimeout(() => { fs.rmSync(profile, { recursive: true, force: true }); process.exit(code); }, 200);
+  else process.exit(code);
+};
 
 const server = http.createServer((req, res) => {
   const url = new URL(req.url, 'http://x');
@@ -45,7 +54,7 @@ const server = http.createServer((req, res) => {
 
 server.listen(0, '127.0.0.1', () => {
   const port = server.address().port;
-  const profile = fs.mkdtempSync(path.join(args.files, 'chromium-'));
+  profile = fs.mkdtempSync(path.join(args.files, 'chromium-'));
   // Software WebGL 2 (SwiftShader through ANGLE): no GPU and no display needed.
   const flags = ['--headless=new', '--no-sandbox', '--disable-dev-shm-usage', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
     '--ignore-gpu-blocklist', '--no-first-run', '--disable-extensions', `--user-data-dir=${profile}`, '--window-size=800,800',
@@ -54,6 +63,6 @@ server.listen(0, '127.0.0.1', () => {
   let errText = '';
   chrome.stderr.on('data', (d) => { errText += d; });
   chrome.on('error', (e) => finish(1, 'could not start chromium: ' + e.message));
-  chrome.on('exit', (code) => { chrome = null; finish(1, `chromium exited (${code}) before the page finished:\n` + errText.slice(-2000)); });
+  chrome.on('exit', (code) => { if (!chrome) return; chrome = null; finish(1, `chromium exited (${code}) before the page finished:\n` + errText.slice(-2000)); });
   setTimeout(() => finish(3, 'timed out waiting for the page'), 1000 * Number(args.timeout || 240));
 });
