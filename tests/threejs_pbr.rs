@@ -27,6 +27,8 @@
 //!
 //! Needs node, npm (to install the pinned three once), chromium and a GPU adapter: under
 //! `CI=true` their absence fails; elsewhere the test says why it skips.
+//! `SINEW_CHROMIUM=PATH` names another Chromium binary; `SINEW_THREEJS_CAUSES=1` adds the
+//! diagnostic pictures that measure each cause of a difference (see `CAUSES`).
 
 mod common;
 #[path = "common/sphere_grid.rs"]
