@@ -972,6 +972,9 @@ mod tests {
             positions: gather(&p.positions, &ix),
             normals: gather(&p.normals, &ix),
             uvs: gather(&p.uvs, &ix),
+            uvs1: gather(&p.uvs1, &ix),
+            colors: gather(&p.colors, &ix),
+            tangents: gather(&p.tangents, &ix),
             joints: gather(&p.joints, &ix),
             weights: gather(&p.weights, &ix),
             weight_sums: gather(&p.weight_sums, &ix),
@@ -982,6 +985,7 @@ mod tests {
                 .map(|t| crate::scene::MorphTarget {
                     positions: gather(&t.positions, &ix),
                     normals: gather(&t.normals, &ix),
+                    tangents: gather(&t.tangents, &ix),
                 })
                 .collect(),
             dqs_blend: gather(&p.dqs_blend, &ix),
