@@ -5,7 +5,7 @@
 use glam::{DMat4, DQuat, DVec3, Mat4, Quat, Vec3, Vec4};
 use sinew::ik::aim::AimJob;
 use sinew::ik::chain::{ChainJob, ChainScratch, ChainSolver};
-use sinew::ik::packed::{AimJob4, TwoBoneJob4, V3x4};
+use sinew::ik::packed::{AimJob4, Q4, TwoBoneJob4, V3x4};
 use sinew::ik::two_bone::TwoBoneJob;
 use sinew::scene::Transform;
 
@@ -467,4 +467,22 @@ fn crowd_paths_for_each_instruction_set_agree_bit_for_bit() {
         }
         assert_ne!(x.locals, chars[k].locals, "char {k}: the IK changed nothing");
     }
+}
+
+/// The crowd's rotation matrices made in lanes against each quaternion's matrix in f64.
+#[test]
+fn packed_rotation_matrices_match_each_quaternion_in_f64() {
+    let mut rng = Rng(0x5eed_9a7c_0f0e_0003);
+    let mut worst = 0.0f64;
+    for _ in 0..500 {
+        let q: [Quat; 4] = std::array::from_fn(|_| rng.rotation());
+        for (m, q) in Q4::from_lanes(q).to_mat3_lanes().iter().zip(q) {
+            let d = glam::DMat3::from_quat(q.as_dquat().normalize());
+            for c in 0..3 {
+                worst = worst.max((m.col(c).as_dvec3() - d.col(c)).abs().max_element());
+            }
+        }
+    }
+    println!("packed rotation matrices vs f64: {worst:.2e}");
+    assert!(worst < 1e-6, "a lane's matrix is {worst:.2e} off");
 }

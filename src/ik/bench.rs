@@ -437,14 +437,13 @@ impl CrowdPlan {
             let (ws, wm, s, m) = (out.start_world, out.mid_world, job.start, job.mid);
             let t_s = (s - ws.rotate(s)).to_lanes();
             let t_sm = (ws.rotate(m - wm.rotate(m) - s) + s).to_lanes();
-            let (r_s, r_sm) = (ws.to_lanes(), ws.mul_quat(wm).to_lanes());
+            let (r_s, r_sm) = (ws.to_mat3_lanes(), ws.mul_quat(wm).to_mat3_lanes());
             let (c_s, c_m) = (out.start_correction.to_lanes(), out.mid_correction.to_lanes());
             for i in 0..4 {
                 let (l, g) = (&mut *locals[i], &mut *globals[i]);
                 l[limb.start].rotation *= c_s[i];
                 l[limb.mid].rotation *= c_m[i];
-                let about_s = (Mat3A::from_quat(r_s[i]), t_s[i]);
-                let about_sm = (Mat3A::from_quat(r_sm[i]), t_sm[i]);
+                let (about_s, about_sm) = ((r_s[i], t_s[i]), (r_sm[i], t_sm[i]));
                 g[limb.start] = rigid(about_s, &g[limb.start]);
                 for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
                     g[n] = rigid(if under { about_sm } else { about_s }, &g[n]);
@@ -465,11 +464,12 @@ impl CrowdPlan {
             twist: Vec4::ZERO,
             weight: Vec4::ONE,
         };
-        let c = aim.solve().0.to_lanes();
-        for ((l, g), c) in locals.into_iter().zip(globals).zip(c) {
+        let c = aim.solve().0;
+        let turns = c.to_mat3_lanes();
+        for (((l, g), c), r) in locals.into_iter().zip(globals).zip(c.to_lanes()).zip(turns) {
             l[h].rotation *= c;
             // g · R(c): the axes through the turn's columns, the origin kept (an affine g).
-            let (r, m) = (Mat3A::from_quat(c), g[h]);
+            let m = g[h];
             let axes = |v: Vec3A| {
                 Vec4::from((
                     Vec3A::from_vec4(m.x_axis) * v.x

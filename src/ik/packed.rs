@@ -10,7 +10,7 @@
 //! The outputs are the world rotations (for refreshing the moved globals as a rigid motion
 //! about each pivot) as well as the local corrections.
 
-use glam::{BVec4A, Mat4, Quat, Vec3, Vec3A, Vec4};
+use glam::{BVec4A, Mat3A, Mat4, Quat, Vec3, Vec3A, Vec4};
 
 pub(crate) use super::two_bone::sqrt4;
 use super::two_bone::{TwoBoneJob, soften_reach};
@@ -181,6 +181,22 @@ impl Q4 {
         let k = Vec4::splat(2.0) / self.length_squared();
         let t = q.cross(v).scale(k);
         v + t.scale(self.w) + q.cross(t)
+    }
+
+    /// Each lane's rotation matrix (unit quaternions) as four `Mat3A`s: the columns made in
+    /// lanes (glam's `Mat3A::from_quat` formula, four at a time) and then transposed out,
+    /// rather than four scalar conversions.
+    #[inline(always)]
+    pub fn to_mat3_lanes(self) -> [Mat3A; 4] {
+        let (x2, y2, z2) = (self.x + self.x, self.y + self.y, self.z + self.z);
+        let (xx, xy, xz) = (self.x * x2, self.x * y2, self.x * z2);
+        let (yy, yz, zz) = (self.y * y2, self.y * z2, self.z * z2);
+        let (wx, wy, wz) = (self.w * x2, self.w * y2, self.w * z2);
+        let one = Vec4::ONE;
+        let cx = V3x4 { x: one - (yy + zz), y: xy + wz, z: xz - wy }.to_lanes();
+        let cy = V3x4 { x: xy - wz, y: one - (xx + zz), z: yz + wx }.to_lanes();
+        let cz = V3x4 { x: xz + wy, y: yz - wx, z: one - (xx + yy) }.to_lanes();
+        std::array::from_fn(|i| Mat3A::from_cols(cx[i].into(), cy[i].into(), cz[i].into()))
     }
 
     /// Lane by lane: `a` where `mask`, else `b`.
