@@ -435,7 +435,8 @@ fn fabrik_arc_reaches_a_second_target_set_on_the_peers_chains() {
     }
 }
 
-/// `solve_crowd`'s packed path (on a CPU with AVX2, the code compiled for it) against
+/// `solve_crowd`'s packed path (on a CPU with AVX2, the code compiled for it, the moved
+/// globals updated two columns per 256-bit register) against
 /// `CrowdPlan::solve4` called here, in this test's baseline build: the same operations in the
 /// same order, so the same bits.
 #[test]

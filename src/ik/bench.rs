@@ -428,6 +428,20 @@ impl CrowdPlan {
         targets: [&[Vec3; 4]; 4],
         looks: [Vec3; 4],
     ) {
+        self.solve4_with(locals, globals, targets, looks, |about, m| *m = rigid(about, m));
+    }
+
+    /// [`CrowdPlan::solve4`] with the moved globals refreshed by `move_by` (a rigid motion
+    /// applied to a matrix in place: [`rigid`], or [`rigid_avx`] in the AVX2 path).
+    #[inline(always)]
+    fn solve4_with(
+        &self,
+        locals: [&mut [Transform]; 4],
+        globals: [&mut [Mat4]; 4],
+        targets: [&[Vec3; 4]; 4],
+        looks: [Vec3; 4],
+        move_by: impl Fn((Mat3A, Vec3), &mut Mat4),
+    ) {
         for k in 0..4 {
             let limb = self.limbs[k];
             let job = limb_job4(limb, globals.each_ref().map(|g| &**g), targets.map(|t| t[k]));
@@ -444,9 +458,9 @@ impl CrowdPlan {
                 l[limb.start].rotation *= c_s[i];
                 l[limb.mid].rotation *= c_m[i];
                 let (about_s, about_sm) = ((r_s[i], t_s[i]), (r_sm[i], t_sm[i]));
-                g[limb.start] = rigid(about_s, &g[limb.start]);
+                move_by(about_s, &mut g[limb.start]);
                 for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
-                    g[n] = rigid(if under { about_sm } else { about_s }, &g[n]);
+                    move_by(if under { about_sm } else { about_s }, &mut g[n]);
                 }
             }
         }
@@ -492,6 +506,38 @@ fn rigid((r, t): (Mat3A, Vec3), m: &Mat4) -> Mat4 {
     let mut w = turn(m.w_axis);
     w += Vec4::from((t, 0.0));
     Mat4::from_cols(turn(m.x_axis), turn(m.y_axis), turn(m.z_axis), w)
+}
+
+/// [`rigid`] in place with 256-bit AVX: two columns per register, the same products and sums
+/// in the same order (so the same bits), half the instructions.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+fn rigid_avx((r, t): (Mat3A, Vec3), m: &mut Mat4) {
+    use std::arch::x86_64::*;
+    let p: *mut f32 = (m as *mut Mat4).cast();
+    // SAFETY: a Mat4 is 16 contiguous f32s; unaligned loads and stores.
+    let (lo, hi) = unsafe { (_mm256_loadu_ps(p), _mm256_loadu_ps(p.add(8))) };
+    let both = |v: Vec3A| {
+        let x = __m128::from(v);
+        _mm256_set_m128(x, x)
+    };
+    let (rx, ry, rz) = (both(r.x_axis), both(r.y_axis), both(r.z_axis));
+    let turn = |c: __m256| {
+        let xs = _mm256_mul_ps(rx, _mm256_permute_ps::<0x00>(c));
+        let ys = _mm256_mul_ps(ry, _mm256_permute_ps::<0x55>(c));
+        _mm256_add_ps(_mm256_add_ps(xs, ys), _mm256_mul_ps(rz, _mm256_permute_ps::<0xAA>(c)))
+    };
+    // Each column's w kept; the translation (the upper half of `hi`) moved by t.
+    let lo_out = _mm256_blend_ps::<0b1000_1000>(turn(lo), lo);
+    let th = turn(hi);
+    let moved = _mm256_add_ps(th, _mm256_set_m128(__m128::from(Vec3A::from(t)), _mm_setzero_ps()));
+    let hi_out = _mm256_blend_ps::<0b1000_1000>(_mm256_blend_ps::<0b0111_0000>(th, moved), hi);
+    // SAFETY: as the loads.
+    unsafe {
+        _mm256_storeu_ps(p, lo_out);
+        _mm256_storeu_ps(p.add(8), hi_out);
+    }
 }
 
 /// Four lanes of [`two_bone_job`]'s inputs for `limb`: hinge axis and pole from each clip
@@ -547,7 +593,8 @@ fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
 /// The crowd's IK on `chars`: four at a time with [`CrowdPlan::solve4`] when `packed` (the
 /// remainder one by one), else each with [`CrowdPlan::solve`]. On a CPU with AVX2 the packed
 /// path runs as the same code compiled for it (three-operand encodings, so the lanes need no
-/// register copies): the same operations in the same order, so the same results.
+/// register copies), the moved globals through [`rigid_avx`]: the same operations in the same
+/// order, so the same results.
 pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], packed: bool) {
     #[cfg(target_arch = "x86_64")]
     if packed && std::arch::is_x86_feature_detected!("avx2") {
@@ -555,7 +602,7 @@ pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pac
         unsafe { solve_crowd_avx2(scene, plan, chars) };
         return;
     }
-    solve_crowd_with(scene, plan, chars, packed);
+    solve_crowd_with(scene, plan, chars, packed, |about, m| *m = rigid(about, m));
 }
 
 /// [`solve_crowd_with`], packed, compiled for AVX2.
@@ -565,12 +612,19 @@ pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pac
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn solve_crowd_avx2(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
-    solve_crowd_with(scene, plan, chars, true);
+    // A closure here has this function's target features, so it may call (and inline) AVX code.
+    solve_crowd_with(scene, plan, chars, true, |about, m| rigid_avx(about, m));
 }
 
 /// [`solve_crowd`] in whatever instruction set its caller is compiled for.
 #[inline(always)]
-fn solve_crowd_with(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], packed: bool) {
+fn solve_crowd_with(
+    scene: &Scene,
+    plan: &CrowdPlan,
+    chars: &mut [Character],
+    packed: bool,
+    move_by: impl Fn((Mat3A, Vec3), &mut Mat4) + Copy,
+) {
     let mut rest = &mut chars[..];
     if packed {
         let whole = rest.len() / 4 * 4;
@@ -581,11 +635,12 @@ fn solve_crowd_with(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pa
                 plan.prefetch(c);
             }
             let [a, b, c, d] = &mut rest[q..q + 4] else { unreachable!("chunks of four") };
-            plan.solve4(
+            plan.solve4_with(
                 [&mut a.locals, &mut b.locals, &mut c.locals, &mut d.locals],
                 [&mut a.globals, &mut b.globals, &mut c.globals, &mut d.globals],
                 [&a.targets, &b.targets, &c.targets, &d.targets],
                 [a.look, b.look, c.look, d.look],
+                move_by,
             );
         }
         rest = &mut rest[whole..];
