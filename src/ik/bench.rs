@@ -313,10 +313,6 @@ pub struct CrowdPlan {
     /// turns) rather than only below the start.
     under_mid: [Vec<bool>; 4],
     head: usize,
-    /// The nodes whose globals [`CrowdPlan::solve4`] reads or writes, and those whose locals
-    /// it writes (for fetching the next characters' poses into the cache ahead of the solve).
-    touched_globals: Vec<usize>,
-    touched_locals: Vec<usize>,
 }
 
 impl CrowdPlan {
@@ -338,14 +334,7 @@ impl CrowdPlan {
             below[k].iter().map(|&n| n == limbs[k].mid || is_below(scene, n, limbs[k].mid)).collect()
         });
         let head = find_head(scene).ok_or_else(|| super::IkError::NotAChain("no head".into()))?;
-        let mut touched_globals: Vec<usize> = limbs.iter().flat_map(|l| [l.start, l.mid, l.end]).collect();
-        touched_globals.extend(below.iter().flatten().copied().chain([head]));
-        touched_globals.sort_unstable();
-        touched_globals.dedup();
-        let mut touched_locals: Vec<usize> = limbs.iter().flat_map(|l| [l.start, l.mid]).chain([head]).collect();
-        touched_locals.sort_unstable();
-        touched_locals.dedup();
-        Ok(Self { limbs, below, under_mid, head, touched_globals, touched_locals })
+        Ok(Self { limbs, below, under_mid, head })
     }
 
     /// The limbs (hands, then feet).
@@ -374,30 +363,6 @@ impl CrowdPlan {
             }
         }
         self.aim_head(locals, globals, look);
-    }
-
-    /// Asks the CPU to bring the cache lines of `c`'s pose that [`CrowdPlan::solve4`] uses
-    /// (a hint: no effect on results; nothing where the target has no prefetch instruction).
-    #[inline(always)]
-    fn prefetch(&self, c: &Character) {
-        #[cfg(target_arch = "x86_64")]
-        {
-            use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-            let line = |p: *const i8| {
-                // SAFETY: a prefetch reads nothing and faults on no address; `p` is in bounds.
-                unsafe { _mm_prefetch::<_MM_HINT_T0>(p) }
-            };
-            for &n in &self.touched_globals {
-                if let Some(g) = c.globals.get(n) {
-                    line((g as *const Mat4).cast());
-                }
-            }
-            for &n in &self.touched_locals {
-                if let Some(l) = c.locals.get(n) {
-                    line((l as *const Transform).cast());
-                }
-            }
-        }
     }
 
     /// The head's look-at (the model's +Z and +Y as the pose has them), on one character.
@@ -627,14 +592,9 @@ fn solve_crowd_with(
 ) {
     let mut rest = &mut chars[..];
     if packed {
-        let whole = rest.len() / 4 * 4;
-        for q in (0..whole).step_by(4) {
-            // The next four's joints on their way into the cache while these four solve: each
-            // character's pose is its own allocation, which the hardware's prefetcher can't guess.
-            for c in rest.get(q + 4..q + 8).unwrap_or(&[]) {
-                plan.prefetch(c);
-            }
-            let [a, b, c, d] = &mut rest[q..q + 4] else { unreachable!("chunks of four") };
+        let mut quads = rest.chunks_exact_mut(4);
+        for quad in &mut quads {
+            let [a, b, c, d] = quad else { unreachable!("chunks of four") };
             plan.solve4_with(
                 [&mut a.locals, &mut b.locals, &mut c.locals, &mut d.locals],
                 [&mut a.globals, &mut b.globals, &mut c.globals, &mut d.globals],
@@ -643,7 +603,7 @@ fn solve_crowd_with(
                 move_by,
             );
         }
-        rest = &mut rest[whole..];
+        rest = quads.into_remainder();
     }
     for c in rest {
         plan.solve(scene, &mut c.locals, &mut c.globals, &c.targets, c.look);
