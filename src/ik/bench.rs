@@ -405,7 +405,7 @@ impl CrowdPlan {
         globals: [&mut [Mat4]; 4],
         targets: [&[Vec3; 4]; 4],
         looks: [Vec3; 4],
-        move_by: impl Fn((Mat3A, Vec3), &mut Mat4),
+        move_by: impl Fn((Mat3A, Vec3A), &mut Mat4),
     ) {
         for k in 0..4 {
             let limb = self.limbs[k];
@@ -414,8 +414,8 @@ impl CrowdPlan {
             // x ↦ ws(x − s) + s, and below the mid ws(wm(x − m) + m − s) + s, in lanes; then
             // each lane's two rigid motions as matrices.
             let (ws, wm, s, m) = (out.start_world, out.mid_world, job.start, job.mid);
-            let t_s = (s - ws.rotate(s)).to_lanes();
-            let t_sm = (ws.rotate(m - wm.rotate(m) - s) + s).to_lanes();
+            let t_s = (s - ws.rotate(s)).to_lanes_a();
+            let t_sm = (ws.rotate(m - wm.rotate(m) - s) + s).to_lanes_a();
             let (r_s, r_sm) = (ws.to_mat3_lanes(), ws.mul_quat(wm).to_mat3_lanes());
             let (c_s, c_m) = (out.start_correction.to_lanes(), out.mid_correction.to_lanes());
             for i in 0..4 {
@@ -466,7 +466,7 @@ impl CrowdPlan {
 /// every product of TRS matrices has): its axes turned, its translation moved; the product
 /// `Mat4` would give, without the terms that are zero for an affine `m`.
 #[inline(always)]
-fn rigid((r, t): (Mat3A, Vec3), m: &Mat4) -> Mat4 {
+fn rigid((r, t): (Mat3A, Vec3A), m: &Mat4) -> Mat4 {
     let turn = |c: Vec4| Vec4::from((r * Vec3A::from_vec4(c), c.w));
     let mut w = turn(m.w_axis);
     w += Vec4::from((t, 0.0));
@@ -478,7 +478,7 @@ fn rigid((r, t): (Mat3A, Vec3), m: &Mat4) -> Mat4 {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-fn rigid_avx((r, t): (Mat3A, Vec3), m: &mut Mat4) {
+fn rigid_avx((r, t): (Mat3A, Vec3A), m: &mut Mat4) {
     use std::arch::x86_64::*;
     let p: *mut f32 = (m as *mut Mat4).cast();
     // SAFETY: a Mat4 is 16 contiguous f32s; unaligned loads and stores.
@@ -496,7 +496,7 @@ fn rigid_avx((r, t): (Mat3A, Vec3), m: &mut Mat4) {
     // Each column's w kept; the translation (the upper half of `hi`) moved by t.
     let lo_out = _mm256_blend_ps::<0b1000_1000>(turn(lo), lo);
     let th = turn(hi);
-    let moved = _mm256_add_ps(th, _mm256_set_m128(__m128::from(Vec3A::from(t)), _mm_setzero_ps()));
+    let moved = _mm256_add_ps(th, _mm256_set_m128(__m128::from(t), _mm_setzero_ps()));
     let hi_out = _mm256_blend_ps::<0b1000_1000>(_mm256_blend_ps::<0b0111_0000>(th, moved), hi);
     // SAFETY: as the loads.
     unsafe {
@@ -588,7 +588,7 @@ fn solve_crowd_with(
     plan: &CrowdPlan,
     chars: &mut [Character],
     packed: bool,
-    move_by: impl Fn((Mat3A, Vec3), &mut Mat4) + Copy,
+    move_by: impl Fn((Mat3A, Vec3A), &mut Mat4) + Copy,
 ) {
     let mut rest = &mut chars[..];
     if packed {

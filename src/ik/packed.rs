@@ -89,6 +89,14 @@ impl V3x4 {
         let t = Mat4::from_cols(self.x, self.y, self.z, Vec4::ZERO).transpose();
         [t.x_axis, t.y_axis, t.z_axis, t.w_axis].map(Vec4::truncate)
     }
+
+    /// [`V3x4::to_lanes`] as `Vec3A`s (w = 0): each lane stays a whole register, with no
+    /// 12-byte stores for a 16-byte load to wait on.
+    #[inline(always)]
+    pub fn to_lanes_a(self) -> [Vec3A; 4] {
+        let t = Mat4::from_cols(self.x, self.y, self.z, Vec4::ZERO).transpose();
+        [t.x_axis, t.y_axis, t.z_axis, t.w_axis].map(Vec3A::from_vec4)
+    }
 }
 
 impl std::ops::Add for V3x4 {
@@ -193,10 +201,10 @@ impl Q4 {
         let (yy, yz, zz) = (self.y * y2, self.y * z2, self.z * z2);
         let (wx, wy, wz) = (self.w * x2, self.w * y2, self.w * z2);
         let one = Vec4::ONE;
-        let cx = V3x4 { x: one - (yy + zz), y: xy + wz, z: xz - wy }.to_lanes();
-        let cy = V3x4 { x: xy - wz, y: one - (xx + zz), z: yz + wx }.to_lanes();
-        let cz = V3x4 { x: xz + wy, y: yz - wx, z: one - (xx + yy) }.to_lanes();
-        std::array::from_fn(|i| Mat3A::from_cols(cx[i].into(), cy[i].into(), cz[i].into()))
+        let cx = V3x4 { x: one - (yy + zz), y: xy + wz, z: xz - wy }.to_lanes_a();
+        let cy = V3x4 { x: xy - wz, y: one - (xx + zz), z: yz + wx }.to_lanes_a();
+        let cz = V3x4 { x: xz + wy, y: yz - wx, z: one - (xx + yy) }.to_lanes_a();
+        std::array::from_fn(|i| Mat3A::from_cols(cx[i], cy[i], cz[i]))
     }
 
     /// Lane by lane: `a` where `mask`, else `b`.
