@@ -10,7 +10,7 @@
 //! The outputs are the world rotations (for refreshing the moved globals as a rigid motion
 //! about each pivot) as well as the local corrections.
 
-use glam::{BVec4A, Mat4, Quat, Vec3, Vec3A, Vec4};
+use glam::{BVec4A, Mat3A, Mat4, Quat, Vec3, Vec3A, Vec4};
 
 pub(crate) use super::two_bone::sqrt4;
 use super::two_bone::{TwoBoneJob, soften_reach};
@@ -88,6 +88,14 @@ impl V3x4 {
     pub fn to_lanes(self) -> [Vec3; 4] {
         let t = Mat4::from_cols(self.x, self.y, self.z, Vec4::ZERO).transpose();
         [t.x_axis, t.y_axis, t.z_axis, t.w_axis].map(Vec4::truncate)
+    }
+
+    /// [`V3x4::to_lanes`] as `Vec3A`s (w = 0): each lane stays a whole register, with no
+    /// 12-byte stores for a 16-byte load to wait on.
+    #[inline(always)]
+    pub fn to_lanes_a(self) -> [Vec3A; 4] {
+        let t = Mat4::from_cols(self.x, self.y, self.z, Vec4::ZERO).transpose();
+        [t.x_axis, t.y_axis, t.z_axis, t.w_axis].map(Vec3A::from_vec4)
     }
 }
 
@@ -181,6 +189,22 @@ impl Q4 {
         let k = Vec4::splat(2.0) / self.length_squared();
         let t = q.cross(v).scale(k);
         v + t.scale(self.w) + q.cross(t)
+    }
+
+    /// Each lane's rotation matrix (unit quaternions) as four `Mat3A`s: the columns made in
+    /// lanes (glam's `Mat3A::from_quat` formula, four at a time) and then transposed out,
+    /// rather than four scalar conversions.
+    #[inline(always)]
+    pub fn to_mat3_lanes(self) -> [Mat3A; 4] {
+        let (x2, y2, z2) = (self.x + self.x, self.y + self.y, self.z + self.z);
+        let (xx, xy, xz) = (self.x * x2, self.x * y2, self.x * z2);
+        let (yy, yz, zz) = (self.y * y2, self.y * z2, self.z * z2);
+        let (wx, wy, wz) = (self.w * x2, self.w * y2, self.w * z2);
+        let one = Vec4::ONE;
+        let cx = V3x4 { x: one - (yy + zz), y: xy + wz, z: xz - wy }.to_lanes_a();
+        let cy = V3x4 { x: xy - wz, y: one - (xx + zz), z: yz + wx }.to_lanes_a();
+        let cz = V3x4 { x: xz + wy, y: yz - wx, z: one - (xx + yy) }.to_lanes_a();
+        std::array::from_fn(|i| Mat3A::from_cols(cx[i], cy[i], cz[i]))
     }
 
     /// Lane by lane: `a` where `mask`, else `b`.
