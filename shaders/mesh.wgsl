@@ -340,8 +340,22 @@ fn sh_irradiance(d: vec3<f32>) -> vec3<f32> {
 }
 
 // Split-sum image-based light (Karis 2013): diffuse from the SH9 irradiance, specular from
-// the prefiltered cube at mip roughness · (mips − 1) times F0·A + B from the LUT; the
-// dielectric/metal mix as for punctual lights (single scattering).
+// the prefiltered cube at mip roughness · (mips − 1), weighted as the Khronos sample renderer
+// weighs it (getIBLGGXFresnel): the LUT's F0·A + B with its roughness-dependent Fresnel,
+// plus Fdez-Agüera's (2019) multiple-scattering term, so a white metal under a white
+// environment keeps all its energy (F0 = 1: FssEss + FmsEms = A + B + (1 − A − B) = 1) rather
+// than darkening at high roughness as single scattering does. The dielectric/metal mix as
+// for punctual lights.
+fn ibl_fresnel(f0: vec3<f32>, ab: vec2<f32>, roughness: f32, n_dot_v: f32) -> vec3<f32> {
+    let fr = max(vec3<f32>(1.0 - roughness), f0) - f0;
+    let k_s = f0 + fr * pow(1.0 - n_dot_v, 5.0);
+    let fss_ess = k_s * ab.x + ab.y;
+    let ems = 1.0 - (ab.x + ab.y);
+    let f_avg = f0 + (1.0 - f0) / 21.0;
+    let fms_ems = ems * fss_ess * f_avg / (1.0 - f_avg * ems);
+    return fss_ess + fms_ems;
+}
+
 fn ambient(s: Surface) -> vec3<f32> {
     let to_env = env.world_to_env;
     let diffuse = s.base * sh_irradiance(normalize(to_env * s.n));
@@ -353,8 +367,8 @@ fn ambient(s: Surface) -> vec3<f32> {
     let lod = s.roughness * max(env.params.y - 1.0, 0.0);
     let radiance = textureSampleLevel(env_specular, env_sampler, r, lod).rgb;
     let ab = textureSampleLevel(brdf_lut, env_sampler, vec2<f32>(n_dot_v, s.roughness), 0.0).rg;
-    let dielectric = mix(diffuse, radiance, vec3<f32>(0.04 * ab.x + ab.y));
-    let metal = radiance * (s.base * ab.x + ab.y);
+    let dielectric = mix(diffuse, radiance, ibl_fresnel(vec3<f32>(0.04), ab, s.roughness, n_dot_v));
+    let metal = radiance * ibl_fresnel(s.base, ab, s.roughness, n_dot_v);
     return env.params.x * mix(dielectric, metal, s.metallic);
 }
 

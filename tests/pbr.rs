@@ -688,13 +688,15 @@ fn white_furnace_spheres_vanish_into_a_uniform_environment() {
                     continue;
                 }
                 // Dielectric: mix(diffuse, specular, F) of a white surface under white light is
-                // 1 whatever F; a white metal keeps A + B of the split sum (single scattering).
-                let albedo = if metallic == 1.0 { single_scattering_albedo(nv, r) } else { 1.0 };
+                // 1 whatever F. A white metal keeps A + B of the split sum by single scattering;
+                // the multiple-scattering term (Fdez-Agüera 2019, as the Khronos renderer adds
+                // it) gives back exactly the rest for F0 = 1, so every sphere should vanish.
+                let single = if metallic == 1.0 { single_scattering_albedo(nv, r) } else { 1.0 };
                 let k = roughness.iter().position(|&x| x == r).unwrap();
                 if metallic == 1.0 {
-                    worst_loss[k] = worst_loss[k].max(1.0 - albedo);
+                    worst_loss[k] = worst_loss[k].max(1.0 - single);
                 }
-                let want = srgb_encode(albedo);
+                let want = srgb_encode(1.0);
                 let got = img.get_pixel(px, py).0;
                 for ch in 0..3 {
                     assert!(
@@ -707,11 +709,12 @@ fn white_furnace_spheres_vanish_into_a_uniform_environment() {
         }
     }
     assert!(checked > 2000, "only {checked} sphere pixels");
-    // The energy single scattering loses, largest at the roughest white metal and grazing view:
-    // measured from the f64 integral at these pixels (n·v ≥ 0.3), roughness 0: 0, 0.25: 2.7%,
-    // 0.5: 16%, 0.75: 37%, 1: 69% — bounded here at 1%, 5%, 20%, 45%, 75%.
+    // The energy single scattering alone would lose (what the multiple-scattering term gives
+    // back), largest at the roughest white metal: from the f64 integral at these pixels
+    // (n·v ≥ 0.3), roughness 0: 0, 0.25: 2.7%, 0.5: 16%, 0.75: 37%, 1: 69%; bounded at 1%, 5%,
+    // 20%, 45%, 75% so a change in the LUT's model shows.
     eprintln!(
-        "white furnace: {checked} sphere pixels; white metal's single-scattering loss per roughness {roughness:?}: {worst_loss:.3?}"
+        "white furnace: {checked} sphere pixels within {TOLERANCE}/255 of the background; single scattering alone would lose per roughness {roughness:?}: {worst_loss:.3?}"
     );
     let bounds = [0.01, 0.05, 0.2, 0.45, 0.75];
     assert!(worst_loss.iter().zip(bounds).all(|(l, b)| *l < b), "{worst_loss:?} over {bounds:?}");

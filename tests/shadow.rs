@@ -462,3 +462,37 @@ fn a_point_light_falls_off_as_the_spec_says() {
     assert!(checked > 100, "only {checked} pixels checked");
     eprintln!("{checked} pixels within {worst:.2} of the spec's falloff");
 }
+
+/// `--shadows on|off` as a user types it: both values parse (a bool flag in clap takes no
+/// value unless told to, which once made `--shadows off` an error), off changes the picture
+/// only by the shadow, and anything else is refused naming the value.
+#[test]
+fn the_shadows_flag_takes_on_and_off() {
+    let dir = common::temp_dir("shadow-flag");
+    let run = |value: &str| {
+        let out = dir.join(format!("{value}.png"));
+        let o = std::process::Command::new(common::sinew_bin())
+            .arg("render")
+            .arg(common::asset("sinew.glb"))
+            .args(["--size", "200x150", "--msaa", "1", "--shadows", value, "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        (o, out)
+    };
+    let (on, on_png) = run("on");
+    if !on.status.success() && !common::on_ci() {
+        eprintln!("skipped: no GPU adapter ({})", String::from_utf8_lossy(&on.stderr));
+        return;
+    }
+    assert!(on.status.success(), "--shadows on: {}", String::from_utf8_lossy(&on.stderr));
+    let (off, off_png) = run("off");
+    assert!(off.status.success(), "--shadows off: {}", String::from_utf8_lossy(&off.stderr));
+    let a = image::open(on_png).unwrap().to_rgba8();
+    let b = image::open(off_png).unwrap().to_rgba8();
+    let differing = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
+    assert!(differing > 0, "the shadow changes some pixels");
+    let (bad, _) = run("maybe");
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("maybe"));
+}

@@ -58,7 +58,7 @@ pub struct RenderArgs {
     #[command(flatten)]
     motion: super::motion::MotionArgs,
     /// The key light's shadow on the model and on the ground under the grid: on or off.
-    #[arg(long, default_value = "on", value_parser = parse_on_off)]
+    #[arg(long, default_value = "on", value_parser = parse_on_off, action = clap::ArgAction::Set)]
     shadows: bool,
     #[command(flatten)]
     look: LookArgs,

@@ -33,7 +33,7 @@ pub struct SkinArgs {
     ghosts: u32,
     /// The key light's shadow in every frame: on (the default look; frames with and without
     /// it are also timed, interleaved) or off.
-    #[arg(long, default_value = "on", value_parser = crate::cli::render::parse_on_off)]
+    #[arg(long, default_value = "on", value_parser = crate::cli::render::parse_on_off, action = clap::ArgAction::Set)]
     shadows: bool,
     /// Also time frames in clay and in the old single-light shading against the PBR frame,
     /// interleaved, and print the ratios (#21's goal: PBR at most 1.5x the old frame).
