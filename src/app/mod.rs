@@ -256,8 +256,11 @@ fn take_open_choice(state: &mut ViewerState, chosen: Option<PathBuf>) -> bool {
 fn view_rect_px(ui_free: egui::Rect, ppp: f32, (w, h): (u32, u32)) -> [f32; 4] {
     let (w, h) = (w as f32, h as f32);
     let [x0, y0, vw, vh] = rect_px(ui_free, ppp);
-    let (x0, y0) = (x0.clamp(0.0, w - 1.0), y0.clamp(0.0, h - 1.0));
-    [x0, y0, vw.clamp(1.0, w - x0), vh.clamp(1.0, h - y0)]
+    // Whole pixels: egui lays panels out at fractional widths, and a view that starts between
+    // pixels samples every triangle half a pixel off what headless draws at that size.
+    let (x1, y1) = ((x0 + vw).round(), (y0 + vh).round());
+    let (x0, y0) = (x0.round().clamp(0.0, w - 1.0), y0.round().clamp(0.0, h - 1.0));
+    [x0, y0, (x1 - x0).clamp(1.0, w - x0), (y1 - y0).clamp(1.0, h - y0)]
 }
 
 impl ApplicationHandler for App {
