@@ -33,6 +33,9 @@ pub struct SkinBenchOptions {
     /// Also time LBS frames in clay and in the single-light shading sinew had before PBR
     /// (#21's "today's frame"), interleaved with the PBR frames.
     pub clay: bool,
+    /// Image-based light from this environment in every frame (`--env`); prefiltered once
+    /// before the timed frames, as the viewer does when the environment changes.
+    pub env: Option<std::sync::Arc<crate::env::Environment>>,
 }
 
 impl Default for SkinBenchOptions {
@@ -47,6 +50,7 @@ impl Default for SkinBenchOptions {
             ghosts: 0,
             shadows: true,
             clay: false,
+            env: None,
         }
     }
 }
@@ -281,6 +285,15 @@ impl<'m> SkinBench<'m> {
         let samples = crate::render::gpu::check_msaa(&gpu, OFFSCREEN_FORMAT, opts.msaa)?;
         let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
         renderer.set_scene(&gpu, &model.scene, &model.bounds);
+        if let Some(environment) = &opts.env {
+            let env = crate::env::EnvOptions {
+                environment: Some(environment.clone()),
+                rotate_deg: 0.0,
+                intensity: 1.0,
+                background: false,
+            };
+            crate::headless::set_environment(&gpu, &mut renderer, &env)?;
+        }
         let (w, h) = (opts.width.max(1), opts.height.max(1));
         let (texture, view) = crate::headless::offscreen_target(&gpu, "bench target", (w, h));
         let ui_view = texture.create_view(&wgpu::TextureViewDescriptor {

@@ -39,6 +39,10 @@ pub struct SkinArgs {
     /// interleaved, and print the ratios (#21's goal: PBR at most 1.5x the old frame).
     #[arg(long)]
     clay: bool,
+    /// Image-based light in every frame: an equirectangular Radiance `.hdr`, or `studio`
+    /// (the generated environment), as `sinew render --env` takes it.
+    #[arg(long)]
+    env: Option<String>,
     #[arg(long)]
     json: bool,
 }
@@ -57,6 +61,12 @@ pub fn run(args: SkinArgs, ctx: &Context) -> Outcome {
         ghosts: args.ghosts as usize,
         shadows: args.shadows,
         clay: args.clay,
+        env: match &args.env {
+            Some(e) => {
+                Some(std::sync::Arc::new(sinew::env::EnvSource::parse(e).load().map_err(|e| fail(Exit::Refused, e))?))
+            }
+            None => None,
+        },
     };
     let report = run_skin_bench(&model, &opts).map_err(|e| fail(Exit::Failed, e))?;
     super::print_report(args.json, &report, report.summary());
