@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Quiet-machine figures for the closing note (run from /work/main after CI).
+set -u
+cd "$(dirname "$0")/.."
+export XDG_RUNTIME_DIR=$(mktemp -d)
+S=target/release/sinew
+echo "== load $(cut -d' ' -f1-3 /proc/loadavg) $(date -u +%H:%M)"
+[ -f /tmp/un.glb ] || $S gen-big /tmp/un.glb --layout unindexed >/dev/null
+for i in 1 2 3; do /usr/bin/time -f "check unindexed: %e s wall, %U user" $S check /tmp/un.glb >/dev/null; done
+echo "== springs"; $S bench springs --json; $S bench springs --json
+echo "== ghosts"; $S bench skin --model assets/sinew.glb --ghosts 8 --frames 30 2>&1 | grep -i -E "ghost|LBS [0-9]"
+echo "== ik"; $S bench ik 2>&1 | tail -12
+echo "== ibl"; $S bench ibl --runs 9
+echo "== load $(cut -d' ' -f1-3 /proc/loadavg) $(date -u +%H:%M)"
