@@ -9,7 +9,7 @@
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 
-use super::mesh::{GpuScene, SKINNING_WGSL, storage_entry, uniform_entry};
+use super::mesh::{GpuScene, SKINNING_WGSL, storage_entry, storage_rw_entry, uniform_entry};
 use super::{DrawUniform, FrameInput, Gpu, MeshId};
 use crate::scene::Scene;
 
@@ -66,19 +66,6 @@ pub(super) struct GhostSkin {
     /// Jobs encoded since the renderer was made (tests: re-skinned only when needed).
     runs: AtomicU32,
     group: Option<wgpu::BindGroup>,
-}
-
-fn storage_rw_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::COMPUTE,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only: false },
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
 }
 
 fn entry(binding: u32, b: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {

@@ -16,7 +16,7 @@ use glam::Vec3;
 use wgpu::util::DeviceExt;
 
 use super::Gpu;
-use super::mesh::{storage_entry, uniform_entry};
+use super::mesh::{storage_entry, storage_rw_entry, uniform_entry};
 use crate::mc::bench::{McBenchOptions, McBenchReport, position_sum, quantile};
 use crate::mc::field::{self, three};
 use crate::mc::tables::{CORNERS, EDGES, TRI_TABLE, triangle_count};
@@ -163,19 +163,6 @@ fn table_words() -> Vec<i32> {
         bits(ca) | axis << 3
     }));
     words
-}
-
-fn storage_rw(binding: u32) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::COMPUTE,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only: false },
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
 }
 
 fn buffer(device: &wgpu::Device, label: &str, size: u64, usage: wgpu::BufferUsages) -> wgpu::Buffer {
@@ -330,7 +317,7 @@ impl GpuMarchingCubes {
         let cs = wgpu::ShaderStages::COMPUTE;
         let field_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("mc field layout"),
-            entries: &[uniform_entry(0, cs, false), storage_entry(1, cs), storage_rw(2)],
+            entries: &[uniform_entry(0, cs, false), storage_entry(1, cs), storage_rw_entry(2)],
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("mc polygonize layout"),
@@ -338,13 +325,13 @@ impl GpuMarchingCubes {
                 uniform_entry(0, cs, false),
                 storage_entry(1, cs),
                 storage_entry(2, cs),
-                storage_rw(3),
-                storage_rw(4),
-                storage_rw(5),
-                storage_rw(6),
-                storage_rw(7),
+                storage_rw_entry(3),
+                storage_rw_entry(4),
+                storage_rw_entry(5),
+                storage_rw_entry(6),
+                storage_rw_entry(7),
                 uniform_entry(8, cs, true),
-                storage_rw(9),
+                storage_rw_entry(9),
             ],
         });
         let field_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
