@@ -96,6 +96,20 @@ struct PunctualLight {
 }
 @group(3) @binding(7) var<storage, read> lights: array<PunctualLight>;
 
+// What a pipeline can reach (pipeline-overridable constants, render/variant.rs): a pipeline
+// built for one material and frame leaves out the code of the textures, alpha mode, shading,
+// shadow and environment it cannot meet, because software rasterizers (lavapipe) execute a
+// branch that no lane takes under an empty mask instead of jumping over it. The defaults keep
+// everything, decided at run time by the uniforms as before.
+// Bit k: texture slot k may be bound (base, metallic-roughness, normal, occlusion, emissive).
+override TEXTURES: u32 = 31u;
+override ALPHA_MASK_ON: bool = true;
+// The PBR path (false: only the inspection shading of ghosts and the weight view).
+override PBR_ON: bool = true;
+override SHADOW_ON: bool = true;
+override IBL_ON: bool = true;
+override WEIGHTS_ON: bool = true;
+
 const PI: f32 = 3.141592653589793;
 const TONEMAP_NONE: u32 = 0u;
 const TONEMAP_NEUTRAL: u32 = 1u;
@@ -152,7 +166,7 @@ fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_
     let tint = select(draw.base_color, instance_tints[draw.blend_map.w + instance * per], per == 1u);
     let m = morph_vertex(info, vertex, v.position, v.normal, v.tangent.xyz);
     var s = Skinned(m.position, m.normal, 1.0, m.tangent);
-    if (draw.flags.y == 1u) {
+    if (SKIN_MODE != SKIN_NONE && draw.flags.y == 1u) {
         let t = dqs_share(draw.blend_map, vertex, bitcast<f32>(draw.view.w));
         s = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, m.tangent, offset, t);
     }
@@ -171,7 +185,7 @@ fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_
     out.color = v.color;
     out.uv1 = v.uv1;
     var w = 0.0;
-    if (draw.view.x == 1u && draw.flags.y == 1u) {
+    if (WEIGHTS_ON && draw.view.x == 1u && draw.flags.y == 1u) {
         for (var k = 0u; k < 8u; k = k + 1u) {
             if (influence_joint(inf, k) == draw.view.y) {
                 w = w + influence_weight(inf, k);
@@ -321,7 +335,7 @@ fn punctual(s: Surface, world: vec3<f32>, n_geom: vec3<f32>) -> vec3<f32> {
                 intensity = intensity * smoothstep(light.cone.y, light.cone.x, cd);
             }
         }
-        if (i == lights_info.counts.y && lights_info.shadow.x == 1.0) {
+        if (SHADOW_ON && i == lights_info.counts.y && lights_info.shadow.x == 1.0) {
             intensity = intensity * shadow_factor(world, n_geom);
         }
         sum = sum + intensity * brdf_cos(s, normalize(l));
@@ -359,7 +373,7 @@ fn ibl_fresnel(f0: vec3<f32>, ab: vec2<f32>, roughness: f32, n_dot_v: f32) -> ve
 fn ambient(s: Surface) -> vec3<f32> {
     let to_env = env.world_to_env;
     let diffuse = s.base * sh_irradiance(normalize(to_env * s.n));
-    if (env.params.z != 1.0) {
+    if (!IBL_ON || env.params.z != 1.0) {
         return env.params.x * diffuse * (1.0 - s.metallic);
     }
     let n_dot_v = clamp(dot(s.n, s.v), 0.0001, 1.0);
@@ -423,7 +437,7 @@ fn tone_map(c: vec3<f32>) -> vec3<f32> {
 }
 
 fn has_texture(slot: u32) -> bool {
-    return (material.flags.x & (1u << slot)) != 0u;
+    return (TEXTURES & (1u << slot)) != 0u && (material.flags.x & (1u << slot)) != 0u;
 }
 
 fn uv_of(slot: u32, in: VertexOut) -> vec2<f32> {
@@ -462,7 +476,7 @@ fn fs_plain(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) v
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     // Uniform per draw (textures may be sampled under these branches).
-    let pbr = draw.flags.z == 1u;
+    let pbr = PBR_ON && draw.flags.z == 1u;
     let clay = camera.look.z == 1.0 && pbr;
     var base = in.tint;
     if (pbr) {
@@ -471,11 +485,11 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if (has_texture(0u)) {
         base = base * textureSample(base_texture, base_sampler, uv_of(0u, in));
     }
-    if (draw.view.x == 1u) {
+    if (WEIGHTS_ON && draw.view.x == 1u) {
         base = vec4<f32>(weight_ramp(in.weight), 1.0);
     }
     // MASK: discarded strictly below the cutoff (glTF: alpha ≥ cutoff is opaque).
-    if (pbr && material.flags.z == ALPHA_MASK) {
+    if (ALPHA_MASK_ON && pbr && material.flags.z == ALPHA_MASK) {
         if (base.a < material.params.w) {
             discard;
         }

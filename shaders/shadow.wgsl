@@ -48,7 +48,7 @@ fn vs_shadow(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(verte
     let tangent = vec3<f32>(1.0, 0.0, 0.0);
     let m = morph_vertex(draw.morph, vertex, v.position, v.normal, tangent);
     var p = m.position;
-    if (draw.flags.y == 1u) {
+    if (SKIN_MODE != SKIN_NONE && draw.flags.y == 1u) {
         let t = dqs_share(draw.blend_map, vertex, bitcast<f32>(draw.view.w));
         p = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, m.tangent, offset, t).position;
     }

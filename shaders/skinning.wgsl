@@ -15,6 +15,21 @@ const SKIN_LBS: u32 = 0u;
 const SKIN_DQS: u32 = 1u;
 // LBS and DQS results mixed by a factor t (weight-blended skinning).
 const SKIN_BLEND: u32 = 2u;
+// SKIN_MODE values beyond the modes: the draw's mode read at run time, or no skinning.
+const SKIN_ANY: u32 = 3u;
+const SKIN_NONE: u32 = 4u;
+
+// The skinning a pipeline is built for (a pipeline-overridable constant, render/variant.rs):
+// one of the modes, SKIN_NONE, or SKIN_ANY to follow the `mode` argument. Software rasterizers
+// such as lavapipe run both sides of a branch under a lane mask even when no lane takes one,
+// so a pipeline that can reach only one mode leaves the others' code out instead of paying for
+// all three on every vertex.
+override SKIN_MODE: u32 = 3u;
+
+// The mode a vertex is skinned in: the pipeline's when it has one, else the draw's.
+fn pipeline_mode(mode: u32) -> u32 {
+    return select(mode, SKIN_MODE, SKIN_MODE != SKIN_ANY);
+}
 
 struct Influences {
     joints0: vec4<u32>,
@@ -251,7 +266,8 @@ fn dqs_share(map: vec4<u32>, vertex: u32, t: f32) -> f32 {
 }
 
 // skin_vertex with the blend mode: `t` is the DQS share when mode is SKIN_BLEND.
-fn skin_vertex_t(mode: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>, offset: u32, t: f32) -> Skinned {
+fn skin_vertex_t(mode_in: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>, offset: u32, t: f32) -> Skinned {
+    let mode = pipeline_mode(mode_in);
     if (mode == SKIN_BLEND) {
         return skin_blend(inf, p, n, tg, offset, t);
     }

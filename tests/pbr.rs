@@ -215,9 +215,6 @@ fn render(path: &std::path::Path, view: &View, lights: &[PunctualLight]) -> Opti
     }
     let mut instance = Instance::new(&model.scene);
     instance.pose_at(&model.scene, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
-    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
-    renderer.set_scene(&gpu, &model.scene, &model.bounds);
-    renderer.set_lighting(&gpu, &LightingInputs { env: None, shadow: None, lights, ambient_sh: [[0.0; 4]; 9] });
     let opts = RenderOptions {
         width: view.size.0,
         height: view.size.1,
@@ -226,7 +223,19 @@ fn render(path: &std::path::Path, view: &View, lights: &[PunctualLight]) -> Opti
         look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
         ..RenderOptions::default()
     };
-    Some(headless::render_with_camera(&gpu, &mut renderer, &model, &instance, &opts, &view.camera()))
+    // Every picture twice: by the pipelines built for these materials (what sinew draws) and
+    // by the generic ones that decide every feature at run time; they must agree exactly, so
+    // a variant never leaves out a normal map, a mask or a texture its material needs.
+    let [special, generic] = [true, false].map(|variants| {
+        let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
+        renderer.set_shader_variants(variants);
+        renderer.set_scene(&gpu, &model.scene, &model.bounds);
+        renderer.set_lighting(&gpu, &LightingInputs { env: None, shadow: None, lights, ambient_sh: [[0.0; 4]; 9] });
+        headless::render_with_camera(&gpu, &mut renderer, &model, &instance, &opts, &view.camera())
+    });
+    let off = special.pixels().zip(generic.pixels()).filter(|(p, q)| p != q).count();
+    assert_eq!(off, 0, "{}: {off} pixels differ between the shader variants and the generic pipeline", path.display());
+    Some(special)
 }
 
 /// Light travelling along `d` with illuminance `e` (lux, white).

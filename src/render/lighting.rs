@@ -141,6 +141,8 @@ pub struct Lighting {
     /// the shadow map (None: the absent one), so a frame's lights can rebind it.
     env_views: Option<(wgpu::TextureView, wgpu::TextureView)>,
     shadow_view: Option<wgpu::TextureView>,
+    /// Whether the last lights written have a shadow (the uniform's shadow.x).
+    shadow_on: bool,
     pub group: wgpu::BindGroup,
 }
 
@@ -291,6 +293,7 @@ impl Lighting {
             lights_buffer,
             lights_capacity: 1,
             env_views: None,
+            shadow_on: false,
             shadow_view: None,
             group,
         };
@@ -364,6 +367,7 @@ impl Lighting {
             },
         };
         gpu.queue.write_buffer(&self.info_buffer, 0, bytemuck::bytes_of(&info));
+        self.shadow_on = shadow.is_some();
         let mut grew = false;
         if lights.len() > self.lights_capacity {
             self.lights_capacity = lights.len().next_power_of_two();
@@ -401,6 +405,12 @@ impl Lighting {
         if grew || new_map {
             self.rebind(gpu);
         }
+    }
+
+    /// What the group holds now: (an environment, a shadow map in use), the frame-wide
+    /// features of the mesh shader's variants.
+    pub fn features(&self) -> (bool, bool) {
+        (self.env_views.is_some(), self.shadow_on)
     }
 
     fn rebind(&mut self, gpu: &Gpu) {

@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use wgpu::util::DeviceExt;
 
 use super::store::{MeshId, MeshStore, VertexFormat};
+use super::variant::Features;
 use super::vertex::GpuVertex;
 use super::{DEPTH_FORMAT, Gpu};
 use crate::scene::{AlphaMode, Filter, Material, Primitive, Sampler, Scene, Texture, Wrap};
@@ -31,24 +32,34 @@ enum Step {
     Blend,
 }
 
+/// The mesh pipelines built per [`Features`] (see [`super::variant`]), on first use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Kind {
+    /// Skinned glTF primitives ([`GpuVertex`]).
+    Opaque,
+    /// glTF BLEND primitives, after every opaque item, far to near.
+    Blend,
+    /// Translucent items (onion-skin ghosts) in two steps: all their depth alone, then their
+    /// colour alpha-blended where they are that depth, so each pixel shows one layer (hidden
+    /// faces, and ghosts behind the nearest, do not blend in too).
+    TranslucentDepth,
+    Translucent,
+    /// The colour step of ghosts skinned by the ghost-skin compute pass (`vs_ghost`).
+    Ghost,
+}
+
 pub struct MeshPipeline {
     pub frame_layout: wgpu::BindGroupLayout,
     pub draw_layout: wgpu::BindGroupLayout,
     material_layout: wgpu::BindGroupLayout,
     /// Group 3 (see [`super::lighting`]).
     pub lighting_layout: wgpu::BindGroupLayout,
-    /// Skinned glTF primitives ([`GpuVertex`]).
-    pub pipeline: wgpu::RenderPipeline,
-    /// glTF BLEND primitives, after every opaque item, far to near.
-    pub blend: wgpu::RenderPipeline,
-    /// Translucent items (onion-skin ghosts) in two steps: all their depth alone, then their
-    /// colour alpha-blended where they are that depth, so each pixel shows one layer (hidden
-    /// faces, and ghosts behind the nearest, do not blend in too).
-    pub translucent_depth: wgpu::RenderPipeline,
-    pub translucent: wgpu::RenderPipeline,
-    /// The same two steps for ghosts skinned by the ghost-skin compute pass (`vs_ghost`).
+    shader: MeshShader,
+    /// The variants built so far, and where each (kind, features) is among them.
+    variants: Vec<wgpu::RenderPipeline>,
+    variant_index: HashMap<(Kind, Features), u32>,
+    /// The depth step of ghosts skinned by the ghost-skin compute pass (`vs_ghost_depth`).
     pub ghost_depth: wgpu::RenderPipeline,
-    pub ghost: wgpu::RenderPipeline,
     /// Position + normal meshes ([`crate::mc::MeshVertex`]), e.g. metaballs.
     pub plain: wgpu::RenderPipeline,
     /// The same as lines, where the adapter can draw polygons as lines.
@@ -63,6 +74,11 @@ fn plain_layout() -> wgpu::VertexBufferLayout<'static> {
         step_mode: wgpu::VertexStepMode::Vertex,
         attributes: &ATTRS,
     }
+}
+
+/// The ghosts read no vertex attributes (the compute pass skinned them): none fetched.
+fn no_attributes() -> wgpu::VertexBufferLayout<'static> {
+    wgpu::VertexBufferLayout { attributes: &[], ..GpuVertex::layout() }
 }
 
 pub use super::gpu::{storage_entry, storage_rw_entry};
@@ -140,6 +156,79 @@ fn bind_group_layouts(device: &wgpu::Device) -> [wgpu::BindGroupLayout; 3] {
     [frame_layout, draw_layout, material_layout]
 }
 
+/// One pipeline of the mesh shader: `entry`'s vertex stage, the fragment stage that fits
+/// `step`, built with `constants` (see [`super::variant`]).
+struct PipelineSpec<'a> {
+    label: &'a str,
+    entry: &'a str,
+    buffer: wgpu::VertexBufferLayout<'static>,
+    polygon_mode: wgpu::PolygonMode,
+    step: Step,
+    constants: &'a [(&'a str, f64)],
+}
+
+/// The mesh shader module and what every pipeline of it shares.
+struct MeshShader {
+    layout: wgpu::PipelineLayout,
+    module: wgpu::ShaderModule,
+    color_format: wgpu::TextureFormat,
+    samples: u32,
+}
+
+impl MeshShader {
+    fn build(&self, device: &wgpu::Device, spec: &PipelineSpec) -> wgpu::RenderPipeline {
+        let step = spec.step;
+        let compilation_options = wgpu::PipelineCompilationOptions { constants: spec.constants, ..Default::default() };
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(spec.label),
+            layout: Some(&self.layout),
+            vertex: wgpu::VertexState {
+                module: &self.module,
+                entry_point: Some(spec.entry),
+                compilation_options: compilation_options.clone(),
+                buffers: &[Some(spec.buffer.clone())],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                // Drawn from both sides: many real files have open or inconsistently wound meshes.
+                cull_mode: None,
+                polygon_mode: spec.polygon_mode,
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(!matches!(step, Step::Colour | Step::Blend)),
+                depth_compare: Some(match step {
+                    Step::Colour => wgpu::CompareFunction::LessEqual,
+                    _ => wgpu::CompareFunction::Less,
+                }),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState { count: self.samples, ..Default::default() },
+            fragment: Some(wgpu::FragmentState {
+                module: &self.module,
+                entry_point: Some(match (step, spec.entry) {
+                    (Step::Depth, _) => "fs_depth",
+                    (_, "vs_plain") => "fs_plain",
+                    _ => "fs_main",
+                }),
+                compilation_options,
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: self.color_format,
+                    blend: matches!(step, Step::Colour | Step::Blend).then_some(wgpu::BlendState::ALPHA_BLENDING),
+                    write_mask: match step {
+                        Step::Depth => wgpu::ColorWrites::empty(),
+                        _ => wgpu::ColorWrites::ALL,
+                    },
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    }
+}
+
 impl MeshPipeline {
     pub fn new(device: &wgpu::Device, color_format: wgpu::TextureFormat, samples: u32) -> Self {
         let [frame_layout, draw_layout, material_layout] = bind_group_layouts(device);
@@ -158,84 +247,74 @@ impl MeshPipeline {
             label: Some("mesh.wgsl"),
             source: wgpu::ShaderSource::Wgsl(shader_source().into()),
         });
-        let make_with = |label, entry, buffer: wgpu::VertexBufferLayout<'static>, polygon_mode, step: Step| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some(entry),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(buffer)],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    // Drawn from both sides: many real files have open or inconsistently wound meshes.
-                    cull_mode: None,
-                    polygon_mode,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(!matches!(step, Step::Colour | Step::Blend)),
-                    depth_compare: Some(match step {
-                        Step::Colour => wgpu::CompareFunction::LessEqual,
-                        _ => wgpu::CompareFunction::Less,
-                    }),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some(match (step, entry) {
-                        (Step::Depth, _) => "fs_depth",
-                        (_, "vs_plain") => "fs_plain",
-                        _ => "fs_main",
-                    }),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: color_format,
-                        blend: matches!(step, Step::Colour | Step::Blend).then_some(wgpu::BlendState::ALPHA_BLENDING),
-                        write_mask: match step {
-                            Step::Depth => wgpu::ColorWrites::empty(),
-                            _ => wgpu::ColorWrites::ALL,
-                        },
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
-        let make = |label, entry, buffer, polygon_mode| make_with(label, entry, buffer, polygon_mode, Step::Opaque);
-        let pipeline = make("mesh pipeline", "vs_main", GpuVertex::layout(), wgpu::PolygonMode::Fill);
+        let shader = MeshShader { layout, module, color_format, samples };
         let fill = wgpu::PolygonMode::Fill;
-        let translucent_depth = make_with("translucent depth", "vs_main", GpuVertex::layout(), fill, Step::Depth);
-        let translucent = make_with("translucent colour", "vs_main", GpuVertex::layout(), fill, Step::Colour);
-        // The ghosts read no vertex attributes (the compute pass skinned them): none fetched.
-        let none = || wgpu::VertexBufferLayout { attributes: &[], ..GpuVertex::layout() };
-        let ghost_depth = make_with("ghost depth", "vs_ghost_depth", none(), fill, Step::Depth);
-        let ghost = make_with("ghost colour", "vs_ghost", none(), fill, Step::Colour);
-        let blend = make_with("alpha blend", "vs_main", GpuVertex::layout(), fill, Step::Blend);
-        let plain = make("plain mesh pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Fill);
-        let wireframe = device
-            .features()
-            .contains(wgpu::Features::POLYGON_MODE_LINE)
-            .then(|| make("wireframe pipeline", "vs_plain", plain_layout(), wgpu::PolygonMode::Line));
+        let spec = |label, entry, buffer, polygon_mode, step| PipelineSpec {
+            label,
+            entry,
+            buffer,
+            polygon_mode,
+            step,
+            constants: &[],
+        };
+        let ghost_depth =
+            shader.build(device, &spec("ghost depth", "vs_ghost_depth", no_attributes(), fill, Step::Depth));
+        let plain = shader.build(device, &spec("plain mesh pipeline", "vs_plain", plain_layout(), fill, Step::Opaque));
+        let wireframe = device.features().contains(wgpu::Features::POLYGON_MODE_LINE).then(|| {
+            let line = wgpu::PolygonMode::Line;
+            shader.build(device, &spec("wireframe pipeline", "vs_plain", plain_layout(), line, Step::Opaque))
+        });
         Self {
             frame_layout,
             draw_layout,
             material_layout,
             lighting_layout,
-            pipeline,
-            blend,
-            translucent_depth,
-            translucent,
+            shader,
+            variants: Vec::new(),
+            variant_index: HashMap::new(),
             ghost_depth,
-            ghost,
             plain,
             wireframe,
         }
+    }
+
+    /// The variant of `kind` for a draw with `features`, built on first use; its index for
+    /// [`MeshPipeline::variant_pipeline`].
+    pub fn variant(&mut self, device: &wgpu::Device, kind: Kind, features: Features) -> u32 {
+        // A stage that does not read a feature does not split variants by it.
+        let features = match kind {
+            Kind::TranslucentDepth => features.vertex_only(),
+            Kind::Ghost => features.fragment_only(),
+            _ => features,
+        };
+        if let Some(&i) = self.variant_index.get(&(kind, features)) {
+            return i;
+        }
+        let (label, entry, buffer, step) = match kind {
+            Kind::Opaque => ("mesh pipeline", "vs_main", GpuVertex::layout(), Step::Opaque),
+            Kind::Blend => ("alpha blend", "vs_main", GpuVertex::layout(), Step::Blend),
+            Kind::TranslucentDepth => ("translucent depth", "vs_main", GpuVertex::layout(), Step::Depth),
+            Kind::Translucent => ("translucent colour", "vs_main", GpuVertex::layout(), Step::Colour),
+            Kind::Ghost => ("ghost colour", "vs_ghost", no_attributes(), Step::Colour),
+        };
+        let constants = features.constants();
+        let spec =
+            PipelineSpec { label, entry, buffer, polygon_mode: wgpu::PolygonMode::Fill, step, constants: &constants };
+        let pipeline = self.shader.build(device, &spec);
+        let index = self.variants.len() as u32;
+        self.variants.push(pipeline);
+        self.variant_index.insert((kind, features), index);
+        index
+    }
+
+    /// A variant built by [`MeshPipeline::variant`].
+    pub fn variant_pipeline(&self, index: u32) -> &wgpu::RenderPipeline {
+        &self.variants[index as usize]
+    }
+
+    /// Variants built so far (each is one shader compile).
+    pub fn variant_count(&self) -> usize {
+        self.variants.len()
     }
 
     /// The frame's bind group: every buffer the vertex stage reads, one argument each.
@@ -477,6 +556,8 @@ pub struct GpuScene {
     pub deltas: Vec<[f32; 4]>,
     /// One per material, then the default one (no material).
     material_groups: Vec<wgpu::BindGroup>,
+    /// The same materials' bound texture slots (bits) and whether they are alpha-masked.
+    material_features: Vec<(u32, bool)>,
     /// Per mesh, per primitive: the centre of its bounds (for sorting blended items).
     centers: Vec<Vec<glam::Vec3>>,
 }
@@ -605,6 +686,14 @@ impl GpuScene {
         let mut material_groups: Vec<wgpu::BindGroup> =
             scene.materials.iter().map(|m| pipeline.material_group(gpu, &mut textures, m, &scene.textures)).collect();
         material_groups.push(pipeline.material_group(gpu, &mut textures, &Material::default(), &[]));
+        let material_features = scene
+            .materials
+            .iter()
+            .map(|m| {
+                let u = material_uniform(m, scene.textures.len());
+                (u.flags[0], u.flags[2] == 1)
+            })
+            .collect();
         let centers = scene
             .meshes
             .iter()
@@ -619,7 +708,7 @@ impl GpuScene {
                     .collect()
             })
             .collect();
-        Self { meshes, morph, blend_maps, deltas, material_groups, centers }
+        Self { meshes, morph, blend_maps, deltas, material_groups, material_features, centers }
     }
 
     /// The centre of a primitive's bounds in its mesh's space.
@@ -651,6 +740,12 @@ impl GpuScene {
     pub fn material_group(&self, material: Option<usize>) -> &wgpu::BindGroup {
         let default = self.material_groups.len() - 1;
         &self.material_groups[material.filter(|&m| m < default).unwrap_or(default)]
+    }
+
+    /// The bound texture slots (bits) of a material and whether it is alpha-masked; None or
+    /// out of range: the white default's (none, no).
+    pub fn material_features(&self, material: Option<usize>) -> (u32, bool) {
+        material.and_then(|m| self.material_features.get(m)).copied().unwrap_or((0, false))
     }
 }
 

@@ -17,6 +17,7 @@ pub mod shadow;
 pub mod skin_check;
 pub mod store;
 pub mod timing;
+mod variant;
 pub mod vertex;
 
 use std::sync::atomic::{AtomicU32, Ordering};
@@ -333,6 +334,11 @@ struct DrawRecord {
     depth_only: bool,
     /// Instanced ghosts skinned by the ghost-skin pass this frame: drawn with `vs_ghost`.
     pre_skinned: bool,
+    /// What the draw can reach in the mesh shader (the frame-wide features are added when
+    /// its pipeline is chosen).
+    features: variant::Features,
+    /// Its mesh pipeline variant ([`mesh::MeshPipeline::variant`]); None: not a mesh draw.
+    pipeline: Option<u32>,
 }
 
 /// A viewport and the draws that go into it.
@@ -381,6 +387,8 @@ pub struct Renderer {
     /// Every item in the single-light shading sinew had before PBR (`bench skin --clay`'s
     /// "today's frame").
     old_shading: bool,
+    /// Pipelines built per draw's features ([`Renderer::set_shader_variants`]).
+    shader_variants: bool,
     grid: Option<MeshId>,
     /// The grid's height (the ground receiver's plane).
     grid_y: f32,
@@ -468,6 +476,7 @@ impl Renderer {
             look,
             lights_override: None,
             old_shading: false,
+            shader_variants: true,
             color_format,
             sample_count,
             mesh,
@@ -877,6 +886,57 @@ impl Renderer {
             size: map.size,
         });
         self.lighting.set_frame(gpu, view, &self.shadow.lights);
+        self.choose_pipelines(&gpu.device);
+    }
+
+    /// What a draw can reach in the mesh shader, from its uniform and material.
+    fn draw_features(&self, item: &DrawItem, draw: &DrawUniform) -> variant::Features {
+        let material = item.material.gltf_material.filter(|_| self.scene.is_some());
+        let (textures, alpha_mask) = self.scene.as_ref().map_or((0, false), |s| s.material_features(material));
+        variant::Features {
+            textures,
+            alpha_mask,
+            pbr: draw.flags[2] == 1,
+            shadow: false,
+            ibl: false,
+            weights: draw.view[0] == 1,
+            skin: if draw.flags[1] == 1 { draw.flags[3] } else { variant::SKIN_NONE },
+        }
+    }
+
+    /// Each mesh draw's pipeline: the variant for its features and this frame's environment
+    /// and shadow (built the first time they meet).
+    fn choose_pipelines(&mut self, device: &wgpu::Device) {
+        let (ibl, shadow) = self.lighting.features();
+        let generic = !self.shader_variants;
+        for d in &mut self.draws {
+            let item = &self.items[d.item];
+            let m = &item.material;
+            let skinned = self.store.get(item.mesh).is_some_and(|mesh| mesh.format == VertexFormat::Skinned);
+            let kind = match (d.pre_skinned, d.depth_only) {
+                _ if !skinned => None,
+                (true, true) => None,
+                (true, false) => Some(mesh::Kind::Ghost),
+                _ if m.translucent && d.depth_only => Some(mesh::Kind::TranslucentDepth),
+                _ if m.translucent => Some(mesh::Kind::Translucent),
+                _ if m.blend.is_some() => Some(mesh::Kind::Blend),
+                _ => Some(mesh::Kind::Opaque),
+            };
+            let features =
+                if generic { variant::Features::ALL } else { variant::Features { ibl, shadow, ..d.features } };
+            d.pipeline = kind.map(|k| self.mesh.variant(device, k, features));
+        }
+    }
+
+    /// Whether draws get pipelines built for their features (the default) or the generic
+    /// pipelines that decide everything at run time (to check the variants against them).
+    pub fn set_shader_variants(&mut self, on: bool) {
+        self.shader_variants = on;
+    }
+
+    /// Mesh pipeline variants built so far (each is one shader compile).
+    pub fn pipeline_variants(&self) -> usize {
+        self.mesh.variant_count()
     }
 
     /// The key light's shadow map of the last [`Renderer::prepare`] (`enabled` false: none).
@@ -908,6 +968,7 @@ impl Renderer {
             if n == 0 {
                 continue;
             }
+            pass.set_pipeline(self.shadow.caster(d.features.skin));
             pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
             pass.set_vertex_buffer(0, vertices.slice(..));
             pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
@@ -974,6 +1035,10 @@ impl Renderer {
                     }
                 };
                 let mut draw = draw_uniform(item, shader_mode, model_index, frame);
+                if self.old_shading {
+                    draw.flags[2] = 0;
+                }
+                let features = self.draw_features(item, &draw);
                 // Instanced ghosts: skinned once by the ghost-skin pass, placed by vs_ghost.
                 let ghost =
                     item.instances.filter(|_| item.material.translucent && item.material.instance_tints.is_some());
@@ -982,9 +1047,6 @@ impl Renderer {
                     draw.flags[0] = first;
                     draw.flags[1] = vertices;
                 }
-                if self.old_shading {
-                    draw.flags[2] = 0;
-                }
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }
@@ -992,7 +1054,14 @@ impl Renderer {
                 self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&draw));
                 self.draw_bytes.resize(at + self.draw_stride as usize, 0);
                 let uniform_offset = at as u32;
-                let record = DrawRecord { item: index, uniform_offset, depth_only: false, pre_skinned: pre.is_some() };
+                let record = DrawRecord {
+                    item: index,
+                    uniform_offset,
+                    depth_only: false,
+                    pre_skinned: pre.is_some(),
+                    features,
+                    pipeline: None,
+                };
                 if item.material.translucent {
                     // Every translucent depth step first, then every colour step: at each pixel
                     // the nearest ghost is blended once, whatever the order of ghosts and
@@ -1172,11 +1241,10 @@ impl Renderer {
                 let Some(indices) = &mesh.indices else { continue };
                 let pipeline = match (mesh.format, m.wireframe, &self.mesh.wireframe) {
                     (VertexFormat::Skinned, _, _) if d.pre_skinned && d.depth_only => &self.mesh.ghost_depth,
-                    (VertexFormat::Skinned, _, _) if d.pre_skinned => &self.mesh.ghost,
-                    (VertexFormat::Skinned, _, _) if m.translucent && d.depth_only => &self.mesh.translucent_depth,
-                    (VertexFormat::Skinned, _, _) if m.translucent => &self.mesh.translucent,
-                    (VertexFormat::Skinned, _, _) if m.blend.is_some() => &self.mesh.blend,
-                    (VertexFormat::Skinned, _, _) => &self.mesh.pipeline,
+                    (VertexFormat::Skinned, _, _) => match d.pipeline {
+                        Some(p) => self.mesh.variant_pipeline(p),
+                        None => continue,
+                    },
                     (_, true, Some(wire)) => wire,
                     _ => &self.mesh.plain,
                 };

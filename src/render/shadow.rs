@@ -238,7 +238,9 @@ pub struct ShadowFrame<'a> {
 /// The shadow pass and the ground receiver's pipeline, with the map they share.
 pub struct ShadowPass {
     pub map: ShadowMap,
-    pipeline: wgpu::RenderPipeline,
+    /// The caster pipeline per `SKIN_MODE` (LBS, DQS, Blend, unskinned; see render/variant.rs):
+    /// each skins a vertex one way only.
+    pipelines: [wgpu::RenderPipeline; 4],
     light_buffer: wgpu::Buffer,
     light_group: wgpu::BindGroup,
     ground_pipeline: wgpu::RenderPipeline,
@@ -302,7 +304,8 @@ impl ShadowPass {
             layout: &light_layout,
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: light_buffer.as_entire_binding() }],
         });
-        let pipeline = caster_pipeline(device, &[frame_layout, draw_layout, &light_layout]);
+        let layouts = [frame_layout, draw_layout, &light_layout];
+        let pipelines = [0u32, 1, 2, super::variant::SKIN_NONE].map(|mode| caster_pipeline(device, &layouts, mode));
         let (ground_pipeline, ground_layout) = ground_pipeline(device, color_format, samples);
         let ground_buffer = make_buffer(device, "ground uniform", std::mem::size_of::<GroundUniform>());
         let ground_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -325,7 +328,7 @@ impl ShadowPass {
         };
         Self {
             map,
-            pipeline,
+            pipelines,
             light_buffer,
             light_group,
             ground_pipeline,
@@ -389,9 +392,14 @@ impl ShadowPass {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(2, &self.light_group, &[]);
         pass
+    }
+
+    /// The caster pipeline for a draw skinned in `skin` (a `SKIN_MODE` value; anything but
+    /// the three modes: unskinned).
+    pub fn caster(&self, skin: u32) -> &wgpu::RenderPipeline {
+        &self.pipelines[(skin as usize).min(3)]
     }
 
     /// Draws the ground receiver into the scene pass (its viewport already set); nothing when
@@ -409,7 +417,11 @@ impl ShadowPass {
 
 /// The depth-only pipeline of the casters (no fragment stage; drawn from both sides like the
 /// picture; a slope-scaled bias against acne on surfaces the light grazes).
-fn caster_pipeline(device: &wgpu::Device, layouts: &[&wgpu::BindGroupLayout; 3]) -> wgpu::RenderPipeline {
+fn caster_pipeline(
+    device: &wgpu::Device,
+    layouts: &[&wgpu::BindGroupLayout; 3],
+    skin_mode: u32,
+) -> wgpu::RenderPipeline {
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some("shadow pipeline layout"),
         bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
@@ -425,7 +437,10 @@ fn caster_pipeline(device: &wgpu::Device, layouts: &[&wgpu::BindGroupLayout; 3])
         vertex: wgpu::VertexState {
             module: &module,
             entry_point: Some("vs_shadow"),
-            compilation_options: Default::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &[("SKIN_MODE", skin_mode as f64)],
+                ..Default::default()
+            },
             buffers: &[Some(super::GpuVertex::layout())],
         },
         primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::TriangleList, ..Default::default() },

@@ -1,0 +1,102 @@
+//! Shader variants: which code a mesh pipeline keeps.
+//!
+//! `shaders/mesh.wgsl` and `shaders/skinning.wgsl` declare pipeline-overridable constants
+//! (`TEXTURES`, `ALPHA_MASK_ON`, `PBR_ON`, `SHADOW_ON`, `IBL_ON`, `WEIGHTS_ON`, `SKIN_MODE`).
+//! Their defaults keep every path, chosen per draw by the uniforms. A pipeline built for one
+//! draw's [`Features`] leaves out what that draw cannot reach, which matters on software
+//! rasterizers: lavapipe runs a branch that no lane takes under an empty lane mask rather than
+//! jumping over it, so an unbound texture, an absent shadow or an unused skinning mode still
+//! cost their full price there (CesiumMan's frame was twice the pre-PBR one with everything
+//! switched off). The uniforms still decide inside a variant, so a variant is never wrong for
+//! a draw whose features are a subset of its own.
+
+/// `SKIN_MODE` values (skinning.wgsl): the three modes, then "the draw's" and "unskinned".
+pub const SKIN_ANY: u32 = 3;
+pub const SKIN_NONE: u32 = 4;
+
+/// What one draw can reach in the mesh shader; the key of a pipeline variant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Features {
+    /// Bit k: texture slot k is bound (base, metallic-roughness, normal, occlusion, emissive).
+    pub textures: u32,
+    pub alpha_mask: bool,
+    /// The PBR path; false for the inspection shading only (ghosts, the weight view).
+    pub pbr: bool,
+    /// The frame's key light casts a shadow.
+    pub shadow: bool,
+    /// The frame has an environment (image-based light).
+    pub ibl: bool,
+    /// Colour by one joint's weight.
+    pub weights: bool,
+    /// `SKIN_LBS`, `SKIN_DQS`, `SKIN_BLEND`, [`SKIN_ANY`] or [`SKIN_NONE`].
+    pub skin: u32,
+}
+
+impl Features {
+    /// Everything, decided at run time: the shader's defaults.
+    pub const ALL: Features = Features {
+        textures: 0b1_1111,
+        alpha_mask: true,
+        pbr: true,
+        shadow: true,
+        ibl: true,
+        weights: true,
+        skin: SKIN_ANY,
+    };
+
+    /// Only what a vertex stage reads (for depth-only steps): the skinning.
+    pub fn vertex_only(self) -> Features {
+        Features { skin: self.skin, ..Features::ALL }
+    }
+
+    /// Only what a fragment stage reads (for stages that skin nothing themselves).
+    pub fn fragment_only(self) -> Features {
+        Features { skin: SKIN_ANY, ..self }
+    }
+
+    /// The pipeline-overridable constants that build this variant.
+    pub fn constants(&self) -> [(&'static str, f64); 7] {
+        let b = |v: bool| v as u32 as f64;
+        [
+            ("TEXTURES", self.textures as f64),
+            ("ALPHA_MASK_ON", b(self.alpha_mask)),
+            ("PBR_ON", b(self.pbr)),
+            ("SHADOW_ON", b(self.shadow)),
+            ("IBL_ON", b(self.ibl)),
+            ("WEIGHTS_ON", b(self.weights)),
+            ("SKIN_MODE", self.skin as f64),
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The constants name every override the shaders declare, with the shaders' defaults for
+    /// [`Features::ALL`] (so the generic variant is the shader as written).
+    #[test]
+    fn constants_match_the_shaders_overrides() {
+        let src = format!("{}{}", include_str!("../../shaders/skinning.wgsl"), include_str!("../../shaders/mesh.wgsl"));
+        let declared: Vec<(String, String)> = src
+            .lines()
+            .filter_map(|l| l.strip_prefix("override "))
+            .map(|l| {
+                let (name, rest) = l.split_once(':').unwrap();
+                let default = rest.split('=').nth(1).unwrap().trim().trim_end_matches(';').trim_end_matches('u');
+                (name.trim().to_string(), default.to_string())
+            })
+            .collect();
+        let ours = Features::ALL.constants();
+        assert_eq!(declared.len(), ours.len(), "{declared:?}");
+        for (name, value) in ours {
+            let (_, default) = declared.iter().find(|(n, _)| n == name).expect(name);
+            let default = match default.as_str() {
+                "true" => 1.0,
+                "false" => 0.0,
+                d => d.parse().unwrap(),
+            };
+            assert_eq!(value, default, "{name}");
+        }
+    }
+}
