@@ -52,7 +52,7 @@ fn cs_ghost_skin(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_work
     // Ghosts are shaded without normal maps, so their tangent is zero.
     let m = morph_vertex(info, vertex, v.position.xyz, v.normal.xyz, vec3<f32>(0.0));
     var s = Skinned(m.position, m.normal, 1.0, vec3<f32>(0.0));
-    if (params.extra.x == 1u) {
+    if (SKIN_MODE != SKIN_NONE && params.extra.x == 1u) {
         let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
         let t = dqs_share(params.blend_map, vertex, bitcast<f32>(params.info.w));
         s = skin_vertex_t(params.info.z, inf, m.position, m.normal, m.tangent, params.info.y + instance * params.job.z, t);

@@ -40,7 +40,8 @@ struct GhostJob {
 const OUT_VERTEX_BYTES: u64 = 32;
 
 pub(super) struct GhostSkin {
-    pipeline: wgpu::ComputePipeline,
+    /// Per `SKIN_MODE`: LBS, DQS, Blend, unskinned.
+    pipelines: [wgpu::ComputePipeline; 4],
     layout: wgpu::BindGroupLayout,
     /// Per drawable primitive in the store: its first vertex in `sources`, its vertex count.
     primitives: HashMap<MeshId, (u32, u32)>,
@@ -114,13 +115,20 @@ impl GhostSkin {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("ghost skin"),
-            layout: Some(&pipeline_layout),
-            module: &module,
-            entry_point: Some("cs_ghost_skin"),
-            compilation_options: Default::default(),
-            cache: None,
+        // One pipeline per skinning mode (LBS, DQS, Blend, unskinned; render/variant.rs), so a
+        // job skins its vertices one way only.
+        let pipelines = [0u32, 1, 2, super::variant::SKIN_NONE].map(|mode| {
+            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some("ghost skin"),
+                layout: Some(&pipeline_layout),
+                module: &module,
+                entry_point: Some("cs_ghost_skin"),
+                compilation_options: wgpu::PipelineCompilationOptions {
+                    constants: &[("SKIN_MODE", mode as f64)],
+                    ..Default::default()
+                },
+                cache: None,
+            })
         });
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let params_stride = (std::mem::size_of::<GhostJob>() as u64).div_ceil(align) * align;
@@ -128,7 +136,7 @@ impl GhostSkin {
         let max_output_bytes = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
         let storage = wgpu::BufferUsages::STORAGE;
         Self {
-            pipeline,
+            pipelines,
             layout,
             primitives: HashMap::new(),
             sources: buffer(device, "ghost skin sources", 0, storage),
@@ -291,12 +299,13 @@ impl GhostSkin {
         let Some(group) = self.group.as_ref().filter(|_| self.dirty) else { return };
         let mut pass = encoder
             .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("ghost skin"), timestamp_writes: None });
-        pass.set_pipeline(&self.pipeline);
         for (k, j) in self.jobs.iter().enumerate() {
             let groups = (j.info[0] as u64 * j.job[1] as u64).div_ceil(64);
             if groups == 0 {
                 continue;
             }
+            let mode = if j.extra[0] == 1 { (j.info[2] as usize).min(2) } else { 3 };
+            pass.set_pipeline(&self.pipelines[mode]);
             // Past 65 535 groups in x, the rest go to y (the shader flattens them).
             let (x, y) = (groups.min(65_535) as u32, groups.div_ceil(65_535) as u32);
             pass.set_bind_group(0, group, &[(k as u64 * self.params_stride) as u32]);
