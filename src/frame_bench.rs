@@ -36,6 +36,9 @@ pub struct SkinBenchOptions {
     /// Image-based light from this environment in every frame (`--env`); prefiltered once
     /// before the timed frames, as the viewer does when the environment changes.
     pub env: Option<std::sync::Arc<crate::env::Environment>>,
+    /// Draw with the generic mesh pipelines, which decide every feature at run time, instead
+    /// of the variants built for each draw (what the variants save, on the same adapter).
+    pub generic_shaders: bool,
 }
 
 impl Default for SkinBenchOptions {
@@ -51,6 +54,7 @@ impl Default for SkinBenchOptions {
             shadows: true,
             clay: false,
             env: None,
+            generic_shaders: false,
         }
     }
 }
@@ -284,6 +288,7 @@ impl<'m> SkinBench<'m> {
         let gpu = Gpu::headless().map_err(|e| e.to_string())?;
         let samples = crate::render::gpu::check_msaa(&gpu, OFFSCREEN_FORMAT, opts.msaa)?;
         let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, samples);
+        renderer.set_shader_variants(!opts.generic_shaders);
         renderer.set_scene(&gpu, &model.scene, &model.bounds);
         if let Some(environment) = &opts.env {
             let env = crate::env::EnvOptions {

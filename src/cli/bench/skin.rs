@@ -43,6 +43,10 @@ pub struct SkinArgs {
     /// (the generated environment), as `sinew render --env` takes it.
     #[arg(long)]
     env: Option<String>,
+    /// Draw with the generic mesh pipelines (every feature decided at run time) instead of
+    /// the shader variants built per draw, to measure what the variants save.
+    #[arg(long)]
+    generic_shaders: bool,
     #[arg(long)]
     json: bool,
 }
@@ -67,6 +71,7 @@ pub fn run(args: SkinArgs, ctx: &Context) -> Outcome {
             }
             None => None,
         },
+        generic_shaders: args.generic_shaders,
     };
     let report = run_skin_bench(&model, &opts).map_err(|e| fail(Exit::Failed, e))?;
     super::print_report(args.json, &report, report.summary());
