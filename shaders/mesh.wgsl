@@ -339,36 +339,53 @@ fn sh_irradiance(d: vec3<f32>) -> vec3<f32> {
     return max(e, vec3<f32>(0.0));
 }
 
-// Split-sum image-based light (Karis 2013): diffuse from the SH9 irradiance, specular from
-// the prefiltered cube at mip roughness · (mips − 1), weighted as the Khronos sample renderer
-// weighs it (getIBLGGXFresnel): the LUT's F0·A + B with its roughness-dependent Fresnel,
-// plus Fdez-Agüera's (2019) multiple-scattering term, so a white metal under a white
+// Split-sum image-based light (Karis 2013) weighted as Fdez-Agüera (2019) composes it:
+// [0] FssEss = F0·A + B from the LUT, the single-scattering albedo (exactly the split-sum
+// integral of Schlick's Fresnel; the Khronos renderer's F0 + (max(1 − r, F0) − F0)·(1 − n·v)⁵ in
+// place of F0 counts the Fresnel twice and overstates a dielectric's albedo at grazing n·v by
+// 36–120%); [1] FmsEms, the multiple-scattering term, so that a white metal under a white
 // environment keeps all its energy (F0 = 1: FssEss + FmsEms = A + B + (1 − A − B) = 1) rather
-// than darkening at high roughness as single scattering does. The dielectric/metal mix as
-// for punctual lights.
-fn ibl_fresnel(f0: vec3<f32>, ab: vec2<f32>, roughness: f32, n_dot_v: f32) -> vec3<f32> {
-    let fr = max(vec3<f32>(1.0 - roughness), f0) - f0;
-    let k_s = f0 + fr * pow(1.0 - n_dot_v, 5.0);
-    let fss_ess = k_s * ab.x + ab.y;
+// than darkening at high roughness as single scattering does.
+fn ibl_fresnel(f0: vec3<f32>, ab: vec2<f32>, n_dot_v: f32) -> array<vec3<f32>, 2> {
+    let fss_ess = f0 * ab.x + ab.y;
     let ems = 1.0 - (ab.x + ab.y);
     let f_avg = f0 + (1.0 - f0) / 21.0;
     let fms_ems = ems * fss_ess * f_avg / (1.0 - f_avg * ems);
-    return fss_ess + fms_ems;
+    return array<vec3<f32>, 2>(fss_ess, fms_ems);
 }
 
+// Where the specular lobe gathers most of its light: the mirror direction bent towards the
+// normal as the lobe widens (Lagarde & de Rousiers 2014, "Moving Frostbite to PBR",
+// getSpecularDominantDir), all the way at roughness 1, where GGX·cos is a lobe around n.
+// Against an f64 Monte-Carlo integral under the three.js test's environment the split sum
+// along it errs −1.5%, −3.6%, +1.2% at roughness 0.5, 0.75, 1 (along the mirror: −5%, −13%, −22%).
+fn specular_dominant(n: vec3<f32>, r: vec3<f32>, roughness: f32) -> vec3<f32> {
+    let a = roughness * roughness;
+    let smooth_ = 1.0 - a;
+    return normalize(mix(n, r, smooth_ * (sqrt(smooth_) + a)));
+}
+
+// Diffuse from the SH9 irradiance; specular from the prefiltered cube at mip roughness ·
+// (mips − 1) along the dominant direction; Fdez-Agüera's composition FssEss · radiance +
+// (FmsEms + kD) · irradiance: multiply scattered light leaves the surface spread out as
+// diffuse light does, so it gathers the irradiance, not the mirror's radiance. The
+// dielectric/metal mix as for punctual lights.
 fn ambient(s: Surface) -> vec3<f32> {
     let to_env = env.world_to_env;
-    let diffuse = s.base * sh_irradiance(normalize(to_env * s.n));
+    let irradiance = sh_irradiance(normalize(to_env * s.n));
+    let diffuse = s.base * irradiance;
     if (env.params.z != 1.0) {
         return env.params.x * diffuse * (1.0 - s.metallic);
     }
     let n_dot_v = clamp(dot(s.n, s.v), 0.0001, 1.0);
-    let r = to_env * reflect(-s.v, s.n);
+    let r = to_env * specular_dominant(s.n, reflect(-s.v, s.n), s.roughness);
     let lod = s.roughness * max(env.params.y - 1.0, 0.0);
     let radiance = textureSampleLevel(env_specular, env_sampler, r, lod).rgb;
     let ab = textureSampleLevel(brdf_lut, env_sampler, vec2<f32>(n_dot_v, s.roughness), 0.0).rg;
-    let dielectric = mix(diffuse, radiance, ibl_fresnel(vec3<f32>(0.04), ab, s.roughness, n_dot_v));
-    let metal = radiance * ibl_fresnel(s.base, ab, s.roughness, n_dot_v);
+    let wd = ibl_fresnel(vec3<f32>(0.04), ab, n_dot_v);
+    let wm = ibl_fresnel(s.base, ab, n_dot_v);
+    let dielectric = diffuse * (1.0 - wd[0] - wd[1]) + radiance * wd[0] + irradiance * wd[1];
+    let metal = radiance * wm[0] + irradiance * wm[1];
     return env.params.x * mix(dielectric, metal, s.metallic);
 }
 
