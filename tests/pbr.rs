@@ -719,3 +719,194 @@ fn white_furnace_spheres_vanish_into_a_uniform_environment() {
     let bounds = [0.01, 0.05, 0.2, 0.45, 0.75];
     assert!(worst_loss.iter().zip(bounds).all(|(l, b)| *l < b), "{worst_loss:?} over {bounds:?}");
 }
+
+/// The test's smooth grey sky over a dark floor, brighter towards +X: strongly directional,
+/// so where the image-based light gathers from matters, and smooth, so the cube's resolution
+/// does not.
+fn sky(d: V3) -> f64 {
+    let s = 0.5 + 0.5 * (3.0 * d[1]).tanh();
+    (0.08 + 0.9 * s) * (0.75 + 0.25 * d[0])
+}
+
+/// A point of the 2-D Hammersley set, rotated by a per-pixel offset (Cranley–Patterson) so
+/// neighbouring pixels do not share one pattern.
+fn hammersley(i: u32, n: u32, shift: [f64; 2]) -> [f64; 2] {
+    let a = ((i as f64 + 0.5) / n as f64 + shift[0]).fract();
+    let b = (i.reverse_bits() as f64 / 4_294_967_296.0 + shift[1]).fract();
+    [a, b]
+}
+
+/// An orthonormal frame (t, b) around the unit n.
+fn frame(n: V3) -> (V3, V3) {
+    let up = if n[2].abs() < 0.999 { [0.0, 0.0, 1.0] } else { [1.0, 0.0, 0.0] };
+    let t = norm([up[1] * n[2] - up[2] * n[1], up[2] * n[0] - up[0] * n[2], up[0] * n[1] - up[1] * n[0]]);
+    (t, [n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2], n[0] * t[1] - n[1] * t[0]])
+}
+
+fn along(t: V3, b: V3, n: V3, x: f64, y: f64, z: f64) -> V3 {
+    [t[0] * x + b[0] * y + n[0] * z, t[1] * x + b[1] * y + n[1] * z, t[2] * x + b[2] * y + n[2] * z]
+}
+
+/// The single-scattering reflection of `sky` by glTF's BRDF (`brdf_cos`, grey material):
+/// ∫ L(l) f(l, v) (n·l) dl in f64, light directions from GGX-sampled half vectors.
+fn reflected_single(base: f64, metallic: f64, roughness: f64, n: V3, v: V3, shift: [f64; 2]) -> f64 {
+    let a = (roughness * roughness).max(1e-3);
+    let (t, b) = frame(n);
+    let count = 1024;
+    let mut sum = 0.0;
+    for i in 0..count {
+        let [e1, e2] = hammersley(i, count, shift);
+        let phi = 2.0 * std::f64::consts::PI * e2;
+        let cos_t = ((1.0 - e1) / (1.0 + (a * a - 1.0) * e1)).sqrt();
+        let sin_t = (1.0 - cos_t * cos_t).sqrt();
+        let h = along(t, b, n, sin_t * phi.cos(), sin_t * phi.sin(), cos_t);
+        let vh = dot(v, h);
+        let l = [2.0 * vh * h[0] - v[0], 2.0 * vh * h[1] - v[1], 2.0 * vh * h[2] - v[2]];
+        if dot(n, l) <= 0.0 || vh <= 0.0 {
+            continue;
+        }
+        // pdf(l) = D(h)(n·h) / (4 v·h).
+        let a2 = a * a;
+        let d = a2 / (std::f64::consts::PI * (cos_t * cos_t * (a2 - 1.0) + 1.0).powi(2));
+        let pdf = d * cos_t / (4.0 * vh);
+        sum += sky(l) * brdf_cos([base; 3], metallic, roughness, n, v, l)[0] / pdf;
+    }
+    sum / count as f64
+}
+
+/// Kulla & Conty's (2017) multiple-scattering lobe f_ms = F_ms (1 − E(μo))(1 − E(μi)) /
+/// (π (1 − E_avg)), F_ms = F_avg² E_avg / (1 − F_avg (1 − E_avg)), integrated against `sky`
+/// in f64 (cosine-sampled light directions); E from `single_scattering_albedo`.
+fn reflected_multiple(f0: f64, n: V3, n_dot_v: f64, albedo: &[f64]) -> f64 {
+    let e = |mu: f64| {
+        let x = mu.clamp(0.0, 1.0) * (albedo.len() - 1) as f64;
+        let (i, f) = (x.floor() as usize, x.fract());
+        albedo[i] * (1.0 - f) + albedo[(i + 1).min(albedo.len() - 1)] * f
+    };
+    let e_avg = (0..256).map(|k| (k as f64 + 0.5) / 256.0).map(|mu| 2.0 * e(mu) * mu / 256.0).sum::<f64>();
+    let f_avg = f0 + (1.0 - f0) / 21.0;
+    let f_ms = f_avg * f_avg * e_avg / (1.0 - f_avg * (1.0 - e_avg));
+    let (t, b) = frame(n);
+    let count = 1024;
+    let mut sum = 0.0;
+    for i in 0..count {
+        let [e1, e2] = hammersley(i, count, [0.0, 0.0]);
+        let (cos_t, sin_t, phi) = ((1.0 - e1).sqrt(), e1.sqrt(), 2.0 * std::f64::consts::PI * e2);
+        let l = along(t, b, n, sin_t * phi.cos(), sin_t * phi.sin(), cos_t);
+        // Cosine sampling: pdf = cos/π, so f·cos/pdf = π f.
+        sum += sky(l) * (1.0 - e(cos_t)) / (1.0 - e_avg);
+    }
+    f_ms * (1.0 - e(n_dot_v)) * sum / count as f64
+}
+
+/// Image-based light against physics: under a smooth, strongly directional sky, black
+/// dielectrics (specular alone) and white metals reflect what the f64 integral of glTF's BRDF
+/// (single scattering, `reflected_single`) plus Kulla & Conty's multiple-scattering lobe
+/// (`reflected_multiple`) gives, within what the split sum itself costs (mean |error| over
+/// each sphere's pixels at n·v ≥ 0.2, measured on lavapipe 3.7%, 5.5%, 3.3%, 2.1%). The
+/// bounds fail for the weighting sinew had before (the Khronos renderer's roughness-dependent
+/// Fresnel, the multiple scattering lit by the mirror's radiance, the lobe read along the
+/// mirror: 17.6%, 22.2%, 12.0%, 13.7%), and for each of those three alone: with the
+/// Fresnel 17.3%, 16.5% on the dielectrics; along the mirror 10.6%, 7.3%, 5.4%; multiple
+/// scattering by radiance 7.9%, 4.9% on the metals.
+#[test]
+fn image_based_light_matches_the_f64_integral_under_a_directional_sky() {
+    let Some(gpu) = common::gpu() else { return };
+    // (metallic, roughness, base, bound on the mean |relative error| over the sphere's pixels)
+    let spheres = [(0.0, 0.3, 0.0, 0.05), (0.0, 0.6, 0.0, 0.08), (1.0, 0.6, 1.0, 0.06), (1.0, 1.0, 1.0, 0.04)];
+    let mut g = Glb::default();
+    let prim = sphere(&mut g, 48, 96);
+    let (mut meshes, mut nodes, mut materials) = (Vec::new(), Vec::new(), Vec::new());
+    let centre = |k: usize| [-3.75 + 2.5 * k as f64, 0.0, 0.0];
+    for (k, &(metallic, r, base, _)) in spheres.iter().enumerate() {
+        let mut p = prim.clone();
+        p["material"] = json!(k);
+        materials.push(json!({ "pbrMetallicRoughness": { "baseColorFactor": [base, base, base, 1.0],
+            "metallicFactor": metallic, "roughnessFactor": r } }));
+        nodes.push(json!({ "mesh": k, "translation": centre(k) }));
+        meshes.push(json!({ "primitives": [p] }));
+    }
+    let doc = json!({ "scene": 0, "scenes": [{ "nodes": (0..nodes.len()).collect::<Vec<_>>() }], "nodes": nodes,
+        "meshes": meshes, "materials": materials });
+    let path = common::write_model("pbr-sky", &[("s.glb", &g.finish(doc))]);
+    let model = Model::load(&path).unwrap();
+    let mut instance = Instance::new(&model.scene);
+    instance.pose_at(&model.scene, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
+    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
+    renderer.set_scene(&gpu, &model.scene, &model.bounds);
+    let env = sinew::env::Environment::from_fn("sky", 256, 128, |d| [sky(d); 3]);
+    let env = sinew::env::EnvOptions {
+        environment: Some(std::sync::Arc::new(env)),
+        rotate_deg: 0.0,
+        intensity: 1.0,
+        background: false,
+    };
+    headless::set_environment(&gpu, &mut renderer, &env).unwrap();
+    let maps = renderer.env.maps.as_ref().unwrap();
+    let (specular, lut, sh, mips) = (maps.specular.clone(), maps.brdf_lut.clone(), maps.sh, maps.mip_count);
+    let view_env = sinew::render::lighting::EnvironmentView {
+        specular: &specular,
+        mip_count: mips,
+        brdf_lut: &lut,
+        sh,
+        world_to_env: glam::Mat3::IDENTITY,
+        intensity: 1.0,
+    };
+    renderer.set_lighting(
+        &gpu,
+        &LightingInputs { env: Some(view_env), shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] },
+    );
+    let view = View { eye: [0.0, 0.0, 12.0], fov_y: 0.45, size: (480, 160) };
+    let opts = RenderOptions {
+        width: view.size.0,
+        height: view.size.1,
+        show_grid: false,
+        msaa: Some(1),
+        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
+        ..RenderOptions::default()
+    };
+    let img = headless::render_with_camera(&gpu, &mut renderer, &model, &instance, &opts, &view.camera());
+    let linear = |c: u8| {
+        let s = c as f64 / 255.0;
+        if s <= 0.04045 { s / 12.92 } else { ((s + 0.055) / 1.055).powf(2.4) }
+    };
+    for (k, &(metallic, r, base, bound)) in spheres.iter().enumerate() {
+        let albedo: Vec<f64> = (0..=32).map(|i| single_scattering_albedo((i as f64 / 32.0).max(1e-3), r)).collect();
+        let f0 = if metallic == 1.0 { base } else { 0.04 };
+        let c = centre(k);
+        let (mut n_px, mut err, mut signed) = (0, 0.0, 0.0);
+        for py in (0..view.size.1).step_by(2) {
+            for px in (0..view.size.0).step_by(2) {
+                let d = view.ray(px, py);
+                let o = [view.eye[0] - c[0], view.eye[1] - c[1], view.eye[2] - c[2]];
+                let b = dot(o, d);
+                let disc = b * b - (dot(o, o) - 1.0);
+                if disc <= 0.0 {
+                    continue;
+                }
+                let n = norm(add(o, d.map(|x| x * (-b - disc.sqrt()))));
+                let v = d.map(|x| -x);
+                let nv = dot(n, v);
+                // Away from the silhouette, where the sphere's facets and the pixel's
+                // coverage dominate.
+                if nv < 0.2 {
+                    continue;
+                }
+                let shift = [(px as f64 * 0.618).fract(), (py as f64 * 0.382).fract()];
+                let want = reflected_single(base, metallic, r, n, v, shift) + reflected_multiple(f0, n, nv, &albedo);
+                let got = linear(img.get_pixel(px, py).0[0]);
+                err += (got - want).abs() / want;
+                signed += (got - want) / want;
+                n_px += 1;
+            }
+        }
+        assert!(n_px > 100, "only {n_px} pixels of sphere {k}");
+        let (err, signed) = (err / n_px as f64, signed / n_px as f64);
+        eprintln!(
+            "metallic {metallic} roughness {r}: {n_px} px, mean |error| {:.1}% (signed {:+.1}%) of the f64 integral",
+            100.0 * err,
+            100.0 * signed
+        );
+        assert!(err <= bound, "metallic {metallic} roughness {r}: mean |error| {err:.3} over {bound}");
+    }
+}

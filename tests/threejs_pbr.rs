@@ -48,8 +48,6 @@ use sinew::model::Model;
 const SIZE: u32 = 512;
 /// The goal on the sphere grid, in 8-bit units.
 const GRID_GOAL: f64 = 4.0;
-/// What the grid is held to until the goal is met (see `sphere_grid_beside_three_js`).
-const GRID_BOUND: f64 = 8.0;
 /// CesiumMan's bound: looser than the grid's goal (a texture, skinning, thin silhouettes:
 /// measured 2.8), and under 1/1.5 of what a wrong tone map measures (the control, 9.4).
 const CESIUM_BOUND: f64 = 6.0;
@@ -119,14 +117,16 @@ type Variant = (&'static str, &'static str, &'static [&'static str]);
 
 /// The pictures every run makes: the comparison itself and the control (tone mapping off).
 const VARIANTS: &[Variant] = &[("three", "neutral", &[]), ("three-no-tonemap", "none", &[])];
-/// With `SINEW_THREEJS_CAUSES=1`, three.js changed one way at a time toward sinew's model, so
-/// each cause of a difference is measured by how much of it goes away.
+/// With `SINEW_THREEJS_CAUSES=1`, three.js changed one way at a time toward sinew's model
+/// (SH9 diffuse, the `image` crate's RGBE decode, and both), so each cause of a difference is
+/// measured by how much of it goes away; and once away from it (single scattering, which
+/// sinew had before it added the multiple-scattering term), to show what that costs.
 const CAUSES: &[Variant] = &[
     ("three-single-scatter", "neutral", &["single_scatter"]),
     ("three-sh-diffuse", "neutral", &["sh_diffuse"]),
     ("three-rgbe-256", "neutral", &["rgbe_256"]),
-    ("three-all-three", "neutral", &["single_scatter", "sh_diffuse", "rgbe_256"]),
-    ("three-all-three-no-tonemap", "none", &["single_scatter", "sh_diffuse", "rgbe_256"]),
+    ("three-sh-rgbe", "neutral", &["sh_diffuse", "rgbe_256"]),
+    ("three-sh-rgbe-no-tonemap", "none", &["sh_diffuse", "rgbe_256"]),
 ];
 
 /// Renders every case in every variant with three.js in one Chromium run; returns, per case,
@@ -385,15 +385,13 @@ fn beside_three(name: &'static str, glb: Vec<u8>, pose: Option<(usize, f32)>) ->
 }
 
 /// Under a uniform environment every normalized prefilter gives the same radiance, so what
-/// differs there (three.js changed toward sinew's model as in "all-three") is the BRDF's
+/// differs there (three.js changed toward sinew's model as in "sh-rgbe") is the BRDF's
 /// split-sum factor (the LUTs); the rest of the test environment's difference is prefiltering.
 fn uniform_environment(peer: &Peer, dir: &Path, c: &Case) {
     let env = dir.join("uniform.hdr");
     std::fs::write(&env, sphere_grid::rgbe_hdr(64, 32, &[[0.5, 0.5, 0.5]; 64 * 32])).unwrap();
-    let variants: &[Variant] = &[
-        ("three-uniform", "neutral", &[]),
-        ("three-uniform-all-three", "neutral", &["single_scatter", "sh_diffuse", "rgbe_256"]),
-    ];
+    let variants: &[Variant] =
+        &[("three-uniform", "neutral", &[]), ("three-uniform-sh-rgbe", "neutral", &["sh_diffuse", "rgbe_256"])];
     let (images, _) = three_render(peer, dir, "uniform.hdr", std::slice::from_ref(c), variants).pop().unwrap();
     let ours = sinew_render(dir, &env, c, "neutral");
     for (tag, _, _) in variants {
@@ -402,21 +400,19 @@ fn uniform_environment(peer: &Peer, dir: &Path, c: &Case) {
     }
 }
 
-/// The goal is at most 4/255 mean on the sphere grid; it is not met yet (7.0 with
-/// multiple scattering on both sides: the rest is three.js's PMREM rough levels against
-/// sinew's GGX prefilter, see README). The goal's status is printed; the assertion holds
-/// the grid to GRID_BOUND, which single scattering (14.1) or a wrong tone map (the control,
-/// 12.8) breaks, so a regression still fails.
+/// The goal: at most 4/255 mean on the sphere grid (measured 2.41; 7.01 before the
+/// image-based light gathered multiple scattering from the irradiance, read the lobe along
+/// its dominant direction and dropped the double-counted Fresnel, see README). A wrong tone
+/// map (the control, 12.8) or three.js without multiple scattering breaks it.
 #[test]
 fn sphere_grid_beside_three_js() {
     let Some((mean, control)) = beside_three("sphere_grid", sphere_grid::sphere_grid_glb(0.0), None) else { return };
-    // The measure must be able to fail: a wrong tone map measures well over the bound.
-    assert!(control > 1.5 * GRID_BOUND, "the control measures only {control:.2}");
-    let status = if mean <= GRID_GOAL { "met" } else { "NOT met" };
-    println!("sphere grid: mean {mean:.2}/255; the issue's goal {GRID_GOAL}/255 is {status}");
+    // The measure must be able to fail: a wrong tone map measures well over the goal.
+    assert!(control > 1.5 * GRID_GOAL, "the control measures only {control:.2}");
+    println!("sphere grid: mean {mean:.2}/255; the issue's goal {GRID_GOAL}/255");
     assert!(
-        mean <= GRID_BOUND,
-        "sphere grid: mean difference {mean:.2}/255 is over {GRID_BOUND}/255 (target/tmp/threejs_pbr/sphere_grid)"
+        mean <= GRID_GOAL,
+        "sphere grid: mean difference {mean:.2}/255 is over the goal {GRID_GOAL}/255 (target/tmp/threejs_pbr/sphere_grid)"
     );
 }
 
