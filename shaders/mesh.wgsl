@@ -346,7 +346,7 @@ fn sh_irradiance(d: vec3<f32>) -> vec3<f32> {
 // 36–120%); [1] FmsEms, the multiple-scattering term, so that a white metal under a white
 // environment keeps all its energy (F0 = 1: FssEss + FmsEms = A + B + (1 − A − B) = 1) rather
 // than darkening at high roughness as single scattering does.
-fn ibl_fresnel(f0: vec3<f32>, ab: vec2<f32>, n_dot_v: f32) -> array<vec3<f32>, 2> {
+fn ibl_fresnel(f0: vec3<f32>, ab: vec2<f32>) -> array<vec3<f32>, 2> {
     let fss_ess = f0 * ab.x + ab.y;
     let ems = 1.0 - (ab.x + ab.y);
     let f_avg = f0 + (1.0 - f0) / 21.0;
@@ -358,7 +358,8 @@ fn ibl_fresnel(f0: vec3<f32>, ab: vec2<f32>, n_dot_v: f32) -> array<vec3<f32>, 2
 // normal as the lobe widens (Lagarde & de Rousiers 2014, "Moving Frostbite to PBR",
 // getSpecularDominantDir), all the way at roughness 1, where GGX·cos is a lobe around n.
 // Against an f64 Monte-Carlo integral under the three.js test's environment the split sum
-// along it errs −1.5%, −3.6%, +1.2% at roughness 0.5, 0.75, 1 (along the mirror: −5%, −13%, −22%).
+// along it errs −1.5%, −3.6%, +1.2% at roughness 0.5, 0.75, 1, along the mirror −5%, −13%,
+// −22% (scripts/ibl_reference.mjs); tests/pbr.rs checks the whole image-based light so.
 fn specular_dominant(n: vec3<f32>, r: vec3<f32>, roughness: f32) -> vec3<f32> {
     let a = roughness * roughness;
     let smooth_ = 1.0 - a;
@@ -382,8 +383,8 @@ fn ambient(s: Surface) -> vec3<f32> {
     let lod = s.roughness * max(env.params.y - 1.0, 0.0);
     let radiance = textureSampleLevel(env_specular, env_sampler, r, lod).rgb;
     let ab = textureSampleLevel(brdf_lut, env_sampler, vec2<f32>(n_dot_v, s.roughness), 0.0).rg;
-    let wd = ibl_fresnel(vec3<f32>(0.04), ab, n_dot_v);
-    let wm = ibl_fresnel(s.base, ab, n_dot_v);
+    let wd = ibl_fresnel(vec3<f32>(0.04), ab);
+    let wm = ibl_fresnel(s.base, ab);
     let dielectric = diffuse * (1.0 - wd[0] - wd[1]) + radiance * wd[0] + irradiance * wd[1];
     let metal = radiance * wm[0] + irradiance * wm[1];
     return env.params.x * mix(dielectric, metal, s.metallic);
