@@ -49,7 +49,7 @@ const SIZE: u32 = 512;
 /// The goal on the sphere grid, in 8-bit units.
 const GRID_GOAL: f64 = 4.0;
 /// CesiumMan's bound: looser than the grid's goal (a texture, skinning, thin silhouettes:
-/// measured 2.8), and under 1/1.5 of what a wrong tone map measures (the control, 9.4).
+/// measured 2.3), and under 1/1.5 of what a wrong tone map measures (the control, 9.4).
 const CESIUM_BOUND: f64 = 6.0;
 
 /// node, the pinned three.js package and chromium, or None (with a note) off CI.
