@@ -10,7 +10,7 @@ struct Ground {
     shadow_view_proj: mat4x4<f32>,
     // xyz: the quad's centre (y = the grid's height), w: its half size.
     area: vec4<f32>,
-    // x: the shadow's opacity, y: depth bias, z: 1 / shadow map size, w: the PCF radius in texels.
+    // x: the shadow's opacity, y: depth bias, z: 1 / shadow map size, w: unused.
     params: vec4<f32>,
 }
 
@@ -41,26 +41,24 @@ fn vs_ground(@builtin(vertex_index) i: u32) -> GroundOut {
     return out;
 }
 
-// The fraction of the key light that reaches `world` (1 lit, 0 shadowed): a (2r+1)² PCF of
-// hardware 2×2 comparisons; outside the map is lit.
+// The fraction of the key light that reaches `world` (1 lit, 0 shadowed): a PCF of hardware
+// 2×2 comparisons; outside the map is lit.
 fn lit_fraction(world: vec3<f32>) -> f32 {
     let clip = ground.shadow_view_proj * vec4<f32>(world, 1.0);
     let ndc = clip.xyz / clip.w;
     let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
     let depth = ndc.z - ground.params.y;
     let texel = ground.params.z;
-    let r = i32(ground.params.w);
+    // As the mesh shader's shadow_factor: four bilinear comparisons half a texel around.
     var sum = 0.0;
-    var n = 0.0;
-    for (var y = -r; y <= r; y = y + 1) {
-        for (var x = -r; x <= r; x = x + 1) {
-            let o = vec2<f32>(f32(x), f32(y)) * texel;
+    for (var y = 0; y < 2; y = y + 1) {
+        for (var x = 0; x < 2; x = x + 1) {
+            let o = (vec2<f32>(f32(x), f32(y)) - 0.5) * texel;
             sum = sum + textureSampleCompareLevel(shadow_map, shadow_sampler, uv + o, depth);
-            n = n + 1.0;
         }
     }
     let inside = all(uv >= vec2<f32>(0.0)) && all(uv <= vec2<f32>(1.0)) && depth <= 1.0;
-    return select(1.0, sum / n, inside);
+    return select(1.0, sum * 0.25, inside);
 }
 
 @fragment

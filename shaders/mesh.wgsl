@@ -296,7 +296,7 @@ fn range_attenuation(range: f32, d: f32) -> f32 {
     return clamp(1.0 - r * r * r * r, 0.0, 1.0) * inv_sq;
 }
 
-// The shadow factor of the shadow-casting light: 3×3 PCF of comparison samples, the
+// The shadow factor of the shadow-casting light: PCF of comparison samples, the
 // receiver moved along its normal first (normal-offset bias). 1 outside the map.
 fn shadow_factor(world: vec3<f32>, n: vec3<f32>) -> f32 {
     let p = world + n * lights_info.shadow.z;
@@ -307,14 +307,16 @@ fn shadow_factor(world: vec3<f32>, n: vec3<f32>) -> f32 {
         return 1.0;
     }
     let texel = lights_info.shadow.w;
+    // Four bilinear comparisons half a texel around the point: a tent over 3×3 texels, the
+    // footprint nine unit-spaced taps would give less one ring, at under half their cost.
     var lit = 0.0;
-    for (var y = -1; y <= 1; y = y + 1) {
-        for (var x = -1; x <= 1; x = x + 1) {
-            let o = vec2<f32>(f32(x), f32(y)) * texel;
+    for (var y = 0; y < 2; y = y + 1) {
+        for (var x = 0; x < 2; x = x + 1) {
+            let o = (vec2<f32>(f32(x), f32(y)) - 0.5) * texel;
             lit = lit + textureSampleCompareLevel(shadow_map, shadow_sampler, uv + o, ndc.z - lights_info.shadow.y);
         }
     }
-    return lit / 9.0;
+    return lit * 0.25;
 }
 
 // Σ over the punctual lights of radiance × BRDF × N·L.

@@ -39,8 +39,6 @@ pub const DEFAULT_KEY_LIGHT: PunctualLight = PunctualLight {
 /// How dark the shadow is on the ground receiver (the opacity of black where no key light
 /// reaches).
 pub const GROUND_SHADOW_OPACITY: f32 = 0.6;
-/// PCF radius in texels on the ground: (2r+1)² hardware 2×2 comparisons.
-const PCF_RADIUS: f32 = 1.0;
 
 pub use super::lighting::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT, PunctualLight};
 
@@ -367,7 +365,7 @@ impl ShadowPass {
             shadow_view_proj: fit.view_proj.to_cols_array(),
             area: fit.ground_center.extend(fit.ground_half).to_array(),
             // The ground is not in the map, so half a texel of bias keeps contact shadows.
-            params: [GROUND_SHADOW_OPACITY, 0.5 * self.map.depth_bias, 1.0 / self.map.size as f32, PCF_RADIUS],
+            params: [GROUND_SHADOW_OPACITY, 0.5 * self.map.depth_bias, 1.0 / self.map.size as f32, 0.0],
         };
         queue.write_buffer(&self.ground_buffer, 0, bytemuck::bytes_of(&ground));
     }
