@@ -439,3 +439,77 @@ fn cli_report_pictures_highlight_vertex_findings() {
     let hot = img.pixels().filter(|p| sinew::highlight::is_highlight_pixel(p.0)).count();
     assert!(hot > 200, "{hot} highlight pixels in the report picture");
 }
+
+/// The same normal-less tentacle stored indexed and unindexed (`gen-big --layout
+/// no-normals` / `unindexed`), with a joint moved off its bind pose and another scaled
+/// non-uniformly so that vertex, triangle, joint and key findings appear: the same report.
+/// Codes, severities, objects, figures, times and triangle findings (counts and messages) are
+/// equal; a finding about vertices names, in the unindexed file, exactly the triangle corners
+/// whose indexed vertex it names there (worked out here from the indexed file's indices), and
+/// its message differs only in those numbers. The unindexed file is checked with repeats
+/// merged, the indexed one (whose vertices are shared already) vertex by vertex.
+#[test]
+fn unindexed_and_indexed_give_the_same_report() {
+    use sinew::assets::{big::BigLayout, tentacle_layout};
+    // 100 rings × 24: 2 400 vertices, 4 800 triangles (and the caps), 14 400 corners.
+    let edit = |glb: Vec<u8>| {
+        edit_glb(&glb, |doc| {
+            let nodes = doc["nodes"].as_array_mut().unwrap();
+            let first_joint = nodes.iter().position(|n| n.get("mesh").is_none()).unwrap();
+            let tip = &mut nodes[first_joint + 3];
+            let t = tip["translation"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect::<Vec<_>>();
+            tip["translation"] = serde_json::json!([t[0] + 0.05, t[1], t[2]]);
+            nodes[first_joint + 1]["scale"] = serde_json::json!([1.0, 1.6, 1.0]);
+            // Joint 2 scaled by a clip: channel 0's quaternions read as 3-vectors (small
+            // scales, so its triangles shrink far below a quarter of their rest area).
+            let out = doc["animations"][0]["samplers"][0]["output"].as_u64().unwrap() as usize;
+            let input = doc["animations"][0]["samplers"][0]["input"].clone();
+            let quats = doc["accessors"][out].clone();
+            let accessors = doc["accessors"].as_array_mut().unwrap();
+            accessors.push(serde_json::json!({
+                "bufferView": quats["bufferView"], "byteOffset": quats.get("byteOffset").cloned().unwrap_or(0.into()),
+                "componentType": 5126, "count": quats["count"], "type": "VEC3",
+            }));
+            let scale_acc = accessors.len() - 1;
+            let anim = &mut doc["animations"][0];
+            let sampler = anim["samplers"].as_array().unwrap().len();
+            anim["samplers"].as_array_mut().unwrap().push(serde_json::json!({ "input": input, "output": scale_acc }));
+            anim["channels"].as_array_mut().unwrap().push(
+                serde_json::json!({ "sampler": sampler, "target": { "node": first_joint + 2, "path": "scale" } }),
+            );
+        })
+    };
+    let import = |layout| import_slice(&edit(tentacle_layout(100, 24, layout)), "t.glb", None).unwrap();
+    let (indexed, unindexed) = (import(BigLayout::NoNormals), import(BigLayout::Unindexed));
+    let (a, b) = (check::check(&indexed, Options::default()), check::check(&unindexed, Options::default()));
+    eprintln!("indexed: {}\nunindexed: {}", show(&a), show(&b));
+    let codes = |f: &[Finding]| f.iter().map(|x| x.code).collect::<std::collections::BTreeSet<_>>();
+    for code in [check::BIND_POSE_MISMATCH, check::NON_UNIFORM_SCALE, check::STRETCHED_TRIANGLES] {
+        assert!(codes(&a).contains(code), "no {code}: {}", show(&a));
+    }
+    let ix = &indexed.meshes[0].primitives[0].indices;
+    assert_eq!(unindexed.meshes[0].primitives[0].positions.len(), ix.len(), "one vertex per corner");
+    let digits = |s: &str| s.chars().filter(|c| !c.is_ascii_digit()).collect::<String>();
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        let what = format!("{} {}", x.code, x.object);
+        assert_eq!((x.code, x.severity, &x.object), (y.code, y.severity, &y.object), "{what}");
+        assert_eq!((x.value, x.time, x.clip), (y.value, y.time, y.clip), "{what}");
+        match (&x.vertices, &y.vertices) {
+            (Some(vx), Some(vy)) if x.code != check::STRETCHED_TRIANGLES => {
+                assert_eq!(vx.total, vx.indices.len(), "{what}: all the indexed vertices are listed");
+                let named: std::collections::HashSet<u32> = vx.indices.iter().copied().collect();
+                let corners: Vec<u32> = (0..ix.len() as u32).filter(|&c| named.contains(&ix[c as usize])).collect();
+                assert_eq!(y.count, Some(corners.len()), "{what}");
+                assert_eq!(vy.total, corners.len(), "{what}");
+                let step = corners.len().div_ceil(check::MAX_HIGHLIGHT).max(1);
+                assert_eq!(vy.indices, corners.iter().copied().step_by(step).collect::<Vec<_>>(), "{what}");
+                assert_eq!(digits(&x.message), digits(&y.message), "{what}");
+            }
+            _ => {
+                // Triangles, joints and keys are numbered alike in both files.
+                assert_eq!((x.count, &x.message), (y.count, &y.message), "{what}");
+            }
+        }
+    }
+}

@@ -8,6 +8,7 @@
 //!
 //! Pose-dependent checks sample every clip at [`SAMPLE_HZ`] plus its last key, with slerp.
 
+mod bound;
 mod posed;
 pub mod report;
 pub mod rig;

@@ -25,6 +25,128 @@ pub(super) struct Packed {
     start: Vec<u32>,
     joint: Vec<u32>,
     weight: Vec<f32>,
+    /// Where few vertices have a list of their own (a generated or smoothly painted rig
+    /// repeats each ring's weights all round it): the different lists, blended once per pose.
+    shared: Option<Shared>,
+}
+
+/// The different influence lists of a [`Packed`] primitive: list `l` is
+/// `lists.start[l]..start[l + 1]` of `lists.joint`/`lists.weight`, and `list[v]` is vertex
+/// `v`'s ([`NO_LIST`] for a vertex without influences).
+struct Shared {
+    list: Vec<u32>,
+    lists: Lists,
+}
+
+/// Influence lists, each `start[i]..start[i + 1]` of `joint` and `weight`.
+#[derive(Default)]
+struct Lists {
+    start: Vec<u32>,
+    joint: Vec<u32>,
+    weight: Vec<f32>,
+}
+
+/// [`Shared::list`] of a vertex without influences (it stays put).
+pub(super) const NO_LIST: u32 = u32::MAX;
+/// Most different lists the shared form keeps: a batch's blended matrices
+/// (`POSE_BATCH` × this × 64 bytes, 16 MiB) stay bounded whatever the file.
+const MAX_LISTS: usize = 4096;
+/// The shared form needs at least this many vertices per list to pay for blending each
+/// list at every pose.
+const VERTICES_PER_LIST: usize = 8;
+
+impl Lists {
+    /// Blended matrix of list `l` with `palette` (joints past it act as the identity), by
+    /// the operations [`Packed::skin`] uses, so skinning with it gives the same float.
+    #[inline(always)]
+    fn blend(&self, palette: &[Mat4], l: usize) -> Mat4 {
+        let (a, b) = (self.start[l] as usize, self.start[l + 1] as usize);
+        let get = |k: usize| palette.get(self.joint[k] as usize).copied().unwrap_or(Mat4::IDENTITY);
+        if b - a == 1 && self.weight[a] == 1.0 {
+            return get(a);
+        }
+        let mut m = Mat4::ZERO;
+        for k in a..b {
+            m += get(k) * self.weight[k];
+        }
+        m
+    }
+}
+
+impl Shared {
+    /// The different lists of `packed`, or None where there are more than
+    /// `n / VERTICES_PER_LIST` (or [`MAX_LISTS`]) of them.
+    fn find(packed: &Packed) -> Option<Self> {
+        let n = packed.start.len() - 1;
+        let cap = (n / VERTICES_PER_LIST).min(MAX_LISTS);
+        let key = |v: usize| {
+            let r = packed.start[v] as usize..packed.start[v + 1] as usize;
+            (packed.joint[r.clone()].to_vec(), packed.weight[r].iter().map(|w| w.to_bits()).collect::<Vec<u32>>())
+        };
+        let mut seen: std::collections::HashMap<(Vec<u32>, Vec<u32>), u32> = Default::default();
+        let mut lists = Lists { start: vec![0], ..Default::default() };
+        let mut list = Vec::with_capacity(n);
+        // Neighbours mostly share a list: compare with the last vertex's before hashing.
+        let mut last: Option<(usize, u32)> = None;
+        for v in 0..n {
+            let r = packed.start[v] as usize..packed.start[v + 1] as usize;
+            if r.is_empty() {
+                list.push(NO_LIST);
+                continue;
+            }
+            if let Some((u, l)) = last {
+                let q = packed.start[u] as usize..packed.start[u + 1] as usize;
+                if packed.joint[q.clone()] == packed.joint[r.clone()]
+                    && packed.weight[q]
+                        .iter()
+                        .map(|w| w.to_bits())
+                        .eq(packed.weight[r.clone()].iter().map(|w| w.to_bits()))
+                {
+                    list.push(l);
+                    continue;
+                }
+            }
+            let next = seen.len() as u32;
+            let l = *seen.entry(key(v)).or_insert(next);
+            if l == next {
+                if seen.len() > cap {
+                    return None;
+                }
+                lists.joint.extend_from_slice(&packed.joint[r.clone()]);
+                lists.weight.extend_from_slice(&packed.weight[r]);
+                lists.start.push(lists.joint.len() as u32);
+            }
+            list.push(l);
+            last = Some((v, l));
+        }
+        Some(Self { list, lists })
+    }
+
+    /// Every list blended with each palette of `palettes` (`joints` apiece), pose by pose:
+    /// pose `b`'s list `l` at `b · lists + l`.
+    fn blend_all(&self, palettes: &[Mat4], joints: usize, poses: usize) -> Vec<Mat4> {
+        let count = self.lists.start.len() - 1;
+        let mut out = vec![Mat4::ZERO; poses * count];
+        if count == 0 {
+            return out;
+        }
+        out.par_chunks_mut(count).enumerate().for_each(|(b, o)| {
+            let palette = &palettes[b * joints..(b + 1) * joints];
+            for (l, m) in o.iter_mut().enumerate() {
+                *m = self.lists.blend(palette, l);
+            }
+        });
+        out
+    }
+
+    /// LBS of vertex `v` at `pos` with its list's blended matrix from `blended`.
+    #[inline(always)]
+    fn skin(&self, blended: &[Mat4], v: usize, pos: glam::Vec3) -> Vec3A {
+        match self.list[v] {
+            NO_LIST => pos.into(),
+            l => blended[l as usize].transform_point3a(pos.into()),
+        }
+    }
 }
 
 impl Packed {
@@ -35,6 +157,13 @@ impl Packed {
     /// The influences of `p`'s vertices `source` (in that order: packed vertex `u` is
     /// accessor vertex `source[u]`).
     pub(super) fn of(p: &Primitive, source: impl ExactSizeIterator<Item = u32>) -> Self {
+        let mut packed = Self::unshared(p, source);
+        packed.shared = Shared::find(&packed);
+        packed
+    }
+
+    /// [`Self::of`] without the shared lists (each vertex blends its own).
+    fn unshared(p: &Primitive, source: impl ExactSizeIterator<Item = u32>) -> Self {
         let n = source.len();
         let mut start = Vec::with_capacity(n + 1);
         let (mut joint, mut weight) = (Vec::with_capacity(n * 2), Vec::with_capacity(n * 2));
@@ -46,7 +175,7 @@ impl Packed {
             }
             start.push(joint.len() as u32);
         }
-        Self { start, joint, weight }
+        Self { start, joint, weight, shared: None }
     }
 
     /// LBS of vertex `v` at `pos` with `palette` (joints past it act as the identity);
@@ -73,13 +202,36 @@ impl Packed {
     /// (resized, not reallocated once grown).
     pub(super) fn skin_all(&self, positions: &[glam::Vec3], palette: &[Mat4], out: &mut Vec<Vec3A>) {
         out.resize(positions.len(), Vec3A::ZERO);
+        let blended = self.shared.as_ref().map(|s| s.blend_all(palette, palette.len(), 1));
         out.par_chunks_mut(VERTEX_CHUNK).enumerate().for_each(|(c, chunk)| {
             let base = c * VERTEX_CHUNK;
-            for (i, o) in chunk.iter_mut().enumerate() {
-                let v = base + i;
-                *o = self.skin(palette, v, positions[v]);
-            }
+            self.skin_range(palette, blended.as_deref(), base, &positions[base..base + chunk.len()], chunk);
         });
+    }
+
+    /// Vertices `first..` (at `positions`) skinned into `out`: with their lists' matrices in
+    /// `blended` where the primitive shares lists, else with `palette`.
+    #[inline(always)]
+    fn skin_range(
+        &self,
+        palette: &[Mat4],
+        blended: Option<&[Mat4]>,
+        first: usize,
+        positions: &[glam::Vec3],
+        out: &mut [Vec3A],
+    ) {
+        match (&self.shared, blended) {
+            (Some(s), Some(b)) => {
+                for (i, (o, &pos)) in out.iter_mut().zip(positions).enumerate() {
+                    *o = s.skin(b, first + i, pos);
+                }
+            }
+            _ => {
+                for (i, (o, &pos)) in out.iter_mut().zip(positions).enumerate() {
+                    *o = self.skin(palette, first + i, pos);
+                }
+            }
+        }
     }
 }
 
@@ -248,6 +400,9 @@ impl Stretch<'_> {
         let Some(ranges) = self.chunk_ranges() else {
             return self.batch_whole(palettes, joints, poses, flags);
         };
+        // Shared lists: each blended once per pose here, not once per vertex below.
+        let blended = self.packed.shared.as_ref().map(|s| s.blend_all(palettes, joints, poses));
+        let lists = self.packed.shared.as_ref().map_or(0, |s| s.lists.start.len() - 1);
         let per_chunk: Vec<Vec<Option<Worst>>> = indices
             .par_chunks(LOCAL_TRIANGLES * 3)
             .zip(flags.par_chunks_mut(LOCAL_TRIANGLES))
@@ -258,12 +413,23 @@ impl Stretch<'_> {
                 let first = c * LOCAL_TRIANGLES;
                 let bounds: Vec<(f32, f32)> =
                     self.rest[first..first + flags.len()].iter().map(|&a0| self.bounds(a0)).collect();
+                // A chunk on one matrix list: passed over at the poses where that proves
+                // none of its triangles stretched (see `bound`).
+                let one = self
+                    .packed
+                    .shared
+                    .as_ref()
+                    .and_then(|s| super::bound::OneList::of(self.positions, ix, &bounds, |i| s.list[i]));
                 (0..poses)
                     .map(|b| {
-                        let pal = palette(b);
-                        for (o, v) in local.iter_mut().zip(lo as usize..hi as usize) {
-                            *o = self.packed.skin(pal, v, self.positions[v]);
+                        let mats = blended.as_deref().map(|m| &m[b * lists..(b + 1) * lists]);
+                        if let (Some(one), Some(m)) = (&one, mats)
+                            && one.proves(&m[one.list as usize])
+                        {
+                            return None;
                         }
+                        let (l, h) = (lo as usize, hi as usize);
+                        self.packed.skin_range(palette(b), mats, l, &self.positions[l..h], &mut local);
                         self.triangles(&local, lo, first, ix, Some(&bounds), flags)
                     })
                     .collect()
@@ -326,11 +492,15 @@ mod tests {
         let mut files: Vec<Vec<u8>> = Defect::ALL.iter().map(|&d| rig(Some(d))).collect();
         files.push(rig(None));
         files.push(crate::assets::tentacle_with(30, 24));
-        let (mut flagged, mut total) = (0, 0);
+        let (mut flagged, mut total, mut shared) = (0, 0, 0);
         for bytes in files {
             let scene = crate::scene::import_slice(&bytes, "rig.glb", None).unwrap();
-            for p in scene.meshes.iter().flat_map(|m| &m.primitives).filter(|p| p.is_skinned()) {
-                let pk = Packed::new(p);
+            let prims = scene.meshes.iter().flat_map(|m| &m.primitives).filter(|p| p.is_skinned());
+            // Each primitive with its shared lists (where it has few) and without.
+            let packs =
+                prims.flat_map(|p| [(p, Packed::new(p)), (p, Packed::unshared(p, 0..p.positions.len() as u32))]);
+            for (p, pk) in packs {
+                shared += pk.shared.is_some() as usize;
                 let joints = p.joints.iter().flatten().map(|&j| j as usize + 1).max().unwrap_or(1);
                 let rest = super::super::areas(&p.positions, &p.indices);
                 let tiny = 0.25 * rest.iter().copied().fold(0.0, f32::max);
@@ -383,7 +553,78 @@ mod tests {
                 }
             }
         }
+        // The limbs repeat each ring's weights: most primitives share lists.
+        assert!(shared >= 10, "{shared} primitives with shared lists");
         // Both verdicts occur often enough to mean something.
         assert!(flagged > total / 20 && flagged < total * 19 / 20, "{flagged} of {total} stretched");
+    }
+
+    /// A limb on one joint (every vertex weight 1 on joint 0, so one list and one chunk),
+    /// posed rigidly at random with uniform scales around the limit (×2.05 grows areas past
+    /// 4×, ×0.49 shrinks them past ¼) and translations up to 10⁶ (large float error): the
+    /// batch's flags and worst are the plain loop's every time, the proof holds at some poses
+    /// and fails at others, and never where the plain loop finds a stretched triangle.
+    #[test]
+    fn rigid_chunks_are_passed_over_only_where_none_stretches() {
+        let scene = crate::scene::import_slice(&rig(None), "rig.glb", None).unwrap();
+        let mut p = scene.meshes[0].primitives[0].clone();
+        p.joints.iter_mut().for_each(|j| *j = [0; 8]);
+        p.weights.iter_mut().for_each(|w| *w = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let pk = Packed::new(&p);
+        assert_eq!(pk.shared.as_ref().map(|s| s.lists.start.len() - 1), Some(1), "one list");
+        let rest = super::super::areas(&p.positions, &p.indices);
+        let mut sorted = rest.clone();
+        sorted.sort_by(f32::total_cmp);
+        let tiny = 0.25 * sorted[sorted.len() / 2];
+        let limit = 4.0 * (1.0 + 1e-3);
+        let test = Stretch { positions: &p.positions, indices: &p.indices, packed: &pk, rest: &rest, tiny, limit };
+        assert!(test.chunk_ranges().is_some() && rest.len() <= LOCAL_TRIANGLES, "one chunk");
+        let bounds: Vec<(f32, f32)> = rest.iter().map(|&a0| test.bounds(a0)).collect();
+        let one = crate::check::bound::OneList::of(&p.positions, &p.indices, &bounds, |i| {
+            pk.shared.as_ref().unwrap().list[i]
+        })
+        .expect("every corner on the one list");
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let (mut proved, mut refused, mut stretched) = (0, 0, 0);
+        for k in 0..200 {
+            let s = [1.0, 0.9, 1.1, 1.9, 2.05, 0.49, 0.51, 3.0][k % 8];
+            let reach = [1.0, 10.0, 1e3, 1e6][k / 8 % 4];
+            let q = Quat::from_euler(glam::EulerRot::XYZ, 6.0 * rnd(), 6.0 * rnd(), 6.0 * rnd());
+            let t = Vec3::new(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5) * reach;
+            let palette = vec![Mat4::from_scale_rotation_translation(Vec3::splat(s), q, t)];
+            let mut want = Vec::new();
+            super::super::skin_positions(&p, &palette, &mut want);
+            let mut want_flags = vec![false; rest.len()];
+            let mut want_worst: Option<Worst> = None;
+            for (t, ix) in p.indices.chunks_exact(3).enumerate() {
+                if let Some((f, r)) = plain(&want, ix, rest[t], tiny, limit) {
+                    want_flags[t] = true;
+                    if want_worst.is_none_or(|w| f > w.0) {
+                        want_worst = Some((f, t, r));
+                    }
+                }
+            }
+            let mut flags = vec![false; rest.len()];
+            assert_eq!(test.batch(&palette, 1, 1, &mut flags), vec![want_worst], "pose {k}");
+            assert_eq!(flags, want_flags, "pose {k}");
+            let blended = pk.shared.as_ref().unwrap().blend_all(&palette, 1, 1);
+            if one.proves(&blended[0]) {
+                assert!(want_worst.is_none(), "pose {k}: proved, but the plain loop finds {want_worst:?}");
+                proved += 1;
+            } else {
+                refused += 1;
+            }
+            stretched += want_worst.is_some() as usize;
+        }
+        assert!(
+            proved >= 40 && refused >= 40 && stretched >= 40,
+            "{proved} proved, {refused} not, {stretched} stretched"
+        );
     }
 }

@@ -97,30 +97,67 @@ fn same(p: &Primitive, a: usize, b: usize) -> bool {
 /// [`Recent`] for which repeats are found), or
 /// None where that would not pay: a primitive with at least 3 triangle corners per vertex
 /// (an indexed mesh already shares its vertices), or one without a repeat.
+///
+/// The accessor is merged in parts of [`PART`] vertices, one table each, on every core; a
+/// repeat across a part's start becomes a vertex of its own (as one found after its table
+/// entry was replaced). The parts depend on the vertex count alone, so the merge does too.
 pub(super) fn weld(p: &Primitive) -> Option<Welded> {
+    weld_in(p, PART)
+}
+
+/// [`weld`] in parts of `part` vertices.
+fn weld_in(p: &Primitive, part: usize) -> Option<Welded> {
     let n = p.positions.len();
     if n < 64 || p.indices.len() >= 3 * n || p.joints.len() != n || p.weights.len() != n {
         return None;
     }
-    let hashes: Vec<u64> = (0..n).into_par_iter().with_min_len(16 * 1024).map(|v| hash(p, v)).collect();
-    let mut recent = Recent::new();
-    let mut remap = Vec::with_capacity(n);
-    let mut source: Vec<u32> = Vec::new();
-    for (v, &h) in hashes.iter().enumerate() {
-        let u = recent.find_or_insert(h, source.len() as u32, |u| same(p, source[u as usize] as usize, v));
-        if u as usize == source.len() {
-            source.push(v as u32);
-        }
-        remap.push(u);
-    }
-    log::debug!("weld: {n} vertices, {} after merging", source.len());
-    if source.len() == n {
+    // Each part: its merged vertices' accessor numbers, and each of its vertices' merged
+    // vertex counted from the part's first.
+    let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(part))
+        .into_par_iter()
+        .map(|k| {
+            let range = k * part..n.min((k + 1) * part);
+            let mut recent = Recent::new();
+            let mut remap = Vec::with_capacity(range.len());
+            let mut source: Vec<u32> = Vec::new();
+            for v in range {
+                let next = source.len() as u32;
+                let u = recent.find_or_insert(hash(p, v), next, |u| same(p, source[u as usize] as usize, v));
+                if u == next {
+                    source.push(v as u32);
+                }
+                remap.push(u);
+            }
+            (source, remap)
+        })
+        .collect();
+    let merged: usize = parts.iter().map(|x| x.0.len()).sum();
+    log::debug!("weld: {n} vertices, {merged} after merging");
+    if merged == n {
         return None;
     }
-    let positions = source.iter().map(|&v| p.positions[v as usize]).collect();
-    let indices = p.indices.iter().map(|&i| remap.get(i as usize).copied().unwrap_or(u32::MAX)).collect();
+    let mut source = Vec::with_capacity(merged);
+    let mut remap = vec![0u32; n];
+    let mut offsets = Vec::with_capacity(parts.len());
+    for (s, _) in &parts {
+        offsets.push(source.len() as u32);
+        source.extend_from_slice(s);
+    }
+    remap.par_chunks_mut(part).zip(parts.par_iter().zip(&offsets)).for_each(|(out, ((_, r), &o))| {
+        out.iter_mut().zip(r).for_each(|(x, &u)| *x = u + o);
+    });
+    let positions = source.par_iter().with_min_len(64 * 1024).map(|&v| p.positions[v as usize]).collect();
+    let indices = p
+        .indices
+        .par_iter()
+        .with_min_len(64 * 1024)
+        .map(|&i| remap.get(i as usize).copied().unwrap_or(u32::MAX))
+        .collect();
     Some(Welded { positions, indices, source, remap })
 }
+
+/// Vertices per part of [`weld`]'s merge.
+const PART: usize = 1 << 19;
 
 /// The merged vertices seen lately, by hash: a two-way set-associative table small enough
 /// for the core's L2 cache (each entry the hash's high half as a tag and the vertex's
@@ -215,12 +252,19 @@ mod tests {
             positions,
             ..Default::default()
         };
-        let w = weld(&p).expect("near repeats merge");
-        assert!(w.positions.len() > n && w.positions.len() < 2 * n, "{} vertices", w.positions.len());
-        for c in 0..2 * n {
-            let u = w.indices[c] as usize;
-            assert_eq!(w.positions[u], p.positions[c]);
-            assert!(same(&p, w.source[u] as usize, c));
+        // One part, and parts of 1000 vertices (a repeat across a part's start stays apart).
+        for part in [PART, 1000] {
+            let w = weld_in(&p, part).expect("near repeats merge");
+            assert!(w.positions.len() > n && w.positions.len() < 2 * n, "{} vertices", w.positions.len());
+            assert!(w.source.windows(2).all(|s| s[0] < s[1]), "first occurrences in accessor order");
+            for c in 0..2 * n {
+                let u = w.indices[c] as usize;
+                assert_eq!(w.remap[c] as usize, u);
+                assert_eq!(w.positions[u], p.positions[c]);
+                assert!(same(&p, w.source[u] as usize, c));
+                // A merged vertex's repeats all lie in its own part.
+                assert_eq!(w.source[u] as usize / part, c / part);
+            }
         }
     }
 }
