@@ -42,19 +42,16 @@ impl OneList {
     /// The chunk's figures: `corners` its triangles' indices (three apiece) into
     /// `positions` (the rest positions the pose loop skins), `bounds` the pre-test's
     /// `(hi², lo²)` of each; None where a corner is outside the vertices, follows another
-    /// list than the first (`list_of`) or none, or a triangle has no upper bound.
+    /// list than the first (`list_of`; None: no list), or a triangle has no upper bound.
     pub fn of(
         positions: &[Vec3],
         corners: &[u32],
         bounds: &[(f32, f32)],
-        list_of: impl Fn(usize) -> u32,
+        list_of: impl Fn(usize) -> Option<u32>,
     ) -> Option<Self> {
         let first = *corners.first()? as usize;
         positions.get(first)?;
-        let list = list_of(first);
-        if list == super::posed::NO_LIST {
-            return None;
-        }
+        let list = list_of(first)?;
         let (mut max_ratio, mut min_hi) = (0.0f64, f64::INFINITY);
         let (mut min_lratio, mut min_lo) = (f64::INFINITY, f64::INFINITY);
         let (mut edge, mut coord) = (0.0f64, 0.0f64);
@@ -65,7 +62,7 @@ impl OneList {
             let mut p = [DVec3::ZERO; 3];
             for (k, &i) in t.iter().enumerate() {
                 let v = *positions.get(i as usize)?;
-                if list_of(i as usize) != list || !v.is_finite() {
+                if list_of(i as usize) != Some(list) || !v.is_finite() {
                     return None;
                 }
                 p[k] = v.as_dvec3();

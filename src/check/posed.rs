@@ -47,7 +47,7 @@ struct Lists {
 }
 
 /// [`Shared::list`] of a vertex without influences (it stays put).
-pub(super) const NO_LIST: u32 = u32::MAX;
+const NO_LIST: u32 = u32::MAX;
 /// Most different lists the shared form keeps: a batch's blended matrices
 /// (`POSE_BATCH` × this × 64 bytes, 16 MiB) stay bounded whatever the file.
 const MAX_LISTS: usize = 4096;
@@ -415,11 +415,11 @@ impl Stretch<'_> {
                     self.rest[first..first + flags.len()].iter().map(|&a0| self.bounds(a0)).collect();
                 // A chunk on one matrix list: passed over at the poses where that proves
                 // none of its triangles stretched (see `bound`).
-                let one = self
-                    .packed
-                    .shared
-                    .as_ref()
-                    .and_then(|s| super::bound::OneList::of(self.positions, ix, &bounds, |i| s.list[i]));
+                let one = self.packed.shared.as_ref().and_then(|s| {
+                    super::bound::OneList::of(self.positions, ix, &bounds, |i| {
+                        Some(s.list[i]).filter(|&l| l != NO_LIST)
+                    })
+                });
                 (0..poses)
                     .map(|b| {
                         let mats = blended.as_deref().map(|m| &m[b * lists..(b + 1) * lists]);
@@ -581,7 +581,7 @@ mod tests {
         assert!(test.chunk_ranges().is_some() && rest.len() <= LOCAL_TRIANGLES, "one chunk");
         let bounds: Vec<(f32, f32)> = rest.iter().map(|&a0| test.bounds(a0)).collect();
         let one = crate::check::bound::OneList::of(&p.positions, &p.indices, &bounds, |i| {
-            pk.shared.as_ref().unwrap().list[i]
+            Some(pk.shared.as_ref().unwrap().list[i]).filter(|&l| l != NO_LIST)
         })
         .expect("every corner on the one list");
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
