@@ -433,13 +433,14 @@ fn bind_pose(scene: &Scene, welds: &Welds, out: &mut Vec<Finding>) {
     for (node, m, s) in skinned_nodes(scene) {
         pose::joint_palette(scene, s, node, &globals, &mut palette);
         for (pi, p) in scene.meshes[m].primitives.iter().enumerate().filter(|(_, p)| p.is_skinned()) {
+            let w = welds[m][pi].as_ref();
+            // Every accessor vertex sits where its merged vertex does: the same box.
             let mut bounds = crate::scene::Aabb::EMPTY;
-            p.positions.iter().for_each(|&v| bounds.extend(v));
+            w.map_or(&p.positions, |w| &w.positions).iter().for_each(|&v| bounds.extend(v));
             let eps = (BIND_EPSILON_REL * bounds.diagonal()).max(1e-6);
             let mut beyond = Vec::new();
             let mut joints = HashSet::new();
             let (mut max, mut max_joint) = (0.0f32, 0);
-            let w = welds[m][pi].as_ref();
             // Repeats of a merged vertex give its values again: none changes `max` (a strict
             // comparison) or `joints`, and `beyond` is spread to them below.
             for v in weld::visit(p, w) {

@@ -55,6 +55,10 @@ pub(super) fn select(p: &Primitive, w: Option<&Welded>, test: impl Fn(usize) -> 
 
 /// The accessor vertices whose merged vertex is flagged in `hit`.
 pub(super) fn spread(w: &Welded, hit: &[bool]) -> Vec<usize> {
+    // Most checks flag nothing: no pass over every accessor vertex then.
+    if !hit.contains(&true) {
+        return Vec::new();
+    }
     (0..w.remap.len()).filter(|&v| hit[w.remap[v] as usize]).collect()
 }
 
