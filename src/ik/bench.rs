@@ -13,7 +13,10 @@ use super::aim::AimJob;
 use super::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
 use super::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use super::layer::{Limb, find_head, find_limb, two_bone_job};
-use super::packed::{AimJob4, TwoBoneJob4, V3x4, matrix_lanes, sqrt4, to_frames, translation_lanes};
+use super::packed::{
+    AimJob4, AimJobN, F8, Lanes, Q, Q4, TwoBoneJob4, TwoBoneJobN, TwoBoneOutputN, V3, V3x4, matrix_lanes, sqrt4,
+    to_frames, translation_lanes,
+};
 use super::two_bone::TwoBoneJob;
 use crate::anim::sample::RotationBlend;
 use crate::scene::{Scene, Transform};
@@ -393,7 +396,7 @@ impl CrowdPlan {
         targets: [&[Vec3; 4]; 4],
         looks: [Vec3; 4],
     ) {
-        self.solve4_with(locals, globals, targets, looks, |about, m| *m = rigid(about, m));
+        self.solve4_with(locals, globals, targets, looks, &|about, m| *m = rigid(about, m));
     }
 
     /// [`CrowdPlan::solve4`] with the moved globals refreshed by `move_by` (a rigid motion
@@ -401,64 +404,169 @@ impl CrowdPlan {
     #[inline(always)]
     fn solve4_with(
         &self,
-        locals: [&mut [Transform]; 4],
-        globals: [&mut [Mat4]; 4],
+        mut locals: [&mut [Transform]; 4],
+        mut globals: [&mut [Mat4]; 4],
         targets: [&[Vec3; 4]; 4],
         looks: [Vec3; 4],
-        move_by: impl Fn((Mat3A, Vec3A), &mut Mat4),
+        move_by: &impl Fn((Mat3A, Vec3A), &mut Mat4),
+    ) {
+        for k in 0..4 {
+            let job = limb_job4(self.limbs[k], globals.each_ref().map(|g| &**g), targets.map(|t| t[k]));
+            let motion = limb_motion(&job, &job.solve());
+            self.apply_limb4(
+                k,
+                &motion,
+                locals.each_mut().map(|l| &mut **l),
+                globals.each_mut().map(|g| &mut **g),
+                move_by,
+            );
+        }
+        let c = head_job4(self.head, globals.each_ref().map(|g| &**g), looks).solve().0;
+        apply_head4(self.head, c, locals, globals);
+    }
+
+    /// [`CrowdPlan::solve4_with`] for eight characters: each limb's two quads solved in one
+    /// instruction stream ([`F8`]), so that one quad's square roots and divisions run while
+    /// the other's wait; the inputs gathered and the results written back a quad at a time,
+    /// with the same operations as there (so the same bits).
+    #[inline(always)]
+    fn solve8_with(
+        &self,
+        mut locals: [&mut [Transform]; 8],
+        mut globals: [&mut [Mat4]; 8],
+        targets: [&[Vec3; 4]; 8],
+        looks: [Vec3; 8],
+        move_by: &impl Fn((Mat3A, Vec3A), &mut Mat4),
     ) {
         for k in 0..4 {
             let limb = self.limbs[k];
-            let job = limb_job4(limb, globals.each_ref().map(|g| &**g), targets.map(|t| t[k]));
-            let out = job.solve();
-            // x ↦ ws(x − s) + s, and below the mid ws(wm(x − m) + m − s) + s, in lanes; then
-            // each lane's two rigid motions as matrices.
-            let (ws, wm, s, m) = (out.start_world, out.mid_world, job.start, job.mid);
-            let t_s = (s - ws.rotate(s)).to_lanes_a();
-            let t_sm = (ws.rotate(m - wm.rotate(m) - s) + s).to_lanes_a();
-            let (r_s, r_sm) = (ws.to_mat3_lanes(), ws.mul_quat(wm).to_mat3_lanes());
-            let (c_s, c_m) = (out.start_correction.to_lanes(), out.mid_correction.to_lanes());
-            for i in 0..4 {
-                let (l, g) = (&mut *locals[i], &mut *globals[i]);
-                l[limb.start].rotation *= c_s[i];
-                l[limb.mid].rotation *= c_m[i];
-                let (about_s, about_sm) = ((r_s[i], t_s[i]), (r_sm[i], t_sm[i]));
-                move_by(about_s, &mut g[limb.start]);
-                for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
-                    move_by(if under { about_sm } else { about_s }, &mut g[n]);
-                }
+            let (ga, gb) = split8(globals.each_ref().map(|g| &**g));
+            let (ta, tb) = split8(targets.map(|t| t[k]));
+            let job = TwoBoneJobN::pair(&limb_job4(limb, ga, ta), &limb_job4(limb, gb, tb));
+            let [ma, mb] = limb_motion(&job, &job.solve()).halves();
+            let (la, lb) = split8(locals.each_mut().map(|l| &mut **l));
+            let (ga, gb) = split8(globals.each_mut().map(|g| &mut **g));
+            self.apply_limb4(k, &ma, la, ga, move_by);
+            self.apply_limb4(k, &mb, lb, gb, move_by);
+        }
+        let (ga, gb) = split8(globals.each_ref().map(|g| &**g));
+        let (la, lb) = split8(looks);
+        let [ca, cb] = AimJobN::pair(&head_job4(self.head, ga, la), &head_job4(self.head, gb, lb)).solve().0.halves();
+        let ((la, lb), (ga, gb)) = (split8(locals), split8(globals));
+        apply_head4(self.head, ca, la, ga);
+        apply_head4(self.head, cb, lb, gb);
+    }
+
+    /// Limb `k`'s corrections and rigid motions on four characters: the locals' rotations
+    /// times the corrections, and the start's and the moved nodes' globals moved.
+    #[inline(always)]
+    fn apply_limb4(
+        &self,
+        k: usize,
+        motion: &LimbMotion<Vec4>,
+        locals: [&mut [Transform]; 4],
+        globals: [&mut [Mat4]; 4],
+        move_by: &impl Fn((Mat3A, Vec3A), &mut Mat4),
+    ) {
+        let limb = self.limbs[k];
+        let (t_s, t_sm) = (motion.t_s.to_lanes_a(), motion.t_sm.to_lanes_a());
+        let (r_s, r_sm) = (motion.r_s.to_mat3_lanes(), motion.r_sm.to_mat3_lanes());
+        let (c_s, c_m) = (motion.c_s.to_lanes(), motion.c_m.to_lanes());
+        for (i, (l, g)) in locals.into_iter().zip(globals).enumerate() {
+            l[limb.start].rotation *= c_s[i];
+            l[limb.mid].rotation *= c_m[i];
+            let (about_s, about_sm) = ((r_s[i], t_s[i]), (r_sm[i], t_sm[i]));
+            move_by(about_s, &mut g[limb.start]);
+            for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
+                move_by(if under { about_sm } else { about_s }, &mut g[n]);
             }
         }
-        let h = self.head;
-        let (axes, position) = matrix_lanes(globals.each_ref().map(|g| &g[h]));
-        let aim = AimJob4 {
-            position,
-            axes,
-            target: V3x4::from_lanes(looks),
-            // The model's +Z and +Y in the head's frame, as the pose has it.
-            forward: to_frames(&axes, V3x4::splat(Vec3::Z)),
-            up: to_frames(&axes, V3x4::splat(Vec3::Y)),
-            offset: V3x4::ZERO,
-            pole: V3x4::splat(Vec3::Y),
-            twist: Vec4::ZERO,
-            weight: Vec4::ONE,
+    }
+}
+
+/// A limb's solve as what the write-back needs, in lanes: the local corrections, and the two
+/// rigid motions x ↦ R·x + t (about the start; below the mid, about the mid and then the start).
+#[derive(Clone, Copy, Debug)]
+struct LimbMotion<L> {
+    c_s: Q<L>,
+    c_m: Q<L>,
+    r_s: Q<L>,
+    t_s: V3<L>,
+    r_sm: Q<L>,
+    t_sm: V3<L>,
+}
+
+/// x ↦ ws(x − s) + s, and below the mid ws(wm(x − m) + m − s) + s, in lanes.
+#[inline(always)]
+fn limb_motion<L: Lanes>(job: &TwoBoneJobN<L>, out: &TwoBoneOutputN<L>) -> LimbMotion<L> {
+    let (ws, wm, s, m) = (out.start_world, out.mid_world, job.start, job.mid);
+    LimbMotion {
+        c_s: out.start_correction,
+        c_m: out.mid_correction,
+        r_s: ws,
+        t_s: s - ws.rotate(s),
+        r_sm: ws.mul_quat(wm),
+        t_sm: ws.rotate(m - wm.rotate(m) - s) + s,
+    }
+}
+
+impl LimbMotion<F8> {
+    /// Lanes 0–3 and 4–7.
+    #[inline(always)]
+    fn halves(&self) -> [LimbMotion<Vec4>; 2] {
+        let (c_s, c_m, r_s, r_sm) = (self.c_s.halves(), self.c_m.halves(), self.r_s.halves(), self.r_sm.halves());
+        let (t_s, t_sm) = (self.t_s.halves(), self.t_sm.halves());
+        std::array::from_fn(|h| LimbMotion {
+            c_s: c_s[h],
+            c_m: c_m[h],
+            r_s: r_s[h],
+            t_s: t_s[h],
+            r_sm: r_sm[h],
+            t_sm: t_sm[h],
+        })
+    }
+}
+
+/// An array of eight as its two halves.
+#[inline(always)]
+fn split8<T>(v: [T; 8]) -> ([T; 4], [T; 4]) {
+    let [a, b, c, d, e, f, g, h] = v;
+    ([a, b, c, d], [e, f, g, h])
+}
+
+/// Four heads' look-at jobs: the model's +Z and +Y as each pose has them, toward `looks`.
+#[inline(always)]
+fn head_job4(head: usize, globals: [&[Mat4]; 4], looks: [Vec3; 4]) -> AimJob4 {
+    let (axes, position) = matrix_lanes(globals.map(|g| &g[head]));
+    AimJob4 {
+        position,
+        axes,
+        target: V3x4::from_lanes(looks),
+        // The model's +Z and +Y in the head's frame, as the pose has it.
+        forward: to_frames(&axes, V3x4::splat(Vec3::Z)),
+        up: to_frames(&axes, V3x4::splat(Vec3::Y)),
+        offset: V3x4::ZERO,
+        pole: V3x4::splat(Vec3::Y),
+        twist: Vec4::ZERO,
+        weight: Vec4::ONE,
+    }
+}
+
+/// Four heads turned by the corrections `c`: the locals' rotations, and the globals' axes.
+#[inline(always)]
+fn apply_head4(h: usize, c: Q4, locals: [&mut [Transform]; 4], globals: [&mut [Mat4]; 4]) {
+    let turns = c.to_mat3_lanes();
+    for (((l, g), c), r) in locals.into_iter().zip(globals).zip(c.to_lanes()).zip(turns) {
+        l[h].rotation *= c;
+        // g · R(c): the axes through the turn's columns, the origin kept (an affine g).
+        let m = g[h];
+        let axes = |v: Vec3A| {
+            Vec4::from((
+                Vec3A::from_vec4(m.x_axis) * v.x + Vec3A::from_vec4(m.y_axis) * v.y + Vec3A::from_vec4(m.z_axis) * v.z,
+                0.0,
+            ))
         };
-        let c = aim.solve().0;
-        let turns = c.to_mat3_lanes();
-        for (((l, g), c), r) in locals.into_iter().zip(globals).zip(c.to_lanes()).zip(turns) {
-            l[h].rotation *= c;
-            // g · R(c): the axes through the turn's columns, the origin kept (an affine g).
-            let m = g[h];
-            let axes = |v: Vec3A| {
-                Vec4::from((
-                    Vec3A::from_vec4(m.x_axis) * v.x
-                        + Vec3A::from_vec4(m.y_axis) * v.y
-                        + Vec3A::from_vec4(m.z_axis) * v.z,
-                    0.0,
-                ))
-            };
-            g[h] = Mat4::from_cols(axes(r.x_axis), axes(r.y_axis), axes(r.z_axis), m.w_axis);
-        }
+        g[h] = Mat4::from_cols(axes(r.x_axis), axes(r.y_axis), axes(r.z_axis), m.w_axis);
     }
 }
 
@@ -555,11 +663,11 @@ fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
     false
 }
 
-/// The crowd's IK on `chars`: four at a time with [`CrowdPlan::solve4`] when `packed` (the
-/// remainder one by one), else each with [`CrowdPlan::solve`]. On a CPU with AVX2 the packed
-/// path runs as the same code compiled for it (three-operand encodings, so the lanes need no
-/// register copies), the moved globals through [`rigid_avx`]: the same operations in the same
-/// order, so the same results.
+/// The crowd's IK on `chars`: eight at a time with [`CrowdPlan::solve8_with`] when `packed`
+/// (a remaining four with [`CrowdPlan::solve4`], the rest one by one), else each with
+/// [`CrowdPlan::solve`]. On a CPU with AVX2 the packed path runs as the same code compiled for
+/// it (three-operand encodings, so the lanes need no register copies), the moved globals
+/// through [`rigid_avx`]: the same operations in the same order, so the same results.
 pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], packed: bool) {
     #[cfg(target_arch = "x86_64")]
     if packed && std::arch::is_x86_feature_detected!("avx2") {
@@ -567,7 +675,13 @@ pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pac
         unsafe { solve_crowd_avx2(scene, plan, chars) };
         return;
     }
-    solve_crowd_with(scene, plan, chars, packed, |about, m| *m = rigid(about, m));
+    solve_crowd_with(scene, plan, chars, packed, &|about, m| *m = rigid(about, m));
+}
+
+/// [`solve_crowd`]'s packed path as compiled for the baseline instruction set, whatever the
+/// CPU has (what a CPU without AVX2 runs; for comparing the two).
+pub fn solve_crowd_baseline(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
+    solve_crowd_with(scene, plan, chars, true, &|about, m| *m = rigid(about, m));
 }
 
 /// [`solve_crowd_with`], packed, compiled for AVX2.
@@ -578,7 +692,7 @@ pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pac
 #[target_feature(enable = "avx2")]
 unsafe fn solve_crowd_avx2(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
     // A closure here has this function's target features, so it may call (and inline) AVX code.
-    solve_crowd_with(scene, plan, chars, true, |about, m| rigid_avx(about, m));
+    solve_crowd_with(scene, plan, chars, true, &|about, m| rigid_avx(about, m));
 }
 
 /// [`solve_crowd`] in whatever instruction set its caller is compiled for.
@@ -588,10 +702,24 @@ fn solve_crowd_with(
     plan: &CrowdPlan,
     chars: &mut [Character],
     packed: bool,
-    move_by: impl Fn((Mat3A, Vec3A), &mut Mat4) + Copy,
+    move_by: &impl Fn((Mat3A, Vec3A), &mut Mat4),
 ) {
     let mut rest = &mut chars[..];
     if packed {
+        let mut octets = rest.chunks_exact_mut(8);
+        for o in &mut octets {
+            let o: &mut [Character; 8] = o.try_into().expect("chunks of eight");
+            let looks = o.each_ref().map(|c| c.look);
+            let [a, b, c, d, e, f, g, h] = o.each_mut().map(|c| (&mut c.locals[..], &mut c.globals[..], &c.targets));
+            plan.solve8_with(
+                [a.0, b.0, c.0, d.0, e.0, f.0, g.0, h.0],
+                [a.1, b.1, c.1, d.1, e.1, f.1, g.1, h.1],
+                [a.2, b.2, c.2, d.2, e.2, f.2, g.2, h.2],
+                looks,
+                move_by,
+            );
+        }
+        rest = octets.into_remainder();
         let mut quads = rest.chunks_exact_mut(4);
         for quad in &mut quads {
             let [a, b, c, d] = quad else { unreachable!("chunks of four") };
@@ -621,8 +749,8 @@ pub fn crowd_ms(
     packed: bool,
 ) -> f64 {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
-    // Shards of whole quads, so only the last one has a scalar remainder.
-    let chunk = chars.len().div_ceil(threads).div_ceil(4).max(1) * 4;
+    // Shards of whole octets, so only the last one has a quad or scalar remainder.
+    let chunk = chars.len().div_ceil(threads).div_ceil(8).max(1) * 8;
     let mut times = Vec::with_capacity(frames);
     for _ in 0..frames + 5 {
         chars.iter_mut().for_each(Character::reset);

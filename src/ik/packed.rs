@@ -1,8 +1,14 @@
-//! Four two-bone solves side by side, one per SIMD lane (f32 SoA in glam's `Vec4`, as the
-//! packed sampling path of `anim::sample` keeps its lanes): the crowd's path, where lane i is
-//! one limb of character i. The math is [`super::two_bone`]'s — the law of cosines about the
-//! hinge axis, the end onto the start→target line, the mid joint into the pole's half-plane —
-//! written branch-free over lanes (each branch of the scalar solve is a lane mask here).
+//! Two-bone and aim solves side by side, one per SIMD lane (f32 SoA, as the packed sampling
+//! path of `anim::sample` keeps its lanes): the crowd's path, where lane i is one limb of
+//! character i. The math is [`super::two_bone`]'s — the law of cosines about the hinge axis,
+//! the end onto the start→target line, the mid joint into the pole's half-plane — written
+//! branch-free over lanes (each branch of the scalar solve is a lane mask here).
+//!
+//! The solves are generic over [`Lanes`]: four lanes in glam's `Vec4`, or eight in [`F8`] (two
+//! `Vec4`s, each operation done on both). Eight lanes are not there for width: the solve is one
+//! long chain of dependent square roots and divisions, so one quad alone leaves the core
+//! waiting on latencies, and a second independent quad in the same instructions fills them.
+//! Each lane sees the same operations in the same order at either width, so the same bits.
 //!
 //! Differences from [`super::two_bone::TwoBoneJob`]: positions and frames come as lanes rather
 //! than matrices, and the hinge axis is given in world space (the crowd finds it from the
@@ -10,55 +16,298 @@
 //! The outputs are the world rotations (for refreshing the moved globals as a rigid motion
 //! about each pivot) as well as the local corrections.
 
+use std::ops::{Add, BitAnd, Div, Mul, Neg, Sub};
+
 use glam::{BVec4A, Mat3A, Mat4, Quat, Vec3, Vec3A, Vec4};
 
 pub(crate) use super::two_bone::sqrt4;
 use super::two_bone::{TwoBoneJob, soften_reach};
 
+/// A lane mask: which lanes a comparison held in.
+pub trait LaneMask: Copy + BitAnd<Output = Self> {
+    fn any(self) -> bool;
+    fn all(self) -> bool;
+    /// Lane `i`.
+    fn test(&self, i: usize) -> bool;
+}
+
+/// A register's worth (or two) of f32 lanes: what the packed solves are written over.
+pub trait Lanes:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+{
+    type Mask: LaneMask;
+    /// How many lanes.
+    const N: usize;
+    const ZERO: Self;
+    const ONE: Self;
+    const NEG_ONE: Self;
+    fn splat(v: f32) -> Self;
+    /// Lane `i` is `f(i)`.
+    fn from_fn(f: impl FnMut(usize) -> f32) -> Self;
+    /// Lane `i`.
+    fn lane(self, i: usize) -> f32;
+    fn sqrt(self) -> Self;
+    fn recip(self) -> Self;
+    fn abs(self) -> Self;
+    fn max(self, o: Self) -> Self;
+    fn min(self, o: Self) -> Self;
+    fn clamp(self, lo: Self, hi: Self) -> Self;
+    fn cmpgt(self, o: Self) -> Self::Mask;
+    fn cmplt(self, o: Self) -> Self::Mask;
+    fn cmpge(self, o: Self) -> Self::Mask;
+    fn cmple(self, o: Self) -> Self::Mask;
+    fn cmpne(self, o: Self) -> Self::Mask;
+    /// Lane by lane: `a` where `mask`, else `b`.
+    fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
+}
+
+impl LaneMask for BVec4A {
+    #[inline(always)]
+    fn any(self) -> bool {
+        BVec4A::any(self)
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        BVec4A::all(self)
+    }
+    #[inline(always)]
+    fn test(&self, i: usize) -> bool {
+        BVec4A::test(*self, i)
+    }
+}
+
+impl Lanes for Vec4 {
+    type Mask = BVec4A;
+    const N: usize = 4;
+    const ZERO: Self = Vec4::ZERO;
+    const ONE: Self = Vec4::ONE;
+    const NEG_ONE: Self = Vec4::NEG_ONE;
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        Vec4::splat(v)
+    }
+    #[inline(always)]
+    fn from_fn(f: impl FnMut(usize) -> f32) -> Self {
+        Vec4::from_array(std::array::from_fn(f))
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f32 {
+        self[i]
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        sqrt4(self)
+    }
+    #[inline(always)]
+    fn recip(self) -> Self {
+        Vec4::recip(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Vec4::abs(self)
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        Vec4::max(self, o)
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        Vec4::min(self, o)
+    }
+    #[inline(always)]
+    fn clamp(self, lo: Self, hi: Self) -> Self {
+        Vec4::clamp(self, lo, hi)
+    }
+    #[inline(always)]
+    fn cmpgt(self, o: Self) -> BVec4A {
+        Vec4::cmpgt(self, o)
+    }
+    #[inline(always)]
+    fn cmplt(self, o: Self) -> BVec4A {
+        Vec4::cmplt(self, o)
+    }
+    #[inline(always)]
+    fn cmpge(self, o: Self) -> BVec4A {
+        Vec4::cmpge(self, o)
+    }
+    #[inline(always)]
+    fn cmple(self, o: Self) -> BVec4A {
+        Vec4::cmple(self, o)
+    }
+    #[inline(always)]
+    fn cmpne(self, o: Self) -> BVec4A {
+        Vec4::cmpne(self, o)
+    }
+    #[inline(always)]
+    fn select(mask: BVec4A, a: Self, b: Self) -> Self {
+        Vec4::select(mask, a, b)
+    }
+}
+
+/// Eight lanes as two `Vec4`s (lanes 0–3, 4–7): every operation on both halves, two
+/// independent chains in one instruction stream.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct F8(pub Vec4, pub Vec4);
+
+/// [`F8`]'s mask.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct M8(pub BVec4A, pub BVec4A);
+
+impl BitAnd for M8 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        M8(self.0 & o.0, self.1 & o.1)
+    }
+}
+
+impl LaneMask for M8 {
+    #[inline(always)]
+    fn any(self) -> bool {
+        (self.0 | self.1).any()
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        (self.0 & self.1).all()
+    }
+    #[inline(always)]
+    fn test(&self, i: usize) -> bool {
+        if i < 4 { self.0.test(i) } else { self.1.test(i - 4) }
+    }
+}
+
+macro_rules! f8_binop {
+    ($tr:ident, $f:ident) => {
+        impl $tr for F8 {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                F8(self.0.$f(o.0), self.1.$f(o.1))
+            }
+        }
+    };
+}
+f8_binop!(Add, add);
+f8_binop!(Sub, sub);
+f8_binop!(Mul, mul);
+f8_binop!(Div, div);
+
+impl Neg for F8 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        F8(-self.0, -self.1)
+    }
+}
+
+impl Lanes for F8 {
+    type Mask = M8;
+    const N: usize = 8;
+    const ZERO: Self = F8(Vec4::ZERO, Vec4::ZERO);
+    const ONE: Self = F8(Vec4::ONE, Vec4::ONE);
+    const NEG_ONE: Self = F8(Vec4::NEG_ONE, Vec4::NEG_ONE);
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F8(Vec4::splat(v), Vec4::splat(v))
+    }
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+        let lo = Vec4::from_array(std::array::from_fn(&mut f));
+        F8(lo, Vec4::from_array(std::array::from_fn(|i| f(i + 4))))
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f32 {
+        if i < 4 { self.0[i] } else { self.1[i - 4] }
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F8(sqrt4(self.0), sqrt4(self.1))
+    }
+    #[inline(always)]
+    fn recip(self) -> Self {
+        F8(self.0.recip(), self.1.recip())
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F8(self.0.abs(), self.1.abs())
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        F8(self.0.max(o.0), self.1.max(o.1))
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F8(self.0.min(o.0), self.1.min(o.1))
+    }
+    #[inline(always)]
+    fn clamp(self, lo: Self, hi: Self) -> Self {
+        F8(self.0.clamp(lo.0, hi.0), self.1.clamp(lo.1, hi.1))
+    }
+    #[inline(always)]
+    fn cmpgt(self, o: Self) -> M8 {
+        M8(self.0.cmpgt(o.0), self.1.cmpgt(o.1))
+    }
+    #[inline(always)]
+    fn cmplt(self, o: Self) -> M8 {
+        M8(self.0.cmplt(o.0), self.1.cmplt(o.1))
+    }
+    #[inline(always)]
+    fn cmpge(self, o: Self) -> M8 {
+        M8(self.0.cmpge(o.0), self.1.cmpge(o.1))
+    }
+    #[inline(always)]
+    fn cmple(self, o: Self) -> M8 {
+        M8(self.0.cmple(o.0), self.1.cmple(o.1))
+    }
+    #[inline(always)]
+    fn cmpne(self, o: Self) -> M8 {
+        M8(self.0.cmpne(o.0), self.1.cmpne(o.1))
+    }
+    #[inline(always)]
+    fn select(m: M8, a: Self, b: Self) -> Self {
+        F8(Vec4::select(m.0, a.0, b.0), Vec4::select(m.1, a.1, b.1))
+    }
+}
+
+/// 3-vectors, one per lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct V3<L> {
+    pub x: L,
+    pub y: L,
+    pub z: L,
+}
+
+/// Quaternions, one per lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Q<L> {
+    pub x: L,
+    pub y: L,
+    pub z: L,
+    pub w: L,
+}
+
 /// Four 3-vectors, one per lane.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct V3x4 {
-    pub x: Vec4,
-    pub y: Vec4,
-    pub z: Vec4,
-}
-
+pub type V3x4 = V3<Vec4>;
 /// Four quaternions, one per lane.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Q4 {
-    pub x: Vec4,
-    pub y: Vec4,
-    pub z: Vec4,
-    pub w: Vec4,
-}
+pub type Q4 = Q<Vec4>;
 
-impl V3x4 {
-    pub const ZERO: Self = Self { x: Vec4::ZERO, y: Vec4::ZERO, z: Vec4::ZERO };
+impl<L: Lanes> V3<L> {
+    pub const ZERO: Self = Self { x: L::ZERO, y: L::ZERO, z: L::ZERO };
 
     /// The same vector in every lane.
     #[inline(always)]
     pub fn splat(v: Vec3) -> Self {
-        Self { x: Vec4::splat(v.x), y: Vec4::splat(v.y), z: Vec4::splat(v.z) }
-    }
-
-    /// Lane i is `v[i]`.
-    #[inline(always)]
-    pub fn from_lanes(v: [Vec3; 4]) -> Self {
-        Self {
-            x: Vec4::new(v[0].x, v[1].x, v[2].x, v[3].x),
-            y: Vec4::new(v[0].y, v[1].y, v[2].y, v[3].y),
-            z: Vec4::new(v[0].z, v[1].z, v[2].z, v[3].z),
-        }
+        Self { x: L::splat(v.x), y: L::splat(v.y), z: L::splat(v.z) }
     }
 
     /// Lane `i`.
     #[inline(always)]
     pub fn lane(&self, i: usize) -> Vec3 {
-        Vec3::new(self.x[i], self.y[i], self.z[i])
+        Vec3::new(self.x.lane(i), self.y.lane(i), self.z.lane(i))
     }
 
     #[inline(always)]
-    pub fn dot(self, o: Self) -> Vec4 {
+    pub fn dot(self, o: Self) -> L {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
@@ -68,19 +317,31 @@ impl V3x4 {
     }
 
     #[inline(always)]
-    pub fn length_squared(self) -> Vec4 {
+    pub fn length_squared(self) -> L {
         self.dot(self)
     }
 
     #[inline(always)]
-    pub fn scale(self, s: Vec4) -> Self {
+    pub fn scale(self, s: L) -> Self {
         Self { x: self.x * s, y: self.y * s, z: self.z * s }
     }
 
     /// Lane by lane: `a` where `mask`, else `b`.
     #[inline(always)]
-    pub fn select(mask: BVec4A, a: Self, b: Self) -> Self {
-        Self { x: Vec4::select(mask, a.x, b.x), y: Vec4::select(mask, a.y, b.y), z: Vec4::select(mask, a.z, b.z) }
+    pub fn select(mask: L::Mask, a: Self, b: Self) -> Self {
+        Self { x: L::select(mask, a.x, b.x), y: L::select(mask, a.y, b.y), z: L::select(mask, a.z, b.z) }
+    }
+}
+
+impl V3<Vec4> {
+    /// Lane i is `v[i]`.
+    #[inline(always)]
+    pub fn from_lanes(v: [Vec3; 4]) -> Self {
+        Self {
+            x: Vec4::new(v[0].x, v[1].x, v[2].x, v[3].x),
+            y: Vec4::new(v[0].y, v[1].y, v[2].y, v[3].y),
+            z: Vec4::new(v[0].z, v[1].z, v[2].z, v[3].z),
+        }
     }
 
     /// All four lanes at once (one 4×4 transpose).
@@ -99,7 +360,21 @@ impl V3x4 {
     }
 }
 
-impl std::ops::Add for V3x4 {
+impl V3<F8> {
+    /// Lanes 0–7 from two quads.
+    #[inline(always)]
+    pub fn pair(lo: V3x4, hi: V3x4) -> Self {
+        Self { x: F8(lo.x, hi.x), y: F8(lo.y, hi.y), z: F8(lo.z, hi.z) }
+    }
+
+    /// Lanes 0–3 and 4–7.
+    #[inline(always)]
+    pub fn halves(self) -> [V3x4; 2] {
+        [V3 { x: self.x.0, y: self.y.0, z: self.z.0 }, V3 { x: self.x.1, y: self.y.1, z: self.z.1 }]
+    }
+}
+
+impl<L: Lanes> Add for V3<L> {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: Self) -> Self {
@@ -107,7 +382,7 @@ impl std::ops::Add for V3x4 {
     }
 }
 
-impl std::ops::Sub for V3x4 {
+impl<L: Lanes> Sub for V3<L> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
@@ -115,7 +390,7 @@ impl std::ops::Sub for V3x4 {
     }
 }
 
-impl std::ops::Neg for V3x4 {
+impl<L: Lanes> Neg for V3<L> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
@@ -123,26 +398,80 @@ impl std::ops::Neg for V3x4 {
     }
 }
 
-impl Q4 {
-    pub const IDENTITY: Self = Self { x: Vec4::ZERO, y: Vec4::ZERO, z: Vec4::ZERO, w: Vec4::ONE };
+impl<L: Lanes> Q<L> {
+    pub const IDENTITY: Self = Self { x: L::ZERO, y: L::ZERO, z: L::ZERO, w: L::ONE };
 
     /// From a vector part and a scalar part.
     #[inline(always)]
-    pub fn new(v: V3x4, w: Vec4) -> Self {
+    pub fn new(v: V3<L>, w: L) -> Self {
         Self { x: v.x, y: v.y, z: v.z, w }
     }
 
     #[inline(always)]
-    pub fn vector(&self) -> V3x4 {
-        V3x4 { x: self.x, y: self.y, z: self.z }
+    pub fn vector(&self) -> V3<L> {
+        V3 { x: self.x, y: self.y, z: self.z }
     }
 
     /// Lane `i`.
     #[inline(always)]
     pub fn lane(&self, i: usize) -> Quat {
-        Quat::from_xyzw(self.x[i], self.y[i], self.z[i], self.w[i])
+        Quat::from_xyzw(self.x.lane(i), self.y.lane(i), self.z.lane(i), self.w.lane(i))
     }
 
+    /// Lane `i` is `f(i)` (for the rare lanes a scalar fallback makes).
+    #[inline(always)]
+    pub fn from_fn(f: impl Fn(usize) -> Quat) -> Self {
+        Self {
+            x: L::from_fn(|i| f(i).x),
+            y: L::from_fn(|i| f(i).y),
+            z: L::from_fn(|i| f(i).z),
+            w: L::from_fn(|i| f(i).w),
+        }
+    }
+
+    #[inline(always)]
+    pub fn length_squared(&self) -> L {
+        self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w
+    }
+
+    /// Each lane divided by its length (lanes of zero length become NaN: callers mask them).
+    #[inline(always)]
+    pub fn normalize(self) -> Self {
+        let inv = self.length_squared().sqrt().recip();
+        Self { x: self.x * inv, y: self.y * inv, z: self.z * inv, w: self.w * inv }
+    }
+
+    /// The Hamilton product `self * o` lane by lane.
+    #[inline(always)]
+    pub fn mul_quat(self, o: Self) -> Self {
+        let (a, b) = (self.vector(), o.vector());
+        let v = b.scale(self.w) + a.scale(o.w) + a.cross(b);
+        Self::new(v, self.w * o.w - a.dot(b))
+    }
+
+    /// `v` turned by the rotation this quaternion stands for, of any non-zero length
+    /// (`q v q⁻¹`, which needs no normalization: the 2/|q|² factor does it).
+    #[inline(always)]
+    pub fn rotate(self, v: V3<L>) -> V3<L> {
+        let q = self.vector();
+        let k = L::splat(2.0) / self.length_squared();
+        let t = q.cross(v).scale(k);
+        v + t.scale(self.w) + q.cross(t)
+    }
+
+    /// Lane by lane: `a` where `mask`, else `b`.
+    #[inline(always)]
+    pub fn select(mask: L::Mask, a: Self, b: Self) -> Self {
+        Self {
+            x: L::select(mask, a.x, b.x),
+            y: L::select(mask, a.y, b.y),
+            z: L::select(mask, a.z, b.z),
+            w: L::select(mask, a.w, b.w),
+        }
+    }
+}
+
+impl Q<Vec4> {
     /// All four lanes at once (one 4×4 transpose).
     #[inline(always)]
     pub fn to_lanes(self) -> [Quat; 4] {
@@ -161,36 +490,6 @@ impl Q4 {
         }
     }
 
-    #[inline(always)]
-    pub fn length_squared(&self) -> Vec4 {
-        self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w
-    }
-
-    /// Each lane divided by its length (lanes of zero length become NaN: callers mask them).
-    #[inline(always)]
-    pub fn normalize(self) -> Self {
-        let inv = sqrt4(self.length_squared()).recip();
-        Self { x: self.x * inv, y: self.y * inv, z: self.z * inv, w: self.w * inv }
-    }
-
-    /// The Hamilton product `self * o` lane by lane.
-    #[inline(always)]
-    pub fn mul_quat(self, o: Self) -> Self {
-        let (a, b) = (self.vector(), o.vector());
-        let v = b.scale(self.w) + a.scale(o.w) + a.cross(b);
-        Self::new(v, self.w * o.w - a.dot(b))
-    }
-
-    /// `v` turned by the rotation this quaternion stands for, of any non-zero length
-    /// (`q v q⁻¹`, which needs no normalization: the 2/|q|² factor does it).
-    #[inline(always)]
-    pub fn rotate(self, v: V3x4) -> V3x4 {
-        let q = self.vector();
-        let k = Vec4::splat(2.0) / self.length_squared();
-        let t = q.cross(v).scale(k);
-        v + t.scale(self.w) + q.cross(t)
-    }
-
     /// Each lane's rotation matrix (unit quaternions) as four `Mat3A`s: the columns made in
     /// lanes (glam's `Mat3A::from_quat` formula, four at a time) and then transposed out,
     /// rather than four scalar conversions.
@@ -206,51 +505,57 @@ impl Q4 {
         let cz = V3x4 { x: xz + wy, y: yz - wx, z: one - (xx + yy) }.to_lanes_a();
         std::array::from_fn(|i| Mat3A::from_cols(cx[i], cy[i], cz[i]))
     }
+}
 
-    /// Lane by lane: `a` where `mask`, else `b`.
+impl Q<F8> {
+    /// Lanes 0–3 and 4–7.
     #[inline(always)]
-    pub fn select(mask: BVec4A, a: Self, b: Self) -> Self {
-        Self {
-            x: Vec4::select(mask, a.x, b.x),
-            y: Vec4::select(mask, a.y, b.y),
-            z: Vec4::select(mask, a.z, b.z),
-            w: Vec4::select(mask, a.w, b.w),
-        }
+    pub fn halves(self) -> [Q4; 2] {
+        [
+            Q { x: self.x.0, y: self.y.0, z: self.z.0, w: self.w.0 },
+            Q { x: self.x.1, y: self.y.1, z: self.z.1, w: self.w.1 },
+        ]
     }
 }
 
-/// Four two-bone solves (see the module's notes for what differs from [`TwoBoneJob`]).
+/// Two-bone solves side by side (see the module's notes for what differs from [`TwoBoneJob`]).
 #[derive(Clone, Copy, Debug)]
-pub struct TwoBoneJob4 {
+pub struct TwoBoneJobN<L> {
     /// World positions of the start, mid and end joints.
-    pub start: V3x4,
-    pub mid: V3x4,
-    pub end: V3x4,
+    pub start: V3<L>,
+    pub mid: V3<L>,
+    pub end: V3<L>,
     /// The rotation-and-scale columns of the start and mid joints' global matrices (for the
     /// corrections in the joints' own frames).
-    pub start_axes: [V3x4; 3],
-    pub mid_axes: [V3x4; 3],
-    pub target: V3x4,
-    pub pole: V3x4,
+    pub start_axes: [V3<L>; 3],
+    pub mid_axes: [V3<L>; 3],
+    pub target: V3<L>,
+    pub pole: V3<L>,
     /// The mid joint's hinge axis in world space (need not be unit).
-    pub axis: V3x4,
-    pub twist: Vec4,
-    pub soften: Vec4,
-    pub weight: Vec4,
+    pub axis: V3<L>,
+    pub twist: L,
+    pub soften: L,
+    pub weight: L,
+}
+
+/// Four two-bone solves.
+pub type TwoBoneJob4 = TwoBoneJobN<Vec4>;
+
+/// The results of the solves.
+#[derive(Clone, Copy, Debug)]
+pub struct TwoBoneOutputN<L: Lanes> {
+    /// The turns in world space: the start joint's about the start, the mid joint's about
+    /// the mid (applied first).
+    pub start_world: Q<L>,
+    pub mid_world: Q<L>,
+    /// The same turns in the joints' own frames (`local.rotation * correction`).
+    pub start_correction: Q<L>,
+    pub mid_correction: Q<L>,
+    pub reached: L::Mask,
 }
 
 /// The results of four solves.
-#[derive(Clone, Copy, Debug)]
-pub struct TwoBoneOutput4 {
-    /// The turns in world space: the start joint's about the start, the mid joint's about
-    /// the mid (applied first).
-    pub start_world: Q4,
-    pub mid_world: Q4,
-    /// The same turns in the joints' own frames (`local.rotation * correction`).
-    pub start_correction: Q4,
-    pub mid_correction: Q4,
-    pub reached: BVec4A,
-}
+pub type TwoBoneOutput4 = TwoBoneOutputN<Vec4>;
 
 /// The columns of a matrix's upper 3×3 as lanes.
 fn axes_of(m: [&Mat4; 4]) -> [V3x4; 3] {
@@ -278,44 +583,53 @@ pub fn translation_lanes(m: [&Mat4; 4]) -> V3x4 {
 
 /// `v` (lanes) in the frames of `axes`: the dots with the columns over the columns' lengths.
 #[inline(always)]
-pub fn to_frames(axes: &[V3x4; 3], v: V3x4) -> V3x4 {
-    let d = |a: V3x4| a.dot(v) / sqrt4(a.length_squared().max(Vec4::splat(1e-30)));
-    V3x4 { x: d(axes[0]), y: d(axes[1]), z: d(axes[2]) }
+pub fn to_frames<L: Lanes>(axes: &[V3<L>; 3], v: V3<L>) -> V3<L> {
+    let d = |a: V3<L>| a.dot(v) / a.length_squared().max(L::splat(1e-30)).sqrt();
+    V3 { x: d(axes[0]), y: d(axes[1]), z: d(axes[2]) }
 }
 
 /// The turn about unit `n` taking the part of `u` perpendicular to `n` onto that of `v`, lane
 /// by lane (as `two_bone::turn_about`); identity where either part is not longer than `eps`.
 /// Unnormalized: length² is 2(1 + cos θ), or 1 for a half turn.
 #[inline(always)]
-fn turn_about4(n: V3x4, u: V3x4, v: V3x4, eps: Vec4) -> Q4 {
+fn turn_about4<L: Lanes>(n: V3<L>, u: V3<L>, v: V3<L>, eps: L) -> Q<L> {
     let pu = u - n.scale(n.dot(u));
     let pv = v - n.scale(n.dot(v));
     let (lu2, lv2) = (pu.length_squared(), pv.length_squared());
     let ok = lu2.cmpgt(eps * eps) & lv2.cmpgt(eps * eps);
-    let inv = sqrt4(lu2 * lv2).recip();
+    let inv = (lu2 * lv2).sqrt().recip();
     let c = pu.dot(pv) * inv;
     let s = n.dot(pu.cross(pv)) * inv;
     // 1 + cos θ cancels near a half turn; sin²θ / (1 − cos θ) is the same number without it.
-    let w = Vec4::select(c.cmplt(Vec4::ZERO), s * s / (Vec4::ONE - c), Vec4::ONE + c);
-    let half = w.cmple(Vec4::splat(1e-12));
-    let q = Q4::select(half, Q4::new(n, Vec4::ZERO), Q4::new(n.scale(s), w));
-    Q4::select(ok, q, Q4::IDENTITY)
+    let w = L::select(c.cmplt(L::ZERO), s * s / (L::ONE - c), L::ONE + c);
+    let half = w.cmple(L::splat(1e-12));
+    let q = Q::select(half, Q::new(n, L::ZERO), Q::new(n.scale(s), w));
+    Q::select(ok, q, Q::IDENTITY)
 }
 
 /// nlerp from the identity by `w`, lane by lane (sign-aligned), normalized.
 #[inline(always)]
-fn weighted4(q: Q4, w: Vec4) -> Q4 {
+fn weighted4<L: Lanes>(q: Q<L>, w: L) -> Q<L> {
     let q = q.normalize();
-    if w.cmpge(Vec4::ONE).all() {
+    if w.cmpge(L::ONE).all() {
         return q;
     }
-    let flip = Vec4::select(q.w.cmplt(Vec4::ZERO), Vec4::NEG_ONE, Vec4::ONE) * w;
-    let one_w = Vec4::ONE - w;
-    let l = Q4 { x: q.x * flip, y: q.y * flip, z: q.z * flip, w: q.w * flip + one_w }.normalize();
-    Q4::select(w.cmpge(Vec4::ONE), q, l)
+    let flip = L::select(q.w.cmplt(L::ZERO), L::NEG_ONE, L::ONE) * w;
+    let one_w = L::ONE - w;
+    let l = Q { x: q.x * flip, y: q.y * flip, z: q.z * flip, w: q.w * flip + one_w }.normalize();
+    Q::select(w.cmpge(L::ONE), q, l)
 }
 
-impl TwoBoneJob4 {
+/// The same unit turn `(sin, cos)` of half of each lane's `twist` about `u`, the scalar
+/// `sin_cos` per lane (a rare path: the crowd's goals have no twist).
+#[inline(always)]
+fn twist_turn<L: Lanes>(u: V3<L>, twist: L) -> Q<L> {
+    let sin = L::from_fn(|i| (0.5 * twist.lane(i)).sin_cos().0);
+    let cos = L::from_fn(|i| (0.5 * twist.lane(i)).sin_cos().1);
+    Q::new(u.scale(sin), cos)
+}
+
+impl TwoBoneJobN<Vec4> {
     /// Four scalar jobs packed (validated or not: the solve checks nothing). The hinge axis
     /// goes to world space through each mid matrix, as the scalar solve takes it.
     pub fn from_jobs(jobs: &[TwoBoneJob; 4]) -> Self {
@@ -335,65 +649,87 @@ impl TwoBoneJob4 {
             weight: lanes(|j| j.weight),
         }
     }
+}
 
-    /// The four solves (inputs as [`TwoBoneJob::validate`] accepts them, lane by lane).
+impl TwoBoneJobN<F8> {
+    /// Eight lanes from two quads (lanes 0–3 from `lo`).
+    #[inline(always)]
+    pub fn pair(lo: &TwoBoneJob4, hi: &TwoBoneJob4) -> Self {
+        let v = |a: V3x4, b: V3x4| V3::pair(a, b);
+        let axes = |a: &[V3x4; 3], b: &[V3x4; 3]| [v(a[0], b[0]), v(a[1], b[1]), v(a[2], b[2])];
+        Self {
+            start: v(lo.start, hi.start),
+            mid: v(lo.mid, hi.mid),
+            end: v(lo.end, hi.end),
+            start_axes: axes(&lo.start_axes, &hi.start_axes),
+            mid_axes: axes(&lo.mid_axes, &hi.mid_axes),
+            target: v(lo.target, hi.target),
+            pole: v(lo.pole, hi.pole),
+            axis: v(lo.axis, hi.axis),
+            twist: F8(lo.twist, hi.twist),
+            soften: F8(lo.soften, hi.soften),
+            weight: F8(lo.weight, hi.weight),
+        }
+    }
+}
+
+impl<L: Lanes> TwoBoneJobN<L> {
+    /// The solves (inputs as [`TwoBoneJob::validate`] accepts them, lane by lane).
     /// Inlined into its callers so that a caller compiled for a wider instruction set (the
     /// crowd's AVX2 path) gets this in that set too.
     #[inline(always)]
-    pub fn solve(&self) -> TwoBoneOutput4 {
+    pub fn solve(&self) -> TwoBoneOutputN<L> {
         let (s, m, e, t) = (self.start, self.mid, self.end, self.target);
         let (sm, me, st) = (m - s, e - m, t - s);
         let (a2, b2, x2) = (sm.length_squared(), me.length_squared(), st.length_squared());
-        let (a, b, x) = (sqrt4(a2), sqrt4(b2), sqrt4(x2));
+        let (a, b, x) = (a2.sqrt(), b2.sqrt(), x2.sqrt());
         let chain = a + b;
-        let live = a.cmpgt(Vec4::ZERO) & b.cmpgt(Vec4::ZERO) & self.weight.cmpgt(Vec4::ZERO);
+        let live = a.cmpgt(L::ZERO) & b.cmpgt(L::ZERO) & self.weight.cmpgt(L::ZERO);
         let mut reach = x;
-        if self.soften.cmplt(Vec4::ONE).any() {
-            reach = Vec4::from_array(std::array::from_fn(|i| soften_reach(x[i], chain[i], self.soften[i])));
+        if self.soften.cmplt(L::ONE).any() {
+            reach = L::from_fn(|i| soften_reach(x.lane(i), chain.lane(i), self.soften.lane(i)));
         }
         let c = reach.max((a - b).abs()).min(chain);
 
         // Mid joint: |s − e'| = c by a turn about the hinge axis n (see two_bone.rs).
-        let n = self.axis.scale(sqrt4(self.axis.length_squared()).recip());
+        let n = self.axis.scale(self.axis.length_squared().sqrt().recip());
         let (an, bn) = (-n.dot(sm), n.dot(me));
         let (pa, pb) = (-sm - n.scale(an), me - n.scale(bn));
         let (la2, lb2) = (pa.length_squared(), pb.length_squared());
-        let bend = la2.cmpgt(Vec4::splat(1e-24)) & lb2.cmpgt(Vec4::splat(1e-24));
-        let (la, lb) = (sqrt4(la2), sqrt4(lb2));
-        let k = (((a2 + b2 - c * c) * Vec4::splat(0.5) - an * bn) / (la * lb)).clamp(Vec4::NEG_ONE, Vec4::ONE);
+        let bend = la2.cmpgt(L::splat(1e-24)) & lb2.cmpgt(L::splat(1e-24));
+        let (la, lb) = (la2.sqrt(), lb2.sqrt());
+        let k = (((a2 + b2 - c * c) * L::splat(0.5) - an * bn) / (la * lb)).clamp(L::NEG_ONE, L::ONE);
         let ua = pa.scale(la.recip());
-        let want = ua.scale(k) - n.cross(ua).scale(sqrt4((Vec4::ONE - k * k).max(Vec4::ZERO)));
-        let mid_world = Q4::select(live & bend, turn_about4(n, pb, want, Vec4::ZERO), Q4::IDENTITY);
+        let want = ua.scale(k) - n.cross(ua).scale((L::ONE - k * k).max(L::ZERO).sqrt());
+        let mid_world = Q::select(live & bend, turn_about4(n, pb, want, L::ZERO), Q::IDENTITY);
         let e1 = m + mid_world.rotate(me);
 
         // Start joint: the end onto the target line, then the mid into the pole's half-plane.
         let se = e1 - s;
         let lse2 = se.length_squared();
-        let on_line = x.cmpgt(Vec4::splat(1e-12) * chain);
+        let on_line = x.cmpgt(L::splat(1e-12) * chain);
         let u_t = st.scale(x.recip());
-        let d = V3x4::select(lse2.cmpgt(Vec4::ZERO), se.scale(sqrt4(lse2).recip()), V3x4::ZERO);
-        let u = V3x4::select(on_line, u_t, d);
-        let r1 = Q4::select(lse2.cmpgt(Vec4::ZERO), arc4(d, u, n), Q4::IDENTITY);
+        let d = V3::select(lse2.cmpgt(L::ZERO), se.scale(lse2.sqrt().recip()), V3::ZERO);
+        let u = V3::select(on_line, u_t, d);
+        let r1 = Q::select(lse2.cmpgt(L::ZERO), arc4(d, u, n), Q::IDENTITY);
         let m1 = r1.rotate(sm);
-        let mut start_world = turn_about4(u, m1, self.pole, Vec4::splat(1e-5) * a).mul_quat(r1);
-        if self.twist.cmpne(Vec4::ZERO).any() {
-            let sc: [(f32, f32); 4] = std::array::from_fn(|i| (0.5 * self.twist[i]).sin_cos());
-            let tw = Q4::new(u.scale(Vec4::from_array(sc.map(|p| p.0))), Vec4::from_array(sc.map(|p| p.1)));
-            start_world = tw.mul_quat(start_world.normalize());
+        let mut start_world = turn_about4(u, m1, self.pole, L::splat(1e-5) * a).mul_quat(r1);
+        if self.twist.cmpne(L::ZERO).any() {
+            start_world = twist_turn(u, self.twist).mul_quat(start_world.normalize());
         }
         // A target on the start joint with the end folded onto it has no direction to keep.
         let l2 = start_world.length_squared();
-        let live_start = live & l2.cmpgt(Vec4::ZERO) & l2.cmplt(Vec4::INFINITY);
-        let start_world = Q4::select(live_start, start_world.normalize(), Q4::IDENTITY);
-        let mid_world = Q4::select(live, mid_world.normalize(), Q4::IDENTITY);
-        let local = |axes: &[V3x4; 3], q: Q4| Q4::new(to_frames(axes, q.vector()), q.w);
-        let full = self.weight.cmpge(Vec4::ONE);
-        TwoBoneOutput4 {
+        let live_start = live & l2.cmpgt(L::ZERO) & l2.cmplt(L::splat(f32::INFINITY));
+        let start_world = Q::select(live_start, start_world.normalize(), Q::IDENTITY);
+        let mid_world = Q::select(live, mid_world.normalize(), Q::IDENTITY);
+        let local = |axes: &[V3<L>; 3], q: Q<L>| Q::new(to_frames(axes, q.vector()), q.w);
+        let full = self.weight.cmpge(L::ONE);
+        TwoBoneOutputN {
             start_correction: weighted4(local(&self.start_axes, start_world), self.weight),
             mid_correction: weighted4(local(&self.mid_axes, mid_world), self.weight),
             start_world,
             mid_world,
-            reached: live & full & (c - x).abs().cmple(Vec4::splat(1e-5) * chain),
+            reached: live & full & (c - x).abs().cmple(L::splat(1e-5) * chain),
         }
     }
 }
@@ -401,83 +737,103 @@ impl TwoBoneJob4 {
 /// The shortest turn from unit `d` to unit `u`, lane by lane (as `two_bone::arc_unit`;
 /// antiparallel lanes: a half turn about `fallback` made perpendicular to `d`). Unnormalized.
 #[inline(always)]
-fn arc4(d: V3x4, u: V3x4, fallback: V3x4) -> Q4 {
+fn arc4<L: Lanes>(d: V3<L>, u: V3<L>, fallback: V3<L>) -> Q<L> {
     let dd = d.dot(u);
-    let w = Vec4::select(dd.cmplt(Vec4::ZERO), (d + u).length_squared() * Vec4::splat(0.5), Vec4::ONE + dd);
-    let q = Q4::new(d.cross(u), w);
-    let opposite = dd.cmplt(Vec4::splat(-1.0 + 1e-6));
+    let w = L::select(dd.cmplt(L::ZERO), (d + u).length_squared() * L::splat(0.5), L::ONE + dd);
+    let q = Q::new(d.cross(u), w);
+    let opposite = dd.cmplt(L::splat(-1.0 + 1e-6));
     if !opposite.any() {
         return q;
     }
-    let half = std::array::from_fn(|i| {
+    let half = |i: usize| {
         let (d, f) = (Vec3A::from(d.lane(i)), Vec3A::from(fallback.lane(i)));
         let axis = (f - d * d.dot(f)).try_normalize().unwrap_or_else(|| d.any_orthonormal_vector());
         Quat::from_xyzw(axis.x, axis.y, axis.z, 0.0)
-    });
-    Q4::select(opposite, Q4::from_lanes(half), q)
+    };
+    Q::select(opposite, Q::from_fn(half), q)
 }
 
 /// `v` (lanes) through the inverse of `axes` as a rotation with a scale per axis (the columns
 /// orthogonal, as a TRS global without shear has them): each column's dot over its length².
 #[inline(always)]
-fn to_frames_inv(axes: &[V3x4; 3], v: V3x4) -> V3x4 {
-    let d = |a: V3x4| a.dot(v) / a.length_squared().max(Vec4::splat(1e-30));
-    V3x4 { x: d(axes[0]), y: d(axes[1]), z: d(axes[2]) }
+fn to_frames_inv<L: Lanes>(axes: &[V3<L>; 3], v: V3<L>) -> V3<L> {
+    let d = |a: V3<L>| a.dot(v) / a.length_squared().max(L::splat(1e-30));
+    V3 { x: d(axes[0]), y: d(axes[1]), z: d(axes[2]) }
 }
 
 /// `v` over its length, lanes of zero length left zero (and a mask of the others).
 #[inline(always)]
-fn try_normalize4(v: V3x4) -> (V3x4, BVec4A) {
+fn try_normalize4<L: Lanes>(v: V3<L>) -> (V3<L>, L::Mask) {
     let l2 = v.length_squared();
-    let ok = l2.cmpgt(Vec4::ZERO) & l2.cmplt(Vec4::INFINITY);
-    (V3x4::select(ok, v.scale(sqrt4(l2).recip()), V3x4::ZERO), ok)
+    let ok = l2.cmpgt(L::ZERO) & l2.cmplt(L::splat(f32::INFINITY));
+    (V3::select(ok, v.scale(l2.sqrt().recip()), V3::ZERO), ok)
 }
 
-/// Four aim solves side by side (as [`super::aim::AimJob`], lane by lane). The joint comes
-/// as its origin and its global matrix's columns, which must be orthogonal (a rotation and a
-/// scale per axis, no shear): the target and the pole go into its frame through them.
+/// Aim solves side by side (as [`super::aim::AimJob`], lane by lane). The joint comes as its
+/// origin and its global matrix's columns, which must be orthogonal (a rotation and a scale
+/// per axis, no shear): the target and the pole go into its frame through them.
 #[derive(Clone, Copy, Debug)]
-pub struct AimJob4 {
-    pub position: V3x4,
-    pub axes: [V3x4; 3],
-    pub target: V3x4,
+pub struct AimJobN<L> {
+    pub position: V3<L>,
+    pub axes: [V3<L>; 3],
+    pub target: V3<L>,
     /// In the joint's frame, as the scalar job has them.
-    pub forward: V3x4,
-    pub up: V3x4,
-    pub offset: V3x4,
+    pub forward: V3<L>,
+    pub up: V3<L>,
+    pub offset: V3<L>,
     /// World direction the up axis leans toward.
-    pub pole: V3x4,
-    pub twist: Vec4,
-    pub weight: Vec4,
+    pub pole: V3<L>,
+    pub twist: L,
+    pub weight: L,
 }
 
-impl AimJob4 {
-    /// The four corrections (the joints' local rotations times these) and which lanes
-    /// reached their targets at full weight.
-    /// Inlined for the same reason as [`TwoBoneJob4::solve`].
+/// Four aim solves.
+pub type AimJob4 = AimJobN<Vec4>;
+
+impl AimJobN<F8> {
+    /// Eight lanes from two quads (lanes 0–3 from `lo`).
     #[inline(always)]
-    pub fn solve(&self) -> (Q4, BVec4A) {
+    pub fn pair(lo: &AimJob4, hi: &AimJob4) -> Self {
+        let v = |a: V3x4, b: V3x4| V3::pair(a, b);
+        Self {
+            position: v(lo.position, hi.position),
+            axes: [v(lo.axes[0], hi.axes[0]), v(lo.axes[1], hi.axes[1]), v(lo.axes[2], hi.axes[2])],
+            target: v(lo.target, hi.target),
+            forward: v(lo.forward, hi.forward),
+            up: v(lo.up, hi.up),
+            offset: v(lo.offset, hi.offset),
+            pole: v(lo.pole, hi.pole),
+            twist: F8(lo.twist, hi.twist),
+            weight: F8(lo.weight, hi.weight),
+        }
+    }
+}
+
+impl<L: Lanes> AimJobN<L> {
+    /// The corrections (the joints' local rotations times these) and which lanes reached
+    /// their targets at full weight.
+    /// Inlined for the same reason as [`TwoBoneJobN::solve`].
+    #[inline(always)]
+    pub fn solve(&self) -> (Q<L>, L::Mask) {
         let t = to_frames_inv(&self.axes, self.target - self.position);
         let (f, _) = try_normalize4(self.forward);
         let of = self.offset.dot(f);
         let disc = of * of - self.offset.length_squared() + t.length_squared();
-        let reached = disc.cmpge(Vec4::ZERO);
-        let o = V3x4::select(reached, self.offset, V3x4::ZERO);
-        let lambda = Vec4::select(reached, sqrt4(disc.max(Vec4::ZERO)) - of, sqrt4(t.length_squared()));
+        let reached = disc.cmpge(L::ZERO);
+        let o = V3::select(reached, self.offset, V3::ZERO);
+        let lambda = L::select(reached, disc.max(L::ZERO).sqrt() - of, t.length_squared().sqrt());
         let (from, from_ok) = try_normalize4(o + f.scale(lambda));
         let (a, t_ok) = try_normalize4(t);
-        let r1 = Q4::select(from_ok & t_ok, arc4(from, a, V3x4::ZERO), Q4::IDENTITY);
+        let r1 = Q::select(from_ok & t_ok, arc4(from, a, V3::ZERO), Q::IDENTITY);
         let pole = to_frames_inv(&self.axes, self.pole);
         // About the aim direction exactly, so the aim stays on the target.
-        let lean = turn_about4(a, r1.rotate(self.up), pole, Vec4::splat(1e-6));
-        let mut c = Q4::select(t_ok, lean.mul_quat(r1), r1);
-        if self.twist.cmpne(Vec4::ZERO).any() {
-            let sc: [(f32, f32); 4] = std::array::from_fn(|i| (0.5 * self.twist[i]).sin_cos());
-            let tw = Q4::new(a.scale(Vec4::from_array(sc.map(|p| p.0))), Vec4::from_array(sc.map(|p| p.1)));
-            c = Q4::select(t_ok, tw.mul_quat(c.normalize()), c);
+        let lean = turn_about4(a, r1.rotate(self.up), pole, L::splat(1e-6));
+        let mut c = Q::select(t_ok, lean.mul_quat(r1), r1);
+        if self.twist.cmpne(L::ZERO).any() {
+            c = Q::select(t_ok, twist_turn(a, self.twist).mul_quat(c.normalize()), c);
         }
-        let live = self.weight.cmpgt(Vec4::ZERO);
-        let c = Q4::select(live, weighted4(c, self.weight), Q4::IDENTITY);
-        (c, reached & self.weight.cmpge(Vec4::ONE))
+        let live = self.weight.cmpgt(L::ZERO);
+        let c = Q::select(live, weighted4(c, self.weight), Q::IDENTITY);
+        (c, reached & self.weight.cmpge(L::ONE))
     }
 }
