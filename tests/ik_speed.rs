@@ -435,18 +435,23 @@ fn fabrik_arc_reaches_a_second_target_set_on_the_peers_chains() {
     }
 }
 
-/// `solve_crowd`'s packed path (on a CPU with AVX2, the code compiled for it, the moved
-/// globals updated two columns per 256-bit register) against
-/// `CrowdPlan::solve4` called here, in this test's baseline build: the same operations in the
-/// same order, so the same bits.
+/// `solve_crowd`'s packed path (eight characters per instruction stream; on a CPU with AVX2,
+/// the code compiled for it with eight lanes in one 256-bit register and the moved globals
+/// updated two columns per register), the same path built for the baseline instruction set
+/// (eight lanes as two 128-bit halves), and `CrowdPlan::solve4` called here a quad at a
+/// time (the last character one by one, as the crowd does it): the same operations in the
+/// same order, so the same bits. 37 characters: four octets, a quad and one alone.
 #[test]
 fn crowd_paths_for_each_instruction_set_agree_bit_for_bit() {
-    use sinew::ik::bench::{crowd, solve_crowd};
-    let (scene, plan, chars) = crowd(16).expect("the project's character");
+    use sinew::ik::bench::{crowd, solve_crowd, solve_crowd_baseline};
+    let (scene, plan, chars) = crowd(37).expect("the project's character");
     let mut dispatched = chars.clone();
     solve_crowd(&scene, &plan, &mut dispatched, true);
+    let mut baseline = chars.clone();
+    solve_crowd_baseline(&scene, &plan, &mut baseline);
     let mut here = chars.clone();
-    for quad in here.chunks_exact_mut(4) {
+    let mut quads = here.chunks_exact_mut(4);
+    for quad in &mut quads {
         let [a, b, c, d] = quad else { unreachable!() };
         plan.solve4(
             [&mut a.locals, &mut b.locals, &mut c.locals, &mut d.locals],
@@ -455,16 +460,19 @@ fn crowd_paths_for_each_instruction_set_agree_bit_for_bit() {
             [a.look, b.look, c.look, d.look],
         );
     }
-    for (k, (x, y)) in dispatched.iter().zip(&here).enumerate() {
-        for (n, (p, q)) in x.locals.iter().zip(&y.locals).enumerate() {
-            assert_eq!(
-                p.rotation.to_array().map(f32::to_bits),
-                q.rotation.to_array().map(f32::to_bits),
-                "char {k} node {n}"
-            );
+    for c in quads.into_remainder() {
+        plan.solve(&scene, &mut c.locals, &mut c.globals, &c.targets, c.look);
+    }
+    let bits_q = |q: &Quat| q.to_array().map(f32::to_bits);
+    let bits_m = |m: &Mat4| m.to_cols_array().map(f32::to_bits);
+    for (k, ((x, b), y)) in dispatched.iter().zip(&baseline).zip(&here).enumerate() {
+        for (n, ((p, pb), q)) in x.locals.iter().zip(&b.locals).zip(&y.locals).enumerate() {
+            assert_eq!(bits_q(&p.rotation), bits_q(&q.rotation), "char {k} node {n}: dispatched vs a quad at a time");
+            assert_eq!(bits_q(&pb.rotation), bits_q(&q.rotation), "char {k} node {n}: baseline vs a quad at a time");
         }
-        for (n, (p, q)) in x.globals.iter().zip(&y.globals).enumerate() {
-            assert_eq!(p.to_cols_array().map(f32::to_bits), q.to_cols_array().map(f32::to_bits), "char {k} node {n}");
+        for (n, ((p, pb), q)) in x.globals.iter().zip(&b.globals).zip(&y.globals).enumerate() {
+            assert_eq!(bits_m(p), bits_m(q), "char {k} node {n}: dispatched vs a quad at a time");
+            assert_eq!(bits_m(pb), bits_m(q), "char {k} node {n}: baseline vs a quad at a time");
         }
         assert_ne!(x.locals, chars[k].locals, "char {k}: the IK changed nothing");
     }

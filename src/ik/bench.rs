@@ -13,8 +13,10 @@ use super::aim::AimJob;
 use super::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
 use super::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use super::layer::{Limb, find_head, find_limb, two_bone_job};
+#[cfg(target_arch = "x86_64")]
+use super::packed::A8;
 use super::packed::{
-    AimJob4, AimJobN, F8, Lanes, Q, Q4, TwoBoneJob4, TwoBoneJobN, TwoBoneOutputN, V3, V3x4, matrix_lanes, sqrt4,
+    AimJob4, AimJobN, F8, Lanes, Octet, Q, Q4, TwoBoneJob4, TwoBoneJobN, TwoBoneOutputN, V3, V3x4, matrix_lanes, sqrt4,
     to_frames, translation_lanes,
 };
 use super::two_bone::TwoBoneJob;
@@ -430,7 +432,7 @@ impl CrowdPlan {
     /// the other's wait; the inputs gathered and the results written back a quad at a time,
     /// with the same operations as there (so the same bits).
     #[inline(always)]
-    fn solve8_with(
+    fn solve8_with<L: Octet>(
         &self,
         mut locals: [&mut [Transform]; 8],
         mut globals: [&mut [Mat4]; 8],
@@ -442,7 +444,7 @@ impl CrowdPlan {
             let limb = self.limbs[k];
             let (ga, gb) = split8(globals.each_ref().map(|g| &**g));
             let (ta, tb) = split8(targets.map(|t| t[k]));
-            let job = TwoBoneJobN::pair(&limb_job4(limb, ga, ta), &limb_job4(limb, gb, tb));
+            let job = TwoBoneJobN::<L>::pair(&limb_job4(limb, ga, ta), &limb_job4(limb, gb, tb));
             let [ma, mb] = limb_motion(&job, &job.solve()).halves();
             let (la, lb) = split8(locals.each_mut().map(|l| &mut **l));
             let (ga, gb) = split8(globals.each_mut().map(|g| &mut **g));
@@ -451,7 +453,8 @@ impl CrowdPlan {
         }
         let (ga, gb) = split8(globals.each_ref().map(|g| &**g));
         let (la, lb) = split8(looks);
-        let [ca, cb] = AimJobN::pair(&head_job4(self.head, ga, la), &head_job4(self.head, gb, lb)).solve().0.halves();
+        let [ca, cb] =
+            AimJobN::<L>::pair(&head_job4(self.head, ga, la), &head_job4(self.head, gb, lb)).solve().0.halves();
         let ((la, lb), (ga, gb)) = (split8(locals), split8(globals));
         apply_head4(self.head, ca, la, ga);
         apply_head4(self.head, cb, lb, gb);
@@ -510,7 +513,7 @@ fn limb_motion<L: Lanes>(job: &TwoBoneJobN<L>, out: &TwoBoneOutputN<L>) -> LimbM
     }
 }
 
-impl LimbMotion<F8> {
+impl<L: Octet> LimbMotion<L> {
     /// Lanes 0–3 and 4–7.
     #[inline(always)]
     fn halves(&self) -> [LimbMotion<Vec4>; 2] {
@@ -675,13 +678,13 @@ pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pac
         unsafe { solve_crowd_avx2(scene, plan, chars) };
         return;
     }
-    solve_crowd_with(scene, plan, chars, packed, &|about, m| *m = rigid(about, m));
+    solve_crowd_with::<F8>(scene, plan, chars, packed, &|about, m| *m = rigid(about, m));
 }
 
 /// [`solve_crowd`]'s packed path as compiled for the baseline instruction set, whatever the
 /// CPU has (what a CPU without AVX2 runs; for comparing the two).
 pub fn solve_crowd_baseline(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
-    solve_crowd_with(scene, plan, chars, true, &|about, m| *m = rigid(about, m));
+    solve_crowd_with::<F8>(scene, plan, chars, true, &|about, m| *m = rigid(about, m));
 }
 
 /// [`solve_crowd_with`], packed, compiled for AVX2.
@@ -692,12 +695,12 @@ pub fn solve_crowd_baseline(scene: &Scene, plan: &CrowdPlan, chars: &mut [Charac
 #[target_feature(enable = "avx2")]
 unsafe fn solve_crowd_avx2(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
     // A closure here has this function's target features, so it may call (and inline) AVX code.
-    solve_crowd_with(scene, plan, chars, true, &|about, m| rigid_avx(about, m));
+    solve_crowd_with::<A8>(scene, plan, chars, true, &|about, m| rigid_avx(about, m));
 }
 
-/// [`solve_crowd`] in whatever instruction set its caller is compiled for.
+/// [`solve_crowd`] in whatever instruction set its caller is compiled for, eight lanes as `L`.
 #[inline(always)]
-fn solve_crowd_with(
+fn solve_crowd_with<L: Octet>(
     scene: &Scene,
     plan: &CrowdPlan,
     chars: &mut [Character],
@@ -711,7 +714,7 @@ fn solve_crowd_with(
             let o: &mut [Character; 8] = o.try_into().expect("chunks of eight");
             let looks = o.each_ref().map(|c| c.look);
             let [a, b, c, d, e, f, g, h] = o.each_mut().map(|c| (&mut c.locals[..], &mut c.globals[..], &c.targets));
-            plan.solve8_with(
+            plan.solve8_with::<L>(
                 [a.0, b.0, c.0, d.0, e.0, f.0, g.0, h.0],
                 [a.1, b.1, c.1, d.1, e.1, f.1, g.1, h.1],
                 [a.2, b.2, c.2, d.2, e.2, f.2, g.2, h.2],

@@ -269,6 +269,186 @@ impl Lanes for F8 {
     }
 }
 
+/// Eight lanes as two quads, for the code that gathers inputs and writes results back a quad
+/// at a time around an eight-lane solve: [`F8`], or [`A8`] in the AVX2 path.
+pub trait Octet: Lanes {
+    /// Lanes 0–3 from `lo`, 4–7 from `hi`.
+    fn pair(lo: Vec4, hi: Vec4) -> Self;
+    /// Lanes 0–3 and 4–7.
+    fn halves(self) -> [Vec4; 2];
+}
+
+impl Octet for F8 {
+    #[inline(always)]
+    fn pair(lo: Vec4, hi: Vec4) -> Self {
+        F8(lo, hi)
+    }
+    #[inline(always)]
+    fn halves(self) -> [Vec4; 2] {
+        [self.0, self.1]
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+pub(crate) use avx::A8;
+
+/// Eight lanes in one 256-bit AVX register: the operations `Vec4`'s SSE code does (the same
+/// instructions, twice as wide; `select` as a blend, bit for bit the same on comparison masks).
+///
+/// Only for code compiled for AVX2 and run on a CPU that has it: the operations are AVX
+/// instructions whatever the caller's target features (`ik::bench`'s AVX2 crowd path is the
+/// one user, behind `is_x86_feature_detected!`).
+#[cfg(target_arch = "x86_64")]
+mod avx {
+    use std::arch::x86_64::*;
+    use std::ops::{Add, BitAnd, Div, Mul, Neg, Sub};
+
+    use glam::Vec4;
+
+    use super::{LaneMask, Lanes, Octet};
+
+    /// Eight f32 lanes in a `__m256`.
+    #[derive(Clone, Copy, Debug)]
+    pub struct A8(__m256);
+
+    /// [`A8`]'s mask (all bits of a lane set or clear).
+    #[derive(Clone, Copy, Debug)]
+    pub struct MA8(__m256);
+
+    const fn splat_const(v: f32) -> A8 {
+        // SAFETY: a __m256 is eight f32s; building one runs no AVX instruction.
+        A8(unsafe { std::mem::transmute::<[f32; 8], __m256>([v; 8]) })
+    }
+
+    // SAFETY (every `unsafe` block below): AVX instructions, which this type is documented
+    // to be used with only where the CPU has them.
+    impl BitAnd for MA8 {
+        type Output = Self;
+        #[inline(always)]
+        fn bitand(self, o: Self) -> Self {
+            MA8(unsafe { _mm256_and_ps(self.0, o.0) })
+        }
+    }
+
+    impl LaneMask for MA8 {
+        #[inline(always)]
+        fn any(self) -> bool {
+            unsafe { _mm256_movemask_ps(self.0) != 0 }
+        }
+        #[inline(always)]
+        fn all(self) -> bool {
+            unsafe { _mm256_movemask_ps(self.0) == 0xff }
+        }
+        #[inline(always)]
+        fn test(&self, i: usize) -> bool {
+            unsafe { (_mm256_movemask_ps(self.0) >> i) & 1 != 0 }
+        }
+    }
+
+    macro_rules! a8_binop {
+        ($tr:ident, $f:ident, $op:ident) => {
+            impl $tr for A8 {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, o: Self) -> Self {
+                    A8(unsafe { $op(self.0, o.0) })
+                }
+            }
+        };
+    }
+    a8_binop!(Add, add, _mm256_add_ps);
+    a8_binop!(Sub, sub, _mm256_sub_ps);
+    a8_binop!(Mul, mul, _mm256_mul_ps);
+    a8_binop!(Div, div, _mm256_div_ps);
+
+    impl Neg for A8 {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            A8(unsafe { _mm256_xor_ps(_mm256_set1_ps(-0.0), self.0) })
+        }
+    }
+
+    macro_rules! a8_cmp {
+        ($f:ident, $pred:ident) => {
+            #[inline(always)]
+            fn $f(self, o: Self) -> MA8 {
+                MA8(unsafe { _mm256_cmp_ps::<$pred>(self.0, o.0) })
+            }
+        };
+    }
+
+    impl Lanes for A8 {
+        type Mask = MA8;
+        const N: usize = 8;
+        const ZERO: Self = splat_const(0.0);
+        const ONE: Self = splat_const(1.0);
+        const NEG_ONE: Self = splat_const(-1.0);
+        #[inline(always)]
+        fn splat(v: f32) -> Self {
+            A8(unsafe { _mm256_set1_ps(v) })
+        }
+        #[inline(always)]
+        fn from_fn(f: impl FnMut(usize) -> f32) -> Self {
+            let a: [f32; 8] = std::array::from_fn(f);
+            A8(unsafe { _mm256_loadu_ps(a.as_ptr()) })
+        }
+        #[inline(always)]
+        fn lane(self, i: usize) -> f32 {
+            // SAFETY: a __m256 is eight f32s.
+            let a = unsafe { std::mem::transmute::<__m256, [f32; 8]>(self.0) };
+            a[i]
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Self {
+            A8(unsafe { _mm256_sqrt_ps(self.0) })
+        }
+        #[inline(always)]
+        fn recip(self) -> Self {
+            // As glam's SSE `recip`: a true division.
+            A8(unsafe { _mm256_div_ps(_mm256_set1_ps(1.0), self.0) })
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            A8(unsafe { _mm256_and_ps(self.0, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff))) })
+        }
+        #[inline(always)]
+        fn max(self, o: Self) -> Self {
+            A8(unsafe { _mm256_max_ps(self.0, o.0) })
+        }
+        #[inline(always)]
+        fn min(self, o: Self) -> Self {
+            A8(unsafe { _mm256_min_ps(self.0, o.0) })
+        }
+        #[inline(always)]
+        fn clamp(self, lo: Self, hi: Self) -> Self {
+            // glam's order: max with the floor, then min with the ceiling.
+            self.max(lo).min(hi)
+        }
+        // The predicates of SSE's cmpgt/lt/ge/le (ordered) and cmpneq (unordered).
+        a8_cmp!(cmpgt, _CMP_GT_OS);
+        a8_cmp!(cmplt, _CMP_LT_OS);
+        a8_cmp!(cmpge, _CMP_GE_OS);
+        a8_cmp!(cmple, _CMP_LE_OS);
+        a8_cmp!(cmpne, _CMP_NEQ_UQ);
+        #[inline(always)]
+        fn select(m: MA8, a: Self, b: Self) -> Self {
+            A8(unsafe { _mm256_blendv_ps(b.0, a.0, m.0) })
+        }
+    }
+
+    impl Octet for A8 {
+        #[inline(always)]
+        fn pair(lo: Vec4, hi: Vec4) -> Self {
+            A8(unsafe { _mm256_set_m128(hi.into(), lo.into()) })
+        }
+        #[inline(always)]
+        fn halves(self) -> [Vec4; 2] {
+            unsafe { [_mm256_castps256_ps128(self.0).into(), _mm256_extractf128_ps::<1>(self.0).into()] }
+        }
+    }
+}
+
 /// 3-vectors, one per lane.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct V3<L> {
@@ -360,17 +540,18 @@ impl V3<Vec4> {
     }
 }
 
-impl V3<F8> {
+impl<L: Octet> V3<L> {
     /// Lanes 0–7 from two quads.
     #[inline(always)]
     pub fn pair(lo: V3x4, hi: V3x4) -> Self {
-        Self { x: F8(lo.x, hi.x), y: F8(lo.y, hi.y), z: F8(lo.z, hi.z) }
+        Self { x: L::pair(lo.x, hi.x), y: L::pair(lo.y, hi.y), z: L::pair(lo.z, hi.z) }
     }
 
     /// Lanes 0–3 and 4–7.
     #[inline(always)]
     pub fn halves(self) -> [V3x4; 2] {
-        [V3 { x: self.x.0, y: self.y.0, z: self.z.0 }, V3 { x: self.x.1, y: self.y.1, z: self.z.1 }]
+        let (x, y, z) = (self.x.halves(), self.y.halves(), self.z.halves());
+        [V3 { x: x[0], y: y[0], z: z[0] }, V3 { x: x[1], y: y[1], z: z[1] }]
     }
 }
 
@@ -507,14 +688,12 @@ impl Q<Vec4> {
     }
 }
 
-impl Q<F8> {
+impl<L: Octet> Q<L> {
     /// Lanes 0–3 and 4–7.
     #[inline(always)]
     pub fn halves(self) -> [Q4; 2] {
-        [
-            Q { x: self.x.0, y: self.y.0, z: self.z.0, w: self.w.0 },
-            Q { x: self.x.1, y: self.y.1, z: self.z.1, w: self.w.1 },
-        ]
+        let (x, y, z, w) = (self.x.halves(), self.y.halves(), self.z.halves(), self.w.halves());
+        [Q { x: x[0], y: y[0], z: z[0], w: w[0] }, Q { x: x[1], y: y[1], z: z[1], w: w[1] }]
     }
 }
 
@@ -584,8 +763,13 @@ pub fn translation_lanes(m: [&Mat4; 4]) -> V3x4 {
 /// `v` (lanes) in the frames of `axes`: the dots with the columns over the columns' lengths.
 #[inline(always)]
 pub fn to_frames<L: Lanes>(axes: &[V3<L>; 3], v: V3<L>) -> V3<L> {
-    let d = |a: V3<L>| a.dot(v) / a.length_squared().max(L::splat(1e-30)).sqrt();
-    V3 { x: d(axes[0]), y: d(axes[1]), z: d(axes[2]) }
+    // Plain calls, no closures: a closure is not always inlined, and one left out of the
+    // AVX2 path's function would not have its instruction set.
+    #[inline(always)]
+    fn d<L: Lanes>(a: V3<L>, v: V3<L>) -> L {
+        a.dot(v) / a.length_squared().max(L::splat(1e-30)).sqrt()
+    }
+    V3 { x: d(axes[0], v), y: d(axes[1], v), z: d(axes[2], v) }
 }
 
 /// The turn about unit `n` taking the part of `u` perpendicular to `n` onto that of `v`, lane
@@ -651,24 +835,29 @@ impl TwoBoneJobN<Vec4> {
     }
 }
 
-impl TwoBoneJobN<F8> {
+/// Three columns' lanes 0–7 from two quads'.
+#[inline(always)]
+fn pair_axes<L: Octet>(lo: &[V3x4; 3], hi: &[V3x4; 3]) -> [V3<L>; 3] {
+    [V3::pair(lo[0], hi[0]), V3::pair(lo[1], hi[1]), V3::pair(lo[2], hi[2])]
+}
+
+impl<L: Octet> TwoBoneJobN<L> {
     /// Eight lanes from two quads (lanes 0–3 from `lo`).
     #[inline(always)]
     pub fn pair(lo: &TwoBoneJob4, hi: &TwoBoneJob4) -> Self {
-        let v = |a: V3x4, b: V3x4| V3::pair(a, b);
-        let axes = |a: &[V3x4; 3], b: &[V3x4; 3]| [v(a[0], b[0]), v(a[1], b[1]), v(a[2], b[2])];
+        let v = V3::pair;
         Self {
             start: v(lo.start, hi.start),
             mid: v(lo.mid, hi.mid),
             end: v(lo.end, hi.end),
-            start_axes: axes(&lo.start_axes, &hi.start_axes),
-            mid_axes: axes(&lo.mid_axes, &hi.mid_axes),
+            start_axes: pair_axes(&lo.start_axes, &hi.start_axes),
+            mid_axes: pair_axes(&lo.mid_axes, &hi.mid_axes),
             target: v(lo.target, hi.target),
             pole: v(lo.pole, hi.pole),
             axis: v(lo.axis, hi.axis),
-            twist: F8(lo.twist, hi.twist),
-            soften: F8(lo.soften, hi.soften),
-            weight: F8(lo.weight, hi.weight),
+            twist: L::pair(lo.twist, hi.twist),
+            soften: L::pair(lo.soften, hi.soften),
+            weight: L::pair(lo.weight, hi.weight),
         }
     }
 }
@@ -722,11 +911,12 @@ impl<L: Lanes> TwoBoneJobN<L> {
         let live_start = live & l2.cmpgt(L::ZERO) & l2.cmplt(L::splat(f32::INFINITY));
         let start_world = Q::select(live_start, start_world.normalize(), Q::IDENTITY);
         let mid_world = Q::select(live, mid_world.normalize(), Q::IDENTITY);
-        let local = |axes: &[V3<L>; 3], q: Q<L>| Q::new(to_frames(axes, q.vector()), q.w);
         let full = self.weight.cmpge(L::ONE);
+        let start_local = Q::new(to_frames(&self.start_axes, start_world.vector()), start_world.w);
+        let mid_local = Q::new(to_frames(&self.mid_axes, mid_world.vector()), mid_world.w);
         TwoBoneOutputN {
-            start_correction: weighted4(local(&self.start_axes, start_world), self.weight),
-            mid_correction: weighted4(local(&self.mid_axes, mid_world), self.weight),
+            start_correction: weighted4(start_local, self.weight),
+            mid_correction: weighted4(mid_local, self.weight),
             start_world,
             mid_world,
             reached: live & full & (c - x).abs().cmple(L::splat(1e-5) * chain),
@@ -757,8 +947,11 @@ fn arc4<L: Lanes>(d: V3<L>, u: V3<L>, fallback: V3<L>) -> Q<L> {
 /// orthogonal, as a TRS global without shear has them): each column's dot over its length².
 #[inline(always)]
 fn to_frames_inv<L: Lanes>(axes: &[V3<L>; 3], v: V3<L>) -> V3<L> {
-    let d = |a: V3<L>| a.dot(v) / a.length_squared().max(L::splat(1e-30));
-    V3 { x: d(axes[0]), y: d(axes[1]), z: d(axes[2]) }
+    #[inline(always)]
+    fn d<L: Lanes>(a: V3<L>, v: V3<L>) -> L {
+        a.dot(v) / a.length_squared().max(L::splat(1e-30))
+    }
+    V3 { x: d(axes[0], v), y: d(axes[1], v), z: d(axes[2], v) }
 }
 
 /// `v` over its length, lanes of zero length left zero (and a mask of the others).
@@ -790,21 +983,21 @@ pub struct AimJobN<L> {
 /// Four aim solves.
 pub type AimJob4 = AimJobN<Vec4>;
 
-impl AimJobN<F8> {
+impl<L: Octet> AimJobN<L> {
     /// Eight lanes from two quads (lanes 0–3 from `lo`).
     #[inline(always)]
     pub fn pair(lo: &AimJob4, hi: &AimJob4) -> Self {
-        let v = |a: V3x4, b: V3x4| V3::pair(a, b);
+        let v = V3::pair;
         Self {
             position: v(lo.position, hi.position),
-            axes: [v(lo.axes[0], hi.axes[0]), v(lo.axes[1], hi.axes[1]), v(lo.axes[2], hi.axes[2])],
+            axes: pair_axes(&lo.axes, &hi.axes),
             target: v(lo.target, hi.target),
             forward: v(lo.forward, hi.forward),
             up: v(lo.up, hi.up),
             offset: v(lo.offset, hi.offset),
             pole: v(lo.pole, hi.pole),
-            twist: F8(lo.twist, hi.twist),
-            weight: F8(lo.weight, hi.weight),
+            twist: L::pair(lo.twist, hi.twist),
+            weight: L::pair(lo.weight, hi.weight),
         }
     }
 }
