@@ -398,11 +398,11 @@ impl CrowdPlan {
         targets: [&[Vec3; 4]; 4],
         looks: [Vec3; 4],
     ) {
-        self.solve4_with(locals, globals, targets, looks, &|about, m| *m = rigid(about, m));
+        self.solve4_with(locals, globals, targets, looks, &Sse);
     }
 
-    /// [`CrowdPlan::solve4`] with the moved globals refreshed by `move_by` (a rigid motion
-    /// applied to a matrix in place: [`rigid`], or [`rigid_avx`] in the AVX2 path).
+    /// [`CrowdPlan::solve4`] with the moved globals refreshed by `mover` ([`rigid`], or
+    /// [`rigid_avx`] in the AVX2 path).
     #[inline(always)]
     fn solve4_with(
         &self,
@@ -410,7 +410,7 @@ impl CrowdPlan {
         mut globals: [&mut [Mat4]; 4],
         targets: [&[Vec3; 4]; 4],
         looks: [Vec3; 4],
-        move_by: &impl Fn((Mat3A, Vec3A), &mut Mat4),
+        mover: &impl Mover,
     ) {
         for k in 0..4 {
             let job = limb_job4(self.limbs[k], globals.each_ref().map(|g| &**g), targets.map(|t| t[k]));
@@ -420,10 +420,10 @@ impl CrowdPlan {
                 &motion,
                 locals.each_mut().map(|l| &mut **l),
                 globals.each_mut().map(|g| &mut **g),
-                move_by,
+                mover,
             );
         }
-        let c = head_job4(self.head, globals.each_ref().map(|g| &**g), looks).solve().0;
+        let c = with_head_axes(head_inputs4(self.head, globals.each_ref().map(|g| &**g), looks)).solve().0;
         apply_head4(self.head, c, locals, globals);
     }
 
@@ -438,7 +438,7 @@ impl CrowdPlan {
         mut globals: [&mut [Mat4]; 8],
         targets: [&[Vec3; 4]; 8],
         looks: [Vec3; 8],
-        move_by: &impl Fn((Mat3A, Vec3A), &mut Mat4),
+        mover: &impl Mover,
     ) {
         for k in 0..4 {
             let limb = self.limbs[k];
@@ -448,13 +448,13 @@ impl CrowdPlan {
             let [ma, mb] = limb_motion(&job, &job.solve()).halves();
             let (la, lb) = split8(locals.each_mut().map(|l| &mut **l));
             let (ga, gb) = split8(globals.each_mut().map(|g| &mut **g));
-            self.apply_limb4(k, &ma, la, ga, move_by);
-            self.apply_limb4(k, &mb, lb, gb, move_by);
+            self.apply_limb4(k, &ma, la, ga, mover);
+            self.apply_limb4(k, &mb, lb, gb, mover);
         }
         let (ga, gb) = split8(globals.each_ref().map(|g| &**g));
         let (la, lb) = split8(looks);
-        let [ca, cb] =
-            AimJobN::<L>::pair(&head_job4(self.head, ga, la), &head_job4(self.head, gb, lb)).solve().0.halves();
+        let aim = AimJobN::<L>::pair(&head_inputs4(self.head, ga, la), &head_inputs4(self.head, gb, lb));
+        let [ca, cb] = with_head_axes(aim).solve().0.halves();
         let ((la, lb), (ga, gb)) = (split8(locals), split8(globals));
         apply_head4(self.head, ca, la, ga);
         apply_head4(self.head, cb, lb, gb);
@@ -469,7 +469,7 @@ impl CrowdPlan {
         motion: &LimbMotion<Vec4>,
         locals: [&mut [Transform]; 4],
         globals: [&mut [Mat4]; 4],
-        move_by: &impl Fn((Mat3A, Vec3A), &mut Mat4),
+        mover: &impl Mover,
     ) {
         let limb = self.limbs[k];
         let (t_s, t_sm) = (motion.t_s.to_lanes_a(), motion.t_sm.to_lanes_a());
@@ -478,10 +478,10 @@ impl CrowdPlan {
         for (i, (l, g)) in locals.into_iter().zip(globals).enumerate() {
             l[limb.start].rotation *= c_s[i];
             l[limb.mid].rotation *= c_m[i];
-            let (about_s, about_sm) = ((r_s[i], t_s[i]), (r_sm[i], t_sm[i]));
-            move_by(about_s, &mut g[limb.start]);
+            let (about_s, about_sm) = (mover.prepare((r_s[i], t_s[i])), mover.prepare((r_sm[i], t_sm[i])));
+            mover.apply(&about_s, &mut g[limb.start]);
             for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
-                move_by(if under { about_sm } else { about_s }, &mut g[n]);
+                mover.apply(if under { &about_sm } else { &about_s }, &mut g[n]);
             }
         }
     }
@@ -537,22 +537,31 @@ fn split8<T>(v: [T; 8]) -> ([T; 4], [T; 4]) {
     ([a, b, c, d], [e, f, g, h])
 }
 
-/// Four heads' look-at jobs: the model's +Z and +Y as each pose has them, toward `looks`.
+/// Four heads' look-at jobs toward `looks`, the axes not yet in the heads' frames (see
+/// [`with_head_axes`]).
 #[inline(always)]
-fn head_job4(head: usize, globals: [&[Mat4]; 4], looks: [Vec3; 4]) -> AimJob4 {
+fn head_inputs4(head: usize, globals: [&[Mat4]; 4], looks: [Vec3; 4]) -> AimJob4 {
     let (axes, position) = matrix_lanes(globals.map(|g| &g[head]));
     AimJob4 {
         position,
         axes,
         target: V3x4::from_lanes(looks),
-        // The model's +Z and +Y in the head's frame, as the pose has it.
-        forward: to_frames(&axes, V3x4::splat(Vec3::Z)),
-        up: to_frames(&axes, V3x4::splat(Vec3::Y)),
+        forward: V3x4::ZERO,
+        up: V3x4::ZERO,
         offset: V3x4::ZERO,
         pole: V3x4::splat(Vec3::Y),
         twist: Vec4::ZERO,
         weight: Vec4::ONE,
     }
+}
+
+/// The look-at's forward and up: the model's +Z and +Y in each head's frame, as the pose has
+/// it (after pairing, so eight lanes do it at once).
+#[inline(always)]
+fn with_head_axes<L: Lanes>(mut aim: AimJobN<L>) -> AimJobN<L> {
+    aim.forward = to_frames(&aim.axes, V3::splat(Vec3::Z));
+    aim.up = to_frames(&aim.axes, V3::splat(Vec3::Y));
+    aim
 }
 
 /// Four heads turned by the corrections `c`: the locals' rotations, and the globals' axes.
@@ -584,21 +593,72 @@ fn rigid((r, t): (Mat3A, Vec3A), m: &Mat4) -> Mat4 {
     Mat4::from_cols(turn(m.x_axis), turn(m.y_axis), turn(m.z_axis), w)
 }
 
+/// How the crowd refreshes the moved globals: a rigid motion made ready once per lane and limb
+/// ([`Mover::prepare`]), then applied to each moved matrix in place.
+trait Mover {
+    type Ready: Copy;
+    fn prepare(&self, about: (Mat3A, Vec3A)) -> Self::Ready;
+    fn apply(&self, ready: &Self::Ready, m: &mut Mat4);
+}
+
+/// [`rigid`], in the baseline instruction set.
+struct Sse;
+
+impl Mover for Sse {
+    type Ready = (Mat3A, Vec3A);
+    #[inline(always)]
+    fn prepare(&self, about: (Mat3A, Vec3A)) -> Self::Ready {
+        about
+    }
+    #[inline(always)]
+    fn apply(&self, ready: &Self::Ready, m: &mut Mat4) {
+        *m = rigid(*ready, m);
+    }
+}
+
+/// [`rigid_avx`]: made only in [`solve_crowd_avx2`], on a CPU with AVX2.
+#[cfg(target_arch = "x86_64")]
+struct Avx;
+
+#[cfg(target_arch = "x86_64")]
+impl Mover for Avx {
+    type Ready = [std::arch::x86_64::__m256; 4];
+    #[inline(always)]
+    fn prepare(&self, about: (Mat3A, Vec3A)) -> Self::Ready {
+        // SAFETY: an `Avx` exists only where the CPU has AVX2.
+        unsafe { rigid_avx_ready(about) }
+    }
+    #[inline(always)]
+    fn apply(&self, ready: &Self::Ready, m: &mut Mat4) {
+        // SAFETY: as `prepare`.
+        unsafe { rigid_avx(ready, m) }
+    }
+}
+
+/// [`rigid_avx`]'s operands: each column of `r` in both halves of a register, and `t` in the
+/// upper half (where the translation column sits).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+fn rigid_avx_ready((r, t): (Mat3A, Vec3A)) -> [std::arch::x86_64::__m256; 4] {
+    use std::arch::x86_64::*;
+    let both = |v: Vec3A| {
+        let x = __m128::from(v);
+        _mm256_set_m128(x, x)
+    };
+    [both(r.x_axis), both(r.y_axis), both(r.z_axis), _mm256_set_m128(__m128::from(t), _mm_setzero_ps())]
+}
+
 /// [`rigid`] in place with 256-bit AVX: two columns per register, the same products and sums
 /// in the same order (so the same bits), half the instructions.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-fn rigid_avx((r, t): (Mat3A, Vec3A), m: &mut Mat4) {
+fn rigid_avx(&[rx, ry, rz, t_hi]: &[std::arch::x86_64::__m256; 4], m: &mut Mat4) {
     use std::arch::x86_64::*;
     let p: *mut f32 = (m as *mut Mat4).cast();
     // SAFETY: a Mat4 is 16 contiguous f32s; unaligned loads and stores.
     let (lo, hi) = unsafe { (_mm256_loadu_ps(p), _mm256_loadu_ps(p.add(8))) };
-    let both = |v: Vec3A| {
-        let x = __m128::from(v);
-        _mm256_set_m128(x, x)
-    };
-    let (rx, ry, rz) = (both(r.x_axis), both(r.y_axis), both(r.z_axis));
     let turn = |c: __m256| {
         let xs = _mm256_mul_ps(rx, _mm256_permute_ps::<0x00>(c));
         let ys = _mm256_mul_ps(ry, _mm256_permute_ps::<0x55>(c));
@@ -607,7 +667,7 @@ fn rigid_avx((r, t): (Mat3A, Vec3A), m: &mut Mat4) {
     // Each column's w kept; the translation (the upper half of `hi`) moved by t.
     let lo_out = _mm256_blend_ps::<0b1000_1000>(turn(lo), lo);
     let th = turn(hi);
-    let moved = _mm256_add_ps(th, _mm256_set_m128(__m128::from(t), _mm_setzero_ps()));
+    let moved = _mm256_add_ps(th, t_hi);
     let hi_out = _mm256_blend_ps::<0b1000_1000>(_mm256_blend_ps::<0b0111_0000>(th, moved), hi);
     // SAFETY: as the loads.
     unsafe {
@@ -678,13 +738,13 @@ pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pac
         unsafe { solve_crowd_avx2(scene, plan, chars) };
         return;
     }
-    solve_crowd_with::<F8>(scene, plan, chars, packed, &|about, m| *m = rigid(about, m));
+    solve_crowd_with::<F8>(scene, plan, chars, packed, &Sse);
 }
 
 /// [`solve_crowd`]'s packed path as compiled for the baseline instruction set, whatever the
 /// CPU has (what a CPU without AVX2 runs; for comparing the two).
 pub fn solve_crowd_baseline(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
-    solve_crowd_with::<F8>(scene, plan, chars, true, &|about, m| *m = rigid(about, m));
+    solve_crowd_with::<F8>(scene, plan, chars, true, &Sse);
 }
 
 /// [`solve_crowd_with`], packed, compiled for AVX2.
@@ -694,8 +754,8 @@ pub fn solve_crowd_baseline(scene: &Scene, plan: &CrowdPlan, chars: &mut [Charac
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn solve_crowd_avx2(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
-    // A closure here has this function's target features, so it may call (and inline) AVX code.
-    solve_crowd_with::<A8>(scene, plan, chars, true, &|about, m| rigid_avx(about, m));
+    // Everything inlined here gets this function's target features (and `Avx` its AVX code).
+    solve_crowd_with::<A8>(scene, plan, chars, true, &Avx);
 }
 
 /// [`solve_crowd`] in whatever instruction set its caller is compiled for, eight lanes as `L`.
@@ -705,7 +765,7 @@ fn solve_crowd_with<L: Octet>(
     plan: &CrowdPlan,
     chars: &mut [Character],
     packed: bool,
-    move_by: &impl Fn((Mat3A, Vec3A), &mut Mat4),
+    mover: &impl Mover,
 ) {
     let mut rest = &mut chars[..];
     if packed {
@@ -719,7 +779,7 @@ fn solve_crowd_with<L: Octet>(
                 [a.1, b.1, c.1, d.1, e.1, f.1, g.1, h.1],
                 [a.2, b.2, c.2, d.2, e.2, f.2, g.2, h.2],
                 looks,
-                move_by,
+                mover,
             );
         }
         rest = octets.into_remainder();
@@ -731,7 +791,7 @@ fn solve_crowd_with<L: Octet>(
                 [&mut a.globals, &mut b.globals, &mut c.globals, &mut d.globals],
                 [&a.targets, &b.targets, &c.targets, &d.targets],
                 [a.look, b.look, c.look, d.look],
-                move_by,
+                mover,
             );
         }
         rest = quads.into_remainder();
