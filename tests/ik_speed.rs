@@ -495,3 +495,44 @@ fn packed_rotation_matrices_match_each_quaternion_in_f64() {
     println!("packed rotation matrices vs f64: {worst:.2e}");
     assert!(worst < 1e-6, "a lane's matrix is {worst:.2e} off");
 }
+
+/// `to_frames` (a vector into joints' frames, the columns' lengths divided out) on lanes of
+/// unscaled joints (where it skips the square roots and divisions when all lanes are unit),
+/// scaled ones, and both mixed in one register, against the same projection in f64.
+#[test]
+fn packed_to_frames_matches_f64_on_unit_scaled_and_mixed_lanes() {
+    use sinew::ik::packed::to_frames;
+    let mut rng = Rng(0x5eed_70f2_0000_0006);
+    let mut worst = 0.0f64;
+    for k in 0..600 {
+        let scales: [f32; 4] = std::array::from_fn(|i| match k % 3 {
+            0 => 1.0,
+            1 => rng.range(0.5, 2.0),
+            _ => {
+                if i % 2 == 0 {
+                    1.0
+                } else {
+                    rng.range(0.5, 2.0)
+                }
+            }
+        });
+        let m: [Mat4; 4] = std::array::from_fn(|i| {
+            Mat4::from_scale_rotation_translation(Vec3::splat(scales[i]), rng.rotation(), rng.dir())
+        });
+        let v: [Vec3; 4] = std::array::from_fn(|_| rng.dir() * rng.range(0.1, 3.0));
+        let col = |c: usize| V3x4::from_lanes(std::array::from_fn(|i| m[i].col(c).truncate()));
+        let got = to_frames(&[col(0), col(1), col(2)], V3x4::from_lanes(v));
+        for i in 0..4 {
+            let (g, vd) = (m[i].as_dmat4(), v[i].as_dvec3());
+            let want = DVec3::new(
+                g.x_axis.truncate().dot(vd) / g.x_axis.truncate().length(),
+                g.y_axis.truncate().dot(vd) / g.y_axis.truncate().length(),
+                g.z_axis.truncate().dot(vd) / g.z_axis.truncate().length(),
+            );
+            let err = (got.lane(i).as_dvec3() - want).length() / vd.length();
+            worst = worst.max(err);
+            assert!(err < 1e-6, "case {k} lane {i} (scale {}): {err:.2e}", scales[i]);
+        }
+    }
+    println!("to_frames vs f64: worst {worst:.2e} of |v|");
+}

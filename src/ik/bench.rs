@@ -16,8 +16,8 @@ use super::layer::{Limb, find_head, find_limb, two_bone_job};
 #[cfg(target_arch = "x86_64")]
 use super::packed::A8;
 use super::packed::{
-    AimJob4, AimJobN, F8, Lanes, Octet, Q, Q4, TwoBoneJob4, TwoBoneJobN, TwoBoneOutputN, V3, V3x4, matrix_lanes, sqrt4,
-    to_frames, translation_lanes,
+    AimJob4, AimJobN, F8, LaneMask, Lanes, Octet, Q, Q4, TwoBoneJob4, TwoBoneJobN, TwoBoneOutputN, V3, V3x4,
+    matrix_lanes, to_frames, translation_lanes,
 };
 use super::two_bone::TwoBoneJob;
 use crate::anim::sample::RotationBlend;
@@ -413,7 +413,8 @@ impl CrowdPlan {
         mover: &impl Mover,
     ) {
         for k in 0..4 {
-            let job = limb_job4(self.limbs[k], globals.each_ref().map(|g| &**g), targets.map(|t| t[k]));
+            let job =
+                with_limb_bend(limb_inputs4(self.limbs[k], globals.each_ref().map(|g| &**g), targets.map(|t| t[k])));
             let motion = limb_motion(&job, &job.solve());
             self.apply_limb4(
                 k,
@@ -444,7 +445,7 @@ impl CrowdPlan {
             let limb = self.limbs[k];
             let (ga, gb) = split8(globals.each_ref().map(|g| &**g));
             let (ta, tb) = split8(targets.map(|t| t[k]));
-            let job = TwoBoneJobN::<L>::pair(&limb_job4(limb, ga, ta), &limb_job4(limb, gb, tb));
+            let job = with_limb_bend(TwoBoneJobN::<L>::pair(&limb_inputs4(limb, ga, ta), &limb_inputs4(limb, gb, tb)));
             let [ma, mb] = limb_motion(&job, &job.solve()).halves();
             let (la, lb) = split8(locals.each_mut().map(|l| &mut **l));
             let (ga, gb) = split8(globals.each_mut().map(|g| &mut **g));
@@ -676,31 +677,13 @@ fn rigid_avx(&[rx, ry, rz, t_hi]: &[std::arch::x86_64::__m256; 4], m: &mut Mat4)
     }
 }
 
-/// Four lanes of [`two_bone_job`]'s inputs for `limb`: hinge axis and pole from each clip
-/// pose's own bend (a straight limb: the mid joint's X axis, the pole across it).
+/// Four lanes of [`two_bone_job`]'s inputs for `limb`, the hinge axis and pole not yet found
+/// (see [`with_limb_bend`]).
 #[inline(always)]
-fn limb_job4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJob4 {
+fn limb_inputs4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJob4 {
     let (start_axes, s) = matrix_lanes(globals.map(|g| &g[limb.start]));
     let (mid_axes, m) = matrix_lanes(globals.map(|g| &g[limb.mid]));
     let (e, t) = (translation_lanes(globals.map(|g| &g[limb.end])), V3x4::from_lanes(targets));
-    let mut axis = (e - m).cross(s - m);
-    let (line, ll2) = (e - s, (e - s).length_squared());
-    let line = V3x4::select(ll2.cmpgt(Vec4::ZERO), line.scale(sqrt4(ll2).recip()), V3x4::ZERO);
-    let off = (m - s) - line.scale(line.dot(m - s));
-    let l2 = off.length_squared();
-    let mut pole = V3x4::select(l2.cmpgt(Vec4::ZERO), off.scale(sqrt4(l2).recip()), V3x4::splat(Vec3::Y));
-    let straight = axis.length_squared().cmple(Vec4::splat(1e-30));
-    if straight.any() {
-        let (mut ax, mut po) = ([Vec3::ZERO; 4], [Vec3::ZERO; 4]);
-        for i in 0..4 {
-            (ax[i], po[i]) = (axis.lane(i), pole.lane(i));
-            if straight.test(i) {
-                ax[i] = globals[i][limb.mid].transform_vector3(Vec3::X).normalize_or_zero();
-                po[i] = ax[i].cross(targets[i] - s.lane(i)).try_normalize().unwrap_or(Vec3::Y);
-            }
-        }
-        (axis, pole) = (V3x4::from_lanes(ax), V3x4::from_lanes(po));
-    }
     TwoBoneJob4 {
         start: s,
         mid: m,
@@ -708,12 +691,45 @@ fn limb_job4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJo
         start_axes,
         mid_axes,
         target: t,
-        pole,
-        axis,
+        pole: V3x4::ZERO,
+        axis: V3x4::ZERO,
         twist: Vec4::ZERO,
         soften: Vec4::ONE,
         weight: Vec4::ONE,
     }
+}
+
+/// The hinge axis and pole from each clip pose's own bend, as [`two_bone_job`] finds them (a
+/// straight limb: the mid joint's X axis, the pole across it and the target); after pairing,
+/// so eight lanes do it at once.
+#[inline(always)]
+fn with_limb_bend<L: Lanes>(mut job: TwoBoneJobN<L>) -> TwoBoneJobN<L> {
+    let (s, m, e) = (job.start, job.mid, job.end);
+    let axis = (e - m).cross(s - m);
+    let (line, ll2) = (e - s, (e - s).length_squared());
+    let line = V3::select(ll2.cmpgt(L::ZERO), line.scale(ll2.sqrt().recip()), V3::ZERO);
+    let off = (m - s) - line.scale(line.dot(m - s));
+    let l2 = off.length_squared();
+    (job.axis, job.pole) = (axis, V3::select(l2.cmpgt(L::ZERO), off.scale(l2.sqrt().recip()), V3::splat(Vec3::Y)));
+    let straight = axis.length_squared().cmple(L::splat(1e-30));
+    if straight.any() {
+        straighten(&mut job, straight);
+    }
+    job
+}
+
+/// [`with_limb_bend`]'s straight lanes, one at a time (rare: a clip pose with a limb exactly
+/// straight).
+#[inline(never)]
+fn straighten<L: Lanes>(job: &mut TwoBoneJobN<L>, straight: L::Mask) {
+    let mut axis: Vec<Vec3> = (0..L::N).map(|i| job.axis.lane(i)).collect();
+    let mut pole: Vec<Vec3> = (0..L::N).map(|i| job.pole.lane(i)).collect();
+    for i in (0..L::N).filter(|&i| straight.test(i)) {
+        axis[i] = job.mid_axes[0].lane(i).normalize_or_zero();
+        pole[i] = axis[i].cross(job.target.lane(i) - job.start.lane(i)).try_normalize().unwrap_or(Vec3::Y);
+    }
+    let lanes = |v: &[Vec3]| V3 { x: L::from_fn(|i| v[i].x), y: L::from_fn(|i| v[i].y), z: L::from_fn(|i| v[i].z) };
+    (job.axis, job.pole) = (lanes(&axis), lanes(&pole));
 }
 
 fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
@@ -769,9 +785,9 @@ fn solve_crowd_with<L: Octet>(
 ) {
     let mut rest = &mut chars[..];
     if packed {
-        let mut octets = rest.chunks_exact_mut(8);
-        for o in &mut octets {
-            let o: &mut [Character; 8] = o.try_into().expect("chunks of eight");
+        let whole = rest.len() / 8 * 8;
+        for at in (0..whole).step_by(8) {
+            let o: &mut [Character; 8] = (&mut rest[at..at + 8]).try_into().expect("eight characters");
             let looks = o.each_ref().map(|c| c.look);
             let [a, b, c, d, e, f, g, h] = o.each_mut().map(|c| (&mut c.locals[..], &mut c.globals[..], &c.targets));
             plan.solve8_with::<L>(
@@ -782,7 +798,7 @@ fn solve_crowd_with<L: Octet>(
                 mover,
             );
         }
-        rest = octets.into_remainder();
+        rest = &mut rest[whole..];
         let mut quads = rest.chunks_exact_mut(4);
         for quad in &mut quads {
             let [a, b, c, d] = quad else { unreachable!("chunks of four") };

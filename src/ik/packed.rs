@@ -760,16 +760,29 @@ pub fn translation_lanes(m: [&Mat4; 4]) -> V3x4 {
     V3x4 { x: t.x_axis, y: t.y_axis, z: t.z_axis }
 }
 
-/// `v` (lanes) in the frames of `axes`: the dots with the columns over the columns' lengths.
+/// Which lanes of a column's length² are 1 to within a few ulps (an unscaled joint's), where
+/// dividing by the length (or its square) is dividing by 1 to within f32's precision.
+#[inline(always)]
+fn unit<L: Lanes>(l2: L) -> L::Mask {
+    (l2 - L::ONE).abs().cmple(L::splat(4.0 * f32::EPSILON))
+}
+
+/// `v` (lanes) in the frames of `axes`: the dots with the columns over the columns' lengths
+/// (columns of unit length as they are: no square root or division where every lane has them,
+/// which an unscaled skeleton's globals do).
 #[inline(always)]
 pub fn to_frames<L: Lanes>(axes: &[V3<L>; 3], v: V3<L>) -> V3<L> {
     // Plain calls, no closures: a closure is not always inlined, and one left out of the
     // AVX2 path's function would not have its instruction set.
     #[inline(always)]
-    fn d<L: Lanes>(a: V3<L>, v: V3<L>) -> L {
-        a.dot(v) / a.length_squared().max(L::splat(1e-30)).sqrt()
+    fn d<L: Lanes>(a: V3<L>, l2: L, v: V3<L>) -> L {
+        L::select(unit(l2), a.dot(v), a.dot(v) / l2.max(L::splat(1e-30)).sqrt())
     }
-    V3 { x: d(axes[0], v), y: d(axes[1], v), z: d(axes[2], v) }
+    let l2 = [axes[0].length_squared(), axes[1].length_squared(), axes[2].length_squared()];
+    if (unit(l2[0]) & unit(l2[1]) & unit(l2[2])).all() {
+        return V3 { x: axes[0].dot(v), y: axes[1].dot(v), z: axes[2].dot(v) };
+    }
+    V3 { x: d(axes[0], l2[0], v), y: d(axes[1], l2[1], v), z: d(axes[2], l2[2], v) }
 }
 
 /// The turn about unit `n` taking the part of `u` perpendicular to `n` onto that of `v`, lane
@@ -944,14 +957,19 @@ fn arc4<L: Lanes>(d: V3<L>, u: V3<L>, fallback: V3<L>) -> Q<L> {
 }
 
 /// `v` (lanes) through the inverse of `axes` as a rotation with a scale per axis (the columns
-/// orthogonal, as a TRS global without shear has them): each column's dot over its length².
+/// orthogonal, as a TRS global without shear has them): each column's dot over its length²
+/// (unit columns as in [`to_frames`]).
 #[inline(always)]
 fn to_frames_inv<L: Lanes>(axes: &[V3<L>; 3], v: V3<L>) -> V3<L> {
     #[inline(always)]
-    fn d<L: Lanes>(a: V3<L>, v: V3<L>) -> L {
-        a.dot(v) / a.length_squared().max(L::splat(1e-30))
+    fn d<L: Lanes>(a: V3<L>, l2: L, v: V3<L>) -> L {
+        L::select(unit(l2), a.dot(v), a.dot(v) / l2.max(L::splat(1e-30)))
     }
-    V3 { x: d(axes[0], v), y: d(axes[1], v), z: d(axes[2], v) }
+    let l2 = [axes[0].length_squared(), axes[1].length_squared(), axes[2].length_squared()];
+    if (unit(l2[0]) & unit(l2[1]) & unit(l2[2])).all() {
+        return V3 { x: axes[0].dot(v), y: axes[1].dot(v), z: axes[2].dot(v) };
+    }
+    V3 { x: d(axes[0], l2[0], v), y: d(axes[1], l2[1], v), z: d(axes[2], l2[2], v) }
 }
 
 /// `v` over its length, lanes of zero length left zero (and a mask of the others).
