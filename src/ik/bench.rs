@@ -139,7 +139,7 @@ impl IkBenchReport {
             );
         }
         s += &format!(
-            "crowd: {} characters × 4 two-bone + look-at, packed 4 wide: {:.3} ms on 1 thread, {:.3} ms on 2 \
+            "crowd: {} characters × 4 two-bone + look-at, packed 8 wide: {:.3} ms on 1 thread, {:.3} ms on 2 \
              (one at a time: {:.3} ms on 1)\n",
             self.crowd.characters, self.crowd.ms_1_thread, self.crowd.ms_2_threads, self.crowd.scalar_ms_1_thread
         );
