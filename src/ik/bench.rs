@@ -13,7 +13,12 @@ use super::aim::AimJob;
 use super::chain::{ChainJob, ChainScratch, ChainSolver, chain_points};
 use super::dls::{DlsGoal, DlsJob, DlsJoint, DlsScratch, DlsSettings};
 use super::layer::{Limb, find_head, find_limb, two_bone_job};
-use super::packed::{AimJob4, TwoBoneJob4, V3x4, matrix_lanes, sqrt4, to_frames, translation_lanes};
+#[cfg(target_arch = "x86_64")]
+use super::packed::A8;
+use super::packed::{
+    AimJob4, AimJobN, F8, LaneMask, Lanes, Octet, Q, Q4, TwoBoneJob4, TwoBoneJobN, TwoBoneOutputN, V3, V3x4,
+    matrix_lanes, to_frames, translation_lanes,
+};
 use super::two_bone::TwoBoneJob;
 use crate::anim::sample::RotationBlend;
 use crate::scene::{Scene, Transform};
@@ -134,7 +139,7 @@ impl IkBenchReport {
             );
         }
         s += &format!(
-            "crowd: {} characters × 4 two-bone + look-at, packed 4 wide: {:.3} ms on 1 thread, {:.3} ms on 2 \
+            "crowd: {} characters × 4 two-bone + look-at, packed 8 wide: {:.3} ms on 1 thread, {:.3} ms on 2 \
              (one at a time: {:.3} ms on 1)\n",
             self.crowd.characters, self.crowd.ms_1_thread, self.crowd.ms_2_threads, self.crowd.scalar_ms_1_thread
         );
@@ -393,72 +398,188 @@ impl CrowdPlan {
         targets: [&[Vec3; 4]; 4],
         looks: [Vec3; 4],
     ) {
-        self.solve4_with(locals, globals, targets, looks, |about, m| *m = rigid(about, m));
+        self.solve4_with(locals, globals, targets, looks, &Sse);
     }
 
-    /// [`CrowdPlan::solve4`] with the moved globals refreshed by `move_by` (a rigid motion
-    /// applied to a matrix in place: [`rigid`], or [`rigid_avx`] in the AVX2 path).
+    /// [`CrowdPlan::solve4`] with the moved globals refreshed by `mover` ([`rigid`], or
+    /// [`rigid_avx`] in the AVX2 path).
     #[inline(always)]
     fn solve4_with(
         &self,
-        locals: [&mut [Transform]; 4],
-        globals: [&mut [Mat4]; 4],
+        mut locals: [&mut [Transform]; 4],
+        mut globals: [&mut [Mat4]; 4],
         targets: [&[Vec3; 4]; 4],
         looks: [Vec3; 4],
-        move_by: impl Fn((Mat3A, Vec3A), &mut Mat4),
+        mover: &impl Mover,
+    ) {
+        for k in 0..4 {
+            let job =
+                with_limb_bend(limb_inputs4(self.limbs[k], globals.each_ref().map(|g| &**g), targets.map(|t| t[k])));
+            let motion = limb_motion(&job, &job.solve());
+            self.apply_limb4(
+                k,
+                &motion,
+                locals.each_mut().map(|l| &mut **l),
+                globals.each_mut().map(|g| &mut **g),
+                mover,
+            );
+        }
+        let c = with_head_axes(head_inputs4(self.head, globals.each_ref().map(|g| &**g), looks)).solve().0;
+        apply_head4(self.head, c, locals, globals);
+    }
+
+    /// [`CrowdPlan::solve4_with`] for eight characters: each limb's two quads solved in one
+    /// instruction stream ([`F8`]), so that one quad's square roots and divisions run while
+    /// the other's wait; the inputs gathered and the results written back a quad at a time,
+    /// with the same operations as there (so the same bits).
+    #[inline(always)]
+    fn solve8_with<L: Octet>(
+        &self,
+        mut locals: [&mut [Transform]; 8],
+        mut globals: [&mut [Mat4]; 8],
+        targets: [&[Vec3; 4]; 8],
+        looks: [Vec3; 8],
+        mover: &impl Mover,
     ) {
         for k in 0..4 {
             let limb = self.limbs[k];
-            let job = limb_job4(limb, globals.each_ref().map(|g| &**g), targets.map(|t| t[k]));
-            let out = job.solve();
-            // x ↦ ws(x − s) + s, and below the mid ws(wm(x − m) + m − s) + s, in lanes; then
-            // each lane's two rigid motions as matrices.
-            let (ws, wm, s, m) = (out.start_world, out.mid_world, job.start, job.mid);
-            let t_s = (s - ws.rotate(s)).to_lanes_a();
-            let t_sm = (ws.rotate(m - wm.rotate(m) - s) + s).to_lanes_a();
-            let (r_s, r_sm) = (ws.to_mat3_lanes(), ws.mul_quat(wm).to_mat3_lanes());
-            let (c_s, c_m) = (out.start_correction.to_lanes(), out.mid_correction.to_lanes());
-            for i in 0..4 {
-                let (l, g) = (&mut *locals[i], &mut *globals[i]);
-                l[limb.start].rotation *= c_s[i];
-                l[limb.mid].rotation *= c_m[i];
-                let (about_s, about_sm) = ((r_s[i], t_s[i]), (r_sm[i], t_sm[i]));
-                move_by(about_s, &mut g[limb.start]);
-                for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
-                    move_by(if under { about_sm } else { about_s }, &mut g[n]);
-                }
+            let (ga, gb) = split8(globals.each_ref().map(|g| &**g));
+            let (ta, tb) = split8(targets.map(|t| t[k]));
+            let job = with_limb_bend(TwoBoneJobN::<L>::pair(&limb_inputs4(limb, ga, ta), &limb_inputs4(limb, gb, tb)));
+            let [ma, mb] = limb_motion(&job, &job.solve()).halves();
+            let (la, lb) = split8(locals.each_mut().map(|l| &mut **l));
+            let (ga, gb) = split8(globals.each_mut().map(|g| &mut **g));
+            self.apply_limb4(k, &ma, la, ga, mover);
+            self.apply_limb4(k, &mb, lb, gb, mover);
+        }
+        let (ga, gb) = split8(globals.each_ref().map(|g| &**g));
+        let (la, lb) = split8(looks);
+        let aim = AimJobN::<L>::pair(&head_inputs4(self.head, ga, la), &head_inputs4(self.head, gb, lb));
+        let [ca, cb] = with_head_axes(aim).solve().0.halves();
+        let ((la, lb), (ga, gb)) = (split8(locals), split8(globals));
+        apply_head4(self.head, ca, la, ga);
+        apply_head4(self.head, cb, lb, gb);
+    }
+
+    /// Limb `k`'s corrections and rigid motions on four characters: the locals' rotations
+    /// times the corrections, and the start's and the moved nodes' globals moved.
+    #[inline(always)]
+    fn apply_limb4(
+        &self,
+        k: usize,
+        motion: &LimbMotion<Vec4>,
+        locals: [&mut [Transform]; 4],
+        globals: [&mut [Mat4]; 4],
+        mover: &impl Mover,
+    ) {
+        let limb = self.limbs[k];
+        let (t_s, t_sm) = (motion.t_s.to_lanes_a(), motion.t_sm.to_lanes_a());
+        let (r_s, r_sm) = (motion.r_s.to_mat3_lanes(), motion.r_sm.to_mat3_lanes());
+        let (c_s, c_m) = (motion.c_s.to_lanes(), motion.c_m.to_lanes());
+        for (i, (l, g)) in locals.into_iter().zip(globals).enumerate() {
+            l[limb.start].rotation *= c_s[i];
+            l[limb.mid].rotation *= c_m[i];
+            let (about_s, about_sm) = (mover.prepare((r_s[i], t_s[i])), mover.prepare((r_sm[i], t_sm[i])));
+            mover.apply(&about_s, &mut g[limb.start]);
+            for (&n, &under) in self.below[k].iter().zip(&self.under_mid[k]) {
+                mover.apply(if under { &about_sm } else { &about_s }, &mut g[n]);
             }
         }
-        let h = self.head;
-        let (axes, position) = matrix_lanes(globals.each_ref().map(|g| &g[h]));
-        let aim = AimJob4 {
-            position,
-            axes,
-            target: V3x4::from_lanes(looks),
-            // The model's +Z and +Y in the head's frame, as the pose has it.
-            forward: to_frames(&axes, V3x4::splat(Vec3::Z)),
-            up: to_frames(&axes, V3x4::splat(Vec3::Y)),
-            offset: V3x4::ZERO,
-            pole: V3x4::splat(Vec3::Y),
-            twist: Vec4::ZERO,
-            weight: Vec4::ONE,
+    }
+}
+
+/// A limb's solve as what the write-back needs, in lanes: the local corrections, and the two
+/// rigid motions x ↦ R·x + t (about the start; below the mid, about the mid and then the start).
+#[derive(Clone, Copy, Debug)]
+struct LimbMotion<L> {
+    c_s: Q<L>,
+    c_m: Q<L>,
+    r_s: Q<L>,
+    t_s: V3<L>,
+    r_sm: Q<L>,
+    t_sm: V3<L>,
+}
+
+/// x ↦ ws(x − s) + s, and below the mid ws(wm(x − m) + m − s) + s, in lanes.
+#[inline(always)]
+fn limb_motion<L: Lanes>(job: &TwoBoneJobN<L>, out: &TwoBoneOutputN<L>) -> LimbMotion<L> {
+    let (ws, wm, s, m) = (out.start_world, out.mid_world, job.start, job.mid);
+    LimbMotion {
+        c_s: out.start_correction,
+        c_m: out.mid_correction,
+        r_s: ws,
+        t_s: s - ws.rotate(s),
+        r_sm: ws.mul_quat(wm),
+        t_sm: ws.rotate(m - wm.rotate(m) - s) + s,
+    }
+}
+
+impl<L: Octet> LimbMotion<L> {
+    /// Lanes 0–3 and 4–7.
+    #[inline(always)]
+    fn halves(&self) -> [LimbMotion<Vec4>; 2] {
+        let (c_s, c_m, r_s, r_sm) = (self.c_s.halves(), self.c_m.halves(), self.r_s.halves(), self.r_sm.halves());
+        let (t_s, t_sm) = (self.t_s.halves(), self.t_sm.halves());
+        std::array::from_fn(|h| LimbMotion {
+            c_s: c_s[h],
+            c_m: c_m[h],
+            r_s: r_s[h],
+            t_s: t_s[h],
+            r_sm: r_sm[h],
+            t_sm: t_sm[h],
+        })
+    }
+}
+
+/// An array of eight as its two halves.
+#[inline(always)]
+fn split8<T>(v: [T; 8]) -> ([T; 4], [T; 4]) {
+    let [a, b, c, d, e, f, g, h] = v;
+    ([a, b, c, d], [e, f, g, h])
+}
+
+/// Four heads' look-at jobs toward `looks`, the axes not yet in the heads' frames (see
+/// [`with_head_axes`]).
+#[inline(always)]
+fn head_inputs4(head: usize, globals: [&[Mat4]; 4], looks: [Vec3; 4]) -> AimJob4 {
+    let (axes, position) = matrix_lanes(globals.map(|g| &g[head]));
+    AimJob4 {
+        position,
+        axes,
+        target: V3x4::from_lanes(looks),
+        forward: V3x4::ZERO,
+        up: V3x4::ZERO,
+        offset: V3x4::ZERO,
+        pole: V3x4::splat(Vec3::Y),
+        twist: Vec4::ZERO,
+        weight: Vec4::ONE,
+    }
+}
+
+/// The look-at's forward and up: the model's +Z and +Y in each head's frame, as the pose has
+/// it (after pairing, so eight lanes do it at once).
+#[inline(always)]
+fn with_head_axes<L: Lanes>(mut aim: AimJobN<L>) -> AimJobN<L> {
+    aim.forward = to_frames(&aim.axes, V3::splat(Vec3::Z));
+    aim.up = to_frames(&aim.axes, V3::splat(Vec3::Y));
+    aim
+}
+
+/// Four heads turned by the corrections `c`: the locals' rotations, and the globals' axes.
+#[inline(always)]
+fn apply_head4(h: usize, c: Q4, locals: [&mut [Transform]; 4], globals: [&mut [Mat4]; 4]) {
+    let turns = c.to_mat3_lanes();
+    for (((l, g), c), r) in locals.into_iter().zip(globals).zip(c.to_lanes()).zip(turns) {
+        l[h].rotation *= c;
+        // g · R(c): the axes through the turn's columns, the origin kept (an affine g).
+        let m = g[h];
+        let axes = |v: Vec3A| {
+            Vec4::from((
+                Vec3A::from_vec4(m.x_axis) * v.x + Vec3A::from_vec4(m.y_axis) * v.y + Vec3A::from_vec4(m.z_axis) * v.z,
+                0.0,
+            ))
         };
-        let c = aim.solve().0;
-        let turns = c.to_mat3_lanes();
-        for (((l, g), c), r) in locals.into_iter().zip(globals).zip(c.to_lanes()).zip(turns) {
-            l[h].rotation *= c;
-            // g · R(c): the axes through the turn's columns, the origin kept (an affine g).
-            let m = g[h];
-            let axes = |v: Vec3A| {
-                Vec4::from((
-                    Vec3A::from_vec4(m.x_axis) * v.x
-                        + Vec3A::from_vec4(m.y_axis) * v.y
-                        + Vec3A::from_vec4(m.z_axis) * v.z,
-                    0.0,
-                ))
-            };
-            g[h] = Mat4::from_cols(axes(r.x_axis), axes(r.y_axis), axes(r.z_axis), m.w_axis);
-        }
+        g[h] = Mat4::from_cols(axes(r.x_axis), axes(r.y_axis), axes(r.z_axis), m.w_axis);
     }
 }
 
@@ -473,21 +594,72 @@ fn rigid((r, t): (Mat3A, Vec3A), m: &Mat4) -> Mat4 {
     Mat4::from_cols(turn(m.x_axis), turn(m.y_axis), turn(m.z_axis), w)
 }
 
+/// How the crowd refreshes the moved globals: a rigid motion made ready once per lane and limb
+/// ([`Mover::prepare`]), then applied to each moved matrix in place.
+trait Mover {
+    type Ready: Copy;
+    fn prepare(&self, about: (Mat3A, Vec3A)) -> Self::Ready;
+    fn apply(&self, ready: &Self::Ready, m: &mut Mat4);
+}
+
+/// [`rigid`], in the baseline instruction set.
+struct Sse;
+
+impl Mover for Sse {
+    type Ready = (Mat3A, Vec3A);
+    #[inline(always)]
+    fn prepare(&self, about: (Mat3A, Vec3A)) -> Self::Ready {
+        about
+    }
+    #[inline(always)]
+    fn apply(&self, ready: &Self::Ready, m: &mut Mat4) {
+        *m = rigid(*ready, m);
+    }
+}
+
+/// [`rigid_avx`]: made only in [`solve_crowd_avx2`], on a CPU with AVX2.
+#[cfg(target_arch = "x86_64")]
+struct Avx;
+
+#[cfg(target_arch = "x86_64")]
+impl Mover for Avx {
+    type Ready = [std::arch::x86_64::__m256; 4];
+    #[inline(always)]
+    fn prepare(&self, about: (Mat3A, Vec3A)) -> Self::Ready {
+        // SAFETY: an `Avx` exists only where the CPU has AVX2.
+        unsafe { rigid_avx_ready(about) }
+    }
+    #[inline(always)]
+    fn apply(&self, ready: &Self::Ready, m: &mut Mat4) {
+        // SAFETY: as `prepare`.
+        unsafe { rigid_avx(ready, m) }
+    }
+}
+
+/// [`rigid_avx`]'s operands: each column of `r` in both halves of a register, and `t` in the
+/// upper half (where the translation column sits).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+fn rigid_avx_ready((r, t): (Mat3A, Vec3A)) -> [std::arch::x86_64::__m256; 4] {
+    use std::arch::x86_64::*;
+    let both = |v: Vec3A| {
+        let x = __m128::from(v);
+        _mm256_set_m128(x, x)
+    };
+    [both(r.x_axis), both(r.y_axis), both(r.z_axis), _mm256_set_m128(__m128::from(t), _mm_setzero_ps())]
+}
+
 /// [`rigid`] in place with 256-bit AVX: two columns per register, the same products and sums
 /// in the same order (so the same bits), half the instructions.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-fn rigid_avx((r, t): (Mat3A, Vec3A), m: &mut Mat4) {
+fn rigid_avx(&[rx, ry, rz, t_hi]: &[std::arch::x86_64::__m256; 4], m: &mut Mat4) {
     use std::arch::x86_64::*;
     let p: *mut f32 = (m as *mut Mat4).cast();
     // SAFETY: a Mat4 is 16 contiguous f32s; unaligned loads and stores.
     let (lo, hi) = unsafe { (_mm256_loadu_ps(p), _mm256_loadu_ps(p.add(8))) };
-    let both = |v: Vec3A| {
-        let x = __m128::from(v);
-        _mm256_set_m128(x, x)
-    };
-    let (rx, ry, rz) = (both(r.x_axis), both(r.y_axis), both(r.z_axis));
     let turn = |c: __m256| {
         let xs = _mm256_mul_ps(rx, _mm256_permute_ps::<0x00>(c));
         let ys = _mm256_mul_ps(ry, _mm256_permute_ps::<0x55>(c));
@@ -496,7 +668,7 @@ fn rigid_avx((r, t): (Mat3A, Vec3A), m: &mut Mat4) {
     // Each column's w kept; the translation (the upper half of `hi`) moved by t.
     let lo_out = _mm256_blend_ps::<0b1000_1000>(turn(lo), lo);
     let th = turn(hi);
-    let moved = _mm256_add_ps(th, _mm256_set_m128(__m128::from(t), _mm_setzero_ps()));
+    let moved = _mm256_add_ps(th, t_hi);
     let hi_out = _mm256_blend_ps::<0b1000_1000>(_mm256_blend_ps::<0b0111_0000>(th, moved), hi);
     // SAFETY: as the loads.
     unsafe {
@@ -505,31 +677,13 @@ fn rigid_avx((r, t): (Mat3A, Vec3A), m: &mut Mat4) {
     }
 }
 
-/// Four lanes of [`two_bone_job`]'s inputs for `limb`: hinge axis and pole from each clip
-/// pose's own bend (a straight limb: the mid joint's X axis, the pole across it).
+/// Four lanes of [`two_bone_job`]'s inputs for `limb`, the hinge axis and pole not yet found
+/// (see [`with_limb_bend`]).
 #[inline(always)]
-fn limb_job4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJob4 {
+fn limb_inputs4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJob4 {
     let (start_axes, s) = matrix_lanes(globals.map(|g| &g[limb.start]));
     let (mid_axes, m) = matrix_lanes(globals.map(|g| &g[limb.mid]));
     let (e, t) = (translation_lanes(globals.map(|g| &g[limb.end])), V3x4::from_lanes(targets));
-    let mut axis = (e - m).cross(s - m);
-    let (line, ll2) = (e - s, (e - s).length_squared());
-    let line = V3x4::select(ll2.cmpgt(Vec4::ZERO), line.scale(sqrt4(ll2).recip()), V3x4::ZERO);
-    let off = (m - s) - line.scale(line.dot(m - s));
-    let l2 = off.length_squared();
-    let mut pole = V3x4::select(l2.cmpgt(Vec4::ZERO), off.scale(sqrt4(l2).recip()), V3x4::splat(Vec3::Y));
-    let straight = axis.length_squared().cmple(Vec4::splat(1e-30));
-    if straight.any() {
-        let (mut ax, mut po) = ([Vec3::ZERO; 4], [Vec3::ZERO; 4]);
-        for i in 0..4 {
-            (ax[i], po[i]) = (axis.lane(i), pole.lane(i));
-            if straight.test(i) {
-                ax[i] = globals[i][limb.mid].transform_vector3(Vec3::X).normalize_or_zero();
-                po[i] = ax[i].cross(targets[i] - s.lane(i)).try_normalize().unwrap_or(Vec3::Y);
-            }
-        }
-        (axis, pole) = (V3x4::from_lanes(ax), V3x4::from_lanes(po));
-    }
     TwoBoneJob4 {
         start: s,
         mid: m,
@@ -537,12 +691,45 @@ fn limb_job4(limb: Limb, globals: [&[Mat4]; 4], targets: [Vec3; 4]) -> TwoBoneJo
         start_axes,
         mid_axes,
         target: t,
-        pole,
-        axis,
+        pole: V3x4::ZERO,
+        axis: V3x4::ZERO,
         twist: Vec4::ZERO,
         soften: Vec4::ONE,
         weight: Vec4::ONE,
     }
+}
+
+/// The hinge axis and pole from each clip pose's own bend, as [`two_bone_job`] finds them (a
+/// straight limb: the mid joint's X axis, the pole across it and the target); after pairing,
+/// so eight lanes do it at once.
+#[inline(always)]
+fn with_limb_bend<L: Lanes>(mut job: TwoBoneJobN<L>) -> TwoBoneJobN<L> {
+    let (s, m, e) = (job.start, job.mid, job.end);
+    let axis = (e - m).cross(s - m);
+    let (line, ll2) = (e - s, (e - s).length_squared());
+    let line = V3::select(ll2.cmpgt(L::ZERO), line.scale(ll2.sqrt().recip()), V3::ZERO);
+    let off = (m - s) - line.scale(line.dot(m - s));
+    let l2 = off.length_squared();
+    (job.axis, job.pole) = (axis, V3::select(l2.cmpgt(L::ZERO), off.scale(l2.sqrt().recip()), V3::splat(Vec3::Y)));
+    let straight = axis.length_squared().cmple(L::splat(1e-30));
+    if straight.any() {
+        straighten(&mut job, straight);
+    }
+    job
+}
+
+/// [`with_limb_bend`]'s straight lanes, one at a time (rare: a clip pose with a limb exactly
+/// straight).
+#[inline(never)]
+fn straighten<L: Lanes>(job: &mut TwoBoneJobN<L>, straight: L::Mask) {
+    let mut axis: Vec<Vec3> = (0..L::N).map(|i| job.axis.lane(i)).collect();
+    let mut pole: Vec<Vec3> = (0..L::N).map(|i| job.pole.lane(i)).collect();
+    for i in (0..L::N).filter(|&i| straight.test(i)) {
+        axis[i] = job.mid_axes[0].lane(i).normalize_or_zero();
+        pole[i] = axis[i].cross(job.target.lane(i) - job.start.lane(i)).try_normalize().unwrap_or(Vec3::Y);
+    }
+    let lanes = |v: &[Vec3]| V3 { x: L::from_fn(|i| v[i].x), y: L::from_fn(|i| v[i].y), z: L::from_fn(|i| v[i].z) };
+    (job.axis, job.pole) = (lanes(&axis), lanes(&pole));
 }
 
 fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
@@ -555,11 +742,11 @@ fn is_below(scene: &Scene, mut n: usize, top: usize) -> bool {
     false
 }
 
-/// The crowd's IK on `chars`: four at a time with [`CrowdPlan::solve4`] when `packed` (the
-/// remainder one by one), else each with [`CrowdPlan::solve`]. On a CPU with AVX2 the packed
-/// path runs as the same code compiled for it (three-operand encodings, so the lanes need no
-/// register copies), the moved globals through [`rigid_avx`]: the same operations in the same
-/// order, so the same results.
+/// The crowd's IK on `chars`: eight at a time with [`CrowdPlan::solve8_with`] when `packed`
+/// (a remaining four with [`CrowdPlan::solve4`], the rest one by one), else each with
+/// [`CrowdPlan::solve`]. On a CPU with AVX2 the packed path runs as the same code compiled for
+/// it (three-operand encodings, so the lanes need no register copies), the moved globals
+/// through [`rigid_avx`]: the same operations in the same order, so the same results.
 pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], packed: bool) {
     #[cfg(target_arch = "x86_64")]
     if packed && std::arch::is_x86_feature_detected!("avx2") {
@@ -567,7 +754,13 @@ pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pac
         unsafe { solve_crowd_avx2(scene, plan, chars) };
         return;
     }
-    solve_crowd_with(scene, plan, chars, packed, |about, m| *m = rigid(about, m));
+    solve_crowd_with::<F8>(scene, plan, chars, packed, &Sse);
+}
+
+/// [`solve_crowd`]'s packed path as compiled for the baseline instruction set, whatever the
+/// CPU has (what a CPU without AVX2 runs; for comparing the two).
+pub fn solve_crowd_baseline(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
+    solve_crowd_with::<F8>(scene, plan, chars, true, &Sse);
 }
 
 /// [`solve_crowd_with`], packed, compiled for AVX2.
@@ -577,21 +770,35 @@ pub fn solve_crowd(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character], pac
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn solve_crowd_avx2(scene: &Scene, plan: &CrowdPlan, chars: &mut [Character]) {
-    // A closure here has this function's target features, so it may call (and inline) AVX code.
-    solve_crowd_with(scene, plan, chars, true, |about, m| rigid_avx(about, m));
+    // Everything inlined here gets this function's target features (and `Avx` its AVX code).
+    solve_crowd_with::<A8>(scene, plan, chars, true, &Avx);
 }
 
-/// [`solve_crowd`] in whatever instruction set its caller is compiled for.
+/// [`solve_crowd`] in whatever instruction set its caller is compiled for, eight lanes as `L`.
 #[inline(always)]
-fn solve_crowd_with(
+fn solve_crowd_with<L: Octet>(
     scene: &Scene,
     plan: &CrowdPlan,
     chars: &mut [Character],
     packed: bool,
-    move_by: impl Fn((Mat3A, Vec3A), &mut Mat4) + Copy,
+    mover: &impl Mover,
 ) {
     let mut rest = &mut chars[..];
     if packed {
+        let whole = rest.len() / 8 * 8;
+        for at in (0..whole).step_by(8) {
+            let o: &mut [Character; 8] = (&mut rest[at..at + 8]).try_into().expect("eight characters");
+            let looks = o.each_ref().map(|c| c.look);
+            let [a, b, c, d, e, f, g, h] = o.each_mut().map(|c| (&mut c.locals[..], &mut c.globals[..], &c.targets));
+            plan.solve8_with::<L>(
+                [a.0, b.0, c.0, d.0, e.0, f.0, g.0, h.0],
+                [a.1, b.1, c.1, d.1, e.1, f.1, g.1, h.1],
+                [a.2, b.2, c.2, d.2, e.2, f.2, g.2, h.2],
+                looks,
+                mover,
+            );
+        }
+        rest = &mut rest[whole..];
         let mut quads = rest.chunks_exact_mut(4);
         for quad in &mut quads {
             let [a, b, c, d] = quad else { unreachable!("chunks of four") };
@@ -600,7 +807,7 @@ fn solve_crowd_with(
                 [&mut a.globals, &mut b.globals, &mut c.globals, &mut d.globals],
                 [&a.targets, &b.targets, &c.targets, &d.targets],
                 [a.look, b.look, c.look, d.look],
-                move_by,
+                mover,
             );
         }
         rest = quads.into_remainder();
@@ -621,8 +828,8 @@ pub fn crowd_ms(
     packed: bool,
 ) -> f64 {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
-    // Shards of whole quads, so only the last one has a scalar remainder.
-    let chunk = chars.len().div_ceil(threads).div_ceil(4).max(1) * 4;
+    // Shards of whole octets, so only the last one has a quad or scalar remainder.
+    let chunk = chars.len().div_ceil(threads).div_ceil(8).max(1) * 8;
     let mut times = Vec::with_capacity(frames);
     for _ in 0..frames + 5 {
         chars.iter_mut().for_each(Character::reset);
