@@ -26,6 +26,8 @@ use crate::scene::{Scene, Transform};
 pub type Lane = f32;
 /// Characters per block.
 pub const LANES: usize = 8;
+/// The sign bit of a [`Lane`].
+const SIGN: u32 = 1 << 31;
 
 /// A yes or no per character: all bits set or none, so comparisons, `and` and selects are
 /// plain vector compares and bit operations.
@@ -90,6 +92,19 @@ impl W {
     fn lt(self, o: W) -> Mask {
         Mask(std::array::from_fn(|i| if self.0[i] < o.0[i] { u32::MAX } else { 0 }))
     }
+    #[inline(always)]
+    fn le(self, o: W) -> Mask {
+        Mask(std::array::from_fn(|i| if self.0[i] <= o.0[i] { u32::MAX } else { 0 }))
+    }
+    /// `self` with its sign flipped where `o` is negative (a multiply by ±1, by bits).
+    #[inline(always)]
+    fn times_sign_of(self, o: W) -> W {
+        W(std::array::from_fn(|i| Lane::from_bits(self.0[i].to_bits() ^ (o.0[i].to_bits() & SIGN))))
+    }
+    #[inline(always)]
+    fn abs(self) -> W {
+        W(self.0.map(|v| Lane::from_bits(v.to_bits() & !SIGN)))
+    }
     /// `a` where `m`, else `b`, by bits.
     #[inline(always)]
     fn select(m: Mask, a: W, b: W) -> W {
@@ -105,6 +120,11 @@ fn and(a: Mask, b: Mask) -> Mask {
 #[inline(always)]
 fn any(m: Mask) -> bool {
     m.0.iter().fold(0, |a, &b| a | b) != 0
+}
+
+#[inline(always)]
+fn all(m: Mask) -> bool {
+    m.0.iter().fold(u32::MAX, |a, &b| a & b) == u32::MAX
 }
 
 /// A vector per character.
@@ -187,13 +207,18 @@ impl M3 {
     fn mul(&self, o: &M3) -> M3 {
         M3([self.mul_vec(o.0[0]), self.mul_vec(o.0[1]), self.mul_vec(o.0[2])])
     }
-    /// `self⁻¹ · v` by the adjugate.
+    /// The adjugate's rows (`det · self⁻¹` by rows) and the determinant.
     #[inline(always)]
-    fn solve(&self, v: V3) -> V3 {
+    fn adjugate(&self) -> ([V3; 3], W) {
         let [a, b, c] = self.0;
-        let (bc, ca, ab) = (b.cross(c), c.cross(a), a.cross(b));
-        let det = a.dot(bc);
-        V3 { x: bc.dot(v) / det, y: ca.dot(v) / det, z: ab.dot(v) / det }
+        let bc = b.cross(c);
+        ([bc, c.cross(a), a.cross(b)], a.dot(bc))
+    }
+    /// `self · o` for `o` given by rows.
+    #[inline(always)]
+    fn mul_rows(&self, rows: &[V3; 3]) -> M3 {
+        let col = |j: fn(&V3) -> W| V3 { x: j(&rows[0]), y: j(&rows[1]), z: j(&rows[2]) };
+        M3([self.mul_vec(col(|r| r.x)), self.mul_vec(col(|r| r.y)), self.mul_vec(col(|r| r.z))])
     }
 }
 
@@ -222,7 +247,12 @@ impl Frame {
     fn child(&self, link: &Link, q: &Q) -> Frame {
         let r = q.matrix();
         let s = link.scale;
-        let rs = M3([r.0[0] * W::splat(s[0]), r.0[1] * W::splat(s[1]), r.0[2] * W::splat(s[2])]);
+        // A unit scale (the rig's, the same for every character) multiplies by 1: skipped.
+        let rs = if link.unit_scale {
+            r
+        } else {
+            M3([r.0[0] * W::splat(s[0]), r.0[1] * W::splat(s[1]), r.0[2] * W::splat(s[2])])
+        };
         Frame { m: self.m.mul(&rs), t: self.point(link.t) }
     }
     fn set(&mut self, l: usize, m: &Mat4) {
@@ -299,6 +329,7 @@ struct Link {
     /// The head's rest translation and scale, and the tail's translation under the head.
     t: [Lane; 3],
     scale: [Lane; 3],
+    unit_scale: bool,
     tail_t: [Lane; 3],
     /// The inverse of the head's rest rotation·scale, and the rest axis under the head's
     /// parent (rotation·scale·axis) and under the head.
@@ -378,6 +409,7 @@ impl CrowdRig {
                     child: p.child,
                     t: lane3(node.rest.translation.as_dvec3()),
                     scale: lane3(node.rest.scale.as_dvec3()),
+                    unit_scale: node.rest.scale == Vec3::ONE,
                     tail_t: lane3(scene.nodes[p.child].rest.translation.as_dvec3()),
                     rest_inv: rest.inverse().to_cols_array_2d().map(|c| c.map(|v| v as Lane)),
                     axis_parent: lane3(rest * p.axis),
@@ -437,11 +469,15 @@ impl CrowdRig {
                     ab: V3::ZERO,
                     len2: W::splat(0.0),
                     radius: W::splat(0.0),
+                    mid: V3::ZERO,
+                    bound: W::splat(0.0),
                     sphere: true
                 };
                 self.shapes.len()
             ],
             tails: vec![V3::ZERO; self.links.len()],
+            ends: vec![V3::ZERO; self.links.len()],
+            bases: vec![frame; self.inputs.len()],
         };
         Crowd { characters, blocks: vec![block; characters.div_ceil(LANES)] }
     }
@@ -454,6 +490,10 @@ struct WorldShape {
     ab: V3,
     len2: W,
     radius: W,
+    /// A capsule's middle and a radius about it a little over half its length plus its
+    /// radius: a point farther than that (plus the hit radius) cannot touch it.
+    mid: V3,
+    bound: W,
     /// A sphere: `ab` is zero, the nearest point `a` (the rig's, the same in every lane).
     sphere: bool,
 }
@@ -468,7 +508,12 @@ struct Block {
     ready: bool,
     frames: Vec<Frame>,
     shapes: Vec<WorldShape>,
+    /// Each bone's tail where the frames put it at the start of this step (scratch).
     tails: Vec<V3>,
+    /// Each bone's tail where the frames put it at the end of the last step, under the
+    /// inputs of that step (`bases`): this step's `tails` are those moved with the inputs.
+    ends: Vec<V3>,
+    bases: Vec<Frame>,
 }
 
 /// The spring state of many characters of one [`CrowdRig`], packed by blocks of [`LANES`].
@@ -476,6 +521,20 @@ struct Block {
 pub struct Crowd {
     characters: usize,
     blocks: Vec<Block>,
+}
+
+/// The unit direction under the link's rest frame of `v` (a vector in world space) below a
+/// parent of world matrix `m`: `rest⁻¹ · m⁻¹ · v` normalized, zero where `m` has no inverse.
+/// `m⁻¹ = adj / det` and the result is normalized, so the adjugate times det's sign does
+/// (no division).
+#[inline(always)]
+fn local_direction(link: &Link, m: &M3, v: V3) -> V3 {
+    let (rows, det) = m.adjugate();
+    let s = |r: V3| r.dot(v).times_sign_of(det);
+    let to = mul_const(&link.rest_inv, V3 { x: s(rows[0]), y: s(rows[1]), z: s(rows[2]) }).normalize_or_zero();
+    let zero = W::splat(0.0);
+    let ok = and(zero.lt(det.abs()), det.abs().lt(W::splat(Lane::INFINITY)));
+    V3::select(ok, to, V3::ZERO)
 }
 
 /// `p` put at `length` from `head` (along `fallback` where `p` is on `head`).
@@ -559,7 +618,10 @@ impl Block {
             let f = &self.frames[s.input];
             let a = f.point(s.a);
             let ab = s.b.map_or(V3::ZERO, |b| f.point(b) - a);
-            *w = WorldShape { a, ab, len2: ab.dot(ab), radius: W::splat(s.radius), sphere: s.b.is_none() };
+            let (len2, radius) = (ab.dot(ab), W::splat(s.radius));
+            // 1e-3 of slack over the exact bound, far more than its rounding.
+            let bound = (len2.sqrt() * W::splat(0.5) + radius) * W::splat(1.001) + W::splat(1e-6);
+            *w = WorldShape { a, ab, len2, radius, mid: a + ab * W::splat(0.5), bound, sphere: s.b.is_none() };
         }
         let mut reset = Mask::splat(!self.ready);
         for (chain, root) in rig.chains.iter().zip(&self.roots) {
@@ -578,6 +640,7 @@ impl Block {
             }
             self.roots[s] = self.frames[chain.base].point(rig.links[chain.links.start].t);
         }
+        self.bases.copy_from_slice(&self.frames);
         self.ready = true;
     }
 
@@ -592,17 +655,39 @@ impl Block {
             self.rotations[k] = Q::select(mask, q, self.rotations[k]);
             self.current[k] = V3::select(mask, tail, self.current[k]);
             self.prev[k] = V3::select(mask, tail, self.prev[k]);
+            self.ends[k] = V3::select(mask, tail, self.ends[k]);
+        }
+    }
+
+    /// Each bone's tail at the start of the step, posed by the last step's rotations on this
+    /// step's base: the last step's ends carried by the base's motion (`now · was⁻¹`, one
+    /// matrix per chain instead of the chain's frames again), or, where the last base has
+    /// no inverse, the frames walked down again.
+    #[inline(always)]
+    fn start_tails(&mut self, rig: &CrowdRig, chain: &Chain) {
+        let (now, was) = (self.frames[chain.base], self.bases[chain.base]);
+        let (rows, det) = was.m.adjugate();
+        let zero = W::splat(0.0);
+        let ok = and(zero.lt(det.abs()), det.abs().lt(W::splat(Lane::INFINITY)));
+        if !all(ok) {
+            let mut f = now;
+            for k in chain.links.clone() {
+                f = f.child(&rig.links[k], &self.rotations[k]);
+                self.tails[k] = f.point(rig.links[k].tail_t);
+            }
+            return;
+        }
+        let inv = W::splat(1.0) / det;
+        let m = now.m.mul_rows(&rows.map(|r| r * inv));
+        for k in chain.links.clone() {
+            self.tails[k] = m.mul_vec(self.ends[k] - was.t) + now.t;
         }
     }
 
     #[inline(always)]
     fn step_chain(&mut self, rig: &CrowdRig, chain: &Chain, dt: Lane) {
         // Each bone's length is measured to where its tail was at the start of the step.
-        let mut f = self.frames[chain.base];
-        for k in chain.links.clone() {
-            f = f.child(&rig.links[k], &self.rotations[k]);
-            self.tails[k] = f.point(rig.links[k].tail_t);
-        }
+        self.start_tails(rig, chain);
         let mut parent = self.frames[chain.base];
         for k in chain.links.clone() {
             let link = &rig.links[k];
@@ -619,10 +704,10 @@ impl Block {
             }
             self.prev[k] = current;
             self.current[k] = next;
-            let to = mul_const(&link.rest_inv, parent.m.solve(next - head)).normalize_or_zero();
-            let q = self.arc(link, to);
+            let q = self.arc(link, local_direction(link, &parent.m, next - head));
             self.rotations[k] = q;
             parent = parent.child(link, &q);
+            self.ends[k] = parent.point(link.tail_t);
         }
     }
 
@@ -634,16 +719,17 @@ impl Block {
         let d = if s.sphere {
             next - s.a
         } else {
+            // Far from the capsule's middle in every lane: it touches nothing (exact: the
+            // bound is over the true reach), and the projection below is not needed.
+            let m = next - s.mid;
+            let bound = W::splat(hit) + s.bound;
+            if !any(m.dot(m).lt(bound * bound)) {
+                return next;
+            }
             let along = s.ab.dot(next - s.a);
-            let t = W(std::array::from_fn(|i| {
-                if along.0[i] <= 0.0 {
-                    0.0
-                } else if s.len2.0[i] <= along.0[i] {
-                    1.0
-                } else {
-                    along.0[i] / s.len2.0[i]
-                }
-            }));
+            // 0 where `along ≤ 0`, else 1 where `len2 ≤ along`, else the ratio, lane by lane
+            // by selects (the division's other lanes are thrown away).
+            let t = W::select(along.le(zero), zero, W::select(s.len2.le(along), W::splat(1.0), along / s.len2));
             next - (s.a + s.ab * t)
         };
         // Squared distances first: most tails touch nothing, and then no root is taken.
@@ -666,7 +752,9 @@ impl Block {
         let from = V3::splat(link.axis);
         let dot = from.dot(to);
         let c = from.cross(to);
-        let mut arc = Q { x: c.x, y: c.y, z: c.z, w: W::splat(1.0) + dot }.normalize();
+        // Not normalized here: the product below is, and a constant unit quaternion times
+        // a scaled one is the same rotation scaled.
+        let mut arc = Q { x: c.x, y: c.y, z: c.z, w: W::splat(1.0) + dot };
         let opposite = dot.lt(W::splat(-1.0 + 2.0 * Lane::EPSILON));
         if any(opposite) {
             let half = DQuat::from_axis_angle(link.axis64.any_orthonormal_vector(), std::f64::consts::PI);
