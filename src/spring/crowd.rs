@@ -8,8 +8,11 @@
 //! block, one lane per character (structure of arrays, so each operation runs across the
 //! block's characters at once). A step walks each chain down from its base's world frame,
 //! places each collider once per block, allocates nothing, and runs the blocks in parallel
-//! (rayon). The arithmetic is the f64 job's, in [`Lane`] precision; `tests::crowd_*` bound
-//! the difference.
+//! (rayon). The arithmetic is the f64 job's, in [`Lane`] precision with fused multiply-adds,
+//! rearranged where that saves work without changing the result beyond rounding (each
+//! step's start-of-step tails carried from the last step's by the base's motion instead of
+//! the chain walked twice; `m⁻¹·v` by the adjugate alone where only its direction is used;
+//! the arc quaternion normalized once); `tests::crowd_*` bound the difference.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -21,7 +24,7 @@ use crate::scene::vrm::ColliderShape;
 use crate::scene::{Scene, Transform};
 
 /// The precision of the packed arithmetic: f32 (8 lanes are two SSE registers); f64 lanes
-/// follow the f64 job more closely (about 9e-6 of the chain length against 5.1e-5 in
+/// followed the f64 job more closely (about 9e-6 of the chain length against 5.1e-5 in
 /// `tests::crowd_follows_the_f64_job…`) at 2.3× the time (`sinew bench springs`).
 pub type Lane = f32;
 /// Characters per block.
@@ -83,6 +86,12 @@ impl W {
     #[inline(always)]
     fn splat(v: Lane) -> W {
         W([v; LANES])
+    }
+    /// `self · b + c` with one rounding (a fused multiply-add: one instruction where the
+    /// step is built with FMA, the C library's exact `fmaf` elsewhere, so the same floats).
+    #[inline(always)]
+    fn madd(self, b: W, c: W) -> W {
+        W(std::array::from_fn(|i| self.0[i].mul_add(b.0[i], c.0[i])))
     }
     #[inline(always)]
     fn sqrt(self) -> W {
@@ -168,7 +177,12 @@ impl V3 {
     }
     #[inline(always)]
     fn dot(self, o: V3) -> W {
-        self.x * o.x + self.y * o.y + self.z * o.z
+        self.z.madd(o.z, self.y.madd(o.y, self.x * o.x))
+    }
+    /// `self · s + c`, fused.
+    #[inline(always)]
+    fn madd(self, s: W, c: V3) -> V3 {
+        V3 { x: self.x.madd(s, c.x), y: self.y.madd(s, c.y), z: self.z.madd(s, c.z) }
     }
     #[inline(always)]
     fn cross(self, o: V3) -> V3 {
@@ -201,7 +215,12 @@ struct M3([V3; 3]);
 impl M3 {
     #[inline(always)]
     fn mul_vec(&self, v: V3) -> V3 {
-        self.0[0] * v.x + self.0[1] * v.y + self.0[2] * v.z
+        self.0[2].madd(v.z, self.0[1].madd(v.y, self.0[0] * v.x))
+    }
+    /// `self · v + t`, fused.
+    #[inline(always)]
+    fn mul_vec_add(&self, v: V3, t: V3) -> V3 {
+        self.0[2].madd(v.z, self.0[1].madd(v.y, self.0[0].madd(v.x, t)))
     }
     #[inline(always)]
     fn mul(&self, o: &M3) -> M3 {
@@ -227,7 +246,7 @@ type C3 = [[Lane; 3]; 3];
 
 #[inline(always)]
 fn mul_const(m: &C3, v: V3) -> V3 {
-    V3::splat(m[0]) * v.x + V3::splat(m[1]) * v.y + V3::splat(m[2]) * v.z
+    V3::splat(m[2]).madd(v.z, V3::splat(m[1]).madd(v.y, V3::splat(m[0]) * v.x))
 }
 
 /// An affine frame per character (a node's world matrix).
@@ -240,11 +259,16 @@ struct Frame {
 impl Frame {
     #[inline(always)]
     fn point(&self, p: [Lane; 3]) -> V3 {
-        self.m.mul_vec(V3::splat(p)) + self.t
+        self.m.mul_vec_add(V3::splat(p), self.t)
     }
     /// The frame of a link's head under this one, turned by `q`.
     #[inline(always)]
     fn child(&self, link: &Link, q: &Q) -> Frame {
+        self.child_at(link, q, self.point(link.t))
+    }
+    /// [`Self::child`] with the head `self.point(link.t)` already at hand.
+    #[inline(always)]
+    fn child_at(&self, link: &Link, q: &Q, head: V3) -> Frame {
         let r = q.matrix();
         let s = link.scale;
         // A unit scale (the rig's, the same for every character) multiplies by 1: skipped.
@@ -253,7 +277,7 @@ impl Frame {
         } else {
             M3([r.0[0] * W::splat(s[0]), r.0[1] * W::splat(s[1]), r.0[2] * W::splat(s[2])])
         };
-        Frame { m: self.m.mul(&rs), t: self.point(link.t) }
+        Frame { m: self.m.mul(&rs), t: head }
     }
     fn set(&mut self, l: usize, m: &Mat4) {
         let cols = [m.x_axis, m.y_axis, m.z_axis];
@@ -543,7 +567,7 @@ fn keep_length(head: V3, p: V3, length: W, fallback: V3) -> V3 {
     let d = p - head;
     let l2 = d.dot(d);
     let dir = V3::select(W::splat(0.0).lt(l2), d * (W::splat(1.0) / l2.sqrt()), fallback);
-    head + dir * length
+    dir.madd(length, head)
 }
 
 impl Crowd {
@@ -598,8 +622,8 @@ impl Block {
     /// portable build.
     fn step_fast(&mut self, rig: &CrowdRig, dt: Lane) {
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked above).
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has AVX2 and FMA (checked above).
             unsafe { self.step_avx2(rig, dt) };
             return;
         }
@@ -607,7 +631,7 @@ impl Block {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     unsafe fn step_avx2(&mut self, rig: &CrowdRig, dt: Lane) {
         self.step(rig, dt);
     }
@@ -680,7 +704,7 @@ impl Block {
         let inv = W::splat(1.0) / det;
         let m = now.m.mul_rows(&rows.map(|r| r * inv));
         for k in chain.links.clone() {
-            self.tails[k] = m.mul_vec(self.ends[k] - was.t) + now.t;
+            self.tails[k] = m.mul_vec_add(self.ends[k] - was.t, now.t);
         }
     }
 
@@ -692,12 +716,16 @@ impl Block {
         for k in chain.links.clone() {
             let link = &rig.links[k];
             let head = parent.point(link.t);
+            // The last bone's tail is this head (a chain: each tail is the next head).
+            if k > chain.links.start {
+                self.ends[k - 1] = head;
+            }
             let d = self.tails[k] - head;
             let length = d.dot(d).sqrt();
             let axis = parent.m.mul_vec(V3::splat(link.axis_parent)).normalize_or_zero();
             let (current, prev) = (self.current[k], self.prev[k]);
-            let inertia = current + (current - prev) * W::splat(link.keep);
-            let next = inertia + axis * W::splat(link.stiffness * dt) + V3::splat(link.gravity) * W::splat(dt);
+            let inertia = (current - prev).madd(W::splat(link.keep), current);
+            let next = axis.madd(W::splat(link.stiffness * dt), inertia) + V3::splat(link.gravity) * W::splat(dt);
             let mut next = keep_length(head, next, length, axis);
             for &c in &link.colliders {
                 next = self.collide(c, link.hit, head, next, length, axis);
@@ -706,8 +734,10 @@ impl Block {
             self.current[k] = next;
             let q = self.arc(link, local_direction(link, &parent.m, next - head));
             self.rotations[k] = q;
-            parent = parent.child(link, &q);
-            self.ends[k] = parent.point(link.tail_t);
+            parent = parent.child_at(link, &q, head);
+        }
+        if let Some(last) = chain.links.clone().last() {
+            self.ends[last] = parent.point(rig.links[last].tail_t);
         }
     }
 
@@ -735,7 +765,7 @@ impl Block {
         // Squared distances first: most tails touch nothing, and then no root is taken.
         let len2 = d.dot(d);
         let reach = W::splat(hit) + s.radius;
-        if !any(and(len2.lt(reach * reach), zero.lt(len2))) {
+        if !any(len2.lt(reach * reach)) {
             return next;
         }
         let len = len2.sqrt();
