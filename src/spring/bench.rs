@@ -1,6 +1,8 @@
 //! `sinew bench springs`: the spring bones' cost for a crowd, ms per frame for N characters of
 //! `joints` spring joints (chains of 10 under one root) and `colliders` colliders each, on 1
-//! and 2 threads, stepped once per frame at 1/120 s, each root swaying at its own phase.
+//! and 2 threads, each root swaying at its own phase. A frame runs the steps of the fixed
+//! 1/120 s step that fall in it at the frame rate asked ([`SpringClock`], as the viewer
+//! does): one at 120 frames per second, two at 60.
 //! The crowd path ([`super::crowd`]) is timed with each character's root matrix made per
 //! frame (its input); the exact job ([`SpringRig::step`]) on one thread beside it, with each
 //! character's whole pose composed (it needs it).
@@ -10,6 +12,7 @@ use std::time::Instant;
 use glam::{Mat4, Quat, Vec3};
 use rayon::prelude::*;
 
+use super::clock::SpringClock;
 use super::crowd::{CrowdRig, LANES, Lane};
 use super::fan::{CHAIN, bench_scene, bench_springs};
 use super::{DEFAULT_STEP, SpringRig, SpringState};
@@ -22,6 +25,9 @@ pub struct SpringBenchReport {
     pub characters: usize,
     pub joints: usize,
     pub colliders: usize,
+    /// Frames per second, and the 1/120 s steps a frame ran on average at that rate.
+    pub fps: f64,
+    pub steps_per_frame: f64,
     /// The crowd path (packed lanes), ms per frame.
     pub ms_1_thread: f64,
     pub ms_2_threads: f64,
@@ -60,32 +66,52 @@ fn frame(scene: &Scene, rig: &SpringRig, chars: &mut [Character], t: f32) {
     });
 }
 
+/// The step times of frame `f` at `fps` frames per second (a frame at time f / fps).
+fn steps_of(clock: &mut SpringClock, f: usize, fps: f64) -> Vec<f64> {
+    let plan = clock.plan(None, f as f64 / fps);
+    plan.reset_at.into_iter().chain(plan.steps).collect()
+}
+
 /// The exact job: ms per frame over `frames` frames (after as many warm-up frames).
-fn time_exact(scene: &Scene, rig: &SpringRig, characters: usize, frames: usize) -> Result<f64, String> {
+fn time_exact(scene: &Scene, rig: &SpringRig, characters: usize, frames: usize, fps: f64) -> Result<f64, String> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().map_err(|e| e.to_string())?;
     let mut chars: Vec<Character> = (0..characters)
         .map(|i| Character { local: pose::rest_pose(scene), globals: Vec::new(), state: rig.state(), index: i })
         .collect();
-    let dt = DEFAULT_STEP as f32;
-    pool.install(|| (0..frames).for_each(|f| frame(scene, rig, &mut chars, f as f32 * dt)));
+    let mut clock = SpringClock::new(DEFAULT_STEP);
+    let mut run =
+        |f: usize| steps_of(&mut clock, f, fps).into_iter().for_each(|t| frame(scene, rig, &mut chars, t as f32));
+    pool.install(|| (0..frames).for_each(&mut run));
     let start = Instant::now();
-    pool.install(|| (0..frames).for_each(|f| frame(scene, rig, &mut chars, (frames + f) as f32 * dt)));
+    pool.install(|| (frames..2 * frames).for_each(&mut run));
     Ok(start.elapsed().as_secs_f64() * 1e3 / frames as f64)
 }
 
-/// The crowd path on `threads` threads: each frame, every character's root matrix (the
-/// crowd's only input here) and one packed step. (mean, fastest frame) in ms.
-fn time_crowd(rig: &CrowdRig, characters: usize, frames: usize, threads: usize) -> Result<(f64, f64), String> {
+/// The crowd path on `threads` threads: each step of a frame, every character's root matrix
+/// at the step's time (the crowd's only input here) and one packed step. (mean, fastest
+/// frame) in ms, and the steps a timed frame ran on average.
+fn time_crowd(
+    rig: &CrowdRig,
+    characters: usize,
+    frames: usize,
+    threads: usize,
+    fps: f64,
+) -> Result<(f64, f64, f64), String> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
     if rig.inputs != [0] {
         return Err(format!("the bench rig's inputs are nodes {:?}, not the root alone", rig.inputs));
     }
     let mut crowd = rig.crowd(characters);
     let mut inputs = vec![Mat4::IDENTITY; characters];
-    let dt = DEFAULT_STEP as f32;
+    let mut clock = SpringClock::new(DEFAULT_STEP);
+    let mut steps = 0;
     let mut frame = |f: usize| {
-        inputs.par_iter_mut().enumerate().for_each(|(i, m)| *m = sway(i, f as f32 * dt).to_mat4());
-        crowd.step(rig, &inputs, DEFAULT_STEP)
+        for t in steps_of(&mut clock, f, fps) {
+            inputs.par_iter_mut().enumerate().for_each(|(i, m)| *m = sway(i, t as f32).to_mat4());
+            crowd.step(rig, &inputs, DEFAULT_STEP)?;
+            steps += usize::from(f >= frames);
+        }
+        Ok::<(), String>(())
     };
     pool.install(|| (0..frames).try_for_each(&mut frame))?;
     let mut fastest = f64::INFINITY;
@@ -98,30 +124,42 @@ fn time_crowd(rig: &CrowdRig, characters: usize, frames: usize, threads: usize) 
             Ok::<(), String>(())
         })
     })?;
-    Ok((start.elapsed().as_secs_f64() * 1e3 / frames as f64, fastest))
+    let ms = start.elapsed().as_secs_f64() * 1e3 / frames as f64;
+    Ok((ms, fastest, steps as f64 / frames as f64))
 }
 
 /// Runs the bench: `characters` × `joints` (rounded up to chains of 10) × `colliders`, timed
-/// over `frames` frames after as many warm-up frames, the crowd path on 1 and 2 threads and
-/// the exact job on 1.
-pub fn run(characters: usize, joints: usize, colliders: usize, frames: usize) -> Result<SpringBenchReport, String> {
+/// over `frames` frames at `fps` frames per second after as many warm-up frames, the crowd
+/// path on 1 and 2 threads and the exact job on 1.
+pub fn run(
+    characters: usize,
+    joints: usize,
+    colliders: usize,
+    frames: usize,
+    fps: f64,
+) -> Result<SpringBenchReport, String> {
+    if !(fps.is_finite() && fps > 0.0) {
+        return Err(format!("--fps {fps}: frames per second must be above 0"));
+    }
     let chains = joints.div_ceil(CHAIN).max(1);
     let frames = frames.max(1);
     let scene = bench_scene(chains);
     let rig = SpringRig::with(&scene, &bench_springs(chains, colliders)).map_err(|e| e.to_string())?;
     let crowd = CrowdRig::new(&scene, &rig)?;
-    let (ms_1_thread, ms_1_thread_min) = time_crowd(&crowd, characters, frames, 1)?;
-    let (ms_2_threads, ms_2_threads_min) = time_crowd(&crowd, characters, frames, 2)?;
+    let (ms_1_thread, ms_1_thread_min, steps_per_frame) = time_crowd(&crowd, characters, frames, 1, fps)?;
+    let (ms_2_threads, ms_2_threads_min, _) = time_crowd(&crowd, characters, frames, 2, fps)?;
     Ok(SpringBenchReport {
         characters,
         joints: chains * CHAIN,
         colliders,
+        fps,
+        steps_per_frame,
         ms_1_thread,
         ms_2_threads,
         ms_1_thread_min,
         ms_2_threads_min,
         lanes: format!("{LANES} × {}", std::any::type_name::<Lane>()),
-        exact_ms_1_thread: time_exact(&scene, &rig, characters, frames)?,
+        exact_ms_1_thread: time_exact(&scene, &rig, characters, frames, fps)?,
     })
 }
 
@@ -129,8 +167,19 @@ pub fn run(characters: usize, joints: usize, colliders: usize, frames: usize) ->
 mod tests {
     #[test]
     fn the_bench_rig_has_the_joints_and_colliders_asked() {
-        let r = super::run(3, 40, 10, 2).unwrap();
+        let r = super::run(3, 40, 10, 2, 120.0).unwrap();
         assert_eq!((r.characters, r.joints, r.colliders), (3, 40, 10));
         assert!(r.ms_1_thread > 0.0 && r.ms_2_threads > 0.0 && r.exact_ms_1_thread > 0.0);
+    }
+
+    #[test]
+    fn a_frame_runs_the_steps_that_fall_in_it() {
+        // 120 Hz: one 1/120 s step a frame; 60 Hz: two; 48 Hz: 2.5 on average.
+        for (fps, want) in [(120.0, 1.0), (60.0, 2.0), (48.0, 2.5)] {
+            let r = super::run(2, 10, 1, 4, fps).unwrap();
+            assert_eq!(r.steps_per_frame, want, "{fps} FPS");
+        }
+        let e = super::run(2, 10, 1, 4, 0.0).unwrap_err();
+        assert!(e.contains("--fps 0"), "{e}");
     }
 }

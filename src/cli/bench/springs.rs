@@ -3,7 +3,7 @@
 use crate::cli::common::{Context, Exit, Outcome, fail};
 
 /// Spring bones: ms per frame for CHARACTERS × JOINTS spring joints with COLLIDERS colliders
-/// each (one step of 1/120 s a frame): the crowd path on 1 and 2 threads (each root's matrix
+/// each (the 1/120 s steps that fall in a frame at --fps; one at the default 120): the crowd path on 1 and 2 threads (each root's matrix
 /// made per frame), and the exact job on 1 (each pose composed).
 #[derive(clap::Args, Debug)]
 pub struct SpringsArgs {
@@ -16,19 +16,32 @@ pub struct SpringsArgs {
     /// Timed frames (after as many warm-up frames).
     #[arg(long, default_value_t = 60)]
     frames: usize,
+    /// Frames per second: a frame runs the 1/120 s steps that fall in it (120: one, 60: two).
+    #[arg(long, default_value_t = 120.0)]
+    fps: f64,
     #[arg(long)]
     json: bool,
 }
 
 pub fn run(args: SpringsArgs, _ctx: &Context) -> Outcome {
-    let r =
-        sinew::spring::bench::run(args.characters as usize, args.joints as usize, args.colliders as usize, args.frames)
-            .map_err(|e| fail(Exit::Failed, e))?;
+    if !(args.fps.is_finite() && args.fps > 0.0) {
+        return Err(fail(Exit::Usage, format!("--fps {}: frames per second must be above 0", args.fps)));
+    }
+    let r = sinew::spring::bench::run(
+        args.characters as usize,
+        args.joints as usize,
+        args.colliders as usize,
+        args.frames,
+        args.fps,
+    )
+    .map_err(|e| fail(Exit::Failed, e))?;
     let summary = format!(
-        "{} characters × {} spring joints, {} colliders each: crowd path ({}) {:.3} ms per frame on 1 thread, {:.3} ms on 2; exact job {:.3} ms on 1 ({:.1}× the crowd's 1-thread time)",
+        "{} characters × {} spring joints, {} colliders each, {} FPS ({} steps of 1/120 s a frame): crowd path ({}) {:.3} ms per frame on 1 thread, {:.3} ms on 2; exact job {:.3} ms on 1 ({:.1}× the crowd's 1-thread time)",
         r.characters,
         r.joints,
         r.colliders,
+        r.fps,
+        r.steps_per_frame,
         r.lanes,
         r.ms_1_thread,
         r.ms_2_threads,
