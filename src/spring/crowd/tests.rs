@@ -54,8 +54,9 @@ fn run(
 }
 
 /// How far the crowd's tails may be from the f64 job's, in chain lengths, over 600 steps.
-/// Measured: 5.1e-5 with f32 lanes, about 9e-6 with f64 lanes (the job's own f32 pose already
-/// differs from exact f64 arithmetic, and contacts amplify any rounding).
+/// Measured: 5.19e-5 with f32 lanes (5.11e-5 before the FMA build), about 9e-6 with f64
+/// lanes (the job's own f32 pose already differs from exact f64 arithmetic, and contacts
+/// amplify any rounding).
 const TOLERANCE: f64 = if std::mem::size_of::<Lane>() == 4 { 1e-4 } else { 1e-5 };
 
 #[test]
