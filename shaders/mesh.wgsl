@@ -104,11 +104,21 @@ struct PunctualLight {
 // Bit k: texture slot k may be bound (base, metallic-roughness, normal, occlusion, emissive).
 override TEXTURES: u32 = 31u;
 override ALPHA_MASK_ON: bool = true;
-// The PBR path (false: only the inspection shading of ghosts and the weight view).
-override PBR_ON: bool = true;
+// SHADING_PBR or SHADING_INSPECTION (ghosts, the weight view, the old look), or SHADING_ANY:
+// the draw's flags.z.
+override SHADING: u32 = 2u;
 override SHADOW_ON: bool = true;
 override IBL_ON: bool = true;
+// Some light is a point or spot light (false: directional lights only).
+override POSITIONAL_LIGHTS_ON: bool = true;
 override WEIGHTS_ON: bool = true;
+override FLAT_ON: bool = true;
+// TONEMAP_NONE/NEUTRAL/ACES, or TONEMAP_ANY: camera.look.y.
+override TONEMAP_MODE: u32 = 3u;
+const SHADING_INSPECTION: u32 = 0u;
+const SHADING_PBR: u32 = 1u;
+const SHADING_ANY: u32 = 2u;
+const TONEMAP_ANY: u32 = 3u;
 
 const PI: f32 = 3.141592653589793;
 const TONEMAP_NONE: u32 = 0u;
@@ -327,7 +337,7 @@ fn punctual(s: Surface, world: vec3<f32>, n_geom: vec3<f32>) -> vec3<f32> {
         let light = lights[i];
         var l = -light.direction.xyz;
         var intensity = light.color.rgb;
-        if (light.position.w != 0.0) {
+        if (POSITIONAL_LIGHTS_ON && light.position.w != 0.0) {
             let to = light.position.xyz - world;
             let d = length(to);
             l = to / max(d, 1e-8);
@@ -446,7 +456,7 @@ fn tonemap_aces(c_in: vec3<f32>) -> vec3<f32> {
 
 fn tone_map(c: vec3<f32>) -> vec3<f32> {
     let exposed = c * camera.look.x;
-    let mode = u32(camera.look.y);
+    let mode = select(u32(camera.look.y), TONEMAP_MODE, TONEMAP_MODE != TONEMAP_ANY);
     if (mode == TONEMAP_NEUTRAL) {
         return tonemap_neutral(exposed);
     }
@@ -496,7 +506,7 @@ fn fs_plain(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) v
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     // Uniform per draw (textures may be sampled under these branches).
-    let pbr = PBR_ON && draw.flags.z == 1u;
+    let pbr = select(draw.flags.z == 1u, SHADING == SHADING_PBR, SHADING != SHADING_ANY);
     let clay = camera.look.z == 1.0 && pbr;
     var base = in.tint;
     if (pbr) {
@@ -520,7 +530,7 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     var n = normalize(in.normal);
     let inside = front != (in.handed > 0.0);
     let v = normalize(camera.eye.xyz - in.world_pos);
-    var flat_shaded = draw.view.z == 1u;
+    var flat_shaded = FLAT_ON && draw.view.z == 1u;
     if (flat_shaded) {
         // Flat: the face's own normal, turned to the viewer. (A uniform branch, so the
         // derivatives are allowed here, and only flat items pay for them.)

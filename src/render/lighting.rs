@@ -141,8 +141,10 @@ pub struct Lighting {
     /// the shadow map (None: the absent one), so a frame's lights can rebind it.
     env_views: Option<(wgpu::TextureView, wgpu::TextureView)>,
     shadow_view: Option<wgpu::TextureView>,
-    /// Whether the last lights written have a shadow (the uniform's shadow.x).
+    /// Whether the last lights written have a shadow (the uniform's shadow.x), and a point
+    /// or spot light.
     shadow_on: bool,
+    positional_on: bool,
     pub group: wgpu::BindGroup,
 }
 
@@ -294,6 +296,7 @@ impl Lighting {
             lights_capacity: 1,
             env_views: None,
             shadow_on: false,
+            positional_on: false,
             shadow_view: None,
             group,
         };
@@ -368,6 +371,7 @@ impl Lighting {
         };
         gpu.queue.write_buffer(&self.info_buffer, 0, bytemuck::bytes_of(&info));
         self.shadow_on = shadow.is_some();
+        self.positional_on = lights.iter().any(|l| l.position[3] != LIGHT_DIRECTIONAL);
         let mut grew = false;
         if lights.len() > self.lights_capacity {
             self.lights_capacity = lights.len().next_power_of_two();
@@ -407,10 +411,9 @@ impl Lighting {
         }
     }
 
-    /// What the group holds now: (an environment, a shadow map in use), the frame-wide
-    /// features of the mesh shader's variants.
-    pub fn features(&self) -> (bool, bool) {
-        (self.env_views.is_some(), self.shadow_on)
+    /// What the group holds now, the frame-wide features of the mesh shader's variants.
+    pub fn features(&self) -> LightingFeatures {
+        LightingFeatures { ibl: self.env_views.is_some(), shadow: self.shadow_on, positional: self.positional_on }
     }
 
     fn rebind(&mut self, gpu: &Gpu) {
@@ -432,6 +435,17 @@ impl Lighting {
             entries: &entries,
         });
     }
+}
+
+/// What the lighting group holds ([`Lighting::features`]).
+#[derive(Clone, Copy, Debug)]
+pub struct LightingFeatures {
+    /// An environment (image-based light).
+    pub ibl: bool,
+    /// A shadow map in use.
+    pub shadow: bool,
+    /// A point or spot light among the lights.
+    pub positional: bool,
 }
 
 #[cfg(test)]

@@ -897,9 +897,13 @@ impl Renderer {
             textures,
             alpha_mask,
             pbr: draw.flags[2] == 1,
+            exact_shading: true,
             shadow: false,
             ibl: false,
+            positional_lights: false,
             weights: draw.view[0] == 1,
+            flat: draw.view[2] == 1,
+            tone_map: self.look.tone_map.shader_id(),
             skin: if draw.flags[1] == 1 { draw.flags[3] } else { variant::SKIN_NONE },
         }
     }
@@ -907,7 +911,7 @@ impl Renderer {
     /// Each mesh draw's pipeline: the variant for its features and this frame's environment
     /// and shadow (built the first time they meet).
     fn choose_pipelines(&mut self, device: &wgpu::Device) {
-        let (ibl, shadow) = self.lighting.features();
+        let lit = self.lighting.features();
         let generic = !self.shader_variants;
         for d in &mut self.draws {
             let item = &self.items[d.item];
@@ -922,8 +926,15 @@ impl Renderer {
                 _ if m.blend.is_some() => Some(mesh::Kind::Blend),
                 _ => Some(mesh::Kind::Opaque),
             };
-            let features =
-                if generic { variant::Features::ALL } else { variant::Features { ibl, shadow, ..d.features } };
+            let features = match generic {
+                true => variant::Features::ALL,
+                false => variant::Features {
+                    ibl: lit.ibl,
+                    shadow: lit.shadow,
+                    positional_lights: lit.positional,
+                    ..d.features
+                },
+            };
             d.pipeline = kind.map(|k| self.mesh.variant(device, k, features));
         }
     }

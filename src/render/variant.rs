@@ -1,7 +1,8 @@
 //! Shader variants: which code a mesh pipeline keeps.
 //!
 //! `shaders/mesh.wgsl` and `shaders/skinning.wgsl` declare pipeline-overridable constants
-//! (`TEXTURES`, `ALPHA_MASK_ON`, `PBR_ON`, `SHADOW_ON`, `IBL_ON`, `WEIGHTS_ON`, `SKIN_MODE`).
+//! (`TEXTURES`, `ALPHA_MASK_ON`, `SHADING`, `SHADOW_ON`, `IBL_ON`, `POSITIONAL_LIGHTS_ON`,
+//! `WEIGHTS_ON`, `FLAT_ON`, `TONEMAP_MODE`, `SKIN_MODE`).
 //! Their defaults keep every path, chosen per draw by the uniforms. A pipeline built for one
 //! draw's [`Features`] leaves out what that draw cannot reach, which matters on software
 //! rasterizers: lavapipe runs a branch that no lane takes under an empty lane mask rather than
@@ -13,6 +14,8 @@
 /// `SKIN_MODE` values (skinning.wgsl): the three modes, then "the draw's" and "unskinned".
 pub const SKIN_ANY: u32 = 3;
 pub const SKIN_NONE: u32 = 4;
+/// `TONEMAP_MODE`'s "the camera's" (mesh.wgsl); the modes are `ToneMap::shader_id`'s.
+pub const TONEMAP_ANY: u32 = 3;
 
 /// What one draw can reach in the mesh shader; the key of a pipeline variant.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -26,8 +29,17 @@ pub struct Features {
     pub shadow: bool,
     /// The frame has an environment (image-based light).
     pub ibl: bool,
+    /// The frame has a point or spot light.
+    pub positional_lights: bool,
     /// Colour by one joint's weight.
     pub weights: bool,
+    /// Face normals from screen-space derivatives (`--flat`, primitives without normals).
+    pub flat: bool,
+    /// The frame's tone mapping (`ToneMap::shader_id`), or [`TONEMAP_ANY`].
+    pub tone_map: u32,
+    /// Only the PBR path or only the inspection shading is reachable (false: both, by the
+    /// draw's flag; only [`Features::ALL`]).
+    pub exact_shading: bool,
     /// `SKIN_LBS`, `SKIN_DQS`, `SKIN_BLEND`, [`SKIN_ANY`] or [`SKIN_NONE`].
     pub skin: u32,
 }
@@ -40,7 +52,11 @@ impl Features {
         pbr: true,
         shadow: true,
         ibl: true,
+        positional_lights: true,
         weights: true,
+        flat: true,
+        tone_map: TONEMAP_ANY,
+        exact_shading: false,
         skin: SKIN_ANY,
     };
 
@@ -55,15 +71,20 @@ impl Features {
     }
 
     /// The pipeline-overridable constants that build this variant.
-    pub fn constants(&self) -> [(&'static str, f64); 7] {
+    pub fn constants(&self) -> [(&'static str, f64); 10] {
         let b = |v: bool| v as u32 as f64;
+        // SHADING: 0 inspection, 1 PBR, 2 either (mesh.wgsl).
+        let shading = if self.exact_shading { self.pbr as u32 } else { 2 };
         [
             ("TEXTURES", self.textures as f64),
             ("ALPHA_MASK_ON", b(self.alpha_mask)),
-            ("PBR_ON", b(self.pbr)),
+            ("SHADING", shading as f64),
             ("SHADOW_ON", b(self.shadow)),
             ("IBL_ON", b(self.ibl)),
+            ("POSITIONAL_LIGHTS_ON", b(self.positional_lights)),
             ("WEIGHTS_ON", b(self.weights)),
+            ("FLAT_ON", b(self.flat)),
+            ("TONEMAP_MODE", self.tone_map as f64),
             ("SKIN_MODE", self.skin as f64),
         ]
     }
