@@ -48,8 +48,7 @@ fn cs_ghost_skin(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_work
     let vertex = i % count;
     let v = sources[params.job.x + vertex];
     var info = params.morph;
-    // Ghosts have morph weights per instance (extra.y = 1); a crowd's instances share theirs.
-    info.w = info.w + instance * info.z * params.extra.y;
+    info.w = info.w + instance * info.z;
     // Ghosts are shaded without normal maps, so their tangent is zero.
     let m = morph_vertex(info, vertex, v.position.xyz, v.normal.xyz, vec3<f32>(0.0));
     var s = Skinned(m.position, m.normal, 1.0, vec3<f32>(0.0));

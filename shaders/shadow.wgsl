@@ -24,10 +24,6 @@ struct ShadowLight {
 @group(0) @binding(3) var<storage, read> instance_models: array<mat4x4<f32>>;
 @group(0) @binding(4) var<storage, read> morph_deltas: array<vec4<f32>>;
 @group(0) @binding(5) var<storage, read> morph_weights: array<f32>;
-// Vertices skinned this frame by the ghost-skin compute pass (render/ghost_skin.rs): per
-// vertex the position (xyz) then the normal. For vs_shadow_pre draws, Draw.flags.x is the
-// draw's first vertex there and flags.y its vertex count (instance i's follow i − 1's).
-@group(0) @binding(7) var<storage, read> ghost_skinned: array<vec4<f32>>;
 @group(1) @binding(0) var<uniform> draw: Draw;
 @group(2) @binding(0) var<uniform> light: ShadowLight;
 
@@ -57,13 +53,4 @@ fn vs_shadow(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(verte
         p = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, m.tangent, offset, t).position;
     }
     return light.view_proj * (model * vec4<f32>(p, 1.0));
-}
-
-// A caster skinned once by the compute pass (which runs on every core, where lavapipe's vertex
-// stage runs on one): the position read back and placed, the same transform as vs_shadow.
-@vertex
-fn vs_shadow_pre(@builtin(instance_index) instance: u32, @builtin(vertex_index) vertex: u32) -> @builtin(position) vec4<f32> {
-    let p = ghost_skinned[2u * (draw.flags.x + instance * draw.flags.y + vertex)];
-    let model = instance_models[draw.instance.y + instance];
-    return light.view_proj * (model * vec4<f32>(p.xyz, 1.0));
 }

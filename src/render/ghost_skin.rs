@@ -66,8 +66,6 @@ pub(super) struct GhostSkin {
     encoded: AtomicBool,
     /// Jobs encoded since the renderer was made (tests: re-skinned only when needed).
     runs: AtomicU32,
-    /// This frame's ghost jobs (the rest are shadow casters').
-    ghost_jobs: u32,
     group: Option<wgpu::BindGroup>,
 }
 
@@ -156,7 +154,6 @@ impl GhostSkin {
             dirty: false,
             encoded: AtomicBool::new(false),
             runs: AtomicU32::new(0),
-            ghost_jobs: 0,
             group: None,
         }
     }
@@ -166,8 +163,7 @@ impl GhostSkin {
         &self.output
     }
 
-    /// Ghost items skinned by this pass since the renderer was made (one per item and view;
-    /// shadow casters not counted).
+    /// Ghost items skinned by this pass since the renderer was made (one per item and view).
     pub fn runs(&self) -> u32 {
         self.runs.load(Ordering::Relaxed)
     }
@@ -204,7 +200,6 @@ impl GhostSkin {
     /// Starts a frame's jobs.
     pub fn begin(&mut self) {
         self.jobs.clear();
-        self.ghost_jobs = 0;
         self.key.clear();
         self.written = 0;
     }
@@ -214,20 +209,6 @@ impl GhostSkin {
     /// the output and its vertex count, for `vs_ghost` (None: not a primitive the pass knows,
     /// or past the buffer limit: the item keeps skinning in `vs_main`).
     pub fn job(&mut self, mesh: MeshId, draw: &DrawUniform, count: u32, frame: &FrameInput) -> Option<(u32, u32)> {
-        let out = self.caster_job(mesh, draw, count, frame)?;
-        self.ghost_jobs += 1;
-        Some(out)
-    }
-
-    /// [`GhostSkin::job`] for a shadow caster (its positions for `vs_shadow_pre`); not
-    /// counted in [`GhostSkin::runs`].
-    pub fn caster_job(
-        &mut self,
-        mesh: MeshId,
-        draw: &DrawUniform,
-        count: u32,
-        frame: &FrameInput,
-    ) -> Option<(u32, u32)> {
         let &(first, vertices) = self.primitives.get(&mesh)?;
         let total = u64::from(vertices) * u64::from(count);
         if (self.written + total) * OUT_VERTEX_BYTES > self.max_output_bytes || self.written + total > u32::MAX as u64 {
@@ -240,19 +221,13 @@ impl GhostSkin {
             morph: draw.morph,
             blend_map: [draw.blend_map[0], draw.blend_map[1], 0, 0],
             job: [first, count, stride, base],
-            // y: 1 when each instance has its own morph weights (ghosts), as vs_main's blend_map.z.
-            extra: [draw.flags[1], draw.blend_map[2], 0, 0],
+            extra: [draw.flags[1], 0, 0, 0],
         };
         self.written += total;
         self.jobs.push(job);
         // What the job reads from this frame: its palettes and its morph weights.
         self.key.extend_from_slice(bytemuck::bytes_of(&job));
-        // A single draw (stride 0) does not say how many joints it has: the key holds every
-        // palette from its first on (more than it reads, so a change is never missed).
-        let joints = match stride {
-            0 => draw.flags[0] as usize..usize::MAX,
-            _ => draw.flags[0] as usize..(draw.flags[0] as usize + (count * stride) as usize),
-        };
+        let joints = draw.flags[0] as usize..(draw.flags[0] as usize + (count * stride) as usize);
         let clamp = |r: &std::ops::Range<usize>, len: usize| r.start.min(len)..r.end.min(len);
         self.key.extend_from_slice(bytemuck::cast_slice(&frame.palettes.lbs[clamp(&joints, frame.palettes.lbs.len())]));
         self.key.extend_from_slice(bytemuck::cast_slice(&frame.palettes.dqs[clamp(&joints, frame.palettes.dqs.len())]));
@@ -337,6 +312,6 @@ impl GhostSkin {
             pass.dispatch_workgroups(x, y, 1);
         }
         self.encoded.store(true, Ordering::Relaxed);
-        self.runs.fetch_add(self.ghost_jobs, Ordering::Relaxed);
+        self.runs.fetch_add(self.jobs.len() as u32, Ordering::Relaxed);
     }
 }

@@ -339,8 +339,6 @@ struct DrawRecord {
     features: variant::Features,
     /// Its mesh pipeline variant ([`mesh::MeshPipeline::variant`]); None: not a mesh draw.
     pipeline: Option<u32>,
-    /// A shadow caster skinned by the ghost-skin pass: its uniform for `vs_shadow_pre`.
-    shadow_offset: Option<u32>,
 }
 
 /// A viewport and the draws that go into it.
@@ -981,16 +979,8 @@ impl Renderer {
             if n == 0 {
                 continue;
             }
-            match d.shadow_offset {
-                Some(at) => {
-                    pass.set_pipeline(self.shadow.pre_skinned_caster());
-                    pass.set_bind_group(1, &self.draw_group, &[at]);
-                }
-                None => {
-                    pass.set_pipeline(self.shadow.caster(d.features.skin));
-                    pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
-                }
-            }
+            pass.set_pipeline(self.shadow.caster(d.features.skin));
+            pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
             pass.set_vertex_buffer(0, vertices.slice(..));
             pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..n, 0, item.instances.map_or(0..1, |i| i.first..i.first + i.count));
@@ -1045,7 +1035,7 @@ impl Renderer {
         self.items[first_blend..].sort_by(|a, b| depth(b).total_cmp(&depth(a)));
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.translucent));
         self.items.extend(frame.items.iter().filter(|i| i.material.on_top));
-        for (view_index, &(viewport, shader_mode)) in halves.iter().filter(|h| h.1 != u32::MAX).enumerate() {
+        for &(viewport, shader_mode) in halves.iter().filter(|h| h.1 != u32::MAX) {
             let start = self.draws.len();
             for (index, item) in self.items.iter().enumerate() {
                 let model_index = match item.instances {
@@ -1060,25 +1050,6 @@ impl Renderer {
                     draw.flags[2] = 0;
                 }
                 let features = self.draw_features(item, &draw);
-                // The shadow's casters (the first view's opaque skinned items) are skinned once
-                // by the compute pass, which lavapipe runs on every core, instead of again in the
-                // caster's vertex stage, which it runs on one.
-                let m = &item.material;
-                let caster = frame.shadows && view_index == 0 && !m.translucent && !m.on_top;
-                let skinned = self.store.get(item.mesh).is_some_and(|mesh| mesh.format == VertexFormat::Skinned);
-                let count = item.instances.map_or(1, |i| i.count);
-                let shadow_job = (caster && skinned && draw.flags[1] == 1)
-                    .then(|| self.ghost_skin.caster_job(item.mesh, &draw, count, frame))
-                    .flatten();
-                let shadow_offset = shadow_job.map(|(first, vertices)| {
-                    let mut d = draw;
-                    d.flags[0] = first;
-                    d.flags[1] = vertices;
-                    let at = self.draw_bytes.len();
-                    self.draw_bytes.extend_from_slice(bytemuck::bytes_of(&d));
-                    self.draw_bytes.resize(at + self.draw_stride as usize, 0);
-                    at as u32
-                });
                 // Instanced ghosts: skinned once by the ghost-skin pass, placed by vs_ghost.
                 let ghost =
                     item.instances.filter(|_| item.material.translucent && item.material.instance_tints.is_some());
@@ -1101,7 +1072,6 @@ impl Renderer {
                     pre_skinned: pre.is_some(),
                     features,
                     pipeline: None,
-                    shadow_offset,
                 };
                 if item.material.translucent {
                     // Every translucent depth step first, then every colour step: at each pixel
@@ -1157,9 +1127,8 @@ impl Renderer {
         if !self.models.is_empty() {
             queue.write_buffer(&self.instance_buffer, 0, bytemuck::cast_slice(&self.models));
         }
-        let uniforms = self.draw_bytes.len() / self.draw_stride as usize;
-        if uniforms > self.draw_capacity {
-            self.draw_capacity = uniforms.next_power_of_two();
+        if self.draws.len() > self.draw_capacity {
+            self.draw_capacity = self.draws.len().next_power_of_two();
             self.draw_buffer = Self::draw_buffer(device, self.draw_capacity, self.draw_stride);
             self.draw_group = self.mesh.draw_group(device, &self.draw_buffer);
         }

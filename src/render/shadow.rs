@@ -239,8 +239,6 @@ pub struct ShadowPass {
     /// The caster pipeline per `SKIN_MODE` (LBS, DQS, Blend, unskinned; see render/variant.rs):
     /// each skins a vertex one way only.
     pipelines: [wgpu::RenderPipeline; 4],
-    /// The caster pipeline of items skinned by the ghost-skin compute pass (`vs_shadow_pre`).
-    pre_skinned: wgpu::RenderPipeline,
     light_buffer: wgpu::Buffer,
     light_group: wgpu::BindGroup,
     ground_pipeline: wgpu::RenderPipeline,
@@ -305,9 +303,7 @@ impl ShadowPass {
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: light_buffer.as_entire_binding() }],
         });
         let layouts = [frame_layout, draw_layout, &light_layout];
-        let pipelines = [0u32, 1, 2, super::variant::SKIN_NONE]
-            .map(|mode| caster_pipeline(device, &layouts, Caster::Skinned(mode)));
-        let pre_skinned = caster_pipeline(device, &layouts, Caster::PreSkinned);
+        let pipelines = [0u32, 1, 2, super::variant::SKIN_NONE].map(|mode| caster_pipeline(device, &layouts, mode));
         let (ground_pipeline, ground_layout) = ground_pipeline(device, color_format, samples);
         let ground_buffer = make_buffer(device, "ground uniform", std::mem::size_of::<GroundUniform>());
         let ground_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -331,7 +327,6 @@ impl ShadowPass {
         Self {
             map,
             pipelines,
-            pre_skinned,
             light_buffer,
             light_group,
             ground_pipeline,
@@ -405,11 +400,6 @@ impl ShadowPass {
         &self.pipelines[(skin as usize).min(3)]
     }
 
-    /// The caster pipeline for items the ghost-skin compute pass skinned this frame.
-    pub fn pre_skinned_caster(&self) -> &wgpu::RenderPipeline {
-        &self.pre_skinned
-    }
-
     /// Draws the ground receiver into the scene pass (its viewport already set); nothing when
     /// this frame has no shadow or no grid.
     pub fn draw_ground(&self, pass: &mut wgpu::RenderPass<'_>) -> u32 {
@@ -423,30 +413,18 @@ impl ShadowPass {
     }
 }
 
-/// How a caster pipeline gets its positions: skinned in its vertex stage in one `SKIN_MODE`,
-/// or read from the ghost-skin pass's output.
-#[derive(Clone, Copy)]
-enum Caster {
-    Skinned(u32),
-    PreSkinned,
-}
-
 /// The depth-only pipeline of the casters (no fragment stage; drawn from both sides like the
 /// picture; a slope-scaled bias against acne on surfaces the light grazes).
 fn caster_pipeline(
     device: &wgpu::Device,
     layouts: &[&wgpu::BindGroupLayout; 3],
-    caster: Caster,
+    skin_mode: u32,
 ) -> wgpu::RenderPipeline {
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some("shadow pipeline layout"),
         bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
         immediate_size: 0,
     });
-    let constants = match caster {
-        Caster::Skinned(mode) => vec![("SKIN_MODE", mode as f64)],
-        Caster::PreSkinned => vec![],
-    };
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("shadow.wgsl"),
         source: wgpu::ShaderSource::Wgsl(shader_source().into()),
@@ -456,16 +434,12 @@ fn caster_pipeline(
         layout: Some(&layout),
         vertex: wgpu::VertexState {
             module: &module,
-            entry_point: Some(match caster {
-                Caster::Skinned(_) => "vs_shadow",
-                Caster::PreSkinned => "vs_shadow_pre",
-            }),
-            compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() },
-            buffers: &[Some(match caster {
-                Caster::Skinned(_) => super::GpuVertex::layout(),
-                // Nothing fetched: the compute pass skinned the positions.
-                Caster::PreSkinned => wgpu::VertexBufferLayout { attributes: &[], ..super::GpuVertex::layout() },
-            })],
+            entry_point: Some("vs_shadow"),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &[("SKIN_MODE", skin_mode as f64)],
+                ..Default::default()
+            },
+            buffers: &[Some(super::GpuVertex::layout())],
         },
         primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::TriangleList, ..Default::default() },
         depth_stencil: Some(wgpu::DepthStencilState {
