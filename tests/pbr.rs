@@ -635,44 +635,9 @@ fn white_furnace_spheres_vanish_into_a_uniform_environment() {
     let doc = json!({ "scene": 0, "scenes": [{ "nodes": (0..nodes.len()).collect::<Vec<_>>() }], "nodes": nodes,
         "meshes": meshes, "materials": materials });
     let path = common::write_model("pbr-furnace", &[("f.glb", &g.finish(doc))]);
-    let model = Model::load(&path).unwrap();
-    let mut instance = Instance::new(&model.scene);
-    instance.pose_at(&model.scene, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
-    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
-    renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let white = sinew::env::Environment::uniform([1.0; 3], 64, 32);
-    let env = sinew::env::EnvOptions {
-        environment: Some(std::sync::Arc::new(white)),
-        rotate_deg: 0.0,
-        intensity: 1.0,
-        background: true,
-    };
-    headless::set_environment(&gpu, &mut renderer, &env).unwrap();
-    let maps = renderer.env.maps.as_ref().unwrap();
-    let (specular, lut, sh, mips) = (maps.specular.clone(), maps.brdf_lut.clone(), maps.sh, maps.mip_count);
-    let view_env = sinew::render::lighting::EnvironmentView {
-        specular: &specular,
-        mip_count: mips,
-        brdf_lut: &lut,
-        sh,
-        world_to_env: glam::Mat3::IDENTITY,
-        intensity: 1.0,
-    };
-    // The environment alone: no punctual light.
-    renderer.set_lighting(
-        &gpu,
-        &LightingInputs { env: Some(view_env), shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] },
-    );
     let view = View { eye: [0.0, 0.0, 14.0], fov_y: 0.5, size: (500, 200) };
-    let opts = RenderOptions {
-        width: 500,
-        height: 200,
-        show_grid: false,
-        msaa: Some(1),
-        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
-        ..RenderOptions::default()
-    };
-    let img = headless::render_with_camera(&gpu, &mut renderer, &model, &instance, &opts, &view.camera());
+    let img = render_in_environment(&gpu, &path, white, true, &view);
     let background = img.get_pixel(2, 2).0;
     assert!(background[..3].iter().all(|&c| c >= 254), "the background is the white environment: {background:?}");
     // Tolerance: 8-bit steps of sRGB near white are 0.008 in linear; 3 steps cover the
@@ -838,43 +803,9 @@ fn image_based_light_matches_the_f64_integral_under_a_directional_sky() {
     let doc = json!({ "scene": 0, "scenes": [{ "nodes": (0..nodes.len()).collect::<Vec<_>>() }], "nodes": nodes,
         "meshes": meshes, "materials": materials });
     let path = common::write_model("pbr-sky", &[("s.glb", &g.finish(doc))]);
-    let model = Model::load(&path).unwrap();
-    let mut instance = Instance::new(&model.scene);
-    instance.pose_at(&model.scene, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
-    let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
-    renderer.set_scene(&gpu, &model.scene, &model.bounds);
     let env = sinew::env::Environment::from_fn("sky", 256, 128, |d| [sky(d); 3]);
-    let env = sinew::env::EnvOptions {
-        environment: Some(std::sync::Arc::new(env)),
-        rotate_deg: 0.0,
-        intensity: 1.0,
-        background: false,
-    };
-    headless::set_environment(&gpu, &mut renderer, &env).unwrap();
-    let maps = renderer.env.maps.as_ref().unwrap();
-    let (specular, lut, sh, mips) = (maps.specular.clone(), maps.brdf_lut.clone(), maps.sh, maps.mip_count);
-    let view_env = sinew::render::lighting::EnvironmentView {
-        specular: &specular,
-        mip_count: mips,
-        brdf_lut: &lut,
-        sh,
-        world_to_env: glam::Mat3::IDENTITY,
-        intensity: 1.0,
-    };
-    renderer.set_lighting(
-        &gpu,
-        &LightingInputs { env: Some(view_env), shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] },
-    );
     let view = View { eye: [0.0, 0.0, 12.0], fov_y: 0.45, size: (480, 160) };
-    let opts = RenderOptions {
-        width: view.size.0,
-        height: view.size.1,
-        show_grid: false,
-        msaa: Some(1),
-        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
-        ..RenderOptions::default()
-    };
-    let img = headless::render_with_camera(&gpu, &mut renderer, &model, &instance, &opts, &view.camera());
+    let img = render_in_environment(&gpu, &path, env, false, &view);
     let linear = |c: u8| {
         let s = c as f64 / 255.0;
         if s <= 0.04045 { s / 12.92 } else { ((s + 0.055) / 1.055).powf(2.4) }
@@ -918,4 +849,50 @@ fn image_based_light_matches_the_f64_integral_under_a_directional_sky() {
         );
         assert!(err <= bound, "metallic {metallic} roughness {r}: mean |error| {err:.3} over {bound}");
     }
+}
+
+/// The model at `path` lit by `env` alone (no punctual light, no tone mapping), seen from
+/// `view`.
+fn render_in_environment(
+    gpu: &sinew::render::Gpu,
+    path: &std::path::Path,
+    env: sinew::env::Environment,
+    background: bool,
+    view: &View,
+) -> image::RgbaImage {
+    let model = Model::load(path).unwrap();
+    let mut instance = Instance::new(&model.scene);
+    instance.pose_at(&model.scene, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
+    let mut renderer = Renderer::with_msaa(gpu, OFFSCREEN_FORMAT, 1);
+    renderer.set_scene(gpu, &model.scene, &model.bounds);
+    let env = sinew::env::EnvOptions {
+        environment: Some(std::sync::Arc::new(env)),
+        rotate_deg: 0.0,
+        intensity: 1.0,
+        background,
+    };
+    headless::set_environment(gpu, &mut renderer, &env).unwrap();
+    let maps = renderer.env.maps.as_ref().unwrap();
+    let (specular, lut, sh, mips) = (maps.specular.clone(), maps.brdf_lut.clone(), maps.sh, maps.mip_count);
+    let view_env = sinew::render::lighting::EnvironmentView {
+        specular: &specular,
+        mip_count: mips,
+        brdf_lut: &lut,
+        sh,
+        world_to_env: glam::Mat3::IDENTITY,
+        intensity: 1.0,
+    };
+    renderer.set_lighting(
+        gpu,
+        &LightingInputs { env: Some(view_env), shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] },
+    );
+    let opts = RenderOptions {
+        width: view.size.0,
+        height: view.size.1,
+        show_grid: false,
+        msaa: Some(1),
+        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
+        ..RenderOptions::default()
+    };
+    headless::render_with_camera(gpu, &mut renderer, &model, &instance, &opts, &view.camera())
 }
