@@ -40,8 +40,11 @@ struct GhostJob {
 const OUT_VERTEX_BYTES: u64 = 32;
 
 pub(super) struct GhostSkin {
-    /// Per `SKIN_MODE`: LBS, DQS, Blend, unskinned.
-    pipelines: [wgpu::ComputePipeline; 4],
+    /// One pipeline per skinning mode (by `variant::skin_slot`), so a job skins its vertices
+    /// one way only; built the first time a job needs it.
+    pipelines: [Option<wgpu::ComputePipeline>; 4],
+    module: wgpu::ShaderModule,
+    pipeline_layout: wgpu::PipelineLayout,
     layout: wgpu::BindGroupLayout,
     /// Per drawable primitive in the store: its first vertex in `sources`, its vertex count.
     primitives: HashMap<MeshId, (u32, u32)>,
@@ -115,28 +118,15 @@ impl GhostSkin {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        // One pipeline per skinning mode (LBS, DQS, Blend, unskinned; render/variant.rs), so a
-        // job skins its vertices one way only.
-        let pipelines = [0u32, 1, 2, super::variant::SKIN_NONE].map(|mode| {
-            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some("ghost skin"),
-                layout: Some(&pipeline_layout),
-                module: &module,
-                entry_point: Some("cs_ghost_skin"),
-                compilation_options: wgpu::PipelineCompilationOptions {
-                    constants: &[("SKIN_MODE", mode as f64)],
-                    ..Default::default()
-                },
-                cache: None,
-            })
-        });
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let params_stride = (std::mem::size_of::<GhostJob>() as u64).div_ceil(align) * align;
         let limits = device.limits();
         let max_output_bytes = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
         let storage = wgpu::BufferUsages::STORAGE;
         Self {
-            pipelines,
+            pipelines: Default::default(),
+            module,
+            pipeline_layout,
             layout,
             primitives: HashMap::new(),
             sources: buffer(device, "ghost skin sources", 0, storage),
@@ -264,6 +254,22 @@ impl GhostSkin {
             let size = self.params_capacity as u64 * self.params_stride;
             self.params = buffer(device, "ghost skin jobs", size, wgpu::BufferUsages::UNIFORM);
         }
+        for j in &self.jobs {
+            let slot = job_slot(j);
+            if self.pipelines[slot].is_none() {
+                self.pipelines[slot] = Some(device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some("ghost skin"),
+                    layout: Some(&self.pipeline_layout),
+                    module: &self.module,
+                    entry_point: Some("cs_ghost_skin"),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: &[("SKIN_MODE", super::variant::SKIN_SLOTS[slot] as f64)],
+                        ..Default::default()
+                    },
+                    cache: None,
+                }));
+            }
+        }
         self.job_bytes.clear();
         for j in &self.jobs {
             let at = self.job_bytes.len();
@@ -304,8 +310,8 @@ impl GhostSkin {
             if groups == 0 {
                 continue;
             }
-            let mode = if j.extra[0] == 1 { (j.info[2] as usize).min(2) } else { 3 };
-            pass.set_pipeline(&self.pipelines[mode]);
+            let Some(pipeline) = &self.pipelines[job_slot(j)] else { continue };
+            pass.set_pipeline(pipeline);
             // Past 65 535 groups in x, the rest go to y (the shader flattens them).
             let (x, y) = (groups.min(65_535) as u32, groups.div_ceil(65_535) as u32);
             pass.set_bind_group(0, group, &[(k as u64 * self.params_stride) as u32]);
@@ -314,4 +320,9 @@ impl GhostSkin {
         self.encoded.store(true, Ordering::Relaxed);
         self.runs.fetch_add(self.jobs.len() as u32, Ordering::Relaxed);
     }
+}
+
+/// The pipeline slot of a job: its skinning mode, or unskinned.
+fn job_slot(j: &GhostJob) -> usize {
+    super::variant::skin_slot(if j.extra[0] == 1 { j.info[2] } else { super::variant::SKIN_NONE })
 }

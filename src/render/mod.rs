@@ -891,7 +891,7 @@ impl Renderer {
 
     /// What a draw can reach in the mesh shader, from its uniform and material.
     fn draw_features(&self, item: &DrawItem, draw: &DrawUniform) -> variant::Features {
-        let material = item.material.gltf_material.filter(|_| self.scene.is_some());
+        let material = item.material.gltf_material;
         let (textures, alpha_mask) = self.scene.as_ref().map_or((0, false), |s| s.material_features(material));
         variant::Features {
             textures,
@@ -913,6 +913,12 @@ impl Renderer {
     fn choose_pipelines(&mut self, device: &wgpu::Device) {
         let lit = self.lighting.features();
         let generic = !self.shader_variants;
+        if self.shadow.active() {
+            let first_view = self.views.first().map_or(0..0, |v| v.draws.clone());
+            for d in &self.draws[first_view] {
+                self.shadow.prepare_caster(device, d.features.skin);
+            }
+        }
         for d in &mut self.draws {
             let item = &self.items[d.item];
             let m = &item.material;
@@ -979,7 +985,8 @@ impl Renderer {
             if n == 0 {
                 continue;
             }
-            pass.set_pipeline(self.shadow.caster(d.features.skin));
+            let Some(caster) = self.shadow.caster(d.features.skin) else { continue };
+            pass.set_pipeline(caster);
             pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
             pass.set_vertex_buffer(0, vertices.slice(..));
             pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);

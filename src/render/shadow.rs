@@ -238,7 +238,7 @@ pub struct ShadowPass {
     pub map: ShadowMap,
     /// The caster pipeline per `SKIN_MODE` (LBS, DQS, Blend, unskinned; see render/variant.rs):
     /// each skins a vertex one way only.
-    pipelines: [wgpu::RenderPipeline; 4],
+    casters: Casters,
     light_buffer: wgpu::Buffer,
     light_group: wgpu::BindGroup,
     ground_pipeline: wgpu::RenderPipeline,
@@ -302,8 +302,7 @@ impl ShadowPass {
             layout: &light_layout,
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: light_buffer.as_entire_binding() }],
         });
-        let layouts = [frame_layout, draw_layout, &light_layout];
-        let pipelines = [0u32, 1, 2, super::variant::SKIN_NONE].map(|mode| caster_pipeline(device, &layouts, mode));
+        let casters = Casters::new(device, &[frame_layout, draw_layout, &light_layout]);
         let (ground_pipeline, ground_layout) = ground_pipeline(device, color_format, samples);
         let ground_buffer = make_buffer(device, "ground uniform", std::mem::size_of::<GroundUniform>());
         let ground_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -326,7 +325,7 @@ impl ShadowPass {
         };
         Self {
             map,
-            pipelines,
+            casters,
             light_buffer,
             light_group,
             ground_pipeline,
@@ -396,10 +395,14 @@ impl ShadowPass {
 
     /// The caster pipeline for a draw skinned in `skin` (a `SKIN_MODE` value; anything but
     /// the three modes: unskinned).
-    pub fn caster(&self, skin: u32) -> &wgpu::RenderPipeline {
-        &self.pipelines[(skin as usize).min(3)]
+    pub fn caster(&self, skin: u32) -> Option<&wgpu::RenderPipeline> {
+        self.casters.pipelines[super::variant::skin_slot(skin)].as_ref()
     }
 
+    /// Builds the caster pipeline for `skin` the first time a frame needs it.
+    pub fn prepare_caster(&mut self, device: &wgpu::Device, skin: u32) {
+        self.casters.prepare(device, skin);
+    }
     /// Draws the ground receiver into the scene pass (its viewport already set); nothing when
     /// this frame has no shadow or no grid.
     pub fn draw_ground(&self, pass: &mut wgpu::RenderPass<'_>) -> u32 {
@@ -413,47 +416,64 @@ impl ShadowPass {
     }
 }
 
-/// The depth-only pipeline of the casters (no fragment stage; drawn from both sides like the
-/// picture; a slope-scaled bias against acne on surfaces the light grazes).
-fn caster_pipeline(
-    device: &wgpu::Device,
-    layouts: &[&wgpu::BindGroupLayout; 3],
-    skin_mode: u32,
-) -> wgpu::RenderPipeline {
-    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("shadow pipeline layout"),
-        bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
-        immediate_size: 0,
-    });
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("shadow.wgsl"),
-        source: wgpu::ShaderSource::Wgsl(shader_source().into()),
-    });
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("shadow pipeline"),
-        layout: Some(&layout),
-        vertex: wgpu::VertexState {
-            module: &module,
-            entry_point: Some("vs_shadow"),
-            compilation_options: wgpu::PipelineCompilationOptions {
-                constants: &[("SKIN_MODE", skin_mode as f64)],
-                ..Default::default()
+/// The casters' layout and shader, and their pipeline per skinning mode, built on first use.
+struct Casters {
+    layout: wgpu::PipelineLayout,
+    module: wgpu::ShaderModule,
+    /// By [`super::variant::skin_slot`].
+    pipelines: [Option<wgpu::RenderPipeline>; 4],
+}
+
+impl Casters {
+    fn new(device: &wgpu::Device, layouts: &[&wgpu::BindGroupLayout; 3]) -> Self {
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("shadow pipeline layout"),
+            bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
+            immediate_size: 0,
+        });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("shadow.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(shader_source().into()),
+        });
+        Self { layout, module, pipelines: Default::default() }
+    }
+
+    fn prepare(&mut self, device: &wgpu::Device, skin: u32) {
+        let slot = super::variant::skin_slot(skin);
+        if self.pipelines[slot].is_none() {
+            self.pipelines[slot] = Some(self.pipeline(device, slot));
+        }
+    }
+
+    /// The depth-only pipeline of the casters (no fragment stage; drawn from both sides like
+    /// the picture; a slope-scaled bias against acne on surfaces the light grazes).
+    fn pipeline(&self, device: &wgpu::Device, slot: usize) -> wgpu::RenderPipeline {
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("shadow pipeline"),
+            layout: Some(&self.layout),
+            vertex: wgpu::VertexState {
+                module: &self.module,
+                entry_point: Some("vs_shadow"),
+                compilation_options: wgpu::PipelineCompilationOptions {
+                    constants: &[("SKIN_MODE", super::variant::SKIN_SLOTS[slot] as f64)],
+                    ..Default::default()
+                },
+                buffers: &[Some(super::GpuVertex::layout())],
             },
-            buffers: &[Some(super::GpuVertex::layout())],
-        },
-        primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::TriangleList, ..Default::default() },
-        depth_stencil: Some(wgpu::DepthStencilState {
-            format: SHADOW_FORMAT,
-            depth_write_enabled: Some(true),
-            depth_compare: Some(wgpu::CompareFunction::Less),
-            stencil: Default::default(),
-            bias: wgpu::DepthBiasState { constant: 0, slope_scale: 1.5, clamp: 0.0 },
-        }),
-        multisample: wgpu::MultisampleState::default(),
-        fragment: None,
-        multiview_mask: None,
-        cache: None,
-    })
+            primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::TriangleList, ..Default::default() },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: SHADOW_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: wgpu::DepthBiasState { constant: 0, slope_scale: 1.5, clamp: 0.0 },
+            }),
+            multisample: wgpu::MultisampleState::default(),
+            fragment: None,
+            multiview_mask: None,
+            cache: None,
+        })
+    }
 }
 
 /// The ground receiver's pipeline and bind group layout: blended over what is there,

@@ -17,6 +17,15 @@ pub const SKIN_NONE: u32 = 4;
 /// `TONEMAP_MODE`'s "the camera's" (mesh.wgsl); the modes are `ToneMap::shader_id`'s.
 pub const TONEMAP_ANY: u32 = 3;
 
+/// Passes that keep one pipeline per skinning mode (the shadow casters, the ghost-skin
+/// compute pass) index them by this: LBS, DQS, Blend, then anything else as unskinned.
+pub const SKIN_SLOTS: [u32; 4] = [0, 1, 2, SKIN_NONE];
+
+/// The slot of `skin` (a `SKIN_MODE` value) in [`SKIN_SLOTS`].
+pub fn skin_slot(skin: u32) -> usize {
+    (skin as usize).min(3)
+}
+
 /// What one draw can reach in the mesh shader; the key of a pipeline variant.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Features {
