@@ -8,7 +8,7 @@ use crate::camera::Camera;
 use crate::instance::Instance;
 use crate::items::{self, ModelOptions};
 use crate::model::Model;
-use crate::render::timing::{GpuTimer, Stages, median};
+use crate::render::timing::{EGUI_PASS, FRAME_PASSES, GpuTimer, SCENE_PASS, SHADOW_PASS, Stages, median};
 use crate::render::{FrameItems, Gpu, OFFSCREEN_FORMAT, Renderer, SkinningMode};
 
 /// What to measure.
@@ -306,7 +306,7 @@ impl<'m> SkinBench<'m> {
             ..Default::default()
         });
         let panels = opts.ui.then(|| Panels::new(model, &gpu));
-        let timer = GpuTimer::new(&gpu, 2);
+        let timer = GpuTimer::new(&gpu, FRAME_PASSES);
         // Frame the whole crowd: the grid of instances is `cols` wide and deep.
         let cols = (opts.instances.max(1) as f32).sqrt().ceil();
         let mut camera = Camera::framing(&model.bounds, w as f32 / h as f32, 30.0, 25.0);
@@ -406,11 +406,11 @@ impl<'m> SkinBench<'m> {
             gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("bench frame") });
         let began = timed && self.timer.as_mut().is_some_and(GpuTimer::begin);
         let t = self.timer.as_ref().filter(|_| began);
-        self.renderer.render_timed(&mut encoder, &self.view, t.and_then(|t| t.writes(0)));
+        self.renderer.render_timed(&mut encoder, &self.view, t);
         laps.mark("encode_3d");
         let mut extra = Vec::new();
         if let (Some(p), Some(out)) = (self.panels.as_mut(), ui_out) {
-            extra = p.paint(gpu, &mut encoder, &self.ui_view, self.size, out, t.and_then(|t| t.writes(1)));
+            extra = p.paint(gpu, &mut encoder, &self.ui_view, self.size, out, t.and_then(|t| t.writes(EGUI_PASS)));
             laps.mark("egui_paint");
         }
         if let Some(t) = t {
@@ -425,9 +425,10 @@ impl<'m> SkinBench<'m> {
         laps.mark("gpu_wait");
         if let (Some(t), Some(s)) = (self.timer.as_mut(), laps.stages.as_deref_mut()) {
             for passes in t.collect(gpu) {
-                s.add("gpu_3d", passes[0]);
-                if self.panels.is_some() {
-                    s.add("gpu_egui", passes[1]);
+                for (stage, pass) in [("gpu_3d", SCENE_PASS), ("gpu_egui", EGUI_PASS), ("gpu_shadow", SHADOW_PASS)] {
+                    if let Some(ms) = passes[pass as usize] {
+                        s.add(stage, ms);
+                    }
                 }
             }
         }

@@ -8,7 +8,7 @@ use std::time::Instant;
 use winit::event_loop::ActiveEventLoop;
 use winit::window::Window;
 
-use crate::render::timing::{GpuTimer, Stages};
+use crate::render::timing::{EGUI_PASS, FRAME_PASSES, GpuTimer, Stages};
 use crate::render::{FrameItems, Gpu, Renderer, egui_pass, gpu};
 use crate::viewer::metaballs::MetaballMeshes;
 use crate::viewer::state::ViewerState;
@@ -90,7 +90,7 @@ impl App {
         let egui_renderer = egui_wgpu::Renderer::new(&gpu.device, config.format, egui_wgpu::RendererOptions::default());
         panel.adapter = gpu.adapter_name();
         let meshes = MetaballMeshes::new(&mut renderer);
-        let gpu_timer = if self.log.frames { GpuTimer::new(&gpu, 2) } else { None };
+        let gpu_timer = if self.log.frames { GpuTimer::new(&gpu, FRAME_PASSES) } else { None };
         self.state.mb_panel.gpu_available = true;
         self.state.mb_panel.wireframe_available = renderer.has_wireframe();
         self.state.camera.set_home(&self.shown.model.bounds, aspect(&config));
@@ -214,7 +214,7 @@ impl Gfx {
             format: Some(self.renderer.color_format()),
             ..Default::default()
         });
-        self.renderer.render_timed(&mut encoder, target.map_or(&view, |t| &t.view), timer.and_then(|t| t.writes(0)));
+        self.renderer.render_timed(&mut encoder, target.map_or(&view, |t| &t.view), timer);
         if let Some(t) = target {
             copy_into(&mut encoder, &t.texture, &frame.texture, [vx, vy], (vw, vh));
         }
@@ -229,7 +229,7 @@ impl Gfx {
             size,
             egui.ctx,
             (out.shapes, &out.textures_delta, out.pixels_per_point),
-            timer.and_then(|t| t.writes(1)),
+            timer.and_then(|t| t.writes(EGUI_PASS)),
         );
         if let Some(t) = timer {
             t.resolve(&mut encoder);

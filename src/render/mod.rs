@@ -32,6 +32,7 @@ pub use store::{MeshId, MeshStore, VertexFormat};
 pub use vertex::GpuVertex;
 
 use crate::camera::Camera;
+use timing::{GpuTimer, SCENE_PASS, SHADOW_PASS};
 use crate::scene::{Aabb, Scene};
 use crate::skin::stage::{PaletteRange, Palettes};
 
@@ -969,9 +970,13 @@ impl Renderer {
 
     /// The shadow pass: the first view's opaque skinned items (in that view's skinning mode),
     /// depth only, from the key light. Returns its draw calls.
-    fn render_shadow(&self, encoder: &mut wgpu::CommandEncoder) -> u32 {
+    fn render_shadow(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> u32 {
         let Some(view) = self.views.first().filter(|_| self.shadow.active()) else { return 0 };
-        let mut pass = self.shadow.begin(encoder);
+        let mut pass = self.shadow.begin(encoder, timestamps);
         pass.set_bind_group(0, &self.frame_group, &[]);
         let mut calls = 0;
         for d in &self.draws[view.draws.clone()] {
@@ -1184,17 +1189,14 @@ impl Renderer {
         self.render_timed(encoder, view, None);
     }
 
-    /// [`Renderer::render`] with GPU timestamps at the start and end of the scene pass (which
-    /// includes the MSAA resolve into `view`).
-    pub fn render_timed(
-        &self,
-        encoder: &mut wgpu::CommandEncoder,
-        view: &wgpu::TextureView,
-        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
-    ) {
+    /// [`Renderer::render`] with GPU timestamps from `timer` (one that has begun a frame):
+    /// its pass [`SCENE_PASS`] times the scene pass (which includes the MSAA resolve into
+    /// `view`), its pass [`SHADOW_PASS`] the shadow map's depth pass.
+    pub fn render_timed(&self, encoder: &mut wgpu::CommandEncoder, view: &wgpu::TextureView, timer: Option<&GpuTimer>) {
         let Some(targets) = &self.targets else { return };
         self.ghost_skin.encode(encoder);
-        let shadow_calls = self.render_shadow(encoder);
+        let shadow_calls = self.render_shadow(encoder, timer.and_then(|t| t.writes(SHADOW_PASS)));
+        let timestamps = timer.and_then(|t| t.writes(SCENE_PASS));
         let (color, resolve) = match &targets.msaa {
             Some(msaa) => (msaa, Some(view)),
             None => (view, None),

@@ -4,7 +4,7 @@
 //! stages headless, so the two can be put side by side.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU8, Ordering};
+use std::sync::atomic::{AtomicU32, AtomicU8, Ordering};
 use std::time::Instant;
 
 use super::Gpu;
@@ -80,20 +80,36 @@ impl Stages {
     }
 }
 
+/// The [`GpuTimer`] pass index of the scene pass (with its MSAA resolve).
+pub const SCENE_PASS: u32 = 0;
+/// The [`GpuTimer`] pass index of the panels (egui).
+pub const EGUI_PASS: u32 = 1;
+/// The [`GpuTimer`] pass index of the shadow map's depth pass.
+pub const SHADOW_PASS: u32 = 2;
+/// Passes a frame's timer covers.
+pub const FRAME_PASSES: u32 = 3;
+
 /// Readback slot states.
 const FREE: u8 = 0;
 const MAPPING: u8 = 1;
 const MAPPED: u8 = 2;
 
-/// GPU timestamps around `passes` render passes: pass `k` writes its start and end. Results
-/// come back a frame or two later through a small ring of readback buffers, so recording them
-/// never waits on the GPU.
+/// The resolve buffer's bytes per pass: wgpu resolves queries to 256-byte aligned offsets.
+const RESOLVE_STRIDE: u64 = wgpu::QUERY_RESOLVE_BUFFER_ALIGNMENT;
+
+/// GPU timestamps around up to `passes` render passes: pass `k` writes its start and end.
+/// Only the passes a frame asked writes for are resolved (a query never written has no
+/// defined value). Results come back a frame or two later through a small ring of readback
+/// buffers, so recording them never waits on the GPU.
 pub struct GpuTimer {
     set: wgpu::QuerySet,
     resolve: wgpu::Buffer,
-    ring: Vec<(wgpu::Buffer, Arc<AtomicU8>)>,
+    /// Readback buffer, its state, and the passes its frame wrote (a bit per pass).
+    ring: Vec<(wgpu::Buffer, Arc<AtomicU8>, AtomicU32)>,
     /// The slot written by the frame being recorded (None: every slot busy, no timing).
     current: Option<usize>,
+    /// The passes this frame asked writes for.
+    written: AtomicU32,
     passes: u32,
     period_ns: f64,
 }
@@ -104,13 +120,12 @@ impl GpuTimer {
         if !gpu.device.features().contains(wgpu::Features::TIMESTAMP_QUERY) {
             return None;
         }
-        let count = passes * 2;
         let set = gpu.device.create_query_set(&wgpu::QuerySetDescriptor {
             label: Some("pass timestamps"),
             ty: wgpu::QueryType::Timestamp,
-            count,
+            count: passes * 2,
         });
-        let bytes = count as u64 * 8;
+        let bytes = passes as u64 * RESOLVE_STRIDE;
         let resolve = gpu.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("timestamp resolve"),
             size: bytes,
@@ -125,33 +140,43 @@ impl GpuTimer {
                     usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
                     mapped_at_creation: false,
                 });
-                (b, Arc::new(AtomicU8::new(FREE)))
+                (b, Arc::new(AtomicU8::new(FREE)), AtomicU32::new(0))
             })
             .collect();
         let period_ns = gpu.queue.get_timestamp_period() as f64;
-        Some(Self { set, resolve, ring, current: None, passes, period_ns })
+        Some(Self { set, resolve, ring, current: None, written: AtomicU32::new(0), passes, period_ns })
     }
 
     /// Starts a frame: picks a free readback slot (None: all busy, this frame is not timed).
     pub fn begin(&mut self) -> bool {
-        self.current = self.ring.iter().position(|(_, s)| s.load(Ordering::Acquire) == FREE);
+        self.current = self.ring.iter().position(|(_, s, _)| s.load(Ordering::Acquire) == FREE);
+        self.written.store(0, Ordering::Relaxed);
         self.current.is_some()
     }
 
-    /// The timestamp writes for pass `k` of this frame (None when the frame is not timed).
+    /// The timestamp writes for pass `k` of this frame (None when the frame is not timed);
+    /// the caller must hand them to a pass it records.
     pub fn writes(&self, k: u32) -> Option<wgpu::RenderPassTimestampWrites<'_>> {
-        self.current.filter(|_| k < self.passes).map(|_| wgpu::RenderPassTimestampWrites {
-            query_set: &self.set,
-            beginning_of_pass_write_index: Some(2 * k),
-            end_of_pass_write_index: Some(2 * k + 1),
+        self.current.filter(|_| k < self.passes).map(|_| {
+            self.written.fetch_or(1 << k, Ordering::Relaxed);
+            wgpu::RenderPassTimestampWrites {
+                query_set: &self.set,
+                beginning_of_pass_write_index: Some(2 * k),
+                end_of_pass_write_index: Some(2 * k + 1),
+            }
         })
     }
 
-    /// Records the copy of this frame's timestamps into its readback slot.
+    /// Records the copy of this frame's timestamps (the passes it wrote) into its readback slot.
     pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
         let Some(slot) = self.current else { return };
-        encoder.resolve_query_set(&self.set, 0..self.passes * 2, &self.resolve, 0);
-        encoder.copy_buffer_to_buffer(&self.resolve, 0, &self.ring[slot].0, 0, self.passes as u64 * 16);
+        let written = self.written.load(Ordering::Relaxed);
+        for k in (0..self.passes).filter(|k| written & (1 << k) != 0) {
+            let at = k as u64 * RESOLVE_STRIDE;
+            encoder.resolve_query_set(&self.set, 2 * k..2 * k + 2, &self.resolve, at);
+            encoder.copy_buffer_to_buffer(&self.resolve, at, &self.ring[slot].0, at, 16);
+        }
+        self.ring[slot].2.store(written, Ordering::Relaxed);
     }
 
     /// After the frame's submit: asks for its slot to be mapped.
@@ -164,21 +189,26 @@ impl GpuTimer {
         });
     }
 
-    /// The milliseconds of each pass of every frame whose timestamps have arrived (polls the
-    /// device without waiting).
-    pub fn collect(&mut self, gpu: &Gpu) -> Vec<Vec<f64>> {
+    /// The milliseconds of each pass (None: the frame did not time it) of every frame whose
+    /// timestamps have arrived (polls the device without waiting).
+    pub fn collect(&mut self, gpu: &Gpu) -> Vec<Vec<Option<f64>>> {
         let _ = gpu.device.poll(wgpu::PollType::Poll);
         let mut out = Vec::new();
-        for (buffer, state) in &self.ring {
+        for (buffer, state, written) in &self.ring {
             if state.load(Ordering::Acquire) != MAPPED {
                 continue;
             }
             {
                 let data = buffer.slice(..).get_mapped_range().expect("mapped timestamps");
                 let ticks: &[u64] = bytemuck::cast_slice(&data);
+                let at = |k: usize| k * RESOLVE_STRIDE as usize / 8;
                 out.push(
                     (0..self.passes as usize)
-                        .map(|k| ticks[2 * k + 1].saturating_sub(ticks[2 * k]) as f64 * self.period_ns / 1e6)
+                        .map(|k| {
+                            (written.load(Ordering::Relaxed) & (1 << k) != 0).then(|| {
+                                ticks[at(k) + 1].saturating_sub(ticks[at(k)]) as f64 * self.period_ns / 1e6
+                            })
+                        })
                         .collect(),
                 );
             }

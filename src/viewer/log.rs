@@ -4,7 +4,7 @@
 //! times. Everything here only prints; nothing the person sees depends on it.
 
 use crate::render::Gpu;
-use crate::render::timing::{GpuTimer, Stages};
+use crate::render::timing::{EGUI_PASS, GpuTimer, SCENE_PASS, SHADOW_PASS, Stages};
 
 use super::panels::PanelsOut;
 use super::state::{ViewerState, rect_px};
@@ -53,8 +53,11 @@ impl WindowLog {
         }
         if let Some(t) = timer {
             for passes in t.collect(gpu) {
-                self.stages.add("gpu_3d", passes[0]);
-                self.stages.add("gpu_egui", passes[1]);
+                for (stage, pass) in [("gpu_3d", SCENE_PASS), ("gpu_egui", EGUI_PASS), ("gpu_shadow", SHADOW_PASS)] {
+                    if let Some(ms) = passes[pass as usize] {
+                        self.stages.add(stage, ms);
+                    }
+                }
             }
         }
         self.stages.add("interval", dt as f64 * 1000.0);
