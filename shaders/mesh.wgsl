@@ -34,6 +34,10 @@ struct Draw {
     // first entry in morph_deltas. z = 1: instanced ghosts, instance i tinted
     // instance_tints[w + i] and morphed by its own weights, i · (target count) after the draw's.
     blend_map: vec4<u32>,
+    // The skin cache (render/skin_cache.rs) region of a draw the shadow pass skinned this
+    // frame: x = its first entry, y = the draw's first instance index, z = vertices per
+    // instance, w = 1 when the shadow pass writes it (read by SKIN_CACHED pipelines).
+    cache: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
@@ -43,6 +47,8 @@ struct Draw {
 @group(0) @binding(4) var<storage, read> morph_deltas: array<vec4<f32>>;
 @group(0) @binding(5) var<storage, read> morph_weights: array<f32>;
 @group(0) @binding(6) var<storage, read> instance_tints: array<vec4<f32>>;
+// Per cached vertex: (position, sign(det)), (normal, 0), (tangent, 0), as vs_main's Skinned.
+@group(0) @binding(8) var<storage, read> skin_cache: array<vec4<f32>>;
 @group(1) @binding(0) var<uniform> draw: Draw;
 // The material: five textures and their samplers, then the factors.
 @group(2) @binding(0) var base_texture: texture_2d<f32>;
@@ -115,6 +121,9 @@ override WEIGHTS_ON: bool = true;
 override FLAT_ON: bool = true;
 // TONEMAP_NONE/NEUTRAL/ACES, or TONEMAP_ANY: camera.look.y.
 override TONEMAP_MODE: u32 = 3u;
+// The draw's vertices were morphed and skinned this frame by the shadow pass's vertex stage
+// (shadow_cache.wgsl): read them from the skin cache instead of skinning again.
+override SKIN_CACHED: bool = false;
 const SHADING_INSPECTION: u32 = 0u;
 const SHADING_PBR: u32 = 1u;
 const SHADING_ANY: u32 = 2u;
@@ -174,11 +183,13 @@ fn vs_main(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_
     var info = draw.morph;
     info.w = info.w + instance * info.z * per;
     let tint = select(draw.base_color, instance_tints[draw.blend_map.w + instance * per], per == 1u);
-    let m = morph_vertex(info, vertex, v.position, v.normal, v.tangent.xyz);
-    var s = Skinned(m.position, m.normal, 1.0, m.tangent);
-    if (SKIN_MODE != SKIN_NONE && draw.flags.y == 1u) {
-        let t = dqs_share(draw.blend_map, vertex, bitcast<f32>(draw.view.w));
-        s = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, m.tangent, offset, t);
+    var s: Skinned;
+    if (SKIN_CACHED) {
+        let at = 3u * (draw.cache.x + (instance - draw.cache.y) * draw.cache.z + vertex);
+        let p = skin_cache[at];
+        s = Skinned(p.xyz, skin_cache[at + 1u].xyz, p.w, skin_cache[at + 2u].xyz);
+    } else {
+        s = morph_and_skin(info, inf, vertex, v.position, v.normal, v.tangent.xyz, offset);
     }
     let world = model * vec4<f32>(s.position, 1.0);
     var out: VertexOut;

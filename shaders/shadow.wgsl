@@ -12,6 +12,7 @@ struct Draw {
     instance: vec4<u32>,
     morph: vec4<u32>,
     blend_map: vec4<u32>,
+    cache: vec4<u32>,
 }
 
 struct ShadowLight {
@@ -46,11 +47,6 @@ fn vs_shadow(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(verte
     // Normals and tangents go through too (the functions' shape); nothing reads them, so
     // the compiler drops their arithmetic.
     let tangent = vec3<f32>(1.0, 0.0, 0.0);
-    let m = morph_vertex(draw.morph, vertex, v.position, v.normal, tangent);
-    var p = m.position;
-    if (SKIN_MODE != SKIN_NONE && draw.flags.y == 1u) {
-        let t = dqs_share(draw.blend_map, vertex, bitcast<f32>(draw.view.w));
-        p = skin_vertex_t(draw.flags.w, inf, m.position, m.normal, m.tangent, offset, t).position;
-    }
+    let p = morph_and_skin(draw.morph, inf, vertex, v.position, v.normal, tangent, offset).position;
     return light.view_proj * (model * vec4<f32>(p, 1.0));
 }

@@ -26,6 +26,11 @@ const SKIN_NONE: u32 = 4u;
 // all three on every vertex.
 override SKIN_MODE: u32 = 3u;
 
+// Some vertex of the mesh has a second set of four influences (JOINTS_1/WEIGHTS_1). False:
+// the skinning reads the first four only (most files), instead of testing the second set on
+// every vertex — a test lavapipe evaluates without skipping.
+override EIGHT_INFLUENCES: bool = true;
+
 // The mode a vertex is skinned in: the pipeline's when it has one, else the draw's.
 fn pipeline_mode(mode: u32) -> u32 {
     return select(mode, SKIN_MODE, SKIN_MODE != SKIN_ANY);
@@ -84,7 +89,7 @@ fn lbs_matrix(inf: Influences, offset: u32) -> mat4x4<f32> {
             total = total + w;
         }
     }
-    if (any(inf.weights1 > vec4<f32>(0.0))) {
+    if (EIGHT_INFLUENCES && any(inf.weights1 > vec4<f32>(0.0))) {
         for (var k = 0u; k < 4u; k = k + 1u) {
             let w = inf.weights1[k];
             if (w > 0.0) {
@@ -152,7 +157,7 @@ fn quat_rotate(q: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
 // heavy joints in different hemispheres would split them. Same rule as src/skin/dqs.rs.
 fn skin_dqs(inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: vec3<f32>, offset: u32) -> Skinned {
     // Influences 4..8 only when the vertex has any (as in lbs_matrix).
-    let count = select(4u, 8u, any(inf.weights1 > vec4<f32>(0.0)));
+    let count = select(4u, 8u, EIGHT_INFLUENCES && any(inf.weights1 > vec4<f32>(0.0)));
     var pivot = 8u;
     var heaviest = 0.0;
     for (var k = 0u; k < count; k = k + 1u) {
@@ -273,3 +278,4 @@ fn skin_vertex_t(mode_in: u32, inf: Influences, p: vec3<f32>, n: vec3<f32>, tg: 
     }
     return skin_vertex(mode, inf, p, n, tg, offset);
 }
+

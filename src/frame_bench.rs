@@ -342,6 +342,7 @@ impl<'m> SkinBench<'m> {
     /// Returns its milliseconds; `timed` LBS frames also record their stages.
     fn frame(&mut self, mode: SkinningMode, instance: &mut Instance, timed: bool, stages: &mut Stages) -> f64 {
         let start = Instant::now();
+        let cpu0 = process_cpu_ms();
         let mut laps =
             Laps { stages: if timed && mode == SkinningMode::Lbs { Some(stages) } else { None }, lap: start };
         let duration = self.duration;
@@ -379,6 +380,9 @@ impl<'m> SkinBench<'m> {
         let ms = start.elapsed().as_secs_f64() * 1000.0;
         if let Some(s) = laps.stages {
             s.add("frame", ms);
+            if let (Some(a), Some(b)) = (cpu0, process_cpu_ms()) {
+                s.add("cpu", b - a);
+            }
         }
         ms
     }
@@ -433,6 +437,18 @@ impl<'m> SkinBench<'m> {
             }
         }
     }
+}
+
+/// The CPU time every thread of this process has run, in ms (Linux: the tasks' schedstat),
+/// so a frame's work on a software rasterizer can be told apart from time spent waiting for
+/// a core another program holds. None where it cannot be read.
+fn process_cpu_ms() -> Option<f64> {
+    let mut ns = 0u64;
+    for task in std::fs::read_dir("/proc/self/task").ok()? {
+        let stat = std::fs::read_to_string(task.ok()?.path().join("schedstat")).ok()?;
+        ns += stat.split_whitespace().next()?.parse::<u64>().ok()?;
+    }
+    Some(ns as f64 / 1e6)
 }
 
 /// Renders `model` (first clip, advancing 1/60 s per frame) with LBS and with DQS, frames

@@ -3,6 +3,11 @@
 //! uniforms, draws. Each case renders the same frame both ways and compares the pixels; a
 //! variant that left out a texture, the mask, the shadow, the environment, the weight view or
 //! the skinning mode its draw needs would differ there by far more than rounding.
+//!
+//! With the shadow on, the variants' vertex stage reads what the shadow pass skinned into the
+//! skin cache (render/skin_cache.rs) while the generic pipelines skin every vertex themselves,
+//! so the same comparison checks the cache: a wrong region, instance or vertex would move the
+//! character.
 
 mod common;
 
@@ -18,9 +23,16 @@ use sinew::view::SkinningMode;
 /// Rounding may move a channel by one step where the folded code orders a sum differently.
 const TOLERANCE: i32 = 1;
 
-/// The frame of `model` at `time` with `opts`, by variants or by the generic pipelines; and
-/// how many variants the renderer built.
-fn frame(gpu: &Gpu, model: &Model, time: f32, opts: &RenderOptions, variants: bool) -> (image::RgbaImage, usize) {
+/// A frame and what drew it: the variants built, the draws that read the skin cache, and
+/// whether the adapter has the cache.
+struct Drawn {
+    image: image::RgbaImage,
+    variants: usize,
+    cached: (usize, bool),
+}
+
+/// The frame of `model` at `time` with `opts`, by variants or by the generic pipelines.
+fn frame(gpu: &Gpu, model: &Model, time: f32, opts: &RenderOptions, variants: bool) -> Drawn {
     let mut renderer = Renderer::with_msaa(gpu, OFFSCREEN_FORMAT, 1);
     renderer.set_shader_variants(variants);
     renderer.set_scene(gpu, &model.scene, &model.bounds);
@@ -28,14 +40,34 @@ fn frame(gpu: &Gpu, model: &Model, time: f32, opts: &RenderOptions, variants: bo
     let clip = (!model.scene.clips.is_empty()).then_some(0);
     let mut instance = Instance::new(&model.scene);
     instance.pose_at(&model.scene, clip, time, RotationBlend::Slerp);
-    let img = headless::render_image(gpu, &mut renderer, model, &instance, opts);
-    (img, renderer.pipeline_variants())
+    let image = headless::render_image(gpu, &mut renderer, model, &instance, opts);
+    Drawn { image, variants: renderer.pipeline_variants(), cached: renderer.skin_cache_draws() }
 }
 
 /// Compares the two ways for one case; returns the pixels that are not background.
 fn same_both_ways(gpu: &Gpu, name: &str, model: &Model, time: f32, opts: &RenderOptions) -> usize {
-    let (special, built) = frame(gpu, model, time, opts, true);
-    let (generic, generic_built) = frame(gpu, model, time, opts, false);
+    let special = frame(gpu, model, time, opts, true);
+    let generic = frame(gpu, model, time, opts, false);
+    expect_cache(name, opts.shadows, special.cached);
+    compare(name, [&special, &generic])
+}
+
+/// With the shadow on, the variants read the skin cache where the adapter has it (so the
+/// comparison covers it); without, nothing does.
+fn expect_cache(name: &str, shadow: bool, (cached, supported): (usize, bool)) {
+    eprintln!("{name}: {cached} draw(s) read the skin cache (adapter has it: {supported})");
+    match (shadow, supported) {
+        (true, true) => assert!(cached > 0, "{name}: the shadow pass skinned nothing for the picture"),
+        (true, false) if common::on_ci() => panic!("{name}: lavapipe lets a vertex stage write storage"),
+        (false, _) => assert_eq!(cached, 0, "{name}: no shadow pass, yet a draw reads the cache"),
+        _ => {}
+    }
+}
+
+/// The pixels of the variants' frame against the generic one's; returns the drawn pixels.
+fn compare(name: &str, [special, generic]: [&Drawn; 2]) -> usize {
+    let (built, generic_built) = (special.variants, generic.variants);
+    let (special, generic) = (&special.image, &generic.image);
     let mut worst = (0, 0, 0);
     let mut off = 0;
     for (x, y, p) in special.enumerate_pixels() {
@@ -86,6 +118,10 @@ fn every_variant_draws_what_the_generic_pipeline_draws() {
                 RenderOptions { skinning: SkinningMode::Dqs, env: env.clone(), ..base.clone() },
             ),
             ("Blend, no shadow", RenderOptions { skinning: SkinningMode::Blend, shadows: false, ..base.clone() }),
+            ("Blend, shadow", RenderOptions { skinning: SkinningMode::Blend, ..base.clone() }),
+            // The shadow pass draws the first view: its draws read the cache, the second
+            // view's (DQS) skin themselves.
+            ("Split, shadow", RenderOptions { skinning: SkinningMode::Split, ..base.clone() }),
             (
                 "Split, environment, no shadow",
                 RenderOptions { skinning: SkinningMode::Split, shadows: false, env: env.clone(), ..base.clone() },
@@ -106,4 +142,46 @@ fn every_variant_draws_what_the_generic_pipeline_draws() {
     };
     let ghosts = Ghosts(vec![(ghost(0.1), [0.2, 0.4, 1.0, 0.4]), (ghost(0.7), [1.0, 0.4, 0.2, 0.4])]);
     same_both_ways(&gpu, "project character, 2 ghosts", model, 0.4, &RenderOptions { ghosts, ..base.clone() });
+}
+
+/// A crowd's instanced draw reads each instance's own region of the skin cache: instances 3
+/// to 7 of a 12-Fox crowd (so instance indices do not start at 0), each at its own clip time,
+/// with the shadow, by variants (from the cache) and by the generic pipelines (skinning
+/// every instance themselves).
+#[test]
+fn crowd_instances_read_their_own_skinned_vertices() {
+    let Some(gpu) = common::gpu() else { return };
+    let Some(path) = common::sample("Fox.glb") else {
+        assert!(!common::on_ci(), "Fox.glb is missing from ../shared/samples");
+        return;
+    };
+    let model = Model::load(&path).unwrap();
+    let walk = 1;
+    let gap = sinew::crowd::spacing(&model.bounds);
+    let mut crowd = sinew::crowd::Crowd::new(&model.scene, walk, 12, gap, None).unwrap();
+    crowd.step(0.4, 2, false);
+    let mut pose = model.instance();
+    pose.pose_at(&model.scene, Some(walk), 0.0, RotationBlend::Slerp);
+    let transform = pose.globals[sinew::crowd::skinned_node(&model.scene).unwrap().0];
+    let bounds = sinew::crowd::grid_bounds(&model.bounds, 12, gap);
+    let camera = sinew::camera::Camera::framing(&bounds, 4.0 / 3.0, 30.0, 25.0);
+    let drawn: Vec<Drawn> = [true, false]
+        .into_iter()
+        .map(|variants| {
+            let mut renderer = Renderer::with_msaa(&gpu, OFFSCREEN_FORMAT, 1);
+            renderer.set_shader_variants(variants);
+            renderer.set_scene(&gpu, &model.scene, &model.bounds);
+            let mut items = sinew::render::FrameItems::default();
+            crowd.push(&renderer, &mut items, &model.scene, transform, None);
+            for item in &mut items.items {
+                let inst = item.instances.as_mut().expect("one instanced item per primitive");
+                (inst.first, inst.count) = (3, 5);
+            }
+            (items.shadows, items.shadow_focus) = (true, Some(bounds));
+            let image = headless::render_items(&gpu, &mut renderer, &camera, &items, SkinningMode::Lbs, (320, 240));
+            Drawn { image, variants: renderer.pipeline_variants(), cached: renderer.skin_cache_draws() }
+        })
+        .collect();
+    expect_cache("Fox crowd, instances 3..8", true, drawn[0].cached);
+    compare("Fox crowd, instances 3..8", [&drawn[0], &drawn[1]]);
 }

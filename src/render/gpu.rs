@@ -59,10 +59,12 @@ impl Gpu {
         }
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("sinew device"),
-            // Optional extras where the adapter has them: wireframe (metaballs panel) and GPU
-            // timestamps (benchmarks).
+            // Optional extras where the adapter has them: wireframe (metaballs panel), GPU
+            // timestamps (benchmarks), and vertex stages that write storage (the skin cache).
             required_features: adapter.features()
-                & (wgpu::Features::POLYGON_MODE_LINE | wgpu::Features::TIMESTAMP_QUERY),
+                & (wgpu::Features::POLYGON_MODE_LINE
+                    | wgpu::Features::TIMESTAMP_QUERY
+                    | wgpu::Features::VERTEX_WRITABLE_STORAGE),
             required_limits: adapter.limits(),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,

@@ -12,12 +12,14 @@ use crate::scene::{AlphaMode, Filter, Material, Primitive, Sampler, Scene, Textu
 
 /// The shared skinning functions (shaders/skinning.wgsl).
 pub const SKINNING_WGSL: &str = include_str!("../../shaders/skinning.wgsl");
+/// A draw's morph-then-skin step (shaders/morph_skin.wgsl), after [`SKINNING_WGSL`].
+pub const MORPH_SKIN_WGSL: &str = include_str!("../../shaders/morph_skin.wgsl");
 
 /// The WGSL source of the mesh shader: the shared skinning functions plus the mesh stages
 /// (and the ghosts' vertex stage, shaders/ghost_vertex.wgsl).
 pub fn shader_source() -> String {
     let ghost = include_str!("../../shaders/ghost_vertex.wgsl");
-    format!("{SKINNING_WGSL}\n{}\n{ghost}", include_str!("../../shaders/mesh.wgsl"))
+    format!("{SKINNING_WGSL}\n{MORPH_SKIN_WGSL}\n{}\n{ghost}", include_str!("../../shaders/mesh.wgsl"))
 }
 
 /// What a mesh pipeline writes: colour and depth, depth only, or blended colour over a depth
@@ -112,6 +114,7 @@ fn bind_group_layouts(device: &wgpu::Device) -> [wgpu::BindGroupLayout; 3] {
             storage_entry(5, wgpu::ShaderStages::VERTEX),
             storage_entry(6, wgpu::ShaderStages::VERTEX),
             storage_entry(7, wgpu::ShaderStages::VERTEX),
+            storage_entry(8, wgpu::ShaderStages::VERTEX),
         ],
     });
     let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -324,7 +327,7 @@ impl MeshPipeline {
         [camera, palette, dqs, instance_models, morph_deltas]: [&wgpu::Buffer; 5],
         morph_weights: &wgpu::Buffer,
         instance_tints: &wgpu::Buffer,
-        ghost_skinned: &wgpu::Buffer,
+        [ghost_skinned, skin_cache]: [&wgpu::Buffer; 2],
     ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame group"),
@@ -338,6 +341,7 @@ impl MeshPipeline {
                 wgpu::BindGroupEntry { binding: 5, resource: morph_weights.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 6, resource: instance_tints.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 7, resource: ghost_skinned.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 8, resource: skin_cache.as_entire_binding() },
             ],
         })
     }

@@ -14,6 +14,7 @@ mod lines;
 pub mod mc_gpu;
 mod mesh;
 pub mod shadow;
+mod skin_cache;
 pub mod skin_check;
 pub mod store;
 pub mod timing;
@@ -32,9 +33,9 @@ pub use store::{MeshId, MeshStore, VertexFormat};
 pub use vertex::GpuVertex;
 
 use crate::camera::Camera;
-use timing::{GpuTimer, SCENE_PASS, SHADOW_PASS};
 use crate::scene::{Aabb, Scene};
 use crate::skin::stage::{PaletteRange, Palettes};
+use timing::{GpuTimer, SCENE_PASS, SHADOW_PASS};
 
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Offscreen colour format; sRGB so that shading happens in linear space.
@@ -80,6 +81,9 @@ struct DrawUniform {
     /// x: 1 when the vertices' DQS shares come from a blend map, y: its first entry; z: 1 when
     /// each instance has its own tint (`instance_tints[w + i]`) and morph weights (a ghost).
     blend_map: [u32; 4],
+    /// The draw's skin cache region (render/skin_cache.rs): first entry, first instance
+    /// index, vertices per instance, 1 when the shadow pass writes it this frame.
+    cache: [u32; 4],
 }
 
 /// How an item is shaded.
@@ -335,6 +339,8 @@ struct DrawRecord {
     depth_only: bool,
     /// Instanced ghosts skinned by the ghost-skin pass this frame: drawn with `vs_ghost`.
     pre_skinned: bool,
+    /// The shadow pass skins this draw into the skin cache, and the picture reads it there.
+    cached: bool,
     /// What the draw can reach in the mesh shader (the frame-wide features are added when
     /// its pipeline is chosen).
     features: variant::Features,
@@ -371,8 +377,13 @@ pub struct Renderer {
     tint_buffer: wgpu::Buffer,
     tint_capacity: usize,
     frame_group: wgpu::BindGroup,
+    /// The frame group of the shadow pass: the same, less the skin cache (which the pass
+    /// writes through its own group).
+    shadow_frame_group: wgpu::BindGroup,
     /// Skins instanced ghosts once per frame for both their steps.
     ghost_skin: ghost_skin::GhostSkin,
+    /// What the shadow pass skinned this frame, for the picture to read.
+    skin_cache: skin_cache::SkinCache,
     draw_buffer: wgpu::Buffer,
     draw_capacity: usize,
     draw_stride: u64,
@@ -454,7 +465,21 @@ impl Renderer {
         let tint_buffer = Self::storage_buffer(device, "instance tints", 16 * tint_capacity as u64);
         let buffers = [&camera_buffer, &palette_buffer, &dq_buffer, &instance_buffer, &morph_delta_buffer];
         let ghost_skin = ghost_skin::GhostSkin::new(device);
-        let frame_group = mesh.frame_group(device, buffers, &morph_weight_buffer, &tint_buffer, ghost_skin.output());
+        let skin_cache = skin_cache::SkinCache::new(device);
+        let frame_group = mesh.frame_group(
+            device,
+            buffers,
+            &morph_weight_buffer,
+            &tint_buffer,
+            [ghost_skin.output(), skin_cache.buffer()],
+        );
+        let shadow_frame_group = mesh.frame_group(
+            device,
+            buffers,
+            &morph_weight_buffer,
+            &tint_buffer,
+            [ghost_skin.output(), skin_cache.placeholder()],
+        );
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let draw_stride = (std::mem::size_of::<DrawUniform>() as u64).div_ceil(align) * align;
         let draw_capacity = 64;
@@ -467,8 +492,13 @@ impl Renderer {
         let overlay_handles = store.add_dynamic(VertexFormat::Solids);
         let overlay_trails = store.add_dynamic(VertexFormat::Lines);
         let white_group = mesh.white_group(gpu);
-        let shadow =
-            shadow::ShadowPass::new(device, [&mesh.frame_layout, &mesh.draw_layout], color_format, sample_count);
+        let shadow = shadow::ShadowPass::new(
+            device,
+            [&mesh.frame_layout, &mesh.draw_layout],
+            color_format,
+            sample_count,
+            skin_cache.supported.then(|| skin_cache.buffer()),
+        );
         let mut lighting = lighting::Lighting::new(gpu, mesh.lighting_layout.clone());
         let look = Look::default();
         lighting.set(gpu, &Self::default_lighting(&[]));
@@ -497,7 +527,9 @@ impl Renderer {
             tint_buffer,
             tint_capacity,
             frame_group,
+            shadow_frame_group,
             ghost_skin,
+            skin_cache,
             draw_buffer,
             draw_capacity,
             draw_stride,
@@ -629,8 +661,10 @@ impl Renderer {
             &self.instance_buffer,
             &self.morph_delta_buffer,
         ];
-        let ghosts = self.ghost_skin.output();
-        self.frame_group = self.mesh.frame_group(device, buffers, &self.morph_weight_buffer, &self.tint_buffer, ghosts);
+        let (weights, tints, ghosts) = (&self.morph_weight_buffer, &self.tint_buffer, self.ghost_skin.output());
+        self.frame_group = self.mesh.frame_group(device, buffers, weights, tints, [ghosts, self.skin_cache.buffer()]);
+        self.shadow_frame_group =
+            self.mesh.frame_group(device, buffers, weights, tints, [ghosts, self.skin_cache.placeholder()]);
     }
 
     /// The joint matrix and joint dual-quaternion storage buffers for `joints` joints.
@@ -865,8 +899,7 @@ impl Renderer {
         self.ensure_targets(&gpu.device, size);
         let (halves, aspect) = views_of(frame, size);
         self.write_camera(&gpu.queue, frame.camera, aspect);
-        self.build_draws(frame, &halves);
-        self.upload(gpu, frame);
+        // The shadow first: whether it is drawn decides which draws the skin cache serves.
         let grid_shown = self.grid.is_some_and(|g| frame.items.iter().any(|i| i.mesh == g));
         let shadow_frame = shadow::ShadowFrame {
             enabled: frame.shadows,
@@ -877,6 +910,8 @@ impl Renderer {
             camera_view_proj: frame.camera.view_projection(aspect),
         };
         self.shadow.prepare(&gpu.queue, &shadow_frame);
+        self.build_draws(frame, &halves);
+        self.upload(gpu, frame);
         let map = &self.shadow.map;
         let view = self.shadow.key.filter(|_| map.enabled).map(|k| lighting::ShadowView {
             view: &map.view,
@@ -906,6 +941,8 @@ impl Renderer {
             flat: draw.view[2] == 1,
             tone_map: self.look.tone_map.shader_id(),
             skin: if draw.flags[1] == 1 { draw.flags[3] } else { variant::SKIN_NONE },
+            eight_influences: self.store.get(item.mesh).is_none_or(|m| m.eight_influences),
+            skin_cached: false,
         }
     }
 
@@ -917,7 +954,7 @@ impl Renderer {
         if self.shadow.active() {
             let first_view = self.views.first().map_or(0..0, |v| v.draws.clone());
             for d in &self.draws[first_view] {
-                self.shadow.prepare_caster(device, d.features.skin);
+                self.shadow.prepare_caster(device, caster_key(d));
             }
         }
         for d in &mut self.draws {
@@ -952,6 +989,12 @@ impl Renderer {
         self.shader_variants = on;
     }
 
+    /// Draws of the last [`Renderer::prepare`] whose vertices the shadow pass skinned into the
+    /// skin cache, and whether the adapter has the cache at all (`VERTEX_WRITABLE_STORAGE`).
+    pub fn skin_cache_draws(&self) -> (usize, bool) {
+        (self.draws.iter().filter(|d| d.cached).count(), self.skin_cache.supported)
+    }
+
     /// Mesh pipeline variants built so far (each is one shader compile).
     pub fn pipeline_variants(&self) -> usize {
         self.mesh.variant_count()
@@ -977,7 +1020,7 @@ impl Renderer {
     ) -> u32 {
         let Some(view) = self.views.first().filter(|_| self.shadow.active()) else { return 0 };
         let mut pass = self.shadow.begin(encoder, timestamps);
-        pass.set_bind_group(0, &self.frame_group, &[]);
+        pass.set_bind_group(0, &self.shadow_frame_group, &[]);
         let mut calls = 0;
         for d in &self.draws[view.draws.clone()] {
             let item = &self.items[d.item];
@@ -990,8 +1033,14 @@ impl Renderer {
             if n == 0 {
                 continue;
             }
-            let Some(caster) = self.shadow.caster(d.features.skin) else { continue };
-            pass.set_pipeline(caster);
+            match (d.cached, self.shadow.cache_writer(caster_key(d)), self.shadow.caster(caster_key(d))) {
+                (true, Some((writer, cache)), _) => {
+                    pass.set_pipeline(writer);
+                    pass.set_bind_group(3, cache, &[]);
+                }
+                (false, _, Some(caster)) => pass.set_pipeline(caster),
+                _ => continue,
+            }
             pass.set_bind_group(1, &self.draw_group, &[d.uniform_offset]);
             pass.set_vertex_buffer(0, vertices.slice(..));
             pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
@@ -1025,6 +1074,7 @@ impl Renderer {
         self.views.clear();
         self.draw_bytes.clear();
         self.ghost_skin.begin();
+        self.skin_cache.begin();
         // Every skinned item reads its world matrix from the instance buffer (a single draw
         // is one instance), so the vertex shader has one path and no branch on instancing.
         self.models.clear();
@@ -1070,6 +1120,10 @@ impl Renderer {
                     draw.flags[0] = first;
                     draw.flags[1] = vertices;
                 }
+                let cached = self.views.is_empty()
+                    && self.shadow.active()
+                    && assign_skin_cache(&self.store, &mut self.skin_cache, item, &mut draw);
+                let features = variant::Features { skin_cached: cached, ..features };
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }
@@ -1082,6 +1136,7 @@ impl Renderer {
                     uniform_offset,
                     depth_only: false,
                     pre_skinned: pre.is_some(),
+                    cached,
                     features,
                     pipeline: None,
                 };
@@ -1154,7 +1209,12 @@ impl Renderer {
             queue.write_buffer(&self.draw_buffer, 0, &self.draw_bytes);
         }
         let read = [&self.palette_buffer, &self.dq_buffer, &self.morph_delta_buffer, &self.morph_weight_buffer];
-        if self.ghost_skin.finish(gpu, read) {
+        let ghosts_grew = self.ghost_skin.finish(gpu, read);
+        let cache_grew = self.skin_cache.finish(device);
+        if cache_grew {
+            self.shadow.set_cache(device, self.skin_cache.buffer());
+        }
+        if ghosts_grew || cache_grew {
             self.rebuild_frame_group(device);
         }
     }
@@ -1354,7 +1414,35 @@ fn draw_uniform(item: &DrawItem, shader_mode: u32, model_index: u32, frame: &Fra
             let (tinted, first) = m.instance_tints.map_or((0, 0), |k| (1, k));
             [map, base, tinted, first]
         },
+        cache: [0; 4],
     }
+}
+
+/// The shadow caster pipeline `d` needs.
+fn caster_key(d: &DrawRecord) -> shadow::CasterKey {
+    shadow::CasterKey { skin: d.features.skin, eight_influences: d.features.eight_influences, write_cache: d.cached }
+}
+
+/// Gives `item`'s draw in the first view a skin cache region when the shadow pass (which
+/// is drawn this frame) draws it: the casters `Renderer::render_shadow` takes.
+fn assign_skin_cache(
+    store: &MeshStore,
+    cache: &mut skin_cache::SkinCache,
+    item: &DrawItem,
+    draw: &mut DrawUniform,
+) -> bool {
+    if item.material.translucent || item.material.on_top {
+        return false;
+    }
+    let Some(mesh) = store.get(item.mesh).filter(|m| m.format == VertexFormat::Skinned) else { return false };
+    let (Some(vertices), Some(_), store::Count::Direct(1..)) = (&mesh.vertices, &mesh.indices, &mesh.count) else {
+        return false;
+    };
+    let per_instance = vertices.size() / std::mem::size_of::<GpuVertex>() as u64;
+    let (first_instance, count) = item.instances.map_or((0, 1), |i| (i.first, i.count));
+    let Some(first) = cache.assign(per_instance, count as u64) else { return false };
+    draw.cache = [first, first_instance, per_instance as u32, 1];
+    true
 }
 
 fn buffer_init(device: &wgpu::Device, label: &str, contents: &[u8], usage: wgpu::BufferUsages) -> wgpu::Buffer {

@@ -13,7 +13,7 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use super::DEPTH_FORMAT;
-use super::mesh::{SKINNING_WGSL, uniform_entry};
+use super::mesh::{MORPH_SKIN_WGSL, SKINNING_WGSL, uniform_entry};
 use crate::scene::lights::LightKind;
 use crate::scene::{Aabb, Scene};
 
@@ -251,9 +251,11 @@ pub struct ShadowPass {
     pub key: Option<usize>,
 }
 
-/// The source of the shadow pass: the shared skinning functions plus its vertex stage.
-pub fn shader_source() -> String {
-    format!("{SKINNING_WGSL}\n{}", include_str!("../../shaders/shadow.wgsl"))
+/// The source of the shadow pass: the shared skinning functions plus its vertex stage, and
+/// with `cache_writer` the skin cache's writer (render/skin_cache.rs).
+pub fn shader_source(cache_writer: bool) -> String {
+    let writer = if cache_writer { include_str!("../../shaders/shadow_cache.wgsl") } else { "" };
+    format!("{SKINNING_WGSL}\n{MORPH_SKIN_WGSL}\n{}\n{writer}", include_str!("../../shaders/shadow.wgsl"))
 }
 
 fn make_buffer(device: &wgpu::Device, label: &str, size: usize) -> wgpu::Buffer {
@@ -267,12 +269,14 @@ fn make_buffer(device: &wgpu::Device, label: &str, size: usize) -> wgpu::Buffer 
 
 impl ShadowPass {
     /// The pass for items bound like the mesh pipeline's (`frame_layout`, `draw_layout`), and
-    /// the ground receiver for `color_format` targets with `samples`× MSAA.
+    /// the ground receiver for `color_format` targets with `samples`× MSAA; `cache`: the skin
+    /// cache's buffer where the adapter lets the casters write it.
     pub fn new(
         device: &wgpu::Device,
         [frame_layout, draw_layout]: [&wgpu::BindGroupLayout; 2],
         color_format: wgpu::TextureFormat,
         samples: u32,
+        cache: Option<&wgpu::Buffer>,
     ) -> Self {
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("shadow map"),
@@ -302,7 +306,7 @@ impl ShadowPass {
             layout: &light_layout,
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: light_buffer.as_entire_binding() }],
         });
-        let casters = Casters::new(device, &[frame_layout, draw_layout, &light_layout]);
+        let casters = Casters::new(device, &[frame_layout, draw_layout, &light_layout], cache);
         let (ground_pipeline, ground_layout) = ground_pipeline(device, color_format, samples);
         let ground_buffer = make_buffer(device, "ground uniform", std::mem::size_of::<GroundUniform>());
         let ground_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -399,13 +403,27 @@ impl ShadowPass {
 
     /// The caster pipeline for a draw skinned in `skin` (a `SKIN_MODE` value; anything but
     /// the three modes: unskinned).
-    pub fn caster(&self, skin: u32) -> Option<&wgpu::RenderPipeline> {
-        self.casters.pipelines[super::variant::skin_slot(skin)].as_ref()
+    pub fn caster(&self, key: CasterKey) -> Option<&wgpu::RenderPipeline> {
+        self.casters.pipelines.get(&CasterKey { write_cache: false, ..key.normalized() })
     }
 
-    /// Builds the caster pipeline for `skin` the first time a frame needs it.
-    pub fn prepare_caster(&mut self, device: &wgpu::Device, skin: u32) {
-        self.casters.prepare(device, skin);
+    /// The caster pipeline that also writes the skin cache, and the cache's group (group 3);
+    /// None without the adapter's support.
+    pub fn cache_writer(&self, key: CasterKey) -> Option<(&wgpu::RenderPipeline, &wgpu::BindGroup)> {
+        let w = self.casters.writer.as_ref()?;
+        Some((self.casters.pipelines.get(&CasterKey { write_cache: true, ..key.normalized() })?, &w.group))
+    }
+
+    /// Builds the caster pipeline for `key` the first time a frame needs it.
+    pub fn prepare_caster(&mut self, device: &wgpu::Device, key: CasterKey) {
+        self.casters.prepare(device, key);
+    }
+
+    /// Binds the skin cache's new buffer to the writers.
+    pub fn set_cache(&mut self, device: &wgpu::Device, buffer: &wgpu::Buffer) {
+        if let Some(w) = self.casters.writer.as_mut() {
+            w.group = cache_group(device, &w.group_layout, buffer);
+        }
     }
     /// Draws the ground receiver into the scene pass (its viewport already set); nothing when
     /// this frame has no shadow or no grid.
@@ -420,16 +438,45 @@ impl ShadowPass {
     }
 }
 
-/// The casters' layout and shader, and their pipeline per skinning mode, built on first use.
+/// Which caster pipeline a draw needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct CasterKey {
+    /// The draw's `SKIN_MODE` (see [`super::variant::skin_slot`]).
+    pub skin: u32,
+    /// The mesh has a second set of four influences (`EIGHT_INFLUENCES`).
+    pub eight_influences: bool,
+    /// Also fill the skin cache (render/skin_cache.rs).
+    pub write_cache: bool,
+}
+
+impl CasterKey {
+    /// The same pipeline's key with the skinning mode as its slot names it (every mode but
+    /// the three is unskinned).
+    fn normalized(self) -> Self {
+        CasterKey { skin: super::variant::SKIN_SLOTS[super::variant::skin_slot(self.skin)], ..self }
+    }
+}
+
+/// The casters' layouts and shader, and their pipelines (plain, and the skin cache's
+/// writers where the adapter has them), each built on first use.
 struct Casters {
     layout: wgpu::PipelineLayout,
     module: wgpu::ShaderModule,
-    /// By [`super::variant::skin_slot`].
-    pipelines: [Option<wgpu::RenderPipeline>; 4],
+    /// By key, its skinning mode taken by [`super::variant::skin_slot`].
+    pipelines: std::collections::HashMap<CasterKey, wgpu::RenderPipeline>,
+    /// The writers' layout (group 3: the cache, writable) and the cache's group; None
+    /// without `VERTEX_WRITABLE_STORAGE`.
+    writer: Option<CacheWriter>,
+}
+
+struct CacheWriter {
+    layout: wgpu::PipelineLayout,
+    group_layout: wgpu::BindGroupLayout,
+    group: wgpu::BindGroup,
 }
 
 impl Casters {
-    fn new(device: &wgpu::Device, layouts: &[&wgpu::BindGroupLayout; 3]) -> Self {
+    fn new(device: &wgpu::Device, layouts: &[&wgpu::BindGroupLayout; 3], cache: Option<&wgpu::Buffer>) -> Self {
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("shadow pipeline layout"),
             bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
@@ -437,29 +484,60 @@ impl Casters {
         });
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("shadow.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(shader_source().into()),
+            source: wgpu::ShaderSource::Wgsl(shader_source(cache.is_some()).into()),
         });
-        Self { layout, module, pipelines: Default::default() }
+        let writer = cache.map(|buffer| {
+            let group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("skin cache (writable)"),
+                entries: &[wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Storage { read_only: false },
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                }],
+            });
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("shadow + skin cache pipeline layout"),
+                bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2]), Some(&group_layout)],
+                immediate_size: 0,
+            });
+            let group = cache_group(device, &group_layout, buffer);
+            CacheWriter { layout, group_layout, group }
+        });
+        Self { layout, module, pipelines: Default::default(), writer }
     }
 
-    fn prepare(&mut self, device: &wgpu::Device, skin: u32) {
-        let slot = super::variant::skin_slot(skin);
-        if self.pipelines[slot].is_none() {
-            self.pipelines[slot] = Some(self.pipeline(device, slot));
+    fn prepare(&mut self, device: &wgpu::Device, key: CasterKey) {
+        let key = key.normalized();
+        if (!key.write_cache || self.writer.is_some()) && !self.pipelines.contains_key(&key) {
+            let p = self.pipeline(device, key);
+            self.pipelines.insert(key, p);
         }
     }
 
     /// The depth-only pipeline of the casters (no fragment stage; drawn from both sides like
-    /// the picture; a slope-scaled bias against acne on surfaces the light grazes).
-    fn pipeline(&self, device: &wgpu::Device, slot: usize) -> wgpu::RenderPipeline {
+    /// the picture; a slope-scaled bias against acne on surfaces the light grazes); with
+    /// `write_cache`, the one that also fills the skin cache.
+    fn pipeline(&self, device: &wgpu::Device, key: CasterKey) -> wgpu::RenderPipeline {
+        let (layout, entry) = match (&self.writer, key.write_cache) {
+            (Some(w), true) => (&w.layout, "vs_shadow_cache"),
+            _ => (&self.layout, "vs_shadow"),
+        };
         device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("shadow pipeline"),
-            layout: Some(&self.layout),
+            label: Some(entry),
+            layout: Some(layout),
             vertex: wgpu::VertexState {
                 module: &self.module,
-                entry_point: Some("vs_shadow"),
+                entry_point: Some(entry),
                 compilation_options: wgpu::PipelineCompilationOptions {
-                    constants: &[("SKIN_MODE", super::variant::SKIN_SLOTS[slot] as f64)],
+                    constants: &[
+                        ("SKIN_MODE", key.skin as f64),
+                        ("EIGHT_INFLUENCES", key.eight_influences as u32 as f64),
+                    ],
                     ..Default::default()
                 },
                 buffers: &[Some(super::GpuVertex::layout())],
@@ -478,6 +556,14 @@ impl Casters {
             cache: None,
         })
     }
+}
+
+fn cache_group(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, buffer: &wgpu::Buffer) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("skin cache group (writable)"),
+        layout,
+        entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
+    })
 }
 
 /// The ground receiver's pipeline and bind group layout: blended over what is there,

@@ -45,6 +45,8 @@ pub(crate) struct GpuMesh {
     pub vertices: Option<wgpu::Buffer>,
     pub indices: Option<wgpu::Buffer>,
     pub count: Count,
+    /// A skinned mesh with some vertex weighted by a second set of four influences.
+    pub eight_influences: bool,
     /// Capacities in bytes of the buffers (dynamic meshes grow them).
     vertex_bytes: u64,
     index_bytes: u64,
@@ -91,6 +93,7 @@ impl MeshStore {
             vertices: None,
             indices: None,
             count: Count::Direct(0),
+            eight_influences: format == VertexFormat::Skinned,
             vertex_bytes: 0,
             index_bytes: 0,
         })
@@ -116,6 +119,11 @@ impl MeshStore {
             m.vertices = Some(vb);
             m.indices = ib;
             m.count = Count::Direct(count as u32);
+            if format == VertexFormat::Skinned {
+                // Unreadable as vertices (misaligned): assume the second set is used.
+                m.eight_influences = bytemuck::try_cast_slice::<u8, GpuVertex>(vertices)
+                    .map_or(true, |v| v.iter().any(|x| x.weights1 != [0.0; 4]));
+            }
         }
         id
     }

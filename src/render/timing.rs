@@ -4,7 +4,7 @@
 //! stages headless, so the two can be put side by side.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU32, AtomicU8, Ordering};
+use std::sync::atomic::{AtomicU8, AtomicU32, Ordering};
 use std::time::Instant;
 
 use super::Gpu;
@@ -205,9 +205,8 @@ impl GpuTimer {
                 out.push(
                     (0..self.passes as usize)
                         .map(|k| {
-                            (written.load(Ordering::Relaxed) & (1 << k) != 0).then(|| {
-                                ticks[at(k) + 1].saturating_sub(ticks[at(k)]) as f64 * self.period_ns / 1e6
-                            })
+                            (written.load(Ordering::Relaxed) & (1 << k) != 0)
+                                .then(|| ticks[at(k) + 1].saturating_sub(ticks[at(k)]) as f64 * self.period_ns / 1e6)
                         })
                         .collect(),
                 );

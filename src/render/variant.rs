@@ -51,6 +51,11 @@ pub struct Features {
     pub exact_shading: bool,
     /// `SKIN_LBS`, `SKIN_DQS`, `SKIN_BLEND`, [`SKIN_ANY`] or [`SKIN_NONE`].
     pub skin: u32,
+    /// Some vertex has a second set of four influences (false: the skinning reads four).
+    pub eight_influences: bool,
+    /// The shadow pass left the draw's morphed and skinned vertices in the skin cache
+    /// (render/skin_cache.rs): the vertex stage reads them instead.
+    pub skin_cached: bool,
 }
 
 impl Features {
@@ -67,20 +72,27 @@ impl Features {
         tone_map: TONEMAP_ANY,
         exact_shading: false,
         skin: SKIN_ANY,
+        eight_influences: true,
+        skin_cached: false,
     };
 
     /// Only what a vertex stage reads (for depth-only steps): the skinning.
     pub fn vertex_only(self) -> Features {
-        Features { skin: self.skin, ..Features::ALL }
+        Features {
+            skin: self.skin,
+            eight_influences: self.eight_influences,
+            skin_cached: self.skin_cached,
+            ..Features::ALL
+        }
     }
 
     /// Only what a fragment stage reads (for stages that skin nothing themselves).
     pub fn fragment_only(self) -> Features {
-        Features { skin: SKIN_ANY, ..self }
+        Features { skin: SKIN_ANY, eight_influences: true, skin_cached: false, ..self }
     }
 
     /// The pipeline-overridable constants that build this variant.
-    pub fn constants(&self) -> [(&'static str, f64); 10] {
+    pub fn constants(&self) -> [(&'static str, f64); 12] {
         let b = |v: bool| v as u32 as f64;
         // SHADING: 0 inspection, 1 PBR, 2 either (mesh.wgsl).
         let shading = if self.exact_shading { self.pbr as u32 } else { 2 };
@@ -95,6 +107,8 @@ impl Features {
             ("FLAT_ON", b(self.flat)),
             ("TONEMAP_MODE", self.tone_map as f64),
             ("SKIN_MODE", self.skin as f64),
+            ("EIGHT_INFLUENCES", b(self.eight_influences)),
+            ("SKIN_CACHED", b(self.skin_cached)),
         ]
     }
 }
