@@ -908,8 +908,9 @@ impl Renderer {
             focus: frame.shadow_focus,
             ground_y: grid_shown.then_some(self.grid_y),
             camera_view_proj: frame.camera.view_projection(aspect),
+            viewport: halves[0].0.map_or((size.0 as f32, size.1 as f32), |v| (v[2], v[3])),
         };
-        self.shadow.prepare(&gpu.queue, &shadow_frame);
+        self.shadow.prepare(&gpu.device, &gpu.queue, &shadow_frame);
         self.build_draws(frame, &halves);
         self.upload(gpu, frame);
         let map = &self.shadow.map;

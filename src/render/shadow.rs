@@ -17,10 +17,16 @@ use super::mesh::{MORPH_SKIN_WGSL, SKINNING_WGSL, uniform_entry};
 use crate::scene::lights::LightKind;
 use crate::scene::{Aabb, Scene};
 
-/// The shadow map's side in texels.
+/// The shadow map's largest side in texels.
 pub const SHADOW_MAP_SIZE: u32 = 2048;
-/// The shadow map's format.
-pub const SHADOW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// Its smallest side.
+pub const SHADOW_MAP_MIN: u32 = 512;
+/// Map texels per screen pixel the shadow's area spans: enough for the 3×3-texel tent to
+/// stay under two pixels wide, without clearing and filling texels no pixel reads.
+pub const TEXELS_PER_PIXEL: f32 = 1.5;
+/// The shadow map's format: 16 bits span the fitted depth range in steps far below the
+/// receiver's bias (1.5 texels), at half the memory a 32-bit map clears, writes and reads.
+pub const SHADOW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth16Unorm;
 /// The default key light's direction *towards* the light (world, unit): from above the
 /// character's front (+Z, where glTF characters face) and its left side (+X), 55° above the
 /// ground, 35° round from the front: (cos 55° sin 35°, sin 55°, cos 55° cos 35°).
@@ -103,6 +109,40 @@ pub struct ShadowFit {
     /// The ground receiver's centre (its y is the ground's) and half side.
     pub ground_center: Vec3,
     pub ground_half: f32,
+}
+
+/// A `size`² shadow map's view.
+fn map_view(device: &wgpu::Device, size: u32) -> wgpu::TextureView {
+    device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: Some("shadow map"),
+            size: wgpu::Extent3d { width: size, height: size, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: SHADOW_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        })
+        .create_view(&wgpu::TextureViewDescriptor::default())
+}
+
+fn ground_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    buffer: &wgpu::Buffer,
+    view: &wgpu::TextureView,
+    sampler: &wgpu::Sampler,
+) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("ground group"),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(view) },
+            wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(sampler) },
+        ],
+    })
 }
 
 /// The orthographic view of a directional light travelling along `travel` that holds `focus`
@@ -231,6 +271,37 @@ pub struct ShadowFrame<'a> {
     pub ground_y: Option<f32>,
     /// The camera's world → clip (for the ground quad).
     pub camera_view_proj: Mat4,
+    /// The first view's size in pixels (the map is sized to what it shows).
+    pub viewport: (f32, f32),
+}
+
+/// The pixels `focus` spans on screen (the larger side of its projected corners' box) under
+/// `view_proj` in a `viewport`-pixel view; None when a corner is behind the camera.
+pub fn screen_span(focus: &Aabb, view_proj: Mat4, viewport: (f32, f32)) -> Option<f32> {
+    let (mut lo, mut hi) = (glam::Vec2::splat(f32::INFINITY), glam::Vec2::splat(f32::NEG_INFINITY));
+    for c in focus.corners() {
+        let p = view_proj * c.extend(1.0);
+        if p.w <= 1e-6 {
+            return None;
+        }
+        let ndc = glam::Vec2::new(p.x, p.y) / p.w;
+        lo = lo.min(ndc);
+        hi = hi.max(ndc);
+    }
+    let span = (hi - lo) * 0.5 * glam::Vec2::new(viewport.0, viewport.1);
+    Some(span.max_element()).filter(|s| s.is_finite())
+}
+
+/// The map side for a shadow whose fitted square of side `extent` holds `focus` (world
+/// diagonal `diagonal`) spanning `span_px` pixels on screen ([`TEXELS_PER_PIXEL`] per pixel,
+/// a power of two in [`SHADOW_MAP_MIN`]…[`SHADOW_MAP_SIZE`]; None = unknown: the largest).
+/// It grows as soon as the need passes `current` and shrinks only once it falls under 40% of
+/// it, so a view hovering near a boundary does not rebuild the map every frame.
+pub fn map_size(extent: f32, diagonal: f32, span_px: Option<f32>, current: u32) -> u32 {
+    let Some(span) = span_px.filter(|_| diagonal > 0.0 && extent.is_finite()) else { return SHADOW_MAP_SIZE };
+    let need = (TEXELS_PER_PIXEL * span * extent / diagonal).min(SHADOW_MAP_SIZE as f32);
+    let fit = (need.max(1.0).ceil() as u32).next_power_of_two().clamp(SHADOW_MAP_MIN, SHADOW_MAP_SIZE);
+    if fit > current || need < 0.4 * current as f32 { fit } else { current.clamp(SHADOW_MAP_MIN, SHADOW_MAP_SIZE) }
 }
 
 /// The shadow pass and the ground receiver's pipeline, with the map they share.
@@ -243,6 +314,7 @@ pub struct ShadowPass {
     light_group: wgpu::BindGroup,
     ground_pipeline: wgpu::RenderPipeline,
     ground_buffer: wgpu::Buffer,
+    ground_layout: wgpu::BindGroupLayout,
     ground_group: wgpu::BindGroup,
     /// This frame draws the ground receiver.
     ground: bool,
@@ -278,17 +350,8 @@ impl ShadowPass {
         samples: u32,
         cache: Option<&wgpu::Buffer>,
     ) -> Self {
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("shadow map"),
-            size: wgpu::Extent3d { width: SHADOW_MAP_SIZE, height: SHADOW_MAP_SIZE, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: SHADOW_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-            view_formats: &[],
-        });
-        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        // The smallest map until the first frame says what its view needs.
+        let view = map_view(device, SHADOW_MAP_MIN);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("shadow comparison sampler"),
             mag_filter: wgpu::FilterMode::Linear,
@@ -309,22 +372,14 @@ impl ShadowPass {
         let casters = Casters::new(device, &[frame_layout, draw_layout, &light_layout], cache);
         let (ground_pipeline, ground_layout) = ground_pipeline(device, color_format, samples);
         let ground_buffer = make_buffer(device, "ground uniform", std::mem::size_of::<GroundUniform>());
-        let ground_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("ground group"),
-            layout: &ground_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: ground_buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&view) },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&sampler) },
-            ],
-        });
+        let ground_group = ground_group(device, &ground_layout, &ground_buffer, &view, &sampler);
         let map = ShadowMap {
             view,
             sampler,
             view_proj: Mat4::IDENTITY,
             depth_bias: 0.0,
             normal_bias: 0.0,
-            size: SHADOW_MAP_SIZE,
+            size: SHADOW_MAP_MIN,
             enabled: false,
         };
         Self {
@@ -334,6 +389,7 @@ impl ShadowPass {
             light_group,
             ground_pipeline,
             ground_buffer,
+            ground_layout,
             ground_group,
             ground: false,
             lights: vec![default_key_light()],
@@ -341,8 +397,9 @@ impl ShadowPass {
         }
     }
 
-    /// Chooses this frame's lights and key light, fits the map and writes the uniforms.
-    pub fn prepare(&mut self, queue: &wgpu::Queue, f: &ShadowFrame) {
+    /// Chooses this frame's lights and key light, sizes and fits the map and writes the
+    /// uniforms.
+    pub fn prepare(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, f: &ShadowFrame) {
         self.lights.clear();
         self.lights.extend_from_slice(f.lights);
         if self.lights.is_empty() && f.default_key {
@@ -350,13 +407,24 @@ impl ShadowPass {
         }
         self.key = key_light(&self.lights);
         let ground_y = f.ground_y.unwrap_or_else(|| f.focus.map_or(0.0, |b| b.min.y));
-        let fit = match (f.enabled, self.key, &f.focus) {
-            (true, Some(k), Some(focus)) => fit(self.lights[k].travel(), focus, ground_y, self.map.size),
+        let fitted = match (f.enabled, self.key, &f.focus) {
+            (true, Some(k), Some(focus)) => {
+                let travel = self.lights[k].travel();
+                fit(travel, focus, ground_y, self.map.size).and_then(|first| {
+                    let span = screen_span(focus, f.camera_view_proj, f.viewport);
+                    let size = map_size(first.texel * self.map.size as f32, focus.diagonal(), span, self.map.size);
+                    if size == self.map.size {
+                        return Some(first);
+                    }
+                    self.resize_map(device, size);
+                    fit(travel, focus, ground_y, size)
+                })
+            }
             _ => None,
         };
-        self.map.enabled = fit.is_some();
-        self.ground = fit.is_some() && f.ground_y.is_some();
-        let Some(fit) = fit else { return };
+        self.map.enabled = fitted.is_some();
+        self.ground = fitted.is_some() && f.ground_y.is_some();
+        let Some(fit) = fitted else { return };
         self.map.view_proj = fit.view_proj;
         // A texel and a half: a surface's own depth, sampled a texel away on a slope, stays lit.
         self.map.depth_bias = 1.5 * fit.texel / fit.depth_range.max(1e-6);
@@ -371,6 +439,15 @@ impl ShadowPass {
             params: [GROUND_SHADOW_OPACITY, 0.5 * self.map.depth_bias, 1.0 / self.map.size as f32, 0.0],
         };
         queue.write_buffer(&self.ground_buffer, 0, bytemuck::bytes_of(&ground));
+    }
+
+    /// A new map of `size`² (the old one's bind groups are rebuilt: the ground's here, the
+    /// lighting group's when it sees the new view).
+    fn resize_map(&mut self, device: &wgpu::Device, size: u32) {
+        self.map.view = map_view(device, size);
+        self.map.size = size;
+        self.ground_group =
+            ground_group(device, &self.ground_layout, &self.ground_buffer, &self.map.view, &self.map.sampler);
     }
 
     /// Whether this frame draws the shadow pass.
@@ -645,6 +722,37 @@ mod tests {
 
     fn frac(v: f32) -> f32 {
         v - v.floor()
+    }
+
+    #[test]
+    fn the_map_is_sized_to_the_pixels_its_area_spans() {
+        // 1.5 texels per pixel over the fitted square: an area spanning 400 px whose square is
+        // 1.1× its diagonal needs 660 texels: 1024.
+        assert_eq!(map_size(2.2, 2.0, Some(400.0), SHADOW_MAP_MIN), 1024);
+        // A close-up needs more than the largest map: the largest.
+        assert_eq!(map_size(2.2, 2.0, Some(5000.0), 1024), SHADOW_MAP_SIZE);
+        // A far view: the smallest.
+        assert_eq!(map_size(2.2, 2.0, Some(20.0), 1024), SHADOW_MAP_MIN);
+        // Unknown span (a corner behind the camera): the largest.
+        assert_eq!(map_size(2.2, 2.0, None, 512), SHADOW_MAP_SIZE);
+        // Hysteresis: at 2048 a need of 900 texels (44%) keeps it, 780 (38%) halves it.
+        assert_eq!(map_size(1.0, 1.0, Some(600.0), 2048), 2048);
+        assert_eq!(map_size(1.0, 1.0, Some(520.0), 2048), 1024);
+        // Growing is immediate: 1100 texels at 1024 → 2048.
+        assert_eq!(map_size(1.0, 1.0, Some(733.4), 1024), 2048);
+    }
+
+    #[test]
+    fn the_screen_span_is_the_projected_boxs_larger_side() {
+        // A 2×1×0 box 10 units in front of a 90° camera looking down −Z: the box spans
+        // 2/(2·10·tan45°) of an 800 px wide view = 80 px across, 40 px up.
+        // A 90° perspective: clip = (x, y, ·, −z).
+        let proj = Mat4::from_cols(Vec4::X, Vec4::Y, Vec4::new(0.0, 0.0, 0.0, -1.0), Vec4::Z);
+        let b = Aabb { min: Vec3::new(-1.0, -0.5, -10.0), max: Vec3::new(1.0, 0.5, -10.0) };
+        let span = screen_span(&b, proj, (800.0, 800.0)).unwrap();
+        assert!((span - 80.0).abs() < 1e-3, "{span}");
+        let behind = Aabb { min: Vec3::new(-1.0, -1.0, -1.0), max: Vec3::new(1.0, 1.0, 1.0) };
+        assert_eq!(screen_span(&behind, proj, (800.0, 800.0)), None, "a corner behind the eye");
     }
 
     #[test]
