@@ -1,5 +1,6 @@
-// The ground receiver: a quad in the grid's plane, under the character, that shows only the
-// key light's shadow (black at an opacity, transparent where lit), so the feet meet the
+// The ground receiver: the patch of the grid's plane the character's shadow can fall on (the
+// convex hull of its bounds' ground points and shadow tips, render/shadow.rs), that shows only
+// the key light's shadow (black at an opacity, transparent where lit), so the feet meet the
 // floor; drawn after the opaque items and the grid, blended (so it darkens the grid lines too),
 // depth-tested (so it never darkens what stands on it) and writing no depth.
 
@@ -8,10 +9,12 @@ struct Ground {
     view_proj: mat4x4<f32>,
     // World → the shadow map's clip space (render/shadow.rs fits it).
     shadow_view_proj: mat4x4<f32>,
-    // xyz: the quad's centre (y = the grid's height), w: its half size.
+    // x: the grid's height, y: the hull's corner count.
     area: vec4<f32>,
     // x: the shadow's opacity, y: depth bias, z: 1 / shadow map size, w: unused.
     params: vec4<f32>,
+    // The hull's corners (x, z), counter-clockwise in that plane, two to an entry.
+    hull: array<vec4<f32>, 8>,
 }
 
 @group(0) @binding(0) var<uniform> ground: Ground;
@@ -21,23 +24,23 @@ struct Ground {
 struct GroundOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) world: vec3<f32>,
-    // -1…1 across the quad, for the fade at its rim.
-    @location(1) local: vec2<f32>,
+}
+
+fn hull_corner(k: u32) -> vec2<f32> {
+    let e = ground.hull[k / 2u];
+    return select(e.xy, e.zw, k % 2u == 1u);
 }
 
 @vertex
 fn vs_ground(@builtin(vertex_index) i: u32) -> GroundOut {
-    // Two triangles: (0,1,2) (2,1,3) over the corners (-1,-1) (1,-1) (-1,1) (1,1).
-    let corner = array<vec2<f32>, 6>(
-        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, -1.0), vec2<f32>(-1.0, 1.0),
-        vec2<f32>(-1.0, 1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
-    );
-    let c = corner[i];
-    let world = vec3<f32>(ground.area.x + c.x * ground.area.w, ground.area.y, ground.area.z + c.y * ground.area.w);
+    // Triangle t of the fan over the hull: corners 0, t + 1, t + 2.
+    let t = i / 3u;
+    let c = i % 3u;
+    let xz = hull_corner(select(t + c, 0u, c == 0u));
+    let world = vec3<f32>(xz.x, ground.area.x, xz.y);
     var out: GroundOut;
     out.clip = ground.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
-    out.local = c;
     return out;
 }
 
@@ -63,9 +66,7 @@ fn lit_fraction(world: vec3<f32>) -> f32 {
 
 @fragment
 fn fs_ground(in: GroundOut) -> @location(0) vec4<f32> {
+    // Outside the hull nothing can be shadowed, so its edge never shows.
     let shadow = 1.0 - lit_fraction(in.world);
-    // Fade out over the outer fifth of the quad: no hard edge where the area ends.
-    let rim = max(abs(in.local.x), abs(in.local.y));
-    let fade = 1.0 - smoothstep(0.8, 1.0, rim);
-    return vec4<f32>(0.0, 0.0, 0.0, ground.params.x * shadow * fade);
+    return vec4<f32>(0.0, 0.0, 0.0, ground.params.x * shadow);
 }

@@ -10,7 +10,7 @@
 //! shaders/shadow.wgsl (the same skinning functions as the picture), and draws the ground
 //! receiver (shaders/ground.wgsl) that shows that shadow on the grid's plane.
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec2, Vec3, Vec4};
 
 use super::DEPTH_FORMAT;
 use super::mesh::{MORPH_SKIN_WGSL, SKINNING_WGSL, uniform_entry};
@@ -106,9 +106,9 @@ pub struct ShadowFit {
     pub texel: f32,
     /// World units from the map's depth 0 to depth 1.
     pub depth_range: f32,
-    /// The ground receiver's centre (its y is the ground's) and half side.
-    pub ground_center: Vec3,
-    pub ground_half: f32,
+    /// The ground's height and the patch of it the shadow can fall on.
+    pub ground_y: f32,
+    pub ground: GroundHull,
 }
 
 /// A `size`² shadow map's view.
@@ -158,24 +158,25 @@ pub fn fit(travel: Vec3, focus: &Aabb, ground_y: f32, size: u32) -> Option<Shado
     }
     let reach = 3.0 * focus.diagonal().max(1e-3);
     let mut points = Vec::with_capacity(24);
+    // On the ground (x, z): each corner's foot and, capped at the reach, its shadow's tip.
+    let mut ground = Vec::with_capacity(16);
     for c in focus.corners() {
         points.push(c);
         points.push(Vec3::new(c.x, ground_y, c.z));
+        ground.push(Vec2::new(c.x, c.z));
         if d.y < -1e-4 {
             let t = ((c.y - ground_y) / -d.y).clamp(0.0, reach);
             points.push(c + d * t);
+            ground.push(Vec2::new(c.x + d.x * t, c.z + d.z * t));
         }
     }
     let up = if d.y.abs() > 0.99 { Vec3::Z } else { Vec3::Y };
     let view = look_along(d, up);
     let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
-    let (mut glo, mut ghi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
     for p in &points {
         let q = view.transform_point3(*p);
         lo = lo.min(q);
         hi = hi.max(q);
-        glo = glo.min(*p);
-        ghi = ghi.max(*p);
     }
     let raw = (hi.x - lo.x).max(hi.y - lo.y).max(1e-3) * 1.05;
     let extent = 2f32.powf((raw.log2() * 4.0).ceil() / 4.0);
@@ -187,10 +188,67 @@ pub fn fit(travel: Vec3, focus: &Aabb, ground_y: f32, size: u32) -> Option<Shado
     let (near, far) = (-hi.z - margin, -lo.z + margin);
     let half = extent * 0.5;
     let proj = orthographic(cx - half, cx + half, cy - half, cy + half, near, far);
-    let ground_center = Vec3::new((glo.x + ghi.x) * 0.5, ground_y, (glo.z + ghi.z) * 0.5);
-    // A quarter more than the shadow's reach: the receiver fades out over its outer fifth.
-    let ground_half = (ghi.x - glo.x).max(ghi.z - glo.z) * 0.5 * 1.25 + texel;
-    Some(ShadowFit { view_proj: proj * view, texel, depth_range: far - near, ground_center, ground_half })
+    // Whatever casts is inside the focus, so its shadow on the ground is inside the hull of
+    // the corners' ground points and shadow tips: the receiver covers that and no more.
+    let ground = GroundHull::around(&ground, 3.0 * texel);
+    Some(ShadowFit { view_proj: proj * view, texel, depth_range: far - near, ground_y, ground })
+}
+
+/// The most corners a [`GroundHull`] keeps (the hull of the focus's 8 ground points and 8
+/// shadow tips has at most 16).
+pub const GROUND_HULL_MAX: usize = 16;
+
+/// A convex polygon on the ground, its corners (x, z) counter-clockwise in that plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroundHull {
+    pub corners: [Vec2; GROUND_HULL_MAX],
+    pub count: usize,
+}
+
+impl GroundHull {
+    /// The convex hull of `points` (Andrew's monotone chain) grown outwards by `margin`; an
+    /// empty hull (count 0) from fewer than three distinct points in general position.
+    pub fn around(points: &[Vec2], margin: f32) -> Self {
+        let mut p: Vec<Vec2> = points.iter().copied().filter(|v| v.is_finite()).collect();
+        p.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+        p.dedup();
+        let cross = |o: Vec2, a: Vec2, b: Vec2| (a - o).perp_dot(b - o);
+        let mut hull: Vec<Vec2> = Vec::with_capacity(2 * p.len());
+        for pass in 0..2 {
+            let start = hull.len();
+            let iter: Box<dyn Iterator<Item = &Vec2>> =
+                if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
+            for &v in iter {
+                while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], v) <= 0.0 {
+                    hull.pop();
+                }
+                hull.push(v);
+            }
+            hull.pop();
+        }
+        let mut out = GroundHull { corners: [Vec2::ZERO; GROUND_HULL_MAX], count: 0 };
+        if hull.len() < 3 || hull.len() > GROUND_HULL_MAX {
+            return out;
+        }
+        // Each corner moves out along its two edges' normals so both edges move by `margin`
+        // (the bisector, 1/cos of half the turn; capped at sharp corners).
+        let n = hull.len();
+        let normal = |a: Vec2, b: Vec2| (b - a).perp().normalize_or_zero() * -1.0;
+        for i in 0..n {
+            let (prev, here, next) = (hull[(i + n - 1) % n], hull[i], hull[(i + 1) % n]);
+            let (n1, n2) = (normal(prev, here), normal(here, next));
+            let scale = margin / (1.0 + n1.dot(n2)).max(0.25);
+            out.corners[i] = here + (n1 + n2) * scale;
+        }
+        out.count = n;
+        out
+    }
+
+    /// Whether `p` is inside (or on) the polygon.
+    pub fn contains(&self, p: Vec2) -> bool {
+        let n = self.count;
+        n >= 3 && (0..n).all(|i| (self.corners[(i + 1) % n] - self.corners[i]).perp_dot(p - self.corners[i]) >= 0.0)
+    }
 }
 
 /// A right-handed view from the origin looking along unit `f` (`up` not parallel to it).
@@ -253,8 +311,11 @@ struct ShadowLightUniform {
 struct GroundUniform {
     view_proj: [f32; 16],
     shadow_view_proj: [f32; 16],
+    /// x: the ground's height, y: the hull's corner count.
     area: [f32; 4],
     params: [f32; 4],
+    /// The hull's corners (x, z), two to an entry.
+    hull: [[f32; 4]; GROUND_HULL_MAX / 2],
 }
 
 /// What the shadow of one frame needs from the renderer.
@@ -316,8 +377,9 @@ pub struct ShadowPass {
     ground_buffer: wgpu::Buffer,
     ground_layout: wgpu::BindGroupLayout,
     ground_group: wgpu::BindGroup,
-    /// This frame draws the ground receiver.
+    /// This frame draws the ground receiver, over a hull of this many corners.
     ground: bool,
+    ground_corners: u32,
     /// This frame's lights as the shader reads them and the key light's index.
     pub lights: Vec<PunctualLight>,
     pub key: Option<usize>,
@@ -392,6 +454,7 @@ impl ShadowPass {
             ground_layout,
             ground_group,
             ground: false,
+            ground_corners: 0,
             lights: vec![default_key_light()],
             key: Some(0),
         }
@@ -423,8 +486,9 @@ impl ShadowPass {
             _ => None,
         };
         self.map.enabled = fitted.is_some();
-        self.ground = fitted.is_some() && f.ground_y.is_some();
+        self.ground = fitted.is_some_and(|f| f.ground.count >= 3) && f.ground_y.is_some();
         let Some(fit) = fitted else { return };
+        self.ground_corners = fit.ground.count as u32;
         self.map.view_proj = fit.view_proj;
         // A texel and a half: a surface's own depth, sampled a texel away on a slope, stays lit.
         self.map.depth_bias = 1.5 * fit.texel / fit.depth_range.max(1e-6);
@@ -434,7 +498,11 @@ impl ShadowPass {
         let ground = GroundUniform {
             view_proj: f.camera_view_proj.to_cols_array(),
             shadow_view_proj: fit.view_proj.to_cols_array(),
-            area: fit.ground_center.extend(fit.ground_half).to_array(),
+            area: [fit.ground_y, fit.ground.count as f32, 0.0, 0.0],
+            hull: std::array::from_fn(|k| {
+                let (a, b) = (fit.ground.corners[2 * k], fit.ground.corners[2 * k + 1]);
+                [a.x, a.y, b.x, b.y]
+            }),
             // The ground is not in the map, so half a texel of bias keeps contact shadows.
             params: [GROUND_SHADOW_OPACITY, 0.5 * self.map.depth_bias, 1.0 / self.map.size as f32, 0.0],
         };
@@ -510,7 +578,8 @@ impl ShadowPass {
         }
         pass.set_pipeline(&self.ground_pipeline);
         pass.set_bind_group(0, &self.ground_group, &[]);
-        pass.draw(0..6, 0..1);
+        // A fan over the hull's corners, as a list (ground.wgsl's vs_ground).
+        pass.draw(0..3 * (self.ground_corners - 2), 0..1);
         1
     }
 }
@@ -722,6 +791,62 @@ mod tests {
 
     fn frac(v: f32) -> f32 {
         v - v.floor()
+    }
+
+    #[test]
+    fn the_ground_hull_holds_its_points_with_the_margin() {
+        // A unit square's corners with points inside and on its edges: the hull is the square
+        // grown by the margin, each corner moved out along its diagonal by margin·√2.
+        let mut pts = vec![Vec2::ZERO, Vec2::X, Vec2::ONE, Vec2::Y];
+        pts.extend([Vec2::splat(0.5), Vec2::new(0.5, 0.0), Vec2::new(0.2, 0.7), Vec2::ONE]);
+        let h = GroundHull::around(&pts, 0.1);
+        assert_eq!(h.count, 4, "{h:?}");
+        for c in &h.corners[..4] {
+            assert!((c.x.abs().min((c.x - 1.0).abs()) - 0.1).abs() < 1e-5, "{c}");
+            assert!((c.y.abs().min((c.y - 1.0).abs()) - 0.1).abs() < 1e-5, "{c}");
+        }
+        for p in &pts {
+            assert!(h.contains(*p));
+        }
+        assert!(h.contains(Vec2::new(-0.09, 0.5)) && !h.contains(Vec2::new(-0.11, 0.5)));
+        // Random clouds: every point inside the hull of them all.
+        let mut seed = 12345u32;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            (seed >> 8) as f32 / (1 << 24) as f32
+        };
+        for _ in 0..200 {
+            let cloud: Vec<Vec2> = (0..16).map(|_| Vec2::new(rnd() * 3.0 - 1.0, rnd() * 2.0)).collect();
+            let h = GroundHull::around(&cloud, 1e-4);
+            assert!(h.count >= 3);
+            for p in &cloud {
+                assert!(h.contains(*p), "{p} outside {:?}", &h.corners[..h.count]);
+            }
+        }
+        // Degenerate input: no polygon.
+        assert_eq!(GroundHull::around(&[Vec2::ZERO, Vec2::X, Vec2::new(2.0, 0.0)], 0.1).count, 0);
+        assert_eq!(GroundHull::around(&[Vec2::NAN, Vec2::ZERO], 0.1).count, 0);
+    }
+
+    #[test]
+    fn the_ground_hull_holds_the_shadow_of_everything_in_the_focus() {
+        // Points all through the focus box, cast along the light onto the ground (or as far
+        // as the map reaches), land inside the receiver's hull, for a steep, a low and an
+        // overhead light.
+        let focus = Aabb { min: Vec3::new(-0.4, 0.0, -0.3), max: Vec3::new(0.4, 1.8, 0.3) };
+        for travel in [-DEFAULT_KEY_TOWARDS, Vec3::new(0.9, -0.25, 0.3), Vec3::new(0.01, -1.0, 0.0)] {
+            let f = fit(travel, &focus, 0.0, 1024).unwrap();
+            assert!(f.ground.count >= 3);
+            let d = travel.normalize();
+            for i in 0..1000 {
+                let u = Vec3::new((i % 10) as f32, ((i / 10) % 10) as f32, (i / 100) as f32) / 9.0;
+                let p = focus.min + (focus.max - focus.min) * u;
+                // Capped, as the map is, at three of the focus's diagonals.
+                let on_ground = p + d * (p.y / -d.y).min(3.0 * focus.diagonal());
+                let xz = Vec2::new(on_ground.x, on_ground.z);
+                assert!(f.ground.contains(xz), "{travel}: the shadow of {p} at {xz} is outside the hull");
+            }
+        }
     }
 
     #[test]
