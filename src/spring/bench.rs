@@ -102,15 +102,20 @@ fn time_crowd(
         return Err(format!("the bench rig's inputs are nodes {:?}, not the root alone", rig.inputs));
     }
     let mut crowd = rig.crowd(characters);
-    let mut inputs = vec![Mat4::IDENTITY; characters];
+    let mut inputs = Vec::new();
     let mut clock = SpringClock::new(DEFAULT_STEP);
     let mut steps = 0;
+    // A frame: every character's root at each of the frame's step times, then the steps in
+    // one pass ([`super::crowd::Crowd::steps`]).
     let mut frame = |f: usize| {
-        for t in steps_of(&mut clock, f, fps) {
-            inputs.par_iter_mut().enumerate().for_each(|(i, m)| *m = sway(i, t as f32).to_mat4());
-            crowd.step(rig, &inputs, DEFAULT_STEP)?;
-            steps += usize::from(f >= frames);
-        }
+        let times = steps_of(&mut clock, f, fps);
+        inputs.resize(times.len() * characters, Mat4::IDENTITY);
+        inputs
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(j, m)| *m = sway(j % characters, times[j / characters] as f32).to_mat4());
+        crowd.steps(rig, &inputs, times.len(), DEFAULT_STEP)?;
+        steps += if f >= frames { times.len() } else { 0 };
         Ok::<(), String>(())
     };
     pool.install(|| (0..frames).try_for_each(&mut frame))?;

@@ -584,19 +584,26 @@ impl Crowd {
     /// or whose chain root moved more than two chain lengths (a teleport), is reset instead,
     /// as [`SpringRig::step`] does.
     pub fn step(&mut self, rig: &CrowdRig, inputs: &[Mat4], dt: f64) -> Result<(), String> {
-        let per = rig.inputs.len();
-        if inputs.len() != self.characters * per {
-            return Err(format!("{} input matrices for {} characters × {per}", inputs.len(), self.characters));
+        self.steps(rig, inputs, 1, dt)
+    }
+
+    /// `steps` steps of `dt` seconds in one pass: `inputs` holds the matrices of each step
+    /// in turn (each as [`Self::step`] takes them). The same floats as `steps` calls of
+    /// [`Self::step`]; a block runs all its steps while its state is in the cache, and the
+    /// threads meet once (the viewer's 60 Hz frame is two 1/120 s steps).
+    pub fn steps(&mut self, rig: &CrowdRig, inputs: &[Mat4], steps: usize, dt: f64) -> Result<(), String> {
+        let (per, n) = (rig.inputs.len(), self.characters);
+        if inputs.len() != steps * n * per {
+            return Err(format!("{} input matrices for {n} characters × {per} × {steps} steps", inputs.len()));
         }
-        let n = self.characters;
+        if n == 0 {
+            return Ok(());
+        }
         self.blocks.par_iter_mut().enumerate().for_each(|(b, block)| {
-            for l in 0..LANES {
-                let c = (b * LANES + l).min(n - 1);
-                for (i, f) in block.frames.iter_mut().enumerate() {
-                    f.set(l, &inputs[c * per + i]);
-                }
+            for at in inputs.chunks_exact(n * per) {
+                block.load(at, b, n, per);
+                block.step_fast(rig, dt as Lane);
             }
-            block.step_fast(rig, dt as Lane);
         });
         Ok(())
     }
@@ -617,6 +624,17 @@ impl Crowd {
 }
 
 impl Block {
+    /// Block `b`'s frames from the characters' input matrices (`per` a character; a part
+    /// block repeats its last character in the spare lanes).
+    fn load(&mut self, inputs: &[Mat4], b: usize, n: usize, per: usize) {
+        for l in 0..LANES {
+            let c = (b * LANES + l).min(n - 1);
+            for (f, m) in self.frames.iter_mut().zip(&inputs[c * per..(c + 1) * per]) {
+                f.set(l, m);
+            }
+        }
+    }
+
     /// [`Self::step`] compiled for AVX2 where the CPU has it (one 8-lane register per [`W`]
     /// instead of two SSE ones; the same IEEE operations, so the same results), else the
     /// portable build.
@@ -641,7 +659,12 @@ impl Block {
         for (w, s) in self.shapes.iter_mut().zip(&rig.shapes) {
             let f = &self.frames[s.input];
             let a = f.point(s.a);
-            let ab = s.b.map_or(V3::ZERO, |b| f.point(b) - a);
+            // A match, not `map_or`: its closure was compiled outside the AVX2 build (a call
+            // and scalar `fmaf`s per capsule).
+            let ab = match s.b {
+                Some(b) => f.point(b) - a,
+                None => V3::ZERO,
+            };
             let (len2, radius) = (ab.dot(ab), W::splat(s.radius));
             // 1e-3 of slack over the exact bound, far more than its rounding.
             let bound = (len2.sqrt() * W::splat(0.5) + radius) * W::splat(1.001) + W::splat(1e-6);
@@ -702,7 +725,7 @@ impl Block {
             return;
         }
         let inv = W::splat(1.0) / det;
-        let m = now.m.mul_rows(&rows.map(|r| r * inv));
+        let m = now.m.mul_rows(&[rows[0] * inv, rows[1] * inv, rows[2] * inv]);
         for k in chain.links.clone() {
             self.tails[k] = m.mul_vec_add(self.ends[k] - was.t, now.t);
         }

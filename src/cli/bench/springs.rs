@@ -3,8 +3,9 @@
 use crate::cli::common::{Context, Exit, Outcome, fail};
 
 /// Spring bones: ms per frame for CHARACTERS × JOINTS spring joints with COLLIDERS colliders
-/// each (the 1/120 s steps that fall in a frame at --fps; one at the default 120): the crowd path on 1 and 2 threads (each root's matrix
-/// made per frame), and the exact job on 1 (each pose composed).
+/// each, a frame at --fps (default 60, the viewer's rate) running the 1/120 s steps that fall in
+/// it (two at 60, one at 120): the crowd path on 1 and 2 threads (each root's matrix made per
+/// step), and the exact job on 1 (each pose composed).
 #[derive(clap::Args, Debug)]
 pub struct SpringsArgs {
     #[arg(long, default_value_t = 1000, value_parser = clap::value_parser!(u64).range(1..=100_000))]
@@ -16,8 +17,8 @@ pub struct SpringsArgs {
     /// Timed frames (after as many warm-up frames).
     #[arg(long, default_value_t = 60)]
     frames: usize,
-    /// Frames per second: a frame runs the 1/120 s steps that fall in it (120: one, 60: two).
-    #[arg(long, default_value_t = 120.0)]
+    /// Frames per second: a frame runs the 1/120 s steps that fall in it (60: two, 120: one).
+    #[arg(long, default_value_t = 60.0)]
     fps: f64,
     #[arg(long)]
     json: bool,
