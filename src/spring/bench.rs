@@ -14,6 +14,7 @@ use rayon::prelude::*;
 
 use super::clock::SpringClock;
 use super::crowd::{CrowdRig, LANES, Lane};
+pub use super::fan::ColliderLayout;
 use super::fan::{CHAIN, bench_scene, bench_springs};
 use super::{DEFAULT_STEP, SpringRig, SpringState};
 use crate::anim::pose;
@@ -25,6 +26,8 @@ pub struct SpringBenchReport {
     pub characters: usize,
     pub joints: usize,
     pub colliders: usize,
+    /// Where the colliders sit (`near`: where no chain's bound rules one out).
+    pub collider_layout: ColliderLayout,
     /// Frames per second, and the 1/120 s steps a frame ran on average at that rate.
     pub fps: f64,
     pub steps_per_frame: f64,
@@ -133,23 +136,29 @@ fn time_crowd(
     Ok((ms, fastest, steps as f64 / frames as f64))
 }
 
-/// Runs the bench: `characters` × `joints` (rounded up to chains of 10) × `colliders`, timed
-/// over `frames` frames at `fps` frames per second after as many warm-up frames, the crowd
-/// path on 1 and 2 threads and the exact job on 1.
-pub fn run(
-    characters: usize,
-    joints: usize,
-    colliders: usize,
-    frames: usize,
-    fps: f64,
-) -> Result<SpringBenchReport, String> {
+/// What to run: `characters` × `joints` (rounded up to chains of 10) × `colliders` placed as
+/// `layout` says, timed over `frames` frames at `fps` frames per second.
+#[derive(Clone, Copy, Debug)]
+pub struct SpringBench {
+    pub characters: usize,
+    pub joints: usize,
+    pub colliders: usize,
+    pub layout: ColliderLayout,
+    pub frames: usize,
+    pub fps: f64,
+}
+
+/// Runs the bench (after as many warm-up frames as timed ones): the crowd path on 1 and 2
+/// threads and the exact job on 1.
+pub fn run(b: SpringBench) -> Result<SpringBenchReport, String> {
+    let SpringBench { characters, joints, colliders, layout, frames, fps } = b;
     if !(fps.is_finite() && fps > 0.0) {
         return Err(format!("--fps {fps}: frames per second must be above 0"));
     }
     let chains = joints.div_ceil(CHAIN).max(1);
     let frames = frames.max(1);
     let scene = bench_scene(chains);
-    let rig = SpringRig::with(&scene, &bench_springs(chains, colliders)).map_err(|e| e.to_string())?;
+    let rig = SpringRig::with(&scene, &bench_springs(chains, colliders, layout)).map_err(|e| e.to_string())?;
     let crowd = CrowdRig::new(&scene, &rig)?;
     let (ms_1_thread, ms_1_thread_min, steps_per_frame) = time_crowd(&crowd, characters, frames, 1, fps)?;
     let (ms_2_threads, ms_2_threads_min, _) = time_crowd(&crowd, characters, frames, 2, fps)?;
@@ -157,6 +166,7 @@ pub fn run(
         characters,
         joints: chains * CHAIN,
         colliders,
+        collider_layout: layout,
         fps,
         steps_per_frame,
         ms_1_thread,
@@ -170,9 +180,15 @@ pub fn run(
 
 #[cfg(test)]
 mod tests {
+    use super::{ColliderLayout, SpringBench};
+
+    fn bench(characters: usize, joints: usize, colliders: usize, frames: usize, fps: f64) -> SpringBench {
+        SpringBench { characters, joints, colliders, layout: ColliderLayout::Body, frames, fps }
+    }
+
     #[test]
     fn the_bench_rig_has_the_joints_and_colliders_asked() {
-        let r = super::run(3, 40, 10, 2, 120.0).unwrap();
+        let r = super::run(bench(3, 40, 10, 2, 120.0)).unwrap();
         assert_eq!((r.characters, r.joints, r.colliders), (3, 40, 10));
         assert!(r.ms_1_thread > 0.0 && r.ms_2_threads > 0.0 && r.exact_ms_1_thread > 0.0);
     }
@@ -181,10 +197,10 @@ mod tests {
     fn a_frame_runs_the_steps_that_fall_in_it() {
         // 120 Hz: one 1/120 s step a frame; 60 Hz: two; 48 Hz: 2.5 on average.
         for (fps, want) in [(120.0, 1.0), (60.0, 2.0), (48.0, 2.5)] {
-            let r = super::run(2, 10, 1, 4, fps).unwrap();
+            let r = super::run(bench(2, 10, 1, 4, fps)).unwrap();
             assert_eq!(r.steps_per_frame, want, "{fps} FPS");
         }
-        let e = super::run(2, 10, 1, 4, 0.0).unwrap_err();
+        let e = super::run(bench(2, 10, 1, 4, 0.0)).unwrap_err();
         assert!(e.contains("--fps 0"), "{e}");
     }
 }

@@ -126,6 +126,18 @@ fn and(a: Mask, b: Mask) -> Mask {
     Mask(std::array::from_fn(|i| a.0[i] & b.0[i]))
 }
 
+/// The least lane (−∞ if one is NaN: such a gap skips nothing).
+#[inline(always)]
+fn lowest(w: W) -> Lane {
+    w.0.iter().fold(Lane::INFINITY, |a, &v| if v.is_nan() { Lane::NEG_INFINITY } else { a.min(v) })
+}
+
+/// The greatest lane (+∞ if one is NaN: such a reach skips nothing).
+#[inline(always)]
+fn highest(w: W) -> Lane {
+    w.0.iter().fold(Lane::NEG_INFINITY, |a, &v| if v.is_nan() { Lane::INFINITY } else { a.max(v) })
+}
+
 #[inline(always)]
 fn any(m: Mask) -> bool {
     m.0.iter().fold(0, |a, &b| a | b) != 0
@@ -375,6 +387,10 @@ struct Chain {
     base: usize,
     links: std::ops::Range<usize>,
     length: Lane,
+    /// The colliders any of its links tests (for the chain's bound), and the largest hit
+    /// radius among its links.
+    colliders: Vec<usize>,
+    hit: Lane,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -395,6 +411,9 @@ pub struct CrowdRig {
     chains: Vec<Chain>,
     links: Vec<Link>,
     shapes: Vec<Shape>,
+    /// Whether a chain skips the colliders its bound puts out of reach (the same floats
+    /// either way; off in tests to show it).
+    pub(crate) bound: bool,
 }
 
 fn lane3(v: DVec3) -> [Lane; 3] {
@@ -454,7 +473,12 @@ impl CrowdRig {
             let Some(base) = scene.nodes[rig.pairs[first].node].parent.filter(|&b| !moved(b)) else {
                 return Err(format!("spring {s}'s first joint has no parent, or a spring moves it"));
             };
-            chains.push(Chain { base: input_of(&mut inputs, base), links: start..links.len(), length: length as Lane });
+            let mut colliders: Vec<usize> = links[start..].iter().flat_map(|l: &Link| l.colliders.clone()).collect();
+            colliders.sort_unstable();
+            colliders.dedup();
+            let hit = links[start..].iter().map(|l: &Link| l.hit).fold(0.0, Lane::max);
+            let base = input_of(&mut inputs, base);
+            chains.push(Chain { base, links: start..links.len(), length: length as Lane, colliders, hit });
         }
         let mut shapes = Vec::new();
         for (c, &(node, shape)) in rig.colliders.iter().enumerate() {
@@ -474,7 +498,7 @@ impl CrowdRig {
                 },
             });
         }
-        Ok(Self { inputs, chains, links, shapes })
+        Ok(Self { inputs, chains, links, shapes, bound: true })
     }
 
     /// A crowd of `characters` characters, not ready (the first step resets them).
@@ -502,6 +526,7 @@ impl CrowdRig {
             tails: vec![V3::ZERO; self.links.len()],
             ends: vec![V3::ZERO; self.links.len()],
             bases: vec![frame; self.inputs.len()],
+            gaps: vec![Lane::NEG_INFINITY; self.shapes.len()],
         };
         Crowd { characters, blocks: vec![block; characters.div_ceil(LANES)] }
     }
@@ -538,6 +563,9 @@ struct Block {
     /// inputs of that step (`bases`): this step's `tails` are those moved with the inputs.
     ends: Vec<V3>,
     bases: Vec<Frame>,
+    /// Per collider, for the chain being stepped: how far beyond the collider's reach the
+    /// chain's root is in the lane where it is nearest (scratch; see [`Block::gaps`]).
+    gaps: Vec<Lane>,
 }
 
 /// The spring state of many characters of one [`CrowdRig`], packed by blocks of [`LANES`].
@@ -736,6 +764,10 @@ impl Block {
         // Each bone's length is measured to where its tail was at the start of the step.
         self.start_tails(rig, chain);
         let mut parent = self.frames[chain.base];
+        let root = parent.point(rig.links[chain.links.start].t);
+        if rig.bound {
+            self.gaps(chain, root);
+        }
         for k in chain.links.clone() {
             let link = &rig.links[k];
             let head = parent.point(link.t);
@@ -750,7 +782,19 @@ impl Block {
             let inertia = (current - prev).madd(W::splat(link.keep), current);
             let next = axis.madd(W::splat(link.stiffness * dt), inertia) + V3::splat(link.gravity) * W::splat(dt);
             let mut next = keep_length(head, next, length, axis);
+            // Every candidate of this link lies at `length` from its head: within `reach`
+            // of the root (the triangle inequality), so a collider whose gap is wider than
+            // that touches none of them (exact; see `gaps`).
+            let reach = if rig.bound {
+                let r = head - root;
+                highest(r.dot(r).sqrt() + length) * 1.001
+            } else {
+                Lane::INFINITY
+            };
             for &c in &link.colliders {
+                if reach < self.gaps[c] {
+                    continue;
+                }
                 next = self.collide(c, link.hit, head, next, length, axis);
             }
             self.prev[k] = current;
@@ -761,6 +805,22 @@ impl Block {
         }
         if let Some(last) = chain.links.clone().last() {
             self.ends[last] = parent.point(rig.links[last].tail_t);
+        }
+    }
+
+    /// The chain's bound, per collider it tests: its `root`'s distance to the collider's
+    /// middle less its reach (the collider's bound, grown by the chain's largest hit radius,
+    /// with 1e-3 of slack and 1e-5 of the coordinates' size for rounding) in the lane where
+    /// that is least. A point nearer the root than that in every lane touches nothing.
+    #[inline(always)]
+    fn gaps(&mut self, chain: &Chain, root: V3) {
+        let size = |v: V3| v.x.abs() + v.y.abs() + v.z.abs();
+        for &c in &chain.colliders {
+            let s = &self.shapes[c];
+            let d = root - s.mid;
+            let slack = (size(root) + size(s.mid)) * W::splat(1e-5) + W::splat(1e-6);
+            let gap = d.dot(d).sqrt() - (s.bound + W::splat(chain.hit)) * W::splat(1.001) - slack;
+            self.gaps[c] = lowest(gap);
         }
     }
 

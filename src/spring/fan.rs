@@ -39,14 +39,37 @@ pub(crate) fn bench_scene(chains: usize) -> Scene {
     Scene { name: "spring bench".into(), nodes, roots: vec![0], order: (0..n).collect(), ..Default::default() }
 }
 
-pub(crate) fn bench_springs(chains: usize, colliders: usize) -> SpringBones {
+/// Where the bench character's colliders sit on its root.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ColliderLayout {
+    /// A column of body spheres and capsules below the chains' roots (0.8–1.4 m; the roots
+    /// are at 1.5 m): the lower ones are out of reach of a chain's upper joints.
+    Body,
+    /// Small spheres and capsules about the chains' roots (1.45–1.55 m), each within a first
+    /// bone's length of every root (plus its radius and the hit radius), so a chain's
+    /// bound never rules one out: every joint tests every collider.
+    Near,
+}
+
+/// The bench character's springs: `chains` chains of [`CHAIN`] joints, all colliding with
+/// `colliders` colliders on the root (spheres and capsules in turn) placed as `layout` says.
+pub(crate) fn bench_springs(chains: usize, colliders: usize, layout: ColliderLayout) -> SpringBones {
     let colliders: Vec<Collider> = (0..colliders)
         .map(|i| {
-            let y = 0.8 + 0.6 * i as f32 / colliders.max(1) as f32;
+            let f = i as f32 / colliders.max(1) as f32;
+            let (y, sphere, capsule, half) = match layout {
+                ColliderLayout::Body => (0.8 + 0.6 * f, 0.12, 0.1, 0.1),
+                ColliderLayout::Near => (1.45 + 0.1 * f, 0.06, 0.05, 0.05),
+            };
             let shape = if i % 2 == 0 {
-                ColliderShape::Sphere { offset: Vec3::new(0.0, y, 0.0), radius: 0.12 }
+                ColliderShape::Sphere { offset: Vec3::new(0.0, y, 0.0), radius: sphere }
             } else {
-                ColliderShape::Capsule { offset: Vec3::new(-0.1, y, 0.0), tail: Vec3::new(0.1, y, 0.0), radius: 0.1 }
+                ColliderShape::Capsule {
+                    offset: Vec3::new(-half, y, 0.0),
+                    tail: Vec3::new(half, y, 0.0),
+                    radius: capsule,
+                }
             };
             Collider { node: 0, shape }
         })

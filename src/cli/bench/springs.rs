@@ -1,5 +1,7 @@
 //! `sinew bench springs`: the spring bones' cost for a crowd.
 
+use sinew::spring::bench::{self, ColliderLayout, SpringBench};
+
 use crate::cli::common::{Context, Exit, Outcome, fail};
 
 /// Spring bones: ms per frame for CHARACTERS × JOINTS spring joints with COLLIDERS colliders
@@ -14,6 +16,10 @@ pub struct SpringsArgs {
     joints: u64,
     #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(0..=100))]
     colliders: u64,
+    /// Where the colliders sit: `body` (a column below the chains' roots) or `near` (about
+    /// the roots, where no chain's bound rules one out: every joint tests every collider).
+    #[arg(long = "collider-layout", default_value = "body", value_parser = ["body", "near"])]
+    collider_layout: String,
     /// Timed frames (after as many warm-up frames).
     #[arg(long, default_value_t = 60)]
     frames: usize,
@@ -28,19 +34,22 @@ pub fn run(args: SpringsArgs, _ctx: &Context) -> Outcome {
     if !(args.fps.is_finite() && args.fps > 0.0) {
         return Err(fail(Exit::Usage, format!("--fps {}: frames per second must be above 0", args.fps)));
     }
-    let r = sinew::spring::bench::run(
-        args.characters as usize,
-        args.joints as usize,
-        args.colliders as usize,
-        args.frames,
-        args.fps,
-    )
+    let layout = if args.collider_layout == "near" { ColliderLayout::Near } else { ColliderLayout::Body };
+    let r = bench::run(SpringBench {
+        characters: args.characters as usize,
+        joints: args.joints as usize,
+        colliders: args.colliders as usize,
+        layout,
+        frames: args.frames,
+        fps: args.fps,
+    })
     .map_err(|e| fail(Exit::Failed, e))?;
     let summary = format!(
-        "{} characters × {} spring joints, {} colliders each, {} FPS ({} steps of 1/120 s a frame): crowd path ({}) {:.3} ms per frame on 1 thread, {:.3} ms on 2; exact job {:.3} ms on 1 ({:.1}× the crowd's 1-thread time)",
+        "{} characters × {} spring joints, {} colliders each ({} layout), {} FPS ({} steps of 1/120 s a frame): crowd path ({}) {:.3} ms per frame on 1 thread, {:.3} ms on 2; exact job {:.3} ms on 1 ({:.1}× the crowd's 1-thread time)",
         r.characters,
         r.joints,
         r.colliders,
+        args.collider_layout,
         r.fps,
         r.steps_per_frame,
         r.lanes,

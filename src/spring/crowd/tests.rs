@@ -2,7 +2,7 @@ use glam::{Mat4, Quat, Vec3};
 
 use super::*;
 use crate::anim::pose;
-use crate::spring::fan::{bench_scene, bench_springs};
+use crate::spring::fan::{ColliderLayout, bench_scene, bench_springs};
 use crate::spring::{DEFAULT_STEP, SpringState};
 
 /// Character `c`'s root at time `t`: each its own sway (amplitude, speed, phase), and
@@ -62,8 +62,8 @@ const TOLERANCE: f64 = if std::mem::size_of::<Lane>() == 4 { 1e-4 } else { 1e-5 
 #[test]
 fn crowd_follows_the_f64_job_with_collisions_and_a_teleport() {
     let scene = bench_scene(4);
-    let rig = SpringRig::with(&scene, &bench_springs(4, 10)).unwrap();
-    let free = SpringRig::with(&scene, &bench_springs(4, 0)).unwrap();
+    let rig = SpringRig::with(&scene, &bench_springs(4, 10, ColliderLayout::Body)).unwrap();
+    let free = SpringRig::with(&scene, &bench_springs(4, 0, ColliderLayout::Body)).unwrap();
     let crowd = CrowdRig::new(&scene, &rig).unwrap();
     let length = rig.chain_lengths()[0] as f64;
     // 11 characters: a full block and a part one.
@@ -103,13 +103,117 @@ fn crowd_follows_the_f64_job_with_collisions_and_a_teleport() {
 #[test]
 fn crowd_refuses_what_it_cannot_run() {
     let scene = bench_scene(2);
-    let mut bones = bench_springs(2, 2);
+    let mut bones = bench_springs(2, 2, ColliderLayout::Body);
     bones.springs[1].center = Some(0);
     let rig = SpringRig::with(&scene, &bones).unwrap();
     let e = CrowdRig::new(&scene, &rig).unwrap_err();
     assert!(e.contains("spring 1 has a center space"), "{e}");
-    let mut crowd = CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(2, 2)).unwrap()).unwrap().crowd(3);
-    let rig2 = CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(2, 2)).unwrap()).unwrap();
+    let mut crowd =
+        CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(2, 2, ColliderLayout::Body)).unwrap())
+            .unwrap()
+            .crowd(3);
+    let rig2 =
+        CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(2, 2, ColliderLayout::Body)).unwrap()).unwrap();
     let e = crowd.step(&rig2, &[Mat4::IDENTITY; 2], DEFAULT_STEP).unwrap_err();
     assert!(e.contains("2 input matrices for 3 characters"), "{e}");
+}
+
+/// Every character's tails after each of `steps` steps of the crowd path alone (roots as in
+/// [`root`], character 3 teleported at step 300).
+fn crowd_tails(scene: &Scene, rig: &CrowdRig, characters: usize, steps: usize) -> Vec<Vec<(usize, Vec3)>> {
+    let mut crowd = rig.crowd(characters);
+    let (mut globals, mut inputs, mut out) = (Vec::new(), Vec::new(), Vec::new());
+    for k in 0..=steps {
+        let t = (k as f64 * DEFAULT_STEP) as f32;
+        inputs.clear();
+        for c in 0..characters {
+            let mut local = pose::rest_pose(scene);
+            local[0] = root(c, t);
+            pose::global_matrices(scene, &local, &mut globals);
+            inputs.extend(rig.inputs.iter().map(|&n| globals[n]));
+        }
+        crowd.step(rig, &inputs, DEFAULT_STEP).unwrap();
+        out.extend((0..characters).map(|c| crowd.tails(rig, c)));
+    }
+    out
+}
+
+/// `count` colliders of all sizes scattered through the space the chains sweep (a fixed
+/// pseudo-random draw), spheres and capsules in turn.
+fn scattered(chains: usize, count: usize) -> crate::scene::vrm::SpringBones {
+    let mut bones = bench_springs(chains, count, ColliderLayout::Body);
+    let mut seed = 0x2545_f491u32;
+    let mut next = move || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as f32 / (1u32 << 24) as f32
+    };
+    for (i, c) in bones.colliders.iter_mut().enumerate() {
+        let at = Vec3::new(next() * 1.4 - 0.7, 0.9 + next() * 0.8, next() * 1.4 - 0.7);
+        let radius = 0.02 + next() * 0.15;
+        c.shape = if i % 2 == 0 {
+            ColliderShape::Sphere { offset: at, radius }
+        } else {
+            let tail = at + Vec3::new(next() - 0.5, next() - 0.5, next() - 0.5) * 0.4;
+            ColliderShape::Capsule { offset: at, tail, radius }
+        };
+    }
+    bones
+}
+
+#[test]
+fn the_chain_bound_changes_no_float() {
+    let scene = bench_scene(4);
+    for (name, bones) in [
+        ("body", bench_springs(4, 10, ColliderLayout::Body)),
+        ("near", bench_springs(4, 10, ColliderLayout::Near)),
+        ("scattered", scattered(4, 24)),
+    ] {
+        let rig = SpringRig::with(&scene, &bones).unwrap();
+        let bounded = CrowdRig::new(&scene, &rig).unwrap();
+        let every = CrowdRig { bound: false, ..bounded.clone() };
+        let (a, b) = (crowd_tails(&scene, &bounded, 11, 600), crowd_tails(&scene, &every, 11, 600));
+        for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+            for ((n, p), (_, q)) in x.iter().zip(y) {
+                assert!(
+                    p.to_array().map(f32::to_bits) == q.to_array().map(f32::to_bits),
+                    "{name}: node {n} at entry {k}: {p} vs {q}"
+                );
+            }
+        }
+        // The colliders pushed tails (else the comparison shows nothing).
+        let free = CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(4, 0, ColliderLayout::Body)).unwrap())
+            .unwrap();
+        let c = crowd_tails(&scene, &free, 11, 600);
+        let apart = a
+            .iter()
+            .zip(&c)
+            .flat_map(|(x, y)| x.iter().zip(y).map(|((_, p), (_, q))| p.distance(*q)))
+            .fold(0.0, f32::max);
+        eprintln!("{name}: with the bound the same floats; colliders moved tails by up to {apart:.3} m");
+        assert!(apart > 1e-2, "{name}: no contacts ({apart:.2e} m)");
+    }
+}
+
+#[test]
+fn the_near_layout_is_within_every_first_bone_s_reach() {
+    // Computed here in f64 from the layout's numbers: each collider's middle is nearer every
+    // chain's root than the first bone's length plus the collider's reach and the hit radius,
+    // so no chain's bound can rule it out, whatever the character's motion (all on the root).
+    let (chains, scene) = (4, bench_scene(4));
+    let bones = bench_springs(chains, 10, ColliderLayout::Near);
+    for s in &bones.springs {
+        let head = scene.nodes[s.joints[0].node].rest.translation.as_dvec3();
+        let bone = scene.nodes[s.joints[1].node].rest.translation.as_dvec3().length();
+        let hit = s.joints[0].hit_radius as f64;
+        for (i, c) in bones.colliders.iter().enumerate() {
+            let (mid, reach) = match c.shape {
+                ColliderShape::Sphere { offset, radius } => (offset.as_dvec3(), radius as f64),
+                ColliderShape::Capsule { offset, tail, radius } => {
+                    ((offset + tail).as_dvec3() / 2.0, (tail - offset).as_dvec3().length() / 2.0 + radius as f64)
+                }
+            };
+            let gap = head.distance(mid) - reach - hit;
+            assert!(gap < bone * 0.9, "{}: collider {i} is {gap:.3} m beyond its reach from the root", s.name);
+        }
+    }
 }
