@@ -31,6 +31,8 @@ pub type Lane = f32;
 pub const LANES: usize = 8;
 /// The sign bit of a [`Lane`].
 const SIGN: u32 = 1 << 31;
+/// The least positive [`Lane`].
+const TINY: Lane = Lane::from_bits(1);
 
 /// A yes or no per character: all bits set or none, so comparisons, `and` and selects are
 /// plain vector compares and bit operations.
@@ -46,10 +48,6 @@ impl Mask {
     #[inline(always)]
     fn or(self, o: Mask) -> Mask {
         Mask(std::array::from_fn(|i| self.0[i] | o.0[i]))
-    }
-    #[inline(always)]
-    fn get(self, l: usize) -> bool {
-        self.0[l] != 0
     }
 }
 
@@ -96,6 +94,17 @@ impl W {
     #[inline(always)]
     fn sqrt(self) -> W {
         W(self.0.map(|v| v.sqrt()))
+    }
+    /// Where `self` is finite and at least `lo` (≥ 0; NaN fails), by the bits: non-negative
+    /// floats order as their bits do as integers, so two integer compares (the float
+    /// compares against ∞ were compiled lane by lane, as scalar class tests).
+    #[inline(always)]
+    fn within(self, lo: Lane) -> Mask {
+        let (lo, inf) = (lo.to_bits() as i32, Lane::INFINITY.to_bits() as i32);
+        Mask(std::array::from_fn(|i| {
+            let b = self.0[i].to_bits() as i32;
+            if lo <= b && b < inf { u32::MAX } else { 0 }
+        }))
     }
     #[inline(always)]
     fn lt(self, o: W) -> Mask {
@@ -209,7 +218,7 @@ impl V3 {
     fn normalize_or_zero(self) -> V3 {
         let rcp = W::splat(1.0) / self.dot(self).sqrt();
         // Finite and above zero (NaN fails both).
-        let ok = and(W::splat(0.0).lt(rcp), rcp.lt(W::splat(Lane::INFINITY)));
+        let ok = rcp.within(TINY);
         V3::select(ok, self * rcp, V3::ZERO)
     }
     fn set(&mut self, l: usize, v: DVec3) {
@@ -256,11 +265,6 @@ impl M3 {
 /// A constant 3×3 matrix (the rig's), by columns.
 type C3 = [[Lane; 3]; 3];
 
-#[inline(always)]
-fn mul_const(m: &C3, v: V3) -> V3 {
-    V3::splat(m[2]).madd(v.z, V3::splat(m[1]).madd(v.y, V3::splat(m[0]) * v.x))
-}
-
 /// An affine frame per character (a node's world matrix).
 #[derive(Clone, Copy, Debug)]
 struct Frame {
@@ -273,15 +277,14 @@ impl Frame {
     fn point(&self, p: [Lane; 3]) -> V3 {
         self.m.mul_vec_add(V3::splat(p), self.t)
     }
-    /// The frame of a link's head under this one, turned by `q`.
+    /// The frame of a link's head under this one, turned by `q` (a unit quaternion).
     #[inline(always)]
     fn child(&self, link: &Link, q: &Q) -> Frame {
-        self.child_at(link, q, self.point(link.t))
+        self.child_at(link, q.matrix(), self.point(link.t))
     }
-    /// [`Self::child`] with the head `self.point(link.t)` already at hand.
+    /// [`Self::child`] by the rotation matrix `r`, with the head `self.point(link.t)` at hand.
     #[inline(always)]
-    fn child_at(&self, link: &Link, q: &Q, head: V3) -> Frame {
-        let r = q.matrix();
+    fn child_at(&self, link: &Link, r: M3, head: V3) -> Frame {
         let s = link.scale;
         // A unit scale (the rig's, the same for every character) multiplies by 1: skipped.
         let rs = if link.unit_scale {
@@ -314,26 +317,30 @@ impl Q {
     fn splat(q: [Lane; 4]) -> Q {
         Q { x: W::splat(q[0]), y: W::splat(q[1]), z: W::splat(q[2]), w: W::splat(q[3]) }
     }
-    /// `a · self` for a constant `a` (glam's Hamilton product).
-    #[inline(always)]
-    fn pre(self, a: [Lane; 4]) -> Q {
-        let [ax, ay, az, aw] = a.map(W::splat);
-        Q {
-            x: aw * self.x + ax * self.w + ay * self.z - az * self.y,
-            y: aw * self.y - ax * self.z + ay * self.w + az * self.x,
-            z: aw * self.z + ax * self.y - ay * self.x + az * self.w,
-            w: aw * self.w - ax * self.x - ay * self.y - az * self.z,
-        }
-    }
     #[inline(always)]
     fn normalize(self) -> Q {
         let r = W::splat(1.0) / (self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w).sqrt();
         Q { x: self.x * r, y: self.y * r, z: self.z * r, w: self.w * r }
     }
+    /// The rotation matrix of a unit quaternion.
     #[inline(always)]
     fn matrix(self) -> M3 {
+        self.matrix_by(self.x + self.x, self.y + self.y, self.z + self.z)
+    }
+    /// The rotation matrix of any nonzero quaternion (`2/|q|²` in place of 2: no root, and
+    /// no normalized quaternion needed first).
+    #[inline(always)]
+    fn matrix_any(self) -> M3 {
+        let s = W::splat(2.0) / self.dot(self);
+        self.matrix_by(self.x * s, self.y * s, self.z * s)
+    }
+    #[inline(always)]
+    fn dot(self, o: Q) -> W {
+        self.w.madd(o.w, self.z.madd(o.z, self.y.madd(o.y, self.x * o.x)))
+    }
+    #[inline(always)]
+    fn matrix_by(self, x2: W, y2: W, z2: W) -> M3 {
         let one = W::splat(1.0);
-        let (x2, y2, z2) = (self.x + self.x, self.y + self.y, self.z + self.z);
         let (xx, xy, xz) = (self.x * x2, self.x * y2, self.x * z2);
         let (yy, yz, zz) = (self.y * y2, self.y * z2, self.z * z2);
         let (wx, wy, wz) = (self.w * x2, self.w * y2, self.w * z2);
@@ -352,9 +359,6 @@ impl Q {
     fn get(&self, l: usize) -> Quat {
         Quat::from_xyzw(self.x.0[l] as f32, self.y.0[l] as f32, self.z.0[l] as f32, self.w.0[l] as f32)
     }
-    fn set(&mut self, l: usize, q: DQuat) {
-        (self.x.0[l], self.y.0[l], self.z.0[l], self.w.0[l]) = (q.x as Lane, q.y as Lane, q.z as Lane, q.w as Lane);
-    }
 }
 
 /// One head → tail pair of a chain, its rest geometry and settings in lane precision.
@@ -372,7 +376,13 @@ struct Link {
     rest_inv: C3,
     axis_parent: [Lane; 3],
     axis: [Lane; 3],
-    axis64: DVec3,
+    /// The head's rotation for a direction `u` under its rest frame, unnormalized, is
+    /// `turn · u + rotation · |u|` (the arc quaternion `[axis × u, |u| + axis · u]`, which is
+    /// `|u|` times glam's `from_rotation_arc(axis, u/|u|)`, after the rest rotation; rows
+    /// x, y, z, w); `flip` is the turn where `u` is opposite the axis (a half turn about an
+    /// axis across it).
+    turn: [[Lane; 3]; 4],
+    flip: [Lane; 4],
     rotation: [Lane; 4],
     keep: Lane,
     stiffness: Lane,
@@ -416,6 +426,23 @@ pub struct CrowdRig {
     pub(crate) bound: bool,
 }
 
+/// [`Link::turn`]: the rest rotation times the arc quaternion's linear part, column by
+/// column (`[axis × e_j, axis · e_j]` for each unit vector `e_j`), as rows.
+fn turn_rows(rotation: DQuat, axis: DVec3) -> [[Lane; 3]; 4] {
+    let cols = [DVec3::X, DVec3::Y, DVec3::Z].map(|e| {
+        let c = axis.cross(e);
+        (rotation * DQuat::from_xyzw(c.x, c.y, c.z, axis.dot(e))).to_array()
+    });
+    std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i] as Lane))
+}
+
+/// [`Link::flip`]: the rest rotation after a half turn about an axis across `axis`
+/// (glam's choice in `from_rotation_arc` for opposite vectors).
+fn flip_of(rotation: DQuat, axis: DVec3) -> [Lane; 4] {
+    let half = DQuat::from_axis_angle(axis.any_orthonormal_vector(), std::f64::consts::PI);
+    (rotation * half).normalize().to_array().map(|v| v as Lane)
+}
+
 fn lane3(v: DVec3) -> [Lane; 3] {
     [v.x as Lane, v.y as Lane, v.z as Lane]
 }
@@ -457,7 +484,8 @@ impl CrowdRig {
                     rest_inv: rest.inverse().to_cols_array_2d().map(|c| c.map(|v| v as Lane)),
                     axis_parent: lane3(rest * p.axis),
                     axis: lane3(p.axis),
-                    axis64: p.axis,
+                    turn: turn_rows(p.initial_rotation, p.axis),
+                    flip: flip_of(p.initial_rotation, p.axis),
                     rotation: p.initial_rotation.to_array().map(|v| v as Lane),
                     keep: 1.0 - j.drag_force as Lane,
                     stiffness: j.stiffness as Lane,
@@ -575,18 +603,18 @@ pub struct Crowd {
     blocks: Vec<Block>,
 }
 
-/// The unit direction under the link's rest frame of `v` (a vector in world space) below a
-/// parent of world matrix `m`: `rest⁻¹ · m⁻¹ · v` normalized, zero where `m` has no inverse.
-/// `m⁻¹ = adj / det` and the result is normalized, so the adjugate times det's sign does
-/// (no division).
+/// The rows of `rest⁻¹ · m⁻¹` up to a positive factor (the adjugate times det's sign: no
+/// division; only the direction of the product is used) for a link below a parent of world
+/// matrix `m`, and where `m` has an inverse. Made before the tail is known, so the tail's
+/// direction under the rest frame is one matrix-vector product after it.
 #[inline(always)]
-fn local_direction(link: &Link, m: &M3, v: V3) -> V3 {
-    let (rows, det) = m.adjugate();
-    let s = |r: V3| r.dot(v).times_sign_of(det);
-    let to = mul_const(&link.rest_inv, V3 { x: s(rows[0]), y: s(rows[1]), z: s(rows[2]) }).normalize_or_zero();
-    let zero = W::splat(0.0);
-    let ok = and(zero.lt(det.abs()), det.abs().lt(W::splat(Lane::INFINITY)));
-    V3::select(ok, to, V3::ZERO)
+fn local_rows(link: &Link, m: &M3) -> ([V3; 3], Mask) {
+    let ([a, b, d], det) = m.adjugate();
+    let sign = |r: V3| V3 { x: r.x.times_sign_of(det), y: r.y.times_sign_of(det), z: r.z.times_sign_of(det) };
+    let (a, b, d) = (sign(a), sign(b), sign(d));
+    let c = &link.rest_inv;
+    let row = |i: usize| d.madd(W::splat(c[2][i]), b.madd(W::splat(c[1][i]), a * W::splat(c[0][i])));
+    ([row(0), row(1), row(2)], det.abs().within(TINY))
 }
 
 /// `p` put at `length` from `head` (along `fallback` where `p` is on `head`).
@@ -742,8 +770,7 @@ impl Block {
     fn start_tails(&mut self, rig: &CrowdRig, chain: &Chain) {
         let (now, was) = (self.frames[chain.base], self.bases[chain.base]);
         let (rows, det) = was.m.adjugate();
-        let zero = W::splat(0.0);
-        let ok = and(zero.lt(det.abs()), det.abs().lt(W::splat(Lane::INFINITY)));
+        let ok = det.abs().within(TINY);
         if !all(ok) {
             let mut f = now;
             for k in chain.links.clone() {
@@ -777,6 +804,7 @@ impl Block {
             }
             let d = self.tails[k] - head;
             let length = d.dot(d).sqrt();
+            let (rows, ok) = local_rows(link, &parent.m);
             let axis = parent.m.mul_vec(V3::splat(link.axis_parent)).normalize_or_zero();
             let (current, prev) = (self.current[k], self.prev[k]);
             let inertia = (current - prev).madd(W::splat(link.keep), current);
@@ -799,9 +827,9 @@ impl Block {
             }
             self.prev[k] = current;
             self.current[k] = next;
-            let q = self.arc(link, local_direction(link, &parent.m, next - head));
-            self.rotations[k] = q;
-            parent = parent.child_at(link, &q, head);
+            let turn = turn(link, &rows, ok, next - head);
+            self.rotations[k] = turn.normalize();
+            parent = parent.child_at(link, turn.matrix_any(), head);
         }
         if let Some(last) = chain.links.clone().last() {
             self.ends[last] = parent.point(rig.links[last].tail_t);
@@ -857,26 +885,29 @@ impl Block {
         let pushed = keep_length(head, next + d * (-dist / len), length, axis);
         V3::select(inside, pushed, next)
     }
+}
 
-    /// The head's rotation: its rest rotation turned by the arc from the rest axis to `to`
-    /// (glam's `from_rotation_arc`, its half-turn case per character).
-    #[inline(always)]
-    fn arc(&self, link: &Link, to: V3) -> Q {
-        let from = V3::splat(link.axis);
-        let dot = from.dot(to);
-        let c = from.cross(to);
-        // Not normalized here: the product below is, and a constant unit quaternion times
-        // a scaled one is the same rotation scaled.
-        let mut arc = Q { x: c.x, y: c.y, z: c.z, w: W::splat(1.0) + dot };
-        let opposite = dot.lt(W::splat(-1.0 + 2.0 * Lane::EPSILON));
-        if any(opposite) {
-            let half = DQuat::from_axis_angle(link.axis64.any_orthonormal_vector(), std::f64::consts::PI);
-            for l in (0..LANES).filter(|&l| opposite.get(l)) {
-                arc.set(l, half);
-            }
-        }
-        arc.pre(link.rotation).normalize()
-    }
+/// The head's rotation, unnormalized, for its tail at `v` from it: its rest rotation turned
+/// by the arc from the rest axis to `v`'s direction under the rest frame, `u` ([`Link::turn`]:
+/// glam's `from_rotation_arc` scaled by `|u|`, so `u` is not normalized). Where `u` is
+/// zero, not finite, or the parent has no inverse (`ok` false), the rest rotation; where it
+/// is opposite the axis, [`Link::flip`].
+#[inline(always)]
+fn turn(link: &Link, rows: &[V3; 3], ok: Mask, v: V3) -> Q {
+    let u = V3 { x: rows[0].dot(v), y: rows[1].dot(v), z: rows[2].dot(v) };
+    let len = u.dot(u).sqrt();
+    let t = &link.turn;
+    let r = link.rotation;
+    let row = |i: usize| {
+        u.z.madd(W::splat(t[i][2]), u.y.madd(W::splat(t[i][1]), u.x.madd(W::splat(t[i][0]), len * W::splat(r[i]))))
+    };
+    let q = Q { x: row(0), y: row(1), z: row(2), w: row(3) };
+    // As `normalize_or_zero` decides: 1/|u| finite and above zero.
+    let ok = and(ok, len.within(1.0 / Lane::MAX));
+    let q = Q::select(ok, q, Q::splat(r));
+    let axis = V3::splat(link.axis);
+    let opposite = and(ok, axis.dot(u).lt(len * W::splat(-1.0 + 2.0 * Lane::EPSILON)));
+    if any(opposite) { Q::select(opposite, Q::splat(link.flip), q) } else { q }
 }
 
 #[cfg(test)]
