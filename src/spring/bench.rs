@@ -37,10 +37,14 @@ pub struct SpringBenchReport {
     /// The fastest frame of each (on a shared machine, the one least disturbed).
     pub ms_1_thread_min: f64,
     pub ms_2_threads_min: f64,
+    /// The one thread's CPU time per frame (Linux's `/proc/thread-self/schedstat`; null
+    /// elsewhere): the work without the time the thread waited for a core on a busy machine.
+    pub cpu_ms_1_thread: Option<f64>,
     /// The lanes: e.g. `8 × f64`.
     pub lanes: String,
-    /// The exact f64 job, one character at a time, on 1 thread (pose included).
-    pub exact_ms_1_thread: f64,
+    /// The exact f64 job, one character at a time, on 1 thread (pose included; null where
+    /// not asked for).
+    pub exact_ms_1_thread: Option<f64>,
 }
 
 /// One character: its pose buffers and spring state.
@@ -90,16 +94,30 @@ fn time_exact(scene: &Scene, rig: &SpringRig, characters: usize, frames: usize, 
     Ok(start.elapsed().as_secs_f64() * 1e3 / frames as f64)
 }
 
+/// The calling thread's CPU time so far in ns (Linux), from the first field of
+/// `/proc/thread-self/schedstat` (time on a CPU).
+fn thread_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
+}
+
+/// What [`time_crowd`] measured, in ms per frame.
+struct CrowdTimes {
+    mean: f64,
+    fastest: f64,
+    /// The pool's one thread's CPU time (1 thread only).
+    cpu: Option<f64>,
+    steps_per_frame: f64,
+}
+
 /// The crowd path on `threads` threads: each step of a frame, every character's root matrix
-/// at the step's time (the crowd's only input here) and one packed step. (mean, fastest
-/// frame) in ms, and the steps a timed frame ran on average.
+/// at the step's time (the crowd's only input here), then the frame's steps in one pass.
 fn time_crowd(
     rig: &CrowdRig,
     characters: usize,
     frames: usize,
     threads: usize,
     fps: f64,
-) -> Result<(f64, f64, f64), String> {
+) -> Result<CrowdTimes, String> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| e.to_string())?;
     if rig.inputs != [0] {
         return Err(format!("the bench rig's inputs are nodes {:?}, not the root alone", rig.inputs));
@@ -124,16 +142,19 @@ fn time_crowd(
     pool.install(|| (0..frames).try_for_each(&mut frame))?;
     let mut fastest = f64::INFINITY;
     let start = Instant::now();
-    pool.install(|| {
+    let cpu = pool.install(|| {
+        let cpu = thread_cpu_ns();
         (frames..2 * frames).try_for_each(|f| {
             let t = Instant::now();
             frame(f)?;
             fastest = fastest.min(t.elapsed().as_secs_f64() * 1e3);
             Ok::<(), String>(())
-        })
+        })?;
+        let ns = cpu.zip(thread_cpu_ns()).map(|(a, b)| b.saturating_sub(a));
+        Ok::<_, String>(ns.filter(|_| threads == 1).map(|ns| ns as f64 * 1e-6 / frames as f64))
     })?;
-    let ms = start.elapsed().as_secs_f64() * 1e3 / frames as f64;
-    Ok((ms, fastest, steps as f64 / frames as f64))
+    let mean = start.elapsed().as_secs_f64() * 1e3 / frames as f64;
+    Ok(CrowdTimes { mean, fastest, cpu, steps_per_frame: steps as f64 / frames as f64 })
 }
 
 /// What to run: `characters` × `joints` (rounded up to chains of 10) × `colliders` placed as
@@ -146,12 +167,14 @@ pub struct SpringBench {
     pub layout: ColliderLayout,
     pub frames: usize,
     pub fps: f64,
+    /// Whether to time the exact job too (it takes most of the run).
+    pub exact: bool,
 }
 
 /// Runs the bench (after as many warm-up frames as timed ones): the crowd path on 1 and 2
 /// threads and the exact job on 1.
 pub fn run(b: SpringBench) -> Result<SpringBenchReport, String> {
-    let SpringBench { characters, joints, colliders, layout, frames, fps } = b;
+    let SpringBench { characters, joints, colliders, layout, frames, fps, exact } = b;
     if !(fps.is_finite() && fps > 0.0) {
         return Err(format!("--fps {fps}: frames per second must be above 0"));
     }
@@ -160,21 +183,22 @@ pub fn run(b: SpringBench) -> Result<SpringBenchReport, String> {
     let scene = bench_scene(chains);
     let rig = SpringRig::with(&scene, &bench_springs(chains, colliders, layout)).map_err(|e| e.to_string())?;
     let crowd = CrowdRig::new(&scene, &rig)?;
-    let (ms_1_thread, ms_1_thread_min, steps_per_frame) = time_crowd(&crowd, characters, frames, 1, fps)?;
-    let (ms_2_threads, ms_2_threads_min, _) = time_crowd(&crowd, characters, frames, 2, fps)?;
+    let one = time_crowd(&crowd, characters, frames, 1, fps)?;
+    let two = time_crowd(&crowd, characters, frames, 2, fps)?;
     Ok(SpringBenchReport {
         characters,
         joints: chains * CHAIN,
         colliders,
         collider_layout: layout,
         fps,
-        steps_per_frame,
-        ms_1_thread,
-        ms_2_threads,
-        ms_1_thread_min,
-        ms_2_threads_min,
+        steps_per_frame: one.steps_per_frame,
+        ms_1_thread: one.mean,
+        ms_2_threads: two.mean,
+        ms_1_thread_min: one.fastest,
+        ms_2_threads_min: two.fastest,
+        cpu_ms_1_thread: one.cpu,
         lanes: format!("{LANES} × {}", std::any::type_name::<Lane>()),
-        exact_ms_1_thread: time_exact(&scene, &rig, characters, frames, fps)?,
+        exact_ms_1_thread: if exact { Some(time_exact(&scene, &rig, characters, frames, fps)?) } else { None },
     })
 }
 
@@ -183,14 +207,14 @@ mod tests {
     use super::{ColliderLayout, SpringBench};
 
     fn bench(characters: usize, joints: usize, colliders: usize, frames: usize, fps: f64) -> SpringBench {
-        SpringBench { characters, joints, colliders, layout: ColliderLayout::Body, frames, fps }
+        SpringBench { characters, joints, colliders, layout: ColliderLayout::Body, frames, fps, exact: true }
     }
 
     #[test]
     fn the_bench_rig_has_the_joints_and_colliders_asked() {
         let r = super::run(bench(3, 40, 10, 2, 120.0)).unwrap();
         assert_eq!((r.characters, r.joints, r.colliders), (3, 40, 10));
-        assert!(r.ms_1_thread > 0.0 && r.ms_2_threads > 0.0 && r.exact_ms_1_thread > 0.0);
+        assert!(r.ms_1_thread > 0.0 && r.ms_2_threads > 0.0 && r.exact_ms_1_thread > Some(0.0));
     }
 
     #[test]

@@ -26,6 +26,9 @@ pub struct SpringsArgs {
     /// Frames per second: a frame runs the 1/120 s steps that fall in it (60: two, 120: one).
     #[arg(long, default_value_t = 60.0)]
     fps: f64,
+    /// Leave the exact job out (it takes most of the run; `exact_ms_1_thread` is null).
+    #[arg(long = "no-exact")]
+    no_exact: bool,
     #[arg(long)]
     json: bool,
 }
@@ -42,10 +45,14 @@ pub fn run(args: SpringsArgs, _ctx: &Context) -> Outcome {
         layout,
         frames: args.frames,
         fps: args.fps,
+        exact: !args.no_exact,
     })
     .map_err(|e| fail(Exit::Failed, e))?;
+    let exact = r.exact_ms_1_thread.map_or(String::new(), |e| {
+        format!("; exact job {e:.3} ms on 1 ({:.1}× the crowd's 1-thread time)", e / r.ms_1_thread)
+    });
     let summary = format!(
-        "{} characters × {} spring joints, {} colliders each ({} layout), {} FPS ({} steps of 1/120 s a frame): crowd path ({}) {:.3} ms per frame on 1 thread, {:.3} ms on 2; exact job {:.3} ms on 1 ({:.1}× the crowd's 1-thread time)",
+        "{} characters × {} spring joints, {} colliders each ({} layout), {} FPS ({} steps of 1/120 s a frame): crowd path ({}) {:.3} ms per frame on 1 thread (fastest frame {:.3}), {:.3} ms on 2 (fastest {:.3}){exact}",
         r.characters,
         r.joints,
         r.colliders,
@@ -54,9 +61,9 @@ pub fn run(args: SpringsArgs, _ctx: &Context) -> Outcome {
         r.steps_per_frame,
         r.lanes,
         r.ms_1_thread,
+        r.ms_1_thread_min,
         r.ms_2_threads,
-        r.exact_ms_1_thread,
-        r.exact_ms_1_thread / r.ms_1_thread
+        r.ms_2_threads_min,
     );
     super::print_report(args.json, &r, summary);
     Ok(())
