@@ -135,22 +135,15 @@ fn and(a: Mask, b: Mask) -> Mask {
     Mask(std::array::from_fn(|i| a.0[i] & b.0[i]))
 }
 
-/// The least lane (−∞ if one is NaN: such a gap skips nothing), by integer keys that order
-/// as the floats do (float reductions, and selects before them, were vectorized two lanes
-/// at a time, with the values around them).
+/// The least lane (−∞ if one is NaN: such a gap skips nothing).
 #[inline(always)]
 fn lowest(w: W) -> Lane {
-    let keys: [u32; LANES] = std::array::from_fn(|i| {
-        let v = w.0[i];
-        let b = if v.is_nan() { Lane::NEG_INFINITY.to_bits() } else { v.to_bits() };
-        if b & SIGN != 0 { !b } else { b | SIGN }
-    });
-    let k = keys.iter().fold(u32::MAX, |a, &b| a.min(b));
-    Lane::from_bits(if k & SIGN != 0 { k & !SIGN } else { !k })
+    w.0.iter().fold(Lane::INFINITY, |a, &v| if v.is_nan() { Lane::NEG_INFINITY } else { a.min(v) })
 }
 
 /// The greatest lane of lanes that are not negative; NaN if one is NaN or negative (such a
-/// reach skips nothing). Non-negative floats order as their bits.
+/// reach skips nothing). Non-negative floats order as their bits, so an integer maximum
+/// (the float one had compiled lane by lane, a branch per lane for NaN).
 #[inline(always)]
 fn highest(w: W) -> Lane {
     let bits: [u32; LANES] = std::array::from_fn(|i| {
@@ -278,11 +271,6 @@ impl M3 {
 /// A constant 3×3 matrix (the rig's), by columns.
 type C3 = [[Lane; 3]; 3];
 
-#[inline(always)]
-fn mul_const(m: &C3, v: V3) -> V3 {
-    V3::splat(m[2]).madd(v.z, V3::splat(m[1]).madd(v.y, V3::splat(m[0]) * v.x))
-}
-
 /// An affine frame per character (a node's world matrix).
 #[derive(Clone, Copy, Debug)]
 struct Frame {
@@ -393,14 +381,13 @@ struct Link {
     /// parent (rotation·scale·axis) and under the head.
     rest_inv: C3,
     axis_parent: [Lane; 3],
-    /// The head's rotation for a direction `u = rest⁻¹ · w` under its rest frame,
-    /// unnormalized, is `turn · w + rotation · |u|` (the arc quaternion
-    /// `[axis × u, |u| + axis · u]`, which is `|u|` times glam's
-    /// `from_rotation_arc(axis, u/|u|)`, after the rest rotation, with `rest⁻¹` folded in;
-    /// rows x, y, z, w), and `axis · u` is `axis_rest · w`; `flip` is the turn where `u` is
-    /// opposite the axis (a half turn about an axis across it).
+    axis: [Lane; 3],
+    /// The head's rotation for a direction `u` under its rest frame, unnormalized, is
+    /// `turn · u + rotation · |u|` (the arc quaternion `[axis × u, |u| + axis · u]`, which is
+    /// `|u|` times glam's `from_rotation_arc(axis, u/|u|)`, after the rest rotation; rows
+    /// x, y, z, w); `flip` is the turn where `u` is opposite the axis (a half turn about an
+    /// axis across it).
     turn: [[Lane; 3]; 4],
-    axis_rest: [Lane; 3],
     flip: [Lane; 4],
     rotation: [Lane; 4],
     keep: Lane,
@@ -446,13 +433,11 @@ pub struct CrowdRig {
 }
 
 /// [`Link::turn`]: the rest rotation times the arc quaternion's linear part, column by
-/// column (`[axis × u_j, axis · u_j]` for `u_j = rest⁻¹ · e_j`, each unit vector `e_j`), as
-/// rows.
-fn turn_rows(rotation: DQuat, axis: DVec3, rest_inv: DMat3) -> [[Lane; 3]; 4] {
+/// column (`[axis × e_j, axis · e_j]` for each unit vector `e_j`), as rows.
+fn turn_rows(rotation: DQuat, axis: DVec3) -> [[Lane; 3]; 4] {
     let cols = [DVec3::X, DVec3::Y, DVec3::Z].map(|e| {
-        let u = rest_inv * e;
-        let c = axis.cross(u);
-        (rotation * DQuat::from_xyzw(c.x, c.y, c.z, axis.dot(u))).to_array()
+        let c = axis.cross(e);
+        (rotation * DQuat::from_xyzw(c.x, c.y, c.z, axis.dot(e))).to_array()
     });
     std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i] as Lane))
 }
@@ -504,8 +489,8 @@ impl CrowdRig {
                     tail_t: lane3(scene.nodes[p.child].rest.translation.as_dvec3()),
                     rest_inv: rest.inverse().to_cols_array_2d().map(|c| c.map(|v| v as Lane)),
                     axis_parent: lane3(rest * p.axis),
-                    turn: turn_rows(p.initial_rotation, p.axis, rest.inverse()),
-                    axis_rest: lane3(rest.inverse().transpose() * p.axis),
+                    axis: lane3(p.axis),
+                    turn: turn_rows(p.initial_rotation, p.axis),
                     flip: flip_of(p.initial_rotation, p.axis),
                     rotation: p.initial_rotation.to_array().map(|v| v as Lane),
                     keep: 1.0 - j.drag_force as Lane,
@@ -624,14 +609,18 @@ pub struct Crowd {
     blocks: Vec<Block>,
 }
 
-/// `m⁻¹` up to a positive factor, for a link below a parent of world matrix `m`: the
-/// adjugate's rows and the determinant (whose sign the product takes; only the direction of
-/// `m⁻¹ · v` is used, so no division), and where `m` has an inverse. Made before the tail is
-/// known, so the tail's direction under the parent is three dot products after it.
+/// The rows of `rest⁻¹ · m⁻¹` up to a positive factor (the adjugate times det's sign: no
+/// division; only the direction of the product is used) for a link below a parent of world
+/// matrix `m`, and where `m` has an inverse. Made before the tail is known, so the tail's
+/// direction under the rest frame is one matrix-vector product after it.
 #[inline(always)]
-fn parent_inverse(m: &M3) -> ([V3; 3], W, Mask) {
-    let (rows, det) = m.adjugate();
-    (rows, det, det.abs().within(TINY))
+fn local_rows(link: &Link, m: &M3) -> ([V3; 3], Mask) {
+    let ([a, b, d], det) = m.adjugate();
+    let sign = |r: V3| V3 { x: r.x.times_sign_of(det), y: r.y.times_sign_of(det), z: r.z.times_sign_of(det) };
+    let (a, b, d) = (sign(a), sign(b), sign(d));
+    let c = &link.rest_inv;
+    let row = |i: usize| d.madd(W::splat(c[2][i]), b.madd(W::splat(c[1][i]), a * W::splat(c[0][i])));
+    ([row(0), row(1), row(2)], det.abs().within(TINY))
 }
 
 /// `p` put at `length` from `head` (along `fallback` where `p` is on `head`).
@@ -821,7 +810,7 @@ impl Block {
             }
             let d = self.tails[k] - head;
             let length = d.dot(d).sqrt();
-            let inverse = parent_inverse(&parent.m);
+            let (rows, ok) = local_rows(link, &parent.m);
             let axis = parent.m.mul_vec(V3::splat(link.axis_parent)).normalize_or_zero();
             let (current, prev) = (self.current[k], self.prev[k]);
             let inertia = (current - prev).madd(W::splat(link.keep), current);
@@ -842,11 +831,11 @@ impl Block {
                 }
                 next = self.collide(c, link.hit, head, next, length, axis);
             }
-            let q = turn(link, &inverse, next - head);
             self.prev[k] = current;
             self.current[k] = next;
-            self.rotations[k] = q.normalize();
-            parent = parent.child_at(link, q.matrix_any(), head);
+            let turn = turn(link, &rows, ok, next - head);
+            self.rotations[k] = turn.normalize();
+            parent = parent.child_at(link, turn.matrix_any(), head);
         }
         if let Some(last) = chain.links.clone().last() {
             self.ends[last] = parent.point(rig.links[last].tail_t);
@@ -910,28 +899,21 @@ impl Block {
 /// zero, not finite, or the parent has no inverse (`ok` false), the rest rotation; where it
 /// is opposite the axis, [`Link::flip`].
 #[inline(always)]
-fn turn(link: &Link, inverse: &([V3; 3], W, Mask), v: V3) -> Q {
-    let (rows, det, ok) = inverse;
-    // `w = m⁻¹ · v` up to a positive factor; `u = rest⁻¹ · w` is the direction under the
-    // rest frame (made for its length alone; made where the rest is a rotation too, since
-    // a branch here had the vectors compiled lane by lane).
-    let v = V3 { x: v.x.times_sign_of(*det), y: v.y.times_sign_of(*det), z: v.z.times_sign_of(*det) };
-    let w = V3 { x: rows[0].dot(v), y: rows[1].dot(v), z: rows[2].dot(v) };
-    let u = mul_const(&link.rest_inv, w);
+fn turn(link: &Link, rows: &[V3; 3], ok: Mask, v: V3) -> Q {
+    let u = V3 { x: rows[0].dot(v), y: rows[1].dot(v), z: rows[2].dot(v) };
     let len = u.dot(u).sqrt();
-    let (t, r) = (&link.turn, link.rotation);
+    let t = &link.turn;
+    let r = link.rotation;
     let row = |i: usize| {
-        w.z.madd(W::splat(t[i][2]), w.y.madd(W::splat(t[i][1]), w.x.madd(W::splat(t[i][0]), len * W::splat(r[i]))))
+        u.z.madd(W::splat(t[i][2]), u.y.madd(W::splat(t[i][1]), u.x.madd(W::splat(t[i][0]), len * W::splat(r[i]))))
     };
     let q = Q { x: row(0), y: row(1), z: row(2), w: row(3) };
     // As `normalize_or_zero` decides: 1/|u| finite and above zero.
-    let ok = and(*ok, len.within(1.0 / Lane::MAX));
+    let ok = and(ok, len.within(1.0 / Lane::MAX));
     let q = Q::select(ok, q, Q::splat(r));
-    let axis = V3::splat(link.axis_rest);
-    let opposite = and(ok, axis.dot(w).lt(len * W::splat(-1.0 + 2.0 * Lane::EPSILON)));
-    // A select, not a branch on `any`: a quaternion of arrays that meets another at a
-    // branch's end was compiled lane by lane (scalars moved in and out of registers).
-    Q::select(opposite, Q::splat(link.flip), q)
+    let axis = V3::splat(link.axis);
+    let opposite = and(ok, axis.dot(u).lt(len * W::splat(-1.0 + 2.0 * Lane::EPSILON)));
+    if any(opposite) { Q::select(opposite, Q::splat(link.flip), q) } else { q }
 }
 
 #[cfg(test)]
