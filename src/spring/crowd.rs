@@ -8,11 +8,16 @@
 //! block, one lane per character (structure of arrays, so each operation runs across the
 //! block's characters at once). A step walks each chain down from its base's world frame,
 //! places each collider once per block, allocates nothing, and runs the blocks in parallel
-//! (rayon). The arithmetic is the f64 job's, in [`Lane`] precision with fused multiply-adds,
-//! rearranged where that saves work without changing the result beyond rounding (each
-//! step's start-of-step tails carried from the last step's by the base's motion instead of
-//! the chain walked twice; `m⁻¹·v` by the adjugate alone where only its direction is used;
-//! the arc quaternion normalized once); `tests::crowd_*` bound the difference.
+//! (rayon); [`Crowd::steps`] runs a frame's steps block by block in one pass. The arithmetic
+//! is the f64 job's, in [`Lane`] precision with fused multiply-adds, rearranged where that
+//! saves work without changing the result beyond rounding (each step's start-of-step tails
+//! carried from the last step's by the base's motion instead of the chain walked twice;
+//! `rest⁻¹·m⁻¹·v` by the adjugate alone where only its direction is used, its rows made
+//! before the tail is known; the arc quaternion and the rest rotation folded into one
+//! constant map of that unnormalized direction and its length, normalized once; the next
+//! frame from that quaternion by `2/|q|²`); `tests::crowd_*` bound the difference. A chain's
+//! bound skips the colliders out of its reach, which changes no float
+//! (`tests::the_chain_bound_changes_no_float`).
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
