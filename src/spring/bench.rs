@@ -2,9 +2,9 @@
 //! `joints` spring joints (chains of 10 under one root) and `colliders` colliders each, on 1
 //! and 2 threads, each root swaying at its own phase. A frame runs the steps of the fixed
 //! 1/120 s step that fall in it at the frame rate asked ([`SpringClock`], as the viewer
-//! does): one at 120 frames per second, two at 60.
-//! The crowd path ([`super::crowd`]) is timed with each character's root matrix made per
-//! frame (its input); the exact job ([`SpringRig::step`]) on one thread beside it, with each
+//! does): two at 60 frames per second (the CLI's default, the viewer's rate), one at 120.
+//! The crowd path ([`super::crowd`]) is timed with each character's root matrix made for
+//! each step of the frame (its input), then the frame's steps in one pass; the exact job ([`SpringRig::step`]) on one thread beside it, with each
 //! character's whole pose composed (it needs it).
 
 use std::time::Instant;
