@@ -37,8 +37,8 @@ pub struct SpringBenchReport {
     /// The fastest frame of each (on a shared machine, the one least disturbed).
     pub ms_1_thread_min: f64,
     pub ms_2_threads_min: f64,
-    /// The one thread's CPU time per frame (Linux's `/proc/thread-self/schedstat`; null
-    /// elsewhere): the work without the time the thread waited for a core on a busy machine.
+    /// The one thread's CPU time per frame (`CLOCK_THREAD_CPUTIME_ID`; null off Unix): the
+    /// work without the time the thread waited for a core on a busy machine.
     pub cpu_ms_1_thread: Option<f64>,
     /// The lanes: e.g. `8 × f64`.
     pub lanes: String,
@@ -94,10 +94,17 @@ fn time_exact(scene: &Scene, rig: &SpringRig, characters: usize, frames: usize, 
     Ok(start.elapsed().as_secs_f64() * 1e3 / frames as f64)
 }
 
-/// The calling thread's CPU time so far in ns (Linux), from the first field of
-/// `/proc/thread-self/schedstat` (time on a CPU).
+/// The calling thread's CPU time so far in ns (`CLOCK_THREAD_CPUTIME_ID`; None off Unix).
 fn thread_cpu_ns() -> Option<u64> {
-    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
+    #[cfg(unix)]
+    {
+        let mut t = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+        // SAFETY: `t` is a valid, writable timespec for the call.
+        let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) } == 0;
+        ok.then(|| t.tv_sec as u64 * 1_000_000_000 + t.tv_nsec as u64)
+    }
+    #[cfg(not(unix))]
+    None
 }
 
 /// What [`time_crowd`] measured, in ms per frame.
@@ -215,6 +222,14 @@ mod tests {
         let r = super::run(bench(3, 40, 10, 2, 120.0)).unwrap();
         assert_eq!((r.characters, r.joints, r.colliders), (3, 40, 10));
         assert!(r.ms_1_thread > 0.0 && r.ms_2_threads > 0.0 && r.exact_ms_1_thread > Some(0.0));
+        // The thread's CPU time where Unix gives it: above 0 and at most the frames' wall
+        // time (plus the clocks' rounding).
+        if cfg!(unix) {
+            let cpu = r.cpu_ms_1_thread.expect("the thread's CPU clock is read on Unix");
+            assert!(cpu > 0.0 && cpu <= r.ms_1_thread * 1.01 + 1e-3, "{cpu} ms CPU against {} ms", r.ms_1_thread);
+        }
+        let quick = super::run(SpringBench { exact: false, ..bench(3, 40, 10, 2, 60.0) }).unwrap();
+        assert_eq!((quick.exact_ms_1_thread, quick.steps_per_frame), (None, 2.0));
     }
 
     #[test]

@@ -217,3 +217,39 @@ fn the_near_layout_is_within_every_first_bone_s_reach() {
         }
     }
 }
+
+#[test]
+fn steps_in_one_pass_are_the_steps_one_by_one() {
+    // Two characters' roots over 40 steps, 11 characters (a part block): `steps` of two at a
+    // time against `step` twice, bit for bit.
+    let scene = bench_scene(4);
+    let rig =
+        CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(4, 10, ColliderLayout::Body)).unwrap()).unwrap();
+    let n = 11;
+    let (mut one, mut two) = (rig.crowd(n), rig.crowd(n));
+    let mut globals = Vec::new();
+    let mut inputs_at = |k: usize| -> Vec<Mat4> {
+        let t = (k as f64 * DEFAULT_STEP) as f32;
+        let mut out = Vec::new();
+        for c in 0..n {
+            let mut local = pose::rest_pose(&scene);
+            local[0] = root(c, t);
+            pose::global_matrices(&scene, &local, &mut globals);
+            out.extend(rig.inputs.iter().map(|&i| globals[i]));
+        }
+        out
+    };
+    for k in (0..40).step_by(2) {
+        let (a, b) = (inputs_at(k), inputs_at(k + 1));
+        one.step(&rig, &a, DEFAULT_STEP).unwrap();
+        one.step(&rig, &b, DEFAULT_STEP).unwrap();
+        two.steps(&rig, &[a, b].concat(), 2, DEFAULT_STEP).unwrap();
+        for c in 0..n {
+            let bits =
+                |v: Vec<(usize, Vec3)>| v.into_iter().map(|(_, p)| p.to_array().map(f32::to_bits)).collect::<Vec<_>>();
+            assert_eq!(bits(one.tails(&rig, c)), bits(two.tails(&rig, c)), "character {c} after step {}", k + 1);
+        }
+    }
+    let e = two.steps(&rig, &inputs_at(0), 2, DEFAULT_STEP).unwrap_err();
+    assert!(e.contains("11 input matrices for 11 characters × 1 × 2 steps"), "{e}");
+}
