@@ -667,8 +667,9 @@ impl Crowd {
             return Ok(());
         }
         self.blocks.par_iter_mut().enumerate().for_each(|(b, block)| {
-            for at in inputs.chunks_exact(n * per) {
-                block.load(at, b, n, per);
+            // By index, not `chunks_exact`: a rig with no springs has no inputs (size 0).
+            for s in 0..steps {
+                block.load(&inputs[s * n * per..(s + 1) * n * per], b, n, per);
                 block.step_fast(rig, dt as Lane);
             }
         });

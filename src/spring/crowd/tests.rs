@@ -253,3 +253,16 @@ fn steps_in_one_pass_are_the_steps_one_by_one() {
     let e = two.steps(&rig, &inputs_at(0), 2, DEFAULT_STEP).unwrap_err();
     assert!(e.contains("11 input matrices for 11 characters × 1 × 2 steps"), "{e}");
 }
+
+#[test]
+fn a_rig_without_springs_steps_as_nothing() {
+    // No chains, no colliders: no inputs a character, and steps do nothing (no panic).
+    let scene = bench_scene(1);
+    let mut bones = bench_springs(1, 0, ColliderLayout::Body);
+    bones.springs.clear();
+    let rig = CrowdRig::new(&scene, &SpringRig::with(&scene, &bones).unwrap()).unwrap();
+    assert!(rig.inputs.is_empty());
+    let mut crowd = rig.crowd(3);
+    crowd.steps(&rig, &[], 2, DEFAULT_STEP).unwrap();
+    assert!(crowd.tails(&rig, 2).is_empty());
+}
