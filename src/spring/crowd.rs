@@ -8,11 +8,16 @@
 //! block, one lane per character (structure of arrays, so each operation runs across the
 //! block's characters at once). A step walks each chain down from its base's world frame,
 //! places each collider once per block, allocates nothing, and runs the blocks in parallel
-//! (rayon). The arithmetic is the f64 job's, in [`Lane`] precision with fused multiply-adds,
-//! rearranged where that saves work without changing the result beyond rounding (each
-//! step's start-of-step tails carried from the last step's by the base's motion instead of
-//! the chain walked twice; `m⁻¹·v` by the adjugate alone where only its direction is used;
-//! the arc quaternion normalized once); `tests::crowd_*` bound the difference.
+//! (rayon); [`Crowd::steps`] runs a frame's steps block by block in one pass. The arithmetic
+//! is the f64 job's, in [`Lane`] precision with fused multiply-adds, rearranged where that
+//! saves work without changing the result beyond rounding (each step's start-of-step tails
+//! carried from the last step's by the base's motion instead of the chain walked twice;
+//! `rest⁻¹·m⁻¹·v` by the adjugate alone where only its direction is used, its rows made
+//! before the tail is known; the arc quaternion and the rest rotation folded into one
+//! constant map of that unnormalized direction and its length, normalized once; the next
+//! frame from that quaternion by `2/|q|²`); `tests::crowd_*` bound the difference. A chain's
+//! bound skips the colliders out of its reach, which changes no float
+//! (`tests::the_chain_bound_changes_no_float`).
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -31,6 +36,8 @@ pub type Lane = f32;
 pub const LANES: usize = 8;
 /// The sign bit of a [`Lane`].
 const SIGN: u32 = 1 << 31;
+/// The least positive [`Lane`].
+const TINY: Lane = Lane::from_bits(1);
 
 /// A yes or no per character: all bits set or none, so comparisons, `and` and selects are
 /// plain vector compares and bit operations.
@@ -46,10 +53,6 @@ impl Mask {
     #[inline(always)]
     fn or(self, o: Mask) -> Mask {
         Mask(std::array::from_fn(|i| self.0[i] | o.0[i]))
-    }
-    #[inline(always)]
-    fn get(self, l: usize) -> bool {
-        self.0[l] != 0
     }
 }
 
@@ -97,6 +100,17 @@ impl W {
     fn sqrt(self) -> W {
         W(self.0.map(|v| v.sqrt()))
     }
+    /// Where `self` is finite and at least `lo` (≥ 0; NaN fails), by the bits: non-negative
+    /// floats order as their bits do as integers, so two integer compares (the float
+    /// compares against ∞ were compiled lane by lane, as scalar class tests).
+    #[inline(always)]
+    fn within(self, lo: Lane) -> Mask {
+        let (lo, inf) = (lo.to_bits() as i32, Lane::INFINITY.to_bits() as i32);
+        Mask(std::array::from_fn(|i| {
+            let b = self.0[i].to_bits() as i32;
+            if lo <= b && b < inf { u32::MAX } else { 0 }
+        }))
+    }
     #[inline(always)]
     fn lt(self, o: W) -> Mask {
         Mask(std::array::from_fn(|i| if self.0[i] < o.0[i] { u32::MAX } else { 0 }))
@@ -124,6 +138,24 @@ impl W {
 #[inline(always)]
 fn and(a: Mask, b: Mask) -> Mask {
     Mask(std::array::from_fn(|i| a.0[i] & b.0[i]))
+}
+
+/// The least lane (−∞ if one is NaN: such a gap skips nothing).
+#[inline(always)]
+fn lowest(w: W) -> Lane {
+    w.0.iter().fold(Lane::INFINITY, |a, &v| if v.is_nan() { Lane::NEG_INFINITY } else { a.min(v) })
+}
+
+/// The greatest lane of lanes that are not negative; NaN if one is NaN or negative (such a
+/// reach skips nothing). Non-negative floats order as their bits, so an integer maximum
+/// (the float one had compiled lane by lane, a branch per lane for NaN).
+#[inline(always)]
+fn highest(w: W) -> Lane {
+    let bits: [u32; LANES] = std::array::from_fn(|i| {
+        let b = w.0[i].to_bits();
+        if b & SIGN != 0 { u32::MAX } else { b }
+    });
+    Lane::from_bits(bits.iter().fold(0, |a, &b| a.max(b)))
 }
 
 #[inline(always)]
@@ -197,7 +229,7 @@ impl V3 {
     fn normalize_or_zero(self) -> V3 {
         let rcp = W::splat(1.0) / self.dot(self).sqrt();
         // Finite and above zero (NaN fails both).
-        let ok = and(W::splat(0.0).lt(rcp), rcp.lt(W::splat(Lane::INFINITY)));
+        let ok = rcp.within(TINY);
         V3::select(ok, self * rcp, V3::ZERO)
     }
     fn set(&mut self, l: usize, v: DVec3) {
@@ -244,11 +276,6 @@ impl M3 {
 /// A constant 3×3 matrix (the rig's), by columns.
 type C3 = [[Lane; 3]; 3];
 
-#[inline(always)]
-fn mul_const(m: &C3, v: V3) -> V3 {
-    V3::splat(m[2]).madd(v.z, V3::splat(m[1]).madd(v.y, V3::splat(m[0]) * v.x))
-}
-
 /// An affine frame per character (a node's world matrix).
 #[derive(Clone, Copy, Debug)]
 struct Frame {
@@ -261,15 +288,14 @@ impl Frame {
     fn point(&self, p: [Lane; 3]) -> V3 {
         self.m.mul_vec_add(V3::splat(p), self.t)
     }
-    /// The frame of a link's head under this one, turned by `q`.
+    /// The frame of a link's head under this one, turned by `q` (a unit quaternion).
     #[inline(always)]
     fn child(&self, link: &Link, q: &Q) -> Frame {
-        self.child_at(link, q, self.point(link.t))
+        self.child_at(link, q.matrix(), self.point(link.t))
     }
-    /// [`Self::child`] with the head `self.point(link.t)` already at hand.
+    /// [`Self::child`] by the rotation matrix `r`, with the head `self.point(link.t)` at hand.
     #[inline(always)]
-    fn child_at(&self, link: &Link, q: &Q, head: V3) -> Frame {
-        let r = q.matrix();
+    fn child_at(&self, link: &Link, r: M3, head: V3) -> Frame {
         let s = link.scale;
         // A unit scale (the rig's, the same for every character) multiplies by 1: skipped.
         let rs = if link.unit_scale {
@@ -302,26 +328,30 @@ impl Q {
     fn splat(q: [Lane; 4]) -> Q {
         Q { x: W::splat(q[0]), y: W::splat(q[1]), z: W::splat(q[2]), w: W::splat(q[3]) }
     }
-    /// `a · self` for a constant `a` (glam's Hamilton product).
-    #[inline(always)]
-    fn pre(self, a: [Lane; 4]) -> Q {
-        let [ax, ay, az, aw] = a.map(W::splat);
-        Q {
-            x: aw * self.x + ax * self.w + ay * self.z - az * self.y,
-            y: aw * self.y - ax * self.z + ay * self.w + az * self.x,
-            z: aw * self.z + ax * self.y - ay * self.x + az * self.w,
-            w: aw * self.w - ax * self.x - ay * self.y - az * self.z,
-        }
-    }
     #[inline(always)]
     fn normalize(self) -> Q {
         let r = W::splat(1.0) / (self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w).sqrt();
         Q { x: self.x * r, y: self.y * r, z: self.z * r, w: self.w * r }
     }
+    /// The rotation matrix of a unit quaternion.
     #[inline(always)]
     fn matrix(self) -> M3 {
+        self.matrix_by(self.x + self.x, self.y + self.y, self.z + self.z)
+    }
+    /// The rotation matrix of any nonzero quaternion (`2/|q|²` in place of 2: no root, and
+    /// no normalized quaternion needed first).
+    #[inline(always)]
+    fn matrix_any(self) -> M3 {
+        let s = W::splat(2.0) / self.dot(self);
+        self.matrix_by(self.x * s, self.y * s, self.z * s)
+    }
+    #[inline(always)]
+    fn dot(self, o: Q) -> W {
+        self.w.madd(o.w, self.z.madd(o.z, self.y.madd(o.y, self.x * o.x)))
+    }
+    #[inline(always)]
+    fn matrix_by(self, x2: W, y2: W, z2: W) -> M3 {
         let one = W::splat(1.0);
-        let (x2, y2, z2) = (self.x + self.x, self.y + self.y, self.z + self.z);
         let (xx, xy, xz) = (self.x * x2, self.x * y2, self.x * z2);
         let (yy, yz, zz) = (self.y * y2, self.y * z2, self.z * z2);
         let (wx, wy, wz) = (self.w * x2, self.w * y2, self.w * z2);
@@ -340,9 +370,6 @@ impl Q {
     fn get(&self, l: usize) -> Quat {
         Quat::from_xyzw(self.x.0[l] as f32, self.y.0[l] as f32, self.z.0[l] as f32, self.w.0[l] as f32)
     }
-    fn set(&mut self, l: usize, q: DQuat) {
-        (self.x.0[l], self.y.0[l], self.z.0[l], self.w.0[l]) = (q.x as Lane, q.y as Lane, q.z as Lane, q.w as Lane);
-    }
 }
 
 /// One head → tail pair of a chain, its rest geometry and settings in lane precision.
@@ -360,7 +387,13 @@ struct Link {
     rest_inv: C3,
     axis_parent: [Lane; 3],
     axis: [Lane; 3],
-    axis64: DVec3,
+    /// The head's rotation for a direction `u` under its rest frame, unnormalized, is
+    /// `turn · u + rotation · |u|` (the arc quaternion `[axis × u, |u| + axis · u]`, which is
+    /// `|u|` times glam's `from_rotation_arc(axis, u/|u|)`, after the rest rotation; rows
+    /// x, y, z, w); `flip` is the turn where `u` is opposite the axis (a half turn about an
+    /// axis across it).
+    turn: [[Lane; 3]; 4],
+    flip: [Lane; 4],
     rotation: [Lane; 4],
     keep: Lane,
     stiffness: Lane,
@@ -375,6 +408,10 @@ struct Chain {
     base: usize,
     links: std::ops::Range<usize>,
     length: Lane,
+    /// The colliders any of its links tests (for the chain's bound), and the largest hit
+    /// radius among its links.
+    colliders: Vec<usize>,
+    hit: Lane,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -395,6 +432,26 @@ pub struct CrowdRig {
     chains: Vec<Chain>,
     links: Vec<Link>,
     shapes: Vec<Shape>,
+    /// Whether a chain skips the colliders its bound puts out of reach (the same floats
+    /// either way; off in tests to show it).
+    pub(crate) bound: bool,
+}
+
+/// [`Link::turn`]: the rest rotation times the arc quaternion's linear part, column by
+/// column (`[axis × e_j, axis · e_j]` for each unit vector `e_j`), as rows.
+fn turn_rows(rotation: DQuat, axis: DVec3) -> [[Lane; 3]; 4] {
+    let cols = [DVec3::X, DVec3::Y, DVec3::Z].map(|e| {
+        let c = axis.cross(e);
+        (rotation * DQuat::from_xyzw(c.x, c.y, c.z, axis.dot(e))).to_array()
+    });
+    std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i] as Lane))
+}
+
+/// [`Link::flip`]: the rest rotation after a half turn about an axis across `axis`
+/// (glam's choice in `from_rotation_arc` for opposite vectors).
+fn flip_of(rotation: DQuat, axis: DVec3) -> [Lane; 4] {
+    let half = DQuat::from_axis_angle(axis.any_orthonormal_vector(), std::f64::consts::PI);
+    (rotation * half).normalize().to_array().map(|v| v as Lane)
 }
 
 fn lane3(v: DVec3) -> [Lane; 3] {
@@ -438,7 +495,8 @@ impl CrowdRig {
                     rest_inv: rest.inverse().to_cols_array_2d().map(|c| c.map(|v| v as Lane)),
                     axis_parent: lane3(rest * p.axis),
                     axis: lane3(p.axis),
-                    axis64: p.axis,
+                    turn: turn_rows(p.initial_rotation, p.axis),
+                    flip: flip_of(p.initial_rotation, p.axis),
                     rotation: p.initial_rotation.to_array().map(|v| v as Lane),
                     keep: 1.0 - j.drag_force as Lane,
                     stiffness: j.stiffness as Lane,
@@ -454,7 +512,12 @@ impl CrowdRig {
             let Some(base) = scene.nodes[rig.pairs[first].node].parent.filter(|&b| !moved(b)) else {
                 return Err(format!("spring {s}'s first joint has no parent, or a spring moves it"));
             };
-            chains.push(Chain { base: input_of(&mut inputs, base), links: start..links.len(), length: length as Lane });
+            let mut colliders: Vec<usize> = links[start..].iter().flat_map(|l: &Link| l.colliders.clone()).collect();
+            colliders.sort_unstable();
+            colliders.dedup();
+            let hit = links[start..].iter().map(|l: &Link| l.hit).fold(0.0, Lane::max);
+            let base = input_of(&mut inputs, base);
+            chains.push(Chain { base, links: start..links.len(), length: length as Lane, colliders, hit });
         }
         let mut shapes = Vec::new();
         for (c, &(node, shape)) in rig.colliders.iter().enumerate() {
@@ -474,7 +537,7 @@ impl CrowdRig {
                 },
             });
         }
-        Ok(Self { inputs, chains, links, shapes })
+        Ok(Self { inputs, chains, links, shapes, bound: true })
     }
 
     /// A crowd of `characters` characters, not ready (the first step resets them).
@@ -502,6 +565,7 @@ impl CrowdRig {
             tails: vec![V3::ZERO; self.links.len()],
             ends: vec![V3::ZERO; self.links.len()],
             bases: vec![frame; self.inputs.len()],
+            gaps: vec![Lane::NEG_INFINITY; self.shapes.len()],
         };
         Crowd { characters, blocks: vec![block; characters.div_ceil(LANES)] }
     }
@@ -538,6 +602,9 @@ struct Block {
     /// inputs of that step (`bases`): this step's `tails` are those moved with the inputs.
     ends: Vec<V3>,
     bases: Vec<Frame>,
+    /// Per collider, for the chain being stepped: how far beyond the collider's reach the
+    /// chain's root is in the lane where it is nearest (scratch; see [`Block::gaps`]).
+    gaps: Vec<Lane>,
 }
 
 /// The spring state of many characters of one [`CrowdRig`], packed by blocks of [`LANES`].
@@ -547,18 +614,18 @@ pub struct Crowd {
     blocks: Vec<Block>,
 }
 
-/// The unit direction under the link's rest frame of `v` (a vector in world space) below a
-/// parent of world matrix `m`: `rest⁻¹ · m⁻¹ · v` normalized, zero where `m` has no inverse.
-/// `m⁻¹ = adj / det` and the result is normalized, so the adjugate times det's sign does
-/// (no division).
+/// The rows of `rest⁻¹ · m⁻¹` up to a positive factor (the adjugate times det's sign: no
+/// division; only the direction of the product is used) for a link below a parent of world
+/// matrix `m`, and where `m` has an inverse. Made before the tail is known, so the tail's
+/// direction under the rest frame is one matrix-vector product after it.
 #[inline(always)]
-fn local_direction(link: &Link, m: &M3, v: V3) -> V3 {
-    let (rows, det) = m.adjugate();
-    let s = |r: V3| r.dot(v).times_sign_of(det);
-    let to = mul_const(&link.rest_inv, V3 { x: s(rows[0]), y: s(rows[1]), z: s(rows[2]) }).normalize_or_zero();
-    let zero = W::splat(0.0);
-    let ok = and(zero.lt(det.abs()), det.abs().lt(W::splat(Lane::INFINITY)));
-    V3::select(ok, to, V3::ZERO)
+fn local_rows(link: &Link, m: &M3) -> ([V3; 3], Mask) {
+    let ([a, b, d], det) = m.adjugate();
+    let sign = |r: V3| V3 { x: r.x.times_sign_of(det), y: r.y.times_sign_of(det), z: r.z.times_sign_of(det) };
+    let (a, b, d) = (sign(a), sign(b), sign(d));
+    let c = &link.rest_inv;
+    let row = |i: usize| d.madd(W::splat(c[2][i]), b.madd(W::splat(c[1][i]), a * W::splat(c[0][i])));
+    ([row(0), row(1), row(2)], det.abs().within(TINY))
 }
 
 /// `p` put at `length` from `head` (along `fallback` where `p` is on `head`).
@@ -584,19 +651,27 @@ impl Crowd {
     /// or whose chain root moved more than two chain lengths (a teleport), is reset instead,
     /// as [`SpringRig::step`] does.
     pub fn step(&mut self, rig: &CrowdRig, inputs: &[Mat4], dt: f64) -> Result<(), String> {
-        let per = rig.inputs.len();
-        if inputs.len() != self.characters * per {
-            return Err(format!("{} input matrices for {} characters × {per}", inputs.len(), self.characters));
+        self.steps(rig, inputs, 1, dt)
+    }
+
+    /// `steps` steps of `dt` seconds in one pass: `inputs` holds the matrices of each step
+    /// in turn (each as [`Self::step`] takes them). The same floats as `steps` calls of
+    /// [`Self::step`]; a block runs all its steps while its state is in the cache, and the
+    /// threads meet once (the viewer's 60 Hz frame is two 1/120 s steps).
+    pub fn steps(&mut self, rig: &CrowdRig, inputs: &[Mat4], steps: usize, dt: f64) -> Result<(), String> {
+        let (per, n) = (rig.inputs.len(), self.characters);
+        if inputs.len() != steps * n * per {
+            return Err(format!("{} input matrices for {n} characters × {per} × {steps} steps", inputs.len()));
         }
-        let n = self.characters;
+        if n == 0 {
+            return Ok(());
+        }
         self.blocks.par_iter_mut().enumerate().for_each(|(b, block)| {
-            for l in 0..LANES {
-                let c = (b * LANES + l).min(n - 1);
-                for (i, f) in block.frames.iter_mut().enumerate() {
-                    f.set(l, &inputs[c * per + i]);
-                }
+            // By index, not `chunks_exact`: a rig with no springs has no inputs (size 0).
+            for s in 0..steps {
+                block.load(&inputs[s * n * per..(s + 1) * n * per], b, n, per);
+                block.step_fast(rig, dt as Lane);
             }
-            block.step_fast(rig, dt as Lane);
         });
         Ok(())
     }
@@ -617,6 +692,17 @@ impl Crowd {
 }
 
 impl Block {
+    /// Block `b`'s frames from the characters' input matrices (`per` a character; a part
+    /// block repeats its last character in the spare lanes).
+    fn load(&mut self, inputs: &[Mat4], b: usize, n: usize, per: usize) {
+        for l in 0..LANES {
+            let c = (b * LANES + l).min(n - 1);
+            for (f, m) in self.frames.iter_mut().zip(&inputs[c * per..(c + 1) * per]) {
+                f.set(l, m);
+            }
+        }
+    }
+
     /// [`Self::step`] compiled for AVX2 where the CPU has it (one 8-lane register per [`W`]
     /// instead of two SSE ones; the same IEEE operations, so the same results), else the
     /// portable build.
@@ -641,7 +727,12 @@ impl Block {
         for (w, s) in self.shapes.iter_mut().zip(&rig.shapes) {
             let f = &self.frames[s.input];
             let a = f.point(s.a);
-            let ab = s.b.map_or(V3::ZERO, |b| f.point(b) - a);
+            // A match, not `map_or`: its closure was compiled outside the AVX2 build (a call
+            // and scalar `fmaf`s per capsule).
+            let ab = match s.b {
+                Some(b) => f.point(b) - a,
+                None => V3::ZERO,
+            };
             let (len2, radius) = (ab.dot(ab), W::splat(s.radius));
             // 1e-3 of slack over the exact bound, far more than its rounding.
             let bound = (len2.sqrt() * W::splat(0.5) + radius) * W::splat(1.001) + W::splat(1e-6);
@@ -691,8 +782,7 @@ impl Block {
     fn start_tails(&mut self, rig: &CrowdRig, chain: &Chain) {
         let (now, was) = (self.frames[chain.base], self.bases[chain.base]);
         let (rows, det) = was.m.adjugate();
-        let zero = W::splat(0.0);
-        let ok = and(zero.lt(det.abs()), det.abs().lt(W::splat(Lane::INFINITY)));
+        let ok = det.abs().within(TINY);
         if !all(ok) {
             let mut f = now;
             for k in chain.links.clone() {
@@ -702,7 +792,7 @@ impl Block {
             return;
         }
         let inv = W::splat(1.0) / det;
-        let m = now.m.mul_rows(&rows.map(|r| r * inv));
+        let m = now.m.mul_rows(&[rows[0] * inv, rows[1] * inv, rows[2] * inv]);
         for k in chain.links.clone() {
             self.tails[k] = m.mul_vec_add(self.ends[k] - was.t, now.t);
         }
@@ -713,6 +803,10 @@ impl Block {
         // Each bone's length is measured to where its tail was at the start of the step.
         self.start_tails(rig, chain);
         let mut parent = self.frames[chain.base];
+        let root = parent.point(rig.links[chain.links.start].t);
+        if rig.bound {
+            self.gaps(chain, root);
+        }
         for k in chain.links.clone() {
             let link = &rig.links[k];
             let head = parent.point(link.t);
@@ -722,22 +816,51 @@ impl Block {
             }
             let d = self.tails[k] - head;
             let length = d.dot(d).sqrt();
+            let (rows, ok) = local_rows(link, &parent.m);
             let axis = parent.m.mul_vec(V3::splat(link.axis_parent)).normalize_or_zero();
             let (current, prev) = (self.current[k], self.prev[k]);
             let inertia = (current - prev).madd(W::splat(link.keep), current);
             let next = axis.madd(W::splat(link.stiffness * dt), inertia) + V3::splat(link.gravity) * W::splat(dt);
             let mut next = keep_length(head, next, length, axis);
+            // Every candidate of this link lies at `length` from its head: within `reach`
+            // of the root (the triangle inequality), so a collider whose gap is wider than
+            // that touches none of them (exact; see `gaps`).
+            let reach = if rig.bound {
+                let r = head - root;
+                highest(r.dot(r).sqrt() + length) * 1.001
+            } else {
+                Lane::INFINITY
+            };
             for &c in &link.colliders {
+                if reach < self.gaps[c] {
+                    continue;
+                }
                 next = self.collide(c, link.hit, head, next, length, axis);
             }
             self.prev[k] = current;
             self.current[k] = next;
-            let q = self.arc(link, local_direction(link, &parent.m, next - head));
-            self.rotations[k] = q;
-            parent = parent.child_at(link, &q, head);
+            let turn = turn(link, &rows, ok, next - head);
+            self.rotations[k] = turn.normalize();
+            parent = parent.child_at(link, turn.matrix_any(), head);
         }
         if let Some(last) = chain.links.clone().last() {
             self.ends[last] = parent.point(rig.links[last].tail_t);
+        }
+    }
+
+    /// The chain's bound, per collider it tests: its `root`'s distance to the collider's
+    /// middle less its reach (the collider's bound, grown by the chain's largest hit radius,
+    /// with 1e-3 of slack and 1e-5 of the coordinates' size for rounding) in the lane where
+    /// that is least. A point nearer the root than that in every lane touches nothing.
+    #[inline(always)]
+    fn gaps(&mut self, chain: &Chain, root: V3) {
+        let size = |v: V3| v.x.abs() + v.y.abs() + v.z.abs();
+        for &c in &chain.colliders {
+            let s = &self.shapes[c];
+            let d = root - s.mid;
+            let slack = (size(root) + size(s.mid)) * W::splat(1e-5) + W::splat(1e-6);
+            let gap = d.dot(d).sqrt() - (s.bound + W::splat(chain.hit)) * W::splat(1.001) - slack;
+            self.gaps[c] = lowest(gap);
         }
     }
 
@@ -774,26 +897,29 @@ impl Block {
         let pushed = keep_length(head, next + d * (-dist / len), length, axis);
         V3::select(inside, pushed, next)
     }
+}
 
-    /// The head's rotation: its rest rotation turned by the arc from the rest axis to `to`
-    /// (glam's `from_rotation_arc`, its half-turn case per character).
-    #[inline(always)]
-    fn arc(&self, link: &Link, to: V3) -> Q {
-        let from = V3::splat(link.axis);
-        let dot = from.dot(to);
-        let c = from.cross(to);
-        // Not normalized here: the product below is, and a constant unit quaternion times
-        // a scaled one is the same rotation scaled.
-        let mut arc = Q { x: c.x, y: c.y, z: c.z, w: W::splat(1.0) + dot };
-        let opposite = dot.lt(W::splat(-1.0 + 2.0 * Lane::EPSILON));
-        if any(opposite) {
-            let half = DQuat::from_axis_angle(link.axis64.any_orthonormal_vector(), std::f64::consts::PI);
-            for l in (0..LANES).filter(|&l| opposite.get(l)) {
-                arc.set(l, half);
-            }
-        }
-        arc.pre(link.rotation).normalize()
-    }
+/// The head's rotation, unnormalized, for its tail at `v` from it: its rest rotation turned
+/// by the arc from the rest axis to `v`'s direction under the rest frame, `u` ([`Link::turn`]:
+/// glam's `from_rotation_arc` scaled by `|u|`, so `u` is not normalized). Where `u` is
+/// zero, not finite, or the parent has no inverse (`ok` false), the rest rotation; where it
+/// is opposite the axis, [`Link::flip`].
+#[inline(always)]
+fn turn(link: &Link, rows: &[V3; 3], ok: Mask, v: V3) -> Q {
+    let u = V3 { x: rows[0].dot(v), y: rows[1].dot(v), z: rows[2].dot(v) };
+    let len = u.dot(u).sqrt();
+    let t = &link.turn;
+    let r = link.rotation;
+    let row = |i: usize| {
+        u.z.madd(W::splat(t[i][2]), u.y.madd(W::splat(t[i][1]), u.x.madd(W::splat(t[i][0]), len * W::splat(r[i]))))
+    };
+    let q = Q { x: row(0), y: row(1), z: row(2), w: row(3) };
+    // As `normalize_or_zero` decides: 1/|u| finite and above zero.
+    let ok = and(ok, len.within(1.0 / Lane::MAX));
+    let q = Q::select(ok, q, Q::splat(r));
+    let axis = V3::splat(link.axis);
+    let opposite = and(ok, axis.dot(u).lt(len * W::splat(-1.0 + 2.0 * Lane::EPSILON)));
+    if any(opposite) { Q::select(opposite, Q::splat(link.flip), q) } else { q }
 }
 
 #[cfg(test)]
