@@ -51,17 +51,10 @@ fn lit_fraction(world: vec3<f32>) -> f32 {
     let ndc = clip.xyz / clip.w;
     let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
     let depth = ndc.z - ground.params.y;
-    let texel = ground.params.z;
-    // As the mesh shader's shadow_factor: four bilinear comparisons half a texel around.
-    var sum = 0.0;
-    for (var y = 0; y < 2; y = y + 1) {
-        for (var x = 0; x < 2; x = x + 1) {
-            let o = (vec2<f32>(f32(x), f32(y)) - 0.5) * texel;
-            sum = sum + textureSampleCompareLevel(shadow_map, shadow_sampler, uv + o, depth);
-        }
-    }
+    // As the mesh shader's shadow_factor: one bilinear comparison.
+    let lit = textureSampleCompareLevel(shadow_map, shadow_sampler, uv, depth);
     let inside = all(uv >= vec2<f32>(0.0)) && all(uv <= vec2<f32>(1.0)) && depth <= 1.0;
-    return select(1.0, sum * 0.25, inside);
+    return select(1.0, lit, inside);
 }
 
 @fragment

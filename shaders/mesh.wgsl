@@ -317,8 +317,8 @@ fn range_attenuation(range: f32, d: f32) -> f32 {
     return clamp(1.0 - r * r * r * r, 0.0, 1.0) * inv_sq;
 }
 
-// The shadow factor of the shadow-casting light: PCF of comparison samples, the
-// receiver moved along its normal first (normal-offset bias). 1 outside the map.
+// The shadow factor of the shadow-casting light: a percentage-closer filter, the receiver
+// moved along its normal first (normal-offset bias). 1 outside the map.
 fn shadow_factor(world: vec3<f32>, n: vec3<f32>) -> f32 {
     let p = world + n * lights_info.shadow.z;
     let clip = lights_info.shadow_view_proj * vec4<f32>(p, 1.0);
@@ -327,17 +327,10 @@ fn shadow_factor(world: vec3<f32>, n: vec3<f32>) -> f32 {
     if (any(uv < vec2<f32>(0.0)) || any(uv > vec2<f32>(1.0)) || ndc.z > 1.0) {
         return 1.0;
     }
-    let texel = lights_info.shadow.w;
-    // Four bilinear comparisons half a texel around the point: a tent over 3×3 texels, the
-    // footprint nine unit-spaced taps would give less one ring, at under half their cost.
-    var lit = 0.0;
-    for (var y = 0; y < 2; y = y + 1) {
-        for (var x = 0; x < 2; x = x + 1) {
-            let o = (vec2<f32>(f32(x), f32(y)) - 0.5) * texel;
-            lit = lit + textureSampleCompareLevel(shadow_map, shadow_sampler, uv + o, ndc.z - lights_info.shadow.y);
-        }
-    }
-    return lit * 0.25;
+    // One bilinear comparison: the 2×2 texels around the point, compared, then filtered. The
+    // map has 1.5 texels per pixel (render/shadow.rs, map_size), so the wider tent four taps
+    // gave was under a pixel wider, at four times the cost in every fragment lavapipe shades.
+    return textureSampleCompareLevel(shadow_map, shadow_sampler, uv, ndc.z - lights_info.shadow.y);
 }
 
 // Σ over the punctual lights of radiance × BRDF × N·L.
