@@ -52,7 +52,7 @@ pub struct SkinCache {
 impl SkinCache {
     pub fn new(device: &wgpu::Device) -> Self {
         let supported = device.features().contains(wgpu::Features::VERTEX_WRITABLE_STORAGE);
-        let limit = MAX_BYTES.min(device.limits().max_storage_buffer_binding_size as u64) / ENTRY_BYTES;
+        let limit = MAX_BYTES.min(device.limits().max_storage_buffer_binding_size) / ENTRY_BYTES;
         Self {
             supported,
             buffer: make(device, 1),
