@@ -35,18 +35,25 @@ struct VertexIn {
     @location(4) joints1: vec4<u32>,
     @location(5) weights0: vec4<f32>,
     @location(6) weights1: vec4<f32>,
+    @location(7) tangent: vec4<f32>,
 }
 
-// mesh.wgsl's vs_main up to the world position: instance world matrix and palette offset,
-// morph (a ghost's own weights never reach here: ghosts cast no shadow), then skin.
+// mesh.wgsl's vs_main up to the skinned vertex: palette offset, morph (a ghost's own
+// weights never reach here: ghosts cast no shadow), then skin.
+fn caster_vertex(v: VertexIn, instance: u32, vertex: u32) -> Skinned {
+    let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
+    let offset = draw.flags.x + instance * draw.instance.z;
+    return morph_and_skin(draw.morph, inf, vertex, v.position, v.normal, v.tangent.xyz, offset);
+}
+
+// Where the light sees a skinned position of this instance.
+fn caster_clip(p: vec3<f32>, instance: u32) -> vec4<f32> {
+    return light.view_proj * (instance_models[draw.instance.y + instance] * vec4<f32>(p, 1.0));
+}
+
+// Normals and tangents go through too (the functions' shape); nothing reads them here, so
+// the compiler drops their arithmetic.
 @vertex
 fn vs_shadow(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_index) vertex: u32) -> @builtin(position) vec4<f32> {
-    let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
-    let model = instance_models[draw.instance.y + instance];
-    let offset = draw.flags.x + instance * draw.instance.z;
-    // Normals and tangents go through too (the functions' shape); nothing reads them, so
-    // the compiler drops their arithmetic.
-    let tangent = vec3<f32>(1.0, 0.0, 0.0);
-    let p = morph_and_skin(draw.morph, inf, vertex, v.position, v.normal, tangent, offset).position;
-    return light.view_proj * (model * vec4<f32>(p, 1.0));
+    return caster_clip(caster_vertex(v, instance, vertex).position, instance);
 }

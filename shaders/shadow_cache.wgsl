@@ -7,25 +7,12 @@
 
 @group(3) @binding(0) var<storage, read_write> skin_cache: array<vec4<f32>>;
 
-struct CachedVertexIn {
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(3) joints0: vec4<u32>,
-    @location(4) joints1: vec4<u32>,
-    @location(5) weights0: vec4<f32>,
-    @location(6) weights1: vec4<f32>,
-    @location(7) tangent: vec4<f32>,
-}
-
 @vertex
-fn vs_shadow_cache(v: CachedVertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_index) vertex: u32) -> @builtin(position) vec4<f32> {
-    let inf = Influences(v.joints0, v.joints1, v.weights0, v.weights1);
-    let model = instance_models[draw.instance.y + instance];
-    let offset = draw.flags.x + instance * draw.instance.z;
-    let s = morph_and_skin(draw.morph, inf, vertex, v.position, v.normal, v.tangent.xyz, offset);
+fn vs_shadow_cache(v: VertexIn, @builtin(instance_index) instance: u32, @builtin(vertex_index) vertex: u32) -> @builtin(position) vec4<f32> {
+    let s = caster_vertex(v, instance, vertex);
     let at = 3u * (draw.cache.x + (instance - draw.cache.y) * draw.cache.z + vertex);
     skin_cache[at] = vec4<f32>(s.position, s.handed);
     skin_cache[at + 1u] = vec4<f32>(s.normal, 0.0);
     skin_cache[at + 2u] = vec4<f32>(s.tangent, 0.0);
-    return light.view_proj * (model * vec4<f32>(s.position, 1.0));
+    return caster_clip(s.position, instance);
 }

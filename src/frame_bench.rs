@@ -341,10 +341,11 @@ impl<'m> SkinBench<'m> {
     /// One frame (the clip 1/60 s on): pose, panels, palettes, upload, draw, wait for the GPU.
     /// Returns its milliseconds; `timed` LBS frames also record their stages.
     fn frame(&mut self, mode: SkinningMode, instance: &mut Instance, timed: bool, stages: &mut Stages) -> f64 {
+        let recorded = timed && mode == SkinningMode::Lbs;
+        // Read before the clock starts, so the frame's wall time does not include it.
+        let cpu0 = recorded.then(process_cpu_ms).flatten();
         let start = Instant::now();
-        let cpu0 = process_cpu_ms();
-        let mut laps =
-            Laps { stages: if timed && mode == SkinningMode::Lbs { Some(stages) } else { None }, lap: start };
+        let mut laps = Laps { stages: if recorded { Some(stages) } else { None }, lap: start };
         let duration = self.duration;
         self.time = if duration > 0.0 { (self.time + 1.0 / 60.0) % duration } else { 0.0 };
         instance.pose_at(&self.model.scene, self.clip, self.time, RotationBlend::Slerp);
@@ -439,16 +440,11 @@ impl<'m> SkinBench<'m> {
     }
 }
 
-/// The CPU time every thread of this process has run, in ms (Linux: the tasks' schedstat),
-/// so a frame's work on a software rasterizer can be told apart from time spent waiting for
-/// a core another program holds. None where it cannot be read.
+/// The CPU time every thread of this process has run, in ms (lavapipe's threads included),
+/// so a frame's work on a software rasterizer can be told apart from time spent waiting for a
+/// core another program holds. None where it cannot be read.
 fn process_cpu_ms() -> Option<f64> {
-    let mut ns = 0u64;
-    for task in std::fs::read_dir("/proc/self/task").ok()? {
-        let stat = std::fs::read_to_string(task.ok()?.path().join("schedstat")).ok()?;
-        ns += stat.split_whitespace().next()?.parse::<u64>().ok()?;
-    }
-    Some(ns as f64 / 1e6)
+    crate::spring::bench::process_cpu_ns().map(|ns| ns as f64 / 1e6)
 }
 
 /// Renders `model` (first clip, advancing 1/60 s per frame) with LBS and with DQS, frames

@@ -106,6 +106,18 @@ impl Glb {
     }
 }
 
+/// A picture of `size` in linear radiance: no grid, no MSAA, 0 EV, no tone mapping.
+fn linear_options(size: (u32, u32)) -> RenderOptions {
+    RenderOptions {
+        width: size.0,
+        height: size.1,
+        show_grid: false,
+        msaa: Some(1),
+        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
+        ..RenderOptions::default()
+    }
+}
+
 /// A UV sphere of radius 1 at the origin: positions, normals (exact), uvs, indices.
 fn sphere(g: &mut Glb, rings: usize, segments: usize) -> Value {
     let (mut p, mut n, mut uv, mut idx) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -215,14 +227,7 @@ fn render(path: &std::path::Path, view: &View, lights: &[PunctualLight]) -> Opti
     }
     let mut instance = Instance::new(&model.scene);
     instance.pose_at(&model.scene, None, 0.0, sinew::anim::sample::RotationBlend::Slerp);
-    let opts = RenderOptions {
-        width: view.size.0,
-        height: view.size.1,
-        show_grid: false,
-        msaa: Some(1),
-        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
-        ..RenderOptions::default()
-    };
+    let opts = linear_options(view.size);
     // Every picture twice: by the pipelines built for these materials (what sinew draws) and
     // by the generic ones that decide every feature at run time; they must agree exactly, so
     // a variant never leaves out a normal map, a mask or a texture its material needs.
@@ -886,13 +891,6 @@ fn render_in_environment(
         gpu,
         &LightingInputs { env: Some(view_env), shadow: None, lights: &[], ambient_sh: [[0.0; 4]; 9] },
     );
-    let opts = RenderOptions {
-        width: view.size.0,
-        height: view.size.1,
-        show_grid: false,
-        msaa: Some(1),
-        look: Look { exposure: 0.0, tone_map: ToneMap::None, clay: false },
-        ..RenderOptions::default()
-    };
+    let opts = linear_options(view.size);
     headless::render_with_camera(gpu, &mut renderer, &model, &instance, &opts, &view.camera())
 }

@@ -466,20 +466,8 @@ impl Renderer {
         let buffers = [&camera_buffer, &palette_buffer, &dq_buffer, &instance_buffer, &morph_delta_buffer];
         let ghost_skin = ghost_skin::GhostSkin::new(device);
         let skin_cache = skin_cache::SkinCache::new(device);
-        let frame_group = mesh.frame_group(
-            device,
-            buffers,
-            &morph_weight_buffer,
-            &tint_buffer,
-            [ghost_skin.output(), skin_cache.buffer()],
-        );
-        let shadow_frame_group = mesh.frame_group(
-            device,
-            buffers,
-            &morph_weight_buffer,
-            &tint_buffer,
-            [ghost_skin.output(), skin_cache.placeholder()],
-        );
+        let (frame_group, shadow_frame_group) =
+            frame_groups(&mesh, device, buffers, [&morph_weight_buffer, &tint_buffer], &ghost_skin, &skin_cache);
         let align = device.limits().min_uniform_buffer_offset_alignment as u64;
         let draw_stride = (std::mem::size_of::<DrawUniform>() as u64).div_ceil(align) * align;
         let draw_capacity = 64;
@@ -661,10 +649,9 @@ impl Renderer {
             &self.instance_buffer,
             &self.morph_delta_buffer,
         ];
-        let (weights, tints, ghosts) = (&self.morph_weight_buffer, &self.tint_buffer, self.ghost_skin.output());
-        self.frame_group = self.mesh.frame_group(device, buffers, weights, tints, [ghosts, self.skin_cache.buffer()]);
-        self.shadow_frame_group =
-            self.mesh.frame_group(device, buffers, weights, tints, [ghosts, self.skin_cache.placeholder()]);
+        let per_draw = [&self.morph_weight_buffer, &self.tint_buffer];
+        (self.frame_group, self.shadow_frame_group) =
+            frame_groups(&self.mesh, device, buffers, per_draw, &self.ghost_skin, &self.skin_cache);
     }
 
     /// The joint matrix and joint dual-quaternion storage buffers for `joints` joints.
@@ -1025,15 +1012,7 @@ impl Renderer {
         let mut calls = 0;
         for d in &self.draws[view.draws.clone()] {
             let item = &self.items[d.item];
-            if item.material.translucent || item.material.on_top {
-                continue;
-            }
-            let Some(mesh) = self.store.get(item.mesh).filter(|m| m.format == VertexFormat::Skinned) else { continue };
-            let (Some(vertices), Some(indices)) = (&mesh.vertices, &mesh.indices) else { continue };
-            let store::Count::Direct(n) = mesh.count else { continue };
-            if n == 0 {
-                continue;
-            }
+            let Some((vertices, indices, n)) = shadow_caster(&self.store, item) else { continue };
             match (d.cached, self.shadow.cache_writer(caster_key(d)), self.shadow.caster(caster_key(d))) {
                 (true, Some((writer, cache)), _) => {
                     pass.set_pipeline(writer);
@@ -1424,21 +1403,43 @@ fn caster_key(d: &DrawRecord) -> shadow::CasterKey {
     shadow::CasterKey { skin: d.features.skin, eight_influences: d.features.eight_influences, write_cache: d.cached }
 }
 
-/// Gives `item`'s draw in the first view a skin cache region when the shadow pass (which
-/// is drawn this frame) draws it: the casters `Renderer::render_shadow` takes.
+/// The picture's frame group and the shadow pass's: the same buffers, except that the shadow
+/// pass, which writes the skin cache through its own group, binds a placeholder in its place.
+fn frame_groups(
+    mesh: &mesh::MeshPipeline,
+    device: &wgpu::Device,
+    buffers: [&wgpu::Buffer; 5],
+    [weights, tints]: [&wgpu::Buffer; 2],
+    ghosts: &ghost_skin::GhostSkin,
+    cache: &skin_cache::SkinCache,
+) -> (wgpu::BindGroup, wgpu::BindGroup) {
+    let group = |c| mesh.frame_group(device, buffers, weights, tints, [ghosts.output(), c]);
+    (group(cache.buffer()), group(cache.placeholder()))
+}
+
+/// What the shadow pass draws of `item` (its vertices, indices and index count): skinned
+/// meshes with indices, not ghosts or what is drawn on top. The one rule for
+/// `Renderer::render_shadow` and the skin cache, so the cache serves exactly what is cast.
+fn shadow_caster<'s>(store: &'s MeshStore, item: &DrawItem) -> Option<(&'s wgpu::Buffer, &'s wgpu::Buffer, u32)> {
+    if item.material.translucent || item.material.on_top {
+        return None;
+    }
+    let mesh = store.get(item.mesh).filter(|m| m.format == VertexFormat::Skinned)?;
+    match (&mesh.vertices, &mesh.indices, &mesh.count) {
+        (Some(v), Some(i), &store::Count::Direct(n)) if n > 0 => Some((v, i, n)),
+        _ => None,
+    }
+}
+
+/// Gives `item`'s draw in the first view a skin cache region when the shadow pass (drawn
+/// this frame) casts it.
 fn assign_skin_cache(
     store: &MeshStore,
     cache: &mut skin_cache::SkinCache,
     item: &DrawItem,
     draw: &mut DrawUniform,
 ) -> bool {
-    if item.material.translucent || item.material.on_top {
-        return false;
-    }
-    let Some(mesh) = store.get(item.mesh).filter(|m| m.format == VertexFormat::Skinned) else { return false };
-    let (Some(vertices), Some(_), store::Count::Direct(1..)) = (&mesh.vertices, &mesh.indices, &mesh.count) else {
-        return false;
-    };
+    let Some((vertices, _, _)) = shadow_caster(store, item) else { return false };
     let per_instance = vertices.size() / std::mem::size_of::<GpuVertex>() as u64;
     let (first_instance, count) = item.instances.map_or((0, 1), |i| (i.first, i.count));
     let Some(first) = cache.assign(per_instance, count as u64) else { return false };

@@ -97,14 +97,26 @@ fn time_exact(scene: &Scene, rig: &SpringRig, characters: usize, frames: usize, 
 /// The calling thread's CPU time so far in ns (`CLOCK_THREAD_CPUTIME_ID`; None off Unix).
 fn thread_cpu_ns() -> Option<u64> {
     #[cfg(unix)]
-    {
-        let mut t = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-        // SAFETY: `t` is a valid, writable timespec for the call.
-        let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) } == 0;
-        ok.then(|| t.tv_sec as u64 * 1_000_000_000 + t.tv_nsec as u64)
-    }
+    return cpu_clock_ns(libc::CLOCK_THREAD_CPUTIME_ID);
     #[cfg(not(unix))]
     None
+}
+
+/// The CPU time every thread of this process has run so far in ns
+/// (`CLOCK_PROCESS_CPUTIME_ID`; None off Unix): `bench skin`'s `cpu` stage.
+pub fn process_cpu_ns() -> Option<u64> {
+    #[cfg(unix)]
+    return cpu_clock_ns(libc::CLOCK_PROCESS_CPUTIME_ID);
+    #[cfg(not(unix))]
+    None
+}
+
+#[cfg(unix)]
+fn cpu_clock_ns(clock: libc::clockid_t) -> Option<u64> {
+    let mut t = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: `t` is a valid, writable timespec for the call.
+    let ok = unsafe { libc::clock_gettime(clock, &mut t) } == 0;
+    ok.then(|| t.tv_sec as u64 * 1_000_000_000 + t.tv_nsec as u64)
 }
 
 /// What [`time_crowd`] measured, in ms per frame.
