@@ -133,6 +133,22 @@ fn every_variant_draws_what_the_generic_pipeline_draws() {
             same_both_ways(&gpu, &format!("{name}, {case}"), model, 0.4, &opts);
         }
     }
+    // Meshes that use the second set of four influences get pipelines that read it
+    // (EIGHT_INFLUENCES): the character with every other vertex's influences moved from set 0
+    // to set 1. A variant that skipped set 1 would leave those vertices in the rest pose.
+    let mut moved = Model::load(&common::asset("sinew.glb")).unwrap();
+    let mut in_set_1 = 0;
+    for p in moved.scene.meshes.iter_mut().flat_map(|m| m.primitives.iter_mut()) {
+        for (v, (j, w)) in p.joints.iter_mut().zip(p.weights.iter_mut()).enumerate() {
+            if v % 2 == 0 && w[4..].iter().all(|x| *x == 0.0) {
+                j.rotate_right(4);
+                w.rotate_right(4);
+                in_set_1 += 1;
+            }
+        }
+    }
+    assert!(in_set_1 > 100, "only {in_set_1} vertices moved to the second set");
+    same_both_ways(&gpu, "project character, influences in set 1", &moved, 0.4, &base);
     // Ghosts: translucent draws skinned by the ghost-skin pass (vs_ghost with fs_main).
     let (_, model) = &models[0];
     let ghost = |t: f32| {
