@@ -516,6 +516,58 @@ fn alpha_blend_draws_far_before_near_whatever_the_file_order() {
 }
 
 #[test]
+fn single_sided_materials_show_their_front_only_and_a_mirror_keeps_the_front() {
+    // Five emissive quads in a row, 2 wide, seen from +z. A quad "facing" the camera winds
+    // counter-clockwise seen from +z (its normal +z); one facing away winds the other way.
+    // glTF: a single-sided material is culled from behind; a double-sided one is not; a
+    // mirrored node (det < 0) flips which winding is the front, so the same quad under it
+    // faces the same way in the world and is shown or hidden the same.
+    let cases: [(&str, bool, bool, bool, bool); 5] = [
+        // (what, faces the camera, double-sided, mirrored, shown)
+        ("single-sided, front", true, false, false, true),
+        ("single-sided, back", false, false, false, false),
+        ("double-sided, back", false, true, false, true),
+        ("single-sided, front, mirrored", true, false, true, true),
+        ("single-sided, back, mirrored", false, false, true, false),
+    ];
+    let mut g = Glb::default();
+    let mut meshes = Vec::new();
+    let mut nodes = Vec::new();
+    for (i, &(_, facing, double_sided, mirrored, _)) in cases.iter().enumerate() {
+        // Local x from −0.9 to 0.9 about the node's centre; a mirrored node has scale x −1.
+        let p = [-0.9f32, -1.0, 0.0, 0.9, -1.0, 0.0, 0.9, 1.0, 0.0, -0.9, 1.0, 0.0];
+        let z = if facing { 1.0 } else { -1.0 };
+        let n = [0.0, 0.0, z].repeat(4);
+        // Under a mirror the counter-clockwise local triangle shows clockwise on screen, so a
+        // quad meant to face the camera keeps its local winding and its local +z normal.
+        let idx: [u32; 6] = if facing { [0, 1, 2, 0, 2, 3] } else { [0, 2, 1, 0, 3, 2] };
+        meshes.push(json!({ "primitives": [{ "attributes": { "POSITION": g.floats(&p, "VEC3", 3),
+            "NORMAL": g.floats(&n, "VEC3", 3) }, "indices": g.indices(&idx), "material": usize::from(double_sided) }] }));
+        let x = -4.0 + 2.0 * i as f32;
+        let scale = if mirrored { [-1.0, 1.0, 1.0] } else { [1.0, 1.0, 1.0] };
+        nodes.push(json!({ "mesh": i, "translation": [x, 0.0, 0.0], "scale": scale }));
+    }
+    let mat = |double: bool| {
+        json!({ "doubleSided": double, "emissiveFactor": [1.0, 1.0, 1.0],
+            "pbrMetallicRoughness": { "baseColorFactor": [0.0, 0.0, 0.0, 1.0], "metallicFactor": 0.0 } })
+    };
+    let doc = json!({ "scene": 0, "scenes": [{ "nodes": (0..cases.len()).collect::<Vec<_>>() }], "nodes": nodes,
+        "meshes": meshes, "materials": [mat(false), mat(true)] });
+    let path = common::write_model("pbr-sides", &[("s.glb", &g.finish(doc))]);
+    let view = View { eye: [0.0, 0.0, 6.0], fov_y: 0.9, size: (400, 80) };
+    let Some(img) = render(&path, &view, &[]) else { return };
+    let bg = common::background();
+    for (i, &(what, .., shown)) in cases.iter().enumerate() {
+        // The pixel over quad i's centre (x = −4 + 2i at y = 0, z = 0).
+        let x = -4.0 + 2.0 * i as f64;
+        let half_width = 6.0 * (0.9f64 * 0.5).tan() * 5.0;
+        let px = ((x / half_width + 1.0) * 0.5 * 400.0) as u32;
+        let p = img.get_pixel(px, 40);
+        assert_eq!(!common::is_background(p, bg), shown, "{what}: pixel {px} is {p:?}");
+    }
+}
+
+#[test]
 fn mikktspace_tangents_of_a_plane_are_the_known_ones() {
     // A normal-mapped plane without TANGENT: the importer computes MikkTSpace tangents, +X
     // with w = +1 for u along +x and v down the image; −X with w = −1 when u is mirrored.

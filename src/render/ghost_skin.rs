@@ -166,9 +166,14 @@ impl GhostSkin {
         for (mi, mesh) in scene.meshes.iter().enumerate() {
             for (pi, p) in mesh.primitives.iter().enumerate() {
                 let Some((id, _)) = gpu_scene.primitive(mi, pi) else { continue };
-                self.primitives.insert(id, (verts.len() as u32, p.positions.len() as u32));
+                // In the store's vertex order (repeats merged), which the item's indices use.
+                let order: Vec<usize> = match gpu_scene.vertex_map(id) {
+                    Some(map) => map.iter().map(|&v| v as usize).collect(),
+                    None => (0..p.positions.len()).collect(),
+                };
+                self.primitives.insert(id, (verts.len() as u32, order.len() as u32));
                 let skinned = p.is_skinned();
-                verts.extend((0..p.positions.len()).map(|v| {
+                verts.extend(order.into_iter().map(|v| {
                     let (j, w) = if skinned { (p.joints[v], p.weights[v]) } else { ([0; 8], [0.0; 8]) };
                     let j = j.map(u32::from);
                     SourceVertex {

@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use wgpu::util::DeviceExt;
 
 use super::store::{MeshId, MeshStore, VertexFormat};
+use super::triangle_order;
 use super::variant::Features;
 use super::vertex::GpuVertex;
 use super::{DEPTH_FORMAT, Gpu};
@@ -168,6 +169,7 @@ struct PipelineSpec<'a> {
     polygon_mode: wgpu::PolygonMode,
     step: Step,
     constants: &'a [(&'a str, f64)],
+    cull_mode: Option<wgpu::Face>,
 }
 
 /// The mesh shader module and what every pipeline of it shares.
@@ -193,8 +195,9 @@ impl MeshShader {
             },
             primitive: wgpu::PrimitiveState {
                 topology: wgpu::PrimitiveTopology::TriangleList,
-                // Drawn from both sides: many real files have open or inconsistently wound meshes.
-                cull_mode: None,
+                // Only single-sided glTF materials are culled (variant::Cull); the rest is drawn
+                // from both sides.
+                cull_mode: spec.cull_mode,
                 polygon_mode: spec.polygon_mode,
                 ..Default::default()
             },
@@ -259,6 +262,7 @@ impl MeshPipeline {
             polygon_mode,
             step,
             constants: &[],
+            cull_mode: None,
         };
         let ghost_depth =
             shader.build(device, &spec("ghost depth", "vs_ghost_depth", no_attributes(), fill, Step::Depth));
@@ -301,8 +305,20 @@ impl MeshPipeline {
             Kind::Ghost => ("ghost colour", "vs_ghost", no_attributes(), Step::Colour),
         };
         let constants = features.constants();
-        let spec =
-            PipelineSpec { label, entry, buffer, polygon_mode: wgpu::PolygonMode::Fill, step, constants: &constants };
+        // Translucent steps draw both sides (a ghost's nearest surface, whichever it is).
+        let cull_mode = match kind {
+            Kind::Opaque | Kind::Blend => features.cull.face(),
+            _ => None,
+        };
+        let spec = PipelineSpec {
+            label,
+            entry,
+            buffer,
+            polygon_mode: wgpu::PolygonMode::Fill,
+            step,
+            constants: &constants,
+            cull_mode,
+        };
         let pipeline = self.shader.build(device, &spec);
         let index = self.variants.len() as u32;
         self.variants.push(pipeline);
@@ -548,6 +564,32 @@ pub fn blend_map_entries(p: &Primitive) -> Vec<[f32; 4]> {
     p.dqs_blend.chunks(4).map(|c| std::array::from_fn(|i| c.get(i).copied().unwrap_or(0.0))).collect()
 }
 
+/// Whether a primitive's GPU vertices may be merged: nothing else is indexed by its vertex
+/// numbers (morph deltas and DQS blend maps are, in the delta buffer).
+fn morph_free_and_unmapped(p: &Primitive) -> bool {
+    p.targets.is_empty() && p.dqs_blend.is_empty()
+}
+
+/// A primitive's vertices and indices as the store holds them: repeats merged when `may_weld`
+/// (with the map back to the file's vertices), and opaque or masked triangles in the order
+/// that reuses shaded vertices; blended ones keep the file's order, which is their drawing
+/// order.
+fn gpu_vertices(scene: &Scene, p: &Primitive, may_weld: bool) -> (Vec<GpuVertex>, Vec<u32>, Option<Vec<u32>>) {
+    let mut verts = GpuVertex::from_primitive(p);
+    let mut indices = p.indices.clone();
+    let mut map = None;
+    if let Some(w) = may_weld.then(|| super::vertex::weld(&verts, &indices)).flatten() {
+        verts = w.kept.iter().map(|&i| verts[i as usize]).collect();
+        indices = w.indices;
+        map = Some(w.kept);
+    }
+    let blended = p.material.and_then(|m| scene.materials.get(m)).is_some_and(|m| m.alpha_mode == AlphaMode::Blend);
+    if !blended {
+        indices = triangle_order::optimize(&indices, verts.len());
+    }
+    (verts, indices, map)
+}
+
 /// The scene's primitives in the mesh store, with their materials' bind groups.
 pub struct GpuScene {
     /// Per mesh, per primitive (None: not drawable).
@@ -556,6 +598,8 @@ pub struct GpuScene {
     morph: Vec<Vec<Option<MorphSlot>>>,
     /// Per mesh, per primitive: its DQS blend map's first entry in `deltas` (None: no map).
     blend_maps: Vec<Vec<Option<u32>>>,
+    /// Stored primitives whose GPU vertices are not the file's list: the file vertex of each.
+    vertex_maps: HashMap<MeshId, Vec<u32>>,
     /// Every primitive's morph deltas, for the renderer's storage buffer (never empty).
     pub deltas: Vec<[f32; 4]>,
     /// One per material, then the default one (no material).
@@ -679,13 +723,16 @@ impl GpuScene {
                 base
             })
         });
+        let mut vertex_maps = Vec::new();
         let meshes = per_primitive(scene, |p| {
             (!p.indices.is_empty()).then(|| {
-                let verts = GpuVertex::from_primitive(p);
-                let id = store.add_static(device, VertexFormat::Skinned, bytemuck::cast_slice(&verts), &p.indices);
+                let (verts, indices, map) = gpu_vertices(scene, p, morph_free_and_unmapped(p));
+                let id = store.add_static(device, VertexFormat::Skinned, bytemuck::cast_slice(&verts), &indices);
+                vertex_maps.push((id, map));
                 (id, p.material)
             })
         });
+        let vertex_maps = vertex_maps.into_iter().filter_map(|(id, map)| Some((id, map?))).collect();
         let mut textures = Textures::new();
         let mut material_groups: Vec<wgpu::BindGroup> =
             scene.materials.iter().map(|m| pipeline.material_group(gpu, &mut textures, m, &scene.textures)).collect();
@@ -712,7 +759,14 @@ impl GpuScene {
                     .collect()
             })
             .collect();
-        Self { meshes, morph, blend_maps, deltas, material_groups, material_features, centers }
+        Self { meshes, morph, blend_maps, deltas, material_groups, material_features, centers, vertex_maps }
+    }
+
+    /// The file vertex each of a stored primitive's GPU vertices is, when they are not the
+    /// file's own list (repeats merged, [`super::vertex::weld`]); None: vertex `i` is the
+    /// file's vertex `i`.
+    pub fn vertex_map(&self, id: MeshId) -> Option<&[u32]> {
+        self.vertex_maps.get(&id).map(Vec::as_slice)
     }
 
     /// The centre of a primitive's bounds in its mesh's space.

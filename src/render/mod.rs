@@ -18,6 +18,7 @@ mod skin_cache;
 pub mod skin_check;
 pub mod store;
 pub mod timing;
+pub mod triangle_order;
 mod variant;
 pub mod vertex;
 
@@ -113,6 +114,8 @@ pub struct Material {
     /// Instanced ghosts: instance `i` is tinted `FrameItems::instance_tints[k + i]` (instead of
     /// `base_color`) and morphed by its own weights, `i · targets` after the draw's.
     pub instance_tints: Option<u32>,
+    /// A glTF material that is not double-sided: only its front is drawn (variant::Cull).
+    pub single_sided: bool,
 }
 
 impl Default for Material {
@@ -127,6 +130,7 @@ impl Default for Material {
             weight_joint: None,
             translucent: false,
             instance_tints: None,
+            single_sided: false,
         }
     }
 }
@@ -761,6 +765,7 @@ impl Renderer {
                     blend: (m.alpha_mode == crate::scene::AlphaMode::Blend).then(|| gpu_scene.center(mesh, pi)),
                     // No NORMAL in the file: the faces' own normals, from the fragment stage.
                     flat: prim.flat,
+                    single_sided: !m.double_sided,
                     weight_joint: weight_joint.map(|(s, j)| {
                         // Meshes of other skins show weight 0 everywhere.
                         if n.skin == Some(s) && skinned.is_some() { j as u32 } else { u32::MAX }
@@ -931,7 +936,47 @@ impl Renderer {
             skin: if draw.flags[1] == 1 { draw.flags[3] } else { variant::SKIN_NONE },
             eight_influences: self.store.get(item.mesh).is_none_or(|m| m.eight_influences),
             skin_cached: false,
+            // Set with the frame's palettes (Renderer::draw_cull).
+            cull: variant::Cull::None,
         }
+    }
+
+    /// Which side of `item`'s triangles the rasterizer drops: none unless its material is
+    /// single-sided; then the back, or the front where every instance's world matrix times
+    /// every joint matrix its mesh is weighted by mirrors (both sides where some do and some
+    /// do not, or where that is not known).
+    fn draw_cull(&self, item: &DrawItem, frame: &FrameInput) -> variant::Cull {
+        if !item.material.single_sided {
+            return variant::Cull::None;
+        }
+        let (first, count, stride) = item.instances.map_or((0, 1, 0), |i| (i.first, i.count, i.palette_stride));
+        let joints = match item.skin {
+            Some(_) => match self.store.get(item.mesh).and_then(|m| m.joints.as_deref()) {
+                Some(joints) => joints,
+                None => return variant::Cull::None,
+            },
+            None => &[],
+        };
+        let (mut kept, mut mirrored) = (false, false);
+        for i in first..first + count {
+            let model = match item.instances {
+                Some(inst) => frame.instance_models.get((inst.models + i) as usize),
+                None => Some(&item.transform),
+            };
+            let Some(model) = model else { return variant::Cull::None };
+            let model_mirrors = variant::mirrors(model);
+            let mut note = |m: bool| if m { mirrored = true } else { kept = true };
+            let Some(range) = item.skin else {
+                note(model_mirrors);
+                continue;
+            };
+            for &j in joints {
+                let at = range.offset as usize + (i * stride) as usize + usize::from(j);
+                let Some(joint) = frame.palettes.lbs.get(at) else { return variant::Cull::None };
+                note(model_mirrors != variant::mirrors(joint));
+            }
+        }
+        variant::Cull::single_sided(kept, mirrored)
     }
 
     /// Each mesh draw's pipeline: the variant for its features and this frame's environment
@@ -959,7 +1004,7 @@ impl Renderer {
                 _ => Some(mesh::Kind::Opaque),
             };
             let features = match generic {
-                true => variant::Features::ALL,
+                true => variant::Features { cull: d.features.cull, ..variant::Features::ALL },
                 false => variant::Features {
                     ibl: lit.ibl,
                     shadow: lit.shadow,
@@ -1103,7 +1148,7 @@ impl Renderer {
                 let cached = self.views.is_empty()
                     && self.shadow.active()
                     && assign_skin_cache(&self.store, &mut self.skin_cache, item, &mut draw);
-                let features = variant::Features { skin_cached: cached, ..features };
+                let features = variant::Features { skin_cached: cached, cull: self.draw_cull(item, frame), ..features };
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }

@@ -47,6 +47,9 @@ pub(crate) struct GpuMesh {
     pub count: Count,
     /// A skinned mesh with some vertex weighted by a second set of four influences.
     pub eight_influences: bool,
+    /// The joints some vertex of a skinned mesh is weighted by, ascending (their handedness
+    /// decides which side is the front: variant::Cull); None: unknown, any joint.
+    pub joints: Option<Vec<u16>>,
     /// Capacities in bytes of the buffers (dynamic meshes grow them).
     vertex_bytes: u64,
     index_bytes: u64,
@@ -63,6 +66,18 @@ fn stride(format: VertexFormat) -> usize {
         VertexFormat::Plain => std::mem::size_of::<MeshVertex>(),
         VertexFormat::Lines | VertexFormat::Solids => std::mem::size_of::<LineVertex>(),
     }
+}
+
+/// The joints some vertex gives a weight other than 0, ascending.
+fn weighted_joints(vertices: &[GpuVertex]) -> Vec<u16> {
+    let mut used = vec![false; usize::from(u16::MAX) + 1];
+    for v in vertices {
+        let pairs = v.joints0.iter().zip(&v.weights0).chain(v.joints1.iter().zip(&v.weights1));
+        for (&j, &w) in pairs {
+            used[usize::from(j)] |= w != 0.0;
+        }
+    }
+    (0..=u16::MAX).filter(|&j| used[usize::from(j)]).collect()
 }
 
 impl MeshStore {
@@ -94,6 +109,7 @@ impl MeshStore {
             indices: None,
             count: Count::Direct(0),
             eight_influences: format == VertexFormat::Skinned,
+            joints: None,
             vertex_bytes: 0,
             index_bytes: 0,
         })
@@ -121,8 +137,9 @@ impl MeshStore {
             m.count = Count::Direct(count as u32);
             if format == VertexFormat::Skinned {
                 // Unreadable as vertices (misaligned): assume the second set is used.
-                m.eight_influences = bytemuck::try_cast_slice::<u8, GpuVertex>(vertices)
-                    .map_or(true, |v| v.iter().any(|x| x.weights1 != [0.0; 4]));
+                let verts = bytemuck::try_cast_slice::<u8, GpuVertex>(vertices).ok();
+                m.eight_influences = verts.is_none_or(|v| v.iter().any(|x| x.weights1 != [0.0; 4]));
+                m.joints = verts.map(weighted_joints);
             }
         }
         id
@@ -174,5 +191,27 @@ impl MeshStore {
         m.vertex_bytes = vertices.size();
         m.index_bytes = indices.size();
         m.count = Count::Indirect(args.clone());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weighted_joints_are_those_some_vertex_gives_a_weight_in_either_set() {
+        let v = |joints0: [u16; 4], weights0: [f32; 4], joints1: [u16; 4], weights1: [f32; 4]| GpuVertex {
+            joints0,
+            weights0,
+            joints1,
+            weights1,
+            ..GpuVertex::default()
+        };
+        let verts = [
+            // Joint 9 appears with weight 0 only; joint 0 has a weight in the third slot.
+            v([3, 9, 0, 0], [0.5, 0.0, 0.5, 0.0], [0; 4], [0.0; 4]),
+            v([65535, 1, 0, 0], [1.0, 0.0, 0.0, 0.0], [7, 0, 0, 0], [0.25, 0.0, 0.0, 0.0]),
+        ];
+        assert_eq!(weighted_joints(&verts), [0, 3, 7, 65535]);
     }
 }

@@ -56,6 +56,49 @@ pub struct Features {
     /// The shadow pass left the draw's morphed and skinned vertices in the skin cache
     /// (render/skin_cache.rs): the vertex stage reads them instead.
     pub skin_cached: bool,
+    /// The side of its triangles the rasterizer drops (no shader constant: pipeline state).
+    pub cull: Cull,
+}
+
+/// Which side of a draw's triangles the rasterizer drops. glTF: a material that is not
+/// double-sided shows its front only, the counter-clockwise side, or the clockwise one where
+/// the transform mirrors (det < 0). Dropped before the fragment stage, which on lavapipe is
+/// most of a frame: there a back face drawn before the front that hides it costs as much.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Cull {
+    /// Both sides drawn: double-sided, or a skin that mirrors some vertices and not others.
+    #[default]
+    None,
+    /// Every vertex keeps its handedness: the counter-clockwise side is the front.
+    Back,
+    /// Every vertex is mirrored: the clockwise side is the front.
+    Front,
+}
+
+impl Cull {
+    /// For a single-sided draw, from whether some vertex keeps its handedness and whether
+    /// some vertex is mirrored (sign(det) of its world matrix times its joints', as the
+    /// shader's `handed`); both: both sides are drawn.
+    pub fn single_sided(some_kept: bool, some_mirrored: bool) -> Cull {
+        match (some_kept, some_mirrored) {
+            (true, true) => Cull::None,
+            (false, true) => Cull::Front,
+            _ => Cull::Back,
+        }
+    }
+
+    pub fn face(self) -> Option<wgpu::Face> {
+        match self {
+            Cull::None => None,
+            Cull::Back => Some(wgpu::Face::Back),
+            Cull::Front => Some(wgpu::Face::Front),
+        }
+    }
+}
+
+/// Whether a transform mirrors (det < 0 of its upper 3×3), as skinning.wgsl's `handedness`.
+pub fn mirrors(m: &glam::Mat4) -> bool {
+    glam::Mat3::from_mat4(*m).determinant() < 0.0
 }
 
 impl Features {
@@ -74,6 +117,7 @@ impl Features {
         skin: SKIN_ANY,
         eight_influences: true,
         skin_cached: false,
+        cull: Cull::None,
     };
 
     /// Only what a vertex stage reads (for depth-only steps): the skinning.
@@ -88,7 +132,7 @@ impl Features {
 
     /// Only what a fragment stage reads (for stages that skin nothing themselves).
     pub fn fragment_only(self) -> Features {
-        Features { skin: SKIN_ANY, eight_influences: true, skin_cached: false, ..self }
+        Features { skin: SKIN_ANY, eight_influences: true, skin_cached: false, cull: Cull::None, ..self }
     }
 
     /// The pipeline-overridable constants that build this variant.
@@ -119,6 +163,26 @@ mod tests {
 
     /// The constants name every override the shaders declare, with the shaders' defaults for
     /// [`Features::ALL`] (so the generic variant is the shader as written).
+    #[test]
+    fn a_single_sided_draw_culls_by_the_one_handedness_of_its_transforms() {
+        use glam::{Mat4, Vec3};
+        let kept = Mat4::from_scale(Vec3::new(2.0, 1.0, 0.5));
+        let mirror = Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0));
+        let two_mirrors = Mat4::from_scale(Vec3::new(-1.0, -1.0, 1.0));
+        assert!(!mirrors(&kept) && mirrors(&mirror) && !mirrors(&two_mirrors));
+        // A mirrored joint under a mirrored world matrix keeps its handedness (the shader
+        // multiplies the two signs).
+        assert_eq!(mirrors(&(mirror * mirror)), mirrors(&mirror) != mirrors(&mirror));
+        assert_eq!(Cull::single_sided(true, false), Cull::Back);
+        assert_eq!(Cull::single_sided(false, true), Cull::Front);
+        assert_eq!(Cull::single_sided(true, true), Cull::None);
+        assert_eq!(Cull::Front.face(), Some(wgpu::Face::Front));
+        assert_eq!(Cull::None.face(), None);
+        // Culling is pipeline state, not a shader constant: the generic and the special
+        // pipelines of one draw differ in nothing else.
+        assert_eq!(Features { cull: Cull::Back, ..Features::ALL }.constants(), Features::ALL.constants());
+    }
+
     #[test]
     fn constants_match_the_shaders_overrides() {
         let src = format!("{}{}", include_str!("../../shaders/skinning.wgsl"), include_str!("../../shaders/mesh.wgsl"));

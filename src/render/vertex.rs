@@ -58,3 +58,76 @@ impl GpuVertex {
             .collect()
     }
 }
+
+/// A primitive's vertices with every repeat of a bit-identical vertex merged into its first
+/// occurrence: `kept[g]` is the file vertex the GPU's vertex `g` is, and `indices` draw the
+/// same triangles over them. None when no two vertices are equal.
+///
+/// Why: files without indices (Fox, and every exporter that writes a triangle soup) repeat a
+/// shared vertex once per triangle, and the vertex stage then skins it once per triangle; Fox
+/// has 1728 vertices of which 434 differ. A vertex and its copy give the same output, so
+/// drawing the merged ones is exact. (Flat-shaded files are no exception: their normals come
+/// from the fragment stage's derivatives, not from the vertex.)
+pub struct Welded {
+    pub kept: Vec<u32>,
+    pub indices: Vec<u32>,
+}
+
+/// See [`Welded`]. Indices out of range are left to the caller's checks: the list is then
+/// returned unmerged (None).
+pub fn weld(vertices: &[GpuVertex], indices: &[u32]) -> Option<Welded> {
+    if indices.iter().any(|&i| i as usize >= vertices.len()) {
+        return None;
+    }
+    let mut first: std::collections::HashMap<&[u8], u32> = std::collections::HashMap::with_capacity(vertices.len());
+    let mut kept = Vec::new();
+    let remap: Vec<u32> = vertices
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            *first.entry(bytemuck::bytes_of(v)).or_insert_with(|| {
+                kept.push(i as u32);
+                kept.len() as u32 - 1
+            })
+        })
+        .collect();
+    (kept.len() < vertices.len())
+        .then(|| Welded { kept, indices: indices.iter().map(|&i| remap[i as usize]).collect() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vertex(x: f32, uv: f32, joint: u16) -> GpuVertex {
+        GpuVertex { position: [x, 0.0, 0.0], uv: [uv, 0.0], joints0: [joint, 0, 0, 0], ..GpuVertex::default() }
+    }
+
+    #[test]
+    fn merges_only_bit_identical_vertices_and_draws_the_same_triangles() {
+        // A triangle soup of two triangles sharing an edge, plus near-copies that must stay.
+        let a = vertex(0.0, 0.0, 0);
+        let b = vertex(1.0, 0.0, 0);
+        let c = vertex(0.0, 1.0, 0);
+        let d = vertex(1.0, 1.0, 0);
+        let b_other_uv = vertex(1.0, 0.5, 0);
+        let b_other_joint = vertex(1.0, 0.0, 1);
+        let b_negative_zero = GpuVertex { normal: [-0.0, 0.0, 0.0], ..b };
+        let verts = [a, b, c, b, d, c, b_other_uv, b_other_joint, b_negative_zero];
+        let indices: Vec<u32> = (0..9).collect();
+        let w = weld(&verts, &indices).expect("copies merged");
+        assert_eq!(w.kept, [0, 1, 2, 4, 6, 7, 8]);
+        // Every triangle reads the same vertex data it read before.
+        for (&old, &new) in indices.iter().zip(&w.indices) {
+            let (o, n) = (verts[old as usize], verts[w.kept[new as usize] as usize]);
+            assert_eq!(bytemuck::bytes_of(&o), bytemuck::bytes_of(&n));
+        }
+    }
+
+    #[test]
+    fn leaves_distinct_or_unreadable_lists_alone() {
+        let verts = [vertex(0.0, 0.0, 0), vertex(1.0, 0.0, 0), vertex(2.0, 0.0, 0)];
+        assert!(weld(&verts, &[0, 1, 2]).is_none());
+        assert!(weld(&[verts[0], verts[0]], &[0, 1, 5]).is_none());
+    }
+}
