@@ -146,7 +146,9 @@ fn many_joint_scene(joints: usize) -> Scene {
             prim.joints.push([k as u16, far as u16, 0, 0, 0, 0, 0, 0]);
             prim.weights.push([0.8, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
         }
-        prim.indices.extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
+        // Counter-clockwise seen from +Y, the side the normals give: the material is
+        // single-sided, so only that side is drawn.
+        prim.indices.extend_from_slice(&[base, base + 2, base + 1, base, base + 3, base + 2]);
     }
     Scene {
         name: format!("{joints} joints"),
