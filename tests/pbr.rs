@@ -568,6 +568,37 @@ fn single_sided_materials_show_their_front_only_and_a_mirror_keeps_the_front() {
 }
 
 #[test]
+fn a_skin_that_mirrors_some_vertices_and_not_others_is_drawn_from_both_sides() {
+    // One single-sided quad at z = 0 turned away from the camera, two corners weighted to
+    // joint 0 and two to joint 1. Joint 1 either is the identity (the quad shows its back:
+    // culled) or mirrors z, which moves no vertex of the quad but makes its corners disagree
+    // on which side is the front: then both sides are drawn.
+    for (mirror, shown) in [(false, false), (true, true)] {
+        let mut g = Glb::default();
+        let p = [-1.0f32, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0];
+        let n = [0.0, 0.0, -1.0].repeat(4);
+        let joints: Vec<u8> = [[0u8, 0, 0, 0], [1, 0, 0, 0], [1, 0, 0, 0], [0, 0, 0, 0]].concat();
+        let view = g.view(&joints);
+        g.accessors.push(json!({ "bufferView": view, "componentType": 5121, "count": 4, "type": "VEC4" }));
+        let joints = g.accessors.len() - 1;
+        let prim = json!({ "attributes": { "POSITION": g.floats(&p, "VEC3", 3), "NORMAL": g.floats(&n, "VEC3", 3),
+            "JOINTS_0": joints, "WEIGHTS_0": g.floats(&[1.0, 0.0, 0.0, 0.0].repeat(4), "VEC4", 4) },
+            "indices": g.indices(&[0, 2, 1, 0, 3, 2]), "material": 0 });
+        let joint1 = if mirror { json!({ "scale": [1.0, 1.0, -1.0] }) } else { json!({}) };
+        let doc = json!({ "scene": 0, "scenes": [{ "nodes": [0, 1, 2] }],
+            "nodes": [{ "mesh": 0, "skin": 0 }, {}, joint1], "skins": [{ "joints": [1, 2] }],
+            "meshes": [{ "primitives": [prim] }],
+            "materials": [{ "emissiveFactor": [1.0, 1.0, 1.0],
+                "pbrMetallicRoughness": { "baseColorFactor": [0.0, 0.0, 0.0, 1.0], "metallicFactor": 0.0 } }] });
+        let path = common::write_model(&format!("pbr-mixed-mirror-{mirror}"), &[("m.glb", &g.finish(doc))]);
+        let view = View { eye: [0.0, 0.0, 5.0], fov_y: 0.9, size: (160, 80) };
+        let Some(img) = render(&path, &view, &[]) else { return };
+        let p = img.get_pixel(80, 40);
+        assert_eq!(!common::is_background(p, common::background()), shown, "joint 1 mirrors: {mirror}; centre {p:?}");
+    }
+}
+
+#[test]
 fn mikktspace_tangents_of_a_plane_are_the_known_ones() {
     // A normal-mapped plane without TANGENT: the importer computes MikkTSpace tangents, +X
     // with w = +1 for u along +x and v down the image; −X with w = −1 when u is mirrored.
