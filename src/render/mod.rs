@@ -421,6 +421,8 @@ pub struct Renderer {
     targets: Option<Targets>,
     // Scratch kept between frames so a frame does not allocate.
     items: Vec<DrawItem>,
+    /// Each of `items`' cull, the same in every view.
+    item_culls: Vec<variant::Cull>,
     draws: Vec<DrawRecord>,
     /// Translucent items' colour steps, held back until every translucent depth step is in.
     translucent_colour: Vec<DrawRecord>,
@@ -538,6 +540,7 @@ impl Renderer {
             overlay_trails,
             targets: None,
             items: Vec::new(),
+            item_culls: Vec::new(),
             draws: Vec::new(),
             translucent_colour: Vec::new(),
             views: Vec::new(),
@@ -966,7 +969,9 @@ impl Renderer {
             let Some(model) = model else { return variant::Cull::None };
             let model_mirrors = variant::mirrors(model);
             let mut note = |m: bool| if m { mirrored = true } else { kept = true };
-            let Some(range) = item.skin else {
+            // Unskinned, or skinned with no weight (every vertex at the origin, as the shader's
+            // zero matrix keeps the world matrix's handedness).
+            let Some(range) = item.skin.filter(|_| !joints.is_empty()) else {
                 note(model_mirrors);
                 continue;
             };
@@ -1122,6 +1127,10 @@ impl Renderer {
         self.items[first_blend..].sort_by(|a, b| depth(b).total_cmp(&depth(a)));
         self.items.extend(frame.items.iter().filter(|i| !i.material.on_top && i.material.translucent));
         self.items.extend(frame.items.iter().filter(|i| i.material.on_top));
+        let mut culls = std::mem::take(&mut self.item_culls);
+        culls.clear();
+        culls.extend(self.items.iter().map(|item| self.draw_cull(item, frame)));
+        self.item_culls = culls;
         for &(viewport, shader_mode) in halves.iter().filter(|h| h.1 != u32::MAX) {
             let start = self.draws.len();
             for (index, item) in self.items.iter().enumerate() {
@@ -1148,7 +1157,7 @@ impl Renderer {
                 let cached = self.views.is_empty()
                     && self.shadow.active()
                     && assign_skin_cache(&self.store, &mut self.skin_cache, item, &mut draw);
-                let features = variant::Features { skin_cached: cached, cull: self.draw_cull(item, frame), ..features };
+                let features = variant::Features { skin_cached: cached, cull: self.item_culls[index], ..features };
                 if item.instances.is_none() {
                     self.models.push(item.transform);
                 }

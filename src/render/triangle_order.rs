@@ -11,7 +11,7 @@
 //! direct-mapped table of 256 indices, cleared every 1023 indices, and shades the vertex stage
 //! on one thread before the rasterizer starts. CesiumMan in its file order shades 9481 vertex
 //! invocations for 3273 vertices; this order shades about 3721 ([`vsplit_invocations`]
-//! simulates that table; the tests check the drop).
+//! simulates that table; the tests check the drop on a shuffled grid).
 //!
 //! Only the order of whole triangles changes: every triangle keeps its three indices in their
 //! order (so its winding and provoking vertex), and no vertex is renumbered, so everything that

@@ -1,6 +1,9 @@
 //! The vertex layouts the store holds and the pipelines read (plain data: the store sizes
 //! buffers by them, the mesh pipeline describes them to wgpu).
 
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
 use crate::scene::Primitive;
 
 /// One interleaved vertex: attributes plus up to 8 joint influences.
@@ -73,13 +76,18 @@ pub struct Welded {
     pub indices: Vec<u32>,
 }
 
-/// See [`Welded`]. Indices out of range are left to the caller's checks: the list is then
-/// returned unmerged (None).
+/// See [`Welded`]. None also where merging would not pay: a list with at least three triangle
+/// corners per vertex already shares its vertices (an indexed mesh). Indices out of range are
+/// left to the caller's checks: the list is then returned unmerged.
+///
+/// (`check::weld` merges by the skinning attributes alone, for the rig check; this one
+/// needs every attribute the vertex stage reads, so it compares whole vertices.)
 pub fn weld(vertices: &[GpuVertex], indices: &[u32]) -> Option<Welded> {
-    if indices.iter().any(|&i| i as usize >= vertices.len()) {
+    if indices.len() >= 3 * vertices.len() || indices.iter().any(|&i| i as usize >= vertices.len()) {
         return None;
     }
-    let mut first: std::collections::HashMap<&[u8], u32> = std::collections::HashMap::with_capacity(vertices.len());
+    let mut first: HashMap<&[u8], u32, BuildHasherDefault<WordHasher>> =
+        HashMap::with_capacity_and_hasher(vertices.len(), Default::default());
     let mut kept = Vec::new();
     let remap: Vec<u32> = vertices
         .iter()
@@ -93,6 +101,35 @@ pub fn weld(vertices: &[GpuVertex], indices: &[u32]) -> Option<Welded> {
         .collect();
     (kept.len() < vertices.len())
         .then(|| Welded { kept, indices: indices.iter().map(|&i| remap[i as usize]).collect() })
+}
+
+/// A hash of a vertex's bytes eight at a time (the default SipHash took 3× as long on a
+/// million 112-byte vertices).
+#[derive(Default)]
+struct WordHasher(u64);
+
+impl Hasher for WordHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        const K: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut words = bytes.chunks_exact(8);
+        for w in &mut words {
+            let x = u64::from_le_bytes(w.try_into().unwrap_or_default());
+            self.0 = (self.0 ^ x).wrapping_mul(K).rotate_left(23);
+        }
+        for &b in words.remainder() {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(K).rotate_left(23);
+        }
+    }
+
+    fn finish(&self) -> u64 {
+        // MurmurHash3's finalizer: every input bit reaches the bits the table probes by.
+        let mut h = self.0;
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xc4ce_b9fe_1a85_ec53);
+        h ^ (h >> 33)
+    }
 }
 
 #[cfg(test)]
@@ -129,5 +166,8 @@ mod tests {
         let verts = [vertex(0.0, 0.0, 0), vertex(1.0, 0.0, 0), vertex(2.0, 0.0, 0)];
         assert!(weld(&verts, &[0, 1, 2]).is_none());
         assert!(weld(&[verts[0], verts[0]], &[0, 1, 5]).is_none());
+        // Three corners per vertex or more: an indexed mesh, left as it is even with a repeat.
+        assert!(weld(&[verts[0], verts[0]], &[0, 1, 0, 1, 0, 1]).is_none());
+        assert!(weld(&[verts[0], verts[0]], &[0, 1, 0, 1, 0]).is_some());
     }
 }
