@@ -11,13 +11,22 @@
 //! (rayon); [`Crowd::steps`] runs a frame's steps block by block in one pass. The arithmetic
 //! is the f64 job's, in [`Lane`] precision with fused multiply-adds, rearranged where that
 //! saves work without changing the result beyond rounding (each step's start-of-step tails
-//! carried from the last step's by the base's motion instead of the chain walked twice;
-//! `rest⁻¹·m⁻¹·v` by the adjugate alone where only its direction is used, its rows made
-//! before the tail is known; the arc quaternion and the rest rotation folded into one
-//! constant map of that unnormalized direction and its length, normalized once; the next
-//! frame from that quaternion by `2/|q|²`); `tests::crowd_*` bound the difference. A chain's
+//! carried from the last step's by the base's motion, `now · was⁻¹` worked out once per
+//! base, instead of the chain walked twice; where a chain's base is a rotation times a
+//! scale and its links' scales are uniform — a character's usual case — `rest⁻¹·m⁻¹·v` as
+//! `rest⁻¹·mᵀ·v` and the rest axis unit by the base's 1/σ, else by the adjugate alone
+//! (only the direction is used), its rows made before the tail is known; the arc
+//! quaternion and the rest rotation folded into one constant map of that unnormalized
+//! direction and its length; one `1/|q|²` giving both the unit rotation and the next
+//! frame); `tests::crowd_*`, `tests::the_general_path_*` and
+//! `tests::the_conformal_path_and_the_general_path_agree` bound the difference. A chain's
 //! bound skips the colliders out of its reach, which changes no float
 //! (`tests::the_chain_bound_changes_no_float`).
+//!
+//! 16 characters a block: each [`W`] is two AVX registers, so every instruction stream
+//! carries two independent chains of dependent operations (a chain's joints depend each on
+//! the last; with 8 the core waited on one). `sinew bench springs`, 2 threads: 0.85 ms
+//! against 0.95 with 8 lanes in one alternating run; 32 lanes were not vectorized.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -28,12 +37,12 @@ use super::SpringRig;
 use crate::scene::vrm::ColliderShape;
 use crate::scene::{Scene, Transform};
 
-/// The precision of the packed arithmetic: f32 (8 lanes are two SSE registers); f64 lanes
-/// followed the f64 job more closely (about 9e-6 of the chain length against 5.1e-5 in
-/// `tests::crowd_follows_the_f64_job…`) at 2.3× the time (`sinew bench springs`).
+/// The precision of the packed arithmetic: f32; f64 lanes followed the f64 job more
+/// closely (about 9e-6 of the chain length against 5.1e-5 in
+/// `tests::crowd_follows_the_f64_job…`) at 2.3× the time (`sinew bench springs`, 8 lanes).
 pub type Lane = f32;
 /// Characters per block.
-pub const LANES: usize = 8;
+pub const LANES: usize = 16;
 /// The sign bit of a [`Lane`].
 const SIGN: u32 = 1 << 31;
 /// The least positive [`Lane`].
@@ -56,7 +65,7 @@ impl Mask {
     }
 }
 
-/// One number per character of a block (aligned as one AVX register).
+/// One number per character of a block (aligned as an AVX register).
 #[derive(Clone, Copy, Debug)]
 #[repr(align(32))]
 struct W([Lane; LANES]);
@@ -140,10 +149,18 @@ fn and(a: Mask, b: Mask) -> Mask {
     Mask(std::array::from_fn(|i| a.0[i] & b.0[i]))
 }
 
-/// The least lane (−∞ if one is NaN: such a gap skips nothing).
+/// The least lane, or NaN if one is NaN (such a gap skips nothing: no reach is below it).
+/// By integer keys that order as the floats do (the float minimum had compiled lane by
+/// lane, a branch per lane for NaN); a NaN lane's key is 0, whose float is a NaN.
 #[inline(always)]
 fn lowest(w: W) -> Lane {
-    w.0.iter().fold(Lane::INFINITY, |a, &v| if v.is_nan() { Lane::NEG_INFINITY } else { a.min(v) })
+    let keys: [u32; LANES] = std::array::from_fn(|i| {
+        let (v, b) = (w.0[i], w.0[i].to_bits());
+        let key = if b & SIGN != 0 { !b } else { b | SIGN };
+        if v.is_nan() { 0 } else { key }
+    });
+    let k = keys.iter().fold(u32::MAX, |a, &b| a.min(b));
+    Lane::from_bits(if k & SIGN != 0 { k & !SIGN } else { !k })
 }
 
 /// The greatest lane of lanes that are not negative; NaN if one is NaN or negative (such a
@@ -297,12 +314,9 @@ impl Frame {
     #[inline(always)]
     fn child_at(&self, link: &Link, r: M3, head: V3) -> Frame {
         let s = link.scale;
-        // A unit scale (the rig's, the same for every character) multiplies by 1: skipped.
-        let rs = if link.unit_scale {
-            r
-        } else {
-            M3([r.0[0] * W::splat(s[0]), r.0[1] * W::splat(s[1]), r.0[2] * W::splat(s[2])])
-        };
+        // Always multiplied (by 1 is exact): a branch on the rig's unit scale made the
+        // compiler break the rotation into lanes and gather them again.
+        let rs = M3([r.0[0] * W::splat(s[0]), r.0[1] * W::splat(s[1]), r.0[2] * W::splat(s[2])]);
         Frame { m: self.m.mul(&rs), t: head }
     }
     fn set(&mut self, l: usize, m: &Mat4) {
@@ -328,22 +342,21 @@ impl Q {
     fn splat(q: [Lane; 4]) -> Q {
         Q { x: W::splat(q[0]), y: W::splat(q[1]), z: W::splat(q[2]), w: W::splat(q[3]) }
     }
-    #[inline(always)]
-    fn normalize(self) -> Q {
-        let r = W::splat(1.0) / (self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w).sqrt();
-        Q { x: self.x * r, y: self.y * r, z: self.z * r, w: self.w * r }
-    }
     /// The rotation matrix of a unit quaternion.
     #[inline(always)]
     fn matrix(self) -> M3 {
         self.matrix_by(self.x + self.x, self.y + self.y, self.z + self.z)
     }
-    /// The rotation matrix of any nonzero quaternion (`2/|q|²` in place of 2: no root, and
-    /// no normalized quaternion needed first).
+    /// The rotation matrix of any nonzero quaternion given `1/|q|²` (`2/|q|²` in place of
+    /// 2: no root, and no normalized quaternion needed first).
     #[inline(always)]
-    fn matrix_any(self) -> M3 {
-        let s = W::splat(2.0) / self.dot(self);
+    fn matrix_by_inverse_norm2(self, r: W) -> M3 {
+        let s = r + r;
         self.matrix_by(self.x * s, self.y * s, self.z * s)
+    }
+    #[inline(always)]
+    fn scale(self, s: W) -> Q {
+        Q { x: self.x * s, y: self.y * s, z: self.z * s, w: self.w * s }
     }
     #[inline(always)]
     fn dot(self, o: Q) -> W {
@@ -380,13 +393,16 @@ struct Link {
     /// The head's rest translation and scale, and the tail's translation under the head.
     t: [Lane; 3],
     scale: [Lane; 3],
-    unit_scale: bool,
     tail_t: [Lane; 3],
     /// The inverse of the head's rest rotation·scale, and the rest axis under the head's
     /// parent (rotation·scale·axis) and under the head.
     rest_inv: C3,
     axis_parent: [Lane; 3],
     axis: [Lane; 3],
+    /// `axis_parent` over its length and the scales of the chain's links above this one:
+    /// in a conformal chain (see [`Chain::conformal`]) the parent's matrix times this, times
+    /// 1/σ of the chain's base, is the rest axis in world space at unit length.
+    axis_conformal: [Lane; 3],
     /// The head's rotation for a direction `u` under its rest frame, unnormalized, is
     /// `turn · u + rotation · |u|` (the arc quaternion `[axis × u, |u| + axis · u]`, which is
     /// `|u|` times glam's `from_rotation_arc(axis, u/|u|)`, after the rest rotation; rows
@@ -412,6 +428,11 @@ struct Chain {
     /// radius among its links.
     colliders: Vec<usize>,
     hit: Lane,
+    /// Every link's scale the same along its three axes (up to sign), and the chain's scales
+    /// multiplied from the base within 1e-4…1e4: a base frame that is a rotation times a
+    /// scale (σ) makes every frame down the chain one too, whose inverse is its transpose
+    /// over σ² ([`Block::step_chain`]'s conformal path).
+    conformal: bool,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -429,12 +450,17 @@ pub struct CrowdRig {
     /// The nodes whose world matrices each character gives a step: the chains' bases, then
     /// the colliders' nodes.
     pub inputs: Vec<usize>,
+    /// The inputs that are some chain's base, each once.
+    base_inputs: Vec<usize>,
     chains: Vec<Chain>,
     links: Vec<Link>,
     shapes: Vec<Shape>,
     /// Whether a chain skips the colliders its bound puts out of reach (the same floats
     /// either way; off in tests to show it).
     pub(crate) bound: bool,
+    /// Whether a chain whose base is a rotation times a scale takes the conformal path (the
+    /// transpose for the inverse; off in tests to compare the general path).
+    pub(crate) conformal: bool,
 }
 
 /// [`Link::turn`]: the rest rotation times the arc quaternion's linear part, column by
@@ -452,6 +478,12 @@ fn turn_rows(rotation: DQuat, axis: DVec3) -> [[Lane; 3]; 4] {
 fn flip_of(rotation: DQuat, axis: DVec3) -> [Lane; 4] {
     let half = DQuat::from_axis_angle(axis.any_orthonormal_vector(), std::f64::consts::PI);
     (rotation * half).normalize().to_array().map(|v| v as Lane)
+}
+
+/// `v` over its length and `scale` (zero where `v` is).
+fn unit_over(v: DVec3, scale: f64) -> DVec3 {
+    let l = v.length();
+    if l > 0.0 { v / (l * scale) } else { DVec3::ZERO }
 }
 
 fn lane3(v: DVec3) -> [Lane; 3] {
@@ -474,6 +506,9 @@ impl CrowdRig {
             let count = rig.pairs.iter().filter(|p| p.spring == s).count();
             let mut at = Some(first);
             let start = links.len();
+            // The scales multiplied from the base down to the current link's parent, and
+            // whether every link's scale so far is uniform.
+            let (mut above, mut uniform) = (1.0f64, true);
             while let Some(k) = at {
                 let p = &rig.pairs[k];
                 if p.center.is_some() {
@@ -490,11 +525,11 @@ impl CrowdRig {
                     child: p.child,
                     t: lane3(node.rest.translation.as_dvec3()),
                     scale: lane3(node.rest.scale.as_dvec3()),
-                    unit_scale: node.rest.scale == Vec3::ONE,
                     tail_t: lane3(scene.nodes[p.child].rest.translation.as_dvec3()),
                     rest_inv: rest.inverse().to_cols_array_2d().map(|c| c.map(|v| v as Lane)),
                     axis_parent: lane3(rest * p.axis),
                     axis: lane3(p.axis),
+                    axis_conformal: lane3(unit_over(rest * p.axis, above)),
                     turn: turn_rows(p.initial_rotation, p.axis),
                     flip: flip_of(p.initial_rotation, p.axis),
                     rotation: p.initial_rotation.to_array().map(|v| v as Lane),
@@ -504,6 +539,10 @@ impl CrowdRig {
                     hit: j.hit_radius as Lane,
                     colliders: p.colliders.clone(),
                 });
+                let sc = node.rest.scale.abs().as_dvec3();
+                uniform &= sc.x == sc.y && sc.y == sc.z;
+                above *= sc.x;
+                uniform &= (1e-4..=1e4).contains(&above);
                 at = rig.pairs.iter().position(|q| q.spring == s && q.node == p.child);
             }
             if links.len() - start != count {
@@ -517,7 +556,8 @@ impl CrowdRig {
             colliders.dedup();
             let hit = links[start..].iter().map(|l: &Link| l.hit).fold(0.0, Lane::max);
             let base = input_of(&mut inputs, base);
-            chains.push(Chain { base, links: start..links.len(), length: length as Lane, colliders, hit });
+            let range = start..links.len();
+            chains.push(Chain { base, links: range, length: length as Lane, colliders, hit, conformal: uniform });
         }
         let mut shapes = Vec::new();
         for (c, &(node, shape)) in rig.colliders.iter().enumerate() {
@@ -537,7 +577,10 @@ impl CrowdRig {
                 },
             });
         }
-        Ok(Self { inputs, chains, links, shapes, bound: true })
+        let mut base_inputs: Vec<usize> = chains.iter().map(|c: &Chain| c.base).collect();
+        base_inputs.sort_unstable();
+        base_inputs.dedup();
+        Ok(Self { inputs, base_inputs, chains, links, shapes, bound: true, conformal: true })
     }
 
     /// A crowd of `characters` characters, not ready (the first step resets them).
@@ -565,6 +608,10 @@ impl CrowdRig {
             tails: vec![V3::ZERO; self.links.len()],
             ends: vec![V3::ZERO; self.links.len()],
             bases: vec![frame; self.inputs.len()],
+            base_steps: vec![
+                BaseStep { carry: frame.m, carry_ok: false, conformal: false, inv_sigma: W::splat(0.0) };
+                self.inputs.len()
+            ],
             gaps: vec![Lane::NEG_INFINITY; self.shapes.len()],
         };
         Crowd { characters, blocks: vec![block; characters.div_ceil(LANES)] }
@@ -586,6 +633,18 @@ struct WorldShape {
     sphere: bool,
 }
 
+/// What a step needs of a chain base's motion, worked out once per base (chains share them).
+#[derive(Clone, Copy, Debug)]
+struct BaseStep {
+    /// `now · was⁻¹` (the last step's ends carried to this step's base), where the last
+    /// base has an inverse in every lane (`carry_ok`).
+    carry: M3,
+    carry_ok: bool,
+    /// The base's matrix is a rotation times a scale σ in every lane, and 1/σ.
+    conformal: bool,
+    inv_sigma: W,
+}
+
 /// [`LANES`] characters' state and the scratch of their step.
 #[derive(Clone, Debug)]
 struct Block {
@@ -602,6 +661,8 @@ struct Block {
     /// inputs of that step (`bases`): this step's `tails` are those moved with the inputs.
     ends: Vec<V3>,
     bases: Vec<Frame>,
+    /// Per input that is a chain base (scratch).
+    base_steps: Vec<BaseStep>,
     /// Per collider, for the chain being stepped: how far beyond the collider's reach the
     /// chain's root is in the lane where it is nearest (scratch; see [`Block::gaps`]).
     gaps: Vec<Lane>,
@@ -626,6 +687,19 @@ fn local_rows(link: &Link, m: &M3) -> ([V3; 3], Mask) {
     let c = &link.rest_inv;
     let row = |i: usize| d.madd(W::splat(c[2][i]), b.madd(W::splat(c[1][i]), a * W::splat(c[0][i])));
     ([row(0), row(1), row(2)], det.abs().within(TINY))
+}
+
+/// Where `m` is a rotation times a scale σ (its columns at right angles and of one length,
+/// within 1e-6 of σ², and σ² within 1e-20…1e20), and 1/σ: its inverse is then `mᵀ/σ²`.
+#[inline(always)]
+fn conformal_scale(m: &M3) -> (Mask, W) {
+    let [a, b, c] = m.0;
+    let s2 = a.dot(a);
+    let tol = s2 * W::splat(1e-6);
+    let small = |x: W| x.abs().lt(tol);
+    let ok = and(and(small(b.dot(b) - s2), small(c.dot(c) - s2)), and(small(a.dot(b)), small(a.dot(c))));
+    let ok = and(and(ok, small(b.dot(c))), and(W::splat(1e-20).le(s2), s2.le(W::splat(1e20))));
+    (ok, W::splat(1.0) / s2.sqrt())
 }
 
 /// `p` put at `length` from `head` (along `fallback` where `p` is on `head`).
@@ -746,9 +820,25 @@ impl Block {
             let far = (limit * limit).lt(d.dot(d));
             reset = reset.or(far);
         }
+        if self.ready {
+            for &b in &rig.base_inputs {
+                let (now, was) = (&self.frames[b], &self.bases[b]);
+                let (rows, det) = was.m.adjugate();
+                let carry_ok = all(det.abs().within(TINY));
+                let inv = W::splat(1.0) / det;
+                let carry = now.m.mul_rows(&[rows[0] * inv, rows[1] * inv, rows[2] * inv]);
+                let (ok, inv_sigma) = conformal_scale(&now.m);
+                self.base_steps[b] = BaseStep { carry, carry_ok, conformal: all(ok), inv_sigma };
+            }
+        }
         for (s, chain) in rig.chains.iter().enumerate() {
             if self.ready {
-                self.step_chain(rig, chain, dt);
+                let base = self.base_steps[chain.base];
+                if rig.conformal && chain.conformal && base.conformal {
+                    self.step_chain::<true>(rig, chain, dt, base.inv_sigma);
+                } else {
+                    self.step_chain::<false>(rig, chain, dt, W::splat(0.0));
+                }
             }
             if any(reset) {
                 self.reset_chain(rig, chain, reset);
@@ -781,9 +871,8 @@ impl Block {
     #[inline(always)]
     fn start_tails(&mut self, rig: &CrowdRig, chain: &Chain) {
         let (now, was) = (self.frames[chain.base], self.bases[chain.base]);
-        let (rows, det) = was.m.adjugate();
-        let ok = det.abs().within(TINY);
-        if !all(ok) {
+        let base = &self.base_steps[chain.base];
+        if !base.carry_ok {
             let mut f = now;
             for k in chain.links.clone() {
                 f = f.child(&rig.links[k], &self.rotations[k]);
@@ -791,15 +880,19 @@ impl Block {
             }
             return;
         }
-        let inv = W::splat(1.0) / det;
-        let m = now.m.mul_rows(&[rows[0] * inv, rows[1] * inv, rows[2] * inv]);
+        let m = base.carry;
         for k in chain.links.clone() {
             self.tails[k] = m.mul_vec_add(self.ends[k] - was.t, now.t);
         }
     }
 
+    /// One step of `chain`. `CONFORMAL`: the base's matrix is a rotation times a scale σ
+    /// (1/σ is `inv_sigma`) and so is every frame down the chain (see [`Chain::conformal`]):
+    /// a frame's inverse is its transpose over σ², so the tail's direction under the rest
+    /// frame is `rest⁻¹ · mᵀ · v` (no adjugate), and the rest axis in world space is unit by
+    /// 1/σ (no root). Else the general path, by the adjugate.
     #[inline(always)]
-    fn step_chain(&mut self, rig: &CrowdRig, chain: &Chain, dt: Lane) {
+    fn step_chain<const CONFORMAL: bool>(&mut self, rig: &CrowdRig, chain: &Chain, dt: Lane, inv_sigma: W) {
         // Each bone's length is measured to where its tail was at the start of the step.
         self.start_tails(rig, chain);
         let mut parent = self.frames[chain.base];
@@ -816,18 +909,24 @@ impl Block {
             }
             let d = self.tails[k] - head;
             let length = d.dot(d).sqrt();
-            let (rows, ok) = local_rows(link, &parent.m);
-            let axis = parent.m.mul_vec(V3::splat(link.axis_parent)).normalize_or_zero();
+            let (rows, ok, axis) = if CONFORMAL {
+                let axis = parent.m.mul_vec(V3::splat(link.axis_conformal)) * inv_sigma;
+                ([V3::ZERO; 3], Mask::splat(true), axis)
+            } else {
+                let (rows, ok) = local_rows(link, &parent.m);
+                (rows, ok, parent.m.mul_vec(V3::splat(link.axis_parent)).normalize_or_zero())
+            };
             let (current, prev) = (self.current[k], self.prev[k]);
             let inertia = (current - prev).madd(W::splat(link.keep), current);
             let next = axis.madd(W::splat(link.stiffness * dt), inertia) + V3::splat(link.gravity) * W::splat(dt);
             let mut next = keep_length(head, next, length, axis);
             // Every candidate of this link lies at `length` from its head: within `reach`
             // of the root (the triangle inequality), so a collider whose gap is wider than
-            // that touches none of them (exact; see `gaps`).
+            // that touches none of them (exact; see `gaps`). The lanes' largest distance
+            // plus their largest length is at least their largest sum: one scalar root.
             let reach = if rig.bound {
                 let r = head - root;
-                highest(r.dot(r).sqrt() + length) * 1.001
+                (highest(r.dot(r)).sqrt() + highest(length)) * 1.001
             } else {
                 Lane::INFINITY
             };
@@ -839,9 +938,21 @@ impl Block {
             }
             self.prev[k] = current;
             self.current[k] = next;
-            let turn = turn(link, &rows, ok, next - head);
-            self.rotations[k] = turn.normalize();
-            parent = parent.child_at(link, turn.matrix_any(), head);
+            let v = next - head;
+            let u = if CONFORMAL {
+                let m = &parent.m.0;
+                let w = V3 { x: m[0].dot(v), y: m[1].dot(v), z: m[2].dot(v) };
+                let c = &link.rest_inv;
+                V3::splat(c[2]).madd(w.z, V3::splat(c[1]).madd(w.y, V3::splat(c[0]) * w.x))
+            } else {
+                V3 { x: rows[0].dot(v), y: rows[1].dot(v), z: rows[2].dot(v) }
+            };
+            let turn = turn(link, ok, u);
+            // 1/|q|² once: the unit rotation by its root, the frame by twice it (doubling is
+            // exact, so the same floats as 2/|q|²).
+            let r = W::splat(1.0) / turn.dot(turn);
+            self.rotations[k] = turn.scale(r.sqrt());
+            parent = parent.child_at(link, turn.matrix_by_inverse_norm2(r), head);
         }
         if let Some(last) = chain.links.clone().last() {
             self.ends[last] = parent.point(rig.links[last].tail_t);
@@ -899,14 +1010,13 @@ impl Block {
     }
 }
 
-/// The head's rotation, unnormalized, for its tail at `v` from it: its rest rotation turned
-/// by the arc from the rest axis to `v`'s direction under the rest frame, `u` ([`Link::turn`]:
-/// glam's `from_rotation_arc` scaled by `|u|`, so `u` is not normalized). Where `u` is
-/// zero, not finite, or the parent has no inverse (`ok` false), the rest rotation; where it
-/// is opposite the axis, [`Link::flip`].
+/// The head's rotation, unnormalized, for its tail's direction `u` under the rest frame (up
+/// to a positive factor): its rest rotation turned by the arc from the rest axis to `u`
+/// ([`Link::turn`]: glam's `from_rotation_arc` scaled by `|u|`, so `u` is not normalized).
+/// Where `u` is zero, not finite, or the parent has no inverse (`ok` false), the rest
+/// rotation; where it is opposite the axis, [`Link::flip`].
 #[inline(always)]
-fn turn(link: &Link, rows: &[V3; 3], ok: Mask, v: V3) -> Q {
-    let u = V3 { x: rows[0].dot(v), y: rows[1].dot(v), z: rows[2].dot(v) };
+fn turn(link: &Link, ok: Mask, u: V3) -> Q {
     let len = u.dot(u).sqrt();
     let t = &link.turn;
     let r = link.rotation;

@@ -5,9 +5,12 @@ use crate::anim::pose;
 use crate::spring::fan::{ColliderLayout, bench_scene, bench_springs};
 use crate::spring::{DEFAULT_STEP, SpringState};
 
-/// Character `c`'s root at time `t`: each its own sway (amplitude, speed, phase), and
-/// character 3 teleported by 5 m from step 300 on.
+/// Character `c`'s root at time `t`: eleven sways (amplitude, speed, phase), repeated from
+/// character 11 on (faster ones, up to 7 rad/s at 0.9 m, make contacts amplify rounding to
+/// 1.5e-4 of the chain length against the f64 job on either path), and characters 3 and 14
+/// teleported by 5 m from step 300 on.
 fn root(c: usize, t: f32) -> Transform {
+    let c = c % 11;
     let (a, w, p) = (0.15 + 0.04 * c as f32, 2.0 + 0.3 * c as f32, 0.9 * c as f32);
     let jump = if c == 3 && t >= 300.0 * DEFAULT_STEP as f32 { 5.0 } else { 0.0 };
     Transform {
@@ -18,13 +21,15 @@ fn root(c: usize, t: f32) -> Transform {
 }
 
 /// Runs `steps` steps of `characters` characters through the f64 job (`rig`) and, if given,
-/// the crowd path; calls `each` with every character's f64 tails (pair order) and the crowd's.
-fn run(
+/// the crowd path, every root scaled by `scale`; calls `each` with every character's f64
+/// tails (pair order) and the crowd's.
+fn run_scaled(
     scene: &Scene,
     rig: &SpringRig,
     crowd: Option<&CrowdRig>,
     characters: usize,
     steps: usize,
+    scale: Vec3,
     mut each: impl FnMut(usize, &[Vec<Vec3>], &[Vec<(usize, Vec3)>]),
 ) {
     let mut states: Vec<SpringState> = (0..characters).map(|_| rig.state()).collect();
@@ -36,7 +41,7 @@ fn run(
         let mut tails = Vec::new();
         for (c, state) in states.iter_mut().enumerate() {
             let mut local = pose::rest_pose(scene);
-            local[0] = root(c, t);
+            local[0] = Transform { scale, ..root(c, t) };
             pose::global_matrices(scene, &local, &mut globals);
             if let Some(r) = crowd {
                 inputs.extend(r.inputs.iter().map(|&n| globals[n]));
@@ -59,18 +64,95 @@ fn run(
 /// amplify any rounding).
 const TOLERANCE: f64 = if std::mem::size_of::<Lane>() == 4 { 1e-4 } else { 1e-5 };
 
+/// Characters in the tests: a full block and a part one.
+const CHARACTERS: usize = LANES + 3;
+
 #[test]
 fn crowd_follows_the_f64_job_with_collisions_and_a_teleport() {
+    // Rigid roots: every chain on the conformal path.
+    follows_the_f64_job(Vec3::ONE, "rigid roots");
+}
+
+#[test]
+fn the_general_path_follows_the_f64_job_under_a_non_uniform_scale() {
+    // A root scaled unevenly is no rotation times a scale: every chain on the adjugate path.
+    follows_the_f64_job(Vec3::new(1.0, 1.25, 0.8), "non-uniform root scale");
+}
+
+#[test]
+fn the_conformal_path_and_the_general_path_agree() {
+    let scene = bench_scene(4);
+    let rig = SpringRig::with(&scene, &bench_springs(4, 10, ColliderLayout::Body)).unwrap();
+    let fast = CrowdRig::new(&scene, &rig).unwrap();
+    let general = CrowdRig { conformal: false, ..fast.clone() };
+    let (a, b) = (crowd_tails(&scene, &fast, CHARACTERS, 600), crowd_tails(&scene, &general, CHARACTERS, 600));
+    let length = rig.chain_lengths()[0];
+    let worst = a
+        .iter()
+        .zip(&b)
+        .flat_map(|(x, y)| x.iter().zip(y).map(|((_, p), (_, q))| p.distance(*q) / length))
+        .fold(0.0, f32::max);
+    let same = a.iter().zip(&b).all(|(x, y)| x.iter().zip(y).all(|((_, p), (_, q))| p == q));
+    eprintln!("conformal vs general path: {worst:.2e} of the chain length at most over 600 steps");
+    // Not the same floats (else the conformal path was not taken), and within the crowd's
+    // tolerance of each other.
+    assert!(!same, "the two paths gave the same floats: the conformal path was not taken");
+    assert!((worst as f64) < TOLERANCE, "{worst:.2e} of the chain length apart");
+}
+
+#[test]
+fn conformal_scale_takes_rotations_times_a_scale_and_nothing_else() {
+    let lanes = |m: glam::Mat3| {
+        let mut f = Frame { m: M3([V3::ZERO; 3]), t: V3::ZERO };
+        for l in 0..LANES {
+            f.set(l, &Mat4::from_mat3(m));
+        }
+        conformal_scale(&f.m)
+    };
+    let turn = glam::Mat3::from_quat(Quat::from_euler(glam::EulerRot::YXZ, 0.7, -0.4, 1.9));
+    for (m, want, what) in [
+        (turn, Some(1.0), "a rotation"),
+        (turn * 2.5, Some(2.5), "a rotation times 2.5"),
+        (turn * glam::Mat3::from_diagonal(Vec3::new(-1.0, 1.0, 1.0)), Some(1.0), "a mirror"),
+        (turn * glam::Mat3::from_diagonal(Vec3::new(1.0, 1.0, 1.01)), None, "1% more along one axis"),
+        (glam::Mat3::from_cols(Vec3::X, Vec3::new(0.01, 1.0, 0.0), Vec3::Z), None, "a shear"),
+        (glam::Mat3::ZERO, None, "zero"),
+        (glam::Mat3::from_diagonal(Vec3::splat(f32::NAN)), None, "NaN"),
+    ] {
+        let (ok, inv_sigma) = lanes(m);
+        assert_eq!(all(ok), want.is_some(), "{what}");
+        if let Some(s) = want {
+            assert!((inv_sigma.0[0] - 1.0 / s).abs() < 1e-6, "{what}: 1/σ {}", inv_sigma.0[0]);
+        }
+    }
+}
+
+#[test]
+fn the_lowest_lane_orders_as_the_floats_and_a_nan_is_nan() {
+    let w = W;
+    let mut v = [3.0; LANES];
+    v[5] = -2.5;
+    v[9 % LANES] = -0.0;
+    assert_eq!(lowest(w(v)), -2.5);
+    v[5] = Lane::NEG_INFINITY;
+    assert_eq!(lowest(w(v)), Lane::NEG_INFINITY);
+    assert_eq!(lowest(w([0.25; LANES])), 0.25);
+    v[2] = Lane::NAN;
+    assert!(lowest(w(v)).is_nan());
+    v[2] = -Lane::NAN;
+    assert!(lowest(w(v)).is_nan());
+}
+
+fn follows_the_f64_job(scale: Vec3, what: &str) {
     let scene = bench_scene(4);
     let rig = SpringRig::with(&scene, &bench_springs(4, 10, ColliderLayout::Body)).unwrap();
     let free = SpringRig::with(&scene, &bench_springs(4, 0, ColliderLayout::Body)).unwrap();
     let crowd = CrowdRig::new(&scene, &rig).unwrap();
     let length = rig.chain_lengths()[0] as f64;
-    // 11 characters: a full block and a part one.
-    let n = 11;
+    let n = CHARACTERS;
     let mut reference = Vec::new();
     let (mut worst, mut at) = (0.0f64, (0, 0));
-    run(&scene, &rig, Some(&crowd), n, 600, |step, tails, packed| {
+    run_scaled(&scene, &rig, Some(&crowd), n, 600, scale, |step, tails, packed| {
         for (c, (t, p)) in tails.iter().zip(packed).enumerate() {
             for (k, pair) in rig.pairs.iter().enumerate() {
                 let (_, q) = p.iter().find(|(node, _)| *node == pair.child).unwrap();
@@ -84,7 +166,7 @@ fn crowd_follows_the_f64_job_with_collisions_and_a_teleport() {
     });
     // The colliders mattered: without them the f64 job goes elsewhere.
     let mut apart = 0.0f64;
-    run(&scene, &free, None, n, 600, |k, tails, _| {
+    run_scaled(&scene, &free, None, n, 600, scale, |k, tails, _| {
         for (t, r) in tails.iter().zip(&reference[k]) {
             for (a, b) in t.iter().zip(r) {
                 apart = apart.max(a.distance(*b) as f64 / length);
@@ -93,11 +175,11 @@ fn crowd_follows_the_f64_job_with_collisions_and_a_teleport() {
     });
     let lane = std::any::type_name::<Lane>();
     eprintln!(
-        "crowd ({LANES} × {lane}) vs f64 job: {worst:.2e} of the chain length at most (step {}, character {}); without colliders {apart:.2e}",
+        "{what}: crowd ({LANES} × {lane}) vs f64 job: {worst:.2e} of the chain length at most (step {}, character {}); without colliders {apart:.2e}",
         at.0, at.1
     );
-    assert!(worst < TOLERANCE, "{worst:.2e} of the chain length at step {}, character {}", at.0, at.1);
-    assert!(apart > 1e-2, "no contacts: colliders moved the tails by {apart:.2e} only");
+    assert!(worst < TOLERANCE, "{what}: {worst:.2e} of the chain length at step {}, character {}", at.0, at.1);
+    assert!(apart > 1e-2, "{what}: no contacts: colliders moved the tails by {apart:.2e} only");
 }
 
 #[test]
@@ -171,7 +253,7 @@ fn the_chain_bound_changes_no_float() {
         let rig = SpringRig::with(&scene, &bones).unwrap();
         let bounded = CrowdRig::new(&scene, &rig).unwrap();
         let every = CrowdRig { bound: false, ..bounded.clone() };
-        let (a, b) = (crowd_tails(&scene, &bounded, 11, 600), crowd_tails(&scene, &every, 11, 600));
+        let (a, b) = (crowd_tails(&scene, &bounded, CHARACTERS, 600), crowd_tails(&scene, &every, CHARACTERS, 600));
         for (k, (x, y)) in a.iter().zip(&b).enumerate() {
             for ((n, p), (_, q)) in x.iter().zip(y) {
                 assert!(
@@ -183,7 +265,7 @@ fn the_chain_bound_changes_no_float() {
         // The colliders pushed tails (else the comparison shows nothing).
         let free = CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(4, 0, ColliderLayout::Body)).unwrap())
             .unwrap();
-        let c = crowd_tails(&scene, &free, 11, 600);
+        let c = crowd_tails(&scene, &free, CHARACTERS, 600);
         let apart = a
             .iter()
             .zip(&c)
@@ -220,12 +302,12 @@ fn the_near_layout_is_within_every_first_bone_s_reach() {
 
 #[test]
 fn steps_in_one_pass_are_the_steps_one_by_one() {
-    // Two characters' roots over 40 steps, 11 characters (a part block): `steps` of two at a
+    // The characters' roots over 40 steps (a full block and a part one): `steps` of two at a
     // time against `step` twice, bit for bit.
     let scene = bench_scene(4);
     let rig =
         CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(4, 10, ColliderLayout::Body)).unwrap()).unwrap();
-    let n = 11;
+    let n = CHARACTERS;
     let (mut one, mut two) = (rig.crowd(n), rig.crowd(n));
     let mut globals = Vec::new();
     let mut inputs_at = |k: usize| -> Vec<Mat4> {
@@ -251,7 +333,7 @@ fn steps_in_one_pass_are_the_steps_one_by_one() {
         }
     }
     let e = two.steps(&rig, &inputs_at(0), 2, DEFAULT_STEP).unwrap_err();
-    assert!(e.contains("11 input matrices for 11 characters × 1 × 2 steps"), "{e}");
+    assert!(e.contains(&format!("{n} input matrices for {n} characters × 1 × 2 steps")), "{e}");
 }
 
 #[test]
