@@ -403,6 +403,10 @@ struct Link {
     /// in a conformal chain (see [`Chain::conformal`]) the parent's matrix times this, times
     /// 1/σ of the chain's base, is the rest axis in world space at unit length.
     axis_conformal: [Lane; 3],
+    /// The scales of the chain's links above this one over this one's own: in a conformal
+    /// chain, σ of the base times this times the bone's length is the length of the tail's
+    /// direction under the rest frame (`rest⁻¹·mᵀ·v`, its rest a rotation times a scale).
+    len_conformal: Lane,
     /// The head's rotation for a direction `u` under its rest frame, unnormalized, is
     /// `turn · u + rotation · |u|` (the arc quaternion `[axis × u, |u| + axis · u]`, which is
     /// `|u|` times glam's `from_rotation_arc(axis, u/|u|)`, after the rest rotation; rows
@@ -530,6 +534,10 @@ impl CrowdRig {
                     axis_parent: lane3(rest * p.axis),
                     axis: lane3(p.axis),
                     axis_conformal: lane3(unit_over(rest * p.axis, above)),
+                    len_conformal: {
+                        let own = node.rest.scale.abs().x as f64;
+                        if own > 0.0 { (above / own) as Lane } else { 0.0 }
+                    },
                     turn: turn_rows(p.initial_rotation, p.axis),
                     flip: flip_of(p.initial_rotation, p.axis),
                     rotation: p.initial_rotation.to_array().map(|v| v as Lane),
@@ -609,7 +617,13 @@ impl CrowdRig {
             ends: vec![V3::ZERO; self.links.len()],
             bases: vec![frame; self.inputs.len()],
             base_steps: vec![
-                BaseStep { carry: frame.m, carry_ok: false, conformal: false, inv_sigma: W::splat(0.0) };
+                BaseStep {
+                    carry: frame.m,
+                    carry_ok: false,
+                    conformal: false,
+                    sigma: W::splat(0.0),
+                    inv_sigma: W::splat(0.0)
+                };
                 self.inputs.len()
             ],
             gaps: vec![Lane::NEG_INFINITY; self.shapes.len()],
@@ -640,8 +654,9 @@ struct BaseStep {
     /// base has an inverse in every lane (`carry_ok`).
     carry: M3,
     carry_ok: bool,
-    /// The base's matrix is a rotation times a scale σ in every lane, and 1/σ.
+    /// The base's matrix is a rotation times a scale σ in every lane, σ and 1/σ.
     conformal: bool,
+    sigma: W,
     inv_sigma: W,
 }
 
@@ -690,16 +705,17 @@ fn local_rows(link: &Link, m: &M3) -> ([V3; 3], Mask) {
 }
 
 /// Where `m` is a rotation times a scale σ (its columns at right angles and of one length,
-/// within 1e-6 of σ², and σ² within 1e-20…1e20), and 1/σ: its inverse is then `mᵀ/σ²`.
+/// within 1e-6 of σ², and σ² within 1e-20…1e20), σ and 1/σ: its inverse is then `mᵀ/σ²`.
 #[inline(always)]
-fn conformal_scale(m: &M3) -> (Mask, W) {
+fn conformal_scale(m: &M3) -> (Mask, W, W) {
     let [a, b, c] = m.0;
     let s2 = a.dot(a);
     let tol = s2 * W::splat(1e-6);
     let small = |x: W| x.abs().lt(tol);
     let ok = and(and(small(b.dot(b) - s2), small(c.dot(c) - s2)), and(small(a.dot(b)), small(a.dot(c))));
     let ok = and(and(ok, small(b.dot(c))), and(W::splat(1e-20).le(s2), s2.le(W::splat(1e20))));
-    (ok, W::splat(1.0) / s2.sqrt())
+    let sigma = s2.sqrt();
+    (ok, sigma, W::splat(1.0) / sigma)
 }
 
 /// `p` put at `length` from `head` (along `fallback` where `p` is on `head`).
@@ -827,17 +843,17 @@ impl Block {
                 let carry_ok = all(det.abs().within(TINY));
                 let inv = W::splat(1.0) / det;
                 let carry = now.m.mul_rows(&[rows[0] * inv, rows[1] * inv, rows[2] * inv]);
-                let (ok, inv_sigma) = conformal_scale(&now.m);
-                self.base_steps[b] = BaseStep { carry, carry_ok, conformal: all(ok), inv_sigma };
+                let (ok, sigma, inv_sigma) = conformal_scale(&now.m);
+                self.base_steps[b] = BaseStep { carry, carry_ok, conformal: all(ok), sigma, inv_sigma };
             }
         }
         for (s, chain) in rig.chains.iter().enumerate() {
             if self.ready {
                 let base = self.base_steps[chain.base];
                 if rig.conformal && chain.conformal && base.conformal {
-                    self.step_chain::<true>(rig, chain, dt, base.inv_sigma);
+                    self.step_chain::<true>(rig, chain, dt, base.sigma, base.inv_sigma);
                 } else {
-                    self.step_chain::<false>(rig, chain, dt, W::splat(0.0));
+                    self.step_chain::<false>(rig, chain, dt, W::splat(0.0), W::splat(0.0));
                 }
             }
             if any(reset) {
@@ -892,7 +908,7 @@ impl Block {
     /// frame is `rest⁻¹ · mᵀ · v` (no adjugate), and the rest axis in world space is unit by
     /// 1/σ (no root). Else the general path, by the adjugate.
     #[inline(always)]
-    fn step_chain<const CONFORMAL: bool>(&mut self, rig: &CrowdRig, chain: &Chain, dt: Lane, inv_sigma: W) {
+    fn step_chain<const CONFORMAL: bool>(&mut self, rig: &CrowdRig, chain: &Chain, dt: Lane, sigma: W, inv_sigma: W) {
         // Each bone's length is measured to where its tail was at the start of the step.
         self.start_tails(rig, chain);
         let mut parent = self.frames[chain.base];
@@ -947,7 +963,10 @@ impl Block {
             } else {
                 V3 { x: rows[0].dot(v), y: rows[1].dot(v), z: rows[2].dot(v) }
             };
-            let turn = turn(link, ok, u);
+            // |u|: in a conformal chain σ of the parent's frame times the bone's length (the
+            // tail was put at `length` from the head) over the rest's scale: no root.
+            let len = if CONFORMAL { length * (sigma * W::splat(link.len_conformal)) } else { u.dot(u).sqrt() };
+            let turn = turn(link, ok, u, len);
             // 1/|q|² once: the unit rotation by its root, the frame by twice it (doubling is
             // exact, so the same floats as 2/|q|²).
             let r = W::splat(1.0) / turn.dot(turn);
@@ -1013,11 +1032,11 @@ impl Block {
 /// The head's rotation, unnormalized, for its tail's direction `u` under the rest frame (up
 /// to a positive factor): its rest rotation turned by the arc from the rest axis to `u`
 /// ([`Link::turn`]: glam's `from_rotation_arc` scaled by `|u|`, so `u` is not normalized).
-/// Where `u` is zero, not finite, or the parent has no inverse (`ok` false), the rest
-/// rotation; where it is opposite the axis, [`Link::flip`].
+/// `len` is |u| (in a conformal chain worked out from the bone's length, no root). Where
+/// `u` is zero, not finite, or the parent has no inverse (`ok` false), the rest rotation;
+/// where it is opposite the axis, [`Link::flip`].
 #[inline(always)]
-fn turn(link: &Link, ok: Mask, u: V3) -> Q {
-    let len = u.dot(u).sqrt();
+fn turn(link: &Link, ok: Mask, u: V3, len: W) -> Q {
     let t = &link.turn;
     let r = link.rotation;
     let row = |i: usize| {
@@ -1028,7 +1047,10 @@ fn turn(link: &Link, ok: Mask, u: V3) -> Q {
     let ok = and(ok, len.within(1.0 / Lane::MAX));
     let q = Q::select(ok, q, Q::splat(r));
     let axis = V3::splat(link.axis);
-    let opposite = and(ok, axis.dot(u).lt(len * W::splat(-1.0 + 2.0 * Lane::EPSILON)));
+    // `axis · u < -|u|·(1 - 2ε)` by squares, of `u` itself (`len` may be |u| rounded
+    // otherwise): exactly opposite directions are found on either path.
+    let (au, near) = (axis.dot(u), W::splat((1.0 - 2.0 * Lane::EPSILON) * (1.0 - 2.0 * Lane::EPSILON)));
+    let opposite = and(and(ok, au.lt(W::splat(0.0))), (u.dot(u) * near).lt(au * au));
     if any(opposite) { Q::select(opposite, Q::splat(link.flip), q) } else { q }
 }
 

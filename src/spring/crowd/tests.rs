@@ -119,7 +119,7 @@ fn conformal_scale_takes_rotations_times_a_scale_and_nothing_else() {
         (glam::Mat3::ZERO, None, "zero"),
         (glam::Mat3::from_diagonal(Vec3::splat(f32::NAN)), None, "NaN"),
     ] {
-        let (ok, inv_sigma) = lanes(m);
+        let (ok, _, inv_sigma) = lanes(m);
         assert_eq!(all(ok), want.is_some(), "{what}");
         if let Some(s) = want {
             assert!((inv_sigma.0[0] - 1.0 / s).abs() < 1e-6, "{what}: 1/σ {}", inv_sigma.0[0]);
