@@ -348,3 +348,27 @@ fn a_rig_without_springs_steps_as_nothing() {
     crowd.steps(&rig, &[], 2, DEFAULT_STEP).unwrap();
     assert!(crowd.tails(&rig, 2).is_empty());
 }
+
+#[test]
+fn a_tail_opposite_its_rest_axis_takes_the_half_turn_and_one_beside_it_does_not() {
+    let scene = bench_scene(1);
+    let rig =
+        CrowdRig::new(&scene, &SpringRig::with(&scene, &bench_springs(1, 0, ColliderLayout::Body)).unwrap()).unwrap();
+    let link = &rig.links[0];
+    let axis = DVec3::new(link.axis[0] as f64, link.axis[1] as f64, link.axis[2] as f64);
+    let side = axis.any_orthonormal_vector();
+    for (u, flips, what) in [
+        (-axis * 3.0, true, "opposite"),
+        (-axis * 0.02, true, "opposite and short"),
+        ((-axis + side * 1e-2).normalize() * 3.0, false, "1e-2 rad beside opposite"),
+        (axis * 3.0, false, "along the axis"),
+    ] {
+        let lanes = |v: f64| W::splat(v as Lane);
+        let u_lanes = V3 { x: lanes(u.x), y: lanes(u.y), z: lanes(u.z) };
+        for len in [lanes(u.length()), lanes(u.length() * (1.0 + 1e-5))] {
+            let q = turn(link, Mask::splat(true), u_lanes, len);
+            let is_flip = (0..LANES).all(|l| q.get(l).to_array() == link.flip);
+            assert_eq!(is_flip, flips, "{what}, |u| given as {}", len.0[0]);
+        }
+    }
+}
