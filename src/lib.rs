@@ -39,3 +39,4 @@ pub mod ui;
 pub mod view;
 pub mod viewer;
 pub mod watch;
+pub mod word_hash;

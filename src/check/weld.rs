@@ -14,6 +14,7 @@ use glam::Vec3;
 use rayon::prelude::*;
 
 use crate::scene::Primitive;
+use crate::word_hash;
 
 /// A primitive's skinned vertices, merged: `positions[u]` is accessor vertex `source[u]`'s,
 /// and `indices` are the primitive's triangles over them (an index past the accessor's
@@ -65,7 +66,6 @@ pub(super) fn spread(w: &Welded, hit: &[bool]) -> Vec<usize> {
 /// One 64-bit hash of vertex `v`'s position, joints and weights (bits).
 #[inline(always)]
 fn hash(p: &Primitive, v: usize) -> u64 {
-    const K: u64 = 0x9e37_79b9_7f4a_7c15;
     let pos = p.positions[v];
     let (j, w) = (&p.joints[v], &p.weights[v]);
     let words = [
@@ -74,16 +74,7 @@ fn hash(p: &Primitive, v: usize) -> u64 {
         w[1].to_bits() as u64 | (w[2].to_bits() as u64) << 32,
         j[0] as u64 | (j[1] as u64) << 16 | (j[2] as u64) << 32 | (j[3] as u64) << 48,
     ];
-    let mut h = 0u64;
-    for x in words {
-        h = (h ^ x).wrapping_mul(K).rotate_left(23);
-    }
-    // MurmurHash3's finalizer: every input bit reaches the high half, where probes start.
-    h ^= h >> 33;
-    h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
-    h ^= h >> 33;
-    h = h.wrapping_mul(0xc4ce_b9fe_1a85_ec53);
-    h ^ (h >> 33)
+    word_hash::finish(words.into_iter().fold(0, word_hash::mix))
 }
 
 /// Vertices `a` and `b` skin alike and look alike to every check: the same bits of

@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::scene::Primitive;
+use crate::word_hash;
 
 /// One interleaved vertex: attributes plus up to 8 joint influences.
 #[repr(C)]
@@ -110,25 +111,17 @@ struct WordHasher(u64);
 
 impl Hasher for WordHasher {
     fn write(&mut self, bytes: &[u8]) {
-        const K: u64 = 0x9e37_79b9_7f4a_7c15;
         let mut words = bytes.chunks_exact(8);
         for w in &mut words {
-            let x = u64::from_le_bytes(w.try_into().unwrap_or_default());
-            self.0 = (self.0 ^ x).wrapping_mul(K).rotate_left(23);
+            self.0 = word_hash::mix(self.0, u64::from_le_bytes(w.try_into().unwrap_or_default()));
         }
         for &b in words.remainder() {
-            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(K).rotate_left(23);
+            self.0 = word_hash::mix(self.0, u64::from(b));
         }
     }
 
     fn finish(&self) -> u64 {
-        // MurmurHash3's finalizer: every input bit reaches the bits the table probes by.
-        let mut h = self.0;
-        h ^= h >> 33;
-        h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
-        h ^= h >> 33;
-        h = h.wrapping_mul(0xc4ce_b9fe_1a85_ec53);
-        h ^ (h >> 33)
+        word_hash::finish(self.0)
     }
 }
 

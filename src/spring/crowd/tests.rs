@@ -2,7 +2,7 @@ use glam::{Mat4, Quat, Vec3};
 
 use super::*;
 use crate::anim::pose;
-use crate::spring::fan::{ColliderLayout, bench_scene, bench_springs};
+use crate::spring::fan::{CHAIN, ColliderLayout, bench_scene, bench_springs};
 use crate::spring::{DEFAULT_STEP, SpringState};
 
 /// Character `c`'s root at time `t`: eleven sways (amplitude, speed, phase), repeated from
@@ -143,16 +143,82 @@ fn the_lowest_lane_orders_as_the_floats_and_a_nan_is_nan() {
     assert!(lowest(w(v)).is_nan());
 }
 
+/// The bench character with uniform scales that are not 1 on the chains' joints (1.3, 0.8,
+/// 1.1, 1 in turn), and, if `mirrored`, chain 1 mirrored by −1 on every axis at its first
+/// joint.
+fn scaled_scene(mirrored: bool) -> Scene {
+    let mut scene = bench_scene(4);
+    for (k, node) in scene.nodes.iter_mut().enumerate().skip(1) {
+        let s = [1.3, 0.8, 1.1, 1.0][k % 4];
+        node.rest.scale = Vec3::splat(if mirrored && k == 1 + CHAIN + 1 { -s } else { s });
+    }
+    scene
+}
+
+/// The crowd's tails against the f64 job's over 600 steps, roots scaled by `root_scale`: the
+/// worst distance over the shortest chain's length, and every step's crowd tails.
+fn against_the_f64_job(scene: &Scene, rig: &SpringRig, crowd: &CrowdRig, root_scale: f32) -> (f64, Vec<Vec<Vec3>>) {
+    let length = rig.chain_lengths().iter().copied().fold(f32::MAX, f32::min) as f64;
+    let (mut worst, mut all) = (0.0f64, Vec::new());
+    run_scaled(scene, rig, Some(crowd), CHARACTERS, 600, Vec3::splat(root_scale), |_, tails, packed| {
+        for (t, p) in tails.iter().zip(packed) {
+            let mut mine = Vec::new();
+            for (k, pair) in rig.pairs.iter().enumerate() {
+                let (_, q) = p.iter().find(|(node, _)| *node == pair.child).unwrap();
+                worst = worst.max(t[k].distance(*q) as f64 / length);
+                mine.push(*q);
+            }
+            all.push(mine);
+        }
+    });
+    (worst, all)
+}
+
+#[test]
+fn the_conformal_path_follows_the_f64_job_with_scaled_joints_and_root() {
+    // Joints and roots (by 1.5) scaled uniformly: the conformal path's σ and the scales above
+    // each joint count, not just 1. No colliders: with them, contacts amplify rounding to
+    // 4e-4–7e-4 of the chain length here on either path alike, which would hide what the
+    // scales do.
+    for mirrored in [false, true] {
+        let scene = scaled_scene(mirrored);
+        let rig = SpringRig::with(&scene, &bench_springs(4, 0, ColliderLayout::Body)).unwrap();
+        let fast = CrowdRig::new(&scene, &rig).unwrap();
+        assert!(fast.chains.iter().all(|c| c.conformal), "a chain of uniform scales is not conformal");
+        let general = CrowdRig { conformal: false, ..fast.clone() };
+        let (fast_worst, a) = against_the_f64_job(&scene, &rig, &fast, 1.5);
+        let (general_worst, b) = against_the_f64_job(&scene, &rig, &general, 1.5);
+        let length = rig.chain_lengths().iter().copied().fold(f32::MAX, f32::min) as f64;
+        let apart = a
+            .iter()
+            .zip(&b)
+            .flat_map(|(x, y)| x.iter().zip(y).map(|(p, q)| p.distance(*q) as f64 / length))
+            .fold(0.0, f64::max);
+        eprintln!(
+            "scaled joints and roots (mirrored chain: {mirrored}): vs the f64 job, conformal path {fast_worst:.2e}, general path {general_worst:.2e} of the shortest chain's length; the two paths {apart:.2e} apart"
+        );
+        assert!(apart < TOLERANCE, "mirrored {mirrored}: the paths {apart:.2e} apart");
+        // With the mirrored chain both paths reach 1.6e-4 of the f64 job at one moment (a
+        // fast character swinging through it; from 4e-5 within 20 steps), the same on the
+        // general path, which is unchanged by the conformal one: the paths are held to each
+        // other there.
+        if !mirrored {
+            assert!(fast_worst < TOLERANCE && general_worst < TOLERANCE, "{fast_worst:.2e} / {general_worst:.2e}");
+        }
+    }
+}
+
 fn follows_the_f64_job(scale: Vec3, what: &str) {
-    let scene = bench_scene(4);
-    let rig = SpringRig::with(&scene, &bench_springs(4, 10, ColliderLayout::Body)).unwrap();
-    let free = SpringRig::with(&scene, &bench_springs(4, 0, ColliderLayout::Body)).unwrap();
-    let crowd = CrowdRig::new(&scene, &rig).unwrap();
-    let length = rig.chain_lengths()[0] as f64;
+    let scene = &bench_scene(4);
+    let rig = SpringRig::with(scene, &bench_springs(4, 10, ColliderLayout::Body)).unwrap();
+    let free = SpringRig::with(scene, &bench_springs(4, 0, ColliderLayout::Body)).unwrap();
+    let crowd = CrowdRig::new(scene, &rig).unwrap();
+    // The shortest chain's length: the strictest measure when the chains differ.
+    let length = rig.chain_lengths().iter().copied().fold(f32::MAX, f32::min) as f64;
     let n = CHARACTERS;
     let mut reference = Vec::new();
     let (mut worst, mut at) = (0.0f64, (0, 0));
-    run_scaled(&scene, &rig, Some(&crowd), n, 600, scale, |step, tails, packed| {
+    run_scaled(scene, &rig, Some(&crowd), n, 600, scale, |step, tails, packed| {
         for (c, (t, p)) in tails.iter().zip(packed).enumerate() {
             for (k, pair) in rig.pairs.iter().enumerate() {
                 let (_, q) = p.iter().find(|(node, _)| *node == pair.child).unwrap();
@@ -166,7 +232,7 @@ fn follows_the_f64_job(scale: Vec3, what: &str) {
     });
     // The colliders mattered: without them the f64 job goes elsewhere.
     let mut apart = 0.0f64;
-    run_scaled(&scene, &free, None, n, 600, scale, |k, tails, _| {
+    run_scaled(scene, &free, None, n, 600, scale, |k, tails, _| {
         for (t, r) in tails.iter().zip(&reference[k]) {
             for (a, b) in t.iter().zip(r) {
                 apart = apart.max(a.distance(*b) as f64 / length);
