@@ -55,7 +55,7 @@ const MAX_FN_LINES: usize = 120;
 /// 6. The window (`app`: winit and surface glue) and the command line (`cli`, a module of the
 ///    binary, which reaches the library through `sinew::` paths).
 const LAYERS: &[&[&str]] = &[
-    &["scene", "anim", "skin", "mc", "camera", "view", "controls", "focus", "watch", "env"],
+    &["scene", "anim", "skin", "mc", "camera", "view", "controls", "focus", "watch", "env", "word_hash"],
     &["render", "assets", "ik", "spring", "constraint", "plot"],
     &["model", "instance", "playback", "check", "loader"],
     &["crowd", "skeleton", "highlight", "items", "motion"],
